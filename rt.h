@@ -1,0 +1,2192 @@
+/* rt.h - a minimal Whitted ray tracer with POV-Ray 3.7's camera and finish model.
+   MIT licence (see the end of this file).
+
+USAGE
+   In exactly one C or C++ file:
+       #define RT_IMPLEMENTATION
+       #include "rt.h"
+   Everywhere else just #include "rt.h". Needs libc and libm only (link with -lm).
+
+   The data path is: scene -> BVH -> camera rays -> trace -> shade -> float framebuffer.
+
+       rt_scene *s;
+       rt_material m = rt_material_default();          // POV-Ray's defaults
+       int mat;
+       rt_light light = rt_light_default();
+       rt_camera cam;
+       rt_camera_desc cd = {0};                          // zero = POV-Ray's camera{}
+       float *fb = malloc(640 * 480 * 3 * sizeof(float));
+       rt_render_desc rd = {0};
+
+       rt_scene_create(&s, NULL);
+       m.pigment.color[0] = rt_rgbft_rgb(1, 0, 0);
+       rt_scene_add_material(s, &m, &mat);
+       rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, mat, 0);
+       light.position = rt_vec(10, 10, -10);
+       rt_scene_add_light(s, &light);
+       rt_scene_commit(s);                               // validates, builds the BVH
+
+       cd.location = rt_vec(0, 0, -5); cd.look_at = rt_vec(0, 0, 0); cd.has_look_at = 1;
+       cd.right = rt_vec(640.0 / 480.0, 0, 0);
+       rt_camera_init(&cam, &cd);
+       rd.width = 640; rd.height = 480; rd.camera = &cam; rd.framebuffer = fb;
+       rt_render(s, &rd);                                // linear RGB, row 0 at the top
+       rt_write_pfm("out.pfm", fb, 640, 480);
+       rt_scene_destroy(s);
+
+CONFIGURATION (define before including the implementation)
+   RT_FLOAT          compute in float instead of double (rt_real). Double is the default: it
+                     matches POV-Ray, which computes in double, and survives extreme scenes.
+   RT_STATIC         make every function static (RTDEF), for private use in one file.
+   RTDEF             linkage of the public functions (default: extern).
+   RT_MALLOC(sz,u), RT_FREE(p,u)
+                     the allocator used when a scene has none (u is the user pointer).
+   RT_ASSERT(x)      internal invariants (default: assert from <assert.h>).
+   RT_NO_TRIANGLES, RT_NO_SPHERES, RT_NO_PLANES
+                     compile out a primitive type; adding one then fails with
+                     RT_ERROR_UNSUPPORTED.
+   RT_NO_REFRACTION  compile out filter/transmit, refraction and transparent shadows;
+                     every surface is then opaque.
+   RT_NO_BVH         compile out the BVH; bounded primitives are tested one by one.
+   RT_MAX_INTERIORS  depth of the interior (ior) stack a ray carries (default 16).
+
+   Features a scene does not use cost nothing at run time: rt_scene_commit() derives what
+   the scene uses (rt_scene_info.features), and no transmission code runs without a
+   transparent material, no reflection ray is cast without a reflective finish, no shadow
+   ray without a light or for a shadowless light, and a scene of a few primitives has no BVH.
+
+COORDINATES AND UNITS
+   POV-Ray's: left-handed, +x right, +y up, +z into the screen with the default camera.
+   Colours are linear floats and nothing is clamped. Angles are in degrees.
+
+ERRORS
+   Every call that can fail returns an rt_result; RT_OK is 0. rt_result_string() names it.
+   Invalid primitives (NaN or infinite coordinates, zero-area triangles, radius <= 0, a zero
+   plane normal) are rejected: the add call returns RT_ERROR_DEGENERATE, or, for a mesh,
+   skips the triangle; either way it is counted in rt_scene_info.rejected and never reaches
+   the BVH.
+
+THREADS
+   No global or static mutable state. A committed scene is read-only: any number of threads
+   may call rt_render() on disjoint row ranges of one framebuffer at once, each with its own
+   rt_render_desc (and its own rt_stats). The result does not depend on the split.
+
+PROGRAMS (the OptiX-like seams)
+   A render is driven by four programs, each replaceable through rt_programs in the render
+   description (NULL means the default), all receiving rt_programs.user:
+     raygen       (ctx, x, y)          -> colour of the image point (x, y);
+                  default: POV-Ray's camera ray, then rt_trace().
+     closest_hit  (ctx, ray, hit, path)-> colour of a surface hit;
+                  default: rt_shade_povray(), the POV-Ray 3.7 finish model.
+     any_hit      (ctx, ray, hit, att) -> for each occluder a shadow ray meets, in order of
+                  distance: multiply *att by what passes and return RT_CONTINUE, or return
+                  RT_STOP for full shadow. Default: POV-Ray's filter/transmit shadows.
+     miss         (ctx, ray, path)     -> colour of a ray that hits nothing;
+                  default: the scene background.
+   Inside them, rt_trace(), rt_intersect(), rt_occluded() and rt_shadow() may be called.
+
+FUNCTIONS (all RTDEF)
+   const char *rt_result_string(rt_result r);
+       A constant English name of r.
+   rt_result rt_scene_create(rt_scene **out, const rt_scene_desc *desc);
+       A new empty scene with POV-Ray's global defaults (rt_settings_default()). desc may be
+       NULL; a zero desc means the default allocator. *out is NULL on failure.
+   void rt_scene_destroy(rt_scene *s);
+       Frees everything the scene owns. NULL is allowed.
+   rt_result rt_scene_set_settings(rt_scene *s, const rt_settings *g);
+       Global settings: background, ambient_light, max_trace_level, adc_bailout.
+       Fails with RT_ERROR_INVALID_ARGUMENT for NaN values or a max_trace_level outside 1..256.
+   rt_result rt_scene_add_material(rt_scene *s, const rt_material *m, int *id);
+       Copies m and returns its id (0, 1, ...) in *id (id may be NULL).
+   rt_result rt_scene_add_sphere(rt_scene *s, rt_vec3 centre, rt_real radius, int material,
+                                 unsigned flags);
+   rt_result rt_scene_add_plane(rt_scene *s, rt_vec3 normal, rt_real d, int material,
+                                unsigned flags);
+       POV-Ray's plane { normal, d }: the points p with normalize(normal).p = d (d is not
+       divided by |normal|), seen from both sides; its inside is the half-space behind it.
+   rt_result rt_scene_add_triangle(rt_scene *s, rt_vec3 a, rt_vec3 b, rt_vec3 c, int material,
+                                   unsigned flags);
+   rt_result rt_scene_add_smooth_triangle(rt_scene *s, const rt_vec3 p[3], const rt_vec3 n[3],
+                                          int material, unsigned flags);
+       Vertex normals are normalised. As in POV-Ray, a smooth triangle whose normals do not
+       all lie strictly on one side of its plane is rejected (RT_ERROR_DEGENERATE).
+   rt_result rt_scene_add_mesh(rt_scene *s, const rt_mesh_desc *mesh, int *object);
+       An indexed triangle mesh; vertices (and normals, if given) are copied. It is one object
+       (one interior for refraction). Invalid triangles are skipped and counted; an index out
+       of range fails the call with RT_ERROR_INVALID_ARGUMENT and adds nothing.
+   rt_result rt_scene_add_light(rt_scene *s, const rt_light *light);
+   rt_result rt_scene_commit(rt_scene *s);
+       Validates material references, derives the features in use and builds the BVH. Must be
+       called after the last add and before rendering; adding again needs another commit.
+   rt_result rt_scene_get_info(const rt_scene *s, rt_scene_info *info);
+       Counts of objects, rejected primitives, BVH nodes and depth, the features in use.
+   rt_material rt_material_default(void);   rt_light rt_light_default(void);
+   rt_settings rt_settings_default(void);
+       POV-Ray 3.7's defaults (a black opaque pigment, ambient 0.1, diffuse 0.6, phong_size 40,
+       roughness 0.05, brilliance 1, ior 1; white light; ambient_light 1, max_trace_level 5,
+       adc_bailout 1/255, black background).
+   rt_result rt_camera_init(rt_camera *cam, const rt_camera_desc *desc);
+       Resolves a camera description as POV-Ray's parser does (defaults, angle, look_at/sky,
+       handedness). RT_ERROR_INVALID_ARGUMENT for degenerate vectors or angle >= 180.
+   int rt_camera_ray(const rt_camera *cam, double x, double y, int width, int height,
+                     rt_ray *ray);
+       The ray through image point (x, y), in pixels from the top-left corner (the centre of
+       pixel (i, j) is (i + 0.5, j + 0.5)). Returns 0 where the camera has no ray (outside a
+       fisheye circle); the pixel is then black.
+   rt_result rt_render(const rt_scene *s, const rt_render_desc *desc);
+       Renders rows [row_begin, row_end) of a width x height image into desc->framebuffer
+       (width*height*3 floats, RGB, row 0 at the top; only those rows are written), one sample
+       at each pixel centre, or samples x samples stratified samples when samples > 1.
+       Adds to *desc->stats if given.
+   void rt_context_init(rt_context *ctx, const rt_scene *s, const rt_render_desc *desc);
+   rt_color rt_sample(rt_context *ctx, double x, double y);
+       For callers that drive their own sampling (antialiasing): a context for one thread,
+       and the colour of image point (x, y) through the raygen program.
+   rt_color rt_trace(rt_context *ctx, const rt_ray *ray, const rt_path *path);
+       Traces one ray as POV-Ray does: black when path->level >= max_trace_level or
+       path->weight < adc_bailout, the miss program when nothing is hit, else the closest-hit
+       program. ray->tmin is usually 0: spawned rays start from rt_offset_origin().
+   int rt_intersect(rt_context *ctx, const rt_ray *ray, rt_hit *hit);
+       Closest hit in (tmin, tmax); 1 on a hit (hit filled), else 0.
+   int rt_occluded(rt_context *ctx, const rt_ray *ray);
+       1 if any object that casts shadows lies in (tmin, tmax).
+   rt_color rt_shadow(rt_context *ctx, const rt_hit *hit, rt_vec3 l, rt_real dist,
+                      rt_color light);
+       The part of `light` that reaches hit->p from a point light at distance dist in unit
+       direction l: the shadow ray starts just off the surface (rt_offset_origin) and meets
+       each shadow-casting object in order of distance through the any_hit program.
+   rt_vec3 rt_offset_origin(const rt_hit *hit, rt_vec3 dir);
+       A point next to hit->p, on the side of the surface that dir points to, far enough that
+       a ray from it never hits the same surface again through rounding (error-bounded, so it
+       works at every scale).
+   rt_color rt_shade_povray(rt_context *ctx, const rt_ray *ray, const rt_hit *hit,
+                            const rt_path *path);
+       The default closest-hit program, for custom programs that extend it.
+   rt_rgbft rt_pigment_eval(const rt_pigment *p, rt_vec3 point);
+   rt_result rt_write_ppm(const char *path, const float *rgb, int width, int height);
+   rt_result rt_write_pfm(const char *path, const float *rgb, int width, int height);
+       Binary PPM (8-bit, sRGB-encoded, rounded to nearest) and PFM (linear float). The file is
+       written to path.tmp and renamed, so it is either whole or absent.
+*/
+#ifndef RT_INCLUDE_RT_H
+#define RT_INCLUDE_RT_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#ifndef RTDEF
+#ifdef RT_STATIC
+#if defined(__GNUC__) || defined(__clang__)
+#define RTDEF static __attribute__((unused))
+#else
+#define RTDEF static
+#endif
+#else
+#define RTDEF extern
+#endif
+#endif
+
+#ifndef RT_MAX_INTERIORS
+#define RT_MAX_INTERIORS 16
+#endif
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#ifdef RT_FLOAT
+typedef float rt_real;
+#else
+typedef double rt_real;
+#endif
+
+typedef struct rt_vec3 { rt_real x, y, z; } rt_vec3;
+typedef struct rt_color { float r, g, b; } rt_color;
+/* A POV-Ray colour: rgb, filter (tints what passes), transmit (lets it pass untinted). */
+typedef struct rt_rgbft { float r, g, b, f, t; } rt_rgbft;
+
+typedef enum rt_result {
+    RT_OK = 0,
+    RT_ERROR_INVALID_ARGUMENT, /* NULL pointer, bad size, NaN where a number is needed */
+    RT_ERROR_OUT_OF_MEMORY,
+    RT_ERROR_DEGENERATE,       /* the primitive was rejected (and counted) */
+    RT_ERROR_UNSUPPORTED,      /* compiled out, or not implemented for this camera type */
+    RT_ERROR_NOT_COMMITTED,    /* render before rt_scene_commit() */
+    RT_ERROR_IO                /* a file could not be written */
+} rt_result;
+
+typedef struct rt_allocator {
+    void *(*alloc)(size_t size, void *user); /* NULL: RT_MALLOC */
+    void (*free)(void *ptr, void *user);
+    void *user;
+} rt_allocator;
+
+typedef struct rt_scene_desc {
+    rt_allocator allocator;
+} rt_scene_desc;
+
+/* ---- materials: POV-Ray's pigment, finish and interior ---- */
+typedef enum rt_pigment_type { RT_PIGMENT_SOLID = 0, RT_PIGMENT_CHECKER } rt_pigment_type;
+typedef struct rt_pigment {
+    rt_pigment_type type;
+    rt_rgbft color[2];   /* solid: color[0]; checker: the two colours */
+    rt_vec3 scale;       /* checker pattern transform: scale (zero components mean 1), */
+    rt_vec3 translate;   /* then translate */
+} rt_pigment;
+
+typedef struct rt_finish {
+    rt_color ambient, emission;
+    float diffuse, brilliance;
+    float phong, phong_size;
+    float specular, roughness;     /* roughness 0 makes specular a constant */
+    float metallic;                /* highlight tint by the pigment, 0..1 */
+    rt_color reflection_min, reflection_max;
+    int reflection_fresnel;        /* fresnel on: min/max blended by the Fresnel term */
+    float reflection_falloff;      /* 1 by default */
+    float reflection_exponent;     /* 1 by default */
+    float reflection_metallic;
+    int conserve_energy;
+} rt_finish;
+
+typedef struct rt_interior {
+    float ior;                     /* 1 by default: transparent surfaces do not bend rays */
+    float fade_distance, fade_power;
+    rt_color fade_color;
+} rt_interior;
+
+typedef struct rt_material {
+    rt_pigment pigment;
+    rt_finish finish;
+    rt_interior interior;
+} rt_material;
+
+/* object flags */
+#define RT_NO_SHADOW 1u            /* the object casts no shadow (it is still seen) */
+
+typedef struct rt_mesh_desc {
+    const rt_real *positions;      /* 3 per vertex */
+    const rt_real *normals;        /* optional, 3 per vertex: smooth shading */
+    size_t vertex_count;
+    const uint32_t *indices;       /* 3 per triangle */
+    size_t triangle_count;
+    int material;
+    unsigned flags;
+} rt_mesh_desc;
+
+typedef struct rt_light {
+    rt_vec3 position;
+    rt_color color;
+    float fade_distance, fade_power; /* both > 0: colour * 2 / (1 + (dist/fd)^fp) */
+    int shadowless;                  /* no shadow rays, no highlights */
+} rt_light;
+
+typedef struct rt_settings {
+    rt_color background;
+    rt_color ambient_light;
+    int max_trace_level;           /* 1..256 */
+    float adc_bailout;
+    int legacy_opacity;            /* POV-Ray 3.6 scenes (no #version): a = 1 - (f*max(rgb) + t) */
+} rt_settings;
+
+/* what a scene uses, derived by rt_scene_commit() */
+#define RT_FEATURE_SPHERES     0x01u
+#define RT_FEATURE_TRIANGLES   0x02u
+#define RT_FEATURE_PLANES      0x04u
+#define RT_FEATURE_LIGHTS      0x08u
+#define RT_FEATURE_SHADOWS     0x10u  /* a light that casts shadows */
+#define RT_FEATURE_REFLECTION  0x20u
+#define RT_FEATURE_TRANSMISSION 0x40u /* filter or transmit somewhere */
+#define RT_FEATURE_REFRACTION  0x80u  /* an ior other than 1 */
+#define RT_FEATURE_BVH         0x100u
+
+typedef struct rt_scene_info {
+    size_t spheres, triangles, planes, objects, lights, materials;
+    size_t rejected;               /* invalid primitives dropped */
+    size_t bvh_nodes;
+    int bvh_depth;
+    unsigned features;
+} rt_scene_info;
+
+/* ---- camera ---- */
+typedef enum rt_camera_type {
+    RT_CAMERA_PERSPECTIVE = 0,
+    RT_CAMERA_ORTHOGRAPHIC,
+    RT_CAMERA_FISHEYE,
+    RT_CAMERA_ULTRA_WIDE_ANGLE,
+    RT_CAMERA_OMNIMAX,
+    RT_CAMERA_PANORAMIC,
+    RT_CAMERA_SPHERICAL,
+    RT_CAMERA_CYLINDER_1,
+    RT_CAMERA_CYLINDER_2,
+    RT_CAMERA_CYLINDER_3,
+    RT_CAMERA_CYLINDER_4
+} rt_camera_type;
+
+/* POV-Ray's camera block. Zero vectors mean "not written", i.e. POV-Ray's defaults:
+   direction <0,0,1>, up <0,1,0>, right <1.33,0,0>, sky <0,1,0>. */
+typedef struct rt_camera_desc {
+    rt_camera_type type;
+    rt_vec3 location, direction, up, right, sky;
+    rt_vec3 look_at;
+    int has_look_at;
+    double angle;                  /* horizontal full angle in degrees; 0: not given */
+    double angle_v;                /* spherical only: vertical angle; 0: angle / 2 */
+} rt_camera_desc;
+
+/* A resolved camera. Transforms may be applied to its vectors before rendering. */
+typedef struct rt_camera {
+    rt_camera_type type;
+    rt_vec3 location, direction, up, right;
+    double angle, angle_v;         /* degrees */
+} rt_camera;
+
+/* ---- rays, hits, programs ---- */
+typedef struct rt_ray {
+    rt_vec3 org, dir;              /* dir is unit length for the default programs */
+    rt_real tmin, tmax;
+} rt_ray;
+
+typedef struct rt_hit {
+    rt_real t;
+    rt_vec3 p;                     /* the hit point, computed from the primitive */
+    rt_vec3 ng;                    /* unit geometric normal (the primitive's own side) */
+    rt_vec3 n;                     /* unit shading normal (interpolated for smooth triangles) */
+    rt_real perr;                  /* bound on the rounding error of p, per axis */
+    int object;                    /* object id, in the order objects were added */
+    int material;
+    uint32_t prim;                 /* triangle index within a mesh */
+    rt_real u, v;                  /* barycentrics of vertices 1 and 2 (triangles) */
+} rt_hit;
+
+typedef enum rt_ray_type {
+    RT_RAY_PRIMARY = 0, RT_RAY_REFLECTED, RT_RAY_TRANSMITTED, RT_RAY_SHADOW, RT_RAY_TYPES
+} rt_ray_type;
+
+/* The state a ray carries down the ray tree. */
+typedef struct rt_path {
+    int level;                     /* surfaces shaded so far along this path */
+    float weight;                  /* POV-Ray's ray weight, compared with adc_bailout */
+    rt_ray_type type;
+    int continued;                 /* a see-through ray (ior 1): does not count a level */
+    int interior_count;            /* the objects (with their interiors) the ray is inside */
+    int interiors[RT_MAX_INTERIORS];
+} rt_path;
+
+typedef struct rt_stats {
+    uint64_t rays[RT_RAY_TYPES];
+    uint64_t nodes_visited, prims_tested;
+    double build_seconds, render_seconds;
+} rt_stats;
+
+#define RT_CONTINUE 0
+#define RT_STOP 1
+
+typedef struct rt_context rt_context;
+typedef struct rt_programs {
+    rt_color (*raygen)(rt_context *ctx, double x, double y, void *user);
+    rt_color (*closest_hit)(rt_context *ctx, const rt_ray *ray, const rt_hit *hit,
+                            const rt_path *path, void *user);
+    int (*any_hit)(rt_context *ctx, const rt_ray *ray, const rt_hit *hit, rt_color *att,
+                   void *user);
+    rt_color (*miss)(rt_context *ctx, const rt_ray *ray, const rt_path *path, void *user);
+    void *user;
+} rt_programs;
+
+typedef struct rt_scene rt_scene;
+
+typedef struct rt_render_desc {
+    int width, height;
+    int row_begin, row_end;        /* 0, 0: every row */
+    int samples;                   /* 0 or 1: pixel centres; n: n x n stratified */
+    const rt_camera *camera;       /* NULL: POV-Ray's default camera */
+    float *framebuffer;
+    rt_programs programs;
+    rt_stats *stats;               /* optional, added to */
+} rt_render_desc;
+
+struct rt_context {                /* one per thread; fields are read-only for programs */
+    const rt_scene *scene;
+    const rt_camera *camera;
+    rt_camera default_camera;
+    rt_programs programs;
+    int width, height;
+    rt_stats stats;
+    int fixed_origin;              /* every primary ray starts at the camera location */
+    rt_path primary;               /* the primary path, with the objects around the camera */
+};
+
+RTDEF const char *rt_result_string(rt_result r);
+RTDEF rt_result rt_scene_create(rt_scene **out, const rt_scene_desc *desc);
+RTDEF void rt_scene_destroy(rt_scene *s);
+RTDEF rt_result rt_scene_set_settings(rt_scene *s, const rt_settings *g);
+RTDEF rt_result rt_scene_add_material(rt_scene *s, const rt_material *m, int *id);
+RTDEF rt_result rt_scene_add_sphere(rt_scene *s, rt_vec3 centre, rt_real radius, int material,
+                                    unsigned flags);
+RTDEF rt_result rt_scene_add_plane(rt_scene *s, rt_vec3 normal, rt_real d, int material,
+                                   unsigned flags);
+RTDEF rt_result rt_scene_add_triangle(rt_scene *s, rt_vec3 a, rt_vec3 b, rt_vec3 c,
+                                      int material, unsigned flags);
+RTDEF rt_result rt_scene_add_smooth_triangle(rt_scene *s, const rt_vec3 p[3], const rt_vec3 n[3],
+                                             int material, unsigned flags);
+RTDEF rt_result rt_scene_add_mesh(rt_scene *s, const rt_mesh_desc *mesh, int *object);
+RTDEF rt_result rt_scene_add_light(rt_scene *s, const rt_light *light);
+RTDEF rt_result rt_scene_commit(rt_scene *s);
+RTDEF rt_result rt_scene_get_info(const rt_scene *s, rt_scene_info *info);
+RTDEF rt_material rt_material_default(void);
+RTDEF rt_light rt_light_default(void);
+RTDEF rt_settings rt_settings_default(void);
+RTDEF rt_result rt_camera_init(rt_camera *cam, const rt_camera_desc *desc);
+RTDEF int rt_camera_ray(const rt_camera *cam, double x, double y, int width, int height,
+                        rt_ray *ray);
+RTDEF rt_result rt_render(const rt_scene *s, const rt_render_desc *desc);
+RTDEF void rt_context_init(rt_context *ctx, const rt_scene *s, const rt_render_desc *desc);
+RTDEF rt_color rt_sample(rt_context *ctx, double x, double y);
+RTDEF rt_color rt_trace(rt_context *ctx, const rt_ray *ray, const rt_path *path);
+RTDEF int rt_intersect(rt_context *ctx, const rt_ray *ray, rt_hit *hit);
+RTDEF int rt_occluded(rt_context *ctx, const rt_ray *ray);
+RTDEF rt_color rt_shadow(rt_context *ctx, const rt_hit *hit, rt_vec3 l, rt_real dist,
+                         rt_color light);
+RTDEF rt_vec3 rt_offset_origin(const rt_hit *hit, rt_vec3 dir);
+RTDEF rt_color rt_shade_povray(rt_context *ctx, const rt_ray *ray, const rt_hit *hit,
+                               const rt_path *path);
+RTDEF rt_rgbft rt_pigment_eval(const rt_pigment *p, rt_vec3 point);
+RTDEF rt_result rt_write_ppm(const char *path, const float *rgb, int width, int height);
+RTDEF rt_result rt_write_pfm(const char *path, const float *rgb, int width, int height);
+
+/* small constructors */
+static inline rt_vec3 rt_vec(rt_real x, rt_real y, rt_real z) { rt_vec3 v; v.x = x; v.y = y; v.z = z; return v; }
+static inline rt_color rt_rgb(float r, float g, float b) { rt_color c; c.r = r; c.g = g; c.b = b; return c; }
+static inline rt_rgbft rt_rgbft_rgb(float r, float g, float b) { rt_rgbft c; c.r = r; c.g = g; c.b = b; c.f = 0; c.t = 0; return c; }
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* RT_INCLUDE_RT_H */
+
+/* ======================================================================================== */
+#ifdef RT_IMPLEMENTATION
+#ifndef RT_IMPLEMENTATION_DONE
+#define RT_IMPLEMENTATION_DONE
+
+#include <float.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#ifndef RT_MALLOC
+#define RT_MALLOC(sz, u) ((void)(u), malloc(sz))
+#define RT_FREE(p, u) ((void)(u), free(p))
+#endif
+#ifndef RT_ASSERT
+#include <assert.h>
+#define RT_ASSERT(x) assert(x)
+#endif
+
+#ifdef RT_FLOAT
+#define RT__EPS FLT_EPSILON
+#define RT__HUGE FLT_MAX
+#define rt__sqrt sqrtf
+#define rt__fabs fabsf
+#else
+#define RT__EPS DBL_EPSILON
+#define RT__HUGE DBL_MAX
+#define rt__sqrt sqrt
+#define rt__fabs fabs
+#endif
+
+/* POV-Ray's EPSILON: the cut-offs of its shading model (back-facing lights, black lights). */
+#define RT__POV_EPSILON 1e-10
+/* Deepest BVH the builder makes; the traversal stack has this many entries. */
+#define RT__MAX_DEPTH 64
+/* Up to this many bounded primitives are tested one by one, without a BVH. */
+#define RT__BVH_MIN_PRIMS 8
+#define RT__LEAF_MAX 8
+#define RT__BINS 16
+/* A shadow ray crosses at most this many transparent surfaces; past it, it is black. */
+#define RT__MAX_SHADOW_STEPS 1024
+
+/* gamma(n) of Higham / pbrt: a bound on the relative error of n rounded operations. */
+static rt_real rt__gamma(int n) { rt_real u = (rt_real)(RT__EPS * 0.5); return (n * u) / (1 - n * u); }
+
+/* ---- vectors ---- */
+static rt_vec3 rt__add(rt_vec3 a, rt_vec3 b) { return rt_vec(a.x + b.x, a.y + b.y, a.z + b.z); }
+static rt_vec3 rt__sub(rt_vec3 a, rt_vec3 b) { return rt_vec(a.x - b.x, a.y - b.y, a.z - b.z); }
+static rt_vec3 rt__mul(rt_vec3 a, rt_real s) { return rt_vec(a.x * s, a.y * s, a.z * s); }
+static rt_real rt__dot(rt_vec3 a, rt_vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+static rt_vec3 rt__cross(rt_vec3 a, rt_vec3 b)
+{
+    return rt_vec(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x);
+}
+static rt_real rt__len(rt_vec3 a) { return rt__sqrt(rt__dot(a, a)); }
+static rt_vec3 rt__norm(rt_vec3 a)
+{
+    rt_real l = rt__len(a);
+    return l > 0 ? rt__mul(a, 1 / l) : a;
+}
+static rt_real rt__comp(rt_vec3 a, int i) { return i == 0 ? a.x : i == 1 ? a.y : a.z; }
+static rt_real rt__maxabs(rt_vec3 a)
+{
+    rt_real x = rt__fabs(a.x), y = rt__fabs(a.y), z = rt__fabs(a.z);
+    return x > y ? (x > z ? x : z) : (y > z ? y : z);
+}
+static int rt__finite(rt_real x) { return x - x == 0; } /* false for NaN and +-Inf */
+static int rt__finite3(rt_vec3 a) { return rt__finite(a.x) && rt__finite(a.y) && rt__finite(a.z); }
+
+/* ---- colours ---- */
+static rt_color rt__cadd(rt_color a, rt_color b) { return rt_rgb(a.r + b.r, a.g + b.g, a.b + b.b); }
+static rt_color rt__cmul(rt_color a, rt_color b) { return rt_rgb(a.r * b.r, a.g * b.g, a.b * b.b); }
+static rt_color rt__cscale(rt_color a, float s) { return rt_rgb(a.r * s, a.g * s, a.b * s); }
+static float rt__cmax(rt_color a) { return a.r > a.g ? (a.r > a.b ? a.r : a.b) : (a.g > a.b ? a.g : a.b); }
+#ifndef RT_NO_REFRACTION
+static float rt__grey(rt_color a) { return 0.297f * a.r + 0.589f * a.g + 0.114f * a.b; }
+#endif
+static int rt__cnonzero(rt_color a) { return a.r != 0 || a.g != 0 || a.b != 0; }
+static int rt__cdark(rt_color a, float e) { return a.r <= e && a.g <= e && a.b <= e; }
+
+/* ---- the scene ---- */
+enum { RT__OBJ_SPHERE, RT__OBJ_PLANE, RT__OBJ_MESH };
+
+typedef struct rt__object {
+    int kind, material;
+    unsigned flags;
+    uint32_t first, count;         /* sphere/plane index, or the mesh's triangles */
+    rt_vec3 *normals;              /* smooth meshes: per vertex (owned) */
+    uint32_t *indices;             /* smooth meshes: 3 per triangle (owned) */
+} rt__object;
+
+typedef struct rt__sphere { rt_vec3 c; rt_real r; int object; } rt__sphere;
+typedef struct rt__plane { rt_vec3 n; rt_real d; int object; } rt__plane;
+typedef struct rt__tri { rt_vec3 p[3]; int object; uint32_t prim; } rt__tri;
+
+typedef struct rt__node {
+    float lo[3], hi[3];            /* rounded outward from the exact bounds */
+    uint32_t index;                /* inner: left child (right is index + 1); leaf: first ref */
+    uint32_t count;                /* 0 for an inner node */
+} rt__node;
+
+struct rt_scene {
+    rt_allocator al;
+    rt_settings settings;
+    rt_material *materials; size_t nmaterials, cmaterials;
+    rt__object *objects; size_t nobjects, cobjects;
+    rt__sphere *spheres; size_t nspheres, cspheres;
+    rt__plane *planes; size_t nplanes, cplanes;
+    rt__tri *tris; size_t ntris, ctris;
+    rt_light *lights; size_t nlights, clights;
+    rt__node *nodes; size_t nnodes;
+    uint32_t *refs; size_t nrefs;  /* BVH leaf order; < ntris: triangle, else sphere */
+    int depth;
+    size_t rejected;
+    unsigned features;
+    int interiors;                 /* some ior != 1 or an interior fade: rays track interiors */
+    int committed;
+    double build_seconds;
+};
+
+static void *rt__alloc(const rt_allocator *al, size_t size)
+{
+    if (size == 0) size = 1;
+    return al->alloc ? al->alloc(size, al->user) : RT_MALLOC(size, al->user);
+}
+static void rt__free(const rt_allocator *al, void *p)
+{
+    if (!p) return;
+    if (al->free) al->free(p, al->user); else RT_FREE(p, al->user);
+}
+/* Makes room for one more element of an array; the allocator has no realloc on purpose. */
+static int rt__grow(const rt_allocator *al, void **arr, size_t *cap, size_t n, size_t elem)
+{
+    size_t ncap;
+    void *p;
+    if (n < *cap) return 1;
+    ncap = *cap ? *cap * 2 : 16;
+    if (ncap < n + 1) ncap = n + 1;
+    if (ncap > (size_t)-1 / elem) return 0;
+    p = rt__alloc(al, ncap * elem);
+    if (!p) return 0;
+    if (*arr) memcpy(p, *arr, n * elem);
+    rt__free(al, *arr);
+    *arr = p;
+    *cap = ncap;
+    return 1;
+}
+#define RT__GROW(s, arr, n, cap) rt__grow(&(s)->al, (void **)&(s)->arr, &(s)->cap, (s)->n, sizeof(*(s)->arr))
+
+RTDEF const char *rt_result_string(rt_result r)
+{
+    switch (r) {
+    case RT_OK: return "ok";
+    case RT_ERROR_INVALID_ARGUMENT: return "invalid argument";
+    case RT_ERROR_OUT_OF_MEMORY: return "out of memory";
+    case RT_ERROR_DEGENERATE: return "degenerate primitive rejected";
+    case RT_ERROR_UNSUPPORTED: return "not supported by this build";
+    case RT_ERROR_NOT_COMMITTED: return "scene not committed";
+    case RT_ERROR_IO: return "file could not be written";
+    }
+    return "unknown result";
+}
+
+RTDEF rt_material rt_material_default(void)
+{
+    rt_material m;
+    memset(&m, 0, sizeof m);
+    m.pigment.type = RT_PIGMENT_SOLID;
+    m.pigment.scale = rt_vec(1, 1, 1);
+    m.finish.ambient = rt_rgb(0.1f, 0.1f, 0.1f);
+    m.finish.diffuse = 0.6f;
+    m.finish.brilliance = 1;
+    m.finish.phong_size = 40;
+    m.finish.roughness = 0.05f;
+    m.finish.reflection_falloff = 1;
+    m.finish.reflection_exponent = 1;
+    m.interior.ior = 1;
+    return m;
+}
+
+RTDEF rt_light rt_light_default(void)
+{
+    rt_light l;
+    memset(&l, 0, sizeof l);
+    l.color = rt_rgb(1, 1, 1);
+    return l;
+}
+
+RTDEF rt_settings rt_settings_default(void)
+{
+    rt_settings g;
+    memset(&g, 0, sizeof g);
+    g.ambient_light = rt_rgb(1, 1, 1);
+    g.max_trace_level = 5;
+    g.adc_bailout = 1.0f / 255.0f;
+    return g;
+}
+
+RTDEF rt_result rt_scene_create(rt_scene **out, const rt_scene_desc *desc)
+{
+    rt_allocator al;
+    rt_scene *s;
+    if (!out) return RT_ERROR_INVALID_ARGUMENT;
+    *out = NULL;
+    memset(&al, 0, sizeof al);
+    if (desc) al = desc->allocator;
+    if ((al.alloc == NULL) != (al.free == NULL)) return RT_ERROR_INVALID_ARGUMENT;
+    s = (rt_scene *)rt__alloc(&al, sizeof *s);
+    if (!s) return RT_ERROR_OUT_OF_MEMORY;
+    memset(s, 0, sizeof *s);
+    s->al = al;
+    s->settings = rt_settings_default();
+    *out = s;
+    return RT_OK;
+}
+
+static void rt__drop_bvh(rt_scene *s)
+{
+    rt__free(&s->al, s->nodes);
+    rt__free(&s->al, s->refs);
+    s->nodes = NULL; s->refs = NULL;
+    s->nnodes = s->nrefs = 0;
+    s->depth = 0;
+}
+
+RTDEF void rt_scene_destroy(rt_scene *s)
+{
+    size_t i;
+    if (!s) return;
+    for (i = 0; i < s->nobjects; i++) {
+        rt__free(&s->al, s->objects[i].normals);
+        rt__free(&s->al, s->objects[i].indices);
+    }
+    rt__drop_bvh(s);
+    rt__free(&s->al, s->materials);
+    rt__free(&s->al, s->objects);
+    rt__free(&s->al, s->spheres);
+    rt__free(&s->al, s->planes);
+    rt__free(&s->al, s->tris);
+    rt__free(&s->al, s->lights);
+    rt__free(&s->al, s);
+}
+
+static int rt__cfinite(rt_color c) { return rt__finite((rt_real)c.r) && rt__finite((rt_real)c.g) && rt__finite((rt_real)c.b); }
+
+RTDEF rt_result rt_scene_set_settings(rt_scene *s, const rt_settings *g)
+{
+    if (!s || !g) return RT_ERROR_INVALID_ARGUMENT;
+    if (!rt__cfinite(g->background) || !rt__cfinite(g->ambient_light) ||
+        !(g->adc_bailout >= 0 && g->adc_bailout <= 1) ||
+        g->max_trace_level < 1 || g->max_trace_level > 256)
+        return RT_ERROR_INVALID_ARGUMENT;
+    s->settings = *g;
+    return RT_OK;
+}
+
+RTDEF rt_result rt_scene_add_material(rt_scene *s, const rt_material *m, int *id)
+{
+    if (!s || !m) return RT_ERROR_INVALID_ARGUMENT;
+    if (m->pigment.type != RT_PIGMENT_SOLID && m->pigment.type != RT_PIGMENT_CHECKER)
+        return RT_ERROR_INVALID_ARGUMENT;
+    if (s->nmaterials >= 0x7fffffff || !RT__GROW(s, materials, nmaterials, cmaterials))
+        return RT_ERROR_OUT_OF_MEMORY;
+    s->materials[s->nmaterials] = *m;
+    if (id) *id = (int)s->nmaterials;
+    s->nmaterials++;
+    s->committed = 0;
+    return RT_OK;
+}
+
+#if !defined(RT_NO_SPHERES) || !defined(RT_NO_PLANES) || !defined(RT_NO_TRIANGLES)
+static rt_result rt__add_object(rt_scene *s, int kind, int material, unsigned flags,
+                                uint32_t first, uint32_t count, int *id)
+{
+    rt__object *o;
+    if (s->nobjects >= 0x7fffffff || !RT__GROW(s, objects, nobjects, cobjects))
+        return RT_ERROR_OUT_OF_MEMORY;
+    o = &s->objects[s->nobjects];
+    memset(o, 0, sizeof *o);
+    o->kind = kind; o->material = material; o->flags = flags;
+    o->first = first; o->count = count;
+    *id = (int)s->nobjects++;
+    s->committed = 0;
+    return RT_OK;
+}
+#endif
+
+RTDEF rt_result rt_scene_add_sphere(rt_scene *s, rt_vec3 centre, rt_real radius, int material,
+                                    unsigned flags)
+{
+#ifdef RT_NO_SPHERES
+    (void)s; (void)centre; (void)radius; (void)material; (void)flags;
+    return RT_ERROR_UNSUPPORTED;
+#else
+    int id;
+    rt_result r;
+    if (!s) return RT_ERROR_INVALID_ARGUMENT;
+    if (!rt__finite3(centre) || !rt__finite(radius) || !(radius > 0) ||
+        !rt__finite(radius * radius)) {
+        s->rejected++;
+        return RT_ERROR_DEGENERATE;
+    }
+    if (s->nspheres >= 0x7fffffff || !RT__GROW(s, spheres, nspheres, cspheres))
+        return RT_ERROR_OUT_OF_MEMORY;
+    r = rt__add_object(s, RT__OBJ_SPHERE, material, flags, (uint32_t)s->nspheres, 1, &id);
+    if (r) return r;
+    s->spheres[s->nspheres].c = centre;
+    s->spheres[s->nspheres].r = radius;
+    s->spheres[s->nspheres].object = id;
+    s->nspheres++;
+    return RT_OK;
+#endif
+}
+
+RTDEF rt_result rt_scene_add_plane(rt_scene *s, rt_vec3 normal, rt_real d, int material,
+                                   unsigned flags)
+{
+#ifdef RT_NO_PLANES
+    (void)s; (void)normal; (void)d; (void)material; (void)flags;
+    return RT_ERROR_UNSUPPORTED;
+#else
+    int id;
+    rt_result r;
+    rt_real scale;
+    if (!s) return RT_ERROR_INVALID_ARGUMENT;
+    scale = rt__maxabs(normal);   /* pre-scaled so that |n|^2 cannot overflow or underflow */
+    if (!rt__finite3(normal) || !rt__finite(d) || !(scale > 0)) {
+        s->rejected++;
+        return RT_ERROR_DEGENERATE;
+    }
+    if (s->nplanes >= 0x7fffffff || !RT__GROW(s, planes, nplanes, cplanes))
+        return RT_ERROR_OUT_OF_MEMORY;
+    r = rt__add_object(s, RT__OBJ_PLANE, material, flags, (uint32_t)s->nplanes, 1, &id);
+    if (r) return r;
+    s->planes[s->nplanes].n = rt__norm(rt__mul(normal, 1 / scale));
+    s->planes[s->nplanes].d = d;
+    s->planes[s->nplanes].object = id;
+    s->nplanes++;
+    return RT_OK;
+#endif
+}
+
+#ifndef RT_NO_TRIANGLES
+/* A triangle reaches the BVH only if its corners are finite and its area is not zero. */
+static int rt__tri_valid(rt_vec3 a, rt_vec3 b, rt_vec3 c)
+{
+    rt_vec3 n;
+    if (!rt__finite3(a) || !rt__finite3(b) || !rt__finite3(c)) return 0;
+    n = rt__cross(rt__sub(b, a), rt__sub(c, a));
+    return rt__finite3(n) && (n.x != 0 || n.y != 0 || n.z != 0);
+}
+#endif
+
+RTDEF rt_result rt_scene_add_mesh(rt_scene *s, const rt_mesh_desc *m, int *object)
+{
+#ifdef RT_NO_TRIANGLES
+    (void)s; (void)m; (void)object;
+    return RT_ERROR_UNSUPPORTED;
+#else
+    size_t i, kept = 0, first;
+    rt__object *o;
+    int id;
+    rt_result r;
+    if (object) *object = -1;
+    if (!s || !m || (m->triangle_count && (!m->positions || !m->indices))) return RT_ERROR_INVALID_ARGUMENT;
+    if (m->triangle_count > 0x7fffffff || m->vertex_count > 0x7fffffff ||
+        s->ntris + m->triangle_count > 0x7fffffff)
+        return RT_ERROR_INVALID_ARGUMENT;
+    for (i = 0; i < 3 * m->triangle_count; i++)
+        if (m->indices[i] >= m->vertex_count) return RT_ERROR_INVALID_ARGUMENT;
+    first = s->ntris;
+    if (s->ntris + m->triangle_count > s->ctris) {
+        size_t want = s->ntris + m->triangle_count;
+        rt__tri *p;
+        if (want < 2 * s->ctris) want = 2 * s->ctris;  /* many small meshes: amortised */
+        p = (rt__tri *)rt__alloc(&s->al, want * sizeof *p);
+        if (!p) return RT_ERROR_OUT_OF_MEMORY;
+        if (s->tris) memcpy(p, s->tris, s->ntris * sizeof *p);
+        rt__free(&s->al, s->tris);
+        s->tris = p;
+        s->ctris = want;
+    }
+    r = rt__add_object(s, RT__OBJ_MESH, m->material, m->flags, (uint32_t)first, 0, &id);
+    if (r) return r;
+    o = &s->objects[id];
+    if (m->normals) {
+        o->normals = (rt_vec3 *)rt__alloc(&s->al, m->vertex_count * sizeof(rt_vec3));
+        o->indices = (uint32_t *)rt__alloc(&s->al, 3 * m->triangle_count * sizeof(uint32_t));
+        if (!o->normals || !o->indices) {
+            rt__free(&s->al, o->normals); rt__free(&s->al, o->indices);
+            s->nobjects--;
+            return RT_ERROR_OUT_OF_MEMORY;
+        }
+        for (i = 0; i < m->vertex_count; i++) {
+            rt_vec3 n = rt_vec(m->normals[3 * i], m->normals[3 * i + 1], m->normals[3 * i + 2]);
+            rt_real sc = rt__maxabs(n);
+            /* a zero or invalid normal falls back to the face normal at shading time */
+            o->normals[i] = rt__finite3(n) && sc > 0 ? rt__norm(rt__mul(n, 1 / sc)) : rt_vec(0, 0, 0);
+        }
+        memcpy(o->indices, m->indices, 3 * m->triangle_count * sizeof(uint32_t));
+    }
+    for (i = 0; i < m->triangle_count; i++) {
+        rt__tri *t = &s->tris[s->ntris];
+        int k;
+        for (k = 0; k < 3; k++) {
+            const rt_real *v = m->positions + 3 * (size_t)m->indices[3 * i + k];
+            t->p[k] = rt_vec(v[0], v[1], v[2]);
+        }
+        if (!rt__tri_valid(t->p[0], t->p[1], t->p[2])) { s->rejected++; continue; }
+        t->object = id;
+        t->prim = (uint32_t)i;
+        s->ntris++;
+        kept++;
+    }
+    o->count = (uint32_t)kept;
+    if (object) *object = id;
+    return RT_OK;
+#endif
+}
+
+RTDEF rt_result rt_scene_add_triangle(rt_scene *s, rt_vec3 a, rt_vec3 b, rt_vec3 c, int material,
+                                      unsigned flags)
+{
+#ifdef RT_NO_TRIANGLES
+    (void)s; (void)a; (void)b; (void)c; (void)material; (void)flags;
+    return RT_ERROR_UNSUPPORTED;
+#else
+    rt_real p[9];
+    uint32_t idx[3] = {0, 1, 2};
+    rt_mesh_desc m;
+    if (!s) return RT_ERROR_INVALID_ARGUMENT;
+    if (!rt__tri_valid(a, b, c)) { s->rejected++; return RT_ERROR_DEGENERATE; }
+    p[0] = a.x; p[1] = a.y; p[2] = a.z; p[3] = b.x; p[4] = b.y; p[5] = b.z;
+    p[6] = c.x; p[7] = c.y; p[8] = c.z;
+    memset(&m, 0, sizeof m);
+    m.positions = p; m.vertex_count = 3; m.indices = idx; m.triangle_count = 1;
+    m.material = material; m.flags = flags;
+    return rt_scene_add_mesh(s, &m, NULL);
+#endif
+}
+
+RTDEF rt_result rt_scene_add_smooth_triangle(rt_scene *s, const rt_vec3 p[3], const rt_vec3 n[3],
+                                             int material, unsigned flags)
+{
+#ifdef RT_NO_TRIANGLES
+    (void)s; (void)p; (void)n; (void)material; (void)flags;
+    return RT_ERROR_UNSUPPORTED;
+#else
+    rt_real pv[9], nv[9];
+    uint32_t idx[3] = {0, 1, 2};
+    rt_mesh_desc m;
+    rt_vec3 ng;
+    int k, pos = 0, neg = 0;
+    if (!s || !p || !n) return RT_ERROR_INVALID_ARGUMENT;
+    if (!rt__tri_valid(p[0], p[1], p[2])) { s->rejected++; return RT_ERROR_DEGENERATE; }
+    ng = rt__cross(rt__sub(p[1], p[0]), rt__sub(p[2], p[0]));
+    for (k = 0; k < 3; k++) {
+        rt_real d = rt__dot(ng, n[k]);
+        if (!rt__finite3(n[k])) { s->rejected++; return RT_ERROR_DEGENERATE; }
+        pos += d > 0; neg += d < 0;
+        pv[3 * k] = p[k].x; pv[3 * k + 1] = p[k].y; pv[3 * k + 2] = p[k].z;
+        nv[3 * k] = n[k].x; nv[3 * k + 1] = n[k].y; nv[3 * k + 2] = n[k].z;
+    }
+    /* POV-Ray makes such a triangle invisible; rt rejects it so the caller can tell. */
+    if (pos != 3 && neg != 3) { s->rejected++; return RT_ERROR_DEGENERATE; }
+    memset(&m, 0, sizeof m);
+    m.positions = pv; m.normals = nv; m.vertex_count = 3; m.indices = idx; m.triangle_count = 1;
+    m.material = material; m.flags = flags;
+    return rt_scene_add_mesh(s, &m, NULL);
+#endif
+}
+
+RTDEF rt_result rt_scene_add_light(rt_scene *s, const rt_light *l)
+{
+    if (!s || !l) return RT_ERROR_INVALID_ARGUMENT;
+    if (!rt__finite3(l->position) || !rt__cfinite(l->color) ||
+        !rt__finite((rt_real)l->fade_distance) || !rt__finite((rt_real)l->fade_power))
+        return RT_ERROR_INVALID_ARGUMENT;
+    if (!RT__GROW(s, lights, nlights, clights)) return RT_ERROR_OUT_OF_MEMORY;
+    s->lights[s->nlights++] = *l;
+    s->committed = 0;
+    return RT_OK;
+}
+
+#ifndef RT_NO_BVH
+/* ---- BVH build: binned SAH over primitive bounds ---- */
+typedef struct rt__box { rt_vec3 lo, hi; } rt__box;
+
+static rt__box rt__box_empty(void)
+{
+    rt__box b;
+    b.lo = rt_vec(RT__HUGE, RT__HUGE, RT__HUGE);
+    b.hi = rt_vec(-RT__HUGE, -RT__HUGE, -RT__HUGE);
+    return b;
+}
+static void rt__box_grow(rt__box *b, rt_vec3 p)
+{
+    if (p.x < b->lo.x) b->lo.x = p.x;
+    if (p.y < b->lo.y) b->lo.y = p.y;
+    if (p.z < b->lo.z) b->lo.z = p.z;
+    if (p.x > b->hi.x) b->hi.x = p.x;
+    if (p.y > b->hi.y) b->hi.y = p.y;
+    if (p.z > b->hi.z) b->hi.z = p.z;
+}
+static void rt__box_union(rt__box *b, const rt__box *o) { rt__box_grow(b, o->lo); rt__box_grow(b, o->hi); }
+static rt_real rt__box_area(const rt__box *b)
+{
+    rt_vec3 e = rt__sub(b->hi, b->lo);
+    if (!(e.x >= 0)) return 0;
+    return e.x * e.y + e.y * e.z + e.z * e.x;
+}
+
+typedef struct rt__build {
+    rt_scene *s;
+    rt__box *bounds;               /* per ref */
+    rt_vec3 *centres;
+    uint32_t *refs;
+    rt__node *nodes;
+    size_t nnodes;
+} rt__build;
+
+/* Float boxes must contain the exact ones, so every bound is rounded outward. */
+static float rt__round_down(rt_real x)
+{
+    float f = (float)x;
+    if (x != x) return -FLT_MAX;
+    if ((rt_real)f > x) f = nextafterf(f, -HUGE_VALF);
+    return f;
+}
+static float rt__round_up(rt_real x)
+{
+    float f = (float)x;
+    if (x != x) return FLT_MAX;
+    if ((rt_real)f < x) f = nextafterf(f, HUGE_VALF);
+    return f;
+}
+
+static void rt__build_node(rt__build *b, size_t ni, uint32_t first, uint32_t count, int depth)
+{
+    rt__node *node = &b->nodes[ni];
+    rt__box box = rt__box_empty(), cbox = rt__box_empty();
+    uint32_t i, mid;
+    int axis, best_axis = -1, best_split = 0, k;
+    rt_real best_cost, leaf_cost = (rt_real)count;
+    if (depth > b->s->depth) b->s->depth = depth;
+    for (i = first; i < first + count; i++) {
+        rt__box_union(&box, &b->bounds[i]);
+        rt__box_grow(&cbox, b->centres[i]);
+    }
+    for (k = 0; k < 3; k++) {
+        node->lo[k] = rt__round_down(rt__comp(box.lo, k));
+        node->hi[k] = rt__round_up(rt__comp(box.hi, k));
+    }
+    node->index = first;
+    node->count = count;
+    if (count <= 2 || depth >= RT__MAX_DEPTH - 1) return;
+
+    /* SAH with traversal cost 1 and intersection cost 1 per primitive, relative to the
+       parent's area. */
+    best_cost = RT__HUGE;
+    for (axis = 0; axis < 3; axis++) {
+        rt_real lo = rt__comp(cbox.lo, axis), ext = rt__comp(cbox.hi, axis) - lo, scale;
+        rt__box bins[RT__BINS], acc;
+        uint32_t cnt[RT__BINS], nleft;
+        rt_real left_area[RT__BINS];
+        uint32_t left_count[RT__BINS];
+        if (!(ext > 0)) continue;
+        scale = RT__BINS / ext;
+        for (k = 0; k < RT__BINS; k++) { bins[k] = rt__box_empty(); cnt[k] = 0; }
+        for (i = first; i < first + count; i++) {
+            int bi = (int)((rt__comp(b->centres[i], axis) - lo) * scale);
+            if (bi >= RT__BINS) bi = RT__BINS - 1;
+            if (bi < 0) bi = 0;
+            cnt[bi]++;
+            rt__box_union(&bins[bi], &b->bounds[i]);
+        }
+        acc = rt__box_empty(); nleft = 0;
+        for (k = 0; k < RT__BINS - 1; k++) {
+            rt__box_union(&acc, &bins[k]); nleft += cnt[k];
+            left_area[k] = rt__box_area(&acc); left_count[k] = nleft;
+        }
+        acc = rt__box_empty(); nleft = 0;
+        for (k = RT__BINS - 1; k > 0; k--) {
+            rt_real cost;
+            rt__box_union(&acc, &bins[k]); nleft += cnt[k];
+            if (left_count[k - 1] == 0 || nleft == 0) continue;
+            cost = 1 + (left_area[k - 1] * left_count[k - 1] + rt__box_area(&acc) * nleft) /
+                           rt__box_area(&box);
+            if (cost < best_cost) { best_cost = cost; best_axis = axis; best_split = k; }
+        }
+    }
+    if (best_axis < 0) {
+        /* all centres coincide: split in the middle so that the depth stays bounded */
+        if (count <= RT__LEAF_MAX) return;
+        mid = first + count / 2;
+    } else {
+        rt_real lo = rt__comp(cbox.lo, best_axis);
+        rt_real scale = RT__BINS / (rt__comp(cbox.hi, best_axis) - lo);
+        uint32_t l = first, r = first + count;
+        if (best_cost >= leaf_cost && count <= RT__LEAF_MAX) return;
+        while (l < r) {
+            int bi = (int)((rt__comp(b->centres[l], best_axis) - lo) * scale);
+            if (bi >= RT__BINS) bi = RT__BINS - 1;
+            if (bi < best_split) { l++; continue; }
+            r--;
+            { uint32_t t = b->refs[l]; b->refs[l] = b->refs[r]; b->refs[r] = t; }
+            { rt__box t = b->bounds[l]; b->bounds[l] = b->bounds[r]; b->bounds[r] = t; }
+            { rt_vec3 t = b->centres[l]; b->centres[l] = b->centres[r]; b->centres[r] = t; }
+        }
+        mid = l;
+        RT_ASSERT(mid > first && mid < first + count);
+    }
+    node->index = (uint32_t)b->nnodes;
+    node->count = 0;
+    b->nnodes += 2;
+    rt__build_node(b, node->index, first, mid - first, depth + 1);
+    rt__build_node(b, b->nodes[ni].index + 1, mid, first + count - mid, depth + 1);
+}
+
+static rt_result rt__build_bvh(rt_scene *s)
+{
+    rt__build b;
+    size_t n = s->ntris + s->nspheres, i;
+    memset(&b, 0, sizeof b);
+    b.s = s;
+    b.refs = (uint32_t *)rt__alloc(&s->al, n * sizeof *b.refs);
+    b.bounds = (rt__box *)rt__alloc(&s->al, n * sizeof *b.bounds);
+    b.centres = (rt_vec3 *)rt__alloc(&s->al, n * sizeof *b.centres);
+    b.nodes = (rt__node *)rt__alloc(&s->al, 2 * n * sizeof *b.nodes);
+    if (!b.refs || !b.bounds || !b.centres || !b.nodes) {
+        rt__free(&s->al, b.refs); rt__free(&s->al, b.bounds);
+        rt__free(&s->al, b.centres); rt__free(&s->al, b.nodes);
+        return RT_ERROR_OUT_OF_MEMORY;
+    }
+    for (i = 0; i < n; i++) {
+        rt__box bx = rt__box_empty();
+        b.refs[i] = (uint32_t)i;
+        if (i < s->ntris) {
+            const rt__tri *t = &s->tris[i];
+            rt__box_grow(&bx, t->p[0]); rt__box_grow(&bx, t->p[1]); rt__box_grow(&bx, t->p[2]);
+        } else {
+            const rt__sphere *sp = &s->spheres[i - s->ntris];
+            rt_vec3 r = rt_vec(sp->r, sp->r, sp->r);
+            bx.lo = rt__sub(sp->c, r);
+            bx.hi = rt__add(sp->c, r);
+        }
+        b.bounds[i] = bx;
+        b.centres[i] = rt__mul(rt__add(bx.lo, bx.hi), (rt_real)0.5);
+    }
+    s->depth = 0;
+    b.nnodes = 1;
+    rt__build_node(&b, 0, 0, (uint32_t)n, 1);
+    rt__free(&s->al, b.bounds);
+    rt__free(&s->al, b.centres);
+    s->nodes = b.nodes;
+    s->nnodes = b.nnodes;
+    s->refs = b.refs;
+    s->nrefs = n;
+    return RT_OK;
+}
+#endif
+
+static int rt__material_transparent(const rt_material *m)
+{
+    int k;
+    for (k = 0; k < (m->pigment.type == RT_PIGMENT_CHECKER ? 2 : 1); k++)
+        if (m->pigment.color[k].f != 0 || m->pigment.color[k].t != 0) return 1;
+    return 0;
+}
+
+RTDEF rt_result rt_scene_commit(rt_scene *s)
+{
+    size_t i;
+    clock_t t0 = clock();
+    unsigned f = 0;
+    if (!s) return RT_ERROR_INVALID_ARGUMENT;
+    for (i = 0; i < s->nobjects; i++)
+        if (s->objects[i].material < 0 || (size_t)s->objects[i].material >= s->nmaterials)
+            return RT_ERROR_INVALID_ARGUMENT;
+    rt__drop_bvh(s);
+    s->interiors = 0;
+    if (s->nspheres) f |= RT_FEATURE_SPHERES;
+    if (s->ntris) f |= RT_FEATURE_TRIANGLES;
+    if (s->nplanes) f |= RT_FEATURE_PLANES;
+    if (s->nlights) f |= RT_FEATURE_LIGHTS;
+    for (i = 0; i < s->nlights; i++)
+        if (!s->lights[i].shadowless) f |= RT_FEATURE_SHADOWS;
+    for (i = 0; i < s->nobjects; i++) {
+        const rt_material *m = &s->materials[s->objects[i].material];
+        if (rt__cnonzero(m->finish.reflection_min) || rt__cnonzero(m->finish.reflection_max))
+            f |= RT_FEATURE_REFLECTION;
+#ifndef RT_NO_REFRACTION
+        if (rt__material_transparent(m)) {
+            f |= RT_FEATURE_TRANSMISSION;
+            if (m->interior.ior != 1) f |= RT_FEATURE_REFRACTION;
+        }
+        /* Interiors matter when a surface bends light or fades it, and for Fresnel
+           reflection, whose strength depends on the ior on both sides. */
+        if (m->interior.ior != 1 || m->interior.fade_distance != 0) s->interiors = 1;
+#endif
+    }
+#ifdef RT_NO_REFRACTION
+    (void)rt__material_transparent;
+#endif
+#ifndef RT_NO_BVH
+    if (s->ntris + s->nspheres > RT__BVH_MIN_PRIMS) {
+        rt_result r = rt__build_bvh(s);
+        if (r) return r;
+        f |= RT_FEATURE_BVH;
+    }
+#endif
+    s->features = f;
+    s->committed = 1;
+    s->build_seconds = (double)(clock() - t0) / CLOCKS_PER_SEC;
+    return RT_OK;
+}
+
+RTDEF rt_result rt_scene_get_info(const rt_scene *s, rt_scene_info *info)
+{
+    if (!s || !info) return RT_ERROR_INVALID_ARGUMENT;
+    memset(info, 0, sizeof *info);
+    info->spheres = s->nspheres;
+    info->triangles = s->ntris;
+    info->planes = s->nplanes;
+    info->objects = s->nobjects;
+    info->lights = s->nlights;
+    info->materials = s->nmaterials;
+    info->rejected = s->rejected;
+    info->bvh_nodes = s->nnodes;
+    info->bvh_depth = s->depth;
+    info->features = s->features;
+    return RT_OK;
+}
+
+/* ---- intersection ---- */
+
+/* What a ray needs for the slab and watertight triangle tests, computed once per ray. */
+typedef struct rt__rayprep {
+    rt_vec3 o, d, inv;
+    int kx, ky, kz;                /* the axis of the largest |d| becomes z (Woop et al.) */
+    rt_real sx, sy, sz;
+    int shadow;                    /* skip objects flagged RT_NO_SHADOW */
+} rt__rayprep;
+
+typedef struct rt__cand {          /* the closest hit found so far */
+    rt_real t, b1, b2;
+    uint32_t ref;                  /* < ntris: triangle; else sphere; plane: see rt__PLANE */
+} rt__cand;
+
+static void rt__prepare(rt__rayprep *rp, const rt_ray *ray, int shadow)
+{
+    rt_vec3 d = ray->dir;
+    rt_real ax = rt__fabs(d.x), ay = rt__fabs(d.y), az = rt__fabs(d.z), dz;
+    rp->o = ray->org; rp->d = d; rp->shadow = shadow;
+    /* 1/+-0 is +-inf, which the slab test handles (see rt__box_hit) */
+    rp->inv = rt_vec(1 / d.x, 1 / d.y, 1 / d.z);
+    rp->kz = ax > ay ? (ax > az ? 0 : 2) : (ay > az ? 1 : 2);
+    rp->kx = (rp->kz + 1) % 3;
+    rp->ky = (rp->kx + 1) % 3;
+    dz = rt__comp(d, rp->kz);
+    if (dz < 0) { int t = rp->kx; rp->kx = rp->ky; rp->ky = t; }
+    rp->sx = rt__comp(d, rp->kx) / dz;
+    rp->sy = rt__comp(d, rp->ky) / dz;
+    rp->sz = 1 / dz;
+}
+
+#ifndef RT_NO_TRIANGLES
+/* Watertight ray/triangle test (Woop, Benthin, Wald 2013): edge functions in a sheared space
+   where the ray is the +z axis. A shared edge gives exactly negated edge functions in its
+   two triangles, so no ray slips between them; there is no determinant epsilon. */
+static int rt__hit_tri(const rt__rayprep *rp, const rt__tri *tr, rt_real tmin, rt__cand *c, uint32_t ref)
+{
+    rt_vec3 a = rt__sub(tr->p[0], rp->o), b = rt__sub(tr->p[1], rp->o), cc = rt__sub(tr->p[2], rp->o);
+    rt_real az = rt__comp(a, rp->kz), bz = rt__comp(b, rp->kz), cz = rt__comp(cc, rp->kz);
+    rt_real ax = rt__comp(a, rp->kx) - rp->sx * az, ay = rt__comp(a, rp->ky) - rp->sy * az;
+    rt_real bx = rt__comp(b, rp->kx) - rp->sx * bz, by = rt__comp(b, rp->ky) - rp->sy * bz;
+    rt_real cx = rt__comp(cc, rp->kx) - rp->sx * cz, cy = rt__comp(cc, rp->ky) - rp->sy * cz;
+    rt_real u = cx * by - cy * bx, v = ax * cy - ay * cx, w = bx * ay - by * ax, det, t;
+#ifdef RT_FLOAT
+    /* in float an edge function that rounds to 0 has its sign decided in double, where the
+       products of floats are exact */
+    if (u == 0 || v == 0 || w == 0) {
+        u = (float)((double)cx * by - (double)cy * bx);
+        v = (float)((double)ax * cy - (double)ay * cx);
+        w = (float)((double)bx * ay - (double)by * ax);
+    }
+#endif
+    if ((u < 0 || v < 0 || w < 0) && (u > 0 || v > 0 || w > 0)) return 0;
+    det = u + v + w;
+    if (det == 0) return 0;
+    t = (u * az + v * bz + w * cz) * rp->sz / det;
+    if (!(t > tmin && t < c->t)) return 0; /* also rejects NaN */
+    c->t = t; c->b1 = v / det; c->b2 = w / det; c->ref = ref;
+    return 1;
+}
+#endif
+
+#ifndef RT_NO_SPHERES
+/* Ray/sphere with the cancellation-free discriminant and the stable root pair (Haines,
+   Guenther, Akenine-Moeller, Ray Tracing Gems ch. 7): accurate for far, huge and tiny
+   spheres. Both roots count, so rays from inside hit. */
+static int rt__hit_sphere(const rt__rayprep *rp, const rt__sphere *sp, rt_real tmin, rt__cand *c, uint32_t ref)
+{
+    rt_vec3 f = rt__sub(rp->o, sp->c), l;
+    rt_real a = rt__dot(rp->d, rp->d), b = rt__dot(f, rp->d), disc, q, t0, t1, len;
+    l = rt__sub(f, rt__mul(rp->d, b / a));
+    len = rt__len(l);
+    disc = (sp->r - len) * (sp->r + len);
+    if (!(disc >= 0)) return 0;
+    q = -(b + (b < 0 ? -1 : 1) * rt__sqrt(a * disc));
+    t0 = (rt__dot(f, f) - sp->r * sp->r) / q;
+    t1 = q / a;
+    if (t0 > t1) { rt_real t = t0; t0 = t1; t1 = t; }
+    if (!(t0 > tmin)) t0 = t1;
+    if (!(t0 > tmin && t0 < c->t)) return 0;
+    c->t = t0; c->ref = ref;
+    return 1;
+}
+#endif
+
+/* Slab test made conservative (Ize 2013): the far distance is enlarged by the rounding
+   error of the three operations that computed it. A NaN from 0 * inf (origin on a face,
+   direction parallel to it) leaves the interval unchanged, so the box still counts. */
+#ifndef RT_NO_BVH
+static int rt__box_hit(const rt__rayprep *rp, const rt__node *n, rt_real tmin, rt_real tmax, rt_real *tnear)
+{
+    rt_real t0 = tmin, t1 = tmax, lo, hi;
+    int k;
+    for (k = 0; k < 3; k++) {
+        rt_real o = rt__comp(rp->o, k), inv = rt__comp(rp->inv, k);
+        lo = ((rt_real)n->lo[k] - o) * inv;
+        hi = ((rt_real)n->hi[k] - o) * inv;
+        if (inv < 0) { rt_real t = lo; lo = hi; hi = t; }
+        hi *= 1 + 2 * rt__gamma(3);
+        t0 = lo > t0 ? lo : t0;
+        t1 = hi < t1 ? hi : t1;
+    }
+    *tnear = t0;
+    return t0 <= t1;
+}
+#endif
+
+static int rt__ref_visible(const rt_scene *s, const rt__rayprep *rp, uint32_t ref)
+{
+    int obj;
+    if (!rp->shadow) return 1;
+    obj = ref < s->ntris ? s->tris[ref].object : s->spheres[ref - s->ntris].object;
+    return !(s->objects[obj].flags & RT_NO_SHADOW);
+}
+
+static int rt__hit_ref(const rt_scene *s, const rt__rayprep *rp, uint32_t ref, rt_real tmin, rt__cand *c)
+{
+    if (!rt__ref_visible(s, rp, ref)) return 0;
+#if !defined(RT_NO_TRIANGLES) && !defined(RT_NO_SPHERES)
+    return ref < s->ntris ? rt__hit_tri(rp, &s->tris[ref], tmin, c, ref)
+                          : rt__hit_sphere(rp, &s->spheres[ref - s->ntris], tmin, c, ref);
+#elif !defined(RT_NO_TRIANGLES)
+    return rt__hit_tri(rp, &s->tris[ref], tmin, c, ref);
+#elif !defined(RT_NO_SPHERES)
+    return rt__hit_sphere(rp, &s->spheres[ref - s->ntris], tmin, c, ref);
+#else
+    (void)s; (void)rp; (void)ref; (void)tmin; (void)c;
+    return 0;
+#endif
+}
+
+/* Bounded primitives: the closest hit (any = 0) or the first one found (any = 1). */
+static int rt__hit_bounded(rt_context *ctx, const rt__rayprep *rp, rt_real tmin, rt__cand *c, int any)
+{
+    const rt_scene *s = ctx->scene;
+    int found = 0;
+#ifndef RT_NO_BVH
+    if (s->nnodes) {
+        uint32_t stack[RT__MAX_DEPTH];
+        int sp = 0;
+        uint32_t ni = 0;
+        rt_real tn;
+        if (!rt__box_hit(rp, &s->nodes[0], tmin, c->t, &tn)) return 0;
+        for (;;) {
+            const rt__node *n = &s->nodes[ni];
+            ctx->stats.nodes_visited++;
+            if (n->count) {
+                uint32_t i;
+                for (i = n->index; i < n->index + n->count; i++) {
+                    ctx->stats.prims_tested++;
+                    if (rt__hit_ref(s, rp, s->refs[i], tmin, c)) {
+                        found = 1;
+                        if (any) return 1;
+                    }
+                }
+            } else {
+                rt_real t0, t1;
+                int h0 = rt__box_hit(rp, &s->nodes[n->index], tmin, c->t, &t0);
+                int h1 = rt__box_hit(rp, &s->nodes[n->index + 1], tmin, c->t, &t1);
+                if (h0 && h1) {
+                    /* nearer child first; the builder keeps the depth below the stack size */
+                    RT_ASSERT(sp < RT__MAX_DEPTH);
+                    if (t1 < t0) { stack[sp++] = n->index; ni = n->index + 1; }
+                    else { stack[sp++] = n->index + 1; ni = n->index; }
+                    continue;
+                }
+                if (h0 || h1) { ni = h0 ? n->index : n->index + 1; continue; }
+            }
+            if (sp == 0) break;
+            ni = stack[--sp];
+        }
+        return found;
+    }
+#endif
+    {
+        uint32_t i, n = (uint32_t)(s->ntris + s->nspheres);
+        for (i = 0; i < n; i++) {
+            ctx->stats.prims_tested++;
+            if (rt__hit_ref(s, rp, i, tmin, c)) {
+                found = 1;
+                if (any) return 1;
+            }
+        }
+    }
+    return found;
+}
+
+#define RT__PLANE 0x80000000u      /* a candidate ref that names a plane */
+
+#ifndef RT_NO_PLANES
+static int rt__hit_planes(rt_context *ctx, const rt__rayprep *rp, rt_real tmin, rt__cand *c, int any)
+{
+    const rt_scene *s = ctx->scene;
+    size_t i;
+    int found = 0;
+    for (i = 0; i < s->nplanes; i++) {
+        const rt__plane *p = &s->planes[i];
+        rt_real nd = rt__dot(p->n, rp->d), t;
+        if (rp->shadow && (s->objects[p->object].flags & RT_NO_SHADOW)) continue;
+        ctx->stats.prims_tested++;
+        if (nd == 0) continue;
+        t = (p->d - rt__dot(p->n, rp->o)) / nd;
+        if (!(t > tmin && t < c->t)) continue;
+        c->t = t; c->ref = RT__PLANE | (uint32_t)i;
+        found = 1;
+        if (any) return 1;
+    }
+    return found;
+}
+#endif
+
+static int rt__find(rt_context *ctx, const rt_ray *ray, int shadow, int any, rt__cand *c)
+{
+    rt__rayprep rp;
+    int found = 0;
+    rt__prepare(&rp, ray, shadow);
+    c->t = ray->tmax;
+    c->b1 = c->b2 = 0;
+    c->ref = 0;
+#ifndef RT_NO_PLANES
+    found = rt__hit_planes(ctx, &rp, ray->tmin, c, any);
+    if (found && any) return 1;
+#endif
+    found |= rt__hit_bounded(ctx, &rp, ray->tmin, c, any);
+    return found;
+}
+
+/* Turns the closest candidate into a hit: the point is recomputed from the primitive itself,
+   never as o + t*d, and perr bounds its rounding error for rt_offset_origin(). */
+static void rt__finish_hit(const rt_scene *s, const rt_ray *ray, const rt__cand *c, rt_hit *h)
+{
+    rt_real g = rt__gamma(8);
+    memset(h, 0, sizeof *h);
+    h->t = c->t;
+#ifndef RT_NO_PLANES
+    if (c->ref & RT__PLANE) {
+        const rt__plane *pl = &s->planes[c->ref & ~RT__PLANE];
+        rt_vec3 p = rt__add(ray->org, rt__mul(ray->dir, c->t));
+        p = rt__sub(p, rt__mul(pl->n, rt__dot(pl->n, p) - pl->d)); /* back onto the plane */
+        h->p = p;
+        h->perr = g * (rt__fabs(p.x) + rt__fabs(p.y) + rt__fabs(p.z) + rt__fabs(pl->d));
+        h->ng = h->n = pl->n;
+        h->object = pl->object;
+        h->material = s->objects[pl->object].material;
+        return;
+    }
+#endif
+#ifndef RT_NO_TRIANGLES
+    if (c->ref < s->ntris) {
+        const rt__tri *tr = &s->tris[c->ref];
+        const rt__object *o = &s->objects[tr->object];
+        rt_real b0 = 1 - c->b1 - c->b2;
+        rt_vec3 p0 = rt__mul(tr->p[0], b0), p1 = rt__mul(tr->p[1], c->b1), p2 = rt__mul(tr->p[2], c->b2);
+        h->p = rt__add(rt__add(p0, p1), p2);
+        h->perr = g * (rt__maxabs(p0) + rt__maxabs(p1) + rt__maxabs(p2));
+        /* POV-Ray's orientation: (p3 - p1) x (p2 - p1) */
+        h->ng = rt__norm(rt__cross(rt__sub(tr->p[2], tr->p[0]), rt__sub(tr->p[1], tr->p[0])));
+        h->n = h->ng;
+        if (o->normals) {
+            const uint32_t *ix = o->indices + 3 * (size_t)tr->prim;
+            rt_vec3 n = rt__add(rt__add(rt__mul(o->normals[ix[0]], b0), rt__mul(o->normals[ix[1]], c->b1)),
+                                rt__mul(o->normals[ix[2]], c->b2));
+            if (rt__dot(n, n) > 0) h->n = rt__norm(n);
+        }
+        h->object = tr->object;
+        h->material = o->material;
+        h->prim = tr->prim;
+        h->u = c->b1; h->v = c->b2;
+        return;
+    }
+#endif
+#ifndef RT_NO_SPHERES
+    {
+        const rt__sphere *sp = &s->spheres[c->ref - s->ntris];
+        rt_vec3 p = rt__add(ray->org, rt__mul(ray->dir, c->t)), r = rt__sub(p, sp->c);
+        rt_real len = rt__len(r);
+        /* back onto the surface: what is left is rounding in the centre and in the scale */
+        if (len > 0) p = rt__add(sp->c, rt__mul(r, sp->r / len));
+        h->p = p;
+        h->perr = g * (rt__maxabs(sp->c) + sp->r + rt__maxabs(p));
+        h->ng = h->n = len > 0 ? rt__mul(r, 1 / len) : rt_vec(0, 0, 1);
+        h->object = sp->object;
+        h->material = s->objects[sp->object].material;
+    }
+#endif
+    (void)s; (void)ray; (void)g;
+}
+
+RTDEF int rt_intersect(rt_context *ctx, const rt_ray *ray, rt_hit *hit)
+{
+    rt__cand c;
+    if (!rt__find(ctx, ray, 0, 0, &c)) return 0;
+    rt__finish_hit(ctx->scene, ray, &c, hit);
+    return 1;
+}
+
+RTDEF int rt_occluded(rt_context *ctx, const rt_ray *ray)
+{
+    rt__cand c;
+    return rt__find(ctx, ray, 1, 1, &c);
+}
+
+RTDEF rt_vec3 rt_offset_origin(const rt_hit *hit, rt_vec3 dir)
+{
+    rt_vec3 n = hit->ng, p = hit->p;
+    /* the error box of p, projected on the normal, plus the rounding of the sum itself */
+    rt_real d = (hit->perr + 2 * RT__EPS * rt__maxabs(p)) *
+                (rt__fabs(n.x) + rt__fabs(n.y) + rt__fabs(n.z));
+    if (rt__dot(n, dir) < 0) d = -d;
+    return rt__add(p, rt__mul(n, d));
+}
+
+/* ---- camera ---- */
+#define RT__PI 3.14159265358979323846
+
+RTDEF rt_result rt_camera_init(rt_camera *cam, const rt_camera_desc *desc)
+{
+    rt_camera_desc dd;
+    rt_vec3 zero = rt_vec(0, 0, 0), look;
+    int has_angle, has_up, has_right;
+    if (!cam || !desc) return RT_ERROR_INVALID_ARGUMENT;
+    if ((unsigned)desc->type > (unsigned)RT_CAMERA_CYLINDER_4) return RT_ERROR_INVALID_ARGUMENT;
+    dd = *desc;
+    has_angle = dd.angle != 0;
+    has_up = rt__dot(dd.up, dd.up) != 0;
+    has_right = rt__dot(dd.right, dd.right) != 0;
+    if (!rt__finite3(dd.location) || !rt__finite3(dd.direction) || !rt__finite3(dd.up) ||
+        !rt__finite3(dd.right) || !rt__finite3(dd.sky) || !rt__finite3(dd.look_at) ||
+        !rt__finite((rt_real)dd.angle) || !rt__finite((rt_real)dd.angle_v))
+        return RT_ERROR_INVALID_ARGUMENT;
+    if (rt__dot(dd.direction, dd.direction) == 0) dd.direction = rt_vec(0, 0, 1);
+    if (!has_up) dd.up = rt_vec(0, 1, 0);
+    if (!has_right) dd.right = rt_vec((rt_real)1.33, 0, 0);
+    if (rt__dot(dd.sky, dd.sky) == 0) dd.sky = rt_vec(0, 1, 0);
+    look = dd.has_look_at ? dd.look_at : rt_vec(0, 0, 1);
+    memset(cam, 0, sizeof *cam);
+    cam->type = dd.type;
+    cam->angle = has_angle ? dd.angle : 90;
+    cam->angle_v = dd.angle_v;
+    if (dd.type == RT_CAMERA_SPHERICAL) {
+        if (!has_angle) { cam->angle = 360; cam->angle_v = 180; }
+        else if (dd.angle_v == 0) cam->angle_v = dd.angle / 2;
+    }
+    if (has_angle && (dd.type == RT_CAMERA_PERSPECTIVE || dd.type == RT_CAMERA_ORTHOGRAPHIC)) {
+        /* POV-Ray: the angle is the horizontal field across `right` */
+        if (!(dd.angle > 0 && dd.angle < 180)) return RT_ERROR_INVALID_ARGUMENT;
+        dd.direction = rt__mul(rt__norm(dd.direction),
+                               rt__len(dd.right) / (rt_real)(2 * tan(dd.angle * RT__PI / 360)));
+    }
+    if (dd.has_look_at) {
+        rt_real d0 = rt__len(dd.direction), u0 = rt__len(dd.up), r0 = rt__len(dd.right);
+        rt_real h = rt__dot(rt__cross(dd.up, dd.direction), dd.right);
+        rt_vec3 dn = rt__sub(dd.look_at, dd.location), rn;
+        if (rt__dot(dn, dn) == 0) return RT_ERROR_INVALID_ARGUMENT;
+        dn = rt__norm(dn);
+        rn = rt__cross(dd.sky, dn);
+        if (rt__len(rn) > (rt_real)1e-10) {
+            rn = rt__norm(rn);
+            dd.direction = rt__mul(dn, d0);
+            dd.up = rt__mul(rt__cross(dn, rn), u0);
+            dd.right = rt__mul(rn, h < 0 ? -r0 : r0);
+        } else {
+            /* sky along the view: POV-Ray keeps the old right (and warns) */
+            dd.direction = rt__mul(dn, d0);
+            dd.up = rt__mul(rt__norm(rt__cross(dn, dd.right)), h < 0 ? -u0 : u0);
+        }
+    }
+    if (dd.type == RT_CAMERA_ORTHOGRAPHIC && ((!has_up && !has_right) || has_angle)) {
+        rt_real k = rt__len(rt__sub(look, dd.location)) / rt__len(dd.direction);
+        if (k > 0) { dd.right = rt__mul(dd.right, k); dd.up = rt__mul(dd.up, k); }
+    }
+    if (rt__len(rt__cross(dd.up, dd.right)) == 0 && dd.type != RT_CAMERA_PERSPECTIVE)
+        return RT_ERROR_INVALID_ARGUMENT;
+    cam->location = dd.location;
+    cam->direction = dd.direction;
+    cam->up = dd.up;
+    cam->right = dd.right;
+    (void)zero;
+    return RT_OK;
+}
+
+/* Rodrigues' rotation of p about the unit axis a by angle th (radians). */
+static rt_vec3 rt__rotate(rt_vec3 p, rt_vec3 a, double th)
+{
+    rt_real c = (rt_real)cos(th), s = (rt_real)sin(th);
+    return rt__add(rt__add(rt__mul(p, c), rt__mul(rt__cross(a, p), s)), rt__mul(a, rt__dot(a, p) * (1 - c)));
+}
+
+RTDEF int rt_camera_ray(const rt_camera *cam, double x, double y, int width, int height, rt_ray *ray)
+{
+    double u = x / width - 0.5, v = 0.5 - y / height;  /* POV-Ray's screen coordinates */
+    double xf = 2 * x / width - 1, yf = 1 - 2 * y / height; /* fisheye-type coordinates */
+    double a = cam->angle * RT__PI / 180;
+    rt_vec3 o = cam->location, d, R, U, D;
+    rt_real lr = rt__len(cam->right), lu = rt__len(cam->up);
+    R = rt__norm(cam->right); U = rt__norm(cam->up); D = rt__norm(cam->direction);
+    switch (cam->type) {
+    case RT_CAMERA_PERSPECTIVE:
+        d = rt__add(cam->direction, rt__add(rt__mul(cam->right, (rt_real)u), rt__mul(cam->up, (rt_real)v)));
+        break;
+    case RT_CAMERA_ORTHOGRAPHIC:
+        d = cam->direction;
+        o = rt__add(o, rt__add(rt__mul(cam->right, (rt_real)u), rt__mul(cam->up, (rt_real)v)));
+        break;
+    case RT_CAMERA_FISHEYE:
+    case RT_CAMERA_OMNIMAX: {
+        double rho, phi, th;
+        xf *= lr; yf *= lu;
+        if (cam->type == RT_CAMERA_OMNIMAX) {
+            double A = lr / lu;
+            if (A > 1) {
+                if (A > 1.283458) { xf *= A / 1.283458; yf = (yf - 1) / 1.283458 + 1; }
+                else yf = (yf - 1) / A + 1;
+            } else yf /= A;
+        }
+        rho = sqrt(xf * xf + yf * yf);
+        if (rho > 1) return 0;
+        phi = rho == 0 ? 0 : (xf >= 0 ? asin(yf / rho) : RT__PI - asin(yf / rho));
+        th = cam->type == RT_CAMERA_FISHEYE ? rho * a / 2
+                                            : 1.411269 * rho - 0.09439 * pow(rho, 3) + 0.25674 * pow(rho, 5);
+        if (cam->type == RT_CAMERA_OMNIMAX && sin(phi) * sin(th) < -cos(th)) return 0;
+        d = rt__add(rt__add(rt__mul(R, (rt_real)(cos(phi) * sin(th))), rt__mul(U, (rt_real)(sin(phi) * sin(th)))),
+                    rt__mul(D, (rt_real)cos(th)));
+        break;
+    }
+    case RT_CAMERA_ULTRA_WIDE_ANGLE: {
+        double xa = u * a, ya = v * a * (lu / lr);
+        d = rt__add(rt__add(rt__mul(R, (rt_real)sin(xa)), rt__mul(U, (rt_real)sin(ya))),
+                    rt__mul(D, (rt_real)(cos(xa) * cos(ya))));
+        break;
+    }
+    case RT_CAMERA_PANORAMIC: {
+        double al = (1 - x / width) * RT__PI, be = (RT__PI / 2) * (1 - 2 * y / height), tb;
+        tb = fabs(RT__PI / 2 - fabs(be)) < 1e-10 ? (be < 0 ? -2e10 : 2e10) : tan(be);
+        d = rt__add(rt__add(rt__mul(cam->right, (rt_real)cos(al)), rt__mul(cam->up, (rt_real)tb)),
+                    rt__mul(cam->direction, (rt_real)sin(al)));
+        break;
+    }
+    case RT_CAMERA_SPHERICAL: {
+        double lam = u * cam->angle * RT__PI / 180, mu = v * cam->angle_v * RT__PI / 180;
+        d = rt__rotate(rt__rotate(cam->direction, R, -mu), U, lam);
+        break;
+    }
+    case RT_CAMERA_CYLINDER_1:
+    case RT_CAMERA_CYLINDER_3: {
+        double xa = u * a;
+        d = rt__add(rt__mul(R, (rt_real)sin(xa)), rt__mul(D, (rt_real)cos(xa)));
+        if (cam->type == RT_CAMERA_CYLINDER_1) d = rt__add(d, rt__mul(U, (rt_real)(v * lu)));
+        else o = rt__add(o, rt__mul(U, (rt_real)(v * lu)));
+        break;
+    }
+    case RT_CAMERA_CYLINDER_2:
+    case RT_CAMERA_CYLINDER_4: {
+        double ya = v * a;
+        d = rt__add(rt__mul(U, (rt_real)sin(ya)), rt__mul(D, (rt_real)cos(ya)));
+        if (cam->type == RT_CAMERA_CYLINDER_2) d = rt__add(d, rt__mul(R, (rt_real)(u * lr)));
+        else o = rt__add(o, rt__mul(R, (rt_real)(u * lr)));
+        break;
+    }
+    default:
+        return 0;
+    }
+    ray->org = o;
+    ray->dir = rt__norm(d);
+    ray->tmin = 0;
+    ray->tmax = RT__HUGE;
+    return rt__finite3(ray->dir) && rt__dot(ray->dir, ray->dir) > 0;
+}
+
+/* ---- pigments ---- */
+RTDEF rt_rgbft rt_pigment_eval(const rt_pigment *p, rt_vec3 q)
+{
+    if (p->type == RT_PIGMENT_CHECKER) {
+        rt_vec3 s = p->scale;
+        double sum;
+        long k;
+        q = rt__sub(q, p->translate);
+        q = rt_vec(q.x / (s.x != 0 ? s.x : 1), q.y / (s.y != 0 ? s.y : 1), q.z / (s.z != 0 ? s.z : 1));
+        /* a small tolerance, so that a floor at y = 0 does not flicker between two cells */
+        sum = floor((double)q.x + 1e-6) + floor((double)q.y + 1e-6) + floor((double)q.z + 1e-6);
+        if (!(fabs(sum) < 4e18)) return p->color[0];
+        k = (long)fmod(sum, 2.0);
+        return p->color[k != 0];
+    }
+    return p->color[0];
+}
+
+/* ---- tracing ---- */
+static const rt_color rt__black = {0, 0, 0};
+
+RTDEF rt_color rt_trace(rt_context *ctx, const rt_ray *ray, const rt_path *path)
+{
+    const rt_settings *g = &ctx->scene->settings;
+    rt_path sub;
+    rt_hit hit;
+    if (path->level >= g->max_trace_level || path->weight < g->adc_bailout) return rt__black;
+    ctx->stats.rays[path->type]++;
+    sub = *path;
+    if (!sub.continued) sub.level++;
+    if (rt_intersect(ctx, ray, &hit))
+        return ctx->programs.closest_hit(ctx, ray, &hit, &sub, ctx->programs.user);
+    return ctx->programs.miss(ctx, ray, &sub, ctx->programs.user);
+}
+
+static rt_color rt__miss_background(rt_context *ctx, const rt_ray *ray, const rt_path *path, void *user)
+{
+    (void)ray; (void)path; (void)user;
+    return ctx->scene->settings.background;
+}
+
+/* POV-Ray's shadow test for one occluder: an opaque surface blocks the light, a
+   transparent one multiplies it by its filter colour c*f + t (no refraction). */
+static int rt__any_hit_povray(rt_context *ctx, const rt_ray *ray, const rt_hit *hit, rt_color *att, void *user)
+{
+#ifndef RT_NO_REFRACTION
+    const rt_material *m = &ctx->scene->materials[hit->material];
+    rt_rgbft c;
+    (void)ray; (void)user;
+    if (!rt__material_transparent(m)) return RT_STOP;
+    c = rt_pigment_eval(&m->pigment, hit->p);
+    *att = rt__cmul(*att, rt_rgb(c.r * c.f + c.t, c.g * c.f + c.t, c.b * c.f + c.t));
+    return rt__cdark(*att, (float)RT__POV_EPSILON) ? RT_STOP : RT_CONTINUE;
+#else
+    (void)ctx; (void)ray; (void)hit; (void)att; (void)user;
+    return RT_STOP;
+#endif
+}
+
+RTDEF rt_color rt_shadow(rt_context *ctx, const rt_hit *hit, rt_vec3 l, rt_real dist, rt_color light)
+{
+    rt_vec3 target = rt__add(hit->p, rt__mul(l, dist));
+    rt_ray ray;
+    rt_color att = light;
+    int step;
+    ctx->stats.rays[RT_RAY_SHADOW]++;
+    ray.org = rt_offset_origin(hit, l);
+    ray.dir = l;
+    ray.tmin = 0;
+    ray.tmax = rt__len(rt__sub(target, ray.org));
+    /* without transparency or a custom any-hit, any occluder is the answer */
+    if (!(ctx->scene->features & RT_FEATURE_TRANSMISSION) && ctx->programs.any_hit == rt__any_hit_povray)
+        return rt_occluded(ctx, &ray) ? rt__black : light;
+    for (step = 0; step < RT__MAX_SHADOW_STEPS; step++) {
+        rt__cand c;
+        rt_hit h;
+        if (!rt__find(ctx, &ray, 1, 0, &c)) return att;
+        rt__finish_hit(ctx->scene, &ray, &c, &h);
+        if (ctx->programs.any_hit(ctx, &ray, &h, &att, ctx->programs.user) == RT_STOP) return rt__black;
+        /* go on from just beyond the occluder */
+        ray.org = rt_offset_origin(&h, l);
+        ray.tmax = rt__len(rt__sub(target, ray.org));
+        if (rt__dot(rt__sub(target, ray.org), l) <= 0) return att;
+    }
+    return rt__black;
+}
+
+/* POV-Ray's metallic factor F of the angle x in [0, 1] (x = angle / 90 degrees). */
+static float rt__metal_f(double cosang)
+{
+    double x, f;
+    if (cosang > 1) cosang = 1;
+    if (cosang < -1) cosang = -1;
+    x = acos(cosang) / (RT__PI / 2);
+    f = 0.014567225 / ((x - 1.12) * (x - 1.12)) - 0.011612903;
+    return (float)(f < 0 ? 0 : f > 1 ? 1 : f);
+}
+
+static rt_color rt__metal_tint(rt_color h, float m, float F, rt_color c)
+{
+    float k = m * (1 - F);
+    return rt_rgb(h.r * (1 + k * (c.r - 1)), h.g * (1 + k * (c.g - 1)), h.b * (1 + k * (c.b - 1)));
+}
+
+#ifndef RT_NO_REFRACTION
+static int rt__in_path(const rt_path *p, int obj)
+{
+    int i;
+    for (i = 0; i < p->interior_count; i++) if (p->interiors[i] == obj) return i;
+    return -1;
+}
+
+/* POV-Ray's interior bookkeeping at a surface of object obj: the path beyond the surface
+   and eta = n_from / n_to. */
+static double rt__cross_interior(const rt_scene *s, const rt_path *in, int obj, rt_path *out)
+{
+    double n_obj = s->materials[s->objects[obj].material].interior.ior;
+    int at = rt__in_path(in, obj), i;
+    *out = *in;
+    if (in->interior_count == 0) {                       /* from the atmosphere */
+        out->interiors[0] = obj; out->interior_count = 1;
+        return 1 / n_obj;
+    }
+    if (at == in->interior_count - 1) {                  /* leaving the innermost */
+        out->interior_count--;
+        return out->interior_count
+                   ? n_obj / s->materials[s->objects[out->interiors[out->interior_count - 1]].material].interior.ior
+                   : n_obj;
+    }
+    if (at >= 0) {                                       /* leaving an overlap */
+        for (i = at; i + 1 < in->interior_count; i++) out->interiors[i] = in->interiors[i + 1];
+        out->interior_count--;
+        return 1;
+    }
+    {                                                    /* entering a nested object */
+        double n_top = s->materials[s->objects[in->interiors[in->interior_count - 1]].material].interior.ior;
+        if (out->interior_count < RT_MAX_INTERIORS) out->interiors[out->interior_count++] = obj;
+        return n_top / n_obj;
+    }
+}
+#endif
+
+RTDEF rt_color rt_shade_povray(rt_context *ctx, const rt_ray *ray, const rt_hit *hit, const rt_path *path)
+{
+    const rt_scene *s = ctx->scene;
+    const rt_settings *g = &s->settings;
+    const rt_material *m = &s->materials[hit->material];
+    const rt_finish *fin = &m->finish;
+    rt_vec3 d = ray->dir, n = hit->n, p = hit->p;
+    rt_rgbft pig = rt_pigment_eval(&m->pigment, p);
+    rt_color c = rt_rgb(pig.r, pig.g, pig.b), col, refl = rt__black;
+    float a, cosi;
+    int have_refl = 0, tir = 0;
+    double eta_fresnel = 1;
+#ifndef RT_NO_REFRACTION
+    rt_path through;
+    double eta = 1;
+#endif
+    if (rt__dot(n, d) > 0) n = rt__mul(n, -1);   /* POV-Ray always faces the normal to the ray */
+    a = g->legacy_opacity ? 1 - (pig.f * rt__cmax(c) + pig.t) : 1 - pig.f - pig.t;
+#ifdef RT_NO_REFRACTION
+    a = 1;
+#endif
+    cosi = (float)-rt__dot(d, n);
+
+    col = rt__cscale(rt__cadd(rt__cmul(rt__cmul(c, fin->ambient), g->ambient_light),
+                              rt__cmul(c, fin->emission)), a);
+
+    if (s->features & RT_FEATURE_LIGHTS) {
+        size_t i;
+        for (i = 0; i < s->nlights; i++) {
+            const rt_light *L = &s->lights[i];
+            rt_vec3 lv = rt__sub(L->position, p);
+            rt_real dist = rt__len(lv);
+            rt_vec3 l = rt__mul(lv, 1 / dist);
+            rt_color cl = L->color;
+            rt_real nl = rt__dot(n, l);
+            if (L->fade_power > 0 && fabs(L->fade_distance) > RT__POV_EPSILON)
+                cl = rt__cscale(cl, (float)(2 / (1 + pow(dist / L->fade_distance, L->fade_power))));
+            if (fabsf(cl.r) < RT__POV_EPSILON && fabsf(cl.g) < RT__POV_EPSILON && fabsf(cl.b) < RT__POV_EPSILON)
+                continue;
+            if (!(nl >= RT__POV_EPSILON)) continue;      /* back-facing light: nothing at all */
+            if (!L->shadowless) {
+                cl = rt_shadow(ctx, hit, l, dist, cl);
+                if (rt__cdark(cl, (float)RT__POV_EPSILON)) continue;
+            }
+            if (fin->diffuse != 0) {
+                float id = fin->diffuse * (float)(fin->brilliance == 1 ? nl : pow(nl, fin->brilliance)) * a;
+                col = rt__cadd(col, rt__cscale(rt__cmul(c, cl), id));
+            }
+            if (L->shadowless) continue;                 /* fill lights give no highlights */
+            if (fin->phong > 0 || fin->specular > 0) {
+                rt_color h = fin->metallic != 0 ? rt__metal_tint(cl, fin->metallic, rt__metal_f(nl), c) : cl;
+                if (fin->phong > 0) {
+                    rt_vec3 r = rt__sub(d, rt__mul(n, 2 * rt__dot(d, n)));
+                    double ca = rt__dot(r, l);
+                    if (ca > 0 && !(fin->phong_size >= 60 && ca <= 0.0008))
+                        col = rt__cadd(col, rt__cscale(h, fin->phong * (float)pow(ca, fin->phong_size)));
+                }
+                if (fin->specular > 0) {
+                    rt_vec3 hv = rt__mul(rt__sub(l, d), (rt_real)0.5);
+                    rt_real hl = rt__len(hv);
+                    if (hl > 0) {
+                        double cb = rt__dot(hv, n) / hl;
+                        if (cb > 0) {
+                            double e = fin->roughness != 0 ? 1.0 / fin->roughness : 0;
+                            col = rt__cadd(col, rt__cscale(h, fin->specular * (float)pow(cb, e)));
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+#ifndef RT_NO_REFRACTION
+    if (s->interiors) {
+        eta = rt__cross_interior(s, path, hit->object, &through);
+        eta_fresnel = 1 / eta;
+    } else {
+        through = *path;
+    }
+#endif
+
+    /* reflectivity R (POV-Ray 3.7, section 3.1 of its model) */
+    if (s->features & RT_FEATURE_REFLECTION) {
+        have_refl = rt__cnonzero(fin->reflection_min) || rt__cnonzero(fin->reflection_max);
+    }
+    if (have_refl) {
+        if (fin->reflection_fresnel) {
+            double gg = eta_fresnel * eta_fresnel + (double)cosi * cosi - 1, fr = 1;
+            if (gg > 0) {
+                double q = sqrt(gg), num = cosi * (q + cosi) - 1, den = cosi * (q - cosi) + 1;
+                fr = 0.5 * ((q - cosi) * (q - cosi)) / ((q + cosi) * (q + cosi)) * (1 + (num * num) / (den * den));
+                fr = fr < 0 ? 0 : fr > 1 ? 1 : fr;
+            }
+            refl = rt__cadd(rt__cscale(fin->reflection_max, (float)fr), rt__cscale(fin->reflection_min, (float)(1 - fr)));
+        } else {
+            double sf = pow(1 - cosi < 0 ? 0 : 1 - cosi, fin->reflection_falloff);
+            if (fabs(sf) < RT__POV_EPSILON) refl = fin->reflection_min;
+            else if (fabs(sf - 1) < RT__POV_EPSILON) refl = fin->reflection_max;
+            else refl = rt__cadd(rt__cscale(fin->reflection_max, (float)sf), rt__cscale(fin->reflection_min, (float)(1 - sf)));
+        }
+        if (fin->reflection_metallic != 0)
+            refl = rt__metal_tint(refl, fin->reflection_metallic, rt__metal_f(cosi), c);
+    }
+
+#ifndef RT_NO_REFRACTION
+    if ((s->features & RT_FEATURE_TRANSMISSION) && (pig.f != 0 || pig.t != 0)) {
+        rt_color F = rt_rgb(c.r * pig.f + pig.t, c.g * pig.f + pig.t, c.b * pig.f + pig.t), A = rt_rgb(1, 1, 1);
+        float T = fabsf(rt__grey(F));
+        if (fin->conserve_energy && have_refl) {
+            F.r *= refl.r < 0 ? 1 : 1 - refl.r > 1 ? 1 : 1 - refl.r;
+            F.g *= refl.g < 0 ? 1 : 1 - refl.g > 1 ? 1 : 1 - refl.g;
+            F.b *= refl.b < 0 ? 1 : 1 - refl.b > 1 ? 1 : 1 - refl.b;
+            T = fabsf(rt__grey(F));
+        }
+        if (T > 1) T = 1;
+        if (T > g->adc_bailout) {
+            const rt_interior *in = &m->interior;
+            rt_ray tr;
+            rt_path tp = through;
+            float fm = fabsf(F.r) > fabsf(F.g) ? fabsf(F.r) : fabsf(F.g);
+            if (fabsf(F.b) > fm) fm = fabsf(F.b);
+            /* leaving this object's interior: POV-Ray's fade over the distance inside */
+            if (in->fade_distance != 0 && rt__in_path(path, hit->object) >= 0) {
+                double depth = hit->t / in->fade_distance;
+                float k[3]; const float *fc = &in->fade_color.r; int ch;
+                for (ch = 0; ch < 3; ch++)
+                    k[ch] = in->fade_power >= 1000 ? (float)exp(-(1 - fc[ch]) * depth)
+                                                   : (float)(fc[ch] + (1 - fc[ch]) / (1 + pow(depth, in->fade_power)));
+                A = rt_rgb(k[0], k[1], k[2]);
+            }
+            tp.type = RT_RAY_TRANSMITTED;
+            tp.weight = path->weight * fm;
+            tp.continued = 0;
+            tr.tmin = 0; tr.tmax = RT__HUGE;
+            if (fabs(eta - 1) < RT__POV_EPSILON) {
+                /* ior 1: straight on, and it does not count as a trace level */
+                tp.continued = 1;
+                tp.level = path->level;
+                tr.dir = d;
+            } else {
+                double c1 = fabs(rt__dot(d, n)), k = 1 + eta * eta * (c1 * c1 - 1);
+                tp.level = path->level;
+                if (k < 0) {
+                    /* total internal reflection: a mirror ray with the transmission weight and
+                       the interiors as they were; the finish's own reflection is skipped */
+                    tir = 1;
+                    tp.interior_count = path->interior_count;
+                    memcpy(tp.interiors, path->interiors, sizeof tp.interiors);
+                    tp.type = RT_RAY_REFLECTED;
+                    tr.dir = rt__norm(rt__sub(d, rt__mul(n, 2 * rt__dot(d, n))));
+                } else {
+                    tr.dir = rt__norm(rt__add(rt__mul(d, (rt_real)eta), rt__mul(n, (rt_real)(eta * c1 - sqrt(k)))));
+                }
+            }
+            tr.org = rt_offset_origin(hit, tr.dir);
+            {
+                rt_color ct = rt_trace(ctx, &tr, &tp);
+                col = rt__cadd(col, tir ? rt__cmul(A, ct) : rt__cmul(rt__cmul(A, ct), F));
+            }
+        }
+    }
+#endif
+
+    if (have_refl && !tir) {
+        float w = fin->reflection_fresnel
+                      ? rt__cmax(refl)
+                      : (rt__cmax(fin->reflection_max) > rt__cmax(fin->reflection_min) ? rt__cmax(fin->reflection_max)
+                                                                                      : rt__cmax(fin->reflection_min));
+        rt_path rp = *path;
+        rp.type = RT_RAY_REFLECTED;
+        rp.weight = path->weight * w;
+        rp.continued = 0;
+        if (rp.weight >= g->adc_bailout && rt__cnonzero(refl)) {
+            rt_ray rr;
+            rt_color cr;
+            rr.dir = rt__norm(rt__sub(d, rt__mul(n, 2 * rt__dot(d, n))));
+            rr.org = rt_offset_origin(hit, rr.dir);
+            rr.tmin = 0; rr.tmax = RT__HUGE;
+            cr = rt_trace(ctx, &rr, &rp);
+            if (fin->reflection_exponent != 1 && fin->reflection_exponent != 0) {
+                double e = 1.0 / fin->reflection_exponent;
+                cr = rt_rgb((float)pow(cr.r > 0 ? cr.r : 0, e), (float)pow(cr.g > 0 ? cr.g : 0, e),
+                            (float)pow(cr.b > 0 ? cr.b : 0, e));
+            }
+            col = rt__cadd(col, rt__cmul(refl, cr));
+        }
+    }
+    (void)eta_fresnel;
+    return col;
+}
+
+static rt_color rt__closest_hit_povray(rt_context *ctx, const rt_ray *ray, const rt_hit *hit,
+                                       const rt_path *path, void *user)
+{
+    (void)user;
+    return rt_shade_povray(ctx, ray, hit, path);
+}
+
+/* The objects whose inside holds the point: POV-Ray starts camera rays inside them. */
+static void rt__containers(const rt_scene *s, rt_vec3 p, rt_path *path)
+{
+    size_t i;
+    path->interior_count = 0;
+    if (!s->interiors) return;
+    for (i = 0; i < s->nobjects && path->interior_count < RT_MAX_INTERIORS; i++) {
+        const rt__object *o = &s->objects[i];
+        int inside = 0;
+        (void)o; (void)p;
+#ifndef RT_NO_SPHERES
+        if (o->kind == RT__OBJ_SPHERE) {
+            const rt__sphere *sp = &s->spheres[o->first];
+            rt_vec3 f = rt__sub(p, sp->c);
+            inside = rt__dot(f, f) < sp->r * sp->r;
+        }
+#endif
+#ifndef RT_NO_PLANES
+        if (o->kind == RT__OBJ_PLANE) {
+            const rt__plane *pl = &s->planes[o->first];
+            inside = rt__dot(pl->n, p) < pl->d;
+        }
+#endif
+        if (inside) path->interiors[path->interior_count++] = (int)i;
+    }
+}
+
+static rt_color rt__raygen_camera(rt_context *ctx, double x, double y, void *user)
+{
+    rt_ray ray;
+    rt_path path;
+    (void)user;
+    if (!rt_camera_ray(ctx->camera, x, y, ctx->width, ctx->height, &ray)) return rt__black;
+    path = ctx->primary;
+    if (!ctx->fixed_origin) rt__containers(ctx->scene, ray.org, &path);
+    return rt_trace(ctx, &ray, &path);
+}
+
+RTDEF void rt_context_init(rt_context *ctx, const rt_scene *s, const rt_render_desc *desc)
+{
+    rt_camera_desc cd;
+    memset(ctx, 0, sizeof *ctx);
+    ctx->scene = s;
+    ctx->width = desc->width;
+    ctx->height = desc->height;
+    ctx->programs = desc->programs;
+    if (!ctx->programs.raygen) ctx->programs.raygen = rt__raygen_camera;
+    if (!ctx->programs.closest_hit) ctx->programs.closest_hit = rt__closest_hit_povray;
+    if (!ctx->programs.any_hit) ctx->programs.any_hit = rt__any_hit_povray;
+    if (!ctx->programs.miss) ctx->programs.miss = rt__miss_background;
+    memset(&cd, 0, sizeof cd);
+    rt_camera_init(&ctx->default_camera, &cd);
+    ctx->camera = desc->camera ? desc->camera : &ctx->default_camera;
+    ctx->primary.weight = 1;
+    ctx->primary.type = RT_RAY_PRIMARY;
+    ctx->fixed_origin = ctx->camera->type != RT_CAMERA_ORTHOGRAPHIC &&
+                        ctx->camera->type != RT_CAMERA_CYLINDER_3 && ctx->camera->type != RT_CAMERA_CYLINDER_4;
+    rt__containers(s, ctx->camera->location, &ctx->primary);
+}
+
+RTDEF rt_color rt_sample(rt_context *ctx, double x, double y)
+{
+    return ctx->programs.raygen(ctx, x, y, ctx->programs.user);
+}
+
+RTDEF rt_result rt_render(const rt_scene *s, const rt_render_desc *desc)
+{
+    rt_context ctx;
+    int x, y, y0, y1, n, i, j;
+    clock_t t0 = clock();
+    if (!s || !desc || !desc->framebuffer || desc->width <= 0 || desc->height <= 0 ||
+        desc->width > 1 << 20 || desc->height > 1 << 20 || desc->samples < 0 || desc->samples > 256)
+        return RT_ERROR_INVALID_ARGUMENT;
+    if (!s->committed) return RT_ERROR_NOT_COMMITTED;
+    y0 = desc->row_begin; y1 = desc->row_end;
+    if (y0 == 0 && y1 == 0) y1 = desc->height;
+    if (y0 < 0 || y1 > desc->height || y0 > y1) return RT_ERROR_INVALID_ARGUMENT;
+    rt_context_init(&ctx, s, desc);
+    n = desc->samples > 1 ? desc->samples : 1;
+    for (y = y0; y < y1; y++) {
+        float *row = desc->framebuffer + (size_t)y * desc->width * 3;
+        for (x = 0; x < desc->width; x++) {
+            rt_color sum = rt__black;
+            for (j = 0; j < n; j++)
+                for (i = 0; i < n; i++)
+                    sum = rt__cadd(sum, rt_sample(&ctx, x + (i + 0.5) / n, y + (j + 0.5) / n));
+            sum = rt__cscale(sum, 1.0f / (float)(n * n));
+            row[3 * x] = sum.r; row[3 * x + 1] = sum.g; row[3 * x + 2] = sum.b;
+        }
+    }
+    if (desc->stats) {
+        rt_stats *st = desc->stats;
+        for (i = 0; i < RT_RAY_TYPES; i++) st->rays[i] += ctx.stats.rays[i];
+        st->nodes_visited += ctx.stats.nodes_visited;
+        st->prims_tested += ctx.stats.prims_tested;
+        st->build_seconds = s->build_seconds;
+        st->render_seconds += (double)(clock() - t0) / CLOCKS_PER_SEC;
+    }
+    return RT_OK;
+}
+
+/* ---- image files: written to path.tmp, then renamed, so they are whole or absent ---- */
+static rt_result rt__write_file(const char *path, const float *rgb, int w, int h, int pfm)
+{
+    char tmp[4096];
+    FILE *f;
+    int x, y, ok;
+    size_t len;
+    if (!path || !rgb || w <= 0 || h <= 0) return RT_ERROR_INVALID_ARGUMENT;
+    len = strlen(path);
+    if (len + 5 > sizeof tmp) return RT_ERROR_INVALID_ARGUMENT;
+    memcpy(tmp, path, len);
+    memcpy(tmp + len, ".tmp", 5);
+    f = fopen(tmp, "wb");
+    if (!f) return RT_ERROR_IO;
+    ok = fprintf(f, pfm ? "PF\n%d %d\n-1.0\n" : "P6\n%d %d\n255\n", w, h) > 0;
+    for (y = 0; ok && y < h; y++) {
+        /* PFM stores the bottom row first, little-endian */
+        const float *row = rgb + (size_t)(pfm ? h - 1 - y : y) * w * 3;
+        for (x = 0; ok && x < 3 * w; x++) {
+            if (pfm) {
+                uint32_t b;
+                unsigned char o[4];
+                memcpy(&b, &row[x], 4);
+                o[0] = (unsigned char)b; o[1] = (unsigned char)(b >> 8);
+                o[2] = (unsigned char)(b >> 16); o[3] = (unsigned char)(b >> 24);
+                ok = fwrite(o, 1, 4, f) == 4;
+            } else {
+                double v = row[x];
+                v = v > 0.0031308 ? 1.055 * pow(v, 1 / 2.4) - 0.055 : 12.92 * v;
+                v = v < 0 ? 0 : v > 1 ? 1 : v;   /* NaN stays NaN and becomes 0 below */
+                ok = fputc(v == v ? (int)floor(v * 255 + 0.5) : 0, f) != EOF;
+            }
+        }
+    }
+    ok = (fclose(f) == 0) && ok;
+    if (!ok || rename(tmp, path) != 0) {
+        remove(tmp);
+        return RT_ERROR_IO;
+    }
+    return RT_OK;
+}
+
+RTDEF rt_result rt_write_ppm(const char *path, const float *rgb, int width, int height)
+{
+    return rt__write_file(path, rgb, width, height, 0);
+}
+
+RTDEF rt_result rt_write_pfm(const char *path, const float *rgb, int width, int height)
+{
+    return rt__write_file(path, rgb, width, height, 1);
+}
+
+#endif /* RT_IMPLEMENTATION_DONE */
+#endif /* RT_IMPLEMENTATION */
+
+/*
+------------------------------------------------------------------------------
+MIT License
+
+Copyright (c) 2026 the rt authors
+
+Permission is hereby granted, free of charge, to any person obtaining a copy of
+this software and associated documentation files (the "Software"), to deal in
+the Software without restriction, including without limitation the rights to
+use, copy, modify, merge, publish, distribute, sublicense, and/or sell copies
+of the Software, and to permit persons to whom the Software is furnished to do
+so, subject to the following conditions:
+
+The above copyright notice and this permission notice shall be included in all
+copies or substantial portions of the Software.
+
+THE SOFTWARE IS PROVIDED "AS IS", WITHOUT WARRANTY OF ANY KIND, EXPRESS OR
+IMPLIED, INCLUDING BUT NOT LIMITED TO THE WARRANTIES OF MERCHANTABILITY,
+FITNESS FOR A PARTICULAR PURPOSE AND NONINFRINGEMENT. IN NO EVENT SHALL THE
+AUTHORS OR COPYRIGHT HOLDERS BE LIABLE FOR ANY CLAIM, DAMAGES OR OTHER
+LIABILITY, WHETHER IN AN ACTION OF CONTRACT, TORT OR OTHERWISE, ARISING FROM,
+OUT OF OR IN CONNECTION WITH THE SOFTWARE OR THE USE OR OTHER DEALINGS IN THE
+SOFTWARE.
+------------------------------------------------------------------------------
+*/
