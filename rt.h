@@ -558,7 +558,7 @@ typedef struct rt__object {
 
 typedef struct rt__sphere { rt_vec3 c; rt_real r; int object; } rt__sphere;
 typedef struct rt__plane { rt_vec3 n; rt_real d; int object; } rt__plane;
-typedef struct rt__tri { rt_vec3 p[3]; int object; uint32_t prim; } rt__tri;
+typedef struct rt__tri { rt_real v[3][3]; int object; uint32_t prim; } rt__tri;
 
 typedef struct rt__node {
     float lo[3], hi[3];            /* rounded outward from the exact bounds */
@@ -808,6 +808,8 @@ RTDEF rt_result rt_scene_add_plane(rt_scene *s, rt_vec3 normal, rt_real d, int m
 }
 
 #ifndef RT_NO_TRIANGLES
+static rt_vec3 rt__tri_vertex(const rt__tri *t, int k) { return rt_vec(t->v[k][0], t->v[k][1], t->v[k][2]); }
+
 /* A triangle reaches the BVH only if its corners are finite and its area is not zero. */
 static int rt__tri_valid(rt_vec3 a, rt_vec3 b, rt_vec3 c)
 {
@@ -869,11 +871,12 @@ RTDEF rt_result rt_scene_add_mesh(rt_scene *s, const rt_mesh_desc *m, int *objec
     for (i = 0; i < m->triangle_count; i++) {
         rt__tri *t = &s->tris[s->ntris];
         int k;
-        for (k = 0; k < 3; k++) {
-            const rt_real *v = m->positions + 3 * (size_t)m->indices[3 * i + k];
-            t->p[k] = rt_vec(v[0], v[1], v[2]);
+        for (k = 0; k < 3; k++)
+            memcpy(t->v[k], m->positions + 3 * (size_t)m->indices[3 * i + k], sizeof t->v[k]);
+        if (!rt__tri_valid(rt__tri_vertex(t, 0), rt__tri_vertex(t, 1), rt__tri_vertex(t, 2))) {
+            s->rejected++;
+            continue;
         }
-        if (!rt__tri_valid(t->p[0], t->p[1], t->p[2])) { s->rejected++; continue; }
         t->object = id;
         t->prim = (uint32_t)i;
         s->ntris++;
@@ -1104,7 +1107,9 @@ static rt_result rt__build_bvh(rt_scene *s)
         b.refs[i] = (uint32_t)i;
         if (i < s->ntris) {
             const rt__tri *t = &s->tris[i];
-            rt__box_grow(&bx, t->p[0]); rt__box_grow(&bx, t->p[1]); rt__box_grow(&bx, t->p[2]);
+            rt__box_grow(&bx, rt__tri_vertex(t, 0));
+            rt__box_grow(&bx, rt__tri_vertex(t, 1));
+            rt__box_grow(&bx, rt__tri_vertex(t, 2));
         } else {
             const rt__sphere *sp = &s->spheres[i - s->ntris];
             rt_vec3 r = rt_vec(sp->r, sp->r, sp->r);
@@ -1203,7 +1208,8 @@ RTDEF rt_result rt_scene_get_info(const rt_scene *s, rt_scene_info *info)
 
 /* What a ray needs for the slab and watertight triangle tests, computed once per ray. */
 typedef struct rt__rayprep {
-    rt_vec3 o, d, inv;
+    rt_vec3 o, d;
+    rt_real org[3], inv[3];        /* for the slab test */
     int kx, ky, kz;                /* the axis of the largest |d| becomes z (Woop et al.) */
     rt_real sx, sy, sz;
     int shadow;                    /* skip objects flagged RT_NO_SHADOW */
@@ -1219,8 +1225,9 @@ static void rt__prepare(rt__rayprep *rp, const rt_ray *ray, int shadow)
     rt_vec3 d = ray->dir;
     rt_real ax = rt__fabs(d.x), ay = rt__fabs(d.y), az = rt__fabs(d.z), dz;
     rp->o = ray->org; rp->d = d; rp->shadow = shadow;
+    rp->org[0] = ray->org.x; rp->org[1] = ray->org.y; rp->org[2] = ray->org.z;
     /* 1/+-0 is +-inf, which the slab test handles (see rt__box_hit) */
-    rp->inv = rt_vec(1 / d.x, 1 / d.y, 1 / d.z);
+    rp->inv[0] = 1 / d.x; rp->inv[1] = 1 / d.y; rp->inv[2] = 1 / d.z;
     rp->kz = ax > ay ? (ax > az ? 0 : 2) : (ay > az ? 1 : 2);
     rp->kx = (rp->kz + 1) % 3;
     rp->ky = (rp->kx + 1) % 3;
@@ -1237,11 +1244,12 @@ static void rt__prepare(rt__rayprep *rp, const rt_ray *ray, int shadow)
    two triangles, so no ray slips between them; there is no determinant epsilon. */
 static int rt__hit_tri(const rt__rayprep *rp, const rt__tri *tr, rt_real tmin, rt__cand *c, uint32_t ref)
 {
-    rt_vec3 a = rt__sub(tr->p[0], rp->o), b = rt__sub(tr->p[1], rp->o), cc = rt__sub(tr->p[2], rp->o);
-    rt_real az = rt__comp(a, rp->kz), bz = rt__comp(b, rp->kz), cz = rt__comp(cc, rp->kz);
-    rt_real ax = rt__comp(a, rp->kx) - rp->sx * az, ay = rt__comp(a, rp->ky) - rp->sy * az;
-    rt_real bx = rt__comp(b, rp->kx) - rp->sx * bz, by = rt__comp(b, rp->ky) - rp->sy * bz;
-    rt_real cx = rt__comp(cc, rp->kx) - rp->sx * cz, cy = rt__comp(cc, rp->ky) - rp->sy * cz;
+    const rt_real *o = rp->org, *p0 = tr->v[0], *p1 = tr->v[1], *p2 = tr->v[2];
+    int kx = rp->kx, ky = rp->ky, kz = rp->kz;
+    rt_real az = p0[kz] - o[kz], bz = p1[kz] - o[kz], cz = p2[kz] - o[kz];
+    rt_real ax = (p0[kx] - o[kx]) - rp->sx * az, ay = (p0[ky] - o[ky]) - rp->sy * az;
+    rt_real bx = (p1[kx] - o[kx]) - rp->sx * bz, by = (p1[ky] - o[ky]) - rp->sy * bz;
+    rt_real cx = (p2[kx] - o[kx]) - rp->sx * cz, cy = (p2[ky] - o[ky]) - rp->sy * cz;
     rt_real u = cx * by - cy * bx, v = ax * cy - ay * cx, w = bx * ay - by * ax, det, t;
 #ifdef RT_FLOAT
     /* in float an edge function that rounds to 0 has its sign decided in double, where the
@@ -1291,14 +1299,15 @@ static int rt__hit_sphere(const rt__rayprep *rp, const rt__sphere *sp, rt_real t
 #ifndef RT_NO_BVH
 static int rt__box_hit(const rt__rayprep *rp, const rt__node *n, rt_real tmin, rt_real tmax, rt_real *tnear)
 {
+    const rt_real widen = 1 + 2 * (rt_real)(3 * 0.5 * RT__EPS / (1 - 3 * 0.5 * RT__EPS)); /* 1 + 2 gamma(3) */
     rt_real t0 = tmin, t1 = tmax, lo, hi;
     int k;
     for (k = 0; k < 3; k++) {
-        rt_real o = rt__comp(rp->o, k), inv = rt__comp(rp->inv, k);
+        rt_real o = rp->org[k], inv = rp->inv[k];
         lo = ((rt_real)n->lo[k] - o) * inv;
         hi = ((rt_real)n->hi[k] - o) * inv;
         if (inv < 0) { rt_real t = lo; lo = hi; hi = t; }
-        hi *= 1 + 2 * rt__gamma(3);
+        hi *= widen;
         t0 = lo > t0 ? lo : t0;
         t1 = hi < t1 ? hi : t1;
     }
@@ -1452,11 +1461,12 @@ static void rt__finish_hit(const rt_scene *s, const rt_ray *ray, const rt__cand 
         const rt__tri *tr = &s->tris[c->ref];
         const rt__object *o = &s->objects[tr->object];
         rt_real b0 = 1 - c->b1 - c->b2;
-        rt_vec3 p0 = rt__mul(tr->p[0], b0), p1 = rt__mul(tr->p[1], c->b1), p2 = rt__mul(tr->p[2], c->b2);
+        rt_vec3 v0 = rt__tri_vertex(tr, 0), v1 = rt__tri_vertex(tr, 1), v2 = rt__tri_vertex(tr, 2);
+        rt_vec3 p0 = rt__mul(v0, b0), p1 = rt__mul(v1, c->b1), p2 = rt__mul(v2, c->b2);
         h->p = rt__add(rt__add(p0, p1), p2);
         h->perr = g * (rt__maxabs(p0) + rt__maxabs(p1) + rt__maxabs(p2));
         /* POV-Ray's orientation: (p3 - p1) x (p2 - p1) */
-        h->ng = rt__norm(rt__cross(rt__sub(tr->p[2], tr->p[0]), rt__sub(tr->p[1], tr->p[0])));
+        h->ng = rt__norm(rt__cross(rt__sub(v2, v0), rt__sub(v1, v0)));
         h->n = h->ng;
         if (o->normals) {
             const uint32_t *ix = o->indices + 3 * (size_t)tr->prim;
