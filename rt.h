@@ -325,12 +325,12 @@ typedef enum rt_camera_type {
 /* POV-Ray's camera block. Zero vectors mean "not written", i.e. POV-Ray's defaults:
    direction <0,0,1>, up <0,1,0>, right <1.33,0,0>, sky <0,1,0>. */
 typedef struct rt_camera_desc {
-    rt_camera_type type;
     rt_vec3 location, direction, up, right, sky;
     rt_vec3 look_at;
     int has_look_at;
     double angle;                  /* horizontal full angle in degrees; 0: not given */
     double angle_v;                /* spherical only: vertical angle; 0: angle / 2 */
+    rt_camera_type type;           /* last, so that = {0} is valid C++ too */
 } rt_camera_desc;
 
 /* A resolved camera. Transforms may be applied to its vectors before rendering. */
@@ -1688,8 +1688,9 @@ RTDEF rt_rgbft rt_pigment_eval(const rt_pigment *p, rt_vec3 q)
         long k;
         q = rt__sub(q, p->translate);
         q = rt_vec(q.x / (s.x != 0 ? s.x : 1), q.y / (s.y != 0 ? s.y : 1), q.z / (s.z != 0 ? s.z : 1));
-        /* a small tolerance, so that a floor at y = 0 does not flicker between two cells */
-        sum = floor((double)q.x + 1e-6) + floor((double)q.y + 1e-6) + floor((double)q.z + 1e-6);
+        /* POV-Ray's tolerance (measured): a point a hair below an integer counts as on it, so
+           a floor at y = 0 does not flicker between two cells */
+        sum = floor((double)q.x + 1e-10) + floor((double)q.y + 1e-10) + floor((double)q.z + 1e-10);
         if (!(fabs(sum) < 4e18)) return p->color[0];
         k = (long)fmod(sum, 2.0);
         return p->color[k != 0];

@@ -1,0 +1,14 @@
+#version 3.7;
+global_settings { assumed_gamma 1.0 max_trace_level 5 }
+
+// cylinder 2: a horizontal cylinder seen from a fixed point.
+
+#include "camera_world.inc"
+
+camera {
+  cylinder 2
+  location <0, 0.5, 0>
+  look_at <0, 0.3, 1>
+  right x * image_width / image_height
+  angle 140
+}

@@ -1,0 +1,15 @@
+#version 3.7;
+global_settings { assumed_gamma 1.0 max_trace_level 5 }
+
+// cylinder 3: a vertical cylinder whose viewpoint moves up along it.
+
+#include "camera_world.inc"
+
+camera {
+  cylinder 3
+  location <0, 0.5, 0>
+  look_at <0, 0.3, 1>
+  right x * image_width / image_height
+  up y * 3
+  angle 180
+}

@@ -1,0 +1,87 @@
+#!/bin/sh
+# Compile-out test. An example built with the RT_NO_* macros of every feature it does not
+# use must render bit-identical images from less object code (text + data of its .o).
+#
+#   tests/compile_out.sh [EXAMPLE:MACROS ...]
+#
+# Default cases: minray (spheres with refraction) and whitted (spheres and a plane).
+# Environment: EX_CC, EX_CFLAGS, EX_LIBS (as the Makefile builds the examples), OUT.
+# Run from the repository root; exits nonzero if any case fails.
+
+set -u
+EX_CC=${EX_CC:-cc}
+EX_CFLAGS=${EX_CFLAGS:-"-std=c99 -Wall -Wextra -pedantic -Werror -O2 -fopenmp -I. -Iexamples \
+$(pkg-config --cflags OpenEXR libpng | sed 's/-I/-isystem /g')"}
+EX_LIBS=${EX_LIBS:-"-lm $(pkg-config --libs libpng) -lOpenEXRCore-3_1"}
+OUT=${OUT:-build/compile_out}
+
+if [ $# -eq 0 ]; then
+    set -- "minray:-DRT_NO_TRIANGLES -DRT_NO_PLANES -DRT_NO_BVH" \
+           "whitted:-DRT_NO_TRIANGLES -DRT_NO_BVH"
+fi
+
+# text + data of an object file
+objsize() {
+    size -B "$1" | awk 'NR == 2 { print $1 + $2 }'
+}
+
+# build NAME VARIANT MACROS: compile to .o, link that .o, run it into its own directory
+build() {
+    d=$OUT/$1/$2
+    what=full
+    [ "$2" = min ] && what=compiled-out
+    rm -rf "$d" && mkdir -p "$d/out" || return 1
+    # shellcheck disable=SC2086  # flags are word lists
+    $EX_CC $EX_CFLAGS $3 -c "examples/$1.c" -o "$d/$1.o" &&
+        $EX_CC $EX_CFLAGS "$d/$1.o" -o "$d/$1" $EX_LIBS || {
+        echo "  FAIL    $1: the $what build did not compile"; return 1; }
+    "./$d/$1" "$d/out" > "$d/log" 2>&1 || {
+        echo "  FAIL    $1: the $what build exited with status $? (see $d/log)"; return 1; }
+}
+
+failed=0
+for case in "$@"; do
+    name=${case%%:*}
+    macros=${case#*:}
+    [ "$macros" = "$case" ] && macros=
+    echo "  compile-out $name: ${macros:-(no macros)}"
+    if [ ! -f "examples/$name.c" ]; then
+        echo "  FAIL    $name: examples/$name.c not found"; failed=1; continue
+    fi
+    build "$name" full "" && build "$name" min "$macros" || { failed=1; continue; }
+
+    # the images: every image the full build wrote, bit-identical in the compiled-out one
+    full=$OUT/$name/full/out
+    min=$OUT/$name/min/out
+    images=0
+    ok=1
+    for f in "$full"/*.exr "$full"/*.pfm "$full"/*.png "$full"/*.ppm; do
+        [ -f "$f" ] || continue
+        images=$((images + 1))
+        b=$(basename "$f")
+        if ! cmp -s "$f" "$min/$b"; then
+            echo "  FAIL    $name: $b differs between the full and the compiled-out build"
+            ok=0
+        fi
+    done
+    if [ $images -eq 0 ]; then
+        echo "  FAIL    $name: the full build wrote no image (.exr, .pfm, .png, .ppm) to $full"
+        ok=0
+    elif [ $ok -eq 1 ]; then
+        echo "          images bit-identical:" $(cd "$full" && ls | grep -E '\.(exr|pfm|png|ppm)$')
+    fi
+
+    # the object code
+    sf=$(objsize "$OUT/$name/full/$name.o")
+    sm=$(objsize "$OUT/$name/min/$name.o")
+    if [ -n "$sf" ] && [ -n "$sm" ]; then
+        echo "          object code (text+data): full $sf bytes, compiled out $sm bytes" \
+             "($(awk -v a="$sf" -v b="$sm" 'BEGIN { printf "%+.1f%%", 100 * (b - a) / a }'))"
+    fi
+    if [ -z "$sf" ] || [ -z "$sm" ] || [ "$sm" -ge "$sf" ]; then
+        echo "  FAIL    $name: the compiled-out object code is not smaller"
+        ok=0
+    fi
+    [ $ok -eq 1 ] && echo "  PASS    compile-out $name" || failed=1
+done
+exit $failed

@@ -1,0 +1,332 @@
+/* examples/rt_image.h: PNG and OpenEXR writing and reading, the atomic replace, and the
+   errors. Files go to $TMPDIR (or /tmp).
+
+   The PNG values are POV-Ray's (the model notes' T21: linear 0.5, 0.2, 0.0031308 -> 188, 124,
+   10 in an 8-bit sRGB PNG). Half floats are checked against their exact binary values. */
+#define RT_IMPLEMENTATION
+#include "rt.h"
+#define RT_IMAGE_IMPLEMENTATION
+#include "rt_image.h"
+#include "check.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static char dir[1024];
+
+static const char *file(const char *name)
+{
+    static char path[2048];
+    snprintf(path, sizeof path, "%s/%s", dir, name);
+    return path;
+}
+
+static int exists(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    if (f) fclose(f);
+    return f != NULL;
+}
+
+static long file_size(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    long n;
+    if (!f) return -1;
+    fseek(f, 0, SEEK_END);
+    n = ftell(f);
+    fclose(f);
+    return n;
+}
+
+/* a 5 x 3 image whose values cover negatives, [0, 1], above 1 and a few special ones */
+static void make_image(float *img)
+{
+    int i;
+    for (i = 0; i < 5 * 3 * 3; i++) img[i] = (float)(i * 37 % 45) / 10.0f - 0.5f;
+    img[0] = 0.5f;
+    img[1] = 0.2f;
+    img[2] = 0.0031308f;
+    img[3] = 2.4f;
+    img[4] = -0.5f;
+    img[5] = 1e6f;
+}
+
+static void exr_float_roundtrip(void)
+{
+    float img[45], *back = NULL;
+    int w = 0, h = 0, i, same = 1;
+    rt_image_error err;
+    make_image(img);
+    img[6] = (float)HUGE_VAL;
+    CHECK_INT(rt_image_write_exr(file("f.exr"), img, 5, 3, &err), RT_IMAGE_OK);
+    CHECK(err.message[0] == 0);
+    CHECK_INT(rt_image_read_exr(file("f.exr"), &back, &w, &h, &err), RT_IMAGE_OK);
+    CHECK_INT(w, 5);
+    CHECK_INT(h, 3);
+    if (back)
+        for (i = 0; i < 45; i++) same = same && back[i] == img[i];
+    CHECK(same); /* float32 is stored exactly, unclamped, infinity included */
+    rt_image_free(back);
+}
+
+static void exr_half_roundtrip(void)
+{
+    float img[45], *back = NULL;
+    int w = 0, h = 0, i, ok = 1;
+    rt_image_error err;
+    make_image(img);
+    CHECK_INT(rt_image_write_exr_half(file("h.exr"), img, 5, 3, &err), RT_IMAGE_OK);
+    CHECK_INT(rt_image_read(file("h.exr"), &back, &w, &h, &err), RT_IMAGE_OK);
+    if (!back) return;
+    CHECK_REL(back[0], 0.5, 0, 0);            /* exact in half */
+    CHECK_REL(back[3], 2.400390625, 0, 0);    /* 2.4 rounded to the nearest half (POV-Ray: 2.40039) */
+    CHECK_REL(back[4], -0.5, 0, 0);
+    CHECK(isinf(back[5]) && back[5] > 0);     /* 1e6 is beyond half's range */
+    for (i = 6; i < 45; i++) ok = ok && fabs(back[i] - img[i]) <= fabs(img[i]) / 2048 + 1e-7;
+    CHECK(ok);
+    rt_image_free(back);
+}
+
+static void png_values(void)
+{
+    float img[45], *back = NULL;
+    int w = 0, h = 0, i, ok = 1;
+    rt_image_error err;
+    make_image(img);
+    img[7] = (float)(HUGE_VAL - HUGE_VAL); /* NaN */
+    CHECK_INT(rt_image_write_png(file("a.png"), img, 5, 3, &err), RT_IMAGE_OK);
+    CHECK_INT(rt_image_read_png(file("a.png"), &back, &w, &h, &err), RT_IMAGE_OK);
+    CHECK_INT(w, 5);
+    CHECK_INT(h, 3);
+    if (!back) return;
+    CHECK_NEAR(back[0] * 255, 188, 1e-3); /* T21 */
+    CHECK_NEAR(back[1] * 255, 124, 1e-3);
+    CHECK_NEAR(back[2] * 255, 10, 1e-3);
+    CHECK_NEAR(back[3] * 255, 255, 1e-3); /* clamped */
+    CHECK_NEAR(back[4] * 255, 0, 1e-3);
+    CHECK_NEAR(back[7] * 255, 0, 1e-3);   /* NaN */
+    for (i = 8; i < 45; i++) {
+        double x = img[i] < 0 ? 0 : img[i] > 1 ? 1 : img[i];
+        double v = floor(rt_image_srgb_encode((float)x) * 255.0 + 0.5);
+        ok = ok && fabs(back[i] * 255 - v) < 1e-3;
+    }
+    CHECK(ok);
+    rt_image_free(back);
+}
+
+static void srgb_curve(void)
+{
+    int i, ok = 1;
+    CHECK_REL(rt_image_srgb_encode(0.0031308f), 12.92 * 0.0031308, 1e-6, 0);
+    CHECK_REL(rt_image_srgb_encode(1), 1, 1e-6, 0);
+    CHECK_REL(rt_image_srgb_decode(0.04045f), 0.04045 / 12.92, 1e-6, 0);
+    for (i = 0; i <= 100; i++) {
+        float x = (float)i / 100;
+        ok = ok && fabs(rt_image_srgb_decode(rt_image_srgb_encode(x)) - x) < 1e-6;
+    }
+    CHECK(ok);
+}
+
+/* PNGs of other layouts, written with libpng directly: 2 x 2, interlaced. */
+static void write_raw_png(const char *path, int type, int depth, const png_color *pal,
+                          const unsigned char *pixels, int rowbytes)
+{
+    FILE *f = fopen(path, "wb");
+    png_structp p = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
+    png_infop info = p ? png_create_info_struct(p) : NULL;
+    png_byte alpha[2] = {0, 128}, copy[2][8];
+    png_bytep rows[2];
+    if (!f || !info || setjmp(png_jmpbuf(p))) {
+        CHECK(0);
+        if (f) fclose(f);
+        return;
+    }
+    memcpy(copy[0], pixels, (size_t)rowbytes);
+    memcpy(copy[1], pixels + rowbytes, (size_t)rowbytes);
+    rows[0] = copy[0];
+    rows[1] = copy[1];
+    png_init_io(p, f);
+    png_set_IHDR(p, info, 2, 2, depth, type, PNG_INTERLACE_ADAM7, 0, 0);
+    if (pal) {
+        png_set_PLTE(p, info, pal, 2);
+        png_set_tRNS(p, info, alpha, 2, NULL);
+    }
+    png_set_rows(p, info, rows);
+    png_write_png(p, info, PNG_TRANSFORM_IDENTITY, NULL);
+    png_destroy_write_struct(&p, &info);
+    fclose(f);
+}
+
+static void png_layouts(void)
+{
+    static const unsigned char grey16[2 * 4] = {0x00, 0x00, 0xff, 0xff, 0x80, 0x00, 0x12, 0x34};
+    static const unsigned char indexed[2 * 1] = {0x10, 0x40}; /* 2 bits: 0 1 / 1 0 */
+    static const png_color pal[2] = {{255, 0, 0}, {0, 51, 255}};
+    float *img = NULL;
+    int w = 0, h = 0;
+    rt_image_error err;
+
+    write_raw_png(file("grey16.png"), PNG_COLOR_TYPE_GRAY, 16, NULL, grey16, 4);
+    CHECK_INT(rt_image_read_png(file("grey16.png"), &img, &w, &h, &err), RT_IMAGE_OK);
+    if (img) {
+        CHECK_REL(img[3 * 1 + 0], 1, 0, 1e-7);               /* (1, 0) white */
+        CHECK_REL(img[3 * 2 + 1], 32768.0 / 65535, 0, 1e-7); /* grey copied to G */
+        CHECK_REL(img[3 * 3 + 2], 0x1234 / 65535.0, 0, 1e-7);
+        rt_image_free(img);
+    }
+
+    write_raw_png(file("palette.png"), PNG_COLOR_TYPE_PALETTE, 2, pal, indexed, 1);
+    CHECK_INT(rt_image_read_png(file("palette.png"), &img, &w, &h, &err), RT_IMAGE_OK);
+    CHECK_INT(w, 2);
+    if (img) {
+        CHECK_REL(img[0], 1, 0, 1e-7);              /* index 0: red, alpha dropped */
+        CHECK_REL(img[3 * 1 + 1], 0.2, 0, 1e-7);    /* index 1: (0, 51, 255) */
+        CHECK_REL(img[3 * 1 + 2], 1, 0, 1e-7);
+        rt_image_free(img);
+    }
+}
+
+static void by_extension(void)
+{
+    float img[45];
+    rt_image_error err;
+    make_image(img);
+    CHECK_INT(rt_image_write(file("x.PNG"), img, 5, 3, &err), RT_IMAGE_OK);
+    CHECK_INT(rt_image_write(file("x.exr"), img, 5, 3, &err), RT_IMAGE_OK);
+    CHECK_INT(rt_image_write(file("x.ppm"), img, 5, 3, &err), RT_IMAGE_OK);
+    CHECK_INT(rt_image_write(file("x.pfm"), img, 5, 3, &err), RT_IMAGE_OK);
+    CHECK_INT(file_size(file("x.ppm")), 11 + 45);
+    CHECK_INT(rt_image_write(file("x.tif"), img, 5, 3, &err), RT_IMAGE_ERROR_UNKNOWN_FORMAT);
+    CHECK(strstr(err.message, "x.tif") != NULL);
+    CHECK(!exists(file("x.tif")));
+}
+
+/* A failed write leaves no temporary file and no (or the old) target. */
+static void errors(void)
+{
+    float img[45], *back = img; /* must come back NULL */
+    int w = 1, h = 1;
+    char tmp[2200];
+    rt_image_error err;
+    make_image(img);
+
+    CHECK_INT(rt_image_write_png(file("no/such/dir/a.png"), img, 5, 3, &err), RT_IMAGE_ERROR_IO);
+    CHECK(strstr(err.message, "a.png") != NULL);
+    CHECK_INT(rt_image_write_exr(file("no/such/dir/a.exr"), img, 5, 3, &err), RT_IMAGE_ERROR_IO);
+    CHECK(strstr(err.message, "a.exr") != NULL);
+    CHECK_INT(rt_image_write_png(file("z.png"), img, 0, 3, &err),
+              RT_IMAGE_ERROR_INVALID_ARGUMENT);
+    CHECK_INT(rt_image_write_exr(NULL, img, 5, 3, NULL), RT_IMAGE_ERROR_INVALID_ARGUMENT);
+    CHECK_INT(rt_image_write_png(file("z.png"), NULL, 5, 3, &err),
+              RT_IMAGE_ERROR_INVALID_ARGUMENT);
+    CHECK(!exists(file("z.png")));
+
+    /* the target is a directory: everything is written, the rename fails */
+    CHECK_INT(rt_image_write_png(dir, img, 5, 3, &err), RT_IMAGE_ERROR_IO);
+    snprintf(tmp, sizeof tmp, "%s.tmp.%ld", dir, RT_IMAGE__PID());
+    CHECK(!exists(tmp));
+
+    /* an old file survives a failed write over it */
+    CHECK_INT(rt_image_write_png(file("keep.png"), img, 5, 3, &err), RT_IMAGE_OK);
+    CHECK_INT(rt_image_write_png(file("keep.png"), img, 0, 0, &err),
+              RT_IMAGE_ERROR_INVALID_ARGUMENT);
+    CHECK(file_size(file("keep.png")) > 0);
+
+    CHECK_INT(rt_image_read_exr(file("missing.exr"), &back, &w, &h, &err), RT_IMAGE_ERROR_IO);
+    CHECK(back == NULL && w == 0 && h == 0);
+    CHECK(strstr(err.message, "missing.exr") != NULL);
+    CHECK_INT(rt_image_read_exr(file("a.png"), &back, &w, &h, &err), RT_IMAGE_ERROR_FORMAT);
+    CHECK_INT(rt_image_read_png(file("f.exr"), &back, &w, &h, &err), RT_IMAGE_ERROR_FORMAT);
+    CHECK(strstr(err.message, "not a PNG") != NULL);
+    CHECK_INT(rt_image_read(file("x.ppm"), &back, &w, &h, &err), RT_IMAGE_ERROR_UNKNOWN_FORMAT);
+    CHECK_INT(rt_image_read_png(NULL, &back, &w, &h, &err), RT_IMAGE_ERROR_INVALID_ARGUMENT);
+    CHECK(strcmp(rt_image_result_string(RT_IMAGE_ERROR_MISSING_CHANNEL), "missing channel") == 0);
+}
+
+/* truncated files: an error, never a crash */
+static void truncated(void)
+{
+    static const char *const names[2] = {"f.exr", "a.png"};
+    char cut[64];
+    int k;
+    for (k = 0; k < 2; k++) {
+        FILE *in = fopen(file(names[k]), "rb"), *out;
+        long n = file_size(file(names[k])), keep;
+        char buf[65536];
+        float *img = NULL;
+        int w, h;
+        rt_image_error err;
+        size_t got;
+        if (!in || n <= 0 || n > (long)sizeof buf) {
+            CHECK(0);
+            if (in) fclose(in);
+            continue;
+        }
+        got = fread(buf, 1, (size_t)n, in);
+        fclose(in);
+        for (keep = 0; keep < n; keep += n / 7 + 1) {
+            snprintf(cut, sizeof cut, "cut%ld.%s", keep, k ? "png" : "exr");
+            out = fopen(file(cut), "wb");
+            if (!out) continue;
+            fwrite(buf, 1, (size_t)keep < got ? (size_t)keep : got, out);
+            fclose(out);
+            CHECK(rt_image_read(file(cut), &img, &w, &h, &err) != RT_IMAGE_OK);
+            CHECK(img == NULL && err.message[0] != 0);
+        }
+    }
+}
+
+/* An EXR file without G: the error names the channel. */
+static void missing_channel(void)
+{
+    exr_context_t ctx = NULL;
+    exr_chunk_info_t chunk;
+    exr_encode_pipeline_t enc;
+    float data[4 * 2] = {1, 2, 3, 4, 5, 6, 7, 8}, *img = NULL;
+    int part = 0, w, h, c;
+    rt_image_error err;
+    memset(&enc, 0, sizeof enc);
+    CHECK_INT(exr_start_write(&ctx, file("rb.exr"), EXR_WRITE_FILE_DIRECTLY, NULL), 0);
+    if (!ctx) return;
+    exr_add_part(ctx, NULL, EXR_STORAGE_SCANLINE, &part);
+    exr_initialize_required_attr_simple(ctx, part, 4, 1, EXR_COMPRESSION_NONE);
+    exr_add_channel(ctx, part, "B", EXR_PIXEL_FLOAT, EXR_PERCEPTUALLY_LOGARITHMIC, 1, 1);
+    exr_add_channel(ctx, part, "R", EXR_PIXEL_FLOAT, EXR_PERCEPTUALLY_LOGARITHMIC, 1, 1);
+    CHECK_INT(exr_write_header(ctx), 0);
+    CHECK_INT(exr_write_scanline_chunk_info(ctx, part, 0, &chunk), 0);
+    CHECK_INT(exr_encoding_initialize(ctx, part, &chunk, &enc), 0);
+    for (c = 0; c < enc.channel_count; c++) {
+        enc.channels[c].encode_from_ptr = (const uint8_t *)(data + 4 * c);
+        enc.channels[c].user_pixel_stride = 4;
+        enc.channels[c].user_line_stride = 16;
+        enc.channels[c].user_bytes_per_element = 4;
+        enc.channels[c].user_data_type = EXR_PIXEL_FLOAT;
+    }
+    CHECK_INT(exr_encoding_choose_default_routines(ctx, part, &enc), 0);
+    CHECK_INT(exr_encoding_run(ctx, part, &enc), 0);
+    exr_encoding_destroy(ctx, &enc);
+    CHECK_INT(exr_finish(&ctx), 0);
+    CHECK_INT(rt_image_read_exr(file("rb.exr"), &img, &w, &h, &err),
+              RT_IMAGE_ERROR_MISSING_CHANNEL);
+    CHECK(strstr(err.message, "no channel named G") != NULL);
+    CHECK(img == NULL);
+}
+
+int main(void)
+{
+    const char *t = getenv("TMPDIR");
+    snprintf(dir, sizeof dir, "%s", t && *t ? t : "/tmp");
+    exr_float_roundtrip();
+    exr_half_roundtrip();
+    png_values();
+    srgb_curve();
+    png_layouts();
+    by_extension();
+    errors();
+    truncated();
+    missing_channel();
+    return check_summary("image");
+}

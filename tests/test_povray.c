@@ -1,0 +1,450 @@
+/* rt against fresh POV-Ray 3.7 renders: each scene is written as a .pov file and rendered by
+   the installed povray into a temporary directory, and the same scene is built through rt's
+   API and rendered at the same size. POV-Ray is required: without it the test fails and says
+   how to install it.
+
+   POV-Ray's EXR output is half float, so rt's floats are rounded to half (nearest even)
+   and the two are compared in half-float steps (ulps). The bar, per scene: at least 99 % of
+   the pixels within 1 step in all three channels and at least 99.5 % within 2. Exact
+   agreement cannot be asked for because both renderers round (rt's colours are floats, and
+   a value on a rounding boundary may go either way: 1 step); and a pixel whose centre ray
+   passes within rounding distance of a silhouette, shadow or checker edge can fall on the
+   other side of it in the other renderer, which a few edge pixels (1 pixel is 0.13 % of
+   32x24) are allowed to do. */
+#define _POSIX_C_SOURCE 200809L
+#define RT_IMPLEMENTATION
+#include "rt.h"
+#define RT_IMAGE_IMPLEMENTATION
+#include "rt_image.h"
+#include "check.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#define W 32
+#define H 24
+
+static char tmpdir[512];
+
+/* ---- half floats ---- */
+
+static unsigned half_bits(float f)
+{
+    uint32_t x, ax, sign, e, m, h, rem;
+    memcpy(&x, &f, sizeof x);
+    sign = (x >> 16) & 0x8000u;
+    ax = x & 0x7fffffffu;
+    if (ax >= 0x7f800000u) return sign | 0x7c00u | (ax > 0x7f800000u ? 0x200u : 0u);
+    if (ax >= 0x477ff000u) return sign | 0x7c00u; /* rounds to infinity */
+    if (ax < 0x38800000u) {                       /* half subnormal: a multiple of 2^-24 */
+        float af;
+        memcpy(&af, &ax, sizeof af);
+        return sign | (unsigned)lrintf(af * 16777216.0f);
+    }
+    e = (ax >> 23) - 127 + 15;
+    m = ax & 0x7fffffu;
+    h = (e << 10) | (m >> 13);
+    rem = m & 0x1fffu;
+    if (rem > 0x1000u || (rem == 0x1000u && (h & 1u))) h++;
+    return sign | h;
+}
+
+/* distance in half-float steps (monotonic ordering of the bit patterns) */
+static long half_steps(float a, float b)
+{
+    unsigned ha = half_bits(a), hb = half_bits(b);
+    long oa = (ha & 0x8000u) ? -(long)(ha & 0x7fffu) : (long)ha;
+    long ob = (hb & 0x8000u) ? -(long)(hb & 0x7fffu) : (long)hb;
+    return oa > ob ? oa - ob : ob - oa;
+}
+
+/* ---- POV-Ray ---- */
+
+static int povray_present(void)
+{
+    return system("povray --version > /dev/null 2>&1") == 0;
+}
+
+static void path_in_tmp(char *out, size_t n, const char *name)
+{
+    snprintf(out, n, "%s/%s", tmpdir, name);
+}
+
+/* Renders pov_body (after the common header) at w x h; returns the image or NULL. */
+static float *povray_render(const char *name, const char *pov_body, int w, int h)
+{
+    char pov[600], exr[600], log[600], cmd[1400];
+    FILE *f;
+    float *img = NULL;
+    int iw = 0, ih = 0, rc;
+    rt_image_error err;
+    path_in_tmp(pov, sizeof pov, "scene.pov");
+    path_in_tmp(exr, sizeof exr, "scene.exr");
+    path_in_tmp(log, sizeof log, "povray.log");
+    f = fopen(pov, "w");
+    if (!CHECK(f != NULL)) return NULL;
+    fprintf(f, "#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n%s", pov_body);
+    fclose(f);
+    /* Debian's povray.ini is always read (800x600, display on, PNG): every setting that
+       matters is given. It runs in the temporary directory, where it may read and write. */
+    snprintf(cmd, sizeof cmd,
+             "cd '%s' && povray +Iscene.pov +Oscene.exr +FE +W%d +H%d -A -D -V -GA -UA +Q9 "
+             "> povray.log 2>&1",
+             tmpdir, w, h);
+    rc = system(cmd);
+    if (rc != 0) {
+        printf("FAIL %s: povray failed (status %d); its log is below\n", name, rc);
+        snprintf(cmd, sizeof cmd, "cat '%s'", log);
+        if (system(cmd) != 0) printf("(no log)\n");
+        CHECK_INT(rc, 0);
+    } else if (!CHECK_INT(rt_image_read_exr(exr, &img, &iw, &ih, &err), RT_IMAGE_OK)) {
+        printf("  %s\n", err.message);
+        img = NULL;
+    } else if (!CHECK(iw == w && ih == h)) {
+        rt_image_free(img);
+        img = NULL;
+    }
+    remove(pov);
+    remove(exr);
+    remove(log);
+    return img;
+}
+
+/* ---- rt ---- */
+
+static rt_camera_desc camera(rt_vec3 loc, rt_vec3 look_at, int w, int h)
+{
+    rt_camera_desc cd;
+    memset(&cd, 0, sizeof cd);
+    cd.location = loc;
+    cd.look_at = look_at;
+    cd.has_look_at = 1;
+    cd.right = rt_vec((rt_real)((double)w / h), 0, 0);
+    cd.up = rt_vec(0, 1, 0);
+    return cd;
+}
+
+static rt_material mat(float r, float g, float b)
+{
+    rt_material m = rt_material_default();
+    m.pigment.color[0] = rt_rgbft_rgb(r, g, b);
+    return m;
+}
+
+static int add(rt_scene *s, const rt_material *m)
+{
+    int id = -1;
+    CHECK_INT(rt_scene_add_material(s, m, &id), RT_OK);
+    return id;
+}
+
+static void light(rt_scene *s, rt_vec3 p, float r, float g, float b, float fade_distance, float fade_power)
+{
+    rt_light l = rt_light_default();
+    l.position = p;
+    l.color = rt_rgb(r, g, b);
+    l.fade_distance = fade_distance;
+    l.fade_power = fade_power;
+    CHECK_INT(rt_scene_add_light(s, &l), RT_OK);
+}
+
+static void background(rt_scene *s, float r, float g, float b)
+{
+    rt_settings st = rt_settings_default();
+    st.background = rt_rgb(r, g, b);
+    CHECK_INT(rt_scene_set_settings(s, &st), RT_OK);
+}
+
+static float *rt_render_scene(rt_scene *s, rt_camera_desc cd, int w, int h)
+{
+    rt_camera cam;
+    rt_render_desc rd;
+    float *fb = (float *)malloc(sizeof(float) * 3 * (size_t)w * (size_t)h);
+    CHECK_INT(rt_scene_commit(s), RT_OK);
+    CHECK_INT(rt_camera_init(&cam, &cd), RT_OK);
+    memset(&rd, 0, sizeof rd);
+    rd.width = w;
+    rd.height = h;
+    rd.camera = &cam;
+    rd.framebuffer = fb;
+    CHECK_INT(rt_render(s, &rd), RT_OK);
+    rt_scene_destroy(s);
+    return fb;
+}
+
+/* ---- the scenes: each .pov text next to the same scene through rt's API ---- */
+
+static const char diffuse_pov[] =
+    "camera { location <0,1.5,-5> look_at <0,0.5,0> right x*32/24 up y }\n"
+    "background { rgb <0.1,0.1,0.2> }\n"
+    "light_source { <5,8,-6> rgb 1 }\n"
+    "sphere { <0,0.6,0>, 1 pigment { rgb <0.8,0.5,0.3> } finish { ambient 0.1 diffuse 0.7 } }\n"
+    "plane { y, -0.5 pigment { rgb <0.4,0.6,0.8> } finish { ambient 0.2 diffuse 0.6 } }\n";
+
+static float *diffuse_rt(void)
+{
+    rt_scene *s = NULL;
+    rt_material m;
+    CHECK_INT(rt_scene_create(&s, NULL), RT_OK);
+    background(s, 0.1f, 0.1f, 0.2f);
+    light(s, rt_vec(5, 8, -6), 1, 1, 1, 0, 0);
+    m = mat(0.8f, 0.5f, 0.3f);
+    m.finish.ambient = rt_rgb(0.1f, 0.1f, 0.1f);
+    m.finish.diffuse = 0.7f;
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, (rt_real)0.6, 0), 1, add(s, &m), 0), RT_OK);
+    m = mat(0.4f, 0.6f, 0.8f);
+    m.finish.ambient = rt_rgb(0.2f, 0.2f, 0.2f);
+    m.finish.diffuse = 0.6f;
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 1, 0), (rt_real)-0.5, add(s, &m), 0), RT_OK);
+    return rt_render_scene(s, camera(rt_vec(0, (rt_real)1.5, -5), rt_vec(0, (rt_real)0.5, 0), W, H), W, H);
+}
+
+static const char phong_pov[] =
+    "camera { location <0,0.5,-4> look_at <0,0,0> right x*32/24 up y }\n"
+    "light_source { <-6,6,-8> rgb <1,0.9,0.8> }\n"
+    "light_source { <8,2,-3> rgb <0.3,0.3,0.5> }\n"
+    "sphere { 0, 1 pigment { rgb <0.2,0.4,0.9> }\n"
+    "  finish { ambient 0.05 diffuse 0.6 phong 0.9 phong_size 25 } }\n"
+    "sphere { <1.6,-0.4,0.8>, 0.6 pigment { rgb <0.9,0.8,0.2> }\n"
+    "  finish { ambient 0.1 diffuse 0.5 brilliance 1.5 specular 0.6 roughness 0.02 metallic 0.7 } }\n"
+    "triangle { <-4,-1,-3>, <4,-1,-3>, <0,-1,6> pigment { rgb <0.7,0.7,0.7> } }\n";
+
+static float *phong_rt(void)
+{
+    rt_scene *s = NULL;
+    rt_material m;
+    CHECK_INT(rt_scene_create(&s, NULL), RT_OK);
+    light(s, rt_vec(-6, 6, -8), 1, 0.9f, 0.8f, 0, 0);
+    light(s, rt_vec(8, 2, -3), 0.3f, 0.3f, 0.5f, 0, 0);
+    m = mat(0.2f, 0.4f, 0.9f);
+    m.finish.ambient = rt_rgb(0.05f, 0.05f, 0.05f);
+    m.finish.diffuse = 0.6f;
+    m.finish.phong = 0.9f;
+    m.finish.phong_size = 25;
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add(s, &m), 0), RT_OK);
+    m = mat(0.9f, 0.8f, 0.2f);
+    m.finish.diffuse = 0.5f;
+    m.finish.brilliance = 1.5f;
+    m.finish.specular = 0.6f;
+    m.finish.roughness = 0.02f;
+    m.finish.metallic = 0.7f;
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec((rt_real)1.6, (rt_real)-0.4, (rt_real)0.8), (rt_real)0.6, add(s, &m), 0), RT_OK);
+    m = mat(0.7f, 0.7f, 0.7f);
+    CHECK_INT(rt_scene_add_triangle(s, rt_vec(-4, -1, -3), rt_vec(4, -1, -3), rt_vec(0, -1, 6), add(s, &m), 0), RT_OK);
+    return rt_render_scene(s, camera(rt_vec(0, (rt_real)0.5, -4), rt_vec(0, 0, 0), W, H), W, H);
+}
+
+static const char shadow_pov[] =
+    "camera { location <0,2,-5> look_at <0,0,0> right x*32/24 up y }\n"
+    "light_source { <-3,6,-4> rgb 1 }\n"
+    "light_source { <4,3,-5> rgb <0.3,0.4,0.5> fade_distance 4 fade_power 2 }\n"
+    "plane { y, -1 pigment { rgb <0.9,0.9,0.9> } }\n"
+    "sphere { <0.3,0.05,1>, 1 pigment { rgb <0.9,0.2,0.2> } }\n"
+    "sphere { <-0.9,1.4,-0.4>, 0.35 pigment { rgb <0.2,0.9,0.2> } }\n"
+    "sphere { <1.2,0.3,-1.2>, 0.4 pigment { rgbf <0.3,0.6,1,0.7> } }\n"
+    "triangle { <-2.5,-0.5,-1.5>, <-1.5,-0.5,-2.5>, <-2,0.8,-2> pigment { rgb <1,1,0> } no_shadow }\n";
+
+static float *shadow_rt(void)
+{
+    rt_scene *s = NULL;
+    rt_material m;
+    CHECK_INT(rt_scene_create(&s, NULL), RT_OK);
+    light(s, rt_vec(-3, 6, -4), 1, 1, 1, 0, 0);
+    light(s, rt_vec(4, 3, -5), 0.3f, 0.4f, 0.5f, 4, 2);
+    m = mat(0.9f, 0.9f, 0.9f);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 1, 0), -1, add(s, &m), 0), RT_OK);
+    m = mat(0.9f, 0.2f, 0.2f);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec((rt_real)0.3, (rt_real)0.05, 1), 1, add(s, &m), 0), RT_OK);
+    m = mat(0.2f, 0.9f, 0.2f);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec((rt_real)-0.9, (rt_real)1.4, (rt_real)-0.4), (rt_real)0.35, add(s, &m), 0), RT_OK);
+    m = mat(0.3f, 0.6f, 1);
+    m.pigment.color[0].f = 0.7f;
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec((rt_real)1.2, (rt_real)0.3, (rt_real)-1.2), (rt_real)0.4, add(s, &m), 0), RT_OK);
+    m = mat(1, 1, 0);
+    CHECK_INT(rt_scene_add_triangle(s, rt_vec((rt_real)-2.5, (rt_real)-0.5, (rt_real)-1.5),
+                                    rt_vec((rt_real)-1.5, (rt_real)-0.5, (rt_real)-2.5),
+                                    rt_vec(-2, (rt_real)0.8, -2), add(s, &m), RT_NO_SHADOW), RT_OK);
+    return rt_render_scene(s, camera(rt_vec(0, 2, -5), rt_vec(0, 0, 0), W, H), W, H);
+}
+
+static const char glass_pov[] =
+    "camera { location <0,1.2,-4.5> look_at <0,-0.3,0> right x*32/24 up y }\n"
+    "background { rgb <0.3,0.5,0.7> }\n"
+    "light_source { <4,6,-5> rgb 1 }\n"
+    "plane { y, -1.25\n"
+    "  pigment { checker rgb <0.9,0.9,0.9> rgb <0.15,0.2,0.5> scale 0.5 }\n"
+    "  finish { ambient 0.3 diffuse 0.6 } }\n"
+    "sphere { <0,-0.2,0>, 1 pigment { rgbt <1,1,1,0.9> }\n"
+    "  finish { ambient 0 diffuse 0.1 phong 0.6 phong_size 80 reflection 0.08 }\n"
+    "  interior { ior 1.5 } }\n";
+
+static float *glass_rt(void)
+{
+    rt_scene *s = NULL;
+    rt_material m;
+    CHECK_INT(rt_scene_create(&s, NULL), RT_OK);
+    background(s, 0.3f, 0.5f, 0.7f);
+    light(s, rt_vec(4, 6, -5), 1, 1, 1, 0, 0);
+    m = rt_material_default();
+    m.pigment.type = RT_PIGMENT_CHECKER;
+    m.pigment.color[0] = rt_rgbft_rgb(0.9f, 0.9f, 0.9f);
+    m.pigment.color[1] = rt_rgbft_rgb(0.15f, 0.2f, 0.5f);
+    m.pigment.scale = rt_vec((rt_real)0.5, (rt_real)0.5, (rt_real)0.5);
+    m.finish.ambient = rt_rgb(0.3f, 0.3f, 0.3f);
+    m.finish.diffuse = 0.6f;
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 1, 0), (rt_real)-1.25, add(s, &m), 0), RT_OK);
+    m = mat(1, 1, 1);
+    m.pigment.color[0].t = 0.9f;
+    m.finish.ambient = rt_rgb(0, 0, 0);
+    m.finish.diffuse = 0.1f;
+    m.finish.phong = 0.6f;
+    m.finish.phong_size = 80;
+    m.finish.reflection_min = m.finish.reflection_max = rt_rgb(0.08f, 0.08f, 0.08f);
+    m.interior.ior = 1.5f;
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, (rt_real)-0.2, 0), 1, add(s, &m), 0), RT_OK);
+    return rt_render_scene(s, camera(rt_vec(0, (rt_real)1.2, (rt_real)-4.5), rt_vec(0, (rt_real)-0.3, 0), W, H), W, H);
+}
+
+/* A smooth octahedron (mesh2 with vertex normals; the coordinates are exact in float, as
+   POV-Ray stores mesh vertices in float), a mirror sphere with falloff and a reflective
+   floor. */
+static const char mirror_pov[] =
+    "camera { location <0,1,-4> look_at <0,0,0> right x*32/24 up y }\n"
+    "background { rgb <0.5,0.4,0.3> }\n"
+    "light_source { <-4,5,-6> rgb 1 }\n"
+    "mesh2 {\n"
+    "  vertex_vectors { 6, <-0.25,0,0>, <-2.25,0,0>, <-1.25,1,0>, <-1.25,-1,0>, <-1.25,0,1>, <-1.25,0,-1> }\n"
+    "  normal_vectors { 6, <1,0,0>, <-1,0,0>, <0,1,0>, <0,-1,0>, <0,0,1>, <0,0,-1> }\n"
+    "  face_indices { 8, <0,2,4>, <2,1,4>, <1,3,4>, <3,0,4>, <2,0,5>, <1,2,5>, <3,1,5>, <0,3,5> }\n"
+    "  pigment { rgb <0.3,0.8,0.4> } finish { phong 0.5 } }\n"
+    "sphere { <1.2,0,0.5>, 1 pigment { rgb <0.9,0.9,0.9> }\n"
+    "  finish { ambient 0 diffuse 0.2 reflection { 0.1, 0.7 falloff 2 } } }\n"
+    "plane { y, -1.5 pigment { rgb <0.6,0.3,0.3> } finish { reflection 0.2 } }\n";
+
+static float *mirror_rt(void)
+{
+    static const rt_real v[18] = { -0.25, 0, 0, -2.25, 0, 0, -1.25, 1, 0, -1.25, -1, 0, -1.25, 0, 1, -1.25, 0, -1 };
+    static const rt_real n[18] = { 1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1 };
+    static const uint32_t ix[24] = { 0, 2, 4, 2, 1, 4, 1, 3, 4, 3, 0, 4, 2, 0, 5, 1, 2, 5, 3, 1, 5, 0, 3, 5 };
+    rt_scene *s = NULL;
+    rt_material m;
+    rt_mesh_desc md;
+    int obj;
+    CHECK_INT(rt_scene_create(&s, NULL), RT_OK);
+    background(s, 0.5f, 0.4f, 0.3f);
+    light(s, rt_vec(-4, 5, -6), 1, 1, 1, 0, 0);
+    m = mat(0.3f, 0.8f, 0.4f);
+    m.finish.phong = 0.5f;
+    memset(&md, 0, sizeof md);
+    md.positions = v;
+    md.normals = n;
+    md.vertex_count = 6;
+    md.indices = ix;
+    md.triangle_count = 8;
+    md.material = add(s, &m);
+    CHECK_INT(rt_scene_add_mesh(s, &md, &obj), RT_OK);
+    m = mat(0.9f, 0.9f, 0.9f);
+    m.finish.ambient = rt_rgb(0, 0, 0);
+    m.finish.diffuse = 0.2f;
+    m.finish.reflection_min = rt_rgb(0.1f, 0.1f, 0.1f);
+    m.finish.reflection_max = rt_rgb(0.7f, 0.7f, 0.7f);
+    m.finish.reflection_falloff = 2;
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec((rt_real)1.2, 0, (rt_real)0.5), 1, add(s, &m), 0), RT_OK);
+    m = mat(0.6f, 0.3f, 0.3f);
+    m.finish.reflection_min = m.finish.reflection_max = rt_rgb(0.2f, 0.2f, 0.2f);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 1, 0), (rt_real)-1.5, add(s, &m), 0), RT_OK);
+    return rt_render_scene(s, camera(rt_vec(0, 1, -4), rt_vec(0, 0, 0), W, H), W, H);
+}
+
+/* ---- comparison ---- */
+
+static void compare(const char *name, const float *pov, const float *mine, int w, int h)
+{
+    int i, n = w * h, within1 = 0, within2 = 0, finite = 1, worst_i = 0;
+    double maxdiff = 0, share1, share2;
+    long worst_steps = 0;
+    for (i = 0; i < n; i++) {
+        long st = 0;
+        int c;
+        for (c = 0; c < 3; c++) {
+            float a = mine[3 * i + c], b = pov[3 * i + c];
+            long k;
+            double d = fabs((double)a - (double)b);
+            if (!(a - a == 0)) { finite = 0; continue; }
+            if (d > maxdiff) maxdiff = d;
+            k = half_steps(a, b);
+            if (k > st) st = k;
+        }
+        if (st <= 1) within1++;
+        if (st <= 2) within2++;
+        if (st > worst_steps) { worst_steps = st; worst_i = i; }
+    }
+    share1 = (double)within1 / n;
+    share2 = (double)within2 / n;
+    printf("%s: %dx%d, max |rt - POV-Ray| = %.3g, within 1 half step: %d/%d (%.2f %%), "
+           "within 2: %d/%d (%.2f %%)\n", name, w, h, maxdiff, within1, n, 100 * share1, within2, n, 100 * share2);
+    if (worst_steps > 2)
+        printf("  worst pixel (%d, %d): rt %.6g %.6g %.6g, POV-Ray %.6g %.6g %.6g (%ld steps)\n",
+               worst_i % w, worst_i / w, mine[3 * worst_i], mine[3 * worst_i + 1], mine[3 * worst_i + 2],
+               pov[3 * worst_i], pov[3 * worst_i + 1], pov[3 * worst_i + 2], worst_steps);
+    CHECK(finite);
+    CHECK(share1 >= 0.99);
+    CHECK(share2 >= 0.995);
+}
+
+typedef struct scene_case {
+    const char *name;
+    const char *pov;
+    float *(*build)(void);
+} scene_case;
+
+int main(void)
+{
+    static const scene_case cases[] = {
+        { "diffuse", diffuse_pov, diffuse_rt },
+        { "phong", phong_pov, phong_rt },
+        { "shadow", shadow_pov, shadow_rt },
+        { "glass", glass_pov, glass_rt },
+        { "mirror_mesh", mirror_pov, mirror_rt },
+    };
+    size_t i;
+    float *img;
+
+    if (!CHECK(povray_present())) {
+        printf("POV-Ray 3.7 is needed for this test: install it with\n"
+               "    sudo apt-get install povray\n");
+        return check_summary("povray");
+    }
+    /* $TMPDIR if the caller set one (POV-Ray runs in the directory, where Debian's
+       povray.conf always lets it read and write), else /tmp */
+    snprintf(tmpdir, sizeof tmpdir, "%s/rt_test_povray_XXXXXX",
+             getenv("TMPDIR") && getenv("TMPDIR")[0] ? getenv("TMPDIR") : "/tmp");
+    if (!CHECK(mkdtemp(tmpdir) != NULL)) return check_summary("povray");
+
+    /* the pipeline itself: POV-Ray's value of T03 in the model notes (diffuse 0.8 at
+       n.l = 9/sqrt(281) on rgb <.5,.6,.7>) read back through the EXR reader */
+    img = povray_render("T03", "camera { location <0,0,-5> look_at 0 right x up y }\n"
+                               "light_source { <10,10,-10> rgb 1 }\n"
+                               "sphere { 0, 1 pigment { rgb <0.5,0.6,0.7> } finish { ambient 0 diffuse 0.8 } }\n",
+                        1, 1);
+    if (img) {
+        CHECK_INT(half_steps(img[0], 0.21472f), 0);
+        CHECK_INT(half_steps(img[1], 0.25781f), 0);
+        CHECK_INT(half_steps(img[2], 0.30078f), 0);
+        rt_image_free(img);
+    }
+
+    for (i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        float *mine;
+        img = povray_render(cases[i].name, cases[i].pov, W, H);
+        mine = cases[i].build();
+        if (img && mine) compare(cases[i].name, img, mine, W, H);
+        rt_image_free(img);
+        free(mine);
+    }
+    CHECK(rmdir(tmpdir) == 0);
+    return check_summary("povray");
+}

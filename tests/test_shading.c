@@ -1,0 +1,633 @@
+/* Each shading term of POV-Ray 3.7's model, one 1x1 render at a time, against the
+   single-pixel values that POV-Ray 3.7.0.10 produced for the same scenes (tests T02-T19b of
+   the model notes) and against the closed-form value of each term.
+
+   Tolerances:
+   * POV_REL / POV_ABS: POV-Ray's values come from half-float EXR files, so they carry up to
+     half a half-float step of rounding (relative 2^-11 = 4.9e-4; absolute 3e-4 covers the
+     values near 0.5 whose step is 2.4e-4). Relative 1e-3 or absolute 3e-4 is about one step.
+   * EXACT_REL: rt's colours are floats in both builds, so the closed forms must hold to float
+     rounding accumulated over a few dozen operations (1e-5 relative). */
+#define RT_IMPLEMENTATION
+#include "rt.h"
+#include "check.h"
+#include "ref.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#define POV_REL 1e-3
+#define POV_ABS 3e-4
+#define EXACT_REL 1e-5
+#define EXACT_ABS 1e-7
+
+static const double PI = 3.14159265358979323846;
+
+/* ---- scene helpers ---- */
+
+static rt_camera_desc cam_desc(rt_vec3 loc, rt_vec3 look_at)
+{
+    rt_camera_desc cd;
+    memset(&cd, 0, sizeof cd);
+    cd.type = RT_CAMERA_PERSPECTIVE;
+    cd.location = loc;
+    cd.look_at = look_at;
+    cd.has_look_at = 1;
+    cd.right = rt_vec(1, 0, 0);
+    cd.up = rt_vec(0, 1, 0);
+    return cd;
+}
+
+/* the model notes' Cam: camera { location <0,0,-5> look_at 0 right x up y } */
+static rt_camera_desc cam_std(void) { return cam_desc(rt_vec(0, 0, -5), rt_vec(0, 0, 0)); }
+
+static rt_material finish_material(float r, float g, float b, float ambient, float diffuse)
+{
+    rt_material m = rt_material_default();
+    m.pigment.color[0] = rt_rgbft_rgb(r, g, b);
+    m.finish.ambient = rt_rgb(ambient, ambient, ambient);
+    m.finish.diffuse = diffuse;
+    return m;
+}
+
+static rt_rgbft rgbft(float r, float g, float b, float f, float t)
+{
+    rt_rgbft c;
+    c.r = r; c.g = g; c.b = b; c.f = f; c.t = t;
+    return c;
+}
+
+static int add_mat(rt_scene *s, const rt_material *m)
+{
+    int id = -1;
+    CHECK_INT(rt_scene_add_material(s, m, &id), RT_OK);
+    return id;
+}
+
+/* the model notes' Lt: light_source { <10,10,-10> rgb 1 } */
+static void add_std_light(rt_scene *s)
+{
+    rt_light l = rt_light_default();
+    l.position = rt_vec(10, 10, -10);
+    l.color = rt_rgb(1, 1, 1);
+    CHECK_INT(rt_scene_add_light(s, &l), RT_OK);
+}
+
+static rt_scene *new_scene(void)
+{
+    rt_scene *s = NULL;
+    CHECK_INT(rt_scene_create(&s, NULL), RT_OK);
+    return s;
+}
+
+static void set_background(rt_scene *s, float r, float g, float b)
+{
+    rt_settings g_ = rt_settings_default();
+    g_.background = rt_rgb(r, g, b);
+    CHECK_INT(rt_scene_set_settings(s, &g_), RT_OK);
+}
+
+/* commits, renders the one pixel, destroys the scene */
+static rt_color render1(rt_scene *s, rt_camera_desc cd, const rt_programs *prog)
+{
+    rt_camera cam;
+    rt_render_desc rd;
+    float fb[3] = { -1, -1, -1 };
+    CHECK_INT(rt_scene_commit(s), RT_OK);
+    CHECK_INT(rt_camera_init(&cam, &cd), RT_OK);
+    memset(&rd, 0, sizeof rd);
+    rd.width = 1;
+    rd.height = 1;
+    rd.camera = &cam;
+    rd.framebuffer = fb;
+    if (prog) rd.programs = *prog;
+    CHECK_INT(rt_render(s, &rd), RT_OK);
+    rt_scene_destroy(s);
+    return rt_rgb(fb[0], fb[1], fb[2]);
+}
+
+#define CHECK_POV(c, er, eg, eb) do { \
+        CHECK_REL((c).r, er, POV_REL, POV_ABS); \
+        CHECK_REL((c).g, eg, POV_REL, POV_ABS); \
+        CHECK_REL((c).b, eb, POV_REL, POV_ABS); \
+    } while (0)
+#define CHECK_EXACT(c, er, eg, eb) do { \
+        CHECK_REL((c).r, er, EXACT_REL, EXACT_ABS); \
+        CHECK_REL((c).g, eg, EXACT_REL, EXACT_ABS); \
+        CHECK_REL((c).b, eb, EXACT_REL, EXACT_ABS); \
+    } while (0)
+
+/* ---- closed forms of the model ---- */
+
+/* n.l at the hit (0,0,-1) of the unit sphere for the light at (10,10,-10) */
+static double std_nl(void) { return 9.0 / sqrt(281.0); }
+
+/* POV-Ray's metallic attenuation curve F(x), x in [0,1] from normal to grazing */
+static double metal_F(double x)
+{
+    double f = 0.014567225 / ((x - 1.12) * (x - 1.12)) - 0.011612903;
+    return f < 0 ? 0 : f > 1 ? 1 : f;
+}
+
+/* the unpolarised Fresnel reflectance POV-Ray uses, eta = n_to / n_from */
+static double fresnel(double cosi, double eta)
+{
+    double g2 = eta * eta + cosi * cosi - 1, g, a, b;
+    if (g2 <= 0) return 1;
+    g = sqrt(g2);
+    a = (g - cosi) / (g + cosi);
+    b = (cosi * (g + cosi) - 1) / (cosi * (g - cosi) + 1);
+    return 0.5 * a * a * (1 + b * b);
+}
+
+/* the mean of the s- and p-polarised Fresnel reflectances, from Snell's law */
+static double fresnel_sp(double ti, double eta)
+{
+    double tt = asin(sin(ti) / eta), ci = cos(ti), ct = cos(tt);
+    double rs = (ci - eta * ct) / (ci + eta * ct), rp = (ct - eta * ci) / (ct + eta * ci);
+    return 0.5 * (rs * rs + rp * rp);
+}
+
+static const float C0 = 0.5f, C1 = 0.6f, C2 = 0.7f; /* Sph's pigment */
+
+/* Cam, Lt and Sph(F) with the given material */
+static rt_color sph_scene(const rt_material *m)
+{
+    rt_scene *s = new_scene();
+    int id = add_mat(s, m);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, id, 0), RT_OK);
+    add_std_light(s);
+    return render1(s, cam_std(), NULL);
+}
+
+static void t02_ambient(void)
+{
+    rt_scene *s = new_scene();
+    rt_settings g = rt_settings_default();
+    rt_material m = finish_material(0.8f, 0.6f, 0.4f, 3, 0);
+    rt_color c;
+    g.ambient_light = rt_rgb(1, 0.5f, 0.25f);
+    CHECK_INT(rt_scene_set_settings(s, &g), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &m), 0), RT_OK);
+    c = render1(s, cam_std(), NULL);
+    CHECK_POV(c, 2.40039, 0.89990, 0.30005);
+    CHECK_EXACT(c, 0.8 * 3 * 1, 0.6 * 3 * 0.5, 0.4 * 3 * 0.25);
+}
+
+static void t02b_emission(void)
+{
+    /* emission is scaled by the pigment but not by ambient_light */
+    rt_scene *s = new_scene();
+    rt_settings g = rt_settings_default();
+    rt_material m = finish_material(0.8f, 0.6f, 0.4f, 0, 0);
+    rt_color c;
+    m.finish.emission = rt_rgb(0.5f, 1, 2);
+    g.ambient_light = rt_rgb(1, 0.5f, 0.25f);
+    CHECK_INT(rt_scene_set_settings(s, &g), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &m), 0), RT_OK);
+    c = render1(s, cam_std(), NULL);
+    CHECK_EXACT(c, 0.8 * 0.5, 0.6 * 1, 0.4 * 2);
+}
+
+static void t03_diffuse(void)
+{
+    rt_material m = finish_material(C0, C1, C2, 0, 0.8f);
+    rt_color c = sph_scene(&m);
+    double k = 0.8 * std_nl();
+    CHECK_POV(c, 0.21472, 0.25781, 0.30078);
+    CHECK_EXACT(c, k * C0, k * C1, k * C2);
+}
+
+static void t04_brilliance(void)
+{
+    rt_material m = finish_material(C0, C1, C2, 0, 0.8f);
+    rt_color c;
+    double k = 0.8 * pow(std_nl(), 2.5);
+    m.finish.brilliance = 2.5f;
+    c = sph_scene(&m);
+    CHECK_POV(c, 0.08447, 0.10138, 0.11829);
+    CHECK_EXACT(c, k * C0, k * C1, k * C2);
+}
+
+static void t05_phong(void)
+{
+    rt_material m = finish_material(C0, C1, C2, 0, 0);
+    rt_color c;
+    /* the mirrored view ray is (0,0,-1), so cos(alpha) = n.l */
+    double k = pow(std_nl(), 10);
+    m.finish.phong = 1;
+    m.finish.phong_size = 10;
+    c = sph_scene(&m);
+    CHECK_POV(c, 0.00199, 0.00199, 0.00199);
+    CHECK_EXACT(c, k, k, k);
+}
+
+static void t06_specular(void)
+{
+    rt_material m = finish_material(C0, C1, C2, 0, 0);
+    rt_color c;
+    ldvec l = ld_norm(ldv3(10, 10, -9)), v = ldv3(0, 0, -1), n = ldv3(0, 0, -1);
+    ldvec h = ld_mul(ld_add(v, l), 0.5L);
+    double k = pow((double)(ld_dot(h, n) / ld_len(h)), 1 / 0.1);
+    m.finish.specular = 1;
+    m.finish.roughness = 0.1f;
+    c = sph_scene(&m);
+    CHECK_POV(c, 0.26807, 0.26807, 0.26807);
+    CHECK_EXACT(c, k, k, k);
+}
+
+static void t07_metallic(void)
+{
+    rt_material m = finish_material(C0, C1, C2, 0, 0);
+    rt_color c;
+    double k = pow(std_nl(), 10);
+    /* x is the light's incidence angle over 90 degrees */
+    double F = metal_F(acos(std_nl()) / (PI / 2));
+    m.finish.phong = 1;
+    m.finish.phong_size = 10;
+    m.finish.metallic = 1;
+    c = sph_scene(&m);
+    CHECK_POV(c, 0.00105, 0.00124, 0.00142);
+    CHECK_EXACT(c, k * (1 + (1 - F) * (C0 - 1)), k * (1 + (1 - F) * (C1 - 1)), k * (1 + (1 - F) * (C2 - 1)));
+}
+
+static void t08_light_fade(void)
+{
+    rt_scene *s = new_scene();
+    rt_material m = finish_material(C0, C1, C2, 0, 0.8f);
+    rt_light l = rt_light_default();
+    rt_color c;
+    double dist = sqrt(281.0), att = 2 / (1 + pow(dist / 5, 2)), k = 0.8 * std_nl() * att;
+    l.position = rt_vec(10, 10, -10);
+    l.color = rt_rgb(1, 0.5f, 0.25f);
+    l.fade_distance = 5;
+    l.fade_power = 2;
+    CHECK_INT(rt_scene_add_light(s, &l), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &m), 0), RT_OK);
+    c = render1(s, cam_std(), NULL);
+    CHECK_POV(c, 0.03510, 0.02106, 0.01228);
+    CHECK_EXACT(c, k * C0, k * C1 * 0.5, k * C2 * 0.25);
+}
+
+/* T09/T10: a small sphere between the light and the lit point */
+static rt_color blocker_scene(rt_rgbft blocker, unsigned flags)
+{
+    rt_scene *s = new_scene();
+    rt_material m = finish_material(C0, C1, C2, 0.1f, 0.8f);
+    rt_material b = rt_material_default();
+    b.pigment.color[0] = blocker;
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(2, 2, -3), 0.5, add_mat(s, &b), flags), RT_OK);
+    add_std_light(s);
+    return render1(s, cam_std(), NULL);
+}
+
+static void t09_shadow(void)
+{
+    rt_color c = blocker_scene(rt_rgbft_rgb(1, 1, 1), 0);
+    double k = 0.8 * std_nl();
+    CHECK_POV(c, 0.04999, 0.06, 0.07001);
+    CHECK_EXACT(c, 0.1 * C0, 0.1 * C1, 0.1 * C2);
+    /* the same blocker with no_shadow: fully lit */
+    c = blocker_scene(rt_rgbft_rgb(1, 1, 1), RT_NO_SHADOW);
+    CHECK_EXACT(c, (0.1 + k) * C0, (0.1 + k) * C1, (0.1 + k) * C2);
+}
+
+static void t10_transparent_shadow(void)
+{
+    rt_color c = blocker_scene(rgbft(1, 0.5f, 0.25f, 0.6f, 0.3f), 0);
+    double k = 0.8 * std_nl();
+    /* the blocker is crossed twice; each surface passes c*f + t */
+    double a0 = 1 * 0.6 + 0.3, a1 = 0.5 * 0.6 + 0.3, a2 = 0.25 * 0.6 + 0.3;
+    CHECK_POV(c, 0.22400, 0.15283, 0.13086);
+    CHECK_EXACT(c, 0.1 * C0 + k * C0 * a0 * a0, 0.1 * C1 + k * C1 * a1 * a1, 0.1 * C2 + k * C2 * a2 * a2);
+}
+
+static void t11_reflection(void)
+{
+    rt_scene *s = new_scene();
+    rt_material m = finish_material(1, 1, 1, 0, 0);
+    rt_color c;
+    m.finish.reflection_min = m.finish.reflection_max = rt_rgb(0.5f, 0.5f, 0.5f);
+    set_background(s, 0.2f, 0.4f, 0.6f);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 1, add_mat(s, &m), 0), RT_OK);
+    c = render1(s, cam_std(), NULL);
+    CHECK_POV(c, 0.09998, 0.19995, 0.30005);
+    CHECK_EXACT(c, 0.1, 0.2, 0.3);
+}
+
+static void t12_fresnel(void)
+{
+    rt_scene *s = new_scene();
+    rt_material m = finish_material(0, 0, 0, 0, 0);
+    rt_color c;
+    double R = fresnel(1, 1.5);
+    m.finish.reflection_min = rt_rgb(0, 0, 0);
+    m.finish.reflection_max = rt_rgb(1, 1, 1);
+    m.finish.reflection_fresnel = 1;
+    m.interior.ior = 1.5f;
+    set_background(s, 0.2f, 0.4f, 0.6f);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 1, add_mat(s, &m), 0), RT_OK);
+    c = render1(s, cam_std(), NULL);
+    CHECK_NEAR(R, 0.04, 1e-12); /* the closed form itself, at normal incidence */
+    CHECK_POV(c, 0.00800, 0.01601, 0.02400);
+    CHECK_EXACT(c, R * 0.2, R * 0.4, R * 0.6);
+}
+
+/* Fresnel off normal incidence, where eta and 1/eta differ (T12 cannot tell them apart):
+   45 degrees onto the plane of T13, with the closed form of the model notes (3.1) */
+static void t12b_fresnel_45(void)
+{
+    rt_scene *s = new_scene();
+    rt_material m = finish_material(0, 0, 0, 0, 0);
+    rt_color c;
+    double R = fresnel(cos(PI / 4), 1.5);
+    m.finish.reflection_min = rt_rgb(0, 0, 0);
+    m.finish.reflection_max = rt_rgb(1, 1, 1);
+    m.finish.reflection_fresnel = 1;
+    m.interior.ior = 1.5f;
+    set_background(s, 0.2f, 0.4f, 0.6f);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 0, add_mat(s, &m), 0), RT_OK);
+    c = render1(s, cam_desc(rt_vec(0, 0, -1), rt_vec(1, 0, 0)), NULL);
+    CHECK_REL(R, fresnel_sp(PI / 4, 1.5), 1e-12, 0); /* the formula is the usual one */
+    CHECK_EXACT(c, R * 0.2, R * 0.4, R * 0.6);
+}
+
+static void t13_falloff(void)
+{
+    rt_scene *s = new_scene();
+    rt_material m = finish_material(0, 0, 0, 0, 0);
+    rt_color c;
+    double sfall = pow(1 - cos(PI / 4), 2), R = sfall * 0.9 + (1 - sfall) * 0.1;
+    m.finish.reflection_min = rt_rgb(0.1f, 0.1f, 0.1f);
+    m.finish.reflection_max = rt_rgb(0.9f, 0.9f, 0.9f);
+    m.finish.reflection_falloff = 2;
+    set_background(s, 0.2f, 0.4f, 0.6f);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 0, add_mat(s, &m), 0), RT_OK);
+    c = render1(s, cam_desc(rt_vec(0, 0, -1), rt_vec(1, 0, 0)), NULL);
+    CHECK_POV(c, 0.03372, 0.06744, 0.10120);
+    CHECK_EXACT(c, R * 0.2, R * 0.4, R * 0.6);
+}
+
+static void t14_filter_transmit(void)
+{
+    rt_scene *s = new_scene();
+    rt_material m = rt_material_default();
+    rt_color c;
+    m.pigment.color[0] = rgbft(1, 0.5f, 0.25f, 0.6f, 0.3f);
+    m.finish.ambient = rt_rgb(1, 1, 1);
+    m.finish.diffuse = 0;
+    set_background(s, 0.2f, 0.4f, 0.6f);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 1, add_mat(s, &m), 0), RT_OK);
+    c = render1(s, cam_std(), NULL);
+    /* own colour times a = 1 - f - t, plus the background through c*f + t */
+    CHECK_POV(c, 0.28003, 0.29004, 0.29492);
+    CHECK_EXACT(c, 0.1 * 1 + 0.9 * 0.2, 0.1 * 0.5 + 0.6 * 0.4, 0.1 * 0.25 + 0.45 * 0.6);
+}
+
+/* T15/T16 used a pigment function of x on the back plane to read the hit point back.
+   Here a closest-hit program does the same: it answers the back plane's hit with
+   scale * p.x and leaves every other surface to the POV-Ray shader. */
+typedef struct probe { int material; double scale; } probe;
+
+static rt_color probe_hit(rt_context *ctx, const rt_ray *ray, const rt_hit *hit, const rt_path *path, void *user)
+{
+    const probe *pr = (const probe *)user;
+    if (hit->material == pr->material) {
+        float v = (float)(pr->scale * (double)hit->p.x);
+        return rt_rgb(v, v, v);
+    }
+    return rt_shade_povray(ctx, ray, hit, path);
+}
+
+static rt_color glass_plane_scene(rt_camera_desc cd, rt_real back_d, double scale)
+{
+    rt_scene *s = new_scene();
+    rt_material glass = rt_material_default(), back = rt_material_default();
+    rt_programs prog;
+    probe pr;
+    glass.pigment.color[0] = rgbft(1, 1, 1, 0, 1);
+    glass.finish.ambient = rt_rgb(0, 0, 0);
+    glass.finish.diffuse = 0;
+    glass.interior.ior = 1.5f;
+    back.pigment.color[0] = rt_rgbft_rgb(1, 0, 0);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, -1), 0, add_mat(s, &glass), 0), RT_OK);
+    pr.material = add_mat(s, &back);
+    pr.scale = scale;
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, -1), back_d, pr.material, 0), RT_OK);
+    memset(&prog, 0, sizeof prog);
+    prog.closest_hit = probe_hit;
+    prog.user = &pr;
+    return render1(s, cd, &prog);
+}
+
+static void t15_refraction(void)
+{
+    /* 45 degrees onto ior 1.5, then 2 units of glass to the plane z = 2 */
+    rt_color c = glass_plane_scene(cam_desc(rt_vec(0, 0, -1), rt_vec(1, 0, 0)), -2, 0.25);
+    double x = 1 + 2 * tan(asin(sin(PI / 4) / 1.5));
+    CHECK_POV(c, 0.51709, 0.51709, 0.51709);
+    CHECK_REL(c.r, 0.25 * x, EXACT_REL, EXACT_ABS);
+}
+
+static void t16_total_internal_reflection(void)
+{
+    /* The camera is inside the glass half-space z > 0 and meets its surface at 60 degrees,
+       beyond the critical angle: the mirror ray goes on to the plane z = 3. */
+    rt_color c = glass_plane_scene(cam_desc(rt_vec(0, 0, 1), rt_vec((rt_real)0.866025403784, 0, (rt_real)0.5)), -3, 0.1);
+    double x = sqrt(3.0) + 3 * tan(PI / 3);
+    CHECK_POV(c, 0.69287, 0.69287, 0.69287);
+    CHECK_REL(c.r, 0.1 * x, EXACT_REL, EXACT_ABS);
+}
+
+static rt_color mirrors_scene(int max_trace_level)
+{
+    rt_scene *s = new_scene();
+    rt_settings g = rt_settings_default();
+    rt_material m = finish_material(1, 1, 1, 1, 0);
+    int id;
+    m.finish.reflection_min = m.finish.reflection_max = rt_rgb(0.5f, 0.5f, 0.5f);
+    if (max_trace_level) g.max_trace_level = max_trace_level;
+    CHECK_INT(rt_scene_set_settings(s, &g), RT_OK);
+    id = add_mat(s, &m);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 1, id, 0), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), -2, id, 0), RT_OK);
+    return render1(s, cam_desc(rt_vec(0, 0, -1), rt_vec(0, 0, 0)), NULL);
+}
+
+static void t17_max_trace_level(void)
+{
+    rt_color c = mirrors_scene(0); /* the default, 5 */
+    CHECK_POV(c, 1.9375, 1.9375, 1.9375);
+    CHECK_EXACT(c, 1 + 0.5 + 0.25 + 0.125 + 0.0625, 1.9375, 1.9375);
+    c = mirrors_scene(2);
+    CHECK_EXACT(c, 1.5, 1.5, 1.5);
+    c = mirrors_scene(1);
+    CHECK_EXACT(c, 1.0, 1.0, 1.0);
+}
+
+static void t18_colour_promotion(void)
+{
+    /* pigment { color 0.5 } is rgbft .5 in all five channels, and background { color 0.5 }
+       is .5 * (1 - .5) = .25: that conversion belongs to a scene reader, so it is
+       written out here */
+    rt_scene *s = new_scene();
+    rt_material m = rt_material_default();
+    rt_color c;
+    m.pigment.color[0] = rgbft(0.5f, 0.5f, 0.5f, 0.5f, 0.5f);
+    m.finish.ambient = rt_rgb(1, 1, 1);
+    m.finish.diffuse = 0;
+    set_background(s, 0.25f, 0.25f, 0.25f);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &m), 0), RT_OK);
+    c = render1(s, cam_std(), NULL);
+    CHECK_POV(c, 0.14062, 0.14062, 0.14062);
+    CHECK_EXACT(c, 0.140625, 0.140625, 0.140625);
+}
+
+static rt_color opacity_scene(int legacy)
+{
+    rt_scene *s = new_scene();
+    rt_settings g = rt_settings_default();
+    rt_material m = rt_material_default();
+    m.pigment.color[0] = rgbft(0.5f, 0.5f, 0.25f, 0.6f, 0.3f);
+    m.finish.ambient = rt_rgb(1, 1, 1);
+    m.finish.diffuse = 0;
+    g.background = rt_rgb(0.2f, 0.4f, 0.6f);
+    g.legacy_opacity = legacy;
+    CHECK_INT(rt_scene_set_settings(s, &g), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 1, add_mat(s, &m), 0), RT_OK);
+    return render1(s, cam_std(), NULL);
+}
+
+static void t19_opacity(void)
+{
+    /* 3.6 scenes: a = 1 - (f * max(r,g,b) + t) = .4; 3.7: a = 1 - f - t = .1 */
+    rt_color c = opacity_scene(1);
+    CHECK_POV(c, 0.32007, 0.43994, 0.37012);
+    CHECK_EXACT(c, 0.4 * 0.5 + 0.6 * 0.2, 0.4 * 0.5 + 0.6 * 0.4, 0.4 * 0.25 + 0.45 * 0.6);
+    c = opacity_scene(0);
+    CHECK_POV(c, 0.17004, 0.29004, 0.29492);
+    CHECK_EXACT(c, 0.1 * 0.5 + 0.6 * 0.2, 0.1 * 0.5 + 0.6 * 0.4, 0.1 * 0.25 + 0.45 * 0.6);
+}
+
+/* Model facts that the single-pixel table does not cover. */
+static void lights_extra(void)
+{
+    rt_scene *s;
+    rt_material m = finish_material(C0, C1, C2, 0.1f, 0.8f);
+    rt_light l = rt_light_default();
+    rt_color c;
+    double k = 0.8 * std_nl(), ph = pow(std_nl(), 10);
+    m.finish.phong = 1;
+    m.finish.phong_size = 10;
+
+    /* a shadowless light lights diffusely but adds no highlight */
+    s = new_scene();
+    l.position = rt_vec(10, 10, -10);
+    l.shadowless = 1;
+    CHECK_INT(rt_scene_add_light(s, &l), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &m), 0), RT_OK);
+    c = render1(s, cam_std(), NULL);
+    CHECK_EXACT(c, (0.1 + k) * C0, (0.1 + k) * C1, (0.1 + k) * C2);
+
+    /* the same with shadows: the highlight is back */
+    s = new_scene();
+    l.shadowless = 0;
+    CHECK_INT(rt_scene_add_light(s, &l), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &m), 0), RT_OK);
+    c = render1(s, cam_std(), NULL);
+    CHECK_EXACT(c, (0.1 + k) * C0 + ph, (0.1 + k) * C1 + ph, (0.1 + k) * C2 + ph);
+
+    /* a light behind the surface adds nothing, highlights included */
+    s = new_scene();
+    l.position = rt_vec(10, 10, 10);
+    CHECK_INT(rt_scene_add_light(s, &l), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &m), 0), RT_OK);
+    c = render1(s, cam_std(), NULL);
+    CHECK_EXACT(c, 0.1 * C0, 0.1 * C1, 0.1 * C2);
+
+    /* two lights simply add; a plane with a non-unit normal is lit like a unit one */
+    s = new_scene();
+    l.position = rt_vec(0, 0, -10);
+    l.color = rt_rgb(0.25f, 0.5f, 1);
+    CHECK_INT(rt_scene_add_light(s, &l), RT_OK);
+    l.position = rt_vec(10, 0, -10);
+    l.color = rt_rgb(1, 1, 1);
+    CHECK_INT(rt_scene_add_light(s, &l), RT_OK);
+    m.finish.phong = 0;
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, -7), 1, add_mat(s, &m), 0), RT_OK); /* z = -1 */
+    c = render1(s, cam_std(), NULL);
+    {
+        double k2 = 0.8 * (9.0 / sqrt(181.0));
+        CHECK_EXACT(c, (0.1 + 0.8 * 0.25 + k2) * C0, (0.1 + 0.8 * 0.5 + k2) * C1, (0.1 + 0.8 + k2) * C2);
+    }
+}
+
+static void pigments(void)
+{
+    rt_pigment p;
+    rt_rgbft c;
+    memset(&p, 0, sizeof p);
+    p.type = RT_PIGMENT_SOLID;
+    p.color[0] = rgbft(0.1f, 0.2f, 0.3f, 0.4f, 0.5f);
+    c = rt_pigment_eval(&p, rt_vec(3, -7, 11));
+    CHECK_EXACT(c, 0.1, 0.2, 0.3);
+    CHECK_REL(c.f, 0.4, EXACT_REL, 0);
+    CHECK_REL(c.t, 0.5, EXACT_REL, 0);
+
+    /* POV-Ray's checker, measured with POV-Ray 3.7.0.10 (orthographic 1x1 renders of a
+       checker plane): the first colour where floor(x) + floor(y) + floor(z) is even, with
+       a tolerance of 1e-10 on each floor (x = -0.9e-10 still gives the first colour, -1.1e-10
+       the second), so points a hair below an integer, as plane hits at y = 0 are, count as
+       on it, and points 1e-8 below do not */
+    p.type = RT_PIGMENT_CHECKER;
+    p.color[0] = rt_rgbft_rgb(1, 1, 1);
+    p.color[1] = rt_rgbft_rgb(0, 0, 0);
+    CHECK_REL(rt_pigment_eval(&p, rt_vec(0.5, 0.5, 0.5)).r, 1, 0, 0);
+    CHECK_REL(rt_pigment_eval(&p, rt_vec(1.5, 0.5, 0.5)).r, 0, 0, 0);
+    CHECK_REL(rt_pigment_eval(&p, rt_vec(-0.5, 0.5, 0.5)).r, 0, 0, 0);
+    CHECK_REL(rt_pigment_eval(&p, rt_vec(0.5, 0.5, 1)).r, 0, 0, 0);
+    CHECK_REL(rt_pigment_eval(&p, rt_vec(-0.5, -0.5, 0.5)).r, 1, 0, 0);
+    CHECK_REL(rt_pigment_eval(&p, rt_vec(0.5, 0.5, (rt_real)-1e-12)).r, 1, 0, 0);
+    CHECK_REL(rt_pigment_eval(&p, rt_vec(0.5, 0.5, (rt_real)-1e-8)).r, 0, 0, 0);
+    CHECK_REL(rt_pigment_eval(&p, rt_vec((rt_real)-1e-12, 0.5, 0.5)).r, 1, 0, 0);
+    CHECK_REL(rt_pigment_eval(&p, rt_vec((rt_real)-5e-11, 0.5, 0.5)).r, 1, 0, 0);
+    CHECK_REL(rt_pigment_eval(&p, rt_vec((rt_real)-1e-7, 0.5, 0.5)).r, 0, 0, 0);
+    /* pattern transform: scale, then translate, i.e. evaluated at (p - translate) / scale */
+    p.scale = rt_vec(2, 2, 2);
+    p.translate = rt_vec(1, 0, 0);
+    CHECK_REL(rt_pigment_eval(&p, rt_vec(1.5, 0.5, 0.5)).r, 1, 0, 0);  /* (0.25, .25, .25) */
+    CHECK_REL(rt_pigment_eval(&p, rt_vec(0.5, 0.5, 0.5)).r, 0, 0, 0);  /* (-0.25, .25, .25) */
+    CHECK_REL(rt_pigment_eval(&p, rt_vec(3.5, 0.5, 0.5)).r, 0, 0, 0);  /* (1.25, .25, .25) */
+    /* a zero component of scale means 1 */
+    p.scale = rt_vec(0, 0, 0);
+    p.translate = rt_vec(0, 0, 0);
+    CHECK_REL(rt_pigment_eval(&p, rt_vec(1.5, 0.5, 0.5)).r, 0, 0, 0);
+}
+
+int main(void)
+{
+    t02_ambient();
+    t02b_emission();
+    t03_diffuse();
+    t04_brilliance();
+    t05_phong();
+    t06_specular();
+    t07_metallic();
+    t08_light_fade();
+    t09_shadow();
+    t10_transparent_shadow();
+    t11_reflection();
+    t12_fresnel();
+    t12b_fresnel_45();
+    t13_falloff();
+    t14_filter_transmit();
+    t15_refraction();
+    t16_total_internal_reflection();
+    t17_max_trace_level();
+    t18_colour_promotion();
+    t19_opacity();
+    lights_extra();
+    pigments();
+    return check_summary("shading");
+}
