@@ -14,7 +14,7 @@ USAGE
        int mat;
        rt_light light = rt_light_default();
        rt_camera cam;
-       rt_camera_desc cd = {0};                          // zero = POV-Ray's camera{}
+       rt_camera_desc cd = {0};                          // zero: POV-Ray's camera{}
        float *fb = malloc(640 * 480 * 3 * sizeof(float));
        rt_render_desc rd = {0};
 
@@ -49,6 +49,7 @@ CONFIGURATION (define before including the implementation)
                      every surface is then opaque.
    RT_NO_BVH         compile out the BVH; bounded primitives are tested one by one.
    RT_MAX_INTERIORS  depth of the interior (ior) stack a ray carries (default 16).
+   RT_SECONDS()      a clock in seconds for the build and render times in rt_stats.
 
    Features a scene does not use cost nothing at run time: rt_scene_commit() derives what
    the scene uses (rt_scene_info.features), and no transmission code runs without a
@@ -58,6 +59,12 @@ CONFIGURATION (define before including the implementation)
 COORDINATES AND UNITS
    POV-Ray's: left-handed, +x right, +y up, +z into the screen with the default camera.
    Colours are linear floats and nothing is clamped. Angles are in degrees.
+
+OPTION STRUCTS
+   Description structs (rt_scene_desc, rt_camera_desc, rt_render_desc, rt_mesh_desc) mean
+   "defaults" when zero-initialised: = {0} in C, memset or = {} in C++. Material, light and
+   settings structs start from rt_material_default(), rt_light_default() and
+   rt_settings_default(), because POV-Ray's defaults are not zero.
 
 ERRORS
    Every call that can fail returns an rt_result; RT_OK is 0. rt_result_string() names it.
@@ -113,7 +120,9 @@ FUNCTIONS (all RTDEF)
    rt_result rt_scene_add_mesh(rt_scene *s, const rt_mesh_desc *mesh, int *object);
        An indexed triangle mesh; vertices (and normals, if given) are copied. It is one object
        (one interior for refraction). Invalid triangles are skipped and counted; an index out
-       of range fails the call with RT_ERROR_INVALID_ARGUMENT and adds nothing.
+       of range fails the call with RT_ERROR_INVALID_ARGUMENT and adds nothing. With normals,
+       shading interpolates them; a zero or non-finite vertex normal, or an interpolated
+       normal that cancels to zero, falls back to the face normal.
    rt_result rt_scene_add_light(rt_scene *s, const rt_light *light);
    rt_result rt_scene_commit(rt_scene *s);
        Validates material references, derives the features in use and builds the BVH. Must be
@@ -137,7 +146,9 @@ FUNCTIONS (all RTDEF)
        Renders rows [row_begin, row_end) of a width x height image into desc->framebuffer
        (width*height*3 floats, RGB, row 0 at the top; only those rows are written), one sample
        at each pixel centre, or samples x samples stratified samples when samples > 1.
-       Adds to *desc->stats if given.
+       Adds to *desc->stats if given. render_seconds is the call's wall-clock time where
+       <time.h> offers CLOCK_MONOTONIC (POSIX), else its processor time (clock()), which with
+       several threads at once counts the others' work too; define RT_SECONDS() to choose.
    void rt_context_init(rt_context *ctx, const rt_scene *s, const rt_render_desc *desc);
    rt_color rt_sample(rt_context *ctx, double x, double y);
        For callers that drive their own sampling (antialiasing): a context for one thread,
@@ -150,11 +161,13 @@ FUNCTIONS (all RTDEF)
        Closest hit in (tmin, tmax); 1 on a hit (hit filled), else 0.
    int rt_occluded(rt_context *ctx, const rt_ray *ray);
        1 if any object that casts shadows lies in (tmin, tmax).
-   rt_color rt_shadow(rt_context *ctx, const rt_hit *hit, rt_vec3 l, rt_real dist,
-                      rt_color light);
+   rt_color rt_shadow(rt_context *ctx, const rt_hit *hit, const rt_path *path, rt_vec3 l,
+                      rt_real dist, rt_color light);
        The part of `light` that reaches hit->p from a point light at distance dist in unit
        direction l: the shadow ray starts just off the surface (rt_offset_origin) and meets
-       each shadow-casting object in order of distance through the any_hit program.
+       each shadow-casting object in order of distance through the any_hit program. It starts
+       in the interiors of path (the ray that hit; NULL: none), and where it leaves an
+       interior with a fade, the light fades over the distance inside, as in POV-Ray.
    rt_vec3 rt_offset_origin(const rt_hit *hit, rt_vec3 dir);
        A point next to hit->p, on the side of the surface that dir points to, far enough that
        a ray from it never hits the same surface again through rounding (error-bounded, so it
@@ -166,7 +179,8 @@ FUNCTIONS (all RTDEF)
    rt_result rt_write_ppm(const char *path, const float *rgb, int width, int height);
    rt_result rt_write_pfm(const char *path, const float *rgb, int width, int height);
        Binary PPM (8-bit, sRGB-encoded, rounded to nearest) and PFM (linear float). The file is
-       written to path.tmp and renamed, so it is either whole or absent.
+       written to path + ".tmp" and renamed, so it is either whole or absent (two writers of
+       one path at the same time would share that temporary).
 */
 #ifndef RT_INCLUDE_RT_H
 #define RT_INCLUDE_RT_H
@@ -223,6 +237,12 @@ typedef struct rt_allocator {
 
 typedef struct rt_scene_desc {
     rt_allocator allocator;
+    /* Optional: the caller's threads for rt_scene_commit(). parallel_for must call
+       task(i, data) once for every i in [0, n), on any threads in any order, and return when
+       all have returned. NULL: the BVH is built on the calling thread. The BVH is the same
+       either way. */
+    void (*parallel_for)(int n, void (*task)(int i, void *data), void *data, void *user);
+    void *parallel_user;           /* passed to parallel_for as user */
 } rt_scene_desc;
 
 /* ---- materials: POV-Ray's pigment, finish and interior ---- */
@@ -330,7 +350,7 @@ typedef struct rt_camera_desc {
     int has_look_at;
     double angle;                  /* horizontal full angle in degrees; 0: not given */
     double angle_v;                /* spherical only: vertical angle; 0: angle / 2 */
-    rt_camera_type type;           /* last, so that = {0} is valid C++ too */
+    rt_camera_type type;           /* last, so that a leading 0 initialises a vector */
 } rt_camera_desc;
 
 /* A resolved camera. Transforms may be applied to its vectors before rendering. */
@@ -444,8 +464,8 @@ RTDEF rt_color rt_sample(rt_context *ctx, double x, double y);
 RTDEF rt_color rt_trace(rt_context *ctx, const rt_ray *ray, const rt_path *path);
 RTDEF int rt_intersect(rt_context *ctx, const rt_ray *ray, rt_hit *hit);
 RTDEF int rt_occluded(rt_context *ctx, const rt_ray *ray);
-RTDEF rt_color rt_shadow(rt_context *ctx, const rt_hit *hit, rt_vec3 l, rt_real dist,
-                         rt_color light);
+RTDEF rt_color rt_shadow(rt_context *ctx, const rt_hit *hit, const rt_path *path, rt_vec3 l,
+                         rt_real dist, rt_color light);
 RTDEF rt_vec3 rt_offset_origin(const rt_hit *hit, rt_vec3 dir);
 RTDEF rt_color rt_shade_povray(rt_context *ctx, const rt_ray *ray, const rt_hit *hit,
                                const rt_path *path);
@@ -475,6 +495,13 @@ static inline rt_rgbft rt_rgbft_rgb(float r, float g, float b) { rt_rgbft c; c.r
 #include <string.h>
 #include <time.h>
 
+/* The SIMD box test (8 floats at a time) where the compiler targets AVX; RT_NO_SIMD keeps
+   the portable C, which computes the same bits. */
+#if defined(__AVX__) && !defined(RT_NO_SIMD) && !defined(RT_NO_BVH)
+#include <immintrin.h>
+#define RT__AVX 1
+#endif
+
 #ifndef RT_MALLOC
 #define RT_MALLOC(sz, u) ((void)(u), malloc(sz))
 #define RT_FREE(p, u) ((void)(u), free(p))
@@ -482,6 +509,20 @@ static inline rt_rgbft rt_rgbft_rgb(float r, float g, float b) { rt_rgbft c; c.r
 #ifndef RT_ASSERT
 #include <assert.h>
 #define RT_ASSERT(x) assert(x)
+#endif
+
+#ifndef RT_SECONDS
+#if defined(CLOCK_MONOTONIC)
+static double rt__seconds(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+#define RT_SECONDS() rt__seconds()
+#else
+#define RT_SECONDS() ((double)clock() / CLOCKS_PER_SEC)
+#endif
 #endif
 
 #ifdef RT_FLOAT
@@ -498,11 +539,18 @@ static inline rt_rgbft rt_rgbft_rgb(float r, float g, float b) { rt_rgbft c; c.r
 
 /* POV-Ray's EPSILON: the cut-offs of its shading model (back-facing lights, black lights). */
 #define RT__POV_EPSILON 1e-10
-/* Deepest BVH the builder makes; the traversal stack has this many entries. */
+/* Deepest BVH the builder makes; the traversal stack is sized for it. */
 #define RT__MAX_DEPTH 64
 /* Up to this many bounded primitives are tested one by one, without a BVH. */
 #define RT__BVH_MIN_PRIMS 8
+/* The BVH: nodes of RT__WIDTH children; leaves of up to RT__LEAF_MAX primitives (always
+   split above it, never below RT__LEAF_MIN), chosen by the surface area heuristic with these
+   costs of a node visit and a primitive test; RT__BINS bins per axis. */
+#define RT__WIDTH 8
 #define RT__LEAF_MAX 8
+#define RT__LEAF_MIN 2
+#define RT__SAH_NODE 1.0
+#define RT__SAH_PRIM 1.0
 #define RT__BINS 16
 /* A shadow ray crosses at most this many transparent surfaces; past it, it is black. */
 #define RT__MAX_SHADOW_STEPS 1024
@@ -560,11 +608,16 @@ typedef struct rt__sphere { rt_vec3 c; rt_real r; int object; } rt__sphere;
 typedef struct rt__plane { rt_vec3 n; rt_real d; int object; } rt__plane;
 typedef struct rt__tri { rt_real v[3][3]; int object; uint32_t prim; } rt__tri;
 
+/* A BVH node: the boxes of its children (rounded outward from the exact bounds) in SoA
+   rows lo x, hi x, lo y, hi y, lo z, hi z, so that one node's children are tested at once;
+   256 bytes, four cache lines. An empty slot has an empty box (lo > hi). */
 typedef struct rt__node {
-    float lo[3], hi[3];            /* rounded outward from the exact bounds */
-    uint32_t index;                /* inner: left child (right is index + 1); leaf: first ref */
-    uint32_t count;                /* 0 for an inner node */
+    float box[6][RT__WIDTH];
+    uint32_t child[RT__WIDTH];     /* inner: node index; leaf: first triangle (or sphere ref) */
+    uint32_t count[RT__WIDTH];     /* 0: inner; else the leaf's primitives | RT__LEAF_SPHERES */
 } rt__node;
+#define RT__LEAF_SPHERES 0x80000000u
+typedef struct rt__fbox { float lo[3], hi[3]; } rt__fbox;
 
 struct rt_scene {
     rt_allocator al;
@@ -576,7 +629,11 @@ struct rt_scene {
     rt__tri *tris; size_t ntris, ctris;
     rt_light *lights; size_t nlights, clights;
     rt__node *nodes; size_t nnodes;
-    uint32_t *refs; size_t nrefs;  /* BVH leaf order; < ntris: triangle, else sphere */
+    void *nodes_raw;               /* the allocation that holds nodes (aligned within it) */
+    uint32_t *srefs;               /* the spheres in BVH leaf order (triangles are moved) */
+    int tris_permuted;             /* tris are in leaf order, not in the order added */
+    void (*parallel_for)(int n, void (*task)(int i, void *data), void *data, void *user);
+    void *parallel_user;
     int depth;
     size_t rejected;
     unsigned features;
@@ -676,6 +733,7 @@ RTDEF rt_result rt_scene_create(rt_scene **out, const rt_scene_desc *desc)
     if (!s) return RT_ERROR_OUT_OF_MEMORY;
     memset(s, 0, sizeof *s);
     s->al = al;
+    if (desc) { s->parallel_for = desc->parallel_for; s->parallel_user = desc->parallel_user; }
     s->settings = rt_settings_default();
     *out = s;
     return RT_OK;
@@ -683,10 +741,10 @@ RTDEF rt_result rt_scene_create(rt_scene **out, const rt_scene_desc *desc)
 
 static void rt__drop_bvh(rt_scene *s)
 {
-    rt__free(&s->al, s->nodes);
-    rt__free(&s->al, s->refs);
-    s->nodes = NULL; s->refs = NULL;
-    s->nnodes = s->nrefs = 0;
+    rt__free(&s->al, s->nodes_raw);
+    rt__free(&s->al, s->srefs);
+    s->nodes = NULL; s->nodes_raw = NULL; s->srefs = NULL;
+    s->nnodes = 0;
     s->depth = 0;
 }
 
@@ -953,7 +1011,16 @@ RTDEF rt_result rt_scene_add_light(rt_scene *s, const rt_light *l)
 }
 
 #ifndef RT_NO_BVH
-/* ---- BVH build: binned SAH over primitive bounds ---- */
+/* ---- BVH build ----
+   A binary BVH is built first by binned SAH over the primitives' bounds; it is then
+   collapsed into the BVH that rays traverse, whose nodes hold up to RT__WIDTH children in
+   SoA order so that all their boxes are tested at once, and the triangles are moved into
+   leaf order, so that a leaf is a run of consecutive rt__tri records (no index array).
+
+   The binary build is deterministic whatever the threads: it first splits the largest open
+   nodes one at a time (their binning spread over the caller's parallel_for, if any) until
+   there are enough subtrees, then builds those as independent tasks, each in its own
+   preassigned range of nodes. A scene is built into the same BVH with or without threads. */
 typedef struct rt__box { rt_vec3 lo, hi; } rt__box;
 
 static rt__box rt__box_empty(void)
@@ -972,163 +1039,533 @@ static void rt__box_grow(rt__box *b, rt_vec3 p)
     if (p.y > b->hi.y) b->hi.y = p.y;
     if (p.z > b->hi.z) b->hi.z = p.z;
 }
-static void rt__box_union(rt__box *b, const rt__box *o) { rt__box_grow(b, o->lo); rt__box_grow(b, o->hi); }
-static rt_real rt__box_area(const rt__box *b)
-{
-    rt_vec3 e = rt__sub(b->hi, b->lo);
-    if (!(e.x >= 0)) return 0;
-    return e.x * e.y + e.y * e.z + e.z * e.x;
-}
-
-typedef struct rt__build {
-    rt_scene *s;
-    rt__box *bounds;               /* per ref */
-    rt_vec3 *centres;
-    uint32_t *refs;
-    rt__node *nodes;
-    size_t nnodes;
-} rt__build;
 
 /* Float boxes must contain the exact ones, so every bound is rounded outward. */
+static float rt__next_float(float f, int up)
+{
+    uint32_t u;
+    if (f != f || f == (up ? HUGE_VALF : -HUGE_VALF)) return f;
+    if (f == 0) return up ? FLT_MIN * FLT_EPSILON : -FLT_MIN * FLT_EPSILON; /* +-smallest denormal */
+    memcpy(&u, &f, sizeof u);
+    u = (f > 0) == (up != 0) ? u + 1 : u - 1;
+    memcpy(&f, &u, sizeof f);
+    return f;
+}
 static float rt__round_down(rt_real x)
 {
     float f = (float)x;
     if (x != x) return -FLT_MAX;
-    if ((rt_real)f > x) f = nextafterf(f, -HUGE_VALF);
+    if ((rt_real)f > x) f = rt__next_float(f, 0);
     return f;
 }
 static float rt__round_up(rt_real x)
 {
     float f = (float)x;
     if (x != x) return FLT_MAX;
-    if ((rt_real)f < x) f = nextafterf(f, HUGE_VALF);
+    if ((rt_real)f < x) f = rt__next_float(f, 1);
     return f;
 }
 
-static void rt__build_node(rt__build *b, size_t ni, uint32_t first, uint32_t count, int depth)
-{
-    rt__node *node = &b->nodes[ni];
-    rt__box box = rt__box_empty(), cbox = rt__box_empty();
-    uint32_t i, mid;
-    int axis, best_axis = -1, best_split = 0, k;
-    rt_real best_cost, leaf_cost = (rt_real)count;
-    if (depth > b->s->depth) b->s->depth = depth;
-    for (i = first; i < first + count; i++) {
-        rt__box_union(&box, &b->bounds[i]);
-        rt__box_grow(&cbox, b->centres[i]);
-    }
-    for (k = 0; k < 3; k++) {
-        node->lo[k] = rt__round_down(rt__comp(box.lo, k));
-        node->hi[k] = rt__round_up(rt__comp(box.hi, k));
-    }
-    node->index = first;
-    node->count = count;
-    if (count <= 2 || depth >= RT__MAX_DEPTH - 1) return;
+/* A primitive as the builder sees it: its box (rounded outward) and its reference
+   (< ntris: a triangle, else ntris + a sphere). 32 bytes, so partitioning moves little. */
+typedef struct rt__bprim { float lo[3]; uint32_t ref; float hi[3]; uint32_t pad; } rt__bprim;
+/* A binary node: inner nodes have children index and index + 1; leaves a run of bprims. */
+typedef struct rt__bnode { float lo[3], hi[3]; uint32_t index, count; } rt__bnode;
+typedef struct rt__bbin { float lo[3], hi[3]; uint32_t count; } rt__bbin;
+/* An open node: its prims, its centroid bounds, and where its descendants go. */
+typedef struct rt__btask {
+    uint32_t node, first, count, next; /* next: its descendants' first node */
+    float clo[3], chi[3];
+    int depth;
+} rt__btask;
 
-    /* SAH with traversal cost 1 and intersection cost 1 per primitive, relative to the
-       parent's area. */
-    best_cost = RT__HUGE;
-    for (axis = 0; axis < 3; axis++) {
-        rt_real lo = rt__comp(cbox.lo, axis), ext = rt__comp(cbox.hi, axis) - lo, scale;
-        rt__box bins[RT__BINS], acc;
-        uint32_t cnt[RT__BINS], nleft;
-        rt_real left_area[RT__BINS];
+typedef struct rt__build {
+    rt_scene *s;
+    rt__bprim *prims;
+    rt__bnode *bnodes;
+    rt__btask *tasks;
+    int ntasks, depth;
+    /* collapse */
+    rt__node *nodes;
+    size_t nnodes;
+    /* the current binning job, shared with parallel_for */
+    const rt__btask *job;
+    rt__bbin (*chunk_bins)[3][RT__BINS];
+    uint32_t chunk;
+} rt__build;
+
+/* A centroid coordinate (doubled: lo + hi) kept finite for boxes that reach infinity. */
+static float rt__centroid(const rt__bprim *p, int k)
+{
+    const float big = 1.0e38f;
+    float lo = p->lo[k] < -big ? -big : p->lo[k], hi = p->hi[k] > big ? big : p->hi[k];
+    return 0.5f * lo + 0.5f * hi;
+}
+
+/* The bin of a centroid coordinate; binning and partitioning use this one function, so a
+   split always has prims on both sides. */
+static int rt__bin_of(float c, float lo, float scale)
+{
+    int b = (int)((c - lo) * scale);
+    return b < 0 ? 0 : b >= RT__BINS ? RT__BINS - 1 : b;
+}
+
+static void rt__bins_clear(rt__bbin bins[3][RT__BINS])
+{
+    int a, k, j;
+    for (a = 0; a < 3; a++)
+        for (k = 0; k < RT__BINS; k++) {
+            for (j = 0; j < 3; j++) { bins[a][k].lo[j] = FLT_MAX; bins[a][k].hi[j] = -FLT_MAX; }
+            bins[a][k].count = 0;
+        }
+}
+
+static void rt__bbin_add(rt__bbin *b, const float *lo, const float *hi, uint32_t count)
+{
+    int j;
+    for (j = 0; j < 3; j++) {
+        if (lo[j] < b->lo[j]) b->lo[j] = lo[j];
+        if (hi[j] > b->hi[j]) b->hi[j] = hi[j];
+    }
+    b->count += count;
+}
+
+static void rt__bin_prims(const rt__bprim *p, uint32_t n, const float clo[3], const float scale[3],
+                          rt__bbin bins[3][RT__BINS])
+{
+    uint32_t i;
+    int a;
+    for (i = 0; i < n; i++, p++)
+        for (a = 0; a < 3; a++)
+            rt__bbin_add(&bins[a][rt__bin_of(rt__centroid(p, a), clo[a], scale[a])], p->lo, p->hi, 1);
+}
+
+static void rt__bin_scale(const rt__btask *t, float scale[3])
+{
+    int a;
+    for (a = 0; a < 3; a++) {
+        float ext = t->chi[a] - t->clo[a];
+        scale[a] = ext > 0 ? (float)RT__BINS / ext : 0;
+        if (!(scale[a] < FLT_MAX)) scale[a] = 0;   /* an extent that underflowed */
+    }
+}
+
+/* one chunk of a large node's binning (parallel_for task) */
+#define RT__BIN_CHUNK 16384
+static void rt__bin_task(int i, void *data)
+{
+    rt__build *b = (rt__build *)data;
+    const rt__btask *t = b->job;
+    uint32_t lo = (uint32_t)i * b->chunk, n = t->count - lo < b->chunk ? t->count - lo : b->chunk;
+    float scale[3];
+    rt__bin_scale(t, scale);
+    rt__bins_clear(b->chunk_bins[i]);
+    rt__bin_prims(b->prims + t->first + lo, n, t->clo, scale, b->chunk_bins[i]);
+}
+
+static double rt__bbin_area(const float *lo, const float *hi)
+{
+    double x = (double)hi[0] - lo[0], y = (double)hi[1] - lo[1], z = (double)hi[2] - lo[2];
+    if (!(x >= 0)) return 0;
+    return x * y + y * z + z * x;
+}
+
+static void rt__set_leaf(rt__bnode *n, const rt__btask *t) { n->index = t->first; n->count = t->count; }
+
+/* Splits the node of t by the cheapest SAH plane of its bins (or in the middle where all
+   centroids coincide), or leaves it a leaf. On a split the two children are written to
+   bnodes[t->next], bnodes[t->next + 1] with their bounds, and their tasks to l and r. */
+static int rt__split(rt__build *b, const rt__btask *t, rt__bbin bins[3][RT__BINS], rt__btask *l, rt__btask *r)
+{
+    rt__bnode *node = &b->bnodes[t->node];
+    double best = DBL_MAX, leaf_cost = RT__SAH_PRIM * (double)t->count, area;
+    float scale[3], llo[3], lhi[3], rlo[3], rhi[3];
+    int a, k, best_axis = -1, best_k = 0, j;
+    uint32_t i, mid, nl;
+    rt__bprim *p = b->prims;
+    rt__set_leaf(node, t);
+    if (t->depth > b->depth) b->depth = t->depth;
+    if (t->count <= RT__LEAF_MIN || t->depth >= RT__MAX_DEPTH - 1) return 0;
+    area = rt__bbin_area(node->lo, node->hi);
+    rt__bin_scale(t, scale);
+    for (a = 0; a < 3; a++) {
+        double left_area[RT__BINS];
         uint32_t left_count[RT__BINS];
-        if (!(ext > 0)) continue;
-        scale = RT__BINS / ext;
-        for (k = 0; k < RT__BINS; k++) { bins[k] = rt__box_empty(); cnt[k] = 0; }
-        for (i = first; i < first + count; i++) {
-            int bi = (int)((rt__comp(b->centres[i], axis) - lo) * scale);
-            if (bi >= RT__BINS) bi = RT__BINS - 1;
-            if (bi < 0) bi = 0;
-            cnt[bi]++;
-            rt__box_union(&bins[bi], &b->bounds[i]);
-        }
-        acc = rt__box_empty(); nleft = 0;
+        rt__bbin acc;
+        if (scale[a] == 0) continue;
+        for (j = 0; j < 3; j++) { acc.lo[j] = FLT_MAX; acc.hi[j] = -FLT_MAX; }
+        acc.count = 0;
         for (k = 0; k < RT__BINS - 1; k++) {
-            rt__box_union(&acc, &bins[k]); nleft += cnt[k];
-            left_area[k] = rt__box_area(&acc); left_count[k] = nleft;
+            rt__bbin_add(&acc, bins[a][k].lo, bins[a][k].hi, bins[a][k].count);
+            left_area[k] = rt__bbin_area(acc.lo, acc.hi);
+            left_count[k] = acc.count;
         }
-        acc = rt__box_empty(); nleft = 0;
+        for (j = 0; j < 3; j++) { acc.lo[j] = FLT_MAX; acc.hi[j] = -FLT_MAX; }
+        acc.count = 0;
         for (k = RT__BINS - 1; k > 0; k--) {
-            rt_real cost;
-            rt__box_union(&acc, &bins[k]); nleft += cnt[k];
-            if (left_count[k - 1] == 0 || nleft == 0) continue;
-            cost = 1 + (left_area[k - 1] * left_count[k - 1] + rt__box_area(&acc) * nleft) /
-                           rt__box_area(&box);
-            if (cost < best_cost) { best_cost = cost; best_axis = axis; best_split = k; }
+            double cost;
+            rt__bbin_add(&acc, bins[a][k].lo, bins[a][k].hi, bins[a][k].count);
+            if (left_count[k - 1] == 0 || acc.count == 0) continue;
+            cost = RT__SAH_NODE + RT__SAH_PRIM * (left_area[k - 1] * left_count[k - 1] +
+                                                  rt__bbin_area(acc.lo, acc.hi) * acc.count) / area;
+            if (cost < best) { best = cost; best_axis = a; best_k = k; }
         }
+    }
+    if (best_axis < 0 && t->count <= RT__LEAF_MAX) return 0;
+    if (best_axis >= 0 && best >= leaf_cost && t->count <= RT__LEAF_MAX) return 0;
+    for (j = 0; j < 3; j++) {
+        llo[j] = rlo[j] = FLT_MAX; lhi[j] = rhi[j] = -FLT_MAX;
+        l->clo[j] = r->clo[j] = FLT_MAX; l->chi[j] = r->chi[j] = -FLT_MAX;
     }
     if (best_axis < 0) {
-        /* all centres coincide: split in the middle so that the depth stays bounded */
-        if (count <= RT__LEAF_MAX) return;
-        mid = first + count / 2;
+        /* all centroids coincide: split in the middle, so that the depth stays bounded */
+        mid = t->first + t->count / 2;
     } else {
-        rt_real lo = rt__comp(cbox.lo, best_axis);
-        rt_real scale = RT__BINS / (rt__comp(cbox.hi, best_axis) - lo);
-        uint32_t l = first, r = first + count;
-        if (best_cost >= leaf_cost && count <= RT__LEAF_MAX) return;
-        while (l < r) {
-            int bi = (int)((rt__comp(b->centres[l], best_axis) - lo) * scale);
-            if (bi >= RT__BINS) bi = RT__BINS - 1;
-            if (bi < best_split) { l++; continue; }
-            r--;
-            { uint32_t t = b->refs[l]; b->refs[l] = b->refs[r]; b->refs[r] = t; }
-            { rt__box t = b->bounds[l]; b->bounds[l] = b->bounds[r]; b->bounds[r] = t; }
-            { rt_vec3 t = b->centres[l]; b->centres[l] = b->centres[r]; b->centres[r] = t; }
+        uint32_t lo = t->first, hi = t->first + t->count;
+        while (lo < hi) {
+            if (rt__bin_of(rt__centroid(&p[lo], best_axis), t->clo[best_axis], scale[best_axis]) < best_k) { lo++; continue; }
+            hi--;
+            { rt__bprim tmp = p[lo]; p[lo] = p[hi]; p[hi] = tmp; }
         }
-        mid = l;
-        RT_ASSERT(mid > first && mid < first + count);
+        mid = lo;
+        RT_ASSERT(mid > t->first && mid < t->first + t->count);
     }
-    node->index = (uint32_t)b->nnodes;
+    for (i = t->first; i < t->first + t->count; i++) {
+        int left = i < mid;
+        float *blo = left ? llo : rlo, *bhi = left ? lhi : rhi;
+        rt__btask *c = left ? l : r;
+        for (j = 0; j < 3; j++) {
+            float cc = rt__centroid(&p[i], j);
+            if (p[i].lo[j] < blo[j]) blo[j] = p[i].lo[j];
+            if (p[i].hi[j] > bhi[j]) bhi[j] = p[i].hi[j];
+            if (cc < c->clo[j]) c->clo[j] = cc;
+            if (cc > c->chi[j]) c->chi[j] = cc;
+        }
+    }
+    nl = mid - t->first;
+    node->index = t->next;
     node->count = 0;
-    b->nnodes += 2;
-    rt__build_node(b, node->index, first, mid - first, depth + 1);
-    rt__build_node(b, b->nodes[ni].index + 1, mid, first + count - mid, depth + 1);
+    l->node = t->next; r->node = t->next + 1;
+    l->first = t->first; l->count = nl;
+    r->first = mid; r->count = t->count - nl;
+    /* a subtree of m prims has at most 2m - 1 nodes: the left one's descendants first */
+    l->next = t->next + 2;
+    r->next = l->next + 2 * (nl - 1);
+    l->depth = r->depth = t->depth + 1;
+    memcpy(b->bnodes[l->node].lo, llo, sizeof llo); memcpy(b->bnodes[l->node].hi, lhi, sizeof lhi);
+    memcpy(b->bnodes[r->node].lo, rlo, sizeof rlo); memcpy(b->bnodes[r->node].hi, rhi, sizeof rhi);
+    return 1;
 }
+
+static void rt__build_rec(rt__build *b, const rt__btask *t)
+{
+    rt__bbin bins[3][RT__BINS];
+    rt__btask l, r;
+    float scale[3];
+    rt__bin_scale(t, scale);
+    rt__bins_clear(bins);
+    if (t->count > RT__LEAF_MIN) rt__bin_prims(b->prims + t->first, t->count, t->clo, scale, bins);
+    if (!rt__split(b, t, bins, &l, &r)) return;
+    rt__build_rec(b, &l);
+    rt__build_rec(b, &r);
+}
+
+/* a subtree task of the second phase, with its own depth counter, merged after */
+static void rt__subtree_task(int i, void *data)
+{
+    rt__build *b = (rt__build *)data, sub = *b;
+    sub.depth = 0;
+    rt__build_rec(&sub, &b->tasks[i]);
+    b->tasks[i].depth = sub.depth;     /* read back once every task is done */
+}
+
+static void rt__run(const rt_scene *s, int n, void (*task)(int i, void *data), void *data)
+{
+    int i;
+    if (s->parallel_for && n > 1) s->parallel_for(n, task, data, s->parallel_user);
+    else for (i = 0; i < n; i++) task(i, data);
+}
+
+/* the first phase: split the largest open node until there are RT__TASKS of them or all are
+   small; returns 0 when out of memory */
+#define RT__TASKS 64
+#define RT__TASK_MIN 4096
+static int rt__build_top(rt__build *b)
+{
+    rt__bbin (*cb)[3][RT__BINS] = NULL;
+    size_t ncb = (b->s->ntris + b->s->nspheres + RT__BIN_CHUNK - 1) / RT__BIN_CHUNK;
+    if (ncb > 1) {
+        cb = (rt__bbin (*)[3][RT__BINS])rt__alloc(&b->s->al, ncb * sizeof *cb);
+        if (!cb) return 0;
+    }
+    b->chunk_bins = cb;
+    b->chunk = RT__BIN_CHUNK;
+    while (b->ntasks < RT__TASKS - 1) {
+        rt__bbin bins[3][RT__BINS];
+        rt__btask t, l, r;
+        int i, big = 0;
+        for (i = 1; i < b->ntasks; i++)
+            if (b->tasks[i].count > b->tasks[big].count) big = i;
+        if (b->tasks[big].count < RT__TASK_MIN) break;
+        t = b->tasks[big];
+        b->job = &t;
+        if (t.count > RT__BIN_CHUNK && cb) {
+            int nc = (int)((t.count + RT__BIN_CHUNK - 1) / RT__BIN_CHUNK), c, a, k;
+            rt__run(b->s, nc, rt__bin_task, b);
+            rt__bins_clear(bins);
+            for (c = 0; c < nc; c++)     /* merged in a fixed order: the same bins always */
+                for (a = 0; a < 3; a++)
+                    for (k = 0; k < RT__BINS; k++)
+                        rt__bbin_add(&bins[a][k], cb[c][a][k].lo, cb[c][a][k].hi, cb[c][a][k].count);
+        } else {
+            float scale[3];
+            rt__bin_scale(&t, scale);
+            rt__bins_clear(bins);
+            rt__bin_prims(b->prims + t.first, t.count, t.clo, scale, bins);
+        }
+        if (!rt__split(b, &t, bins, &l, &r)) {
+            /* it stays a leaf: take it off the list */
+            b->tasks[big] = b->tasks[--b->ntasks];
+            if (b->ntasks == 0) break;
+            continue;
+        }
+        b->tasks[big] = l;
+        b->tasks[b->ntasks++] = r;
+    }
+    rt__free(&b->s->al, cb);
+    b->chunk_bins = NULL;
+    return 1;
+}
+
+/* Area of a binary node's box, for the collapse. */
+static double rt__bnode_area(const rt__bnode *n) { return rt__bbin_area(n->lo, n->hi); }
+
+/* Empty child slots have an empty box (lo > hi), which every box test misses. */
+static void rt__node_clear(rt__node *node)
+{
+    int i, k;
+    for (i = 0; i < RT__WIDTH; i++) {
+        for (k = 0; k < 3; k++) { node->box[2 * k][i] = FLT_MAX; node->box[2 * k + 1][i] = -FLT_MAX; }
+        node->child[i] = 0;
+        node->count[i] = 0;
+    }
+}
+
+/* A leaf child: its triangles are moved to positions [first, first + count) at the end of
+   the build; a sphere leaf counts from the first sphere, which follows every triangle. */
+static void rt__set_leaf_slot(const rt__build *b, rt__node *node, int i, const rt__bnode *x)
+{
+    uint32_t first = x->index, nt = (uint32_t)b->s->ntris;
+    int k;
+    for (k = 0; k < 3; k++) { node->box[2 * k][i] = x->lo[k]; node->box[2 * k + 1][i] = x->hi[k]; }
+    if (b->prims[first].ref < nt) { node->child[i] = first; node->count[i] = x->count; }
+    else { node->child[i] = first - nt; node->count[i] = x->count | RT__LEAF_SPHERES; }
+}
+
+/* Collapses the binary subtree at bi into node o of the wide BVH: the child of largest area
+   is opened until there are RT__WIDTH children. Opening keeps the left-to-right order, so
+   the leaves stay in the order of b->prims. */
+static void rt__collapse(rt__build *b, uint32_t bi, size_t o, int depth)
+{
+    uint32_t c[RT__WIDTH];
+    int n = 2, i, j, k;
+    rt__node *node = &b->nodes[o];
+    if (depth > b->depth) b->depth = depth;
+    c[0] = b->bnodes[bi].index;
+    c[1] = c[0] + 1;
+    while (n < RT__WIDTH) {
+        int best = -1;
+        double ba = -1;
+        for (i = 0; i < n; i++) {
+            const rt__bnode *x = &b->bnodes[c[i]];
+            if (x->count == 0 && rt__bnode_area(x) > ba) { ba = rt__bnode_area(x); best = i; }
+        }
+        if (best < 0) break;
+        for (j = n; j > best + 1; j--) c[j] = c[j - 1];
+        c[best + 1] = b->bnodes[c[best]].index + 1;
+        c[best] = b->bnodes[c[best]].index;
+        n++;
+    }
+    rt__node_clear(node);
+    for (i = 0; i < n; i++) {
+        const rt__bnode *x = &b->bnodes[c[i]];
+        if (x->count) {
+            rt__set_leaf_slot(b, node, i, x);
+        } else {
+            size_t ci = b->nnodes++;
+            for (k = 0; k < 3; k++) { node->box[2 * k][i] = x->lo[k]; node->box[2 * k + 1][i] = x->hi[k]; }
+            node->child[i] = (uint32_t)ci;
+            rt__collapse(b, c[i], ci, depth + 1);
+            node = &b->nodes[o];
+        }
+    }
+}
+
+/* Allocates n nodes aligned for the SIMD box test; *raw is what to free. */
+static rt__node *rt__alloc_nodes(const rt_allocator *al, size_t n, void **raw)
+{
+    uintptr_t p;
+    *raw = rt__alloc(al, n * sizeof(rt__node) + 64);
+    if (!*raw) return NULL;
+    p = ((uintptr_t)*raw + 63) & ~(uintptr_t)63;
+    return (rt__node *)p;
+}
+
+#ifndef RT_NO_TRIANGLES
+/* Insertion order (object, then triangle index), to which a new commit first returns. */
+static int rt__tri_order(const void *a, const void *b)
+{
+    const rt__tri *x = (const rt__tri *)a, *y = (const rt__tri *)b;
+    if (x->object != y->object) return x->object < y->object ? -1 : 1;
+    return x->prim < y->prim ? -1 : x->prim > y->prim;
+}
+#endif
 
 static rt_result rt__build_bvh(rt_scene *s)
 {
     rt__build b;
-    size_t n = s->ntris + s->nspheres, i;
+    size_t n = s->ntris + s->nspheres, i, inner, ntasks_space;
+    rt__btask root;
+    int k, t;
+    void *raw = NULL;
+    rt__node *nodes;
     memset(&b, 0, sizeof b);
     b.s = s;
-    b.refs = (uint32_t *)rt__alloc(&s->al, n * sizeof *b.refs);
-    b.bounds = (rt__box *)rt__alloc(&s->al, n * sizeof *b.bounds);
-    b.centres = (rt_vec3 *)rt__alloc(&s->al, n * sizeof *b.centres);
-    b.nodes = (rt__node *)rt__alloc(&s->al, 2 * n * sizeof *b.nodes);
-    if (!b.refs || !b.bounds || !b.centres || !b.nodes) {
-        rt__free(&s->al, b.refs); rt__free(&s->al, b.bounds);
-        rt__free(&s->al, b.centres); rt__free(&s->al, b.nodes);
-        return RT_ERROR_OUT_OF_MEMORY;
+#ifndef RT_NO_TRIANGLES
+    /* a scene committed before has its triangles in the old leaf order */
+    if (s->tris_permuted) {
+        qsort(s->tris, s->ntris, sizeof *s->tris, rt__tri_order);
+        s->tris_permuted = 0;
     }
+#endif
+    b.prims = (rt__bprim *)rt__alloc(&s->al, n * sizeof *b.prims);
+    b.bnodes = (rt__bnode *)rt__alloc(&s->al, 2 * n * sizeof *b.bnodes);
+    ntasks_space = RT__TASKS + 2;
+    b.tasks = (rt__btask *)rt__alloc(&s->al, ntasks_space * sizeof *b.tasks);
+    if (!b.prims || !b.bnodes || !b.tasks) goto oom;
+    for (k = 0; k < 3; k++) { root.clo[k] = FLT_MAX; root.chi[k] = -FLT_MAX; b.bnodes[0].lo[k] = FLT_MAX; b.bnodes[0].hi[k] = -FLT_MAX; }
     for (i = 0; i < n; i++) {
         rt__box bx = rt__box_empty();
-        b.refs[i] = (uint32_t)i;
+        rt__bprim *p = &b.prims[i];
+        p->ref = (uint32_t)i;
+        p->pad = 0;
+#ifndef RT_NO_TRIANGLES
         if (i < s->ntris) {
-            const rt__tri *t = &s->tris[i];
-            rt__box_grow(&bx, rt__tri_vertex(t, 0));
-            rt__box_grow(&bx, rt__tri_vertex(t, 1));
-            rt__box_grow(&bx, rt__tri_vertex(t, 2));
-        } else {
+            const rt__tri *tr = &s->tris[i];
+            rt__box_grow(&bx, rt__tri_vertex(tr, 0));
+            rt__box_grow(&bx, rt__tri_vertex(tr, 1));
+            rt__box_grow(&bx, rt__tri_vertex(tr, 2));
+        }
+#endif
+#ifndef RT_NO_SPHERES
+        if (i >= s->ntris) {
             const rt__sphere *sp = &s->spheres[i - s->ntris];
             rt_vec3 r = rt_vec(sp->r, sp->r, sp->r);
-            bx.lo = rt__sub(sp->c, r);
-            bx.hi = rt__add(sp->c, r);
+            rt__box_grow(&bx, rt__sub(sp->c, r));
+            rt__box_grow(&bx, rt__add(sp->c, r));
         }
-        b.bounds[i] = bx;
-        b.centres[i] = rt__mul(rt__add(bx.lo, bx.hi), (rt_real)0.5);
+#endif
+        for (k = 0; k < 3; k++) {
+            float cc;
+            p->lo[k] = rt__round_down(rt__comp(bx.lo, k));
+            p->hi[k] = rt__round_up(rt__comp(bx.hi, k));
+            cc = rt__centroid(p, k);
+            if (cc < root.clo[k]) root.clo[k] = cc;
+            if (cc > root.chi[k]) root.chi[k] = cc;
+            if (p->lo[k] < b.bnodes[0].lo[k]) b.bnodes[0].lo[k] = p->lo[k];
+            if (p->hi[k] > b.bnodes[0].hi[k]) b.bnodes[0].hi[k] = p->hi[k];
+        }
     }
-    s->depth = 0;
+    (void)rt__box_grow;            /* unused where triangles and spheres are compiled out */
+    root.node = 0; root.first = 0; root.count = (uint32_t)n; root.next = 1; root.depth = 1;
+    b.tasks[0] = root;
+    b.ntasks = 1;
+    b.depth = 0;
+    if (s->ntris && s->nspheres) {
+        /* triangles and spheres never share a leaf: the root splits them (triangles come
+           first in b.prims), then each side is built on its own */
+        rt__btask l = root, r = root;
+        rt__bnode *bn = b.bnodes;
+        for (k = 0; k < 3; k++) { l.clo[k] = r.clo[k] = FLT_MAX; l.chi[k] = r.chi[k] = -FLT_MAX;
+                                  bn[1].lo[k] = bn[2].lo[k] = FLT_MAX; bn[1].hi[k] = bn[2].hi[k] = -FLT_MAX; }
+        for (i = 0; i < n; i++) {
+            rt__btask *c = i < s->ntris ? &l : &r;
+            rt__bnode *cn = &bn[i < s->ntris ? 1 : 2];
+            for (k = 0; k < 3; k++) {
+                float cc = rt__centroid(&b.prims[i], k);
+                if (cc < c->clo[k]) c->clo[k] = cc;
+                if (cc > c->chi[k]) c->chi[k] = cc;
+                if (b.prims[i].lo[k] < cn->lo[k]) cn->lo[k] = b.prims[i].lo[k];
+                if (b.prims[i].hi[k] > cn->hi[k]) cn->hi[k] = b.prims[i].hi[k];
+            }
+        }
+        bn[0].index = 1; bn[0].count = 0;
+        l.node = 1; l.first = 0; l.count = (uint32_t)s->ntris; l.next = 3; l.depth = 2;
+        r.node = 2; r.first = (uint32_t)s->ntris; r.count = (uint32_t)s->nspheres;
+        r.next = l.next + 2 * (l.count - 1); r.depth = 2;
+        b.tasks[0] = l; b.tasks[1] = r; b.ntasks = 2;
+    }
+    if (!rt__build_top(&b)) goto oom;
+    rt__run(s, b.ntasks, rt__subtree_task, &b);
+    for (t = 0; t < b.ntasks; t++) if (b.tasks[t].depth > b.depth) b.depth = b.tasks[t].depth;
+    rt__free(&s->al, b.tasks);
+    b.tasks = NULL;
+
+    /* the wide BVH: at most one node per inner binary node */
+    inner = n;
+    b.nodes = rt__alloc_nodes(&s->al, inner, &raw);
+    if (!b.nodes) goto oom;
+    b.depth = 0;
     b.nnodes = 1;
-    rt__build_node(&b, 0, 0, (uint32_t)n, 1);
-    rt__free(&s->al, b.bounds);
-    rt__free(&s->al, b.centres);
-    s->nodes = b.nodes;
+    if (b.bnodes[0].count) {
+        /* the root is a leaf: one node with one child */
+        rt__node_clear(&b.nodes[0]);
+        rt__set_leaf_slot(&b, &b.nodes[0], 0, &b.bnodes[0]);
+        b.depth = 1;
+    } else {
+        rt__collapse(&b, 0, 0, 1);
+    }
+    /* copied into an array of the exact size: the scene keeps no slack */
+    {
+        void *raw2;
+        nodes = rt__alloc_nodes(&s->al, b.nnodes, &raw2);
+        if (!nodes) { rt__free(&s->al, raw); goto oom; }
+        memcpy(nodes, b.nodes, b.nnodes * sizeof *nodes);
+        rt__free(&s->al, raw);
+        raw = raw2;
+    }
+
+    /* leaf order: triangles moved, sphere references listed */
+#ifndef RT_NO_SPHERES
+    if (s->nspheres) {
+        s->srefs = (uint32_t *)rt__alloc(&s->al, s->nspheres * sizeof *s->srefs);
+        if (!s->srefs) { rt__free(&s->al, raw); goto oom; }
+        for (i = s->ntris; i < n; i++) s->srefs[i - s->ntris] = b.prims[i].ref - (uint32_t)s->ntris;
+    }
+#endif
+#ifndef RT_NO_TRIANGLES
+    if (s->ntris) {
+        rt__tri *nt = (rt__tri *)rt__alloc(&s->al, s->ntris * sizeof *nt);
+        if (!nt) { rt__free(&s->al, raw); rt__free(&s->al, s->srefs); s->srefs = NULL; goto oom; }
+        for (i = 0; i < s->ntris; i++) nt[i] = s->tris[b.prims[i].ref];
+        rt__free(&s->al, s->tris);
+        s->tris = nt;
+        s->ctris = s->ntris;         /* no slack: the next rt_scene_add_mesh grows it */
+        s->tris_permuted = 1;
+    }
+#endif
+    rt__free(&s->al, b.prims);
+    rt__free(&s->al, b.bnodes);
+    s->nodes = nodes;
+    s->nodes_raw = raw;
     s->nnodes = b.nnodes;
-    s->refs = b.refs;
-    s->nrefs = n;
+    s->depth = b.depth;
     return RT_OK;
+oom:
+    rt__free(&s->al, b.prims);
+    rt__free(&s->al, b.bnodes);
+    rt__free(&s->al, b.tasks);
+    return RT_ERROR_OUT_OF_MEMORY;
 }
 #endif
 
@@ -1143,7 +1580,7 @@ static int rt__material_transparent(const rt_material *m)
 RTDEF rt_result rt_scene_commit(rt_scene *s)
 {
     size_t i;
-    clock_t t0 = clock();
+    double t0 = RT_SECONDS();
     unsigned f = 0;
     if (!s) return RT_ERROR_INVALID_ARGUMENT;
     for (i = 0; i < s->nobjects; i++)
@@ -1183,7 +1620,7 @@ RTDEF rt_result rt_scene_commit(rt_scene *s)
 #endif
     s->features = f;
     s->committed = 1;
-    s->build_seconds = (double)(clock() - t0) / CLOCKS_PER_SEC;
+    s->build_seconds = RT_SECONDS() - t0;
     return RT_OK;
 }
 
@@ -1271,19 +1708,67 @@ static int rt__hit_tri(const rt__rayprep *rp, const rt__tri *tr, rt_real tmin, r
 #endif
 
 #ifndef RT_NO_SPHERES
-/* Ray/sphere with the cancellation-free discriminant and the stable root pair (Haines,
-   Guenther, Akenine-Moeller, Ray Tracing Gems ch. 7): accurate for far, huge and tiny
-   spheres. Both roots count, so rays from inside hit. */
+/* c = |f|^2 - r^2 and b = f.d for an origin near the surface, where the plain c keeps only
+   rounding and b cancels for a ray across the surface: computed as if f = o - centre were
+   exact. The rounding error of each component of f is recovered exactly (Knuth's TwoSum),
+   each product is split exactly into its rounded value and its error (fma), and the sums
+   carry the errors of their own additions along. In float the same values are exact, or
+   nearly, in double. */
+#ifndef RT_FLOAT
+static rt_real rt__diff_err(rt_real a, rt_real b, rt_real s) /* (a - b) - s, with s = fl(a - b) */
+{
+    rt_real bb = s - a;
+    return (a - (s - bb)) - (b + bb);
+}
+#endif
+static rt_real rt__near_surface(rt_vec3 o, rt_vec3 ctr, rt_vec3 d, rt_real r, rt_vec3 f, rt_real *b)
+{
+#ifdef RT_FLOAT
+    double fx = (double)o.x - ctr.x, fy = (double)o.y - ctr.y, fz = (double)o.z - ctr.z;
+    (void)f;
+    *b = (rt_real)(fx * d.x + fy * d.y + fz * d.z);
+    return (rt_real)(fx * fx + fy * fy + fz * fz - (double)r * r);
+#else
+    rt_real lx = rt__diff_err(o.x, ctr.x, f.x), ly = rt__diff_err(o.y, ctr.y, f.y), lz = rt__diff_err(o.z, ctr.z, f.z);
+    rt_real hx = f.x * f.x, hy = f.y * f.y, hz = f.z * f.z, hr = r * r, s, t, u, bb;
+    rt_real px = f.x * d.x, py = f.y * d.y, pz = f.z * d.z;
+    rt_real e = (fma(f.x, f.x, -hx) + fma(f.y, f.y, -hy)) + (fma(f.z, f.z, -hz) - fma(r, r, -hr));
+    rt_real eb = (fma(f.x, d.x, -px) + fma(f.y, d.y, -py)) + (fma(f.z, d.z, -pz) + (lx * d.x + ly * d.y + lz * d.z));
+    e += 2 * (f.x * lx + f.y * ly + f.z * lz);
+    s = hx + hy; bb = s - hx; e += (hx - (s - bb)) + (hy - bb);
+    t = s + hz; bb = t - s; e += (s - (t - bb)) + (hz - bb);
+    u = t - hr; bb = u - t; e += (t - (u - bb)) + (-hr - bb);
+    s = px + py; bb = s - px; eb += (px - (s - bb)) + (py - bb);
+    t = s + pz; bb = t - s; eb += (s - (t - bb)) + (pz - bb);
+    *b = t + eb;
+    return u + e;
+#endif
+}
+
+/* Ray/sphere with the stable root pair (Haines, Guenther, Akenine-Moeller, Ray Tracing Gems
+   ch. 7) and the discriminant b^2 - a c in whichever form cancels less. A line that passes
+   the centre by about r while |b| is large (a far sphere) takes Hearn and Baker's
+   a (r - |l|)(r + |l|), l the perpendicular from the centre: its error is eps |f| r where
+   b^2 - a c has eps |f|^2. Near the sphere, |b| < r |d| (the origin close to the surface, as
+   for every secondary ray, or a ray across a huge sphere's cap), b^2 - a c with c and b as
+   if f were exact errs by eps |b| |f| only, where the perpendicular form still errs by
+   eps |f| r. Both roots count, so rays from inside hit. */
 static int rt__hit_sphere(const rt__rayprep *rp, const rt__sphere *sp, rt_real tmin, rt__cand *c, uint32_t ref)
 {
     rt_vec3 f = rt__sub(rp->o, sp->c), l;
-    rt_real a = rt__dot(rp->d, rp->d), b = rt__dot(f, rp->d), disc, q, t0, t1, len;
-    l = rt__sub(f, rt__mul(rp->d, b / a));
-    len = rt__len(l);
-    disc = (sp->r - len) * (sp->r + len);
+    rt_real r = sp->r, a = rt__dot(rp->d, rp->d), b = rt__dot(f, rp->d), ff = rt__dot(f, f);
+    rt_real cc = ff - r * r, disc, q, t0, t1, len;
+    if (cc < (rt_real)0.5 * ff) cc = rt__near_surface(rp->o, sp->c, rp->d, r, f, &b);
+    if (b * b < r * r * a) {
+        disc = b * b - a * cc;
+    } else {
+        l = rt__sub(f, rt__mul(rp->d, b / a));
+        len = rt__len(l);
+        disc = a * ((r - len) * (r + len));
+    }
     if (!(disc >= 0)) return 0;
-    q = -(b + (b < 0 ? -1 : 1) * rt__sqrt(a * disc));
-    t0 = (rt__dot(f, f) - sp->r * sp->r) / q;
+    q = -(b + (b < 0 ? -1 : 1) * rt__sqrt(disc));
+    t0 = cc / q;
     t1 = q / a;
     if (t0 > t1) { rt_real t = t0; t0 = t1; t1 = t; }
     if (!(t0 > tmin)) t0 = t1;
@@ -1294,16 +1779,21 @@ static int rt__hit_sphere(const rt__rayprep *rp, const rt__sphere *sp, rt_real t
 #endif
 
 /* Slab test made conservative (Ize 2013): the far distance is enlarged by the rounding
-   error of the three operations that computed it. A NaN from 0 * inf (origin on a face,
-   direction parallel to it) leaves the interval unchanged, so the box still counts. */
+   error of the three operations that computed it. Where the direction has no component
+   along an axis (inv is infinite), the origin alone decides, faces included: an origin on a
+   face would otherwise give 0 * inf, a NaN and an invalid-operation exception. */
 #ifndef RT_NO_BVH
-static int rt__box_hit(const rt__rayprep *rp, const rt__node *n, rt_real tmin, rt_real tmax, rt_real *tnear)
+static int rt__box_hit(const rt__rayprep *rp, const rt__fbox *n, rt_real tmin, rt_real tmax, rt_real *tnear)
 {
     const rt_real widen = 1 + 2 * (rt_real)(3 * 0.5 * RT__EPS / (1 - 3 * 0.5 * RT__EPS)); /* 1 + 2 gamma(3) */
     rt_real t0 = tmin, t1 = tmax, lo, hi;
     int k;
     for (k = 0; k < 3; k++) {
         rt_real o = rp->org[k], inv = rp->inv[k];
+        if (rt__fabs(inv) > RT__HUGE) {
+            if (o < (rt_real)n->lo[k] || o > (rt_real)n->hi[k]) return 0;
+            continue;
+        }
         lo = ((rt_real)n->lo[k] - o) * inv;
         hi = ((rt_real)n->hi[k] - o) * inv;
         if (inv < 0) { rt_real t = lo; lo = hi; hi = t; }
@@ -1340,47 +1830,217 @@ static int rt__hit_ref(const rt_scene *s, const rt__rayprep *rp, uint32_t ref, r
 #endif
 }
 
-/* Bounded primitives: the closest hit (any = 0) or the first one found (any = 1). */
+#ifndef RT_NO_BVH
+/* ---- BVH traversal ----
+   The boxes of a node's children are tested together in float, for the double build too:
+   the bounds are floats already (rounded outward), and the ray is made conservative for
+   them. Its origin is bracketed by the two floats around it, the one that makes a distance
+   smaller taken for the near plane and the other for the far plane; the far distance is
+   enlarged by more than the relative rounding error of 1/d, the subtraction and the
+   product, plus FLT_MIN for an underflow. So a box the exact ray meets is never missed,
+   and the closest hit is the one the primitive tests find, whatever the BVH. A ray whose
+   direction has a component below 2^-40 or above 2^40 (double only) could make 1/d leave
+   that error bound in float, so it takes rt__box_hit() in rt_real instead, box by box. */
+#define RT__WIDEN (1.0f + 1.0f / 1048576.0f)   /* 1 + 2^-20 > 1 + 2 gamma(3) + an ulp, float */
+#define RT__STACK ((RT__WIDTH - 1) * RT__MAX_DEPTH + 1)
+
+typedef struct rt__boxray {
+    float olo[3], ohi[3];          /* the origin, rounded down and up */
+    float on[3], of[3];            /* the bound of the origin used with the near / far plane */
+    float inv[3];
+    int nearp[3], farp[3];         /* rows of rt__node.box: near and far plane on each axis */
+    int zero[3];                   /* no direction along the axis: the origin alone decides */
+    int exact;                     /* boxes tested in rt_real (rt__box_hit) */
+} rt__boxray;
+
+static void rt__boxray_init(rt__boxray *br, const rt__rayprep *rp)
+{
+    int k;
+    br->exact = 0;
+    for (k = 0; k < 3; k++) {
+        rt_real inv = rp->inv[k];
+        int neg = inv < 0;
+        br->olo[k] = rt__round_down(rp->org[k]);
+        br->ohi[k] = rt__round_up(rp->org[k]);
+        br->zero[k] = !(rt__fabs(inv) <= RT__HUGE);  /* as rt__box_hit(): inv infinite */
+#ifndef RT_FLOAT
+        if (!br->zero[k] && !(rt__fabs(inv) <= 1099511627776.0 && rt__fabs(inv) >= 1.0 / 1099511627776.0))
+            br->exact = 1;
+#endif
+        br->inv[k] = (float)inv;
+        br->nearp[k] = 2 * k + neg;
+        br->farp[k] = 2 * k + !neg;
+        br->on[k] = neg ? br->olo[k] : br->ohi[k];
+        br->of[k] = neg ? br->ohi[k] : br->olo[k];
+    }
+}
+
+#ifdef RT__AVX
+static unsigned rt__box8(const rt__node *n, const rt__boxray *r, float tmin, float tmax, float *tn)
+{
+    __m256 t0 = _mm256_set1_ps(tmin), t1 = _mm256_set1_ps(HUGE_VALF), f;
+    __m256 ok = _mm256_castsi256_ps(_mm256_set1_epi32(-1));
+    int k;
+    for (k = 0; k < 3; k++) {
+        if (r->zero[k]) {
+            __m256 lo = _mm256_load_ps(n->box[2 * k]), hi = _mm256_load_ps(n->box[2 * k + 1]);
+            ok = _mm256_and_ps(ok, _mm256_and_ps(_mm256_cmp_ps(lo, _mm256_set1_ps(r->ohi[k]), _CMP_LE_OQ),
+                                                 _mm256_cmp_ps(hi, _mm256_set1_ps(r->olo[k]), _CMP_GE_OQ)));
+        } else {
+            __m256 inv = _mm256_set1_ps(r->inv[k]);
+            __m256 a = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(n->box[r->nearp[k]]), _mm256_set1_ps(r->on[k])), inv);
+            __m256 b = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(n->box[r->farp[k]]), _mm256_set1_ps(r->of[k])), inv);
+            t0 = _mm256_max_ps(a, t0);
+            t1 = _mm256_min_ps(b, t1);
+        }
+    }
+    f = _mm256_add_ps(_mm256_mul_ps(t1, _mm256_set1_ps(RT__WIDEN)), _mm256_set1_ps(FLT_MIN));
+    f = _mm256_min_ps(f, _mm256_set1_ps(tmax));
+    _mm256_storeu_ps(tn, t0);
+    return (unsigned)_mm256_movemask_ps(_mm256_and_ps(_mm256_cmp_ps(t0, f, _CMP_LE_OQ), ok));
+}
+#else
+/* The portable test: the same operations as the SIMD one, lane by lane, so the two agree
+   bit for bit. */
+static unsigned rt__box8(const rt__node *n, const rt__boxray *r, float tmin, float tmax, float *tn)
+{
+    float t0[RT__WIDTH], t1[RT__WIDTH];
+    unsigned ok = (1u << RT__WIDTH) - 1, m = 0;
+    int i, k;
+    for (i = 0; i < RT__WIDTH; i++) { t0[i] = tmin; t1[i] = HUGE_VALF; }
+    for (k = 0; k < 3; k++) {
+        if (r->zero[k]) {
+            const float *lo = n->box[2 * k], *hi = n->box[2 * k + 1];
+            for (i = 0; i < RT__WIDTH; i++)
+                if (!(lo[i] <= r->ohi[k] && hi[i] >= r->olo[k])) ok &= ~(1u << i);
+        } else {
+            const float *pn = n->box[r->nearp[k]], *pf = n->box[r->farp[k]];
+            float on = r->on[k], of = r->of[k], inv = r->inv[k];
+            for (i = 0; i < RT__WIDTH; i++) {
+                float a = (pn[i] - on) * inv, b = (pf[i] - of) * inv;
+                t0[i] = a > t0[i] ? a : t0[i];
+                t1[i] = b < t1[i] ? b : t1[i];
+            }
+        }
+    }
+    for (i = 0; i < RT__WIDTH; i++) {
+        float f = t1[i] * RT__WIDEN + FLT_MIN;
+        f = f < tmax ? f : tmax;
+        tn[i] = t0[i];
+        if (t0[i] <= f) m |= 1u << i;
+    }
+    return m & ok;
+}
+#endif
+
+/* a node's boxes one by one in rt_real, for the rays rt__box8() cannot take (double only) */
+static unsigned rt__box8_exact(const rt__node *n, const rt__rayprep *rp, rt_real tmin, rt_real tmax, float *tn)
+{
+    unsigned m = 0;
+    int i, k;
+    for (i = 0; i < RT__WIDTH; i++) {
+        rt__fbox b;
+        rt_real t;
+        for (k = 0; k < 3; k++) { b.lo[k] = n->box[2 * k][i]; b.hi[k] = n->box[2 * k + 1][i]; }
+        if (rt__box_hit(rp, &b, tmin, tmax, &t)) { m |= 1u << i; tn[i] = rt__round_down(t); }
+    }
+    return m;
+}
+
+typedef struct rt__entry { uint32_t child, count; float t; } rt__entry;
+
+/* Tests the primitives of a leaf; 1 if one of them became the candidate. */
+static int rt__hit_leaf(rt_context *ctx, const rt__rayprep *rp, const rt__entry *e, rt_real tmin, rt__cand *c, int any)
+{
+    const rt_scene *s = ctx->scene;
+    uint32_t first = e->child, n = e->count & ~RT__LEAF_SPHERES;
+    int found = 0;
+    ctx->stats.prims_tested += n;
+#ifndef RT_NO_SPHERES
+    if (e->count & RT__LEAF_SPHERES) {
+        uint32_t i;
+        for (i = 0; i < n; i++) {
+            uint32_t sp = s->srefs[first + i];
+            if (rp->shadow && (s->objects[s->spheres[sp].object].flags & RT_NO_SHADOW)) continue;
+            if (rt__hit_sphere(rp, &s->spheres[sp], tmin, c, (uint32_t)s->ntris + sp)) {
+                found = 1;
+                if (any) return 1;
+            }
+        }
+        return found;
+    }
+#endif
+#ifndef RT_NO_TRIANGLES
+    {
+      uint32_t i;
+      for (i = first; i < first + n; i++) {
+        const rt__tri *tr = &s->tris[i];
+        if (rp->shadow && (s->objects[tr->object].flags & RT_NO_SHADOW)) continue;
+        if (rt__hit_tri(rp, tr, tmin, c, i)) {
+            found = 1;
+            if (any) return 1;
+        }
+      }
+    }
+#endif
+    (void)s; (void)rp; (void)tmin; (void)c; (void)any; (void)first;
+    return found;
+}
+#endif
+
+/* Bounded primitives: the closest hit (any = 0) or the first one found (any = 1). Children
+   are visited nearest first; an entry whose box starts beyond the closest hit so far is
+   dropped when it comes off the stack. */
 static int rt__hit_bounded(rt_context *ctx, const rt__rayprep *rp, rt_real tmin, rt__cand *c, int any)
 {
     const rt_scene *s = ctx->scene;
     int found = 0;
 #ifndef RT_NO_BVH
     if (s->nnodes) {
-        uint32_t stack[RT__MAX_DEPTH];
+        rt__entry stack[RT__STACK], cur;
+        rt__boxray br;
         int sp = 0;
-        uint32_t ni = 0;
-        rt_real tn;
-        if (!rt__box_hit(rp, &s->nodes[0], tmin, c->t, &tn)) return 0;
+        float ftmin = rt__round_down(tmin);
+        rt__boxray_init(&br, rp);
+        cur.child = 0; cur.count = 0; cur.t = ftmin;
         for (;;) {
-            const rt__node *n = &s->nodes[ni];
-            ctx->stats.nodes_visited++;
-            if (n->count) {
-                uint32_t i;
-                for (i = n->index; i < n->index + n->count; i++) {
-                    ctx->stats.prims_tested++;
-                    if (rt__hit_ref(s, rp, s->refs[i], tmin, c)) {
-                        found = 1;
-                        if (any) return 1;
-                    }
-                }
-            } else {
-                rt_real t0, t1;
-                int h0 = rt__box_hit(rp, &s->nodes[n->index], tmin, c->t, &t0);
-                int h1 = rt__box_hit(rp, &s->nodes[n->index + 1], tmin, c->t, &t1);
-                if (h0 && h1) {
-                    /* nearer child first; the builder keeps the depth below the stack size */
-                    RT_ASSERT(sp < RT__MAX_DEPTH);
-                    if (t1 < t0) { stack[sp++] = n->index; ni = n->index + 1; }
-                    else { stack[sp++] = n->index + 1; ni = n->index; }
+            if (cur.count == 0) {
+                const rt__node *n = &s->nodes[cur.child];
+                float tn[RT__WIDTH];
+                unsigned m;
+                int i, k0 = sp;
+                ctx->stats.nodes_visited++;
+                if (br.exact) m = rt__box8_exact(n, rp, tmin, c->t, tn);
+                else m = rt__box8(n, &br, ftmin, rt__round_up(c->t), tn);
+                if (m) {
+                    for (i = 0; i < RT__WIDTH; i++)
+                        if (m >> i & 1) {
+                            RT_ASSERT(sp < RT__STACK);
+                            stack[sp].child = n->child[i];
+                            stack[sp].count = n->count[i];
+                            stack[sp].t = tn[i];
+                            sp++;
+                        }
+                    /* nearest on top: insertion sort of the few just pushed, farthest first */
+                    if (!any)
+                        for (i = k0 + 1; i < sp; i++) {
+                            rt__entry e = stack[i];
+                            int j = i;
+                            while (j > k0 && stack[j - 1].t < e.t) { stack[j] = stack[j - 1]; j--; }
+                            stack[j] = e;
+                        }
+                    cur = stack[--sp];
                     continue;
                 }
-                if (h0 || h1) { ni = h0 ? n->index : n->index + 1; continue; }
+            } else if (rt__hit_leaf(ctx, rp, &cur, tmin, c, any)) {
+                found = 1;
+                if (any) return 1;
             }
-            if (sp == 0) break;
-            ni = stack[--sp];
+            do {
+                if (sp == 0) return found;
+                cur = stack[--sp];
+            } while ((rt_real)cur.t > c->t);
         }
-        return found;
     }
 #endif
     {
@@ -1465,8 +2125,14 @@ static void rt__finish_hit(const rt_scene *s, const rt_ray *ray, const rt__cand 
         rt_vec3 p0 = rt__mul(v0, b0), p1 = rt__mul(v1, c->b1), p2 = rt__mul(v2, c->b2);
         h->p = rt__add(rt__add(p0, p1), p2);
         h->perr = g * (rt__maxabs(p0) + rt__maxabs(p1) + rt__maxabs(p2));
-        /* POV-Ray's orientation: (p3 - p1) x (p2 - p1) */
-        h->ng = rt__norm(rt__cross(rt__sub(v2, v0), rt__sub(v1, v0)));
+        /* POV-Ray's orientation: (p3 - p1) x (p2 - p1), scaled to a largest component of 1
+           first: for a sliver or a huge triangle its squared length would underflow to 0 or
+           overflow to inf, and the normal would not come out of unit length */
+        {
+            rt_vec3 nc = rt__cross(rt__sub(v2, v0), rt__sub(v1, v0));
+            rt_real m = rt__maxabs(nc);
+            h->ng = rt__norm(rt_vec(nc.x / m, nc.y / m, nc.z / m));
+        }
         h->n = h->ng;
         if (o->normals) {
             const uint32_t *ix = o->indices + 3 * (size_t)tr->prim;
@@ -1486,11 +2152,20 @@ static void rt__finish_hit(const rt_scene *s, const rt_ray *ray, const rt__cand 
         const rt__sphere *sp = &s->spheres[c->ref - s->ntris];
         rt_vec3 p = rt__add(ray->org, rt__mul(ray->dir, c->t)), r = rt__sub(p, sp->c);
         rt_real len = rt__len(r);
-        /* back onto the surface: what is left is rounding in the centre and in the scale */
+        /* back onto the surface: across it, what is left is the rounding of the scaled radius
+           (a few ulps of r) and of the sum with the centre (half an ulp of p); a slide along
+           the surface (from the rounding of o + t d) moves nothing across it */
         if (len > 0) p = rt__add(sp->c, rt__mul(r, sp->r / len));
         h->p = p;
-        h->perr = g * (rt__maxabs(sp->c) + sp->r + rt__maxabs(p));
-        h->ng = h->n = len > 0 ? rt__mul(r, 1 / len) : rt_vec(0, 0, 1);
+        h->perr = g * sp->r + rt__gamma(2) * rt__maxabs(p);
+        /* the normal of the point actually returned: for a small sphere far from the origin
+           the rounding of p turns p - c by up to ulp(p) / r, and an offset or a mirror
+           direction taken from the unrounded one would not match the point */
+        {
+            rt_vec3 pc = rt__sub(p, sp->c);
+            rt_real lp = rt__len(pc);
+            h->ng = h->n = lp > 0 ? rt__mul(pc, 1 / lp) : len > 0 ? rt__mul(r, 1 / len) : rt_vec(0, 0, 1);
+        }
         h->object = sp->object;
         h->material = s->objects[sp->object].material;
     }
@@ -1509,6 +2184,7 @@ RTDEF int rt_intersect(rt_context *ctx, const rt_ray *ray, rt_hit *hit)
 RTDEF int rt_occluded(rt_context *ctx, const rt_ray *ray)
 {
     rt__cand c;
+    ctx->stats.rays[RT_RAY_SHADOW]++;
     return rt__find(ctx, ray, 1, 1, &c);
 }
 
@@ -1721,70 +2397,20 @@ static rt_color rt__miss_background(rt_context *ctx, const rt_ray *ray, const rt
     return ctx->scene->settings.background;
 }
 
-/* POV-Ray's shadow test for one occluder: an opaque surface blocks the light, a
-   transparent one multiplies it by its filter colour c*f + t (no refraction). */
-static int rt__any_hit_povray(rt_context *ctx, const rt_ray *ray, const rt_hit *hit, rt_color *att, void *user)
-{
 #ifndef RT_NO_REFRACTION
-    const rt_material *m = &ctx->scene->materials[hit->material];
-    rt_rgbft c;
-    (void)ray; (void)user;
-    if (!rt__material_transparent(m)) return RT_STOP;
-    c = rt_pigment_eval(&m->pigment, hit->p);
-    *att = rt__cmul(*att, rt_rgb(c.r * c.f + c.t, c.g * c.f + c.t, c.b * c.f + c.t));
-    return rt__cdark(*att, (float)RT__POV_EPSILON) ? RT_STOP : RT_CONTINUE;
-#else
-    (void)ctx; (void)ray; (void)hit; (void)att; (void)user;
-    return RT_STOP;
-#endif
-}
-
-RTDEF rt_color rt_shadow(rt_context *ctx, const rt_hit *hit, rt_vec3 l, rt_real dist, rt_color light)
+/* POV-Ray's interior fade over a distance travelled inside */
+static rt_color rt__fade(const rt_interior *in, double dist)
 {
-    rt_vec3 target = rt__add(hit->p, rt__mul(l, dist));
-    rt_ray ray;
-    rt_color att = light;
-    int step;
-    ctx->stats.rays[RT_RAY_SHADOW]++;
-    ray.org = rt_offset_origin(hit, l);
-    ray.dir = l;
-    ray.tmin = 0;
-    ray.tmax = rt__len(rt__sub(target, ray.org));
-    /* without transparency or a custom any-hit, any occluder is the answer */
-    if (!(ctx->scene->features & RT_FEATURE_TRANSMISSION) && ctx->programs.any_hit == rt__any_hit_povray)
-        return rt_occluded(ctx, &ray) ? rt__black : light;
-    for (step = 0; step < RT__MAX_SHADOW_STEPS; step++) {
-        rt__cand c;
-        rt_hit h;
-        if (!rt__find(ctx, &ray, 1, 0, &c)) return att;
-        rt__finish_hit(ctx->scene, &ray, &c, &h);
-        if (ctx->programs.any_hit(ctx, &ray, &h, &att, ctx->programs.user) == RT_STOP) return rt__black;
-        /* go on from just beyond the occluder */
-        ray.org = rt_offset_origin(&h, l);
-        ray.tmax = rt__len(rt__sub(target, ray.org));
-        if (rt__dot(rt__sub(target, ray.org), l) <= 0) return att;
-    }
-    return rt__black;
+    double depth = dist / in->fade_distance;
+    float k[3];
+    const float *fc = &in->fade_color.r;
+    int ch;
+    for (ch = 0; ch < 3; ch++)
+        k[ch] = in->fade_power >= 1000 ? (float)exp(-(1 - fc[ch]) * depth)
+                                       : (float)(fc[ch] + (1 - fc[ch]) / (1 + pow(depth, in->fade_power)));
+    return rt_rgb(k[0], k[1], k[2]);
 }
 
-/* POV-Ray's metallic factor F of the angle x in [0, 1] (x = angle / 90 degrees). */
-static float rt__metal_f(double cosang)
-{
-    double x, f;
-    if (cosang > 1) cosang = 1;
-    if (cosang < -1) cosang = -1;
-    x = acos(cosang) / (RT__PI / 2);
-    f = 0.014567225 / ((x - 1.12) * (x - 1.12)) - 0.011612903;
-    return (float)(f < 0 ? 0 : f > 1 ? 1 : f);
-}
-
-static rt_color rt__metal_tint(rt_color h, float m, float F, rt_color c)
-{
-    float k = m * (1 - F);
-    return rt_rgb(h.r * (1 + k * (c.r - 1)), h.g * (1 + k * (c.g - 1)), h.b * (1 + k * (c.b - 1)));
-}
-
-#ifndef RT_NO_REFRACTION
 static int rt__in_path(const rt_path *p, int obj)
 {
     int i;
@@ -1821,6 +2447,90 @@ static double rt__cross_interior(const rt_scene *s, const rt_path *in, int obj, 
     }
 }
 #endif
+
+/* POV-Ray's shadow test for one occluder: an opaque surface blocks the light, a
+   transparent one multiplies it by its filter colour c*f + t (no refraction). */
+static int rt__any_hit_povray(rt_context *ctx, const rt_ray *ray, const rt_hit *hit, rt_color *att, void *user)
+{
+#ifndef RT_NO_REFRACTION
+    const rt_material *m = &ctx->scene->materials[hit->material];
+    rt_rgbft c;
+    (void)ray; (void)user;
+    if (!rt__material_transparent(m)) return RT_STOP;
+    c = rt_pigment_eval(&m->pigment, hit->p);
+    *att = rt__cmul(*att, rt_rgb(c.r * c.f + c.t, c.g * c.f + c.t, c.b * c.f + c.t));
+    return rt__cdark(*att, (float)RT__POV_EPSILON) ? RT_STOP : RT_CONTINUE;
+#else
+    (void)ctx; (void)ray; (void)hit; (void)att; (void)user;
+    return RT_STOP;
+#endif
+}
+
+RTDEF rt_color rt_shadow(rt_context *ctx, const rt_hit *hit, const rt_path *path, rt_vec3 l,
+                         rt_real dist, rt_color light)
+{
+    rt_vec3 target = rt__add(hit->p, rt__mul(l, dist));
+    rt_ray ray;
+    rt_color att = light;
+    int step;
+#ifndef RT_NO_REFRACTION
+    rt_path inside;                /* the interiors the shadow ray is in */
+    inside.interior_count = 0;
+    if (path) inside = *path;
+#else
+    (void)path;
+#endif
+    ray.org = rt_offset_origin(hit, l);
+    ray.dir = l;
+    ray.tmin = 0;
+    ray.tmax = rt__len(rt__sub(target, ray.org));
+    /* without transparency or a custom any-hit, any occluder is the answer */
+    if (!(ctx->scene->features & RT_FEATURE_TRANSMISSION) && ctx->programs.any_hit == rt__any_hit_povray)
+        return rt_occluded(ctx, &ray) ? rt__black : light;
+    ctx->stats.rays[RT_RAY_SHADOW]++;
+    for (step = 0; step < RT__MAX_SHADOW_STEPS; step++) {
+        rt__cand c;
+        rt_hit h;
+        if (!rt__find(ctx, &ray, 1, 0, &c)) return att;
+        rt__finish_hit(ctx->scene, &ray, &c, &h);
+        if (ctx->programs.any_hit(ctx, &ray, &h, &att, ctx->programs.user) == RT_STOP) return rt__black;
+#ifndef RT_NO_REFRACTION
+        if (ctx->scene->interiors) {
+            const rt_interior *in = &ctx->scene->materials[h.material].interior;
+            int at = rt__in_path(&inside, h.object);
+            if (at >= 0) {       /* leaving: fade over the way inside, which began at ray.org */
+                if (in->fade_distance != 0) att = rt__cmul(att, rt__fade(in, h.t));
+                inside.interiors[at] = inside.interiors[--inside.interior_count];
+            } else if (inside.interior_count < RT_MAX_INTERIORS) {
+                inside.interiors[inside.interior_count++] = h.object;
+            }
+        }
+#endif
+        /* go on from just beyond the occluder */
+        ray.org = rt_offset_origin(&h, l);
+        ray.tmax = rt__len(rt__sub(target, ray.org));
+        if (rt__dot(rt__sub(target, ray.org), l) <= 0) return att;
+    }
+    return rt__black;
+}
+
+/* POV-Ray's metallic factor F of the angle x in [0, 1] (x = angle / 90 degrees). */
+static float rt__metal_f(double cosang)
+{
+    double x, f;
+    if (cosang > 1) cosang = 1;
+    if (cosang < -1) cosang = -1;
+    x = acos(cosang) / (RT__PI / 2);
+    f = 0.014567225 / ((x - 1.12) * (x - 1.12)) - 0.011612903;
+    return (float)(f < 0 ? 0 : f > 1 ? 1 : f);
+}
+
+static rt_color rt__metal_tint(rt_color h, float m, float F, rt_color c)
+{
+    float k = m * (1 - F);
+    return rt_rgb(h.r * (1 + k * (c.r - 1)), h.g * (1 + k * (c.g - 1)), h.b * (1 + k * (c.b - 1)));
+}
+
 
 RTDEF rt_color rt_shade_povray(rt_context *ctx, const rt_ray *ray, const rt_hit *hit, const rt_path *path)
 {
@@ -1863,7 +2573,7 @@ RTDEF rt_color rt_shade_povray(rt_context *ctx, const rt_ray *ray, const rt_hit 
                 continue;
             if (!(nl >= RT__POV_EPSILON)) continue;      /* back-facing light: nothing at all */
             if (!L->shadowless) {
-                cl = rt_shadow(ctx, hit, l, dist, cl);
+                cl = rt_shadow(ctx, hit, path, l, dist, cl);
                 if (rt__cdark(cl, (float)RT__POV_EPSILON)) continue;
             }
             if (fin->diffuse != 0) {
@@ -1944,14 +2654,7 @@ RTDEF rt_color rt_shade_povray(rt_context *ctx, const rt_ray *ray, const rt_hit 
             float fm = fabsf(F.r) > fabsf(F.g) ? fabsf(F.r) : fabsf(F.g);
             if (fabsf(F.b) > fm) fm = fabsf(F.b);
             /* leaving this object's interior: POV-Ray's fade over the distance inside */
-            if (in->fade_distance != 0 && rt__in_path(path, hit->object) >= 0) {
-                double depth = hit->t / in->fade_distance;
-                float k[3]; const float *fc = &in->fade_color.r; int ch;
-                for (ch = 0; ch < 3; ch++)
-                    k[ch] = in->fade_power >= 1000 ? (float)exp(-(1 - fc[ch]) * depth)
-                                                   : (float)(fc[ch] + (1 - fc[ch]) / (1 + pow(depth, in->fade_power)));
-                A = rt_rgb(k[0], k[1], k[2]);
-            }
+            if (in->fade_distance != 0 && rt__in_path(path, hit->object) >= 0) A = rt__fade(in, hit->t);
             tp.type = RT_RAY_TRANSMITTED;
             tp.weight = path->weight * fm;
             tp.continued = 0;
@@ -2089,7 +2792,7 @@ RTDEF rt_result rt_render(const rt_scene *s, const rt_render_desc *desc)
 {
     rt_context ctx;
     int x, y, y0, y1, n, i, j;
-    clock_t t0 = clock();
+    double t0 = RT_SECONDS();
     if (!s || !desc || !desc->framebuffer || desc->width <= 0 || desc->height <= 0 ||
         desc->width > 1 << 20 || desc->height > 1 << 20 || desc->samples < 0 || desc->samples > 256)
         return RT_ERROR_INVALID_ARGUMENT;
@@ -2116,7 +2819,7 @@ RTDEF rt_result rt_render(const rt_scene *s, const rt_render_desc *desc)
         st->nodes_visited += ctx.stats.nodes_visited;
         st->prims_tested += ctx.stats.prims_tested;
         st->build_seconds = s->build_seconds;
-        st->render_seconds += (double)(clock() - t0) / CLOCKS_PER_SEC;
+        st->render_seconds += RT_SECONDS() - t0;
     }
     return RT_OK;
 }
