@@ -547,11 +547,16 @@ static double rt__seconds(void)
    split above it, never below RT__LEAF_MIN), chosen by the surface area heuristic with these
    costs of a node visit and a primitive test; RT__BINS bins per axis. */
 #define RT__WIDTH 8
+#ifndef RT__LEAF_MAX
 #define RT__LEAF_MAX 8
 #define RT__LEAF_MIN 2
 #define RT__SAH_NODE 1.0
 #define RT__SAH_PRIM 1.0
 #define RT__BINS 16
+#endif
+#ifndef RT__SAH_WIDE
+#define RT__SAH_WIDE 4.0
+#endif
 /* A shadow ray crosses at most this many transparent surfaces; past it, it is black. */
 #define RT__MAX_SHADOW_STEPS 1024
 
@@ -1066,9 +1071,10 @@ static float rt__round_up(rt_real x)
     return f;
 }
 
-/* A primitive as the builder sees it: its box (rounded outward) and its reference
-   (< ntris: a triangle, else ntris + a sphere). 32 bytes, so partitioning moves little. */
-typedef struct rt__bprim { float lo[3]; uint32_t ref; float hi[3]; uint32_t pad; } rt__bprim;
+/* A primitive as the builder sees it: its box (rounded outward), the centre of the box
+   (kept finite where the box reaches infinity) and its reference (< ntris: a triangle,
+   else ntris + a sphere). */
+typedef struct rt__bprim { float lo[3], hi[3], c[3]; uint32_t ref; } rt__bprim;
 /* A binary node: inner nodes have children index and index + 1; leaves a run of bprims. */
 typedef struct rt__bnode { float lo[3], hi[3]; uint32_t index, count; } rt__bnode;
 typedef struct rt__bbin { float lo[3], hi[3]; uint32_t count; } rt__bbin;
@@ -1094,7 +1100,7 @@ typedef struct rt__build {
     uint32_t chunk;
 } rt__build;
 
-/* A centroid coordinate (doubled: lo + hi) kept finite for boxes that reach infinity. */
+/* The centre of a box, finite also for boxes that reach infinity. */
 static float rt__centroid(const rt__bprim *p, int k)
 {
     const float big = 1.0e38f;
@@ -1134,10 +1140,16 @@ static void rt__bin_prims(const rt__bprim *p, uint32_t n, const float clo[3], co
                           rt__bbin bins[3][RT__BINS])
 {
     uint32_t i;
-    int a;
+    int a, j;
     for (i = 0; i < n; i++, p++)
-        for (a = 0; a < 3; a++)
-            rt__bbin_add(&bins[a][rt__bin_of(rt__centroid(p, a), clo[a], scale[a])], p->lo, p->hi, 1);
+        for (a = 0; a < 3; a++) {
+            rt__bbin *bb = &bins[a][rt__bin_of(p->c[a], clo[a], scale[a])];
+            for (j = 0; j < 3; j++) {
+                bb->lo[j] = p->lo[j] < bb->lo[j] ? p->lo[j] : bb->lo[j];
+                bb->hi[j] = p->hi[j] > bb->hi[j] ? p->hi[j] : bb->hi[j];
+            }
+            bb->count++;
+        }
 }
 
 static void rt__bin_scale(const rt__btask *t, float scale[3])
@@ -1175,11 +1187,21 @@ static void rt__set_leaf(rt__bnode *n, const rt__btask *t) { n->index = t->first
 /* Splits the node of t by the cheapest SAH plane of its bins (or in the middle where all
    centroids coincide), or leaves it a leaf. On a split the two children are written to
    bnodes[t->next], bnodes[t->next + 1] with their bounds, and their tasks to l and r. */
+static void rt__grow_c(rt__btask *t, const float *c)
+{
+    int j;
+    for (j = 0; j < 3; j++) {
+        t->clo[j] = c[j] < t->clo[j] ? c[j] : t->clo[j];
+        t->chi[j] = c[j] > t->chi[j] ? c[j] : t->chi[j];
+    }
+}
+
 static int rt__split(rt__build *b, const rt__btask *t, rt__bbin bins[3][RT__BINS], rt__btask *l, rt__btask *r)
 {
     rt__bnode *node = &b->bnodes[t->node];
     double best = DBL_MAX, leaf_cost = RT__SAH_PRIM * (double)t->count, area;
-    float scale[3], llo[3], lhi[3], rlo[3], rhi[3];
+    float scale[3];
+    rt__bbin lbox, rbox, empty;
     int a, k, best_axis = -1, best_k = 0, j;
     uint32_t i, mid, nl;
     rt__bprim *p = b->prims;
@@ -1188,59 +1210,52 @@ static int rt__split(rt__build *b, const rt__btask *t, rt__bbin bins[3][RT__BINS
     if (t->count <= RT__LEAF_MIN || t->depth >= RT__MAX_DEPTH - 1) return 0;
     area = rt__bbin_area(node->lo, node->hi);
     rt__bin_scale(t, scale);
+    for (j = 0; j < 3; j++) { empty.lo[j] = FLT_MAX; empty.hi[j] = -FLT_MAX; }
+    empty.count = 0;
+    lbox = rbox = empty;
     for (a = 0; a < 3; a++) {
-        double left_area[RT__BINS];
-        uint32_t left_count[RT__BINS];
-        rt__bbin acc;
+        /* the sweep runs over the bins in use only: a plane between two of them splits the
+           same way wherever it lies, and the first of the equal costs wins as before */
+        int use[RT__BINS], m = 0;
+        rt__bbin left[RT__BINS], acc = empty;
         if (scale[a] == 0) continue;
-        for (j = 0; j < 3; j++) { acc.lo[j] = FLT_MAX; acc.hi[j] = -FLT_MAX; }
-        acc.count = 0;
-        for (k = 0; k < RT__BINS - 1; k++) {
-            rt__bbin_add(&acc, bins[a][k].lo, bins[a][k].hi, bins[a][k].count);
-            left_area[k] = rt__bbin_area(acc.lo, acc.hi);
-            left_count[k] = acc.count;
+        for (k = 0; k < RT__BINS; k++) if (bins[a][k].count) use[m++] = k;
+        for (j = 0; j < m - 1; j++) {
+            rt__bbin_add(&acc, bins[a][use[j]].lo, bins[a][use[j]].hi, bins[a][use[j]].count);
+            left[j] = acc;
         }
-        for (j = 0; j < 3; j++) { acc.lo[j] = FLT_MAX; acc.hi[j] = -FLT_MAX; }
-        acc.count = 0;
-        for (k = RT__BINS - 1; k > 0; k--) {
+        acc = empty;
+        for (j = m - 1; j > 0; j--) {
             double cost;
-            rt__bbin_add(&acc, bins[a][k].lo, bins[a][k].hi, bins[a][k].count);
-            if (left_count[k - 1] == 0 || acc.count == 0) continue;
-            cost = RT__SAH_NODE + RT__SAH_PRIM * (left_area[k - 1] * left_count[k - 1] +
+            rt__bbin_add(&acc, bins[a][use[j]].lo, bins[a][use[j]].hi, bins[a][use[j]].count);
+            cost = RT__SAH_NODE + RT__SAH_PRIM * (rt__bbin_area(left[j - 1].lo, left[j - 1].hi) * left[j - 1].count +
                                                   rt__bbin_area(acc.lo, acc.hi) * acc.count) / area;
-            if (cost < best) { best = cost; best_axis = a; best_k = k; }
+            if (cost < best) { best = cost; best_axis = a; best_k = use[j]; lbox = left[j - 1]; rbox = acc; }
         }
     }
     if (best_axis < 0 && t->count <= RT__LEAF_MAX) return 0;
     if (best_axis >= 0 && best >= leaf_cost && t->count <= RT__LEAF_MAX) return 0;
-    for (j = 0; j < 3; j++) {
-        llo[j] = rlo[j] = FLT_MAX; lhi[j] = rhi[j] = -FLT_MAX;
-        l->clo[j] = r->clo[j] = FLT_MAX; l->chi[j] = r->chi[j] = -FLT_MAX;
-    }
+    for (j = 0; j < 3; j++) { l->clo[j] = r->clo[j] = FLT_MAX; l->chi[j] = r->chi[j] = -FLT_MAX; }
     if (best_axis < 0) {
         /* all centroids coincide: split in the middle, so that the depth stays bounded */
         mid = t->first + t->count / 2;
+        lbox = rbox = empty;
+        for (i = t->first; i < t->first + t->count; i++) {
+            rt__bbin_add(i < mid ? &lbox : &rbox, p[i].lo, p[i].hi, 1);
+            rt__grow_c(i < mid ? l : r, p[i].c);
+        }
     } else {
+        /* the child boxes are the bins' on either side; the centroid bounds come along */
         uint32_t lo = t->first, hi = t->first + t->count;
+        float c0 = t->clo[best_axis], sc = scale[best_axis];
         while (lo < hi) {
-            if (rt__bin_of(rt__centroid(&p[lo], best_axis), t->clo[best_axis], scale[best_axis]) < best_k) { lo++; continue; }
+            if (rt__bin_of(p[lo].c[best_axis], c0, sc) < best_k) { rt__grow_c(l, p[lo].c); lo++; continue; }
             hi--;
             { rt__bprim tmp = p[lo]; p[lo] = p[hi]; p[hi] = tmp; }
+            rt__grow_c(r, p[hi].c);
         }
         mid = lo;
         RT_ASSERT(mid > t->first && mid < t->first + t->count);
-    }
-    for (i = t->first; i < t->first + t->count; i++) {
-        int left = i < mid;
-        float *blo = left ? llo : rlo, *bhi = left ? lhi : rhi;
-        rt__btask *c = left ? l : r;
-        for (j = 0; j < 3; j++) {
-            float cc = rt__centroid(&p[i], j);
-            if (p[i].lo[j] < blo[j]) blo[j] = p[i].lo[j];
-            if (p[i].hi[j] > bhi[j]) bhi[j] = p[i].hi[j];
-            if (cc < c->clo[j]) c->clo[j] = cc;
-            if (cc > c->chi[j]) c->chi[j] = cc;
-        }
     }
     nl = mid - t->first;
     node->index = t->next;
@@ -1252,8 +1267,8 @@ static int rt__split(rt__build *b, const rt__btask *t, rt__bbin bins[3][RT__BINS
     l->next = t->next + 2;
     r->next = l->next + 2 * (nl - 1);
     l->depth = r->depth = t->depth + 1;
-    memcpy(b->bnodes[l->node].lo, llo, sizeof llo); memcpy(b->bnodes[l->node].hi, lhi, sizeof lhi);
-    memcpy(b->bnodes[r->node].lo, rlo, sizeof rlo); memcpy(b->bnodes[r->node].hi, rhi, sizeof rhi);
+    memcpy(b->bnodes[l->node].lo, lbox.lo, sizeof lbox.lo); memcpy(b->bnodes[l->node].hi, lbox.hi, sizeof lbox.hi);
+    memcpy(b->bnodes[r->node].lo, rbox.lo, sizeof rbox.lo); memcpy(b->bnodes[r->node].hi, rbox.hi, sizeof rbox.hi);
     return 1;
 }
 
@@ -1362,9 +1377,30 @@ static void rt__set_leaf_slot(const rt__build *b, rt__node *node, int i, const r
     else { node->child[i] = first - nt; node->count[i] = x->count | RT__LEAF_SPHERES; }
 }
 
+/* The primitives under a binary node: a contiguous run of b->prims. */
+static void rt__bnode_range(const rt__build *b, uint32_t bi, uint32_t *first, uint32_t *count)
+{
+    uint32_t l = bi, r = bi;
+    while (b->bnodes[l].count == 0) l = b->bnodes[l].index;
+    while (b->bnodes[r].count == 0) r = b->bnodes[r].index + 1;
+    *first = b->bnodes[l].index;
+    *count = b->bnodes[r].index + b->bnodes[r].count - *first;
+}
+
+/* The SAH cost (times the area of bi) of a small binary subtree kept as a node of its own
+   with its leaves as children: one node visit and the leaves' primitive tests. */
+static double rt__small_cost(const rt__build *b, uint32_t bi)
+{
+    const rt__bnode *x = &b->bnodes[bi];
+    if (x->count) return RT__SAH_PRIM * x->count * rt__bbin_area(x->lo, x->hi);
+    return rt__small_cost(b, x->index) + rt__small_cost(b, x->index + 1);
+}
+
 /* Collapses the binary subtree at bi into node o of the wide BVH: the child of largest area
    is opened until there are RT__WIDTH children. Opening keeps the left-to-right order, so
-   the leaves stay in the order of b->prims. */
+   the leaves stay in the order of b->prims. A small inner child that would cost more as a
+   node of its own than as one leaf (by the SAH) becomes that leaf: without it the bottom of
+   the BVH fills with nodes of two or three leaves. */
 static void rt__collapse(rt__build *b, uint32_t bi, size_t o, int depth)
 {
     uint32_t c[RT__WIDTH];
@@ -1389,6 +1425,20 @@ static void rt__collapse(rt__build *b, uint32_t bi, size_t o, int depth)
     rt__node_clear(node);
     for (i = 0; i < n; i++) {
         const rt__bnode *x = &b->bnodes[c[i]];
+        uint32_t first, count;
+        if (x->count == 0) {
+            rt__bnode_range(b, c[i], &first, &count);
+            if (count <= RT__LEAF_MAX) {
+                double a = rt__bbin_area(x->lo, x->hi);
+                if (RT__SAH_PRIM * count * a <= RT__SAH_WIDE * a + rt__small_cost(b, x->index) + rt__small_cost(b, x->index + 1)) {
+                    rt__bnode leaf = *x;
+                    leaf.index = first;
+                    leaf.count = count;
+                    rt__set_leaf_slot(b, node, i, &leaf);
+                    continue;
+                }
+            }
+        }
         if (x->count) {
             rt__set_leaf_slot(b, node, i, x);
         } else {
@@ -1448,7 +1498,6 @@ static rt_result rt__build_bvh(rt_scene *s)
         rt__box bx = rt__box_empty();
         rt__bprim *p = &b.prims[i];
         p->ref = (uint32_t)i;
-        p->pad = 0;
 #ifndef RT_NO_TRIANGLES
         if (i < s->ntris) {
             const rt__tri *tr = &s->tris[i];
@@ -1469,7 +1518,7 @@ static rt_result rt__build_bvh(rt_scene *s)
             float cc;
             p->lo[k] = rt__round_down(rt__comp(bx.lo, k));
             p->hi[k] = rt__round_up(rt__comp(bx.hi, k));
-            cc = rt__centroid(p, k);
+            cc = p->c[k] = rt__centroid(p, k);
             if (cc < root.clo[k]) root.clo[k] = cc;
             if (cc > root.chi[k]) root.chi[k] = cc;
             if (p->lo[k] < b.bnodes[0].lo[k]) b.bnodes[0].lo[k] = p->lo[k];
@@ -1492,7 +1541,7 @@ static rt_result rt__build_bvh(rt_scene *s)
             rt__btask *c = i < s->ntris ? &l : &r;
             rt__bnode *cn = &bn[i < s->ntris ? 1 : 2];
             for (k = 0; k < 3; k++) {
-                float cc = rt__centroid(&b.prims[i], k);
+                float cc = b.prims[i].c[k];
                 if (cc < c->clo[k]) c->clo[k] = cc;
                 if (cc > c->chi[k]) c->chi[k] = cc;
                 if (b.prims[i].lo[k] < cn->lo[k]) cn->lo[k] = b.prims[i].lo[k];
@@ -1655,12 +1704,27 @@ typedef struct rt__rayprep {
 typedef struct rt__cand {          /* the closest hit found so far */
     rt_real t, b1, b2;
     uint32_t ref;                  /* < ntris: triangle; else sphere; plane: see rt__PLANE */
+    uint64_t key;                  /* object << 32 | prim: an equal t goes to the first added */
 } rt__cand;
 
-static void rt__prepare(rt__rayprep *rp, const rt_ray *ray, int shadow)
+/* Closer than the candidate, or as close and added before it: a surface given twice (the
+   same triangle with its corners in another order, say) resolves in scene order, whatever
+   the order in which the BVH meets the two. */
+static int rt__closer(rt_real t, uint64_t key, const rt__cand *c)
+{
+    return t < c->t || (t == c->t && key < c->key);
+}
+
+/* 0 for a ray that can meet nothing: a NaN or infinite origin or direction, a zero
+   direction, or a NaN tmin or tmax. It is a miss before any test runs: its NaNs would make
+   every box of the BVH count as hit. */
+static int rt__prepare(rt__rayprep *rp, const rt_ray *ray, int shadow)
 {
     rt_vec3 d = ray->dir;
     rt_real ax = rt__fabs(d.x), ay = rt__fabs(d.y), az = rt__fabs(d.z), dz;
+    if (!rt__finite3(ray->org) || !rt__finite3(d) || (ax == 0 && ay == 0 && az == 0) ||
+        ray->tmin != ray->tmin || ray->tmax != ray->tmax)
+        return 0;
     rp->o = ray->org; rp->d = d; rp->shadow = shadow;
     rp->org[0] = ray->org.x; rp->org[1] = ray->org.y; rp->org[2] = ray->org.z;
     /* 1/+-0 is +-inf, which the slab test handles (see rt__box_hit) */
@@ -1673,9 +1737,23 @@ static void rt__prepare(rt__rayprep *rp, const rt_ray *ray, int shadow)
     rp->sx = rt__comp(d, rp->kx) / dz;
     rp->sy = rt__comp(d, rp->ky) / dz;
     rp->sz = 1 / dz;
+    return 1;
 }
 
 #ifndef RT_NO_TRIANGLES
+/* a + b + c, smallest magnitudes first (equal ones by value): the result depends on the
+   three values only, not on their order */
+static rt_real rt__sum3(rt_real a, rt_real b, rt_real c)
+{
+    rt_real t;
+#define RT__BEFORE(x, y) (rt__fabs(x) < rt__fabs(y) || (rt__fabs(x) == rt__fabs(y) && (x) < (y)))
+    if (RT__BEFORE(b, a)) { t = a; a = b; b = t; }
+    if (RT__BEFORE(c, b)) { t = b; b = c; c = t; }
+    if (RT__BEFORE(b, a)) { t = a; a = b; b = t; }
+#undef RT__BEFORE
+    return (a + b) + c;
+}
+
 /* Watertight ray/triangle test (Woop, Benthin, Wald 2013): edge functions in a sheared space
    where the ray is the +z axis. A shared edge gives exactly negated edge functions in its
    two triangles, so no ray slips between them; there is no determinant epsilon. */
@@ -1698,11 +1776,14 @@ static int rt__hit_tri(const rt__rayprep *rp, const rt__tri *tr, rt_real tmin, r
     }
 #endif
     if ((u < 0 || v < 0 || w < 0) && (u > 0 || v > 0 || w > 0)) return 0;
-    det = u + v + w;
+    /* the sums in an order set by their terms, so that the same triangle with its corners
+       in another order gives the very same t */
+    det = rt__sum3(u, v, w);
     if (det == 0) return 0;
-    t = (u * az + v * bz + w * cz) * rp->sz / det;
-    if (!(t > tmin && t < c->t)) return 0; /* also rejects NaN */
+    t = rt__sum3(u * az, v * bz, w * cz) * rp->sz / det;
+    if (!(t > tmin) || !rt__closer(t, (uint64_t)(uint32_t)tr->object << 32 | tr->prim, c)) return 0; /* also rejects NaN */
     c->t = t; c->b1 = v / det; c->b2 = w / det; c->ref = ref;
+    c->key = (uint64_t)(uint32_t)tr->object << 32 | tr->prim;
     return 1;
 }
 #endif
@@ -1772,8 +1853,9 @@ static int rt__hit_sphere(const rt__rayprep *rp, const rt__sphere *sp, rt_real t
     t1 = q / a;
     if (t0 > t1) { rt_real t = t0; t0 = t1; t1 = t; }
     if (!(t0 > tmin)) t0 = t1;
-    if (!(t0 > tmin && t0 < c->t)) return 0;
+    if (!(t0 > tmin) || !rt__closer(t0, (uint64_t)(uint32_t)sp->object << 32, c)) return 0;
     c->t = t0; c->ref = ref;
+    c->key = (uint64_t)(uint32_t)sp->object << 32;
     return 1;
 }
 #endif
@@ -1846,40 +1928,67 @@ static int rt__hit_ref(const rt_scene *s, const rt__rayprep *rp, uint32_t ref, r
 
 typedef struct rt__boxray {
     float olo[3], ohi[3];          /* the origin, rounded down and up */
-    float on[3], of[3];            /* the bound of the origin used with the near / far plane */
     float inv[3];
-    int nearp[3], farp[3];         /* rows of rt__node.box: near and far plane on each axis */
     int zero[3];                   /* no direction along the axis: the origin alone decides */
+    int any_zero;                  /* some zero[k] */
     int exact;                     /* boxes tested in rt_real (rt__box_hit) */
 } rt__boxray;
 
 static void rt__boxray_init(rt__boxray *br, const rt__rayprep *rp)
 {
-    int k;
-    br->exact = 0;
+    int k, ex = 0, az = 0;
     for (k = 0; k < 3; k++) {
-        rt_real inv = rp->inv[k];
-        int neg = inv < 0;
+        rt_real a = rt__fabs(rp->inv[k]);
+        int zero = !(a <= RT__HUGE);               /* as rt__box_hit(): inv infinite */
         br->olo[k] = rt__round_down(rp->org[k]);
         br->ohi[k] = rt__round_up(rp->org[k]);
-        br->zero[k] = !(rt__fabs(inv) <= RT__HUGE);  /* as rt__box_hit(): inv infinite */
+        br->zero[k] = zero;
+        br->inv[k] = (float)rp->inv[k];
+        az |= zero;
 #ifndef RT_FLOAT
-        if (!br->zero[k] && !(rt__fabs(inv) <= 1099511627776.0 && rt__fabs(inv) >= 1.0 / 1099511627776.0))
-            br->exact = 1;
+        ex |= (zero ^ 1) & ((a > (rt_real)1099511627776.0) | (a < (rt_real)(1.0 / 1099511627776.0)));
 #endif
-        br->inv[k] = (float)inv;
-        br->nearp[k] = 2 * k + neg;
-        br->farp[k] = 2 * k + !neg;
-        br->on[k] = neg ? br->olo[k] : br->ohi[k];
-        br->of[k] = neg ? br->ohi[k] : br->olo[k];
     }
+    br->any_zero = az;
+    br->exact = ex;
 }
 
+/* On each axis (lo - ohi) * inv and (hi - olo) * inv are the two plane distances: whatever
+   the sign of inv, the smaller is a lower bound of the near one and the larger an upper
+   bound of the far one. Min and max pick them, so no row depends on the ray's direction,
+   and empty slots (lo > hi) are masked out instead. rt__box8() takes rays with a direction
+   along every axis; rt__box8_zero() the others, where an axis without one is a test of the
+   origin against the slab. */
 #ifdef RT__AVX
+#define RT__SLAB(k)                                                                             \
+    do {                                                                                        \
+        __m256 lo = _mm256_load_ps(n->box[2 * (k)]), hi = _mm256_load_ps(n->box[2 * (k) + 1]);   \
+        __m256 inv = _mm256_set1_ps(r->inv[k]);                                                 \
+        __m256 a = _mm256_mul_ps(_mm256_sub_ps(lo, _mm256_set1_ps(r->ohi[k])), inv);            \
+        __m256 b = _mm256_mul_ps(_mm256_sub_ps(hi, _mm256_set1_ps(r->olo[k])), inv);            \
+        t0 = _mm256_max_ps(_mm256_min_ps(a, b), t0);                                            \
+        t1 = _mm256_min_ps(_mm256_max_ps(a, b), t1);                                            \
+    } while (0)
+static unsigned rt__box8_end(__m256 t0, __m256 t1, __m256 ok, float tmax, float *tn)
+{
+    __m256 f = _mm256_add_ps(_mm256_mul_ps(t1, _mm256_set1_ps(RT__WIDEN)), _mm256_set1_ps(FLT_MIN));
+    f = _mm256_min_ps(f, _mm256_set1_ps(tmax));
+    _mm256_storeu_ps(tn, t0);
+    return (unsigned)_mm256_movemask_ps(_mm256_and_ps(_mm256_cmp_ps(t0, f, _CMP_LE_OQ), ok));
+}
 static unsigned rt__box8(const rt__node *n, const rt__boxray *r, float tmin, float tmax, float *tn)
 {
-    __m256 t0 = _mm256_set1_ps(tmin), t1 = _mm256_set1_ps(HUGE_VALF), f;
-    __m256 ok = _mm256_castsi256_ps(_mm256_set1_epi32(-1));
+    __m256 t0 = _mm256_set1_ps(tmin), t1 = _mm256_set1_ps(HUGE_VALF);
+    __m256 ok = _mm256_cmp_ps(_mm256_load_ps(n->box[0]), _mm256_load_ps(n->box[1]), _CMP_LE_OQ);
+    RT__SLAB(0);
+    RT__SLAB(1);
+    RT__SLAB(2);
+    return rt__box8_end(t0, t1, ok, tmax, tn);
+}
+static unsigned rt__box8_zero(const rt__node *n, const rt__boxray *r, float tmin, float tmax, float *tn)
+{
+    __m256 t0 = _mm256_set1_ps(tmin), t1 = _mm256_set1_ps(HUGE_VALF);
+    __m256 ok = _mm256_cmp_ps(_mm256_load_ps(n->box[0]), _mm256_load_ps(n->box[1]), _CMP_LE_OQ);
     int k;
     for (k = 0; k < 3; k++) {
         if (r->zero[k]) {
@@ -1887,39 +1996,37 @@ static unsigned rt__box8(const rt__node *n, const rt__boxray *r, float tmin, flo
             ok = _mm256_and_ps(ok, _mm256_and_ps(_mm256_cmp_ps(lo, _mm256_set1_ps(r->ohi[k]), _CMP_LE_OQ),
                                                  _mm256_cmp_ps(hi, _mm256_set1_ps(r->olo[k]), _CMP_GE_OQ)));
         } else {
-            __m256 inv = _mm256_set1_ps(r->inv[k]);
-            __m256 a = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(n->box[r->nearp[k]]), _mm256_set1_ps(r->on[k])), inv);
-            __m256 b = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(n->box[r->farp[k]]), _mm256_set1_ps(r->of[k])), inv);
-            t0 = _mm256_max_ps(a, t0);
-            t1 = _mm256_min_ps(b, t1);
+            RT__SLAB(k);
         }
     }
-    f = _mm256_add_ps(_mm256_mul_ps(t1, _mm256_set1_ps(RT__WIDEN)), _mm256_set1_ps(FLT_MIN));
-    f = _mm256_min_ps(f, _mm256_set1_ps(tmax));
-    _mm256_storeu_ps(tn, t0);
-    return (unsigned)_mm256_movemask_ps(_mm256_and_ps(_mm256_cmp_ps(t0, f, _CMP_LE_OQ), ok));
+    return rt__box8_end(t0, t1, ok, tmax, tn);
 }
+#undef RT__SLAB
 #else
 /* The portable test: the same operations as the SIMD one, lane by lane, so the two agree
    bit for bit. */
-static unsigned rt__box8(const rt__node *n, const rt__boxray *r, float tmin, float tmax, float *tn)
+static unsigned rt__box8_zero(const rt__node *n, const rt__boxray *r, float tmin, float tmax, float *tn)
 {
     float t0[RT__WIDTH], t1[RT__WIDTH];
-    unsigned ok = (1u << RT__WIDTH) - 1, m = 0;
+    unsigned ok = 0, m = 0;
     int i, k;
-    for (i = 0; i < RT__WIDTH; i++) { t0[i] = tmin; t1[i] = HUGE_VALF; }
+    for (i = 0; i < RT__WIDTH; i++) {
+        t0[i] = tmin;
+        t1[i] = HUGE_VALF;
+        if (n->box[0][i] <= n->box[1][i]) ok |= 1u << i;
+    }
     for (k = 0; k < 3; k++) {
+        const float *lo = n->box[2 * k], *hi = n->box[2 * k + 1];
+        float olo = r->olo[k], ohi = r->ohi[k], inv = r->inv[k];
         if (r->zero[k]) {
-            const float *lo = n->box[2 * k], *hi = n->box[2 * k + 1];
             for (i = 0; i < RT__WIDTH; i++)
-                if (!(lo[i] <= r->ohi[k] && hi[i] >= r->olo[k])) ok &= ~(1u << i);
+                if (!(lo[i] <= ohi && hi[i] >= olo)) ok &= ~(1u << i);
         } else {
-            const float *pn = n->box[r->nearp[k]], *pf = n->box[r->farp[k]];
-            float on = r->on[k], of = r->of[k], inv = r->inv[k];
             for (i = 0; i < RT__WIDTH; i++) {
-                float a = (pn[i] - on) * inv, b = (pf[i] - of) * inv;
-                t0[i] = a > t0[i] ? a : t0[i];
-                t1[i] = b < t1[i] ? b : t1[i];
+                float a = (lo[i] - ohi) * inv, b = (hi[i] - olo) * inv;
+                float near = a < b ? a : b, far = a > b ? a : b;
+                t0[i] = near > t0[i] ? near : t0[i];
+                t1[i] = far < t1[i] ? far : t1[i];
             }
         }
     }
@@ -1931,6 +2038,7 @@ static unsigned rt__box8(const rt__node *n, const rt__boxray *r, float tmin, flo
     }
     return m & ok;
 }
+#define rt__box8 rt__box8_zero
 #endif
 
 /* a node's boxes one by one in rt_real, for the rays rt__box8() cannot take (double only) */
@@ -1948,6 +2056,14 @@ static unsigned rt__box8_exact(const rt__node *n, const rt__rayprep *rp, rt_real
 }
 
 typedef struct rt__entry { uint32_t child, count; float t; } rt__entry;
+
+#if defined(__GNUC__) || defined(__clang__)
+#define rt__ctz(x) __builtin_ctz(x)
+#define RT__PREFETCH(p) __builtin_prefetch(p)
+#else
+#define RT__PREFETCH(p) ((void)0)
+static int rt__ctz(unsigned x) { int n = 0; while (!(x & 1)) { x >>= 1; n++; } return n; }
+#endif
 
 /* Tests the primitives of a leaf; 1 if one of them became the candidate. */
 static int rt__hit_leaf(rt_context *ctx, const rt__rayprep *rp, const rt__entry *e, rt_real tmin, rt__cand *c, int any)
@@ -2000,7 +2116,7 @@ static int rt__hit_bounded(rt_context *ctx, const rt__rayprep *rp, rt_real tmin,
         rt__entry stack[RT__STACK], cur;
         rt__boxray br;
         int sp = 0;
-        float ftmin = rt__round_down(tmin);
+        float ftmin = rt__round_down(tmin), ftmax = rt__round_up(c->t); /* ftmax follows c->t */
         rt__boxray_init(&br, rp);
         cur.child = 0; cur.count = 0; cur.t = ftmin;
         for (;;) {
@@ -2011,16 +2127,26 @@ static int rt__hit_bounded(rt_context *ctx, const rt__rayprep *rp, rt_real tmin,
                 int i, k0 = sp;
                 ctx->stats.nodes_visited++;
                 if (br.exact) m = rt__box8_exact(n, rp, tmin, c->t, tn);
-                else m = rt__box8(n, &br, ftmin, rt__round_up(c->t), tn);
+                else if (br.any_zero) m = rt__box8_zero(n, &br, ftmin, ftmax, tn);
+                else m = rt__box8(n, &br, ftmin, ftmax, tn);
                 if (m) {
-                    for (i = 0; i < RT__WIDTH; i++)
-                        if (m >> i & 1) {
-                            RT_ASSERT(sp < RT__STACK);
-                            stack[sp].child = n->child[i];
-                            stack[sp].count = n->count[i];
-                            stack[sp].t = tn[i];
-                            sp++;
-                        }
+                    i = rt__ctz(m);
+                    cur.child = n->child[i];
+                    cur.count = n->count[i];
+                    cur.t = tn[i];
+                    if (!(m &= m - 1)) continue;        /* one child hit: no stack */
+                    /* depth <= RT__MAX_DEPTH, so the stack holds (RT__WIDTH - 1) per level */
+                    RT_ASSERT(sp + RT__WIDTH <= RT__STACK);
+                    stack[sp++] = cur;
+                    do {
+                        i = rt__ctz(m);
+                        /* fetched while the nearer children are visited */
+                        if (!n->count[i]) RT__PREFETCH(&s->nodes[n->child[i]]);
+                        stack[sp].child = n->child[i];
+                        stack[sp].count = n->count[i];
+                        stack[sp].t = tn[i];
+                        sp++;
+                    } while (m &= m - 1);
                     /* nearest on top: insertion sort of the few just pushed, farthest first */
                     if (!any)
                         for (i = k0 + 1; i < sp; i++) {
@@ -2035,6 +2161,7 @@ static int rt__hit_bounded(rt_context *ctx, const rt__rayprep *rp, rt_real tmin,
             } else if (rt__hit_leaf(ctx, rp, &cur, tmin, c, any)) {
                 found = 1;
                 if (any) return 1;
+                ftmax = rt__round_up(c->t);
             }
             do {
                 if (sp == 0) return found;
@@ -2071,8 +2198,11 @@ static int rt__hit_planes(rt_context *ctx, const rt__rayprep *rp, rt_real tmin, 
         ctx->stats.prims_tested++;
         if (nd == 0) continue;
         t = (p->d - rt__dot(p->n, rp->o)) / nd;
-        if (!(t > tmin && t < c->t)) continue;
+        if (!(t > tmin) || !rt__closer(t, (uint64_t)(uint32_t)p->object << 32, c)) continue;
+        /* a hit point beyond the range of rt_real (an extreme origin or direction) is none */
+        if (!(t * rt__maxabs(rp->d) + rt__maxabs(rp->o) <= RT__HUGE)) continue;
         c->t = t; c->ref = RT__PLANE | (uint32_t)i;
+        c->key = (uint64_t)(uint32_t)p->object << 32;
         found = 1;
         if (any) return 1;
     }
@@ -2084,10 +2214,11 @@ static int rt__find(rt_context *ctx, const rt_ray *ray, int shadow, int any, rt_
 {
     rt__rayprep rp;
     int found = 0;
-    rt__prepare(&rp, ray, shadow);
+    if (!rt__prepare(&rp, ray, shadow)) return 0;
     c->t = ray->tmax;
     c->b1 = c->b2 = 0;
     c->ref = 0;
+    c->key = 0;                    /* so that nothing at t = tmax itself wins a tie */
 #ifndef RT_NO_PLANES
     found = rt__hit_planes(ctx, &rp, ray->tmin, c, any);
     if (found && any) return 1;
@@ -2150,22 +2281,18 @@ static void rt__finish_hit(const rt_scene *s, const rt_ray *ray, const rt__cand 
 #ifndef RT_NO_SPHERES
     {
         const rt__sphere *sp = &s->spheres[c->ref - s->ntris];
-        rt_vec3 p = rt__add(ray->org, rt__mul(ray->dir, c->t)), r = rt__sub(p, sp->c);
+        /* the hit relative to the centre, (o - c) + t d, not (o + t d) - c: for a sphere small
+           against its distance from the origin, o + t d would round by a good part of its
+           radius, and the normal with it */
+        rt_vec3 r = rt__add(rt__sub(ray->org, sp->c), rt__mul(ray->dir, c->t)), p = rt__add(sp->c, r);
         rt_real len = rt__len(r);
         /* back onto the surface: across it, what is left is the rounding of the scaled radius
            (a few ulps of r) and of the sum with the centre (half an ulp of p); a slide along
-           the surface (from the rounding of o + t d) moves nothing across it */
+           the surface moves nothing across it */
         if (len > 0) p = rt__add(sp->c, rt__mul(r, sp->r / len));
         h->p = p;
         h->perr = g * sp->r + rt__gamma(2) * rt__maxabs(p);
-        /* the normal of the point actually returned: for a small sphere far from the origin
-           the rounding of p turns p - c by up to ulp(p) / r, and an offset or a mirror
-           direction taken from the unrounded one would not match the point */
-        {
-            rt_vec3 pc = rt__sub(p, sp->c);
-            rt_real lp = rt__len(pc);
-            h->ng = h->n = lp > 0 ? rt__mul(pc, 1 / lp) : len > 0 ? rt__mul(r, 1 / len) : rt_vec(0, 0, 1);
-        }
+        h->ng = h->n = len > 0 ? rt__mul(r, 1 / len) : rt_vec(0, 0, 1);
         h->object = sp->object;
         h->material = s->objects[sp->object].material;
     }
@@ -2377,18 +2504,45 @@ RTDEF rt_rgbft rt_pigment_eval(const rt_pigment *p, rt_vec3 q)
 /* ---- tracing ---- */
 static const rt_color rt__black = {0, 0, 0};
 
+/* A see-through ray (ior 1) that the default shading hands back to rt_trace() instead of
+   tracing it itself: such rays cost no trace level, so a recursion per surface would let a
+   stack of thin panes exhaust the call stack. */
+typedef struct rt__cont {
+    int pending;
+    rt_ray ray;
+    rt_path path;
+    rt_color filter;               /* what the surface passes of the light behind it */
+} rt__cont;
+
+static rt_color rt__shade(rt_context *ctx, const rt_ray *ray, const rt_hit *hit, const rt_path *path,
+                          rt__cont *cont);
+static rt_color rt__closest_hit_povray(rt_context *ctx, const rt_ray *ray, const rt_hit *hit,
+                                       const rt_path *path, void *user);
+
 RTDEF rt_color rt_trace(rt_context *ctx, const rt_ray *ray, const rt_path *path)
 {
     const rt_settings *g = &ctx->scene->settings;
-    rt_path sub;
+    rt_color sum = rt__black, through = rt_rgb(1, 1, 1), c;
+    rt_ray r = *ray;
+    rt_path sub = *path;
+    rt__cont cont;
     rt_hit hit;
-    if (path->level >= g->max_trace_level || path->weight < g->adc_bailout) return rt__black;
-    ctx->stats.rays[path->type]++;
-    sub = *path;
-    if (!sub.continued) sub.level++;
-    if (rt_intersect(ctx, ray, &hit))
-        return ctx->programs.closest_hit(ctx, ray, &hit, &sub, ctx->programs.user);
-    return ctx->programs.miss(ctx, ray, &sub, ctx->programs.user);
+    for (;;) {
+        if (sub.level >= g->max_trace_level || sub.weight < g->adc_bailout) return sum;
+        ctx->stats.rays[sub.type]++;
+        if (!sub.continued) sub.level++;
+        if (!rt_intersect(ctx, &r, &hit))
+            return rt__cadd(sum, rt__cmul(through, ctx->programs.miss(ctx, &r, &sub, ctx->programs.user)));
+        if (ctx->programs.closest_hit != rt__closest_hit_povray)
+            return rt__cadd(sum, rt__cmul(through, ctx->programs.closest_hit(ctx, &r, &hit, &sub, ctx->programs.user)));
+        cont.pending = 0;
+        c = rt__shade(ctx, &r, &hit, &sub, &cont);
+        sum = rt__cadd(sum, rt__cmul(through, c));
+        if (!cont.pending) return sum;
+        through = rt__cmul(through, cont.filter);
+        r = cont.ray;
+        sub = cont.path;
+    }
 }
 
 static rt_color rt__miss_background(rt_context *ctx, const rt_ray *ray, const rt_path *path, void *user)
@@ -2416,6 +2570,19 @@ static int rt__in_path(const rt_path *p, int obj)
     int i;
     for (i = 0; i < p->interior_count; i++) if (p->interiors[i] == obj) return i;
     return -1;
+}
+
+static double rt__ior(const rt_scene *s, int obj) { return s->materials[s->objects[obj].material].interior.ior; }
+
+/* The ior ratio n_to / n_from that POV-Ray's Fresnel term uses at a surface of obj. It is
+   not the refraction's: leaving the innermost of several interiors it is n_obj / n_obj. */
+static double rt__fresnel_eta(const rt_scene *s, const rt_path *in, int obj)
+{
+    int at = rt__in_path(in, obj);
+    if (in->interior_count == 0) return rt__ior(s, obj);
+    if (at < 0) return rt__ior(s, obj) / rt__ior(s, in->interiors[in->interior_count - 1]);
+    if (in->interior_count == 1) return 1 / rt__ior(s, obj);
+    return rt__ior(s, in->interiors[in->interior_count - 1]) / rt__ior(s, obj);
 }
 
 /* POV-Ray's interior bookkeeping at a surface of object obj: the path beyond the surface
@@ -2534,6 +2701,13 @@ static rt_color rt__metal_tint(rt_color h, float m, float F, rt_color c)
 
 RTDEF rt_color rt_shade_povray(rt_context *ctx, const rt_ray *ray, const rt_hit *hit, const rt_path *path)
 {
+    return rt__shade(ctx, ray, hit, path, NULL);
+}
+
+/* POV-Ray's shading; with cont, a straight see-through ray is handed back, not traced. */
+static rt_color rt__shade(rt_context *ctx, const rt_ray *ray, const rt_hit *hit, const rt_path *path,
+                          rt__cont *cont)
+{
     const rt_scene *s = ctx->scene;
     const rt_settings *g = &s->settings;
     const rt_material *m = &s->materials[hit->material];
@@ -2607,7 +2781,7 @@ RTDEF rt_color rt_shade_povray(rt_context *ctx, const rt_ray *ray, const rt_hit 
 #ifndef RT_NO_REFRACTION
     if (s->interiors) {
         eta = rt__cross_interior(s, path, hit->object, &through);
-        eta_fresnel = 1 / eta;
+        eta_fresnel = rt__fresnel_eta(s, path, hit->object);
     } else {
         through = *path;
     }
@@ -2680,7 +2854,12 @@ RTDEF rt_color rt_shade_povray(rt_context *ctx, const rt_ray *ray, const rt_hit 
                 }
             }
             tr.org = rt_offset_origin(hit, tr.dir);
-            {
+            if (cont && tp.continued) {
+                cont->pending = 1;
+                cont->ray = tr;
+                cont->path = tp;
+                cont->filter = rt__cmul(A, F);
+            } else {
                 rt_color ct = rt_trace(ctx, &tr, &tp);
                 col = rt__cadd(col, tir ? rt__cmul(A, ct) : rt__cmul(rt__cmul(A, ct), F));
             }
@@ -2712,7 +2891,7 @@ RTDEF rt_color rt_shade_povray(rt_context *ctx, const rt_ray *ray, const rt_hit 
             col = rt__cadd(col, rt__cmul(refl, cr));
         }
     }
-    (void)eta_fresnel;
+    (void)eta_fresnel; (void)cont;
     return col;
 }
 
