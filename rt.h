@@ -48,6 +48,9 @@ CONFIGURATION (define before including the implementation)
    RT_NO_REFRACTION  compile out filter/transmit, refraction and transparent shadows;
                      every surface is then opaque.
    RT_NO_BVH         compile out the BVH; bounded primitives are tested one by one.
+   RT_NO_SIMD        no SIMD in the BVH (by default it uses AVX for the box test where the
+                     compiler targets AVX, e.g. -mavx2, and SSE2 in the build on x86-64); the
+                     portable C computes the very same bits.
    RT_MAX_INTERIORS  depth of the interior (ior) stack a ray carries (default 16).
    RT_SECONDS()      a clock in seconds for the build and render times in rt_stats.
 
@@ -77,6 +80,16 @@ THREADS
    No global or static mutable state. A committed scene is read-only: any number of threads
    may call rt_render() on disjoint row ranges of one framebuffer at once, each with its own
    rt_render_desc (and its own rt_stats). The result does not depend on the split.
+   rt_scene_commit() builds the BVH on the calling thread, or on the caller's threads through
+   rt_scene_desc.parallel_for; the BVH is the same either way.
+
+BVH
+   Binned SAH (16 bins) over the primitives' bounds, collapsed into nodes of 8 children whose
+   boxes are tested together; the triangles are stored in leaf order. The boxes are floats
+   rounded outward and the box test is conservative in both precisions, so the BVH only
+   decides what is tested, never what is hit. Building is O(n log n); the BVH and the triangles
+   take about 100 bytes per triangle in double, 64 in float. make bench measures it all
+   against Embree.
 
 PROGRAMS (the OptiX-like seams)
    A render is driven by four programs, each replaceable through rt_programs in the render
@@ -97,7 +110,9 @@ FUNCTIONS (all RTDEF)
        A constant English name of r.
    rt_result rt_scene_create(rt_scene **out, const rt_scene_desc *desc);
        A new empty scene with POV-Ray's global defaults (rt_settings_default()). desc may be
-       NULL; a zero desc means the default allocator. *out is NULL on failure.
+       NULL; a zero desc means the default allocator and a build on the calling thread. With
+       desc->parallel_for, rt_scene_commit() hands the BVH build's independent parts to it
+       (see rt_scene_desc). *out is NULL on failure.
    void rt_scene_destroy(rt_scene *s);
        Frees everything the scene owns. NULL is allowed.
    rt_result rt_scene_set_settings(rt_scene *s, const rt_settings *g);
@@ -322,7 +337,7 @@ typedef struct rt_settings {
 typedef struct rt_scene_info {
     size_t spheres, triangles, planes, objects, lights, materials;
     size_t rejected;               /* invalid primitives dropped */
-    size_t bvh_nodes;
+    size_t bvh_nodes;              /* nodes of up to 8 children */
     int bvh_depth;
     unsigned features;
 } rt_scene_info;
@@ -394,7 +409,8 @@ typedef struct rt_path {
 
 typedef struct rt_stats {
     uint64_t rays[RT_RAY_TYPES];
-    uint64_t nodes_visited, prims_tested;
+    uint64_t nodes_visited, prims_tested; /* BVH nodes (of up to 8 children) whose children's
+                                      boxes were tested; primitive tests */
     double build_seconds, render_seconds;
 } rt_stats;
 
@@ -495,11 +511,16 @@ static inline rt_rgbft rt_rgbft_rgb(float r, float g, float b) { rt_rgbft c; c.r
 #include <string.h>
 #include <time.h>
 
-/* The SIMD box test (8 floats at a time) where the compiler targets AVX; RT_NO_SIMD keeps
-   the portable C, which computes the same bits. */
+/* SIMD where the compiler targets it: the box test 8 floats at a time with AVX, the build's
+   binning 4 at a time with SSE2 (every x86-64). RT_NO_SIMD keeps the portable C, which
+   computes the same bits. */
 #if defined(__AVX__) && !defined(RT_NO_SIMD) && !defined(RT_NO_BVH)
 #include <immintrin.h>
 #define RT__AVX 1
+#endif
+#if (defined(__SSE2__) || defined(_M_X64)) && !defined(RT_NO_SIMD) && !defined(RT_NO_BVH)
+#include <emmintrin.h>
+#define RT__SSE 1
 #endif
 
 #ifndef RT_MALLOC
@@ -545,18 +566,18 @@ static double rt__seconds(void)
 #define RT__BVH_MIN_PRIMS 8
 /* The BVH: nodes of RT__WIDTH children; leaves of up to RT__LEAF_MAX primitives (always
    split above it, never below RT__LEAF_MIN), chosen by the surface area heuristic with these
-   costs of a node visit and a primitive test; RT__BINS bins per axis. */
+   costs of a node visit and a primitive test, RT__BINS bins per axis. In the collapse a wide
+   node's visit costs RT__SAH_WIDE primitive tests, and a small subtree cheaper as one leaf
+   becomes one.
+   (Measured on the bunny and the torus of make bench, node costs from 0.5 to 2 and leaves of
+   4 to 8 trace alike; these values keep the float build within 64 bytes per triangle.) */
 #define RT__WIDTH 8
-#ifndef RT__LEAF_MAX
 #define RT__LEAF_MAX 8
 #define RT__LEAF_MIN 2
 #define RT__SAH_NODE 1.0
 #define RT__SAH_PRIM 1.0
-#define RT__BINS 16
-#endif
-#ifndef RT__SAH_WIDE
 #define RT__SAH_WIDE 4.0
-#endif
+#define RT__BINS 16
 /* A shadow ray crosses at most this many transparent surfaces; past it, it is black. */
 #define RT__MAX_SHADOW_STEPS 1024
 
@@ -1045,17 +1066,19 @@ static void rt__box_grow(rt__box *b, rt_vec3 p)
     if (p.z > b->hi.z) b->hi.z = p.z;
 }
 
-/* Float boxes must contain the exact ones, so every bound is rounded outward. */
-static float rt__next_float(float f, int up)
+/* Float boxes must contain the exact ones, so every bound is rounded outward. The float
+   just above f, for any f below +inf (-0 becomes +0 first, so that the step from zero is the
+   smallest denormal); the one just below is the negated step up from -f. */
+static float rt__float_up(float f)
 {
     uint32_t u;
-    if (f != f || f == (up ? HUGE_VALF : -HUGE_VALF)) return f;
-    if (f == 0) return up ? FLT_MIN * FLT_EPSILON : -FLT_MIN * FLT_EPSILON; /* +-smallest denormal */
+    f += 0.0f;
     memcpy(&u, &f, sizeof u);
-    u = (f > 0) == (up != 0) ? u + 1 : u - 1;
+    u += (u >> 31) ? (uint32_t)-1 : 1u;  /* the bit pattern of a negative float counts down */
     memcpy(&f, &u, sizeof f);
     return f;
 }
+static float rt__next_float(float f, int up) { return up ? rt__float_up(f) : -rt__float_up(-f); }
 static float rt__round_down(rt_real x)
 {
     float f = (float)x;
@@ -1070,14 +1093,23 @@ static float rt__round_up(rt_real x)
     if ((rt_real)f < x) f = rt__next_float(f, 1);
     return f;
 }
+/* The floats just below and above a finite x (equal when x is a float): one conversion, at
+   most one step. */
+static void rt__bracket(rt_real x, float *lo, float *hi)
+{
+    float f = (float)x;
+    *lo = *hi = f;
+    if ((rt_real)f < x) *hi = rt__next_float(f, 1);
+    else if ((rt_real)f > x) *lo = rt__next_float(f, 0);
+}
 
 /* A primitive as the builder sees it: its box (rounded outward), the centre of the box
    (kept finite where the box reaches infinity) and its reference (< ntris: a triangle,
    else ntris + a sphere). */
-typedef struct rt__bprim { float lo[3], hi[3], c[3]; uint32_t ref; } rt__bprim;
+typedef struct rt__bprim { float lo[4], hi[4], c[3]; uint32_t ref; } rt__bprim; /* lo[3] = hi[3] = 0 */
 /* A binary node: inner nodes have children index and index + 1; leaves a run of bprims. */
 typedef struct rt__bnode { float lo[3], hi[3]; uint32_t index, count; } rt__bnode;
-typedef struct rt__bbin { float lo[3], hi[3]; uint32_t count; } rt__bbin;
+typedef struct rt__bbin { float lo[4], hi[4]; uint32_t count; } rt__bbin;
 /* An open node: its prims, its centroid bounds, and where its descendants go. */
 typedef struct rt__btask {
     uint32_t node, first, count, next; /* next: its descendants' first node */
@@ -1098,6 +1130,9 @@ typedef struct rt__build {
     const rt__btask *job;
     rt__bbin (*chunk_bins)[3][RT__BINS];
     uint32_t chunk;
+    /* the set-up and the final copy, also in chunks */
+    struct rt__bounds *cb;
+    rt__tri *newtris;
 } rt__build;
 
 /* The centre of a box, finite also for boxes that reach infinity. */
@@ -1121,7 +1156,7 @@ static void rt__bins_clear(rt__bbin bins[3][RT__BINS])
     int a, k, j;
     for (a = 0; a < 3; a++)
         for (k = 0; k < RT__BINS; k++) {
-            for (j = 0; j < 3; j++) { bins[a][k].lo[j] = FLT_MAX; bins[a][k].hi[j] = -FLT_MAX; }
+            for (j = 0; j < 4; j++) { bins[a][k].lo[j] = FLT_MAX; bins[a][k].hi[j] = -FLT_MAX; }
             bins[a][k].count = 0;
         }
 }
@@ -1136,21 +1171,51 @@ static void rt__bbin_add(rt__bbin *b, const float *lo, const float *hi, uint32_t
     b->count += count;
 }
 
+/* Each primitive grows one bin per axis by its box; the bin is rt__bin_of() of its centre. */
+#ifdef RT__SSE
+static void rt__bin_prims(const rt__bprim *p, uint32_t n, const float clo[3], const float scale[3],
+                          rt__bbin bins[3][RT__BINS])
+{
+    const __m128 c0 = _mm_setr_ps(clo[0], clo[1], clo[2], 0), sc = _mm_setr_ps(scale[0], scale[1], scale[2], 0);
+    const __m128 xyz = _mm_castsi128_ps(_mm_setr_epi32(-1, -1, -1, 0));  /* drops ref */
+    const __m128i top = _mm_set1_epi32(RT__BINS - 1), zero = _mm_setzero_si128();
+    uint32_t i;
+    int a;
+    for (i = 0; i < n; i++, p++) {
+        __m128 lo = _mm_loadu_ps(p->lo), hi = _mm_loadu_ps(p->hi);
+        __m128i k = _mm_cvttps_epi32(_mm_mul_ps(_mm_sub_ps(_mm_and_ps(_mm_loadu_ps(p->c), xyz), c0), sc));
+        __m128i over = _mm_cmpgt_epi32(k, top);
+        int32_t idx[4];
+        k = _mm_andnot_si128(_mm_cmplt_epi32(k, zero), k);            /* below 0: 0 */
+        k = _mm_or_si128(_mm_and_si128(over, top), _mm_andnot_si128(over, k)); /* above: the last */
+        _mm_storeu_si128((__m128i *)(void *)idx, k);
+        for (a = 0; a < 3; a++) {
+            rt__bbin *bb = &bins[a][idx[a]];
+            _mm_storeu_ps(bb->lo, _mm_min_ps(lo, _mm_loadu_ps(bb->lo)));
+            _mm_storeu_ps(bb->hi, _mm_max_ps(hi, _mm_loadu_ps(bb->hi)));
+            bb->count++;
+        }
+    }
+}
+#else
 static void rt__bin_prims(const rt__bprim *p, uint32_t n, const float clo[3], const float scale[3],
                           rt__bbin bins[3][RT__BINS])
 {
     uint32_t i;
-    int a, j;
+    int a;
     for (i = 0; i < n; i++, p++)
         for (a = 0; a < 3; a++) {
             rt__bbin *bb = &bins[a][rt__bin_of(p->c[a], clo[a], scale[a])];
-            for (j = 0; j < 3; j++) {
-                bb->lo[j] = p->lo[j] < bb->lo[j] ? p->lo[j] : bb->lo[j];
-                bb->hi[j] = p->hi[j] > bb->hi[j] ? p->hi[j] : bb->hi[j];
-            }
+            bb->lo[0] = p->lo[0] < bb->lo[0] ? p->lo[0] : bb->lo[0];
+            bb->lo[1] = p->lo[1] < bb->lo[1] ? p->lo[1] : bb->lo[1];
+            bb->lo[2] = p->lo[2] < bb->lo[2] ? p->lo[2] : bb->lo[2];
+            bb->hi[0] = p->hi[0] > bb->hi[0] ? p->hi[0] : bb->hi[0];
+            bb->hi[1] = p->hi[1] > bb->hi[1] ? p->hi[1] : bb->hi[1];
+            bb->hi[2] = p->hi[2] > bb->hi[2] ? p->hi[2] : bb->hi[2];
             bb->count++;
         }
 }
+#endif
 
 static void rt__bin_scale(const rt__btask *t, float scale[3])
 {
@@ -1187,76 +1252,144 @@ static void rt__set_leaf(rt__bnode *n, const rt__btask *t) { n->index = t->first
 /* Splits the node of t by the cheapest SAH plane of its bins (or in the middle where all
    centroids coincide), or leaves it a leaf. On a split the two children are written to
    bnodes[t->next], bnodes[t->next + 1] with their bounds, and their tasks to l and r. */
-static void rt__grow_c(rt__btask *t, const float *c)
+/* Four floats (a box corner and a spare lane that stays 0) for the SAH sweep: SSE where
+   there is SSE2, else plain C with the same operations in the same order. */
+#ifdef RT__SSE
+typedef __m128 rt__v4;
+#define rt__v4_load(p) _mm_loadu_ps(p)
+#define rt__v4_store(p, v) _mm_storeu_ps(p, v)
+#define rt__v4_min(a, b) _mm_min_ps(a, b)
+#define rt__v4_max(a, b) _mm_max_ps(a, b)
+#define rt__v4_set1(x) _mm_set1_ps(x)
+#define rt__v4_xyz(a) _mm_and_ps(a, _mm_castsi128_ps(_mm_setr_epi32(-1, -1, -1, 0)))
+static float rt__v4_area(rt__v4 lo, rt__v4 hi)
+{
+    __m128 d = _mm_sub_ps(hi, lo), p = _mm_mul_ps(d, _mm_shuffle_ps(d, d, _MM_SHUFFLE(3, 0, 2, 1)));
+    float f[4];
+    _mm_storeu_ps(f, p);
+    return (f[0] + f[1]) + f[2];
+}
+#else
+typedef struct rt__v4 { float v[4]; } rt__v4;
+static rt__v4 rt__v4_load(const float *p) { rt__v4 r; memcpy(r.v, p, sizeof r.v); return r; }
+static void rt__v4_store(float *p, rt__v4 a) { memcpy(p, a.v, sizeof a.v); }
+static rt__v4 rt__v4_min(rt__v4 a, rt__v4 b)
 {
     int j;
-    for (j = 0; j < 3; j++) {
-        t->clo[j] = c[j] < t->clo[j] ? c[j] : t->clo[j];
-        t->chi[j] = c[j] > t->chi[j] ? c[j] : t->chi[j];
-    }
+    for (j = 0; j < 4; j++) a.v[j] = a.v[j] < b.v[j] ? a.v[j] : b.v[j];
+    return a;
+}
+static rt__v4 rt__v4_max(rt__v4 a, rt__v4 b)
+{
+    int j;
+    for (j = 0; j < 4; j++) a.v[j] = a.v[j] > b.v[j] ? a.v[j] : b.v[j];
+    return a;
+}
+static rt__v4 rt__v4_set1(float x) { rt__v4 r; r.v[0] = r.v[1] = r.v[2] = r.v[3] = x; return r; }
+static rt__v4 rt__v4_xyz(rt__v4 a) { a.v[3] = 0; return a; }
+static float rt__v4_area(rt__v4 lo, rt__v4 hi)
+{
+    float x = hi.v[0] - lo.v[0], y = hi.v[1] - lo.v[1], z = hi.v[2] - lo.v[2];
+    return (x * y + y * z) + z * x;
+}
+#endif
+
+static void rt__task_set_c(rt__btask *t, rt__v4 lo, rt__v4 hi)
+{
+    float f[4];
+    rt__v4_store(f, lo); memcpy(t->clo, f, sizeof t->clo);
+    rt__v4_store(f, hi); memcpy(t->chi, f, sizeof t->chi);
 }
 
+/* Splits the node of t by the cheapest SAH plane of its bins (or in the middle where all
+   centroids coincide), or leaves it a leaf. On a split the two children are written to
+   bnodes[t->next], bnodes[t->next + 1] with their bounds, and their tasks to l and r. The
+   sweep minimises area x count summed over the two sides, in float. */
 static int rt__split(rt__build *b, const rt__btask *t, rt__bbin bins[3][RT__BINS], rt__btask *l, rt__btask *r)
 {
     rt__bnode *node = &b->bnodes[t->node];
-    double best = DBL_MAX, leaf_cost = RT__SAH_PRIM * (double)t->count, area;
-    float scale[3];
-    rt__bbin lbox, rbox, empty;
+    const rt__v4 elo = rt__v4_set1(FLT_MAX), ehi = rt__v4_set1(-FLT_MAX);
+    rt__v4 lblo = elo, lbhi = ehi, rblo = elo, rbhi = ehi, lclo = elo, lchi = ehi, rclo = elo, rchi = ehi;
+    float scale[3], best = FLT_MAX, area;
+    double cost;
     int a, k, best_axis = -1, best_k = 0, j;
     uint32_t i, mid, nl;
     rt__bprim *p = b->prims;
     rt__set_leaf(node, t);
     if (t->depth > b->depth) b->depth = t->depth;
     if (t->count <= RT__LEAF_MIN || t->depth >= RT__MAX_DEPTH - 1) return 0;
-    area = rt__bbin_area(node->lo, node->hi);
     rt__bin_scale(t, scale);
-    for (j = 0; j < 3; j++) { empty.lo[j] = FLT_MAX; empty.hi[j] = -FLT_MAX; }
-    empty.count = 0;
-    lbox = rbox = empty;
     for (a = 0; a < 3; a++) {
         /* the sweep runs over the bins in use only: a plane between two of them splits the
-           same way wherever it lies, and the first of the equal costs wins as before */
+           same way wherever it lies */
         int use[RT__BINS], m = 0;
-        rt__bbin left[RT__BINS], acc = empty;
+        rt__v4 llo[RT__BINS], lhi[RT__BINS], alo = elo, ahi = ehi;
+        float lcost[RT__BINS];
+        uint32_t n = 0;
         if (scale[a] == 0) continue;
         for (k = 0; k < RT__BINS; k++) if (bins[a][k].count) use[m++] = k;
         for (j = 0; j < m - 1; j++) {
-            rt__bbin_add(&acc, bins[a][use[j]].lo, bins[a][use[j]].hi, bins[a][use[j]].count);
-            left[j] = acc;
+            const rt__bbin *bb = &bins[a][use[j]];
+            alo = rt__v4_min(alo, rt__v4_load(bb->lo));
+            ahi = rt__v4_max(ahi, rt__v4_load(bb->hi));
+            n += bb->count;
+            llo[j] = alo; lhi[j] = ahi;
+            lcost[j] = rt__v4_area(alo, ahi) * (float)n;
         }
-        acc = empty;
+        alo = elo; ahi = ehi; n = 0;
         for (j = m - 1; j > 0; j--) {
-            double cost;
-            rt__bbin_add(&acc, bins[a][use[j]].lo, bins[a][use[j]].hi, bins[a][use[j]].count);
-            cost = RT__SAH_NODE + RT__SAH_PRIM * (rt__bbin_area(left[j - 1].lo, left[j - 1].hi) * left[j - 1].count +
-                                                  rt__bbin_area(acc.lo, acc.hi) * acc.count) / area;
-            if (cost < best) { best = cost; best_axis = a; best_k = use[j]; lbox = left[j - 1]; rbox = acc; }
+            const rt__bbin *bb = &bins[a][use[j]];
+            float c;
+            alo = rt__v4_min(alo, rt__v4_load(bb->lo));
+            ahi = rt__v4_max(ahi, rt__v4_load(bb->hi));
+            n += bb->count;
+            c = lcost[j - 1] + rt__v4_area(alo, ahi) * (float)n;
+            if (c < best) {
+                best = c; best_axis = a; best_k = use[j];
+                lblo = llo[j - 1]; lbhi = lhi[j - 1]; rblo = alo; rbhi = ahi;
+            }
         }
     }
+    area = (float)rt__bbin_area(node->lo, node->hi);
+    cost = area > 0 ? RT__SAH_NODE + RT__SAH_PRIM * (double)best / area : RT__SAH_NODE + RT__SAH_PRIM * (double)t->count;
     if (best_axis < 0 && t->count <= RT__LEAF_MAX) return 0;
-    if (best_axis >= 0 && best >= leaf_cost && t->count <= RT__LEAF_MAX) return 0;
-    for (j = 0; j < 3; j++) { l->clo[j] = r->clo[j] = FLT_MAX; l->chi[j] = r->chi[j] = -FLT_MAX; }
+    if (best_axis >= 0 && cost >= RT__SAH_PRIM * (double)t->count && t->count <= RT__LEAF_MAX) return 0;
     if (best_axis < 0) {
         /* all centroids coincide: split in the middle, so that the depth stays bounded */
         mid = t->first + t->count / 2;
-        lbox = rbox = empty;
         for (i = t->first; i < t->first + t->count; i++) {
-            rt__bbin_add(i < mid ? &lbox : &rbox, p[i].lo, p[i].hi, 1);
-            rt__grow_c(i < mid ? l : r, p[i].c);
+            rt__v4 c = rt__v4_xyz(rt__v4_load(p[i].c));
+            if (i < mid) {
+                lblo = rt__v4_min(lblo, rt__v4_load(p[i].lo)); lbhi = rt__v4_max(lbhi, rt__v4_load(p[i].hi));
+                lclo = rt__v4_min(lclo, c); lchi = rt__v4_max(lchi, c);
+            } else {
+                rblo = rt__v4_min(rblo, rt__v4_load(p[i].lo)); rbhi = rt__v4_max(rbhi, rt__v4_load(p[i].hi));
+                rclo = rt__v4_min(rclo, c); rchi = rt__v4_max(rchi, c);
+            }
         }
     } else {
         /* the child boxes are the bins' on either side; the centroid bounds come along */
         uint32_t lo = t->first, hi = t->first + t->count;
         float c0 = t->clo[best_axis], sc = scale[best_axis];
         while (lo < hi) {
-            if (rt__bin_of(p[lo].c[best_axis], c0, sc) < best_k) { rt__grow_c(l, p[lo].c); lo++; continue; }
+            if (rt__bin_of(p[lo].c[best_axis], c0, sc) < best_k) {
+                rt__v4 c = rt__v4_xyz(rt__v4_load(p[lo].c));
+                lclo = rt__v4_min(lclo, c); lchi = rt__v4_max(lchi, c);
+                lo++;
+                continue;
+            }
             hi--;
             { rt__bprim tmp = p[lo]; p[lo] = p[hi]; p[hi] = tmp; }
-            rt__grow_c(r, p[hi].c);
+            {
+                rt__v4 c = rt__v4_xyz(rt__v4_load(p[hi].c));
+                rclo = rt__v4_min(rclo, c); rchi = rt__v4_max(rchi, c);
+            }
         }
         mid = lo;
         RT_ASSERT(mid > t->first && mid < t->first + t->count);
     }
+    rt__task_set_c(l, lclo, lchi);
+    rt__task_set_c(r, rclo, rchi);
     nl = mid - t->first;
     node->index = t->next;
     node->count = 0;
@@ -1267,8 +1400,13 @@ static int rt__split(rt__build *b, const rt__btask *t, rt__bbin bins[3][RT__BINS
     l->next = t->next + 2;
     r->next = l->next + 2 * (nl - 1);
     l->depth = r->depth = t->depth + 1;
-    memcpy(b->bnodes[l->node].lo, lbox.lo, sizeof lbox.lo); memcpy(b->bnodes[l->node].hi, lbox.hi, sizeof lbox.hi);
-    memcpy(b->bnodes[r->node].lo, rbox.lo, sizeof rbox.lo); memcpy(b->bnodes[r->node].hi, rbox.hi, sizeof rbox.hi);
+    {
+        float f[4];
+        rt__v4_store(f, lblo); memcpy(b->bnodes[l->node].lo, f, sizeof b->bnodes[l->node].lo);
+        rt__v4_store(f, lbhi); memcpy(b->bnodes[l->node].hi, f, sizeof b->bnodes[l->node].hi);
+        rt__v4_store(f, rblo); memcpy(b->bnodes[r->node].lo, f, sizeof b->bnodes[r->node].lo);
+        rt__v4_store(f, rbhi); memcpy(b->bnodes[r->node].hi, f, sizeof b->bnodes[r->node].hi);
+    }
     return 1;
 }
 
@@ -1461,43 +1599,46 @@ static rt__node *rt__alloc_nodes(const rt_allocator *al, size_t n, void **raw)
     return (rt__node *)p;
 }
 
-#ifndef RT_NO_TRIANGLES
-/* Insertion order (object, then triangle index), to which a new commit first returns. */
-static int rt__tri_order(const void *a, const void *b)
+/* The bounds of a run of primitives: their boxes and their centres. */
+typedef struct rt__bounds { float lo[3], hi[3], clo[3], chi[3]; } rt__bounds;
+static void rt__bounds_clear(rt__bounds *b)
 {
-    const rt__tri *x = (const rt__tri *)a, *y = (const rt__tri *)b;
-    if (x->object != y->object) return x->object < y->object ? -1 : 1;
-    return x->prim < y->prim ? -1 : x->prim > y->prim;
+    int k;
+    for (k = 0; k < 3; k++) { b->lo[k] = b->clo[k] = FLT_MAX; b->hi[k] = b->chi[k] = -FLT_MAX; }
 }
-#endif
-
-static rt_result rt__build_bvh(rt_scene *s)
+static void rt__bounds_merge(rt__bounds *b, const rt__bounds *o)
 {
-    rt__build b;
-    size_t n = s->ntris + s->nspheres, i, inner, ntasks_space;
-    rt__btask root;
-    int k, t;
-    void *raw = NULL;
-    rt__node *nodes;
-    memset(&b, 0, sizeof b);
-    b.s = s;
-#ifndef RT_NO_TRIANGLES
-    /* a scene committed before has its triangles in the old leaf order */
-    if (s->tris_permuted) {
-        qsort(s->tris, s->ntris, sizeof *s->tris, rt__tri_order);
-        s->tris_permuted = 0;
+    int k;
+    for (k = 0; k < 3; k++) {
+        if (o->lo[k] < b->lo[k]) b->lo[k] = o->lo[k];
+        if (o->hi[k] > b->hi[k]) b->hi[k] = o->hi[k];
+        if (o->clo[k] < b->clo[k]) b->clo[k] = o->clo[k];
+        if (o->chi[k] > b->chi[k]) b->chi[k] = o->chi[k];
     }
-#endif
-    b.prims = (rt__bprim *)rt__alloc(&s->al, n * sizeof *b.prims);
-    b.bnodes = (rt__bnode *)rt__alloc(&s->al, 2 * n * sizeof *b.bnodes);
-    ntasks_space = RT__TASKS + 2;
-    b.tasks = (rt__btask *)rt__alloc(&s->al, ntasks_space * sizeof *b.tasks);
-    if (!b.prims || !b.bnodes || !b.tasks) goto oom;
-    for (k = 0; k < 3; k++) { root.clo[k] = FLT_MAX; root.chi[k] = -FLT_MAX; b.bnodes[0].lo[k] = FLT_MAX; b.bnodes[0].hi[k] = -FLT_MAX; }
-    for (i = 0; i < n; i++) {
+}
+static void rt__bounds_set(rt__btask *t, rt__bnode *node, const rt__bounds *b)
+{
+    memcpy(t->clo, b->clo, sizeof t->clo); memcpy(t->chi, b->chi, sizeof t->chi);
+    memcpy(node->lo, b->lo, sizeof node->lo); memcpy(node->hi, b->hi, sizeof node->hi);
+}
+
+/* One chunk of the set-up (parallel_for task): the boxes of primitives [c, c + 1) *
+   RT__BIN_CHUNK, and their bounds, the triangles' in cb[2c], the spheres' in cb[2c + 1]. */
+static void rt__prims_task(int c, void *data)
+{
+    rt__build *b = (rt__build *)data;
+    const rt_scene *s = b->s;
+    size_t n = s->ntris + s->nspheres, i, lo = (size_t)c * RT__BIN_CHUNK;
+    size_t hi = n - lo < RT__BIN_CHUNK ? n : lo + RT__BIN_CHUNK;
+    int k;
+    rt__bounds_clear(&b->cb[2 * c]);
+    rt__bounds_clear(&b->cb[2 * c + 1]);
+    for (i = lo; i < hi; i++) {
         rt__box bx = rt__box_empty();
-        rt__bprim *p = &b.prims[i];
+        rt__bprim *p = &b->prims[i];
+        rt__bounds *bb = &b->cb[2 * c + (i >= s->ntris)];
         p->ref = (uint32_t)i;
+        p->lo[3] = p->hi[3] = 0;
 #ifndef RT_NO_TRIANGLES
         if (i < s->ntris) {
             const rt__tri *tr = &s->tris[i];
@@ -1519,13 +1660,71 @@ static rt_result rt__build_bvh(rt_scene *s)
             p->lo[k] = rt__round_down(rt__comp(bx.lo, k));
             p->hi[k] = rt__round_up(rt__comp(bx.hi, k));
             cc = p->c[k] = rt__centroid(p, k);
-            if (cc < root.clo[k]) root.clo[k] = cc;
-            if (cc > root.chi[k]) root.chi[k] = cc;
-            if (p->lo[k] < b.bnodes[0].lo[k]) b.bnodes[0].lo[k] = p->lo[k];
-            if (p->hi[k] > b.bnodes[0].hi[k]) b.bnodes[0].hi[k] = p->hi[k];
+            if (cc < bb->clo[k]) bb->clo[k] = cc;
+            if (cc > bb->chi[k]) bb->chi[k] = cc;
+            if (p->lo[k] < bb->lo[k]) bb->lo[k] = p->lo[k];
+            if (p->hi[k] > bb->hi[k]) bb->hi[k] = p->hi[k];
         }
     }
     (void)rt__box_grow;            /* unused where triangles and spheres are compiled out */
+}
+
+#ifndef RT_NO_TRIANGLES
+/* One chunk of the move of the triangles into leaf order (parallel_for task). */
+static void rt__move_task(int c, void *data)
+{
+    rt__build *b = (rt__build *)data;
+    size_t i, lo = (size_t)c * RT__BIN_CHUNK, n = b->s->ntris;
+    size_t hi = n - lo < RT__BIN_CHUNK ? n : lo + RT__BIN_CHUNK;
+    for (i = lo; i < hi; i++) b->newtris[i] = b->s->tris[b->prims[i].ref];
+}
+
+/* Insertion order (object, then triangle index), to which a new commit first returns. */
+static int rt__tri_order(const void *a, const void *b)
+{
+    const rt__tri *x = (const rt__tri *)a, *y = (const rt__tri *)b;
+    if (x->object != y->object) return x->object < y->object ? -1 : 1;
+    return x->prim < y->prim ? -1 : x->prim > y->prim;
+}
+#endif
+
+static rt_result rt__build_bvh(rt_scene *s)
+{
+    rt__build b;
+    size_t n = s->ntris + s->nspheres, inner, ntasks_space;
+    rt__btask root;
+    rt__bounds tb, sb, all;
+    int t, nchunks;
+    void *raw = NULL;
+    rt__node *nodes;
+    memset(&b, 0, sizeof b);
+    b.s = s;
+#ifndef RT_NO_TRIANGLES
+    /* a scene committed before has its triangles in the old leaf order */
+    if (s->tris_permuted) {
+        qsort(s->tris, s->ntris, sizeof *s->tris, rt__tri_order);
+        s->tris_permuted = 0;
+    }
+#endif
+    b.prims = (rt__bprim *)rt__alloc(&s->al, n * sizeof *b.prims);
+    b.bnodes = (rt__bnode *)rt__alloc(&s->al, 2 * n * sizeof *b.bnodes);
+    ntasks_space = RT__TASKS + 2;
+    b.tasks = (rt__btask *)rt__alloc(&s->al, ntasks_space * sizeof *b.tasks);
+    if (!b.prims || !b.bnodes || !b.tasks) goto oom;
+    /* the primitives' boxes, in chunks (on the caller's threads, if any), and the bounds of
+       the triangles' and the spheres' */
+    nchunks = (int)((n + RT__BIN_CHUNK - 1) / RT__BIN_CHUNK);
+    b.cb = (rt__bounds *)rt__alloc(&s->al, 2 * (size_t)nchunks * sizeof *b.cb);
+    if (!b.cb) goto oom;
+    rt__run(s, nchunks, rt__prims_task, &b);
+    rt__bounds_clear(&tb);
+    rt__bounds_clear(&sb);
+    for (t = 0; t < nchunks; t++) { rt__bounds_merge(&tb, &b.cb[2 * t]); rt__bounds_merge(&sb, &b.cb[2 * t + 1]); }
+    rt__free(&s->al, b.cb);
+    b.cb = NULL;
+    all = tb;
+    rt__bounds_merge(&all, &sb);
+    rt__bounds_set(&root, &b.bnodes[0], &all);
     root.node = 0; root.first = 0; root.count = (uint32_t)n; root.next = 1; root.depth = 1;
     b.tasks[0] = root;
     b.ntasks = 1;
@@ -1534,21 +1733,9 @@ static rt_result rt__build_bvh(rt_scene *s)
         /* triangles and spheres never share a leaf: the root splits them (triangles come
            first in b.prims), then each side is built on its own */
         rt__btask l = root, r = root;
-        rt__bnode *bn = b.bnodes;
-        for (k = 0; k < 3; k++) { l.clo[k] = r.clo[k] = FLT_MAX; l.chi[k] = r.chi[k] = -FLT_MAX;
-                                  bn[1].lo[k] = bn[2].lo[k] = FLT_MAX; bn[1].hi[k] = bn[2].hi[k] = -FLT_MAX; }
-        for (i = 0; i < n; i++) {
-            rt__btask *c = i < s->ntris ? &l : &r;
-            rt__bnode *cn = &bn[i < s->ntris ? 1 : 2];
-            for (k = 0; k < 3; k++) {
-                float cc = b.prims[i].c[k];
-                if (cc < c->clo[k]) c->clo[k] = cc;
-                if (cc > c->chi[k]) c->chi[k] = cc;
-                if (b.prims[i].lo[k] < cn->lo[k]) cn->lo[k] = b.prims[i].lo[k];
-                if (b.prims[i].hi[k] > cn->hi[k]) cn->hi[k] = b.prims[i].hi[k];
-            }
-        }
-        bn[0].index = 1; bn[0].count = 0;
+        rt__bounds_set(&l, &b.bnodes[1], &tb);
+        rt__bounds_set(&r, &b.bnodes[2], &sb);
+        b.bnodes[0].index = 1; b.bnodes[0].count = 0;
         l.node = 1; l.first = 0; l.count = (uint32_t)s->ntris; l.next = 3; l.depth = 2;
         r.node = 2; r.first = (uint32_t)s->ntris; r.count = (uint32_t)s->nspheres;
         r.next = l.next + 2 * (l.count - 1); r.depth = 2;
@@ -1587,6 +1774,7 @@ static rt_result rt__build_bvh(rt_scene *s)
     /* leaf order: triangles moved, sphere references listed */
 #ifndef RT_NO_SPHERES
     if (s->nspheres) {
+        size_t i;
         s->srefs = (uint32_t *)rt__alloc(&s->al, s->nspheres * sizeof *s->srefs);
         if (!s->srefs) { rt__free(&s->al, raw); goto oom; }
         for (i = s->ntris; i < n; i++) s->srefs[i - s->ntris] = b.prims[i].ref - (uint32_t)s->ntris;
@@ -1596,7 +1784,8 @@ static rt_result rt__build_bvh(rt_scene *s)
     if (s->ntris) {
         rt__tri *nt = (rt__tri *)rt__alloc(&s->al, s->ntris * sizeof *nt);
         if (!nt) { rt__free(&s->al, raw); rt__free(&s->al, s->srefs); s->srefs = NULL; goto oom; }
-        for (i = 0; i < s->ntris; i++) nt[i] = s->tris[b.prims[i].ref];
+        b.newtris = nt;
+        rt__run(s, (int)((s->ntris + RT__BIN_CHUNK - 1) / RT__BIN_CHUNK), rt__move_task, &b);
         rt__free(&s->al, s->tris);
         s->tris = nt;
         s->ctris = s->ntris;         /* no slack: the next rt_scene_add_mesh grows it */
@@ -1698,6 +1887,7 @@ typedef struct rt__rayprep {
     rt_real org[3], inv[3];        /* for the slab test */
     int kx, ky, kz;                /* the axis of the largest |d| becomes z (Woop et al.) */
     rt_real sx, sy, sz;
+    int sheared;                   /* kx .. sz set (rt__shear, before the first triangle test) */
     int shadow;                    /* skip objects flagged RT_NO_SHADOW */
 } rt__rayprep;
 
@@ -1721,7 +1911,7 @@ static int rt__closer(rt_real t, uint64_t key, const rt__cand *c)
 static int rt__prepare(rt__rayprep *rp, const rt_ray *ray, int shadow)
 {
     rt_vec3 d = ray->dir;
-    rt_real ax = rt__fabs(d.x), ay = rt__fabs(d.y), az = rt__fabs(d.z), dz;
+    rt_real ax = rt__fabs(d.x), ay = rt__fabs(d.y), az = rt__fabs(d.z);
     if (!rt__finite3(ray->org) || !rt__finite3(d) || (ax == 0 && ay == 0 && az == 0) ||
         ray->tmin != ray->tmin || ray->tmax != ray->tmax)
         return 0;
@@ -1729,6 +1919,16 @@ static int rt__prepare(rt__rayprep *rp, const rt_ray *ray, int shadow)
     rp->org[0] = ray->org.x; rp->org[1] = ray->org.y; rp->org[2] = ray->org.z;
     /* 1/+-0 is +-inf, which the slab test handles (see rt__box_hit) */
     rp->inv[0] = 1 / d.x; rp->inv[1] = 1 / d.y; rp->inv[2] = 1 / d.z;
+    rp->sheared = 0;               /* a ray that meets no triangle never needs the shear */
+    return 1;
+}
+
+#ifndef RT_NO_TRIANGLES
+/* The shear of the watertight triangle test, made when the ray reaches its first triangle. */
+static void rt__shear(rt__rayprep *rp)
+{
+    rt_vec3 d = rp->d;
+    rt_real ax = rt__fabs(d.x), ay = rt__fabs(d.y), az = rt__fabs(d.z), dz;
     rp->kz = ax > ay ? (ax > az ? 0 : 2) : (ay > az ? 1 : 2);
     rp->kx = (rp->kz + 1) % 3;
     rp->ky = (rp->kx + 1) % 3;
@@ -1737,8 +1937,9 @@ static int rt__prepare(rt__rayprep *rp, const rt_ray *ray, int shadow)
     rp->sx = rt__comp(d, rp->kx) / dz;
     rp->sy = rt__comp(d, rp->ky) / dz;
     rp->sz = 1 / dz;
-    return 1;
+    rp->sheared = 1;
 }
+#endif
 
 #ifndef RT_NO_TRIANGLES
 /* a + b + c, smallest magnitudes first (equal ones by value): the result depends on the
@@ -1765,17 +1966,27 @@ static int rt__hit_tri(const rt__rayprep *rp, const rt__tri *tr, rt_real tmin, r
     rt_real ax = (p0[kx] - o[kx]) - rp->sx * az, ay = (p0[ky] - o[ky]) - rp->sy * az;
     rt_real bx = (p1[kx] - o[kx]) - rp->sx * bz, by = (p1[ky] - o[ky]) - rp->sy * bz;
     rt_real cx = (p2[kx] - o[kx]) - rp->sx * cz, cy = (p2[ky] - o[ky]) - rp->sy * cz;
-    rt_real u = cx * by - cy * bx, v = ax * cy - ay * cx, w = bx * ay - by * ax, det, t;
+    /* Each edge function is the difference of two products, and its sign is taken from
+       comparing them. A product that is also compared is never fused into a multiply-add, so
+       a shared edge gives exactly negated edge functions in its two triangles, and a triangle
+       given with its corners in another order the same ones, whatever the compiler's
+       contraction (-ffp-contract, -march with FMA). */
+    rt_real u1 = cx * by, u2 = cy * bx, v1 = ax * cy, v2 = ay * cx, w1 = bx * ay, w2 = by * ax;
+    rt_real u, v, w, det, t;
 #ifdef RT_FLOAT
     /* in float an edge function that rounds to 0 has its sign decided in double, where the
        products of floats are exact */
-    if (u == 0 || v == 0 || w == 0) {
+    if (u1 == u2 || v1 == v2 || w1 == w2) {
         u = (float)((double)cx * by - (double)cy * bx);
         v = (float)((double)ax * cy - (double)ay * cx);
         w = (float)((double)bx * ay - (double)by * ax);
-    }
+        if ((u < 0 || v < 0 || w < 0) && (u > 0 || v > 0 || w > 0)) return 0;
+    } else
 #endif
-    if ((u < 0 || v < 0 || w < 0) && (u > 0 || v > 0 || w > 0)) return 0;
+    {
+        if ((u1 < u2 || v1 < v2 || w1 < w2) && (u1 > u2 || v1 > v2 || w1 > w2)) return 0;
+        u = u1 - u2; v = v1 - v2; w = w1 - w2;
+    }
     /* the sums in an order set by their terms, so that the same triangle with its corners
        in another order gives the very same t */
     det = rt__sum3(u, v, w);
@@ -1934,22 +2145,33 @@ typedef struct rt__boxray {
     int exact;                     /* boxes tested in rt_real (rt__box_hit) */
 } rt__boxray;
 
+/* One axis of the ray for the box tests; returns 1 if the axis needs the rt_real test: a
+   direction component of magnitude below 2^-40 or above 2^40, i.e. 1/d outside float
+   exponents 87 .. 167 (double only). */
+static int rt__boxray_axis(rt__boxray *br, const rt__rayprep *rp, int k)
+{
+    rt_real inv = rp->inv[k];
+    int zero = !(rt__fabs(inv) <= RT__HUGE);       /* as rt__box_hit(): inv infinite */
+    float fi = (float)inv;
+    rt__bracket(rp->org[k], &br->olo[k], &br->ohi[k]);   /* the origin is finite */
+    br->zero[k] = zero;
+    br->inv[k] = fi;
+#ifndef RT_FLOAT
+    {
+        uint32_t u, e;
+        memcpy(&u, &fi, sizeof u);
+        e = (u >> 23) & 0xffu;
+        return !zero & ((e - 87u) > 80u);
+    }
+#else
+    return 0;
+#endif
+}
+
 static void rt__boxray_init(rt__boxray *br, const rt__rayprep *rp)
 {
-    int k, ex = 0, az = 0;
-    for (k = 0; k < 3; k++) {
-        rt_real a = rt__fabs(rp->inv[k]);
-        int zero = !(a <= RT__HUGE);               /* as rt__box_hit(): inv infinite */
-        br->olo[k] = rt__round_down(rp->org[k]);
-        br->ohi[k] = rt__round_up(rp->org[k]);
-        br->zero[k] = zero;
-        br->inv[k] = (float)rp->inv[k];
-        az |= zero;
-#ifndef RT_FLOAT
-        ex |= (zero ^ 1) & ((a > (rt_real)1099511627776.0) | (a < (rt_real)(1.0 / 1099511627776.0)));
-#endif
-    }
-    br->any_zero = az;
+    int ex = rt__boxray_axis(br, rp, 0) | rt__boxray_axis(br, rp, 1) | rt__boxray_axis(br, rp, 2);
+    br->any_zero = br->zero[0] | br->zero[1] | br->zero[2];
     br->exact = ex;
 }
 
@@ -2066,7 +2288,7 @@ static int rt__ctz(unsigned x) { int n = 0; while (!(x & 1)) { x >>= 1; n++; } r
 #endif
 
 /* Tests the primitives of a leaf; 1 if one of them became the candidate. */
-static int rt__hit_leaf(rt_context *ctx, const rt__rayprep *rp, const rt__entry *e, rt_real tmin, rt__cand *c, int any)
+static int rt__hit_leaf(rt_context *ctx, rt__rayprep *rp, const rt__entry *e, rt_real tmin, rt__cand *c, int any)
 {
     const rt_scene *s = ctx->scene;
     uint32_t first = e->child, n = e->count & ~RT__LEAF_SPHERES;
@@ -2089,6 +2311,7 @@ static int rt__hit_leaf(rt_context *ctx, const rt__rayprep *rp, const rt__entry 
 #ifndef RT_NO_TRIANGLES
     {
       uint32_t i;
+      if (!rp->sheared) rt__shear(rp);
       for (i = first; i < first + n; i++) {
         const rt__tri *tr = &s->tris[i];
         if (rp->shadow && (s->objects[tr->object].flags & RT_NO_SHADOW)) continue;
@@ -2107,7 +2330,7 @@ static int rt__hit_leaf(rt_context *ctx, const rt__rayprep *rp, const rt__entry 
 /* Bounded primitives: the closest hit (any = 0) or the first one found (any = 1). Children
    are visited nearest first; an entry whose box starts beyond the closest hit so far is
    dropped when it comes off the stack. */
-static int rt__hit_bounded(rt_context *ctx, const rt__rayprep *rp, rt_real tmin, rt__cand *c, int any)
+static int rt__hit_bounded(rt_context *ctx, rt__rayprep *rp, rt_real tmin, rt__cand *c, int any)
 {
     const rt_scene *s = ctx->scene;
     int found = 0;
@@ -2125,6 +2348,9 @@ static int rt__hit_bounded(rt_context *ctx, const rt__rayprep *rp, rt_real tmin,
                 float tn[RT__WIDTH];
                 unsigned m;
                 int i, k0 = sp;
+                /* the children's references are in the node's last cache line: fetched
+                   while its boxes are tested, not after */
+                RT__PREFETCH(n->child);
                 ctx->stats.nodes_visited++;
                 if (br.exact) m = rt__box8_exact(n, rp, tmin, c->t, tn);
                 else if (br.any_zero) m = rt__box8_zero(n, &br, ftmin, ftmax, tn);
@@ -2141,7 +2367,10 @@ static int rt__hit_bounded(rt_context *ctx, const rt__rayprep *rp, rt_real tmin,
                     do {
                         i = rt__ctz(m);
                         /* fetched while the nearer children are visited */
-                        if (!n->count[i]) RT__PREFETCH(&s->nodes[n->child[i]]);
+                        if (!n->count[i]) {
+                            const char *q = (const char *)&s->nodes[n->child[i]];
+                            RT__PREFETCH(q); RT__PREFETCH(q + 64); RT__PREFETCH(q + 128); RT__PREFETCH(q + 192);
+                        }
                         stack[sp].child = n->child[i];
                         stack[sp].count = n->count[i];
                         stack[sp].t = tn[i];
@@ -2172,6 +2401,9 @@ static int rt__hit_bounded(rt_context *ctx, const rt__rayprep *rp, rt_real tmin,
 #endif
     {
         uint32_t i, n = (uint32_t)(s->ntris + s->nspheres);
+#ifndef RT_NO_TRIANGLES
+        if (s->ntris && !rp->sheared) rt__shear(rp);
+#endif
         for (i = 0; i < n; i++) {
             ctx->stats.prims_tested++;
             if (rt__hit_ref(s, rp, i, tmin, c)) {
@@ -2420,8 +2652,9 @@ RTDEF int rt_camera_ray(const rt_camera *cam, double x, double y, int width, int
     case RT_CAMERA_FISHEYE:
     case RT_CAMERA_OMNIMAX: {
         double rho, phi, th;
-        xf *= lr; yf *= lu;
-        if (cam->type == RT_CAMERA_OMNIMAX) {
+        if (cam->type == RT_CAMERA_FISHEYE) {
+            xf *= lr; yf *= lu;
+        } else {       /* omnimax corrects only for the aspect ratio */
             double A = lr / lu;
             if (A > 1) {
                 if (A > 1.283458) { xf *= A / 1.283458; yf = (yf - 1) / 1.283458 + 1; }

@@ -31,13 +31,11 @@
 #define PV_EPS 1e-10               /* POV-Ray's EPSILON */
 #define PV_PI 3.14159265358979323846
 
-/* ---- memory: every block is on one list, freed at the end (or on error) ---- */
+/* ---- memory: every block is on one list, so that an error anywhere frees everything ---- */
 typedef union pv_align { long double ld; void *p; long long ll; double d; } pv_align;
-typedef struct pv_block {
-    struct pv_block *prev, *next;
-    pv_align pad[1];               /* the user's bytes start at a maximally aligned offset */
-} pv_block;
-#define PV_HDR offsetof(pv_block, pad)
+typedef struct pv_block { struct pv_block *prev, *next; } pv_block;
+/* the user's bytes start at a maximally aligned offset */
+#define PV_HDR ((sizeof(pv_block) + sizeof(pv_align) - 1) / sizeof(pv_align) * sizeof(pv_align))
 
 /* ---- tokens ---- */
 enum {
@@ -91,46 +89,48 @@ static const char *const pv_unsupported_words[] = {
     "aperture", "append", "arc_angle", "area_illumination", "area_light", "array", "asc",
     "ascii", "autostop", "average", "b_spline", "bezier_spline", "bicubic_patch",
     "bitwise_and", "bitwise_or", "bitwise_xor", "black_hole", "blob", "blur_samples", "bmp",
-    "bokeh", "bounded_by", "box", "boxed", "bozo", "brick", "brick_size", "bump_map",
-    "bump_size", "bumps", "cells", "charset", "chr", "circular", "clipped_by", "collect",
-    "color_map", "colour_map", "component", "composite", "cone", "confidence", "conic_sweep",
-    "contained_by", "control0", "control1", "crackle", "crand", "cube", "cubic",
-    "cubic_spline", "cubic_wave", "cutaway_textures", "cylindrical", "datetime", "density",
-    "density_file", "density_map", "dents", "deprecated", "df3", "difference",
-    "dimension_size", "dimensions", "disc", "dist_exp", "distance", "double_illuminate",
-    "dtag", "eccentricity", "evaluate", "expand_thresholds", "exr", "exterior", "extinction",
-    "facets", "falloff_angle", "file_exists", "flatness", "flip", "focal_point", "fog",
-    "fog_alt", "fog_offset", "fog_type", "form", "frequency", "function", "gamma", "gather",
-    "gif", "global", "global_lights", "gradient", "granite", "hdr", "height_field", "hexagon",
-    "hypercomplex", "iff", "image_map", "image_pattern", "importance", "inside",
-    "inside_vector", "interior_texture", "internal", "interpolate", "intersection",
-    "intervals", "irid", "irid_wavelength", "isosurface", "jitter", "jpeg", "julia",
-    "julia_fractal", "lambda", "lathe", "leopard", "light_group", "linear_spline",
-    "linear_sweep", "load_file", "looks_like", "magnet", "major_radius", "mandel", "map_type",
-    "marble", "material_map", "max_extent", "max_gradient", "max_intersections",
-    "max_iteration", "max_sample", "max_trace", "media", "media_attenuation",
-    "media_interaction", "merge", "mesh_camera", "method", "mm_per_unit", "mortar",
-    "natural_spline", "no_bump_scale", "no_image", "no_reflection", "noise_generator",
-    "normal", "normal_map", "now", "number_of_sides", "number_of_tiles", "number_of_waves",
-    "octaves", "offset", "omega", "once", "onion", "open", "orient", "orientation", "ovus",
-    "parallel", "parametric", "pass_through", "pattern", "pavement", "pgm", "phase",
-    "photons", "pigment_map", "pigment_pattern", "planar", "png", "point_at", "poly",
-    "poly_wave", "polygon", "polynomial", "pot", "ppm", "precision", "precompute",
-    "premultiplied", "pretrace_end", "pretrace_start", "prism", "prod", "projected_through",
-    "pwr", "quadratic_spline", "quadric", "quartic", "quaternion", "quilted", "radial",
-    "radius", "rainbow", "ramp_wave", "rand", "ratio", "repeat", "ripples", "samples",
-    "save_file", "sblue", "scallop_wave", "scattering", "seed", "sgreen", "sine_wave",
-    "sint16be", "sint16le", "sint32be", "sint32le", "sint8", "sky_sphere", "slice", "slope",
-    "slope_map", "smooth", "sor", "spacing", "sphere_sweep", "spiral1", "spiral2", "spline",
-    "spotlight", "spotted", "square", "sred", "steps", "str", "strcmp", "strength", "strlen",
-    "strlwr", "strupr", "sturm", "substr", "subsurface", "sum", "superellipsoid", "sys",
-    "target", "text", "texture_list", "texture_map", "tga", "thickness", "threshold", "tiff",
-    "tightness", "tile2", "tiles", "tiling", "tolerance", "toroidal", "torus", "trace",
-    "translucency", "triangle_wave", "triangular", "ttf", "turb_depth", "turbulence", "type",
-    "u_steps", "uint16be", "uint16le", "uint8", "use_alpha", "use_color", "use_colour",
-    "use_index", "utf8", "uv_indices", "uv_mapping", "uv_vectors", "v_steps", "val",
-    "variance", "vstr", "vturbulence", "warp", "water_level", "waves", "width", "wood",
-    "wrinkles", "xyz",
+    "bokeh", "bounded_by", "box", "boxed", "bozo", "brick", "brick_size", "brightness",
+    "bump_map", "bump_size", "bumps", "cells", "charset", "chr", "circular", "clipped_by",
+    "collect", "color_map", "colour_map", "component", "composite", "cone", "confidence",
+    "conic_sweep", "contained_by", "control0", "control1", "coords", "count", "crackle",
+    "crand", "cube", "cubic", "cubic_spline", "cubic_wave", "cutaway_textures", "cylindrical",
+    "datetime", "density", "density_file", "density_map", "dents", "deprecated", "df3",
+    "difference", "dimension_size", "dimensions", "disc", "dist_exp", "distance",
+    "distance_maximum", "double_illuminate", "dtag", "eccentricity", "error_bound",
+    "evaluate", "expand_thresholds", "exr", "exterior", "extinction", "facets",
+    "falloff_angle", "file_exists", "flatness", "flip", "focal_point", "fog", "fog_alt",
+    "fog_offset", "fog_type", "form", "frequency", "function", "gamma", "gather", "gif",
+    "global", "global_lights", "gradient", "granite", "gray_threshold", "hdr", "height_field",
+    "hexagon", "hf_gray_16", "hypercomplex", "iff", "image_map", "image_pattern",
+    "importance", "inside", "inside_vector", "interior_texture", "internal", "interpolate",
+    "intersection", "intervals", "irid", "irid_wavelength", "isosurface", "jitter", "jpeg",
+    "julia", "julia_fractal", "lambda", "lathe", "leopard", "light_group", "linear_spline",
+    "linear_sweep", "load_file", "looks_like", "low_error_factor", "magnet", "major_radius",
+    "mandel", "map_type", "marble", "material_map", "max_extent", "max_gradient",
+    "max_intersections", "max_iteration", "max_sample", "max_trace", "maximum_reuse", "media",
+    "media_attenuation", "media_interaction", "merge", "mesh_camera", "method", "metric",
+    "min_extent", "minimum_reuse", "mm_per_unit", "mortar", "natural_spline", "nearest_count",
+    "no_bump_scale", "no_image", "no_reflection", "noise_generator", "normal", "normal_map",
+    "now", "number_of_sides", "number_of_tiles", "number_of_waves", "octaves", "offset",
+    "omega", "once", "onion", "open", "orient", "orientation", "ovus", "parallel",
+    "parametric", "pass_through", "pattern", "pavement", "pgm", "phase", "photons",
+    "pigment_map", "pigment_pattern", "planar", "png", "point_at", "poly", "poly_wave",
+    "polygon", "polynomial", "pot", "ppm", "precision", "precompute", "premultiplied",
+    "pretrace_end", "pretrace_start", "prism", "prod", "projected_through", "pwr",
+    "quadratic_spline", "quadric", "quartic", "quaternion", "quilted", "radial", "radiosity",
+    "radius", "rainbow", "ramp_wave", "rand", "ratio", "reciprocal", "recursion_limit",
+    "repeat", "ripples", "samples", "save_file", "sblue", "scallop_wave", "scattering",
+    "seed", "sgreen", "sine_wave", "sint16be", "sint16le", "sint32be", "sint32le", "sint8",
+    "size", "sky_sphere", "slice", "slope", "slope_map", "smooth", "solid", "sor", "spacing",
+    "sphere_sweep", "spiral1", "spiral2", "spline", "spotlight", "spotted", "square", "sred",
+    "steps", "str", "strcmp", "strength", "strlen", "strlwr", "strupr", "sturm", "substr",
+    "subsurface", "sum", "superellipsoid", "sys", "target", "text", "texture_list",
+    "texture_map", "tga", "thickness", "threshold", "tiff", "tightness", "tile2", "tiles",
+    "tiling", "tolerance", "toroidal", "torus", "trace", "translucency", "triangle_wave",
+    "triangular", "ttf", "turb_depth", "turbulence", "type", "u_steps", "uint16be",
+    "uint16le", "uint8", "use_alpha", "use_color", "use_colour", "use_index", "utf8",
+    "uv_indices", "uv_mapping", "uv_vectors", "v_steps", "val", "variance", "vstr",
+    "vturbulence", "warp", "water_level", "waves", "width", "wood", "wrinkles", "xyz",
 };
 /* directive names, reserved outside directives too */
 static const char *const pv_directive_words[] = {
@@ -215,6 +215,7 @@ typedef struct pv_node {
     size_t nkids;
     rt_light light;                /* its position is g[0..2] */
     size_t prims;                  /* primitives this subtree becomes */
+    int depth;                     /* levels of unions below it */
 } pv_node;
 
 typedef struct pv_camera {
@@ -271,7 +272,7 @@ typedef struct pv_parser {
     size_t warnings, rejected;
 } pv_parser;
 
-/* ---- memory ---- */
+/* ---- errors, warnings and memory ---- */
 #if defined(__GNUC__) || defined(__clang__)
 #define PV_NORETURN __attribute__((noreturn))
 #define PV_PRINTF(f, a) __attribute__((format(printf, f, a)))
@@ -398,6 +399,9 @@ static void pv_warn(pv_parser *P, const pv_pos *pos, const char *fmt, ...)
     if (pos && pos->file) {
         int k = snprintf(msg, sizeof msg, "%s:%d:%d: warning: ", pos->file, pos->line, pos->col);
         n = k < 0 ? 0 : (size_t)k < sizeof msg ? (size_t)k : sizeof msg - 1;
+    } else {
+        memcpy(msg, "warning: ", 10);
+        n = 9;
     }
     va_start(ap, fmt);
     vsnprintf(msg + n, sizeof msg - n, fmt, ap);
@@ -722,6 +726,11 @@ static void pv_expected(pv_parser *P, const char *what)
     pv_tok t = P->tok;
     if (t.type == TK_KW && t.kw >= K_UNSUPPORTED)
         pv_fail(P, &t.pos, "'%s' is not supported by rt", pv_kw_name(t.kw));
+    if (t.type == TK_IDENT) {
+        pv_sym *e = pv_sym_find(P, t.s, t.len);
+        if (e && e->type == S_MACRO)
+            pv_fail(P, &t.pos, "macro '%s' cannot be run: #macro is not supported by rt", e->name);
+    }
     pv_fail(P, &t.pos, "expected %s, found %s", what, pv_describe(P, &t, buf, sizeof buf));
 }
 
@@ -1109,11 +1118,13 @@ static void pv_factor(pv_parser *P, pv_val *r)
         case K_atan2: pv_float_params(P, a, 2); r->v[0] = atan2(a[0], a[1]); break;
         case K_pow: pv_float_params(P, a, 2); r->v[0] = pow(a[0], a[1]); break;
         case K_mod:
-        case K_div:
+        case K_div: {
+            int kw = P->tok.kw;
             pv_float_params(P, a, 2);
-            if (a[1] == 0) pv_fail(P, &pos, "%s by zero", P->tok.kw == K_mod ? "mod" : "div");
-            r->v[0] = P->tok.kw == K_mod ? fmod(a[0], a[1]) : trunc(a[0] / a[1]);
+            if (a[1] == 0) pv_fail(P, &pos, "%s by zero", kw == K_mod ? "mod" : "div");
+            r->v[0] = kw == K_mod ? fmod(a[0], a[1]) : trunc(a[0] / a[1]);
             break;
+        }
         case K_min:
         case K_max: {
             int kw = P->tok.kw;
@@ -1564,3 +1575,1854 @@ static void pv_transform_block(pv_parser *P, pv_mat m)
     pv_leave(P);
 }
 
+/* ---- colours ---- */
+static int pv_is_colour_kw(int kw)
+{
+    switch (kw) {
+    case K_color: case K_colour: case K_rgb: case K_rgbf: case K_rgbt: case K_rgbft: case K_srgb:
+    case K_srgbf: case K_srgbt: case K_srgbft: case K_red: case K_green: case K_blue: case K_filter:
+    case K_transmit:
+        return 1;
+    }
+    return 0;
+}
+
+static int pv_starts_colour(pv_parser *P, const pv_tok *t)
+{
+    return (t->type == TK_KW && pv_is_colour_kw(t->kw)) || pv_starts_expr(P, t);
+}
+
+static double pv_srgb_decode(double v)
+{
+    double a = fabs(v), l = a <= 0.04045 ? a / 12.92 : pow((a + 0.055) / 1.055, 2.4);
+    return v < 0 ? -l : l;
+}
+
+/* POV-Ray's colour: [color] then rgb/rgbf/rgbt/rgbft/srgb... <...> or an expression, then
+   any of red/green/blue/filter/transmit F. A bare float fills every channel (all five with
+   ft, else r, g, b); a shorter vector is padded with zeros. */
+static void pv_colour(pv_parser *P, double c[5], int ft)
+{
+    int started = 0, i;
+    for (i = 0; i < 5; i++) c[i] = 0;
+    pv_next(P);
+    if (!(P->tok.type == TK_KW && (P->tok.kw == K_color || P->tok.kw == K_colour))) pv_unget(P);
+    for (;;) {
+        pv_val v;
+        int n = 0, kw = 0;
+        pv_next(P);
+        if (P->tok.type == TK_KW) {
+            kw = P->tok.kw;
+            switch (kw) {
+            case K_red: c[0] = pv_float(P); started = 1; continue;
+            case K_green: c[1] = pv_float(P); started = 1; continue;
+            case K_blue: c[2] = pv_float(P); started = 1; continue;
+            case K_filter: c[3] = pv_float(P); started = 1; continue;
+            case K_transmit: c[4] = pv_float(P); started = 1; continue;
+            case K_rgb: case K_srgb: n = 3; break;
+            case K_rgbf: case K_rgbt: case K_srgbf: case K_srgbt: n = 4; break;
+            case K_rgbft: case K_srgbft: n = 5; break;
+            }
+        }
+        if (n) {
+            pv_pos pos = P->tok.pos;
+            if (started) { pv_unget(P); return; }
+            pv_express(P, &v);
+            pv_promote(&v, n);
+            for (i = 0; i < v.n && i < 5; i++) c[i] = v.v[i];
+            if (kw == K_rgbt || kw == K_srgbt) { c[4] = c[3]; c[3] = 0; }
+            if (kw == K_srgb || kw == K_srgbf || kw == K_srgbt || kw == K_srgbft) {
+                if (!P->has_gamma) pv_fail(P, &pos, "srgb colours need assumed_gamma to be set before them");
+                for (i = 0; i < 3; i++) c[i] = pow(pv_srgb_decode(c[i]), 1 / P->gamma);
+            }
+            started = 1;
+            continue;
+        }
+        if (pv_starts_expr(P, &P->tok)) {
+            if (started) { pv_unget(P); return; }
+            pv_unget(P);
+            pv_express(P, &v);
+            pv_promote(&v, ft ? 5 : 3);
+            for (i = 0; i < v.n && i < 5; i++) c[i] = v.v[i];
+            started = 1;
+            continue;
+        }
+        pv_unget(P);
+        return;
+    }
+}
+
+static rt_color pv_rgb(const double c[5])
+{
+    return rt_rgb((float)c[0], (float)c[1], (float)c[2]);
+}
+
+/* ---- pigments, finishes, textures, interiors ---- */
+static void pv_pigment_default(pv_pigment *pg)
+{
+    memset(pg, 0, sizeof *pg);
+    pv_identity(pg->m);
+}
+
+static void pv_pigment_transform(pv_pigment *pg, pv_mat t) { pv_compose(pg->m, t, pg->m); }
+
+/* pigment { ... }, modifying *pg; P->tok is 'pigment' */
+static void pv_parse_pigment(pv_parser *P, pv_pigment *pg)
+{
+    int first = 1;
+    pg->pos = P->tok.pos;
+    pv_expect(P, '{');
+    pv_enter(P);
+    for (;;) {
+        pv_next(P);
+        if (P->tok.type == '}') break;
+        if (first && P->tok.type == TK_IDENT) {
+            pv_sym *e = pv_sym_find(P, P->tok.s, P->tok.len);
+            if (e && e->type == S_PIGMENT) {
+                pv_pos pos = pg->pos;
+                *pg = *(pv_pigment *)e->ptr;
+                pg->pos = pos;
+                first = 0;
+                continue;
+            }
+        }
+        first = 0;
+        if (P->tok.type == TK_KW && P->tok.kw == K_checker) {
+            int k;
+            pg->checker = 1;
+            memset(pg->c, 0, sizeof pg->c);
+            pg->c[0][2] = 1;           /* POV-Ray's default checker: blue and green */
+            pg->c[1][1] = 1;
+            for (k = 0; k < 2; k++) {
+                pv_next(P);
+                if (P->tok.type == TK_KW && (P->tok.kw == K_pigment || P->tok.kw == K_texture))
+                    pv_fail(P, &P->tok.pos, "a %s inside checker is not supported by rt (only colours)", pv_kw_name(P->tok.kw));
+                pv_unget(P);
+                if (!pv_starts_colour(P, &P->tok)) break;
+                pv_colour(P, pg->c[k], 1);
+                pv_comma(P);
+            }
+            continue;
+        }
+        if (pv_starts_colour(P, &P->tok)) {
+            pv_unget(P);
+            pv_colour(P, pg->c[0], 1);
+            pg->checker = 0;
+            continue;
+        }
+        if (P->tok.type == TK_KW && pv_is_transform_kw(P->tok.kw)) {
+            pv_mat t;
+            pv_transform_op(P, P->tok.kw, t);
+            pv_pigment_transform(pg, t);
+            continue;
+        }
+        if (P->tok.type == TK_KW && (P->tok.kw == K_quick_color || P->tok.kw == K_quick_colour)) {
+            double c[5];
+            pv_colour(P, c, 1);        /* used by POV-Ray below +Q6 only */
+            continue;
+        }
+        pv_expected(P, "a colour, checker, a transform or '}' in the pigment");
+    }
+    pv_leave(P);
+}
+
+static void pv_finish_default(pv_finish *F)
+{
+    rt_material m = rt_material_default();
+    memset(F, 0, sizeof *F);
+    F->f = m.finish;
+}
+
+/* finish { ... }, modifying *F; P->tok is 'finish' */
+static void pv_parse_finish(pv_parser *P, pv_finish *F)
+{
+    int first = 1, diffuse_albedo = 0, phong_albedo = 0, specular_albedo = 0;
+    rt_finish *f = &F->f;
+    pv_expect(P, '{');
+    pv_enter(P);
+    for (;;) {
+        double c[5], back;
+        pv_pos pos;
+        pv_next(P);
+        pos = P->tok.pos;
+        if (P->tok.type == '}') break;
+        if (first && P->tok.type == TK_IDENT) {
+            pv_sym *e = pv_sym_find(P, P->tok.s, P->tok.len);
+            if (e && e->type == S_FINISH) { *F = *(pv_finish *)e->ptr; first = 0; continue; }
+        }
+        first = 0;
+        if (P->tok.type != TK_KW) pv_expected(P, "a finish item or '}'");
+        switch (P->tok.kw) {
+        case K_ambient: pv_colour(P, c, 0); f->ambient = pv_rgb(c); break;
+        case K_emission: pv_colour(P, c, 0); f->emission = pv_rgb(c); break;
+        case K_diffuse:
+            diffuse_albedo = pv_is_kw(P, K_albedo) || diffuse_albedo;
+            f->diffuse = (float)pv_float(P);
+            pv_comma(P);
+            pv_next(P);
+            pv_unget(P);
+            back = pv_starts_expr(P, &P->tok) ? pv_float(P) : 0;
+            if (back != 0) pv_fail(P, &pos, "backside diffuse (a second diffuse value) is not supported by rt");
+            break;
+        case K_brilliance: f->brilliance = (float)pv_float(P); break;
+        case K_phong:
+            phong_albedo = pv_is_kw(P, K_albedo) || phong_albedo;
+            f->phong = (float)pv_float(P);
+            break;
+        case K_phong_size: f->phong_size = (float)pv_float(P); break;
+        case K_specular:
+            specular_albedo = pv_is_kw(P, K_albedo) || specular_albedo;
+            f->specular = (float)pv_float(P);
+            break;
+        case K_roughness:
+            f->roughness = (float)pv_float(P);
+            if (f->roughness == 0) pv_warn(P, &pos, "zero roughness used");
+            break;
+        case K_metallic:
+            pv_next(P);
+            pv_unget(P);
+            f->metallic = pv_starts_expr(P, &P->tok) ? (float)pv_float(P) : 1.0f;
+            break;
+        case K_reflection:
+            pv_next(P);
+            if (P->tok.type == '{') {
+                int second = 0;
+                pv_enter(P);
+                pv_colour(P, c, 0);
+                f->reflection_min = pv_rgb(c);
+                pv_comma(P);
+                pv_next(P);
+                pv_unget(P);
+                if (pv_starts_colour(P, &P->tok)) {
+                    pv_colour(P, c, 0);
+                    f->reflection_max = pv_rgb(c);
+                    second = 1;
+                } else f->reflection_max = f->reflection_min;
+                for (;;) {
+                    pv_next(P);
+                    if (P->tok.type == '}') break;
+                    if (P->tok.type != TK_KW) pv_expected(P, "fresnel, falloff, exponent, metallic or '}'");
+                    switch (P->tok.kw) {
+                    case K_fresnel: {
+                        double v = 1;
+                        pv_pos fp = P->tok.pos;
+                        pv_next(P);
+                        pv_unget(P);
+                        if (pv_starts_expr(P, &P->tok)) v = pv_float(P);
+                        if (v != 0 && v != 1) pv_fail(P, &fp, "fresnel must be on or off");
+                        f->reflection_fresnel = v != 0;
+                        /* one value with fresnel: it is the maximum, the minimum is 0 */
+                        if (!second && v != 0) f->reflection_min = rt_rgb(0, 0, 0);
+                        break;
+                    }
+                    case K_falloff: f->reflection_falloff = (float)pv_float(P); break;
+                    case K_exponent: {
+                        pv_pos ep = P->tok.pos;
+                        double e = pv_float(P);
+                        if (e == 0) pv_fail(P, &ep, "reflection exponent 0");
+                        f->reflection_exponent = (float)e;
+                        break;
+                    }
+                    case K_metallic:
+                        pv_next(P);
+                        pv_unget(P);
+                        f->reflection_metallic = pv_starts_expr(P, &P->tok) ? (float)pv_float(P) : 1.0f;
+                        break;
+                    default:
+                        pv_expected(P, "fresnel, falloff, exponent, metallic or '}'");
+                    }
+                }
+                pv_leave(P);
+            } else if (pv_starts_colour(P, &P->tok)) {
+                pv_unget(P);
+                pv_colour(P, c, 0);    /* the old syntax: one colour, no falloff */
+                f->reflection_min = f->reflection_max = pv_rgb(c);
+                f->reflection_falloff = 1;
+                f->reflection_fresnel = 0;
+            } else pv_expected(P, "'{' or a colour after reflection");
+            break;
+        case K_reflection_exponent: {
+            double e = pv_float(P);
+            if (e == 0) pv_fail(P, &pos, "reflection exponent 0");
+            f->reflection_exponent = (float)e;
+            break;
+        }
+        case K_conserve_energy: f->conserve_energy = 1; break;
+        case K_ior: F->has_ior = 1; F->ior = pv_float(P); break;
+        case K_caustics:
+            if (pv_float(P) != 0) pv_fail(P, &pos, "'caustics' is not supported by rt");
+            break;
+        case K_refraction:
+            if (pv_float(P) != 1) pv_fail(P, &pos, "'refraction' other than 1 is not supported by rt");
+            break;
+        default:
+            pv_expected(P, "a finish item or '}'");
+        }
+    }
+    /* albedo: at the end of the block, with the final brilliance, phong_size and roughness */
+    if (diffuse_albedo) f->diffuse *= (f->brilliance + 1) / 2;
+    if (phong_albedo) f->phong *= (f->phong_size + 1) / 2;
+    if (specular_albedo) {
+        double e = f->roughness != 0 ? 1.0 / f->roughness : 0;
+        f->specular = (float)(f->specular * (e + 2) / (4 * (2 - pow(2.0, -e / 2))));
+    }
+    pv_leave(P);
+}
+
+static pv_texture *pv_texture_new(pv_parser *P)
+{
+    pv_texture *T = (pv_texture *)pv_alloc(P, sizeof *T);
+    *T = P->deftex;
+    return T;
+}
+
+/* texture { ... }, modifying *T; P->tok is 'texture' */
+static void pv_parse_texture(pv_parser *P, pv_texture *T)
+{
+    int first = 1;
+    T->pos = P->tok.pos;
+    pv_expect(P, '{');
+    pv_enter(P);
+    for (;;) {
+        pv_next(P);
+        if (P->tok.type == '}') break;
+        if (P->tok.type == TK_IDENT) {
+            pv_sym *e = pv_sym_find(P, P->tok.s, P->tok.len);
+            if (first && e && e->type == S_TEXTURE) { *T = *(pv_texture *)e->ptr; first = 0; continue; }
+            /* texture { PIGMENT_ID } and texture { FINISH_ID } are allowed, for old scenes */
+            if (e && e->type == S_PIGMENT) { T->pig = *(pv_pigment *)e->ptr; first = 0; continue; }
+            if (e && e->type == S_FINISH) { T->fin = *(pv_finish *)e->ptr; first = 0; continue; }
+        }
+        first = 0;
+        if (P->tok.type == TK_KW) {
+            if (P->tok.kw == K_pigment) { pv_parse_pigment(P, &T->pig); continue; }
+            if (P->tok.kw == K_finish) { pv_parse_finish(P, &T->fin); continue; }
+            if (pv_is_transform_kw(P->tok.kw)) {
+                pv_mat t;
+                pv_transform_op(P, P->tok.kw, t);
+                pv_pigment_transform(&T->pig, t);
+                continue;
+            }
+        }
+        pv_expected(P, "pigment, finish, a transform or '}' in the texture");
+    }
+    pv_leave(P);
+}
+
+static pv_interior *pv_interior_new(pv_parser *P)
+{
+    pv_interior *I = (pv_interior *)pv_zalloc(P, sizeof *I);
+    I->in = rt_material_default().interior;
+    return I;
+}
+
+/* interior { ... }, modifying *I; P->tok is 'interior' */
+static void pv_parse_interior(pv_parser *P, pv_interior *I)
+{
+    int first = 1;
+    I->pos = P->tok.pos;
+    pv_expect(P, '{');
+    pv_enter(P);
+    for (;;) {
+        double c[5];
+        pv_pos pos;
+        pv_next(P);
+        pos = P->tok.pos;
+        if (P->tok.type == '}') break;
+        if (first && P->tok.type == TK_IDENT) {
+            pv_sym *e = pv_sym_find(P, P->tok.s, P->tok.len);
+            if (e && e->type == S_INTERIOR) { *I = *(pv_interior *)e->ptr; I->pos = pos; first = 0; continue; }
+        }
+        first = 0;
+        if (P->tok.type != TK_KW) pv_expected(P, "ior, fade_distance, fade_power, fade_color or '}'");
+        switch (P->tok.kw) {
+        case K_ior: I->in.ior = (float)pv_float(P); break;
+        case K_fade_distance: I->in.fade_distance = (float)pv_float(P); break;
+        case K_fade_power: I->in.fade_power = (float)pv_float(P); break;
+        case K_fade_color: case K_fade_colour: pv_colour(P, c, 0); I->in.fade_color = pv_rgb(c); break;
+        case K_caustics:
+            if (pv_float(P) != 0) pv_fail(P, &pos, "'caustics' is not supported by rt");
+            break;
+        case K_dispersion:
+            if (pv_float(P) != 1) pv_fail(P, &pos, "'dispersion' is not supported by rt");
+            break;
+        case K_dispersion_samples:
+            pv_float(P);               /* only used with dispersion */
+            break;
+        default:
+            pv_expected(P, "ior, fade_distance, fade_power, fade_color or '}'");
+        }
+    }
+    pv_leave(P);
+}
+
+/* material { [ID] texture{} interior{} transforms }; P->tok is 'material' */
+static void pv_parse_material(pv_parser *P, pv_material *M)
+{
+    int first = 1;
+    pv_expect(P, '{');
+    pv_enter(P);
+    for (;;) {
+        pv_next(P);
+        if (P->tok.type == '}') break;
+        if (first && P->tok.type == TK_IDENT) {
+            pv_sym *e = pv_sym_find(P, P->tok.s, P->tok.len);
+            if (e && e->type == S_MATERIAL) {
+                pv_material *src = (pv_material *)e->ptr;
+                M->tex = NULL; M->in = NULL;
+                if (src->tex) { M->tex = pv_texture_new(P); *M->tex = *src->tex; }
+                if (src->in) { M->in = pv_interior_new(P); *M->in = *src->in; }
+                first = 0;
+                continue;
+            }
+        }
+        first = 0;
+        if (P->tok.type == TK_KW) {
+            if (P->tok.kw == K_texture) {
+                if (M->tex) pv_fail(P, &P->tok.pos, "layered textures (a second texture) are not supported by rt");
+                M->tex = pv_texture_new(P);
+                pv_parse_texture(P, M->tex);
+                continue;
+            }
+            if (P->tok.kw == K_interior) {
+                if (!M->in) M->in = pv_interior_new(P);
+                pv_parse_interior(P, M->in);
+                continue;
+            }
+            if (pv_is_transform_kw(P->tok.kw)) {
+                pv_mat t;
+                pv_transform_op(P, P->tok.kw, t);
+                if (M->tex) pv_pigment_transform(&M->tex->pig, t);
+                continue;
+            }
+        }
+        pv_expected(P, "texture, interior, a transform or '}' in the material");
+    }
+    pv_leave(P);
+}
+
+/* ---- objects ---- */
+static pv_node *pv_node_new(pv_parser *P, int kind, const pv_pos *pos)
+{
+    pv_node *n = (pv_node *)pv_zalloc(P, sizeof *n);
+    n->kind = kind;
+    n->pos = *pos;
+    pv_identity(n->m);
+    n->prims = kind == N_LIGHT || kind == N_UNION ? 0 : 1;
+    return n;
+}
+
+/* object { S }: a copy that can take its own transforms and textures (children and mesh
+   data are shared: they are never changed after their object is complete) */
+static pv_node *pv_node_copy(pv_parser *P, const pv_node *src)
+{
+    pv_node *n = (pv_node *)pv_alloc(P, sizeof *n);
+    *n = *src;
+    if (src->tex) { n->tex = pv_texture_new(P); *n->tex = *src->tex; }
+    if (src->in) { n->in = pv_interior_new(P); *n->in = *src->in; }
+    return n;
+}
+
+static void pv_node_transform(pv_node *n, pv_mat t)
+{
+    pv_compose(n->m, t, n->m);
+    if (n->tex) pv_pigment_transform(&n->tex->pig, t);   /* textures move with the object */
+}
+
+static int pv_optional_bool(pv_parser *P)
+{
+    pv_next(P);
+    pv_unget(P);
+    return pv_starts_expr(P, &P->tok) ? pv_ftrue(pv_float(P)) : 1;
+}
+
+/* One object modifier at P->tok; 0 if P->tok is not one. */
+static int pv_object_mod(pv_parser *P, pv_node *n)
+{
+    int kw;
+    pv_pos pos = P->tok.pos;
+    if (P->tok.type != TK_KW) {
+        if (pv_starts_expr(P, &P->tok)) {
+            double c[5];
+            pv_unget(P);
+            pv_colour(P, c, 1);
+            pv_warn(P, &pos, "a colour outside a texture is ignored (as POV-Ray does)");
+            return 1;
+        }
+        return 0;
+    }
+    kw = P->tok.kw;
+    if (pv_is_transform_kw(kw)) {
+        pv_mat t;
+        pv_transform_op(P, kw, t);
+        pv_node_transform(n, t);
+        return 1;
+    }
+    switch (kw) {
+    case K_pigment:
+        if (!n->tex) n->tex = pv_texture_new(P);
+        pv_parse_pigment(P, &n->tex->pig);
+        return 1;
+    case K_finish:
+        if (!n->tex) n->tex = pv_texture_new(P);
+        pv_parse_finish(P, &n->tex->fin);
+        return 1;
+    case K_texture:
+        if (n->tex) pv_fail(P, &pos, "layered textures (a second texture) are not supported by rt");
+        n->tex = pv_texture_new(P);
+        pv_parse_texture(P, n->tex);
+        return 1;
+    case K_interior:
+        if (!n->in) n->in = pv_interior_new(P);
+        pv_parse_interior(P, n->in);
+        return 1;
+    case K_material: {
+        pv_material m;
+        m.tex = n->tex;
+        m.in = n->in;
+        pv_parse_material(P, &m);
+        n->tex = m.tex;
+        n->in = m.in;
+        return 1;
+    }
+    case K_no_shadow:
+        n->flags |= RT_NO_SHADOW;
+        return 1;
+    case K_hollow:                     /* only matters for media, which rt does not have */
+    case K_no_radiosity:               /* only matters for radiosity, likewise */
+        pv_optional_bool(P);
+        return 1;
+    case K_split_union:
+    case K_hierarchy:                  /* bounding only: no effect on the image */
+        if ((kw == K_split_union && n->kind != N_UNION) || (kw == K_hierarchy && n->kind != N_MESH && n->kind != N_UNION))
+            pv_fail(P, &pos, "'%s' is not allowed in this object", pv_kw_name(kw));
+        pv_optional_bool(P);
+        return 1;
+    case K_inverse:
+        pv_fail(P, &pos, "'inverse' is not supported by rt");
+    case K_color: case K_colour: case K_rgb: case K_rgbf: case K_rgbt: case K_rgbft:
+    case K_red: case K_green: case K_blue: case K_filter: case K_transmit: {
+        double c[5];
+        pv_unget(P);
+        pv_colour(P, c, 1);
+        pv_warn(P, &pos, "a colour outside a texture is ignored (as POV-Ray does)");
+        return 1;
+    }
+    }
+    return 0;
+}
+
+/* Modifiers up to and including the closing '}'. */
+static void pv_object_mods(pv_parser *P, pv_node *n, const char *what)
+{
+    for (;;) {
+        pv_next(P);
+        if (P->tok.type == '}') return;
+        if (!pv_object_mod(P, n)) pv_expected(P, what);
+    }
+}
+
+static pv_node *pv_object(pv_parser *P);
+static int pv_is_pov_object(int kw);
+
+static void pv_prims_add(pv_parser *P, const pv_pos *pos, size_t *acc, size_t n)
+{
+    if (n > P->opt.max_primitives || *acc > P->opt.max_primitives - n)
+        pv_fail(P, pos, "the scene has more than %lu primitives", (unsigned long)P->opt.max_primitives);
+    *acc += n;
+}
+
+static void pv_face_normal_f(const float *a, const float *b, const float *c, float *n)
+{
+    /* POV-Ray's mesh normal: (p3 - p1) x (p2 - p1), normalised */
+    double u[3], v[3], w[3], l;
+    int i;
+    for (i = 0; i < 3; i++) { u[i] = (double)c[i] - a[i]; v[i] = (double)b[i] - a[i]; }
+    w[0] = u[1] * v[2] - u[2] * v[1];
+    w[1] = u[2] * v[0] - u[0] * v[2];
+    w[2] = u[0] * v[1] - u[1] * v[0];
+    l = pv_len3(w);
+    for (i = 0; i < 3; i++) n[i] = l > 0 ? (float)(w[i] / l) : 0;
+}
+
+/* Builds mesh data from corners: positions by index, and per corner either a normal index
+   (>= 0) or -1 for "flat" (the face normal). Vertices whose corners need different normals
+   are duplicated, since rt.h keeps one normal per vertex. */
+static pv_mesh *pv_mesh_build(pv_parser *P, const float *pos, size_t nv, const uint32_t *idx, size_t nt,
+                              const float *nrm, const int32_t *nidx)
+{
+    pv_mesh *M = (pv_mesh *)pv_zalloc(P, sizeof *M);
+    size_t t, cap, out;
+    int32_t *owner;
+    M->nt = nt;
+    M->idx = (uint32_t *)pv_alloc(P, 3 * nt * sizeof(uint32_t));
+    if (!nidx) {
+        M->nv = nv;
+        M->pos = (float *)pv_alloc(P, 3 * nv * sizeof(float));
+        memcpy(M->pos, pos, 3 * nv * sizeof(float));
+        memcpy(M->idx, idx, 3 * nt * sizeof(uint32_t));
+        return M;
+    }
+    cap = nv + 3 * nt;
+    M->pos = (float *)pv_alloc(P, 3 * cap * sizeof(float));
+    M->nrm = (float *)pv_alloc(P, 3 * cap * sizeof(float));
+    owner = (int32_t *)pv_alloc(P, cap * sizeof(int32_t));
+    memcpy(M->pos, pos, 3 * nv * sizeof(float));
+    for (t = 0; t < nv; t++) owner[t] = INT32_MIN;
+    out = nv;
+    for (t = 0; t < nt; t++) {
+        float fn[3];
+        int k, flat = nidx[3 * t] < 0;
+        if (flat) pv_face_normal_f(pos + 3 * idx[3 * t], pos + 3 * idx[3 * t + 1], pos + 3 * idx[3 * t + 2], fn);
+        for (k = 0; k < 3; k++) {
+            uint32_t v = idx[3 * t + k];
+            int32_t id = flat ? -1 - (int32_t)(t & 0x3fffffff) : nidx[3 * t + k];
+            const float *n = flat ? fn : nrm + 3 * (size_t)id;
+            if (owner[v] == INT32_MIN) {
+                owner[v] = id;
+                memcpy(M->nrm + 3 * (size_t)v, n, 3 * sizeof(float));
+            } else if (owner[v] != id && memcmp(M->nrm + 3 * (size_t)v, n, 3 * sizeof(float)) != 0) {
+                memcpy(M->pos + 3 * out, pos + 3 * (size_t)v, 3 * sizeof(float));
+                memcpy(M->nrm + 3 * out, n, 3 * sizeof(float));
+                owner[out] = id;
+                v = (uint32_t)out++;
+            }
+            M->idx[3 * t + k] = v;
+        }
+    }
+    for (t = 0; t < nv; t++)           /* vertices no triangle uses */
+        if (owner[t] == INT32_MIN) { M->nrm[3 * t] = 1; M->nrm[3 * t + 1] = 0; M->nrm[3 * t + 2] = 0; }
+    pv_free(P, owner);
+    M->nv = out;
+    return M;
+}
+
+/* Two normals that POV-Ray takes as equal (then the triangle is flat). */
+static int pv_same_normals(const float *a, const float *b, const float *c)
+{
+    double d1 = 0, d2 = 0;
+    int i;
+    for (i = 0; i < 3; i++) {
+        d1 += ((double)a[i] - b[i]) * ((double)a[i] - b[i]);
+        d2 += ((double)a[i] - c[i]) * ((double)a[i] - c[i]);
+    }
+    return !(d1 > PV_EPS) && !(d2 > PV_EPS);
+}
+
+static void pv_normalize_f(float *n, const double v[3])
+{
+    double l = pv_len3(v);
+    int i;
+    if (!(l > 0) || !isfinite(l)) { n[0] = 1; n[1] = 0; n[2] = 0; return; }
+    for (i = 0; i < 3; i++) n[i] = (float)(v[i] / l);
+}
+
+/* mesh { triangle{} smooth_triangle{} ... mods } */
+static pv_node *pv_parse_mesh(pv_parser *P, const pv_pos *pos)
+{
+    pv_node *n = pv_node_new(P, N_MESH, pos);
+    float *vp = NULL, *vn = NULL;
+    uint32_t *idx = NULL;
+    int32_t *nidx = NULL;
+    size_t nt = 0, cap_p = 0, cap_n = 0, cap_i = 0, cap_ni = 0;
+    int smooth = 0;
+    pv_expect(P, '{');
+    pv_enter(P);
+    for (;;) {
+        int kw, k;
+        double p[3][3], nn[3][3];
+        pv_next(P);
+        if (P->tok.type != TK_KW || (P->tok.kw != K_triangle && P->tok.kw != K_smooth_triangle)) break;
+        kw = P->tok.kw;
+        pv_expect(P, '{');
+        for (k = 0; k < 3; k++) {
+            if (k) pv_comma(P);
+            pv_vector(P, p[k]);
+            if (kw == K_smooth_triangle) { pv_comma(P); pv_vector(P, nn[k]); }
+        }
+        pv_next(P);
+        if (P->tok.type == TK_KW && P->tok.kw == K_texture)
+            pv_fail(P, &P->tok.pos, "a texture per mesh triangle is not supported by rt");
+        if (P->tok.type != '}') pv_expected(P, "'}' after the triangle's corners");
+        pv_grow(P, (void **)&vp, &cap_p, 9 * nt + 8, sizeof(float));
+        pv_grow(P, (void **)&vn, &cap_n, 9 * nt + 8, sizeof(float));
+        pv_grow(P, (void **)&idx, &cap_i, 3 * nt + 2, sizeof(uint32_t));
+        pv_grow(P, (void **)&nidx, &cap_ni, 3 * nt + 2, sizeof(int32_t));
+        for (k = 0; k < 3; k++) {
+            int i;
+            for (i = 0; i < 3; i++) vp[9 * nt + 3 * k + i] = (float)p[k][i];
+            if (kw == K_smooth_triangle) pv_normalize_f(vn + 9 * nt + 3 * k, nn[k]);
+            idx[3 * nt + k] = (uint32_t)(3 * nt + (size_t)k);
+            nidx[3 * nt + k] = (int32_t)(3 * nt + (size_t)k);
+        }
+        if (kw != K_smooth_triangle || pv_same_normals(vn + 9 * nt, vn + 9 * nt + 3, vn + 9 * nt + 6))
+            nidx[3 * nt] = nidx[3 * nt + 1] = nidx[3 * nt + 2] = -1;
+        else smooth = 1;
+        if (3 * nt + 3 > 0x7fffffff) pv_fail(P, pos, "mesh with too many triangles");
+        nt++;
+    }
+    if (nt == 0) pv_fail(P, pos, "mesh without triangles");
+    pv_unget(P);
+    n->mesh = pv_mesh_build(P, vp, 3 * nt, idx, nt, vn, smooth ? nidx : NULL);
+    pv_free(P, vp); pv_free(P, vn); pv_free(P, idx); pv_free(P, nidx);
+    n->prims = nt;
+    pv_object_mods(P, n, "an object modifier or '}' in the mesh");
+    pv_leave(P);
+    return n;
+}
+
+static size_t pv_count(pv_parser *P, const char *what, size_t limit)
+{
+    pv_pos pos;
+    double c;
+    pv_next(P);
+    pos = P->tok.pos;
+    pv_unget(P);
+    c = pv_float(P);
+    pv_comma(P);
+    if (!(c >= 0 && c <= (double)limit) || c != floor(c))
+        pv_fail(P, &pos, "%s count %g is not a whole number from 0 to %lu", what, c, (unsigned long)limit);
+    return (size_t)c;
+}
+
+/* A first guess at an array size: never more than the rest of the file could hold. */
+static size_t pv_reserve(pv_parser *P, size_t n, size_t min_bytes)
+{
+    pv_src *S = P->src[P->nsrc - 1];
+    size_t left = (size_t)(S->end - S->p) / min_bytes + 1;
+    return n < left ? n : left;
+}
+
+static void pv_indices(pv_parser *P, size_t n, size_t limit, uint32_t **out, const char *what)
+{
+    size_t i, cap = pv_reserve(P, n, 6) * 3;
+    uint32_t *a = (uint32_t *)pv_alloc(P, (cap ? cap : 1) * sizeof(uint32_t));
+    for (i = 0; i < n; i++) {
+        double v[3];
+        int k;
+        pv_pos pos;
+        pv_next(P);
+        pos = P->tok.pos;
+        pv_unget(P);
+        pv_vector(P, v);
+        pv_comma(P);
+        pv_next(P);
+        pv_unget(P);
+        if (P->tok.type == TK_NUM)
+            pv_fail(P, &P->tok.pos, "a texture index in %s needs texture_list, which is not supported by rt", what);
+        if (3 * i + 3 > cap) pv_grow(P, (void **)&a, &cap, 3 * i + 2, sizeof(uint32_t));
+        for (k = 0; k < 3; k++) {
+            double t = trunc(v[k]);
+            if (!(t >= 0 && t < (double)limit))
+                pv_fail(P, &pos, "%s index %g out of range (0 to %lu)", what, v[k], (unsigned long)(limit ? limit - 1 : 0));
+            a[3 * i + k] = (uint32_t)t;
+        }
+    }
+    *out = a;
+}
+
+static float *pv_vectors(pv_parser *P, size_t n, int normalize)
+{
+    size_t i, cap = pv_reserve(P, n, 6) * 3;
+    float *a = (float *)pv_alloc(P, (cap ? cap : 1) * sizeof(float));
+    for (i = 0; i < n; i++) {
+        double v[3];
+        pv_pos pos;
+        pv_next(P);
+        pos = P->tok.pos;
+        pv_unget(P);
+        pv_vector(P, v);
+        pv_comma(P);
+        if (3 * i + 3 > cap) pv_grow(P, (void **)&a, &cap, 3 * i + 2, sizeof(float));
+        if (normalize) {
+            if (!(pv_len3(v) > 0)) pv_warn(P, &pos, "zero normal in mesh2 changed to <1,0,0>");
+            pv_normalize_f(a + 3 * i, v);
+        } else {
+            a[3 * i] = (float)v[0]; a[3 * i + 1] = (float)v[1]; a[3 * i + 2] = (float)v[2];
+        }
+    }
+    return a;
+}
+
+/* mesh2 { vertex_vectors{} [normal_vectors{}] face_indices{} [normal_indices{}] mods } */
+static pv_node *pv_parse_mesh2(pv_parser *P, const pv_pos *pos)
+{
+    pv_node *n = pv_node_new(P, N_MESH, pos);
+    float *vp = NULL, *vn = NULL;
+    uint32_t *idx = NULL, *ni = NULL;
+    int32_t *nidx = NULL;
+    size_t nv = 0, nn = 0, nt = 0, t;
+    int have_v = 0, have_f = 0, have_ni = 0, smooth = 0;
+    const size_t limit = 0x7fffffff / 3;
+    pv_expect(P, '{');
+    pv_enter(P);
+    for (;;) {
+        pv_pos bp;
+        int kw;
+        pv_next(P);
+        bp = P->tok.pos;
+        if (P->tok.type != TK_KW) break;
+        kw = P->tok.kw;
+        if (kw != K_vertex_vectors && kw != K_normal_vectors && kw != K_face_indices && kw != K_normal_indices) break;
+        pv_expect(P, '{');
+        switch (kw) {
+        case K_vertex_vectors:
+            if (have_f) pv_fail(P, &bp, "vertex_vectors after face_indices");
+            nv = pv_count(P, "vertex_vectors", limit);
+            if (nv == 0) pv_fail(P, &bp, "mesh2 without vertices");
+            vp = pv_vectors(P, nv, 0);
+            have_v = 1;
+            break;
+        case K_normal_vectors:
+            if (have_f) pv_fail(P, &bp, "normal_vectors after face_indices");
+            nn = pv_count(P, "normal_vectors", limit);
+            vn = pv_vectors(P, nn, 1);
+            break;
+        case K_face_indices:
+            if (!have_v) pv_fail(P, &bp, "face_indices before vertex_vectors");
+            if (have_f) pv_fail(P, &bp, "a second face_indices");
+            nt = pv_count(P, "face_indices", limit);
+            if (nt == 0) pv_fail(P, &bp, "mesh2 without triangles");
+            pv_indices(P, nt, nv, &idx, "face");
+            have_f = 1;
+            break;
+        case K_normal_indices:
+            if (!have_f) pv_fail(P, &bp, "normal_indices before face_indices");
+            if (have_ni) pv_fail(P, &bp, "a second normal_indices");
+            if (pv_count(P, "normal_indices", limit) != nt)
+                pv_fail(P, &bp, "normal_indices must have as many entries as face_indices (%lu)", (unsigned long)nt);
+            pv_indices(P, nt, nn, &ni, "normal");
+            have_ni = 1;
+            break;
+        }
+        pv_expect(P, '}');
+    }
+    if (P->tok.type == TK_KW && P->tok.kw >= K_UNSUPPORTED) pv_expected(P, "");
+    pv_unget(P);
+    if (!have_v) pv_fail(P, pos, "mesh2 without vertex_vectors");
+    if (!have_f) pv_fail(P, pos, "mesh2 without face_indices");
+    if (nn > 0) {
+        if (!have_ni) {
+            if (nn != nv) pv_fail(P, pos, "mesh2 has normal_vectors but no normal_indices, and not one normal per vertex");
+            ni = idx;
+        }
+        nidx = (int32_t *)pv_alloc(P, 3 * nt * sizeof(int32_t));
+        for (t = 0; t < nt; t++) {
+            const uint32_t *q = ni + 3 * t;
+            if (pv_same_normals(vn + 3 * q[0], vn + 3 * q[1], vn + 3 * q[2])) {
+                nidx[3 * t] = nidx[3 * t + 1] = nidx[3 * t + 2] = -1;
+            } else {
+                nidx[3 * t] = (int32_t)q[0]; nidx[3 * t + 1] = (int32_t)q[1]; nidx[3 * t + 2] = (int32_t)q[2];
+                smooth = 1;
+            }
+        }
+    }
+    n->mesh = pv_mesh_build(P, vp, nv, idx, nt, vn, smooth ? nidx : NULL);
+    if (ni && ni != idx) pv_free(P, ni);
+    pv_free(P, vp); pv_free(P, vn); pv_free(P, idx); pv_free(P, nidx);
+    n->prims = nt;
+    pv_object_mods(P, n, "an object modifier or '}' in the mesh2");
+    pv_leave(P);
+    return n;
+}
+
+static pv_node *pv_parse_light(pv_parser *P, const pv_pos *pos)
+{
+    pv_node *n = pv_node_new(P, N_LIGHT, pos);
+    double c[5];
+    n->light = rt_light_default();
+    pv_expect(P, '{');
+    pv_enter(P);
+    pv_vector(P, n->g);
+    pv_comma(P);
+    pv_colour(P, c, 0);                /* as POV-Ray: no colour at all is black */
+    n->light.color = pv_rgb(c);
+    for (;;) {
+        pv_next(P);
+        if (P->tok.type == '}') break;
+        if (pv_starts_colour(P, &P->tok)) {
+            pv_unget(P);
+            pv_colour(P, c, 0);
+            n->light.color = pv_rgb(c);
+            continue;
+        }
+        if (P->tok.type == TK_KW) {
+            int kw = P->tok.kw;
+            pv_pos kp = P->tok.pos;
+            if (pv_is_transform_kw(kw)) {
+                pv_mat t;
+                pv_transform_op(P, kw, t);
+                pv_compose(n->m, t, n->m);
+                continue;
+            }
+            if (kw == K_fade_distance) { n->light.fade_distance = (float)pv_float(P); continue; }
+            if (kw == K_fade_power) { n->light.fade_power = (float)pv_float(P); continue; }
+            if (kw == K_shadowless) { n->light.shadowless = 1; continue; }
+            if (kw == K_cylinder) pv_fail(P, &kp, "'cylinder' light sources are not supported by rt");
+        }
+        pv_expected(P, "a light_source item or '}'");
+    }
+    if (n->light.fade_power > 0 && n->light.fade_distance < 0)
+        pv_fail(P, pos, "a negative fade_distance is not supported by rt");
+    pv_leave(P);
+    return n;
+}
+
+/* The body of an object keyword at P->tok; NULL if P->tok does not start an object. */
+static pv_node *pv_object(pv_parser *P)
+{
+    pv_pos pos = P->tok.pos;
+    pv_node *n = NULL;
+    int k;
+    if (P->tok.type != TK_KW) return NULL;
+    switch (P->tok.kw) {
+    case K_sphere:
+        n = pv_node_new(P, N_SPHERE, &pos);
+        pv_expect(P, '{');
+        pv_enter(P);
+        pv_vector(P, n->g);
+        pv_comma(P);
+        n->g[3] = pv_float(P);
+        pv_object_mods(P, n, "an object modifier or '}' in the sphere");
+        break;
+    case K_plane:
+        n = pv_node_new(P, N_PLANE, &pos);
+        pv_expect(P, '{');
+        pv_enter(P);
+        pv_vector(P, n->g);
+        pv_comma(P);
+        n->g[3] = pv_float(P);
+        pv_object_mods(P, n, "an object modifier or '}' in the plane");
+        break;
+    case K_triangle:
+        n = pv_node_new(P, N_TRIANGLE, &pos);
+        pv_expect(P, '{');
+        pv_enter(P);
+        for (k = 0; k < 3; k++) {
+            if (k) pv_comma(P);
+            pv_vector(P, n->g + 3 * k);
+        }
+        pv_object_mods(P, n, "an object modifier or '}' in the triangle");
+        break;
+    case K_smooth_triangle:
+        n = pv_node_new(P, N_SMOOTH, &pos);
+        pv_expect(P, '{');
+        pv_enter(P);
+        for (k = 0; k < 3; k++) {
+            if (k) pv_comma(P);
+            pv_vector(P, n->g + 3 * k);
+            pv_comma(P);
+            pv_vector(P, n->g + 9 + 3 * k);
+        }
+        pv_object_mods(P, n, "an object modifier or '}' in the smooth_triangle");
+        break;
+    case K_mesh:
+        return pv_parse_mesh(P, &pos);
+    case K_mesh2:
+        return pv_parse_mesh2(P, &pos);
+    case K_light_source:
+        return pv_parse_light(P, &pos);
+    case K_union: {
+        size_t cap = 0;
+        n = pv_node_new(P, N_UNION, &pos);
+        pv_expect(P, '{');
+        pv_enter(P);
+        for (;;) {
+            pv_node *kid;
+            pv_next(P);
+            kid = pv_object(P);
+            if (!kid) break;
+            pv_prims_add(P, &kid->pos, &n->prims, kid->prims);
+            if (kid->depth >= n->depth) n->depth = kid->depth + 1;
+            if (n->depth > 1000) pv_fail(P, &pos, "unions nested more than 1000 deep");
+            pv_grow(P, (void **)&n->kids, &cap, n->nkids, sizeof *n->kids);
+            n->kids[n->nkids++] = kid;
+        }
+        pv_unget(P);
+        pv_object_mods(P, n, "an object, an object modifier or '}' in the union");
+        break;
+    }
+    case K_object: {
+        pv_node *src = NULL;
+        pv_expect(P, '{');
+        pv_enter(P);
+        pv_next(P);
+        if (P->tok.type == TK_IDENT) {
+            pv_sym *e = pv_sym_find(P, P->tok.s, P->tok.len);
+            if (e && e->type == S_OBJECT) src = (pv_node *)e->ptr;
+        } else src = pv_object(P);
+        if (!src) pv_expected(P, "an object identifier or an object");
+        n = pv_node_copy(P, src);
+        if (n->kind == N_LIGHT) {
+            for (;;) {                 /* a light keeps to the modifiers a light has */
+                pv_next(P);
+                if (P->tok.type == '}') break;
+                if (P->tok.type == TK_KW && pv_is_transform_kw(P->tok.kw)) {
+                    pv_mat t;
+                    pv_transform_op(P, P->tok.kw, t);
+                    pv_compose(n->m, t, n->m);
+                    continue;
+                }
+                pv_expected(P, "a transform or '}'");
+            }
+        } else pv_object_mods(P, n, "an object modifier or '}' in the object");
+        break;
+    }
+    default:
+        if (pv_is_pov_object(P->tok.kw)) pv_fail(P, &pos, "'%s' is not supported by rt", pv_kw_name(P->tok.kw));
+        return NULL;
+    }
+    pv_leave(P);
+    return n;
+}
+
+/* Object keywords of POV-Ray that rt does not have (for a clearer message). */
+static int pv_is_pov_object(int kw)
+{
+    static const char *const names[] = {
+        "bicubic_patch", "blob", "box", "cone", "cubic", "difference", "disc", "height_field",
+        "intersection", "isosurface", "julia_fractal", "lathe", "light_group", "merge", "ovus",
+        "parametric", "poly", "polygon", "polynomial", "prism", "quadric", "quartic", "sor",
+        "sphere_sweep", "superellipsoid", "text", "torus"
+    };
+    size_t i;
+    if (kw == K_cylinder) return 1;
+    for (i = 0; i < sizeof names / sizeof *names; i++)
+        if (strcmp(pv_kw_name(kw), names[i]) == 0) return 1;
+    return 0;
+}
+
+/* ---- camera, global settings, background ---- */
+static void pv_parse_camera(pv_parser *P)
+{
+    pv_camera C;
+    pv_pos pos = P->tok.pos, angle_pos = pos;
+    memset(&C, 0, sizeof C);
+    C.pos = pos;
+    pv_identity(C.m);
+    pv_expect(P, '{');
+    pv_enter(P);
+    for (;;) {
+        double v[3];
+        pv_pos kp;
+        int kw;
+        pv_next(P);
+        kp = P->tok.pos;
+        if (P->tok.type == '}') break;
+        if (P->tok.type != TK_KW) pv_expected(P, "a camera item or '}'");
+        kw = P->tok.kw;
+        if (pv_is_transform_kw(kw)) {
+            pv_mat t;
+            pv_transform_op(P, kw, t);
+            pv_compose(C.m, t, C.m);
+            continue;
+        }
+        switch (kw) {
+        case K_perspective: C.d.type = RT_CAMERA_PERSPECTIVE; break;
+        case K_orthographic: C.d.type = RT_CAMERA_ORTHOGRAPHIC; break;
+        case K_fisheye: C.d.type = RT_CAMERA_FISHEYE; break;
+        case K_ultra_wide_angle: C.d.type = RT_CAMERA_ULTRA_WIDE_ANGLE; break;
+        case K_omnimax: C.d.type = RT_CAMERA_OMNIMAX; break;
+        case K_panoramic: C.d.type = RT_CAMERA_PANORAMIC; break;
+        case K_spherical: C.d.type = RT_CAMERA_SPHERICAL; break;
+        case K_cylinder: {
+            double k = pv_float(P);
+            if (k != 1 && k != 2 && k != 3 && k != 4) pv_fail(P, &kp, "cylinder camera type %g is not 1, 2, 3 or 4", k);
+            C.d.type = k == 1 ? RT_CAMERA_CYLINDER_1 : k == 2 ? RT_CAMERA_CYLINDER_2
+                     : k == 3 ? RT_CAMERA_CYLINDER_3 : RT_CAMERA_CYLINDER_4;
+            break;
+        }
+        case K_location: pv_vector(P, v); C.d.location = rt_vec(v[0], v[1], v[2]); break;
+        case K_look_at: pv_vector(P, v); C.d.look_at = rt_vec(v[0], v[1], v[2]); C.d.has_look_at = 1; break;
+        case K_right: case K_up: case K_direction: case K_sky:
+            pv_vector(P, v);
+            if (v[0] == 0 && v[1] == 0 && v[2] == 0) pv_fail(P, &kp, "camera %s is a zero vector", pv_kw_name(kw));
+            if (kw == K_right) C.d.right = rt_vec(v[0], v[1], v[2]);
+            else if (kw == K_up) C.d.up = rt_vec(v[0], v[1], v[2]);
+            else if (kw == K_direction) C.d.direction = rt_vec(v[0], v[1], v[2]);
+            else C.d.sky = rt_vec(v[0], v[1], v[2]);
+            break;
+        case K_angle:
+            angle_pos = kp;
+            C.d.angle = pv_float(P);
+            if (!(C.d.angle > 0)) pv_fail(P, &kp, "camera angle must be greater than 0");
+            C.d.angle_v = 0;
+            if (C.d.type == RT_CAMERA_SPHERICAL) {   /* angle H [, V] */
+                pv_comma(P);
+                pv_next(P);
+                pv_unget(P);
+                if (pv_starts_expr(P, &P->tok)) {
+                    C.d.angle_v = pv_float(P);
+                    if (!(C.d.angle_v > 0)) pv_fail(P, &kp, "camera angle must be greater than 0");
+                }
+            }
+            break;
+        default:
+            pv_expected(P, "a camera item or '}'");
+        }
+    }
+    if ((C.d.type == RT_CAMERA_PERSPECTIVE || C.d.type == RT_CAMERA_ORTHOGRAPHIC) && C.d.angle >= 180)
+        pv_fail(P, &angle_pos, "camera angle must be less than 180 degrees");
+    pv_leave(P);
+    P->cam = C;
+}
+
+static void pv_global_settings(pv_parser *P)
+{
+    pv_expect(P, '{');
+    pv_enter(P);
+    for (;;) {
+        double c[5], v;
+        pv_pos kp;
+        pv_next(P);
+        kp = P->tok.pos;
+        if (P->tok.type == '}') break;
+        if (P->tok.type != TK_KW) pv_expected(P, "a global setting or '}'");
+        switch (P->tok.kw) {
+        case K_assumed_gamma:
+            v = pv_float(P);
+            if (!(v > 0) || !isfinite(v)) pv_fail(P, &kp, "assumed_gamma must be greater than 0");
+            P->has_gamma = 1;
+            P->gamma = v;
+            break;
+        case K_max_trace_level:
+            v = pv_float(P);
+            if (v != v) pv_fail(P, &kp, "max_trace_level is not a number");
+            P->g.max_trace_level = v < 1 ? 1 : v > 256 ? 256 : (int)v;   /* clamped as POV-Ray */
+            break;
+        case K_adc_bailout:
+            v = pv_float(P);
+            if (!(v <= 1)) pv_fail(P, &kp, "adc_bailout above 1 is not supported by rt");
+            P->g.adc_bailout = v < 0 ? 0 : (float)v;
+            break;
+        case K_ambient_light:
+            pv_colour(P, c, 0);
+            P->g.ambient_light = pv_rgb(c);
+            break;
+        default:
+            pv_expected(P, "assumed_gamma, max_trace_level, adc_bailout, ambient_light or '}'");
+        }
+    }
+    pv_leave(P);
+}
+
+static double pv_effective_version(const pv_parser *P) { return P->version_set ? P->version : 3.62; }
+
+static void pv_background(pv_parser *P)
+{
+    double c[5];
+    pv_expect(P, '{');
+    pv_colour(P, c, 1);
+    pv_expect(P, '}');
+    if (pv_effective_version(P) < 3.7 - 1e-9) {
+        /* 3.6 scenes: filter and transmit are dropped */
+    } else if (!P->opt.output_alpha) {
+        int i;                         /* 3.7: composed over black */
+        for (i = 0; i < 3; i++) c[i] *= 1 - c[4];
+    }
+    P->g.background = pv_rgb(c);
+}
+
+/* ---- directives ---- */
+static double pv_cond_param(pv_parser *P)
+{
+    pv_val r;
+    pv_pos pos;
+    int ok = P->ok_decl;
+    pv_expect(P, '(');
+    pos = P->tok.pos;
+    P->ok_decl = 0;
+    pv_express(P, &r);
+    if (r.n != 1) pv_fail(P, &pos, "the condition must be a float, not a vector");
+    pv_expect(P, ')');
+    P->ok_decl = ok;
+    return r.v[0];
+}
+
+static int pv_defined_param(pv_parser *P)
+{
+    int d;
+    pv_expect(P, '(');
+    pv_next(P);
+    if (P->tok.type == TK_IDENT) d = pv_sym_find(P, P->tok.s, P->tok.len) != NULL;
+    else if (P->tok.type == TK_KW) d = 1;
+    else pv_expected(P, "an identifier");
+    pv_expect(P, ')');
+    return d;
+}
+
+/* Skips source text up to the #end that closes the current block (to_end), or also to a
+   #else or #elseif at the same level. Returns the directive that stopped it. */
+static int pv_skip(pv_parser *P, int to_end, const pv_pos *start, const char *what)
+{
+    int depth = 0;
+    P->skipping = 1;
+    for (;;) {
+        pv_tok t;
+        pv_lex(P, &t);
+        if (t.type == TK_EOF) {
+            P->skipping = 0;
+            pv_fail(P, start, "this %s has no #end", what);
+        }
+        if (t.type != TK_DIR) continue;
+        switch (t.kw) {
+        case D_if: case D_ifdef: case D_ifndef: case D_while: case D_for: case D_switch: case D_macro:
+            depth++;
+            break;
+        case D_end:
+            if (depth == 0) { P->skipping = 0; P->tok = t; return D_end; }
+            depth--;
+            break;
+        case D_else: case D_elseif:
+            if (depth == 0 && !to_end) { P->skipping = 0; P->tok = t; return t.kw; }
+            break;
+        }
+    }
+}
+
+static void pv_cond_push(pv_parser *P, const pv_pos *pos)
+{
+    if (P->ncond >= PV_MAX_COND) pv_fail(P, pos, "#if nested more than %d deep", PV_MAX_COND);
+    P->cond[P->ncond].pos = *pos;
+    P->cond[P->ncond].nsrc = P->nsrc;
+    P->ncond++;
+}
+
+static void pv_cond_enter(pv_parser *P, const pv_pos *pos, int truth)
+{
+    for (;;) {
+        int k;
+        if (truth) { pv_cond_push(P, pos); return; }
+        k = pv_skip(P, 0, pos, "#if");
+        if (k == D_end) return;
+        if (k == D_else) { truth = 1; continue; }
+        truth = pv_ftrue(pv_cond_param(P));
+    }
+}
+
+static int pv_rvalue(pv_parser *P, pv_sym *out);
+
+static void pv_declare(pv_parser *P, int local)
+{
+    pv_sym tmp, *e;
+    char *name;
+    size_t len;
+    int scope = local ? P->nsrc - 1 : 0;
+    pv_next(P);
+    if (P->tok.type == TK_KW && strcmp(pv_kw_name(P->tok.kw), "deprecated") == 0) {
+        /* #declare deprecated [once] "message" Name = ...: POV-Ray warns when Name is used */
+        pv_next(P);
+        if (!(P->tok.type == TK_KW && strcmp(pv_kw_name(P->tok.kw), "once") == 0)) pv_unget(P);
+        pv_string(P);
+        pv_next(P);
+    }
+    if (P->tok.type == TK_KW)
+        pv_fail(P, &P->tok.pos, "'%s' is a reserved word and cannot be declared", pv_kw_name(P->tok.kw));
+    if (P->tok.type != TK_IDENT) pv_expected(P, "an identifier");
+    len = P->tok.len;
+    name = pv_strndup(P, P->tok.s, len);
+    pv_next(P);
+    if (P->tok.type == '[') pv_fail(P, &P->tok.pos, "arrays are not supported by rt");
+    if (P->tok.type != '=') pv_expected(P, "'='");
+    P->ok_decl = 0;
+    memset(&tmp, 0, sizeof tmp);
+    pv_rvalue(P, &tmp);
+    e = pv_sym_define(P, name, len, scope);
+    e->type = tmp.type;
+    e->num = tmp.num;
+    e->ptr = tmp.ptr;
+    if (tmp.type == S_NUM) {
+        pv_next(P);
+        if (P->tok.type != ';') {
+            if (P->version >= 3.5) pv_expected(P, "';' after the value of a #declare");
+            pv_unget(P);
+        }
+    } else pv_optional_semicolon(P);
+    P->ok_decl = 1;
+}
+
+static int pv_rvalue(pv_parser *P, pv_sym *out)
+{
+    pv_next(P);
+    if (P->tok.type == TK_IDENT) {
+        pv_sym *e = pv_sym_find(P, P->tok.s, P->tok.len);
+        if (e && e->type != S_NUM) {
+            if (e->type == S_MACRO) pv_fail(P, &P->tok.pos, "macro '%s' cannot be run: #macro is not supported by rt", e->name);
+            out->type = e->type;
+            out->ptr = e->ptr;
+            return out->type;
+        }
+    }
+    if (P->tok.type == TK_STR || (P->tok.type == TK_KW && P->tok.kw == K_concat)) {
+        pv_unget(P);
+        out->type = S_STR;
+        out->ptr = pv_string(P);
+        return S_STR;
+    }
+    if (P->tok.type == TK_KW && pv_is_colour_kw(P->tok.kw)) {
+        pv_unget(P);
+        out->type = S_NUM;
+        out->num.n = 5;
+        pv_colour(P, out->num.v, 1);
+        return S_NUM;
+    }
+    if (pv_starts_expr(P, &P->tok)) {
+        pv_unget(P);
+        out->type = S_NUM;
+        pv_relfactor(P, &out->num);
+        return S_NUM;
+    }
+    if (P->tok.type == TK_KW) {
+        pv_pos pos = P->tok.pos;
+        switch (P->tok.kw) {
+        case K_pigment: {
+            pv_pigment *pg = (pv_pigment *)pv_alloc(P, sizeof *pg);
+            *pg = P->deftex.pig;       /* as POV-Ray: from the #default pigment */
+            pv_parse_pigment(P, pg);
+            out->type = S_PIGMENT; out->ptr = pg;
+            return out->type;
+        }
+        case K_finish: {
+            pv_finish *f = (pv_finish *)pv_alloc(P, sizeof *f);
+            *f = P->deftex.fin;        /* as POV-Ray: from the #default finish */
+            pv_parse_finish(P, f);
+            out->type = S_FINISH; out->ptr = f;
+            return out->type;
+        }
+        case K_texture: {
+            pv_texture *t = pv_texture_new(P);
+            pv_parse_texture(P, t);
+            out->type = S_TEXTURE; out->ptr = t;
+            return out->type;
+        }
+        case K_interior: {
+            pv_interior *in = pv_interior_new(P);
+            pv_parse_interior(P, in);
+            out->type = S_INTERIOR; out->ptr = in;
+            return out->type;
+        }
+        case K_material: {
+            pv_material *m = (pv_material *)pv_zalloc(P, sizeof *m);
+            pv_parse_material(P, m);
+            out->type = S_MATERIAL; out->ptr = m;
+            return out->type;
+        }
+        case K_transform: {
+            double (*m)[4] = (double (*)[4])pv_alloc(P, sizeof(pv_mat));
+            pv_transform_op(P, K_transform, m);
+            out->type = S_TRANSFORM; out->ptr = m;
+            return out->type;
+        }
+        case K_camera:
+            pv_fail(P, &pos, "camera identifiers are not supported by rt");
+        default: {
+            pv_node *n = pv_object(P);
+            if (n) { out->type = S_OBJECT; out->ptr = n; return out->type; }
+        }
+        }
+    }
+    pv_expected(P, "a value (a number, vector, colour, pigment, finish, texture, interior, material, transform or object)");
+}
+
+static void pv_default(pv_parser *P)
+{
+    pv_expect(P, '{');
+    pv_enter(P);
+    for (;;) {
+        pv_next(P);
+        if (P->tok.type == '}') break;
+        if (P->tok.type == TK_KW && P->tok.kw == K_texture) { pv_parse_texture(P, &P->deftex); continue; }
+        if (P->tok.type == TK_KW && P->tok.kw == K_pigment) { pv_parse_pigment(P, &P->deftex.pig); continue; }
+        if (P->tok.type == TK_KW && P->tok.kw == K_finish) { pv_parse_finish(P, &P->deftex.fin); continue; }
+        pv_expected(P, "texture, pigment, finish or '}' in #default");
+    }
+    pv_leave(P);
+}
+
+static void pv_directive(pv_parser *P)
+{
+    pv_tok d = P->tok;
+    const char *name = pv_directive_names[d.kw];
+    switch (d.kw) {
+    case D_if: case D_ifdef: case D_ifndef:
+        pv_cond_enter(P, &d.pos, d.kw == D_if ? pv_ftrue(pv_cond_param(P))
+                                 : d.kw == D_ifdef ? pv_defined_param(P) : !pv_defined_param(P));
+        return;
+    case D_else: case D_elseif:
+        if (P->ncond == 0 || P->cond[P->ncond - 1].nsrc != P->nsrc)
+            pv_fail(P, &d.pos, "#%s without #if", name);
+        pv_skip(P, 1, &P->cond[P->ncond - 1].pos, "#if");
+        P->ncond--;
+        return;
+    case D_end:
+        if (P->ncond == 0 || P->cond[P->ncond - 1].nsrc != P->nsrc) pv_fail(P, &d.pos, "#end without #if");
+        P->ncond--;
+        return;
+    case D_while: case D_for: case D_switch: case D_case: case D_range: case D_break:
+    case D_fopen: case D_fclose: case D_read: case D_write: case D_render: case D_statistics:
+        pv_fail(P, &d.pos, "'#%s' is not supported by rt", name);
+    }
+    if (!P->ok_decl) pv_fail(P, &d.pos, "#%s is not allowed inside an expression", name);
+    switch (d.kw) {
+    case D_declare: case D_local:
+        pv_declare(P, d.kw == D_local);
+        return;
+    case D_undef: {
+        pv_sym *e;
+        pv_next(P);
+        if (P->tok.type != TK_IDENT) pv_expected(P, "an identifier");
+        e = pv_sym_find(P, P->tok.s, P->tok.len);
+        if (e) pv_sym_unlink(P, e);
+        else pv_warn(P, &P->tok.pos, "#undef of '%.*s', which is not declared", (int)P->tok.len, P->tok.s);
+        return;
+    }
+    case D_include: {
+        char *file;
+        P->ok_decl = 0;
+        file = pv_string(P);
+        P->ok_decl = 1;
+        pv_include(P, &d.pos, file);
+        return;
+    }
+    case D_version: {
+        double v = pv_float(P);       /* a directive may follow when ';' is missing */
+        if (!(v >= 1 && v <= 3.71))
+            pv_fail(P, &d.pos, "#version %g: rt reads scenes for POV-Ray 1.0 to 3.7", v);
+        P->version = v;
+        P->version_set = 1;
+        if (!pv_is(P, ';')) pv_warn(P, &d.pos, "#version without ';'");
+        return;
+    }
+    case D_macro: {
+        pv_sym *e;
+        pv_next(P);
+        if (P->tok.type != TK_IDENT) pv_expected(P, "the name of the macro");
+        e = pv_sym_define(P, P->tok.s, P->tok.len, 0);
+        e->type = S_MACRO;
+        pv_skip(P, 1, &d.pos, "#macro");
+        return;
+    }
+    case D_default:
+        pv_default(P);
+        return;
+    case D_debug: case D_warning: case D_error: {
+        char *msg;
+        P->ok_decl = 0;
+        msg = pv_string(P);
+        P->ok_decl = 1;
+        if (d.kw == D_error) pv_fail(P, &d.pos, "#error: %s", msg);
+        if (d.kw == D_warning) pv_warn(P, &d.pos, "%s", msg);
+        return;
+    }
+    }
+    pv_fail(P, &d.pos, "'#%s' is not supported by rt", name);
+}
+
+/* ---- the scene ---- */
+static void pv_add_top(pv_parser *P, pv_node *n)
+{
+    pv_prims_add(P, &n->pos, &P->prims, n->prims);
+    pv_grow(P, (void **)&P->objs, &P->cobjs, P->nobjs, sizeof *P->objs);
+    P->objs[P->nobjs++] = n;
+}
+
+static void pv_frame(pv_parser *P)
+{
+    for (;;) {
+        pv_node *n;
+        pv_next(P);
+        if (P->tok.type == TK_EOF) break;
+        n = pv_object(P);
+        if (n) { pv_add_top(P, n); continue; }
+        if (P->tok.type == TK_KW) {
+            switch (P->tok.kw) {
+            case K_camera: pv_parse_camera(P); continue;
+            case K_global_settings: pv_global_settings(P); continue;
+            case K_background: pv_background(P); continue;
+            }
+        }
+        if (P->tok.type == TK_IDENT) {
+            pv_sym *e = pv_sym_find(P, P->tok.s, P->tok.len);
+            if (e && e->type == S_OBJECT)
+                pv_fail(P, &P->tok.pos, "expected an object or a scene item, found object identifier '%s' (write object { %s })", e->name, e->name);
+        }
+        pv_expected(P, "an object, a light_source, camera, background, global_settings or a directive");
+    }
+    if (P->ncond > 0) pv_fail(P, &P->cond[P->ncond - 1].pos, "this #if has no #end");
+}
+
+/* ---- from the object tree to rt.h ---- */
+#define PV_MTAB 4096
+typedef struct pv_emitter {
+    pv_parser *P;
+    rt_scene *s;
+    rt_material *mats;
+    int *tab;                      /* open addressing: material index + 1 */
+    size_t nmats, cmats, ntab;
+} pv_emitter;
+
+static int pv_is_identity(pv_mat m)
+{
+    int i, j;
+    for (i = 0; i < 3; i++)
+        for (j = 0; j < 4; j++)
+            if (m[i][j] != (i == j)) return 0;
+    return 1;
+}
+
+static void pv_check(pv_parser *P, rt_result r, const pv_pos *pos)
+{
+    if (r == RT_ERROR_OUT_OF_MEMORY) pv_fail(P, pos, "out of memory");
+    if (r == RT_ERROR_DEGENERATE) P->rejected++;
+    else if (r != RT_OK) pv_fail(P, pos, "rt.h refused this object: %s", rt_result_string(r));
+}
+
+static int pv_material_id(pv_emitter *E, const pv_texture *tex, pv_mat texw, const pv_interior *in)
+{
+    pv_parser *P = E->P;
+    rt_material m;
+    unsigned h;
+    size_t i;
+    int k, id;
+    memset(&m, 0, sizeof m);           /* padding too: materials are compared as bytes */
+    if (!tex) { tex = &P->deftex; texw = NULL; }
+    m.pigment.type = tex->pig.checker ? RT_PIGMENT_CHECKER : RT_PIGMENT_SOLID;
+    for (k = 0; k < 2; k++) {
+        const double *c = tex->pig.c[k];
+        m.pigment.color[k].r = (float)c[0]; m.pigment.color[k].g = (float)c[1];
+        m.pigment.color[k].b = (float)c[2]; m.pigment.color[k].f = (float)c[3];
+        m.pigment.color[k].t = (float)c[4];
+    }
+    m.pigment.scale = rt_vec(1, 1, 1);
+    if (tex->pig.checker) {
+        pv_mat w;
+        double big = 0;
+        memcpy(w, tex->pig.m, sizeof w);
+        if (texw) pv_compose(w, texw, w);
+        for (i = 0; i < 3; i++) if (fabs(w[i][i]) > big) big = fabs(w[i][i]);
+        for (i = 0; i < 9; i++)
+            if (i / 3 != i % 3 && !(fabs(w[i / 3][i % 3]) <= 1e-9 * big))
+                pv_fail(P, &tex->pig.pos, "a checker pigment that is rotated, sheared or given a matrix is not supported by rt (only scale and translate)");
+        m.pigment.scale = rt_vec(w[0][0], w[1][1], w[2][2]);
+        m.pigment.translate = rt_vec(w[0][3], w[1][3], w[2][3]);
+    } else {
+        m.pigment.color[1] = m.pigment.color[0];
+    }
+    m.finish = tex->fin.f;
+    m.interior = in ? in->in : rt_material_default().interior;
+    if (tex->fin.has_ior) m.interior.ior = (float)tex->fin.ior;   /* old syntax, moved as POV-Ray does */
+    h = pv_hash((const char *)&m, sizeof m);
+    for (i = h & (E->ntab - 1); E->tab[i]; i = (i + 1) & (E->ntab - 1))
+        if (memcmp(&E->mats[E->tab[i] - 1], &m, sizeof m) == 0) return E->tab[i] - 1;
+    pv_check(P, rt_scene_add_material(E->s, &m, &id), &tex->pos);
+    pv_grow(P, (void **)&E->mats, &E->cmats, E->nmats, sizeof *E->mats);
+    E->mats[E->nmats++] = m;
+    E->tab[i] = (int)E->nmats;
+    if (2 * E->nmats > E->ntab) {      /* rehash */
+        size_t j;
+        pv_free(P, E->tab);
+        E->ntab *= 2;
+        E->tab = (int *)pv_zalloc(P, E->ntab * sizeof(int));
+        for (j = 0; j < E->nmats; j++) {
+            size_t q = pv_hash((const char *)&E->mats[j], sizeof m) & (E->ntab - 1);
+            while (E->tab[q]) q = (q + 1) & (E->ntab - 1);
+            E->tab[q] = (int)j + 1;
+        }
+    }
+    return id;
+}
+
+static rt_vec3 pv_rv(const double v[3]) { return rt_vec((rt_real)v[0], (rt_real)v[1], (rt_real)v[2]); }
+
+static void pv_inverse_for_normals(pv_parser *P, pv_mat m, pv_mat inv, const pv_pos *pos)
+{
+    if (!pv_invert(inv, m)) pv_fail(P, pos, "the object's transform is singular");
+}
+
+static void pv_emit_mesh(pv_emitter *E, pv_node *n, pv_mat m, int mat, unsigned flags)
+{
+    pv_parser *P = E->P;
+    pv_mesh *M = n->mesh;
+    rt_mesh_desc d;
+    rt_real *pos = (rt_real *)pv_alloc(P, 3 * M->nv * sizeof(rt_real));
+    rt_real *nrm = M->nrm ? (rt_real *)pv_alloc(P, 3 * M->nv * sizeof(rt_real)) : NULL;
+    pv_mat inv;
+    size_t i;
+    int ident = pv_is_identity(m);
+    if (nrm && !ident) pv_inverse_for_normals(P, m, inv, &n->pos);
+    for (i = 0; i < M->nv; i++) {
+        double p[3];
+        int k;
+        for (k = 0; k < 3; k++) p[k] = M->pos[3 * i + k];
+        if (!ident) pv_xform_point(m, p, p);
+        for (k = 0; k < 3; k++) pos[3 * i + k] = (rt_real)p[k];
+        if (nrm) {
+            for (k = 0; k < 3; k++) p[k] = M->nrm[3 * i + k];
+            if (!ident) pv_xform_normal(inv, p, p);
+            for (k = 0; k < 3; k++) nrm[3 * i + k] = (rt_real)p[k];
+        }
+    }
+    memset(&d, 0, sizeof d);
+    d.positions = pos;
+    d.normals = nrm;
+    d.vertex_count = M->nv;
+    d.indices = M->idx;
+    d.triangle_count = M->nt;
+    d.material = mat;
+    d.flags = flags;
+    pv_check(P, rt_scene_add_mesh(E->s, &d, NULL), &n->pos);
+    pv_free(P, pos);
+    pv_free(P, nrm);
+}
+
+/* w: this node's parent space to world; texw: the space of the texture handed down */
+static void pv_emit(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, pv_mat texw,
+                    const pv_interior *in, unsigned flags)
+{
+    pv_parser *P = E->P;
+    pv_mat m;
+    int mat, k;
+    pv_compose(m, w, n->m);
+    flags |= n->flags;
+    if (n->tex) { tex = n->tex; texw = w; }
+    if (n->in) in = n->in;
+    if (n->kind == N_UNION) {
+        size_t i;
+        for (i = 0; i < n->nkids; i++) pv_emit(E, n->kids[i], m, tex, texw, in, flags);
+        return;
+    }
+    if (n->kind == N_LIGHT) {
+        rt_light l = n->light;
+        double p[3];
+        pv_xform_point(m, n->g, p);
+        l.position = pv_rv(p);
+        if (!isfinite(l.position.x) || !isfinite(l.position.y) || !isfinite(l.position.z))
+            pv_fail(P, &n->pos, "light_source at a position that is not finite");
+        pv_check(P, rt_scene_add_light(E->s, &l), &n->pos);
+        return;
+    }
+    mat = pv_material_id(E, tex, texw, in);
+    switch (n->kind) {
+    case N_SPHERE: {
+        double c[3], s2 = 0, err = 0;
+        int i, j;
+        for (i = 0; i < 3; i++) for (j = 0; j < 3; j++) s2 += m[i][j] * m[i][j];
+        s2 /= 3;
+        for (i = 0; i < 3; i++)
+            for (j = 0; j < 3; j++) {
+                double dot = m[0][i] * m[0][j] + m[1][i] * m[1][j] + m[2][i] * m[2][j];
+                err += fabs(dot - (i == j ? s2 : 0));
+            }
+        if (!(err <= 1e-9 * s2))
+            pv_fail(P, &n->pos, "a sphere under a non-uniform scale (an ellipsoid) is not supported by rt");
+        pv_xform_point(m, n->g, c);
+        pv_check(P, rt_scene_add_sphere(E->s, pv_rv(c), (rt_real)(n->g[3] * sqrt(s2)), mat, flags), &n->pos);
+        return;
+    }
+    case N_PLANE: {
+        double nn[3], p0[3], l = pv_len3(n->g), d;
+        pv_mat inv;
+        if (pv_is_identity(m) || !(l > 0)) {
+            pv_check(P, rt_scene_add_plane(E->s, pv_rv(n->g), (rt_real)n->g[3], mat, flags), &n->pos);
+            return;
+        }
+        for (k = 0; k < 3; k++) { nn[k] = n->g[k] / l; p0[k] = nn[k] * n->g[3]; }
+        pv_inverse_for_normals(P, m, inv, &n->pos);
+        pv_xform_point(m, p0, p0);
+        pv_xform_normal(inv, nn, nn);
+        l = pv_len3(nn);
+        for (k = 0; k < 3; k++) nn[k] /= l;
+        d = nn[0] * p0[0] + nn[1] * p0[1] + nn[2] * p0[2];
+        pv_check(P, rt_scene_add_plane(E->s, pv_rv(nn), (rt_real)d, mat, flags), &n->pos);
+        return;
+    }
+    case N_TRIANGLE: {
+        double p[3][3];
+        for (k = 0; k < 3; k++) pv_xform_point(m, n->g + 3 * k, p[k]);
+        pv_check(P, rt_scene_add_triangle(E->s, pv_rv(p[0]), pv_rv(p[1]), pv_rv(p[2]), mat, flags), &n->pos);
+        return;
+    }
+    case N_SMOOTH: {
+        rt_vec3 pp[3], nn[3];
+        pv_mat inv;
+        double p[3];
+        pv_inverse_for_normals(P, m, inv, &n->pos);
+        for (k = 0; k < 3; k++) {
+            pv_xform_point(m, n->g + 3 * k, p);
+            pp[k] = pv_rv(p);
+            pv_xform_normal(inv, n->g + 9 + 3 * k, p);
+            nn[k] = pv_rv(p);
+        }
+        pv_check(P, rt_scene_add_smooth_triangle(E->s, pp, nn, mat, flags), &n->pos);
+        return;
+    }
+    case N_MESH:
+        pv_emit_mesh(E, n, m, mat, flags);
+        return;
+    }
+}
+
+static void pv_build(pv_parser *P, pov_scene *out)
+{
+    pv_emitter E;
+    pv_mat id;
+    rt_camera_desc cd;
+    rt_scene_info info;
+    size_t i;
+    double v = pv_effective_version(P);
+    memset(&E, 0, sizeof E);
+    E.P = P;
+    if (rt_scene_create(&P->scene, NULL) != RT_OK) pv_fail(P, NULL, "out of memory");
+    E.s = P->scene;
+    E.ntab = PV_MTAB;
+    E.tab = (int *)pv_zalloc(P, E.ntab * sizeof(int));
+    pv_identity(id);
+    for (i = 0; i < P->nobjs; i++) pv_emit(&E, P->objs[i], id, NULL, NULL, NULL, 0);
+
+    P->g.legacy_opacity = v < 3.7 - 1e-9;
+    if (rt_scene_set_settings(P->scene, &P->g) != RT_OK)
+        pv_fail(P, NULL, "%s: invalid global settings (a value that is not finite)", P->src[0]->name);
+
+    cd = P->cam.d;
+    if (rt_camera_init(&out->camera, &cd) != RT_OK)
+        pv_fail(P, P->cam.pos.file ? &P->cam.pos : NULL,
+                "the camera is degenerate (look_at at the location, parallel up and right, or a value that is not finite)");
+    if (!pv_is_identity(P->cam.m)) {
+        rt_camera *c = &out->camera;
+        double p[3];
+        p[0] = c->location.x; p[1] = c->location.y; p[2] = c->location.z;
+        pv_xform_point(P->cam.m, p, p); c->location = pv_rv(p);
+        p[0] = c->direction.x; p[1] = c->direction.y; p[2] = c->direction.z;
+        pv_xform_dir(P->cam.m, p, p); c->direction = pv_rv(p);
+        p[0] = c->up.x; p[1] = c->up.y; p[2] = c->up.z;
+        pv_xform_dir(P->cam.m, p, p); c->up = pv_rv(p);
+        p[0] = c->right.x; p[1] = c->right.y; p[2] = c->right.z;
+        pv_xform_dir(P->cam.m, p, p); c->right = pv_rv(p);
+    }
+
+    if (P->has_gamma) {
+        out->gamma_mode = P->gamma == 1 ? POV_GAMMA_LINEAR : POV_GAMMA_POWER;
+        out->assumed_gamma = P->gamma;
+    } else if (v >= 3.7 - 1e-9) {
+        out->gamma_mode = POV_GAMMA_LINEAR;
+        if (P->version_set) pv_warn(P, NULL, "%s: no assumed_gamma: 1.0 is used, as POV-Ray 3.7 does", P->src[0]->name);
+    } else {
+        out->gamma_mode = POV_GAMMA_LEGACY;
+    }
+    if (!P->version_set) pv_warn(P, NULL, "%s: no #version: read as a POV-Ray 3.6 scene, as POV-Ray 3.7 does", P->src[0]->name);
+    out->assumed_gamma = P->has_gamma ? P->gamma : 1;
+    out->version = v;
+    out->settings = P->g;
+    rt_scene_get_info(P->scene, &info);
+    out->spheres = info.spheres;
+    out->planes = info.planes;
+    out->triangles = info.triangles;
+    out->lights = info.lights;
+    out->rejected = info.rejected;
+    if (info.rejected) pv_warn(P, NULL, "%s: %lu degenerate primitives were dropped", P->src[0]->name, (unsigned long)info.rejected);
+    out->warnings = P->warnings;
+    out->scene = P->scene;
+    P->scene = NULL;
+}
+
+/* ---- the interface ---- */
+pov_options pov_options_default(void)
+{
+    pov_options o;
+    memset(&o, 0, sizeof o);
+    o.image_width = 320;
+    o.image_height = 240;
+    return o;
+}
+
+static int pv_load(const char *name, const char *text, size_t len, int from_file,
+                   const pov_options *opt, pov_scene *out, char *err, size_t errsize)
+{
+    pv_parser *P;
+    if (err && errsize) err[0] = 0;
+    if (!out) return 1;
+    memset(out, 0, sizeof *out);
+    if (!name || (!from_file && !text && len)) {
+        if (err && errsize) snprintf(err, errsize, "no scene given");
+        return 1;
+    }
+    P = (pv_parser *)calloc(1, sizeof *P);
+    if (!P) {
+        if (err && errsize) snprintf(err, errsize, "out of memory");
+        return 1;
+    }
+    P->blocks.next = P->blocks.prev = &P->blocks;
+    P->err = err;
+    P->errsize = errsize;
+    P->opt = opt ? *opt : pov_options_default();
+    if (!P->opt.max_file_size) P->opt.max_file_size = (size_t)1 << 30;
+    if (!P->opt.max_primitives) P->opt.max_primitives = 100000000;
+    if (setjmp(P->jb)) {
+        if (P->scene) rt_scene_destroy(P->scene);
+        pv_free_all(P);
+        free(P);
+        memset(out, 0, sizeof *out);
+        return 1;
+    }
+    pv_kw_init(P);
+    P->version = 3.7;                  /* the value of `version` before any #version */
+    P->ok_decl = 1;
+    P->g = rt_settings_default();
+    pv_pigment_default(&P->deftex.pig);
+    pv_finish_default(&P->deftex.fin);
+    P->cam.d.type = RT_CAMERA_PERSPECTIVE;
+    pv_identity(P->cam.m);
+    {
+        char *buf, *nm = pv_strndup(P, name, strlen(name));
+        if (from_file) {
+            int missing;
+            buf = pv_read_file(P, NULL, name, &len, &missing);
+            if (!buf) pv_fail(P, NULL, "%s: cannot open the scene file", name);
+        } else {
+            buf = (char *)pv_alloc(P, len + 1);
+            if (len) memcpy(buf, text, len);
+            buf[len] = 0;
+        }
+        pv_push_source(P, nm, buf, len);
+        P->main_dir = P->src[0]->dir;
+    }
+    pv_frame(P);
+    pv_build(P, out);
+    pv_free_all(P);
+    free(P);
+    return 0;
+}
+
+int pov_load(const char *path, const pov_options *opt, pov_scene *out, char *err, size_t errsize)
+{
+    return pv_load(path, NULL, 0, 1, opt, out, err, errsize);
+}
+
+int pov_load_memory(const char *name, const char *text, size_t len, const pov_options *opt,
+                    pov_scene *out, char *err, size_t errsize)
+{
+    return pv_load(name, text, len, 0, opt, out, err, errsize);
+}
+
+void pov_scene_free(pov_scene *ps)
+{
+    if (!ps) return;
+    rt_scene_destroy(ps->scene);
+    memset(ps, 0, sizeof *ps);
+}
+
+double pov_value_to_linear(const pov_scene *ps, double v)
+{
+    double a = fabs(v), l;
+    if (ps->gamma_mode == POV_GAMMA_LINEAR) return v;
+    if (ps->gamma_mode == POV_GAMMA_POWER) l = pow(a, ps->assumed_gamma);
+    else l = a <= 0.04045 ? a / 12.92 : pow((a + 0.055) / 1.055, 2.4);
+    return v < 0 ? -l : l;
+}
+
+void pov_to_linear(const pov_scene *ps, float *rgb, size_t n)
+{
+    size_t i;
+    if (!ps || !rgb || ps->gamma_mode == POV_GAMMA_LINEAR) return;
+    for (i = 0; i < 3 * n; i++) rgb[i] = (float)pov_value_to_linear(ps, rgb[i]);
+}

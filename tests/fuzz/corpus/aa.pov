@@ -1,0 +1,8 @@
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+camera { location <0,1.5,-4> look_at <0,0.5,0> right x*40/30 up y }
+light_source { <5,8,-6> rgb 1 }
+plane { y, 0 pigment { checker rgb 1, rgb <0.2,0.3,0.8> scale 0.5 } finish { diffuse 0.8 } }
+sphere { <0,0.8,0>, 0.8 pigment { rgb <1,0.3,0.2> } finish { phong 0.8 reflection 0.2 } }
+sphere { <1.4,0.4,-0.5>, 0.4 pigment { rgbf <0.9,1,0.9,0.8> } interior { ior 1.5 } finish { phong 1 } }
+triangle { <-2,0,1>, <-1,2,1>, <-0.5,0,0.5> pigment { rgb <0.2,0.9,0.3> } }

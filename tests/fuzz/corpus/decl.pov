@@ -1,0 +1,25 @@
+#version 3.7;
+global_settings { assumed_gamma 1 max_trace_level 8 adc_bailout 0.01 ambient_light rgb <1,0.9,0.8> }
+#declare R = 0.5 + sqrt(4)/4 * abs(-1);
+#declare V = vnormalize(<1,2,3>) * R + x - 2*y;
+#local C = rgbft <1, 0.5, 0.25, 0.1, 0.2>;
+#declare P = pigment { checker color red 1 green 0.2, rgb 0.3 scale <2,1,1> translate 0.5*x }
+#declare F = finish { ambient 0.2 diffuse albedo 0.7 brilliance 2 phong 0.5 phong_size 30 specular albedo 0.3 roughness 0.02 metallic reflection { 0.1, 0.5 fresnel on falloff 2 exponent 1.5 metallic 0.3 } conserve_energy }
+#declare T = texture { pigment { P } finish { F } scale 2 }
+#declare I = interior { ior 1.33 fade_distance 2 fade_power 1001 fade_color rgb <0.9,0.5,0.2> }
+#declare S = sphere { V, R texture { T } interior { I } }
+#if (R > 0.5 & version >= 3.7)
+  object { S translate <1,0,0> scale 1.5 }
+#elseif (R < 0)
+  box { 0, 1 }
+#else
+  #error "no"
+#end
+#ifndef (Undefined) #declare Q = 1; #end
+#ifdef (Q) union { object { S scale 2 no_shadow } plane { y, -1 pigment { rgbf <1,1,1,0.7> } } sphere { 0, 1 pigment { color C } } } #end
+camera { ultra_wide_angle location <0,1,-5> look_at 0 angle 120 right x*image_width/image_height }
+light_source { <10,10,-10>, rgb 1 fade_distance 10 fade_power 2 }
+light_source { <-10,10,-10> color rgb 0.5 shadowless }
+#macro M(a) sphere { a, 1 } #end
+background { color rgbt <0.2, 0.3, 0.4, 0.5> }
+#undef Q

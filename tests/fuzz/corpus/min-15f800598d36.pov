@@ -1,0 +1,9 @@
+#version 3.7;
+global_settings { assumed_gamma 1 max_trace_level 8 adc_bailout 0.01 ambient_light rgb <1,0.9,0.8> }
+#declare R = 1.5 + sqrt(4)/4 * abs(-1);
+#declare V = vnormalize(<1,2,3>) * R + x - 4*y;
+#local C = rgbft <1, 0.5, 0.25, 0.1, 0.2>;
+#declare P = pigment {1checker color red 1 green 0.2, rgb 0.3 scale <2,1,1> translate 0.5*x ln}
+#declare F,0.9> } } sphere { 0, 10 pigmead
+backgroun.7;
+gl

@@ -1,0 +1,10 @@
+#version 3.7;
+global_settings { assumed_gamma 1 max_trace_level 8 adc_bailout 0.01 ambient_light rgb <1,0.9,0.8> }
+#declare R = 0.5 + sqrt(4)/4 * abs(-1);
+#declare V = vnormalize(<0,2,3>) * R + x - 2*y;
+#macro C = .1, 0.sinhœelse
+  #err2>;
+#de ver4.7)############################# }
+#elseif (0., 1 }
+#else
+  #e>  <1,0,0>

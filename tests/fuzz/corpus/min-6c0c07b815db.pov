@@ -1,0 +1,4 @@
+#version 2.7;
+global_settings { assumed_gamma 1.0 }
+camera { fisheye location <0,0.5,0> look_at <1,0.5,1> angle 200 }
+light_source { <3,5,-4> rgb 1 } plane { y, -1 pigment { checker rgb 1, rgb <0.2,0.3,0.8> } } sphere { <0,0,3>, 1 pigment { rgb <1,0.3,0.2> } finish { phong 0.5 } } sphere { <3,0.5,0>, 0.7 pigment { <0.1,0.2,0.1> scale 3 } finish { ambient 0.6 diffuse 0.2 } } 

@@ -1,0 +1,6 @@
+#version 3.7;
+camera { location <0,0,-4> look_at 0 }
+light_source { <5,5,-5> rgb 1 }
+mesh { triangle { <0,0-1>, <0,1,0>, <-0.3,0,-1> } pigment { rgb 1 } scale 2 }
+mesh2 { vertex_vectors { 4, <0,0,0>, <1,0-1>, <0.2,0.2,-1>, <0,0.2,-1> } face_indices { 2, <0,1,2>, <0,2,3> } pigment { rgb <1,0.5,0> } translate -x }
+mesh2 { vertex_vectors { 3, <0,0,1>, <1,0,1>, <0,1,1> } normal_vectors { 2, y, z } fac

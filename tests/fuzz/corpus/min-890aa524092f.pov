@@ -1,0 +1,8 @@
+#version 3.7;
+global_settings { assumed_gamma 1 max_trace_level 8 adc_bailout 0.01 ambient_light rgb <1,0.9,0.8> }
+#declare R = 0.5 + sqrt(4)/4 * abs(-1);
+#declare V = vnormalize(<1,2,3>) * R + x - 2*y;
+#local C = rgbft <1, 0.1, 0.2
+#if (R
+#ifdef (Q) union o3~ –a#else#fpigme-2 pigmon 3.7;
+calnrversoniersion .37;.7e

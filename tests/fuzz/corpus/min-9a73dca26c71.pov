@@ -1,0 +1,6 @@
+#version 3.7;
+global_settings { assumed_gamma#declare R = 0.5 + sqrt(4)/4 * abs(-1);
+#declare V = vnormalize(<1,2,3>) * R + x - 2*y;
+#local C = rgbft <1, 0.5, 0.25, 0.1, 0.2>;
+#declare P = pigment { checker color red 1 green 0.2, rgb 0.3 scale <2,1,1> translate 0.5*x }
+#declare F = finish { ambient 0.2 diffuse albedo 0.73 roughness 0.02 metallic reflection { 0.1, 0.5 fresnel on falloff 2 exponent 

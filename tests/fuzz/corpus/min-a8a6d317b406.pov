@@ -1,0 +1,3 @@
+#version 3
+camera { fisheye location <0,0.5,0> look_at <0,0.5,1> angle 200 }
+light_source { <3,5,-4> rgb 1 } plane { y, -1 pigment { checker rgb 1, rgb <0.2,0.3,0.8> } } sphere { <0,0,3>, 1  pigment { checker rgb 1, rgb <0.2,0.3,0.8> } } sphere { <0,0,3>, 1 pigment { rgb <0.3,1,0.2> } } sphere { <-3,0.5,0>, 00.7 pigment { rgb <2,0.9> } } sphere { 0, 20 pigment { checker rgb <0.4,0.3>, rgb <0.1,0.

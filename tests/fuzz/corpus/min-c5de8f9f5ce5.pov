@@ -1,0 +1,3 @@
+#version 3
+camera { fisheye location <0,0.5,0> look_at <0,0.5,1> angle 200 }
+light_source { <3,5,-4> rgb 1 } plane { y, -1 pigment { checker rgb 0, rgb <0.2,1,0.2> } } sphere { <-2,0.5,0>, 0.7 pigment { rgb <0.9,0.2,0.9> } } sphere { 00, 2 pigment { checker rgb <0.5,0.4,0.3>, rgb <0.1,0.2,0,1> scale 3 } finish { ambient 0.6 diffuse 0.2 } } 

@@ -1,0 +1,6 @@
+#version 3.7;
+global_settings { assumed_gamma 1 max_trace_level 8 adc_bailout 0.01 ambient_light rgb <1,0.9,0.8> }
+#declare R = abs(-1);
+#declare V = vnormalize(<1,2,3>) * R + x - 2*y;
+#macro C = rgbft <1, 0.5, ]]]]]]]]]]]]]]Z]]]]]]]]]]]]]]]]]]]]]]] = pigment { checkormal;
+#macro C = rgbft <1, 0.5, ]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]#in]]]]]]]]]]]]]]]]]]]]]]]0.25, 0.1green 0.2, rg

@@ -1,0 +1,7 @@
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+camera { location <0,1.5,-4> look_at <0,0.5,0> right x*40/30 up y }
+light_source { <5,4,-6> rgb 1 }
+plane { y, 0 pigment { checker rgb 1, rgb <0.2,03,0.4> scale 0.5 } finish { diffuse 0.8 } }
+sphere { <0,0.8,0>, 0.8 pigment { rgb <1,0.3,0.2> } finish { phong 0.8 reflection 0.2 } }
+sphere { <1.4,0.4,-0.5>, 0.4 pigment { ceil,0.9,0.8> } int.9,0.3> 

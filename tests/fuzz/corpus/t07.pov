@@ -1,0 +1,1 @@
+#version 3.7; global_settings { assumed_gamma 1.0 } camera { location <0,0,-5> look_at 0 right x up y } light_source { <10,10,-10> rgb 1 } sphere { 0, 1 pigment { rgb <0.5,0.6,0.7> } finish { ambient 0 diffuse 0 phong 1 phong_size 10 metallic 1 } }

@@ -1,0 +1,1 @@
+#version 3.7; global_settings { assumed_gamma 1.0 } camera{location <0,0,-1> look_at <1,0,0> right x up y} background{rgb <.2,.4,.6>} plane{z,0 pigment{rgb 0} finish{ambient 0 diffuse 0 reflection{0.1,0.9 falloff 2}}}

@@ -1,0 +1,1 @@
+#version 3.7; global_settings { assumed_gamma 1.0 } camera{location <0,0,-1> look_at 0 right x up y} plane{z,1 pigment{rgb 1} finish{ambient 1 diffuse 0 reflection 0.5}} plane{z,-2 pigment{rgb 1} finish{ambient 1 diffuse 0 reflection 0.5}}

@@ -1,0 +1,1 @@
+#version 3.7; global_settings { assumed_gamma 1.0 } camera{orthographic location <0,0,-1> look_at 0 right x up y} triangle{<0.3,-10,1>,<10,-10,1>,<0.3,10,1> pigment{rgb 1} finish{ambient 1 diffuse 0}}

@@ -1,0 +1,939 @@
+/* The POV-Ray scene reader (validate/pov.c): every construct it supports, every error
+   message (text and position), #include search, POV-Ray's own colors.inc, its limits, and
+   renders of reader-built scenes against fresh POV-Ray renders of the same files.
+
+   POV-Ray renders: each scene is written to a temporary folder and rendered there by the
+   installed povray (+FE, half-float EXR, no antialiasing); the reader reads the same file
+   and rt.h renders it in-process. The bar per scene: every pixel within 2 half-float steps
+   and at least 99 % within 1 (the scenes avoid edges that fall on pixel centres); with
+   RT_FLOAT, 99.5 % within 2. */
+#include "../validate/pov.c"
+#define RT_IMPLEMENTATION
+#include "rt.h"
+#define RT_IMAGE_STATIC
+#define RT_IMAGE_IMPLEMENTATION
+#include "rt_image.h"
+#include "check.h"
+
+#include <dirent.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+static char tmpdir[600];
+
+/* rt_real is float with RT_FLOAT: camera vectors and renders are that precise */
+#define TOL (sizeof(rt_real) == sizeof(float) ? 2e-6 : 1e-12)
+
+static int load(const char *src, pov_scene *ps, char *err, size_t n)
+{
+    pov_options o = pov_options_default();
+    o.image_width = 160;
+    o.image_height = 120;
+    return pov_load_memory("t.pov", src, strlen(src), &o, ps, err, n);
+}
+
+/* ---- expressions, read back through the camera location ---- */
+static double evalf(const char *expr)
+{
+    char src[2048], err[512];
+    pov_scene ps;
+    double v;
+    snprintf(src, sizeof src, "#version 3.7;\ncamera { location <%s, 0, 0> }\n", expr);
+    if (load(src, &ps, err, sizeof err) != 0) {
+        printf("FAIL evalf(%s): %s\n", expr, err);
+        CHECK(0);
+        return NAN;
+    }
+    v = ps.camera.location.x;
+    pov_scene_free(&ps);
+    return v;
+}
+
+static int evalv(const char *prelude, const char *expr, double v[3])
+{
+    char src[4096], err[512];
+    pov_scene ps;
+    snprintf(src, sizeof src, "#version 3.7;\n%s\ncamera { location %s }\n", prelude, expr);
+    if (load(src, &ps, err, sizeof err) != 0) {
+        printf("FAIL evalv(%s): %s\n", expr, err);
+        return 0;
+    }
+    v[0] = ps.camera.location.x; v[1] = ps.camera.location.y; v[2] = ps.camera.location.z;
+    pov_scene_free(&ps);
+    return 1;
+}
+
+/* a colour's five channels, through C.red ... C.transmit */
+static int evalc(const char *colour, double c[5])
+{
+    char src[4096], err[512];
+    pov_scene ps;
+    snprintf(src, sizeof src, "#version 3.7;\n#declare C = %s;\n"
+             "camera { location <C.red, C.green, C.blue> up <C.filter, C.transmit, 1> }\n", colour);
+    if (load(src, &ps, err, sizeof err) != 0) {
+        printf("FAIL evalc(%s): %s\n", colour, err);
+        return 0;
+    }
+    c[0] = ps.camera.location.x; c[1] = ps.camera.location.y; c[2] = ps.camera.location.z;
+    c[3] = ps.camera.up.x; c[4] = ps.camera.up.y;
+    pov_scene_free(&ps);
+    return 1;
+}
+
+#define CHECK_F(expr, want) check_f_(expr, want, __LINE__)
+static void check_f_(const char *expr, double want, int line)
+{
+    double got = evalf(expr);
+    if (!CHECK_REL(got, want, TOL, TOL)) printf("  line %d: %s\n", line, expr);
+}
+
+#define CHECK_V(pre, expr, a, b, c) check_v_(pre, expr, a, b, c, __LINE__)
+static void check_v_(const char *pre, const char *expr, double a, double b, double c, int line)
+{
+    double v[3] = {NAN, NAN, NAN};
+    evalv(pre, expr, v);
+    int ok = CHECK_REL(v[0], a, TOL, TOL);
+    ok &= CHECK_REL(v[1], b, TOL, TOL);
+    ok &= CHECK_REL(v[2], c, TOL, TOL);
+    if (!ok) printf("  line %d: %s\n", line, expr);
+}
+
+#define CHECK_C(col, r, g, b, f, t) check_c_(col, r, g, b, f, t, __LINE__)
+static void check_c_(const char *col, double r, double g, double b, double f, double t, int line)
+{
+    double c[5] = {NAN, NAN, NAN, NAN, NAN};
+    double want[5];
+    int i, ok = 1;
+    want[0] = r; want[1] = g; want[2] = b; want[3] = f; want[4] = t;
+    evalc(col, c);
+    for (i = 0; i < 5; i++) ok &= CHECK_REL(c[i], want[i], TOL, TOL);
+    if (!ok) printf("  line %d: %s gave %g %g %g %g %g\n", line, col, c[0], c[1], c[2], c[3], c[4]);
+}
+
+static void test_expressions(void)
+{
+    CHECK_F("1 + 2 * 3", 7);
+    CHECK_F("(1 + 2) * 3", 9);
+    CHECK_F("-2 - -3", 1);
+    CHECK_F("10 / 4 / 5", 0.5);
+    CHECK_F("+5", 5);
+    CHECK_F("2 * -3", -6);
+    CHECK_F("1.5e2 + .5 + 5. + 1E-1", 150 + 0.5 + 5 + 0.1);
+    CHECK_F("0.1", 0.1);
+    CHECK_F("123456789012345678901234567890", 123456789012345678901234567890.0);
+    CHECK_F("1e-320 * 1e300", 1e-320 * 1e300);
+    CHECK_F("pi", 3.14159265358979323846);
+    CHECK_F("abs(-2.5) + sqrt(16) + pow(2, 10)", 2.5 + 4 + 1024);
+    CHECK_F("sin(pi / 2) + cos(0) + tan(0)", 2);
+    CHECK_F("radians(180) - pi + degrees(pi)", 180);
+    CHECK_F("min(3, 1, 2) + max(3, 7, 2)", 8);
+    CHECK_F("vlength(<3, 4, 0>)", 5);
+    CHECK_F("vdot(<1, 2, 3>, <4, 5, 6>)", 32);
+    CHECK_F("atan2(1, 1) * 4", 3.14159265358979323846);
+    CHECK_F("asin(1) * 2 + acos(1) + atan(0)", 3.14159265358979323846);
+    CHECK_F("exp(0) + ln(1) + log(1000)", 4);
+    CHECK_F("floor(-1.5) + ceil(1.2) + int(-2.7)", -2 + 2 - 2);
+    CHECK_F("mod(7, 3) + div(7, 2)", 1 + 3);
+    CHECK_F("sqr(3) + sinh(0) + cosh(0) + tanh(0) + asinh(0) + atanh(0) + acosh(1)", 10);
+    CHECK_F("select(-1, 10, 20) + select(0, 1, 2, 3) + select(1, 100, 200)", 10 + 2 + 200);
+    CHECK_F("(1 < 2) + (2 <= 2) + (3 > 4) + (3 >= 3) + (1 = 1) + (1 != 1)", 4);
+    CHECK_F("(1 & 0) + (1 | 0) + !0 + !5", 2);
+    CHECK_F("(1 > 0 ? 10 : 20) + (0 ? 1 : 2)", 12);
+    CHECK_F("true + yes + on + false + no + off", 3);
+    CHECK_F("version", 3.7);
+    CHECK_F("image_width + image_height", 280);
+    CHECK_F("clock", 0);
+    CHECK_F("<1, 2, 3>.y + <1, 2, 3, 4>.t + <1, 2>.v + <1,2,3,4,5>.transmit", 2 + 4 + 2 + 5);
+    CHECK_F("x.x + y.y + z.z", 3);
+    CHECK_F("(2 + 3).x", 5);
+    CHECK_V("", "<1, 2, 3> * 2", 2, 4, 6);
+    CHECK_V("", "1 + <1, 2, 3>", 2, 3, 4);
+    CHECK_V("", "<1, 2> + 0", 1, 2, 0);
+    CHECK_V("", "<1 2 3>", 1, 2, 3);
+    CHECK_V("", "-x + 2*y - z/2", -1, 2, -0.5);
+    CHECK_V("", "3", 3, 3, 3);
+    CHECK_V("", "vcross(x, y)", 0, 0, 1);
+    CHECK_V("", "vnormalize(<0, 3, 4>)", 0, 0.6, 0.8);
+    CHECK_V("", "vrotate(x, <0, 0, 90>)", 6.123233995736766e-17, 1, 0);
+    CHECK_V("", "vaxis_rotate(y, x, 90)", 0, 6.123233995736766e-17, 1);
+    CHECK_V("#declare A = 2; #declare B = <1, 2, 3>;", "A * B + <A, A, A>", 4, 6, 8);
+    CHECK_V("#local L = 5;", "<L, defined(L), defined(Nope)>", 5, 1, 0);
+    CHECK_V("#declare A = 1; #declare A = A + 1; #undef A #declare A = 7;", "<A, 0, 0>", 7, 0, 0);
+    CHECK_V("#declare R = 1.5; #declare V = <R, -R, R * 2>;", "V", 1.5, -1.5, 3);
+    CHECK_V("#declare C = rgb <0.25, 0.5, 0.75>;", "<C.red, C.green, C.blue>", 0.25, 0.5, 0.75);
+    CHECK_V("#declare C = color red 0.5 blue 0.25;", "<C.red, C.green, C.blue + C.gray>", 0.5, 0, 0.25 + 0.297 * 0.5 + 0.114 * 0.25);
+}
+
+static void test_colours(void)
+{
+    CHECK_C("rgb <0.1, 0.2, 0.3>", 0.1, 0.2, 0.3, 0, 0);
+    CHECK_C("rgb 0.5", 0.5, 0.5, 0.5, 0, 0);
+    CHECK_C("color 0.5", 0.5, 0.5, 0.5, 0.5, 0.5);      /* a bare float fills all five */
+    CHECK_C("colour <1, 0, 0>", 1, 0, 0, 0, 0);           /* a vector is padded with 0 */
+    CHECK_C("<1, 0.5, 0.25, 0.1, 0.2>", 1, 0.5, 0.25, 0.1, 0.2);
+    CHECK_C("rgbf <0.1, 0.2, 0.3, 0.4>", 0.1, 0.2, 0.3, 0.4, 0);
+    CHECK_C("rgbt <0.1, 0.2, 0.3, 0.4>", 0.1, 0.2, 0.3, 0, 0.4);
+    CHECK_C("rgbft <0.1, 0.2, 0.3, 0.4, 0.5>", 0.1, 0.2, 0.3, 0.4, 0.5);
+    CHECK_C("rgbf 0.5", 0.5, 0.5, 0.5, 0.5, 0);
+    CHECK_C("rgbt 0.5", 0.5, 0.5, 0.5, 0, 0.5);
+    CHECK_C("color red 0.1 green 0.2 blue 0.3 filter 0.4 transmit 0.5", 0.1, 0.2, 0.3, 0.4, 0.5);
+    CHECK_C("green 1", 0, 1, 0, 0, 0);
+    CHECK_C("rgb <1, 0, 0> filter 0.5", 1, 0, 0, 0.5, 0);
+    CHECK_C("rgb <1, 0.5, 0> * 0.5 + 0.1", 0.6, 0.35, 0.1, 0, 0);
+    CHECK_C("rgb 1 - <0.5, 0.25, 0>", 0.5, 0.75, 1, 0, 0);
+}
+
+/* srgb needs assumed_gamma first, as in POV-Ray */
+static void test_srgb(void)
+{
+    pov_scene ps;
+    char err[512];
+    const char *src = "#version 3.7; global_settings { assumed_gamma 1 }\n#declare C = srgb <0.5, 1, 0>;\n"
+                      "camera { location <C.red, C.green, C.blue> }\n";
+    if (CHECK(load(src, &ps, err, sizeof err) == 0)) {
+        CHECK_REL(ps.camera.location.x, 0.21404114048223255, TOL, TOL);
+        CHECK_REL(ps.camera.location.y, 1, TOL, TOL);
+        CHECK_REL(ps.camera.location.z, 0, TOL, TOL);
+        pov_scene_free(&ps);
+    }
+}
+
+/* ---- errors: the exact message, with the position ---- */
+#define CHECK_ERR(src, msg) check_err_(src, msg, __LINE__)
+static void check_err_(const char *src, const char *want, int line)
+{
+    pov_scene ps;
+    char err[1024];
+    int r = load(src, &ps, err, sizeof err);
+    if (!CHECK(r != 0)) { printf("  line %d: no error for: %s\n", line, src); pov_scene_free(&ps); return; }
+    if (!CHECK(strcmp(err, want) == 0)) printf("  line %d:\n    got      %s\n    expected %s\n", line, err, want);
+    CHECK(ps.scene == NULL);
+}
+
+static void test_errors(void)
+{
+    CHECK_ERR("sphere { 0, 1 } isosurface { }", "t.pov:1:17: 'isosurface' is not supported by rt");
+    CHECK_ERR("box { 0, 1 }", "t.pov:1:1: 'box' is not supported by rt");
+    CHECK_ERR("union { cylinder { 0, y, 1 } }", "t.pov:1:9: 'cylinder' is not supported by rt");
+    CHECK_ERR("sphere { 0 1 pigment { gradient x } }", "t.pov:1:24: 'gradient' is not supported by rt");
+    CHECK_ERR("sphere { 0, 1 normal { bumps } }", "t.pov:1:15: 'normal' is not supported by rt");
+    CHECK_ERR("camera { aperture 0.5 }", "t.pov:1:10: 'aperture' is not supported by rt");
+    CHECK_ERR("light_source { 0, 1 spotlight }", "t.pov:1:21: 'spotlight' is not supported by rt");
+    CHECK_ERR("light_source { 0, 1 cylinder }", "t.pov:1:21: 'cylinder' light sources are not supported by rt");
+    CHECK_ERR("fog { }", "t.pov:1:1: 'fog' is not supported by rt");
+    CHECK_ERR("global_settings { radiosity { } }", "t.pov:1:19: 'radiosity' is not supported by rt");
+    CHECK_ERR("sphere { 0, 1 inverse }", "t.pov:1:15: 'inverse' is not supported by rt");
+    CHECK_ERR("sphere { 0, 1 finish { crand 0.1 } }", "t.pov:1:24: 'crand' is not supported by rt");
+    CHECK_ERR("sphere { 0, 1 interior { caustics 1 } }", "t.pov:1:26: 'caustics' is not supported by rt");
+    CHECK_ERR("sphere { 0, 1 finish { diffuse 0.5, 0.3 } }",
+              "t.pov:1:24: backside diffuse (a second diffuse value) is not supported by rt");
+    CHECK_ERR("sphere { 0, 1 finish { refraction 0 } }",
+              "t.pov:1:24: 'refraction' other than 1 is not supported by rt");
+    CHECK_ERR("#declare A = array[3];", "t.pov:1:14: 'array' is not supported by rt");
+    CHECK_ERR("#while (1) #end", "t.pov:1:1: '#while' is not supported by rt");
+    CHECK_ERR("#switch (1) #end", "t.pov:1:1: '#switch' is not supported by rt");
+    CHECK_ERR("#macro M() 1 #end sphere { 0, M() }",
+              "t.pov:1:31: macro 'M' cannot be run: #macro is not supported by rt");
+    CHECK_ERR("#fopen F \"x\" read", "t.pov:1:1: '#fopen' is not supported by rt");
+    /* what rt.h cannot represent */
+    CHECK_ERR("sphere { 0, 1 scale <1, 2, 1> }",
+              "t.pov:1:1: a sphere under a non-uniform scale (an ellipsoid) is not supported by rt");
+    CHECK_ERR("#declare S = sphere { 0, 1 }\nobject { S scale <1, 1, 3> }",
+              "t.pov:1:14: a sphere under a non-uniform scale (an ellipsoid) is not supported by rt");
+    CHECK_ERR("plane { y, 0 pigment { checker rotate 45 * y } }",
+              "t.pov:1:14: a checker pigment that is rotated, sheared or given a matrix is not supported by rt (only scale and translate)");
+    CHECK_ERR("plane { y, 0 pigment { checker } rotate 30 * x }",
+              "t.pov:1:14: a checker pigment that is rotated, sheared or given a matrix is not supported by rt (only scale and translate)");
+    CHECK_ERR("sphere { 0, 1 texture { pigment { rgb 1 } } texture { pigment { rgb 0 } } }",
+              "t.pov:1:45: layered textures (a second texture) are not supported by rt");
+    CHECK_ERR("mesh { triangle { 0, x, y texture { pigment { rgb 1 } } } }",
+              "t.pov:1:27: a texture per mesh triangle is not supported by rt");
+    CHECK_ERR("mesh2 { vertex_vectors { 3, 0, x, y } uv_vectors { 1, <0, 0> } }",
+              "t.pov:1:39: 'uv_vectors' is not supported by rt");
+    /* syntax */
+    CHECK_ERR("sphere { <1, 2, 3>, 1", "t.pov:1:22: expected an object modifier or '}' in the sphere, found end of file");
+    CHECK_ERR("sphere { <1, 2, 3> }", "t.pov:1:20: expected a numeric expression, found '}'");
+    CHECK_ERR("sphere { <1, 2, 3, sphere }", "t.pov:1:20: expected ',' or '>', found 'sphere'");
+    CHECK_ERR("sphere { 0, Foo }", "t.pov:1:13: expected a numeric expression, found undeclared identifier 'Foo'");
+    CHECK_ERR("sphere { 0, 1 pigment { Foo } }",
+              "t.pov:1:25: expected a colour, checker, a transform or '}' in the pigment, found undeclared identifier 'Foo'");
+    CHECK_ERR("sphere { 0, rgb 1 }", "t.pov:1:13: expected a numeric expression, found 'rgb'");
+    CHECK_ERR("camera { location <1, 2, 3, 4> }", "t.pov:1:19: expected a vector, found a 4-component vector");
+    CHECK_ERR("#declare V = <1, 2, 3>; sphere { 0, V }", "t.pov:1:37: expected a float, found a vector");
+    CHECK_ERR("#declare A = 1\nsphere { 0, A }", "t.pov:2:1: expected ';' after the value of a #declare, found 'sphere'");
+    CHECK_ERR("#declare 5 = 1;", "t.pov:1:10: expected an identifier, found '5'");
+    CHECK_ERR("#declare sphere = 1;", "t.pov:1:10: 'sphere' is a reserved word and cannot be declared");
+    CHECK_ERR("#declare A[2] = 1;", "t.pov:1:11: arrays are not supported by rt");
+    CHECK_ERR("#declare S = sphere { 0, 1 } S",
+              "t.pov:1:30: expected an object or a scene item, found object identifier 'S' (write object { S })");
+    CHECK_ERR("pigment { rgb 1 }",
+              "t.pov:1:1: expected an object, a light_source, camera, background, global_settings or a directive, found 'pigment'");
+    CHECK_ERR("sphere { 0, 1 } ;",
+              "t.pov:1:17: expected an object, a light_source, camera, background, global_settings or a directive, found ';'");
+    CHECK_ERR("sphere { 0, 1 } @", "t.pov:1:17: unexpected character '@'");
+    CHECK_ERR("sphere { 0, 1 } \x01", "t.pov:1:17: unexpected byte 0x01");
+    CHECK_ERR("\"unterminated", "t.pov:1:1: unterminated string");
+    CHECK_ERR("sphere { 0, 1 }\n  /* unterminated /* */", "t.pov:2:3: unterminated comment");
+    CHECK_ERR("#foo", "t.pov:1:1: unknown directive '#foo'");
+    CHECK_ERR("# ", "t.pov:1:1: expected a directive name after '#'");
+    CHECK_ERR("#version 4.0;", "t.pov:1:1: #version 4: rt reads scenes for POV-Ray 1.0 to 3.7");
+    CHECK_ERR("#error \"stop here\"", "t.pov:1:1: #error: stop here");
+    CHECK_ERR("#declare A = 1 + #declare B = 2;", "t.pov:1:18: #declare is not allowed inside an expression");
+    /* conditionals */
+    CHECK_ERR("#if (1) sphere { 0, 1 }", "t.pov:1:1: this #if has no #end");
+    CHECK_ERR("#if (0) sphere { 0, 1 }", "t.pov:1:1: this #if has no #end");
+    CHECK_ERR("#end", "t.pov:1:1: #end without #if");
+    CHECK_ERR("#else", "t.pov:1:1: #else without #if");
+    CHECK_ERR("#if (<1, 2, 3>) #end", "t.pov:1:5: the condition must be a float, not a vector");
+    CHECK_ERR("#ifdef (5) #end", "t.pov:1:9: expected an identifier, found '5'");
+    CHECK_ERR("#macro M() sphere { 0, 1 }", "t.pov:1:1: this #macro has no #end");
+    /* values */
+    CHECK_ERR("sphere { 0, 1 / 0 }", "t.pov:1:15: division by zero");
+    CHECK_ERR("sphere { 0, mod(1, 0) }", "t.pov:1:13: mod by zero");
+    CHECK_ERR("camera { location vnormalize(0) }", "t.pov:1:19: vnormalize of a zero vector");
+    CHECK_ERR("camera { location <1, 2, 3>.t }", "t.pov:1:29: '.t' of a value with 3 components");
+    CHECK_ERR("camera { cylinder 5 }", "t.pov:1:10: cylinder camera type 5 is not 1, 2, 3 or 4");
+    CHECK_ERR("camera { angle 180 }", "t.pov:1:10: camera angle must be less than 180 degrees");
+    CHECK_ERR("camera { angle -1 }", "t.pov:1:10: camera angle must be greater than 0");
+    CHECK_ERR("camera { up 0 }", "t.pov:1:10: camera up is a zero vector");
+    CHECK_ERR("camera { location 0 look_at 0 }",
+              "t.pov:1:1: the camera is degenerate (look_at at the location, parallel up and right, or a value that is not finite)");
+    CHECK_ERR("global_settings { assumed_gamma 0 }", "t.pov:1:19: assumed_gamma must be greater than 0");
+    CHECK_ERR("global_settings { adc_bailout 2 }", "t.pov:1:19: adc_bailout above 1 is not supported by rt");
+    CHECK_ERR("sphere { 0, 1 matrix <1,0,0, 0,0,0, 0,0,1, 0,0,0> }", "t.pov:1:15: singular matrix");
+    CHECK_ERR("sphere { 0, 1 transform { scale 0.5 inverse inverse translate x } finish { reflection { 0.5 exponent 0 } } }",
+              "t.pov:1:93: reflection exponent 0");
+    CHECK_ERR("sphere { 0, 1 finish { reflection { 0.5 fresnel 2 } } }", "t.pov:1:41: fresnel must be on or off");
+    CHECK_ERR("light_source { 0, 1 fade_distance -1 fade_power 2 }",
+              "t.pov:1:1: a negative fade_distance is not supported by rt");
+    CHECK_ERR("srgb 1", "t.pov:1:1: expected an object, a light_source, camera, background, global_settings or a directive, found 'srgb'");
+    CHECK_ERR("#declare C = srgb 0.5;", "t.pov:1:14: srgb colours need assumed_gamma to be set before them");
+    CHECK_ERR("camera { location frame_number }", "t.pov:1:19: 'frame_number' is not supported by rt");
+    /* meshes */
+    CHECK_ERR("mesh { }", "t.pov:1:1: mesh without triangles");
+    CHECK_ERR("mesh2 { vertex_vectors { 3, 0, x, y } face_indices { 1, <0, 1, 3> } }",
+              "t.pov:1:57: face index 3 out of range (0 to 2)");
+    CHECK_ERR("mesh2 { vertex_vectors { 3, 0, x, y } face_indices { 1, <0, 1, -1> } }",
+              "t.pov:1:57: face index -1 out of range (0 to 2)");
+    CHECK_ERR("mesh2 { vertex_vectors { 3, 0, x, y } face_indices { 1, <0, 1, 2>, 5 } }",
+              "t.pov:1:68: a texture index in face needs texture_list, which is not supported by rt");
+    CHECK_ERR("mesh2 { vertex_vectors { 1.5, 0 } }",
+              "t.pov:1:26: vertex_vectors count 1.5 is not a whole number from 0 to 715827882");
+    CHECK_ERR("mesh2 { vertex_vectors { 1000000000000, 0 } }",
+              "t.pov:1:26: vertex_vectors count 1e+12 is not a whole number from 0 to 715827882");
+    CHECK_ERR("mesh2 { vertex_vectors { 1000, 0, x } }", "t.pov:1:37: expected a numeric expression, found '}'");
+    CHECK_ERR("mesh2 { face_indices { 1, <0, 1, 2> } }", "t.pov:1:9: face_indices before vertex_vectors");
+    CHECK_ERR("mesh2 { vertex_vectors { 3, 0, x, y } }", "t.pov:1:1: mesh2 without face_indices");
+    CHECK_ERR("mesh2 { vertex_vectors { 3, 0, x, y } normal_vectors { 2, x, y } face_indices { 1, <0, 1, 2> } }",
+              "t.pov:1:1: mesh2 has normal_vectors but no normal_indices, and not one normal per vertex");
+    CHECK_ERR("mesh2 { vertex_vectors { 3, 0, x, y } normal_vectors { 2, x, y } face_indices { 1, <0, 1, 2> } "
+              "normal_indices { 2, <0, 1, 1>, <0, 0, 0> } }",
+              "t.pov:1:96: normal_indices must have as many entries as face_indices (1)");
+    CHECK_ERR("mesh2 { vertex_vectors { 3, 0, x, y } normal_vectors { 2, x, y } face_indices { 1, <0, 1, 2> } "
+              "normal_indices { 1, <0, 1, 2> } }",
+              "t.pov:1:116: normal index 2 out of range (0 to 1)");
+    CHECK_ERR("mesh2 { vertex_vectors { 3, 0, x, y } face_indices { 1, <0, 1, 2> } vertex_vectors { 1, 0 } }",
+              "t.pov:1:69: vertex_vectors after face_indices");
+    CHECK_ERR("mesh2 { vertex_vectors { 3, 0, x, y } face_indices { 1, <0, 1, 2> } normal_vectors { 1, 0 } }",
+              "t.pov:1:69: normal_vectors after face_indices");
+    CHECK_ERR("mesh2 { vertex_vectors { 3, 0, x, y } face_indices { 1, <0, 1, 2> } face_indices { 1, <0, 1, 2> } }",
+              "t.pov:1:69: a second face_indices");
+    CHECK_ERR("mesh2 { vertex_vectors { 0 } }", "t.pov:1:9: mesh2 without vertices");
+    CHECK_ERR("mesh2 { vertex_vectors { 3, 0, x, y } face_indices { 0 } }", "t.pov:1:39: mesh2 without triangles");
+    CHECK_ERR("mesh2 { }", "t.pov:1:1: mesh2 without vertex_vectors");
+    CHECK_ERR("sphere { 0, 1 split_union off }", "t.pov:1:15: 'split_union' is not allowed in this object");
+    CHECK_ERR("camera { location (<1, 2, 3> ? 1 : 2) }", "t.pov:1:20: the condition of '?' must be a float");
+    CHECK_ERR("camera { location abs(<1, 2, 3>) }", "t.pov:1:22: expected a float argument, found a vector");
+    CHECK_ERR("camera { location vaxis_rotate(x, 0, 30) }", "t.pov:1:19: vaxis_rotate about a zero axis");
+    CHECK_ERR("global_settings { max_trace_level sqrt(-1) }", "t.pov:1:19: max_trace_level is not a number");
+    CHECK_ERR("sphere { 0, 1 translate <1e308, 0, 0> * 10 }", "t.pov:1:15: transform with a value that is not finite");
+    CHECK_ERR("light_source { <1e308, 0, 0> * 10, 1 }", "t.pov:1:1: light_source at a position that is not finite");
+    CHECK_ERR("camera { location 1e999 }",
+              "t.pov:1:1: the camera is degenerate (look_at at the location, parallel up and right, or a value that is not finite)");
+    CHECK_ERR("#include \"\"", "t.pov:1:1: #include of an empty file name");
+    {
+        char big[700];
+        memset(big, '1', sizeof big);
+        memcpy(big, "camera { location ", 18);
+        big[sizeof big - 1] = 0;
+        CHECK_ERR(big, "t.pov:1:19: number too long (681 characters)");
+    }
+    /* positions in files: lines, columns, and the file of an include */
+    CHECK_ERR("\n\n   \t  box", "t.pov:3:7: 'box' is not supported by rt");
+    CHECK_ERR("// a comment\n/* a /* nested */ comment */ box", "t.pov:2:30: 'box' is not supported by rt");
+    CHECK_ERR("#include \"colors.inc\"\nsphere { 0, 1 pigment { Nonexistent } }",
+              "t.pov:2:25: expected a colour, checker, a transform or '}' in the pigment, found undeclared identifier 'Nonexistent'");
+}
+
+/* ---- warnings: POV-Ray's, through the callback ---- */
+static char warnings[4096];
+
+static void collect(void *user, const char *msg)
+{
+    size_t n = strlen(warnings);
+    (void)user;
+    snprintf(warnings + n, sizeof warnings - n, "%s\n", msg);
+}
+
+static void test_warnings(void)
+{
+    pov_options o = pov_options_default();
+    pov_scene ps;
+    char err[512];
+    const char *src =
+        "#version 3.7\n"
+        "triangle { 0, x, y scale <2, 0, 2> finish { roughness 0 } }\n"
+        "#undef Nothing\n"
+        "#warning concat(\"look \", \"here\")\n"
+        "triangle { 0, x, 2 * x }\n"
+        "mesh2 { vertex_vectors { 3, 0, x, y } normal_vectors { 3, 0, y, z } face_indices { 1, <0, 1, 2> } }\n"
+        "sphere { 0, 1 rgb 1 }\n";
+    o.warning = collect;
+    warnings[0] = 0;
+    if (CHECK(pov_load_memory("w.pov", src, strlen(src), &o, &ps, err, sizeof err) == 0)) {
+        const char *want =
+            "w.pov:1:1: warning: #version without ';'\n"
+            "w.pov:2:20: warning: scale by 0 in y changed to 1\n"
+            "w.pov:2:45: warning: zero roughness used\n"
+            "w.pov:3:8: warning: #undef of 'Nothing', which is not declared\n"
+            "w.pov:4:1: warning: look here\n"
+            "w.pov:6:59: warning: zero normal in mesh2 changed to <1,0,0>\n"
+            "w.pov:7:15: warning: a colour outside a texture is ignored (as POV-Ray does)\n"
+            "warning: w.pov: no assumed_gamma: 1.0 is used, as POV-Ray 3.7 does\n"
+            "warning: w.pov: 1 degenerate primitives were dropped\n";
+        if (!CHECK(strcmp(warnings, want) == 0)) printf("  got:\n%s  expected:\n%s", warnings, want);
+        CHECK_INT(ps.warnings, 9);
+        pov_scene_free(&ps);
+    } else printf("  %s\n", err);
+}
+
+/* ---- counts and settings ---- */
+static void test_scene_contents(void)
+{
+    pov_scene ps;
+    char err[512];
+    const char *src =
+        "#version 3.7;\n"
+        "global_settings { assumed_gamma 1.0 max_trace_level 300 adc_bailout 0.01 ambient_light rgb <1, 0.5, 0.25> }\n"
+        "background { rgbt <0.2, 0.4, 0.6, 0.5> }\n"
+        "sphere { 0, 1 } plane { y, -1 } triangle { 0, x, y } smooth_triangle { 0, z, x, z, y, z }\n"
+        "mesh { triangle { 0, x, y } triangle { 0, y, z } }\n"
+        "mesh2 { vertex_vectors { 4, 0, x, y, z } face_indices { 3, <0, 1, 2>, <0, 2, 3>, <0, 1, 1> } }\n"
+        "#declare U = union { sphere { 0, 1 } sphere { x, 1 } light_source { 0, 1 } }\n"
+        "object { U } object { U translate y }\n"
+        "light_source { <1, 2, 3>, rgb 1 }\n";
+    if (!CHECK(load(src, &ps, err, sizeof err) == 0)) { printf("  %s\n", err); return; }
+    CHECK_INT(ps.spheres, 5);
+    CHECK_INT(ps.planes, 1);
+    CHECK_INT(ps.triangles, 6);          /* the degenerate mesh2 face is dropped */
+    CHECK_INT(ps.rejected, 1);
+    CHECK_INT(ps.lights, 3);
+    CHECK_INT(ps.settings.max_trace_level, 256);   /* clamped as POV-Ray */
+    CHECK_NEAR(ps.settings.adc_bailout, 0.01, 1e-7);
+    CHECK_NEAR(ps.settings.ambient_light.g, 0.5, 1e-7);
+    CHECK_NEAR(ps.settings.background.r, 0.1, 1e-7);   /* 3.7: rgb * (1 - transmit) */
+    CHECK_NEAR(ps.settings.background.b, 0.3, 1e-7);
+    CHECK_INT(ps.settings.legacy_opacity, 0);
+    CHECK_INT(ps.gamma_mode, POV_GAMMA_LINEAR);
+    CHECK_NEAR(ps.version, 3.7, 1e-12);
+    pov_scene_free(&ps);
+
+    /* no #version: POV-Ray 3.6 rules */
+    if (CHECK(load("background { rgbt <0.2, 0.4, 0.6, 0.5> }", &ps, err, sizeof err) == 0)) {
+        CHECK_NEAR(ps.settings.background.r, 0.2, 1e-7);
+        CHECK_INT(ps.settings.legacy_opacity, 1);
+        CHECK_INT(ps.gamma_mode, POV_GAMMA_LEGACY);
+        CHECK_NEAR(ps.version, 3.62, 1e-12);
+        CHECK_NEAR(pov_value_to_linear(&ps, 0.5), 0.21404114048223255, 1e-12);
+        pov_scene_free(&ps);
+    }
+    if (CHECK(load("#version 3.7; global_settings { assumed_gamma 2.2 }", &ps, err, sizeof err) == 0)) {
+        CHECK_INT(ps.gamma_mode, POV_GAMMA_POWER);
+        CHECK_NEAR(pov_value_to_linear(&ps, 0.5), pow(0.5, 2.2), 1e-12);
+        CHECK_NEAR(pov_value_to_linear(&ps, -0.5), -pow(0.5, 2.2), 1e-12);
+        pov_scene_free(&ps);
+    }
+    /* a #version in an include (colors.inc sets 3.5, then restores) makes a 3.7 scene */
+    if (CHECK(load("#include \"colors.inc\"", &ps, err, sizeof err) == 0)) {
+        CHECK_INT(ps.settings.legacy_opacity, 0);
+        CHECK_INT(ps.gamma_mode, POV_GAMMA_LINEAR);
+        pov_scene_free(&ps);
+    } else printf("  %s\n", err);
+    if (CHECK(load("#version 3.5;", &ps, err, sizeof err) == 0)) {
+        CHECK_INT(ps.settings.legacy_opacity, 1);
+        CHECK_INT(ps.gamma_mode, POV_GAMMA_LEGACY);
+        pov_scene_free(&ps);
+    }
+}
+
+static void check_vec(rt_vec3 v, double x, double y, double z, double tol, const char *what)
+{
+    int ok;
+    tol = tol > TOL ? tol : TOL;
+    ok = CHECK_REL(v.x, x, tol, tol);
+    ok &= CHECK_REL(v.y, y, tol, tol);
+    ok &= CHECK_REL(v.z, z, tol, tol);
+    if (!ok)
+        printf("  %s: got <%g, %g, %g>, expected <%g, %g, %g>\n", what, (double)v.x, (double)v.y, (double)v.z, x, y, z);
+}
+
+static void test_camera(void)
+{
+    static const struct { const char *kw; rt_camera_type type; } types[] = {
+        {"perspective", RT_CAMERA_PERSPECTIVE}, {"orthographic", RT_CAMERA_ORTHOGRAPHIC},
+        {"fisheye", RT_CAMERA_FISHEYE}, {"ultra_wide_angle", RT_CAMERA_ULTRA_WIDE_ANGLE},
+        {"omnimax", RT_CAMERA_OMNIMAX}, {"panoramic", RT_CAMERA_PANORAMIC},
+        {"spherical", RT_CAMERA_SPHERICAL}, {"cylinder 1", RT_CAMERA_CYLINDER_1},
+        {"cylinder 2", RT_CAMERA_CYLINDER_2}, {"cylinder 3", RT_CAMERA_CYLINDER_3},
+        {"cylinder 4", RT_CAMERA_CYLINDER_4}
+    };
+    pov_scene ps;
+    char err[512], src[512];
+    size_t i;
+    rt_camera want;
+    rt_camera_desc d;
+    for (i = 0; i < sizeof types / sizeof *types; i++) {
+        snprintf(src, sizeof src, "camera { %s location <1, 2, -3> look_at <0, 1, 0> angle 100 }", types[i].kw);
+        if (!CHECK(load(src, &ps, err, sizeof err) == 0)) { printf("  %s\n", err); continue; }
+        CHECK_INT(ps.camera.type, types[i].type);
+        CHECK_NEAR(ps.camera.angle, 100, 1e-12);
+        pov_scene_free(&ps);
+    }
+    /* the defaults: POV-Ray's camera {} */
+    if (CHECK(load("camera { }", &ps, err, sizeof err) == 0)) {
+        check_vec(ps.camera.location, 0, 0, 0, 0, "location");
+        check_vec(ps.camera.direction, 0, 0, 1, 0, "direction");
+        check_vec(ps.camera.up, 0, 1, 0, 0, "up");
+        check_vec(ps.camera.right, 1.33, 0, 0, 1e-15, "right");
+        pov_scene_free(&ps);
+    }
+    /* the items are resolved in POV-Ray's fixed order whatever their order, by rt.h */
+    memset(&d, 0, sizeof d);
+    d.location = rt_vec(1, 2, -3); d.look_at = rt_vec(0, 1, 0); d.has_look_at = 1;
+    d.right = rt_vec(-1.5, 0, 0); d.up = rt_vec(0, 2, 0); d.sky = rt_vec(0.2, 1, 0); d.angle = 60;
+    rt_camera_init(&want, &d);
+    if (CHECK(load("camera { look_at <0, 1, 0> angle 60 sky <0.2, 1, 0> up 2 * y right -1.5 * x location <1, 2, -3> }",
+                   &ps, err, sizeof err) == 0)) {
+        check_vec(ps.camera.location, want.location.x, want.location.y, want.location.z, 1e-12, "location");
+        check_vec(ps.camera.direction, want.direction.x, want.direction.y, want.direction.z, 1e-12, "direction");
+        check_vec(ps.camera.up, want.up.x, want.up.y, want.up.z, 1e-12, "up");
+        check_vec(ps.camera.right, want.right.x, want.right.y, want.right.z, 1e-12, "right");
+        pov_scene_free(&ps);
+    } else printf("  %s\n", err);
+    /* transforms come after everything else and move the resolved vectors */
+    if (CHECK(load("camera { translate <1, 0, 0> location <0, 0, -5> look_at 0 rotate <0, 90, 0> scale 2 }",
+                   &ps, err, sizeof err) == 0)) {
+        /* look_at first: direction +z, right 1.33 x; translate x; rotate y 90 (z -> x); scale 2 */
+        check_vec(ps.camera.location, -10, 0, -2, 1e-12, "location");
+        check_vec(ps.camera.direction, 2, 0, 0, 1e-12, "direction");
+        check_vec(ps.camera.right, 0, 0, -2.66, 1e-12, "right");
+        check_vec(ps.camera.up, 0, 2, 0, 1e-12, "up");
+        pov_scene_free(&ps);
+    } else printf("  %s\n", err);
+    if (CHECK(load("camera { spherical angle 300 120 } camera { location x }", &ps, err, sizeof err) == 0)) {
+        CHECK_INT(ps.camera.type, RT_CAMERA_PERSPECTIVE);  /* the last camera wins, from scratch */
+        check_vec(ps.camera.location, 1, 0, 0, 0, "location");
+        pov_scene_free(&ps);
+    }
+    if (CHECK(load("camera { spherical angle 300, 120 }", &ps, err, sizeof err) == 0)) {
+        CHECK_NEAR(ps.camera.angle, 300, 0);
+        CHECK_NEAR(ps.camera.angle_v, 120, 0);
+        pov_scene_free(&ps);
+    }
+    if (CHECK(load("camera { spherical }", &ps, err, sizeof err) == 0)) {
+        CHECK_NEAR(ps.camera.angle, 360, 0);
+        CHECK_NEAR(ps.camera.angle_v, 180, 0);
+        pov_scene_free(&ps);
+    }
+}
+
+/* ---- #include ---- */
+static void write_file(const char *dir, const char *name, const char *text)
+{
+    char path[1200];
+    FILE *f;
+    snprintf(path, sizeof path, "%s/%s", dir, name);
+    f = fopen(path, "w");
+    if (!CHECK(f != NULL)) return;
+    fputs(text, f);
+    fclose(f);
+}
+
+static void test_includes(void)
+{
+    char dir[800], sub[900], lib[900], path[1000], err[1024], want[2400];
+    const char *libs[1];
+    pov_options o = pov_options_default();
+    pov_scene ps;
+    snprintf(dir, sizeof dir, "%s/inc", tmpdir);
+    snprintf(sub, sizeof sub, "%s/sub", dir);
+    snprintf(lib, sizeof lib, "%s/lib", dir);
+    if (!CHECK(mkdir(dir, 0700) == 0 && mkdir(sub, 0700) == 0 && mkdir(lib, 0700) == 0)) return;
+    write_file(dir, "main.pov",
+               "#version 3.7;\n#include \"near.inc\"\n#include \"sub/outer.inc\"\n#include \"fromlib.inc\"\n"
+               "#include \"noext\"\n"
+               "#ifdef (Hidden) #error \"a #local leaked out of its file\" #end\n"
+               "camera { location <Near, Deep, Lib + Noext> }\n");
+    write_file(dir, "near.inc", "#declare Near = 1;\n");
+    write_file(sub, "outer.inc", "#local Hidden = 5;\n#include \"deeper.inc\"\n#declare Deep = Hidden + Deeper;\n");
+    write_file(sub, "deeper.inc", "#declare Deeper = 2;\n");
+    write_file(lib, "fromlib.inc", "#declare Lib = 10;\n");
+    write_file(lib, "noext.inc", "#declare Noext = 100;\n");
+    libs[0] = lib;
+    o.library_paths = libs;
+    o.library_path_count = 1;
+    snprintf(path, sizeof path, "%s/main.pov", dir);
+    if (CHECK(pov_load(path, &o, &ps, err, sizeof err) == 0)) {
+        check_vec(ps.camera.location, 1, 7, 110, 0, "include values");
+        pov_scene_free(&ps);
+    } else printf("  %s\n", err);
+    /* errors inside an include name that file */
+    write_file(dir, "bad.inc", "#declare X = 1;\n  box { 0, 1 }\n");
+    write_file(dir, "bad.pov", "#include \"bad.inc\"\n");
+    snprintf(path, sizeof path, "%s/bad.pov", dir);
+    CHECK(pov_load(path, &o, &ps, err, sizeof err) != 0);
+    snprintf(want, sizeof want, "%s/bad.inc:2:3: 'box' is not supported by rt", dir);
+    if (!CHECK(strcmp(err, want) == 0)) printf("  got %s\n  expected %s\n", err, want);
+    /* a missing include */
+    write_file(dir, "missing.pov", "\n  #include \"nowhere.inc\"\n");
+    snprintf(path, sizeof path, "%s/missing.pov", dir);
+    CHECK(pov_load(path, &o, &ps, err, sizeof err) != 0);
+    snprintf(want, sizeof want, "%s/missing.pov:2:3: cannot find the include file \"nowhere.inc\" (searched %s and the library paths)", dir, dir);
+    if (!CHECK(strcmp(err, want) == 0)) printf("  got %s\n  expected %s\n", err, want);
+    /* a file that includes itself: bounded */
+    write_file(dir, "loop.pov", "#include \"loop.pov\"\n");
+    snprintf(path, sizeof path, "%s/loop.pov", dir);
+    CHECK(pov_load(path, &o, &ps, err, sizeof err) != 0);
+    CHECK(strstr(err, "#include nested more than 32 deep") != NULL);
+    /* an #if left open in an include */
+    write_file(dir, "open.inc", "#if (1)\n");
+    write_file(dir, "open.pov", "#include \"open.inc\"\n#end\n");
+    snprintf(path, sizeof path, "%s/open.pov", dir);
+    CHECK(pov_load(path, &o, &ps, err, sizeof err) != 0);
+    snprintf(want, sizeof want, "%s/open.inc:1:1: this #if has no #end in its file", dir);
+    if (!CHECK(strcmp(err, want) == 0)) printf("  got %s\n  expected %s\n", err, want);
+    /* a directory is not a scene */
+    CHECK(pov_load(dir, &o, &ps, err, sizeof err) != 0);
+    snprintf(want, sizeof want, "%s: not a regular file", dir);
+    if (!CHECK(strcmp(err, want) == 0)) printf("  got %s\n", err);
+    CHECK(pov_load("/nonexistent/scene.pov", &o, &ps, err, sizeof err) != 0);
+    CHECK(strcmp(err, "/nonexistent/scene.pov: cannot open the scene file") == 0);
+    o.no_includes = 1;
+    CHECK(pov_load_memory("m.pov", "#include \"colors.inc\"", 21, &o, &ps, err, sizeof err) != 0);
+    CHECK(strcmp(err, "m.pov:1:1: #include is disabled") == 0);
+}
+
+/* POV-Ray's own colors.inc, read from the installed library at run time */
+static void test_colors_inc(void)
+{
+    pov_scene ps;
+    char err[512];
+    const char *src = "#include \"colors.inc\"\n"
+                      "camera { location <Scarlet.red, Gray20.green, Clear.filter> up <SkyBlue.blue, Clear.transmit, 1> }\n";
+    if (!CHECK(load(src, &ps, err, sizeof err) == 0)) { printf("  %s\n", err); return; }
+    check_vec(ps.camera.location, 0.55, 0.2, 1, 1e-12, "colors.inc");
+    CHECK_REL(ps.camera.up.x, 0.8, TOL, TOL);
+    CHECK_NEAR(ps.camera.up.y, 0, 0);
+    pov_scene_free(&ps);
+}
+
+/* ---- limits: errors, never crashes or hangs ---- */
+static void test_limits(void)
+{
+    pov_scene ps;
+    char err[512];
+    size_t n = 100000, i;
+    char *s = (char *)malloc(3 * n + 64);
+    pov_options o = pov_options_default();
+    if (!s) return;
+    memcpy(s, "camera { location ", 18);
+    for (i = 18; i < n; i++) s[i] = '(';
+    strcpy(s + n, "1");
+    CHECK(pov_load_memory("d.pov", s, strlen(s), NULL, &ps, err, sizeof err) != 0);
+    if (!CHECK(strcmp(err, "d.pov:1:218: nested more than 200 deep") == 0)) printf("  got %s\n", err);
+    for (i = 0; i < n / 8; i++) memcpy(s + 8 * i, "union { ", 8);
+    CHECK(pov_load_memory("d.pov", s, n, NULL, &ps, err, sizeof err) != 0);
+    if (!CHECK(strcmp(err, "d.pov:1:1607: nested more than 200 deep") == 0)) printf("  got %s\n", err);
+    memcpy(s, "camera { location ", 18);
+    for (i = 18; i < n; i++) s[i] = i % 2 ? '-' : '+';
+    strcpy(s + n, "1");
+    CHECK(pov_load_memory("d.pov", s, strlen(s), NULL, &ps, err, sizeof err) != 0);
+    CHECK(strstr(err, "nested more than 200 deep") != NULL);
+    for (i = 0; i < 300; i++) memcpy(s + 8 * i, "#if (1) ", 8);
+    s[8 * 300] = 0;
+    CHECK(pov_load_memory("d.pov", s, strlen(s), NULL, &ps, err, sizeof err) != 0);
+    CHECK(strstr(err, "#if nested more than 256 deep") != NULL);
+    for (i = 0; i < 300; i++) s[i] = 'a';
+    s[300] = 0;
+    CHECK(pov_load_memory("d.pov", s, strlen(s), NULL, &ps, err, sizeof err) != 0);
+    CHECK(strstr(err, "identifier longer than 256 characters") != NULL);
+    /* instancing that doubles 40 times stops at the primitive limit, at once */
+    strcpy(s, "#declare A = sphere { 0, 1 }\n");
+    for (i = 0; i < 40; i++) {
+        size_t l = strlen(s);
+        snprintf(s + l, 3 * n + 64 - l, "#declare A = union { object { A } object { A } }\n");
+    }
+    strcat(s, "object { A }\n");
+    o.max_primitives = 1000000;
+    CHECK(pov_load_memory("d.pov", s, strlen(s), &o, &ps, err, sizeof err) != 0);
+    CHECK(strstr(err, "the scene has more than 1000000 primitives") != NULL);
+    /* an empty scene and NUL bytes */
+    if (CHECK(pov_load_memory("e.pov", "", 0, NULL, &ps, err, sizeof err) == 0)) pov_scene_free(&ps);
+    CHECK(pov_load_memory("z.pov", "sphere { 0, 1 }\0box", 19, NULL, &ps, err, sizeof err) != 0);
+    CHECK(strcmp(err, "z.pov:1:16: unexpected byte 0x00") == 0);
+    /* a short error buffer is cut, still terminated */
+    CHECK(pov_load_memory("x.pov", "box", 3, NULL, &ps, err, 8) != 0);
+    CHECK(strcmp(err, "x.pov:1") == 0);
+    CHECK(pov_load_memory("x.pov", "box", 3, NULL, &ps, NULL, 0) != 0);
+    free(s);
+}
+
+/* ---- against POV-Ray ---- */
+static unsigned half_bits(float f)
+{
+    uint32_t x, ax, sign, e, m, h, rem;
+    memcpy(&x, &f, sizeof x);
+    sign = (x >> 16) & 0x8000u;
+    ax = x & 0x7fffffffu;
+    if (ax >= 0x7f800000u) return sign | 0x7c00u | (ax > 0x7f800000u ? 0x200u : 0u);
+    if (ax >= 0x477ff000u) return sign | 0x7c00u;
+    if (ax < 0x38800000u) {
+        float af;
+        memcpy(&af, &ax, sizeof af);
+        return sign | (unsigned)lrintf(af * 16777216.0f);
+    }
+    e = (ax >> 23) - 127 + 15;
+    m = ax & 0x7fffffu;
+    h = (e << 10) | (m >> 13);
+    rem = m & 0x1fffu;
+    if (rem > 0x1000u || (rem == 0x1000u && (h & 1u))) h++;
+    return sign | h;
+}
+
+static long half_steps(float a, float b)
+{
+    unsigned ha = half_bits(a), hb = half_bits(b);
+    long oa = (ha & 0x8000u) ? -(long)(ha & 0x7fffu) : (long)ha;
+    long ob = (hb & 0x8000u) ? -(long)(hb & 0x7fffu) : (long)hb;
+    return oa > ob ? oa - ob : ob - oa;
+}
+
+static int have_povray;
+
+static void compare_with_povray(const char *name, const char *scene, int w, int h)
+{
+    char path[1000], cmd[1600], err[1024];
+    float *ref = NULL, *fb;
+    int rw, rh;
+    size_t i, n = (size_t)w * h, within1 = 0, within2 = 0;
+    double maxd = 0;
+    pov_scene ps;
+    pov_options o = pov_options_default();
+    rt_render_desc rd;
+    rt_image_error ie;
+    write_file(tmpdir, "cmp.pov", scene);
+    snprintf(cmd, sizeof cmd, "cd '%s' && povray +Icmp.pov +Ocmp.exr +FE +W%d +H%d -A -D -V -GA -UA +Q9 > povray.log 2>&1",
+             tmpdir, w, h);
+    if (!CHECK(system(cmd) == 0)) { printf("  %s: povray failed\n", name); return; }
+    snprintf(path, sizeof path, "%s/cmp.exr", tmpdir);
+    if (!CHECK(rt_image_read_exr(path, &ref, &rw, &rh, &ie) == RT_IMAGE_OK && rw == w && rh == h)) return;
+    snprintf(path, sizeof path, "%s/cmp.pov", tmpdir);
+    o.image_width = w;
+    o.image_height = h;
+    if (!CHECK(pov_load(path, &o, &ps, err, sizeof err) == 0)) { printf("  %s: %s\n", name, err); rt_image_free(ref); return; }
+    fb = (float *)calloc(3 * n, sizeof(float));
+    CHECK(rt_scene_commit(ps.scene) == RT_OK);
+    memset(&rd, 0, sizeof rd);
+    rd.width = w; rd.height = h; rd.camera = &ps.camera; rd.framebuffer = fb;
+    CHECK(rt_render(ps.scene, &rd) == RT_OK);
+    pov_to_linear(&ps, fb, n);
+    for (i = 0; i < n; i++) {
+        long s = 0;
+        int k;
+        for (k = 0; k < 3; k++) {
+            long d = half_steps(fb[3 * i + k], ref[3 * i + k]);
+            double a = fabs((double)fb[3 * i + k] - ref[3 * i + k]);
+            if (d > s) s = d;
+            if (a > maxd) maxd = a;
+        }
+        within1 += s <= 1;
+        within2 += s <= 2;
+    }
+    printf("  %-22s max |rt - POV-Ray| %.3g, %.2f %% of pixels within 1 half-float step\n",
+           name, maxd, 100.0 * within1 / n);
+    /* in float (RT_FLOAT) a rare pixel may round across a shading boundary */
+    if (!CHECK(within1 >= 0.99 * n && (sizeof(rt_real) == sizeof(float) ? within2 >= 0.995 * n : within2 == n))) printf("  FAIL %s: %lu of %lu within 1, %lu within 2\n", name,
+                                                          (unsigned long)within1, (unsigned long)n, (unsigned long)within2);
+    pov_scene_free(&ps);
+    free(fb);
+    rt_image_free(ref);
+}
+
+#define HEAD "#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n"
+#define CAM "camera { location <0.13, 1.07, -5.3> look_at <0.05, 0.31, 0.17> right x * 4 / 3 angle 55 }\n"
+#define LIGHT "light_source { <-4.1, 6.3, -5.7> rgb 1 }\n"
+
+static void test_against_povray(void)
+{
+    compare_with_povray("colours", HEAD CAM LIGHT
+        "#declare Q = color red 0.9 green 0.31 blue 0.2;\n"
+        "background { rgbt <0.3, 0.5, 0.7, 0.37> }\n"
+        "plane { y, -1.03 pigment { rgb <0.71, 0.73, 0.69> } }\n"
+        "sphere { <-1.52, 0.03, 0.3>, 0.71 pigment { Q } }\n"
+        "sphere { <0.07, 0.03, 0.3>, 0.71 pigment { rgbf <0.3, 0.9, 0.4, 0.63> } }\n"
+        "sphere { <1.61, 0.03, 0.3>, 0.71 pigment { rgbt <0.3, 0.4, 0.9, 0.47> } }\n"
+        "sphere { <-0.81, 1.4, 1.3>, 0.61 pigment { color 0.47 } }\n"
+        "sphere { <0.83, 1.4, 1.3>, 0.61 pigment { rgbft <0.9, 0.8, 0.2, 0.21, 0.33> * 0.9 + 0.05 } }\n",
+        32, 24);
+    compare_with_povray("finishes", HEAD CAM LIGHT
+        "light_source { <5.3, 3.1, -4.2> rgb <0.31, 0.27, 0.2> shadowless }\n"
+        "background { rgb <0.3, 0.4, 0.5> }\n"
+        "plane { y, -1.03 pigment { checker rgb 0.8, rgb 0.2 scale 0.77 translate 0.13 } }\n"
+        "#declare P = pigment { rgb <0.85, 0.35, 0.15> }\n"
+        "sphere { <-1.6, 0.1, 0.5>, 0.55 pigment { P } finish { ambient rgb <0.2, 0.1, 0.05> emission 0.1 diffuse albedo 0.7 brilliance 3 } }\n"
+        "sphere { <-0.4, 0.1, 0.5>, 0.55 pigment { P } finish { phong albedo 0.8 phong_size 25 metallic } }\n"
+        "sphere { < 0.8, 0.1, 0.5>, 0.55 pigment { P } finish { specular albedo 0.6 roughness 0.013 metallic 0.6 } }\n"
+        "sphere { < 2.0, 0.1, 0.5>, 0.55 pigment { P } finish { diffuse 0.3 reflection 0.4 } }\n"
+        "sphere { <-1.2, 1.3, 1.5>, 0.55 pigment { rgb 0.1 } finish { reflection { 0.7 fresnel } } interior { ior 1.7 } }\n"
+        "sphere { < 0.0, 1.3, 1.5>, 0.55 pigment { rgb 0.1 } finish { reflection { 0.05, 0.9 falloff 3 exponent 0.6 metallic 0.4 } } }\n"
+        "sphere { < 1.2, 1.3, 1.5>, 0.55 pigment { rgb <0.9, 0.7, 0.2> } finish { reflection 0.6 reflection_exponent 2 roughness 0 specular 0.2 } }\n"
+        "sphere { < 2.4, 1.3, 1.5>, 0.55 pigment { rgbt <1, 0.9, 0.8, 0.8> } finish { reflection { 0.1, 0.9 fresnel on } conserve_energy ior 1.45 phong 1 } }\n",
+        48, 36);
+    compare_with_povray("interiors and lights", HEAD CAM
+        "global_settings { max_trace_level 9 adc_bailout 0.02 ambient_light rgb <0.8, 0.9, 1> }\n"
+        "light_source { <-4.1, 6.3, -5.7> rgb <1, 0.9, 0.8> fade_distance 6.1 fade_power 2 }\n"
+        "union { light_source { <0, 3, 0> rgb 0.4 } translate <2.1, 0.3, -2.2> }\n"
+        "plane { y, -1.03 pigment { checker rgb <0.9, 0.9, 0.8>, rgb <0.2, 0.3, 0.4> } }\n"
+        "sphere { <-1.1, 0.2, 0.3>, 0.9 pigment { rgbt <1, 1, 1, 0.9> } interior { ior 1.5 fade_distance 0.6 fade_power 1001 fade_colour <0.2, 0.6, 1> } }\n"
+        "sphere { < 1.1, 0.2, 0.3>, 0.9 pigment { rgbf <0.9, 1, 0.9, 0.9> } interior { ior 1.33 fade_distance 1.1 fade_power 2 } no_shadow }\n",
+        40, 30);
+    compare_with_povray("objects and transforms", HEAD CAM LIGHT
+        "#declare T = texture { pigment { checker rgb <1, 0.2, 0.1>, rgb <0.1, 0.2, 1> scale 0.31 } finish { phong 0.4 } }\n"
+        "#declare U = union {\n"
+        "  sphere { 0, 0.5 }\n"
+        "  sphere { <0.71, 0.2, 0>, 0.3 pigment { rgb <0.2, 0.9, 0.3> } }\n"
+        "  texture { T } translate <0.1, 0.2, 0.3> scale 1.3\n"
+        "}\n"
+        "object { U translate <-1.3, 0, 0> }\n"
+        "object { U scale 0.8 translate <1.2, 0.1, -0.2> finish { reflection 0.3 } }\n"
+        "plane { <0, 1, 0.1>, -1 pigment { checker rgb 0.9, rgb 0.3 scale <0.5, 1, 0.7> translate <0.1, 0, 0.2> } scale 1.1 translate 0.05 }\n"
+        "plane { <0.1, 0.1, -1>, -4 pigment { rgb <0.5, 0.6, 0.7> } rotate <3, 10, 0> scale <1, 2, 1> }\n"
+        "triangle { <-2, -1, 2>, <-0.5, 2, 2.5>, <0.3, -0.8, 1.9> pigment { rgb <0.9, 0.8, 0.3> } rotate <10, 20, 30> }\n"
+        "smooth_triangle { <0.5, -1, 2>, <-1, 0, -1>, <2.1, -0.9, 2.3>, <1, 0.3, -1>, <1.4, 1.8, 2.2>, <0, 1, -1> pigment { rgb <0.3, 0.8, 0.9> } }\n"
+        "sphere { 0, 0.3 pigment { rgb 1 } transform { rotate 30 * x translate <0.2, 1.7, 0.4> } matrix <1, 0, 0, 0, 1, 0, 0, 0, 1, 0.1, 0, 0> }\n"
+        "#declare Tr = transform { translate <0.3, 0, 0> rotate 17 * z }\n"
+        "sphere { <1.9, 1.2, 0.8>, 0.25 pigment { rgb <1, 0.5, 1> } transform Tr transform { Tr inverse } }\n",
+        48, 36);
+    compare_with_povray("meshes", HEAD CAM LIGHT
+        "mesh { triangle { <-2, -1, 1>, <-1, -1, 1.2>, <-1.5, 0.5, 1.1> }\n"
+        "       smooth_triangle { <-1, -1, 1.2>, <0.2, 0.1, -1>, <0, -1, 0.9>, <-0.3, 0.2, -1>, <-0.5, 0.7, 1>, <0, 0.5, -1> }\n"
+        "       pigment { rgb <0.9, 0.6, 0.3> } rotate <0, 15, 0> }\n"
+        "mesh2 { vertex_vectors { 5, <0, -1, 1>, <1, -1, 1.3>, <1.6, 0.2, 1>, <0.5, 0.9, 0.8>, <-0.2, 0.3, 0.9> }\n"
+        "        normal_vectors { 5, <0, 0, -1>, <0.3, 0, -1>, <0.4, 0.3, -1>, <0, 0.4, -1>, <-0.3, 0.1, -1> }\n"
+        "        face_indices { 3, <0, 1, 2>, <0, 2, 3>, <0, 3, 4> }\n"
+        "        pigment { rgb <0.4, 0.9, 0.5> } finish { phong 0.7 } translate <0.2, 0, 0> }\n"
+        "mesh2 { vertex_vectors { 4, <-2, 0.6, 1.5>, <-1, 0.5, 1.6>, <-1.2, 1.7, 1.4>, <-2.2, 1.5, 1.3> }\n"
+        "        normal_vectors { 3, <0, 0, -1>, <0.5, 0, -1>, <0, 0.6, -1> }\n"
+        "        face_indices { 2, <0, 1, 2>, <0, 2, 3> } normal_indices { 2, <0, 1, 2>, <0, 0, 0> }\n"
+        "        pigment { rgb <0.5, 0.5, 1> } }\n",
+        40, 30);
+    compare_with_povray("declares and #if", HEAD
+        "#include \"colors.inc\"\n"
+        "#default { finish { ambient 0.25 diffuse 0.55 } }\n"
+        "#declare R = 0.43 + sqrt(2) / 10;\n"
+        "#local V = <0.21, 0.37, 0.11>;\n"
+        "#declare F = finish { phong 0.6 phong_size 33 }\n"
+        "#declare I = interior { ior 1.41 }\n"
+        "#declare M = material { texture { pigment { rgbf <0.7, 0.9, 1, 0.7> } finish { F } } interior { I } }\n"
+        "#declare S = sphere { V, R }\n"
+        "camera { location <0.13, 1.07, -5.3> look_at <0.05, 0.31, 0.17> right x * image_width / image_height angle 55 }\n"
+        LIGHT
+        "#if (R > 0.5 & version >= 3.7)\n"
+        "  object { S translate -1.2 * x pigment { ForestGreen } }\n"
+        "#elseif (R > 0)\n"
+        "  #error \"wrong branch\"\n"
+        "#else\n"
+        "  box { 0, 1 }\n"
+        "#end\n"
+        "#ifndef (Nothing) object { S material { M } } #end\n"
+        "#ifdef (Nothing) #error \"defined?\" #end\n"
+        "object { S translate 1.2 * x texture { pigment { Orange } finish { F } } }\n"
+        "plane { y, -1.03 pigment { White * 0.8 } }\n",
+        40, 30);
+    compare_with_povray("legacy (no #version)",
+        "camera { location <0.13, 1.07, -5.3> look_at <0.05, 0.31, 0.17> }\n" LIGHT
+        "background { rgbt <0.2, 0.4, 0.6, 0.5> }\n"
+        "plane { z, 3 pigment { rgbft <0.5, 0.5, 0.25, 0.6, 0.3> } finish { ambient 1 diffuse 0 } }\n"
+        "sphere { 0, 0.8 pigment { rgbf <0.9, 0.5, 0.3, 0.5> } }\n",
+        32, 24);
+    compare_with_povray("assumed_gamma 2.2", "#version 3.7;\nglobal_settings { assumed_gamma 2.2 }\n" CAM LIGHT
+        "background { rgb <0.2, 0.4, 0.6> }\n"
+        "sphere { 0, 0.8 pigment { rgb <0.9, 0.5, 0.3> } finish { phong 0.5 } }\n",
+        32, 24);
+}
+
+/* Every input of the fuzzing corpus (tests/fuzz/corpus, with the inputs that once crashed
+   the reader) is read again; those that read are rendered small. Under the asan
+   configuration this is the fuzzer's regression test. */
+static void test_fuzz_corpus(void)
+{
+    DIR *d = opendir("tests/fuzz/corpus");
+    struct dirent *e;
+    int files = 0, read_ok = 0;
+    if (!CHECK(d != NULL)) { printf("  tests/fuzz/corpus is missing (run from the repository root)\n"); return; }
+    while ((e = readdir(d)) != NULL) {
+        char path[1200], err[512];
+        pov_scene ps;
+        pov_options o = pov_options_default();
+        if (e->d_name[0] == '.') continue;
+        snprintf(path, sizeof path, "tests/fuzz/corpus/%s", e->d_name);
+        o.max_primitives = 20000;
+        files++;
+        if (pov_load(path, &o, &ps, err, sizeof err) == 0) {
+            float fb[4 * 3 * 3];
+            rt_render_desc rd;
+            memset(&rd, 0, sizeof rd);
+            rd.width = 4; rd.height = 3; rd.camera = &ps.camera; rd.framebuffer = fb;
+            if (ps.settings.max_trace_level > 4) {   /* as the fuzzer: deep ray trees are slow */
+                ps.settings.max_trace_level = 4;
+                rt_scene_set_settings(ps.scene, &ps.settings);
+            }
+            if (rt_scene_commit(ps.scene) == RT_OK) rt_render(ps.scene, &rd);
+            pov_scene_free(&ps);
+            read_ok++;
+        } else if (!CHECK(err[0] != 0)) printf("  %s: an error without a message\n", path);
+    }
+    closedir(d);
+    printf("  fuzzing corpus: %d files, %d of them scenes that read\n", files, read_ok);
+    CHECK(files > 0);
+}
+
+int main(void)
+{
+    const char *t = getenv("TMPDIR");
+    snprintf(tmpdir, sizeof tmpdir, "%s/rt_test_pov_XXXXXX", t && *t ? t : "/tmp");
+    if (!CHECK(mkdtemp(tmpdir) != NULL)) return check_summary("pov");
+    test_expressions();
+    test_colours();
+    test_srgb();
+    test_errors();
+    test_warnings();
+    test_scene_contents();
+    test_camera();
+    test_includes();
+    test_colors_inc();
+    test_limits();
+    test_fuzz_corpus();
+    have_povray = system("povray --version > /dev/null 2>&1") == 0;
+    if (CHECK(have_povray)) test_against_povray();
+    else printf("FAIL: povray is not installed (apt-get install povray); the comparisons were not run\n");
+    {
+        char cmd[800];
+        snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir);
+        CHECK(system(cmd) == 0);
+    }
+    return check_summary("pov");
+}

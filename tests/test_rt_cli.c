@@ -1,0 +1,452 @@
+/* build/rt, the command line: POV-Ray's options and their errors, exit codes, INI and GNU
+   long forms, the output formats, no partial output (also when killed), and images of every
+   camera type and antialiasing mode against POV-Ray renders of the same files with the same
+   options.
+
+   build/rt must exist (make builds it first); RT_BIN names another. The comparisons print
+   the largest |rt - POV-Ray| and the share of pixels within one half-float step (POV-Ray
+   writes half floats, rt 32-bit floats, which are rounded to half here). The bar: every pixel
+   within 2 steps and at least 99 % within 1. */
+#define _POSIX_C_SOURCE 200809L
+#define RT_IMPLEMENTATION
+#include "rt.h"
+#define RT_IMAGE_STATIC
+#define RT_IMAGE_IMPLEMENTATION
+#include "rt_image.h"
+#include "check.h"
+
+#include <dirent.h>
+#include <math.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#if defined(RT_FLOAT) || defined(__cplusplus) || defined(__clang__) || defined(__SANITIZE_ADDRESS__)
+#define COMPARE_HERE 0
+#else
+#define COMPARE_HERE 1
+#endif
+
+static char tmpdir[600], rt_bin[1200], out_text[8192];
+
+static void write_file(const char *name, const char *text)
+{
+    char path[1200];
+    FILE *f;
+    snprintf(path, sizeof path, "%s/%s", tmpdir, name);
+    f = fopen(path, "w");
+    if (!CHECK(f != NULL)) return;
+    fputs(text, f);
+    fclose(f);
+}
+
+static int exists(const char *name)
+{
+    char path[1200];
+    struct stat st;
+    snprintf(path, sizeof path, "%s/%s", tmpdir, name);
+    return stat(path, &st) == 0;
+}
+
+static void drop(const char *name)
+{
+    char path[1200];
+    snprintf(path, sizeof path, "%s/%s", tmpdir, name);
+    remove(path);
+}
+
+/* Runs build/rt with args in tmpdir; returns its exit status, its stderr in out_text. */
+static int rt(const char *args)
+{
+    char cmd[4000], path[1200];
+    FILE *f;
+    size_t n;
+    int rc;
+    snprintf(cmd, sizeof cmd, "cd '%s' && '%s' %s > rt.out 2> rt.err", tmpdir, rt_bin, args);
+    rc = system(cmd);
+    snprintf(path, sizeof path, "%s/rt.err", tmpdir);
+    out_text[0] = 0;
+    if ((f = fopen(path, "r")) != NULL) {
+        n = fread(out_text, 1, sizeof out_text - 1, f);
+        out_text[n] = 0;
+        fclose(f);
+    }
+    return WIFEXITED(rc) ? WEXITSTATUS(rc) : 128;
+}
+
+#define CHECK_RUN(args, status, text) check_run_(args, status, text, __LINE__)
+static void check_run_(const char *args, int status, const char *text, int line)
+{
+    int rc = rt(args);
+    int ok = CHECK_INT(rc, status);
+    if (text) ok &= CHECK(strcmp(out_text, text) == 0);
+    if (!ok) printf("  line %d: rt %s\n    stderr: %s    expected: %s\n", line, args, out_text, text ? text : "(any)");
+}
+
+static float *read_image(const char *name, int *w, int *h)
+{
+    char path[1200];
+    float *img = NULL;
+    rt_image_error e;
+    snprintf(path, sizeof path, "%s/%s", tmpdir, name);
+    if (rt_image_read(path, &img, w, h, &e) != RT_IMAGE_OK) { printf("  %s\n", e.message); return NULL; }
+    return img;
+}
+
+/* ---- half floats, to compare with POV-Ray's EXR ---- */
+static unsigned half_bits(float f)
+{
+    uint32_t x, ax, sign, e, m, h, rem;
+    memcpy(&x, &f, sizeof x);
+    sign = (x >> 16) & 0x8000u;
+    ax = x & 0x7fffffffu;
+    if (ax >= 0x7f800000u) return sign | 0x7c00u | (ax > 0x7f800000u ? 0x200u : 0u);
+    if (ax >= 0x477ff000u) return sign | 0x7c00u;
+    if (ax < 0x38800000u) {
+        float af;
+        memcpy(&af, &ax, sizeof af);
+        return sign | (unsigned)lrintf(af * 16777216.0f);
+    }
+    e = (ax >> 23) - 127 + 15;
+    m = ax & 0x7fffffu;
+    h = (e << 10) | (m >> 13);
+    rem = m & 0x1fffu;
+    if (rem > 0x1000u || (rem == 0x1000u && (h & 1u))) h++;
+    return sign | h;
+}
+
+static long half_steps(float a, float b)
+{
+    unsigned ha = half_bits(a), hb = half_bits(b);
+    long oa = (ha & 0x8000u) ? -(long)(ha & 0x7fffu) : (long)ha;
+    long ob = (hb & 0x8000u) ? -(long)(hb & 0x7fffu) : (long)hb;
+    return oa > ob ? oa - ob : ob - oa;
+}
+
+/* Renders scene file `scene` with POV-Ray and with rt, both with `opts`, and compares. */
+static void compare(const char *label, const char *scene, int w, int h, const char *opts)
+{
+    char cmd[3000], args[2000];
+    float *a, *b;
+    int aw, ah, bw, bh;
+    size_t i, n = (size_t)w * h, within1 = 0, within2 = 0;
+    double maxd = 0;
+    snprintf(cmd, sizeof cmd, "cd '%s' && povray +I%s +Opov.exr +FE +W%d +H%d -D -V -GA -UA +Q9 %s > povray.log 2>&1",
+             tmpdir, scene, w, h, opts);
+    if (!CHECK(system(cmd) == 0)) { printf("  %s: povray failed\n", label); return; }
+    snprintf(args, sizeof args, "+I%s +Ort.exr +FE +W%d +H%d -D -V -GA %s", scene, w, h, opts);
+    if (!CHECK_INT(rt(args), 0)) { printf("  %s: %s", label, out_text); return; }
+    a = read_image("rt.exr", &aw, &ah);
+    b = read_image("pov.exr", &bw, &bh);
+    if (CHECK(a && b && aw == w && ah == h && bw == w && bh == h)) {
+        for (i = 0; i < n; i++) {
+            long s = 0;
+            int k;
+            for (k = 0; k < 3; k++) {
+                long d = half_steps(a[3 * i + k], b[3 * i + k]);
+                double ad = fabs((double)a[3 * i + k] - b[3 * i + k]);
+                if (d > s) s = d;
+                if (ad > maxd) maxd = ad;
+            }
+            within1 += s <= 1;
+            within2 += s <= 2;
+        }
+        printf("  %-44s max |rt - POV-Ray| %.3g, %6.2f %% within 1 half step\n", label, maxd, 100.0 * within1 / n);
+        if (!CHECK(within2 == n && within1 >= 0.99 * n))
+            printf("  FAIL %s: %lu of %lu pixels within 1 step, %lu within 2\n", label,
+                   (unsigned long)within1, (unsigned long)n, (unsigned long)within2);
+    }
+    rt_image_free(a);
+    rt_image_free(b);
+    drop("rt.exr");
+    drop("pov.exr");
+}
+
+static const char world[] =
+    "light_source { <3.1, 5.3, -4.2> rgb 1 }\n"
+    "plane { y, -1.01 pigment { checker rgb 1, rgb <0.2, 0.3, 0.8> scale 0.93 translate 0.07 } }\n"
+    "sphere { <0.03, 0.02, 3.1>, 1.03 pigment { rgb <1, 0.3, 0.2> } finish { phong 0.5 reflection 0.2 } }\n"
+    "sphere { <3.07, 0.51, 0.04>, 0.71 pigment { rgb <0.3, 1, 0.2> } }\n"
+    "sphere { <-3.02, 0.52, 0.06>, 0.72 pigment { rgbf <0.9, 0.9, 0.2, 0.6> } interior { ior 1.4 } }\n"
+    "sphere { <0.05, 0.53, -3.04>, 0.73 pigment { rgb <0.9, 0.2, 0.9> } }\n"
+    "sphere { <0.06, 4.02, 0.03>, 0.74 pigment { rgb <0.2, 0.9, 0.9> } }\n"
+    "triangle { <-1.3, -1, 1.5>, <-0.4, 1.7, 1.9>, <0.6, -0.9, 1.4> pigment { rgb <0.9, 0.8, 0.3> } }\n"
+    "sphere { 0, 20.3 pigment { checker rgb <0.5, 0.4, 0.3>, rgb <0.1, 0.2, 0.1> scale 3.07 } finish { ambient 0.6 diffuse 0.2 } }\n";
+
+static void test_cameras(void)
+{
+    static const char *const cams[] = {
+        "location <0.1, 0.5, -5.1> look_at <0.02, 0.01, 0.03>",
+        "perspective location <0.1, 0.5, -5.1> look_at <0.02, 0.01, 0.03> angle 70 sky <0.3, 1, 0>",
+        "location <0.5, 1.1, -5.1> look_at <0.02, 0.01, 0.03> right -x * 4 / 3 up y",
+        "location <0.02, 0.01, -5.1> direction <0, 0.1, 1.5> right <1, 0.2, 0> up <0, 2, 0>",
+        "location <1.1, 2.1, -5.1> look_at 0.01 rotate y * 31 translate <0.5, 0, 0> scale 1.1",
+        "orthographic location <0.1, 0.5, -5.1> look_at <0.02, 0.01, 0.03>",
+        "orthographic location <0.1, 0.5, -5.1> look_at <0.02, 0.01, 0.03> angle 61",
+        "orthographic location <0.1, 0.5, -5.1> look_at <0.02, 0.01, 0.03> right 8.1 * x up 6.1 * y",
+        "fisheye location <0.01, 0.51, 0.02> look_at <0.01, 0.52, 1>",
+        "fisheye location <0.01, 0.51, 0.02> look_at <0.01, 0.52, 1> angle 201",
+        "ultra_wide_angle location <0.01, 0.51, 0.02> look_at <0.01, 0.52, 1>",
+        "ultra_wide_angle location <0.01, 0.51, 0.02> look_at <0.01, 0.52, 1> angle 151",
+        "omnimax location <0.01, 0.51, 0.02> look_at <0.01, 0.52, 1>",
+        "omnimax location <0.01, 0.51, 0.02> look_at <0.01, 0.52, 1> right x up 1.2 * y",
+        "panoramic location <0.01, 0.51, 0.02> look_at <0.01, 0.52, 1>",
+        "spherical location <0.01, 0.51, 0.02> look_at <0.01, 0.52, 1>",
+        "spherical location <0.01, 0.51, 0.02> look_at <0.01, 0.52, 1> angle 301, 121",
+        "cylinder 1 location <0.01, 0.51, 0.02> look_at <0.01, 0.52, 1>",
+        "cylinder 1 location <0.01, 0.51, 0.02> look_at <0.01, 0.52, 1> angle 121",
+        "cylinder 2 location <0.01, 0.51, 0.02> look_at <0.01, 0.52, 1> angle 121",
+        "cylinder 3 location <0.01, 0.51, 0.02> look_at <0.01, 0.52, 1>",
+        "cylinder 4 location <0.01, 0.51, 0.02> look_at <0.01, 0.52, 1> angle 101",
+    };
+    size_t i;
+    char scene[4096];
+    printf("cameras, 48 x 36, no antialiasing:\n");
+    for (i = 0; i < sizeof cams / sizeof *cams; i++) {
+        snprintf(scene, sizeof scene, "#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\ncamera { %s }\n%s", cams[i], world);
+        write_file("cam.pov", scene);
+        compare(cams[i], "cam.pov", 48, 36, "-A");
+    }
+}
+
+static void test_antialiasing(void)
+{
+    static const char *const modes[] = {
+        "+A0.3 -J", "+AM1 +A0.0 +R2 -J", "+AM1 +A0.1 +R4 -J", "+AM1 +A0.3 +R3 -J +AG1.8",
+        "+AM2 +A0.3 -J", "+AM2 +A0.0 +R3 -J", "+AM2 +A0.1 +R1 -J", "+AM2 +A0.05 +R4 -J",
+        "+AM2 +A0.0 +R3 -J +BS8", "+AM1 +A0.1 -J +SR0.2 +ER0.9", "+AM2 +A0.1 +R2 -J +SR5 +ER22",
+    };
+    char scene[4096];
+    size_t i;
+    printf("antialiasing without jitter, 40 x 30 (across a 32 x 32 block boundary):\n");
+    snprintf(scene, sizeof scene, "#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n"
+             "camera { location <0.1, 1.5, -4.2> look_at <0.02, 0.5, 0.03> right x * 4 / 3 }\n%s", world);
+    write_file("aa.pov", scene);
+    for (i = 0; i < sizeof modes / sizeof *modes; i++) compare(modes[i], "aa.pov", 40, 30, modes[i]);
+    /* a fisheye's untraced corners are transparent to POV-Ray's colour difference */
+    snprintf(scene, sizeof scene, "#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n"
+             "camera { fisheye location <0.01, 0.51, 0.02> look_at <0.01, 0.52, 1> }\n%s", world);
+    write_file("aafish.pov", scene);
+    compare("fisheye +AM1 +A0.2 -J", "aafish.pov", 40, 30, "+AM1 +A0.2 -J");
+    compare("fisheye +AM2 +A0.0 +R2 -J", "aafish.pov", 40, 30, "+AM2 +A0.0 +R2 -J");
+}
+
+/* The edge scene of POV-Ray's model notes: exact values for each method. */
+static void test_aa_values(void)
+{
+    static const struct { const char *opts; double want; } cases[] = {
+        {"-A", 0}, {"+AM1 +A0.0 +R3 -J", 0.3}, {"+AM2 +A0.0 +R3 -J", 0.125}, {"+AM2 +A0.3 +R3 -J", 0.125},
+        {"+AM2 +A0.0 +R4 -J", 0.1875}, {"+AM1 +A0.3 +R3", 0}, {"--samples 10", 0.2},
+    };
+    size_t i;
+    write_file("edge.pov", "#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n"
+               "camera { orthographic location <0, 0, -1> look_at 0 right x up y }\n"
+               "triangle { <0.3, -10, 1>, <10, -10, 1>, <0.3, 10, 1> pigment { rgb 1 } finish { ambient 1 diffuse 0 } }\n");
+    for (i = 0; i < sizeof cases / sizeof *cases; i++) {
+        char args[400];
+        float *img;
+        int w, h;
+        snprintf(args, sizeof args, "+Iedge.pov +Oedge.exr +FE +W1 +H1 %s", cases[i].opts);
+        if (!CHECK_INT(rt(args), 0)) continue;
+        img = read_image("edge.exr", &w, &h);
+        if (CHECK(img != NULL) && !CHECK_NEAR(img[0], cases[i].want, 1e-6)) printf("  %s\n", cases[i].opts);
+        rt_image_free(img);
+    }
+}
+
+static void test_options(void)
+{
+    float *img, *img2;
+    int w, h, w2, h2, i, same;
+    write_file("s.pov", "#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n"
+               "camera { location <0, 0, -3> look_at 0 right x * image_width / image_height }\n"
+               "light_source { <5, 5, -5> rgb 1 }\nsphere { 0, 1 pigment { rgb <1, 0.5, 0.2> } }\n"
+               "background { rgb <0.1, 0.2, 0.3> }\n");
+    write_file("bad.pov", "#version 3.7;\nsphere { 0, 1 }\n  isosurface { }\n");
+    /* usage and errors: exit 2, one line */
+    CHECK_RUN("", 2, NULL);
+    CHECK_RUN("--help", 0, "");
+    CHECK_RUN("--version", 0, "");
+    CHECK_RUN("+Is.pov +Z", 2, "rt: +Z: option not supported by rt (rt --help lists the options)\n");
+    CHECK_RUN("--frobnicate", 2, "rt: --frobnicate: unknown option (rt --help lists the options)\n");
+    CHECK_RUN("+W100", 2, "rt: no scene file (+I<file>)\n");
+    CHECK_RUN("+Is.pov +Wabc", 2, "rt: +Wabc: 'abc' is not a whole number from 1 to 65536\n");
+    CHECK_RUN("+Is.pov +W0", 2, "rt: +W0: '0' is not a whole number from 1 to 65536\n");
+    CHECK_RUN("+Is.pov +FN16", 2, "rt: +FN16: only 8-bit PNG is supported by rt\n");
+    CHECK_RUN("+Is.pov +FT", 2, "rt: +FT: output type 'T' is not supported by rt (use N for PNG, E for OpenEXR, P for PPM)\n");
+    CHECK_RUN("+Is.pov +UA", 2, "rt: +UA: alpha output is not supported by rt\n");
+    CHECK_RUN("+Is.pov +D", 2, "rt: +D: rt has no display; use -D\n");
+    CHECK_RUN("+Is.pov +Q5", 2, "rt: +Q5: rt renders at quality 9 only\n");
+    CHECK_RUN("+Is.pov +AM3", 2, "rt: +AM3: '3' is not a whole number from 1 to 2\n");
+    CHECK_RUN("+Is.pov Frobnicate=1", 2, "rt: Frobnicate: INI key not supported by rt\n");
+    CHECK_RUN("+Is.pov Antialias=maybe", 2, "rt: Antialias: 'maybe' is not on or off\n");
+    CHECK_RUN("nothere.ini", 2, "rt: nothere.ini: cannot open the INI file\n");
+    CHECK_RUN("--width", 2, "rt: --width needs a value\n");
+    CHECK_RUN("+Inothere.pov", 1, "rt: nothere.pov: cannot open the scene file\n");
+    /* a scene error: exit 1, the reader's message, and no output file */
+    CHECK_RUN("+Ibad.pov +Obad.png", 1, "rt: bad.pov:3:3: 'isosurface' is not supported by rt\n");
+    CHECK(!exists("bad.png"));
+    /* an existing output file survives a failed render untouched */
+    write_file("keep.png", "not a png");
+    CHECK_RUN("+Ibad.pov +Okeep.png", 1, NULL);
+    {
+        char path[1200], buf[32] = {0};
+        FILE *f;
+        snprintf(path, sizeof path, "%s/keep.png", tmpdir);
+        if (CHECK((f = fopen(path, "r")) != NULL)) {
+            CHECK(fread(buf, 1, sizeof buf - 1, f) == 9 && strcmp(buf, "not a png") == 0);
+            fclose(f);
+        }
+    }
+    /* formats and names */
+    CHECK_RUN("+Is.pov +W8 +H6 -D -V -GA", 0, "");
+    CHECK(exists("s.png"));           /* POV-Ray's default name: the scene's, with .png */
+    img = read_image("s.png", &w, &h);
+    CHECK(img && w == 8 && h == 6);
+    rt_image_free(img);
+    CHECK_RUN("+Is.pov +W8 +H6 +Oout +FE -GA", 0, "");
+    CHECK(exists("out.exr"));         /* the extension of the type is added */
+    CHECK_RUN("+Is.pov +W8 +H6 +Oout.ppm +FP -GA", 0, "");
+    CHECK(exists("out.ppm"));
+    CHECK_RUN("+Is.pov +W8 +H6 +Oout2.exr -GA", 0, "");   /* the type from the name */
+    img = read_image("out2.exr", &w, &h);
+    CHECK(img && w == 8 && h == 6);
+    /* centre pixel: the lit sphere; corner: the background */
+    if (img) CHECK_NEAR(img[0], 0.1, 1e-6);
+    rt_image_free(img);
+    CHECK_RUN("+Is.pov +W8 +H6 +Oout3.exr --half -GA", 0, "");
+    img = read_image("out3.exr", &w, &h);
+    if (CHECK(img != NULL)) CHECK_NEAR(img[0], 0.0999755859375, 1e-9);   /* 0.1 in half */
+    rt_image_free(img);
+    /* INI files, KEY=value and long options mean the same as the switches */
+    write_file("r.ini", "; a comment\n[section]\nInput_File_Name=s.pov\nOutput_File_Name=ini.exr\nWidth=16\n"
+               "Height = 12\nAntialias=On\nAntialias_Threshold=0.0\nAntialias_Depth=2\nSampling_Method=2\n"
+               "Jitter=off\n+WT2\nOutput_File_Type=E\n");
+    CHECK_RUN("r.ini -GA", 0, "");
+    CHECK_RUN("+Is.pov +Osw.exr +W16 +H12 +A0.0 +R2 +AM2 -J +WT1 -GA", 0, "");
+    CHECK_RUN("--input s.pov --output=long.exr --width 16 --height=12 --threads 3 Antialias=on "
+              "Antialias_Threshold=0 Antialias_Depth=2 Sampling_Method=2 Jitter=off --quiet", 0, "");
+    img = read_image("ini.exr", &w, &h);
+    img2 = read_image("sw.exr", &w2, &h2);
+    same = img && img2 && w == 16 && h == 12 && w2 == 16 && h2 == 12;
+    for (i = 0; same && i < 16 * 12 * 3; i++) same = img[i] == img2[i];
+    CHECK(same);                      /* and the thread count changes nothing */
+    rt_image_free(img);
+    img = read_image("long.exr", &w, &h);
+    same = img && img2 && w == 16 && h == 12;
+    for (i = 0; same && i < 16 * 12 * 3; i++) same = img[i] == img2[i];
+    CHECK(same);
+    rt_image_free(img);
+    rt_image_free(img2);
+    /* jitter: rt's own sequence, the same every run */
+    CHECK_RUN("+Is.pov +Oj1.exr +W16 +H12 +A0.0 +J -GA", 0, "");
+    CHECK_RUN("+Is.pov +Oj2.exr +W16 +H12 +A0.0 +J0.5 +WT1 -GA", 0, "");
+    CHECK_RUN("+Is.pov +Oj3.exr +W16 +H12 +A0.0 +J0.5 +WT2 -GA", 0, "");
+    img = read_image("j2.exr", &w, &h);
+    img2 = read_image("j3.exr", &w2, &h2);
+    same = img && img2;
+    for (i = 0; same && i < 16 * 12 * 3; i++) same = img[i] == img2[i];
+    CHECK(same);
+    rt_image_free(img);
+    rt_image_free(img2);
+    /* rows: +SR/+ER render some rows, the rest stays black */
+    CHECK_RUN("+Is.pov +Orows.exr +W8 +H6 +SR2 +ER3 -GA", 0, "");
+    img = read_image("rows.exr", &w, &h);
+    if (CHECK(img != NULL)) {
+        CHECK_NEAR(img[0], 0, 0);                  /* row 1: not rendered */
+        CHECK_NEAR(img[3 * 8], 0.1, 1e-6);         /* row 2 */
+        CHECK_NEAR(img[3 * 8 * 2], 0.1, 1e-6);     /* row 3 */
+        CHECK_NEAR(img[3 * 8 * 3], 0, 0);          /* row 4: not rendered */
+    }
+    rt_image_free(img);
+    CHECK_RUN("+Is.pov +Orows2.exr +W8 +H6 +SR0.3 +ER0.5 -GA", 0, "");   /* fractions: rows 2 and 3 */
+    img = read_image("rows2.exr", &w, &h);
+    if (CHECK(img != NULL)) {
+        CHECK_NEAR(img[0], 0, 0);
+        CHECK_NEAR(img[3 * 8], 0.1, 1e-6);
+        CHECK_NEAR(img[3 * 8 * 2], 0.1, 1e-6);
+        CHECK_NEAR(img[3 * 8 * 3], 0, 0);
+    }
+    rt_image_free(img);
+    CHECK_RUN("+Is.pov +W8 +H6 +SR7 -GA", 2, "rt: +SR: the start row is outside the image\n");
+    CHECK_RUN("+Is.pov +W8 +H6 +SR4 +ER3 -GA", 2, "rt: +SR/+ER: the start row is after the end row\n");
+    /* statistics on stderr, unless -GA */
+    CHECK_RUN("+Is.pov +Ostats.exr +W8 +H6 +A", 0, NULL);
+    CHECK(strstr(out_text, "Parse Time:") && strstr(out_text, "Trace Time:") && strstr(out_text, "Smpls/Pxl:") &&
+          strstr(out_text, "primary"));
+}
+
+/* A render killed by a signal leaves no output file, and no temporary one. */
+static void test_killed(void)
+{
+    char scene[1200], out[1200];
+    pid_t pid;
+    int status;
+    DIR *d;
+    struct dirent *e;
+    int leftovers = 0;
+    struct timespec ts;
+    snprintf(scene, sizeof scene, "%s/slow.pov", tmpdir);
+    write_file("slow.pov", "#version 3.7;\nglobal_settings { assumed_gamma 1.0 max_trace_level 64 }\n"
+               "camera { location <0, 0, -3> look_at 0 }\nlight_source { <5, 5, -5> rgb 1 }\n"
+               "plane { z, 1 finish { reflection 0.9 } } plane { z, -4 finish { reflection 0.9 } }\n"
+               "sphere { 0, 1 pigment { rgbf 0.9 } interior { ior 1.5 } }\n");
+    pid = fork();
+    snprintf(out, sizeof out, "+O%s/killed.exr", tmpdir);
+    if (pid == 0) {
+        execl(rt_bin, rt_bin, "+W2000", "+H2000", "+A0.0", "+R9", "+AM2", "-GA", out, scene, (char *)NULL);
+        _exit(127);
+    }
+    if (!CHECK(pid > 0)) return;
+    ts.tv_sec = 0;
+    ts.tv_nsec = 500000000;
+    nanosleep(&ts, NULL);
+    CHECK(kill(pid, SIGTERM) == 0);
+    CHECK(waitpid(pid, &status, 0) == pid);
+    CHECK(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM);
+    d = opendir(tmpdir);
+    if (CHECK(d != NULL)) {
+        while ((e = readdir(d)) != NULL)
+            if (strncmp(e->d_name, "killed", 6) == 0) { printf("  left behind: %s\n", e->d_name); leftovers++; }
+        closedir(d);
+    }
+    CHECK_INT(leftovers, 0);
+}
+
+int main(void)
+{
+    const char *t = getenv("TMPDIR"), *bin = getenv("RT_BIN");
+    char cwd[800];
+    if (!getcwd(cwd, sizeof cwd)) return 1;
+    if (bin && *bin) snprintf(rt_bin, sizeof rt_bin, "%s", bin);
+    else snprintf(rt_bin, sizeof rt_bin, "%s/build/rt", cwd);
+    if (access(rt_bin, X_OK) != 0) {
+        printf("FAIL: %s is missing (make build/rt)\n", rt_bin);
+        CHECK(0);
+        return check_summary("rt_cli");
+    }
+    snprintf(tmpdir, sizeof tmpdir, "%s/rt_test_cli_XXXXXX", t && *t ? t : "/tmp");
+    if (!CHECK(mkdtemp(tmpdir) != NULL)) return check_summary("rt_cli");
+    test_options();
+    test_aa_values();
+    test_killed();
+    if (!COMPARE_HERE) {
+        /* they test build/rt, which is the same program whatever this test was compiled with */
+        printf("the comparisons with POV-Ray run in the gcc configuration only\n");
+    } else if (CHECK(system("povray --version > /dev/null 2>&1") == 0)) {
+        test_cameras();
+        test_antialiasing();
+    } else printf("FAIL: povray is not installed (apt-get install povray); the comparisons were not run\n");
+    {
+        char cmd[800];
+        snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir);
+        CHECK(system(cmd) == 0);
+    }
+    return check_summary("rt_cli");
+}

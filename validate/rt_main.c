@@ -1,0 +1,805 @@
+/* rt_main.c - build/rt, a POV-Ray-like command line for rt.h.
+
+       rt +Iscene.pov +Oout.exr +FE +W640 +H480 +A0.3 +AM2 +R3 -J
+
+   Reads the scene with validate/pov.c, renders it with rt.h on all cores (or +WT<n>) with
+   POV-Ray's antialiasing methods, and writes PNG, OpenEXR or PPM with rt_image.h.
+   rt --help lists the options. */
+#define _POSIX_C_SOURCE 200809L
+#include "pov.h"
+#define RT_IMPLEMENTATION
+#include "rt.h"
+#define RT_IMAGE_STATIC
+#define RT_IMAGE_IMPLEMENTATION
+#include "rt_image.h"
+
+#include <errno.h>
+#include <math.h>
+#include <pthread.h>
+#include <signal.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#define RT_VERSION "0.1.0"
+#define MAX_LIBS 32
+
+typedef struct options {
+    const char *input, *output;
+    int width, height;
+    char type;                     /* 'N' png, 'E' exr, 'P' ppm; 0: from the output name */
+    int half;                      /* EXR as half floats */
+    int antialias, method, depth, jitter, samples;
+    double threshold, jitter_amount, aa_gamma;
+    int threads, block;
+    double start_row, end_row;     /* +SR/+ER: a row number, or a fraction when in (0, 1] */
+    int verbose, quiet;
+    const char *libs[MAX_LIBS];
+    int nlibs;
+} options;
+
+/* ---- errors and messages ---- */
+static void die(int code, const char *fmt, ...)
+{
+    va_list ap;
+    fputs("rt: ", stderr);
+    va_start(ap, fmt);
+    vfprintf(stderr, fmt, ap);
+    va_end(ap);
+    fputc('\n', stderr);
+    exit(code);
+}
+
+static char *xmalloc(size_t n)
+{
+    char *p = (char *)malloc(n);
+    if (!p) die(1, "out of memory");
+    return p;
+}
+
+static int ieq(const char *a, const char *b)
+{
+    for (; *a && *b; a++, b++) {
+        int x = *a >= 'A' && *a <= 'Z' ? *a + 32 : *a, y = *b >= 'A' && *b <= 'Z' ? *b + 32 : *b;
+        if (x != y) return 0;
+    }
+    return *a == *b;
+}
+
+/* ---- option values ---- */
+static int parse_int(const char *opt, const char *s, int lo, int hi)
+{
+    char *end;
+    long v;
+    errno = 0;
+    v = strtol(s, &end, 10);
+    if (!*s || *end || errno || v < lo || v > hi) die(2, "%s: '%s' is not a whole number from %d to %d", opt, s, lo, hi);
+    return (int)v;
+}
+
+static double parse_real(const char *opt, const char *s, double lo, double hi)
+{
+    char *end;
+    double v;
+    errno = 0;
+    v = strtod(s, &end);
+    if (!*s || *end || errno || !(v >= lo && v <= hi)) die(2, "%s: '%s' is not a number from %g to %g", opt, s, lo, hi);
+    return v;
+}
+
+static int parse_bool(const char *opt, const char *s)
+{
+    if (ieq(s, "on") || ieq(s, "true") || ieq(s, "yes") || ieq(s, "1")) return 1;
+    if (ieq(s, "off") || ieq(s, "false") || ieq(s, "no") || ieq(s, "0")) return 0;
+    die(2, "%s: '%s' is not on or off", opt, s);
+    return 0;
+}
+
+static void set_type(options *o, const char *opt, const char *s)
+{
+    char t = (char)(s[0] >= 'a' && s[0] <= 'z' ? s[0] - 32 : s[0]);
+    if (t == 'N' || t == 'E' || t == 'P') {
+        if (t == 'N' && s[1] && strcmp(s + 1, "8") != 0)
+            die(2, "%s%s: only 8-bit PNG is supported by rt", opt, s);
+        if (t != 'N' && s[1]) die(2, "%s%s: unknown output type", opt, s);
+        o->type = t;
+        return;
+    }
+    die(2, "%s%s: output type '%c' is not supported by rt (use N for PNG, E for OpenEXR, P for PPM)", opt, s, s[0] ? s[0] : ' ');
+}
+
+static void add_lib(options *o, const char *path)
+{
+    if (o->nlibs >= MAX_LIBS) die(2, "more than %d library paths", MAX_LIBS);
+    o->libs[o->nlibs++] = path;
+}
+
+/* One POV-Ray switch: arg is "+X..." or "-X..." */
+static void parse_switch(options *o, const char *arg)
+{
+    int on = arg[0] == '+';
+    const char *s = arg + 1;
+    char up[8];
+    size_t i;
+    for (i = 0; i < sizeof up - 1 && s[i]; i++) up[i] = (char)(s[i] >= 'a' && s[i] <= 'z' ? s[i] - 32 : s[i]);
+    up[i] = 0;
+#define HAS(name) (strncmp(up, name, strlen(name)) == 0)
+#define VAL(name) (s + strlen(name))
+    if (HAS("WT")) { o->threads = parse_int(arg, VAL("WT"), 1, 512); return; }
+    if (HAS("W")) { o->width = parse_int(arg, VAL("W"), 1, 1 << 16); return; }
+    if (HAS("H")) { o->height = parse_int(arg, VAL("H"), 1, 1 << 16); return; }
+    if (HAS("I") || HAS("O")) {
+        if (!*VAL("I")) die(2, "%s: no file name", arg);
+        if (strcmp(VAL("I"), "-") == 0) die(2, "%s: standard input and output are not supported by rt", arg);
+        if (HAS("I")) o->input = VAL("I");
+        else o->output = VAL("O");
+        return;
+    }
+    if (HAS("F")) {
+        if (!on) die(2, "-F: rt always writes a file");
+        if (*VAL("F")) set_type(o, "+F", VAL("F"));
+        return;
+    }
+    if (HAS("AM")) { o->method = parse_int(arg, VAL("AM"), 1, 2); return; }
+    if (HAS("AG")) { o->aa_gamma = (float)parse_real(arg, VAL("AG"), 0.01, 100); return; }
+    if (HAS("A")) {
+        o->antialias = on;
+        if (*VAL("A")) {
+            o->threshold = parse_real(arg, VAL("A"), -1e300, 1e300);
+            if (o->threshold < 0) o->threshold = 0;   /* clipped to 0..1 as POV-Ray */
+            if (o->threshold > 1) o->threshold = 1;
+            o->threshold = (float)o->threshold;       /* POV-Ray keeps it as a float */
+        }
+        return;
+    }
+    if (HAS("R")) { o->depth = parse_int(arg, VAL("R"), -1000000, 1000000); if (o->depth < 1) o->depth = 1; if (o->depth > 9) o->depth = 9; return; }
+    if (HAS("J")) {
+        o->jitter = on;
+        if (*VAL("J")) {
+            o->jitter_amount = parse_real(arg, VAL("J"), -1e300, 1e300);
+            if (o->jitter_amount < 0) o->jitter_amount = 0;
+            if (o->jitter_amount > 1) o->jitter_amount = 1;
+        }
+        return;
+    }
+    if (HAS("SR")) { o->start_row = parse_real(arg, VAL("SR"), 0, 1 << 16); return; }
+    if (HAS("ER")) { o->end_row = parse_real(arg, VAL("ER"), 0, 1 << 16); return; }
+    if (HAS("BS")) { o->block = parse_int(arg, VAL("BS"), 1, 1 << 16); if (o->block < 4) o->block = 4; return; }
+    if (HAS("L")) { if (!*VAL("L")) die(2, "%s: no folder", arg); add_lib(o, VAL("L")); return; }
+    if (HAS("Q")) { if (parse_int(arg, VAL("Q"), 0, 11) < 9) die(2, "%s: rt renders at quality 9 only", arg); return; }
+    if (HAS("UA")) { if (on) die(2, "+UA: alpha output is not supported by rt"); return; }
+    if (HAS("GA") || HAS("GS") || HAS("GR") || HAS("GW") || HAS("GD")) {
+        if (HAS("GA") || HAS("GS")) o->quiet = !on;
+        return;
+    }
+    if (HAS("D")) { if (on) die(2, "+D: rt has no display; use -D"); return; }
+    if (HAS("V")) { o->verbose = on; return; }
+    if (HAS("P") && !*VAL("P")) return;               /* pause at the end: nothing to pause */
+    die(2, "%s: option not supported by rt (rt --help lists the options)", arg);
+#undef HAS
+#undef VAL
+}
+
+static void parse_args(options *o, int argc, char **argv, int depth);
+
+/* KEY=value, POV-Ray's INI form */
+static void parse_key(options *o, const char *key, const char *v)
+{
+    char buf[64];
+    if (ieq(key, "Input_File_Name")) o->input = v;
+    else if (ieq(key, "Output_File_Name")) o->output = v;
+    else if (ieq(key, "Width")) o->width = parse_int(key, v, 1, 1 << 16);
+    else if (ieq(key, "Height")) o->height = parse_int(key, v, 1, 1 << 16);
+    else if (ieq(key, "Antialias")) o->antialias = parse_bool(key, v);
+    else if (ieq(key, "Antialias_Threshold")) {
+        int on = o->antialias;         /* the threshold alone does not turn antialiasing on */
+        snprintf(buf, sizeof buf, "+A%s", v);
+        parse_switch(o, buf);
+        o->antialias = on;
+    }
+    else if (ieq(key, "Antialias_Depth")) { snprintf(buf, sizeof buf, "+R%s", v); parse_switch(o, buf); }
+    else if (ieq(key, "Sampling_Method")) o->method = parse_int(key, v, 1, 2);
+    else if (ieq(key, "Antialias_Gamma")) { snprintf(buf, sizeof buf, "+AG%s", v); parse_switch(o, buf); }
+    else if (ieq(key, "Jitter")) o->jitter = parse_bool(key, v);
+    else if (ieq(key, "Jitter_Amount")) {
+        int on = o->jitter;
+        snprintf(buf, sizeof buf, "+J%s", v);
+        parse_switch(o, buf);
+        o->jitter = on;
+    }
+    else if (ieq(key, "Output_File_Type")) set_type(o, "Output_File_Type=", v);
+    else if (ieq(key, "Work_Threads")) o->threads = parse_int(key, v, 1, 512);
+    else if (ieq(key, "Start_Row")) o->start_row = parse_real(key, v, 0, 1 << 16);
+    else if (ieq(key, "End_Row")) o->end_row = parse_real(key, v, 0, 1 << 16);
+    else if (ieq(key, "Render_Block_Size")) { snprintf(buf, sizeof buf, "+BS%s", v); parse_switch(o, buf); }
+    else if (ieq(key, "Library_Path")) add_lib(o, v);
+    else if (ieq(key, "Verbose")) o->verbose = parse_bool(key, v);
+    else if (ieq(key, "Display")) { if (parse_bool(key, v)) die(2, "Display=on: rt has no display"); }
+    else if (ieq(key, "Output_Alpha")) { if (parse_bool(key, v)) die(2, "Output_Alpha=on: alpha output is not supported by rt"); }
+    else if (ieq(key, "Output_to_File")) { if (!parse_bool(key, v)) die(2, "Output_to_File=off: rt always writes a file"); }
+    else if (ieq(key, "Bits_Per_Color")) { if (parse_int(key, v, 1, 16) != 8) die(2, "Bits_Per_Color=%s: rt writes 8-bit PNG", v); }
+    else if (ieq(key, "Quality")) { snprintf(buf, sizeof buf, "+Q%s", v); parse_switch(o, buf); }
+    else if (ieq(key, "All_Console") || ieq(key, "Statistic_Console")) o->quiet = !parse_bool(key, v);
+    else if (ieq(key, "Pause_When_Done") || ieq(key, "Debug_Console") || ieq(key, "Warning_Console") ||
+             ieq(key, "Render_Console")) parse_bool(key, v);
+    else die(2, "%s: INI key not supported by rt", key);
+}
+
+static char *trim(char *s)
+{
+    char *e;
+    while (*s == ' ' || *s == '\t') s++;
+    e = s + strlen(s);
+    while (e > s && (e[-1] == ' ' || e[-1] == '\t' || e[-1] == '\r' || e[-1] == '\n')) *--e = 0;
+    if (e - s >= 2 && ((s[0] == '"' && e[-1] == '"') || (s[0] == '\'' && e[-1] == '\''))) { e[-1] = 0; s++; }
+    return s;
+}
+
+/* An INI file: KEY=value lines, switches, ';' comments, [sections] ignored. Its strings live
+   until the program ends. */
+static void parse_ini(options *o, const char *path, int depth)
+{
+    FILE *f = fopen(path, "r");
+    char line[4096];
+    int n = 0;
+    if (depth > 8) die(2, "%s: INI files nested too deep", path);
+    if (!f) die(2, "%s: cannot open the INI file", path);
+    while (fgets(line, sizeof line, f)) {
+        char *s = line, *semi, *eq;
+        n++;
+        if ((semi = strchr(s, ';')) != NULL) *semi = 0;
+        s = trim(s);
+        if (!*s || *s == '[') continue;
+        s = strcpy(xmalloc(strlen(s) + 1), s);
+        if ((eq = strchr(s, '=')) != NULL && s[0] != '+' && s[0] != '-') {
+            *eq = 0;
+            parse_key(o, trim(s), trim(eq + 1));
+        } else {
+            char *argv[1];
+            argv[0] = s;
+            parse_args(o, 1, argv, depth + 1);
+        }
+    }
+    fclose(f);
+    (void)n;
+}
+
+static void usage(void)
+{
+    puts("usage: rt [options] [scene.pov | file.ini | KEY=value ...]\n"
+         "POV-Ray's options, with POV-Ray's meaning:\n"
+         "  +I<file>        scene file (or give it as an argument)\n"
+         "  +O<file>        output file (default: the scene's name with the type's extension)\n"
+         "  +W<n> +H<n>     image size (default 320 x 240)\n"
+         "  +FN +FE +FP     PNG (8-bit sRGB, default), OpenEXR (linear, 32-bit float), PPM\n"
+         "  +A[t] -A        antialiasing on, threshold t (default 0.3) / off (default)\n"
+         "  +AM1 +AM2       antialiasing method: 1 non-recursive, 2 recursive (default 1)\n"
+         "  +R<n>           antialiasing depth 1..9 (default 3)\n"
+         "  +J[a] -J        jitter on (default with +A; rt's own sequence) / off\n"
+         "  +AG<g>          antialiasing gamma (default 2.5)\n"
+         "  +WT<n>          threads (default: all cores)\n"
+         "  +SR<n> +ER<n>   render rows n..m only (from 1; fractions of the height below 1); the rest is black\n"
+         "  +BS<n>          block size (default 32)\n"
+         "  +L<dir>         folder searched for #include (default /usr/share/povray-3.7/include)\n"
+         "  +V -V -GA -D -UA +Q9   accepted\n"
+         "INI forms: Input_File_Name= Output_File_Name= Width= Height= Antialias= Antialias_Threshold=\n"
+         "  Antialias_Depth= Sampling_Method= Jitter= Jitter_Amount= Output_File_Type= Work_Threads= ...\n"
+         "Long options:\n"
+         "  --input FILE --output FILE --width N --height N --threads N\n"
+         "  --samples N     N x N stratified samples per pixel instead of POV-Ray's antialiasing\n"
+         "  --half          OpenEXR as 16-bit half floats, as POV-Ray writes it\n"
+         "  --quiet         no statistics    --help    --version");
+}
+
+static const char *long_value(int argc, char **argv, int *i, const char *arg, const char *name)
+{
+    size_t n = strlen(name);
+    if (strncmp(arg, name, n) != 0) return NULL;
+    if (arg[n] == '=') return arg + n + 1;
+    if (arg[n] != 0) return NULL;
+    if (*i + 1 >= argc) die(2, "%s needs a value", name);
+    return argv[++*i];
+}
+
+static void parse_args(options *o, int argc, char **argv, int depth)
+{
+    int i;
+    for (i = 0; i < argc; i++) {
+        const char *a = argv[i], *v;
+        size_t n = strlen(a);
+        if (a[0] == '-' && a[1] == '-') {
+            if (strcmp(a, "--help") == 0) { usage(); exit(0); }
+            if (strcmp(a, "--version") == 0) { puts("rt " RT_VERSION); exit(0); }
+            if (strcmp(a, "--half") == 0) { o->half = 1; continue; }
+            if (strcmp(a, "--quiet") == 0) { o->quiet = 1; continue; }
+            if ((v = long_value(argc, argv, &i, a, "--input")) != NULL) { o->input = v; continue; }
+            if ((v = long_value(argc, argv, &i, a, "--output")) != NULL) { o->output = v; continue; }
+            if ((v = long_value(argc, argv, &i, a, "--width")) != NULL) { o->width = parse_int("--width", v, 1, 1 << 16); continue; }
+            if ((v = long_value(argc, argv, &i, a, "--height")) != NULL) { o->height = parse_int("--height", v, 1, 1 << 16); continue; }
+            if ((v = long_value(argc, argv, &i, a, "--threads")) != NULL) { o->threads = parse_int("--threads", v, 1, 512); continue; }
+            if ((v = long_value(argc, argv, &i, a, "--samples")) != NULL) { o->samples = parse_int("--samples", v, 1, 64); continue; }
+            die(2, "%s: unknown option (rt --help lists the options)", a);
+        }
+        if ((a[0] == '+' || a[0] == '-') && a[1]) { parse_switch(o, a); continue; }
+        if (strchr(a, '=')) {
+            char *k = strcpy(xmalloc(n + 1), a), *eq = strchr(k, '=');
+            *eq = 0;
+            parse_key(o, trim(k), trim(eq + 1));
+            continue;
+        }
+        if (n > 4 && ieq(a + n - 4, ".ini")) { parse_ini(o, a, depth); continue; }
+        o->input = a;
+    }
+}
+
+/* ---- rendering ---- */
+typedef struct sample_t { rt_color c; float t; } sample_t;
+
+typedef struct job {
+    const options *o;
+    const pov_scene *ps;
+    float *fb;
+    int width, height, row0, row1;
+    int bx, nblocks;
+    int next;                      /* next block to take */
+    int done_blocks;
+    pthread_mutex_t lock;
+    pthread_cond_t cond;
+    int running;
+    uint64_t samples;
+    rt_stats stats;
+} job;
+
+typedef struct worker {
+    job *J;
+    rt_context ctx;
+    rt_render_desc rd;
+    uint64_t samples;
+    sample_t *buf;                 /* method 1: the block and its border; method 2: a grid */
+    unsigned char *flag;
+    size_t cap;
+} worker;
+
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec + ts.tv_nsec * 1e-9;
+}
+
+/* A deterministic jitter in [-0.5, 0.5), from a hash of the point. */
+static double hash_jitter(uint32_t a, uint32_t b, uint32_t c)
+{
+    uint32_t h = a * 0x9e3779b1u ^ (b + 0x7f4a7c15u) * 0x85ebca77u ^ (c + 0x165667b1u) * 0xc2b2ae3du;
+    h ^= h >> 15; h *= 0x2c1b3c6du; h ^= h >> 12; h *= 0x297a2d39u; h ^= h >> 15;
+    return h / 4294967296.0 - 0.5;
+}
+
+static sample_t trace(worker *w, double x, double y)
+{
+    sample_t s;
+    const rt_camera *cam = w->ctx.camera;
+    w->samples++;
+    if (cam->type == RT_CAMERA_FISHEYE || cam->type == RT_CAMERA_OMNIMAX) {
+        rt_ray ray;
+        if (!rt_camera_ray(cam, x, y, w->J->width, w->J->height, &ray)) {
+            s.c = rt_rgb(0, 0, 0);     /* POV-Ray: no ray, transparent black */
+            s.t = 1;
+            return s;
+        }
+    }
+    s.c = rt_sample(&w->ctx, x, y);
+    s.t = 0;
+    return s;
+}
+
+/* POV-Ray's colour distance for antialiasing: channels compared after linear -> ^(1/gamma) */
+static double aa_enc(const worker *w, float v)
+{
+    double l = pov_value_to_linear(w->J->ps, v);
+    return l > 0 ? pow(l, 1 / w->J->o->aa_gamma) : 0;
+}
+
+static double dist(const worker *w, const sample_t *a, const sample_t *b)
+{
+    return fabs(aa_enc(w, a->c.r) - aa_enc(w, b->c.r)) + fabs(aa_enc(w, a->c.g) - aa_enc(w, b->c.g)) +
+           fabs(aa_enc(w, a->c.b) - aa_enc(w, b->c.b)) + fabs(a->t - b->t);
+}
+
+static void put(worker *w, int x, int y, const sample_t *s)
+{
+    float *p = w->J->fb + ((size_t)y * w->J->width + x) * 3;
+    p[0] = s->c.r; p[1] = s->c.g; p[2] = s->c.b;
+}
+
+static void reserve(worker *w, size_t n)
+{
+    if (n <= w->cap) return;
+    free(w->buf); free(w->flag);
+    w->buf = (sample_t *)malloc(n * sizeof *w->buf);
+    w->flag = (unsigned char *)malloc(n);
+    if (!w->buf || !w->flag) die(1, "out of memory");
+    w->cap = n;
+}
+
+/* Method 1's supersampling of one pixel: n x n samples around the centre, averaged with it. */
+static void supersample(worker *w, int px, int py, sample_t *v)
+{
+    const options *o = w->J->o;
+    int n = o->depth, i, j;
+    double h = 0.5 - 1.0 / (2 * n), r = v->c.r, g = v->c.g, b = v->c.b, t = v->t;
+    for (j = 0; j < n; j++)
+        for (i = 0; i < n; i++) {
+            double dx = -h + (double)i / n, dy = -h + (double)j / n;
+            sample_t s;
+            if (o->jitter) {
+                uint32_t k = (uint32_t)(j * n + i);
+                dx += hash_jitter((uint32_t)px, (uint32_t)py, 2 * k) * o->jitter_amount / n;
+                dy += hash_jitter((uint32_t)px, (uint32_t)py, 2 * k + 1) * o->jitter_amount / n;
+            }
+            s = trace(w, px + 0.5 + dx, py + 0.5 + dy);
+            r += s.c.r; g += s.c.g; b += s.c.b; t += s.t;
+        }
+    n = n * n + 1;
+    v->c = rt_rgb((float)(r / n), (float)(g / n), (float)(b / n));
+    v->t = (float)(t / n);
+}
+
+static void block_method1(worker *w, int x0, int y0, int bw, int bh)
+{
+    double thr = w->J->o->threshold;
+    int W = bw + 1, i, j;
+    sample_t *v;
+    unsigned char *done;
+    reserve(w, (size_t)W * (bh + 1));
+    v = w->buf;
+    done = w->flag;
+    /* the row above and the column left of the block, at pixel centres, taken as final */
+    for (i = 0; i < bw; i++) { v[i + 1] = trace(w, x0 + i + 0.5, y0 - 0.5); done[i + 1] = 1; }
+    for (j = 0; j < bh; j++) { v[(j + 1) * W] = trace(w, x0 - 0.5, y0 + j + 0.5); done[(j + 1) * W] = 1; }
+    for (j = 0; j < bh; j++)
+        for (i = 0; i < bw; i++) {
+            sample_t *p = &v[(j + 1) * W + i + 1], *l = p - 1, *u = p - W;
+            int ld, td;
+            *p = trace(w, x0 + i + 0.5, y0 + j + 0.5);
+            done[(j + 1) * W + i + 1] = 0;
+            ld = dist(w, l, p) >= thr;
+            td = dist(w, u, p) >= thr;
+            if (ld && !done[(j + 1) * W + i]) { supersample(w, x0 + i - 1, y0 + j, l); done[(j + 1) * W + i] = 1; }
+            if (td && !done[j * W + i + 1]) { supersample(w, x0 + i, y0 + j - 1, u); done[j * W + i + 1] = 1; }
+            if (ld || td) { supersample(w, x0 + i, y0 + j, p); done[(j + 1) * W + i + 1] = 1; }
+        }
+    for (j = 0; j < bh; j++)
+        for (i = 0; i < bw; i++) put(w, x0 + i, y0 + j, &v[(j + 1) * W + i + 1]);
+}
+
+/* Method 2: a pixel's square, on a grid of g x g cells (g = 2^(depth-1)). */
+typedef struct grid { worker *w; int px, py, g; sample_t *v; unsigned char *have; } grid;
+
+static sample_t *gpt(grid *G, int a, int b, int centre)
+{
+    size_t k = (size_t)b * (G->g + 1) + a;
+    if (!G->have[k]) {
+        double x = G->px + (double)a / G->g, y = G->py + (double)b / G->g;
+        const options *o = G->w->J->o;
+        if (centre && o->jitter) {
+            double s = o->jitter_amount / ((1 << o->depth) + 1);
+            x += hash_jitter((uint32_t)G->px, (uint32_t)G->py, (uint32_t)(2 * k)) * s;
+            y += hash_jitter((uint32_t)G->px, (uint32_t)G->py, (uint32_t)(2 * k + 1)) * s;
+        }
+        G->v[k] = trace(G->w, x, y);
+        G->have[k] = 1;
+    }
+    return &G->v[k];
+}
+
+static void subdivide(grid *G, int a, int b, int size, int level, double *acc)
+{
+    sample_t *c[4];
+    double thr = G->w->J->o->threshold;
+    int i, j, refine = 0;
+    c[0] = gpt(G, a, b, 0); c[1] = gpt(G, a + size, b, 0);
+    c[2] = gpt(G, a, b + size, 0); c[3] = gpt(G, a + size, b + size, 0);
+    if (level > 0)
+        for (i = 0; i < 4 && !refine; i++)
+            for (j = i + 1; j < 4 && !refine; j++) refine = dist(G->w, c[i], c[j]) >= thr;
+    if (refine) {
+        double sub[4][4] = {{0}};
+        int h = size / 2, k;
+        gpt(G, a + h, b + h, 1);
+        for (k = 0; k < 4; k++) subdivide(G, a + (k & 1) * h, b + (k >> 1) * h, h, level - 1, sub[k]);
+        for (k = 0; k < 4; k++) for (i = 0; i < 4; i++) acc[i] = (k ? acc[i] : 0) + sub[k][i] / 4;
+        return;
+    }
+    acc[0] = (c[0]->c.r + c[1]->c.r + c[2]->c.r + c[3]->c.r) / 4.0;
+    acc[1] = (c[0]->c.g + c[1]->c.g + c[2]->c.g + c[3]->c.g) / 4.0;
+    acc[2] = (c[0]->c.b + c[1]->c.b + c[2]->c.b + c[3]->c.b) / 4.0;
+    acc[3] = (c[0]->t + c[1]->t + c[2]->t + c[3]->t) / 4.0;
+}
+
+static void block_method2(worker *w, int x0, int y0, int bw, int bh)
+{
+    const options *o = w->J->o;
+    int g = 1 << (o->depth - 1), i, j;
+    size_t n = (size_t)(g + 1) * (g + 1);
+    sample_t *corner;
+    grid G;
+    /* the pixel corners of the block, traced once and copied into each pixel's grid */
+    reserve(w, n + (size_t)(bw + 1) * (bh + 1));
+    corner = w->buf + n;
+    for (j = 0; j <= bh; j++)
+        for (i = 0; i <= bw; i++) corner[j * (bw + 1) + i] = trace(w, x0 + i, y0 + j);
+    G.w = w; G.g = g; G.v = w->buf; G.have = w->flag;
+    for (j = 0; j < bh; j++)
+        for (i = 0; i < bw; i++) {
+            double acc[4];
+            sample_t s;
+            G.px = x0 + i; G.py = y0 + j;
+            memset(G.have, 0, n);
+            G.v[0] = corner[j * (bw + 1) + i];
+            G.v[g] = corner[j * (bw + 1) + i + 1];
+            G.v[(size_t)g * (g + 1)] = corner[(j + 1) * (bw + 1) + i];
+            G.v[(size_t)g * (g + 1) + g] = corner[(j + 1) * (bw + 1) + i + 1];
+            G.have[0] = G.have[g] = G.have[(size_t)g * (g + 1)] = G.have[(size_t)g * (g + 1) + g] = 1;
+            subdivide(&G, 0, 0, g, o->depth - 1, acc);
+            s.c = rt_rgb((float)acc[0], (float)acc[1], (float)acc[2]);
+            s.t = (float)acc[3];
+            put(w, x0 + i, y0 + j, &s);
+        }
+}
+
+static void block_plain(worker *w, int x0, int y0, int bw, int bh)
+{
+    int n = w->J->o->samples > 1 ? w->J->o->samples : 1, i, j, a, b;
+    for (j = 0; j < bh; j++)
+        for (i = 0; i < bw; i++) {
+            double r = 0, g = 0, bl = 0;
+            sample_t s;
+            for (b = 0; b < n; b++)
+                for (a = 0; a < n; a++) {
+                    sample_t q = trace(w, x0 + i + (a + 0.5) / n, y0 + j + (b + 0.5) / n);
+                    r += q.c.r; g += q.c.g; bl += q.c.b;
+                }
+            s.c = rt_rgb((float)(r / (n * n)), (float)(g / (n * n)), (float)(bl / (n * n)));
+            s.t = 0;
+            put(w, x0 + i, y0 + j, &s);
+        }
+}
+
+static void *work(void *arg)
+{
+    worker *w = (worker *)arg;
+    job *J = w->J;
+    const options *o = J->o;
+    int k;
+    for (;;) {
+        int x0, y0, bw, bh;
+        pthread_mutex_lock(&J->lock);
+        k = J->next < J->nblocks ? J->next++ : -1;
+        pthread_mutex_unlock(&J->lock);
+        if (k < 0) break;
+        x0 = (k % J->bx) * o->block;
+        y0 = J->row0 + (k / J->bx) * o->block;
+        bw = J->width - x0 < o->block ? J->width - x0 : o->block;
+        bh = J->row1 - y0 < o->block ? J->row1 - y0 : o->block;
+        if (o->samples < 1 && o->antialias && o->method == 2) block_method2(w, x0, y0, bw, bh);
+        else if (o->samples < 1 && o->antialias) block_method1(w, x0, y0, bw, bh);
+        else block_plain(w, x0, y0, bw, bh);
+        pthread_mutex_lock(&J->lock);
+        J->done_blocks++;
+        pthread_cond_signal(&J->cond);
+        pthread_mutex_unlock(&J->lock);
+    }
+    pthread_mutex_lock(&J->lock);
+    for (k = 0; k < RT_RAY_TYPES; k++) J->stats.rays[k] += w->ctx.stats.rays[k];
+    J->stats.nodes_visited += w->ctx.stats.nodes_visited;
+    J->stats.prims_tested += w->ctx.stats.prims_tested;
+    J->samples += w->samples;
+    J->running--;
+    pthread_cond_signal(&J->cond);
+    pthread_mutex_unlock(&J->lock);
+    free(w->buf);
+    free(w->flag);
+    return NULL;
+}
+
+/* ---- no partial output: a signal removes the temporary file being written ---- */
+/* (static because a signal handler can reach nothing else) */
+static char tmp_exr[4200], tmp_rt[4200];
+static volatile sig_atomic_t writing;
+
+static void on_signal(int sig)
+{
+    if (writing) { unlink(tmp_exr); unlink(tmp_rt); }
+    signal(sig, SIG_DFL);
+    raise(sig);
+}
+
+static void catch_signals(const char *out)
+{
+    static const int sigs[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE};
+    size_t i;
+    struct sigaction sa;
+    snprintf(tmp_exr, sizeof tmp_exr, "%s.tmp.%ld", out, (long)getpid());   /* rt_image.h's name */
+    snprintf(tmp_rt, sizeof tmp_rt, "%s.tmp", out);                        /* rt.h's name (PPM) */
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal;
+    sigemptyset(&sa.sa_mask);
+    for (i = 0; i < sizeof sigs / sizeof *sigs; i++) sigaction(sigs[i], &sa, NULL);
+}
+
+static void warning(void *user, const char *msg)
+{
+    const options *o = (const options *)user;
+    if (!o->quiet) fprintf(stderr, "rt: %s\n", msg);
+}
+
+static const char *ext_of(char type) { return type == 'E' ? ".exr" : type == 'P' ? ".ppm" : ".png"; }
+
+/* POV-Ray's render rectangle: a value in [0, 1) (start) or [0, 1] (end) is a fraction of
+   the height, anything else a row number from 1. Returns a row index from 0. POV-Ray keeps
+   the value as a float, which decides the rounding of fractions (0.9 * 30 is 26.99999...). */
+static int start_row(double v, int height)
+{
+    float f = (float)v;
+    return f >= 0 && f < 1 ? (int)(height * (double)f) : (int)(f - 1);
+}
+
+static int end_row(double v, int height)
+{
+    float f = (float)v;
+    return f >= 0 && f <= 1 ? (int)(height * (double)f) - 1 : (int)(f - 1);
+}
+
+int main(int argc, char **argv)
+{
+    options o;
+    pov_options po;
+    pov_scene ps;
+    job J;
+    worker *ws;
+    pthread_t *th;
+    char err[1024];
+    char *out;
+    double t0, t_parse, t_build, t_trace, last = 0;
+    rt_image_error ierr;
+    rt_image_result ir;
+    int i, tty = isatty(2), nthreads, progress = 0;
+    size_t npix;
+
+    memset(&o, 0, sizeof o);
+    o.width = 320; o.height = 240;
+    o.method = 1; o.depth = 3; o.threshold = 0.3f; o.jitter = 1; o.jitter_amount = 1; o.aa_gamma = 2.5;
+    o.block = 32; o.start_row = -1; o.end_row = -1;
+    if (argc < 2) { usage(); return 2; }
+    parse_args(&o, argc - 1, argv + 1, 0);
+    if (!o.input) die(2, "no scene file (+I<file>)");
+    if (!o.type) {
+        size_t n = o.output ? strlen(o.output) : 0;
+        o.type = n > 4 && ieq(o.output + n - 4, ".exr") ? 'E' : n > 4 && ieq(o.output + n - 4, ".ppm") ? 'P' : 'N';
+    }
+    {   /* POV-Ray's default output name: the scene's, with the type's extension */
+        const char *base = o.output ? o.output : o.input, *slash = strrchr(base, '/');
+        const char *dot = strrchr(slash ? slash : base, '.');
+        size_t n = strlen(base);
+        if (!o.output && dot) n = (size_t)(dot - base);
+        out = (char *)malloc(n + 5);
+        if (!out) die(1, "out of memory");
+        memcpy(out, base, n);
+        strcpy(out + n, o.output && dot ? "" : ext_of(o.type));
+    }
+    if (strlen(out) > 4000) die(2, "output file name too long");
+
+    po = pov_options_default();
+    po.image_width = o.width;
+    po.image_height = o.height;
+    po.library_paths = o.nlibs ? o.libs : NULL;
+    po.library_path_count = o.nlibs;
+    po.warning = warning;
+    po.user = &o;
+    t0 = now();
+    if (pov_load(o.input, &po, &ps, err, sizeof err) != 0) die(1, "%s", err);
+    t_parse = now() - t0;
+    t0 = now();
+    if (rt_scene_commit(ps.scene) != RT_OK) die(1, "%s: the scene could not be built", o.input);
+    t_build = now() - t0;
+
+    memset(&J, 0, sizeof J);
+    J.o = &o;
+    J.ps = &ps;
+    J.width = o.width;
+    J.height = o.height;
+    J.row0 = o.start_row >= 0 ? start_row(o.start_row, o.height) : 0;
+    J.row1 = o.end_row >= 0 ? end_row(o.end_row, o.height) + 1 : o.height;
+    if (J.row0 < 0 || J.row0 >= o.height) die(2, "+SR: the start row is outside the image");
+    if (J.row1 < 1 || J.row1 > o.height) die(2, "+ER: the end row is outside the image");
+    if (J.row0 >= J.row1) die(2, "+SR/+ER: the start row is after the end row");
+    npix = (size_t)o.width * o.height;
+    J.fb = (float *)calloc(npix * 3, sizeof(float));
+    if (!J.fb) die(1, "out of memory for a %d x %d image", o.width, o.height);
+    J.bx = (o.width + o.block - 1) / o.block;
+    J.nblocks = J.bx * ((J.row1 - J.row0 + o.block - 1) / o.block);
+    nthreads = o.threads ? o.threads : (int)sysconf(_SC_NPROCESSORS_ONLN);
+    if (nthreads < 1) nthreads = 1;
+    if (nthreads > J.nblocks) nthreads = J.nblocks;
+    pthread_mutex_init(&J.lock, NULL);
+    pthread_cond_init(&J.cond, NULL);
+    ws = (worker *)calloc((size_t)nthreads, sizeof *ws);
+    th = (pthread_t *)calloc((size_t)nthreads, sizeof *th);
+    if (!ws || !th) die(1, "out of memory");
+
+    t0 = now();
+    J.running = nthreads;
+    for (i = 0; i < nthreads; i++) {
+        ws[i].J = &J;
+        ws[i].rd.width = o.width;
+        ws[i].rd.height = o.height;
+        ws[i].rd.camera = &ps.camera;
+        ws[i].rd.framebuffer = J.fb;
+        rt_context_init(&ws[i].ctx, ps.scene, &ws[i].rd);
+        if (pthread_create(&th[i], NULL, work, &ws[i]) != 0) die(1, "cannot start a thread");
+    }
+    pthread_mutex_lock(&J.lock);
+    while (J.running > 0) {
+        struct timespec ts;
+        double t;
+        clock_gettime(CLOCK_REALTIME, &ts);
+        ts.tv_nsec += 200000000;
+        if (ts.tv_nsec >= 1000000000) { ts.tv_sec++; ts.tv_nsec -= 1000000000; }
+        pthread_cond_timedwait(&J.cond, &J.lock, &ts);
+        t = now() - t0;
+        if (tty && !o.quiet && t > 1 && t - last >= 0.2) {
+            int pct = (int)(100.0 * J.done_blocks / J.nblocks), bar = pct / 5;
+            fprintf(stderr, "\rrt: rendering [%.*s%*s] %3d%%  %.1f s", bar, "====================", 20 - bar, "", pct, t);
+            last = t;
+            progress = 1;
+        }
+    }
+    pthread_mutex_unlock(&J.lock);
+    for (i = 0; i < nthreads; i++) pthread_join(th[i], NULL);
+    t_trace = now() - t0;
+    if (progress) fprintf(stderr, "\r%60s\r", "");
+
+    pov_to_linear(&ps, J.fb, npix);
+    catch_signals(out);
+    writing = 1;
+    if (o.type == 'E' && o.half) ir = rt_image_write_exr_half(out, J.fb, o.width, o.height, &ierr);
+    else if (o.type == 'E') ir = rt_image_write_exr(out, J.fb, o.width, o.height, &ierr);
+    else if (o.type == 'P') {
+        rt_result r = rt_write_ppm(out, J.fb, o.width, o.height);
+        ir = r == RT_OK ? RT_IMAGE_OK : RT_IMAGE_ERROR_IO;
+        snprintf(ierr.message, sizeof ierr.message, "%s: %s", out, rt_result_string(r));
+    } else ir = rt_image_write_png(out, J.fb, o.width, o.height, &ierr);
+    writing = 0;
+    if (ir != RT_IMAGE_OK) die(1, "%s", ierr.message);
+
+    if (!o.quiet) {
+        uint64_t *r = J.stats.rays;
+        size_t rendered = (size_t)o.width * (J.row1 - J.row0);
+        fprintf(stderr,
+                "rt: %s -> %s (%d x %d, %s)\n"
+                "  Scene:      spheres %lu, planes %lu, triangles %lu, lights %lu%s\n"
+                "  Parse Time: %10.3f s\n"
+                "  Build Time: %10.3f s\n"
+                "  Trace Time: %10.3f s  (%d thread%s)\n"
+                "  Pixels:     %10lu   Samples: %12llu   Smpls/Pxl: %.2f\n"
+                "  Rays:       %10llu primary, %llu reflected, %llu transmitted, %llu shadow\n",
+                o.input, out, o.width, o.height,
+                o.samples > 1 ? "stratified samples" : !o.antialias ? "no antialiasing" : o.method == 2 ? "antialiasing method 2" : "antialiasing method 1",
+                (unsigned long)ps.spheres, (unsigned long)ps.planes, (unsigned long)ps.triangles,
+                (unsigned long)ps.lights, ps.rejected ? " (some degenerate ones dropped)" : "",
+                t_parse, t_build, t_trace, nthreads, nthreads == 1 ? "" : "s",
+                (unsigned long)rendered, (unsigned long long)J.samples, rendered ? (double)J.samples / rendered : 0.0,
+                (unsigned long long)r[RT_RAY_PRIMARY], (unsigned long long)r[RT_RAY_REFLECTED],
+                (unsigned long long)r[RT_RAY_TRANSMITTED], (unsigned long long)r[RT_RAY_SHADOW]);
+    }
+    pov_scene_free(&ps);
+    free(J.fb);
+    free(ws);
+    free(th);
+    free(out);
+    return 0;
+}
