@@ -38,13 +38,13 @@
    * max_trace_level 3, and adc_bailout 0 since the card never cuts a weak ray short.
 
    What still differs from the card:
-   * Shadows. On the card a light shines on a point only if the light's own sphere is the
-     first thing hit towards its centre. Here the light spheres cast no shadows at all
-     (RT_NO_SHADOW), and the two big ones overlap: on the card the nearer, smaller one hides
-     the other's light from much of the scene, so the orange and cyan spheres come out
-     brighter here. Likewise the orange sphere casts no shadow here, and light passes the
-     glass ball dimmed to 0.85^2 (POV-Ray's transparent shadows) where the card's ball casts
-     a full shadow. (An any_hit program that applies the card's rule removes all of these.)
+   * Shadows. On the card a light reaches a point only if the light's own sphere is the
+     first thing hit towards its centre, so the glass ball casts a full shadow; POV-Ray lets
+     light through it, dimmed to 0.85^2. The ball stands between the lights and much of the
+     orange and cyan spheres, which therefore come out brighter here. And as the glowing
+     spheres are RT_NO_SHADOW, the orange one casts no shadow here, nor do the two big ones
+     (which overlap) hide each other's light. An any_hit program that applies the card's
+     rule removes all of this.
    * Total internal reflection, in the outer ring of the glass ball (which refracts like a
      bubble): POV-Ray traces the mirror ray and adds it at full strength; the card adds
      black.
@@ -116,6 +116,7 @@ static rt_result build_scene(rt_scene *s)
         int id;
         m.pigment.color[0] = rt_rgbft_rgb(c->r, c->g, c->b);
         m.pigment.color[0].t = c->kt;
+        /* POV-Ray scales ambient, diffuse and emission by the opacity; the card does not */
         m.finish.ambient = rt_rgb(c->kd / opacity, c->kd / opacity, c->kd / opacity);
         m.finish.diffuse = c->kd / opacity;
         m.finish.emission = rt_rgb(c->kl / opacity, c->kl / opacity, c->kl / opacity);

@@ -57,7 +57,8 @@ FUNCTIONS (all RT_IMAGE_DEF)
        (rounded to nearest even), which is what POV-Ray writes.
    rt_image_result rt_image_read(const char *path, float **rgb, int *width, int *height,
                                  rt_image_error *err);
-       rt_image_read_png or rt_image_read_exr, chosen by the extension (.png or .exr).
+       rt_image_read_png or rt_image_read_exr, chosen by the extension (.png or .exr, in any
+       letter case); any other is RT_IMAGE_ERROR_UNKNOWN_FORMAT.
    rt_image_result rt_image_read_exr(const char *path, float **rgb, int *width, int *height,
                                      rt_image_error *err);
        Reads the channels R, G and B (half, float or uint) of the first part of a scanline

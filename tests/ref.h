@@ -118,6 +118,24 @@ static inline rt_vec3 rng_dir(test_rng *r)
     return rt_vec((rt_real)(s * cos(phi)), (rt_real)(s * sin(phi)), (rt_real)z);
 }
 
+static inline rt_vec3 v_mul(rt_vec3 a, rt_real s);
+
+/* Several draws in one argument list would leave their order to the compiler (gcc and clang
+   differ), and with it the test data: these draw in sequence. */
+static inline rt_vec3 rng_box(test_rng *r, double x0, double x1, double y0, double y1, double z0, double z1)
+{
+    double x = rng_range(r, x0, x1), y = rng_range(r, y0, y1), z = rng_range(r, z0, z1);
+    return rt_vec((rt_real)x, (rt_real)y, (rt_real)z);
+}
+static inline rt_vec3 rng_cube(test_rng *r, double lo, double hi) { return rng_box(r, lo, hi, lo, hi, lo, hi); }
+/* a random direction times a length in [lo, hi) */
+static inline rt_vec3 rng_dir_len(test_rng *r, double lo, double hi)
+{
+    rt_vec3 d = rng_dir(r);
+    double l = rng_range(r, lo, hi);
+    return v_mul(d, (rt_real)l);
+}
+
 static inline rt_vec3 v_add(rt_vec3 a, rt_vec3 b) { return rt_vec(a.x + b.x, a.y + b.y, a.z + b.z); }
 static inline rt_vec3 v_sub(rt_vec3 a, rt_vec3 b) { return rt_vec(a.x - b.x, a.y - b.y, a.z - b.z); }
 static inline rt_vec3 v_mul(rt_vec3 a, rt_real s) { return rt_vec(a.x * s, a.y * s, a.z * s); }

@@ -11,10 +11,10 @@
      either triangle, at the same t) or of a sphere's silhouette, or at grazing incidence;
    * two hits whose t differ by less than their uncertainty, or by less than a relative 1e-12
      (ties, e.g. coplanar axis-aligned triangles).
-   The uncertainty is REL * S / |cos|: S the largest magnitude of the coordinates involved, cos the cosine
-   of the incidence angle. REL is 1e-10 in double (about 1e6 ulps: generous for any sound
-   intersector, far below any real geometric feature of the scene) and 1e-5 under RT_FLOAT
-   (about 170 float ulps).
+   The uncertainty is REL * S / |cos|: S the largest magnitude of the coordinates involved,
+   cos the cosine of the incidence angle. REL is 1e-10 in double (about 1e6 ulps: generous
+   for any sound intersector, far below any real geometric feature of the scene) and 1e-5
+   under RT_FLOAT (about 170 float ulps).
 
    Then: a scene built twice gives the same rt_scene_info and bit-identical images, and a
    render split into row ranges gives the same framebuffer as one in a single call. */
@@ -31,8 +31,9 @@
 #define TIE_REL 1e-5L
 #define SLIVER_MIN 1e-3 /* sliver width over length: wider in float, to stay above REL */
 #define SLIVER_MAX 1e-2
-/* the share of undecidable rays allowed: wider uncertainty, more of them */
-#define UNDECIDED_OTHER (N_RAYS / 200)
+/* the share of undecidable rays allowed: a wider uncertainty makes more of them (about
+   0.5 % of all rays in float, against none in double) */
+#define UNDECIDED_OTHER (N_RAYS / 100)
 #define UNDECIDED_SLIVER (N_RAYS / 20)
 #else
 #define REL 1e-10L
@@ -100,7 +101,7 @@ static void prep_tri(prim *p)
 
 static rt_vec3 rnd_point(test_rng *r, double lo, double hi)
 {
-    return rt_vec((rt_real)rng_range(r, lo, hi), (rt_real)rng_range(r, lo, hi), (rt_real)rng_range(r, lo, hi));
+    return rng_cube(r, lo, hi);
 }
 
 static double grid8(test_rng *r, double lo, double hi) { return floor(rng_range(r, lo, hi) * 8) / 8; }
@@ -401,7 +402,9 @@ static rt_ray make_test_ray(const world *w, test_rng *r, int i)
         /* axis-parallel, the zero components +0 or -0 */
         rt_real s = (rng_u64(r) & 1) ? 1 : -1;
         int axis = (int)(rng_u64(r) % 3);
-        d = rt_vec(signed_zero(r), signed_zero(r), signed_zero(r));
+        d.x = signed_zero(r);
+        d.y = signed_zero(r);
+        d.z = signed_zero(r);
         if (axis == 0) d.x = s; else if (axis == 1) d.y = s; else d.z = s;
     } else if (kind < 4) {
         /* one zero component */
@@ -422,7 +425,7 @@ static rt_ray make_test_ray(const world *w, test_rng *r, int i)
         const prim *p = &w->p[w->sliver_first + (int)(rng_u64(r) % (uint64_t)w->sliver_count)];
         double bu = rng_range(r, 0.2, 0.6), bv = rng_range(r, 0.1, 0.3);
         rt_vec3 aim = v_add(p->a, v_add(v_mul(v_sub(p->b, p->a), (rt_real)bu), v_mul(v_sub(p->c, p->a), (rt_real)bv)));
-        o = v_add(aim, v_mul(rng_dir(r), (rt_real)rng_range(r, 1, 20)));
+        o = v_add(aim, rng_dir_len(r, 1, 20));
         d = v_norm(v_sub(aim, o));
     } else if (kind < 10) {
         /* through a shared edge of the height field, from above */
@@ -456,6 +459,7 @@ static void test_against_brute_force(void)
     CHECK_INT(rt_scene_add_material(s, &m, &mat), RT_OK);
     build(s, &w, mat);
     CHECK_INT(rt_scene_commit(s), RT_OK);
+    memset(&info, 0, sizeof info);
     CHECK_INT(rt_scene_get_info(s, &info), RT_OK);
     CHECK_INT(info.triangles, w.triangles);
     CHECK_INT(info.spheres, w.spheres);
@@ -611,7 +615,9 @@ static void test_determinism(void)
     float *f3 = (float *)malloc(sizeof(float) * n);
     int lit = 0, untouched = 1, y;
 
+    memset(&a, 0, sizeof a);
     CHECK_INT(rt_scene_get_info(s1, &a), RT_OK);
+    memset(&b, 0, sizeof b);
     CHECK_INT(rt_scene_get_info(s2, &b), RT_OK);
     CHECK_INT(a.spheres, b.spheres);
     CHECK_INT(a.triangles, b.triangles);

@@ -10,6 +10,8 @@
 #include <float.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/types.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 static rt_real nan_value(void)
@@ -146,6 +148,7 @@ static void scene_calls(void)
 
     /* nothing valid was added: all of it was counted and nothing reached the scene */
     CHECK_INT(rt_scene_commit(s), RT_OK);
+    memset(&info, 0, sizeof info);
     CHECK_INT(rt_scene_get_info(s, &info), RT_OK);
     CHECK_INT(info.spheres, 0);
     CHECK_INT(info.planes, 0);
@@ -182,6 +185,7 @@ static void mesh_calls(void)
     md.indices = bad_idx;
     md.triangle_count = 2;
     CHECK_INT(rt_scene_add_mesh(s, &md, &obj), RT_ERROR_INVALID_ARGUMENT);
+    memset(&info, 0, sizeof info);
     CHECK_INT(rt_scene_get_info(s, &info), RT_OK);
     CHECK_INT(info.triangles, 0);
     CHECK_INT(info.objects, 0);
@@ -199,6 +203,7 @@ static void mesh_calls(void)
     CHECK_INT(rt_scene_add_mesh(s, &md, &obj), RT_OK);
     CHECK_INT(obj, 1);
     CHECK_INT(rt_scene_commit(s), RT_OK);
+    memset(&info, 0, sizeof info);
     CHECK_INT(rt_scene_get_info(s, &info), RT_OK);
     CHECK_INT(info.triangles, 2 + 2);
     CHECK_INT(info.rejected, 1 + 1);
@@ -314,7 +319,7 @@ static rt_scene *scatter_scene(int with_bad)
     CHECK_INT(rt_scene_create(&s, NULL), RT_OK);
     CHECK_INT(rt_scene_add_material(s, &m, &mat), RT_OK);
     for (i = 0; i < 400; i++) {
-        rt_vec3 c = rt_vec((rt_real)rng_range(&rng, -6, 6), (rt_real)rng_range(&rng, -4, 4), (rt_real)rng_range(&rng, 2, 12));
+        rt_vec3 c = rng_box(&rng, -6, 6, -4, 4, 2, 12);
         if (i % 2) CHECK_INT(rt_scene_add_sphere(s, c, (rt_real)rng_range(&rng, 0.1, 0.5), mat, 0), RT_OK);
         else CHECK_INT(rt_scene_add_triangle(s, c, v_add(c, rt_vec((rt_real)0.5, 0, 0)), v_add(c, rt_vec(0, (rt_real)0.6, (rt_real)0.1)), mat, 0), RT_OK);
         if (with_bad && i % 40 == 0) {
@@ -371,6 +376,7 @@ static void bad_primitives_invisible(void)
     }
     CHECK(finite);
     CHECK(lit > IW * IH / 2);
+    memset(&info, 0, sizeof info);
     CHECK_INT(rt_scene_get_info(bad, &info), RT_OK);
     CHECK(info.rejected >= 70);
     CHECK(info.features & RT_FEATURE_BVH);
@@ -435,6 +441,66 @@ static void writers(void)
     CHECK(rmdir(dir) == 0); /* also: no stray temporary file was left */
 }
 
+/* A valid scene that asks for a deep ray tree: 20000 fully transmitting panes of ior 1 one
+   behind the other. A see-through surface of ior 1 costs no trace level and leaves the
+   ray's weight at 1 (POV-Ray 3.7 semantics), so nothing bounds the chain but the number of
+   surfaces; a renderer that recurses once per surface runs out of stack (POV-Ray 3.7.0.10
+   itself crashes on this scene). The pixel must be the background. The render runs in a
+   child process, so that a crash is reported as a failed check. */
+static int deep_see_through_child(void)
+{
+    enum { PANES = 20000 };
+    rt_scene *s = NULL;
+    rt_material m = rt_material_default();
+    rt_settings g = rt_settings_default();
+    rt_camera_desc cd;
+    rt_camera cam;
+    rt_render_desc rd;
+    float fb[3] = { -1, -1, -1 };
+    int i, id;
+    /* 2: an API call failed; 3: a wrong pixel; a sanitizer or a crash: anything else */
+    if (rt_scene_create(&s, NULL) != RT_OK) return 2;
+    g.background = rt_rgb(0.2f, 0.4f, 0.6f);
+    m.pigment.color[0] = rt_rgbft_rgb(1, 1, 1);
+    m.pigment.color[0].t = 1;
+    m.finish.ambient = rt_rgb(0, 0, 0);
+    m.finish.diffuse = 0;
+    if (rt_scene_set_settings(s, &g) != RT_OK || rt_scene_add_material(s, &m, &id) != RT_OK) return 2;
+    for (i = 0; i < PANES; i++) {
+        rt_real z = (rt_real)(1 + i * 0.001);
+        if (rt_scene_add_triangle(s, rt_vec(-1, -1, z), rt_vec(1, -1, z), rt_vec(0, 1, z), id, 0) != RT_OK) return 2;
+    }
+    if (rt_scene_commit(s) != RT_OK) return 2;
+    memset(&cd, 0, sizeof cd);
+    cd.look_at = rt_vec(0, 0, 1);
+    cd.has_look_at = 1;
+    cd.right = rt_vec(1, 0, 0);
+    if (rt_camera_init(&cam, &cd) != RT_OK) return 2;
+    memset(&rd, 0, sizeof rd);
+    rd.width = rd.height = 1;
+    rd.camera = &cam;
+    rd.framebuffer = fb;
+    if (rt_render(s, &rd) != RT_OK) return 2;
+    rt_scene_destroy(s);
+    return fabsf(fb[0] - 0.2f) < 1e-6f && fabsf(fb[1] - 0.4f) < 1e-6f && fabsf(fb[2] - 0.6f) < 1e-6f ? 0 : 3;
+}
+
+static void deep_see_through(void)
+{
+    pid_t pid;
+    int status = 0;
+    fflush(stdout);
+    pid = fork();
+    if (!CHECK(pid >= 0)) return;
+    if (pid == 0) _exit(deep_see_through_child());
+    if (!CHECK(waitpid(pid, &status, 0) == pid)) return;
+    if (WIFSIGNALED(status)) printf("deep see-through stack: the render died of signal %d\n", WTERMSIG(status));
+    else if (WEXITSTATUS(status) == 3) printf("deep see-through stack: the pixel is not the background\n");
+    else if (WEXITSTATUS(status) != 0) printf("deep see-through stack: the render exited with status %d\n", WEXITSTATUS(status));
+    CHECK(WIFEXITED(status));
+    CHECK_INT(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 0);
+}
+
 int main(void)
 {
     result_strings();
@@ -445,5 +511,6 @@ int main(void)
     bad_primitives_invisible();
     bad_rays();
     writers();
+    deep_see_through();
     return check_summary("errors");
 }

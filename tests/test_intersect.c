@@ -9,9 +9,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* Relative accuracy asked of t and p. Double: a few hundred ulps, room for any sound
-   formula, tight enough to catch the textbook quadratic at moderate distances.
-   Float (RT_FLOAT): the same idea at float precision. */
+/* Relative accuracy asked of t, p and the normals at unit scale: about 5000 ulps in double,
+   room for any sound formula (the extreme scales are test_numeric.c's); 1e-5 in float
+   (RT_FLOAT), about 170 ulps. */
 #ifdef RT_FLOAT
 #define T_REL 1e-5
 #define N_TOL 1e-5
@@ -114,12 +114,12 @@ static void test_sphere_random(void)
     CHECK_INT(rt_scene_commit(s), RT_OK);
     for (i = 0; i < 2000; i++) {
         /* from outside, through a point well inside the silhouette */
-        rt_vec3 o = v_add(c, v_mul(rng_dir(&rng), r * (rt_real)rng_range(&rng, 1.5, 6)));
-        rt_vec3 aim = v_add(c, v_mul(rng_dir(&rng), r * (rt_real)rng_range(&rng, 0, 0.9)));
+        rt_vec3 o = v_add(c, rng_dir_len(&rng, 1.5 * r, 6 * r));
+        rt_vec3 aim = v_add(c, rng_dir_len(&rng, 0, 0.9 * r));
         rt_vec3 d = v_norm(v_sub(aim, o));
         ld t0 = 0, t1 = 0, g = 0;
         int hit;
-        if (i % 4 == 3) o = v_add(c, v_mul(rng_dir(&rng), r * (rt_real)rng_range(&rng, 0, 0.9)));
+        if (i % 4 == 3) o = v_add(c, rng_dir_len(&rng, 0, 0.9 * r));
         hit = ref_sphere(o, d, c, r, &t0, &t1, &g);
         CHECK(hit && t1 > 0);
         if (!intersect(s, o, d, 0, TEST_TMAX, &h)) { missed++; continue; }
@@ -177,8 +177,7 @@ static void test_plane(void)
     CHECK_INT(rt_scene_add_plane(s, nrm, 3, mat, 0), RT_OK);
     CHECK_INT(rt_scene_commit(s), RT_OK);
     for (i = 0; i < 1000; i++) {
-        rt_vec3 o = rt_vec((rt_real)rng_range(&rng, -20, 20), (rt_real)rng_range(&rng, -20, 20),
-                           (rt_real)rng_range(&rng, -20, 20));
+        rt_vec3 o = rng_cube(&rng, -20, 20);
         rt_vec3 d = rng_dir(&rng);
         ld t = 0;
         int want = ref_plane(o, d, nrm, 3, &t) && t > 0;
@@ -241,9 +240,9 @@ static void test_triangle(void)
 
     /* random triangles and rays against the reference */
     for (i = 0; i < 300; i++) {
-        rt_vec3 p0 = rt_vec((rt_real)rng_range(&rng, -3, 3), (rt_real)rng_range(&rng, -3, 3), (rt_real)rng_range(&rng, -3, 3));
-        rt_vec3 p1 = rt_vec((rt_real)rng_range(&rng, -3, 3), (rt_real)rng_range(&rng, -3, 3), (rt_real)rng_range(&rng, -3, 3));
-        rt_vec3 p2 = rt_vec((rt_real)rng_range(&rng, -3, 3), (rt_real)rng_range(&rng, -3, 3), (rt_real)rng_range(&rng, -3, 3));
+        rt_vec3 p0 = rng_cube(&rng, -3, 3);
+        rt_vec3 p1 = rng_cube(&rng, -3, 3);
+        rt_vec3 p2 = rng_cube(&rng, -3, 3);
         ldvec ng = ref_triangle_normal(p0, p1, p2);
         int k;
         CHECK_INT(rt_scene_create(&s, NULL), RT_OK);
@@ -254,7 +253,7 @@ static void test_triangle(void)
             /* aim at a random barycentric point, sometimes outside */
             double bu = rng_range(&rng, -0.3, 1.1), bv = rng_range(&rng, -0.3, 1.1);
             rt_vec3 aim = v_add(p0, v_add(v_mul(v_sub(p1, p0), (rt_real)bu), v_mul(v_sub(p2, p0), (rt_real)bv)));
-            rt_vec3 o = v_add(aim, v_mul(rng_dir(&rng), (rt_real)rng_range(&rng, 0.5, 10)));
+            rt_vec3 o = v_add(aim, rng_dir_len(&rng, 0.5, 10));
             rt_vec3 d = v_norm(v_sub(aim, o));
             ld t, u, v, m;
             int want = ref_triangle(o, d, p0, p1, p2, &t, &u, &v, &m);
@@ -301,6 +300,7 @@ static void test_smooth_triangle(void)
     CHECK_INT(rt_scene_add_smooth_triangle(s, p, n, mat, 0), RT_OK);
     CHECK_INT(rt_scene_add_smooth_triangle(s, p, bad, mat, 0), RT_ERROR_DEGENERATE);
     CHECK_INT(rt_scene_commit(s), RT_OK);
+    memset(&info, 0, sizeof info);
     CHECK_INT(rt_scene_get_info(s, &info), RT_OK);
     CHECK_INT(info.rejected, 1);
     CHECK_INT(info.triangles, 1);
@@ -369,6 +369,7 @@ static void test_mesh(void)
     CHECK_INT(rt_scene_add_mesh(s, &md, &obj), RT_OK);
     CHECK_INT(obj, 3);
     CHECK_INT(rt_scene_commit(s), RT_OK);
+    memset(&info, 0, sizeof info);
     CHECK_INT(rt_scene_get_info(s, &info), RT_OK);
     CHECK_INT(info.spheres, 1);
     CHECK_INT(info.planes, 1);
@@ -387,8 +388,7 @@ static void test_mesh(void)
 
     /* rays at the cube from every side; the reference finds the nearest of its 12 faces */
     for (i = 0; i < 3000; i++) {
-        rt_vec3 aim = rt_vec((rt_real)rng_range(&rng, 0.02, 0.98), (rt_real)rng_range(&rng, 0.02, 0.98),
-                             (rt_real)rng_range(&rng, 0.02, 0.98));
+        rt_vec3 aim = rng_cube(&rng, 0.02, 0.98);
         rt_vec3 dir = rng_dir(&rng);
         rt_vec3 o = v_sub(aim, v_mul(dir, 4));
         ld best = 1e30L, bu = 0, bv = 0, bm = 0;

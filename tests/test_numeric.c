@@ -10,18 +10,24 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* Relative t error allowed against the reference. Double: 1e-9, which the textbook
-   quadratic misses by an order of magnitude for a unit sphere 1e6 away. Float: 1e-5, and
-   the distances in units of the radius stop at 1e3, as float cannot resolve a unit sphere
-   1e6 away (its ulp there is 0.06). */
+/* The t error allowed against the reference: T_REL relative to t, and R_REL relative to
+   the radius over the cosine of incidence (a root's error grows as 1/cos towards the
+   silhouette). Double: 1e-9 and 1e-6. The second is the one that tells a sound sphere test
+   from the textbook quadratic b^2 - 4ac: for a sphere 1e6 radii away that cancels to an
+   error of about 1e-4 radii (a robust form stays near 1e-10), while its error relative to
+   t stays small because t is large. Float: 1e-5 and 1e-3, and the distances in units of
+   the radius stop at 1e3, as float cannot resolve a unit sphere 1e6 away (its ulp there is
+   0.06); the textbook form errs by some 1e-2 radii at 1e3. */
 #ifdef RT_FLOAT
 #define T_REL 1e-5
+#define R_REL 1e-3
 #define FAR 1e3
 #define TINY_FAR 1e-3
 #define CHORD_REL 1e-4
 #define EXACT_T 1e-6
 #else
 #define T_REL 1e-9
+#define R_REL 1e-6
 #define FAR 1e6
 #define TINY_FAR 1.0
 #define CHORD_REL 1e-9
@@ -38,11 +44,12 @@ static rt_scene *scene_begin(int *mat)
     return s;
 }
 
-/* rays from distance dist (from the centre) through points within 0.9 r of the centre */
+/* rays from distance dist (from the centre) through points within 0.9 r of the centre,
+   and (one in four) between 0.9 r and 0.999 r, near the silhouette */
 static void sphere_accuracy(const char *name, rt_vec3 c, rt_real r, double dist)
 {
     int mat, i, missed = 0, bad = 0;
-    double worst = 0;
+    double worst = 0, worst_r = 0;
     rt_scene *s = scene_begin(&mat);
     rt_context ctx;
     test_rng rng;
@@ -51,21 +58,27 @@ static void sphere_accuracy(const char *name, rt_vec3 c, rt_real r, double dist)
     CHECK_INT(rt_scene_commit(s), RT_OK);
     make_context(&ctx, s);
     for (i = 0; i < 2000; i++) {
-        rt_vec3 o = v_add(c, v_mul(rng_dir(&rng), (rt_real)(dist * rng_range(&rng, 1, 1.5))));
-        rt_vec3 aim = v_add(c, v_mul(rng_dir(&rng), (rt_real)(r * rng_range(&rng, 0, 0.9))));
-        rt_vec3 d = v_norm(v_sub(aim, o));
-        rt_ray ray = make_ray(o, d, 0, TEST_TMAX);
+        rt_vec3 o = v_add(c, rng_dir_len(&rng, dist, 1.5 * dist));
+        double off = (i % 4 == 3) ? rng_range(&rng, 0.9, 0.999) : rng_range(&rng, 0, 0.9);
+        rt_vec3 aim, d;
+        rt_ray ray;
         rt_hit h;
         ld t0 = 0, t1 = 0, g = 0;
-        if (!ref_sphere(o, d, c, r, &t0, &t1, &g) || g < 0.1L) continue; /* rounding of aim */
+        /* the aim point off the centre, across the line of sight */
+        ldvec los = ld_norm(ld_sub(ldv(c), ldv(o))), side = ld_norm(ld_cross(los, ldv(rng_dir(&rng))));
+        aim = v_add(c, rt_vec((rt_real)(side.x * r * off), (rt_real)(side.y * r * off), (rt_real)(side.z * r * off)));
+        d = v_norm(v_sub(aim, o));
+        ray = make_ray(o, d, 0, TEST_TMAX);
+        if (!ref_sphere(o, d, c, r, &t0, &t1, &g) || g < 1e-3L) continue; /* rounding of aim */
         if (!rt_intersect(&ctx, &ray, &h)) { missed++; continue; }
         {
-            double e = (double)(fabsl((ld)h.t - t0) / t0);
+            double e = (double)(fabsl((ld)h.t - t0) / t0), er = (double)(fabsl((ld)h.t - t0) / (ld)r * sqrtl(g));
             if (e > worst) worst = e;
-            if (e > T_REL) bad++;
+            if (er > worst_r) worst_r = er;
+            if (e > T_REL || er > R_REL) bad++;
         }
     }
-    printf("%s: worst relative t error %.3g\n", name, worst);
+    printf("%s: worst t error %.3g relative to t, %.3g relative to the radius (times cos)\n", name, worst, worst_r);
     CHECK_INT(missed, 0);
     CHECK_INT(bad, 0);
     rt_scene_destroy(s);
@@ -103,8 +116,8 @@ static void offsets(int kind, double sc, double shift)
     CHECK_INT(rt_scene_commit(s), RT_OK);
     make_context(&ctx, s);
     for (i = 0; i < 4000; i++) {
-        rt_vec3 aim = v_add(c, v_mul(rng_dir(&rng), (rt_real)(sc * rng_range(&rng, 0, 0.5))));
-        rt_vec3 o = v_add(aim, v_mul(rng_dir(&rng), (rt_real)(sc * rng_range(&rng, 2, 6))));
+        rt_vec3 aim = v_add(c, rng_dir_len(&rng, 0, 0.5 * sc));
+        rt_vec3 o = v_add(aim, rng_dir_len(&rng, 2 * sc, 6 * sc));
         rt_vec3 d = v_norm(v_sub(aim, o)), l, ng;
         rt_ray ray = make_ray(o, d, 0, TEST_TMAX), sray;
         rt_hit h, h2;
@@ -216,12 +229,25 @@ static void render_acne(double sc)
 
 /* ---- axis-parallel rays and -0.0 ---- */
 
+/* (row, across, depth) -> (x, y, z) for one of the six assignments of the axes */
+static rt_vec3 perm_vec(int perm, rt_real row, rt_real across, rt_real depth)
+{
+    static const int axes[6][3] = { { 0, 1, 2 }, { 0, 2, 1 }, { 1, 0, 2 }, { 1, 2, 0 }, { 2, 0, 1 }, { 2, 1, 0 } };
+    rt_real v[3];
+    v[axes[perm][0]] = row;
+    v[axes[perm][1]] = across;
+    v[axes[perm][2]] = depth;
+    return rt_vec(v[0], v[1], v[2]);
+}
+
 /* A row of 64 unit squares (two triangles each) at alternating depths: square i covers
-   x in [i, i+1], y in [0, 1] in the plane z = 3 + 2 (i % 2). Rays along +z with x exactly an
-   integer lie on the slab planes of the BVH's boxes, where (b - o) / d is 0 * inf for a
-   zero direction component. Edges are inclusive (POV-Ray), so the ray at x = k hits the
-   nearer of squares k-1 and k. */
-static void axis_parallel(void)
+   row in [i, i+1], across in [0, 1], at depth 3 + 2 (i % 2). Rays along the depth axis with
+   the row coordinate exactly an integer lie on slab planes of the BVH's boxes, where
+   (b - o) / d is 0 * inf = NaN for the zero direction components; the across coordinate
+   is on the squares' bottom or top edge or inside. Every assignment of the three axes is
+   tried, so that the NaN turns up in each position of the slab loop. Edges are inclusive
+   (POV-Ray), so the ray at row k hits the nearer of squares k-1 and k. */
+static void axis_parallel_row(int perm)
 {
     int mat, i, bad = 0, k;
     rt_scene *s = scene_begin(&mat);
@@ -229,47 +255,55 @@ static void axis_parallel(void)
     rt_scene_info info;
     for (i = 0; i < 64; i++) {
         rt_real z = (rt_real)(3 + 2 * (i % 2)), x0 = (rt_real)i, x1 = (rt_real)(i + 1);
-        CHECK_INT(rt_scene_add_triangle(s, rt_vec(x0, 0, z), rt_vec(x1, 0, z), rt_vec(x1, 1, z), mat, 0), RT_OK);
-        CHECK_INT(rt_scene_add_triangle(s, rt_vec(x0, 0, z), rt_vec(x1, 1, z), rt_vec(x0, 1, z), mat, 0), RT_OK);
+        CHECK_INT(rt_scene_add_triangle(s, perm_vec(perm, x0, 0, z), perm_vec(perm, x1, 0, z), perm_vec(perm, x1, 1, z), mat, 0), RT_OK);
+        CHECK_INT(rt_scene_add_triangle(s, perm_vec(perm, x0, 0, z), perm_vec(perm, x1, 1, z), perm_vec(perm, x0, 1, z), mat, 0), RT_OK);
     }
     CHECK_INT(rt_scene_commit(s), RT_OK);
+    memset(&info, 0, sizeof info);
     CHECK_INT(rt_scene_get_info(s, &info), RT_OK);
     CHECK(info.features & RT_FEATURE_BVH);
     make_context(&ctx, s);
     for (k = 0; k <= 64; k++) {
         int v;
         for (v = 0; v < 8; v++) {
-            /* the zero components as +0 or -0, the y on the squares' bottom edge, inside,
-               or on the top edge */
-            rt_real zx = (v & 1) ? -(rt_real)0.0 : (rt_real)0.0, zy = (v & 2) ? -(rt_real)0.0 : (rt_real)0.0;
+            rt_real zr = (v & 1) ? -(rt_real)0.0 : (rt_real)0.0, za = (v & 2) ? -(rt_real)0.0 : (rt_real)0.0;
             rt_real y = (v & 4) ? (rt_real)0.5 : (rt_real)((k % 2) ? 0 : 1);
-            rt_ray ray = make_ray(rt_vec((rt_real)k, y, 0), rt_vec(zx, zy, 1), 0, TEST_TMAX);
+            rt_ray ray = make_ray(perm_vec(perm, (rt_real)k, y, 0), perm_vec(perm, zr, za, 1), 0, TEST_TMAX);
             rt_hit h;
             int got;
-            /* from z = 0 the nearer square is the even one of k-1 and k (depth 3); from
-               z = 10 the odd one (depth 5) */
+            /* from depth 0 the nearer square is the even one of k-1 and k (depth 3); from
+               depth 10 the odd one (depth 5) */
             int front = (k == 0) ? 0 : (k == 64) ? 63 : ((k % 2) ? k - 1 : k);
             int back = (k == 0) ? 0 : (k == 64) ? 63 : ((k % 2) ? k : k - 1);
             got = rt_intersect(&ctx, &ray, &h);
             if (!got || (h.object != 2 * front && h.object != 2 * front + 1) ||
                 fabs((double)h.t - (3 + 2 * (front % 2))) > EXACT_T * 5) {
                 if (bad++ < 3)
-                    printf("  ray x=%d y=%g dir (%s0, %s0, 1): %s object %d t %g, expected object %d or %d\n", k,
-                           (double)y, (v & 1) ? "-" : "", (v & 2) ? "-" : "", got ? "hit" : "missed",
+                    printf("  axes %d, ray at row %d across %g, direction (%s0, %s0, 1) in (row, across, "
+                           "depth): %s object %d t %g, expected object %d or %d\n", perm, k, (double)y,
+                           (v & 1) ? "-" : "", (v & 2) ? "-" : "", got ? "hit" : "missed",
                            got ? h.object : -1, got ? (double)h.t : 0.0, 2 * front, 2 * front + 1);
             }
-            ray = make_ray(rt_vec((rt_real)k, y, 10), rt_vec(zx, zy, -1), 0, TEST_TMAX);
+            ray = make_ray(perm_vec(perm, (rt_real)k, y, 10), perm_vec(perm, zr, za, -1), 0, TEST_TMAX);
             if (!rt_intersect(&ctx, &ray, &h) || (h.object != 2 * back && h.object != 2 * back + 1) ||
                 fabs((double)h.t - (10 - (3 + 2 * (back % 2)))) > EXACT_T * 10)
                 bad++;
-            /* in the plane z = 3 of the even squares, along +y: edge-on to them, so no hit;
-               the origin lies on the slab planes z = 3 of their boxes */
-            ray = make_ray(rt_vec((rt_real)k + (rt_real)0.5, -1, 3), rt_vec(zx, 1, zy), 0, TEST_TMAX);
+            /* across, in the plane of the even squares: edge-on to them, so no hit; the
+               origin lies on the slab planes depth = 3 of their boxes */
+            ray = make_ray(perm_vec(perm, (rt_real)k + (rt_real)0.5, -1, 3), perm_vec(perm, zr, 1, za), 0, TEST_TMAX);
             if (rt_intersect(&ctx, &ray, &h)) bad++;
         }
     }
     CHECK_INT(bad, 0);
     rt_scene_destroy(s);
+}
+
+static void axis_parallel(void)
+{
+    int mat, perm;
+    rt_scene *s;
+    rt_context ctx;
+    for (perm = 0; perm < 6; perm++) axis_parallel_row(perm);
 
     /* a unit sphere and a triangle met by rays with -0.0 components */
     s = scene_begin(&mat);
@@ -308,10 +342,10 @@ static void watertight(int as_mesh, double shift, int with_bvh)
     rt_vec3 a, b, c, d, sh = rt_vec((rt_real)shift, (rt_real)(-0.7 * shift), (rt_real)(0.3 * shift));
     rng.s = 51 + (uint64_t)as_mesh;
     /* random, not round, coordinates */
-    a = v_add(sh, rt_vec((rt_real)rng_range(&rng, -1, -0.5), (rt_real)rng_range(&rng, -1, 1), (rt_real)rng_range(&rng, -0.2, 0.2)));
-    b = v_add(sh, rt_vec((rt_real)rng_range(&rng, 0.5, 1), (rt_real)rng_range(&rng, -1, 1), (rt_real)rng_range(&rng, -0.2, 0.2)));
-    c = v_add(sh, rt_vec((rt_real)rng_range(&rng, -0.5, 0.5), (rt_real)rng_range(&rng, 1.5, 2), (rt_real)rng_range(&rng, 0.3, 0.8)));
-    d = v_add(sh, rt_vec((rt_real)rng_range(&rng, -0.5, 0.5), (rt_real)rng_range(&rng, -2, -1.5), (rt_real)rng_range(&rng, 0.3, 0.8)));
+    a = v_add(sh, rng_box(&rng, -1, -0.5, -1, 1, -0.2, 0.2));
+    b = v_add(sh, rng_box(&rng, 0.5, 1, -1, 1, -0.2, 0.2));
+    c = v_add(sh, rng_box(&rng, -0.5, 0.5, 1.5, 2, 0.3, 0.8));
+    d = v_add(sh, rng_box(&rng, -0.5, 0.5, -2, -1.5, 0.3, 0.8));
     if (as_mesh) {
         rt_real pos[12];
         uint32_t idx[6] = { 0, 1, 2, 1, 0, 3 };
@@ -334,14 +368,14 @@ static void watertight(int as_mesh, double shift, int with_bvh)
     if (with_bvh)
         for (i = 0; i < 500; i++) {
             /* clutter well away from the rays, to put the pair into a BVH */
-            rt_vec3 q = v_add(sh, rt_vec((rt_real)rng_range(&rng, 50, 80), (rt_real)rng_range(&rng, -30, 30), (rt_real)rng_range(&rng, -30, 30)));
+            rt_vec3 q = v_add(sh, rng_box(&rng, 50, 80, -30, 30, -30, 30));
             CHECK_INT(rt_scene_add_triangle(s, q, v_add(q, rt_vec(1, 0, 0)), v_add(q, rt_vec(0, 1, (rt_real)0.5)), mat, 0), RT_OK);
         }
     CHECK_INT(rt_scene_commit(s), RT_OK);
     make_context(&ctx, s);
     while (rays < 25000) {
         rt_vec3 aim = v_add(a, v_mul(v_sub(b, a), (rt_real)rng_range(&rng, 0.01, 0.99)));
-        rt_vec3 o = v_add(aim, v_mul(rng_dir(&rng), (rt_real)rng_range(&rng, 1, 10)));
+        rt_vec3 o = v_add(aim, rng_dir_len(&rng, 1, 10));
         ldvec O = ldv(o), A = ldv(a), B = ldv(b);
         ldvec pn = ld_cross(ld_sub(A, O), ld_sub(B, O));
         ld sc = ld_dot(pn, ld_sub(ldv(c), O)), sd = ld_dot(pn, ld_sub(ldv(d), O));

@@ -10,7 +10,8 @@
    a value on a rounding boundary may go either way: 1 step); and a pixel whose centre ray
    passes within rounding distance of a silhouette, shadow or checker edge can fall on the
    other side of it in the other renderer, which a few edge pixels (1 pixel is 0.13 % of
-   32x24) are allowed to do. */
+   32x24) are allowed to do. The single-pixel scenes (1x1, one ray each, no edges) must
+   agree within 1 step in every channel. */
 #define _POSIX_C_SOURCE 200809L
 #define RT_IMPLEMENTATION
 #include "rt.h"
@@ -359,11 +360,297 @@ static float *mirror_rt(void)
     return rt_render_scene(s, camera(rt_vec(0, 1, -4), rt_vec(0, 0, 0), W, H), W, H);
 }
 
+/* Nested dielectrics (POV-Ray's interior list): a glass ball with an air bubble inside
+   (its rim reflects totally, seen from the denser glass), and a glass shell around a
+   denser filtering core; Fresnel reflection with conserve_energy on every surface. */
+#define CLEAR_POV "finish { ambient 0 diffuse 0 phong 0.7 phong_size 150 reflection { 0, 1 fresnel } conserve_energy }"
+static const char nested_pov[] =
+    "global_settings { max_trace_level 16 adc_bailout 0.002 }\n"
+    "camera { location <0,1.2,-4.5> look_at <0,0.4,0> right x*32/24 up y }\n"
+    "background { rgb <0.55,0.65,0.8> }\n"
+    "light_source { <-5,9,-6> rgb 1 }\n"
+    "plane { y, -0.3 pigment { checker rgb <0.12,0.12,0.14> rgb <0.9,0.88,0.8> scale 0.6 }\n"
+    "  finish { ambient 0.1 diffuse 0.8 } }\n"
+    "sphere { <-1.2,0.7,0>, 1 pigment { rgbt <1,1,1,1> } " CLEAR_POV " interior { ior 1.5 } }\n"
+    "sphere { <-1.05,0.8,-0.1>, 0.5 pigment { rgbt <1,1,1,1> } " CLEAR_POV " interior { ior 1.0 } }\n"
+    "sphere { <1.1,0.7,-0.2>, 0.9 pigment { rgbt <1,1,1,1> } " CLEAR_POV " interior { ior 1.33 } }\n"
+    "sphere { <1.1,0.7,-0.2>, 0.5 pigment { rgbf <1,0.85,0.9,1> } " CLEAR_POV " interior { ior 2.4 } }\n";
+
+static rt_material clear_glass(float ior, float r, float g, float b, float f, float t)
+{
+    rt_material m = mat(r, g, b);
+    m.pigment.color[0].f = f;
+    m.pigment.color[0].t = t;
+    m.finish.ambient = rt_rgb(0, 0, 0);
+    m.finish.diffuse = 0;
+    m.finish.phong = 0.7f;
+    m.finish.phong_size = 150;
+    m.finish.reflection_min = rt_rgb(0, 0, 0);
+    m.finish.reflection_max = rt_rgb(1, 1, 1);
+    m.finish.reflection_fresnel = 1;
+    m.finish.conserve_energy = 1;
+    m.interior.ior = ior;
+    return m;
+}
+
+static float *nested_rt(void)
+{
+    rt_scene *s = NULL;
+    rt_settings st = rt_settings_default();
+    rt_material m;
+    CHECK_INT(rt_scene_create(&s, NULL), RT_OK);
+    st.background = rt_rgb(0.55f, 0.65f, 0.8f);
+    st.max_trace_level = 16;
+    st.adc_bailout = 0.002f;
+    CHECK_INT(rt_scene_set_settings(s, &st), RT_OK);
+    light(s, rt_vec(-5, 9, -6), 1, 1, 1, 0, 0);
+    m = rt_material_default();
+    m.pigment.type = RT_PIGMENT_CHECKER;
+    m.pigment.color[0] = rt_rgbft_rgb(0.12f, 0.12f, 0.14f);
+    m.pigment.color[1] = rt_rgbft_rgb(0.9f, 0.88f, 0.8f);
+    m.pigment.scale = rt_vec((rt_real)0.6, (rt_real)0.6, (rt_real)0.6);
+    m.finish.diffuse = 0.8f;
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 1, 0), (rt_real)-0.3, add(s, &m), 0), RT_OK);
+    m = clear_glass(1.5f, 1, 1, 1, 0, 1);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec((rt_real)-1.2, (rt_real)0.7, 0), 1, add(s, &m), 0), RT_OK);
+    m = clear_glass(1.0f, 1, 1, 1, 0, 1);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec((rt_real)-1.05, (rt_real)0.8, (rt_real)-0.1), (rt_real)0.5, add(s, &m), 0), RT_OK);
+    m = clear_glass(1.33f, 1, 1, 1, 0, 1);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec((rt_real)1.1, (rt_real)0.7, (rt_real)-0.2), (rt_real)0.9, add(s, &m), 0), RT_OK);
+    m = clear_glass(2.4f, 1, 0.85f, 0.9f, 1, 0);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec((rt_real)1.1, (rt_real)0.7, (rt_real)-0.2), (rt_real)0.5, add(s, &m), 0), RT_OK);
+    return rt_render_scene(s, camera(rt_vec(0, (rt_real)1.2, (rt_real)-4.5), rt_vec(0, (rt_real)0.4, 0), W, H), W, H);
+}
+
+/* ---- single pixels: features the images above do not show, one 1x1 render each ---- */
+
+static rt_camera_desc cam45(void) { return camera(rt_vec(0, 0, -1), rt_vec(1, 0, 0), 1, 1); }
+static rt_camera_desc cam5(void) { return camera(rt_vec(0, 0, -5), rt_vec(0, 0, 0), 1, 1); }
+
+static rt_material fade_glass(float power)
+{
+    rt_material g = mat(1, 1, 1);
+    g.pigment.color[0].t = 1;
+    g.finish.ambient = rt_rgb(0, 0, 0);
+    g.finish.diffuse = 0;
+    g.interior.fade_distance = 1;
+    g.interior.fade_power = power;
+    g.interior.fade_color = rt_rgb(0.5f, 0.25f, 0);
+    return g;
+}
+
+static const char fade_shadow_pov[] =
+    "camera { location <0,0,-5> look_at 0 right x up y }\n"
+    "light_source { <0,0,-10> rgb 1 }\n"
+    "plane { z, 1 pigment { rgb 1 } finish { ambient 0 diffuse 1 } }\n"
+    "sphere { <0,0,-7>, 1 pigment { rgbt <1,1,1,1> } finish { ambient 0 diffuse 0 }\n"
+    "  interior { ior 1 fade_distance 1 fade_power 2 fade_color <0.5,0.25,0> } }\n";
+
+static float *fade_shadow_rt(void)
+{
+    rt_scene *s = NULL;
+    rt_material m = mat(1, 1, 1), g = fade_glass(2);
+    CHECK_INT(rt_scene_create(&s, NULL), RT_OK);
+    m.finish.ambient = rt_rgb(0, 0, 0);
+    m.finish.diffuse = 1;
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 1, add(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, -7), 1, add(s, &g), 0), RT_OK);
+    light(s, rt_vec(0, 0, -10), 1, 1, 1, 0, 0);
+    return rt_render_scene(s, cam5(), 1, 1);
+}
+
+static const char fade_exp_pov[] =
+    "camera { location <0,0,-5> look_at 0 right x up y }\n"
+    "sphere { 0, 1 pigment { rgbt <1,1,1,1> } finish { ambient 0 diffuse 0 }\n"
+    "  interior { ior 1.3 fade_distance 1 fade_power 1001 fade_color <0.5,0.25,0> } }\n"
+    "plane { z, 3 pigment { rgb <0.9,0.8,0.7> } finish { ambient 1 diffuse 0 } }\n";
+
+static float *fade_exp_rt(void)
+{
+    rt_scene *s = NULL;
+    rt_material m = mat(0.9f, 0.8f, 0.7f), g = fade_glass(1001);
+    CHECK_INT(rt_scene_create(&s, NULL), RT_OK);
+    g.interior.ior = 1.3f;
+    m.finish.ambient = rt_rgb(1, 1, 1);
+    m.finish.diffuse = 0;
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add(s, &g), 0), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 3, add(s, &m), 0), RT_OK);
+    return rt_render_scene(s, cam5(), 1, 1);
+}
+
+/* fresnel glass with conserve_energy and filter, 45 degrees, from outside the glass */
+static const char conserve_pov[] =
+    "camera { location <0,0,-1> look_at <1,0,0> right x up y }\n"
+    "background { rgb <0.2,0.4,0.6> }\n"
+    "plane { -z, 0 pigment { rgbf <1,0.8,0.6,1> }\n"
+    "  finish { ambient 0 diffuse 0 reflection { 0, 1 fresnel on } conserve_energy }\n"
+    "  interior { ior 1.5 } }\n"
+    "plane { -z, -2 pigment { rgb <0.3,0.6,0.9> } finish { ambient 1 diffuse 0 } }\n";
+
+static float *conserve_rt(void)
+{
+    rt_scene *s = NULL;
+    rt_material g = mat(1, 0.8f, 0.6f), b = mat(0.3f, 0.6f, 0.9f);
+    CHECK_INT(rt_scene_create(&s, NULL), RT_OK);
+    background(s, 0.2f, 0.4f, 0.6f);
+    g.pigment.color[0].f = 1;
+    g.finish.ambient = rt_rgb(0, 0, 0);
+    g.finish.diffuse = 0;
+    g.finish.reflection_min = rt_rgb(0, 0, 0);
+    g.finish.reflection_max = rt_rgb(1, 1, 1);
+    g.finish.reflection_fresnel = 1;
+    g.finish.conserve_energy = 1;
+    g.interior.ior = 1.5f;
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, -1), 0, add(s, &g), 0), RT_OK);
+    b.finish.ambient = rt_rgb(1, 1, 1);
+    b.finish.diffuse = 0;
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, -1), -2, add(s, &b), 0), RT_OK);
+    return rt_render_scene(s, cam45(), 1, 1);
+}
+
+/* the same from inside the glass half-space: total internal reflection at 45 degrees */
+static const char inside_pov[] =
+    "camera { location <0,0,-1> look_at <1,0,0> right x up y }\n"
+    "background { rgb <0.2,0.4,0.6> }\n"
+    "plane { z, 0 pigment { rgbf <1,0.8,0.6,1> }\n"
+    "  finish { ambient 0 diffuse 0 reflection { 0, 1 fresnel on } conserve_energy }\n"
+    "  interior { ior 1.5 } }\n"
+    "plane { z, -2 pigment { rgb <0.3,0.6,0.9> } finish { ambient 1 diffuse 0 } }\n";
+
+static float *inside_rt(void)
+{
+    rt_scene *s = NULL;
+    rt_material g = mat(1, 0.8f, 0.6f), b = mat(0.3f, 0.6f, 0.9f);
+    CHECK_INT(rt_scene_create(&s, NULL), RT_OK);
+    background(s, 0.2f, 0.4f, 0.6f);
+    g.pigment.color[0].f = 1;
+    g.finish.ambient = rt_rgb(0, 0, 0);
+    g.finish.diffuse = 0;
+    g.finish.reflection_min = rt_rgb(0, 0, 0);
+    g.finish.reflection_max = rt_rgb(1, 1, 1);
+    g.finish.reflection_fresnel = 1;
+    g.finish.conserve_energy = 1;
+    g.interior.ior = 1.5f;
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 0, add(s, &g), 0), RT_OK);
+    b.finish.ambient = rt_rgb(1, 1, 1);
+    b.finish.diffuse = 0;
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), -2, add(s, &b), 0), RT_OK);
+    return rt_render_scene(s, cam45(), 1, 1);
+}
+
+/* total internal reflection through a filtering pigment, no finish reflection */
+static const char tir_filter_pov[] =
+    "camera { location <0,0,-1> look_at <1,0,0> right x up y }\n"
+    "background { rgb <0.2,0.4,0.6> }\n"
+    "plane { z, 0 pigment { rgbf <1,0.8,0.6,0.7> } finish { ambient 0.2 diffuse 0 }\n"
+    "  interior { ior 1.5 } }\n"
+    "plane { z, -2 pigment { rgb <0.3,0.6,0.9> } finish { ambient 1 diffuse 0 } }\n";
+
+static float *tir_filter_rt(void)
+{
+    rt_scene *s = NULL;
+    rt_material g = mat(1, 0.8f, 0.6f), b = mat(0.3f, 0.6f, 0.9f);
+    CHECK_INT(rt_scene_create(&s, NULL), RT_OK);
+    background(s, 0.2f, 0.4f, 0.6f);
+    g.pigment.color[0].f = 0.7f;
+    g.finish.ambient = rt_rgb(0.2f, 0.2f, 0.2f);
+    g.finish.diffuse = 0;
+    g.interior.ior = 1.5f;
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 0, add(s, &g), 0), RT_OK);
+    b.finish.ambient = rt_rgb(1, 1, 1);
+    b.finish.diffuse = 0;
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), -2, add(s, &b), 0), RT_OK);
+    return rt_render_scene(s, cam45(), 1, 1);
+}
+
+/* reflection with exponent and metallic tint, and a metallic specular highlight */
+static const char exponent_pov[] =
+    "camera { location <0,0,-1> look_at <1,0,0> right x up y }\n"
+    "background { rgb <0.2,0.4,0.6> }\n"
+    "light_source { <3,0,-1.5> rgb <1,0.9,0.8> }\n"
+    "plane { -z, 0 pigment { rgb <0.8,0.4,0.2> }\n"
+    "  finish { ambient 0.05 diffuse 0.3 specular 0.7 roughness 0.2 metallic 0.5\n"
+    "    reflection { 0.5 exponent 2 metallic 1 } } }\n";
+
+static float *exponent_rt(void)
+{
+    rt_scene *s = NULL;
+    rt_material m = mat(0.8f, 0.4f, 0.2f);
+    CHECK_INT(rt_scene_create(&s, NULL), RT_OK);
+    background(s, 0.2f, 0.4f, 0.6f);
+    light(s, rt_vec(3, 0, (rt_real)-1.5), 1, 0.9f, 0.8f, 0, 0);
+    m.finish.ambient = rt_rgb(0.05f, 0.05f, 0.05f);
+    m.finish.diffuse = 0.3f;
+    m.finish.specular = 0.7f;
+    m.finish.roughness = 0.2f;
+    m.finish.metallic = 0.5f;
+    m.finish.reflection_min = m.finish.reflection_max = rt_rgb(0.5f, 0.5f, 0.5f);
+    m.finish.reflection_exponent = 2;
+    m.finish.reflection_metallic = 1;
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, -1), 0, add(s, &m), 0), RT_OK);
+    return rt_render_scene(s, cam45(), 1, 1);
+}
+
+/* Fresnel when leaving nested interiors (see test_shading.c: POV-Ray's relative ior for
+   the Fresnel term is not the refraction's) */
+static const char core_in_shell_pov[] =
+    "camera { location <0,0,0> look_at <0,0,1> right x up y }\n"
+    "background { rgb <0.2,0.4,0.6> }\n"
+    "sphere { 0, 2 pigment { rgbt <1,1,1,1> } finish { ambient 0 diffuse 0 } interior { ior 1.33 } }\n"
+    "sphere { 0, 1 pigment { rgb 1 } finish { ambient 0.5 diffuse 0 reflection { 0, 1 fresnel on } }\n"
+    "  interior { ior 2.4 } }\n";
+
+static const char overlap_pov[] =
+    "camera { location <0,0,0.3> look_at <0,0,1> right x up y }\n"
+    "background { rgb <0.2,0.4,0.6> }\n"
+    "sphere { 0, 1 pigment { rgb 1 } finish { ambient 0.5 diffuse 0 reflection { 0, 1 fresnel on } }\n"
+    "  interior { ior 1.5 } }\n"
+    "sphere { <0,0,1>, 1.5 pigment { rgbt <1,1,1,1> } finish { ambient 0 diffuse 0 } interior { ior 1.2 } }\n";
+
+static float *nested_fresnel_rt(int overlap)
+{
+    rt_scene *s = NULL;
+    rt_material core = mat(1, 1, 1), clear = mat(1, 1, 1);
+    CHECK_INT(rt_scene_create(&s, NULL), RT_OK);
+    background(s, 0.2f, 0.4f, 0.6f);
+    core.finish.ambient = rt_rgb(0.5f, 0.5f, 0.5f);
+    core.finish.diffuse = 0;
+    core.finish.reflection_min = rt_rgb(0, 0, 0);
+    core.finish.reflection_max = rt_rgb(1, 1, 1);
+    core.finish.reflection_fresnel = 1;
+    core.interior.ior = overlap ? 1.5f : 2.4f;
+    clear.pigment.color[0].t = 1;
+    clear.finish.ambient = rt_rgb(0, 0, 0);
+    clear.finish.diffuse = 0;
+    clear.interior.ior = overlap ? 1.2f : 1.33f;
+    if (!overlap) CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 2, add(s, &clear), 0), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add(s, &core), 0), RT_OK);
+    if (overlap) CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 1), (rt_real)1.5, add(s, &clear), 0), RT_OK);
+    return rt_render_scene(s, camera(rt_vec(0, 0, overlap ? (rt_real)0.3 : 0), rt_vec(0, 0, 1), 1, 1), 1, 1);
+}
+
+static float *core_in_shell_rt(void) { return nested_fresnel_rt(0); }
+static float *overlap_rt(void) { return nested_fresnel_rt(1); }
+
+static void compare_pixel(const char *name, const float *pov, const float *mine)
+{
+    long st = 0;
+    int c;
+    for (c = 0; c < 3; c++) {
+        long k = half_steps(mine[c], pov[c]);
+        if (!(mine[c] - mine[c] == 0)) k = 1000000;
+        if (k > st) st = k;
+    }
+    printf("%s: rt %.6g %.6g %.6g, POV-Ray %.6g %.6g %.6g (%ld half steps)\n", name, mine[0], mine[1], mine[2],
+           pov[0], pov[1], pov[2], st);
+    CHECK(st <= 1);
+}
+
 /* ---- comparison ---- */
 
 static void compare(const char *name, const float *pov, const float *mine, int w, int h)
 {
-    int i, n = w * h, within1 = 0, within2 = 0, finite = 1, worst_i = 0;
+    int i, n = w * h, within0 = 0, within1 = 0, within2 = 0, finite = 1, worst_i = 0;
     double maxdiff = 0, share1, share2;
     long worst_steps = 0;
     for (i = 0; i < n; i++) {
@@ -378,14 +665,16 @@ static void compare(const char *name, const float *pov, const float *mine, int w
             k = half_steps(a, b);
             if (k > st) st = k;
         }
+        if (st == 0) within0++;
         if (st <= 1) within1++;
         if (st <= 2) within2++;
         if (st > worst_steps) { worst_steps = st; worst_i = i; }
     }
     share1 = (double)within1 / n;
     share2 = (double)within2 / n;
-    printf("%s: %dx%d, max |rt - POV-Ray| = %.3g, within 1 half step: %d/%d (%.2f %%), "
-           "within 2: %d/%d (%.2f %%)\n", name, w, h, maxdiff, within1, n, 100 * share1, within2, n, 100 * share2);
+    printf("%s: %dx%d, max |rt - POV-Ray| = %.3g; pixels equal in half float: %d/%d, within 1 half "
+           "step: %d (%.2f %%), within 2: %d (%.2f %%)\n", name, w, h, maxdiff, within0, n, within1,
+           100 * share1, within2, 100 * share2);
     if (worst_steps > 2)
         printf("  worst pixel (%d, %d): rt %.6g %.6g %.6g, POV-Ray %.6g %.6g %.6g (%ld steps)\n",
                worst_i % w, worst_i / w, mine[3 * worst_i], mine[3 * worst_i + 1], mine[3 * worst_i + 2],
@@ -409,6 +698,17 @@ int main(void)
         { "shadow", shadow_pov, shadow_rt },
         { "glass", glass_pov, glass_rt },
         { "mirror_mesh", mirror_pov, mirror_rt },
+        { "nested_glass", nested_pov, nested_rt },
+    };
+    static const scene_case pixels[] = {
+        { "shadow through a fading sphere", fade_shadow_pov, fade_shadow_rt },
+        { "exponential fade, ior 1.3", fade_exp_pov, fade_exp_rt },
+        { "fresnel, conserve_energy, filter at 45 degrees", conserve_pov, conserve_rt },
+        { "the same from inside the glass (TIR)", inside_pov, inside_rt },
+        { "reflection exponent, metallic", exponent_pov, exponent_rt },
+        { "total internal reflection through a filter", tir_filter_pov, tir_filter_rt },
+        { "fresnel leaving a core inside a shell", core_in_shell_pov, core_in_shell_rt },
+        { "fresnel leaving the outer of two overlapping spheres", overlap_pov, overlap_rt },
     };
     size_t i;
     float *img;
@@ -442,6 +742,14 @@ int main(void)
         img = povray_render(cases[i].name, cases[i].pov, W, H);
         mine = cases[i].build();
         if (img && mine) compare(cases[i].name, img, mine, W, H);
+        rt_image_free(img);
+        free(mine);
+    }
+    for (i = 0; i < sizeof pixels / sizeof pixels[0]; i++) {
+        float *mine;
+        img = povray_render(pixels[i].name, pixels[i].pov, 1, 1);
+        mine = pixels[i].build();
+        if (img && mine) compare_pixel(pixels[i].name, img, mine);
         rt_image_free(img);
         free(mine);
     }

@@ -335,22 +335,33 @@ static void t12_fresnel(void)
 }
 
 /* Fresnel off normal incidence, where eta and 1/eta differ (T12 cannot tell them apart):
-   45 degrees onto the plane of T13, with the closed form of the model notes (3.1) */
-static void t12b_fresnel_45(void)
+   45 degrees onto the plane of T13. Seen from outside the glass half-space the closed form
+   of the model notes (3.1) applies; with the camera inside it (a plane's inside is the
+   half-space behind its normal, as in T16) the ray leaves glass beyond the critical angle
+   and the reflection is total. POV-Ray 3.7.0.10 gives .01004 .02010 .03014 and .2 .4 .6
+   for the two (16-bit linear PNG, 1x1). */
+static rt_color fresnel_45_scene(rt_real nz)
 {
     rt_scene *s = new_scene();
     rt_material m = finish_material(0, 0, 0, 0, 0);
-    rt_color c;
-    double R = fresnel(cos(PI / 4), 1.5);
     m.finish.reflection_min = rt_rgb(0, 0, 0);
     m.finish.reflection_max = rt_rgb(1, 1, 1);
     m.finish.reflection_fresnel = 1;
     m.interior.ior = 1.5f;
     set_background(s, 0.2f, 0.4f, 0.6f);
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 0, add_mat(s, &m), 0), RT_OK);
-    c = render1(s, cam_desc(rt_vec(0, 0, -1), rt_vec(1, 0, 0)), NULL);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, nz), 0, add_mat(s, &m), 0), RT_OK);
+    return render1(s, cam_desc(rt_vec(0, 0, -1), rt_vec(1, 0, 0)), NULL);
+}
+
+static void t12b_fresnel_45(void)
+{
+    double R = fresnel(cos(PI / 4), 1.5);
+    rt_color c = fresnel_45_scene(-1);
     CHECK_REL(R, fresnel_sp(PI / 4, 1.5), 1e-12, 0); /* the formula is the usual one */
+    CHECK_POV(c, 0.01004, 0.02010, 0.03014);
     CHECK_EXACT(c, R * 0.2, R * 0.4, R * 0.6);
+    c = fresnel_45_scene(1);
+    CHECK_EXACT(c, 0.2, 0.4, 0.6);
 }
 
 static void t13_falloff(void)
@@ -400,13 +411,13 @@ static rt_color probe_hit(rt_context *ctx, const rt_ray *ray, const rt_hit *hit,
     return rt_shade_povray(ctx, ray, hit, path);
 }
 
-static rt_color glass_plane_scene(rt_camera_desc cd, rt_real back_d, double scale)
+static rt_color glass_plane_scene(rt_camera_desc cd, rt_real back_d, double scale, rt_rgbft glass_pigment)
 {
     rt_scene *s = new_scene();
     rt_material glass = rt_material_default(), back = rt_material_default();
     rt_programs prog;
     probe pr;
-    glass.pigment.color[0] = rgbft(1, 1, 1, 0, 1);
+    glass.pigment.color[0] = glass_pigment;
     glass.finish.ambient = rt_rgb(0, 0, 0);
     glass.finish.diffuse = 0;
     glass.interior.ior = 1.5f;
@@ -424,20 +435,27 @@ static rt_color glass_plane_scene(rt_camera_desc cd, rt_real back_d, double scal
 static void t15_refraction(void)
 {
     /* 45 degrees onto ior 1.5, then 2 units of glass to the plane z = 2 */
-    rt_color c = glass_plane_scene(cam_desc(rt_vec(0, 0, -1), rt_vec(1, 0, 0)), -2, 0.25);
+    rt_color c = glass_plane_scene(cam_desc(rt_vec(0, 0, -1), rt_vec(1, 0, 0)), -2, 0.25, rgbft(1, 1, 1, 0, 1));
     double x = 1 + 2 * tan(asin(sin(PI / 4) / 1.5));
     CHECK_POV(c, 0.51709, 0.51709, 0.51709);
     CHECK_REL(c.r, 0.25 * x, EXACT_REL, EXACT_ABS);
+    /* with a filtering pigment the refracted light is multiplied by F = c f + t */
+    c = glass_plane_scene(cam_desc(rt_vec(0, 0, -1), rt_vec(1, 0, 0)), -2, 0.25, rgbft(1, 0.8f, 0.6f, 1, 0));
+    CHECK_EXACT(c, 0.25 * x, 0.8 * 0.25 * x, 0.6 * 0.25 * x);
 }
 
 static void t16_total_internal_reflection(void)
 {
     /* The camera is inside the glass half-space z > 0 and meets its surface at 60 degrees,
        beyond the critical angle: the mirror ray goes on to the plane z = 3. */
-    rt_color c = glass_plane_scene(cam_desc(rt_vec(0, 0, 1), rt_vec((rt_real)0.866025403784, 0, (rt_real)0.5)), -3, 0.1);
+    rt_camera_desc cd = cam_desc(rt_vec(0, 0, 1), rt_vec((rt_real)0.866025403784, 0, (rt_real)0.5));
+    rt_color c = glass_plane_scene(cd, -3, 0.1, rgbft(1, 1, 1, 0, 1));
     double x = sqrt(3.0) + 3 * tan(PI / 3);
     CHECK_POV(c, 0.69287, 0.69287, 0.69287);
     CHECK_REL(c.r, 0.1 * x, EXACT_REL, EXACT_ABS);
+    /* the mirror ray of total internal reflection is not filtered by F (model notes 3.3) */
+    c = glass_plane_scene(cd, -3, 0.1, rgbft(1, 0.8f, 0.6f, 1, 0));
+    CHECK_EXACT(c, 0.1 * x, 0.1 * x, 0.1 * x);
 }
 
 static rt_color mirrors_scene(int max_trace_level)
@@ -510,6 +528,108 @@ static void t19_opacity(void)
     CHECK_EXACT(c, 0.1 * 0.5 + 0.6 * 0.2, 0.1 * 0.5 + 0.6 * 0.4, 0.1 * 0.25 + 0.45 * 0.6);
 }
 
+/* Interior fade (section 3.2 of the model notes): a ray leaving an object it travelled
+   inside for a depth D is scaled by fade_color + (1 - fade_color) / (1 + (D/fd)^fp), or
+   by exp(-(1 - fade_color) D / fd) for fade_power >= 1000; and shadow rays through it are
+   faded the same way (section 4). A fully transmitting sphere of radius 1 with ior 1 has
+   D = 2 along a diameter. POV-Ray 3.7.0.10 gives .6 .4 .2 for the first and for the
+   shadow (16-bit linear PNG, 1x1). */
+static rt_material fade_glass(float power)
+{
+    rt_material g = rt_material_default();
+    g.pigment.color[0] = rgbft(1, 1, 1, 0, 1);
+    g.finish.ambient = rt_rgb(0, 0, 0);
+    g.finish.diffuse = 0;
+    g.interior.fade_distance = 1;
+    g.interior.fade_power = power;
+    g.interior.fade_color = rt_rgb(0.5f, 0.25f, 0);
+    return g;
+}
+
+static void interior_fade(void)
+{
+    rt_scene *s;
+    rt_material m = finish_material(1, 1, 1, 1, 0), g = fade_glass(2);
+    rt_light l = rt_light_default();
+    rt_color c;
+    /* seen through, along a diameter, against a white ambient plane */
+    s = new_scene();
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &g), 0), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 3, add_mat(s, &m), 0), RT_OK);
+    c = render1(s, cam_std(), NULL);
+    CHECK_EXACT(c, 0.5 + 0.5 / 5, 0.25 + 0.75 / 5, 0 + 1.0 / 5);
+    s = new_scene();
+    g = fade_glass(1000);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &g), 0), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 3, add_mat(s, &m), 0), RT_OK);
+    c = render1(s, cam_std(), NULL);
+    CHECK_EXACT(c, exp(-0.5 * 2), exp(-0.75 * 2), exp(-1.0 * 2));
+    /* in a shadow ray: the light behind the camera, the sphere between it and the lit
+       point, out of the camera's view */
+    s = new_scene();
+    m = finish_material(1, 1, 1, 0, 1);
+    g = fade_glass(2);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 1, add_mat(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, -7), 1, add_mat(s, &g), 0), RT_OK);
+    l.position = rt_vec(0, 0, -10);
+    CHECK_INT(rt_scene_add_light(s, &l), RT_OK);
+    c = render1(s, cam_std(), NULL);
+    CHECK_POV(c, 0.6, 0.4, 0.2);
+    CHECK_EXACT(c, 0.5 + 0.5 / 5, 0.25 + 0.75 / 5, 0 + 1.0 / 5);
+}
+
+/* Fresnel reflectivity in nested interiors. POV-Ray 3.7 takes the relative ior for the
+   Fresnel term from its ComputeRelativeIOR(), which differs from the refraction's
+   bookkeeping (model notes 3.3) when the ray is inside more than one object: leaving the
+   innermost object it divides that object's ior by itself (1, so R = reflection_min),
+   and leaving an object that is not the innermost it uses n_innermost / n_object. The
+   scenes: an opaque, self-lit (ambient .5) core with reflection {0, 1 fresnel}, ior 2.4,
+   seen from its centre, alone and inside a clear shell of ior 1.33; and an opaque sphere
+   (ior 1.5) seen from inside where its surface lies within an overlapping clear sphere
+   (ior 1.2). POV-Ray 3.7.0.10 gives .60159, .50001 and .50617 (16-bit linear PNG, 1x1). */
+static rt_color nested_fresnel_scene(int variant)
+{
+    rt_scene *s = new_scene();
+    rt_material core = finish_material(1, 1, 1, 0.5f, 0), clear = rt_material_default();
+    rt_camera_desc cd = cam_desc(rt_vec(0, 0, 0), rt_vec(0, 0, 1));
+    core.finish.reflection_min = rt_rgb(0, 0, 0);
+    core.finish.reflection_max = rt_rgb(1, 1, 1);
+    core.finish.reflection_fresnel = 1;
+    core.interior.ior = variant == 2 ? 1.5f : 2.4f;
+    clear.pigment.color[0] = rgbft(1, 1, 1, 0, 1);
+    clear.finish.ambient = rt_rgb(0, 0, 0);
+    clear.finish.diffuse = 0;
+    clear.interior.ior = variant == 2 ? 1.2f : 1.33f;
+    set_background(s, 0.2f, 0.4f, 0.6f);
+    if (variant == 1) CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 2, add_mat(s, &clear), 0), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &core), 0), RT_OK);
+    if (variant == 2) {
+        CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 1), 1.5, add_mat(s, &clear), 0), RT_OK);
+        cd = cam_desc(rt_vec(0, 0, (rt_real)0.3), rt_vec(0, 0, 1));
+    }
+    return render1(s, cd, NULL);
+}
+
+static void nested_fresnel(void)
+{
+    /* alone: R at normal incidence from inside, bounced until the weight R^k falls below
+       adc_bailout (1/255): 1 + R + R^2 + R^3 */
+    double R = fresnel(1, 1 / 2.4), r2;
+    rt_color c = nested_fresnel_scene(0);
+    CHECK_POV(c, 0.60159, 0.60159, 0.60159);
+    CHECK_EXACT(c, 0.5 * (1 + R + R * R + R * R * R), 0.5 * (1 + R + R * R + R * R * R), 0.5 * (1 + R + R * R + R * R * R));
+    /* inside the shell: relative ior 1, no reflection */
+    c = nested_fresnel_scene(1);
+    CHECK_POV(c, 0.50001, 0.50001, 0.50001);
+    CHECK_EXACT(c, 0.5, 0.5, 0.5);
+    /* leaving the outer of two overlapping objects: n = 1.2 / 1.5; the one reflection sees
+       the far side of the sphere (its own reflection is below adc_bailout) */
+    r2 = fresnel(1, 1.2 / 1.5);
+    c = nested_fresnel_scene(2);
+    CHECK_POV(c, 0.50617, 0.50617, 0.50617);
+    CHECK_EXACT(c, 0.5 + 0.5 * r2, 0.5 + 0.5 * r2, 0.5 + 0.5 * r2);
+}
+
 /* Model facts that the single-pixel table does not cover. */
 static void lights_extra(void)
 {
@@ -543,6 +663,16 @@ static void lights_extra(void)
     l.position = rt_vec(10, 10, 10);
     CHECK_INT(rt_scene_add_light(s, &l), RT_OK);
     CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &m), 0), RT_OK);
+    c = render1(s, cam_std(), NULL);
+    CHECK_EXACT(c, 0.1 * C0, 0.1 * C1, 0.1 * C2);
+
+    /* a plane lit from behind, seen from the front: the normal faces the viewer, so the
+       light is back-facing and only the ambient term is left (model notes 9.5), although
+       nothing stands between the light and the surface */
+    s = new_scene();
+    l.position = rt_vec(2, 1, 10);
+    CHECK_INT(rt_scene_add_light(s, &l), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), -1, add_mat(s, &m), 0), RT_OK);
     c = render1(s, cam_std(), NULL);
     CHECK_EXACT(c, 0.1 * C0, 0.1 * C1, 0.1 * C2);
 
@@ -627,6 +757,8 @@ int main(void)
     t17_max_trace_level();
     t18_colour_promotion();
     t19_opacity();
+    interior_fade();
+    nested_fresnel();
     lights_extra();
     pigments();
     return check_summary("shading");
