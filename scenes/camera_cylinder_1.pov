@@ -10,5 +10,6 @@ camera {
   location <0, 0.5, 0>
   look_at <0, 0.3, 1>
   right x * image_width / image_height
-  angle 180
+  angle 170   // not 180: rays along the horizon at exactly 90 degrees would meet the
+              // floor beyond POV-Ray's 1e7 distance limit, which rt does not have
 }

@@ -23,7 +23,10 @@ plane { y, 0
   pigment { checker rgb 0.75 rgb 0.2 }
   finish { ambient 0.08 diffuse 0.7 }
 }
-plane { z, 5
+// written as -z, -5 so that the camera lies outside the plane's half-space: POV-Ray puts the
+// planes that contain the camera on its rays' interior list, which changes its Fresnel
+// reflection on transparent objects (rt does not, and both agree for this orientation)
+plane { -z, -5
   pigment { checker rgb <0.3, 0.5, 0.7> rgb <0.6, 0.75, 0.85> scale 1.5 translate <0.3, 0, 0> }
   finish { ambient 0.1 diffuse 0.6 }
 }

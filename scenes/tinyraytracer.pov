@@ -45,10 +45,12 @@ sphere { <-1, -1.5, 12>, 2 material { Glass } }
 sphere { <1.5, -0.5, 18>, 3 material { Red_rubber } }
 sphere { <7, 5, 18>, 4 material { Mirror } }
 
-// the board: y = -4, |x| < 10, 10 < z < 30, two-unit squares
+// the board: y = -4, |x| < 10, 10 < z < 30, two-unit squares. Its corners are moved by a few
+// 1e-4 off the integers: otherwise rays of the antialiasing grid pass exactly through its
+// edges, where the two renderers break the tie differently.
 #declare Board = texture {
   pigment { checker rgb <0.3, 0.21, 0.09> rgb 0.3 scale 2 }
   finish { diffuse 1 }
 }
-triangle { <-10, -4, 10>, <10, -4, 10>, <10, -4, 30> texture { Board } }
-triangle { <-10, -4, 10>, <10, -4, 30>, <-10, -4, 30> texture { Board } }
+triangle { <-10.0003, -4, 10.0002>, <10.0002, -4, 10.0001>, <10.0001, -4, 30.0003> texture { Board } }
+triangle { <-10.0003, -4, 10.0002>, <10.0001, -4, 30.0003>, <-10.0002, -4, 30.0001> texture { Board } }

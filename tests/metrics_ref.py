@@ -1,13 +1,14 @@
 #!/usr/bin/env python3
 """metrics_ref.py - build/imgcmp against the reference implementations.
 
-    python3 tests/metrics_ref.py IMGCMP [--pair REF TEST]...
+    python3 tests/metrics_ref.py IMGCMP [--pair REF TEST]... [--render SCENE.pov]...
 
 Compares imgcmp's LDR-FLIP and HDR-FLIP with NVIDIA's flip-evaluator (mean within 1e-5,
 every pixel within 1e-3, the HDR exposure range within 1e-5), its SSIM with scikit-image's
 structural_similarity in Wang's settings (within 1e-6), and PSNR, RMSE, relMSE and the
-luminance change with direct numpy formulas, on synthetic pairs and on any --pair of
-.exr or .png files (renders). Also checks that imgcmp refuses pairs of different sizes,
+luminance change with direct numpy formulas, on synthetic pairs, on any --pair of .exr or
+.png files, and on POV-Ray renders of each --render scene (96x72, without and with
+antialiasing, as EXR and as PNG). Also checks that imgcmp refuses pairs of different sizes,
 of different kinds, and EXR files without a G channel, naming the problem.
 
 Prints one line per failure and "metrics_ref: N checks, M failed"; the exit status is 1
@@ -138,6 +139,29 @@ class Runner:
         return res
 
 
+def render_pairs(c, scene, tmp):
+    """POV-Ray renders of scene (and the .inc files beside it): -A against +A0.3 +AM1 -J."""
+    work = os.path.join(tmp, os.path.basename(scene)[:-4])
+    os.makedirs(work, exist_ok=True)
+    folder = os.path.dirname(scene)
+    for f in os.listdir(folder):
+        if f.endswith(".inc") or f == os.path.basename(scene):
+            with open(os.path.join(folder, f), "rb") as src, open(os.path.join(work, f), "wb") as dst:
+                dst.write(src.read())
+    out = []
+    for ext, flag in (("exr", "+FE"), ("png", "+FN")):
+        names = []
+        for tag, aa in (("a", ["-A"]), ("b", ["+A0.3", "+AM1", "-J"])):
+            name = f"{tag}.{ext}"
+            p = subprocess.run(["povray", "+I" + os.path.basename(scene), "+O" + name, flag, "+W96", "+H72",
+                                "-D", "-V", "-GA", "-UA", *aa], cwd=work, capture_output=True, text=True)
+            if not c.true(f"povray renders {scene} ({p.stderr.strip()[-200:]})", p.returncode == 0):
+                return out
+            names.append(os.path.join(work, name))
+        out.append(tuple(names))
+    return out
+
+
 def synthetic():
     W, H = 48, 32
     y, x = np.mgrid[0:H, 0:W]
@@ -202,18 +226,23 @@ def main():
     if not args:
         print(__doc__)
         return 2
-    imgcmp, pairs = args[0], []
+    imgcmp, pairs, renders = args[0], [], []
     i = 1
     while i < len(args):
         if args[i] == "--pair" and i + 2 < len(args):
             pairs.append((args[i + 1], args[i + 2]))
             i += 3
+        elif args[i] == "--render" and i + 1 < len(args):
+            renders.append(os.path.abspath(args[i + 1]))
+            i += 2
         else:
             print(f"metrics_ref: unknown argument {args[i]}")
             return 2
     c = Checks()
-    with tempfile.TemporaryDirectory() as tmp:
+    with tempfile.TemporaryDirectory(dir="/tmp") as tmp:   # POV-Ray writes only to /tmp and .
         run = Runner(imgcmp, tmp, c)
+        for scene in renders:
+            pairs += render_pairs(c, scene, tmp)
         ref, test, ref_h, test_h = synthetic()
 
         # the synthetic pair of the check values, in every mode

@@ -21,7 +21,9 @@
      --maps PREFIX      write PREFIX-ref.png and PREFIX-test.png (the 8-bit images),
                         PREFIX-flip.png (LDR-FLIP, magma), PREFIX-hdrflip.png (HDR-FLIP),
                         PREFIX-diff.png (luminance test - ref, blue < 0 < red, scaled so
-                        that the 99th percentile of |difference| is full colour)
+                        that the 99th percentile of |difference|, but at least 0.001, is
+                        full colour; linear inputs are rounded to half floats first, so
+                        that half-float rounding alone shows as grey)
      --flip-raw PATH    the per-pixel LDR-FLIP values as a PFM file (value in R, G and B)
      --hdr-flip-raw PATH  the same for HDR-FLIP
      --tiles N          report the N 32x32 tiles of largest mean LDR-FLIP (default 4)
@@ -382,6 +384,14 @@ static void print_table(const options *o, const results *r)
                r->tiles[i].y, r->tiles[i].mean);
 }
 
+/* The value of the half float nearest to v. */
+static double half_round(float v)
+{
+    unsigned h = vm_float_to_half(v), e = (h >> 10) & 0x1fu, m = h & 0x3ffu;
+    double x = e == 0 ? ldexp((double)m, -24) : (e == 31 ? INFINITY : ldexp((double)(m | 0x400u), (int)e - 25));
+    return (h & 0x8000u) ? -x : x;
+}
+
 static void release(image *img)
 {
     if (img->from_pfm) free(img->rgb);
@@ -461,9 +471,15 @@ static int compare(const options *o, image *a, image *b)
     r.within_step = r.linear ? vm_frac_within_half_steps(lin_a, lin_b, n, 1)
                              : vm_frac_within_abs(enc_a, enc_b, n, 1.0 / 255.0 + 1e-6);
 
-    /* the signed luminance difference, and its 99th percentile of magnitude as the scale */
+    /* The signed luminance difference; the scale is its 99th percentile of magnitude, but
+       at least 0.001 so that rounding noise is not blown up to full colour. */
     for (p = 0; p < n; p++) {
-        const float *x = lin_a + 3 * p, *y = lin_b + 3 * p;
+        double x[3], y[3];
+        int c;
+        for (c = 0; c < 3; c++) {
+            x[c] = r.linear ? half_round(lin_a[3 * p + c]) : lin_a[3 * p + c];
+            y[c] = r.linear ? half_round(lin_b[3 * p + c]) : lin_b[3 * p + c];
+        }
         dy[p] = (float)((0.2126 * y[0] + 0.7152 * y[1] + 0.0722 * y[2]) -
                         (0.2126 * x[0] + 0.7152 * x[1] + 0.0722 * x[2]));
         luma_a[p] = fabsf(dy[p]);
@@ -471,7 +487,7 @@ static int compare(const options *o, image *a, image *b)
     {
         vm_flip_stats s;
         if (vm_flip_pool(luma_a, n, &s) != 0) goto done;
-        r.diff_scale = s.p99 > 0 ? s.p99 : (s.max > 0 ? s.max : 1.0);
+        r.diff_scale = s.p99 > 0.001 ? s.p99 : 0.001;
     }
 
     ntx = (w + 31) / 32;
