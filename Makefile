@@ -3,6 +3,9 @@
 #   make                   build the examples and the test programs (all)
 #   make examples          build and run the examples; images go to build/examples/
 #   make test              build and run the tests in every configuration, then summarise
+#   make validate          render every scene in POV-Ray and in rt, compare, report and gate:
+#                          build/validate/report.html (VALIDATE_ARGS="--size 640x480 ...")
+#   make validate-small    the same at 160x120 with one timed run (part of make test)
 #   make install           install rt.h, rt_image.h and rt.pc (PREFIX=/usr/local, DESTDIR)
 #   make clean             remove build/
 #   make V=1 ...           show the commands
@@ -50,7 +53,9 @@ EX_CFLAGS   = -std=c99 $(WARN) -O2 -fopenmp -I. -Iexamples $(IMG_CFLAGS)
 # ---- tests: tests/test_X.c -> build/tests/<config>/X, in every configuration
 TESTS   := $(patsubst tests/test_%.c,%,$(wildcard tests/test_*.c))
 T_HEADERS := $(HEADERS) $(wildcard tests/*.h validate/*.h validate/*.c)
-CONFIGS := gcc gcc-float clang g++ asan
+# gcc-avx2 and gcc-nosimd test the BVH's two other code paths: the 8-wide AVX box test (where
+# this machine has AVX2) and the portable C without any SIMD (RT_NO_SIMD)
+CONFIGS := gcc gcc-float clang g++ asan $(if $(shell grep -qw avx2 /proc/cpuinfo 2>/dev/null && echo y),gcc-avx2) gcc-nosimd
 T_INC    = -I. -Iexamples -Itests $(IMG_CFLAGS)
 cc_gcc        = $(GCC)
 cflags_gcc    = -std=c99 $(WARN) -O2
@@ -62,12 +67,20 @@ cc_g++        = $(GXX)
 cflags_g++    = -x c++ -Wall -Wextra -Werror -O2
 cc_asan       = $(GCC)
 cflags_asan   = -std=c99 $(WARN) -fsanitize=address,undefined -fno-sanitize-recover=all -g -O1
+cc_gcc-avx2      = $(GCC)
+cflags_gcc-avx2  = -std=c99 $(WARN) -O2 -mavx2 -mfma
+cc_gcc-nosimd    = $(GCC)
+cflags_gcc-nosimd = -std=c99 $(WARN) -O2 -DRT_NO_SIMD
 
 T_BINS    := $(foreach c,$(CONFIGS),$(TESTS:%=$(BUILD)/tests/$(c)/%))
 T_RESULTS := $(T_BINS:=.rc)
 CO_RESULT := $(BUILD)/compile_out/rc
+# the validation run at small size and the metrics' reference test (see "validation" below)
+VAL_RESULTS := $(BUILD)/validate-small/rc $(BUILD)/metrics_ref/rc $(BUILD)/harness_test/rc
+# and the numerical-stability suite at small size (see "numerical stability" below)
+VAL_RESULTS += $(BUILD)/stability-quick/rc
 
-.PHONY: all examples test test-results install clean deps $(EX_RUNS)
+.PHONY: all examples test test-results install clean deps $(EX_RUNS) validate validate-small validate-deps
 
 # make -j clean all: clean first, then build
 ifneq ($(filter clean,$(MAKECMDGOALS)),)
@@ -112,12 +125,12 @@ $(CO_RESULT): tests/compile_out.sh $(HEADERS) $(wildcard examples/*.c) | deps
 	@EX_CC='$(CC)' EX_CFLAGS='$(EX_CFLAGS)' EX_LIBS='$(IMG_LIBS)' OUT=$(@D) \
 	  sh tests/compile_out.sh > $(@D)/log 2>&1; echo $$? > $@; cat $(@D)/log
 
-test-results: $(T_RESULTS) $(CO_RESULT)
+test-results: $(T_RESULTS) $(CO_RESULT) $(VAL_RESULTS)
 
 # Builds and runs everything even when something fails (make -k), then judges the results:
 # a test that did not build, exited nonzero or reported a failed check is a failure.
 test: deps
-	@rm -f $(T_RESULTS) $(CO_RESULT)
+	@rm -f $(T_RESULTS) $(CO_RESULT) $(VAL_RESULTS)
 	@$(MAKE) -k test-results || true
 	@fail=0; failed=; total_t=0; total_c=0; total_f=0; \
 	echo; echo "  config      tests  failed   checks   passed   failed"; \
@@ -141,11 +154,93 @@ test: deps
 	co=$$(cat $(CO_RESULT) 2>/dev/null || echo none); \
 	if [ "$$co" = 0 ]; then echo "  compile-out test: passed"; \
 	else echo "  compile-out test: FAILED (see $(BUILD)/compile_out/log)"; fail=1; fi; \
+	for v in $(VAL_RESULTS); do d=$$(dirname $$v); r=$$(cat $$v 2>/dev/null || echo none); \
+	  if [ "$$r" = 0 ]; then echo "  $$(basename $$d): passed"; \
+	  elif [ "$$r" = none ]; then echo "  $$(basename $$d): FAILED (did not run, see above)"; fail=1; \
+	  else echo "  $$(basename $$d): FAILED (see $$d/log)"; fail=1; fi; done; \
 	if [ $$total_t -eq 0 ]; then echo "  no tests found (tests/test_*.c)"; fail=1; fi; \
 	if [ -n "$$failed" ]; then printf "  failed:$$failed\n"; fi; \
 	if [ $$fail -ne 0 ]; then \
 	  echo "make test: FAILED ($$total_t test runs in $(words $(CONFIGS)) configurations, $$total_c checks, $$total_f failed)"; exit 1; fi; \
 	echo "make test: passed ($$total_t test runs in $(words $(CONFIGS)) configurations, $$total_c checks, all passed)"
+
+# ---- validation against POV-Ray: validate/harness.py renders every scene (scenes/*.pov) in
+# POV-Ray and in build/rt, compares them with build/imgcmp and applies the gates of
+# validate/thresholds.toml. tests/metrics_ref.py checks imgcmp against NVIDIA's FLIP and
+# scikit-image, which it takes from $(PYTHON) or installs into $(BUILD)/venv.
+PYTHON        ?= python3
+VALIDATE_ARGS ?=
+VAL_CFLAGS     = -std=c99 $(WARN) -O2 -I. -Iexamples -Ivalidate $(IMG_CFLAGS)
+VAL_TOOLS     := $(BUILD)/rt $(BUILD)/imgcmp $(BUILD)/validate/gen_scene
+REF_PKGS      := flip-evaluator scikit-image numpy
+VAL_PKGS      := povray chromium python3 python3-venv
+
+all: $(BUILD)/imgcmp $(BUILD)/validate/gen_scene
+
+$(BUILD)/imgcmp: validate/imgcmp.c validate/metrics.c validate/metrics.h $(HEADERS) | deps
+	@mkdir -p $(@D)
+	@echo "  CC      $@"
+	$(Q)$(CC) $(VAL_CFLAGS) validate/imgcmp.c validate/metrics.c -o $@ $(IMG_LIBS)
+
+$(BUILD)/validate/gen_scene: validate/gen_scene.c
+	@mkdir -p $(@D)
+	@echo "  CC      $@"
+	$(Q)$(CC) -std=c99 $(WARN) -O2 $< -o $@ -lm
+
+validate: validate-deps $(VAL_TOOLS)
+	$(Q)CC='$(CC)' $(PYTHON) validate/harness.py $(VALIDATE_ARGS)
+
+validate-small: validate-deps $(VAL_TOOLS)
+	$(Q)CC='$(CC)' $(PYTHON) validate/harness.py --small --out $(BUILD)/validate-small $(VALIDATE_ARGS)
+
+# For make test, as for the unit tests: the output in log, the exit status in rc.
+$(BUILD)/validate-small/rc: validate-deps $(VAL_TOOLS)
+	@mkdir -p $(@D)
+	@CC='$(CC)' $(PYTHON) validate/harness.py --small --out $(@D) > $(@D)/log 2>&1; echo $$? > $@; \
+	if [ "$$(cat $@)" = 0 ]; then echo "  PASS    validate-small  $$(tail -n 1 $(@D)/log)"; \
+	else echo "  FAIL    validate-small, see $(@D)/log:"; grep '^FAIL' $(@D)/log | head -n 20 | sed 's/^/          /'; fi
+
+# The interpreter with the reference packages: $(PYTHON) if it has them, else a venv.
+$(BUILD)/metrics_ref/python: | validate-deps
+	@mkdir -p $(@D)
+	@if $(PYTHON) -c 'import flip_evaluator, skimage, numpy' 2>/dev/null; then command -v $(PYTHON) > $@; \
+	else echo "  VENV    $(BUILD)/venv: pip install $(REF_PKGS)"; \
+	  { $(PYTHON) -m venv $(BUILD)/venv && $(BUILD)/venv/bin/pip install $(REF_PKGS); } > $(@D)/venv.log 2>&1 \
+	    || { tail -n 20 $(@D)/venv.log; echo "metrics_ref: could not install $(REF_PKGS), see $(@D)/venv.log"; exit 1; }; \
+	  echo $(CURDIR)/$(BUILD)/venv/bin/python > $@; fi
+
+$(BUILD)/metrics_ref/rc: tests/metrics_ref.py $(BUILD)/imgcmp $(BUILD)/metrics_ref/python
+	@"$$(cat $(@D)/python)" tests/metrics_ref.py $(BUILD)/imgcmp --render scenes/whitted.pov \
+	  --render scenes/finish_gallery.pov > $(@D)/log 2>&1; echo $$? > $@; \
+	line=$$(tail -n 1 $(@D)/log); \
+	if [ "$$(cat $@)" = 0 ]; then echo "  PASS    metrics_ref  $${line#*: }"; \
+	else echo "  FAIL    metrics_ref  $${line#*: }, see $(@D)/log"; fi
+
+$(BUILD)/harness_test/rc: tests/harness_test.py validate/harness.py validate/thresholds.toml | validate-deps
+	@mkdir -p $(@D)
+	@$(PYTHON) tests/harness_test.py > $(@D)/log 2>&1; echo $$? > $@; line=$$(tail -n 1 $(@D)/log); \
+	if [ "$$(cat $@)" = 0 ]; then echo "  PASS    harness_test  $${line#*: }"; \
+	else echo "  FAIL    harness_test  $${line#*: }, see $(@D)/log"; fi
+
+# POV-Ray, Chromium (the report's screenshot test) and Python 3.11 (tomllib); as root the
+# missing ones are installed with apt-get, like the deps step does.
+validate-deps: deps
+	@check() { missing=; \
+	  command -v povray >/dev/null 2>&1 || missing="$$missing povray"; \
+	  command -v chromium >/dev/null 2>&1 || missing="$$missing chromium"; \
+	  $(PYTHON) -c 'import tomllib' 2>/dev/null || missing="$$missing python3(3.11+)"; \
+	  $(PYTHON) -c 'import flip_evaluator, skimage, numpy' 2>/dev/null || \
+	    $(PYTHON) -c 'import ensurepip' 2>/dev/null || missing="$$missing python3-venv"; \
+	  [ -z "$$missing" ]; }; \
+	check && exit 0; \
+	if [ "$$(id -u)" != 0 ]; then \
+	  echo "validate-deps: missing:$$missing"; \
+	  echo "validate-deps: to install them, run as root:  apt-get install -y $(VAL_PKGS)"; exit 1; fi; \
+	echo "  DEPS    missing:$$missing; apt-get install -y $(VAL_PKGS)"; \
+	mkdir -p $(BUILD); export DEBIAN_FRONTEND=noninteractive; \
+	{ apt-get install -y $(VAL_PKGS) || { apt-get update && apt-get install -y $(VAL_PKGS); }; } \
+	  > $(BUILD)/validate-deps.log 2>&1 || { tail -n 20 $(BUILD)/validate-deps.log; echo "validate-deps: apt-get failed, see $(BUILD)/validate-deps.log"; exit 1; }; \
+	check || { echo "validate-deps: still missing after apt-get:$$missing"; exit 1; }
 
 # ---- dependencies
 DEPS_PKGS := povray libpng-dev libopenexr-dev clang pkg-config g++
@@ -183,3 +278,88 @@ install:
 clean:
 	@echo "  CLEAN   $(BUILD)"
 	$(Q)rm -rf $(BUILD)
+
+# ---- build/rt: POV-Ray's command line for rt (validate/rt_main.c), which reads scenes with
+# validate/pov.c. tests/test_rt_cli.c runs it, so the test runs wait for it.
+RT_CLI_SRC := validate/rt_main.c validate/pov.c
+
+all: $(BUILD)/rt
+
+$(BUILD)/rt: $(RT_CLI_SRC) validate/pov.h $(HEADERS) | deps
+	@mkdir -p $(@D)
+	@echo "  CC      $@"
+	$(Q)$(CC) -std=c99 $(WARN) -O2 -pthread -I. -Iexamples -Ivalidate $(IMG_CFLAGS) $(RT_CLI_SRC) -o $@ $(IMG_LIBS)
+
+$(T_RESULTS): | $(BUILD)/rt
+
+# ---- fuzzing the scene reader with clang's libFuzzer: make fuzz [FUZZ_SECONDS=1800]
+# New inputs go to build/fuzz/corpus; crashes to build/fuzz/work (crash-*).
+FUZZ_SECONDS ?= 600
+
+$(BUILD)/fuzz/fuzz_pov: tests/fuzz/fuzz_pov.c validate/pov.c validate/pov.h rt.h | deps
+	@mkdir -p $(@D)
+	@echo "  CC      $@"
+	$(Q)$(CLANG) -std=c99 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -I. $< -o $@ -lm
+
+fuzz: $(BUILD)/fuzz/fuzz_pov
+	@mkdir -p $(BUILD)/fuzz/corpus $(BUILD)/fuzz/work
+	@cp tests/fuzz/corpus/* $(BUILD)/fuzz/corpus/
+	cd $(BUILD)/fuzz/work && ../fuzz_pov -dict=$(CURDIR)/tests/fuzz/pov.dict -max_total_time=$(FUZZ_SECONDS) \
+	  -timeout=10 -rss_limit_mb=2048 -max_len=8192 ../corpus
+
+.PHONY: fuzz
+
+# ---- benchmarks: make bench [BENCH_ARGS='--quick'] (timings are never part of make test)
+# tests/bench/bench.c traces the same rays with rt (double and float, each with BENCH_SIMD
+# and without: the portable C) and with Embree 3 (libembree-dev), and renders scenes/*.pov
+# with build/rt and POV-Ray. The report goes to stdout, the figures to build/bench/results.json.
+BENCH_SIMD   ?= -mavx2 -mfma
+BENCH_ARGS   ?=
+BENCH_CFLAGS  = -std=c99 $(WARN) -O2 -fopenmp -I. -Itests/bench
+BENCH_DEPS   := rt.h tests/bench/bench.h tests/bench/bench_rt.c
+BENCH_OBJS   := $(addprefix $(BUILD)/bench/,rt_double.o rt_float.o rt_double_portable.o rt_float_portable.o bench.o)
+# bench_rt.c once per configuration: NAME, the flags
+bench_rt_double           = $(BENCH_SIMD)
+bench_rt_float            = -DRT_FLOAT $(BENCH_SIMD)
+bench_rt_double_portable  =
+bench_rt_float_portable   = -DRT_FLOAT
+
+$(BUILD)/bench/rt_%.o: $(BENCH_DEPS) | deps
+	@mkdir -p $(@D)
+	@echo "  CC      $@"
+	$(Q)$(CC) $(BENCH_CFLAGS) $(bench_rt_$*) -DBENCH_RT_SYM=bench_rt_$* -DBENCH_RT_NAME='"rt-$(subst _,-,$*)"' \
+	  -c tests/bench/bench_rt.c -o $@
+
+$(BUILD)/bench/bench.o: tests/bench/bench.c validate/gen_scene.c $(BENCH_DEPS) | deps
+	@if [ ! -f /usr/include/embree3/rtcore.h ]; then echo "bench: needs Embree 3: apt-get install -y libembree-dev"; exit 1; fi
+	@mkdir -p $(@D)
+	@echo "  CC      $@"
+	$(Q)$(CC) $(BENCH_CFLAGS) -c $< -o $@
+
+$(BUILD)/bench/bench: $(BENCH_OBJS)
+	@echo "  LD      $@"
+	$(Q)$(CC) -fopenmp $^ -o $@ -lembree3 -lm
+
+bench: $(BUILD)/bench/bench $(BUILD)/rt
+	$(Q)$(BUILD)/bench/bench --out $(BUILD)/bench/results.json $(BENCH_ARGS)
+
+.PHONY: bench
+
+# ---- numerical stability: tests/stability, the stiff and extreme cases of robustness.md.
+# make stability: every case at full size, in double and float, with POV-Ray, and again in
+# five more builds (-O0, -march=native, FMA contraction, clang, sanitizers) that must agree;
+# one table on stdout and in $(BUILD)/stability/table.txt (a few minutes to a quarter hour).
+# make test runs the same cases small (--quick: canonical builds, no POV-Ray).
+STAB_SRC := $(wildcard tests/stability/*)
+
+stability: deps
+	$(Q)GCC='$(GCC)' CLANG='$(CLANG)' sh tests/stability/run.sh $(BUILD)/stability
+
+$(BUILD)/stability-quick/rc: $(STAB_SRC) $(HEADERS) | deps
+	@mkdir -p $(@D)
+	@GCC='$(GCC)' CLANG='$(CLANG)' sh tests/stability/run.sh --quick $(@D) > $(@D)/log 2>&1; echo $$? > $@; \
+	line="$$(tail -n 1 $(@D)/log) ($$(sed -n 's/.*float-build limitations.*: \([0-9]*\)$$/\1/p' $(@D)/log) of them float-build limitations)"; \
+	if [ "$$(cat $@)" = 0 ]; then echo "  PASS    stability-quick  $$line"; \
+	else echo "  FAIL    stability-quick  $$line, see $(@D)/table.txt"; fi
+
+.PHONY: stability

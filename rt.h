@@ -1173,29 +1173,48 @@ static void rt__bbin_add(rt__bbin *b, const float *lo, const float *hi, uint32_t
 
 /* Each primitive grows one bin per axis by its box; the bin is rt__bin_of() of its centre. */
 #ifdef RT__SSE
+static void rt__bin_one(const rt__bprim *p, __m128 c0, __m128 sc, rt__bbin bins[3][RT__BINS])
+{
+    const __m128 xyz = _mm_castsi128_ps(_mm_setr_epi32(-1, -1, -1, 0));  /* drops ref */
+    const __m128i top = _mm_set1_epi32(RT__BINS - 1), zero = _mm_setzero_si128();
+    __m128 lo = _mm_loadu_ps(p->lo), hi = _mm_loadu_ps(p->hi);
+    __m128i k = _mm_cvttps_epi32(_mm_mul_ps(_mm_sub_ps(_mm_and_ps(_mm_loadu_ps(p->c), xyz), c0), sc));
+    __m128i over = _mm_cmpgt_epi32(k, top);
+    int32_t idx[4];
+    int a;
+    k = _mm_andnot_si128(_mm_cmplt_epi32(k, zero), k);                    /* below 0: 0 */
+    k = _mm_or_si128(_mm_and_si128(over, top), _mm_andnot_si128(over, k)); /* above: the last */
+    _mm_storeu_si128((__m128i *)(void *)idx, k);
+    for (a = 0; a < 3; a++) {
+        rt__bbin *bb = &bins[a][idx[a]];
+        _mm_storeu_ps(bb->lo, _mm_min_ps(lo, _mm_loadu_ps(bb->lo)));
+        _mm_storeu_ps(bb->hi, _mm_max_ps(hi, _mm_loadu_ps(bb->hi)));
+        bb->count++;
+    }
+}
 static void rt__bin_prims(const rt__bprim *p, uint32_t n, const float clo[3], const float scale[3],
                           rt__bbin bins[3][RT__BINS])
 {
     const __m128 c0 = _mm_setr_ps(clo[0], clo[1], clo[2], 0), sc = _mm_setr_ps(scale[0], scale[1], scale[2], 0);
-    const __m128 xyz = _mm_castsi128_ps(_mm_setr_epi32(-1, -1, -1, 0));  /* drops ref */
-    const __m128i top = _mm_set1_epi32(RT__BINS - 1), zero = _mm_setzero_si128();
-    uint32_t i;
-    int a;
-    for (i = 0; i < n; i++, p++) {
-        __m128 lo = _mm_loadu_ps(p->lo), hi = _mm_loadu_ps(p->hi);
-        __m128i k = _mm_cvttps_epi32(_mm_mul_ps(_mm_sub_ps(_mm_and_ps(_mm_loadu_ps(p->c), xyz), c0), sc));
-        __m128i over = _mm_cmpgt_epi32(k, top);
-        int32_t idx[4];
-        k = _mm_andnot_si128(_mm_cmplt_epi32(k, zero), k);            /* below 0: 0 */
-        k = _mm_or_si128(_mm_and_si128(over, top), _mm_andnot_si128(over, k)); /* above: the last */
-        _mm_storeu_si128((__m128i *)(void *)idx, k);
-        for (a = 0; a < 3; a++) {
-            rt__bbin *bb = &bins[a][idx[a]];
-            _mm_storeu_ps(bb->lo, _mm_min_ps(lo, _mm_loadu_ps(bb->lo)));
-            _mm_storeu_ps(bb->hi, _mm_max_ps(hi, _mm_loadu_ps(bb->hi)));
-            bb->count++;
+    uint32_t i = 0;
+    if (n >= 256) {
+        /* neighbours often share a bin: odd ones go to a second set, so that one bin's
+           update need not wait for the previous one */
+        rt__bbin b2[3][RT__BINS];
+        int a, k;
+        rt__bins_clear(b2);
+        for (; i + 1 < n; i += 2) {
+            rt__bin_one(p + i, c0, sc, bins);
+            rt__bin_one(p + i + 1, c0, sc, b2);
         }
+        for (a = 0; a < 3; a++)
+            for (k = 0; k < RT__BINS; k++) {
+                _mm_storeu_ps(bins[a][k].lo, _mm_min_ps(_mm_loadu_ps(b2[a][k].lo), _mm_loadu_ps(bins[a][k].lo)));
+                _mm_storeu_ps(bins[a][k].hi, _mm_max_ps(_mm_loadu_ps(b2[a][k].hi), _mm_loadu_ps(bins[a][k].hi)));
+                bins[a][k].count += b2[a][k].count;
+            }
     }
+    for (; i < n; i++) rt__bin_one(p + i, c0, sc, bins);
 }
 #else
 static void rt__bin_prims(const rt__bprim *p, uint32_t n, const float clo[3], const float scale[3],
@@ -1900,10 +1919,12 @@ typedef struct rt__cand {          /* the closest hit found so far */
 /* Closer than the candidate, or as close and added before it: a surface given twice (the
    same triangle with its corners in another order, say) resolves in scene order, whatever
    the order in which the BVH meets the two. */
+#if !defined(RT_NO_TRIANGLES) || !defined(RT_NO_SPHERES) || !defined(RT_NO_PLANES)
 static int rt__closer(rt_real t, uint64_t key, const rt__cand *c)
 {
     return t < c->t || (t == c->t && key < c->key);
 }
+#endif
 
 /* 0 for a ray that can meet nothing: a NaN or infinite origin or direction, a zero
    direction, or a NaN tmin or tmax. It is a miss before any test runs: its NaNs would make
@@ -1920,6 +1941,7 @@ static int rt__prepare(rt__rayprep *rp, const rt_ray *ray, int shadow)
     /* 1/+-0 is +-inf, which the slab test handles (see rt__box_hit) */
     rp->inv[0] = 1 / d.x; rp->inv[1] = 1 / d.y; rp->inv[2] = 1 / d.z;
     rp->sheared = 0;               /* a ray that meets no triangle never needs the shear */
+    (void)rt__comp;                /* used by rt__shear(), where triangles are compiled in */
     return 1;
 }
 
@@ -2281,9 +2303,7 @@ typedef struct rt__entry { uint32_t child, count; float t; } rt__entry;
 
 #if defined(__GNUC__) || defined(__clang__)
 #define rt__ctz(x) __builtin_ctz(x)
-#define RT__PREFETCH(p) __builtin_prefetch(p)
 #else
-#define RT__PREFETCH(p) ((void)0)
 static int rt__ctz(unsigned x) { int n = 0; while (!(x & 1)) { x >>= 1; n++; } return n; }
 #endif
 
@@ -2348,9 +2368,6 @@ static int rt__hit_bounded(rt_context *ctx, rt__rayprep *rp, rt_real tmin, rt__c
                 float tn[RT__WIDTH];
                 unsigned m;
                 int i, k0 = sp;
-                /* the children's references are in the node's last cache line: fetched
-                   while its boxes are tested, not after */
-                RT__PREFETCH(n->child);
                 ctx->stats.nodes_visited++;
                 if (br.exact) m = rt__box8_exact(n, rp, tmin, c->t, tn);
                 else if (br.any_zero) m = rt__box8_zero(n, &br, ftmin, ftmax, tn);
@@ -2366,11 +2383,6 @@ static int rt__hit_bounded(rt_context *ctx, rt__rayprep *rp, rt_real tmin, rt__c
                     stack[sp++] = cur;
                     do {
                         i = rt__ctz(m);
-                        /* fetched while the nearer children are visited */
-                        if (!n->count[i]) {
-                            const char *q = (const char *)&s->nodes[n->child[i]];
-                            RT__PREFETCH(q); RT__PREFETCH(q + 64); RT__PREFETCH(q + 128); RT__PREFETCH(q + 192);
-                        }
                         stack[sp].child = n->child[i];
                         stack[sp].count = n->count[i];
                         stack[sp].t = tn[i];

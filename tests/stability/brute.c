@@ -33,6 +33,7 @@ int brute_commit(brute *b)
     memset(&rd, 0, sizeof rd);
     rd.width = rd.height = 1;
     rt_context_init(&b->ctx, b->s, &rd);
+    memset(&info, 0, sizeof info);
     rt_scene_get_info(b->s, &info);
     return (info.features & RT_FEATURE_BVH) == 0 && info.bvh_nodes == 0;
 }

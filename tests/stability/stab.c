@@ -1,14 +1,14 @@
 /* stab.c - rt's numerical-stability suite: the 29 stiff and extreme cases of
    robustness.md section 2 (A1-H1), measured through rt.h's public API.
 
-   Usage: stab [--quick] [--pov] [--only=ID[,ID...]]
+   Usage: stab [--quick | --medium] [--pov] [--only=ID[,ID...]]
      --quick   smaller ray counts (what make test runs)
+     --medium  the sweeps of 1e5 rays and more at a tenth (the builds compared with it)
      --pov     also render with POV-Ray 3.7 (povray on PATH) and compare, or measure how far
                POV-Ray is off where it is known to be wrong
    Prints ROW lines (see stab.h); run.sh turns them into the table. The exit status is 0;
    the verdicts are judged by run.sh. */
 #define _POSIX_C_SOURCE 200809L
-#define RT_IMPLEMENTATION
 #include "rt.h"
 #define RT_IMAGE_IMPLEMENTATION
 #define RT_IMAGE_STATIC
@@ -19,14 +19,18 @@
 #include <fenv.h>
 #include <time.h>
 #include <unistd.h>
+#include <sys/types.h>
+#include <sys/wait.h>
 
 int g_quick = 0, g_pov = 0;
 const char *g_only = NULL;
 long g_px_total = 0, g_px_nonfinite = 0;
 
+int g_medium = 0;
+
 long sz(long full, long quick_div)
 {
-    long n = g_quick ? full / quick_div : full;
+    long n = g_quick ? full / quick_div : g_medium && full >= 100000 ? full / 10 : full;
     return n < 1 ? 1 : n;
 }
 
@@ -135,21 +139,76 @@ qv qv_cross(qv a, qv b) { return qv3(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.
 qf qv_len(qv a) { return q_sqrt(qv_dot(a, a)); }
 qv qv_norm(qv a) { return qv_mul(a, 1 / qv_len(a)); }
 
-int q_ray_tri(qv o, qv d, qv a, qv b, qv c, qf *t, qf *margin)
+int q_ray_tri(qv o, qv d, qv a, qv b, qv c, qf *t, qf m[3])
 {
     qv A = qv_sub(a, o), B = qv_sub(b, o), C = qv_sub(c, o), n;
     qf e0 = qv_dot(d, qv_cross(B, C)), e1 = qv_dot(d, qv_cross(C, A)), e2 = qv_dot(d, qv_cross(A, B));
-    qf ld = qv_len(d), la = qv_len(A), lb = qv_len(B), lc = qv_len(C), m0, m1, m2, den;
-    m0 = q_abs(e0) / (ld * lb * lc);
-    m1 = q_abs(e1) / (ld * lc * la);
-    m2 = q_abs(e2) / (ld * la * lb);
-    *margin = m0 < m1 ? (m0 < m2 ? m0 : m2) : (m1 < m2 ? m1 : m2);
+    qf ld = qv_len(d), la = qv_len(A), lb = qv_len(B), lc = qv_len(C), den;
+    m[0] = q_abs(e0) / (ld * lb * lc);
+    m[1] = q_abs(e1) / (ld * lc * la);
+    m[2] = q_abs(e2) / (ld * la * lb);
     n = qv_cross(qv_sub(b, a), qv_sub(c, a));
     den = qv_dot(d, n);
     *t = den != 0 ? qv_dot(A, n) / den : (qf)-1;
     if (den == 0) return 0;
     if ((e0 < 0 || e1 < 0 || e2 < 0) && (e0 > 0 || e1 > 0 || e2 > 0)) return 0;
     return *t > 0;
+}
+
+typedef long double ldr;
+typedef struct lv { ldr x, y, z; } lv;
+static lv lv3(rt_vec3 a) { lv v; v.x = a.x; v.y = a.y; v.z = a.z; return v; }
+static lv lv_sub(lv a, lv b) { lv v; v.x = a.x - b.x; v.y = a.y - b.y; v.z = a.z - b.z; return v; }
+static ldr lv_dot(lv a, lv b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+static lv lv_cross(lv a, lv b)
+{
+    lv v;
+    v.x = a.y * b.z - a.z * b.y; v.y = a.z * b.x - a.x * b.z; v.z = a.x * b.y - a.y * b.x;
+    return v;
+}
+static ldr lv_len(lv a) { return sqrtl(lv_dot(a, a)); }
+
+static int r_ray_tri_(rt_vec3 o, rt_vec3 d, rt_vec3 a, rt_vec3 b, rt_vec3 c, double *t, double m[3], int shared);
+int r_ray_tri(rt_vec3 o, rt_vec3 d, rt_vec3 a, rt_vec3 b, rt_vec3 c, double *t, double m[3])
+{
+    return r_ray_tri_(o, d, a, b, c, t, m, 0);
+}
+int r_ray_tri_shared(rt_vec3 o, rt_vec3 d, rt_vec3 a, rt_vec3 b, rt_vec3 c, double *t, double m[3])
+{
+    return r_ray_tri_(o, d, a, b, c, t, m, 1);
+}
+static int r_ray_tri_(rt_vec3 o, rt_vec3 d, rt_vec3 a, rt_vec3 b, rt_vec3 c, double *t, double m[3], int shared)
+{
+    lv O = lv3(o), D = lv3(d), A = lv_sub(lv3(a), O), B = lv_sub(lv3(b), O), C = lv_sub(lv3(c), O), n;
+    ldr e0 = lv_dot(D, lv_cross(B, C)), e1 = lv_dot(D, lv_cross(C, A)), e2 = lv_dot(D, lv_cross(A, B));
+    ldr ld = lv_len(D), la = lv_len(A), lb = lv_len(B), lc = lv_len(C), den, tt;
+    ldr m0 = fabsl(e0) / (ld * lb * lc), m1 = fabsl(e1) / (ld * lc * la), m2 = fabsl(e2) / (ld * la * lb);
+    if (!(m0 > 1e-15L && m1 > 1e-15L && (shared || m2 > 1e-15L))) {
+        qf qt, qm[3];
+        int h = q_ray_tri(qv_of(o), qv_of(d), qv_of(a), qv_of(b), qv_of(c), &qt, qm);
+        *t = (double)qt; m[0] = (double)qm[0]; m[1] = (double)qm[1]; m[2] = (double)qm[2];
+        return h;
+    }
+    m[0] = (double)m0; m[1] = (double)m1; m[2] = (double)m2;
+    n = lv_cross(lv_sub(lv3(b), lv3(a)), lv_sub(lv3(c), lv3(a)));
+    den = lv_dot(D, n);
+    tt = den != 0 ? lv_dot(A, n) / den : -1;
+    *t = (double)tt;
+    if (den == 0) return 0;
+    if ((e0 < 0 || e1 < 0 || e2 < 0) && (e0 > 0 || e1 > 0 || e2 > 0)) return 0;
+    return tt > 0;
+}
+
+int r_orient(rt_vec3 o, rt_vec3 a, rt_vec3 b, rt_vec3 c)
+{
+    lv O = lv3(o), A = lv_sub(lv3(a), O), B = lv_sub(lv3(b), O), C = lv_sub(lv3(c), O);
+    ldr e = lv_dot(A, lv_cross(B, C));
+    if (fabsl(e) > 1e-15L * lv_len(A) * lv_len(B) * lv_len(C)) return e > 0 ? 1 : -1;
+    {
+        qv qo = qv_of(o), qa = qv_sub(qv_of(a), qo), qb = qv_sub(qv_of(b), qo), qc = qv_sub(qv_of(c), qo);
+        qf q = qv_dot(qa, qv_cross(qb, qc));
+        return q > 0 ? 1 : q < 0 ? -1 : 0;
+    }
 }
 
 int q_ray_sphere(qv o, qv d, qv c, qf r, qf *t0, qf *t1, qf *rel)
@@ -200,6 +259,26 @@ int sd_tri(sd *s, rt_vec3 a, rt_vec3 b, rt_vec3 c, int mat)
     return s->nobj - 1;
 }
 int sd_plane(sd *s, rt_vec3 n, rt_real d, int mat) { sd_obj *o = sd_new(s, SD_PLANE, mat); o->p[0] = n; o->r = d; return s->nobj - 1; }
+int sd_box(sd *s, rt_vec3 lo, rt_vec3 hi, int mat) { sd_obj *o = sd_new(s, SD_BOX, mat); o->p[0] = lo; o->p[1] = hi; return s->nobj - 1; }
+
+/* a box as one closed mesh of 12 triangles over 8 shared corners */
+static rt_result add_box(rt_scene *sc, rt_vec3 lo, rt_vec3 hi, int mat, unsigned flags)
+{
+    static const uint32_t idx[36] = {0, 1, 3, 0, 3, 2, 4, 6, 7, 4, 7, 5, 0, 4, 5, 0, 5, 1,
+                                     2, 3, 7, 2, 7, 6, 0, 2, 6, 0, 6, 4, 1, 5, 7, 1, 7, 3};
+    rt_real v[24];
+    rt_mesh_desc md;
+    int i;
+    for (i = 0; i < 8; i++) {
+        v[3 * i] = (i & 4) ? hi.x : lo.x;
+        v[3 * i + 1] = (i & 2) ? hi.y : lo.y;
+        v[3 * i + 2] = (i & 1) ? hi.z : lo.z;
+    }
+    memset(&md, 0, sizeof md);
+    md.positions = v; md.vertex_count = 8; md.indices = idx; md.triangle_count = 12;
+    md.material = mat; md.flags = flags;
+    return rt_scene_add_mesh(sc, &md, NULL);
+}
 void sd_light(sd *s, rt_vec3 p, float k)
 {
     rt_light l = rt_light_default();
@@ -207,12 +286,13 @@ void sd_light(sd *s, rt_vec3 p, float k)
     l.color = rt_rgb(k, k, k);
     s->light[s->nlight++] = l;
 }
-int sd_cam(sd *s, rt_vec3 loc, rt_vec3 look, double angle)
+int sd_cam(sd *s, rt_vec3 loc, rt_vec3 look, double angle) { return sd_cam_r(s, loc, look, angle, 1); }
+int sd_cam_r(sd *s, rt_vec3 loc, rt_vec3 look, double angle, double rlen)
 {
     rt_camera_desc cd;
     memset(&cd, 0, sizeof cd);
     cd.location = loc; cd.look_at = look; cd.has_look_at = 1;
-    cd.right = rt_vec(1, 0, 0); cd.up = rt_vec(0, 1, 0);
+    cd.right = rt_vec((rt_real)rlen, 0, 0); cd.up = rt_vec(0, 1, 0);
     cd.angle = angle;
     s->cam_ortho = 0;
     return rt_camera_init(&s->cam, &cd) == RT_OK;
@@ -242,6 +322,7 @@ rt_scene *sd_build(const sd *s, int *ids)
         case SD_SPHERE: r = rt_scene_add_sphere(sc, o->p[0], o->r, o->mat, o->flags); break;
         case SD_TRI: r = rt_scene_add_triangle(sc, o->p[0], o->p[1], o->p[2], o->mat, o->flags); break;
         case SD_PLANE: r = rt_scene_add_plane(sc, o->p[0], o->r, o->mat, o->flags); break;
+        case SD_BOX: r = add_box(sc, o->p[0], o->p[1], o->mat, o->flags); break;
         }
         if (ids) ids[i] = r == RT_OK ? id : -1;
         if (r == RT_OK) id++;
@@ -393,7 +474,7 @@ long count_diff(const float *a, const float *b, int w, int h, float tol)
 
 /* ---- POV-Ray ---- */
 #define POV_MAX 32
-static struct pov_job { char name[64]; int w, h; float *img; char err[256]; } g_jobs[POV_MAX];
+static struct pov_job { char name[64]; int w, h; float *img; char err[320]; } g_jobs[POV_MAX];
 static int g_njobs = 0;
 static char g_povdir[64] = "";
 
@@ -475,6 +556,8 @@ static int pov_write(const char *path, const sd *s, const char *extra)
             fprintf(f, ", "); pv(f, o->p[2]); fprintf(f, " "); break;
         case SD_PLANE:
             fprintf(f, "plane { "); pv(f, o->p[0]); fprintf(f, ", %.17g ", (double)o->r); break;
+        case SD_BOX:
+            fprintf(f, "box { "); pv(f, o->p[0]); fprintf(f, ", "); pv(f, o->p[1]); fprintf(f, " "); break;
         }
         pov_material(f, &s->mat[o->mat]);
         if (o->flags & RT_NO_SHADOW) fprintf(f, " no_shadow");
@@ -485,15 +568,19 @@ static int pov_write(const char *path, const sd *s, const char *extra)
     return fclose(f) == 0;
 }
 
+static int pov_mkdir(void)
+{
+    if (g_povdir[0]) return 1;
+    strcpy(g_povdir, "/tmp/rt-stability-XXXXXX");
+    if (!mkdtemp(g_povdir)) { g_povdir[0] = 0; return 0; }
+    return 1;
+}
+
 int pov_add(const char *name, const sd *s, int w, int h, const char *extra)
 {
     struct pov_job *j;
     char path[256];
-    if (g_njobs >= POV_MAX) return -1;
-    if (!g_povdir[0]) {
-        strcpy(g_povdir, "/tmp/rt-stability-XXXXXX");
-        if (!mkdtemp(g_povdir)) { g_povdir[0] = 0; return -1; }
-    }
+    if (g_njobs >= POV_MAX || !pov_mkdir()) return -1;
     j = &g_jobs[g_njobs];
     memset(j, 0, sizeof *j);
     snprintf(j->name, sizeof j->name, "%s", name);
@@ -511,19 +598,24 @@ void pov_run(void)
     if (!g_njobs) return;
     p += sprintf(p, "cd %s && (", g_povdir);
     for (i = 0; i < g_njobs; i++)
-        p += sprintf(p, " povray +I%s.pov +O%s.exr +W%d +H%d -D +FE -A -V -GA -UA +WT1 >%s.log 2>&1 &",
-                     g_jobs[i].name, g_jobs[i].name, g_jobs[i].w, g_jobs[i].h, g_jobs[i].name);
+        p += sprintf(p, " (povray +I%s.pov +O%s.exr +W%d +H%d -D +FE -A -V -GA -UA +WT1 >%s.log 2>&1; echo $? >%s.rc) &",
+                     g_jobs[i].name, g_jobs[i].name, g_jobs[i].w, g_jobs[i].h, g_jobs[i].name, g_jobs[i].name);
     p += sprintf(p, " wait )");
     if (system(cmd) != 0) fprintf(stderr, "povray batch: nonzero status\n");
     for (i = 0; i < g_njobs; i++) {
         struct pov_job *j = &g_jobs[i];
-        char path[256];
-        int w = 0, h = 0;
+        char path[256], name[64];
+        int w = 0, h = 0, rc = -1;
         rt_image_error e;
+        FILE *f;
         if (j->err[0]) continue;
-        snprintf(path, sizeof path, "%s/%s.exr", g_povdir, j->name);
-        if (rt_image_read_exr(path, &j->img, &w, &h, &e) != RT_IMAGE_OK) {
-            snprintf(j->err, sizeof j->err, "POV-Ray gave no image (%s.log)", j->name);
+        memcpy(name, j->name, sizeof name);
+        snprintf(path, sizeof path, "%s/%s.rc", g_povdir, name);
+        if ((f = fopen(path, "r")) != NULL) { if (fscanf(f, "%d", &rc) != 1) rc = -1; fclose(f); }
+        snprintf(path, sizeof path, "%s/%s.exr", g_povdir, name);
+        if (rc != 0 || rt_image_read_exr(path, &j->img, &w, &h, &e) != RT_IMAGE_OK) {
+            if (rc > 128) snprintf(j->err, sizeof j->err, "POV-Ray died of signal %d (exit status %d)", rc - 128, rc);
+            else snprintf(j->err, sizeof j->err, "POV-Ray gave no image (exit status %d, %s.log)", rc, name);
             j->img = NULL;
         } else if (w != j->w || h != j->h) {
             snprintf(j->err, sizeof j->err, "POV-Ray image is %dx%d", w, h);
@@ -570,6 +662,46 @@ static int want(const char *id)
 #include "case_gh.c"
 
 typedef struct stab_case { const char *id; void (*fn)(void); } stab_case;
+
+/* Each case runs in a child process, so that a crash (an assertion, a signal, a sanitizer
+   report) becomes a failing row of that case instead of the end of the suite. The child
+   sends its pixel counts back through a pipe. */
+static void run_case(const stab_case *c)
+{
+    int fd[2], status = 0;
+    pid_t pid;
+    fflush(stdout);
+    if (pipe(fd) != 0) { c->fn(); return; }
+    pid = fork();
+    if (pid < 0) { close(fd[0]); close(fd[1]); c->fn(); return; }
+    if (pid == 0) {
+        char buf[64];
+        int n;
+        close(fd[0]);
+        g_px_total = g_px_nonfinite = 0;
+        c->fn();
+        pov_reset();
+        fflush(stdout);
+        n = snprintf(buf, sizeof buf, "%ld %ld", g_px_total, g_px_nonfinite);
+        if (write(fd[1], buf, (size_t)n) != n) _exit(3);
+        close(fd[1]);
+        _exit(0);
+    }
+    close(fd[1]);
+    {
+        char buf[64] = "";
+        long a = 0, b = 0;
+        ssize_t n = read(fd[0], buf, sizeof buf - 1);
+        if (n > 0) { buf[n] = 0; if (sscanf(buf, "%ld %ld", &a, &b) == 2) { g_px_total += a; g_px_nonfinite += b; } }
+        close(fd[0]);
+    }
+    if (waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+        if (WIFSIGNALED(status))
+            row(c->id, "the case ran to its end (no crash)", NULL, V_FAIL, "no crash", NULL, "died of signal %d", WTERMSIG(status));
+        else
+            row(c->id, "the case ran to its end (no crash)", NULL, V_FAIL, "no crash", NULL, "exit status %d", WEXITSTATUS(status));
+    }
+}
 static const stab_case g_cases[] = {
     {"A1", case_a1}, {"A2", case_a2}, {"A3", case_a3}, {"A4", case_a4}, {"A5", case_a5},
     {"A6", case_a6}, {"A7", case_a7},
@@ -589,14 +721,15 @@ int main(int argc, char **argv)
     for (i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--quick")) g_quick = 1;
         else if (!strcmp(argv[i], "--pov")) g_pov = 1;
+        else if (!strcmp(argv[i], "--medium")) g_medium = 1;
         else if (!strncmp(argv[i], "--only=", 7)) g_only = argv[i] + 7;
-        else { fprintf(stderr, "usage: %s [--quick] [--pov] [--only=ID,...]\n", argv[0]); return 2; }
+        else { fprintf(stderr, "usage: %s [--quick | --medium] [--pov] [--only=ID,...]\n", argv[0]); return 2; }
     }
+    if (g_pov && !pov_mkdir()) { fprintf(stderr, "cannot make a directory in /tmp\n"); return 2; }
     for (i = 0; i < (int)(sizeof g_cases / sizeof g_cases[0]); i++) {
         double t = now();
         if (!want(g_cases[i].id)) continue;
-        g_cases[i].fn();
-        pov_reset();
+        run_case(&g_cases[i]);
         fprintf(stderr, "  %s %s: %.1f s\n", BUILD, g_cases[i].id, now() - t);
     }
     if (!g_only || want("G2"))

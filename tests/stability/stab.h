@@ -28,16 +28,24 @@
 #ifdef RT_FLOAT
 #define BUILD "float"
 #define R_EPS FLT_EPSILON
+#define R_HUGE FLT_MAX
 #else
 #define BUILD "double"
 #define R_EPS DBL_EPSILON
+#define R_HUGE DBL_MAX
 #endif
+
+/* small helpers on rt_vec3 (the tests do not use rt.h's private ones) */
+static inline rt_real vcomp(rt_vec3 a, int i) { return i == 0 ? a.x : i == 1 ? a.y : a.z; }
+static inline int vfinite(rt_vec3 a) { return isfinite((double)a.x) && isfinite((double)a.y) && isfinite((double)a.z); }
+static inline double vlen(rt_vec3 a) { return sqrt((double)a.x * a.x + (double)a.y * a.y + (double)a.z * a.z); }
 
 /* ---- options ---- */
 extern int g_quick;      /* smaller ray counts (the make test run) */
 extern int g_pov;        /* render with POV-Ray and compare */
 extern const char *g_only;
 
+extern int g_medium;     /* the big sweeps (1e5 and more) divided by 10 (the other builds) */
 /* full-size count, divided by `quick_div` in a quick run (never below 1) */
 long sz(long full, long quick_div);
 
@@ -100,17 +108,27 @@ qv qv_cross(qv a, qv b);
 qf qv_len(qv a);
 qv qv_norm(qv a);
 /* Ray o + t d against triangle abc, exactly enough: 1 if the line crosses the closed
-   triangle at t > 0; *t the distance; *margin the smallest |triple product| of an edge,
-   scaled by |d| |a-o| |b-o| (dimensionless: within ~1e-15 the decision is rounding). */
-int q_ray_tri(qv o, qv d, qv a, qv b, qv c, qf *t, qf *margin);
+   triangle at t > 0; *t the distance; m[i] the |triple product| of the edge opposite
+   corner i (m[2]: edge ab), scaled by |d| and the two corner distances: dimensionless,
+   and within a few R_EPS of 0 the decision is rounding. */
+int q_ray_tri(qv o, qv d, qv a, qv b, qv c, qf *t, qf m[3]);
+/* The same from rt_real inputs, in long double where that decides it beyond doubt (every
+   margin above 1e-15), else in __float128: the fast path of the bulk ray sets. */
+int r_ray_tri(rt_vec3 o, rt_vec3 d, rt_vec3 a, rt_vec3 b, rt_vec3 c, double *t, double m[3]);
+/* ... where the sign on edge ab (m[2]) may be wrong within rounding: a ray aimed at a
+   shared edge, whose other triangle takes it if this one does not */
+int r_ray_tri_shared(rt_vec3 o, rt_vec3 d, rt_vec3 a, rt_vec3 b, rt_vec3 c, double *t, double m[3]);
+/* the sign of (a - o) . ((b - o) x (c - o)), exact in the same way */
+int r_orient(rt_vec3 o, rt_vec3 a, rt_vec3 b, rt_vec3 c);
 /* Ray o + t d against sphere (c, r): both roots, *rel = (dist - r) / r of the line. */
 int q_ray_sphere(qv o, qv d, qv c, qf r, qf *t0, qf *t1, qf *rel);
 
 /* ---- scene descriptions shared by rt and POV-Ray ---- */
-enum { SD_SPHERE, SD_TRI, SD_PLANE };
+enum { SD_SPHERE, SD_TRI, SD_PLANE, SD_BOX };
 typedef struct sd_obj {
     int kind;
-    rt_vec3 p[3];                  /* sphere: p[0] centre; triangle: corners; plane: p[0] normal */
+    rt_vec3 p[3];                  /* sphere: p[0] centre; triangle: corners; plane: p[0] normal;
+                                      box: p[0], p[1] corners (rt: a closed mesh, POV-Ray: box) */
     rt_real r;                     /* sphere radius; plane distance */
     int mat;
     unsigned flags;                /* RT_NO_SHADOW */
@@ -134,9 +152,12 @@ int sd_mat(sd *s, rt_material m);
 int sd_sphere(sd *s, rt_vec3 c, rt_real r, int mat);
 int sd_tri(sd *s, rt_vec3 a, rt_vec3 b, rt_vec3 c, int mat);
 int sd_plane(sd *s, rt_vec3 n, rt_real d, int mat);
+int sd_box(sd *s, rt_vec3 lo, rt_vec3 hi, int mat);
 void sd_light(sd *s, rt_vec3 p, float intensity);
 /* perspective camera from location, look_at, horizontal angle (degrees), square image */
 int sd_cam(sd *s, rt_vec3 loc, rt_vec3 look, double angle);
+/* the same with right of length rlen (POV-Ray's default camera has 1.33) */
+int sd_cam_r(sd *s, rt_vec3 loc, rt_vec3 look, double angle, double rlen);
 /* camera with explicit vectors (as rt_camera_desc: zero fields mean POV-Ray's defaults) */
 int sd_cam_vec(sd *s, int ortho, rt_vec3 loc, rt_vec3 dir, rt_vec3 right, rt_vec3 up);
 /* rt scene of the description; *ids (may be NULL) gets the rt object id of each object,
