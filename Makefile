@@ -310,19 +310,24 @@ fuzz: $(BUILD)/fuzz/fuzz_pov
 .PHONY: fuzz
 
 # ---- benchmarks: make bench [BENCH_ARGS='--quick'] (timings are never part of make test)
-# tests/bench/bench.c traces the same rays with rt (double and float, each with BENCH_SIMD
-# and without: the portable C) and with Embree 3 (libembree-dev), and renders scenes/*.pov
-# with build/rt and POV-Ray. The report goes to stdout, the figures to build/bench/results.json.
+# tests/bench/bench.c traces the same rays with rt (double and float, each with BENCH_SIMD,
+# with the compiler's defaults and with the portable C) and with Embree 3 (libembree-dev), and
+# renders scenes/*.pov with build/rt and POV-Ray. The report goes to stdout, the figures to
+# build/bench/results.json.
 BENCH_SIMD   ?= -mavx2 -mfma
 BENCH_ARGS   ?=
 BENCH_CFLAGS  = -std=c99 $(WARN) -O2 -fopenmp -I. -Itests/bench
 BENCH_DEPS   := rt.h tests/bench/bench.h tests/bench/bench_rt.c
-BENCH_OBJS   := $(addprefix $(BUILD)/bench/,rt_double.o rt_float.o rt_double_portable.o rt_float_portable.o bench.o)
-# bench_rt.c once per configuration: NAME, the flags
+BENCH_OBJS   := $(addprefix $(BUILD)/bench/,rt_double.o rt_float.o rt_double_sse2.o rt_float_sse2.o \
+                rt_double_portable.o rt_float_portable.o bench.o)
+# bench_rt.c once per configuration, with its flags: BENCH_SIMD (the AVX box test), none (on
+# x86-64 the SSE2 one), RT_NO_SIMD (the portable C)
 bench_rt_double           = $(BENCH_SIMD)
 bench_rt_float            = -DRT_FLOAT $(BENCH_SIMD)
-bench_rt_double_portable  =
-bench_rt_float_portable   = -DRT_FLOAT
+bench_rt_double_sse2      =
+bench_rt_float_sse2       = -DRT_FLOAT
+bench_rt_double_portable  = -DRT_NO_SIMD
+bench_rt_float_portable   = -DRT_FLOAT -DRT_NO_SIMD
 
 $(BUILD)/bench/rt_%.o: $(BENCH_DEPS) | deps
 	@mkdir -p $(@D)

@@ -48,8 +48,8 @@ CONFIGURATION (define before including the implementation)
    RT_NO_REFRACTION  compile out filter/transmit, refraction and transparent shadows;
                      every surface is then opaque.
    RT_NO_BVH         compile out the BVH; bounded primitives are tested one by one.
-   RT_NO_SIMD        no SIMD in the BVH (by default it uses AVX for the box test where the
-                     compiler targets AVX, e.g. -mavx2, and SSE2 in the build on x86-64); the
+   RT_NO_SIMD        no SIMD in the BVH (by default its box test uses AVX where the compiler
+                     targets AVX, e.g. -mavx2, else SSE2 on x86-64, and its build SSE2); the
                      portable C computes the very same bits.
    RT_MAX_INTERIORS  depth of the interior (ior) stack a ray carries (default 16).
    RT_SECONDS()      a clock in seconds for the build and render times in rt_stats.
@@ -103,6 +103,10 @@ PROGRAMS (the OptiX-like seams)
                   RT_STOP for full shadow. Default: POV-Ray's filter/transmit shadows.
      miss         (ctx, ray, path)     -> colour of a ray that hits nothing;
                   default: the scene background.
+   and one observer, for debugging (build/rt --ray-tree draws what it sees):
+     record       (ctx, rec)           -> called for every ray traced, shadow rays too, once
+                  its colour is known (rt_ray_record); default: none. With it, shadow rays
+                  always find their occluder, so they cost a little more.
    Inside them, rt_trace(), rt_intersect(), rt_occluded() and rt_shadow() may be called.
 
 FUNCTIONS (all RTDEF)
@@ -417,6 +421,20 @@ typedef struct rt_stats {
 #define RT_CONTINUE 0
 #define RT_STOP 1
 
+/* One traced ray, as the record program sees it once the ray has its colour. A ray's
+   children (the reflected, transmitted and shadow rays of the surface it hit) are recorded
+   before it, with depth + 1; a see-through continuation (path->continued) has the depth of
+   the ray it continues. */
+typedef struct rt_ray_record {
+    rt_ray_type type;
+    int depth;                     /* 1 for a primary ray */
+    const rt_ray *ray;
+    const rt_hit *hit;             /* NULL: nothing hit (a shadow ray: reached the light) */
+    const rt_path *path;           /* the ray's path (a shadow ray: its surface's) */
+    rt_color color;                /* what it returned, before its parent's weighting; a
+                                      shadow ray: the light left past this segment */
+} rt_ray_record;
+
 typedef struct rt_context rt_context;
 typedef struct rt_programs {
     rt_color (*raygen)(rt_context *ctx, double x, double y, void *user);
@@ -425,6 +443,7 @@ typedef struct rt_programs {
     int (*any_hit)(rt_context *ctx, const rt_ray *ray, const rt_hit *hit, rt_color *att,
                    void *user);
     rt_color (*miss)(rt_context *ctx, const rt_ray *ray, const rt_path *path, void *user);
+    void (*record)(rt_context *ctx, const rt_ray_record *rec, void *user); /* optional */
     void *user;
 } rt_programs;
 
@@ -511,9 +530,9 @@ static inline rt_rgbft rt_rgbft_rgb(float r, float g, float b) { rt_rgbft c; c.r
 #include <string.h>
 #include <time.h>
 
-/* SIMD where the compiler targets it: the box test 8 floats at a time with AVX, the build's
-   binning 4 at a time with SSE2 (every x86-64). RT_NO_SIMD keeps the portable C, which
-   computes the same bits. */
+/* SIMD where the compiler targets it: the box test 8 floats at a time with AVX, else 4 at a
+   time with SSE2 (every x86-64), and the build's binning with SSE2. RT_NO_SIMD keeps the
+   portable C, which computes the same bits. */
 #if defined(__AVX__) && !defined(RT_NO_SIMD) && !defined(RT_NO_BVH)
 #include <immintrin.h>
 #define RT__AVX 1
@@ -1995,6 +2014,7 @@ static int rt__hit_tri(const rt__rayprep *rp, const rt__tri *tr, rt_real tmin, r
        contraction (-ffp-contract, -march with FMA). */
     rt_real u1 = cx * by, u2 = cy * bx, v1 = ax * cy, v2 = ay * cx, w1 = bx * ay, w2 = by * ax;
     rt_real u, v, w, det, t;
+    uint64_t key;
 #ifdef RT_FLOAT
     /* in float an edge function that rounds to 0 has its sign decided in double, where the
        products of floats are exact */
@@ -2014,9 +2034,9 @@ static int rt__hit_tri(const rt__rayprep *rp, const rt__tri *tr, rt_real tmin, r
     det = rt__sum3(u, v, w);
     if (det == 0) return 0;
     t = rt__sum3(u * az, v * bz, w * cz) * rp->sz / det;
-    if (!(t > tmin) || !rt__closer(t, (uint64_t)(uint32_t)tr->object << 32 | tr->prim, c)) return 0; /* also rejects NaN */
-    c->t = t; c->b1 = v / det; c->b2 = w / det; c->ref = ref;
-    c->key = (uint64_t)(uint32_t)tr->object << 32 | tr->prim;
+    key = (uint64_t)(uint32_t)tr->object << 32 | tr->prim;
+    if (!(t > tmin) || !rt__closer(t, key, c)) return 0; /* also rejects NaN */
+    c->t = t; c->b1 = v / det; c->b2 = w / det; c->ref = ref; c->key = key;
     return 1;
 }
 #endif
@@ -2025,7 +2045,7 @@ static int rt__hit_tri(const rt__rayprep *rp, const rt__tri *tr, rt_real tmin, r
 /* c = |f|^2 - r^2 and b = f.d for an origin near the surface, where the plain c keeps only
    rounding and b cancels for a ray across the surface: computed as if f = o - centre were
    exact. The rounding error of each component of f is recovered exactly (Knuth's TwoSum),
-   each product is split exactly into its rounded value and its error (fma), and the sums
+   each product is split exactly into its rounded value and its error, and the sums
    carry the errors of their own additions along. In float the same values are exact, or
    nearly, in double. */
 #ifndef RT_FLOAT
@@ -2034,6 +2054,24 @@ static rt_real rt__diff_err(rt_real a, rt_real b, rt_real s) /* (a - b) - s, wit
     rt_real bb = s - a;
     return (a - (s - bb)) - (b + bb);
 }
+/* a b - p, with p = fl(a b), exactly: fma where the target has it in hardware, else
+   Dekker's split (a library fma would cost a call); both are exact, so the result is the
+   same either way */
+static rt_real rt__prod_err(rt_real a, rt_real b, rt_real p)
+{
+#if defined(FP_FAST_FMA) || defined(__FP_FAST_FMA)
+    return fma(a, b, -p);
+#else
+    const rt_real k = 134217729.0; /* 2^27 + 1 */
+    rt_real ca = k * a, cb = k * b, ah = ca - (ca - a), al = a - ah, bh = cb - (cb - b), bl = b - bh;
+    return ((ah * bh - p) + ah * bl + al * bh) + al * bl;
+#endif
+}
+#endif
+/* kept out of line: it runs for origins near the surface only, and inlined its size would
+   push the common path of rt__hit_sphere() out of the callers (a quarter slower renders) */
+#if defined(__GNUC__) || defined(__clang__)
+__attribute__((noinline))
 #endif
 static rt_real rt__near_surface(rt_vec3 o, rt_vec3 ctr, rt_vec3 d, rt_real r, rt_vec3 f, rt_real *b)
 {
@@ -2046,8 +2084,10 @@ static rt_real rt__near_surface(rt_vec3 o, rt_vec3 ctr, rt_vec3 d, rt_real r, rt
     rt_real lx = rt__diff_err(o.x, ctr.x, f.x), ly = rt__diff_err(o.y, ctr.y, f.y), lz = rt__diff_err(o.z, ctr.z, f.z);
     rt_real hx = f.x * f.x, hy = f.y * f.y, hz = f.z * f.z, hr = r * r, s, t, u, bb;
     rt_real px = f.x * d.x, py = f.y * d.y, pz = f.z * d.z;
-    rt_real e = (fma(f.x, f.x, -hx) + fma(f.y, f.y, -hy)) + (fma(f.z, f.z, -hz) - fma(r, r, -hr));
-    rt_real eb = (fma(f.x, d.x, -px) + fma(f.y, d.y, -py)) + (fma(f.z, d.z, -pz) + (lx * d.x + ly * d.y + lz * d.z));
+    rt_real e = (rt__prod_err(f.x, f.x, hx) + rt__prod_err(f.y, f.y, hy)) +
+                (rt__prod_err(f.z, f.z, hz) - rt__prod_err(r, r, hr));
+    rt_real eb = (rt__prod_err(f.x, d.x, px) + rt__prod_err(f.y, d.y, py)) +
+                 (rt__prod_err(f.z, d.z, pz) + (lx * d.x + ly * d.y + lz * d.z));
     e += 2 * (f.x * lx + f.y * ly + f.z * lz);
     s = hx + hy; bb = s - hx; e += (hx - (s - bb)) + (hy - bb);
     t = s + hz; bb = t - s; e += (s - (t - bb)) + (hz - bb);
@@ -2101,7 +2141,10 @@ static int rt__hit_sphere(const rt__rayprep *rp, const rt__sphere *sp, rt_real t
 static int rt__box_hit(const rt__rayprep *rp, const rt__fbox *n, rt_real tmin, rt_real tmax, rt_real *tnear)
 {
     const rt_real widen = 1 + 2 * (rt_real)(3 * 0.5 * RT__EPS / (1 - 3 * 0.5 * RT__EPS)); /* 1 + 2 gamma(3) */
-    rt_real t0 = tmin, t1 = tmax, lo, hi;
+    /* lo is rounded to nearest, not down, so it is compared against a widened tmax too: a box
+       the ray enters just before the closest hit so far (a flat box, a coplanar neighbour)
+       is kept */
+    rt_real t0 = tmin, t1 = tmax * widen, lo, hi;
     int k;
     for (k = 0; k < 3; k++) {
         rt_real o = rp->org[k], inv = rp->inv[k];
@@ -2246,6 +2289,42 @@ static unsigned rt__box8_zero(const rt__node *n, const rt__boxray *r, float tmin
     return rt__box8_end(t0, t1, ok, tmax, tn);
 }
 #undef RT__SLAB
+#elif defined(RT__SSE)
+/* SSE2 (every x86-64): the same test on the two halves of a node, four children at a time.
+   No operand is ever a NaN here (axes without a direction take the origin test), so the
+   signalling compares raise nothing. */
+static unsigned rt__box4(const rt__node *n, const rt__boxray *r, int h, int zeros, float tmin, float tmax,
+                         float *tn)
+{
+    __m128 t0 = _mm_set1_ps(tmin), t1 = _mm_set1_ps(HUGE_VALF), f;
+    __m128 ok = _mm_cmple_ps(_mm_load_ps(n->box[0] + h), _mm_load_ps(n->box[1] + h));
+    int k;
+    for (k = 0; k < 3; k++) {
+        __m128 lo = _mm_load_ps(n->box[2 * k] + h), hi = _mm_load_ps(n->box[2 * k + 1] + h);
+        if (zeros && r->zero[k]) {
+            ok = _mm_and_ps(ok, _mm_and_ps(_mm_cmple_ps(lo, _mm_set1_ps(r->ohi[k])),
+                                           _mm_cmpge_ps(hi, _mm_set1_ps(r->olo[k]))));
+        } else {
+            __m128 inv = _mm_set1_ps(r->inv[k]);
+            __m128 a = _mm_mul_ps(_mm_sub_ps(lo, _mm_set1_ps(r->ohi[k])), inv);
+            __m128 b = _mm_mul_ps(_mm_sub_ps(hi, _mm_set1_ps(r->olo[k])), inv);
+            t0 = _mm_max_ps(_mm_min_ps(a, b), t0);
+            t1 = _mm_min_ps(_mm_max_ps(a, b), t1);
+        }
+    }
+    f = _mm_add_ps(_mm_mul_ps(t1, _mm_set1_ps(RT__WIDEN)), _mm_set1_ps(FLT_MIN));
+    f = _mm_min_ps(f, _mm_set1_ps(tmax));
+    _mm_storeu_ps(tn + h, t0);
+    return (unsigned)_mm_movemask_ps(_mm_and_ps(_mm_cmple_ps(t0, f), ok)) << h;
+}
+static unsigned rt__box8(const rt__node *n, const rt__boxray *r, float tmin, float tmax, float *tn)
+{
+    return rt__box4(n, r, 0, 0, tmin, tmax, tn) | rt__box4(n, r, 4, 0, tmin, tmax, tn);
+}
+static unsigned rt__box8_zero(const rt__node *n, const rt__boxray *r, float tmin, float tmax, float *tn)
+{
+    return rt__box4(n, r, 0, 1, tmin, tmax, tn) | rt__box4(n, r, 4, 1, tmin, tmax, tn);
+}
 #else
 /* The portable test: the same operations as the SIMD one, lane by lane, so the two agree
    bit for bit. */
@@ -2359,7 +2438,9 @@ static int rt__hit_bounded(rt_context *ctx, rt__rayprep *rp, rt_real tmin, rt__c
         rt__entry stack[RT__STACK], cur;
         rt__boxray br;
         int sp = 0;
-        float ftmin = rt__round_down(tmin), ftmax = rt__round_up(c->t); /* ftmax follows c->t */
+        /* the near distances of the box tests are rounded, not lower bounds: a box is dropped
+           only when it starts beyond the closest hit widened as the far distances are */
+        float ftmin = rt__round_down(tmin), ftmax = rt__round_up(c->t) * RT__WIDEN + FLT_MIN;
         rt__boxray_init(&br, rp);
         cur.child = 0; cur.count = 0; cur.t = ftmin;
         for (;;) {
@@ -2402,12 +2483,12 @@ static int rt__hit_bounded(rt_context *ctx, rt__rayprep *rp, rt_real tmin, rt__c
             } else if (rt__hit_leaf(ctx, rp, &cur, tmin, c, any)) {
                 found = 1;
                 if (any) return 1;
-                ftmax = rt__round_up(c->t);
+                ftmax = rt__round_up(c->t) * RT__WIDEN + FLT_MIN;
             }
             do {
                 if (sp == 0) return found;
                 cur = stack[--sp];
-            } while ((rt_real)cur.t > c->t);
+            } while (cur.t > ftmax);
         }
     }
 #endif
@@ -2749,6 +2830,14 @@ RTDEF rt_rgbft rt_pigment_eval(const rt_pigment *p, rt_vec3 q)
 /* ---- tracing ---- */
 static const rt_color rt__black = {0, 0, 0};
 
+static void rt__record(rt_context *ctx, rt_ray_type type, int depth, const rt_ray *ray, const rt_hit *hit,
+                       const rt_path *path, rt_color color)
+{
+    rt_ray_record rec;
+    rec.type = type; rec.depth = depth; rec.ray = ray; rec.hit = hit; rec.path = path; rec.color = color;
+    ctx->programs.record(ctx, &rec, ctx->programs.user);
+}
+
 /* A see-through ray (ior 1) that the default shading hands back to rt_trace() instead of
    tracing it itself: such rays cost no trace level, so a recursion per surface would let a
    stack of thin panes exhaust the call stack. */
@@ -2776,12 +2865,16 @@ RTDEF rt_color rt_trace(rt_context *ctx, const rt_ray *ray, const rt_path *path)
         if (sub.level >= g->max_trace_level || sub.weight < g->adc_bailout) return sum;
         ctx->stats.rays[sub.type]++;
         if (!sub.continued) sub.level++;
-        if (!rt_intersect(ctx, &r, &hit))
-            return rt__cadd(sum, rt__cmul(through, ctx->programs.miss(ctx, &r, &sub, ctx->programs.user)));
-        if (ctx->programs.closest_hit != rt__closest_hit_povray)
-            return rt__cadd(sum, rt__cmul(through, ctx->programs.closest_hit(ctx, &r, &hit, &sub, ctx->programs.user)));
         cont.pending = 0;
-        c = rt__shade(ctx, &r, &hit, &sub, &cont);
+        if (!rt_intersect(ctx, &r, &hit)) {
+            c = ctx->programs.miss(ctx, &r, &sub, ctx->programs.user);
+            if (ctx->programs.record) rt__record(ctx, sub.type, sub.level, &r, NULL, &sub, c);
+        } else {
+            c = ctx->programs.closest_hit == rt__closest_hit_povray
+                    ? rt__shade(ctx, &r, &hit, &sub, &cont)
+                    : ctx->programs.closest_hit(ctx, &r, &hit, &sub, ctx->programs.user);
+            if (ctx->programs.record) rt__record(ctx, sub.type, sub.level, &r, &hit, &sub, c);
+        }
         sum = rt__cadd(sum, rt__cmul(through, c));
         if (!cont.pending) return sum;
         through = rt__cmul(through, cont.filter);
@@ -2884,7 +2977,7 @@ RTDEF rt_color rt_shadow(rt_context *ctx, const rt_hit *hit, const rt_path *path
     rt_vec3 target = rt__add(hit->p, rt__mul(l, dist));
     rt_ray ray;
     rt_color att = light;
-    int step;
+    int step, depth = (path ? path->level : 0) + 1;
 #ifndef RT_NO_REFRACTION
     rt_path inside;                /* the interiors the shadow ray is in */
     inside.interior_count = 0;
@@ -2897,15 +2990,22 @@ RTDEF rt_color rt_shadow(rt_context *ctx, const rt_hit *hit, const rt_path *path
     ray.tmin = 0;
     ray.tmax = rt__len(rt__sub(target, ray.org));
     /* without transparency or a custom any-hit, any occluder is the answer */
-    if (!(ctx->scene->features & RT_FEATURE_TRANSMISSION) && ctx->programs.any_hit == rt__any_hit_povray)
+    if (!(ctx->scene->features & RT_FEATURE_TRANSMISSION) && ctx->programs.any_hit == rt__any_hit_povray &&
+        !ctx->programs.record)
         return rt_occluded(ctx, &ray) ? rt__black : light;
     ctx->stats.rays[RT_RAY_SHADOW]++;
     for (step = 0; step < RT__MAX_SHADOW_STEPS; step++) {
         rt__cand c;
         rt_hit h;
-        if (!rt__find(ctx, &ray, 1, 0, &c)) return att;
+        int stop;
+        if (!rt__find(ctx, &ray, 1, 0, &c)) {
+            if (ctx->programs.record) rt__record(ctx, RT_RAY_SHADOW, depth, &ray, NULL, path, att);
+            return att;
+        }
         rt__finish_hit(ctx->scene, &ray, &c, &h);
-        if (ctx->programs.any_hit(ctx, &ray, &h, &att, ctx->programs.user) == RT_STOP) return rt__black;
+        stop = ctx->programs.any_hit(ctx, &ray, &h, &att, ctx->programs.user) == RT_STOP;
+        if (ctx->programs.record) rt__record(ctx, RT_RAY_SHADOW, depth, &ray, &h, path, stop ? rt__black : att);
+        if (stop) return rt__black;
 #ifndef RT_NO_REFRACTION
         if (ctx->scene->interiors) {
             const rt_interior *in = &ctx->scene->materials[h.material].interior;

@@ -14,7 +14,8 @@
    light. They are stored in float, as Embree takes them.
 
    Systems, alternating within each repetition so that a busy machine slows all alike:
-   rt in double and float (each built with SIMD flags and without: the portable C99 path),
+   rt in double and float, each built three ways (AVX2 flags; the compiler's defaults, which
+   on x86-64 means SSE2; RT_NO_SIMD, the portable C99 path),
    and Embree 3 (rtcIntersect1 / rtcOccluded1) at build quality medium and high. Figures are
    medians over the repetitions. Every rt hit is checked against Embree medium's on the same
    ray: hit or miss, and the closest-hit distance within 1e-5 relative.
@@ -51,7 +52,7 @@
 #define BENCH_W 1024
 #define BENCH_H 768
 #define MAX_REPS 15
-#define MAX_SYS 8
+#define MAX_SYS 10
 #define MAX_THREADS 64
 #define REL_TOL 1e-5
 
@@ -914,14 +915,15 @@ static void bench_pov(const options *opt)
 static void summary(void)
 {
     static const char *meshes[] = {"bunny", "torus-10k", "torus-100k", "torus-1000k", "torus-4000k"};
-    static const char *rts[] = {"rt-double", "rt-float", "rt-double-portable", "rt-float-portable"};
+    static const char *rts[] = {"rt-double", "rt-float", "rt-double-sse2", "rt-float-sse2", "rt-double-portable",
+                                "rt-float-portable"};
     int i, j, k;
     if (!nfigs) return;
     printf("\n== scaling: nanoseconds per ray, 1 thread (primary / diffuse / shadow)\n%-20s", "system");
     for (i = 0; i < 5; i++) printf(" %24s", meshes[i]);
     printf("\n");
-    for (j = 0; j < 6; j++) {
-        const char *name = j < 4 ? rts[j] : j == 4 ? "embree-medium" : "embree-high";
+    for (j = 0; j < 8; j++) {
+        const char *name = j < 6 ? rts[j] : j == 6 ? "embree-medium" : "embree-high";
         int any = 0;
         for (i = 0; i < 5; i++) any |= fig_of(meshes[i], name) != NULL;
         if (!any) continue;
@@ -964,7 +966,8 @@ static void usage_exit(void)
     fputs("usage: bench [--quick] [--reps N] [--out FILE] [--no-povray | --povray-only]\n"
           "             [--systems NAME,...] [--meshes NAME,...] [--scenes NAME,...]\n"
           "             [--pov-size WxH] [--pov-reps N]\n"
-          "  systems: rt-double rt-float rt-double-portable rt-float-portable embree-medium embree-high\n"
+          "  systems: rt-double rt-float (AVX2), rt-double-sse2 rt-float-sse2 (the compiler's defaults),\n"
+          "           rt-double-portable rt-float-portable (RT_NO_SIMD), embree-medium embree-high\n"
           "  meshes: bunny torus-10k torus-100k torus-1000k torus-4000k\n"
           "  --quick: 3 repetitions, meshes up to 1M triangles, scenes at 320x240\n", stderr);
     exit(2);
@@ -1044,6 +1047,8 @@ int main(int argc, char **argv)
         memset(systems, 0, sizeof systems);
         systems[nsys].name = bench_rt_double.name; systems[nsys++].rt = &bench_rt_double;
         systems[nsys].name = bench_rt_float.name; systems[nsys++].rt = &bench_rt_float;
+        systems[nsys].name = bench_rt_double_sse2.name; systems[nsys++].rt = &bench_rt_double_sse2;
+        systems[nsys].name = bench_rt_float_sse2.name; systems[nsys++].rt = &bench_rt_float_sse2;
         systems[nsys].name = bench_rt_double_portable.name; systems[nsys++].rt = &bench_rt_double_portable;
         systems[nsys].name = bench_rt_float_portable.name; systems[nsys++].rt = &bench_rt_float_portable;
         systems[nsys].name = "embree-medium"; systems[nsys++].quality = RTC_BUILD_QUALITY_MEDIUM;

@@ -56,8 +56,9 @@ typedef struct bench_rt_api {
     void (*destroy)(void *scene);
 } bench_rt_api;
 
-/* the configurations (bench_rt.c compiled four times): SIMD flags on, and the portable path */
-extern const bench_rt_api bench_rt_double, bench_rt_float, bench_rt_double_portable,
-    bench_rt_float_portable;
+/* the configurations (bench_rt.c compiled six times): AVX2 flags, the compiler's defaults
+   (SSE2 on x86-64), and the portable C (RT_NO_SIMD) */
+extern const bench_rt_api bench_rt_double, bench_rt_float, bench_rt_double_sse2, bench_rt_float_sse2,
+    bench_rt_double_portable, bench_rt_float_portable;
 
 #endif

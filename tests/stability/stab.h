@@ -9,9 +9,11 @@
    not a test of rt, e.g. how POV-Ray does where it is known to be wrong). A float row that
    fails for a reason inherent in single precision carries a note starting "float:".
 
-   References are computed in __float128 from the very rt_real values handed to rt (the
-   same rounded inputs), or by brute force (brute.c: rt.h built without its BVH).
-   Everything is seeded: two runs print the same table. */
+   References are computed from the very rt_real values handed to rt (the same rounded
+   inputs) in __float128, or in long double where that decides beyond doubt and in
+   __float128 otherwise (r_ray_tri), or by brute force (brute.c: rt.h built without its
+   BVH). rt.h's implementation is its own translation unit (rt_impl.c). Everything is
+   seeded: two runs print the same table. */
 #ifndef STAB_H
 #define STAB_H
 

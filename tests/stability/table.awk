@@ -83,10 +83,12 @@ END {
                 }
                 if (vv[v, key] != mv[key]) {
                     # a float row at float's own noise floor (a note "float:" in either build)
-                    # may come out either way; it is listed, not counted
-                    if (f[3] == "float" && (mnote[key] ~ /^float:/ || vnote[v, key] ~ /^float:/)) {
+                    # may come out either way, and a row without data in one build (info) may
+                    # pass in the other; they are listed, not counted
+                    if ((f[3] == "float" && (mnote[key] ~ /^float:/ || vnote[v, key] ~ /^float:/)) ||
+                        (vv[v, key] == "info" && mv[key] == "pass") || (vv[v, key] == "pass" && mv[key] == "info")) {
                         fl++
-                        ex = ex sprintf("\n      %s %s: %s: %s %s, canonical %s %s (float limitation, not counted)", f[1], f[3], f[2], vv[v, key], vf[v, key], mv[key], mf[key])
+                        ex = ex sprintf("\n      %s %s: %s: %s %s, canonical %s %s (not counted)", f[1], f[3], f[2], vv[v, key], vf[v, key], mv[key], mf[key])
                     } else {
                         dverd++
                         ex = ex sprintf("\n      %s %s: %s: %s %s, canonical %s %s", f[1], f[3], f[2], vv[v, key], vf[v, key], mv[key], mf[key])
@@ -99,7 +101,7 @@ END {
             }
             ok = dverd == 0 && extra == 0 && vn[v] > 0
             if (ok) npass++; else { nfail++; nunexp++; unexp[nunexp] = "build " v ": verdicts differ from the canonical build" }
-            printf "  %-8s %s: %d rows, %d verdicts as canonical, %d differ (and %d float rows at float's limit), %d extra; %d figures differ%s%s%s\n", v,
+            printf "  %-8s %s: %d rows, %d verdicts as canonical, %d differ (and %d not counted: float's limit, or no data), %d extra; %d figures differ%s%s%s\n", v,
                 ok ? "pass" : "FAIL", vn[v], same, dverd, fl, extra, dfig, ex, dfig ? (dfig > 4 ? sprintf("\n      (first 4 of %d figure differences)", dfig) : "") : "", exf
         }
     }
