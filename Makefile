@@ -281,11 +281,11 @@ clean:
 
 # ---- build/rt: POV-Ray's command line for rt (validate/rt_main.c), which reads scenes with
 # validate/pov.c. tests/test_rt_cli.c runs it, so the test runs wait for it.
-RT_CLI_SRC := validate/rt_main.c validate/pov.c
+RT_CLI_SRC := validate/rt_main.c validate/pov.c validate/raytree.c
 
 all: $(BUILD)/rt
 
-$(BUILD)/rt: $(RT_CLI_SRC) validate/pov.h $(HEADERS) | deps
+$(BUILD)/rt: $(RT_CLI_SRC) validate/pov.h validate/raytree.h $(HEADERS) | deps
 	@mkdir -p $(@D)
 	@echo "  CC      $@"
 	$(Q)$(CC) -std=c99 $(WARN) -O2 -pthread -I. -Iexamples -Ivalidate $(IMG_CFLAGS) $(RT_CLI_SRC) -o $@ $(IMG_LIBS)

@@ -177,7 +177,9 @@ FUNCTIONS (all RTDEF)
        path->weight < adc_bailout, the miss program when nothing is hit, else the closest-hit
        program. ray->tmin is usually 0: spawned rays start from rt_offset_origin().
    int rt_intersect(rt_context *ctx, const rt_ray *ray, rt_hit *hit);
-       Closest hit in (tmin, tmax); 1 on a hit (hit filled), else 0.
+       Closest hit in (tmin, tmax); 1 on a hit (hit filled), else 0. Of hits at the very
+       same distance, the first-added object's (then its lowest triangle's) wins, whatever
+       the BVH. A ray with a NaN or infinite component, or a zero direction, hits nothing.
    int rt_occluded(rt_context *ctx, const rt_ray *ray);
        1 if any object that casts shadows lies in (tmin, tmax).
    rt_color rt_shadow(rt_context *ctx, const rt_hit *hit, const rt_path *path, rt_vec3 l,
@@ -568,11 +570,13 @@ static double rt__seconds(void)
 #ifdef RT_FLOAT
 #define RT__EPS FLT_EPSILON
 #define RT__HUGE FLT_MAX
+#define RT__MIN FLT_MIN
 #define rt__sqrt sqrtf
 #define rt__fabs fabsf
 #else
 #define RT__EPS DBL_EPSILON
 #define RT__HUGE DBL_MAX
+#define RT__MIN DBL_MIN
 #define rt__sqrt sqrt
 #define rt__fabs fabs
 #endif
@@ -1983,17 +1987,36 @@ static void rt__shear(rt__rayprep *rp)
 #endif
 
 #ifndef RT_NO_TRIANGLES
+/* s ? x : y, chosen by bits instead of a branch (see rt__sum3) */
+static rt_real rt__pick(int s, rt_real x, rt_real y)
+{
+#ifdef RT_FLOAT
+    uint32_t m = (uint32_t)0 - (uint32_t)s, ux, uy;
+#else
+    uint64_t m = (uint64_t)0 - (uint64_t)s, ux, uy;
+#endif
+    memcpy(&ux, &x, sizeof x);
+    memcpy(&uy, &y, sizeof y);
+    ux = (ux & m) | (uy & ~m);
+    memcpy(&x, &ux, sizeof x);
+    return x;
+}
+
 /* a + b + c, smallest magnitudes first (equal ones by value): the result depends on the
-   three values only, not on their order */
+   three values only, not on their order. Only the largest needs finding, as the last term:
+   the sum of the other two is the same in either order. Without branches, for the outcome
+   of each comparison is a coin toss to the branch predictor (5% slower bunny traces). */
 static rt_real rt__sum3(rt_real a, rt_real b, rt_real c)
 {
-    rt_real t;
-#define RT__BEFORE(x, y) (rt__fabs(x) < rt__fabs(y) || (rt__fabs(x) == rt__fabs(y) && (x) < (y)))
-    if (RT__BEFORE(b, a)) { t = a; a = b; b = t; }
-    if (RT__BEFORE(c, b)) { t = b; b = c; c = t; }
-    if (RT__BEFORE(b, a)) { t = a; a = b; b = t; }
+    int s;
+    rt_real lo, hi;
+#define RT__BEFORE(x, y) ((rt__fabs(x) < rt__fabs(y)) | ((rt__fabs(x) == rt__fabs(y)) & ((x) < (y))))
+    s = RT__BEFORE(b, a);          /* lo, hi: a and b in order */
+    lo = rt__pick(s, b, a);
+    hi = rt__pick(s, a, b);
+    s = RT__BEFORE(c, hi);         /* the largest of the three is hi or c */
 #undef RT__BEFORE
-    return (a + b) + c;
+    return (lo + rt__pick(s, c, hi)) + rt__pick(s, hi, c);
 }
 
 /* Watertight ray/triangle test (Woop, Benthin, Wald 2013): edge functions in a sheared space
@@ -2018,7 +2041,7 @@ static int rt__hit_tri(const rt__rayprep *rp, const rt__tri *tr, rt_real tmin, r
 #ifdef RT_FLOAT
     /* in float an edge function that rounds to 0 has its sign decided in double, where the
        products of floats are exact */
-    if (u1 == u2 || v1 == v2 || w1 == w2) {
+    if ((u1 == u2) | (v1 == v2) | (w1 == w2)) {
         u = (float)((double)cx * by - (double)cy * bx);
         v = (float)((double)ax * cy - (double)ay * cx);
         w = (float)((double)bx * ay - (double)by * ax);
@@ -2026,7 +2049,10 @@ static int rt__hit_tri(const rt__rayprep *rp, const rt__tri *tr, rt_real tmin, r
     } else
 #endif
     {
-        if ((u1 < u2 || v1 < v2 || w1 < w2) && (u1 > u2 || v1 > v2 || w1 > w2)) return 0;
+        /* | and &, not || and &&: the six comparisons become one branch, where most triangles
+           a ray is tested against are missed in an order no branch predictor learns (a sixth
+           faster traces) */
+        if (((u1 < u2) | (v1 < v2) | (w1 < w2)) & ((u1 > u2) | (v1 > v2) | (w1 > w2))) return 0;
         u = u1 - u2; v = v1 - v2; w = w1 - w2;
     }
     /* the sums in an order set by their terms, so that the same triangle with its corners
@@ -2112,7 +2138,17 @@ static int rt__hit_sphere(const rt__rayprep *rp, const rt__sphere *sp, rt_real t
     rt_vec3 f = rt__sub(rp->o, sp->c), l;
     rt_real r = sp->r, a = rt__dot(rp->d, rp->d), b = rt__dot(f, rp->d), ff = rt__dot(f, f);
     rt_real cc = ff - r * r, disc, q, t0, t1, len;
-    if (cc < (rt_real)0.5 * ff) cc = rt__near_surface(rp->o, sp->c, rp->d, r, f, &b);
+    /* Most tests are misses; two sure ones are taken first. The plain discriminant, when it
+       lies below zero by more than its rounding error (under 14 eps a (|f|^2 + r^2) with f's
+       own rounding, plus a few smallest normals for underflow), is a miss whatever form
+       would compute it better. */
+    if (b * b - a * cc < -((rt_real)(32 * RT__EPS) * (ff + r * r) + 64 * RT__MIN) * (a + 1)) return 0;
+    /* the error-free c and b where c cancels: an origin near the surface */
+    if (rt__fabs(cc) < (rt_real)0.5 * ff) cc = rt__near_surface(rp->o, sp->c, rp->d, r, f, &b);
+    /* From outside (cc > 0), heading away (b > 0), both roots are negative. Their signs are
+       right here: accurate near the surface, and farther out a wrong sign of b is a ray that
+       passes the centre at about |f| >= sqrt(2) r. */
+    if (cc > 0 && b > 0 && tmin >= 0) return 0;
     if (b * b < r * r * a) {
         disc = b * b - a * cc;
     } else {
@@ -2247,34 +2283,40 @@ static void rt__boxray_init(rt__boxray *br, const rt__rayprep *rp)
    along every axis; rt__box8_zero() the others, where an axis without one is a test of the
    origin against the slab. */
 #ifdef RT__AVX
-#define RT__SLAB(k)                                                                             \
-    do {                                                                                        \
-        __m256 lo = _mm256_load_ps(n->box[2 * (k)]), hi = _mm256_load_ps(n->box[2 * (k) + 1]);   \
-        __m256 inv = _mm256_set1_ps(r->inv[k]);                                                 \
-        __m256 a = _mm256_mul_ps(_mm256_sub_ps(lo, _mm256_set1_ps(r->ohi[k])), inv);            \
-        __m256 b = _mm256_mul_ps(_mm256_sub_ps(hi, _mm256_set1_ps(r->olo[k])), inv);            \
-        t0 = _mm256_max_ps(_mm256_min_ps(a, b), t0);                                            \
-        t1 = _mm256_min_ps(_mm256_max_ps(a, b), t1);                                            \
-    } while (0)
-static unsigned rt__box8_end(__m256 t0, __m256 t1, __m256 ok, float tmax, float *tn)
+/* the near and far distances of one axis's planes, for the eight boxes */
+static void rt__slab8(const rt__node *n, const rt__boxray *r, int k, __m256 *near, __m256 *far)
 {
+    __m256 lo = _mm256_load_ps(n->box[2 * k]), hi = _mm256_load_ps(n->box[2 * k + 1]);
+    __m256 inv = _mm256_set1_ps(r->inv[k]);
+    __m256 a = _mm256_mul_ps(_mm256_sub_ps(lo, _mm256_set1_ps(r->ohi[k])), inv);
+    __m256 b = _mm256_mul_ps(_mm256_sub_ps(hi, _mm256_set1_ps(r->olo[k])), inv);
+    *near = _mm256_min_ps(a, b);
+    *far = _mm256_max_ps(a, b);
+}
+/* The traversal waits for each node's test, so its latency counts more than its work: the
+   three axes are combined two by two, not in a chain, and the far bound is compared with
+   tmax apart from the widened far distance instead of after a min with it. */
+static unsigned rt__box8_end(const __m256 *near, const __m256 *far, __m256 ok, float tmin, float tmax, float *tn)
+{
+    __m256 t0 = _mm256_max_ps(_mm256_max_ps(near[0], near[1]), _mm256_max_ps(near[2], _mm256_set1_ps(tmin)));
+    __m256 t1 = _mm256_min_ps(_mm256_min_ps(far[0], far[1]), far[2]);
     __m256 f = _mm256_add_ps(_mm256_mul_ps(t1, _mm256_set1_ps(RT__WIDEN)), _mm256_set1_ps(FLT_MIN));
-    f = _mm256_min_ps(f, _mm256_set1_ps(tmax));
+    ok = _mm256_and_ps(ok, _mm256_cmp_ps(t0, _mm256_set1_ps(tmax), _CMP_LE_OQ));
     _mm256_storeu_ps(tn, t0);
     return (unsigned)_mm256_movemask_ps(_mm256_and_ps(_mm256_cmp_ps(t0, f, _CMP_LE_OQ), ok));
 }
 static unsigned rt__box8(const rt__node *n, const rt__boxray *r, float tmin, float tmax, float *tn)
 {
-    __m256 t0 = _mm256_set1_ps(tmin), t1 = _mm256_set1_ps(HUGE_VALF);
+    __m256 near[3], far[3];
     __m256 ok = _mm256_cmp_ps(_mm256_load_ps(n->box[0]), _mm256_load_ps(n->box[1]), _CMP_LE_OQ);
-    RT__SLAB(0);
-    RT__SLAB(1);
-    RT__SLAB(2);
-    return rt__box8_end(t0, t1, ok, tmax, tn);
+    rt__slab8(n, r, 0, &near[0], &far[0]);
+    rt__slab8(n, r, 1, &near[1], &far[1]);
+    rt__slab8(n, r, 2, &near[2], &far[2]);
+    return rt__box8_end(near, far, ok, tmin, tmax, tn);
 }
 static unsigned rt__box8_zero(const rt__node *n, const rt__boxray *r, float tmin, float tmax, float *tn)
 {
-    __m256 t0 = _mm256_set1_ps(tmin), t1 = _mm256_set1_ps(HUGE_VALF);
+    __m256 near[3], far[3];
     __m256 ok = _mm256_cmp_ps(_mm256_load_ps(n->box[0]), _mm256_load_ps(n->box[1]), _CMP_LE_OQ);
     int k;
     for (k = 0; k < 3; k++) {
@@ -2282,13 +2324,14 @@ static unsigned rt__box8_zero(const rt__node *n, const rt__boxray *r, float tmin
             __m256 lo = _mm256_load_ps(n->box[2 * k]), hi = _mm256_load_ps(n->box[2 * k + 1]);
             ok = _mm256_and_ps(ok, _mm256_and_ps(_mm256_cmp_ps(lo, _mm256_set1_ps(r->ohi[k]), _CMP_LE_OQ),
                                                  _mm256_cmp_ps(hi, _mm256_set1_ps(r->olo[k]), _CMP_GE_OQ)));
+            near[k] = _mm256_set1_ps(-HUGE_VALF);   /* no bound from this axis */
+            far[k] = _mm256_set1_ps(HUGE_VALF);
         } else {
-            RT__SLAB(k);
+            rt__slab8(n, r, k, &near[k], &far[k]);
         }
     }
-    return rt__box8_end(t0, t1, ok, tmax, tn);
+    return rt__box8_end(near, far, ok, tmin, tmax, tn);
 }
-#undef RT__SLAB
 #elif defined(RT__SSE)
 /* SSE2 (every x86-64): the same test on the two halves of a node, four children at a time.
    No operand is ever a NaN here (axes without a direction take the origin test), so the
@@ -2296,7 +2339,7 @@ static unsigned rt__box8_zero(const rt__node *n, const rt__boxray *r, float tmin
 static unsigned rt__box4(const rt__node *n, const rt__boxray *r, int h, int zeros, float tmin, float tmax,
                          float *tn)
 {
-    __m128 t0 = _mm_set1_ps(tmin), t1 = _mm_set1_ps(HUGE_VALF), f;
+    __m128 near[3], far[3], t0, t1, f;
     __m128 ok = _mm_cmple_ps(_mm_load_ps(n->box[0] + h), _mm_load_ps(n->box[1] + h));
     int k;
     for (k = 0; k < 3; k++) {
@@ -2304,16 +2347,21 @@ static unsigned rt__box4(const rt__node *n, const rt__boxray *r, int h, int zero
         if (zeros && r->zero[k]) {
             ok = _mm_and_ps(ok, _mm_and_ps(_mm_cmple_ps(lo, _mm_set1_ps(r->ohi[k])),
                                            _mm_cmpge_ps(hi, _mm_set1_ps(r->olo[k]))));
+            near[k] = _mm_set1_ps(-HUGE_VALF);
+            far[k] = _mm_set1_ps(HUGE_VALF);
         } else {
             __m128 inv = _mm_set1_ps(r->inv[k]);
             __m128 a = _mm_mul_ps(_mm_sub_ps(lo, _mm_set1_ps(r->ohi[k])), inv);
             __m128 b = _mm_mul_ps(_mm_sub_ps(hi, _mm_set1_ps(r->olo[k])), inv);
-            t0 = _mm_max_ps(_mm_min_ps(a, b), t0);
-            t1 = _mm_min_ps(_mm_max_ps(a, b), t1);
+            near[k] = _mm_min_ps(a, b);
+            far[k] = _mm_max_ps(a, b);
         }
     }
+    /* combined as rt__box8_end() does with AVX */
+    t0 = _mm_max_ps(_mm_max_ps(near[0], near[1]), _mm_max_ps(near[2], _mm_set1_ps(tmin)));
+    t1 = _mm_min_ps(_mm_min_ps(far[0], far[1]), far[2]);
     f = _mm_add_ps(_mm_mul_ps(t1, _mm_set1_ps(RT__WIDEN)), _mm_set1_ps(FLT_MIN));
-    f = _mm_min_ps(f, _mm_set1_ps(tmax));
+    ok = _mm_and_ps(ok, _mm_cmple_ps(t0, _mm_set1_ps(tmax)));
     _mm_storeu_ps(tn + h, t0);
     return (unsigned)_mm_movemask_ps(_mm_and_ps(_mm_cmple_ps(t0, f), ok)) << h;
 }
@@ -2327,40 +2375,46 @@ static unsigned rt__box8_zero(const rt__node *n, const rt__boxray *r, float tmin
 }
 #else
 /* The portable test: the same operations as the SIMD one, lane by lane, so the two agree
-   bit for bit. */
+   bit for bit (x < y ? x : y is what the SIMD min does, x > y ? x : y its max). */
+#define RT__FMIN(x, y) ((x) < (y) ? (x) : (y))
+#define RT__FMAX(x, y) ((x) > (y) ? (x) : (y))
 static unsigned rt__box8_zero(const rt__node *n, const rt__boxray *r, float tmin, float tmax, float *tn)
 {
-    float t0[RT__WIDTH], t1[RT__WIDTH];
+    /* lanes innermost, as the compiler can vectorise them */
+    float near[3][RT__WIDTH], far[3][RT__WIDTH];
     unsigned ok = 0, m = 0;
     int i, k;
-    for (i = 0; i < RT__WIDTH; i++) {
-        t0[i] = tmin;
-        t1[i] = HUGE_VALF;
+    for (i = 0; i < RT__WIDTH; i++)
         if (n->box[0][i] <= n->box[1][i]) ok |= 1u << i;
-    }
     for (k = 0; k < 3; k++) {
         const float *lo = n->box[2 * k], *hi = n->box[2 * k + 1];
         float olo = r->olo[k], ohi = r->ohi[k], inv = r->inv[k];
         if (r->zero[k]) {
-            for (i = 0; i < RT__WIDTH; i++)
+            for (i = 0; i < RT__WIDTH; i++) {
                 if (!(lo[i] <= ohi && hi[i] >= olo)) ok &= ~(1u << i);
+                near[k][i] = -HUGE_VALF;
+                far[k][i] = HUGE_VALF;
+            }
         } else {
             for (i = 0; i < RT__WIDTH; i++) {
                 float a = (lo[i] - ohi) * inv, b = (hi[i] - olo) * inv;
-                float near = a < b ? a : b, far = a > b ? a : b;
-                t0[i] = near > t0[i] ? near : t0[i];
-                t1[i] = far < t1[i] ? far : t1[i];
+                near[k][i] = RT__FMIN(a, b);
+                far[k][i] = RT__FMAX(a, b);
             }
         }
     }
     for (i = 0; i < RT__WIDTH; i++) {
-        float f = t1[i] * RT__WIDEN + FLT_MIN;
-        f = f < tmax ? f : tmax;
-        tn[i] = t0[i];
-        if (t0[i] <= f) m |= 1u << i;
+        float t0 = RT__FMAX(RT__FMAX(near[0][i], near[1][i]), RT__FMAX(near[2][i], tmin));
+        float t1 = RT__FMIN(RT__FMIN(far[0][i], far[1][i]), far[2][i]);
+        float f = t1 * RT__WIDEN;  /* two statements: no contraction within an expression */
+        f += FLT_MIN;
+        tn[i] = t0;
+        if (t0 <= tmax && t0 <= f) m |= 1u << i;
     }
     return m & ok;
 }
+#undef RT__FMIN
+#undef RT__FMAX
 #define rt__box8 rt__box8_zero
 #endif
 
@@ -2628,6 +2682,9 @@ static void rt__finish_hit(const rt_scene *s, const rt_ray *ray, const rt__cand 
 RTDEF int rt_intersect(rt_context *ctx, const rt_ray *ray, rt_hit *hit)
 {
     rt__cand c;
+#if defined(RT_NO_TRIANGLES) && defined(RT_NO_SPHERES) && defined(RT_NO_PLANES)
+    memset(hit, 0, sizeof *hit);   /* nothing can be hit; says so to the compiler's flow analysis */
+#endif
     if (!rt__find(ctx, ray, 0, 0, &c)) return 0;
     rt__finish_hit(ctx->scene, ray, &c, hit);
     return 1;

@@ -1,6 +1,7 @@
 #!/bin/sh
 # Compile-out test. An example built with the RT_NO_* macros of every feature it does not
-# use must render bit-identical images from less object code (text + data of its .o).
+# use must render bit-identical images from less object code (text + data of its .o); and
+# rt.h must compile cleanly under each macro, and all of them at once.
 #
 #   tests/compile_out.sh [EXAMPLE:MACROS ...]
 #
@@ -83,5 +84,20 @@ for case in "$@"; do
         ok=0
     fi
     [ $ok -eq 1 ] && echo "  PASS    compile-out $name" || failed=1
+done
+
+# rt.h itself under each RT_NO_* macro alone, with no primitive type at all, and with every
+# macro at once: it must compile without a warning (-O2, where flow analysis warns)
+mkdir -p "$OUT" && printf '#define RT_IMPLEMENTATION\n#include "rt.h"\n' > "$OUT/one.c"
+for m in RT_NO_TRIANGLES RT_NO_SPHERES RT_NO_PLANES RT_NO_REFRACTION RT_NO_BVH RT_NO_SIMD \
+         "RT_NO_TRIANGLES RT_NO_SPHERES RT_NO_PLANES" \
+         "RT_NO_TRIANGLES RT_NO_SPHERES RT_NO_PLANES RT_NO_REFRACTION RT_NO_BVH RT_NO_SIMD"; do
+    flags=$(for w in $m; do printf -- '-D%s ' "$w"; done)
+    # shellcheck disable=SC2086  # flags are word lists
+    if $EX_CC -std=c99 -Wall -Wextra -pedantic -Werror -O2 -I. $flags -c "$OUT/one.c" -o "$OUT/one.o"; then
+        echo "  PASS    rt.h with $m"
+    else
+        echo "  FAIL    rt.h with $m: does not compile cleanly"; failed=1
+    fi
 done
 exit $failed

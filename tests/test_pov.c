@@ -14,6 +14,7 @@
 #define RT_IMAGE_IMPLEMENTATION
 #include "rt_image.h"
 #include "check.h"
+#include "povray.h"
 
 #include <dirent.h>
 #include <math.h>
@@ -692,40 +693,11 @@ static void test_limits(void)
 }
 
 /* ---- against POV-Ray ---- */
-static unsigned half_bits(float f)
-{
-    uint32_t x, ax, sign, e, m, h, rem;
-    memcpy(&x, &f, sizeof x);
-    sign = (x >> 16) & 0x8000u;
-    ax = x & 0x7fffffffu;
-    if (ax >= 0x7f800000u) return sign | 0x7c00u | (ax > 0x7f800000u ? 0x200u : 0u);
-    if (ax >= 0x477ff000u) return sign | 0x7c00u;
-    if (ax < 0x38800000u) {
-        float af;
-        memcpy(&af, &ax, sizeof af);
-        return sign | (unsigned)lrintf(af * 16777216.0f);
-    }
-    e = (ax >> 23) - 127 + 15;
-    m = ax & 0x7fffffu;
-    h = (e << 10) | (m >> 13);
-    rem = m & 0x1fffu;
-    if (rem > 0x1000u || (rem == 0x1000u && (h & 1u))) h++;
-    return sign | h;
-}
-
-static long half_steps(float a, float b)
-{
-    unsigned ha = half_bits(a), hb = half_bits(b);
-    long oa = (ha & 0x8000u) ? -(long)(ha & 0x7fffu) : (long)ha;
-    long ob = (hb & 0x8000u) ? -(long)(hb & 0x7fffu) : (long)hb;
-    return oa > ob ? oa - ob : ob - oa;
-}
-
 static int have_povray;
 
 static void compare_with_povray(const char *name, const char *scene, int w, int h)
 {
-    char path[1000], cmd[1600], err[1024];
+    char path[1000], args[200], err[1024];
     float *ref = NULL, *fb;
     int rw, rh;
     size_t i, n = (size_t)w * h, within1 = 0, within2 = 0;
@@ -735,9 +707,8 @@ static void compare_with_povray(const char *name, const char *scene, int w, int 
     rt_render_desc rd;
     rt_image_error ie;
     write_file(tmpdir, "cmp.pov", scene);
-    snprintf(cmd, sizeof cmd, "cd '%s' && povray +Icmp.pov +Ocmp.exr +FE +W%d +H%d -A -D -V -GA -UA +Q9 > povray.log 2>&1",
-             tmpdir, w, h);
-    if (!CHECK(system(cmd) == 0)) { printf("  %s: povray failed\n", name); return; }
+    snprintf(args, sizeof args, "+Icmp.pov +Ocmp.exr +FE +W%d +H%d -A", w, h);
+    if (!CHECK(povray_run(tmpdir, args) == 0)) { printf("  %s: povray failed\n", name); return; }
     snprintf(path, sizeof path, "%s/cmp.exr", tmpdir);
     if (!CHECK(rt_image_read_exr(path, &ref, &rw, &rh, &ie) == RT_IMAGE_OK && rw == w && rh == h)) return;
     snprintf(path, sizeof path, "%s/cmp.pov", tmpdir);
@@ -754,7 +725,7 @@ static void compare_with_povray(const char *name, const char *scene, int w, int 
         long s = 0;
         int k;
         for (k = 0; k < 3; k++) {
-            long d = half_steps(fb[3 * i + k], ref[3 * i + k]);
+            long d = vm_half_steps(fb[3 * i + k], ref[3 * i + k]);
             double a = fabs((double)fb[3 * i + k] - ref[3 * i + k]);
             if (d > s) s = d;
             if (a > maxd) maxd = a;
@@ -927,7 +898,7 @@ int main(void)
     test_colors_inc();
     test_limits();
     test_fuzz_corpus();
-    have_povray = system("povray --version > /dev/null 2>&1") == 0;
+    have_povray = povray_present();
     if (CHECK(have_povray)) test_against_povray();
     else printf("FAIL: povray is not installed (apt-get install povray); the comparisons were not run\n");
     {

@@ -18,6 +18,7 @@
 #define RT_IMAGE_IMPLEMENTATION
 #include "rt_image.h"
 #include "check.h"
+#include "povray.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -30,45 +31,6 @@
 
 static char tmpdir[512];
 
-/* ---- half floats ---- */
-
-static unsigned half_bits(float f)
-{
-    uint32_t x, ax, sign, e, m, h, rem;
-    memcpy(&x, &f, sizeof x);
-    sign = (x >> 16) & 0x8000u;
-    ax = x & 0x7fffffffu;
-    if (ax >= 0x7f800000u) return sign | 0x7c00u | (ax > 0x7f800000u ? 0x200u : 0u);
-    if (ax >= 0x477ff000u) return sign | 0x7c00u; /* rounds to infinity */
-    if (ax < 0x38800000u) {                       /* half subnormal: a multiple of 2^-24 */
-        float af;
-        memcpy(&af, &ax, sizeof af);
-        return sign | (unsigned)lrintf(af * 16777216.0f);
-    }
-    e = (ax >> 23) - 127 + 15;
-    m = ax & 0x7fffffu;
-    h = (e << 10) | (m >> 13);
-    rem = m & 0x1fffu;
-    if (rem > 0x1000u || (rem == 0x1000u && (h & 1u))) h++;
-    return sign | h;
-}
-
-/* distance in half-float steps (monotonic ordering of the bit patterns) */
-static long half_steps(float a, float b)
-{
-    unsigned ha = half_bits(a), hb = half_bits(b);
-    long oa = (ha & 0x8000u) ? -(long)(ha & 0x7fffu) : (long)ha;
-    long ob = (hb & 0x8000u) ? -(long)(hb & 0x7fffu) : (long)hb;
-    return oa > ob ? oa - ob : ob - oa;
-}
-
-/* ---- POV-Ray ---- */
-
-static int povray_present(void)
-{
-    return system("povray --version > /dev/null 2>&1") == 0;
-}
-
 static void path_in_tmp(char *out, size_t n, const char *name)
 {
     snprintf(out, n, "%s/%s", tmpdir, name);
@@ -77,7 +39,7 @@ static void path_in_tmp(char *out, size_t n, const char *name)
 /* Renders pov_body (after the common header) at w x h; returns the image or NULL. */
 static float *povray_render(const char *name, const char *pov_body, int w, int h)
 {
-    char pov[600], exr[600], log[600], cmd[1400];
+    char pov[600], exr[600], log[600], cmd[1400], args[200];
     FILE *f;
     float *img = NULL;
     int iw = 0, ih = 0, rc;
@@ -89,13 +51,8 @@ static float *povray_render(const char *name, const char *pov_body, int w, int h
     if (!CHECK(f != NULL)) return NULL;
     fprintf(f, "#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n%s", pov_body);
     fclose(f);
-    /* Debian's povray.ini is always read (800x600, display on, PNG): every setting that
-       matters is given. It runs in the temporary directory, where it may read and write. */
-    snprintf(cmd, sizeof cmd,
-             "cd '%s' && povray +Iscene.pov +Oscene.exr +FE +W%d +H%d -A -D -V -GA -UA +Q9 "
-             "> povray.log 2>&1",
-             tmpdir, w, h);
-    rc = system(cmd);
+    snprintf(args, sizeof args, "+Iscene.pov +Oscene.exr +FE +W%d +H%d -A", w, h);
+    rc = povray_run(tmpdir, args);
     if (rc != 0) {
         printf("FAIL %s: povray failed (status %d); its log is below\n", name, rc);
         snprintf(cmd, sizeof cmd, "cat '%s'", log);
@@ -637,7 +594,7 @@ static void compare_pixel(const char *name, const float *pov, const float *mine)
     long st = 0;
     int c;
     for (c = 0; c < 3; c++) {
-        long k = half_steps(mine[c], pov[c]);
+        long k = vm_half_steps(mine[c], pov[c]);
         if (!(mine[c] - mine[c] == 0)) k = 1000000;
         if (k > st) st = k;
     }
@@ -662,7 +619,7 @@ static void compare(const char *name, const float *pov, const float *mine, int w
             double d = fabs((double)a - (double)b);
             if (!(a - a == 0)) { finite = 0; continue; }
             if (d > maxdiff) maxdiff = d;
-            k = half_steps(a, b);
+            k = vm_half_steps(a, b);
             if (k > st) st = k;
         }
         if (st == 0) within0++;
@@ -731,9 +688,9 @@ int main(void)
                                "sphere { 0, 1 pigment { rgb <0.5,0.6,0.7> } finish { ambient 0 diffuse 0.8 } }\n",
                         1, 1);
     if (img) {
-        CHECK_INT(half_steps(img[0], 0.21472f), 0);
-        CHECK_INT(half_steps(img[1], 0.25781f), 0);
-        CHECK_INT(half_steps(img[2], 0.30078f), 0);
+        CHECK_INT(vm_half_steps(img[0], 0.21472f), 0);
+        CHECK_INT(vm_half_steps(img[1], 0.25781f), 0);
+        CHECK_INT(vm_half_steps(img[2], 0.30078f), 0);
         rt_image_free(img);
     }
 

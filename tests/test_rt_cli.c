@@ -14,6 +14,7 @@
 #define RT_IMAGE_IMPLEMENTATION
 #include "rt_image.h"
 #include "check.h"
+#include "povray.h"
 
 #include <dirent.h>
 #include <math.h>
@@ -99,36 +100,6 @@ static float *read_image(const char *name, int *w, int *h)
     return img;
 }
 
-/* ---- half floats, to compare with POV-Ray's EXR ---- */
-static unsigned half_bits(float f)
-{
-    uint32_t x, ax, sign, e, m, h, rem;
-    memcpy(&x, &f, sizeof x);
-    sign = (x >> 16) & 0x8000u;
-    ax = x & 0x7fffffffu;
-    if (ax >= 0x7f800000u) return sign | 0x7c00u | (ax > 0x7f800000u ? 0x200u : 0u);
-    if (ax >= 0x477ff000u) return sign | 0x7c00u;
-    if (ax < 0x38800000u) {
-        float af;
-        memcpy(&af, &ax, sizeof af);
-        return sign | (unsigned)lrintf(af * 16777216.0f);
-    }
-    e = (ax >> 23) - 127 + 15;
-    m = ax & 0x7fffffu;
-    h = (e << 10) | (m >> 13);
-    rem = m & 0x1fffu;
-    if (rem > 0x1000u || (rem == 0x1000u && (h & 1u))) h++;
-    return sign | h;
-}
-
-static long half_steps(float a, float b)
-{
-    unsigned ha = half_bits(a), hb = half_bits(b);
-    long oa = (ha & 0x8000u) ? -(long)(ha & 0x7fffu) : (long)ha;
-    long ob = (hb & 0x8000u) ? -(long)(hb & 0x7fffu) : (long)hb;
-    return oa > ob ? oa - ob : ob - oa;
-}
-
 /* Renders scene file `scene` with POV-Ray and with rt, both with `opts`, and compares. */
 static void compare(const char *label, const char *scene, int w, int h, const char *opts)
 {
@@ -137,9 +108,8 @@ static void compare(const char *label, const char *scene, int w, int h, const ch
     int aw, ah, bw, bh;
     size_t i, n = (size_t)w * h, within1 = 0, within2 = 0;
     double maxd = 0;
-    snprintf(cmd, sizeof cmd, "cd '%s' && povray +I%s +Opov.exr +FE +W%d +H%d -D -V -GA -UA +Q9 %s > povray.log 2>&1",
-             tmpdir, scene, w, h, opts);
-    if (!CHECK(system(cmd) == 0)) { printf("  %s: povray failed\n", label); return; }
+    snprintf(cmd, sizeof cmd, "+I%s +Opov.exr +FE +W%d +H%d %s", scene, w, h, opts);
+    if (!CHECK(povray_run(tmpdir, cmd) == 0)) { printf("  %s: povray failed\n", label); return; }
     snprintf(args, sizeof args, "+I%s +Ort.exr +FE +W%d +H%d -D -V -GA %s", scene, w, h, opts);
     if (!CHECK_INT(rt(args), 0)) { printf("  %s: %s", label, out_text); return; }
     a = read_image("rt.exr", &aw, &ah);
@@ -149,7 +119,7 @@ static void compare(const char *label, const char *scene, int w, int h, const ch
             long s = 0;
             int k;
             for (k = 0; k < 3; k++) {
-                long d = half_steps(a[3 * i + k], b[3 * i + k]);
+                long d = vm_half_steps(a[3 * i + k], b[3 * i + k]);
                 double ad = fabs((double)a[3 * i + k] - b[3 * i + k]);
                 if (d > s) s = d;
                 if (ad > maxd) maxd = ad;
@@ -419,6 +389,222 @@ static void test_killed(void)
     CHECK_INT(leftovers, 0);
 }
 
+/* ---- --ray-tree: one pixel's rays as JSON and SVG ---- */
+
+/* Reads the ray tree's JSON and SVG with python3's json and xml modules and prints, one a
+   line: "links ok" or "links bad: why", "ray TYPE DEPTH" for each ray, "root R G B" (the
+   primary ray's colour), "color R G B" (the pixel's), "svg N" (the rays in the side view). */
+static const char tree_py[] =
+    "import json, sys, xml.etree.ElementTree as ET\n"
+    "d = json.load(open(sys.argv[1]))\n"
+    "svg = ET.parse(sys.argv[2]).getroot()\n"
+    "rays = d['rays']\n"
+    "why = []\n"
+    "for i, r in enumerate(rays):\n"
+    "    if r['id'] != i: why.append('id %d' % i)\n"
+    "    p = r['parent']\n"
+    "    if i == 0:\n"
+    "        if p is not None or r['type'] != 'primary' or r['depth'] != 1: why.append('root')\n"
+    "    elif p is None or not 0 <= p < i: why.append('parent of %d' % i)\n"
+    "    else:\n"
+    "        q = rays[p]\n"
+    "        if i not in q['children']: why.append('children of %d' % p)\n"
+    "        if r['depth'] != q['depth'] + (0 if r['continued'] else 1): why.append('depth of %d' % i)\n"
+    "        if q['type'] == 'shadow': why.append('%d is the child of a shadow ray' % i)\n"
+    "    for c in r['children']:\n"
+    "        if not 0 <= c < len(rays) or rays[c]['parent'] != i: why.append('child %d of %d' % (c, i))\n"
+    "    if r['miss'] != (r['end'] is None) or r['miss'] != (r['t'] is None): why.append('miss %d' % i)\n"
+    "    if (r['object'] is None) != (r['miss'] or r['to_light']): why.append('object %d' % i)\n"
+    "    if r['to_light'] and r['type'] != 'shadow': why.append('to_light %d' % i)\n"
+    "n = d['counts']\n"
+    "if n['rays'] != len(rays) or sum(n[k] for k in ('primary', 'reflected', 'transmitted', 'shadow')) != len(rays):\n"
+    "    why.append('counts')\n"
+    "print('links', 'ok' if not why else 'bad: ' + ', '.join(why[:8]))\n"
+    "for r in rays: print('ray', r['type'], r['depth'])\n"
+    "if rays: print('root %r %r %r' % tuple(rays[0]['color']))\n"
+    "print('color %r %r %r' % tuple(d['color']))\n"
+    "print('pixel', d['pixel'][0], d['pixel'][1], d['image'][0], d['image'][1])\n"
+    "print('svg', sum(1 for e in svg.iter() if (e.get('class') or '').startswith('ray side')))\n";
+
+typedef struct tree_summary {
+    int ok;                        /* python3 read both files and the links are consistent */
+    int count[4][8];               /* rays by type (primary, reflected, transmitted, shadow) and depth */
+    int rays, svg_rays;
+    int px, py, w, h;
+    float root[3], color[3];
+} tree_summary;
+
+static int read_tree(const char *prefix, tree_summary *t)
+{
+    char cmd[3000], path[1200], line[512];
+    FILE *f;
+    memset(t, 0, sizeof *t);
+    write_file("tree.py", tree_py);
+    snprintf(cmd, sizeof cmd, "cd '%s' && python3 tree.py '%s.json' '%s.svg' > tree.txt 2>&1", tmpdir, prefix, prefix);
+    if (system(cmd) != 0) {
+        printf("  python3 could not read %s.json / %s.svg\n", prefix, prefix);
+        return 0;
+    }
+    snprintf(path, sizeof path, "%s/tree.txt", tmpdir);
+    if ((f = fopen(path, "r")) == NULL) return 0;
+    while (fgets(line, sizeof line, f)) {
+        char type[32];
+        int depth;
+        if (strcmp(line, "links ok\n") == 0) t->ok = 1;
+        else if (strncmp(line, "links", 5) == 0) printf("  %s: %s", prefix, line);
+        else if (sscanf(line, "ray %31s %d", type, &depth) == 2) {
+            int k = strcmp(type, "primary") == 0 ? 0 : strcmp(type, "reflected") == 0 ? 1 :
+                    strcmp(type, "transmitted") == 0 ? 2 : strcmp(type, "shadow") == 0 ? 3 : -1;
+            t->rays++;
+            if (k >= 0 && depth >= 0 && depth < 8) t->count[k][depth]++;
+        } else if (strncmp(line, "root ", 5) == 0 || strncmp(line, "color ", 6) == 0) {
+            float *v = line[0] == 'r' ? t->root : t->color;
+            char *p = line + (line[0] == 'r' ? 5 : 6), *e;
+            int k;
+            for (k = 0; k < 3; k++, p = e) v[k] = strtof(p, &e);
+        } else if (sscanf(line, "pixel %d %d %d %d", &t->px, &t->py, &t->w, &t->h) == 4) {
+        } else sscanf(line, "svg %d", &t->svg_rays);
+    }
+    fclose(f);
+    return t->ok;
+}
+
+/* No file of the ray tree's, whole or temporary, in tmpdir. */
+static int no_tree_files(void)
+{
+    DIR *d = opendir(tmpdir);
+    struct dirent *e;
+    int n = 0;
+    if (!d) return 0;
+    while ((e = readdir(d)) != NULL)
+        if (strstr(e->d_name, "ray-tree") || strstr(e->d_name, ".tmp") || strncmp(e->d_name, "tt.", 3) == 0) {
+            printf("  left behind: %s\n", e->d_name);
+            n++;
+        }
+    closedir(d);
+    return n == 0;
+}
+
+/* The pixel (x, y) of an EXR render of scene without antialiasing. */
+static int render_pixel(const char *scene, int w, int h, int x, int y, float rgb[3])
+{
+    char args[600];
+    float *img;
+    int iw, ih, ok;
+    snprintf(args, sizeof args, "+I%s +Opix.exr +FE +W%d +H%d -A -GA", scene, w, h);
+    if (!CHECK_INT(rt(args), 0)) return 0;
+    img = read_image("pix.exr", &iw, &ih);
+    ok = CHECK(img && iw == w && ih == h);
+    if (ok) memcpy(rgb, img + 3 * ((size_t)y * w + x), 3 * sizeof(float));
+    rt_image_free(img);
+    drop("pix.exr");
+    return ok;
+}
+
+/* counts[type][depth] of a tree, as a list of {type, depth, n}, the rest 0 */
+typedef struct tree_count { int type, depth, n; } tree_count;
+
+static void check_tree(const char *label, const char *scene, const char *prefix, int px, int py, int w, int h,
+                       const tree_count *want, size_t nwant, int root_is_pixel)
+{
+    tree_summary t;
+    int expect[4][8], k, d, total = 0, same = 1;
+    size_t i;
+    float pix[3];
+    memset(expect, 0, sizeof expect);
+    for (i = 0; i < nwant; i++) { expect[want[i].type][want[i].depth] = want[i].n; total += want[i].n; }
+    if (!CHECK(read_tree(prefix, &t))) { printf("  %s: the ray tree did not read back\n", label); return; }
+    CHECK_INT(t.rays, total);
+    for (k = 0; k < 4; k++)
+        for (d = 0; d < 8; d++)
+            if (t.count[k][d] != expect[k][d]) same = 0;
+    if (!CHECK(same)) {
+        printf("  %s: rays by type and depth:", label);
+        for (k = 0; k < 4; k++)
+            for (d = 0; d < 8; d++)
+                if (t.count[k][d] || expect[k][d]) printf(" [%d][%d] %d (want %d)", k, d, t.count[k][d], expect[k][d]);
+        printf("\n");
+    }
+    CHECK_INT(t.svg_rays, t.rays);     /* every ray in the side view */
+    CHECK(t.px == px && t.py == py && t.w == w && t.h == h);
+    /* the primary ray's colour is the sample's, and the render's at the pixel */
+    if (render_pixel(scene, w, h, px, py, pix)) {
+        for (k = 0; k < 3; k++) {
+            if (!CHECK(t.color[k] == pix[k])) printf("  %s: pixel colour %.9g, rendered %.9g\n", label, t.color[k], pix[k]);
+            if (root_is_pixel && !CHECK(t.root[k] == pix[k]))
+                printf("  %s: primary ray colour %.9g, rendered %.9g\n", label, t.root[k], pix[k]);
+        }
+        if (!root_is_pixel) CHECK(t.root[0] != pix[0]);   /* a see-through surface adds to it */
+    }
+}
+
+static void test_ray_tree(void)
+{
+    static const char head[] = "#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n";
+    char scene[2048];
+    /* primary ray -> mirror sphere: a shadow ray, and a reflected ray to the plane, which casts
+       a shadow ray */
+    static const tree_count mirror[] = {{0, 1, 1}, {3, 2, 1}, {1, 2, 1}, {3, 3, 1}};
+    /* glass (ior 1.5): through the sphere to the plane; the shadow rays inside and from the
+       plane pass the sphere's surfaces, one segment per surface */
+    static const tree_count glass[] = {{0, 1, 1}, {3, 2, 1}, {2, 2, 1}, {3, 3, 2}, {2, 3, 1}, {3, 4, 3}};
+    /* ior 1: the see-through rays continue the primary ray at its depth */
+    static const tree_count clear[] = {{0, 1, 1}, {3, 2, 6}, {2, 1, 2}};
+    printf("ray trees (--ray-tree):\n");
+    snprintf(scene, sizeof scene, "%scamera { location <0, 1, -5> look_at <0, 0, 0> right x * image_width / image_height }\n"
+             "light_source { <4, 6, -3> rgb 1 }\nplane { y, -1 pigment { rgb <0.6, 0.6, 0.4> } }\n"
+             "sphere { <0, 0, 0>, 1 pigment { rgb 0.1 } finish { reflection 0.8 } }\n", head);
+    write_file("mirror.pov", scene);
+    snprintf(scene, sizeof scene, "%scamera { location <0, 0, -5> look_at <0, 0, 0> right x * image_width / image_height }\n"
+             "light_source { <0, 0, -10> rgb 1 }\nplane { z, 3 pigment { rgb <0.6, 0.6, 0.4> } }\n"
+             "sphere { <0, 0, 0>, 1 pigment { rgbf <1, 1, 1, 0.9> } interior { ior 1.5 } }\n", head);
+    write_file("glass.pov", scene);
+    snprintf(scene, sizeof scene, "%scamera { location <0, 0, -5> look_at <0, 0, 0> right x * image_width / image_height }\n"
+             "light_source { <0, 0, -10> rgb 1 }\nplane { z, 3 pigment { rgb <0.6, 0.6, 0.4> } }\n"
+             "sphere { <0, 0, 0>, 1 pigment { rgbt <1, 0.5, 0.5, 0.7> } }\n", head);
+    write_file("clear.pov", scene);
+
+    /* the default names: the output's (here the scene's) without its extension; no image */
+    CHECK_RUN("+Imirror.pov +W32 +H24 --ray-tree 17,12 -GA", 0, "");
+    CHECK(exists("mirror.ray-tree.json") && exists("mirror.ray-tree.svg") && !exists("mirror.png"));
+    check_tree("mirror", "mirror.pov", "mirror.ray-tree", 17, 12, 32, 24, mirror, sizeof mirror / sizeof *mirror, 1);
+    CHECK_RUN("+Iglass.pov +W32 +H24 +Oglass_out.exr --ray-tree=16,12 -GA", 0, "");
+    CHECK(exists("glass_out.ray-tree.json") && exists("glass_out.ray-tree.svg") && !exists("glass_out.exr"));
+    check_tree("glass", "glass.pov", "glass_out.ray-tree", 16, 12, 32, 24, glass, sizeof glass / sizeof *glass, 1);
+    CHECK_RUN("+Iclear.pov +W32 +H24 --ray-tree 16,12 --ray-tree-out tt.clear -GA", 0, "");
+    CHECK(exists("tt.clear.json") && exists("tt.clear.svg"));
+    check_tree("clear", "clear.pov", "tt.clear", 16, 12, 32, 24, clear, sizeof clear / sizeof *clear, 0);
+    /* the corner pixels are inside; statistics name the files */
+    CHECK_RUN("+Imirror.pov +W32 +H24 --ray-tree 31,23 --ray-tree-out tt.corner", 0, NULL);
+    CHECK(strstr(out_text, "tt.corner.json") && strstr(out_text, "Rays:"));
+    CHECK(exists("tt.corner.json") && exists("tt.corner.svg"));
+    drop("mirror.ray-tree.json"); drop("mirror.ray-tree.svg");
+    drop("glass_out.ray-tree.json"); drop("glass_out.ray-tree.svg");
+    drop("tt.clear.json"); drop("tt.clear.svg"); drop("tt.corner.json"); drop("tt.corner.svg");
+    CHECK(no_tree_files());
+
+    /* errors: one line, non-zero, and no files */
+    CHECK_RUN("+Imirror.pov --ray-tree 3", 2, "rt: --ray-tree: '3' is not a pixel X,Y (two whole numbers from 0)\n");
+    CHECK_RUN("+Imirror.pov --ray-tree a,b", 2, "rt: --ray-tree: 'a,b' is not a pixel X,Y (two whole numbers from 0)\n");
+    CHECK_RUN("+Imirror.pov --ray-tree 1,2,3", 2, "rt: --ray-tree: '1,2,3' is not a pixel X,Y (two whole numbers from 0)\n");
+    CHECK_RUN("+Imirror.pov --ray-tree=-1,2", 2, "rt: --ray-tree: '-1,2' is not a pixel X,Y (two whole numbers from 0)\n");
+    CHECK_RUN("+Imirror.pov --ray-tree 1,", 2, "rt: --ray-tree: '1,' is not a pixel X,Y (two whole numbers from 0)\n");
+    CHECK_RUN("+Imirror.pov --ray-tree", 2, "rt: --ray-tree needs a value\n");
+    CHECK_RUN("+Imirror.pov +W32 +H24 --ray-tree 32,0", 2, "rt: --ray-tree 32,0: the pixel is outside the 32 x 24 image\n");
+    CHECK_RUN("+Imirror.pov +W32 +H24 --ray-tree 0,24", 2, "rt: --ray-tree 0,24: the pixel is outside the 32 x 24 image\n");
+    CHECK_RUN("+Imirror.pov +W32 +H24 --ray-tree 99999999999999999999,1", 2,
+              "rt: --ray-tree: '99999999999999999999,1' is not a pixel X,Y (two whole numbers from 0)\n");
+    CHECK_RUN("+Imirror.pov +W32 +H24 --ray-tree 3,9999999", 2,
+              "rt: --ray-tree 3,9999999: the pixel is outside the 32 x 24 image\n");
+    CHECK_RUN("+Imirror.pov --ray-tree 1,1 --ray-tree-out=", 2, "rt: --ray-tree-out: no file name\n");
+    write_file("badtree.pov", "#version 3.7;\nsphere { 0, 1 }\n  isosurface { }\n");
+    CHECK_RUN("+Ibadtree.pov --ray-tree 1,1", 1, "rt: badtree.pov:3:3: 'isosurface' is not supported by rt\n");
+    CHECK_RUN("+Imirror.pov --ray-tree 1,1 --ray-tree-out no/such/folder/tt", 1,
+              "rt: no/such/folder/tt.json: cannot write the file\n");
+    CHECK(!exists("mirror.png"));
+    CHECK(no_tree_files());
+}
+
 int main(void)
 {
     const char *t = getenv("TMPDIR"), *bin = getenv("RT_BIN");
@@ -436,10 +622,11 @@ int main(void)
     test_options();
     test_aa_values();
     test_killed();
+    test_ray_tree();
     if (!COMPARE_HERE) {
         /* they test build/rt, which is the same program whatever this test was compiled with */
         printf("the comparisons with POV-Ray run in the gcc configuration only\n");
-    } else if (CHECK(system("povray --version > /dev/null 2>&1") == 0)) {
+    } else if (CHECK(povray_present())) {
         test_cameras();
         test_antialiasing();
     } else printf("FAIL: povray is not installed (apt-get install povray); the comparisons were not run\n");

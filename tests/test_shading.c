@@ -735,6 +735,95 @@ static void pigments(void)
     CHECK_REL(rt_pigment_eval(&p, rt_vec(1.5, 0.5, 0.5)).r, 0, 0, 0);
 }
 
+/* ---- the record program: every traced ray, children before their parent ---- */
+typedef struct recorded { rt_ray_type type; int depth, hit, object; rt_color color; } recorded;
+typedef struct recorder { int n; recorded r[16]; } recorder;
+
+static void record_ray(rt_context *ctx, const rt_ray_record *rec, void *user)
+{
+    recorder *k = (recorder *)user;
+    (void)ctx;
+    if (k->n < 16) {
+        recorded *r = &k->r[k->n];
+        r->type = rec->type; r->depth = rec->depth; r->hit = rec->hit != NULL;
+        r->object = rec->hit ? rec->hit->object : -1; r->color = rec->color;
+    }
+    k->n++;
+}
+
+static int same_color(rt_color a, rt_color b) { return a.r == b.r && a.g == b.g && a.b == b.b; }
+
+/* The scene of T09/T10 (a sphere lit past a blocker) with and without the record program. */
+static void blocker_records(rt_rgbft blocker, recorder *k, rt_color *plain, rt_color *recorded_px)
+{
+    int pass;
+    for (pass = 0; pass < 2; pass++) {
+        rt_scene *s = new_scene();
+        rt_material m = finish_material(C0, C1, C2, 0.1f, 0.8f), b = rt_material_default();
+        rt_programs prog;
+        b.pigment.color[0] = blocker;
+        CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &m), 0), RT_OK);
+        CHECK_INT(rt_scene_add_sphere(s, rt_vec(2, 2, -3), 0.5, add_mat(s, &b), 0), RT_OK);
+        add_std_light(s);
+        memset(&prog, 0, sizeof prog);
+        memset(k, 0, sizeof *k);
+        prog.record = record_ray;
+        prog.user = k;
+        if (pass == 0) *plain = render1(s, cam_std(), NULL);
+        else *recorded_px = render1(s, cam_std(), &prog);
+    }
+}
+
+static void ray_records(void)
+{
+    recorder k;
+    rt_color plain, px;
+    double a0 = 1 * 0.6 + 0.3, a1 = 0.5 * 0.6 + 0.3, a2 = 0.25 * 0.6 + 0.3;
+
+    /* an opaque blocker: the shadow ray stops at it (black), then the primary ray */
+    blocker_records(rt_rgbft_rgb(1, 1, 1), &k, &plain, &px);
+    CHECK(same_color(plain, px));
+    if (CHECK_INT(k.n, 2)) {
+        CHECK(k.r[0].type == RT_RAY_SHADOW && k.r[0].depth == 2 && k.r[0].hit && k.r[0].object == 1);
+        CHECK(same_color(k.r[0].color, rt_rgb(0, 0, 0)));
+        CHECK(k.r[1].type == RT_RAY_PRIMARY && k.r[1].depth == 1 && k.r[1].hit && k.r[1].object == 0);
+        CHECK(same_color(k.r[1].color, px));
+    }
+
+    /* a transparent one: two segments end on its surfaces, the third reaches the light */
+    blocker_records(rgbft(1, 0.5f, 0.25f, 0.6f, 0.3f), &k, &plain, &px);
+    CHECK(same_color(plain, px));
+    if (CHECK_INT(k.n, 4)) {
+        int i;
+        for (i = 0; i < 3; i++) CHECK(k.r[i].type == RT_RAY_SHADOW && k.r[i].depth == 2);
+        CHECK(k.r[0].hit && k.r[0].object == 1 && k.r[1].hit && k.r[1].object == 1 && !k.r[2].hit);
+        CHECK_EXACT(k.r[0].color, a0, a1, a2);
+        CHECK_EXACT(k.r[1].color, a0 * a0, a1 * a1, a2 * a2);
+        CHECK(same_color(k.r[2].color, k.r[1].color));
+        CHECK(k.r[3].type == RT_RAY_PRIMARY && k.r[3].depth == 1 && same_color(k.r[3].color, px));
+    }
+
+    /* T11's mirror: the reflected ray (depth 2) misses and returns the background */
+    {
+        rt_scene *s = new_scene();
+        rt_material m = finish_material(1, 1, 1, 0, 0);
+        rt_programs prog;
+        m.finish.reflection_min = m.finish.reflection_max = rt_rgb(0.5f, 0.5f, 0.5f);
+        set_background(s, 0.2f, 0.4f, 0.6f);
+        CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 1, add_mat(s, &m), 0), RT_OK);
+        memset(&prog, 0, sizeof prog);
+        memset(&k, 0, sizeof k);
+        prog.record = record_ray;
+        prog.user = &k;
+        px = render1(s, cam_std(), &prog);
+        if (CHECK_INT(k.n, 2)) {
+            CHECK(k.r[0].type == RT_RAY_REFLECTED && k.r[0].depth == 2 && !k.r[0].hit);
+            CHECK(same_color(k.r[0].color, rt_rgb(0.2f, 0.4f, 0.6f)));
+            CHECK(k.r[1].type == RT_RAY_PRIMARY && k.r[1].hit && same_color(k.r[1].color, px));
+        }
+    }
+}
+
 int main(void)
 {
     t02_ambient();
@@ -761,5 +850,6 @@ int main(void)
     nested_fresnel();
     lights_extra();
     pigments();
+    ray_records();
     return check_summary("shading");
 }

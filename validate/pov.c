@@ -3272,7 +3272,7 @@ static void pv_build(pv_parser *P, pov_scene *out)
     double v = pv_effective_version(P);
     memset(&E, 0, sizeof E);
     E.P = P;
-    if (rt_scene_create(&P->scene, NULL) != RT_OK) pv_fail(P, NULL, "out of memory");
+    if (rt_scene_create(&P->scene, P->opt.scene_desc) != RT_OK) pv_fail(P, NULL, "out of memory");
     E.s = P->scene;
     E.ntab = PV_MTAB;
     E.tab = (int *)pv_zalloc(P, E.ntab * sizeof(int));

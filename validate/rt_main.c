@@ -2,11 +2,14 @@
 
        rt +Iscene.pov +Oout.exr +FE +W640 +H480 +A0.3 +AM2 +R3 -J
 
-   Reads the scene with validate/pov.c, renders it with rt.h on all cores (or +WT<n>) with
-   POV-Ray's antialiasing methods, and writes PNG, OpenEXR or PPM with rt_image.h.
-   rt --help lists the options. */
+   Reads the scene with validate/pov.c, builds its BVH and renders it with rt.h on all cores
+   (or +WT<n>) with POV-Ray's antialiasing methods, and writes PNG, OpenEXR or PPM with
+   rt_image.h.
+   With --ray-tree X,Y it traces one pixel's centre sample instead and writes the tree of rays
+   it spawned as JSON and SVG (validate/raytree.c). rt --help lists the options. */
 #define _POSIX_C_SOURCE 200809L
 #include "pov.h"
+#include "raytree.h"
 #define RT_IMPLEMENTATION
 #include "rt.h"
 #define RT_IMAGE_STATIC
@@ -39,6 +42,9 @@ typedef struct options {
     int verbose, quiet;
     const char *libs[MAX_LIBS];
     int nlibs;
+    int ray_tree, tree_x, tree_y;  /* --ray-tree X,Y */
+    const char *tree_out;          /* --ray-tree-out PREFIX */
+    const char *tree_arg;          /* X,Y as given */
 } options;
 
 /* ---- errors and messages ---- */
@@ -185,6 +191,29 @@ static void parse_switch(options *o, const char *arg)
 
 static void parse_args(options *o, int argc, char **argv, int depth);
 
+/* --ray-tree X,Y: two whole numbers from 0 */
+static void parse_pixel(options *o, const char *s)
+{
+    const char *p = s;
+    long v[2];
+    int k;
+    for (k = 0; k < 2; k++) {
+        char *end;
+        if (*p < '0' || *p > '9') break;
+        errno = 0;
+        v[k] = strtol(p, &end, 10);
+        if (errno) break;
+        if (v[k] > 1 << 20) v[k] = 1 << 20;     /* outside any image */
+        p = end;
+        if (k == 0 && *p++ != ',') break;
+    }
+    if (k < 2 || *p) die(2, "--ray-tree: '%s' is not a pixel X,Y (two whole numbers from 0)", s);
+    o->ray_tree = 1;
+    o->tree_arg = s;
+    o->tree_x = (int)v[0];
+    o->tree_y = (int)v[1];
+}
+
 /* KEY=value, POV-Ray's INI form */
 static void parse_key(options *o, const char *key, const char *v)
 {
@@ -280,7 +309,7 @@ static void usage(void)
          "  +R<n>           antialiasing depth 1..9 (default 3)\n"
          "  +J[a] -J        jitter on (default with +A; rt's own sequence) / off\n"
          "  +AG<g>          antialiasing gamma (default 2.5)\n"
-         "  +WT<n>          threads (default: all cores)\n"
+         "  +WT<n>          threads for the BVH build and the render (default: all cores)\n"
          "  +SR<n> +ER<n>   render rows n..m only (from 1; fractions of the height below 1); the rest is black\n"
          "  +BS<n>          block size (default 32)\n"
          "  +L<dir>         folder searched for #include (default /usr/share/povray-3.7/include)\n"
@@ -291,6 +320,11 @@ static void usage(void)
          "  --input FILE --output FILE --width N --height N --threads N\n"
          "  --samples N     N x N stratified samples per pixel instead of POV-Ray's antialiasing\n"
          "  --half          OpenEXR as 16-bit half floats, as POV-Ray writes it\n"
+         "  --ray-tree X,Y  no image: trace the centre of pixel (X, Y) (from the top-left, from 0;\n"
+         "                  no antialiasing) and write every ray it spawns to PREFIX.json and\n"
+         "                  PREFIX.svg; PREFIX is the output name without its extension, plus\n"
+         "                  .ray-tree (scene.pov -> scene.ray-tree.json, scene.ray-tree.svg)\n"
+         "  --ray-tree-out PREFIX   the files' names for --ray-tree, without .json and .svg\n"
          "  --quiet         no statistics    --help    --version");
 }
 
@@ -321,6 +355,12 @@ static void parse_args(options *o, int argc, char **argv, int depth)
             if ((v = long_value(argc, argv, &i, a, "--height")) != NULL) { o->height = parse_int("--height", v, 1, 1 << 16); continue; }
             if ((v = long_value(argc, argv, &i, a, "--threads")) != NULL) { o->threads = parse_int("--threads", v, 1, 512); continue; }
             if ((v = long_value(argc, argv, &i, a, "--samples")) != NULL) { o->samples = parse_int("--samples", v, 1, 64); continue; }
+            if ((v = long_value(argc, argv, &i, a, "--ray-tree-out")) != NULL) {
+                if (!*v) die(2, "--ray-tree-out: no file name");
+                o->tree_out = v;
+                continue;
+            }
+            if ((v = long_value(argc, argv, &i, a, "--ray-tree")) != NULL) { parse_pixel(o, v); continue; }
             die(2, "%s: unknown option (rt --help lists the options)", a);
         }
         if ((a[0] == '+' || a[0] == '-') && a[1]) { parse_switch(o, a); continue; }
@@ -608,12 +648,12 @@ static void *work(void *arg)
 
 /* ---- no partial output: a signal removes the temporary file being written ---- */
 /* (static because a signal handler can reach nothing else) */
-static char tmp_exr[4200], tmp_rt[4200];
+static char tmp_exr[4200], tmp_rt[4200], tmp_json[4200], tmp_svg[4200];
 static volatile sig_atomic_t writing;
 
 static void on_signal(int sig)
 {
-    if (writing) { unlink(tmp_exr); unlink(tmp_rt); }
+    if (writing) { unlink(tmp_exr); unlink(tmp_rt); unlink(tmp_json); unlink(tmp_svg); }
     signal(sig, SIG_DFL);
     raise(sig);
 }
@@ -654,6 +694,201 @@ static int end_row(double v, int height)
     return f >= 0 && f <= 1 ? (int)(height * (double)f) - 1 : (int)(f - 1);
 }
 
+/* ---- the BVH build on every thread: rt_scene_desc.parallel_for over a pool of threads ---- */
+typedef struct pool {
+    pthread_mutex_t lock;
+    pthread_cond_t work, done;
+    pthread_t *th;
+    int nth;                       /* helper threads (the caller works too) */
+    int n, next, finished, busy, quit;
+    void (*task)(int i, void *data);
+    void *data;
+} pool;
+
+static void *pool_main(void *arg)
+{
+    pool *p = (pool *)arg;
+    pthread_mutex_lock(&p->lock);
+    for (;;) {
+        void (*task)(int, void *);
+        void *data;
+        int i;
+        while (!p->quit && p->next >= p->n) pthread_cond_wait(&p->work, &p->lock);
+        if (p->quit) break;
+        i = p->next++;
+        task = p->task;
+        data = p->data;
+        pthread_mutex_unlock(&p->lock);
+        task(i, data);
+        pthread_mutex_lock(&p->lock);
+        if (++p->finished == p->n) pthread_cond_broadcast(&p->done);
+    }
+    pthread_mutex_unlock(&p->lock);
+    return NULL;
+}
+
+static void pool_for(int n, void (*task)(int i, void *data), void *data, void *user)
+{
+    pool *p = (pool *)user;
+    int i;
+    pthread_mutex_lock(&p->lock);
+    if (p->busy) {                 /* called from a task: no nesting, run it here */
+        pthread_mutex_unlock(&p->lock);
+        for (i = 0; i < n; i++) task(i, data);
+        return;
+    }
+    p->busy = 1;
+    p->task = task;
+    p->data = data;
+    p->n = n;
+    p->next = 0;
+    p->finished = 0;
+    pthread_cond_broadcast(&p->work);
+    while (p->next < p->n) {
+        i = p->next++;
+        pthread_mutex_unlock(&p->lock);
+        task(i, data);
+        pthread_mutex_lock(&p->lock);
+        p->finished++;
+    }
+    while (p->finished < p->n) pthread_cond_wait(&p->done, &p->lock);
+    p->n = p->next = p->finished = 0;
+    p->busy = 0;
+    pthread_mutex_unlock(&p->lock);
+}
+
+/* nthreads - 1 helpers; returns 0 when none could be started (the build then runs alone) */
+static int pool_start(pool *p, int nthreads)
+{
+    int i;
+    memset(p, 0, sizeof *p);
+    if (nthreads < 2) return 0;
+    p->th = (pthread_t *)calloc((size_t)nthreads - 1, sizeof *p->th);
+    if (!p->th) return 0;
+    pthread_mutex_init(&p->lock, NULL);
+    pthread_cond_init(&p->work, NULL);
+    pthread_cond_init(&p->done, NULL);
+    for (i = 0; i < nthreads - 1; i++) {
+        if (pthread_create(&p->th[i], NULL, pool_main, p) != 0) break;
+        p->nth++;
+    }
+    return p->nth > 0;
+}
+
+static void pool_stop(pool *p)
+{
+    int i;
+    if (!p->th) return;
+    pthread_mutex_lock(&p->lock);
+    p->quit = 1;
+    pthread_cond_broadcast(&p->work);
+    pthread_mutex_unlock(&p->lock);
+    for (i = 0; i < p->nth; i++) pthread_join(p->th[i], NULL);
+    pthread_mutex_destroy(&p->lock);
+    pthread_cond_destroy(&p->work);
+    pthread_cond_destroy(&p->done);
+    free(p->th);
+    p->th = NULL;
+}
+
+/* ---- --ray-tree: one sample's rays, as JSON and SVG ---- */
+
+/* Writes path through path.tmp (the name is in tmp, for the signal handler); 0 on success. */
+static int write_tree_file(const char *path, char *tmp, const raytree *t, const raytree_info *info,
+                           int (*writer)(const raytree *, const raytree_info *, FILE *))
+{
+    FILE *f;
+    int bad;
+    snprintf(tmp, 4200, "%s.tmp", path);
+    f = fopen(tmp, "w");
+    if (!f) return -1;
+    bad = writer(t, info, f) != 0;
+    bad |= fclose(f) != 0;
+    if (bad) unlink(tmp);
+    return bad ? -1 : 0;
+}
+
+static void ray_tree(const options *o, const pov_scene *ps, const char *out, double t_parse, double t_build)
+{
+    raytree t;
+    raytree_info info;
+    rt_render_desc rd;
+    rt_context ctx;
+    char *json, *svg;
+    size_t n = strlen(out);
+    float lin[3];
+    rt_ray ray;
+    const char *dot = strrchr(out, '.'), *slash = strrchr(out, '/');
+    /* the files: PREFIX.json and PREFIX.svg */
+    if (o->tree_out) n = strlen(o->tree_out);
+    else if (dot && (!slash || dot > slash)) n = (size_t)(dot - out);
+    json = xmalloc(n + 32);
+    svg = xmalloc(n + 32);
+    memcpy(json, o->tree_out ? o->tree_out : out, n);
+    strcpy(json + n, o->tree_out ? ".json" : ".ray-tree.json");
+    memcpy(svg, json, n);
+    strcpy(svg + n, o->tree_out ? ".svg" : ".ray-tree.svg");
+    if (strlen(json) > 4000) die(2, "--ray-tree: file name too long");
+
+    raytree_init(&t);
+    memset(&rd, 0, sizeof rd);
+    rd.width = o->width;
+    rd.height = o->height;
+    rd.camera = &ps->camera;
+    rd.programs.record = raytree_record;
+    rd.programs.user = &t;
+    rt_context_init(&ctx, ps->scene, &rd);
+    memset(&info, 0, sizeof info);
+    info.scene = o->input;
+    info.x = o->tree_x;
+    info.y = o->tree_y;
+    info.width = o->width;
+    info.height = o->height;
+    info.camera = &ps->camera;
+    info.max_trace_level = ps->settings.max_trace_level;
+    info.adc_bailout = ps->settings.adc_bailout;
+    /* the very sample the render takes at the pixel's centre (see trace()) */
+    info.has_ray = rt_camera_ray(&ps->camera, o->tree_x + 0.5, o->tree_y + 0.5, o->width, o->height, &ray);
+    if (info.has_ray) info.color = rt_sample(&ctx, o->tree_x + 0.5, o->tree_y + 0.5);
+    else info.color = rt_rgb(0, 0, 0);
+    lin[0] = info.color.r; lin[1] = info.color.g; lin[2] = info.color.b;
+    pov_to_linear(ps, lin, 1);
+    info.file_color = rt_rgb(lin[0], lin[1], lin[2]);
+    if (t.out_of_memory) die(1, "--ray-tree: out of memory");
+    if (raytree_link(&t) != 0) die(1, "--ray-tree: the recorded rays do not form a tree");
+
+    catch_signals(json);
+    writing = 1;
+    if (write_tree_file(json, tmp_json, &t, &info, raytree_write_json) != 0) die(1, "%s: cannot write the file", json);
+    if (write_tree_file(svg, tmp_svg, &t, &info, raytree_write_svg) != 0) {
+        unlink(tmp_json);
+        die(1, "%s: cannot write the file", svg);
+    }
+    if (rename(tmp_json, json) != 0) {
+        unlink(tmp_json); unlink(tmp_svg);
+        die(1, "%s: cannot write the file", json);
+    }
+    if (rename(tmp_svg, svg) != 0) {
+        unlink(tmp_svg); unlink(json);
+        die(1, "%s: cannot write the file", svg);
+    }
+    writing = 0;
+    if (!o->quiet)
+        fprintf(stderr,
+                "rt: %s, pixel (%d, %d) of %d x %d -> %s, %s\n"
+                "  Parse Time: %10.3f s\n"
+                "  Build Time: %10.3f s\n"
+                "  Rays:       %10lu primary, %lu reflected, %lu transmitted, %lu shadow\n"
+                "  Colour:     %g %g %g\n",
+                o->input, o->tree_x, o->tree_y, o->width, o->height, json, svg, t_parse, t_build,
+                (unsigned long)raytree_count(&t, RT_RAY_PRIMARY), (unsigned long)raytree_count(&t, RT_RAY_REFLECTED),
+                (unsigned long)raytree_count(&t, RT_RAY_TRANSMITTED), (unsigned long)raytree_count(&t, RT_RAY_SHADOW),
+                (double)info.file_color.r, (double)info.file_color.g, (double)info.file_color.b);
+    raytree_free(&t);
+    free(json);
+    free(svg);
+}
+
 int main(int argc, char **argv)
 {
     options o;
@@ -669,6 +904,8 @@ int main(int argc, char **argv)
     rt_image_result ir;
     int i, tty = isatty(2), nthreads, progress = 0;
     size_t npix;
+    rt_scene_desc sd;
+    pool bp;
 
     memset(&o, 0, sizeof o);
     o.width = 320; o.height = 240;
@@ -692,6 +929,10 @@ int main(int argc, char **argv)
         strcpy(out + n, o.output && dot ? "" : ext_of(o.type));
     }
     if (strlen(out) > 4000) die(2, "output file name too long");
+    if (o.ray_tree && (o.tree_x >= o.width || o.tree_y >= o.height))
+        die(2, "--ray-tree %s: the pixel is outside the %d x %d image", o.tree_arg, o.width, o.height);
+    nthreads = o.threads ? o.threads : (int)sysconf(_SC_NPROCESSORS_ONLN);
+    if (nthreads < 1) nthreads = 1;
 
     po = pov_options_default();
     po.image_width = o.width;
@@ -700,12 +941,25 @@ int main(int argc, char **argv)
     po.library_path_count = o.nlibs;
     po.warning = warning;
     po.user = &o;
+    memset(&sd, 0, sizeof sd);
+    if (pool_start(&bp, nthreads)) {   /* the BVH is built on all the threads */
+        sd.parallel_for = pool_for;
+        sd.parallel_user = &bp;
+    }
+    po.scene_desc = &sd;
     t0 = now();
     if (pov_load(o.input, &po, &ps, err, sizeof err) != 0) die(1, "%s", err);
     t_parse = now() - t0;
     t0 = now();
     if (rt_scene_commit(ps.scene) != RT_OK) die(1, "%s: the scene could not be built", o.input);
     t_build = now() - t0;
+    pool_stop(&bp);
+    if (o.ray_tree) {
+        ray_tree(&o, &ps, out, t_parse, t_build);
+        pov_scene_free(&ps);
+        free(out);
+        return 0;
+    }
 
     memset(&J, 0, sizeof J);
     J.o = &o;
@@ -722,8 +976,6 @@ int main(int argc, char **argv)
     if (!J.fb) die(1, "out of memory for a %d x %d image", o.width, o.height);
     J.bx = (o.width + o.block - 1) / o.block;
     J.nblocks = J.bx * ((J.row1 - J.row0 + o.block - 1) / o.block);
-    nthreads = o.threads ? o.threads : (int)sysconf(_SC_NPROCESSORS_ONLN);
-    if (nthreads < 1) nthreads = 1;
     if (nthreads > J.nblocks) nthreads = J.nblocks;
     pthread_mutex_init(&J.lock, NULL);
     pthread_cond_init(&J.cond, NULL);

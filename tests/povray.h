@@ -1,0 +1,33 @@
+/* povray.h - what the tests that compare rt with a fresh POV-Ray render share. Include it
+   after check.h.
+
+   POV-Ray's EXR output is half float, so images are compared in half-float steps:
+   vm_half_steps() of validate/metrics.c (checked by tests/test_metrics.c), which rounds rt's
+   floats to half the way OpenEXR does. Debian's povray.ini is always read (800x600, a
+   display, PNG), so every run states the settings that matter. */
+#ifndef RT_TESTS_POVRAY_H
+#define RT_TESTS_POVRAY_H
+
+#include "validate/metrics.c"
+
+#include <stdio.h>
+#include <stdlib.h>
+
+static int povray_present(void)
+{
+    return system("povray --version > /dev/null 2>&1") == 0;
+}
+
+/* Runs `povray ARGS` in dir (where Debian's povray.conf lets it read and write) without a
+   display, messages, gamma correction or quality shortcuts; its output goes to
+   dir/povray.log. Returns system()'s status: 0 on success. */
+static int povray_run(const char *dir, const char *args)
+{
+    char cmd[4096];
+    if (snprintf(cmd, sizeof cmd, "cd '%s' && povray %s -D -V -GA -UA +Q9 > povray.log 2>&1", dir, args) >=
+        (int)sizeof cmd)
+        return -1;
+    return system(cmd);
+}
+
+#endif
