@@ -17,13 +17,20 @@
 #include <omp.h>
 #endif
 
+/* each example uses some of these */
+#if defined(__GNUC__) || defined(__clang__)
+#define EXAMPLE_FN static __attribute__((unused))
+#else
+#define EXAMPLE_FN static
+#endif
+
 /* The output directory: argv[1], or build/examples. */
-static const char *example_output_dir(int argc, char **argv)
+EXAMPLE_FN const char *example_output_dir(int argc, char **argv)
 {
     return argc > 1 ? argv[1] : "build/examples";
 }
 
-static double example_seconds(void)
+EXAMPLE_FN double example_seconds(void)
 {
 #ifdef _OPENMP
     return omp_get_wtime();
@@ -33,7 +40,7 @@ static double example_seconds(void)
 }
 
 /* Renders every row of desc's image and leaves the counters of all threads in *total. */
-static rt_result example_render(const rt_scene *scene, const rt_render_desc *desc,
+EXAMPLE_FN rt_result example_render(const rt_scene *scene, const rt_render_desc *desc,
                                 rt_stats *total)
 {
     int threads = 1, y, t, i;
@@ -78,7 +85,7 @@ static rt_result example_render(const rt_scene *scene, const rt_render_desc *des
 }
 
 /* Writes dir/name.png and dir/name.exr; says why on stderr if it cannot. 0 on success. */
-static int example_save(const char *dir, const char *name, const float *fb, int width,
+EXAMPLE_FN int example_save(const char *dir, const char *name, const float *fb, int width,
                         int height)
 {
     static const char *const ext[2] = {".png", ".exr"};
@@ -99,7 +106,7 @@ static int example_save(const char *dir, const char *name, const float *fb, int 
 }
 
 /* One line: size, wall time, the rays of each kind and the traversal work. */
-static void example_report(const char *name, int width, int height, const rt_stats *s,
+EXAMPLE_FN void example_report(const char *name, int width, int height, const rt_stats *s,
                            double seconds)
 {
     double rays = 0;
@@ -117,7 +124,7 @@ static void example_report(const char *name, int width, int height, const rt_sta
 
 /* Renders desc's image into a new framebuffer, saves it as name.png and name.exr in dir and
    prints the counters: the last steps of every example. 0 on success. */
-static int example_render_and_save(const rt_scene *scene, rt_render_desc desc,
+EXAMPLE_FN int example_render_and_save(const rt_scene *scene, rt_render_desc desc,
                                    const char *dir, const char *name)
 {
     rt_stats stats;
