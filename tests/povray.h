@@ -10,6 +10,7 @@
 
 #include "validate/metrics.c"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 
@@ -28,6 +29,32 @@ static int povray_run(const char *dir, const char *args)
         (int)sizeof cmd)
         return -1;
     return system(cmd);
+}
+
+/* Two RGB images of `pixels` pixels: the largest |a - b| and the pixels whose three
+   channels all lie within 1 and within 2 half-float steps. */
+typedef struct povray_diff { double max_abs; size_t within1, within2; } povray_diff;
+
+#if defined(__GNUC__) || defined(__clang__)
+__attribute__((unused))        /* test_povray.c keeps its own, which also finds the worst pixel */
+#endif
+static povray_diff povray_compare(const float *a, const float *b, size_t pixels)
+{
+    povray_diff r = {0, 0, 0};
+    size_t i;
+    for (i = 0; i < pixels; i++) {
+        long s = 0;
+        int k;
+        for (k = 0; k < 3; k++) {
+            long d = vm_half_steps(a[3 * i + k], b[3 * i + k]);
+            double ad = fabs((double)a[3 * i + k] - b[3 * i + k]);
+            if (d > s) s = d;
+            if (ad > r.max_abs) r.max_abs = ad;
+        }
+        r.within1 += s <= 1;
+        r.within2 += s <= 2;
+    }
+    return r;
 }
 
 #endif

@@ -700,8 +700,8 @@ static void compare_with_povray(const char *name, const char *scene, int w, int 
     char path[1000], args[200], err[1024];
     float *ref = NULL, *fb;
     int rw, rh;
-    size_t i, n = (size_t)w * h, within1 = 0, within2 = 0;
-    double maxd = 0;
+    size_t n = (size_t)w * h;
+    povray_diff diff;
     pov_scene ps;
     pov_options o = pov_options_default();
     rt_render_desc rd;
@@ -721,23 +721,12 @@ static void compare_with_povray(const char *name, const char *scene, int w, int 
     rd.width = w; rd.height = h; rd.camera = &ps.camera; rd.framebuffer = fb;
     CHECK(rt_render(ps.scene, &rd) == RT_OK);
     pov_to_linear(&ps, fb, n);
-    for (i = 0; i < n; i++) {
-        long s = 0;
-        int k;
-        for (k = 0; k < 3; k++) {
-            long d = vm_half_steps(fb[3 * i + k], ref[3 * i + k]);
-            double a = fabs((double)fb[3 * i + k] - ref[3 * i + k]);
-            if (d > s) s = d;
-            if (a > maxd) maxd = a;
-        }
-        within1 += s <= 1;
-        within2 += s <= 2;
-    }
+    diff = povray_compare(fb, ref, n);
     printf("  %-22s max |rt - POV-Ray| %.3g, %.2f %% of pixels within 1 half-float step\n",
-           name, maxd, 100.0 * within1 / n);
+           name, diff.max_abs, 100.0 * diff.within1 / n);
     /* in float (RT_FLOAT) a rare pixel may round across a shading boundary */
-    if (!CHECK(within1 >= 0.99 * n && (sizeof(rt_real) == sizeof(float) ? within2 >= 0.995 * n : within2 == n))) printf("  FAIL %s: %lu of %lu within 1, %lu within 2\n", name,
-                                                          (unsigned long)within1, (unsigned long)n, (unsigned long)within2);
+    if (!CHECK(diff.within1 >= 0.99 * n && (sizeof(rt_real) == sizeof(float) ? diff.within2 >= 0.995 * n : diff.within2 == n))) printf("  FAIL %s: %lu of %lu within 1, %lu within 2\n", name,
+                                                          (unsigned long)diff.within1, (unsigned long)n, (unsigned long)diff.within2);
     pov_scene_free(&ps);
     free(fb);
     rt_image_free(ref);

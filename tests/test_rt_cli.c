@@ -106,8 +106,8 @@ static void compare(const char *label, const char *scene, int w, int h, const ch
     char cmd[3000], args[2000];
     float *a, *b;
     int aw, ah, bw, bh;
-    size_t i, n = (size_t)w * h, within1 = 0, within2 = 0;
-    double maxd = 0;
+    size_t n = (size_t)w * h;
+    povray_diff diff;
     snprintf(cmd, sizeof cmd, "+I%s +Opov.exr +FE +W%d +H%d %s", scene, w, h, opts);
     if (!CHECK(povray_run(tmpdir, cmd) == 0)) { printf("  %s: povray failed\n", label); return; }
     snprintf(args, sizeof args, "+I%s +Ort.exr +FE +W%d +H%d -D -V -GA %s", scene, w, h, opts);
@@ -115,22 +115,11 @@ static void compare(const char *label, const char *scene, int w, int h, const ch
     a = read_image("rt.exr", &aw, &ah);
     b = read_image("pov.exr", &bw, &bh);
     if (CHECK(a && b && aw == w && ah == h && bw == w && bh == h)) {
-        for (i = 0; i < n; i++) {
-            long s = 0;
-            int k;
-            for (k = 0; k < 3; k++) {
-                long d = vm_half_steps(a[3 * i + k], b[3 * i + k]);
-                double ad = fabs((double)a[3 * i + k] - b[3 * i + k]);
-                if (d > s) s = d;
-                if (ad > maxd) maxd = ad;
-            }
-            within1 += s <= 1;
-            within2 += s <= 2;
-        }
-        printf("  %-44s max |rt - POV-Ray| %.3g, %6.2f %% within 1 half step\n", label, maxd, 100.0 * within1 / n);
-        if (!CHECK(within2 == n && within1 >= 0.99 * n))
+        diff = povray_compare(a, b, n);
+        printf("  %-44s max |rt - POV-Ray| %.3g, %6.2f %% within 1 half step\n", label, diff.max_abs, 100.0 * diff.within1 / n);
+        if (!CHECK(diff.within2 == n && diff.within1 >= 0.99 * n))
             printf("  FAIL %s: %lu of %lu pixels within 1 step, %lu within 2\n", label,
-                   (unsigned long)within1, (unsigned long)n, (unsigned long)within2);
+                   (unsigned long)diff.within1, (unsigned long)n, (unsigned long)diff.within2);
     }
     rt_image_free(a);
     rt_image_free(b);
