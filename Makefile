@@ -52,7 +52,7 @@ EX_CFLAGS   = -std=c99 $(WARN) -O2 -fopenmp -I. -Iexamples $(IMG_CFLAGS)
 
 # ---- tests: tests/test_X.c -> build/tests/<config>/X, in every configuration
 TESTS   := $(patsubst tests/test_%.c,%,$(wildcard tests/test_*.c))
-T_HEADERS := $(HEADERS) $(wildcard tests/*.h validate/*.h validate/*.c)
+T_HEADERS := $(HEADERS) $(wildcard tests/*.h validate/*/*.h validate/*/*.c)
 # gcc-avx2 and gcc-nosimd test the BVH's two other code paths: the 8-wide AVX box test (where
 # this machine has AVX2) and the portable C without any SIMD (RT_NO_SIMD)
 CONFIGS := gcc gcc-float clang g++ asan $(if $(shell grep -qw avx2 /proc/cpuinfo 2>/dev/null && echo y),gcc-avx2) gcc-nosimd
@@ -164,39 +164,39 @@ test: deps
 	  echo "make test: FAILED ($$total_t test runs in $(words $(CONFIGS)) configurations, $$total_c checks, $$total_f failed)"; exit 1; fi; \
 	echo "make test: passed ($$total_t test runs in $(words $(CONFIGS)) configurations, $$total_c checks, all passed)"
 
-# ---- validation against POV-Ray: validate/harness.py renders every scene (scenes/*.pov) in
+# ---- validation against POV-Ray: validate/harness/harness.py renders every scene (scenes/*.pov) in
 # POV-Ray and in build/rt, compares them with build/imgcmp and applies the gates of
-# validate/thresholds.toml. tests/metrics_ref.py checks imgcmp against NVIDIA's FLIP and
+# validate/harness/thresholds.toml. tests/metrics_ref.py checks imgcmp against NVIDIA's FLIP and
 # scikit-image, which it takes from $(PYTHON) or installs into $(BUILD)/venv.
 PYTHON        ?= python3
 VALIDATE_ARGS ?=
-VAL_CFLAGS     = -std=c99 $(WARN) -O2 -I. -Iexamples -Ivalidate $(IMG_CFLAGS)
+VAL_CFLAGS     = -std=c99 $(WARN) -O2 -I. -Iexamples $(IMG_CFLAGS)
 VAL_TOOLS     := $(BUILD)/rt $(BUILD)/imgcmp $(BUILD)/validate/gen_scene
 REF_PKGS      := flip-evaluator scikit-image numpy
 VAL_PKGS      := povray chromium python3 python3-venv
 
 all: $(BUILD)/imgcmp $(BUILD)/validate/gen_scene
 
-$(BUILD)/imgcmp: validate/imgcmp.c validate/metrics.c validate/metrics.h $(HEADERS) | deps
+$(BUILD)/imgcmp: validate/compare/imgcmp.c validate/compare/metrics.c validate/compare/metrics.h $(HEADERS) | deps
 	@mkdir -p $(@D)
 	@echo "  CC      $@"
-	$(Q)$(CC) $(VAL_CFLAGS) validate/imgcmp.c validate/metrics.c -o $@ $(IMG_LIBS)
+	$(Q)$(CC) $(VAL_CFLAGS) validate/compare/imgcmp.c validate/compare/metrics.c -o $@ $(IMG_LIBS)
 
-$(BUILD)/validate/gen_scene: validate/gen_scene.c
+$(BUILD)/validate/gen_scene: validate/harness/gen_scene.c
 	@mkdir -p $(@D)
 	@echo "  CC      $@"
 	$(Q)$(CC) -std=c99 $(WARN) -O2 $< -o $@ -lm
 
 validate: validate-deps $(VAL_TOOLS)
-	$(Q)CC='$(CC)' $(PYTHON) validate/harness.py $(VALIDATE_ARGS)
+	$(Q)CC='$(CC)' $(PYTHON) validate/harness/harness.py $(VALIDATE_ARGS)
 
 validate-small: validate-deps $(VAL_TOOLS)
-	$(Q)CC='$(CC)' $(PYTHON) validate/harness.py --small --out $(BUILD)/validate-small $(VALIDATE_ARGS)
+	$(Q)CC='$(CC)' $(PYTHON) validate/harness/harness.py --small --out $(BUILD)/validate-small $(VALIDATE_ARGS)
 
 # For make test, as for the unit tests: the output in log, the exit status in rc.
 $(BUILD)/validate-small/rc: validate-deps $(VAL_TOOLS)
 	@mkdir -p $(@D)
-	@CC='$(CC)' $(PYTHON) validate/harness.py --small --out $(@D) > $(@D)/log 2>&1; echo $$? > $@; \
+	@CC='$(CC)' $(PYTHON) validate/harness/harness.py --small --out $(@D) > $(@D)/log 2>&1; echo $$? > $@; \
 	if [ "$$(cat $@)" = 0 ]; then echo "  PASS    validate-small  $$(tail -n 1 $(@D)/log)"; \
 	else echo "  FAIL    validate-small, see $(@D)/log:"; grep '^FAIL' $(@D)/log | head -n 20 | sed 's/^/          /'; fi
 
@@ -216,7 +216,7 @@ $(BUILD)/metrics_ref/rc: tests/metrics_ref.py $(BUILD)/imgcmp $(BUILD)/metrics_r
 	if [ "$$(cat $@)" = 0 ]; then echo "  PASS    metrics_ref  $${line#*: }"; \
 	else echo "  FAIL    metrics_ref  $${line#*: }, see $(@D)/log"; fi
 
-$(BUILD)/harness_test/rc: tests/harness_test.py validate/harness.py validate/thresholds.toml | validate-deps
+$(BUILD)/harness_test/rc: tests/harness_test.py validate/harness/harness.py validate/harness/thresholds.toml | validate-deps
 	@mkdir -p $(@D)
 	@$(PYTHON) tests/harness_test.py > $(@D)/log 2>&1; echo $$? > $@; line=$$(tail -n 1 $(@D)/log); \
 	if [ "$$(cat $@)" = 0 ]; then echo "  PASS    harness_test  $${line#*: }"; \
@@ -279,13 +279,13 @@ clean:
 	@echo "  CLEAN   $(BUILD)"
 	$(Q)rm -rf $(BUILD)
 
-# ---- build/rt: POV-Ray's command line for rt (validate/rt_main.c), which reads scenes with
-# validate/pov.c. tests/test_rt_cli.c runs it, so the test runs wait for it.
-RT_CLI_SRC := validate/rt_main.c validate/pov.c validate/raytree.c
+# ---- build/rt: POV-Ray's command line for rt (validate/cli), which reads scenes with
+# validate/pov. tests/test_rt_cli.c runs it, so the test runs wait for it.
+RT_CLI_SRC := validate/cli/main.c validate/pov/pov.c validate/cli/raytree.c
 
 all: $(BUILD)/rt
 
-$(BUILD)/rt: $(RT_CLI_SRC) validate/pov.h validate/raytree.h $(HEADERS) | deps
+$(BUILD)/rt: $(RT_CLI_SRC) validate/pov/pov.h validate/cli/raytree.h $(HEADERS) | deps
 	@mkdir -p $(@D)
 	@echo "  CC      $@"
 	$(Q)$(CC) -std=c99 $(WARN) -O2 -pthread -I. -Iexamples -Ivalidate $(IMG_CFLAGS) $(RT_CLI_SRC) -o $@ $(IMG_LIBS)
@@ -296,7 +296,7 @@ $(T_RESULTS): | $(BUILD)/rt
 # New inputs go to build/fuzz/corpus; crashes to build/fuzz/work (crash-*).
 FUZZ_SECONDS ?= 600
 
-$(BUILD)/fuzz/fuzz_pov: tests/fuzz/fuzz_pov.c validate/pov.c validate/pov.h rt.h | deps
+$(BUILD)/fuzz/fuzz_pov: tests/fuzz/fuzz_pov.c validate/pov/pov.c validate/pov/pov.h rt.h | deps
 	@mkdir -p $(@D)
 	@echo "  CC      $@"
 	$(Q)$(CLANG) -std=c99 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -I. $< -o $@ -lm
@@ -335,7 +335,7 @@ $(BUILD)/bench/rt_%.o: $(BENCH_DEPS) | deps
 	$(Q)$(CC) $(BENCH_CFLAGS) $(bench_rt_$*) -DBENCH_RT_SYM=bench_rt_$* -DBENCH_RT_NAME='"rt-$(subst _,-,$*)"' \
 	  -c tests/bench/bench_rt.c -o $@
 
-$(BUILD)/bench/bench.o: tests/bench/bench.c validate/gen_scene.c $(BENCH_DEPS) | deps
+$(BUILD)/bench/bench.o: tests/bench/bench.c validate/harness/gen_scene.c $(BENCH_DEPS) | deps
 	@if [ ! -f /usr/include/embree3/rtcore.h ]; then echo "bench: needs Embree 3: apt-get install -y libembree-dev"; exit 1; fi
 	@mkdir -p $(@D)
 	@echo "  CC      $@"

@@ -2,7 +2,7 @@
 global_settings { assumed_gamma 1.0 max_trace_level 5 }
 
 // A generated mesh2 of one million flat triangles: a torus with a rippled tube. big_mesh.inc
-// is written by validate/gen_scene (make validate does it; the small run makes fewer
+// is written by validate/harness/gen_scene.c (make validate does it; the small run makes fewer
 // triangles), with every vertex on a 2^-14 grid so that POV-Ray's single-precision
 // vertices are exactly rt's double-precision ones. By hand:
 //     build/validate/gen_scene mesh 1000000 big_mesh.inc

@@ -3,7 +3,7 @@ global_settings { assumed_gamma 1.0 max_trace_level 10 }
 
 // The Stanford bunny (examples/data/bunny.obj, 69,630 triangles) as a smooth mesh2, in clay
 // and in glass, on a checkered floor. bunny.inc is generated from the OBJ file by
-// validate/gen_scene (make validate does it) with every vertex on a 2^-14 grid, so that
+// validate/harness/gen_scene.c (make validate does it) with every vertex on a 2^-14 grid, so that
 // POV-Ray's single-precision vertices are exactly rt's double-precision ones. By hand:
 //     build/validate/gen_scene bunny examples/data/bunny.obj bunny.inc
 

@@ -2,7 +2,7 @@
 global_settings { assumed_gamma 1.0 max_trace_level 6 }
 
 // Ten thousand random spheres (fixed seed) in a 40 x 40 field: matte, shiny, mirror and
-// glass. spheres10k.inc is written by validate/gen_scene (make validate does it). By hand:
+// glass. spheres10k.inc is written by validate/harness/gen_scene.c (make validate does it). By hand:
 //     build/validate/gen_scene spheres 10000 1 spheres10k.inc
 
 camera {

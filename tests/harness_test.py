@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""harness_test.py - the parts of validate/harness.py that decide pass or fail.
+"""harness_test.py - the parts of validate/harness/harness.py that decide pass or fail.
 
     python3 tests/harness_test.py
 
@@ -14,7 +14,7 @@ import sys
 import tempfile
 import zlib
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "validate"))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "validate", "harness"))
 import harness  # noqa: E402
 
 count = failed = 0
@@ -72,14 +72,14 @@ def png_file(path, w, rows, filters):
 
 def main():
     root = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
-    default, scenes, digest = harness.load_thresholds(os.path.join(root, "validate", "thresholds.toml"))
+    default, scenes, digest = harness.load_thresholds(os.path.join(root, "validate", "harness", "thresholds.toml"))
     check("thresholds: every gate has a default", all(k in default for k in harness.GATE_KEYS))
     check("thresholds: every override has a reason", all(o.get("reason") for o in scenes.values()))
     check("thresholds: digest", len(digest) == 64)
 
     with tempfile.TemporaryDirectory() as tmp:
         bad = os.path.join(tmp, "t.toml")
-        with open(os.path.join(root, "validate", "thresholds.toml")) as f:
+        with open(os.path.join(root, "validate", "harness", "thresholds.toml")) as f:
             text = f.read()
         with open(bad, "w") as f:
             f.write(text + "\n[scenes.x]\nsame_min_frac_within_half_step = 0.5\n")

@@ -2,13 +2,13 @@
    after check.h.
 
    POV-Ray's EXR output is half float, so images are compared in half-float steps:
-   vm_half_steps() of validate/metrics.c (checked by tests/test_metrics.c), which rounds rt's
+   vm_half_steps() of validate/compare/metrics.c (checked by tests/test_metrics.c), which rounds rt's
    floats to half the way OpenEXR does. Debian's povray.ini is always read (800x600, a
    display, PNG), so every run states the settings that matter. */
 #ifndef RT_TESTS_POVRAY_H
 #define RT_TESTS_POVRAY_H
 
-#include "validate/metrics.c"
+#include "validate/compare/metrics.c"
 
 #include <math.h>
 #include <stdio.h>

@@ -1,4 +1,4 @@
-/* test_metrics.c - the validation metrics (validate/metrics.c) against published check values.
+/* test_metrics.c - the validation metrics (validate/compare/metrics.c) against published check values.
 
    The expected numbers are those NVIDIA's flip-evaluator 1.7 and scikit-image 0.26 give on
    a synthetic pair of images defined by formula (the pair below); tests/metrics_ref.py
@@ -6,7 +6,7 @@
    per-pixel values 1e-3 (the agreement FLIP's own implementations have with each other),
    SSIM 1e-6 (its luma is stored as float here). */
 #include "check.h"
-#include "validate/metrics.c"
+#include "validate/compare/metrics.c"
 
 #include <float.h>
 #include <stdlib.h>

@@ -7,7 +7,7 @@
    and rt.h renders it in-process. The bar per scene: every pixel within 2 half-float steps
    and at least 99 % within 1 (the scenes avoid edges that fall on pixel centres); with
    RT_FLOAT, 99.5 % within 2. */
-#include "../validate/pov.c"
+#include "validate/pov/pov.c"
 #define RT_IMPLEMENTATION
 #include "rt.h"
 #define RT_IMAGE_STATIC

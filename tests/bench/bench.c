@@ -4,7 +4,7 @@
        bench [--quick] [--reps N] [--out FILE] [--povray-only | --no-povray]
 
    Meshes: the Stanford bunny (examples/data/bunny.obj) and the bumpy torus of
-   validate/gen_scene.c at 10k to 4M triangles. Both come from gen_scene.c's own reader and
+   validate/harness/gen_scene.c at 10k to 4M triangles. Both come from gen_scene.c's own reader and
    generator (included below), so every vertex is on its 2^-14 grid and exact in float: rt's
    double build, its float build and Embree see the same geometry.
 
@@ -46,7 +46,7 @@
 /* gen_scene.c's mesh reader and generator, reused rather than copied: its main() is renamed
    so that this program has its own. */
 #define main gen_scene_main
-#include "validate/gen_scene.c"
+#include "validate/harness/gen_scene.c"
 #undef main
 
 #define BENCH_W 1024

@@ -1,4 +1,4 @@
-/* fuzz_pov.c - libFuzzer harness for the scene reader (validate/pov.c).
+/* fuzz_pov.c - libFuzzer harness for the scene reader (validate/pov/pov.c).
 
        make fuzz FUZZ_SECONDS=1800
    or by hand:
@@ -9,7 +9,7 @@
    Each input is read as a scene; a scene that reads is built and rendered at 4 x 3, so that
    what the reader hands to rt.h is exercised too. An input that ever crashed or hung goes
    into tests/fuzz/corpus, which tests/test_pov.c reads again on every test run. */
-#include "../../validate/pov.c"
+#include "validate/pov/pov.c"
 #define RT_IMPLEMENTATION
 #include "rt.h"
 

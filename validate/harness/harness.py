@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """harness.py - render every scene in POV-Ray and in rt, compare, report, gate.
 
-    python3 validate/harness.py [options]
+    python3 validate/harness/harness.py [options]
 
 For each scene (scenes/*.pov, with its generated includes):
   1. POV-Ray renders the antialiasing ladder (LADDER below) to half-float EXR; the top rung,
@@ -752,7 +752,7 @@ def screenshot_test(report, outdir, chromium):
 
 
 def main():
-    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--rt", default=os.path.join(root, "build", "rt"))
     ap.add_argument("--imgcmp", default=os.path.join(root, "build", "imgcmp"))
@@ -761,7 +761,7 @@ def main():
     ap.add_argument("--chromium", default=shutil.which("chromium") or shutil.which("chromium-browser") or "chromium")
     ap.add_argument("--scenes", default=os.path.join(root, "scenes"))
     ap.add_argument("--bunny", default=os.path.join(root, "examples", "data", "bunny.obj"))
-    ap.add_argument("--thresholds", default=os.path.join(root, "validate", "thresholds.toml"))
+    ap.add_argument("--thresholds", default=os.path.join(root, "validate", "harness", "thresholds.toml"))
     ap.add_argument("--out", default=os.path.join(root, "build", "validate"))
     ap.add_argument("--size", default="320x240")
     ap.add_argument("--repeats", type=int, default=3)

@@ -1,14 +1,14 @@
-/* rt_main.c - build/rt, a POV-Ray-like command line for rt.h.
+/* main.c - build/rt, a POV-Ray-like command line for rt.h.
 
        rt +Iscene.pov +Oout.exr +FE +W640 +H480 +A0.3 +AM2 +R3 -J
 
-   Reads the scene with validate/pov.c, builds its BVH and renders it with rt.h on all cores
+   Reads the scene with validate/pov/pov.c, builds its BVH and renders it with rt.h on all cores
    (or +WT<n>) with POV-Ray's antialiasing methods, and writes PNG, OpenEXR or PPM with
    rt_image.h.
    With --ray-tree X,Y it traces one pixel's centre sample instead and writes the tree of rays
-   it spawned as JSON and SVG (validate/raytree.c). rt --help lists the options. */
+   it spawned as JSON and SVG (validate/cli/raytree.c). rt --help lists the options. */
 #define _POSIX_C_SOURCE 200809L
-#include "pov.h"
+#include "pov/pov.h"
 #include "raytree.h"
 #define RT_IMPLEMENTATION
 #include "rt.h"
