@@ -182,7 +182,7 @@ $(BUILD)/imgcmp: validate/compare/imgcmp.c validate/compare/metrics.c validate/c
 	@echo "  CC      $@"
 	$(Q)$(CC) $(VAL_CFLAGS) validate/compare/imgcmp.c validate/compare/metrics.c -o $@ $(IMG_LIBS)
 
-$(BUILD)/validate/gen_scene: validate/harness/gen_scene.c
+$(BUILD)/validate/gen_scene: validate/harness/gen_scene.c examples/rt_obj.h
 	@mkdir -p $(@D)
 	@echo "  CC      $@"
 	$(Q)$(CC) -std=c99 $(WARN) -O2 $< -o $@ -lm
@@ -335,7 +335,7 @@ $(BUILD)/bench/rt_%.o: $(BENCH_DEPS) | deps
 	$(Q)$(CC) $(BENCH_CFLAGS) $(bench_rt_$*) -DBENCH_RT_SYM=bench_rt_$* -DBENCH_RT_NAME='"rt-$(subst _,-,$*)"' \
 	  -c tests/bench/bench_rt.c -o $@
 
-$(BUILD)/bench/bench.o: tests/bench/bench.c validate/harness/gen_scene.c $(BENCH_DEPS) | deps
+$(BUILD)/bench/bench.o: tests/bench/bench.c validate/harness/gen_scene.c examples/rt_obj.h $(BENCH_DEPS) | deps
 	@if [ ! -f /usr/include/embree3/rtcore.h ]; then echo "bench: needs Embree 3: apt-get install -y libembree-dev"; exit 1; fi
 	@mkdir -p $(@D)
 	@echo "  CC      $@"

@@ -2,7 +2,7 @@
 
        bunny [output-dir [model.obj]]
 
-   It shows how a triangle mesh gets into rt.h: a small Wavefront OBJ reader, smooth vertex
+   It shows how a triangle mesh gets into rt.h: the Wavefront OBJ reader rt_obj.h, smooth vertex
    normals, and one rt_scene_add_mesh() call per copy. A mesh is one object, so the glass
    bunny is one closed solid for refraction, as a POV-Ray mesh with an interior is. The model
    is examples/data/bunny.obj (see examples/data/README.md for its origin). */
@@ -11,9 +11,10 @@
 #define RT_IMAGE_IMPLEMENTATION
 #include "rt_image.h"
 #include "example.h"
+#define RT_OBJ_REAL rt_real
+#define RT_OBJ_IMPLEMENTATION
+#include "rt_obj.h"
 
-#include <ctype.h>
-#include <errno.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -22,240 +23,15 @@
 
 enum { WIDTH = 640, HEIGHT = 480 };
 
-/* ---- a small OBJ reader ---- */
+/* The mesh as rt_obj.h reads it, in rt's precision. */
+typedef rt_obj_mesh mesh;
 
-typedef struct mesh {
-    rt_real *positions; /* 3 per vertex */
-    size_t vertex_count, vertex_cap;     /* the capacities count rt_reals and uint32_ts */
-    uint32_t *indices;  /* 3 per triangle */
-    size_t triangle_count, triangle_cap;
-} mesh;
-
-static void mesh_free(mesh *m)
-{
-    free(m->positions);
-    free(m->indices);
-    memset(m, 0, sizeof *m);
-}
-
-/* buf with room for need items of size bytes (*cap of them now), or NULL if out of memory
-   (buf is then unchanged). Doubling keeps loading linear in the size of the file. */
-static void *reserve(void *buf, size_t *cap, size_t need, size_t size)
-{
-    size_t want = *cap ? *cap : 1024;
-    void *p;
-    if (need <= *cap) return buf;
-    while (want < need) {
-        if (want > SIZE_MAX / size / 2) return NULL;
-        want *= 2;
-    }
-    if (!(p = realloc(buf, want * size))) return NULL;
-    *cap = want;
-    return p;
-}
-
-/* Reads one line of any length into *buf (without its line break); -1 at the end of the
-   file, -2 if out of memory. */
-static long read_line(FILE *f, char **buf, size_t *cap)
-{
-    size_t n = 0;
-    char *p;
-    int c;
-    while ((c = getc(f)) != EOF && c != '\n') {
-        if (!(p = (char *)reserve(*buf, cap, n + 2, 1))) return -2;
-        *buf = p;
-        (*buf)[n++] = (char)c;
-    }
-    if (c == EOF && n == 0) return -1;
-    if (!(p = (char *)reserve(*buf, cap, n + 1, 1))) return -2;
-    *buf = p;
-    if (n > 0 && p[n - 1] == '\r') n--; /* files written on Windows */
-    p[n] = 0;
-    return (long)n;
-}
-
-/* The token at s (up to white space), quoted and shortened for a message. */
-static const char *show(const char *s, char *out, size_t size)
-{
-    size_t n = 0;
-    while (s[n] && !isspace((unsigned char)s[n])) n++;
-    if (n == 0) return "the end of the line";
-    if (n > 24) snprintf(out, size, "'%.21s...'", s);
-    else snprintf(out, size, "'%.*s'", (int)n, s);
-    return out;
-}
-
-static const char *skip_space(const char *s)
-{
-    while (isspace((unsigned char)*s)) s++;
-    return s;
-}
-
-/* An OBJ index (1-based, or negative: counted back from the last vertex read) as a 0-based
-   vertex number; -1 with a message in why if it is malformed or out of range. */
-static long parse_index(const char **s, size_t count, char *why, size_t size)
-{
-    char *end, tok[40];
-    long i;
-    errno = 0;
-    i = strtol(*s, &end, 10);
-    if (end == *s || errno == ERANGE) {
-        snprintf(why, size, "found %s, expected a vertex index (such as 7, -1, 7/2 or 7//3)",
-                 show(*s, tok, sizeof tok));
-        return -1;
-    }
-    *s = end;
-    if (i == 0) {
-        snprintf(why, size, "found index 0, expected a vertex index from 1 (OBJ counts from 1)");
-        return -1;
-    }
-    if (i > 0 && (size_t)i <= count) return i - 1;
-    if (i < 0 && (size_t)-(i + 1) < count) return (long)count + i;
-    snprintf(why, size, "found vertex %ld, expected one of the %lu vertices read so far", i,
-             (unsigned long)count);
-    return -1;
-}
-
-/* Past an optional sign and digits; s itself if there are no digits. */
-static const char *skip_integer(const char *s)
-{
-    const char *p = s + (*s == '-' || *s == '+');
-    if (!isdigit((unsigned char)*p)) return s;
-    while (isdigit((unsigned char)*p)) p++;
-    return p;
-}
-
-/* Skips the /vt, /vt/vn or //vn part of a face corner; 0 if it is malformed. */
-static int skip_texture_normal(const char **s)
-{
-    const char *end;
-    int k;
-    for (k = 0; k < 2 && **s == '/'; k++) {
-        (*s)++;
-        if (k == 0 && **s == '/') continue; /* v//vn: no texture index */
-        if ((end = skip_integer(*s)) == *s) return 0;
-        *s = end;
-    }
-    return **s == 0 || isspace((unsigned char)**s);
-}
-
-/* "v x y z [w]": 0 with a message if malformed. */
-static int parse_vertex(const char *s, mesh *m, char *why, size_t size)
-{
-    char *end, tok[40];
-    double v[3];
-    rt_real *p;
-    int k;
-    for (k = 0; k < 3; k++) {
-        s = skip_space(s);
-        v[k] = strtod(s, &end);
-        if (end == s || (*end && !isspace((unsigned char)*end)) || !isfinite(v[k])) {
-            snprintf(why, size, "found %s, expected the %s coordinate of a vertex (a finite "
-                     "number)", show(s, tok, sizeof tok), k == 0 ? "x" : k == 1 ? "y" : "z");
-            return 0;
-        }
-        s = end;
-    }
-    if (m->vertex_count >= UINT32_MAX) {
-        snprintf(why, size, "found more than %lu vertices, expected fewer",
-                 (unsigned long)UINT32_MAX);
-        return 0;
-    }
-    if (!(p = (rt_real *)reserve(m->positions, &m->vertex_cap, 3 * m->vertex_count + 3,
-                                 sizeof(rt_real)))) {
-        snprintf(why, size, "out of memory after %lu vertices", (unsigned long)m->vertex_count);
-        return 0;
-    }
-    m->positions = p;
-    for (k = 0; k < 3; k++) m->positions[3 * m->vertex_count + k] = (rt_real)v[k];
-    m->vertex_count++;
-    return 1; /* an optional w (and anything after it) is ignored, as most readers do */
-}
-
-/* "f c1 c2 c3 ...": a polygon, split into the fan (c1, c2, c3), (c1, c3, c4), ... */
-static int parse_face(const char *s, mesh *m, char *why, size_t size)
-{
-    long first = -1, prev = -1, v;
-    uint32_t *p;
-    int corners = 0;
-    for (s = skip_space(s); *s && *s != '#'; s = skip_space(s)) {
-        const char *corner = s;
-        char tok[40];
-        if ((v = parse_index(&s, m->vertex_count, why, size)) < 0) return 0;
-        if (!skip_texture_normal(&s)) {
-            snprintf(why, size, "found %s, expected a face corner such as 7, 7/2, 7/2/3 or "
-                     "7//3", show(corner, tok, sizeof tok));
-            return 0;
-        }
-        if (++corners >= 3) {
-            if (!(p = (uint32_t *)reserve(m->indices, &m->triangle_cap,
-                                          3 * m->triangle_count + 3, sizeof(uint32_t)))) {
-                snprintf(why, size, "out of memory after %lu triangles",
-                         (unsigned long)m->triangle_count);
-                return 0;
-            }
-            m->indices = p;
-            m->indices[3 * m->triangle_count] = (uint32_t)first;
-            m->indices[3 * m->triangle_count + 1] = (uint32_t)prev;
-            m->indices[3 * m->triangle_count + 2] = (uint32_t)v;
-            m->triangle_count++;
-        }
-        if (corners == 1) first = v;
-        prev = v;
-    }
-    if (corners < 3) {
-        snprintf(why, size, "found a face of %d corner%s, expected at least 3", corners,
-                 corners == 1 ? "" : "s");
-        return 0;
-    }
-    return 1;
-}
-
-/* Reads the v and f lines of an OBJ file (other statements, such as vn, vt, g or usemtl, are
-   skipped). On error prints "file:line: what was found, what was expected" and returns 0. */
 static int obj_load(const char *path, mesh *m)
 {
-    FILE *f = fopen(path, "rb");
-    char *line = NULL, why[200];
-    size_t cap = 0;
-    long n, lineno = 0;
-    int ok = 1;
-    memset(m, 0, sizeof *m);
-    if (!f) {
-        fprintf(stderr, "%s: cannot open: %s\n", path, strerror(errno));
-        return 0;
-    }
-    for (;;) {
-        const char *s;
-        if ((n = read_line(f, &line, &cap)) == -1) break;
-        lineno++;
-        if (n == -2) {
-            fprintf(stderr, "%s:%ld: out of memory for a line this long\n", path, lineno);
-            ok = 0;
-            break;
-        }
-        s = skip_space(line);
-        if (s[0] == 'v' && isspace((unsigned char)s[1]))
-            ok = parse_vertex(s + 1, m, why, sizeof why);
-        else if (s[0] == 'f' && isspace((unsigned char)s[1]))
-            ok = parse_face(s + 1, m, why, sizeof why);
-        if (!ok) {
-            fprintf(stderr, "%s:%ld: %s\n", path, lineno, why);
-            break;
-        }
-    }
-    if (ok && ferror(f)) {
-        fprintf(stderr, "%s:%ld: read error: %s\n", path, lineno, strerror(errno));
-        ok = 0;
-    }
-    if (ok && m->triangle_count == 0) {
-        fprintf(stderr, "%s: found no faces, expected at least one f line\n", path);
-        ok = 0;
-    }
-    free(line);
-    fclose(f);
-    if (!ok) mesh_free(m);
-    return ok;
+    char err[1200];
+    if (rt_obj_load(path, m, err, sizeof err)) return 1;
+    fprintf(stderr, "%s\n", err);
+    return 0;
 }
 
 /* ---- the scene ---- */
@@ -398,7 +174,7 @@ int main(int argc, char **argv)
     if (!obj_load(model, &bunny)) return 1;
     if (!(normals = vertex_normals(&bunny))) {
         fprintf(stderr, "bunny: out of memory\n");
-        mesh_free(&bunny);
+        rt_obj_free(&bunny);
         return 1;
     }
     t1 = example_seconds();
@@ -407,7 +183,7 @@ int main(int argc, char **argv)
     if (r != RT_OK) {
         fprintf(stderr, "bunny: building the scene: %s\n", rt_result_string(r));
         rt_scene_destroy(scene);
-        mesh_free(&bunny);
+        rt_obj_free(&bunny);
         free(normals);
         return 1;
     }
@@ -416,7 +192,7 @@ int main(int argc, char **argv)
            model, (unsigned long)bunny.vertex_count, (unsigned long)bunny.triangle_count,
            t1 - t0, (unsigned long)info.triangles, (unsigned long)info.rejected,
            (unsigned long)info.bvh_nodes, info.bvh_depth, example_seconds() - t1);
-    mesh_free(&bunny);
+    rt_obj_free(&bunny);
     free(normals);
 
     memset(&cd, 0, sizeof cd);

@@ -15,6 +15,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#define RT_OBJ_STATIC
+#define RT_OBJ_IMPLEMENTATION
+#include "../../examples/rt_obj.h"
+
 #define GEN_PI 3.14159265358979323846
 #define QUANTUM 16384.0 /* 2^14 */
 
@@ -87,61 +91,33 @@ static int add_face(mesh *m, uint32_t a, uint32_t b, uint32_t c)
     return 0;
 }
 
-/* Reads the v and f lines of an OBJ file (f as a list of v, v/t, v/t/n or v//n;
-   polygons are fanned into triangles). */
+/* Reads an OBJ file with examples/rt_obj.h and rounds its vertices as add_vertex() does. */
 static int read_obj(const char *path, mesh *m)
 {
-    FILE *f = fopen(path, "r");
-    char line[1024];
-    long lineno = 0;
-    if (!f) {
-        fprintf(stderr, "gen_scene: %s: cannot open\n", path);
+    rt_obj_mesh o;
+    char err[1200];
+    size_t i;
+    int failed = 0;
+    if (!rt_obj_load(path, &o, err, sizeof err)) {
+        fprintf(stderr, "gen_scene: %s\n", err);
         return -1;
     }
-    while (fgets(line, sizeof line, f)) {
-        lineno++;
-        if (line[0] == 'v' && line[1] == ' ') {
-            double x, y, z;
-            if (sscanf(line + 2, "%lf %lf %lf", &x, &y, &z) != 3 || add_vertex(m, x, y, z)) {
-                fprintf(stderr, "gen_scene: %s:%ld: bad vertex\n", path, lineno);
-                fclose(f);
-                return -1;
-            }
-        } else if (line[0] == 'f' && line[1] == ' ') {
-            long idx[64];
-            int k = 0, i;
-            char *s = line + 2, *end;
-            while (k < 64) {
-                long v = strtol(s, &end, 10);
-                if (end == s) break;
-                if (v < 0) v = (long)m->nv + v + 1;
-                if (v < 1 || (size_t)v > m->nv) {
-                    fprintf(stderr, "gen_scene: %s:%ld: vertex index out of range\n", path, lineno);
-                    fclose(f);
-                    return -1;
-                }
-                idx[k++] = v - 1;
-                s = end;
-                while (*s && *s != ' ' && *s != '\t' && *s != '\n' && *s != '\r') s++;
-            }
-            if (k < 3) {
-                fprintf(stderr, "gen_scene: %s:%ld: a face needs 3 vertices\n", path, lineno);
-                fclose(f);
-                return -1;
-            }
-            for (i = 1; i + 1 < k; i++)
-                if (add_face(m, (uint32_t)idx[0], (uint32_t)idx[i], (uint32_t)idx[i + 1])) {
-                    fclose(f);
-                    return -1;
-                }
+    for (i = 0; i < o.vertex_count && !failed; i++) {
+        const double *v = o.positions + 3 * i;
+        if (!(fabs(v[0]) < 500 && fabs(v[1]) < 500 && fabs(v[2]) < 500)) {
+            fprintf(stderr, "gen_scene: %s: vertex %lu is (%g, %g, %g), expected coordinates below "
+                    "500 in size (where steps of 2^-14 are exact in a float)\n", path,
+                    (unsigned long)i + 1, v[0], v[1], v[2]);
+            failed = 1;
+        } else if (add_vertex(m, v[0], v[1], v[2])) {
+            fprintf(stderr, "gen_scene: %s: out of memory\n", path);
+            failed = 1;
         }
     }
-    fclose(f);
-    if (m->nf == 0) {
-        fprintf(stderr, "gen_scene: %s: no faces\n", path);
-        return -1;
-    }
-    return 0;
+    for (i = 0; i < o.triangle_count && !failed; i++)
+        failed = add_face(m, o.indices[3 * i], o.indices[3 * i + 1], o.indices[3 * i + 2]) != 0;
+    rt_obj_free(&o);
+    return failed ? -1 : 0;
 }
 
 static void cross(const double *a, const double *b, const double *c, double *n)
