@@ -6,7 +6,7 @@
 #   make validate          render every scene in POV-Ray and in rt, compare, report and gate:
 #                          build/validate/report.html (VALIDATE_ARGS="--size 640x480 ...")
 #   make validate-small    the same at 160x120 with one timed run (part of make test)
-#   make install           install rt.h, rt_image.h and rt.pc (PREFIX=/usr/local, DESTDIR)
+#   make install           install rt.h, rt_image.h, rt_obj.h and rt.pc (PREFIX=/usr/local, DESTDIR)
 #   make clean             remove build/
 #   make V=1 ...           show the commands
 #
@@ -79,6 +79,8 @@ CO_RESULT := $(BUILD)/compile_out/rc
 VAL_RESULTS := $(BUILD)/validate-small/rc $(BUILD)/metrics_ref/rc $(BUILD)/harness_test/rc
 # and the numerical-stability suite at small size (see "numerical stability" below)
 VAL_RESULTS += $(BUILD)/stability-quick/rc
+# and make install with its pkg-config file
+VAL_RESULTS += $(BUILD)/install_test/rc
 
 .PHONY: all examples test test-results install clean deps $(EX_RUNS) validate validate-small validate-deps
 
@@ -265,15 +267,25 @@ deps:
 	  > $(BUILD)/deps.log 2>&1 || { tail -n 20 $(BUILD)/deps.log; echo "deps: apt-get failed, see $(BUILD)/deps.log"; exit 1; }; \
 	check || { echo "deps: still missing after apt-get:$$missing"; exit 1; }
 
-# ---- install: headers and a pkg-config file (rt.h needs -lm; rt_image.h libpng and OpenEXR)
+# ---- install: headers and a pkg-config file. rt.h needs only -lm; rt_image.h needs libpng
+# and OpenEXR, named by their pkg-config modules rather than by this machine's paths. They
+# are Requires, not Requires.private: rt_image.h's implementation is compiled into the
+# program that includes it, so its libraries are that program's own link dependencies.
 install:
-	@echo "  INSTALL $(DESTDIR)$(INCLUDEDIR)/rt.h rt_image.h"
+	@echo "  INSTALL $(DESTDIR)$(INCLUDEDIR)/rt.h rt_image.h rt_obj.h"
 	$(Q)install -d "$(DESTDIR)$(INCLUDEDIR)" "$(DESTDIR)$(PCDIR)"
-	$(Q)install -m 644 rt.h examples/rt_image.h "$(DESTDIR)$(INCLUDEDIR)/"
+	$(Q)install -m 644 rt.h examples/rt_image.h examples/rt_obj.h "$(DESTDIR)$(INCLUDEDIR)/"
 	@echo "  INSTALL $(DESTDIR)$(PCDIR)/rt.pc"
 	$(Q)printf '%s\n' 'prefix=$(PREFIX)' 'includedir=$(patsubst $(PREFIX)/%,$${prefix}/%,$(INCLUDEDIR))' '' 'Name: rt' \
-	  'Description: minimal C99 single-header Whitted ray tracer (rt.h) and its image I/O (rt_image.h)' \
-	  'Version: $(VERSION)' 'Cflags: -I$${includedir} $(IMG_CFLAGS)' 'Libs: $(IMG_LIBS)' > "$(DESTDIR)$(PCDIR)/rt.pc"
+	  'Description: minimal C99 single-header Whitted ray tracer (rt.h), its image I/O (rt_image.h) and OBJ reader (rt_obj.h)' \
+	  'Version: $(VERSION)' 'Requires: libpng OpenEXR' 'Cflags: -I$${includedir}' 'Libs: -lm' > "$(DESTDIR)$(PCDIR)/rt.pc"
+
+# The installed files and rt.pc, used to build a program: see tests/install_test.sh.
+$(BUILD)/install_test/rc: tests/install_test.sh Makefile rt.h examples/rt_image.h examples/rt_obj.h | deps
+	@mkdir -p $(@D)
+	@MAKE='$(MAKE)' CC='$(CC)' sh tests/install_test.sh $(CURDIR)/$(@D) > $(@D)/log 2>&1; echo $$? > $@; \
+	if [ "$$(cat $@)" = 0 ]; then echo "  PASS    install_test  $$(tail -n 1 $(@D)/log)"; \
+	else echo "  FAIL    install_test, see $(@D)/log"; fi
 
 clean:
 	@echo "  CLEAN   $(BUILD)"
