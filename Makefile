@@ -53,6 +53,10 @@ EX_CFLAGS   = -std=c99 $(WARN) -O2 -fopenmp -I. -Iexamples $(IMG_CFLAGS)
 # ---- tests: tests/test_X.c -> build/tests/<config>/X, in every configuration
 TESTS   := $(patsubst tests/test_%.c,%,$(wildcard tests/test_*.c))
 T_HEADERS := $(HEADERS) $(wildcard tests/*.h validate/*/*.h validate/*/*.c)
+# the scene reader (validate/pov), linked into build/rt, test_pov and the fuzz target
+POV_SRC := $(wildcard validate/pov/*.c)
+# other sources a test is linked with: T_SRC_<test>
+T_SRC_pov := $(POV_SRC)
 # gcc-avx2 and gcc-nosimd test the BVH's two other code paths: the 8-wide AVX box test (where
 # this machine has AVX2) and the portable C without any SIMD (RT_NO_SIMD)
 CONFIGS := gcc gcc-float clang g++ asan $(if $(shell grep -qw avx2 /proc/cpuinfo 2>/dev/null && echo y),gcc-avx2) gcc-nosimd
@@ -107,7 +111,7 @@ define CONFIG_RULES
 $(TESTS:%=$(BUILD)/tests/$(1)/%): $(BUILD)/tests/$(1)/%: tests/test_%.c $(T_HEADERS) | deps
 	@mkdir -p $$(@D)
 	@echo "  CC      $$@"
-	$$(Q)$$(cc_$(1)) $$(cflags_$(1)) $$(T_INC) $$< -o $$@ $$(IMG_LIBS)
+	$$(Q)$$(cc_$(1)) $$(cflags_$(1)) $$(T_INC) $$< $$(T_SRC_$$*) -o $$@ $$(IMG_LIBS)
 
 # A run records its output in X.log and its exit status in X.rc; the summary judges them.
 # Each run has its own TMPDIR, so that runs in parallel share no scratch files.
@@ -281,11 +285,11 @@ clean:
 
 # ---- build/rt: POV-Ray's command line for rt (validate/cli), which reads scenes with
 # validate/pov. tests/test_rt_cli.c runs it, so the test runs wait for it.
-RT_CLI_SRC := validate/cli/main.c validate/pov/pov.c validate/cli/raytree.c
+RT_CLI_SRC := validate/cli/main.c $(POV_SRC) validate/cli/raytree.c
 
 all: $(BUILD)/rt
 
-$(BUILD)/rt: $(RT_CLI_SRC) validate/pov/pov.h validate/cli/raytree.h $(HEADERS) | deps
+$(BUILD)/rt: $(RT_CLI_SRC) $(wildcard validate/pov/*.h) validate/cli/raytree.h $(HEADERS) | deps
 	@mkdir -p $(@D)
 	@echo "  CC      $@"
 	$(Q)$(CC) -std=c99 $(WARN) -O2 -pthread -I. -Iexamples -Ivalidate $(IMG_CFLAGS) $(RT_CLI_SRC) -o $@ $(IMG_LIBS)
@@ -296,10 +300,10 @@ $(T_RESULTS): | $(BUILD)/rt
 # New inputs go to build/fuzz/corpus; crashes to build/fuzz/work (crash-*).
 FUZZ_SECONDS ?= 600
 
-$(BUILD)/fuzz/fuzz_pov: tests/fuzz/fuzz_pov.c validate/pov/pov.c validate/pov/pov.h rt.h | deps
+$(BUILD)/fuzz/fuzz_pov: tests/fuzz/fuzz_pov.c $(POV_SRC) $(wildcard validate/pov/*.h) rt.h | deps
 	@mkdir -p $(@D)
 	@echo "  CC      $@"
-	$(Q)$(CLANG) -std=c99 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -I. $< -o $@ -lm
+	$(Q)$(CLANG) -std=c99 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -I. $< $(POV_SRC) -o $@ -lm
 
 fuzz: $(BUILD)/fuzz/fuzz_pov
 	@mkdir -p $(BUILD)/fuzz/corpus $(BUILD)/fuzz/work

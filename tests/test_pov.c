@@ -1,4 +1,4 @@
-/* The POV-Ray scene reader (validate/pov.c): every construct it supports, every error
+/* The POV-Ray scene reader (validate/pov): every construct it supports, every error
    message (text and position), #include search, POV-Ray's own colors.inc, its limits, and
    renders of reader-built scenes against fresh POV-Ray renders of the same files.
 
@@ -7,7 +7,8 @@
    and rt.h renders it in-process. The bar per scene: every pixel within 2 half-float steps
    and at least 99 % within 1 (the scenes avoid edges that fall on pixel centres); with
    RT_FLOAT, 99.5 % within 2. */
-#include "validate/pov/pov.c"
+#define _POSIX_C_SOURCE 200809L
+#include "validate/pov/pov.h"
 #define RT_IMPLEMENTATION
 #include "rt.h"
 #define RT_IMAGE_STATIC
@@ -21,6 +22,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 static char tmpdir[600];

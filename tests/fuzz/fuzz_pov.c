@@ -1,15 +1,17 @@
-/* fuzz_pov.c - libFuzzer harness for the scene reader (validate/pov/pov.c).
+/* fuzz_pov.c - libFuzzer harness for the scene reader (validate/pov).
 
        make fuzz FUZZ_SECONDS=1800
    or by hand:
        clang -std=c99 -g -O1 -fsanitize=fuzzer,address,undefined -I. \
-           tests/fuzz/fuzz_pov.c -o build/fuzz/fuzz_pov -lm
+           tests/fuzz/fuzz_pov.c $(find validate/pov -name '*.c') -o build/fuzz/fuzz_pov -lm
        build/fuzz/fuzz_pov -dict=tests/fuzz/pov.dict build/fuzz/corpus
 
    Each input is read as a scene; a scene that reads is built and rendered at 4 x 3, so that
    what the reader hands to rt.h is exercised too. An input that ever crashed or hung goes
    into tests/fuzz/corpus, which tests/test_pov.c reads again on every test run. */
-#include "validate/pov/pov.c"
+#include "validate/pov/pov.h"
+#include <stdint.h>
+#include <string.h>
 #define RT_IMPLEMENTATION
 #include "rt.h"
 

@@ -2,7 +2,7 @@
 
        rt +Iscene.pov +Oout.exr +FE +W640 +H480 +A0.3 +AM2 +R3 -J
 
-   Reads the scene with validate/pov/pov.c, builds its BVH and renders it with rt.h on all cores
+   Reads the scene with validate/pov, builds its BVH and renders it with rt.h on all cores
    (or +WT<n>) with POV-Ray's antialiasing methods, and writes PNG, OpenEXR or PPM with
    rt_image.h.
    With --ray-tree X,Y it traces one pixel's centre sample instead and writes the tree of rays

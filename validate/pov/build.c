@@ -1,0 +1,280 @@
+/* build.c - the object tree to an rt_scene: transforms composed down the tree, textures
+   handed down to the objects without one, materials shared, and the camera and settings. */
+#include "pv.h"
+
+#include <math.h>
+#include <string.h>
+
+/* ---- from the object tree to rt.h ---- */
+#define PV_MTAB 4096
+typedef struct pv_emitter {
+    pv_parser *P;
+    rt_scene *s;
+    rt_material *mats;
+    int *tab;                      /* open addressing: material index + 1 */
+    size_t nmats, cmats, ntab;
+} pv_emitter;
+
+static int pv_is_identity(pv_mat m)
+{
+    int i, j;
+    for (i = 0; i < 3; i++)
+        for (j = 0; j < 4; j++)
+            if (m[i][j] != (i == j)) return 0;
+    return 1;
+}
+
+static void pv_check(pv_parser *P, rt_result r, const pv_pos *pos)
+{
+    if (r == RT_ERROR_OUT_OF_MEMORY) pv_fail(P, pos, "out of memory");
+    if (r == RT_ERROR_DEGENERATE) P->rejected++;
+    else if (r != RT_OK) pv_fail(P, pos, "rt.h refused this object: %s", rt_result_string(r));
+}
+
+static int pv_material_id(pv_emitter *E, const pv_texture *tex, pv_mat texw, const pv_interior *in)
+{
+    pv_parser *P = E->P;
+    rt_material m;
+    unsigned h;
+    size_t i;
+    int k, id;
+    memset(&m, 0, sizeof m);           /* padding too: materials are compared as bytes */
+    if (!tex) { tex = &P->deftex; texw = NULL; }
+    m.pigment.type = tex->pig.checker ? RT_PIGMENT_CHECKER : RT_PIGMENT_SOLID;
+    for (k = 0; k < 2; k++) {
+        const double *c = tex->pig.c[k];
+        m.pigment.color[k].r = (float)c[0]; m.pigment.color[k].g = (float)c[1];
+        m.pigment.color[k].b = (float)c[2]; m.pigment.color[k].f = (float)c[3];
+        m.pigment.color[k].t = (float)c[4];
+    }
+    m.pigment.scale = rt_vec(1, 1, 1);
+    if (tex->pig.checker) {
+        pv_mat w;
+        double big = 0;
+        memcpy(w, tex->pig.m, sizeof w);
+        if (texw) pv_compose(w, texw, w);
+        for (i = 0; i < 3; i++) if (fabs(w[i][i]) > big) big = fabs(w[i][i]);
+        for (i = 0; i < 9; i++)
+            if (i / 3 != i % 3 && !(fabs(w[i / 3][i % 3]) <= 1e-9 * big))
+                pv_fail(P, &tex->pig.pos, "a checker pigment that is rotated, sheared or given a matrix is not supported by rt (only scale and translate)");
+        m.pigment.scale = rt_vec(w[0][0], w[1][1], w[2][2]);
+        m.pigment.translate = rt_vec(w[0][3], w[1][3], w[2][3]);
+    } else {
+        m.pigment.color[1] = m.pigment.color[0];
+    }
+    m.finish = tex->fin.f;
+    m.interior = in ? in->in : rt_material_default().interior;
+    if (tex->fin.has_ior) m.interior.ior = (float)tex->fin.ior;   /* old syntax, moved as POV-Ray does */
+    h = pv_hash((const char *)&m, sizeof m);
+    for (i = h & (E->ntab - 1); E->tab[i]; i = (i + 1) & (E->ntab - 1))
+        if (memcmp(&E->mats[E->tab[i] - 1], &m, sizeof m) == 0) return E->tab[i] - 1;
+    pv_check(P, rt_scene_add_material(E->s, &m, &id), &tex->pos);
+    pv_grow(P, (void **)&E->mats, &E->cmats, E->nmats, sizeof *E->mats);
+    E->mats[E->nmats++] = m;
+    E->tab[i] = (int)E->nmats;
+    if (2 * E->nmats > E->ntab) {      /* rehash */
+        size_t j;
+        pv_free(P, E->tab);
+        E->ntab *= 2;
+        E->tab = (int *)pv_zalloc(P, E->ntab * sizeof(int));
+        for (j = 0; j < E->nmats; j++) {
+            size_t q = pv_hash((const char *)&E->mats[j], sizeof m) & (E->ntab - 1);
+            while (E->tab[q]) q = (q + 1) & (E->ntab - 1);
+            E->tab[q] = (int)j + 1;
+        }
+    }
+    return id;
+}
+
+static rt_vec3 pv_rv(const double v[3]) { return rt_vec((rt_real)v[0], (rt_real)v[1], (rt_real)v[2]); }
+
+static void pv_inverse_for_normals(pv_parser *P, pv_mat m, pv_mat inv, const pv_pos *pos)
+{
+    if (!pv_invert(inv, m)) pv_fail(P, pos, "the object's transform is singular");
+}
+
+static void pv_emit_mesh(pv_emitter *E, pv_node *n, pv_mat m, int mat, unsigned flags)
+{
+    pv_parser *P = E->P;
+    pv_mesh *M = n->mesh;
+    rt_mesh_desc d;
+    rt_real *pos = (rt_real *)pv_alloc(P, 3 * M->nv * sizeof(rt_real));
+    rt_real *nrm = M->nrm ? (rt_real *)pv_alloc(P, 3 * M->nv * sizeof(rt_real)) : NULL;
+    pv_mat inv;
+    size_t i;
+    int ident = pv_is_identity(m);
+    if (nrm && !ident) pv_inverse_for_normals(P, m, inv, &n->pos);
+    for (i = 0; i < M->nv; i++) {
+        double p[3];
+        int k;
+        for (k = 0; k < 3; k++) p[k] = M->pos[3 * i + k];
+        if (!ident) pv_xform_point(m, p, p);
+        for (k = 0; k < 3; k++) pos[3 * i + k] = (rt_real)p[k];
+        if (nrm) {
+            for (k = 0; k < 3; k++) p[k] = M->nrm[3 * i + k];
+            if (!ident) pv_xform_normal(inv, p, p);
+            for (k = 0; k < 3; k++) nrm[3 * i + k] = (rt_real)p[k];
+        }
+    }
+    memset(&d, 0, sizeof d);
+    d.positions = pos;
+    d.normals = nrm;
+    d.vertex_count = M->nv;
+    d.indices = M->idx;
+    d.triangle_count = M->nt;
+    d.material = mat;
+    d.flags = flags;
+    pv_check(P, rt_scene_add_mesh(E->s, &d, NULL), &n->pos);
+    pv_free(P, pos);
+    pv_free(P, nrm);
+}
+
+/* w: this node's parent space to world; texw: the space of the texture handed down */
+static void pv_emit(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, pv_mat texw,
+                    const pv_interior *in, unsigned flags)
+{
+    pv_parser *P = E->P;
+    pv_mat m;
+    int mat, k;
+    pv_compose(m, w, n->m);
+    flags |= n->flags;
+    if (n->tex) { tex = n->tex; texw = w; }
+    if (n->in) in = n->in;
+    if (n->kind == N_UNION) {
+        size_t i;
+        for (i = 0; i < n->nkids; i++) pv_emit(E, n->kids[i], m, tex, texw, in, flags);
+        return;
+    }
+    if (n->kind == N_LIGHT) {
+        rt_light l = n->light;
+        double p[3];
+        pv_xform_point(m, n->g, p);
+        l.position = pv_rv(p);
+        if (!isfinite(l.position.x) || !isfinite(l.position.y) || !isfinite(l.position.z))
+            pv_fail(P, &n->pos, "light_source at a position that is not finite");
+        pv_check(P, rt_scene_add_light(E->s, &l), &n->pos);
+        return;
+    }
+    mat = pv_material_id(E, tex, texw, in);
+    switch (n->kind) {
+    case N_SPHERE: {
+        double c[3], s2 = 0, err = 0;
+        int i, j;
+        for (i = 0; i < 3; i++) for (j = 0; j < 3; j++) s2 += m[i][j] * m[i][j];
+        s2 /= 3;
+        for (i = 0; i < 3; i++)
+            for (j = 0; j < 3; j++) {
+                double dot = m[0][i] * m[0][j] + m[1][i] * m[1][j] + m[2][i] * m[2][j];
+                err += fabs(dot - (i == j ? s2 : 0));
+            }
+        if (!(err <= 1e-9 * s2))
+            pv_fail(P, &n->pos, "a sphere under a non-uniform scale (an ellipsoid) is not supported by rt");
+        pv_xform_point(m, n->g, c);
+        pv_check(P, rt_scene_add_sphere(E->s, pv_rv(c), (rt_real)(n->g[3] * sqrt(s2)), mat, flags), &n->pos);
+        return;
+    }
+    case N_PLANE: {
+        double nn[3], p0[3], l = pv_len3(n->g), d;
+        pv_mat inv;
+        if (pv_is_identity(m) || !(l > 0)) {
+            pv_check(P, rt_scene_add_plane(E->s, pv_rv(n->g), (rt_real)n->g[3], mat, flags), &n->pos);
+            return;
+        }
+        for (k = 0; k < 3; k++) { nn[k] = n->g[k] / l; p0[k] = nn[k] * n->g[3]; }
+        pv_inverse_for_normals(P, m, inv, &n->pos);
+        pv_xform_point(m, p0, p0);
+        pv_xform_normal(inv, nn, nn);
+        l = pv_len3(nn);
+        for (k = 0; k < 3; k++) nn[k] /= l;
+        d = nn[0] * p0[0] + nn[1] * p0[1] + nn[2] * p0[2];
+        pv_check(P, rt_scene_add_plane(E->s, pv_rv(nn), (rt_real)d, mat, flags), &n->pos);
+        return;
+    }
+    case N_TRIANGLE: {
+        double p[3][3];
+        for (k = 0; k < 3; k++) pv_xform_point(m, n->g + 3 * k, p[k]);
+        pv_check(P, rt_scene_add_triangle(E->s, pv_rv(p[0]), pv_rv(p[1]), pv_rv(p[2]), mat, flags), &n->pos);
+        return;
+    }
+    case N_SMOOTH: {
+        rt_vec3 pp[3], nn[3];
+        pv_mat inv;
+        double p[3];
+        pv_inverse_for_normals(P, m, inv, &n->pos);
+        for (k = 0; k < 3; k++) {
+            pv_xform_point(m, n->g + 3 * k, p);
+            pp[k] = pv_rv(p);
+            pv_xform_normal(inv, n->g + 9 + 3 * k, p);
+            nn[k] = pv_rv(p);
+        }
+        pv_check(P, rt_scene_add_smooth_triangle(E->s, pp, nn, mat, flags), &n->pos);
+        return;
+    }
+    case N_MESH:
+        pv_emit_mesh(E, n, m, mat, flags);
+        return;
+    }
+}
+
+void pv_build(pv_parser *P, pov_scene *out)
+{
+    pv_emitter E;
+    pv_mat id;
+    rt_camera_desc cd;
+    rt_scene_info info;
+    size_t i;
+    double v = pv_effective_version(P);
+    memset(&E, 0, sizeof E);
+    E.P = P;
+    if (rt_scene_create(&P->scene, P->opt.scene_desc) != RT_OK) pv_fail(P, NULL, "out of memory");
+    E.s = P->scene;
+    E.ntab = PV_MTAB;
+    E.tab = (int *)pv_zalloc(P, E.ntab * sizeof(int));
+    pv_identity(id);
+    for (i = 0; i < P->nobjs; i++) pv_emit(&E, P->objs[i], id, NULL, NULL, NULL, 0);
+
+    P->g.legacy_opacity = v < 3.7 - 1e-9;
+    if (rt_scene_set_settings(P->scene, &P->g) != RT_OK)
+        pv_fail(P, NULL, "%s: invalid global settings (a value that is not finite)", P->src[0]->name);
+
+    cd = P->cam.d;
+    if (rt_camera_init(&out->camera, &cd) != RT_OK)
+        pv_fail(P, P->cam.pos.file ? &P->cam.pos : NULL,
+                "the camera is degenerate (look_at at the location, parallel up and right, or a value that is not finite)");
+    if (!pv_is_identity(P->cam.m)) {
+        rt_camera *c = &out->camera;
+        double p[3];
+        p[0] = c->location.x; p[1] = c->location.y; p[2] = c->location.z;
+        pv_xform_point(P->cam.m, p, p); c->location = pv_rv(p);
+        p[0] = c->direction.x; p[1] = c->direction.y; p[2] = c->direction.z;
+        pv_xform_dir(P->cam.m, p, p); c->direction = pv_rv(p);
+        p[0] = c->up.x; p[1] = c->up.y; p[2] = c->up.z;
+        pv_xform_dir(P->cam.m, p, p); c->up = pv_rv(p);
+        p[0] = c->right.x; p[1] = c->right.y; p[2] = c->right.z;
+        pv_xform_dir(P->cam.m, p, p); c->right = pv_rv(p);
+    }
+
+    if (P->has_gamma) {
+        out->gamma_mode = P->gamma == 1 ? POV_GAMMA_LINEAR : POV_GAMMA_POWER;
+        out->assumed_gamma = P->gamma;
+    } else if (v >= 3.7 - 1e-9) {
+        out->gamma_mode = POV_GAMMA_LINEAR;
+        if (P->version_set) pv_warn(P, NULL, "%s: no assumed_gamma: 1.0 is used, as POV-Ray 3.7 does", P->src[0]->name);
+    } else {
+        out->gamma_mode = POV_GAMMA_LEGACY;
+    }
+    if (!P->version_set) pv_warn(P, NULL, "%s: no #version: read as a POV-Ray 3.6 scene, as POV-Ray 3.7 does", P->src[0]->name);
+    out->assumed_gamma = P->has_gamma ? P->gamma : 1;
+    out->version = v;
+    out->settings = P->g;
+    rt_scene_get_info(P->scene, &info);
+    out->spheres = info.spheres;
+    out->planes = info.planes;
+    out->triangles = info.triangles;
+    out->lights = info.lights;
+    out->rejected = info.rejected;
+    if (info.rejected) pv_warn(P, NULL, "%s: %lu degenerate primitives were dropped", P->src[0]->name, (unsigned long)info.rejected);
+    out->warnings = P->warnings;
+    out->scene = P->scene;
+    P->scene = NULL;
+}

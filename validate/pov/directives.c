@@ -1,0 +1,297 @@
+/* directives.c - #if and its kin, #declare and #local, #default, and the rest of the
+   directives, run by the token stream (pv_next) wherever they appear. */
+#include "pv.h"
+
+#include <string.h>
+
+/* ---- directives ---- */
+static double pv_cond_param(pv_parser *P)
+{
+    pv_val r;
+    pv_pos pos;
+    int ok = P->ok_decl;
+    pv_expect(P, '(');
+    pos = P->tok.pos;
+    P->ok_decl = 0;
+    pv_express(P, &r);
+    if (r.n != 1) pv_fail(P, &pos, "the condition must be a float, not a vector");
+    pv_expect(P, ')');
+    P->ok_decl = ok;
+    return r.v[0];
+}
+
+static int pv_defined_param(pv_parser *P)
+{
+    int d;
+    pv_expect(P, '(');
+    d = pv_name_defined(P);
+    pv_expect(P, ')');
+    return d;
+}
+
+/* Skips source text up to the #end that closes the current block (to_end), or also to a
+   #else or #elseif at the same level. Returns the directive that stopped it. */
+static int pv_skip(pv_parser *P, int to_end, const pv_pos *start, const char *what)
+{
+    int depth = 0;
+    P->skipping = 1;
+    for (;;) {
+        pv_tok t;
+        pv_lex(P, &t);
+        if (t.type == TK_EOF) {
+            P->skipping = 0;
+            pv_fail(P, start, "this %s has no #end", what);
+        }
+        if (t.type != TK_DIR) continue;
+        switch (t.kw) {
+        case D_if: case D_ifdef: case D_ifndef: case D_while: case D_for: case D_switch: case D_macro:
+            depth++;
+            break;
+        case D_end:
+            if (depth == 0) { P->skipping = 0; P->tok = t; return D_end; }
+            depth--;
+            break;
+        case D_else: case D_elseif:
+            if (depth == 0 && !to_end) { P->skipping = 0; P->tok = t; return t.kw; }
+            break;
+        }
+    }
+}
+
+static void pv_cond_push(pv_parser *P, const pv_pos *pos)
+{
+    if (P->ncond >= PV_MAX_COND) pv_fail(P, pos, "#if nested more than %d deep", PV_MAX_COND);
+    P->cond[P->ncond].pos = *pos;
+    P->cond[P->ncond].nsrc = P->nsrc;
+    P->ncond++;
+}
+
+static void pv_cond_enter(pv_parser *P, const pv_pos *pos, int truth)
+{
+    for (;;) {
+        int k;
+        if (truth) { pv_cond_push(P, pos); return; }
+        k = pv_skip(P, 0, pos, "#if");
+        if (k == D_end) return;
+        if (k == D_else) { truth = 1; continue; }
+        truth = pv_ftrue(pv_cond_param(P));
+    }
+}
+
+static int pv_rvalue(pv_parser *P, pv_sym *out);
+
+static void pv_declare(pv_parser *P, int local)
+{
+    pv_sym tmp, *e;
+    char *name;
+    size_t len;
+    int scope = local ? P->nsrc - 1 : 0;
+    pv_next(P);
+    if (P->tok.type == TK_KW && strcmp(pv_kw_name(P->tok.kw), "deprecated") == 0) {
+        /* #declare deprecated [once] "message" Name = ...: POV-Ray warns when Name is used */
+        pv_next(P);
+        if (!(P->tok.type == TK_KW && strcmp(pv_kw_name(P->tok.kw), "once") == 0)) pv_unget(P);
+        pv_string(P);
+        pv_next(P);
+    }
+    if (P->tok.type == TK_KW)
+        pv_fail(P, &P->tok.pos, "'%s' is a reserved word and cannot be declared", pv_kw_name(P->tok.kw));
+    if (P->tok.type != TK_IDENT) pv_expected(P, "an identifier");
+    len = P->tok.len;
+    name = pv_strndup(P, P->tok.s, len);
+    pv_next(P);
+    if (P->tok.type == '[') pv_fail(P, &P->tok.pos, "arrays are not supported by rt");
+    if (P->tok.type != '=') pv_expected(P, "'='");
+    P->ok_decl = 0;
+    memset(&tmp, 0, sizeof tmp);
+    pv_rvalue(P, &tmp);
+    e = pv_sym_define(P, name, len, scope);
+    e->type = tmp.type;
+    e->num = tmp.num;
+    e->ptr = tmp.ptr;
+    if (tmp.type == S_NUM) {
+        pv_next(P);
+        if (P->tok.type != ';') {
+            if (P->version >= 3.5) pv_expected(P, "';' after the value of a #declare");
+            pv_unget(P);
+        }
+    } else pv_optional_semicolon(P);
+    P->ok_decl = 1;
+}
+
+static int pv_rvalue(pv_parser *P, pv_sym *out)
+{
+    pv_next(P);
+    if (P->tok.type == TK_IDENT) {
+        pv_sym *e = pv_sym_find(P, P->tok.s, P->tok.len);
+        if (e && e->type != S_NUM) {
+            if (e->type == S_MACRO) pv_fail(P, &P->tok.pos, "macro '%s' cannot be run: #macro is not supported by rt", e->name);
+            out->type = e->type;
+            out->ptr = e->ptr;
+            return out->type;
+        }
+    }
+    if (P->tok.type == TK_STR || (P->tok.type == TK_KW && P->tok.kw == K_concat)) {
+        pv_unget(P);
+        out->type = S_STR;
+        out->ptr = pv_string(P);
+        return S_STR;
+    }
+    if (P->tok.type == TK_KW && pv_is_colour_kw(P->tok.kw)) {
+        pv_unget(P);
+        out->type = S_NUM;
+        out->num.n = 5;
+        pv_colour(P, out->num.v, 1);
+        return S_NUM;
+    }
+    if (pv_starts_expr(P, &P->tok)) {
+        pv_unget(P);
+        out->type = S_NUM;
+        pv_relfactor(P, &out->num);
+        return S_NUM;
+    }
+    if (P->tok.type == TK_KW) {
+        pv_pos pos = P->tok.pos;
+        switch (P->tok.kw) {
+        case K_pigment: {
+            pv_pigment *pg = (pv_pigment *)pv_alloc(P, sizeof *pg);
+            *pg = P->deftex.pig;       /* as POV-Ray: from the #default pigment */
+            pv_parse_pigment(P, pg);
+            out->type = S_PIGMENT; out->ptr = pg;
+            return out->type;
+        }
+        case K_finish: {
+            pv_finish *f = (pv_finish *)pv_alloc(P, sizeof *f);
+            *f = P->deftex.fin;        /* as POV-Ray: from the #default finish */
+            pv_parse_finish(P, f);
+            out->type = S_FINISH; out->ptr = f;
+            return out->type;
+        }
+        case K_texture: {
+            pv_texture *t = pv_texture_new(P);
+            pv_parse_texture(P, t);
+            out->type = S_TEXTURE; out->ptr = t;
+            return out->type;
+        }
+        case K_interior: {
+            pv_interior *in = pv_interior_new(P);
+            pv_parse_interior(P, in);
+            out->type = S_INTERIOR; out->ptr = in;
+            return out->type;
+        }
+        case K_material: {
+            pv_material *m = (pv_material *)pv_zalloc(P, sizeof *m);
+            pv_parse_material(P, m);
+            out->type = S_MATERIAL; out->ptr = m;
+            return out->type;
+        }
+        case K_transform: {
+            double (*m)[4] = (double (*)[4])pv_alloc(P, sizeof(pv_mat));
+            pv_transform_op(P, K_transform, m);
+            out->type = S_TRANSFORM; out->ptr = m;
+            return out->type;
+        }
+        case K_camera:
+            pv_fail(P, &pos, "camera identifiers are not supported by rt");
+        default: {
+            pv_node *n = pv_object(P);
+            if (n) { out->type = S_OBJECT; out->ptr = n; return out->type; }
+        }
+        }
+    }
+    pv_expected(P, "a value (a number, vector, colour, pigment, finish, texture, interior, material, transform or object)");
+}
+
+static void pv_default(pv_parser *P)
+{
+    pv_expect(P, '{');
+    pv_enter(P);
+    for (;;) {
+        pv_next(P);
+        if (P->tok.type == '}') break;
+        if (P->tok.type == TK_KW && P->tok.kw == K_texture) { pv_parse_texture(P, &P->deftex); continue; }
+        if (P->tok.type == TK_KW && P->tok.kw == K_pigment) { pv_parse_pigment(P, &P->deftex.pig); continue; }
+        if (P->tok.type == TK_KW && P->tok.kw == K_finish) { pv_parse_finish(P, &P->deftex.fin); continue; }
+        pv_expected(P, "texture, pigment, finish or '}' in #default");
+    }
+    pv_leave(P);
+}
+
+void pv_directive(pv_parser *P)
+{
+    pv_tok d = P->tok;
+    const char *name = pv_directive_names[d.kw];
+    switch (d.kw) {
+    case D_if: case D_ifdef: case D_ifndef:
+        pv_cond_enter(P, &d.pos, d.kw == D_if ? pv_ftrue(pv_cond_param(P))
+                                 : d.kw == D_ifdef ? pv_defined_param(P) : !pv_defined_param(P));
+        return;
+    case D_else: case D_elseif:
+        if (P->ncond == 0 || P->cond[P->ncond - 1].nsrc != P->nsrc)
+            pv_fail(P, &d.pos, "#%s without #if", name);
+        pv_skip(P, 1, &P->cond[P->ncond - 1].pos, "#if");
+        P->ncond--;
+        return;
+    case D_end:
+        if (P->ncond == 0 || P->cond[P->ncond - 1].nsrc != P->nsrc) pv_fail(P, &d.pos, "#end without #if");
+        P->ncond--;
+        return;
+    case D_while: case D_for: case D_switch: case D_case: case D_range: case D_break:
+    case D_fopen: case D_fclose: case D_read: case D_write: case D_render: case D_statistics:
+        pv_fail(P, &d.pos, "'#%s' is not supported by rt", name);
+    }
+    if (!P->ok_decl) pv_fail(P, &d.pos, "#%s is not allowed inside an expression", name);
+    switch (d.kw) {
+    case D_declare: case D_local:
+        pv_declare(P, d.kw == D_local);
+        return;
+    case D_undef: {
+        pv_sym *e;
+        pv_next(P);
+        if (P->tok.type != TK_IDENT) pv_expected(P, "an identifier");
+        e = pv_sym_find(P, P->tok.s, P->tok.len);
+        if (e) pv_sym_unlink(P, e);
+        else pv_warn(P, &P->tok.pos, "#undef of '%.*s', which is not declared", (int)P->tok.len, P->tok.s);
+        return;
+    }
+    case D_include: {
+        char *file;
+        P->ok_decl = 0;
+        file = pv_string(P);
+        P->ok_decl = 1;
+        pv_include(P, &d.pos, file);
+        return;
+    }
+    case D_version: {
+        double v = pv_float(P);       /* a directive may follow when ';' is missing */
+        if (!(v >= 1 && v <= 3.71))
+            pv_fail(P, &d.pos, "#version %g: rt reads scenes for POV-Ray 1.0 to 3.7", v);
+        P->version = v;
+        P->version_set = 1;
+        if (!pv_is(P, ';')) pv_warn(P, &d.pos, "#version without ';'");
+        return;
+    }
+    case D_macro: {
+        pv_sym *e;
+        pv_next(P);
+        if (P->tok.type != TK_IDENT) pv_expected(P, "the name of the macro");
+        e = pv_sym_define(P, P->tok.s, P->tok.len, 0);
+        e->type = S_MACRO;
+        pv_skip(P, 1, &d.pos, "#macro");
+        return;
+    }
+    case D_default:
+        pv_default(P);
+        return;
+    case D_debug: case D_warning: case D_error: {
+        char *msg;
+        P->ok_decl = 0;
+        msg = pv_string(P);
+        P->ok_decl = 1;
+        if (d.kw == D_error) pv_fail(P, &d.pos, "#error: %s", msg);
+        if (d.kw == D_warning) pv_warn(P, &d.pos, "%s", msg);
+        return;
+    }
+    }
+    pv_fail(P, &d.pos, "'#%s' is not supported by rt", name);
+}

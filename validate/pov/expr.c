@@ -1,0 +1,834 @@
+/* expr.c - numeric expressions and the built-in functions, strings, transforms and colours:
+   the values that every block of a scene is made of. */
+#include "pv.h"
+
+#include <math.h>
+#include <string.h>
+
+/* ---- expressions (POV-Ray's grammar: ?: | & comparisons + - * / unary, postfix .x) ---- */
+typedef struct pv_func pv_func;   /* a built-in function, below */
+static const pv_func *pv_func_find(int kw);
+static void pv_call(pv_parser *P, const pv_func *f, const pv_pos *at, pv_val *r);
+
+int pv_ftrue(double x) { return fabs(x) > PV_EPS; }
+
+static void pv_promote(pv_val *a, int n)
+{
+    int i;
+    if (a->n >= n) return;
+    for (i = a->n; i < n; i++) a->v[i] = a->n == 1 ? a->v[0] : 0;
+    a->n = n;
+}
+
+static void pv_match(pv_val *a, pv_val *b)
+{
+    if (a->n < b->n) pv_promote(a, b->n);
+    else pv_promote(b, a->n);
+}
+
+
+/* Whether the token can begin a numeric expression. */
+int pv_starts_expr(pv_parser *P, const pv_tok *t)
+{
+    switch (t->type) {
+    case TK_NUM: case '<': case '(': case '+': case '-': case '!':
+        return 1;
+    case TK_IDENT: {
+        pv_sym *e = pv_sym_find(P, t->s, t->len);
+        return e && e->type == S_NUM;
+    }
+    case TK_KW:
+        switch (t->kw) {
+        case K_x: case K_y: case K_z: case K_t: case K_u: case K_v: case K_pi: case K_true:
+        case K_false: case K_yes: case K_no: case K_on: case K_off: case K_version:
+        case K_image_width: case K_image_height: case K_clock: case K_clock_on:
+        case K_clock_delta: case K_frame_number: case K_initial_clock: case K_final_clock:
+        case K_initial_frame: case K_final_frame:
+            return 1;
+        }
+        return pv_func_find(t->kw) != NULL;
+    }
+    return 0;
+}
+
+double pv_float(pv_parser *P)
+{
+    pv_val r;
+    pv_pos pos;
+    pv_next(P);
+    pos = P->tok.pos;
+    pv_unget(P);
+    pv_relfactor(P, &r);
+    if (r.n != 1) pv_fail(P, &pos, "expected a float, found a %s", r.n == 5 ? "colour" : "vector");
+    return r.v[0];
+}
+
+void pv_vector(pv_parser *P, double v[3])
+{
+    pv_val r;
+    pv_pos pos;
+    pv_next(P);
+    pos = P->tok.pos;
+    pv_unget(P);
+    pv_relfactor(P, &r);
+    if (r.n > 3) pv_fail(P, &pos, "expected a vector, found a %s", r.n == 5 ? "colour" : "4-component vector");
+    pv_promote(&r, 3);
+    v[0] = r.v[0]; v[1] = r.v[1]; v[2] = r.v[2];
+}
+
+double pv_len3(const double v[3]) { return sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
+
+static void pv_factor(pv_parser *P, pv_val *r)
+{
+    int i, ok = P->ok_decl;
+    pv_pos pos;
+    pv_enter(P);
+    pv_next(P);
+    pos = P->tok.pos;
+    r->n = 1;
+    r->v[0] = 0;
+    switch (P->tok.type) {
+    case TK_NUM:
+        r->v[0] = P->tok.num;
+        break;
+    case '+':
+        pv_factor(P, r);
+        break;
+    case '-':
+        pv_factor(P, r);
+        for (i = 0; i < r->n; i++) r->v[i] = -r->v[i];
+        break;
+    case '!':
+        pv_factor(P, r);
+        for (i = 0; i < r->n; i++) r->v[i] = pv_ftrue(r->v[i]) ? 0 : 1;
+        break;
+    case '(':
+        P->ok_decl = 0;
+        pv_express(P, r);
+        pv_expect(P, ')');
+        P->ok_decl = ok;
+        break;
+    case '<':
+        P->ok_decl = 0;
+        r->v[0] = pv_float(P); pv_comma(P);
+        r->v[1] = pv_float(P); pv_comma(P);
+        r->n = 2;
+        while (r->n < 5) {
+            pv_next(P);
+            pv_unget(P);
+            if (!pv_starts_expr(P, &P->tok)) break;
+            r->v[r->n++] = pv_float(P);
+            if (r->n < 5) pv_comma(P);
+        }
+        pv_next(P);
+        if (P->tok.type != '>') pv_expected(P, r->n < 5 ? "',' or '>'" : "'>'");
+        P->ok_decl = ok;
+        break;
+    case TK_IDENT: {
+        pv_sym *e = pv_sym_find(P, P->tok.s, P->tok.len);
+        if (e && e->type == S_NUM) { *r = e->num; break; }
+        if (e && e->type == S_MACRO)
+            pv_fail(P, &pos, "macro '%s' cannot be run: #macro is not supported by rt", e->name);
+        pv_expected(P, "a numeric expression");
+    }
+    case TK_KW: {
+        const pv_func *f = pv_func_find(P->tok.kw);
+        if (f) { pv_call(P, f, &pos, r); break; }
+        switch (P->tok.kw) {
+        case K_x: r->n = 3; r->v[0] = 1; r->v[1] = 0; r->v[2] = 0; break;
+        case K_y: r->n = 3; r->v[0] = 0; r->v[1] = 1; r->v[2] = 0; break;
+        case K_z: r->n = 3; r->v[0] = 0; r->v[1] = 0; r->v[2] = 1; break;
+        case K_t: r->n = 4; r->v[0] = r->v[1] = r->v[2] = 0; r->v[3] = 1; break;
+        case K_u: r->n = 2; r->v[0] = 1; r->v[1] = 0; break;
+        case K_v: r->n = 2; r->v[0] = 0; r->v[1] = 1; break;
+        case K_pi: r->v[0] = PV_PI; break;
+        case K_true: case K_yes: case K_on: r->v[0] = 1; break;
+        case K_false: case K_no: case K_off: r->v[0] = 0; break;
+        case K_version: r->v[0] = P->version; break;
+        case K_image_width: r->v[0] = P->opt.image_width; break;
+        case K_image_height: r->v[0] = P->opt.image_height; break;
+        case K_clock: case K_clock_on: r->v[0] = 0; break;   /* a still image */
+        case K_clock_delta: case K_frame_number: case K_initial_clock: case K_final_clock:
+        case K_initial_frame: case K_final_frame:
+            pv_fail(P, &pos, "'%s' is not supported by rt", pv_kw_name(P->tok.kw));
+        default:
+            pv_expected(P, "a numeric expression");
+        }
+        break;
+    }
+    default:
+        pv_expected(P, "a numeric expression");
+    }
+    /* postfix: v.x, c.red, ... */
+    if (pv_is(P, '.')) {
+        int k = -1;
+        pv_next(P);
+        if (P->tok.type == TK_KW) {
+            switch (P->tok.kw) {
+            case K_x: case K_u: case K_red: k = 0; break;
+            case K_y: case K_v: case K_green: k = 1; break;
+            case K_z: case K_blue: k = 2; break;
+            case K_t: case K_filter: k = 3; break;
+            case K_transmit: k = 4; break;
+            case K_gray:
+                pv_promote(r, 3);
+                r->v[0] = 0.297 * r->v[0] + 0.589 * r->v[1] + 0.114 * r->v[2];
+                r->n = 1;
+                pv_leave(P);
+                return;
+            }
+        }
+        if (k < 0) pv_expected(P, "x, y, z, t, u, v, red, green, blue, filter, transmit or gray");
+        if (k >= r->n) pv_fail(P, &P->tok.pos, "'.%s' of a value with %d component%s", pv_kw_name(P->tok.kw), r->n, r->n == 1 ? "" : "s");
+        r->v[0] = r->v[k];
+        r->n = 1;
+    }
+    pv_leave(P);
+}
+
+static void pv_term(pv_parser *P, pv_val *r)
+{
+    pv_factor(P, r);
+    for (;;) {
+        pv_val b;
+        int i, op;
+        pv_pos pos;
+        pv_next(P);
+        op = P->tok.type;
+        pos = P->tok.pos;
+        if (op != '*' && op != '/') { pv_unget(P); return; }
+        pv_factor(P, &b);
+        pv_match(r, &b);
+        for (i = 0; i < r->n; i++) {
+            if (op == '*') r->v[i] *= b.v[i];
+            else if (b.v[i] == 0) pv_fail(P, &pos, "division by zero");
+            else r->v[i] /= b.v[i];
+        }
+    }
+}
+
+void pv_relfactor(pv_parser *P, pv_val *r)
+{
+    pv_term(P, r);
+    for (;;) {
+        pv_val b;
+        int i, op;
+        pv_next(P);
+        op = P->tok.type;
+        if (op != '+' && op != '-') { pv_unget(P); return; }
+        pv_term(P, &b);
+        pv_match(r, &b);
+        for (i = 0; i < r->n; i++) r->v[i] = op == '+' ? r->v[i] + b.v[i] : r->v[i] - b.v[i];
+    }
+}
+
+static void pv_relterm(pv_parser *P, pv_val *r)
+{
+    pv_relfactor(P, r);
+    for (;;) {
+        pv_val b;
+        int i, op;
+        pv_next(P);
+        op = P->tok.type;
+        if (op != '<' && op != '>' && op != '=' && op != TK_LE && op != TK_GE && op != TK_NE) {
+            pv_unget(P);
+            return;
+        }
+        pv_relfactor(P, &b);
+        pv_match(r, &b);
+        for (i = 0; i < r->n; i++) {
+            double x = r->v[i], y = b.v[i];
+            int eq = !pv_ftrue(x - y);
+            r->v[i] = op == '<' ? x < y : op == '>' ? x > y : op == '=' ? eq : op == TK_NE ? !eq
+                    : op == TK_LE ? (x <= y || eq) : (x >= y || eq);
+        }
+    }
+}
+
+static void pv_logical(pv_parser *P, pv_val *r)
+{
+    pv_relterm(P, r);
+    for (;;) {
+        pv_val b;
+        int i, op;
+        pv_next(P);
+        op = P->tok.type;
+        if (op != '&' && op != '|') { pv_unget(P); return; }
+        pv_relterm(P, &b);
+        pv_match(r, &b);
+        for (i = 0; i < r->n; i++)
+            r->v[i] = op == '&' ? (pv_ftrue(r->v[i]) && pv_ftrue(b.v[i])) : (pv_ftrue(r->v[i]) || pv_ftrue(b.v[i]));
+    }
+}
+
+void pv_express(pv_parser *P, pv_val *r)
+{
+    pv_pos pos;
+    pv_next(P);
+    pos = P->tok.pos;
+    pv_unget(P);
+    pv_logical(P, r);
+    if (pv_is(P, '?')) {
+        pv_val a, b;
+        if (r->n != 1) pv_fail(P, &pos, "the condition of '?' must be a float");
+        pv_express(P, &a);
+        pv_expect(P, ':');
+        pv_express(P, &b);
+        *r = pv_ftrue(r->v[0]) ? a : b;
+    }
+}
+
+/* ---- built-in functions ---- */
+/* A function's arguments, one letter each, between '(' and ')':
+     e  a float, a whole expression (also ?: and comparisons): the one argument of abs() ...
+     f  a float, v  a vector: sums of products, as a vector's components are read
+     n  a name: 1 if it is a keyword or a declared identifier, else 0
+     |  the arguments after it are optional, each after a ','
+     *  the argument before it again, any number of times, each after a ','
+   Commas between the required arguments may be left out, as POV-Ray allows. */
+typedef struct pv_args {
+    pv_parser *P;
+    pv_pos at;                     /* the function's name, for errors */
+    const pv_val *a;               /* a float is a[i].v[0], a vector a[i].v[0..2] */
+    size_t n;
+} pv_args;
+
+struct pv_func {
+    int kw;
+    const char *args;
+    double (*f)(double);           /* args "e": the value */
+    void (*call)(const pv_args *A, pv_val *r);   /* the others: r is 0, a float */
+};
+
+static void pv_rotate_vec(double v[3], const double deg[3]);
+static void pv_axis_rotate(double v[3], const double axis[3], double deg);
+
+static double pv_fn_degrees(double x) { return x * (180 / PV_PI); }
+static double pv_fn_radians(double x) { return x * (PV_PI / 180); }
+static double pv_fn_sqr(double x) { return x * x; }
+
+static void pv_fn_atan2(const pv_args *A, pv_val *r) { r->v[0] = atan2(A->a[0].v[0], A->a[1].v[0]); }
+static void pv_fn_pow(const pv_args *A, pv_val *r) { r->v[0] = pow(A->a[0].v[0], A->a[1].v[0]); }
+
+static void pv_fn_mod(const pv_args *A, pv_val *r)
+{
+    if (A->a[1].v[0] == 0) pv_fail(A->P, &A->at, "mod by zero");
+    r->v[0] = fmod(A->a[0].v[0], A->a[1].v[0]);
+}
+
+static void pv_fn_div(const pv_args *A, pv_val *r)
+{
+    if (A->a[1].v[0] == 0) pv_fail(A->P, &A->at, "div by zero");
+    r->v[0] = trunc(A->a[0].v[0] / A->a[1].v[0]);
+}
+
+static void pv_fn_min(const pv_args *A, pv_val *r)
+{
+    size_t i;
+    r->v[0] = A->a[0].v[0];
+    for (i = 1; i < A->n; i++)
+        if (A->a[i].v[0] < r->v[0]) r->v[0] = A->a[i].v[0];
+}
+
+static void pv_fn_max(const pv_args *A, pv_val *r)
+{
+    size_t i;
+    r->v[0] = A->a[0].v[0];
+    for (i = 1; i < A->n; i++)
+        if (A->a[i].v[0] > r->v[0]) r->v[0] = A->a[i].v[0];
+}
+
+/* select(A, B, C): B if A < 0, else C; select(A, B, C, D): B, C or D as A is < 0, 0, > 0 */
+static void pv_fn_select(const pv_args *A, pv_val *r)
+{
+    double k = A->a[0].v[0];
+    if (A->n == 4) r->v[0] = k < 0 ? A->a[1].v[0] : k == 0 ? A->a[2].v[0] : A->a[3].v[0];
+    else r->v[0] = k < 0 ? A->a[1].v[0] : A->a[2].v[0];
+}
+
+static void pv_fn_vdot(const pv_args *A, pv_val *r)
+{
+    const double *a = A->a[0].v, *b = A->a[1].v;
+    r->v[0] = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+static void pv_fn_vcross(const pv_args *A, pv_val *r)
+{
+    const double *a = A->a[0].v, *b = A->a[1].v;
+    r->n = 3;
+    r->v[0] = a[1] * b[2] - a[2] * b[1];
+    r->v[1] = a[2] * b[0] - a[0] * b[2];
+    r->v[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+static void pv_fn_vrotate(const pv_args *A, pv_val *r)
+{
+    r->n = 3;
+    memcpy(r->v, A->a[0].v, 3 * sizeof(double));
+    pv_rotate_vec(r->v, A->a[1].v);
+}
+
+static void pv_fn_vaxis_rotate(const pv_args *A, pv_val *r)
+{
+    if (pv_len3(A->a[1].v) == 0) pv_fail(A->P, &A->at, "vaxis_rotate about a zero axis");
+    r->n = 3;
+    memcpy(r->v, A->a[0].v, 3 * sizeof(double));
+    pv_axis_rotate(r->v, A->a[1].v, A->a[2].v[0]);
+}
+
+static void pv_fn_vlength(const pv_args *A, pv_val *r) { r->v[0] = pv_len3(A->a[0].v); }
+
+static void pv_fn_vnormalize(const pv_args *A, pv_val *r)
+{
+    const double *a = A->a[0].v;
+    double l = pv_len3(a);
+    if (l == 0) pv_fail(A->P, &A->at, "vnormalize of a zero vector");
+    r->n = 3;
+    r->v[0] = a[0] / l; r->v[1] = a[1] / l; r->v[2] = a[2] / l;
+}
+
+static void pv_fn_defined(const pv_args *A, pv_val *r) { r->v[0] = A->a[0].v[0]; }
+
+static const pv_func pv_funcs[] = {
+    { K_abs, "e", fabs, NULL },
+    { K_acos, "e", acos, NULL },
+    { K_acosh, "e", acosh, NULL },
+    { K_asin, "e", asin, NULL },
+    { K_asinh, "e", asinh, NULL },
+    { K_atan, "e", atan, NULL },
+    { K_atanh, "e", atanh, NULL },
+    { K_ceil, "e", ceil, NULL },
+    { K_cos, "e", cos, NULL },
+    { K_cosh, "e", cosh, NULL },
+    { K_degrees, "e", pv_fn_degrees, NULL },
+    { K_exp, "e", exp, NULL },
+    { K_floor, "e", floor, NULL },
+    { K_int, "e", trunc, NULL },
+    { K_ln, "e", log, NULL },
+    { K_log, "e", log10, NULL },
+    { K_radians, "e", pv_fn_radians, NULL },
+    { K_sin, "e", sin, NULL },
+    { K_sinh, "e", sinh, NULL },
+    { K_sqr, "e", pv_fn_sqr, NULL },
+    { K_sqrt, "e", sqrt, NULL },
+    { K_tan, "e", tan, NULL },
+    { K_tanh, "e", tanh, NULL },
+    { K_atan2, "ff", NULL, pv_fn_atan2 },
+    { K_div, "ff", NULL, pv_fn_div },
+    { K_mod, "ff", NULL, pv_fn_mod },
+    { K_pow, "ff", NULL, pv_fn_pow },
+    { K_max, "f*", NULL, pv_fn_max },
+    { K_min, "f*", NULL, pv_fn_min },
+    { K_select, "fff|f", NULL, pv_fn_select },
+    { K_vaxis_rotate, "vvf", NULL, pv_fn_vaxis_rotate },
+    { K_vcross, "vv", NULL, pv_fn_vcross },
+    { K_vdot, "vv", NULL, pv_fn_vdot },
+    { K_vlength, "v", NULL, pv_fn_vlength },
+    { K_vnormalize, "v", NULL, pv_fn_vnormalize },
+    { K_vrotate, "vv", NULL, pv_fn_vrotate },
+    { K_defined, "n", NULL, pv_fn_defined },
+};
+
+static const pv_func *pv_func_find(int kw)
+{
+    size_t i;
+    for (i = 0; i < sizeof pv_funcs / sizeof *pv_funcs; i++)
+        if (pv_funcs[i].kw == kw) return &pv_funcs[i];
+    return NULL;
+}
+
+/* The rest of defined(NAME) and #ifdef (NAME): whether the next token is defined. */
+int pv_name_defined(pv_parser *P)
+{
+    pv_next(P);
+    if (P->tok.type == TK_IDENT) return pv_sym_find(P, P->tok.s, P->tok.len) != NULL;
+    if (P->tok.type != TK_KW) pv_expected(P, "an identifier");
+    return 1;
+}
+
+/* One argument of kind k (a letter of pv_func.args); open: the '(' */
+static void pv_arg(pv_parser *P, int k, const pv_pos *open, pv_val *a)
+{
+    a->n = 1;
+    switch (k) {
+    case 'e':
+        pv_express(P, a);
+        if (a->n != 1) pv_fail(P, open, "expected a float argument, found a vector");
+        break;
+    case 'f': a->v[0] = pv_float(P); break;
+    case 'v': a->n = 3; pv_vector(P, a->v); break;
+    case 'n': a->v[0] = pv_name_defined(P); break;
+    }
+}
+
+/* f's arguments in parentheses, then its value into r (at: its name) */
+static void pv_call(pv_parser *P, const pv_func *f, const pv_pos *at, pv_val *r)
+{
+    pv_val fixed[4], *a = fixed;
+    size_t n = 0, cap = sizeof fixed / sizeof *fixed;
+    const char *k;
+    int optional = 0;
+    pv_pos open;
+    pv_args A;
+    pv_expect(P, '(');
+    open = P->tok.pos;
+    for (k = f->args; *k; k++) {
+        int kind = *k;
+        if (kind == '|') { optional = 1; continue; }
+        if (kind == '*') {
+            if (!pv_is(P, ',')) continue;
+            kind = k[-1];
+            k--;                       /* so that the '*' is read again */
+        } else if (optional) {
+            if (!pv_is(P, ',')) break;
+        } else if (n) pv_comma(P);
+        if (n == cap) {                /* many arguments to min() or max() */
+            pv_val *more = (pv_val *)pv_alloc(P, 2 * cap * sizeof *more);
+            memcpy(more, a, n * sizeof *a);
+            if (a != fixed) pv_free(P, a);
+            a = more;
+            cap *= 2;
+        }
+        pv_arg(P, kind, &open, &a[n++]);
+    }
+    pv_expect(P, ')');
+    if (f->f) r->v[0] = f->f(a[0].v[0]);
+    else {
+        A.P = P;
+        A.at = *at;
+        A.a = a;
+        A.n = n;
+        f->call(&A, r);
+    }
+    if (a != fixed) pv_free(P, a);
+}
+
+/* ---- strings ---- */
+char *pv_string(pv_parser *P)
+{
+    pv_next(P);
+    if (P->tok.type == TK_STR) {
+        const char *s = P->tok.s + 1, *e = P->tok.s + P->tok.len - 1;
+        char *d = (char *)pv_alloc(P, P->tok.len), *o = d;
+        while (s < e) {
+            if (*s == '\\' && s + 1 < e) {
+                s++;
+                switch (*s) {
+                case 'n': *o++ = '\n'; break;
+                case 't': *o++ = '\t'; break;
+                case 'r': *o++ = '\r'; break;
+                case 'a': *o++ = '\a'; break;
+                case 'b': *o++ = '\b'; break;
+                case 'f': *o++ = '\f'; break;
+                case 'v': *o++ = '\v'; break;
+                case '0': *o++ = '\0'; break;
+                default: *o++ = *s; break;
+                }
+                s++;
+            } else *o++ = *s++;
+        }
+        *o = 0;
+        return d;
+    }
+    if (P->tok.type == TK_IDENT) {
+        pv_sym *e = pv_sym_find(P, P->tok.s, P->tok.len);
+        if (e && e->type == S_STR) return pv_strndup(P, (const char *)e->ptr, strlen((const char *)e->ptr));
+    }
+    if (P->tok.type == TK_KW && P->tok.kw == K_concat) {
+        char *acc = pv_strndup(P, "", 0);
+        pv_expect(P, '(');
+        do {
+            char *s = pv_string(P);
+            size_t a = strlen(acc), b = strlen(s);
+            if (a + b > PV_MAX_STRING) pv_fail(P, &P->tok.pos, "string longer than %d characters", PV_MAX_STRING);
+            acc = (char *)pv_realloc(P, acc, a + b + 1);
+            memcpy(acc + a, s, b + 1);
+        } while (pv_is(P, ','));
+        pv_expect(P, ')');
+        return acc;
+    }
+    pv_expected(P, "a string");
+}
+
+/* ---- transforms ---- */
+void pv_identity(pv_mat m)
+{
+    int i, j;
+    for (i = 0; i < 3; i++)
+        for (j = 0; j < 4; j++) m[i][j] = i == j;
+}
+
+/* r = a after b (r may be a or b) */
+void pv_compose(pv_mat r, pv_mat a, pv_mat b)
+{
+    pv_mat t;
+    int i, j;
+    for (i = 0; i < 3; i++) {
+        for (j = 0; j < 4; j++)
+            t[i][j] = a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j] + (j == 3 ? a[i][3] : 0);
+    }
+    memcpy(r, t, sizeof t);
+}
+
+void pv_xform_point(pv_mat m, const double p[3], double o[3])
+{
+    double t[3];
+    int i;
+    for (i = 0; i < 3; i++) t[i] = m[i][0] * p[0] + m[i][1] * p[1] + m[i][2] * p[2] + m[i][3];
+    memcpy(o, t, sizeof t);
+}
+
+void pv_xform_dir(pv_mat m, const double p[3], double o[3])
+{
+    double t[3];
+    int i;
+    for (i = 0; i < 3; i++) t[i] = m[i][0] * p[0] + m[i][1] * p[1] + m[i][2] * p[2];
+    memcpy(o, t, sizeof t);
+}
+
+static double pv_det3(pv_mat m)
+{
+    return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+           m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+           m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+}
+
+/* The inverse; 0 if m is singular. */
+int pv_invert(pv_mat r, pv_mat m)
+{
+    pv_mat t;
+    double d = pv_det3(m);
+    int i;
+    if (!(fabs(d) > 0) || !isfinite(d)) return 0;
+    t[0][0] = (m[1][1] * m[2][2] - m[1][2] * m[2][1]) / d;
+    t[0][1] = (m[0][2] * m[2][1] - m[0][1] * m[2][2]) / d;
+    t[0][2] = (m[0][1] * m[1][2] - m[0][2] * m[1][1]) / d;
+    t[1][0] = (m[1][2] * m[2][0] - m[1][0] * m[2][2]) / d;
+    t[1][1] = (m[0][0] * m[2][2] - m[0][2] * m[2][0]) / d;
+    t[1][2] = (m[0][2] * m[1][0] - m[0][0] * m[1][2]) / d;
+    t[2][0] = (m[1][0] * m[2][1] - m[1][1] * m[2][0]) / d;
+    t[2][1] = (m[0][1] * m[2][0] - m[0][0] * m[2][1]) / d;
+    t[2][2] = (m[0][0] * m[1][1] - m[0][1] * m[1][0]) / d;
+    for (i = 0; i < 3; i++) t[i][3] = -(t[i][0] * m[0][3] + t[i][1] * m[1][3] + t[i][2] * m[2][3]);
+    memcpy(r, t, sizeof t);
+    return 1;
+}
+
+/* Normals go by the inverse transpose of the linear part. */
+void pv_xform_normal(pv_mat inv, const double n[3], double o[3])
+{
+    double t[3];
+    int i;
+    for (i = 0; i < 3; i++) t[i] = inv[0][i] * n[0] + inv[1][i] * n[1] + inv[2][i] * n[2];
+    memcpy(o, t, sizeof t);
+}
+
+/* rotate <a,b,c>: about x by a, then y by b, then z by c, in degrees; right-handed
+   matrices (rotate z*90 takes +x to +y). */
+static void pv_rotation(pv_mat m, const double deg[3])
+{
+    int axis;
+    pv_identity(m);
+    for (axis = 0; axis < 3; axis++) {
+        pv_mat r;
+        double a = deg[axis] * (PV_PI / 180), c = cos(a), s = sin(a);
+        int i = (axis + 1) % 3, j = (axis + 2) % 3;
+        pv_identity(r);
+        r[i][i] = c; r[i][j] = -s;
+        r[j][i] = s; r[j][j] = c;
+        pv_compose(m, r, m);
+    }
+}
+
+static void pv_rotate_vec(double v[3], const double deg[3])
+{
+    pv_mat m;
+    pv_rotation(m, deg);
+    pv_xform_dir(m, v, v);
+}
+
+static void pv_axis_rotate(double v[3], const double axis[3], double deg)
+{
+    double l = pv_len3(axis), a[3], th = deg * (PV_PI / 180), c = cos(th), s = sin(th), d, x[3];
+    int i;
+    for (i = 0; i < 3; i++) a[i] = axis[i] / l;
+    d = a[0] * v[0] + a[1] * v[1] + a[2] * v[2];
+    x[0] = a[1] * v[2] - a[2] * v[1];
+    x[1] = a[2] * v[0] - a[0] * v[2];
+    x[2] = a[0] * v[1] - a[1] * v[0];
+    for (i = 0; i < 3; i++) v[i] = v[i] * c + x[i] * s + a[i] * d * (1 - c);
+}
+
+static void pv_transform_block(pv_parser *P, pv_mat m);
+
+/* After translate, rotate, scale, matrix or transform: the matrix of that operation. */
+void pv_transform_op(pv_parser *P, int kw, pv_mat m)
+{
+    double v[3];
+    int i;
+    pv_pos pos = P->tok.pos;
+    pv_identity(m);
+    switch (kw) {
+    case K_translate:
+        pv_vector(P, v);
+        for (i = 0; i < 3; i++) m[i][3] = v[i];
+        break;
+    case K_rotate:
+        pv_vector(P, v);
+        pv_rotation(m, v);
+        break;
+    case K_scale:
+        pv_vector(P, v);
+        for (i = 0; i < 3; i++) {
+            if (v[i] == 0) {           /* as POV-Ray: a zero scale becomes 1, with a warning */
+                pv_warn(P, &pos, "scale by 0 in %c changed to 1", "xyz"[i]);
+                v[i] = 1;
+            }
+            m[i][i] = v[i];
+        }
+        break;
+    case K_matrix: {
+        double a[12];
+        pv_expect(P, '<');
+        for (i = 0; i < 12; i++) {
+            if (i) pv_comma(P);
+            a[i] = pv_float(P);
+        }
+        pv_expect(P, '>');
+        /* POV-Ray's rows: x' = a00 x + a10 y + a20 z + a30 */
+        for (i = 0; i < 3; i++) {
+            m[i][0] = a[i]; m[i][1] = a[3 + i]; m[i][2] = a[6 + i]; m[i][3] = a[9 + i];
+        }
+        if (pv_det3(m) == 0) pv_fail(P, &pos, "singular matrix");
+        break;
+    }
+    case K_transform:
+        pv_next(P);
+        if (P->tok.type == TK_IDENT) {
+            pv_sym *e = pv_sym_find(P, P->tok.s, P->tok.len);
+            if (e && e->type == S_TRANSFORM) { memcpy(m, e->ptr, sizeof(pv_mat)); break; }
+            pv_expected(P, "'{' or a transform identifier");
+        }
+        pv_unget(P);
+        pv_transform_block(P, m);
+        break;
+    }
+    for (i = 0; i < 12; i++)
+        if (!isfinite(m[i / 4][i % 4])) pv_fail(P, &pos, "transform with a value that is not finite");
+}
+
+int pv_is_transform_kw(int kw)
+{
+    return kw == K_translate || kw == K_rotate || kw == K_scale || kw == K_matrix || kw == K_transform;
+}
+
+/* transform { [ID] (translate|rotate|scale|matrix|transform|inverse)* } */
+static void pv_transform_block(pv_parser *P, pv_mat m)
+{
+    int inverse = 0;
+    pv_pos pos;
+    pv_expect(P, '{');
+    pos = P->tok.pos;
+    pv_enter(P);
+    pv_identity(m);
+    for (;;) {
+        pv_next(P);
+        if (P->tok.type == '}') break;
+        if (P->tok.type == TK_IDENT) {
+            pv_sym *e = pv_sym_find(P, P->tok.s, P->tok.len);
+            if (e && e->type == S_TRANSFORM) { pv_compose(m, (double (*)[4])e->ptr, m); continue; }
+        }
+        if (P->tok.type == TK_KW && pv_is_transform_kw(P->tok.kw)) {
+            pv_mat t;
+            pv_transform_op(P, P->tok.kw, t);
+            pv_compose(m, t, m);
+            continue;
+        }
+        if (P->tok.type == TK_KW && P->tok.kw == K_inverse) { inverse = !inverse; continue; }
+        pv_expected(P, "translate, rotate, scale, matrix, transform, inverse or '}'");
+    }
+    if (inverse && !pv_invert(m, m)) pv_fail(P, &pos, "inverse of a singular transform");
+    pv_leave(P);
+}
+
+/* ---- colours ---- */
+int pv_is_colour_kw(int kw)
+{
+    switch (kw) {
+    case K_color: case K_colour: case K_rgb: case K_rgbf: case K_rgbt: case K_rgbft: case K_srgb:
+    case K_srgbf: case K_srgbt: case K_srgbft: case K_red: case K_green: case K_blue: case K_filter:
+    case K_transmit:
+        return 1;
+    }
+    return 0;
+}
+
+int pv_starts_colour(pv_parser *P, const pv_tok *t)
+{
+    return (t->type == TK_KW && pv_is_colour_kw(t->kw)) || pv_starts_expr(P, t);
+}
+
+static double pv_srgb_decode(double v)
+{
+    double a = fabs(v), l = a <= 0.04045 ? a / 12.92 : pow((a + 0.055) / 1.055, 2.4);
+    return v < 0 ? -l : l;
+}
+
+/* POV-Ray's colour: [color] then rgb/rgbf/rgbt/rgbft/srgb... <...> or an expression, then
+   any of red/green/blue/filter/transmit F. A bare float fills every channel (all five with
+   ft, else r, g, b); a shorter vector is padded with zeros. */
+void pv_colour(pv_parser *P, double c[5], int ft)
+{
+    int started = 0, i;
+    for (i = 0; i < 5; i++) c[i] = 0;
+    pv_next(P);
+    if (!(P->tok.type == TK_KW && (P->tok.kw == K_color || P->tok.kw == K_colour))) pv_unget(P);
+    for (;;) {
+        pv_val v;
+        int n = 0, kw = 0;
+        pv_next(P);
+        if (P->tok.type == TK_KW) {
+            kw = P->tok.kw;
+            switch (kw) {
+            case K_red: c[0] = pv_float(P); started = 1; continue;
+            case K_green: c[1] = pv_float(P); started = 1; continue;
+            case K_blue: c[2] = pv_float(P); started = 1; continue;
+            case K_filter: c[3] = pv_float(P); started = 1; continue;
+            case K_transmit: c[4] = pv_float(P); started = 1; continue;
+            case K_rgb: case K_srgb: n = 3; break;
+            case K_rgbf: case K_rgbt: case K_srgbf: case K_srgbt: n = 4; break;
+            case K_rgbft: case K_srgbft: n = 5; break;
+            }
+        }
+        if (n) {
+            pv_pos pos = P->tok.pos;
+            if (started) { pv_unget(P); return; }
+            pv_express(P, &v);
+            pv_promote(&v, n);
+            for (i = 0; i < v.n && i < 5; i++) c[i] = v.v[i];
+            if (kw == K_rgbt || kw == K_srgbt) { c[4] = c[3]; c[3] = 0; }
+            if (kw == K_srgb || kw == K_srgbf || kw == K_srgbt || kw == K_srgbft) {
+                if (!P->has_gamma) pv_fail(P, &pos, "srgb colours need assumed_gamma to be set before them");
+                for (i = 0; i < 3; i++) c[i] = pow(pv_srgb_decode(c[i]), 1 / P->gamma);
+            }
+            started = 1;
+            continue;
+        }
+        if (pv_starts_expr(P, &P->tok)) {
+            if (started) { pv_unget(P); return; }
+            pv_unget(P);
+            pv_express(P, &v);
+            pv_promote(&v, ft ? 5 : 3);
+            for (i = 0; i < v.n && i < 5; i++) c[i] = v.v[i];
+            started = 1;
+            continue;
+        }
+        pv_unget(P);
+        return;
+    }
+}
+
+rt_color pv_rgb(const double c[5])
+{
+    return rt_rgb((float)c[0], (float)c[1], (float)c[2]);
+}

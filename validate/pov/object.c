@@ -1,0 +1,596 @@
+/* object.c - objects: their modifiers, the shapes, meshes, light sources, union and object {}.
+   Each becomes a pv_node; build.c turns the tree into rt.h primitives. */
+#include "pv.h"
+
+#include <math.h>
+#include <string.h>
+
+/* ---- objects ---- */
+static pv_node *pv_node_new(pv_parser *P, int kind, const pv_pos *pos)
+{
+    pv_node *n = (pv_node *)pv_zalloc(P, sizeof *n);
+    n->kind = kind;
+    n->pos = *pos;
+    pv_identity(n->m);
+    n->prims = kind == N_LIGHT || kind == N_UNION ? 0 : 1;
+    return n;
+}
+
+/* object { S }: a copy that can take its own transforms and textures (children and mesh
+   data are shared: they are never changed after their object is complete) */
+static pv_node *pv_node_copy(pv_parser *P, const pv_node *src)
+{
+    pv_node *n = (pv_node *)pv_alloc(P, sizeof *n);
+    *n = *src;
+    if (src->tex) { n->tex = pv_texture_new(P); *n->tex = *src->tex; }
+    if (src->in) { n->in = pv_interior_new(P); *n->in = *src->in; }
+    return n;
+}
+
+static void pv_node_transform(pv_node *n, pv_mat t)
+{
+    pv_compose(n->m, t, n->m);
+    if (n->tex) pv_pigment_transform(&n->tex->pig, t);   /* textures move with the object */
+}
+
+static int pv_optional_bool(pv_parser *P)
+{
+    pv_next(P);
+    pv_unget(P);
+    return pv_starts_expr(P, &P->tok) ? pv_ftrue(pv_float(P)) : 1;
+}
+
+/* One object modifier at P->tok; 0 if P->tok is not one. */
+static int pv_object_mod(pv_parser *P, pv_node *n)
+{
+    int kw;
+    pv_pos pos = P->tok.pos;
+    if (P->tok.type != TK_KW) {
+        if (pv_starts_expr(P, &P->tok)) {
+            double c[5];
+            pv_unget(P);
+            pv_colour(P, c, 1);
+            pv_warn(P, &pos, "a colour outside a texture is ignored (as POV-Ray does)");
+            return 1;
+        }
+        return 0;
+    }
+    kw = P->tok.kw;
+    if (pv_is_transform_kw(kw)) {
+        pv_mat t;
+        pv_transform_op(P, kw, t);
+        pv_node_transform(n, t);
+        return 1;
+    }
+    switch (kw) {
+    case K_pigment:
+        if (!n->tex) n->tex = pv_texture_new(P);
+        pv_parse_pigment(P, &n->tex->pig);
+        return 1;
+    case K_finish:
+        if (!n->tex) n->tex = pv_texture_new(P);
+        pv_parse_finish(P, &n->tex->fin);
+        return 1;
+    case K_texture:
+        if (n->tex) pv_fail(P, &pos, "layered textures (a second texture) are not supported by rt");
+        n->tex = pv_texture_new(P);
+        pv_parse_texture(P, n->tex);
+        return 1;
+    case K_interior:
+        if (!n->in) n->in = pv_interior_new(P);
+        pv_parse_interior(P, n->in);
+        return 1;
+    case K_material: {
+        pv_material m;
+        m.tex = n->tex;
+        m.in = n->in;
+        pv_parse_material(P, &m);
+        n->tex = m.tex;
+        n->in = m.in;
+        return 1;
+    }
+    case K_no_shadow:
+        n->flags |= RT_NO_SHADOW;
+        return 1;
+    case K_hollow:                     /* only matters for media, which rt does not have */
+    case K_no_radiosity:               /* only matters for radiosity, likewise */
+        pv_optional_bool(P);
+        return 1;
+    case K_split_union:
+    case K_hierarchy:                  /* bounding only: no effect on the image */
+        if ((kw == K_split_union && n->kind != N_UNION) || (kw == K_hierarchy && n->kind != N_MESH && n->kind != N_UNION))
+            pv_fail(P, &pos, "'%s' is not allowed in this object", pv_kw_name(kw));
+        pv_optional_bool(P);
+        return 1;
+    case K_inverse:
+        pv_fail(P, &pos, "'inverse' is not supported by rt");
+    case K_color: case K_colour: case K_rgb: case K_rgbf: case K_rgbt: case K_rgbft:
+    case K_red: case K_green: case K_blue: case K_filter: case K_transmit: {
+        double c[5];
+        pv_unget(P);
+        pv_colour(P, c, 1);
+        pv_warn(P, &pos, "a colour outside a texture is ignored (as POV-Ray does)");
+        return 1;
+    }
+    }
+    return 0;
+}
+
+/* Modifiers up to and including the closing '}'. */
+static void pv_object_mods(pv_parser *P, pv_node *n, const char *what)
+{
+    for (;;) {
+        pv_next(P);
+        if (P->tok.type == '}') return;
+        if (!pv_object_mod(P, n)) pv_expected(P, what);
+    }
+}
+
+static int pv_is_pov_object(int kw);
+
+void pv_prims_add(pv_parser *P, const pv_pos *pos, size_t *acc, size_t n)
+{
+    if (n > P->opt.max_primitives || *acc > P->opt.max_primitives - n)
+        pv_fail(P, pos, "the scene has more than %lu primitives", (unsigned long)P->opt.max_primitives);
+    *acc += n;
+}
+
+static void pv_face_normal_f(const float *a, const float *b, const float *c, float *n)
+{
+    /* POV-Ray's mesh normal: (p3 - p1) x (p2 - p1), normalised */
+    double u[3], v[3], w[3], l;
+    int i;
+    for (i = 0; i < 3; i++) { u[i] = (double)c[i] - a[i]; v[i] = (double)b[i] - a[i]; }
+    w[0] = u[1] * v[2] - u[2] * v[1];
+    w[1] = u[2] * v[0] - u[0] * v[2];
+    w[2] = u[0] * v[1] - u[1] * v[0];
+    l = pv_len3(w);
+    for (i = 0; i < 3; i++) n[i] = l > 0 ? (float)(w[i] / l) : 0;
+}
+
+/* Builds mesh data from corners: positions by index, and per corner either a normal index
+   (>= 0) or -1 for "flat" (the face normal). Vertices whose corners need different normals
+   are duplicated, since rt.h keeps one normal per vertex. */
+static pv_mesh *pv_mesh_build(pv_parser *P, const float *pos, size_t nv, const uint32_t *idx, size_t nt,
+                              const float *nrm, const int32_t *nidx)
+{
+    pv_mesh *M = (pv_mesh *)pv_zalloc(P, sizeof *M);
+    size_t t, cap, out;
+    int32_t *owner;
+    M->nt = nt;
+    M->idx = (uint32_t *)pv_alloc(P, 3 * nt * sizeof(uint32_t));
+    if (!nidx) {
+        M->nv = nv;
+        M->pos = (float *)pv_alloc(P, 3 * nv * sizeof(float));
+        memcpy(M->pos, pos, 3 * nv * sizeof(float));
+        memcpy(M->idx, idx, 3 * nt * sizeof(uint32_t));
+        return M;
+    }
+    cap = nv + 3 * nt;
+    M->pos = (float *)pv_alloc(P, 3 * cap * sizeof(float));
+    M->nrm = (float *)pv_alloc(P, 3 * cap * sizeof(float));
+    owner = (int32_t *)pv_alloc(P, cap * sizeof(int32_t));
+    memcpy(M->pos, pos, 3 * nv * sizeof(float));
+    for (t = 0; t < nv; t++) owner[t] = INT32_MIN;
+    out = nv;
+    for (t = 0; t < nt; t++) {
+        float fn[3];
+        int k, flat = nidx[3 * t] < 0;
+        if (flat) pv_face_normal_f(pos + 3 * idx[3 * t], pos + 3 * idx[3 * t + 1], pos + 3 * idx[3 * t + 2], fn);
+        for (k = 0; k < 3; k++) {
+            uint32_t v = idx[3 * t + k];
+            int32_t id = flat ? -1 - (int32_t)(t & 0x3fffffff) : nidx[3 * t + k];
+            const float *n = flat ? fn : nrm + 3 * (size_t)id;
+            if (owner[v] == INT32_MIN) {
+                owner[v] = id;
+                memcpy(M->nrm + 3 * (size_t)v, n, 3 * sizeof(float));
+            } else if (owner[v] != id && memcmp(M->nrm + 3 * (size_t)v, n, 3 * sizeof(float)) != 0) {
+                memcpy(M->pos + 3 * out, pos + 3 * (size_t)v, 3 * sizeof(float));
+                memcpy(M->nrm + 3 * out, n, 3 * sizeof(float));
+                owner[out] = id;
+                v = (uint32_t)out++;
+            }
+            M->idx[3 * t + k] = v;
+        }
+    }
+    for (t = 0; t < nv; t++)           /* vertices no triangle uses */
+        if (owner[t] == INT32_MIN) { M->nrm[3 * t] = 1; M->nrm[3 * t + 1] = 0; M->nrm[3 * t + 2] = 0; }
+    pv_free(P, owner);
+    M->nv = out;
+    return M;
+}
+
+/* Two normals that POV-Ray takes as equal (then the triangle is flat). */
+static int pv_same_normals(const float *a, const float *b, const float *c)
+{
+    double d1 = 0, d2 = 0;
+    int i;
+    for (i = 0; i < 3; i++) {
+        d1 += ((double)a[i] - b[i]) * ((double)a[i] - b[i]);
+        d2 += ((double)a[i] - c[i]) * ((double)a[i] - c[i]);
+    }
+    return !(d1 > PV_EPS) && !(d2 > PV_EPS);
+}
+
+static void pv_normalize_f(float *n, const double v[3])
+{
+    double l = pv_len3(v);
+    int i;
+    if (!(l > 0) || !isfinite(l)) { n[0] = 1; n[1] = 0; n[2] = 0; return; }
+    for (i = 0; i < 3; i++) n[i] = (float)(v[i] / l);
+}
+
+/* mesh { triangle{} smooth_triangle{} ... mods } */
+static pv_node *pv_parse_mesh(pv_parser *P, const pv_pos *pos)
+{
+    pv_node *n = pv_node_new(P, N_MESH, pos);
+    float *vp = NULL, *vn = NULL;
+    uint32_t *idx = NULL;
+    int32_t *nidx = NULL;
+    size_t nt = 0, cap_p = 0, cap_n = 0, cap_i = 0, cap_ni = 0;
+    int smooth = 0;
+    pv_expect(P, '{');
+    pv_enter(P);
+    for (;;) {
+        int kw, k;
+        double p[3][3], nn[3][3];
+        pv_next(P);
+        if (P->tok.type != TK_KW || (P->tok.kw != K_triangle && P->tok.kw != K_smooth_triangle)) break;
+        kw = P->tok.kw;
+        pv_expect(P, '{');
+        for (k = 0; k < 3; k++) {
+            if (k) pv_comma(P);
+            pv_vector(P, p[k]);
+            if (kw == K_smooth_triangle) { pv_comma(P); pv_vector(P, nn[k]); }
+        }
+        pv_next(P);
+        if (P->tok.type == TK_KW && P->tok.kw == K_texture)
+            pv_fail(P, &P->tok.pos, "a texture per mesh triangle is not supported by rt");
+        if (P->tok.type != '}') pv_expected(P, "'}' after the triangle's corners");
+        pv_grow(P, (void **)&vp, &cap_p, 9 * nt + 8, sizeof(float));
+        pv_grow(P, (void **)&vn, &cap_n, 9 * nt + 8, sizeof(float));
+        pv_grow(P, (void **)&idx, &cap_i, 3 * nt + 2, sizeof(uint32_t));
+        pv_grow(P, (void **)&nidx, &cap_ni, 3 * nt + 2, sizeof(int32_t));
+        for (k = 0; k < 3; k++) {
+            int i;
+            for (i = 0; i < 3; i++) vp[9 * nt + 3 * k + i] = (float)p[k][i];
+            if (kw == K_smooth_triangle) pv_normalize_f(vn + 9 * nt + 3 * k, nn[k]);
+            idx[3 * nt + k] = (uint32_t)(3 * nt + (size_t)k);
+            nidx[3 * nt + k] = (int32_t)(3 * nt + (size_t)k);
+        }
+        if (kw != K_smooth_triangle || pv_same_normals(vn + 9 * nt, vn + 9 * nt + 3, vn + 9 * nt + 6))
+            nidx[3 * nt] = nidx[3 * nt + 1] = nidx[3 * nt + 2] = -1;
+        else smooth = 1;
+        if (3 * nt + 3 > 0x7fffffff) pv_fail(P, pos, "mesh with too many triangles");
+        nt++;
+    }
+    if (nt == 0) pv_fail(P, pos, "mesh without triangles");
+    pv_unget(P);
+    n->mesh = pv_mesh_build(P, vp, 3 * nt, idx, nt, vn, smooth ? nidx : NULL);
+    pv_free(P, vp); pv_free(P, vn); pv_free(P, idx); pv_free(P, nidx);
+    n->prims = nt;
+    pv_object_mods(P, n, "an object modifier or '}' in the mesh");
+    pv_leave(P);
+    return n;
+}
+
+static size_t pv_count(pv_parser *P, const char *what, size_t limit)
+{
+    pv_pos pos;
+    double c;
+    pv_next(P);
+    pos = P->tok.pos;
+    pv_unget(P);
+    c = pv_float(P);
+    pv_comma(P);
+    if (!(c >= 0 && c <= (double)limit) || c != floor(c))
+        pv_fail(P, &pos, "%s count %g is not a whole number from 0 to %lu", what, c, (unsigned long)limit);
+    return (size_t)c;
+}
+
+/* A first guess at an array size: never more than the rest of the file could hold. */
+static size_t pv_reserve(pv_parser *P, size_t n, size_t min_bytes)
+{
+    pv_src *S = P->src[P->nsrc - 1];
+    size_t left = (size_t)(S->end - S->p) / min_bytes + 1;
+    return n < left ? n : left;
+}
+
+static void pv_indices(pv_parser *P, size_t n, size_t limit, uint32_t **out, const char *what)
+{
+    size_t i, cap = pv_reserve(P, n, 6) * 3;
+    uint32_t *a = (uint32_t *)pv_alloc(P, (cap ? cap : 1) * sizeof(uint32_t));
+    for (i = 0; i < n; i++) {
+        double v[3];
+        int k;
+        pv_pos pos;
+        pv_next(P);
+        pos = P->tok.pos;
+        pv_unget(P);
+        pv_vector(P, v);
+        pv_comma(P);
+        pv_next(P);
+        pv_unget(P);
+        if (P->tok.type == TK_NUM)
+            pv_fail(P, &P->tok.pos, "a texture index in %s needs texture_list, which is not supported by rt", what);
+        if (3 * i + 3 > cap) pv_grow(P, (void **)&a, &cap, 3 * i + 2, sizeof(uint32_t));
+        for (k = 0; k < 3; k++) {
+            double t = trunc(v[k]);
+            if (!(t >= 0 && t < (double)limit))
+                pv_fail(P, &pos, "%s index %g out of range (0 to %lu)", what, v[k], (unsigned long)(limit ? limit - 1 : 0));
+            a[3 * i + k] = (uint32_t)t;
+        }
+    }
+    *out = a;
+}
+
+static float *pv_vectors(pv_parser *P, size_t n, int normalize)
+{
+    size_t i, cap = pv_reserve(P, n, 6) * 3;
+    float *a = (float *)pv_alloc(P, (cap ? cap : 1) * sizeof(float));
+    for (i = 0; i < n; i++) {
+        double v[3];
+        pv_pos pos;
+        pv_next(P);
+        pos = P->tok.pos;
+        pv_unget(P);
+        pv_vector(P, v);
+        pv_comma(P);
+        if (3 * i + 3 > cap) pv_grow(P, (void **)&a, &cap, 3 * i + 2, sizeof(float));
+        if (normalize) {
+            if (!(pv_len3(v) > 0)) pv_warn(P, &pos, "zero normal in mesh2 changed to <1,0,0>");
+            pv_normalize_f(a + 3 * i, v);
+        } else {
+            a[3 * i] = (float)v[0]; a[3 * i + 1] = (float)v[1]; a[3 * i + 2] = (float)v[2];
+        }
+    }
+    return a;
+}
+
+/* mesh2 { vertex_vectors{} [normal_vectors{}] face_indices{} [normal_indices{}] mods } */
+static pv_node *pv_parse_mesh2(pv_parser *P, const pv_pos *pos)
+{
+    pv_node *n = pv_node_new(P, N_MESH, pos);
+    float *vp = NULL, *vn = NULL;
+    uint32_t *idx = NULL, *ni = NULL;
+    int32_t *nidx = NULL;
+    size_t nv = 0, nn = 0, nt = 0, t;
+    int have_v = 0, have_f = 0, have_ni = 0, smooth = 0;
+    const size_t limit = 0x7fffffff / 3;
+    pv_expect(P, '{');
+    pv_enter(P);
+    for (;;) {
+        pv_pos bp;
+        int kw;
+        pv_next(P);
+        bp = P->tok.pos;
+        if (P->tok.type != TK_KW) break;
+        kw = P->tok.kw;
+        if (kw != K_vertex_vectors && kw != K_normal_vectors && kw != K_face_indices && kw != K_normal_indices) break;
+        pv_expect(P, '{');
+        switch (kw) {
+        case K_vertex_vectors:
+            if (have_f) pv_fail(P, &bp, "vertex_vectors after face_indices");
+            nv = pv_count(P, "vertex_vectors", limit);
+            if (nv == 0) pv_fail(P, &bp, "mesh2 without vertices");
+            vp = pv_vectors(P, nv, 0);
+            have_v = 1;
+            break;
+        case K_normal_vectors:
+            if (have_f) pv_fail(P, &bp, "normal_vectors after face_indices");
+            nn = pv_count(P, "normal_vectors", limit);
+            vn = pv_vectors(P, nn, 1);
+            break;
+        case K_face_indices:
+            if (!have_v) pv_fail(P, &bp, "face_indices before vertex_vectors");
+            if (have_f) pv_fail(P, &bp, "a second face_indices");
+            nt = pv_count(P, "face_indices", limit);
+            if (nt == 0) pv_fail(P, &bp, "mesh2 without triangles");
+            pv_indices(P, nt, nv, &idx, "face");
+            have_f = 1;
+            break;
+        case K_normal_indices:
+            if (!have_f) pv_fail(P, &bp, "normal_indices before face_indices");
+            if (have_ni) pv_fail(P, &bp, "a second normal_indices");
+            if (pv_count(P, "normal_indices", limit) != nt)
+                pv_fail(P, &bp, "normal_indices must have as many entries as face_indices (%lu)", (unsigned long)nt);
+            pv_indices(P, nt, nn, &ni, "normal");
+            have_ni = 1;
+            break;
+        }
+        pv_expect(P, '}');
+    }
+    if (P->tok.type == TK_KW && P->tok.kw >= K_UNSUPPORTED) pv_expected(P, "");
+    pv_unget(P);
+    if (!have_v) pv_fail(P, pos, "mesh2 without vertex_vectors");
+    if (!have_f) pv_fail(P, pos, "mesh2 without face_indices");
+    if (nn > 0) {
+        if (!have_ni) {
+            if (nn != nv) pv_fail(P, pos, "mesh2 has normal_vectors but no normal_indices, and not one normal per vertex");
+            ni = idx;
+        }
+        nidx = (int32_t *)pv_alloc(P, 3 * nt * sizeof(int32_t));
+        for (t = 0; t < nt; t++) {
+            const uint32_t *q = ni + 3 * t;
+            if (pv_same_normals(vn + 3 * q[0], vn + 3 * q[1], vn + 3 * q[2])) {
+                nidx[3 * t] = nidx[3 * t + 1] = nidx[3 * t + 2] = -1;
+            } else {
+                nidx[3 * t] = (int32_t)q[0]; nidx[3 * t + 1] = (int32_t)q[1]; nidx[3 * t + 2] = (int32_t)q[2];
+                smooth = 1;
+            }
+        }
+    }
+    n->mesh = pv_mesh_build(P, vp, nv, idx, nt, vn, smooth ? nidx : NULL);
+    if (ni && ni != idx) pv_free(P, ni);
+    pv_free(P, vp); pv_free(P, vn); pv_free(P, idx); pv_free(P, nidx);
+    n->prims = nt;
+    pv_object_mods(P, n, "an object modifier or '}' in the mesh2");
+    pv_leave(P);
+    return n;
+}
+
+static pv_node *pv_parse_light(pv_parser *P, const pv_pos *pos)
+{
+    pv_node *n = pv_node_new(P, N_LIGHT, pos);
+    double c[5];
+    n->light = rt_light_default();
+    pv_expect(P, '{');
+    pv_enter(P);
+    pv_vector(P, n->g);
+    pv_comma(P);
+    pv_colour(P, c, 0);                /* as POV-Ray: no colour at all is black */
+    n->light.color = pv_rgb(c);
+    for (;;) {
+        pv_next(P);
+        if (P->tok.type == '}') break;
+        if (pv_starts_colour(P, &P->tok)) {
+            pv_unget(P);
+            pv_colour(P, c, 0);
+            n->light.color = pv_rgb(c);
+            continue;
+        }
+        if (P->tok.type == TK_KW) {
+            int kw = P->tok.kw;
+            pv_pos kp = P->tok.pos;
+            if (pv_is_transform_kw(kw)) {
+                pv_mat t;
+                pv_transform_op(P, kw, t);
+                pv_compose(n->m, t, n->m);
+                continue;
+            }
+            if (kw == K_fade_distance) { n->light.fade_distance = (float)pv_float(P); continue; }
+            if (kw == K_fade_power) { n->light.fade_power = (float)pv_float(P); continue; }
+            if (kw == K_shadowless) { n->light.shadowless = 1; continue; }
+            if (kw == K_cylinder) pv_fail(P, &kp, "'cylinder' light sources are not supported by rt");
+        }
+        pv_expected(P, "a light_source item or '}'");
+    }
+    if (n->light.fade_power > 0 && n->light.fade_distance < 0)
+        pv_fail(P, pos, "a negative fade_distance is not supported by rt");
+    pv_leave(P);
+    return n;
+}
+
+/* The body of an object keyword at P->tok; NULL if P->tok does not start an object. */
+pv_node *pv_object(pv_parser *P)
+{
+    pv_pos pos = P->tok.pos;
+    pv_node *n = NULL;
+    int k;
+    if (P->tok.type != TK_KW) return NULL;
+    switch (P->tok.kw) {
+    case K_sphere:
+        n = pv_node_new(P, N_SPHERE, &pos);
+        pv_expect(P, '{');
+        pv_enter(P);
+        pv_vector(P, n->g);
+        pv_comma(P);
+        n->g[3] = pv_float(P);
+        pv_object_mods(P, n, "an object modifier or '}' in the sphere");
+        break;
+    case K_plane:
+        n = pv_node_new(P, N_PLANE, &pos);
+        pv_expect(P, '{');
+        pv_enter(P);
+        pv_vector(P, n->g);
+        pv_comma(P);
+        n->g[3] = pv_float(P);
+        pv_object_mods(P, n, "an object modifier or '}' in the plane");
+        break;
+    case K_triangle:
+        n = pv_node_new(P, N_TRIANGLE, &pos);
+        pv_expect(P, '{');
+        pv_enter(P);
+        for (k = 0; k < 3; k++) {
+            if (k) pv_comma(P);
+            pv_vector(P, n->g + 3 * k);
+        }
+        pv_object_mods(P, n, "an object modifier or '}' in the triangle");
+        break;
+    case K_smooth_triangle:
+        n = pv_node_new(P, N_SMOOTH, &pos);
+        pv_expect(P, '{');
+        pv_enter(P);
+        for (k = 0; k < 3; k++) {
+            if (k) pv_comma(P);
+            pv_vector(P, n->g + 3 * k);
+            pv_comma(P);
+            pv_vector(P, n->g + 9 + 3 * k);
+        }
+        pv_object_mods(P, n, "an object modifier or '}' in the smooth_triangle");
+        break;
+    case K_mesh:
+        return pv_parse_mesh(P, &pos);
+    case K_mesh2:
+        return pv_parse_mesh2(P, &pos);
+    case K_light_source:
+        return pv_parse_light(P, &pos);
+    case K_union: {
+        size_t cap = 0;
+        n = pv_node_new(P, N_UNION, &pos);
+        pv_expect(P, '{');
+        pv_enter(P);
+        for (;;) {
+            pv_node *kid;
+            pv_next(P);
+            kid = pv_object(P);
+            if (!kid) break;
+            pv_prims_add(P, &kid->pos, &n->prims, kid->prims);
+            if (kid->depth >= n->depth) n->depth = kid->depth + 1;
+            if (n->depth > 1000) pv_fail(P, &pos, "unions nested more than 1000 deep");
+            pv_grow(P, (void **)&n->kids, &cap, n->nkids, sizeof *n->kids);
+            n->kids[n->nkids++] = kid;
+        }
+        pv_unget(P);
+        pv_object_mods(P, n, "an object, an object modifier or '}' in the union");
+        break;
+    }
+    case K_object: {
+        pv_node *src = NULL;
+        pv_expect(P, '{');
+        pv_enter(P);
+        pv_next(P);
+        if (P->tok.type == TK_IDENT) {
+            pv_sym *e = pv_sym_find(P, P->tok.s, P->tok.len);
+            if (e && e->type == S_OBJECT) src = (pv_node *)e->ptr;
+        } else src = pv_object(P);
+        if (!src) pv_expected(P, "an object identifier or an object");
+        n = pv_node_copy(P, src);
+        if (n->kind == N_LIGHT) {
+            for (;;) {                 /* a light keeps to the modifiers a light has */
+                pv_next(P);
+                if (P->tok.type == '}') break;
+                if (P->tok.type == TK_KW && pv_is_transform_kw(P->tok.kw)) {
+                    pv_mat t;
+                    pv_transform_op(P, P->tok.kw, t);
+                    pv_compose(n->m, t, n->m);
+                    continue;
+                }
+                pv_expected(P, "a transform or '}'");
+            }
+        } else pv_object_mods(P, n, "an object modifier or '}' in the object");
+        break;
+    }
+    default:
+        if (pv_is_pov_object(P->tok.kw)) pv_fail(P, &pos, "'%s' is not supported by rt", pv_kw_name(P->tok.kw));
+        return NULL;
+    }
+    pv_leave(P);
+    return n;
+}
+
+/* Object keywords of POV-Ray that rt does not have (for a clearer message). */
+static int pv_is_pov_object(int kw)
+{
+    static const char *const names[] = {
+        "bicubic_patch", "blob", "box", "cone", "cubic", "difference", "disc", "height_field",
+        "intersection", "isosurface", "julia_fractal", "lathe", "light_group", "merge", "ovus",
+        "parametric", "poly", "polygon", "polynomial", "prism", "quadric", "quartic", "sor",
+        "sphere_sweep", "superellipsoid", "text", "torus"
+    };
+    size_t i;
+    if (kw == K_cylinder) return 1;
+    for (i = 0; i < sizeof names / sizeof *names; i++)
+        if (strcmp(pv_kw_name(kw), names[i]) == 0) return 1;
+    return 0;
+}

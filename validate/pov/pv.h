@@ -1,0 +1,288 @@
+/* pv.h - the scene reader's insides, shared by its files (see README.md); pov.h is the API.
+
+   A hand-written lexer over memory buffers (lex.c) feeds a recursive-descent parser
+   (expr.c, texture.c, object.c, scene.c, directives.c) that builds a small tree of objects,
+   so that #declare'd objects can be instanced with their own transforms and textures; a
+   last pass (build.c) flattens the tree into an rt_scene. Errors unwind with longjmp to
+   pov_load (pov.c); every allocation is on one list that is freed in one go, so an error
+   anywhere leaks nothing. The code is C99 and also valid C++. */
+#ifndef PV_H
+#define PV_H
+
+#include "pov.h"
+
+#include <setjmp.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#define PV_MAX_INCLUDE 32          /* nested #include files */
+#define PV_MAX_INCLUDES 4096       /* #include directives in all */
+#define PV_MAX_DEPTH 200           /* nested blocks, parentheses and vectors */
+#define PV_MAX_COND 256            /* nested #if */
+#define PV_MAX_NAME 256            /* identifier length */
+#define PV_MAX_STRING 4096
+#define PV_EPS 1e-10               /* POV-Ray's EPSILON */
+#define PV_PI 3.14159265358979323846
+
+/* ---- memory: every block is on one list, so that an error anywhere frees everything ---- */
+typedef union pv_align { long double ld; void *p; long long ll; double d; } pv_align;
+typedef struct pv_block { struct pv_block *prev, *next; } pv_block;
+/* the user's bytes start at a maximally aligned offset */
+#define PV_HDR ((sizeof(pv_block) + sizeof(pv_align) - 1) / sizeof(pv_align) * sizeof(pv_align))
+
+/* ---- tokens ---- */
+enum {
+    TK_EOF = 256, TK_NUM, TK_STR, TK_IDENT, TK_KW, TK_DIR, TK_LE, TK_GE, TK_NE
+};
+
+#define PV_KEYWORDS(X) \
+    X(abs) X(acos) X(acosh) X(adc_bailout) X(albedo) X(ambient) X(ambient_light) X(angle) \
+    X(asin) X(asinh) X(assumed_gamma) X(atan) X(atan2) X(atanh) X(background) X(blue) \
+    X(brilliance) X(camera) X(caustics) X(ceil) X(checker) X(clock) X(clock_delta) \
+    X(clock_on) X(color) X(colour) X(concat) X(conserve_energy) X(cos) X(cosh) X(cylinder) \
+    X(defined) X(degrees) X(diffuse) X(direction) X(dispersion) X(dispersion_samples) X(div) \
+    X(emission) X(exp) X(exponent) X(face_indices) X(fade_color) X(fade_colour) \
+    X(fade_distance) X(fade_power) X(falloff) X(false) X(filter) X(final_clock) \
+    X(final_frame) X(finish) X(fisheye) X(floor) X(frame_number) X(fresnel) \
+    X(global_settings) X(gray) X(green) X(hierarchy) X(hollow) X(image_height) \
+    X(image_width) X(initial_clock) X(initial_frame) X(int) X(interior) X(inverse) X(ior) \
+    X(light_source) X(ln) X(location) X(log) X(look_at) X(material) X(matrix) X(max) \
+    X(max_trace_level) X(mesh) X(mesh2) X(metallic) X(min) X(mod) X(no) X(no_radiosity) \
+    X(no_shadow) X(normal_indices) X(normal_vectors) X(object) X(off) X(omnimax) X(on) \
+    X(orthographic) X(panoramic) X(perspective) X(phong) X(phong_size) X(pi) X(pigment) \
+    X(plane) X(pow) X(quick_color) X(quick_colour) X(radians) X(red) X(reflection) \
+    X(reflection_exponent) X(refraction) X(rgb) X(rgbf) X(rgbft) X(rgbt) X(right) X(rotate) \
+    X(roughness) X(scale) X(select) X(shadowless) X(sin) X(sinh) X(sky) X(smooth_triangle) \
+    X(specular) X(sphere) X(spherical) X(split_union) X(sqr) X(sqrt) X(srgb) X(srgbf) \
+    X(srgbft) X(srgbt) X(t) X(tan) X(tanh) X(texture) X(transform) X(translate) X(transmit) \
+    X(triangle) X(true) X(u) X(ultra_wide_angle) X(union) X(up) X(v) X(vaxis_rotate) \
+    X(vcross) X(vdot) X(version) X(vertex_vectors) X(vlength) X(vnormalize) X(vrotate) X(x) \
+    X(y) X(yes) X(z)
+
+enum {
+    K_NONE = 0,
+#define PV_KW_ENUM(name) K_##name,
+    PV_KEYWORDS(PV_KW_ENUM)
+#undef PV_KW_ENUM
+    K_COUNT,
+    K_DIRWORD = K_COUNT + 1,       /* a directive name used outside a directive (+ index) */
+    K_UNSUPPORTED = K_DIRWORD + 64 /* a POV-Ray word rt does not implement (+ index) */
+};
+#define PV_KWTAB 2048              /* the keyword hash table (a power of 2) */
+
+/* The directives, in the order of pv_directive_names (lex.c). */
+enum {
+    D_break, D_case, D_debug, D_declare, D_default, D_else, D_elseif, D_end, D_error,
+    D_fclose, D_fopen, D_for, D_if, D_ifdef, D_ifndef, D_include, D_local, D_macro, D_range,
+    D_read, D_render, D_statistics, D_switch, D_undef, D_version, D_warning, D_while, D_write,
+    D_COUNT
+};
+
+typedef struct pv_pos { const char *file; int line, col; } pv_pos;
+
+typedef struct pv_tok {
+    int type;                      /* a punctuation character or a TK_ code */
+    int kw;                        /* TK_KW: keyword code; TK_DIR: D_ code */
+    double num;
+    const char *s;                 /* the text, in its file's buffer */
+    size_t len;
+    pv_pos pos;
+} pv_tok;
+
+typedef struct pv_src {
+    char *buf;
+    const char *p, *end, *line_start;
+    int line;
+    const char *name, *dir;        /* kept after the file is closed, for messages */
+} pv_src;
+
+typedef struct pv_val { int n; double v[5]; } pv_val;
+typedef double pv_mat[3][4];       /* p' = m[.][0..2] . p + m[.][3] */
+
+typedef struct pv_pigment {
+    int checker;
+    double c[2][5];                /* rgbft; solid: c[0] */
+    pv_mat m;                      /* pattern space to its owner's space */
+    pv_pos pos;
+} pv_pigment;
+
+typedef struct pv_finish {
+    rt_finish f;
+    int has_ior;                   /* old syntax: ior inside finish, moved to the interior */
+    double ior;
+} pv_finish;
+
+typedef struct pv_texture { pv_pigment pig; pv_finish fin; pv_pos pos; } pv_texture;
+typedef struct pv_interior { rt_interior in; pv_pos pos; } pv_interior;
+typedef struct pv_material { pv_texture *tex; pv_interior *in; } pv_material;
+
+/* Triangle mesh data, in object space; single precision as in POV-Ray's meshes. */
+typedef struct pv_mesh {
+    float *pos, *nrm;              /* 3 per vertex; nrm NULL: flat */
+    uint32_t *idx;                 /* 3 per triangle */
+    size_t nv, nt;
+} pv_mesh;
+
+enum { N_SPHERE, N_PLANE, N_TRIANGLE, N_SMOOTH, N_MESH, N_UNION, N_LIGHT };
+typedef struct pv_node {
+    int kind;
+    pv_pos pos;
+    pv_mat m;                      /* object to parent space */
+    pv_texture *tex;               /* NULL: inherited, or the default texture */
+    pv_interior *in;
+    unsigned flags;
+    double g[18];                  /* sphere c r; plane n d; triangle p[3]; smooth p[3] n[3] */
+    pv_mesh *mesh;
+    struct pv_node **kids;
+    size_t nkids;
+    rt_light light;                /* its position is g[0..2] */
+    size_t prims;                  /* primitives this subtree becomes */
+    int depth;                     /* levels of unions below it */
+} pv_node;
+
+typedef struct pv_camera {
+    rt_camera_desc d;
+    pv_mat m;
+    pv_pos pos;
+} pv_camera;
+
+enum { S_NUM = 1, S_STR, S_PIGMENT, S_FINISH, S_TEXTURE, S_INTERIOR, S_MATERIAL, S_TRANSFORM,
+       S_OBJECT, S_MACRO };
+typedef struct pv_sym {
+    struct pv_sym *next;           /* in its hash bucket */
+    struct pv_sym *scope_next;     /* in its scope */
+    char *name;
+    size_t len;
+    unsigned hash;
+    int scope, type;
+    pv_val num;
+    void *ptr;
+} pv_sym;
+
+#define PV_NSYM 4096
+
+typedef struct pv_cond { pv_pos pos; int nsrc; } pv_cond;
+
+typedef struct pv_parser {
+    jmp_buf jb;
+    char *err;
+    size_t errsize;
+    pov_options opt;
+    pv_block blocks;               /* list sentinel */
+    pv_src *src[PV_MAX_INCLUDE + 1];
+    int nsrc, includes;
+    const char *main_dir;
+    pv_tok tok, raw;
+    int ungot, raw_pending, skipping;
+    int kwtab[PV_KWTAB];
+    pv_sym *syms[PV_NSYM];
+    pv_sym *scopes[PV_MAX_INCLUDE + 1];
+    pv_cond cond[PV_MAX_COND];
+    int ncond;
+    int ok_decl, depth;
+    double version;
+    int version_set;
+    int has_gamma;
+    double gamma;
+    rt_settings g;
+    pv_camera cam;
+    pv_node **objs;
+    size_t nobjs, cobjs;
+    pv_texture deftex;
+    size_t prims;
+    rt_scene *scene;
+    size_t warnings, rejected;
+} pv_parser;
+
+/* ---- the functions the files share, by file ---- */
+#if defined(__GNUC__) || defined(__clang__)
+#define PV_NORETURN __attribute__((noreturn))
+#define PV_PRINTF(f, a) __attribute__((format(printf, f, a)))
+#else
+#define PV_NORETURN
+#define PV_PRINTF(f, a)
+#endif
+
+/* pov.c: errors, warnings and memory (every pv_alloc block is freed when the load ends) */
+void pv_fail(pv_parser *P, const pv_pos *pos, const char *fmt, ...) PV_NORETURN PV_PRINTF(3, 4);
+void pv_warn(pv_parser *P, const pv_pos *pos, const char *fmt, ...) PV_PRINTF(3, 4);
+void *pv_alloc(pv_parser *P, size_t n);
+void *pv_zalloc(pv_parser *P, size_t n);
+void pv_free(pv_parser *P, void *p);
+void *pv_realloc(pv_parser *P, void *p, size_t n);
+void pv_grow(pv_parser *P, void **arr, size_t *cap, size_t n, size_t elem);
+char *pv_strndup(pv_parser *P, const char *s, size_t n);
+
+/* lex.c: keywords, symbols, tokens, files and #include */
+extern const char *const pv_directive_names[D_COUNT];
+unsigned pv_hash(const char *s, size_t n);
+const char *pv_kw_name(int code);
+void pv_kw_init(pv_parser *P);
+pv_sym *pv_sym_find(pv_parser *P, const char *s, size_t n);
+pv_sym *pv_sym_define(pv_parser *P, const char *s, size_t n, int scope);
+void pv_sym_unlink(pv_parser *P, pv_sym *e);
+void pv_lex(pv_parser *P, pv_tok *t);
+void pv_expected(pv_parser *P, const char *what) PV_NORETURN;
+char *pv_read_file(pv_parser *P, const pv_pos *pos, const char *path, size_t *len, int *missing);
+void pv_push_source(pv_parser *P, const char *name, char *buf, size_t len);
+void pv_include(pv_parser *P, const pv_pos *pos, const char *name);
+void pv_next(pv_parser *P);
+void pv_unget(pv_parser *P);
+int pv_is(pv_parser *P, int type);
+int pv_is_kw(pv_parser *P, int kw);
+void pv_expect(pv_parser *P, int type);
+void pv_comma(pv_parser *P);
+void pv_enter(pv_parser *P);
+void pv_leave(pv_parser *P);
+void pv_optional_semicolon(pv_parser *P);
+
+/* expr.c: expressions and built-in functions, strings, transforms, colours */
+int pv_ftrue(double x);
+int pv_starts_expr(pv_parser *P, const pv_tok *t);
+double pv_float(pv_parser *P);
+void pv_vector(pv_parser *P, double v[3]);
+double pv_len3(const double v[3]);
+void pv_relfactor(pv_parser *P, pv_val *r);
+void pv_express(pv_parser *P, pv_val *r);
+int pv_name_defined(pv_parser *P);
+char *pv_string(pv_parser *P);
+void pv_identity(pv_mat m);
+void pv_compose(pv_mat r, pv_mat a, pv_mat b);
+void pv_xform_point(pv_mat m, const double p[3], double o[3]);
+void pv_xform_dir(pv_mat m, const double p[3], double o[3]);
+void pv_xform_normal(pv_mat inv, const double n[3], double o[3]);
+int pv_invert(pv_mat r, pv_mat m);
+int pv_is_transform_kw(int kw);
+void pv_transform_op(pv_parser *P, int kw, pv_mat m);
+int pv_is_colour_kw(int kw);
+int pv_starts_colour(pv_parser *P, const pv_tok *t);
+void pv_colour(pv_parser *P, double c[5], int ft);
+rt_color pv_rgb(const double c[5]);
+
+/* texture.c: pigments, finishes, textures, interiors, materials */
+void pv_pigment_default(pv_pigment *pg);
+void pv_pigment_transform(pv_pigment *pg, pv_mat t);
+void pv_parse_pigment(pv_parser *P, pv_pigment *pg);
+void pv_finish_default(pv_finish *F);
+void pv_parse_finish(pv_parser *P, pv_finish *F);
+pv_texture *pv_texture_new(pv_parser *P);
+void pv_parse_texture(pv_parser *P, pv_texture *T);
+pv_interior *pv_interior_new(pv_parser *P);
+void pv_parse_interior(pv_parser *P, pv_interior *I);
+void pv_parse_material(pv_parser *P, pv_material *M);
+
+/* object.c: objects, meshes, lights */
+pv_node *pv_object(pv_parser *P);
+void pv_prims_add(pv_parser *P, const pv_pos *pos, size_t *acc, size_t n);
+
+/* scene.c: camera, global settings, background, the top level */
+double pv_effective_version(const pv_parser *P);
+void pv_frame(pv_parser *P);
+
+/* directives.c */
+void pv_directive(pv_parser *P);
+
+/* build.c: the object tree to an rt_scene */
+void pv_build(pv_parser *P, pov_scene *out);
+
+#endif

@@ -1,0 +1,349 @@
+/* texture.c - pigment, finish, texture, interior and material blocks. */
+#include "pv.h"
+
+#include <math.h>
+#include <string.h>
+
+/* ---- pigments, finishes, textures, interiors ---- */
+void pv_pigment_default(pv_pigment *pg)
+{
+    memset(pg, 0, sizeof *pg);
+    pv_identity(pg->m);
+}
+
+void pv_pigment_transform(pv_pigment *pg, pv_mat t) { pv_compose(pg->m, t, pg->m); }
+
+/* pigment { ... }, modifying *pg; P->tok is 'pigment' */
+void pv_parse_pigment(pv_parser *P, pv_pigment *pg)
+{
+    int first = 1;
+    pg->pos = P->tok.pos;
+    pv_expect(P, '{');
+    pv_enter(P);
+    for (;;) {
+        pv_next(P);
+        if (P->tok.type == '}') break;
+        if (first && P->tok.type == TK_IDENT) {
+            pv_sym *e = pv_sym_find(P, P->tok.s, P->tok.len);
+            if (e && e->type == S_PIGMENT) {
+                pv_pos pos = pg->pos;
+                *pg = *(pv_pigment *)e->ptr;
+                pg->pos = pos;
+                first = 0;
+                continue;
+            }
+        }
+        first = 0;
+        if (P->tok.type == TK_KW && P->tok.kw == K_checker) {
+            int k;
+            pg->checker = 1;
+            memset(pg->c, 0, sizeof pg->c);
+            pg->c[0][2] = 1;           /* POV-Ray's default checker: blue and green */
+            pg->c[1][1] = 1;
+            for (k = 0; k < 2; k++) {
+                pv_next(P);
+                if (P->tok.type == TK_KW && (P->tok.kw == K_pigment || P->tok.kw == K_texture))
+                    pv_fail(P, &P->tok.pos, "a %s inside checker is not supported by rt (only colours)", pv_kw_name(P->tok.kw));
+                pv_unget(P);
+                if (!pv_starts_colour(P, &P->tok)) break;
+                pv_colour(P, pg->c[k], 1);
+                pv_comma(P);
+            }
+            continue;
+        }
+        if (pv_starts_colour(P, &P->tok)) {
+            pv_unget(P);
+            pv_colour(P, pg->c[0], 1);
+            pg->checker = 0;
+            continue;
+        }
+        if (P->tok.type == TK_KW && pv_is_transform_kw(P->tok.kw)) {
+            pv_mat t;
+            pv_transform_op(P, P->tok.kw, t);
+            pv_pigment_transform(pg, t);
+            continue;
+        }
+        if (P->tok.type == TK_KW && (P->tok.kw == K_quick_color || P->tok.kw == K_quick_colour)) {
+            double c[5];
+            pv_colour(P, c, 1);        /* used by POV-Ray below +Q6 only */
+            continue;
+        }
+        pv_expected(P, "a colour, checker, a transform or '}' in the pigment");
+    }
+    pv_leave(P);
+}
+
+void pv_finish_default(pv_finish *F)
+{
+    rt_material m = rt_material_default();
+    memset(F, 0, sizeof *F);
+    F->f = m.finish;
+}
+
+/* finish { ... }, modifying *F; P->tok is 'finish' */
+void pv_parse_finish(pv_parser *P, pv_finish *F)
+{
+    int first = 1, diffuse_albedo = 0, phong_albedo = 0, specular_albedo = 0;
+    rt_finish *f = &F->f;
+    pv_expect(P, '{');
+    pv_enter(P);
+    for (;;) {
+        double c[5], back;
+        pv_pos pos;
+        pv_next(P);
+        pos = P->tok.pos;
+        if (P->tok.type == '}') break;
+        if (first && P->tok.type == TK_IDENT) {
+            pv_sym *e = pv_sym_find(P, P->tok.s, P->tok.len);
+            if (e && e->type == S_FINISH) { *F = *(pv_finish *)e->ptr; first = 0; continue; }
+        }
+        first = 0;
+        if (P->tok.type != TK_KW) pv_expected(P, "a finish item or '}'");
+        switch (P->tok.kw) {
+        case K_ambient: pv_colour(P, c, 0); f->ambient = pv_rgb(c); break;
+        case K_emission: pv_colour(P, c, 0); f->emission = pv_rgb(c); break;
+        case K_diffuse:
+            diffuse_albedo = pv_is_kw(P, K_albedo) || diffuse_albedo;
+            f->diffuse = (float)pv_float(P);
+            pv_comma(P);
+            pv_next(P);
+            pv_unget(P);
+            back = pv_starts_expr(P, &P->tok) ? pv_float(P) : 0;
+            if (back != 0) pv_fail(P, &pos, "backside diffuse (a second diffuse value) is not supported by rt");
+            break;
+        case K_brilliance: f->brilliance = (float)pv_float(P); break;
+        case K_phong:
+            phong_albedo = pv_is_kw(P, K_albedo) || phong_albedo;
+            f->phong = (float)pv_float(P);
+            break;
+        case K_phong_size: f->phong_size = (float)pv_float(P); break;
+        case K_specular:
+            specular_albedo = pv_is_kw(P, K_albedo) || specular_albedo;
+            f->specular = (float)pv_float(P);
+            break;
+        case K_roughness:
+            f->roughness = (float)pv_float(P);
+            if (f->roughness == 0) pv_warn(P, &pos, "zero roughness used");
+            break;
+        case K_metallic:
+            pv_next(P);
+            pv_unget(P);
+            f->metallic = pv_starts_expr(P, &P->tok) ? (float)pv_float(P) : 1.0f;
+            break;
+        case K_reflection:
+            pv_next(P);
+            if (P->tok.type == '{') {
+                int second = 0;
+                pv_enter(P);
+                pv_colour(P, c, 0);
+                f->reflection_min = pv_rgb(c);
+                pv_comma(P);
+                pv_next(P);
+                pv_unget(P);
+                if (pv_starts_colour(P, &P->tok)) {
+                    pv_colour(P, c, 0);
+                    f->reflection_max = pv_rgb(c);
+                    second = 1;
+                } else f->reflection_max = f->reflection_min;
+                for (;;) {
+                    pv_next(P);
+                    if (P->tok.type == '}') break;
+                    if (P->tok.type != TK_KW) pv_expected(P, "fresnel, falloff, exponent, metallic or '}'");
+                    switch (P->tok.kw) {
+                    case K_fresnel: {
+                        double v = 1;
+                        pv_pos fp = P->tok.pos;
+                        pv_next(P);
+                        pv_unget(P);
+                        if (pv_starts_expr(P, &P->tok)) v = pv_float(P);
+                        if (v != 0 && v != 1) pv_fail(P, &fp, "fresnel must be on or off");
+                        f->reflection_fresnel = v != 0;
+                        /* one value with fresnel: it is the maximum, the minimum is 0 */
+                        if (!second && v != 0) f->reflection_min = rt_rgb(0, 0, 0);
+                        break;
+                    }
+                    case K_falloff: f->reflection_falloff = (float)pv_float(P); break;
+                    case K_exponent: {
+                        pv_pos ep = P->tok.pos;
+                        double e = pv_float(P);
+                        if (e == 0) pv_fail(P, &ep, "reflection exponent 0");
+                        f->reflection_exponent = (float)e;
+                        break;
+                    }
+                    case K_metallic:
+                        pv_next(P);
+                        pv_unget(P);
+                        f->reflection_metallic = pv_starts_expr(P, &P->tok) ? (float)pv_float(P) : 1.0f;
+                        break;
+                    default:
+                        pv_expected(P, "fresnel, falloff, exponent, metallic or '}'");
+                    }
+                }
+                pv_leave(P);
+            } else if (pv_starts_colour(P, &P->tok)) {
+                pv_unget(P);
+                pv_colour(P, c, 0);    /* the old syntax: one colour, no falloff */
+                f->reflection_min = f->reflection_max = pv_rgb(c);
+                f->reflection_falloff = 1;
+                f->reflection_fresnel = 0;
+            } else pv_expected(P, "'{' or a colour after reflection");
+            break;
+        case K_reflection_exponent: {
+            double e = pv_float(P);
+            if (e == 0) pv_fail(P, &pos, "reflection exponent 0");
+            f->reflection_exponent = (float)e;
+            break;
+        }
+        case K_conserve_energy: f->conserve_energy = 1; break;
+        case K_ior: F->has_ior = 1; F->ior = pv_float(P); break;
+        case K_caustics:
+            if (pv_float(P) != 0) pv_fail(P, &pos, "'caustics' is not supported by rt");
+            break;
+        case K_refraction:
+            if (pv_float(P) != 1) pv_fail(P, &pos, "'refraction' other than 1 is not supported by rt");
+            break;
+        default:
+            pv_expected(P, "a finish item or '}'");
+        }
+    }
+    /* albedo: at the end of the block, with the final brilliance, phong_size and roughness */
+    if (diffuse_albedo) f->diffuse *= (f->brilliance + 1) / 2;
+    if (phong_albedo) f->phong *= (f->phong_size + 1) / 2;
+    if (specular_albedo) {
+        double e = f->roughness != 0 ? 1.0 / f->roughness : 0;
+        f->specular = (float)(f->specular * (e + 2) / (4 * (2 - pow(2.0, -e / 2))));
+    }
+    pv_leave(P);
+}
+
+pv_texture *pv_texture_new(pv_parser *P)
+{
+    pv_texture *T = (pv_texture *)pv_alloc(P, sizeof *T);
+    *T = P->deftex;
+    return T;
+}
+
+/* texture { ... }, modifying *T; P->tok is 'texture' */
+void pv_parse_texture(pv_parser *P, pv_texture *T)
+{
+    int first = 1;
+    T->pos = P->tok.pos;
+    pv_expect(P, '{');
+    pv_enter(P);
+    for (;;) {
+        pv_next(P);
+        if (P->tok.type == '}') break;
+        if (P->tok.type == TK_IDENT) {
+            pv_sym *e = pv_sym_find(P, P->tok.s, P->tok.len);
+            if (first && e && e->type == S_TEXTURE) { *T = *(pv_texture *)e->ptr; first = 0; continue; }
+            /* texture { PIGMENT_ID } and texture { FINISH_ID } are allowed, for old scenes */
+            if (e && e->type == S_PIGMENT) { T->pig = *(pv_pigment *)e->ptr; first = 0; continue; }
+            if (e && e->type == S_FINISH) { T->fin = *(pv_finish *)e->ptr; first = 0; continue; }
+        }
+        first = 0;
+        if (P->tok.type == TK_KW) {
+            if (P->tok.kw == K_pigment) { pv_parse_pigment(P, &T->pig); continue; }
+            if (P->tok.kw == K_finish) { pv_parse_finish(P, &T->fin); continue; }
+            if (pv_is_transform_kw(P->tok.kw)) {
+                pv_mat t;
+                pv_transform_op(P, P->tok.kw, t);
+                pv_pigment_transform(&T->pig, t);
+                continue;
+            }
+        }
+        pv_expected(P, "pigment, finish, a transform or '}' in the texture");
+    }
+    pv_leave(P);
+}
+
+pv_interior *pv_interior_new(pv_parser *P)
+{
+    pv_interior *I = (pv_interior *)pv_zalloc(P, sizeof *I);
+    I->in = rt_material_default().interior;
+    return I;
+}
+
+/* interior { ... }, modifying *I; P->tok is 'interior' */
+void pv_parse_interior(pv_parser *P, pv_interior *I)
+{
+    int first = 1;
+    I->pos = P->tok.pos;
+    pv_expect(P, '{');
+    pv_enter(P);
+    for (;;) {
+        double c[5];
+        pv_pos pos;
+        pv_next(P);
+        pos = P->tok.pos;
+        if (P->tok.type == '}') break;
+        if (first && P->tok.type == TK_IDENT) {
+            pv_sym *e = pv_sym_find(P, P->tok.s, P->tok.len);
+            if (e && e->type == S_INTERIOR) { *I = *(pv_interior *)e->ptr; I->pos = pos; first = 0; continue; }
+        }
+        first = 0;
+        if (P->tok.type != TK_KW) pv_expected(P, "ior, fade_distance, fade_power, fade_color or '}'");
+        switch (P->tok.kw) {
+        case K_ior: I->in.ior = (float)pv_float(P); break;
+        case K_fade_distance: I->in.fade_distance = (float)pv_float(P); break;
+        case K_fade_power: I->in.fade_power = (float)pv_float(P); break;
+        case K_fade_color: case K_fade_colour: pv_colour(P, c, 0); I->in.fade_color = pv_rgb(c); break;
+        case K_caustics:
+            if (pv_float(P) != 0) pv_fail(P, &pos, "'caustics' is not supported by rt");
+            break;
+        case K_dispersion:
+            if (pv_float(P) != 1) pv_fail(P, &pos, "'dispersion' is not supported by rt");
+            break;
+        case K_dispersion_samples:
+            pv_float(P);               /* only used with dispersion */
+            break;
+        default:
+            pv_expected(P, "ior, fade_distance, fade_power, fade_color or '}'");
+        }
+    }
+    pv_leave(P);
+}
+
+/* material { [ID] texture{} interior{} transforms }; P->tok is 'material' */
+void pv_parse_material(pv_parser *P, pv_material *M)
+{
+    int first = 1;
+    pv_expect(P, '{');
+    pv_enter(P);
+    for (;;) {
+        pv_next(P);
+        if (P->tok.type == '}') break;
+        if (first && P->tok.type == TK_IDENT) {
+            pv_sym *e = pv_sym_find(P, P->tok.s, P->tok.len);
+            if (e && e->type == S_MATERIAL) {
+                pv_material *src = (pv_material *)e->ptr;
+                M->tex = NULL; M->in = NULL;
+                if (src->tex) { M->tex = pv_texture_new(P); *M->tex = *src->tex; }
+                if (src->in) { M->in = pv_interior_new(P); *M->in = *src->in; }
+                first = 0;
+                continue;
+            }
+        }
+        first = 0;
+        if (P->tok.type == TK_KW) {
+            if (P->tok.kw == K_texture) {
+                if (M->tex) pv_fail(P, &P->tok.pos, "layered textures (a second texture) are not supported by rt");
+                M->tex = pv_texture_new(P);
+                pv_parse_texture(P, M->tex);
+                continue;
+            }
+            if (P->tok.kw == K_interior) {
+                if (!M->in) M->in = pv_interior_new(P);
+                pv_parse_interior(P, M->in);
+                continue;
+            }
+            if (pv_is_transform_kw(P->tok.kw)) {
+                pv_mat t;
+                pv_transform_op(P, P->tok.kw, t);
+                if (M->tex) pv_pigment_transform(&M->tex->pig, t);
+                continue;
+            }
+        }
+        pv_expected(P, "texture, interior, a transform or '}' in the material");
+    }
+    pv_leave(P);
+}
