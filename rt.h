@@ -301,8 +301,11 @@ typedef struct rt_material {
     rt_interior interior;
 } rt_material;
 
-/* object flags */
-#define RT_NO_SHADOW 1u            /* the object casts no shadow (it is still seen) */
+/* object flags (the flags argument of the rt_scene_add_* functions, rt_mesh_desc.flags) */
+#define RT_OBJECT_NO_SHADOW 1u     /* the object casts no shadow (it is still seen) */
+/* Deprecated: the old name of RT_OBJECT_NO_SHADOW, kept so that existing code compiles. It
+   is a run-time flag, not one of the compile-time RT_NO_* macros. */
+#define RT_NO_SHADOW RT_OBJECT_NO_SHADOW
 
 typedef struct rt_mesh_desc {
     const rt_real *positions;      /* 3 per vertex */
@@ -1930,7 +1933,7 @@ typedef struct rt__rayprep {
     int kx, ky, kz;                /* the axis of the largest |d| becomes z (Woop et al.) */
     rt_real sx, sy, sz;
     int sheared;                   /* kx .. sz set (rt__shear, before the first triangle test) */
-    int shadow;                    /* skip objects flagged RT_NO_SHADOW */
+    int shadow;                    /* skip objects flagged RT_OBJECT_NO_SHADOW */
 } rt__rayprep;
 
 typedef struct rt__cand {          /* the closest hit found so far */
@@ -2205,7 +2208,7 @@ static int rt__ref_visible(const rt_scene *s, const rt__rayprep *rp, uint32_t re
     int obj;
     if (!rp->shadow) return 1;
     obj = ref < s->ntris ? s->tris[ref].object : s->spheres[ref - s->ntris].object;
-    return !(s->objects[obj].flags & RT_NO_SHADOW);
+    return !(s->objects[obj].flags & RT_OBJECT_NO_SHADOW);
 }
 
 static int rt__hit_ref(const rt_scene *s, const rt__rayprep *rp, uint32_t ref, rt_real tmin, rt__cand *c)
@@ -2452,7 +2455,7 @@ static int rt__hit_leaf(rt_context *ctx, rt__rayprep *rp, const rt__entry *e, rt
         uint32_t i;
         for (i = 0; i < n; i++) {
             uint32_t sp = s->srefs[first + i];
-            if (rp->shadow && (s->objects[s->spheres[sp].object].flags & RT_NO_SHADOW)) continue;
+            if (rp->shadow && (s->objects[s->spheres[sp].object].flags & RT_OBJECT_NO_SHADOW)) continue;
             if (rt__hit_sphere(rp, &s->spheres[sp], tmin, c, (uint32_t)s->ntris + sp)) {
                 found = 1;
                 if (any) return 1;
@@ -2467,7 +2470,7 @@ static int rt__hit_leaf(rt_context *ctx, rt__rayprep *rp, const rt__entry *e, rt
       if (!rp->sheared) rt__shear(rp);
       for (i = first; i < first + n; i++) {
         const rt__tri *tr = &s->tris[i];
-        if (rp->shadow && (s->objects[tr->object].flags & RT_NO_SHADOW)) continue;
+        if (rp->shadow && (s->objects[tr->object].flags & RT_OBJECT_NO_SHADOW)) continue;
         if (rt__hit_tri(rp, tr, tmin, c, i)) {
             found = 1;
             if (any) return 1;
@@ -2573,7 +2576,7 @@ static int rt__hit_planes(rt_context *ctx, const rt__rayprep *rp, rt_real tmin, 
     for (i = 0; i < s->nplanes; i++) {
         const rt__plane *p = &s->planes[i];
         rt_real nd = rt__dot(p->n, rp->d), t;
-        if (rp->shadow && (s->objects[p->object].flags & RT_NO_SHADOW)) continue;
+        if (rp->shadow && (s->objects[p->object].flags & RT_OBJECT_NO_SHADOW)) continue;
         ctx->stats.prims_tested++;
         if (nd == 0) continue;
         t = (p->d - rt__dot(p->n, rp->o)) / nd;

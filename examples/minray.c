@@ -29,7 +29,7 @@
      there because the card aims each ray at a pixel's corner where POV-Ray aims at its
      centre. So the 512x512 image is what the card prints when built for 512 pixels.
    * Every sphere with kl > 0 becomes a point light at its centre of colour kl * c, and is
-     flagged RT_NO_SHADOW so that it does not hide its own light.
+     flagged RT_OBJECT_NO_SHADOW so that it does not hide its own light.
    * kd -> diffuse and ambient (ambient_light is the card's 0.02), ks -> a constant reflection,
      kl -> emission, kt -> transmit. POV-Ray scales ambient, diffuse and emission by the
      opacity 1 - kt, so those three are divided by it here.
@@ -42,8 +42,8 @@
      first thing hit towards its centre, so the glass ball casts a full shadow; POV-Ray lets
      light through it, dimmed to 0.85^2. The ball stands between the lights and much of the
      orange and cyan spheres, which therefore come out brighter here. And as the glowing
-     spheres are RT_NO_SHADOW, the orange one casts no shadow here, nor do the two big ones
-     (which overlap) hide each other's light. An any_hit program that applies the card's
+     spheres are RT_OBJECT_NO_SHADOW, the orange one casts no shadow here, nor do the two
+     big ones (which overlap) hide each other's light. An any_hit program that applies the card's
      rule removes all of this.
    * Total internal reflection, in the outer ring of the glass ball (which refracts like a
      bubble): POV-Ray traces the mirror ray and adds it at full strength; the card adds
@@ -124,7 +124,7 @@ static rt_result build_scene(rt_scene *s)
         if (c->kt > 0) m.interior.ior = 1 / c->ir;
         if ((r = rt_scene_add_material(s, &m, &id)) != RT_OK) return r;
         if ((r = rt_scene_add_sphere(s, centre, c->radius, id,
-                                     c->kl > 0 ? RT_NO_SHADOW : 0)) != RT_OK)
+                                     c->kl > 0 ? RT_OBJECT_NO_SHADOW : 0)) != RT_OK)
             return r;
         if (c->kl > 0) {
             rt_light light = rt_light_default();

@@ -224,7 +224,7 @@ static void build(rt_scene *s, world *w, int mat)
         p->r = (rt_real)rng_range(&rng, 0.05, 1.2);
         p->object = w->objects++;
         p->shadows = (i % 15) != 0; /* a few no_shadow spheres: seen, but not by rt_occluded */
-        if (s && rt_scene_add_sphere(s, p->a, p->r, mat, p->shadows ? 0 : RT_NO_SHADOW) != RT_OK) bad_add++;
+        if (s && rt_scene_add_sphere(s, p->a, p->r, mat, p->shadows ? 0 : RT_OBJECT_NO_SHADOW) != RT_OK) bad_add++;
     }
     w->spheres = N_SPHERES;
     {

@@ -224,7 +224,7 @@ static float *shadow_rt(void)
     m = mat(1, 1, 0);
     CHECK_INT(rt_scene_add_triangle(s, rt_vec((rt_real)-2.5, (rt_real)-0.5, (rt_real)-1.5),
                                     rt_vec((rt_real)-1.5, (rt_real)-0.5, (rt_real)-2.5),
-                                    rt_vec(-2, (rt_real)0.8, -2), add(s, &m), RT_NO_SHADOW), RT_OK);
+                                    rt_vec(-2, (rt_real)0.8, -2), add(s, &m), RT_OBJECT_NO_SHADOW), RT_OK);
     return rt_render_scene(s, camera(rt_vec(0, 2, -5), rt_vec(0, 0, 0), W, H), W, H);
 }
 

@@ -289,6 +289,9 @@ static void t09_shadow(void)
     CHECK_POV(c, 0.04999, 0.06, 0.07001);
     CHECK_EXACT(c, 0.1 * C0, 0.1 * C1, 0.1 * C2);
     /* the same blocker with no_shadow: fully lit */
+    c = blocker_scene(rt_rgbft_rgb(1, 1, 1), RT_OBJECT_NO_SHADOW);
+    CHECK_EXACT(c, (0.1 + k) * C0, (0.1 + k) * C1, (0.1 + k) * C2);
+    /* the deprecated name of the flag still means the same */
     c = blocker_scene(rt_rgbft_rgb(1, 1, 1), RT_NO_SHADOW);
     CHECK_EXACT(c, (0.1 + k) * C0, (0.1 + k) * C1, (0.1 + k) * C2);
 }

@@ -210,7 +210,7 @@ static void case_e4(void)
             int sky = sd_mat(&s[j], m_flat(0, 0, 1));
             sd_tri(&s[j], rt_vec(-5e6, 0, -5e6), rt_vec(5e6, 0, -5e6), rt_vec(0, 0, 5e6), mg);
             sd_sphere(&s[j], rt_vec(0, 0, 0), (rt_real)1e5, sky);
-            s[j].obj[s[j].nobj - 1].flags = RT_NO_SHADOW;
+            s[j].obj[s[j].nobj - 1].flags = RT_OBJECT_NO_SHADOW;
             /* out of view, so that a BVH is built over boxes from 1e-6 to 1e7 */
             for (k = 0; k < 10; k++) sd_sphere(&s[j], rt_vec((rt_real)(100 + 10 * k), 5, (rt_real)(50 * k)), 1, sky);
         }

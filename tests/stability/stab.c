@@ -560,7 +560,7 @@ static int pov_write(const char *path, const sd *s, const char *extra)
             fprintf(f, "box { "); pv(f, o->p[0]); fprintf(f, ", "); pv(f, o->p[1]); fprintf(f, " "); break;
         }
         pov_material(f, &s->mat[o->mat]);
-        if (o->flags & RT_NO_SHADOW) fprintf(f, " no_shadow");
+        if (o->flags & RT_OBJECT_NO_SHADOW) fprintf(f, " no_shadow");
         if (o->no_image) fprintf(f, " no_image");
         fprintf(f, " }\n");
     }

@@ -133,7 +133,7 @@ typedef struct sd_obj {
                                       box: p[0], p[1] corners (rt: a closed mesh, POV-Ray: box) */
     rt_real r;                     /* sphere radius; plane distance */
     int mat;
-    unsigned flags;                /* RT_NO_SHADOW */
+    unsigned flags;                /* RT_OBJECT_NO_SHADOW */
     int no_image;                  /* hidden from camera rays (rt: the closest-hit program) */
 } sd_obj;
 typedef struct sd {

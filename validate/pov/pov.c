@@ -2086,7 +2086,7 @@ static int pv_object_mod(pv_parser *P, pv_node *n)
         return 1;
     }
     case K_no_shadow:
-        n->flags |= RT_NO_SHADOW;
+        n->flags |= RT_OBJECT_NO_SHADOW;
         return 1;
     case K_hollow:                     /* only matters for media, which rt does not have */
     case K_no_radiosity:               /* only matters for radiosity, likewise */
