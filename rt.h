@@ -21,7 +21,7 @@ USAGE
        rt_scene_create(&s, NULL);
        m.pigment.color[0] = rt_rgbft_rgb(1, 0, 0);
        rt_scene_add_material(s, &m, &mat);
-       rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, mat, 0);
+       rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, mat, 0, NULL);
        light.position = rt_vec(10, 10, -10);
        rt_scene_add_light(s, &light);
        rt_scene_commit(s);                               // validates, builds the BVH
@@ -481,15 +481,15 @@ RTDEF void rt_scene_destroy(rt_scene *s);
 RTDEF rt_result rt_scene_set_settings(rt_scene *s, const rt_settings *g);
 RTDEF rt_result rt_scene_add_material(rt_scene *s, const rt_material *m, int *id);
 RTDEF rt_result rt_scene_add_sphere(rt_scene *s, rt_vec3 centre, rt_real radius, int material,
-                                    unsigned flags);
+                                    unsigned flags, int *id);
 RTDEF rt_result rt_scene_add_plane(rt_scene *s, rt_vec3 normal, rt_real d, int material,
-                                   unsigned flags);
+                                   unsigned flags, int *id);
 RTDEF rt_result rt_scene_add_triangle(rt_scene *s, rt_vec3 a, rt_vec3 b, rt_vec3 c,
-                                      int material, unsigned flags);
+                                      int material, unsigned flags, int *id);
 RTDEF rt_result rt_scene_add_smooth_triangle(rt_scene *s, const rt_vec3 p[3], const rt_vec3 n[3],
-                                             int material, unsigned flags);
-RTDEF rt_result rt_scene_add_mesh(rt_scene *s, const rt_mesh_desc *mesh, int *object);
-RTDEF rt_result rt_scene_add_light(rt_scene *s, const rt_light *light);
+                                             int material, unsigned flags, int *id);
+RTDEF rt_result rt_scene_add_mesh(rt_scene *s, const rt_mesh_desc *mesh, int *id);
+RTDEF rt_result rt_scene_add_light(rt_scene *s, const rt_light *light, int *id);
 RTDEF rt_result rt_scene_commit(rt_scene *s);
 RTDEF rt_result rt_scene_get_info(const rt_scene *s, rt_scene_info *info);
 RTDEF rt_material rt_material_default(void);
@@ -833,6 +833,7 @@ RTDEF rt_result rt_scene_set_settings(rt_scene *s, const rt_settings *g)
 
 RTDEF rt_result rt_scene_add_material(rt_scene *s, const rt_material *m, int *id)
 {
+    if (id) *id = -1;
     if (!s || !m) return RT_ERROR_INVALID_ARGUMENT;
     if (m->pigment.type != RT_PIGMENT_SOLID && m->pigment.type != RT_PIGMENT_CHECKER)
         return RT_ERROR_INVALID_ARGUMENT;
@@ -863,14 +864,16 @@ static rt_result rt__add_object(rt_scene *s, int kind, int material, unsigned fl
 #endif
 
 RTDEF rt_result rt_scene_add_sphere(rt_scene *s, rt_vec3 centre, rt_real radius, int material,
-                                    unsigned flags)
+                                    unsigned flags, int *id)
 {
 #ifdef RT_NO_SPHERES
     (void)s; (void)centre; (void)radius; (void)material; (void)flags;
+    if (id) *id = -1;
     return RT_ERROR_UNSUPPORTED;
 #else
-    int id;
+    int obj;
     rt_result r;
+    if (id) *id = -1;
     if (!s) return RT_ERROR_INVALID_ARGUMENT;
     if (!rt__finite3(centre) || !rt__finite(radius) || !(radius > 0) ||
         !rt__finite(radius * radius)) {
@@ -879,26 +882,29 @@ RTDEF rt_result rt_scene_add_sphere(rt_scene *s, rt_vec3 centre, rt_real radius,
     }
     if (s->nspheres >= 0x7fffffff || !RT__GROW(s, spheres, nspheres, cspheres))
         return RT_ERROR_OUT_OF_MEMORY;
-    r = rt__add_object(s, RT__OBJ_SPHERE, material, flags, (uint32_t)s->nspheres, 1, &id);
+    r = rt__add_object(s, RT__OBJ_SPHERE, material, flags, (uint32_t)s->nspheres, 1, &obj);
     if (r) return r;
     s->spheres[s->nspheres].c = centre;
     s->spheres[s->nspheres].r = radius;
-    s->spheres[s->nspheres].object = id;
+    s->spheres[s->nspheres].object = obj;
     s->nspheres++;
+    if (id) *id = obj;
     return RT_OK;
 #endif
 }
 
 RTDEF rt_result rt_scene_add_plane(rt_scene *s, rt_vec3 normal, rt_real d, int material,
-                                   unsigned flags)
+                                   unsigned flags, int *id)
 {
 #ifdef RT_NO_PLANES
     (void)s; (void)normal; (void)d; (void)material; (void)flags;
+    if (id) *id = -1;
     return RT_ERROR_UNSUPPORTED;
 #else
-    int id;
+    int obj;
     rt_result r;
     rt_real scale;
+    if (id) *id = -1;
     if (!s) return RT_ERROR_INVALID_ARGUMENT;
     scale = rt__maxabs(normal);   /* pre-scaled so that |n|^2 cannot overflow or underflow */
     if (!rt__finite3(normal) || !rt__finite(d) || !(scale > 0)) {
@@ -907,12 +913,13 @@ RTDEF rt_result rt_scene_add_plane(rt_scene *s, rt_vec3 normal, rt_real d, int m
     }
     if (s->nplanes >= 0x7fffffff || !RT__GROW(s, planes, nplanes, cplanes))
         return RT_ERROR_OUT_OF_MEMORY;
-    r = rt__add_object(s, RT__OBJ_PLANE, material, flags, (uint32_t)s->nplanes, 1, &id);
+    r = rt__add_object(s, RT__OBJ_PLANE, material, flags, (uint32_t)s->nplanes, 1, &obj);
     if (r) return r;
     s->planes[s->nplanes].n = rt__norm(rt__mul(normal, 1 / scale));
     s->planes[s->nplanes].d = d;
-    s->planes[s->nplanes].object = id;
+    s->planes[s->nplanes].object = obj;
     s->nplanes++;
+    if (id) *id = obj;
     return RT_OK;
 #endif
 }
@@ -930,17 +937,18 @@ static int rt__tri_valid(rt_vec3 a, rt_vec3 b, rt_vec3 c)
 }
 #endif
 
-RTDEF rt_result rt_scene_add_mesh(rt_scene *s, const rt_mesh_desc *m, int *object)
+RTDEF rt_result rt_scene_add_mesh(rt_scene *s, const rt_mesh_desc *m, int *id)
 {
 #ifdef RT_NO_TRIANGLES
-    (void)s; (void)m; (void)object;
+    (void)s; (void)m;
+    if (id) *id = -1;
     return RT_ERROR_UNSUPPORTED;
 #else
     size_t i, kept = 0, first;
     rt__object *o;
-    int id;
+    int obj;
     rt_result r;
-    if (object) *object = -1;
+    if (id) *id = -1;
     if (!s || !m || (m->triangle_count && (!m->positions || !m->indices))) return RT_ERROR_INVALID_ARGUMENT;
     if (m->triangle_count > 0x7fffffff || m->vertex_count > 0x7fffffff ||
         s->ntris + m->triangle_count > 0x7fffffff)
@@ -959,9 +967,9 @@ RTDEF rt_result rt_scene_add_mesh(rt_scene *s, const rt_mesh_desc *m, int *objec
         s->tris = p;
         s->ctris = want;
     }
-    r = rt__add_object(s, RT__OBJ_MESH, m->material, m->flags, (uint32_t)first, 0, &id);
+    r = rt__add_object(s, RT__OBJ_MESH, m->material, m->flags, (uint32_t)first, 0, &obj);
     if (r) return r;
-    o = &s->objects[id];
+    o = &s->objects[obj];
     if (m->normals) {
         o->normals = (rt_vec3 *)rt__alloc(&s->al, m->vertex_count * sizeof(rt_vec3));
         o->indices = (uint32_t *)rt__alloc(&s->al, 3 * m->triangle_count * sizeof(uint32_t));
@@ -987,27 +995,29 @@ RTDEF rt_result rt_scene_add_mesh(rt_scene *s, const rt_mesh_desc *m, int *objec
             s->rejected++;
             continue;
         }
-        t->object = id;
+        t->object = obj;
         t->prim = (uint32_t)i;
         s->ntris++;
         kept++;
     }
     o->count = (uint32_t)kept;
-    if (object) *object = id;
+    if (id) *id = obj;
     return RT_OK;
 #endif
 }
 
 RTDEF rt_result rt_scene_add_triangle(rt_scene *s, rt_vec3 a, rt_vec3 b, rt_vec3 c, int material,
-                                      unsigned flags)
+                                      unsigned flags, int *id)
 {
 #ifdef RT_NO_TRIANGLES
     (void)s; (void)a; (void)b; (void)c; (void)material; (void)flags;
+    if (id) *id = -1;
     return RT_ERROR_UNSUPPORTED;
 #else
     rt_real p[9];
     uint32_t idx[3] = {0, 1, 2};
     rt_mesh_desc m;
+    if (id) *id = -1;
     if (!s) return RT_ERROR_INVALID_ARGUMENT;
     if (!rt__tri_valid(a, b, c)) { s->rejected++; return RT_ERROR_DEGENERATE; }
     p[0] = a.x; p[1] = a.y; p[2] = a.z; p[3] = b.x; p[4] = b.y; p[5] = b.z;
@@ -1015,15 +1025,16 @@ RTDEF rt_result rt_scene_add_triangle(rt_scene *s, rt_vec3 a, rt_vec3 b, rt_vec3
     memset(&m, 0, sizeof m);
     m.positions = p; m.vertex_count = 3; m.indices = idx; m.triangle_count = 1;
     m.material = material; m.flags = flags;
-    return rt_scene_add_mesh(s, &m, NULL);
+    return rt_scene_add_mesh(s, &m, id);
 #endif
 }
 
 RTDEF rt_result rt_scene_add_smooth_triangle(rt_scene *s, const rt_vec3 p[3], const rt_vec3 n[3],
-                                             int material, unsigned flags)
+                                             int material, unsigned flags, int *id)
 {
 #ifdef RT_NO_TRIANGLES
     (void)s; (void)p; (void)n; (void)material; (void)flags;
+    if (id) *id = -1;
     return RT_ERROR_UNSUPPORTED;
 #else
     rt_real pv[9], nv[9];
@@ -1031,6 +1042,7 @@ RTDEF rt_result rt_scene_add_smooth_triangle(rt_scene *s, const rt_vec3 p[3], co
     rt_mesh_desc m;
     rt_vec3 ng;
     int k, pos = 0, neg = 0;
+    if (id) *id = -1;
     if (!s || !p || !n) return RT_ERROR_INVALID_ARGUMENT;
     if (!rt__tri_valid(p[0], p[1], p[2])) { s->rejected++; return RT_ERROR_DEGENERATE; }
     ng = rt__cross(rt__sub(p[1], p[0]), rt__sub(p[2], p[0]));
@@ -1046,18 +1058,21 @@ RTDEF rt_result rt_scene_add_smooth_triangle(rt_scene *s, const rt_vec3 p[3], co
     memset(&m, 0, sizeof m);
     m.positions = pv; m.normals = nv; m.vertex_count = 3; m.indices = idx; m.triangle_count = 1;
     m.material = material; m.flags = flags;
-    return rt_scene_add_mesh(s, &m, NULL);
+    return rt_scene_add_mesh(s, &m, id);
 #endif
 }
 
-RTDEF rt_result rt_scene_add_light(rt_scene *s, const rt_light *l)
+RTDEF rt_result rt_scene_add_light(rt_scene *s, const rt_light *l, int *id)
 {
+    if (id) *id = -1;
     if (!s || !l) return RT_ERROR_INVALID_ARGUMENT;
     if (!rt__finite3(l->position) || !rt__cfinite(l->color) ||
         !rt__finite((rt_real)l->fade_distance) || !rt__finite((rt_real)l->fade_power))
         return RT_ERROR_INVALID_ARGUMENT;
-    if (!RT__GROW(s, lights, nlights, clights)) return RT_ERROR_OUT_OF_MEMORY;
-    s->lights[s->nlights++] = *l;
+    if (s->nlights >= 0x7fffffff || !RT__GROW(s, lights, nlights, clights)) return RT_ERROR_OUT_OF_MEMORY;
+    s->lights[s->nlights] = *l;
+    if (id) *id = (int)s->nlights;
+    s->nlights++;
     s->committed = 0;
     return RT_OK;
 }

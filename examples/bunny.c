@@ -354,7 +354,7 @@ static rt_result build_scene(rt_scene *s, mesh *bunny, const rt_real *normals)
         (r = rt_scene_add_material(s, &clay, &clay_id)) != RT_OK ||
         (r = rt_scene_add_material(s, &glass, &glass_id)) != RT_OK)
         return r;
-    if ((r = rt_scene_add_plane(s, rt_vec(0, 1, 0), 0, floor_id, 0)) != RT_OK) return r;
+    if ((r = rt_scene_add_plane(s, rt_vec(0, 1, 0), 0, floor_id, 0, NULL)) != RT_OK) return r;
 
     /* rt copies the vertices, so one buffer serves both copies: place, add, move, add. */
     memset(&md, 0, sizeof md);
@@ -375,7 +375,7 @@ static rt_result build_scene(rt_scene *s, mesh *bunny, const rt_real *normals)
     key.color = rt_rgb(0.9f, 0.9f, 0.9f);
     fill.position = rt_vec(25, 15, -20);
     fill.color = rt_rgb(0.3f, 0.3f, 0.3f);
-    if ((r = rt_scene_add_light(s, &key)) != RT_OK || (r = rt_scene_add_light(s, &fill)) != RT_OK)
+    if ((r = rt_scene_add_light(s, &key, NULL)) != RT_OK || (r = rt_scene_add_light(s, &fill, NULL)) != RT_OK)
         return r;
     return rt_scene_commit(s);
 }

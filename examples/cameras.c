@@ -49,7 +49,7 @@ static rt_result build_scene(rt_scene *s)
     floor.finish.ambient = rt_rgb(0.12f, 0.12f, 0.12f);
     floor.finish.diffuse = 0.75f;
     if ((r = rt_scene_add_material(s, &floor, &id)) != RT_OK ||
-        (r = rt_scene_add_plane(s, rt_vec(0, 1, 0), -1, id, 0)) != RT_OK)
+        (r = rt_scene_add_plane(s, rt_vec(0, 1, 0), -1, id, 0, NULL)) != RT_OK)
         return r;
 
     for (i = 0; i < 12; i++) {
@@ -60,7 +60,7 @@ static rt_result build_scene(rt_scene *s)
         m.finish.phong = 0.7f;
         m.finish.phong_size = 40;
         if ((r = rt_scene_add_material(s, &m, &id)) != RT_OK ||
-            (r = rt_scene_add_sphere(s, rt_vec(ring[i][0], 0, ring[i][1]), 0.8, id, 0)) != RT_OK)
+            (r = rt_scene_add_sphere(s, rt_vec(ring[i][0], 0, ring[i][1]), 0.8, id, 0, NULL)) != RT_OK)
             return r;
     }
 
@@ -71,7 +71,7 @@ static rt_result build_scene(rt_scene *s)
     m.finish.diffuse = 0.2f;
     m.finish.reflection_min = m.finish.reflection_max = rt_rgb(0.7f, 0.7f, 0.7f);
     if ((r = rt_scene_add_material(s, &m, &id)) != RT_OK ||
-        (r = rt_scene_add_sphere(s, rt_vec(0, 4.5, 3), 1.2, id, 0)) != RT_OK)
+        (r = rt_scene_add_sphere(s, rt_vec(0, 4.5, 3), 1.2, id, 0, NULL)) != RT_OK)
         return r;
 
     /* on the floor, a red ball and a glass one (90 % transmit, ior 1.5) */
@@ -79,7 +79,7 @@ static rt_result build_scene(rt_scene *s)
     m.pigment.color[0] = rt_rgbft_rgb(1, 0.3f, 0.2f);
     m.finish.diffuse = 0.8f;
     if ((r = rt_scene_add_material(s, &m, &id)) != RT_OK ||
-        (r = rt_scene_add_sphere(s, rt_vec(1.2, -0.59, 1.8), 0.4, id, 0)) != RT_OK)
+        (r = rt_scene_add_sphere(s, rt_vec(1.2, -0.59, 1.8), 0.4, id, 0, NULL)) != RT_OK)
         return r;
     m = rt_material_default();
     m.pigment.color[0] = rt_rgbft_rgb(1, 1, 1);
@@ -89,14 +89,14 @@ static rt_result build_scene(rt_scene *s)
     m.finish.reflection_min = m.finish.reflection_max = rt_rgb(0.1f, 0.1f, 0.1f);
     m.interior.ior = 1.5f;
     if ((r = rt_scene_add_material(s, &m, &id)) != RT_OK ||
-        (r = rt_scene_add_sphere(s, rt_vec(-1.5, -0.49, -1.5), 0.5, id, 0)) != RT_OK)
+        (r = rt_scene_add_sphere(s, rt_vec(-1.5, -0.49, -1.5), 0.5, id, 0, NULL)) != RT_OK)
         return r;
 
     key.position = rt_vec(3, 9, -4);
     fill.position = rt_vec(-6, 4, 5);
     fill.color = rt_rgb(0.3f, 0.3f, 0.3f);
     fill.shadowless = 1;
-    if ((r = rt_scene_add_light(s, &key)) != RT_OK || (r = rt_scene_add_light(s, &fill)) != RT_OK)
+    if ((r = rt_scene_add_light(s, &key, NULL)) != RT_OK || (r = rt_scene_add_light(s, &fill, NULL)) != RT_OK)
         return r;
     return rt_scene_commit(s);
 }

@@ -124,13 +124,13 @@ static rt_result build_scene(rt_scene *s)
         if (c->kt > 0) m.interior.ior = 1 / c->ir;
         if ((r = rt_scene_add_material(s, &m, &id)) != RT_OK) return r;
         if ((r = rt_scene_add_sphere(s, centre, c->radius, id,
-                                     c->kl > 0 ? RT_OBJECT_NO_SHADOW : 0)) != RT_OK)
+                                     c->kl > 0 ? RT_OBJECT_NO_SHADOW : 0, NULL)) != RT_OK)
             return r;
         if (c->kl > 0) {
             rt_light light = rt_light_default();
             light.position = centre;
             light.color = rt_rgb(c->kl * c->r, c->kl * c->g, c->kl * c->b);
-            if ((r = rt_scene_add_light(s, &light)) != RT_OK) return r;
+            if ((r = rt_scene_add_light(s, &light, NULL)) != RT_OK) return r;
         }
     }
     return rt_scene_commit(s);

@@ -106,10 +106,10 @@ static rt_result build_scene(rt_scene *s)
     rt_result r;
     int id, i;
     if ((r = rt_scene_add_material(s, &m, &id)) != RT_OK) return r;
-    if ((r = rt_scene_add_plane(s, rt_vec(0, 1, 0), 0, id, 0)) != RT_OK) return r;
+    if ((r = rt_scene_add_plane(s, rt_vec(0, 1, 0), 0, id, 0, NULL)) != RT_OK) return r;
     for (i = 0; i < 6; i++) {
         r = rt_scene_add_sphere(s, rt_vec(balls[i][0], balls[i][2], balls[i][1]), balls[i][2],
-                                id, 0);
+                                id, 0, NULL);
         if (r != RT_OK) return r;
     }
     return rt_scene_commit(s);

@@ -75,16 +75,16 @@ static rt_result build_scene(rt_scene *s)
         (r = rt_scene_add_material(s, &mirror, &mirror_id)) != RT_OK ||
         (r = rt_scene_add_material(s, &glass, &glass_id)) != RT_OK)
         return r;
-    if ((r = rt_scene_add_plane(s, rt_vec(0, 1, 0), 0, floor_id, 0)) != RT_OK ||
-        (r = rt_scene_add_sphere(s, rt_vec(-1.1, 1.2, 1.4), 1.2, mirror_id, 0)) != RT_OK ||
-        (r = rt_scene_add_sphere(s, rt_vec(0.9, 1.3, -1.2), 1, glass_id, 0)) != RT_OK)
+    if ((r = rt_scene_add_plane(s, rt_vec(0, 1, 0), 0, floor_id, 0, NULL)) != RT_OK ||
+        (r = rt_scene_add_sphere(s, rt_vec(-1.1, 1.2, 1.4), 1.2, mirror_id, 0, NULL)) != RT_OK ||
+        (r = rt_scene_add_sphere(s, rt_vec(0.9, 1.3, -1.2), 1, glass_id, 0, NULL)) != RT_OK)
         return r;
 
     key.position = rt_vec(4, 10, 3);
     key.color = rt_rgb(0.9f, 0.9f, 0.9f);
     fill.position = rt_vec(-7, 5, -8);
     fill.color = rt_rgb(0.35f, 0.35f, 0.35f);
-    if ((r = rt_scene_add_light(s, &key)) != RT_OK || (r = rt_scene_add_light(s, &fill)) != RT_OK)
+    if ((r = rt_scene_add_light(s, &key, NULL)) != RT_OK || (r = rt_scene_add_light(s, &fill, NULL)) != RT_OK)
         return r;
     return rt_scene_commit(s);
 }

@@ -168,7 +168,7 @@ static void build(rt_scene *s, world *w, int mat)
         prim *p = &w->p[i];
         p->object = w->objects++;
         prep_tri(p);
-        if (s && rt_scene_add_triangle(s, p->a, p->b, p->c, mat, 0) != RT_OK) bad_add++;
+        if (s && rt_scene_add_triangle(s, p->a, p->b, p->c, mat, 0, NULL) != RT_OK) bad_add++;
     }
 
     /* a height field as one mesh: triangles share edges and vertices bit for bit */
@@ -224,7 +224,7 @@ static void build(rt_scene *s, world *w, int mat)
         p->r = (rt_real)rng_range(&rng, 0.05, 1.2);
         p->object = w->objects++;
         p->shadows = (i % 15) != 0; /* a few no_shadow spheres: seen, but not by rt_occluded */
-        if (s && rt_scene_add_sphere(s, p->a, p->r, mat, p->shadows ? 0 : RT_OBJECT_NO_SHADOW) != RT_OK) bad_add++;
+        if (s && rt_scene_add_sphere(s, p->a, p->r, mat, p->shadows ? 0 : RT_OBJECT_NO_SHADOW, NULL) != RT_OK) bad_add++;
     }
     w->spheres = N_SPHERES;
     {
@@ -232,7 +232,7 @@ static void build(rt_scene *s, world *w, int mat)
         p->a = rt_vec((rt_real)0.01, 1, (rt_real)-0.02);
         p->r = -14;
         p->object = w->objects++;
-        if (s && rt_scene_add_plane(s, p->a, p->r, mat, 0) != RT_OK) bad_add++;
+        if (s && rt_scene_add_plane(s, p->a, p->r, mat, 0, NULL) != RT_OK) bad_add++;
         w->planes = 1;
     }
     if (s) CHECK_INT(bad_add, 0);
@@ -577,7 +577,7 @@ static rt_scene *lit_scene(world *w)
     CHECK_INT(rt_scene_add_material(s, &m, &mat), RT_OK);
     build(s, w, mat);
     l.position = rt_vec(20, 30, -25);
-    CHECK_INT(rt_scene_add_light(s, &l), RT_OK);
+    CHECK_INT(rt_scene_add_light(s, &l, NULL), RT_OK);
     CHECK_INT(rt_scene_commit(s), RT_OK);
     return s;
 }

@@ -62,11 +62,11 @@ static void scene_calls(void)
 
     CHECK_INT(rt_scene_create(NULL, NULL), RT_ERROR_INVALID_ARGUMENT);
     rt_scene_destroy(NULL);
-    CHECK_INT(rt_scene_add_sphere(NULL, rt_vec(0, 0, 0), 1, 0, 0), RT_ERROR_INVALID_ARGUMENT);
-    CHECK_INT(rt_scene_add_plane(NULL, rt_vec(0, 1, 0), 0, 0, 0), RT_ERROR_INVALID_ARGUMENT);
-    CHECK_INT(rt_scene_add_triangle(NULL, rt_vec(0, 0, 0), rt_vec(1, 0, 0), rt_vec(0, 1, 0), 0, 0), RT_ERROR_INVALID_ARGUMENT);
+    CHECK_INT(rt_scene_add_sphere(NULL, rt_vec(0, 0, 0), 1, 0, 0, NULL), RT_ERROR_INVALID_ARGUMENT);
+    CHECK_INT(rt_scene_add_plane(NULL, rt_vec(0, 1, 0), 0, 0, 0, NULL), RT_ERROR_INVALID_ARGUMENT);
+    CHECK_INT(rt_scene_add_triangle(NULL, rt_vec(0, 0, 0), rt_vec(1, 0, 0), rt_vec(0, 1, 0), 0, 0, NULL), RT_ERROR_INVALID_ARGUMENT);
     CHECK_INT(rt_scene_add_material(NULL, &m, &id), RT_ERROR_INVALID_ARGUMENT);
-    CHECK_INT(rt_scene_add_light(NULL, &l), RT_ERROR_INVALID_ARGUMENT);
+    CHECK_INT(rt_scene_add_light(NULL, &l, NULL), RT_ERROR_INVALID_ARGUMENT);
     CHECK_INT(rt_scene_set_settings(NULL, &g), RT_ERROR_INVALID_ARGUMENT);
     CHECK_INT(rt_scene_commit(NULL), RT_ERROR_INVALID_ARGUMENT);
     CHECK_INT(rt_scene_get_info(NULL, &info), RT_ERROR_INVALID_ARGUMENT);
@@ -78,7 +78,7 @@ static void scene_calls(void)
     CHECK_INT(rt_scene_add_material(s, &m, NULL), RT_OK); /* id may be NULL */
     CHECK_INT(rt_scene_add_material(s, &m, &mat), RT_OK);
     CHECK_INT(mat, 1);
-    CHECK_INT(rt_scene_add_light(s, NULL), RT_ERROR_INVALID_ARGUMENT);
+    CHECK_INT(rt_scene_add_light(s, NULL, NULL), RT_ERROR_INVALID_ARGUMENT);
     CHECK_INT(rt_scene_set_settings(s, NULL), RT_ERROR_INVALID_ARGUMENT);
 
     /* settings: NaN and a max_trace_level outside 1..256 */
@@ -102,49 +102,49 @@ static void scene_calls(void)
 
     /* spheres: NaN, Inf, zero and negative radius, NaN centre */
     r0 = rejected(s);
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), NaN, mat, 0), RT_ERROR_DEGENERATE);
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), Inf, mat, 0), RT_ERROR_DEGENERATE);
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 0, mat, 0), RT_ERROR_DEGENERATE);
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), -1, mat, 0), RT_ERROR_DEGENERATE);
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec(NaN, 0, 0), 1, mat, 0), RT_ERROR_DEGENERATE);
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, -Inf, 0), 1, mat, 0), RT_ERROR_DEGENERATE);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), NaN, mat, 0, NULL), RT_ERROR_DEGENERATE);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), Inf, mat, 0, NULL), RT_ERROR_DEGENERATE);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 0, mat, 0, NULL), RT_ERROR_DEGENERATE);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), -1, mat, 0, NULL), RT_ERROR_DEGENERATE);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(NaN, 0, 0), 1, mat, 0, NULL), RT_ERROR_DEGENERATE);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, -Inf, 0), 1, mat, 0, NULL), RT_ERROR_DEGENERATE);
     CHECK_INT(rejected(s), r0 + 6);
 
     /* planes: zero normal, NaN normal, NaN or infinite distance */
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 0), 1, mat, 0), RT_ERROR_DEGENERATE);
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, NaN, 0), 1, mat, 0), RT_ERROR_DEGENERATE);
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 1, 0), NaN, mat, 0), RT_ERROR_DEGENERATE);
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 1, 0), Inf, mat, 0), RT_ERROR_DEGENERATE);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 0), 1, mat, 0, NULL), RT_ERROR_DEGENERATE);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, NaN, 0), 1, mat, 0, NULL), RT_ERROR_DEGENERATE);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 1, 0), NaN, mat, 0, NULL), RT_ERROR_DEGENERATE);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 1, 0), Inf, mat, 0, NULL), RT_ERROR_DEGENERATE);
     CHECK_INT(rejected(s), r0 + 10);
 
     /* triangles: NaN and Inf vertices, collinear and coincident vertices */
-    CHECK_INT(rt_scene_add_triangle(s, rt_vec(NaN, 0, 0), rt_vec(1, 0, 0), rt_vec(0, 1, 0), mat, 0), RT_ERROR_DEGENERATE);
-    CHECK_INT(rt_scene_add_triangle(s, rt_vec(0, 0, 0), rt_vec(1, Inf, 0), rt_vec(0, 1, 0), mat, 0), RT_ERROR_DEGENERATE);
-    CHECK_INT(rt_scene_add_triangle(s, rt_vec(0, 0, 0), rt_vec(1, 1, 1), rt_vec(2, 2, 2), mat, 0), RT_ERROR_DEGENERATE);
-    CHECK_INT(rt_scene_add_triangle(s, rt_vec(1, 2, 3), rt_vec(1, 2, 3), rt_vec(0, 1, 0), mat, 0), RT_ERROR_DEGENERATE);
+    CHECK_INT(rt_scene_add_triangle(s, rt_vec(NaN, 0, 0), rt_vec(1, 0, 0), rt_vec(0, 1, 0), mat, 0, NULL), RT_ERROR_DEGENERATE);
+    CHECK_INT(rt_scene_add_triangle(s, rt_vec(0, 0, 0), rt_vec(1, Inf, 0), rt_vec(0, 1, 0), mat, 0, NULL), RT_ERROR_DEGENERATE);
+    CHECK_INT(rt_scene_add_triangle(s, rt_vec(0, 0, 0), rt_vec(1, 1, 1), rt_vec(2, 2, 2), mat, 0, NULL), RT_ERROR_DEGENERATE);
+    CHECK_INT(rt_scene_add_triangle(s, rt_vec(1, 2, 3), rt_vec(1, 2, 3), rt_vec(0, 1, 0), mat, 0, NULL), RT_ERROR_DEGENERATE);
     CHECK_INT(rejected(s), r0 + 14);
 
     /* smooth triangles: NULL arrays, a zero and a NaN normal, a degenerate face */
     p[0] = rt_vec(0, 0, 0); p[1] = rt_vec(1, 0, 0); p[2] = rt_vec(0, 1, 0);
     n[0] = rt_vec(0, 0, 1); n[1] = rt_vec(0, 0, 1); n[2] = rt_vec(0, 0, 1);
-    CHECK_INT(rt_scene_add_smooth_triangle(s, NULL, n, mat, 0), RT_ERROR_INVALID_ARGUMENT);
-    CHECK_INT(rt_scene_add_smooth_triangle(s, p, NULL, mat, 0), RT_ERROR_INVALID_ARGUMENT);
+    CHECK_INT(rt_scene_add_smooth_triangle(s, NULL, n, mat, 0, NULL), RT_ERROR_INVALID_ARGUMENT);
+    CHECK_INT(rt_scene_add_smooth_triangle(s, p, NULL, mat, 0, NULL), RT_ERROR_INVALID_ARGUMENT);
     CHECK_INT(rejected(s), r0 + 14);
     n[1] = rt_vec(0, 0, 0);
-    CHECK_INT(rt_scene_add_smooth_triangle(s, p, n, mat, 0), RT_ERROR_DEGENERATE);
+    CHECK_INT(rt_scene_add_smooth_triangle(s, p, n, mat, 0, NULL), RT_ERROR_DEGENERATE);
     n[1] = rt_vec(0, NaN, 1);
-    CHECK_INT(rt_scene_add_smooth_triangle(s, p, n, mat, 0), RT_ERROR_DEGENERATE);
+    CHECK_INT(rt_scene_add_smooth_triangle(s, p, n, mat, 0, NULL), RT_ERROR_DEGENERATE);
     n[1] = rt_vec(0, 0, 1);
     p[2] = rt_vec(2, 0, 0);
-    CHECK_INT(rt_scene_add_smooth_triangle(s, p, n, mat, 0), RT_ERROR_DEGENERATE);
+    CHECK_INT(rt_scene_add_smooth_triangle(s, p, n, mat, 0, NULL), RT_ERROR_DEGENERATE);
     CHECK_INT(rejected(s), r0 + 17);
 
     /* lights: a NaN position or colour would make every pixel NaN */
     l.position = rt_vec(NaN, 0, 0);
-    CHECK(rt_scene_add_light(s, &l) != RT_OK);
+    CHECK(rt_scene_add_light(s, &l, NULL) != RT_OK);
     l = rt_light_default();
     l.color.g = (float)NaN;
-    CHECK(rt_scene_add_light(s, &l) != RT_OK);
+    CHECK(rt_scene_add_light(s, &l, NULL) != RT_OK);
 
     /* nothing valid was added: all of it was counted and nothing reached the scene */
     CHECK_INT(rt_scene_commit(s), RT_OK);
@@ -224,7 +224,7 @@ static void material_out_of_range(void)
         rt_render_desc rd;
         CHECK_INT(rt_scene_create(&s, NULL), RT_OK);
         CHECK_INT(rt_scene_add_material(s, &m, NULL), RT_OK);
-        ra = rt_scene_add_sphere(s, rt_vec(0, 0, 3), 1, bad[i], 0);
+        ra = rt_scene_add_sphere(s, rt_vec(0, 0, 3), 1, bad[i], 0, NULL);
         rc = rt_scene_commit(s);
         CHECK(ra == RT_ERROR_INVALID_ARGUMENT || (ra == RT_OK && rc == RT_ERROR_INVALID_ARGUMENT));
         memset(&rd, 0, sizeof rd);
@@ -246,7 +246,7 @@ static void render_calls(void)
     int mat;
     CHECK_INT(rt_scene_create(&s, NULL), RT_OK);
     CHECK_INT(rt_scene_add_material(s, &m, &mat), RT_OK);
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 3), 1, mat, 0), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 3), 1, mat, 0, NULL), RT_OK);
     memset(&rd, 0, sizeof rd);
     rd.width = 4;
     rd.height = 3;
@@ -255,7 +255,7 @@ static void render_calls(void)
     CHECK_INT(rt_scene_commit(s), RT_OK);
     CHECK_INT(rt_render(s, &rd), RT_OK);
     /* an add after the commit needs another commit */
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 6), 1, mat, 0), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 6), 1, mat, 0, NULL), RT_OK);
     CHECK_INT(rt_render(s, &rd), RT_ERROR_NOT_COMMITTED);
     CHECK_INT(rt_scene_commit(s), RT_OK);
     CHECK_INT(rt_render(s, &rd), RT_OK);
@@ -320,27 +320,27 @@ static rt_scene *scatter_scene(int with_bad)
     CHECK_INT(rt_scene_add_material(s, &m, &mat), RT_OK);
     for (i = 0; i < 400; i++) {
         rt_vec3 c = rng_box(&rng, -6, 6, -4, 4, 2, 12);
-        if (i % 2) CHECK_INT(rt_scene_add_sphere(s, c, (rt_real)rng_range(&rng, 0.1, 0.5), mat, 0), RT_OK);
-        else CHECK_INT(rt_scene_add_triangle(s, c, v_add(c, rt_vec((rt_real)0.5, 0, 0)), v_add(c, rt_vec(0, (rt_real)0.6, (rt_real)0.1)), mat, 0), RT_OK);
+        if (i % 2) CHECK_INT(rt_scene_add_sphere(s, c, (rt_real)rng_range(&rng, 0.1, 0.5), mat, 0, NULL), RT_OK);
+        else CHECK_INT(rt_scene_add_triangle(s, c, v_add(c, rt_vec((rt_real)0.5, 0, 0)), v_add(c, rt_vec(0, (rt_real)0.6, (rt_real)0.1)), mat, 0, NULL), RT_OK);
         if (with_bad && i % 40 == 0) {
-            CHECK(rt_scene_add_triangle(s, rt_vec(NaN, 0, 5), rt_vec(1, 0, 5), rt_vec(0, 1, 5), mat, 0) != RT_OK);
-            CHECK(rt_scene_add_triangle(s, rt_vec(Inf, 0, 5), rt_vec(1, 0, 5), rt_vec(0, 1, 5), mat, 0) != RT_OK);
-            CHECK(rt_scene_add_sphere(s, rt_vec(0, 0, 5), NaN, mat, 0) != RT_OK);
-            CHECK(rt_scene_add_sphere(s, rt_vec(0, 0, 5), -2, mat, 0) != RT_OK);
-            CHECK(rt_scene_add_sphere(s, rt_vec(0, 0, 5), 0, mat, 0) != RT_OK);
-            CHECK(rt_scene_add_plane(s, rt_vec(0, 0, 0), 5, mat, 0) != RT_OK);
-            CHECK(rt_scene_add_triangle(s, rt_vec(0, 0, 5), rt_vec(1, 1, 5), rt_vec(2, 2, 5), mat, 0) != RT_OK);
+            CHECK(rt_scene_add_triangle(s, rt_vec(NaN, 0, 5), rt_vec(1, 0, 5), rt_vec(0, 1, 5), mat, 0, NULL) != RT_OK);
+            CHECK(rt_scene_add_triangle(s, rt_vec(Inf, 0, 5), rt_vec(1, 0, 5), rt_vec(0, 1, 5), mat, 0, NULL) != RT_OK);
+            CHECK(rt_scene_add_sphere(s, rt_vec(0, 0, 5), NaN, mat, 0, NULL) != RT_OK);
+            CHECK(rt_scene_add_sphere(s, rt_vec(0, 0, 5), -2, mat, 0, NULL) != RT_OK);
+            CHECK(rt_scene_add_sphere(s, rt_vec(0, 0, 5), 0, mat, 0, NULL) != RT_OK);
+            CHECK(rt_scene_add_plane(s, rt_vec(0, 0, 0), 5, mat, 0, NULL) != RT_OK);
+            CHECK(rt_scene_add_triangle(s, rt_vec(0, 0, 5), rt_vec(1, 1, 5), rt_vec(2, 2, 5), mat, 0, NULL) != RT_OK);
         }
     }
     if (with_bad) {
         /* far, but finite (in double): valid or rejected, it must not disturb the BVH */
-        rt_result r = rt_scene_add_sphere(s, rt_vec((rt_real)1e30, 0, 0), 1, mat, 0);
+        rt_result r = rt_scene_add_sphere(s, rt_vec((rt_real)1e30, 0, 0), 1, mat, 0, NULL);
         CHECK(r == RT_OK || r == RT_ERROR_DEGENERATE);
-        r = rt_scene_add_triangle(s, rt_vec(-(rt_real)1e30, 0, 0), rt_vec(-(rt_real)1e30, 1, 0), rt_vec(-(rt_real)1e30, 0, 1), mat, 0);
+        r = rt_scene_add_triangle(s, rt_vec(-(rt_real)1e30, 0, 0), rt_vec(-(rt_real)1e30, 1, 0), rt_vec(-(rt_real)1e30, 0, 1), mat, 0, NULL);
         CHECK(r == RT_OK || r == RT_ERROR_DEGENERATE);
     }
     l.position = rt_vec(5, 10, -5);
-    CHECK_INT(rt_scene_add_light(s, &l), RT_OK);
+    CHECK_INT(rt_scene_add_light(s, &l, NULL), RT_OK);
     CHECK_INT(rt_scene_commit(s), RT_OK);
     return s;
 }
@@ -468,7 +468,7 @@ static int deep_see_through_child(void)
     if (rt_scene_set_settings(s, &g) != RT_OK || rt_scene_add_material(s, &m, &id) != RT_OK) return 2;
     for (i = 0; i < PANES; i++) {
         rt_real z = (rt_real)(1 + i * 0.001);
-        if (rt_scene_add_triangle(s, rt_vec(-1, -1, z), rt_vec(1, -1, z), rt_vec(0, 1, z), id, 0) != RT_OK) return 2;
+        if (rt_scene_add_triangle(s, rt_vec(-1, -1, z), rt_vec(1, -1, z), rt_vec(0, 1, z), id, 0, NULL) != RT_OK) return 2;
     }
     if (rt_scene_commit(s) != RT_OK) return 2;
     memset(&cd, 0, sizeof cd);

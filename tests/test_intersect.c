@@ -64,7 +64,7 @@ static void test_sphere_analytic(void)
     int mat;
     CHECK_INT(rt_scene_create(&s, NULL), RT_OK);
     mat = add_material(s, 1, 1, 1);
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, mat, 0), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, mat, 0, NULL), RT_OK);
     CHECK_INT(rt_scene_commit(s), RT_OK);
 
     /* head-on from outside: near root */
@@ -110,7 +110,7 @@ static void test_sphere_random(void)
     rng.s = 11;
     CHECK_INT(rt_scene_create(&s, NULL), RT_OK);
     mat = add_material(s, 1, 1, 1);
-    CHECK_INT(rt_scene_add_sphere(s, c, r, mat, 0), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, c, r, mat, 0, NULL), RT_OK);
     CHECK_INT(rt_scene_commit(s), RT_OK);
     for (i = 0; i < 2000; i++) {
         /* from outside, through a point well inside the silhouette */
@@ -154,7 +154,7 @@ static void test_plane(void)
     CHECK_INT(rt_scene_create(&s, NULL), RT_OK);
     mat = add_material(s, 1, 1, 1);
     /* POV-Ray's d is not divided by |normal|: plane{<0,2,0>,1} is y = 1 */
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 2, 0), 1, mat, 0), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 2, 0), 1, mat, 0, NULL), RT_OK);
     CHECK_INT(rt_scene_commit(s), RT_OK);
     CHECK(intersect(s, rt_vec(0, 5, 0), rt_vec(0, -1, 0), 0, TEST_TMAX, &h));
     CHECK_REL(h.t, 4.0, T_REL, 0);
@@ -174,7 +174,7 @@ static void test_plane(void)
     /* an oblique plane against the reference */
     CHECK_INT(rt_scene_create(&s, NULL), RT_OK);
     mat = add_material(s, 1, 1, 1);
-    CHECK_INT(rt_scene_add_plane(s, nrm, 3, mat, 0), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, nrm, 3, mat, 0, NULL), RT_OK);
     CHECK_INT(rt_scene_commit(s), RT_OK);
     for (i = 0; i < 1000; i++) {
         rt_vec3 o = rng_cube(&rng, -20, 20);
@@ -208,7 +208,7 @@ static void test_triangle(void)
     rng.s = 13;
     CHECK_INT(rt_scene_create(&s, NULL), RT_OK);
     mat = add_material(s, 1, 1, 1);
-    CHECK_INT(rt_scene_add_triangle(s, a, b, c, mat, 0), RT_OK);
+    CHECK_INT(rt_scene_add_triangle(s, a, b, c, mat, 0, NULL), RT_OK);
     CHECK_INT(rt_scene_commit(s), RT_OK);
     CHECK(intersect(s, rt_vec((rt_real)0.25, (rt_real)0.5, -1), rt_vec(0, 0, 1), 0, TEST_TMAX, &h));
     CHECK_REL(h.t, 1.0, T_REL, 0);
@@ -247,7 +247,7 @@ static void test_triangle(void)
         int k;
         CHECK_INT(rt_scene_create(&s, NULL), RT_OK);
         mat = add_material(s, 1, 1, 1);
-        if (!CHECK_INT(rt_scene_add_triangle(s, p0, p1, p2, mat, 0), RT_OK)) { rt_scene_destroy(s); continue; }
+        if (!CHECK_INT(rt_scene_add_triangle(s, p0, p1, p2, mat, 0, NULL), RT_OK)) { rt_scene_destroy(s); continue; }
         CHECK_INT(rt_scene_commit(s), RT_OK);
         for (k = 0; k < 20; k++) {
             /* aim at a random barycentric point, sometimes outside */
@@ -297,8 +297,8 @@ static void test_smooth_triangle(void)
     bad[0] = n[0]; bad[1] = rt_vec(1, 0, (rt_real)0.2); bad[2] = n[2];
     CHECK_INT(rt_scene_create(&s, NULL), RT_OK);
     mat = add_material(s, 1, 1, 1);
-    CHECK_INT(rt_scene_add_smooth_triangle(s, p, n, mat, 0), RT_OK);
-    CHECK_INT(rt_scene_add_smooth_triangle(s, p, bad, mat, 0), RT_ERROR_DEGENERATE);
+    CHECK_INT(rt_scene_add_smooth_triangle(s, p, n, mat, 0, NULL), RT_OK);
+    CHECK_INT(rt_scene_add_smooth_triangle(s, p, bad, mat, 0, NULL), RT_ERROR_DEGENERATE);
     CHECK_INT(rt_scene_commit(s), RT_OK);
     memset(&info, 0, sizeof info);
     CHECK_INT(rt_scene_get_info(s, &info), RT_OK);
@@ -357,9 +357,9 @@ static void test_mesh(void)
     mat = add_material(s, 1, 0, 0);
     mat2 = add_material(s, 0, 1, 0);
     /* objects are numbered in the order they are added */
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec(10, 0, 0), 1, mat, 0), RT_OK);
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 1, 0), -10, mat, 0), RT_OK);
-    CHECK_INT(rt_scene_add_triangle(s, rt_vec(-10, 0, 0), rt_vec(-9, 0, 0), rt_vec(-10, 1, 0), mat, 0), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(10, 0, 0), 1, mat, 0, NULL), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 1, 0), -10, mat, 0, NULL), RT_OK);
+    CHECK_INT(rt_scene_add_triangle(s, rt_vec(-10, 0, 0), rt_vec(-9, 0, 0), rt_vec(-10, 1, 0), mat, 0, NULL), RT_OK);
     memset(&md, 0, sizeof md);
     md.positions = cube_v;
     md.vertex_count = 8;
@@ -450,6 +450,102 @@ static void test_mesh(void)
     rt_scene_destroy(s);
 }
 
+/* The ids the add functions return: objects numbered 0, 1, ... in the order they were
+   added, whatever their kind, and the very ids a hit (and so the record program and the ray
+   tree) reports; a failed add returns -1 and uses no id. Lights and materials have their own
+   numbering. */
+static int last_hit_object;
+static void record_object(rt_context *ctx, const rt_ray_record *rec, void *user)
+{
+    (void)ctx; (void)user;
+    if (rec->type == RT_RAY_PRIMARY) last_hit_object = rec->hit ? rec->hit->object : -1;
+}
+
+static void test_ids(void)
+{
+    static const rt_real quad_v[4 * 3] = { 10, -1, 5, 12, -1, 5, 12, 1, 5, 10, 1, 5 };
+    static const uint32_t quad_i[2 * 3] = { 0, 1, 2, 0, 2, 3 };
+    rt_scene *s;
+    rt_mesh_desc md;
+    rt_light light = rt_light_default();
+    rt_render_desc rd;
+    rt_context ctx;
+    rt_vec3 sp[3], sn[3];
+    rt_hit h;
+    int mat, id, i, ids[5];
+    /* where a ray along +z (the plane's: down at 45 degrees) meets each object first, and
+       the object's id */
+    static const struct { rt_real x, y; int id; } aim[] = {
+        { 0, 0, 0 }, { 0, 40, 1 }, { 5, 0, 2 }, { -5, 0, 3 }, { 11, 0, 4 }, { -11, 0, 5 },
+    };
+    CHECK_INT(rt_scene_create(&s, NULL), RT_OK);
+    if (!s) return;
+    mat = add_material(s, 1, 1, 1);
+    CHECK_INT(mat, 0);
+    CHECK_INT(add_material(s, 1, 0, 0), 1);
+    id = 7;
+    CHECK_INT(rt_scene_add_material(s, NULL, &id), RT_ERROR_INVALID_ARGUMENT);
+    CHECK_INT(id, -1);
+
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 5), 1, mat, 0, &ids[0]), RT_OK);
+    /* the plane y = 30, seen only by a ray above it */
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 1, 0), 30, mat, 0, &ids[1]), RT_OK);
+    CHECK_INT(rt_scene_add_triangle(s, rt_vec(4, -1, 5), rt_vec(6, -1, 5), rt_vec(5, 1, 5), mat, 0,
+                                    &ids[2]), RT_OK);
+    /* rejected: they take no id */
+    id = 7;
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), -1, mat, 0, &id), RT_ERROR_DEGENERATE);
+    CHECK_INT(id, -1);
+    id = 7;
+    CHECK_INT(rt_scene_add_triangle(s, rt_vec(0, 0, 0), rt_vec(1, 1, 1), rt_vec(2, 2, 2), mat, 0, &id),
+              RT_ERROR_DEGENERATE);
+    CHECK_INT(id, -1);
+    id = 7;
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 0), 1, mat, 0, &id), RT_ERROR_DEGENERATE);
+    CHECK_INT(id, -1);
+    sp[0] = rt_vec(-6, -1, 5); sp[1] = rt_vec(-4, -1, 5); sp[2] = rt_vec(-5, 1, 5);
+    for (i = 0; i < 3; i++) sn[i] = rt_vec(0, 0, -1);
+    CHECK_INT(rt_scene_add_smooth_triangle(s, sp, sn, mat, 0, &ids[3]), RT_OK);
+    memset(&md, 0, sizeof md);
+    md.positions = quad_v; md.vertex_count = 4; md.indices = quad_i; md.triangle_count = 2;
+    md.material = mat;
+    CHECK_INT(rt_scene_add_mesh(s, &md, &ids[4]), RT_OK);
+    /* NULL: no id wanted, yet the object still takes the next one */
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(-11, 0, 5), 1, mat, 0, NULL), RT_OK);
+    for (i = 0; i < 5; i++) CHECK_INT(ids[i], i);
+
+    light.position = rt_vec(0, 10, -10);
+    CHECK_INT(rt_scene_add_light(s, &light, &id), RT_OK);
+    CHECK_INT(id, 0);
+    CHECK_INT(rt_scene_add_light(s, &light, &id), RT_OK);
+    CHECK_INT(id, 1);
+    light.position.x = (rt_real)NAN;
+    id = 7;
+    CHECK_INT(rt_scene_add_light(s, &light, &id), RT_ERROR_INVALID_ARGUMENT);
+    CHECK_INT(id, -1);
+    CHECK_INT(rt_scene_commit(s), RT_OK);
+
+    memset(&rd, 0, sizeof rd);
+    rd.width = rd.height = 1;
+    rd.programs.record = record_object;
+    rt_context_init(&ctx, s, &rd);
+    for (i = 0; i < (int)(sizeof aim / sizeof aim[0]); i++) {
+        rt_vec3 o = rt_vec(aim[i].x, aim[i].y, -10);
+        rt_ray ray = make_ray(o, rt_vec(0, 0, 1), 0, TEST_TMAX);
+        rt_path path;
+        if (aim[i].id == 1) ray.dir = rt_vec(0, -(rt_real)sqrt(0.5), (rt_real)sqrt(0.5));
+        CHECK(intersect(s, ray.org, ray.dir, 0, TEST_TMAX, &h));
+        CHECK_INT(h.object, aim[i].id);
+        memset(&path, 0, sizeof path);
+        path.weight = 1;
+        path.type = RT_RAY_PRIMARY;
+        last_hit_object = -2;
+        rt_trace(&ctx, &ray, &path);
+        CHECK_INT(last_hit_object, aim[i].id);
+    }
+    rt_scene_destroy(s);
+}
+
 int main(void)
 {
     test_sphere_analytic();
@@ -458,5 +554,6 @@ int main(void)
     test_triangle();
     test_smooth_triangle();
     test_mesh();
+    test_ids();
     return check_summary("intersect");
 }

@@ -54,7 +54,7 @@ static void sphere_accuracy(const char *name, rt_vec3 c, rt_real r, double dist)
     rt_context ctx;
     test_rng rng;
     rng.s = 31;
-    CHECK_INT(rt_scene_add_sphere(s, c, r, mat, 0), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, c, r, mat, 0, NULL), RT_OK);
     CHECK_INT(rt_scene_commit(s), RT_OK);
     make_context(&ctx, s);
     for (i = 0; i < 2000; i++) {
@@ -107,12 +107,12 @@ static void offsets(int kind, double sc, double shift)
     test_rng rng;
     rt_vec3 c = rt_vec((rt_real)shift, (rt_real)(0.5 * shift), (rt_real)(-0.25 * shift));
     rng.s = 41 + (uint64_t)kind;
-    if (kind == 0) CHECK_INT(rt_scene_add_sphere(s, c, (rt_real)sc, mat, 0), RT_OK);
+    if (kind == 0) CHECK_INT(rt_scene_add_sphere(s, c, (rt_real)sc, mat, 0, NULL), RT_OK);
     if (kind == 1)
         CHECK_INT(rt_scene_add_triangle(s, v_add(c, rt_vec((rt_real)(-sc), (rt_real)(-0.3 * sc), (rt_real)(0.2 * sc))),
                                         v_add(c, rt_vec((rt_real)(1.3 * sc), (rt_real)(-0.9 * sc), (rt_real)(-0.4 * sc))),
-                                        v_add(c, rt_vec((rt_real)(0.1 * sc), (rt_real)(1.1 * sc), (rt_real)(0.7 * sc))), mat, 0), RT_OK);
-    if (kind == 2) CHECK_INT(rt_scene_add_plane(s, rt_vec((rt_real)0.3, 1, (rt_real)-0.45), (rt_real)(0.7 * shift), mat, 0), RT_OK);
+                                        v_add(c, rt_vec((rt_real)(0.1 * sc), (rt_real)(1.1 * sc), (rt_real)(0.7 * sc))), mat, 0, NULL), RT_OK);
+    if (kind == 2) CHECK_INT(rt_scene_add_plane(s, rt_vec((rt_real)0.3, 1, (rt_real)-0.45), (rt_real)(0.7 * shift), mat, 0, NULL), RT_OK);
     CHECK_INT(rt_scene_commit(s), RT_OK);
     make_context(&ctx, s);
     for (i = 0; i < 4000; i++) {
@@ -195,11 +195,11 @@ static void render_acne(double sc)
         int obj;
         md.material = mat;
         CHECK_INT(rt_scene_add_mesh(s, &md, &obj), RT_OK);
-        CHECK_INT(rt_scene_add_sphere(s, rt_vec((rt_real)(1.2 * sc), 0, (rt_real)(2 * sc)), (rt_real)sc, mat, 0), RT_OK);
+        CHECK_INT(rt_scene_add_sphere(s, rt_vec((rt_real)(1.2 * sc), 0, (rt_real)(2 * sc)), (rt_real)sc, mat, 0, NULL), RT_OK);
         /* in front, so that the sphere cannot shadow the square */
         l.position = rt_vec((rt_real)(-1 * sc), (rt_real)(2 * sc), (rt_real)(-6 * sc));
         l.shadowless = pass;
-        CHECK_INT(rt_scene_add_light(s, &l), RT_OK);
+        CHECK_INT(rt_scene_add_light(s, &l, NULL), RT_OK);
         CHECK_INT(rt_scene_commit(s), RT_OK);
         memset(&cd, 0, sizeof cd);
         cd.location = rt_vec(0, 0, (rt_real)(-3 * sc));
@@ -255,8 +255,8 @@ static void axis_parallel_row(int perm)
     rt_scene_info info;
     for (i = 0; i < 64; i++) {
         rt_real z = (rt_real)(3 + 2 * (i % 2)), x0 = (rt_real)i, x1 = (rt_real)(i + 1);
-        CHECK_INT(rt_scene_add_triangle(s, perm_vec(perm, x0, 0, z), perm_vec(perm, x1, 0, z), perm_vec(perm, x1, 1, z), mat, 0), RT_OK);
-        CHECK_INT(rt_scene_add_triangle(s, perm_vec(perm, x0, 0, z), perm_vec(perm, x1, 1, z), perm_vec(perm, x0, 1, z), mat, 0), RT_OK);
+        CHECK_INT(rt_scene_add_triangle(s, perm_vec(perm, x0, 0, z), perm_vec(perm, x1, 0, z), perm_vec(perm, x1, 1, z), mat, 0, NULL), RT_OK);
+        CHECK_INT(rt_scene_add_triangle(s, perm_vec(perm, x0, 0, z), perm_vec(perm, x1, 1, z), perm_vec(perm, x0, 1, z), mat, 0, NULL), RT_OK);
     }
     CHECK_INT(rt_scene_commit(s), RT_OK);
     memset(&info, 0, sizeof info);
@@ -307,8 +307,8 @@ static void axis_parallel(void)
 
     /* a unit sphere and a triangle met by rays with -0.0 components */
     s = scene_begin(&mat);
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, mat, 0), RT_OK);
-    CHECK_INT(rt_scene_add_triangle(s, rt_vec(5, 0, 0), rt_vec(6, 0, 0), rt_vec(5, 1, 0), mat, 0), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, mat, 0, NULL), RT_OK);
+    CHECK_INT(rt_scene_add_triangle(s, rt_vec(5, 0, 0), rt_vec(6, 0, 0), rt_vec(5, 1, 0), mat, 0, NULL), RT_OK);
     CHECK_INT(rt_scene_commit(s), RT_OK);
     make_context(&ctx, s);
     {
@@ -362,14 +362,14 @@ static void watertight(int as_mesh, double shift, int with_bvh)
         md.material = mat;
         CHECK_INT(rt_scene_add_mesh(s, &md, &obj), RT_OK);
     } else {
-        CHECK_INT(rt_scene_add_triangle(s, a, b, c, mat, 0), RT_OK);
-        CHECK_INT(rt_scene_add_triangle(s, b, a, d, mat, 0), RT_OK);
+        CHECK_INT(rt_scene_add_triangle(s, a, b, c, mat, 0, NULL), RT_OK);
+        CHECK_INT(rt_scene_add_triangle(s, b, a, d, mat, 0, NULL), RT_OK);
     }
     if (with_bvh)
         for (i = 0; i < 500; i++) {
             /* clutter well away from the rays, to put the pair into a BVH */
             rt_vec3 q = v_add(sh, rng_box(&rng, 50, 80, -30, 30, -30, 30));
-            CHECK_INT(rt_scene_add_triangle(s, q, v_add(q, rt_vec(1, 0, 0)), v_add(q, rt_vec(0, 1, (rt_real)0.5)), mat, 0), RT_OK);
+            CHECK_INT(rt_scene_add_triangle(s, q, v_add(q, rt_vec(1, 0, 0)), v_add(q, rt_vec(0, 1, (rt_real)0.5)), mat, 0, NULL), RT_OK);
         }
     CHECK_INT(rt_scene_commit(s), RT_OK);
     make_context(&ctx, s);

@@ -106,7 +106,7 @@ static void light(rt_scene *s, rt_vec3 p, float r, float g, float b, float fade_
     l.color = rt_rgb(r, g, b);
     l.fade_distance = fade_distance;
     l.fade_power = fade_power;
-    CHECK_INT(rt_scene_add_light(s, &l), RT_OK);
+    CHECK_INT(rt_scene_add_light(s, &l, NULL), RT_OK);
 }
 
 static void background(rt_scene *s, float r, float g, float b)
@@ -152,11 +152,11 @@ static float *diffuse_rt(void)
     m = mat(0.8f, 0.5f, 0.3f);
     m.finish.ambient = rt_rgb(0.1f, 0.1f, 0.1f);
     m.finish.diffuse = 0.7f;
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, (rt_real)0.6, 0), 1, add(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, (rt_real)0.6, 0), 1, add(s, &m), 0, NULL), RT_OK);
     m = mat(0.4f, 0.6f, 0.8f);
     m.finish.ambient = rt_rgb(0.2f, 0.2f, 0.2f);
     m.finish.diffuse = 0.6f;
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 1, 0), (rt_real)-0.5, add(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 1, 0), (rt_real)-0.5, add(s, &m), 0, NULL), RT_OK);
     return rt_render_scene(s, camera(rt_vec(0, (rt_real)1.5, -5), rt_vec(0, (rt_real)0.5, 0), W, H), W, H);
 }
 
@@ -182,16 +182,16 @@ static float *phong_rt(void)
     m.finish.diffuse = 0.6f;
     m.finish.phong = 0.9f;
     m.finish.phong_size = 25;
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add(s, &m), 0, NULL), RT_OK);
     m = mat(0.9f, 0.8f, 0.2f);
     m.finish.diffuse = 0.5f;
     m.finish.brilliance = 1.5f;
     m.finish.specular = 0.6f;
     m.finish.roughness = 0.02f;
     m.finish.metallic = 0.7f;
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec((rt_real)1.6, (rt_real)-0.4, (rt_real)0.8), (rt_real)0.6, add(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec((rt_real)1.6, (rt_real)-0.4, (rt_real)0.8), (rt_real)0.6, add(s, &m), 0, NULL), RT_OK);
     m = mat(0.7f, 0.7f, 0.7f);
-    CHECK_INT(rt_scene_add_triangle(s, rt_vec(-4, -1, -3), rt_vec(4, -1, -3), rt_vec(0, -1, 6), add(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_triangle(s, rt_vec(-4, -1, -3), rt_vec(4, -1, -3), rt_vec(0, -1, 6), add(s, &m), 0, NULL), RT_OK);
     return rt_render_scene(s, camera(rt_vec(0, (rt_real)0.5, -4), rt_vec(0, 0, 0), W, H), W, H);
 }
 
@@ -213,18 +213,18 @@ static float *shadow_rt(void)
     light(s, rt_vec(-3, 6, -4), 1, 1, 1, 0, 0);
     light(s, rt_vec(4, 3, -5), 0.3f, 0.4f, 0.5f, 4, 2);
     m = mat(0.9f, 0.9f, 0.9f);
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 1, 0), -1, add(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 1, 0), -1, add(s, &m), 0, NULL), RT_OK);
     m = mat(0.9f, 0.2f, 0.2f);
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec((rt_real)0.3, (rt_real)0.05, 1), 1, add(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec((rt_real)0.3, (rt_real)0.05, 1), 1, add(s, &m), 0, NULL), RT_OK);
     m = mat(0.2f, 0.9f, 0.2f);
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec((rt_real)-0.9, (rt_real)1.4, (rt_real)-0.4), (rt_real)0.35, add(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec((rt_real)-0.9, (rt_real)1.4, (rt_real)-0.4), (rt_real)0.35, add(s, &m), 0, NULL), RT_OK);
     m = mat(0.3f, 0.6f, 1);
     m.pigment.color[0].f = 0.7f;
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec((rt_real)1.2, (rt_real)0.3, (rt_real)-1.2), (rt_real)0.4, add(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec((rt_real)1.2, (rt_real)0.3, (rt_real)-1.2), (rt_real)0.4, add(s, &m), 0, NULL), RT_OK);
     m = mat(1, 1, 0);
     CHECK_INT(rt_scene_add_triangle(s, rt_vec((rt_real)-2.5, (rt_real)-0.5, (rt_real)-1.5),
                                     rt_vec((rt_real)-1.5, (rt_real)-0.5, (rt_real)-2.5),
-                                    rt_vec(-2, (rt_real)0.8, -2), add(s, &m), RT_OBJECT_NO_SHADOW), RT_OK);
+                                    rt_vec(-2, (rt_real)0.8, -2), add(s, &m), RT_OBJECT_NO_SHADOW, NULL), RT_OK);
     return rt_render_scene(s, camera(rt_vec(0, 2, -5), rt_vec(0, 0, 0), W, H), W, H);
 }
 
@@ -253,7 +253,7 @@ static float *glass_rt(void)
     m.pigment.scale = rt_vec((rt_real)0.5, (rt_real)0.5, (rt_real)0.5);
     m.finish.ambient = rt_rgb(0.3f, 0.3f, 0.3f);
     m.finish.diffuse = 0.6f;
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 1, 0), (rt_real)-1.25, add(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 1, 0), (rt_real)-1.25, add(s, &m), 0, NULL), RT_OK);
     m = mat(1, 1, 1);
     m.pigment.color[0].t = 0.9f;
     m.finish.ambient = rt_rgb(0, 0, 0);
@@ -262,7 +262,7 @@ static float *glass_rt(void)
     m.finish.phong_size = 80;
     m.finish.reflection_min = m.finish.reflection_max = rt_rgb(0.08f, 0.08f, 0.08f);
     m.interior.ior = 1.5f;
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, (rt_real)-0.2, 0), 1, add(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, (rt_real)-0.2, 0), 1, add(s, &m), 0, NULL), RT_OK);
     return rt_render_scene(s, camera(rt_vec(0, (rt_real)1.2, (rt_real)-4.5), rt_vec(0, (rt_real)-0.3, 0), W, H), W, H);
 }
 
@@ -310,10 +310,10 @@ static float *mirror_rt(void)
     m.finish.reflection_min = rt_rgb(0.1f, 0.1f, 0.1f);
     m.finish.reflection_max = rt_rgb(0.7f, 0.7f, 0.7f);
     m.finish.reflection_falloff = 2;
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec((rt_real)1.2, 0, (rt_real)0.5), 1, add(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec((rt_real)1.2, 0, (rt_real)0.5), 1, add(s, &m), 0, NULL), RT_OK);
     m = mat(0.6f, 0.3f, 0.3f);
     m.finish.reflection_min = m.finish.reflection_max = rt_rgb(0.2f, 0.2f, 0.2f);
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 1, 0), (rt_real)-1.5, add(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 1, 0), (rt_real)-1.5, add(s, &m), 0, NULL), RT_OK);
     return rt_render_scene(s, camera(rt_vec(0, 1, -4), rt_vec(0, 0, 0), W, H), W, H);
 }
 
@@ -367,15 +367,15 @@ static float *nested_rt(void)
     m.pigment.color[1] = rt_rgbft_rgb(0.9f, 0.88f, 0.8f);
     m.pigment.scale = rt_vec((rt_real)0.6, (rt_real)0.6, (rt_real)0.6);
     m.finish.diffuse = 0.8f;
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 1, 0), (rt_real)-0.3, add(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 1, 0), (rt_real)-0.3, add(s, &m), 0, NULL), RT_OK);
     m = clear_glass(1.5f, 1, 1, 1, 0, 1);
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec((rt_real)-1.2, (rt_real)0.7, 0), 1, add(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec((rt_real)-1.2, (rt_real)0.7, 0), 1, add(s, &m), 0, NULL), RT_OK);
     m = clear_glass(1.0f, 1, 1, 1, 0, 1);
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec((rt_real)-1.05, (rt_real)0.8, (rt_real)-0.1), (rt_real)0.5, add(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec((rt_real)-1.05, (rt_real)0.8, (rt_real)-0.1), (rt_real)0.5, add(s, &m), 0, NULL), RT_OK);
     m = clear_glass(1.33f, 1, 1, 1, 0, 1);
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec((rt_real)1.1, (rt_real)0.7, (rt_real)-0.2), (rt_real)0.9, add(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec((rt_real)1.1, (rt_real)0.7, (rt_real)-0.2), (rt_real)0.9, add(s, &m), 0, NULL), RT_OK);
     m = clear_glass(2.4f, 1, 0.85f, 0.9f, 1, 0);
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec((rt_real)1.1, (rt_real)0.7, (rt_real)-0.2), (rt_real)0.5, add(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec((rt_real)1.1, (rt_real)0.7, (rt_real)-0.2), (rt_real)0.5, add(s, &m), 0, NULL), RT_OK);
     return rt_render_scene(s, camera(rt_vec(0, (rt_real)1.2, (rt_real)-4.5), rt_vec(0, (rt_real)0.4, 0), W, H), W, H);
 }
 
@@ -410,8 +410,8 @@ static float *fade_shadow_rt(void)
     CHECK_INT(rt_scene_create(&s, NULL), RT_OK);
     m.finish.ambient = rt_rgb(0, 0, 0);
     m.finish.diffuse = 1;
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 1, add(s, &m), 0), RT_OK);
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, -7), 1, add(s, &g), 0), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 1, add(s, &m), 0, NULL), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, -7), 1, add(s, &g), 0, NULL), RT_OK);
     light(s, rt_vec(0, 0, -10), 1, 1, 1, 0, 0);
     return rt_render_scene(s, cam5(), 1, 1);
 }
@@ -430,8 +430,8 @@ static float *fade_exp_rt(void)
     g.interior.ior = 1.3f;
     m.finish.ambient = rt_rgb(1, 1, 1);
     m.finish.diffuse = 0;
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add(s, &g), 0), RT_OK);
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 3, add(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add(s, &g), 0, NULL), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 3, add(s, &m), 0, NULL), RT_OK);
     return rt_render_scene(s, cam5(), 1, 1);
 }
 
@@ -458,10 +458,10 @@ static float *conserve_rt(void)
     g.finish.reflection_fresnel = 1;
     g.finish.conserve_energy = 1;
     g.interior.ior = 1.5f;
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, -1), 0, add(s, &g), 0), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, -1), 0, add(s, &g), 0, NULL), RT_OK);
     b.finish.ambient = rt_rgb(1, 1, 1);
     b.finish.diffuse = 0;
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, -1), -2, add(s, &b), 0), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, -1), -2, add(s, &b), 0, NULL), RT_OK);
     return rt_render_scene(s, cam45(), 1, 1);
 }
 
@@ -488,10 +488,10 @@ static float *inside_rt(void)
     g.finish.reflection_fresnel = 1;
     g.finish.conserve_energy = 1;
     g.interior.ior = 1.5f;
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 0, add(s, &g), 0), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 0, add(s, &g), 0, NULL), RT_OK);
     b.finish.ambient = rt_rgb(1, 1, 1);
     b.finish.diffuse = 0;
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), -2, add(s, &b), 0), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), -2, add(s, &b), 0, NULL), RT_OK);
     return rt_render_scene(s, cam45(), 1, 1);
 }
 
@@ -513,10 +513,10 @@ static float *tir_filter_rt(void)
     g.finish.ambient = rt_rgb(0.2f, 0.2f, 0.2f);
     g.finish.diffuse = 0;
     g.interior.ior = 1.5f;
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 0, add(s, &g), 0), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 0, add(s, &g), 0, NULL), RT_OK);
     b.finish.ambient = rt_rgb(1, 1, 1);
     b.finish.diffuse = 0;
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), -2, add(s, &b), 0), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), -2, add(s, &b), 0, NULL), RT_OK);
     return rt_render_scene(s, cam45(), 1, 1);
 }
 
@@ -544,7 +544,7 @@ static float *exponent_rt(void)
     m.finish.reflection_min = m.finish.reflection_max = rt_rgb(0.5f, 0.5f, 0.5f);
     m.finish.reflection_exponent = 2;
     m.finish.reflection_metallic = 1;
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, -1), 0, add(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, -1), 0, add(s, &m), 0, NULL), RT_OK);
     return rt_render_scene(s, cam45(), 1, 1);
 }
 
@@ -580,9 +580,9 @@ static float *nested_fresnel_rt(int overlap)
     clear.finish.ambient = rt_rgb(0, 0, 0);
     clear.finish.diffuse = 0;
     clear.interior.ior = overlap ? 1.2f : 1.33f;
-    if (!overlap) CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 2, add(s, &clear), 0), RT_OK);
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add(s, &core), 0), RT_OK);
-    if (overlap) CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 1), (rt_real)1.5, add(s, &clear), 0), RT_OK);
+    if (!overlap) CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 2, add(s, &clear), 0, NULL), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add(s, &core), 0, NULL), RT_OK);
+    if (overlap) CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 1), (rt_real)1.5, add(s, &clear), 0, NULL), RT_OK);
     return rt_render_scene(s, camera(rt_vec(0, 0, overlap ? (rt_real)0.3 : 0), rt_vec(0, 0, 1), 1, 1), 1, 1);
 }
 

@@ -70,7 +70,7 @@ static void add_std_light(rt_scene *s)
     rt_light l = rt_light_default();
     l.position = rt_vec(10, 10, -10);
     l.color = rt_rgb(1, 1, 1);
-    CHECK_INT(rt_scene_add_light(s, &l), RT_OK);
+    CHECK_INT(rt_scene_add_light(s, &l, NULL), RT_OK);
 }
 
 static rt_scene *new_scene(void)
@@ -155,7 +155,7 @@ static rt_color sph_scene(const rt_material *m)
 {
     rt_scene *s = new_scene();
     int id = add_mat(s, m);
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, id, 0), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, id, 0, NULL), RT_OK);
     add_std_light(s);
     return render1(s, cam_std(), NULL);
 }
@@ -168,7 +168,7 @@ static void t02_ambient(void)
     rt_color c;
     g.ambient_light = rt_rgb(1, 0.5f, 0.25f);
     CHECK_INT(rt_scene_set_settings(s, &g), RT_OK);
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &m), 0, NULL), RT_OK);
     c = render1(s, cam_std(), NULL);
     CHECK_POV(c, 2.40039, 0.89990, 0.30005);
     CHECK_EXACT(c, 0.8 * 3 * 1, 0.6 * 3 * 0.5, 0.4 * 3 * 0.25);
@@ -184,7 +184,7 @@ static void t02b_emission(void)
     m.finish.emission = rt_rgb(0.5f, 1, 2);
     g.ambient_light = rt_rgb(1, 0.5f, 0.25f);
     CHECK_INT(rt_scene_set_settings(s, &g), RT_OK);
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &m), 0, NULL), RT_OK);
     c = render1(s, cam_std(), NULL);
     CHECK_EXACT(c, 0.8 * 0.5, 0.6 * 1, 0.4 * 2);
 }
@@ -262,8 +262,8 @@ static void t08_light_fade(void)
     l.color = rt_rgb(1, 0.5f, 0.25f);
     l.fade_distance = 5;
     l.fade_power = 2;
-    CHECK_INT(rt_scene_add_light(s, &l), RT_OK);
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_light(s, &l, NULL), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &m), 0, NULL), RT_OK);
     c = render1(s, cam_std(), NULL);
     CHECK_POV(c, 0.03510, 0.02106, 0.01228);
     CHECK_EXACT(c, k * C0, k * C1 * 0.5, k * C2 * 0.25);
@@ -276,8 +276,8 @@ static rt_color blocker_scene(rt_rgbft blocker, unsigned flags)
     rt_material m = finish_material(C0, C1, C2, 0.1f, 0.8f);
     rt_material b = rt_material_default();
     b.pigment.color[0] = blocker;
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &m), 0), RT_OK);
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec(2, 2, -3), 0.5, add_mat(s, &b), flags), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &m), 0, NULL), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(2, 2, -3), 0.5, add_mat(s, &b), flags, NULL), RT_OK);
     add_std_light(s);
     return render1(s, cam_std(), NULL);
 }
@@ -313,7 +313,7 @@ static void t11_reflection(void)
     rt_color c;
     m.finish.reflection_min = m.finish.reflection_max = rt_rgb(0.5f, 0.5f, 0.5f);
     set_background(s, 0.2f, 0.4f, 0.6f);
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 1, add_mat(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 1, add_mat(s, &m), 0, NULL), RT_OK);
     c = render1(s, cam_std(), NULL);
     CHECK_POV(c, 0.09998, 0.19995, 0.30005);
     CHECK_EXACT(c, 0.1, 0.2, 0.3);
@@ -330,7 +330,7 @@ static void t12_fresnel(void)
     m.finish.reflection_fresnel = 1;
     m.interior.ior = 1.5f;
     set_background(s, 0.2f, 0.4f, 0.6f);
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 1, add_mat(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 1, add_mat(s, &m), 0, NULL), RT_OK);
     c = render1(s, cam_std(), NULL);
     CHECK_NEAR(R, 0.04, 1e-12); /* the closed form itself, at normal incidence */
     CHECK_POV(c, 0.00800, 0.01601, 0.02400);
@@ -352,7 +352,7 @@ static rt_color fresnel_45_scene(rt_real nz)
     m.finish.reflection_fresnel = 1;
     m.interior.ior = 1.5f;
     set_background(s, 0.2f, 0.4f, 0.6f);
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, nz), 0, add_mat(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, nz), 0, add_mat(s, &m), 0, NULL), RT_OK);
     return render1(s, cam_desc(rt_vec(0, 0, -1), rt_vec(1, 0, 0)), NULL);
 }
 
@@ -377,7 +377,7 @@ static void t13_falloff(void)
     m.finish.reflection_max = rt_rgb(0.9f, 0.9f, 0.9f);
     m.finish.reflection_falloff = 2;
     set_background(s, 0.2f, 0.4f, 0.6f);
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 0, add_mat(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 0, add_mat(s, &m), 0, NULL), RT_OK);
     c = render1(s, cam_desc(rt_vec(0, 0, -1), rt_vec(1, 0, 0)), NULL);
     CHECK_POV(c, 0.03372, 0.06744, 0.10120);
     CHECK_EXACT(c, R * 0.2, R * 0.4, R * 0.6);
@@ -392,7 +392,7 @@ static void t14_filter_transmit(void)
     m.finish.ambient = rt_rgb(1, 1, 1);
     m.finish.diffuse = 0;
     set_background(s, 0.2f, 0.4f, 0.6f);
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 1, add_mat(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 1, add_mat(s, &m), 0, NULL), RT_OK);
     c = render1(s, cam_std(), NULL);
     /* own colour times a = 1 - f - t, plus the background through c*f + t */
     CHECK_POV(c, 0.28003, 0.29004, 0.29492);
@@ -425,10 +425,10 @@ static rt_color glass_plane_scene(rt_camera_desc cd, rt_real back_d, double scal
     glass.finish.diffuse = 0;
     glass.interior.ior = 1.5f;
     back.pigment.color[0] = rt_rgbft_rgb(1, 0, 0);
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, -1), 0, add_mat(s, &glass), 0), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, -1), 0, add_mat(s, &glass), 0, NULL), RT_OK);
     pr.material = add_mat(s, &back);
     pr.scale = scale;
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, -1), back_d, pr.material, 0), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, -1), back_d, pr.material, 0, NULL), RT_OK);
     memset(&prog, 0, sizeof prog);
     prog.closest_hit = probe_hit;
     prog.user = &pr;
@@ -471,8 +471,8 @@ static rt_color mirrors_scene(int max_trace_level)
     if (max_trace_level) g.max_trace_level = max_trace_level;
     CHECK_INT(rt_scene_set_settings(s, &g), RT_OK);
     id = add_mat(s, &m);
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 1, id, 0), RT_OK);
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), -2, id, 0), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 1, id, 0, NULL), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), -2, id, 0, NULL), RT_OK);
     return render1(s, cam_desc(rt_vec(0, 0, -1), rt_vec(0, 0, 0)), NULL);
 }
 
@@ -499,7 +499,7 @@ static void t18_colour_promotion(void)
     m.finish.ambient = rt_rgb(1, 1, 1);
     m.finish.diffuse = 0;
     set_background(s, 0.25f, 0.25f, 0.25f);
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &m), 0, NULL), RT_OK);
     c = render1(s, cam_std(), NULL);
     CHECK_POV(c, 0.14062, 0.14062, 0.14062);
     CHECK_EXACT(c, 0.140625, 0.140625, 0.140625);
@@ -516,7 +516,7 @@ static rt_color opacity_scene(int legacy)
     g.background = rt_rgb(0.2f, 0.4f, 0.6f);
     g.legacy_opacity = legacy;
     CHECK_INT(rt_scene_set_settings(s, &g), RT_OK);
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 1, add_mat(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 1, add_mat(s, &m), 0, NULL), RT_OK);
     return render1(s, cam_std(), NULL);
 }
 
@@ -557,14 +557,14 @@ static void interior_fade(void)
     rt_color c;
     /* seen through, along a diameter, against a white ambient plane */
     s = new_scene();
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &g), 0), RT_OK);
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 3, add_mat(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &g), 0, NULL), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 3, add_mat(s, &m), 0, NULL), RT_OK);
     c = render1(s, cam_std(), NULL);
     CHECK_EXACT(c, 0.5 + 0.5 / 5, 0.25 + 0.75 / 5, 0 + 1.0 / 5);
     s = new_scene();
     g = fade_glass(1000);
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &g), 0), RT_OK);
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 3, add_mat(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &g), 0, NULL), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 3, add_mat(s, &m), 0, NULL), RT_OK);
     c = render1(s, cam_std(), NULL);
     CHECK_EXACT(c, exp(-0.5 * 2), exp(-0.75 * 2), exp(-1.0 * 2));
     /* in a shadow ray: the light behind the camera, the sphere between it and the lit
@@ -572,10 +572,10 @@ static void interior_fade(void)
     s = new_scene();
     m = finish_material(1, 1, 1, 0, 1);
     g = fade_glass(2);
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 1, add_mat(s, &m), 0), RT_OK);
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, -7), 1, add_mat(s, &g), 0), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 1, add_mat(s, &m), 0, NULL), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, -7), 1, add_mat(s, &g), 0, NULL), RT_OK);
     l.position = rt_vec(0, 0, -10);
-    CHECK_INT(rt_scene_add_light(s, &l), RT_OK);
+    CHECK_INT(rt_scene_add_light(s, &l, NULL), RT_OK);
     c = render1(s, cam_std(), NULL);
     CHECK_POV(c, 0.6, 0.4, 0.2);
     CHECK_EXACT(c, 0.5 + 0.5 / 5, 0.25 + 0.75 / 5, 0 + 1.0 / 5);
@@ -604,10 +604,10 @@ static rt_color nested_fresnel_scene(int variant)
     clear.finish.diffuse = 0;
     clear.interior.ior = variant == 2 ? 1.2f : 1.33f;
     set_background(s, 0.2f, 0.4f, 0.6f);
-    if (variant == 1) CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 2, add_mat(s, &clear), 0), RT_OK);
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &core), 0), RT_OK);
+    if (variant == 1) CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 2, add_mat(s, &clear), 0, NULL), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &core), 0, NULL), RT_OK);
     if (variant == 2) {
-        CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 1), 1.5, add_mat(s, &clear), 0), RT_OK);
+        CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 1), 1.5, add_mat(s, &clear), 0, NULL), RT_OK);
         cd = cam_desc(rt_vec(0, 0, (rt_real)0.3), rt_vec(0, 0, 1));
     }
     return render1(s, cd, NULL);
@@ -648,24 +648,24 @@ static void lights_extra(void)
     s = new_scene();
     l.position = rt_vec(10, 10, -10);
     l.shadowless = 1;
-    CHECK_INT(rt_scene_add_light(s, &l), RT_OK);
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_light(s, &l, NULL), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &m), 0, NULL), RT_OK);
     c = render1(s, cam_std(), NULL);
     CHECK_EXACT(c, (0.1 + k) * C0, (0.1 + k) * C1, (0.1 + k) * C2);
 
     /* the same with shadows: the highlight is back */
     s = new_scene();
     l.shadowless = 0;
-    CHECK_INT(rt_scene_add_light(s, &l), RT_OK);
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_light(s, &l, NULL), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &m), 0, NULL), RT_OK);
     c = render1(s, cam_std(), NULL);
     CHECK_EXACT(c, (0.1 + k) * C0 + ph, (0.1 + k) * C1 + ph, (0.1 + k) * C2 + ph);
 
     /* a light behind the surface adds nothing, highlights included */
     s = new_scene();
     l.position = rt_vec(10, 10, 10);
-    CHECK_INT(rt_scene_add_light(s, &l), RT_OK);
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_light(s, &l, NULL), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &m), 0, NULL), RT_OK);
     c = render1(s, cam_std(), NULL);
     CHECK_EXACT(c, 0.1 * C0, 0.1 * C1, 0.1 * C2);
 
@@ -674,8 +674,8 @@ static void lights_extra(void)
        nothing stands between the light and the surface */
     s = new_scene();
     l.position = rt_vec(2, 1, 10);
-    CHECK_INT(rt_scene_add_light(s, &l), RT_OK);
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), -1, add_mat(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_light(s, &l, NULL), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), -1, add_mat(s, &m), 0, NULL), RT_OK);
     c = render1(s, cam_std(), NULL);
     CHECK_EXACT(c, 0.1 * C0, 0.1 * C1, 0.1 * C2);
 
@@ -683,12 +683,12 @@ static void lights_extra(void)
     s = new_scene();
     l.position = rt_vec(0, 0, -10);
     l.color = rt_rgb(0.25f, 0.5f, 1);
-    CHECK_INT(rt_scene_add_light(s, &l), RT_OK);
+    CHECK_INT(rt_scene_add_light(s, &l, NULL), RT_OK);
     l.position = rt_vec(10, 0, -10);
     l.color = rt_rgb(1, 1, 1);
-    CHECK_INT(rt_scene_add_light(s, &l), RT_OK);
+    CHECK_INT(rt_scene_add_light(s, &l, NULL), RT_OK);
     m.finish.phong = 0;
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, -7), 1, add_mat(s, &m), 0), RT_OK); /* z = -1 */
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, -7), 1, add_mat(s, &m), 0, NULL), RT_OK); /* z = -1 */
     c = render1(s, cam_std(), NULL);
     {
         double k2 = 0.8 * (9.0 / sqrt(181.0));
@@ -765,8 +765,8 @@ static void blocker_records(rt_rgbft blocker, recorder *k, rt_color *plain, rt_c
         rt_material m = finish_material(C0, C1, C2, 0.1f, 0.8f), b = rt_material_default();
         rt_programs prog;
         b.pigment.color[0] = blocker;
-        CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &m), 0), RT_OK);
-        CHECK_INT(rt_scene_add_sphere(s, rt_vec(2, 2, -3), 0.5, add_mat(s, &b), 0), RT_OK);
+        CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &m), 0, NULL), RT_OK);
+        CHECK_INT(rt_scene_add_sphere(s, rt_vec(2, 2, -3), 0.5, add_mat(s, &b), 0, NULL), RT_OK);
         add_std_light(s);
         memset(&prog, 0, sizeof prog);
         memset(k, 0, sizeof *k);
@@ -813,7 +813,7 @@ static void ray_records(void)
         rt_programs prog;
         m.finish.reflection_min = m.finish.reflection_max = rt_rgb(0.5f, 0.5f, 0.5f);
         set_background(s, 0.2f, 0.4f, 0.6f);
-        CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 1, add_mat(s, &m), 0), RT_OK);
+        CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 1, add_mat(s, &m), 0, NULL), RT_OK);
         memset(&prog, 0, sizeof prog);
         memset(&k, 0, sizeof k);
         prog.record = record_ray;

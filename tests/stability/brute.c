@@ -22,7 +22,7 @@ brute *brute_create(void)
 
 int brute_add_triangle(brute *b, rt_vec3 p0, rt_vec3 p1, rt_vec3 p2)
 {
-    return rt_scene_add_triangle(b->s, p0, p1, p2, b->mat, 0) == RT_OK;
+    return rt_scene_add_triangle(b->s, p0, p1, p2, b->mat, 0, NULL) == RT_OK;
 }
 
 int brute_commit(brute *b)

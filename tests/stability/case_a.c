@@ -25,7 +25,7 @@ static rt_scene *tri_scene(const rt_vec3 *v, int n, int *rejected)
     rt_scene_create(&s, NULL);
     rt_scene_add_material(s, &m, &mat);
     for (i = 0; i < n; i++)
-        if (rt_scene_add_triangle(s, v[3 * i], v[3 * i + 1], v[3 * i + 2], mat, 0) != RT_OK) bad++;
+        if (rt_scene_add_triangle(s, v[3 * i], v[3 * i + 1], v[3 * i + 2], mat, 0, NULL) != RT_OK) bad++;
     if (rejected) *rejected = bad;
     rt_scene_commit(s);
     return s;
@@ -669,7 +669,7 @@ static void case_a6(void)
         /* exactly zero area after rounding (in float the sliver and the needle become so) */
         nq = qv_cross(qv_sub(qv_of(v[k][1]), qv_of(v[k][0])), qv_sub(qv_of(v[k][2]), qv_of(v[k][0])));
         zero_area[k] = nq.x == 0 && nq.y == 0 && nq.z == 0;
-        res[k] = rt_scene_add_triangle(s, v[k][0], v[k][1], v[k][2], mat, 0);
+        res[k] = rt_scene_add_triangle(s, v[k][0], v[k][1], v[k][2], mat, 0, NULL);
         strcat(res[k] == RT_OK ? kept : dropped, names[k]);
         strcat(res[k] == RT_OK ? kept : dropped, "; ");
     }

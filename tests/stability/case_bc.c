@@ -7,7 +7,7 @@ static rt_scene *sphere_scene(rt_vec3 c, rt_real r)
     int mat;
     rt_scene_create(&s, NULL);
     rt_scene_add_material(s, &m, &mat);
-    rt_scene_add_sphere(s, c, r, mat, 0);
+    rt_scene_add_sphere(s, c, r, mat, 0, NULL);
     rt_scene_commit(s);
     return s;
 }
@@ -421,7 +421,7 @@ static void case_c1(void)
     int mat;
     rt_scene_create(&s, NULL);
     rt_scene_add_material(s, &m, &mat);
-    rt_scene_add_plane(s, rt_vec(0, 1, 0), 0, mat, 0);
+    rt_scene_add_plane(s, rt_vec(0, 1, 0), 0, mat, 0, NULL);
     rt_scene_commit(s);
     ctx_of(&ctx, s);
     rng_seed(&r, 0xC1);

@@ -30,9 +30,9 @@ static void case_d1(void)
                 E = rv(dv_add(tv, dv_mul(dv3(0.5, 4, -8), S)));
                 rt_scene_create(&s, NULL);
                 rt_scene_add_material(s, &m, &mat);
-                if (k == 0) rt_scene_add_sphere(s, c, (rt_real)S, mat, 0);
-                else if (k == 1) rt_scene_add_triangle(s, v[0], v[1], v[2], mat, 0);
-                else rt_scene_add_plane(s, rv(pn), (rt_real)dv_dot(pn, tv), mat, 0);
+                if (k == 0) rt_scene_add_sphere(s, c, (rt_real)S, mat, 0, NULL);
+                else if (k == 1) rt_scene_add_triangle(s, v[0], v[1], v[2], mat, 0, NULL);
+                else rt_scene_add_plane(s, rv(pn), (rt_real)dv_dot(pn, tv), mat, 0, NULL);
                 rt_scene_commit(s);
                 ctx_of(&ctx, s);
                 rng_seed(&r, 0xD1 + (uint64_t)(16 * it + 4 * is + k));

@@ -138,7 +138,7 @@ static rt_scene *glass_plane_scene(int fresnel)
     rt_scene_create(&s, NULL);
     rt_scene_set_settings(s, &g);
     rt_scene_add_material(s, &m, &mat);
-    rt_scene_add_plane(s, rt_vec(0, 1, 0), 0, mat, 0);
+    rt_scene_add_plane(s, rt_vec(0, 1, 0), 0, mat, 0, NULL);
     rt_scene_commit(s);
     return s;
 }
@@ -211,7 +211,7 @@ static void case_f1(void)
         long bad = 0;
         rt_scene_create(&ss, NULL);
         rt_scene_add_material(ss, &m, &mat);
-        rt_scene_add_sphere(ss, rt_vec(0, 0, 0), 1, mat, 0);
+        rt_scene_add_sphere(ss, rt_vec(0, 0, 0), 1, mat, 0, NULL);
         rt_scene_commit(ss);
         rng_seed(&gs.r, 0xF1B);
         gs.d = (rt_vec3 *)malloc((size_t)nb * sizeof(rt_vec3));
@@ -248,7 +248,7 @@ static void case_f1(void)
         rt_scene_create(&sg, NULL);
         rt_scene_set_settings(sg, &st);
         rt_scene_add_material(sg, &m, &mat);
-        rt_scene_add_plane(sg, rt_vec(0, 1, 0), 0, mat, 0);
+        rt_scene_add_plane(sg, rt_vec(0, 1, 0), 0, mat, 0, NULL);
         rt_scene_commit(sg);
         memset(&rg, 0, sizeof rg);
         record(&rg, sg, rt_vec(0, 1, 0), 4, f1_graze_rays, NULL);
@@ -329,8 +329,8 @@ static void case_f2(void)
     rt_scene_create(&s, NULL);
     rt_scene_set_settings(s, &st);
     rt_scene_add_material(s, &m, &mat);
-    rt_scene_add_plane(s, rt_vec(0, 1, 0), 0, mat, 0);
-    rt_scene_add_plane(s, rt_vec(0, 1, 0), 1, mat, 0);
+    rt_scene_add_plane(s, rt_vec(0, 1, 0), 0, mat, 0, NULL);
+    rt_scene_add_plane(s, rt_vec(0, 1, 0), 1, mat, 0, NULL);
     rt_scene_commit(s);
     memset(&rc, 0, sizeof rc);
     record(&rc, s, rt_vec(0, (rt_real)0.5, 0), 1, f2_ray, NULL);

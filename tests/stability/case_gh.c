@@ -39,29 +39,29 @@ static void case_g1(void)
     m = s.mat[0];
     rt_scene_add_material(a, &m, &mat);
     for (k = 0; k < 16; k++) {
-        rt_scene_add_sphere(a, s.obj[k].p[0], s.obj[k].r, mat, 0);
+        rt_scene_add_sphere(a, s.obj[k].p[0], s.obj[k].r, mat, 0, NULL);
         if (k % 2 == 1 && k / 2 < 11) {
             /* the bad ones between the valid ones */
             int j = k / 2;
             rt_real big = (rt_real)1e300;
             switch (j) {
-            case 0: res[j] = rt_scene_add_triangle(a, rt_vec((rt_real)nan_, 0, 0), rt_vec(1, 0, 0), rt_vec(0, 1, 0), mat, 0); break;
-            case 1: res[j] = rt_scene_add_triangle(a, rt_vec((rt_real)inf_, 0, 0), rt_vec(1, 0, 0), rt_vec(0, 1, 0), mat, 0); break;
-            case 2: res[j] = rt_scene_add_sphere(a, rt_vec(0, 0, -2), (rt_real)nan_, mat, 0); break;
-            case 3: res[j] = rt_scene_add_sphere(a, rt_vec(0, 0, -2), (rt_real)inf_, mat, 0); break;
-            case 4: res[j] = rt_scene_add_sphere(a, rt_vec(0, 0, -2), 0, mat, 0); break;
-            case 5: res[j] = rt_scene_add_sphere(a, rt_vec(0, 0, -2), -1, mat, 0); break;
-            case 6: res[j] = rt_scene_add_plane(a, rt_vec(0, 0, 0), 1, mat, 0); break;
-            case 7: res[j] = rt_scene_add_sphere(a, rt_vec(0, 0, 0), big, mat, 0); break;
+            case 0: res[j] = rt_scene_add_triangle(a, rt_vec((rt_real)nan_, 0, 0), rt_vec(1, 0, 0), rt_vec(0, 1, 0), mat, 0, NULL); break;
+            case 1: res[j] = rt_scene_add_triangle(a, rt_vec((rt_real)inf_, 0, 0), rt_vec(1, 0, 0), rt_vec(0, 1, 0), mat, 0, NULL); break;
+            case 2: res[j] = rt_scene_add_sphere(a, rt_vec(0, 0, -2), (rt_real)nan_, mat, 0, NULL); break;
+            case 3: res[j] = rt_scene_add_sphere(a, rt_vec(0, 0, -2), (rt_real)inf_, mat, 0, NULL); break;
+            case 4: res[j] = rt_scene_add_sphere(a, rt_vec(0, 0, -2), 0, mat, 0, NULL); break;
+            case 5: res[j] = rt_scene_add_sphere(a, rt_vec(0, 0, -2), -1, mat, 0, NULL); break;
+            case 6: res[j] = rt_scene_add_plane(a, rt_vec(0, 0, 0), 1, mat, 0, NULL); break;
+            case 7: res[j] = rt_scene_add_sphere(a, rt_vec(0, 0, 0), big, mat, 0, NULL); break;
             }
         }
     }
-    res[8] = rt_scene_add_triangle(a, rt_vec((rt_real)1e300, (rt_real)1e300, 0), rt_vec((rt_real)-1e300, (rt_real)1e300, 0), rt_vec(0, 0, 1), mat, 0);
-    res[9] = rt_scene_add_sphere(a, rt_vec((rt_real)nan_, 0, 0), 1, mat, 0);
-    res[10] = rt_scene_add_plane(a, rt_vec(0, 1, 0), (rt_real)nan_, mat, 0);
+    res[8] = rt_scene_add_triangle(a, rt_vec((rt_real)1e300, (rt_real)1e300, 0), rt_vec((rt_real)-1e300, (rt_real)1e300, 0), rt_vec(0, 0, 1), mat, 0, NULL);
+    res[9] = rt_scene_add_sphere(a, rt_vec((rt_real)nan_, 0, 0), 1, mat, 0, NULL);
+    res[10] = rt_scene_add_plane(a, rt_vec(0, 1, 0), (rt_real)nan_, mat, 0, NULL);
     /* not bad, only absurd: a unit sphere at 1e300 (far beyond anything); rt may keep it */
-    far_ok = rt_scene_add_sphere(a, rt_vec((rt_real)1e300, 0, 0), 1, mat, 0) == RT_OK;
-    rt_scene_add_light(a, &s.light[0]);
+    far_ok = rt_scene_add_sphere(a, rt_vec((rt_real)1e300, 0, 0), 1, mat, 0, NULL) == RT_OK;
+    rt_scene_add_light(a, &s.light[0], NULL);
     rt_scene_commit(a);
     memset(&ia_info, 0, sizeof ia_info);
     rt_scene_get_info(a, &ia_info);
@@ -314,8 +314,8 @@ static void case_g3(void)
         float *img;
         rt_scene_create(&s, NULL);
         rt_scene_add_material(s, &m, &mat);
-        rs = rt_scene_add_sphere(s, rt_vec((rt_real)1e-310, 0, 0), (rt_real)1e-310, mat, 0);
-        rtri = rt_scene_add_triangle(s, rt_vec(0, 0, 0), rt_vec((rt_real)1e-310, 0, 0), rt_vec(0, (rt_real)1e-310, 0), mat, 0);
+        rs = rt_scene_add_sphere(s, rt_vec((rt_real)1e-310, 0, 0), (rt_real)1e-310, mat, 0, NULL);
+        rtri = rt_scene_add_triangle(s, rt_vec(0, 0, 0), rt_vec((rt_real)1e-310, 0, 0), rt_vec(0, (rt_real)1e-310, 0), mat, 0, NULL);
         rt_scene_commit(s);
         memset(&cd, 0, sizeof cd);
         cd.location = rt_vec(0, 0, (rt_real)-1e-308); cd.look_at = rt_vec(0, 0, 0); cd.has_look_at = 1;
@@ -343,8 +343,8 @@ static void case_g3(void)
         for (k = 0; k < 2; k++) {
             rt_scene_create(&s[k], NULL);
             rt_scene_add_material(s[k], &m, &mat);
-            if (k == 0) rt_scene_add_plane(s[k], rv(dv_norm(dv3(0.1, 1, 0.2))), 0, mat, 0);
-            else rt_scene_add_triangle(s[k], rt_vec(-1, 0, -1), rt_vec(1, 0, -1), rt_vec(0, 0, 1), mat, 0);
+            if (k == 0) rt_scene_add_plane(s[k], rv(dv_norm(dv3(0.1, 1, 0.2))), 0, mat, 0, NULL);
+            else rt_scene_add_triangle(s[k], rt_vec(-1, 0, -1), rt_vec(1, 0, -1), rt_vec(0, 0, 1), mat, 0, NULL);
             rt_scene_commit(s[k]);
         }
         rng_seed(&r, 0x63);

@@ -319,16 +319,16 @@ rt_scene *sd_build(const sd *s, int *ids)
         const sd_obj *o = &s->obj[i];
         rt_result r = RT_OK;
         switch (o->kind) {
-        case SD_SPHERE: r = rt_scene_add_sphere(sc, o->p[0], o->r, o->mat, o->flags); break;
-        case SD_TRI: r = rt_scene_add_triangle(sc, o->p[0], o->p[1], o->p[2], o->mat, o->flags); break;
-        case SD_PLANE: r = rt_scene_add_plane(sc, o->p[0], o->r, o->mat, o->flags); break;
+        case SD_SPHERE: r = rt_scene_add_sphere(sc, o->p[0], o->r, o->mat, o->flags, NULL); break;
+        case SD_TRI: r = rt_scene_add_triangle(sc, o->p[0], o->p[1], o->p[2], o->mat, o->flags, NULL); break;
+        case SD_PLANE: r = rt_scene_add_plane(sc, o->p[0], o->r, o->mat, o->flags, NULL); break;
         case SD_BOX: r = add_box(sc, o->p[0], o->p[1], o->mat, o->flags); break;
         }
         if (ids) ids[i] = r == RT_OK ? id : -1;
         if (r == RT_OK) id++;
         else if (r != RT_ERROR_DEGENERATE) { rt_scene_destroy(sc); return NULL; }
     }
-    for (i = 0; i < s->nlight; i++) rt_scene_add_light(sc, &s->light[i]);
+    for (i = 0; i < s->nlight; i++) rt_scene_add_light(sc, &s->light[i], NULL);
     if (rt_scene_commit(sc) != RT_OK) { rt_scene_destroy(sc); return NULL; }
     return sc;
 }

@@ -3198,7 +3198,7 @@ static void pv_emit(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, 
         l.position = pv_rv(p);
         if (!isfinite(l.position.x) || !isfinite(l.position.y) || !isfinite(l.position.z))
             pv_fail(P, &n->pos, "light_source at a position that is not finite");
-        pv_check(P, rt_scene_add_light(E->s, &l), &n->pos);
+        pv_check(P, rt_scene_add_light(E->s, &l, NULL), &n->pos);
         return;
     }
     mat = pv_material_id(E, tex, texw, in);
@@ -3216,14 +3216,14 @@ static void pv_emit(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, 
         if (!(err <= 1e-9 * s2))
             pv_fail(P, &n->pos, "a sphere under a non-uniform scale (an ellipsoid) is not supported by rt");
         pv_xform_point(m, n->g, c);
-        pv_check(P, rt_scene_add_sphere(E->s, pv_rv(c), (rt_real)(n->g[3] * sqrt(s2)), mat, flags), &n->pos);
+        pv_check(P, rt_scene_add_sphere(E->s, pv_rv(c), (rt_real)(n->g[3] * sqrt(s2)), mat, flags, NULL), &n->pos);
         return;
     }
     case N_PLANE: {
         double nn[3], p0[3], l = pv_len3(n->g), d;
         pv_mat inv;
         if (pv_is_identity(m) || !(l > 0)) {
-            pv_check(P, rt_scene_add_plane(E->s, pv_rv(n->g), (rt_real)n->g[3], mat, flags), &n->pos);
+            pv_check(P, rt_scene_add_plane(E->s, pv_rv(n->g), (rt_real)n->g[3], mat, flags, NULL), &n->pos);
             return;
         }
         for (k = 0; k < 3; k++) { nn[k] = n->g[k] / l; p0[k] = nn[k] * n->g[3]; }
@@ -3233,13 +3233,13 @@ static void pv_emit(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, 
         l = pv_len3(nn);
         for (k = 0; k < 3; k++) nn[k] /= l;
         d = nn[0] * p0[0] + nn[1] * p0[1] + nn[2] * p0[2];
-        pv_check(P, rt_scene_add_plane(E->s, pv_rv(nn), (rt_real)d, mat, flags), &n->pos);
+        pv_check(P, rt_scene_add_plane(E->s, pv_rv(nn), (rt_real)d, mat, flags, NULL), &n->pos);
         return;
     }
     case N_TRIANGLE: {
         double p[3][3];
         for (k = 0; k < 3; k++) pv_xform_point(m, n->g + 3 * k, p[k]);
-        pv_check(P, rt_scene_add_triangle(E->s, pv_rv(p[0]), pv_rv(p[1]), pv_rv(p[2]), mat, flags), &n->pos);
+        pv_check(P, rt_scene_add_triangle(E->s, pv_rv(p[0]), pv_rv(p[1]), pv_rv(p[2]), mat, flags, NULL), &n->pos);
         return;
     }
     case N_SMOOTH: {
@@ -3253,7 +3253,7 @@ static void pv_emit(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, 
             pv_xform_normal(inv, n->g + 9 + 3 * k, p);
             nn[k] = pv_rv(p);
         }
-        pv_check(P, rt_scene_add_smooth_triangle(E->s, pp, nn, mat, flags), &n->pos);
+        pv_check(P, rt_scene_add_smooth_triangle(E->s, pp, nn, mat, flags, NULL), &n->pos);
         return;
     }
     case N_MESH:
