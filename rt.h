@@ -3118,85 +3118,234 @@ static rt_color rt__metal_tint(rt_color h, float m, float F, rt_color c)
     return rt_rgb(h.r * (1 + k * (c.r - 1)), h.g * (1 + k * (c.g - 1)), h.b * (1 + k * (c.b - 1)));
 }
 
+/* What the parts of POV-Ray's shading share about one surface hit. */
+typedef struct rt__surface {
+    const rt_hit *hit;
+    const rt_path *path;           /* the path of the ray that hit */
+    const rt_finish *fin;
+    rt_vec3 d, n;                  /* the ray's direction; the normal, turned to face the ray */
+    rt_rgbft pig;                  /* the pigment at the hit point */
+    rt_color c;                    /* its colour */
+    float a;                       /* opacity: what diffuse, ambient and emission are scaled by */
+    float cosi;                    /* cosine of the angle of incidence */
+} rt__surface;
+
+static rt_vec3 rt__mirror(rt_vec3 d, rt_vec3 n) { return rt__sub(d, rt__mul(n, 2 * rt__dot(d, n))); }
+
+/* Direct light: each light's diffuse term and highlights, added to col light by light, past
+   the shadow test. */
+static rt_color rt__direct(rt_context *ctx, const rt__surface *sf, rt_color col)
+{
+    const rt_scene *s = ctx->scene;
+    const rt_finish *fin = sf->fin;
+    rt_vec3 d = sf->d, n = sf->n, p = sf->hit->p;
+    size_t i;
+    for (i = 0; i < s->nlights; i++) {
+        const rt_light *L = &s->lights[i];
+        rt_vec3 lv = rt__sub(L->position, p);
+        rt_real dist = rt__len(lv);
+        rt_vec3 l = rt__mul(lv, 1 / dist);
+        rt_color cl = L->color;
+        rt_real nl = rt__dot(n, l);
+        if (L->fade_power > 0 && fabs(L->fade_distance) > RT__POV_EPSILON)
+            cl = rt__cscale(cl, (float)(2 / (1 + pow(dist / L->fade_distance, L->fade_power))));
+        if (fabsf(cl.r) < RT__POV_EPSILON && fabsf(cl.g) < RT__POV_EPSILON && fabsf(cl.b) < RT__POV_EPSILON)
+            continue;
+        if (!(nl >= RT__POV_EPSILON)) continue;      /* back-facing light: nothing at all */
+        if (!L->shadowless) {
+            cl = rt_shadow(ctx, sf->hit, sf->path, l, dist, cl);
+            if (rt__cdark(cl, (float)RT__POV_EPSILON)) continue;
+        }
+        if (fin->diffuse != 0) {
+            float id = fin->diffuse * (float)(fin->brilliance == 1 ? nl : pow(nl, fin->brilliance)) * sf->a;
+            col = rt__cadd(col, rt__cscale(rt__cmul(sf->c, cl), id));
+        }
+        if (L->shadowless) continue;                 /* fill lights give no highlights */
+        if (fin->phong > 0 || fin->specular > 0) {
+            rt_color h = fin->metallic != 0 ? rt__metal_tint(cl, fin->metallic, rt__metal_f(nl), sf->c) : cl;
+            if (fin->phong > 0) {
+                double ca = rt__dot(rt__mirror(d, n), l);
+                if (ca > 0 && !(fin->phong_size >= 60 && ca <= 0.0008))
+                    col = rt__cadd(col, rt__cscale(h, fin->phong * (float)pow(ca, fin->phong_size)));
+            }
+            if (fin->specular > 0) {
+                rt_vec3 hv = rt__mul(rt__sub(l, d), (rt_real)0.5);
+                rt_real hl = rt__len(hv);
+                if (hl > 0) {
+                    double cb = rt__dot(hv, n) / hl;
+                    if (cb > 0) {
+                        double e = fin->roughness != 0 ? 1.0 / fin->roughness : 0;
+                        col = rt__cadd(col, rt__cscale(h, fin->specular * (float)pow(cb, e)));
+                    }
+                }
+            }
+        }
+    }
+    return col;
+}
+
+/* The reflectivity R of POV-Ray 3.7's finish: reflection_min to reflection_max by the
+   Fresnel term (eta: POV-Ray's ior ratio at this surface) or by the falloff, then tinted
+   by reflection_metallic. */
+static rt_color rt__reflectivity(const rt__surface *sf, double eta)
+{
+    const rt_finish *fin = sf->fin;
+    float cosi = sf->cosi;
+    rt_color refl;
+    if (fin->reflection_fresnel) {
+        double gg = eta * eta + (double)cosi * cosi - 1, fr = 1;
+        if (gg > 0) {
+            double q = sqrt(gg), num = cosi * (q + cosi) - 1, den = cosi * (q - cosi) + 1;
+            fr = 0.5 * ((q - cosi) * (q - cosi)) / ((q + cosi) * (q + cosi)) * (1 + (num * num) / (den * den));
+            fr = fr < 0 ? 0 : fr > 1 ? 1 : fr;
+        }
+        refl = rt__cadd(rt__cscale(fin->reflection_max, (float)fr), rt__cscale(fin->reflection_min, (float)(1 - fr)));
+    } else {
+        double fo = pow(1 - cosi < 0 ? 0 : 1 - cosi, fin->reflection_falloff);
+        if (fabs(fo) < RT__POV_EPSILON) refl = fin->reflection_min;
+        else if (fabs(fo - 1) < RT__POV_EPSILON) refl = fin->reflection_max;
+        else refl = rt__cadd(rt__cscale(fin->reflection_max, (float)fo), rt__cscale(fin->reflection_min, (float)(1 - fo)));
+    }
+    if (fin->reflection_metallic != 0)
+        refl = rt__metal_tint(refl, fin->reflection_metallic, rt__metal_f(cosi), sf->c);
+    return refl;
+}
+
+/* The mirror ray, weighted by the reflectivity refl and added to col. */
+static rt_color rt__reflect(rt_context *ctx, const rt__surface *sf, rt_color refl, rt_color col)
+{
+    const rt_finish *fin = sf->fin;
+    float w = fin->reflection_fresnel
+                  ? rt__cmax(refl)
+                  : (rt__cmax(fin->reflection_max) > rt__cmax(fin->reflection_min) ? rt__cmax(fin->reflection_max)
+                                                                                  : rt__cmax(fin->reflection_min));
+    rt_path rp = *sf->path;
+    rp.type = RT_RAY_REFLECTED;
+    rp.weight = sf->path->weight * w;
+    rp.continued = 0;
+    if (rp.weight >= ctx->scene->settings.adc_bailout && rt__cnonzero(refl)) {
+        rt_ray rr;
+        rt_color cr;
+        rr.dir = rt__norm(rt__mirror(sf->d, sf->n));
+        rr.org = rt_offset_origin(sf->hit, rr.dir);
+        rr.tmin = 0; rr.tmax = RT__HUGE;
+        cr = rt_trace(ctx, &rr, &rp);
+        if (fin->reflection_exponent != 1 && fin->reflection_exponent != 0) {
+            double e = 1.0 / fin->reflection_exponent;
+            cr = rt_rgb((float)pow(cr.r > 0 ? cr.r : 0, e), (float)pow(cr.g > 0 ? cr.g : 0, e),
+                        (float)pow(cr.b > 0 ? cr.b : 0, e));
+        }
+        col = rt__cadd(col, rt__cmul(refl, cr));
+    }
+    return col;
+}
+
+#ifndef RT_NO_REFRACTION
+/* The transmitted ray, filtered by the pigment's filter and transmit (less the reflected
+   part with conserve_energy; refl is NULL without a reflection) and added to col. through
+   is the path beyond the surface and eta = n_from / n_to. With ior 1 the ray goes straight
+   on; with cont it is then handed back to rt_trace(), not traced. Past the critical angle
+   it becomes the mirror ray and *tir is set: the finish's own reflection is then skipped. */
+static rt_color rt__transmit(rt_context *ctx, const rt__surface *sf, const rt_path *through, double eta,
+                             const rt_color *refl, rt__cont *cont, int *tir, rt_color col)
+{
+    const rt_hit *hit = sf->hit;
+    const rt_path *path = sf->path;
+    rt_color c = sf->c;
+    rt_vec3 d = sf->d, n = sf->n;
+    rt_color F = rt_rgb(c.r * sf->pig.f + sf->pig.t, c.g * sf->pig.f + sf->pig.t, c.b * sf->pig.f + sf->pig.t);
+    rt_color A = rt_rgb(1, 1, 1);
+    float T = fabsf(rt__grey(F));
+    if (sf->fin->conserve_energy && refl) {
+        F.r *= refl->r < 0 ? 1 : 1 - refl->r > 1 ? 1 : 1 - refl->r;
+        F.g *= refl->g < 0 ? 1 : 1 - refl->g > 1 ? 1 : 1 - refl->g;
+        F.b *= refl->b < 0 ? 1 : 1 - refl->b > 1 ? 1 : 1 - refl->b;
+        T = fabsf(rt__grey(F));
+    }
+    if (T > 1) T = 1;
+    if (T > ctx->scene->settings.adc_bailout) {
+        const rt_interior *in = &ctx->scene->materials[hit->material].interior;
+        rt_ray tr;
+        rt_path tp = *through;
+        float fm = fabsf(F.r) > fabsf(F.g) ? fabsf(F.r) : fabsf(F.g);
+        if (fabsf(F.b) > fm) fm = fabsf(F.b);
+        /* leaving this object's interior: POV-Ray's fade over the distance inside */
+        if (in->fade_distance != 0 && rt__in_path(path, hit->object) >= 0) A = rt__fade(in, hit->t);
+        tp.type = RT_RAY_TRANSMITTED;
+        tp.weight = path->weight * fm;
+        tp.continued = 0;
+        tr.tmin = 0; tr.tmax = RT__HUGE;
+        if (fabs(eta - 1) < RT__POV_EPSILON) {
+            /* ior 1: straight on, and it does not count as a trace level */
+            tp.continued = 1;
+            tp.level = path->level;
+            tr.dir = d;
+        } else {
+            double c1 = fabs(rt__dot(d, n)), k = 1 + eta * eta * (c1 * c1 - 1);
+            tp.level = path->level;
+            if (k < 0) {
+                /* total internal reflection: a mirror ray with the transmission weight and
+                   the interiors as they were */
+                *tir = 1;
+                tp.interior_count = path->interior_count;
+                memcpy(tp.interiors, path->interiors, sizeof tp.interiors);
+                tp.type = RT_RAY_REFLECTED;
+                tr.dir = rt__norm(rt__mirror(d, n));
+            } else {
+                tr.dir = rt__norm(rt__add(rt__mul(d, (rt_real)eta), rt__mul(n, (rt_real)(eta * c1 - sqrt(k)))));
+            }
+        }
+        tr.org = rt_offset_origin(hit, tr.dir);
+        if (cont && tp.continued) {
+            cont->pending = 1;
+            cont->ray = tr;
+            cont->path = tp;
+            cont->filter = rt__cmul(A, F);
+        } else {
+            rt_color ct = rt_trace(ctx, &tr, &tp);
+            col = rt__cadd(col, *tir ? rt__cmul(A, ct) : rt__cmul(rt__cmul(A, ct), F));
+        }
+    }
+    return col;
+}
+#endif
 
 RTDEF rt_color rt_shade_povray(rt_context *ctx, const rt_ray *ray, const rt_hit *hit, const rt_path *path)
 {
     return rt__shade(ctx, ray, hit, path, NULL);
 }
 
-/* POV-Ray's shading; with cont, a straight see-through ray is handed back, not traced. */
+/* POV-Ray's shading: ambient and emission, direct light, then transmission and
+   reflection. With cont, a straight see-through ray is handed back, not traced. */
 static rt_color rt__shade(rt_context *ctx, const rt_ray *ray, const rt_hit *hit, const rt_path *path,
                           rt__cont *cont)
 {
     const rt_scene *s = ctx->scene;
     const rt_settings *g = &s->settings;
     const rt_material *m = &s->materials[hit->material];
-    const rt_finish *fin = &m->finish;
-    rt_vec3 d = ray->dir, n = hit->n, p = hit->p;
-    rt_rgbft pig = rt_pigment_eval(&m->pigment, p);
-    rt_color c = rt_rgb(pig.r, pig.g, pig.b), col, refl = rt__black;
-    float a, cosi;
+    rt__surface sf;
+    rt_color col, refl = rt__black;
     int have_refl = 0, tir = 0;
     double eta_fresnel = 1;
 #ifndef RT_NO_REFRACTION
     rt_path through;
     double eta = 1;
 #endif
-    if (rt__dot(n, d) > 0) n = rt__mul(n, -1);   /* POV-Ray always faces the normal to the ray */
-    a = g->legacy_opacity ? 1 - (pig.f * rt__cmax(c) + pig.t) : 1 - pig.f - pig.t;
+    sf.hit = hit; sf.path = path; sf.fin = &m->finish;
+    sf.d = ray->dir; sf.n = hit->n;
+    sf.pig = rt_pigment_eval(&m->pigment, hit->p);
+    sf.c = rt_rgb(sf.pig.r, sf.pig.g, sf.pig.b);
+    if (rt__dot(sf.n, sf.d) > 0) sf.n = rt__mul(sf.n, -1);   /* POV-Ray always faces the normal to the ray */
 #ifdef RT_NO_REFRACTION
-    a = 1;
+    sf.a = 1;
+#else
+    sf.a = g->legacy_opacity ? 1 - (sf.pig.f * rt__cmax(sf.c) + sf.pig.t) : 1 - sf.pig.f - sf.pig.t;
 #endif
-    cosi = (float)-rt__dot(d, n);
+    sf.cosi = (float)-rt__dot(sf.d, sf.n);
 
-    col = rt__cscale(rt__cadd(rt__cmul(rt__cmul(c, fin->ambient), g->ambient_light),
-                              rt__cmul(c, fin->emission)), a);
-
-    if (s->features & RT_FEATURE_LIGHTS) {
-        size_t i;
-        for (i = 0; i < s->nlights; i++) {
-            const rt_light *L = &s->lights[i];
-            rt_vec3 lv = rt__sub(L->position, p);
-            rt_real dist = rt__len(lv);
-            rt_vec3 l = rt__mul(lv, 1 / dist);
-            rt_color cl = L->color;
-            rt_real nl = rt__dot(n, l);
-            if (L->fade_power > 0 && fabs(L->fade_distance) > RT__POV_EPSILON)
-                cl = rt__cscale(cl, (float)(2 / (1 + pow(dist / L->fade_distance, L->fade_power))));
-            if (fabsf(cl.r) < RT__POV_EPSILON && fabsf(cl.g) < RT__POV_EPSILON && fabsf(cl.b) < RT__POV_EPSILON)
-                continue;
-            if (!(nl >= RT__POV_EPSILON)) continue;      /* back-facing light: nothing at all */
-            if (!L->shadowless) {
-                cl = rt_shadow(ctx, hit, path, l, dist, cl);
-                if (rt__cdark(cl, (float)RT__POV_EPSILON)) continue;
-            }
-            if (fin->diffuse != 0) {
-                float id = fin->diffuse * (float)(fin->brilliance == 1 ? nl : pow(nl, fin->brilliance)) * a;
-                col = rt__cadd(col, rt__cscale(rt__cmul(c, cl), id));
-            }
-            if (L->shadowless) continue;                 /* fill lights give no highlights */
-            if (fin->phong > 0 || fin->specular > 0) {
-                rt_color h = fin->metallic != 0 ? rt__metal_tint(cl, fin->metallic, rt__metal_f(nl), c) : cl;
-                if (fin->phong > 0) {
-                    rt_vec3 r = rt__sub(d, rt__mul(n, 2 * rt__dot(d, n)));
-                    double ca = rt__dot(r, l);
-                    if (ca > 0 && !(fin->phong_size >= 60 && ca <= 0.0008))
-                        col = rt__cadd(col, rt__cscale(h, fin->phong * (float)pow(ca, fin->phong_size)));
-                }
-                if (fin->specular > 0) {
-                    rt_vec3 hv = rt__mul(rt__sub(l, d), (rt_real)0.5);
-                    rt_real hl = rt__len(hv);
-                    if (hl > 0) {
-                        double cb = rt__dot(hv, n) / hl;
-                        if (cb > 0) {
-                            double e = fin->roughness != 0 ? 1.0 / fin->roughness : 0;
-                            col = rt__cadd(col, rt__cscale(h, fin->specular * (float)pow(cb, e)));
-                        }
-                    }
-                }
-            }
-        }
-    }
+    col = rt__cscale(rt__cadd(rt__cmul(rt__cmul(sf.c, sf.fin->ambient), g->ambient_light),
+                              rt__cmul(sf.c, sf.fin->emission)), sf.a);
+    if (s->features & RT_FEATURE_LIGHTS) col = rt__direct(ctx, &sf, col);
 
 #ifndef RT_NO_REFRACTION
     if (s->interiors) {
@@ -3206,112 +3355,16 @@ static rt_color rt__shade(rt_context *ctx, const rt_ray *ray, const rt_hit *hit,
         through = *path;
     }
 #endif
-
-    /* reflectivity R (POV-Ray 3.7, section 3.1 of its model) */
-    if (s->features & RT_FEATURE_REFLECTION) {
-        have_refl = rt__cnonzero(fin->reflection_min) || rt__cnonzero(fin->reflection_max);
-    }
-    if (have_refl) {
-        if (fin->reflection_fresnel) {
-            double gg = eta_fresnel * eta_fresnel + (double)cosi * cosi - 1, fr = 1;
-            if (gg > 0) {
-                double q = sqrt(gg), num = cosi * (q + cosi) - 1, den = cosi * (q - cosi) + 1;
-                fr = 0.5 * ((q - cosi) * (q - cosi)) / ((q + cosi) * (q + cosi)) * (1 + (num * num) / (den * den));
-                fr = fr < 0 ? 0 : fr > 1 ? 1 : fr;
-            }
-            refl = rt__cadd(rt__cscale(fin->reflection_max, (float)fr), rt__cscale(fin->reflection_min, (float)(1 - fr)));
-        } else {
-            double sf = pow(1 - cosi < 0 ? 0 : 1 - cosi, fin->reflection_falloff);
-            if (fabs(sf) < RT__POV_EPSILON) refl = fin->reflection_min;
-            else if (fabs(sf - 1) < RT__POV_EPSILON) refl = fin->reflection_max;
-            else refl = rt__cadd(rt__cscale(fin->reflection_max, (float)sf), rt__cscale(fin->reflection_min, (float)(1 - sf)));
-        }
-        if (fin->reflection_metallic != 0)
-            refl = rt__metal_tint(refl, fin->reflection_metallic, rt__metal_f(cosi), c);
-    }
-
+    if (s->features & RT_FEATURE_REFLECTION)
+        have_refl = rt__cnonzero(sf.fin->reflection_min) || rt__cnonzero(sf.fin->reflection_max);
+    if (have_refl) refl = rt__reflectivity(&sf, eta_fresnel);
 #ifndef RT_NO_REFRACTION
-    if ((s->features & RT_FEATURE_TRANSMISSION) && (pig.f != 0 || pig.t != 0)) {
-        rt_color F = rt_rgb(c.r * pig.f + pig.t, c.g * pig.f + pig.t, c.b * pig.f + pig.t), A = rt_rgb(1, 1, 1);
-        float T = fabsf(rt__grey(F));
-        if (fin->conserve_energy && have_refl) {
-            F.r *= refl.r < 0 ? 1 : 1 - refl.r > 1 ? 1 : 1 - refl.r;
-            F.g *= refl.g < 0 ? 1 : 1 - refl.g > 1 ? 1 : 1 - refl.g;
-            F.b *= refl.b < 0 ? 1 : 1 - refl.b > 1 ? 1 : 1 - refl.b;
-            T = fabsf(rt__grey(F));
-        }
-        if (T > 1) T = 1;
-        if (T > g->adc_bailout) {
-            const rt_interior *in = &m->interior;
-            rt_ray tr;
-            rt_path tp = through;
-            float fm = fabsf(F.r) > fabsf(F.g) ? fabsf(F.r) : fabsf(F.g);
-            if (fabsf(F.b) > fm) fm = fabsf(F.b);
-            /* leaving this object's interior: POV-Ray's fade over the distance inside */
-            if (in->fade_distance != 0 && rt__in_path(path, hit->object) >= 0) A = rt__fade(in, hit->t);
-            tp.type = RT_RAY_TRANSMITTED;
-            tp.weight = path->weight * fm;
-            tp.continued = 0;
-            tr.tmin = 0; tr.tmax = RT__HUGE;
-            if (fabs(eta - 1) < RT__POV_EPSILON) {
-                /* ior 1: straight on, and it does not count as a trace level */
-                tp.continued = 1;
-                tp.level = path->level;
-                tr.dir = d;
-            } else {
-                double c1 = fabs(rt__dot(d, n)), k = 1 + eta * eta * (c1 * c1 - 1);
-                tp.level = path->level;
-                if (k < 0) {
-                    /* total internal reflection: a mirror ray with the transmission weight and
-                       the interiors as they were; the finish's own reflection is skipped */
-                    tir = 1;
-                    tp.interior_count = path->interior_count;
-                    memcpy(tp.interiors, path->interiors, sizeof tp.interiors);
-                    tp.type = RT_RAY_REFLECTED;
-                    tr.dir = rt__norm(rt__sub(d, rt__mul(n, 2 * rt__dot(d, n))));
-                } else {
-                    tr.dir = rt__norm(rt__add(rt__mul(d, (rt_real)eta), rt__mul(n, (rt_real)(eta * c1 - sqrt(k)))));
-                }
-            }
-            tr.org = rt_offset_origin(hit, tr.dir);
-            if (cont && tp.continued) {
-                cont->pending = 1;
-                cont->ray = tr;
-                cont->path = tp;
-                cont->filter = rt__cmul(A, F);
-            } else {
-                rt_color ct = rt_trace(ctx, &tr, &tp);
-                col = rt__cadd(col, tir ? rt__cmul(A, ct) : rt__cmul(rt__cmul(A, ct), F));
-            }
-        }
-    }
+    if ((s->features & RT_FEATURE_TRANSMISSION) && (sf.pig.f != 0 || sf.pig.t != 0))
+        col = rt__transmit(ctx, &sf, &through, eta, have_refl ? &refl : NULL, cont, &tir, col);
+#else
+    (void)cont;
 #endif
-
-    if (have_refl && !tir) {
-        float w = fin->reflection_fresnel
-                      ? rt__cmax(refl)
-                      : (rt__cmax(fin->reflection_max) > rt__cmax(fin->reflection_min) ? rt__cmax(fin->reflection_max)
-                                                                                      : rt__cmax(fin->reflection_min));
-        rt_path rp = *path;
-        rp.type = RT_RAY_REFLECTED;
-        rp.weight = path->weight * w;
-        rp.continued = 0;
-        if (rp.weight >= g->adc_bailout && rt__cnonzero(refl)) {
-            rt_ray rr;
-            rt_color cr;
-            rr.dir = rt__norm(rt__sub(d, rt__mul(n, 2 * rt__dot(d, n))));
-            rr.org = rt_offset_origin(hit, rr.dir);
-            rr.tmin = 0; rr.tmax = RT__HUGE;
-            cr = rt_trace(ctx, &rr, &rp);
-            if (fin->reflection_exponent != 1 && fin->reflection_exponent != 0) {
-                double e = 1.0 / fin->reflection_exponent;
-                cr = rt_rgb((float)pow(cr.r > 0 ? cr.r : 0, e), (float)pow(cr.g > 0 ? cr.g : 0, e),
-                            (float)pow(cr.b > 0 ? cr.b : 0, e));
-            }
-            col = rt__cadd(col, rt__cmul(refl, cr));
-        }
-    }
-    (void)eta_fresnel; (void)cont;
+    if (have_refl && !tir) col = rt__reflect(ctx, &sf, refl, col);
     return col;
 }
 
