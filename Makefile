@@ -16,7 +16,8 @@
 PREFIX     ?= /usr/local
 INCLUDEDIR ?= $(PREFIX)/include
 PCDIR      ?= $(PREFIX)/lib/pkgconfig
-VERSION    := 0.1.0
+# the version is rt.h's (RT_VERSION_MAJOR, _MINOR, _PATCH)
+VERSION    := $(shell awk '/^\#define RT_VERSION_(MAJOR|MINOR|PATCH) / { v = v s $$3; s = "." } END { print v }' rt.h)
 
 GCC   ?= gcc
 CLANG ?= clang
@@ -350,7 +351,7 @@ bench: $(BUILD)/bench/bench $(BUILD)/rt
 
 .PHONY: bench
 
-# ---- numerical stability: tests/stability, the stiff and extreme cases of robustness.md.
+# ---- numerical stability: tests/stability, 29 stiff and extreme cases (A1-H1, see stab.c).
 # make stability: every case at full size, in double and float, with POV-Ray, and again in
 # five more builds (-O0, -march=native, FMA contraction, clang, sanitizers) that must agree;
 # one table on stdout and in $(BUILD)/stability/table.txt (a few minutes to a quarter hour).

@@ -1,5 +1,17 @@
 /* rt.h - a minimal Whitted ray tracer with POV-Ray 3.7's camera and finish model.
-   MIT licence (see the end of this file).
+   MIT licence (see the end of this file). Its version is RT_VERSION (see VERSION).
+
+   A scene of spheres, planes, triangles and meshes, with POV-Ray's pigments, finishes,
+   interiors, point lights and cameras, rendered into a float framebuffer as POV-Ray 3.7
+   renders it: ambient, diffuse, phong and specular light with shadows through transparent
+   objects, reflection, refraction and interior fade. The tracer can be driven piece by
+   piece through replaceable programs (ray generation, closest hit, any hit, miss).
+
+CONTENTS
+   USAGE, CONFIGURATION, COORDINATES AND UNITS, OPTION STRUCTS, OBJECT IDS, ERRORS,
+   THREADS, BVH, PROGRAMS, VERSION, and FUNCTIONS: the contract of every public function,
+   in the groups of the declarations below (results, scene, objects, materials, lights,
+   camera, render, programs, image output, vector helpers).
 
 USAGE
    In exactly one C or C++ file:
@@ -21,9 +33,9 @@ USAGE
        rt_scene_create(&s, NULL);
        m.pigment.color[0] = rt_rgbft_rgb(1, 0, 0);
        rt_scene_add_material(s, &m, &mat);
-       rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, mat, 0, NULL);
+       rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, mat, 0, NULL);  // NULL: no id wanted
        light.position = rt_vec(10, 10, -10);
-       rt_scene_add_light(s, &light);
+       rt_scene_add_light(s, &light, NULL);
        rt_scene_commit(s);                               // validates, builds the BVH
 
        cd.location = rt_vec(0, 0, -5); cd.look_at = rt_vec(0, 0, 0); cd.has_look_at = 1;
@@ -34,6 +46,8 @@ USAGE
        rt_write_pfm("out.pfm", fb, 640, 480);
        rt_scene_destroy(s);
 
+   Every call above returns an rt_result that real code checks (see ERRORS).
+
 CONFIGURATION (define before including the implementation)
    RT_FLOAT          compute in float instead of double (rt_real). Double is the default: it
                      matches POV-Ray, which computes in double, and survives extreme scenes.
@@ -42,6 +56,9 @@ CONFIGURATION (define before including the implementation)
    RT_MALLOC(sz,u), RT_FREE(p,u)
                      the allocator used when a scene has none (u is the user pointer).
    RT_ASSERT(x)      internal invariants (default: assert from <assert.h>).
+   RT_MAX_INTERIORS  depth of the interior (ior) stack a ray carries (default 16).
+   RT_SECONDS()      a clock in seconds for the build and render times in rt_stats.
+   The compile-out macros, each of which removes code and its cost:
    RT_NO_TRIANGLES, RT_NO_SPHERES, RT_NO_PLANES
                      compile out a primitive type; adding one then fails with
                      RT_ERROR_UNSUPPORTED.
@@ -51,8 +68,8 @@ CONFIGURATION (define before including the implementation)
    RT_NO_SIMD        no SIMD in the BVH (by default its box test uses AVX where the compiler
                      targets AVX, e.g. -mavx2, else SSE2 on x86-64, and its build SSE2); the
                      portable C computes the very same bits.
-   RT_MAX_INTERIORS  depth of the interior (ior) stack a ray carries (default 16).
-   RT_SECONDS()      a clock in seconds for the build and render times in rt_stats.
+   (RT_OBJECT_NO_SHADOW, and its deprecated old name RT_NO_SHADOW, is not one of them: it
+   is a run-time flag of one object.)
 
    Features a scene does not use cost nothing at run time: rt_scene_commit() derives what
    the scene uses (rt_scene_info.features), and no transmission code runs without a
@@ -68,6 +85,16 @@ OPTION STRUCTS
    "defaults" when zero-initialised: = {0} in C, memset or = {} in C++. Material, light and
    settings structs start from rt_material_default(), rt_light_default() and
    rt_settings_default(), because POV-Ray's defaults are not zero.
+
+OBJECT IDS
+   Each rt_scene_add_* function ends in an optional int *id (NULL: not wanted) and stores
+   there the id of what it added, or -1 when it fails. Objects (spheres, planes, triangles,
+   smooth triangles, meshes) share one numbering, 0, 1, 2, ... in the order they are added;
+   a failed add takes no id. It is the id a hit reports (rt_hit.object), and so what the
+   record program, and the ray tree of build/rt --ray-tree, calls an object. Materials and
+   lights are numbered the same way, each on its own.
+   The flags argument of an object takes RT_OBJECT_NO_SHADOW: the object casts no shadow
+   (it is still seen, reflected and refracted).
 
 ERRORS
    Every call that can fail returns an rt_result; RT_OK is 0. rt_result_string() names it.
@@ -109,9 +136,17 @@ PROGRAMS (the OptiX-like seams)
                   always find their occluder, so they cost a little more.
    Inside them, rt_trace(), rt_intersect(), rt_occluded() and rt_shadow() may be called.
 
-FUNCTIONS (all RTDEF)
+VERSION
+   RT_VERSION_MAJOR, RT_VERSION_MINOR, RT_VERSION_PATCH (integers) and RT_VERSION, the
+   string "MAJOR.MINOR.PATCH" made from them.
+
+FUNCTIONS (all RTDEF; the declarations below repeat each contract in a line)
+
+   Results
    const char *rt_result_string(rt_result r);
-       A constant English name of r.
+       A constant English name of r; "unknown result" for a value that is none.
+
+   Scene
    rt_result rt_scene_create(rt_scene **out, const rt_scene_desc *desc);
        A new empty scene with POV-Ray's global defaults (rt_settings_default()). desc may be
        NULL; a zero desc means the default allocator and a build on the calling thread. With
@@ -119,40 +154,62 @@ FUNCTIONS (all RTDEF)
        (see rt_scene_desc). *out is NULL on failure.
    void rt_scene_destroy(rt_scene *s);
        Frees everything the scene owns. NULL is allowed.
+   rt_settings rt_settings_default(void);
+       POV-Ray 3.7's global settings: ambient_light 1, max_trace_level 5, adc_bailout 1/255,
+       a black background.
    rt_result rt_scene_set_settings(rt_scene *s, const rt_settings *g);
        Global settings: background, ambient_light, max_trace_level, adc_bailout.
        Fails with RT_ERROR_INVALID_ARGUMENT for NaN values or a max_trace_level outside 1..256.
-   rt_result rt_scene_add_material(rt_scene *s, const rt_material *m, int *id);
-       Copies m and returns its id (0, 1, ...) in *id (id may be NULL).
-   rt_result rt_scene_add_sphere(rt_scene *s, rt_vec3 centre, rt_real radius, int material,
-                                 unsigned flags);
-   rt_result rt_scene_add_plane(rt_scene *s, rt_vec3 normal, rt_real d, int material,
-                                unsigned flags);
-       POV-Ray's plane { normal, d }: the points p with normalize(normal).p = d (d is not
-       divided by |normal|), seen from both sides; its inside is the half-space behind it.
-   rt_result rt_scene_add_triangle(rt_scene *s, rt_vec3 a, rt_vec3 b, rt_vec3 c, int material,
-                                   unsigned flags);
-   rt_result rt_scene_add_smooth_triangle(rt_scene *s, const rt_vec3 p[3], const rt_vec3 n[3],
-                                          int material, unsigned flags);
-       Vertex normals are normalised. As in POV-Ray, a smooth triangle whose normals do not
-       all lie strictly on one side of its plane is rejected (RT_ERROR_DEGENERATE).
-   rt_result rt_scene_add_mesh(rt_scene *s, const rt_mesh_desc *mesh, int *object);
-       An indexed triangle mesh; vertices (and normals, if given) are copied. It is one object
-       (one interior for refraction). Invalid triangles are skipped and counted; an index out
-       of range fails the call with RT_ERROR_INVALID_ARGUMENT and adds nothing. With normals,
-       shading interpolates them; a zero or non-finite vertex normal, or an interpolated
-       normal that cancels to zero, falls back to the face normal.
-   rt_result rt_scene_add_light(rt_scene *s, const rt_light *light);
    rt_result rt_scene_commit(rt_scene *s);
        Validates material references, derives the features in use and builds the BVH. Must be
        called after the last add and before rendering; adding again needs another commit.
    rt_result rt_scene_get_info(const rt_scene *s, rt_scene_info *info);
        Counts of objects, rejected primitives, BVH nodes and depth, the features in use.
-   rt_material rt_material_default(void);   rt_light rt_light_default(void);
-   rt_settings rt_settings_default(void);
-       POV-Ray 3.7's defaults (a black opaque pigment, ambient 0.1, diffuse 0.6, phong_size 40,
-       roughness 0.05, brilliance 1, ior 1; white light; ambient_light 1, max_trace_level 5,
-       adc_bailout 1/255, black background).
+
+   Objects (each stores its object id in *id, see OBJECT IDS; flags: RT_OBJECT_NO_SHADOW)
+   rt_result rt_scene_add_sphere(rt_scene *s, rt_vec3 centre, rt_real radius, int material,
+                                 unsigned flags, int *id);
+       A sphere; its inside is the ball.
+   rt_result rt_scene_add_plane(rt_scene *s, rt_vec3 normal, rt_real d, int material,
+                                unsigned flags, int *id);
+       POV-Ray's plane { normal, d }: the points p with normalize(normal).p = d (d is not
+       divided by |normal|), seen from both sides; its inside is the half-space behind it.
+   rt_result rt_scene_add_triangle(rt_scene *s, rt_vec3 a, rt_vec3 b, rt_vec3 c, int material,
+                                   unsigned flags, int *id);
+       A flat triangle, seen from both sides.
+   rt_result rt_scene_add_smooth_triangle(rt_scene *s, const rt_vec3 p[3], const rt_vec3 n[3],
+                                          int material, unsigned flags, int *id);
+       A triangle with vertex normals, which are normalised and interpolated. As in POV-Ray,
+       one whose normals do not all lie strictly on one side of its plane is rejected
+       (RT_ERROR_DEGENERATE).
+   rt_result rt_scene_add_mesh(rt_scene *s, const rt_mesh_desc *mesh, int *id);
+       An indexed triangle mesh; vertices (and normals, if given) are copied. It is one object
+       (one id, one interior for refraction; rt_hit.prim tells its triangles apart). Invalid
+       triangles are skipped and counted; an index out of range fails the call with
+       RT_ERROR_INVALID_ARGUMENT and adds nothing. With normals, shading interpolates them; a
+       zero or non-finite vertex normal, or an interpolated normal that cancels to zero, falls
+       back to the face normal.
+
+   Materials
+   rt_material rt_material_default(void);
+       POV-Ray 3.7's defaults: a black opaque pigment, ambient 0.1, diffuse 0.6, phong_size
+       40, roughness 0.05, brilliance 1, reflection falloff and exponent 1, ior 1.
+   rt_result rt_scene_add_material(rt_scene *s, const rt_material *m, int *id);
+       Copies m; its id (0, 1, ...) goes in *id and is what the add functions take as
+       material. References are checked by rt_scene_commit().
+   rt_rgbft rt_pigment_eval(const rt_pigment *p, rt_vec3 point);
+       The pigment's colour at a point: the solid colour, or, for the checker, color[0] on
+       the unit cubes whose lowest corner's coordinates sum to an even number and color[1]
+       on the others, the pattern scaled by scale, then moved by translate.
+
+   Lights
+   rt_light rt_light_default(void);
+       A white point light at the origin, without fade, casting shadows.
+   rt_result rt_scene_add_light(rt_scene *s, const rt_light *light, int *id);
+       Copies a point light; its id (0, 1, ...) goes in *id. RT_ERROR_INVALID_ARGUMENT for a
+       NaN or infinite position, colour or fade.
+
+   Camera
    rt_result rt_camera_init(rt_camera *cam, const rt_camera_desc *desc);
        Resolves a camera description as POV-Ray's parser does (defaults, angle, look_at/sky,
        handedness). RT_ERROR_INVALID_ARGUMENT for degenerate vectors or angle >= 180.
@@ -161,6 +218,8 @@ FUNCTIONS (all RTDEF)
        The ray through image point (x, y), in pixels from the top-left corner (the centre of
        pixel (i, j) is (i + 0.5, j + 0.5)). Returns 0 where the camera has no ray (outside a
        fisheye circle); the pixel is then black.
+
+   Render
    rt_result rt_render(const rt_scene *s, const rt_render_desc *desc);
        Renders rows [row_begin, row_end) of a width x height image into desc->framebuffer
        (width*height*3 floats, RGB, row 0 at the top; only those rows are written), one sample
@@ -172,6 +231,8 @@ FUNCTIONS (all RTDEF)
    rt_color rt_sample(rt_context *ctx, double x, double y);
        For callers that drive their own sampling (antialiasing): a context for one thread,
        and the colour of image point (x, y) through the raygen program.
+
+   Programs: what a program may call (see PROGRAMS)
    rt_color rt_trace(rt_context *ctx, const rt_ray *ray, const rt_path *path);
        Traces one ray as POV-Ray does: black when path->level >= max_trace_level or
        path->weight < adc_bailout, the miss program when nothing is hit, else the closest-hit
@@ -195,16 +256,35 @@ FUNCTIONS (all RTDEF)
        works at every scale).
    rt_color rt_shade_povray(rt_context *ctx, const rt_ray *ray, const rt_hit *hit,
                             const rt_path *path);
-       The default closest-hit program, for custom programs that extend it.
-   rt_rgbft rt_pigment_eval(const rt_pigment *p, rt_vec3 point);
+       The default closest-hit program, for custom programs that extend it: ambient and
+       emission, each light's diffuse and highlights past its shadow, then the transmitted
+       and the reflected ray, traced with rt_trace().
+
+   Image output
    rt_result rt_write_ppm(const char *path, const float *rgb, int width, int height);
    rt_result rt_write_pfm(const char *path, const float *rgb, int width, int height);
-       Binary PPM (8-bit, sRGB-encoded, rounded to nearest) and PFM (linear float). The file is
-       written to path + ".tmp" and renamed, so it is either whole or absent (two writers of
-       one path at the same time would share that temporary).
+       Binary PPM (8-bit, sRGB-encoded, rounded to nearest) and PFM (linear float) of a
+       framebuffer as rt_render() writes it. The file is written to path + ".tmp" and
+       renamed, so it is either whole or absent (two writers of one path at the same time
+       would share that temporary); RT_ERROR_IO when it cannot be.
+
+   Vector helpers (static inline, in every file that includes rt.h)
+   rt_vec3 rt_vec(rt_real x, rt_real y, rt_real z);
+   rt_color rt_rgb(float r, float g, float b);
+   rt_rgbft rt_rgbft_rgb(float r, float g, float b);
+       Constructors; rt_rgbft_rgb's filter and transmit are 0 (opaque).
 */
 #ifndef RT_INCLUDE_RT_H
 #define RT_INCLUDE_RT_H
+
+/* The version of rt.h: the one place it is written (the Makefile reads it from here). */
+#define RT_VERSION_MAJOR 0
+#define RT_VERSION_MINOR 1
+#define RT_VERSION_PATCH 0
+#define RT__STR(x) #x
+#define RT__XSTR(x) RT__STR(x)
+#define RT_VERSION \
+    RT__XSTR(RT_VERSION_MAJOR) "." RT__XSTR(RT_VERSION_MINOR) "." RT__XSTR(RT_VERSION_PATCH)
 
 #include <stddef.h>
 #include <stdint.h>
@@ -475,47 +555,116 @@ struct rt_context {                /* one per thread; fields are read-only for p
     rt_path primary;               /* the primary path, with the objects around the camera */
 };
 
+/* ========================================================================================
+   RESULTS
+   ======================================================================================== */
+/* A constant English name of r. */
 RTDEF const char *rt_result_string(rt_result r);
+
+/* ========================================================================================
+   SCENE: create, configure, commit (after the last add), inspect, destroy
+   ======================================================================================== */
+/* A new empty scene with POV-Ray's global defaults; desc may be NULL. */
 RTDEF rt_result rt_scene_create(rt_scene **out, const rt_scene_desc *desc);
+/* Frees everything the scene owns; NULL is allowed. */
 RTDEF void rt_scene_destroy(rt_scene *s);
+/* POV-Ray 3.7's global settings. */
+RTDEF rt_settings rt_settings_default(void);
+/* Background, ambient light, max_trace_level (1..256), adc_bailout (0..1). */
 RTDEF rt_result rt_scene_set_settings(rt_scene *s, const rt_settings *g);
-RTDEF rt_result rt_scene_add_material(rt_scene *s, const rt_material *m, int *id);
+/* Checks material references, derives the features used, builds the BVH. */
+RTDEF rt_result rt_scene_commit(rt_scene *s);
+/* Counts of objects and rejected primitives, BVH size and depth, features used. */
+RTDEF rt_result rt_scene_get_info(const rt_scene *s, rt_scene_info *info);
+
+/* ========================================================================================
+   OBJECTS: each stores its object id (0, 1, ... in the order added; -1 on failure) in *id
+   unless id is NULL; flags: RT_OBJECT_NO_SHADOW
+   ======================================================================================== */
+/* A sphere; radius > 0. */
 RTDEF rt_result rt_scene_add_sphere(rt_scene *s, rt_vec3 centre, rt_real radius, int material,
                                     unsigned flags, int *id);
+/* POV-Ray's plane { normal, d }: normalize(normal).p = d; inside behind it. */
 RTDEF rt_result rt_scene_add_plane(rt_scene *s, rt_vec3 normal, rt_real d, int material,
                                    unsigned flags, int *id);
+/* A flat triangle; a zero-area one is rejected. */
 RTDEF rt_result rt_scene_add_triangle(rt_scene *s, rt_vec3 a, rt_vec3 b, rt_vec3 c,
                                       int material, unsigned flags, int *id);
+/* A triangle with vertex normals, all on one side of its plane. */
 RTDEF rt_result rt_scene_add_smooth_triangle(rt_scene *s, const rt_vec3 p[3], const rt_vec3 n[3],
                                              int material, unsigned flags, int *id);
+/* An indexed mesh, copied: one object; invalid triangles are skipped and counted. */
 RTDEF rt_result rt_scene_add_mesh(rt_scene *s, const rt_mesh_desc *mesh, int *id);
-RTDEF rt_result rt_scene_add_light(rt_scene *s, const rt_light *light, int *id);
-RTDEF rt_result rt_scene_commit(rt_scene *s);
-RTDEF rt_result rt_scene_get_info(const rt_scene *s, rt_scene_info *info);
+
+/* ========================================================================================
+   MATERIALS
+   ======================================================================================== */
+/* POV-Ray 3.7's default pigment, finish and interior. */
 RTDEF rt_material rt_material_default(void);
+/* Copies m; its material id (0, 1, ...) goes in *id (id may be NULL). */
+RTDEF rt_result rt_scene_add_material(rt_scene *s, const rt_material *m, int *id);
+/* The pigment's colour at a point. */
+RTDEF rt_rgbft rt_pigment_eval(const rt_pigment *p, rt_vec3 point);
+
+/* ========================================================================================
+   LIGHTS
+   ======================================================================================== */
+/* A white point light at the origin, casting shadows, without fade. */
 RTDEF rt_light rt_light_default(void);
-RTDEF rt_settings rt_settings_default(void);
+/* Copies a point light; its light id (0, 1, ...) goes in *id (id may be NULL). */
+RTDEF rt_result rt_scene_add_light(rt_scene *s, const rt_light *light, int *id);
+
+/* ========================================================================================
+   CAMERA
+   ======================================================================================== */
+/* Resolves a camera description as POV-Ray's parser does. */
 RTDEF rt_result rt_camera_init(rt_camera *cam, const rt_camera_desc *desc);
+/* The ray through image point (x, y) in pixels from the top left; 0: no ray there. */
 RTDEF int rt_camera_ray(const rt_camera *cam, double x, double y, int width, int height,
                         rt_ray *ray);
+
+/* ========================================================================================
+   RENDER
+   ======================================================================================== */
+/* Renders rows [row_begin, row_end) into desc->framebuffer (RGB floats, row 0 at the top). */
 RTDEF rt_result rt_render(const rt_scene *s, const rt_render_desc *desc);
+/* A context for one thread that drives its own sampling. */
 RTDEF void rt_context_init(rt_context *ctx, const rt_scene *s, const rt_render_desc *desc);
+/* The colour of image point (x, y) through the raygen program. */
 RTDEF rt_color rt_sample(rt_context *ctx, double x, double y);
+
+/* ========================================================================================
+   PROGRAMS: what raygen, closest_hit, any_hit and miss programs may call
+   ======================================================================================== */
+/* The colour along one ray, as POV-Ray traces it (levels, bailout, miss, closest hit). */
 RTDEF rt_color rt_trace(rt_context *ctx, const rt_ray *ray, const rt_path *path);
+/* The closest hit in (tmin, tmax): 1 and *hit filled, else 0. */
 RTDEF int rt_intersect(rt_context *ctx, const rt_ray *ray, rt_hit *hit);
+/* 1 if an object that casts shadows lies in (tmin, tmax). */
 RTDEF int rt_occluded(rt_context *ctx, const rt_ray *ray);
+/* What reaches hit->p of a point light's colour at distance dist in unit direction l. */
 RTDEF rt_color rt_shadow(rt_context *ctx, const rt_hit *hit, const rt_path *path, rt_vec3 l,
                          rt_real dist, rt_color light);
+/* A ray origin next to hit->p on dir's side that cannot hit the same surface again. */
 RTDEF rt_vec3 rt_offset_origin(const rt_hit *hit, rt_vec3 dir);
+/* The default closest-hit program: POV-Ray 3.7's finish model. */
 RTDEF rt_color rt_shade_povray(rt_context *ctx, const rt_ray *ray, const rt_hit *hit,
                                const rt_path *path);
-RTDEF rt_rgbft rt_pigment_eval(const rt_pigment *p, rt_vec3 point);
+
+/* ========================================================================================
+   IMAGE OUTPUT: written to path.tmp, then renamed, so a file is whole or absent
+   ======================================================================================== */
+/* Binary PPM, 8-bit sRGB-encoded, rounded to nearest. */
 RTDEF rt_result rt_write_ppm(const char *path, const float *rgb, int width, int height);
+/* PFM, linear float. */
 RTDEF rt_result rt_write_pfm(const char *path, const float *rgb, int width, int height);
 
-/* small constructors */
+/* ========================================================================================
+   VECTOR HELPERS: constructors, static inline
+   ======================================================================================== */
 static inline rt_vec3 rt_vec(rt_real x, rt_real y, rt_real z) { rt_vec3 v; v.x = x; v.y = y; v.z = z; return v; }
 static inline rt_color rt_rgb(float r, float g, float b) { rt_color c; c.r = r; c.g = g; c.b = b; return c; }
+/* filter and transmit 0: opaque */
 static inline rt_rgbft rt_rgbft_rgb(float r, float g, float b) { rt_rgbft c; c.r = r; c.g = g; c.b = b; c.f = 0; c.t = 0; return c; }
 
 #ifdef __cplusplus

@@ -501,8 +501,18 @@ static void deep_see_through(void)
     CHECK_INT(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 0);
 }
 
+/* RT_VERSION is spelled from the three numbers, which the Makefile's VERSION reads too */
+static void version(void)
+{
+    char want[64];
+    snprintf(want, sizeof want, "%d.%d.%d", RT_VERSION_MAJOR, RT_VERSION_MINOR, RT_VERSION_PATCH);
+    CHECK(strcmp(RT_VERSION, want) == 0);
+    CHECK(RT_VERSION_MAJOR >= 0 && RT_VERSION_MINOR >= 0 && RT_VERSION_PATCH >= 0);
+}
+
 int main(void)
 {
+    version();
     result_strings();
     scene_calls();
     mesh_calls();

@@ -1,8 +1,8 @@
 /* examples/rt_image.h: PNG and OpenEXR writing and reading, the atomic replace, and the
    errors. Files go to $TMPDIR (or /tmp).
 
-   The PNG values are POV-Ray's (the model notes' T21: linear 0.5, 0.2, 0.0031308 -> 188, 124,
-   10 in an 8-bit sRGB PNG). Half floats are checked against their exact binary values. */
+   The PNG values are POV-Ray's (POV-Ray 3.7.0.10 writes linear 0.5, 0.2, 0.0031308 as 188,
+   124, 10 in an 8-bit sRGB PNG). Half floats are checked against their exact binary values. */
 #define RT_IMPLEMENTATION
 #include "rt.h"
 #define RT_IMAGE_IMPLEMENTATION
@@ -102,7 +102,7 @@ static void png_values(void)
     CHECK_INT(w, 5);
     CHECK_INT(h, 3);
     if (!back) return;
-    CHECK_NEAR(back[0] * 255, 188, 1e-3); /* T21 */
+    CHECK_NEAR(back[0] * 255, 188, 1e-3); /* POV-Ray's */
     CHECK_NEAR(back[1] * 255, 124, 1e-3);
     CHECK_NEAR(back[2] * 255, 10, 1e-3);
     CHECK_NEAR(back[3] * 255, 255, 1e-3); /* clamped */

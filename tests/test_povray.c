@@ -681,8 +681,9 @@ int main(void)
              getenv("TMPDIR") && getenv("TMPDIR")[0] ? getenv("TMPDIR") : "/tmp");
     if (!CHECK(mkdtemp(tmpdir) != NULL)) return check_summary("povray");
 
-    /* the pipeline itself: POV-Ray's value of T03 in the model notes (diffuse 0.8 at
-       n.l = 9/sqrt(281) on rgb <.5,.6,.7>) read back through the EXR reader */
+    /* the pipeline itself: the diffuse case T03 of test_shading.c (diffuse 0.8 at
+       n.l = 9/sqrt(281) on rgb <.5,.6,.7>), rendered by POV-Ray and read back through the
+       EXR reader */
     img = povray_render("T03", "camera { location <0,0,-5> look_at 0 right x up y }\n"
                                "light_source { <10,10,-10> rgb 1 }\n"
                                "sphere { 0, 1 pigment { rgb <0.5,0.6,0.7> } finish { ambient 0 diffuse 0.8 } }\n",

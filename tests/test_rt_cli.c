@@ -196,7 +196,8 @@ static void test_antialiasing(void)
     compare("fisheye +AM2 +A0.0 +R2 -J", "aafish.pov", 40, 30, "+AM2 +A0.0 +R2 -J");
 }
 
-/* The edge scene of POV-Ray's model notes: exact values for each method. */
+/* One pixel, its right fifth covered by a white triangle (edge at x = 0.3): the value
+   POV-Ray 3.7 gives with each antialiasing method, exactly. */
 static void test_aa_values(void)
 {
     static const struct { const char *opts; double want; } cases[] = {

@@ -1,6 +1,7 @@
 /* Each shading term of POV-Ray 3.7's model, one 1x1 render at a time, against the
-   single-pixel values that POV-Ray 3.7.0.10 produced for the same scenes (tests T02-T19b of
-   the model notes) and against the closed-form value of each term.
+   single-pixel values that POV-Ray 3.7.0.10 produced for the same scenes (cases T02-T19b,
+   the functions t02_ambient() to t19_opacity() below) and against the closed-form value of
+   each term.
 
    Tolerances:
    * POV_REL / POV_ABS: POV-Ray's values come from half-float EXR files, so they carry up to
@@ -38,7 +39,7 @@ static rt_camera_desc cam_desc(rt_vec3 loc, rt_vec3 look_at)
     return cd;
 }
 
-/* the model notes' Cam: camera { location <0,0,-5> look_at 0 right x up y } */
+/* the cases' camera: camera { location <0,0,-5> look_at 0 right x up y } */
 static rt_camera_desc cam_std(void) { return cam_desc(rt_vec(0, 0, -5), rt_vec(0, 0, 0)); }
 
 static rt_material finish_material(float r, float g, float b, float ambient, float diffuse)
@@ -64,7 +65,7 @@ static int add_mat(rt_scene *s, const rt_material *m)
     return id;
 }
 
-/* the model notes' Lt: light_source { <10,10,-10> rgb 1 } */
+/* the cases' light: light_source { <10,10,-10> rgb 1 } */
 static void add_std_light(rt_scene *s)
 {
     rt_light l = rt_light_default();
@@ -339,10 +340,10 @@ static void t12_fresnel(void)
 
 /* Fresnel off normal incidence, where eta and 1/eta differ (T12 cannot tell them apart):
    45 degrees onto the plane of T13. Seen from outside the glass half-space the closed form
-   of the model notes (3.1) applies; with the camera inside it (a plane's inside is the
-   half-space behind its normal, as in T16) the ray leaves glass beyond the critical angle
-   and the reflection is total. POV-Ray 3.7.0.10 gives .01004 .02010 .03014 and .2 .4 .6
-   for the two (16-bit linear PNG, 1x1). */
+   of the Fresnel reflectance for unpolarised light applies (as in t12_fresnel); with the
+   camera inside it (a plane's inside is the half-space behind its normal, as in T16) the
+   ray leaves glass beyond the critical angle and the reflection is total. POV-Ray 3.7.0.10
+   gives .01004 .02010 .03014 and .2 .4 .6 for the two (16-bit linear PNG, 1x1). */
 static rt_color fresnel_45_scene(rt_real nz)
 {
     rt_scene *s = new_scene();
@@ -456,7 +457,8 @@ static void t16_total_internal_reflection(void)
     double x = sqrt(3.0) + 3 * tan(PI / 3);
     CHECK_POV(c, 0.69287, 0.69287, 0.69287);
     CHECK_REL(c.r, 0.1 * x, EXACT_REL, EXACT_ABS);
-    /* the mirror ray of total internal reflection is not filtered by F (model notes 3.3) */
+    /* the mirror ray of total internal reflection is not filtered by F: POV-Ray adds it
+       at full strength */
     c = glass_plane_scene(cd, -3, 0.1, rgbft(1, 0.8f, 0.6f, 1, 0));
     CHECK_EXACT(c, 0.1 * x, 0.1 * x, 0.1 * x);
 }
@@ -531,10 +533,10 @@ static void t19_opacity(void)
     CHECK_EXACT(c, 0.1 * 0.5 + 0.6 * 0.2, 0.1 * 0.5 + 0.6 * 0.4, 0.1 * 0.25 + 0.45 * 0.6);
 }
 
-/* Interior fade (section 3.2 of the model notes): a ray leaving an object it travelled
+/* Interior fade, as POV-Ray 3.7 computes it: a ray leaving an object it travelled
    inside for a depth D is scaled by fade_color + (1 - fade_color) / (1 + (D/fd)^fp), or
    by exp(-(1 - fade_color) D / fd) for fade_power >= 1000; and shadow rays through it are
-   faded the same way (section 4). A fully transmitting sphere of radius 1 with ior 1 has
+   faded the same way. A fully transmitting sphere of radius 1 with ior 1 has
    D = 2 along a diameter. POV-Ray 3.7.0.10 gives .6 .4 .2 for the first and for the
    shadow (16-bit linear PNG, 1x1). */
 static rt_material fade_glass(float power)
@@ -583,8 +585,8 @@ static void interior_fade(void)
 
 /* Fresnel reflectivity in nested interiors. POV-Ray 3.7 takes the relative ior for the
    Fresnel term from its ComputeRelativeIOR(), which differs from the refraction's
-   bookkeeping (model notes 3.3) when the ray is inside more than one object: leaving the
-   innermost object it divides that object's ior by itself (1, so R = reflection_min),
+   bookkeeping (a stack of the interiors the ray is in) when the ray is inside more than
+   one object: leaving the innermost object it divides that object's ior by itself (1, so R = reflection_min),
    and leaving an object that is not the innermost it uses n_innermost / n_object. The
    scenes: an opaque, self-lit (ambient .5) core with reflection {0, 1 fresnel}, ior 2.4,
    seen from its centre, alone and inside a clear shell of ior 1.33; and an opaque sphere
@@ -670,7 +672,8 @@ static void lights_extra(void)
     CHECK_EXACT(c, 0.1 * C0, 0.1 * C1, 0.1 * C2);
 
     /* a plane lit from behind, seen from the front: the normal faces the viewer, so the
-       light is back-facing and only the ambient term is left (model notes 9.5), although
+       light is back-facing and POV-Ray drops it, shadow test and all, so only the ambient
+       term is left, although
        nothing stands between the light and the surface */
     s = new_scene();
     l.position = rt_vec(2, 1, 10);

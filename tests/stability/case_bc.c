@@ -60,7 +60,7 @@ static void case_b1(void)
             if (got && ref) { hits++; terr = max_d(terr, fabs((double)(((qf)h.t - t0) / t0))); }
         }
 #ifdef RT_FLOAT
-        /* robustness.md section 4: in float, B1 asks t within 1e-5 at D <= 1e3 only */
+        /* float has 24 bits: B1 asks t within 1e-5 there, and at D <= 1e3 only */
         fl_relaxed = 1;
         tpass = k == 0 ? terr < 1e-5 : 0;
 #else
@@ -196,7 +196,7 @@ static void case_b2(void)
         }
         snprintf(crit, sizeof crit, "h = %s: max relative t error", hn[k]);
 #ifdef RT_FLOAT
-        row("B2", crit, NULL, V_INFO, "none in float (section 4: no acne)", "float: ulp(1e5) = 0.0078", "%.2g (%ld hits, %ld missed)", terr, hits, miss);
+        row("B2", crit, NULL, V_INFO, "none in float (it is asked only to be free of acne)", "float: ulp(1e5) = 0.0078", "%.2g (%ld hits, %ld missed)", terr, hits, miss);
 #else
         row("B2", crit, NULL, terr <= bar[k] && miss == 0 ? V_PASS : V_FAIL, barn[k], NULL, "%.2g (%ld hits, %ld missed)", terr, hits, miss);
 #endif

@@ -53,7 +53,7 @@ static void case_e1(void)
         snprintf(crit, sizeof crit, "T = %s: pixels differing from T = 0 by > 1e-3; NaN", tn[j]);
 #ifdef RT_FLOAT
         if (Ts[j] > 1e4) {
-            row("E1", crit, NULL, V_INFO, "none in float beyond 1e4 (section 4)", "float: ulp(T) is 6e-8 T",
+            row("E1", crit, NULL, V_INFO, "none in float beyond 1e4", "float: ulp(T) is 6e-8 T",
                 "%.3f %% (%ld px); %ld", 100 * frac, d, nf);
             continue;
         }

@@ -1,5 +1,7 @@
-/* stab.c - rt's numerical-stability suite: the 29 stiff and extreme cases of
-   robustness.md section 2 (A1-H1), measured through rt.h's public API.
+/* stab.c - rt's numerical-stability suite: 29 stiff and extreme cases, A1-H1 (A: triangles
+   and the BVH, B: spheres, C: planes, D: secondary rays and self-intersection, E: extreme
+   ranges and the camera, F: refraction and recursion, G: data hygiene, H: coincident
+   surfaces; each case_*.c says what it asks and why), measured through rt.h's public API.
 
    Usage: stab [--quick | --medium] [--pov] [--only=ID[,ID...]]
      --quick   smaller ray counts (what make test runs)

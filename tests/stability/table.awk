@@ -35,10 +35,10 @@ END {
         while (j >= 1 && sortkey[idx[j]] > sortkey[x]) { idx[j + 1] = idx[j]; j-- }
         idx[j + 1] = x
     }
-    print "rt numerical-stability suite: the cases of robustness.md section 2"
+    print "rt numerical-stability suite: the stiff and extreme cases A1-H1 of tests/stability"
     print "builds: double and float (-DRT_FLOAT), gcc -O2 -ffp-contract=off; povray: POV-Ray 3.7 on the same scene"
     print "result: pass / fail against the bar; info: measured, not a test of rt (POV-Ray where it is known to be off,"
-    print "        or a float figure where robustness.md section 4 sets no float bar)"
+    print "        or a float figure where float precision is not held to a bar)"
     print ""
     printf "%-4s %-7s %-6s %s\n", "case", "build", "result", "criterion: figure  [bar]"
     nnote = 0; npass = 0; nfail = 0; nlim = 0; nunexp = 0; last = ""

@@ -27,7 +27,6 @@
 #include <time.h>
 #include <unistd.h>
 
-#define RT_VERSION "0.1.0"
 #define MAX_LIBS 32
 
 typedef struct options {
