@@ -1,5 +1,17 @@
 /* rt.h - a minimal Whitted ray tracer with POV-Ray 3.7's camera and finish model.
-   MIT licence (see the end of this file).
+   MIT licence (see the end of this file). Its version is RT_VERSION (see VERSION).
+
+   A scene of spheres, planes, triangles and meshes, with POV-Ray's pigments, finishes,
+   interiors, point lights and cameras, rendered into a float framebuffer as POV-Ray 3.7
+   renders it: ambient, diffuse, phong and specular light with shadows through transparent
+   objects, reflection, refraction and interior fade. The tracer can be driven piece by
+   piece through replaceable programs (ray generation, closest hit, any hit, miss).
+
+CONTENTS
+   USAGE, CONFIGURATION, COORDINATES AND UNITS, OPTION STRUCTS, OBJECT IDS, ERRORS,
+   THREADS, BVH, PROGRAMS, VERSION, and FUNCTIONS: the contract of every public function,
+   in the groups of the declarations below (results, scene, objects, materials, lights,
+   camera, render, programs, image output, vector helpers).
 
 USAGE
    In exactly one C or C++ file:
@@ -21,9 +33,9 @@ USAGE
        rt_scene_create(&s, NULL);
        m.pigment.color[0] = rt_rgbft_rgb(1, 0, 0);
        rt_scene_add_material(s, &m, &mat);
-       rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, mat, 0);
+       rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, mat, 0, NULL);  // NULL: no id wanted
        light.position = rt_vec(10, 10, -10);
-       rt_scene_add_light(s, &light);
+       rt_scene_add_light(s, &light, NULL);
        rt_scene_commit(s);                               // validates, builds the BVH
 
        cd.location = rt_vec(0, 0, -5); cd.look_at = rt_vec(0, 0, 0); cd.has_look_at = 1;
@@ -34,6 +46,8 @@ USAGE
        rt_write_pfm("out.pfm", fb, 640, 480);
        rt_scene_destroy(s);
 
+   Every call above returns an rt_result that real code checks (see ERRORS).
+
 CONFIGURATION (define before including the implementation)
    RT_FLOAT          compute in float instead of double (rt_real). Double is the default: it
                      matches POV-Ray, which computes in double, and survives extreme scenes.
@@ -42,6 +56,9 @@ CONFIGURATION (define before including the implementation)
    RT_MALLOC(sz,u), RT_FREE(p,u)
                      the allocator used when a scene has none (u is the user pointer).
    RT_ASSERT(x)      internal invariants (default: assert from <assert.h>).
+   RT_MAX_INTERIORS  depth of the interior (ior) stack a ray carries (default 16).
+   RT_SECONDS()      a clock in seconds for the build and render times in rt_stats.
+   The compile-out macros, each of which removes code and its cost:
    RT_NO_TRIANGLES, RT_NO_SPHERES, RT_NO_PLANES
                      compile out a primitive type; adding one then fails with
                      RT_ERROR_UNSUPPORTED.
@@ -51,8 +68,8 @@ CONFIGURATION (define before including the implementation)
    RT_NO_SIMD        no SIMD in the BVH (by default its box test uses AVX where the compiler
                      targets AVX, e.g. -mavx2, else SSE2 on x86-64, and its build SSE2); the
                      portable C computes the very same bits.
-   RT_MAX_INTERIORS  depth of the interior (ior) stack a ray carries (default 16).
-   RT_SECONDS()      a clock in seconds for the build and render times in rt_stats.
+   (RT_OBJECT_NO_SHADOW, and its deprecated old name RT_NO_SHADOW, is not one of them: it
+   is a run-time flag of one object.)
 
    Features a scene does not use cost nothing at run time: rt_scene_commit() derives what
    the scene uses (rt_scene_info.features), and no transmission code runs without a
@@ -68,6 +85,16 @@ OPTION STRUCTS
    "defaults" when zero-initialised: = {0} in C, memset or = {} in C++. Material, light and
    settings structs start from rt_material_default(), rt_light_default() and
    rt_settings_default(), because POV-Ray's defaults are not zero.
+
+OBJECT IDS
+   Each rt_scene_add_* function ends in an optional int *id (NULL: not wanted) and stores
+   there the id of what it added, or -1 when it fails. Objects (spheres, planes, triangles,
+   smooth triangles, meshes) share one numbering, 0, 1, 2, ... in the order they are added;
+   a failed add takes no id. It is the id a hit reports (rt_hit.object), and so what the
+   record program, and the ray tree of build/rt --ray-tree, calls an object. Materials and
+   lights are numbered the same way, each on its own.
+   The flags argument of an object takes RT_OBJECT_NO_SHADOW: the object casts no shadow
+   (it is still seen, reflected and refracted).
 
 ERRORS
    Every call that can fail returns an rt_result; RT_OK is 0. rt_result_string() names it.
@@ -109,9 +136,17 @@ PROGRAMS (the OptiX-like seams)
                   always find their occluder, so they cost a little more.
    Inside them, rt_trace(), rt_intersect(), rt_occluded() and rt_shadow() may be called.
 
-FUNCTIONS (all RTDEF)
+VERSION
+   RT_VERSION_MAJOR, RT_VERSION_MINOR, RT_VERSION_PATCH (integers) and RT_VERSION, the
+   string "MAJOR.MINOR.PATCH" made from them.
+
+FUNCTIONS (all RTDEF; the declarations below repeat each contract in a line)
+
+   Results
    const char *rt_result_string(rt_result r);
-       A constant English name of r.
+       A constant English name of r; "unknown result" for a value that is none.
+
+   Scene
    rt_result rt_scene_create(rt_scene **out, const rt_scene_desc *desc);
        A new empty scene with POV-Ray's global defaults (rt_settings_default()). desc may be
        NULL; a zero desc means the default allocator and a build on the calling thread. With
@@ -119,40 +154,62 @@ FUNCTIONS (all RTDEF)
        (see rt_scene_desc). *out is NULL on failure.
    void rt_scene_destroy(rt_scene *s);
        Frees everything the scene owns. NULL is allowed.
+   rt_settings rt_settings_default(void);
+       POV-Ray 3.7's global settings: ambient_light 1, max_trace_level 5, adc_bailout 1/255,
+       a black background.
    rt_result rt_scene_set_settings(rt_scene *s, const rt_settings *g);
        Global settings: background, ambient_light, max_trace_level, adc_bailout.
        Fails with RT_ERROR_INVALID_ARGUMENT for NaN values or a max_trace_level outside 1..256.
-   rt_result rt_scene_add_material(rt_scene *s, const rt_material *m, int *id);
-       Copies m and returns its id (0, 1, ...) in *id (id may be NULL).
-   rt_result rt_scene_add_sphere(rt_scene *s, rt_vec3 centre, rt_real radius, int material,
-                                 unsigned flags);
-   rt_result rt_scene_add_plane(rt_scene *s, rt_vec3 normal, rt_real d, int material,
-                                unsigned flags);
-       POV-Ray's plane { normal, d }: the points p with normalize(normal).p = d (d is not
-       divided by |normal|), seen from both sides; its inside is the half-space behind it.
-   rt_result rt_scene_add_triangle(rt_scene *s, rt_vec3 a, rt_vec3 b, rt_vec3 c, int material,
-                                   unsigned flags);
-   rt_result rt_scene_add_smooth_triangle(rt_scene *s, const rt_vec3 p[3], const rt_vec3 n[3],
-                                          int material, unsigned flags);
-       Vertex normals are normalised. As in POV-Ray, a smooth triangle whose normals do not
-       all lie strictly on one side of its plane is rejected (RT_ERROR_DEGENERATE).
-   rt_result rt_scene_add_mesh(rt_scene *s, const rt_mesh_desc *mesh, int *object);
-       An indexed triangle mesh; vertices (and normals, if given) are copied. It is one object
-       (one interior for refraction). Invalid triangles are skipped and counted; an index out
-       of range fails the call with RT_ERROR_INVALID_ARGUMENT and adds nothing. With normals,
-       shading interpolates them; a zero or non-finite vertex normal, or an interpolated
-       normal that cancels to zero, falls back to the face normal.
-   rt_result rt_scene_add_light(rt_scene *s, const rt_light *light);
    rt_result rt_scene_commit(rt_scene *s);
        Validates material references, derives the features in use and builds the BVH. Must be
        called after the last add and before rendering; adding again needs another commit.
    rt_result rt_scene_get_info(const rt_scene *s, rt_scene_info *info);
        Counts of objects, rejected primitives, BVH nodes and depth, the features in use.
-   rt_material rt_material_default(void);   rt_light rt_light_default(void);
-   rt_settings rt_settings_default(void);
-       POV-Ray 3.7's defaults (a black opaque pigment, ambient 0.1, diffuse 0.6, phong_size 40,
-       roughness 0.05, brilliance 1, ior 1; white light; ambient_light 1, max_trace_level 5,
-       adc_bailout 1/255, black background).
+
+   Objects (each stores its object id in *id, see OBJECT IDS; flags: RT_OBJECT_NO_SHADOW)
+   rt_result rt_scene_add_sphere(rt_scene *s, rt_vec3 centre, rt_real radius, int material,
+                                 unsigned flags, int *id);
+       A sphere; its inside is the ball.
+   rt_result rt_scene_add_plane(rt_scene *s, rt_vec3 normal, rt_real d, int material,
+                                unsigned flags, int *id);
+       POV-Ray's plane { normal, d }: the points p with normalize(normal).p = d (d is not
+       divided by |normal|), seen from both sides; its inside is the half-space behind it.
+   rt_result rt_scene_add_triangle(rt_scene *s, rt_vec3 a, rt_vec3 b, rt_vec3 c, int material,
+                                   unsigned flags, int *id);
+       A flat triangle, seen from both sides.
+   rt_result rt_scene_add_smooth_triangle(rt_scene *s, const rt_vec3 p[3], const rt_vec3 n[3],
+                                          int material, unsigned flags, int *id);
+       A triangle with vertex normals, which are normalised and interpolated. As in POV-Ray,
+       one whose normals do not all lie strictly on one side of its plane is rejected
+       (RT_ERROR_DEGENERATE).
+   rt_result rt_scene_add_mesh(rt_scene *s, const rt_mesh_desc *mesh, int *id);
+       An indexed triangle mesh; vertices (and normals, if given) are copied. It is one object
+       (one id, one interior for refraction; rt_hit.prim tells its triangles apart). Invalid
+       triangles are skipped and counted; an index out of range fails the call with
+       RT_ERROR_INVALID_ARGUMENT and adds nothing. With normals, shading interpolates them; a
+       zero or non-finite vertex normal, or an interpolated normal that cancels to zero, falls
+       back to the face normal.
+
+   Materials
+   rt_material rt_material_default(void);
+       POV-Ray 3.7's defaults: a black opaque pigment, ambient 0.1, diffuse 0.6, phong_size
+       40, roughness 0.05, brilliance 1, reflection falloff and exponent 1, ior 1.
+   rt_result rt_scene_add_material(rt_scene *s, const rt_material *m, int *id);
+       Copies m; its id (0, 1, ...) goes in *id and is what the add functions take as
+       material. References are checked by rt_scene_commit().
+   rt_rgbft rt_pigment_eval(const rt_pigment *p, rt_vec3 point);
+       The pigment's colour at a point: the solid colour, or, for the checker, color[0] on
+       the unit cubes whose lowest corner's coordinates sum to an even number and color[1]
+       on the others, the pattern scaled by scale, then moved by translate.
+
+   Lights
+   rt_light rt_light_default(void);
+       A white point light at the origin, without fade, casting shadows.
+   rt_result rt_scene_add_light(rt_scene *s, const rt_light *light, int *id);
+       Copies a point light; its id (0, 1, ...) goes in *id. RT_ERROR_INVALID_ARGUMENT for a
+       NaN or infinite position, colour or fade.
+
+   Camera
    rt_result rt_camera_init(rt_camera *cam, const rt_camera_desc *desc);
        Resolves a camera description as POV-Ray's parser does (defaults, angle, look_at/sky,
        handedness). RT_ERROR_INVALID_ARGUMENT for degenerate vectors or angle >= 180.
@@ -161,6 +218,8 @@ FUNCTIONS (all RTDEF)
        The ray through image point (x, y), in pixels from the top-left corner (the centre of
        pixel (i, j) is (i + 0.5, j + 0.5)). Returns 0 where the camera has no ray (outside a
        fisheye circle); the pixel is then black.
+
+   Render
    rt_result rt_render(const rt_scene *s, const rt_render_desc *desc);
        Renders rows [row_begin, row_end) of a width x height image into desc->framebuffer
        (width*height*3 floats, RGB, row 0 at the top; only those rows are written), one sample
@@ -172,6 +231,8 @@ FUNCTIONS (all RTDEF)
    rt_color rt_sample(rt_context *ctx, double x, double y);
        For callers that drive their own sampling (antialiasing): a context for one thread,
        and the colour of image point (x, y) through the raygen program.
+
+   Programs: what a program may call (see PROGRAMS)
    rt_color rt_trace(rt_context *ctx, const rt_ray *ray, const rt_path *path);
        Traces one ray as POV-Ray does: black when path->level >= max_trace_level or
        path->weight < adc_bailout, the miss program when nothing is hit, else the closest-hit
@@ -195,16 +256,35 @@ FUNCTIONS (all RTDEF)
        works at every scale).
    rt_color rt_shade_povray(rt_context *ctx, const rt_ray *ray, const rt_hit *hit,
                             const rt_path *path);
-       The default closest-hit program, for custom programs that extend it.
-   rt_rgbft rt_pigment_eval(const rt_pigment *p, rt_vec3 point);
+       The default closest-hit program, for custom programs that extend it: ambient and
+       emission, each light's diffuse and highlights past its shadow, then the transmitted
+       and the reflected ray, traced with rt_trace().
+
+   Image output
    rt_result rt_write_ppm(const char *path, const float *rgb, int width, int height);
    rt_result rt_write_pfm(const char *path, const float *rgb, int width, int height);
-       Binary PPM (8-bit, sRGB-encoded, rounded to nearest) and PFM (linear float). The file is
-       written to path + ".tmp" and renamed, so it is either whole or absent (two writers of
-       one path at the same time would share that temporary).
+       Binary PPM (8-bit, sRGB-encoded, rounded to nearest) and PFM (linear float) of a
+       framebuffer as rt_render() writes it. The file is written to path + ".tmp" and
+       renamed, so it is either whole or absent (two writers of one path at the same time
+       would share that temporary); RT_ERROR_IO when it cannot be.
+
+   Vector helpers (static inline, in every file that includes rt.h)
+   rt_vec3 rt_vec(rt_real x, rt_real y, rt_real z);
+   rt_color rt_rgb(float r, float g, float b);
+   rt_rgbft rt_rgbft_rgb(float r, float g, float b);
+       Constructors; rt_rgbft_rgb's filter and transmit are 0 (opaque).
 */
 #ifndef RT_INCLUDE_RT_H
 #define RT_INCLUDE_RT_H
+
+/* The version of rt.h: the one place it is written (the Makefile reads it from here). */
+#define RT_VERSION_MAJOR 0
+#define RT_VERSION_MINOR 1
+#define RT_VERSION_PATCH 0
+#define RT__STR(x) #x
+#define RT__XSTR(x) RT__STR(x)
+#define RT_VERSION \
+    RT__XSTR(RT_VERSION_MAJOR) "." RT__XSTR(RT_VERSION_MINOR) "." RT__XSTR(RT_VERSION_PATCH)
 
 #include <stddef.h>
 #include <stdint.h>
@@ -301,8 +381,11 @@ typedef struct rt_material {
     rt_interior interior;
 } rt_material;
 
-/* object flags */
-#define RT_NO_SHADOW 1u            /* the object casts no shadow (it is still seen) */
+/* object flags (the flags argument of the rt_scene_add_* functions, rt_mesh_desc.flags) */
+#define RT_OBJECT_NO_SHADOW 1u     /* the object casts no shadow (it is still seen) */
+/* Deprecated: the old name of RT_OBJECT_NO_SHADOW, kept so that existing code compiles. It
+   is a run-time flag, not one of the compile-time RT_NO_* macros. */
+#define RT_NO_SHADOW RT_OBJECT_NO_SHADOW
 
 typedef struct rt_mesh_desc {
     const rt_real *positions;      /* 3 per vertex */
@@ -472,47 +555,116 @@ struct rt_context {                /* one per thread; fields are read-only for p
     rt_path primary;               /* the primary path, with the objects around the camera */
 };
 
+/* ========================================================================================
+   RESULTS
+   ======================================================================================== */
+/* A constant English name of r. */
 RTDEF const char *rt_result_string(rt_result r);
+
+/* ========================================================================================
+   SCENE: create, configure, commit (after the last add), inspect, destroy
+   ======================================================================================== */
+/* A new empty scene with POV-Ray's global defaults; desc may be NULL. */
 RTDEF rt_result rt_scene_create(rt_scene **out, const rt_scene_desc *desc);
+/* Frees everything the scene owns; NULL is allowed. */
 RTDEF void rt_scene_destroy(rt_scene *s);
-RTDEF rt_result rt_scene_set_settings(rt_scene *s, const rt_settings *g);
-RTDEF rt_result rt_scene_add_material(rt_scene *s, const rt_material *m, int *id);
-RTDEF rt_result rt_scene_add_sphere(rt_scene *s, rt_vec3 centre, rt_real radius, int material,
-                                    unsigned flags);
-RTDEF rt_result rt_scene_add_plane(rt_scene *s, rt_vec3 normal, rt_real d, int material,
-                                   unsigned flags);
-RTDEF rt_result rt_scene_add_triangle(rt_scene *s, rt_vec3 a, rt_vec3 b, rt_vec3 c,
-                                      int material, unsigned flags);
-RTDEF rt_result rt_scene_add_smooth_triangle(rt_scene *s, const rt_vec3 p[3], const rt_vec3 n[3],
-                                             int material, unsigned flags);
-RTDEF rt_result rt_scene_add_mesh(rt_scene *s, const rt_mesh_desc *mesh, int *object);
-RTDEF rt_result rt_scene_add_light(rt_scene *s, const rt_light *light);
-RTDEF rt_result rt_scene_commit(rt_scene *s);
-RTDEF rt_result rt_scene_get_info(const rt_scene *s, rt_scene_info *info);
-RTDEF rt_material rt_material_default(void);
-RTDEF rt_light rt_light_default(void);
+/* POV-Ray 3.7's global settings. */
 RTDEF rt_settings rt_settings_default(void);
+/* Background, ambient light, max_trace_level (1..256), adc_bailout (0..1). */
+RTDEF rt_result rt_scene_set_settings(rt_scene *s, const rt_settings *g);
+/* Checks material references, derives the features used, builds the BVH. */
+RTDEF rt_result rt_scene_commit(rt_scene *s);
+/* Counts of objects and rejected primitives, BVH size and depth, features used. */
+RTDEF rt_result rt_scene_get_info(const rt_scene *s, rt_scene_info *info);
+
+/* ========================================================================================
+   OBJECTS: each stores its object id (0, 1, ... in the order added; -1 on failure) in *id
+   unless id is NULL; flags: RT_OBJECT_NO_SHADOW
+   ======================================================================================== */
+/* A sphere; radius > 0. */
+RTDEF rt_result rt_scene_add_sphere(rt_scene *s, rt_vec3 centre, rt_real radius, int material,
+                                    unsigned flags, int *id);
+/* POV-Ray's plane { normal, d }: normalize(normal).p = d; inside behind it. */
+RTDEF rt_result rt_scene_add_plane(rt_scene *s, rt_vec3 normal, rt_real d, int material,
+                                   unsigned flags, int *id);
+/* A flat triangle; a zero-area one is rejected. */
+RTDEF rt_result rt_scene_add_triangle(rt_scene *s, rt_vec3 a, rt_vec3 b, rt_vec3 c,
+                                      int material, unsigned flags, int *id);
+/* A triangle with vertex normals, all on one side of its plane. */
+RTDEF rt_result rt_scene_add_smooth_triangle(rt_scene *s, const rt_vec3 p[3], const rt_vec3 n[3],
+                                             int material, unsigned flags, int *id);
+/* An indexed mesh, copied: one object; invalid triangles are skipped and counted. */
+RTDEF rt_result rt_scene_add_mesh(rt_scene *s, const rt_mesh_desc *mesh, int *id);
+
+/* ========================================================================================
+   MATERIALS
+   ======================================================================================== */
+/* POV-Ray 3.7's default pigment, finish and interior. */
+RTDEF rt_material rt_material_default(void);
+/* Copies m; its material id (0, 1, ...) goes in *id (id may be NULL). */
+RTDEF rt_result rt_scene_add_material(rt_scene *s, const rt_material *m, int *id);
+/* The pigment's colour at a point. */
+RTDEF rt_rgbft rt_pigment_eval(const rt_pigment *p, rt_vec3 point);
+
+/* ========================================================================================
+   LIGHTS
+   ======================================================================================== */
+/* A white point light at the origin, casting shadows, without fade. */
+RTDEF rt_light rt_light_default(void);
+/* Copies a point light; its light id (0, 1, ...) goes in *id (id may be NULL). */
+RTDEF rt_result rt_scene_add_light(rt_scene *s, const rt_light *light, int *id);
+
+/* ========================================================================================
+   CAMERA
+   ======================================================================================== */
+/* Resolves a camera description as POV-Ray's parser does. */
 RTDEF rt_result rt_camera_init(rt_camera *cam, const rt_camera_desc *desc);
+/* The ray through image point (x, y) in pixels from the top left; 0: no ray there. */
 RTDEF int rt_camera_ray(const rt_camera *cam, double x, double y, int width, int height,
                         rt_ray *ray);
+
+/* ========================================================================================
+   RENDER
+   ======================================================================================== */
+/* Renders rows [row_begin, row_end) into desc->framebuffer (RGB floats, row 0 at the top). */
 RTDEF rt_result rt_render(const rt_scene *s, const rt_render_desc *desc);
+/* A context for one thread that drives its own sampling. */
 RTDEF void rt_context_init(rt_context *ctx, const rt_scene *s, const rt_render_desc *desc);
+/* The colour of image point (x, y) through the raygen program. */
 RTDEF rt_color rt_sample(rt_context *ctx, double x, double y);
+
+/* ========================================================================================
+   PROGRAMS: what raygen, closest_hit, any_hit and miss programs may call
+   ======================================================================================== */
+/* The colour along one ray, as POV-Ray traces it (levels, bailout, miss, closest hit). */
 RTDEF rt_color rt_trace(rt_context *ctx, const rt_ray *ray, const rt_path *path);
+/* The closest hit in (tmin, tmax): 1 and *hit filled, else 0. */
 RTDEF int rt_intersect(rt_context *ctx, const rt_ray *ray, rt_hit *hit);
+/* 1 if an object that casts shadows lies in (tmin, tmax). */
 RTDEF int rt_occluded(rt_context *ctx, const rt_ray *ray);
+/* What reaches hit->p of a point light's colour at distance dist in unit direction l. */
 RTDEF rt_color rt_shadow(rt_context *ctx, const rt_hit *hit, const rt_path *path, rt_vec3 l,
                          rt_real dist, rt_color light);
+/* A ray origin next to hit->p on dir's side that cannot hit the same surface again. */
 RTDEF rt_vec3 rt_offset_origin(const rt_hit *hit, rt_vec3 dir);
+/* The default closest-hit program: POV-Ray 3.7's finish model. */
 RTDEF rt_color rt_shade_povray(rt_context *ctx, const rt_ray *ray, const rt_hit *hit,
                                const rt_path *path);
-RTDEF rt_rgbft rt_pigment_eval(const rt_pigment *p, rt_vec3 point);
+
+/* ========================================================================================
+   IMAGE OUTPUT: written to path.tmp, then renamed, so a file is whole or absent
+   ======================================================================================== */
+/* Binary PPM, 8-bit sRGB-encoded, rounded to nearest. */
 RTDEF rt_result rt_write_ppm(const char *path, const float *rgb, int width, int height);
+/* PFM, linear float. */
 RTDEF rt_result rt_write_pfm(const char *path, const float *rgb, int width, int height);
 
-/* small constructors */
+/* ========================================================================================
+   VECTOR HELPERS: constructors, static inline
+   ======================================================================================== */
 static inline rt_vec3 rt_vec(rt_real x, rt_real y, rt_real z) { rt_vec3 v; v.x = x; v.y = y; v.z = z; return v; }
 static inline rt_color rt_rgb(float r, float g, float b) { rt_color c; c.r = r; c.g = g; c.b = b; return c; }
+/* filter and transmit 0: opaque */
 static inline rt_rgbft rt_rgbft_rgb(float r, float g, float b) { rt_rgbft c; c.r = r; c.g = g; c.b = b; c.f = 0; c.t = 0; return c; }
 
 #ifdef __cplusplus
@@ -830,6 +982,7 @@ RTDEF rt_result rt_scene_set_settings(rt_scene *s, const rt_settings *g)
 
 RTDEF rt_result rt_scene_add_material(rt_scene *s, const rt_material *m, int *id)
 {
+    if (id) *id = -1;
     if (!s || !m) return RT_ERROR_INVALID_ARGUMENT;
     if (m->pigment.type != RT_PIGMENT_SOLID && m->pigment.type != RT_PIGMENT_CHECKER)
         return RT_ERROR_INVALID_ARGUMENT;
@@ -860,14 +1013,16 @@ static rt_result rt__add_object(rt_scene *s, int kind, int material, unsigned fl
 #endif
 
 RTDEF rt_result rt_scene_add_sphere(rt_scene *s, rt_vec3 centre, rt_real radius, int material,
-                                    unsigned flags)
+                                    unsigned flags, int *id)
 {
 #ifdef RT_NO_SPHERES
     (void)s; (void)centre; (void)radius; (void)material; (void)flags;
+    if (id) *id = -1;
     return RT_ERROR_UNSUPPORTED;
 #else
-    int id;
+    int obj;
     rt_result r;
+    if (id) *id = -1;
     if (!s) return RT_ERROR_INVALID_ARGUMENT;
     if (!rt__finite3(centre) || !rt__finite(radius) || !(radius > 0) ||
         !rt__finite(radius * radius)) {
@@ -876,26 +1031,29 @@ RTDEF rt_result rt_scene_add_sphere(rt_scene *s, rt_vec3 centre, rt_real radius,
     }
     if (s->nspheres >= 0x7fffffff || !RT__GROW(s, spheres, nspheres, cspheres))
         return RT_ERROR_OUT_OF_MEMORY;
-    r = rt__add_object(s, RT__OBJ_SPHERE, material, flags, (uint32_t)s->nspheres, 1, &id);
+    r = rt__add_object(s, RT__OBJ_SPHERE, material, flags, (uint32_t)s->nspheres, 1, &obj);
     if (r) return r;
     s->spheres[s->nspheres].c = centre;
     s->spheres[s->nspheres].r = radius;
-    s->spheres[s->nspheres].object = id;
+    s->spheres[s->nspheres].object = obj;
     s->nspheres++;
+    if (id) *id = obj;
     return RT_OK;
 #endif
 }
 
 RTDEF rt_result rt_scene_add_plane(rt_scene *s, rt_vec3 normal, rt_real d, int material,
-                                   unsigned flags)
+                                   unsigned flags, int *id)
 {
 #ifdef RT_NO_PLANES
     (void)s; (void)normal; (void)d; (void)material; (void)flags;
+    if (id) *id = -1;
     return RT_ERROR_UNSUPPORTED;
 #else
-    int id;
+    int obj;
     rt_result r;
     rt_real scale;
+    if (id) *id = -1;
     if (!s) return RT_ERROR_INVALID_ARGUMENT;
     scale = rt__maxabs(normal);   /* pre-scaled so that |n|^2 cannot overflow or underflow */
     if (!rt__finite3(normal) || !rt__finite(d) || !(scale > 0)) {
@@ -904,12 +1062,13 @@ RTDEF rt_result rt_scene_add_plane(rt_scene *s, rt_vec3 normal, rt_real d, int m
     }
     if (s->nplanes >= 0x7fffffff || !RT__GROW(s, planes, nplanes, cplanes))
         return RT_ERROR_OUT_OF_MEMORY;
-    r = rt__add_object(s, RT__OBJ_PLANE, material, flags, (uint32_t)s->nplanes, 1, &id);
+    r = rt__add_object(s, RT__OBJ_PLANE, material, flags, (uint32_t)s->nplanes, 1, &obj);
     if (r) return r;
     s->planes[s->nplanes].n = rt__norm(rt__mul(normal, 1 / scale));
     s->planes[s->nplanes].d = d;
-    s->planes[s->nplanes].object = id;
+    s->planes[s->nplanes].object = obj;
     s->nplanes++;
+    if (id) *id = obj;
     return RT_OK;
 #endif
 }
@@ -927,17 +1086,18 @@ static int rt__tri_valid(rt_vec3 a, rt_vec3 b, rt_vec3 c)
 }
 #endif
 
-RTDEF rt_result rt_scene_add_mesh(rt_scene *s, const rt_mesh_desc *m, int *object)
+RTDEF rt_result rt_scene_add_mesh(rt_scene *s, const rt_mesh_desc *m, int *id)
 {
 #ifdef RT_NO_TRIANGLES
-    (void)s; (void)m; (void)object;
+    (void)s; (void)m;
+    if (id) *id = -1;
     return RT_ERROR_UNSUPPORTED;
 #else
     size_t i, kept = 0, first;
     rt__object *o;
-    int id;
+    int obj;
     rt_result r;
-    if (object) *object = -1;
+    if (id) *id = -1;
     if (!s || !m || (m->triangle_count && (!m->positions || !m->indices))) return RT_ERROR_INVALID_ARGUMENT;
     if (m->triangle_count > 0x7fffffff || m->vertex_count > 0x7fffffff ||
         s->ntris + m->triangle_count > 0x7fffffff)
@@ -956,9 +1116,9 @@ RTDEF rt_result rt_scene_add_mesh(rt_scene *s, const rt_mesh_desc *m, int *objec
         s->tris = p;
         s->ctris = want;
     }
-    r = rt__add_object(s, RT__OBJ_MESH, m->material, m->flags, (uint32_t)first, 0, &id);
+    r = rt__add_object(s, RT__OBJ_MESH, m->material, m->flags, (uint32_t)first, 0, &obj);
     if (r) return r;
-    o = &s->objects[id];
+    o = &s->objects[obj];
     if (m->normals) {
         o->normals = (rt_vec3 *)rt__alloc(&s->al, m->vertex_count * sizeof(rt_vec3));
         o->indices = (uint32_t *)rt__alloc(&s->al, 3 * m->triangle_count * sizeof(uint32_t));
@@ -984,27 +1144,29 @@ RTDEF rt_result rt_scene_add_mesh(rt_scene *s, const rt_mesh_desc *m, int *objec
             s->rejected++;
             continue;
         }
-        t->object = id;
+        t->object = obj;
         t->prim = (uint32_t)i;
         s->ntris++;
         kept++;
     }
     o->count = (uint32_t)kept;
-    if (object) *object = id;
+    if (id) *id = obj;
     return RT_OK;
 #endif
 }
 
 RTDEF rt_result rt_scene_add_triangle(rt_scene *s, rt_vec3 a, rt_vec3 b, rt_vec3 c, int material,
-                                      unsigned flags)
+                                      unsigned flags, int *id)
 {
 #ifdef RT_NO_TRIANGLES
     (void)s; (void)a; (void)b; (void)c; (void)material; (void)flags;
+    if (id) *id = -1;
     return RT_ERROR_UNSUPPORTED;
 #else
     rt_real p[9];
     uint32_t idx[3] = {0, 1, 2};
     rt_mesh_desc m;
+    if (id) *id = -1;
     if (!s) return RT_ERROR_INVALID_ARGUMENT;
     if (!rt__tri_valid(a, b, c)) { s->rejected++; return RT_ERROR_DEGENERATE; }
     p[0] = a.x; p[1] = a.y; p[2] = a.z; p[3] = b.x; p[4] = b.y; p[5] = b.z;
@@ -1012,15 +1174,16 @@ RTDEF rt_result rt_scene_add_triangle(rt_scene *s, rt_vec3 a, rt_vec3 b, rt_vec3
     memset(&m, 0, sizeof m);
     m.positions = p; m.vertex_count = 3; m.indices = idx; m.triangle_count = 1;
     m.material = material; m.flags = flags;
-    return rt_scene_add_mesh(s, &m, NULL);
+    return rt_scene_add_mesh(s, &m, id);
 #endif
 }
 
 RTDEF rt_result rt_scene_add_smooth_triangle(rt_scene *s, const rt_vec3 p[3], const rt_vec3 n[3],
-                                             int material, unsigned flags)
+                                             int material, unsigned flags, int *id)
 {
 #ifdef RT_NO_TRIANGLES
     (void)s; (void)p; (void)n; (void)material; (void)flags;
+    if (id) *id = -1;
     return RT_ERROR_UNSUPPORTED;
 #else
     rt_real pv[9], nv[9];
@@ -1028,6 +1191,7 @@ RTDEF rt_result rt_scene_add_smooth_triangle(rt_scene *s, const rt_vec3 p[3], co
     rt_mesh_desc m;
     rt_vec3 ng;
     int k, pos = 0, neg = 0;
+    if (id) *id = -1;
     if (!s || !p || !n) return RT_ERROR_INVALID_ARGUMENT;
     if (!rt__tri_valid(p[0], p[1], p[2])) { s->rejected++; return RT_ERROR_DEGENERATE; }
     ng = rt__cross(rt__sub(p[1], p[0]), rt__sub(p[2], p[0]));
@@ -1043,18 +1207,21 @@ RTDEF rt_result rt_scene_add_smooth_triangle(rt_scene *s, const rt_vec3 p[3], co
     memset(&m, 0, sizeof m);
     m.positions = pv; m.normals = nv; m.vertex_count = 3; m.indices = idx; m.triangle_count = 1;
     m.material = material; m.flags = flags;
-    return rt_scene_add_mesh(s, &m, NULL);
+    return rt_scene_add_mesh(s, &m, id);
 #endif
 }
 
-RTDEF rt_result rt_scene_add_light(rt_scene *s, const rt_light *l)
+RTDEF rt_result rt_scene_add_light(rt_scene *s, const rt_light *l, int *id)
 {
+    if (id) *id = -1;
     if (!s || !l) return RT_ERROR_INVALID_ARGUMENT;
     if (!rt__finite3(l->position) || !rt__cfinite(l->color) ||
         !rt__finite((rt_real)l->fade_distance) || !rt__finite((rt_real)l->fade_power))
         return RT_ERROR_INVALID_ARGUMENT;
-    if (!RT__GROW(s, lights, nlights, clights)) return RT_ERROR_OUT_OF_MEMORY;
-    s->lights[s->nlights++] = *l;
+    if (s->nlights >= 0x7fffffff || !RT__GROW(s, lights, nlights, clights)) return RT_ERROR_OUT_OF_MEMORY;
+    s->lights[s->nlights] = *l;
+    if (id) *id = (int)s->nlights;
+    s->nlights++;
     s->committed = 0;
     return RT_OK;
 }
@@ -1930,7 +2097,7 @@ typedef struct rt__rayprep {
     int kx, ky, kz;                /* the axis of the largest |d| becomes z (Woop et al.) */
     rt_real sx, sy, sz;
     int sheared;                   /* kx .. sz set (rt__shear, before the first triangle test) */
-    int shadow;                    /* skip objects flagged RT_NO_SHADOW */
+    int shadow;                    /* skip objects flagged RT_OBJECT_NO_SHADOW */
 } rt__rayprep;
 
 typedef struct rt__cand {          /* the closest hit found so far */
@@ -2205,7 +2372,7 @@ static int rt__ref_visible(const rt_scene *s, const rt__rayprep *rp, uint32_t re
     int obj;
     if (!rp->shadow) return 1;
     obj = ref < s->ntris ? s->tris[ref].object : s->spheres[ref - s->ntris].object;
-    return !(s->objects[obj].flags & RT_NO_SHADOW);
+    return !(s->objects[obj].flags & RT_OBJECT_NO_SHADOW);
 }
 
 static int rt__hit_ref(const rt_scene *s, const rt__rayprep *rp, uint32_t ref, rt_real tmin, rt__cand *c)
@@ -2452,7 +2619,7 @@ static int rt__hit_leaf(rt_context *ctx, rt__rayprep *rp, const rt__entry *e, rt
         uint32_t i;
         for (i = 0; i < n; i++) {
             uint32_t sp = s->srefs[first + i];
-            if (rp->shadow && (s->objects[s->spheres[sp].object].flags & RT_NO_SHADOW)) continue;
+            if (rp->shadow && (s->objects[s->spheres[sp].object].flags & RT_OBJECT_NO_SHADOW)) continue;
             if (rt__hit_sphere(rp, &s->spheres[sp], tmin, c, (uint32_t)s->ntris + sp)) {
                 found = 1;
                 if (any) return 1;
@@ -2467,7 +2634,7 @@ static int rt__hit_leaf(rt_context *ctx, rt__rayprep *rp, const rt__entry *e, rt
       if (!rp->sheared) rt__shear(rp);
       for (i = first; i < first + n; i++) {
         const rt__tri *tr = &s->tris[i];
-        if (rp->shadow && (s->objects[tr->object].flags & RT_NO_SHADOW)) continue;
+        if (rp->shadow && (s->objects[tr->object].flags & RT_OBJECT_NO_SHADOW)) continue;
         if (rt__hit_tri(rp, tr, tmin, c, i)) {
             found = 1;
             if (any) return 1;
@@ -2573,7 +2740,7 @@ static int rt__hit_planes(rt_context *ctx, const rt__rayprep *rp, rt_real tmin, 
     for (i = 0; i < s->nplanes; i++) {
         const rt__plane *p = &s->planes[i];
         rt_real nd = rt__dot(p->n, rp->d), t;
-        if (rp->shadow && (s->objects[p->object].flags & RT_NO_SHADOW)) continue;
+        if (rp->shadow && (s->objects[p->object].flags & RT_OBJECT_NO_SHADOW)) continue;
         ctx->stats.prims_tested++;
         if (nd == 0) continue;
         t = (p->d - rt__dot(p->n, rp->o)) / nd;
@@ -3100,85 +3267,234 @@ static rt_color rt__metal_tint(rt_color h, float m, float F, rt_color c)
     return rt_rgb(h.r * (1 + k * (c.r - 1)), h.g * (1 + k * (c.g - 1)), h.b * (1 + k * (c.b - 1)));
 }
 
+/* What the parts of POV-Ray's shading share about one surface hit. */
+typedef struct rt__surface {
+    const rt_hit *hit;
+    const rt_path *path;           /* the path of the ray that hit */
+    const rt_finish *fin;
+    rt_vec3 d, n;                  /* the ray's direction; the normal, turned to face the ray */
+    rt_rgbft pig;                  /* the pigment at the hit point */
+    rt_color c;                    /* its colour */
+    float a;                       /* opacity: what diffuse, ambient and emission are scaled by */
+    float cosi;                    /* cosine of the angle of incidence */
+} rt__surface;
+
+static rt_vec3 rt__mirror(rt_vec3 d, rt_vec3 n) { return rt__sub(d, rt__mul(n, 2 * rt__dot(d, n))); }
+
+/* Direct light: each light's diffuse term and highlights, added to col light by light, past
+   the shadow test. */
+static rt_color rt__direct(rt_context *ctx, const rt__surface *sf, rt_color col)
+{
+    const rt_scene *s = ctx->scene;
+    const rt_finish *fin = sf->fin;
+    rt_vec3 d = sf->d, n = sf->n, p = sf->hit->p;
+    size_t i;
+    for (i = 0; i < s->nlights; i++) {
+        const rt_light *L = &s->lights[i];
+        rt_vec3 lv = rt__sub(L->position, p);
+        rt_real dist = rt__len(lv);
+        rt_vec3 l = rt__mul(lv, 1 / dist);
+        rt_color cl = L->color;
+        rt_real nl = rt__dot(n, l);
+        if (L->fade_power > 0 && fabs(L->fade_distance) > RT__POV_EPSILON)
+            cl = rt__cscale(cl, (float)(2 / (1 + pow(dist / L->fade_distance, L->fade_power))));
+        if (fabsf(cl.r) < RT__POV_EPSILON && fabsf(cl.g) < RT__POV_EPSILON && fabsf(cl.b) < RT__POV_EPSILON)
+            continue;
+        if (!(nl >= RT__POV_EPSILON)) continue;      /* back-facing light: nothing at all */
+        if (!L->shadowless) {
+            cl = rt_shadow(ctx, sf->hit, sf->path, l, dist, cl);
+            if (rt__cdark(cl, (float)RT__POV_EPSILON)) continue;
+        }
+        if (fin->diffuse != 0) {
+            float id = fin->diffuse * (float)(fin->brilliance == 1 ? nl : pow(nl, fin->brilliance)) * sf->a;
+            col = rt__cadd(col, rt__cscale(rt__cmul(sf->c, cl), id));
+        }
+        if (L->shadowless) continue;                 /* fill lights give no highlights */
+        if (fin->phong > 0 || fin->specular > 0) {
+            rt_color h = fin->metallic != 0 ? rt__metal_tint(cl, fin->metallic, rt__metal_f(nl), sf->c) : cl;
+            if (fin->phong > 0) {
+                double ca = rt__dot(rt__mirror(d, n), l);
+                if (ca > 0 && !(fin->phong_size >= 60 && ca <= 0.0008))
+                    col = rt__cadd(col, rt__cscale(h, fin->phong * (float)pow(ca, fin->phong_size)));
+            }
+            if (fin->specular > 0) {
+                rt_vec3 hv = rt__mul(rt__sub(l, d), (rt_real)0.5);
+                rt_real hl = rt__len(hv);
+                if (hl > 0) {
+                    double cb = rt__dot(hv, n) / hl;
+                    if (cb > 0) {
+                        double e = fin->roughness != 0 ? 1.0 / fin->roughness : 0;
+                        col = rt__cadd(col, rt__cscale(h, fin->specular * (float)pow(cb, e)));
+                    }
+                }
+            }
+        }
+    }
+    return col;
+}
+
+/* The reflectivity R of POV-Ray 3.7's finish: reflection_min to reflection_max by the
+   Fresnel term (eta: POV-Ray's ior ratio at this surface) or by the falloff, then tinted
+   by reflection_metallic. */
+static rt_color rt__reflectivity(const rt__surface *sf, double eta)
+{
+    const rt_finish *fin = sf->fin;
+    float cosi = sf->cosi;
+    rt_color refl;
+    if (fin->reflection_fresnel) {
+        double gg = eta * eta + (double)cosi * cosi - 1, fr = 1;
+        if (gg > 0) {
+            double q = sqrt(gg), num = cosi * (q + cosi) - 1, den = cosi * (q - cosi) + 1;
+            fr = 0.5 * ((q - cosi) * (q - cosi)) / ((q + cosi) * (q + cosi)) * (1 + (num * num) / (den * den));
+            fr = fr < 0 ? 0 : fr > 1 ? 1 : fr;
+        }
+        refl = rt__cadd(rt__cscale(fin->reflection_max, (float)fr), rt__cscale(fin->reflection_min, (float)(1 - fr)));
+    } else {
+        double fo = pow(1 - cosi < 0 ? 0 : 1 - cosi, fin->reflection_falloff);
+        if (fabs(fo) < RT__POV_EPSILON) refl = fin->reflection_min;
+        else if (fabs(fo - 1) < RT__POV_EPSILON) refl = fin->reflection_max;
+        else refl = rt__cadd(rt__cscale(fin->reflection_max, (float)fo), rt__cscale(fin->reflection_min, (float)(1 - fo)));
+    }
+    if (fin->reflection_metallic != 0)
+        refl = rt__metal_tint(refl, fin->reflection_metallic, rt__metal_f(cosi), sf->c);
+    return refl;
+}
+
+/* The mirror ray, weighted by the reflectivity refl and added to col. */
+static rt_color rt__reflect(rt_context *ctx, const rt__surface *sf, rt_color refl, rt_color col)
+{
+    const rt_finish *fin = sf->fin;
+    float w = fin->reflection_fresnel
+                  ? rt__cmax(refl)
+                  : (rt__cmax(fin->reflection_max) > rt__cmax(fin->reflection_min) ? rt__cmax(fin->reflection_max)
+                                                                                  : rt__cmax(fin->reflection_min));
+    rt_path rp = *sf->path;
+    rp.type = RT_RAY_REFLECTED;
+    rp.weight = sf->path->weight * w;
+    rp.continued = 0;
+    if (rp.weight >= ctx->scene->settings.adc_bailout && rt__cnonzero(refl)) {
+        rt_ray rr;
+        rt_color cr;
+        rr.dir = rt__norm(rt__mirror(sf->d, sf->n));
+        rr.org = rt_offset_origin(sf->hit, rr.dir);
+        rr.tmin = 0; rr.tmax = RT__HUGE;
+        cr = rt_trace(ctx, &rr, &rp);
+        if (fin->reflection_exponent != 1 && fin->reflection_exponent != 0) {
+            double e = 1.0 / fin->reflection_exponent;
+            cr = rt_rgb((float)pow(cr.r > 0 ? cr.r : 0, e), (float)pow(cr.g > 0 ? cr.g : 0, e),
+                        (float)pow(cr.b > 0 ? cr.b : 0, e));
+        }
+        col = rt__cadd(col, rt__cmul(refl, cr));
+    }
+    return col;
+}
+
+#ifndef RT_NO_REFRACTION
+/* The transmitted ray, filtered by the pigment's filter and transmit (less the reflected
+   part with conserve_energy; refl is NULL without a reflection) and added to col. through
+   is the path beyond the surface and eta = n_from / n_to. With ior 1 the ray goes straight
+   on; with cont it is then handed back to rt_trace(), not traced. Past the critical angle
+   it becomes the mirror ray and *tir is set: the finish's own reflection is then skipped. */
+static rt_color rt__transmit(rt_context *ctx, const rt__surface *sf, const rt_path *through, double eta,
+                             const rt_color *refl, rt__cont *cont, int *tir, rt_color col)
+{
+    const rt_hit *hit = sf->hit;
+    const rt_path *path = sf->path;
+    rt_color c = sf->c;
+    rt_vec3 d = sf->d, n = sf->n;
+    rt_color F = rt_rgb(c.r * sf->pig.f + sf->pig.t, c.g * sf->pig.f + sf->pig.t, c.b * sf->pig.f + sf->pig.t);
+    rt_color A = rt_rgb(1, 1, 1);
+    float T = fabsf(rt__grey(F));
+    if (sf->fin->conserve_energy && refl) {
+        F.r *= refl->r < 0 ? 1 : 1 - refl->r > 1 ? 1 : 1 - refl->r;
+        F.g *= refl->g < 0 ? 1 : 1 - refl->g > 1 ? 1 : 1 - refl->g;
+        F.b *= refl->b < 0 ? 1 : 1 - refl->b > 1 ? 1 : 1 - refl->b;
+        T = fabsf(rt__grey(F));
+    }
+    if (T > 1) T = 1;
+    if (T > ctx->scene->settings.adc_bailout) {
+        const rt_interior *in = &ctx->scene->materials[hit->material].interior;
+        rt_ray tr;
+        rt_path tp = *through;
+        float fm = fabsf(F.r) > fabsf(F.g) ? fabsf(F.r) : fabsf(F.g);
+        if (fabsf(F.b) > fm) fm = fabsf(F.b);
+        /* leaving this object's interior: POV-Ray's fade over the distance inside */
+        if (in->fade_distance != 0 && rt__in_path(path, hit->object) >= 0) A = rt__fade(in, hit->t);
+        tp.type = RT_RAY_TRANSMITTED;
+        tp.weight = path->weight * fm;
+        tp.continued = 0;
+        tr.tmin = 0; tr.tmax = RT__HUGE;
+        if (fabs(eta - 1) < RT__POV_EPSILON) {
+            /* ior 1: straight on, and it does not count as a trace level */
+            tp.continued = 1;
+            tp.level = path->level;
+            tr.dir = d;
+        } else {
+            double c1 = fabs(rt__dot(d, n)), k = 1 + eta * eta * (c1 * c1 - 1);
+            tp.level = path->level;
+            if (k < 0) {
+                /* total internal reflection: a mirror ray with the transmission weight and
+                   the interiors as they were */
+                *tir = 1;
+                tp.interior_count = path->interior_count;
+                memcpy(tp.interiors, path->interiors, sizeof tp.interiors);
+                tp.type = RT_RAY_REFLECTED;
+                tr.dir = rt__norm(rt__mirror(d, n));
+            } else {
+                tr.dir = rt__norm(rt__add(rt__mul(d, (rt_real)eta), rt__mul(n, (rt_real)(eta * c1 - sqrt(k)))));
+            }
+        }
+        tr.org = rt_offset_origin(hit, tr.dir);
+        if (cont && tp.continued) {
+            cont->pending = 1;
+            cont->ray = tr;
+            cont->path = tp;
+            cont->filter = rt__cmul(A, F);
+        } else {
+            rt_color ct = rt_trace(ctx, &tr, &tp);
+            col = rt__cadd(col, *tir ? rt__cmul(A, ct) : rt__cmul(rt__cmul(A, ct), F));
+        }
+    }
+    return col;
+}
+#endif
 
 RTDEF rt_color rt_shade_povray(rt_context *ctx, const rt_ray *ray, const rt_hit *hit, const rt_path *path)
 {
     return rt__shade(ctx, ray, hit, path, NULL);
 }
 
-/* POV-Ray's shading; with cont, a straight see-through ray is handed back, not traced. */
+/* POV-Ray's shading: ambient and emission, direct light, then transmission and
+   reflection. With cont, a straight see-through ray is handed back, not traced. */
 static rt_color rt__shade(rt_context *ctx, const rt_ray *ray, const rt_hit *hit, const rt_path *path,
                           rt__cont *cont)
 {
     const rt_scene *s = ctx->scene;
     const rt_settings *g = &s->settings;
     const rt_material *m = &s->materials[hit->material];
-    const rt_finish *fin = &m->finish;
-    rt_vec3 d = ray->dir, n = hit->n, p = hit->p;
-    rt_rgbft pig = rt_pigment_eval(&m->pigment, p);
-    rt_color c = rt_rgb(pig.r, pig.g, pig.b), col, refl = rt__black;
-    float a, cosi;
+    rt__surface sf;
+    rt_color col, refl = rt__black;
     int have_refl = 0, tir = 0;
     double eta_fresnel = 1;
 #ifndef RT_NO_REFRACTION
     rt_path through;
     double eta = 1;
 #endif
-    if (rt__dot(n, d) > 0) n = rt__mul(n, -1);   /* POV-Ray always faces the normal to the ray */
-    a = g->legacy_opacity ? 1 - (pig.f * rt__cmax(c) + pig.t) : 1 - pig.f - pig.t;
+    sf.hit = hit; sf.path = path; sf.fin = &m->finish;
+    sf.d = ray->dir; sf.n = hit->n;
+    sf.pig = rt_pigment_eval(&m->pigment, hit->p);
+    sf.c = rt_rgb(sf.pig.r, sf.pig.g, sf.pig.b);
+    if (rt__dot(sf.n, sf.d) > 0) sf.n = rt__mul(sf.n, -1);   /* POV-Ray always faces the normal to the ray */
 #ifdef RT_NO_REFRACTION
-    a = 1;
+    sf.a = 1;
+#else
+    sf.a = g->legacy_opacity ? 1 - (sf.pig.f * rt__cmax(sf.c) + sf.pig.t) : 1 - sf.pig.f - sf.pig.t;
 #endif
-    cosi = (float)-rt__dot(d, n);
+    sf.cosi = (float)-rt__dot(sf.d, sf.n);
 
-    col = rt__cscale(rt__cadd(rt__cmul(rt__cmul(c, fin->ambient), g->ambient_light),
-                              rt__cmul(c, fin->emission)), a);
-
-    if (s->features & RT_FEATURE_LIGHTS) {
-        size_t i;
-        for (i = 0; i < s->nlights; i++) {
-            const rt_light *L = &s->lights[i];
-            rt_vec3 lv = rt__sub(L->position, p);
-            rt_real dist = rt__len(lv);
-            rt_vec3 l = rt__mul(lv, 1 / dist);
-            rt_color cl = L->color;
-            rt_real nl = rt__dot(n, l);
-            if (L->fade_power > 0 && fabs(L->fade_distance) > RT__POV_EPSILON)
-                cl = rt__cscale(cl, (float)(2 / (1 + pow(dist / L->fade_distance, L->fade_power))));
-            if (fabsf(cl.r) < RT__POV_EPSILON && fabsf(cl.g) < RT__POV_EPSILON && fabsf(cl.b) < RT__POV_EPSILON)
-                continue;
-            if (!(nl >= RT__POV_EPSILON)) continue;      /* back-facing light: nothing at all */
-            if (!L->shadowless) {
-                cl = rt_shadow(ctx, hit, path, l, dist, cl);
-                if (rt__cdark(cl, (float)RT__POV_EPSILON)) continue;
-            }
-            if (fin->diffuse != 0) {
-                float id = fin->diffuse * (float)(fin->brilliance == 1 ? nl : pow(nl, fin->brilliance)) * a;
-                col = rt__cadd(col, rt__cscale(rt__cmul(c, cl), id));
-            }
-            if (L->shadowless) continue;                 /* fill lights give no highlights */
-            if (fin->phong > 0 || fin->specular > 0) {
-                rt_color h = fin->metallic != 0 ? rt__metal_tint(cl, fin->metallic, rt__metal_f(nl), c) : cl;
-                if (fin->phong > 0) {
-                    rt_vec3 r = rt__sub(d, rt__mul(n, 2 * rt__dot(d, n)));
-                    double ca = rt__dot(r, l);
-                    if (ca > 0 && !(fin->phong_size >= 60 && ca <= 0.0008))
-                        col = rt__cadd(col, rt__cscale(h, fin->phong * (float)pow(ca, fin->phong_size)));
-                }
-                if (fin->specular > 0) {
-                    rt_vec3 hv = rt__mul(rt__sub(l, d), (rt_real)0.5);
-                    rt_real hl = rt__len(hv);
-                    if (hl > 0) {
-                        double cb = rt__dot(hv, n) / hl;
-                        if (cb > 0) {
-                            double e = fin->roughness != 0 ? 1.0 / fin->roughness : 0;
-                            col = rt__cadd(col, rt__cscale(h, fin->specular * (float)pow(cb, e)));
-                        }
-                    }
-                }
-            }
-        }
-    }
+    col = rt__cscale(rt__cadd(rt__cmul(rt__cmul(sf.c, sf.fin->ambient), g->ambient_light),
+                              rt__cmul(sf.c, sf.fin->emission)), sf.a);
+    if (s->features & RT_FEATURE_LIGHTS) col = rt__direct(ctx, &sf, col);
 
 #ifndef RT_NO_REFRACTION
     if (s->interiors) {
@@ -3188,112 +3504,16 @@ static rt_color rt__shade(rt_context *ctx, const rt_ray *ray, const rt_hit *hit,
         through = *path;
     }
 #endif
-
-    /* reflectivity R (POV-Ray 3.7, section 3.1 of its model) */
-    if (s->features & RT_FEATURE_REFLECTION) {
-        have_refl = rt__cnonzero(fin->reflection_min) || rt__cnonzero(fin->reflection_max);
-    }
-    if (have_refl) {
-        if (fin->reflection_fresnel) {
-            double gg = eta_fresnel * eta_fresnel + (double)cosi * cosi - 1, fr = 1;
-            if (gg > 0) {
-                double q = sqrt(gg), num = cosi * (q + cosi) - 1, den = cosi * (q - cosi) + 1;
-                fr = 0.5 * ((q - cosi) * (q - cosi)) / ((q + cosi) * (q + cosi)) * (1 + (num * num) / (den * den));
-                fr = fr < 0 ? 0 : fr > 1 ? 1 : fr;
-            }
-            refl = rt__cadd(rt__cscale(fin->reflection_max, (float)fr), rt__cscale(fin->reflection_min, (float)(1 - fr)));
-        } else {
-            double sf = pow(1 - cosi < 0 ? 0 : 1 - cosi, fin->reflection_falloff);
-            if (fabs(sf) < RT__POV_EPSILON) refl = fin->reflection_min;
-            else if (fabs(sf - 1) < RT__POV_EPSILON) refl = fin->reflection_max;
-            else refl = rt__cadd(rt__cscale(fin->reflection_max, (float)sf), rt__cscale(fin->reflection_min, (float)(1 - sf)));
-        }
-        if (fin->reflection_metallic != 0)
-            refl = rt__metal_tint(refl, fin->reflection_metallic, rt__metal_f(cosi), c);
-    }
-
+    if (s->features & RT_FEATURE_REFLECTION)
+        have_refl = rt__cnonzero(sf.fin->reflection_min) || rt__cnonzero(sf.fin->reflection_max);
+    if (have_refl) refl = rt__reflectivity(&sf, eta_fresnel);
 #ifndef RT_NO_REFRACTION
-    if ((s->features & RT_FEATURE_TRANSMISSION) && (pig.f != 0 || pig.t != 0)) {
-        rt_color F = rt_rgb(c.r * pig.f + pig.t, c.g * pig.f + pig.t, c.b * pig.f + pig.t), A = rt_rgb(1, 1, 1);
-        float T = fabsf(rt__grey(F));
-        if (fin->conserve_energy && have_refl) {
-            F.r *= refl.r < 0 ? 1 : 1 - refl.r > 1 ? 1 : 1 - refl.r;
-            F.g *= refl.g < 0 ? 1 : 1 - refl.g > 1 ? 1 : 1 - refl.g;
-            F.b *= refl.b < 0 ? 1 : 1 - refl.b > 1 ? 1 : 1 - refl.b;
-            T = fabsf(rt__grey(F));
-        }
-        if (T > 1) T = 1;
-        if (T > g->adc_bailout) {
-            const rt_interior *in = &m->interior;
-            rt_ray tr;
-            rt_path tp = through;
-            float fm = fabsf(F.r) > fabsf(F.g) ? fabsf(F.r) : fabsf(F.g);
-            if (fabsf(F.b) > fm) fm = fabsf(F.b);
-            /* leaving this object's interior: POV-Ray's fade over the distance inside */
-            if (in->fade_distance != 0 && rt__in_path(path, hit->object) >= 0) A = rt__fade(in, hit->t);
-            tp.type = RT_RAY_TRANSMITTED;
-            tp.weight = path->weight * fm;
-            tp.continued = 0;
-            tr.tmin = 0; tr.tmax = RT__HUGE;
-            if (fabs(eta - 1) < RT__POV_EPSILON) {
-                /* ior 1: straight on, and it does not count as a trace level */
-                tp.continued = 1;
-                tp.level = path->level;
-                tr.dir = d;
-            } else {
-                double c1 = fabs(rt__dot(d, n)), k = 1 + eta * eta * (c1 * c1 - 1);
-                tp.level = path->level;
-                if (k < 0) {
-                    /* total internal reflection: a mirror ray with the transmission weight and
-                       the interiors as they were; the finish's own reflection is skipped */
-                    tir = 1;
-                    tp.interior_count = path->interior_count;
-                    memcpy(tp.interiors, path->interiors, sizeof tp.interiors);
-                    tp.type = RT_RAY_REFLECTED;
-                    tr.dir = rt__norm(rt__sub(d, rt__mul(n, 2 * rt__dot(d, n))));
-                } else {
-                    tr.dir = rt__norm(rt__add(rt__mul(d, (rt_real)eta), rt__mul(n, (rt_real)(eta * c1 - sqrt(k)))));
-                }
-            }
-            tr.org = rt_offset_origin(hit, tr.dir);
-            if (cont && tp.continued) {
-                cont->pending = 1;
-                cont->ray = tr;
-                cont->path = tp;
-                cont->filter = rt__cmul(A, F);
-            } else {
-                rt_color ct = rt_trace(ctx, &tr, &tp);
-                col = rt__cadd(col, tir ? rt__cmul(A, ct) : rt__cmul(rt__cmul(A, ct), F));
-            }
-        }
-    }
+    if ((s->features & RT_FEATURE_TRANSMISSION) && (sf.pig.f != 0 || sf.pig.t != 0))
+        col = rt__transmit(ctx, &sf, &through, eta, have_refl ? &refl : NULL, cont, &tir, col);
+#else
+    (void)cont;
 #endif
-
-    if (have_refl && !tir) {
-        float w = fin->reflection_fresnel
-                      ? rt__cmax(refl)
-                      : (rt__cmax(fin->reflection_max) > rt__cmax(fin->reflection_min) ? rt__cmax(fin->reflection_max)
-                                                                                      : rt__cmax(fin->reflection_min));
-        rt_path rp = *path;
-        rp.type = RT_RAY_REFLECTED;
-        rp.weight = path->weight * w;
-        rp.continued = 0;
-        if (rp.weight >= g->adc_bailout && rt__cnonzero(refl)) {
-            rt_ray rr;
-            rt_color cr;
-            rr.dir = rt__norm(rt__sub(d, rt__mul(n, 2 * rt__dot(d, n))));
-            rr.org = rt_offset_origin(hit, rr.dir);
-            rr.tmin = 0; rr.tmax = RT__HUGE;
-            cr = rt_trace(ctx, &rr, &rp);
-            if (fin->reflection_exponent != 1 && fin->reflection_exponent != 0) {
-                double e = 1.0 / fin->reflection_exponent;
-                cr = rt_rgb((float)pow(cr.r > 0 ? cr.r : 0, e), (float)pow(cr.g > 0 ? cr.g : 0, e),
-                            (float)pow(cr.b > 0 ? cr.b : 0, e));
-            }
-            col = rt__cadd(col, rt__cmul(refl, cr));
-        }
-    }
-    (void)eta_fresnel; (void)cont;
+    if (have_refl && !tir) col = rt__reflect(ctx, &sf, refl, col);
     return col;
 }
 

@@ -39,7 +39,7 @@
      there because the card aims each ray at a pixel's corner where POV-Ray aims at its
      centre. So the 512x512 image is what the card prints when built for 512 pixels.
    * Every sphere with kl > 0 becomes a point light at its centre of colour kl * c, and is
-     flagged RT_NO_SHADOW so that it does not hide its own light.
+     flagged RT_OBJECT_NO_SHADOW so that it does not hide its own light.
    * kd -> diffuse and ambient (ambient_light is the card's 0.02), ks -> a constant reflection,
      kl -> emission, kt -> transmit. POV-Ray scales ambient, diffuse and emission by the
      opacity 1 - kt, so those three are divided by it here.
@@ -54,7 +54,7 @@
      first thing hit towards its centre, so the glass ball casts a full shadow; POV-Ray lets
      light through it, dimmed to 0.85^2. The ball stands between the lights and much of the
      orange and cyan spheres, which therefore come out brighter here. And as the glowing
-     spheres are RT_NO_SHADOW, the orange one casts no shadow here, nor do the two big ones
+     spheres are RT_OBJECT_NO_SHADOW, the orange one casts no shadow here, nor do the two big ones
      (which overlap) hide each other's light. The card's any-hit program applies its rule.
    * Refraction. The ball here is a bubble (ior 1/1.7) where the card's is glass of index
      1.7, so what is seen through it differs, and the bubble reflects totally in its outer

@@ -82,7 +82,7 @@ MINRAY_FN rt_result minray_card_scene(rt_scene *s)
     if ((r = rt_scene_add_material(s, &m, &id)) != RT_OK) return r;
     for (i = 0; i < 5; i++)
         if ((r = rt_scene_add_sphere(s, minray_centre(&minray_spheres[i]), minray_spheres[i].radius,
-                                     id, 0)) != RT_OK)
+                                     id, 0, NULL)) != RT_OK)
             return r;
     return rt_scene_commit(s);
 }
@@ -219,13 +219,13 @@ MINRAY_FN rt_result minray_pov_scene(rt_scene *s)
         m.finish.reflection_min = m.finish.reflection_max = rt_rgb(ks, ks, ks);
         if (c->kt > 0) m.interior.ior = 1 / (float)c->ir;
         if ((r = rt_scene_add_material(s, &m, &id)) != RT_OK) return r;
-        if ((r = rt_scene_add_sphere(s, centre, c->radius, id, c->kl > 0 ? RT_NO_SHADOW : 0)) != RT_OK)
+        if ((r = rt_scene_add_sphere(s, centre, c->radius, id, c->kl > 0 ? RT_OBJECT_NO_SHADOW : 0, NULL)) != RT_OK)
             return r;
         if (c->kl > 0) {
             rt_light light = rt_light_default();
             light.position = centre;
             light.color = rt_rgb(kl * (float)c->r, kl * (float)c->g, kl * (float)c->b);
-            if ((r = rt_scene_add_light(s, &light)) != RT_OK) return r;
+            if ((r = rt_scene_add_light(s, &light, NULL)) != RT_OK) return r;
         }
     }
     return rt_scene_commit(s);

@@ -59,7 +59,7 @@ int main(int argc, char **argv)
     mat.pigment.color[0] = rt_rgbft_rgb(1, 1, 1);
     light.position = rt_vec(0, 0, -5);
     if (rt_scene_create(&s, NULL) != RT_OK || rt_scene_add_material(s, &mat, &id) != RT_OK ||
-        (md.material = id, rt_scene_add_mesh(s, &md, NULL)) != RT_OK || rt_scene_add_light(s, &light) != RT_OK ||
+        (md.material = id, rt_scene_add_mesh(s, &md, NULL)) != RT_OK || rt_scene_add_light(s, &light, NULL) != RT_OK ||
         rt_scene_commit(s) != RT_OK)
         return fprintf(stderr, "scene\n"), 1;
     rd.width = rd.height = 8;

@@ -1,6 +1,7 @@
 /* Each shading term of POV-Ray 3.7's model, one 1x1 render at a time, against the
-   single-pixel values that POV-Ray 3.7.0.10 produced for the same scenes (tests T02-T19b of
-   the model notes) and against the closed-form value of each term.
+   single-pixel values that POV-Ray 3.7.0.10 produced for the same scenes (cases T02-T19b,
+   the functions t02_ambient() to t19_opacity() below) and against the closed-form value of
+   each term.
 
    Tolerances:
    * POV_REL / POV_ABS: POV-Ray's values come from half-float EXR files, so they carry up to
@@ -38,7 +39,7 @@ static rt_camera_desc cam_desc(rt_vec3 loc, rt_vec3 look_at)
     return cd;
 }
 
-/* the model notes' Cam: camera { location <0,0,-5> look_at 0 right x up y } */
+/* the cases' camera: camera { location <0,0,-5> look_at 0 right x up y } */
 static rt_camera_desc cam_std(void) { return cam_desc(rt_vec(0, 0, -5), rt_vec(0, 0, 0)); }
 
 static rt_material finish_material(float r, float g, float b, float ambient, float diffuse)
@@ -64,13 +65,13 @@ static int add_mat(rt_scene *s, const rt_material *m)
     return id;
 }
 
-/* the model notes' Lt: light_source { <10,10,-10> rgb 1 } */
+/* the cases' light: light_source { <10,10,-10> rgb 1 } */
 static void add_std_light(rt_scene *s)
 {
     rt_light l = rt_light_default();
     l.position = rt_vec(10, 10, -10);
     l.color = rt_rgb(1, 1, 1);
-    CHECK_INT(rt_scene_add_light(s, &l), RT_OK);
+    CHECK_INT(rt_scene_add_light(s, &l, NULL), RT_OK);
 }
 
 static rt_scene *new_scene(void)
@@ -155,7 +156,7 @@ static rt_color sph_scene(const rt_material *m)
 {
     rt_scene *s = new_scene();
     int id = add_mat(s, m);
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, id, 0), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, id, 0, NULL), RT_OK);
     add_std_light(s);
     return render1(s, cam_std(), NULL);
 }
@@ -168,7 +169,7 @@ static void t02_ambient(void)
     rt_color c;
     g.ambient_light = rt_rgb(1, 0.5f, 0.25f);
     CHECK_INT(rt_scene_set_settings(s, &g), RT_OK);
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &m), 0, NULL), RT_OK);
     c = render1(s, cam_std(), NULL);
     CHECK_POV(c, 2.40039, 0.89990, 0.30005);
     CHECK_EXACT(c, 0.8 * 3 * 1, 0.6 * 3 * 0.5, 0.4 * 3 * 0.25);
@@ -184,7 +185,7 @@ static void t02b_emission(void)
     m.finish.emission = rt_rgb(0.5f, 1, 2);
     g.ambient_light = rt_rgb(1, 0.5f, 0.25f);
     CHECK_INT(rt_scene_set_settings(s, &g), RT_OK);
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &m), 0, NULL), RT_OK);
     c = render1(s, cam_std(), NULL);
     CHECK_EXACT(c, 0.8 * 0.5, 0.6 * 1, 0.4 * 2);
 }
@@ -262,8 +263,8 @@ static void t08_light_fade(void)
     l.color = rt_rgb(1, 0.5f, 0.25f);
     l.fade_distance = 5;
     l.fade_power = 2;
-    CHECK_INT(rt_scene_add_light(s, &l), RT_OK);
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_light(s, &l, NULL), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &m), 0, NULL), RT_OK);
     c = render1(s, cam_std(), NULL);
     CHECK_POV(c, 0.03510, 0.02106, 0.01228);
     CHECK_EXACT(c, k * C0, k * C1 * 0.5, k * C2 * 0.25);
@@ -276,8 +277,8 @@ static rt_color blocker_scene(rt_rgbft blocker, unsigned flags)
     rt_material m = finish_material(C0, C1, C2, 0.1f, 0.8f);
     rt_material b = rt_material_default();
     b.pigment.color[0] = blocker;
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &m), 0), RT_OK);
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec(2, 2, -3), 0.5, add_mat(s, &b), flags), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &m), 0, NULL), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(2, 2, -3), 0.5, add_mat(s, &b), flags, NULL), RT_OK);
     add_std_light(s);
     return render1(s, cam_std(), NULL);
 }
@@ -289,6 +290,9 @@ static void t09_shadow(void)
     CHECK_POV(c, 0.04999, 0.06, 0.07001);
     CHECK_EXACT(c, 0.1 * C0, 0.1 * C1, 0.1 * C2);
     /* the same blocker with no_shadow: fully lit */
+    c = blocker_scene(rt_rgbft_rgb(1, 1, 1), RT_OBJECT_NO_SHADOW);
+    CHECK_EXACT(c, (0.1 + k) * C0, (0.1 + k) * C1, (0.1 + k) * C2);
+    /* the deprecated name of the flag still means the same */
     c = blocker_scene(rt_rgbft_rgb(1, 1, 1), RT_NO_SHADOW);
     CHECK_EXACT(c, (0.1 + k) * C0, (0.1 + k) * C1, (0.1 + k) * C2);
 }
@@ -310,7 +314,7 @@ static void t11_reflection(void)
     rt_color c;
     m.finish.reflection_min = m.finish.reflection_max = rt_rgb(0.5f, 0.5f, 0.5f);
     set_background(s, 0.2f, 0.4f, 0.6f);
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 1, add_mat(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 1, add_mat(s, &m), 0, NULL), RT_OK);
     c = render1(s, cam_std(), NULL);
     CHECK_POV(c, 0.09998, 0.19995, 0.30005);
     CHECK_EXACT(c, 0.1, 0.2, 0.3);
@@ -327,7 +331,7 @@ static void t12_fresnel(void)
     m.finish.reflection_fresnel = 1;
     m.interior.ior = 1.5f;
     set_background(s, 0.2f, 0.4f, 0.6f);
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 1, add_mat(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 1, add_mat(s, &m), 0, NULL), RT_OK);
     c = render1(s, cam_std(), NULL);
     CHECK_NEAR(R, 0.04, 1e-12); /* the closed form itself, at normal incidence */
     CHECK_POV(c, 0.00800, 0.01601, 0.02400);
@@ -336,10 +340,10 @@ static void t12_fresnel(void)
 
 /* Fresnel off normal incidence, where eta and 1/eta differ (T12 cannot tell them apart):
    45 degrees onto the plane of T13. Seen from outside the glass half-space the closed form
-   of the model notes (3.1) applies; with the camera inside it (a plane's inside is the
-   half-space behind its normal, as in T16) the ray leaves glass beyond the critical angle
-   and the reflection is total. POV-Ray 3.7.0.10 gives .01004 .02010 .03014 and .2 .4 .6
-   for the two (16-bit linear PNG, 1x1). */
+   of the Fresnel reflectance for unpolarised light applies (as in t12_fresnel); with the
+   camera inside it (a plane's inside is the half-space behind its normal, as in T16) the
+   ray leaves glass beyond the critical angle and the reflection is total. POV-Ray 3.7.0.10
+   gives .01004 .02010 .03014 and .2 .4 .6 for the two (16-bit linear PNG, 1x1). */
 static rt_color fresnel_45_scene(rt_real nz)
 {
     rt_scene *s = new_scene();
@@ -349,7 +353,7 @@ static rt_color fresnel_45_scene(rt_real nz)
     m.finish.reflection_fresnel = 1;
     m.interior.ior = 1.5f;
     set_background(s, 0.2f, 0.4f, 0.6f);
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, nz), 0, add_mat(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, nz), 0, add_mat(s, &m), 0, NULL), RT_OK);
     return render1(s, cam_desc(rt_vec(0, 0, -1), rt_vec(1, 0, 0)), NULL);
 }
 
@@ -374,7 +378,7 @@ static void t13_falloff(void)
     m.finish.reflection_max = rt_rgb(0.9f, 0.9f, 0.9f);
     m.finish.reflection_falloff = 2;
     set_background(s, 0.2f, 0.4f, 0.6f);
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 0, add_mat(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 0, add_mat(s, &m), 0, NULL), RT_OK);
     c = render1(s, cam_desc(rt_vec(0, 0, -1), rt_vec(1, 0, 0)), NULL);
     CHECK_POV(c, 0.03372, 0.06744, 0.10120);
     CHECK_EXACT(c, R * 0.2, R * 0.4, R * 0.6);
@@ -389,7 +393,7 @@ static void t14_filter_transmit(void)
     m.finish.ambient = rt_rgb(1, 1, 1);
     m.finish.diffuse = 0;
     set_background(s, 0.2f, 0.4f, 0.6f);
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 1, add_mat(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 1, add_mat(s, &m), 0, NULL), RT_OK);
     c = render1(s, cam_std(), NULL);
     /* own colour times a = 1 - f - t, plus the background through c*f + t */
     CHECK_POV(c, 0.28003, 0.29004, 0.29492);
@@ -422,10 +426,10 @@ static rt_color glass_plane_scene(rt_camera_desc cd, rt_real back_d, double scal
     glass.finish.diffuse = 0;
     glass.interior.ior = 1.5f;
     back.pigment.color[0] = rt_rgbft_rgb(1, 0, 0);
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, -1), 0, add_mat(s, &glass), 0), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, -1), 0, add_mat(s, &glass), 0, NULL), RT_OK);
     pr.material = add_mat(s, &back);
     pr.scale = scale;
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, -1), back_d, pr.material, 0), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, -1), back_d, pr.material, 0, NULL), RT_OK);
     memset(&prog, 0, sizeof prog);
     prog.closest_hit = probe_hit;
     prog.user = &pr;
@@ -453,7 +457,8 @@ static void t16_total_internal_reflection(void)
     double x = sqrt(3.0) + 3 * tan(PI / 3);
     CHECK_POV(c, 0.69287, 0.69287, 0.69287);
     CHECK_REL(c.r, 0.1 * x, EXACT_REL, EXACT_ABS);
-    /* the mirror ray of total internal reflection is not filtered by F (model notes 3.3) */
+    /* the mirror ray of total internal reflection is not filtered by F: POV-Ray adds it
+       at full strength */
     c = glass_plane_scene(cd, -3, 0.1, rgbft(1, 0.8f, 0.6f, 1, 0));
     CHECK_EXACT(c, 0.1 * x, 0.1 * x, 0.1 * x);
 }
@@ -468,8 +473,8 @@ static rt_color mirrors_scene(int max_trace_level)
     if (max_trace_level) g.max_trace_level = max_trace_level;
     CHECK_INT(rt_scene_set_settings(s, &g), RT_OK);
     id = add_mat(s, &m);
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 1, id, 0), RT_OK);
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), -2, id, 0), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 1, id, 0, NULL), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), -2, id, 0, NULL), RT_OK);
     return render1(s, cam_desc(rt_vec(0, 0, -1), rt_vec(0, 0, 0)), NULL);
 }
 
@@ -496,7 +501,7 @@ static void t18_colour_promotion(void)
     m.finish.ambient = rt_rgb(1, 1, 1);
     m.finish.diffuse = 0;
     set_background(s, 0.25f, 0.25f, 0.25f);
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &m), 0, NULL), RT_OK);
     c = render1(s, cam_std(), NULL);
     CHECK_POV(c, 0.14062, 0.14062, 0.14062);
     CHECK_EXACT(c, 0.140625, 0.140625, 0.140625);
@@ -513,7 +518,7 @@ static rt_color opacity_scene(int legacy)
     g.background = rt_rgb(0.2f, 0.4f, 0.6f);
     g.legacy_opacity = legacy;
     CHECK_INT(rt_scene_set_settings(s, &g), RT_OK);
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 1, add_mat(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 1, add_mat(s, &m), 0, NULL), RT_OK);
     return render1(s, cam_std(), NULL);
 }
 
@@ -528,10 +533,10 @@ static void t19_opacity(void)
     CHECK_EXACT(c, 0.1 * 0.5 + 0.6 * 0.2, 0.1 * 0.5 + 0.6 * 0.4, 0.1 * 0.25 + 0.45 * 0.6);
 }
 
-/* Interior fade (section 3.2 of the model notes): a ray leaving an object it travelled
+/* Interior fade, as POV-Ray 3.7 computes it: a ray leaving an object it travelled
    inside for a depth D is scaled by fade_color + (1 - fade_color) / (1 + (D/fd)^fp), or
    by exp(-(1 - fade_color) D / fd) for fade_power >= 1000; and shadow rays through it are
-   faded the same way (section 4). A fully transmitting sphere of radius 1 with ior 1 has
+   faded the same way. A fully transmitting sphere of radius 1 with ior 1 has
    D = 2 along a diameter. POV-Ray 3.7.0.10 gives .6 .4 .2 for the first and for the
    shadow (16-bit linear PNG, 1x1). */
 static rt_material fade_glass(float power)
@@ -554,14 +559,14 @@ static void interior_fade(void)
     rt_color c;
     /* seen through, along a diameter, against a white ambient plane */
     s = new_scene();
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &g), 0), RT_OK);
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 3, add_mat(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &g), 0, NULL), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 3, add_mat(s, &m), 0, NULL), RT_OK);
     c = render1(s, cam_std(), NULL);
     CHECK_EXACT(c, 0.5 + 0.5 / 5, 0.25 + 0.75 / 5, 0 + 1.0 / 5);
     s = new_scene();
     g = fade_glass(1000);
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &g), 0), RT_OK);
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 3, add_mat(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &g), 0, NULL), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 3, add_mat(s, &m), 0, NULL), RT_OK);
     c = render1(s, cam_std(), NULL);
     CHECK_EXACT(c, exp(-0.5 * 2), exp(-0.75 * 2), exp(-1.0 * 2));
     /* in a shadow ray: the light behind the camera, the sphere between it and the lit
@@ -569,10 +574,10 @@ static void interior_fade(void)
     s = new_scene();
     m = finish_material(1, 1, 1, 0, 1);
     g = fade_glass(2);
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 1, add_mat(s, &m), 0), RT_OK);
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, -7), 1, add_mat(s, &g), 0), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 1, add_mat(s, &m), 0, NULL), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, -7), 1, add_mat(s, &g), 0, NULL), RT_OK);
     l.position = rt_vec(0, 0, -10);
-    CHECK_INT(rt_scene_add_light(s, &l), RT_OK);
+    CHECK_INT(rt_scene_add_light(s, &l, NULL), RT_OK);
     c = render1(s, cam_std(), NULL);
     CHECK_POV(c, 0.6, 0.4, 0.2);
     CHECK_EXACT(c, 0.5 + 0.5 / 5, 0.25 + 0.75 / 5, 0 + 1.0 / 5);
@@ -580,8 +585,8 @@ static void interior_fade(void)
 
 /* Fresnel reflectivity in nested interiors. POV-Ray 3.7 takes the relative ior for the
    Fresnel term from its ComputeRelativeIOR(), which differs from the refraction's
-   bookkeeping (model notes 3.3) when the ray is inside more than one object: leaving the
-   innermost object it divides that object's ior by itself (1, so R = reflection_min),
+   bookkeeping (a stack of the interiors the ray is in) when the ray is inside more than
+   one object: leaving the innermost object it divides that object's ior by itself (1, so R = reflection_min),
    and leaving an object that is not the innermost it uses n_innermost / n_object. The
    scenes: an opaque, self-lit (ambient .5) core with reflection {0, 1 fresnel}, ior 2.4,
    seen from its centre, alone and inside a clear shell of ior 1.33; and an opaque sphere
@@ -601,10 +606,10 @@ static rt_color nested_fresnel_scene(int variant)
     clear.finish.diffuse = 0;
     clear.interior.ior = variant == 2 ? 1.2f : 1.33f;
     set_background(s, 0.2f, 0.4f, 0.6f);
-    if (variant == 1) CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 2, add_mat(s, &clear), 0), RT_OK);
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &core), 0), RT_OK);
+    if (variant == 1) CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 2, add_mat(s, &clear), 0, NULL), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &core), 0, NULL), RT_OK);
     if (variant == 2) {
-        CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 1), 1.5, add_mat(s, &clear), 0), RT_OK);
+        CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 1), 1.5, add_mat(s, &clear), 0, NULL), RT_OK);
         cd = cam_desc(rt_vec(0, 0, (rt_real)0.3), rt_vec(0, 0, 1));
     }
     return render1(s, cd, NULL);
@@ -645,34 +650,35 @@ static void lights_extra(void)
     s = new_scene();
     l.position = rt_vec(10, 10, -10);
     l.shadowless = 1;
-    CHECK_INT(rt_scene_add_light(s, &l), RT_OK);
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_light(s, &l, NULL), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &m), 0, NULL), RT_OK);
     c = render1(s, cam_std(), NULL);
     CHECK_EXACT(c, (0.1 + k) * C0, (0.1 + k) * C1, (0.1 + k) * C2);
 
     /* the same with shadows: the highlight is back */
     s = new_scene();
     l.shadowless = 0;
-    CHECK_INT(rt_scene_add_light(s, &l), RT_OK);
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_light(s, &l, NULL), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &m), 0, NULL), RT_OK);
     c = render1(s, cam_std(), NULL);
     CHECK_EXACT(c, (0.1 + k) * C0 + ph, (0.1 + k) * C1 + ph, (0.1 + k) * C2 + ph);
 
     /* a light behind the surface adds nothing, highlights included */
     s = new_scene();
     l.position = rt_vec(10, 10, 10);
-    CHECK_INT(rt_scene_add_light(s, &l), RT_OK);
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_light(s, &l, NULL), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &m), 0, NULL), RT_OK);
     c = render1(s, cam_std(), NULL);
     CHECK_EXACT(c, 0.1 * C0, 0.1 * C1, 0.1 * C2);
 
     /* a plane lit from behind, seen from the front: the normal faces the viewer, so the
-       light is back-facing and only the ambient term is left (model notes 9.5), although
+       light is back-facing and POV-Ray drops it, shadow test and all, so only the ambient
+       term is left, although
        nothing stands between the light and the surface */
     s = new_scene();
     l.position = rt_vec(2, 1, 10);
-    CHECK_INT(rt_scene_add_light(s, &l), RT_OK);
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), -1, add_mat(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_light(s, &l, NULL), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), -1, add_mat(s, &m), 0, NULL), RT_OK);
     c = render1(s, cam_std(), NULL);
     CHECK_EXACT(c, 0.1 * C0, 0.1 * C1, 0.1 * C2);
 
@@ -680,12 +686,12 @@ static void lights_extra(void)
     s = new_scene();
     l.position = rt_vec(0, 0, -10);
     l.color = rt_rgb(0.25f, 0.5f, 1);
-    CHECK_INT(rt_scene_add_light(s, &l), RT_OK);
+    CHECK_INT(rt_scene_add_light(s, &l, NULL), RT_OK);
     l.position = rt_vec(10, 0, -10);
     l.color = rt_rgb(1, 1, 1);
-    CHECK_INT(rt_scene_add_light(s, &l), RT_OK);
+    CHECK_INT(rt_scene_add_light(s, &l, NULL), RT_OK);
     m.finish.phong = 0;
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, -7), 1, add_mat(s, &m), 0), RT_OK); /* z = -1 */
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, -7), 1, add_mat(s, &m), 0, NULL), RT_OK); /* z = -1 */
     c = render1(s, cam_std(), NULL);
     {
         double k2 = 0.8 * (9.0 / sqrt(181.0));
@@ -762,8 +768,8 @@ static void blocker_records(rt_rgbft blocker, recorder *k, rt_color *plain, rt_c
         rt_material m = finish_material(C0, C1, C2, 0.1f, 0.8f), b = rt_material_default();
         rt_programs prog;
         b.pigment.color[0] = blocker;
-        CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &m), 0), RT_OK);
-        CHECK_INT(rt_scene_add_sphere(s, rt_vec(2, 2, -3), 0.5, add_mat(s, &b), 0), RT_OK);
+        CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &m), 0, NULL), RT_OK);
+        CHECK_INT(rt_scene_add_sphere(s, rt_vec(2, 2, -3), 0.5, add_mat(s, &b), 0, NULL), RT_OK);
         add_std_light(s);
         memset(&prog, 0, sizeof prog);
         memset(k, 0, sizeof *k);
@@ -810,7 +816,7 @@ static void ray_records(void)
         rt_programs prog;
         m.finish.reflection_min = m.finish.reflection_max = rt_rgb(0.5f, 0.5f, 0.5f);
         set_background(s, 0.2f, 0.4f, 0.6f);
-        CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 1, add_mat(s, &m), 0), RT_OK);
+        CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 1, add_mat(s, &m), 0, NULL), RT_OK);
         memset(&prog, 0, sizeof prog);
         memset(&k, 0, sizeof k);
         prog.record = record_ray;

@@ -1,5 +1,7 @@
-/* stab.c - rt's numerical-stability suite: the 29 stiff and extreme cases of
-   robustness.md section 2 (A1-H1), measured through rt.h's public API.
+/* stab.c - rt's numerical-stability suite: 29 stiff and extreme cases, A1-H1 (A: triangles
+   and the BVH, B: spheres, C: planes, D: secondary rays and self-intersection, E: extreme
+   ranges and the camera, F: refraction and recursion, G: data hygiene, H: coincident
+   surfaces; each case_*.c says what it asks and why), measured through rt.h's public API.
 
    Usage: stab [--quick | --medium] [--pov] [--only=ID[,ID...]]
      --quick   smaller ray counts (what make test runs)
@@ -319,16 +321,16 @@ rt_scene *sd_build(const sd *s, int *ids)
         const sd_obj *o = &s->obj[i];
         rt_result r = RT_OK;
         switch (o->kind) {
-        case SD_SPHERE: r = rt_scene_add_sphere(sc, o->p[0], o->r, o->mat, o->flags); break;
-        case SD_TRI: r = rt_scene_add_triangle(sc, o->p[0], o->p[1], o->p[2], o->mat, o->flags); break;
-        case SD_PLANE: r = rt_scene_add_plane(sc, o->p[0], o->r, o->mat, o->flags); break;
+        case SD_SPHERE: r = rt_scene_add_sphere(sc, o->p[0], o->r, o->mat, o->flags, NULL); break;
+        case SD_TRI: r = rt_scene_add_triangle(sc, o->p[0], o->p[1], o->p[2], o->mat, o->flags, NULL); break;
+        case SD_PLANE: r = rt_scene_add_plane(sc, o->p[0], o->r, o->mat, o->flags, NULL); break;
         case SD_BOX: r = add_box(sc, o->p[0], o->p[1], o->mat, o->flags); break;
         }
         if (ids) ids[i] = r == RT_OK ? id : -1;
         if (r == RT_OK) id++;
         else if (r != RT_ERROR_DEGENERATE) { rt_scene_destroy(sc); return NULL; }
     }
-    for (i = 0; i < s->nlight; i++) rt_scene_add_light(sc, &s->light[i]);
+    for (i = 0; i < s->nlight; i++) rt_scene_add_light(sc, &s->light[i], NULL);
     if (rt_scene_commit(sc) != RT_OK) { rt_scene_destroy(sc); return NULL; }
     return sc;
 }
@@ -560,7 +562,7 @@ static int pov_write(const char *path, const sd *s, const char *extra)
             fprintf(f, "box { "); pv(f, o->p[0]); fprintf(f, ", "); pv(f, o->p[1]); fprintf(f, " "); break;
         }
         pov_material(f, &s->mat[o->mat]);
-        if (o->flags & RT_NO_SHADOW) fprintf(f, " no_shadow");
+        if (o->flags & RT_OBJECT_NO_SHADOW) fprintf(f, " no_shadow");
         if (o->no_image) fprintf(f, " no_image");
         fprintf(f, " }\n");
     }
