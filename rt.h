@@ -162,16 +162,28 @@ FUNCTIONS (all RTDEF)
        pixel (i, j) is (i + 0.5, j + 0.5)). Returns 0 where the camera has no ray (outside a
        fisheye circle); the pixel is then black.
    rt_result rt_render(const rt_scene *s, const rt_render_desc *desc);
-       Renders rows [row_begin, row_end) of a width x height image into desc->framebuffer
-       (width*height*3 floats, RGB, row 0 at the top; only those rows are written), one sample
-       at each pixel centre, or samples x samples stratified samples when samples > 1.
+       Renders rows [row_begin, row_end) and columns [col_begin, col_end) of a width x height
+       image into desc->framebuffer (width*height*3 floats, RGB, row 0 at the top; only that
+       rectangle is written): one sample at each pixel centre, samples x samples stratified
+       samples when samples > 1, or POV-Ray's antialiasing when antialias.method is 1 or 2
+       (rt_antialias). The pixels do not depend on how an image is split into calls; with
+       method 1 a call computes the whole of each block it touches (antialias.block_size),
+       so calls on whole blocks waste nothing. RT_ERROR_INVALID_ARGUMENT for a rectangle
+       outside the image (with antialiasing: outside antialias.rect_begin..rect_end) or an
+       antialias field out of its range; RT_ERROR_OUT_OF_MEMORY where antialiasing's
+       scratch space (of about (block_size + 1)^2 + (2^(depth-1) + 1)^2 samples) is not there.
        Adds to *desc->stats if given. render_seconds is the call's wall-clock time where
        <time.h> offers CLOCK_MONOTONIC (POSIX), else its processor time (clock()), which with
        several threads at once counts the others' work too; define RT_SECONDS() to choose.
    void rt_context_init(rt_context *ctx, const rt_scene *s, const rt_render_desc *desc);
    rt_color rt_sample(rt_context *ctx, double x, double y);
-       For callers that drive their own sampling (antialiasing): a context for one thread,
-       and the colour of image point (x, y) through the raygen program.
+       For callers that drive their own sampling: a context for one thread, and the colour of
+       image point (x, y) through the raygen program.
+   rt_sample_result rt_sample_ex(rt_context *ctx, double x, double y);
+       The same sample with what antialiasing compares: with the default raygen, a point
+       where the camera has no ray (rt_camera_ray returns 0, e.g. outside a fisheye circle)
+       is black with transmit 1 and has_ray 0, and the raygen program does not run; a custom
+       raygen's samples all have a ray (has_ray 1, transmit 0).
    rt_color rt_trace(rt_context *ctx, const rt_ray *ray, const rt_path *path);
        Traces one ray as POV-Ray does: black when path->level >= max_trace_level or
        path->weight < adc_bailout, the miss program when nothing is hit, else the closest-hit
@@ -418,6 +430,7 @@ typedef struct rt_stats {
     uint64_t nodes_visited, prims_tested; /* BVH nodes (of up to 8 children) whose children's
                                       boxes were tested; primitive tests */
     double build_seconds, render_seconds;
+    uint64_t samples;              /* image points sampled (rt_sample, rt_sample_ex) */
 } rt_stats;
 
 #define RT_CONTINUE 0
@@ -451,6 +464,33 @@ typedef struct rt_programs {
 
 typedef struct rt_scene rt_scene;
 
+/* POV-Ray 3.7's antialiasing (+A +AM +R +J +AG +BS). Zero: off. The difference of two
+   samples is sum over r, g, b of |E(c1) - E(c2)|, plus |t1 - t2| of their transmits, with
+   E(v) = max(linear(v), 0)^(1/gamma); a pixel (method 1) or a square (method 2) is refined
+   where it is >= threshold.
+   Method 1 traces each pixel's centre and, where it differs from its left or upper neighbour,
+   replaces both pixels by depth x depth samples averaged with the centre. The image is
+   tiled in blocks of block_size x block_size from (0, rect_begin), as POV-Ray's render
+   blocks are: a block compares its first row and column with the centres of the row above
+   and the column left of it, which it never refines.
+   Method 2 traces every pixel corner and subdivides a pixel's square while any two of its
+   corners differ, down to depth - 1 levels; an unrefined square is the mean of its corners.
+   Jitter moves method 1's sub-samples and method 2's square centres by a deterministic
+   sequence of rt's own (POV-Ray's tables are its own too), a function of the pixel alone. */
+typedef struct rt_antialias {
+    int method;                    /* 0: off; 1: +AM1 (non-adaptive); 2: +AM2 (adaptive) */
+    double threshold;              /* +A<t>; 0 refines everywhere. POV-Ray's +A means 0.3 */
+    int depth;                     /* +R: 1..9; 0: 3 */
+    int jitter;                    /* +J: nonzero moves the sub-samples; -J: 0 */
+    double jitter_amount;          /* +J<a>: 0..1; 0: 1 */
+    double gamma;                  /* +AG; 0: 2.5 */
+    /* the framebuffer's values as linear light, for the difference; NULL: they are linear */
+    double (*to_linear)(double v, void *user);
+    void *to_linear_user;
+    int block_size;                /* +BS; 0: 32 */
+    int rect_begin, rect_end;      /* the rows the blocks tile (+SR/+ER); 0, 0: every row */
+} rt_antialias;
+
 typedef struct rt_render_desc {
     int width, height;
     int row_begin, row_end;        /* 0, 0: every row */
@@ -459,7 +499,17 @@ typedef struct rt_render_desc {
     float *framebuffer;
     rt_programs programs;
     rt_stats *stats;               /* optional, added to */
+    int col_begin, col_end;        /* 0, 0: every column */
+    rt_antialias antialias;        /* zero: off; replaces samples when on */
 } rt_render_desc;
+
+/* One image sample, as antialiasing compares it. */
+typedef struct rt_sample_result {
+    rt_color color;
+    float transmit;                /* 1 where the camera has no ray (POV-Ray's transparent
+                                      black), else 0 */
+    int has_ray;                   /* 0 where the camera has no ray for the point */
+} rt_sample_result;
 
 struct rt_context {                /* one per thread; fields are read-only for programs */
     const rt_scene *scene;
@@ -498,6 +548,7 @@ RTDEF int rt_camera_ray(const rt_camera *cam, double x, double y, int width, int
 RTDEF rt_result rt_render(const rt_scene *s, const rt_render_desc *desc);
 RTDEF void rt_context_init(rt_context *ctx, const rt_scene *s, const rt_render_desc *desc);
 RTDEF rt_color rt_sample(rt_context *ctx, double x, double y);
+RTDEF rt_sample_result rt_sample_ex(rt_context *ctx, double x, double y);
 RTDEF rt_color rt_trace(rt_context *ctx, const rt_ray *ray, const rt_path *path);
 RTDEF int rt_intersect(rt_context *ctx, const rt_ray *ray, rt_hit *hit);
 RTDEF int rt_occluded(rt_context *ctx, const rt_ray *ray);
@@ -3331,15 +3382,25 @@ static void rt__containers(const rt_scene *s, rt_vec3 p, rt_path *path)
     }
 }
 
-static rt_color rt__raygen_camera(rt_context *ctx, double x, double y, void *user)
+/* The default raygen; 0 where the camera has no ray for (x, y) (*c is then black). */
+static int rt__camera_sample(rt_context *ctx, double x, double y, rt_color *c)
 {
     rt_ray ray;
     rt_path path;
-    (void)user;
-    if (!rt_camera_ray(ctx->camera, x, y, ctx->width, ctx->height, &ray)) return rt__black;
+    *c = rt__black;
+    if (!rt_camera_ray(ctx->camera, x, y, ctx->width, ctx->height, &ray)) return 0;
     path = ctx->primary;
     if (!ctx->fixed_origin) rt__containers(ctx->scene, ray.org, &path);
-    return rt_trace(ctx, &ray, &path);
+    *c = rt_trace(ctx, &ray, &path);
+    return 1;
+}
+
+static rt_color rt__raygen_camera(rt_context *ctx, double x, double y, void *user)
+{
+    rt_color c;
+    (void)user;
+    rt__camera_sample(ctx, x, y, &c);
+    return c;
 }
 
 RTDEF void rt_context_init(rt_context *ctx, const rt_scene *s, const rt_render_desc *desc)
@@ -3366,43 +3427,286 @@ RTDEF void rt_context_init(rt_context *ctx, const rt_scene *s, const rt_render_d
 
 RTDEF rt_color rt_sample(rt_context *ctx, double x, double y)
 {
+    ctx->stats.samples++;
     return ctx->programs.raygen(ctx, x, y, ctx->programs.user);
+}
+
+RTDEF rt_sample_result rt_sample_ex(rt_context *ctx, double x, double y)
+{
+    rt_sample_result r;
+    ctx->stats.samples++;
+    if (ctx->programs.raygen == rt__raygen_camera) r.has_ray = rt__camera_sample(ctx, x, y, &r.color);
+    else {
+        r.color = ctx->programs.raygen(ctx, x, y, ctx->programs.user);
+        r.has_ray = 1;
+    }
+    r.transmit = r.has_ray ? 0.0f : 1.0f;
+    return r;
+}
+
+/* ---- POV-Ray's antialiasing ---- */
+typedef struct rt__aa {
+    rt_context *ctx;
+    const rt_antialias *a;
+    double inv_gamma, jitter;      /* jitter: the amount, 0 for none */
+    int depth;
+    float *fb;
+    int width;
+    int wx0, wx1, wy0, wy1;        /* the rectangle to write */
+    rt_sample_result *v;           /* method 1: a block and its border; method 2: a grid */
+    unsigned char *flag;           /* and per entry: done (1) or traced (2) */
+    rt_sample_result *corner;      /* method 2: a block's pixel corners */
+} rt__aa;
+
+/* A deterministic jitter in [-0.5, 0.5), a hash of the pixel and the sample's number: the
+   same whatever the order of the work. */
+static double rt__aa_jitter(uint32_t a, uint32_t b, uint32_t c)
+{
+    uint32_t h = a * 0x9e3779b1u ^ (b + 0x7f4a7c15u) * 0x85ebca77u ^ (c + 0x165667b1u) * 0xc2b2ae3du;
+    h ^= h >> 15; h *= 0x2c1b3c6du; h ^= h >> 12; h *= 0x297a2d39u; h ^= h >> 15;
+    return h / 4294967296.0 - 0.5;
+}
+
+static double rt__aa_enc(const rt__aa *A, float v)
+{
+    double l = A->a->to_linear ? A->a->to_linear(v, A->a->to_linear_user) : (double)v;
+    return l > 0 ? pow(l, A->inv_gamma) : 0;
+}
+
+/* the antialiasing difference >= threshold */
+static int rt__aa_differ(const rt__aa *A, const rt_sample_result *p, const rt_sample_result *q)
+{
+    double d = fabs(rt__aa_enc(A, p->color.r) - rt__aa_enc(A, q->color.r)) +
+               fabs(rt__aa_enc(A, p->color.g) - rt__aa_enc(A, q->color.g)) +
+               fabs(rt__aa_enc(A, p->color.b) - rt__aa_enc(A, q->color.b)) + fabs(p->transmit - q->transmit);
+    return d >= A->a->threshold;
+}
+
+static void rt__aa_put(rt__aa *A, int x, int y, rt_color c)
+{
+    if (x >= A->wx0 && x < A->wx1 && y >= A->wy0 && y < A->wy1) {
+        float *p = A->fb + ((size_t)y * A->width + x) * 3;
+        p[0] = c.r; p[1] = c.g; p[2] = c.b;
+    }
+}
+
+/* Method 1's supersampling of pixel (px, py): n x n samples around the centre, averaged
+   with it (*v). */
+static void rt__aa_supersample(rt__aa *A, int px, int py, rt_sample_result *v)
+{
+    int n = A->depth, i, j;
+    double h = 0.5 - 1.0 / (2 * n), r = v->color.r, g = v->color.g, b = v->color.b, t = v->transmit;
+    for (j = 0; j < n; j++)
+        for (i = 0; i < n; i++) {
+            double dx = -h + (double)i / n, dy = -h + (double)j / n;
+            rt_sample_result s;
+            if (A->jitter > 0) {
+                uint32_t k = (uint32_t)(j * n + i);
+                dx += rt__aa_jitter((uint32_t)px, (uint32_t)py, 2 * k) * A->jitter / n;
+                dy += rt__aa_jitter((uint32_t)px, (uint32_t)py, 2 * k + 1) * A->jitter / n;
+            }
+            s = rt_sample_ex(A->ctx, px + 0.5 + dx, py + 0.5 + dy);
+            r += s.color.r; g += s.color.g; b += s.color.b; t += s.transmit;
+        }
+    n = n * n + 1;
+    v->color = rt_rgb((float)(r / n), (float)(g / n), (float)(b / n));
+    v->transmit = (float)(t / n);
+}
+
+/* Method 1 on the block at (x0, y0) of bw x bh pixels */
+static void rt__aa_block1(rt__aa *A, int x0, int y0, int bw, int bh)
+{
+    int W = bw + 1, i, j;
+    rt_sample_result *v = A->v;
+    unsigned char *done = A->flag;
+    /* the row above and the column left of the block, at pixel centres, taken as final */
+    for (i = 0; i < bw; i++) { v[i + 1] = rt_sample_ex(A->ctx, x0 + i + 0.5, y0 - 0.5); done[i + 1] = 1; }
+    for (j = 0; j < bh; j++) { v[(j + 1) * W] = rt_sample_ex(A->ctx, x0 - 0.5, y0 + j + 0.5); done[(j + 1) * W] = 1; }
+    for (j = 0; j < bh; j++)
+        for (i = 0; i < bw; i++) {
+            size_t k = (size_t)(j + 1) * W + i + 1;
+            rt_sample_result *p = &v[k];
+            int ld, td;
+            *p = rt_sample_ex(A->ctx, x0 + i + 0.5, y0 + j + 0.5);
+            done[k] = 0;
+            ld = rt__aa_differ(A, p - 1, p);
+            td = rt__aa_differ(A, p - W, p);
+            if (ld && !done[k - 1]) { rt__aa_supersample(A, x0 + i - 1, y0 + j, p - 1); done[k - 1] = 1; }
+            if (td && !done[k - W]) { rt__aa_supersample(A, x0 + i, y0 + j - 1, p - W); done[k - W] = 1; }
+            if (ld || td) { rt__aa_supersample(A, x0 + i, y0 + j, p); done[k] = 1; }
+        }
+    for (j = 0; j < bh; j++)
+        for (i = 0; i < bw; i++) rt__aa_put(A, x0 + i, y0 + j, v[(size_t)(j + 1) * W + i + 1].color);
+}
+
+/* Method 2: point (a, b) of pixel (px, py)'s grid of g x g cells; a square's centre is
+   jittered, corners and edge midpoints are not. */
+static const rt_sample_result *rt__aa_point(rt__aa *A, int px, int py, int g, int a, int b, int centre)
+{
+    size_t k = (size_t)b * (g + 1) + a;
+    if (!A->flag[k]) {
+        double x = px + (double)a / g, y = py + (double)b / g;
+        if (centre && A->jitter > 0) {
+            double s = A->jitter / ((1 << A->depth) + 1);
+            x += rt__aa_jitter((uint32_t)px, (uint32_t)py, (uint32_t)(2 * k)) * s;
+            y += rt__aa_jitter((uint32_t)px, (uint32_t)py, (uint32_t)(2 * k + 1)) * s;
+        }
+        A->v[k] = rt_sample_ex(A->ctx, x, y);
+        A->flag[k] = 1;
+    }
+    return &A->v[k];
+}
+
+/* The mean over the square at (a, b) of size cells, refined down to level 0 */
+static void rt__aa_subdivide(rt__aa *A, int px, int py, int g, int a, int b, int size, int level, double acc[4])
+{
+    const rt_sample_result *c[4];
+    int i, j, refine = 0;
+    c[0] = rt__aa_point(A, px, py, g, a, b, 0);
+    c[1] = rt__aa_point(A, px, py, g, a + size, b, 0);
+    c[2] = rt__aa_point(A, px, py, g, a, b + size, 0);
+    c[3] = rt__aa_point(A, px, py, g, a + size, b + size, 0);
+    if (level > 0)
+        for (i = 0; i < 4 && !refine; i++)
+            for (j = i + 1; j < 4 && !refine; j++) refine = rt__aa_differ(A, c[i], c[j]);
+    if (refine) {
+        double sub[4][4];
+        int h = size / 2, k;
+        rt__aa_point(A, px, py, g, a + h, b + h, 1);
+        for (k = 0; k < 4; k++) rt__aa_subdivide(A, px, py, g, a + (k & 1) * h, b + (k >> 1) * h, h, level - 1, sub[k]);
+        for (k = 0; k < 4; k++) for (i = 0; i < 4; i++) acc[i] = (k ? acc[i] : 0) + sub[k][i] / 4;
+        return;
+    }
+    acc[0] = (c[0]->color.r + c[1]->color.r + c[2]->color.r + c[3]->color.r) / 4.0;
+    acc[1] = (c[0]->color.g + c[1]->color.g + c[2]->color.g + c[3]->color.g) / 4.0;
+    acc[2] = (c[0]->color.b + c[1]->color.b + c[2]->color.b + c[3]->color.b) / 4.0;
+    acc[3] = (c[0]->transmit + c[1]->transmit + c[2]->transmit + c[3]->transmit) / 4.0;
+}
+
+/* Method 2 on the pixels at (x0, y0), bw x bh: a pixel depends on its own square only */
+static void rt__aa_block2(rt__aa *A, int x0, int y0, int bw, int bh)
+{
+    int g = 1 << (A->depth - 1), i, j;
+    size_t n = (size_t)(g + 1) * (g + 1), G = (size_t)g * (g + 1);
+    rt_sample_result *corner = A->corner;
+    /* the pixel corners, traced once and copied into each pixel's grid */
+    for (j = 0; j <= bh; j++)
+        for (i = 0; i <= bw; i++) corner[j * (bw + 1) + i] = rt_sample_ex(A->ctx, x0 + i, y0 + j);
+    for (j = 0; j < bh; j++)
+        for (i = 0; i < bw; i++) {
+            double acc[4];
+            memset(A->flag, 0, n);
+            A->v[0] = corner[j * (bw + 1) + i];
+            A->v[g] = corner[j * (bw + 1) + i + 1];
+            A->v[G] = corner[(j + 1) * (bw + 1) + i];
+            A->v[G + g] = corner[(j + 1) * (bw + 1) + i + 1];
+            A->flag[0] = A->flag[g] = A->flag[G] = A->flag[G + g] = 1;
+            rt__aa_subdivide(A, x0 + i, y0 + j, g, 0, 0, g, A->depth - 1, acc);
+            rt__aa_put(A, x0 + i, y0 + j, rt_rgb((float)acc[0], (float)acc[1], (float)acc[2]));
+        }
+}
+
+static int rt__aa_valid(const rt_antialias *a, int height)
+{
+    if (a->method < 0 || a->method > 2) return 0;
+    if (a->method == 0) return 1;
+    return !(a->threshold != a->threshold) && a->depth >= 0 && a->depth <= 9 && a->jitter_amount >= 0 &&
+           a->jitter_amount <= 1 && a->gamma >= 0 && a->gamma <= 1e30 && a->block_size >= 0 &&
+           a->block_size <= 1 << 20 && ((a->rect_begin == 0 && a->rect_end == 0) ||
+           (a->rect_begin >= 0 && a->rect_begin < a->rect_end && a->rect_end <= height));
+}
+
+/* Antialiasing of columns [x0, x1) and rows [y0, y1), which lie in the blocks' rows */
+static rt_result rt__aa_render(const rt_scene *s, rt_context *ctx, const rt_render_desc *desc, int x0, int x1,
+                               int y0, int y1)
+{
+    const rt_antialias *a = &desc->antialias;
+    rt__aa A;
+    int bs = a->block_size ? a->block_size : 32, r0 = a->rect_begin, r1 = a->rect_end, bx, by;
+    size_t nb, nv, g1;
+    if (r0 == 0 && r1 == 0) r1 = desc->height;
+    if (y0 < r0 || y1 > r1) return RT_ERROR_INVALID_ARGUMENT;
+    memset(&A, 0, sizeof A);
+    A.ctx = ctx;
+    A.a = a;
+    A.depth = a->depth ? a->depth : 3;
+    A.inv_gamma = 1 / (a->gamma > 0 ? a->gamma : 2.5);
+    A.jitter = !a->jitter ? 0 : a->jitter_amount > 0 ? a->jitter_amount : 1;
+    A.fb = desc->framebuffer;
+    A.width = desc->width;
+    A.wx0 = x0; A.wx1 = x1; A.wy0 = y0; A.wy1 = y1;
+    if (y0 >= y1 || x0 >= x1) return RT_OK;
+    /* a block and its border (method 1), or a pixel's grid and a block's corners (method 2) */
+    nb = ((size_t)(bs < desc->width ? bs : desc->width) + 1) * ((size_t)(bs < r1 - r0 ? bs : r1 - r0) + 1);
+    g1 = ((size_t)1 << (A.depth - 1)) + 1;
+    nv = a->method == 2 ? g1 * g1 : nb;
+    A.v = (rt_sample_result *)rt__alloc(&s->al, (nv + (a->method == 2 ? nb : 0)) * sizeof *A.v);
+    A.flag = (unsigned char *)rt__alloc(&s->al, nv);
+    if (!A.v || !A.flag) {
+        rt__free(&s->al, A.v);
+        rt__free(&s->al, A.flag);
+        return RT_ERROR_OUT_OF_MEMORY;
+    }
+    A.corner = A.v + nv;
+    for (by = r0 + (y0 - r0) / bs * bs; by < y1; by += bs)
+        for (bx = x0 / bs * bs; bx < x1; bx += bs) {
+            int bw = desc->width - bx < bs ? desc->width - bx : bs, bh = r1 - by < bs ? r1 - by : bs;
+            if (a->method == 1) rt__aa_block1(&A, bx, by, bw, bh);
+            else {              /* only the pixels wanted: method 2 has no blocks */
+                int cx0 = bx > x0 ? bx : x0, cy0 = by > y0 ? by : y0;
+                int cx1 = bx + bw < x1 ? bx + bw : x1, cy1 = by + bh < y1 ? by + bh : y1;
+                rt__aa_block2(&A, cx0, cy0, cx1 - cx0, cy1 - cy0);
+            }
+        }
+    rt__free(&s->al, A.v);
+    rt__free(&s->al, A.flag);
+    return RT_OK;
 }
 
 RTDEF rt_result rt_render(const rt_scene *s, const rt_render_desc *desc)
 {
     rt_context ctx;
-    int x, y, y0, y1, n, i, j;
+    rt_result res = RT_OK;
+    int x, y, x0, x1, y0, y1, n, i, j;
     double t0 = RT_SECONDS();
     if (!s || !desc || !desc->framebuffer || desc->width <= 0 || desc->height <= 0 ||
-        desc->width > 1 << 20 || desc->height > 1 << 20 || desc->samples < 0 || desc->samples > 256)
+        desc->width > 1 << 20 || desc->height > 1 << 20 || desc->samples < 0 || desc->samples > 256 ||
+        !rt__aa_valid(&desc->antialias, desc->height))
         return RT_ERROR_INVALID_ARGUMENT;
     if (!s->committed) return RT_ERROR_NOT_COMMITTED;
     y0 = desc->row_begin; y1 = desc->row_end;
     if (y0 == 0 && y1 == 0) y1 = desc->height;
     if (y0 < 0 || y1 > desc->height || y0 > y1) return RT_ERROR_INVALID_ARGUMENT;
+    x0 = desc->col_begin; x1 = desc->col_end;
+    if (x0 == 0 && x1 == 0) x1 = desc->width;
+    if (x0 < 0 || x1 > desc->width || x0 > x1) return RT_ERROR_INVALID_ARGUMENT;
     rt_context_init(&ctx, s, desc);
     n = desc->samples > 1 ? desc->samples : 1;
-    for (y = y0; y < y1; y++) {
-        float *row = desc->framebuffer + (size_t)y * desc->width * 3;
-        for (x = 0; x < desc->width; x++) {
-            rt_color sum = rt__black;
-            for (j = 0; j < n; j++)
-                for (i = 0; i < n; i++)
-                    sum = rt__cadd(sum, rt_sample(&ctx, x + (i + 0.5) / n, y + (j + 0.5) / n));
-            sum = rt__cscale(sum, 1.0f / (float)(n * n));
-            row[3 * x] = sum.r; row[3 * x + 1] = sum.g; row[3 * x + 2] = sum.b;
+    if (desc->antialias.method) res = rt__aa_render(s, &ctx, desc, x0, x1, y0, y1);
+    else
+        for (y = y0; y < y1; y++) {
+            float *row = desc->framebuffer + (size_t)y * desc->width * 3;
+            for (x = x0; x < x1; x++) {
+                double r = 0, g = 0, b = 0;
+                for (j = 0; j < n; j++)
+                    for (i = 0; i < n; i++) {
+                        rt_color c = rt_sample(&ctx, x + (i + 0.5) / n, y + (j + 0.5) / n);
+                        r += c.r; g += c.g; b += c.b;
+                    }
+                row[3 * x] = (float)(r / (n * n)); row[3 * x + 1] = (float)(g / (n * n));
+                row[3 * x + 2] = (float)(b / (n * n));
+            }
         }
-    }
     if (desc->stats) {
         rt_stats *st = desc->stats;
         for (i = 0; i < RT_RAY_TYPES; i++) st->rays[i] += ctx.stats.rays[i];
         st->nodes_visited += ctx.stats.nodes_visited;
         st->prims_tested += ctx.stats.prims_tested;
+        st->samples += ctx.stats.samples;
         st->build_seconds = s->build_seconds;
         st->render_seconds += RT_SECONDS() - t0;
     }
-    return RT_OK;
+    return res;
 }
 
 /* ---- image files: written to path.tmp, then renamed, so they are whole or absent ---- */

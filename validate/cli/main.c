@@ -375,34 +375,6 @@ static void parse_args(options *o, int argc, char **argv, int depth)
     }
 }
 
-/* ---- rendering ---- */
-typedef struct sample_t { rt_color c; float t; } sample_t;
-
-typedef struct job {
-    const options *o;
-    const pov_scene *ps;
-    float *fb;
-    int width, height, row0, row1;
-    int bx, nblocks;
-    int next;                      /* next block to take */
-    int done_blocks;
-    pthread_mutex_t lock;
-    pthread_cond_t cond;
-    int running;
-    uint64_t samples;
-    rt_stats stats;
-} job;
-
-typedef struct worker {
-    job *J;
-    rt_context ctx;
-    rt_render_desc rd;
-    uint64_t samples;
-    sample_t *buf;                 /* method 1: the block and its border; method 2: a grid */
-    unsigned char *flag;
-    size_t cap;
-} worker;
-
 static double now(void)
 {
     struct timespec ts;
@@ -410,239 +382,62 @@ static double now(void)
     return ts.tv_sec + ts.tv_nsec * 1e-9;
 }
 
-/* A deterministic jitter in [-0.5, 0.5), from a hash of the point. */
-static double hash_jitter(uint32_t a, uint32_t b, uint32_t c)
+/* ---- rendering: rt_render on every thread, one block at a time ---- */
+typedef struct job {
+    const rt_scene *scene;
+    rt_render_desc rd;             /* the image; each block's call sets its rectangle */
+    int block, row0, row1;
+    int bx, nblocks;
+    int next;                      /* next block to take */
+    int done_blocks;
+    rt_result failed;
+    pthread_mutex_t lock;
+    pthread_cond_t cond;
+    int running;
+    rt_stats stats;
+} job;
+
+/* The scene's working space (POV-Ray's gamma handling) to linear, for antialiasing. */
+static double to_linear(double v, void *user)
 {
-    uint32_t h = a * 0x9e3779b1u ^ (b + 0x7f4a7c15u) * 0x85ebca77u ^ (c + 0x165667b1u) * 0xc2b2ae3du;
-    h ^= h >> 15; h *= 0x2c1b3c6du; h ^= h >> 12; h *= 0x297a2d39u; h ^= h >> 15;
-    return h / 4294967296.0 - 0.5;
+    return pov_value_to_linear((const pov_scene *)user, v);
 }
 
-static sample_t trace(worker *w, double x, double y)
-{
-    sample_t s;
-    const rt_camera *cam = w->ctx.camera;
-    w->samples++;
-    if (cam->type == RT_CAMERA_FISHEYE || cam->type == RT_CAMERA_OMNIMAX) {
-        rt_ray ray;
-        if (!rt_camera_ray(cam, x, y, w->J->width, w->J->height, &ray)) {
-            s.c = rt_rgb(0, 0, 0);     /* POV-Ray: no ray, transparent black */
-            s.t = 1;
-            return s;
-        }
-    }
-    s.c = rt_sample(&w->ctx, x, y);
-    s.t = 0;
-    return s;
-}
-
-/* POV-Ray's colour distance for antialiasing: channels compared after linear -> ^(1/gamma) */
-static double aa_enc(const worker *w, float v)
-{
-    double l = pov_value_to_linear(w->J->ps, v);
-    return l > 0 ? pow(l, 1 / w->J->o->aa_gamma) : 0;
-}
-
-static double dist(const worker *w, const sample_t *a, const sample_t *b)
-{
-    return fabs(aa_enc(w, a->c.r) - aa_enc(w, b->c.r)) + fabs(aa_enc(w, a->c.g) - aa_enc(w, b->c.g)) +
-           fabs(aa_enc(w, a->c.b) - aa_enc(w, b->c.b)) + fabs(a->t - b->t);
-}
-
-static void put(worker *w, int x, int y, const sample_t *s)
-{
-    float *p = w->J->fb + ((size_t)y * w->J->width + x) * 3;
-    p[0] = s->c.r; p[1] = s->c.g; p[2] = s->c.b;
-}
-
-static void reserve(worker *w, size_t n)
-{
-    if (n <= w->cap) return;
-    free(w->buf); free(w->flag);
-    w->buf = (sample_t *)malloc(n * sizeof *w->buf);
-    w->flag = (unsigned char *)malloc(n);
-    if (!w->buf || !w->flag) die(1, "out of memory");
-    w->cap = n;
-}
-
-/* Method 1's supersampling of one pixel: n x n samples around the centre, averaged with it. */
-static void supersample(worker *w, int px, int py, sample_t *v)
-{
-    const options *o = w->J->o;
-    int n = o->depth, i, j;
-    double h = 0.5 - 1.0 / (2 * n), r = v->c.r, g = v->c.g, b = v->c.b, t = v->t;
-    for (j = 0; j < n; j++)
-        for (i = 0; i < n; i++) {
-            double dx = -h + (double)i / n, dy = -h + (double)j / n;
-            sample_t s;
-            if (o->jitter) {
-                uint32_t k = (uint32_t)(j * n + i);
-                dx += hash_jitter((uint32_t)px, (uint32_t)py, 2 * k) * o->jitter_amount / n;
-                dy += hash_jitter((uint32_t)px, (uint32_t)py, 2 * k + 1) * o->jitter_amount / n;
-            }
-            s = trace(w, px + 0.5 + dx, py + 0.5 + dy);
-            r += s.c.r; g += s.c.g; b += s.c.b; t += s.t;
-        }
-    n = n * n + 1;
-    v->c = rt_rgb((float)(r / n), (float)(g / n), (float)(b / n));
-    v->t = (float)(t / n);
-}
-
-static void block_method1(worker *w, int x0, int y0, int bw, int bh)
-{
-    double thr = w->J->o->threshold;
-    int W = bw + 1, i, j;
-    sample_t *v;
-    unsigned char *done;
-    reserve(w, (size_t)W * (bh + 1));
-    v = w->buf;
-    done = w->flag;
-    /* the row above and the column left of the block, at pixel centres, taken as final */
-    for (i = 0; i < bw; i++) { v[i + 1] = trace(w, x0 + i + 0.5, y0 - 0.5); done[i + 1] = 1; }
-    for (j = 0; j < bh; j++) { v[(j + 1) * W] = trace(w, x0 - 0.5, y0 + j + 0.5); done[(j + 1) * W] = 1; }
-    for (j = 0; j < bh; j++)
-        for (i = 0; i < bw; i++) {
-            sample_t *p = &v[(j + 1) * W + i + 1], *l = p - 1, *u = p - W;
-            int ld, td;
-            *p = trace(w, x0 + i + 0.5, y0 + j + 0.5);
-            done[(j + 1) * W + i + 1] = 0;
-            ld = dist(w, l, p) >= thr;
-            td = dist(w, u, p) >= thr;
-            if (ld && !done[(j + 1) * W + i]) { supersample(w, x0 + i - 1, y0 + j, l); done[(j + 1) * W + i] = 1; }
-            if (td && !done[j * W + i + 1]) { supersample(w, x0 + i, y0 + j - 1, u); done[j * W + i + 1] = 1; }
-            if (ld || td) { supersample(w, x0 + i, y0 + j, p); done[(j + 1) * W + i + 1] = 1; }
-        }
-    for (j = 0; j < bh; j++)
-        for (i = 0; i < bw; i++) put(w, x0 + i, y0 + j, &v[(j + 1) * W + i + 1]);
-}
-
-/* Method 2: a pixel's square, on a grid of g x g cells (g = 2^(depth-1)). */
-typedef struct grid { worker *w; int px, py, g; sample_t *v; unsigned char *have; } grid;
-
-static sample_t *gpt(grid *G, int a, int b, int centre)
-{
-    size_t k = (size_t)b * (G->g + 1) + a;
-    if (!G->have[k]) {
-        double x = G->px + (double)a / G->g, y = G->py + (double)b / G->g;
-        const options *o = G->w->J->o;
-        if (centre && o->jitter) {
-            double s = o->jitter_amount / ((1 << o->depth) + 1);
-            x += hash_jitter((uint32_t)G->px, (uint32_t)G->py, (uint32_t)(2 * k)) * s;
-            y += hash_jitter((uint32_t)G->px, (uint32_t)G->py, (uint32_t)(2 * k + 1)) * s;
-        }
-        G->v[k] = trace(G->w, x, y);
-        G->have[k] = 1;
-    }
-    return &G->v[k];
-}
-
-static void subdivide(grid *G, int a, int b, int size, int level, double *acc)
-{
-    sample_t *c[4];
-    double thr = G->w->J->o->threshold;
-    int i, j, refine = 0;
-    c[0] = gpt(G, a, b, 0); c[1] = gpt(G, a + size, b, 0);
-    c[2] = gpt(G, a, b + size, 0); c[3] = gpt(G, a + size, b + size, 0);
-    if (level > 0)
-        for (i = 0; i < 4 && !refine; i++)
-            for (j = i + 1; j < 4 && !refine; j++) refine = dist(G->w, c[i], c[j]) >= thr;
-    if (refine) {
-        double sub[4][4] = {{0}};
-        int h = size / 2, k;
-        gpt(G, a + h, b + h, 1);
-        for (k = 0; k < 4; k++) subdivide(G, a + (k & 1) * h, b + (k >> 1) * h, h, level - 1, sub[k]);
-        for (k = 0; k < 4; k++) for (i = 0; i < 4; i++) acc[i] = (k ? acc[i] : 0) + sub[k][i] / 4;
-        return;
-    }
-    acc[0] = (c[0]->c.r + c[1]->c.r + c[2]->c.r + c[3]->c.r) / 4.0;
-    acc[1] = (c[0]->c.g + c[1]->c.g + c[2]->c.g + c[3]->c.g) / 4.0;
-    acc[2] = (c[0]->c.b + c[1]->c.b + c[2]->c.b + c[3]->c.b) / 4.0;
-    acc[3] = (c[0]->t + c[1]->t + c[2]->t + c[3]->t) / 4.0;
-}
-
-static void block_method2(worker *w, int x0, int y0, int bw, int bh)
-{
-    const options *o = w->J->o;
-    int g = 1 << (o->depth - 1), i, j;
-    size_t n = (size_t)(g + 1) * (g + 1);
-    sample_t *corner;
-    grid G;
-    /* the pixel corners of the block, traced once and copied into each pixel's grid */
-    reserve(w, n + (size_t)(bw + 1) * (bh + 1));
-    corner = w->buf + n;
-    for (j = 0; j <= bh; j++)
-        for (i = 0; i <= bw; i++) corner[j * (bw + 1) + i] = trace(w, x0 + i, y0 + j);
-    G.w = w; G.g = g; G.v = w->buf; G.have = w->flag;
-    for (j = 0; j < bh; j++)
-        for (i = 0; i < bw; i++) {
-            double acc[4];
-            sample_t s;
-            G.px = x0 + i; G.py = y0 + j;
-            memset(G.have, 0, n);
-            G.v[0] = corner[j * (bw + 1) + i];
-            G.v[g] = corner[j * (bw + 1) + i + 1];
-            G.v[(size_t)g * (g + 1)] = corner[(j + 1) * (bw + 1) + i];
-            G.v[(size_t)g * (g + 1) + g] = corner[(j + 1) * (bw + 1) + i + 1];
-            G.have[0] = G.have[g] = G.have[(size_t)g * (g + 1)] = G.have[(size_t)g * (g + 1) + g] = 1;
-            subdivide(&G, 0, 0, g, o->depth - 1, acc);
-            s.c = rt_rgb((float)acc[0], (float)acc[1], (float)acc[2]);
-            s.t = (float)acc[3];
-            put(w, x0 + i, y0 + j, &s);
-        }
-}
-
-static void block_plain(worker *w, int x0, int y0, int bw, int bh)
-{
-    int n = w->J->o->samples > 1 ? w->J->o->samples : 1, i, j, a, b;
-    for (j = 0; j < bh; j++)
-        for (i = 0; i < bw; i++) {
-            double r = 0, g = 0, bl = 0;
-            sample_t s;
-            for (b = 0; b < n; b++)
-                for (a = 0; a < n; a++) {
-                    sample_t q = trace(w, x0 + i + (a + 0.5) / n, y0 + j + (b + 0.5) / n);
-                    r += q.c.r; g += q.c.g; bl += q.c.b;
-                }
-            s.c = rt_rgb((float)(r / (n * n)), (float)(g / (n * n)), (float)(bl / (n * n)));
-            s.t = 0;
-            put(w, x0 + i, y0 + j, &s);
-        }
-}
-
+/* The blocks are POV-Ray's render blocks, from (0, row0): method 1 depends on them, and
+   rt_render wastes nothing on whole ones. */
 static void *work(void *arg)
 {
-    worker *w = (worker *)arg;
-    job *J = w->J;
-    const options *o = J->o;
-    int k;
+    job *J = (job *)arg;
+    rt_stats st;
+    rt_render_desc rd = J->rd;
+    int k, i;
+    memset(&st, 0, sizeof st);
+    rd.stats = &st;
     for (;;) {
-        int x0, y0, bw, bh;
+        rt_result r;
         pthread_mutex_lock(&J->lock);
-        k = J->next < J->nblocks ? J->next++ : -1;
+        k = J->next < J->nblocks && J->failed == RT_OK ? J->next++ : -1;
         pthread_mutex_unlock(&J->lock);
         if (k < 0) break;
-        x0 = (k % J->bx) * o->block;
-        y0 = J->row0 + (k / J->bx) * o->block;
-        bw = J->width - x0 < o->block ? J->width - x0 : o->block;
-        bh = J->row1 - y0 < o->block ? J->row1 - y0 : o->block;
-        if (o->samples < 1 && o->antialias && o->method == 2) block_method2(w, x0, y0, bw, bh);
-        else if (o->samples < 1 && o->antialias) block_method1(w, x0, y0, bw, bh);
-        else block_plain(w, x0, y0, bw, bh);
+        rd.col_begin = (k % J->bx) * J->block;
+        rd.row_begin = J->row0 + (k / J->bx) * J->block;
+        rd.col_end = rd.width - rd.col_begin < J->block ? rd.width : rd.col_begin + J->block;
+        rd.row_end = J->row1 - rd.row_begin < J->block ? J->row1 : rd.row_begin + J->block;
+        r = rt_render(J->scene, &rd);
         pthread_mutex_lock(&J->lock);
+        if (r != RT_OK) J->failed = r;
         J->done_blocks++;
         pthread_cond_signal(&J->cond);
         pthread_mutex_unlock(&J->lock);
     }
     pthread_mutex_lock(&J->lock);
-    for (k = 0; k < RT_RAY_TYPES; k++) J->stats.rays[k] += w->ctx.stats.rays[k];
-    J->stats.nodes_visited += w->ctx.stats.nodes_visited;
-    J->stats.prims_tested += w->ctx.stats.prims_tested;
-    J->samples += w->samples;
+    for (i = 0; i < RT_RAY_TYPES; i++) J->stats.rays[i] += st.rays[i];
+    J->stats.nodes_visited += st.nodes_visited;
+    J->stats.prims_tested += st.prims_tested;
+    J->stats.samples += st.samples;
     J->running--;
     pthread_cond_signal(&J->cond);
     pthread_mutex_unlock(&J->lock);
-    free(w->buf);
-    free(w->flag);
     return NULL;
 }
 
@@ -817,7 +612,7 @@ static void ray_tree(const options *o, const pov_scene *ps, const char *out, dou
     char *json, *svg;
     size_t n = strlen(out);
     float lin[3];
-    rt_ray ray;
+    rt_sample_result sample;
     const char *dot = strrchr(out, '.'), *slash = strrchr(out, '/');
     /* the files: PREFIX.json and PREFIX.svg */
     if (o->tree_out) n = strlen(o->tree_out);
@@ -847,10 +642,10 @@ static void ray_tree(const options *o, const pov_scene *ps, const char *out, dou
     info.camera = &ps->camera;
     info.max_trace_level = ps->settings.max_trace_level;
     info.adc_bailout = ps->settings.adc_bailout;
-    /* the very sample the render takes at the pixel's centre (see trace()) */
-    info.has_ray = rt_camera_ray(&ps->camera, o->tree_x + 0.5, o->tree_y + 0.5, o->width, o->height, &ray);
-    if (info.has_ray) info.color = rt_sample(&ctx, o->tree_x + 0.5, o->tree_y + 0.5);
-    else info.color = rt_rgb(0, 0, 0);
+    /* the very sample the render takes at the pixel's centre */
+    sample = rt_sample_ex(&ctx, o->tree_x + 0.5, o->tree_y + 0.5);
+    info.has_ray = sample.has_ray;
+    info.color = sample.color;
     lin[0] = info.color.r; lin[1] = info.color.g; lin[2] = info.color.b;
     pov_to_linear(ps, lin, 1);
     info.file_color = rt_rgb(lin[0], lin[1], lin[2]);
@@ -889,111 +684,127 @@ static void ray_tree(const options *o, const pov_scene *ps, const char *out, dou
     free(svg);
 }
 
-int main(int argc, char **argv)
-{
-    options o;
-    pov_options po;
-    pov_scene ps;
-    job J;
-    worker *ws;
-    pthread_t *th;
-    char err[1024];
-    char *out;
-    double t0, t_parse, t_build, t_trace, last = 0;
-    rt_image_error ierr;
-    rt_image_result ir;
-    int i, tty = isatty(2), nthreads, progress = 0;
-    size_t npix;
-    rt_scene_desc sd;
-    pool bp;
+/* ---- the steps of a run: options -> load -> render -> write -> statistics ---- */
+typedef struct run {
+    char *out;                     /* the output file */
+    int nthreads;
+    double t_parse, t_build, t_trace;
+    int row0, row1;                /* the rows rendered (+SR/+ER) */
+    float *fb;
+    rt_stats stats;
+} run;
 
-    memset(&o, 0, sizeof o);
-    o.width = 320; o.height = 240;
-    o.method = 1; o.depth = 3; o.threshold = 0.3f; o.jitter = 1; o.jitter_amount = 1; o.aa_gamma = 2.5;
-    o.block = 32; o.start_row = -1; o.end_row = -1;
-    if (argc < 2) { usage(); return 2; }
-    parse_args(&o, argc - 1, argv + 1, 0);
-    if (!o.input) die(2, "no scene file (+I<file>)");
-    if (!o.type) {
-        size_t n = o.output ? strlen(o.output) : 0;
-        o.type = n > 4 && ieq(o.output + n - 4, ".exr") ? 'E' : n > 4 && ieq(o.output + n - 4, ".ppm") ? 'P' : 'N';
+static void parse_options(options *o, int argc, char **argv, run *R)
+{
+    memset(o, 0, sizeof *o);
+    o->width = 320; o->height = 240;
+    o->method = 1; o->depth = 3; o->threshold = 0.3f; o->jitter = 1; o->jitter_amount = 1; o->aa_gamma = 2.5;
+    o->block = 32; o->start_row = -1; o->end_row = -1;
+    if (argc < 2) { usage(); exit(2); }
+    parse_args(o, argc - 1, argv + 1, 0);
+    if (!o->input) die(2, "no scene file (+I<file>)");
+    if (!o->type) {
+        size_t n = o->output ? strlen(o->output) : 0;
+        o->type = n > 4 && ieq(o->output + n - 4, ".exr") ? 'E' : n > 4 && ieq(o->output + n - 4, ".ppm") ? 'P' : 'N';
     }
     {   /* POV-Ray's default output name: the scene's, with the type's extension */
-        const char *base = o.output ? o.output : o.input, *slash = strrchr(base, '/');
+        const char *base = o->output ? o->output : o->input, *slash = strrchr(base, '/');
         const char *dot = strrchr(slash ? slash : base, '.');
         size_t n = strlen(base);
-        if (!o.output && dot) n = (size_t)(dot - base);
-        out = (char *)malloc(n + 5);
-        if (!out) die(1, "out of memory");
-        memcpy(out, base, n);
-        strcpy(out + n, o.output && dot ? "" : ext_of(o.type));
+        if (!o->output && dot) n = (size_t)(dot - base);
+        R->out = xmalloc(n + 5);
+        memcpy(R->out, base, n);
+        strcpy(R->out + n, o->output && dot ? "" : ext_of(o->type));
     }
-    if (strlen(out) > 4000) die(2, "output file name too long");
-    if (o.ray_tree && (o.tree_x >= o.width || o.tree_y >= o.height))
-        die(2, "--ray-tree %s: the pixel is outside the %d x %d image", o.tree_arg, o.width, o.height);
-    nthreads = o.threads ? o.threads : (int)sysconf(_SC_NPROCESSORS_ONLN);
-    if (nthreads < 1) nthreads = 1;
+    if (strlen(R->out) > 4000) die(2, "output file name too long");
+    if (o->ray_tree && (o->tree_x >= o->width || o->tree_y >= o->height))
+        die(2, "--ray-tree %s: the pixel is outside the %d x %d image", o->tree_arg, o->width, o->height);
+    R->nthreads = o->threads ? o->threads : (int)sysconf(_SC_NPROCESSORS_ONLN);
+    if (R->nthreads < 1) R->nthreads = 1;
+}
 
+/* The scene, read and with its BVH built on every thread */
+static void load(options *o, pov_scene *ps, run *R)
+{
+    pov_options po;
+    rt_scene_desc sd;
+    pool bp;
+    char err[1024];
+    double t0;
     po = pov_options_default();
-    po.image_width = o.width;
-    po.image_height = o.height;
-    po.library_paths = o.nlibs ? o.libs : NULL;
-    po.library_path_count = o.nlibs;
+    po.image_width = o->width;
+    po.image_height = o->height;
+    po.library_paths = o->nlibs ? o->libs : NULL;
+    po.library_path_count = o->nlibs;
     po.warning = warning;
-    po.user = &o;
+    po.user = o;
     memset(&sd, 0, sizeof sd);
-    if (pool_start(&bp, nthreads)) {   /* the BVH is built on all the threads */
+    if (pool_start(&bp, R->nthreads)) {
         sd.parallel_for = pool_for;
         sd.parallel_user = &bp;
     }
     po.scene_desc = &sd;
     t0 = now();
-    if (pov_load(o.input, &po, &ps, err, sizeof err) != 0) die(1, "%s", err);
-    t_parse = now() - t0;
+    if (pov_load(o->input, &po, ps, err, sizeof err) != 0) die(1, "%s", err);
+    R->t_parse = now() - t0;
     t0 = now();
-    if (rt_scene_commit(ps.scene) != RT_OK) die(1, "%s: the scene could not be built", o.input);
-    t_build = now() - t0;
+    if (rt_scene_commit(ps->scene) != RT_OK) die(1, "%s: the scene could not be built", o->input);
+    R->t_build = now() - t0;
     pool_stop(&bp);
-    if (o.ray_tree) {
-        ray_tree(&o, &ps, out, t_parse, t_build);
-        pov_scene_free(&ps);
-        free(out);
-        return 0;
-    }
+}
 
+/* The image (working-space values), with a progress bar on a terminal */
+static void render(const options *o, const pov_scene *ps, run *R)
+{
+    job J;
+    rt_antialias *aa = &J.rd.antialias;
+    pthread_t *th;
+    double t0, last = 0;
+    int i, nthreads = R->nthreads, tty = isatty(2), progress = 0;
     memset(&J, 0, sizeof J);
-    J.o = &o;
-    J.ps = &ps;
-    J.width = o.width;
-    J.height = o.height;
-    J.row0 = o.start_row >= 0 ? start_row(o.start_row, o.height) : 0;
-    J.row1 = o.end_row >= 0 ? end_row(o.end_row, o.height) + 1 : o.height;
-    if (J.row0 < 0 || J.row0 >= o.height) die(2, "+SR: the start row is outside the image");
-    if (J.row1 < 1 || J.row1 > o.height) die(2, "+ER: the end row is outside the image");
-    if (J.row0 >= J.row1) die(2, "+SR/+ER: the start row is after the end row");
-    npix = (size_t)o.width * o.height;
-    J.fb = (float *)calloc(npix * 3, sizeof(float));
-    if (!J.fb) die(1, "out of memory for a %d x %d image", o.width, o.height);
-    J.bx = (o.width + o.block - 1) / o.block;
-    J.nblocks = J.bx * ((J.row1 - J.row0 + o.block - 1) / o.block);
+    R->row0 = o->start_row >= 0 ? start_row(o->start_row, o->height) : 0;
+    R->row1 = o->end_row >= 0 ? end_row(o->end_row, o->height) + 1 : o->height;
+    if (R->row0 < 0 || R->row0 >= o->height) die(2, "+SR: the start row is outside the image");
+    if (R->row1 < 1 || R->row1 > o->height) die(2, "+ER: the end row is outside the image");
+    if (R->row0 >= R->row1) die(2, "+SR/+ER: the start row is after the end row");
+    R->fb = (float *)calloc((size_t)o->width * o->height * 3, sizeof(float));
+    if (!R->fb) die(1, "out of memory for a %d x %d image", o->width, o->height);
+    J.scene = ps->scene;
+    J.rd.width = o->width;
+    J.rd.height = o->height;
+    J.rd.camera = &ps->camera;
+    J.rd.framebuffer = R->fb;
+    J.rd.samples = o->samples;
+    if (o->samples < 1 && o->antialias) {
+        aa->method = o->method;
+        aa->threshold = o->threshold;
+        aa->depth = o->depth;
+        aa->jitter = o->jitter && o->jitter_amount > 0;
+        aa->jitter_amount = o->jitter_amount;
+        aa->gamma = o->aa_gamma;
+        if (ps->gamma_mode != POV_GAMMA_LINEAR) {
+            aa->to_linear = to_linear;
+            aa->to_linear_user = (void *)ps;
+        }
+        aa->block_size = o->block;
+        aa->rect_begin = R->row0;
+        aa->rect_end = R->row1;
+    }
+    J.block = o->block;
+    J.row0 = R->row0;
+    J.row1 = R->row1;
+    J.bx = (o->width + o->block - 1) / o->block;
+    J.nblocks = J.bx * ((R->row1 - R->row0 + o->block - 1) / o->block);
     if (nthreads > J.nblocks) nthreads = J.nblocks;
     pthread_mutex_init(&J.lock, NULL);
     pthread_cond_init(&J.cond, NULL);
-    ws = (worker *)calloc((size_t)nthreads, sizeof *ws);
     th = (pthread_t *)calloc((size_t)nthreads, sizeof *th);
-    if (!ws || !th) die(1, "out of memory");
+    if (!th) die(1, "out of memory");
 
     t0 = now();
     J.running = nthreads;
-    for (i = 0; i < nthreads; i++) {
-        ws[i].J = &J;
-        ws[i].rd.width = o.width;
-        ws[i].rd.height = o.height;
-        ws[i].rd.camera = &ps.camera;
-        ws[i].rd.framebuffer = J.fb;
-        rt_context_init(&ws[i].ctx, ps.scene, &ws[i].rd);
-        if (pthread_create(&th[i], NULL, work, &ws[i]) != 0) die(1, "cannot start a thread");
-    }
+    for (i = 0; i < nthreads; i++)
+        if (pthread_create(&th[i], NULL, work, &J) != 0) die(1, "cannot start a thread");
     pthread_mutex_lock(&J.lock);
     while (J.running > 0) {
         struct timespec ts;
@@ -1003,7 +814,7 @@ int main(int argc, char **argv)
         if (ts.tv_nsec >= 1000000000) { ts.tv_sec++; ts.tv_nsec -= 1000000000; }
         pthread_cond_timedwait(&J.cond, &J.lock, &ts);
         t = now() - t0;
-        if (tty && !o.quiet && t > 1 && t - last >= 0.2) {
+        if (tty && !o->quiet && t > 1 && t - last >= 0.2) {
             int pct = (int)(100.0 * J.done_blocks / J.nblocks), bar = pct / 5;
             fprintf(stderr, "\rrt: rendering [%.*s%*s] %3d%%  %.1f s", bar, "====================", 20 - bar, "", pct, t);
             last = t;
@@ -1012,46 +823,76 @@ int main(int argc, char **argv)
     }
     pthread_mutex_unlock(&J.lock);
     for (i = 0; i < nthreads; i++) pthread_join(th[i], NULL);
-    t_trace = now() - t0;
+    R->t_trace = now() - t0;
     if (progress) fprintf(stderr, "\r%60s\r", "");
+    pthread_mutex_destroy(&J.lock);
+    pthread_cond_destroy(&J.cond);
+    free(th);
+    if (J.failed != RT_OK) die(1, "%s: %s", o->input, rt_result_string(J.failed));
+    R->stats = J.stats;
+    R->nthreads = nthreads;
+}
 
-    pov_to_linear(&ps, J.fb, npix);
+/* The file, linear, whole or not at all */
+static void write_image(const options *o, const pov_scene *ps, run *R)
+{
+    rt_image_error ierr;
+    rt_image_result ir;
+    const char *out = R->out;
+    pov_to_linear(ps, R->fb, (size_t)o->width * o->height);
     catch_signals(out);
     writing = 1;
-    if (o.type == 'E' && o.half) ir = rt_image_write_exr_half(out, J.fb, o.width, o.height, &ierr);
-    else if (o.type == 'E') ir = rt_image_write_exr(out, J.fb, o.width, o.height, &ierr);
-    else if (o.type == 'P') {
-        rt_result r = rt_write_ppm(out, J.fb, o.width, o.height);
+    if (o->type == 'E' && o->half) ir = rt_image_write_exr_half(out, R->fb, o->width, o->height, &ierr);
+    else if (o->type == 'E') ir = rt_image_write_exr(out, R->fb, o->width, o->height, &ierr);
+    else if (o->type == 'P') {
+        rt_result r = rt_write_ppm(out, R->fb, o->width, o->height);
         ir = r == RT_OK ? RT_IMAGE_OK : RT_IMAGE_ERROR_IO;
         snprintf(ierr.message, sizeof ierr.message, "%s: %s", out, rt_result_string(r));
-    } else ir = rt_image_write_png(out, J.fb, o.width, o.height, &ierr);
+    } else ir = rt_image_write_png(out, R->fb, o->width, o->height, &ierr);
     writing = 0;
     if (ir != RT_IMAGE_OK) die(1, "%s", ierr.message);
+}
 
-    if (!o.quiet) {
-        uint64_t *r = J.stats.rays;
-        size_t rendered = (size_t)o.width * (J.row1 - J.row0);
-        fprintf(stderr,
-                "rt: %s -> %s (%d x %d, %s)\n"
-                "  Scene:      spheres %lu, planes %lu, triangles %lu, lights %lu%s\n"
-                "  Parse Time: %10.3f s\n"
-                "  Build Time: %10.3f s\n"
-                "  Trace Time: %10.3f s  (%d thread%s)\n"
-                "  Pixels:     %10lu   Samples: %12llu   Smpls/Pxl: %.2f\n"
-                "  Rays:       %10llu primary, %llu reflected, %llu transmitted, %llu shadow\n",
-                o.input, out, o.width, o.height,
-                o.samples > 1 ? "stratified samples" : !o.antialias ? "no antialiasing" : o.method == 2 ? "antialiasing method 2" : "antialiasing method 1",
-                (unsigned long)ps.spheres, (unsigned long)ps.planes, (unsigned long)ps.triangles,
-                (unsigned long)ps.lights, ps.rejected ? " (some degenerate ones dropped)" : "",
-                t_parse, t_build, t_trace, nthreads, nthreads == 1 ? "" : "s",
-                (unsigned long)rendered, (unsigned long long)J.samples, rendered ? (double)J.samples / rendered : 0.0,
-                (unsigned long long)r[RT_RAY_PRIMARY], (unsigned long long)r[RT_RAY_REFLECTED],
-                (unsigned long long)r[RT_RAY_TRANSMITTED], (unsigned long long)r[RT_RAY_SHADOW]);
+static void statistics(const options *o, const pov_scene *ps, const run *R)
+{
+    const uint64_t *r = R->stats.rays;
+    size_t rendered = (size_t)o->width * (R->row1 - R->row0);
+    uint64_t samples = R->stats.samples;
+    if (o->quiet) return;
+    fprintf(stderr,
+            "rt: %s -> %s (%d x %d, %s)\n"
+            "  Scene:      spheres %lu, planes %lu, triangles %lu, lights %lu%s\n"
+            "  Parse Time: %10.3f s\n"
+            "  Build Time: %10.3f s\n"
+            "  Trace Time: %10.3f s  (%d thread%s)\n"
+            "  Pixels:     %10lu   Samples: %12llu   Smpls/Pxl: %.2f\n"
+            "  Rays:       %10llu primary, %llu reflected, %llu transmitted, %llu shadow\n",
+            o->input, R->out, o->width, o->height,
+            o->samples > 1 ? "stratified samples" : !o->antialias ? "no antialiasing" : o->method == 2 ? "antialiasing method 2" : "antialiasing method 1",
+            (unsigned long)ps->spheres, (unsigned long)ps->planes, (unsigned long)ps->triangles,
+            (unsigned long)ps->lights, ps->rejected ? " (some degenerate ones dropped)" : "",
+            R->t_parse, R->t_build, R->t_trace, R->nthreads, R->nthreads == 1 ? "" : "s",
+            (unsigned long)rendered, (unsigned long long)samples, rendered ? (double)samples / rendered : 0.0,
+            (unsigned long long)r[RT_RAY_PRIMARY], (unsigned long long)r[RT_RAY_REFLECTED],
+            (unsigned long long)r[RT_RAY_TRANSMITTED], (unsigned long long)r[RT_RAY_SHADOW]);
+}
+
+int main(int argc, char **argv)
+{
+    options o;
+    pov_scene ps;
+    run R;
+    memset(&R, 0, sizeof R);
+    parse_options(&o, argc, argv, &R);
+    load(&o, &ps, &R);
+    if (o.ray_tree) ray_tree(&o, &ps, R.out, R.t_parse, R.t_build);
+    else {
+        render(&o, &ps, &R);
+        write_image(&o, &ps, &R);
+        statistics(&o, &ps, &R);
     }
     pov_scene_free(&ps);
-    free(J.fb);
-    free(ws);
-    free(th);
-    free(out);
+    free(R.fb);
+    free(R.out);
     return 0;
 }
