@@ -78,8 +78,9 @@ ERRORS
 
 THREADS
    No global or static mutable state. A committed scene is read-only: any number of threads
-   may call rt_render() on disjoint row ranges of one framebuffer at once, each with its own
-   rt_render_desc (and its own rt_stats). The result does not depend on the split.
+   may call rt_render() on disjoint rectangles (row and column ranges) of one framebuffer at
+   once, each with its own rt_render_desc (and its own rt_stats). The result does not depend
+   on the split, antialiased or not.
    rt_scene_commit() builds the BVH on the calling thread, or on the caller's threads through
    rt_scene_desc.parallel_for; the BVH is the same either way.
 
