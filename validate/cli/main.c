@@ -6,7 +6,8 @@
    (or +WT<n>) with POV-Ray's antialiasing methods, and writes PNG, OpenEXR or PPM with
    rt_image.h.
    With --ray-tree X,Y it traces one pixel's centre sample instead and writes the tree of rays
-   it spawned as JSON and SVG (validate/cli/raytree.c). rt --help lists the options. */
+   it spawned as JSON, SVG and a page with a small render (validate/cli/raytree.c). rt --help
+   lists the options. */
 #define _POSIX_C_SOURCE 200809L
 #include "pov/pov.h"
 #include "raytree.h"
@@ -321,10 +322,11 @@ static void usage(void)
          "  --samples N     N x N stratified samples per pixel instead of POV-Ray's antialiasing\n"
          "  --half          OpenEXR as 16-bit half floats, as POV-Ray writes it\n"
          "  --ray-tree X,Y  no image: trace the centre of pixel (X, Y) (from the top-left, from 0;\n"
-         "                  no antialiasing) and write every ray it spawns to PREFIX.json and\n"
-         "                  PREFIX.svg; PREFIX is the output name without its extension, plus\n"
-         "                  .ray-tree (scene.pov -> scene.ray-tree.json, scene.ray-tree.svg)\n"
-         "  --ray-tree-out PREFIX   the files' names for --ray-tree, without .json and .svg\n"
+         "                  no antialiasing) and write every ray it spawns to PREFIX.json,\n"
+         "                  PREFIX.svg and PREFIX.html (with a render); PREFIX is the output\n"
+         "                  name without its extension, plus .ray-tree (scene.pov ->\n"
+         "                  scene.ray-tree.json, scene.ray-tree.svg, scene.ray-tree.html)\n"
+         "  --ray-tree-out PREFIX   the files' names for --ray-tree, without .json, .svg, .html\n"
          "  --quiet         no statistics    --help    --version");
 }
 
@@ -648,12 +650,12 @@ static void *work(void *arg)
 
 /* ---- no partial output: a signal removes the temporary file being written ---- */
 /* (static because a signal handler can reach nothing else) */
-static char tmp_exr[4200], tmp_rt[4200], tmp_json[4200], tmp_svg[4200];
+static char tmp_exr[4200], tmp_rt[4200], tmp_json[4200], tmp_svg[4200], tmp_html[4200];
 static volatile sig_atomic_t writing;
 
 static void on_signal(int sig)
 {
-    if (writing) { unlink(tmp_exr); unlink(tmp_rt); unlink(tmp_json); unlink(tmp_svg); }
+    if (writing) { unlink(tmp_exr); unlink(tmp_rt); unlink(tmp_json); unlink(tmp_svg); unlink(tmp_html); }
     signal(sig, SIG_DFL);
     raise(sig);
 }
@@ -791,7 +793,49 @@ static void pool_stop(pool *p)
     p->th = NULL;
 }
 
-/* ---- --ray-tree: one sample's rays, as JSON and SVG ---- */
+/* ---- --ray-tree: one sample's rays, as JSON, SVG and a page with a render ---- */
+
+static void tree_to_linear(const void *user, float *rgb, size_t n) { pov_to_linear((const pov_scene *)user, rgb, n); }
+
+/* The page's render: one sample at each pixel's centre, as the tree's sample is taken, so
+   that at full size the marked pixel is the tree's colour; a longer side over
+   TREE_RENDER_MAX is scaled down to it (the same view, fewer samples). Linear light. */
+#define TREE_RENDER_MAX 480
+
+static float *tree_render(const options *o, const pov_scene *ps, int *w, int *h)
+{
+    rt_render_desc rd;
+    rt_context ctx;
+    int i, j, big = o->width > o->height ? o->width : o->height;
+    float *img;
+    *w = o->width;
+    *h = o->height;
+    if (big > TREE_RENDER_MAX) {
+        *w = (int)((double)o->width * TREE_RENDER_MAX / big + 0.5);
+        *h = (int)((double)o->height * TREE_RENDER_MAX / big + 0.5);
+        if (*w < 1) *w = 1;
+        if (*h < 1) *h = 1;
+    }
+    img = (float *)malloc((size_t)*w * *h * 3 * sizeof *img);
+    if (!img) die(1, "--ray-tree: out of memory");
+    memset(&rd, 0, sizeof rd);
+    rd.width = o->width;
+    rd.height = o->height;
+    rd.camera = &ps->camera;
+    rt_context_init(&ctx, ps->scene, &rd);
+    for (j = 0; j < *h; j++)
+        for (i = 0; i < *w; i++) {
+            double x = *w == o->width ? i + 0.5 : (i + 0.5) * o->width / *w;
+            double y = *h == o->height ? j + 0.5 : (j + 0.5) * o->height / *h;
+            rt_ray ray;
+            rt_color c = rt_camera_ray(&ps->camera, x, y, o->width, o->height, &ray) ? rt_sample(&ctx, x, y)
+                                                                                      : rt_rgb(0, 0, 0);
+            float *p = img + 3 * ((size_t)j * *w + i);
+            p[0] = c.r; p[1] = c.g; p[2] = c.b;
+        }
+    pov_to_linear(ps, img, (size_t)*w * *h);
+    return img;
+}
 
 /* Writes path through path.tmp (the name is in tmp, for the signal handler); 0 on success. */
 static int write_tree_file(const char *path, char *tmp, const raytree *t, const raytree_info *info,
@@ -814,8 +858,9 @@ static void ray_tree(const options *o, const pov_scene *ps, const char *out, dou
     raytree_info info;
     rt_render_desc rd;
     rt_context ctx;
-    char *json, *svg;
+    char *json, *svg, *html;
     size_t n = strlen(out);
+    float *image;
     float lin[3];
     rt_ray ray;
     const char *dot = strrchr(out, '.'), *slash = strrchr(out, '/');
@@ -824,10 +869,13 @@ static void ray_tree(const options *o, const pov_scene *ps, const char *out, dou
     else if (dot && (!slash || dot > slash)) n = (size_t)(dot - out);
     json = xmalloc(n + 32);
     svg = xmalloc(n + 32);
+    html = xmalloc(n + 32);
     memcpy(json, o->tree_out ? o->tree_out : out, n);
     strcpy(json + n, o->tree_out ? ".json" : ".ray-tree.json");
     memcpy(svg, json, n);
     strcpy(svg + n, o->tree_out ? ".svg" : ".ray-tree.svg");
+    memcpy(html, json, n);
+    strcpy(html + n, o->tree_out ? ".html" : ".ray-tree.html");
     if (strlen(json) > 4000) die(2, "--ray-tree: file name too long");
 
     raytree_init(&t);
@@ -847,6 +895,8 @@ static void ray_tree(const options *o, const pov_scene *ps, const char *out, dou
     info.camera = &ps->camera;
     info.max_trace_level = ps->settings.max_trace_level;
     info.adc_bailout = ps->settings.adc_bailout;
+    info.to_linear = tree_to_linear;
+    info.to_linear_user = ps;
     /* the very sample the render takes at the pixel's centre (see trace()) */
     info.has_ray = rt_camera_ray(&ps->camera, o->tree_x + 0.5, o->tree_y + 0.5, o->width, o->height, &ray);
     if (info.has_ray) info.color = rt_sample(&ctx, o->tree_x + 0.5, o->tree_y + 0.5);
@@ -856,6 +906,8 @@ static void ray_tree(const options *o, const pov_scene *ps, const char *out, dou
     info.file_color = rt_rgb(lin[0], lin[1], lin[2]);
     if (t.out_of_memory) die(1, "--ray-tree: out of memory");
     if (raytree_link(&t) != 0) die(1, "--ray-tree: the recorded rays do not form a tree");
+    image = tree_render(o, ps, &info.image_width, &info.image_height);
+    info.image = image;
 
     catch_signals(json);
     writing = 1;
@@ -864,29 +916,40 @@ static void ray_tree(const options *o, const pov_scene *ps, const char *out, dou
         unlink(tmp_json);
         die(1, "%s: cannot write the file", svg);
     }
-    if (rename(tmp_json, json) != 0) {
+    if (write_tree_file(html, tmp_html, &t, &info, raytree_write_html) != 0) {
         unlink(tmp_json); unlink(tmp_svg);
+        die(1, "%s: cannot write the file", html);
+    }
+    /* all three are complete: now they take their names */
+    if (rename(tmp_json, json) != 0) {
+        unlink(tmp_json); unlink(tmp_svg); unlink(tmp_html);
         die(1, "%s: cannot write the file", json);
     }
     if (rename(tmp_svg, svg) != 0) {
-        unlink(tmp_svg); unlink(json);
+        unlink(tmp_svg); unlink(tmp_html); unlink(json);
         die(1, "%s: cannot write the file", svg);
+    }
+    if (rename(tmp_html, html) != 0) {
+        unlink(tmp_html); unlink(json); unlink(svg);
+        die(1, "%s: cannot write the file", html);
     }
     writing = 0;
     if (!o->quiet)
         fprintf(stderr,
-                "rt: %s, pixel (%d, %d) of %d x %d -> %s, %s\n"
+                "rt: %s, pixel (%d, %d) of %d x %d -> %s, %s, %s\n"
                 "  Parse Time: %10.3f s\n"
                 "  Build Time: %10.3f s\n"
                 "  Rays:       %10lu primary, %lu reflected, %lu transmitted, %lu shadow\n"
                 "  Colour:     %g %g %g\n",
-                o->input, o->tree_x, o->tree_y, o->width, o->height, json, svg, t_parse, t_build,
+                o->input, o->tree_x, o->tree_y, o->width, o->height, json, svg, html, t_parse, t_build,
                 (unsigned long)raytree_count(&t, RT_RAY_PRIMARY), (unsigned long)raytree_count(&t, RT_RAY_REFLECTED),
                 (unsigned long)raytree_count(&t, RT_RAY_TRANSMITTED), (unsigned long)raytree_count(&t, RT_RAY_SHADOW),
                 (double)info.file_color.r, (double)info.file_color.g, (double)info.file_color.b);
     raytree_free(&t);
+    free(image);
     free(json);
     free(svg);
+    free(html);
 }
 
 int main(int argc, char **argv)

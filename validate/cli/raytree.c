@@ -426,9 +426,9 @@ static void ray_ends(const raytree_ray *r, double miss_len, rt_vec3 *a, rt_vec3 
 static void svg_ray(FILE *f, const raytree *t, const raytree_ray *r, pt2 a, pt2 b, const char *panel)
 {
     int miss = !r->hit && r->type != RT_RAY_SHADOW;
-    fprintf(f, "<line class=\"ray %s %s\" x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\" stroke=\"%s\" "
-               "stroke-width=\"%s\"%s",
-            panel, type_name[r->type], a.x, a.y, b.x, b.y, type_colour[r->type], r->type == RT_RAY_PRIMARY ? "2" : "1.5",
+    fprintf(f, "<line class=\"ray %s %s\" data-ray=\"%d\" x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\" "
+               "stroke=\"%s\" stroke-width=\"%s\"%s",
+            panel, type_name[r->type], r->id, a.x, a.y, b.x, b.y, type_colour[r->type], r->type == RT_RAY_PRIMARY ? "2" : "1.5",
             r->type == RT_RAY_SHADOW ? " stroke-dasharray=\"5,3\"" : "");
     if (miss) fprintf(f, " marker-end=\"url(#arrow-%s)\"", type_name[r->type]);
     fprintf(f, "><title>ray %d (%s%s), depth %d, parent %d, weight %.4g, colour %.4g %.4g %.4g%s</title></line>\n",
@@ -458,16 +458,141 @@ static void panel_frame(FILE *f, const char *id, double x, double y, double w, d
             id, x, y, w, h);
 }
 
-int raytree_write_svg(const raytree *t, const raytree_info *in, FILE *f)
+/* ---- (c) the tree, as the lecture figure draws it ---- */
+
+/* A node's label: E for the primary ray, R, T, S and the depth of the hit that spawned it
+   for the others (R1 is the reflection at the first hit), and a prime for each see-through
+   continuation of the ray it continues (E', E''). */
+static void node_label(const raytree *t, const raytree_ray *r, char *buf, size_t size)
 {
-    const double PW = 450, PH = 450, TOP = 118, LEFT = 20, GAP = 30;
-    const double W = LEFT * 2 + PW * 2 + GAP, H = TOP + PH + 20;
+    static const char letter[RT_RAY_TYPES] = {'E', 'R', 'T', 'S'};
+    int primes = 0;
+    while (r->continued && r->parent >= 0) { primes++; r = &t->rays[r->parent]; }
+    if (r->type == RT_RAY_PRIMARY) snprintf(buf, size, "E");
+    else snprintf(buf, size, "%c%d", letter[r->type], r->depth - 1);
+    if (primes > 3) snprintf(buf + strlen(buf), size - strlen(buf), "\xe2\x80\xb2\xc3\x97%d", primes);
+    else
+        while (primes-- > 0) snprintf(buf + strlen(buf), size - strlen(buf), "\xe2\x80\xb2");
+}
+
+/* The tidy tree: the leaves take one slot each, left to right in pre-order, and a parent
+   sits midway between its first and last child. A subtree covers a run of slots that no
+   other subtree at its level shares, and a parent lies inside its run, so two nodes of a
+   level are at least a slot apart: with a node narrower than a slot nothing overlaps,
+   however deep or wide the tree. */
+typedef struct tree_layout {
+    double *x;                     /* by id: the slot (0, 1, ... or a half between) */
+    int *level;                    /* by id: edges from the root */
+    int slots, levels;
+} tree_layout;
+
+static int layout_tree(const raytree *t, tree_layout *L)
+{
+    size_t n = t->count, i;
+    L->slots = L->levels = 0;
+    L->x = (double *)malloc((n ? n : 1) * sizeof *L->x);
+    L->level = (int *)malloc((n ? n : 1) * sizeof *L->level);
+    if (!L->x || !L->level) { free(L->x); free(L->level); L->x = NULL; L->level = NULL; return -1; }
+    for (i = 0; i < n; i++) {      /* pre-order: a parent before its children */
+        const raytree_ray *r = &t->rays[t->order[i]];
+        L->level[i] = r->parent >= 0 ? L->level[t->rays[r->parent].id] + 1 : 0;
+        if (L->level[i] + 1 > L->levels) L->levels = L->level[i] + 1;
+        if (r->first_child < 0) L->x[i] = L->slots++;
+    }
+    for (i = n; i-- > 0;) {        /* children before their parents */
+        const raytree_ray *r = &t->rays[t->order[i]];
+        int c = r->first_child, last = c;
+        if (c < 0) continue;
+        while (t->rays[last].next_sibling >= 0) last = t->rays[last].next_sibling;
+        L->x[i] = (L->x[t->rays[c].id] + L->x[t->rays[last].id]) / 2;
+    }
+    return 0;
+}
+
+enum { NODE_W = 70, NODE_H = 50, SLOT_W = 80, LEVEL_H = 86, TREE_PAD = 14 };
+
+static void rgb8(const raytree_info *in, rt_color c, int out[3])
+{
+    float v[3];
+    int k;
+    v[0] = c.r; v[1] = c.g; v[2] = c.b;
+    if (in->to_linear) in->to_linear(in->to_linear_user, v, 1);
+    for (k = 0; k < 3; k++) out[k] = srgb8(v[k]);
+}
+
+static void node_box(const tree_layout *L, int id, double ox, double oy, double *x, double *y)
+{
+    *x = ox + TREE_PAD + L->x[id] * SLOT_W + (SLOT_W - NODE_W) / 2.0;
+    *y = oy + TREE_PAD + L->level[id] * (double)LEVEL_H;
+}
+
+static void tree_panel(FILE *f, const raytree *t, const raytree_info *in, const tree_layout *L, double ox, double oy)
+{
+    size_t i;
+    fputs("<g id=\"tree\">\n", f);
+    if (t->count == 0)
+        fprintf(f, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"12\">no rays: the camera has no ray here</text>\n",
+                ox + TREE_PAD, oy + TREE_PAD + 12);
+    for (i = 1; i < t->count; i++) {   /* the edges first, under the nodes */
+        const raytree_ray *r = &t->rays[t->order[i]];
+        int p = t->rays[r->parent].id;
+        double px, py, cx, cy;
+        node_box(L, p, ox, oy, &px, &py);
+        node_box(L, (int)i, ox, oy, &cx, &cy);
+        fprintf(f, "<line class=\"edge\" data-parent=\"%d\" data-child=\"%d\" x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" "
+                   "y2=\"%.2f\" stroke=\"%s\" stroke-width=\"1.5\"%s/>\n",
+                p, (int)i, px + NODE_W / 2.0, py + NODE_H, cx + NODE_W / 2.0, cy, type_colour[r->type],
+                r->type == RT_RAY_SHADOW ? " stroke-dasharray=\"5,3\"" : "");
+    }
+    for (i = 0; i < t->count; i++) {
+        const raytree_ray *r = &t->rays[t->order[i]];
+        char label[64], what[64];
+        int c[3];
+        double x, y;
+        node_label(t, r, label, sizeof label);
+        node_box(L, (int)i, ox, oy, &x, &y);
+        rgb8(in, r->color, c);
+        if (r->hit) snprintf(what, sizeof what, "object %d", r->object);
+        else snprintf(what, sizeof what, "%s", r->type == RT_RAY_SHADOW ? "to the light" : "miss");
+        fprintf(f, "<g class=\"node %s\" data-ray=\"%d\" data-parent=\"%d\">", type_name[r->type], (int)i,
+                r->parent >= 0 ? t->rays[r->parent].id : -1);
+        fprintf(f, "<title>ray %d: %s%s, depth %d, %s%s, weight %.4g, returned %.4g %.4g %.4g</title>", (int)i,
+                type_name[r->type], r->continued ? " (see-through)" : "", r->depth,
+                r->hit && r->type == RT_RAY_SHADOW ? "meets " : "", what, (double)r->weight, (double)r->color.r,
+                (double)r->color.g, (double)r->color.b);
+        fprintf(f, "<rect x=\"%.2f\" y=\"%.2f\" width=\"%d\" height=\"%d\" rx=\"5\" fill=\"#fff\" stroke=\"%s\" "
+                   "stroke-width=\"1.5\"%s/>",
+                x, y, NODE_W, NODE_H, type_colour[r->type], r->type == RT_RAY_SHADOW ? " stroke-dasharray=\"5,3\"" : "");
+        fprintf(f, "<rect class=\"swatch\" x=\"%.2f\" y=\"%.2f\" width=\"18\" height=\"18\" fill=\"rgb(%d,%d,%d)\" "
+                   "stroke=\"#000\" stroke-width=\"0.5\"/>",
+                x + NODE_W - 23, y + 5, c[0], c[1], c[2]);
+        fprintf(f, "<text class=\"label\" x=\"%.2f\" y=\"%.2f\" font-size=\"14\" font-weight=\"bold\" fill=\"%s\">%s</text>",
+                x + 6, y + 18, type_colour[r->type], label);
+        if (r->hit) fprintf(f, "<text x=\"%.2f\" y=\"%.2f\" font-size=\"10\">obj %d</text>", x + 6, y + 32, r->object);
+        else fprintf(f, "<text x=\"%.2f\" y=\"%.2f\" font-size=\"10\" fill=\"#666\">%s</text>", x + 6, y + 32,
+                     r->type == RT_RAY_SHADOW ? "light" : "miss");
+        fprintf(f, "<text x=\"%.2f\" y=\"%.2f\" font-size=\"10\">w %.3g</text></g>\n", x + 6, y + 44, (double)r->weight);
+    }
+    fputs("</g>\n", f);
+}
+
+static int svg_document(const raytree *t, const raytree_info *in, FILE *f, int standalone)
+{
+    const double PW = 450, PH = 450, TOP = 118, LEFT = 20, GAP = 30, TREE_TOP = TOP + PH + 50;
+    double W = LEFT * 2 + PW * 2 + GAP, H, TW, TH;
+    tree_layout L;
     proj P;
     view va, vb;
     double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300}, miss_len, lim;
     size_t i;
     int k, type;
     pt2 q, pix;
+    if (layout_tree(t, &L) != 0) return -1;
+    TW = 2 * TREE_PAD + (L.slots ? L.slots : 4) * (double)SLOT_W;
+    TH = 2 * TREE_PAD + (L.levels ? L.levels : 1) * (double)LEVEL_H - (LEVEL_H - NODE_H);
+    if (TW < W - 2 * LEFT) TW = W - 2 * LEFT;
+    if (TW + 2 * LEFT > W) W = TW + 2 * LEFT;
+    H = TREE_TOP + TH + 20;
     proj_init(&P, in->camera, in->width, in->height);
     /* the length of a miss: a third of the size of everything else */
     for (i = 0; i <= t->count; i++) {
@@ -516,8 +641,8 @@ int raytree_write_svg(const raytree *t, const raytree_info *in, FILE *f)
     fit(&va, LEFT, TOP, PW, PH);
     fit(&vb, LEFT + PW + GAP, TOP, PW, PH);
 
-    fprintf(f, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-               "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" viewBox=\"0 0 %.0f %.0f\" "
+    if (standalone) fputs("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n", f);
+    fprintf(f, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" viewBox=\"0 0 %.0f %.0f\" "
                "font-family=\"sans-serif\">\n", W, H, W, H);
     fputs("<defs>\n", f);
     for (type = 0; type < RT_RAY_SHADOW; type++)
@@ -597,6 +722,196 @@ int raytree_write_svg(const raytree *t, const raytree_info *in, FILE *f)
         svg_ray(f, t, r, pa, pb, "side");
         svg_end(f, r, pb);
     }
-    fputs("</g>\n</svg>\n", f);
+    fputs("</g>\n", f);
+
+    /* (c) the tree */
+    fprintf(f, "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" fill=\"#fafafa\" stroke=\"#999\"/>\n", LEFT,
+            TREE_TOP, TW, TH);
+    fprintf(f, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"13\">(c) the ray tree: E primary ray; Rn, Tn, Sn reflected, "
+               "transmitted, shadow rays of hit n; \xe2\x80\xb2 see-through; node: object hit, weight, colour "
+               "returned</text>\n", LEFT, TREE_TOP - 6);
+    tree_panel(f, t, in, &L, LEFT, TREE_TOP);
+    fputs("</svg>\n", f);
+    free(L.x);
+    free(L.level);
+    return ferror(f) ? -1 : 0;
+}
+
+int raytree_write_svg(const raytree *t, const raytree_info *in, FILE *f) { return svg_document(t, in, f, 1); }
+
+/* ---- the page ---- */
+
+/* base64 of what is put, as a data: URI's body */
+typedef struct b64 { FILE *f; unsigned char in[3]; int n; } b64;
+
+static void b64_put(b64 *b, const unsigned char *p, size_t n)
+{
+    static const char digits[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    for (; n > 0; n--, p++) {
+        b->in[b->n++] = *p;
+        if (b->n == 3) {
+            unsigned v = (unsigned)b->in[0] << 16 | (unsigned)b->in[1] << 8 | b->in[2];
+            fputc(digits[v >> 18], b->f); fputc(digits[v >> 12 & 63], b->f);
+            fputc(digits[v >> 6 & 63], b->f); fputc(digits[v & 63], b->f);
+            b->n = 0;
+        }
+    }
+}
+
+static void b64_end(b64 *b)
+{
+    static const char digits[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    unsigned v;
+    if (b->n == 0) return;
+    v = (unsigned)b->in[0] << 16 | (b->n > 1 ? (unsigned)b->in[1] << 8 : 0);
+    fputc(digits[v >> 18], b->f); fputc(digits[v >> 12 & 63], b->f);
+    fputc(b->n > 1 ? digits[v >> 6 & 63] : '=', b->f); fputc('=', b->f);
+    b->n = 0;
+}
+
+static unsigned long crc_update(unsigned long crc, const unsigned char *p, size_t n)
+{
+    static unsigned long table[256];
+    static int ready;
+    if (!ready) {
+        unsigned long c, k;
+        int j;
+        for (k = 0; k < 256; k++) {
+            for (c = k, j = 0; j < 8; j++) c = c & 1 ? 0xedb88320UL ^ (c >> 1) : c >> 1;
+            table[k] = c;
+        }
+        ready = 1;
+    }
+    for (; n > 0; n--, p++) crc = table[(crc ^ *p) & 0xff] ^ (crc >> 8);
+    return crc;
+}
+
+static void be32(unsigned char *p, unsigned long v)
+{
+    p[0] = (unsigned char)(v >> 24); p[1] = (unsigned char)(v >> 16); p[2] = (unsigned char)(v >> 8); p[3] = (unsigned char)v;
+}
+
+/* A PNG chunk: length, type and data, then the CRC of type and data. */
+static void png_chunk(b64 *b, const char *type, const unsigned char *data, size_t n)
+{
+    unsigned char h[8];
+    be32(h, (unsigned long)n);
+    memcpy(h + 4, type, 4);
+    b64_put(b, h, 8);
+    if (n) b64_put(b, data, n);
+    be32(h, crc_update(crc_update(0xffffffffUL, (const unsigned char *)type, 4), data, n) ^ 0xffffffffUL);
+    b64_put(b, h, 4);
+}
+
+/* The image as an 8-bit sRGB PNG, base64. The deflate stream is stored, not compressed (the
+   page's render is small), which keeps this to libc: rows of a filter byte 0 and RGB, in
+   blocks of at most 65535 bytes, each row its own block. */
+static int png_base64(FILE *f, const float *rgb, int w, int h)
+{
+    b64 b;
+    unsigned char hdr[13], *idat, *q;
+    size_t row = (size_t)w * 3 + 1, n = (size_t)h * (row + 5) + 6, i;
+    unsigned long s1 = 1, s2 = 0;
+    int x, y;
+    if (w < 1 || h < 1 || row > 65535) return -1;
+    idat = (unsigned char *)malloc(n);
+    if (!idat) return -1;
+    b.f = f;
+    b.n = 0;
+    b64_put(&b, (const unsigned char *)"\x89PNG\r\n\x1a\n", 8);
+    be32(hdr, (unsigned long)w);
+    be32(hdr + 4, (unsigned long)h);
+    hdr[8] = 8; hdr[9] = 2; hdr[10] = hdr[11] = hdr[12] = 0;   /* 8 bits, RGB, no interlace */
+    png_chunk(&b, "IHDR", hdr, 13);
+    q = idat;
+    *q++ = 0x78; *q++ = 0x01;                                   /* zlib: deflate, 32K window */
+    for (y = 0; y < h; y++) {
+        unsigned char *d;
+        *q++ = (unsigned char)(y == h - 1);                     /* BFINAL, BTYPE 00 (stored) */
+        *q++ = (unsigned char)(row & 0xff); *q++ = (unsigned char)(row >> 8);
+        *q++ = (unsigned char)(~row & 0xff); *q++ = (unsigned char)((~row >> 8) & 0xff);
+        d = q;
+        *q++ = 0;
+        for (x = 0; x < 3 * w; x++) *q++ = (unsigned char)srgb8(rgb[(size_t)y * 3 * w + x]);
+        for (i = 0; i < row; i++) { s1 = (s1 + d[i]) % 65521; s2 = (s2 + s1) % 65521; }
+    }
+    be32(q, s2 << 16 | s1);
+    q += 4;
+    png_chunk(&b, "IDAT", idat, (size_t)(q - idat));
+    png_chunk(&b, "IEND", NULL, 0);
+    b64_end(&b);
+    free(idat);
+    return 0;
+}
+
+/* The page: the render (info->image) with the pixel marked and the SVG beside it, one
+   file (the PNG is a data: URI, the SVG inline). Hovering a ray or a node lights up the
+   same ray in every panel. */
+int raytree_write_html(const raytree *t, const raytree_info *in, FILE *f)
+{
+    const double show = 420;      /* the render's longer side on the page, in CSS pixels */
+    double dw, dh, mx, my, ms;
+    int c[3];
+    if (in->width < 1 || in->height < 1) return -1;
+    dw = in->width >= in->height ? show : show * in->width / in->height;
+    dh = in->width >= in->height ? show * in->height / in->width : show;
+    /* the pixel: its square, or a 9-pixel one around its centre when smaller */
+    ms = dw / in->width > 9 ? dw / in->width : 9;
+    mx = (in->x + 0.5) * dw / in->width - ms / 2;
+    my = (in->y + 0.5) * dh / in->height - ms / 2;
+    c[0] = srgb8(in->file_color.r); c[1] = srgb8(in->file_color.g); c[2] = srgb8(in->file_color.b);
+    fputs("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>ray tree of pixel ", f);
+    fprintf(f, "(%d, %d) of ", in->x, in->y);
+    svg_text(f, in->scene ? in->scene : "");
+    fputs("</title>\n<style>\n"
+          "body { font-family: sans-serif; margin: 16px; color: #222; background: #fff; }\n"
+          "h1 { font-size: 18px; margin: 0 0 12px; }\n"
+          ".page { display: flex; gap: 20px; align-items: flex-start; }\n"
+          ".render { flex: none; }\n"
+          ".frame { position: relative; border: 1px solid #666; }\n"
+          ".frame img { display: block; width: 100%; height: 100%; image-rendering: pixelated; }\n"
+          ".hair { position: absolute; background: rgba(255, 0, 255, 0.55); }\n"
+          ".mark { position: absolute; box-sizing: border-box; border: 2px solid #ff00ff; outline: 1px solid #fff; }\n"
+          ".render p { font-size: 13px; line-height: 1.5; margin: 8px 0; max-width: 420px; }\n"
+          ".swatch { display: inline-block; width: 14px; height: 14px; border: 1px solid #000; vertical-align: -2px; }\n"
+          ".tree { flex: 1; min-width: 0; overflow: auto; border: 1px solid #ddd; }\n"
+          ".tree svg { display: block; }\n"
+          ".lit { stroke-width: 4 !important; }\n"
+          "g.lit rect { stroke-width: 3 !important; }\n"
+          "</style>\n</head>\n<body>\n<h1>", f);
+    fprintf(f, "Ray tree of pixel (%d, %d) of ", in->x, in->y);
+    svg_text(f, in->scene ? in->scene : "");
+    fprintf(f, " (%d x %d)</h1>\n<div class=\"page\">\n<div class=\"render\">\n", in->width, in->height);
+    fprintf(f, "<div class=\"frame\" style=\"width: %.1fpx; height: %.1fpx\">\n", dw, dh);
+    if (in->image && in->image_width > 0 && in->image_height > 0) {
+        fputs("<img alt=\"the render\" src=\"data:image/png;base64,", f);
+        if (png_base64(f, in->image, in->image_width, in->image_height) != 0) return -1;
+        fputs("\">\n", f);
+    }
+    fprintf(f, "<div class=\"hair\" style=\"left: 0; width: 100%%; top: %.1fpx; height: 1px\"></div>\n"
+               "<div class=\"hair\" style=\"top: 0; height: 100%%; left: %.1fpx; width: 1px\"></div>\n"
+               "<div class=\"mark\" style=\"left: %.1fpx; top: %.1fpx; width: %.1fpx; height: %.1fpx\"></div>\n</div>\n",
+            my + ms / 2, mx + ms / 2, mx, my, ms, ms);
+    fprintf(f, "<p>The render: one ray through each pixel's centre, no antialiasing");
+    if (in->image && (in->image_width != in->width || in->image_height != in->height))
+        fprintf(f, ", at %d x %d", in->image_width, in->image_height);
+    fprintf(f, ". The pixel (%d, %d) is marked.</p>\n<p><span class=\"swatch\" style=\"background: rgb(%d,%d,%d)\"></span> "
+               "its colour %.4g %.4g %.4g (linear)%s; %lu rays, max_trace_level %d, adc_bailout %.3g.</p>\n"
+               "<p>Hover a ray or a node to see it in every panel.</p>\n</div>\n<div class=\"tree\">\n",
+            in->x, in->y, c[0], c[1], c[2], (double)in->file_color.r, (double)in->file_color.g,
+            (double)in->file_color.b, in->has_ray ? "" : ", the camera has no ray here", (unsigned long)t->count,
+            in->max_trace_level, in->adc_bailout);
+    if (svg_document(t, in, f, 0) != 0) return -1;
+    fputs("</div>\n</div>\n<script>\n"
+          "document.querySelectorAll('[data-ray]').forEach(function (e) {\n"
+          "  function lit(on) {\n"
+          "    document.querySelectorAll('[data-ray=\"' + e.dataset.ray + '\"]').forEach(function (s) {\n"
+          "      s.classList.toggle('lit', on);\n"
+          "    });\n"
+          "  }\n"
+          "  e.addEventListener('mouseenter', function () { lit(true); });\n"
+          "  e.addEventListener('mouseleave', function () { lit(false); });\n"
+          "});\n"
+          "</script>\n</body>\n</html>\n", f);
     return ferror(f) ? -1 : 0;
 }

@@ -11,8 +11,8 @@
      - a continuation (path->continued, not a shadow ray) is the child of the last record of
        its own depth, which is the ray it continues.
 
-   raytree_write_json() and raytree_write_svg() write the tree (formats: README.md, and the
-   comments at the two functions). Neither needs anything but rt.h and libc. */
+   raytree_write_json(), raytree_write_svg() and raytree_write_html() write the tree (formats:
+   README.md, and the comments at the functions). None needs anything but rt.h and libc. */
 #ifndef RAYTREE_H
 #define RAYTREE_H
 
@@ -57,6 +57,13 @@ typedef struct raytree_info {
     const rt_camera *camera;
     int max_trace_level;
     double adc_bailout;
+    /* the rays' colours (working space) to an image file's (linear light), in place; NULL:
+       the same */
+    void (*to_linear)(const void *user, float *rgb, size_t n);
+    const void *to_linear_user;
+    /* raytree_write_html(): a render of the image, linear RGB, top row first; NULL: none */
+    const float *image;
+    int image_width, image_height;
 } raytree_info;
 
 void raytree_init(raytree *t);
@@ -75,5 +82,7 @@ size_t raytree_count(const raytree *t, rt_ray_type type);
 /* Write to an open file; return 0, or -1 on a write error. */
 int raytree_write_json(const raytree *t, const raytree_info *info, FILE *f);
 int raytree_write_svg(const raytree *t, const raytree_info *info, FILE *f);
+/* A page with info->image (as an embedded PNG), the pixel marked, and the SVG beside it. */
+int raytree_write_html(const raytree *t, const raytree_info *info, FILE *f);
 
 #endif
