@@ -490,6 +490,182 @@ static int render_pixel(const char *scene, int w, int h, int x, int y, float rgb
     return ok;
 }
 
+/* Reads panel (c) of the ray tree's SVG, the tree, and its page, against the JSON, and prints
+   "panel ok" or "panel bad: why", "nodes N", "edges N", "deepest N" (levels) and, from the
+   page, "page N" (its inline SVG's nodes) and "png W H" when it embeds a PNG, which it writes
+   to page.png. A node's label is E for the primary ray, R, T or S and its depth - 1 for the
+   others, and a prime for each see-through step from the ray it continues. */
+static const char panel_py[] =
+    "import base64, json, re, sys, xml.etree.ElementTree as ET\n"
+    "d = json.load(open(sys.argv[1]))\n"
+    "rays = d['rays']\n"
+    "NS = '{http://www.w3.org/2000/svg}'\n"
+    "svg = ET.parse(sys.argv[2]).getroot()\n"
+    "why = []\n"
+    "tree = [g for g in svg.iter(NS + 'g') if g.get('id') == 'tree']\n"
+    "if len(tree) != 1: why.append('%d tree panels' % len(tree)); tree = [svg]\n"
+    "nodes = {}\n"
+    "for g in tree[0].iter(NS + 'g'):\n"
+    "    if 'node' not in (g.get('class') or '').split(): continue\n"
+    "    i = int(g.get('data-ray'))\n"
+    "    if i in nodes: why.append('node %d twice' % i)\n"
+    "    box = g.find(NS + 'rect')\n"
+    "    lab = [e.text for e in g.iter(NS + 'text') if e.get('class') == 'label']\n"
+    "    nodes[i] = (int(g.get('data-parent')), [float(box.get(k)) for k in ('x', 'y', 'width', 'height')],\n"
+    "                lab[0] if len(lab) == 1 else None, g.find(NS + 'title') is not None)\n"
+    "def label(r):\n"
+    "    primes = 0\n"
+    "    while r['continued']: primes += 1; r = rays[r['parent']]\n"
+    "    s = 'E' if r['type'] == 'primary' else r['type'][0].upper() + str(r['depth'] - 1)\n"
+    "    return s + ('\\u2032\\u00d7%d' % primes if primes > 3 else '\\u2032' * primes)\n"
+    "if sorted(nodes) != list(range(len(rays))): why.append('nodes %d, rays %d' % (len(nodes), len(rays)))\n"
+    "for i, (p, box, lab, title) in nodes.items():\n"
+    "    if i >= len(rays): continue\n"
+    "    r = rays[i]\n"
+    "    if p != (-1 if r['parent'] is None else r['parent']): why.append('parent of node %d' % i)\n"
+    "    if lab != label(r): why.append('label of %d: %r, not %r' % (i, lab, label(r)))\n"
+    "    if not title: why.append('no title on %d' % i)\n"
+    "edges = [e for e in tree[0].iter(NS + 'line') if e.get('class') == 'edge']\n"
+    "seen = set()\n"
+    "for e in edges:\n"
+    "    p, c = int(e.get('data-parent')), int(e.get('data-child'))\n"
+    "    if c in seen or c not in nodes or p not in nodes or nodes[c][0] != p: why.append('edge %d-%d' % (p, c)); continue\n"
+    "    seen.add(c)\n"
+    "    pb, cb = nodes[p][1], nodes[c][1]\n"
+    "    a = [float(e.get(k)) for k in ('x1', 'y1', 'x2', 'y2')]\n"
+    "    want = [pb[0] + pb[2] / 2, pb[1] + pb[3], cb[0] + cb[2] / 2, cb[1]]\n"
+    "    if max(abs(u - v) for u, v in zip(a, want)) > 0.01: why.append('edge %d-%d misses its boxes' % (p, c))\n"
+    "    if not cb[1] > pb[1] + pb[3]: why.append('child %d not below %d' % (c, p))\n"
+    "if len(seen) != max(len(rays) - 1, 0): why.append('%d edges for %d rays' % (len(seen), len(rays)))\n"
+    "boxes = sorted(v[1] for v in nodes.values())\n"
+    "for k, a in enumerate(boxes):\n"
+    "    for b in boxes[k + 1:]:\n"
+    "        if b[0] >= a[0] + a[2]: break\n"
+    "        if b[1] < a[1] + a[3] and a[1] < b[1] + b[3]: why.append('boxes overlap at %g,%g' % (b[0], b[1]))\n"
+    "if nodes:\n"
+    "    left, right = min(b[0] for b in boxes), max(b[0] + b[2] for b in boxes)\n"
+    "    if left < 0 or right > float(svg.get('width')): why.append('the tree is outside the picture')\n"
+    "print('panel', 'ok' if not why else 'bad: ' + ', '.join(why[:8]))\n"
+    "print('nodes', len(nodes))\n"
+    "print('edges', len(edges))\n"
+    "print('deepest', len(set(b[1] for b in boxes)))\n"
+    "page = open(sys.argv[3], encoding='utf-8').read()\n"
+    "print('page', len(re.findall(r'<g class=\"node ', page)))\n"
+    "m = re.search(r'<img [^>]*src=\"data:image/png;base64,([A-Za-z0-9+/=]*)\"', page)\n"
+    "if m and page.startswith('<!DOCTYPE html>') and page.rstrip().endswith('</html>'):\n"
+    "    png = base64.b64decode(m.group(1), validate=True)\n"
+    "    open('page.png', 'wb').write(png)\n"
+    "    print('png', int.from_bytes(png[16:20], 'big'), int.from_bytes(png[20:24], 'big'))\n";
+
+typedef struct panel_summary { int ok, nodes, edges, levels, page_nodes, png_w, png_h; } panel_summary;
+
+static int read_panel(const char *prefix, panel_summary *p)
+{
+    char cmd[3000], path[1200], line[512];
+    FILE *f;
+    memset(p, 0, sizeof *p);
+    write_file("panel.py", panel_py);
+    drop("page.png");
+    snprintf(cmd, sizeof cmd, "cd '%s' && python3 panel.py '%s.json' '%s.svg' '%s.html' > panel.txt 2>&1", tmpdir, prefix,
+             prefix, prefix);
+    if (system(cmd) != 0) {
+        printf("  python3 could not read %s.json / %s.svg / %s.html\n", prefix, prefix, prefix);
+        return 0;
+    }
+    snprintf(path, sizeof path, "%s/panel.txt", tmpdir);
+    if ((f = fopen(path, "r")) == NULL) return 0;
+    while (fgets(line, sizeof line, f)) {
+        if (strcmp(line, "panel ok\n") == 0) p->ok = 1;
+        else if (strncmp(line, "panel", 5) == 0) printf("  %s: %s", prefix, line);
+        else if (sscanf(line, "nodes %d", &p->nodes) == 1 || sscanf(line, "edges %d", &p->edges) == 1 ||
+                 sscanf(line, "deepest %d", &p->levels) == 1 || sscanf(line, "page %d", &p->page_nodes) == 1 ||
+                 sscanf(line, "png %d %d", &p->png_w, &p->png_h) == 2) {
+        }
+    }
+    fclose(f);
+    return p->ok;
+}
+
+/* Panel (c) is the tree of the JSON's rays, and the page holds the same SVG and a render that
+   is rt's own without antialiasing, pixel for pixel (as 8-bit PNGs). */
+static void check_panel(const char *label, const char *scene, const char *prefix, int w, int h, int rays)
+{
+    panel_summary p;
+    char args[600];
+    float *page, *ref;
+    int pw, ph, rw, rh;
+    if (!CHECK(read_panel(prefix, &p))) { printf("  %s: panel (c) or the page did not read back\n", label); return; }
+    CHECK_INT(p.nodes, rays);
+    CHECK_INT(p.edges, rays - 1);
+    CHECK_INT(p.page_nodes, rays);
+    if (!CHECK(p.png_w == w && p.png_h == h)) printf("  %s: the page's render is %d x %d\n", label, p.png_w, p.png_h);
+    snprintf(args, sizeof args, "+I%s +Oref.png +FN +W%d +H%d -A -GA", scene, w, h);
+    if (!CHECK_INT(rt(args), 0)) return;
+    page = read_image("page.png", &pw, &ph);
+    ref = read_image("ref.png", &rw, &rh);
+    if (CHECK(page && ref && pw == w && ph == h && rw == w && rh == h)) {
+        size_t i, n = (size_t)w * h * 3, differ = 0;
+        for (i = 0; i < n; i++) differ += page[i] != ref[i];
+        if (!CHECK(differ == 0)) printf("  %s: %lu of %lu values of the page's render differ from +O's\n", label,
+                                        (unsigned long)differ, (unsigned long)n);
+    }
+    rt_image_free(page);
+    rt_image_free(ref);
+    drop("page.png");
+    drop("ref.png");
+}
+
+/* The page in headless Chromium, as validate/harness/harness.py checks report.html: the
+   screenshot is not blank (50 colours or more in a sample of its pixels) and shows the
+   pixel's mark (its #ff00ff border) and the swatches of the pixel's colour (linear, from the
+   JSON: the SVG's 44 x 44 one, the page's and the primary ray's node's). Without Chromium the
+   check is skipped with a message. */
+static void check_page_in_chromium(const char *prefix, const float colour[3])
+{
+    char cmd[4000], shot[1300];
+    static unsigned seen[4096];
+    float *img;
+    int w, h, colours = 0, x, y;
+    long mark = 0, swatch = 0;
+    int want[3], k;
+    for (k = 0; k < 3; k++) want[k] = (int)floor(rt_image_srgb_encode(colour[k]) * 255 + 0.5);
+    if (system("command -v chromium > /dev/null 2>&1 || command -v chromium-browser > /dev/null 2>&1") != 0) {
+        printf("  SKIP the page in headless Chromium: chromium is not installed\n");
+        return;
+    }
+    snprintf(cmd, sizeof cmd,
+             "cd '%s' && rm -rf chromium.profile && B=$(command -v chromium || command -v chromium-browser) && "
+             "timeout 120 \"$B\" --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
+             "--disable-background-networking --disable-component-update --disable-sync "
+             "--user-data-dir=\"$PWD/chromium.profile\" --screenshot=\"$PWD/page.shot.png\" --window-size=1400,1000 "
+             "--hide-scrollbars \"file://$PWD/%s.html\" > chromium.log 2>&1; rm -rf chromium.profile",
+             tmpdir, prefix);
+    if (system(cmd) != 0) {}
+    snprintf(shot, sizeof shot, "page.shot.png");
+    if (!CHECK(exists(shot))) { printf("  chromium wrote no screenshot of %s.html (see chromium.log)\n", prefix); return; }
+    img = read_image(shot, &w, &h);
+    if (!CHECK(img != NULL)) return;
+    memset(seen, 0, sizeof seen);
+    for (y = 0; y < h; y++)
+        for (x = 0; x < w; x++) {
+            const float *p = img + 3 * ((size_t)y * w + x);
+            int c[3];
+            unsigned key;
+            for (k = 0; k < 3; k++) c[k] = (int)floor(p[k] * 255 + 0.5);   /* PNG reads back as stored */
+            key = (unsigned)(c[0] >> 4) << 8 | (unsigned)(c[1] >> 4) << 4 | (unsigned)(c[2] >> 4);
+            if (x % 7 == 0 && !seen[key]++) colours++;
+            mark += c[0] == 255 && c[1] == 0 && c[2] == 255;
+            swatch += abs(c[0] - want[0]) <= 1 && abs(c[1] - want[1]) <= 1 && abs(c[2] - want[2]) <= 1;
+        }
+    printf("  %s.html in Chromium: %d x %d, %d colours (of 4096 bins), mark %ld px, pixel-colour swatches %ld px\n",
+           prefix, w, h, colours, mark, swatch);
+    CHECK(colours >= 50);
+    CHECK(mark >= 20);
+    CHECK(swatch >= 40 * 40);
+    rt_image_free(img);
+    drop(shot);
+}
+
 /* counts[type][depth] of a tree, as a list of {type, depth, n}, the rest 0 */
 typedef struct tree_count { int type, depth, n; } tree_count;
 
@@ -557,19 +733,52 @@ static void test_ray_tree(void)
     CHECK_RUN("+Imirror.pov +W32 +H24 --ray-tree 17,12 -GA", 0, "");
     CHECK(exists("mirror.ray-tree.json") && exists("mirror.ray-tree.svg") && !exists("mirror.png"));
     check_tree("mirror", "mirror.pov", "mirror.ray-tree", 17, 12, 32, 24, mirror, sizeof mirror / sizeof *mirror, 1);
+    CHECK(exists("mirror.ray-tree.html"));
+    check_panel("mirror", "mirror.pov", "mirror.ray-tree", 32, 24, 4);
+    {
+        tree_summary ts;
+        if (CHECK(read_tree("mirror.ray-tree", &ts))) check_page_in_chromium("mirror.ray-tree", ts.color);
+    }
     CHECK_RUN("+Iglass.pov +W32 +H24 +Oglass_out.exr --ray-tree=16,12 -GA", 0, "");
     CHECK(exists("glass_out.ray-tree.json") && exists("glass_out.ray-tree.svg") && !exists("glass_out.exr"));
     check_tree("glass", "glass.pov", "glass_out.ray-tree", 16, 12, 32, 24, glass, sizeof glass / sizeof *glass, 1);
+    check_panel("glass", "glass.pov", "glass_out.ray-tree", 32, 24, 9);
     CHECK_RUN("+Iclear.pov +W32 +H24 --ray-tree 16,12 --ray-tree-out tt.clear -GA", 0, "");
-    CHECK(exists("tt.clear.json") && exists("tt.clear.svg"));
+    CHECK(exists("tt.clear.json") && exists("tt.clear.svg") && exists("tt.clear.html"));
     check_tree("clear", "clear.pov", "tt.clear", 16, 12, 32, 24, clear, sizeof clear / sizeof *clear, 0);
+    check_panel("clear", "clear.pov", "tt.clear", 32, 24, 9);
+    /* a deep glass tree (max_trace_level 8, two lights, two nested glass spheres, a mirror
+       behind): panel (c) still has one box per ray and none overlaps */
+    snprintf(scene, sizeof scene, "#version 3.7;\nglobal_settings { assumed_gamma 1.0 max_trace_level 8 }\n"
+             "camera { location <0, 0, -5> look_at <0, 0, 0> right x * image_width / image_height }\n"
+             "light_source { <0, 0, -10> rgb 0.6 }\nlight_source { <5, 5, -5> rgb 0.6 }\n"
+             "plane { z, 3 pigment { rgb <0.6, 0.6, 0.4> } finish { reflection 0.3 } }\n"
+             "sphere { 0, 1.2 pigment { rgbf <1, 1, 1, 0.9> } finish { reflection 0.2 } interior { ior 1.5 } }\n"
+             "sphere { 0, 0.6 pigment { rgbf <1, 0.8, 0.8, 0.9> } finish { reflection 0.2 } interior { ior 1.3 } }\n");
+    write_file("deep.pov", scene);
+    CHECK_RUN("+Ideep.pov +W32 +H24 --ray-tree 16,12 --ray-tree-out tt.deep -GA", 0, "");
+    {
+        tree_summary ts;
+        panel_summary ps;
+        if (CHECK(read_tree("tt.deep", &ts))) {
+            printf("  deep glass: %d rays\n", ts.rays);
+            CHECK(ts.rays > 100);
+            check_panel("deep glass", "deep.pov", "tt.deep", 32, 24, ts.rays);
+            if (CHECK(read_panel("tt.deep", &ps))) {
+                printf("  deep glass: panel (c) has %d levels\n", ps.levels);
+                CHECK(ps.levels >= 9);      /* the primary ray and 8 bounces */
+            }
+        }
+    }
+    drop("tt.deep.json"); drop("tt.deep.svg"); drop("tt.deep.html");
     /* the corner pixels are inside; statistics name the files */
     CHECK_RUN("+Imirror.pov +W32 +H24 --ray-tree 31,23 --ray-tree-out tt.corner", 0, NULL);
     CHECK(strstr(out_text, "tt.corner.json") && strstr(out_text, "Rays:"));
-    CHECK(exists("tt.corner.json") && exists("tt.corner.svg"));
+    CHECK(exists("tt.corner.json") && exists("tt.corner.svg") && exists("tt.corner.html"));
     drop("mirror.ray-tree.json"); drop("mirror.ray-tree.svg");
     drop("glass_out.ray-tree.json"); drop("glass_out.ray-tree.svg");
     drop("tt.clear.json"); drop("tt.clear.svg"); drop("tt.corner.json"); drop("tt.corner.svg");
+    drop("mirror.ray-tree.html"); drop("glass_out.ray-tree.html"); drop("tt.clear.html"); drop("tt.corner.html");
     CHECK(no_tree_files());
 
     /* errors: one line, non-zero, and no files */

@@ -475,37 +475,106 @@ static void node_label(const raytree *t, const raytree_ray *r, char *buf, size_t
         while (primes-- > 0) snprintf(buf + strlen(buf), size - strlen(buf), "\xe2\x80\xb2");
 }
 
-/* The tidy tree: the leaves take one slot each, left to right in pre-order, and a parent
-   sits midway between its first and last child. A subtree covers a run of slots that no
-   other subtree at its level shares, and a parent lies inside its run, so two nodes of a
-   level are at least a slot apart: with a node narrower than a slot nothing overlaps,
-   however deep or wide the tree. */
+/* The tidy tree (Reingold and Tilford's idea, without their threads): a subtree is laid out
+   before its parent; the parent's children are placed left to right, each as far left as its
+   subtree's left contour allows against the right contour of the ones before it, one slot
+   apart on every level they share, and the parent is centred over its first and last child.
+   Two nodes of a level are therefore at least a slot apart: with a node narrower than a slot
+   nothing overlaps, however deep or wide the tree, while small subtrees tuck under the
+   overhang of big ones. It costs the tree's size times its depth. */
 typedef struct tree_layout {
-    double *x;                     /* by id: the slot (0, 1, ... or a half between) */
+    double *x;                     /* by id: the slot (0, 1, ... or between) */
     int *level;                    /* by id: edges from the root */
     int slots, levels;
 } tree_layout;
 
+typedef struct layout_work {
+    const int *par, *size, *level;
+    double *off, *rel, *lo, *hi, *acc;
+} layout_work;
+
+/* Places the subtrees kids[0..nk) side by side: off[kid] becomes the kid's place relative to
+   the middle of the first and the last. Each kid's subtree is laid out already. */
+static void place_siblings(layout_work *w, const int *kids, int nk)
+{
+    int k, reach = 0;              /* acc[0..reach): the right contour so far, by level */
+    double mid;
+    for (k = 0; k < nk; k++) {
+        int c = kids[k], d, h = 0, l;
+        double shift = 0;
+        for (d = c; d < c + w->size[c]; d++) {   /* the subtree's contours, relative to c */
+            w->rel[d] = d == c ? 0 : w->rel[w->par[d]] + w->off[d];
+            l = w->level[d] - w->level[c];
+            if (l == h) { w->lo[l] = w->hi[l] = w->rel[d]; h++; }
+            else {
+                if (w->rel[d] < w->lo[l]) w->lo[l] = w->rel[d];
+                if (w->rel[d] > w->hi[l]) w->hi[l] = w->rel[d];
+            }
+        }
+        if (k > 0) {
+            shift = -1e300;
+            for (l = 0; l < h && l < reach; l++)
+                if (w->acc[l] - w->lo[l] + 1 > shift) shift = w->acc[l] - w->lo[l] + 1;
+        }
+        w->off[c] = shift;
+        for (l = 0; l < h; l++)
+            if (l >= reach || shift + w->hi[l] > w->acc[l]) w->acc[l] = shift + w->hi[l];
+        if (h > reach) reach = h;
+    }
+    mid = nk ? (w->off[kids[0]] + w->off[kids[nk - 1]]) / 2 : 0;
+    for (k = 0; k < nk; k++) w->off[kids[k]] -= mid;
+}
+
 static int layout_tree(const raytree *t, tree_layout *L)
 {
-    size_t n = t->count, i;
+    size_t n = t->count, m = n ? n : 1;
+    int i, nk, *par, *size, *kids;
+    double lo_x = 0, hi_x = 0;
+    layout_work w;
     L->slots = L->levels = 0;
-    L->x = (double *)malloc((n ? n : 1) * sizeof *L->x);
-    L->level = (int *)malloc((n ? n : 1) * sizeof *L->level);
-    if (!L->x || !L->level) { free(L->x); free(L->level); L->x = NULL; L->level = NULL; return -1; }
-    for (i = 0; i < n; i++) {      /* pre-order: a parent before its children */
+    L->x = (double *)malloc(m * sizeof *L->x);
+    L->level = (int *)malloc(m * sizeof *L->level);
+    par = (int *)malloc(m * sizeof *par);
+    size = (int *)malloc(m * sizeof *size);
+    kids = (int *)calloc(m, sizeof *kids);
+    w.off = (double *)malloc(m * sizeof *w.off);
+    w.rel = (double *)malloc(m * sizeof *w.rel);
+    /* a subtree is no deeper than the tree: levels + 1 entries for each contour */
+    w.lo = (double *)malloc((m + 1) * sizeof *w.lo);
+    w.hi = (double *)malloc((m + 1) * sizeof *w.hi);
+    w.acc = (double *)malloc((m + 1) * sizeof *w.acc);
+    if (!L->x || !L->level || !par || !size || !kids || !w.off || !w.rel || !w.lo || !w.hi || !w.acc) {
+        free(L->x); free(L->level); L->x = NULL; L->level = NULL;
+        free(par); free(size); free(kids); free(w.off); free(w.rel); free(w.lo); free(w.hi); free(w.acc);
+        return -1;
+    }
+    w.par = par; w.size = size; w.level = L->level;
+    for (i = 0; i < (int)n; i++) {     /* pre-order: a parent before its children */
         const raytree_ray *r = &t->rays[t->order[i]];
-        L->level[i] = r->parent >= 0 ? L->level[t->rays[r->parent].id] + 1 : 0;
+        par[i] = r->parent >= 0 ? t->rays[r->parent].id : -1;
+        L->level[i] = par[i] >= 0 ? L->level[par[i]] + 1 : 0;
         if (L->level[i] + 1 > L->levels) L->levels = L->level[i] + 1;
-        if (r->first_child < 0) L->x[i] = L->slots++;
+        size[i] = 1;
+        w.off[i] = 0;
     }
-    for (i = n; i-- > 0;) {        /* children before their parents */
-        const raytree_ray *r = &t->rays[t->order[i]];
-        int c = r->first_child, last = c;
-        if (c < 0) continue;
-        while (t->rays[last].next_sibling >= 0) last = t->rays[last].next_sibling;
-        L->x[i] = (L->x[t->rays[c].id] + L->x[t->rays[last].id]) / 2;
+    for (i = (int)n - 1; i > 0; i--)
+        if (par[i] >= 0) size[par[i]] += size[i];
+    for (i = (int)n - 1; i >= 0; i--) {  /* children before their parents */
+        int c;
+        for (nk = 0, c = t->rays[t->order[i]].first_child; c >= 0; c = t->rays[c].next_sibling) kids[nk++] = t->rays[c].id;
+        place_siblings(&w, kids, nk);
     }
+    for (nk = 0, i = 0; i < (int)n; i++)  /* the roots (one, the primary ray) side by side too */
+        if (par[i] < 0) kids[nk++] = i;
+    place_siblings(&w, kids, nk);
+    for (i = 0; i < (int)n; i++) {
+        L->x[i] = par[i] >= 0 ? L->x[par[i]] + w.off[i] : w.off[i];
+        if (i == 0 || L->x[i] < lo_x) lo_x = L->x[i];
+        if (i == 0 || L->x[i] > hi_x) hi_x = L->x[i];
+    }
+    for (i = 0; i < (int)n; i++) L->x[i] -= lo_x;
+    L->slots = n ? (int)ceil(hi_x - lo_x) + 1 : 0;
+    free(par); free(size); free(kids); free(w.off); free(w.rel); free(w.lo); free(w.hi); free(w.acc);
     return 0;
 }
 
