@@ -19,6 +19,15 @@ static int povray_present(void)
     return system("povray --version > /dev/null 2>&1") == 0;
 }
 
+/* For a test that compares with POV-Ray: where POV-Ray is missing, a failed check that says
+   so, and 0. */
+static int povray_needed(void)
+{
+    if (CHECK(povray_present())) return 1;
+    check_note("povray is not installed (apt-get install povray); the comparisons were not run");
+    return 0;
+}
+
 /* Runs `povray ARGS` in dir (where Debian's povray.conf lets it read and write) without a
    display, messages, gamma correction or quality shortcuts; its output goes to
    dir/povray.log. Returns system()'s status: 0 on success. */

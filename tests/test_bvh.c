@@ -658,9 +658,10 @@ static void test_determinism(void)
     rt_scene_destroy(s2);
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
-    test_against_brute_force();
-    test_determinism();
+    check_init(argc, argv);
+    RUN(test_against_brute_force);
+    RUN(test_determinism);
     return check_summary("bvh");
 }

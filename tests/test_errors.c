@@ -39,12 +39,14 @@ static void result_strings(void)
     int i, j;
     for (i = RT_OK; i <= RT_ERROR_IO; i++) {
         const char *a = rt_result_string((rt_result)i);
+        check_case("result %d", i);
         CHECK(a != NULL && a[0] != 0);
         for (j = RT_OK; j < i; j++) {
             const char *b = rt_result_string((rt_result)j);
             CHECK(a && b && strcmp(a, b) != 0);
         }
     }
+    check_case(NULL);
     CHECK(rt_result_string((rt_result)1234) != NULL);
 }
 
@@ -220,6 +222,7 @@ static void material_out_of_range(void)
         rt_scene *s = NULL;
         rt_material m = rt_material_default();
         rt_result ra, rc;
+        check_case("material index %d", bad[i]);
         float fb[3];
         rt_render_desc rd;
         CHECK_INT(rt_scene_create(&s, NULL), RT_OK);
@@ -233,6 +236,7 @@ static void material_out_of_range(void)
         if (rc != RT_OK) CHECK_INT(rt_render(s, &rd), RT_ERROR_NOT_COMMITTED);
         rt_scene_destroy(s);
     }
+    check_case(NULL);
 }
 
 static void render_calls(void)
@@ -320,6 +324,7 @@ static rt_scene *scatter_scene(int with_bad)
     CHECK_INT(rt_scene_add_material(s, &m, &mat), RT_OK);
     for (i = 0; i < 400; i++) {
         rt_vec3 c = rng_box(&rng, -6, 6, -4, 4, 2, 12);
+        check_case("primitive %d", i);
         if (i % 2) CHECK_INT(rt_scene_add_sphere(s, c, (rt_real)rng_range(&rng, 0.1, 0.5), mat, 0), RT_OK);
         else CHECK_INT(rt_scene_add_triangle(s, c, v_add(c, rt_vec((rt_real)0.5, 0, 0)), v_add(c, rt_vec(0, (rt_real)0.6, (rt_real)0.1)), mat, 0), RT_OK);
         if (with_bad && i % 40 == 0) {
@@ -332,6 +337,7 @@ static rt_scene *scatter_scene(int with_bad)
             CHECK(rt_scene_add_triangle(s, rt_vec(0, 0, 5), rt_vec(1, 1, 5), rt_vec(2, 2, 5), mat, 0) != RT_OK);
         }
     }
+    check_case(NULL);
     if (with_bad) {
         /* far, but finite (in double): valid or rejected, it must not disturb the BVH */
         rt_result r = rt_scene_add_sphere(s, rt_vec((rt_real)1e30, 0, 0), 1, mat, 0);
@@ -409,11 +415,13 @@ static void bad_rays(void)
     path.weight = 1;
     for (i = 0; i < 8; i++) {
         rt_color c;
+        check_case("ray %d", i);
         CHECK_INT(rt_intersect(&ctx, &rays[i], &h), 0);
         CHECK_INT(rt_occluded(&ctx, &rays[i]), 0);
         c = rt_trace(&ctx, &rays[i], &path);
         CHECK(c.r == 0 && c.g == 0 && c.b == 0); /* the (black) background */
     }
+    check_case(NULL);
     rt_scene_destroy(s);
 }
 
@@ -501,16 +509,17 @@ static void deep_see_through(void)
     CHECK_INT(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 0);
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
-    result_strings();
-    scene_calls();
-    mesh_calls();
-    material_out_of_range();
-    render_calls();
-    bad_primitives_invisible();
-    bad_rays();
-    writers();
-    deep_see_through();
+    check_init(argc, argv);
+    RUN(result_strings);
+    RUN(scene_calls);
+    RUN(mesh_calls);
+    RUN(material_out_of_range);
+    RUN(render_calls);
+    RUN(bad_primitives_invisible);
+    RUN(bad_rays);
+    RUN(writers);
+    RUN(deep_see_through);
     return check_summary("errors");
 }

@@ -268,6 +268,7 @@ static void truncated(void)
         got = fread(buf, 1, (size_t)n, in);
         fclose(in);
         for (keep = 0; keep < n; keep += n / 7 + 1) {
+            check_case("%s cut to %ld bytes", names[k], keep);
             snprintf(cut, sizeof cut, "cut%ld.%s", keep, k ? "png" : "exr");
             out = fopen(file(cut), "wb");
             if (!out) continue;
@@ -276,6 +277,7 @@ static void truncated(void)
             CHECK(rt_image_read(file(cut), &img, &w, &h, &err) != RT_IMAGE_OK);
             CHECK(img == NULL && err.message[0] != 0);
         }
+        check_case(NULL);
     }
 }
 
@@ -315,18 +317,19 @@ static void missing_channel(void)
     CHECK(img == NULL);
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
     const char *t = getenv("TMPDIR");
+    check_init(argc, argv);
     snprintf(dir, sizeof dir, "%s", t && *t ? t : "/tmp");
-    exr_float_roundtrip();
-    exr_half_roundtrip();
-    png_values();
-    srgb_curve();
-    png_layouts();
-    by_extension();
-    errors();
-    truncated();
-    missing_channel();
+    RUN(exr_float_roundtrip);
+    RUN(exr_half_roundtrip);
+    RUN(png_values);
+    RUN(srgb_curve);
+    RUN(png_layouts);
+    RUN(by_extension);
+    RUN(errors);
+    RUN(truncated);
+    RUN(missing_channel);
     return check_summary("image");
 }

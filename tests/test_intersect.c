@@ -44,17 +44,18 @@ static double vlen(rt_vec3 a) { return sqrt((double)a.x * a.x + (double)a.y * a.
    bound perr (projected on the unit normal n, as an offset along the normal uses it);
    along the surface it may slide by the rounding of the barycentrics or angles, which
    perr does not claim to cover. */
-static void check_point(const rt_hit *h, ldvec exact, ldvec n)
+#define CHECK_POINT(h, exact, n) check_point_(h, exact, n, __FILE__, __LINE__)
+static void check_point_(const rt_hit *h, ldvec exact, ldvec n, const char *file, int line)
 {
     double scale = (double)(fabsl(exact.x) + fabsl(exact.y) + fabsl(exact.z));
     ldvec e = ld_sub(ldv(h->p), exact);
     double across = (double)fabsl(ld_dot(e, n));
     double bound = (double)((ld)h->perr * (fabsl(n.x) + fabsl(n.y) + fabsl(n.z))) + 1e-18 * scale;
-    CHECK(h->perr >= 0);
-    CHECK_NEAR(across, 0, bound);
-    CHECK_NEAR((double)ld_len(e), 0, 100 * T_REL * scale);
+    CHECK_AT(file, line, h->perr >= 0);
+    CHECK_NEAR_AT(file, line, across, 0, bound);
+    CHECK_NEAR_AT(file, line, (double)ld_len(e), 0, 100 * T_REL * scale);
     /* a bound that is not much of one would make rt_offset_origin useless */
-    CHECK((double)h->perr <= 1e3 * T_REL * (scale + 1e-300));
+    CHECK_AT(file, line, (double)h->perr <= 1e3 * T_REL * (scale + 1e-300));
 }
 
 static void test_sphere_analytic(void)
@@ -133,9 +134,13 @@ static void test_sphere_random(void)
             if (fabsl((ld)h.ng.x - n.x) > N_TOL * 10 || fabsl((ld)h.ng.y - n.y) > N_TOL * 10 ||
                 fabsl((ld)h.ng.z - n.z) > N_TOL * 10)
                 bad_n++;
-            if (i < 200) check_point(&h, p, n);
+            if (i < 200) {
+                check_case("ray %d", i);
+                CHECK_POINT(&h, p, n);
+            }
         }
     }
+    check_case(NULL);
     CHECK_INT(missed, 0);
     CHECK_INT(bad_t, 0);
     CHECK_INT(bad_n, 0);
@@ -192,8 +197,12 @@ static void test_plane(void)
         if (fabsl((ld)h.t - t) > tol) { bad++; printf("  plane ray %d: t %.17g, reference %.17Lg\n", i, (double)h.t, t); }
         if (fabs(h.ng.x - 1.0 / 3) > N_TOL || fabs(h.ng.y - 2.0 / 3) > N_TOL || fabs(h.ng.z + 2.0 / 3) > N_TOL)
             bad++;
-        if (i < 100) check_point(&h, ld_at(ldv(o), ldv(d), t), ld_norm(ldv(nrm)));
+        if (i < 100) {
+            check_case("ray %d", i);
+            CHECK_POINT(&h, ld_at(ldv(o), ldv(d), t), ld_norm(ldv(nrm)));
+        }
     }
+    check_case(NULL);
     CHECK_INT(bad, 0);
     rt_scene_destroy(s);
 }
@@ -267,8 +276,12 @@ static void test_triangle(void)
             if (fabsl((ld)h.t - t) > T_REL * 10 * t) bad++;
             if (fabsl((ld)h.u - u) > T_REL * 100 || fabsl((ld)h.v - v) > T_REL * 100) bad++;
             if (fabsl(fabsl(ld_dot(ldv(h.ng), ng)) - 1) > N_TOL * 10) bad++;
-            if (k < 3) check_point(&h, ld_at(ldv(o), ldv(d), t), ng);
+            if (k < 3) {
+                check_case("triangle %d, ray %d", i, k);
+                CHECK_POINT(&h, ld_at(ldv(o), ldv(d), t), ng);
+            }
         }
+        check_case(NULL);
         rt_scene_destroy(s);
     }
     CHECK(checked > 3000);
@@ -308,6 +321,7 @@ static void test_smooth_triangle(void)
         static const double uv[5][2] = { { 0.1, 0.1 }, { 0.5, 0.25 }, { 0.2, 0.7 }, { 0.01, 0.98 }, { 0.33, 0.33 } };
         rt_vec3 o = rt_vec((rt_real)(2 * uv[i][0]), (rt_real)(2 * uv[i][1]), -2);
         ldvec want = smooth_normal(n, (ld)uv[i][0], (ld)uv[i][1]);
+        check_case("u %g v %g", uv[i][0], uv[i][1]);
         CHECK(intersect(s, o, rt_vec(0, 0, 1), 0, TEST_TMAX, &h));
         CHECK_NEAR(h.u, uv[i][0], 10 * T_REL);
         CHECK_NEAR(h.v, uv[i][1], 10 * T_REL);
@@ -322,6 +336,7 @@ static void test_smooth_triangle(void)
         CHECK_NEAR(h2.n.x, want.x, 10 * N_TOL);
         CHECK_NEAR(h2.n.z, want.z, 10 * N_TOL);
     }
+    check_case(NULL);
     rt_scene_destroy(s);
 }
 
@@ -450,13 +465,14 @@ static void test_mesh(void)
     rt_scene_destroy(s);
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
-    test_sphere_analytic();
-    test_sphere_random();
-    test_plane();
-    test_triangle();
-    test_smooth_triangle();
-    test_mesh();
+    check_init(argc, argv);
+    RUN(test_sphere_analytic);
+    RUN(test_sphere_random);
+    RUN(test_plane);
+    RUN(test_triangle);
+    RUN(test_smooth_triangle);
+    RUN(test_mesh);
     return check_summary("intersect");
 }

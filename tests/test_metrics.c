@@ -333,19 +333,20 @@ static void test_misc(void)
     }
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
     pair *p = (pair *)malloc(sizeof *p);
+    check_init(argc, argv);
     if (!CHECK(p != NULL)) return check_summary("test_metrics");
     make_pair(p);
-    test_constants();
-    test_flip_ldr(p);
-    test_flip_hdr(p);
+    RUN(test_constants);
+    RUN_CALL(test_flip_ldr(p));
+    RUN_CALL(test_flip_hdr(p));
     make_pair(p);
-    test_ssim_and_errors(p);
-    test_relmse_trim();
-    test_half();
-    test_misc();
+    RUN_CALL(test_ssim_and_errors(p));
+    RUN(test_relmse_trim);
+    RUN(test_half);
+    RUN(test_misc);
     free(p);
     return check_summary("test_metrics");
 }

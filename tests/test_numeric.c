@@ -188,6 +188,7 @@ static void render_acne(double sc)
     md.triangle_count = 2 * G * G;
     for (pass = 0; pass < 2; pass++) {
         rt_scene *s = scene_begin(&mat);
+        check_case("pass %d", pass);
         rt_light l = rt_light_default();
         rt_camera_desc cd;
         rt_camera cam;
@@ -216,6 +217,7 @@ static void render_acne(double sc)
         CHECK_INT(rt_render(s, &rd), RT_OK);
         rt_scene_destroy(s);
     }
+    check_case(NULL);
     for (i = 0; i < IW * IH; i++) {
         if (fb[0][3 * i] != fb[1][3 * i] || fb[0][3 * i + 1] != fb[1][3 * i + 1] || fb[0][3 * i + 2] != fb[1][3 * i + 2]) acne++;
         if (fb[1][3 * i] > 0.2f) lit++;
@@ -251,6 +253,7 @@ static void axis_parallel_row(int perm)
 {
     int mat, i, bad = 0, k;
     rt_scene *s = scene_begin(&mat);
+    check_case("axes %d", perm);
     rt_context ctx;
     rt_scene_info info;
     for (i = 0; i < 64; i++) {
@@ -304,6 +307,7 @@ static void axis_parallel(void)
     rt_scene *s;
     rt_context ctx;
     for (perm = 0; perm < 6; perm++) axis_parallel_row(perm);
+    check_case(NULL);
 
     /* a unit sphere and a triangle met by rays with -0.0 components */
     s = scene_begin(&mat);
@@ -395,25 +399,26 @@ static void watertight(int as_mesh, double shift, int with_bvh)
     rt_scene_destroy(s);
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
-    spheres();
-    offsets(0, 1e-6, 0);
-    offsets(1, 1e-6, 0);
-    offsets(2, 1e-6, 0);
-    offsets(0, 1e6, 0);
-    offsets(1, 1e6, 0);
-    offsets(2, 1e6, 0);
-    offsets(0, 1, 0);
-    offsets(1, 1, 1e4);
-    offsets(0, 1e-3, 1);
-    render_acne(1e-6);
-    render_acne(1);
-    render_acne(1e6);
-    axis_parallel();
-    watertight(0, 0, 0);
-    watertight(1, 0, 0);
-    watertight(0, 1e3, 0);
-    watertight(1, 0, 1);
+    check_init(argc, argv);
+    RUN(spheres);
+    RUN_CALL(offsets(0, 1e-6, 0));
+    RUN_CALL(offsets(1, 1e-6, 0));
+    RUN_CALL(offsets(2, 1e-6, 0));
+    RUN_CALL(offsets(0, 1e6, 0));
+    RUN_CALL(offsets(1, 1e6, 0));
+    RUN_CALL(offsets(2, 1e6, 0));
+    RUN_CALL(offsets(0, 1, 0));
+    RUN_CALL(offsets(1, 1, 1e4));
+    RUN_CALL(offsets(0, 1e-3, 1));
+    RUN_CALL(render_acne(1e-6));
+    RUN_CALL(render_acne(1));
+    RUN_CALL(render_acne(1e6));
+    RUN(axis_parallel);
+    RUN_CALL(watertight(0, 0, 0));
+    RUN_CALL(watertight(1, 0, 0));
+    RUN_CALL(watertight(0, 1e3, 0));
+    RUN_CALL(watertight(1, 0, 1));
     return check_summary("numeric");
 }

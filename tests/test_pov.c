@@ -84,34 +84,38 @@ static int evalc(const char *colour, double c[5])
     return 1;
 }
 
-#define CHECK_F(expr, want) check_f_(expr, want, __LINE__)
-static void check_f_(const char *expr, double want, int line)
+#define CHECK_F(expr, want) check_f_(expr, want, __FILE__, __LINE__)
+static void check_f_(const char *expr, double want, const char *file, int line)
 {
     double got = evalf(expr);
-    if (!CHECK_REL(got, want, TOL, TOL)) printf("  line %d: %s\n", line, expr);
+    if (!CHECK_REL_AT(file, line, got, want, TOL, TOL)) check_note("%s", expr);
 }
 
-#define CHECK_V(pre, expr, a, b, c) check_v_(pre, expr, a, b, c, __LINE__)
-static void check_v_(const char *pre, const char *expr, double a, double b, double c, int line)
+#define CHECK_V(pre, expr, a, b, c) check_v_(pre, expr, a, b, c, __FILE__, __LINE__)
+static void check_v_(const char *pre, const char *expr, double a, double b, double c, const char *file,
+                     int line)
 {
     double v[3] = {NAN, NAN, NAN};
     evalv(pre, expr, v);
-    int ok = CHECK_REL(v[0], a, TOL, TOL);
-    ok &= CHECK_REL(v[1], b, TOL, TOL);
-    ok &= CHECK_REL(v[2], c, TOL, TOL);
-    if (!ok) printf("  line %d: %s\n", line, expr);
+    if (!CHECK_REL_AT(file, line, v[0], a, TOL, TOL) || !CHECK_REL_AT(file, line, v[1], b, TOL, TOL) ||
+        !CHECK_REL_AT(file, line, v[2], c, TOL, TOL))
+        check_note("%s", expr);
 }
 
-#define CHECK_C(col, r, g, b, f, t) check_c_(col, r, g, b, f, t, __LINE__)
-static void check_c_(const char *col, double r, double g, double b, double f, double t, int line)
+#define CHECK_C(col, r, g, b, f, t) check_c_(col, r, g, b, f, t, __FILE__, __LINE__)
+static void check_c_(const char *col, double r, double g, double b, double f, double t, const char *file,
+                     int line)
 {
     double c[5] = {NAN, NAN, NAN, NAN, NAN};
     double want[5];
-    int i, ok = 1;
+    int i;
     want[0] = r; want[1] = g; want[2] = b; want[3] = f; want[4] = t;
     evalc(col, c);
-    for (i = 0; i < 5; i++) ok &= CHECK_REL(c[i], want[i], TOL, TOL);
-    if (!ok) printf("  line %d: %s gave %g %g %g %g %g\n", line, col, c[0], c[1], c[2], c[3], c[4]);
+    for (i = 0; i < 5; i++)
+        if (!CHECK_REL_AT(file, line, c[i], want[i], TOL, TOL)) {
+            check_note("%s gave %g %g %g %g %g", col, c[0], c[1], c[2], c[3], c[4]);
+            break;
+        }
 }
 
 static void test_expressions(void)
@@ -203,15 +207,15 @@ static void test_srgb(void)
 }
 
 /* ---- errors: the exact message, with the position ---- */
-#define CHECK_ERR(src, msg) check_err_(src, msg, __LINE__)
-static void check_err_(const char *src, const char *want, int line)
+#define CHECK_ERR(src, msg) check_err_(src, msg, __FILE__, __LINE__)
+static void check_err_(const char *src, const char *want, const char *file, int line)
 {
     pov_scene ps;
     char err[1024];
     int r = load(src, &ps, err, sizeof err);
-    if (!CHECK(r != 0)) { printf("  line %d: no error for: %s\n", line, src); pov_scene_free(&ps); return; }
-    if (!CHECK(strcmp(err, want) == 0)) printf("  line %d:\n    got      %s\n    expected %s\n", line, err, want);
-    CHECK(ps.scene == NULL);
+    if (!CHECK_AT(file, line, r != 0)) { check_note("no error for: %s", src); pov_scene_free(&ps); return; }
+    if (!CHECK_AT(file, line, strcmp(err, want) == 0)) check_note("got      %s\n    expected %s", err, want);
+    CHECK_AT(file, line, ps.scene == NULL);
 }
 
 static void test_errors(void)
@@ -497,12 +501,14 @@ static void test_camera(void)
     rt_camera want;
     rt_camera_desc d;
     for (i = 0; i < sizeof types / sizeof *types; i++) {
+        check_case("camera %s", types[i].kw);
         snprintf(src, sizeof src, "camera { %s location <1, 2, -3> look_at <0, 1, 0> angle 100 }", types[i].kw);
         if (!CHECK(load(src, &ps, err, sizeof err) == 0)) { printf("  %s\n", err); continue; }
         CHECK_INT(ps.camera.type, types[i].type);
         CHECK_NEAR(ps.camera.angle, 100, 1e-12);
         pov_scene_free(&ps);
     }
+    check_case(NULL);
     /* the defaults: POV-Ray's camera {} */
     if (CHECK(load("camera { }", &ps, err, sizeof err) == 0)) {
         check_vec(ps.camera.location, 0, 0, 0, 0, "location");
@@ -693,8 +699,6 @@ static void test_limits(void)
 }
 
 /* ---- against POV-Ray ---- */
-static int have_povray;
-
 static void compare_with_povray(const char *name, const char *scene, int w, int h)
 {
     char path[1000], args[200], err[1024];
@@ -706,15 +710,16 @@ static void compare_with_povray(const char *name, const char *scene, int w, int 
     pov_options o = pov_options_default();
     rt_render_desc rd;
     rt_image_error ie;
+    check_case("%s", name);
     write_file(tmpdir, "cmp.pov", scene);
     snprintf(args, sizeof args, "+Icmp.pov +Ocmp.exr +FE +W%d +H%d -A", w, h);
-    if (!CHECK(povray_run(tmpdir, args) == 0)) { printf("  %s: povray failed\n", name); return; }
+    if (!CHECK(povray_run(tmpdir, args) == 0)) { check_note("povray failed, see %s/povray.log", tmpdir); return; }
     snprintf(path, sizeof path, "%s/cmp.exr", tmpdir);
     if (!CHECK(rt_image_read_exr(path, &ref, &rw, &rh, &ie) == RT_IMAGE_OK && rw == w && rh == h)) return;
     snprintf(path, sizeof path, "%s/cmp.pov", tmpdir);
     o.image_width = w;
     o.image_height = h;
-    if (!CHECK(pov_load(path, &o, &ps, err, sizeof err) == 0)) { printf("  %s: %s\n", name, err); rt_image_free(ref); return; }
+    if (!CHECK(pov_load(path, &o, &ps, err, sizeof err) == 0)) { check_note("%s", err); rt_image_free(ref); return; }
     fb = (float *)calloc(3 * n, sizeof(float));
     CHECK(rt_scene_commit(ps.scene) == RT_OK);
     memset(&rd, 0, sizeof rd);
@@ -725,8 +730,9 @@ static void compare_with_povray(const char *name, const char *scene, int w, int 
     printf("  %-22s max |rt - POV-Ray| %.3g, %.2f %% of pixels within 1 half-float step\n",
            name, diff.max_abs, 100.0 * diff.within1 / n);
     /* in float (RT_FLOAT) a rare pixel may round across a shading boundary */
-    if (!CHECK(diff.within1 >= 0.99 * n && (sizeof(rt_real) == sizeof(float) ? diff.within2 >= 0.995 * n : diff.within2 == n))) printf("  FAIL %s: %lu of %lu within 1, %lu within 2\n", name,
-                                                          (unsigned long)diff.within1, (unsigned long)n, (unsigned long)diff.within2);
+    if (!CHECK(diff.within1 >= 0.99 * n && (sizeof(rt_real) == sizeof(float) ? diff.within2 >= 0.995 * n : diff.within2 == n)))
+        check_note("%lu of %lu within 1, %lu within 2", (unsigned long)diff.within1, (unsigned long)n,
+                   (unsigned long)diff.within2);
     pov_scene_free(&ps);
     free(fb);
     rt_image_free(ref);
@@ -738,6 +744,7 @@ static void compare_with_povray(const char *name, const char *scene, int w, int 
 
 static void test_against_povray(void)
 {
+    if (!povray_needed()) return;
     compare_with_povray("colours", HEAD CAM LIGHT
         "#declare Q = color red 0.9 green 0.31 blue 0.2;\n"
         "background { rgbt <0.3, 0.5, 0.7, 0.37> }\n"
@@ -871,25 +878,24 @@ static void test_fuzz_corpus(void)
     CHECK(files > 0);
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
     const char *t = getenv("TMPDIR");
+    check_init(argc, argv);
     snprintf(tmpdir, sizeof tmpdir, "%s/rt_test_pov_XXXXXX", t && *t ? t : "/tmp");
     if (!CHECK(mkdtemp(tmpdir) != NULL)) return check_summary("pov");
-    test_expressions();
-    test_colours();
-    test_srgb();
-    test_errors();
-    test_warnings();
-    test_scene_contents();
-    test_camera();
-    test_includes();
-    test_colors_inc();
-    test_limits();
-    test_fuzz_corpus();
-    have_povray = povray_present();
-    if (CHECK(have_povray)) test_against_povray();
-    else printf("FAIL: povray is not installed (apt-get install povray); the comparisons were not run\n");
+    RUN(test_expressions);
+    RUN(test_colours);
+    RUN(test_srgb);
+    RUN(test_errors);
+    RUN(test_warnings);
+    RUN(test_scene_contents);
+    RUN(test_camera);
+    RUN(test_includes);
+    RUN(test_colors_inc);
+    RUN(test_limits);
+    RUN(test_fuzz_corpus);
+    RUN(test_against_povray);
     {
         char cmd[800];
         snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir);

@@ -647,7 +647,36 @@ typedef struct scene_case {
     float *(*build)(void);
 } scene_case;
 
-int main(void)
+/* the pipeline itself: POV-Ray's value of T03 in the model notes (diffuse 0.8 at n.l =
+   9/sqrt(281) on rgb <.5,.6,.7>) read back through the EXR reader */
+static void test_pipeline(void)
+{
+    float *img = povray_render("T03", "camera { location <0,0,-5> look_at 0 right x up y }\n"
+                                      "light_source { <10,10,-10> rgb 1 }\n"
+                                      "sphere { 0, 1 pigment { rgb <0.5,0.6,0.7> } finish { ambient 0 diffuse 0.8 } }\n",
+                               1, 1);
+    if (img) {
+        CHECK_INT(vm_half_steps(img[0], 0.21472f), 0);
+        CHECK_INT(vm_half_steps(img[1], 0.25781f), 0);
+        CHECK_INT(vm_half_steps(img[2], 0.30078f), 0);
+        rt_image_free(img);
+    }
+}
+
+/* one scene, at W x H, or its single pixel */
+static void run_case(const scene_case *c, int pixel)
+{
+    float *img = povray_render(c->name, c->pov, pixel ? 1 : W, pixel ? 1 : H);
+    float *mine = c->build();
+    if (img && mine) {
+        if (pixel) compare_pixel(c->name, img, mine);
+        else compare(c->name, img, mine, W, H);
+    }
+    rt_image_free(img);
+    free(mine);
+}
+
+int main(int argc, char **argv)
 {
     static const scene_case cases[] = {
         { "diffuse", diffuse_pov, diffuse_rt },
@@ -668,48 +697,18 @@ int main(void)
         { "fresnel leaving the outer of two overlapping spheres", overlap_pov, overlap_rt },
     };
     size_t i;
-    float *img;
 
-    if (!CHECK(povray_present())) {
-        printf("POV-Ray 3.7 is needed for this test: install it with\n"
-               "    sudo apt-get install povray\n");
-        return check_summary("povray");
-    }
+    check_init(argc, argv);
+    if (!check_listing() && !povray_needed()) return check_summary("povray");
     /* $TMPDIR if the caller set one (POV-Ray runs in the directory, where Debian's
        povray.conf always lets it read and write), else /tmp */
     snprintf(tmpdir, sizeof tmpdir, "%s/rt_test_povray_XXXXXX",
              getenv("TMPDIR") && getenv("TMPDIR")[0] ? getenv("TMPDIR") : "/tmp");
     if (!CHECK(mkdtemp(tmpdir) != NULL)) return check_summary("povray");
 
-    /* the pipeline itself: POV-Ray's value of T03 in the model notes (diffuse 0.8 at
-       n.l = 9/sqrt(281) on rgb <.5,.6,.7>) read back through the EXR reader */
-    img = povray_render("T03", "camera { location <0,0,-5> look_at 0 right x up y }\n"
-                               "light_source { <10,10,-10> rgb 1 }\n"
-                               "sphere { 0, 1 pigment { rgb <0.5,0.6,0.7> } finish { ambient 0 diffuse 0.8 } }\n",
-                        1, 1);
-    if (img) {
-        CHECK_INT(vm_half_steps(img[0], 0.21472f), 0);
-        CHECK_INT(vm_half_steps(img[1], 0.25781f), 0);
-        CHECK_INT(vm_half_steps(img[2], 0.30078f), 0);
-        rt_image_free(img);
-    }
-
-    for (i = 0; i < sizeof cases / sizeof cases[0]; i++) {
-        float *mine;
-        img = povray_render(cases[i].name, cases[i].pov, W, H);
-        mine = cases[i].build();
-        if (img && mine) compare(cases[i].name, img, mine, W, H);
-        rt_image_free(img);
-        free(mine);
-    }
-    for (i = 0; i < sizeof pixels / sizeof pixels[0]; i++) {
-        float *mine;
-        img = povray_render(pixels[i].name, pixels[i].pov, 1, 1);
-        mine = pixels[i].build();
-        if (img && mine) compare_pixel(pixels[i].name, img, mine);
-        rt_image_free(img);
-        free(mine);
-    }
+    RUN(test_pipeline);
+    for (i = 0; i < sizeof cases / sizeof cases[0]; i++) RUN_NAMED(cases[i].name, run_case(&cases[i], 0));
+    for (i = 0; i < sizeof pixels / sizeof pixels[0]; i++) RUN_NAMED(pixels[i].name, run_case(&pixels[i], 1));
     CHECK(rmdir(tmpdir) == 0);
     return check_summary("povray");
 }

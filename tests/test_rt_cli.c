@@ -81,13 +81,12 @@ static int rt(const char *args)
     return WIFEXITED(rc) ? WEXITSTATUS(rc) : 128;
 }
 
-#define CHECK_RUN(args, status, text) check_run_(args, status, text, __LINE__)
-static void check_run_(const char *args, int status, const char *text, int line)
+#define CHECK_RUN(args, status, text) check_run_(args, status, text, __FILE__, __LINE__)
+static void check_run_(const char *args, int status, const char *text, const char *file, int line)
 {
     int rc = rt(args);
-    int ok = CHECK_INT(rc, status);
-    if (text) ok &= CHECK(strcmp(out_text, text) == 0);
-    if (!ok) printf("  line %d: rt %s\n    stderr: %s    expected: %s\n", line, args, out_text, text ? text : "(any)");
+    if (!CHECK_INT_AT(file, line, rc, status) || (text && !CHECK_AT(file, line, strcmp(out_text, text) == 0)))
+        check_note("rt %s\n    stderr: %s    expected: %s", args, out_text, text ? text : "(any)");
 }
 
 static float *read_image(const char *name, int *w, int *h)
@@ -108,18 +107,19 @@ static void compare(const char *label, const char *scene, int w, int h, const ch
     int aw, ah, bw, bh;
     size_t n = (size_t)w * h;
     povray_diff diff;
+    check_case("%s", label);
     snprintf(cmd, sizeof cmd, "+I%s +Opov.exr +FE +W%d +H%d %s", scene, w, h, opts);
-    if (!CHECK(povray_run(tmpdir, cmd) == 0)) { printf("  %s: povray failed\n", label); return; }
+    if (!CHECK(povray_run(tmpdir, cmd) == 0)) { check_note("povray failed, see %s/povray.log", tmpdir); return; }
     snprintf(args, sizeof args, "+I%s +Ort.exr +FE +W%d +H%d -D -V -GA %s", scene, w, h, opts);
-    if (!CHECK_INT(rt(args), 0)) { printf("  %s: %s", label, out_text); return; }
+    if (!CHECK_INT(rt(args), 0)) { check_note("rt: %s", out_text); return; }
     a = read_image("rt.exr", &aw, &ah);
     b = read_image("pov.exr", &bw, &bh);
     if (CHECK(a && b && aw == w && ah == h && bw == w && bh == h)) {
         diff = povray_compare(a, b, n);
         printf("  %-44s max |rt - POV-Ray| %.3g, %6.2f %% within 1 half step\n", label, diff.max_abs, 100.0 * diff.within1 / n);
         if (!CHECK(diff.within2 == n && diff.within1 >= 0.99 * n))
-            printf("  FAIL %s: %lu of %lu pixels within 1 step, %lu within 2\n", label,
-                   (unsigned long)diff.within1, (unsigned long)n, (unsigned long)diff.within2);
+            check_note("%lu of %lu pixels within 1 step, %lu within 2", (unsigned long)diff.within1,
+                       (unsigned long)n, (unsigned long)diff.within2);
     }
     rt_image_free(a);
     rt_image_free(b);
@@ -166,6 +166,7 @@ static void test_cameras(void)
     };
     size_t i;
     char scene[4096];
+    if (!povray_needed()) return;
     printf("cameras, 48 x 36, no antialiasing:\n");
     for (i = 0; i < sizeof cams / sizeof *cams; i++) {
         snprintf(scene, sizeof scene, "#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\ncamera { %s }\n%s", cams[i], world);
@@ -183,6 +184,7 @@ static void test_antialiasing(void)
     };
     char scene[4096];
     size_t i;
+    if (!povray_needed()) return;
     printf("antialiasing without jitter, 40 x 30 (across a 32 x 32 block boundary):\n");
     snprintf(scene, sizeof scene, "#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n"
              "camera { location <0.1, 1.5, -4.2> look_at <0.02, 0.5, 0.03> right x * 4 / 3 }\n%s", world);
@@ -210,13 +212,15 @@ static void test_aa_values(void)
     for (i = 0; i < sizeof cases / sizeof *cases; i++) {
         char args[400];
         float *img;
+        check_case("%s", cases[i].opts);
         int w, h;
         snprintf(args, sizeof args, "+Iedge.pov +Oedge.exr +FE +W1 +H1 %s", cases[i].opts);
         if (!CHECK_INT(rt(args), 0)) continue;
         img = read_image("edge.exr", &w, &h);
-        if (CHECK(img != NULL) && !CHECK_NEAR(img[0], cases[i].want, 1e-6)) printf("  %s\n", cases[i].opts);
+        if (CHECK(img != NULL)) CHECK_NEAR(img[0], cases[i].want, 1e-6);
         rt_image_free(img);
     }
+    check_case(NULL);
 }
 
 static void test_options(void)
@@ -594,31 +598,32 @@ static void test_ray_tree(void)
     CHECK(no_tree_files());
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
     const char *t = getenv("TMPDIR"), *bin = getenv("RT_BIN");
     char cwd[800];
+    check_init(argc, argv);
     if (!getcwd(cwd, sizeof cwd)) return 1;
     if (bin && *bin) snprintf(rt_bin, sizeof rt_bin, "%s", bin);
     else snprintf(rt_bin, sizeof rt_bin, "%s/build/rt", cwd);
-    if (access(rt_bin, X_OK) != 0) {
+    if (!check_listing() && access(rt_bin, X_OK) != 0) {
         printf("FAIL: %s is missing (make build/rt)\n", rt_bin);
         CHECK(0);
         return check_summary("rt_cli");
     }
     snprintf(tmpdir, sizeof tmpdir, "%s/rt_test_cli_XXXXXX", t && *t ? t : "/tmp");
     if (!CHECK(mkdtemp(tmpdir) != NULL)) return check_summary("rt_cli");
-    test_options();
-    test_aa_values();
-    test_killed();
-    test_ray_tree();
+    RUN(test_options);
+    RUN(test_aa_values);
+    RUN(test_killed);
+    RUN(test_ray_tree);
     if (!COMPARE_HERE) {
         /* they test build/rt, which is the same program whatever this test was compiled with */
         printf("the comparisons with POV-Ray run in the gcc configuration only\n");
-    } else if (CHECK(povray_present())) {
-        test_cameras();
-        test_antialiasing();
-    } else printf("FAIL: povray is not installed (apt-get install povray); the comparisons were not run\n");
+    } else {
+        RUN(test_cameras);
+        RUN(test_antialiasing);
+    }
     {
         char cmd[800];
         snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir);

@@ -760,6 +760,7 @@ static void blocker_records(rt_rgbft blocker, recorder *k, rt_color *plain, rt_c
     for (pass = 0; pass < 2; pass++) {
         rt_scene *s = new_scene();
         rt_material m = finish_material(C0, C1, C2, 0.1f, 0.8f), b = rt_material_default();
+        check_case("pass %d", pass);
         rt_programs prog;
         b.pigment.color[0] = blocker;
         CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &m), 0), RT_OK);
@@ -772,6 +773,7 @@ static void blocker_records(rt_rgbft blocker, recorder *k, rt_color *plain, rt_c
         if (pass == 0) *plain = render1(s, cam_std(), NULL);
         else *recorded_px = render1(s, cam_std(), &prog);
     }
+    check_case(NULL);
 }
 
 static void ray_records(void)
@@ -824,32 +826,33 @@ static void ray_records(void)
     }
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
-    t02_ambient();
-    t02b_emission();
-    t03_diffuse();
-    t04_brilliance();
-    t05_phong();
-    t06_specular();
-    t07_metallic();
-    t08_light_fade();
-    t09_shadow();
-    t10_transparent_shadow();
-    t11_reflection();
-    t12_fresnel();
-    t12b_fresnel_45();
-    t13_falloff();
-    t14_filter_transmit();
-    t15_refraction();
-    t16_total_internal_reflection();
-    t17_max_trace_level();
-    t18_colour_promotion();
-    t19_opacity();
-    interior_fade();
-    nested_fresnel();
-    lights_extra();
-    pigments();
-    ray_records();
+    check_init(argc, argv);
+    RUN(t02_ambient);
+    RUN(t02b_emission);
+    RUN(t03_diffuse);
+    RUN(t04_brilliance);
+    RUN(t05_phong);
+    RUN(t06_specular);
+    RUN(t07_metallic);
+    RUN(t08_light_fade);
+    RUN(t09_shadow);
+    RUN(t10_transparent_shadow);
+    RUN(t11_reflection);
+    RUN(t12_fresnel);
+    RUN(t12b_fresnel_45);
+    RUN(t13_falloff);
+    RUN(t14_filter_transmit);
+    RUN(t15_refraction);
+    RUN(t16_total_internal_reflection);
+    RUN(t17_max_trace_level);
+    RUN(t18_colour_promotion);
+    RUN(t19_opacity);
+    RUN(interior_fade);
+    RUN(nested_fresnel);
+    RUN(lights_extra);
+    RUN(pigments);
+    RUN(ray_records);
     return check_summary("shading");
 }
