@@ -2,6 +2,7 @@
 #
 #   make                   build the examples and the test programs (all)
 #   make examples          build and run the examples; images go to build/examples/
+#   make check             the quick tests: only a C compiler and libm, gcc and asan (see below)
 #   make test              build and run the tests in every configuration, then summarise
 #   make validate          render every scene in POV-Ray and in rt, compare, report and gate:
 #                          build/validate/report.html (VALIDATE_ARGS="--size 640x480 ...")
@@ -11,7 +12,7 @@
 #   make V=1 ...           show the commands
 #
 # Targets that need POV-Ray, libpng, OpenEXR, clang or pkg-config check for them first
-# (the deps step); as root the missing packages are installed with apt-get.
+# (the deps step, tests/deps.sh); as root the missing packages are installed with apt-get.
 
 PREFIX     ?= /usr/local
 INCLUDEDIR ?= $(PREFIX)/include
@@ -80,7 +81,7 @@ VAL_RESULTS := $(BUILD)/validate-small/rc $(BUILD)/metrics_ref/rc $(BUILD)/harne
 # and the numerical-stability suite at small size (see "numerical stability" below)
 VAL_RESULTS += $(BUILD)/stability-quick/rc
 
-.PHONY: all examples test test-results install clean deps $(EX_RUNS) validate validate-small validate-deps
+.PHONY: all examples check test test-results install clean deps $(EX_RUNS) validate validate-small validate-deps
 
 # make -j clean all: clean first, then build
 ifneq ($(filter clean,$(MAKECMDGOALS)),)
@@ -103,22 +104,36 @@ $(EX_RUNS): run-%: $(BUILD)/examples/%
 	[ $$rc -eq 0 ] || out="$$out$$(printf '\n  FAILED  %s (exit status %s)' $* $$rc)"; \
 	printf '  RUN     %s -> %s/%s\n' $* $(BUILD)/examples "$$out"; exit $$rc
 
+# CONFIG_RULES,config,dir,tests,include flags,libraries,order-only prerequisites
 define CONFIG_RULES
-$(TESTS:%=$(BUILD)/tests/$(1)/%): $(BUILD)/tests/$(1)/%: tests/test_%.c $(T_HEADERS) | deps
+$(3:%=$(2)/$(1)/%): $(2)/$(1)/%: tests/test_%.c $(T_HEADERS) | $(6)
 	@mkdir -p $$(@D)
 	@echo "  CC      $$@"
-	$$(Q)$$(cc_$(1)) $$(cflags_$(1)) $$(T_INC) $$< -o $$@ $$(IMG_LIBS)
+	$$(Q)$$(cc_$(1)) $$(cflags_$(1)) $(4) $$< -o $$@ $(5)
 
 # A run records its output in X.log and its exit status in X.rc; the summary judges them.
 # Each run has its own TMPDIR, so that runs in parallel share no scratch files.
-$(TESTS:%=$(BUILD)/tests/$(1)/%.rc): %.rc: %
+$(3:%=$(2)/$(1)/%.rc): %.rc: %
 	@rm -rf $$*.tmp && mkdir -p $$*.tmp; \
 	TMPDIR=$$(CURDIR)/$$*.tmp ./$$* > $$*.log 2>&1; echo $$$$? > $$@; \
 	rc=$$$$(cat $$@); line=$$$$(grep -E ': [0-9]+ checks, [0-9]+ failed' $$*.log | tail -n 1); \
 	if [ "$$$$rc" = 0 ]; then echo "  PASS    $(1)/$$(notdir $$*)  $$$${line#*: }"; \
 	else echo "  FAIL    $(1)/$$(notdir $$*)  $$$${line:+$$$${line#*: }, }exit status $$$$rc, see $$*.log"; fi
 endef
-$(foreach c,$(CONFIGS),$(eval $(call CONFIG_RULES,$(c))))
+$(foreach c,$(CONFIGS),$(eval $(call CONFIG_RULES,$(c),$(BUILD)/tests,$(TESTS),$$(T_INC),$$(IMG_LIBS),deps)))
+
+# ---- make check: the tests that need nothing but a C compiler and libm, in the gcc and asan
+# configurations, without the deps step (no pkg-config, POV-Ray or clang). The others include
+# rt_image.h (libpng, OpenEXR) or povray.h (POV-Ray), which is how they are told apart.
+CHECK_CONFIGS := gcc asan
+CHECK_TESTS   := $(patsubst tests/test_%.c,%,$(shell grep -L -E '^\#include "(rt_image|povray)\.h"' tests/test_*.c))
+CHECK_RESULTS := $(foreach c,$(CHECK_CONFIGS),$(CHECK_TESTS:%=$(BUILD)/check/$(c)/%.rc))
+$(foreach c,$(CHECK_CONFIGS),$(eval $(call CONFIG_RULES,$(c),$(BUILD)/check,$(CHECK_TESTS),-I. -Itests,-lm,)))
+
+check:
+	@rm -f $(CHECK_RESULTS)
+	@$(MAKE) -k $(CHECK_RESULTS) || true
+	@sh tests/summary.sh --name "make check" $(BUILD)/check "$(CHECK_CONFIGS)" "$(CHECK_TESTS)"
 
 $(CO_RESULT): tests/compile_out.sh $(HEADERS) $(wildcard examples/*.c) | deps
 	@mkdir -p $(@D)
@@ -132,37 +147,7 @@ test-results: $(T_RESULTS) $(CO_RESULT) $(VAL_RESULTS)
 test: deps
 	@rm -f $(T_RESULTS) $(CO_RESULT) $(VAL_RESULTS)
 	@$(MAKE) -k test-results || true
-	@fail=0; failed=; total_t=0; total_c=0; total_f=0; \
-	echo; echo "  config      tests  failed   checks   passed   failed"; \
-	for c in $(CONFIGS); do \
-	  n=0; bad=0; checks=0; cfail=0; \
-	  for t in $(TESTS); do \
-	    n=$$((n + 1)); r=$(BUILD)/tests/$$c/$$t; \
-	    rc=$$(cat $$r.rc 2>/dev/null || echo none); \
-	    set -- $$(sed -n 's/.*: \([0-9][0-9]*\) checks, \([0-9][0-9]*\) failed.*/\1 \2/p' $$r.log 2>/dev/null | tail -n 1); \
-	    if [ $$# -eq 2 ]; then checks=$$((checks + $$1)); cfail=$$((cfail + $$2)); fi; \
-	    if [ "$$rc" != 0 ] || [ $$# -ne 2 ] || [ "$$2" != 0 ]; then bad=$$((bad + 1)); \
-	      if [ "$$rc" = none ]; then why="did not build"; \
-	      elif [ $$# -ne 2 ]; then why="exit status $$rc, no summary line"; \
-	      else why="exit status $$rc, $$2 of $$1 checks failed"; fi; \
-	      failed="$$failed\n    $$c/$$t: $$why"; fi; \
-	  done; \
-	  printf '  %-10s %6d %7d %8d %8d %8d\n' $$c $$n $$bad $$checks $$((checks - cfail)) $$cfail; \
-	  total_t=$$((total_t + n)); total_c=$$((total_c + checks)); total_f=$$((total_f + cfail)); \
-	  [ $$bad -eq 0 ] || fail=1; \
-	done; \
-	co=$$(cat $(CO_RESULT) 2>/dev/null || echo none); \
-	if [ "$$co" = 0 ]; then echo "  compile-out test: passed"; \
-	else echo "  compile-out test: FAILED (see $(BUILD)/compile_out/log)"; fail=1; fi; \
-	for v in $(VAL_RESULTS); do d=$$(dirname $$v); r=$$(cat $$v 2>/dev/null || echo none); \
-	  if [ "$$r" = 0 ]; then echo "  $$(basename $$d): passed"; \
-	  elif [ "$$r" = none ]; then echo "  $$(basename $$d): FAILED (did not run, see above)"; fail=1; \
-	  else echo "  $$(basename $$d): FAILED (see $$d/log)"; fail=1; fi; done; \
-	if [ $$total_t -eq 0 ]; then echo "  no tests found (tests/test_*.c)"; fail=1; fi; \
-	if [ -n "$$failed" ]; then printf "  failed:$$failed\n"; fi; \
-	if [ $$fail -ne 0 ]; then \
-	  echo "make test: FAILED ($$total_t test runs in $(words $(CONFIGS)) configurations, $$total_c checks, $$total_f failed)"; exit 1; fi; \
-	echo "make test: passed ($$total_t test runs in $(words $(CONFIGS)) configurations, $$total_c checks, all passed)"
+	@sh tests/summary.sh --compile-out $(CO_RESULT) $(BUILD)/tests "$(CONFIGS)" "$(TESTS)" $(VAL_RESULTS)
 
 # ---- validation against POV-Ray: validate/harness/harness.py renders every scene (scenes/*.pov) in
 # POV-Ray and in build/rt, compares them with build/imgcmp and applies the gates of
@@ -173,7 +158,6 @@ VALIDATE_ARGS ?=
 VAL_CFLAGS     = -std=c99 $(WARN) -O2 -I. -Iexamples $(IMG_CFLAGS)
 VAL_TOOLS     := $(BUILD)/rt $(BUILD)/imgcmp $(BUILD)/validate/gen_scene
 REF_PKGS      := flip-evaluator scikit-image numpy
-VAL_PKGS      := povray chromium python3 python3-venv
 
 all: $(BUILD)/imgcmp $(BUILD)/validate/gen_scene
 
@@ -222,48 +206,14 @@ $(BUILD)/harness_test/rc: tests/harness_test.py validate/harness/harness.py vali
 	if [ "$$(cat $@)" = 0 ]; then echo "  PASS    harness_test  $${line#*: }"; \
 	else echo "  FAIL    harness_test  $${line#*: }, see $(@D)/log"; fi
 
-# POV-Ray, Chromium (the report's screenshot test) and Python 3.11 (tomllib); as root the
-# missing ones are installed with apt-get, like the deps step does.
+# POV-Ray, Chromium (the report's screenshot test) and Python 3.11 (tomllib), with the
+# reference packages or the means to put them into a venv
 validate-deps: deps
-	@check() { missing=; \
-	  command -v povray >/dev/null 2>&1 || missing="$$missing povray"; \
-	  command -v chromium >/dev/null 2>&1 || missing="$$missing chromium"; \
-	  $(PYTHON) -c 'import tomllib' 2>/dev/null || missing="$$missing python3(3.11+)"; \
-	  $(PYTHON) -c 'import flip_evaluator, skimage, numpy' 2>/dev/null || \
-	    $(PYTHON) -c 'import ensurepip' 2>/dev/null || missing="$$missing python3-venv"; \
-	  [ -z "$$missing" ]; }; \
-	check && exit 0; \
-	if [ "$$(id -u)" != 0 ]; then \
-	  echo "validate-deps: missing:$$missing"; \
-	  echo "validate-deps: to install them, run as root:  apt-get install -y $(VAL_PKGS)"; exit 1; fi; \
-	echo "  DEPS    missing:$$missing; apt-get install -y $(VAL_PKGS)"; \
-	mkdir -p $(BUILD); export DEBIAN_FRONTEND=noninteractive; \
-	{ apt-get install -y $(VAL_PKGS) || { apt-get update && apt-get install -y $(VAL_PKGS); }; } \
-	  > $(BUILD)/validate-deps.log 2>&1 || { tail -n 20 $(BUILD)/validate-deps.log; echo "validate-deps: apt-get failed, see $(BUILD)/validate-deps.log"; exit 1; }; \
-	check || { echo "validate-deps: still missing after apt-get:$$missing"; exit 1; }
+	@PYTHON='$(PYTHON)' sh tests/deps.sh validate-deps $(BUILD)/validate-deps.log povray chromium python3.11 python3-venv
 
 # ---- dependencies
-DEPS_PKGS := povray libpng-dev libopenexr-dev clang pkg-config g++
-
 deps:
-	@check() { missing=; \
-	  command -v povray >/dev/null 2>&1 || missing="$$missing povray"; \
-	  if command -v pkg-config >/dev/null 2>&1; then \
-	    pkg-config --exists libpng || missing="$$missing libpng-dev"; \
-	    pkg-config --exists OpenEXR || missing="$$missing libopenexr-dev"; \
-	  else missing="$$missing pkg-config libpng-dev libopenexr-dev"; fi; \
-	  command -v $(CLANG) >/dev/null 2>&1 || missing="$$missing clang"; \
-	  command -v $(GXX) >/dev/null 2>&1 || missing="$$missing g++"; \
-	  [ -z "$$missing" ]; }; \
-	check && exit 0; \
-	if [ "$$(id -u)" != 0 ]; then \
-	  echo "deps: missing:$$missing"; \
-	  echo "deps: to install them, run as root:  apt-get install -y $(DEPS_PKGS)"; exit 1; fi; \
-	echo "  DEPS    missing:$$missing; apt-get install -y $(DEPS_PKGS)"; \
-	mkdir -p $(BUILD); export DEBIAN_FRONTEND=noninteractive; \
-	{ apt-get install -y $(DEPS_PKGS) || { apt-get update && apt-get install -y $(DEPS_PKGS); }; } \
-	  > $(BUILD)/deps.log 2>&1 || { tail -n 20 $(BUILD)/deps.log; echo "deps: apt-get failed, see $(BUILD)/deps.log"; exit 1; }; \
-	check || { echo "deps: still missing after apt-get:$$missing"; exit 1; }
+	@CLANG='$(CLANG)' GXX='$(GXX)' sh tests/deps.sh deps $(BUILD)/deps.log povray libpng openexr clang g++
 
 # ---- install: headers and a pkg-config file (rt.h needs -lm; rt_image.h libpng and OpenEXR)
 install:
@@ -363,7 +313,7 @@ stability: deps
 $(BUILD)/stability-quick/rc: $(STAB_SRC) $(HEADERS) | deps
 	@mkdir -p $(@D)
 	@GCC='$(GCC)' CLANG='$(CLANG)' sh tests/stability/run.sh --quick $(@D) > $(@D)/log 2>&1; echo $$? > $@; \
-	line="$$(tail -n 1 $(@D)/log) ($$(sed -n 's/.*float-build limitations.*: \([0-9]*\)$$/\1/p' $(@D)/log) of them float-build limitations)"; \
+	line="$$(tail -n 1 $(@D)/log)"; \
 	if [ "$$(cat $@)" = 0 ]; then echo "  PASS    stability-quick  $$line"; \
 	else echo "  FAIL    stability-quick  $$line, see $(@D)/table.txt"; fi
 

@@ -93,5 +93,5 @@ for n in $names; do
     for p in double float; do sed "s/^/$n\t/" "$out/$n-$p.rows"; done
 done | awk -F '\t' -v seconds=$((t1 - t0)) -v fmafile="$out/fma.txt" -f "$here/table.awk" | tee "$out/table.txt"
 rm -f "$out/fma.txt"
-tail -n 1 "$out/table.txt" | grep -q '^[0-9]* passed, [0-9]* failed$' || exit 1
+tail -n 1 "$out/table.txt" | grep -q '^[0-9]* passed, [0-9]* failed, [0-9]* known float-build limitations$' || exit 1
 grep -q '^  unexpected failures: 0$' "$out/table.txt"

@@ -1,6 +1,8 @@
 # table.awk - the stability suite's rows (run.sh: "variant TAB ROW TAB id TAB criterion TAB
 # build TAB verdict TAB figure TAB bar TAB note") into one table, the cross-build comparison
-# and the counts. The last line is "N passed, M failed".
+# and the counts. The last line is "N passed, M failed, K known float-build limitations": the
+# float rows that miss their bar where robustness.md says float cannot meet it (a note
+# "float:") are counted apart from the failures.
 function order(id,    l, n) {
     if (id == "--") return "Z99"
     l = substr(id, 1, 1); n = substr(id, 2) + 0
@@ -111,5 +113,5 @@ END {
     printf "  float-build limitations (notes marked float:): %d\n", nlim
     printf "  unexpected failures: %d\n", nunexp
     for (n = 1; n <= nunexp; n++) printf "    %s\n", unexp[n]
-    printf "%d passed, %d failed\n", npass, nfail
+    printf "%d passed, %d failed, %d known float-build limitations\n", npass, nunexp, nlim
 }
