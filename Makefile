@@ -130,9 +130,12 @@ CHECK_TESTS   := $(patsubst tests/test_%.c,%,$(shell grep -L -E '^\#include "(rt
 CHECK_RESULTS := $(foreach c,$(CHECK_CONFIGS),$(CHECK_TESTS:%=$(BUILD)/check/$(c)/%.rc))
 $(foreach c,$(CHECK_CONFIGS),$(eval $(call CONFIG_RULES,$(c),$(BUILD)/check,$(CHECK_TESTS),-I. -Itests,-lm,)))
 
+# in parallel on every core unless make was given -j
+CHECK_JOBS = $(if $(filter -j% --jobserver%,$(MAKEFLAGS)),,-j$(shell nproc 2>/dev/null || echo 2))
+
 check:
 	@rm -f $(CHECK_RESULTS)
-	@$(MAKE) -k $(CHECK_RESULTS) || true
+	@$(MAKE) -k $(CHECK_JOBS) $(CHECK_RESULTS) || true
 	@sh tests/summary.sh --name "make check" $(BUILD)/check "$(CHECK_CONFIGS)" "$(CHECK_TESTS)"
 
 $(CO_RESULT): tests/compile_out.sh $(HEADERS) $(wildcard examples/*.c) | deps
