@@ -48,8 +48,9 @@ static long check_test_count_ = 0, check_test_failed_ = 0;
 static int check_last_shown_ = 0;
 
 static int check_list_ = 0;
-static int check_npat_ = 0;
-static char **check_pat_ = NULL;
+static int check_npat_ = 0;    /* the arguments that are not options */
+static int check_argc_ = 0;
+static char **check_argv_ = NULL;
 static int check_tests_run_ = 0;
 
 /* failures per check site, so that a check failing in a loop prints a few, then a count */
@@ -191,8 +192,9 @@ static inline int check_selected_(const char *name)
 {
     int i;
     if (check_npat_ == 0) return 1;
-    for (i = 0; i < check_npat_; i++) {
-        const char *p = check_pat_[i];
+    for (i = 1; i < check_argc_; i++) {
+        const char *p = check_argv_[i];
+        if (p[0] == '-') continue;
         if (strpbrk(p, "*?") ? check_glob_(p, name) : strstr(name, p) != NULL) return 1;
     }
     return 0;
@@ -209,12 +211,10 @@ static inline void check_init(int argc, char **argv)
                             "  runs the tests whose name contains a PATTERN (a glob where it has * or ?)\n",
                     argv[0]);
             exit(strcmp(argv[i], "-h") == 0 || strcmp(argv[i], "--help") == 0 ? 0 : 2);
-        }
+        } else check_npat_++;
     }
-    check_pat_ = (char **)malloc(sizeof(char *) * (size_t)(argc > 1 ? argc : 1));
-    if (!check_pat_) { fprintf(stderr, "%s: out of memory\n", argv[0]); exit(2); }
-    for (i = 1; i < argc; i++)
-        if (argv[i][0] != '-') check_pat_[check_npat_++] = argv[i];
+    check_argc_ = argc;
+    check_argv_ = argv;
 }
 
 /* With --list, or where nothing runs, setup that only the tests need can be skipped. */
@@ -252,8 +252,6 @@ static inline int check_summary(const char *name)
 {
     int none = check_npat_ > 0 && check_tests_run_ == 0;
     check_flush_();
-    free(check_pat_);
-    check_pat_ = NULL;
     if (check_list_) return 0;
     if (none) printf("%s: no test matches the names given\n", name);
     printf("%s: %ld checks, %ld failed\n", name, check_count_, check_failed_);
