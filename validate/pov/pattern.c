@@ -1,0 +1,457 @@
+/* pattern.c - see pattern.h. */
+#include "pattern.h"
+
+#include <math.h>
+#include <stdint.h>
+#include <string.h>
+
+#define PP_EPS 1e-10
+#define PP_TWO_PI 6.283185307179586476925286766559
+
+void pov_pattern_tables_init(pov_pattern_tables *t)
+{
+    /* MT19937, seed 5489: the sequence POV-Ray's cell patterns draw their points from */
+    uint32_t mt[624];
+    int i, k, idx = 624;
+    pov_noise_init(&t->noise);
+    mt[0] = 5489u;
+    for (i = 1; i < 624; i++) mt[i] = (uint32_t)(1812433253u * (mt[i - 1] ^ (mt[i - 1] >> 30)) + (uint32_t)i);
+    for (k = 0; k < 32768; k++) {
+        uint32_t y;
+        if (idx == 624) {
+            for (i = 0; i < 624; i++) {
+                y = (mt[i] & 0x80000000u) | (mt[(i + 1) % 624] & 0x7FFFFFFFu);
+                mt[i] = mt[(i + 397) % 624] ^ (y >> 1) ^ ((y & 1u) ? 0x9908B0DFu : 0u);
+            }
+            idx = 0;
+        }
+        y = mt[idx++];
+        y ^= y >> 11;
+        y ^= (y << 7) & 0x9D2C5680u;
+        y ^= (y << 15) & 0xEFC60000u;
+        y ^= y >> 18;
+        t->rands[k] = y / 4294967296.0;
+    }
+}
+
+pov_pattern pov_pattern_init(pov_pattern_kind kind)
+{
+    pov_pattern p;
+    memset(&p, 0, sizeof p);
+    p.kind = kind;
+    p.noise_generator = 2;
+    p.wave = (kind == POV_PAT_MARBLE || kind == POV_PAT_WOOD) ? POV_WAVE_TRIANGLE : POV_WAVE_RAMP;
+    p.frequency = (kind == POV_PAT_CHECKER || kind == POV_PAT_HEXAGON || kind == POV_PAT_BRICK ||
+                   kind == POV_PAT_QUILTED) ? 0.0f : 1.0f;
+    p.phase = 0.0f;
+    p.exponent = 1.0f;
+    p.turbulent = kind == POV_PAT_AGATE;
+    p.turb = pov_turbulence_default();
+    p.gradient.x = 1;
+    p.agate_turb = 1.0f;
+    p.metric = 2;
+    p.offset = 0;
+    p.form.x = -1;
+    p.form.y = 1;
+    p.control0 = p.control1 = 1.0f;
+    p.brick_size.x = 8;
+    p.brick_size.y = 3;
+    p.brick_size.z = 4.5;
+    p.mortar = 0.5;
+    p.number_of_waves = 10;
+    pov_pattern_normalize(&p);
+    return p;
+}
+
+void pov_pattern_normalize(pov_pattern *p)
+{
+    pov_vec3 g = p->gradient;
+    double len = sqrt(g.x * g.x + g.y * g.y + g.z * g.z);
+    if (len > 0) {
+        p->gradient.x = g.x / len;
+        p->gradient.y = g.y / len;
+        p->gradient.z = g.z / len;
+    }
+    if (p->turb.octaves < 1) p->turb.octaves = 1;
+    if (p->turb.octaves > 10) p->turb.octaves = 10;
+    if (p->number_of_waves < 1) p->number_of_waves = 1;
+}
+
+/* POV-Ray's sine of the cycle position: sin(2 pi frac(v)), mirrored for negative v */
+static double pp_cyc(double v)
+{
+    if (v >= 0) return sin(PP_TWO_PI * (v - floor(v)));
+    return -sin(PP_TWO_PI * (-(v + floor(-v))));
+}
+
+static double pp_triangle(double v)
+{
+    double off = v >= 0 ? v - floor(v) : v + 1.0 + floor(fabs(v));
+    return off < 0.5 ? 2.0 * off : 2.0 * (1.0 - off);
+}
+
+static double pp_clip_density(double d)
+{
+    return d < 0 ? 1 : d > 1 ? 0 : 1 - d;
+}
+
+static pov_vec3 pp_scale(pov_vec3 p, double s)
+{
+    p.x *= s;
+    p.y *= s;
+    p.z *= s;
+    return p;
+}
+
+static double pp_len(pov_vec3 p)
+{
+    return sqrt(p.x * p.x + p.y * p.y + p.z * p.z);
+}
+
+static int pp_floor_int(double v)
+{
+    double f = floor(v);
+    if (!(f > -2147483648.0)) return f != f ? 0 : -2147483647 - 1;
+    if (f >= 2147483647.0) return 2147483647;
+    return (int)f;
+}
+
+static int pp_hash3d(const pov_noise *n, int a, int b, int c)
+{
+    return n->hash[n->hash[n->hash[(unsigned)a & 4095u] ^ ((unsigned)b & 4095u)] ^ ((unsigned)c & 4095u)];
+}
+
+static double pp_granite(const pov_noise *n, pov_vec3 p, int gen)
+{
+    double sum = 0, f = 1;
+    int k;
+    for (k = 0; k < 6; k++, f *= 2) {
+        double v = pov_noise_value(n, pp_scale(p, 4 * f), gen), a;
+        if (gen == 1) {
+            a = fabs(0.5 - v);
+        } else {
+            a = fabs(1.0 - 2.0 * v);
+            if (a > 0.5) a = 0.5;
+        }
+        sum += a / f;
+    }
+    return sum;
+}
+
+static double pp_wrinkles(const pov_noise *n, pov_vec3 p, int gen)
+{
+    double sum = 0, f = 1;
+    int k;
+    for (k = 0; k < 10; k++, f *= 2) {
+        double v = pov_noise_value(n, pp_scale(p, f), gen);
+        if (gen != 1) v = v * 2.0 - 0.5 < 0 ? 0 : v * 2.0 - 0.5 > 1 ? 1 : v * 2.0 - 0.5;
+        sum += v / f;
+    }
+    return sum / 2;
+}
+
+/* ripples and waves: source i sits at the unit DNoise direction at (i,0,0); its frequency
+   comes from POV-Ray's 32-bit generator started at a fixed state */
+static double pp_ripples(const pov_noise *n, const pov_pattern *pat, pov_vec3 p, int waves)
+{
+    uint32_t s = 3734115329u;
+    double sum = 0, F = pat->frequency, phi = pat->phase;
+    int i;
+    for (i = 0; i < pat->number_of_waves; i++) {
+        pov_vec3 at, d;
+        double len, L, f;
+        at.x = i;
+        at.y = at.z = 0;
+        d = pov_dnoise(n, at);
+        len = pp_len(d);
+        if (len > 0) d = pp_scale(d, 1.0 / len);
+        s = s * 1812433253u + 12345u;
+        f = (double)((s >> 16) & 0x7FFF) * 0.000030518509476 + 0.01;
+        at.x = p.x - d.x;
+        at.y = p.y - d.y;
+        at.z = p.z - d.z;
+        L = pp_len(at);
+        if (L == 0) L = 1;
+        sum += waves ? pp_cyc(L * F * f + phi) / f : pp_cyc(L * F + phi);
+    }
+    sum /= pat->number_of_waves;
+    return waves ? 0.2 * (2.5 + sum) : 0.5 * (1 + sum);
+}
+
+static double pp_crackle(const pov_pattern_tables *t, const pov_pattern *pat, pov_vec3 p)
+{
+    int bx = pp_floor_int(p.x - PP_EPS), by = pp_floor_int(p.y - PP_EPS), bz = pp_floor_int(p.z - PP_EPS);
+    double m[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, M = pat->metric, r[3];
+    pov_vec3 q1 = p;
+    int ox, oy, oz, k;
+    for (ox = -2; ox <= 2; ox++)
+        for (oy = -2; oy <= 2; oy++)
+            for (oz = -2; oz <= 2; oz++) {
+                int far = (ox == -2 || ox == 2) + (oy == -2 || oy == 2) + (oz == -2 || oz == 2);
+                int cx = bx + ox, cy = by + oy, cz = bz + oz, s;
+                pov_vec3 q;
+                double dx, dy, dz, d;
+                if (far > 1) continue;
+                s = pp_hash3d(&t->noise, cx, cy, cz);
+                q.x = cx + t->rands[s];
+                q.y = cy + t->rands[s + 1];
+                q.z = cz + t->rands[s + 2];
+                dx = q.x - p.x;
+                dy = q.y - p.y;
+                dz = q.z - p.z;
+                if (M == 2)
+                    d = dx * dx + dy * dy + dz * dz;
+                else if (M == 1)
+                    d = fabs(dx) + fabs(dy) + fabs(dz);
+                else
+                    d = pow(fabs(dx), M) + pow(fabs(dy), M) + pow(fabs(dz), M);
+                if (d < m[0]) {
+                    m[2] = m[1];
+                    m[1] = m[0];
+                    m[0] = d;
+                    q1 = q;
+                } else if (d < m[1]) {
+                    m[2] = m[1];
+                    m[1] = d;
+                } else if (d < m[2]) {
+                    m[2] = d;
+                }
+            }
+    if (pat->offset != 0) {
+        double o = M == 2 ? pat->offset * pat->offset : M == 1 ? pat->offset : pow(pat->offset, M);
+        for (k = 0; k < 3; k++) m[k] += o;
+    }
+    if (pat->solid) return pov_noise_value(&t->noise, q1, pat->noise_generator);
+    for (k = 0; k < 3; k++) r[k] = M == 2 ? sqrt(m[k]) : M == 1 ? m[k] : pow(m[k], 1.0 / M);
+    return pat->form.x * r[0] + pat->form.y * r[1] + pat->form.z * r[2];
+}
+
+/* hexagon tiles on x-z: 0, 1 or 2 */
+static double pp_hexagon(pov_vec3 p)
+{
+    static const int row_a[6] = {0, 1, 1, 2, 2, 0};    /* columns 0 and 5 */
+    static const int row_b[6] = {2, 2, 0, 0, 1, 1};    /* columns 2 and 3 */
+    static const int below[6] = {0, 2, 1, 0, 2, 1};    /* columns 1 and 4, w/u < 1 */
+    static const int above[6] = {2, 1, 0, 2, 1, 0};
+    double x = fabs(p.x), z = p.z >= 0 ? p.z : 5.196152424 - fabs(p.z);
+    double xs = x / 0.5, zs = z / 0.866025404, u, w;
+    int i, k;
+    xs -= 6 * floor(xs / 6);
+    zs -= 6 * floor(zs / 6);
+    i = (int)floor(xs);
+    k = (int)floor(zs);
+    if (i > 5) i = 5;
+    if (k > 5) k = 5;
+    if (i == 0 || i == 5) return row_a[k];
+    if (i == 2 || i == 3) return row_b[k];
+    u = xs - i;
+    w = zs - k;
+    if ((i + k) & 1) u = 1 - u;
+    if (u == 0) u = 0.0001;
+    return w / u < 1 ? below[k] : above[k];
+}
+
+static double pp_fr(double v)
+{
+    double f = v - (double)(long long)v;
+    return f < 0 ? f + 1 : f;
+}
+
+/* brick: 0 mortar, 1 brick; the mortar is measured from the low side of each joint */
+static double pp_brick(const pov_pattern *pat, pov_vec3 p)
+{
+    double m = (float)(pat->mortar - 2 * PP_EPS), w = pat->brick_size.x, h = pat->brick_size.y, d = pat->brick_size.z;
+    double X = p.x + PP_EPS + m, Y = p.y + PP_EPS + m, Z = p.z + PP_EPS + m;
+    double mw = m / w, mh = m / h, md = m / d, c;
+    if (pp_fr(Y / h) <= mh) return 0;
+    c = pp_fr((Y / h) * 0.5);
+    if (c <= 0.5) {
+        if (pp_fr(X / w) <= mw || pp_fr(Z / d + 0.5) <= md) return 0;
+    } else {
+        if (pp_fr(X / w + 0.5) <= mw || pp_fr(Z / d) <= md) return 0;
+    }
+    return 1;
+}
+
+/* POV-Ray's FLOOR: negative integers go one cell lower */
+static double pp_quirk_floor(double v)
+{
+    return v >= 0 ? floor(v) : -floor(-v) - 1;
+}
+
+static double pp_quilted(const pov_pattern *pat, pov_vec3 p)
+{
+    pov_vec3 v;
+    double t, c0 = pat->control0, c1 = pat->control1, q;
+    v.x = p.x - pp_quirk_floor(p.x) - 0.5;
+    v.y = p.y - pp_quirk_floor(p.y) - 0.5;
+    v.z = p.z - pp_quirk_floor(p.z) - 0.5;
+    t = pp_len(v);
+    q = (t * t * t + 3 * t * (1 - t) * (1 - t) * c0 + 3 * t * t * (1 - t) * c1) * 1.154700538;
+    return (fabs(v.x) + fabs(v.y) + fabs(v.z)) * q / 3;
+}
+
+static double pp_raw(const pov_pattern_tables *t, const pov_pattern *pat, pov_vec3 p)
+{
+    const pov_noise *n = &t->noise;
+    int gen = pat->noise_generator;
+    double v;
+    switch (pat->kind) {
+    case POV_PAT_GRADIENT:
+        v = p.x * pat->gradient.x + p.y * pat->gradient.y + p.z * pat->gradient.z;
+        return v > 1 ? fmod(v, 1.0) : v;
+    case POV_PAT_BOZO:
+    case POV_PAT_SPOTTED:
+    case POV_PAT_BUMPS:
+        return pov_noise_value(n, p, gen);
+    case POV_PAT_DENTS:
+        v = pov_noise_value(n, p, gen);
+        return v * v * v;
+    case POV_PAT_GRANITE:
+        return pp_granite(n, p, gen);
+    case POV_PAT_WRINKLES:
+        return pp_wrinkles(n, p, gen);
+    case POV_PAT_MARBLE:
+        /* only the x amount of the turbulence counts */
+        return pat->turbulent ? p.x + pat->turb.amount.x * pov_turbulence_value(n, p, &pat->turb, gen) : p.x;
+    case POV_PAT_WOOD: {
+        double X = p.x, Y = p.y;
+        if (pat->turbulent) {
+            pov_vec3 d = pov_dturbulence(n, p, &pat->turb);
+            X = p.x + pp_cyc((p.x + d.x) * pat->turb.amount.x);
+            Y = p.y + pp_cyc((p.y + d.y) * pat->turb.amount.y);
+        }
+        return sqrt(X * X + Y * Y);
+    }
+    case POV_PAT_AGATE: {
+        double q = (double)pat->agate_turb * pov_turbulence_value(n, p, &pat->turb, gen);
+        v = (pp_cyc(1.3 * q + 1.1 * p.z) + 1.0) / 2.0;
+        return v < 0 ? 0 : pow(v > 1 ? 1 : v, 0.77);
+    }
+    case POV_PAT_LEOPARD:
+        v = (sin(p.x) + sin(p.y) + sin(p.z)) / 3;
+        return v * v;
+    case POV_PAT_ONION:
+        return fmod(pp_len(p), 1.0);
+    case POV_PAT_SPHERICAL:
+        return pp_clip_density(pp_len(p));
+    case POV_PAT_CYLINDRICAL:
+        return pp_clip_density(sqrt(p.x * p.x + p.z * p.z));
+    case POV_PAT_BOXED: {
+        double m = fabs(p.x);
+        if (fabs(p.y) > m) m = fabs(p.y);
+        if (fabs(p.z) > m) m = fabs(p.z);
+        return pp_clip_density(m);
+    }
+    case POV_PAT_PLANAR:
+        return pp_clip_density(fabs(p.y));
+    case POV_PAT_RADIAL:
+        if (fabs(p.x) < 0.001 && fabs(p.z) < 0.001) return 0.25;
+        return 0.25 + (atan2(p.x, p.z) + PP_TWO_PI / 2) / PP_TWO_PI;
+    case POV_PAT_RIPPLES:
+        return pp_ripples(n, pat, p, 0);
+    case POV_PAT_WAVES:
+        return pp_ripples(n, pat, p, 1);
+    case POV_PAT_CRACKLE:
+        v = pp_crackle(t, pat, p);
+        return v < 0 ? 0 : v > 1 ? 1 : v;
+    case POV_PAT_CELLS:
+        v = t->rands[pp_hash3d(n, pp_floor_int(p.x + PP_EPS), pp_floor_int(p.y + PP_EPS), pp_floor_int(p.z + PP_EPS))];
+        return v > 1 ? 1 : v;
+    case POV_PAT_QUILTED:
+        return pp_quilted(pat, p);
+    case POV_PAT_CHECKER:
+        return ((unsigned)(pp_floor_int(p.x + PP_EPS) + pp_floor_int(p.y + PP_EPS) + pp_floor_int(p.z + PP_EPS)) & 1u)
+                   ? 1.0 : 0.0;
+    case POV_PAT_HEXAGON:
+        return pp_hexagon(p);
+    case POV_PAT_BRICK:
+        return pp_brick(pat, p);
+    }
+    return 0;
+}
+
+double pov_pattern_value(const pov_pattern_tables *t, const pov_pattern *pat, pov_vec3 p)
+{
+    pov_vec3 w = p;
+    double v, freq = pat->frequency;
+    if (pat->turbulent && pat->kind != POV_PAT_MARBLE && pat->kind != POV_PAT_WOOD)
+        w = pov_turbulence_warp(&t->noise, p, &pat->turb);
+    v = pp_raw(t, pat, w);
+    /* (ripples and waves have used frequency and phase once already: they act twice) */
+    if (freq != 0) v = fmod(v * freq + (double)pat->phase, 1.00001);
+    if (v < 0) v -= floor(v);
+    switch (pat->wave) {
+    case POV_WAVE_RAMP:
+        return v;
+    case POV_WAVE_TRIANGLE:
+        return pp_triangle(v);
+    case POV_WAVE_SINE:
+        return (1 + pp_cyc(v)) / 2;
+    case POV_WAVE_SCALLOP:
+        return fabs(pp_cyc(v / 2));
+    case POV_WAVE_CUBIC:
+        return v * v * (3 - 2 * v);
+    case POV_WAVE_POLY:
+        return pow(v, (double)pat->exponent);
+    }
+    return v;
+}
+
+void pov_color_map_value(const pov_color_map *map, double v, float out[5])
+{
+    int c, k, last = map->count - 1;
+    const float *cur, *prev;
+    float f;
+    if (last < 0) {
+        for (k = 0; k < 5; k++) out[k] = 0;
+        return;
+    }
+    if (v >= map->pos[last]) {
+        for (k = 0; k < 5; k++) out[k] = map->rgbft[last][k];
+        return;
+    }
+    for (c = 0; c < last && v > map->pos[c]; c++) continue;
+    cur = map->rgbft[c];
+    if (c == 0 || v == map->pos[c]) {
+        for (k = 0; k < 5; k++) out[k] = cur[k];
+        return;
+    }
+    prev = map->rgbft[c - 1];
+    f = (float)((v - map->pos[c - 1]) / ((double)map->pos[c] - map->pos[c - 1]));
+    for (k = 0; k < 5; k++) out[k] = prev[k] + f * (cur[k] - prev[k]);
+}
+
+static void pp_entry(pov_color_map *map, float pos, float r, float g, float b)
+{
+    int i = map->count++;
+    map->pos[i] = pos;
+    map->rgbft[i][0] = r;
+    map->rgbft[i][1] = g;
+    map->rgbft[i][2] = b;
+    map->rgbft[i][3] = map->rgbft[i][4] = 0;
+}
+
+void pov_color_map_default(pov_pattern_kind kind, pov_color_map *map)
+{
+    map->count = 0;
+    switch (kind) {
+    case POV_PAT_CHECKER:
+        pp_entry(map, 0, 0, 0, 1);
+        pp_entry(map, 1, 0, 1, 0);
+        break;
+    case POV_PAT_HEXAGON:
+        pp_entry(map, 0, 0, 0, 1);
+        pp_entry(map, 1, 0, 1, 0);
+        pp_entry(map, 2, 1, 0, 0);
+        break;
+    case POV_PAT_BRICK:
+        pp_entry(map, 0, 0.5f, 0.5f, 0.5f);
+        pp_entry(map, 1, 0.6f, 0.15f, 0.15f);
+        break;
+    default:
+        pp_entry(map, 0, 0, 0, 0);
+        pp_entry(map, 1, 1, 1, 1);
+        break;
+    }
+}

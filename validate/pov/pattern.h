@@ -1,0 +1,116 @@
+/* pattern.h - POV-Ray 3.7's pigment patterns and colour maps.
+
+   WHAT IT COMPUTES
+   pov_pattern_value(): the value POV-Ray 3.7.0.10 gives a pattern at a point, the number
+   its colour_map is looked up with, after everything POV-Ray does to it:
+     1. the turbulence warp (`turbulence`, `octaves`, `omega`, `lambda` on the pattern):
+        p + DTurbulence(p) * amount; marble and wood are not warped, they use the
+        turbulence themselves; agate is warped *and* uses it;
+     2. the raw pattern (below);
+     3. frequency and phase: fmod(v frequency + phase, 1.00001) (POV-Ray's modulus is
+        1.00001, not 1) unless frequency is 0, then negatives wrapped into [0,1);
+     4. the wave form: ramp_wave (the default), triangle_wave (marble's and wood's
+        default), sine_wave, scallop_wave, cubic_wave, poly_wave exponent.
+   Frequency, phase, the poly exponent, omega, lambda, agate_turb and mortar are 32-bit
+   floats in POV-Ray and so here; everything else is double.
+
+   Patterns: gradient, bozo (= spotted), bumps, dents, granite, wrinkles, marble, wood,
+   agate, leopard, onion, spherical, cylindrical, boxed, planar, radial, ripples, waves,
+   crackle (metric, offset, form, solid), cells, quilted and the integer
+   patterns checker, hexagon, brick (value = index into their colour list: 0, 1 or 2).
+   The noise patterns use pattern->noise_generator (1, 2 or 3); POV-Ray's default when a
+   scene sets none is 2 (1 before #version 3.5), which the caller resolves.
+   Normals (`normal { bumps }` and the others) are not computed here.
+
+   pov_color_map_value(): a colour_map lookup with POV-Ray's rules: entry positions are
+   floats, the colour is interpolated linearly in float between the two entries around the
+   value (all five channels, filter and transmit included), a value at or beyond the last
+   entry takes the last colour and one below the first takes the first.
+   pov_color_map_default(): the colours POV-Ray uses when a pigment pattern has no
+   colour_map (black to white; checker, hexagon and brick have their own lists).
+
+   The point given is in the pattern's own space: the caller applies the inverse of the
+   pattern's transform first (POV-Ray puts the transform before the turbulence, so
+   turbulence scales with the pattern). Tables live in a caller-owned pov_pattern_tables,
+   built once by pov_pattern_tables_init() and then shared read-only by any number of
+   threads; there is no global state. */
+#ifndef POV_PATTERN_H
+#define POV_PATTERN_H
+
+#include "noise.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef enum pov_pattern_kind {
+    POV_PAT_GRADIENT, POV_PAT_BOZO, POV_PAT_SPOTTED, POV_PAT_BUMPS, POV_PAT_DENTS,
+    POV_PAT_GRANITE, POV_PAT_WRINKLES, POV_PAT_MARBLE, POV_PAT_WOOD, POV_PAT_AGATE,
+    POV_PAT_LEOPARD, POV_PAT_ONION, POV_PAT_SPHERICAL, POV_PAT_CYLINDRICAL, POV_PAT_BOXED,
+    POV_PAT_PLANAR, POV_PAT_RADIAL, POV_PAT_RIPPLES, POV_PAT_WAVES, POV_PAT_CRACKLE,
+    POV_PAT_CELLS, POV_PAT_QUILTED,
+    POV_PAT_CHECKER, POV_PAT_HEXAGON, POV_PAT_BRICK
+} pov_pattern_kind;
+
+typedef enum pov_wave {
+    POV_WAVE_RAMP, POV_WAVE_TRIANGLE, POV_WAVE_SINE, POV_WAVE_SCALLOP, POV_WAVE_CUBIC,
+    POV_WAVE_POLY
+} pov_wave;
+
+typedef struct pov_pattern {
+    pov_pattern_kind kind;
+    int noise_generator;         /* 1, 2 or 3 */
+    pov_wave wave;
+    float frequency, phase;      /* frequency 0: no fmod (the integer patterns' default) */
+    float exponent;              /* poly_wave, default 1 */
+    int turbulent;               /* the pattern has a `turbulence` (agate always has one) */
+    pov_turbulence turb;
+    pov_vec3 gradient;           /* gradient: the direction, normalised by pov_pattern_init */
+    float agate_turb;            /* default 1 */
+    double metric, offset;       /* crackle: default 2, 0 */
+    pov_vec3 form;               /* crackle: default <-1, 1, 0> */
+    int solid;                   /* crackle */
+    float control0, control1;    /* quilted: default 1, 1 */
+    pov_vec3 brick_size;         /* default <8, 3, 4.5> */
+    double mortar;               /* default 0.5 (used as float(mortar - 2e-10), as POV-Ray) */
+    int number_of_waves;         /* ripples, waves: global_settings number_of_waves, default 10 */
+} pov_pattern;
+
+/* POV-Ray's defaults for `kind` (generator 2, frequency 1 or 0, its wave form, ...).
+   For gradient, set pattern->gradient afterwards and call pov_pattern_normalize(). */
+pov_pattern pov_pattern_init(pov_pattern_kind kind);
+
+/* What the parser does after reading a pattern: the gradient direction normalised (a zero
+   vector stays zero), octaves clamped to 1..10, number_of_waves at least 1. */
+void pov_pattern_normalize(pov_pattern *pattern);
+
+typedef struct pov_pattern_tables {
+    pov_noise noise;
+    double rands[32768];  /* cell points: the first 32768 MT19937 (seed 5489) outputs / 2^32 */
+} pov_pattern_tables;
+
+void pov_pattern_tables_init(pov_pattern_tables *t);
+
+/* The value at p (pattern space), in [0,1] for the continuous patterns; 0, 1 or 2 for
+   checker, hexagon and brick. */
+double pov_pattern_value(const pov_pattern_tables *t, const pov_pattern *pattern, pov_vec3 p);
+
+#define POV_COLOR_MAP_MAX 256
+
+typedef struct pov_color_map {
+    int count;                             /* 1..POV_COLOR_MAP_MAX */
+    float pos[POV_COLOR_MAP_MAX];          /* non-decreasing */
+    float rgbft[POV_COLOR_MAP_MAX][5];     /* red, green, blue, filter, transmit */
+} pov_color_map;
+
+/* The colour at value v. */
+void pov_color_map_value(const pov_color_map *map, double v, float rgbft[5]);
+
+/* The map POV-Ray uses for `kind` when the pigment gives no colour_map or colour list. */
+void pov_color_map_default(pov_pattern_kind kind, pov_color_map *map);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif
