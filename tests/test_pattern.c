@@ -36,6 +36,8 @@
 
 static char tmpdir[512];
 static pov_pattern_tables *tables;
+/* every scene's background: what a pigment's filter and transmit let through */
+static const float bg[3] = {0.2f, 0.5f, 0.9f};
 
 /* ---- the generated tables ---- */
 
@@ -234,6 +236,9 @@ static const float map4[4][6] = {{0.25f, 0.9f, 0.1f, 0.3f, 0, 0},
                                  {0.7f, 0.1f, 0.35f, 0.8f, 0, 0}};
 SETUP(bozo_map4, POV_PAT_BOZO, set_map(m, 4, map4))
 static const float map_one[1][6] = {{0.5f, 0.3f, 0.6f, 0.9f, 0, 0}};
+static const float map_ft[3][6] = {{0.2f, 1, 0.5f, 0, 0.6f, 0.1f}, {0.5f, 0.2f, 0.9f, 0.4f, 0.3f, 0.3f},
+                                   {0.8f, 0, 0.3f, 1, 0, 0.7f}};
+SETUP(bozo_map_ft, POV_PAT_BOZO, set_map(m, 3, map_ft))
 SETUP(gradient_map1, POV_PAT_GRADIENT, set_map(m, 1, map_one))
 static const float map_many[9][6] = {{0, 0, 0, 0, 0, 0},          {0.1f, 1, 0, 0, 0, 0},      {0.2f, 0, 1, 0, 0, 0},
                                      {0.3f, 0, 0, 1, 0, 0},       {0.45f, 1, 1, 0, 0, 0},     {0.55f, 0, 1, 1, 0, 0},
@@ -241,6 +246,11 @@ static const float map_many[9][6] = {{0, 0, 0, 0, 0, 0},          {0.1f, 1, 0, 0
 SETUP(granite_many, POV_PAT_GRANITE, p->noise_generator = 3; set_map(m, 9, map_many))
 /* default maps */
 SETUP(marble_default, POV_PAT_MARBLE, pov_color_map_default(POV_PAT_MARBLE, m))
+SETUP(bozo_default, POV_PAT_BOZO, p->frequency = 2; pov_color_map_default(POV_PAT_BOZO, m))
+SETUP(spotted_default, POV_PAT_SPOTTED, pov_color_map_default(POV_PAT_SPOTTED, m))
+SETUP(wood_default, POV_PAT_WOOD, p->wave = POV_WAVE_RAMP; pov_color_map_default(POV_PAT_WOOD, m))
+SETUP(agate_default, POV_PAT_AGATE, pov_color_map_default(POV_PAT_AGATE, m))
+SETUP(radial_default, POV_PAT_RADIAL, pov_color_map_default(POV_PAT_RADIAL, m))
 SETUP(checker_default, POV_PAT_CHECKER, pov_color_map_default(POV_PAT_CHECKER, m))
 SETUP(hexagon_default, POV_PAT_HEXAGON, pov_color_map_default(POV_PAT_HEXAGON, m))
 SETUP(brick_default, POV_PAT_BRICK, pov_color_map_default(POV_PAT_BRICK, m))
@@ -355,12 +365,20 @@ static const pcase cases[] = {
     {"colour map: 4 entries in [0.25,0.7], one repeated position",
      "bozo color_map { [0.25 rgb <0.9,0.1,0.3>] [0.4 rgb <0.2,0.7,0.05>] [0.4 rgb <1,1,0>] [0.7 rgb <0.1,0.35,0.8>] }",
      bozo_map4, BOX0, 0, NULL},
+    {"colour map: filter and transmit",
+     "bozo color_map { [0.2 rgbft <1,0.5,0,0.6,0.1>] [0.5 rgbft <0.2,0.9,0.4,0.3,0.3>] [0.8 rgbft <0,0.3,1,0,0.7>] }",
+     bozo_map_ft, BOX0, 0, NULL},
     {"colour map: one entry", "gradient x color_map { [0.5 rgb <0.3,0.6,0.9>] }", gradient_map1, BOX0, 0, NULL},
     {"colour map: 9 entries",
      "granite noise_generator 3 color_map { [0 rgb 0] [0.1 rgb x] [0.2 rgb y] [0.3 rgb z] [0.45 rgb <1,1,0>] "
      "[0.55 rgb <0,1,1>] [0.7 rgb <1,0,1>] [0.85 rgb 0.3] [1 rgb 1] }",
      granite_many, BOX0, 0, NULL},
     {"default map: marble", "marble", marble_default, BOX0, 0, NULL},
+    {"default map: bozo frequency 2", "bozo frequency 2", bozo_default, BOX0, 0, NULL},
+    {"default map: spotted", "spotted", spotted_default, BOX0, 0, NULL},
+    {"default map: wood ramp_wave", "wood ramp_wave", wood_default, BOX0, 0, NULL},
+    {"default map: agate", "agate", agate_default, BOX0, 0, NULL},
+    {"default map: radial (y plane)", "radial", radial_default, BOXY, 0, NULL},
     {"default colours: checker", "checker", checker_default, BOX0, 0, NULL},
     {"default colours: hexagon", "hexagon", hexagon_default, BOXY, 0, NULL},
     {"default colours: brick", "brick", brick_default, 'z', 0, 0, 0.37, 20, 20, 0, NULL},
@@ -379,7 +397,8 @@ static float *render(const pcase *c)
     snprintf(log, sizeof log, "%s/povray.log", tmpdir);
     f = fopen(pov, "w");
     if (!CHECK(f != NULL)) return NULL;
-    fprintf(f, "#version 3.7;\nglobal_settings { assumed_gamma 1 %s }\n", c->globals ? c->globals : "");
+    fprintf(f, "#version 3.7;\nglobal_settings { assumed_gamma 1 %s }\nbackground { rgb <%g, %g, %g> }\n",
+            c->globals ? c->globals : "", bg[0], bg[1], bg[2]);
     if (c->plane == 'z')
         fprintf(f, "camera { orthographic location <%.17g, %.17g, %.17g> direction z right x*%.17g up y*%.17g }\n"
                    "plane { z, %.17g ",
@@ -433,7 +452,11 @@ static void evaluate(const pcase *c, float *out)
             }
             if (c->scale != 0) p = pp_scale(p, 1.0 / c->scale);
             pov_color_map_value(&map, pov_pattern_value(tables, &pat, p), col);
-            for (k = 0; k < 3; k++) out[3 * (j * N + i) + k] = col[k];
+            /* POV-Ray's blend of the surface with what lies behind it: the surface colour
+               scaled by 1 - filter - transmit, plus the background through the filter
+               (coloured) and the transmit (unchanged) */
+            for (k = 0; k < 3; k++)
+                out[3 * (j * N + i) + k] = (1 - col[3] - col[4]) * col[k] + (col[3] * col[k] + col[4]) * bg[k];
         }
 }
 
@@ -442,6 +465,7 @@ int main(void)
     size_t ci;
     float mine[3 * N * N];
     long total_exact = 0, total = 0;
+    const char *only = getenv("TEST_PATTERN_ONLY");  /* a substring of the case names, to debug */
 
     if (!CHECK(povray_present())) {
         printf("POV-Ray 3.7 is needed for this test: install it with\n"
@@ -460,10 +484,12 @@ int main(void)
     printf("%-62s %6s %6s %9s\n", "case (64x64 pixels)", "exact", "steps", "max |d|");
     for (ci = 0; ci < sizeof cases / sizeof cases[0]; ci++) {
         const pcase *c = &cases[ci];
-        float *img = render(c);
+        float *img;
         long exact = 0, worst = 0;
         double max_abs = 0;
         int px, k, wi = -1;
+        if (only && !strstr(c->name, only)) continue;
+        img = render(c);
         if (!img) continue;
         evaluate(c, mine);
         for (px = 0; px < N * N; px++) {

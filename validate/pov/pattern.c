@@ -402,7 +402,7 @@ void pov_color_map_value(const pov_color_map *map, double v, float out[5])
 {
     int c, k, last = map->count - 1;
     const float *cur, *prev;
-    float f;
+    double f;
     if (last < 0) {
         for (k = 0; k < 5; k++) out[k] = 0;
         return;
@@ -418,8 +418,11 @@ void pov_color_map_value(const pov_color_map *map, double v, float out[5])
         return;
     }
     prev = map->rgbft[c - 1];
-    f = (float)((v - map->pos[c - 1]) / ((double)map->pos[c] - map->pos[c - 1]));
-    for (k = 0; k < 5; k++) out[k] = prev[k] + f * (cur[k] - prev[k]);
+    f = (v - map->pos[c - 1]) / ((double)map->pos[c] - map->pos[c - 1]);
+    /* the difference of the entries in float, scaled in double, rounded, added in float:
+       the roundings POV-Ray's results show (at a channel near 0 they are visible in half
+       float) */
+    for (k = 0; k < 5; k++) out[k] = prev[k] + (float)(f * (float)(cur[k] - prev[k]));
 }
 
 static void pp_entry(pov_color_map *map, float pos, float r, float g, float b)
@@ -432,6 +435,7 @@ static void pp_entry(pov_color_map *map, float pos, float r, float g, float b)
     map->rgbft[i][3] = map->rgbft[i][4] = 0;
 }
 
+/* Measured from POV-Ray 3.7 renders of each pattern without a colour_map. */
 void pov_color_map_default(pov_pattern_kind kind, pov_color_map *map)
 {
     map->count = 0;
@@ -448,6 +452,41 @@ void pov_color_map_default(pov_pattern_kind kind, pov_color_map *map)
     case POV_PAT_BRICK:
         pp_entry(map, 0, 0.5f, 0.5f, 0.5f);
         pp_entry(map, 1, 0.6f, 0.15f, 0.15f);
+        break;
+    case POV_PAT_BOZO:   /* bands: white, green, blue, red */
+        pp_entry(map, 0.0f, 1, 1, 1);
+        pp_entry(map, 0.4f, 1, 1, 1);
+        pp_entry(map, 0.4f, 0, 1, 0);
+        pp_entry(map, 0.6f, 0, 1, 0);
+        pp_entry(map, 0.6f, 0, 0, 1);
+        pp_entry(map, 0.8f, 0, 0, 1);
+        pp_entry(map, 0.8f, 1, 0, 0);
+        pp_entry(map, 1.0f, 1, 0, 0);
+        break;
+    case POV_PAT_MARBLE:
+        pp_entry(map, 0.0f, 0.9f, 0.8f, 0.8f);
+        pp_entry(map, 0.9f, 0.9f, 0.08f, 0.08f);
+        pp_entry(map, 0.9f, 0, 0, 0);
+        break;
+    case POV_PAT_WOOD:
+        pp_entry(map, 0.0f, 0.666f, 0.312f, 0.2f);
+        pp_entry(map, 0.6f, 0.666f, 0.312f, 0.2f);
+        pp_entry(map, 0.6f, 0.4f, 0.1333f, 0.066f);
+        pp_entry(map, 1.0f, 0.4f, 0.1333f, 0.066f);
+        break;
+    case POV_PAT_AGATE:
+        pp_entry(map, 0.0f, 1, 1, 1);
+        pp_entry(map, 0.5f, 0.95f, 0.75f, 0.5f);
+        pp_entry(map, 0.5f, 0.9f, 0.7f, 0.5f);
+        pp_entry(map, 0.6f, 0.9f, 0.7f, 0.4f);
+        pp_entry(map, 0.6f, 1.0f, 0.7f, 0.4f);
+        pp_entry(map, 1.0f, 0.6f, 0.3f, 0.0f);
+        break;
+    case POV_PAT_RADIAL:   /* cyan, yellow, magenta, cyan */
+        pp_entry(map, 0.0f, 0, 1, 1);
+        pp_entry(map, 0.333f, 1, 1, 0);
+        pp_entry(map, 0.666f, 1, 0, 1);
+        pp_entry(map, 1.0f, 0, 1, 1);
         break;
     default:
         pp_entry(map, 0, 0, 0, 0);

@@ -27,7 +27,10 @@
    value (all five channels, filter and transmit included), a value at or beyond the last
    entry takes the last colour and one below the first takes the first.
    pov_color_map_default(): the colours POV-Ray uses when a pigment pattern has no
-   colour_map (black to white; checker, hexagon and brick have their own lists).
+   colour_map: black to white, except bozo (white, green, blue, red bands), marble (pink to
+   red, then black), wood (two browns), agate (white to brown), radial (cyan, yellow,
+   magenta), and the lists of checker (blue, green), hexagon (blue, green, red) and brick
+   (grey mortar, red brick). Spotted shares bozo's value but not its default map.
 
    The point given is in the pattern's own space: the caller applies the inverse of the
    pattern's transform first (POV-Ray puts the transform before the turbulence, so
