@@ -8,14 +8,17 @@
    and compared with pov_pattern_value() + pov_color_map_value() at the same points.
    Pixel (i, j), j from the top, sees
        x = cx + W ((i + 1/2)/64 - 1/2),   y (or z) = cy + H (1/2 - (j + 1/2)/64)
-   on the plane z = c0 (or y = c0 for the patterns of the x-z plane).
+   on the plane z = c0 (or y = c0 for the patterns of the x-z plane). All cases are the
+   frames of one POV-Ray animation (#switch on frame_number), one povray run in all.
+   Behind every plane is a blue background: it shows only through a colour map's filter
+   and transmit, where POV-Ray's pixel is (1 - f - t) colour + (f colour + t) background.
 
-   The bar: every pixel, every channel, equal after rounding to half float (0 steps). Each
-   case states its tolerance; it is 0 steps unless noted where the case is. Cases marked
-   "x1000" add `frequency 1000`, so that the stored value is frac(1000 v) and a half-float
-   step resolves v to about 2.4e-7: those show agreement far below the image's precision.
-   POV-Ray is required, as in test_povray.c: without it the test fails and says how to
-   install it. */
+   The bar, for every case: every pixel, every channel, equal after rounding to half float
+   (0 steps). Cases marked "x1000" add `frequency 1000`, so that the stored value is
+   frac(1000 v) and a half-float step resolves v to about 2.4e-7: agreement far below the
+   image's precision, through up to 10 noise octaves. POV-Ray is required, as in
+   test_povray.c: without it the test fails and says how to install it.
+   TEST_PATTERN_ONLY=substring runs only the cases whose names contain it. */
 #define _POSIX_C_SOURCE 200809L
 #define RT_IMPLEMENTATION
 #include "rt.h"
@@ -384,47 +387,68 @@ static const pcase cases[] = {
     {"default colours: brick", "brick", brick_default, 'z', 0, 0, 0.37, 20, 20, 0, NULL},
 };
 
-/* Renders the case with POV-Ray; returns the N x N image or NULL. */
-static float *render(const pcase *c)
+/* Writes the selected cases as the frames of one POV-Ray animation (frame k is case
+   sel[k-1]; one povray run costs far less than one per case) and renders it. Returns
+   system()'s status: 0 on success. */
+static int render_all(const size_t *sel, size_t n)
 {
-    char pov[600], exr[600], log[600], cmd[1400];
+    char pov[600], cmd[1400], args[200];
+    size_t k;
+    int rc;
     FILE *f;
-    float *img = NULL;
-    int iw = 0, ih = 0, rc;
-    rt_image_error err;
     snprintf(pov, sizeof pov, "%s/scene.pov", tmpdir);
-    snprintf(exr, sizeof exr, "%s/scene.exr", tmpdir);
-    snprintf(log, sizeof log, "%s/povray.log", tmpdir);
     f = fopen(pov, "w");
-    if (!CHECK(f != NULL)) return NULL;
-    fprintf(f, "#version 3.7;\nglobal_settings { assumed_gamma 1 %s }\nbackground { rgb <%g, %g, %g> }\n",
-            c->globals ? c->globals : "", bg[0], bg[1], bg[2]);
-    if (c->plane == 'z')
-        fprintf(f, "camera { orthographic location <%.17g, %.17g, %.17g> direction z right x*%.17g up y*%.17g }\n"
-                   "plane { z, %.17g ",
-                c->cx, c->cy, c->c0 - 10, c->w, c->h, c->c0);
-    else
-        fprintf(f, "camera { orthographic location <%.17g, %.17g, %.17g> direction -y right x*%.17g up z*%.17g }\n"
-                   "plane { y, %.17g ",
-                c->cx, c->c0 + 10, c->cy, c->w, c->h, c->c0);
-    fprintf(f, "pigment { %s } finish { ambient 1 diffuse 0 } }\n", c->pigment);
+    if (!CHECK(f != NULL)) return -1;
+    fprintf(f, "#version 3.7;\nglobal_settings { assumed_gamma 1 }\nbackground { rgb <%g, %g, %g> }\n"
+               "#switch (frame_number)\n", bg[0], bg[1], bg[2]);
+    for (k = 0; k < n; k++) {
+        const pcase *c = &cases[sel[k]];
+        fprintf(f, "#case (%d)\n", (int)k + 1);
+        if (c->globals) fprintf(f, "global_settings { %s }\n", c->globals);
+        if (c->plane == 'z')
+            fprintf(f, "camera { orthographic location <%.17g, %.17g, %.17g> direction z right x*%.17g up y*%.17g }\n"
+                       "plane { z, %.17g ",
+                    c->cx, c->cy, c->c0 - 10, c->w, c->h, c->c0);
+        else
+            fprintf(f, "camera { orthographic location <%.17g, %.17g, %.17g> direction -y right x*%.17g up z*%.17g }\n"
+                       "plane { y, %.17g ",
+                    c->cx, c->c0 + 10, c->cy, c->w, c->h, c->c0);
+        fprintf(f, "pigment { %s } finish { ambient 1 diffuse 0 } }\n#break\n", c->pigment);
+    }
+    fprintf(f, "#end\n");
     fclose(f);
-    rc = povray_run(tmpdir, "+Iscene.pov +Oscene.exr +FE +W64 +H64 -A +WT1");
+    snprintf(args, sizeof args, "+Iscene.pov +Oscene.exr +FE +W%d +H%d -A +WT1 +KFI1 +KFF%d", N, N, (int)n);
+    rc = povray_run(tmpdir, args);
     if (rc != 0) {
-        printf("FAIL %s: povray failed (status %d); its log is below\n", c->name, rc);
-        snprintf(cmd, sizeof cmd, "cat '%s'", log);
+        printf("FAIL: povray failed (status %d); its log is below\n", rc);
+        snprintf(cmd, sizeof cmd, "cat '%s/povray.log'", tmpdir);
         if (system(cmd) != 0) printf("(no log)\n");
         CHECK_INT(rc, 0);
-    } else if (!CHECK_INT(rt_image_read_exr(exr, &img, &iw, &ih, &err), RT_IMAGE_OK)) {
+    }
+    remove(pov);
+    snprintf(pov, sizeof pov, "%s/povray.log", tmpdir);
+    remove(pov);
+    return rc;
+}
+
+/* Frame k (1-based) of n: POV-Ray pads the frame number to the digits of n. */
+static float *frame(int k, int n)
+{
+    char exr[600], num[16];
+    float *img = NULL;
+    int iw = 0, ih = 0, digits = 1, m;
+    rt_image_error err;
+    for (m = n; m >= 10; m /= 10) digits++;
+    snprintf(num, sizeof num, "%0*d", digits < 9 ? digits : 9, k % 1000000000);
+    snprintf(exr, sizeof exr, "%s/scene%s.exr", tmpdir, num);
+    if (!CHECK_INT(rt_image_read_exr(exr, &img, &iw, &ih, &err), RT_IMAGE_OK)) {
         printf("  %s\n", err.message);
         img = NULL;
     } else if (!CHECK(iw == N && ih == N)) {
         rt_image_free(img);
         img = NULL;
     }
-    remove(pov);
     remove(exr);
-    remove(log);
     return img;
 }
 
@@ -462,7 +486,7 @@ static void evaluate(const pcase *c, float *out)
 
 int main(void)
 {
-    size_t ci;
+    size_t ci, n = 0, sel[sizeof cases / sizeof cases[0]];
     float mine[3 * N * N];
     long total_exact = 0, total = 0;
     const char *only = getenv("TEST_PATTERN_ONLY");  /* a substring of the case names, to debug */
@@ -481,15 +505,17 @@ int main(void)
              getenv("TMPDIR") && getenv("TMPDIR")[0] ? getenv("TMPDIR") : "/tmp");
     if (!CHECK(mkdtemp(tmpdir) != NULL)) return check_summary("pattern");
 
-    printf("%-62s %6s %6s %9s\n", "case (64x64 pixels)", "exact", "steps", "max |d|");
     for (ci = 0; ci < sizeof cases / sizeof cases[0]; ci++) {
-        const pcase *c = &cases[ci];
-        float *img;
+        if (!only || strstr(cases[ci].name, only)) sel[n++] = ci;
+    }
+    if (n > 0 && render_all(sel, n) != 0) n = 0;
+    printf("%-62s %6s %6s %9s\n", "case (64x64 pixels)", "exact", "steps", "max |d|");
+    for (ci = 0; ci < n; ci++) {
+        const pcase *c = &cases[sel[ci]];
+        float *img = frame((int)ci + 1, (int)n);
         long exact = 0, worst = 0;
         double max_abs = 0;
         int px, k, wi = -1;
-        if (only && !strstr(c->name, only)) continue;
-        img = render(c);
         if (!img) continue;
         evaluate(c, mine);
         for (px = 0; px < N * N; px++) {

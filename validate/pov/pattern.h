@@ -23,9 +23,11 @@
    Normals (`normal { bumps }` and the others) are not computed here.
 
    pov_color_map_value(): a colour_map lookup with POV-Ray's rules: entry positions are
-   floats, the colour is interpolated linearly in float between the two entries around the
-   value (all five channels, filter and transmit included), a value at or beyond the last
-   entry takes the last colour and one below the first takes the first.
+   floats; the colour is interpolated linearly between the two entries around the value
+   (all five channels, filter and transmit included), with POV-Ray's roundings (channel
+   differences in float, scaled in double); a value at or beyond the last entry takes the
+   last colour, one below the first takes the first, and at two entries with the same
+   position the lower one applies up to and at it, the upper one above.
    pov_color_map_default(): the colours POV-Ray uses when a pigment pattern has no
    colour_map: black to white, except bozo (white, green, blue, red bands), marble (pink to
    red, then black), wood (two browns), agate (white to brown), radial (cyan, yellow,
