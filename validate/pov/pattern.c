@@ -253,7 +253,7 @@ static double pp_hexagon(pov_vec3 p)
 
 static double pp_fr(double v)
 {
-    double f = v - (double)(long long)v;
+    double f = v - trunc(v);
     return f < 0 ? f + 1 : f;
 }
 
