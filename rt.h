@@ -48,6 +48,9 @@ CONFIGURATION (define before including the implementation)
    RT_NO_REFRACTION  compile out filter/transmit, refraction and transparent shadows;
                      every surface is then opaque.
    RT_NO_BVH         compile out the BVH; bounded primitives are tested one by one.
+   RT_NO_USER_GEOMETRY
+                     compile out user geometry; rt_scene_add_user() then fails with
+                     RT_ERROR_UNSUPPORTED.
    RT_NO_SIMD        no SIMD in the BVH (by default its box test uses AVX where the compiler
                      targets AVX, e.g. -mavx2, else SSE2 on x86-64, and its build SSE2); the
                      portable C computes the very same bits.
@@ -90,6 +93,19 @@ BVH
    decides what is tested, never what is hit. Building is O(n log n); the BVH and the triangles
    take about 100 bytes per triangle in double, 64 in float. make bench measures it all
    against Embree.
+
+USER GEOMETRY (the seam for new shapes, as OptiX's intersection programs, Embree's user geometry)
+   rt's own primitives are spheres, planes and triangles. Any other surface is a user
+   primitive (rt_scene_add_user, rt_user_desc): its bounds, a box or none (like a plane), an
+   intersection program that writes the hits of a ray in (tmin, tmax] nearest first, each with
+   its point, outward normal, an error bound for the point, and whether the ray enters or
+   leaves the solid (all of them, for CSG; the tracer asks for the nearest only), an optional
+   inside test, a user pointer, a material and object flags. Bounded ones share the BVH with
+   the spheres. Secondary rays leave a user hit as they leave rt's own (rt_offset_origin):
+   past the point's error bound, which the program reports or rt_user_default_perr() assumes.
+   A scene without user primitives runs none of it (RT_FEATURE_USER is clear).
+   examples/rt_shapes.h builds POV-Ray's box, cylinder, cone, disc, torus and quadric, and
+   affine transforms of them and of spheres, on it.
 
 PROGRAMS (the OptiX-like seams)
    A render is driven by four programs, each replaceable through rt_programs in the render
@@ -142,6 +158,10 @@ FUNCTIONS (all RTDEF)
        of range fails the call with RT_ERROR_INVALID_ARGUMENT and adds nothing. With normals,
        shading interpolates them; a zero or non-finite vertex normal, or an interpolated
        normal that cancels to zero, falls back to the face normal.
+   rt_result rt_scene_add_user(rt_scene *s, const rt_user_desc *desc, int *object);
+       A user primitive (see USER GEOMETRY and its prototype for the contract).
+   rt_real rt_user_default_perr(const rt_ray *ray, const rt_user_hit *hit);
+       The error bound assumed for a user hit's point that reports none.
    rt_result rt_scene_add_light(rt_scene *s, const rt_light *light);
    rt_result rt_scene_commit(rt_scene *s);
        Validates material references, derives the features in use and builds the BVH. Must be
@@ -339,6 +359,7 @@ typedef struct rt_settings {
 #define RT_FEATURE_TRANSMISSION 0x40u /* filter or transmit somewhere */
 #define RT_FEATURE_REFRACTION  0x80u  /* an ior other than 1 */
 #define RT_FEATURE_BVH         0x100u
+#define RT_FEATURE_USER        0x200u /* user geometry (rt_scene_add_user) */
 
 typedef struct rt_scene_info {
     size_t spheres, triangles, planes, objects, lights, materials;
@@ -398,6 +419,39 @@ typedef struct rt_hit {
     uint32_t prim;                 /* triangle index within a mesh */
     rt_real u, v;                  /* barycentrics of vertices 1 and 2 (triangles) */
 } rt_hit;
+
+/* User geometry (the seam for new kinds of surface, as OptiX's intersection programs and
+   Embree's user geometry): a primitive given by its bounds and an intersection program.
+   A hit of the program: */
+typedef struct rt_user_hit {
+    rt_real t;                     /* distance along the ray, in (ray->tmin, ray->tmax] */
+    rt_vec3 p;                     /* the hit point, best computed on the surface itself */
+    rt_vec3 n;                     /* outward normal, any nonzero finite length */
+    rt_real perr;                  /* bound on the rounding error of p, per axis; 0: the
+                                      default relative bound (see rt_scene_add_user) */
+    int entering;                  /* 1: the ray enters the solid here, 0: it leaves it */
+    uint32_t prim;                 /* reported as rt_hit.prim (a part of the shape) */
+} rt_user_hit;
+
+/* The intersection program: writes the hits of ray in (ray->tmin, ray->tmax], nearest
+   first, at most max_hits of them (max_hits >= 1), and returns how many it wrote. The
+   tracer asks for one; a caller that wants every hit (CSG) asks for more, and where the
+   array fills, asks again from the last t. It must be safe to call from several threads at
+   once (user is shared and must not be written). ray->dir need not be of unit length. */
+typedef int (*rt_user_intersect_fn)(const void *user, const rt_ray *ray, rt_user_hit *hits,
+                                    int max_hits);
+/* The optional inside test: 1 if the point lies inside the solid. */
+typedef int (*rt_user_inside_fn)(const void *user, rt_vec3 p);
+
+typedef struct rt_user_desc {
+    rt_vec3 lo, hi;                /* the bounds: every hit lies in the box [lo, hi] */
+    int unbounded;                 /* 1: no bounds (lo, hi unused), tested by every ray */
+    rt_user_intersect_fn intersect;
+    rt_user_inside_fn inside;      /* optional (NULL: never inside) */
+    const void *user;              /* passed to both; must outlive the scene */
+    int material;
+    unsigned flags;
+} rt_user_desc;
 
 typedef enum rt_ray_type {
     RT_RAY_PRIMARY = 0, RT_RAY_REFLECTED, RT_RAY_TRANSMITTED, RT_RAY_SHADOW, RT_RAY_TYPES
@@ -486,6 +540,23 @@ RTDEF rt_result rt_scene_add_triangle(rt_scene *s, rt_vec3 a, rt_vec3 b, rt_vec3
 RTDEF rt_result rt_scene_add_smooth_triangle(rt_scene *s, const rt_vec3 p[3], const rt_vec3 n[3],
                                              int material, unsigned flags);
 RTDEF rt_result rt_scene_add_mesh(rt_scene *s, const rt_mesh_desc *mesh, int *object);
+/* A user primitive (see rt_user_desc): copies desc (not desc->user) and returns its object id
+   in *object (may be NULL; -1 on failure). RT_ERROR_INVALID_ARGUMENT without an intersect
+   program; bounds that are not finite or have lo > hi are rejected (RT_ERROR_DEGENERATE,
+   counted). Bounded primitives go into the BVH with the spheres, unbounded ones are tested
+   by every ray, as planes are. The closest hit the program reports becomes the rt_hit: the
+   normal is normalised and taken for both ng and n (so the shading normal is the program's,
+   and secondary rays leave on the side of it that they head to, rt_offset_origin), p and
+   perr are the program's. A hit whose t, p or n is not finite, or whose n is zero, is none.
+   Where the program leaves perr at 0, rt_user_default_perr() bounds it. The inside test
+   decides whether the camera starts inside the object (its interior, for refraction).
+   RT_ERROR_UNSUPPORTED where RT_NO_USER_GEOMETRY compiles user geometry out. */
+RTDEF rt_result rt_scene_add_user(rt_scene *s, const rt_user_desc *desc, int *object);
+/* The default error bound of a user hit's point: that of p = org + t dir with t accurate to
+   a few ulps, 64 eps (max|org| + |t| max|dir|) (eps = RT_FLOAT ? FLT_EPSILON : DBL_EPSILON).
+   A program whose t is less accurate (an iterative root) or whose p is projected onto its
+   surface reports its own. */
+RTDEF rt_real rt_user_default_perr(const rt_ray *ray, const rt_user_hit *hit);
 RTDEF rt_result rt_scene_add_light(rt_scene *s, const rt_light *light);
 RTDEF rt_result rt_scene_commit(rt_scene *s);
 RTDEF rt_result rt_scene_get_info(const rt_scene *s, rt_scene_info *info);
@@ -643,7 +714,7 @@ static int rt__cnonzero(rt_color a) { return a.r != 0 || a.g != 0 || a.b != 0; }
 static int rt__cdark(rt_color a, float e) { return a.r <= e && a.g <= e && a.b <= e; }
 
 /* ---- the scene ---- */
-enum { RT__OBJ_SPHERE, RT__OBJ_PLANE, RT__OBJ_MESH };
+enum { RT__OBJ_SPHERE, RT__OBJ_PLANE, RT__OBJ_MESH, RT__OBJ_USER, RT__OBJ_USER_UNBOUNDED };
 
 typedef struct rt__object {
     int kind, material;
@@ -656,6 +727,12 @@ typedef struct rt__object {
 typedef struct rt__sphere { rt_vec3 c; rt_real r; int object; } rt__sphere;
 typedef struct rt__plane { rt_vec3 n; rt_real d; int object; } rt__plane;
 typedef struct rt__tri { rt_real v[3][3]; int object; uint32_t prim; } rt__tri;
+#ifndef RT_NO_USER_GEOMETRY
+typedef struct rt__user { rt_user_desc d; int object; } rt__user;
+#define RT__NUSERS(s) ((s)->nusers)
+#else
+#define RT__NUSERS(s) ((size_t)0)
+#endif
 
 /* A BVH node: the boxes of its children (rounded outward from the exact bounds) in SoA
    rows lo x, hi x, lo y, hi y, lo z, hi z, so that one node's children are tested at once;
@@ -666,6 +743,7 @@ typedef struct rt__node {
     uint32_t count[RT__WIDTH];     /* 0: inner; else the leaf's primitives | RT__LEAF_SPHERES */
 } rt__node;
 #define RT__LEAF_SPHERES 0x80000000u
+#define RT__LEAF_USERS 0x40000000u /* a sphere leaf that holds user primitives too */
 typedef struct rt__fbox { float lo[3], hi[3]; } rt__fbox;
 
 struct rt_scene {
@@ -676,6 +754,10 @@ struct rt_scene {
     rt__sphere *spheres; size_t nspheres, cspheres;
     rt__plane *planes; size_t nplanes, cplanes;
     rt__tri *tris; size_t ntris, ctris;
+#ifndef RT_NO_USER_GEOMETRY
+    rt__user *users; size_t nusers, cusers; /* bounded: in the BVH, after the spheres */
+    rt__user *uinf; size_t nuinf, cuinf;    /* unbounded: tested by every ray */
+#endif
     rt_light *lights; size_t nlights, clights;
     rt__node *nodes; size_t nnodes;
     void *nodes_raw;               /* the allocation that holds nodes (aligned within it) */
@@ -811,6 +893,10 @@ RTDEF void rt_scene_destroy(rt_scene *s)
     rt__free(&s->al, s->spheres);
     rt__free(&s->al, s->planes);
     rt__free(&s->al, s->tris);
+#ifndef RT_NO_USER_GEOMETRY
+    rt__free(&s->al, s->users);
+    rt__free(&s->al, s->uinf);
+#endif
     rt__free(&s->al, s->lights);
     rt__free(&s->al, s);
 }
@@ -842,7 +928,8 @@ RTDEF rt_result rt_scene_add_material(rt_scene *s, const rt_material *m, int *id
     return RT_OK;
 }
 
-#if !defined(RT_NO_SPHERES) || !defined(RT_NO_PLANES) || !defined(RT_NO_TRIANGLES)
+#if !defined(RT_NO_SPHERES) || !defined(RT_NO_PLANES) || !defined(RT_NO_TRIANGLES) || \
+    !defined(RT_NO_USER_GEOMETRY)
 static rt_result rt__add_object(rt_scene *s, int kind, int material, unsigned flags,
                                 uint32_t first, uint32_t count, int *id)
 {
@@ -1057,6 +1144,44 @@ RTDEF rt_result rt_scene_add_light(rt_scene *s, const rt_light *l)
     s->lights[s->nlights++] = *l;
     s->committed = 0;
     return RT_OK;
+}
+
+RTDEF rt_result rt_scene_add_user(rt_scene *s, const rt_user_desc *desc, int *object)
+{
+#ifdef RT_NO_USER_GEOMETRY
+    (void)s; (void)desc;
+    if (object) *object = -1;
+    return RT_ERROR_UNSUPPORTED;
+#else
+    int id;
+    rt_result r;
+    rt__user *u;
+    if (object) *object = -1;
+    if (!s || !desc || !desc->intersect) return RT_ERROR_INVALID_ARGUMENT;
+    if (!desc->unbounded &&
+        (!rt__finite3(desc->lo) || !rt__finite3(desc->hi) || !(desc->lo.x <= desc->hi.x) ||
+         !(desc->lo.y <= desc->hi.y) || !(desc->lo.z <= desc->hi.z))) {
+        s->rejected++;
+        return RT_ERROR_DEGENERATE;
+    }
+    /* candidates name a user primitive after the planes: RT__UREF | (nplanes + index) */
+    if (s->nusers + s->nuinf + s->nplanes >= 0x7fffffff) return RT_ERROR_OUT_OF_MEMORY;
+    if (desc->unbounded ? !RT__GROW(s, uinf, nuinf, cuinf) : !RT__GROW(s, users, nusers, cusers))
+        return RT_ERROR_OUT_OF_MEMORY;
+    r = rt__add_object(s, desc->unbounded ? RT__OBJ_USER_UNBOUNDED : RT__OBJ_USER, desc->material,
+                       desc->flags, (uint32_t)(desc->unbounded ? s->nuinf : s->nusers), 1, &id);
+    if (r) return r;
+    u = desc->unbounded ? &s->uinf[s->nuinf++] : &s->users[s->nusers++];
+    u->d = *desc;
+    u->object = id;
+    if (object) *object = id;
+    return RT_OK;
+#endif
+}
+
+RTDEF rt_real rt_user_default_perr(const rt_ray *ray, const rt_user_hit *hit)
+{
+    return 64 * RT__EPS * (rt__maxabs(ray->org) + rt__fabs(hit->t) * rt__maxabs(ray->dir));
 }
 
 #ifndef RT_NO_BVH
@@ -1488,7 +1613,7 @@ static void rt__run(const rt_scene *s, int n, void (*task)(int i, void *data), v
 static int rt__build_top(rt__build *b)
 {
     rt__bbin (*cb)[3][RT__BINS] = NULL;
-    size_t ncb = (b->s->ntris + b->s->nspheres + RT__BIN_CHUNK - 1) / RT__BIN_CHUNK;
+    size_t ncb = (b->s->ntris + b->s->nspheres + RT__NUSERS(b->s) + RT__BIN_CHUNK - 1) / RT__BIN_CHUNK;
     if (ncb > 1) {
         cb = (rt__bbin (*)[3][RT__BINS])rt__alloc(&b->s->al, ncb * sizeof *cb);
         if (!cb) return 0;
@@ -1555,6 +1680,13 @@ static void rt__set_leaf_slot(const rt__build *b, rt__node *node, int i, const r
     for (k = 0; k < 3; k++) { node->box[2 * k][i] = x->lo[k]; node->box[2 * k + 1][i] = x->hi[k]; }
     if (b->prims[first].ref < nt) { node->child[i] = first; node->count[i] = x->count; }
     else { node->child[i] = first - nt; node->count[i] = x->count | RT__LEAF_SPHERES; }
+#ifndef RT_NO_USER_GEOMETRY
+    if (b->s->nusers) {
+        uint32_t j;
+        for (j = first; j < first + x->count; j++)
+            if (b->prims[j].ref >= nt + b->s->nspheres) { node->count[i] |= RT__LEAF_USERS; break; }
+    }
+#endif
 }
 
 /* The primitives under a binary node: a contiguous run of b->prims. */
@@ -1670,7 +1802,7 @@ static void rt__prims_task(int c, void *data)
 {
     rt__build *b = (rt__build *)data;
     const rt_scene *s = b->s;
-    size_t n = s->ntris + s->nspheres, i, lo = (size_t)c * RT__BIN_CHUNK;
+    size_t n = s->ntris + s->nspheres + RT__NUSERS(s), i, lo = (size_t)c * RT__BIN_CHUNK;
     size_t hi = n - lo < RT__BIN_CHUNK ? n : lo + RT__BIN_CHUNK;
     int k;
     rt__bounds_clear(&b->cb[2 * c]);
@@ -1690,11 +1822,18 @@ static void rt__prims_task(int c, void *data)
         }
 #endif
 #ifndef RT_NO_SPHERES
-        if (i >= s->ntris) {
+        if (i >= s->ntris && i - s->ntris < s->nspheres) {
             const rt__sphere *sp = &s->spheres[i - s->ntris];
             rt_vec3 r = rt_vec(sp->r, sp->r, sp->r);
             rt__box_grow(&bx, rt__sub(sp->c, r));
             rt__box_grow(&bx, rt__add(sp->c, r));
+        }
+#endif
+#ifndef RT_NO_USER_GEOMETRY
+        if (i >= s->ntris + s->nspheres) {
+            const rt__user *u = &s->users[i - s->ntris - s->nspheres];
+            rt__box_grow(&bx, u->d.lo);
+            rt__box_grow(&bx, u->d.hi);
         }
 #endif
         for (k = 0; k < 3; k++) {
@@ -1733,7 +1872,7 @@ static int rt__tri_order(const void *a, const void *b)
 static rt_result rt__build_bvh(rt_scene *s)
 {
     rt__build b;
-    size_t n = s->ntris + s->nspheres, inner, ntasks_space;
+    size_t n = s->ntris + s->nspheres + RT__NUSERS(s), inner, ntasks_space;
     rt__btask root;
     rt__bounds tb, sb, all;
     int t, nchunks;
@@ -1771,7 +1910,7 @@ static rt_result rt__build_bvh(rt_scene *s)
     b.tasks[0] = root;
     b.ntasks = 1;
     b.depth = 0;
-    if (s->ntris && s->nspheres) {
+    if (s->ntris && s->nspheres + RT__NUSERS(s)) {
         /* triangles and spheres never share a leaf: the root splits them (triangles come
            first in b.prims), then each side is built on its own */
         rt__btask l = root, r = root;
@@ -1779,7 +1918,7 @@ static rt_result rt__build_bvh(rt_scene *s)
         rt__bounds_set(&r, &b.bnodes[2], &sb);
         b.bnodes[0].index = 1; b.bnodes[0].count = 0;
         l.node = 1; l.first = 0; l.count = (uint32_t)s->ntris; l.next = 3; l.depth = 2;
-        r.node = 2; r.first = (uint32_t)s->ntris; r.count = (uint32_t)s->nspheres;
+        r.node = 2; r.first = (uint32_t)s->ntris; r.count = (uint32_t)(s->nspheres + RT__NUSERS(s));
         r.next = l.next + 2 * (l.count - 1); r.depth = 2;
         b.tasks[0] = l; b.tasks[1] = r; b.ntasks = 2;
     }
@@ -1814,10 +1953,10 @@ static rt_result rt__build_bvh(rt_scene *s)
     }
 
     /* leaf order: triangles moved, sphere references listed */
-#ifndef RT_NO_SPHERES
-    if (s->nspheres) {
+#if !defined(RT_NO_SPHERES) || !defined(RT_NO_USER_GEOMETRY)
+    if (s->nspheres + RT__NUSERS(s)) {
         size_t i;
-        s->srefs = (uint32_t *)rt__alloc(&s->al, s->nspheres * sizeof *s->srefs);
+        s->srefs = (uint32_t *)rt__alloc(&s->al, (s->nspheres + RT__NUSERS(s)) * sizeof *s->srefs);
         if (!s->srefs) { rt__free(&s->al, raw); goto oom; }
         for (i = s->ntris; i < n; i++) s->srefs[i - s->ntris] = b.prims[i].ref - (uint32_t)s->ntris;
     }
@@ -1871,6 +2010,9 @@ RTDEF rt_result rt_scene_commit(rt_scene *s)
     if (s->nspheres) f |= RT_FEATURE_SPHERES;
     if (s->ntris) f |= RT_FEATURE_TRIANGLES;
     if (s->nplanes) f |= RT_FEATURE_PLANES;
+#ifndef RT_NO_USER_GEOMETRY
+    if (s->nusers || s->nuinf) f |= RT_FEATURE_USER;
+#endif
     if (s->nlights) f |= RT_FEATURE_LIGHTS;
     for (i = 0; i < s->nlights; i++)
         if (!s->lights[i].shadowless) f |= RT_FEATURE_SHADOWS;
@@ -1892,7 +2034,7 @@ RTDEF rt_result rt_scene_commit(rt_scene *s)
     (void)rt__material_transparent;
 #endif
 #ifndef RT_NO_BVH
-    if (s->ntris + s->nspheres > RT__BVH_MIN_PRIMS) {
+    if (s->ntris + s->nspheres + RT__NUSERS(s) > RT__BVH_MIN_PRIMS) {
         rt_result r = rt__build_bvh(s);
         if (r) return r;
         f |= RT_FEATURE_BVH;
@@ -1937,12 +2079,16 @@ typedef struct rt__cand {          /* the closest hit found so far */
     rt_real t, b1, b2;
     uint32_t ref;                  /* < ntris: triangle; else sphere; plane: see rt__PLANE */
     uint64_t key;                  /* object << 32 | prim: an equal t goes to the first added */
+#ifndef RT_NO_USER_GEOMETRY
+    rt_user_hit uh;                /* a user primitive's hit, as its program reported it */
+#endif
 } rt__cand;
 
 /* Closer than the candidate, or as close and added before it: a surface given twice (the
    same triangle with its corners in another order, say) resolves in scene order, whatever
    the order in which the BVH meets the two. */
-#if !defined(RT_NO_TRIANGLES) || !defined(RT_NO_SPHERES) || !defined(RT_NO_PLANES)
+#if !defined(RT_NO_TRIANGLES) || !defined(RT_NO_SPHERES) || !defined(RT_NO_PLANES) || \
+    !defined(RT_NO_USER_GEOMETRY)
 static int rt__closer(rt_real t, uint64_t key, const rt__cand *c)
 {
     return t < c->t || (t == c->t && key < c->key);
@@ -2200,6 +2346,29 @@ static int rt__box_hit(const rt__rayprep *rp, const rt__fbox *n, rt_real tmin, r
 }
 #endif
 
+#ifndef RT_NO_USER_GEOMETRY
+#define RT__UREF 0x80000000u       /* as RT__PLANE: a user candidate is RT__UREF | (nplanes + i) */
+/* A user primitive: its program asked for the nearest hit in (tmin, closest so far]; what it
+   reports is checked, so that a broken program cannot hand the shading a NaN. */
+static int rt__hit_user(const rt_scene *s, const rt__rayprep *rp, const rt__user *u, uint32_t ref,
+                        rt_real tmin, rt__cand *c)
+{
+    rt_ray ray;
+    rt_user_hit h;
+    uint64_t key;
+    if (rp->shadow && (s->objects[u->object].flags & RT_NO_SHADOW)) return 0;
+    ray.org = rp->o; ray.dir = rp->d; ray.tmin = tmin; ray.tmax = c->t;
+    h.perr = 0; h.prim = 0; h.entering = 0;
+    if (u->d.intersect(u->d.user, &ray, &h, 1) < 1) return 0;
+    key = (uint64_t)(uint32_t)u->object << 32 | h.prim;
+    if (!(h.t > tmin) || !(h.t <= c->t) || !rt__closer(h.t, key, c)) return 0;
+    if (!rt__finite3(h.p) || !rt__finite3(h.n) || rt__maxabs(h.n) == 0 || !rt__finite(h.perr)) return 0;
+    c->t = h.t; c->ref = RT__UREF | (uint32_t)(s->nplanes + ref); c->key = key;
+    c->uh = h;
+    return 1;
+}
+#endif
+
 static int rt__ref_visible(const rt_scene *s, const rt__rayprep *rp, uint32_t ref)
 {
     int obj;
@@ -2210,6 +2379,12 @@ static int rt__ref_visible(const rt_scene *s, const rt__rayprep *rp, uint32_t re
 
 static int rt__hit_ref(const rt_scene *s, const rt__rayprep *rp, uint32_t ref, rt_real tmin, rt__cand *c)
 {
+#ifndef RT_NO_USER_GEOMETRY
+    if (ref >= s->ntris + s->nspheres) {
+        ref -= (uint32_t)(s->ntris + s->nspheres);
+        return rt__hit_user(s, rp, &s->users[ref], ref, tmin, c);
+    }
+#endif
     if (!rt__ref_visible(s, rp, ref)) return 0;
 #if !defined(RT_NO_TRIANGLES) && !defined(RT_NO_SPHERES)
     return ref < s->ntris ? rt__hit_tri(rp, &s->tris[ref], tmin, c, ref)
@@ -2444,9 +2619,30 @@ static int rt__ctz(unsigned x) { int n = 0; while (!(x & 1)) { x >>= 1; n++; } r
 static int rt__hit_leaf(rt_context *ctx, rt__rayprep *rp, const rt__entry *e, rt_real tmin, rt__cand *c, int any)
 {
     const rt_scene *s = ctx->scene;
-    uint32_t first = e->child, n = e->count & ~RT__LEAF_SPHERES;
+    uint32_t first = e->child, n = e->count & ~(RT__LEAF_SPHERES | RT__LEAF_USERS);
     int found = 0;
     ctx->stats.prims_tested += n;
+#ifndef RT_NO_USER_GEOMETRY
+    if (e->count & RT__LEAF_USERS) {
+        uint32_t i, ns = (uint32_t)s->nspheres;
+        for (i = 0; i < n; i++) {
+            uint32_t sp = s->srefs[first + i];
+            int hit;
+#ifndef RT_NO_SPHERES
+            if (sp < ns) {
+                if (rp->shadow && (s->objects[s->spheres[sp].object].flags & RT_NO_SHADOW)) continue;
+                hit = rt__hit_sphere(rp, &s->spheres[sp], tmin, c, (uint32_t)s->ntris + sp);
+            } else
+#endif
+                hit = rt__hit_user(s, rp, &s->users[sp - ns], sp - ns, tmin, c);
+            if (hit) {
+                found = 1;
+                if (any) return 1;
+            }
+        }
+        return found;
+    }
+#endif
 #ifndef RT_NO_SPHERES
     if (e->count & RT__LEAF_SPHERES) {
         uint32_t i;
@@ -2547,7 +2743,7 @@ static int rt__hit_bounded(rt_context *ctx, rt__rayprep *rp, rt_real tmin, rt__c
     }
 #endif
     {
-        uint32_t i, n = (uint32_t)(s->ntris + s->nspheres);
+        uint32_t i, n = (uint32_t)(s->ntris + s->nspheres + RT__NUSERS(s));
 #ifndef RT_NO_TRIANGLES
         if (s->ntris && !rp->sheared) rt__shear(rp);
 #endif
@@ -2602,6 +2798,19 @@ static int rt__find(rt_context *ctx, const rt_ray *ray, int shadow, int any, rt_
     found = rt__hit_planes(ctx, &rp, ray->tmin, c, any);
     if (found && any) return 1;
 #endif
+#ifndef RT_NO_USER_GEOMETRY
+    if (ctx->scene->nuinf) {
+        const rt_scene *s = ctx->scene;
+        size_t i;
+        for (i = 0; i < s->nuinf; i++) {
+            ctx->stats.prims_tested++;
+            if (rt__hit_user(s, &rp, &s->uinf[i], (uint32_t)(s->nusers + i), ray->tmin, c)) {
+                found = 1;
+                if (any) return 1;
+            }
+        }
+    }
+#endif
     found |= rt__hit_bounded(ctx, &rp, ray->tmin, c, any);
     return found;
 }
@@ -2613,6 +2822,19 @@ static void rt__finish_hit(const rt_scene *s, const rt_ray *ray, const rt__cand 
     rt_real g = rt__gamma(8);
     memset(h, 0, sizeof *h);
     h->t = c->t;
+#ifndef RT_NO_USER_GEOMETRY
+    if ((c->ref & RT__UREF) && (c->ref & ~RT__UREF) >= s->nplanes) {
+        uint32_t i = (uint32_t)((c->ref & ~RT__UREF) - s->nplanes);
+        const rt__user *u = i < s->nusers ? &s->users[i] : &s->uinf[i - s->nusers];
+        h->p = c->uh.p;
+        h->perr = c->uh.perr > 0 ? c->uh.perr : rt_user_default_perr(ray, &c->uh);
+        h->ng = h->n = rt__norm(rt__mul(c->uh.n, 1 / rt__maxabs(c->uh.n)));
+        h->object = u->object;
+        h->material = s->objects[u->object].material;
+        h->prim = c->uh.prim;
+        return;
+    }
+#endif
 #ifndef RT_NO_PLANES
     if (c->ref & RT__PLANE) {
         const rt__plane *pl = &s->planes[c->ref & ~RT__PLANE];
@@ -3325,6 +3547,12 @@ static void rt__containers(const rt_scene *s, rt_vec3 p, rt_path *path)
         if (o->kind == RT__OBJ_PLANE) {
             const rt__plane *pl = &s->planes[o->first];
             inside = rt__dot(pl->n, p) < pl->d;
+        }
+#endif
+#ifndef RT_NO_USER_GEOMETRY
+        if (o->kind == RT__OBJ_USER || o->kind == RT__OBJ_USER_UNBOUNDED) {
+            const rt__user *u = o->kind == RT__OBJ_USER ? &s->users[o->first] : &s->uinf[o->first];
+            inside = u->d.inside && u->d.inside(u->d.user, p);
         }
 #endif
         if (inside) path->interiors[path->interior_count++] = (int)i;
