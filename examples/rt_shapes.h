@@ -1,0 +1,784 @@
+/* rt_shapes.h - POV-Ray's box, cylinder, cone, disc, torus and quadric, and affine transforms
+   of them and of spheres, as user geometry for rt.h (rt_scene_add_user). MIT licence, as rt.h.
+
+USAGE
+   In exactly one C or C++ file, after rt.h:
+       #define RT_SHAPES_IMPLEMENTATION
+       #include "rt_shapes.h"
+   A shape is an rt_shape the caller owns; it must outlive the scene that uses it, and is
+   read-only once added (any number of threads may trace it at once):
+
+       rt_shape box, ell, sph;
+       rt_real m[12] = { 2, 0, 0, 0,   0, 1, 0, 1,   0, 0, 0.5, 0 }; // scale <2,1,.5>, then up 1
+       rt_shape_box(&box, rt_vec(-1, 0, -1), rt_vec(1, 1, 1));
+       rt_shape_sphere(&sph, rt_vec(0, 0, 0), 1);
+       rt_shape_transform(&ell, &sph, m);                        // an ellipsoid
+       rt_scene_add_shape(scene, &box, material, 0, NULL);
+       rt_scene_add_shape(scene, &ell, material, 0, NULL);
+
+   Every shape is a solid with an inside (rt_shape_inside) and reports all its hits along a
+   ray, nearest first, each with its outward normal and whether the ray enters or leaves the
+   solid (rt_shape_intersect), which CSG needs. The parameters, defaults and degenerate cases
+   are POV-Ray 3.7's; where POV-Ray stops with an error (a cylinder whose base is its cap),
+   the constructor returns RT_ERROR_DEGENERATE and leaves the shape unusable.
+
+   Why a companion header and not rt.h: rt.h's core stays spheres, planes and triangles, and
+   these shapes need nothing of rt.h's insides (they are built on its public seam); a C user
+   wants a box or a torus without POV-Ray's scene language. CSG with POV-Ray's inside rules
+   belongs to the POV-Ray layer, on top of rt_shape_intersect and rt_shape_inside.
+
+SHAPES (as POV-Ray's)
+   sphere   { centre, r }                     r > 0.
+   box      { corner1, corner2 }              any two opposite corners (sorted per axis, as
+                                              POV-Ray swaps them); a flat box is allowed.
+   cylinder { base, cap, r [open] }           base != cap, r > 0. open: no end caps (the
+                                              inside is still the solid, as in POV-Ray).
+   cone     { base, r1, cap, r2 [open] }      base != cap, r1, r2 >= 0, not both 0.
+   disc     { centre, normal, r [, hole] }    normal != 0, 0 <= hole < r; infinitely thin;
+                                              its inside is the half-space behind it (as a
+                                              plane's), its normal the given one.
+   torus    { R, r }                          in the x-z plane around y; r > 0, R >= 0;
+                                              R < r is POV-Ray's self-intersecting spindle.
+   quadric  { <A,B,C>, <D,E,F>, <G,H,I>, J }  A x^2 + B y^2 + C z^2 + D xy + E xz + F yz
+                                              + G x + H y + I z + J = 0, inside where < 0;
+                                              unbounded; A..I not all 0.
+   transform { shape, M }                     any invertible affine map p -> M p (3x4, row
+                                              major, the 4th column the translation):
+                                              non-uniform scale and shear included; the ray is
+                                              taken into object space, normals by the inverse
+                                              transpose. A transform of a transform is one
+                                              transform (the matrices are multiplied).
+
+ROOTS AND ERROR BOUNDS
+   Quadratics use the stable pair of roots (no cancellation). The torus's quartic is solved
+   on the stretch of the ray inside its bounding sphere, in double, with the origin moved to
+   that stretch's start (so its coefficients are of the torus's size): its real roots are
+   isolated by the roots of its derivative, found the same way recursively (between two
+   critical points a polynomial is monotone, so a sign change there holds exactly one root),
+   and each bracketed root is found by Newton's method safeguarded by bisection. No closed
+   form (which loses roots to cancellation). A tangent double root, which does not change
+   sign, is found only where the polynomial reaches 0 exactly.
+   Hit points are moved onto the surface (a face's coordinate set, radial projection on
+   cylinders, cones, spheres and the torus's tube, a Newton step on the quadric) and each
+   hit reports an error bound (perr) covering that point and the error of the shape's test
+   at a ray origin next to it, so that rt's secondary rays (rt_offset_origin) never find the
+   surface they leave.
+
+FUNCTIONS
+   rt_result rt_shape_sphere(rt_shape *s, rt_vec3 centre, rt_real r);
+   rt_result rt_shape_box(rt_shape *s, rt_vec3 corner1, rt_vec3 corner2);
+   rt_result rt_shape_cylinder(rt_shape *s, rt_vec3 base, rt_vec3 cap, rt_real r, int open);
+   rt_result rt_shape_cone(rt_shape *s, rt_vec3 base, rt_real r1, rt_vec3 cap, rt_real r2,
+                           int open);
+   rt_result rt_shape_disc(rt_shape *s, rt_vec3 centre, rt_vec3 normal, rt_real r,
+                           rt_real hole);
+   rt_result rt_shape_torus(rt_shape *s, rt_real major, rt_real minor);
+   rt_result rt_shape_quadric(rt_shape *s, const rt_real coef[10]);  A, B, ..., J
+   rt_result rt_shape_transform(rt_shape *s, const rt_shape *child, const rt_real m[12]);
+       RT_ERROR_DEGENERATE for the cases above, non-finite values or a singular matrix.
+       child must outlive s (unless child is itself a transform, whose child is taken).
+   int rt_shape_intersect(const rt_shape *s, const rt_ray *ray, rt_user_hit *hits, int max);
+       rt_user_intersect_fn's contract: the hits in (ray->tmin, ray->tmax], nearest first.
+   int rt_shape_inside(const rt_shape *s, rt_vec3 p);
+   void rt_shape_desc(const rt_shape *s, int material, unsigned flags, rt_user_desc *d);
+   rt_result rt_scene_add_shape(rt_scene *sc, const rt_shape *s, int material,
+                                unsigned flags, int *object);
+*/
+#ifndef RT_INCLUDE_RT_SHAPES_H
+#define RT_INCLUDE_RT_SHAPES_H
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef enum rt_shape_type {
+    RT_SHAPE_NONE = 0, RT_SHAPE_SPHERE, RT_SHAPE_BOX, RT_SHAPE_CYLINDER, RT_SHAPE_CONE,
+    RT_SHAPE_DISC, RT_SHAPE_TORUS, RT_SHAPE_QUADRIC, RT_SHAPE_TRANSFORM
+} rt_shape_type;
+
+typedef struct rt_shape {
+    rt_shape_type type;            /* RT_SHAPE_NONE after a failed constructor */
+    rt_vec3 a, b;                  /* sphere: centre; box: lo, hi; cylinder, cone: base, cap;
+                                      disc: centre, unit normal */
+    rt_real r1, r2;                /* sphere, cylinder: r1; cone: r1, r2; disc: r, hole;
+                                      torus: R, r */
+    int open;
+    rt_vec3 axis;                  /* cylinder, cone: unit axis from base to cap */
+    rt_real len;                   /* its length */
+    double q[10];                  /* quadric: A..J */
+    double m[12], inv[12];         /* transform: object -> world and back (3x4, row major) */
+    double mnorm, invnorm;         /* their Frobenius norms (of the 3x3 parts) */
+    const struct rt_shape *child;
+} rt_shape;
+
+RTDEF rt_result rt_shape_sphere(rt_shape *s, rt_vec3 centre, rt_real r);
+RTDEF rt_result rt_shape_box(rt_shape *s, rt_vec3 corner1, rt_vec3 corner2);
+RTDEF rt_result rt_shape_cylinder(rt_shape *s, rt_vec3 base, rt_vec3 cap, rt_real r, int open);
+RTDEF rt_result rt_shape_cone(rt_shape *s, rt_vec3 base, rt_real r1, rt_vec3 cap, rt_real r2,
+                              int open);
+RTDEF rt_result rt_shape_disc(rt_shape *s, rt_vec3 centre, rt_vec3 normal, rt_real r,
+                              rt_real hole);
+RTDEF rt_result rt_shape_torus(rt_shape *s, rt_real major, rt_real minor);
+RTDEF rt_result rt_shape_quadric(rt_shape *s, const rt_real coef[10]);
+RTDEF rt_result rt_shape_transform(rt_shape *s, const rt_shape *child, const rt_real m[12]);
+RTDEF int rt_shape_intersect(const rt_shape *s, const rt_ray *ray, rt_user_hit *hits, int max);
+RTDEF int rt_shape_inside(const rt_shape *s, rt_vec3 p);
+RTDEF void rt_shape_desc(const rt_shape *s, int material, unsigned flags, rt_user_desc *d);
+RTDEF rt_result rt_scene_add_shape(rt_scene *sc, const rt_shape *s, int material,
+                                   unsigned flags, int *object);
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* RT_INCLUDE_RT_SHAPES_H */
+
+#ifdef RT_SHAPES_IMPLEMENTATION
+#ifndef RT_SHAPES_IMPLEMENTATION_DONE
+#define RT_SHAPES_IMPLEMENTATION_DONE
+
+#include <float.h>
+#include <math.h>
+#include <string.h>
+
+#ifdef RT_FLOAT
+#define RT__SH_EPS FLT_EPSILON
+#else
+#define RT__SH_EPS DBL_EPSILON
+#endif
+#define RT__SH_MAXHITS 4           /* no shape here has more hits along a line */
+
+/* The shapes compute in double whatever rt_real is. */
+typedef struct rt__sv { double x, y, z; } rt__sv;
+static rt__sv rt__sv_of(rt_vec3 a) { rt__sv r; r.x = a.x; r.y = a.y; r.z = a.z; return r; }
+static rt_vec3 rt__sv_out(rt__sv a) { return rt_vec((rt_real)a.x, (rt_real)a.y, (rt_real)a.z); }
+static rt__sv rt__sv_mk(double x, double y, double z) { rt__sv r; r.x = x; r.y = y; r.z = z; return r; }
+static rt__sv rt__sv_add(rt__sv a, rt__sv b) { return rt__sv_mk(a.x + b.x, a.y + b.y, a.z + b.z); }
+static rt__sv rt__sv_sub(rt__sv a, rt__sv b) { return rt__sv_mk(a.x - b.x, a.y - b.y, a.z - b.z); }
+static rt__sv rt__sv_mul(rt__sv a, double s) { return rt__sv_mk(a.x * s, a.y * s, a.z * s); }
+static double rt__sv_dot(rt__sv a, rt__sv b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+static double rt__sv_len(rt__sv a) { return sqrt(rt__sv_dot(a, a)); }
+static double rt__sv_max(rt__sv a)
+{
+    double x = fabs(a.x), y = fabs(a.y), z = fabs(a.z);
+    return x > y ? (x > z ? x : z) : (y > z ? y : z);
+}
+static int rt__sh_finite(double x) { return x - x == 0; }
+static int rt__sv_finite(rt__sv a) { return rt__sh_finite(a.x) && rt__sh_finite(a.y) && rt__sh_finite(a.z); }
+static double rt__sh_gamma(int n) { double u = RT__SH_EPS * 0.5; return n * u / (1 - n * u); }
+
+/* A hit being collected, in double. */
+typedef struct rt__shit { double t; rt__sv p, n; double perr; int entering; uint32_t prim; } rt__shit;
+typedef struct rt__shits { rt__shit h[RT__SH_MAXHITS]; int n; } rt__shits;
+
+static void rt__sh_push(rt__shits *l, double t, rt__sv p, rt__sv n, double perr, int entering, uint32_t prim)
+{
+    rt__shit *h;
+    if (l->n >= RT__SH_MAXHITS || !(t - t == 0)) return;
+    h = &l->h[l->n++];
+    h->t = t; h->p = p; h->n = n; h->perr = perr; h->entering = entering; h->prim = prim;
+}
+
+/* Sorted by t, those in (tmin, tmax] written out. */
+static int rt__sh_emit(rt__shits *l, const rt_ray *ray, rt_user_hit *out, int max)
+{
+    int i, j, k = 0;
+    for (i = 1; i < l->n; i++) {
+        rt__shit h = l->h[i];
+        for (j = i; j > 0 && l->h[j - 1].t > h.t; j--) l->h[j] = l->h[j - 1];
+        l->h[j] = h;
+    }
+    for (i = 0; i < l->n && k < max; i++) {
+        const rt__shit *h = &l->h[i];
+        rt_user_hit *o;
+        double nl = rt__sv_len(h->n);
+        if (!(h->t > (double)ray->tmin) || !(h->t <= (double)ray->tmax) || !(nl > 0) || !rt__sh_finite(nl))
+            continue;
+        o = &out[k++];
+        o->t = (rt_real)h->t;
+        o->p = rt__sv_out(h->p);
+        o->n = rt__sv_out(rt__sv_mul(h->n, 1 / nl));
+        o->perr = (rt_real)h->perr;
+        o->entering = h->entering;
+        o->prim = h->prim;
+    }
+    return k;
+}
+
+/* Roots of a t^2 + 2 b t + c, the stable pair; 0, 1 or 2 (r[0] <= r[1]). */
+static int rt__sh_quadratic(double a, double b, double c, double r[2])
+{
+    double disc, q;
+    if (a == 0) {
+        if (b == 0) return 0;
+        r[0] = -c / (2 * b);
+        return 1;
+    }
+    disc = b * b - a * c;
+    if (!(disc >= 0)) return 0;
+    q = -(b + (b < 0 ? -1 : 1) * sqrt(disc));
+    if (q == 0) { r[0] = r[1] = 0; return 2; }
+    r[0] = c / q; r[1] = q / a;
+    if (r[0] > r[1]) { double t = r[0]; r[0] = r[1]; r[1] = t; }
+    return 2;
+}
+
+/* ---- polynomial roots: isolation by the derivative's roots, Newton inside a bracket ---- */
+static double rt__sh_peval(const double *c, int n, double x)
+{
+    double v = c[n];
+    int i;
+    for (i = n - 1; i >= 0; i--) v = v * x + c[i];
+    return v;
+}
+
+/* The one root of c (degree n, monotone on [a, b], c(a) and c(b) of opposite signs or
+   c(b) = 0) in (a, b]. */
+static double rt__sh_bracket(const double *c, const double *dc, int n, double a, double b)
+{
+    double fa = rt__sh_peval(c, n, a), fb = rt__sh_peval(c, n, b), x, fx;
+    int it;
+    if (fb == 0) return b;
+    x = 0.5 * (a + b);
+    for (it = 0; it < 200; it++) {
+        double d, nx;
+        fx = rt__sh_peval(c, n, x);
+        if (fx == 0) return x;
+        if ((fx < 0) == (fa < 0)) { a = x; fa = fx; } else b = x;
+        d = rt__sh_peval(dc, n - 1, x);
+        nx = d != 0 ? x - fx / d : 0.5 * (a + b);
+        if (!(nx > a && nx < b)) nx = 0.5 * (a + b);   /* Newton left the bracket: bisect */
+        if (nx == x || b - a <= 4 * DBL_EPSILON * (fabs(a) > fabs(b) ? fabs(a) : fabs(b))) return nx;
+        x = nx;
+    }
+    return x;
+}
+
+/* The real roots of c (degree n <= 4, c[n] != 0) in (lo, hi], ascending; returns their count. */
+static int rt__sh_roots(const double *c, int n, double lo, double hi, double *roots)
+{
+    double dc[4], crit[4], ends[6];
+    int i, nc, ne, k = 0;
+    if (n == 1) {
+        double x = -c[0] / c[1];
+        if (x > lo && x <= hi) { roots[0] = x; return 1; }
+        return 0;
+    }
+    for (i = 1; i <= n; i++) dc[i - 1] = i * c[i];
+    nc = rt__sh_roots(dc, n - 1, lo, hi, crit);
+    ends[0] = lo;
+    for (i = 0; i < nc; i++) ends[i + 1] = crit[i];
+    ends[nc + 1] = hi;
+    ne = nc + 2;
+    for (i = 0; i + 1 < ne; i++) {
+        double a = ends[i], b = ends[i + 1], fa, fb;
+        if (!(b > a)) continue;
+        fa = rt__sh_peval(c, n, a); fb = rt__sh_peval(c, n, b);
+        if (fb == 0 || (fa < 0) != (fb < 0)) {
+            if (fa == 0) continue;       /* the root at a belongs to the interval before */
+            roots[k++] = rt__sh_bracket(c, dc, n, a, b);
+        }
+    }
+    return k;
+}
+
+/* ---- constructors ---- */
+static rt_result rt__sh_fail(rt_shape *s) { s->type = RT_SHAPE_NONE; return RT_ERROR_DEGENERATE; }
+
+RTDEF rt_result rt_shape_sphere(rt_shape *s, rt_vec3 centre, rt_real r)
+{
+    if (!s) return RT_ERROR_INVALID_ARGUMENT;
+    memset(s, 0, sizeof *s);
+    if (!rt__sv_finite(rt__sv_of(centre)) || !rt__sh_finite(r) || !(r > 0)) return rt__sh_fail(s);
+    s->type = RT_SHAPE_SPHERE; s->a = centre; s->r1 = r;
+    return RT_OK;
+}
+
+RTDEF rt_result rt_shape_box(rt_shape *s, rt_vec3 c1, rt_vec3 c2)
+{
+    if (!s) return RT_ERROR_INVALID_ARGUMENT;
+    memset(s, 0, sizeof *s);
+    if (!rt__sv_finite(rt__sv_of(c1)) || !rt__sv_finite(rt__sv_of(c2))) return rt__sh_fail(s);
+    s->type = RT_SHAPE_BOX;
+    s->a = rt_vec(c1.x < c2.x ? c1.x : c2.x, c1.y < c2.y ? c1.y : c2.y, c1.z < c2.z ? c1.z : c2.z);
+    s->b = rt_vec(c1.x < c2.x ? c2.x : c1.x, c1.y < c2.y ? c2.y : c1.y, c1.z < c2.z ? c2.z : c1.z);
+    return RT_OK;
+}
+
+static rt_result rt__sh_axis(rt_shape *s, rt_vec3 base, rt_vec3 cap)
+{
+    rt__sv a = rt__sv_sub(rt__sv_of(cap), rt__sv_of(base));
+    double l = rt__sv_len(a);
+    if (!rt__sv_finite(rt__sv_of(base)) || !rt__sv_finite(rt__sv_of(cap)) || !(l > 0) || !rt__sh_finite(l))
+        return RT_ERROR_DEGENERATE;
+    s->a = base; s->b = cap;
+    s->axis = rt__sv_out(rt__sv_mul(a, 1 / l));
+    s->len = (rt_real)l;
+    return RT_OK;
+}
+
+RTDEF rt_result rt_shape_cylinder(rt_shape *s, rt_vec3 base, rt_vec3 cap, rt_real r, int open)
+{
+    if (!s) return RT_ERROR_INVALID_ARGUMENT;
+    memset(s, 0, sizeof *s);
+    if (rt__sh_axis(s, base, cap) || !rt__sh_finite(r) || !(r > 0)) return rt__sh_fail(s);
+    s->type = RT_SHAPE_CYLINDER; s->r1 = r; s->open = open != 0;
+    return RT_OK;
+}
+
+RTDEF rt_result rt_shape_cone(rt_shape *s, rt_vec3 base, rt_real r1, rt_vec3 cap, rt_real r2, int open)
+{
+    if (!s) return RT_ERROR_INVALID_ARGUMENT;
+    memset(s, 0, sizeof *s);
+    if (rt__sh_axis(s, base, cap) || !rt__sh_finite(r1) || !rt__sh_finite(r2) || !(r1 >= 0) ||
+        !(r2 >= 0) || !(r1 + r2 > 0))
+        return rt__sh_fail(s);
+    s->type = RT_SHAPE_CONE; s->r1 = r1; s->r2 = r2; s->open = open != 0;
+    return RT_OK;
+}
+
+RTDEF rt_result rt_shape_disc(rt_shape *s, rt_vec3 centre, rt_vec3 normal, rt_real r, rt_real hole)
+{
+    rt__sv n = rt__sv_of(normal);
+    double m = rt__sv_max(n);
+    if (!s) return RT_ERROR_INVALID_ARGUMENT;
+    memset(s, 0, sizeof *s);
+    if (!rt__sv_finite(rt__sv_of(centre)) || !rt__sv_finite(n) || !(m > 0) || !rt__sh_finite(r) ||
+        !rt__sh_finite(hole) || !(r > 0) || !(hole >= 0) || !(hole < r))
+        return rt__sh_fail(s);
+    n = rt__sv_mul(n, 1 / m);
+    s->type = RT_SHAPE_DISC; s->a = centre; s->b = rt__sv_out(rt__sv_mul(n, 1 / rt__sv_len(n)));
+    s->r1 = r; s->r2 = hole;
+    return RT_OK;
+}
+
+RTDEF rt_result rt_shape_torus(rt_shape *s, rt_real major, rt_real minor)
+{
+    if (!s) return RT_ERROR_INVALID_ARGUMENT;
+    memset(s, 0, sizeof *s);
+    if (!rt__sh_finite(major) || !rt__sh_finite(minor) || !(minor > 0) || !(major >= 0)) return rt__sh_fail(s);
+    s->type = RT_SHAPE_TORUS; s->r1 = major; s->r2 = minor;
+    return RT_OK;
+}
+
+RTDEF rt_result rt_shape_quadric(rt_shape *s, const rt_real coef[10])
+{
+    int i, any = 0;
+    if (!s || !coef) return RT_ERROR_INVALID_ARGUMENT;
+    memset(s, 0, sizeof *s);
+    for (i = 0; i < 10; i++) {
+        if (!rt__sh_finite(coef[i])) return rt__sh_fail(s);
+        s->q[i] = coef[i];
+        if (i < 9 && coef[i] != 0) any = 1;
+    }
+    if (!any) return rt__sh_fail(s);
+    s->type = RT_SHAPE_QUADRIC;
+    return RT_OK;
+}
+
+static double rt__sh_fro(const double *m)
+{
+    return sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2] + m[4] * m[4] + m[5] * m[5] + m[6] * m[6] +
+                m[8] * m[8] + m[9] * m[9] + m[10] * m[10]);
+}
+
+RTDEF rt_result rt_shape_transform(rt_shape *s, const rt_shape *child, const rt_real mr[12])
+{
+    double m[12], c[9], det, *iv;
+    int i;
+    if (!s || !child || !mr || child == s) return RT_ERROR_INVALID_ARGUMENT;
+    if (child->type == RT_SHAPE_NONE) return RT_ERROR_INVALID_ARGUMENT;
+    for (i = 0; i < 12; i++) {
+        m[i] = mr[i];
+        if (!rt__sh_finite(m[i])) { memset(s, 0, sizeof *s); return rt__sh_fail(s); }
+    }
+    if (child->type == RT_SHAPE_TRANSFORM) {
+        /* M (C p + tc) + t = (M C) p + (M tc + t) */
+        const double *k = child->m;
+        double r[12];
+        int row, col;
+        for (row = 0; row < 3; row++) {
+            for (col = 0; col < 4; col++)
+                r[4 * row + col] = m[4 * row] * k[col] + m[4 * row + 1] * k[4 + col] + m[4 * row + 2] * k[8 + col];
+            r[4 * row + 3] += m[4 * row + 3];
+        }
+        memcpy(m, r, sizeof m);
+        child = child->child;
+    }
+    memset(s, 0, sizeof *s);
+    /* the inverse by cofactors; singular (or nearly, for its own size) is degenerate */
+    c[0] = m[5] * m[10] - m[6] * m[9]; c[1] = m[2] * m[9] - m[1] * m[10]; c[2] = m[1] * m[6] - m[2] * m[5];
+    c[3] = m[6] * m[8] - m[4] * m[10]; c[4] = m[0] * m[10] - m[2] * m[8]; c[5] = m[2] * m[4] - m[0] * m[6];
+    c[6] = m[4] * m[9] - m[5] * m[8]; c[7] = m[1] * m[8] - m[0] * m[9]; c[8] = m[0] * m[5] - m[1] * m[4];
+    det = m[0] * c[0] + m[1] * c[3] + m[2] * c[6];
+    {
+        double f = rt__sh_fro(m);
+        if (!(fabs(det) > 1e-12 * f * f * f) || !rt__sh_finite(1 / det)) return rt__sh_fail(s);
+    }
+    iv = s->inv;
+    for (i = 0; i < 3; i++) {
+        iv[4 * i] = c[3 * i] / det; iv[4 * i + 1] = c[3 * i + 1] / det; iv[4 * i + 2] = c[3 * i + 2] / det;
+        iv[4 * i + 3] = -(iv[4 * i] * m[3] + iv[4 * i + 1] * m[7] + iv[4 * i + 2] * m[11]);
+    }
+    memcpy(s->m, m, sizeof m);
+    s->mnorm = rt__sh_fro(s->m);
+    s->invnorm = rt__sh_fro(s->inv);
+    s->type = RT_SHAPE_TRANSFORM;
+    s->child = child;
+    return RT_OK;
+}
+
+/* ---- intersections; each pushes every hit of the line, rt__sh_emit keeps the interval's ---- */
+static void rt__sh_sphere(const rt_shape *s, rt__sv o, rt__sv d, rt__shits *l)
+{
+    rt__sv c = rt__sv_of(s->a), f = rt__sv_sub(o, c);
+    double r = s->r1, a = rt__sv_dot(d, d), b = rt__sv_dot(f, d), cc = rt__sv_dot(f, f) - r * r, t[2];
+    int k, n = rt__sh_quadratic(a, b, cc, t);
+    for (k = 0; k < n; k++) {
+        rt__sv p = rt__sv_sub(rt__sv_add(o, rt__sv_mul(d, t[k])), c);
+        double len = rt__sv_len(p);
+        if (len > 0) p = rt__sv_mul(p, r / len);
+        rt__sh_push(l, t[k], rt__sv_add(c, p), p, rt__sh_gamma(16) * (r + rt__sv_max(c) + rt__sv_max(f)),
+                    k == 0 && n == 2, 0);
+    }
+}
+
+static double rt__sv_c(rt__sv a, int k) { return k == 0 ? a.x : k == 1 ? a.y : a.z; }
+static rt__sv rt__sv_set(rt__sv a, int k, double v)
+{
+    if (k == 0) a.x = v; else if (k == 1) a.y = v; else a.z = v;
+    return a;
+}
+static rt__sv rt__sv_axis(int k, double v) { return rt__sv_set(rt__sv_mk(0, 0, 0), k, v); }
+
+static void rt__sh_box(const rt_shape *s, rt__sv o, rt__sv d, rt__shits *l)
+{
+    rt__sv lo = rt__sv_of(s->a), hi = rt__sv_of(s->b), p;
+    double t0 = -DBL_MAX, t1 = DBL_MAX, v0 = 0, v1 = 0, e;
+    int k, k0 = -1, k1 = -1, s0, s1;
+    for (k = 0; k < 3; k++) {
+        double ok = rt__sv_c(o, k), dk = rt__sv_c(d, k), a, b, va, vb;
+        if (dk == 0) {
+            if (ok < rt__sv_c(lo, k) || ok > rt__sv_c(hi, k)) return;
+            continue;
+        }
+        a = (rt__sv_c(lo, k) - ok) / dk; b = (rt__sv_c(hi, k) - ok) / dk;
+        va = rt__sv_c(lo, k); vb = rt__sv_c(hi, k);
+        if (a > b) { double t = a; a = b; b = t; t = va; va = vb; vb = t; }
+        if (a > t0) { t0 = a; k0 = k; v0 = va; }
+        if (b < t1) { t1 = b; k1 = k; v1 = vb; }
+    }
+    if (!(t0 <= t1) || k0 < 0) return;
+    e = rt__sh_gamma(4) * (rt__sv_max(lo) + rt__sv_max(hi));
+    /* on the face: its coordinate exact; the normal faces against the ray where it enters */
+    s0 = rt__sv_c(d, k0) < 0 ? 1 : -1;
+    s1 = rt__sv_c(d, k1) < 0 ? -1 : 1;
+    p = rt__sv_set(rt__sv_add(o, rt__sv_mul(d, t0)), k0, v0);
+    rt__sh_push(l, t0, p, rt__sv_axis(k0, s0), e, 1, (uint32_t)(2 * k0 + (s0 > 0)));
+    p = rt__sv_set(rt__sv_add(o, rt__sv_mul(d, t1)), k1, v1);
+    rt__sh_push(l, t1, p, rt__sv_axis(k1, s1), e, 0, (uint32_t)(2 * k1 + (s1 > 0)));
+}
+
+/* Cylinder (r1 = r2) and cone: the side |f_perp + t d_perp| = rho(h), rho linear in the
+   height h along the axis, for 0 <= h <= len; the caps unless open. */
+static void rt__sh_cone(const rt_shape *s, rt__sv o, rt__sv d, rt__shits *l)
+{
+    rt__sv B = rt__sv_of(s->a), u = rt__sv_of(s->axis), f = rt__sv_sub(o, B);
+    double L = s->len, r1 = s->r1, r2 = s->type == RT_SHAPE_CONE ? s->r2 : s->r1, k = (r2 - r1) / L;
+    double h0 = rt__sv_dot(f, u), hd = rt__sv_dot(d, u);
+    rt__sv fp = rt__sv_sub(f, rt__sv_mul(u, h0)), dp = rt__sv_sub(d, rt__sv_mul(u, hd));
+    double rho0 = r1 + k * h0, rhod = k * hd, t[2];
+    double e = rt__sh_gamma(32) * (rt__sv_max(B) + L + (r1 > r2 ? r1 : r2) + rt__sv_max(f));
+    int i, n = rt__sh_quadratic(rt__sv_dot(dp, dp) - rhod * rhod, rt__sv_dot(fp, dp) - rho0 * rhod,
+                                rt__sv_dot(fp, fp) - rho0 * rho0, t);
+    for (i = 0; i < n; i++) {
+        double h = h0 + t[i] * hd, rho = r1 + k * h, len;
+        rt__sv q, p, rad, nn;
+        if (!(h >= 0 && h <= L) || !(rho >= 0)) continue;
+        p = rt__sv_add(o, rt__sv_mul(d, t[i]));
+        h = rt__sv_dot(rt__sv_sub(p, B), u);
+        rho = r1 + k * h;
+        q = rt__sv_add(B, rt__sv_mul(u, h));
+        rad = rt__sv_sub(p, q);
+        len = rt__sv_len(rad);
+        if (!(len > 0)) continue;              /* the apex */
+        rad = rt__sv_mul(rad, 1 / len);
+        p = rt__sv_add(q, rt__sv_mul(rad, rho));
+        nn = rt__sv_sub(rad, rt__sv_mul(u, k));
+        rt__sh_push(l, t[i], p, nn, e, rt__sv_dot(nn, d) < 0, 0);
+    }
+    if (!s->open && hd != 0) {
+        int c;
+        for (c = 0; c < 2; c++) {
+            double hc = c ? L : 0, rc = c ? r2 : r1, tc = (hc - h0) / hd;
+            rt__sv w = rt__sv_add(fp, rt__sv_mul(dp, tc)), p;
+            if (!(rc > 0) || !(rt__sv_dot(w, w) <= rc * rc)) continue;
+            p = rt__sv_add(o, rt__sv_mul(d, tc));
+            p = rt__sv_sub(p, rt__sv_mul(u, rt__sv_dot(rt__sv_sub(p, B), u) - hc));
+            rt__sh_push(l, tc, p, rt__sv_mul(u, c ? 1 : -1), e, c ? hd < 0 : hd > 0, (uint32_t)(1 + c));
+        }
+    }
+}
+
+static void rt__sh_disc(const rt_shape *s, rt__sv o, rt__sv d, rt__shits *l)
+{
+    rt__sv C = rt__sv_of(s->a), N = rt__sv_of(s->b), p, w;
+    double nd = rt__sv_dot(N, d), t, w2;
+    if (nd == 0) return;
+    t = rt__sv_dot(rt__sv_sub(C, o), N) / nd;
+    p = rt__sv_add(o, rt__sv_mul(d, t));
+    p = rt__sv_sub(p, rt__sv_mul(N, rt__sv_dot(rt__sv_sub(p, C), N)));
+    w = rt__sv_sub(p, C);
+    w2 = rt__sv_dot(w, w);
+    if (w2 > (double)s->r1 * s->r1 || w2 < (double)s->r2 * s->r2) return;
+    rt__sh_push(l, t, p, N, rt__sh_gamma(16) * (rt__sv_max(C) + s->r1 + rt__sv_max(p)), nd < 0, 0);
+}
+
+static void rt__sh_torus(const rt_shape *s, rt__sv o, rt__sv d, double tmin, double tmax, rt__shits *l)
+{
+    double R = s->r1, r = s->r2, dn = rt__sv_len(d), bs[2], lo, hi, c[5], roots[4], g, pp, c0, e;
+    rt__sv D, P;
+    int i, n;
+    if (!(dn > 0)) return;
+    D = rt__sv_mul(d, 1 / dn);
+    /* the stretch inside the bounding sphere, in distances s = t dn along the unit D */
+    if (rt__sh_quadratic(1, rt__sv_dot(o, D), rt__sv_dot(o, o) - (R + r) * (R + r), bs) != 2) return;
+    lo = bs[0]; hi = bs[1];
+    if (tmin * dn > lo) lo = tmin * dn;
+    if (tmax * dn < hi) hi = tmax * dn;
+    if (!(hi > lo)) return;
+    /* a margin below lo so that a root at lo itself is isolated too; the interval's roots
+       are filtered by t at the end */
+    {
+        double m = 1e-9 * (R + r);
+        lo -= m; hi += m;
+    }
+    P = rt__sv_add(o, rt__sv_mul(D, lo));
+    g = rt__sv_dot(P, D); pp = rt__sv_dot(P, P); c0 = pp + R * R - r * r;
+    c[4] = 1;
+    c[3] = 4 * g;
+    c[2] = 4 * g * g + 2 * c0 - 4 * R * R * (D.x * D.x + D.z * D.z);
+    c[1] = 4 * g * c0 - 8 * R * R * (P.x * D.x + P.z * D.z);
+    c[0] = c0 * c0 - 4 * R * R * (P.x * P.x + P.z * P.z);
+    n = rt__sh_roots(c, 4, 0, hi - lo, roots);
+    /* the error of the quartic next to the surface, as a distance: eps (R + r)^2 / r */
+    e = 64 * RT__SH_EPS * ((R + r) * (R + r) / r + R + r);
+    for (i = 0; i < n; i++) {
+        rt__sv X = rt__sv_add(P, rt__sv_mul(D, roots[i])), Q, nn;
+        double rho = sqrt(X.x * X.x + X.z * X.z), len;
+        Q = rho > 0 ? rt__sv_mk(X.x * R / rho, 0, X.z * R / rho) : rt__sv_mk(0, 0, 0);
+        nn = rt__sv_sub(X, Q);
+        len = rt__sv_len(nn);
+        if (!(len > 0)) continue;
+        X = rt__sv_add(Q, rt__sv_mul(nn, r / len));
+        rt__sh_push(l, (lo + roots[i]) / dn, X, nn, e, rt__sv_dot(nn, D) < 0, 0);
+    }
+}
+
+static double rt__sh_qeval(const double *q, rt__sv p, double *abssum, rt__sv *grad)
+{
+    double x = p.x, y = p.y, z = p.z;
+    if (abssum)
+        *abssum = fabs(q[0]) * x * x + fabs(q[1]) * y * y + fabs(q[2]) * z * z + fabs(q[3] * x * y) +
+                  fabs(q[4] * x * z) + fabs(q[5] * y * z) + fabs(q[6] * x) + fabs(q[7] * y) + fabs(q[8] * z) +
+                  fabs(q[9]);
+    if (grad)
+        *grad = rt__sv_mk(2 * q[0] * x + q[3] * y + q[4] * z + q[6], 2 * q[1] * y + q[3] * x + q[5] * z + q[7],
+                          2 * q[2] * z + q[4] * x + q[5] * y + q[8]);
+    return q[0] * x * x + q[1] * y * y + q[2] * z * z + q[3] * x * y + q[4] * x * z + q[5] * y * z +
+           q[6] * x + q[7] * y + q[8] * z + q[9];
+}
+
+static void rt__sh_quadric(const rt_shape *s, rt__sv o, rt__sv d, rt__shits *l)
+{
+    const double *q = s->q;
+    double a = q[0] * d.x * d.x + q[1] * d.y * d.y + q[2] * d.z * d.z + q[3] * d.x * d.y + q[4] * d.x * d.z +
+               q[5] * d.y * d.z;
+    double b = q[0] * o.x * d.x + q[1] * o.y * d.y + q[2] * o.z * d.z +
+               0.5 * (q[3] * (o.x * d.y + o.y * d.x) + q[4] * (o.x * d.z + o.z * d.x) + q[5] * (o.y * d.z + o.z * d.y) +
+                      q[6] * d.x + q[7] * d.y + q[8] * d.z);
+    double c = rt__sh_qeval(q, o, NULL, NULL), t[2];
+    int i, n = rt__sh_quadratic(a, b, c, t);
+    for (i = 0; i < n; i++) {
+        rt__sv p = rt__sv_add(o, rt__sv_mul(d, t[i])), gr;
+        double sum, f = rt__sh_qeval(q, p, &sum, &gr), g2 = rt__sv_dot(gr, gr), e;
+        if (!(g2 > 0)) continue;
+        p = rt__sv_sub(p, rt__sv_mul(gr, f / g2));   /* one Newton step onto the surface */
+        f = rt__sh_qeval(q, p, &sum, &gr);
+        g2 = rt__sv_dot(gr, gr);
+        if (!(g2 > 0)) continue;
+        e = 64 * RT__SH_EPS * (sum + fabs(f)) / sqrt(g2) + rt__sh_gamma(16) * rt__sv_max(p);
+        rt__sh_push(l, t[i], p, gr, e, rt__sv_dot(gr, d) < 0, 0);
+    }
+}
+
+static rt__sv rt__sh_apply(const double *m, rt__sv p, int point)
+{
+    double w = point ? 1 : 0;
+    return rt__sv_mk(m[0] * p.x + m[1] * p.y + m[2] * p.z + w * m[3], m[4] * p.x + m[5] * p.y + m[6] * p.z + w * m[7],
+                     m[8] * p.x + m[9] * p.y + m[10] * p.z + w * m[11]);
+}
+
+static int rt__sh_collect(const rt_shape *s, const rt_ray *ray, rt__shits *l)
+{
+    rt__sv o = rt__sv_of(ray->org), d = rt__sv_of(ray->dir);
+    l->n = 0;
+    switch (s->type) {
+    case RT_SHAPE_SPHERE: rt__sh_sphere(s, o, d, l); break;
+    case RT_SHAPE_BOX: rt__sh_box(s, o, d, l); break;
+    case RT_SHAPE_CYLINDER: case RT_SHAPE_CONE: rt__sh_cone(s, o, d, l); break;
+    case RT_SHAPE_DISC: rt__sh_disc(s, o, d, l); break;
+    case RT_SHAPE_TORUS: rt__sh_torus(s, o, d, (double)ray->tmin, (double)ray->tmax, l); break;
+    case RT_SHAPE_QUADRIC: rt__sh_quadric(s, o, d, l); break;
+    case RT_SHAPE_TRANSFORM: {
+        rt_ray ob;
+        rt_user_hit h[RT__SH_MAXHITS];
+        const double *m = s->m, *iv = s->inv;
+        rt__sv T = rt__sv_mk(m[3], m[7], m[11]);
+        /* the rounding of the way into object space and back, as a distance in world space */
+        double back = rt__sh_gamma(8) * (1 + s->mnorm * s->invnorm);
+        int i, n;
+        ob.org = rt__sv_out(rt__sh_apply(iv, o, 1));
+        ob.dir = rt__sv_out(rt__sh_apply(iv, d, 0));
+        ob.tmin = ray->tmin; ob.tmax = ray->tmax;
+        n = rt_shape_intersect(s->child, &ob, h, RT__SH_MAXHITS);
+        for (i = 0; i < n; i++) {
+            rt__sv po = rt__sv_of(h[i].p), no = rt__sv_of(h[i].n), p, nn;
+            double pe = h[i].perr > 0 ? (double)h[i].perr : (double)rt_user_default_perr(&ob, &h[i]);
+            p = rt__sh_apply(m, po, 1);
+            /* normals by the inverse transpose */
+            nn = rt__sv_mk(iv[0] * no.x + iv[4] * no.y + iv[8] * no.z, iv[1] * no.x + iv[5] * no.y + iv[9] * no.z,
+                           iv[2] * no.x + iv[6] * no.y + iv[10] * no.z);
+            rt__sh_push(l, (double)h[i].t, p, nn, s->mnorm * pe + back * (rt__sv_max(p) + rt__sv_max(T) + rt__sv_max(o)),
+                        h[i].entering, h[i].prim);
+        }
+        break;
+    }
+    default: return 0;
+    }
+    return 1;
+}
+
+RTDEF int rt_shape_intersect(const rt_shape *s, const rt_ray *ray, rt_user_hit *hits, int max)
+{
+    rt__shits l;
+    if (!s || !ray || !hits || max < 1 || !rt__sh_collect(s, ray, &l)) return 0;
+    return rt__sh_emit(&l, ray, hits, max);
+}
+
+RTDEF int rt_shape_inside(const rt_shape *s, rt_vec3 pr)
+{
+    rt__sv p = rt__sv_of(pr);
+    if (!s) return 0;
+    switch (s->type) {
+    case RT_SHAPE_SPHERE: {
+        rt__sv f = rt__sv_sub(p, rt__sv_of(s->a));
+        return rt__sv_dot(f, f) < (double)s->r1 * s->r1;
+    }
+    case RT_SHAPE_BOX:
+        return p.x >= s->a.x && p.x <= s->b.x && p.y >= s->a.y && p.y <= s->b.y && p.z >= s->a.z && p.z <= s->b.z;
+    case RT_SHAPE_CYLINDER: case RT_SHAPE_CONE: {
+        rt__sv f = rt__sv_sub(p, rt__sv_of(s->a)), u = rt__sv_of(s->axis), w;
+        double h = rt__sv_dot(f, u), r2 = s->type == RT_SHAPE_CONE ? s->r2 : s->r1, rho;
+        if (!(h >= 0 && h <= s->len)) return 0;
+        rho = s->r1 + (r2 - s->r1) * h / s->len;
+        w = rt__sv_sub(f, rt__sv_mul(u, h));
+        return rt__sv_dot(w, w) <= rho * rho;
+    }
+    case RT_SHAPE_DISC:
+        return rt__sv_dot(rt__sv_sub(p, rt__sv_of(s->a)), rt__sv_of(s->b)) < 0;
+    case RT_SHAPE_TORUS: {
+        double rho = sqrt(p.x * p.x + p.z * p.z) - s->r1;
+        return rho * rho + p.y * p.y < (double)s->r2 * s->r2;
+    }
+    case RT_SHAPE_QUADRIC: return rt__sh_qeval(s->q, p, NULL, NULL) < 0;
+    case RT_SHAPE_TRANSFORM: return rt_shape_inside(s->child, rt__sv_out(rt__sh_apply(s->inv, p, 1)));
+    default: return 0;
+    }
+}
+
+/* The bounds: 0 for an unbounded shape. */
+static int rt__sh_bounds(const rt_shape *s, rt__sv *lo, rt__sv *hi)
+{
+    int k;
+    switch (s->type) {
+    case RT_SHAPE_SPHERE: {
+        rt__sv r = rt__sv_mk(s->r1, s->r1, s->r1);
+        *lo = rt__sv_sub(rt__sv_of(s->a), r); *hi = rt__sv_add(rt__sv_of(s->a), r);
+        break;
+    }
+    case RT_SHAPE_BOX: *lo = rt__sv_of(s->a); *hi = rt__sv_of(s->b); break;
+    case RT_SHAPE_CYLINDER: case RT_SHAPE_CONE: case RT_SHAPE_DISC: {
+        /* a circle of radius r around axis u reaches r sqrt(1 - u_k^2) along axis k */
+        rt__sv a = rt__sv_of(s->a), b = s->type == RT_SHAPE_DISC ? a : rt__sv_of(s->b);
+        rt__sv u = rt__sv_of(s->type == RT_SHAPE_DISC ? s->b : s->axis);
+        double ra = s->r1, rb = s->type == RT_SHAPE_CONE ? s->r2 : s->r1;
+        for (k = 0; k < 3; k++) {
+            double uk = rt__sv_c(u, k), e = sqrt(1 - uk * uk > 0 ? 1 - uk * uk : 0);
+            double l0 = rt__sv_c(a, k) - ra * e, l1 = rt__sv_c(b, k) - rb * e;
+            double h0 = rt__sv_c(a, k) + ra * e, h1 = rt__sv_c(b, k) + rb * e;
+            *lo = rt__sv_set(*lo, k, l0 < l1 ? l0 : l1);
+            *hi = rt__sv_set(*hi, k, h0 > h1 ? h0 : h1);
+        }
+        break;
+    }
+    case RT_SHAPE_TORUS: {
+        double R = s->r1 + s->r2;
+        *lo = rt__sv_mk(-R, -s->r2, -R); *hi = rt__sv_mk(R, s->r2, R);
+        break;
+    }
+    case RT_SHAPE_TRANSFORM: {
+        rt__sv cl, ch;
+        int i;
+        if (!rt__sh_bounds(s->child, &cl, &ch)) return 0;
+        *lo = rt__sv_mk(DBL_MAX, DBL_MAX, DBL_MAX); *hi = rt__sv_mk(-DBL_MAX, -DBL_MAX, -DBL_MAX);
+        for (i = 0; i < 8; i++) {
+            rt__sv c = rt__sh_apply(s->m, rt__sv_mk(i & 1 ? ch.x : cl.x, i & 2 ? ch.y : cl.y, i & 4 ? ch.z : cl.z), 1);
+            for (k = 0; k < 3; k++) {
+                if (rt__sv_c(c, k) < rt__sv_c(*lo, k)) *lo = rt__sv_set(*lo, k, rt__sv_c(c, k));
+                if (rt__sv_c(c, k) > rt__sv_c(*hi, k)) *hi = rt__sv_set(*hi, k, rt__sv_c(c, k));
+            }
+        }
+        break;
+    }
+    default: return 0;
+    }
+    /* widened by more than their rounding, and by a hit point's error bound */
+    {
+        double m = rt__sv_max(*lo) > rt__sv_max(*hi) ? rt__sv_max(*lo) : rt__sv_max(*hi);
+        double e = 1e-6 * m + 1e-30;
+        *lo = rt__sv_sub(*lo, rt__sv_mk(e, e, e));
+        *hi = rt__sv_add(*hi, rt__sv_mk(e, e, e));
+    }
+    return 1;
+}
+
+static int rt__sh_intersect_fn(const void *user, const rt_ray *ray, rt_user_hit *hits, int max)
+{
+    return rt_shape_intersect((const rt_shape *)user, ray, hits, max);
+}
+static int rt__sh_inside_fn(const void *user, rt_vec3 p) { return rt_shape_inside((const rt_shape *)user, p); }
+
+RTDEF void rt_shape_desc(const rt_shape *s, int material, unsigned flags, rt_user_desc *d)
+{
+    rt__sv lo, hi;
+    memset(d, 0, sizeof *d);
+    d->intersect = rt__sh_intersect_fn;
+    d->inside = rt__sh_inside_fn;
+    d->user = s;
+    d->material = material;
+    d->flags = flags;
+    if (rt__sh_bounds(s, &lo, &hi)) { d->lo = rt__sv_out(lo); d->hi = rt__sv_out(hi); }
+    else d->unbounded = 1;
+}
+
+RTDEF rt_result rt_scene_add_shape(rt_scene *sc, const rt_shape *s, int material, unsigned flags, int *object)
+{
+    rt_user_desc d;
+    if (object) *object = -1;
+    if (!sc || !s || s->type == RT_SHAPE_NONE) return RT_ERROR_INVALID_ARGUMENT;
+    rt_shape_desc(s, material, flags, &d);
+    return rt_scene_add_user(sc, &d, object);
+}
+
+#endif /* RT_SHAPES_IMPLEMENTATION_DONE */
+#endif /* RT_SHAPES_IMPLEMENTATION */
