@@ -17,8 +17,8 @@ EX_LIBS=${EX_LIBS:-"-lm $(pkg-config --libs libpng) -lOpenEXRCore-3_1"}
 OUT=${OUT:-build/compile_out}
 
 if [ $# -eq 0 ]; then
-    set -- "minray:-DRT_NO_TRIANGLES -DRT_NO_PLANES -DRT_NO_BVH" \
-           "whitted:-DRT_NO_TRIANGLES -DRT_NO_BVH"
+    set -- "minray:-DRT_NO_TRIANGLES -DRT_NO_PLANES -DRT_NO_BVH -DRT_NO_USER_GEOMETRY" \
+           "whitted:-DRT_NO_TRIANGLES -DRT_NO_BVH -DRT_NO_USER_GEOMETRY"
 fi
 
 # text + data of an object file
@@ -90,8 +90,10 @@ done
 # macro at once: it must compile without a warning (-O2, where flow analysis warns)
 mkdir -p "$OUT" && printf '#define RT_IMPLEMENTATION\n#include "rt.h"\n' > "$OUT/one.c"
 for m in RT_NO_TRIANGLES RT_NO_SPHERES RT_NO_PLANES RT_NO_REFRACTION RT_NO_BVH RT_NO_SIMD \
+         RT_NO_USER_GEOMETRY \
          "RT_NO_TRIANGLES RT_NO_SPHERES RT_NO_PLANES" \
-         "RT_NO_TRIANGLES RT_NO_SPHERES RT_NO_PLANES RT_NO_REFRACTION RT_NO_BVH RT_NO_SIMD"; do
+         "RT_NO_TRIANGLES RT_NO_SPHERES RT_NO_PLANES RT_NO_USER_GEOMETRY" \
+         "RT_NO_TRIANGLES RT_NO_SPHERES RT_NO_PLANES RT_NO_REFRACTION RT_NO_BVH RT_NO_SIMD RT_NO_USER_GEOMETRY"; do
     flags=$(for w in $m; do printf -- '-D%s ' "$w"; done)
     # shellcheck disable=SC2086  # flags are word lists
     if $EX_CC -std=c99 -Wall -Wextra -pedantic -Werror -O2 -I. $flags -c "$OUT/one.c" -o "$OUT/one.o"; then

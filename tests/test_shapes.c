@@ -45,19 +45,19 @@ static double rnd_in(double a, double b) { return a + (b - a) * rnd(); }
 
 /* ---- the references: an implicit f (negative inside, |grad f| = 1 near the surface where
    that is easy) and the surface distance for each shape, in double ---- */
-typedef struct ref {
+typedef struct refshape {
     int type;
     double a[3], b[3], r1, r2, q[10];
     int open;
     double m[12], inv[12];         /* for transformed references */
     int transformed;
-} ref;
+} refshape;
 
 static double len3(const double *v) { return sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
 static double dot3(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
 /* The signed distance (or a function with the surface as its zero set), inside < 0. */
-static double ref_f(const ref *R, const double *pw)
+static double ref_f(const refshape *R, const double *pw)
 {
     double p[3];
     int k;
@@ -119,14 +119,14 @@ static double ref_f(const ref *R, const double *pw)
 
 /* In world units: a transformed reference's f is in object units, scaled by at most the
    inverse's norm; the tolerances below allow for it through this factor. */
-static double ref_scale(const ref *R)
+static double ref_scale(const refshape *R)
 {
     if (!R->transformed) return 1;
     return sqrt(R->m[0] * R->m[0] + R->m[1] * R->m[1] + R->m[2] * R->m[2] + R->m[4] * R->m[4] + R->m[5] * R->m[5] +
                 R->m[6] * R->m[6] + R->m[8] * R->m[8] + R->m[9] * R->m[9] + R->m[10] * R->m[10]);
 }
 
-static int ref_inside(const ref *R, const double *p)
+static int ref_inside(const refshape *R, const double *p)
 {
     if (R->type == RT_SHAPE_QUADRIC) {
         double q = ref_f(R, p);
@@ -136,7 +136,7 @@ static int ref_inside(const ref *R, const double *p)
 }
 
 /* The gradient direction of f by central differences. */
-static void ref_normal(const ref *R, const double *p, double *n)
+static void ref_normal(const refshape *R, const double *p, double *n)
 {
     double h = 1e-6 * (1 + len3(p)), l;
     int k;
@@ -152,7 +152,7 @@ static void ref_normal(const ref *R, const double *p, double *n)
 
 /* Near an edge (box, cylinder, cone rims) the normal jumps: such hits are not judged by
    their normal. */
-static int near_edge(const ref *R, const double *pw)
+static int near_edge(const refshape *R, const double *pw)
 {
     double p[3];
     int k, near = 0;
@@ -181,7 +181,7 @@ static int near_edge(const ref *R, const double *pw)
 }
 
 /* For a disc: on its plane, within its ring. */
-static int disc_extent_ok(const ref *R, const double *pw)
+static int disc_extent_ok(const refshape *R, const double *pw)
 {
     double f[3] = { pw[0] - R->a[0], pw[1] - R->a[1], pw[2] - R->a[2] }, n[3], w2;
     double nl = len3(R->b);
@@ -194,7 +194,7 @@ static int disc_extent_ok(const ref *R, const double *pw)
 typedef struct shape_case {
     const char *name;
     rt_shape shape;
-    ref ref;
+    refshape ref;
 } shape_case;
 
 static void v3(double *d, double x, double y, double z) { d[0] = x; d[1] = y; d[2] = z; }
