@@ -491,11 +491,7 @@ int main(void)
     long total_exact = 0, total = 0;
     const char *only = getenv("TEST_PATTERN_ONLY");  /* a substring of the case names, to debug */
 
-    if (!CHECK(povray_present())) {
-        printf("POV-Ray 3.7 is needed for this test: install it with\n"
-               "    sudo apt-get install povray\n");
-        return check_summary("pattern");
-    }
+    if (!povray_needed()) return check_summary("pattern");
     tables = (pov_pattern_tables *)malloc(sizeof *tables);
     if (!CHECK(tables != NULL)) return check_summary("pattern");
     pov_pattern_tables_init(tables);
