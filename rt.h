@@ -3068,7 +3068,11 @@ RTDEF rt_color rt_shadow(rt_context *ctx, const rt_hit *hit, const rt_path *path
             const rt_interior *in = &ctx->scene->materials[h.material].interior;
             int at = rt__in_path(&inside, h.object);
             if (at >= 0) {       /* leaving: fade over the way inside, which began at ray.org */
-                if (in->fade_distance != 0) att = rt__cmul(att, rt__fade(in, h.t));
+                /* POV-Ray fades shadow rays only with fade_power > 0, seen rays with any
+                   fade_power: fade_power 0 keeps (1 + fade_color) / 2 of what is seen through
+                   the interior and all of the light that shines through it */
+                if (in->fade_power > 0 && fabs(in->fade_distance) > RT__POV_EPSILON)
+                    att = rt__cmul(att, rt__fade(in, h.t));
                 inside.interiors[at] = inside.interiors[--inside.interior_count];
             } else if (inside.interior_count < RT_MAX_INTERIORS) {
                 inside.interiors[inside.interior_count++] = h.object;

@@ -403,16 +403,54 @@ static const char fade_shadow_pov[] =
     "sphere { <0,0,-7>, 1 pigment { rgbt <1,1,1,1> } finish { ambient 0 diffuse 0 }\n"
     "  interior { ior 1 fade_distance 1 fade_power 2 fade_color <0.5,0.25,0> } }\n";
 
-static float *fade_shadow_rt(void)
+static float *fade_shadow_power(float power)
 {
     rt_scene *s = NULL;
-    rt_material m = mat(1, 1, 1), g = fade_glass(2);
+    rt_material m = mat(1, 1, 1), g = fade_glass(power);
     CHECK_INT(rt_scene_create(&s, NULL), RT_OK);
     m.finish.ambient = rt_rgb(0, 0, 0);
     m.finish.diffuse = 1;
     CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 1, add(s, &m), 0), RT_OK);
     CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, -7), 1, add(s, &g), 0), RT_OK);
     light(s, rt_vec(0, 0, -10), 1, 1, 1, 0, 0);
+    return rt_render_scene(s, cam5(), 1, 1);
+}
+
+static float *fade_shadow_rt(void) { return fade_shadow_power(2); }
+
+/* fade_power 0 and below: POV-Ray's shadow rays pass such an interior unfaded, while what
+   is seen through it fades (the next case); POV-Ray's interior/atten1.pov sample has one */
+static const char fade_shadow0_pov[] =
+    "camera { location <0,0,-5> look_at 0 right x up y }\n"
+    "light_source { <0,0,-10> rgb 1 }\n"
+    "plane { z, 1 pigment { rgb 1 } finish { ambient 0 diffuse 1 } }\n"
+    "sphere { <0,0,-7>, 1 pigment { rgbt <1,1,1,1> } finish { ambient 0 diffuse 0 }\n"
+    "  interior { ior 1 fade_distance 1 fade_power 0 fade_color <0.5,0.25,0> } }\n";
+static const char fade_shadow_neg_pov[] =
+    "camera { location <0,0,-5> look_at 0 right x up y }\n"
+    "light_source { <0,0,-10> rgb 1 }\n"
+    "plane { z, 1 pigment { rgb 1 } finish { ambient 0 diffuse 1 } }\n"
+    "sphere { <0,0,-7>, 1 pigment { rgbt <1,1,1,1> } finish { ambient 0 diffuse 0 }\n"
+    "  interior { ior 1 fade_distance 1 fade_power -1 fade_color <0.5,0.25,0> } }\n";
+
+static float *fade_shadow0_rt(void) { return fade_shadow_power(0); }
+static float *fade_shadow_neg_rt(void) { return fade_shadow_power(-1); }
+
+static const char fade_seen0_pov[] =
+    "camera { location <0,0,-5> look_at 0 right x up y }\n"
+    "sphere { 0, 1 pigment { rgbt <1,1,1,1> } finish { ambient 0 diffuse 0 }\n"
+    "  interior { ior 1 fade_distance 1 fade_power 0 fade_color <0.5,0.25,0> } }\n"
+    "plane { z, 3 pigment { rgb <0.9,0.8,0.7> } finish { ambient 1 diffuse 0 } }\n";
+
+static float *fade_seen0_rt(void)
+{
+    rt_scene *s = NULL;
+    rt_material m = mat(0.9f, 0.8f, 0.7f), g = fade_glass(0);
+    CHECK_INT(rt_scene_create(&s, NULL), RT_OK);
+    m.finish.ambient = rt_rgb(1, 1, 1);
+    m.finish.diffuse = 0;
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add(s, &g), 0), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 3, add(s, &m), 0), RT_OK);
     return rt_render_scene(s, cam5(), 1, 1);
 }
 
@@ -659,6 +697,9 @@ int main(void)
     };
     static const scene_case pixels[] = {
         { "shadow through a fading sphere", fade_shadow_pov, fade_shadow_rt },
+        { "shadow through a sphere with fade_power 0", fade_shadow0_pov, fade_shadow0_rt },
+        { "shadow through a sphere with fade_power -1", fade_shadow_neg_pov, fade_shadow_neg_rt },
+        { "seen through a sphere with fade_power 0", fade_seen0_pov, fade_seen0_rt },
         { "exponential fade, ior 1.3", fade_exp_pov, fade_exp_rt },
         { "fresnel, conserve_energy, filter at 45 degrees", conserve_pov, conserve_rt },
         { "the same from inside the glass (TIR)", inside_pov, inside_rt },

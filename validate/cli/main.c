@@ -40,7 +40,7 @@ typedef struct options {
     int threads, block;
     double start_row, end_row;     /* +SR/+ER: a row number, or a fraction when in (0, 1] */
     int verbose, quiet;
-    const char *libs[MAX_LIBS];
+    const char *libs[MAX_LIBS + 1];   /* and the standard includes' folder */
     int nlibs;
     int ray_tree, tree_x, tree_y;  /* --ray-tree X,Y */
     const char *tree_out;          /* --ray-tree-out PREFIX */
@@ -312,7 +312,7 @@ static void usage(void)
          "  +WT<n>          threads for the BVH build and the render (default: all cores)\n"
          "  +SR<n> +ER<n>   render rows n..m only (from 1; fractions of the height below 1); the rest is black\n"
          "  +BS<n>          block size (default 32)\n"
-         "  +L<dir>         folder searched for #include (default /usr/share/povray-3.7/include)\n"
+         "  +L<dir>         folder searched for #include, before /usr/share/povray-3.7/include\n"
          "  +V -V -GA -D -UA +Q9   accepted\n"
          "INI forms: Input_File_Name= Output_File_Name= Width= Height= Antialias= Antialias_Threshold=\n"
          "  Antialias_Depth= Sampling_Method= Jitter= Jitter_Amount= Output_File_Type= Work_Threads= ...\n"
@@ -937,6 +937,9 @@ int main(int argc, char **argv)
     po = pov_options_default();
     po.image_width = o.width;
     po.image_height = o.height;
+    /* POV-Ray's +L adds to the library paths of its povray.ini, which hold the standard
+       includes; rt has no povray.ini, so their folder comes after the given ones */
+    if (o.nlibs) o.libs[o.nlibs++] = "/usr/share/povray-3.7/include";
     po.library_paths = o.nlibs ? o.libs : NULL;
     po.library_path_count = o.nlibs;
     po.warning = warning;
