@@ -6,6 +6,8 @@
 #   make validate          render every scene in POV-Ray and in rt, compare, report and gate:
 #                          build/validate/report.html (VALIDATE_ARGS="--size 640x480 ...")
 #   make validate-small    the same at 160x120 with one timed run (part of make test)
+#   make validate-samples  POV-Ray's own sample scenes (povray-examples) in both renderers:
+#                          build/samples/report.html (SAMPLES_ARGS="--shard 1/4 ...")
 #   make install           install rt.h, rt_image.h and rt.pc (PREFIX=/usr/local, DESTDIR)
 #   make clean             remove build/
 #   make V=1 ...           show the commands
@@ -77,10 +79,12 @@ T_RESULTS := $(T_BINS:=.rc)
 CO_RESULT := $(BUILD)/compile_out/rc
 # the validation run at small size and the metrics' reference test (see "validation" below)
 VAL_RESULTS := $(BUILD)/validate-small/rc $(BUILD)/metrics_ref/rc $(BUILD)/harness_test/rc
+# and the sample scenes that render today, with the sample runner's own test
+VAL_RESULTS += $(BUILD)/samples-small/rc $(BUILD)/samples_test/rc
 # and the numerical-stability suite at small size (see "numerical stability" below)
 VAL_RESULTS += $(BUILD)/stability-quick/rc
 
-.PHONY: all examples test test-results install clean deps $(EX_RUNS) validate validate-small validate-deps
+.PHONY: all examples test test-results install clean deps $(EX_RUNS) validate validate-small validate-deps validate-samples
 
 # make -j clean all: clean first, then build
 ifneq ($(filter clean,$(MAKECMDGOALS)),)
@@ -173,7 +177,7 @@ VALIDATE_ARGS ?=
 VAL_CFLAGS     = -std=c99 $(WARN) -O2 -I. -Iexamples $(IMG_CFLAGS)
 VAL_TOOLS     := $(BUILD)/rt $(BUILD)/imgcmp $(BUILD)/validate/gen_scene
 REF_PKGS      := flip-evaluator scikit-image numpy
-VAL_PKGS      := povray chromium python3 python3-venv
+VAL_PKGS      := povray povray-examples chromium python3 python3-venv
 
 all: $(BUILD)/imgcmp $(BUILD)/validate/gen_scene
 
@@ -199,6 +203,29 @@ $(BUILD)/validate-small/rc: validate-deps $(VAL_TOOLS)
 	@CC='$(CC)' $(PYTHON) validate/harness/harness.py --small --out $(@D) > $(@D)/log 2>&1; echo $$? > $@; \
 	if [ "$$(cat $@)" = 0 ]; then echo "  PASS    validate-small  $$(tail -n 1 $(@D)/log)"; \
 	else echo "  FAIL    validate-small, see $(@D)/log:"; grep '^FAIL' $(@D)/log | head -n 20 | sed 's/^/          /'; fi
+
+# POV-Ray's sample scenes: validate/harness/samples.py gives each one outcome (matches, differs,
+# rejected, beyond Whitted, POV-Ray failed, rt failed; see its header). make test runs the ones
+# that render today at 80x60, each of which must match, and tests/samples_test.py.
+SAMPLES_ARGS  ?=
+SAMPLES_SMALL := interior/atten1
+
+validate-samples: validate-deps $(BUILD)/rt $(BUILD)/imgcmp
+	$(Q)$(PYTHON) validate/harness/samples.py $(SAMPLES_ARGS)
+
+$(BUILD)/samples-small/rc: validate-deps $(BUILD)/rt $(BUILD)/imgcmp
+	@mkdir -p $(@D)
+	@$(PYTHON) validate/harness/samples.py --only $(SAMPLES_SMALL) --size 80x60 --expect-match --out $(@D) \
+	  > $(@D)/log 2>&1; echo $$? > $@; \
+	if [ "$$(cat $@)" = 0 ]; then echo "  PASS    samples-small  $$(tail -n 1 $(@D)/log)"; \
+	else echo "  FAIL    samples-small, see $(@D)/log:"; grep '^FAIL' $(@D)/log | head -n 20 | sed 's/^/          /'; fi
+
+$(BUILD)/samples_test/rc: tests/samples_test.py validate/harness/samples.py validate/harness/harness.py \
+    $(BUILD)/rt $(BUILD)/imgcmp | validate-deps
+	@mkdir -p $(@D)
+	@$(PYTHON) tests/samples_test.py > $(@D)/log 2>&1; echo $$? > $@; line=$$(tail -n 1 $(@D)/log); \
+	if [ "$$(cat $@)" = 0 ]; then echo "  PASS    samples_test  $${line#*: }"; \
+	else echo "  FAIL    samples_test  $${line#*: }, see $(@D)/log"; fi
 
 # The interpreter with the reference packages: $(PYTHON) if it has them, else a venv.
 $(BUILD)/metrics_ref/python: | validate-deps
@@ -228,6 +255,7 @@ validate-deps: deps
 	@check() { missing=; \
 	  command -v povray >/dev/null 2>&1 || missing="$$missing povray"; \
 	  command -v chromium >/dev/null 2>&1 || missing="$$missing chromium"; \
+	  dpkg -s povray-examples >/dev/null 2>&1 || missing="$$missing povray-examples"; \
 	  $(PYTHON) -c 'import tomllib' 2>/dev/null || missing="$$missing python3(3.11+)"; \
 	  $(PYTHON) -c 'import flip_evaluator, skimage, numpy' 2>/dev/null || \
 	    $(PYTHON) -c 'import ensurepip' 2>/dev/null || missing="$$missing python3-venv"; \

@@ -271,7 +271,8 @@ def run_scene(args, scene, gates, workroot):
     try:
         if rec["pov"]["image"] and rec["rt"]["image"]:
             c = harness.imgcmp(args, pov_exr, rt_exr, maps=os.path.join(dest, "m"))
-            c.pop("worst_tiles", None)
+            for k in ("worst_tiles", "ref", "test"):     # the scratch folder's paths, and tiles unused
+                c.pop(k, None)
             rec["compare"] = c
             rec["images"] = {"pov": "m-ref.png", "rt": "m-test.png", "flip": "m-flip.png", "diff": "m-diff.png"}
         elif rec["pov"]["image"]:
@@ -428,6 +429,11 @@ table.rows img{width:120px;height:90px;image-rendering:pixelated;border:1px soli
 """
 
 
+def shorten(text, meta):
+    """Paths in messages, relative to the samples' folder; the standard includes as include/."""
+    return text.replace(meta["examples"] + "/", "").replace(LIBRARY + "/", "include/")
+
+
 def write_html(path, meta, results, outdir):
     order = {o: i for i, o in enumerate(["rt-failed", "differs", "matches", "povray-failed", "rejected", "beyond"])}
     results = sorted(results, key=lambda r: (order[r["outcome"]], r["scene"]))
@@ -477,9 +483,9 @@ def write_html(path, meta, results, outdir):
              "<tr><th>feature</th><th>scenes</th><th></th><th>met most in</th></tr>")
     top = hist[0][1] if hist else 1
     for key, n, scenes, where in hist:
-        h.append(f"<tr><td style='text-align:left'>{escape(key)}</td><td>{n}</td>"
+        h.append(f"<tr><td style='text-align:left'>{escape(shorten(key, meta))}</td><td>{n}</td>"
                  f"<td style='text-align:left'><span class='bar' style='width:{max(2, 300 * n // top)}px' "
-                 f"title='{escape(', '.join(scenes))}'></span></td><td style='text-align:left'>{escape(where)}</td></tr>")
+                 f"title='{escape(', '.join(scenes))}'></span></td><td style='text-align:left'>{escape(shorten(where, meta))}</td></tr>")
     h.append("</table>")
 
     charts = [r for r in results if r.get("ladder")]
@@ -515,7 +521,7 @@ def write_html(path, meta, results, outdir):
                  f"<td>{harness.pct(c and c['frac_within_step'], '.2f')}</td>"
                  f"<td>{harness.fmt(pt, '.3f')} / {harness.fmt(rtt, '.3f')}</td>"
                  f"<td>{harness.fmt(pt / rtt if pt and rtt else None, '.2f')}×</td>"
-                 f"<td class='err'>{escape(r['detail'])}</td></tr>")
+                 f"<td class='err'>{escape(shorten(r['detail'], meta))}</td></tr>")
     h.append("</table><p class='meta'>All numbers are in results.json and results.csv beside this page.</p></body></html>")
     with open(path + ".tmp", "w") as f:
         f.write("\n".join(h))
@@ -671,7 +677,7 @@ def main():
                 r = fut.result()
                 results.append(r)
                 log(f"  [{i:3d}/{len(scenes)}] {r['scene']:34s} {OUTCOME_LABEL[r['outcome']]:15s} "
-                    f"{r['pov'].get('wall_s', 0):6.2f} s / {r['rt'].get('wall_s', 0):6.2f} s  {r['detail'][:110]}")
+                    f"{r['pov'].get('wall_s', 0):6.2f} s / {r['rt'].get('wall_s', 0):6.2f} s  {shorten(r['detail'], meta)[:110]}")
     finally:
         shutil.rmtree(workroot, ignore_errors=True)
     meta["run_wall_s"] = round(time.perf_counter() - t0, 1)

@@ -1,0 +1,187 @@
+#!/usr/bin/env python3
+"""samples_test.py - validate/harness/samples.py: its outcomes, its scan, its shards.
+
+    python3 tests/samples_test.py [--rt build/rt] [--imgcmp build/imgcmp]
+
+Checks the outcome of hand-made render records (each of the six, and rt's failures: a
+signal, a timeout, another exit status, an exit without a message), the parse of rt's first
+error, the scan for what is beyond Whitted (comments, strings and longer words do not count,
+includes are followed), that the shards of a list are disjoint and cover it, and then runs
+samples.py on a few sample scenes at 64x48 three ways, whole and as shards 1/2 and 2/2
+merged: the merged results must equal the whole run's, timings aside, and --merge must
+refuse a missing shard and a scene in two parts. Prints "samples_test: N checks, M failed".
+"""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
+sys.path.insert(0, os.path.join(ROOT, "validate", "harness"))
+import samples  # noqa: E402
+
+# one that renders and matches at 64x48, one rejected, one POV-Ray cannot parse, one beyond
+SCENES = "interior/atten1,objects/blob1a,portfolio/__empty,interior/media/media1"
+count = failed = 0
+
+
+def check(what, cond):
+    global count, failed
+    count += 1
+    if not cond:
+        failed += 1
+        print(f"FAIL {what}")
+
+
+GATES = {"same_min_frac_within_half_step": 0.999, "same_max_frac_flip_above_half": 0.0}
+
+
+def outcome(rt, pov=None, beyond=(), compare=None):
+    rec = {"scene": "x/y", "beyond": list(beyond), "rt": rt,
+           "pov": pov or {"returncode": 0, "image": True, "stderr": ""}}
+    loc, msg, feature = samples.rt_message(rt)
+    if loc:
+        rec["rt_error"] = {"location": loc, "message": msg, "feature": feature}
+    if compare:
+        rec["compare"] = compare
+    samples.classify(rec, GATES)
+    return rec["outcome"]
+
+
+def cmp(within, above):
+    return {"frac_within_step": within, "flip_ldr": {"frac_above_half": above, "mean": 0.01}}
+
+
+def unit_checks():
+    ok = {"returncode": 0, "image": True, "stderr": "", "trace_s": 0.1}
+    unsupported = {"returncode": 1, "image": False, "stderr": "rt: /a/b.pov:3:5: 'blob' is not supported by rt"}
+    check("matches", outcome(ok, compare=cmp(1.0, 0.0)) == "matches")
+    check("differs: share within a half step", outcome(ok, compare=cmp(0.99, 0.0)) == "differs")
+    check("differs: FLIP > 0.5", outcome(ok, compare=cmp(1.0, 0.001)) == "differs")
+    check("beyond: differs with radiosity in the scene",
+          outcome(ok, compare=cmp(0.5, 0.1), beyond=["radiosity (a:1)"]) == "beyond")
+    check("matches wins over a detected keyword", outcome(ok, compare=cmp(1.0, 0.0), beyond=["media (a:1)"]) == "matches")
+    check("rejected", outcome(unsupported) == "rejected")
+    check("beyond: rt names the construct",
+          outcome({**unsupported, "stderr": "rt: /a.pov:1:1: 'photons' is not supported by rt"}) == "beyond")
+    check("beyond: rejected, keyword in the scene", outcome(unsupported, beyond=["media (a:1)"]) == "beyond")
+    check("rejected: another message", outcome({**unsupported, "stderr": "rt: /a.pov:2:1: expected a number"}) == "rejected")
+    check("povray-failed", outcome(unsupported, pov={"returncode": 1, "image": False, "stderr": "Parse Error"}) == "povray-failed")
+    check("povray-failed: timeout", outcome(ok, pov={"returncode": -9, "image": False, "timed_out": 5, "stderr": ""}) == "povray-failed")
+    check("rt-failed: signal", outcome({"returncode": -11, "image": False, "stderr": ""}) == "rt-failed")
+    check("rt-failed: timeout", outcome({"returncode": -9, "image": False, "stderr": "", "timed_out": 5}) == "rt-failed")
+    check("rt-failed: exit status 134", outcome({"returncode": 134, "image": False, "stderr": ""}) == "rt-failed")
+    check("rt-failed: exit status 2 (its command line)",
+          outcome({"returncode": 2, "image": False, "stderr": "rt: +GF: option not supported"}) == "rt-failed")
+    check("rt-failed: exit 1 without a message", outcome({"returncode": 1, "image": False, "stderr": "oops"}) == "rt-failed")
+    check("rt-failed: exit 0 without an image", outcome({"returncode": 0, "image": False, "stderr": ""}) == "rt-failed")
+    check("rt-failed even where POV-Ray failed",
+          outcome({"returncode": -6, "image": False, "stderr": ""}, pov={"returncode": 1, "image": False, "stderr": ""}) == "rt-failed")
+    loc, msg, feature = samples.rt_message(unsupported)
+    check(f"rt_message: {loc} {feature}", loc == "/a/b.pov:3:5" and feature == "blob")
+
+    with tempfile.TemporaryDirectory() as tmp:
+        with open(os.path.join(tmp, "a.pov"), "w") as f:
+            f.write('// radiosity in a comment\n/* photons /* nested */ media */\n#declare S = "media";\n'
+                    'object { X no_radiosity }\n#include "b.inc"\n')
+        with open(os.path.join(tmp, "b.inc"), "w") as f:
+            f.write("\n\ninterior { media { scattering { 1, 1 } } }\n")
+        found = samples.scan_beyond(os.path.join(tmp, "a.pov"), [])
+        want = [f"media ({tmp}/b.inc:3)", f"media scattering ({tmp}/b.inc:3)"]
+        check(f"scan_beyond: {found}", found == want)
+        with open(os.path.join(tmp, "a.pov"), "w") as f:
+            f.write("sphere { 0, 1 }\n")
+        check("scan_beyond: nothing", samples.scan_beyond(os.path.join(tmp, "a.pov"), []) == [])
+
+    names = [f"s{i:03d}" for i in range(23)]
+    parts = [samples.shard_of(names, k, 4) for k in range(1, 5)]
+    check("shards cover the list", sorted(sum(parts, [])) == names)
+    check("shards are disjoint", len(set(sum(parts, []))) == len(names))
+    check("shards differ by at most one", max(map(len, parts)) - min(map(len, parts)) <= 1)
+    check("shard 1/1 is the list", samples.shard_of(names, 1, 1) == names)
+
+
+def strip(rec):
+    """A scene record without what depends on timing or on the run's own folders."""
+    r = json.loads(json.dumps(rec))
+    for who in ("pov", "rt"):
+        for k in samples.TIMING_KEYS:
+            r[who].pop(k, None)
+        r[who].pop("stderr", None)      # POV-Ray's statistics hold times
+    r.pop("speedup", None)
+    if "ladder" in r:
+        r["ladder"] = {k: [p[1] for p in r["ladder"][k]] for k in ("curve_pov", "curve_rt")}
+    return r
+
+
+def run(args, what, should_fail=False):
+    p = subprocess.run([sys.executable, os.path.join(ROOT, "validate", "harness", "samples.py"), *args],
+                       capture_output=True, text=True)
+    if (p.returncode != 0) != should_fail:
+        print(f"{what}: exit status {p.returncode}\n{p.stdout[-3000:]}\n{p.stderr[-3000:]}")
+    return p
+
+
+def end_to_end(rt, imgcmp):
+    common = ["--rt", rt, "--imgcmp", imgcmp, "--only", SCENES, "--size", "64x48", "--jobs", "2"]
+    with tempfile.TemporaryDirectory() as tmp:
+        whole, a, b, merged = (os.path.join(tmp, n) for n in ("whole", "a", "b", "merged"))
+        check("whole run", run(common + ["--out", whole, "--no-screenshot"], "whole").returncode == 0)
+        check("shard 1/2", run(common + ["--out", a, "--shard", "1/2", "--no-screenshot"], "1/2").returncode == 0)
+        check("shard 2/2", run(common + ["--out", b, "--shard", "2/2", "--no-screenshot"], "2/2").returncode == 0)
+        check("merge", run(["--merge", a, b, "--out", merged], "merge").returncode == 0)
+        try:
+            with open(os.path.join(whole, "results.json")) as f:
+                w = json.load(f)
+            with open(os.path.join(merged, "results.json")) as f:
+                m = json.load(f)
+        except (OSError, ValueError) as e:
+            check(f"results: {e}", False)
+            return
+        outcomes = {r["scene"]: r["outcome"] for r in w["scenes"]}
+        print("samples_test: outcomes " + ", ".join(f"{k} {v}" for k, v in sorted(outcomes.items())))
+        check(f"outcomes {outcomes}", outcomes == {"interior/atten1": "matches", "objects/blob1a": "rejected",
+                                                   "portfolio/__empty": "povray-failed",
+                                                   "interior/media/media1": "beyond"})
+        check("atten1 has its error-against-time ladder",
+              len(next(r for r in w["scenes"] if r["scene"] == "interior/atten1").get("ladder", {}).get("curve_rt", [])) == 5)
+        ws = sorted((strip(r) for r in w["scenes"]), key=lambda r: r["scene"])
+        ms = sorted((strip(r) for r in m["scenes"]), key=lambda r: r["scene"])
+        check("merged scenes equal the whole run's, timings aside", ws == ms)
+        for x, y in zip(ws, ms):
+            if x != y:
+                print(f"  differs: {x['scene']}: " + ", ".join(k for k in x if x.get(k) != y.get(k)))
+        check("merged counts", m["meta"]["counts"] == w["meta"]["counts"])
+        check("merged histogram", m["meta"]["histogram"] == w["meta"]["histogram"])
+        for part in ("a", "b"):
+            for f in ("results.json", "results.csv", "report.html"):
+                check(f"{part}/{f} written", os.path.exists(os.path.join(tmp, part, f)))
+        with open(os.path.join(merged, "results.csv")) as f:
+            check("merged CSV: a header and one row a scene", len(f.read().strip().splitlines()) == 1 + len(outcomes))
+        check("merged report shows every scene's images", all(
+            os.path.exists(os.path.join(merged, "img", samples.scene_id(r["scene"]), p))
+            for r in m["scenes"] for p in r["images"].values()))
+        check("merge refuses a missing shard",
+              run(["--merge", a, "--out", os.path.join(tmp, "bad1")], "merge 1 of 2", True).returncode != 0)
+        check("merge refuses a scene in two parts",
+              run(["--merge", whole, a, "--out", os.path.join(tmp, "bad2")], "merge twice", True).returncode != 0)
+
+
+def main():
+    rt, imgcmp = os.path.join(ROOT, "build", "rt"), os.path.join(ROOT, "build", "imgcmp")
+    argv = sys.argv[1:]
+    while argv:
+        opt = argv.pop(0)
+        if opt in ("--rt", "--imgcmp") and argv:
+            rt, imgcmp = (argv.pop(0), imgcmp) if opt == "--rt" else (rt, argv.pop(0))
+        else:
+            raise SystemExit(__doc__)
+    unit_checks()
+    end_to_end(rt, imgcmp)
+    print(f"samples_test: {count} checks, {failed} failed")
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
