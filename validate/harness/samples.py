@@ -447,7 +447,8 @@ def write_html(path, meta, results, outdir):
          f"{counts['povray-failed']} POV-Ray failed, <b>{counts['rt-failed']} rt failed</b>. "
          f"{meta['width']}x{meta['height']} pixels, −A, {meta['threads']} thread(s) per render, "
          f"{meta['jobs']} scene(s) at a time, timeout {meta['timeout_s']} s per render; "
-         f"the run took {meta.get('run_wall_s', 0):.0f} s.</p><table class='meta'>"]
+         f"{'the longest part' if meta.get('merged_parts') else 'the run'} took {meta.get('run_wall_s', 0):.0f} s.</p>"
+         "<table class='meta'>"]
     for k in ("date", "commit", "povray", "rt", "examples", "shards"):
         h.append(f"<tr><td>{k}</td><td>{escape(str(meta.get(k, '')))}</td></tr>")
     m = meta["machine"]
@@ -503,7 +504,7 @@ def write_html(path, meta, results, outdir):
         h.append("</div>")
 
     h.append("<h2>Scenes</h2><table class='sum rows'><tr><th>scene</th><th>outcome</th><th>POV-Ray</th><th>rt</th>"
-             "<th>LDR-FLIP</th><th>LDR-FLIP<br>mean</th><th>&gt;0.5</th><th>within<br>½ step</th>"
+             "<th>FLIP map</th><th>LDR-FLIP<br>mean</th><th>&gt;0.5</th><th>within<br>½ step</th>"
              "<th>trace POV-Ray<br>/ rt (s)</th><th>speed-up</th><th>detail</th></tr>")
     for r in results:
         dest = os.path.join(outdir, "img", scene_id(r["scene"]))
@@ -520,7 +521,7 @@ def write_html(path, meta, results, outdir):
                  f"<td>{harness.pct(c and c['flip_ldr']['frac_above_half'])}</td>"
                  f"<td>{harness.pct(c and c['frac_within_step'], '.2f')}</td>"
                  f"<td>{harness.fmt(pt, '.3f')} / {harness.fmt(rtt, '.3f')}</td>"
-                 f"<td>{harness.fmt(pt / rtt if pt and rtt else None, '.2f')}×</td>"
+                 f"<td>{harness.fmt(pt / rtt, '.2f') + '×' if pt and rtt else '–'}</td>"
                  f"<td class='err'>{escape(shorten(r['detail'], meta))}</td></tr>")
     h.append("</table><p class='meta'>All numbers are in results.json and results.csv beside this page.</p></body></html>")
     with open(path + ".tmp", "w") as f:
@@ -602,6 +603,7 @@ def merge(args):
     meta["shard"] = None
     meta["shards"] = f"merged from {len(metas)} parts ({', '.join(args.merge)})"
     meta["run_wall_s"] = max(m.get("run_wall_s", 0) for m in metas)
+    meta["merged_parts"] = len(metas)
     meta["date"] = max(m["date"] for m in metas)
     return finish(args, meta, results)
 
