@@ -210,7 +210,10 @@ def render(who, program, scene_file, libdir, out, w, h, opts, cwd, timeout, thre
         so, se = p.communicate(timeout=timeout)
         r["returncode"] = p.returncode
     except subprocess.TimeoutExpired:
-        os.killpg(p.pid, signal.SIGKILL)
+        try:
+            os.killpg(p.pid, signal.SIGKILL)
+        except ProcessLookupError:     # it ended just now
+            pass
         so, se = p.communicate()
         r["returncode"], r["timed_out"] = p.returncode, timeout
     r["wall_s"] = round(time.perf_counter() - t0, 4)
@@ -283,7 +286,7 @@ def run_scene(args, scene, gates, workroot):
             harness.imgcmp(args, rt_exr, rt_exr, maps=os.path.join(work, "m"))
             shutil.copy(os.path.join(work, "m-ref.png"), os.path.join(dest, "rt.png"))
             rec["images"] = {"rt": "rt.png"}
-    except RuntimeError as e:
+    except (RuntimeError, ValueError, OSError) as e:    # imgcmp failed or wrote no JSON
         rec["compare_error"] = str(e)
     classify(rec, gates)
     if rec["outcome"] == "matches" and args.ladder:
@@ -352,7 +355,7 @@ def ladder(args, rec, scene_file, libdir, work):
         for key, p in paths.items():
             if key != f"pov_{harness.POV_REF}":
                 pseudo["compare"][f"{key}~pov_ref"] = harness.imgcmp(args, ref, p)
-    except RuntimeError as e:
+    except (RuntimeError, ValueError, OSError) as e:
         rec["ladder_error"] = str(e)
         return
     harness.derive(pseudo)
