@@ -4,6 +4,7 @@
     python3 validate/harness/samples.py [options]
     python3 validate/harness/samples.py --shard K/N --out DIR_K ...
     python3 validate/harness/samples.py --merge DIR_1 ... DIR_N --out DIR
+    python3 validate/harness/samples.py --merge DIR --out DIR     (the report again, from DIR's results)
 
 For every .pov of the installed samples (sorted by path; --only picks some), both renderers
 get the same command line (OPTIONS below, the scene's folder as +L, run in a scratch folder
@@ -396,20 +397,22 @@ def write_csv(path, results):
 
 
 def histogram(results):
-    """[(feature, count, [scenes], most common location)] over the rejected scenes, most first;
-    rejections without a quoted construct count under their message."""
-    h = {}
+    """[(feature, count, [scenes], most common location, count among the scenes beyond Whitted)]
+    over the rejected scenes, most first; rejections without a quoted construct count under
+    their message."""
+    h, beyond = {}, {}
     for r in results:
-        if r["outcome"] != "rejected":
-            continue
         e = r.get("rt_error") or {}
         key = e.get("feature") or f"(other) {e.get('message', '')}"
-        h.setdefault(key, []).append(r)
+        if r["outcome"] == "rejected":
+            h.setdefault(key, []).append(r)
+        elif r["outcome"] == "beyond" and e:
+            beyond[key] = beyond.get(key, 0) + 1
     out = []
     for key, rs in h.items():
         locs = [x["rt_error"]["location"].rsplit(":", 1)[0] for x in rs]
         where = max(set(locs), key=locs.count)
-        out.append((key, len(rs), [x["scene"] for x in rs], f"{where} ({locs.count(where)}×)"))
+        out.append((key, len(rs), [x["scene"] for x in rs], f"{where} ({locs.count(where)}×)", beyond.get(key, 0)))
     return sorted(out, key=lambda t: (-t[1], t[0]))
 
 
@@ -483,13 +486,14 @@ def write_html(path, meta, results, outdir):
     hist = histogram(results)
     h.append("<h2>First missing feature (rejected scenes)</h2><p class='meta'>The construct quoted in rt's "
              "first \"'X' is not supported by rt\" error, per rejected scene; the file where it was met most often "
-             "beside it. Scenes beyond Whitted are not counted here.</p><table class='small'>"
-             "<tr><th>feature</th><th>scenes</th><th></th><th>met most in</th></tr>")
+             "beside it. Scenes beyond Whitted are not counted here; the last column says in how many of them rt "
+             "stopped at the same construct.</p><table class='small'>"
+             "<tr><th>feature</th><th>scenes</th><th></th><th>met most in</th><th>beyond Whitted</th></tr>")
     top = hist[0][1] if hist else 1
-    for key, n, scenes, where in hist:
+    for key, n, scenes, where, nb in hist:
         h.append(f"<tr><td style='text-align:left'>{escape(shorten(key, meta))}</td><td>{n}</td>"
                  f"<td style='text-align:left'><span class='bar' style='width:{max(2, 300 * n // top)}px' "
-                 f"title='{escape(', '.join(scenes))}'></span></td><td style='text-align:left'>{escape(shorten(where, meta))}</td></tr>")
+                 f"title='{escape(', '.join(scenes))}'></span></td><td style='text-align:left'>{escape(shorten(where, meta))}</td><td>{nb or ''}</td></tr>")
     h.append("</table>")
 
     charts = [r for r in results if r.get("ladder")]
@@ -536,7 +540,8 @@ def finish(args, meta, results):
     results = sorted(results, key=lambda r: r["scene"])
     meta["counts"] = {o: sum(r["outcome"] == o for r in results) for o in OUTCOMES}
     meta["speed"] = speed_summary(results)
-    meta["histogram"] = [{"feature": k, "scenes": n, "met_most_in": w} for k, n, _, w in histogram(results)]
+    meta["histogram"] = [{"feature": k, "scenes": n, "met_most_in": w, "beyond_whitted_scenes": nb}
+                         for k, n, _, w, nb in histogram(results)]
     tmp = os.path.join(args.out, "results.json.tmp")
     with open(tmp, "w") as f:
         json.dump({"meta": meta, "scenes": results}, f, indent=1)
@@ -547,8 +552,8 @@ def finish(args, meta, results):
     log(f"samples: wrote {os.path.join(args.out, 'results.json')}, results.csv, report.html")
     c = meta["counts"]
     log("samples: " + ", ".join(f"{OUTCOME_LABEL[o]} {c[o]}" for o in OUTCOMES) + f" of {len(results)}")
-    for k, n, _, w in histogram(results)[:10]:
-        log(f"  first missing: {k:24s} {n:4d}   (most in {w})")
+    for k, n, _, w, _ in histogram(results)[:10]:
+        log(f"  first missing: {shorten(k, meta):24s} {n:4d}   (most in {shorten(w, meta)})")
     if meta["speed"]:
         s = meta["speed"]
         log(f"samples: speed-up (POV-Ray trace time / rt's) over {s['scenes']} matching scene(s): "
@@ -603,11 +608,12 @@ def merge(args):
     if len(n) != 1 or sorted(int(s.split("/")[0]) for s in shards) != list(range(1, int(n.pop()) + 1)):
         raise SystemExit(f"samples: --merge: the parts are shards {', '.join(shards)}, not all of 1..N of one N")
     meta = dict(metas[0])
-    meta["shard"] = None
-    meta["shards"] = f"merged from {len(metas)} parts ({', '.join(args.merge)})"
-    meta["run_wall_s"] = max(m.get("run_wall_s", 0) for m in metas)
-    meta["merged_parts"] = len(metas)
-    meta["date"] = max(m["date"] for m in metas)
+    if len(metas) > 1:      # one part: the report is rewritten from its results
+        meta["shard"] = None
+        meta["shards"] = f"merged from {len(metas)} parts ({', '.join(args.merge)})"
+        meta["run_wall_s"] = max(m.get("run_wall_s", 0) for m in metas)
+        meta["merged_parts"] = len(metas)
+        meta["date"] = max(m["date"] for m in metas)
     return finish(args, meta, results)
 
 
