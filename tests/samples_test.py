@@ -40,9 +40,6 @@ GATES = {"same_min_frac_within_half_step": 0.999, "same_max_frac_flip_above_half
 def outcome(rt, pov=None, beyond=(), compare=None):
     rec = {"scene": "x/y", "beyond": list(beyond), "rt": rt,
            "pov": pov or {"returncode": 0, "image": True, "stderr": ""}}
-    loc, msg, feature = samples.rt_message(rt)
-    if loc:
-        rec["rt_error"] = {"location": loc, "message": msg, "feature": feature}
     if compare:
         rec["compare"] = compare
     samples.classify(rec, GATES)
@@ -80,6 +77,10 @@ def unit_checks():
           outcome({"returncode": -6, "image": False, "stderr": ""}, pov={"returncode": 1, "image": False, "stderr": ""}) == "rt-failed")
     loc, msg, feature = samples.rt_message(unsupported)
     check(f"rt_message: {loc} {feature}", loc == "/a/b.pov:3:5" and feature == "blob")
+    loc, msg, feature = samples.rt_message({"stderr": "rt: /a.pov:2:1: warning: use the clock\nmore\n"
+                                                      "rt: /b.inc:9:4: macro 'M' cannot be run: #macro is not supported by rt"})
+    check(f"rt_message passes warnings over, names #macro: {loc} {feature}", loc == "/b.inc:9:4" and feature == "#macro")
+    check("a warning alone is no error", samples.rt_message({"stderr": "rt: /a.pov:2:1: warning: x"}) == (None, None, None))
 
     with tempfile.TemporaryDirectory() as tmp:
         with open(os.path.join(tmp, "a.pov"), "w") as f:

@@ -31,7 +31,8 @@ go to --out. Times are the trace times each renderer reports (POV-Ray's "Trace T
 
 Sharding: --shard K/N renders every N-th scene of the sorted list from the K-th (1-based), so
 the parts are disjoint, cover the list and hold a mix of folders; --merge joins the parts'
---out folders into one report (the parts must have been run with the same options).
+--out folders into one report (the parts must have been run with the same options;
+the outcomes are decided again from the stored records, by this version's rules).
 """
 import argparse
 import concurrent.futures
@@ -68,7 +69,7 @@ TIMING_KEYS = ("wall_s", "trace_s", "parse_s", "ladder_times_s")
 LIBRARY = "/usr/share/povray-3.7/include"
 
 RT_ERROR = re.compile(r"^rt: (?P<loc>[^:\n]+:\d+:\d+): (?P<msg>.*)$", re.M)
-RT_FEATURE = re.compile(r"^'(?P<f>[^']+)' is not supported by rt")
+RT_FEATURE = re.compile(r"^'(?P<f>[^']+)' is not supported by rt|(?P<d>#\w+) is not supported by rt$")
 RT_TRACE = re.compile(r"Trace Time:\s+([0-9.]+) s")
 RT_PARSE = re.compile(r"Parse Time:\s+([0-9.]+) s")
 POV_TRACE = re.compile(r"Trace Time:.*\(([0-9.]+) seconds\)")
@@ -232,20 +233,22 @@ def render(who, program, scene_file, libdir, out, w, h, opts, cwd, timeout, thre
 
 
 def rt_message(r):
-    """rt's first error: (file:line:column, message, the unsupported construct or None)."""
-    m = RT_ERROR.search(r.get("stderr", ""))
-    if not m:
-        return None, None, None
-    f = RT_FEATURE.match(m.group("msg"))
-    return m.group("loc"), m.group("msg"), f.group("f") if f else None
+    """rt's first error, its warnings passed over: (file:line:column, message, the unsupported
+    construct or None; a macro that cannot be run counts as #macro)."""
+    for m in RT_ERROR.finditer(r.get("stderr", "")):
+        if m.group("msg").startswith("warning:"):
+            continue
+        f = RT_FEATURE.search(m.group("msg"))
+        return m.group("loc"), m.group("msg"), (f.group("f") or f.group("d")) if f else None
+    return None, None, None
 
 
 def pov_message(r):
     m = POV_ERROR.search(r.get("stderr", ""))
     if not m:
         return harness.tail(r.get("stderr", ""), 2)
-    rest = r["stderr"][m.end():].splitlines()
-    msg = " ".join([m.group("msg")] + rest[:1]).strip()
+    rest = r["stderr"][m.end():].lstrip("\n").splitlines()   # POV-Ray wraps its message
+    msg = " ".join([m.group("msg").strip()] + [x.strip() for x in rest[:1]])
     return f"{m.group('file')}:{m.group('line')}: {msg}"
 
 
@@ -269,9 +272,6 @@ def run_scene(args, scene, gates, workroot):
     rec["rt"] = render("rt", args.rt, scene_file, libdir, "rt.exr", w, h, ["-A"],
                        os.path.join(work, "rt"), args.timeout, args.threads)
     pov_exr, rt_exr = os.path.join(work, "pov", "pov.exr"), os.path.join(work, "rt", "rt.exr")
-    loc, msg, feature = rt_message(rec["rt"])
-    if loc:
-        rec["rt_error"] = {"location": loc, "message": msg, "feature": feature}
     try:
         if rec["pov"]["image"] and rec["rt"]["image"]:
             c = harness.imgcmp(args, pov_exr, rt_exr, maps=os.path.join(dest, "m"))
@@ -297,8 +297,12 @@ def run_scene(args, scene, gates, workroot):
 
 
 def classify(rec, gates):
-    """Sets rec['outcome'] and rec['detail'] (see OUTCOMES)."""
+    """Sets rec['rt_error'], rec['outcome'] and rec['detail'] (see OUTCOMES)."""
     rt, pov = rec["rt"], rec["pov"]
+    loc, msg, feature = rt_message(rt)
+    rec.pop("rt_error", None)
+    if loc:
+        rec["rt_error"] = {"location": loc, "message": msg, "feature": feature}
     err = rec.get("rt_error")
     if rt.get("timed_out") or rt["returncode"] not in (0, 1) or (rt["returncode"] == 1 and not err) \
             or (rt["returncode"] == 0 and not rt["image"]):
@@ -411,7 +415,7 @@ def histogram(results):
     out = []
     for key, rs in h.items():
         locs = [x["rt_error"]["location"].rsplit(":", 1)[0] for x in rs]
-        where = max(set(locs), key=locs.count)
+        where = min(set(locs), key=lambda loc: (-locs.count(loc), loc))   # ties: the first by name
         out.append((key, len(rs), [x["scene"] for x in rs], f"{where} ({locs.count(where)}×)", beyond.get(key, 0)))
     return sorted(out, key=lambda t: (-t[1], t[0]))
 
@@ -465,6 +469,9 @@ def write_html(path, meta, results, outdir):
              f"(the same-settings gates of {escape(meta['thresholds'])})</td></tr>")
     h.append(f"<tr><td>command</td><td><code>{escape(meta['command'])}</code></td></tr></table>")
 
+    # the outcome badges come before the tables, within the screenshot test's view
+    h.append("<p>" + " ".join(f"<span class='badge o-{o}'>{OUTCOME_LABEL[o]} {counts[o]}</span>"
+                              for o in OUTCOMES) + "</p>")
     h.append("<h2>Coverage</h2><table class='sum'><tr><th>folder</th><th>scenes</th>" +
              "".join(f"<th>{OUTCOME_LABEL[o]}</th>" for o in OUTCOMES) + "</tr>")
     for f in folders + [None]:
@@ -472,8 +479,7 @@ def write_html(path, meta, results, outdir):
         cells = "".join(f"<td>{sum(r['outcome'] == o for r in rs) or ''}</td>" for o in OUTCOMES)
         name = "<b>all</b>" if f is None else escape(f)
         h.append(f"<tr><td>{name}</td><td>{len(rs)}</td>{cells}</tr>")
-    h.append("</table><p>" + " ".join(f"<span class='badge o-{o}'>{OUTCOME_LABEL[o]} {counts[o]}</span>"
-                                      for o in OUTCOMES) + "</p>")
+    h.append("</table>")
 
     sp = speed_summary(results)
     h.append("<h2>Speed (matching scenes)</h2>")
@@ -607,6 +613,8 @@ def merge(args):
     n = {s.split("/")[1] for s in shards}
     if len(n) != 1 or sorted(int(s.split("/")[0]) for s in shards) != list(range(1, int(n.pop()) + 1)):
         raise SystemExit(f"samples: --merge: the parts are shards {', '.join(shards)}, not all of 1..N of one N")
+    for r in results:       # the outcomes again from the records, with this version's rules
+        classify(r, metas[0]["gates"])
     meta = dict(metas[0])
     if len(metas) > 1:      # one part: the report is rewritten from its results
         meta["shard"] = None
