@@ -312,7 +312,8 @@ def classify(rec, gates):
         rec["outcome"], rec["detail"] = "rt-failed", f"{why}: {harness.tail(rt.get('stderr', ''), 2)}"
     elif not pov["image"]:
         why = f"timed out after {pov['timed_out']} s" if pov.get("timed_out") else f"exit status {pov['returncode']}"
-        rec["outcome"], rec["detail"] = "povray-failed", f"{why}: {pov_message(pov)}"
+        also = f" (beyond Whitted: {rec['beyond'][0]})" if rec["beyond"] else ""
+        rec["outcome"], rec["detail"] = "povray-failed", f"{why}: {pov_message(pov)}{also}"
     elif rt["returncode"] == 1:
         what = f"{err['location']}: {err['message']}"
         beyond = [b for b in BEYOND if err["feature"] == b] or rec["beyond"]
