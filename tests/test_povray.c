@@ -449,8 +449,8 @@ static float *fade_seen0_rt(void)
     CHECK_INT(rt_scene_create(&s, NULL), RT_OK);
     m.finish.ambient = rt_rgb(1, 1, 1);
     m.finish.diffuse = 0;
-    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add(s, &g), 0), RT_OK);
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 3, add(s, &m), 0), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add(s, &g), 0, NULL), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 3, add(s, &m), 0, NULL), RT_OK);
     return rt_render_scene(s, cam5(), 1, 1);
 }
 
