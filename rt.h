@@ -175,8 +175,10 @@ FUNCTIONS (all RTDEF; the declarations below repeat each contract in a line)
        POV-Ray 3.7's global settings: ambient_light 1, max_trace_level 5, adc_bailout 1/255,
        a black background.
    rt_result rt_scene_set_settings(rt_scene *s, const rt_settings *g);
-       Global settings: background, ambient_light, max_trace_level, adc_bailout.
-       Fails with RT_ERROR_INVALID_ARGUMENT for NaN values or a max_trace_level outside 1..256.
+       Global settings: background, ambient_light, max_trace_level, adc_bailout and
+       sphere_tangent_tolerance.
+       Fails with RT_ERROR_INVALID_ARGUMENT for NaN values, a max_trace_level outside 1..256
+       or a sphere_tangent_tolerance outside [0, 1).
    rt_result rt_scene_commit(rt_scene *s);
        Validates material references, derives the features in use and builds the BVH. Must be
        called after the last add and before rendering; adding again needs another commit.
@@ -444,6 +446,11 @@ typedef struct rt_settings {
     int max_trace_level;           /* 1..256 */
     float adc_bailout;
     int legacy_opacity;            /* POV-Ray 3.6 scenes (no #version): a = 1 - (f*max(rgb) + t) */
+    /* a ray whose squared half chord through a sphere (in units of its direction's length) is
+       at most this misses the sphere. 0, the default: only rays that miss it do. POV-Ray
+       uses 1e-10, so that a ray that just touches a sphere misses it (pixel centres tangent
+       to spheres in symmetric scenes); its scene reader sets that. */
+    double sphere_tangent_tolerance;
 } rt_settings;
 
 /* what a scene uses, derived by rt_scene_commit() */
@@ -1115,6 +1122,7 @@ RTDEF rt_result rt_scene_set_settings(rt_scene *s, const rt_settings *g)
     if (!s || !g) return RT_ERROR_INVALID_ARGUMENT;
     if (!rt__cfinite(g->background) || !rt__cfinite(g->ambient_light) ||
         !(g->adc_bailout >= 0 && g->adc_bailout <= 1) ||
+        !(g->sphere_tangent_tolerance >= 0 && g->sphere_tangent_tolerance < 1) ||
         g->max_trace_level < 1 || g->max_trace_level > 256)
         return RT_ERROR_INVALID_ARGUMENT;
     s->settings = *g;
@@ -2295,6 +2303,7 @@ typedef struct rt__rayprep {
     rt_real sx, sy, sz;
     int sheared;                   /* kx .. sz set (rt__shear, before the first triangle test) */
     int shadow;                    /* skip objects flagged RT_OBJECT_NO_SHADOW */
+    rt_real tangent;               /* rt_settings.sphere_tangent_tolerance */
 } rt__rayprep;
 
 typedef struct rt__cand {          /* the closest hit found so far */
@@ -2524,7 +2533,7 @@ static int rt__hit_sphere(const rt__rayprep *rp, const rt__sphere *sp, rt_real t
         len = rt__len(l);
         disc = a * ((r - len) * (r + len));
     }
-    if (!(disc >= 0)) return 0;
+    if (!(disc >= 0) || (rp->tangent > 0 && !(disc > rp->tangent * a))) return 0;
     q = -(b + (b < 0 ? -1 : 1) * rt__sqrt(disc));
     t0 = cc / q;
     t1 = q / a;
@@ -3012,6 +3021,7 @@ static int rt__find(rt_context *ctx, const rt_ray *ray, int shadow, int any, rt_
     rt__rayprep rp;
     int found = 0;
     if (!rt__prepare(&rp, ray, shadow)) return 0;
+    rp.tangent = (rt_real)ctx->scene->settings.sphere_tangent_tolerance;
     c->t = ray->tmax;
     c->b1 = c->b2 = 0;
     c->ref = 0;

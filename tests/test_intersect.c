@@ -561,6 +561,44 @@ static void test_ids(void)
     rt_scene_destroy(s);
 }
 
+/* rt_settings.sphere_tangent_tolerance: 0 keeps every ray that meets a sphere, even one that
+   only touches it; POV-Ray's 1e-10 drops rays whose squared half chord is at most that (in
+   units of the direction's length), and no other. Rays along z at height y past a unit sphere. */
+static void test_sphere_tangent(void)
+{
+    rt_scene *s;
+    rt_settings g = rt_settings_default();
+    rt_material m = rt_material_default();
+    rt_hit h;
+    int mat, k;
+    /* squared half chords 0 (touching), 0.5e-10, 4e-10 and 0.25 */
+    const double y[] = {1, sqrt(1 - 0.5e-10), sqrt(1 - 4e-10), sqrt(0.75)};
+    const int exact[] = {1, 1, 1, 1}, pov[] = {0, 0, 1, 1};
+    CHECK_INT(rt_scene_create(&s, NULL), RT_OK);
+    CHECK_INT(rt_scene_add_material(s, &m, &mat), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, mat, 0, NULL), RT_OK);
+    CHECK_INT(rt_scene_commit(s), RT_OK);
+    for (k = 0; k < 4; k++) {
+        check_case("exact, y = %.17g", y[k]);
+        CHECK_INT(intersect(s, rt_vec(0, (rt_real)y[k], -5), rt_vec(0, 0, 1), 0, TEST_TMAX, &h), exact[k]);
+    }
+    g.sphere_tangent_tolerance = 1e-10;
+    CHECK_INT(rt_scene_set_settings(s, &g), RT_OK);
+    for (k = 0; k < 4; k++) {
+#ifdef RT_FLOAT
+        if (k == 1 || k == 2) continue;   /* float cannot place rays 1e-10 apart in half chord */
+#endif
+        check_case("tolerance 1e-10, y = %.17g", y[k]);
+        CHECK_INT(intersect(s, rt_vec(0, (rt_real)y[k], -5), rt_vec(0, 0, 1), 0, TEST_TMAX, &h), pov[k]);
+        /* the direction's length does not matter */
+        CHECK_INT(intersect(s, rt_vec(0, (rt_real)y[k], -5), rt_vec(0, 0, 7), 0, TEST_TMAX, &h), pov[k]);
+    }
+    check_case(NULL);
+    g.sphere_tangent_tolerance = -1;
+    CHECK_INT(rt_scene_set_settings(s, &g), RT_ERROR_INVALID_ARGUMENT);
+    rt_scene_destroy(s);
+}
+
 int main(int argc, char **argv)
 {
     check_init(argc, argv);
@@ -571,5 +609,6 @@ int main(int argc, char **argv)
     RUN(test_smooth_triangle);
     RUN(test_mesh);
     RUN(test_ids);
+    RUN(test_sphere_tangent);
     return check_summary("intersect");
 }
