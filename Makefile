@@ -126,7 +126,7 @@ $(3:%=$(2)/$(1)/%): $(2)/$(1)/%: tests/test_%.c $(T_HEADERS) | $(6)
 # Each run has its own TMPDIR, so that runs in parallel share no scratch files.
 $(3:%=$(2)/$(1)/%.rc): %.rc: %
 	@rm -rf $$*.tmp && mkdir -p $$*.tmp; \
-	TMPDIR=$$(CURDIR)/$$*.tmp ./$$* > $$*.log 2>&1; echo $$$$? > $$@; \
+	TMPDIR=$$(CURDIR)/$$*.tmp RT_POVRAY_CACHE=$$(CURDIR)/$(BUILD)/povray-cache ./$$* > $$*.log 2>&1; echo $$$$? > $$@; \
 	rc=$$$$(cat $$@); line=$$$$(grep -E ': [0-9]+ checks, [0-9]+ failed' $$*.log | tail -n 1); \
 	if [ "$$$$rc" = 0 ]; then echo "  PASS    $(1)/$$(notdir $$*)  $$$${line#*: }"; \
 	else echo "  FAIL    $(1)/$$(notdir $$*)  $$$${line:+$$$${line#*: }, }exit status $$$$rc, see $$*.log"; fi

@@ -30,13 +30,21 @@ static int povray_needed(void)
 
 /* Runs `povray ARGS` in dir (where Debian's povray.conf lets it read and write) without a
    display, messages, gamma correction or quality shortcuts; its output goes to
-   dir/povray.log. Returns system()'s status: 0 on success. */
+   dir/povray.log. Returns system()'s status: 0 on success. Through tests/povray_run.sh,
+   which reuses an earlier run's files for the very same input where RT_POVRAY_CACHE is set
+   (make test sets it); run from elsewhere than the repository's root, POV-Ray always runs. */
 static int povray_run(const char *dir, const char *args)
 {
     char cmd[4096];
-    if (snprintf(cmd, sizeof cmd, "cd '%s' && povray %s -D -V -GA -UA +Q9 > povray.log 2>&1", dir, args) >=
-        (int)sizeof cmd)
-        return -1;
+    FILE *f = fopen("tests/povray_run.sh", "r");
+    int n;
+    if (f) {
+        fclose(f);
+        n = snprintf(cmd, sizeof cmd, "sh tests/povray_run.sh '%s' %s", dir, args);
+    } else {
+        n = snprintf(cmd, sizeof cmd, "cd '%s' && povray %s -D -V -GA -UA +Q9 > povray.log 2>&1", dir, args);
+    }
+    if (n < 0 || n >= (int)sizeof cmd) return -1;
     return system(cmd);
 }
 
