@@ -228,8 +228,25 @@ FUNCTIONS (all RTDEF; the declarations below repeat each contract in a line)
    rt_light rt_light_default(void);
        A white point light at the origin, without fade, casting shadows.
    rt_result rt_scene_add_light(rt_scene *s, const rt_light *light, int *id);
-       Copies a point light; its id (0, 1, ...) goes in *id. RT_ERROR_INVALID_ARGUMENT for a
-       NaN or infinite position, colour or fade.
+       Copies a light; its id (0, 1, ...) goes in *id. RT_ERROR_INVALID_ARGUMENT for a NaN
+       or infinite field, an unknown type or an area grid outside 1..1024 per axis.
+       Zero type, parallel and area: a point light. As POV-Ray 3.7 computes them:
+       spot (cos g = the angle's cosine between point_at - position and the way to the
+       point): cos g ^ tightness, times a cubic step in the cosine from cos falloff to
+       cos radius; cylinder: beams parallel to the axis, (1 - r / falloff) ^ tightness at
+       a distance r from the axis, with a cubic step from r = radius to falloff; parallel:
+       one direction for every point and a shadow ray projected on it. fade_distance and
+       fade_power act on the shadow ray's length. An area light averages the shadow of its
+       samples by POV-Ray's recursive subdivision (adaptive levels, corners that differ by
+       more than 0.1), which weighs them unevenly unless the sizes are 2^k; the cone, beam,
+       fade and highlights come from the centre ray, except with area.illumination.
+       Jitter is rt's own (a hash of the point and the sample): POV-Ray's is random.
+   rt_result rt_scene_add_fog(rt_scene *s, const rt_fog *fog, int *id);
+       Adds one of POV-Ray's fogs (type 1: constant, 2: ground fog over up, fog_offset and
+       fog_alt). Every ray segment outside any object with an interior gets
+       C = sum (1 - att_i) rgb_i + prod T_i * C, att = max(exp(-w rho / distance), transmit),
+       T = att ((1 - filter) + filter rgb), w the segment's length (2e10 for a miss).
+       Shadow rays see no fog.
 
    Camera
    rt_result rt_camera_init(rt_camera *cam, const rt_camera_desc *desc);
@@ -431,12 +448,41 @@ typedef struct rt_mesh_desc {
     unsigned flags;
 } rt_mesh_desc;
 
+typedef enum rt_light_type { RT_LIGHT_POINT = 0, RT_LIGHT_SPOT, RT_LIGHT_CYLINDER } rt_light_type;
+
+/* POV-Ray's area_light: size1 x size2 point lights spread over axis1 and axis2 around the
+   light's position; size1 = size2 = 0: none. */
+typedef struct rt_area_light {
+    rt_vec3 axis1, axis2;
+    int size1, size2;                /* 1..1024 each (both 0: not an area light) */
+    int adaptive;                    /* POV-Ray's adaptive level; rt_light_default(): 100 */
+    int jitter;                      /* move each sample by rt's own deterministic sequence */
+    int circular;                    /* the grid mapped onto a disc */
+    int orient;                      /* the disc faced to each shaded point (implies circular) */
+    int illumination;                /* area_illumination: diffuse and highlights per sample */
+} rt_area_light;
+
 typedef struct rt_light {
     rt_vec3 position;
     rt_color color;
     float fade_distance, fade_power; /* both > 0: colour * 2 / (1 + (dist/fd)^fp) */
     int shadowless;                  /* no shadow rays, no highlights */
+    rt_light_type type;              /* zero: a point light */
+    int parallel;                    /* rays parallel to point_at - position (cylinder: always) */
+    rt_vec3 point_at;                /* spot, cylinder, parallel: the point aimed at */
+    /* spot: the cone's radius and falloff in degrees; cylinder: in world units */
+    float radius, falloff, tightness;
+    rt_area_light area;
 } rt_light;
+
+/* POV-Ray's fog (type 1 constant, type 2 ground fog); no turbulence. */
+typedef struct rt_fog {
+    int type;                      /* 1 or 2 */
+    float distance;                /* > 0 */
+    rt_rgbft color;                /* filter and transmit: what the fog lets through */
+    rt_vec3 up;                    /* type 2: the height axis (normalised by rt) */
+    float offset, alt;             /* type 2: full density below offset, 1/(1+h^2) above, h = (y-offset)/alt */
+} rt_fog;
 
 typedef struct rt_settings {
     rt_color background;
@@ -736,6 +782,8 @@ RTDEF rt_rgbft rt_pigment_eval(const rt_pigment *p, rt_vec3 point);
 RTDEF rt_light rt_light_default(void);
 /* Copies a point light; its light id (0, 1, ...) goes in *id (id may be NULL). */
 RTDEF rt_result rt_scene_add_light(rt_scene *s, const rt_light *light, int *id);
+/* Adds a fog; its id (0, 1, ...) goes in *id (id may be NULL). */
+RTDEF rt_result rt_scene_add_fog(rt_scene *s, const rt_fog *fog, int *id);
 
 /* ========================================================================================
    CAMERA
@@ -966,6 +1014,7 @@ struct rt_scene {
     rt__user *uinf; size_t nuinf, cuinf;    /* unbounded: tested by every ray */
 #endif
     rt_light *lights; size_t nlights, clights;
+    rt_fog *fogs; size_t nfogs, cfogs;
     rt__node *nodes; size_t nnodes;
     void *nodes_raw;               /* the allocation that holds nodes (aligned within it) */
     uint32_t *srefs;               /* the spheres in BVH leaf order (triangles are moved) */
@@ -1045,6 +1094,8 @@ RTDEF rt_light rt_light_default(void)
     rt_light l;
     memset(&l, 0, sizeof l);
     l.color = rt_rgb(1, 1, 1);
+    l.point_at = rt_vec(0, 0, 1);
+    l.area.adaptive = 100;
     return l;
 }
 
@@ -1105,6 +1156,7 @@ RTDEF void rt_scene_destroy(rt_scene *s)
     rt__free(&s->al, s->uinf);
 #endif
     rt__free(&s->al, s->lights);
+    rt__free(&s->al, s->fogs);
     rt__free(&s->al, s);
 }
 
@@ -1353,12 +1405,41 @@ RTDEF rt_result rt_scene_add_smooth_triangle(rt_scene *s, const rt_vec3 p[3], co
 #endif
 }
 
+RTDEF rt_result rt_scene_add_fog(rt_scene *s, const rt_fog *f, int *id)
+{
+    rt_fog c;
+    rt_real len;
+    if (id) *id = -1;
+    if (!s || !f) return RT_ERROR_INVALID_ARGUMENT;
+    c = *f;
+    len = rt__len(c.up);
+    if ((c.type != 1 && c.type != 2) || !(c.distance > 0) || !rt__finite((rt_real)c.distance) ||
+        !rt__finite((rt_real)c.color.r) || !rt__finite((rt_real)c.color.g) || !rt__finite((rt_real)c.color.b) ||
+        !rt__finite((rt_real)c.color.f) || !rt__finite((rt_real)c.color.t) ||
+        (c.type == 2 && (!(len > 0) || !rt__finite(len) || !(c.alt != 0) || !rt__finite((rt_real)c.alt) ||
+                         !rt__finite((rt_real)c.offset))))
+        return RT_ERROR_INVALID_ARGUMENT;
+    if (c.type == 2) c.up = rt__mul(c.up, 1 / len);
+    if (s->nfogs >= 0x7fffffff || !RT__GROW(s, fogs, nfogs, cfogs)) return RT_ERROR_OUT_OF_MEMORY;
+    s->fogs[s->nfogs] = c;
+    if (id) *id = (int)s->nfogs;
+    s->nfogs++;
+    s->committed = 0;
+    return RT_OK;
+}
+
 RTDEF rt_result rt_scene_add_light(rt_scene *s, const rt_light *l, int *id)
 {
     if (id) *id = -1;
     if (!s || !l) return RT_ERROR_INVALID_ARGUMENT;
     if (!rt__finite3(l->position) || !rt__cfinite(l->color) ||
         !rt__finite((rt_real)l->fade_distance) || !rt__finite((rt_real)l->fade_power))
+        return RT_ERROR_INVALID_ARGUMENT;
+    if ((unsigned)l->type > RT_LIGHT_CYLINDER || !rt__finite3(l->point_at) ||
+        !rt__finite((rt_real)l->radius) || !rt__finite((rt_real)l->falloff) ||
+        !rt__finite((rt_real)l->tightness) || !rt__finite3(l->area.axis1) || !rt__finite3(l->area.axis2) ||
+        l->area.size1 < 0 || l->area.size1 > 1024 || l->area.size2 < 0 || l->area.size2 > 1024 ||
+        (l->area.size1 == 0) != (l->area.size2 == 0) || l->area.adaptive < 0)
         return RT_ERROR_INVALID_ARGUMENT;
     if (s->nlights >= 0x7fffffff || !RT__GROW(s, lights, nlights, clights)) return RT_ERROR_OUT_OF_MEMORY;
     s->lights[s->nlights] = *l;
@@ -3351,6 +3432,36 @@ typedef struct rt__cont {
 
 static rt_color rt__shade(rt_context *ctx, const rt_ray *ray, const rt_hit *hit, const rt_path *path,
                           rt__cont *cont);
+
+/* POV-Ray's fogs over a segment of length w from org along the unit dir: what they add
+   (the return value) and what they pass of the colour behind (*through). */
+static rt_color rt__fog(const rt_scene *s, rt_vec3 org, rt_vec3 dir, double w, rt_color *through)
+{
+    rt_color add = {0, 0, 0}, T = {1, 1, 1};
+    size_t i;
+    for (i = 0; i < s->nfogs; i++) {
+        const rt_fog *f = &s->fogs[i];
+        double depth = w / f->distance, att;
+        if (f->type == 2) {        /* the mean density along the segment */
+            double y1 = rt__dot(org, f->up), y2 = y1 + w * rt__dot(dir, f->up), a = f->offset, rho;
+            double st = (y1 - a) / f->alt, en = (y2 - a) / f->alt;
+            if (st <= 0 && en <= 0) rho = 1;
+            else if (st <= 0) rho = (atan(en) - st) / (en - st);
+            else if (en <= 0) rho = (atan(st) - en) / (st - en);
+            else rho = fabs(st - en) <= RT__POV_EPSILON ? 1 / (1 + st * st) : (atan(st) - atan(en)) / (st - en);
+            depth *= rho;
+        }
+        att = exp(-depth);
+        if (att < f->color.t) att = f->color.t;
+        add = rt__cadd(add, rt__cscale(rt_rgb(f->color.r, f->color.g, f->color.b), (float)(1 - att)));
+        T = rt__cmul(T, rt__cscale(rt_rgb(1 - f->color.f + f->color.f * f->color.r,
+                                          1 - f->color.f + f->color.f * f->color.g,
+                                          1 - f->color.f + f->color.f * f->color.b), (float)att));
+    }
+    *through = T;
+    return add;
+}
+
 static rt_color rt__closest_hit_povray(rt_context *ctx, const rt_ray *ray, const rt_hit *hit,
                                        const rt_path *path, void *user);
 
@@ -3368,6 +3479,7 @@ RTDEF rt_color rt_trace(rt_context *ctx, const rt_ray *ray, const rt_path *path)
         if (!sub.continued) sub.level++;
         cont.pending = 0;
         if (!rt_intersect(ctx, &r, &hit)) {
+            hit.t = (rt_real)2e10;     /* POV-Ray's depth of a ray that hits nothing, for fog */
             c = ctx->programs.miss(ctx, &r, &sub, ctx->programs.user);
             if (ctx->programs.record) rt__record(ctx, sub.type, sub.level, &r, NULL, &sub, c);
         } else {
@@ -3375,6 +3487,13 @@ RTDEF rt_color rt_trace(rt_context *ctx, const rt_ray *ray, const rt_path *path)
                     ? rt__shade(ctx, &r, &hit, &sub, &cont)
                     : ctx->programs.closest_hit(ctx, &r, &hit, &sub, ctx->programs.user);
             if (ctx->programs.record) rt__record(ctx, sub.type, sub.level, &r, &hit, &sub, c);
+        }
+        if (ctx->scene->nfogs && sub.interior_count == 0) {   /* fog outside every object */
+            rt_color pass;
+            rt_real dl = rt__len(r.dir);
+            sum = rt__cadd(sum, rt__cmul(through, rt__fog(ctx->scene, r.org, rt__mul(r.dir, 1 / dl),
+                                                          (double)hit.t * dl, &pass)));
+            through = rt__cmul(through, pass);
         }
         sum = rt__cadd(sum, rt__cmul(through, c));
         if (!cont.pending) return sum;
@@ -3562,54 +3681,271 @@ typedef struct rt__surface {
 
 static rt_vec3 rt__mirror(rt_vec3 d, rt_vec3 n) { return rt__sub(d, rt__mul(n, 2 * rt__dot(d, n))); }
 
-/* Direct light: each light's diffuse term and highlights, added to col light by light, past
-   the shadow test. */
-static rt_color rt__direct(rt_context *ctx, const rt__surface *sf, rt_color col)
+/* One light's diffuse term and highlights for the unit direction l to it (nl = n.l) and the
+   colour cl that reaches the point. */
+static rt_color rt__light_terms(const rt__surface *sf, const rt_light *L, rt_vec3 l, rt_real nl, rt_color cl,
+                                rt_color col)
 {
-    const rt_scene *s = ctx->scene;
     const rt_finish *fin = sf->fin;
-    rt_vec3 d = sf->d, n = sf->n, p = sf->hit->p;
-    size_t i;
-    for (i = 0; i < s->nlights; i++) {
-        const rt_light *L = &s->lights[i];
-        rt_vec3 lv = rt__sub(L->position, p);
-        rt_real dist = rt__len(lv);
-        rt_vec3 l = rt__mul(lv, 1 / dist);
-        rt_color cl = L->color;
-        rt_real nl = rt__dot(n, l);
-        if (L->fade_power > 0 && fabs(L->fade_distance) > RT__POV_EPSILON)
-            cl = rt__cscale(cl, (float)(2 / (1 + pow(dist / L->fade_distance, L->fade_power))));
-        if (fabsf(cl.r) < RT__POV_EPSILON && fabsf(cl.g) < RT__POV_EPSILON && fabsf(cl.b) < RT__POV_EPSILON)
-            continue;
-        if (!(nl >= RT__POV_EPSILON)) continue;      /* back-facing light: nothing at all */
-        if (!L->shadowless) {
-            cl = rt_shadow(ctx, sf->hit, sf->path, l, dist, cl);
-            if (rt__cdark(cl, (float)RT__POV_EPSILON)) continue;
+    rt_vec3 d = sf->d, n = sf->n;
+    if (fin->diffuse != 0) {
+        float id = fin->diffuse * (float)(fin->brilliance == 1 ? nl : pow(nl, fin->brilliance)) * sf->a;
+        col = rt__cadd(col, rt__cscale(rt__cmul(sf->c, cl), id));
+    }
+    if (L->shadowless) return col;               /* fill lights give no highlights */
+    if (fin->phong > 0 || fin->specular > 0) {
+        rt_color h = fin->metallic != 0 ? rt__metal_tint(cl, fin->metallic, rt__metal_f(nl), sf->c) : cl;
+        if (fin->phong > 0) {
+            double ca = rt__dot(rt__mirror(d, n), l);
+            if (ca > 0 && !(fin->phong_size >= 60 && ca <= 0.0008))
+                col = rt__cadd(col, rt__cscale(h, fin->phong * (float)pow(ca, fin->phong_size)));
         }
-        if (fin->diffuse != 0) {
-            float id = fin->diffuse * (float)(fin->brilliance == 1 ? nl : pow(nl, fin->brilliance)) * sf->a;
-            col = rt__cadd(col, rt__cscale(rt__cmul(sf->c, cl), id));
-        }
-        if (L->shadowless) continue;                 /* fill lights give no highlights */
-        if (fin->phong > 0 || fin->specular > 0) {
-            rt_color h = fin->metallic != 0 ? rt__metal_tint(cl, fin->metallic, rt__metal_f(nl), sf->c) : cl;
-            if (fin->phong > 0) {
-                double ca = rt__dot(rt__mirror(d, n), l);
-                if (ca > 0 && !(fin->phong_size >= 60 && ca <= 0.0008))
-                    col = rt__cadd(col, rt__cscale(h, fin->phong * (float)pow(ca, fin->phong_size)));
-            }
-            if (fin->specular > 0) {
-                rt_vec3 hv = rt__mul(rt__sub(l, d), (rt_real)0.5);
-                rt_real hl = rt__len(hv);
-                if (hl > 0) {
-                    double cb = rt__dot(hv, n) / hl;
-                    if (cb > 0) {
-                        double e = fin->roughness != 0 ? 1.0 / fin->roughness : 0;
-                        col = rt__cadd(col, rt__cscale(h, fin->specular * (float)pow(cb, e)));
-                    }
+        if (fin->specular > 0) {
+            rt_vec3 hv = rt__mul(rt__sub(l, d), (rt_real)0.5);
+            rt_real hl = rt__len(hv);
+            if (hl > 0) {
+                double cb = rt__dot(hv, n) / hl;
+                if (cb > 0) {
+                    double e = fin->roughness != 0 ? 1.0 / fin->roughness : 0;
+                    col = rt__cadd(col, rt__cscale(h, fin->specular * (float)pow(cb, e)));
                 }
             }
         }
+    }
+    return col;
+}
+
+/* The unit direction from position to point_at (POV-Ray leaves a zero one as it is). */
+static rt_vec3 rt__light_axis(const rt_light *L)
+{
+    rt_vec3 a = rt__sub(L->point_at, L->position);
+    rt_real len = rt__len(a);
+    return len > RT__POV_EPSILON ? rt__mul(a, 1 / len) : a;
+}
+
+static int rt__light_beams(const rt_light *L) { return L->parallel || L->type == RT_LIGHT_CYLINDER; }
+
+/* The direction l from p to the light point q (the position, or an area sample) and the
+   length of the shadow ray: parallel beams have the direction of point_at to q and a length
+   projected on it. */
+static rt_real rt__light_ray(const rt_light *L, rt_vec3 axis, rt_vec3 q, rt_vec3 p, rt_vec3 *l)
+{
+    rt_vec3 v = rt__sub(q, p);
+    rt_real len;
+    if (rt__light_beams(L)) {
+        rt_vec3 b = rt__sub(q, L->point_at);
+        len = rt__len(b);
+        *l = len > 0 ? rt__mul(b, 1 / len) : rt__mul(axis, -1);
+        return rt__dot(v, *l);
+    }
+    len = rt__len(v);
+    *l = rt__mul(v, 1 / len);
+    return len;
+}
+
+/* POV-Ray's cubic step from 0 at lo to 1 at hi. */
+static double rt__smoothstep(double lo, double hi, double x)
+{
+    double t;
+    if (x < lo) return 0;
+    if (x >= hi) return 1;
+    t = (x - lo) / (hi - lo);
+    return t * t * (3 - 2 * t);
+}
+
+/* The share of a light's colour that its cone, beam and fade let reach p (direction l to
+   the light, shadow-ray length dist). */
+static double rt__light_atten(const rt_light *L, rt_vec3 axis, rt_vec3 p, rt_vec3 l, rt_real dist)
+{
+    double a = 1;
+    if (L->type == RT_LIGHT_SPOT) {
+        double cg = -rt__dot(l, axis), cr = cos(L->radius * (RT__PI / 180)), cf;
+        if (cg <= 0) return 0;
+        if (L->tightness != 0) a = pow(cg, L->tightness);
+        cf = cos(L->falloff * (RT__PI / 180));
+        if (cr > 0 && cg < cr) a *= rt__smoothstep(cf, cr, cg);
+    } else if (L->type == RT_LIGHT_CYLINDER) {
+        rt_vec3 v = rt__sub(p, L->position);
+        double k = rt__dot(v, axis), r, q;
+        if (k <= 0) return 0;
+        r = rt__len(rt__sub(v, rt__mul(axis, (rt_real)k)));
+        if (r >= L->falloff) return 0;
+        q = 1 - r / L->falloff;
+        if (L->tightness != 0) a = pow(q, L->tightness);
+        if (L->radius > 0 && r > L->radius) a *= rt__smoothstep(0, 1 - L->radius / L->falloff, q);
+    }
+    if (a > 0 && L->fade_power > 0 && fabs(L->fade_distance) > RT__POV_EPSILON)
+        a *= 2 / (1 + pow(dist / L->fade_distance, L->fade_power));
+    return a;
+}
+
+#define RT__AREA_CACHE 256         /* samples remembered per shaded point (on the stack) */
+
+/* One shaded point's view of an area light: its sample grid and the samples seen so far. */
+typedef struct rt__area {
+    rt_context *ctx;
+    const rt__surface *sf;
+    const rt_light *L;
+    rt_vec3 axis, a1, a2;
+    rt_color c;                    /* the light's colour past the centre ray's attenuation */
+    int n1, n2, circular;
+    uint32_t seed;
+    rt_color cache[RT__AREA_CACHE];
+    unsigned char have[RT__AREA_CACHE];
+} rt__area;
+
+/* rt's own jitter: a hash of the shaded point and the sample, in [-0.5, 0.5). */
+static double rt__area_jitter(uint32_t seed, uint32_t k)
+{
+    uint32_t h = seed ^ (k + 0x7f4a7c15u) * 0x85ebca77u;
+    h ^= h >> 15; h *= 0x2c1b3c6du; h ^= h >> 12; h *= 0x297a2d39u; h ^= h >> 15;
+    return h / 4294967296.0 - 0.5;
+}
+
+/* The offset of grid sample (u, v) from the light's position. */
+static rt_vec3 rt__area_offset(const rt__area *A, int u, int v)
+{
+    double x = u, y = v;
+    if (A->L->area.jitter) {
+        uint32_t k = 2u * (uint32_t)(v * A->n1 + u);
+        x += rt__area_jitter(A->seed, k);
+        y += rt__area_jitter(A->seed, k + 1);
+    }
+    x = A->n1 > 1 ? x / (A->n1 - 1) - 0.5 : 0;
+    y = A->n2 > 1 ? y / (A->n2 - 1) - 0.5 : 0;
+    if (A->circular) {             /* concentric squares onto circles */
+        double m;
+        x += 0.001; y += 0.001;
+        m = (fabs(x) > fabs(y) ? fabs(x) : fabs(y)) / sqrt(x * x + y * y);
+        x *= m; y *= m;
+    }
+    return rt__add(rt__mul(A->a1, (rt_real)x), rt__mul(A->a2, (rt_real)y));
+}
+
+/* What reaches the point of sample (u, v): the centre-attenuated colour past the shadow. */
+static rt_color rt__area_sample(rt__area *A, int u, int v)
+{
+    int k = v * A->n1 + u, cached = k < RT__AREA_CACHE;
+    rt_vec3 q, l;
+    rt_real dist;
+    rt_color c;
+    if (cached && A->have[k]) return A->cache[k];
+    q = rt__add(A->L->position, rt__area_offset(A, u, v));
+    dist = rt__light_ray(A->L, A->axis, q, A->sf->hit->p, &l);
+    c = rt__light_beams(A->L) && dist <= 1e-3 ? A->c : rt_shadow(A->ctx, A->sf->hit, A->sf->path, l, dist, A->c);
+    if (cached) { A->cache[k] = c; A->have[k] = 1; }
+    return c;
+}
+
+static int rt__area_differ(rt_color a, rt_color b)
+{
+    return fabsf(a.r - b.r) + fabsf(a.g - b.g) + fabsf(a.b - b.b) > 0.1f;
+}
+
+/* POV-Ray's recursive subdivision of the sample grid [u1, u2] x [v1, v2]: quadrants while
+   the level is below adaptive or two neighbouring corners differ, else the corners' mean. */
+static rt_color rt__area_sub(rt__area *A, int u1, int v1, int u2, int v2, int level)
+{
+    rt_color c00 = rt__area_sample(A, u1, v1), c10 = rt__area_sample(A, u2, v1);
+    rt_color c01 = rt__area_sample(A, u1, v2), c11 = rt__area_sample(A, u2, v2), sum;
+    if ((u2 - u1 > 1 || v2 - v1 > 1) &&
+        (level < A->L->area.adaptive || rt__area_differ(c00, c10) || rt__area_differ(c10, c11) ||
+         rt__area_differ(c11, c01) || rt__area_differ(c01, c00))) {
+        int ml = (u1 + u2) / 2, mh = (u1 + u2 + 1) / 2, nl = (v1 + v2) / 2, nh = (v1 + v2 + 1) / 2;
+        sum = rt__area_sub(A, u1, v1, ml, nl, level + 1);
+        sum = rt__cadd(sum, rt__area_sub(A, mh, v1, u2, nl, level + 1));
+        sum = rt__cadd(sum, rt__area_sub(A, u1, nh, ml, v2, level + 1));
+        sum = rt__cadd(sum, rt__area_sub(A, mh, nh, u2, v2, level + 1));
+    } else {
+        sum = rt__cadd(rt__cadd(c00, c10), rt__cadd(c01, c11));
+    }
+    return rt__cscale(sum, 0.25f);
+}
+
+static void rt__area_init(rt__area *A, rt_context *ctx, const rt__surface *sf, const rt_light *L, rt_vec3 axis,
+                          rt_vec3 l0, rt_color c)
+{
+    rt_vec3 p = sf->hit->p;
+    A->ctx = ctx; A->sf = sf; A->L = L; A->axis = axis; A->c = c;
+    A->n1 = L->area.size1; A->n2 = L->area.size2;
+    A->a1 = L->area.axis1; A->a2 = L->area.axis2;
+    A->circular = (L->area.circular || L->area.orient) && A->n1 > 1 && A->n2 > 1;
+    if (L->area.orient && A->circular) {         /* the disc faces the point */
+        rt_vec3 t = fabs(fabs((double)l0.z) - 1) < 0.01 ? rt_vec(0, 1, 0) : rt_vec(0, 0, 1);
+        rt_real len = rt__len(A->a1);
+        A->a1 = rt__mul(rt__norm(rt__cross(l0, t)), len);
+        A->a2 = rt__mul(rt__norm(rt__cross(l0, A->a1)), len);
+    }
+    A->seed = 0;
+    if (L->area.jitter) {
+        float f[3];
+        uint32_t b[3];
+        f[0] = (float)p.x; f[1] = (float)p.y; f[2] = (float)p.z;
+        memcpy(b, f, sizeof b);
+        A->seed = b[0] * 0x9e3779b1u ^ (b[1] + 0x165667b1u) * 0xc2b2ae3du ^ (b[2] + 0x27d4eb2fu) * 0x85ebca77u;
+    }
+    memset(A->have, 0, sizeof A->have);
+}
+
+/* Direct light: each light's diffuse term and highlights, added to col light by light, past
+   the shadow test. POV-Ray's order: the centre ray's colour after the cone, beam and fade;
+   the back-facing cut-off on it; the shadow (an area light: the subdivided mean of its
+   samples); diffuse and highlights along the centre ray (area_illumination: per sample). */
+static rt_color rt__direct(rt_context *ctx, const rt__surface *sf, rt_color col)
+{
+    const rt_scene *s = ctx->scene;
+    rt_vec3 n = sf->n, p = sf->hit->p;
+    size_t i;
+    for (i = 0; i < s->nlights; i++) {
+        const rt_light *L = &s->lights[i];
+        int shaped = L->type != RT_LIGHT_POINT || L->parallel, area = L->area.size1 > 0;
+        int illum = area && L->area.illumination;
+        rt_vec3 axis = shaped || area ? rt__light_axis(L) : rt_vec(0, 0, 0), l;
+        rt_real dist, nl;
+        rt_color cl = L->color;
+        if (shaped) {
+            dist = rt__light_ray(L, axis, L->position, p, &l);
+        } else {
+            rt_vec3 lv = rt__sub(L->position, p);
+            dist = rt__len(lv);
+            l = rt__mul(lv, 1 / dist);
+        }
+        nl = rt__dot(n, l);
+        if (shaped && !illum) {
+            double a = rt__light_atten(L, axis, p, l, dist);
+            if (a != 1) cl = rt__cscale(cl, (float)a);
+        } else if (!illum && L->fade_power > 0 && fabs(L->fade_distance) > RT__POV_EPSILON) {
+            cl = rt__cscale(cl, (float)(2 / (1 + pow(dist / L->fade_distance, L->fade_power))));
+        }
+        if (fabsf(cl.r) < RT__POV_EPSILON && fabsf(cl.g) < RT__POV_EPSILON && fabsf(cl.b) < RT__POV_EPSILON)
+            continue;
+        if (!illum && !(nl >= RT__POV_EPSILON)) continue;  /* back-facing light: nothing at all */
+        if (!L->shadowless) {
+            if (area) {
+                rt__area A;
+                rt__area_init(&A, ctx, sf, L, axis, l, cl);
+                cl = rt__area_sub(&A, 0, 0, A.n1 - 1, A.n2 - 1, 0);
+            } else if (!(rt__light_beams(L) && dist <= 1e-3)) {  /* behind a parallel light: lit */
+                cl = rt_shadow(ctx, sf->hit, sf->path, l, dist, cl);
+            }
+            if (rt__cdark(cl, (float)RT__POV_EPSILON)) continue;
+        }
+        if (illum) {               /* the mean visibility, shared out over the samples */
+            rt__area A;
+            int u, v;
+            rt_color share = rt__cscale(cl, 1.0f / (float)(L->area.size1 * L->area.size2));
+            rt__area_init(&A, ctx, sf, L, axis, l, cl);
+            for (v = 0; v < A.n2; v++)
+                for (u = 0; u < A.n1; u++) {
+                    rt_vec3 q = rt__add(L->position, rt__area_offset(&A, u, v)), ls;
+                    rt_real ds = rt__light_ray(L, axis, q, p, &ls), ns = rt__dot(n, ls);
+                    double a = rt__light_atten(L, axis, p, ls, ds);
+                    if (!(ns >= RT__POV_EPSILON)) continue;
+                    col = rt__light_terms(sf, L, ls, ns, rt__cscale(share, (float)a), col);
+                }
+            continue;
+        }
+        col = rt__light_terms(sf, L, l, nl, cl, col);
     }
     return col;
 }

@@ -146,13 +146,12 @@ static void pv_emit(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, 
         return;
     }
     if (n->kind == N_LIGHT) {
-        rt_light l = n->light;
-        double p[3];
-        pv_xform_point(m, n->g, p);
-        l.position = pv_rv(p);
-        if (!isfinite(l.position.x) || !isfinite(l.position.y) || !isfinite(l.position.z))
-            pv_fail(P, &n->pos, "light_source at a position that is not finite");
+        rt_light l;
+        size_t i;
+        pv_light_world(P, n, m, &l);
         pv_check(P, rt_scene_add_light(E->s, &l, NULL), &n->pos);
+        for (i = 0; i < n->nkids; i++)   /* looks_like */
+            pv_emit(E, n->kids[i], m, tex, texw, in, flags | RT_OBJECT_NO_SHADOW);
         return;
     }
     mat = pv_material_id(E, tex, texw, in);
@@ -232,6 +231,7 @@ void pv_build(pv_parser *P, pov_scene *out)
     E.tab = (int *)pv_zalloc(P, E.ntab * sizeof(int));
     pv_identity(id);
     for (i = 0; i < P->nobjs; i++) pv_emit(&E, P->objs[i], id, NULL, NULL, NULL, 0);
+    pv_build_fogs(P, E.s);
 
     P->g.legacy_opacity = v < 3.7 - 1e-9;
     if (rt_scene_set_settings(P->scene, &P->g) != RT_OK)

@@ -6,7 +6,7 @@
 #include <string.h>
 
 /* ---- objects ---- */
-static pv_node *pv_node_new(pv_parser *P, int kind, const pv_pos *pos)
+pv_node *pv_node_new(pv_parser *P, int kind, const pv_pos *pos)
 {
     pv_node *n = (pv_node *)pv_zalloc(P, sizeof *n);
     n->kind = kind;
@@ -18,7 +18,7 @@ static pv_node *pv_node_new(pv_parser *P, int kind, const pv_pos *pos)
 
 /* object { S }: a copy that can take its own transforms and textures (children and mesh
    data are shared: they are never changed after their object is complete) */
-static pv_node *pv_node_copy(pv_parser *P, const pv_node *src)
+pv_node *pv_node_copy(pv_parser *P, const pv_node *src)
 {
     pv_node *n = (pv_node *)pv_alloc(P, sizeof *n);
     *n = *src;
@@ -117,7 +117,7 @@ static int pv_object_mod(pv_parser *P, pv_node *n)
 }
 
 /* Modifiers up to and including the closing '}'. */
-static void pv_object_mods(pv_parser *P, pv_node *n, const char *what)
+void pv_object_mods(pv_parser *P, pv_node *n, const char *what)
 {
     for (;;) {
         pv_next(P);
@@ -425,48 +425,6 @@ static pv_node *pv_parse_mesh2(pv_parser *P, const pv_pos *pos)
     pv_free(P, vp); pv_free(P, vn); pv_free(P, idx); pv_free(P, nidx);
     n->prims = nt;
     pv_object_mods(P, n, "an object modifier or '}' in the mesh2");
-    pv_leave(P);
-    return n;
-}
-
-static pv_node *pv_parse_light(pv_parser *P, const pv_pos *pos)
-{
-    pv_node *n = pv_node_new(P, N_LIGHT, pos);
-    double c[5];
-    n->light = rt_light_default();
-    pv_expect(P, '{');
-    pv_enter(P);
-    pv_vector(P, n->g);
-    pv_comma(P);
-    pv_colour(P, c, 0);                /* as POV-Ray: no colour at all is black */
-    n->light.color = pv_rgb(c);
-    for (;;) {
-        pv_next(P);
-        if (P->tok.type == '}') break;
-        if (pv_starts_colour(P, &P->tok)) {
-            pv_unget(P);
-            pv_colour(P, c, 0);
-            n->light.color = pv_rgb(c);
-            continue;
-        }
-        if (P->tok.type == TK_KW) {
-            int kw = P->tok.kw;
-            pv_pos kp = P->tok.pos;
-            if (pv_is_transform_kw(kw)) {
-                pv_mat t;
-                pv_transform_op(P, kw, t);
-                pv_compose(n->m, t, n->m);
-                continue;
-            }
-            if (kw == K_fade_distance) { n->light.fade_distance = (float)pv_float(P); continue; }
-            if (kw == K_fade_power) { n->light.fade_power = (float)pv_float(P); continue; }
-            if (kw == K_shadowless) { n->light.shadowless = 1; continue; }
-            if (kw == K_cylinder) pv_fail(P, &kp, "'cylinder' light sources are not supported by rt");
-        }
-        pv_expected(P, "a light_source item or '}'");
-    }
-    if (n->light.fade_power > 0 && n->light.fade_distance < 0)
-        pv_fail(P, pos, "a negative fade_distance is not supported by rt");
     pv_leave(P);
     return n;
 }

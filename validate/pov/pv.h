@@ -35,6 +35,14 @@ enum {
     TK_EOF = 256, TK_NUM, TK_STR, TK_IDENT, TK_KW, TK_DIR, TK_LE, TK_GE, TK_NE
 };
 
+/* light_source types and area lights, fog, sky_sphere (lights.c) */
+#define PV_KEYWORDS_LIGHTS(X) \
+    X(adaptive) X(area_illumination) X(area_light) X(circular) X(distance) X(fog) \
+    X(fog_alt) X(fog_offset) X(fog_type) X(jitter) X(lambda) X(looks_like) \
+    X(media_attenuation) X(media_interaction) X(octaves) X(omega) X(orient) X(parallel) \
+    X(point_at) X(projected_through) X(radius) X(spotlight) X(tightness) X(turb_depth) \
+    X(turbulence)
+
 #define PV_KEYWORDS(X) \
     X(abs) X(acos) X(acosh) X(adc_bailout) X(albedo) X(ambient) X(ambient_light) X(angle) \
     X(asin) X(asinh) X(assumed_gamma) X(atan) X(atan2) X(atanh) X(background) X(blue) \
@@ -57,7 +65,7 @@ enum {
     X(srgbft) X(srgbt) X(t) X(tan) X(tanh) X(texture) X(transform) X(translate) X(transmit) \
     X(triangle) X(true) X(u) X(ultra_wide_angle) X(union) X(up) X(v) X(vaxis_rotate) \
     X(vcross) X(vdot) X(version) X(vertex_vectors) X(vlength) X(vnormalize) X(vrotate) X(x) \
-    X(y) X(yes) X(z)
+    X(y) X(yes) X(z) PV_KEYWORDS_LIGHTS(X)
 
 enum {
     K_NONE = 0,
@@ -192,6 +200,8 @@ typedef struct pv_parser {
     size_t prims;
     rt_scene *scene;
     size_t warnings, rejected;
+    rt_fog *fogs;                  /* lights.c */
+    size_t nfogs, cfogs;
 } pv_parser;
 
 /* ---- the functions the files share, by file ---- */
@@ -273,6 +283,15 @@ void pv_parse_material(pv_parser *P, pv_material *M);
 
 /* object.c: objects, meshes, lights */
 pv_node *pv_object(pv_parser *P);
+pv_node *pv_node_new(pv_parser *P, int kind, const pv_pos *pos);
+pv_node *pv_node_copy(pv_parser *P, const pv_node *src);
+void pv_object_mods(pv_parser *P, pv_node *n, const char *what);
+
+/* lights.c: light_source, fog */
+pv_node *pv_parse_light(pv_parser *P, const pv_pos *pos);
+void pv_light_world(pv_parser *P, pv_node *n, pv_mat m, rt_light *out);
+void pv_parse_fog(pv_parser *P);
+void pv_build_fogs(pv_parser *P, rt_scene *s);
 void pv_prims_add(pv_parser *P, const pv_pos *pos, size_t *acc, size_t n);
 
 /* scene.c: camera, global settings, background, the top level */

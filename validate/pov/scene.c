@@ -157,6 +157,7 @@ void pv_frame(pv_parser *P)
             case K_camera: pv_parse_camera(P); continue;
             case K_global_settings: pv_global_settings(P); continue;
             case K_background: pv_background(P); continue;
+            case K_fog: pv_parse_fog(P); continue;
             }
         }
         if (P->tok.type == TK_IDENT) {

@@ -1,0 +1,270 @@
+/* Light types, area lights and fog, read by build/rt and compared with fresh POV-Ray renders
+   pixel by pixel: spotlight, cylinder, parallel, fade, the shadowless/spotlight order, area
+   lights (square, uneven sizes, adaptive levels, circular, orient, area_illumination, a
+   parallel one), looks_like, constant, filtered and ground fog; and the reader's errors.
+
+   Most scenes are an orthographic top view of a white diffuse plane, so a pixel is the light
+   that reaches it. POV-Ray writes half floats, rt 32-bit floats rounded to half here. The
+   bar: at least 99.9 % of the pixels within one half-float step and all within two. Jitter
+   is random in POV-Ray and rt's own sequence in rt: jittered lights are checked against
+   rt's unjittered image, near it but not equal. build/rt must exist; RT_BIN names another. */
+#define _POSIX_C_SOURCE 200809L
+#define RT_IMPLEMENTATION
+#include "rt.h"
+#define RT_IMAGE_STATIC
+#define RT_IMAGE_IMPLEMENTATION
+#include "rt_image.h"
+#include "check.h"
+#include "povray.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#if defined(RT_FLOAT) || defined(__cplusplus) || defined(__clang__) || defined(__SANITIZE_ADDRESS__)
+#define COMPARE_HERE 0             /* build/rt is the same program whatever this test is built with */
+#else
+#define COMPARE_HERE 1
+#endif
+
+static char tmpdir[600], rt_bin[1200], out_text[8192];
+
+static void write_file(const char *name, const char *text)
+{
+    char path[1200];
+    FILE *f;
+    snprintf(path, sizeof path, "%s/%s", tmpdir, name);
+    f = fopen(path, "w");
+    if (!CHECK(f != NULL)) return;
+    fputs(text, f);
+    fclose(f);
+}
+
+static int rt(const char *args)
+{
+    char cmd[4000], path[1200];
+    FILE *f;
+    size_t n;
+    int rc;
+    snprintf(cmd, sizeof cmd, "cd '%s' && '%s' %s > rt.out 2> rt.err", tmpdir, rt_bin, args);
+    rc = system(cmd);
+    snprintf(path, sizeof path, "%s/rt.err", tmpdir);
+    out_text[0] = 0;
+    if ((f = fopen(path, "r")) != NULL) {
+        n = fread(out_text, 1, sizeof out_text - 1, f);
+        out_text[n] = 0;
+        fclose(f);
+    }
+    return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+static float *read_image(const char *name, int *w, int *h)
+{
+    char path[1200];
+    float *img = NULL;
+    rt_image_error e;
+    snprintf(path, sizeof path, "%s/%s", tmpdir, name);
+    if (rt_image_read(path, &img, w, h, &e) != RT_IMAGE_OK) { printf("  %s\n", e.message); return NULL; }
+    return img;
+}
+
+#define W 48
+#define H 48
+
+static const char top[] =
+    "#version 3.7;\n"
+    "global_settings { assumed_gamma 1 }\n"
+    "camera { orthographic location <0,10,0> direction <0,-1,0> up <0,0,14> right <14,0,0> }\n"
+    "background { rgb 0 }\n"
+    "plane { y, 0 pigment { rgb 1 } finish { ambient 0 diffuse 1 } }\n";
+static const char occluder[] = "sphere { <0,2,0>, 1.3 pigment { rgb 1 } }\n";
+
+static const char fogview[] =
+    "#version 3.7;\n"
+    "global_settings { assumed_gamma 1 }\n"
+    "camera { location <0,1.5,0> direction z right 1.5*x up y }\n"
+    "background { rgb <0.1,0.2,0.4> }\n"
+    "plane { y, 0 pigment { rgb <.2,.6,.3> } finish { ambient 1 diffuse 0 } }\n"
+    "sphere { <1,1,6>, 1 pigment { rgb <1,.4,.2> } finish { ambient 1 diffuse 0 } }\n";
+
+/* Renders `scene` with POV-Ray and with rt and compares them: 99.9 % within one step. */
+static void compare(const char *label, const char *scene)
+{
+    char cmd[3000];
+    float *a, *b;
+    int aw, ah, bw, bh;
+    size_t n = (size_t)W * H;
+    povray_diff d;
+    check_case("%s", label);
+    write_file("l.pov", scene);
+    snprintf(cmd, sizeof cmd, "+Il.pov +Opov.exr +FE +W%d +H%d -A", W, H);
+    if (!CHECK(povray_run(tmpdir, cmd) == 0)) { check_note("povray failed, see %s/povray.log", tmpdir); return; }
+    snprintf(cmd, sizeof cmd, "+Il.pov +Ort.exr +FE +W%d +H%d -D -V -GA -A", W, H);
+    if (!CHECK_INT(rt(cmd), 0)) { check_note("rt: %s", out_text); return; }
+    a = read_image("rt.exr", &aw, &ah);
+    b = read_image("pov.exr", &bw, &bh);
+    if (CHECK(a && b && aw == W && ah == H && bw == W && bh == H)) {
+        d = povray_compare(a, b, n);
+        printf("  %-28s max |rt - POV-Ray| %.3g, %6.2f %% within 1 half step\n", label, d.max_abs,
+               100.0 * d.within1 / n);
+        if (!CHECK(d.within2 == n && d.within1 * 1000 >= 999 * n))
+            check_note("%lu of %lu pixels within 1 step, %lu within 2", (unsigned long)d.within1,
+                       (unsigned long)n, (unsigned long)d.within2);
+    }
+    rt_image_free(a);
+    rt_image_free(b);
+}
+
+static void light_case(const char *label, const char *light, int occluded)
+{
+    char scene[4000];
+    snprintf(scene, sizeof scene, "%s%s%s\n", top, occluded ? occluder : "", light);
+    compare(label, scene);
+}
+
+static void test_light_types(void)
+{
+    light_case("spot_default", "light_source { <0,6,0>, rgb 1 spotlight point_at <0,0,0> }", 0);
+    light_case("spot_custom", "light_source { <2,6,1>, rgb <1,.7,.4> spotlight point_at <-1,0,0.5> "
+                              "radius 15 falloff 35 tightness 10 }", 1);
+    light_case("spot_hard_edge", "light_source { <0,6,0>, rgb 1 spotlight point_at <0,0,0> radius 25 falloff 10 }", 0);
+    light_case("spot_fade", "light_source { <0,6,0>, rgb 1 spotlight point_at <1,0,0> radius 20 falloff 40 "
+                            "fade_distance 4 fade_power 2 }", 1);
+    light_case("spot_translated", "light_source { <0,6,0>, rgb 1 translate <2,0,0> spotlight point_at <0,0,0> radius 20 }", 0);
+    light_case("cyl_default", "light_source { <0,6,0>, rgb 1 cylinder point_at <0,0,0> }", 0);
+    light_case("cyl_custom", "light_source { <-1,6,0.5>, rgb <.4,.8,1> cylinder point_at <1,0,0> "
+                             "radius 1.5 falloff 4 tightness 2 }", 1);
+    light_case("parallel", "light_source { <3,6,2>, rgb 1 parallel point_at <0,0,0> fade_distance 3 fade_power 2 }", 1);
+    light_case("spot_then_shadowless", "light_source { <0,6,0>, rgb 1 spotlight point_at <0,0,0> shadowless }", 1);
+    light_case("shadowless_then_spot", "light_source { <0,6,0>, rgb 1 shadowless spotlight point_at <0,0,0> radius 40 }", 1);
+    light_case("parallel_spot", "light_source { <1,6,0>, rgb 1 spotlight parallel point_at <0,0,0> }", 1);
+    light_case("looks_like", "light_source { <2,3,0>, rgb 1 looks_like { sphere { 0, 0.5 pigment { rgb 1 } "
+                             "finish { ambient 1 } } } }", 0);
+}
+
+static void test_area_lights(void)
+{
+    light_case("area_5x5", "light_source { <0,6,0>, rgb 1 area_light <4,0,0>, <0,0,4>, 5, 5 }", 1);
+    light_case("area_3x3", "light_source { <0.5,5,0>, rgb 1 area_light <3,0,0>, <0,0,3>, 3, 3 }", 1);
+    light_case("area_4x2_skew", "light_source { <0,6,0>, rgb 1 area_light <5,0,1>, <0,0,3>, 4, 2 }", 1);
+    light_case("area_6x3", "light_source { <0,6,0>, rgb 1 area_light <4,0,0>, <0,0,4>, 6, 3 }", 1);
+    light_case("area_9x9_adaptive0", "light_source { <0,6,0>, rgb 1 area_light <4,0,0>, <0,0,4>, 9, 9 adaptive 0 }", 1);
+    light_case("area_9x9_adaptive1", "light_source { <0,6,0>, rgb 1 area_light <4,0,0>, <0,0,4>, 9, 9 adaptive 1 }", 1);
+    light_case("area_circular", "light_source { <0,6,0>, rgb 1 area_light <4,0,0>, <0,0,4>, 5, 5 circular }", 1);
+    light_case("area_orient", "light_source { <2,4,1>, rgb 1 area_light <3,0,0>, <0,0,3>, 5, 5 circular orient }", 1);
+    light_case("area_spot", "light_source { <0,6,0>, rgb 1 spotlight point_at <0,0,0> radius 25 falloff 40 "
+                            "area_light <4,0,0>, <0,0,4>, 4, 4 }", 1);
+    light_case("area_illumination", "light_source { <0,3,0>, rgb 1 area_light <6,0,0>, <0,0,6>, 3, 3 "
+                                    "area_illumination fade_distance 3 fade_power 2 }", 1);
+    light_case("area_parallel", "light_source { <1,6,0>, rgb 1 parallel point_at <0,0,0> "
+                                "area_light <3,0,0>, <0,0,3>, 4, 4 }", 1);
+    light_case("area_in_union", "union { light_source { <0,6,0>, rgb 1 area_light <4,0,0>, <0,0,2>, 4, 4 } "
+                                "rotate y*30 translate <1,0,0> }", 1);
+}
+
+/* Jitter is random in POV-Ray: rt's jittered image must be near its unjittered one (a soft
+   shadow moved a little), differ from it, and be the same from run to run. */
+static void test_area_jitter(void)
+{
+    char scene[4000], cmd[200];
+    float *a, *b, *c;
+    int w, h;
+    size_t i, n = (size_t)W * H, moved = 0;
+    double sum = 0;
+    snprintf(scene, sizeof scene, "%s%slight_source { <0,6,0>, rgb 1 area_light <4,0,0>, <0,0,4>, 8, 8 }\n", top, occluder);
+    write_file("j0.pov", scene);
+    snprintf(scene, sizeof scene, "%s%slight_source { <0,6,0>, rgb 1 area_light <4,0,0>, <0,0,4>, 8, 8 jitter }\n", top, occluder);
+    write_file("j1.pov", scene);
+    snprintf(cmd, sizeof cmd, "+Ij0.pov +Oj0.exr +FE +W%d +H%d -GA", W, H);
+    if (!CHECK_INT(rt(cmd), 0)) return;
+    snprintf(cmd, sizeof cmd, "+Ij1.pov +Oj1.exr +FE +W%d +H%d -GA", W, H);
+    if (!CHECK_INT(rt(cmd), 0)) return;
+    snprintf(cmd, sizeof cmd, "+Ij1.pov +Oj2.exr +FE +W%d +H%d -GA +WT1", W, H);
+    if (!CHECK_INT(rt(cmd), 0)) return;
+    a = read_image("j0.exr", &w, &h);
+    b = read_image("j1.exr", &w, &h);
+    c = read_image("j2.exr", &w, &h);
+    if (CHECK(a && b && c)) {
+        for (i = 0; i < 3 * n; i++) {
+            double d = fabs((double)a[i] - b[i]);
+            sum += d;
+            if (d > 1e-4) moved++;
+        }
+        CHECK(memcmp(b, c, 3 * n * sizeof *b) == 0);
+        CHECK(moved > 0);
+        if (!CHECK(sum / (3 * n) < 0.01)) check_note("mean |jitter - grid| %g", sum / (3 * n));
+    }
+    rt_image_free(a);
+    rt_image_free(b);
+    rt_image_free(c);
+}
+
+static void fog_case(const char *label, const char *fog)
+{
+    char scene[4000];
+    snprintf(scene, sizeof scene, "%s%s\n", fogview, fog);
+    compare(label, scene);
+}
+
+static void test_fog(void)
+{
+    fog_case("fog_const", "fog { distance 8 rgb <.7,.7,.8> }");
+    fog_case("fog_const_ft", "fog { distance 5 rgbft <.9,.5,.4,.5,.2> }");
+    fog_case("fog_two", "fog { distance 8 rgb <.7,.7,.8> } fog { distance 20 rgb <.5,.1,.1> }");
+    fog_case("fog_ground", "fog { fog_type 2 distance 3 rgb <.8,.8,.9> fog_offset 0.5 fog_alt 0.4 }");
+    fog_case("fog_ground_tilt", "fog { fog_type 2 distance 2 rgbft <.8,.7,.9,.3,.1> fog_offset 1 fog_alt 0.7 "
+                                "up <.2,1,.1> rotate x*5 }");
+    fog_case("fog_mirror", "sphere { <-1.5,1,5>, 1 pigment { rgb 0 } finish { ambient 0 diffuse 0 reflection 1 } } "
+                           "fog { distance 6 rgb <.6,.6,.7> }");
+}
+
+static void check_error(const char *scene, const char *message)
+{
+    write_file("e.pov", scene);
+    CHECK_INT(rt("+Ie.pov +Oe.png +W8 +H8 -GA"), 1);
+    if (!CHECK(strstr(out_text, message) != NULL)) check_note("stderr: %s    expected: %s", out_text, message);
+}
+
+static void test_errors(void)
+{
+    check_error("light_source { 0, 1 radius 5 }", "e.pov:1:21: 'radius' needs spotlight or cylinder before it");
+    check_error("light_source { 0, 1 point_at y }", "e.pov:1:21: 'point_at' needs spotlight, cylinder or parallel");
+    check_error("light_source { 0, 1 area_light x, z, 0, 3 }", "e.pov:1:21: area_light sizes must be 1 to 1024");
+    check_error("fog { distance 3 turbulence 0.3 }", "e.pov:1:18: a fog's 'turbulence' (turbulence) is not supported by rt");
+    check_error("fog { fog_type 2 distance 3 }", "e.pov:1:1: a ground fog (fog_type 2) needs a fog_alt other than 0");
+    check_error("fog { fog_type 3 distance 3 }", "e.pov:1:7: fog_type must be 1 or 2");
+    check_error("light_source { 0, 1 projected_through { sphere { 0, 1 } } }", "'projected_through' is not supported by rt");
+}
+
+int main(int argc, char **argv)
+{
+    const char *t = getenv("TMPDIR"), *bin = getenv("RT_BIN");
+    char cwd[800];
+    check_init(argc, argv);
+    if (!getcwd(cwd, sizeof cwd)) return 1;
+    if (bin && *bin) snprintf(rt_bin, sizeof rt_bin, "%s", bin);
+    else snprintf(rt_bin, sizeof rt_bin, "%s/build/rt", cwd);
+    if (!check_listing() && access(rt_bin, X_OK) != 0) {
+        printf("FAIL: %s is missing (make build/rt)\n", rt_bin);
+        CHECK(0);
+        return check_summary("lights");
+    }
+    snprintf(tmpdir, sizeof tmpdir, "%s/rt_test_lights_XXXXXX", t && *t ? t : "/tmp");
+    if (!CHECK(mkdtemp(tmpdir) != NULL)) return check_summary("lights");
+    RUN(test_errors);
+    RUN(test_area_jitter);
+    if (!COMPARE_HERE) {
+        printf("the comparisons with POV-Ray run in the gcc configuration only\n");
+    } else if (povray_needed()) {
+        RUN(test_light_types);
+        RUN(test_area_lights);
+        RUN(test_fog);
+    }
+    {
+        char cmd[800];
+        snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir);
+        CHECK(system(cmd) == 0);
+    }
+    return check_summary("lights");
+}
