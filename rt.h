@@ -183,7 +183,7 @@ FUNCTIONS (all RTDEF; the declarations below repeat each contract in a line)
    rt_result rt_scene_get_info(const rt_scene *s, rt_scene_info *info);
        Counts of objects, rejected primitives, BVH nodes and depth, the features in use.
 
-   Objects (each stores its object id in *id, see OBJECT IDS; flags: RT_OBJECT_NO_SHADOW)
+   Objects (each stores its object id in *id, see OBJECT IDS; flags: RT_OBJECT_NO_SHADOW, RT_OBJECT_HOLLOW)
    rt_result rt_scene_add_sphere(rt_scene *s, rt_vec3 centre, rt_real radius, int material,
                                  unsigned flags, int *id);
        A sphere; its inside is the ball.
@@ -434,6 +434,7 @@ typedef struct rt_material {
 
 /* object flags (the flags argument of the rt_scene_add_* functions, rt_mesh_desc.flags) */
 #define RT_OBJECT_NO_SHADOW 1u     /* the object casts no shadow (it is still seen) */
+#define RT_OBJECT_HOLLOW 2u        /* POV-Ray's hollow: rays inside it still get the fog */
 /* Deprecated: the old name of RT_OBJECT_NO_SHADOW, kept so that existing code compiles. It
    is a run-time flag, not one of the compile-time RT_NO_* macros. */
 #define RT_NO_SHADOW RT_OBJECT_NO_SHADOW
@@ -2333,6 +2334,9 @@ RTDEF rt_result rt_scene_commit(rt_scene *s)
         if (m->interior.ior != 1 || m->interior.fade_distance != 0) s->interiors = 1;
 #endif
     }
+#ifndef RT_NO_REFRACTION
+    if (s->nfogs) s->interiors = 1;  /* fog stops inside objects that are not hollow */
+#endif
 #ifdef RT_NO_REFRACTION
     (void)rt__material_transparent;
 #endif
@@ -3465,6 +3469,15 @@ static rt_color rt__fog(const rt_scene *s, rt_vec3 org, rt_vec3 dir, double w, r
 static rt_color rt__closest_hit_povray(rt_context *ctx, const rt_ray *ray, const rt_hit *hit,
                                        const rt_path *path, void *user);
 
+/* POV-Ray fogs a ray unless it is inside an object that is not hollow. */
+static int rt__fog_here(const rt_scene *s, const rt_path *path)
+{
+    int i;
+    for (i = 0; i < path->interior_count; i++)
+        if (!(s->objects[path->interiors[i]].flags & RT_OBJECT_HOLLOW)) return 0;
+    return 1;
+}
+
 RTDEF rt_color rt_trace(rt_context *ctx, const rt_ray *ray, const rt_path *path)
 {
     const rt_settings *g = &ctx->scene->settings;
@@ -3488,7 +3501,7 @@ RTDEF rt_color rt_trace(rt_context *ctx, const rt_ray *ray, const rt_path *path)
                     : ctx->programs.closest_hit(ctx, &r, &hit, &sub, ctx->programs.user);
             if (ctx->programs.record) rt__record(ctx, sub.type, sub.level, &r, &hit, &sub, c);
         }
-        if (ctx->scene->nfogs && sub.interior_count == 0) {   /* fog outside every object */
+        if (ctx->scene->nfogs && rt__fog_here(ctx->scene, &sub)) {
             rt_color pass;
             rt_real dl = rt__len(r.dir);
             sum = rt__cadd(sum, rt__cmul(through, rt__fog(ctx->scene, r.org, rt__mul(r.dir, 1 / dl),

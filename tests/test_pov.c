@@ -228,9 +228,10 @@ static void test_errors(void)
     CHECK_ERR("sphere { 0 1 pigment { gradient x } }", "t.pov:1:24: 'gradient' is not supported by rt");
     CHECK_ERR("sphere { 0, 1 normal { bumps } }", "t.pov:1:15: 'normal' is not supported by rt");
     CHECK_ERR("camera { aperture 0.5 }", "t.pov:1:10: 'aperture' is not supported by rt");
-    CHECK_ERR("light_source { 0, 1 spotlight }", "t.pov:1:21: 'spotlight' is not supported by rt");
-    CHECK_ERR("light_source { 0, 1 cylinder }", "t.pov:1:21: 'cylinder' light sources are not supported by rt");
-    CHECK_ERR("fog { }", "t.pov:1:1: 'fog' is not supported by rt");
+    CHECK_ERR("light_source { 0, 1 projected_through { sphere { 0, 1 } } }", "t.pov:1:21: 'projected_through' is not supported by rt");
+    CHECK_ERR("light_source { 0, 1 cylinder falloff 0 }", "t.pov:1:1: a cylinder light needs a falloff above 0 (have 0)");
+    CHECK_ERR("fog { distance 1 turbulence 1 }", "t.pov:1:18: a fog's 'turbulence' (turbulence) is not supported by rt");
+    CHECK_ERR("sky_sphere { }", "t.pov:1:1: 'sky_sphere' is not supported by rt");
     CHECK_ERR("global_settings { radiosity { } }", "t.pov:1:19: 'radiosity' is not supported by rt");
     CHECK_ERR("sphere { 0, 1 inverse }", "t.pov:1:15: 'inverse' is not supported by rt");
     CHECK_ERR("sphere { 0, 1 finish { crand 0.1 } }", "t.pov:1:24: 'crand' is not supported by rt");

@@ -92,8 +92,11 @@ static int pv_object_mod(pv_parser *P, pv_node *n)
     case K_no_shadow:
         n->flags |= RT_OBJECT_NO_SHADOW;
         return 1;
-    case K_hollow:                     /* only matters for media, which rt does not have */
-    case K_no_radiosity:               /* only matters for radiosity, likewise */
+    case K_hollow:                     /* rays inside get the fog */
+        if (pv_optional_bool(P)) n->flags |= RT_OBJECT_HOLLOW;
+        else n->flags &= ~RT_OBJECT_HOLLOW;
+        return 1;
+    case K_no_radiosity:               /* only matters for radiosity */
         pv_optional_bool(P);
         return 1;
     case K_split_union:

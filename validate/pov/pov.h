@@ -48,8 +48,15 @@ THE SUBSET
    Scene: camera (perspective orthographic fisheye ultra_wide_angle omnimax panoramic
    spherical cylinder 1-4; location look_at right up direction sky angle [H [, V] for
    spherical]; resolved in POV-Ray's fixed order by rt_camera_init, then translate, rotate,
-   scale, matrix and transform move the resolved vectors); light_source (point lights:
-   colour, fade_distance, fade_power, shadowless, transforms; also inside unions);
+   scale, matrix and transform move the resolved vectors); light_source (colour,
+   fade_distance, fade_power, transforms; spotlight with radius, falloff, tightness,
+   point_at; cylinder likewise; parallel; shadowless, which as in POV-Ray ends a spotlight
+   or cylinder given before it; area_light <a1>, <a2>, n1, n2 with adaptive, jitter (rt's
+   own sequence), circular, orient, area_illumination; looks_like { object } (moved to the
+   light, no shadow); media_interaction and media_attenuation read and ignored, as rt has
+   no media; also inside unions, items given after a transform are not moved by it);
+   fog (fog_type 1 or 2, distance, colour with filter and transmit, fog_offset, fog_alt,
+   up with rotate, scale, matrix and transform; translate ignored with a warning);
    global_settings (assumed_gamma, max_trace_level clamped to 1..256, adc_bailout,
    ambient_light); background (3.7: rgb * (1 - transmit); 3.6: filter and transmit dropped).
    Objects: sphere, plane, triangle, smooth_triangle, mesh (triangle and smooth_triangle),
@@ -58,9 +65,9 @@ THE SUBSET
    as in POV-Ray), union, object { IDENTIFIER or object, modifiers }.
    Object modifiers: pigment, finish, texture, interior, material, translate, rotate (x then
    y then z, degrees, right-handed matrices), scale (a zero component becomes 1, as in
-   POV-Ray), matrix, transform (blocks, identifiers, inverse), no_shadow; hollow,
-   no_radiosity, split_union and hierarchy are read and have no effect on the image (they
-   only concern media, radiosity and bounding). Textures follow POV-Ray: pigment and finish
+   POV-Ray), matrix, transform (blocks, identifiers, inverse), no_shadow, hollow (fog
+   reaches inside it); no_radiosity, split_union and hierarchy are read and have no effect
+   on the image (they only concern radiosity and bounding). Textures follow POV-Ray: pigment and finish
    modify the object's texture in place, a union's texture goes to its children that have
    none, and textures move with the transforms that follow them.
    Pigments: a colour, or checker with up to two colours (blue and green by default), with
@@ -77,7 +84,7 @@ THE SUBSET
    checker pigment under anything but scale and translate, layered textures, textures per
    mesh triangle, backside diffuse, crand, caustics, dispersion, refraction other than 1,
    +UA-style alpha output, focal blur, normals (bumps), every other object, pattern and
-   light type, media, fog, sky_sphere, radiosity and photons.
+   light type, projected_through, media, fog turbulence, sky_sphere, radiosity and photons.
 
 OUTPUT GAMMA
    pov_to_linear() turns the rendered (working-space) values into linear light as POV-Ray
