@@ -135,6 +135,19 @@ USER GEOMETRY (the seam for new shapes, as OptiX's intersection programs, Embree
    examples/rt_shapes.h builds POV-Ray's box, cylinder, cone, disc, torus and quadric, and
    affine transforms of them and of spheres, on it.
 
+PIGMENT PROGRAMS (the seam for patterns)
+   rt's own pigments are a solid colour and the checker. Any other colouring is a pigment
+   program (rt_pigment.program): a function from the hit point in world space (and the hit,
+   for programs that want the object or the triangle) to a colour with filter and transmit,
+   called with rt_pigment.user wherever rt would evaluate the built-in pigment (shading, and
+   shadow rays through transparent surfaces). The caller keeps what user points to alive
+   and unchanged as long as the scene is used; the program is called from any number of
+   render threads at once, so it may only read it. Filter and transmit work as a solid
+   colour's, point by point. rt_pigment.opaque promises that the program never returns a
+   nonzero filter or transmit: shadow rays then stop at the surface without calling it, and
+   a scene of such surfaces needs no transmission. A NULL program costs nothing: the
+   built-in pigments run as before. validate/pov builds POV-Ray's pattern pigments on it.
+
 PROGRAMS (the OptiX-like seams)
    A render is driven by four programs, each replaceable through rt_programs in the render
    description (NULL means the default), all receiving rt_programs.user:
@@ -222,7 +235,8 @@ FUNCTIONS (all RTDEF; the declarations below repeat each contract in a line)
    rt_rgbft rt_pigment_eval(const rt_pigment *p, rt_vec3 point);
        The pigment's colour at a point: the solid colour, or, for the checker, color[0] on
        the unit cubes whose lowest corner's coordinates sum to an even number and color[1]
-       on the others, the pattern scaled by scale, then moved by translate.
+       on the others, the pattern scaled by scale, then moved by translate; with a program,
+       what the program returns for the point (its hit argument NULL).
 
    Lights
    rt_light rt_light_default(void);
@@ -382,11 +396,20 @@ typedef struct rt_scene_desc {
 
 /* ---- materials: POV-Ray's pigment, finish and interior ---- */
 typedef enum rt_pigment_type { RT_PIGMENT_SOLID = 0, RT_PIGMENT_CHECKER } rt_pigment_type;
+struct rt_hit;
+/* A pigment program (see PIGMENT PROGRAMS): the colour at `point`, the hit point in world
+   space. hit is the hit being shaded (its object, material, triangle and barycentrics), or
+   NULL when called through rt_pigment_eval(). Called concurrently from render threads: it
+   may read user, never change it. */
+typedef rt_rgbft (*rt_pigment_program)(rt_vec3 point, const struct rt_hit *hit, void *user);
 typedef struct rt_pigment {
     rt_pigment_type type;
     rt_rgbft color[2];   /* solid: color[0]; checker: the two colours */
     rt_vec3 scale;       /* checker pattern transform: scale (zero components mean 1), */
     rt_vec3 translate;   /* then translate */
+    rt_pigment_program program;   /* non-NULL: the pigment; type, color, scale, translate unused */
+    void *user;                   /* passed to program */
+    int opaque;                   /* program only: it never returns filter or transmit != 0 */
 } rt_pigment;
 
 typedef struct rt_finish {
@@ -2213,6 +2236,7 @@ oom:
 static int rt__material_transparent(const rt_material *m)
 {
     int k;
+    if (m->pigment.program) return !m->pigment.opaque;
     for (k = 0; k < (m->pigment.type == RT_PIGMENT_CHECKER ? 2 : 1); k++)
         if (m->pigment.color[k].f != 0 || m->pigment.color[k].t != 0) return 1;
     return 0;
@@ -3312,6 +3336,7 @@ RTDEF int rt_camera_ray(const rt_camera *cam, double x, double y, int width, int
 /* ---- pigments ---- */
 RTDEF rt_rgbft rt_pigment_eval(const rt_pigment *p, rt_vec3 q)
 {
+    if (p->program) return p->program(q, NULL, p->user);
     if (p->type == RT_PIGMENT_CHECKER) {
         rt_vec3 s = p->scale;
         double sum;
@@ -3326,6 +3351,13 @@ RTDEF rt_rgbft rt_pigment_eval(const rt_pigment *p, rt_vec3 q)
         return p->color[k != 0];
     }
     return p->color[0];
+}
+
+/* The pigment at a hit: a program sees the hit too. */
+static rt_rgbft rt__pigment_at(const rt_pigment *p, const rt_hit *hit)
+{
+    if (p->program) return p->program(hit->p, hit, p->user);
+    return rt_pigment_eval(p, hit->p);
 }
 
 /* ---- tracing ---- */
@@ -3463,7 +3495,7 @@ static int rt__any_hit_povray(rt_context *ctx, const rt_ray *ray, const rt_hit *
     rt_rgbft c;
     (void)ray; (void)user;
     if (!rt__material_transparent(m)) return RT_STOP;
-    c = rt_pigment_eval(&m->pigment, hit->p);
+    c = rt__pigment_at(&m->pigment, hit);
     *att = rt__cmul(*att, rt_rgb(c.r * c.f + c.t, c.g * c.f + c.t, c.b * c.f + c.t));
     return rt__cdark(*att, (float)RT__POV_EPSILON) ? RT_STOP : RT_CONTINUE;
 #else
@@ -3763,7 +3795,7 @@ static rt_color rt__shade(rt_context *ctx, const rt_ray *ray, const rt_hit *hit,
 #endif
     sf.hit = hit; sf.path = path; sf.fin = &m->finish;
     sf.d = ray->dir; sf.n = hit->n;
-    sf.pig = rt_pigment_eval(&m->pigment, hit->p);
+    sf.pig = rt__pigment_at(&m->pigment, hit);
     sf.c = rt_rgb(sf.pig.r, sf.pig.g, sf.pig.b);
     if (rt__dot(sf.n, sf.d) > 0) sf.n = rt__mul(sf.n, -1);   /* POV-Ray always faces the normal to the ray */
 #ifdef RT_NO_REFRACTION
