@@ -48,15 +48,13 @@ static int pv_material_id(pv_emitter *E, const pv_texture *tex, pv_mat texw, con
         m.pigment.color[k].t = (float)c[4];
     }
     m.pigment.scale = rt_vec(1, 1, 1);
-    if (tex->pig.checker) {
+    if (pv_pigment_program(P, &tex->pig, texw, &m.pigment)) {
+        m.pigment.type = RT_PIGMENT_SOLID;   /* pattern pigments: pigment.c */
+        memset(m.pigment.color, 0, sizeof m.pigment.color);
+    } else if (tex->pig.checker) {
         pv_mat w;
-        double big = 0;
         memcpy(w, tex->pig.m, sizeof w);
         if (texw) pv_compose(w, texw, w);
-        for (i = 0; i < 3; i++) if (fabs(w[i][i]) > big) big = fabs(w[i][i]);
-        for (i = 0; i < 9; i++)
-            if (i / 3 != i % 3 && !(fabs(w[i / 3][i % 3]) <= 1e-9 * big))
-                pv_fail(P, &tex->pig.pos, "a checker pigment that is rotated, sheared or given a matrix is not supported by rt (only scale and translate)");
         m.pigment.scale = rt_vec(w[0][0], w[1][1], w[2][2]);
         m.pigment.translate = rt_vec(w[0][3], w[1][3], w[2][3]);
     } else {
@@ -275,6 +273,7 @@ void pv_build(pv_parser *P, pov_scene *out)
     out->rejected = info.rejected;
     if (info.rejected) pv_warn(P, NULL, "%s: %lu degenerate primitives were dropped", P->src[0]->name, (unsigned long)info.rejected);
     out->warnings = P->warnings;
+    pv_patterns_keep(P, out);
     out->scene = P->scene;
     P->scene = NULL;
 }

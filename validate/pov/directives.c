@@ -185,6 +185,12 @@ static int pv_rvalue(pv_parser *P, pv_sym *out)
             out->type = S_MATERIAL; out->ptr = m;
             return out->type;
         }
+        case K_color_map: case K_colour_map: {
+            pov_color_map *map = (pov_color_map *)pv_alloc(P, sizeof *map);
+            pv_parse_color_map(P, map);
+            out->type = S_COLOR_MAP; out->ptr = map;
+            return out->type;
+        }
         case K_transform: {
             double (*m)[4] = (double (*)[4])pv_alloc(P, sizeof(pv_mat));
             pv_transform_op(P, K_transform, m);

@@ -217,6 +217,7 @@ void pov_scene_free(pov_scene *ps)
 {
     if (!ps) return;
     rt_scene_destroy(ps->scene);
+    pv_patterns_release(ps->patterns);
     memset(ps, 0, sizeof *ps);
 }
 

@@ -10,6 +10,7 @@
 #define PV_H
 
 #include "pov.h"
+#include "pattern.h"
 
 #include <setjmp.h>
 #include <stddef.h>
@@ -35,6 +36,16 @@ enum {
     TK_EOF = 256, TK_NUM, TK_STR, TK_IDENT, TK_KW, TK_DIR, TK_LE, TK_GE, TK_NE
 };
 
+/* pattern pigments (pigment.c) */
+#define PV_KEYWORDS_PATTERN(X) \
+    X(agate) X(agate_turb) X(boxed) X(bozo) X(brick) X(brick_size) X(bumps) X(cells) \
+    X(color_map) X(colour_map) X(control0) X(control1) X(crackle) X(cubic_wave) \
+    X(cylindrical) X(dents) X(form) X(frequency) X(gradient) X(granite) X(hexagon) X(lambda) \
+    X(leopard) X(marble) X(metric) X(mortar) X(noise_generator) X(number_of_waves) \
+    X(octaves) X(offset) X(omega) X(onion) X(phase) X(planar) X(poly_wave) X(quilted) \
+    X(radial) X(ramp_wave) X(ripples) X(scallop_wave) X(sine_wave) X(solid) X(spotted) \
+    X(triangle_wave) X(turbulence) X(waves) X(wood) X(wrinkles)
+
 #define PV_KEYWORDS(X) \
     X(abs) X(acos) X(acosh) X(adc_bailout) X(albedo) X(ambient) X(ambient_light) X(angle) \
     X(asin) X(asinh) X(assumed_gamma) X(atan) X(atan2) X(atanh) X(background) X(blue) \
@@ -57,7 +68,8 @@ enum {
     X(srgbft) X(srgbt) X(t) X(tan) X(tanh) X(texture) X(transform) X(translate) X(transmit) \
     X(triangle) X(true) X(u) X(ultra_wide_angle) X(union) X(up) X(v) X(vaxis_rotate) \
     X(vcross) X(vdot) X(version) X(vertex_vectors) X(vlength) X(vnormalize) X(vrotate) X(x) \
-    X(y) X(yes) X(z)
+    X(y) X(yes) X(z) \
+    PV_KEYWORDS_PATTERN(X)
 
 enum {
     K_NONE = 0,
@@ -104,6 +116,11 @@ typedef struct pv_pigment {
     double c[2][5];                /* rgbft; solid: c[0] */
     pv_mat m;                      /* pattern space to its owner's space */
     pv_pos pos;
+    int pattern;                   /* a pattern pigment (pigment.c): pat, map or c[] */
+    pov_pattern pat;               /* pat.noise_generator 0: the scene's */
+    const pov_color_map *map;      /* NULL: the colour list c[] (checker), or POV-Ray's default */
+    int ncolours;                  /* colours given in the list (checker, hexagon, brick) */
+    double c3[5];                  /* hexagon's third colour */
 } pv_pigment;
 
 typedef struct pv_finish {
@@ -147,7 +164,8 @@ typedef struct pv_camera {
 } pv_camera;
 
 enum { S_NUM = 1, S_STR, S_PIGMENT, S_FINISH, S_TEXTURE, S_INTERIOR, S_MATERIAL, S_TRANSFORM,
-       S_OBJECT, S_MACRO };
+       S_OBJECT, S_MACRO,
+       S_COLOR_MAP /* pigment.c */ };
 typedef struct pv_sym {
     struct pv_sym *next;           /* in its hash bucket */
     struct pv_sym *scope_next;     /* in its scope */
@@ -192,6 +210,9 @@ typedef struct pv_parser {
     size_t prims;
     rt_scene *scene;
     size_t warnings, rejected;
+    int noise_generator;           /* global_settings noise_generator; 0: by version */
+    int number_of_waves;           /* global_settings number_of_waves; 0: 10 */
+    struct pv_patterns *patterns;  /* pigment.c: the pattern pigments built */
 } pv_parser;
 
 /* ---- the functions the files share, by file ---- */
@@ -270,6 +291,15 @@ void pv_parse_texture(pv_parser *P, pv_texture *T);
 pv_interior *pv_interior_new(pv_parser *P);
 void pv_parse_interior(pv_parser *P, pv_interior *I);
 void pv_parse_material(pv_parser *P, pv_material *M);
+
+/* pigment.c: pattern pigments, colour maps */
+int pv_is_pattern_kw(int kw);
+int pv_pigment_item(pv_parser *P, pv_pigment *pg);
+void pv_parse_color_map(pv_parser *P, pov_color_map *map);
+int pv_global_pattern_setting(pv_parser *P);
+int pv_pigment_program(pv_parser *P, const pv_pigment *pg, pv_mat texw, rt_pigment *out);
+void pv_patterns_keep(pv_parser *P, pov_scene *out);
+void pv_patterns_release(void *kept);
 
 /* object.c: objects, meshes, lights */
 pv_node *pv_object(pv_parser *P);

@@ -113,6 +113,7 @@ static void pv_global_settings(pv_parser *P)
             P->g.ambient_light = pv_rgb(c);
             break;
         default:
+            if (pv_global_pattern_setting(P)) break;   /* noise_generator, number_of_waves */
             pv_expected(P, "assumed_gamma, max_trace_level, adc_bailout, ambient_light or '}'");
         }
     }

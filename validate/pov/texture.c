@@ -34,27 +34,12 @@ void pv_parse_pigment(pv_parser *P, pv_pigment *pg)
             }
         }
         first = 0;
-        if (P->tok.type == TK_KW && P->tok.kw == K_checker) {
-            int k;
-            pg->checker = 1;
-            memset(pg->c, 0, sizeof pg->c);
-            pg->c[0][2] = 1;           /* POV-Ray's default checker: blue and green */
-            pg->c[1][1] = 1;
-            for (k = 0; k < 2; k++) {
-                pv_next(P);
-                if (P->tok.type == TK_KW && (P->tok.kw == K_pigment || P->tok.kw == K_texture))
-                    pv_fail(P, &P->tok.pos, "a %s inside checker is not supported by rt (only colours)", pv_kw_name(P->tok.kw));
-                pv_unget(P);
-                if (!pv_starts_colour(P, &P->tok)) break;
-                pv_colour(P, pg->c[k], 1);
-                pv_comma(P);
-            }
-            continue;
-        }
+        if (pv_pigment_item(P, pg)) continue;   /* patterns and their modifiers: pigment.c */
         if (pv_starts_colour(P, &P->tok)) {
             pv_unget(P);
             pv_colour(P, pg->c[0], 1);
             pg->checker = 0;
+            pg->pattern = 0;
             continue;
         }
         if (P->tok.type == TK_KW && pv_is_transform_kw(P->tok.kw)) {
@@ -68,7 +53,7 @@ void pv_parse_pigment(pv_parser *P, pv_pigment *pg)
             pv_colour(P, c, 1);        /* used by POV-Ray below +Q6 only */
             continue;
         }
-        pv_expected(P, "a colour, checker, a transform or '}' in the pigment");
+        pv_expected(P, "a colour, a pattern, a pattern modifier, a transform or '}' in the pigment");
     }
     pv_leave(P);
 }

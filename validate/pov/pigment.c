@@ -1,0 +1,467 @@
+/* pigment.c - pattern pigments: the pattern keywords and their modifiers, colour lists and
+   colour maps (read here), and their colours at render time through rt.h's pigment
+   programs, computed by pattern.c and noise.c.
+
+   A pattern pigment becomes one pv_patpig per distinct (pattern, map, world-to-pattern
+   transform): the program moves the world point into the pattern's space with the inverse
+   of the pigment's transforms followed by the object's, as POV-Ray does, then looks the
+   pattern's value up in the map. The pv_patpig blocks and the noise tables outlive the
+   parse: pv_patterns_keep() hands them to the pov_scene, pv_patterns_release() frees them. */
+#include "pv.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct pv_patpig {
+    pov_pattern pat;
+    pov_color_map map;
+    double inv[3][4];              /* world to pattern space */
+    const pov_pattern_tables *tables;
+} pv_patpig;
+
+struct pv_patterns {
+    pv_block kept;                 /* the blocks handed to the scene (this one last) */
+    pov_pattern_tables *tables;
+    pv_patpig **tab;               /* open addressing, for sharing equal pigments */
+    size_t ntab, n;
+};
+
+static const struct { int kw; pov_pattern_kind kind; } pv_pattern_kws[] = {
+    {K_agate, POV_PAT_AGATE}, {K_boxed, POV_PAT_BOXED}, {K_bozo, POV_PAT_BOZO},
+    {K_brick, POV_PAT_BRICK}, {K_bumps, POV_PAT_BUMPS}, {K_cells, POV_PAT_CELLS},
+    {K_checker, POV_PAT_CHECKER}, {K_crackle, POV_PAT_CRACKLE},
+    {K_cylindrical, POV_PAT_CYLINDRICAL}, {K_dents, POV_PAT_DENTS},
+    {K_gradient, POV_PAT_GRADIENT}, {K_granite, POV_PAT_GRANITE},
+    {K_hexagon, POV_PAT_HEXAGON}, {K_leopard, POV_PAT_LEOPARD}, {K_marble, POV_PAT_MARBLE},
+    {K_onion, POV_PAT_ONION}, {K_planar, POV_PAT_PLANAR}, {K_quilted, POV_PAT_QUILTED},
+    {K_radial, POV_PAT_RADIAL}, {K_ripples, POV_PAT_RIPPLES},
+    {K_spherical, POV_PAT_SPHERICAL}, {K_spotted, POV_PAT_SPOTTED},
+    {K_waves, POV_PAT_WAVES}, {K_wood, POV_PAT_WOOD}, {K_wrinkles, POV_PAT_WRINKLES},
+};
+
+static int pv_pattern_kind_of(int kw)
+{
+    size_t i;
+    for (i = 0; i < sizeof pv_pattern_kws / sizeof *pv_pattern_kws; i++)
+        if (pv_pattern_kws[i].kw == kw) return (int)pv_pattern_kws[i].kind;
+    return -1;
+}
+
+static const char *pv_pattern_name(pov_pattern_kind kind)
+{
+    size_t i;
+    for (i = 0; i < sizeof pv_pattern_kws / sizeof *pv_pattern_kws; i++)
+        if (pv_pattern_kws[i].kind == kind) return pv_kw_name(pv_pattern_kws[i].kw);
+    return "?";
+}
+
+int pv_is_pattern_kw(int kw) { return pv_pattern_kind_of(kw) >= 0; }
+
+static int pv_is_list_pattern(pov_pattern_kind k)
+{
+    return k == POV_PAT_CHECKER || k == POV_PAT_HEXAGON || k == POV_PAT_BRICK;
+}
+
+/* ---- colour maps ---- */
+static void pv_map_entry(pv_parser *P, pov_color_map *map, const pv_pos *pos, double v, const double c[5])
+{
+    int k, i = map->count;
+    if (i >= POV_COLOR_MAP_MAX) pv_fail(P, pos, "a color_map has more than %d entries", POV_COLOR_MAP_MAX);
+    map->pos[i] = (float)v;
+    if (i > 0 && map->pos[i] < map->pos[i - 1])
+        pv_fail(P, pos, "color_map entries out of order (%g after %g) are not supported by rt", v, (double)map->pos[i - 1]);
+    for (k = 0; k < 5; k++) map->rgbft[i][k] = (float)c[k];
+    map->count++;
+}
+
+/* Whether the colour_map entry goes on with a second value (the old form [v1, v2 c1 c2]):
+   a number, a float identifier or a sign, as opposed to a colour. */
+static int pv_starts_second_value(pv_parser *P, const pv_tok *t)
+{
+    if (t->type == TK_NUM || t->type == '-' || t->type == '+') return 1;
+    if (t->type == TK_IDENT) {
+        pv_sym *e = pv_sym_find(P, t->s, t->len);
+        return e && e->type == S_NUM && e->num.n == 1;
+    }
+    return 0;
+}
+
+/* color_map { [v colour] ... } or { IDENTIFIER }; P->tok is color_map or colour_map */
+void pv_parse_color_map(pv_parser *P, pov_color_map *map)
+{
+    int first = 1;
+    pv_pos start = P->tok.pos;
+    map->count = 0;
+    pv_expect(P, '{');
+    pv_enter(P);
+    for (;;) {
+        double v, v2, c[5], c2[5];
+        pv_pos pos;
+        pv_next(P);
+        pos = P->tok.pos;
+        if (P->tok.type == '}') break;
+        if (first && P->tok.type == TK_IDENT) {
+            pv_sym *e = pv_sym_find(P, P->tok.s, P->tok.len);
+            if (e && e->type == S_COLOR_MAP) {
+                *map = *(const pov_color_map *)e->ptr;
+                first = 0;
+                continue;
+            }
+        }
+        first = 0;
+        if (P->tok.type != '[') pv_expected(P, "'[' (a color_map entry) or '}'");
+        v = pv_float(P);
+        pv_comma(P);
+        pv_next(P);
+        if (pv_starts_second_value(P, &P->tok)) {
+            pv_unget(P);
+            v2 = pv_float(P);
+            pv_comma(P);
+            pv_colour(P, c, 1);
+            pv_comma(P);
+            pv_colour(P, c2, 1);
+            pv_map_entry(P, map, &pos, v, c);
+            pv_map_entry(P, map, &pos, v2, c2);
+        } else {
+            pv_unget(P);
+            pv_colour(P, c, 1);
+            pv_map_entry(P, map, &pos, v, c);
+        }
+        pv_expect(P, ']');
+    }
+    if (map->count == 0) pv_fail(P, &start, "a color_map needs at least one entry");
+    pv_leave(P);
+}
+
+/* ---- the pigment's pattern items ---- */
+static void pv_need_kind(pv_parser *P, const pv_pigment *pg, const pv_pos *pos, int kw, pov_pattern_kind kind)
+{
+    if (!pg->pattern || pg->pat.kind != kind)
+        pv_fail(P, pos, "'%s' is only for %s patterns", pv_kw_name(kw), pv_pattern_name(kind));
+}
+
+/* checker, hexagon and brick take up to 2, 3 and 2 colours (POV-Ray's default for the rest) */
+static void pv_colour_list(pv_parser *P, pv_pigment *pg)
+{
+    int k, n = pg->pat.kind == POV_PAT_HEXAGON ? 3 : 2;
+    pov_color_map def;
+    pov_color_map_default(pg->pat.kind, &def);
+    for (k = 0; k < n; k++) {
+        double *c = k < 2 ? pg->c[k] : pg->c3;
+        int j;
+        for (j = 0; j < 5; j++) c[j] = def.rgbft[k][j];
+    }
+    pg->ncolours = 0;
+    for (k = 0; k < n; k++) {
+        pv_next(P);
+        if (P->tok.type == TK_KW && (P->tok.kw == K_pigment || P->tok.kw == K_texture))
+            pv_fail(P, &P->tok.pos, "a %s inside %s is not supported by rt (only colours)", pv_kw_name(P->tok.kw),
+                    pv_pattern_name(pg->pat.kind));
+        pv_unget(P);
+        if (!pv_starts_colour(P, &P->tok)) break;
+        pv_colour(P, k < 2 ? pg->c[k] : pg->c3, 1);
+        pg->ncolours++;
+        pv_comma(P);
+    }
+}
+
+static pov_wave pv_wave_of(int kw)
+{
+    switch (kw) {
+    case K_ramp_wave: return POV_WAVE_RAMP;
+    case K_triangle_wave: return POV_WAVE_TRIANGLE;
+    case K_sine_wave: return POV_WAVE_SINE;
+    case K_scallop_wave: return POV_WAVE_SCALLOP;
+    case K_cubic_wave: return POV_WAVE_CUBIC;
+    default: return POV_WAVE_POLY;
+    }
+}
+
+/* One pattern item of a pigment at P->tok (a pattern, a pattern modifier or a colour map);
+   0 if P->tok is none of them. */
+int pv_pigment_item(pv_parser *P, pv_pigment *pg)
+{
+    pv_pos pos = P->tok.pos;
+    int kw = P->tok.kw, kind;
+    double v[3];
+    if (P->tok.type != TK_KW) return 0;
+    kind = pv_pattern_kind_of(kw);
+    if (kind >= 0) {
+        pg->pattern = 1;
+        pg->pos = pos;
+        pg->pat = pov_pattern_init((pov_pattern_kind)kind);
+        pg->pat.noise_generator = 0;           /* the scene's, resolved when it is built */
+        pg->map = NULL;
+        pg->checker = kind == POV_PAT_CHECKER;
+        if (kind == POV_PAT_GRADIENT) {
+            pv_vector(P, v);
+            pg->pat.gradient.x = v[0]; pg->pat.gradient.y = v[1]; pg->pat.gradient.z = v[2];
+        }
+        if (pv_is_list_pattern((pov_pattern_kind)kind)) pv_colour_list(P, pg);
+        return 1;
+    }
+    switch (kw) {
+    case K_color_map: case K_colour_map: {
+        pov_color_map *map = (pov_color_map *)pv_alloc(P, sizeof *map);
+        pv_parse_color_map(P, map);
+        if (pg->pattern && pv_is_list_pattern(pg->pat.kind))
+            pv_fail(P, &pos, "a color_map with %s is not supported by rt (only a list of colours)", pv_pattern_name(pg->pat.kind));
+        pg->map = map;
+        if (!pg->pattern) pv_fail(P, &pos, "a color_map needs a pattern before it");
+        return 1;
+    }
+    case K_turbulence:
+        pv_vector(P, v);
+        pg->pat.turb.amount.x = v[0]; pg->pat.turb.amount.y = v[1]; pg->pat.turb.amount.z = v[2];
+        pg->pat.turbulent = 1;
+        return 1;
+    /* these make a turbulence of amount 0 if there is none, as in POV-Ray: no visible change */
+    case K_octaves: pg->pat.turb.octaves = (int)pv_float(P); pg->pat.turbulent = 1; return 1;
+    case K_omega: pg->pat.turb.omega = (float)pv_float(P); pg->pat.turbulent = 1; return 1;
+    case K_lambda: pg->pat.turb.lambda = (float)pv_float(P); pg->pat.turbulent = 1; return 1;
+    case K_frequency: pg->pat.frequency = (float)pv_float(P); return 1;
+    case K_phase: pg->pat.phase = (float)pv_float(P); return 1;
+    case K_ramp_wave: case K_triangle_wave: case K_sine_wave: case K_scallop_wave:
+    case K_cubic_wave: case K_poly_wave:
+        pg->pat.wave = pv_wave_of(kw);
+        if (kw == K_poly_wave) {
+            pv_next(P);
+            pv_unget(P);
+            pg->pat.exponent = pv_starts_expr(P, &P->tok) ? (float)pv_float(P) : 1.0f;
+        }
+        return 1;
+    case K_noise_generator: {
+        double g = pv_float(P);
+        if (g != 1 && g != 2 && g != 3) pv_fail(P, &pos, "noise_generator must be 1, 2 or 3");
+        pg->pat.noise_generator = (int)g;
+        return 1;
+    }
+    case K_agate_turb:
+        pv_need_kind(P, pg, &pos, kw, POV_PAT_AGATE);
+        pg->pat.agate_turb = (float)pv_float(P);
+        return 1;
+    case K_brick_size:
+        pv_need_kind(P, pg, &pos, kw, POV_PAT_BRICK);
+        pv_vector(P, v);
+        pg->pat.brick_size.x = v[0]; pg->pat.brick_size.y = v[1]; pg->pat.brick_size.z = v[2];
+        return 1;
+    case K_mortar:
+        pv_need_kind(P, pg, &pos, kw, POV_PAT_BRICK);
+        pg->pat.mortar = pv_float(P);
+        return 1;
+    case K_metric:
+        pv_need_kind(P, pg, &pos, kw, POV_PAT_CRACKLE);
+        pg->pat.metric = pv_float(P);
+        return 1;
+    case K_offset:
+        pv_need_kind(P, pg, &pos, kw, POV_PAT_CRACKLE);
+        pg->pat.offset = pv_float(P);
+        return 1;
+    case K_form:
+        pv_need_kind(P, pg, &pos, kw, POV_PAT_CRACKLE);
+        pv_vector(P, v);
+        pg->pat.form.x = v[0]; pg->pat.form.y = v[1]; pg->pat.form.z = v[2];
+        return 1;
+    case K_solid:
+        pv_need_kind(P, pg, &pos, kw, POV_PAT_CRACKLE);
+        pg->pat.solid = 1;
+        return 1;
+    case K_control0: case K_control1:
+        pv_need_kind(P, pg, &pos, kw, POV_PAT_QUILTED);
+        if (kw == K_control0) pg->pat.control0 = (float)pv_float(P);
+        else pg->pat.control1 = (float)pv_float(P);
+        return 1;
+    }
+    return 0;
+}
+
+/* global_settings { noise_generator N number_of_waves N } at P->tok; 0 if neither */
+int pv_global_pattern_setting(pv_parser *P)
+{
+    pv_pos pos = P->tok.pos;
+    double v;
+    if (P->tok.type != TK_KW) return 0;
+    if (P->tok.kw == K_noise_generator) {
+        v = pv_float(P);
+        if (v != 1 && v != 2 && v != 3) pv_fail(P, &pos, "noise_generator must be 1, 2 or 3");
+        P->noise_generator = (int)v;
+        return 1;
+    }
+    if (P->tok.kw == K_number_of_waves) {
+        v = pv_float(P);
+        if (!(v >= -2147483647.0 && v <= 2147483647.0)) pv_fail(P, &pos, "number_of_waves out of range");
+        P->number_of_waves = v < 1 ? 1 : (int)v;
+        return 1;
+    }
+    return 0;
+}
+
+/* ---- at render time ---- */
+static rt_rgbft pv_pattern_program(rt_vec3 point, const struct rt_hit *hit, void *user)
+{
+    const pv_patpig *q = (const pv_patpig *)user;
+    double p[3];
+    pov_vec3 v;
+    float c[5];
+    rt_rgbft r;
+    int i;
+    (void)hit;
+    p[0] = point.x; p[1] = point.y; p[2] = point.z;
+    for (i = 0; i < 3; i++) {
+        double s = q->inv[i][0] * p[0] + q->inv[i][1] * p[1] + q->inv[i][2] * p[2] + q->inv[i][3];
+        if (i == 0) v.x = s; else if (i == 1) v.y = s; else v.z = s;
+    }
+    pov_color_map_value(&q->map, pov_pattern_value(q->tables, &q->pat, v), c);
+    r.r = c[0]; r.g = c[1]; r.b = c[2]; r.f = c[3]; r.t = c[4];
+    return r;
+}
+
+/* ---- building ---- */
+static void pv_unlink_block(void *p)
+{
+    pv_block *b = (pv_block *)(void *)((char *)p - PV_HDR);
+    b->prev->next = b->next;
+    b->next->prev = b->prev;
+}
+
+static void pv_link_block(pv_block *list, void *p)
+{
+    pv_block *b = (pv_block *)(void *)((char *)p - PV_HDR);
+    b->next = list->next;
+    b->prev = list;
+    list->next->prev = b;
+    list->next = b;
+}
+
+static struct pv_patterns *pv_patterns_get(pv_parser *P)
+{
+    struct pv_patterns *S = P->patterns;
+    if (S) return S;
+    S = (struct pv_patterns *)pv_zalloc(P, sizeof *S);
+    S->kept.next = S->kept.prev = &S->kept;
+    S->tables = (pov_pattern_tables *)pv_alloc(P, sizeof *S->tables);
+    pov_pattern_tables_init(S->tables);
+    S->ntab = 64;
+    S->tab = (pv_patpig **)pv_zalloc(P, S->ntab * sizeof *S->tab);
+    P->patterns = S;
+    return S;
+}
+
+/* Whether rt.h's own checker draws it: no turbulence, POV-Ray's default wave, frequency and
+   phase, and a transform of scale and translate only. */
+static int pv_builtin_checker(const pv_pigment *pg, pv_mat w)
+{
+    double big = 0;
+    int i;
+    if (!pg->checker || pg->pat.turbulent || pg->pat.wave != POV_WAVE_RAMP || pg->pat.frequency != 0 ||
+        pg->pat.phase != 0)
+        return 0;
+    for (i = 0; i < 3; i++) if (fabs(w[i][i]) > big) big = fabs(w[i][i]);
+    for (i = 0; i < 9; i++)
+        if (i / 3 != i % 3 && !(fabs(w[i / 3][i % 3]) <= 1e-9 * big)) return 0;
+    return 1;
+}
+
+/* The colours of a list pattern as a map at the values 0, 1, 2 the pattern takes. */
+static void pv_list_map(const pv_pigment *pg, pov_color_map *map)
+{
+    int k, j, n = pg->pat.kind == POV_PAT_HEXAGON ? 3 : 2;
+    map->count = n;
+    for (k = 0; k < n; k++) {
+        const double *c = k < 2 ? pg->c[k] : pg->c3;
+        map->pos[k] = (float)k;
+        for (j = 0; j < 5; j++) map->rgbft[k][j] = (float)c[j];
+    }
+}
+
+/* rt.h's pigment for a pattern pigment whose pattern space is texw * pg->m (texw NULL: the
+   world); 0 (nothing written) for the pigments rt.h draws itself: colours and plain
+   checkers. */
+int pv_pigment_program(pv_parser *P, const pv_pigment *pg, pv_mat texw, rt_pigment *out)
+{
+    struct pv_patterns *S;
+    pv_patpig *q;
+    pv_mat w, inv;
+    unsigned h;
+    size_t i;
+    int k, opaque = 1;
+    if (!pg->pattern) return 0;
+    memcpy(w, pg->m, sizeof w);
+    if (texw) pv_compose(w, texw, w);
+    if (pv_builtin_checker(pg, w)) return 0;
+    if (!pv_invert(inv, w)) pv_fail(P, &pg->pos, "the pigment's transform is singular");
+    S = pv_patterns_get(P);
+    q = (pv_patpig *)pv_zalloc(P, sizeof *q);       /* padding too: compared as bytes */
+    q->pat = pg->pat;
+    if (!q->pat.noise_generator)
+        q->pat.noise_generator = P->noise_generator ? P->noise_generator : pv_effective_version(P) < 3.5 - 1e-9 ? 1 : 2;
+    if (P->number_of_waves) q->pat.number_of_waves = P->number_of_waves;
+    pov_pattern_normalize(&q->pat);
+    if (pv_is_list_pattern(q->pat.kind)) pv_list_map(pg, &q->map);
+    else if (pg->map) q->map = *pg->map;
+    else pov_color_map_default(q->pat.kind, &q->map);
+    memcpy(q->inv, inv, sizeof inv);
+    q->tables = S->tables;
+    h = pv_hash((const char *)q, sizeof *q);
+    for (i = h & (S->ntab - 1); S->tab[i]; i = (i + 1) & (S->ntab - 1))
+        if (memcmp(S->tab[i], q, sizeof *q) == 0) break;
+    if (S->tab[i]) {
+        pv_free(P, q);
+        q = S->tab[i];
+    } else {
+        S->tab[i] = q;
+        if (2 * ++S->n > S->ntab) {    /* rehash */
+            pv_patpig **old = S->tab;
+            size_t j, n = S->ntab;
+            S->ntab *= 2;
+            S->tab = (pv_patpig **)pv_zalloc(P, S->ntab * sizeof *S->tab);
+            for (j = 0; j < n; j++) {
+                size_t t;
+                if (!old[j]) continue;
+                t = pv_hash((const char *)old[j], sizeof *old[j]) & (S->ntab - 1);
+                while (S->tab[t]) t = (t + 1) & (S->ntab - 1);
+                S->tab[t] = old[j];
+            }
+            pv_free(P, old);
+        }
+    }
+    for (k = 0; k < q->map.count; k++)
+        if (q->map.rgbft[k][3] != 0 || q->map.rgbft[k][4] != 0) opaque = 0;
+    out->program = pv_pattern_program;
+    out->user = q;
+    out->opaque = opaque;
+    return 1;
+}
+
+/* Moves the pattern pigments' blocks out of the parser's memory into the scene's; called
+   last, when nothing can fail any more. */
+void pv_patterns_keep(pv_parser *P, pov_scene *out)
+{
+    struct pv_patterns *S = P->patterns;
+    size_t i;
+    if (!S) return;
+    for (i = 0; i < S->ntab; i++)
+        if (S->tab[i]) { pv_unlink_block(S->tab[i]); pv_link_block(&S->kept, S->tab[i]); }
+    pv_unlink_block(S->tables);
+    pv_link_block(&S->kept, S->tables);
+    pv_unlink_block(S);
+    S->tab = NULL;                     /* stays with the parser, freed with it */
+    S->tables = NULL;
+    P->patterns = NULL;
+    out->patterns = S;
+}
+
+void pv_patterns_release(void *kept)
+{
+    struct pv_patterns *S = (struct pv_patterns *)kept;
+    pv_block *b;
+    if (!S) return;
+    b = S->kept.next;
+    while (b != &S->kept) {
+        pv_block *n = b->next;
+        free(b);
+        b = n;
+    }
+    free((char *)S - PV_HDR);
+}
