@@ -9,6 +9,7 @@
    RT_FLOAT, 99.5 % within 2. */
 #define _POSIX_C_SOURCE 200809L
 #include "validate/pov/pov.h"
+#include "validate/pov/pattern.h"
 #define RT_IMPLEMENTATION
 #include "rt.h"
 #define RT_IMAGE_STATIC
@@ -225,7 +226,7 @@ static void test_errors(void)
     CHECK_ERR("sphere { 0, 1 } isosurface { }", "t.pov:1:17: 'isosurface' is not supported by rt");
     CHECK_ERR("box { 0, 1 }", "t.pov:1:1: 'box' is not supported by rt");
     CHECK_ERR("union { cylinder { 0, y, 1 } }", "t.pov:1:9: 'cylinder' is not supported by rt");
-    CHECK_ERR("sphere { 0 1 pigment { gradient x } }", "t.pov:1:24: 'gradient' is not supported by rt");
+    CHECK_ERR("sphere { 0 1 pigment { bozo pigment_map { } } }", "t.pov:1:29: 'pigment_map' is not supported by rt");
     CHECK_ERR("sphere { 0, 1 normal { bumps } }", "t.pov:1:15: 'normal' is not supported by rt");
     CHECK_ERR("camera { aperture 0.5 }", "t.pov:1:10: 'aperture' is not supported by rt");
     CHECK_ERR("light_source { 0, 1 spotlight }", "t.pov:1:21: 'spotlight' is not supported by rt");
@@ -250,10 +251,6 @@ static void test_errors(void)
               "t.pov:1:1: a sphere under a non-uniform scale (an ellipsoid) is not supported by rt");
     CHECK_ERR("#declare S = sphere { 0, 1 }\nobject { S scale <1, 1, 3> }",
               "t.pov:1:14: a sphere under a non-uniform scale (an ellipsoid) is not supported by rt");
-    CHECK_ERR("plane { y, 0 pigment { checker rotate 45 * y } }",
-              "t.pov:1:14: a checker pigment that is rotated, sheared or given a matrix is not supported by rt (only scale and translate)");
-    CHECK_ERR("plane { y, 0 pigment { checker } rotate 30 * x }",
-              "t.pov:1:14: a checker pigment that is rotated, sheared or given a matrix is not supported by rt (only scale and translate)");
     CHECK_ERR("sphere { 0, 1 texture { pigment { rgb 1 } } texture { pigment { rgb 0 } } }",
               "t.pov:1:45: layered textures (a second texture) are not supported by rt");
     CHECK_ERR("mesh { triangle { 0, x, y texture { pigment { rgb 1 } } } }",
@@ -266,7 +263,7 @@ static void test_errors(void)
     CHECK_ERR("sphere { <1, 2, 3, sphere }", "t.pov:1:20: expected ',' or '>', found 'sphere'");
     CHECK_ERR("sphere { 0, Foo }", "t.pov:1:13: expected a numeric expression, found undeclared identifier 'Foo'");
     CHECK_ERR("sphere { 0, 1 pigment { Foo } }",
-              "t.pov:1:25: expected a colour, checker, a transform or '}' in the pigment, found undeclared identifier 'Foo'");
+              "t.pov:1:25: expected a colour, a pattern, a pattern modifier, a transform or '}' in the pigment, found undeclared identifier 'Foo'");
     CHECK_ERR("sphere { 0, rgb 1 }", "t.pov:1:13: expected a numeric expression, found 'rgb'");
     CHECK_ERR("camera { location <1, 2, 3, 4> }", "t.pov:1:19: expected a vector, found a 4-component vector");
     CHECK_ERR("#declare V = <1, 2, 3>; sphere { 0, V }", "t.pov:1:37: expected a float, found a vector");
@@ -372,7 +369,7 @@ static void test_errors(void)
     CHECK_ERR("\n\n   \t  box", "t.pov:3:7: 'box' is not supported by rt");
     CHECK_ERR("// a comment\n/* a /* nested */ comment */ box", "t.pov:2:30: 'box' is not supported by rt");
     CHECK_ERR("#include \"colors.inc\"\nsphere { 0, 1 pigment { Nonexistent } }",
-              "t.pov:2:25: expected a colour, checker, a transform or '}' in the pigment, found undeclared identifier 'Nonexistent'");
+              "t.pov:2:25: expected a colour, a pattern, a pattern modifier, a transform or '}' in the pigment, found undeclared identifier 'Nonexistent'");
 }
 
 /* ---- warnings: POV-Ray's, through the callback ---- */
@@ -700,6 +697,171 @@ static void test_limits(void)
     free(s);
 }
 
+/* ---- pattern pigments: read into rt.h's pigment programs ---- */
+static pov_pattern_tables *pattern_tables;
+
+/* The colour of object 0's pigment at world point p. */
+static rt_rgbft pigment_at(const pov_scene *ps, double x, double y, double z)
+{
+    return rt_pigment_eval(&ps->scene->materials[ps->scene->objects[0].material].pigment, rt_vec(x, y, z));
+}
+
+static void check_rgbft(rt_rgbft c, double r, double g, double b, double f, double t, double tol, const char *what)
+{
+    if (!(CHECK(fabs(c.r - r) <= tol && fabs(c.g - g) <= tol && fabs(c.b - b) <= tol &&
+                fabs(c.f - f) <= tol && fabs(c.t - t) <= tol)))
+        check_note("%s: got <%g, %g, %g, %g, %g>, expected <%g, %g, %g, %g, %g>", what, c.r, c.g, c.b, c.f, c.t, r, g, b, f, t);
+}
+
+/* bozo at p as pattern.c computes it with noise generator g, through POV-Ray's default bozo map */
+static rt_rgbft bozo_direct(pov_vec3 p, int g)
+{
+    pov_pattern pat = pov_pattern_init(POV_PAT_BOZO);
+    pov_color_map map;
+    float c[5];
+    rt_rgbft r;
+    pat.noise_generator = g;
+    pov_color_map_default(POV_PAT_BOZO, &map);
+    pov_color_map_value(&map, pov_pattern_value(pattern_tables, &pat, p), c);
+    r.r = c[0]; r.g = c[1]; r.b = c[2]; r.f = c[3]; r.t = c[4];
+    return r;
+}
+
+static void test_patterns(void)
+{
+    pov_scene ps;
+    char err[1024], *big;
+    const rt_material *m;
+    double tol = sizeof(rt_real) == sizeof(float) ? 2e-6 : 1e-6;
+    size_t i, k;
+    pattern_tables = (pov_pattern_tables *)malloc(sizeof *pattern_tables);
+    if (!CHECK(pattern_tables != NULL)) return;
+    pov_pattern_tables_init(pattern_tables);
+    /* the pattern's space: the pigment's transforms, then the object's */
+    if (CHECK(load("sphere { 0, 1 pigment { gradient x color_map { [0 rgb 0] [1 rgb <1, 0.5, 0.25>] } scale 2 }"
+                   " rotate 90 * z translate <0, 0, 0.5> }", &ps, err, sizeof err) == 0)) {
+        m = &ps.scene->materials[0];
+        CHECK(m->pigment.program != NULL);
+        CHECK_INT(m->pigment.opaque, 1);
+        check_rgbft(pigment_at(&ps, 0.3, 0.6, 0.5), 0.3, 0.15, 0.075, 0, 0, tol, "gradient x, scaled, rotated");
+        check_rgbft(pigment_at(&ps, 5, 0.6 + 4, 2), 0.3, 0.15, 0.075, 0, 0, tol, "gradient x repeats");
+        pov_scene_free(&ps);
+    } else check_note("%s", err);
+    /* identifiers, colour_map, the old two-colour entries, filter and transmit */
+    if (CHECK(load("#declare M = colour_map { [0, 0.5 color rgb 1 color rgbt <0, 0, 0, 1>] [0.5 rgbf <1, 0, 0, 0.4>] }\n"
+                   "#declare P = pigment { gradient y color_map { M } }\n"
+                   "sphere { 0, 1 pigment { P } } sphere { x, 1 pigment { P } }\n", &ps, err, sizeof err) == 0)) {
+        m = &ps.scene->materials[0];
+        CHECK_INT(ps.scene->nmaterials, 1);           /* one pigment, one material */
+        CHECK_INT(m->pigment.opaque, 0);
+        check_rgbft(pigment_at(&ps, 0, 0.25, 0), 0.5, 0.5, 0.5, 0, 0.5, tol, "old form, halfway");
+        check_rgbft(pigment_at(&ps, 0, 0.75, 0), 1, 0, 0, 0.4, 0, tol, "past the last entry");
+        pov_scene_free(&ps);
+    } else check_note("%s", err);
+    /* a texture handed down a union moves with it: each instance has its own pattern space */
+    if (CHECK(load("#declare U = union { sphere { 0, 1 } pigment { gradient x } }\n"
+                   "object { U } object { U translate 0.5 * x }\n", &ps, err, sizeof err) == 0)) {
+        CHECK_INT(ps.scene->nmaterials, 2);
+        check_rgbft(pigment_at(&ps, 0.25, 0, 0), 0.25, 0.25, 0.25, 0, 0, tol, "gradient x default map");
+        pov_scene_free(&ps);
+    } else check_note("%s", err);
+    /* the colour lists: checker stays rt.h's own unless rotated; a short list keeps the defaults */
+    if (CHECK(load("plane { y, 0 pigment { checker rgb 1 scale 2 } } plane { y, 0.5 pigment { checker rotate 45 * y } }\n"
+                   "plane { y, 2 pigment { hexagon rgb 1 } }\n", &ps, err, sizeof err) == 0)) {
+        const rt_scene *s = ps.scene;
+        CHECK(s->materials[s->objects[0].material].pigment.program == NULL);
+        CHECK_INT(s->materials[s->objects[0].material].pigment.type, RT_PIGMENT_CHECKER);
+        CHECK(s->materials[s->objects[1].material].pigment.program != NULL);
+        /* rotated 45 degrees: the cell of (0.5, 0.5) is (0.707, 0): even, blue; (0, 0.9) is (0.64, -0.64): odd, green */
+        check_rgbft(rt_pigment_eval(&s->materials[s->objects[1].material].pigment, rt_vec(0.5, 0.5, 0.5)), 0, 0, 1, 0, 0, 0, "rotated checker");
+        check_rgbft(rt_pigment_eval(&s->materials[s->objects[1].material].pigment, rt_vec(0, 0.5, 0.9)), 0, 1, 0, 0, 0, 0, "rotated checker");
+        check_rgbft(rt_pigment_eval(&s->materials[s->objects[2].material].pigment, rt_vec(0.01, 2, 0.01)), 1, 1, 1, 0, 0, 0, "hexagon 1");
+        pov_scene_free(&ps);
+    } else check_note("%s", err);
+    /* the noise generator: the pattern's, global_settings', else 2 (1 before #version 3.5) */
+    {
+        static const struct { const char *src; int gen; } cases[] = {
+            {"sphere { 0, 1 pigment { bozo } }", 2},
+            {"#version 3.7; sphere { 0, 1 pigment { bozo } }", 2},
+            {"#version 3.1; sphere { 0, 1 pigment { bozo } }", 1},
+            {"#version 3.7; global_settings { noise_generator 3 } sphere { 0, 1 pigment { bozo } }", 3},
+            {"#version 3.7; sphere { 0, 1 pigment { bozo } } global_settings { noise_generator 1 }", 1},
+            {"global_settings { noise_generator 3 } sphere { 0, 1 pigment { bozo noise_generator 1 } }", 1},
+        };
+        for (i = 0; i < sizeof cases / sizeof *cases; i++) {
+            check_case("%s", cases[i].src);
+            if (!CHECK(load(cases[i].src, &ps, err, sizeof err) == 0)) { check_note("%s", err); continue; }
+            for (k = 0; k < 20; k++) {
+                pov_vec3 p;
+                rt_rgbft got, want;
+                p.x = 0.37 * k - 2.1; p.y = 0.11 * k + 0.3; p.z = 1.7 - 0.23 * k;
+                got = pigment_at(&ps, p.x, p.y, p.z);
+                want = bozo_direct(p, cases[i].gen);
+                if (!CHECK(memcmp(&got, &want, sizeof got) == 0)) { check_note("point %lu differs", (unsigned long)k); break; }
+            }
+            pov_scene_free(&ps);
+        }
+        check_case(NULL);
+    }
+    /* every pattern, with its modifiers, reads */
+    if (!CHECK(load("#declare A = 0.3;\n"
+                    "sphere { 0, 1 pigment { agate agate_turb 0.5 } }\n"
+                    "sphere { 0, 1 pigment { boxed } } sphere { 0, 1 pigment { bumps } } sphere { 0, 1 pigment { cells } }\n"
+                    "sphere { 0, 1 pigment { brick rgb 1, rgb 0 brick_size 0.5 mortar 0.1 } }\n"
+                    "sphere { 0, 1 pigment { crackle metric 1 offset 0.2 form <1, 0, 0> solid } }\n"
+                    "sphere { 0, 1 pigment { cylindrical } } sphere { 0, 1 pigment { dents } }\n"
+                    "sphere { 0, 1 pigment { granite turbulence <0.1, 0.2, 0.3> octaves 3 omega 0.4 lambda 2.5 } }\n"
+                    "sphere { 0, 1 pigment { leopard } } sphere { 0, 1 pigment { marble sine_wave } }\n"
+                    "sphere { 0, 1 pigment { onion scallop_wave } } sphere { 0, 1 pigment { planar cubic_wave } }\n"
+                    "sphere { 0, 1 pigment { quilted control0 0.2 control1 0.9 } }\n"
+                    "sphere { 0, 1 pigment { radial frequency 6 phase A } } sphere { 0, 1 pigment { ripples poly_wave 2 } }\n"
+                    "sphere { 0, 1 pigment { spherical triangle_wave } } sphere { 0, 1 pigment { spotted ramp_wave poly_wave } }\n"
+                    "sphere { 0, 1 pigment { waves } } sphere { 0, 1 pigment { wood } } sphere { 0, 1 pigment { wrinkles } }\n"
+                    "global_settings { number_of_waves 4 }\n", &ps, err, sizeof err) == 0))
+        check_note("%s", err);
+    else pov_scene_free(&ps);
+    /* errors */
+    CHECK_ERR("sphere { 0, 1 pigment { bozo mortar 0.5 } }", "t.pov:1:30: 'mortar' is only for brick patterns");
+    CHECK_ERR("sphere { 0, 1 pigment { rgb 1 solid } }", "t.pov:1:31: 'solid' is only for crackle patterns");
+    CHECK_ERR("sphere { 0, 1 pigment { bozo noise_generator 4 } }", "t.pov:1:30: noise_generator must be 1, 2 or 3");
+    CHECK_ERR("global_settings { noise_generator 0 }", "t.pov:1:19: noise_generator must be 1, 2 or 3");
+    CHECK_ERR("sphere { 0, 1 pigment { bozo color_map { } } }", "t.pov:1:30: a color_map needs at least one entry");
+    CHECK_ERR("sphere { 0, 1 pigment { bozo color_map { 0.5 rgb 1 } } }",
+              "t.pov:1:42: expected '[' (a color_map entry) or '}', found '0.5'");
+    CHECK_ERR("sphere { 0, 1 pigment { bozo color_map { [0.5 rgb 1] [0.2 rgb 0] } } }",
+              "t.pov:1:54: color_map entries out of order (0.2 after 0.5) are not supported by rt");
+    CHECK_ERR("sphere { 0, 1 pigment { bozo color_map { [0.5 rgb 1 } } }", "t.pov:1:53: expected ']', found '}'");
+    CHECK_ERR("sphere { 0, 1 pigment { checker color_map { [0 rgb 1] } } }",
+              "t.pov:1:33: a color_map with checker is not supported by rt (only a list of colours)");
+    CHECK_ERR("sphere { 0, 1 pigment { color_map { [0 rgb 1] } } }", "t.pov:1:25: a color_map needs a pattern before it");
+    CHECK_ERR("sphere { 0, 1 pigment { hexagon pigment { rgb 1 } } }",
+              "t.pov:1:33: a pigment inside hexagon is not supported by rt (only colours)");
+    CHECK_ERR("sphere { 0, 1 pigment { bozo scale 1e-160 } scale 1e-160 }",
+              "t.pov:1:25: the pigment's transform is singular");
+    /* POV-Ray's limit: 256 entries */
+    big = (char *)malloc(20000);
+    if (!CHECK(big != NULL)) return;
+    for (k = 256; k <= 257; k++) {
+        char want[100];
+        size_t col = 0;
+        strcpy(big, "sphere { 0, 1 pigment { bozo color_map {");
+        for (i = 0; i < k; i++) {
+            if (i == 256) col = strlen(big) + 2;
+            sprintf(big + strlen(big), " [%g rgb 1]", i / 256.0);
+        }
+        strcat(big, " } } }");
+        if (k == 256) {
+            if (CHECK(load(big, &ps, err, sizeof err) == 0)) pov_scene_free(&ps);
+            else check_note("%s", err);
+        } else {
+            snprintf(want, sizeof want, "t.pov:1:%lu: a color_map has more than 256 entries", (unsigned long)col);
+            CHECK_ERR(big, want);
+        }
+    }
+    free(big);
+    free(pattern_tables);
+}
+
 /* ---- against POV-Ray ---- */
 static void compare_with_povray(const char *name, const char *scene, int w, int h)
 {
@@ -892,6 +1054,7 @@ int main(int argc, char **argv)
     RUN(test_errors);
     RUN(test_warnings);
     RUN(test_scene_contents);
+    RUN(test_patterns);
     RUN(test_camera);
     RUN(test_includes);
     RUN(test_colors_inc);
