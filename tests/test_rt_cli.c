@@ -1,7 +1,7 @@
 /* build/rt, the command line: POV-Ray's options and their errors, exit codes, INI and GNU
    long forms, the output formats, no partial output (also when killed), and images of every
-   camera type and antialiasing mode against POV-Ray renders of the same files with the same
-   options.
+   camera type, antialiasing mode and pattern pigment against POV-Ray renders of the same
+   files with the same options.
 
    build/rt must exist (make builds it first); RT_BIN names another. The comparisons print
    the largest |rt - POV-Ray| and the share of pixels within one half-float step (POV-Ray
@@ -99,8 +99,10 @@ static float *read_image(const char *name, int *w, int *h)
     return img;
 }
 
-/* Renders scene file `scene` with POV-Ray and with rt, both with `opts`, and compares. */
-static void compare(const char *label, const char *scene, int w, int h, const char *opts)
+/* Renders scene file `scene` with POV-Ray and with rt, both with `opts`, and compares: every
+   pixel within 2 half-float steps and the share `within1` of them within 1; or, with
+   `within1` at 0.999 or more, only that share within 1 step. */
+static void compare_gated(const char *label, const char *scene, int w, int h, const char *opts, double within1)
 {
     char cmd[3000], args[2000];
     float *a, *b;
@@ -117,7 +119,7 @@ static void compare(const char *label, const char *scene, int w, int h, const ch
     if (CHECK(a && b && aw == w && ah == h && bw == w && bh == h)) {
         diff = povray_compare(a, b, n);
         printf("  %-44s max |rt - POV-Ray| %.3g, %6.2f %% within 1 half step\n", label, diff.max_abs, 100.0 * diff.within1 / n);
-        if (!CHECK(diff.within2 == n && diff.within1 >= 0.99 * n))
+        if (!CHECK((within1 >= 0.999 || diff.within2 == n) && diff.within1 >= within1 * n))
             check_note("%lu of %lu pixels within 1 step, %lu within 2", (unsigned long)diff.within1,
                        (unsigned long)n, (unsigned long)diff.within2);
     }
@@ -125,6 +127,11 @@ static void compare(const char *label, const char *scene, int w, int h, const ch
     rt_image_free(b);
     drop("rt.exr");
     drop("pov.exr");
+}
+
+static void compare(const char *label, const char *scene, int w, int h, const char *opts)
+{
+    compare_gated(label, scene, w, h, opts, 0.99);
 }
 
 static const char world[] =
@@ -222,6 +229,64 @@ static void test_aa_values(void)
         rt_image_free(img);
     }
     check_case(NULL);
+}
+
+/* Pattern pigments (validate/pov/pigment.c on rt.h's pigment programs): every pattern, on
+   spheres and planes, under pigment and object transforms, with colour maps (identifiers,
+   the old two-colour entries, filter and transmit seen through and in shadows), colour
+   lists, turbulence, wave forms and noise generators. The bar: 99.9 % of the pixels within
+   one half-float step. */
+static void test_patterns(void)
+{
+    static const char head[] =
+        "#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n"
+        "camera { location <0.2, 1.6, -5> look_at <0, 0.2, 0> right x * 4 / 3 angle 60 }\n"
+        "light_source { <-4, 7, -5> rgb 1 }\nbackground { rgb <0.2, 0.3, 0.5> }\n";
+    static const char *const scenes[][2] = {
+        {"granite, marble, bozo; transmit",
+         "#declare Glass = color_map { [0 rgbt <1, 0.9, 0.8, 0.7>] [0.45 rgbf <0.3, 0.6, 1, 0.5>]\n"
+         "  [0.7, 1 color rgb <0.9, 0.3, 0.1> colour rgbft <0.1, 0.8, 0.2, 0.2, 0.3>] }\n"
+         "sphere { <-1.1, 0.3, 0.5>, 0.9 pigment { granite colour_map { Glass } scale 1.7 rotate <10, 30, 0> } interior { ior 1.3 } }\n"
+         "sphere { <1.1, 0.3, 0.5>, 0.9 pigment { marble turbulence 0.8 octaves 4 lambda 2.2 omega 0.6\n"
+         "  color_map { [0 rgb 1] [0.5 rgb <0.2, 0.3, 0.9>] [1 rgb <0.9, 0.1, 0.2>] } scale 0.5 } rotate <20, 0, 35> translate 0.1 }\n"
+         "plane { y, -0.6 pigment { bozo turbulence 0.3 color_map { [0.2 rgb <0.9, 0.8, 0.6>] [0.6 rgbt <0.3, 0.2, 0.1, 0.5>] }\n"
+         "  scale <0.7, 1, 0.4> rotate 25 * y } }\n"},
+        {"wood, agate, leopard, checker, hexagon",
+         "sphere { <-1.5, 0.2, 0.5>, 0.7 pigment { wood turbulence 0.1 scale 0.3 rotate 70 * x } }\n"
+         "sphere { <0, 0.2, 0.5>, 0.7 pigment { agate agate_turb 0.7 scale 0.6 } rotate 30 * y }\n"
+         "sphere { <1.5, 0.2, 0.5>, 0.7 pigment { leopard color_map { [0 rgb 0.1] [0.6 rgb <1, 0.8, 0.2>] } scale 0.1 turbulence 0.4 } }\n"
+         "plane { y, -0.6 pigment { checker rgb <0.9, 0.9, 0.8>, rgbt <0.2, 0.3, 0.4, 0.6> scale 0.7 rotate 30 * y } }\n"
+         "plane { z, 6 pigment { hexagon rgb <1, 0.5, 0.2>, rgb 0.8 scale 0.4 rotate 90 * x } }\n"},
+        {"crackle, onion, radial, gradient, brick",
+         "sphere { <-1.5, 0.2, 0.5>, 0.7 pigment { crackle metric 1.5 offset 0.1 scale 0.3 color_map { [0 rgb 0] [0.4 rgb <0.9, 0.7, 0.4>] } } }\n"
+         "sphere { <0, 0.2, 0.5>, 0.7 pigment { onion sine_wave frequency 3 phase 0.2 scale 0.4 } }\n"
+         "sphere { <1.5, 0.2, 0.5>, 0.7 pigment { radial frequency 8 triangle_wave rotate 90 * x } }\n"
+         "plane { y, -0.6 pigment { gradient <1, 0, 1> poly_wave 2.5 color_map { [0 rgb <0.1, 0.3, 0.2>] [1 rgb <1, 0.9, 0.3>] } scale 1.3 } }\n"
+         "plane { z, 6 pigment { brick rgb 0.9, rgb <0.6, 0.2, 0.1> brick_size <1, 0.4, 0.7> mortar 0.07 rotate 90 * x } }\n"},
+        {"the other patterns; noise generators",
+         "global_settings { noise_generator 1 number_of_waves 5 }\n"
+         "sphere { <-1.5, 1.3, 0.5>, 0.5 pigment { quilted control0 0.3 control1 0.8 scale 0.3 } }\n"
+         "sphere { <-0.5, 1.3, 0.5>, 0.5 pigment { cells scale 0.2 } }\n"
+         "sphere { <0.5, 1.3, 0.5>, 0.5 pigment { boxed scallop_wave scale 0.8 translate <0.6, 1.2, 0.3> } }\n"
+         "sphere { <1.5, 1.3, 0.5>, 0.5 pigment { spherical cubic_wave scale 0.9 translate <1.3, 1.2, 0.4> } }\n"
+         "sphere { <-1.5, 0.1, 0.5>, 0.5 pigment { ripples scale 0.3 } }\n"
+         "sphere { <-0.5, 0.1, 0.5>, 0.5 pigment { waves scale 0.3 noise_generator 3 } }\n"
+         "sphere { <0.5, 0.1, 0.5>, 0.5 pigment { bumps scale 0.2 noise_generator 2 } }\n"
+         "sphere { <1.5, 0.1, 0.5>, 0.5 pigment { dents scale 0.2 } }\n"
+         "plane { y, -0.6 pigment { wrinkles scale 0.5 } }\n"
+         "plane { z, 6 pigment { spotted color_map { [0 rgb 0] [1 rgb <1, 0.6, 0.3>] } scale 0.5 } }\n"
+         "plane { x, -6 pigment { cylindrical scale 2 } }\n"
+         "plane { x, 6 pigment { planar scale 2 frequency 2 } }\n"},
+    };
+    char scene[8192];
+    size_t i;
+    if (!povray_needed()) return;
+    printf("pattern pigments, 96 x 72, no antialiasing:\n");
+    for (i = 0; i < sizeof scenes / sizeof *scenes; i++) {
+        snprintf(scene, sizeof scene, "%s%s", head, scenes[i][1]);
+        write_file("pat.pov", scene);
+        compare_gated(scenes[i][0], "pat.pov", 96, 72, "-A", 0.999);
+    }
 }
 
 static void test_options(void)
@@ -833,6 +898,7 @@ int main(int argc, char **argv)
     } else {
         RUN(test_cameras);
         RUN(test_antialiasing);
+        RUN(test_patterns);
     }
     {
         char cmd[800];
