@@ -287,6 +287,10 @@ static void test_patterns(void)
         write_file("pat.pov", scene);
         compare_gated(scenes[i][0], "pat.pov", 96, 72, "-A", 0.999);
     }
+    /* before #version 3.5 the default noise generator is 1 (POV-Ray's images differ) */
+    write_file("pat.pov", "#version 3.1;\ncamera { orthographic location <0, 0, -5> look_at 0 right 4 * x up 3 * y }\n"
+               "plane { z, 0 pigment { bozo scale 0.3 } finish { ambient 1 diffuse 0 } }\n");
+    compare_gated("bozo in a #version 3.1 scene", "pat.pov", 64, 48, "-A", 0.999);
 }
 
 static void test_options(void)

@@ -63,8 +63,19 @@ THE SUBSET
    only concern media, radiosity and bounding). Textures follow POV-Ray: pigment and finish
    modify the object's texture in place, a union's texture goes to its children that have
    none, and textures move with the transforms that follow them.
-   Pigments: a colour, or checker with up to two colours (blue and green by default), with
-   pigment identifiers, transforms and quick_color (used by POV-Ray below +Q6 only).
+   Pigments: a colour, or a pattern: agate, boxed, bozo, brick, bumps, cells, checker,
+   crackle, cylindrical, dents, gradient V, granite, hexagon, leopard, marble, onion,
+   planar, quilted, radial, ripples, spherical, spotted, waves, wood, wrinkles, with their
+   own modifiers (agate_turb; brick_size, mortar; metric, offset, form, solid; control0,
+   control1), turbulence, octaves, omega, lambda, frequency, phase, ramp_wave,
+   triangle_wave, sine_wave, scallop_wave, cubic_wave, poly_wave [E], noise_generator; a
+   color_map/colour_map ([v colour] entries, the old [v1, v2 colour colour], up to 256,
+   or a color_map identifier) or, for checker, hexagon and brick, a list of up to 2, 3, 2
+   colours (POV-Ray's defaults for the rest); with pigment identifiers, transforms and
+   quick_color (used by POV-Ray below +Q6 only). A pattern is evaluated in its own space
+   (the inverse of its transforms, then its object's), with filter and transmit from the
+   map, as POV-Ray 3.7 computes them (validate/pov/pattern.c); global_settings
+   noise_generator (default 2, 1 before #version 3.5) and number_of_waves.
    Finish: every rt_finish field: ambient, emission, diffuse [albedo], brilliance, phong
    [albedo], phong_size, specular [albedo], roughness (0 allowed, with a warning), metallic
    [amount], reflection C (old syntax) or reflection { min [, max] [fresnel [on|off]]
@@ -73,11 +84,12 @@ THE SUBSET
    the block; ior in a finish (old syntax) goes to the object's interior.
    Interior: ior, fade_distance, fade_power, fade_color.
 
-   Not representable in rt.h, and therefore errors: a sphere under a non-uniform scale, a
-   checker pigment under anything but scale and translate, layered textures, textures per
-   mesh triangle, backside diffuse, crand, caustics, dispersion, refraction other than 1,
-   +UA-style alpha output, focal blur, normals (bumps), every other object, pattern and
-   light type, media, fog, sky_sphere, radiosity and photons.
+   Not representable in rt.h, and therefore errors: a sphere under a non-uniform scale,
+   layered textures, textures per mesh triangle, backside diffuse, crand, caustics,
+   dispersion, refraction other than 1, +UA-style alpha output, focal blur, normals
+   (bumps), pigment_map, pigments inside a colour list, a color_map on checker, hexagon or
+   brick, color_map entries out of order, warp, every other object, pattern and light
+   type, media, fog, sky_sphere, radiosity and photons.
 
 OUTPUT GAMMA
    pov_to_linear() turns the rendered (working-space) values into linear light as POV-Ray
