@@ -2,6 +2,7 @@
    directives, run by the token stream (pv_next) wherever they appear. */
 #include "pv.h"
 
+#include <math.h>
 #include <string.h>
 
 /* ---- directives ---- */
@@ -20,6 +21,20 @@ static double pv_cond_param(pv_parser *P)
     return r.v[0];
 }
 
+static double pv_range_param(pv_parser *P, double *hi)
+{
+    double lo;
+    int ok = P->ok_decl;
+    P->ok_decl = 0;
+    pv_expect(P, '(');
+    lo = pv_float(P);
+    pv_expect(P, ',');
+    *hi = pv_float(P);
+    pv_expect(P, ')');
+    P->ok_decl = ok;
+    return lo;
+}
+
 static int pv_defined_param(pv_parser *P)
 {
     int d;
@@ -29,9 +44,10 @@ static int pv_defined_param(pv_parser *P)
     return d;
 }
 
-/* Skips source text up to the #end that closes the current block (to_end), or also to a
-   #else or #elseif at the same level. Returns the directive that stopped it. */
-static int pv_skip(pv_parser *P, int to_end, const pv_pos *start, const char *what)
+/* Skips source text up to the #end that closes the current block (to_end 1), or also to a
+   #else or #elseif at the same level (0), or to a #case, #range, #else or #end (2). Returns
+   the directive that stopped it. */
+int pv_skip(pv_parser *P, int to_end, const pv_pos *start, const char *what)
 {
     int depth = 0;
     P->skipping = 1;
@@ -52,18 +68,148 @@ static int pv_skip(pv_parser *P, int to_end, const pv_pos *start, const char *wh
             depth--;
             break;
         case D_else: case D_elseif:
-            if (depth == 0 && !to_end) { P->skipping = 0; P->tok = t; return t.kw; }
+            if (depth == 0 && (to_end == 0 || (to_end == 2 && t.kw == D_else))) { P->skipping = 0; P->tok = t; return t.kw; }
+            break;
+        case D_case: case D_range:
+            if (depth == 0 && to_end == 2) { P->skipping = 0; P->tok = t; return t.kw; }
             break;
         }
     }
 }
 
-static void pv_cond_push(pv_parser *P, const pv_pos *pos)
+static pv_cond *pv_block_push(pv_parser *P, const pv_pos *pos, int kind)
 {
-    if (P->ncond >= PV_MAX_COND) pv_fail(P, pos, "#if nested more than %d deep", PV_MAX_COND);
-    P->cond[P->ncond].pos = *pos;
-    P->cond[P->ncond].nsrc = P->nsrc;
-    P->ncond++;
+    pv_cond *c;
+    pv_src *S = P->src[P->nsrc - 1];
+    if (P->ncond >= PV_MAX_COND) pv_fail(P, pos, "#if, #while, #for and #switch nested more than %d deep", PV_MAX_COND);
+    c = &P->cond[P->ncond++];
+    memset(c, 0, sizeof *c);
+    c->pos = *pos;
+    c->nsrc = P->nsrc;
+    c->kind = kind;
+    c->p = S->p;
+    c->line = S->line;
+    c->line_start = S->line_start;
+    return c;
+}
+
+static void pv_cond_push(pv_parser *P, const pv_pos *pos) { pv_block_push(P, pos, B_IF); }
+
+/* The innermost open block of the file or macro being read; NULL if none. */
+static pv_cond *pv_block_top(pv_parser *P)
+{
+    return P->ncond > 0 && P->cond[P->ncond - 1].nsrc == P->nsrc ? &P->cond[P->ncond - 1] : NULL;
+}
+
+/* Reads a loop's text again from its start. */
+static void pv_block_seek(pv_parser *P, const pv_cond *c)
+{
+    pv_src *S = P->src[P->nsrc - 1];
+    if (++P->iterations > PV_MAX_ITERATIONS)
+        pv_fail(P, &c->pos, "more than %lu loop iterations in all", (unsigned long)PV_MAX_ITERATIONS);
+    S->p = c->p;
+    S->line = c->line;
+    S->line_start = c->line_start;
+}
+
+/* #switch: from the #switch (or a #break) to the first #case or #range that holds the
+   value, or #else, or the #end */
+static void pv_switch_scan(pv_parser *P, double v)
+{
+    pv_cond *c = &P->cond[P->ncond - 1];
+    for (;;) {
+        int k = pv_skip(P, 2, &c->pos, "#switch");
+        if (k == D_end) { P->ncond--; return; }
+        if (k == D_else) return;
+        if (k == D_case) {
+            if (fabs(v - pv_cond_param(P)) < PV_EPS) return;
+        } else {
+            double hi, lo = pv_range_param(P, &hi);
+            if (lo <= v && v <= hi) return;
+        }
+    }
+}
+
+static const char *const pv_block_names[] = { "#if", "#while", "#for", "#switch" };
+
+/* #for (I, Start, End [, Step]) */
+static void pv_for(pv_parser *P, const pv_pos *at)
+{
+    pv_tok name;
+    pv_sym *e;
+    double start, end, step = 1;
+    int ok = P->ok_decl;
+    P->ok_decl = 0;
+    pv_expect(P, '(');
+    P->no_expand = 1;
+    pv_next(P);
+    P->no_expand = 0;
+    if (P->tok.type == TK_KW)
+        pv_fail(P, &P->tok.pos, "'%s' is a reserved word and cannot be a loop variable", pv_kw_name(P->tok.kw));
+    if (P->tok.type != TK_IDENT || P->tok.sym) pv_expected(P, "the loop variable");
+    name = P->tok;
+    pv_expect(P, ',');
+    start = pv_float(P);
+    pv_expect(P, ',');
+    end = pv_float(P);
+    if (pv_is(P, ',')) {
+        pv_pos pos = P->tok.pos;
+        step = pv_float(P);
+        if (fabs(step) < PV_EPS) pv_fail(P, &pos, "#for with a step of 0");
+    }
+    pv_expect(P, ')');
+    P->ok_decl = ok;
+    e = pv_sym_define(P, name.s, name.len, P->nsrc - 1);
+    while (e->ref) e = e->ref;
+    e->type = S_NUM;
+    e->num.n = 1;
+    e->num.v[0] = start;
+    e->ptr = NULL;
+    if (step > 0 ? start < end + PV_EPS : start > end - PV_EPS) {
+        pv_cond *c = pv_block_push(P, at, B_FOR);
+        c->var = pv_strndup(P, name.s, name.len);
+        c->varlen = name.len;
+        c->end = end;
+        c->step = step;
+    } else pv_skip(P, 1, at, "#for");
+}
+
+/* The #end of a loop: another round, or past the loop. */
+static void pv_loop_end(pv_parser *P, pv_cond *c)
+{
+    if (c->kind == B_WHILE) {
+        pv_block_seek(P, c);
+        if (pv_ftrue(pv_cond_param(P))) return;
+        P->ncond--;
+        pv_skip(P, 1, &c->pos, "#while");
+        return;
+    } else {
+        pv_sym *e = pv_sym_define(P, c->var, c->varlen, P->nsrc - 1);
+        double v;
+        while (e->ref) e = e->ref;
+        if (e->type != S_NUM || e->num.n != 1)
+            pv_fail(P, &c->pos, "the variable '%s' of this #for is no longer a float", c->var);
+        v = e->num.v[0] += c->step;
+        if (c->step > 0 ? v <= c->end + PV_EPS : v >= c->end - PV_EPS) pv_block_seek(P, c);
+        else P->ncond--;
+    }
+}
+
+/* #break: out of the innermost #switch, #while or #for, past its #end. */
+static void pv_break(pv_parser *P, const pv_pos *at)
+{
+    int i;
+    for (i = P->ncond - 1; i >= 0 && P->cond[i].nsrc == P->nsrc; i--) {
+        if (P->cond[i].kind != B_IF) {
+            int k;
+            for (k = P->ncond - 1; k >= i; k--) {
+                pv_skip(P, 1, &P->cond[k].pos, pv_block_names[P->cond[k].kind]);
+                P->ncond--;
+            }
+            return;
+        }
+    }
+    pv_fail(P, at, "#break outside #switch, #while or #for");
 }
 
 static void pv_cond_enter(pv_parser *P, const pv_pos *pos, int truth)
@@ -78,14 +224,11 @@ static void pv_cond_enter(pv_parser *P, const pv_pos *pos, int truth)
     }
 }
 
-static int pv_rvalue(pv_parser *P, pv_sym *out);
-
 static void pv_declare(pv_parser *P, int local)
 {
     pv_sym tmp, *e;
-    char *name;
-    size_t len;
-    int scope = local ? P->nsrc - 1 : 0;
+    pv_tok name;
+    P->no_expand = 1;
     pv_next(P);
     if (P->tok.type == TK_KW && strcmp(pv_kw_name(P->tok.kw), "deprecated") == 0) {
         /* #declare deprecated [once] "message" Name = ...: POV-Ray warns when Name is used */
@@ -94,18 +237,28 @@ static void pv_declare(pv_parser *P, int local)
         pv_string(P);
         pv_next(P);
     }
+    P->no_expand = 0;
     if (P->tok.type == TK_KW)
         pv_fail(P, &P->tok.pos, "'%s' is a reserved word and cannot be declared", pv_kw_name(P->tok.kw));
     if (P->tok.type != TK_IDENT) pv_expected(P, "an identifier");
-    len = P->tok.len;
-    name = pv_strndup(P, P->tok.s, len);
+    name = P->tok;
     pv_next(P);
-    if (P->tok.type == '[') pv_fail(P, &P->tok.pos, "arrays are not supported by rt");
     if (P->tok.type != '=') pv_expected(P, "'='");
     P->ok_decl = 0;
     memset(&tmp, 0, sizeof tmp);
     pv_rvalue(P, &tmp);
-    e = pv_sym_define(P, name, len, scope);
+    if (name.sym) {
+        e = name.sym;
+        pv_elem_check(P, &name.pos, name.arr, &tmp);
+    } else if (local) {
+        /* in this file's or macro's scope; a parameter passed by reference is the caller's */
+        e = pv_sym_define(P, name.s, name.len, P->nsrc - 1);
+        while (e->ref) e = e->ref;
+    } else {
+        /* the innermost visible one, else a new global */
+        e = pv_sym_find(P, name.s, name.len);
+        if (!e) e = pv_sym_define(P, name.s, name.len, 0);
+    }
     e->type = tmp.type;
     e->num = tmp.num;
     e->ptr = tmp.ptr;
@@ -119,19 +272,23 @@ static void pv_declare(pv_parser *P, int local)
     P->ok_decl = 1;
 }
 
-static int pv_rvalue(pv_parser *P, pv_sym *out)
+/* A value of any type (the right side of #declare, a macro argument, an array element). */
+int pv_rvalue(pv_parser *P, pv_sym *out)
 {
     pv_next(P);
     if (P->tok.type == TK_IDENT) {
-        pv_sym *e = pv_sym_find(P, P->tok.s, P->tok.len);
-        if (e && e->type != S_NUM) {
-            if (e->type == S_MACRO) pv_fail(P, &P->tok.pos, "macro '%s' cannot be run: #macro is not supported by rt", e->name);
-            out->type = e->type;
-            out->ptr = e->ptr;
+        pv_sym *e = pv_tok_sym(P, &P->tok);
+        if (e && !e->type) pv_expected(P, "a value");
+        if (e && e->type != S_NUM && e->type != S_STR) {
+            pv_value_copy(P, out, e);
             return out->type;
         }
     }
-    if (P->tok.type == TK_STR || (P->tok.type == TK_KW && P->tok.kw == K_concat)) {
+    if (P->tok.type == TK_KW && P->tok.kw == K_array) {
+        pv_array_new(P, out);
+        return S_ARRAY;
+    }
+    if (pv_starts_string(P, &P->tok)) {
         pv_unget(P);
         out->type = S_STR;
         out->ptr = pv_string(P);
@@ -226,17 +383,52 @@ void pv_directive(pv_parser *P)
         pv_cond_enter(P, &d.pos, d.kw == D_if ? pv_ftrue(pv_cond_param(P))
                                  : d.kw == D_ifdef ? pv_defined_param(P) : !pv_defined_param(P));
         return;
-    case D_else: case D_elseif:
-        if (P->ncond == 0 || P->cond[P->ncond - 1].nsrc != P->nsrc)
-            pv_fail(P, &d.pos, "#%s without #if", name);
-        pv_skip(P, 1, &P->cond[P->ncond - 1].pos, "#if");
+    case D_else: case D_elseif: {
+        pv_cond *c = pv_block_top(P);
+        if (c && c->kind == B_SWITCH && d.kw == D_else) return;   /* falls through, as in POV-Ray */
+        if (!c || c->kind != B_IF) pv_fail(P, &d.pos, "#%s without #if", name);
+        pv_skip(P, 1, &c->pos, "#if");
         P->ncond--;
         return;
-    case D_end:
-        if (P->ncond == 0 || P->cond[P->ncond - 1].nsrc != P->nsrc) pv_fail(P, &d.pos, "#end without #if");
-        P->ncond--;
+    }
+    case D_end: {
+        pv_cond *c = pv_block_top(P);
+        if (!c) pv_fail(P, &d.pos, "#end without #if, #while, #for, #switch or #macro");
+        if (c->kind == B_WHILE || c->kind == B_FOR) pv_loop_end(P, c);
+        else P->ncond--;
         return;
-    case D_while: case D_for: case D_switch: case D_case: case D_range: case D_break:
+    }
+    case D_while: {
+        pv_cond c0;
+        pv_src *S = P->src[P->nsrc - 1];
+        c0.p = S->p; c0.line = S->line; c0.line_start = S->line_start;
+        if (pv_ftrue(pv_cond_param(P))) {
+            pv_cond *c = pv_block_push(P, &d.pos, B_WHILE);
+            c->p = c0.p; c->line = c0.line; c->line_start = c0.line_start;
+        } else pv_skip(P, 1, &d.pos, "#while");
+        return;
+    }
+    case D_for:
+        pv_for(P, &d.pos);
+        return;
+    case D_switch: {
+        double v = pv_cond_param(P);
+        pv_block_push(P, &d.pos, B_SWITCH);
+        pv_switch_scan(P, v);
+        return;
+    }
+    case D_case: case D_range: {
+        pv_cond *c = pv_block_top(P);
+        double hi;
+        if (!c || c->kind != B_SWITCH) pv_fail(P, &d.pos, "#%s outside #switch", name);
+        /* a #case after the one that matched: falls through, as in POV-Ray */
+        if (d.kw == D_case) pv_cond_param(P);
+        else pv_range_param(P, &hi);
+        return;
+    }
+    case D_break:
+        pv_break(P, &d.pos);
+        return;
     case D_fopen: case D_fclose: case D_read: case D_write: case D_render: case D_statistics:
         pv_fail(P, &d.pos, "'#%s' is not supported by rt", name);
     }
@@ -247,9 +439,11 @@ void pv_directive(pv_parser *P)
         return;
     case D_undef: {
         pv_sym *e;
+        P->no_expand = 1;
         pv_next(P);
-        if (P->tok.type != TK_IDENT) pv_expected(P, "an identifier");
-        e = pv_sym_find(P, P->tok.s, P->tok.len);
+        P->no_expand = 0;
+        if (P->tok.type != TK_IDENT || P->tok.sym) pv_expected(P, "an identifier");
+        e = pv_sym_binding(P, P->tok.s, P->tok.len);   /* a parameter, not its caller's */
         if (e) pv_sym_unlink(P, e);
         else pv_warn(P, &P->tok.pos, "#undef of '%.*s', which is not declared", (int)P->tok.len, P->tok.s);
         return;
@@ -271,15 +465,9 @@ void pv_directive(pv_parser *P)
         if (!pv_is(P, ';')) pv_warn(P, &d.pos, "#version without ';'");
         return;
     }
-    case D_macro: {
-        pv_sym *e;
-        pv_next(P);
-        if (P->tok.type != TK_IDENT) pv_expected(P, "the name of the macro");
-        e = pv_sym_define(P, P->tok.s, P->tok.len, 0);
-        e->type = S_MACRO;
-        pv_skip(P, 1, &d.pos, "#macro");
+    case D_macro:
+        pv_macro_define(P, &d.pos);
         return;
-    }
     case D_default:
         pv_default(P);
         return;
@@ -290,6 +478,7 @@ void pv_directive(pv_parser *P)
         P->ok_decl = 1;
         if (d.kw == D_error) pv_fail(P, &d.pos, "#error: %s", msg);
         if (d.kw == D_warning) pv_warn(P, &d.pos, "%s", msg);
+        if (d.kw == D_debug && P->opt.debug) P->opt.debug(P->opt.user, msg);
         return;
     }
     }

@@ -3,6 +3,8 @@
 #include "pv.h"
 
 #include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 /* ---- expressions (POV-Ray's grammar: ?: | & comparisons + - * / unary, postfix .x) ---- */
@@ -34,9 +36,10 @@ int pv_starts_expr(pv_parser *P, const pv_tok *t)
     case TK_NUM: case '<': case '(': case '+': case '-': case '!':
         return 1;
     case TK_IDENT: {
-        pv_sym *e = pv_sym_find(P, t->s, t->len);
+        pv_sym *e = pv_tok_sym(P, t);
         return e && e->type == S_NUM;
     }
+
     case TK_KW:
         switch (t->kw) {
         case K_x: case K_y: case K_z: case K_t: case K_u: case K_v: case K_pi: case K_true:
@@ -125,10 +128,8 @@ static void pv_factor(pv_parser *P, pv_val *r)
         P->ok_decl = ok;
         break;
     case TK_IDENT: {
-        pv_sym *e = pv_sym_find(P, P->tok.s, P->tok.len);
+        pv_sym *e = pv_tok_sym(P, &P->tok);
         if (e && e->type == S_NUM) { *r = e->num; break; }
-        if (e && e->type == S_MACRO)
-            pv_fail(P, &pos, "macro '%s' cannot be run: #macro is not supported by rt", e->name);
         pv_expected(P, "a numeric expression");
     }
     case TK_KW: {
@@ -147,10 +148,14 @@ static void pv_factor(pv_parser *P, pv_val *r)
         case K_version: r->v[0] = P->version; break;
         case K_image_width: r->v[0] = P->opt.image_width; break;
         case K_image_height: r->v[0] = P->opt.image_height; break;
-        case K_clock: case K_clock_on: r->v[0] = 0; break;   /* a still image */
-        case K_clock_delta: case K_frame_number: case K_initial_clock: case K_final_clock:
-        case K_initial_frame: case K_final_frame:
-            pv_fail(P, &pos, "'%s' is not supported by rt", pv_kw_name(P->tok.kw));
+        case K_clock: r->v[0] = P->opt.clock; break;
+        case K_clock_on: r->v[0] = P->opt.clock_on; break;
+        case K_clock_delta: r->v[0] = P->opt.clock_delta; break;
+        case K_frame_number: r->v[0] = P->opt.frame_number; break;
+        case K_initial_clock: r->v[0] = P->opt.initial_clock; break;
+        case K_final_clock: r->v[0] = P->opt.final_clock; break;
+        case K_initial_frame: r->v[0] = P->opt.initial_frame; break;
+        case K_final_frame: r->v[0] = P->opt.final_frame; break;
         default:
             pv_expected(P, "a numeric expression");
         }
@@ -222,8 +227,34 @@ void pv_relfactor(pv_parser *P, pv_val *r)
     }
 }
 
+int pv_is_compare(int op)
+{
+    return op == '<' || op == '>' || op == '=' || op == TK_LE || op == TK_GE || op == TK_NE;
+}
+
+/* "a" < "b" and kin: one comparison of two strings, by their bytes; a is read, the
+   operator is next */
+void pv_string_compare(pv_parser *P, char *a, pv_val *r)
+{
+    char *b;
+    int op, c;
+    pv_next(P);
+    op = P->tok.type;
+    if (!pv_is_compare(op)) pv_expected(P, "a comparison of strings (< <= = != >= >)");
+    b = pv_string(P);
+    c = strcmp(a, b);
+    r->n = 1;
+    r->v[0] = op == '<' ? c < 0 : op == '>' ? c > 0 : op == '=' ? c == 0 : op == TK_NE ? c != 0
+            : op == TK_LE ? c <= 0 : c >= 0;
+    pv_free(P, a);
+    pv_free(P, b);
+}
+
 static void pv_relterm(pv_parser *P, pv_val *r)
 {
+    pv_next(P);
+    pv_unget(P);
+    if (pv_starts_string(P, &P->tok)) { pv_string_compare(P, pv_string(P), r); return; }
     pv_relfactor(P, r);
     for (;;) {
         pv_val b;
@@ -283,6 +314,7 @@ void pv_express(pv_parser *P, pv_val *r)
      e  a float, a whole expression (also ?: and comparisons): the one argument of abs() ...
      f  a float, v  a vector: sums of products, as a vector's components are read
      n  a name: 1 if it is a keyword or a declared identifier, else 0
+     s  a string (at most two)    a  an array identifier
      |  the arguments after it are optional, each after a ','
      *  the argument before it again, any number of times, each after a ','
    Commas between the required arguments may be left out, as POV-Ray allows. */
@@ -291,6 +323,8 @@ typedef struct pv_args {
     pv_pos at;                     /* the function's name, for errors */
     const pv_val *a;               /* a float is a[i].v[0], a vector a[i].v[0..2] */
     size_t n;
+    const char *s[2];              /* the string arguments (s), in order */
+    pv_array *arr;                 /* the array argument (a) */
 } pv_args;
 
 struct pv_func {
@@ -389,6 +423,96 @@ static void pv_fn_vnormalize(const pv_args *A, pv_val *r)
 
 static void pv_fn_defined(const pv_args *A, pv_val *r) { r->v[0] = A->a[0].v[0]; }
 
+/* C's (int) cast, which POV-Ray applies to many arguments; out of range: INT_MIN, as x86
+   gives it (POV-Ray's seed(1e10) is seed(-2147483648)) */
+static int pv_int(double x)
+{
+    return x > -2147483649.0 && x < 2147483648.0 ? (int)x : (-2147483647 - 1);
+}
+
+/* POV-Ray's generator: a 32-bit LCG per seed() call; rand(i) advances stream i */
+static void pv_fn_seed(const pv_args *A, pv_val *r)
+{
+    pv_parser *P = A->P;
+    pv_grow(P, (void **)&P->rs, &P->crs, P->nrs + 1, sizeof *P->rs);
+    P->rs[P->nrs] = (uint32_t)pv_int(A->a[0].v[0]);
+    r->v[0] = (double)P->nrs++;
+}
+
+static void pv_fn_rand(const pv_args *A, pv_val *r)
+{
+    pv_parser *P = A->P;
+    int i = pv_int(A->a[0].v[0]);
+    uint32_t s;
+    if (i < 0 || (size_t)i >= P->nrs) pv_fail(P, &A->at, "Illegal random number generator (%d; %lu seed() calls so far)", i, (unsigned long)P->nrs);
+    s = P->rs[i] = P->rs[i] * 1812433253u + 12345u;
+    r->v[0] = (double)s / 4294967295.0;
+}
+
+static void pv_fn_bitwise_and(const pv_args *A, pv_val *r)
+{
+    size_t i;
+    int v = pv_int(A->a[0].v[0]);
+    for (i = 1; i < A->n; i++) v &= pv_int(A->a[i].v[0]);
+    r->v[0] = v;
+}
+
+static void pv_fn_bitwise_or(const pv_args *A, pv_val *r)
+{
+    size_t i;
+    int v = pv_int(A->a[0].v[0]);
+    for (i = 1; i < A->n; i++) v |= pv_int(A->a[i].v[0]);
+    r->v[0] = v;
+}
+
+static void pv_fn_bitwise_xor(const pv_args *A, pv_val *r)
+{
+    size_t i;
+    int v = pv_int(A->a[0].v[0]);
+    for (i = 1; i < A->n; i++) v ^= pv_int(A->a[i].v[0]);
+    r->v[0] = v;
+}
+
+/* the difference of the first bytes that differ, as POV-Ray's strcmp */
+static void pv_fn_strcmp(const pv_args *A, pv_val *r)
+{
+    const unsigned char *a = (const unsigned char *)A->s[0], *b = (const unsigned char *)A->s[1];
+    while (*a && *a == *b) { a++; b++; }
+    r->v[0] = (double)*a - (double)*b;
+}
+
+static void pv_fn_strlen(const pv_args *A, pv_val *r) { r->v[0] = (double)strlen(A->s[0]); }
+static void pv_fn_asc(const pv_args *A, pv_val *r) { r->v[0] = (unsigned char)A->s[0][0]; }
+static void pv_fn_val(const pv_args *A, pv_val *r) { r->v[0] = atof(A->s[0]); }
+
+static void pv_fn_file_exists(const pv_args *A, pv_val *r)
+{
+    pv_parser *P = A->P;
+    const char *name = A->s[0];
+    char path[4096];
+    int i;
+    FILE *f;
+    r->v[0] = 0;
+    if (!*name) return;
+    for (i = -1; i < (P->opt.library_paths ? P->opt.library_path_count : 1); i++) {
+        const char *dir = i < 0 ? P->main_dir : P->opt.library_paths ? P->opt.library_paths[i]
+                                                                     : "/usr/share/povray-3.7/include";
+        if (!dir) continue;
+        if (name[0] == '/') snprintf(path, sizeof path, "%s", name);
+        else if ((size_t)snprintf(path, sizeof path, "%s/%s", dir, name) >= sizeof path) continue;
+        f = fopen(path, "rb");
+        if (f) { fclose(f); r->v[0] = 1; return; }
+    }
+}
+
+static void pv_fn_dimensions(const pv_args *A, pv_val *r) { r->v[0] = A->arr->ndim; }
+
+static void pv_fn_dimension_size(const pv_args *A, pv_val *r)
+{
+    int d = pv_int(A->a[1].v[0]);
+    r->v[0] = d >= 1 && d <= A->arr->ndim ? A->arr->dim[d - 1] : 0;
+}
+
 static const pv_func pv_funcs[] = {
     { K_abs, "e", fabs, NULL },
     { K_acos, "e", acos, NULL },
@@ -427,6 +551,18 @@ static const pv_func pv_funcs[] = {
     { K_vnormalize, "v", NULL, pv_fn_vnormalize },
     { K_vrotate, "vv", NULL, pv_fn_vrotate },
     { K_defined, "n", NULL, pv_fn_defined },
+    { K_seed, "e", NULL, pv_fn_seed },
+    { K_rand, "e", NULL, pv_fn_rand },
+    { K_bitwise_and, "ff*", NULL, pv_fn_bitwise_and },
+    { K_bitwise_or, "ff*", NULL, pv_fn_bitwise_or },
+    { K_bitwise_xor, "ff*", NULL, pv_fn_bitwise_xor },
+    { K_strcmp, "ss", NULL, pv_fn_strcmp },
+    { K_strlen, "s", NULL, pv_fn_strlen },
+    { K_asc, "s", NULL, pv_fn_asc },
+    { K_val, "s", NULL, pv_fn_val },
+    { K_file_exists, "s", NULL, pv_fn_file_exists },
+    { K_dimensions, "a", NULL, pv_fn_dimensions },
+    { K_dimension_size, "af", NULL, pv_fn_dimension_size },
 };
 
 static const pv_func *pv_func_find(int kw)
@@ -440,8 +576,12 @@ static const pv_func *pv_func_find(int kw)
 /* The rest of defined(NAME) and #ifdef (NAME): whether the next token is defined. */
 int pv_name_defined(pv_parser *P)
 {
+    pv_sym *e;
+    P->no_expand = 1;
     pv_next(P);
-    if (P->tok.type == TK_IDENT) return pv_sym_find(P, P->tok.s, P->tok.len) != NULL;
+    P->no_expand = 0;
+    e = P->tok.type == TK_IDENT ? pv_tok_sym(P, &P->tok) : NULL;
+    if (P->tok.type == TK_IDENT) return e && e->type;
     if (P->tok.type != TK_KW) pv_expected(P, "an identifier");
     return 1;
 }
@@ -465,13 +605,14 @@ static void pv_arg(pv_parser *P, int k, const pv_pos *open, pv_val *a)
 static void pv_call(pv_parser *P, const pv_func *f, const pv_pos *at, pv_val *r)
 {
     pv_val fixed[4], *a = fixed;
-    size_t n = 0, cap = sizeof fixed / sizeof *fixed;
+    size_t n = 0, cap = sizeof fixed / sizeof *fixed, ns = 0;
     const char *k;
     int optional = 0;
     pv_pos open;
     pv_args A;
     pv_expect(P, '(');
     open = P->tok.pos;
+    memset(&A, 0, sizeof A);
     for (k = f->args; *k; k++) {
         int kind = *k;
         if (kind == '|') { optional = 1; continue; }
@@ -489,6 +630,8 @@ static void pv_call(pv_parser *P, const pv_func *f, const pv_pos *at, pv_val *r)
             a = more;
             cap *= 2;
         }
+        if (kind == 's') { A.s[ns++] = pv_string(P); a[n++].n = 1; continue; }
+        if (kind == 'a') { A.arr = pv_array_arg(P); a[n++].n = 1; continue; }
         pv_arg(P, kind, &open, &a[n++]);
     }
     pv_expect(P, ')');
@@ -504,6 +647,144 @@ static void pv_call(pv_parser *P, const pv_func *f, const pv_pos *at, pv_val *r)
 }
 
 /* ---- strings ---- */
+int pv_starts_string(pv_parser *P, const pv_tok *t)
+{
+    if (t->type == TK_STR) return 1;
+    if (t->type == TK_IDENT) {
+        pv_sym *e = pv_tok_sym(P, t);
+        return e && e->type == S_STR;
+    }
+    if (t->type != TK_KW) return 0;
+    switch (t->kw) {
+    case K_concat: case K_str: case K_vstr: case K_chr: case K_substr: case K_strupr: case K_strlwr:
+        return 1;
+    }
+    return 0;
+}
+
+/* POV-Ray's str() and vstr() format: printf's %f with width |w| (zero-padded if w < 0) and
+   precision p (none if p < 0); str() goes to %g when %f is 255 characters or more */
+static char *pv_format(pv_parser *P, double v, int w, int p, int g_fallback)
+{
+    char fmt[40], *o = fmt, *buf;
+    int n;
+    *o++ = '%';
+    if (w < 0) o += sprintf(o, "0%d", w == (-2147483647 - 1) ? 2147483647 : -w);
+    else if (w > 0) o += sprintf(o, "%d", w);
+    if (p >= 0) o += sprintf(o, ".%d", p);
+    o[0] = 'f'; o[1] = 0;
+    n = snprintf(NULL, 0, fmt, v);
+    if (n >= 255 && g_fallback) {
+        o[0] = 'g';
+        n = snprintf(NULL, 0, fmt, v);
+        if (n < 0 || n >= 255) return pv_strndup(P, "<invalid>", 9);
+    }
+    if (n < 0 || n > PV_MAX_STRING) pv_fail(P, &P->tok.pos, "str() or vstr() result longer than %d characters", PV_MAX_STRING);
+    buf = (char *)pv_alloc(P, (size_t)n + 1);
+    snprintf(buf, (size_t)n + 1, fmt, v);
+    return buf;
+}
+
+static int pv_int_arg(pv_parser *P)
+{
+    double x = pv_float(P);
+    return x > -2147483649.0 && x < 2147483648.0 ? (int)x : (-2147483647 - 1);
+}
+
+static char *pv_cat(pv_parser *P, char *acc, const char *s)
+{
+    size_t a = strlen(acc), b = strlen(s);
+    if (a + b > PV_MAX_STRING) pv_fail(P, &P->tok.pos, "string longer than %d characters", PV_MAX_STRING);
+    acc = (char *)pv_realloc(P, acc, a + b + 1);
+    memcpy(acc + a, s, b + 1);
+    return acc;
+}
+
+/* the string functions, after their name */
+static char *pv_string_fn(pv_parser *P, int kw)
+{
+    pv_pos at = P->tok.pos;
+    char *r;
+    pv_expect(P, '(');
+    switch (kw) {
+    case K_concat:
+        r = pv_strndup(P, "", 0);
+        do {
+            char *s = pv_string(P);
+            r = pv_cat(P, r, s);
+            pv_free(P, s);
+        } while (pv_is(P, ','));
+        break;
+    case K_str: {
+        double v = pv_float(P);
+        int w, p;
+        pv_comma(P);
+        w = pv_int_arg(P);
+        pv_comma(P);
+        p = pv_int_arg(P);
+        r = pv_format(P, v, w, p, 1);
+        break;
+    }
+    case K_vstr: {
+        pv_val v;
+        int n, w, p, i;
+        char *sep;
+        n = pv_int_arg(P);
+        n = n < 2 ? 2 : n > 5 ? 5 : n;
+        pv_comma(P);
+        pv_relfactor(P, &v);
+        for (i = v.n; i < 5; i++) v.v[i] = 0;   /* a float is not spread over the components */
+        pv_comma(P);
+        sep = pv_string(P);
+        pv_comma(P);
+        w = pv_int_arg(P);
+        pv_comma(P);
+        p = pv_int_arg(P);
+        r = pv_strndup(P, "", 0);
+        for (i = 0; i < n; i++) {
+            char *c = pv_format(P, v.v[i], w, p, 0);
+            if (i) r = pv_cat(P, r, sep);
+            r = pv_cat(P, r, c);
+            pv_free(P, c);
+        }
+        break;
+    }
+    case K_chr: {
+        int c = pv_int_arg(P);
+        char b[4];
+        if (c < 1 || c > 0xffff) pv_fail(P, &at, "chr(%d): the code must be from 1 to 65535", c);
+        if (c < 0x80) { b[0] = (char)c; b[1] = 0; }
+        else if (c < 0x800) { b[0] = (char)(0xc0 | c >> 6); b[1] = (char)(0x80 | (c & 63)); b[2] = 0; }
+        else { b[0] = (char)(0xe0 | c >> 12); b[1] = (char)(0x80 | (c >> 6 & 63)); b[2] = (char)(0x80 | (c & 63)); b[3] = 0; }
+        r = pv_strndup(P, b, strlen(b));
+        break;
+    }
+    case K_substr: {
+        char *s = pv_string(P);
+        int p, l;
+        pv_comma(P);
+        p = pv_int_arg(P);
+        pv_comma(P);
+        l = pv_int_arg(P);
+        if (p < 1 || l < 0 || (size_t)p - 1 + (size_t)l > strlen(s))
+            pv_fail(P, &at, "Illegal params in substr (position %d, length %d of a string of %lu)", p, l, (unsigned long)strlen(s));
+        r = pv_strndup(P, s + p - 1, (size_t)l);
+        pv_free(P, s);
+        break;
+    }
+    default: {                         /* strupr, strlwr */
+        char *o;
+        r = pv_string(P);
+        for (o = r; *o; o++) {
+            if (kw == K_strupr && *o >= 'a' && *o <= 'z') *o = (char)(*o - 32);
+            if (kw == K_strlwr && *o >= 'A' && *o <= 'Z') *o = (char)(*o + 32);
+        }
+    }
+    }
+    pv_expect(P, ')');
+    return r;
+}
+
 char *pv_string(pv_parser *P)
 {
     pv_next(P);
@@ -531,22 +812,10 @@ char *pv_string(pv_parser *P)
         return d;
     }
     if (P->tok.type == TK_IDENT) {
-        pv_sym *e = pv_sym_find(P, P->tok.s, P->tok.len);
+        pv_sym *e = pv_tok_sym(P, &P->tok);
         if (e && e->type == S_STR) return pv_strndup(P, (const char *)e->ptr, strlen((const char *)e->ptr));
     }
-    if (P->tok.type == TK_KW && P->tok.kw == K_concat) {
-        char *acc = pv_strndup(P, "", 0);
-        pv_expect(P, '(');
-        do {
-            char *s = pv_string(P);
-            size_t a = strlen(acc), b = strlen(s);
-            if (a + b > PV_MAX_STRING) pv_fail(P, &P->tok.pos, "string longer than %d characters", PV_MAX_STRING);
-            acc = (char *)pv_realloc(P, acc, a + b + 1);
-            memcpy(acc + a, s, b + 1);
-        } while (pv_is(P, ','));
-        pv_expect(P, ')');
-        return acc;
-    }
+    if (pv_starts_string(P, &P->tok) && P->tok.type == TK_KW) return pv_string_fn(P, P->tok.kw);
     pv_expected(P, "a string");
 }
 
@@ -705,7 +974,7 @@ void pv_transform_op(pv_parser *P, int kw, pv_mat m)
     case K_transform:
         pv_next(P);
         if (P->tok.type == TK_IDENT) {
-            pv_sym *e = pv_sym_find(P, P->tok.s, P->tok.len);
+            pv_sym *e = pv_tok_sym(P, &P->tok);
             if (e && e->type == S_TRANSFORM) { memcpy(m, e->ptr, sizeof(pv_mat)); break; }
             pv_expected(P, "'{' or a transform identifier");
         }
@@ -735,7 +1004,7 @@ static void pv_transform_block(pv_parser *P, pv_mat m)
         pv_next(P);
         if (P->tok.type == '}') break;
         if (P->tok.type == TK_IDENT) {
-            pv_sym *e = pv_sym_find(P, P->tok.s, P->tok.len);
+            pv_sym *e = pv_tok_sym(P, &P->tok);
             if (e && e->type == S_TRANSFORM) { pv_compose(m, (double (*)[4])e->ptr, m); continue; }
         }
         if (P->tok.type == TK_KW && pv_is_transform_kw(P->tok.kw)) {

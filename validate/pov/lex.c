@@ -24,51 +24,49 @@ static const char *const pv_keyword_names[] = {
 static const char *const pv_unsupported_words[] = {
     "aa_level", "aa_threshold", "absorption", "accuracy", "adaptive", "agate", "agate_turb",
     "all", "all_intersections", "alpha", "altitude", "always_sample", "anisotropy", "aoi",
-    "aperture", "append", "arc_angle", "area_illumination", "area_light", "array", "asc",
-    "ascii", "autostop", "average", "b_spline", "bezier_spline", "bicubic_patch",
-    "bitwise_and", "bitwise_or", "bitwise_xor", "black_hole", "blob", "blur_samples", "bmp",
-    "bokeh", "bounded_by", "box", "boxed", "bozo", "brick", "brick_size", "brightness",
-    "bump_map", "bump_size", "bumps", "cells", "charset", "chr", "circular", "clipped_by",
-    "collect", "color_map", "colour_map", "component", "composite", "cone", "confidence",
-    "conic_sweep", "contained_by", "control0", "control1", "coords", "count", "crackle",
-    "crand", "cube", "cubic", "cubic_spline", "cubic_wave", "cutaway_textures", "cylindrical",
-    "datetime", "density", "density_file", "density_map", "dents", "deprecated", "df3",
-    "difference", "dimension_size", "dimensions", "disc", "dist_exp", "distance",
-    "distance_maximum", "double_illuminate", "dtag", "eccentricity", "error_bound",
-    "evaluate", "expand_thresholds", "exr", "exterior", "extinction", "facets",
-    "falloff_angle", "file_exists", "flatness", "flip", "focal_point", "fog", "fog_alt",
-    "fog_offset", "fog_type", "form", "frequency", "function", "gamma", "gather", "gif",
-    "global", "global_lights", "gradient", "granite", "gray_threshold", "hdr", "height_field",
-    "hexagon", "hf_gray_16", "hypercomplex", "iff", "image_map", "image_pattern",
-    "importance", "inside", "inside_vector", "interior_texture", "internal", "interpolate",
-    "intersection", "intervals", "irid", "irid_wavelength", "isosurface", "jitter", "jpeg",
-    "julia", "julia_fractal", "lambda", "lathe", "leopard", "light_group", "linear_spline",
-    "linear_sweep", "load_file", "looks_like", "low_error_factor", "magnet", "major_radius",
-    "mandel", "map_type", "marble", "material_map", "max_extent", "max_gradient",
-    "max_intersections", "max_iteration", "max_sample", "max_trace", "maximum_reuse", "media",
-    "media_attenuation", "media_interaction", "merge", "mesh_camera", "method", "metric",
-    "min_extent", "minimum_reuse", "mm_per_unit", "mortar", "natural_spline", "nearest_count",
+    "aperture", "append", "arc_angle", "area_illumination", "area_light", "ascii", "autostop",
+    "average", "b_spline", "bezier_spline", "bicubic_patch", "black_hole", "blob",
+    "blur_samples", "bmp", "bokeh", "bounded_by", "box", "boxed", "bozo", "brick", "brick_size",
+    "brightness", "bump_map", "bump_size", "bumps", "cells", "charset", "circular",
+    "clipped_by", "collect", "color_map", "colour_map", "component", "composite", "cone",
+    "confidence", "conic_sweep", "contained_by", "control0", "control1", "coords", "count",
+    "crackle", "crand", "cube", "cubic", "cubic_spline", "cubic_wave", "cutaway_textures",
+    "cylindrical", "datetime", "density", "density_file", "density_map", "dents", "deprecated",
+    "df3", "difference", "disc", "dist_exp", "distance", "distance_maximum",
+    "double_illuminate", "dtag", "eccentricity", "error_bound", "evaluate", "expand_thresholds",
+    "exr", "exterior", "extinction", "facets", "falloff_angle", "flatness", "flip",
+    "focal_point", "fog", "fog_alt", "fog_offset", "fog_type", "form", "frequency", "function",
+    "gamma", "gather", "gif", "global", "global_lights", "gradient", "granite",
+    "gray_threshold", "hdr", "height_field", "hexagon", "hf_gray_16", "hypercomplex", "iff",
+    "image_map", "image_pattern", "importance", "inside", "inside_vector", "interior_texture",
+    "internal", "interpolate", "intersection", "intervals", "irid", "irid_wavelength",
+    "isosurface", "jitter", "jpeg", "julia", "julia_fractal", "lambda", "lathe", "leopard",
+    "light_group", "linear_spline", "linear_sweep", "load_file", "looks_like",
+    "low_error_factor", "magnet", "major_radius", "mandel", "map_type", "marble",
+    "material_map", "max_extent", "max_gradient", "max_intersections", "max_iteration",
+    "max_sample", "max_trace", "maximum_reuse", "media", "media_attenuation",
+    "media_interaction", "merge", "mesh_camera", "method", "metric", "min_extent",
+    "minimum_reuse", "mm_per_unit", "mortar", "natural_spline", "nearest_count",
     "no_bump_scale", "no_image", "no_reflection", "noise_generator", "normal", "normal_map",
     "now", "number_of_sides", "number_of_tiles", "number_of_waves", "octaves", "offset",
-    "omega", "once", "onion", "open", "orient", "orientation", "ovus", "parallel",
-    "parametric", "pass_through", "pattern", "pavement", "pgm", "phase", "photons",
-    "pigment_map", "pigment_pattern", "planar", "png", "point_at", "poly", "poly_wave",
-    "polygon", "polynomial", "pot", "ppm", "precision", "precompute", "premultiplied",
-    "pretrace_end", "pretrace_start", "prism", "prod", "projected_through", "pwr",
-    "quadratic_spline", "quadric", "quartic", "quaternion", "quilted", "radial", "radiosity",
-    "radius", "rainbow", "ramp_wave", "rand", "ratio", "reciprocal", "recursion_limit",
-    "repeat", "ripples", "samples", "save_file", "sblue", "scallop_wave", "scattering",
-    "seed", "sgreen", "sine_wave", "sint16be", "sint16le", "sint32be", "sint32le", "sint8",
-    "size", "sky_sphere", "slice", "slope", "slope_map", "smooth", "solid", "sor", "spacing",
-    "sphere_sweep", "spiral1", "spiral2", "spline", "spotlight", "spotted", "square", "sred",
-    "steps", "str", "strcmp", "strength", "strlen", "strlwr", "strupr", "sturm", "substr",
+    "omega", "once", "onion", "open", "orient", "orientation", "ovus", "parallel", "parametric",
+    "pass_through", "pattern", "pavement", "pgm", "phase", "photons", "pigment_map",
+    "pigment_pattern", "planar", "png", "point_at", "poly", "poly_wave", "polygon",
+    "polynomial", "pot", "ppm", "precision", "precompute", "premultiplied", "pretrace_end",
+    "pretrace_start", "prism", "prod", "projected_through", "pwr", "quadratic_spline",
+    "quadric", "quartic", "quaternion", "quilted", "radial", "radiosity", "radius", "rainbow",
+    "ramp_wave", "ratio", "reciprocal", "recursion_limit", "repeat", "ripples", "samples",
+    "save_file", "sblue", "scallop_wave", "scattering", "sgreen", "sine_wave", "sint16be",
+    "sint16le", "sint32be", "sint32le", "sint8", "size", "sky_sphere", "slice", "slope",
+    "slope_map", "smooth", "solid", "sor", "spacing", "sphere_sweep", "spiral1", "spiral2",
+    "spline", "spotlight", "spotted", "square", "sred", "steps", "strength", "sturm",
     "subsurface", "sum", "superellipsoid", "sys", "target", "text", "texture_list",
     "texture_map", "tga", "thickness", "threshold", "tiff", "tightness", "tile2", "tiles",
     "tiling", "tolerance", "toroidal", "torus", "trace", "translucency", "triangle_wave",
-    "triangular", "ttf", "turb_depth", "turbulence", "type", "u_steps", "uint16be",
-    "uint16le", "uint8", "use_alpha", "use_color", "use_colour", "use_index", "utf8",
-    "uv_indices", "uv_mapping", "uv_vectors", "v_steps", "val", "variance", "vstr",
-    "vturbulence", "warp", "water_level", "waves", "width", "wood", "wrinkles", "xyz",
+    "triangular", "ttf", "turb_depth", "turbulence", "type", "u_steps", "uint16be", "uint16le",
+    "uint8", "use_alpha", "use_color", "use_colour", "use_index", "utf8", "uv_indices",
+    "uv_mapping", "uv_vectors", "v_steps", "variance", "vturbulence", "warp", "water_level",
+    "waves", "width", "wood", "wrinkles", "xyz",
 };
 /* directive names, reserved outside directives too */
 static const char *const pv_directive_words[] = {
@@ -130,7 +128,8 @@ static int pv_kw_find(const pv_parser *P, const char *s, size_t n)
 }
 
 /* ---- symbols ---- */
-pv_sym *pv_sym_find(pv_parser *P, const char *s, size_t n)
+/* The innermost binding of a name, itself (a by-reference macro parameter too). */
+pv_sym *pv_sym_binding(pv_parser *P, const char *s, size_t n)
 {
     unsigned h = pv_hash(s, n);
     pv_sym *e, *best = NULL;
@@ -138,6 +137,20 @@ pv_sym *pv_sym_find(pv_parser *P, const char *s, size_t n)
         if (e->hash == h && e->len == n && memcmp(e->name, s, n) == 0 && (!best || e->scope > best->scope))
             best = e;
     return best;
+}
+
+/* The value a name stands for: a by-reference parameter is its caller's variable. */
+pv_sym *pv_sym_find(pv_parser *P, const char *s, size_t n)
+{
+    pv_sym *e = pv_sym_binding(P, s, n);
+    while (e && e->ref) e = e->ref;
+    return e;
+}
+
+/* What an identifier token stands for: an array element it names, or its symbol. */
+pv_sym *pv_tok_sym(pv_parser *P, const pv_tok *t)
+{
+    return t->sym ? t->sym : pv_sym_find(P, t->s, t->len);
 }
 
 pv_sym *pv_sym_define(pv_parser *P, const char *s, size_t n, int scope)
@@ -276,6 +289,8 @@ void pv_lex(pv_parser *P, pv_tok *t)
         t->s = p;
         t->len = 0;
         t->kw = 0;
+        t->sym = NULL;
+        t->arr = NULL;
         if (p >= end) {
             S->p = p;
             if (P->nsrc > 1 && !P->skipping) { pv_close_include(P); continue; }
@@ -380,8 +395,9 @@ static const char *pv_describe(pv_parser *P, const pv_tok *t, char *buf, size_t 
     case TK_GE: snprintf(buf, n, "'>='"); break;
     case TK_NE: snprintf(buf, n, "'!='"); break;
     case TK_IDENT: {
-        pv_sym *e = pv_sym_find(P, t->s, t->len);
-        if (!e) snprintf(buf, n, "undeclared identifier '%.*s'", (int)t->len, t->s);
+        pv_sym *e = pv_tok_sym(P, t);
+        if (e && !e->type) snprintf(buf, n, "an uninitialized array element of '%.*s'", (int)t->len, t->s);
+        else if (!e) snprintf(buf, n, "undeclared identifier '%.*s'", (int)t->len, t->s);
         else if (e->type == S_NUM)
             snprintf(buf, n, "%s identifier '%.*s'",
                      e->num.n == 1 ? "float" : e->num.n == 5 ? "colour" : "vector", (int)t->len, t->s);
@@ -399,11 +415,8 @@ void pv_expected(pv_parser *P, const char *what)
     pv_tok t = P->tok;
     if (t.type == TK_KW && t.kw >= K_UNSUPPORTED)
         pv_fail(P, &t.pos, "'%s' is not supported by rt", pv_kw_name(t.kw));
-    if (t.type == TK_IDENT) {
-        pv_sym *e = pv_sym_find(P, t.s, t.len);
-        if (e && e->type == S_MACRO)
-            pv_fail(P, &t.pos, "macro '%s' cannot be run: #macro is not supported by rt", e->name);
-    }
+    if (t.type == TK_IDENT && t.sym && !t.sym->type)
+        pv_fail(P, &t.pos, "Attempt to access uninitialized array element '%.*s'", (int)t.len, t.s);
     pv_fail(P, &t.pos, "expected %s, found %s", what, pv_describe(P, &t, buf, sizeof buf));
 }
 
@@ -470,14 +483,23 @@ void pv_push_source(pv_parser *P, const char *name, char *buf, size_t len)
     P->src[P->nsrc++] = S;
 }
 
+/* The end of an include file or of a macro's body: its #local identifiers go. */
 static void pv_close_include(pv_parser *P)
 {
+    static const char *const what[] = { "#if", "#while", "#for", "#switch" };
     pv_src *S = P->src[P->nsrc - 1];
     if (P->ncond > 0 && P->cond[P->ncond - 1].nsrc == P->nsrc)
-        pv_fail(P, &P->cond[P->ncond - 1].pos, "this #if has no #end in its file");
+        pv_fail(P, &P->cond[P->ncond - 1].pos, "this %s has no #end in its %s",
+                what[P->cond[P->ncond - 1].kind], S->macro ? "macro" : "file");
     pv_scope_drop(P, P->nsrc - 1);
-    pv_free(P, S->buf);
-    S->buf = NULL;
+    if (S->macro) {
+        P->ok_decl = S->ok_decl;
+        P->nmacro--;
+    } else {
+        if (!S->keep) pv_free(P, S->buf);
+        S->buf = NULL;
+        P->ninc--;
+    }
     P->nsrc--;
 }
 
@@ -492,6 +514,7 @@ static int pv_try_open(pv_parser *P, const pv_pos *pos, const char *dir, const c
     buf = pv_read_file(P, pos, path, &len, &missing);
     if (!buf) { pv_free(P, path); return 0; }
     pv_push_source(P, path, buf, len);
+    P->ninc++;
     return 1;
 }
 
@@ -501,7 +524,7 @@ void pv_include(pv_parser *P, const pv_pos *pos, const char *name)
     const char *base = strrchr(name, '/');
     int pass, i;
     if (P->opt.no_includes) pv_fail(P, pos, "#include is disabled");
-    if (P->nsrc > PV_MAX_INCLUDE) pv_fail(P, pos, "#include nested more than %d deep", PV_MAX_INCLUDE);
+    if (P->ninc >= PV_MAX_INCLUDE) pv_fail(P, pos, "#include nested more than %d deep", PV_MAX_INCLUDE);
     if (++P->includes > PV_MAX_INCLUDES) pv_fail(P, pos, "more than %d #include directives", PV_MAX_INCLUDES);
     if (!*name) pv_fail(P, pos, "#include of an empty file name");
     base = base ? base + 1 : name;
@@ -535,6 +558,7 @@ void pv_next(pv_parser *P)
     for (;;) {
         if (P->raw_pending) { P->tok = P->raw; P->raw_pending = 0; }
         else pv_lex(P, &P->tok);
+        if (P->tok.type == TK_IDENT && pv_ident_hook(P)) continue;   /* a macro's body follows */
         if (P->tok.type != TK_DIR) return;
         pv_directive(P);
         if (P->ungot) { P->ungot = 0; return; }
@@ -584,7 +608,10 @@ void pv_optional_semicolon(pv_parser *P)
         if (P->tok.type == ';') P->ungot = 0;
         return;
     }
-    if (P->raw_pending) return;
+    if (P->raw_pending) {
+        if (P->raw.type == ';') P->raw_pending = 0;
+        return;
+    }
     pv_lex(P, &P->raw);
     if (P->raw.type != ';') P->raw_pending = 1;
 }

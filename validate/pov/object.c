@@ -551,7 +551,7 @@ pv_node *pv_object(pv_parser *P)
         pv_enter(P);
         pv_next(P);
         if (P->tok.type == TK_IDENT) {
-            pv_sym *e = pv_sym_find(P, P->tok.s, P->tok.len);
+            pv_sym *e = pv_tok_sym(P, &P->tok);
             if (e && e->type == S_OBJECT) src = (pv_node *)e->ptr;
         } else src = pv_object(P);
         if (!src) pv_expected(P, "an object identifier or an object");

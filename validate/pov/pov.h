@@ -108,6 +108,13 @@ typedef struct pov_options {
     const rt_scene_desc *scene_desc;
     /* Warnings (e.g. "zero roughness used"); NULL: dropped. */
     void (*warning)(void *user, const char *message);
+    /* The text of each #debug, as it is (POV-Ray's debug stream); NULL: dropped. */
+    void (*debug)(void *user, const char *text);
+    /* Animation: the clock, clock_delta, clock_on, frame_number, initial_frame,
+       final_frame, initial_clock and final_clock keywords (all 0 by default, as POV-Ray
+       without animation options). */
+    double clock, clock_delta, initial_clock, final_clock;
+    int clock_on, frame_number, initial_frame, final_frame;
     void *user;
 } pov_options;
 

@@ -16,9 +16,12 @@
 #include <stdint.h>
 
 #define PV_MAX_INCLUDE 32          /* nested #include files */
+#define PV_MAX_MACRO 200           /* nested macro calls (a runaway recursion stops here) */
+#define PV_MAX_SRC (PV_MAX_INCLUDE + PV_MAX_MACRO + 1)   /* files and macro bodies being read */
 #define PV_MAX_INCLUDES 4096       /* #include directives in all */
 #define PV_MAX_DEPTH 200           /* nested blocks, parentheses and vectors */
-#define PV_MAX_COND 256            /* nested #if */
+#define PV_MAX_COND 256            /* nested #if, #while, #for, #switch */
+#define PV_MAX_ITERATIONS 100000000UL   /* loop rounds in all: a loop that never ends stops */
 #define PV_MAX_NAME 256            /* identifier length */
 #define PV_MAX_STRING 4096
 #define PV_EPS 1e-10               /* POV-Ray's EPSILON */
@@ -34,6 +37,12 @@ typedef struct pv_block { struct pv_block *prev, *next; } pv_block;
 enum {
     TK_EOF = 256, TK_NUM, TK_STR, TK_IDENT, TK_KW, TK_DIR, TK_LE, TK_GE, TK_NE
 };
+
+/* the directive language: arrays, strings, random numbers */
+#define PV_KEYWORDS_LANG(X) \
+    X(array) X(asc) X(bitwise_and) X(bitwise_or) X(bitwise_xor) X(chr) X(dimension_size) \
+    X(dimensions) X(file_exists) X(rand) X(seed) X(str) X(strcmp) X(strlen) X(strlwr) \
+    X(strupr) X(substr) X(val) X(vstr)
 
 #define PV_KEYWORDS(X) \
     X(abs) X(acos) X(acosh) X(adc_bailout) X(albedo) X(ambient) X(ambient_light) X(angle) \
@@ -57,7 +66,8 @@ enum {
     X(srgbft) X(srgbt) X(t) X(tan) X(tanh) X(texture) X(transform) X(translate) X(transmit) \
     X(triangle) X(true) X(u) X(ultra_wide_angle) X(union) X(up) X(v) X(vaxis_rotate) \
     X(vcross) X(vdot) X(version) X(vertex_vectors) X(vlength) X(vnormalize) X(vrotate) X(x) \
-    X(y) X(yes) X(z)
+    X(y) X(yes) X(z) \
+    PV_KEYWORDS_LANG(X)
 
 enum {
     K_NONE = 0,
@@ -87,6 +97,8 @@ typedef struct pv_tok {
     const char *s;                 /* the text, in its file's buffer */
     size_t len;
     pv_pos pos;
+    struct pv_sym *sym;            /* an array element A[i]..., resolved when it is read */
+    struct pv_array *arr;          /* and its array */
 } pv_tok;
 
 typedef struct pv_src {
@@ -94,6 +106,9 @@ typedef struct pv_src {
     const char *p, *end, *line_start;
     int line;
     const char *name, *dir;        /* kept after the file is closed, for messages */
+    int keep;                      /* a macro body lies in buf: keep it after the file ends */
+    struct pv_macro *macro;        /* a macro's body being read (buf not owned) */
+    int ok_decl;                   /* the caller's, restored at the body's end */
 } pv_src;
 
 typedef struct pv_val { int n; double v[5]; } pv_val;
@@ -147,21 +162,50 @@ typedef struct pv_camera {
 } pv_camera;
 
 enum { S_NUM = 1, S_STR, S_PIGMENT, S_FINISH, S_TEXTURE, S_INTERIOR, S_MATERIAL, S_TRANSFORM,
-       S_OBJECT, S_MACRO };
+       S_OBJECT, S_MACRO, S_ARRAY };
 typedef struct pv_sym {
     struct pv_sym *next;           /* in its hash bucket */
     struct pv_sym *scope_next;     /* in its scope */
     char *name;
     size_t len;
     unsigned hash;
-    int scope, type;
+    int scope, type;               /* type 0: an array element not yet set */
     pv_val num;
     void *ptr;
+    struct pv_sym *ref;            /* a macro parameter passed by reference: the caller's */
 } pv_sym;
+
+/* An array's elements are value holders like identifiers, so that an element can be a
+   macro argument by reference. */
+typedef struct pv_array {
+    int ndim, dim[5];
+    size_t n;
+    pv_sym *e;
+} pv_array;
+
+/* A macro: its body is read again, token by token, at every call. */
+typedef struct pv_macro {
+    const char *file, *dir;
+    const char *start, *end, *line_start;   /* the body, in its file's (kept) buffer */
+    int line;
+    int nparams;
+    char **params;
+    size_t *plen;
+} pv_macro;
 
 #define PV_NSYM 4096
 
-typedef struct pv_cond { pv_pos pos; int nsrc; } pv_cond;
+/* An open #if, #while, #for or #switch. Loops read their text again from where it starts. */
+enum { B_IF, B_WHILE, B_FOR, B_SWITCH };
+typedef struct pv_cond {
+    pv_pos pos;
+    int nsrc, kind;
+    const char *p, *line_start;   /* loops: the condition (#while) or the body (#for) */
+    int line;
+    char *var;                    /* #for: the variable, its end and step */
+    size_t varlen;
+    double end, step;
+} pv_cond;
 
 typedef struct pv_parser {
     jmp_buf jb;
@@ -169,14 +213,18 @@ typedef struct pv_parser {
     size_t errsize;
     pov_options opt;
     pv_block blocks;               /* list sentinel */
-    pv_src *src[PV_MAX_INCLUDE + 1];
-    int nsrc, includes;
+    pv_src *src[PV_MAX_SRC];
+    int nsrc, includes, ninc, nmacro;
     const char *main_dir;
     pv_tok tok, raw;
     int ungot, raw_pending, skipping;
     int kwtab[PV_KWTAB];
     pv_sym *syms[PV_NSYM];
-    pv_sym *scopes[PV_MAX_INCLUDE + 1];
+    pv_sym *scopes[PV_MAX_SRC];
+    int no_expand;                 /* reading a name: a macro's name is not a call */
+    unsigned long iterations;
+    uint32_t *rs;                  /* rand() streams, one per seed() call */
+    size_t nrs, crs;
     pv_cond cond[PV_MAX_COND];
     int ncond;
     int ok_decl, depth;
@@ -219,6 +267,8 @@ unsigned pv_hash(const char *s, size_t n);
 const char *pv_kw_name(int code);
 void pv_kw_init(pv_parser *P);
 pv_sym *pv_sym_find(pv_parser *P, const char *s, size_t n);
+pv_sym *pv_sym_binding(pv_parser *P, const char *s, size_t n);
+pv_sym *pv_tok_sym(pv_parser *P, const pv_tok *t);
 pv_sym *pv_sym_define(pv_parser *P, const char *s, size_t n, int scope);
 void pv_sym_unlink(pv_parser *P, pv_sym *e);
 void pv_lex(pv_parser *P, pv_tok *t);
@@ -245,6 +295,9 @@ double pv_len3(const double v[3]);
 void pv_relfactor(pv_parser *P, pv_val *r);
 void pv_express(pv_parser *P, pv_val *r);
 int pv_name_defined(pv_parser *P);
+int pv_starts_string(pv_parser *P, const pv_tok *t);
+int pv_is_compare(int op);
+void pv_string_compare(pv_parser *P, char *a, pv_val *r);
 char *pv_string(pv_parser *P);
 void pv_identity(pv_mat m);
 void pv_compose(pv_mat r, pv_mat a, pv_mat b);
@@ -281,6 +334,16 @@ void pv_frame(pv_parser *P);
 
 /* directives.c */
 void pv_directive(pv_parser *P);
+int pv_rvalue(pv_parser *P, pv_sym *out);
+int pv_skip(pv_parser *P, int to_end, const pv_pos *start, const char *what);
+
+/* lang.c: macros and arrays */
+void pv_macro_define(pv_parser *P, const pv_pos *at);
+int pv_ident_hook(pv_parser *P);
+void pv_array_new(pv_parser *P, pv_sym *out);
+pv_array *pv_array_arg(pv_parser *P);
+void pv_value_copy(pv_parser *P, pv_sym *to, const pv_sym *from);
+void pv_elem_check(pv_parser *P, const pv_pos *pos, const pv_array *A, const pv_sym *v);
 
 /* build.c: the object tree to an rt_scene */
 void pv_build(pv_parser *P, pov_scene *out);

@@ -160,11 +160,14 @@ void pv_frame(pv_parser *P)
             }
         }
         if (P->tok.type == TK_IDENT) {
-            pv_sym *e = pv_sym_find(P, P->tok.s, P->tok.len);
+            pv_sym *e = pv_tok_sym(P, &P->tok);
             if (e && e->type == S_OBJECT)
                 pv_fail(P, &P->tok.pos, "expected an object or a scene item, found object identifier '%s' (write object { %s })", e->name, e->name);
         }
         pv_expected(P, "an object, a light_source, camera, background, global_settings or a directive");
     }
-    if (P->ncond > 0) pv_fail(P, &P->cond[P->ncond - 1].pos, "this #if has no #end");
+    if (P->ncond > 0) {
+        static const char *const what[] = { "#if", "#while", "#for", "#switch" };
+        pv_fail(P, &P->cond[P->ncond - 1].pos, "this %s has no #end", what[P->cond[P->ncond - 1].kind]);
+    }
 }

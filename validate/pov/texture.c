@@ -24,7 +24,7 @@ void pv_parse_pigment(pv_parser *P, pv_pigment *pg)
         pv_next(P);
         if (P->tok.type == '}') break;
         if (first && P->tok.type == TK_IDENT) {
-            pv_sym *e = pv_sym_find(P, P->tok.s, P->tok.len);
+            pv_sym *e = pv_tok_sym(P, &P->tok);
             if (e && e->type == S_PIGMENT) {
                 pv_pos pos = pg->pos;
                 *pg = *(pv_pigment *)e->ptr;
@@ -94,7 +94,7 @@ void pv_parse_finish(pv_parser *P, pv_finish *F)
         pos = P->tok.pos;
         if (P->tok.type == '}') break;
         if (first && P->tok.type == TK_IDENT) {
-            pv_sym *e = pv_sym_find(P, P->tok.s, P->tok.len);
+            pv_sym *e = pv_tok_sym(P, &P->tok);
             if (e && e->type == S_FINISH) { *F = *(pv_finish *)e->ptr; first = 0; continue; }
         }
         first = 0;
@@ -234,7 +234,7 @@ void pv_parse_texture(pv_parser *P, pv_texture *T)
         pv_next(P);
         if (P->tok.type == '}') break;
         if (P->tok.type == TK_IDENT) {
-            pv_sym *e = pv_sym_find(P, P->tok.s, P->tok.len);
+            pv_sym *e = pv_tok_sym(P, &P->tok);
             if (first && e && e->type == S_TEXTURE) { *T = *(pv_texture *)e->ptr; first = 0; continue; }
             /* texture { PIGMENT_ID } and texture { FINISH_ID } are allowed, for old scenes */
             if (e && e->type == S_PIGMENT) { T->pig = *(pv_pigment *)e->ptr; first = 0; continue; }
@@ -277,7 +277,7 @@ void pv_parse_interior(pv_parser *P, pv_interior *I)
         pos = P->tok.pos;
         if (P->tok.type == '}') break;
         if (first && P->tok.type == TK_IDENT) {
-            pv_sym *e = pv_sym_find(P, P->tok.s, P->tok.len);
+            pv_sym *e = pv_tok_sym(P, &P->tok);
             if (e && e->type == S_INTERIOR) { *I = *(pv_interior *)e->ptr; I->pos = pos; first = 0; continue; }
         }
         first = 0;
@@ -313,7 +313,7 @@ void pv_parse_material(pv_parser *P, pv_material *M)
         pv_next(P);
         if (P->tok.type == '}') break;
         if (first && P->tok.type == TK_IDENT) {
-            pv_sym *e = pv_sym_find(P, P->tok.s, P->tok.len);
+            pv_sym *e = pv_tok_sym(P, &P->tok);
             if (e && e->type == S_MATERIAL) {
                 pv_material *src = (pv_material *)e->ptr;
                 M->tex = NULL; M->in = NULL;
