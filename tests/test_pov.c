@@ -239,11 +239,31 @@ static void test_errors(void)
               "t.pov:1:24: backside diffuse (a second diffuse value) is not supported by rt");
     CHECK_ERR("sphere { 0, 1 finish { refraction 0 } }",
               "t.pov:1:24: 'refraction' other than 1 is not supported by rt");
-    CHECK_ERR("#declare A = array[3];", "t.pov:1:14: 'array' is not supported by rt");
-    CHECK_ERR("#while (1) #end", "t.pov:1:1: '#while' is not supported by rt");
-    CHECK_ERR("#switch (1) #end", "t.pov:1:1: '#switch' is not supported by rt");
-    CHECK_ERR("#macro M() 1 #end sphere { 0, M() }",
-              "t.pov:1:31: macro 'M' cannot be run: #macro is not supported by rt");
+    /* the directive language */
+    CHECK_ERR("#declare A = array[3];\n#declare B = A[3];", "t.pov:2:16: Array subscript out of range (3, 'A' has 3 in dimension 1)");
+    CHECK_ERR("#declare A = array[3];\n#declare B = A[-1];", "t.pov:2:16: Array subscript out of range (-1, 'A' has 3 in dimension 1)");
+    CHECK_ERR("#declare A = array[3];\n#declare B = A[1];", "t.pov:2:14: Attempt to access uninitialized array element 'A'");
+    CHECK_ERR("#declare A = array[2] {1};", "t.pov:1:25: the array initializer has 1 elements in dimension 1; 2 are needed");
+    CHECK_ERR("#declare A = array[2] {1, 2, 3};", "t.pov:1:30: the array initializer has more than 2 elements in dimension 1");
+    CHECK_ERR("#declare A = array[2] {1, <1, 2, 3>};", "t.pov:1:27: Attempted to redefine float identifier as vector identifier");
+    CHECK_ERR("#declare A = array[2][2];\n#ifdef (A[0][2]) #end", "t.pov:2:14: Array subscript out of range (2, 'A' has 2 in dimension 2)");
+    CHECK_ERR("#macro M(A, B) 1 #end\n#declare X = M(1);", "t.pov:2:17: Expected 2 parameters but only 1 found (macro 'M')");
+    CHECK_ERR("#macro M(A) 1 #end\n#declare X = M(1, 2);", "t.pov:2:17: macro 'M' takes 1 parameter, more are given");
+    CHECK_ERR("#macro M(A) A #end\n#declare X = M(Nope);", "t.pov:2:16: Cannot pass uninitialized identifier 'Nope' as macro parameter");
+    CHECK_ERR("#macro R(N) R(N + 1) #end\nR(1)", "t.pov:1:13: macro calls nested more than 200 deep (a recursion that does not end?)");
+    CHECK_ERR("#macro M() #if (1) #end", "t.pov:1:1: this #macro has no #end");
+    CHECK_ERR("#break", "t.pov:1:1: #break outside #switch, #while or #for");
+    CHECK_ERR("#if (1) #break #end", "t.pov:1:9: #break outside #switch, #while or #for");
+    CHECK_ERR("#case (1)", "t.pov:1:1: #case outside #switch");
+    CHECK_ERR("#declare I = 0;\n#while (I < 3)\n#declare I = I + 1;\n", "t.pov:2:1: this #while has no #end");
+    CHECK_ERR("#for (I, 1, 3)", "t.pov:1:1: this #for has no #end");
+    CHECK_ERR("#switch (1) #case (2)", "t.pov:1:1: this #switch has no #end");
+    CHECK_ERR("#for (I, 1, 3, 0) #end", "t.pov:1:16: #for with a step of 0");
+    CHECK_ERR("#for (I, 1, 3) #declare I = \"s\"; #end", "t.pov:1:1: the variable 'I' of this #for is no longer a float");
+    CHECK_ERR("#declare X = rand(0);", "t.pov:1:14: Illegal random number generator (0; 0 seed() calls so far)");
+    CHECK_ERR("#declare R = seed(1);\n#declare X = rand(R + 1);", "t.pov:2:14: Illegal random number generator (1; 1 seed() calls so far)");
+    CHECK_ERR("#declare S = substr(\"abc\", 2, 5);", "t.pov:1:14: Illegal params in substr (position 2, length 5 of a string of 3)");
+    CHECK_ERR("#declare A[2] = 1;", "t.pov:1:11: 'A' is not an array: declare it with array[N] first");
     CHECK_ERR("#fopen F \"x\" read", "t.pov:1:1: '#fopen' is not supported by rt");
     /* what rt.h cannot represent */
     CHECK_ERR("sphere { 0, 1 scale <1, 2, 1> }",
@@ -273,7 +293,6 @@ static void test_errors(void)
     CHECK_ERR("#declare A = 1\nsphere { 0, A }", "t.pov:2:1: expected ';' after the value of a #declare, found 'sphere'");
     CHECK_ERR("#declare 5 = 1;", "t.pov:1:10: expected an identifier, found '5'");
     CHECK_ERR("#declare sphere = 1;", "t.pov:1:10: 'sphere' is a reserved word and cannot be declared");
-    CHECK_ERR("#declare A[2] = 1;", "t.pov:1:11: arrays are not supported by rt");
     CHECK_ERR("#declare S = sphere { 0, 1 } S",
               "t.pov:1:30: expected an object or a scene item, found object identifier 'S' (write object { S })");
     CHECK_ERR("pigment { rgb 1 }",
@@ -292,7 +311,7 @@ static void test_errors(void)
     /* conditionals */
     CHECK_ERR("#if (1) sphere { 0, 1 }", "t.pov:1:1: this #if has no #end");
     CHECK_ERR("#if (0) sphere { 0, 1 }", "t.pov:1:1: this #if has no #end");
-    CHECK_ERR("#end", "t.pov:1:1: #end without #if");
+    CHECK_ERR("#end", "t.pov:1:1: #end without #if, #while, #for, #switch or #macro");
     CHECK_ERR("#else", "t.pov:1:1: #else without #if");
     CHECK_ERR("#if (<1, 2, 3>) #end", "t.pov:1:5: the condition must be a float, not a vector");
     CHECK_ERR("#ifdef (5) #end", "t.pov:1:9: expected an identifier, found '5'");
@@ -318,7 +337,6 @@ static void test_errors(void)
               "t.pov:1:1: a negative fade_distance is not supported by rt");
     CHECK_ERR("srgb 1", "t.pov:1:1: expected an object, a light_source, camera, background, global_settings or a directive, found 'srgb'");
     CHECK_ERR("#declare C = srgb 0.5;", "t.pov:1:14: srgb colours need assumed_gamma to be set before them");
-    CHECK_ERR("camera { location frame_number }", "t.pov:1:19: 'frame_number' is not supported by rt");
     /* meshes */
     CHECK_ERR("mesh { }", "t.pov:1:1: mesh without triangles");
     CHECK_ERR("mesh2 { vertex_vectors { 3, 0, x, y } face_indices { 1, <0, 1, 3> } }",
@@ -674,7 +692,7 @@ static void test_limits(void)
     for (i = 0; i < 300; i++) memcpy(s + 8 * i, "#if (1) ", 8);
     s[8 * 300] = 0;
     CHECK(pov_load_memory("d.pov", s, strlen(s), NULL, &ps, err, sizeof err) != 0);
-    CHECK(strstr(err, "#if nested more than 256 deep") != NULL);
+    CHECK(strstr(err, "#if, #while, #for and #switch nested more than 256 deep") != NULL);
     for (i = 0; i < 300; i++) s[i] = 'a';
     s[300] = 0;
     CHECK(pov_load_memory("d.pov", s, strlen(s), NULL, &ps, err, sizeof err) != 0);

@@ -45,6 +45,9 @@ typedef struct options {
     int ray_tree, tree_x, tree_y;  /* --ray-tree X,Y */
     const char *tree_out;          /* --ray-tree-out PREFIX */
     const char *tree_arg;          /* X,Y as given */
+    /* animation: +K, +KI, +KF, +KFI, +KFF, +SF, +EF (the has_ flags: given) */
+    double clock, initial_clock, final_clock;
+    int has_clock, initial_frame, final_frame, start_frame, end_frame;
 } options;
 
 /* ---- errors and messages ---- */
@@ -134,6 +137,14 @@ static void parse_switch(options *o, const char *arg)
     up[i] = 0;
 #define HAS(name) (strncmp(up, name, strlen(name)) == 0)
 #define VAL(name) (s + strlen(name))
+    if (HAS("KFI")) { o->initial_frame = parse_int(arg, VAL("KFI"), -1000000000, 1000000000); return; }
+    if (HAS("KFF")) { o->final_frame = parse_int(arg, VAL("KFF"), -1000000000, 1000000000); return; }
+    if (HAS("KI")) { o->initial_clock = parse_real(arg, VAL("KI"), -1e300, 1e300); return; }
+    if (HAS("KF")) { o->final_clock = parse_real(arg, VAL("KF"), -1e300, 1e300); return; }
+    if (HAS("KC")) die(2, "%s: cyclic animation is not supported by rt", arg);
+    if (HAS("K")) { o->clock = parse_real(arg, VAL("K"), -1e300, 1e300); o->has_clock = 1; return; }
+    if (HAS("SF")) { o->start_frame = parse_int(arg, VAL("SF"), -1000000000, 1000000000); return; }
+    if (HAS("EF")) { o->end_frame = parse_int(arg, VAL("EF"), -1000000000, 1000000000); return; }
     if (HAS("WT")) { o->threads = parse_int(arg, VAL("WT"), 1, 512); return; }
     if (HAS("W")) { o->width = parse_int(arg, VAL("W"), 1, 1 << 16); return; }
     if (HAS("H")) { o->height = parse_int(arg, VAL("H"), 1, 1 << 16); return; }
@@ -245,6 +256,13 @@ static void parse_key(options *o, const char *key, const char *v)
     else if (ieq(key, "End_Row")) o->end_row = parse_real(key, v, 0, 1 << 16);
     else if (ieq(key, "Render_Block_Size")) { snprintf(buf, sizeof buf, "+BS%s", v); parse_switch(o, buf); }
     else if (ieq(key, "Library_Path")) add_lib(o, v);
+    else if (ieq(key, "Clock")) { snprintf(buf, sizeof buf, "+K%s", v); parse_switch(o, buf); }
+    else if (ieq(key, "Initial_Clock")) { snprintf(buf, sizeof buf, "+KI%s", v); parse_switch(o, buf); }
+    else if (ieq(key, "Final_Clock")) { snprintf(buf, sizeof buf, "+KF%s", v); parse_switch(o, buf); }
+    else if (ieq(key, "Initial_Frame")) { snprintf(buf, sizeof buf, "+KFI%s", v); parse_switch(o, buf); }
+    else if (ieq(key, "Final_Frame")) { snprintf(buf, sizeof buf, "+KFF%s", v); parse_switch(o, buf); }
+    else if (ieq(key, "Subset_Start_Frame")) { snprintf(buf, sizeof buf, "+SF%s", v); parse_switch(o, buf); }
+    else if (ieq(key, "Subset_End_Frame")) { snprintf(buf, sizeof buf, "+EF%s", v); parse_switch(o, buf); }
     else if (ieq(key, "Verbose")) o->verbose = parse_bool(key, v);
     else if (ieq(key, "Display")) { if (parse_bool(key, v)) die(2, "Display=on: rt has no display"); }
     else if (ieq(key, "Output_Alpha")) { if (parse_bool(key, v)) die(2, "Output_Alpha=on: alpha output is not supported by rt"); }
@@ -312,6 +330,10 @@ static void usage(void)
          "  +WT<n>          threads for the BVH build and the render (default: all cores)\n"
          "  +SR<n> +ER<n>   render rows n..m only (from 1; fractions of the height below 1); the rest is black\n"
          "  +BS<n>          block size (default 32)\n"
+         "  +K<c>           the clock (default 0); Clock=<c>\n"
+         "  +KFI<n> +KFF<n> +KI<c> +KF<c>   an animation's frames and clock; +SF<n> +EF<n>: the one\n"
+         "                  frame rendered (Initial_Frame= Final_Frame= Initial_Clock= Final_Clock=\n"
+         "                  Subset_Start_Frame= Subset_End_Frame=)\n"
          "  +L<dir>         folder searched for #include, before /usr/share/povray-3.7/include\n"
          "  +V -V -GA -D -UA +Q9   accepted\n"
          "INI forms: Input_File_Name= Output_File_Name= Width= Height= Antialias= Antialias_Threshold=\n"
@@ -789,6 +811,7 @@ static void parse_options(options *o, int argc, char **argv, run *R)
     o->width = 320; o->height = 240;
     o->method = 1; o->depth = 3; o->threshold = 0.3f; o->jitter = 1; o->jitter_amount = 1; o->aa_gamma = 2.5;
     o->block = 32; o->start_row = -1; o->end_row = -1;
+    o->final_clock = 1; o->initial_frame = 1; o->start_frame = o->end_frame = -1000000001;
     if (argc < 2) { usage(); exit(2); }
     parse_args(o, argc - 1, argv + 1, 0);
     if (!o->input) die(2, "no scene file (+I<file>)");
@@ -830,6 +853,24 @@ static void load(options *o, pov_scene *ps, run *R)
     po.library_path_count = o->nlibs;
     po.warning = warning;
     po.user = o;
+    /* POV-Ray's animation: frames initial..final spread the clock over initial..final
+       clock; rt renders one frame, the subset's first (+SF), and +K sets the clock alone */
+    if (o->final_frame > o->initial_frame) {
+        int f = o->start_frame >= -1000000000 ? o->start_frame : o->initial_frame;
+        if (o->end_frame >= -1000000000 && o->end_frame != f)
+            die(2, "+SF%d +EF%d: rt renders one frame of an animation; give +SF and +EF the same frame", f, o->end_frame);
+        if (f < o->initial_frame || f > o->final_frame)
+            die(2, "+SF%d: the frame is outside %d..%d", f, o->initial_frame, o->final_frame);
+        po.clock_delta = (o->final_clock - o->initial_clock) / (o->final_frame - o->initial_frame);
+        po.clock = o->initial_clock + po.clock_delta * (f - o->initial_frame);
+        po.clock_on = 1;
+        po.frame_number = f;
+        po.initial_frame = o->initial_frame;
+        po.final_frame = o->final_frame;
+        po.initial_clock = o->initial_clock;
+        po.final_clock = o->final_clock;
+    }
+    if (o->has_clock) { po.clock = o->clock; po.clock_on = 1; }
     memset(&sd, 0, sizeof sd);
     if (pool_start(&bp, R->nthreads)) {
         sd.parallel_for = pool_for;

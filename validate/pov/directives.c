@@ -153,7 +153,10 @@ static void pv_for(pv_parser *P, const pv_pos *at)
     pv_expect(P, ',');
     end = pv_float(P);
     if (pv_is(P, ',')) {
-        pv_pos pos = P->tok.pos;
+        pv_pos pos;
+        pv_next(P);
+        pos = P->tok.pos;
+        pv_unget(P);
         step = pv_float(P);
         if (fabs(step) < PV_EPS) pv_fail(P, &pos, "#for with a step of 0");
     }
@@ -243,6 +246,8 @@ static void pv_declare(pv_parser *P, int local)
     if (P->tok.type != TK_IDENT) pv_expected(P, "an identifier");
     name = P->tok;
     pv_next(P);
+    if (P->tok.type == '[' && !name.sym)
+        pv_fail(P, &P->tok.pos, "'%.*s' is not an array: declare it with array[N] first", (int)name.len, name.s);
     if (P->tok.type != '=') pv_expected(P, "'='");
     P->ok_decl = 0;
     memset(&tmp, 0, sizeof tmp);

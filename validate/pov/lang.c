@@ -106,7 +106,11 @@ static void pv_macro_call(pv_parser *P, pv_sym *m)
                         M->nparams, M->nparams == 1 ? "" : "s");
             pv_expected(P, "')'");
         }
-        if (n) pv_expect(P, ',');
+        if (n) {
+            pv_next(P);
+            if (P->tok.type == ')') pv_unget(P);
+            else if (P->tok.type != ',') pv_expected(P, "',' or ')'");
+        }
         if (!pv_macro_arg(P, &args[n])) {
             pv_next(P);
             pv_fail(P, &P->tok.pos, "Expected %d parameters but only %d found (macro '%s')", M->nparams, n, m->name);
