@@ -718,6 +718,127 @@ static void test_limits(void)
     free(s);
 }
 
+/* ---- the directive language against POV-Ray's own #debug output ---- */
+static char debug_text[16384];
+
+static void debug_collect(void *user, const char *text)
+{
+    size_t n = strlen(debug_text);
+    (void)user;
+    snprintf(debug_text + n, sizeof debug_text - n, "%s", text);
+}
+
+/* Macros (by reference and by value, #local, #declare into an enclosing macro, #undef,
+   textual results, recursion, a macro from an include file), #for, #while, #switch with
+   fall-through, #break, arrays (2-D, copies, objects, textures, strings), rand/seed
+   (shared streams, vectors), str/vstr formats and the string functions. Every line it
+   prints is under 80 characters, so POV-Ray's debug stream (wrapped at 80) is unchanged. */
+static const char lang_inc[] =
+    "#macro IncM(A) #local T = A + 1; T #end\n"
+    "#local Hidden = 3;\n"
+    "#declare Shown = 4;\n";
+
+static const char lang_scene[] =
+    "#version 3.7;\n"
+    "#include \"lang.inc\"\n"
+    "#macro P(S) #debug concat(S, \"\\n\") #end\n"
+    "#macro F(X) P(str(X,0,6)) #end\n"
+    "F(IncM(2)) F(Shown) P(concat(\"hid\", str(defined(Hidden),0,0)))\n"
+    "#macro SetD(X) #declare X = 5; #end\n"
+    "#macro SetL(X) #local X = 7; #end\n"
+    "#macro Bump(X) #declare X = X + 1; #end\n"
+    "#declare A = 1; SetD(A) F(A) SetL(A) F(A) Bump(A) Bump(A) F(A)\n"
+    "#declare Arr = array[3] {1, 2, 3} SetD(Arr[1]) F(Arr[1])\n"
+    "#declare V = <1,2,3>; SetD(V) F(V)\n"
+    "SetD(A+0) F(A) SetD((A)) F(A)\n"
+    "#macro NewG() #declare NewName = 11; #local NewL = 12; #end\n"
+    "NewG() F(NewName) F(defined(NewL))\n"
+    "#macro Outer() #local L = 1; Inner() F(L) #end\n"
+    "#macro Inner() #declare L = 99; #end\n"
+    "Outer() F(defined(L))\n"
+    "#declare G = 5;\n"
+    "#macro Sh() #local G = 6; F(G) #end\n"
+    "Sh() F(G)\n"
+    "#macro Un(X) #undef X F(defined(X)) #end\n"
+    "#declare X = 3; Un(X) F(X)\n"
+    "#macro OnePlusTwo() 1+2 #end\n"
+    "F(OnePlusTwo()*3)\n"
+    "#macro Fact(N) #local R = 1; #if (N > 1) #local R = N*Fact(N-1); #end R #end\n"
+    "F(Fact(6))\n"
+    "#for (I, 0, 1, 0.1) #end F(I)\n"
+    "#for (I, 5, 1, -2) F(I) #end\n"
+    "#for (I, 3, 1) P(\"never\") #end\n"
+    "#declare C = 0; #for (I, 1, 10) #declare C = C + 1; #if (I = 3) #declare I = 8; #end #end F(C)\n"
+    "#for (I, 1, 3) #for (J, 1, 2) P(concat(str(I,0,0), \",\", str(J,0,0))) #end #end\n"
+    "#macro Sw(V) #switch (V) #case (1) P(\"one\") #break #range (3, 5) P(\"3..5\") #break #range (4, 6) P(\"4..6\") #break #case (7) P(\"c7\") #else P(\"else\") #end #end\n"
+    "Sw(1) Sw(5) Sw(6) Sw(7) Sw(9)\n"
+    "#declare M2 = array[2][3] { {1, 2, 3}, {4, 5, 6} }\n"
+    "F(M2[1][2]) F(dimension_size(M2, 2)) F(dimension_size(M2, 3)) F(dimensions(M2)) F(M2[0.99999999999][1.7])\n"
+    "#declare B = M2; #declare B[0][0] = 100; F(M2[0][0]) F(B[0][0])\n"
+    "#declare R = seed(-7); #declare R2 = R; F(rand(R)) F(rand(R2)) F(rand(R))\n"
+    "F(rand(seed(7))) F(rand(seed(7)))\n"
+    "#declare S3 = seed(3.7); #declare VV = <rand(S3), rand(S3), rand(S3)>; P(vstr(3, VV, \",\", 0, 17))\n"
+    "P(str(2.5,0,0)) P(str(-0.5,0,0)) P(str(1,0,-1)) P(str(1,-10,-1)) P(str(2.5,2.9,1.9)) P(str(1e300,0,3)) P(str(999.9995,0,3))\n"
+    "P(vstr(3, 7, \",\",0,1)) P(vstr(5,<1,2,3>,\" \",0,0))\n"
+    "F(strcmp(\"a\",\"c\")) F((\"A\" = \"a\")) F(val(\"3.25\")) F(asc(\"A\")) F(file_exists(\"lang.inc\")) F(file_exists(\"nope.inc\"))\n"
+    "P(strlwr(\"AbC\")) F(bitwise_and(6, 3)) F(bitwise_or(6, 3)) F(bitwise_xor(6, 3))\n"
+    "#declare Objs = array[2] { sphere { 0, 1 }, sphere { 1, 1 } }\n"
+    "#declare Tx = array[2] { texture { pigment { rgb 1 } }, texture { pigment { rgb 0 } } }\n"
+    "#declare Str = array[2] { \"x\", \"y\" } P(Str[1])\n"
+    "#macro MkSphere(Rad) sphere { 0, Rad pigment { rgb 1 } } #end\n"
+    "union { object { Objs[0] texture { Tx[1] } } MkSphere(2) }\n"
+    "#declare Cnt = 0; #while (1) #declare Cnt = Cnt + 1; #if (Cnt > 4) #break #end #end F(Cnt)\n";
+
+static void test_language_vs_povray(void)
+{
+    char path[1000], err[1024], *ref;
+    size_t len;
+    FILE *f;
+    pov_scene ps;
+    pov_options o = pov_options_default();
+    write_file(tmpdir, "lang.inc", lang_inc);
+    write_file(tmpdir, "lang.pov", lang_scene);
+    snprintf(path, sizeof path, "%s/lang.pov", tmpdir);
+    debug_text[0] = 0;
+    o.debug = debug_collect;
+    if (!CHECK(pov_load(path, &o, &ps, err, sizeof err) == 0)) { check_note("%s", err); return; }
+    pov_scene_free(&ps);
+    /* a few of POV-Ray 3.7.0.10's own values (#debug str(rand(R), 0, 17)), for when the
+       comparison below cannot run: seed(-7)'s first three and seed(3.7)'s */
+    CHECK(strstr(debug_text, "0.046073\n0.322661\n0.331288\n") != NULL);
+    CHECK(strstr(debug_text, "0.26597287698322275,0.52823622560320338,0.49954818899267078") != NULL);
+    if (!povray_needed()) return;
+    if (!CHECK(povray_run(tmpdir, "+Ilang.pov +W4 +H4 -A -F +GDlang.dbg") == 0)) {
+        check_note("povray failed, see %s/povray.log", tmpdir);
+        return;
+    }
+    snprintf(path, sizeof path, "%s/lang.dbg", tmpdir);
+    f = fopen(path, "rb");
+    if (!CHECK(f != NULL)) return;
+    ref = (char *)calloc(1, 65536);
+    len = fread(ref, 1, 65535, f);
+    fclose(f);
+    ref[len] = 0;
+    CHECK(strlen(debug_text) > 500);
+    if (!CHECK(strcmp(debug_text, ref) == 0)) check_note("rt's #debug output:\n%s\nPOV-Ray's:\n%s", debug_text, ref);
+    free(ref);
+}
+
+/* clock and the other animation keywords come from the options */
+static void test_clock(void)
+{
+    pov_options o = pov_options_default();
+    pov_scene ps;
+    char err[512];
+    const char *s = "#version 3.7;\ncamera { location <clock, frame_number + clock_on, clock_delta> }\n";
+    CHECK_F("clock", 0);
+    CHECK_F("frame_number + clock_on + initial_frame + final_frame + initial_clock + final_clock", 0);
+    o.clock = 0.5; o.clock_on = 1; o.frame_number = 3; o.clock_delta = 0.25;
+    if (!CHECK(pov_load_memory("c.pov", s, strlen(s), &o, &ps, err, sizeof err) == 0)) { check_note("%s", err); return; }
+    CHECK(ps.camera.location.x == 0.5f && ps.camera.location.y == 4 && ps.camera.location.z == 0.25f);
+    pov_scene_free(&ps);
+}
+
 /* ---- against POV-Ray ---- */
 static void compare_with_povray(const char *name, const char *scene, int w, int h)
 {
@@ -916,6 +1037,8 @@ int main(int argc, char **argv)
     RUN(test_limits);
     RUN(test_fuzz_corpus);
     RUN(test_against_povray);
+    RUN(test_language_vs_povray);
+    RUN(test_clock);
     {
         char cmd[800];
         snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir);
