@@ -33,8 +33,12 @@ THE SUBSET
    scene's folder, the including file's folder, then the library paths, default
    /usr/share/povray-3.7/include; ".inc" is tried when the name has no extension); #default
    (texture, pigment, finish); #debug (dropped), #warning (to the warning callback),
-   #error. #macro definitions are skipped; calling a macro is an error. #while, #for,
-   #switch, #fopen, #read, #write and arrays are errors.
+   #error; #macro and its calls (POV-Ray's textual bodies; one identifier as argument is
+   passed by reference), #while, #for, #switch/#case/#range/#break/#else, arrays (up to 5
+   dimensions, initialisers); #fopen, #read and #write are errors. #debug text goes to the
+   debug callback. rand/seed are POV-Ray's generator; str vstr chr substr strupr strlwr
+   strlen strcmp val asc file_exists dimensions dimension_size bitwise_and/or/xor; clock
+   and the animation keywords from pov_options.
    Expressions: POV-Ray's grammar and promotion rules (a float fills every component, a
    shorter vector is padded with 0): + - * / unary - + !, comparisons, & |, ?:, vectors of 2
    to 5 components with optional commas, .x .y .z .t .u .v .red .green .blue .filter
