@@ -241,11 +241,31 @@ static void test_errors(void)
               "t.pov:1:24: backside diffuse (a second diffuse value) is not supported by rt");
     CHECK_ERR("sphere { 0, 1 finish { refraction 0 } }",
               "t.pov:1:24: 'refraction' other than 1 is not supported by rt");
-    CHECK_ERR("#declare A = array[3];", "t.pov:1:14: 'array' is not supported by rt");
-    CHECK_ERR("#while (1) #end", "t.pov:1:1: '#while' is not supported by rt");
-    CHECK_ERR("#switch (1) #end", "t.pov:1:1: '#switch' is not supported by rt");
-    CHECK_ERR("#macro M() 1 #end sphere { 0, M() }",
-              "t.pov:1:31: macro 'M' cannot be run: #macro is not supported by rt");
+    /* the directive language */
+    CHECK_ERR("#declare A = array[3];\n#declare B = A[3];", "t.pov:2:16: Array subscript out of range (3, 'A' has 3 in dimension 1)");
+    CHECK_ERR("#declare A = array[3];\n#declare B = A[-1];", "t.pov:2:16: Array subscript out of range (-1, 'A' has 3 in dimension 1)");
+    CHECK_ERR("#declare A = array[3];\n#declare B = A[1];", "t.pov:2:14: Attempt to access uninitialized array element 'A'");
+    CHECK_ERR("#declare A = array[2] {1};", "t.pov:1:25: the array initializer has 1 elements in dimension 1; 2 are needed");
+    CHECK_ERR("#declare A = array[2] {1, 2, 3};", "t.pov:1:30: the array initializer has more than 2 elements in dimension 1");
+    CHECK_ERR("#declare A = array[2] {1, <1, 2, 3>};", "t.pov:1:27: Attempted to redefine float identifier as vector identifier");
+    CHECK_ERR("#declare A = array[2][2];\n#ifdef (A[0][2]) #end", "t.pov:2:14: Array subscript out of range (2, 'A' has 2 in dimension 2)");
+    CHECK_ERR("#macro M(A, B) 1 #end\n#declare X = M(1);", "t.pov:2:17: Expected 2 parameters but only 1 found (macro 'M')");
+    CHECK_ERR("#macro M(A) 1 #end\n#declare X = M(1, 2);", "t.pov:2:17: macro 'M' takes 1 parameter, more are given");
+    CHECK_ERR("#macro M(A) A #end\n#declare X = M(Nope);", "t.pov:2:16: Cannot pass uninitialized identifier 'Nope' as macro parameter");
+    CHECK_ERR("#macro R(N) R(N + 1) #end\nR(1)", "t.pov:1:13: macro calls nested more than 200 deep (a recursion that does not end?)");
+    CHECK_ERR("#macro M() #if (1) #end", "t.pov:1:1: this #macro has no #end");
+    CHECK_ERR("#break", "t.pov:1:1: #break outside #switch, #while or #for");
+    CHECK_ERR("#if (1) #break #end", "t.pov:1:9: #break outside #switch, #while or #for");
+    CHECK_ERR("#case (1)", "t.pov:1:1: #case outside #switch");
+    CHECK_ERR("#declare I = 0;\n#while (I < 3)\n#declare I = I + 1;\n", "t.pov:2:1: this #while has no #end");
+    CHECK_ERR("#for (I, 1, 3)", "t.pov:1:1: this #for has no #end");
+    CHECK_ERR("#switch (1) #case (2)", "t.pov:1:1: this #switch has no #end");
+    CHECK_ERR("#for (I, 1, 3, 0) #end", "t.pov:1:16: #for with a step of 0");
+    CHECK_ERR("#for (I, 1, 3) #declare I = \"s\"; #end", "t.pov:1:1: the variable 'I' of this #for is no longer a float");
+    CHECK_ERR("#declare X = rand(0);", "t.pov:1:14: Illegal random number generator (0; 0 seed() calls so far)");
+    CHECK_ERR("#declare R = seed(1);\n#declare X = rand(R + 1);", "t.pov:2:14: Illegal random number generator (1; 1 seed() calls so far)");
+    CHECK_ERR("#declare S = substr(\"abc\", 2, 5);", "t.pov:1:14: Illegal params in substr (position 2, length 5 of a string of 3)");
+    CHECK_ERR("#declare A[2] = 1;", "t.pov:1:11: 'A' is not an array: declare it with array[N] first");
     CHECK_ERR("#fopen F \"x\" read", "t.pov:1:1: '#fopen' is not supported by rt");
     /* what rt.h cannot represent */
     CHECK_ERR("sphere { 0, 1 scale <1, 2, 1> }",
@@ -271,7 +291,6 @@ static void test_errors(void)
     CHECK_ERR("#declare A = 1\nsphere { 0, A }", "t.pov:2:1: expected ';' after the value of a #declare, found 'sphere'");
     CHECK_ERR("#declare 5 = 1;", "t.pov:1:10: expected an identifier, found '5'");
     CHECK_ERR("#declare sphere = 1;", "t.pov:1:10: 'sphere' is a reserved word and cannot be declared");
-    CHECK_ERR("#declare A[2] = 1;", "t.pov:1:11: arrays are not supported by rt");
     CHECK_ERR("#declare S = sphere { 0, 1 } S",
               "t.pov:1:30: expected an object or a scene item, found object identifier 'S' (write object { S })");
     CHECK_ERR("pigment { rgb 1 }",
@@ -290,7 +309,7 @@ static void test_errors(void)
     /* conditionals */
     CHECK_ERR("#if (1) sphere { 0, 1 }", "t.pov:1:1: this #if has no #end");
     CHECK_ERR("#if (0) sphere { 0, 1 }", "t.pov:1:1: this #if has no #end");
-    CHECK_ERR("#end", "t.pov:1:1: #end without #if");
+    CHECK_ERR("#end", "t.pov:1:1: #end without #if, #while, #for, #switch or #macro");
     CHECK_ERR("#else", "t.pov:1:1: #else without #if");
     CHECK_ERR("#if (<1, 2, 3>) #end", "t.pov:1:5: the condition must be a float, not a vector");
     CHECK_ERR("#ifdef (5) #end", "t.pov:1:9: expected an identifier, found '5'");
@@ -316,7 +335,6 @@ static void test_errors(void)
               "t.pov:1:1: a negative fade_distance is not supported by rt");
     CHECK_ERR("srgb 1", "t.pov:1:1: expected an object, a light_source, camera, background, global_settings or a directive, found 'srgb'");
     CHECK_ERR("#declare C = srgb 0.5;", "t.pov:1:14: srgb colours need assumed_gamma to be set before them");
-    CHECK_ERR("camera { location frame_number }", "t.pov:1:19: 'frame_number' is not supported by rt");
     /* meshes */
     CHECK_ERR("mesh { }", "t.pov:1:1: mesh without triangles");
     CHECK_ERR("mesh2 { vertex_vectors { 3, 0, x, y } face_indices { 1, <0, 1, 3> } }",
@@ -672,7 +690,7 @@ static void test_limits(void)
     for (i = 0; i < 300; i++) memcpy(s + 8 * i, "#if (1) ", 8);
     s[8 * 300] = 0;
     CHECK(pov_load_memory("d.pov", s, strlen(s), NULL, &ps, err, sizeof err) != 0);
-    CHECK(strstr(err, "#if nested more than 256 deep") != NULL);
+    CHECK(strstr(err, "#if, #while, #for and #switch nested more than 256 deep") != NULL);
     for (i = 0; i < 300; i++) s[i] = 'a';
     s[300] = 0;
     CHECK(pov_load_memory("d.pov", s, strlen(s), NULL, &ps, err, sizeof err) != 0);
@@ -861,6 +879,127 @@ static void test_patterns(void)
     }
     free(big);
     free(pattern_tables);
+}
+
+/* ---- the directive language against POV-Ray's own #debug output ---- */
+static char debug_text[16384];
+
+static void debug_collect(void *user, const char *text)
+{
+    size_t n = strlen(debug_text);
+    (void)user;
+    snprintf(debug_text + n, sizeof debug_text - n, "%s", text);
+}
+
+/* Macros (by reference and by value, #local, #declare into an enclosing macro, #undef,
+   textual results, recursion, a macro from an include file), #for, #while, #switch with
+   fall-through, #break, arrays (2-D, copies, objects, textures, strings), rand/seed
+   (shared streams, vectors), str/vstr formats and the string functions. Every line it
+   prints is under 80 characters, so POV-Ray's debug stream (wrapped at 80) is unchanged. */
+static const char lang_inc[] =
+    "#macro IncM(A) #local T = A + 1; T #end\n"
+    "#local Hidden = 3;\n"
+    "#declare Shown = 4;\n";
+
+static const char lang_scene[] =
+    "#version 3.7;\n"
+    "#include \"lang.inc\"\n"
+    "#macro P(S) #debug concat(S, \"\\n\") #end\n"
+    "#macro F(X) P(str(X,0,6)) #end\n"
+    "F(IncM(2)) F(Shown) P(concat(\"hid\", str(defined(Hidden),0,0)))\n"
+    "#macro SetD(X) #declare X = 5; #end\n"
+    "#macro SetL(X) #local X = 7; #end\n"
+    "#macro Bump(X) #declare X = X + 1; #end\n"
+    "#declare A = 1; SetD(A) F(A) SetL(A) F(A) Bump(A) Bump(A) F(A)\n"
+    "#declare Arr = array[3] {1, 2, 3} SetD(Arr[1]) F(Arr[1])\n"
+    "#declare V = <1,2,3>; SetD(V) F(V)\n"
+    "SetD(A+0) F(A) SetD((A)) F(A)\n"
+    "#macro NewG() #declare NewName = 11; #local NewL = 12; #end\n"
+    "NewG() F(NewName) F(defined(NewL))\n"
+    "#macro Outer() #local L = 1; Inner() F(L) #end\n"
+    "#macro Inner() #declare L = 99; #end\n"
+    "Outer() F(defined(L))\n"
+    "#declare G = 5;\n"
+    "#macro Sh() #local G = 6; F(G) #end\n"
+    "Sh() F(G)\n"
+    "#macro Un(X) #undef X F(defined(X)) #end\n"
+    "#declare X = 3; Un(X) F(X)\n"
+    "#macro OnePlusTwo() 1+2 #end\n"
+    "F(OnePlusTwo()*3)\n"
+    "#macro Fact(N) #local R = 1; #if (N > 1) #local R = N*Fact(N-1); #end R #end\n"
+    "F(Fact(6))\n"
+    "#for (I, 0, 1, 0.1) #end F(I)\n"
+    "#for (I, 5, 1, -2) F(I) #end\n"
+    "#for (I, 3, 1) P(\"never\") #end\n"
+    "#declare C = 0; #for (I, 1, 10) #declare C = C + 1; #if (I = 3) #declare I = 8; #end #end F(C)\n"
+    "#for (I, 1, 3) #for (J, 1, 2) P(concat(str(I,0,0), \",\", str(J,0,0))) #end #end\n"
+    "#macro Sw(V) #switch (V) #case (1) P(\"one\") #break #range (3, 5) P(\"3..5\") #break #range (4, 6) P(\"4..6\") #break #case (7) P(\"c7\") #else P(\"else\") #end #end\n"
+    "Sw(1) Sw(5) Sw(6) Sw(7) Sw(9)\n"
+    "#declare M2 = array[2][3] { {1, 2, 3}, {4, 5, 6} }\n"
+    "F(M2[1][2]) F(dimension_size(M2, 2)) F(dimension_size(M2, 3)) F(dimensions(M2)) F(M2[0.99999999999][1.7])\n"
+    "#declare B = M2; #declare B[0][0] = 100; F(M2[0][0]) F(B[0][0])\n"
+    "#declare R = seed(-7); #declare R2 = R; F(rand(R)) F(rand(R2)) F(rand(R))\n"
+    "F(rand(seed(7))) F(rand(seed(7)))\n"
+    "#declare S3 = seed(3.7); #declare VV = <rand(S3), rand(S3), rand(S3)>; P(vstr(3, VV, \",\", 0, 17))\n"
+    "P(str(2.5,0,0)) P(str(-0.5,0,0)) P(str(1,0,-1)) P(str(1,-10,-1)) P(str(2.5,2.9,1.9)) P(str(1e300,0,3)) P(str(999.9995,0,3))\n"
+    "P(vstr(3, 7, \",\",0,1)) P(vstr(5,<1,2,3>,\" \",0,0))\n"
+    "F(strcmp(\"a\",\"c\")) F((\"A\" = \"a\")) F(val(\"3.25\")) F(asc(\"A\")) F(file_exists(\"lang.inc\")) F(file_exists(\"nope.inc\"))\n"
+    "P(strlwr(\"AbC\")) F(bitwise_and(6, 3)) F(bitwise_or(6, 3)) F(bitwise_xor(6, 3))\n"
+    "#declare Objs = array[2] { sphere { 0, 1 }, sphere { 1, 1 } }\n"
+    "#declare Tx = array[2] { texture { pigment { rgb 1 } }, texture { pigment { rgb 0 } } }\n"
+    "#declare Str = array[2] { \"x\", \"y\" } P(Str[1])\n"
+    "#macro MkSphere(Rad) sphere { 0, Rad pigment { rgb 1 } } #end\n"
+    "union { object { Objs[0] texture { Tx[1] } } MkSphere(2) }\n"
+    "#declare Cnt = 0; #while (1) #declare Cnt = Cnt + 1; #if (Cnt > 4) #break #end #end F(Cnt)\n";
+
+static void test_language_vs_povray(void)
+{
+    char path[1000], err[1024], *ref;
+    size_t len;
+    FILE *f;
+    pov_scene ps;
+    pov_options o = pov_options_default();
+    write_file(tmpdir, "lang.inc", lang_inc);
+    write_file(tmpdir, "lang.pov", lang_scene);
+    snprintf(path, sizeof path, "%s/lang.pov", tmpdir);
+    debug_text[0] = 0;
+    o.debug = debug_collect;
+    if (!CHECK(pov_load(path, &o, &ps, err, sizeof err) == 0)) { check_note("%s", err); return; }
+    pov_scene_free(&ps);
+    /* a few of POV-Ray 3.7.0.10's own values (#debug str(rand(R), 0, 17)), for when the
+       comparison below cannot run: seed(-7)'s first three and seed(3.7)'s */
+    CHECK(strstr(debug_text, "0.046073\n0.322661\n0.331288\n") != NULL);
+    CHECK(strstr(debug_text, "0.26597287698322275,0.52823622560320338,0.49954818899267078") != NULL);
+    if (!povray_needed()) return;
+    if (!CHECK(povray_run(tmpdir, "+Ilang.pov +W4 +H4 -A -F +GDlang.dbg") == 0)) {
+        check_note("povray failed, see %s/povray.log", tmpdir);
+        return;
+    }
+    snprintf(path, sizeof path, "%s/lang.dbg", tmpdir);
+    f = fopen(path, "rb");
+    if (!CHECK(f != NULL)) return;
+    ref = (char *)calloc(1, 65536);
+    len = fread(ref, 1, 65535, f);
+    fclose(f);
+    ref[len] = 0;
+    CHECK(strlen(debug_text) > 500);
+    if (!CHECK(strcmp(debug_text, ref) == 0)) check_note("rt's #debug output:\n%s\nPOV-Ray's:\n%s", debug_text, ref);
+    free(ref);
+}
+
+/* clock and the other animation keywords come from the options */
+static void test_clock(void)
+{
+    pov_options o = pov_options_default();
+    pov_scene ps;
+    char err[512];
+    const char *s = "#version 3.7;\ncamera { location <clock, frame_number + clock_on, clock_delta> }\n";
+    CHECK_F("clock", 0);
+    CHECK_F("frame_number + clock_on + initial_frame + final_frame + initial_clock + final_clock", 0);
+    o.clock = 0.5; o.clock_on = 1; o.frame_number = 3; o.clock_delta = 0.25;
+    if (!CHECK(pov_load_memory("c.pov", s, strlen(s), &o, &ps, err, sizeof err) == 0)) { check_note("%s", err); return; }
+    CHECK(ps.camera.location.x == 0.5f && ps.camera.location.y == 4 && ps.camera.location.z == 0.25f);
+    pov_scene_free(&ps);
 }
 
 /* ---- against POV-Ray ---- */
@@ -1062,6 +1201,8 @@ int main(int argc, char **argv)
     RUN(test_limits);
     RUN(test_fuzz_corpus);
     RUN(test_against_povray);
+    RUN(test_language_vs_povray);
+    RUN(test_clock);
     {
         char cmd[800];
         snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir);

@@ -33,8 +33,12 @@ THE SUBSET
    scene's folder, the including file's folder, then the library paths, default
    /usr/share/povray-3.7/include; ".inc" is tried when the name has no extension); #default
    (texture, pigment, finish); #debug (dropped), #warning (to the warning callback),
-   #error. #macro definitions are skipped; calling a macro is an error. #while, #for,
-   #switch, #fopen, #read, #write and arrays are errors.
+   #error; #macro and its calls (POV-Ray's textual bodies; one identifier as argument is
+   passed by reference), #while, #for, #switch/#case/#range/#break/#else, arrays (up to 5
+   dimensions, initialisers); #fopen, #read and #write are errors. #debug text goes to the
+   debug callback. rand/seed are POV-Ray's generator; str vstr chr substr strupr strlwr
+   strlen strcmp val asc file_exists dimensions dimension_size bitwise_and/or/xor; clock
+   and the animation keywords from pov_options.
    Expressions: POV-Ray's grammar and promotion rules (a float fills every component, a
    shorter vector is padded with 0): + - * / unary - + !, comparisons, & |, ?:, vectors of 2
    to 5 components with optional commas, .x .y .z .t .u .v .red .green .blue .filter
@@ -127,6 +131,13 @@ typedef struct pov_options {
     const rt_scene_desc *scene_desc;
     /* Warnings (e.g. "zero roughness used"); NULL: dropped. */
     void (*warning)(void *user, const char *message);
+    /* The text of each #debug, as it is (POV-Ray's debug stream); NULL: dropped. */
+    void (*debug)(void *user, const char *text);
+    /* Animation: the clock, clock_delta, clock_on, frame_number, initial_frame,
+       final_frame, initial_clock and final_clock keywords (all 0 by default, as POV-Ray
+       without animation options). */
+    double clock, clock_delta, initial_clock, final_clock;
+    int clock_on, frame_number, initial_frame, final_frame;
     void *user;
 } pov_options;
 
