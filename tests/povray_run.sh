@@ -18,13 +18,13 @@ key=$({ povray --version 2>&1 | head -n 1; printf '%s\n' "$@"
 entry=$RT_POVRAY_CACHE/$key
 if [ -d "$entry" ]; then cp "$entry"/* "$dir"/ && exit 0; fi
 
-before=$(listing)
-render "$@" || exit $?
-mkdir -p "$RT_POVRAY_CACHE" || exit 0
-new=$(mktemp -d "$RT_POVRAY_CACHE/.new.XXXXXX") || exit 0
-listing | while IFS= read -r f; do
-    printf '%s\n' "$before" | grep -qxF "$f" && [ "$f" != povray.log ] || cp "$dir/$f" "$new/"
-done
+mkdir -p "$RT_POVRAY_CACHE" || { render "$@"; exit; }
+new=$(mktemp -d "$RT_POVRAY_CACHE/.new.XXXXXX") || { render "$@"; exit; }
+touch "$new/.start"
+render "$@" || { rc=$?; rm -rf "$new"; exit $rc; }
+# what the run wrote, new files and overwritten ones alike
+(cd "$dir" && find . -maxdepth 1 -type f -newer "$new/.start") | while IFS= read -r f; do cp "$dir/$f" "$new/"; done
+rm -f "$new/.start"
 # another run may have stored the same entry meanwhile: theirs is as good
 mv "$new" "$entry" 2>/dev/null || rm -rf "$new"
 exit 0
