@@ -40,6 +40,7 @@ typedef struct options {
     int threads, block;
     double start_row, end_row;     /* +SR/+ER: a row number, or a fraction when in (0, 1] */
     int verbose, quiet;
+    int approximate;               /* --approximate: leave out what is beyond Whitted */
     const char *libs[MAX_LIBS + 1];   /* and the standard includes' folder */
     int nlibs;
     int ray_tree, tree_x, tree_y;  /* --ray-tree X,Y */
@@ -326,6 +327,8 @@ static void usage(void)
          "                  name without its extension, plus .ray-tree (scene.pov ->\n"
          "                  scene.ray-tree.json, scene.ray-tree.svg, scene.ray-tree.html)\n"
          "  --ray-tree-out PREFIX   the files' names for --ray-tree, without .json, .svg, .html\n"
+         "  --approximate   render without what is beyond a Whitted tracer (radiosity, photons,\n"
+         "                  media, subsurface, focal blur), warning of each (otherwise an error)\n"
          "  --quiet         no statistics    --help    --version");
 }
 
@@ -350,6 +353,7 @@ static void parse_args(options *o, int argc, char **argv, int depth)
             if (strcmp(a, "--version") == 0) { puts("rt " RT_VERSION); exit(0); }
             if (strcmp(a, "--half") == 0) { o->half = 1; continue; }
             if (strcmp(a, "--quiet") == 0) { o->quiet = 1; continue; }
+            if (strcmp(a, "--approximate") == 0) { o->approximate = 1; continue; }
             if ((v = long_value(argc, argv, &i, a, "--input")) != NULL) { o->input = v; continue; }
             if ((v = long_value(argc, argv, &i, a, "--output")) != NULL) { o->output = v; continue; }
             if ((v = long_value(argc, argv, &i, a, "--width")) != NULL) { o->width = parse_int("--width", v, 1, 1 << 16); continue; }
@@ -470,7 +474,8 @@ static void catch_signals(const char *out)
 static void warning(void *user, const char *msg)
 {
     const options *o = (const options *)user;
-    if (!o->quiet) fprintf(stderr, "rt: %s\n", msg);
+    /* what --approximate left out is said even with --quiet: the image is not the scene's */
+    if (!o->quiet || strstr(msg, "warning: approximation: ")) fprintf(stderr, "rt: %s\n", msg);
 }
 
 static const char *ext_of(char type) { return type == 'E' ? ".exr" : type == 'P' ? ".ppm" : ".png"; }
@@ -830,6 +835,7 @@ static void load(options *o, pov_scene *ps, run *R)
     po.library_path_count = o->nlibs;
     po.warning = warning;
     po.user = o;
+    po.approximate = o->approximate;
     memset(&sd, 0, sizeof sd);
     if (pool_start(&bp, R->nthreads)) {
         sd.parallel_for = pool_for;

@@ -2,6 +2,7 @@
    directives, run by the token stream (pv_next) wherever they appear. */
 #include "pv.h"
 
+#include <stdio.h>
 #include <string.h>
 
 /* ---- directives ---- */
@@ -80,7 +81,110 @@ static void pv_cond_enter(pv_parser *P, const pv_pos *pos, int truth)
 
 static int pv_rvalue(pv_parser *P, pv_sym *out);
 
-static void pv_declare(pv_parser *P, int local)
+/* Whether a texture follows (a layered texture), looked at raw as pv_optional_semicolon */
+static int pv_layer_follows(pv_parser *P)
+{
+    if (P->ungot || P->raw_pending) return 0;
+    pv_lex(P, &P->raw);
+    P->raw_pending = 1;
+    return P->raw.type == TK_KW && P->raw.kw == K_texture;
+}
+
+/* Skips tokens as a #declare's value (depth 0) or the rest of a block after its '{' (depth
+   1): balanced brackets, strings and comments as the lexer reads them; #if and its kin
+   inside a block are run, so that a false branch is skipped as POV-Ray would; #while, #for,
+   #switch and #macro are passed over to their #end; a value ends with ';' or a '}' back at
+   depth 0, or before a directive, a closing bracket or the end of its file at depth 0. */
+void pv_skip_value(pv_parser *P, const pv_pos *start, int depth)
+{
+    int loops = 0;
+    for (;;) {
+        pv_tok t;
+        if (P->ungot) { P->ungot = 0; t = P->tok; }
+        else if (P->raw_pending) { P->raw_pending = 0; t = P->raw; }
+        else { P->skipping = 1; pv_lex(P, &t); P->skipping = 0; }
+        if (t.type == TK_EOF) {
+            if (depth == 0 && loops == 0) return;   /* the include is closed by the next pv_lex */
+            pv_fail(P, start, depth ? "this block has no closing '}'" : "this declaration has no end");
+        }
+        if (t.type == TK_DIR) {
+            int opens = t.kw == D_while || t.kw == D_for || t.kw == D_switch || t.kw == D_macro;
+            int cond = t.kw == D_if || t.kw == D_ifdef || t.kw == D_ifndef;
+            if (loops) {
+                if (opens || cond) loops++;
+                else if (t.kw == D_end) loops--;
+                continue;
+            }
+            if (depth == 0) { P->raw = t; P->raw_pending = 1; return; }
+            if (opens) { loops++; continue; }
+            if (cond || t.kw == D_else || t.kw == D_elseif || t.kw == D_end) {
+                int ok = P->ok_decl;
+                P->tok = t;
+                pv_directive(P);
+                P->ok_decl = ok;
+            }
+            continue;                  /* other directives: their words are skipped as tokens */
+        }
+        if (loops) continue;
+        switch (t.type) {
+        case '{': case '(': case '[':
+            if (++depth > PV_MAX_DEPTH) pv_fail(P, &t.pos, "nested more than %d deep", PV_MAX_DEPTH);
+            break;
+        case ')': case ']': case '}':
+            if (--depth < 0) { P->raw = t; P->raw_pending = 1; return; }
+            if (depth == 0 && t.type == '}') {
+                if (pv_layer_follows(P)) continue;
+                return;
+            }
+            break;
+        case ';':
+            if (depth == 0) return;
+            break;
+        }
+    }
+}
+
+void pv_skip_block(pv_parser *P)
+{
+    pv_pos pos = P->tok.pos;
+    pv_expect(P, '{');
+    pv_skip_value(P, &pos, 1);
+}
+
+/* A #declare's value, tried: when it holds what rt does not support (pv_unsupported), the
+   identifier becomes S_DEFERRED, its value skipped, and the error is raised only where it
+   is used, since the standard include files declare much that a scene never uses. */
+static void pv_rvalue_or_defer(pv_parser *P, pv_sym *out, const pv_pos *decl)
+{
+    jmp_buf jb, *outer = P->jbp;
+    pv_src *S = P->src[P->nsrc - 1];
+    const char *p = S->p, *line_start = S->line_start;
+    int line = S->line, nsrc = P->nsrc, ncond = P->ncond, depth = P->depth;
+    int ungot = P->ungot, raw_pending = P->raw_pending;
+    pv_tok tok = P->tok, raw = P->raw;
+    pv_deferred *d;
+    if (setjmp(jb) == 0) {
+        P->jbp = &jb;
+        pv_rvalue(P, out);
+        P->jbp = outer;
+        return;
+    }
+    P->jbp = outer;
+    if (!P->unsup || P->nsrc != nsrc || P->src[nsrc - 1] != S) longjmp(*outer, 1);
+    if (P->err && P->errsize) P->err[0] = 0;
+    S->p = p; S->line_start = line_start; S->line = line;
+    P->ncond = ncond; P->depth = depth; P->skipping = 0;
+    P->ungot = ungot; P->raw_pending = raw_pending; P->tok = tok; P->raw = raw;
+    d = (pv_deferred *)pv_zalloc(P, sizeof *d);
+    d->pos = *decl;
+    d->what = pv_strndup(P, P->unsup_what, strlen(P->unsup_what));
+    d->reason = pv_strndup(P, P->unsup_reason, strlen(P->unsup_reason));
+    pv_skip_value(P, decl, 0);
+    out->type = S_DEFERRED;
+    out->ptr = d;
+}
+
+static void pv_declare(pv_parser *P, int local, const pv_pos *decl)
 {
     pv_sym tmp, *e;
     char *name;
@@ -100,11 +204,11 @@ static void pv_declare(pv_parser *P, int local)
     len = P->tok.len;
     name = pv_strndup(P, P->tok.s, len);
     pv_next(P);
-    if (P->tok.type == '[') pv_fail(P, &P->tok.pos, "arrays are not supported by rt");
+    if (P->tok.type == '[') pv_unsupported(P, &P->tok.pos, "arrays", "are not supported by rt");
     if (P->tok.type != '=') pv_expected(P, "'='");
     P->ok_decl = 0;
     memset(&tmp, 0, sizeof tmp);
-    pv_rvalue(P, &tmp);
+    pv_rvalue_or_defer(P, &tmp, decl);
     e = pv_sym_define(P, name, len, scope);
     e->type = tmp.type;
     e->num = tmp.num;
@@ -125,7 +229,7 @@ static int pv_rvalue(pv_parser *P, pv_sym *out)
     if (P->tok.type == TK_IDENT) {
         pv_sym *e = pv_sym_find(P, P->tok.s, P->tok.len);
         if (e && e->type != S_NUM) {
-            if (e->type == S_MACRO) pv_fail(P, &P->tok.pos, "macro '%s' cannot be run: #macro is not supported by rt", e->name);
+            if (e->type == S_MACRO || e->type == S_DEFERRED) pv_unusable(P, &P->tok.pos, e);
             out->type = e->type;
             out->ptr = e->ptr;
             return out->type;
@@ -170,6 +274,8 @@ static int pv_rvalue(pv_parser *P, pv_sym *out)
         case K_texture: {
             pv_texture *t = pv_texture_new(P);
             pv_parse_texture(P, t);
+            if (pv_layer_follows(P))
+                pv_unsupported(P, &P->raw.pos, "layered textures (a second texture)", "are not supported by rt");
             out->type = S_TEXTURE; out->ptr = t;
             return out->type;
         }
@@ -191,8 +297,21 @@ static int pv_rvalue(pv_parser *P, pv_sym *out)
             out->type = S_TRANSFORM; out->ptr = m;
             return out->type;
         }
+        case K_media: case K_radiosity: case K_photons: case K_subsurface: {
+            pv_deferred *d = (pv_deferred *)pv_zalloc(P, sizeof *d);
+            int kw = P->tok.kw;
+            pv_beyond(P, &pos, kw == K_media ? PV_BEYOND_MEDIA : kw == K_radiosity ? PV_BEYOND_RADIOSITY
+                               : kw == K_photons ? PV_BEYOND_PHOTONS : PV_BEYOND_SUBSURFACE);
+            pv_skip_block(P);          /* --approximate: left out, an error where it is used */
+            d->pos = pos;
+            d->what = (char *)pv_alloc(P, 32);
+            snprintf(d->what, 32, "'%s'", pv_kw_name(kw));
+            d->reason = pv_strndup(P, "is beyond a Whitted tracer and left out", 39);
+            out->type = S_DEFERRED; out->ptr = d;
+            return out->type;
+        }
         case K_camera:
-            pv_fail(P, &pos, "camera identifiers are not supported by rt");
+            pv_unsupported(P, &pos, "camera identifiers", "are not supported by rt");
         default: {
             pv_node *n = pv_object(P);
             if (n) { out->type = S_OBJECT; out->ptr = n; return out->type; }
@@ -202,7 +321,7 @@ static int pv_rvalue(pv_parser *P, pv_sym *out)
     pv_expected(P, "a value (a number, vector, colour, pigment, finish, texture, interior, material, transform or object)");
 }
 
-static void pv_default(pv_parser *P)
+void pv_default(pv_parser *P)
 {
     pv_expect(P, '{');
     pv_enter(P);
@@ -215,6 +334,14 @@ static void pv_default(pv_parser *P)
         pv_expected(P, "texture, pigment, finish or '}' in #default");
     }
     pv_leave(P);
+}
+
+static void pv_unsupported_directive(pv_parser *P, const pv_tok *d) PV_NORETURN;
+static void pv_unsupported_directive(pv_parser *P, const pv_tok *d)
+{
+    char what[32];
+    snprintf(what, sizeof what, "'#%s'", pv_directive_names[d->kw]);
+    pv_unsupported(P, &d->pos, what, "is not supported by rt");
 }
 
 void pv_directive(pv_parser *P)
@@ -238,12 +365,12 @@ void pv_directive(pv_parser *P)
         return;
     case D_while: case D_for: case D_switch: case D_case: case D_range: case D_break:
     case D_fopen: case D_fclose: case D_read: case D_write: case D_render: case D_statistics:
-        pv_fail(P, &d.pos, "'#%s' is not supported by rt", name);
+        pv_unsupported_directive(P, &d);
     }
     if (!P->ok_decl) pv_fail(P, &d.pos, "#%s is not allowed inside an expression", name);
     switch (d.kw) {
     case D_declare: case D_local:
-        pv_declare(P, d.kw == D_local);
+        pv_declare(P, d.kw == D_local, &d.pos);
         return;
     case D_undef: {
         pv_sym *e;
@@ -293,5 +420,5 @@ void pv_directive(pv_parser *P)
         return;
     }
     }
-    pv_fail(P, &d.pos, "'#%s' is not supported by rt", name);
+    pv_unsupported_directive(P, &d);
 }

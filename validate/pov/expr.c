@@ -127,8 +127,7 @@ static void pv_factor(pv_parser *P, pv_val *r)
     case TK_IDENT: {
         pv_sym *e = pv_sym_find(P, P->tok.s, P->tok.len);
         if (e && e->type == S_NUM) { *r = e->num; break; }
-        if (e && e->type == S_MACRO)
-            pv_fail(P, &pos, "macro '%s' cannot be run: #macro is not supported by rt", e->name);
+        if (e && (e->type == S_MACRO || e->type == S_DEFERRED)) pv_unusable(P, &pos, e);
         pv_expected(P, "a numeric expression");
     }
     case TK_KW: {
@@ -150,7 +149,7 @@ static void pv_factor(pv_parser *P, pv_val *r)
         case K_clock: case K_clock_on: r->v[0] = 0; break;   /* a still image */
         case K_clock_delta: case K_frame_number: case K_initial_clock: case K_final_clock:
         case K_initial_frame: case K_final_frame:
-            pv_fail(P, &pos, "'%s' is not supported by rt", pv_kw_name(P->tok.kw));
+            pv_unsupported_kw(P, &pos, P->tok.kw);
         default:
             pv_expected(P, "a numeric expression");
         }

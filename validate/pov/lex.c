@@ -24,19 +24,19 @@ static const char *const pv_keyword_names[] = {
 static const char *const pv_unsupported_words[] = {
     "aa_level", "aa_threshold", "absorption", "accuracy", "adaptive", "agate", "agate_turb",
     "all", "all_intersections", "alpha", "altitude", "always_sample", "anisotropy", "aoi",
-    "aperture", "append", "arc_angle", "area_illumination", "area_light", "array", "asc",
+    "append", "arc_angle", "area_illumination", "area_light", "array", "asc",
     "ascii", "autostop", "average", "b_spline", "bezier_spline", "bicubic_patch",
-    "bitwise_and", "bitwise_or", "bitwise_xor", "black_hole", "blob", "blur_samples", "bmp",
-    "bokeh", "bounded_by", "box", "boxed", "bozo", "brick", "brick_size", "brightness",
+    "bitwise_and", "bitwise_or", "bitwise_xor", "black_hole", "blob", "bmp",
+    "bounded_by", "box", "boxed", "bozo", "brick", "brick_size", "brightness",
     "bump_map", "bump_size", "bumps", "cells", "charset", "chr", "circular", "clipped_by",
-    "collect", "color_map", "colour_map", "component", "composite", "cone", "confidence",
+    "collect", "color_map", "colour_map", "component", "composite", "cone",
     "conic_sweep", "contained_by", "control0", "control1", "coords", "count", "crackle",
     "crand", "cube", "cubic", "cubic_spline", "cubic_wave", "cutaway_textures", "cylindrical",
     "datetime", "density", "density_file", "density_map", "dents", "deprecated", "df3",
     "difference", "dimension_size", "dimensions", "disc", "dist_exp", "distance",
     "distance_maximum", "double_illuminate", "dtag", "eccentricity", "error_bound",
     "evaluate", "expand_thresholds", "exr", "exterior", "extinction", "facets",
-    "falloff_angle", "file_exists", "flatness", "flip", "focal_point", "fog", "fog_alt",
+    "falloff_angle", "file_exists", "flatness", "flip", "fog", "fog_alt",
     "fog_offset", "fog_type", "form", "frequency", "function", "gamma", "gather", "gif",
     "global", "global_lights", "gradient", "granite", "gray_threshold", "hdr", "height_field",
     "hexagon", "hf_gray_16", "hypercomplex", "iff", "image_map", "image_pattern",
@@ -45,29 +45,29 @@ static const char *const pv_unsupported_words[] = {
     "julia", "julia_fractal", "lambda", "lathe", "leopard", "light_group", "linear_spline",
     "linear_sweep", "load_file", "looks_like", "low_error_factor", "magnet", "major_radius",
     "mandel", "map_type", "marble", "material_map", "max_extent", "max_gradient",
-    "max_intersections", "max_iteration", "max_sample", "max_trace", "maximum_reuse", "media",
-    "media_attenuation", "media_interaction", "merge", "mesh_camera", "method", "metric",
+    "max_intersections", "max_iteration", "max_sample", "max_trace", "maximum_reuse",
+    "merge", "mesh_camera", "method", "metric",
     "min_extent", "minimum_reuse", "mm_per_unit", "mortar", "natural_spline", "nearest_count",
     "no_bump_scale", "no_image", "no_reflection", "noise_generator", "normal", "normal_map",
     "now", "number_of_sides", "number_of_tiles", "number_of_waves", "octaves", "offset",
     "omega", "once", "onion", "open", "orient", "orientation", "ovus", "parallel",
-    "parametric", "pass_through", "pattern", "pavement", "pgm", "phase", "photons",
+    "parametric", "pass_through", "pattern", "pavement", "pgm", "phase",
     "pigment_map", "pigment_pattern", "planar", "png", "point_at", "poly", "poly_wave",
     "polygon", "polynomial", "pot", "ppm", "precision", "precompute", "premultiplied",
     "pretrace_end", "pretrace_start", "prism", "prod", "projected_through", "pwr",
-    "quadratic_spline", "quadric", "quartic", "quaternion", "quilted", "radial", "radiosity",
+    "quadratic_spline", "quadric", "quartic", "quaternion", "quilted", "radial",
     "radius", "rainbow", "ramp_wave", "rand", "ratio", "reciprocal", "recursion_limit",
     "repeat", "ripples", "samples", "save_file", "sblue", "scallop_wave", "scattering",
     "seed", "sgreen", "sine_wave", "sint16be", "sint16le", "sint32be", "sint32le", "sint8",
     "size", "sky_sphere", "slice", "slope", "slope_map", "smooth", "solid", "sor", "spacing",
     "sphere_sweep", "spiral1", "spiral2", "spline", "spotlight", "spotted", "square", "sred",
     "steps", "str", "strcmp", "strength", "strlen", "strlwr", "strupr", "sturm", "substr",
-    "subsurface", "sum", "superellipsoid", "sys", "target", "text", "texture_list",
+    "sum", "superellipsoid", "sys", "target", "text", "texture_list",
     "texture_map", "tga", "thickness", "threshold", "tiff", "tightness", "tile2", "tiles",
     "tiling", "tolerance", "toroidal", "torus", "trace", "translucency", "triangle_wave",
     "triangular", "ttf", "turb_depth", "turbulence", "type", "u_steps", "uint16be",
     "uint16le", "uint8", "use_alpha", "use_color", "use_colour", "use_index", "utf8",
-    "uv_indices", "uv_mapping", "uv_vectors", "v_steps", "val", "variance", "vstr",
+    "uv_indices", "uv_mapping", "uv_vectors", "v_steps", "val", "vstr",
     "vturbulence", "warp", "water_level", "waves", "width", "wood", "wrinkles", "xyz",
 };
 /* directive names, reserved outside directives too */
@@ -368,7 +368,7 @@ static const char *pv_describe(pv_parser *P, const pv_tok *t, char *buf, size_t 
     static const char *const kinds[] = {
         "", "identifier", "string identifier", "pigment identifier", "finish identifier",
         "texture identifier", "interior identifier", "material identifier",
-        "transform identifier", "object identifier", "macro"
+        "transform identifier", "object identifier", "macro", "identifier"
     };
     switch (t->type) {
     case TK_EOF: snprintf(buf, n, "end of file"); break;
@@ -398,11 +398,10 @@ void pv_expected(pv_parser *P, const char *what)
     char buf[128];
     pv_tok t = P->tok;
     if (t.type == TK_KW && t.kw >= K_UNSUPPORTED)
-        pv_fail(P, &t.pos, "'%s' is not supported by rt", pv_kw_name(t.kw));
+        pv_unsupported_kw(P, &t.pos, t.kw);
     if (t.type == TK_IDENT) {
         pv_sym *e = pv_sym_find(P, t.s, t.len);
-        if (e && e->type == S_MACRO)
-            pv_fail(P, &t.pos, "macro '%s' cannot be run: #macro is not supported by rt", e->name);
+        if (e && (e->type == S_MACRO || e->type == S_DEFERRED)) pv_unusable(P, &t.pos, e);
     }
     pv_fail(P, &t.pos, "expected %s, found %s", what, pv_describe(P, &t, buf, sizeof buf));
 }

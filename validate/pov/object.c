@@ -72,7 +72,7 @@ static int pv_object_mod(pv_parser *P, pv_node *n)
         pv_parse_finish(P, &n->tex->fin);
         return 1;
     case K_texture:
-        if (n->tex) pv_fail(P, &pos, "layered textures (a second texture) are not supported by rt");
+        if (n->tex) pv_unsupported(P, &pos, "layered textures (a second texture)", "are not supported by rt");
         n->tex = pv_texture_new(P);
         pv_parse_texture(P, n->tex);
         return 1;
@@ -96,6 +96,11 @@ static int pv_object_mod(pv_parser *P, pv_node *n)
     case K_no_radiosity:               /* only matters for radiosity, likewise */
         pv_optional_bool(P);
         return 1;
+    case K_photons:
+    case K_radiosity:                  /* an object's photons and radiosity settings: they only
+                                          matter with the global ones, errors of their own */
+        pv_skip_block(P);
+        return 1;
     case K_split_union:
     case K_hierarchy:                  /* bounding only: no effect on the image */
         if ((kw == K_split_union && n->kind != N_UNION) || (kw == K_hierarchy && n->kind != N_MESH && n->kind != N_UNION))
@@ -103,7 +108,7 @@ static int pv_object_mod(pv_parser *P, pv_node *n)
         pv_optional_bool(P);
         return 1;
     case K_inverse:
-        pv_fail(P, &pos, "'inverse' is not supported by rt");
+        pv_unsupported(P, &pos, "'inverse'", "is not supported by rt");
     case K_color: case K_colour: case K_rgb: case K_rgbf: case K_rgbt: case K_rgbft:
     case K_red: case K_green: case K_blue: case K_filter: case K_transmit: {
         double c[5];
@@ -245,7 +250,7 @@ static pv_node *pv_parse_mesh(pv_parser *P, const pv_pos *pos)
         }
         pv_next(P);
         if (P->tok.type == TK_KW && P->tok.kw == K_texture)
-            pv_fail(P, &P->tok.pos, "a texture per mesh triangle is not supported by rt");
+            pv_unsupported(P, &P->tok.pos, "a texture per mesh triangle", "is not supported by rt");
         if (P->tok.type != '}') pv_expected(P, "'}' after the triangle's corners");
         pv_grow(P, (void **)&vp, &cap_p, 9 * nt + 8, sizeof(float));
         pv_grow(P, (void **)&vn, &cap_n, 9 * nt + 8, sizeof(float));
@@ -461,12 +466,15 @@ static pv_node *pv_parse_light(pv_parser *P, const pv_pos *pos)
             if (kw == K_fade_distance) { n->light.fade_distance = (float)pv_float(P); continue; }
             if (kw == K_fade_power) { n->light.fade_power = (float)pv_float(P); continue; }
             if (kw == K_shadowless) { n->light.shadowless = 1; continue; }
-            if (kw == K_cylinder) pv_fail(P, &kp, "'cylinder' light sources are not supported by rt");
+            /* only matter with photons or media, errors of their own (pv_beyond) */
+            if (kw == K_photons) { pv_skip_block(P); continue; }
+            if (kw == K_media_interaction || kw == K_media_attenuation) { pv_optional_bool(P); continue; }
+            if (kw == K_cylinder) pv_unsupported(P, &kp, "'cylinder' light sources", "are not supported by rt");
         }
         pv_expected(P, "a light_source item or '}'");
     }
     if (n->light.fade_power > 0 && n->light.fade_distance < 0)
-        pv_fail(P, pos, "a negative fade_distance is not supported by rt");
+        pv_unsupported(P, pos, "a negative fade_distance", "is not supported by rt");
     pv_leave(P);
     return n;
 }
@@ -572,7 +580,7 @@ pv_node *pv_object(pv_parser *P)
         break;
     }
     default:
-        if (pv_is_pov_object(P->tok.kw)) pv_fail(P, &pos, "'%s' is not supported by rt", pv_kw_name(P->tok.kw));
+        if (pv_is_pov_object(P->tok.kw)) pv_unsupported_kw(P, &pos, P->tok.kw);
         return NULL;
     }
     pv_leave(P);

@@ -9,9 +9,9 @@
 #include <string.h>
 
 /* ---- errors, warnings and memory ---- */
-void pv_fail(pv_parser *P, const pv_pos *pos, const char *fmt, ...)
+static void pv_vfail(pv_parser *P, const pv_pos *pos, const char *fmt, va_list ap) PV_NORETURN;
+static void pv_vfail(pv_parser *P, const pv_pos *pos, const char *fmt, va_list ap)
 {
-    va_list ap;
     if (P->err && P->errsize) {
         size_t n = 0;
         if (pos && pos->file) {
@@ -19,11 +19,74 @@ void pv_fail(pv_parser *P, const pv_pos *pos, const char *fmt, ...)
             n = k < 0 ? 0 : (size_t)k;
             if (n >= P->errsize) n = P->errsize - 1;
         }
-        va_start(ap, fmt);
         vsnprintf(P->err + n, P->errsize - n, fmt, ap);
-        va_end(ap);
     }
-    longjmp(P->jb, 1);
+    longjmp(*P->jbp, 1);
+}
+
+void pv_fail(pv_parser *P, const pv_pos *pos, const char *fmt, ...)
+{
+    va_list ap;
+    P->unsup = 0;
+    va_start(ap, fmt);
+    pv_vfail(P, pos, fmt, ap);
+}
+
+static void pv_fail_unsup(pv_parser *P, const pv_pos *pos, const char *fmt, ...) PV_NORETURN PV_PRINTF(3, 4);
+static void pv_fail_unsup(pv_parser *P, const pv_pos *pos, const char *fmt, ...)
+{
+    va_list ap;
+    P->unsup = 1;
+    va_start(ap, fmt);
+    pv_vfail(P, pos, fmt, ap);
+}
+
+void pv_unsupported(pv_parser *P, const pv_pos *pos, const char *what, const char *reason)
+{
+    snprintf(P->unsup_what, sizeof P->unsup_what, "%s", what);
+    snprintf(P->unsup_reason, sizeof P->unsup_reason, "%s", reason);
+    pv_fail_unsup(P, pos, "%s %s", P->unsup_what, P->unsup_reason);
+}
+
+void pv_unsupported_kw(pv_parser *P, const pv_pos *pos, int kw)
+{
+    char what[PV_MAX_NAME + 3];
+    snprintf(what, sizeof what, "'%s'", pv_kw_name(kw));
+    pv_unsupported(P, pos, what, "is not supported by rt");
+}
+
+void pv_unusable(pv_parser *P, const pv_pos *pos, const pv_sym *e)
+{
+    const pv_deferred *d = (const pv_deferred *)e->ptr;
+    char what[PV_MAX_NAME + 9], reason[sizeof P->unsup_reason];
+    if (e->type == S_MACRO) {
+        snprintf(what, sizeof what, "macro '%s'", e->name);
+        pv_unsupported(P, pos, what, "cannot be run: #macro is not supported by rt");
+    }
+    snprintf(what, sizeof what, "'%s'", e->name);
+    snprintf(reason, sizeof reason, "cannot be used: its declaration at %s:%d:%d uses %s, which %s",
+             d->pos.file, d->pos.line, d->pos.col, d->what, d->reason);
+    pv_unsupported(P, pos, what, reason);
+}
+
+void pv_beyond(pv_parser *P, const pv_pos *pos, int feature)
+{
+    static const char *const names[PV_BEYOND_COUNT][2] = {
+        { "'radiosity'", "global illumination" },
+        { "'photons'", "photon mapping" },
+        { "'media'", "participating media" },
+        { "'subsurface'", "subsurface scattering" },
+        { "'aperture' above 0", "focal blur" },
+    };
+    char reason[256];
+    if (!P->opt.approximate) {
+        snprintf(reason, sizeof reason, "is %s, beyond a Whitted tracer; --approximate renders without it",
+                 names[feature][1]);
+        pv_unsupported(P, pos, names[feature][0], reason);
+    }
+    if (P->beyond_warned & (1u << feature)) return;
+    P->beyond_warned |= 1u << feature;
+    pv_warn(P, pos, "approximation: %s (%s, beyond a Whitted tracer) left out", names[feature][0], names[feature][1]);
 }
 
 static void pv_oom(pv_parser *P) PV_NORETURN;
@@ -166,6 +229,7 @@ static int pv_load(const char *name, const char *text, size_t len, int from_file
     P->opt = opt ? *opt : pov_options_default();
     if (!P->opt.max_file_size) P->opt.max_file_size = (size_t)1 << 30;
     if (!P->opt.max_primitives) P->opt.max_primitives = 100000000;
+    P->jbp = &P->jb;
     if (setjmp(P->jb)) {
         if (P->scene) rt_scene_destroy(P->scene);
         pv_free_all(P);

@@ -103,6 +103,10 @@ typedef struct pov_options {
     size_t max_file_size;            /* per file read, bytes; 0: 1 GiB */
     size_t max_primitives;           /* after instancing; 0: 100 million */
     int no_includes;                 /* refuse every #include (for fuzzing) */
+    /* What is beyond a Whitted tracer (radiosity, photons, media, subsurface, focal blur) is
+       an error; nonzero: it is left out, with one warning per feature "approximation: ..."
+       (build/rt --approximate). */
+    int approximate;
     /* How the scene is created (rt_scene_create): its allocator and the threads that build
        its BVH (parallel_for). NULL: rt.h's defaults. */
     const rt_scene_desc *scene_desc;

@@ -35,6 +35,11 @@ enum {
     TK_EOF = 256, TK_NUM, TK_STR, TK_IDENT, TK_KW, TK_DIR, TK_LE, TK_GE, TK_NE
 };
 
+/* What is beyond a Whitted tracer (pv_beyond), and the camera's focal blur items */
+#define PV_KEYWORDS_BEYOND(X) \
+    X(aperture) X(blur_samples) X(bokeh) X(confidence) X(focal_point) X(media) \
+    X(media_attenuation) X(media_interaction) X(photons) X(radiosity) X(subsurface) X(variance)
+
 #define PV_KEYWORDS(X) \
     X(abs) X(acos) X(acosh) X(adc_bailout) X(albedo) X(ambient) X(ambient_light) X(angle) \
     X(asin) X(asinh) X(assumed_gamma) X(atan) X(atan2) X(atanh) X(background) X(blue) \
@@ -57,7 +62,8 @@ enum {
     X(srgbft) X(srgbt) X(t) X(tan) X(tanh) X(texture) X(transform) X(translate) X(transmit) \
     X(triangle) X(true) X(u) X(ultra_wide_angle) X(union) X(up) X(v) X(vaxis_rotate) \
     X(vcross) X(vdot) X(version) X(vertex_vectors) X(vlength) X(vnormalize) X(vrotate) X(x) \
-    X(y) X(yes) X(z)
+    X(y) X(yes) X(z) \
+    PV_KEYWORDS_BEYOND(X)
 
 enum {
     K_NONE = 0,
@@ -147,7 +153,18 @@ typedef struct pv_camera {
 } pv_camera;
 
 enum { S_NUM = 1, S_STR, S_PIGMENT, S_FINISH, S_TEXTURE, S_INTERIOR, S_MATERIAL, S_TRANSFORM,
-       S_OBJECT, S_MACRO };
+       S_OBJECT, S_MACRO,
+       S_DEFERRED };               /* a declaration rt could not read: an error where used (pv_deferred) */
+
+/* Why a #declare or #local could not be read, kept until the identifier is used */
+typedef struct pv_deferred {
+    pv_pos pos;                    /* the declaration */
+    char *what, *reason;           /* "'quadric'", "is not supported by rt" */
+} pv_deferred;
+
+/* The features beyond a Whitted tracer (pv_beyond) */
+enum { PV_BEYOND_RADIOSITY, PV_BEYOND_PHOTONS, PV_BEYOND_MEDIA, PV_BEYOND_SUBSURFACE,
+       PV_BEYOND_FOCAL_BLUR, PV_BEYOND_COUNT };
 typedef struct pv_sym {
     struct pv_sym *next;           /* in its hash bucket */
     struct pv_sym *scope_next;     /* in its scope */
@@ -165,6 +182,10 @@ typedef struct pv_cond { pv_pos pos; int nsrc; } pv_cond;
 
 typedef struct pv_parser {
     jmp_buf jb;
+    jmp_buf *jbp;                  /* where pv_fail goes: jb, or a declaration being tried */
+    int unsup;                     /* the last error came from pv_unsupported */
+    char unsup_what[320], unsup_reason[1024];
+    unsigned beyond_warned;        /* 1 << PV_BEYOND_*: warned about once */
     char *err;
     size_t errsize;
     pov_options opt;
@@ -205,6 +226,14 @@ typedef struct pv_parser {
 
 /* pov.c: errors, warnings and memory (every pv_alloc block is freed when the load ends) */
 void pv_fail(pv_parser *P, const pv_pos *pos, const char *fmt, ...) PV_NORETURN PV_PRINTF(3, 4);
+/* An error "WHAT REASON" that a #declare defers to the identifier's use ("uses WHAT, which REASON") */
+void pv_unsupported(pv_parser *P, const pv_pos *pos, const char *what, const char *reason) PV_NORETURN;
+void pv_unsupported_kw(pv_parser *P, const pv_pos *pos, int kw) PV_NORETURN;
+/* The use of an S_MACRO or S_DEFERRED identifier */
+void pv_unusable(pv_parser *P, const pv_pos *pos, const pv_sym *e) PV_NORETURN;
+/* A feature beyond a Whitted tracer: an error, or with opt.approximate a warning (once per
+   feature) and a return, the caller then skipping the feature */
+void pv_beyond(pv_parser *P, const pv_pos *pos, int feature);
 void pv_warn(pv_parser *P, const pv_pos *pos, const char *fmt, ...) PV_PRINTF(3, 4);
 void *pv_alloc(pv_parser *P, size_t n);
 void *pv_zalloc(pv_parser *P, size_t n);
@@ -281,6 +310,11 @@ void pv_frame(pv_parser *P);
 
 /* directives.c */
 void pv_directive(pv_parser *P);
+void pv_default(pv_parser *P);
+/* Skips tokens: depth 1 after a '{' up to its '}'; depth 0 a #declare's value (see there) */
+void pv_skip_value(pv_parser *P, const pv_pos *start, int depth);
+/* name { ... } skipped, P->tok being name */
+void pv_skip_block(pv_parser *P);
 
 /* build.c: the object tree to an rt_scene */
 void pv_build(pv_parser *P, pov_scene *out);

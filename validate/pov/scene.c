@@ -70,6 +70,17 @@ static void pv_parse_camera(pv_parser *P)
                 }
             }
             break;
+        /* focal blur; its other items only matter when the aperture is above 0 */
+        case K_aperture:
+            if (pv_float(P) > 0) pv_beyond(P, &kp, PV_BEYOND_FOCAL_BLUR);
+            break;
+        case K_blur_samples:           /* [minimum,] maximum */
+            pv_float(P);
+            if (pv_is(P, ',')) pv_float(P);
+            break;
+        case K_focal_point: pv_vector(P, v); break;
+        case K_confidence: case K_variance: pv_float(P); break;
+        case K_bokeh: pv_skip_block(P); break;
         default:
             pv_expected(P, "a camera item or '}'");
         }
@@ -112,6 +123,9 @@ static void pv_global_settings(pv_parser *P)
             pv_colour(P, c, 0);
             P->g.ambient_light = pv_rgb(c);
             break;
+        case K_radiosity: pv_beyond(P, &kp, PV_BEYOND_RADIOSITY); pv_skip_block(P); break;
+        case K_photons: pv_beyond(P, &kp, PV_BEYOND_PHOTONS); pv_skip_block(P); break;
+        case K_subsurface: pv_beyond(P, &kp, PV_BEYOND_SUBSURFACE); pv_skip_block(P); break;
         default:
             pv_expected(P, "assumed_gamma, max_trace_level, adc_bailout, ambient_light or '}'");
         }
@@ -157,7 +171,13 @@ void pv_frame(pv_parser *P)
             case K_camera: pv_parse_camera(P); continue;
             case K_global_settings: pv_global_settings(P); continue;
             case K_background: pv_background(P); continue;
+            case K_media:              /* atmospheric media */
+                pv_beyond(P, &P->tok.pos, PV_BEYOND_MEDIA);
+                pv_skip_block(P);
+                continue;
             }
+            /* default { } without '#', which POV-Ray also reads */
+            if (strcmp(pv_kw_name(P->tok.kw), "default") == 0) { pv_default(P); continue; }
         }
         if (P->tok.type == TK_IDENT) {
             pv_sym *e = pv_sym_find(P, P->tok.s, P->tok.len);

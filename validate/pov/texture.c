@@ -43,7 +43,8 @@ void pv_parse_pigment(pv_parser *P, pv_pigment *pg)
             for (k = 0; k < 2; k++) {
                 pv_next(P);
                 if (P->tok.type == TK_KW && (P->tok.kw == K_pigment || P->tok.kw == K_texture))
-                    pv_fail(P, &P->tok.pos, "a %s inside checker is not supported by rt (only colours)", pv_kw_name(P->tok.kw));
+                    pv_unsupported(P, &P->tok.pos, P->tok.kw == K_pigment ? "a pigment inside checker" : "a texture inside checker",
+                                   "is not supported by rt (only colours)");
                 pv_unget(P);
                 if (!pv_starts_colour(P, &P->tok)) break;
                 pv_colour(P, pg->c[k], 1);
@@ -109,7 +110,7 @@ void pv_parse_finish(pv_parser *P, pv_finish *F)
             pv_next(P);
             pv_unget(P);
             back = pv_starts_expr(P, &P->tok) ? pv_float(P) : 0;
-            if (back != 0) pv_fail(P, &pos, "backside diffuse (a second diffuse value) is not supported by rt");
+            if (back != 0) pv_unsupported(P, &pos, "backside diffuse (a second diffuse value)", "is not supported by rt");
             break;
         case K_brilliance: f->brilliance = (float)pv_float(P); break;
         case K_phong:
@@ -197,10 +198,14 @@ void pv_parse_finish(pv_parser *P, pv_finish *F)
         case K_conserve_energy: f->conserve_energy = 1; break;
         case K_ior: F->has_ior = 1; F->ior = pv_float(P); break;
         case K_caustics:
-            if (pv_float(P) != 0) pv_fail(P, &pos, "'caustics' is not supported by rt");
+            if (pv_float(P) != 0) pv_unsupported(P, &pos, "'caustics'", "is not supported by rt");
             break;
         case K_refraction:
-            if (pv_float(P) != 1) pv_fail(P, &pos, "'refraction' other than 1 is not supported by rt");
+            if (pv_float(P) != 1) pv_unsupported(P, &pos, "'refraction' other than 1", "is not supported by rt");
+            break;
+        case K_subsurface:
+            pv_beyond(P, &pos, PV_BEYOND_SUBSURFACE);
+            pv_skip_block(P);
             break;
         default:
             pv_expected(P, "a finish item or '}'");
@@ -288,13 +293,17 @@ void pv_parse_interior(pv_parser *P, pv_interior *I)
         case K_fade_power: I->in.fade_power = (float)pv_float(P); break;
         case K_fade_color: case K_fade_colour: pv_colour(P, c, 0); I->in.fade_color = pv_rgb(c); break;
         case K_caustics:
-            if (pv_float(P) != 0) pv_fail(P, &pos, "'caustics' is not supported by rt");
+            if (pv_float(P) != 0) pv_unsupported(P, &pos, "'caustics'", "is not supported by rt");
             break;
         case K_dispersion:
-            if (pv_float(P) != 1) pv_fail(P, &pos, "'dispersion' is not supported by rt");
+            if (pv_float(P) != 1) pv_unsupported(P, &pos, "'dispersion'", "is not supported by rt");
             break;
         case K_dispersion_samples:
             pv_float(P);               /* only used with dispersion */
+            break;
+        case K_media:
+            pv_beyond(P, &pos, PV_BEYOND_MEDIA);
+            pv_skip_block(P);
             break;
         default:
             pv_expected(P, "ior, fade_distance, fade_power, fade_color or '}'");
@@ -326,7 +335,7 @@ void pv_parse_material(pv_parser *P, pv_material *M)
         first = 0;
         if (P->tok.type == TK_KW) {
             if (P->tok.kw == K_texture) {
-                if (M->tex) pv_fail(P, &P->tok.pos, "layered textures (a second texture) are not supported by rt");
+                if (M->tex) pv_unsupported(P, &P->tok.pos, "layered textures (a second texture)", "are not supported by rt");
                 M->tex = pv_texture_new(P);
                 pv_parse_texture(P, M->tex);
                 continue;
