@@ -227,11 +227,9 @@ static void test_errors(void)
     CHECK_ERR("union { cylinder { 0, y, 1 } }", "t.pov:1:9: 'cylinder' is not supported by rt");
     CHECK_ERR("sphere { 0 1 pigment { gradient x } }", "t.pov:1:24: 'gradient' is not supported by rt");
     CHECK_ERR("sphere { 0, 1 normal { bumps } }", "t.pov:1:15: 'normal' is not supported by rt");
-    CHECK_ERR("camera { aperture 0.5 }", "t.pov:1:10: 'aperture' is not supported by rt");
     CHECK_ERR("light_source { 0, 1 spotlight }", "t.pov:1:21: 'spotlight' is not supported by rt");
     CHECK_ERR("light_source { 0, 1 cylinder }", "t.pov:1:21: 'cylinder' light sources are not supported by rt");
     CHECK_ERR("fog { }", "t.pov:1:1: 'fog' is not supported by rt");
-    CHECK_ERR("global_settings { radiosity { } }", "t.pov:1:19: 'radiosity' is not supported by rt");
     CHECK_ERR("sphere { 0, 1 inverse }", "t.pov:1:15: 'inverse' is not supported by rt");
     CHECK_ERR("sphere { 0, 1 finish { crand 0.1 } }", "t.pov:1:24: 'crand' is not supported by rt");
     CHECK_ERR("sphere { 0, 1 interior { caustics 1 } }", "t.pov:1:26: 'caustics' is not supported by rt");
@@ -239,7 +237,8 @@ static void test_errors(void)
               "t.pov:1:24: backside diffuse (a second diffuse value) is not supported by rt");
     CHECK_ERR("sphere { 0, 1 finish { refraction 0 } }",
               "t.pov:1:24: 'refraction' other than 1 is not supported by rt");
-    CHECK_ERR("#declare A = array[3];", "t.pov:1:14: 'array' is not supported by rt");
+    CHECK_ERR("#declare A = array[3];\ncamera { location A }",
+              "t.pov:2:19: 'A' cannot be used: its declaration at t.pov:1:1 uses 'array', which is not supported by rt");
     CHECK_ERR("#while (1) #end", "t.pov:1:1: '#while' is not supported by rt");
     CHECK_ERR("#switch (1) #end", "t.pov:1:1: '#switch' is not supported by rt");
     CHECK_ERR("#macro M() 1 #end sphere { 0, M() }",
@@ -415,6 +414,120 @@ static void test_warnings(void)
         CHECK_INT(ps.warnings, 9);
         pov_scene_free(&ps);
     } else printf("  %s\n", err);
+}
+
+/* ---- declarations rt cannot read: an error only where they are used ---- */
+static void test_deferred(void)
+{
+    pov_scene ps;
+    char err[1024];
+    double v[3];
+    /* the standard includes declare much a scene never uses */
+    if (CHECK(load("#declare Q = quadric { <1, 1, 1>, <0, 0, 0>, <0, 0, 0>, -1 }\nsphere { 0, 1 }", &ps, err, sizeof err) == 0)) {
+        CHECK_INT(ps.spheres, 1);
+        pov_scene_free(&ps);
+    } else printf("  %s\n", err);
+    if (CHECK(load("#include \"shapes.inc\"\n#include \"textures.inc\"\nsphere { 0, 1 }", &ps, err, sizeof err) == 0)) {
+        CHECK_INT(ps.spheres, 1);
+        pov_scene_free(&ps);
+    } else printf("  %s\n", err);
+    CHECK_ERR("#declare J = julia_fractal { <0.4, 0.4, 0.1, 0.1> }\nsphere { 0, 1 }\n  object { J }",
+              "t.pov:3:12: 'J' cannot be used: its declaration at t.pov:1:1 uses 'julia_fractal', which is not supported by rt");
+    CHECK_ERR("#local D = datetime(0);\ncamera { location <D, 0, 0> }",
+              "t.pov:2:20: 'D' cannot be used: its declaration at t.pov:1:1 uses 'datetime', which is not supported by rt");
+    /* a declaration of a deferred identifier is deferred in turn, naming the chain */
+    CHECK_ERR("#declare A = julia_fractal { <0.4, 0.4, 0.1, 0.1> }\n#declare B = object { A scale 2 }\nobject { B }",
+              "t.pov:3:10: 'B' cannot be used: its declaration at t.pov:2:1 uses 'A', which cannot be used: "
+              "its declaration at t.pov:1:1 uses 'julia_fractal', which is not supported by rt");
+    CHECK_ERR("#declare P = pigment { bozo color_map { [0 rgb 0] [1 rgb 1] } }\nsphere { 0, 1 pigment { P } }",
+              "t.pov:2:25: 'P' cannot be used: its declaration at t.pov:1:1 uses 'bozo', which is not supported by rt");
+    /* the skipped value: nested braces, strings, comments, #if (run: a false branch may be
+       unbalanced), #while to its #end, layered textures; then reading goes on */
+    if (CHECK(evalv("#declare T = texture { pigment { rgb 1 } /* } */ // }\n"
+                    "  #if (0) } #else finish { bozo { \"}\" /* { */ } } #end\n"
+                    "  #while (0) } #end normal { bumps { } } }\n"
+                    "  texture { pigment { rgbt 1 } }\n"
+                    "#declare After = <3, 4, 5>;\n"
+                    "#declare F = function(x) { x * 2 }\n"
+                    "#declare G = 1;", "After + G", v))) {
+        CHECK_NEAR(v[0], 4, 0); CHECK_NEAR(v[1], 5, 0); CHECK_NEAR(v[2], 6, 0);
+    }
+    CHECK_ERR("#declare T = texture { pigment { rgb 1 } #if (1) finish { bozo } #end }\nsphere { 0, 1 texture { T } }",
+              "t.pov:2:25: 'T' cannot be used: its declaration at t.pov:1:1 uses 'bozo', which is not supported by rt");
+    CHECK_ERR("#declare T = texture { pigment { rgb 1 } } texture { pigment { rgbt 1 } }\nsphere { 0, 1 texture { T } }",
+              "t.pov:2:25: 'T' cannot be used: its declaration at t.pov:1:1 uses layered textures (a second texture), which are not supported by rt");
+    /* what is not an unsupported feature stays an error where it is */
+    CHECK_ERR("#declare T = texture { pigment { rgb 1 } finish { phong } }",
+              "t.pov:1:57: expected a numeric expression, found '}'");
+    CHECK_ERR("#declare Q = quadric { <1, 1, 1> ", "t.pov:1:1: this declaration has no end");
+    CHECK_ERR("sphere { 0, 1 photons { target ", "t.pov:1:15: this block has no closing '}'");
+}
+
+/* default { } without '#', as POV-Ray reads it */
+static void test_default_keyword(void)
+{
+    pov_scene ps;
+    char err[512];
+    if (CHECK(load("default { finish { ambient 0.3 } }\nsphere { 0, 1 }", &ps, err, sizeof err) == 0)) {
+        CHECK_INT(ps.spheres, 1);
+        pov_scene_free(&ps);
+    } else printf("  %s\n", err);
+    CHECK_ERR("default { finish { ambient 0.3 } sphere { 0, 1 } }",
+              "t.pov:1:34: expected texture, pigment, finish or '}' in #default, found 'sphere'");
+}
+
+/* What is beyond a Whitted tracer: an error naming it, or with approximate left out with
+   one warning per feature */
+static void test_beyond_whitted(void)
+{
+    static const struct { const char *src, *error, *warning; } cases[] = {
+        { "global_settings { radiosity { brightness 1 count 100 } }\nsphere { 0, 1 }",
+          "t.pov:1:19: 'radiosity' is global illumination, beyond a Whitted tracer; --approximate renders without it",
+          "t.pov:1:19: warning: approximation: 'radiosity' (global illumination, beyond a Whitted tracer) left out\n" },
+        { "global_settings { photons { count 1000 } }\nsphere { 0, 1 photons { target reflection on } }\n"
+          "light_source { 0, 1 photons { refraction on } }",
+          "t.pov:1:19: 'photons' is photon mapping, beyond a Whitted tracer; --approximate renders without it",
+          "t.pov:1:19: warning: approximation: 'photons' (photon mapping, beyond a Whitted tracer) left out\n" },
+        { "sphere { 0, 1 hollow interior { ior 1.5 media { emission 1 density { spherical } } } }",
+          "t.pov:1:41: 'media' is participating media, beyond a Whitted tracer; --approximate renders without it",
+          "t.pov:1:41: warning: approximation: 'media' (participating media, beyond a Whitted tracer) left out\n" },
+        { "media { scattering { 1, 0.1 } }\nsphere { 0, 1 }\nmedia { absorption 1 }\n"
+          "light_source { 0, 1 media_interaction off media_attenuation on }",
+          "t.pov:1:1: 'media' is participating media, beyond a Whitted tracer; --approximate renders without it",
+          "t.pov:1:1: warning: approximation: 'media' (participating media, beyond a Whitted tracer) left out\n" },
+        { "sphere { 0, 1 finish { phong 1 subsurface { translucency <1, 0.5, 0.5> } } }",
+          "t.pov:1:32: 'subsurface' is subsurface scattering, beyond a Whitted tracer; --approximate renders without it",
+          "t.pov:1:32: warning: approximation: 'subsurface' (subsurface scattering, beyond a Whitted tracer) left out\n" },
+        { "camera { location -5 * z aperture 0.4 blur_samples 4, 20 focal_point 0 confidence 0.9 variance 1/128 }\nsphere { 0, 1 }",
+          "t.pov:1:26: 'aperture' above 0 is focal blur, beyond a Whitted tracer; --approximate renders without it",
+          "t.pov:1:26: warning: approximation: 'aperture' above 0 (focal blur, beyond a Whitted tracer) left out\n" },
+    };
+    size_t i;
+    for (i = 0; i < sizeof cases / sizeof *cases; i++) {
+        pov_options o = pov_options_default();
+        pov_scene ps;
+        char err[1024];
+        check_case("%s", cases[i].src);
+        CHECK_ERR(cases[i].src, cases[i].error);
+        o.approximate = 1;
+        o.warning = collect;
+        warnings[0] = 0;
+        if (CHECK(pov_load_memory("t.pov", cases[i].src, strlen(cases[i].src), &o, &ps, err, sizeof err) == 0)) {
+            CHECK_INT(ps.spheres, 1);
+            if (!CHECK(strncmp(warnings, cases[i].warning, strlen(cases[i].warning)) == 0))
+                printf("  got:\n%s  expected:\n%s", warnings, cases[i].warning);
+            CHECK(strstr(warnings + strlen(cases[i].warning), "approximation") == NULL);   /* once */
+            pov_scene_free(&ps);
+        } else printf("  %s\n", err);
+    }
+    check_case(NULL);
+    /* aperture 0 is a pinhole camera: no error */
+    {
+        pov_scene ps;
+        char err[512];
+        if (CHECK(load("camera { aperture 0 blur_samples 10 focal_point 0 }", &ps, err, sizeof err) == 0)) pov_scene_free(&ps);
+        else printf("  %s\n", err);
+    }
 }
 
 /* ---- counts and settings ---- */
@@ -891,6 +1004,9 @@ int main(int argc, char **argv)
     RUN(test_srgb);
     RUN(test_errors);
     RUN(test_warnings);
+    RUN(test_deferred);
+    RUN(test_default_keyword);
+    RUN(test_beyond_whitted);
     RUN(test_scene_contents);
     RUN(test_camera);
     RUN(test_includes);

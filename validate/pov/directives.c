@@ -97,7 +97,7 @@ static int pv_layer_follows(pv_parser *P)
    depth 0, or before a directive, a closing bracket or the end of its file at depth 0. */
 void pv_skip_value(pv_parser *P, const pv_pos *start, int depth)
 {
-    int loops = 0;
+    int loops = 0, block = depth;
     for (;;) {
         pv_tok t;
         if (P->ungot) { P->ungot = 0; t = P->tok; }
@@ -105,7 +105,7 @@ void pv_skip_value(pv_parser *P, const pv_pos *start, int depth)
         else { P->skipping = 1; pv_lex(P, &t); P->skipping = 0; }
         if (t.type == TK_EOF) {
             if (depth == 0 && loops == 0) return;   /* the include is closed by the next pv_lex */
-            pv_fail(P, start, depth ? "this block has no closing '}'" : "this declaration has no end");
+            pv_fail(P, start, block ? "this block has no closing '}'" : "this declaration has no end");
         }
         if (t.type == TK_DIR) {
             int opens = t.kw == D_while || t.kw == D_for || t.kw == D_switch || t.kw == D_macro;
