@@ -60,6 +60,18 @@ def unit_checks():
           outcome(ok, compare=cmp(0.5, 0.1), beyond=["radiosity (a:1)"]) == "beyond")
     check("matches wins over a detected keyword", outcome(ok, compare=cmp(1.0, 0.0), beyond=["media (a:1)"]) == "matches")
     check("rejected", outcome(unsupported) == "rejected")
+    approx = {**ok, "approximations": ["'media' (participating media)"]}
+    check("approximation, never a match", outcome(approx, compare=cmp(1.0, 0.0)) == "approximation")
+    check("approximation: differs", outcome(approx, compare=cmp(0.5, 0.1), beyond=["media (a:1)"]) == "approximation")
+    deferred = {**unsupported, "stderr": "rt: /a.pov:9:5: 'B' cannot be used: its declaration at /s.inc:2:1 uses 'A', "
+                "which cannot be used: its declaration at /s.inc:1:1 uses 'quadric', which is not supported by rt"}
+    rec = {"scene": "x/y", "beyond": [], "rt": deferred, "pov": {"returncode": 0, "image": True, "stderr": ""}}
+    samples.classify(rec, GATES)
+    check("rejected: a deferred declaration names the innermost feature",
+          rec["outcome"] == "rejected" and rec["rt_error"]["feature"] == "quadric")
+    r = {"stderr": "rt: /a.pov:3:1: warning: approximation: 'media' (participating media, beyond a Whitted tracer) left out"}
+    check("the approximation warning's pattern", [f"{m.group('what')} ({m.group('why')})" for m in samples.RT_APPROX.finditer(r["stderr"])]
+          == ["'media' (participating media)"])
     check("beyond: rt names the construct",
           outcome({**unsupported, "stderr": "rt: /a.pov:1:1: 'photons' is not supported by rt"}) == "beyond")
     check("beyond: rejected, keyword in the scene", outcome(unsupported, beyond=["media (a:1)"]) == "beyond")

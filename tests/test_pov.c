@@ -452,6 +452,9 @@ static void test_deferred(void)
                     "#declare G = 1;", "After + G", v))) {
         CHECK_NEAR(v[0], 4, 0); CHECK_NEAR(v[1], 5, 0); CHECK_NEAR(v[2], 6, 0);
     }
+    /* directives inside a declared block run, as in POV-Ray */
+    if (CHECK(evalv("#declare M = mesh { #local A = 1; triangle { 0, x, y } #declare B = A + 1; }", "<B, 0, 0>", v)))
+        CHECK_NEAR(v[0], 2, 0);
     CHECK_ERR("#declare T = texture { pigment { rgb 1 } #if (1) finish { bozo } #end }\nsphere { 0, 1 texture { T } }",
               "t.pov:2:25: 'T' cannot be used: its declaration at t.pov:1:1 uses 'bozo', which is not supported by rt");
     CHECK_ERR("#declare T = texture { pigment { rgb 1 } } texture { pigment { rgbt 1 } }\nsphere { 0, 1 texture { T } }",

@@ -21,6 +21,9 @@ scene ends as exactly one of OUTCOMES:
                  and the quoted construct of "'X' is not supported by rt"
   beyond         the scene needs more than a Whitted tracer (BEYOND: found as a keyword in the
                  scene or its includes, or named in rt's error), and rt did not match it
+  approximation  rt rendered the scene without what is beyond a Whitted tracer (rt gets
+                 --approximate and warns "approximation: ..." of each feature it left out):
+                 never a match, whatever the figures
   povray-failed  POV-Ray exited non-zero, timed out or wrote no image
   rt-failed      rt crashed, was killed, timed out, exited with another status than 0 or 1, or
                  wrote no image: always a bug, and the run's exit status is 1
@@ -54,9 +57,10 @@ from html import escape
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import harness  # noqa: E402
 
-OUTCOMES = ["matches", "differs", "rejected", "beyond", "povray-failed", "rt-failed"]
+OUTCOMES = ["matches", "differs", "rejected", "beyond", "approximation", "povray-failed", "rt-failed"]
 OUTCOME_LABEL = {"matches": "matches", "differs": "differs", "rejected": "rejected",
-                 "beyond": "beyond Whitted", "povray-failed": "POV-Ray failed", "rt-failed": "rt failed"}
+                 "beyond": "beyond Whitted", "approximation": "approximation",
+                 "povray-failed": "POV-Ray failed", "rt-failed": "rt failed"}
 # What a Whitted tracer cannot render: keyword -> what it stands for. Words are matched whole,
 # outside comments and strings (no_radiosity, media_interaction are other words).
 BEYOND = {"radiosity": "radiosity", "photons": "photons", "media": "media",
@@ -69,7 +73,15 @@ TIMING_KEYS = ("wall_s", "trace_s", "parse_s", "ladder_times_s")
 LIBRARY = "/usr/share/povray-3.7/include"
 
 RT_ERROR = re.compile(r"^rt: (?P<loc>[^:\n]+:\d+:\d+): (?P<msg>.*)$", re.M)
-RT_FEATURE = re.compile(r"^'(?P<f>[^']+)' is not supported by rt|(?P<d>#\w+) is not supported by rt$")
+# "'X' is not supported by rt", or an identifier whose declaration was deferred: "'Y' cannot be
+# used: its declaration at F uses 'X', which is not supported by rt" (the last of a chain)
+RT_FEATURE = re.compile(r"^'(?P<f>[^']+)' is not supported by rt|(?P<d>#\w+) is not supported by rt$"
+                        r"|uses '(?P<u>[^']+)', which is not supported by rt$")
+# what --approximate left out: "rt: F:L:C: warning: approximation: 'media' (participating
+# media, beyond a Whitted tracer) left out"
+RT_APPROX = re.compile(r"^rt: (?:.*?: )?warning: approximation: (?P<what>.+?) \((?P<why>[^()]*), "
+                       r"beyond a Whitted tracer\) left out$", re.M)
+RT_OPTIONS = ["--approximate"]
 RT_TRACE = re.compile(r"Trace Time:\s+([0-9.]+) s")
 RT_PARSE = re.compile(r"Parse Time:\s+([0-9.]+) s")
 POV_TRACE = re.compile(r"Trace Time:.*\(([0-9.]+) seconds\)")
@@ -228,6 +240,8 @@ def render(who, program, scene_file, libdir, out, w, h, opts, cwd, timeout, thre
     if m:
         r["parse_s"] = float(m.group(1))
     r["image"] = os.path.exists(os.path.join(cwd, out)) and r["returncode"] == 0
+    if who == "rt":
+        r["approximations"] = [f"{m.group('what')} ({m.group('why')})" for m in RT_APPROX.finditer(text)]
     r["stderr"] = "\n".join(text.strip().splitlines()[-12:])
     return r
 
@@ -239,7 +253,7 @@ def rt_message(r):
         if m.group("msg").startswith("warning:"):
             continue
         f = RT_FEATURE.search(m.group("msg"))
-        return m.group("loc"), m.group("msg"), (f.group("f") or f.group("d")) if f else None
+        return m.group("loc"), m.group("msg"), (f.group("f") or f.group("d") or f.group("u")) if f else None
     return None, None, None
 
 
@@ -269,7 +283,7 @@ def run_scene(args, scene, gates, workroot):
     w, h = args.width, args.height
     rec["pov"] = render("pov", args.povray, scene_file, libdir, "pov.exr", w, h, ["-A"],
                         os.path.join(work, "pov"), args.timeout, args.threads)
-    rec["rt"] = render("rt", args.rt, scene_file, libdir, "rt.exr", w, h, ["-A"],
+    rec["rt"] = render("rt", args.rt, scene_file, libdir, "rt.exr", w, h, ["-A", *RT_OPTIONS],
                        os.path.join(work, "rt"), args.timeout, args.threads)
     pov_exr, rt_exr = os.path.join(work, "pov", "pov.exr"), os.path.join(work, "rt", "rt.exr")
     try:
@@ -333,7 +347,10 @@ def classify(rec, gates):
                          f"{100 * gates['same_min_frac_within_half_step']:.3f} %")
         if above > gates["same_max_frac_flip_above_half"]:
             fails.append(f"LDR-FLIP > 0.5 in {100 * above:.3f} % > {100 * gates['same_max_frac_flip_above_half']:.3f} %")
-        if not fails:
+        if rt.get("approximations"):
+            rec["outcome"], rec["detail"] = "approximation", "rt left out " + ", ".join(rt["approximations"]) \
+                + "; " + ("; ".join(fails) if fails else "within the gates")
+        elif not fails:
             rec["outcome"], rec["detail"] = "matches", f"LDR-FLIP mean {c['flip_ldr']['mean']:.5f}"
         elif rec["beyond"]:
             rec["outcome"], rec["detail"] = "beyond", f"{rec['beyond'][0]}; " + "; ".join(fails)
@@ -431,7 +448,7 @@ def speed_summary(results):
 CSS_EXTRA = """
 .o-matches{background:#2e7d32;color:#fff} .o-rt-failed{background:#c62828;color:#fff}
 .o-differs{background:#ef6c00;color:#fff} .o-rejected{background:#607d8b;color:#fff}
-.o-beyond{background:#6a1b9a;color:#fff} .o-povray-failed{background:#8d6e63;color:#fff}
+.o-beyond{background:#6a1b9a;color:#fff} .o-approximation{background:#00838f;color:#fff} .o-povray-failed{background:#8d6e63;color:#fff}
 .badge{padding:1px 7px;border-radius:3px;font-weight:600;white-space:nowrap}
 table.sum{min-width:900px} table.rows td{vertical-align:top;white-space:normal}
 table.rows img{width:120px;height:90px;image-rendering:pixelated;border:1px solid #bbb}
@@ -446,7 +463,7 @@ def shorten(text, meta):
 
 
 def write_html(path, meta, results, outdir):
-    order = {o: i for i, o in enumerate(["rt-failed", "differs", "matches", "povray-failed", "rejected", "beyond"])}
+    order = {o: i for i, o in enumerate(["rt-failed", "differs", "matches", "approximation", "povray-failed", "rejected", "beyond"])}
     results = sorted(results, key=lambda r: (order[r["outcome"]], r["scene"]))
     counts = {o: sum(r["outcome"] == o for r in results) for o in OUTCOMES}
     folders = sorted({r["scene"].split("/")[0] for r in results})
@@ -455,6 +472,7 @@ def write_html(path, meta, results, outdir):
          "<h1>rt on POV-Ray's sample scenes</h1>",
          f"<p><b>{counts['matches']} of {len(results)} scenes match</b>, {counts['differs']} differ, "
          f"{counts['rejected']} rejected, {counts['beyond']} beyond Whitted, "
+         f"{counts['approximation']} approximations (rendered without what is beyond Whitted), "
          f"{counts['povray-failed']} POV-Ray failed, <b>{counts['rt-failed']} rt failed</b>. "
          f"{meta['width']}x{meta['height']} pixels, −A, {meta['threads']} thread(s) per render, "
          f"{meta['jobs']} scene(s) at a time, timeout {meta['timeout_s']} s per render; "

@@ -256,6 +256,7 @@ static int pv_rvalue(pv_parser *P, pv_sym *out)
     }
     if (P->tok.type == TK_KW) {
         pv_pos pos = P->tok.pos;
+        P->ok_decl = 1;                /* directives may stand inside a block, as in POV-Ray */
         switch (P->tok.kw) {
         case K_pigment: {
             pv_pigment *pg = (pv_pigment *)pv_alloc(P, sizeof *pg);
