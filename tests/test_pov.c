@@ -452,6 +452,11 @@ static void test_deferred(void)
                     "#declare G = 1;", "After + G", v))) {
         CHECK_NEAR(v[0], 4, 0); CHECK_NEAR(v[1], 5, 0); CHECK_NEAR(v[2], 6, 0);
     }
+    /* a macro's object without ';': the value ends before the next object */
+    if (CHECK(load("#macro M(P) P #end\n#declare T = M(pigment { rgb 1 })\nsphere { 0, 1 }\n", &ps, err, sizeof err) == 0)) {
+        CHECK_INT(ps.spheres, 1);
+        pov_scene_free(&ps);
+    } else printf("  %s\n", err);
     /* directives inside a declared block run, as in POV-Ray */
     if (CHECK(evalv("#declare M = mesh { #local A = 1; triangle { 0, x, y } #declare B = A + 1; }", "<B, 0, 0>", v)))
         CHECK_NEAR(v[0], 2, 0);

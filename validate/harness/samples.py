@@ -218,7 +218,7 @@ def render(who, program, scene_file, libdir, out, w, h, opts, cwd, timeout, thre
         p = subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                              text=True, errors="replace", start_new_session=True)
     except OSError as e:
-        r.update(returncode=127, wall_s=0.0, stderr=str(e))
+        r.update(returncode=127, wall_s=0.0, stderr=str(e), image=False)
         return r
     try:
         so, se = p.communicate(timeout=timeout)

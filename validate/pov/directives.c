@@ -94,12 +94,14 @@ static int pv_layer_follows(pv_parser *P)
    1): balanced brackets, strings and comments as the lexer reads them; #if and its kin
    inside a block are run, so that a false branch is skipped as POV-Ray would; #while, #for,
    #switch and #macro are passed over to their #end; a value ends with ';' or a '}' back at
-   depth 0, or before a directive, a closing bracket or the end of its file at depth 0. */
+   depth 0, or before a directive, a closing bracket, an object or scene item after an
+   operand, or the end of its file, at depth 0. */
 void pv_skip_value(pv_parser *P, const pv_pos *start, int depth)
 {
-    int loops = 0, block = depth;
+    int loops = 0, block = depth, operand = 0;
     for (;;) {
         pv_tok t;
+        int was_operand = operand;
         if (P->ungot) { P->ungot = 0; t = P->tok; }
         else if (P->raw_pending) { P->raw_pending = 0; t = P->raw; }
         else { P->skipping = 1; pv_lex(P, &t); P->skipping = 0; }
@@ -126,6 +128,13 @@ void pv_skip_value(pv_parser *P, const pv_pos *start, int depth)
             continue;                  /* other directives: their words are skipped as tokens */
         }
         if (loops) continue;
+        /* a value without ';' (an old scene, or an object from a macro) ends before the next
+           object or scene item */
+        operand = t.type == ')' || t.type == ']' || t.type == TK_NUM || t.type == TK_STR || t.type == TK_IDENT;
+        if (depth == 0 && was_operand && t.type == TK_KW && pv_starts_item(t.kw)) {
+            P->raw = t; P->raw_pending = 1;
+            return;
+        }
         switch (t.type) {
         case '{': case '(': case '[':
             if (++depth > PV_MAX_DEPTH) pv_fail(P, &t.pos, "nested more than %d deep", PV_MAX_DEPTH);

@@ -602,3 +602,21 @@ static int pv_is_pov_object(int kw)
         if (strcmp(pv_kw_name(kw), names[i]) == 0) return 1;
     return 0;
 }
+
+/* Whether a keyword starts an object or a scene item: where a #declare's skipped value ends
+   at the latest (pv_skip_value) */
+int pv_starts_item(int kw)
+{
+    static const char *const items[] = { "fog", "rainbow", "sky_sphere", "default" };
+    size_t i;
+    switch (kw) {
+    case K_sphere: case K_plane: case K_triangle: case K_smooth_triangle: case K_mesh: case K_mesh2:
+    case K_light_source: case K_union: case K_object: case K_camera: case K_global_settings:
+    case K_background: case K_media:
+        return 1;
+    }
+    if (pv_is_pov_object(kw)) return 1;
+    for (i = 0; i < sizeof items / sizeof *items; i++)
+        if (strcmp(pv_kw_name(kw), items[i]) == 0) return 1;
+    return 0;
+}

@@ -34,7 +34,13 @@ THE SUBSET
    /usr/share/povray-3.7/include; ".inc" is tried when the name has no extension); #default
    (texture, pigment, finish); #debug (dropped), #warning (to the warning callback),
    #error. #macro definitions are skipped; calling a macro is an error. #while, #for,
-   #switch, #fopen, #read, #write and arrays are errors.
+   #switch, #fopen, #read, #write and arrays are errors. A #declare or #local whose value
+   holds what rt does not support is skipped (balanced brackets; #if inside it is run) and
+   the error comes where the identifier is used, naming both places:
+       scene.pov:12:5: 'Cylinder_X' cannot be used: its declaration at shapes_old.inc:42:1
+       uses 'quadric', which is not supported by rt
+   so the standard includes, which declare much a scene never uses, can be read. default
+   { } is also read without '#', as POV-Ray does.
    Expressions: POV-Ray's grammar and promotion rules (a float fills every component, a
    shorter vector is padded with 0): + - * / unary - + !, comparisons, & |, ?:, vectors of 2
    to 5 components with optional commas, .x .y .z .t .u .v .red .green .blue .filter
@@ -76,8 +82,14 @@ THE SUBSET
    Not representable in rt.h, and therefore errors: a sphere under a non-uniform scale, a
    checker pigment under anything but scale and translate, layered textures, textures per
    mesh triangle, backside diffuse, crand, caustics, dispersion, refraction other than 1,
-   +UA-style alpha output, focal blur, normals (bumps), every other object, pattern and
-   light type, media, fog, sky_sphere, radiosity and photons.
+   +UA-style alpha output, normals (bumps), every other object, pattern and light type,
+   fog and sky_sphere.
+   Beyond a Whitted tracer, and errors unless opt.approximate is set, which leaves them out
+   with one warning "approximation: ..." per feature: radiosity, photons (global_settings;
+   an object's or light's photons { } and radiosity { } are skipped, they only matter with
+   the global ones), media (interior and atmospheric; light media_interaction and
+   media_attenuation are read), subsurface (global_settings, finish), focal blur (camera
+   aperture above 0; blur_samples, focal_point, confidence, variance, bokeh are read).
 
 OUTPUT GAMMA
    pov_to_linear() turns the rendered (working-space) values into linear light as POV-Ray

@@ -303,6 +303,7 @@ void pv_parse_material(pv_parser *P, pv_material *M);
 /* object.c: objects, meshes, lights */
 pv_node *pv_object(pv_parser *P);
 void pv_prims_add(pv_parser *P, const pv_pos *pos, size_t *acc, size_t n);
+int pv_starts_item(int kw);
 
 /* scene.c: camera, global settings, background, the top level */
 double pv_effective_version(const pv_parser *P);
