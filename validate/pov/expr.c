@@ -130,6 +130,7 @@ static void pv_factor(pv_parser *P, pv_val *r)
     case TK_IDENT: {
         pv_sym *e = pv_tok_sym(P, &P->tok);
         if (e && e->type == S_NUM) { *r = e->num; break; }
+        if (e && e->type == S_DEFERRED) pv_unusable(P, &pos, e);
         pv_expected(P, "a numeric expression");
     }
     case TK_KW: {

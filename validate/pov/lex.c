@@ -23,40 +23,38 @@ static const char *const pv_keyword_names[] = {
 
 static const char *const pv_unsupported_words[] = {
     "aa_level", "aa_threshold", "absorption", "accuracy", "all", "all_intersections", "alpha",
-    "altitude", "always_sample", "anisotropy", "aoi", "aperture", "append", "arc_angle",
-    "ascii", "autostop", "average", "b_spline", "bezier_spline", "bicubic_patch", "black_hole",
-    "blob", "blur_samples", "bmp", "bokeh", "bounded_by", "box", "brightness", "bump_map",
-    "bump_size", "charset", "clipped_by", "collect", "component", "composite", "cone",
-    "confidence", "conic_sweep", "contained_by", "coords", "count", "crand", "cube", "cubic",
-    "cubic_spline", "cutaway_textures", "datetime", "density", "density_file", "density_map",
-    "deprecated", "df3", "difference", "disc", "dist_exp", "distance_maximum",
-    "double_illuminate", "dtag", "eccentricity", "error_bound", "evaluate", "expand_thresholds",
-    "exr", "exterior", "extinction", "facets", "falloff_angle", "flatness", "flip",
-    "focal_point", "function", "gamma", "gather", "gif", "global", "global_lights",
+    "altitude", "always_sample", "anisotropy", "aoi", "append", "arc_angle", "ascii",
+    "autostop", "average", "b_spline", "bezier_spline", "bicubic_patch", "black_hole", "blob",
+    "bmp", "bounded_by", "box", "brightness", "bump_map", "bump_size", "charset", "clipped_by",
+    "collect", "component", "composite", "cone", "conic_sweep", "contained_by", "coords",
+    "count", "crand", "cube", "cubic", "cubic_spline", "cutaway_textures", "datetime",
+    "density", "density_file", "density_map", "deprecated", "df3", "difference", "disc",
+    "dist_exp", "distance_maximum", "double_illuminate", "dtag", "eccentricity", "error_bound",
+    "evaluate", "expand_thresholds", "exr", "exterior", "extinction", "facets", "falloff_angle",
+    "flatness", "flip", "function", "gamma", "gather", "gif", "global", "global_lights",
     "gray_threshold", "hdr", "height_field", "hf_gray_16", "hypercomplex", "iff", "image_map",
     "image_pattern", "importance", "inside", "inside_vector", "interior_texture", "internal",
     "interpolate", "intersection", "intervals", "irid", "irid_wavelength", "isosurface", "jpeg",
     "julia", "julia_fractal", "lathe", "light_group", "linear_spline", "linear_sweep",
     "load_file", "low_error_factor", "magnet", "major_radius", "mandel", "map_type",
     "material_map", "max_extent", "max_gradient", "max_intersections", "max_iteration",
-    "max_sample", "max_trace", "maximum_reuse", "media", "merge", "mesh_camera", "method",
-    "min_extent", "minimum_reuse", "mm_per_unit", "natural_spline", "nearest_count",
-    "no_bump_scale", "no_image", "no_reflection", "normal", "normal_map", "now",
-    "number_of_sides", "number_of_tiles", "once", "open", "orientation", "ovus", "parametric",
-    "pass_through", "pattern", "pavement", "pgm", "photons", "pigment_map", "pigment_pattern",
-    "png", "poly", "polygon", "polynomial", "pot", "ppm", "precision", "precompute",
-    "premultiplied", "pretrace_end", "pretrace_start", "prism", "prod", "pwr",
-    "quadratic_spline", "quadric", "quartic", "quaternion", "radiosity", "rainbow", "ratio",
-    "reciprocal", "recursion_limit", "repeat", "samples", "save_file", "sblue", "scattering",
-    "sgreen", "sint16be", "sint16le", "sint32be", "sint32le", "sint8", "size", "sky_sphere",
-    "slice", "slope", "slope_map", "smooth", "sor", "spacing", "sphere_sweep", "spiral1",
-    "spiral2", "spline", "square", "sred", "steps", "strength", "sturm", "subsurface", "sum",
-    "superellipsoid", "sys", "target", "text", "texture_list", "texture_map", "tga",
-    "thickness", "threshold", "tiff", "tile2", "tiles", "tiling", "tolerance", "toroidal",
-    "torus", "trace", "translucency", "triangular", "ttf", "type", "u_steps", "uint16be",
-    "uint16le", "uint8", "use_alpha", "use_color", "use_colour", "use_index", "utf8",
-    "uv_indices", "uv_mapping", "uv_vectors", "v_steps", "variance", "vturbulence", "warp",
-    "water_level", "width", "xyz",
+    "max_sample", "max_trace", "maximum_reuse", "merge", "mesh_camera", "method", "min_extent",
+    "minimum_reuse", "mm_per_unit", "natural_spline", "nearest_count", "no_bump_scale",
+    "no_image", "no_reflection", "normal", "normal_map", "now", "number_of_sides",
+    "number_of_tiles", "once", "open", "orientation", "ovus", "parametric", "pass_through",
+    "pattern", "pavement", "pgm", "pigment_map", "pigment_pattern", "png", "poly", "polygon",
+    "polynomial", "pot", "ppm", "precision", "precompute", "premultiplied", "pretrace_end",
+    "pretrace_start", "prism", "prod", "pwr", "quadratic_spline", "quadric", "quartic",
+    "quaternion", "rainbow", "ratio", "reciprocal", "recursion_limit", "repeat", "samples",
+    "save_file", "sblue", "scattering", "sgreen", "sint16be", "sint16le", "sint32be",
+    "sint32le", "sint8", "size", "sky_sphere", "slice", "slope", "slope_map", "smooth", "sor",
+    "spacing", "sphere_sweep", "spiral1", "spiral2", "spline", "square", "sred", "steps",
+    "strength", "sturm", "sum", "superellipsoid", "sys", "target", "text", "texture_list",
+    "texture_map", "tga", "thickness", "threshold", "tiff", "tile2", "tiles", "tiling",
+    "tolerance", "toroidal", "torus", "trace", "translucency", "triangular", "ttf", "type",
+    "u_steps", "uint16be", "uint16le", "uint8", "use_alpha", "use_color", "use_colour",
+    "use_index", "utf8", "uv_indices", "uv_mapping", "uv_vectors", "v_steps", "vturbulence",
+    "warp", "water_level", "width", "xyz",
 };
 /* directive names, reserved outside directives too */
 static const char *const pv_directive_words[] = {
@@ -373,7 +371,7 @@ static const char *pv_describe(pv_parser *P, const pv_tok *t, char *buf, size_t 
     static const char *const kinds[] = {
         "", "identifier", "string identifier", "pigment identifier", "finish identifier",
         "texture identifier", "interior identifier", "material identifier",
-        "transform identifier", "object identifier", "macro"
+        "transform identifier", "object identifier", "macro", "identifier"
     };
     switch (t->type) {
     case TK_EOF: snprintf(buf, n, "end of file"); break;
@@ -404,9 +402,13 @@ void pv_expected(pv_parser *P, const char *what)
     char buf[128];
     pv_tok t = P->tok;
     if (t.type == TK_KW && t.kw >= K_UNSUPPORTED)
-        pv_fail(P, &t.pos, "'%s' is not supported by rt", pv_kw_name(t.kw));
+        pv_unsupported_kw(P, &t.pos, t.kw);
     if (t.type == TK_IDENT && t.sym && !t.sym->type)
         pv_fail(P, &t.pos, "Attempt to access uninitialized array element '%.*s'", (int)t.len, t.s);
+    if (t.type == TK_IDENT) {
+        pv_sym *e = t.sym ? t.sym : pv_sym_find(P, t.s, t.len);
+        if (e && e->type == S_DEFERRED) pv_unusable(P, &t.pos, e);
+    }
     pv_fail(P, &t.pos, "expected %s, found %s", what, pv_describe(P, &t, buf, sizeof buf));
 }
 

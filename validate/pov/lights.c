@@ -155,6 +155,9 @@ pv_node *pv_parse_light(pv_parser *P, const pv_pos *pos)
             case K_circular: L->area.circular = pv_light_bool(P); continue;
             case K_orient: L->area.orient = pv_light_bool(P); continue;
             case K_area_illumination: L->area.illumination = pv_light_bool(P); continue;
+            case K_photons:            /* only matters with global photons, an error of its own */
+                pv_skip_block(P);
+                continue;
             case K_media_interaction:  /* rt has no media */
                 pv_light_bool(P);
                 continue;

@@ -72,7 +72,7 @@ static int pv_object_mod(pv_parser *P, pv_node *n)
         pv_parse_finish(P, &n->tex->fin);
         return 1;
     case K_texture:
-        if (n->tex) pv_fail(P, &pos, "layered textures (a second texture) are not supported by rt");
+        if (n->tex) pv_unsupported(P, &pos, "layered textures (a second texture)", "are not supported by rt");
         n->tex = pv_texture_new(P);
         pv_parse_texture(P, n->tex);
         return 1;
@@ -99,6 +99,11 @@ static int pv_object_mod(pv_parser *P, pv_node *n)
     case K_no_radiosity:               /* only matters for radiosity */
         pv_optional_bool(P);
         return 1;
+    case K_photons:
+    case K_radiosity:                  /* an object's photons and radiosity settings: they only
+                                          matter with the global ones, errors of their own */
+        pv_skip_block(P);
+        return 1;
     case K_split_union:
     case K_hierarchy:                  /* bounding only: no effect on the image */
         if ((kw == K_split_union && n->kind != N_UNION) || (kw == K_hierarchy && n->kind != N_MESH && n->kind != N_UNION))
@@ -106,7 +111,7 @@ static int pv_object_mod(pv_parser *P, pv_node *n)
         pv_optional_bool(P);
         return 1;
     case K_inverse:
-        pv_fail(P, &pos, "'inverse' is not supported by rt");
+        pv_unsupported(P, &pos, "'inverse'", "is not supported by rt");
     case K_color: case K_colour: case K_rgb: case K_rgbf: case K_rgbt: case K_rgbft:
     case K_red: case K_green: case K_blue: case K_filter: case K_transmit: {
         double c[5];
@@ -248,7 +253,7 @@ static pv_node *pv_parse_mesh(pv_parser *P, const pv_pos *pos)
         }
         pv_next(P);
         if (P->tok.type == TK_KW && P->tok.kw == K_texture)
-            pv_fail(P, &P->tok.pos, "a texture per mesh triangle is not supported by rt");
+            pv_unsupported(P, &P->tok.pos, "a texture per mesh triangle", "is not supported by rt");
         if (P->tok.type != '}') pv_expected(P, "'}' after the triangle's corners");
         pv_grow(P, (void **)&vp, &cap_p, 9 * nt + 8, sizeof(float));
         pv_grow(P, (void **)&vn, &cap_n, 9 * nt + 8, sizeof(float));
@@ -533,7 +538,7 @@ pv_node *pv_object(pv_parser *P)
         break;
     }
     default:
-        if (pv_is_pov_object(P->tok.kw)) pv_fail(P, &pos, "'%s' is not supported by rt", pv_kw_name(P->tok.kw));
+        if (pv_is_pov_object(P->tok.kw)) pv_unsupported_kw(P, &pos, P->tok.kw);
         return NULL;
     }
     pv_leave(P);
@@ -553,5 +558,23 @@ static int pv_is_pov_object(int kw)
     if (kw == K_cylinder) return 1;
     for (i = 0; i < sizeof names / sizeof *names; i++)
         if (strcmp(pv_kw_name(kw), names[i]) == 0) return 1;
+    return 0;
+}
+
+/* Whether a keyword starts an object or a scene item: where a #declare's skipped value ends
+   at the latest (pv_skip_value) */
+int pv_starts_item(int kw)
+{
+    static const char *const items[] = { "fog", "rainbow", "sky_sphere", "default" };
+    size_t i;
+    switch (kw) {
+    case K_sphere: case K_plane: case K_triangle: case K_smooth_triangle: case K_mesh: case K_mesh2:
+    case K_light_source: case K_union: case K_object: case K_camera: case K_global_settings:
+    case K_background: case K_media:
+        return 1;
+    }
+    if (pv_is_pov_object(kw)) return 1;
+    for (i = 0; i < sizeof items / sizeof *items; i++)
+        if (strcmp(pv_kw_name(kw), items[i]) == 0) return 1;
     return 0;
 }

@@ -39,6 +39,13 @@ THE SUBSET
    debug callback. rand/seed are POV-Ray's generator; str vstr chr substr strupr strlwr
    strlen strcmp val asc file_exists dimensions dimension_size bitwise_and/or/xor; clock
    and the animation keywords from pov_options.
+   A #declare or #local whose value holds what rt does not support is skipped (balanced
+   brackets; #if inside it is run) and the error comes where the identifier is used,
+   naming both places:
+       scene.pov:12:5: 'Cylinder_X' cannot be used: its declaration at shapes_old.inc:42:1
+       uses 'quadric', which is not supported by rt
+   so the standard includes, which declare much a scene never uses, can be read. default
+   { } is also read without '#', as POV-Ray does.
    Expressions: POV-Ray's grammar and promotion rules (a float fills every component, a
    shorter vector is padded with 0): + - * / unary - + !, comparisons, & |, ?:, vectors of 2
    to 5 components with optional commas, .x .y .z .t .u .v .red .green .blue .filter
@@ -97,10 +104,16 @@ THE SUBSET
 
    Not representable in rt.h, and therefore errors: a sphere under a non-uniform scale,
    layered textures, textures per mesh triangle, backside diffuse, crand, caustics,
-   dispersion, refraction other than 1, +UA-style alpha output, focal blur, normals
+   dispersion, refraction other than 1, +UA-style alpha output, normals
    (bumps), pigment_map, pigments inside a colour list, a color_map on checker, hexagon or
    brick, color_map entries out of order, warp, every other object, pattern and light
-   type, projected_through, media, fog turbulence, sky_sphere, radiosity and photons.
+   type, projected_through, fog turbulence and sky_sphere.
+   Beyond a Whitted tracer, and errors unless opt.approximate is set, which leaves them out
+   with one warning "approximation: ..." per feature: radiosity, photons (global_settings;
+   an object's or light's photons { } and radiosity { } are skipped, they only matter with
+   the global ones), media (interior and atmospheric; light media_interaction and
+   media_attenuation are read), subsurface (global_settings, finish), focal blur (camera
+   aperture above 0; blur_samples, focal_point, confidence, variance, bokeh are read).
 
 OUTPUT GAMMA
    pov_to_linear() turns the rendered (working-space) values into linear light as POV-Ray
@@ -126,6 +139,10 @@ typedef struct pov_options {
     size_t max_file_size;            /* per file read, bytes; 0: 1 GiB */
     size_t max_primitives;           /* after instancing; 0: 100 million */
     int no_includes;                 /* refuse every #include (for fuzzing) */
+    /* What is beyond a Whitted tracer (radiosity, photons, media, subsurface, focal blur) is
+       an error; nonzero: it is left out, with one warning per feature "approximation: ..."
+       (build/rt --approximate). */
+    int approximate;
     /* How the scene is created (rt_scene_create): its allocator and the threads that build
        its BVH (parallel_for). NULL: rt.h's defaults. */
     const rt_scene_desc *scene_desc;
