@@ -142,6 +142,7 @@ static void pv_emit(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, 
     if (n->in) in = n->in;
     if (n->kind == N_UNION) {
         size_t i;
+        if (n->inverse) pv_fail(P, &n->pos, "'inverse' on a union is not supported by rt");
         for (i = 0; i < n->nkids; i++) pv_emit(E, n->kids[i], m, tex, texw, in, flags);
         return;
     }
@@ -167,20 +168,23 @@ static void pv_emit(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, 
                 double dot = m[0][i] * m[0][j] + m[1][i] * m[1][j] + m[2][i] * m[2][j];
                 err += fabs(dot - (i == j ? s2 : 0));
             }
-        if (!(err <= 1e-9 * s2))
-            pv_fail(P, &n->pos, "a sphere under a non-uniform scale (an ellipsoid) is not supported by rt");
+        if (!(err <= 1e-9 * s2) || n->inverse) {   /* an ellipsoid, or inside out */
+            pv_shape_emit(P, E->s, n, m, mat, flags);
+            return;
+        }
         pv_xform_point(m, n->g, c);
         pv_check(P, rt_scene_add_sphere(E->s, pv_rv(c), (rt_real)(n->g[3] * sqrt(s2)), mat, flags, NULL), &n->pos);
         return;
     }
     case N_PLANE: {
-        double nn[3], p0[3], l = pv_len3(n->g), d;
+        double nn[3], p0[3], g[4], l = pv_len3(n->g), d;
         pv_mat inv;
+        for (k = 0; k < 4; k++) g[k] = n->inverse ? -n->g[k] : n->g[k];   /* the other half-space */
         if (pv_is_identity(m) || !(l > 0)) {
-            pv_check(P, rt_scene_add_plane(E->s, pv_rv(n->g), (rt_real)n->g[3], mat, flags, NULL), &n->pos);
+            pv_check(P, rt_scene_add_plane(E->s, pv_rv(g), (rt_real)g[3], mat, flags, NULL), &n->pos);
             return;
         }
-        for (k = 0; k < 3; k++) { nn[k] = n->g[k] / l; p0[k] = nn[k] * n->g[3]; }
+        for (k = 0; k < 3; k++) { nn[k] = g[k] / l; p0[k] = nn[k] * g[3]; }
         pv_inverse_for_normals(P, m, inv, &n->pos);
         pv_xform_point(m, p0, p0);
         pv_xform_normal(inv, nn, nn);
@@ -212,6 +216,9 @@ static void pv_emit(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, 
     }
     case N_MESH:
         pv_emit_mesh(E, n, m, mat, flags);
+        return;
+    case N_BOX: case N_CYLINDER: case N_CONE: case N_DISC: case N_TORUS: case N_QUADRIC:
+        pv_shape_emit(P, E->s, n, m, mat, flags);
         return;
     }
 }
@@ -277,4 +284,6 @@ void pv_build(pv_parser *P, pov_scene *out)
     out->warnings = P->warnings;
     out->scene = P->scene;
     P->scene = NULL;
+    out->kept = P->kept;
+    P->kept = NULL;
 }

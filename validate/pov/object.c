@@ -6,7 +6,7 @@
 #include <string.h>
 
 /* ---- objects ---- */
-static pv_node *pv_node_new(pv_parser *P, int kind, const pv_pos *pos)
+pv_node *pv_node_new(pv_parser *P, int kind, const pv_pos *pos)
 {
     pv_node *n = (pv_node *)pv_zalloc(P, sizeof *n);
     n->kind = kind;
@@ -41,7 +41,7 @@ static int pv_optional_bool(pv_parser *P)
 }
 
 /* One object modifier at P->tok; 0 if P->tok is not one. */
-static int pv_object_mod(pv_parser *P, pv_node *n)
+int pv_object_mod(pv_parser *P, pv_node *n)
 {
     int kw;
     pv_pos pos = P->tok.pos;
@@ -103,7 +103,8 @@ static int pv_object_mod(pv_parser *P, pv_node *n)
         pv_optional_bool(P);
         return 1;
     case K_inverse:
-        pv_fail(P, &pos, "'inverse' is not supported by rt");
+        n->inverse = !n->inverse;
+        return 1;
     case K_color: case K_colour: case K_rgb: case K_rgbf: case K_rgbt: case K_rgbft:
     case K_red: case K_green: case K_blue: case K_filter: case K_transmit: {
         double c[5];
@@ -519,6 +520,8 @@ pv_node *pv_object(pv_parser *P)
         }
         pv_object_mods(P, n, "an object modifier or '}' in the smooth_triangle");
         break;
+    case K_box: case K_cylinder: case K_cone: case K_disc: case K_torus: case K_quadric:
+        return pv_shape_parse(P);
     case K_mesh:
         return pv_parse_mesh(P, &pos);
     case K_mesh2:
@@ -583,13 +586,12 @@ pv_node *pv_object(pv_parser *P)
 static int pv_is_pov_object(int kw)
 {
     static const char *const names[] = {
-        "bicubic_patch", "blob", "box", "cone", "cubic", "difference", "disc", "height_field",
-        "intersection", "isosurface", "julia_fractal", "lathe", "light_group", "merge", "ovus",
-        "parametric", "poly", "polygon", "polynomial", "prism", "quadric", "quartic", "sor",
-        "sphere_sweep", "superellipsoid", "text", "torus"
+        "bicubic_patch", "blob", "cubic", "difference", "height_field", "intersection",
+        "isosurface", "julia_fractal", "lathe", "light_group", "merge", "ovus", "parametric",
+        "poly", "polygon", "polynomial", "prism", "quartic", "sor", "sphere_sweep",
+        "superellipsoid", "text"
     };
     size_t i;
-    if (kw == K_cylinder) return 1;
     for (i = 0; i < sizeof names / sizeof *names; i++)
         if (strcmp(pv_kw_name(kw), names[i]) == 0) return 1;
     return 0;

@@ -168,6 +168,7 @@ static int pv_load(const char *name, const char *text, size_t len, int from_file
     if (!P->opt.max_primitives) P->opt.max_primitives = 100000000;
     if (setjmp(P->jb)) {
         if (P->scene) rt_scene_destroy(P->scene);
+        pv_keep_free(P->kept);
         pv_free_all(P);
         free(P);
         memset(out, 0, sizeof *out);
@@ -217,6 +218,7 @@ void pov_scene_free(pov_scene *ps)
 {
     if (!ps) return;
     rt_scene_destroy(ps->scene);
+    pv_keep_free(ps->kept);
     memset(ps, 0, sizeof *ps);
 }
 

@@ -35,6 +35,9 @@ enum {
     TK_EOF = 256, TK_NUM, TK_STR, TK_IDENT, TK_KW, TK_DIR, TK_LE, TK_GE, TK_NE
 };
 
+/* shapes.c */
+#define PV_KEYWORDS_SHAPES(X) X(box) X(cone) X(disc) X(open) X(quadric) X(sturm) X(torus)
+
 #define PV_KEYWORDS(X) \
     X(abs) X(acos) X(acosh) X(adc_bailout) X(albedo) X(ambient) X(ambient_light) X(angle) \
     X(asin) X(asinh) X(assumed_gamma) X(atan) X(atan2) X(atanh) X(background) X(blue) \
@@ -57,7 +60,7 @@ enum {
     X(srgbft) X(srgbt) X(t) X(tan) X(tanh) X(texture) X(transform) X(translate) X(transmit) \
     X(triangle) X(true) X(u) X(ultra_wide_angle) X(union) X(up) X(v) X(vaxis_rotate) \
     X(vcross) X(vdot) X(version) X(vertex_vectors) X(vlength) X(vnormalize) X(vrotate) X(x) \
-    X(y) X(yes) X(z)
+    X(y) X(yes) X(z) PV_KEYWORDS_SHAPES(X)
 
 enum {
     K_NONE = 0,
@@ -123,7 +126,8 @@ typedef struct pv_mesh {
     size_t nv, nt;
 } pv_mesh;
 
-enum { N_SPHERE, N_PLANE, N_TRIANGLE, N_SMOOTH, N_MESH, N_UNION, N_LIGHT };
+enum { N_SPHERE, N_PLANE, N_TRIANGLE, N_SMOOTH, N_MESH, N_UNION, N_LIGHT,
+       N_BOX, N_CYLINDER, N_CONE, N_DISC, N_TORUS, N_QUADRIC /* shapes.c */ };
 typedef struct pv_node {
     int kind;
     pv_pos pos;
@@ -131,6 +135,7 @@ typedef struct pv_node {
     pv_texture *tex;               /* NULL: inherited, or the default texture */
     pv_interior *in;
     unsigned flags;
+    int inverse;                   /* 'inverse': inside and outside swapped */
     double g[18];                  /* sphere c r; plane n d; triangle p[3]; smooth p[3] n[3] */
     pv_mesh *mesh;
     struct pv_node **kids;
@@ -192,6 +197,7 @@ typedef struct pv_parser {
     size_t prims;
     rt_scene *scene;
     size_t warnings, rejected;
+    void *kept;                    /* pv_keep's blocks: the scene's, freed with it */
 } pv_parser;
 
 /* ---- the functions the files share, by file ---- */
@@ -273,6 +279,8 @@ void pv_parse_material(pv_parser *P, pv_material *M);
 
 /* object.c: objects, meshes, lights */
 pv_node *pv_object(pv_parser *P);
+pv_node *pv_node_new(pv_parser *P, int kind, const pv_pos *pos);
+int pv_object_mod(pv_parser *P, pv_node *n);
 void pv_prims_add(pv_parser *P, const pv_pos *pos, size_t *acc, size_t n);
 
 /* scene.c: camera, global settings, background, the top level */
@@ -281,6 +289,20 @@ void pv_frame(pv_parser *P);
 
 /* directives.c */
 void pv_directive(pv_parser *P);
+
+/* shapes.c: the shapes of rt_shapes.h (box, cylinder, cone, disc, torus, quadric, and
+   spheres and planes as shapes) */
+struct rt_shape;
+void *pv_keep(pv_parser *P, size_t n);            /* zeroed; lives as long as the scene */
+void pv_keep_free(void *chain);
+pv_node *pv_shape_parse(pv_parser *P);             /* at the shape's keyword */
+int pv_is_shape(const pv_node *n);                 /* a kind pv_shape_of takes */
+/* The node's shape under m (its object space to world), kept for the scene's lifetime; one
+   of type RT_SHAPE_NONE (no hits, never inside) where POV-Ray's shape is empty. A plane is
+   a half-space (a linear quadric). The node's inverse flag is left to the caller. */
+struct rt_shape *pv_shape_of(pv_parser *P, const pv_node *n, pv_mat m);
+/* The node as a user primitive of the scene (inverse honoured). */
+void pv_shape_emit(pv_parser *P, rt_scene *scene, const pv_node *n, pv_mat m, int mat, unsigned flags);
 
 /* build.c: the object tree to an rt_scene */
 void pv_build(pv_parser *P, pov_scene *out);

@@ -1,0 +1,171 @@
+/* The scene reader's shapes through build/rt against fresh POV-Ray renders, pixel by pixel:
+   box, cylinder, cone, disc, torus, quadric and ellipsoids, each at a few transforms
+   (rotated, non-uniformly scaled, sheared by a matrix, nested), with a phong highlight and a
+   shadow on a floor, some of glass (the inside matters there) and some inverse.
+
+   build/rt must exist (make builds it first); RT_BIN names another. The bar: at least
+   99.9 % of the pixels within one half-float step of POV-Ray's (POV-Ray writes half floats;
+   rt's floats are rounded to half the way OpenEXR does). */
+#define _POSIX_C_SOURCE 200809L
+#define RT_IMPLEMENTATION
+#include "rt.h"
+#define RT_IMAGE_STATIC
+#define RT_IMAGE_IMPLEMENTATION
+#include "rt_image.h"
+#include "check.h"
+#include "povray.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#if defined(RT_FLOAT) || defined(__cplusplus) || defined(__clang__) || defined(__SANITIZE_ADDRESS__)
+#define COMPARE_HERE 0
+#else
+#define COMPARE_HERE 1
+#endif
+
+static char tmpdir[600], rt_bin[1200];
+static double worst_share = 1;
+
+static int write_file(const char *name, const char *text)
+{
+    char path[1200];
+    FILE *f;
+    snprintf(path, sizeof path, "%s/%s", tmpdir, name);
+    f = fopen(path, "w");
+    if (!CHECK(f != NULL)) return 0;
+    fputs(text, f);
+    return CHECK(fclose(f) == 0);
+}
+
+static float *read_image(const char *name, int *w, int *h)
+{
+    char path[1200];
+    float *img = NULL;
+    rt_image_error e;
+    snprintf(path, sizeof path, "%s/%s", tmpdir, name);
+    if (rt_image_read(path, &img, w, h, &e) != RT_IMAGE_OK) { printf("  %s\n", e.message); return NULL; }
+    return img;
+}
+
+#define W 96
+#define H 72
+
+static const char stage[] =
+    "#version 3.7;\n"
+    "global_settings { assumed_gamma 1.0 }\n"
+    "camera { location <0.31, 2.13, -4.7> look_at <0.02, 0.21, 0.03> }\n"
+    "light_source { <3.1, 6.3, -4.2> rgb 1 }\n"
+    "plane { y, -1.01 pigment { checker rgb 0.9, rgb <0.2, 0.3, 0.6> scale 0.71 } }\n"
+    "#declare Hi = finish { phong 0.7 phong_size 25 };\n";
+
+/* One object in the stage, rendered by both. */
+static void compare(const char *label, const char *object)
+{
+    char scene[8192], cmd[3000];
+    float *a = NULL, *b = NULL;
+    int aw, ah, bw, bh, rc;
+    size_t n = (size_t)W * H;
+    povray_diff d;
+    check_case("%s", label);
+    snprintf(scene, sizeof scene, "%s%s\n", stage, object);
+    if (!write_file("s.pov", scene)) return;
+    snprintf(cmd, sizeof cmd, "+Is.pov +Opov.exr +FE +W%d +H%d -A", W, H);
+    if (!CHECK(povray_run(tmpdir, cmd) == 0)) { check_note("povray failed, see %s/povray.log", tmpdir); return; }
+    snprintf(cmd, sizeof cmd, "cd '%s' && '%s' +Is.pov +Ort.exr +FE +W%d +H%d -A -D -V -GA > rt.out 2>&1", tmpdir, rt_bin, W, H);
+    rc = system(cmd);
+    if (!CHECK(WIFEXITED(rc) && WEXITSTATUS(rc) == 0)) { check_note("rt failed, see %s/rt.out", tmpdir); return; }
+    a = read_image("rt.exr", &aw, &ah);
+    b = read_image("pov.exr", &bw, &bh);
+    if (CHECK(a && b && aw == W && ah == H && bw == W && bh == H)) {
+        double share;
+        d = povray_compare(a, b, n);
+        share = (double)d.within1 / n;
+        if (share < worst_share) worst_share = share;
+        printf("  %-40s max |rt - POV-Ray| %.3g, %7.3f %% within 1 half step\n", label, d.max_abs, 100 * share);
+        if (!CHECK(d.within1 >= 0.999 * n))
+            check_note("%lu of %lu pixels within 1 step, %lu within 2", (unsigned long)d.within1, (unsigned long)n,
+                       (unsigned long)d.within2);
+    }
+    rt_image_free(a);
+    rt_image_free(b);
+}
+
+static const struct { const char *label, *object; } cases[] = {
+    {"box", "box { <-0.8, -1.01, -0.6>, <0.7, 0.5, 0.9> pigment { rgb <1, 0.3, 0.2> } finish { Hi } }"},
+    {"box, corners swapped, rotated",
+     "box { <0.6, 0.6, 0.6>, <-0.6, -0.6, -0.6> rotate <21, 33, 12> pigment { rgb <1, 0.3, 0.2> } finish { Hi } }"},
+    {"box, non-uniform scale, rotated, nested",
+     "object { box { -0.5, 0.5 scale <2, 0.7, 1.2> rotate y * 30 } rotate x * -20 translate <0, 0.2, 0> "
+     "pigment { rgb <1, 0.6, 0.2> } finish { Hi } }"},
+    {"glass box", "box { -0.7, 0.7 rotate y * 25 pigment { rgbf <0.9, 0.95, 1, 0.8> } finish { Hi } interior { ior 1.5 } }"},
+    {"cylinder", "cylinder { <-0.9, -0.4, 0.2>, <0.8, 0.6, -0.1>, 0.5 pigment { rgb <0.3, 1, 0.2> } finish { Hi } }"},
+    {"cylinder open, scaled", "cylinder { -y, y, 0.6 open scale <1.3, 0.8, 0.7> rotate z * 25 "
+                              "pigment { rgb <0.3, 1, 0.2> } finish { Hi } }"},
+    {"cylinder, negative radius", "cylinder { -y, 0.8 * y, -0.7 pigment { rgb <0.3, 1, 0.2> } finish { Hi } }"},
+    {"cone", "cone { <0, -1, 0>, 0.9, <0.2, 0.9, 0.1>, 0.2 pigment { rgb <0.3, 0.5, 1> } finish { Hi } }"},
+    {"cone to a point, open, rotated", "cone { -y, 0.8, y, 0 open rotate <-35, 20, 0> pigment { rgb <0.3, 0.5, 1> } finish { Hi } }"},
+    {"cone, equal radii, matrix",
+     "cone { -y, 0.5, y, 0.5 matrix <1, 0, 0,  0.4, 1, 0,  0, 0, 0.8,  0, 0.1, 0> pigment { rgb <0.3, 0.5, 1> } finish { Hi } }"},
+    {"disc", "disc { <0, 0.2, 0>, <0.2, 1, -0.6>, 1.2 pigment { rgb <1, 1, 0.2> } finish { Hi } }"},
+    {"disc with a hole, scaled", "disc { 0, -z, 1, 0.45 scale <1.4, 0.8, 1> rotate x * 40 translate 0.2 * y "
+                                  "pigment { rgb <1, 1, 0.2> } finish { Hi } }"},
+    {"torus", "torus { 0.8, 0.3 pigment { rgb <1, 0.4, 1> } finish { Hi } }"},
+    {"torus sturm, rotated, non-uniform", "torus { 0.7, 0.25 sturm rotate x * 60 scale <1.2, 1.5, 0.8> "
+                                          "pigment { rgb <1, 0.4, 1> } finish { Hi } }"},
+    {"spindle torus", "torus { 0.3, 0.6 rotate <30, 0, 20> pigment { rgb <1, 0.4, 1> } finish { Hi } }"},
+    {"glass torus", "torus { 0.75, 0.3 rotate x * -50 pigment { rgbf <1, 0.9, 0.9, 0.7> } interior { ior 1.3 } finish { Hi } }"},
+    {"quadric ellipsoid", "quadric { <1, 2, 1.5>, <0.3, 0, 0>, <0, 0, 0>, -0.8 pigment { rgb <1, 0.7, 0.3> } finish { Hi } }"},
+    {"quadric hyperboloid, clipped by nothing",
+     "quadric { <1, -1, 1>, <0, 0, 0>, <0, 0, 0>, -0.2 scale 0.5 rotate z * 20 pigment { rgb <1, 0.7, 0.3> } finish { Hi } }"},
+    {"ellipsoid", "sphere { 0, 0.6 scale <1.6, 0.7, 1> pigment { rgb <0.4, 1, 1> } finish { Hi } }"},
+    {"rotated ellipsoid", "sphere { <0.1, 0.2, 0>, 0.5 scale <1.8, 0.6, 0.9> rotate <10, 40, 30> "
+                          "pigment { rgb <0.4, 1, 1> } finish { Hi } }"},
+    {"glass ellipsoid", "sphere { 0, 0.7 scale <1, 1.4, 0.8> rotate z * 30 pigment { rgbf <0.9, 1, 0.9, 0.8> } "
+                        "interior { ior 1.45 } finish { Hi } }"},
+    {"inverse sphere", "sphere { 0, 0.8 inverse pigment { rgb <0.4, 1, 1> } finish { Hi } }"},
+    {"inverse plane, box", "union { plane { z, 1.5 inverse pigment { rgb <0.8, 0.7, 0.6> } } "
+                           "box { -0.5, 0.5 rotate y * 45 pigment { rgb <1, 0.3, 0.2> } finish { Hi } } }"},
+};
+
+static void test_shapes_vs_povray(void)
+{
+    size_t i;
+    if (!povray_needed()) return;
+    printf("shapes, %d x %d, no antialiasing:\n", W, H);
+    for (i = 0; i < sizeof cases / sizeof *cases; i++) compare(cases[i].label, cases[i].object);
+    printf("  the least share within 1 half step: %.3f %%\n", 100 * worst_share);
+}
+
+int main(int argc, char **argv)
+{
+    const char *t = getenv("TMPDIR"), *bin = getenv("RT_BIN");
+    char cwd[800];
+    check_init(argc, argv);
+    if (!getcwd(cwd, sizeof cwd)) return 1;
+    if (bin && *bin) snprintf(rt_bin, sizeof rt_bin, "%s", bin);
+    else snprintf(rt_bin, sizeof rt_bin, "%s/build/rt", cwd);
+    if (!COMPARE_HERE) {
+        /* they test build/rt, which is the same program whatever this test was compiled with */
+        printf("the comparisons with POV-Ray run in the gcc configuration only\n");
+        return check_summary("pov_shapes");
+    }
+    if (!check_listing() && access(rt_bin, X_OK) != 0) {
+        printf("FAIL: %s is missing (make build/rt)\n", rt_bin);
+        CHECK(0);
+        return check_summary("pov_shapes");
+    }
+    snprintf(tmpdir, sizeof tmpdir, "%s/rt_test_shapes_XXXXXX", t && *t ? t : "/tmp");
+    if (!CHECK(mkdtemp(tmpdir) != NULL)) return check_summary("pov_shapes");
+    RUN(test_shapes_vs_povray);
+    {
+        char cmd[800];
+        snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir);
+        CHECK(system(cmd) == 0);
+    }
+    return check_summary("pov_shapes");
+}

@@ -1,0 +1,274 @@
+/* shapes.c - box, cylinder, cone, disc, torus and quadric, and spheres that rt.h's own
+   sphere cannot be (an ellipsoid, an inverse sphere): read with POV-Ray's parameters and
+   built as examples/rt_shapes.h shapes on rt.h's user-geometry seam.
+
+   The shapes live as long as the scene (pv_keep: pov_scene_free frees them), since rt.h
+   keeps pointers to them. pv_shape_of is what CSG builds on: a node and its transform to
+   one rt_shape. */
+#include "pv.h"
+
+#define RT_SHAPES_IMPLEMENTATION
+#include "rt_shapes.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* ---- memory that outlives the load: a chain of blocks that the pov_scene owns ---- */
+typedef struct pv_kept { struct pv_kept *next; } pv_kept;
+#define PV_KEPT_HDR ((sizeof(pv_kept) + sizeof(pv_align) - 1) / sizeof(pv_align) * sizeof(pv_align))
+
+void *pv_keep(pv_parser *P, size_t n)
+{
+    pv_kept *k;
+    if (n > (size_t)-1 - PV_KEPT_HDR) pv_fail(P, NULL, "out of memory");
+    k = (pv_kept *)calloc(1, PV_KEPT_HDR + n);
+    if (!k) pv_fail(P, NULL, "out of memory");
+    k->next = (pv_kept *)P->kept;
+    P->kept = k;
+    return (char *)k + PV_KEPT_HDR;
+}
+
+void pv_keep_free(void *chain)
+{
+    pv_kept *k = (pv_kept *)chain;
+    while (k) {
+        pv_kept *next = k->next;
+        free(k);
+        k = next;
+    }
+}
+
+/* ---- reading ---- */
+static const char *pv_shape_name(int kind)
+{
+    switch (kind) {
+    case N_BOX: return "box";
+    case N_CYLINDER: return "cylinder";
+    case N_CONE: return "cone";
+    case N_DISC: return "disc";
+    case N_TORUS: return "torus";
+    case N_QUADRIC: return "quadric";
+    case N_SPHERE: return "sphere";
+    case N_PLANE: return "plane";
+    default: return "object";
+    }
+}
+
+/* The parameters of each shape, in n->g:
+     box       g[0..2] g[3..5]          corners
+     cylinder  g[0..2] g[3..5] g[6]     base, cap, radius; g[7] open
+     cone      g[0..2] g[3] g[4..6] g[7] base, base radius, cap, cap radius; g[8] open
+     disc      g[0..2] g[3..5] g[6] g[7] centre, normal, radius, hole radius
+     torus     g[0] g[1]                major, minor radius
+     quadric   g[0..9]                  A..J
+   P->tok is the shape's keyword. */
+pv_node *pv_shape_parse(pv_parser *P)
+{
+    pv_pos pos = P->tok.pos;
+    int kind, k;
+    pv_node *n;
+    char what[64];
+    switch (P->tok.kw) {
+    case K_box: kind = N_BOX; break;
+    case K_cylinder: kind = N_CYLINDER; break;
+    case K_cone: kind = N_CONE; break;
+    case K_disc: kind = N_DISC; break;
+    case K_torus: kind = N_TORUS; break;
+    default: kind = N_QUADRIC; break;
+    }
+    n = pv_node_new(P, kind, &pos);
+    pv_expect(P, '{');
+    pv_enter(P);
+    switch (kind) {
+    case N_BOX:
+        pv_vector(P, n->g); pv_comma(P); pv_vector(P, n->g + 3);
+        break;
+    case N_CYLINDER:
+        pv_vector(P, n->g); pv_comma(P); pv_vector(P, n->g + 3); pv_comma(P);
+        n->g[6] = pv_float(P);
+        break;
+    case N_CONE:
+        pv_vector(P, n->g); pv_comma(P); n->g[3] = pv_float(P); pv_comma(P);
+        pv_vector(P, n->g + 4); pv_comma(P); n->g[7] = pv_float(P);
+        break;
+    case N_DISC:
+        pv_vector(P, n->g); pv_comma(P); pv_vector(P, n->g + 3); pv_comma(P);
+        n->g[6] = pv_float(P);
+        pv_comma(P);
+        pv_next(P);
+        pv_unget(P);
+        if (pv_starts_expr(P, &P->tok)) n->g[7] = pv_float(P);
+        break;
+    case N_TORUS:
+        n->g[0] = pv_float(P); pv_comma(P); n->g[1] = pv_float(P);
+        break;
+    default:
+        for (k = 0; k < 3; k++) {
+            pv_vector(P, n->g + 3 * k);
+            pv_comma(P);
+        }
+        n->g[9] = pv_float(P);
+        break;
+    }
+    /* as POV-Ray: `open` once, right after the parameters; `sturm` among the modifiers */
+    if (kind == N_CYLINDER || kind == N_CONE) {
+        pv_next(P);
+        if (P->tok.type == TK_KW && P->tok.kw == K_open) n->g[kind == N_CONE ? 8 : 7] = 1;
+        else pv_unget(P);
+    }
+    snprintf(what, sizeof what, "an object modifier or '}' in the %s", pv_shape_name(kind));
+    for (;;) {
+        pv_next(P);
+        if (P->tok.type == '}') break;
+        if (kind == N_TORUS && P->tok.type == TK_KW && P->tok.kw == K_sturm) {
+            pv_next(P);                /* an optional bool; the roots are found exactly anyway */
+            pv_unget(P);
+            if (pv_starts_expr(P, &P->tok)) (void)pv_float(P);
+            continue;
+        }
+        if (!pv_object_mod(P, n)) pv_expected(P, what);
+    }
+    if (kind == N_CYLINDER || (kind == N_CONE && fabs(n->g[3] - n->g[7]) < PV_EPS)) {
+        double d[3];
+        const double *cap = n->g + (kind == N_CONE ? 4 : 3);
+        for (k = 0; k < 3; k++) d[k] = cap[k] - n->g[k];
+        if (pv_len3(d) < PV_EPS) pv_fail(P, &pos, "degenerate %s: its base point is its cap point (POV-Ray stops here too)", pv_shape_name(kind));
+    } else if (kind == N_CONE) {
+        double d[3];
+        for (k = 0; k < 3; k++) d[k] = n->g[4 + k] - n->g[k];
+        if (pv_len3(d) < PV_EPS) pv_fail(P, &pos, "degenerate cone: its base point is its cap point (POV-Ray stops here too)");
+        if (n->g[3] < 0 || n->g[7] < 0) pv_fail(P, &pos, "a cone with a negative radius is not supported by rt");
+    } else if (kind == N_TORUS && n->g[0] < 0) {
+        pv_fail(P, &pos, "a torus with a negative major radius is not supported by rt");
+    }
+    pv_leave(P);
+    return n;
+}
+
+/* ---- building ---- */
+static int pv_mat_identity(pv_mat m)
+{
+    int i, j;
+    for (i = 0; i < 3; i++)
+        for (j = 0; j < 4; j++)
+            if (m[i][j] != (i == j)) return 0;
+    return 1;
+}
+
+static rt_vec3 pv_sv(const double *v) { return rt_vec((rt_real)v[0], (rt_real)v[1], (rt_real)v[2]); }
+
+/* A shape in its own space; 0 where POV-Ray's shape is empty (it renders nothing). */
+static int pv_shape_local(pv_parser *P, const pv_node *n, rt_shape *s)
+{
+    const double *g = n->g;
+    rt_result r;
+    switch (n->kind) {
+    case N_SPHERE:
+        r = rt_shape_sphere(s, pv_sv(g), (rt_real)fabs(g[3]));   /* POV-Ray squares the radius */
+        break;
+    case N_PLANE: {
+        /* a half-space: the quadric n.p - d, n of unit length as POV-Ray's plane */
+        rt_real q[10] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
+        double l = pv_len3(g);
+        int k;
+        if (!(l > 0)) return 0;
+        for (k = 0; k < 3; k++) q[6 + k] = (rt_real)(g[k] / l);
+        q[9] = (rt_real)-g[3];
+        r = rt_shape_quadric(s, q);
+        break;
+    }
+    case N_BOX: r = rt_shape_box(s, pv_sv(g), pv_sv(g + 3)); break;
+    case N_CYLINDER:
+        r = rt_shape_cylinder(s, pv_sv(g), pv_sv(g + 3), (rt_real)fabs(g[6]), g[7] != 0);
+        break;
+    case N_CONE:
+        r = fabs(g[3] - g[7]) < PV_EPS
+                ? rt_shape_cylinder(s, pv_sv(g), pv_sv(g + 4), (rt_real)fabs(g[3]), g[8] != 0)
+                : rt_shape_cone(s, pv_sv(g), (rt_real)g[3], pv_sv(g + 4), (rt_real)g[7], g[8] != 0);
+        break;
+    case N_DISC:                       /* both radii are squared by POV-Ray */
+        r = rt_shape_disc(s, pv_sv(g), pv_sv(g + 3), (rt_real)fabs(g[6]), (rt_real)fabs(g[7]));
+        break;
+    case N_TORUS: r = rt_shape_torus(s, (rt_real)g[0], (rt_real)g[1]); break;
+    case N_QUADRIC: {
+        rt_real q[10];
+        int k;
+        for (k = 0; k < 10; k++) q[k] = (rt_real)g[k];
+        r = rt_shape_quadric(s, q);
+        break;
+    }
+    default: return 0;
+    }
+    if (r == RT_OK) return 1;
+    if (r != RT_ERROR_DEGENERATE) pv_fail(P, &n->pos, "rt_shapes refused this %s", pv_shape_name(n->kind));
+    if (n->kind != N_PLANE)
+        pv_warn(P, &n->pos, "this %s is empty (a zero or non-finite size, or a hole as large as the disc) and is dropped, as POV-Ray shows nothing of it", pv_shape_name(n->kind));
+    return 0;
+}
+
+int pv_is_shape(const pv_node *n)
+{
+    switch (n->kind) {
+    case N_SPHERE: case N_PLANE: case N_BOX: case N_CYLINDER: case N_CONE: case N_DISC:
+    case N_TORUS: case N_QUADRIC:
+        return 1;
+    default:
+        return 0;
+    }
+}
+
+rt_shape *pv_shape_of(pv_parser *P, const pv_node *n, pv_mat m)
+{
+    rt_shape *pair = (rt_shape *)pv_keep(P, 2 * sizeof(rt_shape));
+    rt_real t[12];
+    int i, j;
+    if (!pv_is_shape(n)) pv_fail(P, &n->pos, "internal: not a shape");
+    if (!pv_shape_local(P, n, &pair[1])) {
+        pair[0].type = RT_SHAPE_NONE;  /* empty: no hits, never inside */
+        return &pair[0];
+    }
+    if (pv_mat_identity(m)) return &pair[1];
+    for (i = 0; i < 3; i++)
+        for (j = 0; j < 4; j++) t[4 * i + j] = (rt_real)m[i][j];
+    if (rt_shape_transform(&pair[0], &pair[1], t) != RT_OK)
+        pv_fail(P, &n->pos, "the %s's transform is singular", pv_shape_name(n->kind));
+    return &pair[0];
+}
+
+/* inverse: inside and outside swapped, and so entering and leaving */
+typedef struct pv_inverted { const rt_shape *s; } pv_inverted;
+
+static int pv_inv_intersect(const void *user, const rt_ray *ray, rt_user_hit *hits, int max)
+{
+    int i, k = rt_shape_intersect(((const pv_inverted *)user)->s, ray, hits, max);
+    for (i = 0; i < k; i++) hits[i].entering = !hits[i].entering;
+    return k;
+}
+
+static int pv_inv_inside(const void *user, rt_vec3 p)
+{
+    return !rt_shape_inside(((const pv_inverted *)user)->s, p);
+}
+
+void pv_shape_emit(pv_parser *P, rt_scene *scene, const pv_node *n, pv_mat m, int mat, unsigned flags)
+{
+    rt_shape *s = pv_shape_of(P, n, m);
+    rt_user_desc d;
+    rt_result r;
+    if (s->type == RT_SHAPE_NONE) return;
+    rt_shape_desc(s, mat, flags, &d);
+    if (n->inverse) {
+        pv_inverted *iv = (pv_inverted *)pv_keep(P, sizeof *iv);
+        iv->s = s;
+        d.user = iv;
+        d.intersect = pv_inv_intersect;
+        d.inside = pv_inv_inside;
+    }
+    r = rt_scene_add_user(scene, &d, NULL);
+    if (r == RT_ERROR_OUT_OF_MEMORY) pv_fail(P, &n->pos, "out of memory");
+    if (r == RT_ERROR_DEGENERATE)
+        pv_warn(P, &n->pos, "this %s has bounds that are not finite and is dropped", pv_shape_name(n->kind));
+    else if (r != RT_OK) pv_fail(P, &n->pos, "rt.h refused this %s: %s", pv_shape_name(n->kind), rt_result_string(r));
+}
