@@ -223,8 +223,8 @@ static void check_err_(const char *src, const char *want, const char *file, int 
 static void test_errors(void)
 {
     CHECK_ERR("sphere { 0, 1 } isosurface { }", "t.pov:1:17: 'isosurface' is not supported by rt");
-    CHECK_ERR("box { 0, 1 }", "t.pov:1:1: 'box' is not supported by rt");
-    CHECK_ERR("union { cylinder { 0, y, 1 } }", "t.pov:1:9: 'cylinder' is not supported by rt");
+    CHECK_ERR("lathe { }", "t.pov:1:1: 'lathe' is not supported by rt");
+    CHECK_ERR("union { prism { } }", "t.pov:1:9: 'prism' is not supported by rt");
     CHECK_ERR("sphere { 0 1 pigment { gradient x } }", "t.pov:1:24: 'gradient' is not supported by rt");
     CHECK_ERR("sphere { 0, 1 normal { bumps } }", "t.pov:1:15: 'normal' is not supported by rt");
     CHECK_ERR("camera { aperture 0.5 }", "t.pov:1:10: 'aperture' is not supported by rt");
@@ -232,7 +232,7 @@ static void test_errors(void)
     CHECK_ERR("light_source { 0, 1 cylinder }", "t.pov:1:21: 'cylinder' light sources are not supported by rt");
     CHECK_ERR("fog { }", "t.pov:1:1: 'fog' is not supported by rt");
     CHECK_ERR("global_settings { radiosity { } }", "t.pov:1:19: 'radiosity' is not supported by rt");
-    CHECK_ERR("sphere { 0, 1 inverse }", "t.pov:1:15: 'inverse' is not supported by rt");
+    CHECK_ERR("union { sphere { 0, 1 } inverse }", "t.pov:1:1: 'inverse' on a union is not supported by rt");
     CHECK_ERR("sphere { 0, 1 finish { crand 0.1 } }", "t.pov:1:24: 'crand' is not supported by rt");
     CHECK_ERR("sphere { 0, 1 interior { caustics 1 } }", "t.pov:1:26: 'caustics' is not supported by rt");
     CHECK_ERR("sphere { 0, 1 finish { diffuse 0.5, 0.3 } }",
@@ -246,10 +246,6 @@ static void test_errors(void)
               "t.pov:1:31: macro 'M' cannot be run: #macro is not supported by rt");
     CHECK_ERR("#fopen F \"x\" read", "t.pov:1:1: '#fopen' is not supported by rt");
     /* what rt.h cannot represent */
-    CHECK_ERR("sphere { 0, 1 scale <1, 2, 1> }",
-              "t.pov:1:1: a sphere under a non-uniform scale (an ellipsoid) is not supported by rt");
-    CHECK_ERR("#declare S = sphere { 0, 1 }\nobject { S scale <1, 1, 3> }",
-              "t.pov:1:14: a sphere under a non-uniform scale (an ellipsoid) is not supported by rt");
     CHECK_ERR("plane { y, 0 pigment { checker rotate 45 * y } }",
               "t.pov:1:14: a checker pigment that is rotated, sheared or given a matrix is not supported by rt (only scale and translate)");
     CHECK_ERR("plane { y, 0 pigment { checker } rotate 30 * x }",
@@ -369,8 +365,8 @@ static void test_errors(void)
         CHECK_ERR(big, "t.pov:1:19: number too long (681 characters)");
     }
     /* positions in files: lines, columns, and the file of an include */
-    CHECK_ERR("\n\n   \t  box", "t.pov:3:7: 'box' is not supported by rt");
-    CHECK_ERR("// a comment\n/* a /* nested */ comment */ box", "t.pov:2:30: 'box' is not supported by rt");
+    CHECK_ERR("\n\n   \t  blob", "t.pov:3:7: 'blob' is not supported by rt");
+    CHECK_ERR("// a comment\n/* a /* nested */ comment */ blob", "t.pov:2:30: 'blob' is not supported by rt");
     CHECK_ERR("#include \"colors.inc\"\nsphere { 0, 1 pigment { Nonexistent } }",
               "t.pov:2:25: expected a colour, checker, a transform or '}' in the pigment, found undeclared identifier 'Nonexistent'");
 }
@@ -415,6 +411,118 @@ static void test_warnings(void)
         CHECK_INT(ps.warnings, 9);
         pov_scene_free(&ps);
     } else printf("  %s\n", err);
+}
+
+/* ---- shapes (validate/pov/shapes.c): the first hit of a ray, errors, warnings ---- */
+/* The first hit along org + t dir in a scene given as text; 0 where none or on error. */
+static int shape_hit(const char *src, rt_vec3 org, rt_vec3 dir, rt_hit *hit)
+{
+    pov_scene ps;
+    char err[512];
+    rt_context ctx;
+    rt_render_desc rd;
+    rt_ray ray;
+    int r;
+    if (!CHECK(load(src, &ps, err, sizeof err) == 0)) { check_note("%s: %s", src, err); return 0; }
+    CHECK(rt_scene_commit(ps.scene) == RT_OK);
+    memset(&rd, 0, sizeof rd);
+    rt_context_init(&ctx, ps.scene, &rd);
+    ray.org = org; ray.dir = dir; ray.tmin = 0; ray.tmax = 1e30;
+    r = rt_intersect(&ctx, &ray, hit);
+    pov_scene_free(&ps);
+    return r;
+}
+
+static void check_shape_hit_(const char *src, double oz, double t, double nz, int line)
+{
+    rt_hit h;
+    double tol = sizeof(rt_real) == sizeof(float) ? 1e-5 : 1e-9;
+    check_case("%s", src);
+    if (t < 0) { CHECK_AT(__FILE__, line, !shape_hit(src, rt_vec(0.01, 0.02, (rt_real)oz), rt_vec(0, 0, 1), &h)); return; }
+    if (!CHECK_AT(__FILE__, line, shape_hit(src, rt_vec(0.01, 0.02, (rt_real)oz), rt_vec(0, 0, 1), &h))) return;
+    CHECK_NEAR_AT(__FILE__, line, h.t, t, tol);
+    if (!isnan(nz)) CHECK_NEAR_AT(__FILE__, line, h.ng.z, nz, 1e-5);
+}
+#define CHECK_SHAPE_HIT(src, oz, t, nz) check_shape_hit_(src, oz, t, nz, __LINE__)
+
+static int collect_one(const char *src, char *warnings_out, size_t n)
+{
+    pov_options o = pov_options_default();
+    pov_scene ps;
+    char err[512];
+    o.warning = collect;
+    warnings[0] = 0;
+    if (!CHECK(pov_load_memory("s.pov", src, strlen(src), &o, &ps, err, sizeof err) == 0)) {
+        check_note("%s: %s", src, err);
+        return 0;
+    }
+    snprintf(warnings_out, n, "%s", warnings);
+    pov_scene_free(&ps);
+    return 1;
+}
+
+static void test_shapes(void)
+{
+    char w[4096];
+    /* rays along +z from z = -5 (or from inside) through x = 0.01, y = 0.02 */
+    CHECK_SHAPE_HIT("box { <-1, -1, 2>, <1, 1, -1> }", -5, 4, -1);         /* corners swapped per axis */
+    CHECK_SHAPE_HIT("box { -1, 1 scale <1, 1, 3> }", -5, 2, -1);
+    CHECK_SHAPE_HIT("box { -1, 1 rotate y * 90 translate z }", 0.5, 1.5, 1);   /* from inside: the far face */
+    CHECK_SHAPE_HIT("box { -1, 1 scale 0.01 translate 5 * x }", -5, -1, 0);
+    CHECK_SHAPE_HIT("cylinder { -z, z, 0.5 }", -5, 4, -1);                  /* the base cap */
+    CHECK_SHAPE_HIT("cylinder { -z, z, 0.5 open }", -5, -1, 0);             /* no caps: along the axis, nothing */
+    CHECK_SHAPE_HIT("cylinder { -z, z, -0.5 }", -5, 4, -1);                 /* POV-Ray squares the radius */
+    CHECK_SHAPE_HIT("cone { -z, 1, z, 0 }", -5, 4, -1);
+    CHECK_SHAPE_HIT("cone { -z, 1, z, 0.5 open }", -5, -1, 0);
+    CHECK_SHAPE_HIT("disc { z, -z, 1 }", -5, 6, -1);
+    CHECK_SHAPE_HIT("disc { z, -z, 1, 0.5 }", -5, -1, 0);                   /* through the hole */
+    CHECK_SHAPE_HIT("disc { z, z, 1, 0 rotate y * 180 }", -5, 4, -1);
+    CHECK_SHAPE_HIT("torus { 2, 0.5 }", -5, 5 - sqrt(pow(2 + sqrt(0.25 - 0.0004), 2) - 0.0001), NAN);
+    CHECK_SHAPE_HIT("torus { 0.5, 0.25 sturm on }", -5, 5 - sqrt(pow(0.5 + sqrt(0.0625 - 0.0004), 2) - 0.0001), NAN);
+    CHECK_SHAPE_HIT("torus { 2, 0.5 rotate x * 90 sturm }", -5, -1, 0);     /* through the hole */
+    CHECK_SHAPE_HIT("quadric { <1, 1, 1>, 0, 0, -4 }", -5, 5 - sqrt(4 - 0.0005), -sqrt(4 - 0.0005) / 2);
+    CHECK_SHAPE_HIT("sphere { 0, 1 scale <1, 1, 2> }", -5, 5 - 2 * sqrt(1 - 0.0005), NAN);
+    CHECK_SHAPE_HIT("sphere { 0, 1 scale <1, 1, 2> rotate y * 90 }", -5, 5 - sqrt(1 - 0.0001 / 4 - 0.0004), NAN);
+    CHECK_SHAPE_HIT("sphere { 0, 1 inverse }", -5, 5 - sqrt(1 - 0.0005), -sqrt(1 - 0.0005));
+    CHECK_SHAPE_HIT("plane { z, 1 inverse }", -5, 6, -1);
+    CHECK_SHAPE_HIT("object { cylinder { -y, y, 1 } rotate x * 90 scale <1, 1, 2> }", -5, 3, -1);
+    /* what POV-Ray refuses */
+    CHECK_ERR("cylinder { y, y, 1 }", "t.pov:1:1: degenerate cylinder: its base point is its cap point (POV-Ray stops here too)");
+    CHECK_ERR("cone { y, 1, y, 2 }", "t.pov:1:1: degenerate cone: its base point is its cap point (POV-Ray stops here too)");
+    CHECK_ERR("cone { y, 1, y, 1 }", "t.pov:1:1: degenerate cone: its base point is its cap point (POV-Ray stops here too)");
+    CHECK_ERR("cylinder { 0, y, 1 translate x open }", "t.pov:1:32: expected an object modifier or '}' in the cylinder, found 'open'");
+    CHECK_ERR("cylinder { 0, y, 1 open open }", "t.pov:1:25: expected an object modifier or '}' in the cylinder, found 'open'");
+    CHECK_ERR("box { 0, 1 sturm }", "t.pov:1:12: expected an object modifier or '}' in the box, found 'sturm'");
+    CHECK_ERR("quadric { <1, 1, 1>, 0, 0, -1 open }", "t.pov:1:31: expected an object modifier or '}' in the quadric, found 'open'");
+    CHECK_ERR("box { 0, 1 matrix <1, 0, 0, 0, 1e-13, 0, 0, 0, 1, 0, 0, 0> }", "t.pov:1:1: the box's transform is singular");
+    /* what rt does not have */
+    CHECK_ERR("cone { 0, -1, y, 1 }", "t.pov:1:1: a cone with a negative radius is not supported by rt");
+    CHECK_ERR("torus { -1, 0.5 }", "t.pov:1:1: a torus with a negative major radius is not supported by rt");
+    /* empty shapes: dropped with a warning, as POV-Ray renders nothing of them */
+    if (collect_one("#version 3.7; global_settings { assumed_gamma 1 }\n"
+                    "cylinder { 0, y, 0 } disc { 0, y, 1, 2 }\n torus { 1, 0 } quadric { 0, 0, 0, 1 } box { 0, 1 }",
+                    w, sizeof w)) {
+        const char *want =
+            "s.pov:2:1: warning: this cylinder is empty (a zero or non-finite size, or a hole as large as the disc) and is dropped, as POV-Ray shows nothing of it\n"
+            "s.pov:2:22: warning: this disc is empty (a zero or non-finite size, or a hole as large as the disc) and is dropped, as POV-Ray shows nothing of it\n"
+            "s.pov:3:2: warning: this torus is empty (a zero or non-finite size, or a hole as large as the disc) and is dropped, as POV-Ray shows nothing of it\n"
+            "s.pov:3:17: warning: this quadric is empty (a zero or non-finite size, or a hole as large as the disc) and is dropped, as POV-Ray shows nothing of it\n";
+        if (!CHECK(strcmp(w, want) == 0)) check_note("got:\n%s  expected:\n%s", w, want);
+    }
+    /* a plain sphere under translate and uniform scale stays rt.h's own sphere */
+    {
+        pov_scene ps;
+        char err[512];
+        if (CHECK(load("sphere { x, 1 scale 2 translate y } sphere { 0, 1 scale <1, 2, 1> } box { 0, 1 }", &ps, err, sizeof err) == 0)) {
+            rt_scene_info info;
+            CHECK(rt_scene_commit(ps.scene) == RT_OK);
+            rt_scene_get_info(ps.scene, &info);
+            CHECK_INT(info.spheres, 1);
+            CHECK_INT(info.objects, 3);
+            CHECK(info.features & RT_FEATURE_USER);
+            pov_scene_free(&ps);
+        } else check_note("%s", err);
+    }
 }
 
 /* ---- counts and settings ---- */
@@ -600,11 +708,11 @@ static void test_includes(void)
         pov_scene_free(&ps);
     } else printf("  %s\n", err);
     /* errors inside an include name that file */
-    write_file(dir, "bad.inc", "#declare X = 1;\n  box { 0, 1 }\n");
+    write_file(dir, "bad.inc", "#declare X = 1;\n  blob { }\n");
     write_file(dir, "bad.pov", "#include \"bad.inc\"\n");
     snprintf(path, sizeof path, "%s/bad.pov", dir);
     CHECK(pov_load(path, &o, &ps, err, sizeof err) != 0);
-    snprintf(want, sizeof want, "%s/bad.inc:2:3: 'box' is not supported by rt", dir);
+    snprintf(want, sizeof want, "%s/bad.inc:2:3: 'blob' is not supported by rt", dir);
     if (!CHECK(strcmp(err, want) == 0)) printf("  got %s\n  expected %s\n", err, want);
     /* a missing include */
     write_file(dir, "missing.pov", "\n  #include \"nowhere.inc\"\n");
@@ -891,6 +999,7 @@ int main(int argc, char **argv)
     RUN(test_srgb);
     RUN(test_errors);
     RUN(test_warnings);
+    RUN(test_shapes);
     RUN(test_scene_contents);
     RUN(test_camera);
     RUN(test_includes);
