@@ -293,7 +293,7 @@ $(T_RESULTS): | $(BUILD)/rt
 # New inputs go to build/fuzz/corpus; crashes to build/fuzz/work (crash-*).
 FUZZ_SECONDS ?= 600
 
-$(BUILD)/fuzz/fuzz_pov: tests/fuzz/fuzz_pov.c $(POV_SRC) $(wildcard validate/pov/*.h) rt.h | deps
+$(BUILD)/fuzz/fuzz_pov: tests/fuzz/fuzz_pov.c $(POV_SRC) $(wildcard validate/pov/*.h) $(HEADERS) | deps
 	@mkdir -p $(@D)
 	@echo "  CC      $@"
 	$(Q)$(CLANG) -std=c99 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -I. $< $(POV_SRC) -o $@ -lm

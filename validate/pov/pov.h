@@ -55,10 +55,18 @@ THE SUBSET
    Objects: sphere, plane, triangle, smooth_triangle, mesh (triangle and smooth_triangle),
    mesh2 (vertex_vectors, normal_vectors, face_indices, normal_indices; a face whose three
    normals are equal is flat, as in POV-Ray; mesh vertices and normals are single precision,
-   as in POV-Ray), union, object { IDENTIFIER or object, modifiers }.
+   as in POV-Ray), union, object { IDENTIFIER or object, modifiers }; box, cylinder [open],
+   cone [open], disc (with a hole radius), torus [sturm [bool]], quadric, as
+   examples/rt_shapes.h shapes on rt.h's user-geometry seam, under any transform (a sphere
+   too where it needs it: under a non-uniform scale, a shear or inverse; otherwise it stays
+   rt.h's own sphere). POV-Ray's degenerate cases: a cylinder or cone whose base is its cap is
+   an error, as in POV-Ray; an empty shape (radius 0, a hole as large as its disc, a zero
+   disc normal, a quadric without A..I) is dropped with a warning, as POV-Ray shows nothing
+   of it; radii POV-Ray squares (cylinder, disc) may be negative.
    Object modifiers: pigment, finish, texture, interior, material, translate, rotate (x then
    y then z, degrees, right-handed matrices), scale (a zero component becomes 1, as in
-   POV-Ray), matrix, transform (blocks, identifiers, inverse), no_shadow; hollow,
+   POV-Ray), matrix, transform (blocks, identifiers, inverse), no_shadow, inverse (inside
+   and outside swapped: a plane's other half-space; not on a union); hollow,
    no_radiosity, split_union and hierarchy are read and have no effect on the image (they
    only concern media, radiosity and bounding). Textures follow POV-Ray: pigment and finish
    modify the object's texture in place, a union's texture goes to its children that have
@@ -73,8 +81,8 @@ THE SUBSET
    the block; ior in a finish (old syntax) goes to the object's interior.
    Interior: ior, fade_distance, fade_power, fade_color.
 
-   Not representable in rt.h, and therefore errors: a sphere under a non-uniform scale, a
-   checker pigment under anything but scale and translate, layered textures, textures per
+   Not representable in rt.h, and therefore errors: a checker pigment under anything but
+   scale and translate, a cone with a negative radius, a torus with a negative major radius, layered textures, textures per
    mesh triangle, backside diffuse, crand, caustics, dispersion, refraction other than 1,
    +UA-style alpha output, focal blur, normals (bumps), every other object, pattern and
    light type, media, fog, sky_sphere, radiosity and photons.

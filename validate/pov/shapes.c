@@ -8,7 +8,7 @@
 #include "pv.h"
 
 #define RT_SHAPES_IMPLEMENTATION
-#include "rt_shapes.h"
+#include "examples/rt_shapes.h"
 
 #include <math.h>
 #include <stdio.h>
