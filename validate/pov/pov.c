@@ -232,6 +232,7 @@ static int pv_load(const char *name, const char *text, size_t len, int from_file
     P->jbp = &P->jb;
     if (setjmp(P->jb)) {
         if (P->scene) rt_scene_destroy(P->scene);
+        pv_keep_free(P->kept);
         pv_free_all(P);
         free(P);
         memset(out, 0, sizeof *out);
@@ -283,6 +284,7 @@ void pov_scene_free(pov_scene *ps)
     if (!ps) return;
     rt_scene_destroy(ps->scene);
     pv_patterns_release(ps->patterns);
+    pv_keep_free(ps->kept);
     memset(ps, 0, sizeof *ps);
 }
 

@@ -73,12 +73,20 @@ THE SUBSET
    Objects: sphere, plane, triangle, smooth_triangle, mesh (triangle and smooth_triangle),
    mesh2 (vertex_vectors, normal_vectors, face_indices, normal_indices; a face whose three
    normals are equal is flat, as in POV-Ray; mesh vertices and normals are single precision,
-   as in POV-Ray), union, object { IDENTIFIER or object, modifiers }.
+   as in POV-Ray), union, object { IDENTIFIER or object, modifiers }; box, cylinder [open],
+   cone [open], disc (with a hole radius), torus [sturm [bool]], quadric, as
+   examples/rt_shapes.h shapes on rt.h's user-geometry seam, under any transform (a sphere
+   too where it needs it: under a non-uniform scale, a shear or inverse; otherwise it stays
+   rt.h's own sphere). POV-Ray's degenerate cases: a cylinder or cone whose base is its cap is
+   an error, as in POV-Ray; an empty shape (radius 0, a hole as large as its disc, a zero
+   disc normal, a quadric without A..I) is dropped with a warning, as POV-Ray shows nothing
+   of it; radii POV-Ray squares (cylinder, disc) may be negative.
    Object modifiers: pigment, finish, texture, interior, material, translate, rotate (x then
    y then z, degrees, right-handed matrices), scale (a zero component becomes 1, as in
-   POV-Ray), matrix, transform (blocks, identifiers, inverse), no_shadow, hollow (fog
-   reaches inside it); no_radiosity, split_union and hierarchy are read and have no effect
-   on the image (they only concern radiosity and bounding). Textures follow POV-Ray: pigment and finish
+   POV-Ray), matrix, transform (blocks, identifiers, inverse), no_shadow, inverse (inside
+   and outside swapped: a plane's other half-space; not on a union), hollow (fog reaches
+   inside it); no_radiosity, split_union and hierarchy are read and have no effect on the
+   image (they only concern radiosity and bounding). Textures follow POV-Ray: pigment and finish
    modify the object's texture in place, a union's texture goes to its children that have
    none, and textures move with the transforms that follow them.
    Pigments: a colour, or a pattern: agate, boxed, bozo, brick, bumps, cells, checker,
@@ -102,8 +110,8 @@ THE SUBSET
    the block; ior in a finish (old syntax) goes to the object's interior.
    Interior: ior, fade_distance, fade_power, fade_color.
 
-   Not representable in rt.h, and therefore errors: a sphere under a non-uniform scale,
-   layered textures, textures per mesh triangle, backside diffuse, crand, caustics,
+   Not representable in rt.h, and therefore errors: a cone with a negative radius, a torus
+   with a negative major radius, layered textures, textures per mesh triangle, backside diffuse, crand, caustics,
    dispersion, refraction other than 1, +UA-style alpha output, normals
    (bumps), pigment_map, pigments inside a colour list, a color_map on checker, hexagon or
    brick, color_map entries out of order, warp, every other object, pattern and light
@@ -175,6 +183,7 @@ typedef struct pov_scene {
     double assumed_gamma;            /* POV_GAMMA_POWER only */
     size_t spheres, planes, triangles, lights, rejected, warnings;
     void *patterns;                  /* the pattern pigments' data, used by scene; internal */
+    void *kept;                      /* what the scene's shapes are made of (pov_scene_free) */
 } pov_scene;
 
 pov_options pov_options_default(void);

@@ -68,6 +68,9 @@ enum {
     X(aperture) X(blur_samples) X(bokeh) X(confidence) X(focal_point) X(media) \
     X(photons) X(radiosity) X(subsurface) X(variance)
 
+/* shapes.c */
+#define PV_KEYWORDS_SHAPES(X) X(box) X(cone) X(disc) X(open) X(quadric) X(sturm) X(torus)
+
 #define PV_KEYWORDS(X) \
     X(abs) X(acos) X(acosh) X(adc_bailout) X(albedo) X(ambient) X(ambient_light) X(angle) \
     X(asin) X(asinh) X(assumed_gamma) X(atan) X(atan2) X(atanh) X(background) X(blue) \
@@ -91,7 +94,8 @@ enum {
     X(triangle) X(true) X(u) X(ultra_wide_angle) X(union) X(up) X(v) X(vaxis_rotate) \
     X(vcross) X(vdot) X(version) X(vertex_vectors) X(vlength) X(vnormalize) X(vrotate) X(x) \
     X(y) X(yes) X(z) \
-    PV_KEYWORDS_LIGHTS(X) PV_KEYWORDS_PATTERN(X) PV_KEYWORDS_LANG(X) PV_KEYWORDS_BEYOND(X)
+    PV_KEYWORDS_LIGHTS(X) PV_KEYWORDS_PATTERN(X) PV_KEYWORDS_LANG(X) PV_KEYWORDS_BEYOND(X) \
+    PV_KEYWORDS_SHAPES(X)
 
 enum {
     K_NONE = 0,
@@ -167,7 +171,8 @@ typedef struct pv_mesh {
     size_t nv, nt;
 } pv_mesh;
 
-enum { N_SPHERE, N_PLANE, N_TRIANGLE, N_SMOOTH, N_MESH, N_UNION, N_LIGHT };
+enum { N_SPHERE, N_PLANE, N_TRIANGLE, N_SMOOTH, N_MESH, N_UNION, N_LIGHT,
+       N_BOX, N_CYLINDER, N_CONE, N_DISC, N_TORUS, N_QUADRIC /* shapes.c */ };
 typedef struct pv_node {
     int kind;
     pv_pos pos;
@@ -175,6 +180,7 @@ typedef struct pv_node {
     pv_texture *tex;               /* NULL: inherited, or the default texture */
     pv_interior *in;
     unsigned flags;
+    int inverse;                   /* 'inverse': inside and outside swapped */
     double g[18];                  /* sphere c r; plane n d; triangle p[3]; smooth p[3] n[3] */
     pv_mesh *mesh;
     struct pv_node **kids;
@@ -290,6 +296,7 @@ typedef struct pv_parser {
     int noise_generator;           /* global_settings noise_generator; 0: by version */
     int number_of_waves;           /* global_settings number_of_waves; 0: 10 */
     struct pv_patterns *patterns;  /* pigment.c: the pattern pigments built */
+    void *kept;                    /* pv_keep's blocks: the scene's, freed with it */
 } pv_parser;
 
 /* ---- the functions the files share, by file ---- */
@@ -402,6 +409,7 @@ pv_node *pv_parse_light(pv_parser *P, const pv_pos *pos);
 void pv_light_world(pv_parser *P, pv_node *n, pv_mat m, rt_light *out);
 void pv_parse_fog(pv_parser *P);
 void pv_build_fogs(pv_parser *P, rt_scene *s);
+int pv_object_mod(pv_parser *P, pv_node *n);
 void pv_prims_add(pv_parser *P, const pv_pos *pos, size_t *acc, size_t n);
 int pv_starts_item(int kw);
 
@@ -426,6 +434,20 @@ void pv_default(pv_parser *P);
 void pv_skip_value(pv_parser *P, const pv_pos *start, int depth);
 /* name { ... } skipped, P->tok being name */
 void pv_skip_block(pv_parser *P);
+
+/* shapes.c: the shapes of rt_shapes.h (box, cylinder, cone, disc, torus, quadric, and
+   spheres and planes as shapes) */
+struct rt_shape;
+void *pv_keep(pv_parser *P, size_t n);            /* zeroed; lives as long as the scene */
+void pv_keep_free(void *chain);
+pv_node *pv_shape_parse(pv_parser *P);             /* at the shape's keyword */
+int pv_is_shape(const pv_node *n);                 /* a kind pv_shape_of takes */
+/* The node's shape under m (its object space to world), kept for the scene's lifetime; one
+   of type RT_SHAPE_NONE (no hits, never inside) where POV-Ray's shape is empty. A plane is
+   a half-space (a linear quadric). The node's inverse flag is left to the caller. */
+struct rt_shape *pv_shape_of(pv_parser *P, const pv_node *n, pv_mat m);
+/* The node as a user primitive of the scene (inverse honoured). */
+void pv_shape_emit(pv_parser *P, rt_scene *scene, const pv_node *n, pv_mat m, int mat, unsigned flags);
 
 /* build.c: the object tree to an rt_scene */
 void pv_build(pv_parser *P, pov_scene *out);
