@@ -128,7 +128,8 @@ USER GEOMETRY (the seam for new shapes, as OptiX's intersection programs, Embree
    intersection program that writes the hits of a ray in (tmin, tmax] nearest first, each with
    its point, outward normal, an error bound for the point, and whether the ray enters or
    leaves the solid (all of them, for CSG; the tracer asks for the nearest only), an optional
-   inside test, a user pointer, a material and object flags. Bounded ones share the BVH with
+   inside test, a user pointer, a material and object flags, and optionally parts with their
+   own materials and flags (a CSG's children). Bounded ones share the BVH with
    the spheres. Secondary rays leave a user hit as they leave rt's own (rt_offset_origin):
    past the point's error bound, which the program reports or rt_user_default_perr() assumes.
    A scene without user primitives runs none of it (RT_FEATURE_USER is clear).
@@ -539,15 +540,22 @@ typedef int (*rt_user_intersect_fn)(const void *user, const rt_ray *ray, rt_user
                                     int max_hits);
 /* The optional inside test: 1 if the point lies inside the solid. */
 typedef int (*rt_user_inside_fn)(const void *user, rt_vec3 p);
+/* The optional parts: a primitive made of parts with their own material and flags (a CSG's
+   children keep theirs) says which a hit's prim is. *material and *flags come in as the
+   primitive's (desc's) and are changed for parts that differ; a material that is no valid
+   id is ignored. A shadow ray passes through a part flagged RT_OBJECT_NO_SHADOW (the
+   program is asked again from that hit on). */
+typedef void (*rt_user_part_fn)(const void *user, uint32_t prim, int *material, unsigned *flags);
 
 typedef struct rt_user_desc {
     rt_vec3 lo, hi;                /* the bounds: every hit lies in the box [lo, hi] */
     int unbounded;                 /* 1: no bounds (lo, hi unused), tested by every ray */
     rt_user_intersect_fn intersect;
     rt_user_inside_fn inside;      /* optional (NULL: never inside) */
-    const void *user;              /* passed to both; must outlive the scene */
+    const void *user;              /* passed to all three; must outlive the scene */
     int material;
     unsigned flags;
+    rt_user_part_fn part;          /* optional (NULL: one part, desc's material and flags) */
 } rt_user_desc;
 
 typedef enum rt_ray_type {
@@ -2580,8 +2588,17 @@ static int rt__hit_user(const rt_scene *s, const rt__rayprep *rp, const rt__user
     uint64_t key;
     if (rp->shadow && (s->objects[u->object].flags & RT_NO_SHADOW)) return 0;
     ray.org = rp->o; ray.dir = rp->d; ray.tmin = tmin; ray.tmax = c->t;
-    h.perr = 0; h.prim = 0; h.entering = 0;
-    if (u->d.intersect(u->d.user, &ray, &h, 1) < 1) return 0;
+    for (;;) {
+        int m = u->d.material;
+        unsigned f = u->d.flags;
+        h.perr = 0; h.prim = 0; h.entering = 0;
+        if (u->d.intersect(u->d.user, &ray, &h, 1) < 1) return 0;
+        if (!rp->shadow || !u->d.part) break;
+        u->d.part(u->d.user, h.prim, &m, &f);
+        if (!(f & RT_OBJECT_NO_SHADOW)) break;
+        if (!(h.t > ray.tmin) || !(h.t < ray.tmax)) return 0;   /* no way on past it */
+        ray.tmin = h.t;
+    }
     key = (uint64_t)(uint32_t)u->object << 32 | h.prim;
     if (!(h.t > tmin) || !(h.t <= c->t) || !rt__closer(h.t, key, c)) return 0;
     if (!rt__finite3(h.p) || !rt__finite3(h.n) || rt__maxabs(h.n) == 0 || !rt__finite(h.perr)) return 0;
@@ -3054,6 +3071,12 @@ static void rt__finish_hit(const rt_scene *s, const rt_ray *ray, const rt__cand 
         h->object = u->object;
         h->material = s->objects[u->object].material;
         h->prim = c->uh.prim;
+        if (u->d.part) {
+            int m = h->material;
+            unsigned f = s->objects[u->object].flags;
+            u->d.part(u->d.user, c->uh.prim, &m, &f);
+            if (m >= 0 && (size_t)m < s->nmaterials) h->material = m;
+        }
         return;
     }
 #endif

@@ -1,0 +1,482 @@
+/* rt_csg.h - constructive solid geometry (POV-Ray's union, merge, intersection, difference,
+   inverse and clipped_by) over examples/rt_shapes.h's solids and closed triangle meshes, as
+   one user primitive of rt.h (rt_scene_add_user). MIT licence, as rt.h.
+
+USAGE
+   In exactly one C or C++ file, after rt.h and rt_shapes.h (with its implementation):
+       #define RT_CSG_IMPLEMENTATION
+       #include "rt_csg.h"
+   A CSG is a tree of rt_csg nodes the caller owns and fills (zero them first, then set the
+   fields), as the shapes it points to; all of it must outlive the scene and is read-only
+   once added:
+
+       rt_shape a, b;
+       rt_csg la = {0}, lb = {0}, d = {0};
+       const rt_csg *kids[2] = { &la, &lb };
+       rt_shape_box(&a, rt_vec(-1, -1, -1), rt_vec(1, 1, 1));
+       rt_shape_sphere(&b, rt_vec(0, 1, 0), 0.8);
+       la.op = RT_CSG_SHAPE; la.shape = &a; la.material = red;
+       lb.op = RT_CSG_SHAPE; lb.shape = &b; lb.material = green; // the cut shows green
+       d.op = RT_CSG_DIFFERENCE; d.kids = kids; d.nkids = 2;
+       rt_csg_prepare(&d);                  // numbers the leaves; after any change
+       rt_scene_add_csg(scene, &d, 0, NULL);
+
+   Why a companion header: CSG needs nothing of rt.h's insides (it is built on the user
+   geometry seam: all hits along a ray with entering/leaving, an inside test, and parts with
+   their own materials and flags) and nothing of POV-Ray's scene language; a C user wants a
+   drilled box without a scene file.
+
+SEMANTICS (POV-Ray 3.7's)
+   Every node is a solid with an inside, and shows the surfaces of its leaves that survive:
+   union         all the children's surfaces (inner ones too); inside any child.
+   merge         a child's surface where it is inside no other child; inside any child.
+   intersection  a child's surface where it is inside every other child; inside all.
+   difference    kids[0] minus the others: kids[0]'s surface where inside none of the
+                 others, another's (its normal turned) where inside kids[0] and none of the
+                 rest; inside kids[0] and no other.
+   inverse       (a flag of any node) the complement: inside swapped, normals turned.
+   clip          (clipped_by) a solid whose inside keeps the node's surfaces; its own
+                 surfaces never show; the node's inside is also confined to it (as POV-Ray's
+                 inside test, which checks the clipping objects first).
+   A mesh leaf is solid if it has an inside vector (POV-Ray's inside_vector): a point is
+   inside when the ray from it along that vector crosses the mesh an odd number of times;
+   without one it is never inside (a mesh is only a surface).
+   Which surface survives is decided by the other children's inside tests at the hit point,
+   which the shapes compute on the surface itself (a box face's coordinate is exact). So the
+   rule on coincident surfaces is the shapes' boundary rule, as in POV-Ray: a box or a
+   cylinder holds its boundary (a point on it is inside), a sphere, a torus, a quadric and
+   a plane do not. difference { box { -1, 1 } box { <-1,-1,-1>, <0,1,1> } } therefore shows,
+   as POV-Ray does, the second box's faces where they lie on the first box's.
+   A hit keeps its leaf's point and error bound, and reports prim = its leaf's part number
+   (rt_csg_prepare), whose material and flags (RT_OBJECT_NO_SHADOW) rt.h uses; a leaf's
+   material < 0 means the primitive's.
+
+FUNCTIONS
+   rt_result rt_csg_prepare(rt_csg *root);
+       Numbers the leaves (parts), computes the bounds; RT_ERROR_INVALID_ARGUMENT for a node
+       without children, a leaf without its shape or an unknown op, RT_ERROR_DEGENERATE for
+       a shape whose constructor failed.
+   int rt_csg_intersect(const rt_csg *root, const rt_ray *ray, rt_user_hit *hits, int max);
+       rt_user_intersect_fn's contract: the surviving hits in (tmin, tmax], nearest first.
+   int rt_csg_inside(const rt_csg *root, rt_vec3 p);
+   const rt_csg *rt_csg_part(const rt_csg *root, uint32_t part);    the leaf, or NULL
+   void rt_csg_desc(const rt_csg *root, int material, unsigned flags, rt_user_desc *d);
+   rt_result rt_scene_add_csg(rt_scene *sc, const rt_csg *root, int material, unsigned flags,
+                              int *object);
+   rt_result rt_csg_mesh_init(rt_csg_mesh *m);   its bounds (after pos, idx, nt are set)
+
+COST
+   A ray is tested against every leaf of the tree (after the tree's own bound, in rt's
+   BVH); a mesh leaf against all its triangles. Meant for CSG of a few shapes, as in scenes.
+*/
+#ifndef RT_INCLUDE_RT_CSG_H
+#define RT_INCLUDE_RT_CSG_H
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef enum rt_csg_op {
+    RT_CSG_SHAPE = 0, RT_CSG_MESH, RT_CSG_UNION, RT_CSG_MERGE, RT_CSG_INTERSECTION,
+    RT_CSG_DIFFERENCE
+} rt_csg_op;
+
+typedef struct rt_csg_mesh {
+    const rt_real *pos;            /* 3 per vertex, world space */
+    const uint32_t *idx;           /* 3 per triangle; its winding gives the outward normal */
+    size_t nt;
+    int solid;                     /* 1: inside_vector below makes it a solid */
+    rt_vec3 inside_vector;
+    rt_vec3 lo, hi;                /* set by rt_csg_mesh_init */
+} rt_csg_mesh;
+
+typedef struct rt_csg {
+    rt_csg_op op;
+    const rt_shape *shape;         /* RT_CSG_SHAPE */
+    const rt_csg_mesh *mesh;       /* RT_CSG_MESH */
+    const struct rt_csg *const *kids;
+    int nkids;
+    int inverse;
+    const struct rt_csg *clip;     /* clipped_by (NULL: none); its parts never show */
+    int material;                  /* leaves: the part's material (< 0: the primitive's) */
+    unsigned flags;                /* leaves: the part's flags (RT_OBJECT_NO_SHADOW) */
+    /* set by rt_csg_prepare */
+    uint32_t first_part, parts;    /* the parts of this subtree */
+    int bounded;
+    rt_vec3 lo, hi;
+} rt_csg;
+
+RTDEF rt_result rt_csg_mesh_init(rt_csg_mesh *m);
+RTDEF rt_result rt_csg_prepare(rt_csg *root);
+RTDEF int rt_csg_intersect(const rt_csg *root, const rt_ray *ray, rt_user_hit *hits, int max);
+RTDEF int rt_csg_inside(const rt_csg *root, rt_vec3 p);
+RTDEF const rt_csg *rt_csg_part(const rt_csg *root, uint32_t part);
+RTDEF void rt_csg_desc(const rt_csg *root, int material, unsigned flags, rt_user_desc *d);
+RTDEF rt_result rt_scene_add_csg(rt_scene *sc, const rt_csg *root, int material, unsigned flags,
+                                 int *object);
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* RT_INCLUDE_RT_CSG_H */
+
+#ifdef RT_CSG_IMPLEMENTATION
+#ifndef RT_CSG_IMPLEMENTATION_DONE
+#define RT_CSG_IMPLEMENTATION_DONE
+
+#include <float.h>
+#include <math.h>
+#include <string.h>
+
+#define RT__CSG_BUF 16             /* a child's hits asked for at once */
+
+static void rt__csg_grow(rt_vec3 *lo, rt_vec3 *hi, rt_vec3 p)
+{
+    if (p.x < lo->x) lo->x = p.x;
+    if (p.y < lo->y) lo->y = p.y;
+    if (p.z < lo->z) lo->z = p.z;
+    if (p.x > hi->x) hi->x = p.x;
+    if (p.y > hi->y) hi->y = p.y;
+    if (p.z > hi->z) hi->z = p.z;
+}
+
+RTDEF rt_result rt_csg_mesh_init(rt_csg_mesh *m)
+{
+    size_t i;
+    double e, big = 0;
+    if (!m || !m->pos || !m->idx || !m->nt) return RT_ERROR_INVALID_ARGUMENT;
+    m->lo = rt_vec((rt_real)DBL_MAX, (rt_real)DBL_MAX, (rt_real)DBL_MAX);
+    m->hi = rt_vec(-(rt_real)DBL_MAX, -(rt_real)DBL_MAX, -(rt_real)DBL_MAX);
+    for (i = 0; i < 3 * m->nt; i++) {
+        const rt_real *v = m->pos + 3 * (size_t)m->idx[i];
+        if (!(v[0] - v[0] == 0) || !(v[1] - v[1] == 0) || !(v[2] - v[2] == 0)) return RT_ERROR_DEGENERATE;
+        rt__csg_grow(&m->lo, &m->hi, rt_vec(v[0], v[1], v[2]));
+    }
+    big = fabs((double)m->lo.x);
+    if (fabs((double)m->lo.y) > big) big = fabs((double)m->lo.y);
+    if (fabs((double)m->lo.z) > big) big = fabs((double)m->lo.z);
+    if (fabs((double)m->hi.x) > big) big = fabs((double)m->hi.x);
+    if (fabs((double)m->hi.y) > big) big = fabs((double)m->hi.y);
+    if (fabs((double)m->hi.z) > big) big = fabs((double)m->hi.z);
+    e = 1e-6 * big + 1e-30;
+    m->lo = rt_vec((rt_real)(m->lo.x - e), (rt_real)(m->lo.y - e), (rt_real)(m->lo.z - e));
+    m->hi = rt_vec((rt_real)(m->hi.x + e), (rt_real)(m->hi.y + e), (rt_real)(m->hi.z + e));
+    return RT_OK;
+}
+
+static rt_result rt__csg_number(rt_csg *n, uint32_t *next, int depth)
+{
+    int i;
+    rt_result r;
+    if (depth > 1000) return RT_ERROR_INVALID_ARGUMENT;
+    n->first_part = *next;
+    if (n->op == RT_CSG_SHAPE || n->op == RT_CSG_MESH) {
+        rt_user_desc d;
+        if (n->op == RT_CSG_SHAPE) {
+            if (!n->shape) return RT_ERROR_INVALID_ARGUMENT;
+            if (n->shape->type == RT_SHAPE_NONE) return RT_ERROR_DEGENERATE;
+            rt_shape_desc(n->shape, 0, 0, &d);
+            n->bounded = !d.unbounded; n->lo = d.lo; n->hi = d.hi;
+        } else {
+            if (!n->mesh) return RT_ERROR_INVALID_ARGUMENT;
+            n->bounded = 1; n->lo = n->mesh->lo; n->hi = n->mesh->hi;
+        }
+        n->parts = 1;
+        (*next)++;
+    } else {
+        if (n->op < RT_CSG_UNION || n->op > RT_CSG_DIFFERENCE || !n->kids || n->nkids < 1)
+            return RT_ERROR_INVALID_ARGUMENT;
+        n->bounded = 0;
+        for (i = 0; i < n->nkids; i++) {
+            rt_csg *k = (rt_csg *)n->kids[i];
+            if (!k) return RT_ERROR_INVALID_ARGUMENT;
+            if ((r = rt__csg_number(k, next, depth + 1)) != RT_OK) return r;
+            if (k->inverse) k->bounded = 0;
+        }
+        /* the bounds: where every surviving surface lies */
+        if (n->op == RT_CSG_UNION || n->op == RT_CSG_MERGE) {
+            n->bounded = 1;
+            for (i = 0; i < n->nkids; i++) {
+                const rt_csg *k = n->kids[i];
+                if (!k->bounded) { n->bounded = 0; break; }
+                if (i == 0) { n->lo = k->lo; n->hi = k->hi; }
+                else { rt__csg_grow(&n->lo, &n->hi, k->lo); rt__csg_grow(&n->lo, &n->hi, k->hi); }
+            }
+        } else {
+            /* intersection: within every bounded child; difference: within kids[0] */
+            int last = n->op == RT_CSG_DIFFERENCE ? 1 : n->nkids;
+            for (i = 0; i < last; i++) {
+                const rt_csg *k = n->kids[i];
+                if (!k->bounded) continue;
+                if (!n->bounded) { n->bounded = 1; n->lo = k->lo; n->hi = k->hi; continue; }
+                if (k->lo.x > n->lo.x) n->lo.x = k->lo.x;
+                if (k->lo.y > n->lo.y) n->lo.y = k->lo.y;
+                if (k->lo.z > n->lo.z) n->lo.z = k->lo.z;
+                if (k->hi.x < n->hi.x) n->hi.x = k->hi.x;
+                if (k->hi.y < n->hi.y) n->hi.y = k->hi.y;
+                if (k->hi.z < n->hi.z) n->hi.z = k->hi.z;
+            }
+        }
+        n->parts = *next - n->first_part;
+    }
+    if (n->clip) {
+        uint32_t none = 0;     /* the clip's parts never show: numbered on their own */
+        rt_csg *c = (rt_csg *)n->clip;
+        if ((r = rt__csg_number(c, &none, depth + 1)) != RT_OK) return r;
+        if (c->inverse) c->bounded = 0;
+        if (c->bounded) {
+            if (!n->bounded) { n->bounded = 1; n->lo = c->lo; n->hi = c->hi; }
+            else {
+                if (c->lo.x > n->lo.x) n->lo.x = c->lo.x;
+                if (c->lo.y > n->lo.y) n->lo.y = c->lo.y;
+                if (c->lo.z > n->lo.z) n->lo.z = c->lo.z;
+                if (c->hi.x < n->hi.x) n->hi.x = c->hi.x;
+                if (c->hi.y < n->hi.y) n->hi.y = c->hi.y;
+                if (c->hi.z < n->hi.z) n->hi.z = c->hi.z;
+            }
+        }
+    }
+    /* an empty box (disjoint children) is kept as a point: nothing survives there */
+    if (n->bounded) {
+        if (n->hi.x < n->lo.x) n->hi.x = n->lo.x;
+        if (n->hi.y < n->lo.y) n->hi.y = n->lo.y;
+        if (n->hi.z < n->lo.z) n->hi.z = n->lo.z;
+    }
+    return RT_OK;
+}
+
+RTDEF rt_result rt_csg_prepare(rt_csg *root)
+{
+    uint32_t next = 0;
+    if (!root) return RT_ERROR_INVALID_ARGUMENT;
+    return rt__csg_number(root, &next, 0);
+}
+
+/* ---- meshes: every triangle tested (Moller-Trumbore in double) ---- */
+typedef struct rt__csg_tri { double t, n[3]; } rt__csg_tri;
+
+static int rt__csg_tri_hit(const rt_csg_mesh *m, size_t i, const double o[3], const double d[3], double *t,
+                           double n[3])
+{
+    const rt_real *a = m->pos + 3 * (size_t)m->idx[3 * i], *b = m->pos + 3 * (size_t)m->idx[3 * i + 1],
+                  *c = m->pos + 3 * (size_t)m->idx[3 * i + 2];
+    double e1[3], e2[3], p[3], q[3], s[3], det, u, v;
+    int k;
+    for (k = 0; k < 3; k++) { e1[k] = (double)b[k] - a[k]; e2[k] = (double)c[k] - a[k]; s[k] = o[k] - a[k]; }
+    p[0] = d[1] * e2[2] - d[2] * e2[1]; p[1] = d[2] * e2[0] - d[0] * e2[2]; p[2] = d[0] * e2[1] - d[1] * e2[0];
+    det = e1[0] * p[0] + e1[1] * p[1] + e1[2] * p[2];
+    if (det == 0) return 0;
+    u = (s[0] * p[0] + s[1] * p[1] + s[2] * p[2]) / det;
+    if (!(u >= 0 && u <= 1)) return 0;
+    q[0] = s[1] * e1[2] - s[2] * e1[1]; q[1] = s[2] * e1[0] - s[0] * e1[2]; q[2] = s[0] * e1[1] - s[1] * e1[0];
+    v = (d[0] * q[0] + d[1] * q[1] + d[2] * q[2]) / det;
+    if (!(v >= 0 && u + v <= 1)) return 0;
+    *t = (e2[0] * q[0] + e2[1] * q[1] + e2[2] * q[2]) / det;
+    n[0] = e1[1] * e2[2] - e1[2] * e2[1]; n[1] = e1[2] * e2[0] - e1[0] * e2[2]; n[2] = e1[0] * e2[1] - e1[1] * e2[0];
+    return 1;
+}
+
+static int rt__csg_mesh_inside(const rt_csg_mesh *m, rt_vec3 p)
+{
+    double o[3], d[3], t, n[3];
+    size_t i;
+    int odd = 0;
+    if (!m->solid) return 0;
+    o[0] = p.x; o[1] = p.y; o[2] = p.z;
+    d[0] = m->inside_vector.x; d[1] = m->inside_vector.y; d[2] = m->inside_vector.z;
+    for (i = 0; i < m->nt; i++)
+        if (rt__csg_tri_hit(m, i, o, d, &t, n) && t > 0) odd ^= 1;
+    return odd;
+}
+
+/* Inserts h into the sorted list l (n of at most max); returns the new count. */
+static int rt__csg_insert(rt_user_hit *l, int n, int max, const rt_user_hit *h)
+{
+    int j;
+    if (n == max) {
+        if (!(h->t < l[n - 1].t)) return n;
+        n--;
+    }
+    for (j = n; j > 0 && l[j - 1].t > h->t; j--) l[j] = l[j - 1];
+    l[j] = *h;
+    return n + 1;
+}
+
+static int rt__csg_mesh_hits(const rt_csg_mesh *m, const rt_ray *ray, rt_user_hit *out, int max, uint32_t part)
+{
+    double o[3], d[3], t, n[3], dn;
+    size_t i;
+    int k = 0;
+    o[0] = ray->org.x; o[1] = ray->org.y; o[2] = ray->org.z;
+    d[0] = ray->dir.x; d[1] = ray->dir.y; d[2] = ray->dir.z;
+    for (i = 0; i < m->nt; i++) {
+        rt_user_hit h;
+        double nl;
+        if (!rt__csg_tri_hit(m, i, o, d, &t, n)) continue;
+        if (!(t > (double)ray->tmin) || !(t <= (double)ray->tmax)) continue;
+        nl = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+        if (!(nl > 0)) continue;
+        dn = n[0] * d[0] + n[1] * d[1] + n[2] * d[2];
+        h.t = (rt_real)t;
+        h.p = rt_vec((rt_real)(o[0] + t * d[0]), (rt_real)(o[1] + t * d[1]), (rt_real)(o[2] + t * d[2]));
+        h.n = rt_vec((rt_real)(n[0] / nl), (rt_real)(n[1] / nl), (rt_real)(n[2] / nl));
+        h.perr = 0;
+        h.perr = rt_user_default_perr(ray, &h);
+        h.entering = dn < 0;
+        h.prim = part;
+        k = rt__csg_insert(out, k, max, &h);
+    }
+    return k;
+}
+
+static int rt__csg_in(const rt_csg *n, rt_vec3 p, int depth);
+
+/* Whether a hit of kids[k] at p survives node n (not its clip, not its inverse). */
+static int rt__csg_keeps(const rt_csg *n, int k, rt_vec3 p, int depth)
+{
+    int j;
+    switch (n->op) {
+    case RT_CSG_UNION: return 1;
+    case RT_CSG_MERGE:
+        for (j = 0; j < n->nkids; j++)
+            if (j != k && rt__csg_in(n->kids[j], p, depth)) return 0;
+        return 1;
+    case RT_CSG_INTERSECTION:
+        for (j = 0; j < n->nkids; j++)
+            if (j != k && !rt__csg_in(n->kids[j], p, depth)) return 0;
+        return 1;
+    case RT_CSG_DIFFERENCE:
+        if (k != 0 && !rt__csg_in(n->kids[0], p, depth)) return 0;
+        for (j = 1; j < n->nkids; j++)
+            if (j != k && rt__csg_in(n->kids[j], p, depth)) return 0;
+        return 1;
+    default: return 0;
+    }
+}
+
+static int rt__csg_in(const rt_csg *n, rt_vec3 p, int depth)
+{
+    int in = 0, j;
+    if (depth > 1000) return 0;
+    if (n->clip && !rt__csg_in(n->clip, p, depth + 1)) return 0;
+    switch (n->op) {
+    case RT_CSG_SHAPE: in = rt_shape_inside(n->shape, p); break;
+    case RT_CSG_MESH: in = rt__csg_mesh_inside(n->mesh, p); break;
+    case RT_CSG_UNION: case RT_CSG_MERGE:
+        for (j = 0; j < n->nkids && !in; j++) in = rt__csg_in(n->kids[j], p, depth + 1);
+        break;
+    case RT_CSG_INTERSECTION:
+        in = 1;
+        for (j = 0; j < n->nkids && in; j++) in = rt__csg_in(n->kids[j], p, depth + 1);
+        break;
+    case RT_CSG_DIFFERENCE:
+        in = rt__csg_in(n->kids[0], p, depth + 1);
+        for (j = 1; j < n->nkids && in; j++) in = !rt__csg_in(n->kids[j], p, depth + 1);
+        break;
+    default: in = 0;
+    }
+    return in != n->inverse;
+}
+
+/* The hits of n in (tmin, tmax], nearest first, at most max: each source (the leaf's own
+   surface, or each child) is asked for its hits a buffer at a time, and those that survive
+   n (its op, then its clip) are merged in; once max are held, later ones are not asked. */
+static int rt__csg_hits(const rt_csg *n, const rt_ray *ray, rt_user_hit *out, int max, int depth)
+{
+    rt_user_hit buf[RT__CSG_BUF];
+    rt_ray r;
+    int leaf = n->op == RT_CSG_SHAPE || n->op == RT_CSG_MESH;
+    int k = 0, c, i, m, ns = leaf ? 1 : n->nkids;
+    if (depth > 1000) return 0;
+    for (c = 0; c < ns; c++) {
+        r = *ray;
+        if (k == max) r.tmax = out[k - 1].t;
+        for (;;) {
+            if (n->op == RT_CSG_SHAPE) m = rt_shape_intersect(n->shape, &r, buf, RT__CSG_BUF);
+            else if (n->op == RT_CSG_MESH) m = rt__csg_mesh_hits(n->mesh, &r, buf, RT__CSG_BUF, 0);
+            else m = rt__csg_hits(n->kids[c], &r, buf, RT__CSG_BUF, depth + 1);
+            for (i = 0; i < m; i++) {
+                rt_user_hit h = buf[i];
+                if (leaf) h.prim = n->first_part;
+                else if (!rt__csg_keeps(n, c, h.p, depth + 1)) continue;
+                if (n->op == RT_CSG_DIFFERENCE && c > 0) {
+                    h.n = rt_vec(-h.n.x, -h.n.y, -h.n.z);
+                    h.entering = !h.entering;
+                }
+                if (n->clip && !rt__csg_in(n->clip, h.p, depth + 1)) continue;
+                if (n->inverse) {
+                    h.n = rt_vec(-h.n.x, -h.n.y, -h.n.z);
+                    h.entering = !h.entering;
+                }
+                k = rt__csg_insert(out, k, max, &h);
+            }
+            if (m < RT__CSG_BUF || !(buf[m - 1].t > r.tmin)) break;
+            r.tmin = buf[m - 1].t;           /* the buffer filled: ask again from there */
+            if (k == max) r.tmax = out[k - 1].t;
+            if (!(r.tmin < r.tmax)) break;
+        }
+    }
+    return k;
+}
+
+RTDEF int rt_csg_intersect(const rt_csg *root, const rt_ray *ray, rt_user_hit *hits, int max)
+{
+    if (!root || !ray || !hits || max < 1) return 0;
+    return rt__csg_hits(root, ray, hits, max, 0);
+}
+
+RTDEF int rt_csg_inside(const rt_csg *root, rt_vec3 p) { return root ? rt__csg_in(root, p, 0) : 0; }
+
+RTDEF const rt_csg *rt_csg_part(const rt_csg *n, uint32_t part)
+{
+    while (n && part >= n->first_part && part < n->first_part + n->parts) {
+        int i;
+        const rt_csg *next = NULL;
+        if (n->op == RT_CSG_SHAPE || n->op == RT_CSG_MESH) return n;
+        for (i = 0; i < n->nkids; i++)
+            if (part >= n->kids[i]->first_part && part < n->kids[i]->first_part + n->kids[i]->parts) {
+                next = n->kids[i];
+                break;
+            }
+        n = next;
+    }
+    return NULL;
+}
+
+static int rt__csg_intersect_fn(const void *user, const rt_ray *ray, rt_user_hit *hits, int max)
+{
+    return rt_csg_intersect((const rt_csg *)user, ray, hits, max);
+}
+static int rt__csg_inside_fn(const void *user, rt_vec3 p) { return rt_csg_inside((const rt_csg *)user, p); }
+static void rt__csg_part_fn(const void *user, uint32_t prim, int *material, unsigned *flags)
+{
+    const rt_csg *leaf = rt_csg_part((const rt_csg *)user, prim);
+    if (!leaf) return;
+    if (leaf->material >= 0) *material = leaf->material;
+    *flags |= leaf->flags;
+}
+
+RTDEF void rt_csg_desc(const rt_csg *root, int material, unsigned flags, rt_user_desc *d)
+{
+    memset(d, 0, sizeof *d);
+    d->intersect = rt__csg_intersect_fn;
+    d->inside = rt__csg_inside_fn;
+    d->part = rt__csg_part_fn;
+    d->user = root;
+    d->material = material;
+    d->flags = flags;
+    if (root->bounded) { d->lo = root->lo; d->hi = root->hi; }
+    else d->unbounded = 1;
+}
+
+RTDEF rt_result rt_scene_add_csg(rt_scene *sc, const rt_csg *root, int material, unsigned flags, int *object)
+{
+    rt_user_desc d;
+    if (object) *object = -1;
+    if (!sc || !root) return RT_ERROR_INVALID_ARGUMENT;
+    rt_csg_desc(root, material, flags, &d);
+    return rt_scene_add_user(sc, &d, object);
+}
+
+#endif /* RT_CSG_IMPLEMENTATION_DONE */
+#endif /* RT_CSG_IMPLEMENTATION */
