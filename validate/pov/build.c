@@ -7,13 +7,16 @@
 
 /* ---- from the object tree to rt.h ---- */
 #define PV_MTAB 4096
-typedef struct pv_emitter {
+struct pv_emitter {
     pv_parser *P;
     rt_scene *s;
     rt_material *mats;
     int *tab;                      /* open addressing: material index + 1 */
     size_t nmats, cmats, ntab;
-} pv_emitter;
+};
+
+rt_scene *pv_emitter_scene(pv_emitter *E) { return E->s; }
+pv_parser *pv_emitter_parser(pv_emitter *E) { return E->P; }
 
 static int pv_is_identity(pv_mat m)
 {
@@ -31,7 +34,7 @@ static void pv_check(pv_parser *P, rt_result r, const pv_pos *pos)
     else if (r != RT_OK) pv_fail(P, pos, "rt.h refused this object: %s", rt_result_string(r));
 }
 
-static int pv_material_id(pv_emitter *E, const pv_texture *tex, pv_mat texw, const pv_interior *in)
+int pv_material_id(pv_emitter *E, const pv_texture *tex, pv_mat texw, const pv_interior *in)
 {
     pv_parser *P = E->P;
     rt_material m;
@@ -136,6 +139,10 @@ static void pv_emit(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, 
     pv_parser *P = E->P;
     pv_mat m;
     int mat, k;
+    if (n->kind == N_CSG || n->kind == N_BOX || n->inverse || n->clip) {
+        pv_emit_csg(E, n, w, tex, texw, in, flags);
+        return;
+    }
     pv_compose(m, w, n->m);
     flags |= n->flags;
     if (n->tex) { tex = n->tex; texw = w; }

@@ -103,7 +103,11 @@ static int pv_object_mod(pv_parser *P, pv_node *n)
         pv_optional_bool(P);
         return 1;
     case K_inverse:
-        pv_fail(P, &pos, "'inverse' is not supported by rt");
+        n->inverse = !n->inverse;
+        return 1;
+    case K_clipped_by: case K_bounded_by:
+        pv_parse_clip(P, n, kw);
+        return 1;
     case K_color: case K_colour: case K_rgb: case K_rgbf: case K_rgbt: case K_rgbft:
     case K_red: case K_green: case K_blue: case K_filter: case K_transmit: {
         double c[5];
@@ -117,7 +121,7 @@ static int pv_object_mod(pv_parser *P, pv_node *n)
 }
 
 /* Modifiers up to and including the closing '}'. */
-static void pv_object_mods(pv_parser *P, pv_node *n, const char *what)
+void pv_object_mods(pv_parser *P, pv_node *n, const char *what)
 {
     for (;;) {
         pv_next(P);
@@ -525,6 +529,10 @@ pv_node *pv_object(pv_parser *P)
         return pv_parse_mesh2(P, &pos);
     case K_light_source:
         return pv_parse_light(P, &pos);
+    case K_intersection: case K_difference: case K_merge:
+        return pv_parse_csg(P, &pos, P->tok.kw);
+    case K_box:
+        return pv_parse_box(P, &pos);
     case K_union: {
         size_t cap = 0;
         n = pv_node_new(P, N_UNION, &pos);
@@ -583,8 +591,8 @@ pv_node *pv_object(pv_parser *P)
 static int pv_is_pov_object(int kw)
 {
     static const char *const names[] = {
-        "bicubic_patch", "blob", "box", "cone", "cubic", "difference", "disc", "height_field",
-        "intersection", "isosurface", "julia_fractal", "lathe", "light_group", "merge", "ovus",
+        "bicubic_patch", "blob", "cone", "cubic", "disc", "height_field",
+        "isosurface", "julia_fractal", "lathe", "light_group", "ovus",
         "parametric", "poly", "polygon", "polynomial", "prism", "quadric", "quartic", "sor",
         "sphere_sweep", "superellipsoid", "text", "torus"
     };

@@ -83,6 +83,25 @@ void *pv_realloc(pv_parser *P, void *p, size_t n)
     return (char *)nb + PV_HDR;
 }
 
+/* Blocks that outlive the load: what the scene's user primitives point into. */
+void *pv_keep(pv_parser *P, size_t n)
+{
+    void **b = (void **)calloc(1, PV_HDR + n);
+    if (!b) pv_fail(P, NULL, "out of memory");
+    *b = P->kept;
+    P->kept = b;
+    return (char *)b + PV_HDR;
+}
+
+void pv_kept_free(void *kept)
+{
+    while (kept) {
+        void *next = *(void **)kept;
+        free(kept);
+        kept = next;
+    }
+}
+
 static void pv_free_all(pv_parser *P)
 {
     pv_block *b = P->blocks.next;
@@ -168,6 +187,7 @@ static int pv_load(const char *name, const char *text, size_t len, int from_file
     if (!P->opt.max_primitives) P->opt.max_primitives = 100000000;
     if (setjmp(P->jb)) {
         if (P->scene) rt_scene_destroy(P->scene);
+        pv_kept_free(P->kept);
         pv_free_all(P);
         free(P);
         memset(out, 0, sizeof *out);
@@ -197,6 +217,7 @@ static int pv_load(const char *name, const char *text, size_t len, int from_file
     }
     pv_frame(P);
     pv_build(P, out);
+    out->kept = P->kept;
     pv_free_all(P);
     free(P);
     return 0;
@@ -217,6 +238,7 @@ void pov_scene_free(pov_scene *ps)
 {
     if (!ps) return;
     rt_scene_destroy(ps->scene);
+    pv_kept_free(ps->kept);
     memset(ps, 0, sizeof *ps);
 }
 

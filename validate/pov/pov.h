@@ -127,6 +127,7 @@ typedef struct pov_scene {
     pov_gamma_mode gamma_mode;
     double assumed_gamma;            /* POV_GAMMA_POWER only */
     size_t spheres, planes, triangles, lights, rejected, warnings;
+    void *kept;                      /* what the scene's user geometry points into (private) */
 } pov_scene;
 
 pov_options pov_options_default(void);

@@ -35,6 +35,9 @@ enum {
     TK_EOF = 256, TK_NUM, TK_STR, TK_IDENT, TK_KW, TK_DIR, TK_LE, TK_GE, TK_NE
 };
 
+/* CSG (csg.c); box is read there until the shapes land */
+#define PV_KEYWORDS_CSG(X) X(bounded_by) X(box) X(clipped_by) X(difference) X(intersection) X(merge)
+
 #define PV_KEYWORDS(X) \
     X(abs) X(acos) X(acosh) X(adc_bailout) X(albedo) X(ambient) X(ambient_light) X(angle) \
     X(asin) X(asinh) X(assumed_gamma) X(atan) X(atan2) X(atanh) X(background) X(blue) \
@@ -57,7 +60,7 @@ enum {
     X(srgbft) X(srgbt) X(t) X(tan) X(tanh) X(texture) X(transform) X(translate) X(transmit) \
     X(triangle) X(true) X(u) X(ultra_wide_angle) X(union) X(up) X(v) X(vaxis_rotate) \
     X(vcross) X(vdot) X(version) X(vertex_vectors) X(vlength) X(vnormalize) X(vrotate) X(x) \
-    X(y) X(yes) X(z)
+    X(y) X(yes) X(z) PV_KEYWORDS_CSG(X)
 
 enum {
     K_NONE = 0,
@@ -123,7 +126,9 @@ typedef struct pv_mesh {
     size_t nv, nt;
 } pv_mesh;
 
-enum { N_SPHERE, N_PLANE, N_TRIANGLE, N_SMOOTH, N_MESH, N_UNION, N_LIGHT };
+enum { N_SPHERE, N_PLANE, N_TRIANGLE, N_SMOOTH, N_MESH, N_UNION, N_LIGHT,
+       N_CSG,                      /* csg.c: intersection, difference, merge (csg: its rt_csg_op) */
+       N_BOX };                    /* csg.c: g = corner1, corner2 */
 typedef struct pv_node {
     int kind;
     pv_pos pos;
@@ -138,6 +143,8 @@ typedef struct pv_node {
     rt_light light;                /* its position is g[0..2] */
     size_t prims;                  /* primitives this subtree becomes */
     int depth;                     /* levels of unions below it */
+    int csg, inverse;              /* csg.c: N_CSG's op; inverse (any object) */
+    struct pv_node *clip;          /* csg.c: clipped_by (an N_CSG intersection), or NULL */
 } pv_node;
 
 typedef struct pv_camera {
@@ -192,6 +199,7 @@ typedef struct pv_parser {
     size_t prims;
     rt_scene *scene;
     size_t warnings, rejected;
+    void *kept;                    /* pv_keep blocks: they go with the scene (user geometry) */
 } pv_parser;
 
 /* ---- the functions the files share, by file ---- */
@@ -212,6 +220,8 @@ void pv_free(pv_parser *P, void *p);
 void *pv_realloc(pv_parser *P, void *p, size_t n);
 void pv_grow(pv_parser *P, void **arr, size_t *cap, size_t n, size_t elem);
 char *pv_strndup(pv_parser *P, const char *s, size_t n);
+void *pv_keep(pv_parser *P, size_t n);   /* zeroed, freed with the scene (pov_scene_free) */
+void pv_kept_free(void *kept);
 
 /* lex.c: keywords, symbols, tokens, files and #include */
 extern const char *const pv_directive_names[D_COUNT];
@@ -274,6 +284,7 @@ void pv_parse_material(pv_parser *P, pv_material *M);
 /* object.c: objects, meshes, lights */
 pv_node *pv_object(pv_parser *P);
 void pv_prims_add(pv_parser *P, const pv_pos *pos, size_t *acc, size_t n);
+void pv_object_mods(pv_parser *P, pv_node *n, const char *what);
 
 /* scene.c: camera, global settings, background, the top level */
 double pv_effective_version(const pv_parser *P);
@@ -283,6 +294,17 @@ void pv_frame(pv_parser *P);
 void pv_directive(pv_parser *P);
 
 /* build.c: the object tree to an rt_scene */
+typedef struct pv_emitter pv_emitter;
 void pv_build(pv_parser *P, pov_scene *out);
+int pv_material_id(pv_emitter *E, const pv_texture *tex, pv_mat texw, const pv_interior *in);
+rt_scene *pv_emitter_scene(pv_emitter *E);
+pv_parser *pv_emitter_parser(pv_emitter *E);
+
+/* csg.c: intersection, difference, merge, clipped_by, bounded_by, box; CSG to rt_csg.h */
+pv_node *pv_parse_csg(pv_parser *P, const pv_pos *pos, int kw);
+pv_node *pv_parse_box(pv_parser *P, const pv_pos *pos);
+void pv_parse_clip(pv_parser *P, pv_node *n, int kw);
+void pv_emit_csg(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, pv_mat texw,
+                 const pv_interior *in, unsigned flags);
 
 #endif

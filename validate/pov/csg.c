@@ -1,0 +1,180 @@
+/* csg.c - intersection, difference, merge, inverse, clipped_by and bounded_by (and box, read
+   here until the shapes' reader has it): the object tree's CSG nodes become one rt_csg.h
+   user primitive each, over rt_shapes.h solids in world space. A union inside a CSG, or
+   one that is inverted or clipped, is a CSG union (every child's surface shows); any other
+   union stays a group of primitives. bounded_by is read and dropped: rt bounds every
+   object exactly itself, so a correct bound changes nothing. */
+#include "pv.h"
+
+#define RT_SHAPES_IMPLEMENTATION
+#include "../../examples/rt_shapes.h"
+#define RT_CSG_IMPLEMENTATION
+#include "../../examples/rt_csg.h"
+
+#include <math.h>
+#include <string.h>
+
+static pv_node *pv_csg_node(pv_parser *P, int kind, const pv_pos *pos)
+{
+    pv_node *n = (pv_node *)pv_zalloc(P, sizeof *n);
+    n->kind = kind;
+    n->pos = *pos;
+    pv_identity(n->m);
+    return n;
+}
+
+/* Objects up to the first token that starts none (left in P->tok, ungot). */
+static void pv_csg_kids(pv_parser *P, pv_node *n, const pv_pos *pos)
+{
+    size_t cap = 0;
+    for (;;) {
+        pv_node *kid;
+        pv_next(P);
+        kid = pv_object(P);
+        if (!kid) break;
+        if (kid->kind == N_LIGHT) continue;    /* a light in a CSG lights the scene */
+        pv_prims_add(P, &kid->pos, &n->prims, kid->prims);
+        if (kid->depth >= n->depth) n->depth = kid->depth + 1;
+        if (n->depth > 1000) pv_fail(P, pos, "objects nested more than 1000 deep");
+        pv_grow(P, (void **)&n->kids, &cap, n->nkids, sizeof *n->kids);
+        n->kids[n->nkids++] = kid;
+    }
+    pv_unget(P);
+}
+
+pv_node *pv_parse_csg(pv_parser *P, const pv_pos *pos, int kw)
+{
+    pv_node *n = pv_csg_node(P, N_CSG, pos);
+    n->csg = kw == K_intersection ? RT_CSG_INTERSECTION : kw == K_difference ? RT_CSG_DIFFERENCE : RT_CSG_MERGE;
+    pv_expect(P, '{');
+    pv_enter(P);
+    pv_csg_kids(P, n, pos);
+    if (n->nkids == 0) pv_fail(P, pos, "a %s without objects", pv_kw_name(kw));
+    pv_object_mods(P, n, "an object, an object modifier or '}' in the CSG");
+    pv_leave(P);
+    return n;
+}
+
+pv_node *pv_parse_box(pv_parser *P, const pv_pos *pos)
+{
+    pv_node *n = pv_csg_node(P, N_BOX, pos);
+    n->prims = 1;
+    pv_expect(P, '{');
+    pv_enter(P);
+    pv_vector(P, n->g);
+    pv_comma(P);
+    pv_vector(P, n->g + 3);
+    pv_object_mods(P, n, "an object modifier or '}' in the box");
+    pv_leave(P);
+    return n;
+}
+
+/* clipped_by { objects } (all of them clip: their intersection) or clipped_by { bounded_by };
+   bounded_by { objects } or bounded_by { clipped_by } (dropped, see the top). */
+void pv_parse_clip(pv_parser *P, pv_node *n, int kw)
+{
+    pv_pos pos = P->tok.pos;
+    pv_node *c = pv_csg_node(P, N_CSG, &pos);
+    c->csg = RT_CSG_INTERSECTION;
+    pv_expect(P, '{');
+    pv_enter(P);
+    pv_next(P);
+    if (P->tok.type == TK_KW && (P->tok.kw == K_clipped_by || P->tok.kw == K_bounded_by) && P->tok.kw != kw) {
+        pv_expect(P, '}');
+        pv_leave(P);
+        return;                        /* the other one's objects: a clip equal to the bound */
+    }
+    pv_unget(P);
+    pv_csg_kids(P, c, &pos);
+    if (c->nkids == 0) pv_expected(P, "an object");
+    pv_expect(P, '}');
+    pv_leave(P);
+    if (kw == K_bounded_by) return;
+    if (n->clip) {                     /* a second clipped_by: both clip */
+        pv_node *both = pv_csg_node(P, N_CSG, &pos);
+        pv_node **k = (pv_node **)pv_alloc(P, 2 * sizeof *k);
+        both->csg = RT_CSG_INTERSECTION;
+        k[0] = n->clip; k[1] = c;
+        both->kids = k; both->nkids = 2;
+        c = both;
+    }
+    n->clip = c;
+}
+
+/* ---- to rt_csg.h ---- */
+static rt_vec3 pv_cv(const double v[3]) { return rt_vec((rt_real)v[0], (rt_real)v[1], (rt_real)v[2]); }
+
+/* A shape node in world space (m: object to world). */
+static void pv_csg_shape(pv_parser *P, pv_node *n, pv_mat m, rt_shape *s)
+{
+    rt_shape *base = (rt_shape *)pv_keep(P, sizeof *base);
+    rt_real mm[12];
+    rt_result r;
+    int i, j;
+    for (i = 0; i < 3; i++) for (j = 0; j < 4; j++) mm[4 * i + j] = (rt_real)m[i][j];
+    switch (n->kind) {
+    case N_SPHERE: r = rt_shape_sphere(base, pv_cv(n->g), (rt_real)n->g[3]); break;
+    case N_BOX: r = rt_shape_box(base, pv_cv(n->g), pv_cv(n->g + 3)); break;
+    case N_PLANE: {
+        /* a half-space: n.p - d < 0 inside, as the linear quadric n.p - d |n| */
+        rt_real q[10] = { 0 };
+        double l = pv_len3(n->g);
+        if (!(l > 0)) pv_fail(P, &n->pos, "a plane with a zero normal");
+        q[6] = (rt_real)(n->g[0] / l); q[7] = (rt_real)(n->g[1] / l); q[8] = (rt_real)(n->g[2] / l);
+        q[9] = (rt_real)-n->g[3];
+        r = rt_shape_quadric(base, q);
+        break;
+    }
+    default:
+        pv_fail(P, &n->pos, "this object is not supported inside CSG by rt (spheres, planes, boxes and CSG are)");
+    }
+    if (r != RT_OK) pv_fail(P, &n->pos, "a degenerate shape");
+    if (rt_shape_transform(s, base, mm) != RT_OK) pv_fail(P, &n->pos, "the object's transform is singular");
+}
+
+static rt_csg *pv_csg_tree(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, pv_mat texw,
+                           const pv_interior *in, unsigned flags, int depth)
+{
+    pv_parser *P = pv_emitter_parser(E);
+    rt_csg *c;
+    pv_mat m;
+    size_t i;
+    if (depth > 1000) pv_fail(P, &n->pos, "objects nested more than 1000 deep");
+    c = (rt_csg *)pv_keep(P, sizeof *c);
+    pv_compose(m, w, n->m);
+    flags |= n->flags;
+    if (n->tex) { tex = n->tex; texw = w; }
+    if (n->in) in = n->in;
+    c->inverse = n->inverse;
+    if (n->kind == N_CSG || n->kind == N_UNION) {
+        const rt_csg **k = (const rt_csg **)pv_keep(P, (n->nkids ? n->nkids : 1) * sizeof *k);
+        c->op = n->kind == N_UNION ? RT_CSG_UNION : (rt_csg_op)n->csg;
+        for (i = 0; i < n->nkids; i++) k[i] = pv_csg_tree(E, n->kids[i], m, tex, texw, in, flags, depth + 1);
+        c->kids = k;
+        c->nkids = (int)n->nkids;
+        if (!n->nkids) pv_fail(P, &n->pos, "an empty union inside CSG");
+    } else {
+        rt_shape *s = (rt_shape *)pv_keep(P, sizeof *s);
+        pv_csg_shape(P, n, m, s);
+        c->op = RT_CSG_SHAPE;
+        c->shape = s;
+        c->material = pv_material_id(E, tex, texw, in);
+        c->flags = flags;
+    }
+    if (n->clip) c->clip = pv_csg_tree(E, n->clip, m, tex, texw, in, flags, depth + 1);
+    return c;
+}
+
+void pv_emit_csg(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, pv_mat texw,
+                 const pv_interior *in, unsigned flags)
+{
+    pv_parser *P = pv_emitter_parser(E);
+    rt_csg *root = pv_csg_tree(E, n, w, tex, texw, in, flags, 0);
+    rt_result r;
+    if (rt_csg_prepare(root) != RT_OK) pv_fail(P, &n->pos, "rt could not build this CSG");
+    /* no flags of its own: each part has its own (no_shadow handed down) */
+    r = rt_scene_add_csg(pv_emitter_scene(E), root, pv_material_id(E, tex, texw, in), 0, NULL);
+    if (r == RT_ERROR_OUT_OF_MEMORY) pv_fail(P, &n->pos, "out of memory");
+    if (r == RT_ERROR_DEGENERATE) P->rejected++;
+    else if (r != RT_OK) pv_fail(P, &n->pos, "rt.h refused this object: %s", rt_result_string(r));
+}
