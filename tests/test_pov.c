@@ -223,7 +223,9 @@ static void check_err_(const char *src, const char *want, const char *file, int 
 static void test_errors(void)
 {
     CHECK_ERR("sphere { 0, 1 } isosurface { }", "t.pov:1:17: 'isosurface' is not supported by rt");
-    CHECK_ERR("box { 0, 1 }", "t.pov:1:1: 'box' is not supported by rt");
+    CHECK_ERR("lathe { }", "t.pov:1:1: 'lathe' is not supported by rt");
+    CHECK_ERR("difference { }", "t.pov:1:1: a difference without objects");
+    CHECK_ERR("merge { sphere { 0, 1 } triangle { 0, x, y } }", "t.pov:1:25: this object is not supported inside CSG by rt (spheres, planes, boxes and CSG are)");
     CHECK_ERR("union { cylinder { 0, y, 1 } }", "t.pov:1:9: 'cylinder' is not supported by rt");
     CHECK_ERR("sphere { 0 1 pigment { gradient x } }", "t.pov:1:24: 'gradient' is not supported by rt");
     CHECK_ERR("sphere { 0, 1 normal { bumps } }", "t.pov:1:15: 'normal' is not supported by rt");
@@ -232,7 +234,6 @@ static void test_errors(void)
     CHECK_ERR("light_source { 0, 1 cylinder }", "t.pov:1:21: 'cylinder' light sources are not supported by rt");
     CHECK_ERR("fog { }", "t.pov:1:1: 'fog' is not supported by rt");
     CHECK_ERR("global_settings { radiosity { } }", "t.pov:1:19: 'radiosity' is not supported by rt");
-    CHECK_ERR("sphere { 0, 1 inverse }", "t.pov:1:15: 'inverse' is not supported by rt");
     CHECK_ERR("sphere { 0, 1 finish { crand 0.1 } }", "t.pov:1:24: 'crand' is not supported by rt");
     CHECK_ERR("sphere { 0, 1 interior { caustics 1 } }", "t.pov:1:26: 'caustics' is not supported by rt");
     CHECK_ERR("sphere { 0, 1 finish { diffuse 0.5, 0.3 } }",
@@ -369,8 +370,8 @@ static void test_errors(void)
         CHECK_ERR(big, "t.pov:1:19: number too long (681 characters)");
     }
     /* positions in files: lines, columns, and the file of an include */
-    CHECK_ERR("\n\n   \t  box", "t.pov:3:7: 'box' is not supported by rt");
-    CHECK_ERR("// a comment\n/* a /* nested */ comment */ box", "t.pov:2:30: 'box' is not supported by rt");
+    CHECK_ERR("\n\n   \t  lathe", "t.pov:3:7: 'lathe' is not supported by rt");
+    CHECK_ERR("// a comment\n/* a /* nested */ comment */ lathe", "t.pov:2:30: 'lathe' is not supported by rt");
     CHECK_ERR("#include \"colors.inc\"\nsphere { 0, 1 pigment { Nonexistent } }",
               "t.pov:2:25: expected a colour, checker, a transform or '}' in the pigment, found undeclared identifier 'Nonexistent'");
 }
@@ -600,11 +601,11 @@ static void test_includes(void)
         pov_scene_free(&ps);
     } else printf("  %s\n", err);
     /* errors inside an include name that file */
-    write_file(dir, "bad.inc", "#declare X = 1;\n  box { 0, 1 }\n");
+    write_file(dir, "bad.inc", "#declare X = 1;\n  lathe { }\n");
     write_file(dir, "bad.pov", "#include \"bad.inc\"\n");
     snprintf(path, sizeof path, "%s/bad.pov", dir);
     CHECK(pov_load(path, &o, &ps, err, sizeof err) != 0);
-    snprintf(want, sizeof want, "%s/bad.inc:2:3: 'box' is not supported by rt", dir);
+    snprintf(want, sizeof want, "%s/bad.inc:2:3: 'lathe' is not supported by rt", dir);
     if (!CHECK(strcmp(err, want) == 0)) printf("  got %s\n  expected %s\n", err, want);
     /* a missing include */
     write_file(dir, "missing.pov", "\n  #include \"nowhere.inc\"\n");

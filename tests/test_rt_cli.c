@@ -138,6 +138,33 @@ static const char world[] =
     "triangle { <-1.3, -1, 1.5>, <-0.4, 1.7, 1.9>, <0.6, -0.9, 1.4> pigment { rgb <0.9, 0.8, 0.3> } }\n"
     "sphere { 0, 20.3 pigment { checker rgb <0.5, 0.4, 0.3>, rgb <0.1, 0.2, 0.1> scale 3.07 } finish { ambient 0.6 diffuse 0.2 } }\n";
 
+/* CSG: intersection, difference and merge (transparent: no inner surfaces), each child
+   with its own texture (the cut shows the cutter's), a no_shadow child, inverse, clipped_by,
+   bounded_by, under transforms; and shared faces (on a box counts as inside: POV-Ray shows
+   the subtracted box's faces there, mixed with noise on its side, so that case is checked
+   in tests/test_csg.c and here only away from the shared faces; the merge is placed so
+   that no pixel looks exactly through the circle where its spheres meet, where POV-Ray's
+   own tolerance shows a speckle). */
+static void test_csg(void)
+{
+    write_file("csg.pov",
+        "#version 3.7;\nglobal_settings { assumed_gamma 1 }\n"
+        "camera { location <0.1, 2.1, -5.2> look_at <0.02, 0.01, 0.03> angle 48 }\n"
+        "light_source { <5.1, 10.2, -6.3> color rgb 1 }\n"
+        "plane { y, -1.21 pigment { checker rgb 1 rgb 0.2 } }\n"
+        "merge { sphere { <-0.51, 0, 0>, 1 } sphere { <0.49, 0, 0>, 1 } pigment { rgbf <1, 0.9, 0.8, 0.8> }"
+        " finish { phong 0.6 } translate <-1.31, 0, 0.2> }\n"
+        "intersection { sphere { <-0.5, 0, 0>, 1 } sphere { <0.5, 0, 0>, 1 pigment { rgb <0, 0, 1> } }"
+        " box { -0.8, 0.8 } pigment { rgb <1, 0.5, 0> } rotate y * 31 translate <1.32, 0, 0> }\n"
+        "difference { box { <-0.7, -1.2, -0.5>, <0.7, 0, 0.5> } sphere { <0, 0, -0.5>, 0.5 pigment { rgb <0, 1, 0> } no_shadow }"
+        " plane { x, 0.4 inverse } pigment { rgb <1, 0, 0> } scale <1, 0.9, 1.1> translate <0, 0, -1.5> }\n"
+        "sphere { 0, 0.4 clipped_by { plane { y, 0.1 } } pigment { rgb 1 } translate <0, 1, 0> bounded_by { box { -1, 1 } } }\n"
+        "intersection { box { <-0.3, -0.3, -0.3>, <0.3, 0.3, 0.3> } sphere { 0, 0.4 inverse } pigment { rgb <1, 1, 0> }"
+        " translate <-0.5, 1.6, -1> }\n");
+    compare("csg", "csg.pov", 160, 120, "");
+    drop("csg.pov");
+}
+
 static void test_cameras(void)
 {
     static const char *const cams[] = {
@@ -833,6 +860,7 @@ int main(int argc, char **argv)
     } else {
         RUN(test_cameras);
         RUN(test_antialiasing);
+        RUN(test_csg);
     }
     {
         char cmd[800];

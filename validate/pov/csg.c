@@ -171,6 +171,8 @@ void pv_emit_csg(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, pv_
     pv_parser *P = pv_emitter_parser(E);
     rt_csg *root = pv_csg_tree(E, n, w, tex, texw, in, flags, 0);
     rt_result r;
+    if (n->tex) { tex = n->tex; texw = w; }
+    if (n->in) in = n->in;
     if (rt_csg_prepare(root) != RT_OK) pv_fail(P, &n->pos, "rt could not build this CSG");
     /* no flags of its own: each part has its own (no_shadow handed down) */
     r = rt_scene_add_csg(pv_emitter_scene(E), root, pv_material_id(E, tex, texw, in), 0, NULL);

@@ -55,10 +55,15 @@ THE SUBSET
    Objects: sphere, plane, triangle, smooth_triangle, mesh (triangle and smooth_triangle),
    mesh2 (vertex_vectors, normal_vectors, face_indices, normal_indices; a face whose three
    normals are equal is flat, as in POV-Ray; mesh vertices and normals are single precision,
-   as in POV-Ray), union, object { IDENTIFIER or object, modifiers }.
+   as in POV-Ray), union, object { IDENTIFIER or object, modifiers }; box; intersection,
+   difference, merge (examples/rt_csg.h: POV-Ray's rules; children: spheres, also under
+   non-uniform scales, planes, boxes, unions and CSG, each with its own texture and
+   no_shadow).
    Object modifiers: pigment, finish, texture, interior, material, translate, rotate (x then
    y then z, degrees, right-handed matrices), scale (a zero component becomes 1, as in
-   POV-Ray), matrix, transform (blocks, identifiers, inverse), no_shadow; hollow,
+   POV-Ray), matrix, transform (blocks, identifiers, inverse), no_shadow, inverse,
+   clipped_by { objects } (or { bounded_by }), bounded_by (read and dropped: rt bounds each
+   object itself, so a bound that holds the object changes nothing); hollow,
    no_radiosity, split_union and hierarchy are read and have no effect on the image (they
    only concern media, radiosity and bounding). Textures follow POV-Ray: pigment and finish
    modify the object's texture in place, a union's texture goes to its children that have
