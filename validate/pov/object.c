@@ -113,6 +113,9 @@ int pv_object_mod(pv_parser *P, pv_node *n)
     case K_inverse:
         n->inverse = !n->inverse;
         return 1;
+    case K_clipped_by: case K_bounded_by:
+        pv_parse_clip(P, n, kw);
+        return 1;
     case K_color: case K_colour: case K_rgb: case K_rgbf: case K_rgbt: case K_rgbft:
     case K_red: case K_green: case K_blue: case K_filter: case K_transmit: {
         double c[5];
@@ -494,6 +497,8 @@ pv_node *pv_object(pv_parser *P)
         return pv_parse_mesh2(P, &pos);
     case K_light_source:
         return pv_parse_light(P, &pos);
+    case K_intersection: case K_difference: case K_merge:
+        return pv_parse_csg(P, &pos, P->tok.kw);
     case K_union: {
         size_t cap = 0;
         n = pv_node_new(P, N_UNION, &pos);
@@ -552,10 +557,9 @@ pv_node *pv_object(pv_parser *P)
 static int pv_is_pov_object(int kw)
 {
     static const char *const names[] = {
-        "bicubic_patch", "blob", "cubic", "difference", "height_field", "intersection",
-        "isosurface", "julia_fractal", "lathe", "light_group", "merge", "ovus", "parametric",
-        "poly", "polygon", "polynomial", "prism", "quartic", "sor", "sphere_sweep",
-        "superellipsoid", "text"
+        "bicubic_patch", "blob", "cubic", "height_field", "isosurface", "julia_fractal", "lathe",
+        "light_group", "ovus", "parametric", "poly", "polygon", "polynomial", "prism", "quartic",
+        "sor", "sphere_sweep", "superellipsoid", "text"
     };
     size_t i;
     for (i = 0; i < sizeof names / sizeof *names; i++)

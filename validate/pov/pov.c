@@ -146,6 +146,7 @@ void *pv_realloc(pv_parser *P, void *p, size_t n)
     return (char *)nb + PV_HDR;
 }
 
+/* Blocks that outlive the load: what the scene's user primitives point into. */
 static void pv_free_all(pv_parser *P)
 {
     pv_block *b = P->blocks.next;
@@ -263,6 +264,7 @@ static int pv_load(const char *name, const char *text, size_t len, int from_file
     }
     pv_frame(P);
     pv_build(P, out);
+    out->kept = P->kept;
     pv_free_all(P);
     free(P);
     return 0;

@@ -80,11 +80,15 @@ THE SUBSET
    rt.h's own sphere). POV-Ray's degenerate cases: a cylinder or cone whose base is its cap is
    an error, as in POV-Ray; an empty shape (radius 0, a hole as large as its disc, a zero
    disc normal, a quadric without A..I) is dropped with a warning, as POV-Ray shows nothing
-   of it; radii POV-Ray squares (cylinder, disc) may be negative.
+   of it; radii POV-Ray squares (cylinder, disc) may be negative. intersection, difference,
+   merge (examples/rt_csg.h: POV-Ray's rules; children: any of the shapes above, unions
+   and CSG, each with its own texture and no_shadow).
    Object modifiers: pigment, finish, texture, interior, material, translate, rotate (x then
    y then z, degrees, right-handed matrices), scale (a zero component becomes 1, as in
    POV-Ray), matrix, transform (blocks, identifiers, inverse), no_shadow, inverse (inside
-   and outside swapped: a plane's other half-space; not on a union), hollow (fog reaches
+   and outside swapped: a plane's other half-space; not on a union), clipped_by { objects }
+   (or { bounded_by }), bounded_by (read and dropped: rt bounds each object itself, so a
+   bound that holds the object changes nothing), hollow (fog reaches
    inside it); no_radiosity, split_union and hierarchy are read and have no effect on the
    image (they only concern radiosity and bounding). Textures follow POV-Ray: pigment and finish
    modify the object's texture in place, a union's texture goes to its children that have

@@ -71,6 +71,9 @@ enum {
 /* shapes.c */
 #define PV_KEYWORDS_SHAPES(X) X(box) X(cone) X(disc) X(open) X(quadric) X(sturm) X(torus)
 
+/* CSG (csg.c) */
+#define PV_KEYWORDS_CSG(X) X(bounded_by) X(clipped_by) X(difference) X(intersection) X(merge)
+
 #define PV_KEYWORDS(X) \
     X(abs) X(acos) X(acosh) X(adc_bailout) X(albedo) X(ambient) X(ambient_light) X(angle) \
     X(asin) X(asinh) X(assumed_gamma) X(atan) X(atan2) X(atanh) X(background) X(blue) \
@@ -95,7 +98,7 @@ enum {
     X(vcross) X(vdot) X(version) X(vertex_vectors) X(vlength) X(vnormalize) X(vrotate) X(x) \
     X(y) X(yes) X(z) \
     PV_KEYWORDS_LIGHTS(X) PV_KEYWORDS_PATTERN(X) PV_KEYWORDS_LANG(X) PV_KEYWORDS_BEYOND(X) \
-    PV_KEYWORDS_SHAPES(X)
+    PV_KEYWORDS_SHAPES(X) PV_KEYWORDS_CSG(X)
 
 enum {
     K_NONE = 0,
@@ -172,7 +175,8 @@ typedef struct pv_mesh {
 } pv_mesh;
 
 enum { N_SPHERE, N_PLANE, N_TRIANGLE, N_SMOOTH, N_MESH, N_UNION, N_LIGHT,
-       N_BOX, N_CYLINDER, N_CONE, N_DISC, N_TORUS, N_QUADRIC /* shapes.c */ };
+       N_BOX, N_CYLINDER, N_CONE, N_DISC, N_TORUS, N_QUADRIC /* shapes.c */,
+       N_CSG };                    /* csg.c: intersection, difference, merge (csg: its rt_csg_op) */
 typedef struct pv_node {
     int kind;
     pv_pos pos;
@@ -188,6 +192,8 @@ typedef struct pv_node {
     rt_light light;                /* its position is g[0..2] */
     size_t prims;                  /* primitives this subtree becomes */
     int depth;                     /* levels of unions below it */
+    int csg;                       /* csg.c: N_CSG's op */
+    struct pv_node *clip;          /* csg.c: clipped_by (an N_CSG intersection), or NULL */
 } pv_node;
 
 typedef struct pv_camera {
@@ -412,6 +418,7 @@ void pv_build_fogs(pv_parser *P, rt_scene *s);
 int pv_object_mod(pv_parser *P, pv_node *n);
 void pv_prims_add(pv_parser *P, const pv_pos *pos, size_t *acc, size_t n);
 int pv_starts_item(int kw);
+void pv_object_mods(pv_parser *P, pv_node *n, const char *what);
 
 /* scene.c: camera, global settings, background, the top level */
 double pv_effective_version(const pv_parser *P);
@@ -450,6 +457,16 @@ struct rt_shape *pv_shape_of(pv_parser *P, const pv_node *n, pv_mat m);
 void pv_shape_emit(pv_parser *P, rt_scene *scene, const pv_node *n, pv_mat m, int mat, unsigned flags);
 
 /* build.c: the object tree to an rt_scene */
+typedef struct pv_emitter pv_emitter;
 void pv_build(pv_parser *P, pov_scene *out);
+int pv_material_id(pv_emitter *E, const pv_texture *tex, pv_mat texw, const pv_interior *in);
+rt_scene *pv_emitter_scene(pv_emitter *E);
+pv_parser *pv_emitter_parser(pv_emitter *E);
+
+/* csg.c: intersection, difference, merge, clipped_by, bounded_by, box; CSG to rt_csg.h */
+pv_node *pv_parse_csg(pv_parser *P, const pv_pos *pos, int kw);
+void pv_parse_clip(pv_parser *P, pv_node *n, int kw);
+void pv_emit_csg(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, pv_mat texw,
+                 const pv_interior *in, unsigned flags);
 
 #endif
