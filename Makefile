@@ -345,7 +345,20 @@ $(BUILD)/bench/bench: $(BENCH_OBJS)
 bench: $(BUILD)/bench/bench $(BUILD)/rt
 	$(Q)$(BUILD)/bench/bench --out $(BUILD)/bench/results.json $(BENCH_ARGS)
 
-.PHONY: bench
+# where build/rt's time goes, scene by scene (perf; one thread, +A0.3): make bench-profile
+# [PROFILE_SIZE=640x480]. build/bench/rt-prof is build/rt with frame pointers for perf's call graph.
+PROFILE_SIZE ?= 320x240
+$(BUILD)/bench/rt-prof: $(RT_CLI_SRC) $(wildcard validate/pov/*.h) validate/cli/raytree.h $(HEADERS) | deps
+	@mkdir -p $(@D)
+	@echo "  CC      $@"
+	$(Q)$(CC) -std=c99 $(WARN) -O2 -g -fno-omit-frame-pointer -pthread -I. -Iexamples -Ivalidate $(IMG_CFLAGS) \
+	  $(RT_CLI_SRC) -o $@ $(IMG_LIBS)
+
+bench-profile: $(BUILD)/bench/rt-prof $(BUILD)/bench/bench
+	$(Q)$(BUILD)/bench/bench --scenes-only $(BUILD)/bench/scenes
+	$(Q)sh tests/bench/profile.sh $(BUILD)/bench/rt-prof $(BUILD)/bench/scenes $(PROFILE_SIZE)
+
+.PHONY: bench bench-profile
 
 # ---- numerical stability: tests/stability, 29 stiff and extreme cases (A1-H1, see stab.c).
 # make stability: every case at full size, in double and float, with POV-Ray, and again in

@@ -1,7 +1,8 @@
 /* bench.c - `make bench`: rt's BVH build and traversal against Embree 3 on the same rays,
-   and whole renders of the scenes in scenes/ against POV-Ray.
+   and renders of the scenes in scenes/ against POV-Ray (each renderer's own trace time, and
+   the whole process beside it).
 
-       bench [--quick] [--reps N] [--out FILE] [--povray-only | --no-povray]
+       bench [--quick] [--reps N] [--out FILE] [--povray-only | --no-povray] [--scenes NAME,...]
 
    Meshes: the Stanford bunny (examples/data/bunny.obj) and the bumpy torus of
    validate/harness/gen_scene.c at 10k to 4M triangles. Both come from gen_scene.c's own reader and
@@ -449,8 +450,10 @@ static void compare(sys *s, int kind, const rayset *rs, const bench_hit *got, co
 
 /* ---- options, and the figures kept for the summary ---- */
 typedef struct options {
-    int reps, quick, povray, meshes, pov_reps, pov_w, pov_h;
+    int reps, quick, povray, meshes, pov_reps;
+    double pov_target;             /* seconds of trace without antialiasing, both renderers */
     const char *out;
+    const char *scenes_only;       /* --scenes-only DIR: only copy and generate the scenes */
     const char *only_sys, *only_mesh, *only_scene; /* comma-separated names, NULL: all */
 } options;
 
@@ -736,26 +739,49 @@ static double log_seconds(const char *log, const char *key, int povray)
     return v;
 }
 
+/* The processor time of the phase after key, all threads together (POV-Ray: the line after
+   it, "using 1 thread(s) with 0.216 CPU-seconds total"; rt: "Trace Time: 0.093 s  (2 threads,
+   0.180 CPU-seconds)"); -1 if absent. */
+static double log_cpu(const char *log, const char *key, int povray)
+{
+    FILE *f = fopen(log, "r");
+    char line[1024];
+    double v = -1;
+    if (!f) return -1;
+    while (fgets(line, sizeof line, f)) {
+        char *p = strstr(line, key), *q;
+        if (!p) continue;
+        if (povray && !fgets(line, sizeof line, f)) break;
+        q = strstr(povray ? line : p, povray ? " with " : ", ");
+        if (q && strstr(q, "CPU-seconds")) v = atof(q + (povray ? 6 : 2));
+        break;
+    }
+    fclose(f);
+    return v;
+}
+
 static int file_exists(const char *path)
 {
     struct stat st;
     return stat(path, &st) == 0;
 }
 
-typedef struct pov_time { double wall, parse, build, trace; } pov_time;
+typedef struct pov_time { double wall, parse, build, trace, cpu; } pov_time;
 
-/* One render of scene (in dir) by POV-Ray or rt with the options; medians of reps runs. */
-static int render_timed(const char *dir, const char *scene, int rt, int threads, int aa, const options *opt,
-                        int reps, pov_time *out)
+/* One render of scene (in dir) by POV-Ray or rt at w x h, with threads threads and POV-Ray's
+   default antialiasing (+A0.3 +AM1, without jitter) or none. The trace time is the renderer's
+   own figure for its render phase (POV-Ray: "Trace Time: ... (s seconds)"; rt: "Trace Time:
+   s"), both wall clock; wall is the whole process (start, parse, build, trace, image file). */
+static int render_once(const char *dir, const char *scene, int rt, int w, int h, int threads, int aa,
+                       pov_time *out)
 {
-    char in[300], outf[300], w[32], h[32], wt[32], log[600], rtpath[4096];
-    double wall[MAX_REPS], parse[MAX_REPS], build[MAX_REPS], trace[MAX_REPS];
+    char in[300], outf[300], ws[32], hs[32], wt[32], log[600], rtpath[4096];
     char *argv[16];
-    int n = 0, r, ok = 0;
+    int n = 0;
     snprintf(in, sizeof in, "+I%s.pov", scene);
     snprintf(outf, sizeof outf, "+O%s_%s.png", rt ? "rt" : "pov", scene);
-    snprintf(w, sizeof w, "+W%d", opt->pov_w);
-    snprintf(h, sizeof h, "+H%d", opt->pov_h);
+    snprintf(ws, sizeof ws, "+W%d", w);
+    snprintf(hs, sizeof hs, "+H%d", h);
     snprintf(wt, sizeof wt, "+WT%d", threads);
     snprintf(log, sizeof log, "%s/%s_%s.log", dir, rt ? "rt" : "pov", scene);
     if (rt) {
@@ -765,26 +791,41 @@ static int render_timed(const char *dir, const char *scene, int rt, int threads,
     } else {
         argv[n++] = (char *)"povray";
     }
-    argv[n++] = in; argv[n++] = outf; argv[n++] = w; argv[n++] = h; argv[n++] = wt;
+    argv[n++] = in; argv[n++] = outf; argv[n++] = ws; argv[n++] = hs; argv[n++] = wt;
     argv[n++] = (char *)"-D";
     if (aa) { argv[n++] = (char *)"+A0.3"; argv[n++] = (char *)"+AM1"; argv[n++] = (char *)"-J"; }
     else argv[n++] = (char *)"-A";
     argv[n] = NULL;
-    for (r = 0; r < reps; r++) {
-        double t = run_logged(dir, argv, log);
-        if (t < 0) return 0;
-        wall[ok] = t;
-        parse[ok] = log_seconds(log, "Parse Time:", !rt);
-        build[ok] = rt ? log_seconds(log, "Build Time:", 0) : log_seconds(log, "Bounding Time:", 1);
-        trace[ok] = log_seconds(log, "Trace Time:", !rt);
-        ok++;
-    }
-    out->wall = median(wall, ok);
-    out->parse = median(parse, ok);
-    out->build = median(build, ok);
-    out->trace = median(trace, ok);
-    return ok > 0;
+    out->wall = run_logged(dir, argv, log);
+    if (out->wall < 0) return 0;
+    out->parse = log_seconds(log, "Parse Time:", !rt);
+    out->build = rt ? log_seconds(log, "Build Time:", 0) : log_seconds(log, "Bounding Time:", 1);
+    out->trace = log_seconds(log, "Trace Time:", !rt);
+    out->cpu = log_cpu(log, "Trace Time:", !rt);
+    return out->trace >= 0;
 }
+
+/* The image size for a scene and thread count: 4:3, at least 320 x 240, such that without
+   antialiasing both renderers' trace times reach target seconds on an idle machine (with
+   antialiasing they are longer), extrapolated from a 160 x 120 render of each, with a margin. */
+static void pov_size(const char *dir, const char *scene, int threads, double target, int *w, int *h)
+{
+    pov_time p, q;
+    double t, scale;
+    *w = 320; *h = 240;
+    if (!render_once(dir, scene, 0, 160, 120, threads, 0, &p) || !render_once(dir, scene, 1, 160, 120, threads, 0, &q))
+        return;
+    /* the processor time per thread: what the trace takes on an idle machine */
+    if (p.cpu > 0) p.trace = p.cpu / threads;
+    if (q.cpu > 0) q.trace = q.cpu / threads;
+    t = p.trace < q.trace ? p.trace : q.trace;
+    scale = t > 0 ? 1.3 * target / t : 1e9;           /* the pixel count against 160 x 120 */
+    scale = sqrt(scale);
+    if (scale * 160 > 4096) scale = 4096 / 160.0;     /* a bound for a scene that traces in no time */
+    if (scale * 160 > 320) { *w = 8 * (int)(scale * 20 + 0.5); *h = *w * 3 / 4; }
+}
+
+static double geomean_acc[2][2][2][2];     /* [wall, CPU][aa][all threads][0: log sum, 1: count] */
 
 /* The harness's numbers (make validate): for each scene the time rt needs to reach the error
    of POV-Ray's default antialiasing, and POV-Ray's own time for it. */
@@ -829,23 +870,18 @@ static void harness_numbers(void)
     printf("\ntime to reach POV-Ray's default-antialiasing error: no harness results (make validate writes them)\n");
 }
 
-static void bench_pov(const options *opt)
+/* The scenes and their includes, in dir; the generated ones as the harness makes them. Returns
+   the number of scene names put in names (up to max). */
+static int pov_scenes(const char *dir, const options *opt, char **names, int max)
 {
-    const char *dir = "build/bench/scenes";
-    char cmd[4096], path[600], *names[64];
+    char cmd[4096], path[600];
     FILE *ls;
-    int n = 0, i, threads = cores();
-    printf("\n== whole renders: build/rt against POV-Ray, %dx%d, the same options "
-           "(+A0.3 +AM1 -J, POV-Ray's default antialiasing without jitter, and -A), wall clock of the process\n",
-           opt->pov_w, opt->pov_h);
-    if (!file_exists("build/rt")) { printf("build/rt is missing (make build/rt)\n"); return; }
-    if (system("command -v povray > /dev/null 2>&1") != 0) { printf("povray is not installed\n"); return; }
+    int n = 0;
     mkdir("build/bench", 0777);
     mkdir(dir, 0777);
-    /* the scenes and their includes; the generated ones as the harness makes them */
     snprintf(cmd, sizeof cmd, "cp scenes/*.pov scenes/*.inc %s/ 2>/dev/null; ls scenes/*.pov", dir);
     ls = popen(cmd, "r");
-    while (ls && n < 64 && fgets(path, sizeof path, ls)) {
+    while (ls && n < max && fgets(path, sizeof path, ls)) {
         char *b = strrchr(path, '/'), *dot;
         b = b ? b + 1 : path;
         dot = strstr(b, ".pov");
@@ -866,47 +902,116 @@ static void bench_pov(const options *opt)
         if ((!file_exists(a1) && gen_scene_main(4, g1)) || (!file_exists(a2) && gen_scene_main(4, g2)) ||
             (!file_exists(a3) && gen_scene_main(5, g3))) {
             printf("gen_scene failed\n");
-            return;
+            while (n > 0) free(names[--n]);
+            return -1;
         }
     }
-    printf("%-24s %3s %3s | %8s %8s %6s | %-26s | %-26s\n", "scene", "AA", "thr", "POV-Ray", "rt", "x",
-           "POV-Ray parse/bound/trace", "rt parse/build/trace");
+    return n;
+}
+
+/* Every scene of scenes/ in both renderers: for 1 thread and for all, with and without
+   antialiasing, at a size where both trace for at least the target time (pov_size()). Each
+   repetition renders POV-Ray then rt, and its ratio is of those two runs, so that a load that
+   comes and goes is shared by the two it compares. */
+static void bench_pov(const options *opt)
+{
+    const char *dir = "build/bench/scenes";
+    char *names[64];
+    int n, i, threads = cores();
+    printf("\n== renders: build/rt against POV-Ray, every scene of scenes/, the same options (+A0.3 +AM1 -J,\n"
+           "POV-Ray's default antialiasing without jitter, or -A). trace: each renderer's own Trace Time\n"
+           "(render phase only), wall clock and processor time of all threads; ratios rt/POV-Ray of the\n"
+           "same repetition, one per repetition (below 1: rt faster).\n"
+           "Sizes: without antialiasing both trace for >= %.2f s (* where one did not). whole process: the\n"
+           "wall clock of the process (start, parse, bounding/BVH, trace, PNG file), as a separate figure.\n",
+           opt->pov_target);
+    if (!file_exists("build/rt")) { printf("build/rt is missing (make build/rt)\n"); return; }
+    if (system("command -v povray > /dev/null 2>&1") != 0) { printf("povray is not installed\n"); return; }
+    n = pov_scenes(dir, opt, names, 64);
+    if (n < 0) return;
+    printf("%-24s %3s %3s %9s | %8s %8s %-10s %-10s | %8s %8s %-10s\n", "", "", "", "", "trace s", "", "wall",
+           "CPU", "whole", "process s", "");
+    printf("%-24s %3s %3s %9s | %8s %8s %-10s %-10s | %8s %8s %-10s\n", "scene", "AA", "thr", "size", "POV-Ray", "rt",
+           "rt/POV", "rt/POV", "POV-Ray", "rt", "rt/POV");
+    memset(geomean_acc, 0, sizeof geomean_acc);
     for (i = 0; i < n; i++) {
-        int aa, big = !strcmp(names[i], "big_mesh") || !strcmp(names[i], "bunny");
-        for (aa = 1; aa >= 0; aa--) {
-            int tset[2], nt = 0, j;
-            tset[nt++] = threads;
-            if (big && threads > 1) tset[nt++] = 1;
-            for (j = 0; j < nt; j++) {
-                pov_time p, q;
-                int reps = big ? 1 : opt->pov_reps;
-                char what[96];
-                /* alternating: POV-Ray, rt, for each repetition inside render_timed */
-                if (!render_timed(dir, names[i], 0, tset[j], aa, opt, reps, &p) ||
-                    !render_timed(dir, names[i], 1, tset[j], aa, opt, reps, &q)) {
-                    printf("%-24s %3s %3d | failed (see %s/*_%s.log)\n", names[i], aa ? "on" : "off", tset[j], dir, names[i]);
+        int tset[2], nt = 0, j, aa;
+        tset[nt++] = 1;
+        if (threads > 1) tset[nt++] = threads;
+        for (j = 0; j < nt; j++) {
+            int w, h;
+            pov_size(dir, names[i], tset[j], opt->pov_target, &w, &h);
+            for (aa = 0; aa <= 1; aa++) {
+                pov_time p[MAX_REPS], q[MAX_REPS];
+                double tr[MAX_REPS], cr[MAX_REPS], wr[MAX_REPS], pt[MAX_REPS], qt[MAX_REPS], pw[MAX_REPS], qw[MAX_REPS];
+                char what[128], size[32], rlist[64] = "", clist[64] = "", wlist[64] = "";
+                int r, ok = 1, shortrun = 0;
+                for (r = 0; r < opt->pov_reps && ok; r++) {
+                    ok = render_once(dir, names[i], 0, w, h, tset[j], aa, &p[r]) &&
+                         render_once(dir, names[i], 1, w, h, tset[j], aa, &q[r]);
+                    if (!ok) break;
+                    tr[r] = q[r].trace / p[r].trace;
+                    cr[r] = q[r].cpu > 0 && p[r].cpu > 0 ? q[r].cpu / p[r].cpu : NAN;
+                    wr[r] = q[r].wall / p[r].wall;
+                    pt[r] = p[r].trace; qt[r] = q[r].trace; pw[r] = p[r].wall; qw[r] = q[r].wall;
+                    shortrun |= p[r].trace < opt->pov_target || q[r].trace < opt->pov_target;
+                    snprintf(rlist + strlen(rlist), sizeof rlist - strlen(rlist), "%s%.2f", r ? " " : "", tr[r]);
+                    snprintf(clist + strlen(clist), sizeof clist - strlen(clist), "%s%.2f", r ? " " : "", cr[r]);
+                    snprintf(wlist + strlen(wlist), sizeof wlist - strlen(wlist), "%s%.2f", r ? " " : "", wr[r]);
+                    json_rec("\"kind\": \"render\", \"scene\": \"%s\", \"aa\": %d, \"threads\": %d, \"width\": %d, "
+                             "\"height\": %d, \"rep\": %d, \"povray_trace_s\": %.4f, \"rt_trace_s\": %.4f, "
+                             "\"trace_ratio\": %.4f, \"povray_trace_cpu_s\": %.4f, \"rt_trace_cpu_s\": %.4f, "
+                             "\"trace_cpu_ratio\": %.4f, \"povray_parse_s\": %.4f, \"povray_bounding_s\": %.4f, "
+                             "\"rt_parse_s\": %.4f, \"rt_build_s\": %.4f, \"povray_wall_s\": %.4f, "
+                             "\"rt_wall_s\": %.4f, \"whole_process_ratio\": %.4f",
+                             names[i], aa, tset[j], w, h, r, p[r].trace, q[r].trace, tr[r], p[r].cpu, q[r].cpu, cr[r], p[r].parse,
+                             p[r].build, q[r].parse, q[r].build, p[r].wall, q[r].wall, wr[r]);
+                }
+                if (!ok) {
+                    printf("%-24s %3s %3d | failed (see %s/*_%s.log)\n", names[i], aa ? "on" : "off", tset[j], dir,
+                           names[i]);
                     continue;
                 }
-                printf("%-24s %3s %3d | %8.3f %8.3f %6.2f | %8.3f %8.3f %8.3f | %8.3f %8.3f %8.3f\n", names[i],
-                       aa ? "on" : "off", tset[j], p.wall, q.wall, p.wall / q.wall, p.parse, p.build, p.trace,
-                       q.parse, q.build, q.trace);
-                snprintf(what, sizeof what, "whole render wall time, AA %s, %d thread%s", aa ? "on" : "off", tset[j],
+                snprintf(size, sizeof size, "%dx%d%s", w, h, shortrun ? "*" : "");
+                printf("%-24s %3s %3d %9s | %8.3f %8.3f %-10s %-10s | %8.3f %8.3f %-10s\n", names[i],
+                       aa ? "on" : "off", tset[j], size, median(pt, r), median(qt, r), rlist, clist, median(pw, r),
+                       median(qw, r), wlist);
+                snprintf(what, sizeof what, "trace time, AA %s, %d thread%s", aa ? "on" : "off", tset[j],
                          tset[j] > 1 ? "s" : "");
-                ratio(names[i], what, "rt", "povray", q.wall / p.wall);
-                snprintf(what, sizeof what, "parse+build+trace time, AA %s, %d thread%s", aa ? "on" : "off", tset[j],
+                ratio(names[i], what, "rt", "povray", median(tr, r));
+                geomean_acc[0][aa][j][0] += log(median(tr, r));
+                geomean_acc[0][aa][j][1] += 1;
+                if (median(cr, r) > 0) {
+                    snprintf(what, sizeof what, "trace processor time, AA %s, %d thread%s", aa ? "on" : "off",
+                             tset[j], tset[j] > 1 ? "s" : "");
+                    ratio(names[i], what, "rt", "povray", median(cr, r));
+                    geomean_acc[1][aa][j][0] += log(median(cr, r));
+                    geomean_acc[1][aa][j][1] += 1;
+                }
+                snprintf(what, sizeof what, "whole process wall time, AA %s, %d thread%s", aa ? "on" : "off", tset[j],
                          tset[j] > 1 ? "s" : "");
-                if (p.parse >= 0 && p.trace >= 0 && q.parse >= 0 && q.trace >= 0)
-                    ratio(names[i], what, "rt", "povray",
-                          (q.parse + q.build + q.trace) / (p.parse + (p.build > 0 ? p.build : 0) + p.trace));
-                json_rec("\"kind\": \"render\", \"scene\": \"%s\", \"aa\": %d, \"threads\": %d, \"width\": %d, "
-                         "\"height\": %d, \"povray_wall_s\": %.4f, \"rt_wall_s\": %.4f, \"povray_parse_s\": %.4f, "
-                         "\"povray_bounding_s\": %.4f, \"povray_trace_s\": %.4f, \"rt_parse_s\": %.4f, "
-                         "\"rt_build_s\": %.4f, \"rt_trace_s\": %.4f", names[i], aa, tset[j], opt->pov_w, opt->pov_h,
-                         p.wall, q.wall, p.parse, p.build, p.trace, q.parse, q.build, q.trace);
+                ratio(names[i], what, "rt", "povray", median(wr, r));
                 fflush(stdout);
             }
         }
         free(names[i]);
+    }
+    printf("\ntrace time rt/POV-Ray, geometric mean over the scenes (medians of the repetitions), wall / CPU:\n");
+    for (i = 0; i < 4; i++) {
+        int aa = i / 2, j = i % 2, c;
+        const double *g[2];
+        g[0] = geomean_acc[0][aa][j];
+        g[1] = geomean_acc[1][aa][j];
+        if (g[0][1] == 0) continue;
+        printf("  AA %-3s %-11s %.3f / %.3f over %d scenes\n", aa ? "on" : "off", j ? "all threads" : "1 thread",
+               exp(g[0][0] / g[0][1]), g[1][1] ? exp(g[1][0] / g[1][1]) : NAN, (int)g[0][1]);
+        for (c = 0; c < 2; c++) {
+            char what[96];
+            if (!g[c][1]) continue;
+            snprintf(what, sizeof what, "trace %s geometric mean, AA %s, %s", c ? "processor time" : "time",
+                     aa ? "on" : "off", j ? "all threads" : "1 thread");
+            ratio("scenes", what, "rt", "povray", exp(g[c][0] / g[c][1]));
+        }
     }
     harness_numbers();
 }
@@ -965,11 +1070,14 @@ static void usage_exit(void)
 {
     fputs("usage: bench [--quick] [--reps N] [--out FILE] [--no-povray | --povray-only]\n"
           "             [--systems NAME,...] [--meshes NAME,...] [--scenes NAME,...]\n"
-          "             [--pov-size WxH] [--pov-reps N]\n"
+          "             [--pov-target SECONDS] [--pov-reps N] [--scenes-only DIR]\n"
           "  systems: rt-double rt-float (AVX2), rt-double-sse2 rt-float-sse2 (the compiler's defaults),\n"
           "           rt-double-portable rt-float-portable (RT_NO_SIMD), embree-medium embree-high\n"
           "  meshes: bunny torus-10k torus-100k torus-1000k torus-4000k\n"
-          "  --quick: 3 repetitions, meshes up to 1M triangles, scenes at 320x240\n", stderr);
+          "  --quick: 3 repetitions, meshes up to 1M triangles; scenes traced for 0.3 s, once\n"
+          "  --pov-target: the least trace time of a scene render without antialiasing (default 1 s)\n"
+          "  --pov-reps: repetitions of each scene render (default 2)\n"
+          "  --scenes-only DIR: copy the scenes to DIR with their generated includes, and stop\n", stderr);
     exit(2);
 }
 
@@ -983,12 +1091,11 @@ int main(int argc, char **argv)
     opt.reps = 5;
     opt.povray = 1;
     opt.meshes = 1;
-    opt.pov_reps = 3;
-    opt.pov_w = 480;
-    opt.pov_h = 360;
+    opt.pov_reps = 2;
+    opt.pov_target = 1.0;
     opt.out = "build/bench/results.json";
     for (i = 1; i < argc; i++) {
-        if (!strcmp(argv[i], "--quick")) { opt.quick = 1; opt.reps = 3; opt.pov_reps = 1; opt.pov_w = 320; opt.pov_h = 240; }
+        if (!strcmp(argv[i], "--quick")) { opt.quick = 1; opt.reps = 3; opt.pov_reps = 1; opt.pov_target = 0.3; }
         else if (!strcmp(argv[i], "--reps") && i + 1 < argc) opt.reps = atoi(argv[++i]);
         else if (!strcmp(argv[i], "--out") && i + 1 < argc) opt.out = argv[++i];
         else if (!strcmp(argv[i], "--no-povray")) opt.povray = 0;
@@ -997,14 +1104,21 @@ int main(int argc, char **argv)
         else if (!strcmp(argv[i], "--meshes") && i + 1 < argc) opt.only_mesh = argv[++i];
         else if (!strcmp(argv[i], "--scenes") && i + 1 < argc) opt.only_scene = argv[++i];
         else if (!strcmp(argv[i], "--pov-reps") && i + 1 < argc) opt.pov_reps = atoi(argv[++i]);
-        else if (!strcmp(argv[i], "--pov-size") && i + 1 < argc) {
-            if (sscanf(argv[++i], "%dx%d", &opt.pov_w, &opt.pov_h) != 2 || opt.pov_w < 1 || opt.pov_h < 1) usage_exit();
-        } else usage_exit();
+        else if (!strcmp(argv[i], "--pov-target") && i + 1 < argc) opt.pov_target = atof(argv[++i]);
+        else if (!strcmp(argv[i], "--scenes-only") && i + 1 < argc) opt.scenes_only = argv[++i];
+        else usage_exit();
     }
     if (opt.reps < 1) opt.reps = 1;
     if (opt.reps > MAX_REPS) opt.reps = MAX_REPS;
     if (opt.pov_reps < 1) opt.pov_reps = 1;
     if (opt.pov_reps > MAX_REPS) opt.pov_reps = MAX_REPS;
+    if (!(opt.pov_target > 0)) usage_exit();
+    if (opt.scenes_only) {
+        char *names[64];
+        int n = pov_scenes(opt.scenes_only, &opt, names, 64), rc = n < 0;
+        while (n > 0) free(names[--n]);
+        return rc;
+    }
 
     json = fopen(opt.out, "w");
     if (!json) { fprintf(stderr, "bench: %s: %s\n", opt.out, strerror(errno)); return 1; }

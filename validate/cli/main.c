@@ -383,6 +383,15 @@ static double now(void)
     return ts.tv_sec + ts.tv_nsec * 1e-9;
 }
 
+/* processor time of the whole process, all threads: the trace's work, which a loaded machine
+   does not stretch as it does the wall clock */
+static double cpu_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return ts.tv_sec + ts.tv_nsec * 1e-9;
+}
+
 /* ---- rendering: rt_render on every thread, one block at a time ---- */
 typedef struct job {
     const rt_scene *scene;
@@ -639,7 +648,7 @@ static unsigned char *tree_png(const options *o, const pov_scene *ps, size_t *si
     float *img = tree_render(o, ps, w, h);
     unsigned char *png;
     FILE *f;
-    long n;
+    long n = 0;
     const char *dir = getenv("TMPDIR");
     snprintf(path, sizeof path, "%s/rt-ray-tree-%ld.png", dir && *dir ? dir : "/tmp", (long)getpid());
     if (rt_image_write_png(path, img, *w, *h, &ierr) != RT_IMAGE_OK) die(1, "%s", ierr.message);
@@ -777,7 +786,7 @@ static void ray_tree(const options *o, const pov_scene *ps, const char *out, dou
 typedef struct run {
     char *out;                     /* the output file */
     int nthreads;
-    double t_parse, t_build, t_trace;
+    double t_parse, t_build, t_trace, cpu_trace;
     int row0, row1;                /* the rows rendered (+SR/+ER) */
     float *fb;
     rt_stats stats;
@@ -851,7 +860,7 @@ static void render(const options *o, const pov_scene *ps, run *R)
     job J;
     rt_antialias *aa = &J.rd.antialias;
     pthread_t *th;
-    double t0, last = 0;
+    double t0, c0, last = 0;
     int i, nthreads = R->nthreads, tty = isatty(2), progress = 0;
     memset(&J, 0, sizeof J);
     R->row0 = o->start_row >= 0 ? start_row(o->start_row, o->height) : 0;
@@ -894,6 +903,7 @@ static void render(const options *o, const pov_scene *ps, run *R)
     if (!th) die(1, "out of memory");
 
     t0 = now();
+    c0 = cpu_now();
     J.running = nthreads;
     for (i = 0; i < nthreads; i++)
         if (pthread_create(&th[i], NULL, work, &J) != 0) die(1, "cannot start a thread");
@@ -916,6 +926,7 @@ static void render(const options *o, const pov_scene *ps, run *R)
     pthread_mutex_unlock(&J.lock);
     for (i = 0; i < nthreads; i++) pthread_join(th[i], NULL);
     R->t_trace = now() - t0;
+    R->cpu_trace = cpu_now() - c0;
     if (progress) fprintf(stderr, "\r%60s\r", "");
     pthread_mutex_destroy(&J.lock);
     pthread_cond_destroy(&J.cond);
@@ -956,14 +967,14 @@ static void statistics(const options *o, const pov_scene *ps, const run *R)
             "  Scene:      spheres %lu, planes %lu, triangles %lu, lights %lu%s\n"
             "  Parse Time: %10.3f s\n"
             "  Build Time: %10.3f s\n"
-            "  Trace Time: %10.3f s  (%d thread%s)\n"
+            "  Trace Time: %10.3f s  (%d thread%s, %.3f CPU-seconds)\n"
             "  Pixels:     %10lu   Samples: %12llu   Smpls/Pxl: %.2f\n"
             "  Rays:       %10llu primary, %llu reflected, %llu transmitted, %llu shadow\n",
             o->input, R->out, o->width, o->height,
             o->samples > 1 ? "stratified samples" : !o->antialias ? "no antialiasing" : o->method == 2 ? "antialiasing method 2" : "antialiasing method 1",
             (unsigned long)ps->spheres, (unsigned long)ps->planes, (unsigned long)ps->triangles,
             (unsigned long)ps->lights, ps->rejected ? " (some degenerate ones dropped)" : "",
-            R->t_parse, R->t_build, R->t_trace, R->nthreads, R->nthreads == 1 ? "" : "s",
+            R->t_parse, R->t_build, R->t_trace, R->nthreads, R->nthreads == 1 ? "" : "s", R->cpu_trace,
             (unsigned long)rendered, (unsigned long long)samples, rendered ? (double)samples / rendered : 0.0,
             (unsigned long long)r[RT_RAY_PRIMARY], (unsigned long long)r[RT_RAY_REFLECTED],
             (unsigned long long)r[RT_RAY_TRANSMITTED], (unsigned long long)r[RT_RAY_SHADOW]);
