@@ -3912,6 +3912,9 @@ typedef struct rt__aa {
     rt_sample_result *v;           /* method 1: a block and its border; method 2: a grid */
     unsigned char *flag;           /* and per entry: done (1) or traced (2) */
     rt_sample_result *corner;      /* method 2: a block's pixel corners */
+    double *enc;                   /* per entry of v and corner: its colour as rt__aa_enc() has it,
+                                      kept with the entry because each is compared several times
+                                      and the encoding costs two pow() a channel */
 } rt__aa;
 
 /* A deterministic jitter in [-0.5, 0.5), a hash of the pixel and the sample's number: the
@@ -3929,12 +3932,20 @@ static double rt__aa_enc(const rt__aa *A, float v)
     return l > 0 ? pow(l, A->inv_gamma) : 0;
 }
 
-/* the antialiasing difference >= threshold */
+/* an entry of v or corner was written: its encoding */
+static void rt__aa_encode(rt__aa *A, const rt_sample_result *p)
+{
+    double *e = A->enc + 3 * (size_t)(p - A->v);
+    e[0] = rt__aa_enc(A, p->color.r);
+    e[1] = rt__aa_enc(A, p->color.g);
+    e[2] = rt__aa_enc(A, p->color.b);
+}
+
+/* the antialiasing difference >= threshold, of two entries of v */
 static int rt__aa_differ(const rt__aa *A, const rt_sample_result *p, const rt_sample_result *q)
 {
-    double d = fabs(rt__aa_enc(A, p->color.r) - rt__aa_enc(A, q->color.r)) +
-               fabs(rt__aa_enc(A, p->color.g) - rt__aa_enc(A, q->color.g)) +
-               fabs(rt__aa_enc(A, p->color.b) - rt__aa_enc(A, q->color.b)) + fabs(p->transmit - q->transmit);
+    const double *a = A->enc + 3 * (size_t)(p - A->v), *b = A->enc + 3 * (size_t)(q - A->v);
+    double d = fabs(a[0] - b[0]) + fabs(a[1] - b[1]) + fabs(a[2] - b[2]) + fabs(p->transmit - q->transmit);
     return d >= A->a->threshold;
 }
 
@@ -3967,6 +3978,7 @@ static void rt__aa_supersample(rt__aa *A, int px, int py, rt_sample_result *v)
     n = n * n + 1;
     v->color = rt_rgb((float)(r / n), (float)(g / n), (float)(b / n));
     v->transmit = (float)(t / n);
+    rt__aa_encode(A, v);
 }
 
 /* Method 1 on the block at (x0, y0) of bw x bh pixels */
@@ -3976,14 +3988,23 @@ static void rt__aa_block1(rt__aa *A, int x0, int y0, int bw, int bh)
     rt_sample_result *v = A->v;
     unsigned char *done = A->flag;
     /* the row above and the column left of the block, at pixel centres, taken as final */
-    for (i = 0; i < bw; i++) { v[i + 1] = rt_sample_ex(A->ctx, x0 + i + 0.5, y0 - 0.5); done[i + 1] = 1; }
-    for (j = 0; j < bh; j++) { v[(j + 1) * W] = rt_sample_ex(A->ctx, x0 - 0.5, y0 + j + 0.5); done[(j + 1) * W] = 1; }
+    for (i = 0; i < bw; i++) {
+        v[i + 1] = rt_sample_ex(A->ctx, x0 + i + 0.5, y0 - 0.5);
+        rt__aa_encode(A, &v[i + 1]);
+        done[i + 1] = 1;
+    }
+    for (j = 0; j < bh; j++) {
+        v[(j + 1) * W] = rt_sample_ex(A->ctx, x0 - 0.5, y0 + j + 0.5);
+        rt__aa_encode(A, &v[(j + 1) * W]);
+        done[(j + 1) * W] = 1;
+    }
     for (j = 0; j < bh; j++)
         for (i = 0; i < bw; i++) {
             size_t k = (size_t)(j + 1) * W + i + 1;
             rt_sample_result *p = &v[k];
             int ld, td;
             *p = rt_sample_ex(A->ctx, x0 + i + 0.5, y0 + j + 0.5);
+            rt__aa_encode(A, p);
             done[k] = 0;
             ld = rt__aa_differ(A, p - 1, p);
             td = rt__aa_differ(A, p - W, p);
@@ -4008,6 +4029,7 @@ static const rt_sample_result *rt__aa_point(rt__aa *A, int px, int py, int g, in
             y += rt__aa_jitter((uint32_t)px, (uint32_t)py, (uint32_t)(2 * k + 1)) * s;
         }
         A->v[k] = rt_sample_ex(A->ctx, x, y);
+        rt__aa_encode(A, &A->v[k]);
         A->flag[k] = 1;
     }
     return &A->v[k];
@@ -4039,6 +4061,13 @@ static void rt__aa_subdivide(rt__aa *A, int px, int py, int g, int a, int b, int
     acc[3] = (c[0]->transmit + c[1]->transmit + c[2]->transmit + c[3]->transmit) / 4.0;
 }
 
+/* entry k of v becomes a copy of *p, its encoding with it */
+static void rt__aa_copy(rt__aa *A, size_t k, const rt_sample_result *p)
+{
+    A->v[k] = *p;
+    memcpy(A->enc + 3 * k, A->enc + 3 * (size_t)(p - A->v), 3 * sizeof *A->enc);
+}
+
 /* Method 2 on the pixels at (x0, y0), bw x bh: a pixel depends on its own square only */
 static void rt__aa_block2(rt__aa *A, int x0, int y0, int bw, int bh)
 {
@@ -4047,15 +4076,18 @@ static void rt__aa_block2(rt__aa *A, int x0, int y0, int bw, int bh)
     rt_sample_result *corner = A->corner;
     /* the pixel corners, traced once and copied into each pixel's grid */
     for (j = 0; j <= bh; j++)
-        for (i = 0; i <= bw; i++) corner[j * (bw + 1) + i] = rt_sample_ex(A->ctx, x0 + i, y0 + j);
+        for (i = 0; i <= bw; i++) {
+            corner[j * (bw + 1) + i] = rt_sample_ex(A->ctx, x0 + i, y0 + j);
+            rt__aa_encode(A, &corner[j * (bw + 1) + i]);
+        }
     for (j = 0; j < bh; j++)
         for (i = 0; i < bw; i++) {
             double acc[4];
             memset(A->flag, 0, n);
-            A->v[0] = corner[j * (bw + 1) + i];
-            A->v[g] = corner[j * (bw + 1) + i + 1];
-            A->v[G] = corner[(j + 1) * (bw + 1) + i];
-            A->v[G + g] = corner[(j + 1) * (bw + 1) + i + 1];
+            rt__aa_copy(A, 0, &corner[j * (bw + 1) + i]);
+            rt__aa_copy(A, g, &corner[j * (bw + 1) + i + 1]);
+            rt__aa_copy(A, G, &corner[(j + 1) * (bw + 1) + i]);
+            rt__aa_copy(A, G + g, &corner[(j + 1) * (bw + 1) + i + 1]);
             A->flag[0] = A->flag[g] = A->flag[G] = A->flag[G + g] = 1;
             rt__aa_subdivide(A, x0 + i, y0 + j, g, 0, 0, g, A->depth - 1, acc);
             rt__aa_put(A, x0 + i, y0 + j, rt_rgb((float)acc[0], (float)acc[1], (float)acc[2]));
@@ -4098,9 +4130,11 @@ static rt_result rt__aa_render(const rt_scene *s, rt_context *ctx, const rt_rend
     nv = a->method == 2 ? g1 * g1 : nb;
     A.v = (rt_sample_result *)rt__alloc(&s->al, (nv + (a->method == 2 ? nb : 0)) * sizeof *A.v);
     A.flag = (unsigned char *)rt__alloc(&s->al, nv);
-    if (!A.v || !A.flag) {
+    A.enc = (double *)rt__alloc(&s->al, 3 * (nv + (a->method == 2 ? nb : 0)) * sizeof *A.enc);
+    if (!A.v || !A.flag || !A.enc) {
         rt__free(&s->al, A.v);
         rt__free(&s->al, A.flag);
+        rt__free(&s->al, A.enc);
         return RT_ERROR_OUT_OF_MEMORY;
     }
     A.corner = A.v + nv;
@@ -4116,6 +4150,7 @@ static rt_result rt__aa_render(const rt_scene *s, rt_context *ctx, const rt_rend
         }
     rt__free(&s->al, A.v);
     rt__free(&s->al, A.flag);
+    rt__free(&s->al, A.enc);
     return RT_OK;
 }
 
