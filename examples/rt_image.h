@@ -329,6 +329,9 @@ static int rt_image__png_encode(rt_image__png *job)
                  PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                  PNG_FILTER_TYPE_DEFAULT);
     png_set_sRGB_gAMA_and_cHRM(job->png, job->info, PNG_sRGB_INTENT_PERCEPTUAL);
+    /* zlib level 3 rather than its default 6: files about a third larger, written in about half
+       the time (0.07 s of a 1280 x 960 render that traces in 0.7 s) */
+    png_set_compression_level(job->png, 3);
     png_set_rows(job->png, job->info, job->rows);
     png_write_png(job->png, job->info, PNG_TRANSFORM_IDENTITY, NULL);
     return 1;
