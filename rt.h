@@ -2511,8 +2511,17 @@ static int rt__hit_sphere(const rt__rayprep *rp, const rt__sphere *sp, rt_real t
        own rounding, plus a few smallest normals for underflow), is a miss whatever form
        would compute it better. */
     if (b * b - a * cc < -((rt_real)(32 * RT__EPS) * (ff + r * r) + 64 * RT__MIN) * (a + 1)) return 0;
-    /* the error-free c and b where c cancels: an origin near the surface */
-    if (rt__fabs(cc) < (rt_real)0.5 * ff) cc = rt__near_surface(rp->o, sp->c, rp->d, r, f, &b);
+    /* the error-free c and b where c cancels: an origin near the surface. Not for a ray that
+       surely starts outside and heads away, the miss below: c above its rounding error (under
+       8 eps (|f|^2 + r^2), f's own included) and b above its own (under 2 eps |f| |d|) have
+       the signs of the exact values, which the error-free ones share (their errors are of
+       order eps^2). The margins are twice those, and a few smallest normals for underflow. */
+    if (rt__fabs(cc) < (rt_real)0.5 * ff) {
+        if (tmin >= 0 && cc > 16 * RT__EPS * (ff + r * r) + 64 * RT__MIN && b > 0 &&
+            b * b > 16 * RT__EPS * RT__EPS * ff * a + 64 * RT__MIN)
+            return 0;
+        cc = rt__near_surface(rp->o, sp->c, rp->d, r, f, &b);
+    }
     /* From outside (cc > 0), heading away (b > 0), both roots are negative. Their signs are
        right here: accurate near the surface, and farther out a wrong sign of b is a ray that
        passes the centre at about |f| >= sqrt(2) r. */
