@@ -61,6 +61,8 @@ T_HEADERS := $(HEADERS) $(wildcard tests/*.h validate/*/*.h validate/*/*.c)
 POV_SRC := $(wildcard validate/pov/*.c)
 # other sources a test is linked with: T_SRC_<test>
 T_SRC_pov := $(POV_SRC)
+# test_aa includes validate/pov/pov.c itself, for its internals
+T_SRC_aa := $(filter-out validate/pov/pov.c,$(POV_SRC))
 # gcc-avx2 and gcc-nosimd test the BVH's two other code paths: the 8-wide AVX box test (where
 # this machine has AVX2) and the portable C without any SIMD (RT_NO_SIMD)
 CONFIGS := gcc gcc-float clang g++ asan $(if $(shell grep -qw avx2 /proc/cpuinfo 2>/dev/null && echo y),gcc-avx2) gcc-nosimd
