@@ -162,7 +162,7 @@ test-results: $(T_RESULTS) $(CO_RESULT) $(VAL_RESULTS)
 # a test that did not build, exited nonzero or reported a failed check is a failure.
 test: deps
 	@rm -f $(T_RESULTS) $(CO_RESULT) $(VAL_RESULTS)
-	@$(MAKE) -k test-results || true
+	@$(MAKE) -k $(CHECK_JOBS) test-results || true
 	@sh tests/summary.sh --compile-out $(CO_RESULT) $(BUILD)/tests "$(CONFIGS)" "$(TESTS)" $(VAL_RESULTS)
 
 # ---- validation against POV-Ray: validate/harness/harness.py renders every scene (scenes/*.pov) in
@@ -259,9 +259,9 @@ deps:
 # are Requires, not Requires.private: rt_image.h's implementation is compiled into the
 # program that includes it, so its libraries are that program's own link dependencies.
 install:
-	@echo "  INSTALL $(DESTDIR)$(INCLUDEDIR)/rt.h rt_image.h rt_obj.h"
+	@echo "  INSTALL $(DESTDIR)$(INCLUDEDIR)/rt.h rt_image.h rt_obj.h rt_shapes.h rt_csg.h"
 	$(Q)install -d "$(DESTDIR)$(INCLUDEDIR)" "$(DESTDIR)$(PCDIR)"
-	$(Q)install -m 644 rt.h examples/rt_image.h examples/rt_obj.h "$(DESTDIR)$(INCLUDEDIR)/"
+	$(Q)install -m 644 rt.h examples/rt_image.h examples/rt_obj.h examples/rt_shapes.h examples/rt_csg.h "$(DESTDIR)$(INCLUDEDIR)/"
 	@echo "  INSTALL $(DESTDIR)$(PCDIR)/rt.pc"
 	$(Q)printf '%s\n' 'prefix=$(PREFIX)' 'includedir=$(patsubst $(PREFIX)/%,$${prefix}/%,$(INCLUDEDIR))' '' 'Name: rt' \
 	  'Description: minimal C99 single-header Whitted ray tracer (rt.h), its image I/O (rt_image.h) and OBJ reader (rt_obj.h)' \

@@ -21,7 +21,7 @@ ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
 sys.path.insert(0, os.path.join(ROOT, "validate", "harness"))
 import samples  # noqa: E402
 
-# one that renders and matches at 64x48, one rejected, one POV-Ray cannot parse, one beyond
+# one that renders and matches at 64x48, one rejected, one POV-Ray cannot parse, one beyond Whitted (rendered as an approximation)
 SCENES = "interior/atten1,objects/blob1a,portfolio/__empty,interior/media/media1"
 count = failed = 0
 
@@ -156,7 +156,7 @@ def end_to_end(rt, imgcmp):
         print("samples_test: outcomes " + ", ".join(f"{k} {v}" for k, v in sorted(outcomes.items())))
         check(f"outcomes {outcomes}", outcomes == {"interior/atten1": "matches", "objects/blob1a": "rejected",
                                                    "portfolio/__empty": "povray-failed",
-                                                   "interior/media/media1": "beyond"})
+                                                   "interior/media/media1": "approximation"})
         check("atten1 has its error-against-time ladder",
               len(next(r for r in w["scenes"] if r["scene"] == "interior/atten1").get("ladder", {}).get("curve_rt", [])) == 5)
         ws = sorted((strip(r) for r in w["scenes"]), key=lambda r: r["scene"])

@@ -526,7 +526,10 @@ static void pv_unsupported_directive(pv_parser *P, const pv_tok *d)
 void pv_directive(pv_parser *P)
 {
     pv_tok d = P->tok;
-    const char *name = pv_directive_names[d.kw];
+    const char *name;
+    /* a word the lexer let through while skipping (a skipped value ends before it) */
+    if (d.kw < 0 || d.kw >= D_COUNT) pv_fail(P, &d.pos, "unknown directive '%.*s'", (int)d.len, d.s);
+    name = pv_directive_names[d.kw];
     switch (d.kw) {
     case D_if: case D_ifdef: case D_ifndef:
         pv_cond_enter(P, &d.pos, d.kw == D_if ? pv_ftrue(pv_cond_param(P))

@@ -264,7 +264,6 @@ static int pv_load(const char *name, const char *text, size_t len, int from_file
     }
     pv_frame(P);
     pv_build(P, out);
-    out->kept = P->kept;
     pv_free_all(P);
     free(P);
     return 0;
