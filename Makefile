@@ -141,7 +141,7 @@ $(foreach c,$(CONFIGS),$(eval $(call CONFIG_RULES,$(c),$(BUILD)/tests,$(TESTS),$
 CHECK_CONFIGS := gcc asan
 CHECK_TESTS   := $(patsubst tests/test_%.c,%,$(shell grep -L -E '^\#include "(rt_image|povray)\.h"' tests/test_*.c))
 CHECK_RESULTS := $(foreach c,$(CHECK_CONFIGS),$(CHECK_TESTS:%=$(BUILD)/check/$(c)/%.rc))
-$(foreach c,$(CHECK_CONFIGS),$(eval $(call CONFIG_RULES,$(c),$(BUILD)/check,$(CHECK_TESTS),-I. -Itests,-lm,)))
+$(foreach c,$(CHECK_CONFIGS),$(eval $(call CONFIG_RULES,$(c),$(BUILD)/check,$(CHECK_TESTS),-I. -Iexamples -Itests,-lm,)))
 
 # in parallel on every core unless make was given -j
 CHECK_JOBS = $(if $(filter -j% --jobserver%,$(MAKEFLAGS)),,-j$(shell nproc 2>/dev/null || echo 2))
