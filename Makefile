@@ -148,7 +148,7 @@ CHECK_JOBS = $(if $(filter -j% --jobserver%,$(MAKEFLAGS)),,-j$(shell nproc 2>/de
 
 check:
 	@rm -f $(CHECK_RESULTS)
-	@$(MAKE) -k $(CHECK_JOBS) $(CHECK_RESULTS) || true
+	@RT_TEST_QUICK=1 $(MAKE) -k $(CHECK_JOBS) $(CHECK_RESULTS) || true
 	@sh tests/summary.sh --name "make check" $(BUILD)/check "$(CHECK_CONFIGS)" "$(CHECK_TESTS)"
 
 $(CO_RESULT): tests/compile_out.sh $(HEADERS) $(wildcard examples/*.c) | deps

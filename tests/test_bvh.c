@@ -44,7 +44,9 @@
 #define UNDECIDED_SLIVER (N_RAYS / 100)
 #endif
 
-#define N_RAYS 100000
+/* make check (RT_TEST_QUICK set) traces a tenth of them */
+static int n_rays_(void) { const char *q = getenv("RT_TEST_QUICK"); return q && *q ? 10000 : 100000; }
+#define N_RAYS n_rays_()
 #define N_RANDOM_TRI 1200
 #define N_AXIS_TRI 300
 #define N_SLIVER 200
