@@ -22,8 +22,9 @@
 #include <string.h>
 #include <unistd.h>
 
-#if defined(RT_FLOAT) || defined(__cplusplus) || defined(__clang__) || defined(__SANITIZE_ADDRESS__)
-#define COMPARE_HERE 0             /* build/rt is the same program whatever this test is built with */
+#if defined(RT_FLOAT) || defined(__cplusplus) || defined(__clang__) || defined(__SANITIZE_ADDRESS__) || \
+    defined(RT_NO_SIMD) || defined(__AVX2__)   /* build/rt is the same binary in every configuration */
+#define COMPARE_HERE 0
 #else
 #define COMPARE_HERE 1
 #endif
