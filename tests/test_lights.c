@@ -16,59 +16,12 @@
 #include "rt_image.h"
 #include "check.h"
 #include "povray.h"
+#include "rt_run.h"
 
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
-
-#if defined(RT_FLOAT) || defined(__cplusplus) || defined(__clang__) || defined(__SANITIZE_ADDRESS__) || \
-    defined(RT_NO_SIMD) || defined(__AVX2__)   /* build/rt is the same binary in every configuration */
-#define COMPARE_HERE 0
-#else
-#define COMPARE_HERE 1
-#endif
-
-static char tmpdir[600], rt_bin[1200], out_text[8192];
-
-static void write_file(const char *name, const char *text)
-{
-    char path[1200];
-    FILE *f;
-    snprintf(path, sizeof path, "%s/%s", tmpdir, name);
-    f = fopen(path, "w");
-    if (!CHECK(f != NULL)) return;
-    fputs(text, f);
-    fclose(f);
-}
-
-static int rt(const char *args)
-{
-    char cmd[4000], path[1200];
-    FILE *f;
-    size_t n;
-    int rc;
-    snprintf(cmd, sizeof cmd, "cd '%s' && '%s' %s > rt.out 2> rt.err", tmpdir, rt_bin, args);
-    rc = system(cmd);
-    snprintf(path, sizeof path, "%s/rt.err", tmpdir);
-    out_text[0] = 0;
-    if ((f = fopen(path, "r")) != NULL) {
-        n = fread(out_text, 1, sizeof out_text - 1, f);
-        out_text[n] = 0;
-        fclose(f);
-    }
-    return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
-
-static float *read_image(const char *name, int *w, int *h)
-{
-    char path[1200];
-    float *img = NULL;
-    rt_image_error e;
-    snprintf(path, sizeof path, "%s/%s", tmpdir, name);
-    if (rt_image_read(path, &img, w, h, &e) != RT_IMAGE_OK) { printf("  %s\n", e.message); return NULL; }
-    return img;
-}
 
 #define W 48
 #define H 48

@@ -14,6 +14,7 @@
 #include "rt_image.h"
 #include "check.h"
 #include "povray.h"
+#include "rt_run.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -22,36 +23,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#if defined(RT_FLOAT) || defined(__cplusplus) || defined(__clang__) || defined(__SANITIZE_ADDRESS__) || \
-    defined(RT_NO_SIMD) || defined(__AVX2__)   /* build/rt is the same binary in every configuration */
-#define COMPARE_HERE 0
-#else
-#define COMPARE_HERE 1
-#endif
-
-static char tmpdir[600], rt_bin[1200];
 static double worst_share = 1;
-
-static int write_file(const char *name, const char *text)
-{
-    char path[1200];
-    FILE *f;
-    snprintf(path, sizeof path, "%s/%s", tmpdir, name);
-    f = fopen(path, "w");
-    if (!CHECK(f != NULL)) return 0;
-    fputs(text, f);
-    return CHECK(fclose(f) == 0);
-}
-
-static float *read_image(const char *name, int *w, int *h)
-{
-    char path[1200];
-    float *img = NULL;
-    rt_image_error e;
-    snprintf(path, sizeof path, "%s/%s", tmpdir, name);
-    if (rt_image_read(path, &img, w, h, &e) != RT_IMAGE_OK) { printf("  %s\n", e.message); return NULL; }
-    return img;
-}
 
 #define W 96
 #define H 72

@@ -15,6 +15,7 @@
 #include "rt_image.h"
 #include "check.h"
 #include "povray.h"
+#include "rt_run.h"
 
 #include <dirent.h>
 #include <math.h>
@@ -27,26 +28,6 @@
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
-
-#if defined(RT_FLOAT) || defined(__cplusplus) || defined(__clang__) || defined(__SANITIZE_ADDRESS__) || \
-    defined(RT_NO_SIMD) || defined(__AVX2__)   /* build/rt is the same binary in every configuration */
-#define COMPARE_HERE 0
-#else
-#define COMPARE_HERE 1
-#endif
-
-static char tmpdir[600], rt_bin[1200], out_text[8192];
-
-static void write_file(const char *name, const char *text)
-{
-    char path[1200];
-    FILE *f;
-    snprintf(path, sizeof path, "%s/%s", tmpdir, name);
-    f = fopen(path, "w");
-    if (!CHECK(f != NULL)) return;
-    fputs(text, f);
-    fclose(f);
-}
 
 static int exists(const char *name)
 {
@@ -64,40 +45,12 @@ static void drop(const char *name)
 }
 
 /* Runs build/rt with args in tmpdir; returns its exit status, its stderr in out_text. */
-static int rt(const char *args)
-{
-    char cmd[4000], path[1200];
-    FILE *f;
-    size_t n;
-    int rc;
-    snprintf(cmd, sizeof cmd, "cd '%s' && '%s' %s > rt.out 2> rt.err", tmpdir, rt_bin, args);
-    rc = system(cmd);
-    snprintf(path, sizeof path, "%s/rt.err", tmpdir);
-    out_text[0] = 0;
-    if ((f = fopen(path, "r")) != NULL) {
-        n = fread(out_text, 1, sizeof out_text - 1, f);
-        out_text[n] = 0;
-        fclose(f);
-    }
-    return WIFEXITED(rc) ? WEXITSTATUS(rc) : 128;
-}
-
 #define CHECK_RUN(args, status, text) check_run_(args, status, text, __FILE__, __LINE__)
 static void check_run_(const char *args, int status, const char *text, const char *file, int line)
 {
     int rc = rt(args);
     if (!CHECK_INT_AT(file, line, rc, status) || (text && !CHECK_AT(file, line, strcmp(out_text, text) == 0)))
         check_note("rt %s\n    stderr: %s    expected: %s", args, out_text, text ? text : "(any)");
-}
-
-static float *read_image(const char *name, int *w, int *h)
-{
-    char path[1200];
-    float *img = NULL;
-    rt_image_error e;
-    snprintf(path, sizeof path, "%s/%s", tmpdir, name);
-    if (rt_image_read(path, &img, w, h, &e) != RT_IMAGE_OK) { printf("  %s\n", e.message); return NULL; }
-    return img;
 }
 
 /* Renders scene file `scene` with POV-Ray and with rt, both with `opts`, and compares: every

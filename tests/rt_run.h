@@ -1,0 +1,71 @@
+/* rt_run.h - what the tests that run build/rt on scene text share: the scratch folder, the
+   binary, writing a scene, running rt on it and reading back its image. Include it after
+   check.h and rt_image.h; the test's main sets tmpdir (mkdtemp) and rt_bin (RT_BIN, else
+   build/rt). */
+#ifndef RT_TESTS_RT_RUN_H
+#define RT_TESTS_RT_RUN_H
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/wait.h>
+
+/* build/rt is the same binary in every configuration: its comparisons run in one (gcc) */
+#if defined(RT_FLOAT) || defined(__cplusplus) || defined(__clang__) || defined(__SANITIZE_ADDRESS__) || \
+    defined(RT_NO_SIMD) || defined(__AVX2__)
+#define COMPARE_HERE 0
+#else
+#define COMPARE_HERE 1
+#endif
+
+#if defined(__GNUC__) || defined(__clang__)
+#define RT_RUN_UNUSED __attribute__((unused))
+#else
+#define RT_RUN_UNUSED
+#endif
+
+static char tmpdir[600], rt_bin[1200], out_text[8192];
+
+/* tmpdir/name with text; 0 (and a failed check) where it cannot be written */
+RT_RUN_UNUSED static int write_file(const char *name, const char *text)
+{
+    char path[1200];
+    FILE *f;
+    snprintf(path, sizeof path, "%s/%s", tmpdir, name);
+    f = fopen(path, "w");
+    if (!CHECK(f != NULL)) return 0;
+    fputs(text, f);
+    return CHECK(fclose(f) == 0);
+}
+
+/* build/rt ARGS in tmpdir: its exit status (128 for a signal), its stderr in out_text */
+RT_RUN_UNUSED static int rt(const char *args)
+{
+    char cmd[4000], path[1200];
+    FILE *f;
+    size_t n;
+    int rc;
+    snprintf(cmd, sizeof cmd, "cd '%s' && '%s' %s > rt.out 2> rt.err", tmpdir, rt_bin, args);
+    rc = system(cmd);
+    snprintf(path, sizeof path, "%s/rt.err", tmpdir);
+    out_text[0] = 0;
+    if ((f = fopen(path, "r")) != NULL) {
+        n = fread(out_text, 1, sizeof out_text - 1, f);
+        out_text[n] = 0;
+        fclose(f);
+    }
+    return WIFEXITED(rc) ? WEXITSTATUS(rc) : 128;
+}
+
+/* tmpdir/name as linear RGB floats, or NULL with the reader's message printed */
+RT_RUN_UNUSED static float *read_image(const char *name, int *w, int *h)
+{
+    char path[1200];
+    float *img = NULL;
+    rt_image_error e;
+    snprintf(path, sizeof path, "%s/%s", tmpdir, name);
+    if (rt_image_read(path, &img, w, h, &e) != RT_IMAGE_OK) { printf("  %s\n", e.message); return NULL; }
+    return img;
+}
+
+#endif
