@@ -56,13 +56,30 @@ EX_CFLAGS   = -std=c99 $(WARN) -O2 -fopenmp -I. -Iexamples $(IMG_CFLAGS)
 
 # ---- tests: tests/test_X.c -> build/tests/<config>/X, in every configuration
 TESTS   := $(patsubst tests/test_%.c,%,$(wildcard tests/test_*.c))
-T_HEADERS := $(HEADERS) $(wildcard tests/*.h validate/*/*.h validate/*/*.c)
-# the scene reader (validate/pov), linked into build/rt, test_pov and the fuzz target
+# the scene reader (validate/pov), linked into build/rt, test_pov, test_aa and the fuzz target
 POV_SRC := $(wildcard validate/pov/*.c)
-# other sources a test is linked with: T_SRC_<test>
-T_SRC_pov := $(POV_SRC)
-# test_aa includes validate/pov/pov.c itself, for its internals
-T_SRC_aa := $(filter-out validate/pov/pov.c,$(POV_SRC))
+# Each implementation is compiled once per configuration, into <dir>/<config>/impl/: rt.h's and
+# the companion headers' (tests/impl/X.c -> X.o), the reader's and the metrics' (validate/pov/X.c
+# -> validate/pov/X.o, validate/compare/metrics.o). A test links the objects named in
+# T_OBJ_<test>, rt.o alone where it is not named. tests/povray.h needs the metrics; test_pov has
+# rt.h's implementation itself (it reads struct rt_scene).
+T_IMPL    := $(patsubst tests/impl/%.c,%,$(wildcard tests/impl/*.c))
+T_POV_OBJ := $(POV_SRC:.c=)
+T_SRC_OBJ := $(T_POV_OBJ) validate/compare/metrics
+T_POVRAY  := rt rt_image validate/compare/metrics
+T_OBJ_aa         := rt rt_image $(T_POV_OBJ)
+T_OBJ_csg        := rt rt_shapes rt_csg
+T_OBJ_image      := rt rt_image
+T_OBJ_lights     := $(T_POVRAY)
+T_OBJ_metrics    :=
+T_OBJ_obj        := rt_obj
+T_OBJ_pattern    := $(T_POVRAY)
+T_OBJ_pov        := $(filter-out rt,$(T_POVRAY)) $(T_POV_OBJ)
+T_OBJ_pov_shapes := $(T_POVRAY)
+T_OBJ_povray     := $(T_POVRAY)
+T_OBJ_rt_cli     := $(T_POVRAY)
+T_OBJ_shapes     := $(T_POVRAY) rt_shapes
+t_obj = $(if $(filter undefined,$(origin T_OBJ_$(1))),rt,$(T_OBJ_$(1)))
 # gcc-avx2 and gcc-nosimd test the BVH's two other code paths: the 8-wide AVX box test (where
 # this machine has AVX2) and the portable C without any SIMD (RT_NO_SIMD)
 CONFIGS := gcc gcc-float clang g++ asan $(if $(shell grep -qw avx2 /proc/cpuinfo 2>/dev/null && echo y),gcc-avx2) gcc-nosimd
@@ -118,11 +135,29 @@ $(EX_RUNS): run-%: $(BUILD)/examples/%
 	printf '  RUN     %s -> %s/%s\n' $* $(BUILD)/examples "$$out"; exit $$rc
 
 # CONFIG_RULES,config,dir,tests,include flags,libraries,order-only prerequisites
+# What a program or an object includes comes from the compiler (X.d beside X: -MMD), so that
+# editing a reader source rebuilds its object, relinks, and recompiles only the tests that
+# include it; without its X.d, X is rebuilt. -x none ends g++'s -x c++ before the objects.
 define CONFIG_RULES
-$(3:%=$(2)/$(1)/%): $(2)/$(1)/%: tests/test_%.c $(T_HEADERS) | $(6)
+$(T_IMPL:%=$(2)/$(1)/impl/%.o): $(2)/$(1)/impl/%.o: tests/impl/%.c $(2)/$(1)/impl/%.o.d | $(6)
 	@mkdir -p $$(@D)
 	@echo "  CC      $$@"
-	$$(Q)$$(cc_$(1)) $$(cflags_$(1)) $(4) $$< $$(T_SRC_$$*) -o $$@ $(5)
+	$$(Q)$$(cc_$(1)) $$(cflags_$(1)) $(4) -MMD -MP -MF $$@.d -c $$< -o $$@
+
+$(T_SRC_OBJ:%=$(2)/$(1)/impl/%.o): $(2)/$(1)/impl/%.o: %.c $(2)/$(1)/impl/%.o.d | $(6)
+	@mkdir -p $$(@D)
+	@echo "  CC      $$@"
+	$$(Q)$$(cc_$(1)) $$(cflags_$(1)) $(4) -MMD -MP -MF $$@.d -c $$< -o $$@
+
+$(foreach t,$(3),$(2)/$(1)/$(t): $(patsubst %,$(2)/$(1)/impl/%.o,$(call t_obj,$(t)))
+)
+$(3:%=$(2)/$(1)/%): $(2)/$(1)/%: tests/test_%.c $(2)/$(1)/%.d | $(6)
+	@mkdir -p $$(@D)
+	@echo "  CC      $$@"
+	$$(Q)$$(cc_$(1)) $$(cflags_$(1)) $(4) -MMD -MP -MF $$@.d -MT $$@ $$< -x none $$(filter %.o,$$^) -o $$@ $(5)
+
+$(2)/$(1)/%.d: ;
+-include $(wildcard $(2)/$(1)/*.d $(2)/$(1)/impl/*.d $(2)/$(1)/impl/validate/*/*.d)
 
 # A run records its output in X.log and its exit status in X.rc; the summary judges them.
 # Each run has its own TMPDIR, so that runs in parallel share no scratch files.
@@ -142,6 +177,9 @@ CHECK_CONFIGS := gcc asan
 CHECK_TESTS   := $(patsubst tests/test_%.c,%,$(shell grep -L -E '^\#include "(rt_image|povray)\.h"' tests/test_*.c))
 CHECK_RESULTS := $(foreach c,$(CHECK_CONFIGS),$(CHECK_TESTS:%=$(BUILD)/check/$(c)/%.rc))
 $(foreach c,$(CHECK_CONFIGS),$(eval $(call CONFIG_RULES,$(c),$(BUILD)/check,$(CHECK_TESTS),-I. -Iexamples -Itests,-lm,)))
+# -g1 (line tables only): the sanitizers' reports keep their file:line, and rt.h compiles in
+# two thirds of -g's time; the code is the same
+$(BUILD)/check/asan/%: cflags_asan := $(filter-out -g,$(cflags_asan)) -g1
 
 # in parallel on every core unless make was given -j
 CHECK_JOBS = $(if $(filter -j% --jobserver%,$(MAKEFLAGS)),,-j$(shell nproc 2>/dev/null || echo 2))

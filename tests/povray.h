@@ -1,5 +1,5 @@
 /* povray.h - what the tests that compare rt with a fresh POV-Ray render share. Include it
-   after check.h.
+   after check.h, and link validate/compare/metrics.c (the Makefile's T_POVRAY).
 
    POV-Ray's EXR output is half float, so images are compared in half-float steps:
    vm_half_steps() of validate/compare/metrics.c (checked by tests/test_metrics.c), which rounds rt's
@@ -8,7 +8,7 @@
 #ifndef RT_TESTS_POVRAY_H
 #define RT_TESTS_POVRAY_H
 
-#include "validate/compare/metrics.c"
+#include "validate/compare/metrics.h"
 
 #include <math.h>
 #include <stdio.h>

@@ -8,11 +8,8 @@
    build/rt needs this test built with build/rt's arithmetic (double, no fused multiply-add):
    elsewhere it is skipped and the rest still runs. */
 #define _POSIX_C_SOURCE 200809L
-#include "validate/pov/pov.c"
-#define RT_IMPLEMENTATION
+#include "validate/pov/pov.h"
 #include "rt.h"
-#define RT_IMAGE_STATIC
-#define RT_IMAGE_IMPLEMENTATION
 #include "rt_image.h"
 #include "check.h"
 

@@ -18,7 +18,6 @@
 
    Then: a scene built twice gives the same rt_scene_info and bit-identical images, and a
    render split into row ranges gives the same framebuffer as one in a single call. */
-#define RT_IMPLEMENTATION
 #include "rt.h"
 #include "check.h"
 #include "ref.h"

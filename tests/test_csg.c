@@ -12,11 +12,8 @@
    3. Coincident faces: difference { box { -1, 1 } box { <-1,-1,-1>, <0,1,1> } } keeps the
       second box's faces where they lie on the first box's (a point on a box counts as
       inside), as POV-Ray renders it (see tests/test_rt_cli.c for the render). */
-#define RT_IMPLEMENTATION
 #include "rt.h"
-#define RT_SHAPES_IMPLEMENTATION
 #include "rt_shapes.h"
-#define RT_CSG_IMPLEMENTATION
 #include "rt_csg.h"
 #include "check.h"
 

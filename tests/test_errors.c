@@ -2,7 +2,6 @@
    rejection (rt_scene_info.rejected), never a crash, and bad primitives leave no trace in
    the image. Run it under the sanitizers too: that is where a crash would show. */
 #define _POSIX_C_SOURCE 200809L
-#define RT_IMPLEMENTATION
 #include "rt.h"
 #include "check.h"
 #include "ref.h"

@@ -3,16 +3,19 @@
 
    The PNG values are POV-Ray's (POV-Ray 3.7.0.10 writes linear 0.5, 0.2, 0.0031308 as 188,
    124, 10 in an 8-bit sRGB PNG). Half floats are checked against their exact binary values. */
-#define RT_IMPLEMENTATION
 #include "rt.h"
-#define RT_IMAGE_IMPLEMENTATION
 #include "rt_image.h"
 #include "check.h"
+
+/* files written here with libpng and OpenEXR themselves, to read back */
+#include <openexr.h>
+#include <png.h>
 
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 static char dir[1024];
 
@@ -226,7 +229,7 @@ static void errors(void)
 
     /* the target is a directory: everything is written, the rename fails */
     CHECK_INT(rt_image_write_png(dir, img, 5, 3, &err), RT_IMAGE_ERROR_IO);
-    snprintf(tmp, sizeof tmp, "%s.tmp.%ld", dir, RT_IMAGE__PID());
+    snprintf(tmp, sizeof tmp, "%s.tmp.%ld", dir, (long)getpid());
     CHECK(!exists(tmp));
 
     /* an old file survives a failed write over it */

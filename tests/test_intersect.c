@@ -1,7 +1,6 @@
 /* Each primitive's intersection through rt_intersect(), against closed-form answers and
    the long-double references of ref.h: t, p (and its error bound perr), ng, n, u, v,
    object, material and prim. */
-#define RT_IMPLEMENTATION
 #include "rt.h"
 #include "check.h"
 #include "ref.h"

@@ -9,10 +9,7 @@
    is random in POV-Ray and rt's own sequence in rt: jittered lights are checked against
    rt's unjittered image, near it but not equal. build/rt must exist; RT_BIN names another. */
 #define _POSIX_C_SOURCE 200809L
-#define RT_IMPLEMENTATION
 #include "rt.h"
-#define RT_IMAGE_STATIC
-#define RT_IMAGE_IMPLEMENTATION
 #include "rt_image.h"
 #include "check.h"
 #include "povray.h"

@@ -6,7 +6,6 @@
    of the float build's geometry. Also: without the card's shadow rule the image is not the
    card's (so the comparison can tell), and the reader of the card's format names the line
    of a bad file. Files go to $TMPDIR (or /tmp). */
-#define RT_IMPLEMENTATION
 #include "rt.h"
 #include "check.h"
 #include "minray_card.h"

@@ -2,7 +2,6 @@
    long-double reference; no self-intersection from rt_offset_origin() at scales 1e-6 to 1e6
    (and no shadow acne in renders); axis-parallel rays with -0.0 components through a BVH,
    starting on its slab planes; watertight shared edges. */
-#define RT_IMPLEMENTATION
 #include "rt.h"
 #include "check.h"
 #include "ref.h"

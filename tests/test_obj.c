@@ -1,7 +1,6 @@
 /* examples/rt_obj.h, the OBJ reader of examples/bunny.c and validate/harness/gen_scene.c:
    what it reads (fanned polygons, every corner form, negative indices, skipped statements,
    CRLF) and its errors, each as file:line:column. Files go to $TMPDIR (or /tmp). */
-#define RT_OBJ_IMPLEMENTATION
 #include "rt_obj.h"
 #include "check.h"
 

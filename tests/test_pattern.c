@@ -20,9 +20,7 @@
    test_povray.c: without it the test fails and says how to install it.
    TEST_PATTERN_ONLY=substring runs only the cases whose names contain it. */
 #define _POSIX_C_SOURCE 200809L
-#define RT_IMPLEMENTATION
 #include "rt.h"
-#define RT_IMAGE_IMPLEMENTATION
 #include "rt_image.h"
 #include "check.h"
 #include "povray.h"

@@ -10,10 +10,9 @@
 #define _POSIX_C_SOURCE 200809L
 #include "validate/pov/pov.h"
 #include "validate/pov/pattern.h"
+/* rt.h's own implementation: the pattern tests read the scene's materials (struct rt_scene) */
 #define RT_IMPLEMENTATION
 #include "rt.h"
-#define RT_IMAGE_STATIC
-#define RT_IMAGE_IMPLEMENTATION
 #include "rt_image.h"
 #include "check.h"
 #include "povray.h"

@@ -13,9 +13,7 @@
    32x24) are allowed to do. The single-pixel scenes (1x1, one ray each, no edges) must
    agree within 1 step in every channel. */
 #define _POSIX_C_SOURCE 200809L
-#define RT_IMPLEMENTATION
 #include "rt.h"
-#define RT_IMAGE_IMPLEMENTATION
 #include "rt_image.h"
 #include "check.h"
 #include "povray.h"

@@ -8,10 +8,7 @@
    writes half floats, rt 32-bit floats, which are rounded to half here). The bar: every pixel
    within 2 steps and at least 99 % within 1. */
 #define _POSIX_C_SOURCE 200809L
-#define RT_IMPLEMENTATION
 #include "rt.h"
-#define RT_IMAGE_STATIC
-#define RT_IMAGE_IMPLEMENTATION
 #include "rt_image.h"
 #include "check.h"
 #include "povray.h"

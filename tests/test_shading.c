@@ -9,7 +9,6 @@
      values near 0.5 whose step is 2.4e-4). Relative 1e-3 or absolute 3e-4 is about one step.
    * EXACT_REL: rt's colours are floats in both builds, so the closed forms must hold to float
      rounding accumulated over a few dozen operations (1e-5 relative). */
-#define RT_IMPLEMENTATION
 #include "rt.h"
 #include "check.h"
 #include "ref.h"

@@ -11,15 +11,13 @@
    4. Renders of each shape, plain and under a rotation with a non-uniform scale, against a
       fresh POV-Ray render, in half-float steps with the bar of tests/test_povray.c. */
 #define _POSIX_C_SOURCE 200809L
-#define RT_IMPLEMENTATION
 #include "rt.h"
-#define RT_SHAPES_IMPLEMENTATION
 #include "rt_shapes.h"
-#define RT_IMAGE_IMPLEMENTATION
 #include "rt_image.h"
 #include "check.h"
 #include "povray.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -42,6 +40,31 @@ static double rnd(void)
     return (double)(rng_state >> 11) / 9007199254740992.0;
 }
 static double rnd_in(double a, double b) { return a + (b - a) * rnd(); }
+
+/* ---- rt_vec3 arithmetic in rt_real, rounded as rt.h's own (whose helpers are private) ---- */
+#ifdef RT_FLOAT
+#define R_HUGE FLT_MAX
+#define r_sqrt sqrtf
+#define r_fabs fabsf
+#else
+#define R_HUGE DBL_MAX
+#define r_sqrt sqrt
+#define r_fabs fabs
+#endif
+static rt_vec3 vsub(rt_vec3 a, rt_vec3 b) { return rt_vec(a.x - b.x, a.y - b.y, a.z - b.z); }
+static rt_vec3 vmul(rt_vec3 a, rt_real s) { return rt_vec(a.x * s, a.y * s, a.z * s); }
+static rt_real vdot(rt_vec3 a, rt_vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+static rt_vec3 vnorm(rt_vec3 a)
+{
+    rt_real l = r_sqrt(vdot(a, a));
+    return l > 0 ? vmul(a, 1 / l) : a;
+}
+static rt_real vcomp(rt_vec3 a, int i) { return i == 0 ? a.x : i == 1 ? a.y : a.z; }
+static rt_real vmaxabs(rt_vec3 a)
+{
+    rt_real x = r_fabs(a.x), y = r_fabs(a.y), z = r_fabs(a.z);
+    return x > y ? (x > z ? x : z) : (y > z ? y : z);
+}
 
 /* ---- the references: an implicit f (negative inside, |grad f| = 1 near the surface where
    that is easy) and the surface distance for each shape, in double ---- */
@@ -291,7 +314,7 @@ static void test_hits(const shape_case *c)
         if (ray % 4 == 0) for (k = 0; k < 3; k++) o[k] = rnd_in(-0.5, 0.5);  /* from inside, often */
         r.org = rt_vec((rt_real)o[0], (rt_real)o[1], (rt_real)o[2]);
         r.dir = rt_vec((rt_real)d[0], (rt_real)d[1], (rt_real)d[2]);
-        for (k = 0; k < 3; k++) { o[k] = rt__comp(r.org, k); d[k] = rt__comp(r.dir, k); }
+        for (k = 0; k < 3; k++) { o[k] = vcomp(r.org, k); d[k] = vcomp(r.dir, k); }
         r.tmin = 0; r.tmax = 3;
         n = rt_shape_intersect(&c->shape, &r, h, 4);
         rays_hit += n > 0;
@@ -443,25 +466,25 @@ static void test_scene(const shape_case *cases, int ncases)
         memset(&bh, 0, sizeof bh);
         r.org = rt_vec((rt_real)rnd_in(-12, 12), (rt_real)rnd_in(-8, 8), (rt_real)-10);
         r.dir = rt_vec((rt_real)rnd_in(-0.5, 0.5), (rt_real)rnd_in(-0.5, 0.5), 1);
-        r.dir = rt__norm(r.dir);
-        r.tmin = 0; r.tmax = (rt_real)RT__HUGE;
+        r.dir = vnorm(r.dir);
+        r.tmin = 0; r.tmax = (rt_real)R_HUGE;
         got = rt_intersect(&ctx, &r, &h);
         want = brute_closest(shapes, n, &r, &bh, &which);
         if (got == want && (!got || (h.t == bh.t && h.object == ids[which]))) agree++;
         if (got) {
             /* the reflected ray and a ray back along the normal's side of the incoming one */
             rt_vec3 d = r.dir, nn = h.ng, refl;
-            rt_real dn = rt__dot(d, nn);
+            rt_real dn = vdot(d, nn);
             rt_ray s2;
             rt_user_hit sh[4];
             int k, ns;
-            refl = rt__sub(d, rt__mul(nn, 2 * dn));
-            s2.org = rt_offset_origin(&h, refl); s2.dir = refl; s2.tmin = 0; s2.tmax = (rt_real)RT__HUGE;
+            refl = vsub(d, vmul(nn, 2 * dn));
+            s2.org = rt_offset_origin(&h, refl); s2.dir = refl; s2.tmin = 0; s2.tmax = (rt_real)R_HUGE;
             rays++;
             ns = rt_shape_intersect(&shapes[which], &s2, sh, 4);
             /* a hit right where the ray starts is the surface found again */
             for (k = 0; k < ns; k++)
-                if (sh[k].t < 1e-7 * (rt_real)(1 + rt__maxabs(h.p))) { self++; break; }
+                if (sh[k].t < 1e-7 * (rt_real)(1 + vmaxabs(h.p))) { self++; break; }
         }
     }
     printf("scene of %d user shapes: rt_intersect agrees with the shapes' own closest hit on %d of 20000 rays; "
