@@ -869,6 +869,18 @@ static void test_includes(void)
     CHECK(pov_load(path, &o, &ps, err, sizeof err) != 0);
     snprintf(want, sizeof want, "%s/open.inc:1:1: this #if has no #end in its file", dir);
     if (!CHECK(strcmp(err, want) == 0)) printf("  got %s\n  expected %s\n", err, want);
+    /* a value that ends at the end of its include: the look-ahead for a layered texture
+       after it closes the file, whose text held the name; a #local there goes with its file */
+    write_file(dir, "eofdefer.inc", "#declare B = blob { threshold 0.5 sphere { 0, 1, 1 } }");
+    write_file(dir, "eoftex.inc", "#declare T = texture { pigment { rgb 0.5 } }\n"
+                                  "#local L = texture { pigment { rgb 1 } }");
+    write_file(dir, "eof.pov", "#include \"eofdefer.inc\"\n#include \"eoftex.inc\"\n"
+                               "#ifdef (L) #error \"a #local leaked out of its file\" #end\n"
+                               "#ifndef (B) #error \"B is not declared\" #end\n"
+                               "sphere { 0, 1 texture { T } }\n");
+    snprintf(path, sizeof path, "%s/eof.pov", dir);
+    if (CHECK(pov_load(path, &o, &ps, err, sizeof err) == 0)) pov_scene_free(&ps);
+    else printf("  %s\n", err);
     /* a directory is not a scene */
     CHECK(pov_load(dir, &o, &ps, err, sizeof err) != 0);
     snprintf(want, sizeof want, "%s: not a regular file", dir);

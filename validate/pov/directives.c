@@ -344,6 +344,8 @@ static void pv_declare(pv_parser *P, int local, const pv_pos *decl)
 {
     pv_sym tmp, *e;
     pv_tok name;
+    char text[PV_MAX_NAME + 1];
+    int scope;
     P->no_expand = 1;
     pv_next(P);
     if (P->tok.type == TK_KW && strcmp(pv_kw_name(P->tok.kw), "deprecated") == 0) {
@@ -358,6 +360,12 @@ static void pv_declare(pv_parser *P, int local, const pv_pos *decl)
         pv_fail(P, &P->tok.pos, "'%s' is a reserved word and cannot be declared", pv_kw_name(P->tok.kw));
     if (P->tok.type != TK_IDENT) pv_expected(P, "an identifier");
     name = P->tok;
+    /* the value may end at the end of an include file, which the look-ahead after it closes,
+       freeing the file's text that the name points into and dropping its #local scope */
+    memcpy(text, name.s, name.len);
+    text[name.len] = 0;
+    name.s = text;
+    scope = P->nsrc - 1;
     pv_next(P);
     if (P->tok.type == '[' && !name.sym)
         pv_fail(P, &P->tok.pos, "'%.*s' is not an array: declare it with array[N] first", (int)name.len, name.s);
@@ -370,16 +378,18 @@ static void pv_declare(pv_parser *P, int local, const pv_pos *decl)
         if (tmp.type != S_DEFERRED) pv_elem_check(P, &name.pos, name.arr, &tmp);
     } else if (local) {
         /* in this file's or macro's scope; a parameter passed by reference is the caller's */
-        e = pv_sym_define(P, name.s, name.len, P->nsrc - 1);
+        e = scope < P->nsrc ? pv_sym_define(P, name.s, name.len, scope) : &tmp;   /* else gone with its file */
         while (e->ref) e = e->ref;
     } else {
         /* the innermost visible one, else a new global */
         e = pv_sym_find(P, name.s, name.len);
         if (!e) e = pv_sym_define(P, name.s, name.len, 0);
     }
-    e->type = tmp.type;
-    e->num = tmp.num;
-    e->ptr = tmp.ptr;
+    if (e != &tmp) {
+        e->type = tmp.type;
+        e->num = tmp.num;
+        e->ptr = tmp.ptr;
+    }
     if (tmp.type == S_NUM) {
         pv_next(P);
         if (P->tok.type != ';') {
