@@ -6,7 +6,7 @@
 Checks the outcome of hand-made render records (each of the six, and rt's failures: a
 signal, a timeout, another exit status, an exit without a message), the parse of rt's first
 error, the scan for what is beyond Whitted (comments, strings and longer words do not count,
-includes are followed), that the shards of a list are disjoint and cover it, and then runs
+includes are followed), the jitter-free copy of a scene with jittered area lights, that the shards of a list are disjoint and cover it, and then runs
 samples.py on a few sample scenes at 64x48 three ways, whole and as shards 1/2 and 2/2
 merged: the merged results must equal the whole run's, timings aside, and --merge must
 refuse a missing shard and a scene in two parts. Prints "samples_test: N checks, M failed".
@@ -106,6 +106,19 @@ def unit_checks():
         with open(os.path.join(tmp, "a.pov"), "w") as f:
             f.write("sphere { 0, 1 }\n")
         check("scan_beyond: nothing", samples.scan_beyond(os.path.join(tmp, "a.pov"), []) == [])
+        check("no jitter, no copy", samples.without_jitter(os.path.join(tmp, "a.pov"), tmp) is None)
+        with open(os.path.join(tmp, "a.pov"), "w") as f:
+            f.write('// jitter\n#debug "jitter"\nlight_source { 0, 1 area_light x, y, 3, 3 jitter adaptive 1 }\n'
+                    'global_settings { photons { count 10 jitter 0.4 } }\n')
+        copy = samples.without_jitter(os.path.join(tmp, "a.pov"), os.path.join(tmp, "w"))
+        check(f"the jitter-free copy keeps the name: {copy}", copy == os.path.join(tmp, "w", "nojitter", "a.pov"))
+        with open(copy) as f:
+            text = f.read()
+        check(f"area-light jitter out, photons' jitter 0.4 kept: {text!r}",
+              "3, 3  adaptive 1" in text and "jitter 0.4" in text and text.count("jitter") == 3)
+        with open(os.path.join(tmp, "a.pov"), "w") as f:
+            f.write('// area_light x, y, 3, 3 jitter\n#debug "jitter"\n')
+        check("jitter in comments and strings only: no copy", samples.without_jitter(os.path.join(tmp, "a.pov"), tmp) is None)
 
     names = [f"s{i:03d}" for i in range(23)]
     parts = [samples.shard_of(names, k, 4) for k in range(1, 5)]

@@ -9,7 +9,9 @@
 For every .pov of the installed samples (sorted by path; --only picks some), both renderers
 get the same command line (OPTIONS below, the scene's folder as +L, run in a scratch folder
 because Debian's POV-Ray writes only there; no +K, so clock = 0 and frame 0 for the
-animations), each under --timeout. build/imgcmp compares rt's image with POV-Ray's. Each
+animations), each under --timeout. A scene whose area lights have `jitter` (random sample
+positions: POV-Ray differs from itself) is rendered by both from a copy without it, and its
+detail says so. build/imgcmp compares rt's image with POV-Ray's. Each
 scene ends as exactly one of OUTCOMES:
 
   matches        rt's image passes the same-settings gates of validate/harness/thresholds.toml
@@ -270,6 +272,53 @@ def pov_message(r):
 # one scene
 
 
+# An area light's jitter moves its samples at random: two POV-Ray renders of such a scene
+# differ from each other by about as much as either differs from an unjittered render, so no
+# renderer can match one. `jitter` takes no value there; photons' `jitter 0.4` is left alone.
+JITTER = re.compile(r"\bjitter\b(?!\s*[-+.0-9])")
+
+
+def without_jitter(scene_file, work):
+    """The path of a copy of the scene in work with its area lights' jitter taken out, or
+    None when its text (comments and strings aside) has none. The copy keeps the scene's
+    name, and its folder stays the first library path, so its includes are found as before."""
+    with open(scene_file, encoding="latin-1") as f:
+        text = f.read()
+    if not JITTER.search(strip_source(text)[0]):
+        return None
+    out, code, i, n = [], 0, 0, len(text)      # text[code:i] is code, not yet written
+    while i < n:
+        if text.startswith("//", i) or text.startswith("/*", i) or text[i] == '"':
+            out.append(JITTER.sub("", text[code:i]))
+            if text.startswith("//", i):
+                j = text.find("\n", i)
+                j = n if j < 0 else j
+            elif text[i] == '"':
+                j = i + 1
+                while j < n and text[j] != '"' and text[j] != "\n":
+                    j += 2 if text[j] == "\\" else 1
+                j = min(j + 1, n)
+            else:                              # POV-Ray's block comments nest
+                depth, j = 1, i + 2
+                while j < n and depth:
+                    if text.startswith("/*", j):
+                        depth, j = depth + 1, j + 2
+                    elif text.startswith("*/", j):
+                        depth, j = depth - 1, j + 2
+                    else:
+                        j += 1
+            out.append(text[i:j])
+            code = i = j
+        else:
+            i += 1
+    out.append(JITTER.sub("", text[code:]))
+    copy = os.path.join(work, "nojitter", os.path.basename(scene_file))
+    os.makedirs(os.path.dirname(copy), exist_ok=True)
+    with open(copy, "w", encoding="latin-1") as f:
+        f.write("".join(out))
+    return copy
+
+
 def run_scene(args, scene, gates, workroot):
     scene_file = os.path.join(args.examples, scene + ".pov")
     libdir = os.path.dirname(scene_file)
@@ -280,10 +329,13 @@ def run_scene(args, scene, gates, workroot):
         os.makedirs(os.path.join(work, d), exist_ok=True)
     os.makedirs(dest, exist_ok=True)
     rec = {"scene": scene, "beyond": scan_beyond(scene_file, [LIBRARY]), "images": {}}
+    rendered = without_jitter(scene_file, work)
+    if rendered:
+        rec["jitter_off"] = True
     w, h = args.width, args.height
-    rec["pov"] = render("pov", args.povray, scene_file, libdir, "pov.exr", w, h, ["-A"],
+    rec["pov"] = render("pov", args.povray, rendered or scene_file, libdir, "pov.exr", w, h, ["-A"],
                         os.path.join(work, "pov"), args.timeout, args.threads)
-    rec["rt"] = render("rt", args.rt, scene_file, libdir, "rt.exr", w, h, ["-A", *RT_OPTIONS],
+    rec["rt"] = render("rt", args.rt, rendered or scene_file, libdir, "rt.exr", w, h, ["-A", *RT_OPTIONS],
                        os.path.join(work, "rt"), args.timeout, args.threads)
     pov_exr, rt_exr = os.path.join(work, "pov", "pov.exr"), os.path.join(work, "rt", "rt.exr")
     try:
@@ -305,7 +357,7 @@ def run_scene(args, scene, gates, workroot):
         rec["compare_error"] = str(e)
     classify(rec, gates)
     if rec["outcome"] == "matches" and args.ladder:
-        ladder(args, rec, scene_file, libdir, work)
+        ladder(args, rec, rendered or scene_file, libdir, work)
     shutil.rmtree(work, ignore_errors=True)
     return rec
 
@@ -356,6 +408,8 @@ def classify(rec, gates):
             rec["outcome"], rec["detail"] = "beyond", f"{rec['beyond'][0]}; " + "; ".join(fails)
         else:
             rec["outcome"], rec["detail"] = "differs", "; ".join(fails)
+    if rec.get("jitter_off") and "compare" in rec:
+        rec["detail"] += " (both rendered with the area lights' jitter off: POV-Ray's is random)"
     pt, rtt = pov.get("trace_s"), rt.get("trace_s")
     rec["speedup"] = pt / rtt if rec["outcome"] in ("matches", "differs") and pt and rtt else None
 
