@@ -3678,6 +3678,15 @@ static int rt__any_hit_povray(rt_context *ctx, const rt_ray *ray, const rt_hit *
 #endif
 }
 
+/* How near the light an occluder may be and not count: a light that lies on a surface (a
+   bulb in its lamp's cap) is not shadowed by it through rounding, pixel by pixel. POV-Ray
+   leaves out 1e-3 at that end; at a smaller scale a part of the way, so that shadows stay. */
+static rt_real rt__light_gap(rt_real dist)
+{
+    rt_real rel = dist * (rt_real)1e-4;
+    return rel < (rt_real)1e-3 ? rel : (rt_real)1e-3;
+}
+
 RTDEF rt_color rt_shadow(rt_context *ctx, const rt_hit *hit, const rt_path *path, rt_vec3 l,
                          rt_real dist, rt_color light)
 {
@@ -3695,7 +3704,7 @@ RTDEF rt_color rt_shadow(rt_context *ctx, const rt_hit *hit, const rt_path *path
     ray.org = rt_offset_origin(hit, l);
     ray.dir = l;
     ray.tmin = 0;
-    ray.tmax = rt__len(rt__sub(target, ray.org));
+    ray.tmax = rt__len(rt__sub(target, ray.org)) - rt__light_gap(dist);
     /* without transparency or a custom any-hit, any occluder is the answer */
     if (!(ctx->scene->features & RT_FEATURE_TRANSMISSION) && ctx->programs.any_hit == rt__any_hit_povray &&
         !ctx->programs.record)
@@ -3731,8 +3740,8 @@ RTDEF rt_color rt_shadow(rt_context *ctx, const rt_hit *hit, const rt_path *path
 #endif
         /* go on from just beyond the occluder */
         ray.org = rt_offset_origin(&h, l);
-        ray.tmax = rt__len(rt__sub(target, ray.org));
-        if (rt__dot(rt__sub(target, ray.org), l) <= 0) return att;
+        ray.tmax = rt__len(rt__sub(target, ray.org)) - rt__light_gap(dist);
+        if (rt__dot(rt__sub(target, ray.org), l) <= 0 || ray.tmax <= 0) return att;
     }
     return rt__black;
 }

@@ -93,6 +93,12 @@ static void test_light_types(void)
     light_case("spot_then_shadowless", "light_source { <0,6,0>, rgb 1 spotlight point_at <0,0,0> shadowless }", 1);
     light_case("shadowless_then_spot", "light_source { <0,6,0>, rgb 1 shadowless spotlight point_at <0,0,0> radius 40 }", 1);
     light_case("parallel_spot", "light_source { <1,6,0>, rgb 1 spotlight parallel point_at <0,0,0> }", 1);
+    /* a light on a surface: POV-Ray leaves out what is within 1e-3 of the light, so the
+       cap or face it lies on casts no shadow (rounding made it speckle) */
+    light_case("light_on_cap", "cylinder { <0,1,0>, <0,1,4>, 1 pigment { rgbf <0,0,1,1> } }\n"
+                               "light_source { <0,0.5,0>, rgb 1 }", 0);
+    light_case("light_on_face", "box { <-1,0,0>, <1,1,4> pigment { rgbf <1,0,0,1> } }\n"
+                                "light_source { <0.3,0.5,0>, rgb 1 }", 0);
     light_case("looks_like", "light_source { <2,3,0>, rgb 1 looks_like { sphere { 0, 0.5 pigment { rgb 1 } "
                              "finish { ambient 1 } } } }", 0);
 }
