@@ -100,6 +100,13 @@ static const struct { const char *label, *object; } cases[] = {
                           "pigment { rgb <0.4, 1, 1> } finish { Hi } }"},
     {"glass ellipsoid", "sphere { 0, 0.7 scale <1, 1.4, 0.8> rotate z * 30 pigment { rgbf <0.9, 1, 0.9, 0.8> } "
                         "interior { ior 1.45 } finish { Hi } }"},
+    /* the clip moves with what follows clipped_by only: here the torus turns, its clip not */
+    {"torus, rotated, then clipped, moved",
+     "torus { 0.8, 0.3 rotate x * 90 clipped_by { box { <-1.2, 0, -0.4>, <1.2, 1.2, 0.4> } } rotate y * 20 "
+     "translate <0, -0.2, 0> pigment { rgb <1, 0.4, 1> } finish { Hi } }"},
+    {"box clipped twice, scaled between",
+     "box { -0.7, 0.7 clipped_by { sphere { 0, 0.9 } } scale <1.4, 1, 1> clipped_by { plane { -x, 0.3 } } "
+     "rotate y * 30 pigment { rgb <1, 0.3, 0.2> } finish { Hi } }"},
     {"inverse sphere", "sphere { 0, 0.8 inverse pigment { rgb <0.4, 1, 1> } finish { Hi } }"},
     {"inverse plane, box", "union { plane { z, 1.5 inverse pigment { rgb <0.8, 0.7, 0.6> } } "
                            "box { -0.5, 0.5 rotate y * 45 pigment { rgb <1, 0.3, 0.2> } finish { Hi } } }"},

@@ -75,6 +75,8 @@ void pv_parse_clip(pv_parser *P, pv_node *n, int kw)
     pv_expect(P, '}');
     pv_leave(P);
     if (kw == K_bounded_by) return;
+    /* the clip moves with the transforms that follow it, not with those before: undo these */
+    if (!pv_invert(c->m, n->m)) pv_fail(P, &pos, "clipped_by after a singular transform");
     if (n->clip) {                     /* a second clipped_by: both clip */
         pv_node *both = pv_csg_node(P, N_CSG, &pos);
         pv_node **k = (pv_node **)pv_alloc(P, 2 * sizeof *k);
