@@ -263,7 +263,8 @@ FUNCTIONS (all RTDEF; the declarations below repeat each contract in a line)
        fog_alt). Every ray segment outside any object with an interior gets
        C = sum (1 - att_i) rgb_i + prod T_i * C, att = max(exp(-w rho / distance), transmit),
        T = att ((1 - filter) + filter rgb), w the segment's length (2e10 for a miss).
-       Shadow rays see no fog.
+       Shadow rays see no fog, except those of a point light with media_attenuation: from
+       the last transparent occluder to the light they pass prod T_i.
 
    Camera
    rt_result rt_camera_init(rt_camera *cam, const rt_camera_desc *desc);
@@ -500,6 +501,8 @@ typedef struct rt_light {
     /* spot: the cone's radius and falloff in degrees; cylinder: in world units */
     float radius, falloff, tightness;
     rt_area_light area;
+    int media_attenuation;           /* point lights: the fogs dim the light on its way (POV-Ray's
+                                        media_attenuation on), past the last transparent occluder */
 } rt_light;
 
 /* POV-Ray's fog (type 1 constant, type 2 ground fog); no turbulence. */
@@ -3687,20 +3690,26 @@ static rt_real rt__light_gap(rt_real dist)
     return rel < (rt_real)1e-3 ? rel : (rt_real)1e-3;
 }
 
-RTDEF rt_color rt_shadow(rt_context *ctx, const rt_hit *hit, const rt_path *path, rt_vec3 l,
-                         rt_real dist, rt_color light)
+/* rt_shadow, and in *fogged how much of the way to the light POV-Ray's fog would dim: what
+   lies outside the objects that are not hollow */
+static rt_color rt__shadow(rt_context *ctx, const rt_hit *hit, const rt_path *path, rt_vec3 l,
+                           rt_real dist, rt_color light, rt_real *fogged)
 {
     rt_vec3 target = rt__add(hit->p, rt__mul(l, dist));
     rt_ray ray;
     rt_color att = light;
     int step, depth = (path ? path->level : 0) + 1;
+    rt_real from = 0;              /* where the part of the way now looked at begins */
 #ifndef RT_NO_REFRACTION
     rt_path inside;                /* the interiors the shadow ray is in */
     inside.interior_count = 0;
     if (path) inside = *path;
+#define RT__FOG_ON_WAY() (!ctx->scene->interiors || rt__fog_here(ctx->scene, &inside))
 #else
     (void)path;
+#define RT__FOG_ON_WAY() 1
 #endif
+    *fogged = 0;
     ray.org = rt_offset_origin(hit, l);
     ray.dir = l;
     ray.tmin = 0;
@@ -3708,7 +3717,11 @@ RTDEF rt_color rt_shadow(rt_context *ctx, const rt_hit *hit, const rt_path *path
     /* without transparency or a custom any-hit, any occluder is the answer */
     if (!(ctx->scene->features & RT_FEATURE_TRANSMISSION) && ctx->programs.any_hit == rt__any_hit_povray &&
         !ctx->programs.record)
-        return rt_occluded(ctx, &ray) ? rt__black : light;
+    {
+        if (rt_occluded(ctx, &ray)) return rt__black;
+        if (RT__FOG_ON_WAY()) *fogged = dist;
+        return light;
+    }
     ctx->stats.rays[RT_RAY_SHADOW]++;
     for (step = 0; step < RT__MAX_SHADOW_STEPS; step++) {
         rt__cand c;
@@ -3716,9 +3729,12 @@ RTDEF rt_color rt_shadow(rt_context *ctx, const rt_hit *hit, const rt_path *path
         int stop;
         if (!rt__find(ctx, &ray, 1, 0, &c)) {
             if (ctx->programs.record) rt__record(ctx, RT_RAY_SHADOW, depth, &ray, NULL, path, att);
+            if (RT__FOG_ON_WAY()) *fogged += dist - from;
             return att;
         }
         rt__finish_hit(ctx->scene, &ray, &c, &h);
+        if (RT__FOG_ON_WAY()) *fogged += rt__dot(rt__sub(h.p, hit->p), l) - from;
+        from = rt__dot(rt__sub(h.p, hit->p), l);
         stop = ctx->programs.any_hit(ctx, &ray, &h, &att, ctx->programs.user) == RT_STOP;
         if (ctx->programs.record) rt__record(ctx, RT_RAY_SHADOW, depth, &ray, &h, path, stop ? rt__black : att);
         if (stop) return rt__black;
@@ -3741,9 +3757,20 @@ RTDEF rt_color rt_shadow(rt_context *ctx, const rt_hit *hit, const rt_path *path
         /* go on from just beyond the occluder */
         ray.org = rt_offset_origin(&h, l);
         ray.tmax = rt__len(rt__sub(target, ray.org)) - rt__light_gap(dist);
-        if (rt__dot(rt__sub(target, ray.org), l) <= 0 || ray.tmax <= 0) return att;
+        if (rt__dot(rt__sub(target, ray.org), l) <= 0 || ray.tmax <= 0) {
+            if (RT__FOG_ON_WAY() && from < dist) *fogged += dist - from;
+            return att;
+        }
     }
     return rt__black;
+#undef RT__FOG_ON_WAY
+}
+
+RTDEF rt_color rt_shadow(rt_context *ctx, const rt_hit *hit, const rt_path *path, rt_vec3 l,
+                         rt_real dist, rt_color light)
+{
+    rt_real fogged;
+    return rt__shadow(ctx, hit, path, l, dist, light, &fogged);
 }
 
 /* POV-Ray's metallic factor F of the angle x in [0, 1] (x = angle / 90 degrees). */
@@ -4022,7 +4049,13 @@ static rt_color rt__direct(rt_context *ctx, const rt__surface *sf, rt_color col)
                 rt__area_init(&A, ctx, sf, L, axis, l, cl);
                 cl = rt__area_sub(&A, 0, 0, A.n1 - 1, A.n2 - 1, 0);
             } else if (!(rt__light_beams(L) && dist <= 1e-3)) {  /* behind a parallel light: lit */
-                cl = rt_shadow(ctx, sf->hit, sf->path, l, dist, cl);
+                rt_real fogged;
+                cl = rt__shadow(ctx, sf->hit, sf->path, l, dist, cl, &fogged);
+                if (L->media_attenuation && s->nfogs && fogged > 0) {
+                    rt_color through;   /* as one way from p (for a ground fog too) */
+                    rt__fog(s, p, l, fogged, &through);
+                    cl = rt__cmul(cl, through);
+                }
             }
             if (rt__cdark(cl, (float)RT__POV_EPSILON)) continue;
         }

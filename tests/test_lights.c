@@ -1,5 +1,6 @@
 /* Light types, area lights and fog, read by build/rt and compared with fresh POV-Ray renders
-   pixel by pixel: spotlight, cylinder, parallel, fade, the shadowless/spotlight order, area
+   pixel by pixel: spotlight, cylinder, parallel, fade, the shadowless/spotlight order, a light
+   on a surface, media_attenuation through fog, area
    lights (square, uneven sizes, adaptive levels, circular, orient, area_illumination, a
    parallel one), looks_like, constant, filtered and ground fog; and the reader's errors.
 
@@ -99,6 +100,16 @@ static void test_light_types(void)
                                "light_source { <0,0.5,0>, rgb 1 }", 0);
     light_case("light_on_face", "box { <-1,0,0>, <1,1,4> pigment { rgbf <1,0,0,1> } }\n"
                                 "light_source { <0.3,0.5,0>, rgb 1 }", 0);
+    /* media_attenuation: the fog dims the light on the way to it, but not inside a solid
+       object (a transparent sphere between, hollow and not) */
+    light_case("media_attenuation", "fog { color rgb <0.2,0.3,0.4> distance 30 }\n"
+               "light_source { <1,6,0>, rgb 3 media_attenuation on }", 0);
+    light_case("media_attenuation_hollow", "fog { color rgb <0.2,0.3,0.4> distance 30 }\n"
+               "sphere { <0,2,0>, 1.3 pigment { rgbt <1,1,1,0.7> } finish { ambient 0 diffuse 0 } hollow }\n"
+               "light_source { <0,6,0>, rgb 3 media_attenuation on }", 0);
+    light_case("media_attenuation_solid", "fog { color rgb <0.2,0.3,0.4> distance 30 }\n"
+               "sphere { <0,2,0>, 1.3 pigment { rgbt <1,1,1,0.7> } finish { ambient 0 diffuse 0 } }\n"
+               "light_source { <0,6,0>, rgb 3 media_attenuation on }", 0);
     light_case("looks_like", "light_source { <2,3,0>, rgb 1 looks_like { sphere { 0, 0.5 pigment { rgb 1 } "
                              "finish { ambient 1 } } } }", 0);
 }

@@ -161,10 +161,7 @@ pv_node *pv_parse_light(pv_parser *P, const pv_pos *pos)
             case K_media_interaction:  /* rt has no media */
                 pv_light_bool(P);
                 continue;
-            case K_media_attenuation:
-                if (pv_light_bool(P))
-                    pv_warn(P, &kp, "media_attenuation is ignored by rt (fog does not dim the light)");
-                continue;
+            case K_media_attenuation: L->media_attenuation = pv_light_bool(P); continue;
             case K_looks_like: pv_looks_like(P, n, &kp); continue;
             case K_projected_through:
                 pv_fail(P, &kp, "'projected_through' is not supported by rt");
@@ -177,6 +174,8 @@ pv_node *pv_parse_light(pv_parser *P, const pv_pos *pos)
     if (L->type == RT_LIGHT_CYLINDER && !(L->falloff > 0))
         pv_fail(P, pos, "a cylinder light needs a falloff above 0 (have %g)", L->falloff);
     if (has_area) {                    /* POV-Ray's checks at the end of the scene */
+        if (L->media_attenuation)      /* POV-Ray's fogs it on a way that is not the light's */
+            pv_warn(P, pos, "media_attenuation of an area light is ignored by rt (fog does not dim it)");
         if (L->area.orient && !L->area.circular) {
             pv_warn(P, pos, "orient without circular: circular is switched on");
             L->area.circular = 1;
