@@ -160,7 +160,7 @@ PROGRAMS (the OptiX-like seams)
                   distance: multiply *att by what passes and return RT_CONTINUE, or return
                   RT_STOP for full shadow. Default: POV-Ray's filter/transmit shadows.
      miss         (ctx, ray, path)     -> colour of a ray that hits nothing;
-                  default: the scene background.
+                  default: the scene's sky (rt_settings.sky), else its background.
    and one observer, for debugging (build/rt --ray-tree draws what it sees):
      record       (ctx, rec)           -> called for every ray traced, shadow rays too, once
                   its colour is known (rt_ray_record); default: none. With it, shadow rays
@@ -189,8 +189,8 @@ FUNCTIONS (all RTDEF; the declarations below repeat each contract in a line)
        POV-Ray 3.7's global settings: ambient_light 1, max_trace_level 5, adc_bailout 1/255,
        a black background.
    rt_result rt_scene_set_settings(rt_scene *s, const rt_settings *g);
-       Global settings: background, ambient_light, max_trace_level, adc_bailout and
-       sphere_tangent_tolerance.
+       Global settings: background, ambient_light, max_trace_level, adc_bailout,
+       sphere_tangent_tolerance and the sky program.
        Fails with RT_ERROR_INVALID_ARGUMENT for NaN values, a max_trace_level outside 1..256
        or a sphere_tangent_tolerance outside [0, 1).
    rt_result rt_scene_commit(rt_scene *s);
@@ -522,6 +522,11 @@ typedef struct rt_settings {
        uses 1e-10, so that a ray that just touches a sphere misses it (pixel centres tangent
        to spheres in symmetric scenes); its scene reader sets that. */
     double sphere_tangent_tolerance;
+    /* The sky (POV-Ray's sky_sphere): non-NULL, what the default miss program returns, called
+       with the ray's unit direction as the point, hit NULL and sky_user; its rgb is used,
+       filter and transmit are not (it composes the background itself). NULL: background. */
+    rt_pigment_program sky;
+    void *sky_user;
 } rt_settings;
 
 /* what a scene uses, derived by rt_scene_commit() */
@@ -3592,8 +3597,16 @@ RTDEF rt_color rt_trace(rt_context *ctx, const rt_ray *ray, const rt_path *path)
 
 static rt_color rt__miss_background(rt_context *ctx, const rt_ray *ray, const rt_path *path, void *user)
 {
-    (void)ray; (void)path; (void)user;
-    return ctx->scene->settings.background;
+    const rt_settings *g = &ctx->scene->settings;
+    (void)path; (void)user;
+    if (g->sky) {
+        rt_real l = rt__len(ray->dir);
+        if (l > 0 && l * 0 == 0) {       /* a ray that is not one sees the background */
+            rt_rgbft c = g->sky(rt__mul(ray->dir, 1 / l), NULL, g->sky_user);
+            return rt_rgb(c.r, c.g, c.b);
+        }
+    }
+    return g->background;
 }
 
 #ifndef RT_NO_REFRACTION

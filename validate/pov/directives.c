@@ -470,6 +470,9 @@ int pv_rvalue(pv_parser *P, pv_sym *out)
             out->type = S_COLOR_MAP; out->ptr = map;
             return out->type;
         }
+        case K_sky_sphere:
+            out->type = S_SKY; out->ptr = pv_parse_sky_sphere(P);
+            return out->type;
         case K_transform: {
             double (*m)[4] = (double (*)[4])pv_alloc(P, sizeof(pv_mat));
             pv_transform_op(P, K_transform, m);

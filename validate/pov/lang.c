@@ -202,7 +202,8 @@ void pv_value_copy(pv_parser *P, pv_sym *to, const pv_sym *from)
 static const char *pv_type_name(const pv_sym *v)
 {
     static const char *const names[] = { "", "float", "string", "pigment", "finish", "texture",
-        "interior", "material", "transform", "object", "macro", "array" };
+        "interior", "material", "transform", "object", "macro", "color_map", "array", "sky_sphere",
+        "deferred" };
     if (v->type == S_NUM) return v->num.n == 1 ? "float" : v->num.n == 5 ? "colour" : "vector";
     return names[v->type];
 }

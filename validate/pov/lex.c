@@ -46,7 +46,7 @@ static const char *const pv_unsupported_words[] = {
     "pot", "ppm", "precision", "precompute", "premultiplied", "pretrace_end", "pretrace_start",
     "prism", "prod", "pwr", "quadratic_spline", "quartic", "quaternion", "rainbow", "ratio",
     "reciprocal", "recursion_limit", "repeat", "samples", "save_file", "sblue", "scattering",
-    "sgreen", "sint16be", "sint16le", "sint32be", "sint32le", "sint8", "size", "sky_sphere",
+    "sgreen", "sint16be", "sint16le", "sint32be", "sint32le", "sint8", "size",
     "slice", "slope", "slope_map", "smooth", "sor", "spacing", "sphere_sweep", "spiral1",
     "spiral2", "spline", "square", "sred", "steps", "strength", "sum", "superellipsoid", "sys",
     "target", "text", "texture_list", "texture_map", "tga", "thickness", "threshold", "tiff",

@@ -74,6 +74,9 @@ enum {
 /* CSG (csg.c) */
 #define PV_KEYWORDS_CSG(X) X(bounded_by) X(clipped_by) X(difference) X(intersection) X(merge)
 
+/* sky_sphere (sky.c) */
+#define PV_KEYWORDS_SKY(X) X(sky_sphere)
+
 #define PV_KEYWORDS(X) \
     X(abs) X(acos) X(acosh) X(adc_bailout) X(albedo) X(ambient) X(ambient_light) X(angle) \
     X(asin) X(asinh) X(assumed_gamma) X(atan) X(atan2) X(atanh) X(background) X(blue) \
@@ -98,7 +101,7 @@ enum {
     X(vcross) X(vdot) X(version) X(vertex_vectors) X(vlength) X(vnormalize) X(vrotate) X(x) \
     X(y) X(yes) X(z) \
     PV_KEYWORDS_LIGHTS(X) PV_KEYWORDS_PATTERN(X) PV_KEYWORDS_LANG(X) PV_KEYWORDS_BEYOND(X) \
-    PV_KEYWORDS_SHAPES(X) PV_KEYWORDS_CSG(X)
+    PV_KEYWORDS_SHAPES(X) PV_KEYWORDS_CSG(X) PV_KEYWORDS_SKY(X)
 
 enum {
     K_NONE = 0,
@@ -204,7 +207,7 @@ typedef struct pv_camera {
 
 enum { S_NUM = 1, S_STR, S_PIGMENT, S_FINISH, S_TEXTURE, S_INTERIOR, S_MATERIAL, S_TRANSFORM,
        S_OBJECT, S_MACRO,
-       S_COLOR_MAP /* pigment.c */, S_ARRAY /* lang.c */,
+       S_COLOR_MAP /* pigment.c */, S_ARRAY /* lang.c */, S_SKY /* sky.c */,
        S_DEFERRED };               /* a declaration rt could not read: an error where used (pv_deferred) */
 
 /* Why a #declare or #local could not be read, kept until the identifier is used */
@@ -303,6 +306,7 @@ typedef struct pv_parser {
     int number_of_waves;           /* global_settings number_of_waves; 0: 10 */
     struct pv_patterns *patterns;  /* pigment.c: the pattern pigments built */
     void *kept;                    /* pv_keep's blocks: the scene's, freed with it */
+    void *sky;                     /* sky.c: the scene's sky_sphere, or NULL */
 } pv_parser;
 
 /* ---- the functions the files share, by file ---- */
@@ -414,6 +418,11 @@ void pv_object_mods(pv_parser *P, pv_node *n, const char *what);
 pv_node *pv_parse_light(pv_parser *P, const pv_pos *pos);
 void pv_light_world(pv_parser *P, pv_node *n, pv_mat m, rt_light *out);
 void pv_parse_fog(pv_parser *P);
+/* sky.c: sky_sphere { } (a value, for #declare), the scene's (the last one), and the scene's
+   as rt_settings.sky once the scene is read */
+void *pv_parse_sky_sphere(pv_parser *P);
+void pv_sky_sphere(pv_parser *P);
+void pv_sky_build(pv_parser *P);
 void pv_build_fogs(pv_parser *P, rt_scene *s);
 int pv_object_mod(pv_parser *P, pv_node *n);
 void pv_prims_add(pv_parser *P, const pv_pos *pos, size_t *acc, size_t n);

@@ -173,6 +173,7 @@ void pv_frame(pv_parser *P)
             case K_global_settings: pv_global_settings(P); continue;
             case K_background: pv_background(P); continue;
             case K_fog: pv_parse_fog(P); continue;
+            case K_sky_sphere: pv_sky_sphere(P); continue;
             case K_media:              /* atmospheric media */
                 pv_beyond(P, &P->tok.pos, PV_BEYOND_MEDIA);
                 pv_skip_block(P);
@@ -192,4 +193,5 @@ void pv_frame(pv_parser *P)
         static const char *const what[] = { "#if", "#while", "#for", "#switch" };
         pv_fail(P, &P->cond[P->ncond - 1].pos, "this %s has no #end", what[P->cond[P->ncond - 1].kind]);
     }
+    pv_sky_build(P);
 }
