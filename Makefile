@@ -298,7 +298,7 @@ FUZZ_SECONDS ?= 600
 $(BUILD)/fuzz/fuzz_pov: tests/fuzz/fuzz_pov.c $(POV_SRC) $(wildcard validate/pov/*.h) $(HEADERS) | deps
 	@mkdir -p $(@D)
 	@echo "  CC      $@"
-	$(Q)$(CLANG) -std=c99 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -I. $< $(POV_SRC) -o $@ -lm
+	$(Q)$(CLANG) -std=c99 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -I. $(IMG_CFLAGS) $< $(POV_SRC) -o $@ -lm $(shell pkg-config --libs libpng 2>/dev/null)
 
 fuzz: $(BUILD)/fuzz/fuzz_pov
 	@mkdir -p $(BUILD)/fuzz/corpus $(BUILD)/fuzz/work

@@ -229,7 +229,7 @@ static void test_errors(void)
     CHECK_ERR("light_source { 0, 1 projected_through { sphere { 0, 1 } } }", "t.pov:1:21: 'projected_through' is not supported by rt");
     CHECK_ERR("light_source { 0, 1 cylinder falloff 0 }", "t.pov:1:1: a cylinder light needs a falloff above 0 (have 0)");
     CHECK_ERR("fog { distance 1 turbulence 1 }", "t.pov:1:18: a fog's 'turbulence' (turbulence) is not supported by rt");
-    CHECK_ERR("sky_sphere { }", "t.pov:1:1: 'sky_sphere' is not supported by rt");
+    CHECK_ERR("sky_sphere { }", "t.pov:1:1: a sky_sphere needs at least one pigment");
     CHECK_ERR("lathe { }", "t.pov:1:1: 'lathe' is not supported by rt");
     CHECK_ERR("union { prism { } }", "t.pov:1:9: 'prism' is not supported by rt");
     CHECK_ERR("difference { }", "t.pov:1:1: a difference without objects");

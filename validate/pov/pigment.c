@@ -189,6 +189,7 @@ int pv_pigment_item(pv_parser *P, pv_pigment *pg)
     kind = pv_pattern_kind_of(kw);
     if (kind >= 0) {
         pg->pattern = 1;
+        pg->image = NULL;
         pg->pos = pos;
         pg->pat = pov_pattern_init((pov_pattern_kind)kind);
         pg->pat.noise_generator = 0;           /* the scene's, resolved when it is built */
@@ -202,6 +203,7 @@ int pv_pigment_item(pv_parser *P, pv_pigment *pg)
         return 1;
     }
     switch (kw) {
+    case K_image_map: pv_parse_image_map(P, pg); return 1;
     case K_color_map: case K_colour_map: {
         pov_color_map *map = (pov_color_map *)pv_alloc(P, sizeof *map);
         pv_parse_color_map(P, map);
@@ -386,6 +388,7 @@ int pv_pigment_program(pv_parser *P, const pv_pigment *pg, pv_mat texw, rt_pigme
     unsigned h;
     size_t i;
     int k, opaque = 1;
+    if (pg->image) return pv_image_program_of(P, pg, texw, out);
     if (!pg->pattern) return 0;
     memcpy(w, pg->m, sizeof w);
     if (texw) pv_compose(w, texw, w);

@@ -77,6 +77,12 @@ enum {
 /* sky_sphere (sky.c) */
 #define PV_KEYWORDS_SKY(X) X(sky_sphere)
 
+/* image_map (image.c): its items and the image file types (all but png refused) */
+#define PV_KEYWORDS_IMAGE(X) \
+    X(all) X(bmp) X(exr) X(gamma) X(gif) X(hdr) X(iff) X(image_map) X(interpolate) X(jpeg) \
+    X(map_type) X(once) X(pgm) X(png) X(pot) X(ppm) X(premultiplied) X(sys) X(tga) X(tiff) \
+    X(use_color) X(use_colour) X(use_index)
+
 #define PV_KEYWORDS(X) \
     X(abs) X(acos) X(acosh) X(adc_bailout) X(albedo) X(ambient) X(ambient_light) X(angle) \
     X(asin) X(asinh) X(assumed_gamma) X(atan) X(atan2) X(atanh) X(background) X(blue) \
@@ -101,7 +107,7 @@ enum {
     X(vcross) X(vdot) X(version) X(vertex_vectors) X(vlength) X(vnormalize) X(vrotate) X(x) \
     X(y) X(yes) X(z) \
     PV_KEYWORDS_LIGHTS(X) PV_KEYWORDS_PATTERN(X) PV_KEYWORDS_LANG(X) PV_KEYWORDS_BEYOND(X) \
-    PV_KEYWORDS_SHAPES(X) PV_KEYWORDS_CSG(X) PV_KEYWORDS_SKY(X)
+    PV_KEYWORDS_SHAPES(X) PV_KEYWORDS_CSG(X) PV_KEYWORDS_SKY(X) PV_KEYWORDS_IMAGE(X)
 
 enum {
     K_NONE = 0,
@@ -158,6 +164,7 @@ typedef struct pv_pigment {
     const pov_color_map *map;      /* NULL: the colour list c[] (checker), or POV-Ray's default */
     int ncolours;                  /* colours given in the list (checker, hexagon, brick) */
     double c3[5];                  /* hexagon's third colour */
+    void *image;                   /* image.c: an image_map, or NULL */
 } pv_pigment;
 
 typedef struct pv_finish {
@@ -423,6 +430,9 @@ void pv_parse_fog(pv_parser *P);
 void *pv_parse_sky_sphere(pv_parser *P);
 void pv_sky_sphere(pv_parser *P);
 void pv_sky_build(pv_parser *P);
+/* image.c: image_map { } into pg (P->tok is image_map); the image pigment's rt.h program */
+void pv_parse_image_map(pv_parser *P, pv_pigment *pg);
+int pv_image_program_of(pv_parser *P, const pv_pigment *pg, pv_mat texw, rt_pigment *out);
 void pv_build_fogs(pv_parser *P, rt_scene *s);
 int pv_object_mod(pv_parser *P, pv_node *n);
 void pv_prims_add(pv_parser *P, const pv_pos *pos, size_t *acc, size_t n);

@@ -40,6 +40,7 @@ void pv_parse_pigment(pv_parser *P, pv_pigment *pg)
             pv_colour(P, pg->c[0], 1);
             pg->checker = 0;
             pg->pattern = 0;
+            pg->image = NULL;
             continue;
         }
         if (P->tok.type == TK_KW && pv_is_transform_kw(P->tok.kw)) {

@@ -1,0 +1,543 @@
+/* image.c - image_map pigments: PNG files (libpng) mapped onto objects as POV-Ray 3.7 does.
+
+   The pigment's point (in its own space) becomes image coordinates by the map type: planar
+   (0: x and y, the image's unit square on z = 0, repeated), spherical (1: longitude from +x
+   towards +z, latitude from the equator), cylindrical (2: the angle around y, height y) or
+   torus (5: major radius 1). Image rows go up with y. A point off a `once` image is clear
+   white (transmit 1). interpolate 2 (bilinear), 3 (bicubic) and 4 (normalised distance)
+   blend the pixels around the point; without it the pixel under the point is taken.
+
+   Colours are read as POV-Ray 3.7 reads them: a 3.7 scene decodes the file by its gamma
+   (the gAMA or sRGB chunk, else sRGB; `gamma G` or `gamma srgb` overrides it) to linear
+   light and encodes it for assumed_gamma; an older scene with assumed_gamma takes the file
+   as encoded with assumed_gamma unless the file or `gamma` says otherwise; an older scene
+   without it uses the stored values as they are. Alpha becomes transmit (1 - alpha);
+   `filter all F` and `transmit all F` add to every pixel, `filter N, F` and `transmit N, F`
+   set palette entry N's (colour-mapped files only).
+
+   Other file formats are refused where they are named: the project reads PNG only. */
+#include "pv.h"
+
+#include <math.h>
+#include <png.h>
+#include <setjmp.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define PV_PI 3.14159265358979323846
+
+typedef struct pv_image {
+    int w, h;
+    int indexed;                   /* colour-mapped: idx and pal; else px */
+    int npal;
+    float pal[256][5];
+    unsigned char *idx;
+    float *px;                     /* rgbft per pixel, row 0 at the top */
+    int map_type, interpolate, once;
+    float all_filter, all_transmit;    /* added to each pixel of a file that is not colour-mapped */
+    double inv[3][4];              /* world to the image's space */
+} pv_image;
+
+/* What the PNG file holds, with its values normalised to 0..1 */
+typedef struct pv_png {
+    const unsigned char *data;
+    size_t len, at;
+    char msg[200];
+    int w, h, indexed, npal, channels;
+    double gamma;                  /* the file's decoding gamma; 0: none; -1: sRGB */
+    float pal[256][4];             /* rgba */
+    unsigned char *idx;
+    float *v;                      /* channels values per pixel (grey [alpha] or rgb [alpha]) */
+} pv_png;
+
+static void pv_png_read(png_structp png, png_bytep out, png_size_t n)
+{
+    pv_png *f = (pv_png *)png_get_io_ptr(png);
+    if (n > f->len - f->at) png_error(png, "the file ends early");
+    memcpy(out, f->data + f->at, n);
+    f->at += n;
+}
+
+static void pv_png_error(png_structp png, png_const_charp msg)
+{
+    pv_png *f = (pv_png *)png_get_error_ptr(png);
+    snprintf(f->msg, sizeof f->msg, "%s", msg);
+    png_longjmp(png, 1);
+}
+
+static void pv_png_warning(png_structp png, png_const_charp msg) { (void)png; (void)msg; }
+
+/* Decodes f->data; 0 with f->msg on failure. The buffers are malloc'd (the caller frees them). */
+static int pv_png_decode(pv_png *f)
+{
+    png_structp png;
+    png_infop info;
+    png_bytep *volatile rows = NULL;
+    unsigned char *volatile pixels = NULL;
+    png_uint_32 w, h;
+    int depth, type, y;
+    volatile int ok = 0;
+    size_t rowbytes, i, n;
+    if (f->len < 8 || png_sig_cmp(f->data, 0, 8) != 0) { snprintf(f->msg, sizeof f->msg, "not a PNG file"); return 0; }
+    png = png_create_read_struct(PNG_LIBPNG_VER_STRING, f, pv_png_error, pv_png_warning);
+    info = png ? png_create_info_struct(png) : NULL;
+    if (!png || !info) {
+        snprintf(f->msg, sizeof f->msg, "out of memory");
+        png_destroy_read_struct(&png, &info, NULL);
+        return 0;
+    }
+    if (setjmp(png_jmpbuf(png))) goto done;
+    png_set_read_fn(png, f, pv_png_read);
+    png_read_info(png, info);
+    w = png_get_image_width(png, info);
+    h = png_get_image_height(png, info);
+    type = png_get_color_type(png, info);
+    depth = png_get_bit_depth(png, info);
+    if (w > 32768 || h > 32768) png_error(png, "image larger than 32768 pixels a side");
+    f->w = (int)w;
+    f->h = (int)h;
+    if (png_get_valid(png, info, PNG_INFO_sRGB)) f->gamma = -1;
+    else if (png_get_valid(png, info, PNG_INFO_gAMA)) {
+        double g = 0;
+        png_get_gAMA(png, info, &g);
+        if (g > 0) f->gamma = 1 / g;
+    }
+    if (type == PNG_COLOR_TYPE_PALETTE) {
+        png_colorp pal;
+        png_bytep trans = NULL;
+        int np = 0, nt = 0, k;
+        f->indexed = 1;
+        png_get_PLTE(png, info, &pal, &np);
+        if (png_get_valid(png, info, PNG_INFO_tRNS)) png_get_tRNS(png, info, &trans, &nt, NULL);
+        f->npal = np;
+        for (k = 0; k < np && k < 256; k++) {
+            f->pal[k][0] = pal[k].red / 255.0f;
+            f->pal[k][1] = pal[k].green / 255.0f;
+            f->pal[k][2] = pal[k].blue / 255.0f;
+            f->pal[k][3] = k < nt ? trans[k] / 255.0f : 1.0f;
+        }
+        if (depth < 8) png_set_packing(png);
+    } else {
+        if (png_get_valid(png, info, PNG_INFO_tRNS)) png_set_tRNS_to_alpha(png);
+        if (depth < 8) png_set_expand_gray_1_2_4_to_8(png);
+    }
+    png_set_interlace_handling(png);
+    png_read_update_info(png, info);
+    depth = png_get_bit_depth(png, info);
+    f->channels = png_get_channels(png, info);
+    rowbytes = png_get_rowbytes(png, info);
+    if ((depth != 8 && depth != 16) || rowbytes != (size_t)w * f->channels * (depth / 8))
+        png_error(png, "an unexpected pixel layout");
+    pixels = (unsigned char *)malloc(rowbytes * h);
+    rows = (png_bytep *)malloc(h * sizeof *rows);
+    if (!pixels || !rows) png_error(png, "out of memory");
+    for (y = 0; y < (int)h; y++) rows[y] = pixels + (size_t)y * rowbytes;
+    png_read_image(png, rows);
+    png_read_end(png, NULL);
+    n = (size_t)w * h * f->channels;
+    if (f->indexed) {
+        f->idx = (unsigned char *)malloc(n ? n : 1);
+        if (!f->idx) png_error(png, "out of memory");
+        memcpy(f->idx, pixels, n);
+        for (i = 0; i < n; i++)
+            if (f->idx[i] >= f->npal) png_error(png, "a pixel's palette index is past the palette");
+    } else {
+        f->v = (float *)malloc((n ? n : 1) * sizeof *f->v);
+        if (!f->v) png_error(png, "out of memory");
+        for (i = 0; i < n; i++)
+            f->v[i] = depth == 16 ? (float)((pixels[2 * i] << 8 | pixels[2 * i + 1]) / 65535.0)
+                                  : (float)(pixels[i] / 255.0);
+    }
+    ok = 1;
+done:
+    png_destroy_read_struct(&png, &info, NULL);
+    free(rows);
+    free(pixels);
+    return ok;
+}
+
+/* ---- gamma ---- */
+
+static double pv_srgb_to_linear(double v) { return v <= 0.04045 ? v / 12.92 : pow((v + 0.055) / 1.055, 2.4); }
+
+/* A stored value to the scene's working space: decoded by dec (0: not at all; -1: sRGB),
+   encoded by the working gamma enc (0: not at all). */
+static float pv_gamma_value(double v, double dec, double enc)
+{
+    double l;
+    if (dec == 0) return (float)v;
+    l = dec < 0 ? pv_srgb_to_linear(v) : pow(v, dec);
+    return (float)(enc == 0 || enc == 1 ? l : pow(l, 1 / enc));
+}
+
+/* ---- looking up colours (POV-Ray's image_colour_at) ---- */
+
+static double pv_wrap(double v, double n)
+{
+    double r = v - floor(v / n) * n;
+    return r >= n || r < 0 ? 0 : r;
+}
+
+static void pv_pixel(const pv_image *I, double x, double y, double c[5])
+{
+    int ix, iy, k;
+    const float *p;
+    if (I->once) {
+        ix = x < 0 ? 0 : x >= I->w ? I->w - 1 : (int)x;
+        iy = y < 0 ? 0 : y >= I->h ? I->h - 1 : (int)y;
+    } else {
+        ix = (int)pv_wrap(x, I->w);
+        iy = (int)pv_wrap(y, I->h);
+        if (ix >= I->w) ix = I->w - 1;
+        if (iy >= I->h) iy = I->h - 1;
+    }
+    if (I->indexed) {
+        p = I->pal[I->idx[(size_t)iy * I->w + ix]];
+        for (k = 0; k < 5; k++) c[k] = p[k];
+    } else {
+        p = I->px + 5 * ((size_t)iy * I->w + ix);
+        for (k = 0; k < 5; k++) c[k] = p[k];
+        c[3] += I->all_filter;
+        c[4] += I->all_transmit;
+    }
+}
+
+static void pv_cubic(double f[4], double x)
+{
+    double p = x - (int)x, q = 1 - p;
+    f[0] = -0.5 * p * q * q;
+    f[1] = 0.5 * q * (q * (3 * p + 1) + 1);
+    f[2] = 0.5 * p * (p * (3 * q + 1) + 1);
+    f[3] = -0.5 * q * p * p;
+}
+
+static void pv_colour_at(const pv_image *I, double x, double y, double c[5])
+{
+    double s[5], w[4];
+    int i, j, k, ix, iy;
+    if (I->interpolate != 2 && I->interpolate != 3 && I->interpolate != 4) { pv_pixel(I, x, y, c); return; }
+    x += 0.5;
+    y += 0.5;
+    ix = (int)x;
+    iy = (int)y;
+    for (k = 0; k < 5; k++) c[k] = 0;
+    if (I->interpolate == 3) {
+        double fx[4], fy[4];
+        pv_cubic(fx, x);
+        pv_cubic(fy, y);
+        for (i = 0; i < 4; i++)
+            for (j = 0; j < 4; j++) {
+                pv_pixel(I, ix + i - 2, iy + j - 2, s);
+                for (k = 0; k < 5; k++) c[k] += s[k] * fx[i] * fy[j];
+            }
+        return;
+    }
+    {
+        double p = x - ix, q = y - iy;
+        /* the four pixels: (ix, iy), (ix - 1, iy), (ix, iy - 1), (ix - 1, iy - 1) */
+        if (I->interpolate == 2) {
+            w[0] = p * q; w[1] = (1 - p) * q; w[2] = p * (1 - q); w[3] = (1 - p) * (1 - q);
+        } else {
+            double sum = 0;
+            w[0] = 1 / ((1 - p) * (1 - p) + (1 - q) * (1 - q));
+            w[1] = 1 / (p * p + (1 - q) * (1 - q));
+            w[2] = 1 / ((1 - p) * (1 - p) + q * q);
+            w[3] = 1 / (p * p + q * q);
+            for (i = 0; i < 4; i++) sum += w[i];
+            for (i = 0; i < 4; i++) w[i] /= sum;
+        }
+        for (i = 0; i < 4; i++) {
+            pv_pixel(I, ix - (i & 1), iy - (i >> 1), s);
+            for (k = 0; k < 5; k++) c[k] += s[k] * w[i];
+        }
+    }
+}
+
+/* The angle of (x, z) from +x towards +z, 0..2 pi */
+static double pv_theta(double x, double z, double len)
+{
+    double t;
+    if (z == 0) return x > 0 ? 0 : PV_PI;
+    t = acos(x / len);
+    return z < 0 ? 2 * PV_PI - t : t;
+}
+
+/* The image coordinates of a point (POV-Ray's map_pos); 0 where it is off the image. */
+static int pv_map(const pv_image *I, double x, double y, double z, double *u, double *v)
+{
+    double W = I->w, H = I->h, len;
+    switch (I->map_type) {
+    case 1:                            /* spherical */
+        len = sqrt(x * x + y * y + z * z);
+        if (len == 0) return 0;
+        x /= len; y /= len; z /= len;
+        *v = (0.5 + asin(y) / PV_PI) * H;
+        len = sqrt(x * x + z * z);
+        *u = len == 0 ? 0 : pv_theta(x, z, len) / (2 * PV_PI) * W;
+        break;
+    case 2:                            /* cylindrical */
+        if (I->once && (y < 0 || y > 1)) return 0;
+        *v = fmod(y * H, H);
+        len = sqrt(x * x + y * y + z * z);
+        if (len == 0) return 0;
+        x /= len; z /= len;
+        len = sqrt(x * x + z * z);
+        if (len == 0) return 0;
+        *u = pv_theta(x, z, len) / (2 * PV_PI) * W;
+        break;
+    case 5: {                          /* torus, major radius 1 */
+        double theta, phi;
+        len = sqrt(x * x + z * z);
+        if (len == 0) return 0;
+        theta = -pv_theta(x, z, len);
+        x = len - 1;
+        len = sqrt(x * x + y * y);
+        phi = acos(-x / len);
+        if (y > 0) phi = 2 * PV_PI - phi;
+        *u = theta / (2 * PV_PI) * -W;
+        *v = phi / (2 * PV_PI) * H;
+        break;
+    }
+    default:                           /* planar */
+        if (I->once && (x < 0 || x > 1 || y < 0 || y > 1)) return 0;
+        *u = fmod(x * W, W);
+        *v = fmod(y * H, H);
+        break;
+    }
+    *u += 1e-10;                       /* POV-Ray's EPSILON */
+    *v += 1e-10;
+    if (I->once && (*u >= W || *v >= H || *u < 0 || *v < 0)) return 0;
+    *u = pv_wrap(*u, W);
+    *v = pv_wrap(-*v, H);              /* image rows run down */
+    return 1;
+}
+
+static rt_rgbft pv_image_program(rt_vec3 p, const struct rt_hit *hit, void *user)
+{
+    const pv_image *I = (const pv_image *)user;
+    const double (*m)[4] = I->inv;
+    double x = m[0][0] * p.x + m[0][1] * p.y + m[0][2] * p.z + m[0][3];
+    double y = m[1][0] * p.x + m[1][1] * p.y + m[1][2] * p.z + m[1][3];
+    double z = m[2][0] * p.x + m[2][1] * p.y + m[2][2] * p.z + m[2][3];
+    double u, v, c[5];
+    rt_rgbft out;
+    (void)hit;
+    if (!pv_map(I, x, y, z, &u, &v)) { out.r = out.g = out.b = 1; out.f = 0; out.t = 1; return out; }
+    pv_colour_at(I, u, v, c);
+    out.r = (float)c[0]; out.g = (float)c[1]; out.b = (float)c[2]; out.f = (float)c[3]; out.t = (float)c[4];
+    return out;
+}
+
+/* ---- parsing ---- */
+
+/* Reads and decodes the named PNG file, found as #include finds files. */
+static void pv_image_load(pv_parser *P, const pv_pos *pos, const char *name, pv_png *f)
+{
+    static const char *const default_lib = "/usr/share/povray-3.7/include";
+    const char *dirs[3 + 64];
+    int nd = 0, i, missing = 1;
+    char *buf = NULL;
+    size_t len = 0;
+    if (P->opt.no_includes) pv_fail(P, pos, "image files are disabled (as #include)");
+    if (name[0] == '/') dirs[nd++] = NULL;
+    else {
+        dirs[nd++] = P->main_dir;
+        dirs[nd++] = P->src[P->nsrc - 1]->dir;
+        if (P->opt.library_paths)
+            for (i = 0; i < P->opt.library_path_count && nd < (int)(sizeof dirs / sizeof *dirs); i++)
+                dirs[nd++] = P->opt.library_paths[i];
+        else dirs[nd++] = default_lib;
+    }
+    for (i = 0; i < nd && missing; i++) {
+        size_t dl = dirs[i] ? strlen(dirs[i]) : 0, nl = strlen(name);
+        char *path = (char *)pv_alloc(P, dl + nl + 2);
+        if (dirs[i]) { memcpy(path, dirs[i], dl); path[dl] = '/'; memcpy(path + dl + 1, name, nl + 1); }
+        else memcpy(path, name, nl + 1);
+        buf = pv_read_file(P, pos, path, &len, &missing);
+        pv_free(P, path);
+    }
+    if (!buf) pv_fail(P, pos, "cannot find the image file \"%s\"", name);
+    memset(f, 0, sizeof *f);
+    f->data = (const unsigned char *)buf;
+    f->len = len;
+    if (!pv_png_decode(f)) {
+        free(f->idx);
+        free(f->v);
+        pv_free(P, buf);
+        pv_fail(P, pos, "%s: %s", name, f->msg);
+    }
+    pv_free(P, buf);
+}
+
+static int pv_ends_with(const char *s, const char *end)
+{
+    size_t a = strlen(s), b = strlen(end), i;
+    if (a < b) return 0;
+    for (i = 0; i < b; i++)
+        if ((s[a - b + i] | 0x20) != end[i]) return 0;
+    return 1;
+}
+
+/* image_map { ... } in a pigment; P->tok is image_map */
+void pv_parse_image_map(pv_parser *P, pv_pigment *pg)
+{
+    static const char *const formats[] = { "gif", "tga", "iff", "ppm", "pgm", "jpeg", "tiff", "bmp",
+                                           "exr", "hdr", "sys", "pot" };
+    pv_pos pos = P->tok.pos, fpos;
+    pv_image *I = (pv_image *)pv_keep(P, sizeof *I);
+    pv_png f;
+    char *name;
+    double dec, enc, gamma = 0;
+    int has_gamma = 0, k;
+    size_t i, n;
+    pv_expect(P, '{');
+    pv_enter(P);
+    pv_next(P);
+    fpos = P->tok.pos;
+    if (P->tok.type == TK_KW && P->tok.kw != K_png) {
+        for (i = 0; i < sizeof formats / sizeof *formats; i++)
+            if (strcmp(pv_kw_name(P->tok.kw), formats[i]) == 0)
+                pv_fail(P, &fpos, "%s image files are not supported by rt (PNG only)", formats[i]);
+    }
+    if (!(P->tok.type == TK_KW && P->tok.kw == K_png)) {
+        pv_unget(P);
+        if (!pv_starts_string(P, &P->tok)) pv_expected(P, "png and a file name, or a file name, in the image_map");
+    }
+    name = pv_string(P);
+    if (!(P->tok.type == TK_KW && P->tok.kw == K_png) && !pv_ends_with(name, ".png"))
+        pv_fail(P, &fpos, "\"%s\": only PNG image files are supported by rt (write png \"file\")", name);
+    for (;;) {                         /* gamma and premultiplied come right after the name */
+        pv_next(P);
+        if (P->tok.type == TK_KW && P->tok.kw == K_gamma) {
+            pv_next(P);
+            if (P->tok.type == TK_KW && P->tok.kw == K_srgb) gamma = -1;
+            else {
+                pv_unget(P);
+                gamma = pv_float(P);
+                if (!(gamma > 0)) pv_fail(P, &P->tok.pos, "gamma value must be positive");
+            }
+            has_gamma = 1;
+            continue;
+        }
+        if (P->tok.type == TK_KW && P->tok.kw == K_premultiplied) {
+            (void)pv_float(P);         /* only files with alpha are affected: PNG's is not premultiplied */
+            continue;
+        }
+        pv_unget(P);
+        break;
+    }
+    pv_image_load(P, &fpos, name, &f);
+    I->w = f.w;
+    I->h = f.h;
+    I->indexed = f.indexed;
+    /* the file's gamma, as POV-Ray 3.7 decides it */
+    enc = P->has_gamma ? P->gamma : 1;
+    if (pv_effective_version(P) >= 3.7 - 1e-9) dec = has_gamma ? gamma : f.gamma ? f.gamma : -1;
+    else if (P->has_gamma) dec = has_gamma ? gamma : f.gamma ? f.gamma : P->gamma;
+    else { dec = has_gamma ? gamma : 0; enc = 0; }
+    if (I->indexed) {
+        I->npal = f.npal;
+        for (k = 0; k < f.npal; k++) {
+            for (i = 0; i < 3; i++) I->pal[k][i] = pv_gamma_value(f.pal[k][i], dec, enc);
+            I->pal[k][3] = 0;
+            I->pal[k][4] = 1 - f.pal[k][3];
+        }
+        n = (size_t)f.w * f.h;
+        I->idx = (unsigned char *)pv_keep(P, n ? n : 1);
+        memcpy(I->idx, f.idx, n);
+    } else {
+        int ch = f.channels, grey = ch <= 2, alpha = ch == 2 || ch == 4;
+        n = (size_t)f.w * f.h;
+        I->px = (float *)pv_keep(P, 5 * (n ? n : 1) * sizeof(float));
+        for (i = 0; i < n; i++) {
+            const float *s = f.v + i * ch;
+            float *d = I->px + 5 * i;
+            for (k = 0; k < 3; k++) d[k] = pv_gamma_value(s[grey ? 0 : k], dec, enc);
+            d[3] = 0;
+            d[4] = alpha ? 1 - s[ch - 1] : 0;
+        }
+    }
+    free(f.idx);
+    free(f.v);
+    for (;;) {
+        pv_pos kp;
+        pv_next(P);
+        kp = P->tok.pos;
+        if (P->tok.type == '}') break;
+        if (P->tok.type == TK_KW) {
+            switch (P->tok.kw) {
+            case K_once: I->once = 1; continue;
+            case K_interpolate: {
+                double v = pv_float(P);
+                if (v != 2 && v != 3 && v != 4) pv_fail(P, &kp, "interpolate must be 2, 3 or 4 (have %g)", v);
+                I->interpolate = (int)v;
+                continue;
+            }
+            case K_map_type: {
+                double v = pv_float(P);
+                if (v != 0 && v != 1 && v != 2 && v != 5)
+                    pv_fail(P, &kp, "map_type %g is not supported by rt (0, 1, 2 and 5 are)", v);
+                I->map_type = (int)v;
+                continue;
+            }
+            case K_use_color: case K_use_colour: case K_use_index: continue;   /* pigments use colours */
+            case K_filter: case K_transmit: {
+                int ft = P->tok.kw == K_filter ? 3 : 4;
+                pv_next(P);
+                if (P->tok.type == TK_KW && P->tok.kw == K_all) {
+                    double v = pv_float(P);
+                    if (ft == 3) I->all_filter = (float)v; else I->all_transmit = (float)v;
+                    if (I->indexed)
+                        for (k = 0; k < I->npal; k++) I->pal[k][ft] = (float)v;
+                } else {
+                    double r, v;
+                    pv_unget(P);
+                    r = pv_float(P);
+                    if (!I->indexed)
+                        pv_fail(P, &kp, "%s with a palette entry needs a colour-mapped image", ft == 3 ? "filter" : "transmit");
+                    k = (int)(r + 0.01);
+                    if (k < 0 || k >= I->npal) pv_fail(P, &kp, "palette entry %d is out of range (the file has %d)", k, I->npal);
+                    pv_expect(P, ',');
+                    v = pv_float(P);
+                    I->pal[k][ft] = (float)v;
+                }
+                continue;
+            }
+            }
+        }
+        pv_expected(P, "once, interpolate, map_type, use_color, use_index, filter, transmit or '}' in the image_map");
+    }
+    pv_leave(P);
+    pg->pattern = 0;
+    pg->checker = 0;
+    pg->pos = pos;
+    pg->image = I;
+}
+
+/* The image pigment as an rt.h pigment program; texw: the pigment's owner's space to world */
+int pv_image_program_of(pv_parser *P, const pv_pigment *pg, pv_mat texw, rt_pigment *out)
+{
+    pv_image *I = (pv_image *)pv_keep(P, sizeof *I);
+    pv_mat w, inv;
+    int k, opaque = 1;
+    size_t i, n = (size_t)((const pv_image *)pg->image)->w * ((const pv_image *)pg->image)->h;
+    if (pg->pat.turbulent) pv_fail(P, &pg->pos, "turbulence on an image_map is not supported by rt");
+    memcpy(w, pg->m, sizeof w);
+    if (texw) pv_compose(w, texw, w);
+    if (!pv_invert(inv, w)) pv_fail(P, &pg->pos, "the pigment's transform is singular");
+    *I = *(const pv_image *)pg->image;     /* the pixels are shared */
+    memcpy(I->inv, inv, sizeof inv);
+    if (I->indexed) {
+        for (k = 0; k < I->npal; k++)
+            if (I->pal[k][3] != 0 || I->pal[k][4] != 0) opaque = 0;
+    } else {
+        if (I->all_filter != 0 || I->all_transmit != 0) opaque = 0;
+        for (i = 0; i < n && opaque; i++)
+            if (I->px[5 * i + 3] != 0 || I->px[5 * i + 4] != 0) opaque = 0;
+    }
+    if (I->once) opaque = 0;           /* clear off the image */
+    out->program = pv_image_program;
+    out->user = I;
+    out->opaque = opaque;
+    return 1;
+}
