@@ -72,7 +72,7 @@ static void compare(const char *label, const char *version, const char *body)
     if (!write_file("s.pov", scene)) return;
     snprintf(cmd, sizeof cmd, "+Is.pov +Opov.exr +FE +W%d +H%d -A", W, H);
     if (!CHECK(povray_run(tmpdir, cmd) == 0)) { check_note("povray failed, see %s/povray.log", tmpdir); return; }
-    snprintf(cmd, sizeof cmd, "cd '%s' && '%s' +Is.pov +Ort.exr +FE +W%d +H%d -A -D -V -GA > rt.out 2>&1", tmpdir, rt_bin, W, H);
+    snprintf(cmd, sizeof cmd, "cd '%s' && '%s' +Is.pov +Ort.exr +FE --half +W%d +H%d -A -D -V -GA > rt.out 2>&1", tmpdir, rt_bin, W, H);
     rc = system(cmd);
     if (!CHECK(WIFEXITED(rc) && WEXITSTATUS(rc) == 0)) { check_note("rt failed, see %s/rt.out", tmpdir); return; }
     a = read_image("rt.exr", &aw, &ah);

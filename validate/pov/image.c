@@ -388,7 +388,7 @@ void pv_parse_image_map(pv_parser *P, pv_pigment *pg)
     pv_png f;
     char *name;
     double dec, enc, gamma = 0;
-    int has_gamma = 0, k;
+    int has_gamma = 0, typed, k;
     size_t i, n;
     pv_expect(P, '{');
     pv_enter(P);
@@ -399,12 +399,13 @@ void pv_parse_image_map(pv_parser *P, pv_pigment *pg)
             if (strcmp(pv_kw_name(P->tok.kw), formats[i]) == 0)
                 pv_fail(P, &fpos, "%s image files are not supported by rt (PNG only)", formats[i]);
     }
-    if (!(P->tok.type == TK_KW && P->tok.kw == K_png)) {
+    typed = P->tok.type == TK_KW && P->tok.kw == K_png;
+    if (!typed) {
         pv_unget(P);
         if (!pv_starts_string(P, &P->tok)) pv_expected(P, "png and a file name, or a file name, in the image_map");
     }
     name = pv_string(P);
-    if (!(P->tok.type == TK_KW && P->tok.kw == K_png) && !pv_ends_with(name, ".png"))
+    if (!typed && !pv_ends_with(name, ".png"))
         pv_fail(P, &fpos, "\"%s\": only PNG image files are supported by rt (write png \"file\")", name);
     for (;;) {                         /* gamma and premultiplied come right after the name */
         pv_next(P);

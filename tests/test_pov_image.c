@@ -1,0 +1,230 @@
+/* image_map pigments through build/rt against fresh POV-Ray renders, pixel by pixel. The
+   PNG files are written by the test (libpng): a colour-mapped file with a tRNS chunk, 8-bit
+   RGBA, 16-bit grey, and RGB files tagged with gAMA or sRGB chunks. The cases cover the map
+   types (planar, spherical, cylindrical, torus), once, the interpolations, filter and
+   transmit (all and per palette entry), gamma overrides and POV-Ray's three ways of taking a
+   file's gamma (3.7 scenes, older scenes with and without assumed_gamma).
+
+   build/rt must exist (make builds it first); RT_BIN names another. The bar: at least
+   99.9 % of the pixels within one half-float step of POV-Ray's. */
+#define _POSIX_C_SOURCE 200809L
+#define RT_IMPLEMENTATION
+#include "rt.h"
+#define RT_IMAGE_STATIC
+#define RT_IMAGE_IMPLEMENTATION
+#include "rt_image.h"
+#include "check.h"
+#include "povray.h"
+#include "rt_run.h"
+
+#include <png.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#define W 96
+#define H 72
+
+/* A w x h PNG in tmpdir: type and depth as libpng's; v(x, y, channel) the stored values;
+   for palettes, n entries of pal (rgb) and trans (alpha, nt of them). gamma > 0 writes a gAMA
+   chunk (the file's encoding gamma), srgb an sRGB chunk. */
+typedef struct png_spec {
+    const char *name;
+    int w, h, type, depth;
+    int npal, ntrans, gamma_chunk;    /* gamma_chunk: 0 none, 1 gAMA 1/2.2, 2 sRGB */
+} png_spec;
+
+static unsigned value(const png_spec *s, int x, int y, int c)
+{
+    unsigned max = (1u << s->depth) - 1;
+    if (s->type == PNG_COLOR_TYPE_PALETTE) return (unsigned)(x * 7 + y * 3) % (unsigned)s->npal;
+    return (unsigned)((x * (37 + 11 * c) + y * (53 - 7 * c) + 29 * c) * (max / 97 + 1)) % (max + 1);
+}
+
+static int write_png(const png_spec *s)
+{
+    char path[1200];
+    FILE *f;
+    png_structp png;
+    png_infop info;
+    png_color pal[256];
+    png_byte trans[256];
+    unsigned char *row;
+    int ch, x, y, c, bytes;
+    snprintf(path, sizeof path, "%s/%s", tmpdir, s->name);
+    if (!CHECK((f = fopen(path, "wb")) != NULL)) return 0;
+    png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
+    info = png_create_info_struct(png);
+    if (setjmp(png_jmpbuf(png))) { fclose(f); CHECK(0); return 0; }
+    png_init_io(png, f);
+    png_set_IHDR(png, info, (png_uint_32)s->w, (png_uint_32)s->h, s->depth, s->type, PNG_INTERLACE_NONE,
+                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    if (s->type == PNG_COLOR_TYPE_PALETTE) {
+        for (c = 0; c < s->npal; c++) {
+            pal[c].red = (png_byte)(c * 53 % 256);
+            pal[c].green = (png_byte)(255 - c * 31 % 256);
+            pal[c].blue = (png_byte)(c * 97 % 256);
+            trans[c] = (png_byte)(255 - c * 40 % 256);
+        }
+        png_set_PLTE(png, info, pal, s->npal);
+        if (s->ntrans) png_set_tRNS(png, info, trans, s->ntrans, NULL);
+    }
+    if (s->gamma_chunk == 1) png_set_gAMA(png, info, 1 / 2.2);
+    if (s->gamma_chunk == 2) png_set_sRGB(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
+    png_write_info(png, info);
+    ch = s->type == PNG_COLOR_TYPE_PALETTE || s->type == PNG_COLOR_TYPE_GRAY ? 1
+         : s->type == PNG_COLOR_TYPE_GRAY_ALPHA ? 2 : s->type == PNG_COLOR_TYPE_RGB ? 3 : 4;
+    bytes = s->depth == 16 ? 2 : 1;
+    row = (unsigned char *)malloc((size_t)s->w * ch * bytes);
+    for (y = 0; y < s->h; y++) {
+        for (x = 0; x < s->w; x++)
+            for (c = 0; c < ch; c++) {
+                unsigned v = value(s, x, y, c);
+                if (bytes == 2) { row[(x * ch + c) * 2] = (unsigned char)(v >> 8); row[(x * ch + c) * 2 + 1] = (unsigned char)v; }
+                else row[x * ch + c] = (unsigned char)v;
+            }
+        png_write_row(png, row);
+    }
+    png_write_end(png, NULL);
+    png_destroy_write_struct(&png, &info);
+    free(row);
+    return CHECK(fclose(f) == 0);
+}
+
+static const png_spec files[] = {
+    {"pal.png", 9, 7, PNG_COLOR_TYPE_PALETTE, 8, 6, 4, 0},
+    {"rgba.png", 11, 8, PNG_COLOR_TYPE_RGB_ALPHA, 8, 0, 0, 0},
+    {"grey16.png", 10, 6, PNG_COLOR_TYPE_GRAY, 16, 0, 0, 0},
+    {"gama.png", 8, 8, PNG_COLOR_TYPE_RGB, 8, 0, 0, 1},
+    {"srgb.png", 8, 5, PNG_COLOR_TYPE_RGB, 8, 0, 0, 2},
+    {"rgb.png", 12, 9, PNG_COLOR_TYPE_RGB, 8, 0, 0, 0},
+};
+
+static const char stage[] =
+    "camera { location <0.5, 0.5, -2> look_at <0.5, 0.5, 0> angle 50 }\n"
+    "light_source { <-3, 4, -10> rgb 1 }\n"
+    "background { rgb <0.2, 0.3, 0.4> }\n"
+    "#declare F = finish { ambient 0.3 diffuse 0.7 }\n";
+
+static const struct { const char *label, *head, *scene; } cases[] = {
+    {"palette with tRNS, planar", "#version 3.7; global_settings { assumed_gamma 1 }",
+     "plane { z, 0 pigment { image_map { png \"pal.png\" } } finish { F } }"},
+    {"palette, once, bilinear, filter 2 and transmit all", "#version 3.7; global_settings { assumed_gamma 1 }",
+     "plane { z, 0 pigment { image_map { png \"pal.png\" once interpolate 2 filter 2, 0.7 transmit all 0.3 } "
+     "scale 0.8 translate 0.1 } finish { F } }"},
+    {"RGBA, normalised distance, rotated", "#version 3.7; global_settings { assumed_gamma 1 }",
+     "plane { z, 0 pigment { image_map { \"rgba.png\" interpolate 4 filter all 0.2 } rotate z * 20 scale 0.6 } finish { F } }"},
+    {"16-bit grey, spherical, bicubic", "#version 3.7; global_settings { assumed_gamma 1 }",
+     "sphere { <0.5, 0.5, 0>, 0.6 pigment { image_map { png \"grey16.png\" map_type 1 interpolate 3 } rotate <20, 30, 0> "
+     "translate <0.5, 0.5, 0> } finish { F } }"},
+    {"gAMA chunk, cylindrical, once", "#version 3.7; global_settings { assumed_gamma 2.2 }",
+     "sphere { <0.5, 0.5, 0>, 0.6 pigment { image_map { png \"gama.png\" map_type 2 once } translate -0.5 * y "
+     "rotate x * 30 translate <0.5, 0.5, 0> } finish { F } }"},
+    {"sRGB chunk, torus", "#version 3.7; global_settings { assumed_gamma 1 }",
+     "torus { 1, 0.45 pigment { image_map { png \"srgb.png\" map_type 5 interpolate 2 } } rotate x * -60 scale 0.35 "
+     "translate <0.5, 0.5, 0> finish { F } }"},
+    {"gamma 2.2 override, 3.7 without assumed_gamma", "#version 3.7;",
+     "plane { z, 0 pigment { image_map { png \"rgb.png\" gamma 2.2 } } finish { F } }"},
+    {"3.6 scene with assumed_gamma 2.2", "#version 3.6; global_settings { assumed_gamma 2.2 }",
+     "plane { z, 0 pigment { image_map { png \"rgb.png\" interpolate 2 } } finish { F } }"},
+    {"3.6 scene with assumed_gamma 2.2, gAMA chunk", "#version 3.6; global_settings { assumed_gamma 2.2 }",
+     "plane { z, 0 pigment { image_map { png \"gama.png\" } } finish { F } }"},
+    {"3.6 scene without assumed_gamma", "#version 3.6;",
+     "plane { z, 0 pigment { image_map { png \"rgb.png\" } } finish { F } }"},
+    {"in a sky_sphere, spherical", "#version 3.7; global_settings { assumed_gamma 1 }",
+     "sky_sphere { pigment { image_map { png \"rgba.png\" map_type 1 interpolate 2 } } }"},
+};
+
+static void compare(const char *label, const char *head, const char *body)
+{
+    char scene[8192], cmd[3000];
+    float *a = NULL, *b = NULL;
+    int aw, ah, bw, bh, rc;
+    size_t n = (size_t)W * H;
+    povray_diff d;
+    check_case("%s", label);
+    snprintf(scene, sizeof scene, "%s\n%s%s\n", head, stage, body);
+    if (!write_file("s.pov", scene)) return;
+    snprintf(cmd, sizeof cmd, "+Is.pov +Opov.exr +FE +W%d +H%d -A", W, H);
+    if (!CHECK(povray_run(tmpdir, cmd) == 0)) { check_note("povray failed, see %s/povray.log", tmpdir); return; }
+    snprintf(cmd, sizeof cmd, "cd '%s' && '%s' +Is.pov +Ort.exr +FE --half +W%d +H%d -A -D -V -GA > rt.out 2>&1", tmpdir, rt_bin, W, H);
+    rc = system(cmd);
+    if (!CHECK(WIFEXITED(rc) && WEXITSTATUS(rc) == 0)) { check_note("rt failed, see %s/rt.out", tmpdir); return; }
+    a = read_image("rt.exr", &aw, &ah);
+    b = read_image("pov.exr", &bw, &bh);
+    if (CHECK(a && b && aw == W && ah == H && bw == W && bh == H)) {
+        d = povray_compare(a, b, n);
+        printf("  %-52s max |rt - POV-Ray| %.3g, %7.3f %% within 1 half step\n", label, d.max_abs,
+               100.0 * d.within1 / n);
+        if (!CHECK(d.within1 >= 0.999 * n))
+            check_note("%lu of %lu pixels within 1 step, %lu within 2", (unsigned long)d.within1, (unsigned long)n,
+                       (unsigned long)d.within2);
+    }
+    rt_image_free(a);
+    rt_image_free(b);
+}
+
+static void test_image_vs_povray(void)
+{
+    size_t i;
+    if (!povray_needed()) return;
+    printf("image_map, %d x %d, no antialiasing:\n", W, H);
+    for (i = 0; i < sizeof cases / sizeof *cases; i++) compare(cases[i].label, cases[i].head, cases[i].scene);
+}
+
+/* What rt cannot read is refused where it is named. */
+static void test_image_errors(void)
+{
+    static const struct { const char *scene, *where, *what; } bad[] = {
+        {"plane { z, 0 pigment { image_map { gif \"a.gif\" } } }\n", "s.pov:1:36:", "gif image files are not supported"},
+        {"plane { z, 0 pigment { image_map { \"a.tga\" } } }\n", "s.pov:1:36:", "only PNG image files"},
+        {"plane { z, 0 pigment { image_map { png \"none.png\" } } }\n", "s.pov:1:36:", "cannot find the image file"},
+        {"plane { z, 0 pigment { image_map { png \"s.pov\" } } }\n", "s.pov:1:36:", "not a PNG file"},
+        {"plane { z, 0 pigment { image_map { png \"rgb.png\" map_type 3 } } }\n", "s.pov:1:50:", "map_type 3"},
+        {"plane { z, 0 pigment { image_map { png \"rgb.png\" filter 1, 0.5 } } }\n", "s.pov:1:50:", "colour-mapped"},
+        {"plane { z, 0 pigment { image_map { png \"pal.png\" transmit 7, 0.5 } } }\n", "s.pov:1:50:", "out of range"},
+        {"plane { z, 0 pigment { image_map { png \"pal.png\" interpolate 1 } } }\n", "s.pov:1:50:", "interpolate must be"},
+    };
+    size_t i;
+    for (i = 0; i < sizeof bad / sizeof *bad; i++) {
+        check_case("refused: %s", bad[i].scene);
+        if (!write_file("s.pov", bad[i].scene)) return;
+        CHECK(rt("+Is.pov +Ort.exr +FE +W8 +H6 -A -D -V -GA") != 0);
+        if (!CHECK(strstr(out_text, bad[i].where) != NULL && strstr(out_text, bad[i].what) != NULL))
+            check_note("rt said: %s", out_text);
+    }
+}
+
+int main(int argc, char **argv)
+{
+    const char *t = getenv("TMPDIR"), *bin = getenv("RT_BIN");
+    char cwd[800];
+    size_t i;
+    check_init(argc, argv);
+    if (!getcwd(cwd, sizeof cwd)) return 1;
+    if (bin && *bin) snprintf(rt_bin, sizeof rt_bin, "%s", bin);
+    else snprintf(rt_bin, sizeof rt_bin, "%s/build/rt", cwd);
+    if (!COMPARE_HERE) {
+        printf("the comparisons with POV-Ray run in the gcc configuration only\n");
+        return check_summary("pov_image");
+    }
+    if (!check_listing() && access(rt_bin, X_OK) != 0) {
+        printf("FAIL: %s is missing (make build/rt)\n", rt_bin);
+        CHECK(0);
+        return check_summary("pov_image");
+    }
+    snprintf(tmpdir, sizeof tmpdir, "%s/rt_test_image_XXXXXX", t && *t ? t : "/tmp");
+    if (!CHECK(mkdtemp(tmpdir) != NULL)) return check_summary("pov_image");
+    for (i = 0; i < sizeof files / sizeof *files; i++) write_png(&files[i]);
+    RUN(test_image_errors);
+    RUN(test_image_vs_povray);
+    {
+        char cmd[800];
+        snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir);
+        CHECK(system(cmd) == 0);
+    }
+    return check_summary("pov_image");
+}
