@@ -183,12 +183,14 @@ static void test_image_errors(void)
         {"plane { z, 0 pigment { image_map { \"a.tga\" } } }\n", "s.pov:1:36:", "only PNG image files"},
         {"plane { z, 0 pigment { image_map { png \"none.png\" } } }\n", "s.pov:1:36:", "cannot find the image file"},
         {"plane { z, 0 pigment { image_map { png \"s.pov\" } } }\n", "s.pov:1:36:", "not a PNG file"},
+        {"plane { z, 0 pigment { image_map { png \"cut.png\" } } }\n", "s.pov:1:36:", "cut.png: "},
         {"plane { z, 0 pigment { image_map { png \"rgb.png\" map_type 3 } } }\n", "s.pov:1:50:", "map_type 3"},
         {"plane { z, 0 pigment { image_map { png \"rgb.png\" filter 1, 0.5 } } }\n", "s.pov:1:50:", "colour-mapped"},
         {"plane { z, 0 pigment { image_map { png \"pal.png\" transmit 7, 0.5 } } }\n", "s.pov:1:50:", "out of range"},
         {"plane { z, 0 pigment { image_map { png \"pal.png\" interpolate 1 } } }\n", "s.pov:1:50:", "interpolate must be"},
     };
     size_t i;
+    if (!write_file("cut.png", "\x89PNG\r\n\x1a\n\x01\x02")) return;   /* a PNG that ends early */
     for (i = 0; i < sizeof bad / sizeof *bad; i++) {
         check_case("refused: %s", bad[i].scene);
         if (!write_file("s.pov", bad[i].scene)) return;

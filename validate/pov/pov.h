@@ -69,7 +69,9 @@ THE SUBSET
    fog (fog_type 1 or 2, distance, colour with filter and transmit, fog_offset, fog_alt,
    up with rotate, scale, matrix and transform; translate ignored with a warning);
    global_settings (assumed_gamma, max_trace_level clamped to 1..256, adc_bailout,
-   ambient_light); background (3.7: rgb * (1 - transmit); 3.6: filter and transmit dropped).
+   ambient_light); background (3.7: rgb * (1 - transmit); 3.6: filter and transmit dropped);
+   sky_sphere (pigments layered over the background, emission, transforms, identifiers; the
+   last one counts; 3.7's layering, or the older one before 3.7; on rt_settings.sky).
    Objects: sphere, plane, triangle, smooth_triangle, mesh (triangle and smooth_triangle),
    mesh2 (vertex_vectors, normal_vectors, face_indices, normal_indices; a face whose three
    normals are equal is flat, as in POV-Ray; mesh vertices and normals are single precision,
@@ -93,7 +95,10 @@ THE SUBSET
    image (they only concern radiosity and bounding). Textures follow POV-Ray: pigment and finish
    modify the object's texture in place, a union's texture goes to its children that have
    none, and textures move with the transforms that follow them.
-   Pigments: a colour, or a pattern: agate, boxed, bozo, brick, bumps, cells, checker,
+   Pigments: a colour, an image_map (PNG only: png "file" or "file.png", gamma G | srgb,
+   premultiplied, once, interpolate 2 | 3 | 4, map_type 0 | 1 | 2 | 5, use_color, use_index,
+   filter/transmit all F or N, F; POV-Ray 3.7's gamma handling of image files), or a
+   pattern: agate, boxed, bozo, brick, bumps, cells, checker,
    crackle, cylindrical, dents, gradient V, granite, hexagon, leopard, marble, onion,
    planar, quilted, radial, ripples, spherical, spotted, waves, wood, wrinkles, with their
    own modifiers (agate_turb; brick_size, mortar; metric, offset, form, solid; control0,
@@ -116,10 +121,10 @@ THE SUBSET
 
    Not representable in rt.h, and therefore errors: a cone with a negative radius, a torus
    with a negative major radius, layered textures, textures per mesh triangle, backside diffuse, crand, caustics,
-   dispersion, refraction other than 1, +UA-style alpha output, normals
+   dispersion, refraction other than 1, +UA-style alpha output, image files other than PNG, normals
    (bumps), pigment_map, pigments inside a colour list, a color_map on checker, hexagon or
    brick, color_map entries out of order, warp, every other object, pattern and light
-   type, projected_through, fog turbulence and sky_sphere.
+   type, projected_through and fog turbulence.
    Beyond a Whitted tracer, and errors unless opt.approximate is set, which leaves them out
    with one warning "approximation: ..." per feature: radiosity, photons (global_settings;
    an object's or light's photons { } and radiosity { } are skipped, they only matter with
