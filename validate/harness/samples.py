@@ -30,7 +30,19 @@ scene ends as exactly one of OUTCOMES:
 
 results.json, results.csv and report.html (checked in headless Chromium, as harness.py does)
 go to --out. Times are the trace times each renderer reports (POV-Ray's "Trace Time", rt's
-"Trace Time"), with the wall time of the whole process beside them.
+"Trace Time"), with the wall time of the whole process beside them. Both trace times leave out
+the parse and the building of the bounds (POV-Ray's "Parse Time" and "Bounding Time", rt's
+"Parse Time" and "Build Time") and the writing of the image: they time the rendering alone.
+
+Speed pass: at the first size (160x120) both renderers trace in a few hundredths of a second,
+where the figures are start-up and clock noise. So every matching scene is rendered again by
+both, with the same options, at a size chosen from POV-Ray's first trace time so that POV-Ray
+traces for about --speed-target seconds (the first size scaled by sqrt(target / its first trace's
+processor time), at most
+--speed-max-scale times; --speed-size WxH: one size for all; --speed-size off: no pass). The
+ratio is POV-Ray's trace time over rt's, in processor seconds (each renderer reports the
+CPU-seconds of its trace beside the wall time: on a shared machine the wall time stretches with
+the load, the processor time much less); the wall-time ratio is kept beside it.
 
 Sharding: --shard K/N renders every N-th scene of the sorted list from the K-th (1-based), so
 the parts are disjoint, cover the list and hold a mix of folders; --merge joins the parts'
@@ -85,6 +97,10 @@ RT_OPTIONS = ["--approximate"]
 RT_TRACE = re.compile(r"Trace Time:\s+([0-9.]+) s")
 RT_PARSE = re.compile(r"Parse Time:\s+([0-9.]+) s")
 POV_TRACE = re.compile(r"Trace Time:.*\(([0-9.]+) seconds\)")
+# the trace's processor time: "(0.1 s) ... using 1 thread(s) with 0.09 CPU-seconds total" (POV-Ray),
+# "Trace Time: 0.1 s  (1 thread, 0.09 CPU-seconds)" (rt)
+POV_TRACE_CPU = re.compile(r"Trace Time:.*\([0-9.]+ seconds\)\s*\n\s*using \d+ thread\(s\) with ([0-9.]+) CPU-seconds")
+RT_TRACE_CPU = re.compile(r"Trace Time:\s+[0-9.]+ s\s+\(\d+ threads?, ([0-9.]+) CPU-seconds\)")
 POV_PARSE = re.compile(r"Parse Time:.*\(([0-9.]+) seconds\)")
 POV_ERROR = re.compile(r"^File '(?P<file>[^']*)' line (?P<line>\d+):\s*(?P<msg>.*)$", re.M)
 
@@ -239,6 +255,9 @@ def render(who, program, scene_file, libdir, out, w, h, opts, cwd, timeout, thre
     m = pa.search(text)
     if m:
         r["parse_s"] = float(m.group(1))
+    m = (RT_TRACE_CPU if who == "rt" else POV_TRACE_CPU).search(text)
+    if m:
+        r["trace_cpu_s"] = float(m.group(1))
     r["image"] = os.path.exists(os.path.join(cwd, out)) and r["returncode"] == 0
     if who == "rt":
         r["approximations"] = [f"{m.group('what')} ({m.group('why')})" for m in RT_APPROX.finditer(text)]
@@ -306,6 +325,8 @@ def run_scene(args, scene, gates, workroot):
     classify(rec, gates)
     if rec["outcome"] == "matches" and args.ladder:
         ladder(args, rec, scene_file, libdir, work)
+    if rec["outcome"] == "matches" and args.speed_size != "off":
+        speed_pass(args, rec, scene_file, libdir, work)
     shutil.rmtree(work, ignore_errors=True)
     return rec
 
@@ -360,6 +381,35 @@ def classify(rec, gates):
     rec["speedup"] = pt / rtt if rec["outcome"] in ("matches", "differs") and pt and rtt else None
 
 
+def speed_size(args, pov_trace_s):
+    """The speed pass's size: --speed-size, or the first size scaled so that POV-Ray traces for
+    about --speed-target seconds (the time grows with the pixels), between 1 and
+    --speed-max-scale times the first size."""
+    if args.speed_size != "auto":
+        return tuple(map(int, args.speed_size.lower().split("x")))
+    k = (args.speed_target / max(pov_trace_s or 0.0, 0.001)) ** 0.5
+    k = min(max(k, 1.0), args.speed_max_scale)
+    return max(1, round(args.width * k)), max(1, round(args.height * k))
+
+
+def ratio(a, b):
+    return a / b if a and b else None
+
+
+def speed_pass(args, rec, scene_file, libdir, work):
+    """Both renderers again at the speed size, same options: rec['speed']."""
+    w, h = speed_size(args, rec["pov"].get("trace_cpu_s") or rec["pov"].get("trace_s"))
+    sp = {"width": w, "height": h}
+    for who, program, opts in (("pov", args.povray, ["-A"]), ("rt", args.rt, ["-A", *RT_OPTIONS])):
+        r = render(who, program, scene_file, libdir, "speed.exr", w, h, opts, os.path.join(work, who),
+                   args.timeout, args.threads)
+        sp[who] = {k: r.get(k) for k in ("trace_s", "trace_cpu_s", "parse_s", "wall_s", "returncode", "timed_out")
+                   if r.get(k) is not None}
+    sp["ratio"] = ratio(sp["pov"].get("trace_cpu_s"), sp["rt"].get("trace_cpu_s"))
+    sp["ratio_wall"] = ratio(sp["pov"].get("trace_s"), sp["rt"].get("trace_s"))
+    rec["speed"] = sp
+
+
 def ladder(args, rec, scene_file, libdir, work):
     """harness.py's antialiasing ladder for a matching scene: error against wall time."""
     pseudo = {"renders": {}, "compare": {}}
@@ -394,6 +444,8 @@ def ladder(args, rec, scene_file, libdir, work):
 CSV_FIELDS = ["scene", "outcome", "detail", "rt_error_location", "rt_missing_feature", "beyond",
               "flip_ldr_mean", "flip_ldr_max", "flip_ldr_frac_above_half", "frac_within_half_step",
               "lum_delta_pct", "ssim", "povray_trace_s", "rt_trace_s", "speedup", "povray_wall_s", "rt_wall_s",
+              "speed_width", "speed_height", "speed_povray_trace_s", "speed_rt_trace_s",
+              "speed_povray_trace_cpu_s", "speed_rt_trace_cpu_s", "speed_ratio", "speed_ratio_wall",
               "povray_returncode", "rt_returncode", "command_povray", "command_rt"]
 
 
@@ -402,7 +454,7 @@ def write_csv(path, results):
         wr = csv.DictWriter(f, fieldnames=CSV_FIELDS)
         wr.writeheader()
         for r in results:
-            c, e = r.get("compare"), r.get("rt_error") or {}
+            c, e, sp = r.get("compare"), r.get("rt_error") or {}, r.get("speed") or {}
             wr.writerow({"scene": r["scene"], "outcome": r["outcome"], "detail": r["detail"],
                          "rt_error_location": e.get("location"), "rt_missing_feature": e.get("feature"),
                          "beyond": "; ".join(r["beyond"][:3]),
@@ -412,7 +464,14 @@ def write_csv(path, results):
                          "lum_delta_pct": c and c["lum_delta_pct"], "ssim": c and c["ssim"],
                          "povray_trace_s": r["pov"].get("trace_s"), "rt_trace_s": r["rt"].get("trace_s"),
                          "speedup": r.get("speedup"), "povray_wall_s": r["pov"].get("wall_s"),
-                         "rt_wall_s": r["rt"].get("wall_s"), "povray_returncode": r["pov"]["returncode"],
+                         "rt_wall_s": r["rt"].get("wall_s"),
+                         "speed_width": sp.get("width"), "speed_height": sp.get("height"),
+                         "speed_povray_trace_s": sp.get("pov", {}).get("trace_s"),
+                         "speed_rt_trace_s": sp.get("rt", {}).get("trace_s"),
+                         "speed_povray_trace_cpu_s": sp.get("pov", {}).get("trace_cpu_s"),
+                         "speed_rt_trace_cpu_s": sp.get("rt", {}).get("trace_cpu_s"),
+                         "speed_ratio": sp.get("ratio"), "speed_ratio_wall": sp.get("ratio_wall"),
+                         "povray_returncode": r["pov"]["returncode"],
                          "rt_returncode": r["rt"]["returncode"], "command_povray": r["pov"]["command"],
                          "command_rt": r["rt"]["command"]})
     os.replace(path + ".tmp", path)
@@ -439,10 +498,22 @@ def histogram(results):
 
 
 def speed_summary(results):
-    s = sorted(r["speedup"] for r in results if r["outcome"] == "matches" and r.get("speedup"))
+    """The speed pass's ratios over the matching scenes that have one; without a speed pass, the
+    first size's."""
+    m = [r for r in results if r["outcome"] == "matches"]
+    sp = [r for r in m if (r.get("speed") or {}).get("ratio")]
+    if sp:
+        s = sorted(r["speed"]["ratio"] for r in sp)
+        worst = min(sp, key=lambda r: r["speed"]["ratio"])["scene"]
+        basis = "speed pass, trace CPU-seconds"
+    else:
+        s = sorted(r["speedup"] for r in m if r.get("speedup"))
+        worst = min((r for r in m if r.get("speedup")), key=lambda r: r["speedup"])["scene"] if s else None
+        basis = "first size, trace wall time"
     if not s:
         return None
-    return {"scenes": len(s), "median": statistics.median(s), "worst": s[0], "best": s[-1]}
+    return {"scenes": len(s), "median": statistics.median(s), "worst": s[0], "worst_scene": worst,
+            "best": s[-1], "basis": basis}
 
 
 CSS_EXTRA = """
@@ -503,8 +574,15 @@ def write_html(path, meta, results, outdir):
     sp = speed_summary(results)
     h.append("<h2>Speed (matching scenes)</h2>")
     if sp:
-        h.append(f"<p>POV-Ray's trace time over rt's, both at the options above: median {sp['median']:.2f}×, "
-                 f"worst {sp['worst']:.2f}×, best {sp['best']:.2f}× over {sp['scenes']} scene(s).</p>")
+        h.append(f"<p>POV-Ray's trace time over rt's ({escape(sp['basis'])}): median {sp['median']:.2f}×, "
+                 f"worst {sp['worst']:.2f}× ({escape(sp['worst_scene'])}), best {sp['best']:.2f}× over "
+                 f"{sp['scenes']} scene(s).</p><p class='meta'>Both trace times are the rendering alone: "
+                 "POV-Ray's \"Trace Time\" leaves out its parse and bounding, rt's its parse and BVH build; "
+                 "neither counts writing the image. The speed pass renders each matching scene again, "
+                 "same options, at a size where POV-Ray traces for about "
+                 f"{meta.get('speed_target_s')} s (column speed pass); its ratio is of the processor "
+                 "seconds each renderer reports for its trace (on a shared machine the wall time stretches "
+                 "with the load), the wall-time ratio in brackets.</p>")
     else:
         h.append("<p>no matching scene with both trace times</p>")
 
@@ -537,7 +615,8 @@ def write_html(path, meta, results, outdir):
 
     h.append("<h2>Scenes</h2><table class='sum rows'><tr><th>scene</th><th>outcome</th><th>POV-Ray</th><th>rt</th>"
              "<th>FLIP map</th><th>LDR-FLIP<br>mean</th><th>&gt;0.5</th><th>within<br>½ step</th>"
-             "<th>trace POV-Ray<br>/ rt (s)</th><th>speed-up</th><th>detail</th></tr>")
+             "<th>trace POV-Ray<br>/ rt (s)</th><th>speed-up</th><th>speed pass: size,<br>trace CPU POV-Ray / rt (s)</th>"
+             "<th>speed pass<br>ratio (wall)</th><th>detail</th></tr>")
     for r in results:
         dest = os.path.join(outdir, "img", scene_id(r["scene"]))
 
@@ -546,6 +625,13 @@ def write_html(path, meta, results, outdir):
             return f"<img src='{harness.data_uri(p)}'>" if k in r["images"] and os.path.exists(p) else ""
         c = r.get("compare")
         pt, rtt = r["pov"].get("trace_s"), r["rt"].get("trace_s")
+        sp = r.get("speed")
+        if sp:
+            spc = (f"{sp['width']}x{sp['height']}: {harness.fmt(sp['pov'].get('trace_cpu_s'), '.3f')} / "
+                   f"{harness.fmt(sp['rt'].get('trace_cpu_s'), '.3f')}")
+            spr = (f"{harness.fmt(sp.get('ratio'), '.2f')}× ({harness.fmt(sp.get('ratio_wall'), '.2f')}×)")
+        else:
+            spc = spr = "–"
         h.append(f"<tr id='s-{scene_id(r['scene'])}'><td>{escape(r['scene'])}</td>"
                  f"<td><span class='badge o-{r['outcome']}'>{OUTCOME_LABEL[r['outcome']]}</span></td>"
                  f"<td>{img('pov')}</td><td>{img('rt')}</td><td>{img('flip')}</td>"
@@ -554,6 +640,7 @@ def write_html(path, meta, results, outdir):
                  f"<td>{harness.pct(c and c['frac_within_step'], '.2f')}</td>"
                  f"<td>{harness.fmt(pt, '.3f')} / {harness.fmt(rtt, '.3f')}</td>"
                  f"<td>{harness.fmt(pt / rtt, '.2f') + '×' if pt and rtt else '–'}</td>"
+                 f"<td>{escape(spc)}</td><td>{escape(spr)}</td>"
                  f"<td class='err'>{escape(shorten(r['detail'], meta))}</td></tr>")
     h.append("</table><p class='meta'>All numbers are in results.json and results.csv beside this page.</p></body></html>")
     with open(path + ".tmp", "w") as f:
@@ -581,8 +668,8 @@ def finish(args, meta, results):
         log(f"  first missing: {shorten(k, meta):24s} {n:4d}   (most in {shorten(w, meta)})")
     if meta["speed"]:
         s = meta["speed"]
-        log(f"samples: speed-up (POV-Ray trace time / rt's) over {s['scenes']} matching scene(s): "
-            f"median {s['median']:.2f}x, worst {s['worst']:.2f}x")
+        log(f"samples: speed-up (POV-Ray trace time / rt's, {s['basis']}) over {s['scenes']} matching scene(s): "
+            f"median {s['median']:.2f}x, worst {s['worst']:.2f}x ({s['worst_scene']})")
     bad = False
     for r in results:
         if r["outcome"] == "rt-failed":
@@ -619,7 +706,8 @@ def merge(args):
                 src = os.path.join(d, "img", scene_id(r["scene"]))
                 if os.path.isdir(src):
                     shutil.copytree(src, os.path.join(args.out, "img", scene_id(r["scene"])), dirs_exist_ok=True)
-    same = ("width", "height", "options", "gates", "examples", "timeout_s", "threads", "ladder", "selection")
+    same = ("width", "height", "options", "gates", "examples", "timeout_s", "threads", "ladder", "selection",
+            "speed_size", "speed_target_s", "speed_max_scale")
     for m, d in zip(metas[1:], args.merge[1:]):
         diff = [k for k in same if m.get(k) != metas[0].get(k)]
         if diff:
@@ -664,11 +752,21 @@ def main():
     ap.add_argument("--merge", nargs="+", metavar="DIR", help="join these parts' --out folders into --out")
     ap.add_argument("--no-ladder", dest="ladder", action="store_false",
                     help="no antialiasing ladder for matching scenes")
+    ap.add_argument("--speed-size", default="auto",
+                    help="the speed pass's size: auto (per scene, see --speed-target), WxH, or off")
+    ap.add_argument("--speed-target", type=float, default=1.0,
+                    help="auto: POV-Ray's trace time to aim at, seconds (default 1)")
+    ap.add_argument("--speed-max-scale", type=float, default=12,
+                    help="auto: at most this many times the first size per side (default 12)")
     ap.add_argument("--expect-match", action="store_true", help="every scene must match (the make test subset)")
     ap.add_argument("--no-screenshot", action="store_true")
     args = ap.parse_args()
     args.out = os.path.abspath(args.out)
     args.width, args.height = map(int, args.size.lower().split("x"))
+    if args.speed_size not in ("auto", "off") and not re.fullmatch(r"\d+x\d+", args.speed_size.lower()):
+        raise SystemExit(f"samples: --speed-size {args.speed_size}: expected auto, off or WxH")
+    if not args.speed_target > 0 or not args.speed_max_scale >= 1:
+        raise SystemExit("samples: --speed-target must be > 0 and --speed-max-scale >= 1")
     os.makedirs(args.out, exist_ok=True)
     if args.merge:
         return merge(args)
@@ -701,7 +799,9 @@ def main():
         "gates": gates, "thresholds": os.path.relpath(args.thresholds, root), "thresholds_sha256": digest,
         "ladder": args.ladder, "selection": f"{args.only or 'all'} ({selection} scenes)",
         "shard": f"{k}/{n}" if args.shard else None, "shards": args.shard or "one part",
-        "command": shlex.join(sys.argv), "timing": "trace time reported by each renderer; wall_s: the whole process",
+        "command": shlex.join(sys.argv), "timing": "trace time reported by each renderer (the rendering alone: "
+        "no parse, no bounds or BVH build, no image writing); trace_cpu_s: its processor seconds; wall_s: the whole process",
+        "speed_size": args.speed_size, "speed_target_s": args.speed_target, "speed_max_scale": args.speed_max_scale,
     }
     log(f"samples: {len(scenes)} scenes of {args.examples} at {args.width}x{args.height} -A, "
         f"{args.jobs} at a time" + (f", shard {k}/{n}" if args.shard else ""))
