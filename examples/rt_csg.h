@@ -66,8 +66,9 @@ FUNCTIONS
    rt_result rt_csg_mesh_init(rt_csg_mesh *m);   its bounds (after pos, idx, nt are set)
 
 COST
-   A ray is tested against every leaf of the tree (after the tree's own bound, in rt's
-   BVH); a mesh leaf against all its triangles. Meant for CSG of a few shapes, as in scenes.
+   A ray is tested against every leaf of the tree whose box it meets (after the tree's own
+   bound, in rt's BVH); a mesh leaf against all its triangles; an inside test of a bounded
+   leaf outside its box is answered by the box. Meant for CSG of a few shapes, as in scenes.
 */
 #ifndef RT_INCLUDE_RT_CSG_H
 #define RT_INCLUDE_RT_CSG_H
@@ -104,6 +105,7 @@ typedef struct rt_csg {
     uint32_t first_part, parts;    /* the parts of this subtree */
     int bounded;
     rt_vec3 lo, hi;
+    int boxed;                     /* a shape leaf whose inside is within lo, hi */
 } rt_csg;
 
 RTDEF rt_result rt_csg_mesh_init(rt_csg_mesh *m);
@@ -164,6 +166,8 @@ RTDEF rt_result rt_csg_mesh_init(rt_csg_mesh *m)
     return RT_OK;
 }
 
+static int rt__csg_solid_boxed(const rt_csg *n);
+
 static rt_result rt__csg_number(rt_csg *n, uint32_t *next, int depth)
 {
     int i;
@@ -182,6 +186,7 @@ static rt_result rt__csg_number(rt_csg *n, uint32_t *next, int depth)
             n->bounded = 1; n->lo = n->mesh->lo; n->hi = n->mesh->hi;
         }
         n->parts = 1;
+        n->boxed = rt__csg_solid_boxed(n);
         (*next)++;
     } else {
         if (n->op < RT_CSG_UNION || n->op > RT_CSG_DIFFERENCE || !n->kids || n->nkids < 1)
@@ -331,6 +336,44 @@ static int rt__csg_mesh_hits(const rt_csg_mesh *m, const rt_ray *ray, rt_user_hi
 
 static int rt__csg_in(const rt_csg *n, rt_vec3 p, int depth);
 
+/* Whether p is outside n's box, which holds n's surfaces (widened past their rounding). */
+static int rt__csg_off_box(const rt_csg *n, rt_vec3 p)
+{
+    return p.x < n->lo.x || p.x > n->hi.x || p.y < n->lo.y || p.y > n->hi.y || p.z < n->lo.z || p.z > n->hi.z;
+}
+
+/* Whether the stretch (tmin, tmax] of the ray misses n's box, so that n has no hit there. */
+static int rt__csg_ray_off_box(const rt_csg *n, const rt_ray *r)
+{
+    double t0 = (double)r->tmin, t1 = (double)r->tmax;
+    const rt_real o[3] = {r->org.x, r->org.y, r->org.z}, d[3] = {r->dir.x, r->dir.y, r->dir.z};
+    const rt_real lo[3] = {n->lo.x, n->lo.y, n->lo.z}, hi[3] = {n->hi.x, n->hi.y, n->hi.z};
+    int k;
+    for (k = 0; k < 3; k++) {
+        double a, b;
+        if (d[k] == 0) {
+            if (o[k] < lo[k] || o[k] > hi[k]) return 1;
+            continue;
+        }
+        a = ((double)lo[k] - o[k]) / d[k];
+        b = ((double)hi[k] - o[k]) / d[k];
+        if (a > b) { double t = a; a = b; b = t; }
+        if (a > t0) t0 = a;
+        if (b < t1) t1 = b;
+        if (t0 > t1) return 1;
+    }
+    return 0;
+}
+
+/* Whether a leaf's solid lies in its box (a disc's inside is the half-space behind it). */
+static int rt__csg_solid_boxed(const rt_csg *n)
+{
+    const rt_shape *s = n->shape;
+    if (n->op != RT_CSG_SHAPE || !n->bounded) return 0;
+    while (s->type == RT_SHAPE_TRANSFORM) s = s->child;
+    return s->type != RT_SHAPE_DISC;
+}
+
 /* Whether a hit of kids[k] at p survives node n (not its clip, not its inverse). */
 static int rt__csg_keeps(const rt_csg *n, int k, rt_vec3 p, int depth)
 {
@@ -360,7 +403,7 @@ static int rt__csg_in(const rt_csg *n, rt_vec3 p, int depth)
     if (depth > 1000) return 0;
     if (n->clip && !rt__csg_in(n->clip, p, depth + 1)) return 0;
     switch (n->op) {
-    case RT_CSG_SHAPE: in = rt_shape_inside(n->shape, p); break;
+    case RT_CSG_SHAPE: in = !(n->boxed && rt__csg_off_box(n, p)) && rt_shape_inside(n->shape, p); break;
     case RT_CSG_MESH: in = rt__csg_mesh_inside(n->mesh, p); break;
     case RT_CSG_UNION: case RT_CSG_MERGE:
         for (j = 0; j < n->nkids && !in; j++) in = rt__csg_in(n->kids[j], p, depth + 1);
@@ -391,12 +434,15 @@ static int rt__csg_hits(const rt_csg *n, const rt_ray *ray, rt_user_hit *out, in
     for (c = 0; c < ns; c++) {
         r = *ray;
         if (k == max) r.tmax = out[k - 1].t;
+        if (!leaf && n->kids[c]->bounded && rt__csg_ray_off_box(n->kids[c], &r)) continue;
         for (;;) {
             if (n->op == RT_CSG_SHAPE) m = rt_shape_intersect(n->shape, &r, buf, RT__CSG_BUF);
             else if (n->op == RT_CSG_MESH) m = rt__csg_mesh_hits(n->mesh, &r, buf, RT__CSG_BUF, 0);
             else m = rt__csg_hits(n->kids[c], &r, buf, RT__CSG_BUF, depth + 1);
             for (i = 0; i < m; i++) {
                 rt_user_hit h = buf[i];
+                /* buf is nearest first: once max are held, no later hit would be taken in */
+                if (k == max && !(h.t < out[k - 1].t)) break;
                 if (leaf) h.prim = n->first_part;
                 else if (!rt__csg_keeps(n, c, h.p, depth + 1)) continue;
                 if (n->op == RT_CSG_DIFFERENCE && c > 0) {

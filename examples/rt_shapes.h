@@ -588,7 +588,7 @@ static double rt__sh_qeval(const double *q, rt__sv p, double *abssum, rt__sv *gr
            q[6] * x + q[7] * y + q[8] * z + q[9];
 }
 
-static void rt__sh_quadric(const rt_shape *s, rt__sv o, rt__sv d, rt__shits *l)
+static void rt__sh_quadric(const rt_shape *s, rt__sv o, rt__sv d, double tmin, double tmax, rt__shits *l)
 {
     const double *q = s->q;
     double a = q[0] * d.x * d.x + q[1] * d.y * d.y + q[2] * d.z * d.z + q[3] * d.x * d.y + q[4] * d.x * d.z +
@@ -600,7 +600,10 @@ static void rt__sh_quadric(const rt_shape *s, rt__sv o, rt__sv d, rt__shits *l)
     int i, n = rt__sh_quadratic(a, b, c, t);
     for (i = 0; i < n; i++) {
         rt__sv p = rt__sv_add(o, rt__sv_mul(d, t[i])), gr;
-        double sum, f = rt__sh_qeval(q, p, &sum, &gr), g2 = rt__sv_dot(gr, gr), e;
+        double sum, f, g2, e;
+        if (!(t[i] > tmin) || !(t[i] <= tmax)) continue;   /* rt__sh_emit would drop it */
+        f = rt__sh_qeval(q, p, &sum, &gr);
+        g2 = rt__sv_dot(gr, gr);
         if (!(g2 > 0)) continue;
         p = rt__sv_sub(p, rt__sv_mul(gr, f / g2));   /* one Newton step onto the surface */
         f = rt__sh_qeval(q, p, &sum, &gr);
@@ -628,7 +631,7 @@ static int rt__sh_collect(const rt_shape *s, const rt_ray *ray, rt__shits *l)
     case RT_SHAPE_CYLINDER: case RT_SHAPE_CONE: rt__sh_cone(s, o, d, l); break;
     case RT_SHAPE_DISC: rt__sh_disc(s, o, d, l); break;
     case RT_SHAPE_TORUS: rt__sh_torus(s, o, d, (double)ray->tmin, (double)ray->tmax, l); break;
-    case RT_SHAPE_QUADRIC: rt__sh_quadric(s, o, d, l); break;
+    case RT_SHAPE_QUADRIC: rt__sh_quadric(s, o, d, (double)ray->tmin, (double)ray->tmax, l); break;
     case RT_SHAPE_TRANSFORM: {
         rt_ray ob;
         rt_user_hit h[RT__SH_MAXHITS];

@@ -2,8 +2,11 @@
    CSG nodes become one rt_csg.h
    user primitive each, over rt_shapes.h solids in world space. A union inside a CSG, or
    one that is inverted or clipped, is a CSG union (every child's surface shows); any other
-   union stays a group of primitives. bounded_by is read and dropped: rt bounds every
-   object exactly itself, so a correct bound changes nothing. */
+   union stays a group of primitives. bounded_by is kept for CSG: its box narrows the one rt
+   computes for the CSG (which cannot bound an intersection of planes, as POV-Ray cannot,
+   whose scenes give bounded_by for it), so that rays that miss it do not test every plane.
+   A bound that holds the object changes nothing of the image; elsewhere rt bounds every
+   object exactly itself and the bound is dropped. */
 #include "pv.h"
 
 #include "../../examples/rt_shapes.h"
@@ -55,7 +58,7 @@ pv_node *pv_parse_csg(pv_parser *P, const pv_pos *pos, int kw)
 }
 
 /* clipped_by { objects } (all of them clip: their intersection) or clipped_by { bounded_by };
-   bounded_by { objects } or bounded_by { clipped_by } (dropped, see the top). */
+   bounded_by { objects } or bounded_by { clipped_by } (see the top). */
 void pv_parse_clip(pv_parser *P, pv_node *n, int kw)
 {
     pv_pos pos = P->tok.pos;
@@ -67,6 +70,7 @@ void pv_parse_clip(pv_parser *P, pv_node *n, int kw)
     if (P->tok.type == TK_KW && (P->tok.kw == K_clipped_by || P->tok.kw == K_bounded_by) && P->tok.kw != kw) {
         pv_expect(P, '}');
         pv_leave(P);
+        if (kw == K_bounded_by && n->clip) n->bound = n->clip;
         return;                        /* the other one's objects: a clip equal to the bound */
     }
     pv_unget(P);
@@ -74,7 +78,16 @@ void pv_parse_clip(pv_parser *P, pv_node *n, int kw)
     if (c->nkids == 0) pv_expected(P, "an object");
     pv_expect(P, '}');
     pv_leave(P);
-    if (kw == K_bounded_by) return;
+    if (kw == K_bounded_by) {
+        /* its objects are in the space of the transforms read so far: the later ones move
+           it, with the object (n->m of those read so far is undone) */
+        pv_mat inv;
+        if (pv_invert(inv, n->m)) {
+            memcpy(c->m, inv, sizeof inv);
+            n->bound = c;
+        }
+        return;
+    }
     if (n->clip) {                     /* a second clipped_by: both clip */
         pv_node *both = pv_csg_node(P, N_CSG, &pos);
         pv_node **k = (pv_node **)pv_alloc(P, 2 * sizeof *k);
@@ -129,6 +142,35 @@ static rt_csg *pv_csg_tree(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture
     return c;
 }
 
+/* The box of bounded_by's objects in world space (m: the bound's parent space to world):
+   within every one of them that is a bounded shape; 0 where none is. */
+static int pv_csg_bound_box(pv_parser *P, const pv_node *b, pv_mat w, rt_vec3 *lo, rt_vec3 *hi)
+{
+    pv_mat m;
+    size_t i;
+    int any = 0;
+    pv_compose(m, w, (double (*)[4])b->m);
+    for (i = 0; i < b->nkids; i++) {
+        rt_user_desc d;
+        const pv_node *k = b->kids[i];
+        if (!pv_is_shape(k) || k->inverse) continue;
+        {
+            pv_mat km;
+            pv_compose(km, m, (double (*)[4])k->m);
+            rt_shape_desc(pv_shape_of(P, k, km), 0, 0, &d);
+        }
+        if (d.unbounded) continue;
+        if (!any) { *lo = d.lo; *hi = d.hi; any = 1; continue; }
+        if (d.lo.x > lo->x) lo->x = d.lo.x;
+        if (d.lo.y > lo->y) lo->y = d.lo.y;
+        if (d.lo.z > lo->z) lo->z = d.lo.z;
+        if (d.hi.x < hi->x) hi->x = d.hi.x;
+        if (d.hi.y < hi->y) hi->y = d.hi.y;
+        if (d.hi.z < hi->z) hi->z = d.hi.z;
+    }
+    return any;
+}
+
 void pv_emit_csg(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, pv_mat texw,
                  const pv_interior *in, unsigned flags)
 {
@@ -138,6 +180,25 @@ void pv_emit_csg(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, pv_
     if (n->tex) { tex = n->tex; texw = w; }
     if (n->in) in = n->in;
     if (rt_csg_prepare(root) != RT_OK) pv_fail(P, &n->pos, "rt could not build this CSG");
+    if (n->bound && !n->inverse) {
+        rt_vec3 lo, hi;
+        pv_mat m;
+        pv_compose(m, w, n->m);
+        if (pv_csg_bound_box(P, n->bound, m, &lo, &hi)) {
+            if (!root->bounded) { root->bounded = 1; root->lo = lo; root->hi = hi; }
+            else {
+                if (lo.x > root->lo.x) root->lo.x = lo.x;
+                if (lo.y > root->lo.y) root->lo.y = lo.y;
+                if (lo.z > root->lo.z) root->lo.z = lo.z;
+                if (hi.x < root->hi.x) root->hi.x = hi.x;
+                if (hi.y < root->hi.y) root->hi.y = hi.y;
+                if (hi.z < root->hi.z) root->hi.z = hi.z;
+            }
+            if (root->hi.x < root->lo.x) root->hi.x = root->lo.x;
+            if (root->hi.y < root->lo.y) root->hi.y = root->lo.y;
+            if (root->hi.z < root->lo.z) root->hi.z = root->lo.z;
+        }
+    }
     /* no flags of its own: each part has its own (no_shadow handed down) */
     r = rt_scene_add_csg(pv_emitter_scene(E), root, pv_material_id(E, tex, texw, in), 0, NULL);
     if (r == RT_ERROR_OUT_OF_MEMORY) pv_fail(P, &n->pos, "out of memory");

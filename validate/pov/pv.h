@@ -194,6 +194,7 @@ typedef struct pv_node {
     int depth;                     /* levels of unions below it */
     int csg;                       /* csg.c: N_CSG's op */
     struct pv_node *clip;          /* csg.c: clipped_by (an N_CSG intersection), or NULL */
+    struct pv_node *bound;         /* csg.c: bounded_by (an N_CSG intersection), or NULL */
 } pv_node;
 
 typedef struct pv_camera {
