@@ -106,6 +106,7 @@ typedef struct rt_shape {
     rt_vec3 axis;                  /* cylinder, cone: unit axis from base to cap */
     rt_real len;                   /* its length */
     double q[10];                  /* quadric: A..J */
+    int linear;                    /* quadric: A..F are 0 (a half-space) */
     double m[12], inv[12];         /* transform: object -> world and back (3x4, row major) */
     double mnorm, invnorm;         /* their Frobenius norms (of the 3x3 parts) */
     const struct rt_shape *child;
@@ -372,6 +373,7 @@ RTDEF rt_result rt_shape_quadric(rt_shape *s, const rt_real coef[10])
     }
     if (!any) return rt__sh_fail(s);
     s->type = RT_SHAPE_QUADRIC;
+    s->linear = coef[0] == 0 && coef[1] == 0 && coef[2] == 0 && coef[3] == 0 && coef[4] == 0 && coef[5] == 0;
     return RT_OK;
 }
 
@@ -574,9 +576,16 @@ static void rt__sh_torus(const rt_shape *s, rt__sv o, rt__sv d, double tmin, dou
     }
 }
 
-static double rt__sh_qeval(const double *q, rt__sv p, double *abssum, rt__sv *grad)
+static double rt__sh_qeval(const rt_shape *s, rt__sv p, double *abssum, rt__sv *grad)
 {
+    const double *q = s->q;
     double x = p.x, y = p.y, z = p.z;
+    if (s->linear) {
+        /* the terms below without the zero ones: the same sums, bit for bit, for finite p */
+        if (abssum) *abssum = fabs(q[6] * x) + fabs(q[7] * y) + fabs(q[8] * z) + fabs(q[9]);
+        if (grad) *grad = rt__sv_mk(q[6], q[7], q[8]);
+        return q[6] * x + q[7] * y + q[8] * z + q[9];
+    }
     if (abssum)
         *abssum = fabs(q[0]) * x * x + fabs(q[1]) * y * y + fabs(q[2]) * z * z + fabs(q[3] * x * y) +
                   fabs(q[4] * x * z) + fabs(q[5] * y * z) + fabs(q[6] * x) + fabs(q[7] * y) + fabs(q[8] * z) +
@@ -591,22 +600,28 @@ static double rt__sh_qeval(const double *q, rt__sv p, double *abssum, rt__sv *gr
 static void rt__sh_quadric(const rt_shape *s, rt__sv o, rt__sv d, double tmin, double tmax, rt__shits *l)
 {
     const double *q = s->q;
-    double a = q[0] * d.x * d.x + q[1] * d.y * d.y + q[2] * d.z * d.z + q[3] * d.x * d.y + q[4] * d.x * d.z +
-               q[5] * d.y * d.z;
-    double b = q[0] * o.x * d.x + q[1] * o.y * d.y + q[2] * o.z * d.z +
-               0.5 * (q[3] * (o.x * d.y + o.y * d.x) + q[4] * (o.x * d.z + o.z * d.x) + q[5] * (o.y * d.z + o.z * d.y) +
-                      q[6] * d.x + q[7] * d.y + q[8] * d.z);
-    double c = rt__sh_qeval(q, o, NULL, NULL), t[2];
-    int i, n = rt__sh_quadratic(a, b, c, t);
+    double a, b, c = rt__sh_qeval(s, o, NULL, NULL), t[2];
+    int i, n;
+    if (s->linear) {                   /* as below without the zero terms, bit for bit */
+        a = 0;
+        b = 0.5 * (q[6] * d.x + q[7] * d.y + q[8] * d.z);
+    } else {
+        a = q[0] * d.x * d.x + q[1] * d.y * d.y + q[2] * d.z * d.z + q[3] * d.x * d.y + q[4] * d.x * d.z +
+            q[5] * d.y * d.z;
+        b = q[0] * o.x * d.x + q[1] * o.y * d.y + q[2] * o.z * d.z +
+            0.5 * (q[3] * (o.x * d.y + o.y * d.x) + q[4] * (o.x * d.z + o.z * d.x) + q[5] * (o.y * d.z + o.z * d.y) +
+                   q[6] * d.x + q[7] * d.y + q[8] * d.z);
+    }
+    n = rt__sh_quadratic(a, b, c, t);
     for (i = 0; i < n; i++) {
         rt__sv p = rt__sv_add(o, rt__sv_mul(d, t[i])), gr;
         double sum, f, g2, e;
         if (!(t[i] > tmin) || !(t[i] <= tmax)) continue;   /* rt__sh_emit would drop it */
-        f = rt__sh_qeval(q, p, &sum, &gr);
+        f = rt__sh_qeval(s, p, &sum, &gr);
         g2 = rt__sv_dot(gr, gr);
         if (!(g2 > 0)) continue;
         p = rt__sv_sub(p, rt__sv_mul(gr, f / g2));   /* one Newton step onto the surface */
-        f = rt__sh_qeval(q, p, &sum, &gr);
+        f = rt__sh_qeval(s, p, &sum, &gr);
         g2 = rt__sv_dot(gr, gr);
         if (!(g2 > 0)) continue;
         e = 64 * RT__SH_EPS * (sum + fabs(f)) / sqrt(g2) + rt__sh_gamma(16) * rt__sv_max(p);
@@ -693,7 +708,7 @@ RTDEF int rt_shape_inside(const rt_shape *s, rt_vec3 pr)
         double rho = sqrt(p.x * p.x + p.z * p.z) - s->r1;
         return rho * rho + p.y * p.y < (double)s->r2 * s->r2;
     }
-    case RT_SHAPE_QUADRIC: return rt__sh_qeval(s->q, p, NULL, NULL) < 0;
+    case RT_SHAPE_QUADRIC: return rt__sh_qeval(s, p, NULL, NULL) < 0;
     case RT_SHAPE_TRANSFORM: return rt_shape_inside(s->child, rt__sv_out(rt__sh_apply(s->inv, p, 1)));
     default: return 0;
     }

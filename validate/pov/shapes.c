@@ -230,6 +230,27 @@ rt_shape *pv_shape_of(pv_parser *P, const pv_node *n, pv_mat m)
         return &pair[0];
     }
     if (pv_mat_identity(m)) return &pair[1];
+    if (n->kind == N_PLANE) {
+        /* a half-space stays one under an affine map: n.x - d with x = inv X + u is
+           (inv^T n).X + n.u - d, in world space without a transform around it (which
+           would take every ray into the plane's space and its hits back) */
+        pv_mat inv;
+        const double *q = pair[1].q;
+        double nw[3], c = q[9], l;
+        rt_real w[10] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
+        if (pv_invert(inv, m)) {
+            for (i = 0; i < 3; i++) {
+                nw[i] = inv[0][i] * q[6] + inv[1][i] * q[7] + inv[2][i] * q[8];
+                c += q[6 + i] * inv[i][3];
+            }
+            l = sqrt(nw[0] * nw[0] + nw[1] * nw[1] + nw[2] * nw[2]);
+            if (l > 0) {
+                for (i = 0; i < 3; i++) w[6 + i] = (rt_real)(nw[i] / l);
+                w[9] = (rt_real)(c / l);
+                if (rt_shape_quadric(&pair[0], w) == RT_OK) return &pair[0];
+            }
+        }
+    }
     for (i = 0; i < 3; i++)
         for (j = 0; j < 4; j++) t[4 * i + j] = (rt_real)m[i][j];
     if (rt_shape_transform(&pair[0], &pair[1], t) != RT_OK)
