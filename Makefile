@@ -360,7 +360,15 @@ bench-profile: $(BUILD)/bench/rt-prof $(BUILD)/bench/bench
 	$(Q)$(BUILD)/bench/bench --scenes-only $(BUILD)/bench/scenes
 	$(Q)sh tests/bench/profile.sh $(BUILD)/bench/rt-prof $(BUILD)/bench/scenes $(PROFILE_SIZE)
 
-.PHONY: bench bench-profile
+# POV-Ray's sample scenes that rt matches (tests/bench/samples.txt, or BENCH_SAMPLES=a/b,c/d),
+# each rendered by both at a size where POV-Ray traces for about a second, one at a time: the
+# ratios of their trace times (validate/harness/samples.py's speed pass), to build/bench/samples
+BENCH_SAMPLES ?= $(shell paste -sd, tests/bench/samples.txt)
+bench-samples: $(BUILD)/rt $(BUILD)/imgcmp
+	$(Q)python3 validate/harness/samples.py --only '$(BENCH_SAMPLES)' --no-ladder --no-screenshot --jobs 1 \
+	  --out $(BUILD)/bench/samples
+
+.PHONY: bench bench-profile bench-samples
 
 # ---- numerical stability: tests/stability, 29 stiff and extreme cases (A1-H1, see stab.c).
 # make stability: every case at full size, in double and float, with POV-Ray, and again in

@@ -623,6 +623,16 @@ static void test_shapes(void)
     CHECK_SHAPE_HIT("sphere { 0, 1 inverse }", -5, 5 - sqrt(1 - 0.0005), -sqrt(1 - 0.0005));
     CHECK_SHAPE_HIT("plane { z, 1 inverse }", -5, 6, -1);
     CHECK_SHAPE_HIT("object { cylinder { -y, y, 1 } rotate x * 90 scale <1, 1, 2> }", -5, 3, -1);
+    /* planes in CSG are taken into world space: translated, rotated, scaled unevenly */
+    CHECK_SHAPE_HIT("intersection { plane { -z, 1 } plane { z, 1 } translate z * 2 }", -5, 6, -1);
+    CHECK_SHAPE_HIT("intersection { plane { x, 1 } plane { -x, 1 } rotate y * 90 scale 2 }", -5, 3, -1);
+    CHECK_SHAPE_HIT("intersection { plane { x, 1 } plane { -x, 1 } rotate y * 90 scale <1, 1, 4> }", -5, 1, -1);
+    CHECK_SHAPE_HIT("difference { box { -2, 2 } plane { z, 1 rotate x * 180 } }", -5, 3, -1);
+    /* bounded_by bounds a CSG that rt cannot bound itself (planes); one that holds the object
+       changes nothing, also where it moves with the transforms after it only */
+    CHECK_SHAPE_HIT("intersection { plane { z, 1 } plane { -z, 1 } bounded_by { sphere { 0, 2 } } }", -5, 4, -1);
+    CHECK_SHAPE_HIT("intersection { plane { z, 1 } plane { -z, 1 } sphere { 0, 1.5 } translate 5 * x "
+                    "bounded_by { box { <3, -2, -2>, <7, 2, 2> } } translate -5 * x }", -5, 4, -1);
     /* what POV-Ray refuses */
     CHECK_ERR("cylinder { y, y, 1 }", "t.pov:1:1: degenerate cylinder: its base point is its cap point (POV-Ray stops here too)");
     CHECK_ERR("cone { y, 1, y, 2 }", "t.pov:1:1: degenerate cone: its base point is its cap point (POV-Ray stops here too)");

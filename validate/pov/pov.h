@@ -87,8 +87,9 @@ THE SUBSET
    y then z, degrees, right-handed matrices), scale (a zero component becomes 1, as in
    POV-Ray), matrix, transform (blocks, identifiers, inverse), no_shadow, inverse (inside
    and outside swapped: a plane's other half-space; not on a union), clipped_by { objects }
-   (or { bounded_by }), bounded_by (read and dropped: rt bounds each object itself, so a
-   bound that holds the object changes nothing), hollow (fog reaches
+   (or { bounded_by }), bounded_by (on CSG its box narrows rt's box of the CSG, which an
+   intersection of planes needs; elsewhere dropped: rt bounds each object itself; a bound
+   that holds the object changes nothing), hollow (fog reaches
    inside it); no_radiosity, split_union and hierarchy are read and have no effect on the
    image (they only concern radiosity and bounding). Textures follow POV-Ray: pigment and finish
    modify the object's texture in place, a union's texture goes to its children that have
