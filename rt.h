@@ -149,6 +149,20 @@ PIGMENT PROGRAMS (the seam for patterns)
    a scene of such surfaces needs no transmission. A NULL program costs nothing: the
    built-in pigments run as before. validate/pov builds POV-Ray's pattern pigments on it.
 
+NORMAL PROGRAMS (the seam for bumps)
+   A material may perturb its shading normal, as POV-Ray's `normal { bumps }` does: its
+   normal program (rt_material.normal.program) gets the hit point in world space, the hit,
+   and the unit shading normal already turned to face the ray, and returns the perturbed
+   normal in world space (any nonzero length: rt normalises it). As in POV-Ray, a result
+   that then faces away from the ray is turned round, and the perturbed normal is what the
+   lights (diffuse and highlights), the reflected and the refracted rays use; a mirror ray
+   that the perturbed normal would send below the surface is mended with the unperturbed
+   one: reflected about it where the perturbed normal faces away from that ray too, else
+   made a grazing ray. Shadow rays and the offset of secondary rays keep the geometry. A
+   result that is not finite or is zero leaves the normal unperturbed. The same rules as
+   for pigment programs apply to user (read-only, called from any thread); a NULL program
+   costs nothing.
+
 PROGRAMS (the OptiX-like seams)
    A render is driven by four programs, each replaceable through rt_programs in the render
    description (NULL means the default), all receiving rt_programs.user:
@@ -432,6 +446,15 @@ typedef struct rt_pigment {
     int opaque;                   /* program only: it never returns filter or transmit != 0 */
 } rt_pigment;
 
+/* A normal program (see NORMAL PROGRAMS): the perturbed shading normal at `point` (world
+   space) for the unit normal n, which faces the ray; hit is the hit being shaded. Called
+   concurrently from render threads: it may read user, never change it. */
+typedef rt_vec3 (*rt_normal_program)(rt_vec3 point, const struct rt_hit *hit, rt_vec3 n, void *user);
+typedef struct rt_normal {
+    rt_normal_program program;     /* NULL: the surface's own normal */
+    void *user;                    /* passed to program */
+} rt_normal;
+
 typedef struct rt_finish {
     rt_color ambient, emission;
     float diffuse, brilliance;
@@ -456,6 +479,7 @@ typedef struct rt_material {
     rt_pigment pigment;
     rt_finish finish;
     rt_interior interior;
+    rt_normal normal;              /* optional perturbation of the shading normal */
 } rt_material;
 
 /* object flags (the flags argument of the rt_scene_add_* functions, rt_mesh_desc.flags) */
@@ -3760,6 +3784,7 @@ typedef struct rt__surface {
     const rt_path *path;           /* the path of the ray that hit */
     const rt_finish *fin;
     rt_vec3 d, n;                  /* the ray's direction; the normal, turned to face the ray */
+    rt_vec3 rn;                    /* n before the material's normal program */
     rt_rgbft pig;                  /* the pigment at the hit point */
     rt_color c;                    /* its colour */
     float a;                       /* opacity: what diffuse, ambient and emission are scaled by */
@@ -4079,7 +4104,12 @@ static rt_color rt__reflect(rt_context *ctx, const rt__surface *sf, rt_color ref
     if (rp.weight >= ctx->scene->settings.adc_bailout && rt__cnonzero(refl)) {
         rt_ray rr;
         rt_color cr;
-        rr.dir = rt__norm(rt__mirror(sf->d, sf->n));
+        rr.dir = rt__mirror(sf->d, sf->n);
+        if (rt__dot(rr.dir, sf->rn) < 0) {     /* a bump sent it below the surface */
+            if (rt__dot(rr.dir, sf->n) < 0) rr.dir = rt__mirror(sf->d, sf->rn);
+            else rr.dir = rt__sub(rr.dir, rt__mul(sf->rn, rt__dot(rr.dir, sf->rn)));
+        }
+        rr.dir = rt__norm(rr.dir);
         rr.org = rt_offset_origin(sf->hit, rr.dir);
         rr.tmin = 0; rr.tmax = RT__HUGE;
         cr = rt_trace(ctx, &rr, &rp);
@@ -4189,6 +4219,15 @@ static rt_color rt__shade(rt_context *ctx, const rt_ray *ray, const rt_hit *hit,
     sf.pig = rt__pigment_at(&m->pigment, hit);
     sf.c = rt_rgb(sf.pig.r, sf.pig.g, sf.pig.b);
     if (rt__dot(sf.n, sf.d) > 0) sf.n = rt__mul(sf.n, -1);   /* POV-Ray always faces the normal to the ray */
+    sf.rn = sf.n;
+    if (m->normal.program) {
+        rt_vec3 q = m->normal.program(hit->p, hit, sf.n, m->normal.user);
+        rt_real len = rt__len(q);
+        if (len > 0 && len < RT__HUGE) {
+            sf.n = rt__mul(q, 1 / len);
+            if (rt__dot(sf.n, sf.d) > 0) sf.n = rt__mul(sf.n, -1);
+        }
+    }
 #ifdef RT_NO_REFRACTION
     sf.a = 1;
 #else

@@ -63,6 +63,7 @@ int pv_material_id(pv_emitter *E, const pv_texture *tex, pv_mat texw, const pv_i
     } else {
         m.pigment.color[1] = m.pigment.color[0];
     }
+    pv_normal_program(P, &tex->nrm, texw, &m.normal);
     m.finish = tex->fin.f;
     m.interior = in ? in->in : rt_material_default().interior;
     if (tex->fin.has_ior) m.interior.ior = (float)tex->fin.ior;   /* old syntax, moved as POV-Ray does */

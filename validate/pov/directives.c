@@ -437,6 +437,13 @@ int pv_rvalue(pv_parser *P, pv_sym *out)
             out->type = S_PIGMENT; out->ptr = pg;
             return out->type;
         }
+        case K_normal: {
+            pv_normal *nr = (pv_normal *)pv_alloc(P, sizeof *nr);
+            *nr = P->deftex.nrm;       /* as POV-Ray: from the #default normal */
+            pv_parse_normal(P, nr);
+            out->type = S_NORMAL; out->ptr = nr;
+            return out->type;
+        }
         case K_finish: {
             pv_finish *f = (pv_finish *)pv_alloc(P, sizeof *f);
             *f = P->deftex.fin;        /* as POV-Ray: from the #default finish */
@@ -497,7 +504,7 @@ int pv_rvalue(pv_parser *P, pv_sym *out)
         }
         }
     }
-    pv_expected(P, "a value (a number, vector, colour, pigment, finish, texture, interior, material, transform or object)");
+    pv_expected(P, "a value (a number, vector, colour, pigment, normal, finish, texture, interior, material, transform or object)");
 }
 
 void pv_default(pv_parser *P)
@@ -510,7 +517,8 @@ void pv_default(pv_parser *P)
         if (P->tok.type == TK_KW && P->tok.kw == K_texture) { pv_parse_texture(P, &P->deftex); continue; }
         if (P->tok.type == TK_KW && P->tok.kw == K_pigment) { pv_parse_pigment(P, &P->deftex.pig); continue; }
         if (P->tok.type == TK_KW && P->tok.kw == K_finish) { pv_parse_finish(P, &P->deftex.fin); continue; }
-        pv_expected(P, "texture, pigment, finish or '}' in #default");
+        if (P->tok.type == TK_KW && P->tok.kw == K_normal) { pv_parse_normal(P, &P->deftex.nrm); continue; }
+        pv_expected(P, "texture, pigment, normal, finish or '}' in #default");
     }
     pv_leave(P);
 }

@@ -71,6 +71,10 @@ int pv_object_mod(pv_parser *P, pv_node *n)
         if (!n->tex) n->tex = pv_texture_new(P);
         pv_parse_finish(P, &n->tex->fin);
         return 1;
+    case K_normal:
+        if (!n->tex) n->tex = pv_texture_new(P);
+        pv_parse_normal(P, &n->tex->nrm);
+        return 1;
     case K_texture:
         if (n->tex) pv_unsupported(P, &pos, "layered textures (a second texture)", "are not supported by rt");
         n->tex = pv_texture_new(P);

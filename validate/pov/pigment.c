@@ -40,7 +40,7 @@ static const struct { int kw; pov_pattern_kind kind; } pv_pattern_kws[] = {
     {K_waves, POV_PAT_WAVES}, {K_wood, POV_PAT_WOOD}, {K_wrinkles, POV_PAT_WRINKLES},
 };
 
-static int pv_pattern_kind_of(int kw)
+int pv_pattern_kind_of(int kw)
 {
     size_t i;
     for (i = 0; i < sizeof pv_pattern_kws / sizeof *pv_pattern_kws; i++)

@@ -71,6 +71,11 @@ enum {
 /* shapes.c */
 #define PV_KEYWORDS_SHAPES(X) X(box) X(cone) X(disc) X(open) X(quadric) X(sturm) X(torus)
 
+/* normals (normal.c) */
+#define PV_KEYWORDS_NORMAL(X) \
+    X(accuracy) X(bump_size) X(coords) X(facets) X(no_bump_scale) X(normal) X(normal_map) \
+    X(size) X(slope_map)
+
 /* CSG (csg.c) */
 #define PV_KEYWORDS_CSG(X) X(bounded_by) X(clipped_by) X(difference) X(intersection) X(merge)
 
@@ -98,7 +103,7 @@ enum {
     X(vcross) X(vdot) X(version) X(vertex_vectors) X(vlength) X(vnormalize) X(vrotate) X(x) \
     X(y) X(yes) X(z) \
     PV_KEYWORDS_LIGHTS(X) PV_KEYWORDS_PATTERN(X) PV_KEYWORDS_LANG(X) PV_KEYWORDS_BEYOND(X) \
-    PV_KEYWORDS_SHAPES(X) PV_KEYWORDS_CSG(X)
+    PV_KEYWORDS_SHAPES(X) PV_KEYWORDS_CSG(X) PV_KEYWORDS_NORMAL(X)
 
 enum {
     K_NONE = 0,
@@ -157,13 +162,26 @@ typedef struct pv_pigment {
     double c3[5];                  /* hexagon's third colour */
 } pv_pigment;
 
+/* normal { ... } (normal.c): a pattern (in pig) perturbing the shading normal */
+struct pv_normal_map;
+typedef struct pv_normal {
+    int on;                        /* a normal is given */
+    pv_pigment pig;                /* its pattern, modifiers and transform (pig.m) */
+    float amount, accuracy;        /* bump_size (default 0.5), accuracy (default 0.02) */
+    int facets;                    /* the facets pattern (normals only), not pig's */
+    double facets_size, facets_coords, facets_metric;
+    const struct pv_slope_map *slope;   /* NULL: none */
+    const struct pv_normal_map *map;    /* normal_map; NULL: none */
+    pv_mat map_m;                  /* pig.m when the normal_map was read */
+} pv_normal;
+
 typedef struct pv_finish {
     rt_finish f;
     int has_ior;                   /* old syntax: ior inside finish, moved to the interior */
     double ior;
 } pv_finish;
 
-typedef struct pv_texture { pv_pigment pig; pv_finish fin; pv_pos pos; } pv_texture;
+typedef struct pv_texture { pv_pigment pig; pv_finish fin; pv_pos pos; pv_normal nrm; } pv_texture;
 typedef struct pv_interior { rt_interior in; pv_pos pos; } pv_interior;
 typedef struct pv_material { pv_texture *tex; pv_interior *in; } pv_material;
 
@@ -204,7 +222,7 @@ typedef struct pv_camera {
 
 enum { S_NUM = 1, S_STR, S_PIGMENT, S_FINISH, S_TEXTURE, S_INTERIOR, S_MATERIAL, S_TRANSFORM,
        S_OBJECT, S_MACRO,
-       S_COLOR_MAP /* pigment.c */, S_ARRAY /* lang.c */,
+       S_COLOR_MAP /* pigment.c */, S_ARRAY /* lang.c */, S_NORMAL /* normal.c */,
        S_DEFERRED };               /* a declaration rt could not read: an error where used (pv_deferred) */
 
 /* Why a #declare or #local could not be read, kept until the identifier is used */
@@ -302,6 +320,7 @@ typedef struct pv_parser {
     int noise_generator;           /* global_settings noise_generator; 0: by version */
     int number_of_waves;           /* global_settings number_of_waves; 0: 10 */
     struct pv_patterns *patterns;  /* pigment.c: the pattern pigments built */
+    struct pv_normals *normals;    /* normal.c: the normal programs built */
     void *kept;                    /* pv_keep's blocks: the scene's, freed with it */
 } pv_parser;
 
@@ -397,6 +416,13 @@ void pv_parse_material(pv_parser *P, pv_material *M);
 
 /* pigment.c: pattern pigments, colour maps */
 int pv_is_pattern_kw(int kw);
+int pv_pattern_kind_of(int kw);    /* a pattern keyword's pov_pattern_kind; -1 if none */
+/* normal.c */
+void pv_normal_default(pv_normal *N);
+void pv_normal_transform(pv_normal *N, pv_mat t);
+void pv_parse_normal(pv_parser *P, pv_normal *N);     /* P->tok is 'normal' */
+/* rt.h's normal program for N in pattern space texw * N's transform; 0 if N is none */
+int pv_normal_program(pv_parser *P, const pv_normal *N, pv_mat texw, rt_normal *out);
 int pv_pigment_item(pv_parser *P, pv_pigment *pg);
 void pv_parse_color_map(pv_parser *P, pov_color_map *map);
 int pv_global_pattern_setting(pv_parser *P);

@@ -233,14 +233,16 @@ void pv_parse_texture(pv_parser *P, pv_texture *T)
         if (P->tok.type == TK_KW) {
             if (P->tok.kw == K_pigment) { pv_parse_pigment(P, &T->pig); continue; }
             if (P->tok.kw == K_finish) { pv_parse_finish(P, &T->fin); continue; }
+            if (P->tok.kw == K_normal) { pv_parse_normal(P, &T->nrm); continue; }
             if (pv_is_transform_kw(P->tok.kw)) {
                 pv_mat t;
                 pv_transform_op(P, P->tok.kw, t);
                 pv_pigment_transform(&T->pig, t);
+                pv_normal_transform(&T->nrm, t);
                 continue;
             }
         }
-        pv_expected(P, "pigment, finish, a transform or '}' in the texture");
+        pv_expected(P, "pigment, normal, finish, a transform or '}' in the texture");
     }
     pv_leave(P);
 }
@@ -333,6 +335,7 @@ void pv_parse_material(pv_parser *P, pv_material *M)
                 pv_mat t;
                 pv_transform_op(P, P->tok.kw, t);
                 if (M->tex) pv_pigment_transform(&M->tex->pig, t);
+                if (M->tex) pv_normal_transform(&M->tex->nrm, t);
                 continue;
             }
         }

@@ -1,0 +1,160 @@
+/* The scene reader's normals (normal { ... }) through build/rt against fresh POV-Ray
+   renders, pixel by pixel: bumps, dents, wrinkles, ripples, waves, quilted, facets and
+   patterns as normals (the four-sample slope), with bump sizes, scales, rotations,
+   turbulence, frequency and phase, accuracy, slope_map and normal_map, on a plane seen from
+   both sides and on spheres with highlights, a reflection and a refraction.
+
+   build/rt must exist (make builds it first); RT_BIN names another. The bar: at least
+   99.9 % of the pixels within one half-float step of POV-Ray's. */
+#define _POSIX_C_SOURCE 200809L
+#define RT_IMPLEMENTATION
+#include "rt.h"
+#define RT_IMAGE_STATIC
+#define RT_IMAGE_IMPLEMENTATION
+#include "rt_image.h"
+#include "check.h"
+#include "povray.h"
+#include "rt_run.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+static double worst_share = 1;
+
+#define W 96
+#define H 72
+
+/* a lit plane z = 0 seen straight on (from -z, its back) by an orthographic camera, as the
+   research scenes; then spheres in a room */
+static const char flat[] =
+    "#version 3.7;\n"
+    "global_settings { assumed_gamma 1.0 }\n"
+    "camera { orthographic location <0.3, 0.2, -10> direction z right x * 4 up y * 3 }\n"
+    "light_source { <60, 30, -100> rgb 1 parallel point_at <0, 0, 0> shadowless }\n"
+    "#declare F = finish { ambient 0 diffuse 1 };\n";
+static const char room[] =
+    "#version 3.7;\n"
+    "global_settings { assumed_gamma 1.0 }\n"
+    "camera { location <0.31, 2.13, -4.7> look_at <0.02, 0.21, 0.03> }\n"
+    "light_source { <3.1, 6.3, -4.2> rgb 1 }\n"
+    "plane { y, -1.01 pigment { checker rgb 0.9, rgb <0.2, 0.3, 0.6> scale 0.71 } }\n"
+    "#declare Hi = finish { phong 0.7 phong_size 25 specular 0.3 };\n";
+
+/* One object in the stage, rendered by both. */
+static void compare(const char *label, const char *stage, const char *object)
+{
+    char scene[8192], cmd[3000];
+    float *a = NULL, *b = NULL;
+    int aw, ah, bw, bh, rc;
+    size_t n = (size_t)W * H;
+    povray_diff d;
+    check_case("%s", label);
+    snprintf(scene, sizeof scene, "%s%s\n", stage, object);
+    if (!write_file("s.pov", scene)) return;
+    snprintf(cmd, sizeof cmd, "+Is.pov +Opov.exr +FE +W%d +H%d -A", W, H);
+    if (!CHECK(povray_run(tmpdir, cmd) == 0)) { check_note("povray failed, see %s/povray.log", tmpdir); return; }
+    snprintf(cmd, sizeof cmd, "cd '%s' && '%s' +Is.pov +Ort.exr +FE +W%d +H%d -A -D -V -GA > rt.out 2>&1", tmpdir, rt_bin, W, H);
+    rc = system(cmd);
+    if (!CHECK(WIFEXITED(rc) && WEXITSTATUS(rc) == 0)) { check_note("rt failed, see %s/rt.out", tmpdir); return; }
+    a = read_image("rt.exr", &aw, &ah);
+    b = read_image("pov.exr", &bw, &bh);
+    if (CHECK(a && b && aw == W && ah == H && bw == W && bh == H)) {
+        double share;
+        d = povray_compare(a, b, n);
+        share = (double)d.within1 / n;
+        if (share < worst_share) worst_share = share;
+        printf("  %-40s max |rt - POV-Ray| %.3g, %7.3f %% within 1 half step\n", label, d.max_abs, 100 * share);
+        if (!CHECK(d.within1 >= 0.999 * n))
+            check_note("%lu of %lu pixels within 1 step, %lu within 2", (unsigned long)d.within1, (unsigned long)n,
+                       (unsigned long)d.within2);
+    }
+    rt_image_free(a);
+    rt_image_free(b);
+}
+
+#define PLANE(n) "plane { z, 0 pigment { rgb 1 } normal { " n " } finish { F } }"
+static const struct { const char *label, *stage, *object; } cases[] = {
+    {"bumps 0.8", flat, PLANE("bumps 0.8")},
+    {"bumps, default amount", flat, PLANE("bumps")},
+    {"bumps bump_size 0.3 scale 0.5", flat, PLANE("bumps bump_size 0.3 scale 0.5")},
+    {"bumps 1.5 scale <0.4, 1, 2> rotate", flat, PLANE("bumps 1.5 scale <0.4, 1, 2> rotate <20, 30, 40>")},
+    {"bumps 0.6 turbulence 0.5", flat, PLANE("bumps 0.6 turbulence 0.5 scale 0.3")},
+    {"dents 1.2", flat, PLANE("dents 1.2 scale 0.4")},
+    {"wrinkles 0.6", flat, PLANE("wrinkles 0.6 scale 0.5")},
+    {"ripples 0.6", flat, PLANE("ripples 0.6")},
+    {"ripples frequency 2 phase 0.3", flat, PLANE("ripples 0.8 frequency 2 phase 0.3 scale 0.5")},
+    {"waves 0.4", flat, PLANE("waves 0.4 translate <1, 2, 0>")},
+    {"quilted 0.6 control0 0.2", flat, PLANE("quilted 0.6 control0 0.2 control1 0.9 scale 0.6")},
+    {"facets coords 0.7 size 0.3", flat, PLANE("facets coords 0.7 size 0.3")},
+    {"gradient x 1.5", flat, PLANE("gradient x 1.5 scale 0.5")},
+    {"marble 0.7 accuracy 0.05", flat, PLANE("marble 0.7 accuracy 0.05 turbulence 0.6")},
+    {"crackle 1.0 scale 0.5", flat, PLANE("crackle 1.0 scale 0.5")},
+    {"bozo 0.7 turbulence 0.4", flat, PLANE("bozo 0.7 turbulence 0.4 scale 0.4")},
+    {"granite 0.4", flat, PLANE("granite 0.4")},
+    {"agate 0.5", flat, PLANE("agate 0.5 scale 0.7")},
+    {"leopard 0.3 sine_wave", flat, PLANE("leopard 0.3 sine_wave scale 0.1")},
+    {"brick 0.5", flat, PLANE("brick 0.5 scale 0.1")},
+    {"onion 0.8 slope_map", flat, PLANE("onion 0.8 slope_map { [0 <0, 1>] [0.5 <1, 1>] [0.5 <1, -1>] [1 <0, -1>] } scale 0.6")},
+    {"gradient normal_map", flat,
+     PLANE("gradient x normal_map { [0.3 bumps 0.8 scale 0.3] [0.7 ripples 0.6 scale 0.5] } scale 2")},
+    {"declared normal, texture transform", flat,
+     "#declare N = normal { dents 0.9 scale 0.3 };\n"
+     "plane { z, 0 texture { pigment { rgb 1 } normal { N bump_size 1.4 } finish { F } scale 1.5 rotate z * 20 } }"},
+    {"bumps 6 (facing away)", flat, PLANE("bumps 6 scale 0.5")},
+    {"plane seen from its front", flat,
+     "plane { -z, 0 pigment { rgb 1 } normal { bumps 0.8 scale 0.6 } finish { F } }"},
+    {"sphere, bumps, highlights", room,
+     "sphere { 0, 0.9 pigment { rgb <1, 0.5, 0.3> } normal { bumps 0.7 scale 0.15 } finish { Hi } }"},
+    {"sphere, wrinkles, reflection", room,
+     "sphere { 0, 0.9 pigment { rgb <0.3, 0.5, 1> } normal { wrinkles 1.2 scale 0.3 } "
+     "finish { Hi reflection 0.5 } }"},
+    {"glass sphere, ripples", room,
+     "sphere { 0, 0.9 pigment { rgbf <0.9, 1, 0.9, 0.8> } normal { ripples 0.9 scale 0.2 } "
+     "interior { ior 1.4 } finish { Hi } }"},
+    {"object normal, #default normal", room,
+     "#default { normal { granite 0.3 scale 0.5 } }\n"
+     "sphere { <-0.6, 0, 0>, 0.6 pigment { rgb 1 } finish { Hi } }\n"
+     "sphere { <0.7, 0, 0>, 0.6 pigment { rgb 1 } normal { crackle 0.8 scale 0.4 } finish { Hi } }"},
+};
+
+static void test_normals_vs_povray(void)
+{
+    size_t i;
+    if (!povray_needed()) return;
+    printf("normals, %d x %d, no antialiasing:\n", W, H);
+    for (i = 0; i < sizeof cases / sizeof *cases; i++) compare(cases[i].label, cases[i].stage, cases[i].object);
+    printf("  the least share within 1 half step: %.3f %%\n", 100 * worst_share);
+}
+
+int main(int argc, char **argv)
+{
+    const char *t = getenv("TMPDIR"), *bin = getenv("RT_BIN");
+    char cwd[800];
+    check_init(argc, argv);
+    if (!getcwd(cwd, sizeof cwd)) return 1;
+    if (bin && *bin) snprintf(rt_bin, sizeof rt_bin, "%s", bin);
+    else snprintf(rt_bin, sizeof rt_bin, "%s/build/rt", cwd);
+    if (!COMPARE_HERE) {
+        /* they test build/rt, which is the same program whatever this test was compiled with */
+        printf("the comparisons with POV-Ray run in the gcc configuration only\n");
+        return check_summary("pov_normals");
+    }
+    if (!check_listing() && access(rt_bin, X_OK) != 0) {
+        printf("FAIL: %s is missing (make build/rt)\n", rt_bin);
+        CHECK(0);
+        return check_summary("pov_normals");
+    }
+    snprintf(tmpdir, sizeof tmpdir, "%s/rt_test_normals_XXXXXX", t && *t ? t : "/tmp");
+    if (!CHECK(mkdtemp(tmpdir) != NULL)) return check_summary("pov_normals");
+    RUN(test_normals_vs_povray);
+    {
+        char cmd[800];
+        snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir);
+        CHECK(system(cmd) == 0);
+    }
+    return check_summary("pov_normals");
+}
