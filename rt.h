@@ -153,15 +153,17 @@ NORMAL PROGRAMS (the seam for bumps)
    A material may perturb its shading normal, as POV-Ray's `normal { bumps }` does: its
    normal program (rt_material.normal.program) gets the hit point in world space, the hit,
    and the unit shading normal already turned to face the ray, and returns the perturbed
-   normal in world space (any nonzero length: rt normalises it). As in POV-Ray, a result
-   that then faces away from the ray is turned round, and the perturbed normal is what the
-   lights (diffuse and highlights), the reflected and the refracted rays use; a mirror ray
-   that the perturbed normal would send below the surface is mended with the unperturbed
-   one: reflected about it where the perturbed normal faces away from that ray too, else
-   made a grazing ray. Shadow rays and the offset of secondary rays keep the geometry. A
-   result that is not finite or is zero leaves the normal unperturbed. The same rules as
-   for pigment programs apply to user (read-only, called from any thread); a NULL program
-   costs nothing.
+   normal in world space (any nonzero length: rt normalises it). As in POV-Ray 3.7 the
+   result is not turned to face the ray again: a steep bump may face away from it, and
+   lights then leave it dark. The perturbed normal is what the lights (diffuse and
+   highlights), the Fresnel term, the reflected and the refracted rays use (refraction
+   turns it to face the ray for the bending); a mirror ray (reflection or total internal
+   reflection) that the perturbed normal would send below the surface is mended with the
+   unperturbed one: mirrored about it instead where the perturbed normal faces away from
+   that ray too, else mirrored once more about it. Shadow rays and the offset of secondary
+   rays keep the geometry. A result that is not finite or is zero leaves the normal
+   unperturbed. The same rules as for pigment programs apply to user (read-only, called
+   from any thread); a NULL program costs nothing.
 
 PROGRAMS (the OptiX-like seams)
    A render is driven by four programs, each replaceable through rt_programs in the render
@@ -4089,6 +4091,19 @@ static rt_color rt__reflectivity(const rt__surface *sf, double eta)
     return refl;
 }
 
+/* The mirror direction; as POV-Ray, where a perturbed normal sends it below the surface it
+   is reflected about the unperturbed normal (the perturbed one faces away from it too) or
+   reflected once more, about the unperturbed one. */
+static rt_vec3 rt__mirror_dir(const rt__surface *sf)
+{
+    rt_vec3 r = rt__mirror(sf->d, sf->n);
+    if (rt__dot(r, sf->rn) < 0) {
+        if (rt__dot(r, sf->n) < 0) r = rt__mirror(sf->d, sf->rn);
+        else r = rt__mirror(r, sf->rn);
+    }
+    return rt__norm(r);
+}
+
 /* The mirror ray, weighted by the reflectivity refl and added to col. */
 static rt_color rt__reflect(rt_context *ctx, const rt__surface *sf, rt_color refl, rt_color col)
 {
@@ -4104,12 +4119,7 @@ static rt_color rt__reflect(rt_context *ctx, const rt__surface *sf, rt_color ref
     if (rp.weight >= ctx->scene->settings.adc_bailout && rt__cnonzero(refl)) {
         rt_ray rr;
         rt_color cr;
-        rr.dir = rt__mirror(sf->d, sf->n);
-        if (rt__dot(rr.dir, sf->rn) < 0) {     /* a bump sent it below the surface */
-            if (rt__dot(rr.dir, sf->n) < 0) rr.dir = rt__mirror(sf->d, sf->rn);
-            else rr.dir = rt__sub(rr.dir, rt__mul(sf->rn, rt__dot(rr.dir, sf->rn)));
-        }
-        rr.dir = rt__norm(rr.dir);
+        rr.dir = rt__mirror_dir(sf);
         rr.org = rt_offset_origin(sf->hit, rr.dir);
         rr.tmin = 0; rr.tmax = RT__HUGE;
         cr = rt_trace(ctx, &rr, &rp);
@@ -4165,6 +4175,7 @@ static rt_color rt__transmit(rt_context *ctx, const rt__surface *sf, const rt_pa
             tr.dir = d;
         } else {
             double c1 = fabs(rt__dot(d, n)), k = 1 + eta * eta * (c1 * c1 - 1);
+            if (rt__dot(d, n) > 0) n = rt__mul(n, -1);   /* a perturbed normal may face away */
             tp.level = path->level;
             if (k < 0) {
                 /* total internal reflection: a mirror ray with the transmission weight and
@@ -4173,7 +4184,7 @@ static rt_color rt__transmit(rt_context *ctx, const rt__surface *sf, const rt_pa
                 tp.interior_count = path->interior_count;
                 memcpy(tp.interiors, path->interiors, sizeof tp.interiors);
                 tp.type = RT_RAY_REFLECTED;
-                tr.dir = rt__norm(rt__mirror(d, n));
+                tr.dir = rt__mirror_dir(sf);
             } else {
                 tr.dir = rt__norm(rt__add(rt__mul(d, (rt_real)eta), rt__mul(n, (rt_real)(eta * c1 - sqrt(k)))));
             }
@@ -4223,10 +4234,7 @@ static rt_color rt__shade(rt_context *ctx, const rt_ray *ray, const rt_hit *hit,
     if (m->normal.program) {
         rt_vec3 q = m->normal.program(hit->p, hit, sf.n, m->normal.user);
         rt_real len = rt__len(q);
-        if (len > 0 && len < RT__HUGE) {
-            sf.n = rt__mul(q, 1 / len);
-            if (rt__dot(sf.n, sf.d) > 0) sf.n = rt__mul(sf.n, -1);
-        }
+        if (len > 0 && len < RT__HUGE) sf.n = rt__mul(q, 1 / len);
     }
 #ifdef RT_NO_REFRACTION
     sf.a = 1;

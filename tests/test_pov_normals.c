@@ -115,6 +115,9 @@ static const struct { const char *label, *stage, *object; } cases[] = {
     {"glass sphere, ripples", room,
      "sphere { 0, 0.9 pigment { rgbf <0.9, 1, 0.9, 0.8> } normal { ripples 0.9 scale 0.2 } "
      "interior { ior 1.4 } finish { Hi } }"},
+    {"glass sphere, steep bumps, reflection (mended mirror rays)", room,
+     "sphere { 0, 0.9 pigment { rgbf <0.9, 1, 0.9, 0.8> } normal { bumps 5 scale 0.3 } "
+     "interior { ior 1.4 } finish { Hi reflection 0.3 } }"},
     {"object normal, #default normal", room,
      "#default { normal { granite 0.3 scale 0.5 } }\n"
      "sphere { <-0.6, 0, 0>, 0.6 pigment { rgb 1 } finish { Hi } }\n"

@@ -265,7 +265,7 @@ static double pv_cyc(double v)
 }
 
 /* POV-Ray's slope_map: Hermite interpolation of the heights with the slopes between the
-   entries around v (the slopes per unit of the map's range between them) */
+   entries around v, the slopes per unit of the fraction between them (not per unit of v) */
 static double pv_slope_value(const struct pv_slope_map *m, double v)
 {
     int c, last = m->count - 1;
@@ -279,7 +279,7 @@ static double pv_slope_value(const struct pv_slope_map *m, double v)
     a2 = a * a;
     a3 = a2 * a;
     return m->h[c - 1] * (2 * a3 - 3 * a2 + 1) + m->h[c] * (3 * a2 - 2 * a3) +
-           (m->s[c - 1] * (a3 - 2 * a2 + a) + m->s[c] * (a3 - a2)) * d;
+           (m->s[c - 1] * (a3 - 2 * a2 + a) + m->s[c] * (a3 - a2));
 }
 
 static pov_vec3 pv_v3(double x, double y, double z)
