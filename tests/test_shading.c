@@ -741,6 +741,113 @@ static void pigments(void)
     CHECK_REL(rt_pigment_eval(&p, rt_vec(1.5, 0.5, 0.5)).r, 0, 0, 0);
 }
 
+/* ---- normal programs: the shading normal perturbed ---- */
+/* What a normal program answers (user): `to` scaled by `len` where it is called with the
+   hit point and normal it expects (the unit sphere's (0,0,-1), facing the camera at z = -5,
+   or the plane's), else the normal unchanged, so that a wrong argument shows in the colour. */
+typedef struct tilt { rt_vec3 at, n, to; double len; } tilt;
+
+static rt_vec3 tilt_normal(rt_vec3 p, const struct rt_hit *hit, rt_vec3 n, void *user)
+{
+    const tilt *t = (const tilt *)user;
+    rt_vec3 d = rt_vec(p.x - t->at.x, p.y - t->at.y, p.z - t->at.z), e = rt_vec(n.x - t->n.x, n.y - t->n.y, n.z - t->n.z);
+    if (!hit || fabs(d.x) + fabs(d.y) + fabs(d.z) > 1e-5 || fabs(e.x) + fabs(e.y) + fabs(e.z) > 1e-5) return n;
+    return rt_vec((rt_real)(t->to.x * t->len), (rt_real)(t->to.y * t->len), (rt_real)(t->to.z * t->len));
+}
+
+static rt_color tilted_sphere(const tilt *t, int seen_from_inside)
+{
+    rt_material m = finish_material(C0, C1, C2, 0.1f, 0.8f);
+    m.normal.program = tilt_normal;
+    m.normal.user = (void *)t;
+    if (seen_from_inside) {
+        rt_scene *s = new_scene();
+        CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &m), RT_OBJECT_NO_SHADOW, NULL), RT_OK);
+        add_std_light(s);
+        return render1(s, cam_desc(rt_vec(0, 0, 0), rt_vec(0, 0, -1)), NULL);
+    }
+    return sph_scene(&m);
+}
+
+/* A mirror plane z = 0 facing the camera at z = -1, its normal tilted by the program; a red
+   sphere where the mirror ray goes (dir), blue behind the camera, green background. */
+static rt_color tilted_mirror(const tilt *t, rt_vec3 dir)
+{
+    rt_scene *s = new_scene();
+    rt_material m = finish_material(0, 0, 0, 0, 0), red = finish_material(1, 0, 0, 1, 0);
+    rt_material blue = finish_material(0, 0, 1, 1, 0);
+    m.finish.reflection_min = m.finish.reflection_max = rt_rgb(1, 1, 1);
+    m.normal.program = tilt_normal;
+    m.normal.user = (void *)t;
+    set_background(s, 0, 1, 0);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, -1), 0, add_mat(s, &m), 0, NULL), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(8 * dir.x, 8 * dir.y, 8 * dir.z), 1.5f, add_mat(s, &red), 0, NULL), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, -9), 1.5f, add_mat(s, &blue), 0, NULL), RT_OK);
+    return render1(s, cam_desc(rt_vec(0, 0, -1), rt_vec(0, 0, 0)), NULL);
+}
+
+static void normal_programs(void)
+{
+    double k0 = 0.8 * std_nl() + 0.1, s281 = sqrt(281.0);
+    tilt t;
+    rt_vec3 r;
+    rt_color c;
+    /* tilted towards the light: full diffuse, whatever length the program returns */
+    t.at = rt_vec(0, 0, -1); t.n = rt_vec(0, 0, -1);
+    t.to = rt_vec((rt_real)(10 / s281), (rt_real)(10 / s281), (rt_real)(-9 / s281));
+    t.len = 7;
+    c = tilted_sphere(&t, 0);
+    CHECK_EXACT(c, 0.9 * C0, 0.9 * C1, 0.9 * C2);
+    /* half way: n.l = cos of half the angle between the normal and the light */
+    t.to = rt_vec((rt_real)(10 / s281), (rt_real)(10 / s281), (rt_real)(-9 / s281 - 1));
+    t.len = 1;
+    {
+        double nl = (100.0 / 281 + 100.0 / 281 + (9 / s281 + 1) * 9 / s281) /
+                    sqrt(200.0 / 281 + (9 / s281 + 1) * (9 / s281 + 1));
+        c = tilted_sphere(&t, 0);
+        CHECK_EXACT(c, (0.8 * nl + 0.1) * C0, (0.8 * nl + 0.1) * C1, (0.8 * nl + 0.1) * C2);
+    }
+    /* a zero or non-finite answer leaves the normal as it was */
+    t.len = 0;
+    c = tilted_sphere(&t, 0);
+    CHECK_EXACT(c, k0 * C0, k0 * C1, k0 * C2);
+    t.len = HUGE_VAL;
+    c = tilted_sphere(&t, 0);
+    CHECK_EXACT(c, k0 * C0, k0 * C1, k0 * C2);
+    /* facing away from the ray: not turned back (POV-Ray 3.7), so unlit, ambient only */
+    t.to = rt_vec(0, 0, 1);
+    t.len = 1;
+    c = tilted_sphere(&t, 0);
+    CHECK_EXACT(c, 0.1 * C0, 0.1 * C1, 0.1 * C2);
+    /* seen from inside (a sphere casting no shadow), the normal handed to the program faces
+       the ray: (0,0,1) at (0,0,-1); turned to the light, fully lit */
+    t.n = rt_vec(0, 0, 1);
+    t.to = rt_vec((rt_real)(10 / s281), (rt_real)(10 / s281), (rt_real)(-9 / s281));
+    c = tilted_sphere(&t, 1);
+    CHECK_EXACT(c, 0.9 * C0, 0.9 * C1, 0.9 * C2);
+
+    /* the mirror ray follows the tilted normal: to (1,0,-1)/sqrt 2 from straight back */
+    t.at = rt_vec(0, 0, 0); t.n = rt_vec(0, 0, -1);
+    r = rt_vec((rt_real)sqrt(0.5), 0, (rt_real)-sqrt(0.5));
+    t.to = rt_vec(r.x, r.y, r.z - 1);   /* the half vector of r and -d */
+    t.len = 1;
+    c = tilted_mirror(&t, r);
+    CHECK_EXACT(c, 1, 0, 0);
+    t.len = 0;
+    c = tilted_mirror(&t, r);
+    CHECK_EXACT(c, 0, 0, 1);
+    /* a tilt that would send it below the surface: mirrored once more about the plane's
+       own normal, to (0.550, 0, -0.835) */
+    t.to = rt_vec(1, 0, -0.3f);
+    t.len = 1;
+    {
+        double nx = 1 / sqrt(1.09), nz = -0.3 / sqrt(1.09), dn = nz;
+        r = rt_vec((rt_real)(-2 * dn * nx), 0, (rt_real)-(1 - 2 * dn * nz));
+    }
+    c = tilted_mirror(&t, r);
+    CHECK_EXACT(c, 1, 0, 0);
+}
+
 /* ---- the record program: every traced ray, children before their parent ---- */
 typedef struct recorded { rt_ray_type type; int depth, hit, object; rt_color color; } recorded;
 typedef struct recorder { int n; recorded r[16]; } recorder;
@@ -859,6 +966,7 @@ int main(int argc, char **argv)
     RUN(nested_fresnel);
     RUN(lights_extra);
     RUN(pigments);
+    RUN(normal_programs);
     RUN(ray_records);
     return check_summary("shading");
 }
