@@ -225,7 +225,7 @@ static void test_errors(void)
 {
     CHECK_ERR("sphere { 0, 1 } isosurface { }", "t.pov:1:17: 'isosurface' is not supported by rt");
     CHECK_ERR("sphere { 0 1 pigment { bozo pigment_map { } } }", "t.pov:1:29: 'pigment_map' is not supported by rt");
-    CHECK_ERR("sphere { 0, 1 normal { bumps } }", "t.pov:1:15: 'normal' is not supported by rt");
+    CHECK_ERR("sphere { 0, 1 normal { bump_map { } } }", "t.pov:1:24: 'bump_map' is not supported by rt");
     CHECK_ERR("light_source { 0, 1 projected_through { sphere { 0, 1 } } }", "t.pov:1:21: 'projected_through' is not supported by rt");
     CHECK_ERR("light_source { 0, 1 cylinder falloff 0 }", "t.pov:1:1: a cylinder light needs a falloff above 0 (have 0)");
     CHECK_ERR("fog { distance 1 turbulence 1 }", "t.pov:1:18: a fog's 'turbulence' (turbulence) is not supported by rt");
@@ -493,7 +493,7 @@ static void test_default_keyword(void)
         pov_scene_free(&ps);
     } else printf("  %s\n", err);
     CHECK_ERR("default { finish { ambient 0.3 } sphere { 0, 1 } }",
-              "t.pov:1:34: expected texture, pigment, finish or '}' in #default, found 'sphere'");
+              "t.pov:1:34: expected texture, pigment, normal, finish or '}' in #default, found 'sphere'");
 }
 
 /* What is beyond a Whitted tracer: an error naming it, or with approximate left out with
@@ -1110,6 +1110,80 @@ static void test_patterns(void)
     free(pattern_tables);
 }
 
+/* ---- normals: read into rt.h's normal programs ---- */
+/* object k's normal program at world point (x, y, z) for the unit normal n */
+static rt_vec3 normal_at(const pov_scene *ps, int k, double x, double y, double z, rt_vec3 n)
+{
+    const rt_normal *nr = &ps->scene->materials[ps->scene->objects[k].material].normal;
+    rt_hit h;
+    memset(&h, 0, sizeof h);
+    return nr->program(rt_vec(x, y, z), &h, n, nr->user);
+}
+
+static void check_dir(rt_vec3 a, double x, double y, double z, double tol, const char *what)
+{
+    double la = sqrt(a.x * a.x + a.y * a.y + a.z * a.z), lb = sqrt(x * x + y * y + z * z);
+    if (!CHECK(la > 0 && fabs(a.x / la - x / lb) <= tol && fabs(a.y / la - y / lb) <= tol && fabs(a.z / la - z / lb) <= tol))
+        check_note("%s: got <%g, %g, %g>, expected the direction of <%g, %g, %g>", what, a.x, a.y, a.z, x, y, z);
+}
+
+static void test_normals(void)
+{
+    pov_scene ps;
+    char err[1024];
+    double tol = sizeof(rt_real) == sizeof(float) ? 2e-6 : 1e-9;
+    pov_noise *no = (pov_noise *)malloc(sizeof *no);
+    if (!CHECK(no != NULL)) return;
+    pov_noise_init(no);
+    /* bumps: n + amount * DNoise at the point in pattern space; a uniform scale leaves the
+       slopes; equal normals share one program and one material; amount 0 is no normal */
+    if (CHECK(load("sphere { 0, 1 normal { bumps 0.8 } } sphere { x, 1 normal { bumps 0.8 } }\n"
+                   "sphere { 0, 1 normal { bumps 0.8 scale 2 } } sphere { 0, 1 normal { bumps 0 } } sphere { 0, 1 }\n"
+                   "sphere { 0, 1 texture { normal { bumps bump_size 0.3 } rotate 90 * z } }\n",
+                   &ps, err, sizeof err) == 0)) {
+        const rt_scene *s = ps.scene;
+        pov_vec3 p, q;
+        pov_vec3 d;
+        const double A = 0.8f, B = 0.3f;   /* amounts are floats, as in POV-Ray */
+        p.x = 0.3; p.y = -1.7; p.z = 2.9;
+        d = pov_dnoise(no, p);
+        CHECK_INT(s->objects[0].material, s->objects[1].material);
+        CHECK(s->materials[s->objects[0].material].normal.program != NULL);
+        CHECK(s->materials[s->objects[3].material].normal.program == NULL);
+        CHECK(s->materials[s->objects[4].material].normal.program == NULL);
+        check_dir(normal_at(&ps, 0, p.x, p.y, p.z, rt_vec(0, 0, -1)), A * d.x, A * d.y, A * d.z - 1, tol, "bumps 0.8");
+        check_dir(normal_at(&ps, 2, 2 * p.x, 2 * p.y, 2 * p.z, rt_vec(0, 1, 0)), A * d.x, A * d.y + 1, A * d.z, tol,
+                  "bumps 0.8 scale 2");
+        /* rotated 90 degrees about z: the point (x, y, z) is (y, -x, z) in pattern space, the
+           normal comes back rotated */
+        q.x = p.y; q.y = -p.x; q.z = p.z;
+        d = pov_dnoise(no, q);
+        check_dir(normal_at(&ps, 5, p.x, p.y, p.z, rt_vec(1, 0, 0)), -(B * d.y - 1), B * d.x, B * d.z, tol,
+                  "bumps, texture rotated");
+        pov_scene_free(&ps);
+    } else check_note("%s", err);
+    /* #declare, #default, normal_map and slope_map read; facets */
+    if (CHECK(load("#declare N = normal { ripples 0.5 frequency 2 }\n#default { normal { dents } }\n"
+                   "sphere { 0, 1 normal { N } } sphere { 0, 1 }\n"
+                   "sphere { 0, 1 normal { gradient x normal_map { [0 bumps] [1 N scale 2] } } }\n"
+                   "sphere { 0, 1 normal { onion slope_map { [0 <0, 1>] [1 <1, 0>] } accuracy 0.01 } }\n"
+                   "sphere { 0, 1 normal { facets coords 0.5 size 0.2 } }\n",
+                   &ps, err, sizeof err) == 0)) {
+        int k;
+        for (k = 0; k < 5; k++) CHECK(ps.scene->materials[ps.scene->objects[k].material].normal.program != NULL);
+        pov_scene_free(&ps);
+    } else check_note("%s", err);
+    CHECK_ERR("sphere { 0, 1 normal { bozo color_map { [0 rgb 1] } } }", "t.pov:1:29: a color_map is not allowed in a normal");
+    CHECK_ERR("sphere { 0, 1 normal { bozo slope_map { [0.5 <0, 1>] [0.2 <1, 0>] } } }",
+              "t.pov:1:54: slope_map entries out of order (0.2 after 0.5)");
+    CHECK_ERR("sphere { 0, 1 normal { bozo slope_map { [0.5 <0, 1, 2>] } } }",
+              "t.pov:1:41: a slope_map entry needs a 2-vector <height, slope>");
+    CHECK_ERR("sphere { 0, 1 normal { checker normal { bumps }, normal { dents } } }",
+              "t.pov:1:32: normals in a pattern's list (checker normal {...}) are not supported by rt");
+    CHECK_ERR("sphere { 0, 1 normal { bumps scale 1e-160 } scale 1e-160 }", "t.pov:1:24: the normal's transform is singular");
+    free(no);
+}
+
 /* ---- the directive language against POV-Ray's own #debug output ---- */
 static char debug_text[16384];
 
@@ -1428,6 +1502,7 @@ int main(int argc, char **argv)
     RUN(test_shapes);
     RUN(test_scene_contents);
     RUN(test_patterns);
+    RUN(test_normals);
     RUN(test_camera);
     RUN(test_includes);
     RUN(test_colors_inc);
