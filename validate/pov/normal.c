@@ -502,16 +502,32 @@ static const pv_nprog *pv_nprog_share(pv_parser *P, struct pv_normals *S, pv_npr
     return k;
 }
 
+/* s into the zeroed *d member by member, so that padding stays zero: programs are compared
+   as bytes */
+static void pv_pattern_copy(pov_pattern *d, const pov_pattern *s)
+{
+    d->kind = s->kind; d->noise_generator = s->noise_generator; d->wave = s->wave;
+    d->frequency = s->frequency; d->phase = s->phase; d->exponent = s->exponent;
+    d->turbulent = s->turbulent;
+    d->turb.amount = s->turb.amount; d->turb.octaves = s->turb.octaves;
+    d->turb.omega = s->turb.omega; d->turb.lambda = s->turb.lambda;
+    d->gradient = s->gradient; d->agate_turb = s->agate_turb; d->metric = s->metric;
+    d->offset = s->offset; d->form = s->form; d->solid = s->solid;
+    d->control0 = s->control0; d->control1 = s->control1; d->brick_size = s->brick_size;
+    d->mortar = s->mortar; d->number_of_waves = s->number_of_waves;
+}
+
 static const pv_nprog *pv_nprog_build(pv_parser *P, const pv_normal *N, pv_mat w, int depth)
 {
     struct pv_normals *S = pv_normals_get(P);
     pv_nprog *q;
+    pov_pattern pat = N->pig.pattern ? N->pig.pat : pov_pattern_init(POV_PAT_BUMPS);
     pv_mat inv;
     int i, j;
     if (depth > 16) pv_fail(P, &N->pig.pos, "normal_maps nested too deep");
     if (!pv_invert(inv, w)) pv_fail(P, &N->pig.pos, "the normal's transform is singular");
     q = (pv_nprog *)pv_zalloc(P, sizeof *q);   /* padding too: compared as bytes */
-    q->pat = N->pig.pattern ? N->pig.pat : pov_pattern_init(POV_PAT_BUMPS);
+    pv_pattern_copy(&q->pat, &pat);
     if (!q->pat.noise_generator)
         q->pat.noise_generator = P->noise_generator ? P->noise_generator : pv_effective_version(P) < 3.5 - 1e-9 ? 1 : 2;
     if (P->number_of_waves) q->pat.number_of_waves = P->number_of_waves;
@@ -525,7 +541,12 @@ static const pv_nprog *pv_nprog_build(pv_parser *P, const pv_normal *N, pv_mat w
     q->fsize = N->facets_size;
     q->fcoords = N->facets_coords;
     q->fmetric = N->facets_metric;
-    if (N->slope) q->slope = *N->slope;
+    if (N->slope) {
+        q->slope.count = N->slope->count;
+        memcpy(q->slope.pos, N->slope->pos, sizeof q->slope.pos);
+        memcpy(q->slope.h, N->slope->h, sizeof q->slope.h);
+        memcpy(q->slope.s, N->slope->s, sizeof q->slope.s);
+    }
     q->tables = S->tables;
     if (N->map) {
         /* the transforms after the map apply to its entries too */
