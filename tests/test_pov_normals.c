@@ -118,6 +118,9 @@ static const struct { const char *label, *stage, *object; } cases[] = {
     {"glass sphere, steep bumps, reflection (mended mirror rays)", room,
      "sphere { 0, 0.9 pigment { rgbf <0.9, 1, 0.9, 0.8> } normal { bumps 5 scale 0.3 } "
      "interior { ior 1.4 } finish { Hi reflection 0.3 } }"},
+    {"sphere moved, scaled and rotated with its normal", room,
+     "sphere { 0, 0.7 texture { pigment { rgb 1 } normal { bumps 0.5 scale 0.124 } finish { phong 0.8 phong_size 200 } } "
+     "scale <1.2, 1, 1> rotate <10, 20, 0> translate <-0.4, 0.1, 0> }"},
     {"object normal, #default normal", room,
      "#default { normal { granite 0.3 scale 0.5 } }\n"
      "sphere { <-0.6, 0, 0>, 0.6 pigment { rgb 1 } finish { Hi } }\n"

@@ -31,6 +31,7 @@ static void pv_node_transform(pv_node *n, pv_mat t)
 {
     pv_compose(n->m, t, n->m);
     if (n->tex) pv_pigment_transform(&n->tex->pig, t);   /* textures move with the object */
+    if (n->tex) pv_normal_transform(&n->tex->nrm, t);
 }
 
 static int pv_optional_bool(pv_parser *P)
