@@ -101,6 +101,10 @@ static const struct { const char *label, *stage, *object; } cases[] = {
     {"onion 0.8 slope_map", flat, PLANE("onion 0.8 slope_map { [0 <0, 1>] [0.5 <1, 1>] [0.5 <1, -1>] [1 <0, -1>] } scale 0.6")},
     {"gradient normal_map", flat,
      PLANE("gradient x normal_map { [0.3 bumps 0.8 scale 0.3] [0.7 ripples 0.6 scale 0.5] } scale 2")},
+    {"checker normal {...}, normal {...}", flat, PLANE("checker normal { bumps 0.8 scale 0.2 }, normal { ripples 0.6 } scale 0.7")},
+    {"hexagon with three normals", flat,
+     PLANE("hexagon normal { bumps 0.8 scale 0.2 } normal { dents 1 scale 0.3 } normal { wrinkles 0.5 } scale 0.5 rotate x * 90")},
+    {"gradient x, 1.3 (a comma before the amount)", flat, PLANE("gradient x, 1.3 scale 0.5")},
     {"declared normal, texture transform", flat,
      "#declare N = normal { dents 0.9 scale 0.3 };\n"
      "plane { z, 0 texture { pigment { rgb 1 } normal { N bump_size 1.4 } finish { F } scale 1.5 rotate z * 20 } }"},

@@ -149,20 +149,43 @@ static void pv_parse_normal_map(pv_parser *P, struct pv_normal_map *m)
 /* A pattern keyword at P->tok starts the normal's pattern, with its optional amount. */
 static void pv_normal_pattern(pv_parser *P, pv_normal *N, int kind)
 {
+    int kw = P->tok.kw;
     N->pig.pattern = 1;
     N->pig.pos = P->tok.pos;
     N->pig.pat = pov_pattern_init((pov_pattern_kind)kind);
     N->pig.pat.noise_generator = 0;    /* the scene's, resolved when it is built */
     N->pig.map = NULL;
     N->facets = 0;
+    N->map = NULL;
     if (kind == POV_PAT_GRADIENT) {
         double v[3];
         pv_vector(P, v);
         N->pig.pat.gradient.x = v[0]; N->pig.pat.gradient.y = v[1]; N->pig.pat.gradient.z = v[2];
+        pv_comma(P);
+    }
+    if (kind == POV_PAT_CHECKER || kind == POV_PAT_HEXAGON || kind == POV_PAT_BRICK) {
+        /* checker normal { } normal { }: a normal_map at the values 0, 1 (and 2) */
+        int k, n = kind == POV_PAT_HEXAGON ? 3 : 2;
+        struct pv_normal_map *m = NULL;
+        for (k = 0; k < n; k++) {
+            pv_next(P);
+            if (P->tok.type != TK_KW || P->tok.kw != K_normal) { pv_unget(P); break; }
+            if (!m) m = (struct pv_normal_map *)pv_zalloc(P, sizeof *m);
+            m->n[k] = P->deftex.nrm;
+            pv_parse_normal(P, &m->n[k]);
+            m->pos[k] = (float)k;
+            m->count = k + 1;
+            pv_comma(P);
+        }
+        if (m) {
+            if (m->count < n)
+                pv_fail(P, &N->pig.pos, "%s as a normal needs %d normals in its list (have %d)", pv_kw_name(kw), n, m->count);
+            N->map = m;
+            memcpy(N->map_m, N->pig.m, sizeof N->map_m);
+            return;
+        }
     }
     pv_next(P);
-    if (P->tok.type == TK_KW && P->tok.kw == K_normal)
-        pv_unsupported(P, &P->tok.pos, "normals in a pattern's list (checker normal {...})", "are not supported by rt");
     pv_unget(P);
     if (pv_starts_expr(P, &P->tok)) N->amount = (float)pv_float(P);
 }
