@@ -106,6 +106,12 @@ THE SUBSET
    (the inverse of its transforms, then its object's), with filter and transmit from the
    map, as POV-Ray 3.7 computes them (validate/pov/pattern.c); global_settings
    noise_generator (default 2, 1 before #version 3.5) and number_of_waves.
+   Normals (validate/pov/normal.c, on rt.h's normal programs): normal { } in a texture, an
+   object, #declare and #default, with any of the patterns above [amount] (bumps, dents,
+   wrinkles, ripples, waves and quilted analytic, the rest by POV-Ray's four samples), facets
+   (size, coords, metric), bump_size, accuracy, slope_map { [v <height, slope>] },
+   normal_map { [v normal items] }, checker/hexagon/brick with a list of normals, the
+   pattern modifiers and transforms; no_bump_scale read. Not: bump_map, average.
    Finish: every rt_finish field: ambient, emission, diffuse [albedo], brilliance, phong
    [albedo], phong_size, specular [albedo], roughness (0 allowed, with a warning), metallic
    [amount], reflection C (old syntax) or reflection { min [, max] [fresnel [on|off]]
