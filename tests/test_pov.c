@@ -1178,6 +1178,7 @@ static void test_normals(void)
               "t.pov:1:54: slope_map entries out of order (0.2 after 0.5)");
     CHECK_ERR("sphere { 0, 1 normal { bozo slope_map { [0.5 <0, 1, 2>] } } }",
               "t.pov:1:41: a slope_map entry needs a 2-vector <height, slope>");
+    CHECK_ERR("camera { normal { bumps } }", "t.pov:1:10: a camera's normal (perturbed camera rays) is not supported by rt");
     CHECK_ERR("sphere { 0, 1 normal { checker normal { bumps } } }",
               "t.pov:1:24: checker as a normal needs 2 normals in its list (have 1)");
     CHECK_ERR("sphere { 0, 1 normal { bumps scale 1e-160 } scale 1e-160 }", "t.pov:1:24: the normal's transform is singular");

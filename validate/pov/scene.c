@@ -81,6 +81,8 @@ static void pv_parse_camera(pv_parser *P)
         case K_focal_point: pv_vector(P, v); break;
         case K_confidence: case K_variance: pv_float(P); break;
         case K_bokeh: pv_skip_block(P); break;
+        case K_normal:
+            pv_unsupported(P, &P->tok.pos, "a camera's normal (perturbed camera rays)", "is not supported by rt");
         default:
             pv_expected(P, "a camera item or '}'");
         }
