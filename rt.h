@@ -149,6 +149,22 @@ PIGMENT PROGRAMS (the seam for patterns)
    a scene of such surfaces needs no transmission. A NULL program costs nothing: the
    built-in pigments run as before. validate/pov builds POV-Ray's pattern pigments on it.
 
+NORMAL PROGRAMS (the seam for bumps)
+   A material may perturb its shading normal, as POV-Ray's `normal { bumps }` does: its
+   normal program (rt_material.normal.program) gets the hit point in world space, the hit,
+   and the unit shading normal already turned to face the ray, and returns the perturbed
+   normal in world space (any nonzero length: rt normalises it). As in POV-Ray 3.7 the
+   result is not turned to face the ray again: a steep bump may face away from it, and
+   lights then leave it dark. The perturbed normal is what the lights (diffuse and
+   highlights), the Fresnel term, the reflected and the refracted rays use (refraction
+   turns it to face the ray for the bending); a mirror ray (reflection or total internal
+   reflection) that the perturbed normal would send below the surface is mended with the
+   unperturbed one: mirrored about it instead where the perturbed normal faces away from
+   that ray too, else mirrored once more about it. Shadow rays and the offset of secondary
+   rays keep the geometry. A result that is not finite or is zero leaves the normal
+   unperturbed. The same rules as for pigment programs apply to user (read-only, called
+   from any thread); a NULL program costs nothing.
+
 PROGRAMS (the OptiX-like seams)
    A render is driven by four programs, each replaceable through rt_programs in the render
    description (NULL means the default), all receiving rt_programs.user:
@@ -433,6 +449,15 @@ typedef struct rt_pigment {
     int opaque;                   /* program only: it never returns filter or transmit != 0 */
 } rt_pigment;
 
+/* A normal program (see NORMAL PROGRAMS): the perturbed shading normal at `point` (world
+   space) for the unit normal n, which faces the ray; hit is the hit being shaded. Called
+   concurrently from render threads: it may read user, never change it. */
+typedef rt_vec3 (*rt_normal_program)(rt_vec3 point, const struct rt_hit *hit, rt_vec3 n, void *user);
+typedef struct rt_normal {
+    rt_normal_program program;     /* NULL: the surface's own normal */
+    void *user;                    /* passed to program */
+} rt_normal;
+
 typedef struct rt_finish {
     rt_color ambient, emission;
     float diffuse, brilliance;
@@ -457,6 +482,7 @@ typedef struct rt_material {
     rt_pigment pigment;
     rt_finish finish;
     rt_interior interior;
+    rt_normal normal;              /* optional perturbation of the shading normal */
 } rt_material;
 
 /* object flags (the flags argument of the rt_scene_add_* functions, rt_mesh_desc.flags) */
@@ -3809,6 +3835,7 @@ typedef struct rt__surface {
     const rt_path *path;           /* the path of the ray that hit */
     const rt_finish *fin;
     rt_vec3 d, n;                  /* the ray's direction; the normal, turned to face the ray */
+    rt_vec3 rn;                    /* n before the material's normal program */
     rt_rgbft pig;                  /* the pigment at the hit point */
     rt_color c;                    /* its colour */
     float a;                       /* opacity: what diffuse, ambient and emission are scaled by */
@@ -4119,6 +4146,19 @@ static rt_color rt__reflectivity(const rt__surface *sf, double eta)
     return refl;
 }
 
+/* The mirror direction; as POV-Ray, where a perturbed normal sends it below the surface it
+   is reflected about the unperturbed normal (the perturbed one faces away from it too) or
+   reflected once more, about the unperturbed one. */
+static rt_vec3 rt__mirror_dir(const rt__surface *sf)
+{
+    rt_vec3 r = rt__mirror(sf->d, sf->n);
+    if (rt__dot(r, sf->rn) < 0) {
+        if (rt__dot(r, sf->n) < 0) r = rt__mirror(sf->d, sf->rn);
+        else r = rt__mirror(r, sf->rn);
+    }
+    return rt__norm(r);
+}
+
 /* The mirror ray, weighted by the reflectivity refl and added to col. */
 static rt_color rt__reflect(rt_context *ctx, const rt__surface *sf, rt_color refl, rt_color col)
 {
@@ -4134,7 +4174,7 @@ static rt_color rt__reflect(rt_context *ctx, const rt__surface *sf, rt_color ref
     if (rp.weight >= ctx->scene->settings.adc_bailout && rt__cnonzero(refl)) {
         rt_ray rr;
         rt_color cr;
-        rr.dir = rt__norm(rt__mirror(sf->d, sf->n));
+        rr.dir = rt__mirror_dir(sf);
         rr.org = rt_offset_origin(sf->hit, rr.dir);
         rr.tmin = 0; rr.tmax = RT__HUGE;
         cr = rt_trace(ctx, &rr, &rp);
@@ -4190,6 +4230,7 @@ static rt_color rt__transmit(rt_context *ctx, const rt__surface *sf, const rt_pa
             tr.dir = d;
         } else {
             double c1 = fabs(rt__dot(d, n)), k = 1 + eta * eta * (c1 * c1 - 1);
+            if (rt__dot(d, n) > 0) n = rt__mul(n, -1);   /* a perturbed normal may face away */
             tp.level = path->level;
             if (k < 0) {
                 /* total internal reflection: a mirror ray with the transmission weight and
@@ -4198,7 +4239,7 @@ static rt_color rt__transmit(rt_context *ctx, const rt__surface *sf, const rt_pa
                 tp.interior_count = path->interior_count;
                 memcpy(tp.interiors, path->interiors, sizeof tp.interiors);
                 tp.type = RT_RAY_REFLECTED;
-                tr.dir = rt__norm(rt__mirror(d, n));
+                tr.dir = rt__mirror_dir(sf);
             } else {
                 tr.dir = rt__norm(rt__add(rt__mul(d, (rt_real)eta), rt__mul(n, (rt_real)(eta * c1 - sqrt(k)))));
             }
@@ -4244,6 +4285,12 @@ static rt_color rt__shade(rt_context *ctx, const rt_ray *ray, const rt_hit *hit,
     sf.pig = rt__pigment_at(&m->pigment, hit);
     sf.c = rt_rgb(sf.pig.r, sf.pig.g, sf.pig.b);
     if (rt__dot(sf.n, sf.d) > 0) sf.n = rt__mul(sf.n, -1);   /* POV-Ray always faces the normal to the ray */
+    sf.rn = sf.n;
+    if (m->normal.program) {
+        rt_vec3 q = m->normal.program(hit->p, hit, sf.n, m->normal.user);
+        rt_real len = rt__len(q);
+        if (len > 0 && len < RT__HUGE) sf.n = rt__mul(q, 1 / len);
+    }
 #ifdef RT_NO_REFRACTION
     sf.a = 1;
 #else

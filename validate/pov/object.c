@@ -31,6 +31,7 @@ static void pv_node_transform(pv_node *n, pv_mat t)
 {
     pv_compose(n->m, t, n->m);
     if (n->tex) pv_pigment_transform(&n->tex->pig, t);   /* textures move with the object */
+    if (n->tex) pv_normal_transform(&n->tex->nrm, t);
 }
 
 static int pv_optional_bool(pv_parser *P)
@@ -70,6 +71,10 @@ int pv_object_mod(pv_parser *P, pv_node *n)
     case K_finish:
         if (!n->tex) n->tex = pv_texture_new(P);
         pv_parse_finish(P, &n->tex->fin);
+        return 1;
+    case K_normal:
+        if (!n->tex) n->tex = pv_texture_new(P);
+        pv_parse_normal(P, &n->tex->nrm);
         return 1;
     case K_texture:
         if (n->tex) pv_unsupported(P, &pos, "layered textures (a second texture)", "are not supported by rt");
