@@ -7,10 +7,7 @@
    build/rt must exist (make builds it first); RT_BIN names another. The bar: at least
    99.9 % of the pixels within one half-float step of POV-Ray's. */
 #define _POSIX_C_SOURCE 200809L
-#define RT_IMPLEMENTATION
 #include "rt.h"
-#define RT_IMAGE_STATIC
-#define RT_IMAGE_IMPLEMENTATION
 #include "rt_image.h"
 #include "check.h"
 #include "povray.h"
