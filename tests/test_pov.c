@@ -1076,8 +1076,6 @@ static void test_patterns(void)
     CHECK_ERR("sphere { 0, 1 pigment { bozo color_map { } } }", "t.pov:1:30: a color_map needs at least one entry");
     CHECK_ERR("sphere { 0, 1 pigment { bozo color_map { 0.5 rgb 1 } } }",
               "t.pov:1:42: expected '[' (a color_map entry) or '}', found '0.5'");
-    CHECK_ERR("sphere { 0, 1 pigment { bozo color_map { [0.5 rgb 1] [0.2 rgb 0] } } }",
-              "t.pov:1:54: color_map entries out of order (0.2 after 0.5) are not supported by rt");
     CHECK_ERR("sphere { 0, 1 pigment { bozo color_map { [0.5 rgb 1 } } }", "t.pov:1:53: expected ']', found '}'");
     CHECK_ERR("sphere { 0, 1 pigment { checker color_map { [0 rgb 1] } } }",
               "t.pov:1:33: a color_map with checker is not supported by rt (only a list of colours)");

@@ -27,7 +27,12 @@
    (all five channels, filter and transmit included), with POV-Ray's roundings (channel
    differences in float, scaled in double); a value at or beyond the last entry takes the
    last colour, one below the first takes the first, and at two entries with the same
-   position the lower one applies up to and at it, the upper one above.
+   position the lower one applies up to and at it, the upper one above. Entries out of
+   order are kept where they are, as POV-Ray keeps them: a value at or beyond the last
+   entry's position takes the last colour; below it, the search walks from the first entry
+   to the first one whose position is at or above the value, and interpolates between it
+   and the entry before it (the one just passed, whatever its position), so an entry lower
+   than one before it only shows where the walk reaches it.
    pov_color_map_default(): the colours POV-Ray uses when a pigment pattern has no
    colour_map: black to white, except bozo (white, green, blue, red bands), marble (pink to
    red, then black), wood (two browns), agate (white to brown), radial (cyan, yellow,
@@ -104,7 +109,7 @@ double pov_pattern_value(const pov_pattern_tables *t, const pov_pattern *pattern
 
 typedef struct pov_color_map {
     int count;                             /* 1..POV_COLOR_MAP_MAX */
-    float pos[POV_COLOR_MAP_MAX];          /* non-decreasing */
+    float pos[POV_COLOR_MAP_MAX];          /* in the order given (not necessarily sorted) */
     float rgbft[POV_COLOR_MAP_MAX][5];     /* red, green, blue, filter, transmit */
 } pov_color_map;
 

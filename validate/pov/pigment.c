@@ -69,8 +69,6 @@ static void pv_map_entry(pv_parser *P, pov_color_map *map, const pv_pos *pos, do
     int k, i = map->count;
     if (i >= POV_COLOR_MAP_MAX) pv_fail(P, pos, "a color_map has more than %d entries", POV_COLOR_MAP_MAX);
     map->pos[i] = (float)v;
-    if (i > 0 && map->pos[i] < map->pos[i - 1])
-        pv_fail(P, pos, "color_map entries out of order (%g after %g) are not supported by rt", v, (double)map->pos[i - 1]);
     for (k = 0; k < 5; k++) map->rgbft[i][k] = (float)c[k];
     map->count++;
 }

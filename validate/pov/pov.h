@@ -100,7 +100,8 @@ THE SUBSET
    control1), turbulence, octaves, omega, lambda, frequency, phase, ramp_wave,
    triangle_wave, sine_wave, scallop_wave, cubic_wave, poly_wave [E], noise_generator; a
    color_map/colour_map ([v colour] entries, the old [v1, v2 colour colour], up to 256,
-   or a color_map identifier) or, for checker, hexagon and brick, a list of up to 2, 3, 2
+   or a color_map identifier; entries out of order are kept and searched as POV-Ray
+   searches them, see pattern.h) or, for checker, hexagon and brick, a list of up to 2, 3, 2
    colours (POV-Ray's defaults for the rest); with pigment identifiers, transforms and
    quick_color (used by POV-Ray below +Q6 only). A pattern is evaluated in its own space
    (the inverse of its transforms, then its object's), with filter and transmit from the
@@ -118,7 +119,7 @@ THE SUBSET
    with a negative major radius, layered textures, textures per mesh triangle, backside diffuse, crand, caustics,
    dispersion, refraction other than 1, +UA-style alpha output, normals
    (bumps), pigment_map, pigments inside a colour list, a color_map on checker, hexagon or
-   brick, color_map entries out of order, warp, every other object, pattern and light
+   brick, warp, every other object, pattern and light
    type, projected_through, fog turbulence and sky_sphere.
    Beyond a Whitted tracer, and errors unless opt.approximate is set, which leaves them out
    with one warning "approximation: ..." per feature: radiosity, photons (global_settings;
