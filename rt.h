@@ -149,6 +149,19 @@ PIGMENT PROGRAMS (the seam for patterns)
    a scene of such surfaces needs no transmission. A NULL program costs nothing: the
    built-in pigments run as before. validate/pov builds POV-Ray's pattern pigments on it.
 
+LAYERED MATERIALS (POV-Ray's layered textures)
+   rt_material.layer_below, when nonzero, is 1 + the id of the material of the layer
+   beneath, which must have been added before (so layers never form a loop). The default
+   shading then works through the layers top-down as POV-Ray 3.7 does: each layer's
+   ambient, emission, diffuse and highlights, with its own pigment and finish, are added
+   scaled by F, the product of the filter colours (c*f + t, with conserve_energy also
+   1 - reflectivity) of the layers above it; each layer's reflection is added, unfiltered,
+   with the ray weight scaled by F's grey; the layers stop where F's grey falls to
+   adc_bailout; the transmitted ray is filtered by the whole product. Shadow rays pass the
+   product of all layers' filter colours. The object's interior is the top material's.
+   With RT_NO_REFRACTION only the top layer is seen. A material without layer_below costs
+   one test.
+
 PROGRAMS (the OptiX-like seams)
    A render is driven by four programs, each replaceable through rt_programs in the render
    description (NULL means the default), all receiving rt_programs.user:
@@ -456,6 +469,7 @@ typedef struct rt_material {
     rt_pigment pigment;
     rt_finish finish;
     rt_interior interior;
+    int layer_below;               /* 0, or 1 + the id of the layer beneath (LAYERED MATERIALS) */
 } rt_material;
 
 /* object flags (the flags argument of the rt_scene_add_* functions, rt_mesh_desc.flags) */
@@ -809,7 +823,8 @@ RTDEF rt_real rt_user_default_perr(const rt_ray *ray, const rt_user_hit *hit);
    ======================================================================================== */
 /* POV-Ray 3.7's default pigment, finish and interior. */
 RTDEF rt_material rt_material_default(void);
-/* Copies m; its material id (0, 1, ...) goes in *id (id may be NULL). */
+/* Copies m; its material id (0, 1, ...) goes in *id (id may be NULL). A layer_below that
+   names no material added before is RT_ERROR_INVALID_ARGUMENT. */
 RTDEF rt_result rt_scene_add_material(rt_scene *s, const rt_material *m, int *id);
 /* The pigment's colour at a point. */
 RTDEF rt_rgbft rt_pigment_eval(const rt_pigment *p, rt_vec3 point);
@@ -1219,6 +1234,7 @@ RTDEF rt_result rt_scene_add_material(rt_scene *s, const rt_material *m, int *id
     if (!s || !m) return RT_ERROR_INVALID_ARGUMENT;
     if (m->pigment.type != RT_PIGMENT_SOLID && m->pigment.type != RT_PIGMENT_CHECKER)
         return RT_ERROR_INVALID_ARGUMENT;
+    if (m->layer_below < 0 || (size_t)m->layer_below > s->nmaterials) return RT_ERROR_INVALID_ARGUMENT;
     if (s->nmaterials >= 0x7fffffff || !RT__GROW(s, materials, nmaterials, cmaterials))
         return RT_ERROR_OUT_OF_MEMORY;
     s->materials[s->nmaterials] = *m;
@@ -3666,11 +3682,15 @@ static int rt__any_hit_povray(rt_context *ctx, const rt_ray *ray, const rt_hit *
 {
 #ifndef RT_NO_REFRACTION
     const rt_material *m = &ctx->scene->materials[hit->material];
-    rt_rgbft c;
     (void)ray; (void)user;
-    if (!rt__material_transparent(m)) return RT_STOP;
-    c = rt__pigment_at(&m->pigment, hit);
-    *att = rt__cmul(*att, rt_rgb(c.r * c.f + c.t, c.g * c.f + c.t, c.b * c.f + c.t));
+    for (;;) {                     /* every layer's filter colour */
+        rt_rgbft c;
+        if (!rt__material_transparent(m)) return RT_STOP;
+        c = rt__pigment_at(&m->pigment, hit);
+        *att = rt__cmul(*att, rt_rgb(c.r * c.f + c.t, c.g * c.f + c.t, c.b * c.f + c.t));
+        if (!m->layer_below) break;
+        m = &ctx->scene->materials[m->layer_below - 1];
+    }
     return rt__cdark(*att, (float)RT__POV_EPSILON) ? RT_STOP : RT_CONTINUE;
 #else
     (void)ctx; (void)ray; (void)hit; (void)att; (void)user;
@@ -4064,8 +4084,9 @@ static rt_color rt__reflectivity(const rt__surface *sf, double eta)
     return refl;
 }
 
-/* The mirror ray, weighted by the reflectivity refl and added to col. */
-static rt_color rt__reflect(rt_context *ctx, const rt__surface *sf, rt_color refl, rt_color col)
+/* The mirror ray, weighted by the reflectivity refl and added to col; lw scales the ray's
+   weight (the grey of the filter colour of the layers above, 1 for the top one). */
+static rt_color rt__reflect(rt_context *ctx, const rt__surface *sf, rt_color refl, float lw, rt_color col)
 {
     const rt_finish *fin = sf->fin;
     float w = fin->reflection_fresnel
@@ -4074,7 +4095,7 @@ static rt_color rt__reflect(rt_context *ctx, const rt__surface *sf, rt_color ref
                                                                                   : rt__cmax(fin->reflection_min));
     rt_path rp = *sf->path;
     rp.type = RT_RAY_REFLECTED;
-    rp.weight = sf->path->weight * w;
+    rp.weight = sf->path->weight * w * lw;
     rp.continued = 0;
     if (rp.weight >= ctx->scene->settings.adc_bailout && rt__cnonzero(refl)) {
         rt_ray rr;
@@ -4094,27 +4115,34 @@ static rt_color rt__reflect(rt_context *ctx, const rt__surface *sf, rt_color ref
 }
 
 #ifndef RT_NO_REFRACTION
-/* The transmitted ray, filtered by the pigment's filter and transmit (less the reflected
-   part with conserve_energy; refl is NULL without a reflection) and added to col. through
-   is the path beyond the surface and eta = n_from / n_to. With ior 1 the ray goes straight
-   on; with cont it is then handed back to rt_trace(), not traced. Past the critical angle
-   it becomes the mirror ray and *tir is set: the finish's own reflection is then skipped. */
-static rt_color rt__transmit(rt_context *ctx, const rt__surface *sf, const rt_path *through, double eta,
-                             const rt_color *refl, rt__cont *cont, int *tir, rt_color col)
+/* F times the layer's filter colour c*f + t, less the reflected part with conserve_energy
+   (refl NULL: no reflection). */
+static rt_color rt__layer_filter(const rt__surface *sf, const rt_color *refl, rt_color F)
 {
-    const rt_hit *hit = sf->hit;
-    const rt_path *path = sf->path;
     rt_color c = sf->c;
-    rt_vec3 d = sf->d, n = sf->n;
-    rt_color F = rt_rgb(c.r * sf->pig.f + sf->pig.t, c.g * sf->pig.f + sf->pig.t, c.b * sf->pig.f + sf->pig.t);
-    rt_color A = rt_rgb(1, 1, 1);
-    float T = fabsf(rt__grey(F));
+    F = rt_rgb(F.r * (c.r * sf->pig.f + sf->pig.t), F.g * (c.g * sf->pig.f + sf->pig.t),
+               F.b * (c.b * sf->pig.f + sf->pig.t));
     if (sf->fin->conserve_energy && refl) {
         F.r *= refl->r < 0 ? 1 : 1 - refl->r > 1 ? 1 : 1 - refl->r;
         F.g *= refl->g < 0 ? 1 : 1 - refl->g > 1 ? 1 : 1 - refl->g;
         F.b *= refl->b < 0 ? 1 : 1 - refl->b > 1 ? 1 : 1 - refl->b;
-        T = fabsf(rt__grey(F));
     }
+    return F;
+}
+
+/* The transmitted ray, filtered by F (the layers' filter colours, rt__layer_filter) and
+   added to col. through is the path beyond the surface and eta = n_from / n_to. With ior
+   1 the ray goes straight on; with cont it is then handed back to rt_trace(), not traced.
+   Past the critical angle it becomes the mirror ray and *tir is set: the finish's own
+   reflection is then skipped. */
+static rt_color rt__transmit(rt_context *ctx, const rt__surface *sf, const rt_path *through, double eta,
+                             rt_color F, rt__cont *cont, int *tir, rt_color col)
+{
+    const rt_hit *hit = sf->hit;
+    const rt_path *path = sf->path;
+    rt_vec3 d = sf->d, n = sf->n;
+    rt_color A = rt_rgb(1, 1, 1);
+    float T = fabsf(rt__grey(F));
     if (T > 1) T = 1;
     if (T > ctx->scene->settings.adc_bailout) {
         const rt_interior *in = &ctx->scene->materials[hit->material].interior;
@@ -4168,38 +4196,58 @@ RTDEF rt_color rt_shade_povray(rt_context *ctx, const rt_ray *ray, const rt_hit 
     return rt__shade(ctx, ray, hit, path, NULL);
 }
 
+/* One layer's pigment, finish and opacity on sf. */
+static void rt__layer(const rt_settings *g, const rt_material *m, rt__surface *sf)
+{
+    sf->fin = &m->finish;
+    sf->pig = rt__pigment_at(&m->pigment, sf->hit);
+    sf->c = rt_rgb(sf->pig.r, sf->pig.g, sf->pig.b);
+#ifdef RT_NO_REFRACTION
+    (void)g;
+    sf->a = 1;
+#else
+    sf->a = g->legacy_opacity ? 1 - (sf->pig.f * rt__cmax(sf->c) + sf->pig.t) : 1 - sf->pig.f - sf->pig.t;
+#endif
+}
+
+static int rt__has_reflection(const rt_scene *s, const rt_finish *f)
+{
+    return (s->features & RT_FEATURE_REFLECTION) && (rt__cnonzero(f->reflection_min) || rt__cnonzero(f->reflection_max));
+}
+
+/* The unlit terms and the direct light of the layer on sf. */
+static rt_color rt__layer_light(rt_context *ctx, const rt__surface *sf)
+{
+    const rt_scene *s = ctx->scene;
+    rt_color col = rt__cscale(rt__cadd(rt__cmul(rt__cmul(sf->c, sf->fin->ambient), s->settings.ambient_light),
+                                       rt__cmul(sf->c, sf->fin->emission)), sf->a);
+    if (s->features & RT_FEATURE_LIGHTS) col = rt__direct(ctx, sf, col);
+    return col;
+}
+
 /* POV-Ray's shading: ambient and emission, direct light, then transmission and
-   reflection. With cont, a straight see-through ray is handed back, not traced. */
+   reflection; layer by layer for a layered material (LAYERED MATERIALS). With cont, a
+   straight see-through ray is handed back, not traced. */
 static rt_color rt__shade(rt_context *ctx, const rt_ray *ray, const rt_hit *hit, const rt_path *path,
                           rt__cont *cont)
 {
     const rt_scene *s = ctx->scene;
-    const rt_settings *g = &s->settings;
     const rt_material *m = &s->materials[hit->material];
     rt__surface sf;
     rt_color col, refl = rt__black;
-    int have_refl = 0, tir = 0;
+    int have_refl, tir = 0;
     double eta_fresnel = 1;
 #ifndef RT_NO_REFRACTION
+    const rt_material *top = m;
+    rt_color F = rt_rgb(1, 1, 1);
     rt_path through;
     double eta = 1;
+    int layers = 1, see_through;
 #endif
-    sf.hit = hit; sf.path = path; sf.fin = &m->finish;
+    sf.hit = hit; sf.path = path;
     sf.d = ray->dir; sf.n = hit->n;
-    sf.pig = rt__pigment_at(&m->pigment, hit);
-    sf.c = rt_rgb(sf.pig.r, sf.pig.g, sf.pig.b);
     if (rt__dot(sf.n, sf.d) > 0) sf.n = rt__mul(sf.n, -1);   /* POV-Ray always faces the normal to the ray */
-#ifdef RT_NO_REFRACTION
-    sf.a = 1;
-#else
-    sf.a = g->legacy_opacity ? 1 - (sf.pig.f * rt__cmax(sf.c) + sf.pig.t) : 1 - sf.pig.f - sf.pig.t;
-#endif
     sf.cosi = (float)-rt__dot(sf.d, sf.n);
-
-    col = rt__cscale(rt__cadd(rt__cmul(rt__cmul(sf.c, sf.fin->ambient), g->ambient_light),
-                              rt__cmul(sf.c, sf.fin->emission)), sf.a);
-    if (s->features & RT_FEATURE_LIGHTS) col = rt__direct(ctx, &sf, col);
-
 #ifndef RT_NO_REFRACTION
     if (s->interiors) {
         eta = rt__cross_interior(s, path, hit->object, &through);
@@ -4208,16 +4256,55 @@ static rt_color rt__shade(rt_context *ctx, const rt_ray *ray, const rt_hit *hit,
         through = *path;
     }
 #endif
-    if (s->features & RT_FEATURE_REFLECTION)
-        have_refl = rt__cnonzero(sf.fin->reflection_min) || rt__cnonzero(sf.fin->reflection_max);
+    rt__layer(&s->settings, m, &sf);
+    col = rt__layer_light(ctx, &sf);
+    have_refl = rt__has_reflection(s, sf.fin);
     if (have_refl) refl = rt__reflectivity(&sf, eta_fresnel);
 #ifndef RT_NO_REFRACTION
-    if ((s->features & RT_FEATURE_TRANSMISSION) && (sf.pig.f != 0 || sf.pig.t != 0))
-        col = rt__transmit(ctx, &sf, &through, eta, have_refl ? &refl : NULL, cont, &tir, col);
+    if (m->layer_below) {
+        rt__surface top_sf = sf;
+        for (;;) {                 /* the layers beneath, while light gets through */
+            F = rt__layer_filter(&sf, rt__has_reflection(s, sf.fin) ? &refl : NULL, F);
+            if (!m->layer_below || !(fabsf(rt__grey(F)) > s->settings.adc_bailout)) break;
+            m = &s->materials[m->layer_below - 1];
+            layers++;
+            rt__layer(&s->settings, m, &sf);
+            col = rt__cadd(col, rt__cmul(F, rt__layer_light(ctx, &sf)));
+            if (rt__has_reflection(s, sf.fin)) refl = rt__reflectivity(&sf, eta_fresnel);
+        }
+        see_through = sf.pig.f != 0 || sf.pig.t != 0;
+        sf = top_sf;
+        if (have_refl) refl = rt__reflectivity(&sf, eta_fresnel);
+    } else {
+        F = rt__layer_filter(&sf, have_refl ? &refl : NULL, F);
+        see_through = sf.pig.f != 0 || sf.pig.t != 0;
+    }
+    if ((s->features & RT_FEATURE_TRANSMISSION) && see_through)
+        col = rt__transmit(ctx, &sf, &through, eta, F, cont, &tir, col);
 #else
     (void)cont;
 #endif
-    if (have_refl && !tir) col = rt__reflect(ctx, &sf, refl, col);
+    if (tir) return col;
+    if (have_refl) col = rt__reflect(ctx, &sf, refl, 1, col);
+#ifndef RT_NO_REFRACTION
+    if (layers > 1 && (s->features & RT_FEATURE_REFLECTION)) {
+        /* the reflections of the layers beneath, each with the filter of those above */
+        int k;
+        F = rt__layer_filter(&sf, have_refl ? &refl : NULL, rt_rgb(1, 1, 1));
+        m = top;
+        for (k = 1; k < layers; k++) {
+            int r;
+            m = &s->materials[m->layer_below - 1];
+            rt__layer(&s->settings, m, &sf);
+            r = rt__has_reflection(s, sf.fin);
+            if (r) {
+                refl = rt__reflectivity(&sf, eta_fresnel);
+                col = rt__reflect(ctx, &sf, refl, fabsf(rt__grey(F)), col);
+            }
+            F = rt__layer_filter(&sf, r ? &refl : NULL, F);
+        }
+    }
+#endif
     return col;
 }
 

@@ -221,6 +221,68 @@ static void check_err_(const char *src, const char *want, const char *file, int 
     CHECK_AT(file, line, ps.scene == NULL);
 }
 
+/* Layered textures: the last texture is the top layer, each layer a material whose
+   layer_below names the one beneath; transforms move every layer */
+static const rt_material *layer_of(const pov_scene *ps, const rt_material *m)
+{
+    return m->layer_below ? &ps->scene->materials[m->layer_below - 1] : NULL;
+}
+
+static void test_layered_textures(void)
+{
+    static const char *srcs[] = {
+        "sphere { 0, 1 texture { pigment { rgb 1 } } texture { pigment { rgbt <0, 0.5, 0, 0.5> } } "
+        "texture { pigment { rgbf <0, 0, 1, 0.25> } finish { phong 0.5 } } }",
+        "#declare T = texture { pigment { rgb 1 } } texture { pigment { rgbt <0, 0.5, 0, 0.5> } };\n"
+        "sphere { 0, 1 texture { T } texture { pigment { rgbf <0, 0, 1, 0.25> } finish { phong 0.5 } } }",
+        "#declare M = material { texture { pigment { rgb 1 } } texture { pigment { rgbt <0, 0.5, 0, 0.5> } } }\n"
+        "sphere { 0, 1 material { M texture { pigment { rgbf <0, 0, 1, 0.25> } finish { phong 0.5 } } } }",
+    };
+    char err[512];
+    pov_scene ps;
+    size_t i;
+    for (i = 0; i < sizeof srcs / sizeof *srcs; i++) {
+        check_case("source %d", (int)i);
+        if (CHECK(load(srcs[i], &ps, err, sizeof err) == 0)) {
+            const rt_material *m = &ps.scene->materials[ps.scene->objects[0].material], *l2, *l3;
+            CHECK_INT(ps.scene->nmaterials, 3);
+            CHECK_NEAR(m->pigment.color[0].f, 0.25, 0);
+            CHECK_NEAR(m->finish.phong, 0.5, 0);
+            l2 = layer_of(&ps, m);
+            if (CHECK(l2 != NULL)) {
+                CHECK_NEAR(l2->pigment.color[0].t, 0.5, 0);
+                CHECK_NEAR(l2->finish.phong, 0, 0);
+                l3 = layer_of(&ps, l2);
+                if (CHECK(l3 != NULL)) {
+                    CHECK_NEAR(l3->pigment.color[0].r, 1, 0);
+                    CHECK(layer_of(&ps, l3) == NULL);
+                }
+            }
+            pov_scene_free(&ps);
+        } else check_note("%s", err);
+    }
+    check_case(NULL);
+    /* a layered identifier moved by its use, by a texture's transform and by the object's,
+       in every layer, and the identifier itself left alone */
+    if (CHECK(load("#declare T = texture { pigment { gradient x } } texture { pigment { gradient x color_map { "
+                   "[0 rgbt <1, 0, 0, 0.5>] [1 rgbt <0, 0, 1, 0.5>] } } }\n"
+                   "sphere { 0, 1 texture { T scale 2 } translate x }\nsphere { 0, 1 texture { T } }",
+                   &ps, err, sizeof err) == 0)) {
+        const rt_material *a = &ps.scene->materials[ps.scene->objects[0].material];
+        const rt_material *b = &ps.scene->materials[ps.scene->objects[1].material];
+        rt_rgbft c;
+        if (CHECK(a->layer_below && b->layer_below)) {
+            c = rt_pigment_eval(&a->pigment, rt_vec(1.5, 0, 0));        /* (1.5 - 1) / 2 */
+            CHECK_NEAR(c.r, 0.75, 1e-6);
+            c = rt_pigment_eval(&layer_of(&ps, a)->pigment, rt_vec(1.5, 0, 0));
+            CHECK_NEAR(c.r, 0.25, 1e-6);
+            c = rt_pigment_eval(&layer_of(&ps, b)->pigment, rt_vec(0.5, 0, 0));
+            CHECK_NEAR(c.r, 0.5, 1e-6);
+        }
+        pov_scene_free(&ps);
+    } else check_note("%s", err);
+}
+
 static void test_errors(void)
 {
     CHECK_ERR("sphere { 0, 1 } isosurface { }", "t.pov:1:17: 'isosurface' is not supported by rt");
@@ -267,8 +329,6 @@ static void test_errors(void)
     CHECK_ERR("#declare A[2] = 1;", "t.pov:1:11: 'A' is not an array: declare it with array[N] first");
     CHECK_ERR("#fopen F \"x\" read", "t.pov:1:1: '#fopen' is not supported by rt");
     /* what rt.h cannot represent */
-    CHECK_ERR("sphere { 0, 1 texture { pigment { rgb 1 } } texture { pigment { rgb 0 } } }",
-              "t.pov:1:45: layered textures (a second texture) are not supported by rt");
     CHECK_ERR("mesh { triangle { 0, x, y texture { pigment { rgb 1 } } } }",
               "t.pov:1:27: a texture per mesh triangle is not supported by rt");
     CHECK_ERR("mesh2 { vertex_vectors { 3, 0, x, y } uv_vectors { 1, <0, 0> } }",
@@ -474,8 +534,6 @@ static void test_deferred(void)
         CHECK_NEAR(v[0], 2, 0);
     CHECK_ERR("#declare T = texture { pigment { rgb 1 } #if (1) finish { irid } #end }\nsphere { 0, 1 texture { T } }",
               "t.pov:2:25: 'T' cannot be used: its declaration at t.pov:1:1 uses 'irid', which is not supported by rt");
-    CHECK_ERR("#declare T = texture { pigment { rgb 1 } } texture { pigment { rgbt 1 } }\nsphere { 0, 1 texture { T } }",
-              "t.pov:2:25: 'T' cannot be used: its declaration at t.pov:1:1 uses layered textures (a second texture), which are not supported by rt");
     /* what is not an unsupported feature stays an error where it is */
     CHECK_ERR("#declare T = texture { pigment { rgb 1 } finish { phong } }",
               "t.pov:1:57: expected a numeric expression, found '}'");
@@ -1418,6 +1476,7 @@ int main(int argc, char **argv)
     RUN(test_expressions);
     RUN(test_colours);
     RUN(test_srgb);
+    RUN(test_layered_textures);
     RUN(test_errors);
     RUN(test_warnings);
     RUN(test_deferred);

@@ -64,6 +64,7 @@ int pv_material_id(pv_emitter *E, const pv_texture *tex, pv_mat texw, const pv_i
         m.pigment.color[1] = m.pigment.color[0];
     }
     m.finish = tex->fin.f;
+    if (tex->below) m.layer_below = 1 + pv_material_id(E, tex->below, texw, in);
     m.interior = in ? in->in : rt_material_default().interior;
     if (tex->fin.has_ior) m.interior.ior = (float)tex->fin.ior;   /* old syntax, moved as POV-Ray does */
     h = pv_hash((const char *)&m, sizeof m);

@@ -447,8 +447,10 @@ int pv_rvalue(pv_parser *P, pv_sym *out)
         case K_texture: {
             pv_texture *t = pv_texture_new(P);
             pv_parse_texture(P, t);
-            if (pv_layer_follows(P))
-                pv_unsupported(P, &P->raw.pos, "layered textures (a second texture)", "are not supported by rt");
+            while (pv_layer_follows(P)) {
+                pv_next(P);
+                t = pv_texture_layer(P, t);
+            }
             out->type = S_TEXTURE; out->ptr = t;
             return out->type;
         }

@@ -27,10 +27,10 @@ pv_node *pv_node_copy(pv_parser *P, const pv_node *src)
     return n;
 }
 
-static void pv_node_transform(pv_node *n, pv_mat t)
+static void pv_node_transform(pv_parser *P, pv_node *n, pv_mat t)
 {
     pv_compose(n->m, t, n->m);
-    if (n->tex) pv_pigment_transform(&n->tex->pig, t);   /* textures move with the object */
+    if (n->tex) pv_texture_transform(P, n->tex, t);     /* textures move with the object */
 }
 
 static int pv_optional_bool(pv_parser *P)
@@ -59,7 +59,7 @@ int pv_object_mod(pv_parser *P, pv_node *n)
     if (pv_is_transform_kw(kw)) {
         pv_mat t;
         pv_transform_op(P, kw, t);
-        pv_node_transform(n, t);
+        pv_node_transform(P, n, t);
         return 1;
     }
     switch (kw) {
@@ -72,9 +72,7 @@ int pv_object_mod(pv_parser *P, pv_node *n)
         pv_parse_finish(P, &n->tex->fin);
         return 1;
     case K_texture:
-        if (n->tex) pv_unsupported(P, &pos, "layered textures (a second texture)", "are not supported by rt");
-        n->tex = pv_texture_new(P);
-        pv_parse_texture(P, n->tex);
+        n->tex = pv_texture_layer(P, n->tex);
         return 1;
     case K_interior:
         if (!n->in) n->in = pv_interior_new(P);

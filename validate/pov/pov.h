@@ -92,7 +92,10 @@ THE SUBSET
    inside it); no_radiosity, split_union and hierarchy are read and have no effect on the
    image (they only concern radiosity and bounding). Textures follow POV-Ray: pigment and finish
    modify the object's texture in place, a union's texture goes to its children that have
-   none, and textures move with the transforms that follow them.
+   none, and textures move with the transforms that follow them. Layered textures (several
+   texture { } on an object, in a #declare or a material; the last one is the top layer)
+   are shaded layer by layer as POV-Ray 3.7 does (rt.h's LAYERED MATERIALS); transforms
+   move every layer.
    Pigments: a colour, or a pattern: agate, boxed, bozo, brick, bumps, cells, checker,
    crackle, cylindrical, dents, gradient V, granite, hexagon, leopard, marble, onion,
    planar, quilted, radial, ripples, spherical, spotted, waves, wood, wrinkles, with their
@@ -116,7 +119,7 @@ THE SUBSET
    Interior: ior, fade_distance, fade_power, fade_color.
 
    Not representable in rt.h, and therefore errors: a cone with a negative radius, a torus
-   with a negative major radius, layered textures, textures per mesh triangle, backside diffuse, crand, caustics,
+   with a negative major radius, textures per mesh triangle, backside diffuse, crand, caustics,
    dispersion, refraction other than 1, +UA-style alpha output, normals
    (bumps), pigment_map, pigments inside a colour list, a color_map on checker, hexagon or
    brick, warp, every other object, pattern and light

@@ -163,7 +163,9 @@ typedef struct pv_finish {
     double ior;
 } pv_finish;
 
-typedef struct pv_texture { pv_pigment pig; pv_finish fin; pv_pos pos; } pv_texture;
+/* below: the layer beneath (layered textures: the last texture given is the top), shared
+   with the identifier it came from until pv_texture_own_layers() copies it */
+typedef struct pv_texture { pv_pigment pig; pv_finish fin; pv_pos pos; struct pv_texture *below; } pv_texture;
 typedef struct pv_interior { rt_interior in; pv_pos pos; } pv_interior;
 typedef struct pv_material { pv_texture *tex; pv_interior *in; } pv_material;
 
@@ -391,6 +393,9 @@ void pv_finish_default(pv_finish *F);
 void pv_parse_finish(pv_parser *P, pv_finish *F);
 pv_texture *pv_texture_new(pv_parser *P);
 void pv_parse_texture(pv_parser *P, pv_texture *T);
+void pv_texture_own_layers(pv_parser *P, pv_texture *T);
+void pv_texture_transform(pv_parser *P, pv_texture *T, pv_mat t);
+pv_texture *pv_texture_layer(pv_parser *P, pv_texture *below);
 pv_interior *pv_interior_new(pv_parser *P);
 void pv_parse_interior(pv_parser *P, pv_interior *I);
 void pv_parse_material(pv_parser *P, pv_material *M);

@@ -212,7 +212,37 @@ pv_texture *pv_texture_new(pv_parser *P)
     return T;
 }
 
-/* texture { ... }, modifying *T; P->tok is 'texture' */
+/* Copies the layers beneath T, which may be an identifier's, so that T's can change. */
+void pv_texture_own_layers(pv_parser *P, pv_texture *T)
+{
+    for (; T->below; T = T->below) {
+        pv_texture *c = (pv_texture *)pv_alloc(P, sizeof *c);
+        *c = *T->below;
+        T->below = c;
+    }
+}
+
+/* A texture { ... } at P->tok (itself perhaps layered) laid over below (NULL: none); the
+   new top layer. */
+pv_texture *pv_texture_layer(pv_parser *P, pv_texture *below)
+{
+    pv_texture *T = pv_texture_new(P), *t;
+    pv_parse_texture(P, T);
+    if (!below) return T;
+    pv_texture_own_layers(P, T);
+    for (t = T; t->below; t = t->below) continue;
+    t->below = below;
+    return T;
+}
+
+/* A transform of a texture: all its layers */
+void pv_texture_transform(pv_parser *P, pv_texture *T, pv_mat t)
+{
+    pv_texture_own_layers(P, T);
+    for (; T; T = T->below) pv_pigment_transform(&T->pig, t);
+}
+
+/* texture { ... }, modifying *T (its top layer, but for transforms); P->tok is 'texture' */
 void pv_parse_texture(pv_parser *P, pv_texture *T)
 {
     int first = 1;
@@ -236,7 +266,7 @@ void pv_parse_texture(pv_parser *P, pv_texture *T)
             if (pv_is_transform_kw(P->tok.kw)) {
                 pv_mat t;
                 pv_transform_op(P, P->tok.kw, t);
-                pv_pigment_transform(&T->pig, t);
+                pv_texture_transform(P, T, t);
                 continue;
             }
         }
@@ -319,9 +349,7 @@ void pv_parse_material(pv_parser *P, pv_material *M)
         first = 0;
         if (P->tok.type == TK_KW) {
             if (P->tok.kw == K_texture) {
-                if (M->tex) pv_unsupported(P, &P->tok.pos, "layered textures (a second texture)", "are not supported by rt");
-                M->tex = pv_texture_new(P);
-                pv_parse_texture(P, M->tex);
+                M->tex = pv_texture_layer(P, M->tex);
                 continue;
             }
             if (P->tok.kw == K_interior) {
@@ -332,7 +360,7 @@ void pv_parse_material(pv_parser *P, pv_material *M)
             if (pv_is_transform_kw(P->tok.kw)) {
                 pv_mat t;
                 pv_transform_op(P, P->tok.kw, t);
-                if (M->tex) pv_pigment_transform(&M->tex->pig, t);
+                if (M->tex) pv_texture_transform(P, M->tex, t);
                 continue;
             }
         }
