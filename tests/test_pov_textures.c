@@ -1,0 +1,187 @@
+/* The scene reader's blend maps and texture composition through build/rt against fresh
+   POV-Ray renders, pixel by pixel:
+   - color_map entries out of order (POV-Ray keeps them where they are and walks the list
+     from the start, so an entry lower than one before it shows only where the walk reaches
+     it), flat-lit so that the pixel is the map's colour: every pixel must be POV-Ray's to
+     the half-float bit;
+   - layered textures: each layer's ambient, diffuse and highlights through the filter and
+     transmit of the layers above, reflections, conserve_energy, refraction, shadows through
+     the layers, the layers' transforms (object, texture, identifier), layered texture and
+     material identifiers, the pre-3.7 opacity and the adc_bailout cut-off, and woods of
+     POV-Ray's woods.inc: at least 99.9 % of the pixels within one half-float step.
+
+   build/rt must exist (make builds it first); RT_BIN names another. */
+#define _POSIX_C_SOURCE 200809L
+#define RT_IMPLEMENTATION
+#include "rt.h"
+#define RT_IMAGE_STATIC
+#define RT_IMAGE_IMPLEMENTATION
+#include "rt_image.h"
+#include "check.h"
+#include "povray.h"
+#include "rt_run.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+/* a strip across a plane with gradient x from 0 to 1.2, seen flat (ambient 1) */
+#define MAP_SCENE(map)                                                                         \
+    "#version 3.7;\n"                                                                          \
+    "global_settings { assumed_gamma 1.0 }\n"                                                  \
+    "camera { orthographic location <0.6, 0.5, -2> look_at <0.6, 0.5, 0> right 1.2 * x up 0.01 * y }\n" \
+    "plane { z, 0 pigment { gradient x color_map { " map " } } finish { ambient 1 diffuse 0 } }\n"
+
+static const char stage[] =
+    "#version 3.7;\n"
+    "global_settings { assumed_gamma 1.0 }\n"
+    "camera { location <0.3, 2.1, -4.7> look_at <0, 0.2, 0> }\n"
+    "light_source { <3.1, 6.3, -4.2> rgb 1 }\n"
+    "plane { y, -1.01 pigment { checker rgb 0.9, rgb <0.2, 0.3, 0.6> scale 0.71 } }\n";
+
+/* the objects of the layered cases, in stage */
+#define TWO_LAYERS                                                                                     \
+    "sphere { 0, 1\n"                                                                                   \
+    "  texture { pigment { rgb <1, 0.3, 0.2> } finish { phong 0.5 } }\n"                                \
+    "  texture { pigment { gradient y color_map { [0 rgbf <0.2, 0.9, 0.3, 0.6>] [0.5 rgbt <1, 1, 1, 1>] [1 rgb <0, 0, 1>] }\n" \
+    "    scale 0.5 } finish { specular 0.6 roughness 0.02 ambient 0.2 } } }\n"
+#define THREE_LAYERS                                                                                   \
+    "sphere { <-0.8, 0, 0>, 0.9\n"                                                                      \
+    "  texture { pigment { rgb <1, 0.3, 0.2> } finish { phong 0.5 reflection 0.3 } }\n"                 \
+    "  texture { pigment { bozo color_map { [0 rgbf <0.2, 0.9, 0.3, 0.6>] [0.5 rgbt <1, 1, 1, 0.8>] [1 rgb <0, 0, 1>] }\n" \
+    "    scale 0.3 } finish { specular 0.6 roughness 0.02 reflection { 0.1, 0.5 } } } }\n"                \
+    "sphere { <1.1, 0, 0>, 0.9\n"                                                                       \
+    "  texture { pigment { rgbf <1, 0.3, 0.2, 0.5> } finish { phong 0.5 } }\n"                          \
+    "  texture { pigment { rgbt <0.2, 0.9, 0.3, 0.4> } }\n"                                             \
+    "  texture { pigment { rgbf <0.2, 0.5, 1, 0.7> } finish { reflection 0.2 } } }\n"
+
+static const struct {
+    const char *label;
+    const char *scene;             /* a whole scene, or */
+    const char *object;            /* objects in stage */
+    int old;                       /* the stage without #version */
+    int w, h, exact;               /* exact: every pixel equal, else 99.9 % within 1 step */
+} cases[] = {
+    {"color_map, one entry back",
+     MAP_SCENE("[0 rgb <1, 0, 0>] [0.5 rgb <0, 1, 0>] [0.3 rgb <0, 0, 1>] [0.7 rgb <1, 1, 0>] [0.6 rgb <0, 1, 1>] [1 rgb 1]"),
+     NULL, 0, 1000, 2, 1},
+    {"color_map, entries far back",
+     MAP_SCENE("[0.5 rgb <1, 0, 0>] [0.2 rgb <0, 1, 0>] [0.8 rgb <0, 0, 1>] [0.1 rgb 1] [1 rgb <1, 1, 0>]"), NULL, 0, 1000,
+     2, 1},
+    {"color_map, the last entry back", MAP_SCENE("[0 rgb <1, 0, 0>] [1 rgb <0, 1, 0>] [0.5 rgb <0, 0, 1>]"), NULL, 0, 1000, 2,
+     1},
+    {"color_map, the first entry above the rest",
+     MAP_SCENE("[0.7 rgb <1, 0, 0>] [0.3 rgb <0, 1, 0>] [0.3 rgb <0, 0, 1>] [0.6 rgb <1, 0, 1>]"), NULL, 0, 1000, 2, 1},
+    {"color_map out of order, filter and transmit",
+     MAP_SCENE("[0.25 rgbt <1, 0, 0, 0.5>] [0.75 rgbf <0, 1, 0, 0.3>] [0.5 rgb <0, 0, 1>] [0.9 rgb 0.5] [0.8 rgb <0, 1, 1>]"),
+     NULL, 0, 1000, 2, 1},
+    {"two layers, a pattern on top", NULL, TWO_LAYERS, 0, 160, 120, 0},
+    {"three transparent layers, reflection, shadow", NULL, THREE_LAYERS, 0, 160, 120, 0},
+    {"no #version: the old opacity", NULL, THREE_LAYERS, 1, 160, 120, 0},
+    {"layers with fresnel, conserve_energy, ior; adc_bailout", NULL,
+     "global_settings { adc_bailout 0.1 }\n"
+     "sphere { <-0.8, 0, 0>, 0.9\n"
+     "  texture { pigment { rgb <1, 0.3, 0.2> } finish { phong 0.5 } }\n"
+     "  texture { pigment { gradient x color_map { [0 rgbt <0.2, 0.9, 0.3, 0.05>] [1 rgbt <1, 1, 1, 0.3>] }\n"
+     "    scale 2 translate -1.7 * x } finish { ambient 0.2 } } }\n"
+     "sphere { <1.1, 0, 0>, 0.9\n"
+     "  texture { pigment { rgbf <1, 0.3, 0.2, 0.5> } finish { reflection { 0.2, 1 fresnel } conserve_energy } }\n"
+     "  texture { pigment { rgbt <0.2, 0.9, 0.3, 0.4> } finish { reflection { 0.1 metallic } } }\n"
+     "  texture { pigment { rgbf <0.2, 0.5, 1, 0.7> } finish { reflection { 0, 0.8 fresnel } conserve_energy } }\n"
+     "  interior { ior 1.5 } }\n",
+     0, 160, 120, 0},
+    {"layered identifiers and transforms", NULL,
+     "#declare L = texture { pigment { bozo color_map { [0 rgb <1, 0.5, 0>] [1 rgb <0, 0.4, 1>] } scale 0.4 } }\n"
+     "  texture { pigment { gradient y color_map { [0 rgbt 1] [0.5 rgbf <0.3, 1, 0.3, 0.4>] [1 rgbt 1] } scale 0.3 }\n"
+     "    finish { phong 0.8 } };\n"
+     "#declare M = material { texture { pigment { rgb <0.8, 0.8, 0.2> } }\n"
+     "  texture { pigment { radial frequency 8 color_map { [0.5 rgbt 1] [0.5 rgb <0.6, 0, 0.6>] } } } scale 0.5 };\n"
+     "plane { y, -1 texture { L scale 2 rotate y * 20 } }\n"
+     "sphere { <-0.9, 0, 0>, 0.9 texture { L } rotate z * 30 scale <1, 1.2, 1> }\n"
+     "sphere { <1.1, 0, 0>, 0.9 material { M rotate x * 20 } }\n"
+     "box { <-0.4, -1, 1>, <0.6, 1.5, 2> texture { L } texture { pigment { checker rgbt 1, rgbf <1, 0, 0, 0.5> scale 0.25 } } }\n",
+     0, 160, 120, 0},
+    {"woods.inc: T_Wood10, T_Wood35 (layered), T_Wood32 (a map out of order)", NULL,
+     "#include \"woods.inc\"\n"
+     "box { <-1.6, -1, -0.7>, <0, 0.6, 0.7> texture { T_Wood10 scale 0.5 rotate y * 30 } }\n"
+     "sphere { <0.9, 0, -0.5>, 0.6 texture { T_Wood35 rotate x * 60 } }\n"
+     "sphere { <0.9, 0, 1>, 0.7 texture { T_Wood32 rotate <10, 70, 0> } }\n",
+     0, 160, 120, 0},
+};
+
+static void compare(int i)
+{
+    char scene[8192], cmd[3000];
+    float *a = NULL, *b = NULL;
+    int aw, ah, bw, bh, rc, w = cases[i].w, h = cases[i].h;
+    size_t n, k, exact = 0;
+    povray_diff d;
+    check_case("%s", cases[i].label);
+    if (cases[i].scene) snprintf(scene, sizeof scene, "%s", cases[i].scene);
+    else snprintf(scene, sizeof scene, "%s%s", stage + (cases[i].old ? strlen("#version 3.7;\n") : 0), cases[i].object);
+    n = (size_t)w * h;
+    if (!write_file("s.pov", scene)) return;
+    snprintf(cmd, sizeof cmd, "+Is.pov +Opov.exr +FE +W%d +H%d -A", w, h);
+    if (!CHECK(povray_run(tmpdir, cmd) == 0)) { check_note("povray failed, see %s/povray.log", tmpdir); return; }
+    snprintf(cmd, sizeof cmd, "cd '%s' && '%s' +Is.pov +Ort.exr +FE +W%d +H%d -A -D -V -GA > rt.out 2>&1", tmpdir, rt_bin, w, h);
+    rc = system(cmd);
+    if (!CHECK(WIFEXITED(rc) && WEXITSTATUS(rc) == 0)) { check_note("rt failed, see %s/rt.out", tmpdir); return; }
+    a = read_image("rt.exr", &aw, &ah);
+    b = read_image("pov.exr", &bw, &bh);
+    if (CHECK(a && b && aw == w && ah == h && bw == w && bh == h)) {
+        d = povray_compare(a, b, n);
+        for (k = 0; k < n; k++)
+            exact += vm_half_steps(a[3 * k], b[3 * k]) == 0 && vm_half_steps(a[3 * k + 1], b[3 * k + 1]) == 0 &&
+                     vm_half_steps(a[3 * k + 2], b[3 * k + 2]) == 0;
+        printf("  %-56s max |rt - POV-Ray| %.3g, %7.3f %% within 1 half step, %7.3f %% equal\n", cases[i].label, d.max_abs,
+               100.0 * d.within1 / n, 100.0 * exact / n);
+        if (cases[i].exact) {
+            if (!CHECK(exact == n)) check_note("%lu of %lu pixels equal", (unsigned long)exact, (unsigned long)n);
+        } else if (!CHECK(d.within1 >= 0.999 * n)) {
+            check_note("%lu of %lu pixels within 1 step, %lu within 2", (unsigned long)d.within1, (unsigned long)n,
+                       (unsigned long)d.within2);
+        }
+    }
+    rt_image_free(a);
+    rt_image_free(b);
+}
+
+static void test_textures_vs_povray(void)
+{
+    int i;
+    if (!povray_needed()) return;
+    printf("blend maps and layered textures, no antialiasing:\n");
+    for (i = 0; i < (int)(sizeof cases / sizeof *cases); i++) compare(i);
+}
+
+int main(int argc, char **argv)
+{
+    const char *t = getenv("TMPDIR"), *bin = getenv("RT_BIN");
+    char cwd[800];
+    check_init(argc, argv);
+    if (!getcwd(cwd, sizeof cwd)) return 1;
+    if (bin && *bin) snprintf(rt_bin, sizeof rt_bin, "%s", bin);
+    else snprintf(rt_bin, sizeof rt_bin, "%s/build/rt", cwd);
+    if (!COMPARE_HERE) {
+        /* they test build/rt, which is the same program whatever this test was compiled with */
+        printf("the comparisons with POV-Ray run in the gcc configuration only\n");
+        return check_summary("pov_textures");
+    }
+    if (!check_listing() && access(rt_bin, X_OK) != 0) {
+        printf("FAIL: %s is missing (make build/rt)\n", rt_bin);
+        CHECK(0);
+        return check_summary("pov_textures");
+    }
+    snprintf(tmpdir, sizeof tmpdir, "%s/rt_test_textures_XXXXXX", t && *t ? t : "/tmp");
+    if (!CHECK(mkdtemp(tmpdir) != NULL)) return check_summary("pov_textures");
+    RUN(test_textures_vs_povray);
+    {
+        char cmd[800];
+        snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir);
+        CHECK(system(cmd) == 0);
+    }
+    return check_summary("pov_textures");
+}
