@@ -2377,9 +2377,12 @@ RTDEF rt_result rt_scene_commit(rt_scene *s)
     for (i = 0; i < s->nlights; i++)
         if (!s->lights[i].shadowless) f |= RT_FEATURE_SHADOWS;
     for (i = 0; i < s->nobjects; i++) {
-        const rt_material *m = &s->materials[s->objects[i].material];
-        if (rt__cnonzero(m->finish.reflection_min) || rt__cnonzero(m->finish.reflection_max))
-            f |= RT_FEATURE_REFLECTION;
+        const rt_material *m = &s->materials[s->objects[i].material], *l;
+        for (l = m;; l = &s->materials[l->layer_below - 1]) {  /* a reflection in any layer */
+            if (rt__cnonzero(l->finish.reflection_min) || rt__cnonzero(l->finish.reflection_max))
+                f |= RT_FEATURE_REFLECTION;
+            if (!l->layer_below) break;
+        }
 #ifndef RT_NO_REFRACTION
         if (rt__material_transparent(m)) {
             f |= RT_FEATURE_TRANSMISSION;

@@ -286,7 +286,13 @@ static void test_layered_textures(void)
 static void test_errors(void)
 {
     CHECK_ERR("sphere { 0, 1 } isosurface { }", "t.pov:1:17: 'isosurface' is not supported by rt");
-    CHECK_ERR("sphere { 0 1 pigment { bozo pigment_map { } } }", "t.pov:1:29: 'pigment_map' is not supported by rt");
+    CHECK_ERR("sphere { 0 1 pigment { bozo pigment_map { } } }", "t.pov:1:29: a pigment_map needs at least one entry");
+    CHECK_ERR("sphere { 0 1 pigment { pigment_map { [0 rgb 1] } } }", "t.pov:1:24: a pigment_map needs a pattern before it");
+    CHECK_ERR("sphere { 0 1 pigment { bozo pigment_map { [0 rgb 1 } } }",
+              "t.pov:1:52: expected a colour, a pattern, a pattern modifier, a transform or ']' in the pigment_map entry, found '}'");
+    CHECK_ERR("sphere { 0 1 pigment { average } }", "t.pov:1:24: average needs a pigment_map");
+    CHECK_ERR("sphere { 0 1 pigment { average color_map { [0 rgb 1] } } }",
+              "t.pov:1:32: average takes a pigment_map, not a color_map");
     CHECK_ERR("sphere { 0, 1 normal { bumps } }", "t.pov:1:15: 'normal' is not supported by rt");
     CHECK_ERR("light_source { 0, 1 projected_through { sphere { 0, 1 } } }", "t.pov:1:21: 'projected_through' is not supported by rt");
     CHECK_ERR("light_source { 0, 1 cylinder falloff 0 }", "t.pov:1:1: a cylinder light needs a falloff above 0 (have 0)");
@@ -1138,8 +1144,8 @@ static void test_patterns(void)
     CHECK_ERR("sphere { 0, 1 pigment { checker color_map { [0 rgb 1] } } }",
               "t.pov:1:33: a color_map with checker is not supported by rt (only a list of colours)");
     CHECK_ERR("sphere { 0, 1 pigment { color_map { [0 rgb 1] } } }", "t.pov:1:25: a color_map needs a pattern before it");
-    CHECK_ERR("sphere { 0, 1 pigment { hexagon pigment { rgb 1 } } }",
-              "t.pov:1:33: a pigment inside hexagon is not supported by rt (only colours)");
+    CHECK_ERR("sphere { 0, 1 pigment { hexagon texture { pigment { rgb 1 } } } }",
+              "t.pov:1:33: a texture inside hexagon is not supported by rt (only colours and pigments)");
     CHECK_ERR("sphere { 0, 1 pigment { bozo scale 1e-160 } scale 1e-160 }",
               "t.pov:1:25: the pigment's transform is singular");
     /* POV-Ray's limit: 256 entries */

@@ -8,7 +8,10 @@
      transmit of the layers above, reflections, conserve_energy, refraction, shadows through
      the layers, the layers' transforms (object, texture, identifier), layered texture and
      material identifiers, the pre-3.7 opacity and the adc_bailout cut-off, and woods of
-     POV-Ray's woods.inc: at least 99.9 % of the pixels within one half-float step.
+     POV-Ray's woods.inc;
+   - pigment_map, average and the pigment lists of checker, hexagon and brick: the entries move with every transform of their owner and
+     are evaluated where the owner's turbulence moved the point;
+   at least 99.9 % of the pixels within one half-float step.
 
    build/rt must exist (make builds it first); RT_BIN names another. */
 #define _POSIX_C_SOURCE 200809L
@@ -58,6 +61,8 @@ static const char stage[] =
     "  texture { pigment { rgbt <0.2, 0.9, 0.3, 0.4> } }\n"                                             \
     "  texture { pigment { rgbf <0.2, 0.5, 1, 0.7> } finish { reflection 0.2 } } }\n"
 
+#define JADE "#declare Jade = pigment { marble turbulence 0.5 color_map { [0 rgb <0.2, 0.6, 0.3>] [1 rgb <0.1, 0.3, 0.1>] } }\n"
+
 static const struct {
     const char *label;
     const char *scene;             /* a whole scene, or */
@@ -93,6 +98,10 @@ static const struct {
      "  texture { pigment { rgbf <0.2, 0.5, 1, 0.7> } finish { reflection { 0, 0.8 fresnel } conserve_energy } }\n"
      "  interior { ior 1.5 } }\n",
      0, 160, 120, 0},
+    {"a reflection in the lower layer only", NULL,
+     "sphere { 0, 1 texture { pigment { rgb <1, 0.3, 0.2> } finish { reflection 0.5 } }\n"
+     "  texture { pigment { gradient y color_map { [0 rgbt <0.2, 0.9, 0.3, 0.6>] [0.5 rgbt 1] } scale 0.5 } } }\n",
+     0, 160, 120, 0},
     {"layered identifiers and transforms", NULL,
      "#declare L = texture { pigment { bozo color_map { [0 rgb <1, 0.5, 0>] [1 rgb <0, 0.4, 1>] } scale 0.4 } }\n"
      "  texture { pigment { gradient y color_map { [0 rgbt 1] [0.5 rgbf <0.3, 1, 0.3, 0.4>] [1 rgbt 1] } scale 0.3 }\n"
@@ -109,6 +118,30 @@ static const struct {
      "box { <-1.6, -1, -0.7>, <0, 0.6, 0.7> texture { T_Wood10 scale 0.5 rotate y * 30 } }\n"
      "sphere { <0.9, 0, -0.5>, 0.6 texture { T_Wood35 rotate x * 60 } }\n"
      "sphere { <0.9, 0, 1>, 0.7 texture { T_Wood32 rotate <10, 70, 0> } }\n",
+     0, 160, 120, 0},
+    {"pigment_map: pattern, colour, checker and transparent entries, transforms", NULL,
+     JADE
+     "sphere { <-1, 0, 0>, 0.9 pigment { gradient x scale 0.5 pigment_map { [0.2 Jade] [0.4 radial frequency 10 rotate x * 90]\n"
+     "  [0.6 rgbt <1, 0, 0, 0.5>] [0.8 checker rgb 1, rgb <0, 0, 1> scale 0.2] } rotate z * 20 } }\n"
+     "sphere { <1, 0, 0>, 0.9 texture { pigment { gradient y pigment_map { [0.2 Jade] [0.6 rgbt <0, 0, 1, 0.7>] } rotate z * 30 }\n"
+     "  scale 0.7 } translate y * 0.2 }\n",
+     0, 160, 120, 0},
+    {"pigment_map: the entries at the point the turbulence moved", NULL,
+     JADE
+     "sphere { <-1, 0, 0>, 0.9 pigment { gradient x turbulence 0.4 scale 0.5 pigment_map { [0.2 Jade] [0.6 bozo scale 0.2] } } }\n"
+     "sphere { <1, 0, 0>, 0.9 pigment { marble turbulence 0.4 scale 0.5 pigment_map { [0.2 Jade] [0.6 bozo scale 0.2] } } }\n",
+     0, 160, 120, 0},
+    {"checker, hexagon, brick with pigments (black where left out), turbulence", NULL,
+     JADE
+     "sphere { <-1.2, 0, 0>, 0.7 pigment { checker pigment { bozo scale 0.1 } scale 0.3 turbulence 0.3 } finish { phong 1 } }\n"
+     "sphere { <0.2, 0, 0>, 0.7 pigment { hexagon pigment { Jade } pigment { rgbt <1, 0, 0, 0.5> } scale 0.3 rotate x * -60 } }\n"
+     "sphere { <1.6, 0, 0>, 0.7 pigment { brick pigment { bozo scale 0.1 } scale 0.1 } }\n"
+     "box { <-2, -1, 1>, <2, 1, 1.5> pigment { checker pigment { Jade } pigment { radial frequency 10 rotate x * 90 } } }\n",
+     0, 160, 120, 0},
+    {"average pigment_map", NULL,
+     JADE
+     "sphere { <0, 0, 0>, 0.9 pigment { average pigment_map { [1 Jade] [3 radial frequency 10 rotate x * 90]\n"
+     "  [0.5 rgbf <1, 0.5, 0, 0.4>] } } finish { phong 0.5 } }\n",
      0, 160, 120, 0},
 };
 

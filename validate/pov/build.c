@@ -40,29 +40,10 @@ int pv_material_id(pv_emitter *E, const pv_texture *tex, pv_mat texw, const pv_i
     rt_material m;
     unsigned h;
     size_t i;
-    int k, id;
+    int id;
     memset(&m, 0, sizeof m);           /* padding too: materials are compared as bytes */
     if (!tex) { tex = &P->deftex; texw = NULL; }
-    m.pigment.type = tex->pig.checker ? RT_PIGMENT_CHECKER : RT_PIGMENT_SOLID;
-    for (k = 0; k < 2; k++) {
-        const double *c = tex->pig.c[k];
-        m.pigment.color[k].r = (float)c[0]; m.pigment.color[k].g = (float)c[1];
-        m.pigment.color[k].b = (float)c[2]; m.pigment.color[k].f = (float)c[3];
-        m.pigment.color[k].t = (float)c[4];
-    }
-    m.pigment.scale = rt_vec(1, 1, 1);
-    if (pv_pigment_program(P, &tex->pig, texw, &m.pigment)) {
-        m.pigment.type = RT_PIGMENT_SOLID;   /* pattern pigments: pigment.c */
-        memset(m.pigment.color, 0, sizeof m.pigment.color);
-    } else if (tex->pig.checker) {
-        pv_mat w;
-        memcpy(w, tex->pig.m, sizeof w);
-        if (texw) pv_compose(w, texw, w);
-        m.pigment.scale = rt_vec(w[0][0], w[1][1], w[2][2]);
-        m.pigment.translate = rt_vec(w[0][3], w[1][3], w[2][3]);
-    } else {
-        m.pigment.color[1] = m.pigment.color[0];
-    }
+    pv_rt_pigment(P, &tex->pig, texw, &m.pigment);
     m.finish = tex->fin.f;
     if (tex->below) m.layer_below = 1 + pv_material_id(E, tex->below, texw, in);
     m.interior = in ? in->in : rt_material_default().interior;

@@ -24,7 +24,7 @@ static const char *const pv_keyword_names[] = {
 static const char *const pv_unsupported_words[] = {
     "aa_level", "aa_threshold", "absorption", "accuracy", "all", "all_intersections", "alpha",
     "altitude", "always_sample", "anisotropy", "aoi", "append", "arc_angle", "ascii",
-    "autostop", "average", "b_spline", "bezier_spline", "bicubic_patch", "black_hole", "blob",
+    "autostop", "b_spline", "bezier_spline", "bicubic_patch", "black_hole", "blob",
     "bmp", "bounded_by", "brightness", "bump_map", "bump_size", "charset", "clipped_by",
     "collect", "component", "composite", "conic_sweep", "contained_by", "coords", "count",
     "crand", "cube", "cubic", "cubic_spline", "cutaway_textures", "datetime", "density",
@@ -42,7 +42,7 @@ static const char *const pv_unsupported_words[] = {
     "minimum_reuse", "mm_per_unit", "natural_spline", "nearest_count", "no_bump_scale",
     "no_image", "no_reflection", "normal", "normal_map", "now", "number_of_sides",
     "number_of_tiles", "once", "orientation", "ovus", "parametric", "pass_through", "pattern",
-    "pavement", "pgm", "pigment_map", "pigment_pattern", "png", "poly", "polygon", "polynomial",
+    "pavement", "pgm", "pigment_pattern", "png", "poly", "polygon", "polynomial",
     "pot", "ppm", "precision", "precompute", "premultiplied", "pretrace_end", "pretrace_start",
     "prism", "prod", "pwr", "quadratic_spline", "quartic", "quaternion", "rainbow", "ratio",
     "reciprocal", "recursion_limit", "repeat", "samples", "save_file", "sblue", "scattering",

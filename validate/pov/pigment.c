@@ -18,6 +18,11 @@ typedef struct pv_patpig {
     pov_color_map map;
     double inv[3][4];              /* world to pattern space */
     const pov_pattern_tables *tables;
+    int blend;                     /* 0: map; 1: a pigment_map (pat, sub); 2: average (sub) */
+    int nsub;                      /* the pigments of a pigment_map, after this block */
+    const rt_pigment *sub;         /* (it points into this block, so no two are equal) */
+    const float *subpos;           /* their positions, or average's weights */
+    double fwd[3][4];              /* a pigment_map: pattern space to world */
 } pv_patpig;
 
 struct pv_patterns {
@@ -132,6 +137,37 @@ void pv_parse_color_map(pv_parser *P, pov_color_map *map)
     pv_leave(P);
 }
 
+/* pigment_map { [v pigment items] ... }: P->tok is pigment_map. With average the values
+   are weights. */
+static void pv_parse_pigment_map(pv_parser *P, pv_pigment *pg)
+{
+    pv_pos start = P->tok.pos;
+    pv_pigmap *pm = (pv_pigmap *)pv_zalloc(P, sizeof *pm);
+    size_t cap = 0;
+    pv_expect(P, '{');
+    pv_enter(P);
+    for (;;) {
+        pv_pos pos;
+        double v;
+        pv_next(P);
+        pos = P->tok.pos;
+        if (P->tok.type == '}') break;
+        if (P->tok.type != '[') pv_expected(P, "'[' (a pigment_map entry) or '}'");
+        if (pm->count >= POV_COLOR_MAP_MAX) pv_fail(P, &pos, "a pigment_map has more than %d entries", POV_COLOR_MAP_MAX);
+        v = pv_float(P);
+        pv_comma(P);
+        pv_grow(P, (void **)&pm->pig, &cap, (size_t)pm->count, sizeof *pm->pig);
+        pv_pigment_default(&pm->pig[pm->count]);
+        pm->pig[pm->count].pos = pos;
+        pv_pigment_body(P, &pm->pig[pm->count], ']');
+        pm->pos[pm->count++] = (float)v;
+    }
+    if (pm->count == 0) pv_fail(P, &start, "a pigment_map needs at least one entry");
+    pv_leave(P);
+    pg->pmap = pm;
+    pg->map = NULL;
+}
+
 /* ---- the pigment's pattern items ---- */
 static void pv_need_kind(pv_parser *P, const pv_pigment *pg, const pv_pos *pos, int kw, pov_pattern_kind kind)
 {
@@ -139,7 +175,8 @@ static void pv_need_kind(pv_parser *P, const pv_pigment *pg, const pv_pos *pos, 
         pv_fail(P, pos, "'%s' is only for %s patterns", pv_kw_name(kw), pv_pattern_name(kind));
 }
 
-/* checker, hexagon and brick take up to 2, 3 and 2 colours (POV-Ray's default for the rest) */
+/* checker, hexagon and brick take up to 2, 3 and 2 colours (POV-Ray's default colours for
+   the rest) or pigments (black for the rest) */
 static void pv_colour_list(pv_parser *P, pv_pigment *pg)
 {
     int k, n = pg->pat.kind == POV_PAT_HEXAGON ? 3 : 2;
@@ -151,10 +188,31 @@ static void pv_colour_list(pv_parser *P, pv_pigment *pg)
         for (j = 0; j < 5; j++) c[j] = def.rgbft[k][j];
     }
     pg->ncolours = 0;
+    pv_next(P);
+    pv_unget(P);
+    if (P->tok.type == TK_KW && P->tok.kw == K_pigment) {
+        /* a list of pigments: a pigment_map at the values 0, 1, 2 the pattern takes; the
+           ones left out are black (not the default colours, as POV-Ray's renders show) */
+        pv_pigmap *pm = (pv_pigmap *)pv_zalloc(P, sizeof *pm);
+        pm->pig = (pv_pigment *)pv_alloc(P, (size_t)n * sizeof *pm->pig);
+        for (k = 0; k < n; k++) {
+            pv_pigment_default(&pm->pig[k]);
+            pm->pos[k] = (float)k;
+        }
+        pm->count = n;
+        for (k = 0; k < n; k++) {
+            pv_next(P);
+            if (P->tok.type != TK_KW || P->tok.kw != K_pigment) { pv_unget(P); break; }
+            pv_parse_pigment(P, &pm->pig[k]);
+            pv_comma(P);
+        }
+        pg->pmap = pm;
+        return;
+    }
     for (k = 0; k < n; k++) {
         pv_next(P);
-        if (P->tok.type == TK_KW && (P->tok.kw == K_pigment || P->tok.kw == K_texture))
-            pv_fail(P, &P->tok.pos, "a %s inside %s is not supported by rt (only colours)", pv_kw_name(P->tok.kw),
+        if (P->tok.type == TK_KW && P->tok.kw == K_texture)
+            pv_fail(P, &P->tok.pos, "a texture inside %s is not supported by rt (only colours and pigments)",
                     pv_pattern_name(pg->pat.kind));
         pv_unget(P);
         if (!pv_starts_colour(P, &P->tok)) break;
@@ -191,6 +249,8 @@ int pv_pigment_item(pv_parser *P, pv_pigment *pg)
         pg->pat = pov_pattern_init((pov_pattern_kind)kind);
         pg->pat.noise_generator = 0;           /* the scene's, resolved when it is built */
         pg->map = NULL;
+        pg->pmap = NULL;
+        pg->average = 0;
         pg->checker = kind == POV_PAT_CHECKER;
         if (kind == POV_PAT_GRADIENT) {
             pv_vector(P, v);
@@ -207,8 +267,25 @@ int pv_pigment_item(pv_parser *P, pv_pigment *pg)
             pv_fail(P, &pos, "a color_map with %s is not supported by rt (only a list of colours)", pv_pattern_name(pg->pat.kind));
         pg->map = map;
         if (!pg->pattern) pv_fail(P, &pos, "a color_map needs a pattern before it");
+        if (pg->average) pv_fail(P, &pos, "average takes a pigment_map, not a color_map");
+        pg->pmap = NULL;
         return 1;
     }
+    case K_pigment_map:
+        if (!pg->pattern) pv_fail(P, &pos, "a pigment_map needs a pattern before it");
+        if (pv_is_list_pattern(pg->pat.kind))
+            pv_fail(P, &pos, "a pigment_map with %s is not supported by rt (only a list of colours)", pv_pattern_name(pg->pat.kind));
+        pv_parse_pigment_map(P, pg);
+        return 1;
+    case K_average:
+        pg->pattern = 1;
+        pg->pos = pos;
+        pg->pat = pov_pattern_init(POV_PAT_GRADIENT);
+        pg->average = 1;
+        pg->map = NULL;
+        pg->pmap = NULL;
+        pg->checker = 0;
+        return 1;
     case K_turbulence:
         pv_vector(P, v);
         pg->pat.turb.amount.x = v[0]; pg->pat.turb.amount.y = v[1]; pg->pat.turb.amount.z = v[2];
@@ -296,6 +373,54 @@ int pv_global_pattern_setting(pv_parser *P)
 }
 
 /* ---- at render time ---- */
+static rt_rgbft pv_sub_pigment(const rt_pigment *s, rt_vec3 point, const struct rt_hit *hit)
+{
+    return s->program ? s->program(point, hit, s->user) : rt_pigment_eval(s, point);
+}
+
+/* A pigment_map: the two pigments around the pattern's value, blended linearly (searched as
+   a colour map is); average: the pigments' weighted mean. */
+static rt_rgbft pv_blend_program(const pv_patpig *q, rt_vec3 point, const struct rt_hit *hit)
+{
+    rt_rgbft r, a, b;
+    double f, v;
+    pov_vec3 u;
+    int c, last = q->nsub - 1;
+    if (q->blend == 2) {
+        double sum[5] = {0, 0, 0, 0, 0}, total = 0;
+        for (c = 0; c <= last; c++) {
+            double w = q->subpos[c];
+            a = pv_sub_pigment(&q->sub[c], point, hit);
+            sum[0] += w * a.r; sum[1] += w * a.g; sum[2] += w * a.b; sum[3] += w * a.f; sum[4] += w * a.t;
+            total += w;
+        }
+        r.r = (float)(sum[0] / total); r.g = (float)(sum[1] / total); r.b = (float)(sum[2] / total);
+        r.f = (float)(sum[3] / total); r.t = (float)(sum[4] / total);
+        return r;
+    }
+    u.x = q->inv[0][0] * point.x + q->inv[0][1] * point.y + q->inv[0][2] * point.z + q->inv[0][3];
+    u.y = q->inv[1][0] * point.x + q->inv[1][1] * point.y + q->inv[1][2] * point.z + q->inv[1][3];
+    u.z = q->inv[2][0] * point.x + q->inv[2][1] * point.y + q->inv[2][2] * point.z + q->inv[2][3];
+    v = pov_pattern_value(q->tables, &q->pat, u);
+    if (q->pat.turbulent && q->pat.kind != POV_PAT_MARBLE && q->pat.kind != POV_PAT_WOOD) {
+        /* the pigments are evaluated where the turbulence moved the point */
+        u = pov_turbulence_warp(&q->tables->noise, u, &q->pat.turb);
+        point.x = q->fwd[0][0] * u.x + q->fwd[0][1] * u.y + q->fwd[0][2] * u.z + q->fwd[0][3];
+        point.y = q->fwd[1][0] * u.x + q->fwd[1][1] * u.y + q->fwd[1][2] * u.z + q->fwd[1][3];
+        point.z = q->fwd[2][0] * u.x + q->fwd[2][1] * u.y + q->fwd[2][2] * u.z + q->fwd[2][3];
+    }
+    if (v >= q->subpos[last]) return pv_sub_pigment(&q->sub[last], point, hit);
+    for (c = 0; c < last && v > q->subpos[c]; c++) continue;
+    if (c == 0 || v == q->subpos[c]) return pv_sub_pigment(&q->sub[c], point, hit);
+    a = pv_sub_pigment(&q->sub[c - 1], point, hit);
+    b = pv_sub_pigment(&q->sub[c], point, hit);
+    f = (v - q->subpos[c - 1]) / ((double)q->subpos[c] - q->subpos[c - 1]);
+    r.r = (float)(f * b.r + (1 - f) * a.r); r.g = (float)(f * b.g + (1 - f) * a.g);
+    r.b = (float)(f * b.b + (1 - f) * a.b); r.f = (float)(f * b.f + (1 - f) * a.f);
+    r.t = (float)(f * b.t + (1 - f) * a.t);
+    return r;
+}
+
 static rt_rgbft pv_pattern_program(rt_vec3 point, const struct rt_hit *hit, void *user)
 {
     const pv_patpig *q = (const pv_patpig *)user;
@@ -304,6 +429,7 @@ static rt_rgbft pv_pattern_program(rt_vec3 point, const struct rt_hit *hit, void
     float c[5];
     rt_rgbft r;
     int i;
+    if (q->blend) return pv_blend_program(q, point, hit);
     (void)hit;
     p[0] = point.x; p[1] = point.y; p[2] = point.z;
     for (i = 0; i < 3; i++) {
@@ -387,10 +513,36 @@ int pv_pigment_program(pv_parser *P, const pv_pigment *pg, pv_mat texw, rt_pigme
     if (!pg->pattern) return 0;
     memcpy(w, pg->m, sizeof w);
     if (texw) pv_compose(w, texw, w);
-    if (pv_builtin_checker(pg, w)) return 0;
+    if (!pg->pmap && pv_builtin_checker(pg, w)) return 0;
     if (!pv_invert(inv, w)) pv_fail(P, &pg->pos, "the pigment's transform is singular");
+    if (pg->average && !pg->pmap) pv_fail(P, &pg->pos, "average needs a pigment_map");
     S = pv_patterns_get(P);
-    q = (pv_patpig *)pv_zalloc(P, sizeof *q);       /* padding too: compared as bytes */
+    if (pg->pmap) {
+        /* the block, then the entries' pigments and positions; padding zeroed: compared as bytes */
+        const pv_pigmap *pm = pg->pmap;
+        rt_pigment *sub;
+        float *subpos;
+        q = (pv_patpig *)pv_zalloc(P, sizeof *q + (size_t)pm->count * (sizeof *sub + sizeof *subpos));
+        sub = (rt_pigment *)(void *)(q + 1);
+        subpos = (float *)(void *)(sub + pm->count);
+        for (k = 0; k < pm->count; k++) {
+            pv_pigment e = pm->pig[k];
+            pv_compose(e.m, w, e.m);           /* its own transforms, then all of its owner's */
+            pv_rt_pigment(P, &e, NULL, &sub[k]);
+            subpos[k] = pm->pos[k];
+            if (sub[k].program ? !sub[k].opaque
+                               : sub[k].color[0].f != 0 || sub[k].color[0].t != 0 || sub[k].color[1].f != 0 ||
+                                     sub[k].color[1].t != 0)
+                opaque = 0;
+        }
+        q->blend = pg->average ? 2 : 1;
+        memcpy(q->fwd, w, sizeof q->fwd);
+        q->nsub = pm->count;
+        q->sub = sub;
+        q->subpos = subpos;
+    } else {
+        q = (pv_patpig *)pv_zalloc(P, sizeof *q);   /* padding too: compared as bytes */
+    }
     q->pat = pg->pat;
     if (!q->pat.noise_generator)
         q->pat.noise_generator = P->noise_generator ? P->noise_generator : pv_effective_version(P) < 3.5 - 1e-9 ? 1 : 2;
@@ -424,12 +576,40 @@ int pv_pigment_program(pv_parser *P, const pv_pigment *pg, pv_mat texw, rt_pigme
             pv_free(P, old);
         }
     }
-    for (k = 0; k < q->map.count; k++)
+    for (k = 0; !q->blend && k < q->map.count; k++)
         if (q->map.rgbft[k][3] != 0 || q->map.rgbft[k][4] != 0) opaque = 0;
     out->program = pv_pattern_program;
     out->user = q;
     out->opaque = opaque;
     return 1;
+}
+
+/* The rt.h pigment of *pg in pattern space texw * pg->m (texw NULL: the world): a solid
+   colour, rt.h's checker, or a pigment program. */
+void pv_rt_pigment(pv_parser *P, const pv_pigment *pg, pv_mat texw, rt_pigment *out)
+{
+    int k;
+    memset(out, 0, sizeof *out);
+    out->type = pg->checker ? RT_PIGMENT_CHECKER : RT_PIGMENT_SOLID;
+    for (k = 0; k < 2; k++) {
+        const double *c = pg->c[k];
+        out->color[k].r = (float)c[0]; out->color[k].g = (float)c[1];
+        out->color[k].b = (float)c[2]; out->color[k].f = (float)c[3];
+        out->color[k].t = (float)c[4];
+    }
+    out->scale = rt_vec(1, 1, 1);
+    if (pv_pigment_program(P, pg, texw, out)) {
+        out->type = RT_PIGMENT_SOLID;          /* pattern pigments */
+        memset(out->color, 0, sizeof out->color);
+    } else if (pg->checker) {
+        pv_mat w;
+        memcpy(w, pg->m, sizeof w);
+        if (texw) pv_compose(w, texw, w);
+        out->scale = rt_vec(w[0][0], w[1][1], w[2][2]);
+        out->translate = rt_vec(w[0][3], w[1][3], w[2][3]);
+    } else {
+        out->color[1] = out->color[0];
+    }
 }
 
 /* Moves the pattern pigments' blocks out of the parser's memory into the scene's; called

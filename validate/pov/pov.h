@@ -106,7 +106,12 @@ THE SUBSET
    or a color_map identifier; entries out of order are kept and searched as POV-Ray
    searches them, see pattern.h) or, for checker, hexagon and brick, a list of up to 2, 3, 2
    colours (POV-Ray's defaults for the rest); with pigment identifiers, transforms and
-   quick_color (used by POV-Ray below +Q6 only). A pattern is evaluated in its own space
+   quick_color (used by POV-Ray below +Q6 only); pigment_map { [v pigment items] ... }
+   (the pigments around the pattern's value blended linearly; they move with every
+   transform of their owner, before the map or after it, and are evaluated where the
+   owner's turbulence moved the point, as POV-Ray 3.7 does) and average pigment_map
+   { [weight pigment items] ... } (the weighted mean); checker, hexagon and brick take
+   pigments instead of colours too (pigment { } ..., a pigment_map at 0, 1, 2). A pattern is evaluated in its own space
    (the inverse of its transforms, then its object's), with filter and transmit from the
    map, as POV-Ray 3.7 computes them (validate/pov/pattern.c); global_settings
    noise_generator (default 2, 1 before #version 3.5) and number_of_waves.
@@ -121,7 +126,7 @@ THE SUBSET
    Not representable in rt.h, and therefore errors: a cone with a negative radius, a torus
    with a negative major radius, textures per mesh triangle, backside diffuse, crand, caustics,
    dispersion, refraction other than 1, +UA-style alpha output, normals
-   (bumps), pigment_map, pigments inside a colour list, a color_map on checker, hexagon or
+   (bumps), textures inside a colour list, a color_map on checker, hexagon or
    brick, warp, every other object, pattern and light
    type, projected_through, fog turbulence and sky_sphere.
    Beyond a Whitted tracer, and errors unless opt.approximate is set, which leaves them out

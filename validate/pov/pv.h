@@ -72,6 +72,7 @@ enum {
 #define PV_KEYWORDS_SHAPES(X) X(box) X(cone) X(disc) X(open) X(quadric) X(sturm) X(torus)
 
 /* CSG (csg.c) */
+#define PV_KEYWORDS_MAPS(X) X(average) X(pigment_map)
 #define PV_KEYWORDS_CSG(X) X(bounded_by) X(clipped_by) X(difference) X(intersection) X(merge)
 
 #define PV_KEYWORDS(X) \
@@ -98,7 +99,7 @@ enum {
     X(vcross) X(vdot) X(version) X(vertex_vectors) X(vlength) X(vnormalize) X(vrotate) X(x) \
     X(y) X(yes) X(z) \
     PV_KEYWORDS_LIGHTS(X) PV_KEYWORDS_PATTERN(X) PV_KEYWORDS_LANG(X) PV_KEYWORDS_BEYOND(X) \
-    PV_KEYWORDS_SHAPES(X) PV_KEYWORDS_CSG(X)
+    PV_KEYWORDS_SHAPES(X) PV_KEYWORDS_CSG(X) PV_KEYWORDS_MAPS(X)
 
 enum {
     K_NONE = 0,
@@ -155,7 +156,17 @@ typedef struct pv_pigment {
     const pov_color_map *map;      /* NULL: the colour list c[] (checker), or POV-Ray's default */
     int ncolours;                  /* colours given in the list (checker, hexagon, brick) */
     double c3[5];                  /* hexagon's third colour */
+    const struct pv_pigmap *pmap;  /* pigment_map (pigment.c): the pigments blended by the pattern */
+    int average;                   /* average: pmap's pigments, weighted, without a pattern */
 } pv_pigment;
+
+/* A pigment_map: pigments at positions (average: weights); every transform of their owner,
+   before the map or after it, moves them too */
+typedef struct pv_pigmap {
+    int count;
+    float pos[POV_COLOR_MAP_MAX];
+    pv_pigment *pig;
+} pv_pigmap;
 
 typedef struct pv_finish {
     rt_finish f;
@@ -406,6 +417,8 @@ int pv_pigment_item(pv_parser *P, pv_pigment *pg);
 void pv_parse_color_map(pv_parser *P, pov_color_map *map);
 int pv_global_pattern_setting(pv_parser *P);
 int pv_pigment_program(pv_parser *P, const pv_pigment *pg, pv_mat texw, rt_pigment *out);
+void pv_rt_pigment(pv_parser *P, const pv_pigment *pg, pv_mat texw, rt_pigment *out);
+void pv_pigment_body(pv_parser *P, pv_pigment *pg, int closer);
 void pv_patterns_keep(pv_parser *P, pov_scene *out);
 void pv_patterns_release(void *kept);
 

@@ -16,13 +16,20 @@ void pv_pigment_transform(pv_pigment *pg, pv_mat t) { pv_compose(pg->m, t, pg->m
 /* pigment { ... }, modifying *pg; P->tok is 'pigment' */
 void pv_parse_pigment(pv_parser *P, pv_pigment *pg)
 {
-    int first = 1;
     pg->pos = P->tok.pos;
     pv_expect(P, '{');
     pv_enter(P);
+    pv_pigment_body(P, pg, '}');
+    pv_leave(P);
+}
+
+/* What a pigment holds, up to closer ('}', or ']' in a pigment_map), modifying *pg */
+void pv_pigment_body(pv_parser *P, pv_pigment *pg, int closer)
+{
+    int first = 1;
     for (;;) {
         pv_next(P);
-        if (P->tok.type == '}') break;
+        if (P->tok.type == closer) break;
         if (first && P->tok.type == TK_IDENT) {
             pv_sym *e = pv_tok_sym(P, &P->tok);
             if (e && e->type == S_PIGMENT) {
@@ -53,9 +60,9 @@ void pv_parse_pigment(pv_parser *P, pv_pigment *pg)
             pv_colour(P, c, 1);        /* used by POV-Ray below +Q6 only */
             continue;
         }
-        pv_expected(P, "a colour, a pattern, a pattern modifier, a transform or '}' in the pigment");
+        pv_expected(P, closer == '}' ? "a colour, a pattern, a pattern modifier, a transform or '}' in the pigment"
+                                     : "a colour, a pattern, a pattern modifier, a transform or ']' in the pigment_map entry");
     }
-    pv_leave(P);
 }
 
 void pv_finish_default(pv_finish *F)
