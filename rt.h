@@ -162,6 +162,17 @@ LAYERED MATERIALS (POV-Ray's layered textures)
    With RT_NO_REFRACTION only the top layer is seen. A material without layer_below costs
    one test.
 
+MATERIAL MAPS (POV-Ray's texture_map and average textures)
+   rt_material.map, when set, makes the material a blend of others: called with the hit
+   point (world space, which it may move: the point the materials' pigments are then
+   evaluated at, their lighting staying at the hit), the hit and map_user, it writes up to
+   RT_MATERIAL_MAP_MAX material ids and their weights and returns how many (at least 1). Each of those materials is
+   shaded in full (layers, lights, reflection, transmission; its rays keep the weight of
+   the ray that hit, as POV-Ray's do) and the colours are summed with the weights; shadow rays pass the weighted
+   sum of their filter colours. The map material's own pigment and finish are not used, its
+   interior is the object's. As pigment programs, it is called from render threads at once.
+   A scene with a map is treated as one that may reflect and transmit.
+
 PROGRAMS (the OptiX-like seams)
    A render is driven by four programs, each replaceable through rt_programs in the render
    description (NULL means the default), all receiving rt_programs.user:
@@ -465,11 +476,18 @@ typedef struct rt_interior {
     rt_color fade_color;
 } rt_interior;
 
+/* A material map (see MATERIAL MAPS): the ids of the materials the surface is made of at
+   point and their weights; returns their number, 1..RT_MATERIAL_MAP_MAX. */
+#define RT_MATERIAL_MAP_MAX 8
+typedef int (*rt_material_map_program)(rt_vec3 *point, const struct rt_hit *hit, void *user, int *ids, float *weights);
+
 typedef struct rt_material {
     rt_pigment pigment;
     rt_finish finish;
     rt_interior interior;
     int layer_below;               /* 0, or 1 + the id of the layer beneath (LAYERED MATERIALS) */
+    rt_material_map_program map;   /* non-NULL: a blend of materials (MATERIAL MAPS) */
+    void *map_user;                /* passed to map */
 } rt_material;
 
 /* object flags (the flags argument of the rt_scene_add_* functions, rt_mesh_desc.flags) */
@@ -2350,6 +2368,7 @@ oom:
 static int rt__material_transparent(const rt_material *m)
 {
     int k;
+    if (m->map) return 1;          /* its materials may be */
     if (m->pigment.program) return !m->pigment.opaque;
     for (k = 0; k < (m->pigment.type == RT_PIGMENT_CHECKER ? 2 : 1); k++)
         if (m->pigment.color[k].f != 0 || m->pigment.color[k].t != 0) return 1;
@@ -2378,6 +2397,7 @@ RTDEF rt_result rt_scene_commit(rt_scene *s)
         if (!s->lights[i].shadowless) f |= RT_FEATURE_SHADOWS;
     for (i = 0; i < s->nobjects; i++) {
         const rt_material *m = &s->materials[s->objects[i].material], *l;
+        if (m->map) f |= RT_FEATURE_REFLECTION | RT_FEATURE_TRANSMISSION;
         for (l = m;; l = &s->materials[l->layer_below - 1]) {  /* a reflection in any layer */
             if (rt__cnonzero(l->finish.reflection_min) || rt__cnonzero(l->finish.reflection_max))
                 f |= RT_FEATURE_REFLECTION;
@@ -3528,7 +3548,7 @@ typedef struct rt__cont {
 } rt__cont;
 
 static rt_color rt__shade(rt_context *ctx, const rt_ray *ray, const rt_hit *hit, const rt_path *path,
-                          rt__cont *cont);
+                          rt__cont *cont, const rt_vec3 *pig_at);
 
 /* POV-Ray's fogs over a segment of length w from org along the unit dir: what they add
    (the return value) and what they pass of the colour behind (*through). */
@@ -3590,7 +3610,7 @@ RTDEF rt_color rt_trace(rt_context *ctx, const rt_ray *ray, const rt_path *path)
             if (ctx->programs.record) rt__record(ctx, sub.type, sub.level, &r, NULL, &sub, c);
         } else {
             c = ctx->programs.closest_hit == rt__closest_hit_povray
-                    ? rt__shade(ctx, &r, &hit, &sub, &cont)
+                    ? rt__shade(ctx, &r, &hit, &sub, &cont, NULL)
                     : ctx->programs.closest_hit(ctx, &r, &hit, &sub, ctx->programs.user);
             if (ctx->programs.record) rt__record(ctx, sub.type, sub.level, &r, &hit, &sub, c);
         }
@@ -3679,21 +3699,47 @@ static double rt__cross_interior(const rt_scene *s, const rt_path *in, int obj, 
 }
 #endif
 
+#ifndef RT_NO_REFRACTION
+/* What a surface of material m passes of a shadow ray's light: the product of its layers'
+   filter colours c*f + t (a map: their weighted sum) in *F; 0 where it is opaque. */
+static int rt__filter(const rt_scene *s, const rt_material *m, const rt_hit *hit, rt_color *F, int depth)
+{
+    *F = rt_rgb(1, 1, 1);
+    if (m->map) {
+        int ids[RT_MATERIAL_MAP_MAX], n, k, any = 0;
+        float w[RT_MATERIAL_MAP_MAX];
+        rt_color sum = rt__black, Fk;
+        rt_hit h = *hit;           /* its p: where the pigments are evaluated */
+        if (depth > 16) return 0;
+        n = m->map(&h.p, hit, m->map_user, ids, w);
+        for (k = 0; k < n && k < RT_MATERIAL_MAP_MAX; k++)
+            if (rt__filter(s, &s->materials[ids[k]], &h, &Fk, depth + 1)) {
+                sum = rt__cadd(sum, rt__cscale(Fk, w[k]));
+                any = 1;
+            }
+        *F = sum;
+        return any;
+    }
+    for (;;) {                     /* every layer's filter colour */
+        rt_rgbft c;
+        if (!rt__material_transparent(m)) return 0;
+        c = rt__pigment_at(&m->pigment, hit);
+        *F = rt__cmul(*F, rt_rgb(c.r * c.f + c.t, c.g * c.f + c.t, c.b * c.f + c.t));
+        if (!m->layer_below) return 1;
+        m = &s->materials[m->layer_below - 1];
+    }
+}
+#endif
+
 /* POV-Ray's shadow test for one occluder: an opaque surface blocks the light, a
    transparent one multiplies it by its filter colour c*f + t (no refraction). */
 static int rt__any_hit_povray(rt_context *ctx, const rt_ray *ray, const rt_hit *hit, rt_color *att, void *user)
 {
 #ifndef RT_NO_REFRACTION
-    const rt_material *m = &ctx->scene->materials[hit->material];
+    rt_color F;
     (void)ray; (void)user;
-    for (;;) {                     /* every layer's filter colour */
-        rt_rgbft c;
-        if (!rt__material_transparent(m)) return RT_STOP;
-        c = rt__pigment_at(&m->pigment, hit);
-        *att = rt__cmul(*att, rt_rgb(c.r * c.f + c.t, c.g * c.f + c.t, c.b * c.f + c.t));
-        if (!m->layer_below) break;
-        m = &ctx->scene->materials[m->layer_below - 1];
-    }
+    if (!rt__filter(ctx->scene, &ctx->scene->materials[hit->material], hit, &F, 0)) return RT_STOP;
+    *att = rt__cmul(*att, F);
     return rt__cdark(*att, (float)RT__POV_EPSILON) ? RT_STOP : RT_CONTINUE;
 #else
     (void)ctx; (void)ray; (void)hit; (void)att; (void)user;
@@ -3781,6 +3827,7 @@ static rt_color rt__metal_tint(rt_color h, float m, float F, rt_color c)
 typedef struct rt__surface {
     const rt_hit *hit;
     const rt_path *path;           /* the path of the ray that hit */
+    const rt_vec3 *pig_at;         /* NULL, or where a material map moved the pigments' point */
     const rt_finish *fin;
     rt_vec3 d, n;                  /* the ray's direction; the normal, turned to face the ray */
     rt_rgbft pig;                  /* the pigment at the hit point */
@@ -4196,14 +4243,20 @@ static rt_color rt__transmit(rt_context *ctx, const rt__surface *sf, const rt_pa
 
 RTDEF rt_color rt_shade_povray(rt_context *ctx, const rt_ray *ray, const rt_hit *hit, const rt_path *path)
 {
-    return rt__shade(ctx, ray, hit, path, NULL);
+    return rt__shade(ctx, ray, hit, path, NULL, NULL);
 }
 
 /* One layer's pigment, finish and opacity on sf. */
 static void rt__layer(const rt_settings *g, const rt_material *m, rt__surface *sf)
 {
     sf->fin = &m->finish;
-    sf->pig = rt__pigment_at(&m->pigment, sf->hit);
+    if (sf->pig_at) {
+        rt_hit h = *sf->hit;
+        h.p = *sf->pig_at;
+        sf->pig = rt__pigment_at(&m->pigment, &h);
+    } else {
+        sf->pig = rt__pigment_at(&m->pigment, sf->hit);
+    }
     sf->c = rt_rgb(sf->pig.r, sf->pig.g, sf->pig.b);
 #ifdef RT_NO_REFRACTION
     (void)g;
@@ -4230,9 +4283,10 @@ static rt_color rt__layer_light(rt_context *ctx, const rt__surface *sf)
 
 /* POV-Ray's shading: ambient and emission, direct light, then transmission and
    reflection; layer by layer for a layered material (LAYERED MATERIALS). With cont, a
-   straight see-through ray is handed back, not traced. */
+   straight see-through ray is handed back, not traced. pig_at (NULL: the hit point) is
+   where the pigments are evaluated (MATERIAL MAPS). */
 static rt_color rt__shade(rt_context *ctx, const rt_ray *ray, const rt_hit *hit, const rt_path *path,
-                          rt__cont *cont)
+                          rt__cont *cont, const rt_vec3 *pig_at)
 {
     const rt_scene *s = ctx->scene;
     const rt_material *m = &s->materials[hit->material];
@@ -4247,7 +4301,20 @@ static rt_color rt__shade(rt_context *ctx, const rt_ray *ray, const rt_hit *hit,
     double eta = 1;
     int layers = 1, see_through;
 #endif
-    sf.hit = hit; sf.path = path;
+    if (m->map) {                  /* a blend of materials, each shaded in full */
+        int ids[RT_MATERIAL_MAP_MAX], n, k;
+        float w[RT_MATERIAL_MAP_MAX];
+        rt_color sum = rt__black;
+        rt_vec3 at = pig_at ? *pig_at : hit->p;
+        n = m->map(&at, hit, m->map_user, ids, w);
+        for (k = 0; k < n && k < RT_MATERIAL_MAP_MAX; k++) {
+            rt_hit h = *hit;
+            h.material = ids[k];
+            sum = rt__cadd(sum, rt__cscale(rt__shade(ctx, ray, &h, path, NULL, &at), w[k]));
+        }
+        return sum;
+    }
+    sf.hit = hit; sf.path = path; sf.pig_at = pig_at;
     sf.d = ray->dir; sf.n = hit->n;
     if (rt__dot(sf.n, sf.d) > 0) sf.n = rt__mul(sf.n, -1);   /* POV-Ray always faces the normal to the ray */
     sf.cosi = (float)-rt__dot(sf.d, sf.n);

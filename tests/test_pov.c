@@ -291,6 +291,11 @@ static void test_errors(void)
     CHECK_ERR("sphere { 0 1 pigment { bozo pigment_map { [0 rgb 1 } } }",
               "t.pov:1:52: expected a colour, a pattern, a pattern modifier, a transform or ']' in the pigment_map entry, found '}'");
     CHECK_ERR("sphere { 0 1 pigment { average } }", "t.pov:1:24: average needs a pigment_map");
+    CHECK_ERR("sphere { 0 1 texture { texture_map { [0 pigment { rgb 1 }] } } }",
+              "t.pov:1:24: a texture_map needs a pattern before it");
+    CHECK_ERR("sphere { 0 1 texture { bozo texture_map { } } }", "t.pov:1:29: a texture_map needs at least one entry");
+    CHECK_ERR("sphere { 0 1 texture { bozo texture_map { [0 pigment { rgb 1 } } } }",
+              "t.pov:1:64: expected pigment, finish, a transform or ']' in the texture_map entry, found '}'");
     CHECK_ERR("sphere { 0 1 pigment { average color_map { [0 rgb 1] } } }",
               "t.pov:1:32: average takes a pigment_map, not a color_map");
     CHECK_ERR("sphere { 0, 1 normal { bumps } }", "t.pov:1:15: 'normal' is not supported by rt");
@@ -1145,7 +1150,7 @@ static void test_patterns(void)
               "t.pov:1:33: a color_map with checker is not supported by rt (only a list of colours)");
     CHECK_ERR("sphere { 0, 1 pigment { color_map { [0 rgb 1] } } }", "t.pov:1:25: a color_map needs a pattern before it");
     CHECK_ERR("sphere { 0, 1 pigment { hexagon texture { pigment { rgb 1 } } } }",
-              "t.pov:1:33: a texture inside hexagon is not supported by rt (only colours and pigments)");
+              "t.pov:1:33: expected a colour, a pattern, a pattern modifier, a transform or '}' in the pigment, found 'texture'");
     CHECK_ERR("sphere { 0, 1 pigment { bozo scale 1e-160 } scale 1e-160 }",
               "t.pov:1:25: the pigment's transform is singular");
     /* POV-Ray's limit: 256 entries */

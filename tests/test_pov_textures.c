@@ -9,8 +9,11 @@
      the layers, the layers' transforms (object, texture, identifier), layered texture and
      material identifiers, the pre-3.7 opacity and the adc_bailout cut-off, and woods of
      POV-Ray's woods.inc;
-   - pigment_map, average and the pigment lists of checker, hexagon and brick: the entries move with every transform of their owner and
-     are evaluated where the owner's turbulence moved the point;
+   - pigment_map, average and the pigment lists of checker, hexagon and brick: the entries
+     move with every transform of their owner and are evaluated where the owner's
+     turbulence moved the point;
+   - texture_map and average textures: each texture shaded in full, blended; their pigments
+     where the owner's turbulence moved the point, their lighting at the hit;
    at least 99.9 % of the pixels within one half-float step.
 
    build/rt must exist (make builds it first); RT_BIN names another. */
@@ -137,6 +140,31 @@ static const struct {
      "sphere { <0.2, 0, 0>, 0.7 pigment { hexagon pigment { Jade } pigment { rgbt <1, 0, 0, 0.5> } scale 0.3 rotate x * -60 } }\n"
      "sphere { <1.6, 0, 0>, 0.7 pigment { brick pigment { bozo scale 0.1 } scale 0.1 } }\n"
      "box { <-2, -1, 1>, <2, 1, 1.5> pigment { checker pigment { Jade } pigment { radial frequency 10 rotate x * 90 } } }\n",
+     0, 160, 120, 0},
+    {"texture_map: transparent and reflecting entries, transforms, shadows", NULL,
+     JADE
+     "sphere { 0, 1 texture { gradient x texture_map { [0.3 pigment { Jade } finish { phong 1 }]\n"
+     "  [0.7 pigment { rgbt <1, 0, 0, 0.6> } finish { reflection 0.3 }] } scale 0.5 rotate z * 30 } translate x * 0.3 }\n",
+     0, 160, 120, 0},
+    {"texture_map: the pigments where the turbulence moved the point, the lighting where it was", NULL,
+     JADE
+     "sphere { <-1, 0, 0>, 0.9 texture { bozo scale 0.3 texture_map { [0.3 pigment { Jade scale 0.3 }]\n"
+     "  [0.7 pigment { gradient y scale 0.2 }] } turbulence 0.5 } }\n"
+     "sphere { <1, 0, 0>, 0.9 texture { bozo scale 0.3 texture_map { [0.3 pigment { bozo scale 0.1 color_map {\n"
+     "  [0 rgbf <0, 1, 0, 0.8>] [1 rgb 1] } }] [0.7 pigment { rgbt <1, 0, 0, 0.6> } finish { reflection 0.3 }] }\n"
+     "  turbulence 0.6 } }\n",
+     0, 160, 120, 0},
+    {"checker and hexagon textures (black where left out)", NULL,
+     JADE
+     "box { <-2, -1, 0.5>, <2, 1, 1> texture { checker texture { pigment { Jade } finish { phong 1 } }\n"
+     "  texture { pigment { rgbt <1, 0, 0, 0.5> } finish { reflection 0.3 } } scale 0.5 } }\n"
+     "sphere { <0, 0, -0.5>, 0.8 texture { hexagon texture { pigment { Jade } } texture { pigment { rgb <1, 0, 0> } }\n"
+     "  scale 0.3 rotate x * -60 } }\n",
+     0, 160, 120, 0},
+    {"average texture_map, weights left out and given", NULL,
+     JADE
+     "sphere { 0, 1 texture { average texture_map { [pigment { Jade } finish { ambient 0.2 }]\n"
+     "  [3 pigment { radial frequency 10 } finish { phong 1 } rotate x * 90] } } }\n",
      0, 160, 120, 0},
     {"average pigment_map", NULL,
      JADE

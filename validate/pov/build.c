@@ -40,9 +40,22 @@ int pv_material_id(pv_emitter *E, const pv_texture *tex, pv_mat texw, const pv_i
     rt_material m;
     unsigned h;
     size_t i;
-    int id;
+    int id, k;
     memset(&m, 0, sizeof m);           /* padding too: materials are compared as bytes */
     if (!tex) { tex = &P->deftex; texw = NULL; }
+    if (tex->tmap) {                   /* a pattern texture: its textures, then their blend */
+        pv_mat tw;
+        int ids[POV_COLOR_MAP_MAX];
+        if (tex->below) pv_fail(P, &tex->pos, "a layered texture with a texture_map is not supported by rt");
+        memcpy(tw, tex->pat.m, sizeof tw);
+        if (texw) pv_compose(tw, texw, tw);
+        for (k = 0; k < tex->tmap->count; k++) ids[k] = pv_material_id(E, &tex->tmap->tex[k], tw, in);
+        memset(&m, 0, sizeof m);
+        pv_texture_map_material(P, tex, texw, ids, &m);
+        m.interior = in ? in->in : rt_material_default().interior;
+        pv_check(P, rt_scene_add_material(E->s, &m, &id), &tex->pos);
+        return id;
+    }
     pv_rt_pigment(P, &tex->pig, texw, &m.pigment);
     m.finish = tex->fin.f;
     if (tex->below) m.layer_below = 1 + pv_material_id(E, tex->below, texw, in);

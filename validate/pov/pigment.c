@@ -18,11 +18,13 @@ typedef struct pv_patpig {
     pov_color_map map;
     double inv[3][4];              /* world to pattern space */
     const pov_pattern_tables *tables;
-    int blend;                     /* 0: map; 1: a pigment_map (pat, sub); 2: average (sub) */
+    int blend;                     /* 0: map; 1: a pigment_map (pat, sub); 2: average (sub);
+                                      3: a texture_map (pat, ids); 4: average (ids) */
     int nsub;                      /* the pigments of a pigment_map, after this block */
     const rt_pigment *sub;         /* (it points into this block, so no two are equal) */
     const float *subpos;           /* their positions, or average's weights */
     double fwd[3][4];              /* a pigment_map: pattern space to world */
+    const int *ids;                /* a texture_map's materials, after this block */
 } pv_patpig;
 
 struct pv_patterns {
@@ -211,9 +213,6 @@ static void pv_colour_list(pv_parser *P, pv_pigment *pg)
     }
     for (k = 0; k < n; k++) {
         pv_next(P);
-        if (P->tok.type == TK_KW && P->tok.kw == K_texture)
-            pv_fail(P, &P->tok.pos, "a texture inside %s is not supported by rt (only colours and pigments)",
-                    pv_pattern_name(pg->pat.kind));
         pv_unget(P);
         if (!pv_starts_colour(P, &P->tok)) break;
         pv_colour(P, k < 2 ? pg->c[k] : pg->c3, 1);
@@ -472,6 +471,22 @@ static struct pv_patterns *pv_patterns_get(pv_parser *P)
     return S;
 }
 
+static void pv_patterns_rehash(pv_parser *P, struct pv_patterns *S)
+{
+    pv_patpig **old = S->tab;
+    size_t j, n = S->ntab;
+    S->ntab *= 2;
+    S->tab = (pv_patpig **)pv_zalloc(P, S->ntab * sizeof *S->tab);
+    for (j = 0; j < n; j++) {
+        size_t t;
+        if (!old[j]) continue;
+        t = pv_hash((const char *)old[j], sizeof *old[j]) & (S->ntab - 1);
+        while (S->tab[t]) t = (t + 1) & (S->ntab - 1);
+        S->tab[t] = old[j];
+    }
+    pv_free(P, old);
+}
+
 /* Whether rt.h's own checker draws it: no turbulence, POV-Ray's default wave, frequency and
    phase, and a transform of scale and translate only. */
 static int pv_builtin_checker(const pv_pigment *pg, pv_mat w)
@@ -561,20 +576,7 @@ int pv_pigment_program(pv_parser *P, const pv_pigment *pg, pv_mat texw, rt_pigme
         q = S->tab[i];
     } else {
         S->tab[i] = q;
-        if (2 * ++S->n > S->ntab) {    /* rehash */
-            pv_patpig **old = S->tab;
-            size_t j, n = S->ntab;
-            S->ntab *= 2;
-            S->tab = (pv_patpig **)pv_zalloc(P, S->ntab * sizeof *S->tab);
-            for (j = 0; j < n; j++) {
-                size_t t;
-                if (!old[j]) continue;
-                t = pv_hash((const char *)old[j], sizeof *old[j]) & (S->ntab - 1);
-                while (S->tab[t]) t = (t + 1) & (S->ntab - 1);
-                S->tab[t] = old[j];
-            }
-            pv_free(P, old);
-        }
+        if (2 * ++S->n > S->ntab) pv_patterns_rehash(P, S);
     }
     for (k = 0; !q->blend && k < q->map.count; k++)
         if (q->map.rgbft[k][3] != 0 || q->map.rgbft[k][4] != 0) opaque = 0;
@@ -582,6 +584,91 @@ int pv_pigment_program(pv_parser *P, const pv_pigment *pg, pv_mat texw, rt_pigme
     out->user = q;
     out->opaque = opaque;
     return 1;
+}
+
+/* rt.h's material map of a texture_map: the materials around the pattern's value (searched
+   as a colour map is) and their shares; average: all of them, by weight. */
+static int pv_texmap_program(rt_vec3 *at, const struct rt_hit *hit, void *user, int *ids, float *w)
+{
+    rt_vec3 point = *at;
+    const pv_patpig *q = (const pv_patpig *)user;
+    pov_vec3 u;
+    double v, f, total = 0;
+    int c, last = q->nsub - 1;
+    (void)hit;
+    if (q->blend == 4) {
+        for (c = 0; c <= last; c++) total += q->subpos[c];
+        for (c = 0; c <= last; c++) {
+            ids[c] = q->ids[c];
+            w[c] = (float)(q->subpos[c] / total);
+        }
+        return q->nsub;
+    }
+    u.x = q->inv[0][0] * point.x + q->inv[0][1] * point.y + q->inv[0][2] * point.z + q->inv[0][3];
+    u.y = q->inv[1][0] * point.x + q->inv[1][1] * point.y + q->inv[1][2] * point.z + q->inv[1][3];
+    u.z = q->inv[2][0] * point.x + q->inv[2][1] * point.y + q->inv[2][2] * point.z + q->inv[2][3];
+    v = pov_pattern_value(q->tables, &q->pat, u);
+    if (q->pat.turbulent && q->pat.kind != POV_PAT_MARBLE && q->pat.kind != POV_PAT_WOOD) {
+        u = pov_turbulence_warp(&q->tables->noise, u, &q->pat.turb);
+        at->x = q->fwd[0][0] * u.x + q->fwd[0][1] * u.y + q->fwd[0][2] * u.z + q->fwd[0][3];
+        at->y = q->fwd[1][0] * u.x + q->fwd[1][1] * u.y + q->fwd[1][2] * u.z + q->fwd[1][3];
+        at->z = q->fwd[2][0] * u.x + q->fwd[2][1] * u.y + q->fwd[2][2] * u.z + q->fwd[2][3];
+    }
+    w[0] = 1;
+    if (v >= q->subpos[last]) { ids[0] = q->ids[last]; return 1; }
+    for (c = 0; c < last && v > q->subpos[c]; c++) continue;
+    if (c == 0 || v == q->subpos[c]) { ids[0] = q->ids[c]; return 1; }
+    f = (v - q->subpos[c - 1]) / ((double)q->subpos[c] - q->subpos[c - 1]);
+    ids[0] = q->ids[c - 1];
+    w[0] = (float)(1 - f);
+    ids[1] = q->ids[c];
+    w[1] = (float)f;
+    return 2;
+}
+
+/* The material of a pattern texture T (texture_map or average) whose textures are the
+   materials ids: its map program and block. */
+void pv_texture_map_material(pv_parser *P, const pv_texture *T, pv_mat texw, const int *ids, rt_material *m)
+{
+    const pv_pigment *pg = &T->pat;
+    const pv_texmap *tm = T->tmap;
+    struct pv_patterns *S = pv_patterns_get(P);
+    pv_patpig *q;
+    pv_mat w, inv;
+    float *pos;
+    int *qids, k;
+    size_t i;
+    memcpy(w, pg->m, sizeof w);
+    if (texw) pv_compose(w, texw, w);
+    if (!pv_invert(inv, w)) pv_fail(P, &T->pos, "the texture's transform is singular");
+    q = (pv_patpig *)pv_zalloc(P, sizeof *q + (size_t)tm->count * (sizeof *pos + sizeof *qids));
+    pos = (float *)(void *)(q + 1);
+    qids = (int *)(void *)(pos + tm->count);
+    for (k = 0; k < tm->count; k++) {
+        pos[k] = tm->pos[k];
+        qids[k] = ids[k];
+    }
+    q->pat = pg->pat;
+    if (!q->pat.noise_generator)
+        q->pat.noise_generator = P->noise_generator ? P->noise_generator : pv_effective_version(P) < 3.5 - 1e-9 ? 1 : 2;
+    if (P->number_of_waves) q->pat.number_of_waves = P->number_of_waves;
+    pov_pattern_normalize(&q->pat);
+    memcpy(q->inv, inv, sizeof inv);
+    memcpy(q->fwd, w, sizeof q->fwd);
+    q->tables = S->tables;
+    q->blend = pg->average ? 4 : 3;
+    q->nsub = tm->count;
+    q->subpos = pos;
+    q->ids = qids;
+    /* kept with the pattern pigments (it points into itself, so it equals none of them) */
+    i = pv_hash((const char *)q, sizeof *q) & (S->ntab - 1);
+    while (S->tab[i]) i = (i + 1) & (S->ntab - 1);
+    S->tab[i] = q;
+    if (2 * ++S->n > S->ntab) pv_patterns_rehash(P, S);
+    m->pigment = rt_material_default().pigment;
+    m->finish = rt_material_default().finish;
+    m->map = pv_texmap_program;
+    m->map_user = q;
 }
 
 /* The rt.h pigment of *pg in pattern space texw * pg->m (texw NULL: the world): a solid

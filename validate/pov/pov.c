@@ -245,6 +245,7 @@ static int pv_load(const char *name, const char *text, size_t len, int from_file
     P->g = rt_settings_default();
     P->g.sphere_tangent_tolerance = 1e-10;   /* POV-Ray's: a ray that touches a sphere misses it */
     pv_pigment_default(&P->deftex.pig);
+    pv_pigment_default(&P->deftex.pat);
     pv_finish_default(&P->deftex.fin);
     P->cam.d.type = RT_CAMERA_PERSPECTIVE;
     pv_identity(P->cam.m);

@@ -95,7 +95,12 @@ THE SUBSET
    none, and textures move with the transforms that follow them. Layered textures (several
    texture { } on an object, in a #declare or a material; the last one is the top layer)
    are shaded layer by layer as POV-Ray 3.7 does (rt.h's LAYERED MATERIALS); transforms
-   move every layer.
+   move every layer. Pattern textures: a pattern with texture_map { [v texture items] ... },
+   average texture_map { [[weight] texture items] ... } (up to 8) or checker, hexagon and
+   brick with texture { } lists (black where left out): each texture is shaded in full and
+   the colours blended (rt.h's MATERIAL MAPS); the textures move with every transform of
+   their owner, and their pigments are evaluated where its turbulence moved the point, as
+   POV-Ray 3.7 does; not in a layered texture.
    Pigments: a colour, or a pattern: agate, boxed, bozo, brick, bumps, cells, checker,
    crackle, cylindrical, dents, gradient V, granite, hexagon, leopard, marble, onion,
    planar, quilted, radial, ripples, spherical, spotted, waves, wood, wrinkles, with their
@@ -124,9 +129,9 @@ THE SUBSET
    Interior: ior, fade_distance, fade_power, fade_color.
 
    Not representable in rt.h, and therefore errors: a cone with a negative radius, a torus
-   with a negative major radius, textures per mesh triangle, backside diffuse, crand, caustics,
+   with a negative major radius, a texture_map in a layered texture, textures per mesh triangle, backside diffuse, crand, caustics,
    dispersion, refraction other than 1, +UA-style alpha output, normals
-   (bumps), textures inside a colour list, a color_map on checker, hexagon or
+   (bumps), a color_map on checker, hexagon or
    brick, warp, every other object, pattern and light
    type, projected_through, fog turbulence and sky_sphere.
    Beyond a Whitted tracer, and errors unless opt.approximate is set, which leaves them out

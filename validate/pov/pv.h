@@ -72,7 +72,7 @@ enum {
 #define PV_KEYWORDS_SHAPES(X) X(box) X(cone) X(disc) X(open) X(quadric) X(sturm) X(torus)
 
 /* CSG (csg.c) */
-#define PV_KEYWORDS_MAPS(X) X(average) X(pigment_map)
+#define PV_KEYWORDS_MAPS(X) X(average) X(pigment_map) X(texture_map)
 #define PV_KEYWORDS_CSG(X) X(bounded_by) X(clipped_by) X(difference) X(intersection) X(merge)
 
 #define PV_KEYWORDS(X) \
@@ -176,7 +176,22 @@ typedef struct pv_finish {
 
 /* below: the layer beneath (layered textures: the last texture given is the top), shared
    with the identifier it came from until pv_texture_own_layers() copies it */
-typedef struct pv_texture { pv_pigment pig; pv_finish fin; pv_pos pos; struct pv_texture *below; } pv_texture;
+typedef struct pv_texture {
+    pv_pigment pig;
+    pv_finish fin;
+    pv_pos pos;
+    struct pv_texture *below;
+    pv_pigment pat;                /* a pattern texture: its pattern (pat.pattern), */
+    const struct pv_texmap *tmap;  /* and the textures it blends (texture_map, average) */
+} pv_texture;
+
+/* A texture_map: textures at positions (average: weights, 1 where left out); every
+   transform of their owner moves them too */
+typedef struct pv_texmap {
+    int count;
+    float pos[POV_COLOR_MAP_MAX];
+    pv_texture *tex;
+} pv_texmap;
 typedef struct pv_interior { rt_interior in; pv_pos pos; } pv_interior;
 typedef struct pv_material { pv_texture *tex; pv_interior *in; } pv_material;
 
@@ -418,6 +433,7 @@ void pv_parse_color_map(pv_parser *P, pov_color_map *map);
 int pv_global_pattern_setting(pv_parser *P);
 int pv_pigment_program(pv_parser *P, const pv_pigment *pg, pv_mat texw, rt_pigment *out);
 void pv_rt_pigment(pv_parser *P, const pv_pigment *pg, pv_mat texw, rt_pigment *out);
+void pv_texture_map_material(pv_parser *P, const pv_texture *T, pv_mat texw, const int *ids, rt_material *m);
 void pv_pigment_body(pv_parser *P, pv_pigment *pg, int closer);
 void pv_patterns_keep(pv_parser *P, pov_scene *out);
 void pv_patterns_release(void *kept);

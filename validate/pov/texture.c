@@ -212,6 +212,8 @@ void pv_parse_finish(pv_parser *P, pv_finish *F)
     pv_leave(P);
 }
 
+static void pv_texture_body(pv_parser *P, pv_texture *T, int closer);
+
 pv_texture *pv_texture_new(pv_parser *P)
 {
     pv_texture *T = (pv_texture *)pv_alloc(P, sizeof *T);
@@ -246,19 +248,97 @@ pv_texture *pv_texture_layer(pv_parser *P, pv_texture *below)
 void pv_texture_transform(pv_parser *P, pv_texture *T, pv_mat t)
 {
     pv_texture_own_layers(P, T);
-    for (; T; T = T->below) pv_pigment_transform(&T->pig, t);
+    for (; T; T = T->below) {
+        pv_pigment_transform(&T->pig, t);
+        pv_pigment_transform(&T->pat, t);    /* a pattern texture's pattern and its textures */
+    }
+}
+
+/* texture_map { [v texture items] ... }; P->tok is texture_map. With average the values
+   are weights, 1 where left out. */
+static void pv_parse_texture_map(pv_parser *P, pv_texture *T)
+{
+    pv_pos start = P->tok.pos;
+    pv_texmap *tm = (pv_texmap *)pv_zalloc(P, sizeof *tm);
+    size_t cap = 0;
+    if (!T->pat.pattern) pv_fail(P, &start, "a texture_map needs a pattern before it");
+    pv_expect(P, '{');
+    pv_enter(P);
+    for (;;) {
+        pv_pos pos;
+        double v = 1;
+        pv_next(P);
+        pos = P->tok.pos;
+        if (P->tok.type == '}') break;
+        if (P->tok.type != '[') pv_expected(P, "'[' (a texture_map entry) or '}'");
+        if (tm->count >= (T->pat.average ? RT_MATERIAL_MAP_MAX : POV_COLOR_MAP_MAX))
+            pv_fail(P, &pos, T->pat.average ? "average of more than %d textures is not supported by rt"
+                                              : "a texture_map has more than %d entries",
+                    T->pat.average ? RT_MATERIAL_MAP_MAX : POV_COLOR_MAP_MAX);
+        pv_next(P);
+        pv_unget(P);
+        if (!T->pat.average || !(P->tok.type == TK_KW || (P->tok.type == TK_IDENT && pv_tok_sym(P, &P->tok) &&
+                                                           pv_tok_sym(P, &P->tok)->type == S_TEXTURE))) {
+            v = pv_float(P);
+            pv_comma(P);
+        }
+        pv_grow(P, (void **)&tm->tex, &cap, (size_t)tm->count, sizeof *tm->tex);
+        tm->tex[tm->count] = P->deftex;
+        tm->tex[tm->count].pos = pos;
+        pv_texture_body(P, &tm->tex[tm->count], ']');
+        tm->pos[tm->count++] = (float)v;
+    }
+    if (tm->count == 0) pv_fail(P, &start, "a texture_map needs at least one entry");
+    pv_leave(P);
+    T->tmap = tm;
+}
+
+/* checker, hexagon or brick texture { } ...: a texture_map at the values 0, 1, 2 the
+   pattern takes (black where left out, as for pigments) */
+static void pv_texture_list(pv_parser *P, pv_texture *T)
+{
+    int k, n = T->pat.pat.kind == POV_PAT_HEXAGON ? 3 : 2;
+    pv_texmap *tm;
+    if (T->pat.pat.kind != POV_PAT_CHECKER && T->pat.pat.kind != POV_PAT_HEXAGON && T->pat.pat.kind != POV_PAT_BRICK)
+        return;
+    pv_next(P);
+    pv_unget(P);
+    if (P->tok.type != TK_KW || P->tok.kw != K_texture) return;
+    tm = (pv_texmap *)pv_zalloc(P, sizeof *tm);
+    tm->tex = (pv_texture *)pv_alloc(P, (size_t)n * sizeof *tm->tex);
+    for (k = 0; k < n; k++) {
+        tm->tex[k] = P->deftex;
+        pv_pigment_default(&tm->tex[k].pig);
+        tm->tex[k].pos = P->tok.pos;
+        tm->pos[k] = (float)k;
+    }
+    tm->count = n;
+    for (k = 0; k < n; k++) {
+        pv_next(P);
+        if (P->tok.type != TK_KW || P->tok.kw != K_texture) { pv_unget(P); break; }
+        tm->tex[k] = *pv_texture_layer(P, NULL);
+        pv_comma(P);
+    }
+    T->tmap = tm;
 }
 
 /* texture { ... }, modifying *T (its top layer, but for transforms); P->tok is 'texture' */
 void pv_parse_texture(pv_parser *P, pv_texture *T)
 {
-    int first = 1;
     T->pos = P->tok.pos;
     pv_expect(P, '{');
     pv_enter(P);
+    pv_texture_body(P, T, '}');
+    pv_leave(P);
+}
+
+/* What a texture holds, up to closer ('}', or ']' in a texture_map) */
+static void pv_texture_body(pv_parser *P, pv_texture *T, int closer)
+{
+    int first = 1, kw;
     for (;;) {
         pv_next(P);
-        if (P->tok.type == '}') break;
+        if (P->tok.type == closer) break;
         if (P->tok.type == TK_IDENT) {
             pv_sym *e = pv_tok_sym(P, &P->tok);
             if (first && e && e->type == S_TEXTURE) { *T = *(pv_texture *)e->ptr; first = 0; continue; }
@@ -276,10 +356,19 @@ void pv_parse_texture(pv_parser *P, pv_texture *T)
                 pv_texture_transform(P, T, t);
                 continue;
             }
+            if (P->tok.kw == K_texture_map) { pv_parse_texture_map(P, T); continue; }
+            /* a pattern texture: the pattern and its modifiers */
+            kw = P->tok.kw;
+            if ((pv_is_pattern_kw(kw) || kw == K_average || T->pat.pattern) && kw != K_color_map &&
+                kw != K_colour_map && kw != K_pigment_map && pv_pigment_item(P, &T->pat)) {
+                if (pv_is_pattern_kw(kw) || kw == K_average) T->tmap = NULL;
+                if (pv_is_pattern_kw(kw) && T->pat.ncolours == 0 && !T->pat.pmap) pv_texture_list(P, T);
+                continue;
+            }
         }
-        pv_expected(P, "pigment, finish, a transform or '}' in the texture");
+        pv_expected(P, closer == '}' ? "pigment, finish, a transform or '}' in the texture"
+                                     : "pigment, finish, a transform or ']' in the texture_map entry");
     }
-    pv_leave(P);
 }
 
 pv_interior *pv_interior_new(pv_parser *P)
