@@ -165,6 +165,30 @@ NORMAL PROGRAMS (the seam for bumps)
    unperturbed. The same rules as for pigment programs apply to user (read-only, called
    from any thread); a NULL program costs nothing.
 
+LAYERED MATERIALS (POV-Ray's layered textures)
+   rt_material.layer_below, when nonzero, is 1 + the id of the material of the layer
+   beneath, which must have been added before (so layers never form a loop). The default
+   shading then works through the layers top-down as POV-Ray 3.7 does: each layer's
+   ambient, emission, diffuse and highlights, with its own pigment and finish, are added
+   scaled by F, the product of the filter colours (c*f + t, with conserve_energy also
+   1 - reflectivity) of the layers above it; each layer's reflection is added, unfiltered,
+   with the ray weight scaled by F's grey; the layers stop where F's grey falls to
+   adc_bailout; the transmitted ray is filtered by the whole product. Shadow rays pass the
+   product of all layers' filter colours. The object's interior is the top material's.
+   With RT_NO_REFRACTION only the top layer is seen. A material without layer_below costs
+   one test.
+
+MATERIAL MAPS (POV-Ray's texture_map and average textures)
+   rt_material.map, when set, makes the material a blend of others: called with the hit
+   point (world space, which it may move: the point the materials' pigments are then
+   evaluated at, their lighting staying at the hit), the hit and map_user, it writes up to
+   RT_MATERIAL_MAP_MAX material ids and their weights and returns how many (at least 1). Each of those materials is
+   shaded in full (layers, lights, reflection, transmission; its rays keep the weight of
+   the ray that hit, as POV-Ray's do) and the colours are summed with the weights; shadow rays pass the weighted
+   sum of their filter colours. The map material's own pigment and finish are not used, its
+   interior is the object's. As pigment programs, it is called from render threads at once.
+   A scene with a map is treated as one that may reflect and transmit.
+
 PROGRAMS (the OptiX-like seams)
    A render is driven by four programs, each replaceable through rt_programs in the render
    description (NULL means the default), all receiving rt_programs.user:
@@ -478,11 +502,19 @@ typedef struct rt_interior {
     rt_color fade_color;
 } rt_interior;
 
+/* A material map (see MATERIAL MAPS): the ids of the materials the surface is made of at
+   point and their weights; returns their number, 1..RT_MATERIAL_MAP_MAX. */
+#define RT_MATERIAL_MAP_MAX 8
+typedef int (*rt_material_map_program)(rt_vec3 *point, const struct rt_hit *hit, void *user, int *ids, float *weights);
+
 typedef struct rt_material {
     rt_pigment pigment;
     rt_finish finish;
     rt_interior interior;
     rt_normal normal;              /* optional perturbation of the shading normal */
+    int layer_below;               /* 0, or 1 + the id of the layer beneath (LAYERED MATERIALS) */
+    rt_material_map_program map;   /* non-NULL: a blend of materials (MATERIAL MAPS) */
+    void *map_user;                /* passed to map */
 } rt_material;
 
 /* object flags (the flags argument of the rt_scene_add_* functions, rt_mesh_desc.flags) */
@@ -843,7 +875,8 @@ RTDEF rt_real rt_user_default_perr(const rt_ray *ray, const rt_user_hit *hit);
    ======================================================================================== */
 /* POV-Ray 3.7's default pigment, finish and interior. */
 RTDEF rt_material rt_material_default(void);
-/* Copies m; its material id (0, 1, ...) goes in *id (id may be NULL). */
+/* Copies m; its material id (0, 1, ...) goes in *id (id may be NULL). A layer_below that
+   names no material added before is RT_ERROR_INVALID_ARGUMENT. */
 RTDEF rt_result rt_scene_add_material(rt_scene *s, const rt_material *m, int *id);
 /* The pigment's colour at a point. */
 RTDEF rt_rgbft rt_pigment_eval(const rt_pigment *p, rt_vec3 point);
@@ -1253,6 +1286,7 @@ RTDEF rt_result rt_scene_add_material(rt_scene *s, const rt_material *m, int *id
     if (!s || !m) return RT_ERROR_INVALID_ARGUMENT;
     if (m->pigment.type != RT_PIGMENT_SOLID && m->pigment.type != RT_PIGMENT_CHECKER)
         return RT_ERROR_INVALID_ARGUMENT;
+    if (m->layer_below < 0 || (size_t)m->layer_below > s->nmaterials) return RT_ERROR_INVALID_ARGUMENT;
     if (s->nmaterials >= 0x7fffffff || !RT__GROW(s, materials, nmaterials, cmaterials))
         return RT_ERROR_OUT_OF_MEMORY;
     s->materials[s->nmaterials] = *m;
@@ -2368,6 +2402,7 @@ oom:
 static int rt__material_transparent(const rt_material *m)
 {
     int k;
+    if (m->map) return 1;          /* its materials may be */
     if (m->pigment.program) return !m->pigment.opaque;
     for (k = 0; k < (m->pigment.type == RT_PIGMENT_CHECKER ? 2 : 1); k++)
         if (m->pigment.color[k].f != 0 || m->pigment.color[k].t != 0) return 1;
@@ -2395,9 +2430,13 @@ RTDEF rt_result rt_scene_commit(rt_scene *s)
     for (i = 0; i < s->nlights; i++)
         if (!s->lights[i].shadowless) f |= RT_FEATURE_SHADOWS;
     for (i = 0; i < s->nobjects; i++) {
-        const rt_material *m = &s->materials[s->objects[i].material];
-        if (rt__cnonzero(m->finish.reflection_min) || rt__cnonzero(m->finish.reflection_max))
-            f |= RT_FEATURE_REFLECTION;
+        const rt_material *m = &s->materials[s->objects[i].material], *l;
+        if (m->map) f |= RT_FEATURE_REFLECTION | RT_FEATURE_TRANSMISSION;
+        for (l = m;; l = &s->materials[l->layer_below - 1]) {  /* a reflection in any layer */
+            if (rt__cnonzero(l->finish.reflection_min) || rt__cnonzero(l->finish.reflection_max))
+                f |= RT_FEATURE_REFLECTION;
+            if (!l->layer_below) break;
+        }
 #ifndef RT_NO_REFRACTION
         if (rt__material_transparent(m)) {
             f |= RT_FEATURE_TRANSMISSION;
@@ -3543,7 +3582,7 @@ typedef struct rt__cont {
 } rt__cont;
 
 static rt_color rt__shade(rt_context *ctx, const rt_ray *ray, const rt_hit *hit, const rt_path *path,
-                          rt__cont *cont);
+                          rt__cont *cont, const rt_vec3 *pig_at);
 
 /* POV-Ray's fogs over a segment of length w from org along the unit dir: what they add
    (the return value) and what they pass of the colour behind (*through). */
@@ -3605,7 +3644,7 @@ RTDEF rt_color rt_trace(rt_context *ctx, const rt_ray *ray, const rt_path *path)
             if (ctx->programs.record) rt__record(ctx, sub.type, sub.level, &r, NULL, &sub, c);
         } else {
             c = ctx->programs.closest_hit == rt__closest_hit_povray
-                    ? rt__shade(ctx, &r, &hit, &sub, &cont)
+                    ? rt__shade(ctx, &r, &hit, &sub, &cont, NULL)
                     : ctx->programs.closest_hit(ctx, &r, &hit, &sub, ctx->programs.user);
             if (ctx->programs.record) rt__record(ctx, sub.type, sub.level, &r, &hit, &sub, c);
         }
@@ -3702,17 +3741,47 @@ static double rt__cross_interior(const rt_scene *s, const rt_path *in, int obj, 
 }
 #endif
 
+#ifndef RT_NO_REFRACTION
+/* What a surface of material m passes of a shadow ray's light: the product of its layers'
+   filter colours c*f + t (a map: their weighted sum) in *F; 0 where it is opaque. */
+static int rt__filter(const rt_scene *s, const rt_material *m, const rt_hit *hit, rt_color *F, int depth)
+{
+    *F = rt_rgb(1, 1, 1);
+    if (m->map) {
+        int ids[RT_MATERIAL_MAP_MAX], n, k, any = 0;
+        float w[RT_MATERIAL_MAP_MAX];
+        rt_color sum = rt__black, Fk;
+        rt_hit h = *hit;           /* its p: where the pigments are evaluated */
+        if (depth > 16) return 0;
+        n = m->map(&h.p, hit, m->map_user, ids, w);
+        for (k = 0; k < n && k < RT_MATERIAL_MAP_MAX; k++)
+            if (rt__filter(s, &s->materials[ids[k]], &h, &Fk, depth + 1)) {
+                sum = rt__cadd(sum, rt__cscale(Fk, w[k]));
+                any = 1;
+            }
+        *F = sum;
+        return any;
+    }
+    for (;;) {                     /* every layer's filter colour */
+        rt_rgbft c;
+        if (!rt__material_transparent(m)) return 0;
+        c = rt__pigment_at(&m->pigment, hit);
+        *F = rt__cmul(*F, rt_rgb(c.r * c.f + c.t, c.g * c.f + c.t, c.b * c.f + c.t));
+        if (!m->layer_below) return 1;
+        m = &s->materials[m->layer_below - 1];
+    }
+}
+#endif
+
 /* POV-Ray's shadow test for one occluder: an opaque surface blocks the light, a
    transparent one multiplies it by its filter colour c*f + t (no refraction). */
 static int rt__any_hit_povray(rt_context *ctx, const rt_ray *ray, const rt_hit *hit, rt_color *att, void *user)
 {
 #ifndef RT_NO_REFRACTION
-    const rt_material *m = &ctx->scene->materials[hit->material];
-    rt_rgbft c;
+    rt_color F;
     (void)ray; (void)user;
-    if (!rt__material_transparent(m)) return RT_STOP;
-    c = rt__pigment_at(&m->pigment, hit);
-    *att = rt__cmul(*att, rt_rgb(c.r * c.f + c.t, c.g * c.f + c.t, c.b * c.f + c.t));
+    if (!rt__filter(ctx->scene, &ctx->scene->materials[hit->material], hit, &F, 0)) return RT_STOP;
+    *att = rt__cmul(*att, F);
     return rt__cdark(*att, (float)RT__POV_EPSILON) ? RT_STOP : RT_CONTINUE;
 #else
     (void)ctx; (void)ray; (void)hit; (void)att; (void)user;
@@ -3833,6 +3902,7 @@ static rt_color rt__metal_tint(rt_color h, float m, float F, rt_color c)
 typedef struct rt__surface {
     const rt_hit *hit;
     const rt_path *path;           /* the path of the ray that hit */
+    const rt_vec3 *pig_at;         /* NULL, or where a material map moved the pigments' point */
     const rt_finish *fin;
     rt_vec3 d, n;                  /* the ray's direction; the normal, turned to face the ray */
     rt_vec3 rn;                    /* n before the material's normal program */
@@ -4159,8 +4229,9 @@ static rt_vec3 rt__mirror_dir(const rt__surface *sf)
     return rt__norm(r);
 }
 
-/* The mirror ray, weighted by the reflectivity refl and added to col. */
-static rt_color rt__reflect(rt_context *ctx, const rt__surface *sf, rt_color refl, rt_color col)
+/* The mirror ray, weighted by the reflectivity refl and added to col; lw scales the ray's
+   weight (the grey of the filter colour of the layers above, 1 for the top one). */
+static rt_color rt__reflect(rt_context *ctx, const rt__surface *sf, rt_color refl, float lw, rt_color col)
 {
     const rt_finish *fin = sf->fin;
     float w = fin->reflection_fresnel
@@ -4169,7 +4240,7 @@ static rt_color rt__reflect(rt_context *ctx, const rt__surface *sf, rt_color ref
                                                                                   : rt__cmax(fin->reflection_min));
     rt_path rp = *sf->path;
     rp.type = RT_RAY_REFLECTED;
-    rp.weight = sf->path->weight * w;
+    rp.weight = sf->path->weight * w * lw;
     rp.continued = 0;
     if (rp.weight >= ctx->scene->settings.adc_bailout && rt__cnonzero(refl)) {
         rt_ray rr;
@@ -4189,27 +4260,34 @@ static rt_color rt__reflect(rt_context *ctx, const rt__surface *sf, rt_color ref
 }
 
 #ifndef RT_NO_REFRACTION
-/* The transmitted ray, filtered by the pigment's filter and transmit (less the reflected
-   part with conserve_energy; refl is NULL without a reflection) and added to col. through
-   is the path beyond the surface and eta = n_from / n_to. With ior 1 the ray goes straight
-   on; with cont it is then handed back to rt_trace(), not traced. Past the critical angle
-   it becomes the mirror ray and *tir is set: the finish's own reflection is then skipped. */
-static rt_color rt__transmit(rt_context *ctx, const rt__surface *sf, const rt_path *through, double eta,
-                             const rt_color *refl, rt__cont *cont, int *tir, rt_color col)
+/* F times the layer's filter colour c*f + t, less the reflected part with conserve_energy
+   (refl NULL: no reflection). */
+static rt_color rt__layer_filter(const rt__surface *sf, const rt_color *refl, rt_color F)
 {
-    const rt_hit *hit = sf->hit;
-    const rt_path *path = sf->path;
     rt_color c = sf->c;
-    rt_vec3 d = sf->d, n = sf->n;
-    rt_color F = rt_rgb(c.r * sf->pig.f + sf->pig.t, c.g * sf->pig.f + sf->pig.t, c.b * sf->pig.f + sf->pig.t);
-    rt_color A = rt_rgb(1, 1, 1);
-    float T = fabsf(rt__grey(F));
+    F = rt_rgb(F.r * (c.r * sf->pig.f + sf->pig.t), F.g * (c.g * sf->pig.f + sf->pig.t),
+               F.b * (c.b * sf->pig.f + sf->pig.t));
     if (sf->fin->conserve_energy && refl) {
         F.r *= refl->r < 0 ? 1 : 1 - refl->r > 1 ? 1 : 1 - refl->r;
         F.g *= refl->g < 0 ? 1 : 1 - refl->g > 1 ? 1 : 1 - refl->g;
         F.b *= refl->b < 0 ? 1 : 1 - refl->b > 1 ? 1 : 1 - refl->b;
-        T = fabsf(rt__grey(F));
     }
+    return F;
+}
+
+/* The transmitted ray, filtered by F (the layers' filter colours, rt__layer_filter) and
+   added to col. through is the path beyond the surface and eta = n_from / n_to. With ior
+   1 the ray goes straight on; with cont it is then handed back to rt_trace(), not traced.
+   Past the critical angle it becomes the mirror ray and *tir is set: the finish's own
+   reflection is then skipped. */
+static rt_color rt__transmit(rt_context *ctx, const rt__surface *sf, const rt_path *through, double eta,
+                             rt_color F, rt__cont *cont, int *tir, rt_color col)
+{
+    const rt_hit *hit = sf->hit;
+    const rt_path *path = sf->path;
+    rt_vec3 d = sf->d, n = sf->n;
+    rt_color A = rt_rgb(1, 1, 1);
+    float T = fabsf(rt__grey(F));
     if (T > 1) T = 1;
     if (T > ctx->scene->settings.adc_bailout) {
         const rt_interior *in = &ctx->scene->materials[hit->material].interior;
@@ -4261,47 +4339,88 @@ static rt_color rt__transmit(rt_context *ctx, const rt__surface *sf, const rt_pa
 
 RTDEF rt_color rt_shade_povray(rt_context *ctx, const rt_ray *ray, const rt_hit *hit, const rt_path *path)
 {
-    return rt__shade(ctx, ray, hit, path, NULL);
+    return rt__shade(ctx, ray, hit, path, NULL, NULL);
+}
+
+/* One layer's pigment, finish and opacity on sf. */
+static void rt__layer(const rt_settings *g, const rt_material *m, rt__surface *sf)
+{
+    sf->fin = &m->finish;
+    if (sf->pig_at) {
+        rt_hit h = *sf->hit;
+        h.p = *sf->pig_at;
+        sf->pig = rt__pigment_at(&m->pigment, &h);
+    } else {
+        sf->pig = rt__pigment_at(&m->pigment, sf->hit);
+    }
+    sf->c = rt_rgb(sf->pig.r, sf->pig.g, sf->pig.b);
+    sf->n = sf->rn;                /* each layer has its own normal */
+    if (m->normal.program) {
+        rt_vec3 q = m->normal.program(sf->hit->p, sf->hit, sf->rn, m->normal.user);
+        rt_real len = rt__len(q);
+        if (len > 0 && len < RT__HUGE) sf->n = rt__mul(q, 1 / len);
+    }
+    sf->cosi = (float)-rt__dot(sf->d, sf->n);
+#ifdef RT_NO_REFRACTION
+    (void)g;
+    sf->a = 1;
+#else
+    sf->a = g->legacy_opacity ? 1 - (sf->pig.f * rt__cmax(sf->c) + sf->pig.t) : 1 - sf->pig.f - sf->pig.t;
+#endif
+}
+
+static int rt__has_reflection(const rt_scene *s, const rt_finish *f)
+{
+    return (s->features & RT_FEATURE_REFLECTION) && (rt__cnonzero(f->reflection_min) || rt__cnonzero(f->reflection_max));
+}
+
+/* The unlit terms and the direct light of the layer on sf. */
+static rt_color rt__layer_light(rt_context *ctx, const rt__surface *sf)
+{
+    const rt_scene *s = ctx->scene;
+    rt_color col = rt__cscale(rt__cadd(rt__cmul(rt__cmul(sf->c, sf->fin->ambient), s->settings.ambient_light),
+                                       rt__cmul(sf->c, sf->fin->emission)), sf->a);
+    if (s->features & RT_FEATURE_LIGHTS) col = rt__direct(ctx, sf, col);
+    return col;
 }
 
 /* POV-Ray's shading: ambient and emission, direct light, then transmission and
-   reflection. With cont, a straight see-through ray is handed back, not traced. */
+   reflection; layer by layer for a layered material (LAYERED MATERIALS). With cont, a
+   straight see-through ray is handed back, not traced. pig_at (NULL: the hit point) is
+   where the pigments are evaluated (MATERIAL MAPS). */
 static rt_color rt__shade(rt_context *ctx, const rt_ray *ray, const rt_hit *hit, const rt_path *path,
-                          rt__cont *cont)
+                          rt__cont *cont, const rt_vec3 *pig_at)
 {
     const rt_scene *s = ctx->scene;
-    const rt_settings *g = &s->settings;
     const rt_material *m = &s->materials[hit->material];
     rt__surface sf;
     rt_color col, refl = rt__black;
-    int have_refl = 0, tir = 0;
+    int have_refl, tir = 0;
     double eta_fresnel = 1;
 #ifndef RT_NO_REFRACTION
+    const rt_material *top = m;
+    rt_color F = rt_rgb(1, 1, 1);
     rt_path through;
     double eta = 1;
+    int layers = 1, see_through;
 #endif
-    sf.hit = hit; sf.path = path; sf.fin = &m->finish;
+    if (m->map) {                  /* a blend of materials, each shaded in full */
+        int ids[RT_MATERIAL_MAP_MAX], n, k;
+        float w[RT_MATERIAL_MAP_MAX];
+        rt_color sum = rt__black;
+        rt_vec3 at = pig_at ? *pig_at : hit->p;
+        n = m->map(&at, hit, m->map_user, ids, w);
+        for (k = 0; k < n && k < RT_MATERIAL_MAP_MAX; k++) {
+            rt_hit h = *hit;
+            h.material = ids[k];
+            sum = rt__cadd(sum, rt__cscale(rt__shade(ctx, ray, &h, path, NULL, &at), w[k]));
+        }
+        return sum;
+    }
+    sf.hit = hit; sf.path = path; sf.pig_at = pig_at;
     sf.d = ray->dir; sf.n = hit->n;
-    sf.pig = rt__pigment_at(&m->pigment, hit);
-    sf.c = rt_rgb(sf.pig.r, sf.pig.g, sf.pig.b);
     if (rt__dot(sf.n, sf.d) > 0) sf.n = rt__mul(sf.n, -1);   /* POV-Ray always faces the normal to the ray */
     sf.rn = sf.n;
-    if (m->normal.program) {
-        rt_vec3 q = m->normal.program(hit->p, hit, sf.n, m->normal.user);
-        rt_real len = rt__len(q);
-        if (len > 0 && len < RT__HUGE) sf.n = rt__mul(q, 1 / len);
-    }
-#ifdef RT_NO_REFRACTION
-    sf.a = 1;
-#else
-    sf.a = g->legacy_opacity ? 1 - (sf.pig.f * rt__cmax(sf.c) + sf.pig.t) : 1 - sf.pig.f - sf.pig.t;
-#endif
-    sf.cosi = (float)-rt__dot(sf.d, sf.n);
-
-    col = rt__cscale(rt__cadd(rt__cmul(rt__cmul(sf.c, sf.fin->ambient), g->ambient_light),
-                              rt__cmul(sf.c, sf.fin->emission)), sf.a);
-    if (s->features & RT_FEATURE_LIGHTS) col = rt__direct(ctx, &sf, col);
-
 #ifndef RT_NO_REFRACTION
     if (s->interiors) {
         eta = rt__cross_interior(s, path, hit->object, &through);
@@ -4310,16 +4429,55 @@ static rt_color rt__shade(rt_context *ctx, const rt_ray *ray, const rt_hit *hit,
         through = *path;
     }
 #endif
-    if (s->features & RT_FEATURE_REFLECTION)
-        have_refl = rt__cnonzero(sf.fin->reflection_min) || rt__cnonzero(sf.fin->reflection_max);
+    rt__layer(&s->settings, m, &sf);
+    col = rt__layer_light(ctx, &sf);
+    have_refl = rt__has_reflection(s, sf.fin);
     if (have_refl) refl = rt__reflectivity(&sf, eta_fresnel);
 #ifndef RT_NO_REFRACTION
-    if ((s->features & RT_FEATURE_TRANSMISSION) && (sf.pig.f != 0 || sf.pig.t != 0))
-        col = rt__transmit(ctx, &sf, &through, eta, have_refl ? &refl : NULL, cont, &tir, col);
+    if (m->layer_below) {
+        rt__surface top_sf = sf;
+        for (;;) {                 /* the layers beneath, while light gets through */
+            F = rt__layer_filter(&sf, rt__has_reflection(s, sf.fin) ? &refl : NULL, F);
+            if (!m->layer_below || !(fabsf(rt__grey(F)) > s->settings.adc_bailout)) break;
+            m = &s->materials[m->layer_below - 1];
+            layers++;
+            rt__layer(&s->settings, m, &sf);
+            col = rt__cadd(col, rt__cmul(F, rt__layer_light(ctx, &sf)));
+            if (rt__has_reflection(s, sf.fin)) refl = rt__reflectivity(&sf, eta_fresnel);
+        }
+        see_through = sf.pig.f != 0 || sf.pig.t != 0;
+        sf = top_sf;
+        if (have_refl) refl = rt__reflectivity(&sf, eta_fresnel);
+    } else {
+        F = rt__layer_filter(&sf, have_refl ? &refl : NULL, F);
+        see_through = sf.pig.f != 0 || sf.pig.t != 0;
+    }
+    if ((s->features & RT_FEATURE_TRANSMISSION) && see_through)
+        col = rt__transmit(ctx, &sf, &through, eta, F, cont, &tir, col);
 #else
     (void)cont;
 #endif
-    if (have_refl && !tir) col = rt__reflect(ctx, &sf, refl, col);
+    if (tir) return col;
+    if (have_refl) col = rt__reflect(ctx, &sf, refl, 1, col);
+#ifndef RT_NO_REFRACTION
+    if (layers > 1 && (s->features & RT_FEATURE_REFLECTION)) {
+        /* the reflections of the layers beneath, each with the filter of those above */
+        int k;
+        F = rt__layer_filter(&sf, have_refl ? &refl : NULL, rt_rgb(1, 1, 1));
+        m = top;
+        for (k = 1; k < layers; k++) {
+            int r;
+            m = &s->materials[m->layer_below - 1];
+            rt__layer(&s->settings, m, &sf);
+            r = rt__has_reflection(s, sf.fin);
+            if (r) {
+                refl = rt__reflectivity(&sf, eta_fresnel);
+                col = rt__reflect(ctx, &sf, refl, fabsf(rt__grey(F)), col);
+            }
+            F = rt__layer_filter(&sf, r ? &refl : NULL, F);
+        }
+    }
+#endif
     return col;
 }
 

@@ -220,10 +220,83 @@ static void check_err_(const char *src, const char *want, const char *file, int 
     CHECK_AT(file, line, ps.scene == NULL);
 }
 
+/* Layered textures: the last texture is the top layer, each layer a material whose
+   layer_below names the one beneath; transforms move every layer */
+static const rt_material *layer_of(const pov_scene *ps, const rt_material *m)
+{
+    return m->layer_below ? &ps->scene->materials[m->layer_below - 1] : NULL;
+}
+
+static void test_layered_textures(void)
+{
+    static const char *srcs[] = {
+        "sphere { 0, 1 texture { pigment { rgb 1 } } texture { pigment { rgbt <0, 0.5, 0, 0.5> } } "
+        "texture { pigment { rgbf <0, 0, 1, 0.25> } finish { phong 0.5 } } }",
+        "#declare T = texture { pigment { rgb 1 } } texture { pigment { rgbt <0, 0.5, 0, 0.5> } };\n"
+        "sphere { 0, 1 texture { T } texture { pigment { rgbf <0, 0, 1, 0.25> } finish { phong 0.5 } } }",
+        "#declare M = material { texture { pigment { rgb 1 } } texture { pigment { rgbt <0, 0.5, 0, 0.5> } } }\n"
+        "sphere { 0, 1 material { M texture { pigment { rgbf <0, 0, 1, 0.25> } finish { phong 0.5 } } } }",
+    };
+    char err[512];
+    pov_scene ps;
+    size_t i;
+    for (i = 0; i < sizeof srcs / sizeof *srcs; i++) {
+        check_case("source %d", (int)i);
+        if (CHECK(load(srcs[i], &ps, err, sizeof err) == 0)) {
+            const rt_material *m = &ps.scene->materials[ps.scene->objects[0].material], *l2, *l3;
+            CHECK_INT(ps.scene->nmaterials, 3);
+            CHECK_NEAR(m->pigment.color[0].f, 0.25, 0);
+            CHECK_NEAR(m->finish.phong, 0.5, 0);
+            l2 = layer_of(&ps, m);
+            if (CHECK(l2 != NULL)) {
+                CHECK_NEAR(l2->pigment.color[0].t, 0.5, 0);
+                CHECK_NEAR(l2->finish.phong, 0, 0);
+                l3 = layer_of(&ps, l2);
+                if (CHECK(l3 != NULL)) {
+                    CHECK_NEAR(l3->pigment.color[0].r, 1, 0);
+                    CHECK(layer_of(&ps, l3) == NULL);
+                }
+            }
+            pov_scene_free(&ps);
+        } else check_note("%s", err);
+    }
+    check_case(NULL);
+    /* a layered identifier moved by its use, by a texture's transform and by the object's,
+       in every layer, and the identifier itself left alone */
+    if (CHECK(load("#declare T = texture { pigment { gradient x } } texture { pigment { gradient x color_map { "
+                   "[0 rgbt <1, 0, 0, 0.5>] [1 rgbt <0, 0, 1, 0.5>] } } }\n"
+                   "sphere { 0, 1 texture { T scale 2 } translate x }\nsphere { 0, 1 texture { T } }",
+                   &ps, err, sizeof err) == 0)) {
+        const rt_material *a = &ps.scene->materials[ps.scene->objects[0].material];
+        const rt_material *b = &ps.scene->materials[ps.scene->objects[1].material];
+        rt_rgbft c;
+        if (CHECK(a->layer_below && b->layer_below)) {
+            c = rt_pigment_eval(&a->pigment, rt_vec(1.5, 0, 0));        /* (1.5 - 1) / 2 */
+            CHECK_NEAR(c.r, 0.75, 1e-6);
+            c = rt_pigment_eval(&layer_of(&ps, a)->pigment, rt_vec(1.5, 0, 0));
+            CHECK_NEAR(c.r, 0.25, 1e-6);
+            c = rt_pigment_eval(&layer_of(&ps, b)->pigment, rt_vec(0.5, 0, 0));
+            CHECK_NEAR(c.r, 0.5, 1e-6);
+        }
+        pov_scene_free(&ps);
+    } else check_note("%s", err);
+}
+
 static void test_errors(void)
 {
     CHECK_ERR("sphere { 0, 1 } isosurface { }", "t.pov:1:17: 'isosurface' is not supported by rt");
-    CHECK_ERR("sphere { 0 1 pigment { bozo pigment_map { } } }", "t.pov:1:29: 'pigment_map' is not supported by rt");
+    CHECK_ERR("sphere { 0 1 pigment { bozo pigment_map { } } }", "t.pov:1:29: a pigment_map needs at least one entry");
+    CHECK_ERR("sphere { 0 1 pigment { pigment_map { [0 rgb 1] } } }", "t.pov:1:24: a pigment_map needs a pattern before it");
+    CHECK_ERR("sphere { 0 1 pigment { bozo pigment_map { [0 rgb 1 } } }",
+              "t.pov:1:52: expected a colour, a pattern, a pattern modifier, a transform or ']' in the pigment_map entry, found '}'");
+    CHECK_ERR("sphere { 0 1 pigment { average } }", "t.pov:1:24: average needs a pigment_map");
+    CHECK_ERR("sphere { 0 1 texture { texture_map { [0 pigment { rgb 1 }] } } }",
+              "t.pov:1:24: a texture_map needs a pattern before it");
+    CHECK_ERR("sphere { 0 1 texture { bozo texture_map { } } }", "t.pov:1:29: a texture_map needs at least one entry");
+    CHECK_ERR("sphere { 0 1 texture { bozo texture_map { [0 pigment { rgb 1 } } } }",
+              "t.pov:1:64: expected pigment, finish, a transform or ']' in the texture_map entry, found '}'");
+    CHECK_ERR("sphere { 0 1 pigment { average color_map { [0 rgb 1] } } }",
+              "t.pov:1:32: average takes a pigment_map, not a color_map");
     CHECK_ERR("sphere { 0, 1 normal { bump_map { } } }", "t.pov:1:24: 'bump_map' is not supported by rt");
     CHECK_ERR("light_source { 0, 1 projected_through { sphere { 0, 1 } } }", "t.pov:1:21: 'projected_through' is not supported by rt");
     CHECK_ERR("light_source { 0, 1 cylinder falloff 0 }", "t.pov:1:1: a cylinder light needs a falloff above 0 (have 0)");
@@ -266,8 +339,6 @@ static void test_errors(void)
     CHECK_ERR("#declare A[2] = 1;", "t.pov:1:11: 'A' is not an array: declare it with array[N] first");
     CHECK_ERR("#fopen F \"x\" read", "t.pov:1:1: '#fopen' is not supported by rt");
     /* what rt.h cannot represent */
-    CHECK_ERR("sphere { 0, 1 texture { pigment { rgb 1 } } texture { pigment { rgb 0 } } }",
-              "t.pov:1:45: layered textures (a second texture) are not supported by rt");
     CHECK_ERR("mesh { triangle { 0, x, y texture { pigment { rgb 1 } } } }",
               "t.pov:1:27: a texture per mesh triangle is not supported by rt");
     CHECK_ERR("mesh2 { vertex_vectors { 3, 0, x, y } uv_vectors { 1, <0, 0> } }",
@@ -473,8 +544,6 @@ static void test_deferred(void)
         CHECK_NEAR(v[0], 2, 0);
     CHECK_ERR("#declare T = texture { pigment { rgb 1 } #if (1) finish { irid } #end }\nsphere { 0, 1 texture { T } }",
               "t.pov:2:25: 'T' cannot be used: its declaration at t.pov:1:1 uses 'irid', which is not supported by rt");
-    CHECK_ERR("#declare T = texture { pigment { rgb 1 } } texture { pigment { rgbt 1 } }\nsphere { 0, 1 texture { T } }",
-              "t.pov:2:25: 'T' cannot be used: its declaration at t.pov:1:1 uses layered textures (a second texture), which are not supported by rt");
     /* what is not an unsupported feature stays an error where it is */
     CHECK_ERR("#declare T = texture { pigment { rgb 1 } finish { phong } }",
               "t.pov:1:57: expected a numeric expression, found '}'");
@@ -1097,14 +1166,12 @@ static void test_patterns(void)
     CHECK_ERR("sphere { 0, 1 pigment { bozo color_map { } } }", "t.pov:1:30: a color_map needs at least one entry");
     CHECK_ERR("sphere { 0, 1 pigment { bozo color_map { 0.5 rgb 1 } } }",
               "t.pov:1:42: expected '[' (a color_map entry) or '}', found '0.5'");
-    CHECK_ERR("sphere { 0, 1 pigment { bozo color_map { [0.5 rgb 1] [0.2 rgb 0] } } }",
-              "t.pov:1:54: color_map entries out of order (0.2 after 0.5) are not supported by rt");
     CHECK_ERR("sphere { 0, 1 pigment { bozo color_map { [0.5 rgb 1 } } }", "t.pov:1:53: expected ']', found '}'");
     CHECK_ERR("sphere { 0, 1 pigment { checker color_map { [0 rgb 1] } } }",
               "t.pov:1:33: a color_map with checker is not supported by rt (only a list of colours)");
     CHECK_ERR("sphere { 0, 1 pigment { color_map { [0 rgb 1] } } }", "t.pov:1:25: a color_map needs a pattern before it");
-    CHECK_ERR("sphere { 0, 1 pigment { hexagon pigment { rgb 1 } } }",
-              "t.pov:1:33: a pigment inside hexagon is not supported by rt (only colours)");
+    CHECK_ERR("sphere { 0, 1 pigment { hexagon texture { pigment { rgb 1 } } } }",
+              "t.pov:1:33: expected a colour, a pattern, a pattern modifier, a transform or '}' in the pigment, found 'texture'");
     CHECK_ERR("sphere { 0, 1 pigment { bozo scale 1e-160 } scale 1e-160 }",
               "t.pov:1:25: the pigment's transform is singular");
     /* POV-Ray's limit: 256 entries */
@@ -1516,6 +1583,7 @@ int main(int argc, char **argv)
     RUN(test_expressions);
     RUN(test_colours);
     RUN(test_srgb);
+    RUN(test_layered_textures);
     RUN(test_errors);
     RUN(test_warnings);
     RUN(test_deferred);

@@ -23,7 +23,7 @@ static const char *const pv_keyword_names[] = {
 
 static const char *const pv_unsupported_words[] = {
     "aa_level", "aa_threshold", "absorption", "all_intersections", "alpha", "altitude",
-    "always_sample", "anisotropy", "aoi", "append", "arc_angle", "ascii", "autostop", "average",
+    "always_sample", "anisotropy", "aoi", "append", "arc_angle", "ascii", "autostop",
     "b_spline", "bezier_spline", "bicubic_patch", "black_hole", "blob", "bounded_by",
     "brightness", "bump_map", "charset", "clipped_by", "collect", "component", "composite",
     "conic_sweep", "contained_by", "count", "crand", "cube", "cubic", "cubic_spline",
@@ -39,18 +39,17 @@ static const char *const pv_unsupported_words[] = {
     "max_iteration", "max_sample", "max_trace", "maximum_reuse", "merge", "mesh_camera",
     "method", "min_extent", "minimum_reuse", "mm_per_unit", "natural_spline", "nearest_count",
     "no_image", "no_reflection", "now", "number_of_sides", "number_of_tiles", "orientation",
-    "ovus", "parametric", "pass_through", "pattern", "pavement", "pigment_map",
-    "pigment_pattern", "poly", "polygon", "polynomial", "precision", "precompute",
-    "pretrace_end", "pretrace_start", "prism", "prod", "pwr", "quadratic_spline", "quartic",
-    "quaternion", "rainbow", "ratio", "reciprocal", "recursion_limit", "repeat", "samples",
-    "save_file", "sblue", "scattering", "sgreen", "sint16be", "sint16le", "sint32be",
-    "sint32le", "sint8", "slice", "slope", "smooth", "sor", "spacing", "sphere_sweep",
-    "spiral1", "spiral2", "spline", "square", "sred", "steps", "strength", "sum",
-    "superellipsoid", "target", "text", "texture_list", "texture_map", "thickness", "threshold",
-    "tile2", "tiles", "tiling", "tolerance", "toroidal", "trace", "translucency", "triangular",
-    "ttf", "type", "u_steps", "uint16be", "uint16le", "uint8", "use_alpha", "utf8",
-    "uv_indices", "uv_mapping", "uv_vectors", "v_steps", "vturbulence", "warp", "water_level",
-    "width", "xyz",
+    "ovus", "parametric", "pass_through", "pattern", "pavement", "pigment_pattern", "poly",
+    "polygon", "polynomial", "precision", "precompute", "pretrace_end", "pretrace_start",
+    "prism", "prod", "pwr", "quadratic_spline", "quartic", "quaternion", "rainbow", "ratio",
+    "reciprocal", "recursion_limit", "repeat", "samples", "save_file", "sblue", "scattering",
+    "sgreen", "sint16be", "sint16le", "sint32be", "sint32le", "sint8", "slice", "slope",
+    "smooth", "sor", "spacing", "sphere_sweep", "spiral1", "spiral2", "spline", "square",
+    "sred", "steps", "strength", "sum", "superellipsoid", "target", "text", "texture_list",
+    "thickness", "threshold", "tile2", "tiles", "tiling", "tolerance", "toroidal", "trace",
+    "translucency", "triangular", "ttf", "type", "u_steps", "uint16be", "uint16le", "uint8",
+    "use_alpha", "utf8", "uv_indices", "uv_mapping", "uv_vectors", "v_steps", "vturbulence",
+    "warp", "water_level", "width", "xyz",
 };
 /* directive names, reserved outside directives too */
 static const char *const pv_directive_words[] = {

@@ -95,7 +95,15 @@ THE SUBSET
    inside it); no_radiosity, split_union and hierarchy are read and have no effect on the
    image (they only concern radiosity and bounding). Textures follow POV-Ray: pigment and finish
    modify the object's texture in place, a union's texture goes to its children that have
-   none, and textures move with the transforms that follow them.
+   none, and textures move with the transforms that follow them. Layered textures (several
+   texture { } on an object, in a #declare or a material; the last one is the top layer)
+   are shaded layer by layer as POV-Ray 3.7 does (rt.h's LAYERED MATERIALS); transforms
+   move every layer. Pattern textures: a pattern with texture_map { [v texture items] ... },
+   average texture_map { [[weight] texture items] ... } (up to 8) or checker, hexagon and
+   brick with texture { } lists (black where left out): each texture is shaded in full and
+   the colours blended (rt.h's MATERIAL MAPS); the textures move with every transform of
+   their owner, and their pigments are evaluated where its turbulence moved the point, as
+   POV-Ray 3.7 does; not in a layered texture.
    Pigments: a colour, an image_map (PNG only: png "file" or "file.png", gamma G | srgb,
    premultiplied, once, interpolate 2 | 3 | 4, map_type 0 | 1 | 2 | 5, use_color, use_index,
    filter/transmit all F or N, F; POV-Ray 3.7's gamma handling of image files), or a
@@ -106,9 +114,15 @@ THE SUBSET
    control1), turbulence, octaves, omega, lambda, frequency, phase, ramp_wave,
    triangle_wave, sine_wave, scallop_wave, cubic_wave, poly_wave [E], noise_generator; a
    color_map/colour_map ([v colour] entries, the old [v1, v2 colour colour], up to 256,
-   or a color_map identifier) or, for checker, hexagon and brick, a list of up to 2, 3, 2
+   or a color_map identifier; entries out of order are kept and searched as POV-Ray
+   searches them, see pattern.h) or, for checker, hexagon and brick, a list of up to 2, 3, 2
    colours (POV-Ray's defaults for the rest); with pigment identifiers, transforms and
-   quick_color (used by POV-Ray below +Q6 only). A pattern is evaluated in its own space
+   quick_color (used by POV-Ray below +Q6 only); pigment_map { [v pigment items] ... }
+   (the pigments around the pattern's value blended linearly; they move with every
+   transform of their owner, before the map or after it, and are evaluated where the
+   owner's turbulence moved the point, as POV-Ray 3.7 does) and average pigment_map
+   { [weight pigment items] ... } (the weighted mean); checker, hexagon and brick take
+   pigments instead of colours too (pigment { } ..., a pigment_map at 0, 1, 2). A pattern is evaluated in its own space
    (the inverse of its transforms, then its object's), with filter and transmit from the
    map, as POV-Ray 3.7 computes them (validate/pov/pattern.c); global_settings
    noise_generator (default 2, 1 before #version 3.5) and number_of_waves.
@@ -127,10 +141,9 @@ THE SUBSET
    Interior: ior, fade_distance, fade_power, fade_color.
 
    Not representable in rt.h, and therefore errors: a cone with a negative radius, a torus
-   with a negative major radius, layered textures, textures per mesh triangle, backside diffuse, crand, caustics,
-   dispersion, refraction other than 1, +UA-style alpha output, image files other than PNG, normals
-   (bumps), pigment_map, pigments inside a colour list, a color_map on checker, hexagon or
-   brick, color_map entries out of order, warp, every other object, pattern and light
+   with a negative major radius, a texture_map in a layered texture, textures per mesh triangle, backside diffuse, crand, caustics,
+   dispersion, refraction other than 1, +UA-style alpha output, image files other than PNG,
+   bump_map, a color_map on checker, hexagon or brick, warp, every other object, pattern and light
    type, projected_through and fog turbulence.
    Beyond a Whitted tracer, and errors unless opt.approximate is set, which leaves them out
    with one warning "approximation: ..." per feature: radiosity, photons (global_settings;

@@ -77,6 +77,7 @@ enum {
     X(size) X(slope_map)
 
 /* CSG (csg.c) */
+#define PV_KEYWORDS_MAPS(X) X(average) X(pigment_map) X(texture_map)
 #define PV_KEYWORDS_CSG(X) X(bounded_by) X(clipped_by) X(difference) X(intersection) X(merge)
 
 /* sky_sphere (sky.c) */
@@ -113,7 +114,7 @@ enum {
     X(y) X(yes) X(z) \
     PV_KEYWORDS_LIGHTS(X) PV_KEYWORDS_PATTERN(X) PV_KEYWORDS_LANG(X) PV_KEYWORDS_BEYOND(X) \
     PV_KEYWORDS_SHAPES(X) PV_KEYWORDS_CSG(X) PV_KEYWORDS_SKY(X) PV_KEYWORDS_IMAGE(X) \
-    PV_KEYWORDS_NORMAL(X)
+    PV_KEYWORDS_NORMAL(X) PV_KEYWORDS_MAPS(X)
 
 enum {
     K_NONE = 0,
@@ -171,6 +172,8 @@ typedef struct pv_pigment {
     int ncolours;                  /* colours given in the list (checker, hexagon, brick) */
     double c3[5];                  /* hexagon's third colour */
     void *image;                   /* image.c: an image_map, or NULL */
+    const struct pv_pigmap *pmap;  /* pigment_map (pigment.c): the pigments blended by the pattern */
+    int average;                   /* average: pmap's pigments, weighted, without a pattern */
 } pv_pigment;
 
 /* normal { ... } (normal.c): a pattern (in pig) perturbing the shading normal */
@@ -186,13 +189,39 @@ typedef struct pv_normal {
     pv_mat map_m;                  /* pig.m when the normal_map was read */
 } pv_normal;
 
+/* A pigment_map: pigments at positions (average: weights); every transform of their owner,
+   before the map or after it, moves them too */
+typedef struct pv_pigmap {
+    int count;
+    float pos[POV_COLOR_MAP_MAX];
+    pv_pigment *pig;
+} pv_pigmap;
+
 typedef struct pv_finish {
     rt_finish f;
     int has_ior;                   /* old syntax: ior inside finish, moved to the interior */
     double ior;
 } pv_finish;
 
-typedef struct pv_texture { pv_pigment pig; pv_finish fin; pv_pos pos; pv_normal nrm; } pv_texture;
+/* below: the layer beneath (layered textures: the last texture given is the top), shared
+   with the identifier it came from until pv_texture_own_layers() copies it */
+typedef struct pv_texture {
+    pv_pigment pig;
+    pv_finish fin;
+    pv_pos pos;
+    pv_normal nrm;
+    struct pv_texture *below;
+    pv_pigment pat;                /* a pattern texture: its pattern (pat.pattern), */
+    const struct pv_texmap *tmap;  /* and the textures it blends (texture_map, average) */
+} pv_texture;
+
+/* A texture_map: textures at positions (average: weights, 1 where left out); every
+   transform of their owner moves them too */
+typedef struct pv_texmap {
+    int count;
+    float pos[POV_COLOR_MAP_MAX];
+    pv_texture *tex;
+} pv_texmap;
 typedef struct pv_interior { rt_interior in; pv_pos pos; } pv_interior;
 typedef struct pv_material { pv_texture *tex; pv_interior *in; } pv_material;
 
@@ -424,6 +453,9 @@ void pv_finish_default(pv_finish *F);
 void pv_parse_finish(pv_parser *P, pv_finish *F);
 pv_texture *pv_texture_new(pv_parser *P);
 void pv_parse_texture(pv_parser *P, pv_texture *T);
+void pv_texture_own_layers(pv_parser *P, pv_texture *T);
+void pv_texture_transform(pv_parser *P, pv_texture *T, pv_mat t);
+pv_texture *pv_texture_layer(pv_parser *P, pv_texture *below);
 pv_interior *pv_interior_new(pv_parser *P);
 void pv_parse_interior(pv_parser *P, pv_interior *I);
 void pv_parse_material(pv_parser *P, pv_material *M);
@@ -441,6 +473,9 @@ int pv_pigment_item(pv_parser *P, pv_pigment *pg);
 void pv_parse_color_map(pv_parser *P, pov_color_map *map);
 int pv_global_pattern_setting(pv_parser *P);
 int pv_pigment_program(pv_parser *P, const pv_pigment *pg, pv_mat texw, rt_pigment *out);
+void pv_rt_pigment(pv_parser *P, const pv_pigment *pg, pv_mat texw, rt_pigment *out);
+void pv_texture_map_material(pv_parser *P, const pv_texture *T, pv_mat texw, const int *ids, rt_material *m);
+void pv_pigment_body(pv_parser *P, pv_pigment *pg, int closer);
 void pv_patterns_keep(pv_parser *P, pov_scene *out);
 void pv_patterns_release(void *kept);
 
