@@ -82,6 +82,7 @@ T_OBJ_shapes     := $(T_POVRAY) rt_shapes
 T_OBJ_pov_sky    := $(T_POVRAY)
 T_OBJ_pov_image  := $(T_POVRAY)
 T_OBJ_pov_normals := $(T_POVRAY)
+T_OBJ_pov_textures := $(T_POVRAY)
 t_obj = $(if $(filter undefined,$(origin T_OBJ_$(1))),rt,$(T_OBJ_$(1)))
 # gcc-avx2 and gcc-nosimd test the BVH's two other code paths: the 8-wide AVX box test (where
 # this machine has AVX2) and the portable C without any SIMD (RT_NO_SIMD)

@@ -294,7 +294,7 @@ static void test_errors(void)
               "t.pov:1:24: a texture_map needs a pattern before it");
     CHECK_ERR("sphere { 0 1 texture { bozo texture_map { } } }", "t.pov:1:29: a texture_map needs at least one entry");
     CHECK_ERR("sphere { 0 1 texture { bozo texture_map { [0 pigment { rgb 1 } } } }",
-              "t.pov:1:64: expected pigment, finish, a transform or ']' in the texture_map entry, found '}'");
+              "t.pov:1:64: expected pigment, normal, finish, a transform or ']' in the texture_map entry, found '}'");
     CHECK_ERR("sphere { 0 1 pigment { average color_map { [0 rgb 1] } } }",
               "t.pov:1:32: average takes a pigment_map, not a color_map");
     CHECK_ERR("sphere { 0, 1 normal { bump_map { } } }", "t.pov:1:24: 'bump_map' is not supported by rt");

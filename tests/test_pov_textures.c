@@ -18,10 +18,7 @@
 
    build/rt must exist (make builds it first); RT_BIN names another. */
 #define _POSIX_C_SOURCE 200809L
-#define RT_IMPLEMENTATION
 #include "rt.h"
-#define RT_IMAGE_STATIC
-#define RT_IMAGE_IMPLEMENTATION
 #include "rt_image.h"
 #include "check.h"
 #include "povray.h"
