@@ -503,6 +503,7 @@ RT_IMAGE_DEF rt_image_result rt_image_read_png(const char *path, float **rgb, in
 typedef struct rt_image__exr {
     const char *path;
     rt_image_error *err;
+    exr_result_t (*compress)(exr_encode_pipeline_t *enc); /* the library's, when writing */
 } rt_image__exr;
 
 /* OpenEXR reports through this callback (on the calling thread) rather than to stderr. */
@@ -554,6 +555,24 @@ static void rt_image__exr_point(exr_coding_channel_info_t *ch, int n, const floa
     }
 }
 
+/* A chunk whose stored size equals its raw size is read back as raw bytes, but OpenEXRCore
+   (3.1.5, and every release before OpenEXR PR #2307) keeps its ZIP output when that output
+   is exactly as long as the packed data (OpenEXR issue #2306): such a chunk came back as
+   garbage. Where compressing does not make a chunk smaller, store the packed bytes, as the
+   format wants (and as the library itself does where the output is longer). */
+static exr_result_t rt_image__exr_compress(exr_encode_pipeline_t *enc)
+{
+    const rt_image__exr *job = (const rt_image__exr *)enc->encoding_user_data;
+    exr_result_t rv = job->compress(enc);
+    if (rv == EXR_ERR_SUCCESS && enc->compressed_bytes >= enc->packed_bytes &&
+        enc->compressed_buffer != enc->packed_buffer) {
+        if (enc->compressed_alloc_size < enc->packed_bytes) return EXR_ERR_CORRUPT_CHUNK;
+        memcpy(enc->compressed_buffer, enc->packed_buffer, (size_t)enc->packed_bytes);
+        enc->compressed_bytes = (size_t)enc->packed_bytes;
+    }
+    return rv;
+}
+
 static rt_image_result rt_image__exr_write(const char *tmp, const char *path, const float *rgb,
                                            int width, int height, exr_pixel_type_t type,
                                            rt_image_error *err)
@@ -570,6 +589,7 @@ static rt_image_result rt_image__exr_write(const char *tmp, const char *path, co
 
     job.path = path;
     job.err = err;
+    job.compress = NULL;
     init.error_handler_fn = rt_image__exr_error;
     init.user_data = &job;
     memset(&enc, 0, sizeof enc);
@@ -595,7 +615,14 @@ static rt_image_result rt_image__exr_write(const char *tmp, const char *path, co
         if (rv != EXR_ERR_SUCCESS) break;
         rt_image__exr_point(enc.channels, enc.channel_count, rgb + (size_t)y * width * 3, NULL,
                             width);
-        if (!started) rv = exr_encoding_choose_default_routines(ctx, part, &enc);
+        if (!started) {
+            rv = exr_encoding_choose_default_routines(ctx, part, &enc);
+            if (rv == EXR_ERR_SUCCESS && enc.compress_fn) {
+                job.compress = enc.compress_fn;
+                enc.compress_fn = rt_image__exr_compress;
+                enc.encoding_user_data = &job;
+            }
+        }
         started = 1;
         if (rv == EXR_ERR_SUCCESS) rv = exr_encoding_run(ctx, part, &enc);
     }

@@ -90,6 +90,96 @@ static void exr_half_roundtrip(void)
     rt_image_free(back);
 }
 
+/* How many of the file's chunks are stored raw: packed size equals unpacked size, how a
+   compressed file marks a chunk that compression did not make smaller. -1 if unreadable. */
+static int raw_chunks(const char *path)
+{
+    exr_context_t ctx = NULL;
+    exr_chunk_info_t chunk;
+    exr_attr_box2i_t dw;
+    int32_t lines = 0;
+    int y, n = 0;
+    if (exr_start_read(&ctx, path, NULL) != EXR_ERR_SUCCESS) return -1;
+    if (exr_get_data_window(ctx, 0, &dw) != EXR_ERR_SUCCESS ||
+        exr_get_scanlines_per_chunk(ctx, 0, &lines) != EXR_ERR_SUCCESS || lines <= 0)
+        n = -1;
+    for (y = dw.min.y; n >= 0 && y <= dw.max.y; y += lines) {
+        if (exr_read_scanline_chunk_info(ctx, 0, y, &chunk) != EXR_ERR_SUCCESS)
+            n = -1;
+        else if (chunk.packed_size == chunk.unpacked_size)
+            n++;
+    }
+    exr_finish(&ctx);
+    return n;
+}
+
+static uint32_t xorshift(uint32_t *s)
+{
+    *s ^= *s << 13;
+    *s ^= *s >> 17;
+    *s ^= *s << 5;
+    return *s;
+}
+
+/* Random finite floats: random sign, `bits` random mantissa bits, one of `exps` exponents.
+   They sit at the edge of what ZIP can compress, so some 16-row chunks compress to exactly
+   their raw size (OpenEXR issue #2306) and others to more. Half output gets exact halves
+   (10 mantissa bits, normal exponents), so both kinds of file must read back bit for bit. */
+static void incompressible_roundtrip(void)
+{
+    static const int sizes[][2] = {{96, 72}, {64, 48}, {160, 120}, {33, 17}};
+    /* per output: mantissa bits and exponent counts, the ranges found to reach the edge */
+    static const int range[2][4] = {{15, 18, 50, 50}, {10, 10, 11, 16}};
+    int raw[2] = {0, 0}, half, z, bits, exps, seed, i, w, h, bw, bh;
+    for (half = 0; half < 2; half++)
+        for (z = 0; z < 4; z++) {
+            float *img, *back;
+            w = sizes[z][0];
+            h = sizes[z][1];
+            if (!CHECK((img = (float *)malloc(sizeof(float) * 3 * (size_t)(w * h))) != NULL))
+                continue;
+            for (bits = range[half][0]; bits <= range[half][1]; bits++)
+                for (exps = range[half][2]; exps <= range[half][3]; exps++)
+                    for (seed = 1; seed <= (half ? 12 : 6); seed++) {
+                        const char *path = file(half ? "rand_h.exr" : "rand_f.exr");
+                        uint32_t s = 2654435761u * (uint32_t)seed + (uint32_t)(bits * 7919 + z);
+                        uint32_t r, e, b;
+                        rt_image_error err;
+                        int same = 0, n;
+                        for (i = 0; i < w * h * 3; i++) {
+                            r = xorshift(&s);
+                            e = xorshift(&s);
+                            b = (r & 0x80000000u) | (r & 0x7fffffu) >> (23 - bits) << (23 - bits);
+                            b |= ((half ? 113u : 100u) + e % (uint32_t)exps) << 23;
+                            memcpy(img + i, &b, sizeof b);
+                        }
+                        check_case("%s %dx%d, %d mantissa bits, %d exponents, seed %d",
+                                   half ? "half" : "float", w, h, bits, exps, seed);
+                        back = NULL;
+                        if (!CHECK_INT(half ? rt_image_write_exr_half(path, img, w, h, &err)
+                                            : rt_image_write_exr(path, img, w, h, &err),
+                                       RT_IMAGE_OK))
+                            continue;
+                        CHECK((n = raw_chunks(path)) >= 0);
+                        if (n > 0) raw[half] += n;
+                        if (!CHECK_INT(rt_image_read_exr(path, &back, &bw, &bh, &err),
+                                       RT_IMAGE_OK))
+                            continue;
+                        if (CHECK(bw == w && bh == h))
+                            same = !memcmp(img, back, sizeof(float) * 3 * (size_t)(w * h));
+                        CHECK(same);
+                        rt_image_free(back);
+                    }
+            free(img);
+        }
+    check_case(NULL);
+    /* the frames must reach the edge, or this test proves nothing */
+    CHECK(raw[0] > 0);
+    CHECK(raw[1] > 0);
+    printf("  incompressible_roundtrip: %d float and %d half chunks stored raw\n", raw[0],
+           raw[1]);
+}
+
 static void png_values(void)
 {
     float img[45], *back = NULL;
@@ -324,6 +414,7 @@ int main(int argc, char **argv)
     snprintf(dir, sizeof dir, "%s", t && *t ? t : "/tmp");
     RUN(exr_float_roundtrip);
     RUN(exr_half_roundtrip);
+    RUN(incompressible_roundtrip);
     RUN(png_values);
     RUN(srgb_curve);
     RUN(png_layouts);
