@@ -93,8 +93,11 @@ extern "C" {
 
 typedef enum rt_shape_type {
     RT_SHAPE_NONE = 0, RT_SHAPE_SPHERE, RT_SHAPE_BOX, RT_SHAPE_CYLINDER, RT_SHAPE_CONE,
-    RT_SHAPE_DISC, RT_SHAPE_TORUS, RT_SHAPE_QUADRIC, RT_SHAPE_TRANSFORM
+    RT_SHAPE_DISC, RT_SHAPE_TORUS, RT_SHAPE_QUADRIC, RT_SHAPE_TRANSFORM,
+    RT_SHAPE_POLY                  /* poly, cubic, quartic (the polynomial section) */
 } rt_shape_type;
+
+#define RT_SHAPE_POLY_MAX_ORDER 35 /* POV-Ray's */
 
 typedef struct rt_shape {
     rt_shape_type type;            /* RT_SHAPE_NONE after a failed constructor */
@@ -109,6 +112,8 @@ typedef struct rt_shape {
     double m[12], inv[12];         /* transform: object -> world and back (3x4, row major) */
     double mnorm, invnorm;         /* their Frobenius norms (of the 3x3 parts) */
     const struct rt_shape *child;
+    const rt_real *poly;           /* poly: the caller's coefficients, in POV-Ray's order */
+    int order;                     /* poly: its degree */
 } rt_shape;
 
 RTDEF rt_result rt_shape_sphere(rt_shape *s, rt_vec3 centre, rt_real r);
@@ -121,6 +126,8 @@ RTDEF rt_result rt_shape_disc(rt_shape *s, rt_vec3 centre, rt_vec3 normal, rt_re
 RTDEF rt_result rt_shape_torus(rt_shape *s, rt_real major, rt_real minor);
 RTDEF rt_result rt_shape_quadric(rt_shape *s, const rt_real coef[10]);
 RTDEF rt_result rt_shape_transform(rt_shape *s, const rt_shape *child, const rt_real m[12]);
+RTDEF rt_result rt_shape_poly(rt_shape *s, int order, const rt_real *coef);
+RTDEF int rt_shape_poly_coefs(int order);
 RTDEF int rt_shape_intersect(const rt_shape *s, const rt_ray *ray, rt_user_hit *hits, int max);
 RTDEF int rt_shape_inside(const rt_shape *s, rt_vec3 p);
 RTDEF void rt_shape_desc(const rt_shape *s, int material, unsigned flags, rt_user_desc *d);
@@ -145,7 +152,7 @@ RTDEF rt_result rt_scene_add_shape(rt_scene *sc, const rt_shape *s, int material
 #else
 #define RT__SH_EPS DBL_EPSILON
 #endif
-#define RT__SH_MAXHITS 4           /* no shape here has more hits along a line */
+#define RT__SH_MAXHITS (RT_SHAPE_POLY_MAX_ORDER + 1)  /* a poly has at most its order */
 
 /* The shapes compute in double whatever rt_real is. */
 typedef struct rt__sv { double x, y, z; } rt__sv;
@@ -253,10 +260,11 @@ static double rt__sh_bracket(const double *c, const double *dc, int n, double a,
     return x;
 }
 
-/* The real roots of c (degree n <= 4, c[n] != 0) in (lo, hi], ascending; returns their count. */
+/* The real roots of c (degree n <= RT_SHAPE_POLY_MAX_ORDER, c[n] != 0) in (lo, hi],
+   ascending; returns their count. */
 static int rt__sh_roots(const double *c, int n, double lo, double hi, double *roots)
 {
-    double dc[4], crit[4], ends[6];
+    double dc[RT_SHAPE_POLY_MAX_ORDER], crit[RT_SHAPE_POLY_MAX_ORDER], ends[RT_SHAPE_POLY_MAX_ORDER + 2];
     int i, nc, ne, k = 0;
     if (n == 1) {
         double x = -c[0] / c[1];
@@ -611,6 +619,141 @@ static void rt__sh_quadric(const rt_shape *s, rt__sv o, rt__sv d, rt__shits *l)
     }
 }
 
+/* ---- poly, cubic and quartic: POV-Ray's polynomial surfaces, any order up to 35 ---- */
+RTDEF int rt_shape_poly_coefs(int order)
+{
+    if (order < 1 || order > RT_SHAPE_POLY_MAX_ORDER) return 0;
+    return (order + 1) * (order + 2) * (order + 3) / 6;
+}
+
+RTDEF rt_result rt_shape_poly(rt_shape *s, int order, const rt_real *coef)
+{
+    int i, m, any = 0;
+    if (!s || !coef) return RT_ERROR_INVALID_ARGUMENT;
+    memset(s, 0, sizeof *s);
+    if (order < 2 || order > RT_SHAPE_POLY_MAX_ORDER) return rt__sh_fail(s);
+    m = rt_shape_poly_coefs(order);
+    for (i = 0; i < m; i++) {
+        if (!rt__sh_finite(coef[i])) return rt__sh_fail(s);
+        if (i + 1 < m && coef[i] != 0) any = 1;
+    }
+    if (!any) return rt__sh_fail(s);
+    s->type = RT_SHAPE_POLY; s->poly = coef; s->order = order;
+    return RT_OK;
+}
+
+/* The polynomial at p by Horner's rule nested as POV-Ray orders the coefficients
+   (x^i y^j z^k, i, then j, then k descending): sum_i x^i sum_j y^j sum_k c z^k; with the
+   gradient, and the same sum of absolute values (the scale of its rounding). */
+static double rt__sh_poly_eval(const rt_shape *s, rt__sv p, rt__sv *grad, double *abssum)
+{
+    const rt_real *c = s->poly;
+    int n = s->order, i, j, k, idx = 0;
+    double ax = fabs(p.x), ay = fabs(p.y), az = fabs(p.z);
+    double S = 0, Sx = 0, Sy = 0, Sz = 0, Sa = 0;
+    for (i = n; i >= 0; i--) {
+        double R = 0, Ry = 0, Rz = 0, Ra = 0;
+        for (j = n - i; j >= 0; j--) {
+            double Q = 0, Qz = 0, Qa = 0;
+            for (k = n - i - j; k >= 0; k--, idx++) {
+                Qz = Qz * p.z + Q;
+                Q = Q * p.z + (double)c[idx];
+                Qa = Qa * az + fabs((double)c[idx]);
+            }
+            Ry = Ry * p.y + R; R = R * p.y + Q; Rz = Rz * p.y + Qz; Ra = Ra * ay + Qa;
+        }
+        Sx = Sx * p.x + S; S = S * p.x + R; Sy = Sy * p.x + Ry; Sz = Sz * p.x + Rz; Sa = Sa * ax + Ra;
+    }
+    if (grad) *grad = rt__sv_mk(Sx, Sy, Sz);
+    if (abssum) *abssum = Sa;
+    return S;
+}
+
+/* acc (degree deg) = acc * (a + b s) + add (degree deg + 1), for the polynomial in s */
+static void rt__sh_lin_fma(double *acc, int deg, double a, double b, const double *add)
+{
+    int k;
+    acc[deg + 1] = acc[deg] * b + add[deg + 1];
+    for (k = deg; k > 0; k--) acc[k] = acc[k] * a + acc[k - 1] * b + add[k];
+    acc[0] = acc[0] * a + add[0];
+}
+
+/* The polynomial along P + s D as c[0..n] in s, by the nested Horner rule of
+   rt__sh_poly_eval on polynomials; e[] the same on absolute values (each coefficient's
+   scale). */
+static void rt__sh_poly_line(const rt_shape *s, rt__sv P, rt__sv D, double *c, double *e)
+{
+    const rt_real *co = s->poly;
+    int n = s->order, i, j, k, idx = 0;
+    double S[RT_SHAPE_POLY_MAX_ORDER + 1], R[RT_SHAPE_POLY_MAX_ORDER + 1], Q[RT_SHAPE_POLY_MAX_ORDER + 1];
+    double Sa[RT_SHAPE_POLY_MAX_ORDER + 1], Ra[RT_SHAPE_POLY_MAX_ORDER + 1], Qa[RT_SHAPE_POLY_MAX_ORDER + 1];
+    double zero[RT_SHAPE_POLY_MAX_ORDER + 1];
+    double apx = fabs(P.x), apy = fabs(P.y), apz = fabs(P.z), adx = fabs(D.x), ady = fabs(D.y), adz = fabs(D.z);
+    memset(zero, 0, sizeof zero);
+    for (i = n; i >= 0; i--) {
+        for (j = n - i; j >= 0; j--) {
+            for (k = n - i - j; k >= 0; k--, idx++) {
+                double cv = (double)co[idx];
+                int deg = n - i - j - k;        /* Q's degree after this step */
+                if (deg == 0) { Q[0] = cv; Qa[0] = fabs(cv); continue; }
+                rt__sh_lin_fma(Q, deg - 1, P.z, D.z, zero);
+                rt__sh_lin_fma(Qa, deg - 1, apz, adz, zero);
+                Q[0] += cv; Qa[0] += fabs(cv);
+            }
+            /* R (degree n-i-j after) = R y + Q, Q of the same degree */
+            if (j == n - i) { memcpy(R, Q, sizeof(double)); memcpy(Ra, Qa, sizeof(double)); continue; }
+            rt__sh_lin_fma(R, n - i - j - 1, P.y, D.y, Q);
+            rt__sh_lin_fma(Ra, n - i - j - 1, apy, ady, Qa);
+        }
+        if (i == n) { S[0] = R[0]; Sa[0] = Ra[0]; continue; }
+        rt__sh_lin_fma(S, n - i - 1, P.x, D.x, R);
+        rt__sh_lin_fma(Sa, n - i - 1, apx, adx, Ra);
+    }
+    memcpy(c, S, (size_t)(n + 1) * sizeof(double));
+    memcpy(e, Sa, (size_t)(n + 1) * sizeof(double));
+}
+
+static void rt__sh_poly(const rt_shape *s, rt__sv o, rt__sv d, double tmin, double tmax, rt__shits *l)
+{
+    double c[RT_SHAPE_POLY_MAX_ORDER + 1], e[RT_SHAPE_POLY_MAX_ORDER + 1], roots[RT_SHAPE_POLY_MAX_ORDER];
+    double dn = rt__sv_len(d), s0, lo, hi, B, g;
+    int n = s->order, i, nr;
+    rt__sv D, P;
+    if (!(dn > 0)) return;
+    D = rt__sv_mul(d, 1 / dn);
+    /* in distances s from the ray's point nearest the object's origin, where the shape's
+       features are: the coefficients are then of the shape's own scale */
+    s0 = -rt__sv_dot(o, D);
+    P = rt__sv_add(o, rt__sv_mul(D, s0));
+    rt__sh_poly_line(s, P, D, c, e);
+    /* leading coefficients that are 0 within their rounding lower the degree (the line's
+       direction is on the cone of the highest terms' zeros) */
+    g = rt__sh_gamma(8 * n + 8);
+    while (n > 0 && !(fabs(c[n]) > g * e[n])) n--;
+    if (n == 0) return;
+    /* every root lies within Cauchy's bound */
+    B = 0;
+    for (i = 0; i < n; i++) if (fabs(c[i] / c[n]) > B) B = fabs(c[i] / c[n]);
+    B = 1 + B;
+    lo = tmin * dn - s0; hi = tmax * dn - s0;
+    if (lo < -B) lo = -B;
+    if (hi > B) hi = B;
+    if (!(hi > lo)) return;
+    nr = rt__sh_roots(c, n, lo, hi, roots);
+    for (i = 0; i < nr; i++) {
+        rt__sv X = rt__sv_add(P, rt__sv_mul(D, roots[i])), gr;
+        double sum, f = rt__sh_poly_eval(s, X, &gr, &sum), g2 = rt__sv_dot(gr, gr), err;
+        if (!(g2 > 0)) continue;               /* a singular point: no normal */
+        X = rt__sv_sub(X, rt__sv_mul(gr, f / g2));   /* one Newton step onto the surface */
+        f = rt__sh_poly_eval(s, X, &gr, &sum);
+        g2 = rt__sv_dot(gr, gr);
+        if (!(g2 > 0)) continue;
+        /* the evaluation's rounding as a distance, at X and at a ray origin next to it */
+        err = rt__sh_gamma(16 * s->order + 16) * (sum + fabs(f)) / sqrt(g2) + rt__sh_gamma(16) * rt__sv_max(X);
+        rt__sh_push(l, (s0 + roots[i]) / dn, X, gr, err, rt__sv_dot(gr, D) < 0, 0);
+    }
+}
+
 static rt__sv rt__sh_apply(const double *m, rt__sv p, int point)
 {
     double w = point ? 1 : 0;
@@ -629,6 +772,7 @@ static int rt__sh_collect(const rt_shape *s, const rt_ray *ray, rt__shits *l)
     case RT_SHAPE_DISC: rt__sh_disc(s, o, d, l); break;
     case RT_SHAPE_TORUS: rt__sh_torus(s, o, d, (double)ray->tmin, (double)ray->tmax, l); break;
     case RT_SHAPE_QUADRIC: rt__sh_quadric(s, o, d, l); break;
+    case RT_SHAPE_POLY: rt__sh_poly(s, o, d, (double)ray->tmin, (double)ray->tmax, l); break;
     case RT_SHAPE_TRANSFORM: {
         rt_ray ob;
         rt_user_hit h[RT__SH_MAXHITS];
@@ -691,6 +835,7 @@ RTDEF int rt_shape_inside(const rt_shape *s, rt_vec3 pr)
         return rho * rho + p.y * p.y < (double)s->r2 * s->r2;
     }
     case RT_SHAPE_QUADRIC: return rt__sh_qeval(s->q, p, NULL, NULL) < 0;
+    case RT_SHAPE_POLY: return rt__sh_poly_eval(s, p, NULL, NULL) < 0;
     case RT_SHAPE_TRANSFORM: return rt_shape_inside(s->child, rt__sv_out(rt__sh_apply(s->inv, p, 1)));
     default: return 0;
     }

@@ -71,6 +71,9 @@ enum {
 /* shapes.c */
 #define PV_KEYWORDS_SHAPES(X) X(box) X(cone) X(disc) X(open) X(quadric) X(sturm) X(torus)
 
+/* poly.c */
+#define PV_KEYWORDS_POLY(X) X(cubic) X(poly) X(quartic)
+
 /* CSG (csg.c) */
 #define PV_KEYWORDS_CSG(X) X(bounded_by) X(clipped_by) X(difference) X(intersection) X(merge)
 
@@ -98,7 +101,7 @@ enum {
     X(vcross) X(vdot) X(version) X(vertex_vectors) X(vlength) X(vnormalize) X(vrotate) X(x) \
     X(y) X(yes) X(z) \
     PV_KEYWORDS_LIGHTS(X) PV_KEYWORDS_PATTERN(X) PV_KEYWORDS_LANG(X) PV_KEYWORDS_BEYOND(X) \
-    PV_KEYWORDS_SHAPES(X) PV_KEYWORDS_CSG(X)
+    PV_KEYWORDS_SHAPES(X) PV_KEYWORDS_CSG(X) PV_KEYWORDS_POLY(X)
 
 enum {
     K_NONE = 0,
@@ -176,7 +179,8 @@ typedef struct pv_mesh {
 
 enum { N_SPHERE, N_PLANE, N_TRIANGLE, N_SMOOTH, N_MESH, N_UNION, N_LIGHT,
        N_BOX, N_CYLINDER, N_CONE, N_DISC, N_TORUS, N_QUADRIC /* shapes.c */,
-       N_CSG };                    /* csg.c: intersection, difference, merge (csg: its rt_csg_op) */
+       N_CSG,                      /* csg.c: intersection, difference, merge (csg: its rt_csg_op) */
+       N_POLY };                   /* poly.c: poly, cubic, quartic (g[0] the order, coef) */
 typedef struct pv_node {
     int kind;
     pv_pos pos;
@@ -194,6 +198,7 @@ typedef struct pv_node {
     int depth;                     /* levels of unions below it */
     int csg;                       /* csg.c: N_CSG's op */
     struct pv_node *clip;          /* csg.c: clipped_by (an N_CSG intersection), or NULL */
+    rt_real *coef;                 /* poly.c: N_POLY's coefficients (pv_keep), POV-Ray's order */
 } pv_node;
 
 typedef struct pv_camera {
@@ -455,6 +460,9 @@ int pv_is_shape(const pv_node *n);                 /* a kind pv_shape_of takes *
 struct rt_shape *pv_shape_of(pv_parser *P, const pv_node *n, pv_mat m);
 /* The node as a user primitive of the scene (inverse honoured). */
 void pv_shape_emit(pv_parser *P, rt_scene *scene, const pv_node *n, pv_mat m, int mat, unsigned flags);
+
+/* poly.c: poly, cubic and quartic (N_POLY), built by shapes.c */
+pv_node *pv_poly_parse(pv_parser *P);              /* at the shape's keyword */
 
 /* build.c: the object tree to an rt_scene */
 typedef struct pv_emitter pv_emitter;

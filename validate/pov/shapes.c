@@ -52,6 +52,7 @@ static const char *pv_shape_name(int kind)
     case N_QUADRIC: return "quadric";
     case N_SPHERE: return "sphere";
     case N_PLANE: return "plane";
+    case N_POLY: return "polynomial";
     default: return "object";
     }
 }
@@ -199,6 +200,7 @@ static int pv_shape_local(pv_parser *P, const pv_node *n, rt_shape *s)
         r = rt_shape_quadric(s, q);
         break;
     }
+    case N_POLY: r = rt_shape_poly(s, (int)g[0], n->coef); break;
     default: return 0;
     }
     if (r == RT_OK) return 1;
@@ -212,7 +214,7 @@ int pv_is_shape(const pv_node *n)
 {
     switch (n->kind) {
     case N_SPHERE: case N_PLANE: case N_BOX: case N_CYLINDER: case N_CONE: case N_DISC:
-    case N_TORUS: case N_QUADRIC:
+    case N_TORUS: case N_QUADRIC: case N_POLY:
         return 1;
     default:
         return 0;

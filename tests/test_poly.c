@@ -1,0 +1,496 @@
+/* The polynomial surfaces of examples/rt_shapes.h (rt_shape_poly: POV-Ray's poly, cubic and
+   quartic).
+
+   Each case is a surface whose definition is known in closed form (a torus, a product of
+   spheres, a saddle); its coefficients in POV-Ray's order are made here by multiplying out
+   that definition with a small polynomial algebra, so the reference (the closed form,
+   evaluated directly) is independent of the coefficient order and of the shape's solver.
+   1. Along random rays: every hit lies on the surface within the error the test allows,
+      its normal is the reference gradient's direction, hits come in order, each says
+      rightly whether the ray enters, and between two hits the ray stays on one side of the
+      reference surface (no root missed); rt_shape_inside agrees with the reference.
+   2. Stiff cases: two spheres 1e-6 apart (a quartic with nearly double roots on rays
+      through the gap), and rays grazing a torus's top: no root lost where the reference
+      sees the ray cross the surface.
+   3. In a scene (unbounded user primitives): rt_intersect finds the shapes' own closest
+      hit, and secondary rays from the hits (rt_offset_origin) do not find their surface
+      again.
+   4. Invalid input: orders outside 2..35, non-finite or all-zero non-constant terms. */
+#define RT_IMPLEMENTATION
+#include "rt.h"
+#define RT_SHAPES_IMPLEMENTATION
+#include "rt_shapes.h"
+#include "check.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#ifdef RT_FLOAT
+#define SURF_TOL 2e-4
+#define NORMAL_TOL 1e-2
+#else
+#define SURF_TOL 1e-9
+#define NORMAL_TOL 1e-6
+#endif
+
+static unsigned long long rng_state = 0x2545f4914f6cdd1dull;
+static double rnd(void)
+{
+    rng_state = rng_state * 6364136223846793005ull + 1442695040888963407ull;
+    return (double)(rng_state >> 11) / 9007199254740992.0;
+}
+static double rnd_in(double a, double b) { return a + (b - a) * rnd(); }
+
+/* ---- a dense polynomial in x, y, z of degree <= MAXD: c[i][j][k] of x^i y^j z^k ---- */
+#define MAXD 12
+typedef struct poly3 { double c[MAXD + 1][MAXD + 1][MAXD + 1]; int deg; } poly3;
+
+static void p_const(poly3 *p, double v) { memset(p, 0, sizeof *p); p->c[0][0][0] = v; }
+/* a x^2 + ... as the sphere |p - c|^2 - r^2 */
+static void p_sphere(poly3 *p, double cx, double cy, double cz, double r)
+{
+    p_const(p, cx * cx + cy * cy + cz * cz - r * r);
+    p->c[2][0][0] = p->c[0][2][0] = p->c[0][0][2] = 1;
+    p->c[1][0][0] = -2 * cx; p->c[0][1][0] = -2 * cy; p->c[0][0][1] = -2 * cz;
+    p->deg = 2;
+}
+static void p_mul(poly3 *out, const poly3 *a, const poly3 *b)
+{
+    static poly3 r;
+    int i, j, k, I, J, K;
+    memset(&r, 0, sizeof r);
+    r.deg = a->deg + b->deg;
+    for (i = 0; i <= a->deg; i++) for (j = 0; i + j <= a->deg; j++) for (k = 0; i + j + k <= a->deg; k++) {
+        double v = a->c[i][j][k];
+        if (v == 0) continue;
+        for (I = 0; I <= b->deg; I++) for (J = 0; I + J <= b->deg; J++) for (K = 0; I + J + K <= b->deg; K++)
+            r.c[i + I][j + J][k + K] += v * b->c[I][J][K];
+    }
+    *out = r;
+}
+/* the coefficients in POV-Ray's order (i, then j, then k descending) for order n */
+static int p_export(const poly3 *p, int n, rt_real *out)
+{
+    int i, j, k, m = 0;
+    for (i = n; i >= 0; i--)
+        for (j = n - i; j >= 0; j--)
+            for (k = n - i - j; k >= 0; k--) out[m++] = (rt_real)(i + j + k <= p->deg ? p->c[i][j][k] : 0);
+    return m;
+}
+
+/* ---- the cases: each a closed form ---- */
+enum { C_TORUS, C_SPHERES, C_SADDLE };
+typedef struct pcase {
+    const char *name;
+    int kind, order, nsph;
+    double R, r;                   /* torus */
+    double sph[6][4];              /* spheres: centre, radius */
+    int transformed;
+    double m[12], inv[12];
+    rt_shape shape, child;
+    rt_real coef[1000];
+} pcase;
+
+static void to_obj(const pcase *c, const double *pw, double *p)
+{
+    int k;
+    if (!c->transformed) { memcpy(p, pw, 3 * sizeof *p); return; }
+    for (k = 0; k < 3; k++) p[k] = c->inv[4 * k] * pw[0] + c->inv[4 * k + 1] * pw[1] + c->inv[4 * k + 2] * pw[2] + c->inv[4 * k + 3];
+}
+
+/* The closed form (object space): a signed distance where one is known, else f / |grad f|;
+   negative inside. */
+static double ref_f(const pcase *c, const double *pw)
+{
+    double p[3];
+    to_obj(c, pw, p);
+    switch (c->kind) {
+    case C_TORUS: {
+        /* the quartic is 0 on both (rho -+ R)^2 + y^2 = r^2: a spindle torus's inner lemon
+           is part of its surface */
+        double rho = sqrt(p[0] * p[0] + p[2] * p[2]);
+        double d1 = sqrt((rho - c->R) * (rho - c->R) + p[1] * p[1]) - c->r;
+        double d2 = sqrt((rho + c->R) * (rho + c->R) + p[1] * p[1]) - c->r;
+        double a = fabs(d1) < fabs(d2) ? fabs(d1) : fabs(d2);
+        return (d1 < 0) != (d2 < 0) ? -a : a;
+    }
+    case C_SPHERES: {
+        /* inside exactly one (they are disjoint); the distance to the nearest sphere */
+        double best = 1e300;
+        int i, in = 0;
+        for (i = 0; i < c->nsph; i++) {
+            double d[3] = { p[0] - c->sph[i][0], p[1] - c->sph[i][1], p[2] - c->sph[i][2] };
+            double e = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) - c->sph[i][3];
+            if (e < 0) in = 1;
+            if (fabs(e) < best) best = fabs(e);
+        }
+        return in ? -best : best;
+    }
+    default: {
+        /* the monkey saddle z = x^3 - 3 x y^2: f = x^3 - 3xy^2 - z */
+        double f = p[0] * p[0] * p[0] - 3 * p[0] * p[1] * p[1] - p[2];
+        double gx = 3 * p[0] * p[0] - 3 * p[1] * p[1], gy = -6 * p[0] * p[1];
+        return f / sqrt(gx * gx + gy * gy + 1);
+    }
+    }
+}
+
+static double len3(const double *v) { return sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
+static double dot3(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+static double ref_scale(const pcase *c)
+{
+    const double *m = c->m;
+    if (!c->transformed) return 1;
+    return sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2] + m[4] * m[4] + m[5] * m[5] + m[6] * m[6] + m[8] * m[8] +
+                m[9] * m[9] + m[10] * m[10]);
+}
+
+static void ref_normal(const pcase *c, const double *p, double *n)
+{
+    double h = 1e-6 * (1 + len3(p)), l;
+    int k;
+    for (k = 0; k < 3; k++) {
+        double a[3], b[3];
+        memcpy(a, p, sizeof a); memcpy(b, p, sizeof b);
+        a[k] += h; b[k] -= h;
+        n[k] = (ref_f(c, a) - ref_f(c, b)) / (2 * h);
+    }
+    l = len3(n);
+    for (k = 0; k < 3; k++) n[k] /= l;
+}
+
+static void build(pcase *c)
+{
+    poly3 a, b;
+    int i;
+    if (c->kind == C_TORUS) {
+        /* (x^2 + y^2 + z^2 + R^2 - r^2)^2 - 4 R^2 (x^2 + z^2) */
+        p_sphere(&a, 0, 0, 0, 0);     /* x^2 + y^2 + z^2 */
+        a.c[0][0][0] = c->R * c->R - c->r * c->r;
+        p_mul(&b, &a, &a);
+        b.c[2][0][0] -= 4 * c->R * c->R;
+        b.c[0][0][2] -= 4 * c->R * c->R;
+    } else if (c->kind == C_SPHERES) {
+        p_sphere(&b, c->sph[0][0], c->sph[0][1], c->sph[0][2], c->sph[0][3]);
+        for (i = 1; i < c->nsph; i++) {
+            p_sphere(&a, c->sph[i][0], c->sph[i][1], c->sph[i][2], c->sph[i][3]);
+            p_mul(&b, &b, &a);
+        }
+    } else {
+        p_const(&b, 0);
+        b.deg = 3;
+        b.c[3][0][0] = 1; b.c[1][2][0] = -3; b.c[0][0][1] = -1;
+    }
+    CHECK(b.deg <= c->order);
+    CHECK_INT(p_export(&b, c->order, c->coef), rt_shape_poly_coefs(c->order));
+    CHECK_INT(rt_shape_poly(&c->shape, c->order, c->coef), RT_OK);
+}
+
+static void transform(pcase *c, const double *s, double ax, double ay, const double *t)
+{
+    double a = ax * 3.14159265358979323846 / 180, b = ay * 3.14159265358979323846 / 180;
+    double rx[9] = { 1, 0, 0, 0, cos(a), -sin(a), 0, sin(a), cos(a) };
+    double ry[9] = { cos(b), 0, sin(b), 0, 1, 0, -sin(b), 0, cos(b) };
+    rt_real mr[12];
+    int i, j, k;
+    for (i = 0; i < 3; i++) {
+        for (j = 0; j < 3; j++) {
+            double v = 0;
+            for (k = 0; k < 3; k++) v += ry[3 * i + k] * rx[3 * k + j];
+            mr[4 * i + j] = (rt_real)(v * s[j]);
+        }
+        mr[4 * i + 3] = (rt_real)t[i];
+    }
+    c->child = c->shape;
+    CHECK_INT(rt_shape_transform(&c->shape, &c->child, mr), RT_OK);
+    c->transformed = 1;
+    memcpy(c->m, c->shape.m, sizeof c->m);
+    memcpy(c->inv, c->shape.inv, sizeof c->inv);
+}
+
+static pcase cases[8];
+static int ncases = 0;
+
+static int make_cases(void)
+{
+    static const double s1[3] = { 1.4, 0.6, 1.1 }, t1[3] = { 0.1, -0.2, 0.3 };
+    int n = 0;
+    pcase *c;
+    c = &cases[n++]; c->name = "quartic torus"; c->kind = C_TORUS; c->order = 4; c->R = 0.8; c->r = 0.3; build(c);
+    c = &cases[n++]; c->name = "quartic spindle torus"; c->kind = C_TORUS; c->order = 4; c->R = 0.3; c->r = 0.6; build(c);
+    c = &cases[n++]; c->name = "cubic saddle"; c->kind = C_SADDLE; c->order = 3; build(c);
+    c = &cases[n++]; c->name = "cubic as a quartic (its x^4.. terms 0)"; c->kind = C_SADDLE; c->order = 4; build(c);
+    c = &cases[n++]; c->name = "order 6: three spheres"; c->kind = C_SPHERES; c->order = 6; c->nsph = 3;
+    {
+        static const double s[3][4] = { { -0.7, 0, 0, 0.45 }, { 0.3, 0.4, 0.1, 0.4 }, { 0.4, -0.5, -0.3, 0.35 } };
+        memcpy(c->sph, s, sizeof s);
+    }
+    build(c);
+    c = &cases[n++]; c->name = "order 12: six spheres"; c->kind = C_SPHERES; c->order = 12; c->nsph = 6;
+    {
+        static const double s[6][4] = { { -0.8, 0, 0, 0.3 }, { 0, 0, 0, 0.35 }, { 0.8, 0.1, 0, 0.3 },
+                                        { 0, 0.8, 0.2, 0.3 }, { 0, -0.8, 0, 0.3 }, { 0.1, 0, 0.8, 0.3 } };
+        memcpy(c->sph, s, sizeof s);
+    }
+    build(c);
+    c = &cases[n++]; c->name = "order 14 (degree 4 inside): rotated, scaled torus"; c->kind = C_TORUS; c->order = 14;
+    c->R = 0.7; c->r = 0.25; build(c); transform(c, s1, 30, -50, t1);
+    c = &cases[n++]; c->name = "scaled, rotated order-6 spheres"; c->kind = C_SPHERES; c->order = 6; c->nsph = 3;
+    memcpy(c->sph, cases[4].sph, sizeof c->sph);
+    build(c); transform(c, s1, -20, 35, t1);
+    return n;
+}
+
+#define MAXH 16
+
+/* 1: random rays */
+static void test_hits(const pcase *c)
+{
+    int ray, bad_surf = 0, bad_norm = 0, bad_order = 0, bad_enter = 0, bad_gap = 0, bad_in = 0, hits = 0, rays_hit = 0;
+    double scale = ref_scale(c), worst = 0;
+    check_case("%s", c->name);
+    for (ray = 0; ray < 3000; ray++) {
+        double o[3], d[3], ts[MAXH + 2];
+        rt_ray r;
+        rt_user_hit h[MAXH];
+        int n, i, k, m = 0, j;
+        for (k = 0; k < 3; k++) { o[k] = rnd_in(-3, 3); d[k] = rnd_in(-1.1, 1.1) - o[k]; }
+        if (ray % 4 == 0) for (k = 0; k < 3; k++) o[k] = rnd_in(-0.8, 0.8);
+        r.org = rt_vec((rt_real)o[0], (rt_real)o[1], (rt_real)o[2]);
+        r.dir = rt_vec((rt_real)d[0], (rt_real)d[1], (rt_real)d[2]);
+        for (k = 0; k < 3; k++) { o[k] = rt__comp(r.org, k); d[k] = rt__comp(r.dir, k); }
+        r.tmin = 0; r.tmax = 3;
+        n = rt_shape_intersect(&c->shape, &r, h, MAXH);
+        rays_hit += n > 0;
+        hits += n;
+        for (i = 0; i < n; i++) {
+            double p[3] = { h[i].p.x, h[i].p.y, h[i].p.z }, rn[3], nn[3] = { h[i].n.x, h[i].n.y, h[i].n.z }, after[3];
+            double f = fabs(ref_f(c, p)) / scale, eps = 1e-5;
+            if (f > worst) worst = f;
+            if (!(f <= SURF_TOL * (1 + len3(p)))) bad_surf++;
+            if (i > 0 && !(h[i].t >= h[i - 1].t)) bad_order++;
+            if (!(h[i].t > r.tmin && h[i].t <= r.tmax)) bad_order++;
+            ref_normal(c, p, rn);
+            if (!(dot3(rn, nn) / len3(nn) >= 1 - NORMAL_TOL)) bad_norm++;
+            for (k = 0; k < 3; k++) after[k] = p[k] + d[k] / len3(d) * eps;
+            if (h[i].entering != (ref_f(c, after) < 0)) bad_enter++;
+        }
+        /* no root missed: on each stretch between hits the reference keeps one sign */
+        ts[m++] = r.tmin;
+        for (i = 0; i < n; i++) ts[m++] = h[i].t;
+        ts[m++] = r.tmax;
+        for (i = 0; i + 1 < m; i++) {
+            int first = -1;
+            for (j = 1; j < 64; j++) {
+                double t = ts[i] + (ts[i + 1] - ts[i]) * j / 64.0, p[3], f;
+                for (k = 0; k < 3; k++) p[k] = o[k] + t * d[k];
+                f = ref_f(c, p) / scale;
+                if (fabs(f) < 1e-6) continue;
+                if (first < 0) first = f < 0;
+                else if ((f < 0) != first) { bad_gap++; break; }
+            }
+        }
+        /* the inside test, at a point off the surface */
+        {
+            double p[3], f;
+            for (k = 0; k < 3; k++) p[k] = rnd_in(-1.3, 1.3);
+            f = ref_f(c, p) / scale;
+            if (fabs(f) > 1e-6 && rt_shape_inside(&c->shape, rt_vec((rt_real)p[0], (rt_real)p[1], (rt_real)p[2])) != (f < 0))
+                bad_in++;
+        }
+    }
+    printf("%s: %d of 3000 rays hit, %d hits; worst distance from the surface %.3g\n", c->name, rays_hit, hits, worst);
+    CHECK(rays_hit > 300);
+    CHECK_INT(bad_surf, 0);
+    CHECK_INT(bad_norm, 0);
+    CHECK_INT(bad_order, 0);
+    CHECK_INT(bad_enter, 0);
+    CHECK_INT(bad_gap, 0);
+    CHECK_INT(bad_in, 0);
+}
+
+static void test_random_rays(void)
+{
+    int i;
+    if (!ncases) ncases = make_cases();
+    for (i = 0; i < ncases; i++) test_hits(&cases[i]);
+}
+
+/* 2: stiff cases */
+static void test_stiff(void)
+{
+    pcase c;
+    int i, lost = 0, found = 0;
+    /* two unit-diameter spheres 1e-6 apart along x: rays along x through the gap, at
+       heights where the line crosses both spheres, see four roots, two of them 1e-6 .. apart */
+    memset(&c, 0, sizeof c);
+    c.name = "two spheres 1e-6 apart"; c.kind = C_SPHERES; c.order = 4; c.nsph = 2;
+    c.sph[0][0] = -0.5; c.sph[0][3] = 0.5;
+    c.sph[1][0] = 0.5 + 1e-6; c.sph[1][3] = 0.5;
+    build(&c);
+    check_case("%s", c.name);
+    for (i = 0; i < 1000; i++) {
+        double y = 1e-3 * rnd(), z = 1e-3 * rnd();
+        rt_ray r;
+        rt_user_hit h[8];
+        int n;
+        r.org = rt_vec(-2, (rt_real)y, (rt_real)z); r.dir = rt_vec(1, 0, 0); r.tmin = 0; r.tmax = 4;
+        n = rt_shape_intersect(&c.shape, &r, h, 8);
+        if (n == 4) found++;
+        else lost++;
+        if (n == 4) CHECK(h[1].t < h[2].t && !h[1].entering && h[2].entering);
+    }
+    printf("%s: %d of 1000 rays through the gap found all 4 roots\n", c.name, found);
+#ifdef RT_FLOAT
+    /* float's ray origin rounds y, z; the gap is still resolved (double inside) */
+    CHECK(found >= 990);
+#else
+    CHECK_INT(lost, 0);
+#endif
+    /* grazing a torus's top: rays at height r - h (h from 1e-3 down to 1e-9) cross the tube
+       twice on each side; the roots of each pair are sqrt(2 r h)-ish apart */
+    memset(&c, 0, sizeof c);
+    c.name = "grazing a quartic torus"; c.kind = C_TORUS; c.order = 4; c.R = 0.8; c.r = 0.3;
+    build(&c);
+    check_case("%s", c.name);
+    found = lost = 0;
+    for (i = 0; i < 400; i++) {
+        double hgt = pow(10, -3 - 6 * rnd());
+        rt_ray r;
+        rt_user_hit h[8];
+        int n;
+        r.org = rt_vec(-2, (rt_real)(0.3 - hgt), 0); r.dir = rt_vec(1, 0, 0); r.tmin = 0; r.tmax = 4;
+#ifdef RT_FLOAT
+        if ((double)r.org.y >= 0.3) continue;
+#endif
+        n = rt_shape_intersect(&c.shape, &r, h, 8);
+        if (n == 4) found++;
+        else lost++;
+    }
+    printf("%s: %d grazing rays found all 4 roots, %d lost some\n", c.name, found, lost);
+    CHECK_INT(lost, 0);
+}
+
+/* 3: in a scene */
+static void test_scene(void)
+{
+    rt_scene *sc;
+    rt_material m = rt_material_default();
+    rt_context ctx;
+    rt_render_desc rd;
+    static rt_shape shapes[8];
+    int i, n = 0, mat, ids[8], agree = 0, self = 0, rays = 0;
+    if (!ncases) ncases = make_cases();
+    CHECK_INT(rt_scene_create(&sc, NULL), RT_OK);
+    CHECK_INT(rt_scene_add_material(sc, &m, &mat), RT_OK);
+    for (i = 0; i < ncases; i++) {
+        rt_real mm[12] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0 };
+        if (cases[i].kind == C_SADDLE) continue;   /* unbounded: it would hide the others */
+        mm[3] = (rt_real)(3 * (i % 4) - 4.5); mm[7] = (rt_real)(3 * (i / 4) - 1.5);
+        CHECK_INT(rt_shape_transform(&shapes[n], &cases[i].shape, mm), RT_OK);
+        CHECK_INT(rt_scene_add_shape(sc, &shapes[n], mat, 0, &ids[n]), RT_OK);
+        n++;
+    }
+    CHECK_INT(rt_scene_commit(sc), RT_OK);
+    memset(&rd, 0, sizeof rd);
+    rd.width = rd.height = 1;
+    rt_context_init(&ctx, sc, &rd);
+    for (i = 0; i < 4000; i++) {
+        rt_ray r;
+        rt_hit h;
+        rt_user_hit best, sh[8];
+        int which = -1, got, want = 0, j;
+        memset(&best, 0, sizeof best);
+        r.org = rt_vec((rt_real)rnd_in(-6, 6), (rt_real)rnd_in(-3, 3), -10);
+        r.dir = rt__norm(rt_vec((rt_real)rnd_in(-0.05, 0.05), (rt_real)rnd_in(-0.05, 0.05), 1));
+        r.tmin = 0; r.tmax = (rt_real)RT__HUGE;
+        got = rt_intersect(&ctx, &r, &h);
+        for (j = 0; j < n; j++) {
+            rt_user_hit uh;
+            if (rt_shape_intersect(&shapes[j], &r, &uh, 1) && (!want || uh.t < best.t)) { best = uh; which = j; want = 1; }
+        }
+        if (got == want && (!got || (h.t == best.t && h.object == ids[which]))) agree++;
+        if (got) {
+            rt_vec3 d = r.dir, nn = h.ng, refl;
+            rt_ray s2;
+            int k, ns;
+            refl = rt__sub(d, rt__mul(nn, 2 * rt__dot(d, nn)));
+            s2.org = rt_offset_origin(&h, refl); s2.dir = refl; s2.tmin = 0; s2.tmax = (rt_real)RT__HUGE;
+            rays++;
+            ns = rt_shape_intersect(&shapes[which], &s2, sh, 8);
+            for (k = 0; k < ns; k++)
+                if (sh[k].t < 1e-7 * (rt_real)(1 + rt__maxabs(h.p))) { self++; break; }
+            /* and through it, on the far side */
+            s2.org = rt_offset_origin(&h, d); s2.dir = d;
+            ns = rt_shape_intersect(&shapes[which], &s2, sh, 8);
+            for (k = 0; k < ns; k++)
+                if (sh[k].t < 1e-7 * (rt_real)(1 + rt__maxabs(h.p))) { self++; break; }
+        }
+    }
+    printf("scene of %d polynomial shapes: rt_intersect agrees with brute force on %d of 4000 rays; "
+           "%d of %d secondary ray pairs found their own surface again\n", n, agree, self, rays);
+    CHECK_INT(agree, 4000);
+    CHECK(rays > 400);
+    CHECK_INT(self, 0);
+    rt_scene_destroy(sc);
+}
+
+/* 4: invalid input */
+static void test_invalid(void)
+{
+    static rt_real c[8436];
+    rt_shape s;
+    CHECK_INT(rt_shape_poly_coefs(4), 35);
+    CHECK_INT(rt_shape_poly_coefs(3), 20);
+    CHECK_INT(rt_shape_poly_coefs(35), 8436);
+    CHECK_INT(rt_shape_poly_coefs(36), 0);
+    c[34] = 1;                     /* a constant only */
+    CHECK_INT(rt_shape_poly(&s, 4, c), RT_ERROR_DEGENERATE);
+    CHECK_INT(s.type, RT_SHAPE_NONE);
+    c[0] = 1;
+    CHECK_INT(rt_shape_poly(&s, 4, c), RT_OK);
+    CHECK_INT(rt_shape_poly(&s, 1, c), RT_ERROR_DEGENERATE);
+    CHECK_INT(rt_shape_poly(&s, 36, c), RT_ERROR_DEGENERATE);
+    CHECK_INT(rt_shape_poly(&s, 4, NULL), RT_ERROR_INVALID_ARGUMENT);
+    c[5] = (rt_real)NAN;
+    CHECK_INT(rt_shape_poly(&s, 4, c), RT_ERROR_DEGENERATE);
+    c[5] = 0;
+    /* order 35: x^35 + y^35 + z^35 - 1 (a rounded cube): the ray along x from the origin
+       meets it at 1 */
+    c[0] = 1;
+    {
+        int n = rt_shape_poly_coefs(35), i, k;
+        rt_ray r;
+        rt_user_hit h[4];
+        for (i = 1; i < n; i++) c[i] = 0;
+        i = 0;
+        {
+            int a, b, d;
+            for (a = 35; a >= 0; a--)
+                for (b = 35 - a; b >= 0; b--)
+                    for (d = 35 - a - b; d >= 0; d--, i++)
+                        if ((a == 35) || (b == 35) || (d == 35)) c[i] = 1;
+        }
+        c[n - 1] = -1;
+        CHECK_INT(rt_shape_poly(&s, 35, c), RT_OK);
+        r.org = rt_vec(0, (rt_real)0.1, (rt_real)-0.2); r.dir = rt_vec(1, 0, 0); r.tmin = 0; r.tmax = 10;
+        k = rt_shape_intersect(&s, &r, h, 4);
+        CHECK_INT(k, 1);
+        if (k == 1) CHECK_NEAR((double)h[0].t, pow(1 - pow(0.1, 35) - pow(0.2, 35), 1.0 / 35), 1e-5);
+        CHECK(rt_shape_inside(&s, rt_vec(0, 0, 0)));
+        CHECK(!rt_shape_inside(&s, rt_vec((rt_real)1.01, 0, 0)));
+    }
+}
+
+int main(int argc, char **argv)
+{
+    check_init(argc, argv);
+    RUN(test_random_rays);
+    RUN(test_stiff);
+    RUN(test_scene);
+    RUN(test_invalid);
+    return check_summary("poly");
+}
