@@ -1,5 +1,6 @@
 /* The scene reader's shapes through build/rt against fresh POV-Ray renders, pixel by pixel:
-   box, cylinder, cone, disc, torus, quadric and ellipsoids, each at a few transforms
+   box, cylinder, cone, disc, torus, quadric, ellipsoids and polynomial surfaces (quartic,
+   cubic, poly), each at a few transforms
    (rotated, non-uniformly scaled, sheared by a matrix, nested), with a phong highlight and a
    shadow on a floor, some of glass (the inside matters there) and some inverse.
 
@@ -105,12 +106,47 @@ static const struct { const char *label, *object; } cases[] = {
                            "box { -0.5, 0.5 rotate y * 45 pigment { rgb <1, 0.3, 0.2> } finish { Hi } } }"},
 };
 
+/* POV-Ray's polynomial surfaces (their coefficients multiplied out from a closed form) */
+#define PV_TORUS_Q "1, 0, 0, 0, 2, 0, 0, 2, 0, -1.3049999999999999, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 2, 0, 0.94500000000000006, 0, 0, 0, 0, 1, 0, -1.3049999999999999, 0, 0.22325625000000002"
+static const struct { const char *label, *object; } poly_cases[] = {
+    {"quartic torus, sturm", "quartic { <" PV_TORUS_Q "> sturm rotate <-25, 10, 0> pigment { rgb <1, 0.4, 0.2> } finish { Hi } }"},
+    {"quartic torus in an object, sturm, non-uniform",
+     "object { quartic { <" PV_TORUS_Q "> } sturm scale <1.3, 1.6, 0.8> rotate x * 50 pigment { rgb <0.2, 0.8, 1> } finish { Hi } }"},
+    {"glass quartic torus", "quartic { <" PV_TORUS_Q "> rotate x * -60 pigment { rgbf <1, 0.9, 0.9, 0.7> } "
+                            "interior { ior 1.3 } finish { Hi } }"},
+    {"cubic saddle, clipped by a box",
+     "cubic { <0.5, 0, 0, 0, 0, 0, 0, -1.5, 0, 0, 0, 0, 0, 0, 0, -1, 0, 0, 0, 0> clipped_by { box { -0.9, 0.9 } } "
+     "rotate y * 20 pigment { rgb <0.9, 0.9, 0.3> } finish { Hi } }"},
+    {"poly 6: three spheres",
+     "poly { 6, <"
+     "1, 0, 0, -0.099999999999999978, 3, 0, 0.30000000000000004, 3, 0.39999999999999997, "
+     "-0.66000000000000014, 0, 0, -0.19999999999999996, 0, 0, 0.09000000000000008, 0, "
+     "-0.19999999999999996, 0.17999999999999999, 0.46674999999999994, 3, 0, 0.6000000000000002, "
+     "6, 0.80000000000000004, -0.7200000000000002, 0, 0.6000000000000002, -0.54000000000000004, "
+     "-0.37650000000000017, 3, 0.80000000000000004, -0.30000000000000032, -0.3115, -0.13020625, "
+     "0, 0, -0.099999999999999978, 0, 0, 0.09000000000000008, 0, -0.19999999999999996, "
+     "0.17999999999999999, -0.68525000000000003, 0, 0, 0.09000000000000008, "
+     "-0.64800000000000002, -0.16222500000000001, 0, -0.099999999999999978, 0.17999999999999999, "
+     "-0.18125000000000002, -0.064650000000000013, -0.015071250000000005, 1, 0, "
+     "0.30000000000000004, 3, 0.39999999999999997, -0.060000000000000164, 0, 0.6000000000000002, "
+     "-0.54000000000000004, -0.052500000000000033, 3, 0.80000000000000004, 0.29999999999999977, "
+     "0.048499999999999967, -0.018006250000000029, 0, 0.30000000000000004, -0.54000000000000004, "
+     "-0.052500000000000033, -0.085049999999999987, -0.015710624999999999, 1, "
+     "0.39999999999999997, 0.35999999999999988, 0.048499999999999967, 0.048143749999999964, "
+     "-0.0022837500000000037, 0.002559374999999997 "
+     "> rotate y * 30 pigment { rgb <0.5, 1, 0.4> } finish { Hi } }"},
+    {"inverse quartic torus in an intersection",
+     "intersection { box { -1, 1 } quartic { <" PV_TORUS_Q "> inverse } rotate <30, 20, 0> "
+     "pigment { rgb <1, 0.6, 0.8> } finish { Hi } }"},
+};
+
 static void test_shapes_vs_povray(void)
 {
     size_t i;
     if (!povray_needed()) return;
     printf("shapes, %d x %d, no antialiasing:\n", W, H);
     for (i = 0; i < sizeof cases / sizeof *cases; i++) compare(cases[i].label, cases[i].object);
+    for (i = 0; i < sizeof poly_cases / sizeof *poly_cases; i++) compare(poly_cases[i].label, poly_cases[i].object);
     printf("  the least share within 1 half step: %.3f %%\n", 100 * worst_share);
 }
 

@@ -113,6 +113,10 @@ int pv_object_mod(pv_parser *P, pv_node *n)
     case K_inverse:
         n->inverse = !n->inverse;
         return 1;
+    case K_sturm:                      /* root finding only: rt's solvers isolate every root */
+        if (n->kind != N_POLY && n->kind != N_TORUS) pv_fail(P, &pos, "'sturm' is not allowed in this object");
+        pv_optional_bool(P);
+        return 1;
     case K_clipped_by: case K_bounded_by:
         pv_parse_clip(P, n, kw);
         return 1;

@@ -3,8 +3,9 @@
 
    The coefficients run over the monomials x^i y^j z^k, i + j + k <= order, in POV-Ray's
    order (i, then j, then k descending); the surface is where the polynomial is 0, its inside
-   where it is negative. Orders 2 to 35, as POV-Ray's. `sturm` is read and has no effect:
-   rt's root finder isolates every real root anyway. */
+   where it is negative. Orders 2 to 35, as POV-Ray's. `sturm` (an object modifier, here
+   or in an object { } of the shape) has no effect: rt's root finder isolates every real
+   root anyway. */
 #include "pv.h"
 
 #include "examples/rt_shapes.h"
@@ -54,17 +55,7 @@ pv_node *pv_poly_parse(pv_parser *P)
         pv_expected(P, "'>'");
     }
     snprintf(what, sizeof what, "an object modifier or '}' in the %s", name);
-    for (;;) {
-        pv_next(P);
-        if (P->tok.type == '}') break;
-        if (P->tok.type == TK_KW && P->tok.kw == K_sturm) {
-            pv_next(P);                /* an optional bool */
-            pv_unget(P);
-            if (pv_starts_expr(P, &P->tok)) (void)pv_float(P);
-            continue;
-        }
-        if (!pv_object_mod(P, n)) pv_expected(P, what);
-    }
+    pv_object_mods(P, n, what);
     pv_leave(P);
     return n;
 }

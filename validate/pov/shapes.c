@@ -123,12 +123,6 @@ pv_node *pv_shape_parse(pv_parser *P)
     for (;;) {
         pv_next(P);
         if (P->tok.type == '}') break;
-        if (kind == N_TORUS && P->tok.type == TK_KW && P->tok.kw == K_sturm) {
-            pv_next(P);                /* an optional bool; the roots are found exactly anyway */
-            pv_unget(P);
-            if (pv_starts_expr(P, &P->tok)) (void)pv_float(P);
-            continue;
-        }
         if (!pv_object_mod(P, n)) pv_expected(P, what);
     }
     if (kind == N_CYLINDER || (kind == N_CONE && fabs(n->g[3] - n->g[7]) < PV_EPS)) {
