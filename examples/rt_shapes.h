@@ -94,8 +94,19 @@ extern "C" {
 typedef enum rt_shape_type {
     RT_SHAPE_NONE = 0, RT_SHAPE_SPHERE, RT_SHAPE_BOX, RT_SHAPE_CYLINDER, RT_SHAPE_CONE,
     RT_SHAPE_DISC, RT_SHAPE_TORUS, RT_SHAPE_QUADRIC, RT_SHAPE_TRANSFORM,
-    RT_SHAPE_POLY                  /* poly, cubic, quartic (the polynomial section) */
+    RT_SHAPE_POLY,                 /* poly, cubic, quartic (the polynomial section) */
+    RT_SHAPE_BLOB                  /* blob (the blob section) */
 } rt_shape_type;
+
+/* A blob's component: a sphere (centre a) or a cylinder (axis from a to b) of the radius,
+   whose field is strength (1 - d^2 / radius^2)^2 at distance d < radius from the centre
+   or from the axis segment. */
+enum { RT_BLOB_SPHERE = 0, RT_BLOB_CYLINDER = 1 };
+typedef struct rt_blob_component {
+    int type;
+    rt_vec3 a, b;
+    rt_real radius, strength;
+} rt_blob_component;
 
 #define RT_SHAPE_POLY_MAX_ORDER 35 /* POV-Ray's */
 
@@ -114,6 +125,8 @@ typedef struct rt_shape {
     const struct rt_shape *child;
     const rt_real *poly;           /* poly: the caller's coefficients, in POV-Ray's order */
     int order;                     /* poly: its degree */
+    const rt_blob_component *blob; /* blob: the caller's components; r1 the threshold */
+    int ncomps;
 } rt_shape;
 
 RTDEF rt_result rt_shape_sphere(rt_shape *s, rt_vec3 centre, rt_real r);
@@ -128,6 +141,7 @@ RTDEF rt_result rt_shape_quadric(rt_shape *s, const rt_real coef[10]);
 RTDEF rt_result rt_shape_transform(rt_shape *s, const rt_shape *child, const rt_real m[12]);
 RTDEF rt_result rt_shape_poly(rt_shape *s, int order, const rt_real *coef);
 RTDEF int rt_shape_poly_coefs(int order);
+RTDEF rt_result rt_shape_blob(rt_shape *s, const rt_blob_component *c, int n, rt_real threshold);
 RTDEF int rt_shape_intersect(const rt_shape *s, const rt_ray *ray, rt_user_hit *hits, int max);
 RTDEF int rt_shape_inside(const rt_shape *s, rt_vec3 p);
 RTDEF void rt_shape_desc(const rt_shape *s, int material, unsigned flags, rt_user_desc *d);
@@ -145,6 +159,7 @@ RTDEF rt_result rt_scene_add_shape(rt_scene *sc, const rt_shape *s, int material
 
 #include <float.h>
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #ifdef RT_FLOAT
@@ -754,6 +769,205 @@ static void rt__sh_poly(const rt_shape *s, rt__sv o, rt__sv d, double tmin, doub
     }
 }
 
+/* ---- blob: POV-Ray's field of sphere and cylinder components ---- */
+RTDEF rt_result rt_shape_blob(rt_shape *s, const rt_blob_component *c, int n, rt_real threshold)
+{
+    int i, pos = 0;
+    if (!s || (!c && n > 0)) return RT_ERROR_INVALID_ARGUMENT;
+    memset(s, 0, sizeof *s);
+    if (n < 1 || !rt__sh_finite(threshold) || !(threshold > 0)) return rt__sh_fail(s);
+    for (i = 0; i < n; i++) {
+        if (!rt__sv_finite(rt__sv_of(c[i].a)) || !rt__sh_finite(c[i].radius) || !(c[i].radius > 0) ||
+            !rt__sh_finite(c[i].strength))
+            return rt__sh_fail(s);
+        if (c[i].type == RT_BLOB_CYLINDER) {
+            if (!rt__sv_finite(rt__sv_of(c[i].b)) || !(rt__sv_len(rt__sv_sub(rt__sv_of(c[i].b), rt__sv_of(c[i].a))) > 0))
+                return rt__sh_fail(s);
+        } else if (c[i].type != RT_BLOB_SPHERE) {
+            return rt__sh_fail(s);
+        }
+        pos += c[i].strength > 0;
+    }
+    if (!pos) return rt__sh_fail(s);   /* no positive field: nothing reaches the threshold */
+    s->type = RT_SHAPE_BLOB; s->blob = c; s->ncomps = n; s->r1 = threshold;
+    return RT_OK;
+}
+
+/* One component's nearest point to p (its centre, or on a cylinder's axis segment) */
+static rt__sv rt__sh_blob_near(const rt_blob_component *c, rt__sv p)
+{
+    rt__sv A = rt__sv_of(c->a), ax, f;
+    double L2, h;
+    if (c->type != RT_BLOB_CYLINDER) return A;
+    ax = rt__sv_sub(rt__sv_of(c->b), A);
+    f = rt__sv_sub(p, A);
+    L2 = rt__sv_dot(ax, ax);
+    h = rt__sv_dot(f, ax) / L2;
+    if (h <= 0) return A;
+    if (h >= 1) return rt__sv_of(c->b);
+    return rt__sv_add(A, rt__sv_mul(ax, h));
+}
+
+/* The field less the threshold at p, its gradient, and the sum of the terms' magnitudes */
+static double rt__sh_blob_eval(const rt_shape *s, rt__sv p, rt__sv *grad, double *abssum)
+{
+    double F = -(double)s->r1, sum = s->r1;
+    rt__sv g = rt__sv_mk(0, 0, 0);
+    int i;
+    for (i = 0; i < s->ncomps; i++) {
+        const rt_blob_component *c = &s->blob[i];
+        rt__sv w = rt__sv_sub(p, rt__sh_blob_near(c, p));
+        double R2 = (double)c->radius * c->radius, q = rt__sv_dot(w, w) / R2, k;
+        if (!(q < 1)) continue;
+        k = 1 - q;
+        F += c->strength * k * k;
+        sum += fabs((double)c->strength);
+        g = rt__sv_add(g, rt__sv_mul(w, -4 * c->strength * k / R2));
+    }
+    if (grad) *grad = g;
+    if (abssum) *abssum = sum;
+    return F;
+}
+
+/* A stretch of the ray where one component's distance is |w + s v| (s from the ray's
+   start): its contribution there is strength (1 - |w + s v|^2 / R^2)^2. */
+typedef struct rt__bpiece { double s0, s1; rt__sv w, v; double R2, str; } rt__bpiece;
+
+/* The part of [s0, s1] where |w + s v| < R, if any */
+static void rt__sh_bpiece(rt__bpiece *pc, int *np, int cap, double s0, double s1, rt__sv w, rt__sv v, double R2, double str)
+{
+    double t[2];
+    if (*np >= cap || !(s1 > s0)) return;
+    if (rt__sv_dot(v, v) == 0) {        /* along a cylinder's axis: a constant distance */
+        if (!(rt__sv_dot(w, w) < R2)) return;
+        t[0] = -DBL_MAX; t[1] = DBL_MAX;
+    } else if (rt__sh_quadratic(rt__sv_dot(v, v), rt__sv_dot(w, v), rt__sv_dot(w, w) - R2, t) != 2) {
+        return;
+    }
+    if (t[0] > s0) s0 = t[0];
+    if (t[1] < s1) s1 = t[1];
+    if (!(s1 > s0)) return;
+    pc[*np].s0 = s0; pc[*np].s1 = s1; pc[*np].w = w; pc[*np].v = v; pc[*np].R2 = R2; pc[*np].str = str;
+    (*np)++;
+}
+
+static int rt__sh_dcmp(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return x < y ? -1 : x > y;
+}
+
+/* Each component's stretches along the unit D in (lo, hi]: a sphere's one, a cylinder's
+   three (its base's half-sphere, its body, its cap's half-sphere: the field of the distance
+   to the axis segment). Returns how many, or -1 where more than cap. */
+static int rt__sh_blob_pieces(const rt_shape *s, rt__sv o, rt__sv D, double lo, double hi, rt__bpiece *pc, int cap)
+{
+    int i, np = 0;
+    for (i = 0; i < s->ncomps; i++) {
+        const rt_blob_component *c = &s->blob[i];
+        double R2 = (double)c->radius * c->radius, str = c->strength;
+        rt__sv A = rt__sv_of(c->a), f = rt__sv_sub(o, A);
+        if (np + 3 > cap) return -1;
+        if (c->type != RT_BLOB_CYLINDER) {
+            rt__sh_bpiece(pc, &np, cap, lo, hi, f, D, R2, str);
+        } else {
+            rt__sv ax = rt__sv_sub(rt__sv_of(c->b), A), u, wp, vp, fb = rt__sv_sub(o, rt__sv_of(c->b));
+            double L = rt__sv_len(ax), h0, hd, sa, sb;
+            int base_first;
+            u = rt__sv_mul(ax, 1 / L);
+            h0 = rt__sv_dot(f, u); hd = rt__sv_dot(D, u);
+            base_first = hd > 0 || (hd == 0 && h0 < 0);
+            if (hd != 0) {
+                sa = (0 - h0) / hd; sb = (L - h0) / hd;
+                if (sa > sb) { double t = sa; sa = sb; sb = t; }
+            } else if (h0 >= 0 && h0 <= L) {
+                sa = -DBL_MAX; sb = DBL_MAX;
+            } else {
+                sa = sb = DBL_MAX;             /* beyond one end all along */
+            }
+            wp = rt__sv_sub(f, rt__sv_mul(u, h0)); vp = rt__sv_sub(D, rt__sv_mul(u, hd));
+            rt__sh_bpiece(pc, &np, cap, lo, sa < hi ? sa : hi, base_first ? f : fb, D, R2, str);
+            rt__sh_bpiece(pc, &np, cap, sa > lo ? sa : lo, sb < hi ? sb : hi, wp, vp, R2, str);
+            rt__sh_bpiece(pc, &np, cap, sb > lo ? sb : lo, hi, base_first ? fb : f, D, R2, str);
+        }
+    }
+    return np;
+}
+
+/* Between two consecutive ends of the stretches the active set is fixed and the field is a
+   quartic in the distance: each such interval is solved on its own, as POV-Ray does, with
+   the roots isolated by rt__sh_roots. */
+static void rt__sh_blob_solve(const rt_shape *s, rt__sv o, rt__sv D, double dn, double lo, double hi,
+                              const rt__bpiece *pc, int np, double *ends, rt__shits *l)
+{
+    int j, ne = 0;
+    for (j = 0; j < np; j++) { ends[ne++] = pc[j].s0; ends[ne++] = pc[j].s1; }
+    qsort(ends, (size_t)ne, sizeof *ends, rt__sh_dcmp);
+    for (j = 0; j + 1 < ne; j++) {
+        double a = ends[j], b = ends[j + 1], c[5] = { 0, 0, 0, 0, 0 }, e[5] = { 0, 0, 0, 0, 0 }, roots[4];
+        int k, n = 4, nr, active = 0;
+        if (!(b > a)) continue;
+        c[0] = -(double)s->r1; e[0] = s->r1;
+        for (k = 0; k < np; k++) {
+            const rt__bpiece *p = &pc[k];
+            rt__sv w;
+            double A, B, C, r2 = 1 / p->R2, st = p->str, as = fabs(st);
+            if (!(p->s0 <= a && p->s1 >= b)) continue;
+            active += st > 0;
+            w = rt__sv_add(p->w, rt__sv_mul(p->v, a));
+            A = rt__sv_dot(p->v, p->v) * r2; B = rt__sv_dot(w, p->v) * r2; C = rt__sv_dot(w, w) * r2;
+            /* st (1 - q)^2 with q = A u^2 + 2 B u + C, u = s - a */
+            c[4] += st * A * A; c[3] += st * 4 * A * B; c[2] += st * (4 * B * B + 2 * A * C - 2 * A);
+            c[1] += st * (4 * B * C - 4 * B); c[0] += st * (1 - 2 * C + C * C);
+            e[4] += as * A * A; e[3] += as * 4 * A * fabs(B); e[2] += as * (4 * B * B + 2 * A * C + 2 * A);
+            e[1] += as * (4 * fabs(B) * C + 4 * fabs(B)); e[0] += as * (1 + 2 * C + C * C);
+        }
+        if (!active) continue;             /* only negative fields: below the threshold */
+        while (n > 0 && !(fabs(c[n]) > rt__sh_gamma(64) * e[n])) n--;
+        if (n == 0) continue;
+        nr = rt__sh_roots(c, n, 0, b - a, roots);
+        for (k = 0; k < nr; k++) {
+            double sv = a + roots[k], f, g2, sum, err;
+            rt__sv X = rt__sv_add(o, rt__sv_mul(D, sv)), gr;
+            if (!(sv > lo && sv <= hi)) continue;
+            f = rt__sh_blob_eval(s, X, &gr, &sum);
+            g2 = rt__sv_dot(gr, gr);
+            if (!(g2 > 0)) continue;
+            X = rt__sv_sub(X, rt__sv_mul(gr, f / g2));   /* one Newton step onto the surface */
+            f = rt__sh_blob_eval(s, X, &gr, &sum);
+            g2 = rt__sv_dot(gr, gr);
+            if (!(g2 > 0)) continue;
+            err = rt__sh_gamma(32 + 8 * s->ncomps) * (sum + fabs(f)) / sqrt(g2) + rt__sh_gamma(16) * rt__sv_max(X);
+            /* the normal is minus the field's gradient (outward: the field falls) */
+            rt__sh_push(l, sv / dn, X, rt__sv_mul(gr, -1), err, rt__sv_dot(gr, D) > 0, 0);
+        }
+    }
+}
+
+#define RT__SH_BLOB_PIECES 48      /* on the stack; more take the heap */
+
+static void rt__sh_blob(const rt_shape *s, rt__sv o, rt__sv d, double tmin, double tmax, rt__shits *l)
+{
+    rt__bpiece buf[RT__SH_BLOB_PIECES];
+    double ends[2 * RT__SH_BLOB_PIECES], dn = rt__sv_len(d), lo, hi;
+    rt__sv D;
+    int np;
+    if (!(dn > 0)) return;
+    D = rt__sv_mul(d, 1 / dn);
+    lo = tmin * dn; hi = tmax * dn;
+    np = rt__sh_blob_pieces(s, o, D, lo, hi, buf, RT__SH_BLOB_PIECES);
+    if (np >= 0) {
+        rt__sh_blob_solve(s, o, D, dn, lo, hi, buf, np, ends, l);
+    } else {
+        size_t cap = 3 * (size_t)s->ncomps;
+        rt__bpiece *pc = (rt__bpiece *)malloc(cap * (sizeof *pc + 2 * sizeof(double)));
+        if (!pc) return;                   /* out of memory: no hits rather than wrong ones */
+        np = rt__sh_blob_pieces(s, o, D, lo, hi, pc, (int)cap);
+        rt__sh_blob_solve(s, o, D, dn, lo, hi, pc, np, (double *)(void *)(pc + cap), l);
+        free(pc);
+    }
+}
+
 static rt__sv rt__sh_apply(const double *m, rt__sv p, int point)
 {
     double w = point ? 1 : 0;
@@ -773,6 +987,7 @@ static int rt__sh_collect(const rt_shape *s, const rt_ray *ray, rt__shits *l)
     case RT_SHAPE_TORUS: rt__sh_torus(s, o, d, (double)ray->tmin, (double)ray->tmax, l); break;
     case RT_SHAPE_QUADRIC: rt__sh_quadric(s, o, d, l); break;
     case RT_SHAPE_POLY: rt__sh_poly(s, o, d, (double)ray->tmin, (double)ray->tmax, l); break;
+    case RT_SHAPE_BLOB: rt__sh_blob(s, o, d, (double)ray->tmin, (double)ray->tmax, l); break;
     case RT_SHAPE_TRANSFORM: {
         rt_ray ob;
         rt_user_hit h[RT__SH_MAXHITS];
@@ -836,6 +1051,7 @@ RTDEF int rt_shape_inside(const rt_shape *s, rt_vec3 pr)
     }
     case RT_SHAPE_QUADRIC: return rt__sh_qeval(s->q, p, NULL, NULL) < 0;
     case RT_SHAPE_POLY: return rt__sh_poly_eval(s, p, NULL, NULL) < 0;
+    case RT_SHAPE_BLOB: return rt__sh_blob_eval(s, p, NULL, NULL) > 0;
     case RT_SHAPE_TRANSFORM: return rt_shape_inside(s->child, rt__sv_out(rt__sh_apply(s->inv, p, 1)));
     default: return 0;
     }
@@ -869,6 +1085,24 @@ static int rt__sh_bounds(const rt_shape *s, rt__sv *lo, rt__sv *hi)
     case RT_SHAPE_TORUS: {
         double R = s->r1 + s->r2;
         *lo = rt__sv_mk(-R, -s->r2, -R); *hi = rt__sv_mk(R, s->r2, R);
+        break;
+    }
+    case RT_SHAPE_BLOB: {
+        /* the positive components' boxes: only they raise the field to the threshold */
+        int i;
+        *lo = rt__sv_mk(DBL_MAX, DBL_MAX, DBL_MAX); *hi = rt__sv_mk(-DBL_MAX, -DBL_MAX, -DBL_MAX);
+        for (i = 0; i < s->ncomps; i++) {
+            const rt_blob_component *c = &s->blob[i];
+            rt__sv a = rt__sv_of(c->a), b = c->type == RT_BLOB_CYLINDER ? rt__sv_of(c->b) : a;
+            double r = c->radius;
+            if (!(c->strength > 0)) continue;
+            for (k = 0; k < 3; k++) {
+                double l0 = (rt__sv_c(a, k) < rt__sv_c(b, k) ? rt__sv_c(a, k) : rt__sv_c(b, k)) - r;
+                double h0 = (rt__sv_c(a, k) > rt__sv_c(b, k) ? rt__sv_c(a, k) : rt__sv_c(b, k)) + r;
+                if (l0 < rt__sv_c(*lo, k)) *lo = rt__sv_set(*lo, k, l0);
+                if (h0 > rt__sv_c(*hi, k)) *hi = rt__sv_set(*hi, k, h0);
+            }
+        }
         break;
     }
     case RT_SHAPE_TRANSFORM: {

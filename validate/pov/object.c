@@ -106,7 +106,7 @@ int pv_object_mod(pv_parser *P, pv_node *n)
         return 1;
     case K_split_union:
     case K_hierarchy:                  /* bounding only: no effect on the image */
-        if ((kw == K_split_union && n->kind != N_UNION) || (kw == K_hierarchy && n->kind != N_MESH && n->kind != N_UNION))
+        if ((kw == K_split_union && n->kind != N_UNION) || (kw == K_hierarchy && n->kind != N_MESH && n->kind != N_UNION && n->kind != N_BLOB))
             pv_fail(P, &pos, "'%s' is not allowed in this object", pv_kw_name(kw));
         pv_optional_bool(P);
         return 1;
@@ -114,7 +114,7 @@ int pv_object_mod(pv_parser *P, pv_node *n)
         n->inverse = !n->inverse;
         return 1;
     case K_sturm:                      /* root finding only: rt's solvers isolate every root */
-        if (n->kind != N_POLY && n->kind != N_TORUS) pv_fail(P, &pos, "'sturm' is not allowed in this object");
+        if (n->kind != N_POLY && n->kind != N_TORUS && n->kind != N_BLOB) pv_fail(P, &pos, "'sturm' is not allowed in this object");
         pv_optional_bool(P);
         return 1;
     case K_clipped_by: case K_bounded_by:
@@ -497,6 +497,8 @@ pv_node *pv_object(pv_parser *P)
         return pv_shape_parse(P);
     case K_poly: case K_cubic: case K_quartic:
         return pv_poly_parse(P);
+    case K_blob:
+        return pv_blob_parse(P);
     case K_mesh:
         return pv_parse_mesh(P, &pos);
     case K_mesh2:
@@ -563,8 +565,8 @@ pv_node *pv_object(pv_parser *P)
 static int pv_is_pov_object(int kw)
 {
     static const char *const names[] = {
-        "bicubic_patch", "blob", "cubic", "height_field", "isosurface", "julia_fractal", "lathe",
-        "light_group", "ovus", "parametric", "poly", "polygon", "polynomial", "prism", "quartic",
+        "bicubic_patch", "height_field", "isosurface", "julia_fractal", "lathe",
+        "light_group", "ovus", "parametric", "polygon", "polynomial", "prism",
         "sor", "sphere_sweep", "superellipsoid", "text"
     };
     size_t i;
@@ -583,6 +585,7 @@ int pv_starts_item(int kw)
     case K_sphere: case K_plane: case K_triangle: case K_smooth_triangle: case K_mesh: case K_mesh2:
     case K_light_source: case K_union: case K_object: case K_camera: case K_global_settings:
     case K_background: case K_media:
+    case K_poly: case K_cubic: case K_quartic: case K_blob:
         return 1;
     }
     if (pv_is_pov_object(kw)) return 1;

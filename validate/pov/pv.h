@@ -73,6 +73,8 @@ enum {
 
 /* poly.c */
 #define PV_KEYWORDS_POLY(X) X(cubic) X(poly) X(quartic)
+/* blob.c */
+#define PV_KEYWORDS_BLOB(X) X(blob) X(component) X(strength) X(threshold)
 
 /* CSG (csg.c) */
 #define PV_KEYWORDS_CSG(X) X(bounded_by) X(clipped_by) X(difference) X(intersection) X(merge)
@@ -101,7 +103,7 @@ enum {
     X(vcross) X(vdot) X(version) X(vertex_vectors) X(vlength) X(vnormalize) X(vrotate) X(x) \
     X(y) X(yes) X(z) \
     PV_KEYWORDS_LIGHTS(X) PV_KEYWORDS_PATTERN(X) PV_KEYWORDS_LANG(X) PV_KEYWORDS_BEYOND(X) \
-    PV_KEYWORDS_SHAPES(X) PV_KEYWORDS_CSG(X) PV_KEYWORDS_POLY(X)
+    PV_KEYWORDS_SHAPES(X) PV_KEYWORDS_CSG(X) PV_KEYWORDS_POLY(X) PV_KEYWORDS_BLOB(X)
 
 enum {
     K_NONE = 0,
@@ -180,7 +182,8 @@ typedef struct pv_mesh {
 enum { N_SPHERE, N_PLANE, N_TRIANGLE, N_SMOOTH, N_MESH, N_UNION, N_LIGHT,
        N_BOX, N_CYLINDER, N_CONE, N_DISC, N_TORUS, N_QUADRIC /* shapes.c */,
        N_CSG,                      /* csg.c: intersection, difference, merge (csg: its rt_csg_op) */
-       N_POLY };                   /* poly.c: poly, cubic, quartic (g[0] the order, coef) */
+       N_POLY,                     /* poly.c: poly, cubic, quartic (g[0] the order, coef) */
+       N_BLOB };                   /* blob.c: blob (g[0] the threshold, blob) */
 typedef struct pv_node {
     int kind;
     pv_pos pos;
@@ -199,6 +202,8 @@ typedef struct pv_node {
     int csg;                       /* csg.c: N_CSG's op */
     struct pv_node *clip;          /* csg.c: clipped_by (an N_CSG intersection), or NULL */
     rt_real *coef;                 /* poly.c: N_POLY's coefficients (pv_keep), POV-Ray's order */
+    struct rt_blob_component *blob; /* blob.c: N_BLOB's components (pv_keep) */
+    int nblob;
 } pv_node;
 
 typedef struct pv_camera {
@@ -463,6 +468,8 @@ void pv_shape_emit(pv_parser *P, rt_scene *scene, const pv_node *n, pv_mat m, in
 
 /* poly.c: poly, cubic and quartic (N_POLY), built by shapes.c */
 pv_node *pv_poly_parse(pv_parser *P);              /* at the shape's keyword */
+/* blob.c: blob (N_BLOB), built by shapes.c */
+pv_node *pv_blob_parse(pv_parser *P);              /* at the keyword */
 
 /* build.c: the object tree to an rt_scene */
 typedef struct pv_emitter pv_emitter;

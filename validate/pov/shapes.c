@@ -53,6 +53,7 @@ static const char *pv_shape_name(int kind)
     case N_SPHERE: return "sphere";
     case N_PLANE: return "plane";
     case N_POLY: return "polynomial";
+    case N_BLOB: return "blob";
     default: return "object";
     }
 }
@@ -195,6 +196,7 @@ static int pv_shape_local(pv_parser *P, const pv_node *n, rt_shape *s)
         break;
     }
     case N_POLY: r = rt_shape_poly(s, (int)g[0], n->coef); break;
+    case N_BLOB: r = rt_shape_blob(s, n->blob, n->nblob, (rt_real)g[0]); break;
     default: return 0;
     }
     if (r == RT_OK) return 1;
@@ -208,7 +210,7 @@ int pv_is_shape(const pv_node *n)
 {
     switch (n->kind) {
     case N_SPHERE: case N_PLANE: case N_BOX: case N_CYLINDER: case N_CONE: case N_DISC:
-    case N_TORUS: case N_QUADRIC: case N_POLY:
+    case N_TORUS: case N_QUADRIC: case N_POLY: case N_BLOB:
         return 1;
     default:
         return 0;
