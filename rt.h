@@ -2345,6 +2345,7 @@ RTDEF rt_result rt_scene_commit(rt_scene *s)
     size_t i;
     double t0 = RT_SECONDS();
     unsigned f = 0;
+    int parts = 0;
     if (!s) return RT_ERROR_INVALID_ARGUMENT;
     for (i = 0; i < s->nobjects; i++)
         if (s->objects[i].material < 0 || (size_t)s->objects[i].material >= s->nmaterials)
@@ -2360,8 +2361,13 @@ RTDEF rt_result rt_scene_commit(rt_scene *s)
     if (s->nlights) f |= RT_FEATURE_LIGHTS;
     for (i = 0; i < s->nlights; i++)
         if (!s->lights[i].shadowless) f |= RT_FEATURE_SHADOWS;
-    for (i = 0; i < s->nobjects; i++) {
-        const rt_material *m = &s->materials[s->objects[i].material];
+#ifndef RT_NO_USER_GEOMETRY
+    /* a user primitive with parts (CSG) may show any material: then every one counts */
+    for (i = 0; i < s->nusers; i++) parts |= s->users[i].d.part != NULL;
+    for (i = 0; i < s->nuinf; i++) parts |= s->uinf[i].d.part != NULL;
+#endif
+    for (i = 0; i < (parts ? s->nmaterials : s->nobjects); i++) {
+        const rt_material *m = &s->materials[parts ? (int)i : s->objects[i].material];
         if (rt__cnonzero(m->finish.reflection_min) || rt__cnonzero(m->finish.reflection_max))
             f |= RT_FEATURE_REFLECTION;
 #ifndef RT_NO_REFRACTION
