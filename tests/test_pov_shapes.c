@@ -1,6 +1,6 @@
 /* The scene reader's shapes through build/rt against fresh POV-Ray renders, pixel by pixel:
-   box, cylinder, cone, disc, torus, quadric, ellipsoids and polynomial surfaces (quartic,
-   cubic, poly), each at a few transforms
+   box, cylinder, cone, disc, torus, quadric, ellipsoids, polynomial surfaces (quartic,
+   cubic, poly) and blobs, each at a few transforms
    (rotated, non-uniformly scaled, sheared by a matrix, nested), with a phong highlight and a
    shadow on a floor, some of glass (the inside matters there) and some inverse.
 
@@ -106,7 +106,7 @@ static const struct { const char *label, *object; } cases[] = {
                            "box { -0.5, 0.5 rotate y * 45 pigment { rgb <1, 0.3, 0.2> } finish { Hi } } }"},
 };
 
-/* POV-Ray's polynomial surfaces (their coefficients multiplied out from a closed form) */
+/* POV-Ray's polynomial surfaces (their coefficients multiplied out from a closed form), and blobs */
 #define PV_TORUS_Q "1, 0, 0, 0, 2, 0, 0, 2, 0, -1.3049999999999999, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 2, 0, 0.94500000000000006, 0, 0, 0, 0, 1, 0, -1.3049999999999999, 0, 0.22325625000000002"
 static const struct { const char *label, *object; } poly_cases[] = {
     {"quartic torus, sturm", "quartic { <" PV_TORUS_Q "> sturm rotate <-25, 10, 0> pigment { rgb <1, 0.4, 0.2> } finish { Hi } }"},
@@ -138,6 +138,15 @@ static const struct { const char *label, *object; } poly_cases[] = {
     {"inverse quartic torus in an intersection",
      "intersection { box { -1, 1 } quartic { <" PV_TORUS_Q "> inverse } rotate <30, 20, 0> "
      "pigment { rgb <1, 0.6, 0.8> } finish { Hi } }"},
+    {"blob of spheres", "blob { threshold 0.6 component 1, 1, <0.75, 0, 0> sphere { <-0.375, 0.65, 0>, 1, 1 } "
+                        "sphere { <-0.375, -0.65, 0>, 1, strength 1 } rotate y * 30 pigment { rgb <1, 0.3, 0.3> } finish { Hi } }"},
+    {"blob: cylinders, a negative sphere, sturm, scaled",
+     "blob { threshold 0.5 cylinder { <-1, 0, 0>, <1, 0, 0>, 0.6, 1 } cylinder { <0, 0, -1>, <0, 0, 1>, 0.6, 1 } "
+     "sphere { <0, 0.4, 0>, 0.5, -2 } sturm hierarchy off scale <1.2, 0.9, 1> rotate <-30, 20, 0> "
+     "pigment { rgb <0.3, 1, 0.5> } finish { Hi } }"},
+    {"glass blob", "blob { threshold 0.5 sphere { <-0.4, 0, 0>, 0.9, 1.2 } sphere { <0.5, 0.2, 0.1>, 0.8, 1 } "
+                   "cylinder { <-0.9, -0.5, -0.3>, <0.8, -0.4, 0.5>, 0.45, 1.4 } pigment { rgbf <0.9, 1, 0.9, 0.8> } "
+                   "interior { ior 1.4 } finish { Hi } }"},
 };
 
 static void test_shapes_vs_povray(void)
