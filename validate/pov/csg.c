@@ -2,8 +2,9 @@
    CSG nodes become one rt_csg.h
    user primitive each, over rt_shapes.h solids in world space. A union inside a CSG, or
    one that is inverted or clipped, is a CSG union (every child's surface shows); any other
-   union stays a group of primitives. bounded_by is read and dropped: rt bounds every
-   object exactly itself, so a correct bound changes nothing. */
+   union stays a group of primitives. bounded_by is kept for bound.c (POV-Ray's test of the
+   ray against the bound) on shapes and CSG; on other objects it is dropped: rt bounds every
+   object exactly itself, so a bound that holds its object changes nothing. */
 #include "pv.h"
 
 #include "../../examples/rt_shapes.h"
@@ -74,7 +75,7 @@ void pv_parse_clip(pv_parser *P, pv_node *n, int kw)
     if (c->nkids == 0) pv_expected(P, "an object");
     pv_expect(P, '}');
     pv_leave(P);
-    if (kw == K_bounded_by) return;
+    if (kw == K_bounded_by) { n->bound = c; return; }
     if (n->clip) {                     /* a second clipped_by: both clip */
         pv_node *both = pv_csg_node(P, N_CSG, &pos);
         pv_node **k = (pv_node **)pv_alloc(P, 2 * sizeof *k);
@@ -139,7 +140,14 @@ void pv_emit_csg(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, pv_
     if (n->in) in = n->in;
     if (rt_csg_prepare(root) != RT_OK) pv_fail(P, &n->pos, "rt could not build this CSG");
     /* no flags of its own: each part has its own (no_shadow handed down) */
-    r = rt_scene_add_csg(pv_emitter_scene(E), root, pv_material_id(E, tex, texw, in), 0, NULL);
+    {
+        rt_user_desc d;
+        pv_mat m;
+        pv_compose(m, w, n->m);
+        rt_csg_desc(root, pv_material_id(E, tex, texw, in), 0, &d);
+        pv_bound_wrap(P, n, m, &d);
+        r = rt_scene_add_user(pv_emitter_scene(E), &d, NULL);
+    }
     if (r == RT_ERROR_OUT_OF_MEMORY) pv_fail(P, &n->pos, "out of memory");
     if (r == RT_ERROR_DEGENERATE) P->rejected++;
     else if (r != RT_OK) pv_fail(P, &n->pos, "rt.h refused this object: %s", rt_result_string(r));

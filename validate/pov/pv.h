@@ -204,6 +204,7 @@ typedef struct pv_node {
     rt_real *coef;                 /* poly.c: N_POLY's coefficients (pv_keep), POV-Ray's order */
     struct rt_blob_component *blob; /* blob.c: N_BLOB's components (pv_keep) */
     int nblob;
+    struct pv_node *bound;         /* bound.c: bounded_by's objects (an N_CSG), or NULL */
 } pv_node;
 
 typedef struct pv_camera {
@@ -470,6 +471,10 @@ void pv_shape_emit(pv_parser *P, rt_scene *scene, const pv_node *n, pv_mat m, in
 pv_node *pv_poly_parse(pv_parser *P);              /* at the shape's keyword */
 /* blob.c: blob (N_BLOB), built by shapes.c */
 pv_node *pv_blob_parse(pv_parser *P);              /* at the keyword */
+
+/* bound.c: bounded_by as POV-Ray applies it (only rays that meet the bound test the object),
+   around a primitive's programs d, for node n under m (its object space to world) */
+void pv_bound_wrap(pv_parser *P, const pv_node *n, pv_mat m, rt_user_desc *d);
 
 /* build.c: the object tree to an rt_scene */
 typedef struct pv_emitter pv_emitter;

@@ -264,6 +264,7 @@ void pv_shape_emit(pv_parser *P, rt_scene *scene, const pv_node *n, pv_mat m, in
         d.intersect = pv_inv_intersect;
         d.inside = pv_inv_inside;
     }
+    pv_bound_wrap(P, n, m, &d);
     r = rt_scene_add_user(scene, &d, NULL);
     if (r == RT_ERROR_OUT_OF_MEMORY) pv_fail(P, &n->pos, "out of memory");
     if (r == RT_ERROR_DEGENERATE)
