@@ -1,5 +1,6 @@
-/* rt_shapes.h - POV-Ray's box, cylinder, cone, disc, torus and quadric, and affine transforms
-   of them and of spheres, as user geometry for rt.h (rt_scene_add_user). MIT licence, as rt.h.
+/* rt_shapes.h - POV-Ray's box, cylinder, cone, disc, torus, quadric, poly (cubic, quartic)
+   and blob, and affine transforms of them and of spheres, as user geometry for rt.h
+   (rt_scene_add_user). MIT licence, as rt.h.
 
 USAGE
    In exactly one C or C++ file, after rt.h:
@@ -42,6 +43,20 @@ SHAPES (as POV-Ray's)
    quadric  { <A,B,C>, <D,E,F>, <G,H,I>, J }  A x^2 + B y^2 + C z^2 + D xy + E xz + F yz
                                               + G x + H y + I z + J = 0, inside where < 0;
                                               unbounded; A..I not all 0.
+   poly     { order, coefficients }           order 2..35; (n+1)(n+2)(n+3)/6 coefficients of
+                                              x^i y^j z^k, i + j + k <= n, in POV-Ray's order
+                                              (i descending, then j, then k: for order 2
+                                              x^2, xy, xz, x, y^2, yz, y, z^2, z, 1); inside
+                                              where the polynomial < 0; unbounded; the
+                                              non-constant terms not all 0. POV-Ray's cubic
+                                              and quartic are orders 3 and 4.
+   blob     { components, threshold }         each component a sphere (centre a) or a
+                                              cylinder (axis a to b) of radius r > 0 and any
+                                              strength s; its field s (1 - d^2/r^2)^2 where
+                                              its distance d (to the centre, or to the axis
+                                              segment) is < r; the surface is where the
+                                              fields' sum is the threshold (> 0), the inside
+                                              where it is more; at least one s > 0.
    transform { shape, M }                     any invertible affine map p -> M p (3x4, row
                                               major, the 4th column the translation):
                                               non-uniform scale and shear included; the ray is
@@ -58,8 +73,17 @@ ROOTS AND ERROR BOUNDS
    and each bracketed root is found by Newton's method safeguarded by bisection. No closed
    form (which loses roots to cancellation). A tangent double root, which does not change
    sign, is found only where the polynomial reaches 0 exactly.
+   A poly's polynomial along the ray is made by Horner's rule on polynomials in the distance
+   from the ray's point nearest the object's origin (so the coefficients are of the shape's
+   scale), with a bound on each coefficient's rounding: leading coefficients within it are 0
+   (the degree drops, as where a quartic's x^4.. terms are all 0); the roots, all within
+   Cauchy's bound, are isolated as the torus's, for any degree up to 35. A blob's ray is cut
+   where a component's stretch begins or ends (a sphere's one, a cylinder's three: its
+   ends' half-spheres and its body); between two cuts the field is one quartic, solved as
+   above (POV-Ray solves the same intervals by Sturm sequences or in closed form).
    Hit points are moved onto the surface (a face's coordinate set, radial projection on
-   cylinders, cones, spheres and the torus's tube, a Newton step on the quadric) and each
+   cylinders, cones, spheres and the torus's tube, a Newton step on the quadric, the poly
+   and the blob) and each
    hit reports an error bound (perr) covering that point and the error of the shape's test
    at a ray origin next to it, so that rt's secondary rays (rt_offset_origin) never find the
    surface they leave.
@@ -74,6 +98,11 @@ FUNCTIONS
                            rt_real hole);
    rt_result rt_shape_torus(rt_shape *s, rt_real major, rt_real minor);
    rt_result rt_shape_quadric(rt_shape *s, const rt_real coef[10]);  A, B, ..., J
+   rt_result rt_shape_poly(rt_shape *s, int order, const rt_real *coef);
+       coef (rt_shape_poly_coefs(order) of them) must outlive s; it is not copied.
+   int rt_shape_poly_coefs(int order);   (n+1)(n+2)(n+3)/6, 0 outside 1..35
+   rt_result rt_shape_blob(rt_shape *s, const rt_blob_component *c, int n, rt_real threshold);
+       c[0..n) must outlive s; it is not copied.
    rt_result rt_shape_transform(rt_shape *s, const rt_shape *child, const rt_real m[12]);
        RT_ERROR_DEGENERATE for the cases above, non-finite values or a singular matrix.
        child must outlive s (unless child is itself a transform, whose child is taken).

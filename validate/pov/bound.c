@@ -57,9 +57,10 @@ void pv_bound_wrap(pv_parser *P, const pv_node *n, pv_mat m, rt_user_desc *d)
     b = (pv_bounded *)pv_keep(P, sizeof *b);
     b->bound = (const rt_shape **)pv_keep(P, bn->nkids * sizeof *b->bound);
     for (i = 0; i < bn->nkids; i++) {
-        pv_mat w;
+        pv_mat mb, w;
         const rt_shape *s;
-        pv_compose(w, m, bn->kids[i]->m);
+        pv_compose(mb, m, (double (*)[4])bn->m);
+        pv_compose(w, mb, bn->kids[i]->m);
         s = pv_shape_of(P, bn->kids[i], w);
         if (s->type == RT_SHAPE_NONE) continue;
         b->bound[b->nbound++] = s;

@@ -62,6 +62,9 @@ void pv_parse_clip(pv_parser *P, pv_node *n, int kw)
     pv_pos pos = P->tok.pos;
     pv_node *c = pv_csg_node(P, N_CSG, &pos);
     c->csg = RT_CSG_INTERSECTION;
+    /* the object's transforms so far are not the clip's or the bound's: only those that
+       follow move them with it, as in POV-Ray */
+    if (!pv_invert(c->m, n->m)) pv_fail(P, &pos, "internal: a singular object transform");
     pv_expect(P, '{');
     pv_enter(P);
     pv_next(P);

@@ -74,7 +74,9 @@ THE SUBSET
    mesh2 (vertex_vectors, normal_vectors, face_indices, normal_indices; a face whose three
    normals are equal is flat, as in POV-Ray; mesh vertices and normals are single precision,
    as in POV-Ray), union, object { IDENTIFIER or object, modifiers }; box, cylinder [open],
-   cone [open], disc (with a hole radius), torus [sturm [bool]], quadric, as
+   cone [open], disc (with a hole radius), torus, quadric, poly { order, <coefficients> }
+   (orders 2..35), cubic, quartic, blob (threshold; sphere, cylinder [strength] and the old
+   component; negative strengths; a component's own textures and transforms are errors), as
    examples/rt_shapes.h shapes on rt.h's user-geometry seam, under any transform (a sphere
    too where it needs it: under a non-uniform scale, a shear or inverse; otherwise it stays
    rt.h's own sphere). POV-Ray's degenerate cases: a cylinder or cone whose base is its cap is
@@ -87,10 +89,13 @@ THE SUBSET
    y then z, degrees, right-handed matrices), scale (a zero component becomes 1, as in
    POV-Ray), matrix, transform (blocks, identifiers, inverse), no_shadow, inverse (inside
    and outside swapped: a plane's other half-space; not on a union), clipped_by { objects }
-   (or { bounded_by }), bounded_by (read and dropped: rt bounds each object itself, so a
-   bound that holds the object changes nothing), hollow (fog reaches
+   (or { bounded_by }), bounded_by (on shapes and CSG as POV-Ray applies it: only rays that
+   meet the bound test the object, which cuts an unbounded poly off at the bound's
+   silhouette; elsewhere dropped: rt bounds each object itself, so a bound that holds the
+   object changes nothing), sturm [bool] (poly, cubic, quartic, torus, blob: no effect, the
+   roots are isolated anyway), hollow (fog reaches
    inside it); no_radiosity, split_union and hierarchy are read and have no effect on the
-   image (they only concern radiosity and bounding). Textures follow POV-Ray: pigment and finish
+   image (they only concern radiosity and bounding; hierarchy also on a blob). Textures follow POV-Ray: pigment and finish
    modify the object's texture in place, a union's texture goes to its children that have
    none, and textures move with the transforms that follow them.
    Pigments: a colour, or a pattern: agate, boxed, bozo, brick, bumps, cells, checker,
