@@ -380,8 +380,8 @@ static void test_errors(void)
         CHECK_ERR(big, "t.pov:1:19: number too long (681 characters)");
     }
     /* positions in files: lines, columns, and the file of an include */
-    CHECK_ERR("\n\n   \t  blob", "t.pov:3:7: 'blob' is not supported by rt");
-    CHECK_ERR("// a comment\n/* a /* nested */ comment */ blob", "t.pov:2:30: 'blob' is not supported by rt");
+    CHECK_ERR("\n\n   \t  isosurface", "t.pov:3:7: 'isosurface' is not supported by rt");
+    CHECK_ERR("// a comment\n/* a /* nested */ comment */ isosurface", "t.pov:2:30: 'isosurface' is not supported by rt");
     CHECK_ERR("#include \"colors.inc\"\nsphere { 0, 1 pigment { Nonexistent } }",
               "t.pov:2:25: expected a colour, a pattern, a pattern modifier, a transform or '}' in the pigment, found undeclared identifier 'Nonexistent'");
 }
@@ -629,7 +629,7 @@ static void test_shapes(void)
     CHECK_ERR("cone { y, 1, y, 1 }", "t.pov:1:1: degenerate cone: its base point is its cap point (POV-Ray stops here too)");
     CHECK_ERR("cylinder { 0, y, 1 translate x open }", "t.pov:1:32: expected an object modifier or '}' in the cylinder, found 'open'");
     CHECK_ERR("cylinder { 0, y, 1 open open }", "t.pov:1:25: expected an object modifier or '}' in the cylinder, found 'open'");
-    CHECK_ERR("box { 0, 1 sturm }", "t.pov:1:12: expected an object modifier or '}' in the box, found 'sturm'");
+    CHECK_ERR("box { 0, 1 sturm }", "t.pov:1:12: 'sturm' is not allowed in this object");
     CHECK_ERR("quadric { <1, 1, 1>, 0, 0, -1 open }", "t.pov:1:31: expected an object modifier or '}' in the quadric, found 'open'");
     CHECK_ERR("box { 0, 1 matrix <1, 0, 0, 0, 1e-13, 0, 0, 0, 1, 0, 0, 0> }", "t.pov:1:1: the box's transform is singular");
     /* what rt does not have */
@@ -845,11 +845,11 @@ static void test_includes(void)
         pov_scene_free(&ps);
     } else printf("  %s\n", err);
     /* errors inside an include name that file */
-    write_file(dir, "bad.inc", "#declare X = 1;\n  blob { }\n");
+    write_file(dir, "bad.inc", "#declare X = 1;\n  isosurface { }\n");
     write_file(dir, "bad.pov", "#include \"bad.inc\"\n");
     snprintf(path, sizeof path, "%s/bad.pov", dir);
     CHECK(pov_load(path, &o, &ps, err, sizeof err) != 0);
-    snprintf(want, sizeof want, "%s/bad.inc:2:3: 'blob' is not supported by rt", dir);
+    snprintf(want, sizeof want, "%s/bad.inc:2:3: 'isosurface' is not supported by rt", dir);
     if (!CHECK(strcmp(err, want) == 0)) printf("  got %s\n  expected %s\n", err, want);
     /* a missing include */
     write_file(dir, "missing.pov", "\n  #include \"nowhere.inc\"\n");
