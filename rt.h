@@ -2414,6 +2414,7 @@ RTDEF rt_result rt_scene_commit(rt_scene *s)
     size_t i;
     double t0 = RT_SECONDS();
     unsigned f = 0;
+    int parts = 0;
     if (!s) return RT_ERROR_INVALID_ARGUMENT;
     for (i = 0; i < s->nobjects; i++)
         if (s->objects[i].material < 0 || (size_t)s->objects[i].material >= s->nmaterials)
@@ -2429,8 +2430,13 @@ RTDEF rt_result rt_scene_commit(rt_scene *s)
     if (s->nlights) f |= RT_FEATURE_LIGHTS;
     for (i = 0; i < s->nlights; i++)
         if (!s->lights[i].shadowless) f |= RT_FEATURE_SHADOWS;
-    for (i = 0; i < s->nobjects; i++) {
-        const rt_material *m = &s->materials[s->objects[i].material], *l;
+#ifndef RT_NO_USER_GEOMETRY
+    /* a user primitive with parts (CSG) may show any material: then every one counts */
+    for (i = 0; i < s->nusers; i++) parts |= s->users[i].d.part != NULL;
+    for (i = 0; i < s->nuinf; i++) parts |= s->uinf[i].d.part != NULL;
+#endif
+    for (i = 0; i < (parts ? s->nmaterials : s->nobjects); i++) {
+        const rt_material *m = &s->materials[parts ? (int)i : s->objects[i].material], *l;
         if (m->map) f |= RT_FEATURE_REFLECTION | RT_FEATURE_TRANSMISSION;
         for (l = m;; l = &s->materials[l->layer_below - 1]) {  /* a reflection in any layer */
             if (rt__cnonzero(l->finish.reflection_min) || rt__cnonzero(l->finish.reflection_max))

@@ -1,5 +1,6 @@
-/* rt_shapes.h - POV-Ray's box, cylinder, cone, disc, torus and quadric, and affine transforms
-   of them and of spheres, as user geometry for rt.h (rt_scene_add_user). MIT licence, as rt.h.
+/* rt_shapes.h - POV-Ray's box, cylinder, cone, disc, torus, quadric, poly (cubic, quartic)
+   and blob, and affine transforms of them and of spheres, as user geometry for rt.h
+   (rt_scene_add_user). MIT licence, as rt.h.
 
 USAGE
    In exactly one C or C++ file, after rt.h:
@@ -42,6 +43,20 @@ SHAPES (as POV-Ray's)
    quadric  { <A,B,C>, <D,E,F>, <G,H,I>, J }  A x^2 + B y^2 + C z^2 + D xy + E xz + F yz
                                               + G x + H y + I z + J = 0, inside where < 0;
                                               unbounded; A..I not all 0.
+   poly     { order, coefficients }           order 2..35; (n+1)(n+2)(n+3)/6 coefficients of
+                                              x^i y^j z^k, i + j + k <= n, in POV-Ray's order
+                                              (i descending, then j, then k: for order 2
+                                              x^2, xy, xz, x, y^2, yz, y, z^2, z, 1); inside
+                                              where the polynomial < 0; unbounded; the
+                                              non-constant terms not all 0. POV-Ray's cubic
+                                              and quartic are orders 3 and 4.
+   blob     { components, threshold }         each component a sphere (centre a) or a
+                                              cylinder (axis a to b) of radius r > 0 and any
+                                              strength s; its field s (1 - d^2/r^2)^2 where
+                                              its distance d (to the centre, or to the axis
+                                              segment) is < r; the surface is where the
+                                              fields' sum is the threshold (> 0), the inside
+                                              where it is more; at least one s > 0.
    transform { shape, M }                     any invertible affine map p -> M p (3x4, row
                                               major, the 4th column the translation):
                                               non-uniform scale and shear included; the ray is
@@ -58,8 +73,17 @@ ROOTS AND ERROR BOUNDS
    and each bracketed root is found by Newton's method safeguarded by bisection. No closed
    form (which loses roots to cancellation). A tangent double root, which does not change
    sign, is found only where the polynomial reaches 0 exactly.
+   A poly's polynomial along the ray is made by Horner's rule on polynomials in the distance
+   from the ray's point nearest the object's origin (so the coefficients are of the shape's
+   scale), with a bound on each coefficient's rounding: leading coefficients within it are 0
+   (the degree drops, as where a quartic's x^4.. terms are all 0); the roots, all within
+   Cauchy's bound, are isolated as the torus's, for any degree up to 35. A blob's ray is cut
+   where a component's stretch begins or ends (a sphere's one, a cylinder's three: its
+   ends' half-spheres and its body); between two cuts the field is one quartic, solved as
+   above (POV-Ray solves the same intervals by Sturm sequences or in closed form).
    Hit points are moved onto the surface (a face's coordinate set, radial projection on
-   cylinders, cones, spheres and the torus's tube, a Newton step on the quadric) and each
+   cylinders, cones, spheres and the torus's tube, a Newton step on the quadric, the poly
+   and the blob) and each
    hit reports an error bound (perr) covering that point and the error of the shape's test
    at a ray origin next to it, so that rt's secondary rays (rt_offset_origin) never find the
    surface they leave.
@@ -74,6 +98,11 @@ FUNCTIONS
                            rt_real hole);
    rt_result rt_shape_torus(rt_shape *s, rt_real major, rt_real minor);
    rt_result rt_shape_quadric(rt_shape *s, const rt_real coef[10]);  A, B, ..., J
+   rt_result rt_shape_poly(rt_shape *s, int order, const rt_real *coef);
+       coef (rt_shape_poly_coefs(order) of them) must outlive s; it is not copied.
+   int rt_shape_poly_coefs(int order);   (n+1)(n+2)(n+3)/6, 0 outside 1..35
+   rt_result rt_shape_blob(rt_shape *s, const rt_blob_component *c, int n, rt_real threshold);
+       c[0..n) must outlive s; it is not copied.
    rt_result rt_shape_transform(rt_shape *s, const rt_shape *child, const rt_real m[12]);
        RT_ERROR_DEGENERATE for the cases above, non-finite values or a singular matrix.
        child must outlive s (unless child is itself a transform, whose child is taken).
@@ -93,8 +122,22 @@ extern "C" {
 
 typedef enum rt_shape_type {
     RT_SHAPE_NONE = 0, RT_SHAPE_SPHERE, RT_SHAPE_BOX, RT_SHAPE_CYLINDER, RT_SHAPE_CONE,
-    RT_SHAPE_DISC, RT_SHAPE_TORUS, RT_SHAPE_QUADRIC, RT_SHAPE_TRANSFORM
+    RT_SHAPE_DISC, RT_SHAPE_TORUS, RT_SHAPE_QUADRIC, RT_SHAPE_TRANSFORM,
+    RT_SHAPE_POLY,                 /* poly, cubic, quartic (the polynomial section) */
+    RT_SHAPE_BLOB                  /* blob (the blob section) */
 } rt_shape_type;
+
+/* A blob's component: a sphere (centre a) or a cylinder (axis from a to b) of the radius,
+   whose field is strength (1 - d^2 / radius^2)^2 at distance d < radius from the centre
+   or from the axis segment. */
+enum { RT_BLOB_SPHERE = 0, RT_BLOB_CYLINDER = 1 };
+typedef struct rt_blob_component {
+    int type;
+    rt_vec3 a, b;
+    rt_real radius, strength;
+} rt_blob_component;
+
+#define RT_SHAPE_POLY_MAX_ORDER 35 /* POV-Ray's */
 
 typedef struct rt_shape {
     rt_shape_type type;            /* RT_SHAPE_NONE after a failed constructor */
@@ -110,6 +153,10 @@ typedef struct rt_shape {
     double m[12], inv[12];         /* transform: object -> world and back (3x4, row major) */
     double mnorm, invnorm;         /* their Frobenius norms (of the 3x3 parts) */
     const struct rt_shape *child;
+    const rt_real *poly;           /* poly: the caller's coefficients, in POV-Ray's order */
+    int order;                     /* poly: its degree */
+    const rt_blob_component *blob; /* blob: the caller's components; r1 the threshold */
+    int ncomps;
 } rt_shape;
 
 RTDEF rt_result rt_shape_sphere(rt_shape *s, rt_vec3 centre, rt_real r);
@@ -122,6 +169,9 @@ RTDEF rt_result rt_shape_disc(rt_shape *s, rt_vec3 centre, rt_vec3 normal, rt_re
 RTDEF rt_result rt_shape_torus(rt_shape *s, rt_real major, rt_real minor);
 RTDEF rt_result rt_shape_quadric(rt_shape *s, const rt_real coef[10]);
 RTDEF rt_result rt_shape_transform(rt_shape *s, const rt_shape *child, const rt_real m[12]);
+RTDEF rt_result rt_shape_poly(rt_shape *s, int order, const rt_real *coef);
+RTDEF int rt_shape_poly_coefs(int order);
+RTDEF rt_result rt_shape_blob(rt_shape *s, const rt_blob_component *c, int n, rt_real threshold);
 RTDEF int rt_shape_intersect(const rt_shape *s, const rt_ray *ray, rt_user_hit *hits, int max);
 RTDEF int rt_shape_inside(const rt_shape *s, rt_vec3 p);
 RTDEF void rt_shape_desc(const rt_shape *s, int material, unsigned flags, rt_user_desc *d);
@@ -139,6 +189,7 @@ RTDEF rt_result rt_scene_add_shape(rt_scene *sc, const rt_shape *s, int material
 
 #include <float.h>
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #ifdef RT_FLOAT
@@ -146,7 +197,7 @@ RTDEF rt_result rt_scene_add_shape(rt_scene *sc, const rt_shape *s, int material
 #else
 #define RT__SH_EPS DBL_EPSILON
 #endif
-#define RT__SH_MAXHITS 4           /* no shape here has more hits along a line */
+#define RT__SH_MAXHITS (RT_SHAPE_POLY_MAX_ORDER + 1)  /* a poly has at most its order */
 
 /* The shapes compute in double whatever rt_real is. */
 typedef struct rt__sv { double x, y, z; } rt__sv;
@@ -254,10 +305,11 @@ static double rt__sh_bracket(const double *c, const double *dc, int n, double a,
     return x;
 }
 
-/* The real roots of c (degree n <= 4, c[n] != 0) in (lo, hi], ascending; returns their count. */
+/* The real roots of c (degree n <= RT_SHAPE_POLY_MAX_ORDER, c[n] != 0) in (lo, hi],
+   ascending; returns their count. */
 static int rt__sh_roots(const double *c, int n, double lo, double hi, double *roots)
 {
-    double dc[4], crit[4], ends[6];
+    double dc[RT_SHAPE_POLY_MAX_ORDER], crit[RT_SHAPE_POLY_MAX_ORDER], ends[RT_SHAPE_POLY_MAX_ORDER + 2];
     int i, nc, ne, k = 0;
     if (n == 1) {
         double x = -c[0] / c[1];
@@ -629,6 +681,340 @@ static void rt__sh_quadric(const rt_shape *s, rt__sv o, rt__sv d, double tmin, d
     }
 }
 
+/* ---- poly, cubic and quartic: POV-Ray's polynomial surfaces, any order up to 35 ---- */
+RTDEF int rt_shape_poly_coefs(int order)
+{
+    if (order < 1 || order > RT_SHAPE_POLY_MAX_ORDER) return 0;
+    return (order + 1) * (order + 2) * (order + 3) / 6;
+}
+
+RTDEF rt_result rt_shape_poly(rt_shape *s, int order, const rt_real *coef)
+{
+    int i, m, any = 0;
+    if (!s || !coef) return RT_ERROR_INVALID_ARGUMENT;
+    memset(s, 0, sizeof *s);
+    if (order < 2 || order > RT_SHAPE_POLY_MAX_ORDER) return rt__sh_fail(s);
+    m = rt_shape_poly_coefs(order);
+    for (i = 0; i < m; i++) {
+        if (!rt__sh_finite(coef[i])) return rt__sh_fail(s);
+        if (i + 1 < m && coef[i] != 0) any = 1;
+    }
+    if (!any) return rt__sh_fail(s);
+    s->type = RT_SHAPE_POLY; s->poly = coef; s->order = order;
+    return RT_OK;
+}
+
+/* The polynomial at p by Horner's rule nested as POV-Ray orders the coefficients
+   (x^i y^j z^k, i, then j, then k descending): sum_i x^i sum_j y^j sum_k c z^k; with the
+   gradient, and the same sum of absolute values (the scale of its rounding). */
+static double rt__sh_poly_eval(const rt_shape *s, rt__sv p, rt__sv *grad, double *abssum)
+{
+    const rt_real *c = s->poly;
+    int n = s->order, i, j, k, idx = 0;
+    double ax = fabs(p.x), ay = fabs(p.y), az = fabs(p.z);
+    double S = 0, Sx = 0, Sy = 0, Sz = 0, Sa = 0;
+    for (i = n; i >= 0; i--) {
+        double R = 0, Ry = 0, Rz = 0, Ra = 0;
+        for (j = n - i; j >= 0; j--) {
+            double Q = 0, Qz = 0, Qa = 0;
+            for (k = n - i - j; k >= 0; k--, idx++) {
+                Qz = Qz * p.z + Q;
+                Q = Q * p.z + (double)c[idx];
+                Qa = Qa * az + fabs((double)c[idx]);
+            }
+            Ry = Ry * p.y + R; R = R * p.y + Q; Rz = Rz * p.y + Qz; Ra = Ra * ay + Qa;
+        }
+        Sx = Sx * p.x + S; S = S * p.x + R; Sy = Sy * p.x + Ry; Sz = Sz * p.x + Rz; Sa = Sa * ax + Ra;
+    }
+    if (grad) *grad = rt__sv_mk(Sx, Sy, Sz);
+    if (abssum) *abssum = Sa;
+    return S;
+}
+
+/* acc (degree deg) = acc * (a + b s) + add (degree deg + 1), for the polynomial in s */
+static void rt__sh_lin_fma(double *acc, int deg, double a, double b, const double *add)
+{
+    int k;
+    acc[deg + 1] = acc[deg] * b + add[deg + 1];
+    for (k = deg; k > 0; k--) acc[k] = acc[k] * a + acc[k - 1] * b + add[k];
+    acc[0] = acc[0] * a + add[0];
+}
+
+/* The polynomial along P + s D as c[0..n] in s, by the nested Horner rule of
+   rt__sh_poly_eval on polynomials; e[] the same on absolute values (each coefficient's
+   scale). */
+static void rt__sh_poly_line(const rt_shape *s, rt__sv P, rt__sv D, double *c, double *e)
+{
+    const rt_real *co = s->poly;
+    int n = s->order, i, j, k, idx = 0;
+    double S[RT_SHAPE_POLY_MAX_ORDER + 1], R[RT_SHAPE_POLY_MAX_ORDER + 1], Q[RT_SHAPE_POLY_MAX_ORDER + 1];
+    double Sa[RT_SHAPE_POLY_MAX_ORDER + 1], Ra[RT_SHAPE_POLY_MAX_ORDER + 1], Qa[RT_SHAPE_POLY_MAX_ORDER + 1];
+    double zero[RT_SHAPE_POLY_MAX_ORDER + 1];
+    double apx = fabs(P.x), apy = fabs(P.y), apz = fabs(P.z), adx = fabs(D.x), ady = fabs(D.y), adz = fabs(D.z);
+    memset(zero, 0, sizeof zero);
+    for (i = n; i >= 0; i--) {
+        for (j = n - i; j >= 0; j--) {
+            for (k = n - i - j; k >= 0; k--, idx++) {
+                double cv = (double)co[idx];
+                int deg = n - i - j - k;        /* Q's degree after this step */
+                if (deg == 0) { Q[0] = cv; Qa[0] = fabs(cv); continue; }
+                rt__sh_lin_fma(Q, deg - 1, P.z, D.z, zero);
+                rt__sh_lin_fma(Qa, deg - 1, apz, adz, zero);
+                Q[0] += cv; Qa[0] += fabs(cv);
+            }
+            /* R (degree n-i-j after) = R y + Q, Q of the same degree */
+            if (j == n - i) { memcpy(R, Q, sizeof(double)); memcpy(Ra, Qa, sizeof(double)); continue; }
+            rt__sh_lin_fma(R, n - i - j - 1, P.y, D.y, Q);
+            rt__sh_lin_fma(Ra, n - i - j - 1, apy, ady, Qa);
+        }
+        if (i == n) { S[0] = R[0]; Sa[0] = Ra[0]; continue; }
+        rt__sh_lin_fma(S, n - i - 1, P.x, D.x, R);
+        rt__sh_lin_fma(Sa, n - i - 1, apx, adx, Ra);
+    }
+    memcpy(c, S, (size_t)(n + 1) * sizeof(double));
+    memcpy(e, Sa, (size_t)(n + 1) * sizeof(double));
+}
+
+static void rt__sh_poly(const rt_shape *s, rt__sv o, rt__sv d, double tmin, double tmax, rt__shits *l)
+{
+    double c[RT_SHAPE_POLY_MAX_ORDER + 1], e[RT_SHAPE_POLY_MAX_ORDER + 1], roots[RT_SHAPE_POLY_MAX_ORDER];
+    double dn = rt__sv_len(d), s0, lo, hi, B, g;
+    int n = s->order, i, nr;
+    rt__sv D, P;
+    if (!(dn > 0)) return;
+    D = rt__sv_mul(d, 1 / dn);
+    /* in distances s from the ray's point nearest the object's origin, where the shape's
+       features are: the coefficients are then of the shape's own scale */
+    s0 = -rt__sv_dot(o, D);
+    P = rt__sv_add(o, rt__sv_mul(D, s0));
+    rt__sh_poly_line(s, P, D, c, e);
+    /* leading coefficients that are 0 within their rounding lower the degree (the line's
+       direction is on the cone of the highest terms' zeros) */
+    g = rt__sh_gamma(8 * n + 8);
+    while (n > 0 && !(fabs(c[n]) > g * e[n])) n--;
+    if (n == 0) return;
+    /* every root lies within Cauchy's bound */
+    B = 0;
+    for (i = 0; i < n; i++) if (fabs(c[i] / c[n]) > B) B = fabs(c[i] / c[n]);
+    B = 1 + B;
+    lo = tmin * dn - s0; hi = tmax * dn - s0;
+    if (lo < -B) lo = -B;
+    if (hi > B) hi = B;
+    if (!(hi > lo)) return;
+    nr = rt__sh_roots(c, n, lo, hi, roots);
+    for (i = 0; i < nr; i++) {
+        rt__sv X = rt__sv_add(P, rt__sv_mul(D, roots[i])), gr;
+        double sum, f = rt__sh_poly_eval(s, X, &gr, &sum), g2 = rt__sv_dot(gr, gr), err;
+        if (!(g2 > 0)) continue;               /* a singular point: no normal */
+        X = rt__sv_sub(X, rt__sv_mul(gr, f / g2));   /* one Newton step onto the surface */
+        f = rt__sh_poly_eval(s, X, &gr, &sum);
+        g2 = rt__sv_dot(gr, gr);
+        if (!(g2 > 0)) continue;
+        /* the evaluation's rounding as a distance, at X and at a ray origin next to it */
+        err = rt__sh_gamma(16 * s->order + 16) * (sum + fabs(f)) / sqrt(g2) + rt__sh_gamma(16) * rt__sv_max(X);
+        rt__sh_push(l, (s0 + roots[i]) / dn, X, gr, err, rt__sv_dot(gr, D) < 0, 0);
+    }
+}
+
+/* ---- blob: POV-Ray's field of sphere and cylinder components ---- */
+RTDEF rt_result rt_shape_blob(rt_shape *s, const rt_blob_component *c, int n, rt_real threshold)
+{
+    int i, pos = 0;
+    if (!s || (!c && n > 0)) return RT_ERROR_INVALID_ARGUMENT;
+    memset(s, 0, sizeof *s);
+    if (n < 1 || !rt__sh_finite(threshold) || !(threshold > 0)) return rt__sh_fail(s);
+    for (i = 0; i < n; i++) {
+        if (!rt__sv_finite(rt__sv_of(c[i].a)) || !rt__sh_finite(c[i].radius) || !(c[i].radius > 0) ||
+            !rt__sh_finite(c[i].strength))
+            return rt__sh_fail(s);
+        if (c[i].type == RT_BLOB_CYLINDER) {
+            if (!rt__sv_finite(rt__sv_of(c[i].b)) || !(rt__sv_len(rt__sv_sub(rt__sv_of(c[i].b), rt__sv_of(c[i].a))) > 0))
+                return rt__sh_fail(s);
+        } else if (c[i].type != RT_BLOB_SPHERE) {
+            return rt__sh_fail(s);
+        }
+        pos += c[i].strength > 0;
+    }
+    if (!pos) return rt__sh_fail(s);   /* no positive field: nothing reaches the threshold */
+    s->type = RT_SHAPE_BLOB; s->blob = c; s->ncomps = n; s->r1 = threshold;
+    return RT_OK;
+}
+
+/* One component's nearest point to p (its centre, or on a cylinder's axis segment) */
+static rt__sv rt__sh_blob_near(const rt_blob_component *c, rt__sv p)
+{
+    rt__sv A = rt__sv_of(c->a), ax, f;
+    double L2, h;
+    if (c->type != RT_BLOB_CYLINDER) return A;
+    ax = rt__sv_sub(rt__sv_of(c->b), A);
+    f = rt__sv_sub(p, A);
+    L2 = rt__sv_dot(ax, ax);
+    h = rt__sv_dot(f, ax) / L2;
+    if (h <= 0) return A;
+    if (h >= 1) return rt__sv_of(c->b);
+    return rt__sv_add(A, rt__sv_mul(ax, h));
+}
+
+/* The field less the threshold at p, its gradient, and the sum of the terms' magnitudes */
+static double rt__sh_blob_eval(const rt_shape *s, rt__sv p, rt__sv *grad, double *abssum)
+{
+    double F = -(double)s->r1, sum = s->r1;
+    rt__sv g = rt__sv_mk(0, 0, 0);
+    int i;
+    for (i = 0; i < s->ncomps; i++) {
+        const rt_blob_component *c = &s->blob[i];
+        rt__sv w = rt__sv_sub(p, rt__sh_blob_near(c, p));
+        double R2 = (double)c->radius * c->radius, q = rt__sv_dot(w, w) / R2, k;
+        if (!(q < 1)) continue;
+        k = 1 - q;
+        F += c->strength * k * k;
+        sum += fabs((double)c->strength);
+        g = rt__sv_add(g, rt__sv_mul(w, -4 * c->strength * k / R2));
+    }
+    if (grad) *grad = g;
+    if (abssum) *abssum = sum;
+    return F;
+}
+
+/* A stretch of the ray where one component's distance is |w + s v| (s from the ray's
+   start): its contribution there is strength (1 - |w + s v|^2 / R^2)^2. */
+typedef struct rt__bpiece { double s0, s1; rt__sv w, v; double R2, str; } rt__bpiece;
+
+/* The part of [s0, s1] where |w + s v| < R, if any */
+static void rt__sh_bpiece(rt__bpiece *pc, int *np, int cap, double s0, double s1, rt__sv w, rt__sv v, double R2, double str)
+{
+    double t[2];
+    if (*np >= cap || !(s1 > s0)) return;
+    if (rt__sv_dot(v, v) == 0) {        /* along a cylinder's axis: a constant distance */
+        if (!(rt__sv_dot(w, w) < R2)) return;
+        t[0] = -DBL_MAX; t[1] = DBL_MAX;
+    } else if (rt__sh_quadratic(rt__sv_dot(v, v), rt__sv_dot(w, v), rt__sv_dot(w, w) - R2, t) != 2) {
+        return;
+    }
+    if (t[0] > s0) s0 = t[0];
+    if (t[1] < s1) s1 = t[1];
+    if (!(s1 > s0)) return;
+    pc[*np].s0 = s0; pc[*np].s1 = s1; pc[*np].w = w; pc[*np].v = v; pc[*np].R2 = R2; pc[*np].str = str;
+    (*np)++;
+}
+
+static int rt__sh_dcmp(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return x < y ? -1 : x > y;
+}
+
+/* Each component's stretches along the unit D in (lo, hi]: a sphere's one, a cylinder's
+   three (its base's half-sphere, its body, its cap's half-sphere: the field of the distance
+   to the axis segment). Returns how many, or -1 where more than cap. */
+static int rt__sh_blob_pieces(const rt_shape *s, rt__sv o, rt__sv D, double lo, double hi, rt__bpiece *pc, int cap)
+{
+    int i, np = 0;
+    for (i = 0; i < s->ncomps; i++) {
+        const rt_blob_component *c = &s->blob[i];
+        double R2 = (double)c->radius * c->radius, str = c->strength;
+        rt__sv A = rt__sv_of(c->a), f = rt__sv_sub(o, A);
+        if (np + 3 > cap) return -1;
+        if (c->type != RT_BLOB_CYLINDER) {
+            rt__sh_bpiece(pc, &np, cap, lo, hi, f, D, R2, str);
+        } else {
+            rt__sv ax = rt__sv_sub(rt__sv_of(c->b), A), u, wp, vp, fb = rt__sv_sub(o, rt__sv_of(c->b));
+            double L = rt__sv_len(ax), h0, hd, sa, sb;
+            int base_first;
+            u = rt__sv_mul(ax, 1 / L);
+            h0 = rt__sv_dot(f, u); hd = rt__sv_dot(D, u);
+            base_first = hd > 0 || (hd == 0 && h0 < 0);
+            if (hd != 0) {
+                sa = (0 - h0) / hd; sb = (L - h0) / hd;
+                if (sa > sb) { double t = sa; sa = sb; sb = t; }
+            } else if (h0 >= 0 && h0 <= L) {
+                sa = -DBL_MAX; sb = DBL_MAX;
+            } else {
+                sa = sb = DBL_MAX;             /* beyond one end all along */
+            }
+            wp = rt__sv_sub(f, rt__sv_mul(u, h0)); vp = rt__sv_sub(D, rt__sv_mul(u, hd));
+            rt__sh_bpiece(pc, &np, cap, lo, sa < hi ? sa : hi, base_first ? f : fb, D, R2, str);
+            rt__sh_bpiece(pc, &np, cap, sa > lo ? sa : lo, sb < hi ? sb : hi, wp, vp, R2, str);
+            rt__sh_bpiece(pc, &np, cap, sb > lo ? sb : lo, hi, base_first ? fb : f, D, R2, str);
+        }
+    }
+    return np;
+}
+
+/* Between two consecutive ends of the stretches the active set is fixed and the field is a
+   quartic in the distance: each such interval is solved on its own, as POV-Ray does, with
+   the roots isolated by rt__sh_roots. */
+static void rt__sh_blob_solve(const rt_shape *s, rt__sv o, rt__sv D, double dn, double lo, double hi,
+                              const rt__bpiece *pc, int np, double *ends, rt__shits *l)
+{
+    int j, ne = 0;
+    for (j = 0; j < np; j++) { ends[ne++] = pc[j].s0; ends[ne++] = pc[j].s1; }
+    qsort(ends, (size_t)ne, sizeof *ends, rt__sh_dcmp);
+    for (j = 0; j + 1 < ne; j++) {
+        double a = ends[j], b = ends[j + 1], c[5] = { 0, 0, 0, 0, 0 }, e[5] = { 0, 0, 0, 0, 0 }, roots[4];
+        int k, n = 4, nr, active = 0;
+        if (!(b > a)) continue;
+        c[0] = -(double)s->r1; e[0] = s->r1;
+        for (k = 0; k < np; k++) {
+            const rt__bpiece *p = &pc[k];
+            rt__sv w;
+            double A, B, C, r2 = 1 / p->R2, st = p->str, as = fabs(st);
+            if (!(p->s0 <= a && p->s1 >= b)) continue;
+            active += st > 0;
+            w = rt__sv_add(p->w, rt__sv_mul(p->v, a));
+            A = rt__sv_dot(p->v, p->v) * r2; B = rt__sv_dot(w, p->v) * r2; C = rt__sv_dot(w, w) * r2;
+            /* st (1 - q)^2 with q = A u^2 + 2 B u + C, u = s - a */
+            c[4] += st * A * A; c[3] += st * 4 * A * B; c[2] += st * (4 * B * B + 2 * A * C - 2 * A);
+            c[1] += st * (4 * B * C - 4 * B); c[0] += st * (1 - 2 * C + C * C);
+            e[4] += as * A * A; e[3] += as * 4 * A * fabs(B); e[2] += as * (4 * B * B + 2 * A * C + 2 * A);
+            e[1] += as * (4 * fabs(B) * C + 4 * fabs(B)); e[0] += as * (1 + 2 * C + C * C);
+        }
+        if (!active) continue;             /* only negative fields: below the threshold */
+        while (n > 0 && !(fabs(c[n]) > rt__sh_gamma(64) * e[n])) n--;
+        if (n == 0) continue;
+        nr = rt__sh_roots(c, n, 0, b - a, roots);
+        for (k = 0; k < nr; k++) {
+            double sv = a + roots[k], f, g2, sum, err;
+            rt__sv X = rt__sv_add(o, rt__sv_mul(D, sv)), gr;
+            if (!(sv > lo && sv <= hi)) continue;
+            f = rt__sh_blob_eval(s, X, &gr, &sum);
+            g2 = rt__sv_dot(gr, gr);
+            if (!(g2 > 0)) continue;
+            X = rt__sv_sub(X, rt__sv_mul(gr, f / g2));   /* one Newton step onto the surface */
+            f = rt__sh_blob_eval(s, X, &gr, &sum);
+            g2 = rt__sv_dot(gr, gr);
+            if (!(g2 > 0)) continue;
+            err = rt__sh_gamma(32 + 8 * s->ncomps) * (sum + fabs(f)) / sqrt(g2) + rt__sh_gamma(16) * rt__sv_max(X);
+            /* the normal is minus the field's gradient (outward: the field falls) */
+            rt__sh_push(l, sv / dn, X, rt__sv_mul(gr, -1), err, rt__sv_dot(gr, D) > 0, 0);
+        }
+    }
+}
+
+#define RT__SH_BLOB_PIECES 48      /* on the stack; more take the heap */
+
+static void rt__sh_blob(const rt_shape *s, rt__sv o, rt__sv d, double tmin, double tmax, rt__shits *l)
+{
+    rt__bpiece buf[RT__SH_BLOB_PIECES];
+    double ends[2 * RT__SH_BLOB_PIECES], dn = rt__sv_len(d), lo, hi;
+    rt__sv D;
+    int np;
+    if (!(dn > 0)) return;
+    D = rt__sv_mul(d, 1 / dn);
+    lo = tmin * dn; hi = tmax * dn;
+    np = rt__sh_blob_pieces(s, o, D, lo, hi, buf, RT__SH_BLOB_PIECES);
+    if (np >= 0) {
+        rt__sh_blob_solve(s, o, D, dn, lo, hi, buf, np, ends, l);
+    } else {
+        size_t cap = 3 * (size_t)s->ncomps;
+        rt__bpiece *pc = (rt__bpiece *)malloc(cap * (sizeof *pc + 2 * sizeof(double)));
+        if (!pc) return;                   /* out of memory: no hits rather than wrong ones */
+        np = rt__sh_blob_pieces(s, o, D, lo, hi, pc, (int)cap);
+        rt__sh_blob_solve(s, o, D, dn, lo, hi, pc, np, (double *)(void *)(pc + cap), l);
+        free(pc);
+    }
+}
+
 static rt__sv rt__sh_apply(const double *m, rt__sv p, int point)
 {
     double w = point ? 1 : 0;
@@ -647,6 +1033,8 @@ static int rt__sh_collect(const rt_shape *s, const rt_ray *ray, rt__shits *l)
     case RT_SHAPE_DISC: rt__sh_disc(s, o, d, l); break;
     case RT_SHAPE_TORUS: rt__sh_torus(s, o, d, (double)ray->tmin, (double)ray->tmax, l); break;
     case RT_SHAPE_QUADRIC: rt__sh_quadric(s, o, d, (double)ray->tmin, (double)ray->tmax, l); break;
+    case RT_SHAPE_POLY: rt__sh_poly(s, o, d, (double)ray->tmin, (double)ray->tmax, l); break;
+    case RT_SHAPE_BLOB: rt__sh_blob(s, o, d, (double)ray->tmin, (double)ray->tmax, l); break;
     case RT_SHAPE_TRANSFORM: {
         rt_ray ob;
         rt_user_hit h[RT__SH_MAXHITS];
@@ -709,6 +1097,8 @@ RTDEF int rt_shape_inside(const rt_shape *s, rt_vec3 pr)
         return rho * rho + p.y * p.y < (double)s->r2 * s->r2;
     }
     case RT_SHAPE_QUADRIC: return rt__sh_qeval(s, p, NULL, NULL) < 0;
+    case RT_SHAPE_POLY: return rt__sh_poly_eval(s, p, NULL, NULL) < 0;
+    case RT_SHAPE_BLOB: return rt__sh_blob_eval(s, p, NULL, NULL) > 0;
     case RT_SHAPE_TRANSFORM: return rt_shape_inside(s->child, rt__sv_out(rt__sh_apply(s->inv, p, 1)));
     default: return 0;
     }
@@ -742,6 +1132,24 @@ static int rt__sh_bounds(const rt_shape *s, rt__sv *lo, rt__sv *hi)
     case RT_SHAPE_TORUS: {
         double R = s->r1 + s->r2;
         *lo = rt__sv_mk(-R, -s->r2, -R); *hi = rt__sv_mk(R, s->r2, R);
+        break;
+    }
+    case RT_SHAPE_BLOB: {
+        /* the positive components' boxes: only they raise the field to the threshold */
+        int i;
+        *lo = rt__sv_mk(DBL_MAX, DBL_MAX, DBL_MAX); *hi = rt__sv_mk(-DBL_MAX, -DBL_MAX, -DBL_MAX);
+        for (i = 0; i < s->ncomps; i++) {
+            const rt_blob_component *c = &s->blob[i];
+            rt__sv a = rt__sv_of(c->a), b = c->type == RT_BLOB_CYLINDER ? rt__sv_of(c->b) : a;
+            double r = c->radius;
+            if (!(c->strength > 0)) continue;
+            for (k = 0; k < 3; k++) {
+                double l0 = (rt__sv_c(a, k) < rt__sv_c(b, k) ? rt__sv_c(a, k) : rt__sv_c(b, k)) - r;
+                double h0 = (rt__sv_c(a, k) > rt__sv_c(b, k) ? rt__sv_c(a, k) : rt__sv_c(b, k)) + r;
+                if (l0 < rt__sv_c(*lo, k)) *lo = rt__sv_set(*lo, k, l0);
+                if (h0 > rt__sv_c(*hi, k)) *hi = rt__sv_set(*hi, k, h0);
+            }
+        }
         break;
     }
     case RT_SHAPE_TRANSFORM: {

@@ -2,11 +2,11 @@
    CSG nodes become one rt_csg.h
    user primitive each, over rt_shapes.h solids in world space. A union inside a CSG, or
    one that is inverted or clipped, is a CSG union (every child's surface shows); any other
-   union stays a group of primitives. bounded_by is kept for CSG: its box narrows the one rt
-   computes for the CSG (which cannot bound an intersection of planes, as POV-Ray cannot,
-   whose scenes give bounded_by for it), so that rays that miss it do not test every plane.
-   A bound that holds the object changes nothing of the image; elsewhere rt bounds every
-   object exactly itself and the bound is dropped. */
+   union stays a group of primitives. bounded_by is kept on shapes and CSG: bound.c tests the
+   ray against the bound first, as POV-Ray does, and on CSG the bound's box also narrows the
+   one rt computes (which cannot bound an intersection of planes, as POV-Ray cannot, whose
+   scenes give bounded_by for it). On other objects it is dropped: rt bounds every object
+   exactly itself, so a bound that holds its object changes nothing. */
 #include "pv.h"
 
 #include "../../examples/rt_shapes.h"
@@ -64,6 +64,9 @@ void pv_parse_clip(pv_parser *P, pv_node *n, int kw)
     pv_pos pos = P->tok.pos;
     pv_node *c = pv_csg_node(P, N_CSG, &pos);
     c->csg = RT_CSG_INTERSECTION;
+    /* the object's transforms so far are not the clip's or the bound's: only those that
+       follow move them with it, as in POV-Ray */
+    if (!pv_invert(c->m, n->m)) pv_fail(P, &pos, "internal: a singular object transform");
     pv_expect(P, '{');
     pv_enter(P);
     pv_next(P);
@@ -78,18 +81,7 @@ void pv_parse_clip(pv_parser *P, pv_node *n, int kw)
     if (c->nkids == 0) pv_expected(P, "an object");
     pv_expect(P, '}');
     pv_leave(P);
-    if (kw == K_bounded_by) {
-        /* its objects are in the space of the transforms read so far: the later ones move
-           it, with the object (n->m of those read so far is undone) */
-        pv_mat inv;
-        if (pv_invert(inv, n->m)) {
-            memcpy(c->m, inv, sizeof inv);
-            n->bound = c;
-        }
-        return;
-    }
-    /* the clip moves with the transforms that follow it, not with those before: undo these */
-    if (!pv_invert(c->m, n->m)) pv_fail(P, &pos, "clipped_by after a singular transform");
+    if (kw == K_bounded_by) { n->bound = c; return; }
     if (n->clip) {                     /* a second clipped_by: both clip */
         pv_node *both = pv_csg_node(P, N_CSG, &pos);
         pv_node **k = (pv_node **)pv_alloc(P, 2 * sizeof *k);
@@ -202,7 +194,14 @@ void pv_emit_csg(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, pv_
         }
     }
     /* no flags of its own: each part has its own (no_shadow handed down) */
-    r = rt_scene_add_csg(pv_emitter_scene(E), root, pv_material_id(E, tex, texw, in), 0, NULL);
+    {
+        rt_user_desc d;
+        pv_mat m;
+        pv_compose(m, w, n->m);
+        rt_csg_desc(root, pv_material_id(E, tex, texw, in), 0, &d);
+        pv_bound_wrap(P, n, m, &d);
+        r = rt_scene_add_user(pv_emitter_scene(E), &d, NULL);
+    }
     if (r == RT_ERROR_OUT_OF_MEMORY) pv_fail(P, &n->pos, "out of memory");
     if (r == RT_ERROR_DEGENERATE) P->rejected++;
     else if (r != RT_OK) pv_fail(P, &n->pos, "rt.h refused this object: %s", rt_result_string(r));

@@ -75,6 +75,10 @@ enum {
 #define PV_KEYWORDS_NORMAL(X) \
     X(accuracy) X(bump_size) X(coords) X(facets) X(no_bump_scale) X(normal) X(normal_map) \
     X(size) X(slope_map)
+/* poly.c */
+#define PV_KEYWORDS_POLY(X) X(cubic) X(poly) X(quartic)
+/* blob.c */
+#define PV_KEYWORDS_BLOB(X) X(blob) X(component) X(strength) X(threshold)
 
 /* CSG (csg.c) */
 #define PV_KEYWORDS_MAPS(X) X(average) X(pigment_map) X(texture_map)
@@ -114,7 +118,7 @@ enum {
     X(y) X(yes) X(z) \
     PV_KEYWORDS_LIGHTS(X) PV_KEYWORDS_PATTERN(X) PV_KEYWORDS_LANG(X) PV_KEYWORDS_BEYOND(X) \
     PV_KEYWORDS_SHAPES(X) PV_KEYWORDS_CSG(X) PV_KEYWORDS_SKY(X) PV_KEYWORDS_IMAGE(X) \
-    PV_KEYWORDS_NORMAL(X) PV_KEYWORDS_MAPS(X)
+    PV_KEYWORDS_NORMAL(X) PV_KEYWORDS_MAPS(X) PV_KEYWORDS_POLY(X) PV_KEYWORDS_BLOB(X)
 
 enum {
     K_NONE = 0,
@@ -234,7 +238,9 @@ typedef struct pv_mesh {
 
 enum { N_SPHERE, N_PLANE, N_TRIANGLE, N_SMOOTH, N_MESH, N_UNION, N_LIGHT,
        N_BOX, N_CYLINDER, N_CONE, N_DISC, N_TORUS, N_QUADRIC /* shapes.c */,
-       N_CSG };                    /* csg.c: intersection, difference, merge (csg: its rt_csg_op) */
+       N_CSG,                      /* csg.c: intersection, difference, merge (csg: its rt_csg_op) */
+       N_POLY,                     /* poly.c: poly, cubic, quartic (g[0] the order, coef) */
+       N_BLOB };                   /* blob.c: blob (g[0] the threshold, blob) */
 typedef struct pv_node {
     int kind;
     pv_pos pos;
@@ -252,7 +258,10 @@ typedef struct pv_node {
     int depth;                     /* levels of unions below it */
     int csg;                       /* csg.c: N_CSG's op */
     struct pv_node *clip;          /* csg.c: clipped_by (an N_CSG intersection), or NULL */
-    struct pv_node *bound;         /* csg.c: bounded_by (an N_CSG intersection), or NULL */
+    rt_real *coef;                 /* poly.c: N_POLY's coefficients (pv_keep), POV-Ray's order */
+    struct rt_blob_component *blob; /* blob.c: N_BLOB's components (pv_keep) */
+    int nblob;
+    struct pv_node *bound;         /* bound.c: bounded_by's objects (an N_CSG), or NULL */
 } pv_node;
 
 typedef struct pv_camera {
@@ -538,6 +547,15 @@ int pv_is_shape(const pv_node *n);                 /* a kind pv_shape_of takes *
 struct rt_shape *pv_shape_of(pv_parser *P, const pv_node *n, pv_mat m);
 /* The node as a user primitive of the scene (inverse honoured). */
 void pv_shape_emit(pv_parser *P, rt_scene *scene, const pv_node *n, pv_mat m, int mat, unsigned flags);
+
+/* poly.c: poly, cubic and quartic (N_POLY), built by shapes.c */
+pv_node *pv_poly_parse(pv_parser *P);              /* at the shape's keyword */
+/* blob.c: blob (N_BLOB), built by shapes.c */
+pv_node *pv_blob_parse(pv_parser *P);              /* at the keyword */
+
+/* bound.c: bounded_by as POV-Ray applies it (only rays that meet the bound test the object),
+   around a primitive's programs d, for node n under m (its object space to world) */
+void pv_bound_wrap(pv_parser *P, const pv_node *n, pv_mat m, rt_user_desc *d);
 
 /* build.c: the object tree to an rt_scene */
 typedef struct pv_emitter pv_emitter;

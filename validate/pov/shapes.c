@@ -52,6 +52,8 @@ static const char *pv_shape_name(int kind)
     case N_QUADRIC: return "quadric";
     case N_SPHERE: return "sphere";
     case N_PLANE: return "plane";
+    case N_POLY: return "polynomial";
+    case N_BLOB: return "blob";
     default: return "object";
     }
 }
@@ -122,12 +124,6 @@ pv_node *pv_shape_parse(pv_parser *P)
     for (;;) {
         pv_next(P);
         if (P->tok.type == '}') break;
-        if (kind == N_TORUS && P->tok.type == TK_KW && P->tok.kw == K_sturm) {
-            pv_next(P);                /* an optional bool; the roots are found exactly anyway */
-            pv_unget(P);
-            if (pv_starts_expr(P, &P->tok)) (void)pv_float(P);
-            continue;
-        }
         if (!pv_object_mod(P, n)) pv_expected(P, what);
     }
     if (kind == N_CYLINDER || (kind == N_CONE && fabs(n->g[3] - n->g[7]) < PV_EPS)) {
@@ -199,6 +195,8 @@ static int pv_shape_local(pv_parser *P, const pv_node *n, rt_shape *s)
         r = rt_shape_quadric(s, q);
         break;
     }
+    case N_POLY: r = rt_shape_poly(s, (int)g[0], n->coef); break;
+    case N_BLOB: r = rt_shape_blob(s, n->blob, n->nblob, (rt_real)g[0]); break;
     default: return 0;
     }
     if (r == RT_OK) return 1;
@@ -212,7 +210,7 @@ int pv_is_shape(const pv_node *n)
 {
     switch (n->kind) {
     case N_SPHERE: case N_PLANE: case N_BOX: case N_CYLINDER: case N_CONE: case N_DISC:
-    case N_TORUS: case N_QUADRIC:
+    case N_TORUS: case N_QUADRIC: case N_POLY: case N_BLOB:
         return 1;
     default:
         return 0;
@@ -287,6 +285,7 @@ void pv_shape_emit(pv_parser *P, rt_scene *scene, const pv_node *n, pv_mat m, in
         d.intersect = pv_inv_intersect;
         d.inside = pv_inv_inside;
     }
+    pv_bound_wrap(P, n, m, &d);
     r = rt_scene_add_user(scene, &d, NULL);
     if (r == RT_ERROR_OUT_OF_MEMORY) pv_fail(P, &n->pos, "out of memory");
     if (r == RT_ERROR_DEGENERATE)
