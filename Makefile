@@ -83,6 +83,9 @@ T_OBJ_pov_sky    := $(T_POVRAY)
 T_OBJ_pov_image  := $(T_POVRAY)
 T_OBJ_pov_normals := $(T_POVRAY)
 T_OBJ_pov_textures := $(T_POVRAY)
+# test_poly and test_blob use rt.h's vector helpers: they include the implementations themselves
+T_OBJ_poly       :=
+T_OBJ_blob       :=
 t_obj = $(if $(filter undefined,$(origin T_OBJ_$(1))),rt,$(T_OBJ_$(1)))
 # gcc-avx2 and gcc-nosimd test the BVH's two other code paths: the 8-wide AVX box test (where
 # this machine has AVX2) and the portable C without any SIMD (RT_NO_SIMD)
