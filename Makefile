@@ -43,7 +43,12 @@ endif
 # anonymous unions, not C99).
 IMG_CFLAGS = $(strip $(patsubst -I%,-isystem %,$(shell pkg-config --cflags OpenEXR libpng 2>/dev/null)))
 EXR_LIBS   = $(or $(filter -L% -lOpenEXRCore%,$(shell pkg-config --libs OpenEXR 2>/dev/null)),-lOpenEXRCore-3_1)
-IMG_LIBS   = $(strip -lm $(shell pkg-config --libs libpng 2>/dev/null) $(EXR_LIBS))
+IMG_LIBS   = $(strip -lm $(shell pkg-config --libs libpng 2>/dev/null) $(EXR_LIBS) $(FT_LIBS))
+# FreeType reads the fonts of the scene reader's text (validate/pov/prism.c); it goes wherever
+# the image libraries go, as every program and test that links the reader links those too.
+FT_CFLAGS  = $(patsubst -I%,-isystem %,$(shell pkg-config --cflags freetype2 2>/dev/null))
+FT_LIBS    = $(or $(shell pkg-config --libs freetype2 2>/dev/null),-lfreetype)
+IMG_CFLAGS += $(FT_CFLAGS)
 WARN      := -Wall -Wextra -pedantic -Werror
 
 HEADERS := rt.h $(wildcard examples/*.h)
@@ -252,7 +257,7 @@ validate-deps: deps
 
 # ---- dependencies
 deps:
-	@CLANG='$(CLANG)' GXX='$(GXX)' sh tests/deps.sh deps $(BUILD)/deps.log povray libpng openexr clang g++
+	@CLANG='$(CLANG)' GXX='$(GXX)' sh tests/deps.sh deps $(BUILD)/deps.log povray libpng openexr freetype clang g++
 
 # ---- install: headers and a pkg-config file. rt.h needs only -lm; rt_image.h needs libpng
 # and OpenEXR, named by their pkg-config modules rather than by this machine's paths. They
@@ -298,7 +303,7 @@ FUZZ_SECONDS ?= 600
 $(BUILD)/fuzz/fuzz_pov: tests/fuzz/fuzz_pov.c $(POV_SRC) $(wildcard validate/pov/*.h) $(HEADERS) | deps
 	@mkdir -p $(@D)
 	@echo "  CC      $@"
-	$(Q)$(CLANG) -std=c99 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -I. $< $(POV_SRC) -o $@ -lm
+	$(Q)$(CLANG) -std=c99 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -I. $(FT_CFLAGS) $< $(POV_SRC) -o $@ -lm $(FT_LIBS)
 
 fuzz: $(BUILD)/fuzz/fuzz_pov
 	@mkdir -p $(BUILD)/fuzz/corpus $(BUILD)/fuzz/work

@@ -93,8 +93,34 @@ extern "C" {
 
 typedef enum rt_shape_type {
     RT_SHAPE_NONE = 0, RT_SHAPE_SPHERE, RT_SHAPE_BOX, RT_SHAPE_CYLINDER, RT_SHAPE_CONE,
-    RT_SHAPE_DISC, RT_SHAPE_TORUS, RT_SHAPE_QUADRIC, RT_SHAPE_TRANSFORM
+    RT_SHAPE_DISC, RT_SHAPE_TORUS, RT_SHAPE_QUADRIC, RT_SHAPE_TRANSFORM,
+    RT_SHAPE_PRISM                 /* an extruded outline: prism, text, polygon (rt_prism) */
 } rt_shape_type;
+
+/* An extruded outline (POV-Ray's prism, text and polygon), in the shape's own space: closed
+   2-D curves in the (u, v) plane, which maps to (x = u, z = v), swept along y. A segment is a
+   Bezier curve of degree 1 to 3 (control points p[0..degree]); the constructor fills the rest.
+   A piece is a run of segments, filled even-odd, between heights h1 <= h2 (h1 = h2: a flat
+   region, hit once, never inside). The shape is the union of its pieces (the glyphs of a
+   text). */
+typedef struct rt_prism_seg {
+    int degree;                    /* 1, 2 or 3 */
+    double p[4][2];                /* Bezier control points (u, v) */
+    double c[2][4];                /* filled: u(s), v(s) in the power basis, s in [0, 1] */
+    double lo[2], hi[2];           /* filled: the control points' bounds */
+} rt_prism_seg;
+typedef struct rt_prism_piece {
+    int first, count;              /* its segments */
+    double h1, h2;
+    double lo[2], hi[2];           /* filled: its segments' bounds */
+} rt_prism_piece;
+typedef struct rt_prism {
+    rt_prism_seg *segs;
+    rt_prism_piece *pieces;
+    int nsegs, npieces;
+    int conic;                     /* 1: conic_sweep, the outline scaled by y (apex at 0) */
+    int open;                      /* 1: no caps */
+} rt_prism;
 
 typedef struct rt_shape {
     rt_shape_type type;            /* RT_SHAPE_NONE after a failed constructor */
@@ -109,6 +135,7 @@ typedef struct rt_shape {
     double m[12], inv[12];         /* transform: object -> world and back (3x4, row major) */
     double mnorm, invnorm;         /* their Frobenius norms (of the 3x3 parts) */
     const struct rt_shape *child;
+    rt_prism *prism;               /* prism: the caller's (it must outlive the shape) */
 } rt_shape;
 
 RTDEF rt_result rt_shape_sphere(rt_shape *s, rt_vec3 centre, rt_real r);
@@ -121,6 +148,7 @@ RTDEF rt_result rt_shape_disc(rt_shape *s, rt_vec3 centre, rt_vec3 normal, rt_re
 RTDEF rt_result rt_shape_torus(rt_shape *s, rt_real major, rt_real minor);
 RTDEF rt_result rt_shape_quadric(rt_shape *s, const rt_real coef[10]);
 RTDEF rt_result rt_shape_transform(rt_shape *s, const rt_shape *child, const rt_real m[12]);
+RTDEF rt_result rt_shape_prism(rt_shape *s, rt_prism *prism);
 RTDEF int rt_shape_intersect(const rt_shape *s, const rt_ray *ray, rt_user_hit *hits, int max);
 RTDEF int rt_shape_inside(const rt_shape *s, rt_vec3 p);
 RTDEF void rt_shape_desc(const rt_shape *s, int material, unsigned flags, rt_user_desc *d);
@@ -618,6 +646,308 @@ static rt__sv rt__sh_apply(const double *m, rt__sv p, int point)
                      m[8] * p.x + m[9] * p.y + m[10] * p.z + w * m[11]);
 }
 
+/* ---- prism: closed curves swept along y (POV-Ray's prism, text and polygon) ----
+   A ray can cross an outline many times, so these shapes write their hits straight into
+   the caller's array, keeping the nearest max of them (and a transform of one does too). */
+static double rt__pr_eval(const rt_prism_seg *g, int k, double s)
+{
+    if (s == 0) return g->p[0][k];
+    if (s == 1) return g->p[g->degree][k];        /* the next segment's start, exactly */
+    return ((g->c[k][3] * s + g->c[k][2]) * s + g->c[k][1]) * s + g->c[k][0];
+}
+static double rt__pr_deriv(const rt_prism_seg *g, int k, double s)
+{
+    return (3 * g->c[k][3] * s + 2 * g->c[k][2]) * s + g->c[k][1];
+}
+
+RTDEF rt_result rt_shape_prism(rt_shape *s, rt_prism *pr)
+{
+    int i, j, k;
+    if (!s || !pr) return RT_ERROR_INVALID_ARGUMENT;
+    memset(s, 0, sizeof *s);
+    if (pr->npieces < 1 || pr->nsegs < 1 || !pr->segs || !pr->pieces) return rt__sh_fail(s);
+    for (i = 0; i < pr->nsegs; i++) {
+        rt_prism_seg *g = &pr->segs[i];
+        if (g->degree < 1 || g->degree > 3) return rt__sh_fail(s);
+        for (k = 0; k < 2; k++) {
+            double *c = g->c[k], p0 = g->p[0][k], p1 = g->p[1][k], p2 = g->p[2][k], p3 = g->p[3][k];
+            g->lo[k] = DBL_MAX; g->hi[k] = -DBL_MAX;
+            for (j = 0; j <= g->degree; j++) {
+                if (!rt__sh_finite(g->p[j][k])) return rt__sh_fail(s);
+                if (g->p[j][k] < g->lo[k]) g->lo[k] = g->p[j][k];
+                if (g->p[j][k] > g->hi[k]) g->hi[k] = g->p[j][k];
+            }
+            c[2] = c[3] = 0;
+            c[0] = p0;
+            if (g->degree == 1) c[1] = p1 - p0;
+            else if (g->degree == 2) { c[1] = 2 * (p1 - p0); c[2] = p0 - 2 * p1 + p2; }
+            else { c[1] = 3 * (p1 - p0); c[2] = 3 * (p0 - 2 * p1 + p2); c[3] = p3 - p0 + 3 * (p1 - p2); }
+        }
+    }
+    for (i = 0; i < pr->npieces; i++) {
+        rt_prism_piece *q = &pr->pieces[i];
+        if (q->first < 0 || q->count < 1 || q->first > pr->nsegs - q->count) return rt__sh_fail(s);
+        if (!rt__sh_finite(q->h1) || !rt__sh_finite(q->h2) || q->h1 > q->h2) return rt__sh_fail(s);
+        if (pr->conic && q->h1 == q->h2) return rt__sh_fail(s);
+        for (k = 0; k < 2; k++) { q->lo[k] = DBL_MAX; q->hi[k] = -DBL_MAX; }
+        for (j = q->first; j < q->first + q->count; j++)
+            for (k = 0; k < 2; k++) {
+                if (pr->segs[j].lo[k] < q->lo[k]) q->lo[k] = pr->segs[j].lo[k];
+                if (pr->segs[j].hi[k] > q->hi[k]) q->hi[k] = pr->segs[j].hi[k];
+            }
+    }
+    s->type = RT_SHAPE_PRISM;
+    s->prism = pr;
+    return RT_OK;
+}
+
+/* Whether (u, v) lies inside the piece's curves, even-odd: the curves' crossings of the
+   half-line from it toward +u. A point counts as above the line where v >= pv, so a
+   crossing is a change of that between two points of a curve, and a curve that touches the
+   line or runs along it counts right. */
+static int rt__pr_in2(const rt_prism *pr, const rt_prism_piece *q, double pu, double pv)
+{
+    int i, j, odd = 0;
+    if (pu >= q->hi[0] || pv < q->lo[1] || pv > q->hi[1]) return 0;
+    for (i = q->first; i < q->first + q->count; i++) {
+        const rt_prism_seg *g = &pr->segs[i];
+        double c[4], r[5], bp[6];
+        int n = g->degree, nr, nb, was, now;
+        if (g->hi[0] <= pu || pv < g->lo[1] || pv > g->hi[1]) continue;
+        for (j = 0; j < 4; j++) c[j] = g->c[1][j];
+        c[0] -= pv;
+        while (n > 0 && c[n] == 0) n--;
+        nr = n > 0 ? rt__sh_roots(c, n, 0, 1, r) : 0;
+        if (nr > 0 && r[nr - 1] >= 1) nr--;
+        bp[0] = 0;
+        for (j = 0; j < nr; j++) bp[j + 1] = r[j];
+        bp[nr + 1] = 1;
+        nb = nr + 2;
+        was = rt__pr_eval(g, 1, 0) >= pv;
+        for (j = 0; j + 1 < nb; j++) {
+            now = rt__pr_eval(g, 1, 0.5 * (bp[j] + bp[j + 1])) >= pv;
+            if (now != was && rt__pr_eval(g, 0, bp[j]) > pu) odd ^= 1;
+            was = now;
+        }
+        now = rt__pr_eval(g, 1, 1) >= pv;
+        if (now != was && rt__pr_eval(g, 0, 1) > pu) odd ^= 1;
+    }
+    return odd;
+}
+
+static int rt__pr_inside(const rt_prism *pr, rt__sv p)
+{
+    int i;
+    for (i = 0; i < pr->npieces; i++) {
+        const rt_prism_piece *q = &pr->pieces[i];
+        double u = p.x, v = p.z;
+        if (!(p.y >= q->h1 && p.y <= q->h2) || q->h1 == q->h2) continue;
+        if (pr->conic) {
+            if (!(p.y > 0)) continue;
+            u /= p.y; v /= p.y;
+        }
+        if (rt__pr_in2(pr, q, u, v)) return 1;
+    }
+    return 0;
+}
+
+/* A piece's box in 3-D (the conic one at both its heights). */
+static void rt__pr_box(const rt_prism *pr, const rt_prism_piece *q, rt__sv *lo, rt__sv *hi)
+{
+    if (pr->conic) {
+        double a = q->h1 * q->lo[0], b = q->h2 * q->lo[0], c = q->h1 * q->hi[0], d = q->h2 * q->hi[0];
+        double e = q->h1 * q->lo[1], f = q->h2 * q->lo[1], g = q->h1 * q->hi[1], h = q->h2 * q->hi[1];
+        *lo = rt__sv_mk(fmin(fmin(a, b), fmin(c, d)), q->h1, fmin(fmin(e, f), fmin(g, h)));
+        *hi = rt__sv_mk(fmax(fmax(a, b), fmax(c, d)), q->h2, fmax(fmax(e, f), fmax(g, h)));
+    } else {
+        *lo = rt__sv_mk(q->lo[0], q->h1, q->lo[1]); *hi = rt__sv_mk(q->hi[0], q->h2, q->hi[1]);
+    }
+}
+
+/* Inserts a hit into out (sorted by t, n of at most max); returns the new count. */
+static int rt__pr_insert(rt_user_hit *out, int n, int max, const rt_user_hit *h)
+{
+    int j;
+    if (n == max) {
+        if (!(h->t < out[n - 1].t)) return n;
+        n--;
+    }
+    for (j = n; j > 0 && out[j - 1].t > h->t; j--) out[j] = out[j - 1];
+    out[j] = *h;
+    return n + 1;
+}
+
+typedef struct rt__pr_ctx {
+    const rt_prism *pr;
+    rt__sv o, d;
+    double tmin, tmax, scale;
+    rt_user_hit *out;
+    int n, max;
+} rt__pr_ctx;
+
+static void rt__pr_add(rt__pr_ctx *x, double t, rt__sv p, rt__sv nrm, uint32_t prim)
+{
+    rt_user_hit h;
+    double nl = rt__sv_len(nrm);
+    if (!(t > x->tmin) || !(t <= x->tmax) || !(nl > 0) || !rt__sv_finite(p)) return;
+    if (x->n == x->max && !(t < x->out[x->n - 1].t)) return;
+    h.t = (rt_real)t;
+    if (!((double)h.t > x->tmin)) return;
+    h.p = rt__sv_out(p);
+    h.n = rt__sv_out(rt__sv_mul(nrm, 1 / nl));
+    h.perr = (rt_real)(64 * RT__SH_EPS * (rt__sv_max(p) + x->scale));
+    h.entering = rt__sv_dot(nrm, x->d) < 0;
+    h.prim = prim;
+    x->n = rt__pr_insert(x->out, x->n, x->max, &h);
+}
+
+/* A wall's outward normal: the curve's normal turned toward the outside of its piece, which
+   lies on the side where the points next to the curve are not inside (even-odd). */
+static rt__sv rt__pr_wall_normal(const rt__pr_ctx *x, const rt_prism_piece *q, const rt_prism_seg *g, double s)
+{
+    const rt_prism *pr = x->pr;
+    double du = rt__pr_deriv(g, 0, s), dv = rt__pr_deriv(g, 1, s), l = sqrt(du * du + dv * dv);
+    double u = rt__pr_eval(g, 0, s), v = rt__pr_eval(g, 1, s), eps;
+    rt__sv n;
+    if (!(l > 0)) return rt__sv_mk(0, 0, 0);
+    eps = 1e-7 * (q->hi[0] - q->lo[0] + q->hi[1] - q->lo[1]);
+    /* (dv, -du) is the curve's right; the solid on that side makes it the inner normal */
+    if (rt__pr_in2(pr, q, u + eps * dv / l, v - eps * du / l)) { du = -du; dv = -dv; }
+    if (pr->conic) n = rt__sv_mk(dv, du * v - dv * u, -du);
+    else n = rt__sv_mk(dv, 0, -du);
+    return n;
+}
+
+static void rt__pr_piece(rt__pr_ctx *x, int qi)
+{
+    const rt_prism *pr = x->pr;
+    const rt_prism_piece *q = &pr->pieces[qi];
+    rt__sv o = x->o, d = x->d, lo, hi;
+    double t0 = -DBL_MAX, t1 = DBL_MAX, m[3] = {0, 0, 0};
+    int k, i, j;
+    rt__pr_box(pr, q, &lo, &hi);
+    for (k = 0; k < 3; k++) {     /* the line's stretch in the piece's box, widened */
+        double a = rt__sv_c(lo, k), b = rt__sv_c(hi, k), e = 1e-9 * (fabs(a) + fabs(b)) + 1e-12;
+        double ok = rt__sv_c(o, k), dk = rt__sv_c(d, k);
+        a -= e; b += e;
+        if (dk == 0) { if (ok < a || ok > b) return; continue; }
+        {
+            double ta = (a - ok) / dk, tb = (b - ok) / dk;
+            if (ta > tb) { double t = ta; ta = tb; tb = t; }
+            if (ta > t0) t0 = ta;
+            if (tb < t1) t1 = tb;
+        }
+    }
+    t0 -= 1e-9 * (fabs(t0) + 1); t1 += 1e-9 * (fabs(t1) + 1);
+    if (t0 > t1 || t1 <= x->tmin || t0 > x->tmax) return;
+    /* caps */
+    if (!pr->open && d.y != 0) {
+        int nc = q->h1 == q->h2 ? 1 : 2;
+        for (k = 0; k < nc; k++) {
+            double h = k ? q->h2 : q->h1, t = (h - o.y) / d.y, u = o.x + t * d.x, v = o.z + t * d.z;
+            rt__sv p = rt__sv_mk(u, h, v), nrm = rt__sv_mk(0, k ? 1 : -1, 0);
+            if (pr->conic) { u /= h; v /= h; }
+            if (nc == 1) nrm = rt__sv_mk(0, d.y < 0 ? 1 : -1, 0);   /* flat: faces the ray */
+            if (rt__pr_in2(pr, q, u, v)) rt__pr_add(x, t, p, nrm, 0);
+        }
+    }
+    if (q->h1 == q->h2) return;
+    /* walls: the curve's points on the plane that holds the line (and, conic, the apex) */
+    if (pr->conic) {
+        /* as POV-Ray: a ray along the axis sees the caps only */
+        if (d.x == 0 && d.z == 0) return;
+        m[0] = o.y * d.z - o.z * d.y; m[1] = o.z * d.x - o.x * d.z; m[2] = o.x * d.y - o.y * d.x;
+        if (m[0] == 0 && m[1] == 0 && m[2] == 0) return;
+    } else if (d.x == 0 && d.z == 0) return;
+    for (i = q->first; i < q->first + q->count; i++) {
+        const rt_prism_seg *g = &pr->segs[i];
+        double c[4], r[3], a0, a1, b0, b1;
+        int n = 3, nr, side = 0;
+        /* the plane's side of the segment's control box: one side, no crossing */
+        for (j = 0; j < 4; j++) {
+            double u = j & 1 ? g->hi[0] : g->lo[0], v = j & 2 ? g->hi[1] : g->lo[1], f;
+            f = pr->conic ? m[0] * u + m[1] + m[2] * v : -d.z * (u - o.x) + d.x * (v - o.z);
+            side |= f > 0 ? 1 : f < 0 ? 2 : 3;
+        }
+        if (side != 3) continue;
+        for (j = 0; j < 4; j++)
+            c[j] = pr->conic ? m[0] * g->c[0][j] + m[2] * g->c[1][j] : -d.z * g->c[0][j] + d.x * g->c[1][j];
+        if (pr->conic) c[0] += m[1];
+        else c[0] -= -d.z * o.x + d.x * o.z;
+        while (n > 0 && c[n] == 0) n--;
+        if (n == 0) continue;      /* the line runs along the curve: an edge-on wall */
+        nr = rt__sh_roots(c, n, 0, 1, r);
+        for (j = 0; j < nr; j++) {
+            double s = r[j], u = rt__pr_eval(g, 0, s), v = rt__pr_eval(g, 1, s), t, y;
+            rt__sv p;
+            if (pr->conic) {
+                a0 = o.y * u - o.x; a1 = d.x - d.y * u; b0 = o.y * v - o.z; b1 = d.z - d.y * v;
+                t = fabs(a1) >= fabs(b1) ? a0 / a1 : b0 / b1;
+                y = o.y + t * d.y;
+                p = rt__sv_mk(y * u, y, y * v);
+            } else {
+                double dd = d.x * d.x + d.z * d.z;
+                t = ((u - o.x) * d.x + (v - o.z) * d.z) / dd;
+                y = o.y + t * d.y;
+                p = rt__sv_mk(u, y, v);
+            }
+            if (!(y >= q->h1 && y <= q->h2)) continue;
+            if (!(t > x->tmin) || !(t <= x->tmax)) continue;
+            if (x->n == x->max && !(t < x->out[x->n - 1].t)) continue;
+            rt__pr_add(x, t, p, rt__pr_wall_normal(x, q, g, s), 0);
+        }
+    }
+}
+
+static int rt__pr_intersect(const rt_prism *pr, const rt_ray *ray, rt_user_hit *out, int max)
+{
+    rt__pr_ctx x;
+    int i;
+    x.pr = pr;
+    x.o = rt__sv_of(ray->org); x.d = rt__sv_of(ray->dir);
+    x.tmin = (double)ray->tmin; x.tmax = (double)ray->tmax;
+    x.scale = 0;
+    for (i = 0; i < pr->npieces; i++) {
+        rt__sv lo, hi;
+        rt__pr_box(pr, &pr->pieces[i], &lo, &hi);
+        if (rt__sv_max(lo) > x.scale) x.scale = rt__sv_max(lo);
+        if (rt__sv_max(hi) > x.scale) x.scale = rt__sv_max(hi);
+    }
+    x.out = out; x.n = 0; x.max = max;
+    for (i = 0; i < pr->npieces; i++) rt__pr_piece(&x, i);
+    return x.n;
+}
+
+/* A transform of a prism: the object-space hits mapped back in place (t is the same in both
+   spaces, the direction being mapped unnormalised). */
+static int rt__pr_transformed(const rt_shape *s, const rt_ray *ray, rt_user_hit *out, int max)
+{
+    const double *m = s->m, *iv = s->inv;
+    rt__sv o = rt__sv_of(ray->org), d = rt__sv_of(ray->dir), T = rt__sv_mk(m[3], m[7], m[11]);
+    double back = rt__sh_gamma(8) * (1 + s->mnorm * s->invnorm);
+    rt_ray ob;
+    int i, n, k = 0;
+    ob.org = rt__sv_out(rt__sh_apply(iv, o, 1));
+    ob.dir = rt__sv_out(rt__sh_apply(iv, d, 0));
+    ob.tmin = ray->tmin; ob.tmax = ray->tmax;
+    n = rt__pr_intersect(s->child->prism, &ob, out, max);
+    for (i = 0; i < n; i++) {
+        rt__sv po = rt__sv_of(out[i].p), no = rt__sv_of(out[i].n), p, nn;
+        double nl;
+        p = rt__sh_apply(m, po, 1);
+        nn = rt__sv_mk(iv[0] * no.x + iv[4] * no.y + iv[8] * no.z, iv[1] * no.x + iv[5] * no.y + iv[9] * no.z,
+                       iv[2] * no.x + iv[6] * no.y + iv[10] * no.z);
+        nl = rt__sv_len(nn);
+        if (!(nl > 0) || !rt__sv_finite(p) || !rt__sh_finite(nl)) continue;
+        out[k] = out[i];
+        out[k].p = rt__sv_out(p);
+        out[k].n = rt__sv_out(rt__sv_mul(nn, 1 / nl));
+        out[k].perr = (rt_real)(s->mnorm * (double)out[i].perr + back * (rt__sv_max(p) + rt__sv_max(T) + rt__sv_max(o)));
+        k++;
+    }
+    return k;
+}
+
 static int rt__sh_collect(const rt_shape *s, const rt_ray *ray, rt__shits *l)
 {
     rt__sv o = rt__sv_of(ray->org), d = rt__sv_of(ray->dir);
@@ -661,7 +991,10 @@ static int rt__sh_collect(const rt_shape *s, const rt_ray *ray, rt__shits *l)
 RTDEF int rt_shape_intersect(const rt_shape *s, const rt_ray *ray, rt_user_hit *hits, int max)
 {
     rt__shits l;
-    if (!s || !ray || !hits || max < 1 || !rt__sh_collect(s, ray, &l)) return 0;
+    if (!s || !ray || !hits || max < 1) return 0;
+    if (s->type == RT_SHAPE_PRISM) return rt__pr_intersect(s->prism, ray, hits, max);
+    if (s->type == RT_SHAPE_TRANSFORM && s->child->type == RT_SHAPE_PRISM) return rt__pr_transformed(s, ray, hits, max);
+    if (!rt__sh_collect(s, ray, &l)) return 0;
     return rt__sh_emit(&l, ray, hits, max);
 }
 
@@ -692,6 +1025,7 @@ RTDEF int rt_shape_inside(const rt_shape *s, rt_vec3 pr)
     }
     case RT_SHAPE_QUADRIC: return rt__sh_qeval(s->q, p, NULL, NULL) < 0;
     case RT_SHAPE_TRANSFORM: return rt_shape_inside(s->child, rt__sv_out(rt__sh_apply(s->inv, p, 1)));
+    case RT_SHAPE_PRISM: return rt__pr_inside(s->prism, p);
     default: return 0;
     }
 }
@@ -724,6 +1058,16 @@ static int rt__sh_bounds(const rt_shape *s, rt__sv *lo, rt__sv *hi)
     case RT_SHAPE_TORUS: {
         double R = s->r1 + s->r2;
         *lo = rt__sv_mk(-R, -s->r2, -R); *hi = rt__sv_mk(R, s->r2, R);
+        break;
+    }
+    case RT_SHAPE_PRISM: {
+        rt__sv bl, bh;
+        *lo = rt__sv_mk(DBL_MAX, DBL_MAX, DBL_MAX); *hi = rt__sv_mk(-DBL_MAX, -DBL_MAX, -DBL_MAX);
+        for (k = 0; k < s->prism->npieces; k++) {
+            rt__pr_box(s->prism, &s->prism->pieces[k], &bl, &bh);
+            *lo = rt__sv_mk(fmin(lo->x, bl.x), fmin(lo->y, bl.y), fmin(lo->z, bl.z));
+            *hi = rt__sv_mk(fmax(hi->x, bh.x), fmax(hi->y, bh.y), fmax(hi->z, bh.z));
+        }
         break;
     }
     case RT_SHAPE_TRANSFORM: {

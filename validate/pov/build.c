@@ -221,7 +221,7 @@ static void pv_emit(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, 
     case N_MESH:
         pv_emit_mesh(E, n, m, mat, flags);
         return;
-    case N_BOX: case N_CYLINDER: case N_CONE: case N_DISC: case N_TORUS: case N_QUADRIC:
+    case N_BOX: case N_CYLINDER: case N_CONE: case N_DISC: case N_TORUS: case N_QUADRIC: case N_PRISM:
         pv_shape_emit(P, E->s, n, m, mat, flags);
         return;
     }

@@ -491,6 +491,8 @@ pv_node *pv_object(pv_parser *P)
         break;
     case K_box: case K_cylinder: case K_cone: case K_disc: case K_torus: case K_quadric:
         return pv_shape_parse(P);
+    case K_prism: case K_polygon: case K_text:
+        return pv_parse_outline(P);
     case K_mesh:
         return pv_parse_mesh(P, &pos);
     case K_mesh2:

@@ -74,6 +74,10 @@ enum {
 /* CSG (csg.c) */
 #define PV_KEYWORDS_CSG(X) X(bounded_by) X(clipped_by) X(difference) X(intersection) X(merge)
 
+/* prism, polygon, text (prism.c) */
+#define PV_KEYWORDS_OUTLINE(X) X(bezier_spline) X(conic_sweep) X(cubic_spline) X(internal) \
+    X(linear_spline) X(linear_sweep) X(polygon) X(prism) X(quadratic_spline) X(text) X(ttf)
+
 #define PV_KEYWORDS(X) \
     X(abs) X(acos) X(acosh) X(adc_bailout) X(albedo) X(ambient) X(ambient_light) X(angle) \
     X(asin) X(asinh) X(assumed_gamma) X(atan) X(atan2) X(atanh) X(background) X(blue) \
@@ -98,7 +102,7 @@ enum {
     X(vcross) X(vdot) X(version) X(vertex_vectors) X(vlength) X(vnormalize) X(vrotate) X(x) \
     X(y) X(yes) X(z) \
     PV_KEYWORDS_LIGHTS(X) PV_KEYWORDS_PATTERN(X) PV_KEYWORDS_LANG(X) PV_KEYWORDS_BEYOND(X) \
-    PV_KEYWORDS_SHAPES(X) PV_KEYWORDS_CSG(X)
+    PV_KEYWORDS_SHAPES(X) PV_KEYWORDS_CSG(X) PV_KEYWORDS_OUTLINE(X)
 
 enum {
     K_NONE = 0,
@@ -176,7 +180,8 @@ typedef struct pv_mesh {
 
 enum { N_SPHERE, N_PLANE, N_TRIANGLE, N_SMOOTH, N_MESH, N_UNION, N_LIGHT,
        N_BOX, N_CYLINDER, N_CONE, N_DISC, N_TORUS, N_QUADRIC /* shapes.c */,
-       N_CSG };                    /* csg.c: intersection, difference, merge (csg: its rt_csg_op) */
+       N_CSG,                      /* csg.c: intersection, difference, merge (csg: its rt_csg_op) */
+       N_PRISM };                  /* prism.c: prism, polygon, text (g[0]: 0, 1, 2; prism) */
 typedef struct pv_node {
     int kind;
     pv_pos pos;
@@ -194,6 +199,7 @@ typedef struct pv_node {
     int depth;                     /* levels of unions below it */
     int csg;                       /* csg.c: N_CSG's op */
     struct pv_node *clip;          /* csg.c: clipped_by (an N_CSG intersection), or NULL */
+    struct rt_prism *prism;        /* prism.c: N_PRISM's outline (its object space) */
 } pv_node;
 
 typedef struct pv_camera {
@@ -455,6 +461,9 @@ int pv_is_shape(const pv_node *n);                 /* a kind pv_shape_of takes *
 struct rt_shape *pv_shape_of(pv_parser *P, const pv_node *n, pv_mat m);
 /* The node as a user primitive of the scene (inverse honoured). */
 void pv_shape_emit(pv_parser *P, rt_scene *scene, const pv_node *n, pv_mat m, int mat, unsigned flags);
+
+/* prism.c: prism, polygon and text, at the keyword; N_PRISM nodes (shapes.c builds them) */
+pv_node *pv_parse_outline(pv_parser *P);
 
 /* build.c: the object tree to an rt_scene */
 typedef struct pv_emitter pv_emitter;

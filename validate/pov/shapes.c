@@ -1,4 +1,4 @@
-/* shapes.c - box, cylinder, cone, disc, torus and quadric, and spheres that rt.h's own
+/* shapes.c - box, cylinder, cone, disc, torus and quadric (and prism.c's outlines), and spheres that rt.h's own
    sphere cannot be (an ellipsoid, an inverse sphere): read with POV-Ray's parameters and
    built as examples/rt_shapes.h shapes on rt.h's user-geometry seam.
 
@@ -52,8 +52,16 @@ static const char *pv_shape_name(int kind)
     case N_QUADRIC: return "quadric";
     case N_SPHERE: return "sphere";
     case N_PLANE: return "plane";
+    case N_PRISM: return "prism";
     default: return "object";
     }
+}
+
+static const char *pv_node_shape_name(const pv_node *n)
+{
+    static const char *const outlines[3] = {"prism", "polygon", "text"};
+    if (n->kind == N_PRISM && n->g[0] >= 0 && n->g[0] <= 2) return outlines[(int)n->g[0]];
+    return pv_shape_name(n->kind);
 }
 
 /* The parameters of each shape, in n->g:
@@ -199,12 +207,13 @@ static int pv_shape_local(pv_parser *P, const pv_node *n, rt_shape *s)
         r = rt_shape_quadric(s, q);
         break;
     }
+    case N_PRISM: r = rt_shape_prism(s, n->prism); break;
     default: return 0;
     }
     if (r == RT_OK) return 1;
-    if (r != RT_ERROR_DEGENERATE) pv_fail(P, &n->pos, "rt_shapes refused this %s", pv_shape_name(n->kind));
+    if (r != RT_ERROR_DEGENERATE) pv_fail(P, &n->pos, "rt_shapes refused this %s", pv_node_shape_name(n));
     if (n->kind != N_PLANE)
-        pv_warn(P, &n->pos, "this %s is empty (a zero or non-finite size, or a hole as large as the disc) and is dropped, as POV-Ray shows nothing of it", pv_shape_name(n->kind));
+        pv_warn(P, &n->pos, "this %s is empty (a zero or non-finite size, or a hole as large as the disc) and is dropped, as POV-Ray shows nothing of it", pv_node_shape_name(n));
     return 0;
 }
 
@@ -212,7 +221,7 @@ int pv_is_shape(const pv_node *n)
 {
     switch (n->kind) {
     case N_SPHERE: case N_PLANE: case N_BOX: case N_CYLINDER: case N_CONE: case N_DISC:
-    case N_TORUS: case N_QUADRIC:
+    case N_TORUS: case N_QUADRIC: case N_PRISM:
         return 1;
     default:
         return 0;
@@ -233,7 +242,7 @@ rt_shape *pv_shape_of(pv_parser *P, const pv_node *n, pv_mat m)
     for (i = 0; i < 3; i++)
         for (j = 0; j < 4; j++) t[4 * i + j] = (rt_real)m[i][j];
     if (rt_shape_transform(&pair[0], &pair[1], t) != RT_OK)
-        pv_fail(P, &n->pos, "the %s's transform is singular", pv_shape_name(n->kind));
+        pv_fail(P, &n->pos, "the %s's transform is singular", pv_node_shape_name(n));
     return &pair[0];
 }
 
@@ -269,6 +278,6 @@ void pv_shape_emit(pv_parser *P, rt_scene *scene, const pv_node *n, pv_mat m, in
     r = rt_scene_add_user(scene, &d, NULL);
     if (r == RT_ERROR_OUT_OF_MEMORY) pv_fail(P, &n->pos, "out of memory");
     if (r == RT_ERROR_DEGENERATE)
-        pv_warn(P, &n->pos, "this %s has bounds that are not finite and is dropped", pv_shape_name(n->kind));
-    else if (r != RT_OK) pv_fail(P, &n->pos, "rt.h refused this %s: %s", pv_shape_name(n->kind), rt_result_string(r));
+        pv_warn(P, &n->pos, "this %s has bounds that are not finite and is dropped", pv_node_shape_name(n));
+    else if (r != RT_OK) pv_fail(P, &n->pos, "rt.h refused this %s: %s", pv_node_shape_name(n), rt_result_string(r));
 }
