@@ -3341,6 +3341,7 @@ RTDEF rt_result rt_camera_init(rt_camera *cam, const rt_camera_desc *desc)
     }
     if (dd.has_look_at) {
         rt_real d0 = rt__len(dd.direction), u0 = rt__len(dd.up), r0 = rt__len(dd.right);
+        /* POV-Ray mirrors unless up x direction points along right (a zero product too) */
         rt_real h = rt__dot(rt__cross(dd.up, dd.direction), dd.right);
         rt_vec3 dn = rt__sub(dd.look_at, dd.location), rn;
         if (rt__dot(dn, dn) == 0) return RT_ERROR_INVALID_ARGUMENT;
@@ -3350,11 +3351,11 @@ RTDEF rt_result rt_camera_init(rt_camera *cam, const rt_camera_desc *desc)
             rn = rt__norm(rn);
             dd.direction = rt__mul(dn, d0);
             dd.up = rt__mul(rt__cross(dn, rn), u0);
-            dd.right = rt__mul(rn, h < 0 ? -r0 : r0);
+            dd.right = rt__mul(rn, h <= 0 ? -r0 : r0);
         } else {
             /* sky along the view: POV-Ray keeps the old right (and warns) */
             dd.direction = rt__mul(dn, d0);
-            dd.up = rt__mul(rt__norm(rt__cross(dn, dd.right)), h < 0 ? -u0 : u0);
+            dd.up = rt__mul(rt__norm(rt__cross(dn, dd.right)), h <= 0 ? -u0 : u0);
         }
     }
     if (dd.type == RT_CAMERA_ORTHOGRAPHIC && ((!has_up && !has_right) || has_angle)) {
