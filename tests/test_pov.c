@@ -231,7 +231,7 @@ static void test_errors(void)
     CHECK_ERR("fog { distance 1 turbulence 1 }", "t.pov:1:18: a fog's 'turbulence' (turbulence) is not supported by rt");
     CHECK_ERR("sky_sphere { }", "t.pov:1:1: 'sky_sphere' is not supported by rt");
     CHECK_ERR("lathe { }", "t.pov:1:1: 'lathe' is not supported by rt");
-    CHECK_ERR("union { prism { } }", "t.pov:1:9: 'prism' is not supported by rt");
+    CHECK_ERR("union { julia_fractal { } }", "t.pov:1:9: 'julia_fractal' is not supported by rt");
     CHECK_ERR("difference { }", "t.pov:1:1: a difference without objects");
     CHECK_ERR("merge { sphere { 0, 1 } triangle { 0, x, y } }", "t.pov:1:25: this object is not supported inside CSG by rt (shapes, planes and CSG are)");
     CHECK_ERR("sphere { 0, 1 finish { crand 0.1 } }", "t.pov:1:24: 'crand' is not supported by rt");

@@ -271,55 +271,81 @@ static pv_node *pv_parse_polygon(pv_parser *P, const pv_pos *pos)
 }
 
 /* ---- text ---- */
-typedef struct pv_glyph_cb {
-    pv_outline *o;
-    double scale, dx, dy;          /* font units to the glyph's place */
-    double last[2];
-} pv_glyph_cb;
-
-static void pv_gl_pt(const pv_glyph_cb *c, const FT_Vector *v, double *p)
+/* A glyph's contours as segments, from the outline's points (TrueType: on-curve points and
+   quadratic controls; two controls in a row imply the on-curve point halfway, taken exactly
+   here rather than in whole font units; CFF: cubic controls in pairs). */
+static int pv_glyph_outline(pv_outline *o, const FT_Outline *ol, double scale, double dx)
 {
-    p[0] = (double)v->x * c->scale + c->dx;
-    p[1] = (double)v->y * c->scale + c->dy;
-}
-static int pv_gl_move(const FT_Vector *to, void *u)
-{
-    pv_glyph_cb *c = (pv_glyph_cb *)u;
-    pv_gl_pt(c, to, c->last);
-    return 0;
-}
-static int pv_gl_line(const FT_Vector *to, void *u)
-{
-    pv_glyph_cb *c = (pv_glyph_cb *)u;
-    double b[2][2];
-    b[0][0] = c->last[0]; b[0][1] = c->last[1];
-    pv_gl_pt(c, to, b[1]);
-    if (!pv_same2(b[0], b[1])) pv_ol_seg(c->o, 1, (const double (*)[2])b);
-    c->last[0] = b[1][0]; c->last[1] = b[1][1];
-    return 0;
-}
-static int pv_gl_conic(const FT_Vector *ctl, const FT_Vector *to, void *u)
-{
-    pv_glyph_cb *c = (pv_glyph_cb *)u;
-    double b[3][2];
-    b[0][0] = c->last[0]; b[0][1] = c->last[1];
-    pv_gl_pt(c, ctl, b[1]);
-    pv_gl_pt(c, to, b[2]);
-    pv_ol_seg(c->o, 2, (const double (*)[2])b);
-    c->last[0] = b[2][0]; c->last[1] = b[2][1];
-    return 0;
-}
-static int pv_gl_cubic(const FT_Vector *c1, const FT_Vector *c2, const FT_Vector *to, void *u)
-{
-    pv_glyph_cb *c = (pv_glyph_cb *)u;
-    double b[4][2];
-    b[0][0] = c->last[0]; b[0][1] = c->last[1];
-    pv_gl_pt(c, c1, b[1]);
-    pv_gl_pt(c, c2, b[2]);
-    pv_gl_pt(c, to, b[3]);
-    pv_ol_seg(c->o, 3, (const double (*)[2])b);
-    c->last[0] = b[3][0]; c->last[1] = b[3][1];
-    return 0;
+    int c, start = 0;
+    for (c = 0; c < ol->n_contours; c++) {
+        int end = ol->contours[c], n = end - start + 1, i, first = -1;
+        double cur[2], ctl[3][2];
+        int nctl = 0, cubic = 0;
+        if (n < 2) { start = end + 1; continue; }
+        for (i = 0; i < n; i++)
+            if (FT_CURVE_TAG(ol->tags[start + i]) == FT_CURVE_TAG_ON) { first = i; break; }
+        if (first < 0) {               /* all controls: start halfway between the last and the first */
+            const FT_Vector *p = &ol->points[end], *q = &ol->points[start];
+            cur[0] = 0.5 * ((double)p->x + (double)q->x) * scale + dx;
+            cur[1] = 0.5 * ((double)p->y + (double)q->y) * scale;
+            first = 0;
+        } else {
+            cur[0] = (double)ol->points[start + first].x * scale + dx;
+            cur[1] = (double)ol->points[start + first].y * scale;
+        }
+        {
+            double begin[2];
+            begin[0] = cur[0]; begin[1] = cur[1];
+            for (i = 1; i <= n; i++) {
+                int k = start + (first + i) % n, tag = FT_CURVE_TAG(ol->tags[k]);
+                double p[2], b[4][2];
+                p[0] = (double)ol->points[k].x * scale + dx;
+                p[1] = (double)ol->points[k].y * scale;
+                if (i == n && FT_CURVE_TAG(ol->tags[start + first]) != FT_CURVE_TAG_ON) {
+                    p[0] = begin[0]; p[1] = begin[1]; tag = FT_CURVE_TAG_ON;
+                }
+                if (tag == FT_CURVE_TAG_ON) {
+                    b[0][0] = cur[0]; b[0][1] = cur[1];
+                    if (nctl == 0) {
+                        b[1][0] = p[0]; b[1][1] = p[1];
+                        if (!pv_same2(b[0], b[1])) pv_ol_seg(o, 1, (const double (*)[2])b);
+                    } else if (!cubic && nctl == 1) {
+                        memcpy(b[1], ctl[0], sizeof b[1]); b[2][0] = p[0]; b[2][1] = p[1];
+                        pv_ol_seg(o, 2, (const double (*)[2])b);
+                    } else if (cubic && nctl == 2) {
+                        memcpy(b[1], ctl[0], sizeof b[1]); memcpy(b[2], ctl[1], sizeof b[2]);
+                        b[3][0] = p[0]; b[3][1] = p[1];
+                        pv_ol_seg(o, 3, (const double (*)[2])b);
+                    } else return 0;
+                    cur[0] = p[0]; cur[1] = p[1];
+                    nctl = 0; cubic = 0;
+                } else if (tag == FT_CURVE_TAG_CONIC) {
+                    if (cubic) return 0;
+                    if (nctl == 1) {           /* the implied on-curve point */
+                        double mid[2];
+                        mid[0] = 0.5 * (ctl[0][0] + p[0]); mid[1] = 0.5 * (ctl[0][1] + p[1]);
+                        b[0][0] = cur[0]; b[0][1] = cur[1];
+                        memcpy(b[1], ctl[0], sizeof b[1]); memcpy(b[2], mid, sizeof b[2]);
+                        pv_ol_seg(o, 2, (const double (*)[2])b);
+                        cur[0] = mid[0]; cur[1] = mid[1];
+                        nctl = 0;
+                    }
+                    ctl[nctl][0] = p[0]; ctl[nctl][1] = p[1]; nctl++;
+                    if (i == n) {              /* the contour closes through a control */
+                        b[0][0] = cur[0]; b[0][1] = cur[1];
+                        memcpy(b[1], ctl[0], sizeof b[1]); memcpy(b[2], begin, sizeof b[2]);
+                        pv_ol_seg(o, 2, (const double (*)[2])b);
+                    }
+                } else {
+                    if (nctl >= 2 || (nctl == 1 && !cubic)) return 0;
+                    cubic = 1;
+                    ctl[nctl][0] = p[0]; ctl[nctl][1] = p[1]; nctl++;
+                }
+            }
+        }
+        start = end + 1;
+    }
+    return 1;
 }
 
 /* The font file's bytes: found as POV-Ray finds it (the scene's folder, the including
@@ -378,11 +404,10 @@ static void pv_text_glyphs(pv_parser *P, const pv_pos *pos, pv_outline *o, const
 {
     FT_Library lib;
     FT_Face face;
-    FT_Outline_Funcs fn;
     size_t len;
     char *buf = pv_font_file(P, pos, font, &len);
     const unsigned char *s = (const unsigned char *)str;
-    double pen[3] = {0, 0, 0}, upem;
+    double pen[2] = {0, 0}, upem;
     FT_UInt prev = 0;
     int first = 1, err;
     if (FT_Init_FreeType(&lib)) pv_fail(P, pos, "FreeType did not start");
@@ -393,15 +418,13 @@ static void pv_text_glyphs(pv_parser *P, const pv_pos *pos, pv_outline *o, const
     }
     if (FT_Select_Charmap(face, FT_ENCODING_UNICODE) && face->num_charmaps > 0) FT_Set_Charmap(face, face->charmaps[0]);
     upem = face->units_per_EM;
-    memset(&fn, 0, sizeof fn);
-    fn.move_to = pv_gl_move; fn.line_to = pv_gl_line; fn.conic_to = pv_gl_conic; fn.cubic_to = pv_gl_cubic;
     while (*s) {
         unsigned long code = pv_utf8(&s);
         FT_UInt gi = FT_Get_Char_Index(face, code);
         FT_Vector kern = {0, 0};
-        pv_glyph_cb cb;
+        double dx;
         FT_BBox box;
-        int start = o->nsegs;
+        int start = o->nsegs, k, j;
         if (!gi && code < 0x100) gi = FT_Get_Char_Index(face, 0xf000 + code);   /* symbol fonts */
         if (FT_Load_Glyph(face, gi, FT_LOAD_NO_SCALE | FT_LOAD_NO_HINTING | FT_LOAD_NO_BITMAP) ||
             face->glyph->format != FT_GLYPH_FORMAT_OUTLINE) {
@@ -410,24 +433,25 @@ static void pv_text_glyphs(pv_parser *P, const pv_pos *pos, pv_outline *o, const
         }
         FT_Outline_Get_CBox(&face->glyph->outline, &box);
         if (!first && prev && FT_HAS_KERNING(face)) FT_Get_Kerning(face, prev, gi, FT_KERNING_UNSCALED, &kern);
-        cb.o = o; cb.scale = 1 / upem;
         /* POV-Ray: the first glyph starts at x = 0, its left side bearing dropped; the pen
-           then moves by the advance (and the kerning), plus the offset after every glyph */
+           then moves by the advance (and the kerning), plus the offset's x and y after every
+           glyph */
         if (first) {
-            cb.dx = pen[0] - (double)(face->glyph->outline.n_points ? box.xMin : 0) / upem;
+            dx = -(double)(face->glyph->outline.n_points ? box.xMin : 0) / upem;
             pen[0] += (double)(face->glyph->metrics.horiAdvance - face->glyph->metrics.horiBearingX) / upem;
         } else {
-            cb.dx = pen[0] + (double)kern.x / upem;
+            dx = pen[0] + (double)kern.x / upem;
             pen[0] += (double)(face->glyph->metrics.horiAdvance + kern.x) / upem;
         }
-        cb.dy = pen[1];
-        cb.last[0] = cb.last[1] = 0;
-        if (FT_Outline_Decompose(&face->glyph->outline, &fn, &cb)) {
+        if (!pv_glyph_outline(o, &face->glyph->outline, 1 / upem, dx)) {
             FT_Done_Face(face); FT_Done_FreeType(lib);
             pv_fail(P, pos, "%s: glyph %lu's outline is broken", font, code);
         }
-        pv_ol_piece(o, start, pen[2], pen[2] + thick);
-        pen[0] += off[0]; pen[1] += off[1]; pen[2] += off[2];
+        /* the pen's y: the glyphs moved up after */
+        for (k = start; k < o->nsegs; k++)
+            for (j = 0; j < 4; j++) o->segs[k].p[j][1] += pen[1];
+        pv_ol_piece(o, start, 0, thick);
+        pen[0] += off[0]; pen[1] += off[1];   /* POV-Ray renders every glyph at z = 0: the offset's z is unused */
         prev = gi;
         first = 0;
     }
