@@ -1,5 +1,5 @@
-/* rt_shapes.h - POV-Ray's box, cylinder, cone, disc, torus and quadric, and affine transforms
-   of them and of spheres, as user geometry for rt.h (rt_scene_add_user). MIT licence, as rt.h.
+/* rt_shapes.h - POV-Ray's box, cylinder, cone, disc, torus, quadric and prism (closed curves
+   swept along y: POV-Ray's prism, polygon and text), and affine transforms of them and of spheres, as user geometry for rt.h (rt_scene_add_user). MIT licence, as rt.h.
 
 USAGE
    In exactly one C or C++ file, after rt.h:
@@ -42,6 +42,19 @@ SHAPES (as POV-Ray's)
    quadric  { <A,B,C>, <D,E,F>, <G,H,I>, J }  A x^2 + B y^2 + C z^2 + D xy + E xz + F yz
                                               + G x + H y + I z + J = 0, inside where < 0;
                                               unbounded; A..I not all 0.
+   prism    (rt_prism)                        closed curves of Bezier segments (degree 1 to 3)
+                                              in the x-z plane, in pieces each filled even-odd
+                                              between two heights along y (linear sweep) or
+                                              scaled by y (conic sweep: apex at the origin, the
+                                              curves at y = 1), with caps unless open; a piece
+                                              of equal heights is flat (a polygon), never
+                                              inside. The shape is the union of its pieces.
+                                              A ray may cross it any number of times: it gives
+                                              the nearest max hits (and so does a transform
+                                              of it). Walls: the curve's points on the plane
+                                              through the ray (and the apex): a cubic in the
+                                              curve parameter, solved as above. As POV-Ray, a
+                                              conic prism's walls are not seen by a ray along y.
    transform { shape, M }                     any invertible affine map p -> M p (3x4, row
                                               major, the 4th column the translation):
                                               non-uniform scale and shear included; the ray is
@@ -75,6 +88,8 @@ FUNCTIONS
    rt_result rt_shape_torus(rt_shape *s, rt_real major, rt_real minor);
    rt_result rt_shape_quadric(rt_shape *s, const rt_real coef[10]);  A, B, ..., J
    rt_result rt_shape_transform(rt_shape *s, const rt_shape *child, const rt_real m[12]);
+   rt_result rt_shape_prism(rt_shape *s, rt_prism *prism);
+       fills prism's segments' power forms and bounds; prism must outlive s.
        RT_ERROR_DEGENERATE for the cases above, non-finite values or a singular matrix.
        child must outlive s (unless child is itself a transform, whose child is taken).
    int rt_shape_intersect(const rt_shape *s, const rt_ray *ray, rt_user_hit *hits, int max);
@@ -173,7 +188,7 @@ RTDEF rt_result rt_scene_add_shape(rt_scene *sc, const rt_shape *s, int material
 #else
 #define RT__SH_EPS DBL_EPSILON
 #endif
-#define RT__SH_MAXHITS 4           /* no shape here has more hits along a line */
+#define RT__SH_MAXHITS 4           /* no shape here but the prism has more hits along a line */
 
 /* The shapes compute in double whatever rt_real is. */
 typedef struct rt__sv { double x, y, z; } rt__sv;

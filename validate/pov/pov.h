@@ -74,7 +74,9 @@ THE SUBSET
    mesh2 (vertex_vectors, normal_vectors, face_indices, normal_indices; a face whose three
    normals are equal is flat, as in POV-Ray; mesh vertices and normals are single precision,
    as in POV-Ray), union, object { IDENTIFIER or object, modifiers }; box, cylinder [open],
-   cone [open], disc (with a hole radius), torus [sturm [bool]], quadric, as
+   cone [open], disc (with a hole radius), torus [sturm [bool]], quadric, prism (every
+   spline and sweep, sub-curves, open, sturm), polygon (sub-polygons), text (ttf fonts
+   through FreeType, laid out as POV-Ray 3.7; not its internal fonts), as
    examples/rt_shapes.h shapes on rt.h's user-geometry seam, under any transform (a sphere
    too where it needs it: under a non-uniform scale, a shear or inverse; otherwise it stays
    rt.h's own sphere). POV-Ray's degenerate cases: a cylinder or cone whose base is its cap is
