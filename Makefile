@@ -43,7 +43,12 @@ endif
 # anonymous unions, not C99).
 IMG_CFLAGS = $(strip $(patsubst -I%,-isystem %,$(shell pkg-config --cflags OpenEXR libpng 2>/dev/null)))
 EXR_LIBS   = $(or $(filter -L% -lOpenEXRCore%,$(shell pkg-config --libs OpenEXR 2>/dev/null)),-lOpenEXRCore-3_1)
-IMG_LIBS   = $(strip -lm $(shell pkg-config --libs libpng 2>/dev/null) $(EXR_LIBS))
+IMG_LIBS   = $(strip -lm $(shell pkg-config --libs libpng 2>/dev/null) $(EXR_LIBS) $(FT_LIBS))
+# FreeType reads the fonts of the scene reader's text (validate/pov/prism.c); it goes wherever
+# the image libraries go, as every program and test that links the reader links those too.
+FT_CFLAGS  = $(patsubst -I%,-isystem %,$(shell pkg-config --cflags freetype2 2>/dev/null))
+FT_LIBS    = $(or $(shell pkg-config --libs freetype2 2>/dev/null),-lfreetype)
+IMG_CFLAGS += $(FT_CFLAGS)
 WARN      := -Wall -Wextra -pedantic -Werror
 
 HEADERS := rt.h $(wildcard examples/*.h)
@@ -86,6 +91,8 @@ T_OBJ_pov_textures := $(T_POVRAY)
 # test_poly and test_blob use rt.h's vector helpers: they include the implementations themselves
 T_OBJ_poly       :=
 T_OBJ_blob       :=
+T_OBJ_prism      := rt rt_shapes
+T_OBJ_pov_outline := $(T_POVRAY)
 t_obj = $(if $(filter undefined,$(origin T_OBJ_$(1))),rt,$(T_OBJ_$(1)))
 # gcc-avx2 and gcc-nosimd test the BVH's two other code paths: the 8-wide AVX box test (where
 # this machine has AVX2) and the portable C without any SIMD (RT_NO_SIMD)
@@ -297,7 +304,7 @@ validate-deps: deps
 
 # ---- dependencies
 deps:
-	@CLANG='$(CLANG)' GXX='$(GXX)' sh tests/deps.sh deps $(BUILD)/deps.log povray libpng openexr clang g++
+	@CLANG='$(CLANG)' GXX='$(GXX)' sh tests/deps.sh deps $(BUILD)/deps.log povray libpng openexr freetype clang g++
 
 # ---- install: headers and a pkg-config file. rt.h needs only -lm; rt_image.h needs libpng
 # and OpenEXR, named by their pkg-config modules rather than by this machine's paths. They
@@ -343,7 +350,7 @@ FUZZ_SECONDS ?= 600
 $(BUILD)/fuzz/fuzz_pov: tests/fuzz/fuzz_pov.c $(POV_SRC) $(wildcard validate/pov/*.h) $(HEADERS) | deps
 	@mkdir -p $(@D)
 	@echo "  CC      $@"
-	$(Q)$(CLANG) -std=c99 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -I. $(IMG_CFLAGS) $< $(POV_SRC) -o $@ -lm $(shell pkg-config --libs libpng 2>/dev/null)
+	$(Q)$(CLANG) -std=c99 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -I. $(IMG_CFLAGS) $< $(POV_SRC) -o $@ -lm $(shell pkg-config --libs libpng 2>/dev/null) $(FT_LIBS)
 
 fuzz: $(BUILD)/fuzz/fuzz_pov
 	@mkdir -p $(BUILD)/fuzz/corpus $(BUILD)/fuzz/work

@@ -501,6 +501,8 @@ pv_node *pv_object(pv_parser *P)
         return pv_poly_parse(P);
     case K_blob:
         return pv_blob_parse(P);
+    case K_prism: case K_polygon: case K_text:
+        return pv_parse_outline(P);
     case K_mesh:
         return pv_parse_mesh(P, &pos);
     case K_mesh2:

@@ -78,7 +78,9 @@ THE SUBSET
    as in POV-Ray), union, object { IDENTIFIER or object, modifiers }; box, cylinder [open],
    cone [open], disc (with a hole radius), torus, quadric, poly { order, <coefficients> }
    (orders 2..35), cubic, quartic, blob (threshold; sphere, cylinder [strength] and the old
-   component; negative strengths; a component's own textures and transforms are errors), as
+   component; negative strengths; a component's own textures and transforms are errors),
+   prism (every spline and sweep, sub-curves, open, sturm), polygon (sub-polygons), text (ttf
+   fonts through FreeType, laid out as POV-Ray 3.7; not its internal fonts), as
    examples/rt_shapes.h shapes on rt.h's user-geometry seam, under any transform (a sphere
    too where it needs it: under a non-uniform scale, a shear or inverse; otherwise it stays
    rt.h's own sphere). POV-Ray's degenerate cases: a cylinder or cone whose base is its cap is

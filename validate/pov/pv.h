@@ -93,6 +93,10 @@ enum {
     X(map_type) X(once) X(pgm) X(png) X(pot) X(ppm) X(premultiplied) X(sys) X(tga) X(tiff) \
     X(use_color) X(use_colour) X(use_index)
 
+/* prism, polygon, text (prism.c) */
+#define PV_KEYWORDS_OUTLINE(X) X(bezier_spline) X(conic_sweep) X(cubic_spline) X(internal) \
+    X(linear_spline) X(linear_sweep) X(polygon) X(prism) X(quadratic_spline) X(text) X(ttf)
+
 #define PV_KEYWORDS(X) \
     X(abs) X(acos) X(acosh) X(adc_bailout) X(albedo) X(ambient) X(ambient_light) X(angle) \
     X(asin) X(asinh) X(assumed_gamma) X(atan) X(atan2) X(atanh) X(background) X(blue) \
@@ -118,7 +122,8 @@ enum {
     X(y) X(yes) X(z) \
     PV_KEYWORDS_LIGHTS(X) PV_KEYWORDS_PATTERN(X) PV_KEYWORDS_LANG(X) PV_KEYWORDS_BEYOND(X) \
     PV_KEYWORDS_SHAPES(X) PV_KEYWORDS_CSG(X) PV_KEYWORDS_SKY(X) PV_KEYWORDS_IMAGE(X) \
-    PV_KEYWORDS_NORMAL(X) PV_KEYWORDS_MAPS(X) PV_KEYWORDS_POLY(X) PV_KEYWORDS_BLOB(X)
+    PV_KEYWORDS_NORMAL(X) PV_KEYWORDS_MAPS(X) PV_KEYWORDS_POLY(X) PV_KEYWORDS_BLOB(X) \
+    PV_KEYWORDS_OUTLINE(X)
 
 enum {
     K_NONE = 0,
@@ -240,7 +245,8 @@ enum { N_SPHERE, N_PLANE, N_TRIANGLE, N_SMOOTH, N_MESH, N_UNION, N_LIGHT,
        N_BOX, N_CYLINDER, N_CONE, N_DISC, N_TORUS, N_QUADRIC /* shapes.c */,
        N_CSG,                      /* csg.c: intersection, difference, merge (csg: its rt_csg_op) */
        N_POLY,                     /* poly.c: poly, cubic, quartic (g[0] the order, coef) */
-       N_BLOB };                   /* blob.c: blob (g[0] the threshold, blob) */
+       N_BLOB,                     /* blob.c: blob (g[0] the threshold, blob) */
+       N_PRISM };                  /* prism.c: prism, polygon, text (g[0]: 0, 1, 2; prism) */
 typedef struct pv_node {
     int kind;
     pv_pos pos;
@@ -262,6 +268,7 @@ typedef struct pv_node {
     struct rt_blob_component *blob; /* blob.c: N_BLOB's components (pv_keep) */
     int nblob;
     struct pv_node *bound;         /* bound.c: bounded_by's objects (an N_CSG), or NULL */
+    struct rt_prism *prism;        /* prism.c: N_PRISM's outline (its object space) */
 } pv_node;
 
 typedef struct pv_camera {
@@ -556,6 +563,9 @@ pv_node *pv_blob_parse(pv_parser *P);              /* at the keyword */
 /* bound.c: bounded_by as POV-Ray applies it (only rays that meet the bound test the object),
    around a primitive's programs d, for node n under m (its object space to world) */
 void pv_bound_wrap(pv_parser *P, const pv_node *n, pv_mat m, rt_user_desc *d);
+
+/* prism.c: prism, polygon and text, at the keyword; N_PRISM nodes (shapes.c builds them) */
+pv_node *pv_parse_outline(pv_parser *P);
 
 /* build.c: the object tree to an rt_scene */
 typedef struct pv_emitter pv_emitter;
