@@ -882,6 +882,69 @@ static void test_camera(void)
     }
 }
 
+static int same_camera(const rt_camera *a, const rt_camera *b)
+{
+    return a->type == b->type && a->angle == b->angle && a->angle_v == b->angle_v
+        && a->location.x == b->location.x && a->location.y == b->location.y && a->location.z == b->location.z
+        && a->direction.x == b->direction.x && a->direction.y == b->direction.y && a->direction.z == b->direction.z
+        && a->up.x == b->up.x && a->up.y == b->up.y && a->up.z == b->up.z
+        && a->right.x == b->right.x && a->right.y == b->right.y && a->right.z == b->right.z;
+}
+
+/* camera { Id [items] }: the declared camera, changed by the items after it */
+static void test_camera_identifiers(void)
+{
+    static const struct { const char *decl, *use, *literal; } cases[] = {
+        { "#declare Cam = camera { orthographic location <1, 2, -3> look_at <0, 1, 0> angle 50 rotate 20 * y }",
+          "camera { Cam }",
+          "camera { orthographic location <1, 2, -3> look_at <0, 1, 0> angle 50 rotate 20 * y }" },
+        { "#declare Cam = camera { location <1, 2, -3> look_at <0, 1, 0> }",
+          "camera { Cam angle 30 translate x }",
+          "camera { location <1, 2, -3> look_at <0, 1, 0> angle 30 translate x }" },
+        { "#declare Cam = camera { location <1, 2, -3> look_at <0, 1, 0> }",
+          "camera { Cam fisheye look_at <0, 0, 5> }",
+          "camera { fisheye location <1, 2, -3> look_at <0, 0, 5> }" },
+        { "#macro M() #local Cam = camera { location -9 * z angle 70 } camera { Cam } #end M()",
+          "",
+          "camera { location -9 * z angle 70 }" },
+        { "#declare Cams = array[2] { camera { location -2 * z }, camera { location <0, 1, -4> look_at 0 } }",
+          "camera { Cams[1] up 2 * y }",
+          "camera { location <0, 1, -4> look_at 0 up 2 * y }" },
+    };
+    pov_scene ps, lit;
+    char err[512], src[1024];
+    size_t i;
+    for (i = 0; i < sizeof cases / sizeof *cases; i++) {
+        check_case("camera identifier %u", (unsigned)i);
+        snprintf(src, sizeof src, "%s\n%s\n", cases[i].decl, cases[i].use);
+        if (!CHECK(load(src, &ps, err, sizeof err) == 0)) { printf("  %s\n", err); continue; }
+        if (!CHECK(load(cases[i].literal, &lit, err, sizeof err) == 0)) { printf("  %s\n", err); pov_scene_free(&ps); continue; }
+        if (!CHECK(same_camera(&ps.camera, &lit.camera)))
+            printf("  got location <%g, %g, %g> direction <%g, %g, %g>, expected <%g, %g, %g> <%g, %g, %g>\n",
+                   (double)ps.camera.location.x, (double)ps.camera.location.y, (double)ps.camera.location.z,
+                   (double)ps.camera.direction.x, (double)ps.camera.direction.y, (double)ps.camera.direction.z,
+                   (double)lit.camera.location.x, (double)lit.camera.location.y, (double)lit.camera.location.z,
+                   (double)lit.camera.direction.x, (double)lit.camera.direction.y, (double)lit.camera.direction.z);
+        pov_scene_free(&ps);
+        pov_scene_free(&lit);
+    }
+    check_case(NULL);
+    /* the modifier changes the copy, not the declared camera */
+    if (CHECK(load("#declare Cam = camera { location -5 * z }\ncamera { Cam location x }\ncamera { Cam }",
+                   &ps, err, sizeof err) == 0)) {
+        check_vec(ps.camera.location, 0, 0, -5, 0, "location");
+        pov_scene_free(&ps);
+    } else printf("  %s\n", err);
+    CHECK_ERR("camera { Nope }", "t.pov:1:10: expected a camera identifier, a camera item or '}', found undeclared identifier 'Nope'");
+    CHECK_ERR("#declare F = 3;\ncamera { F }", "t.pov:2:10: expected a camera identifier, a camera item or '}', found float identifier 'F'");
+    CHECK_ERR("#declare P = pigment { rgb 1 }\ncamera { P }",
+              "t.pov:2:10: expected a camera identifier, a camera item or '}', found pigment identifier 'P'");
+    CHECK_ERR("#declare Cam = camera { }\ncamera { location x Cam }", "t.pov:2:21: expected a camera item or '}', found camera identifier 'Cam'");
+    /* the camera as changed is checked again: a spherical camera's wide angle made perspective */
+    CHECK_ERR("#declare Cam = camera { spherical angle 300 }\ncamera { Cam perspective }",
+              "t.pov:2:1: camera angle must be less than 180 degrees");
+}
+
 /* ---- #include ---- */
 static void write_file(const char *dir, const char *name, const char *text)
 {
@@ -1594,6 +1657,7 @@ int main(int argc, char **argv)
     RUN(test_patterns);
     RUN(test_normals);
     RUN(test_camera);
+    RUN(test_camera_identifiers);
     RUN(test_includes);
     RUN(test_colors_inc);
     RUN(test_limits);

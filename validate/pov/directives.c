@@ -512,7 +512,8 @@ int pv_rvalue(pv_parser *P, pv_sym *out)
             return out->type;
         }
         case K_camera:
-            pv_unsupported(P, &pos, "camera identifiers", "are not supported by rt");
+            out->type = S_CAMERA; out->ptr = pv_parse_camera(P);
+            return out->type;
         default: {
             pv_node *n = pv_object(P);
             if (n) { out->type = S_OBJECT; out->ptr = n; return out->type; }

@@ -201,9 +201,9 @@ void pv_value_copy(pv_parser *P, pv_sym *to, const pv_sym *from)
 
 static const char *pv_type_name(const pv_sym *v)
 {
-    static const char *const names[] = { "", "float", "string", "pigment", "finish", "texture",
-        "interior", "material", "transform", "object", "macro", "color_map", "array", "sky_sphere",
-        "deferred" };
+    static const char *const names[S_DEFERRED + 1] = { "", "float", "string", "pigment", "finish",
+        "texture", "interior", "material", "transform", "object", "macro", "color_map", "array",
+        "sky_sphere", "normal", "camera", "deferred" };
     if (v->type == S_NUM) return v->num.n == 1 ? "float" : v->num.n == 5 ? "colour" : "vector";
     return names[v->type];
 }

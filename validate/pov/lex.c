@@ -361,10 +361,12 @@ void pv_lex(pv_parser *P, pv_tok *t)
 /* What a token is, for messages. */
 static const char *pv_describe(pv_parser *P, const pv_tok *t, char *buf, size_t n)
 {
-    static const char *const kinds[] = {
+    static const char *const kinds[S_DEFERRED + 1] = {
         "", "identifier", "string identifier", "pigment identifier", "finish identifier",
         "texture identifier", "interior identifier", "material identifier",
-        "transform identifier", "object identifier", "macro", "identifier"
+        "transform identifier", "object identifier", "macro", "color_map identifier",
+        "array identifier", "sky_sphere identifier", "normal identifier", "camera identifier",
+        "identifier"
     };
     switch (t->type) {
     case TK_EOF: snprintf(buf, n, "end of file"); break;

@@ -281,6 +281,7 @@ enum { S_NUM = 1, S_STR, S_PIGMENT, S_FINISH, S_TEXTURE, S_INTERIOR, S_MATERIAL,
        S_OBJECT, S_MACRO,
        S_COLOR_MAP /* pigment.c */, S_ARRAY /* lang.c */, S_SKY /* sky.c */,
        S_NORMAL /* normal.c */,
+       S_CAMERA /* scene.c */,
        S_DEFERRED };               /* a declaration rt could not read: an error where used (pv_deferred) */
 
 /* Why a #declare or #local could not be read, kept until the identifier is used */
@@ -520,6 +521,7 @@ int pv_starts_item(int kw);
 void pv_object_mods(pv_parser *P, pv_node *n, const char *what);
 
 /* scene.c: camera, global settings, background, the top level */
+void *pv_parse_camera(pv_parser *P);   /* a pv_camera; P->tok is camera */
 double pv_effective_version(const pv_parser *P);
 void pv_frame(pv_parser *P);
 

@@ -6,10 +6,13 @@
 #include <string.h>
 
 /* ---- camera, global settings, background ---- */
-static void pv_parse_camera(pv_parser *P)
+/* camera { [camera identifier] items }; P->tok is camera. The identifier's camera is copied and
+   the items after it change the copy, as if they followed its own items. */
+void *pv_parse_camera(pv_parser *P)
 {
-    pv_camera C;
+    pv_camera C, *out;
     pv_pos pos = P->tok.pos, angle_pos = pos;
+    int first = 1;
     memset(&C, 0, sizeof C);
     C.pos = pos;
     pv_identity(C.m);
@@ -22,6 +25,17 @@ static void pv_parse_camera(pv_parser *P)
         pv_next(P);
         kp = P->tok.pos;
         if (P->tok.type == '}') break;
+        if (first && P->tok.type == TK_IDENT) {
+            pv_sym *e = pv_tok_sym(P, &P->tok);
+            if (e && e->type == S_CAMERA) {
+                C = *(const pv_camera *)e->ptr;
+                C.pos = pos;
+                first = 0;
+                continue;
+            }
+            pv_expected(P, "a camera identifier, a camera item or '}'");
+        }
+        first = 0;
         if (P->tok.type != TK_KW) pv_expected(P, "a camera item or '}'");
         kw = P->tok.kw;
         if (pv_is_transform_kw(kw)) {
@@ -90,7 +104,9 @@ static void pv_parse_camera(pv_parser *P)
     if ((C.d.type == RT_CAMERA_PERSPECTIVE || C.d.type == RT_CAMERA_ORTHOGRAPHIC) && C.d.angle >= 180)
         pv_fail(P, &angle_pos, "camera angle must be less than 180 degrees");
     pv_leave(P);
-    P->cam = C;
+    out = (pv_camera *)pv_alloc(P, sizeof *out);
+    *out = C;
+    return out;
 }
 
 static void pv_global_settings(pv_parser *P)
@@ -171,7 +187,7 @@ void pv_frame(pv_parser *P)
         if (n) { pv_add_top(P, n); continue; }
         if (P->tok.type == TK_KW) {
             switch (P->tok.kw) {
-            case K_camera: pv_parse_camera(P); continue;
+            case K_camera: P->cam = *(const pv_camera *)pv_parse_camera(P); continue;
             case K_global_settings: pv_global_settings(P); continue;
             case K_background: pv_background(P); continue;
             case K_fog: pv_parse_fog(P); continue;
