@@ -265,7 +265,7 @@ static void test_errors(void)
     CHECK_ERR("#declare R = seed(1);\n#declare X = rand(R + 1);", "t.pov:2:14: Illegal random number generator (1; 1 seed() calls so far)");
     CHECK_ERR("#declare S = substr(\"abc\", 2, 5);", "t.pov:1:14: Illegal params in substr (position 2, length 5 of a string of 3)");
     CHECK_ERR("#declare A[2] = 1;", "t.pov:1:11: 'A' is not an array: declare it with array[N] first");
-    CHECK_ERR("#fopen F \"x\" read", "t.pov:1:1: '#fopen' is not supported by rt");
+    CHECK_ERR("#fopen F \"x\" read", "t.pov:1:1: #fopen: cannot open \"x\" to read");
     /* what rt.h cannot represent */
     CHECK_ERR("sphere { 0, 1 texture { pigment { rgb 1 } } texture { pigment { rgb 0 } } }",
               "t.pov:1:45: layered textures (a second texture) are not supported by rt");
@@ -1216,6 +1216,126 @@ static void test_language_vs_povray(void)
     free(ref);
 }
 
+/* #fopen, #write, #read, #fclose against POV-Ray's #debug output: the file written (floats
+   as %g, vectors with a space after them, append), read back item by item with defined()
+   finding its end, and values left undefined when a #read runs past the end. The data are
+   comma-separated: without the commas POV-Ray's #read gives odd values (signs lost). */
+static const char *const fileio_scene =
+    "#version 3.7;\n"
+    "global_settings { assumed_gamma 1 }\n"
+    "#fopen F \"io.txt\" write\n"
+    "#write (F, \"\\\"ab c\\\",\", 5, \",\", 1.23456789, \",\", 1e-7, \",\", 123456789, \",\", <1,2.5,-3>, \",\", <1,2>, \",\\n\")\n"
+    "#write (F \"-7,\" 0.5)\n"
+    "#fclose F\n"
+    "#fopen F \"io.txt\" append\n"
+    "#write (F, \", <4,-5,6,7>\\n\")\n"
+    "#fclose F\n"
+    "#fopen G \"io.txt\" read\n"
+    "#declare N = 0;\n"
+    "#while (defined(G))\n"
+    "  #undef A\n"          /* POV-Ray reads no value into an identifier that holds a 2-D vector */
+    "  #read (G, A)\n"
+    "  #switch (N)\n"
+    "  #case (0) #debug concat(A, \"\\n\") #break\n"
+    "  #case (5) #debug concat(vstr(3, A, \",\", 0, 6), \"\\n\") #break\n"
+    "  #case (6) #debug concat(vstr(2, A, \",\", 0, 6), \"\\n\") #break\n"
+    "  #case (9) #debug concat(vstr(4, A, \",\", 0, 6), \"\\n\") #break\n"
+    "  #else #debug concat(str(A, 0, 9), \"\\n\")\n"
+    "  #end\n"
+    "  #declare N = N + 1;\n"
+    "#end\n"
+    "#debug concat(\"items \", str(N, 0, 0), \"\\n\")\n"
+    "#fclose G\n"
+    "#fopen H \"io.txt\" read\n"
+    "#macro R() #read (H, S, V1, V2, V3, V4, V5, V6, V7, V8, V9, V10, V11) #end\n"
+    "R()\n"
+    "#debug concat(S, \" \", str(V8, 0, 3), \" \", str(V2, 0, 3), \"\\n\")\n"
+    "#ifdef (V10) #debug \"V10 defined\\n\" #else #debug \"V10 undefined\\n\" #end\n"
+    "#ifdef (H) #debug \"H open\\n\" #else #debug \"H at its end\\n\" #end\n"
+    "#fclose H\n";
+
+static void test_fileio(void)
+{
+    char cwd[1000], path[1000], err[1024], *ref, text[4096];
+    size_t len;
+    FILE *f;
+    pov_scene ps;
+    pov_options o = pov_options_default();
+    int r;
+    write_file(tmpdir, "io.pov", fileio_scene);
+    snprintf(path, sizeof path, "%s/io.pov", tmpdir);
+    debug_text[0] = 0;
+    o.debug = debug_collect;
+    /* files are written into the working directory */
+    if (!CHECK(getcwd(cwd, sizeof cwd) != NULL && chdir(tmpdir) == 0)) return;
+    r = pov_load(path, &o, &ps, err, sizeof err);
+    f = fopen("io.txt", "rb");
+    len = f ? fread(text, 1, sizeof text - 1, f) : 0;
+    if (f) fclose(f);
+    text[len] = 0;
+    if (!CHECK(chdir(cwd) == 0)) return;
+    if (!CHECK(r == 0)) { check_note("%s", err); return; }
+    pov_scene_free(&ps);
+    /* the bytes POV-Ray 3.7.0.10 writes for these #write's */
+    if (!CHECK(strcmp(text, "\"ab c\",5,1.23457,1e-07,1.23457e+08,<1,2.5,-3> ,<1,2> ,\n-7,0.5, <4,-5,6,7>\n") == 0))
+        check_note("io.txt: %s", text);
+    CHECK(strstr(debug_text, "items 10\n") != NULL);
+    CHECK(strstr(debug_text, "V10 undefined\nH at its end\n") != NULL);
+    if (!povray_needed()) return;
+    if (!CHECK(povray_run(tmpdir, "+Iio.pov +W4 +H4 -A -F +GDio.dbg") == 0)) {
+        check_note("povray failed, see %s/povray.log", tmpdir);
+        return;
+    }
+    snprintf(path, sizeof path, "%s/io.dbg", tmpdir);
+    f = fopen(path, "rb");
+    if (!CHECK(f != NULL)) return;
+    ref = (char *)calloc(1, 65536);
+    len = fread(ref, 1, 65535, f);
+    fclose(f);
+    ref[len] = 0;
+    if (!CHECK(strcmp(debug_text, ref) == 0)) check_note("rt's #debug output:\n%s\nPOV-Ray's:\n%s", debug_text, ref);
+    free(ref);
+}
+
+/* Bad #fopen, #read and #write: errors at file:line:column; writes only into the working
+   directory */
+static void test_fileio_errors(void)
+{
+    static const struct { const char *src, *err; } cases[] = {
+        { "#fopen F \"../x.txt\" write\n", "t.pov:1:1: #fopen \"../x.txt\" write: rt writes files only into the working directory" },
+        { "#fopen F \"/tmp/x.txt\" append\n", "t.pov:1:1: #fopen \"/tmp/x.txt\" append: rt writes" },
+        { "#fopen F \"no such file.txt\" read\n", "t.pov:1:1: #fopen: cannot open \"no such file.txt\" to read" },
+        { "#fopen F \"x.txt\" wrote\n", "t.pov:1:18: expected read, write or append" },
+        { "#read (F, A)\n", "t.pov:1:8: 'F' is not an open file" },
+        { "#declare F = 1;\n#fclose F\n", "t.pov:2:9: 'F' is not a file identifier" },
+    };
+    size_t i;
+    for (i = 0; i < sizeof cases / sizeof *cases; i++) {
+        pov_scene ps;
+        char err[512];
+        check_case("%s", cases[i].src);
+        if (!CHECK(load(cases[i].src, &ps, err, sizeof err) != 0)) { pov_scene_free(&ps); continue; }
+        if (!CHECK(strstr(err, cases[i].err) == err)) check_note("got: %s", err);
+    }
+}
+
+/* #read of a bad data file: the error is at the data file's line and column */
+static void test_fileio_read_errors(void)
+{
+    char path[1000], err[1024];
+    pov_scene ps;
+    pov_options o = pov_options_default();
+    const char *scene = "#version 3.7;\n#fopen F \"bad.txt\" read\n#read (F, A, B, C)\n";
+    write_file(tmpdir, "bad.txt", "1, 2,\n  <3, 4 x\n");
+    write_file(tmpdir, "bad.pov", scene);
+    snprintf(path, sizeof path, "%s/bad.pov", tmpdir);
+    if (!CHECK(pov_load(path, &o, &ps, err, sizeof err) != 0)) { pov_scene_free(&ps); return; }
+    if (!CHECK(strstr(err, "/bad.txt:2:9: #read: expected ',' or '>' in this vector") != NULL)) check_note("got: %s", err);
+    write_file(tmpdir, "bad.txt", "\"open\n");
+    if (!CHECK(pov_load(path, &o, &ps, err, sizeof err) != 0)) { pov_scene_free(&ps); return; }
+    if (!CHECK(strstr(err, "/bad.txt:1:1: #read: expected the closing '\"' of this string") != NULL)) check_note("got: %s", err);
+}
+
 /* clock and the other animation keywords come from the options */
 static void test_clock(void)
 {
@@ -1391,6 +1511,7 @@ static void test_fuzz_corpus(void)
         if (e->d_name[0] == '.') continue;
         snprintf(path, sizeof path, "tests/fuzz/corpus/%s", e->d_name);
         o.max_primitives = 20000;
+        o.no_file_writes = 1;
         files++;
         if (pov_load(path, &o, &ps, err, sizeof err) == 0) {
             float fb[4 * 3 * 3];
@@ -1435,6 +1556,9 @@ int main(int argc, char **argv)
     RUN(test_fuzz_corpus);
     RUN(test_against_povray);
     RUN(test_language_vs_povray);
+    RUN(test_fileio);
+    RUN(test_fileio_errors);
+    RUN(test_fileio_read_errors);
     RUN(test_clock);
     {
         char cmd[800];

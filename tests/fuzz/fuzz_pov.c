@@ -23,6 +23,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     pov_scene ps;
     char err[512];
     opt.max_primitives = 20000;
+    opt.no_file_writes = 1;      /* an input must not write files */
     opt.max_file_size = 1 << 20;
     opt.image_width = 4;
     opt.image_height = 3;

@@ -581,7 +581,10 @@ void pv_directive(pv_parser *P)
     case D_break:
         pv_break(P, &d.pos);
         return;
-    case D_fopen: case D_fclose: case D_read: case D_write: case D_render: case D_statistics:
+    case D_fopen: case D_fclose: case D_read: case D_write:
+        pv_file_directive(P, &d);
+        return;
+    case D_render: case D_statistics:
         pv_unsupported_directive(P, &d);
     }
     if (!P->ok_decl) pv_fail(P, &d.pos, "#%s is not allowed inside an expression", name);

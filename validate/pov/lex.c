@@ -23,7 +23,7 @@ static const char *const pv_keyword_names[] = {
 
 static const char *const pv_unsupported_words[] = {
     "aa_level", "aa_threshold", "absorption", "accuracy", "all", "all_intersections", "alpha",
-    "altitude", "always_sample", "anisotropy", "aoi", "append", "arc_angle", "ascii",
+    "altitude", "always_sample", "anisotropy", "aoi", "arc_angle", "ascii",
     "autostop", "average", "b_spline", "bezier_spline", "bicubic_patch", "black_hole", "blob",
     "bmp", "bounded_by", "brightness", "bump_map", "bump_size", "charset", "clipped_by",
     "collect", "component", "composite", "conic_sweep", "contained_by", "coords", "count",
@@ -370,7 +370,8 @@ static const char *pv_describe(pv_parser *P, const pv_tok *t, char *buf, size_t 
     static const char *const kinds[] = {
         "", "identifier", "string identifier", "pigment identifier", "finish identifier",
         "texture identifier", "interior identifier", "material identifier",
-        "transform identifier", "object identifier", "macro", "identifier"
+        "transform identifier", "object identifier", "macro", "identifier", "array identifier",
+        "file identifier", "identifier"
     };
     switch (t->type) {
     case TK_EOF: snprintf(buf, n, "end of file"); break;

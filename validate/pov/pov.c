@@ -263,6 +263,7 @@ static int pv_load(const char *name, const char *text, size_t len, int from_file
         P->main_dir = P->src[0]->dir;
     }
     pv_frame(P);
+    pv_files_close(P);
     pv_build(P, out);
     pv_free_all(P);
     free(P);

@@ -150,7 +150,10 @@ typedef struct pov_options {
     int output_alpha;                /* +UA: changes how background{} is read (not renderable) */
     size_t max_file_size;            /* per file read, bytes; 0: 1 GiB */
     size_t max_primitives;           /* after instancing; 0: 100 million */
-    int no_includes;                 /* refuse every #include (for fuzzing) */
+    int no_includes;                 /* refuse every #include and #fopen (for fuzzing) */
+    /* refuse #fopen to write or append; else rt writes those files, whole, into the working
+       directory when they are closed */
+    int no_file_writes;
     /* What is beyond a Whitted tracer (radiosity, photons, media, subsurface, focal blur) is
        an error; nonzero: it is left out, with one warning per feature "approximation: ..."
        (build/rt --approximate). */

@@ -68,6 +68,9 @@ enum {
     X(aperture) X(blur_samples) X(bokeh) X(confidence) X(focal_point) X(media) \
     X(photons) X(radiosity) X(subsurface) X(variance)
 
+/* file I/O (fileio.c; read and write are directive words) */
+#define PV_KEYWORDS_LANG3(X) X(append)
+
 /* shapes.c */
 #define PV_KEYWORDS_SHAPES(X) X(box) X(cone) X(disc) X(open) X(quadric) X(sturm) X(torus)
 
@@ -98,7 +101,7 @@ enum {
     X(vcross) X(vdot) X(version) X(vertex_vectors) X(vlength) X(vnormalize) X(vrotate) X(x) \
     X(y) X(yes) X(z) \
     PV_KEYWORDS_LIGHTS(X) PV_KEYWORDS_PATTERN(X) PV_KEYWORDS_LANG(X) PV_KEYWORDS_BEYOND(X) \
-    PV_KEYWORDS_SHAPES(X) PV_KEYWORDS_CSG(X)
+    PV_KEYWORDS_SHAPES(X) PV_KEYWORDS_CSG(X) PV_KEYWORDS_LANG3(X)
 
 enum {
     K_NONE = 0,
@@ -204,7 +207,7 @@ typedef struct pv_camera {
 
 enum { S_NUM = 1, S_STR, S_PIGMENT, S_FINISH, S_TEXTURE, S_INTERIOR, S_MATERIAL, S_TRANSFORM,
        S_OBJECT, S_MACRO,
-       S_COLOR_MAP /* pigment.c */, S_ARRAY /* lang.c */,
+       S_COLOR_MAP /* pigment.c */, S_ARRAY /* lang.c */, S_FILE /* fileio.c: an open file */,
        S_DEFERRED };               /* a declaration rt could not read: an error where used (pv_deferred) */
 
 /* Why a #declare or #local could not be read, kept until the identifier is used */
@@ -303,6 +306,7 @@ typedef struct pv_parser {
     int number_of_waves;           /* global_settings number_of_waves; 0: 10 */
     struct pv_patterns *patterns;  /* pigment.c: the pattern pigments built */
     void *kept;                    /* pv_keep's blocks: the scene's, freed with it */
+    void *files;                   /* fileio.c: the files #fopen opened */
 } pv_parser;
 
 /* ---- the functions the files share, by file ---- */
@@ -428,6 +432,11 @@ void pv_frame(pv_parser *P);
 void pv_directive(pv_parser *P);
 int pv_rvalue(pv_parser *P, pv_sym *out);
 int pv_skip(pv_parser *P, int to_end, const pv_pos *start, const char *what);
+
+/* fileio.c: #fopen, #fclose, #read, #write (0: d is another directive); the files still
+   open to write, written at the end of the scene */
+int pv_file_directive(pv_parser *P, const pv_tok *d);
+void pv_files_close(pv_parser *P);
 
 /* lang.c: macros and arrays */
 void pv_macro_define(pv_parser *P, const pv_pos *at);
