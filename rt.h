@@ -97,7 +97,9 @@ OBJECT IDS
    record program, and the ray tree of build/rt --ray-tree, calls an object. Materials and
    lights are numbered the same way, each on its own.
    The flags argument of an object takes RT_OBJECT_NO_SHADOW: the object casts no shadow
-   (it is still seen, reflected and refracted).
+   (it is still seen, reflected and refracted); RT_OBJECT_NO_IMAGE: camera rays and the rays
+   refracted from them do not see it; RT_OBJECT_NO_REFLECTION: reflected rays and the rays
+   that go on from them do not see it (rt_path.reflected); RT_OBJECT_HOLLOW (see fog).
 
 ERRORS
    Every call that can fail returns an rt_result; RT_OK is 0. rt_result_string() names it.
@@ -461,6 +463,11 @@ typedef struct rt_material {
 /* object flags (the flags argument of the rt_scene_add_* functions, rt_mesh_desc.flags) */
 #define RT_OBJECT_NO_SHADOW 1u     /* the object casts no shadow (it is still seen) */
 #define RT_OBJECT_HOLLOW 2u        /* POV-Ray's hollow: rays inside it still get the fog */
+/* POV-Ray's no_image: not seen by camera rays, nor by the see-through and refracted rays that
+   go on from them (it still casts shadows and is seen in reflections) */
+#define RT_OBJECT_NO_IMAGE 4u
+/* POV-Ray's no_reflection: not seen by reflected rays, nor by the rays that go on from them */
+#define RT_OBJECT_NO_REFLECTION 8u
 /* Deprecated: the old name of RT_OBJECT_NO_SHADOW, kept so that existing code compiles. It
    is a run-time flag, not one of the compile-time RT_NO_* macros. */
 #define RT_NO_SHADOW RT_OBJECT_NO_SHADOW
@@ -647,6 +654,9 @@ typedef struct rt_path {
     int continued;                 /* a see-through ray (ior 1): does not count a level */
     int interior_count;            /* the objects (with their interiors) the ray is inside */
     int interiors[RT_MAX_INTERIORS];
+    int reflected;                 /* a reflection lies on this path: rt_trace's rays skip
+                                      objects flagged RT_OBJECT_NO_REFLECTION; 0: they skip
+                                      RT_OBJECT_NO_IMAGE */
 } rt_path;
 
 typedef struct rt_stats {
@@ -1063,6 +1073,8 @@ struct rt_scene {
     int depth;
     size_t rejected;
     unsigned features;
+    unsigned view_flags;           /* RT_OBJECT_NO_IMAGE and _NO_REFLECTION where some object or
+                                      part may have them: else rt_trace's rays test no flags */
     int interiors;                 /* some ior != 1 or an interior fade: rays track interiors */
     int committed;
     double build_seconds;
@@ -2351,6 +2363,13 @@ RTDEF rt_result rt_scene_commit(rt_scene *s)
             return RT_ERROR_INVALID_ARGUMENT;
     rt__drop_bvh(s);
     s->interiors = 0;
+    s->view_flags = 0;
+    for (i = 0; i < s->nobjects; i++) s->view_flags |= s->objects[i].flags;
+#ifndef RT_NO_USER_GEOMETRY
+    for (i = 0; i < s->nusers + s->nuinf; i++)   /* parts have their own flags */
+        if ((i < s->nusers ? &s->users[i] : &s->uinf[i - s->nusers])->d.part) s->view_flags = ~0u;
+#endif
+    s->view_flags &= RT_OBJECT_NO_IMAGE | RT_OBJECT_NO_REFLECTION;
     if (s->nspheres) f |= RT_FEATURE_SPHERES;
     if (s->ntris) f |= RT_FEATURE_TRIANGLES;
     if (s->nplanes) f |= RT_FEATURE_PLANES;
@@ -2419,7 +2438,7 @@ typedef struct rt__rayprep {
     int kx, ky, kz;                /* the axis of the largest |d| becomes z (Woop et al.) */
     rt_real sx, sy, sz;
     int sheared;                   /* kx .. sz set (rt__shear, before the first triangle test) */
-    int shadow;                    /* skip objects flagged RT_OBJECT_NO_SHADOW */
+    unsigned skip;                 /* skip objects with any of these flags (RT_OBJECT_NO_*) */
     rt_real tangent;               /* rt_settings.sphere_tangent_tolerance */
 } rt__rayprep;
 
@@ -2446,14 +2465,14 @@ static int rt__closer(rt_real t, uint64_t key, const rt__cand *c)
 /* 0 for a ray that can meet nothing: a NaN or infinite origin or direction, a zero
    direction, or a NaN tmin or tmax. It is a miss before any test runs: its NaNs would make
    every box of the BVH count as hit. */
-static int rt__prepare(rt__rayprep *rp, const rt_ray *ray, int shadow)
+static int rt__prepare(rt__rayprep *rp, const rt_ray *ray, unsigned skip)
 {
     rt_vec3 d = ray->dir;
     rt_real ax = rt__fabs(d.x), ay = rt__fabs(d.y), az = rt__fabs(d.z);
     if (!rt__finite3(ray->org) || !rt__finite3(d) || (ax == 0 && ay == 0 && az == 0) ||
         ray->tmin != ray->tmin || ray->tmax != ray->tmax)
         return 0;
-    rp->o = ray->org; rp->d = d; rp->shadow = shadow;
+    rp->o = ray->org; rp->d = d; rp->skip = skip;
     rp->org[0] = ray->org.x; rp->org[1] = ray->org.y; rp->org[2] = ray->org.z;
     /* 1/+-0 is +-inf, which the slab test handles (see rt__box_hit) */
     rp->inv[0] = 1 / d.x; rp->inv[1] = 1 / d.y; rp->inv[2] = 1 / d.z;
@@ -2713,16 +2732,16 @@ static int rt__hit_user(const rt_scene *s, const rt__rayprep *rp, const rt__user
     rt_ray ray;
     rt_user_hit h;
     uint64_t key;
-    if (rp->shadow && (s->objects[u->object].flags & RT_NO_SHADOW)) return 0;
+    if (rp->skip && (s->objects[u->object].flags & rp->skip)) return 0;
     ray.org = rp->o; ray.dir = rp->d; ray.tmin = tmin; ray.tmax = c->t;
     for (;;) {
         int m = u->d.material;
         unsigned f = u->d.flags;
         h.perr = 0; h.prim = 0; h.entering = 0;
         if (u->d.intersect(u->d.user, &ray, &h, 1) < 1) return 0;
-        if (!rp->shadow || !u->d.part) break;
+        if (!rp->skip || !u->d.part) break;
         u->d.part(u->d.user, h.prim, &m, &f);
-        if (!(f & RT_OBJECT_NO_SHADOW)) break;
+        if (!(f & rp->skip)) break;
         if (!(h.t > ray.tmin) || !(h.t < ray.tmax)) return 0;   /* no way on past it */
         ray.tmin = h.t;
     }
@@ -2738,9 +2757,9 @@ static int rt__hit_user(const rt_scene *s, const rt__rayprep *rp, const rt__user
 static int rt__ref_visible(const rt_scene *s, const rt__rayprep *rp, uint32_t ref)
 {
     int obj;
-    if (!rp->shadow) return 1;
+    if (!rp->skip) return 1;
     obj = ref < s->ntris ? s->tris[ref].object : s->spheres[ref - s->ntris].object;
-    return !(s->objects[obj].flags & RT_OBJECT_NO_SHADOW);
+    return !(s->objects[obj].flags & rp->skip);
 }
 
 static int rt__hit_ref(const rt_scene *s, const rt__rayprep *rp, uint32_t ref, rt_real tmin, rt__cand *c)
@@ -2996,7 +3015,7 @@ static int rt__hit_leaf(rt_context *ctx, rt__rayprep *rp, const rt__entry *e, rt
             int hit;
 #ifndef RT_NO_SPHERES
             if (sp < ns) {
-                if (rp->shadow && (s->objects[s->spheres[sp].object].flags & RT_NO_SHADOW)) continue;
+                if (rp->skip && (s->objects[s->spheres[sp].object].flags & rp->skip)) continue;
                 hit = rt__hit_sphere(rp, &s->spheres[sp], tmin, c, (uint32_t)s->ntris + sp);
             } else
 #endif
@@ -3014,7 +3033,7 @@ static int rt__hit_leaf(rt_context *ctx, rt__rayprep *rp, const rt__entry *e, rt
         uint32_t i;
         for (i = 0; i < n; i++) {
             uint32_t sp = s->srefs[first + i];
-            if (rp->shadow && (s->objects[s->spheres[sp].object].flags & RT_OBJECT_NO_SHADOW)) continue;
+            if (rp->skip && (s->objects[s->spheres[sp].object].flags & rp->skip)) continue;
             if (rt__hit_sphere(rp, &s->spheres[sp], tmin, c, (uint32_t)s->ntris + sp)) {
                 found = 1;
                 if (any) return 1;
@@ -3029,7 +3048,7 @@ static int rt__hit_leaf(rt_context *ctx, rt__rayprep *rp, const rt__entry *e, rt
       if (!rp->sheared) rt__shear(rp);
       for (i = first; i < first + n; i++) {
         const rt__tri *tr = &s->tris[i];
-        if (rp->shadow && (s->objects[tr->object].flags & RT_OBJECT_NO_SHADOW)) continue;
+        if (rp->skip && (s->objects[tr->object].flags & rp->skip)) continue;
         if (rt__hit_tri(rp, tr, tmin, c, i)) {
             found = 1;
             if (any) return 1;
@@ -3135,7 +3154,7 @@ static int rt__hit_planes(rt_context *ctx, const rt__rayprep *rp, rt_real tmin, 
     for (i = 0; i < s->nplanes; i++) {
         const rt__plane *p = &s->planes[i];
         rt_real nd = rt__dot(p->n, rp->d), t;
-        if (rp->shadow && (s->objects[p->object].flags & RT_OBJECT_NO_SHADOW)) continue;
+        if (rp->skip && (s->objects[p->object].flags & rp->skip)) continue;
         ctx->stats.prims_tested++;
         if (nd == 0) continue;
         t = (p->d - rt__dot(p->n, rp->o)) / nd;
@@ -3151,11 +3170,11 @@ static int rt__hit_planes(rt_context *ctx, const rt__rayprep *rp, rt_real tmin, 
 }
 #endif
 
-static int rt__find(rt_context *ctx, const rt_ray *ray, int shadow, int any, rt__cand *c)
+static int rt__find(rt_context *ctx, const rt_ray *ray, unsigned skip, int any, rt__cand *c)
 {
     rt__rayprep rp;
     int found = 0;
-    if (!rt__prepare(&rp, ray, shadow)) return 0;
+    if (!rt__prepare(&rp, ray, skip)) return 0;
     rp.tangent = (rt_real)ctx->scene->settings.sphere_tangent_tolerance;
     c->t = ray->tmax;
     c->b1 = c->b2 = 0;
@@ -3274,22 +3293,27 @@ static void rt__finish_hit(const rt_scene *s, const rt_ray *ray, const rt__cand 
     (void)s; (void)ray; (void)g;
 }
 
-RTDEF int rt_intersect(rt_context *ctx, const rt_ray *ray, rt_hit *hit)
+static int rt__intersect(rt_context *ctx, const rt_ray *ray, unsigned skip, rt_hit *hit)
 {
     rt__cand c;
 #if defined(RT_NO_TRIANGLES) && defined(RT_NO_SPHERES) && defined(RT_NO_PLANES)
     memset(hit, 0, sizeof *hit);   /* nothing can be hit; says so to the compiler's flow analysis */
 #endif
-    if (!rt__find(ctx, ray, 0, 0, &c)) return 0;
+    if (!rt__find(ctx, ray, skip, 0, &c)) return 0;
     rt__finish_hit(ctx->scene, ray, &c, hit);
     return 1;
+}
+
+RTDEF int rt_intersect(rt_context *ctx, const rt_ray *ray, rt_hit *hit)
+{
+    return rt__intersect(ctx, ray, 0, hit);
 }
 
 RTDEF int rt_occluded(rt_context *ctx, const rt_ray *ray)
 {
     rt__cand c;
     ctx->stats.rays[RT_RAY_SHADOW]++;
-    return rt__find(ctx, ray, 1, 1, &c);
+    return rt__find(ctx, ray, RT_OBJECT_NO_SHADOW, 1, &c);
 }
 
 RTDEF rt_vec3 rt_offset_origin(const rt_hit *hit, rt_vec3 dir)
@@ -3560,12 +3584,14 @@ RTDEF rt_color rt_trace(rt_context *ctx, const rt_ray *ray, const rt_path *path)
     rt_path sub = *path;
     rt__cont cont;
     rt_hit hit;
+    unsigned skip;
     for (;;) {
         if (sub.level >= g->max_trace_level || sub.weight < g->adc_bailout) return sum;
         ctx->stats.rays[sub.type]++;
         if (!sub.continued) sub.level++;
         cont.pending = 0;
-        if (!rt_intersect(ctx, &r, &hit)) {
+        skip = ctx->scene->view_flags & (sub.reflected ? RT_OBJECT_NO_REFLECTION : RT_OBJECT_NO_IMAGE);
+        if (!rt__intersect(ctx, &r, skip, &hit)) {
             hit.t = (rt_real)2e10;     /* POV-Ray's depth of a ray that hits nothing, for fog */
             c = ctx->programs.miss(ctx, &r, &sub, ctx->programs.user);
             if (ctx->programs.record) rt__record(ctx, sub.type, sub.level, &r, NULL, &sub, c);
@@ -3705,7 +3731,7 @@ RTDEF rt_color rt_shadow(rt_context *ctx, const rt_hit *hit, const rt_path *path
         rt__cand c;
         rt_hit h;
         int stop;
-        if (!rt__find(ctx, &ray, 1, 0, &c)) {
+        if (!rt__find(ctx, &ray, RT_OBJECT_NO_SHADOW, 0, &c)) {
             if (ctx->programs.record) rt__record(ctx, RT_RAY_SHADOW, depth, &ray, NULL, path, att);
             return att;
         }
@@ -4074,6 +4100,7 @@ static rt_color rt__reflect(rt_context *ctx, const rt__surface *sf, rt_color ref
                                                                                   : rt__cmax(fin->reflection_min));
     rt_path rp = *sf->path;
     rp.type = RT_RAY_REFLECTED;
+    rp.reflected = 1;
     rp.weight = sf->path->weight * w;
     rp.continued = 0;
     if (rp.weight >= ctx->scene->settings.adc_bailout && rt__cnonzero(refl)) {
@@ -4143,6 +4170,7 @@ static rt_color rt__transmit(rt_context *ctx, const rt__surface *sf, const rt_pa
                 tp.interior_count = path->interior_count;
                 memcpy(tp.interiors, path->interiors, sizeof tp.interiors);
                 tp.type = RT_RAY_REFLECTED;
+                tp.reflected = 1;
                 tr.dir = rt__norm(rt__mirror(d, n));
             } else {
                 tr.dir = rt__norm(rt__add(rt__mul(d, (rt_real)eta), rt__mul(n, (rt_real)(eta * c1 - sqrt(k)))));

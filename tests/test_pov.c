@@ -1422,6 +1422,20 @@ static void test_against_povray(void)
         "sphere { < 1.2, 1.3, 1.5>, 0.55 pigment { rgb <0.9, 0.7, 0.2> } finish { reflection 0.6 reflection_exponent 2 roughness 0 specular 0.2 } }\n"
         "sphere { < 2.4, 1.3, 1.5>, 0.55 pigment { rgbt <1, 0.9, 0.8, 0.8> } finish { reflection { 0.1, 0.9 fresnel on } conserve_energy ior 1.45 phong 1 } }\n",
         48, 36);
+    /* no_image: casts a shadow and is seen in the mirror, not by the camera nor through the
+       glass; no_reflection: seen, but not in the mirror; also handed down by a union and on
+       the parts of a CSG */
+    compare_with_povray("no_image, no_reflection", HEAD CAM LIGHT
+        "background { rgb <0.3, 0.4, 0.5> }\n"
+        "plane { y, -1.03 pigment { checker rgb 0.8, rgb 0.3 scale 0.9 } }\n"
+        "plane { -z, -3.1 pigment { rgb 0.2 } finish { reflection 0.8 } }\n"
+        "sphere { <-1.6, 0.1, 0.4>, 0.6 pigment { rgb <0.9, 0.3, 0.2> } no_image }\n"
+        "sphere { <-0.3, 0.1, 0.4>, 0.6 pigment { rgb <0.2, 0.9, 0.3> } no_reflection }\n"
+        "union { sphere { <1.0, 0.1, 0.4>, 0.5 } box { <1.6, -0.5, 0>, <2.4, 0.5, 0.8> } pigment { rgb <0.9, 0.8, 0.2> } no_image }\n"
+        "difference { box { <-0.6, 1.1, 1>, <0.6, 2.1, 1.6> } sphere { <0, 1.6, 1>, 0.4 no_reflection } pigment { rgb <0.3, 0.5, 0.9> } }\n"
+        "sphere { <1.5, 1.6, -1.2>, 0.45 pigment { rgbf <1, 1, 1, 0.9> } interior { ior 1.3 } }\n"
+        "sphere { <1.6, 1.6, 0.5>, 0.4 pigment { rgb <0.9, 0.2, 0.9> } no_image }\n",
+        48, 36);
     compare_with_povray("interiors and lights", HEAD CAM
         "global_settings { max_trace_level 9 adc_bailout 0.02 ambient_light rgb <0.8, 0.9, 1> }\n"
         "light_source { <-4.1, 6.3, -5.7> rgb <1, 0.9, 0.8> fade_distance 6.1 fade_power 2 }\n"

@@ -40,7 +40,7 @@ static const char *const pv_unsupported_words[] = {
     "max_extent", "max_gradient", "max_intersections", "max_iteration", "max_sample",
     "max_trace", "maximum_reuse", "merge", "mesh_camera", "method", "min_extent",
     "minimum_reuse", "mm_per_unit", "natural_spline", "nearest_count", "no_bump_scale",
-    "no_image", "no_reflection", "normal", "normal_map", "now", "number_of_sides",
+    "normal", "normal_map", "now", "number_of_sides",
     "number_of_tiles", "once", "orientation", "ovus", "parametric", "pass_through", "pattern",
     "pavement", "pgm", "pigment_map", "pigment_pattern", "png", "poly", "polygon", "polynomial",
     "pot", "ppm", "precision", "precompute", "premultiplied", "pretrace_end", "pretrace_start",

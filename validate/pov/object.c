@@ -92,6 +92,12 @@ int pv_object_mod(pv_parser *P, pv_node *n)
     case K_no_shadow:
         n->flags |= RT_OBJECT_NO_SHADOW;
         return 1;
+    case K_no_image:                   /* not seen by camera rays and their refractions */
+        n->flags |= RT_OBJECT_NO_IMAGE;
+        return 1;
+    case K_no_reflection:              /* not seen in reflections */
+        n->flags |= RT_OBJECT_NO_REFLECTION;
+        return 1;
     case K_hollow:                     /* rays inside get the fog */
         if (pv_optional_bool(P)) n->flags |= RT_OBJECT_HOLLOW;
         else n->flags &= ~RT_OBJECT_HOLLOW;

@@ -68,8 +68,8 @@ enum {
     X(aperture) X(blur_samples) X(bokeh) X(confidence) X(focal_point) X(media) \
     X(photons) X(radiosity) X(subsurface) X(variance)
 
-/* file I/O (fileio.c; read and write are directive words) */
-#define PV_KEYWORDS_LANG3(X) X(append)
+/* file I/O (fileio.c; read and write are directive words); object modifiers (object.c) */
+#define PV_KEYWORDS_LANG3(X) X(append) X(no_image) X(no_reflection)
 
 /* shapes.c */
 #define PV_KEYWORDS_SHAPES(X) X(box) X(cone) X(disc) X(open) X(quadric) X(sturm) X(torus)
