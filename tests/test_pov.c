@@ -1336,6 +1336,78 @@ static void test_fileio_read_errors(void)
     if (!CHECK(strstr(err, "/bad.txt:1:1: #read: expected the closing '\"' of this string") != NULL)) check_note("got: %s", err);
 }
 
+/* The #debug output of a scene, rt's against POV-Ray's (name.pov in the scratch folder) */
+static void debug_vs_povray(const char *name, const char *scene, const char *must)
+{
+    char file[200], path[1000], args[300], err[1024], *ref;
+    size_t len;
+    FILE *f;
+    pov_scene ps;
+    pov_options o = pov_options_default();
+    check_case("%s", name);
+    snprintf(file, sizeof file, "%s.pov", name);
+    write_file(tmpdir, file, scene);
+    snprintf(path, sizeof path, "%s/%s", tmpdir, file);
+    debug_text[0] = 0;
+    o.debug = debug_collect;
+    if (!CHECK(pov_load(path, &o, &ps, err, sizeof err) == 0)) { check_note("%s", err); return; }
+    pov_scene_free(&ps);
+    if (!CHECK(strstr(debug_text, must) != NULL)) check_note("rt's #debug output:\n%s", debug_text);
+    if (!povray_needed()) return;
+    snprintf(args, sizeof args, "+I%s +W4 +H4 -A -F +GD%s.dbg", file, name);
+    if (!CHECK(povray_run(tmpdir, args) == 0)) { check_note("povray failed, see %s/povray.log", tmpdir); return; }
+    snprintf(path, sizeof path, "%s/%s.dbg", tmpdir, name);
+    f = fopen(path, "rb");
+    if (!CHECK(f != NULL)) return;
+    ref = (char *)calloc(1, 65536);
+    len = fread(ref, 1, 65535, f);
+    fclose(f);
+    ref[len] = 0;
+    if (!CHECK(strcmp(debug_text, ref) == 0)) check_note("rt's #debug output:\n%s\nPOV-Ray's:\n%s", debug_text, ref);
+    free(ref);
+}
+
+/* trace(): points and normals on spheres, boxes, planes, cylinders and triangles under
+   transforms, misses (<0,0,0> and a normal of <0,0,0>), the normal argument left out, an
+   object of an object. To 5 decimals, a -0 made 0: the last bits and which zeros are
+   negative are not compared. */
+static void test_trace(void)
+{
+    debug_vs_povray("trace",
+        "#version 3.7;\n"
+        "global_settings { assumed_gamma 1 }\n"
+        "#declare Obj = union {\n"
+        "  sphere { <0, 0, 0>, 1 scale <1, 2, 1> translate <0.5, 0, 0> }\n"
+        "  box { <-3, -0.5, -0.5>, <-2, 0.5, 0.5> rotate 30*z }\n"
+        "  plane { y, -3 }\n"
+        "  cylinder { <3, -1, 0>, <3, 1, 0>, 0.5 }\n"
+        "  triangle { <-1, 3, -1>, <1, 3, -1>, <0, 3, 1> }\n"
+        "  rotate 10*y\n"
+        "}\n"
+        "#macro R(V) vstr(3, <floor(V.x * 1e5 + 0.5), floor(V.y * 1e5 + 0.5), floor(V.z * 1e5 + 0.5)> / 1e5 + 0, \",\", 0, 5) #end\n"
+        "#macro T(O, D)\n"
+        "  #local N = <9, 9, 9>;\n"
+        "  #local P = trace(Obj, O, D, N);\n"
+        "  #debug concat(R(P), \" \", R(N), \"\\n\")\n"
+        "#end\n"
+        "T(<0.5, 0, -5>, z)\n"
+        "T(<0.7, 0.3, -5>, <0.1, 0.05, 1>)\n"
+        "T(<-2.5, 0, -5>, z)\n"
+        "T(<-2.5, 5, 0>, -y)\n"
+        "T(<3.2, 5, 0.1>, -y)\n"
+        "T(<3, 0, -5>, z)\n"
+        "T(<0.1, 5, -0.2>, -y)\n"
+        "T(<0, 5, 0>, y)\n"
+        "T(<20, 5, 0>, -y)\n"
+        "#declare Q = trace(Obj, <0, 0, -5>, z);\n"
+        "#debug concat(R(Q), \"\\n\")\n"
+        "#declare M = <1, 1, 1>;\n"
+        "#declare Obj2 = object { Obj scale 2 }\n"
+        "#declare Q = trace(Obj2, <0.3, 0.2, -9>, <0, 0.1, 1>, M);\n"
+        "#debug concat(R(Q), \" \", R(M), \"\\n\")\n",
+        "0.00000,0.00000,0.00000 0.00000,0.00000,0.00000\n");
+}
+
 /* clock and the other animation keywords come from the options */
 static void test_clock(void)
 {
@@ -1573,6 +1645,7 @@ int main(int argc, char **argv)
     RUN(test_fileio);
     RUN(test_fileio_errors);
     RUN(test_fileio_read_errors);
+    RUN(test_trace);
     RUN(test_clock);
     {
         char cmd[800];

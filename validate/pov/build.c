@@ -227,6 +227,64 @@ static void pv_emit(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, 
     }
 }
 
+/* ---- trace() ---- */
+typedef struct pv_traced {
+    const pv_node *n;
+    rt_scene *s;
+    rt_context ctx;
+    struct pv_traced *next;
+} pv_traced;
+
+void pv_traced_free(pv_parser *P)
+{
+    while (P->traced) {
+        pv_traced *t = P->traced;
+        P->traced = t->next;
+        rt_scene_destroy(t->s);
+        pv_free(P, t);
+    }
+}
+
+int pv_trace_object(pv_parser *P, pv_node *n, const double o[3], const double d[3], double p[3], double nrm[3])
+{
+    pv_traced *t;
+    rt_ray ray;
+    rt_hit h;
+    double len = pv_len3(d);
+    for (t = P->traced; t && t->n != n; t = t->next) {}
+    if (!t) {
+        pv_emitter E;
+        pv_mat id;
+        rt_render_desc rd;
+        t = (pv_traced *)pv_zalloc(P, sizeof *t);
+        t->n = n;
+        if (rt_scene_create(&t->s, P->opt.scene_desc) != RT_OK) pv_fail(P, &n->pos, "out of memory");
+        t->next = P->traced;
+        P->traced = t;                 /* freed from here, on an error too */
+        memset(&E, 0, sizeof E);
+        E.P = P;
+        E.s = t->s;
+        E.ntab = PV_MTAB;
+        E.tab = (int *)pv_zalloc(P, E.ntab * sizeof(int));
+        pv_identity(id);
+        pv_emit(&E, n, id, NULL, NULL, NULL, 0);
+        pv_free(P, E.tab);
+        if (rt_scene_commit(t->s) != RT_OK) pv_fail(P, &n->pos, "trace(): this object could not be built");
+        memset(&rd, 0, sizeof rd);
+        rd.width = rd.height = 1;
+        rt_context_init(&t->ctx, t->s, &rd);
+    }
+    if (!(len > 0) || len != len) return 0;
+    ray.org = rt_vec((rt_real)o[0], (rt_real)o[1], (rt_real)o[2]);
+    ray.dir = rt_vec((rt_real)(d[0] / len), (rt_real)(d[1] / len), (rt_real)(d[2] / len));
+    ray.tmin = 0;
+    ray.tmax = (rt_real)1e30;
+    if (!rt_intersect(&t->ctx, &ray, &h)) return 0;
+    p[0] = h.p.x; p[1] = h.p.y; p[2] = h.p.z;
+    nrm[0] = h.n.x; nrm[1] = h.n.y; nrm[2] = h.n.z;
+    return 1;
+}
+
 void pv_build(pv_parser *P, pov_scene *out)
 {
     pv_emitter E;

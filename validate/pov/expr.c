@@ -10,6 +10,7 @@
 /* ---- expressions (POV-Ray's grammar: ?: | & comparisons + - * / unary, postfix .x) ---- */
 typedef struct pv_func pv_func;   /* a built-in function, below */
 static const pv_func *pv_func_find(int kw);
+static void pv_trace_call(pv_parser *P, pv_val *r);
 static void pv_call(pv_parser *P, const pv_func *f, const pv_pos *at, pv_val *r);
 
 int pv_ftrue(double x) { return fabs(x) > PV_EPS; }
@@ -46,7 +47,7 @@ int pv_starts_expr(pv_parser *P, const pv_tok *t)
         case K_false: case K_yes: case K_no: case K_on: case K_off: case K_version:
         case K_image_width: case K_image_height: case K_clock: case K_clock_on:
         case K_clock_delta: case K_frame_number: case K_initial_clock: case K_final_clock:
-        case K_initial_frame: case K_final_frame:
+        case K_initial_frame: case K_final_frame: case K_trace:
             return 1;
         }
         return pv_func_find(t->kw) != NULL;
@@ -137,6 +138,7 @@ static void pv_factor(pv_parser *P, pv_val *r)
         const pv_func *f = pv_func_find(P->tok.kw);
         if (f) { pv_call(P, f, &pos, r); break; }
         switch (P->tok.kw) {
+        case K_trace: pv_trace_call(P, r); break;
         case K_x: r->n = 3; r->v[0] = 1; r->v[1] = 0; r->v[2] = 0; break;
         case K_y: r->n = 3; r->v[0] = 0; r->v[1] = 1; r->v[2] = 0; break;
         case K_z: r->n = 3; r->v[0] = 0; r->v[1] = 0; r->v[2] = 1; break;
@@ -565,6 +567,49 @@ static const pv_func pv_funcs[] = {
     { K_dimensions, "a", NULL, pv_fn_dimensions },
     { K_dimension_size, "af", NULL, pv_fn_dimension_size },
 };
+
+/* trace(Object, Start, Direction [, Normal]): the first hit of the ray with the object, and
+   its normal into the identifier Normal; no hit: <0, 0, 0> and a normal of <0, 0, 0> */
+static void pv_trace_call(pv_parser *P, pv_val *r)
+{
+    pv_node *obj;
+    pv_pos at;
+    double o[3], d[3], p[3], n[3];
+    int i;
+    pv_expect(P, '(');
+    pv_next(P);
+    at = P->tok.pos;
+    {
+        pv_sym *e = P->tok.type == TK_IDENT ? pv_tok_sym(P, &P->tok) : NULL;
+        if (e && e->type == S_DEFERRED) pv_unusable(P, &at, e);
+        if (!e || e->type != S_OBJECT) pv_expected(P, "an object identifier");
+        obj = (pv_node *)e->ptr;
+    }
+    pv_comma(P);
+    pv_vector(P, o);
+    pv_comma(P);
+    pv_vector(P, d);
+    if (!pv_trace_object(P, obj, o, d, p, n))
+        for (i = 0; i < 3; i++) p[i] = n[i] = 0;
+    if (pv_is(P, ',')) {
+        pv_sym *e;
+        P->no_expand = 1;
+        pv_next(P);
+        P->no_expand = 0;
+        if (P->tok.type != TK_IDENT || P->tok.sym) pv_expected(P, "an identifier for the normal");
+        /* as #declare: the innermost visible one, else a new global */
+        e = pv_sym_find(P, P->tok.s, P->tok.len);
+        if (!e) e = pv_sym_define(P, P->tok.s, P->tok.len, 0);
+        while (e->ref) e = e->ref;
+        e->type = S_NUM;
+        e->ptr = NULL;
+        e->num.n = 3;
+        for (i = 0; i < 3; i++) e->num.v[i] = n[i];
+    }
+    pv_expect(P, ')');
+    r->n = 3;
+    for (i = 0; i < 3; i++) r->v[i] = p[i];
+}
 
 static const pv_func *pv_func_find(int kw)
 {

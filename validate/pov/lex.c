@@ -50,7 +50,7 @@ static const char *const pv_unsupported_words[] = {
     "slice", "slope", "slope_map", "smooth", "sor", "spacing", "sphere_sweep", "spiral1",
     "spiral2", "spline", "square", "sred", "steps", "strength", "sum", "superellipsoid", "sys",
     "target", "text", "texture_list", "texture_map", "tga", "thickness", "threshold", "tiff",
-    "tile2", "tiles", "tiling", "tolerance", "toroidal", "trace", "translucency", "triangular",
+    "tile2", "tiles", "tiling", "tolerance", "toroidal", "translucency", "triangular",
     "ttf", "type", "u_steps", "uint16be", "uint16le", "uint8", "use_alpha", "use_color",
     "use_colour", "use_index", "utf8", "uv_indices", "uv_mapping", "uv_vectors", "v_steps",
     "vturbulence", "warp", "water_level", "width", "xyz",

@@ -233,6 +233,7 @@ static int pv_load(const char *name, const char *text, size_t len, int from_file
     P->jbp = &P->jb;
     if (setjmp(P->jb)) {
         if (P->scene) rt_scene_destroy(P->scene);
+        pv_traced_free(P);
         pv_keep_free(P->kept);
         pv_free_all(P);
         free(P);
@@ -263,6 +264,7 @@ static int pv_load(const char *name, const char *text, size_t len, int from_file
         P->main_dir = P->src[0]->dir;
     }
     pv_frame(P);
+    pv_traced_free(P);
     pv_files_close(P);
     pv_build(P, out);
     pv_free_all(P);

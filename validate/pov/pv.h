@@ -69,7 +69,7 @@ enum {
     X(photons) X(radiosity) X(subsurface) X(variance)
 
 /* file I/O (fileio.c; read and write are directive words); object modifiers (object.c) */
-#define PV_KEYWORDS_LANG3(X) X(append) X(no_image) X(no_reflection)
+#define PV_KEYWORDS_LANG3(X) X(append) X(no_image) X(no_reflection) X(trace)
 
 /* shapes.c */
 #define PV_KEYWORDS_SHAPES(X) X(box) X(cone) X(disc) X(open) X(quadric) X(sturm) X(torus)
@@ -307,6 +307,7 @@ typedef struct pv_parser {
     struct pv_patterns *patterns;  /* pigment.c: the pattern pigments built */
     void *kept;                    /* pv_keep's blocks: the scene's, freed with it */
     void *files;                   /* fileio.c: the files #fopen opened */
+    struct pv_traced *traced;      /* build.c: the objects trace() built, each a scene */
 } pv_parser;
 
 /* ---- the functions the files share, by file ---- */
@@ -470,6 +471,11 @@ typedef struct pv_emitter pv_emitter;
 void pv_build(pv_parser *P, pov_scene *out);
 int pv_material_id(pv_emitter *E, const pv_texture *tex, pv_mat texw, const pv_interior *in);
 rt_scene *pv_emitter_scene(pv_emitter *E);
+/* trace(): the first hit of the ray o + t d (t > 0) with the object, as the scene would
+   hold it; 1 and the point and the unit normal, else 0. Each object is built once. */
+int pv_trace_object(pv_parser *P, pv_node *n, const double o[3], const double d[3], double p[3], double nrm[3]);
+/* the scenes trace() built, freed (at the end of the load, or on an error) */
+void pv_traced_free(pv_parser *P);
 pv_parser *pv_emitter_parser(pv_emitter *E);
 
 /* csg.c: intersection, difference, merge, clipped_by, bounded_by, box; CSG to rt_csg.h */
