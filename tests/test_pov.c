@@ -234,7 +234,7 @@ static void test_errors(void)
     CHECK_ERR("union { prism { } }", "t.pov:1:9: 'prism' is not supported by rt");
     CHECK_ERR("difference { }", "t.pov:1:1: a difference without objects");
     CHECK_ERR("merge { sphere { 0, 1 } triangle { 0, x, y } }", "t.pov:1:25: this object is not supported inside CSG by rt (shapes, planes and CSG are)");
-    CHECK_ERR("sphere { 0, 1 finish { crand 0.1 } }", "t.pov:1:24: 'crand' is not supported by rt");
+    CHECK_ERR("sphere { 0, 1 finish { irid 0.1 } }", "t.pov:1:24: 'irid' is not supported by rt");
     CHECK_ERR("sphere { 0, 1 interior { caustics 1 } }", "t.pov:1:26: 'caustics' is not supported by rt");
     CHECK_ERR("sphere { 0, 1 finish { diffuse 0.5, 0.3 } }",
               "t.pov:1:24: backside diffuse (a second diffuse value) is not supported by rt");
@@ -521,6 +521,9 @@ static void test_beyond_whitted(void)
         { "camera { location -5 * z aperture 0.4 blur_samples 4, 20 focal_point 0 confidence 0.9 variance 1/128 }\nsphere { 0, 1 }",
           "t.pov:1:26: 'aperture' above 0 is focal blur, beyond a Whitted tracer; --approximate renders without it",
           "t.pov:1:26: warning: approximation: 'aperture' above 0 (focal blur, beyond a Whitted tracer) left out\n" },
+        { "sphere { 0, 1 finish { diffuse 0.7 crand 0.2 } }\nplane { y, 0 finish { crand 0.1 } }",
+          "t.pov:1:36: 'crand' is random graininess, different in every POV-Ray render, beyond a Whitted tracer; --approximate renders without it",
+          "t.pov:1:36: warning: approximation: 'crand' (random graininess, different in every POV-Ray render, beyond a Whitted tracer) left out\n" },
     };
     size_t i;
     for (i = 0; i < sizeof cases / sizeof *cases; i++) {
@@ -546,6 +549,9 @@ static void test_beyond_whitted(void)
         pov_scene ps;
         char err[512];
         if (CHECK(load("camera { aperture 0 blur_samples 10 focal_point 0 }", &ps, err, sizeof err) == 0)) pov_scene_free(&ps);
+        else printf("  %s\n", err);
+        /* nor crand 0 */
+        if (CHECK(load("sphere { 0, 1 finish { crand 0 } }", &ps, err, sizeof err) == 0)) pov_scene_free(&ps);
         else printf("  %s\n", err);
     }
 }
@@ -1371,6 +1377,27 @@ static void debug_vs_povray(const char *name, const char *scene, const char *mus
    transforms, misses (<0,0,0> and a normal of <0,0,0>), the normal argument left out, an
    object of an object. To 5 decimals, a -0 made 0: the last bits and which zeros are
    negative are not compared. */
+/* A #local whose value is a macro's last words ("Q;" inside the macro's #if): the
+   identifier is the caller's, and directives go on after the macro's end */
+static void test_macro_value_end(void)
+{
+    debug_vs_povray("macro_value",
+        "#version 3.7;\n"
+        "global_settings { assumed_gamma 1 }\n"
+        "#macro F(A) #local Q = A * 3; #if (A > 0) Q; #else -1; #end #end\n"
+        "#macro G(A)\n"
+        "  #local V = F(A)\n"
+        "  #if (V = 6) #local W = V + 1; #else #local W = 0; #end\n"
+        "  #debug concat(str(V, 0, 0), \" \", str(W, 0, 0), \"\\n\")\n"
+        "#end\n"
+        "G(2)\n"
+        "G(-2)\n"
+        "#declare D = F(5)\n"
+        "#declare E = D + 1;\n"
+        "#debug concat(str(E, 0, 0), \"\\n\")\n",
+        "6 7\n-1 0\n16\n");
+}
+
 static void test_trace(void)
 {
     debug_vs_povray("trace",
@@ -1646,6 +1673,7 @@ int main(int argc, char **argv)
     RUN(test_fileio_errors);
     RUN(test_fileio_read_errors);
     RUN(test_trace);
+    RUN(test_macro_value_end);
     RUN(test_clock);
     {
         char cmd[800];

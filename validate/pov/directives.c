@@ -344,6 +344,7 @@ static void pv_declare(pv_parser *P, int local, const pv_pos *decl)
 {
     pv_sym tmp, *e;
     pv_tok name;
+    int scope = P->nsrc - 1;       /* the value may end inside a macro it calls (its "Q;") */
     P->no_expand = 1;
     pv_next(P);
     if (P->tok.type == TK_KW && strcmp(pv_kw_name(P->tok.kw), "deprecated") == 0) {
@@ -370,7 +371,7 @@ static void pv_declare(pv_parser *P, int local, const pv_pos *decl)
         if (tmp.type != S_DEFERRED) pv_elem_check(P, &name.pos, name.arr, &tmp);
     } else if (local) {
         /* in this file's or macro's scope; a parameter passed by reference is the caller's */
-        e = pv_sym_define(P, name.s, name.len, P->nsrc - 1);
+        e = pv_sym_define(P, name.s, name.len, scope);
         while (e->ref) e = e->ref;
     } else {
         /* the innermost visible one, else a new global */
@@ -388,6 +389,10 @@ static void pv_declare(pv_parser *P, int local, const pv_pos *decl)
         }
     } else pv_optional_semicolon(P);
     P->ok_decl = 1;
+    /* a value that ended inside the macro it called: past that macro's end, directives are
+       allowed again */
+    for (scope++; scope < P->nsrc; scope++)
+        if (P->src[scope]->macro) P->src[scope]->ok_decl = 1;
 }
 
 /* A value of any type (the right side of #declare, a macro argument, an array element). */

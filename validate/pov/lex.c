@@ -27,7 +27,7 @@ static const char *const pv_unsupported_words[] = {
     "autostop", "average", "b_spline", "bezier_spline", "bicubic_patch", "black_hole", "blob",
     "bmp", "bounded_by", "brightness", "bump_map", "bump_size", "charset", "clipped_by",
     "collect", "component", "composite", "conic_sweep", "contained_by", "coords", "count",
-    "crand", "cube", "cubic", "cubic_spline", "cutaway_textures", "datetime", "density",
+    "cube", "cubic", "cubic_spline", "cutaway_textures", "datetime", "density",
     "density_file", "density_map", "deprecated", "df3", "difference", "dist_exp",
     "distance_maximum", "double_illuminate", "dtag", "eccentricity", "error_bound", "evaluate",
     "expand_thresholds", "exr", "exterior", "extinction", "facets", "falloff_angle", "flatness",

@@ -77,6 +77,7 @@ void pv_beyond(pv_parser *P, const pv_pos *pos, int feature)
         { "'media'", "participating media" },
         { "'subsurface'", "subsurface scattering" },
         { "'aperture' above 0", "focal blur" },
+        { "'crand'", "random graininess, different in every POV-Ray render" },
     };
     char reason[256];
     if (!P->opt.approximate) {

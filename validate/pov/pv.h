@@ -69,7 +69,8 @@ enum {
     X(photons) X(radiosity) X(subsurface) X(variance)
 
 /* file I/O (fileio.c; read and write are directive words); object modifiers (object.c) */
-#define PV_KEYWORDS_LANG3(X) X(append) X(no_image) X(no_reflection) X(trace)
+#define PV_KEYWORDS_LANG3(X) X(append) X(no_image) X(no_reflection) X(trace) \
+    X(crand) /* finish (texture.c): left out (pv_beyond) */
 
 /* shapes.c */
 #define PV_KEYWORDS_SHAPES(X) X(box) X(cone) X(disc) X(open) X(quadric) X(sturm) X(torus)
@@ -218,7 +219,7 @@ typedef struct pv_deferred {
 
 /* The features beyond a Whitted tracer (pv_beyond) */
 enum { PV_BEYOND_RADIOSITY, PV_BEYOND_PHOTONS, PV_BEYOND_MEDIA, PV_BEYOND_SUBSURFACE,
-       PV_BEYOND_FOCAL_BLUR, PV_BEYOND_COUNT };
+       PV_BEYOND_FOCAL_BLUR, PV_BEYOND_CRAND, PV_BEYOND_COUNT };
 typedef struct pv_sym {
     struct pv_sym *next;           /* in its hash bucket */
     struct pv_sym *scope_next;     /* in its scope */

@@ -97,6 +97,11 @@ void pv_parse_finish(pv_parser *P, pv_finish *F)
             if (back != 0) pv_unsupported(P, &pos, "backside diffuse (a second diffuse value)", "is not supported by rt");
             break;
         case K_brilliance: f->brilliance = (float)pv_float(P); break;
+        case K_crand: {                /* POV-Ray's random stream is per thread: no render repeats it */
+            pv_pos cp = P->tok.pos;
+            if (pv_float(P) > 0) pv_beyond(P, &cp, PV_BEYOND_CRAND);
+            break;
+        }
         case K_phong:
             phong_albedo = pv_is_kw(P, K_albedo) || phong_albedo;
             f->phong = (float)pv_float(P);
