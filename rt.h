@@ -201,7 +201,7 @@ FUNCTIONS (all RTDEF; the declarations below repeat each contract in a line)
    rt_result rt_scene_get_info(const rt_scene *s, rt_scene_info *info);
        Counts of objects, rejected primitives, BVH nodes and depth, the features in use.
 
-   Objects (each stores its object id in *id, see OBJECT IDS; flags: RT_OBJECT_NO_SHADOW, RT_OBJECT_HOLLOW)
+   Objects (each stores its object id in *id, see OBJECT IDS; flags: RT_OBJECT_NO_SHADOW, _NO_IMAGE, _NO_REFLECTION, _HOLLOW)
    rt_result rt_scene_add_sphere(rt_scene *s, rt_vec3 centre, rt_real radius, int material,
                                  unsigned flags, int *id);
        A sphere; its inside is the ball.
@@ -780,7 +780,7 @@ RTDEF rt_result rt_scene_get_info(const rt_scene *s, rt_scene_info *info);
 
 /* ========================================================================================
    OBJECTS: each stores its object id (0, 1, ... in the order added; -1 on failure) in *id
-   unless id is NULL; flags: RT_OBJECT_NO_SHADOW
+   unless id is NULL; flags: RT_OBJECT_* (see OBJECT IDS)
    ======================================================================================== */
 /* A sphere; radius > 0. */
 RTDEF rt_result rt_scene_add_sphere(rt_scene *s, rt_vec3 centre, rt_real radius, int material,

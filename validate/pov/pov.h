@@ -35,8 +35,12 @@ THE SUBSET
    (texture, pigment, finish); #debug (dropped), #warning (to the warning callback),
    #error; #macro and its calls (POV-Ray's textual bodies; one identifier as argument is
    passed by reference), #while, #for, #switch/#case/#range/#break/#else, arrays (up to 5
-   dimensions, initialisers); #fopen, #read and #write are errors. #debug text goes to the
-   debug callback. rand/seed are POV-Ray's generator; str vstr chr substr strupr strlwr
+   dimensions, initialisers); #fopen (read, write, append), #read (comma-separated floats,
+   vectors and strings; the file identifier undefined after its last value), #write
+   (floats %g, vectors <%g,...> and a space, as POV-Ray), #fclose: files are read from the
+   working directory or as #include finds them, and written, whole when closed (or at the
+   scene's end; not on an error), only into the working directory (a name without a
+   folder, as POV-Ray's restricted file I/O). #debug text goes to the debug callback. rand/seed are POV-Ray's generator; str vstr chr substr strupr strlwr
    strlen strcmp val asc file_exists dimensions dimension_size bitwise_and/or/xor; clock
    and the animation keywords from pov_options.
    A #declare or #local whose value holds what rt does not support is skipped (balanced
@@ -52,7 +56,8 @@ THE SUBSET
    .transmit .gray; x y z t u v pi true false yes no on off version image_width image_height
    clock (0) clock_on (0); abs acos acosh asin asinh atan atan2 atanh ceil cos cosh degrees
    div exp floor int ln log max min mod pow radians select sin sinh sqr sqrt tan tanh
-   vaxis_rotate vcross vdot vlength vnormalize vrotate defined; strings: literals, string
+   vaxis_rotate vcross vdot vlength vnormalize vrotate defined; trace(Object, Start, Dir [,
+   Normal]) (the object as the scene would hold it, traced by rt.h); strings: literals, string
    identifiers, concat. Division by zero is an error (POV-Ray warns and goes on).
    Colours: color/colour, rgb rgbf rgbt rgbft, srgb srgbf srgbt srgbft (after assumed_gamma),
    red green blue filter transmit, colour identifiers and colour arithmetic.
@@ -85,7 +90,8 @@ THE SUBSET
    and CSG, each with its own texture and no_shadow).
    Object modifiers: pigment, finish, texture, interior, material, translate, rotate (x then
    y then z, degrees, right-handed matrices), scale (a zero component becomes 1, as in
-   POV-Ray), matrix, transform (blocks, identifiers, inverse), no_shadow, inverse (inside
+   POV-Ray), matrix, transform (blocks, identifiers, inverse), no_shadow, no_image,
+   no_reflection (rt.h's RT_OBJECT_NO_IMAGE, RT_OBJECT_NO_REFLECTION), inverse (inside
    and outside swapped: a plane's other half-space; not on a union), clipped_by { objects }
    (or { bounded_by }), bounded_by (read and dropped: rt bounds each object itself, so a
    bound that holds the object changes nothing), hollow (fog reaches
@@ -115,7 +121,7 @@ THE SUBSET
    Interior: ior, fade_distance, fade_power, fade_color.
 
    Not representable in rt.h, and therefore errors: a cone with a negative radius, a torus
-   with a negative major radius, layered textures, textures per mesh triangle, backside diffuse, crand, caustics,
+   with a negative major radius, layered textures, textures per mesh triangle, backside diffuse, caustics,
    dispersion, refraction other than 1, +UA-style alpha output, normals
    (bumps), pigment_map, pigments inside a colour list, a color_map on checker, hexagon or
    brick, color_map entries out of order, warp, every other object, pattern and light
@@ -125,7 +131,8 @@ THE SUBSET
    an object's or light's photons { } and radiosity { } are skipped, they only matter with
    the global ones), media (interior and atmospheric; light media_interaction and
    media_attenuation are read), subsurface (global_settings, finish), focal blur (camera
-   aperture above 0; blur_samples, focal_point, confidence, variance, bokeh are read).
+   aperture above 0; blur_samples, focal_point, confidence, variance, bokeh are read), and
+   finish crand above 0 (POV-Ray's random graininess, different in every render of it).
 
 OUTPUT GAMMA
    pov_to_linear() turns the rendered (working-space) values into linear light as POV-Ray
