@@ -1375,7 +1375,7 @@ static void debug_vs_povray(const char *name, const char *scene, const char *mus
 
 /* trace(): points and normals on spheres, boxes, planes, cylinders and triangles under
    transforms, misses (<0,0,0> and a normal of <0,0,0>), the normal argument left out, an
-   object of an object. To 5 decimals, a -0 made 0: the last bits and which zeros are
+   object of an object, rays from the surface. To 5 decimals, a -0 made 0: the last bits and which zeros are
    negative are not compared. */
 /* A #local whose value is a macro's last words ("Q;" inside the macro's #if): the
    identifier is the caller's, and directives go on after the macro's end */
@@ -1431,6 +1431,16 @@ static void test_trace(void)
         "#declare M = <1, 1, 1>;\n"
         "#declare Obj2 = object { Obj scale 2 }\n"
         "#declare Q = trace(Obj2, <0.3, 0.2, -9>, <0, 0.1, 1>, M);\n"
+        "#debug concat(R(Q), \" \", R(M), \"\\n\")\n"
+        /* from the surface, or nearer it than 1e-4: not that surface again */
+        "#declare Sp = sphere { 0, 1 }\n"
+        "#declare Q = trace(Sp, <1, 0, 0>, <1, 0.2, 0>, M);\n"
+        "#debug concat(R(Q), \" \", R(M), \"\\n\")\n"
+        "#declare Q = trace(Sp, <1, 0, 0>, <-1, 0.2, 0>, M);\n"
+        "#debug concat(R(Q), \" \", R(M), \"\\n\")\n"
+        "#declare Q = trace(Sp, <0.99995, 0, 0>, x, M);\n"
+        "#debug concat(R(Q), \" \", R(M), \"\\n\")\n"
+        "#declare Q = trace(Sp, <0.999, 0, 0>, x, M);\n"
         "#debug concat(R(Q), \" \", R(M), \"\\n\")\n",
         "0.00000,0.00000,0.00000 0.00000,0.00000,0.00000\n");
 }

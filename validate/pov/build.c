@@ -277,8 +277,10 @@ int pv_trace_object(pv_parser *P, pv_node *n, const double o[3], const double d[
     if (!(len > 0) || len != len) return 0;
     ray.org = rt_vec((rt_real)o[0], (rt_real)o[1], (rt_real)o[2]);
     ray.dir = rt_vec((rt_real)(d[0] / len), (rt_real)(d[1] / len), (rt_real)(d[2] / len));
-    ray.tmin = 0;
-    ray.tmax = (rt_real)1e30;
+    /* POV-Ray's bounds on every intersection depth (MIN_ISECT_DEPTH, MAX_DISTANCE): a trace
+       from a point on the surface does not find that surface again */
+    ray.tmin = (rt_real)1e-4;
+    ray.tmax = (rt_real)1e7;
     if (!rt_intersect(&t->ctx, &ray, &h)) return 0;
     p[0] = h.p.x; p[1] = h.p.y; p[2] = h.p.z;
     nrm[0] = h.n.x; nrm[1] = h.n.y; nrm[2] = h.n.z;

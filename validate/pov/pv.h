@@ -472,7 +472,7 @@ typedef struct pv_emitter pv_emitter;
 void pv_build(pv_parser *P, pov_scene *out);
 int pv_material_id(pv_emitter *E, const pv_texture *tex, pv_mat texw, const pv_interior *in);
 rt_scene *pv_emitter_scene(pv_emitter *E);
-/* trace(): the first hit of the ray o + t d (t > 0) with the object, as the scene would
+/* trace(): the first hit of the ray o + t d (1e-4 < t < 1e7 along the unit d) with the object, as the scene would
    hold it; 1 and the point and the unit normal, else 0. Each object is built once. */
 int pv_trace_object(pv_parser *P, pv_node *n, const double o[3], const double d[3], double p[3], double nrm[3]);
 /* the scenes trace() built, freed (at the end of the load, or on an error) */
