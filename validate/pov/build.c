@@ -251,6 +251,7 @@ int pv_trace_object(pv_parser *P, pv_node *n, const double o[3], const double d[
     rt_ray ray;
     rt_hit h;
     double len = pv_len3(d);
+    int i;
     for (t = P->traced; t && t->n != n; t = t->next) {}
     if (!t) {
         pv_emitter E;
@@ -282,7 +283,9 @@ int pv_trace_object(pv_parser *P, pv_node *n, const double o[3], const double d[
     ray.tmin = (rt_real)1e-4;
     ray.tmax = (rt_real)1e7;
     if (!rt_intersect(&t->ctx, &ray, &h)) return 0;
-    p[0] = h.p.x; p[1] = h.p.y; p[2] = h.p.z;
+    /* as POV-Ray: the start plus the depth along the unit direction (rt.h's h.p comes from
+       the primitive, and differs in the last bits) */
+    for (i = 0; i < 3; i++) p[i] = o[i] + (double)h.t * (d[i] / len);
     nrm[0] = h.n.x; nrm[1] = h.n.y; nrm[2] = h.n.z;
     return 1;
 }
