@@ -306,7 +306,7 @@ static void test_errors(void)
     CHECK_ERR("union { julia_fractal { } }", "t.pov:1:9: 'julia_fractal' is not supported by rt");
     CHECK_ERR("difference { }", "t.pov:1:1: a difference without objects");
     CHECK_ERR("merge { sphere { 0, 1 } triangle { 0, x, y } }", "t.pov:1:25: this object is not supported inside CSG by rt (shapes, planes and CSG are)");
-    CHECK_ERR("sphere { 0, 1 finish { crand 0.1 } }", "t.pov:1:24: 'crand' is not supported by rt");
+    CHECK_ERR("sphere { 0, 1 finish { irid 0.1 } }", "t.pov:1:24: 'irid' is not supported by rt");
     CHECK_ERR("sphere { 0, 1 interior { caustics 1 } }", "t.pov:1:26: 'caustics' is not supported by rt");
     CHECK_ERR("sphere { 0, 1 finish { diffuse 0.5, 0.3 } }",
               "t.pov:1:24: backside diffuse (a second diffuse value) is not supported by rt");
@@ -337,7 +337,7 @@ static void test_errors(void)
     CHECK_ERR("#declare R = seed(1);\n#declare X = rand(R + 1);", "t.pov:2:14: Illegal random number generator (1; 1 seed() calls so far)");
     CHECK_ERR("#declare S = substr(\"abc\", 2, 5);", "t.pov:1:14: Illegal params in substr (position 2, length 5 of a string of 3)");
     CHECK_ERR("#declare A[2] = 1;", "t.pov:1:11: 'A' is not an array: declare it with array[N] first");
-    CHECK_ERR("#fopen F \"x\" read", "t.pov:1:1: '#fopen' is not supported by rt");
+    CHECK_ERR("#fopen F \"x\" read", "t.pov:1:1: #fopen: cannot open \"x\" to read");
     /* what rt.h cannot represent */
     CHECK_ERR("mesh { triangle { 0, x, y texture { pigment { rgb 1 } } } }",
               "t.pov:1:27: a texture per mesh triangle is not supported by rt");
@@ -589,6 +589,9 @@ static void test_beyond_whitted(void)
         { "camera { location -5 * z aperture 0.4 blur_samples 4, 20 focal_point 0 confidence 0.9 variance 1/128 }\nsphere { 0, 1 }",
           "t.pov:1:26: 'aperture' above 0 is focal blur, beyond a Whitted tracer; --approximate renders without it",
           "t.pov:1:26: warning: approximation: 'aperture' above 0 (focal blur, beyond a Whitted tracer) left out\n" },
+        { "sphere { 0, 1 finish { diffuse 0.7 crand 0.2 } }\nplane { y, 0 finish { crand 0.1 } }",
+          "t.pov:1:36: 'crand' is random graininess, different in every POV-Ray render, beyond a Whitted tracer; --approximate renders without it",
+          "t.pov:1:36: warning: approximation: 'crand' (random graininess, different in every POV-Ray render, beyond a Whitted tracer) left out\n" },
     };
     size_t i;
     for (i = 0; i < sizeof cases / sizeof *cases; i++) {
@@ -614,6 +617,9 @@ static void test_beyond_whitted(void)
         pov_scene ps;
         char err[512];
         if (CHECK(load("camera { aperture 0 blur_samples 10 focal_point 0 }", &ps, err, sizeof err) == 0)) pov_scene_free(&ps);
+        else printf("  %s\n", err);
+        /* nor crand 0 */
+        if (CHECK(load("sphere { 0, 1 finish { crand 0 } }", &ps, err, sizeof err) == 0)) pov_scene_free(&ps);
         else printf("  %s\n", err);
     }
 }
@@ -1442,6 +1448,229 @@ static void test_language_vs_povray(void)
     free(ref);
 }
 
+/* #fopen, #write, #read, #fclose against POV-Ray's #debug output: the file written (floats
+   as %g, vectors with a space after them, append), read back item by item with defined()
+   finding its end, and values left undefined when a #read runs past the end. The data are
+   comma-separated: without the commas POV-Ray's #read gives odd values (signs lost). */
+static const char *const fileio_scene =
+    "#version 3.7;\n"
+    "global_settings { assumed_gamma 1 }\n"
+    "#fopen F \"io.txt\" write\n"
+    "#write (F, \"\\\"ab c\\\",\", 5, \",\", 1.23456789, \",\", 1e-7, \",\", 123456789, \",\", <1,2.5,-3>, \",\", <1,2>, \",\\n\")\n"
+    "#write (F \"-7,\" 0.5)\n"
+    "#fclose F\n"
+    "#fopen F \"io.txt\" append\n"
+    "#write (F, \", <4,-5,6,7>\\n\")\n"
+    "#fclose F\n"
+    "#fopen G \"io.txt\" read\n"
+    "#declare N = 0;\n"
+    "#while (defined(G))\n"
+    "  #undef A\n"          /* POV-Ray reads no value into an identifier that holds a 2-D vector */
+    "  #read (G, A)\n"
+    "  #switch (N)\n"
+    "  #case (0) #debug concat(A, \"\\n\") #break\n"
+    "  #case (5) #debug concat(vstr(3, A, \",\", 0, 6), \"\\n\") #break\n"
+    "  #case (6) #debug concat(vstr(2, A, \",\", 0, 6), \"\\n\") #break\n"
+    "  #case (9) #debug concat(vstr(4, A, \",\", 0, 6), \"\\n\") #break\n"
+    "  #else #debug concat(str(A, 0, 9), \"\\n\")\n"
+    "  #end\n"
+    "  #declare N = N + 1;\n"
+    "#end\n"
+    "#debug concat(\"items \", str(N, 0, 0), \"\\n\")\n"
+    "#fclose G\n"
+    "#fopen H \"io.txt\" read\n"
+    "#macro R() #read (H, S, V1, V2, V3, V4, V5, V6, V7, V8, V9, V10, V11) #end\n"
+    "R()\n"
+    "#debug concat(S, \" \", str(V8, 0, 3), \" \", str(V2, 0, 3), \"\\n\")\n"
+    "#ifdef (V10) #debug \"V10 defined\\n\" #else #debug \"V10 undefined\\n\" #end\n"
+    "#ifdef (H) #debug \"H open\\n\" #else #debug \"H at its end\\n\" #end\n"
+    "#fclose H\n";
+
+static void test_fileio(void)
+{
+    char cwd[1000], path[1000], err[1024], *ref, text[4096];
+    size_t len;
+    FILE *f;
+    pov_scene ps;
+    pov_options o = pov_options_default();
+    int r;
+    write_file(tmpdir, "io.pov", fileio_scene);
+    snprintf(path, sizeof path, "%s/io.pov", tmpdir);
+    debug_text[0] = 0;
+    o.debug = debug_collect;
+    /* files are written into the working directory */
+    if (!CHECK(getcwd(cwd, sizeof cwd) != NULL && chdir(tmpdir) == 0)) return;
+    r = pov_load(path, &o, &ps, err, sizeof err);
+    f = fopen("io.txt", "rb");
+    len = f ? fread(text, 1, sizeof text - 1, f) : 0;
+    if (f) fclose(f);
+    text[len] = 0;
+    if (!CHECK(chdir(cwd) == 0)) return;
+    if (!CHECK(r == 0)) { check_note("%s", err); return; }
+    pov_scene_free(&ps);
+    /* the bytes POV-Ray 3.7.0.10 writes for these #write's */
+    if (!CHECK(strcmp(text, "\"ab c\",5,1.23457,1e-07,1.23457e+08,<1,2.5,-3> ,<1,2> ,\n-7,0.5, <4,-5,6,7>\n") == 0))
+        check_note("io.txt: %s", text);
+    CHECK(strstr(debug_text, "items 10\n") != NULL);
+    CHECK(strstr(debug_text, "V10 undefined\nH at its end\n") != NULL);
+    if (!povray_needed()) return;
+    if (!CHECK(povray_run(tmpdir, "+Iio.pov +W4 +H4 -A -F +GDio.dbg") == 0)) {
+        check_note("povray failed, see %s/povray.log", tmpdir);
+        return;
+    }
+    snprintf(path, sizeof path, "%s/io.dbg", tmpdir);
+    f = fopen(path, "rb");
+    if (!CHECK(f != NULL)) return;
+    ref = (char *)calloc(1, 65536);
+    len = fread(ref, 1, 65535, f);
+    fclose(f);
+    ref[len] = 0;
+    if (!CHECK(strcmp(debug_text, ref) == 0)) check_note("rt's #debug output:\n%s\nPOV-Ray's:\n%s", debug_text, ref);
+    free(ref);
+}
+
+/* Bad #fopen, #read and #write: errors at file:line:column; writes only into the working
+   directory */
+static void test_fileio_errors(void)
+{
+    static const struct { const char *src, *err; } cases[] = {
+        { "#fopen F \"../x.txt\" write\n", "t.pov:1:1: #fopen \"../x.txt\" write: rt writes files only into the working directory" },
+        { "#fopen F \"/tmp/x.txt\" append\n", "t.pov:1:1: #fopen \"/tmp/x.txt\" append: rt writes" },
+        { "#fopen F \"no such file.txt\" read\n", "t.pov:1:1: #fopen: cannot open \"no such file.txt\" to read" },
+        { "#fopen F \"x.txt\" wrote\n", "t.pov:1:18: expected read, write or append" },
+        { "#read (F, A)\n", "t.pov:1:8: 'F' is not an open file" },
+        { "#declare F = 1;\n#fclose F\n", "t.pov:2:9: 'F' is not a file identifier" },
+    };
+    size_t i;
+    for (i = 0; i < sizeof cases / sizeof *cases; i++) {
+        pov_scene ps;
+        char err[512];
+        check_case("%s", cases[i].src);
+        if (!CHECK(load(cases[i].src, &ps, err, sizeof err) != 0)) { pov_scene_free(&ps); continue; }
+        if (!CHECK(strstr(err, cases[i].err) == err)) check_note("got: %s", err);
+    }
+}
+
+/* #read of a bad data file: the error is at the data file's line and column */
+static void test_fileio_read_errors(void)
+{
+    char path[1000], err[1024];
+    pov_scene ps;
+    pov_options o = pov_options_default();
+    const char *scene = "#version 3.7;\n#fopen F \"bad.txt\" read\n#read (F, A, B, C)\n";
+    write_file(tmpdir, "bad.txt", "1, 2,\n  <3, 4 x\n");
+    write_file(tmpdir, "bad.pov", scene);
+    snprintf(path, sizeof path, "%s/bad.pov", tmpdir);
+    if (!CHECK(pov_load(path, &o, &ps, err, sizeof err) != 0)) { pov_scene_free(&ps); return; }
+    if (!CHECK(strstr(err, "/bad.txt:2:9: #read: expected ',' or '>' in this vector") != NULL)) check_note("got: %s", err);
+    write_file(tmpdir, "bad.txt", "\"open\n");
+    if (!CHECK(pov_load(path, &o, &ps, err, sizeof err) != 0)) { pov_scene_free(&ps); return; }
+    if (!CHECK(strstr(err, "/bad.txt:1:1: #read: expected the closing '\"' of this string") != NULL)) check_note("got: %s", err);
+}
+
+/* The #debug output of a scene, rt's against POV-Ray's (name.pov in the scratch folder) */
+static void debug_vs_povray(const char *name, const char *scene, const char *must)
+{
+    char file[200], path[1000], args[300], err[1024], *ref;
+    size_t len;
+    FILE *f;
+    pov_scene ps;
+    pov_options o = pov_options_default();
+    check_case("%s", name);
+    snprintf(file, sizeof file, "%s.pov", name);
+    write_file(tmpdir, file, scene);
+    snprintf(path, sizeof path, "%s/%s", tmpdir, file);
+    debug_text[0] = 0;
+    o.debug = debug_collect;
+    if (!CHECK(pov_load(path, &o, &ps, err, sizeof err) == 0)) { check_note("%s", err); return; }
+    pov_scene_free(&ps);
+    if (!CHECK(strstr(debug_text, must) != NULL)) check_note("rt's #debug output:\n%s", debug_text);
+    if (!povray_needed()) return;
+    snprintf(args, sizeof args, "+I%s +W4 +H4 -A -F +GD%s.dbg", file, name);
+    if (!CHECK(povray_run(tmpdir, args) == 0)) { check_note("povray failed, see %s/povray.log", tmpdir); return; }
+    snprintf(path, sizeof path, "%s/%s.dbg", tmpdir, name);
+    f = fopen(path, "rb");
+    if (!CHECK(f != NULL)) return;
+    ref = (char *)calloc(1, 65536);
+    len = fread(ref, 1, 65535, f);
+    fclose(f);
+    ref[len] = 0;
+    if (!CHECK(strcmp(debug_text, ref) == 0)) check_note("rt's #debug output:\n%s\nPOV-Ray's:\n%s", debug_text, ref);
+    free(ref);
+}
+
+/* trace(): points and normals on spheres, boxes, planes, cylinders and triangles under
+   transforms, misses (<0,0,0> and a normal of <0,0,0>), the normal argument left out, an
+   object of an object, rays from the surface. To 5 decimals, a -0 made 0: the last bits and which zeros are
+   negative are not compared. */
+/* A #local whose value is a macro's last words ("Q;" inside the macro's #if): the
+   identifier is the caller's, and directives go on after the macro's end */
+static void test_macro_value_end(void)
+{
+    debug_vs_povray("macro_value",
+        "#version 3.7;\n"
+        "global_settings { assumed_gamma 1 }\n"
+        "#macro F(A) #local Q = A * 3; #if (A > 0) Q; #else -1; #end #end\n"
+        "#macro G(A)\n"
+        "  #local V = F(A)\n"
+        "  #if (V = 6) #local W = V + 1; #else #local W = 0; #end\n"
+        "  #debug concat(str(V, 0, 0), \" \", str(W, 0, 0), \"\\n\")\n"
+        "#end\n"
+        "G(2)\n"
+        "G(-2)\n"
+        "#declare D = F(5)\n"
+        "#declare E = D + 1;\n"
+        "#debug concat(str(E, 0, 0), \"\\n\")\n",
+        "6 7\n-1 0\n16\n");
+}
+
+static void test_trace(void)
+{
+    debug_vs_povray("trace",
+        "#version 3.7;\n"
+        "global_settings { assumed_gamma 1 }\n"
+        "#declare Obj = union {\n"
+        "  sphere { <0, 0, 0>, 1 scale <1, 2, 1> translate <0.5, 0, 0> }\n"
+        "  box { <-3, -0.5, -0.5>, <-2, 0.5, 0.5> rotate 30*z }\n"
+        "  plane { y, -3 }\n"
+        "  cylinder { <3, -1, 0>, <3, 1, 0>, 0.5 }\n"
+        "  triangle { <-1, 3, -1>, <1, 3, -1>, <0, 3, 1> }\n"
+        "  rotate 10*y\n"
+        "}\n"
+        "#macro R(V) vstr(3, <floor(V.x * 1e5 + 0.5), floor(V.y * 1e5 + 0.5), floor(V.z * 1e5 + 0.5)> / 1e5 + 0, \",\", 0, 5) #end\n"
+        "#macro T(O, D)\n"
+        "  #local N = <9, 9, 9>;\n"
+        "  #local P = trace(Obj, O, D, N);\n"
+        "  #debug concat(R(P), \" \", R(N), \"\\n\")\n"
+        "#end\n"
+        "T(<0.5, 0, -5>, z)\n"
+        "T(<0.7, 0.3, -5>, <0.1, 0.05, 1>)\n"
+        "T(<-2.5, 0, -5>, z)\n"
+        "T(<-2.5, 5, 0>, -y)\n"
+        "T(<3.2, 5, 0.1>, -y)\n"
+        "T(<3, 0, -5>, z)\n"
+        "T(<0.1, 5, -0.2>, -y)\n"
+        "T(<0, 5, 0>, y)\n"
+        "T(<20, 5, 0>, -y)\n"
+        "#declare Q = trace(Obj, <0, 0, -5>, z);\n"
+        "#debug concat(R(Q), \"\\n\")\n"
+        "#declare M = <1, 1, 1>;\n"
+        "#declare Obj2 = object { Obj scale 2 }\n"
+        "#declare Q = trace(Obj2, <0.3, 0.2, -9>, <0, 0.1, 1>, M);\n"
+        "#debug concat(R(Q), \" \", R(M), \"\\n\")\n"
+        /* from the surface, or nearer it than 1e-4: not that surface again */
+        "#declare Sp = sphere { 0, 1 }\n"
+        "#declare Q = trace(Sp, <1, 0, 0>, <1, 0.2, 0>, M);\n"
+        "#debug concat(R(Q), \" \", R(M), \"\\n\")\n"
+        "#declare Q = trace(Sp, <1, 0, 0>, <-1, 0.2, 0>, M);\n"
+        "#debug concat(R(Q), \" \", R(M), \"\\n\")\n"
+        "#declare Q = trace(Sp, <0.99995, 0, 0>, x, M);\n"
+        "#debug concat(R(Q), \" \", R(M), \"\\n\")\n"
+        "#declare Q = trace(Sp, <0.999, 0, 0>, x, M);\n"
+        "#debug concat(R(Q), \" \", R(M), \"\\n\")\n",
+        "0.00000,0.00000,0.00000 0.00000,0.00000,0.00000\n");
+}
+
 /* clock and the other animation keywords come from the options */
 static void test_clock(void)
 {
@@ -1527,6 +1756,20 @@ static void test_against_povray(void)
         "sphere { < 0.0, 1.3, 1.5>, 0.55 pigment { rgb 0.1 } finish { reflection { 0.05, 0.9 falloff 3 exponent 0.6 metallic 0.4 } } }\n"
         "sphere { < 1.2, 1.3, 1.5>, 0.55 pigment { rgb <0.9, 0.7, 0.2> } finish { reflection 0.6 reflection_exponent 2 roughness 0 specular 0.2 } }\n"
         "sphere { < 2.4, 1.3, 1.5>, 0.55 pigment { rgbt <1, 0.9, 0.8, 0.8> } finish { reflection { 0.1, 0.9 fresnel on } conserve_energy ior 1.45 phong 1 } }\n",
+        48, 36);
+    /* no_image: casts a shadow and is seen in the mirror, not by the camera nor through the
+       glass; no_reflection: seen, but not in the mirror; also handed down by a union and on
+       the parts of a CSG */
+    compare_with_povray("no_image, no_reflection", HEAD CAM LIGHT
+        "background { rgb <0.3, 0.4, 0.5> }\n"
+        "plane { y, -1.03 pigment { checker rgb 0.8, rgb 0.3 scale 0.9 } }\n"
+        "plane { -z, -3.1 pigment { rgb 0.2 } finish { reflection 0.8 } }\n"
+        "sphere { <-1.6, 0.1, 0.4>, 0.6 pigment { rgb <0.9, 0.3, 0.2> } no_image }\n"
+        "sphere { <-0.3, 0.1, 0.4>, 0.6 pigment { rgb <0.2, 0.9, 0.3> } no_reflection }\n"
+        "union { sphere { <1.0, 0.1, 0.4>, 0.5 } box { <1.6, -0.5, 0>, <2.4, 0.5, 0.8> } pigment { rgb <0.9, 0.8, 0.2> } no_image }\n"
+        "difference { box { <-0.6, 1.1, 1>, <0.6, 2.1, 1.6> } sphere { <0, 1.6, 1>, 0.4 no_reflection } pigment { rgb <0.3, 0.5, 0.9> } }\n"
+        "sphere { <1.5, 1.6, -1.2>, 0.45 pigment { rgbf <1, 1, 1, 0.9> } interior { ior 1.3 } }\n"
+        "sphere { <1.6, 1.6, 0.5>, 0.4 pigment { rgb <0.9, 0.2, 0.9> } no_image }\n",
         48, 36);
     compare_with_povray("interiors and lights", HEAD CAM
         "global_settings { max_trace_level 9 adc_bailout 0.02 ambient_light rgb <0.8, 0.9, 1> }\n"
@@ -1617,6 +1860,7 @@ static void test_fuzz_corpus(void)
         if (e->d_name[0] == '.') continue;
         snprintf(path, sizeof path, "tests/fuzz/corpus/%s", e->d_name);
         o.max_primitives = 20000;
+        o.no_file_writes = 1;
         files++;
         if (pov_load(path, &o, &ps, err, sizeof err) == 0) {
             float fb[4 * 3 * 3];
@@ -1664,6 +1908,11 @@ int main(int argc, char **argv)
     RUN(test_fuzz_corpus);
     RUN(test_against_povray);
     RUN(test_language_vs_povray);
+    RUN(test_fileio);
+    RUN(test_fileio_errors);
+    RUN(test_fileio_read_errors);
+    RUN(test_trace);
+    RUN(test_macro_value_end);
     RUN(test_clock);
     {
         char cmd[800];

@@ -398,6 +398,10 @@ static void pv_declare(pv_parser *P, int local, const pv_pos *decl)
         }
     } else pv_optional_semicolon(P);
     P->ok_decl = 1;
+    /* a value that ended inside the macro it called: past that macro's end, directives are
+       allowed again */
+    for (scope++; scope < P->nsrc; scope++)
+        if (P->src[scope]->macro) P->src[scope]->ok_decl = 1;
 }
 
 /* A value of any type (the right side of #declare, a macro argument, an array element). */
@@ -605,7 +609,10 @@ void pv_directive(pv_parser *P)
     case D_break:
         pv_break(P, &d.pos);
         return;
-    case D_fopen: case D_fclose: case D_read: case D_write: case D_render: case D_statistics:
+    case D_fopen: case D_fclose: case D_read: case D_write:
+        pv_file_directive(P, &d);
+        return;
+    case D_render: case D_statistics:
         pv_unsupported_directive(P, &d);
     }
     if (!P->ok_decl) pv_fail(P, &d.pos, "#%s is not allowed inside an expression", name);

@@ -201,9 +201,10 @@ void pv_value_copy(pv_parser *P, pv_sym *to, const pv_sym *from)
 
 static const char *pv_type_name(const pv_sym *v)
 {
-    static const char *const names[S_DEFERRED + 1] = { "", "float", "string", "pigment", "finish",
+    static const char *const names[] = { "", "float", "string", "pigment", "finish",
         "texture", "interior", "material", "transform", "object", "macro", "color_map", "array",
-        "sky_sphere", "normal", "camera", "deferred" };
+        "sky_sphere", "normal", "camera", "file", "deferred" };
+    (void)sizeof(char[sizeof names / sizeof *names == S_DEFERRED + 1 ? 1 : -1]);   /* one name a kind */
     if (v->type == S_NUM) return v->num.n == 1 ? "float" : v->num.n == 5 ? "colour" : "vector";
     return names[v->type];
 }

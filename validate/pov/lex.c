@@ -23,31 +23,29 @@ static const char *const pv_keyword_names[] = {
 
 static const char *const pv_unsupported_words[] = {
     "aa_level", "aa_threshold", "absorption", "all_intersections", "alpha", "altitude",
-    "always_sample", "anisotropy", "aoi", "append", "arc_angle", "ascii", "autostop",
-    "b_spline", "bicubic_patch", "black_hole", "bounded_by", "brightness", "bump_map",
-    "charset", "clipped_by", "collect", "composite", "contained_by", "count", "crand", "cube",
-    "cutaway_textures", "datetime", "density", "density_file", "density_map", "deprecated",
-    "df3", "difference", "dist_exp", "distance_maximum", "double_illuminate", "dtag",
-    "eccentricity", "error_bound", "evaluate", "expand_thresholds", "exterior", "extinction",
-    "falloff_angle", "flatness", "flip", "function", "gather", "global", "global_lights",
-    "gray_threshold", "height_field", "hf_gray_16", "hypercomplex", "image_pattern",
-    "importance", "inside", "inside_vector", "interior_texture", "intersection", "intervals",
-    "irid", "irid_wavelength", "isosurface", "julia", "julia_fractal", "lathe", "light_group",
-    "load_file", "low_error_factor", "magnet", "major_radius", "mandel", "material_map",
-    "max_extent", "max_gradient", "max_intersections", "max_iteration", "max_sample",
-    "max_trace", "maximum_reuse", "merge", "mesh_camera", "method", "min_extent",
-    "minimum_reuse", "mm_per_unit", "natural_spline", "nearest_count", "no_image",
-    "no_reflection", "now", "number_of_sides", "number_of_tiles", "orientation", "ovus",
-    "parametric", "pass_through", "pattern", "pavement", "pigment_pattern", "polynomial",
-    "precision", "precompute", "pretrace_end", "pretrace_start", "prod", "pwr", "quaternion",
-    "rainbow", "ratio", "reciprocal", "recursion_limit", "repeat", "samples", "save_file",
-    "sblue", "scattering", "sgreen", "sint16be", "sint16le", "sint32be", "sint32le", "sint8",
-    "slice", "slope", "smooth", "sor", "spacing", "sphere_sweep", "spiral1", "spiral2",
-    "spline", "square", "sred", "steps", "sum", "superellipsoid", "target", "texture_list",
-    "thickness", "tile2", "tiles", "tiling", "tolerance", "toroidal", "trace", "translucency",
-    "triangular", "type", "u_steps", "uint16be", "uint16le", "uint8", "use_alpha", "utf8",
-    "uv_indices", "uv_mapping", "uv_vectors", "v_steps", "vturbulence", "warp", "water_level",
-    "width", "xyz",
+    "always_sample", "anisotropy", "aoi", "arc_angle", "ascii", "autostop", "b_spline",
+    "bicubic_patch", "black_hole", "bounded_by", "brightness", "bump_map", "charset",
+    "clipped_by", "collect", "composite", "contained_by", "count", "cube", "cutaway_textures",
+    "datetime", "density", "density_file", "density_map", "deprecated", "df3", "difference",
+    "dist_exp", "distance_maximum", "double_illuminate", "dtag", "eccentricity", "error_bound",
+    "evaluate", "expand_thresholds", "exterior", "extinction", "falloff_angle", "flatness",
+    "flip", "function", "gather", "global", "global_lights", "gray_threshold", "height_field",
+    "hf_gray_16", "hypercomplex", "image_pattern", "importance", "inside", "inside_vector",
+    "interior_texture", "intersection", "intervals", "irid", "irid_wavelength", "isosurface",
+    "julia", "julia_fractal", "lathe", "light_group", "load_file", "low_error_factor", "magnet",
+    "major_radius", "mandel", "material_map", "max_extent", "max_gradient", "max_intersections",
+    "max_iteration", "max_sample", "max_trace", "maximum_reuse", "merge", "mesh_camera",
+    "method", "min_extent", "minimum_reuse", "mm_per_unit", "natural_spline", "nearest_count",
+    "now", "number_of_sides", "number_of_tiles", "orientation", "ovus", "parametric",
+    "pass_through", "pattern", "pavement", "pigment_pattern", "polynomial", "precision",
+    "precompute", "pretrace_end", "pretrace_start", "prod", "pwr", "quaternion", "rainbow",
+    "ratio", "reciprocal", "recursion_limit", "repeat", "samples", "save_file", "sblue",
+    "scattering", "sgreen", "sint16be", "sint16le", "sint32be", "sint32le", "sint8", "slice",
+    "slope", "smooth", "sor", "spacing", "sphere_sweep", "spiral1", "spiral2", "spline",
+    "square", "sred", "steps", "sum", "superellipsoid", "target", "texture_list", "thickness",
+    "tile2", "tiles", "tiling", "tolerance", "toroidal", "translucency", "triangular", "type",
+    "u_steps", "uint16be", "uint16le", "uint8", "use_alpha", "utf8", "uv_indices", "uv_mapping",
+    "uv_vectors", "v_steps", "vturbulence", "warp", "water_level", "width", "xyz",
 };
 /* directive names, reserved outside directives too */
 static const char *const pv_directive_words[] = {
@@ -361,13 +359,14 @@ void pv_lex(pv_parser *P, pv_tok *t)
 /* What a token is, for messages. */
 static const char *pv_describe(pv_parser *P, const pv_tok *t, char *buf, size_t n)
 {
-    static const char *const kinds[S_DEFERRED + 1] = {
+    static const char *const kinds[] = {
         "", "identifier", "string identifier", "pigment identifier", "finish identifier",
         "texture identifier", "interior identifier", "material identifier",
         "transform identifier", "object identifier", "macro", "color_map identifier",
         "array identifier", "sky_sphere identifier", "normal identifier", "camera identifier",
-        "identifier"
+        "file identifier", "identifier"
     };
+    (void)sizeof(char[sizeof kinds / sizeof *kinds == S_DEFERRED + 1 ? 1 : -1]);   /* one name a kind */
     switch (t->type) {
     case TK_EOF: snprintf(buf, n, "end of file"); break;
     case TK_NUM: snprintf(buf, n, "'%.*s'", (int)(t->len > 40 ? 40 : t->len), t->s); break;

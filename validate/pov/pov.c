@@ -77,6 +77,7 @@ void pv_beyond(pv_parser *P, const pv_pos *pos, int feature)
         { "'media'", "participating media" },
         { "'subsurface'", "subsurface scattering" },
         { "'aperture' above 0", "focal blur" },
+        { "'crand'", "random graininess, different in every POV-Ray render" },
     };
     char reason[256];
     if (!P->opt.approximate) {
@@ -233,6 +234,7 @@ static int pv_load(const char *name, const char *text, size_t len, int from_file
     P->jbp = &P->jb;
     if (setjmp(P->jb)) {
         if (P->scene) rt_scene_destroy(P->scene);
+        pv_traced_free(P);
         pv_keep_free(P->kept);
         pv_free_all(P);
         free(P);
@@ -264,6 +266,8 @@ static int pv_load(const char *name, const char *text, size_t len, int from_file
         P->main_dir = P->src[0]->dir;
     }
     pv_frame(P);
+    pv_traced_free(P);
+    pv_files_close(P);
     pv_build(P, out);
     pv_free_all(P);
     free(P);

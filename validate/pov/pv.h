@@ -68,6 +68,10 @@ enum {
     X(aperture) X(blur_samples) X(bokeh) X(confidence) X(focal_point) X(media) \
     X(photons) X(radiosity) X(subsurface) X(variance)
 
+/* file I/O (fileio.c; read and write are directive words); object modifiers (object.c) */
+#define PV_KEYWORDS_LANG3(X) X(append) X(no_image) X(no_reflection) X(trace) \
+    X(crand) /* finish (texture.c): left out (pv_beyond) */
+
 /* shapes.c */
 #define PV_KEYWORDS_SHAPES(X) X(box) X(cone) X(disc) X(open) X(quadric) X(sturm) X(torus)
 
@@ -123,7 +127,7 @@ enum {
     PV_KEYWORDS_LIGHTS(X) PV_KEYWORDS_PATTERN(X) PV_KEYWORDS_LANG(X) PV_KEYWORDS_BEYOND(X) \
     PV_KEYWORDS_SHAPES(X) PV_KEYWORDS_CSG(X) PV_KEYWORDS_SKY(X) PV_KEYWORDS_IMAGE(X) \
     PV_KEYWORDS_NORMAL(X) PV_KEYWORDS_MAPS(X) PV_KEYWORDS_POLY(X) PV_KEYWORDS_BLOB(X) \
-    PV_KEYWORDS_OUTLINE(X)
+    PV_KEYWORDS_OUTLINE(X) PV_KEYWORDS_LANG3(X)
 
 enum {
     K_NONE = 0,
@@ -282,6 +286,7 @@ enum { S_NUM = 1, S_STR, S_PIGMENT, S_FINISH, S_TEXTURE, S_INTERIOR, S_MATERIAL,
        S_COLOR_MAP /* pigment.c */, S_ARRAY /* lang.c */, S_SKY /* sky.c */,
        S_NORMAL /* normal.c */,
        S_CAMERA /* scene.c */,
+       S_FILE /* fileio.c: an open file */,
        S_DEFERRED };               /* a declaration rt could not read: an error where used (pv_deferred) */
 
 /* Why a #declare or #local could not be read, kept until the identifier is used */
@@ -292,7 +297,7 @@ typedef struct pv_deferred {
 
 /* The features beyond a Whitted tracer (pv_beyond) */
 enum { PV_BEYOND_RADIOSITY, PV_BEYOND_PHOTONS, PV_BEYOND_MEDIA, PV_BEYOND_SUBSURFACE,
-       PV_BEYOND_FOCAL_BLUR, PV_BEYOND_COUNT };
+       PV_BEYOND_FOCAL_BLUR, PV_BEYOND_CRAND, PV_BEYOND_COUNT };
 typedef struct pv_sym {
     struct pv_sym *next;           /* in its hash bucket */
     struct pv_sym *scope_next;     /* in its scope */
@@ -382,6 +387,8 @@ typedef struct pv_parser {
     struct pv_normals *normals;    /* normal.c: the normal programs built */
     void *kept;                    /* pv_keep's blocks: the scene's, freed with it */
     void *sky;                     /* sky.c: the scene's sky_sphere, or NULL */
+    void *files;                   /* fileio.c: the files #fopen opened */
+    struct pv_traced *traced;      /* build.c: the objects trace() built, each a scene */
 } pv_parser;
 
 /* ---- the functions the files share, by file ---- */
@@ -530,6 +537,11 @@ void pv_directive(pv_parser *P);
 int pv_rvalue(pv_parser *P, pv_sym *out);
 int pv_skip(pv_parser *P, int to_end, const pv_pos *start, const char *what);
 
+/* fileio.c: #fopen, #fclose, #read, #write (0: d is another directive); the files still
+   open to write, written at the end of the scene */
+int pv_file_directive(pv_parser *P, const pv_tok *d);
+void pv_files_close(pv_parser *P);
+
 /* lang.c: macros and arrays */
 void pv_macro_define(pv_parser *P, const pv_pos *at);
 int pv_ident_hook(pv_parser *P);
@@ -574,6 +586,11 @@ typedef struct pv_emitter pv_emitter;
 void pv_build(pv_parser *P, pov_scene *out);
 int pv_material_id(pv_emitter *E, const pv_texture *tex, pv_mat texw, const pv_interior *in);
 rt_scene *pv_emitter_scene(pv_emitter *E);
+/* trace(): the first hit of the ray o + t d (1e-4 < t < 1e7 along the unit d) with the object, as the scene would
+   hold it; 1 and the point and the unit normal, else 0. Each object is built once. */
+int pv_trace_object(pv_parser *P, pv_node *n, const double o[3], const double d[3], double p[3], double nrm[3]);
+/* the scenes trace() built, freed (at the end of the load, or on an error) */
+void pv_traced_free(pv_parser *P);
 pv_parser *pv_emitter_parser(pv_emitter *E);
 
 /* csg.c: intersection, difference, merge, clipped_by, bounded_by, box; CSG to rt_csg.h */
