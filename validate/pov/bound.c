@@ -51,7 +51,10 @@ void pv_bound_wrap(pv_parser *P, const pv_node *n, pv_mat m, rt_user_desc *d)
     pv_bounded *b;
     const pv_node *bn = n->bound;
     size_t i;
-    if (!bn) return;
+    /* only around what rt cannot bound itself (a poly, a quartic, their CSG): a bound smaller
+       than a bounded object showed where POV-Ray's own bound test and rt's differ (tests/
+       test_rt_cli.c's clipped sphere), and rt bounds such an object exactly anyway */
+    if (!bn || !d->unbounded) return;
     for (i = 0; i < bn->nkids; i++)
         if (!pv_is_shape(bn->kids[i])) return;   /* not a shape: dropped, as a bound that holds its object */
     b = (pv_bounded *)pv_keep(P, sizeof *b);
