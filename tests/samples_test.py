@@ -22,7 +22,7 @@ sys.path.insert(0, os.path.join(ROOT, "validate", "harness"))
 import samples  # noqa: E402
 
 # one that renders and matches at 64x48, one rejected, one POV-Ray cannot parse, one beyond Whitted (rendered as an approximation)
-SCENES = "interior/atten1,objects/blob1a,portfolio/__empty,interior/media/media1"
+SCENES = "interior/atten1,objects/fractal2,portfolio/__empty,interior/media/media1"
 count = failed = 0
 
 
@@ -136,6 +136,7 @@ def strip(rec):
             r[who].pop(k, None)
         r[who].pop("stderr", None)      # POV-Ray's statistics hold times
     r.pop("speedup", None)
+    r.pop("speed", None)                # the speed pass: its size follows POV-Ray's first time
     if "ladder" in r:
         r["ladder"] = {k: [p[1] for p in r["ladder"][k]] for k in ("curve_pov", "curve_rt")}
     return r
@@ -167,7 +168,7 @@ def end_to_end(rt, imgcmp):
             return
         outcomes = {r["scene"]: r["outcome"] for r in w["scenes"]}
         print("samples_test: outcomes " + ", ".join(f"{k} {v}" for k, v in sorted(outcomes.items())))
-        check(f"outcomes {outcomes}", outcomes == {"interior/atten1": "matches", "objects/blob1a": "rejected",
+        check(f"outcomes {outcomes}", outcomes == {"interior/atten1": "matches", "objects/fractal2": "rejected",
                                                    "portfolio/__empty": "povray-failed",
                                                    "interior/media/media1": "approximation"})
         check("atten1 has its error-against-time ladder",

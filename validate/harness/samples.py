@@ -83,7 +83,7 @@ BEYOND = {"radiosity": "radiosity", "photons": "photons", "media": "media",
 # The options both renderers get: the statistics stay on (the trace times), the rest is quiet.
 OPTIONS = ["-D", "-V", "-UA", "-GD", "-GR", "-GW"]
 SAME_GATES = ("same_min_frac_within_half_step", "same_max_frac_flip_above_half")
-TIMING_KEYS = ("wall_s", "trace_s", "parse_s", "ladder_times_s")
+TIMING_KEYS = ("wall_s", "trace_s", "trace_cpu_s", "parse_s", "ladder_times_s")
 LIBRARY = "/usr/share/povray-3.7/include"
 
 RT_ERROR = re.compile(r"^rt: (?P<loc>[^:\n]+:\d+:\d+): (?P<msg>.*)$", re.M)
