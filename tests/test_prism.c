@@ -26,6 +26,8 @@
 #define TOL 1e-8
 #endif
 #define NS 400                     /* reference samples per segment */
+/* make check (RT_TEST_QUICK set) asks a tenth of the rays and points: the reference is slow */
+static int quick_(void) { const char *q = getenv("RT_TEST_QUICK"); return q && *q; }
 
 static unsigned long long rng_state = 0x2545f4914f6cdd1dull;
 static double rnd(void)
@@ -314,7 +316,8 @@ static void test_hits(pcase *c)
     int ray, hits = 0, rays_hit = 0, bad_surf = 0, bad_norm = 0, bad_enter = 0, bad_order = 0, bad_gap = 0;
     int flat = c->pieces[0].h1 == c->pieces[0].h2;
     double worst = 0;
-    for (ray = 0; ray < 3000; ray++) {
+    int nrays = quick_() ? 300 : 3000;
+    for (ray = 0; ray < nrays; ray++) {
         double o[3], d[3], dl;
         rt_ray r;
         rt_user_hit h[64];
@@ -388,8 +391,8 @@ static void test_hits(pcase *c)
             }
         }
     }
-    printf("%s: %d of 3000 rays hit, %d hits; worst distance from the surface %.3g\n", c->name, rays_hit, hits, worst);
-    CHECK(rays_hit > 300);
+    printf("%s: %d of %d rays hit, %d hits; worst distance from the surface %.3g\n", c->name, rays_hit, nrays, hits, worst);
+    CHECK(rays_hit > nrays / 10);
     CHECK_INT(bad_surf, 0);
     CHECK_INT(bad_norm, 0);
     CHECK_INT(bad_order, 0);
@@ -401,7 +404,8 @@ static void test_hits(pcase *c)
 static void test_inside(pcase *c)
 {
     int i, bad = 0, in = 0, judged = 0;
-    for (i = 0; i < 20000; i++) {
+    int npts = quick_() ? 2000 : 20000;
+    for (i = 0; i < npts; i++) {
         double p[3];
         int cap, which;
         rt_vec3 pr;
@@ -414,7 +418,7 @@ static void test_inside(pcase *c)
         if (rt_shape_inside(&c->shape, pr) != ref_inside(c, p)) bad++;
     }
     printf("%s: %d points judged, %d inside\n", c->name, judged, in);
-    if (c->pieces[0].h1 < c->pieces[0].h2) CHECK(in > 200);
+    if (c->pieces[0].h1 < c->pieces[0].h2) CHECK(in > npts / 100);
     CHECK_INT(bad, 0);
 }
 
