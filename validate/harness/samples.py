@@ -356,6 +356,9 @@ def run_scene(args, scene, gates, workroot):
                         os.path.join(work, "pov"), args.timeout, args.threads)
     rec["rt"] = render("rt", args.rt, rendered or scene_file, libdir, "rt.exr", w, h, ["-A", *RT_OPTIONS],
                        os.path.join(work, "rt"), args.timeout, args.threads)
+    if rendered:                       # the messages name the scene, not its copy (same lines)
+        for who in ("pov", "rt"):
+            rec[who]["stderr"] = rec[who]["stderr"].replace(rendered, scene_file)
     pov_exr, rt_exr = os.path.join(work, "pov", "pov.exr"), os.path.join(work, "rt", "rt.exr")
     try:
         if rec["pov"]["image"] and rec["rt"]["image"]:
