@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 /* build/rt is the same binary in every configuration: its comparisons run in one (gcc) */
 #if defined(RT_FLOAT) || defined(__cplusplus) || defined(__clang__) || defined(__SANITIZE_ADDRESS__) || \
@@ -66,6 +67,33 @@ RT_RUN_UNUSED static float *read_image(const char *name, int *w, int *h)
     snprintf(path, sizeof path, "%s/%s", tmpdir, name);
     if (rt_image_read(path, &img, w, h, &e) != RT_IMAGE_OK) { printf("  %s\n", e.message); return NULL; }
     return img;
+}
+
+/* The set-up of a test's main: rt_bin (RT_BIN, else build/rt under the working directory),
+   which must exist, and the scratch folder tmpdir ($TMPDIR/rt_test_<name>_XXXXXX). 0, with a
+   failed check, where either is missing. */
+RT_RUN_UNUSED static int rt_run_begin(const char *name)
+{
+    const char *t = getenv("TMPDIR"), *bin = getenv("RT_BIN");
+    char cwd[800];
+    if (!CHECK(getcwd(cwd, sizeof cwd) != NULL)) return 0;
+    if (bin && *bin) snprintf(rt_bin, sizeof rt_bin, "%s", bin);
+    else snprintf(rt_bin, sizeof rt_bin, "%s/build/rt", cwd);
+    if (!check_listing() && access(rt_bin, X_OK) != 0) {
+        printf("FAIL: %s is missing (make build/rt)\n", rt_bin);
+        CHECK(0);
+        return 0;
+    }
+    snprintf(tmpdir, sizeof tmpdir, "%s/rt_test_%s_XXXXXX", t && *t ? t : "/tmp", name);
+    return CHECK(mkdtemp(tmpdir) != NULL);
+}
+
+/* removes the scratch folder */
+RT_RUN_UNUSED static void rt_run_end(void)
+{
+    char cmd[800];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir);
+    CHECK(system(cmd) == 0);
 }
 
 #endif

@@ -207,19 +207,8 @@ static void test_errors(void)
 
 int main(int argc, char **argv)
 {
-    const char *t = getenv("TMPDIR"), *bin = getenv("RT_BIN");
-    char cwd[800];
     check_init(argc, argv);
-    if (!getcwd(cwd, sizeof cwd)) return 1;
-    if (bin && *bin) snprintf(rt_bin, sizeof rt_bin, "%s", bin);
-    else snprintf(rt_bin, sizeof rt_bin, "%s/build/rt", cwd);
-    if (!check_listing() && access(rt_bin, X_OK) != 0) {
-        printf("FAIL: %s is missing (make build/rt)\n", rt_bin);
-        CHECK(0);
-        return check_summary("lights");
-    }
-    snprintf(tmpdir, sizeof tmpdir, "%s/rt_test_lights_XXXXXX", t && *t ? t : "/tmp");
-    if (!CHECK(mkdtemp(tmpdir) != NULL)) return check_summary("lights");
+    if (!rt_run_begin("lights")) return check_summary("lights");
     RUN(test_errors);
     RUN(test_area_jitter);
     if (!COMPARE_HERE) {
@@ -229,10 +218,6 @@ int main(int argc, char **argv)
         RUN(test_area_lights);
         RUN(test_fog);
     }
-    {
-        char cmd[800];
-        snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir);
-        CHECK(system(cmd) == 0);
-    }
+    rt_run_end();
     return check_summary("lights");
 }

@@ -199,31 +199,16 @@ static void test_image_errors(void)
 
 int main(int argc, char **argv)
 {
-    const char *t = getenv("TMPDIR"), *bin = getenv("RT_BIN");
-    char cwd[800];
     size_t i;
     check_init(argc, argv);
-    if (!getcwd(cwd, sizeof cwd)) return 1;
-    if (bin && *bin) snprintf(rt_bin, sizeof rt_bin, "%s", bin);
-    else snprintf(rt_bin, sizeof rt_bin, "%s/build/rt", cwd);
     if (!COMPARE_HERE) {
         printf("the comparisons with POV-Ray run in the gcc configuration only\n");
         return check_summary("pov_image");
     }
-    if (!check_listing() && access(rt_bin, X_OK) != 0) {
-        printf("FAIL: %s is missing (make build/rt)\n", rt_bin);
-        CHECK(0);
-        return check_summary("pov_image");
-    }
-    snprintf(tmpdir, sizeof tmpdir, "%s/rt_test_image_XXXXXX", t && *t ? t : "/tmp");
-    if (!CHECK(mkdtemp(tmpdir) != NULL)) return check_summary("pov_image");
+    if (!rt_run_begin("image")) return check_summary("pov_image");
     for (i = 0; i < sizeof files / sizeof *files; i++) write_png(&files[i]);
     RUN(test_image_errors);
     RUN(test_image_vs_povray);
-    {
-        char cmd[800];
-        snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir);
-        CHECK(system(cmd) == 0);
-    }
+    rt_run_end();
     return check_summary("pov_image");
 }

@@ -165,29 +165,14 @@ static void test_shapes_vs_povray(void)
 
 int main(int argc, char **argv)
 {
-    const char *t = getenv("TMPDIR"), *bin = getenv("RT_BIN");
-    char cwd[800];
     check_init(argc, argv);
-    if (!getcwd(cwd, sizeof cwd)) return 1;
-    if (bin && *bin) snprintf(rt_bin, sizeof rt_bin, "%s", bin);
-    else snprintf(rt_bin, sizeof rt_bin, "%s/build/rt", cwd);
     if (!COMPARE_HERE) {
         /* they test build/rt, which is the same program whatever this test was compiled with */
         printf("the comparisons with POV-Ray run in the gcc configuration only\n");
         return check_summary("pov_shapes");
     }
-    if (!check_listing() && access(rt_bin, X_OK) != 0) {
-        printf("FAIL: %s is missing (make build/rt)\n", rt_bin);
-        CHECK(0);
-        return check_summary("pov_shapes");
-    }
-    snprintf(tmpdir, sizeof tmpdir, "%s/rt_test_shapes_XXXXXX", t && *t ? t : "/tmp");
-    if (!CHECK(mkdtemp(tmpdir) != NULL)) return check_summary("pov_shapes");
+    if (!rt_run_begin("shapes")) return check_summary("pov_shapes");
     RUN(test_shapes_vs_povray);
-    {
-        char cmd[800];
-        snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir);
-        CHECK(system(cmd) == 0);
-    }
+    rt_run_end();
     return check_summary("pov_shapes");
 }

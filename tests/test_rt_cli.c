@@ -857,19 +857,8 @@ static void test_ray_tree(void)
 
 int main(int argc, char **argv)
 {
-    const char *t = getenv("TMPDIR"), *bin = getenv("RT_BIN");
-    char cwd[800];
     check_init(argc, argv);
-    if (!getcwd(cwd, sizeof cwd)) return 1;
-    if (bin && *bin) snprintf(rt_bin, sizeof rt_bin, "%s", bin);
-    else snprintf(rt_bin, sizeof rt_bin, "%s/build/rt", cwd);
-    if (!check_listing() && access(rt_bin, X_OK) != 0) {
-        printf("FAIL: %s is missing (make build/rt)\n", rt_bin);
-        CHECK(0);
-        return check_summary("rt_cli");
-    }
-    snprintf(tmpdir, sizeof tmpdir, "%s/rt_test_cli_XXXXXX", t && *t ? t : "/tmp");
-    if (!CHECK(mkdtemp(tmpdir) != NULL)) return check_summary("rt_cli");
+    if (!rt_run_begin("cli")) return check_summary("rt_cli");
     RUN(test_options);
     RUN(test_aa_values);
     RUN(test_killed);
@@ -883,10 +872,6 @@ int main(int argc, char **argv)
         RUN(test_patterns);
         RUN(test_csg);
     }
-    {
-        char cmd[800];
-        snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir);
-        CHECK(system(cmd) == 0);
-    }
+    rt_run_end();
     return check_summary("rt_cli");
 }
