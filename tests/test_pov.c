@@ -622,6 +622,33 @@ static void test_beyond_whitted(void)
         if (CHECK(load("sphere { 0, 1 finish { crand 0 } }", &ps, err, sizeof err) == 0)) pov_scene_free(&ps);
         else printf("  %s\n", err);
     }
+    /* a crand finish that include files declare and the scene never uses leaves nothing out:
+       no warning; used through a texture, the warning names the finish */
+    {
+        static const char *const unused = "#declare F = finish { crand 0.3 }\n"
+                                          "#declare T = texture { finish { F } }\nsphere { 0, 1 }";
+        static const char *const used = "#declare F = finish { crand 0.3 }\n"
+                                        "#declare T = texture { finish { F } }\nsphere { 0, 1 texture { T } }";
+        pov_options o = pov_options_default();
+        pov_scene ps;
+        char err[512];
+        o.approximate = 1;
+        o.warning = collect;
+        warnings[0] = 0;
+        if (CHECK(pov_load_memory("t.pov", unused, strlen(unused), &o, &ps, err, sizeof err) == 0)) {
+            CHECK(strstr(warnings, "approximation") == NULL);
+            pov_scene_free(&ps);
+        } else printf("  %s\n", err);
+        warnings[0] = 0;
+        if (CHECK(pov_load_memory("t.pov", used, strlen(used), &o, &ps, err, sizeof err) == 0)) {
+            if (!CHECK(strstr(warnings, "t.pov:1:23: warning: approximation: 'crand'") != NULL))
+                printf("  got:\n%s", warnings);
+            pov_scene_free(&ps);
+        } else printf("  %s\n", err);
+        CHECK_ERR(used, "t.pov:3:25: 'T' cannot be used: its declaration at t.pov:2:1 uses 'F', which cannot be used: "
+                        "its declaration at t.pov:1:1 uses 'crand', which is random graininess, different in every "
+                        "POV-Ray render, beyond a Whitted tracer; --approximate renders without it");
+    }
 }
 
 /* ---- shapes (validate/pov/shapes.c): the first hit of a ray, errors, warnings ---- */

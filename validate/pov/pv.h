@@ -214,6 +214,8 @@ typedef struct pv_finish {
     rt_finish f;
     int has_ior;                   /* old syntax: ior inside finish, moved to the interior */
     double ior;
+    int crand;                     /* crand above 0: left out, and said so where a material uses it */
+    pv_pos crand_pos;
 } pv_finish;
 
 /* below: the layer beneath (layered textures: the last texture given is the top), shared

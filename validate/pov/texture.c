@@ -107,7 +107,11 @@ void pv_parse_finish(pv_parser *P, pv_finish *F)
         case K_brilliance: f->brilliance = (float)pv_float(P); break;
         case K_crand: {                /* POV-Ray's random stream is per thread: no render repeats it */
             pv_pos cp = P->tok.pos;
-            if (pv_float(P) > 0) pv_beyond(P, &cp, PV_BEYOND_CRAND);
+            F->crand = pv_float(P) > 0;
+            if (F->crand) {            /* include files declare such finishes that scenes never use */
+                F->crand_pos = cp;
+                if (!P->opt.approximate) pv_beyond(P, &cp, PV_BEYOND_CRAND);
+            }
             break;
         }
         case K_phong:
