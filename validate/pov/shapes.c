@@ -282,9 +282,31 @@ static int pv_inv_inside(const void *user, rt_vec3 p)
 
 void pv_shape_emit(pv_parser *P, rt_scene *scene, const pv_node *n, pv_mat m, int mat, unsigned flags)
 {
-    rt_shape *s = pv_shape_of(P, n, m);
+    rt_shape *s;
     rt_user_desc d;
     rt_result r;
+    if (n->kind == N_PRISM && n->prism->npieces > 1 && !n->inverse) {
+        /* text: a glyph each, so that the BVH passes the rays by the glyphs they miss */
+        const rt_prism *whole = n->prism;
+        int i;
+        for (i = 0; i < whole->npieces; i++) {
+            pv_node *g = (pv_node *)pv_keep(P, sizeof *g);
+            rt_prism *pr = (rt_prism *)pv_keep(P, sizeof *pr);
+            rt_prism_piece *q = (rt_prism_piece *)pv_keep(P, sizeof *q);
+            *g = *n;
+            *pr = *whole;
+            *q = whole->pieces[i];
+            pr->segs = whole->segs + q->first;
+            pr->nsegs = q->count;
+            q->first = 0;
+            pr->pieces = q;
+            pr->npieces = 1;
+            g->prism = pr;
+            pv_shape_emit(P, scene, g, m, mat, flags);
+        }
+        return;
+    }
+    s = pv_shape_of(P, n, m);
     if (s->type == RT_SHAPE_NONE) return;
     rt_shape_desc(s, mat, flags, &d);
     if (n->inverse) {
