@@ -141,7 +141,9 @@ typedef enum rt_shape_type {
     RT_SHAPE_DISC, RT_SHAPE_TORUS, RT_SHAPE_QUADRIC, RT_SHAPE_TRANSFORM,
     RT_SHAPE_POLY,                 /* poly, cubic, quartic (the polynomial section) */
     RT_SHAPE_BLOB,                 /* blob (the blob section) */
-    RT_SHAPE_PRISM                 /* an extruded outline: prism, text, polygon (rt_prism) */
+    RT_SHAPE_PRISM,                /* an extruded outline: prism, text, polygon (rt_prism) */
+    RT_SHAPE_SUPERELLIPSOID,       /* superellipsoid (the superellipsoid section) */
+    RT_SHAPE_SWEEP                 /* sphere_sweep (rt_sweep, the sphere sweep section) */
 } rt_shape_type;
 
 /* A blob's component: a sphere (centre a) or a cylinder (axis from a to b) of the radius,
@@ -181,6 +183,19 @@ typedef struct rt_prism {
     int open;                      /* 1: no caps */
 } rt_prism;
 
+/* A sphere sweep (POV-Ray's sphere_sweep): the union of the spheres whose centre and radius
+   run along one spline. Its segments are filled by rt_shape_sphere_sweep. */
+enum { RT_SWEEP_LINEAR = 0, RT_SWEEP_CUBIC = 1, RT_SWEEP_BSPLINE = 2 };
+typedef struct rt_sweep_seg {
+    double c[4][4];                /* x, y, z, r as cubics in s in [0, 1], power basis */
+    double lo[3], hi[3];           /* bounds of the spheres of the segment */
+} rt_sweep_seg;
+typedef struct rt_sweep {
+    rt_sweep_seg *segs;            /* rt_sweep_segments(spline, n) of them, the caller's */
+    int nsegs;
+    double scale;                  /* filled: the largest coordinate of the bounds */
+} rt_sweep;
+
 typedef struct rt_shape {
     rt_shape_type type;            /* RT_SHAPE_NONE after a failed constructor */
     rt_vec3 a, b;                  /* sphere: centre; box: lo, hi; cylinder, cone: base, cap;
@@ -200,6 +215,7 @@ typedef struct rt_shape {
     const rt_blob_component *blob; /* blob: the caller's components; r1 the threshold */
     int ncomps;
     rt_prism *prism;               /* prism: the caller's (it must outlive the shape) */
+    rt_sweep *sweep;               /* sphere sweep: the caller's (it must outlive the shape) */
 } rt_shape;
 
 RTDEF rt_result rt_shape_sphere(rt_shape *s, rt_vec3 centre, rt_real r);
@@ -216,6 +232,9 @@ RTDEF rt_result rt_shape_poly(rt_shape *s, int order, const rt_real *coef);
 RTDEF int rt_shape_poly_coefs(int order);
 RTDEF rt_result rt_shape_blob(rt_shape *s, const rt_blob_component *c, int n, rt_real threshold);
 RTDEF rt_result rt_shape_prism(rt_shape *s, rt_prism *prism);
+RTDEF rt_result rt_shape_superellipsoid(rt_shape *s, double e, double n);
+RTDEF int rt_sweep_segments(int spline, int npoints);
+RTDEF rt_result rt_shape_sphere_sweep(rt_shape *s, rt_sweep *sw, int spline, const double *points, int npoints);
 RTDEF int rt_shape_intersect(const rt_shape *s, const rt_ray *ray, rt_user_hit *hits, int max);
 RTDEF int rt_shape_inside(const rt_shape *s, rt_vec3 p);
 RTDEF void rt_shape_desc(const rt_shape *s, int material, unsigned flags, rt_user_desc *d);
@@ -1059,6 +1078,152 @@ static void rt__sh_blob(const rt_shape *s, rt__sv o, rt__sv d, double tmin, doub
     }
 }
 
+/* ---- superellipsoid: ( |x|^(2/e) + |y|^(2/e) )^(e/n) + |z|^(2/n) = 1 in the box [-1, 1]^3 ----
+   As the function h = g(g(|x|, |y|, 2/e), |z|, 2/n), g(a, b, p) = (a^p + b^p)^(1/p), whose
+   level 1 is the surface: h is homogeneous of degree 1 (so p . grad h = h, and the surface is
+   never flat in h) and g is computed from the ratio min / max <= 1, which neither overflows
+   nor underflows for exponents near 0 or large. Along a ray, the box's stretch is cut where
+   the ray crosses the planes x = 0, y = 0, z = 0, x = +-y, x = +-z and y = +-z (as POV-Ray
+   does): inside one such wedge h is smooth. A piece whose ends differ in sign holds a root
+   (found by regula falsi with bisection, to full precision); one whose ends are both outside
+   holds two where h dips below 1 between them: its minimum is found where the slope along
+   the ray changes sign, and is tested. */
+static double rt__se_g(double a, double b, double p)
+{
+    double m = a > b ? a : b, k = a > b ? b : a;
+    if (!(m > 0)) return 0;
+    return m * pow(1 + pow(k / m, p), 1 / p);
+}
+
+static double rt__se_h(const rt_shape *s, rt__sv p)
+{
+    return rt__se_g(rt__se_g(fabs(p.x), fabs(p.y), s->q[0]), fabs(p.z), s->q[1]);
+}
+
+/* (ratio)^(ex) for 0 <= ratio <= 1, kept finite where ratio is 0 and ex < 0 (a cusp) */
+static double rt__se_pw(double ratio, double ex)
+{
+    if (ratio > 0) return pow(ratio, ex);
+    return ex > 0 ? 0 : ex == 0 ? 1 : 1e150;
+}
+
+/* grad h: dg/da = (a / g)^(p - 1) */
+static rt__sv rt__se_grad(const rt_shape *s, rt__sv p)
+{
+    double ax = fabs(p.x), ay = fabs(p.y), az = fabs(p.z), pe = s->q[0], pn = s->q[1];
+    double r = rt__se_g(ax, ay, pe), h = rt__se_g(r, az, pn), dr, gx, gy, gz;
+    if (!(h > 0)) return rt__sv_mk(0, 0, 0);
+    dr = rt__se_pw(r / h, pn - 1);
+    gx = r > 0 ? dr * rt__se_pw(ax / r, pe - 1) : 0;
+    gy = r > 0 ? dr * rt__se_pw(ay / r, pe - 1) : 0;
+    gz = rt__se_pw(az / h, pn - 1);
+    return rt__sv_mk(p.x < 0 ? -gx : gx, p.y < 0 ? -gy : gy, p.z < 0 ? -gz : gz);
+}
+
+RTDEF rt_result rt_shape_superellipsoid(rt_shape *s, double e, double n)
+{
+    if (!s) return RT_ERROR_INVALID_ARGUMENT;
+    memset(s, 0, sizeof *s);
+    if (!rt__sh_finite(e) || !rt__sh_finite(n) || !(e > 0) || !(n > 0)) return rt__sh_fail(s);
+    s->q[0] = 2 / e; s->q[1] = 2 / n;
+    if (!rt__sh_finite(s->q[0]) || !rt__sh_finite(s->q[1])) return rt__sh_fail(s);
+    s->type = RT_SHAPE_SUPERELLIPSOID;
+    return RT_OK;
+}
+
+/* The root of h(o + t d) - 1 in (a, b], fa and fb (the function at a and b) of opposite signs
+   or fb = 0; *w the last bracket's width in t. */
+static double rt__se_root(const rt_shape *s, rt__sv o, rt__sv d, double a, double b, double fa, double fb, double *w)
+{
+    int it, side = 0;
+    if (fb == 0) { *w = 0; return b; }
+    for (it = 0; it < 200 && b - a > 2 * DBL_EPSILON * (fabs(a) > fabs(b) ? fabs(a) : fabs(b)); it++) {
+        double x = (it & 7) == 7 ? 0.5 * (a + b) : (a * fb - b * fa) / (fb - fa), fx;
+        if (!(x > a && x < b)) x = 0.5 * (a + b);
+        if (!(x > a && x < b)) break;
+        fx = rt__se_h(s, rt__sv_add(o, rt__sv_mul(d, x))) - 1;
+        if (fx == 0) { *w = 0; return x; }
+        if ((fx < 0) == (fa < 0)) {
+            a = x; fa = fx;
+            if (side == -1) fb *= 0.5;     /* Illinois: the end that stays is pulled in */
+            side = -1;
+        } else {
+            b = x; fb = fx;
+            if (side == 1) fa *= 0.5;
+            side = 1;
+        }
+    }
+    *w = b - a;
+    return 0.5 * (a + b);
+}
+
+static void rt__se_push(const rt_shape *s, rt__sv o, rt__sv d, double t, double w, rt__shits *l)
+{
+    rt__sv p = rt__sv_add(o, rt__sv_mul(d, t)), g = rt__se_grad(s, p);
+    double m = rt__sv_max(g);
+    if (!(m > 0) || !rt__sh_finite(m)) return;
+    g = rt__sv_mul(g, 1 / m);
+    rt__sh_push(l, t, p, g, rt__sh_gamma(64) * (1 + rt__sv_max(o) + fabs(t) * rt__sv_max(d)) + w * rt__sv_max(d),
+                rt__sv_dot(g, d) < 0, 0);
+}
+
+static void rt__sh_superellipsoid(const rt_shape *s, rt__sv o, rt__sv d, double tmin, double tmax, rt__shits *l)
+{
+    static const double planes[9][3] = { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 }, { 1, -1, 0 }, { 1, 1, 0 },
+                                         { 1, 0, -1 }, { 1, 0, 1 }, { 0, 1, -1 }, { 0, 1, 1 } };
+    const double W = 1 + 1e-7;         /* outside the box h > 1: its ends are outside */
+    double t0 = tmin, t1 = tmax, cuts[11], fc[11];
+    int k, nc = 0;
+    for (k = 0; k < 3; k++) {
+        double ok = rt__sv_c(o, k), dk = rt__sv_c(d, k), a, b;
+        if (dk == 0) {
+            if (fabs(ok) > W) return;
+            continue;
+        }
+        a = (-W - ok) / dk; b = (W - ok) / dk;
+        if (a > b) { double x = a; a = b; b = x; }
+        if (a > t0) t0 = a;
+        if (b < t1) t1 = b;
+    }
+    if (!(t0 < t1)) return;
+    cuts[nc++] = t0;
+    for (k = 0; k < 9; k++) {
+        double lo = planes[k][0] * o.x + planes[k][1] * o.y + planes[k][2] * o.z;
+        double ld = planes[k][0] * d.x + planes[k][1] * d.y + planes[k][2] * d.z, t;
+        if (ld == 0) continue;
+        t = -lo / ld;
+        if (t > t0 && t < t1) cuts[nc++] = t;
+    }
+    cuts[nc++] = t1;
+    qsort(cuts, (size_t)nc, sizeof *cuts, rt__sh_dcmp);
+    for (k = 0; k < nc; k++) fc[k] = rt__se_h(s, rt__sv_add(o, rt__sv_mul(d, cuts[k]))) - 1;
+    for (k = 0; k + 1 < nc; k++) {
+        double a = cuts[k], b = cuts[k + 1], fa = fc[k], fb = fc[k + 1], w;
+        if (!(b > a)) continue;
+        if (fa != 0 && (fb == 0 || (fa < 0) != (fb < 0))) {
+            double t = rt__se_root(s, o, d, a, b, fa, fb, &w);
+            rt__se_push(s, o, d, t, w, l);
+        } else if (fa > 0 && fb > 0) {
+            /* a dip between two outside ends: the slope goes from falling to rising */
+            double lo = a, hi = b, m, fm, t;
+            int it;
+            if (!(rt__sv_dot(rt__se_grad(s, rt__sv_add(o, rt__sv_mul(d, a))), d) < 0)) continue;
+            if (!(rt__sv_dot(rt__se_grad(s, rt__sv_add(o, rt__sv_mul(d, b))), d) > 0)) continue;
+            for (it = 0; it < 60 && hi - lo > 1e-12 * (hi - a + fabs(a)); it++) {
+                m = 0.5 * (lo + hi);
+                if (rt__sv_dot(rt__se_grad(s, rt__sv_add(o, rt__sv_mul(d, m))), d) < 0) lo = m; else hi = m;
+            }
+            m = 0.5 * (lo + hi);
+            fm = rt__se_h(s, rt__sv_add(o, rt__sv_mul(d, m))) - 1;
+            if (!(fm < 0)) continue;
+            t = rt__se_root(s, o, d, a, m, fa, fm, &w);
+            rt__se_push(s, o, d, t, w, l);
+            t = rt__se_root(s, o, d, m, b, fm, fb, &w);
+            rt__se_push(s, o, d, t, w, l);
+        }
+    }
+}
+
 static rt__sv rt__sh_apply(const double *m, rt__sv p, int point)
 {
     double w = point ? 1 : 0;
@@ -1368,6 +1533,256 @@ static int rt__pr_transformed(const rt_shape *s, const rt_ray *ray, rt_user_hit 
     return k;
 }
 
+/* ---- sphere sweep: the union of the spheres of centre c(s) and radius r(s) along a spline ----
+   Along the unit ray o + t D, the sphere of parameter s is met where
+       t^2 + 2 b(s) t + q(s) = 0,   b = D . (o - c),   q = |o - c|^2 - r^2,
+   a cubic segment giving b of degree 3 and q of degree 6. The union's surface is met on the
+   end spheres or where the ray touches the envelope: where t(s) is stationary, d/ds of the
+   above, 2 t b' + q' = 0. Eliminating t leaves one polynomial in s of degree 10 (2 for a
+   linear segment), q'^2 - 4 b b' q' + 4 q b'^2 = 0, whose roots in [0, 1] are isolated as a
+   poly's (rt__sh_roots). Each such point, and each end sphere's, is on the union's surface
+   unless another sphere of the sweep holds it: that is tested by the least of
+   |p - c(s)|^2 - r(s)^2 over each segment's s (a degree-6 polynomial, least where its
+   derivative's roots are). The normal is the sphere's at the point, as the envelope touches
+   each sphere along a circle. */
+RTDEF int rt_sweep_segments(int spline, int npoints)
+{
+    if (spline == RT_SWEEP_LINEAR) return npoints >= 2 ? npoints - 1 : 0;
+    if (spline == RT_SWEEP_CUBIC || spline == RT_SWEEP_BSPLINE) return npoints >= 4 ? npoints - 3 : 0;
+    return 0;
+}
+
+RTDEF rt_result rt_shape_sphere_sweep(rt_shape *s, rt_sweep *sw, int spline, const double *pts, int npoints)
+{
+    int i, j, k, ns;
+    if (!s || !sw || !sw->segs || !pts) return RT_ERROR_INVALID_ARGUMENT;
+    memset(s, 0, sizeof *s);
+    ns = rt_sweep_segments(spline, npoints);
+    if (ns < 1) return rt__sh_fail(s);
+    for (i = 0; i < 4 * npoints; i++)
+        if (!rt__sh_finite(pts[i])) return rt__sh_fail(s);
+    sw->nsegs = ns;
+    sw->scale = 0;
+    for (i = 0; i < ns; i++) {
+        rt_sweep_seg *g = &sw->segs[i];
+        double rb = 0;
+        for (k = 0; k < 4; k++) {
+            const double *P = pts + 4 * i + k;  /* P[4 j]: point i + j's coordinate k */
+            double *c = g->c[k];
+            if (spline == RT_SWEEP_LINEAR) {
+                c[0] = P[0]; c[1] = P[4] - P[0]; c[2] = c[3] = 0;
+            } else if (spline == RT_SWEEP_CUBIC) { /* Catmull-Rom from point i + 1 to i + 2 */
+                c[0] = P[4]; c[1] = 0.5 * (P[8] - P[0]);
+                c[2] = P[0] - 2.5 * P[4] + 2 * P[8] - 0.5 * P[12];
+                c[3] = 0.5 * (-P[0] + 3 * P[4] - 3 * P[8] + P[12]);
+            } else {                       /* uniform cubic B-spline */
+                c[0] = (P[0] + 4 * P[4] + P[8]) / 6; c[1] = 0.5 * (P[8] - P[0]);
+                c[2] = 0.5 * (P[0] - 2 * P[4] + P[8]); c[3] = (-P[0] + 3 * P[4] - 3 * P[8] + P[12]) / 6;
+            }
+        }
+        /* the Bezier control points bound the curve and the radius */
+        for (j = 0; j < 4; j++) {
+            const double *c = g->c[3];
+            double b = j == 0 ? c[0] : j == 1 ? c[0] + c[1] / 3 : j == 2 ? c[0] + 2 * c[1] / 3 + c[2] / 3 : c[0] + c[1] + c[2] + c[3];
+            if (fabs(b) > rb) rb = fabs(b);
+        }
+        for (k = 0; k < 3; k++) {
+            const double *c = g->c[k];
+            double b[4], lo, hi;
+            b[0] = c[0]; b[1] = c[0] + c[1] / 3; b[2] = c[0] + 2 * c[1] / 3 + c[2] / 3; b[3] = c[0] + c[1] + c[2] + c[3];
+            lo = hi = b[0];
+            for (j = 1; j < 4; j++) { if (b[j] < lo) lo = b[j]; if (b[j] > hi) hi = b[j]; }
+            g->lo[k] = lo - rb; g->hi[k] = hi + rb;
+            if (fabs(g->lo[k]) > sw->scale) sw->scale = fabs(g->lo[k]);
+            if (fabs(g->hi[k]) > sw->scale) sw->scale = fabs(g->hi[k]);
+        }
+    }
+    s->type = RT_SHAPE_SWEEP;
+    s->sweep = sw;
+    return RT_OK;
+}
+
+/* r = a b (degrees na, nb) */
+static void rt__sw_mul(const double *a, int na, const double *b, int nb, double *r)
+{
+    int i, j;
+    for (i = 0; i <= na + nb; i++) r[i] = 0;
+    for (i = 0; i <= na; i++)
+        for (j = 0; j <= nb; j++) r[i + j] += a[i] * b[j];
+}
+
+/* The degree of c (at most n) once leading terms that are 0 next to the others are dropped */
+static int rt__sw_degree(const double *c, int n)
+{
+    double m = 0;
+    int i;
+    for (i = 0; i <= n; i++) if (fabs(c[i]) > m) m = fabs(c[i]);
+    while (n > 0 && !(fabs(c[n]) > 1e-15 * m)) n--;
+    return n;
+}
+
+/* |p - c(s)|^2 - r(s)^2 of a segment, degree 6 in s */
+static void rt__sw_gap(const rt_sweep_seg *g, rt__sv p, double *q)
+{
+    double w[3][4], sq[7];
+    int k, i;
+    for (i = 0; i < 7; i++) q[i] = 0;
+    for (k = 0; k < 3; k++) {
+        for (i = 0; i < 4; i++) w[k][i] = -g->c[k][i];
+        w[k][0] += rt__sv_c(p, k);
+        rt__sw_mul(w[k], 3, w[k], 3, sq);
+        for (i = 0; i < 7; i++) q[i] += sq[i];
+    }
+    rt__sw_mul(g->c[3], 3, g->c[3], 3, sq);
+    for (i = 0; i < 7; i++) q[i] -= sq[i];
+}
+
+/* The least of |p - c(s)|^2 - r(s)^2 over the sweep, stopping once below stop */
+static double rt__sw_least(const rt_sweep *sw, rt__sv p, double stop)
+{
+    double best = DBL_MAX;
+    int i, j, k;
+    for (i = 0; i < sw->nsegs && !(best < stop); i++) {
+        const rt_sweep_seg *g = &sw->segs[i];
+        double q[7], dq[6], roots[6], v;
+        int n, nr;
+        if (p.x < g->lo[0] || p.x > g->hi[0] || p.y < g->lo[1] || p.y > g->hi[1] || p.z < g->lo[2] || p.z > g->hi[2])
+            continue;              /* outside every sphere of the segment */
+        rt__sw_gap(g, p, q);
+        v = q[0]; if (v < best) best = v;
+        v = q[0] + q[1] + q[2] + q[3] + q[4] + q[5] + q[6]; if (v < best) best = v;
+        for (j = 1; j <= 6; j++) dq[j - 1] = j * q[j];
+        n = rt__sw_degree(dq, 5);
+        if (n < 1) continue;
+        nr = rt__sh_roots(dq, n, 0, 1, roots);
+        for (k = 0; k < nr; k++) {
+            v = rt__sh_peval(q, 6, roots[k]);
+            if (v < best) best = v;
+        }
+    }
+    return best;
+}
+
+static double rt__sw_at(const rt_sweep_seg *g, int k, double s) { return rt__sh_peval(g->c[k], 3, s); }
+
+typedef struct rt__sw_ctx {
+    const rt_sweep *sw;
+    rt__sv o, D;                   /* the ray, D of unit length */
+    double dn, lo, hi;             /* |d|, and the interval along D */
+    rt_user_hit *out;
+    int n, max;
+} rt__sw_ctx;
+
+/* The point at t (along D) on the sphere of parameter s of segment g, if on the surface */
+static void rt__sw_add(rt__sw_ctx *x, const rt_sweep_seg *g, double s, double t)
+{
+    rt__sv c = rt__sv_mk(rt__sw_at(g, 0, s), rt__sw_at(g, 1, s), rt__sw_at(g, 2, s)), p, nr;
+    double r = fabs(rt__sw_at(g, 3, s)), len, tol;
+    rt_user_hit h;
+    if (!(t > x->lo && t <= x->hi) || !(r > 0)) return;
+    if (x->n == x->max && !(t / x->dn < (double)x->out[x->n - 1].t)) return;
+    p = rt__sv_add(x->o, rt__sv_mul(x->D, t));
+    nr = rt__sv_sub(p, c);
+    len = rt__sv_len(nr);
+    if (!(len > 0)) return;
+    /* inside another of the spheres: not on the surface (the tolerance is far above the
+       rounding of the test, and far below any sphere's depth a pixel could show) */
+    tol = 1e-7 * r * (r + x->sw->scale);
+    if (rt__sw_least(x->sw, p, -tol) < -tol) return;
+    p = rt__sv_add(c, rt__sv_mul(nr, r / len));
+    h.t = (rt_real)(t / x->dn);
+    if (!((double)h.t * x->dn > x->lo)) return;
+    h.p = rt__sv_out(p);
+    h.n = rt__sv_out(rt__sv_mul(nr, 1 / len));
+    h.perr = (rt_real)(rt__sh_gamma(64) * (rt__sv_max(p) + x->sw->scale + r));
+    h.entering = rt__sv_dot(nr, x->D) < 0;
+    h.prim = 0;
+    x->n = rt__pr_insert(x->out, x->n, x->max, &h);
+}
+
+static void rt__sw_segment(rt__sw_ctx *x, int i)
+{
+    const rt_sweep_seg *g = &x->sw->segs[i];
+    double ta = x->lo, tb = x->hi, tc, w[3][4], b[4], db[3], q[7], dq[6], sq[7], P[11], t1[6], t2[11], t3[6];
+    double roots[10];
+    int k, j, nr, n;
+    rt__sv oc;
+    for (k = 0; k < 3; k++) {      /* the ray's stretch in the segment's box */
+        double ok = rt__sv_c(x->o, k), dk = rt__sv_c(x->D, k), a, bb;
+        if (dk == 0) {
+            if (ok < g->lo[k] || ok > g->hi[k]) return;
+            continue;
+        }
+        a = (g->lo[k] - ok) / dk; bb = (g->hi[k] - ok) / dk;
+        if (a > bb) { double y = a; a = bb; bb = y; }
+        if (a > ta) ta = a;
+        if (bb < tb) tb = bb;
+    }
+    if (!(ta <= tb)) return;
+    /* the polynomials about a point of the ray in the box, so that their terms are of the
+       segment's size */
+    tc = 0.5 * (ta + tb);
+    oc = rt__sv_add(x->o, rt__sv_mul(x->D, tc));
+    for (j = 0; j < 4; j++) b[j] = 0;
+    for (j = 0; j < 7; j++) q[j] = 0;
+    for (k = 0; k < 3; k++) {
+        for (j = 0; j < 4; j++) w[k][j] = -g->c[k][j];
+        w[k][0] += rt__sv_c(oc, k);
+        for (j = 0; j < 4; j++) b[j] += rt__sv_c(x->D, k) * w[k][j];
+        rt__sw_mul(w[k], 3, w[k], 3, sq);
+        for (j = 0; j < 7; j++) q[j] += sq[j];
+    }
+    rt__sw_mul(g->c[3], 3, g->c[3], 3, sq);
+    for (j = 0; j < 7; j++) q[j] -= sq[j];
+    for (j = 1; j <= 3; j++) db[j - 1] = j * b[j];
+    for (j = 1; j <= 6; j++) dq[j - 1] = j * q[j];
+    /* q'^2 - 4 b b' q' + 4 q b'^2 */
+    rt__sw_mul(dq, 5, dq, 5, P);
+    rt__sw_mul(b, 3, db, 2, t1);
+    rt__sw_mul(t1, 5, dq, 5, t2);
+    for (j = 0; j <= 10; j++) P[j] -= 4 * t2[j];
+    rt__sw_mul(db, 2, db, 2, t3);
+    rt__sw_mul(q, 6, t3, 4, t2);
+    for (j = 0; j <= 10; j++) P[j] += 4 * t2[j];
+    n = rt__sw_degree(P, 10);
+    nr = n >= 1 ? rt__sh_roots(P, n, 0, 1, roots) : 0;
+    for (j = 0; j < nr; j++) {
+        double s = roots[j], bs = rt__sh_peval(b, 3, s), qs = rt__sh_peval(q, 6, s), disc = bs * bs - qs;
+        double dbs = rt__sh_peval(db, 2, s), dqs = rt__sh_peval(dq, 5, s), tp, tm, r;
+        if (!(s > 0 && s < 1)) continue;
+        r = rt__sw_at(g, 3, s);
+        if (disc < 0) {
+            if (!(disc > -1e-9 * r * r)) continue;   /* a touch lost to rounding */
+            disc = 0;
+        }
+        tp = -bs - sqrt(disc); tm = -bs + sqrt(disc);
+        /* the root of the pair that is stationary */
+        rt__sw_add(x, g, s, tc + (fabs(2 * tp * dbs + dqs) <= fabs(2 * tm * dbs + dqs) ? tp : tm));
+    }
+    for (j = i == 0 ? 0 : 1; j <= 1; j++) {   /* the end spheres (one shared with the next segment) */
+        double bs = rt__sh_peval(b, 3, j), qs = rt__sh_peval(q, 6, j), disc = bs * bs - qs;
+        if (!(disc > 0)) continue;
+        rt__sw_add(x, g, j, tc - bs - sqrt(disc));
+        rt__sw_add(x, g, j, tc - bs + sqrt(disc));
+    }
+}
+
+static int rt__sw_intersect(const rt_sweep *sw, const rt_ray *ray, rt_user_hit *out, int max)
+{
+    rt__sw_ctx x;
+    rt__sv d = rt__sv_of(ray->dir);
+    int i;
+    x.sw = sw;
+    x.o = rt__sv_of(ray->org);
+    x.dn = rt__sv_len(d);
+    if (!(x.dn > 0) || !rt__sh_finite(x.dn)) return 0;
+    x.D = rt__sv_mul(d, 1 / x.dn);
+    x.lo = (double)ray->tmin * x.dn; x.hi = (double)ray->tmax * x.dn;
+    x.out = out; x.n = 0; x.max = max;
+    for (i = 0; i < sw->nsegs; i++) rt__sw_segment(&x, i);
+    return x.n;
+}
+
 static int rt__sh_collect(const rt_shape *s, const rt_ray *ray, rt__shits *l)
 {
     rt__sv o = rt__sv_of(ray->org), d = rt__sv_of(ray->dir);
@@ -1381,6 +1796,7 @@ static int rt__sh_collect(const rt_shape *s, const rt_ray *ray, rt__shits *l)
     case RT_SHAPE_QUADRIC: rt__sh_quadric(s, o, d, (double)ray->tmin, (double)ray->tmax, l); break;
     case RT_SHAPE_POLY: rt__sh_poly(s, o, d, (double)ray->tmin, (double)ray->tmax, l); break;
     case RT_SHAPE_BLOB: rt__sh_blob(s, o, d, (double)ray->tmin, (double)ray->tmax, l); break;
+    case RT_SHAPE_SUPERELLIPSOID: rt__sh_superellipsoid(s, o, d, (double)ray->tmin, (double)ray->tmax, l); break;
     case RT_SHAPE_TRANSFORM: {
         rt_ray ob;
         rt_user_hit h[RT__SH_MAXHITS];
@@ -1415,6 +1831,7 @@ RTDEF int rt_shape_intersect(const rt_shape *s, const rt_ray *ray, rt_user_hit *
     rt__shits l;
     if (!s || !ray || !hits || max < 1) return 0;
     if (s->type == RT_SHAPE_PRISM) return rt__pr_intersect(s->prism, ray, hits, max);
+    if (s->type == RT_SHAPE_SWEEP) return rt__sw_intersect(s->sweep, ray, hits, max);
     if (s->type == RT_SHAPE_TRANSFORM && s->child->type == RT_SHAPE_PRISM) return rt__pr_transformed(s, ray, hits, max);
     if (!rt__sh_collect(s, ray, &l)) return 0;
     return rt__sh_emit(&l, ray, hits, max);
@@ -1450,6 +1867,8 @@ RTDEF int rt_shape_inside(const rt_shape *s, rt_vec3 pr)
     case RT_SHAPE_BLOB: return rt__sh_blob_eval(s, p, NULL, NULL) > 0;
     case RT_SHAPE_TRANSFORM: return rt_shape_inside(s->child, rt__sv_out(rt__sh_apply(s->inv, p, 1)));
     case RT_SHAPE_PRISM: return rt__pr_inside(s->prism, p);
+    case RT_SHAPE_SUPERELLIPSOID: return rt__se_h(s, p) < 1;
+    case RT_SHAPE_SWEEP: return rt__sw_least(s->sweep, p, 0) < 0;
     default: return 0;
     }
 }
@@ -1509,6 +1928,17 @@ static int rt__sh_bounds(const rt_shape *s, rt__sv *lo, rt__sv *hi)
             rt__pr_box(s->prism, &s->prism->pieces[k], &bl, &bh);
             *lo = rt__sv_mk(fmin(lo->x, bl.x), fmin(lo->y, bl.y), fmin(lo->z, bl.z));
             *hi = rt__sv_mk(fmax(hi->x, bh.x), fmax(hi->y, bh.y), fmax(hi->z, bh.z));
+        }
+        break;
+    }
+    case RT_SHAPE_SUPERELLIPSOID: *lo = rt__sv_mk(-1, -1, -1); *hi = rt__sv_mk(1, 1, 1); break;
+    case RT_SHAPE_SWEEP: {
+        const rt_sweep *sw = s->sweep;
+        *lo = rt__sv_mk(DBL_MAX, DBL_MAX, DBL_MAX); *hi = rt__sv_mk(-DBL_MAX, -DBL_MAX, -DBL_MAX);
+        for (k = 0; k < sw->nsegs; k++) {
+            const rt_sweep_seg *g = &sw->segs[k];
+            *lo = rt__sv_mk(fmin(lo->x, g->lo[0]), fmin(lo->y, g->lo[1]), fmin(lo->z, g->lo[2]));
+            *hi = rt__sv_mk(fmax(hi->x, g->hi[0]), fmax(hi->y, g->hi[1]), fmax(hi->z, g->hi[2]));
         }
         break;
     }

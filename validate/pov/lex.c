@@ -23,12 +23,12 @@ static const char *const pv_keyword_names[] = {
 
 static const char *const pv_unsupported_words[] = {
     "aa_level", "aa_threshold", "absorption", "all_intersections", "alpha", "altitude",
-    "always_sample", "anisotropy", "aoi", "arc_angle", "ascii", "autostop", "b_spline",
-    "bicubic_patch", "black_hole", "bounded_by", "brightness", "bump_map", "charset",
+    "always_sample", "anisotropy", "aoi", "arc_angle", "ascii", "autostop", 
+    "black_hole", "bounded_by", "brightness", "bump_map", "charset",
     "clipped_by", "collect", "composite", "contained_by", "count", "cube", "cutaway_textures",
     "datetime", "density", "density_file", "density_map", "deprecated", "df3", "difference",
     "dist_exp", "distance_maximum", "double_illuminate", "dtag", "eccentricity", "error_bound",
-    "evaluate", "expand_thresholds", "exterior", "extinction", "falloff_angle", "flatness",
+    "evaluate", "expand_thresholds", "exterior", "extinction", "falloff_angle", 
     "flip", "function", "gather", "global", "global_lights", "gray_threshold", "height_field",
     "hf_gray_16", "hypercomplex", "image_pattern", "importance", "inside", "inside_vector",
     "interior_texture", "intersection", "intervals", "irid", "irid_wavelength", "isosurface",
@@ -41,11 +41,11 @@ static const char *const pv_unsupported_words[] = {
     "precompute", "pretrace_end", "pretrace_start", "prod", "pwr", "quaternion", "rainbow",
     "ratio", "reciprocal", "recursion_limit", "repeat", "samples", "save_file", "sblue",
     "scattering", "sgreen", "sint16be", "sint16le", "sint32be", "sint32le", "sint8", "slice",
-    "slope", "smooth", "sor", "spacing", "sphere_sweep", "spiral1", "spiral2", "spline",
-    "square", "sred", "steps", "sum", "superellipsoid", "target", "texture_list", "thickness",
-    "tile2", "tiles", "tiling", "tolerance", "toroidal", "translucency", "triangular", "type",
-    "u_steps", "uint16be", "uint16le", "uint8", "use_alpha", "utf8", "uv_indices", "uv_mapping",
-    "uv_vectors", "v_steps", "vturbulence", "warp", "water_level", "width", "xyz",
+    "slope", "smooth", "sor", "spacing", "spiral1", "spiral2", "spline",
+    "square", "sred", "steps", "sum", "target", "texture_list", "thickness",
+    "tile2", "tiles", "tiling", "toroidal", "translucency", "triangular", 
+    "uint16be", "uint16le", "uint8", "use_alpha", "utf8", "uv_indices", "uv_mapping",
+    "uv_vectors", "vturbulence", "warp", "water_level", "width", "xyz",
 };
 /* directive names, reserved outside directives too */
 static const char *const pv_directive_words[] = {

@@ -509,6 +509,12 @@ pv_node *pv_object(pv_parser *P)
         return pv_blob_parse(P);
     case K_prism: case K_polygon: case K_text:
         return pv_parse_outline(P);
+    case K_superellipsoid:
+        return pv_superellipsoid_parse(P);
+    case K_sphere_sweep:
+        return pv_sweep_parse(P);
+    case K_bicubic_patch:
+        return pv_bicubic_parse(P);
     case K_mesh:
         return pv_parse_mesh(P, &pos);
     case K_mesh2:

@@ -101,6 +101,10 @@ enum {
 #define PV_KEYWORDS_OUTLINE(X) X(bezier_spline) X(conic_sweep) X(cubic_spline) X(internal) \
     X(linear_spline) X(linear_sweep) X(polygon) X(prism) X(quadratic_spline) X(text) X(ttf)
 
+/* superellipsoid, sphere_sweep, bicubic_patch (curved.c) */
+#define PV_KEYWORDS_CURVED(X) X(b_spline) X(bicubic_patch) X(flatness) X(sphere_sweep) \
+    X(superellipsoid) X(tolerance) X(type) X(u_steps) X(v_steps)
+
 #define PV_KEYWORDS(X) \
     X(abs) X(acos) X(acosh) X(adc_bailout) X(albedo) X(ambient) X(ambient_light) X(angle) \
     X(asin) X(asinh) X(assumed_gamma) X(atan) X(atan2) X(atanh) X(background) X(blue) \
@@ -127,7 +131,7 @@ enum {
     PV_KEYWORDS_LIGHTS(X) PV_KEYWORDS_PATTERN(X) PV_KEYWORDS_LANG(X) PV_KEYWORDS_BEYOND(X) \
     PV_KEYWORDS_SHAPES(X) PV_KEYWORDS_CSG(X) PV_KEYWORDS_SKY(X) PV_KEYWORDS_IMAGE(X) \
     PV_KEYWORDS_NORMAL(X) PV_KEYWORDS_MAPS(X) PV_KEYWORDS_POLY(X) PV_KEYWORDS_BLOB(X) \
-    PV_KEYWORDS_OUTLINE(X) PV_KEYWORDS_LANG3(X)
+    PV_KEYWORDS_OUTLINE(X) PV_KEYWORDS_LANG3(X) PV_KEYWORDS_CURVED(X)
 
 enum {
     K_NONE = 0,
@@ -250,7 +254,9 @@ enum { N_SPHERE, N_PLANE, N_TRIANGLE, N_SMOOTH, N_MESH, N_UNION, N_LIGHT,
        N_CSG,                      /* csg.c: intersection, difference, merge (csg: its rt_csg_op) */
        N_POLY,                     /* poly.c: poly, cubic, quartic (g[0] the order, coef) */
        N_BLOB,                     /* blob.c: blob (g[0] the threshold, blob) */
-       N_PRISM };                  /* prism.c: prism, polygon, text (g[0]: 0, 1, 2; prism) */
+       N_PRISM,                    /* prism.c: prism, polygon, text (g[0]: 0, 1, 2; prism) */
+       N_SUPERELLIPSOID,           /* curved.c: superellipsoid (g[0], g[1]: e, n) */
+       N_SWEEP };                  /* curved.c: sphere_sweep (g[0] spline, g[1] count; sweep) */
 typedef struct pv_node {
     int kind;
     pv_pos pos;
@@ -273,6 +279,8 @@ typedef struct pv_node {
     int nblob;
     struct pv_node *bound;         /* bound.c: bounded_by's objects (an N_CSG), or NULL */
     struct rt_prism *prism;        /* prism.c: N_PRISM's outline (its object space) */
+    struct rt_sweep *sweep;        /* curved.c: N_SWEEP's segments (filled when built) */
+    double *sweep_pts;             /* curved.c: N_SWEEP's spheres, x y z r each (pv_keep) */
 } pv_node;
 
 typedef struct pv_camera {
@@ -580,6 +588,11 @@ void pv_bound_wrap(pv_parser *P, const pv_node *n, pv_mat m, rt_user_desc *d);
 
 /* prism.c: prism, polygon and text, at the keyword; N_PRISM nodes (shapes.c builds them) */
 pv_node *pv_parse_outline(pv_parser *P);
+
+/* curved.c: superellipsoid, sphere_sweep (shapes.c builds them), bicubic_patch (a mesh), at the keyword */
+pv_node *pv_superellipsoid_parse(pv_parser *P);
+pv_node *pv_sweep_parse(pv_parser *P);
+pv_node *pv_bicubic_parse(pv_parser *P);
 
 /* build.c: the object tree to an rt_scene */
 typedef struct pv_emitter pv_emitter;

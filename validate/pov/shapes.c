@@ -55,6 +55,8 @@ static const char *pv_shape_name(int kind)
     case N_POLY: return "polynomial";
     case N_BLOB: return "blob";
     case N_PRISM: return "prism";
+    case N_SUPERELLIPSOID: return "superellipsoid";
+    case N_SWEEP: return "sphere_sweep";
     default: return "object";
     }
 }
@@ -206,6 +208,8 @@ static int pv_shape_local(pv_parser *P, const pv_node *n, rt_shape *s)
     case N_POLY: r = rt_shape_poly(s, (int)g[0], n->coef); break;
     case N_BLOB: r = rt_shape_blob(s, n->blob, n->nblob, (rt_real)g[0]); break;
     case N_PRISM: r = rt_shape_prism(s, n->prism); break;
+    case N_SUPERELLIPSOID: r = rt_shape_superellipsoid(s, g[0], g[1]); break;
+    case N_SWEEP: r = rt_shape_sphere_sweep(s, n->sweep, (int)g[0], n->sweep_pts, (int)g[1]); break;
     default: return 0;
     }
     if (r == RT_OK) return 1;
@@ -220,6 +224,7 @@ int pv_is_shape(const pv_node *n)
     switch (n->kind) {
     case N_SPHERE: case N_PLANE: case N_BOX: case N_CYLINDER: case N_CONE: case N_DISC:
     case N_TORUS: case N_QUADRIC: case N_POLY: case N_BLOB: case N_PRISM:
+    case N_SUPERELLIPSOID: case N_SWEEP:
         return 1;
     default:
         return 0;
