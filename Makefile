@@ -92,6 +92,7 @@ T_OBJ_pov_textures := $(T_POVRAY)
 # test_poly and test_blob use rt.h's vector helpers: they include the implementations themselves
 T_OBJ_poly       :=
 T_OBJ_blob       :=
+T_OBJ_curved     :=
 T_OBJ_prism      := rt rt_shapes
 T_OBJ_pov_outline := $(T_POVRAY)
 t_obj = $(if $(filter undefined,$(origin T_OBJ_$(1))),rt,$(T_OBJ_$(1)))

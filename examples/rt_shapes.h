@@ -71,6 +71,17 @@ SHAPES (as POV-Ray's)
                                               through the ray (and the apex): a cubic in the
                                               curve parameter, solved as above. As POV-Ray, a
                                               conic prism's walls are not seen by a ray along y.
+   superellipsoid { e, n }                    (|x|^(2/e) + |y|^(2/e))^(e/n) + |z|^(2/n) = 1,
+                                              e, n > 0, inside the box [-1, 1]^3; inside
+                                              where less. Roots per wedge between the planes
+                                              x, y, z = 0, x = +-y, x = +-z, y = +-z (as
+                                              POV-Ray), a dip between two outside ends found
+                                              by the slope's sign change.
+   sphere_sweep (rt_sweep)                    the union of the spheres whose centre and radius
+                                              follow a linear, Catmull-Rom (cubic) or uniform
+                                              B-spline; the envelope's points are the roots of
+                                              one polynomial in the spline parameter (degree
+                                              10 per cubic segment), isolated as a poly's.
    transform { shape, M }                     any invertible affine map p -> M p (3x4, row
                                               major, the 4th column the translation):
                                               non-uniform scale and shear included; the ray is
@@ -122,6 +133,12 @@ FUNCTIONS
        fills prism's segments' power forms and bounds; prism must outlive s.
        RT_ERROR_DEGENERATE for the cases above, non-finite values or a singular matrix.
        child must outlive s (unless child is itself a transform, whose child is taken).
+   rt_result rt_shape_superellipsoid(rt_shape *s, double e, double n);
+   int rt_sweep_segments(int spline, int npoints);   RT_SWEEP_LINEAR (>= 2 points),
+       RT_SWEEP_CUBIC or RT_SWEEP_BSPLINE (>= 4); 0 for too few
+   rt_result rt_shape_sphere_sweep(rt_shape *s, rt_sweep *sw, int spline, const double *points,
+                                   int npoints);
+       points: x, y, z, radius each; sw->segs must hold rt_sweep_segments() and outlive s.
    int rt_shape_intersect(const rt_shape *s, const rt_ray *ray, rt_user_hit *hits, int max);
        rt_user_intersect_fn's contract: the hits in (ray->tmin, ray->tmax], nearest first.
    int rt_shape_inside(const rt_shape *s, rt_vec3 p);
@@ -1691,6 +1708,13 @@ static void rt__sw_add(rt__sw_ctx *x, const rt_sweep_seg *g, double s, double t)
     if (rt__sw_least(x->sw, p, -tol) < -tol) return;
     p = rt__sv_add(c, rt__sv_mul(nr, r / len));
     h.t = (rt_real)(t / x->dn);
+    {   /* one sphere met again (the end of several segments that are one point) */
+        int i;
+        for (i = 0; i < x->n; i++)
+            if (fabs((double)x->out[i].t - (double)h.t) * x->dn <= 1e-9 * (r + x->sw->scale) &&
+                x->out[i].entering == (rt__sv_dot(nr, x->D) < 0))
+                return;
+    }
     if (!((double)h.t * x->dn > x->lo)) return;
     h.p = rt__sv_out(p);
     h.n = rt__sv_out(rt__sv_mul(nr, 1 / len));
