@@ -141,7 +141,10 @@ typedef enum rt_shape_type {
     RT_SHAPE_DISC, RT_SHAPE_TORUS, RT_SHAPE_QUADRIC, RT_SHAPE_TRANSFORM,
     RT_SHAPE_POLY,                 /* poly, cubic, quartic (the polynomial section) */
     RT_SHAPE_BLOB,                 /* blob (the blob section) */
-    RT_SHAPE_PRISM                 /* an extruded outline: prism, text, polygon (rt_prism) */
+    RT_SHAPE_PRISM,                /* an extruded outline: prism, text, polygon (rt_prism) */
+    RT_SHAPE_LATHE,                /* a 2-D curve revolved around y: lathe (an rt_prism's curves) */
+    RT_SHAPE_SOR,                  /* a surface of revolution, r^2 a cubic in y: sor (rt_sor) */
+    RT_SHAPE_HFIELD                /* a grid of heights as triangles: height_field (rt_hfield) */
 } rt_shape_type;
 
 /* A blob's component: a sphere (centre a) or a cylinder (axis from a to b) of the radius,
@@ -181,6 +184,36 @@ typedef struct rt_prism {
     int open;                      /* 1: no caps */
 } rt_prism;
 
+/* A surface of revolution around y whose squared radius is, between two heights, a cubic in
+   y (POV-Ray's sor): n >= 4 points (radius, height), the heights of p[1..n-2] increasing; the
+   surface spans p[1] to p[n-2], p[0] and p[n-1] set the end slopes. segs has room for n - 3
+   (the constructor fills them); caps at both ends unless open. */
+typedef struct rt_sor_seg {
+    double y1, y2;                 /* its heights */
+    double c[4];                   /* r^2 = c0 + c1 u + c2 u^2 + c3 u^3, u = y - y1 */
+    double r2max;                  /* the largest r^2 on it */
+} rt_sor_seg;
+typedef struct rt_sor {
+    const double (*p)[2];
+    int n;
+    int open;
+    rt_sor_seg *segs;
+} rt_sor;
+
+/* A height field (POV-Ray's height_field): w x h heights (w, h >= 2) on the unit square, the
+   height of grid point (i, j) at x = i / (w - 1), z = j / (h - 1) being y[j w + i]. Each cell
+   is two triangles split from (i + 1, j) to (i, j + 1); no walls or bottom. Hits below water
+   are not seen; the inside is under the surface (its heights raised to water). nrm, where
+   not NULL, has room for 3 w h floats: the constructor fills it with vertex normals, which
+   are interpolated bilinearly across a cell (smooth). */
+typedef struct rt_hfield {
+    int w, h;
+    const float *y;
+    float *nrm;
+    double water;
+    double ylo, yhi;               /* filled: the heights' range */
+} rt_hfield;
+
 typedef struct rt_shape {
     rt_shape_type type;            /* RT_SHAPE_NONE after a failed constructor */
     rt_vec3 a, b;                  /* sphere: centre; box: lo, hi; cylinder, cone: base, cap;
@@ -199,7 +232,9 @@ typedef struct rt_shape {
     int order;                     /* poly: its degree */
     const rt_blob_component *blob; /* blob: the caller's components; r1 the threshold */
     int ncomps;
-    rt_prism *prism;               /* prism: the caller's (it must outlive the shape) */
+    rt_prism *prism;               /* prism, lathe: the caller's (it must outlive the shape) */
+    rt_sor *sor;                   /* sor: the caller's */
+    rt_hfield *hfield;             /* height field: the caller's */
 } rt_shape;
 
 RTDEF rt_result rt_shape_sphere(rt_shape *s, rt_vec3 centre, rt_real r);
@@ -216,6 +251,9 @@ RTDEF rt_result rt_shape_poly(rt_shape *s, int order, const rt_real *coef);
 RTDEF int rt_shape_poly_coefs(int order);
 RTDEF rt_result rt_shape_blob(rt_shape *s, const rt_blob_component *c, int n, rt_real threshold);
 RTDEF rt_result rt_shape_prism(rt_shape *s, rt_prism *prism);
+RTDEF rt_result rt_shape_lathe(rt_shape *s, rt_prism *profile);
+RTDEF rt_result rt_shape_sor(rt_shape *s, rt_sor *sor);
+RTDEF rt_result rt_shape_hfield(rt_shape *s, rt_hfield *hf);
 RTDEF int rt_shape_intersect(const rt_shape *s, const rt_ray *ray, rt_user_hit *hits, int max);
 RTDEF int rt_shape_inside(const rt_shape *s, rt_vec3 p);
 RTDEF void rt_shape_desc(const rt_shape *s, int material, unsigned flags, rt_user_desc *d);
@@ -1205,7 +1243,8 @@ typedef struct rt__pr_ctx {
     int n, max;
 } rt__pr_ctx;
 
-static void rt__pr_add(rt__pr_ctx *x, double t, rt__sv p, rt__sv nrm, uint32_t prim)
+/* A hit; entering as the geometric normal g says (nrm may be a shading normal). */
+static void rt__pr_addh(rt__pr_ctx *x, double t, rt__sv p, rt__sv nrm, rt__sv g, uint32_t prim)
 {
     rt_user_hit h;
     double nl = rt__sv_len(nrm);
@@ -1216,10 +1255,11 @@ static void rt__pr_add(rt__pr_ctx *x, double t, rt__sv p, rt__sv nrm, uint32_t p
     h.p = rt__sv_out(p);
     h.n = rt__sv_out(rt__sv_mul(nrm, 1 / nl));
     h.perr = (rt_real)(64 * RT__SH_EPS * (rt__sv_max(p) + x->scale));
-    h.entering = rt__sv_dot(nrm, x->d) < 0;
+    h.entering = rt__sv_dot(g, x->d) < 0;
     h.prim = prim;
     x->n = rt__pr_insert(x->out, x->n, x->max, &h);
 }
+static void rt__pr_add(rt__pr_ctx *x, double t, rt__sv p, rt__sv nrm, uint32_t prim) { rt__pr_addh(x, t, p, nrm, nrm, prim); }
 
 /* A wall's outward normal: the curve's normal turned toward the outside of its piece, which
    lies on the side where the points next to the curve are not inside (even-odd). */
@@ -1338,6 +1378,456 @@ static int rt__pr_intersect(const rt_prism *pr, const rt_ray *ray, rt_user_hit *
     return x.n;
 }
 
+/* ---- lathe, sor and height field: their hits, like a prism's, go straight into the
+   caller's array (a ray may cross them many times) ---- */
+
+/* a * b, of degrees na and nb */
+static void rt__sh_pmul(const double *a, int na, const double *b, int nb, double *out)
+{
+    int i, j;
+    for (i = 0; i <= na + nb; i++) out[i] = 0;
+    for (i = 0; i <= na; i++)
+        for (j = 0; j <= nb; j++) out[i + j] += a[i] * b[j];
+}
+
+/* The line's stretch [t0, t1] in the cylinder rho <= R around y between heights ylo and
+   yhi, widened by more than its rounding; 0 where it misses. */
+static int rt__sh_cylclip(rt__sv o, rt__sv d, double R, double ylo, double yhi, double *t0, double *t1)
+{
+    double e = 1e-9 * (fabs(ylo) + fabs(yhi) + R) + 1e-12, lo = -DBL_MAX, hi = DBL_MAX, r[2];
+    double a = d.x * d.x + d.z * d.z, b = o.x * d.x + o.z * d.z, c = o.x * o.x + o.z * o.z - (R + e) * (R + e);
+    if (d.y != 0) {
+        double ta = (ylo - e - o.y) / d.y, tb = (yhi + e - o.y) / d.y;
+        if (ta > tb) { double t = ta; ta = tb; tb = t; }
+        lo = ta; hi = tb;
+    } else if (o.y < ylo - e || o.y > yhi + e) return 0;
+    if (a > 0) {
+        if (rt__sh_quadratic(a, b, c, r) < 2) return 0;
+        if (r[0] > lo) lo = r[0];
+        if (r[1] < hi) hi = r[1];
+    } else if (c > 0) return 0;
+    if (!(lo <= hi)) return 0;
+    *t0 = lo - 1e-9 * (fabs(lo) + 1); *t1 = hi + 1e-9 * (fabs(hi) + 1);
+    return 1;
+}
+
+RTDEF rt_result rt_shape_lathe(rt_shape *s, rt_prism *pr)
+{
+    rt_result r;
+    int i;
+    double R = 0;
+    if (!s || !pr) return RT_ERROR_INVALID_ARGUMENT;
+    memset(s, 0, sizeof *s);
+    if (pr->npieces != 1 || pr->conic || !pr->pieces) return rt__sh_fail(s);
+    pr->pieces[0].h1 = pr->pieces[0].h2 = 0;
+    r = rt_shape_prism(s, pr);
+    if (r != RT_OK) return r;
+    for (i = 0; i < pr->nsegs; i++) R = fmax(R, fmax(fabs(pr->segs[i].lo[0]), fabs(pr->segs[i].hi[0])));
+    if (!(R > 0)) return rt__sh_fail(s);       /* all on the axis: nothing to see */
+    s->type = RT_SHAPE_LATHE;
+    return RT_OK;
+}
+
+/* The outward normal at curve parameter s of g, the hit point p: the profile's normal
+   turned away from the inside (even-odd, as the lathe's inside), revolved to p. */
+static rt__sv rt__la_normal(const rt_prism *pr, const rt_prism_seg *g, double s, rt__sv p)
+{
+    const rt_prism_piece *q = &pr->pieces[0];
+    double dr = rt__pr_deriv(g, 0, s), dy = rt__pr_deriv(g, 1, s), l = sqrt(dr * dr + dy * dy);
+    double r = rt__pr_eval(g, 0, s), y = rt__pr_eval(g, 1, s), rho = sqrt(p.x * p.x + p.z * p.z), nr, ny, eps;
+    if (!(l > 0)) return rt__sv_mk(0, 0, 0);
+    nr = dy / l; ny = -dr / l;
+    if (r < 0) { nr = -nr; r = -r; }       /* a point left of the axis revolves as its mirror */
+    eps = 1e-7 * (q->hi[0] - q->lo[0] + q->hi[1] - q->lo[1]);
+    if (rt__pr_in2(pr, q, r + eps * nr, y + eps * ny)) { nr = -nr; ny = -ny; }
+    if (!(rho > 0)) return rt__sv_mk(0, ny >= 0 ? 1 : -1, 0);
+    return rt__sv_mk(nr * p.x / rho, ny, nr * p.z / rho);
+}
+
+/* A hit at curve parameter s whose point on the line is o + t d: moved onto the surface
+   (the profile's height, its radius about the axis). */
+static void rt__la_hit(rt__pr_ctx *x, const rt_prism_seg *g, double s, double t, double t0, rt__sv o)
+{
+    rt__sv p = rt__sv_add(o, rt__sv_mul(x->d, t));
+    double rv = fabs(rt__pr_eval(g, 0, s)), rho = sqrt(p.x * p.x + p.z * p.z);
+    if (rho > 0) { p.x *= rv / rho; p.z *= rv / rho; }
+    p.y = rt__pr_eval(g, 1, s);
+    rt__pr_add(x, t0 + t, p, rt__la_normal(x->pr, g, s, p), 0);
+}
+
+static void rt__la_seg(rt__pr_ctx *x, const rt_prism_seg *g, int first)
+{
+    rt__sv o, d = x->d;
+    double t0, t1, R = fmax(fabs(g->lo[0]), fabs(g->hi[0])), s0 = first ? -1e-12 : 0, roots[6];
+    double Y[4], Rr[4], dxz = d.x * d.x + d.z * d.z, dy = d.y, b, c;
+    int n = g->degree, i, j, nr;
+    if (!rt__sh_cylclip(x->o, d, R, g->lo[1], g->hi[1], &t0, &t1)) return;
+    if (t1 <= x->tmin || t0 > x->tmax) return;
+    if (x->n == x->max && !(t0 < x->out[x->n - 1].t)) return;
+    o = rt__sv_add(x->o, rt__sv_mul(d, t0));   /* the origin moved to the stretch: coefficients of the shape's size */
+    for (i = 0; i < 4; i++) { Y[i] = g->c[1][i]; Rr[i] = g->c[0][i]; }
+    Y[0] -= o.y;
+    b = o.x * d.x + o.z * d.z; c = o.x * o.x + o.z * o.z;
+    if (fabs(dy) > 1e-7 * sqrt(dxz + dy * dy)) {
+        /* the line's height y(s) gives t; its squared radius there is the curve's: degree 2n in s */
+        double Y2[7], R2[7], F[7] = {0, 0, 0, 0, 0, 0, 0};
+        int m = 2 * n;
+        rt__sh_pmul(Y, n, Y, n, Y2);
+        rt__sh_pmul(Rr, n, Rr, n, R2);
+        for (i = 0; i <= m; i++) F[i] = dxz * Y2[i] - dy * dy * R2[i] + (i <= n ? 2 * b * dy * Y[i] : 0);
+        F[0] += c * dy * dy;
+        while (m > 0 && F[m] == 0) m--;
+        if (m == 0) return;
+        nr = rt__sh_roots(F, m, s0, 1, roots);
+        for (i = 0; i < nr; i++) rt__la_hit(x, g, roots[i], (rt__pr_eval(g, 1, roots[i]) - o.y) / dy, t0, o);
+        return;
+    }
+    /* (nearly) across the axis: the curve's points at the line's height, then the circle's
+       crossings; a line not quite level is followed by Newton steps on the height */
+    while (n > 0 && Y[n] == 0) n--;
+    if (n == 0) return;            /* the curve runs level at the line's height: edge on */
+    nr = rt__sh_roots(Y, n, s0, 1, roots);
+    for (i = 0; i < nr; i++) {
+        double rv = rt__pr_eval(g, 0, roots[i]), tq[2];
+        int k, nq = dxz > 0 ? rt__sh_quadratic(dxz, b, c - rv * rv, tq) : 0;
+        for (k = 0; k < nq; k++) {
+            double s = roots[i], t = tq[k];
+            for (j = 0; j < 3 && dy != 0; j++) {
+                double dys = rt__pr_deriv(g, 1, s), r2[2], best;
+                int m;
+                if (dys == 0) break;
+                s -= (rt__pr_eval(g, 1, s) - (o.y + t * dy)) / dys;
+                rv = rt__pr_eval(g, 0, s);
+                m = rt__sh_quadratic(dxz, b, c - rv * rv, r2);
+                if (m < 2) break;
+                best = fabs(r2[0] - t) < fabs(r2[1] - t) ? r2[0] : r2[1];
+                t = best;
+            }
+            if (!(s >= s0 && s <= 1)) continue;
+            rt__la_hit(x, g, s, t, t0, o);
+        }
+    }
+}
+
+static double rt__la_scale(const rt_prism *pr)
+{
+    const rt_prism_piece *q = &pr->pieces[0];
+    return fmax(fmax(fabs(q->lo[0]), fabs(q->hi[0])), fmax(fabs(q->lo[1]), fabs(q->hi[1])));
+}
+
+static int rt__la_intersect(const rt_prism *pr, const rt_ray *ray, rt_user_hit *out, int max)
+{
+    rt__pr_ctx x;
+    int i;
+    x.pr = pr;
+    x.o = rt__sv_of(ray->org); x.d = rt__sv_of(ray->dir);
+    x.tmin = (double)ray->tmin; x.tmax = (double)ray->tmax;
+    x.scale = rt__la_scale(pr);
+    x.out = out; x.n = 0; x.max = max;
+    for (i = 0; i < pr->nsegs; i++) rt__la_seg(&x, &pr->segs[i], i == 0);
+    return x.n;
+}
+
+static int rt__la_inside(const rt_prism *pr, rt__sv p)
+{
+    return rt__pr_in2(pr, &pr->pieces[0], sqrt(p.x * p.x + p.z * p.z), p.y);
+}
+
+/* ---- sor ---- */
+static double rt__so_f(const rt_sor_seg *g, double u) { return ((g->c[3] * u + g->c[2]) * u + g->c[1]) * u + g->c[0]; }
+static double rt__so_df(const rt_sor_seg *g, double u) { return (3 * g->c[3] * u + 2 * g->c[2]) * u + g->c[1]; }
+
+RTDEF rt_result rt_shape_sor(rt_shape *s, rt_sor *so)
+{
+    const double (*p)[2];
+    int i, n;
+    double big = 0;
+    if (!s || !so) return RT_ERROR_INVALID_ARGUMENT;
+    memset(s, 0, sizeof *s);
+    p = so->p; n = so->n;
+    if (n < 4 || !p || !so->segs) return rt__sh_fail(s);
+    for (i = 0; i < n; i++)
+        if (!rt__sh_finite(p[i][0]) || !rt__sh_finite(p[i][1]) || p[i][0] < 0) return rt__sh_fail(s);
+    for (i = 1; i + 2 < n; i++)
+        if (!(p[i + 1][1] > p[i][1])) return rt__sh_fail(s);
+    for (i = 0; i + 3 < n; i++) {
+        rt_sor_seg *g = &so->segs[i];
+        double x0 = p[i][0], x1 = p[i + 1][0], x2 = p[i + 2][0], x3 = p[i + 3][0];
+        double y0 = p[i][1], y1 = p[i + 1][1], y2 = p[i + 2][1], y3 = p[i + 3][1];
+        double h = y2 - y1, f1 = x1 * x1, f2 = x2 * x2, m1, m2, cr[2], a, bb, cc;
+        int k, nc;
+        if (y2 == y0 || y3 == y1) return rt__sh_fail(s);
+        /* Hermite: r^2 and its slope at both ends, the slopes from the neighbours */
+        m1 = 2 * x1 * (x2 - x0) / (y2 - y0);
+        m2 = 2 * x2 * (x3 - x1) / (y3 - y1);
+        g->y1 = y1; g->y2 = y2;
+        g->c[0] = f1; g->c[1] = m1;
+        g->c[2] = 3 * (f2 - f1) / (h * h) - (2 * m1 + m2) / h;
+        g->c[3] = (m1 + m2) / (h * h) - 2 * (f2 - f1) / (h * h * h);
+        for (k = 0; k < 4; k++) if (!rt__sh_finite(g->c[k])) return rt__sh_fail(s);
+        g->r2max = fmax(f1, f2);
+        a = 3 * g->c[3]; bb = g->c[2]; cc = g->c[1];   /* f' = a u^2 + 2 bb u + cc */
+        nc = rt__sh_quadratic(a, bb, cc, cr);
+        for (k = 0; k < nc; k++)
+            if (cr[k] > 0 && cr[k] < h) g->r2max = fmax(g->r2max, rt__so_f(g, cr[k]));
+        big = fmax(big, g->r2max);
+    }
+    if (!(big > 0)) return rt__sh_fail(s);
+    s->type = RT_SHAPE_SOR;
+    s->sor = so;
+    return RT_OK;
+}
+
+static double rt__so_scale(const rt_sor *so)
+{
+    int i;
+    double r = 0;
+    for (i = 0; i < so->n - 3; i++) r = fmax(r, so->segs[i].r2max);
+    return fmax(sqrt(r), fmax(fabs(so->segs[0].y1), fabs(so->segs[so->n - 4].y2)));
+}
+
+static int rt__so_intersect(const rt_sor *so, const rt_ray *ray, rt_user_hit *out, int max)
+{
+    rt__pr_ctx x;
+    rt__sv d = rt__sv_of(ray->dir);
+    int i, j, k, ns = so->n - 3;
+    double dxz = d.x * d.x + d.z * d.z;
+    x.pr = NULL;
+    x.o = rt__sv_of(ray->org); x.d = d;
+    x.tmin = (double)ray->tmin; x.tmax = (double)ray->tmax;
+    x.scale = rt__so_scale(so);
+    x.out = out; x.n = 0; x.max = max;
+    for (i = 0; i < ns; i++) {
+        const rt_sor_seg *g = &so->segs[i];
+        double t0, t1, u0, b, c, P[4], G[4], roots[3], h = g->y2 - g->y1;
+        rt__sv o;
+        int m, nr;
+        if (!(g->r2max > 0) || !rt__sh_cylclip(x.o, d, sqrt(g->r2max), g->y1, g->y2, &t0, &t1)) continue;
+        if (t1 <= x.tmin || t0 > x.tmax) continue;
+        o = rt__sv_add(x.o, rt__sv_mul(d, t0));
+        u0 = o.y - g->y1;
+        b = o.x * d.x + o.z * d.z; c = o.x * o.x + o.z * o.z;
+        /* r^2(u0 + tau dy) by Horner on polynomials in tau */
+        P[0] = g->c[3]; P[1] = P[2] = P[3] = 0;
+        for (k = 2; k >= 0; k--) {
+            for (j = 3; j >= 1; j--) P[j] = P[j] * u0 + P[j - 1] * d.y;
+            P[0] = P[0] * u0 + g->c[k];
+        }
+        G[0] = c - P[0]; G[1] = 2 * b - P[1]; G[2] = dxz - P[2]; G[3] = -P[3];
+        m = 3;
+        while (m > 0 && G[m] == 0) m--;
+        if (m == 0) continue;
+        nr = rt__sh_roots(G, m, 0, t1 - t0, roots);
+        for (j = 0; j < nr; j++) {
+            rt__sv p = rt__sv_add(o, rt__sv_mul(d, roots[j]));
+            double u = p.y - g->y1, rho, rv;
+            if (!(u >= 0 && (u < h || (i == ns - 1 && u <= h)))) continue;
+            rho = sqrt(p.x * p.x + p.z * p.z);
+            rv = sqrt(fmax(rt__so_f(g, u), 0));
+            if (rho > 0) { p.x *= rv / rho; p.z *= rv / rho; }
+            rt__pr_add(&x, t0 + roots[j], p, rt__sv_mk(p.x, -0.5 * rt__so_df(g, u), p.z), 0);
+        }
+    }
+    if (!so->open && d.y != 0) {
+        for (k = 0; k < 2; k++) {
+            const rt_sor_seg *g = &so->segs[k ? ns - 1 : 0];
+            double yc = k ? g->y2 : g->y1, r2 = fmax(rt__so_f(g, k ? g->y2 - g->y1 : 0), 0), t = (yc - x.o.y) / d.y;
+            rt__sv p = rt__sv_add(x.o, rt__sv_mul(d, t));
+            p.y = yc;
+            if (p.x * p.x + p.z * p.z < r2) rt__pr_add(&x, t, p, rt__sv_mk(0, k ? 1 : -1, 0), 0);
+        }
+    }
+    return x.n;
+}
+
+static int rt__so_inside(const rt_sor *so, rt__sv p)
+{
+    int lo = 0, hi = so->n - 4;
+    const rt_sor_seg *g;
+    if (!(p.y >= so->segs[0].y1 && p.y <= so->segs[hi].y2)) return 0;
+    while (lo < hi) {              /* the segment whose span holds y */
+        int mid = (lo + hi + 1) / 2;
+        if (so->segs[mid].y1 <= p.y) lo = mid; else hi = mid - 1;
+    }
+    g = &so->segs[lo];
+    return p.x * p.x + p.z * p.z < rt__so_f(g, p.y - g->y1);
+}
+
+/* ---- height field ---- */
+RTDEF rt_result rt_shape_hfield(rt_shape *s, rt_hfield *hf)
+{
+    int i, j, w, h;
+    if (!s || !hf) return RT_ERROR_INVALID_ARGUMENT;
+    memset(s, 0, sizeof *s);
+    w = hf->w; h = hf->h;
+    if (w < 2 || h < 2 || !hf->y || (size_t)w > ((size_t)-1 / 12) / (size_t)h || !rt__sh_finite(hf->water))
+        return rt__sh_fail(s);
+    hf->ylo = DBL_MAX; hf->yhi = -DBL_MAX;
+    for (i = 0; i < w * h; i++) {
+        double v = hf->y[i];
+        if (!rt__sh_finite(v)) return rt__sh_fail(s);
+        hf->ylo = fmin(hf->ylo, v); hf->yhi = fmax(hf->yhi, v);
+    }
+    if (hf->yhi < hf->water) return rt__sh_fail(s);   /* all under water: nothing to see */
+    if (hf->nrm)
+        for (j = 0; j < h; j++)
+            for (i = 0; i < w; i++) {
+                /* the surface's slope by central differences (one-sided at the border) */
+                int i0 = i > 0 ? i - 1 : i, i1 = i < w - 1 ? i + 1 : i, j0 = j > 0 ? j - 1 : j, j1 = j < h - 1 ? j + 1 : j;
+                double gx = (hf->y[j * w + i1] - hf->y[j * w + i0]) * (w - 1) / (i1 - i0);
+                double gz = (hf->y[j1 * w + i] - hf->y[j0 * w + i]) * (h - 1) / (j1 - j0);
+                double l = sqrt(gx * gx + 1 + gz * gz);
+                float *n = hf->nrm + 3 * ((size_t)j * w + i);
+                n[0] = (float)(-gx / l); n[1] = (float)(1 / l); n[2] = (float)(-gz / l);
+            }
+    s->type = RT_SHAPE_HFIELD;
+    s->hfield = hf;
+    return RT_OK;
+}
+
+static double rt__hf_y(const rt_hfield *hf, int i, int j) { return hf->y[(size_t)j * hf->w + i]; }
+
+/* The surface's height over (x, z) in cell (i, j), at fractions fx, fz across it. */
+static double rt__hf_height(const rt_hfield *hf, int i, int j, double fx, double fz)
+{
+    if (fx + fz <= 1)
+        return rt__hf_y(hf, i, j) + fx * (rt__hf_y(hf, i + 1, j) - rt__hf_y(hf, i, j)) + fz * (rt__hf_y(hf, i, j + 1) - rt__hf_y(hf, i, j));
+    return rt__hf_y(hf, i + 1, j + 1) + (1 - fx) * (rt__hf_y(hf, i, j + 1) - rt__hf_y(hf, i + 1, j + 1))
+           + (1 - fz) * (rt__hf_y(hf, i + 1, j) - rt__hf_y(hf, i + 1, j + 1));
+}
+
+static void rt__hf_cell(rt__pr_ctx *x, const rt_hfield *hf, int i, int j, double *last)
+{
+    double sx = 1.0 / (hf->w - 1), sz = 1.0 / (hf->h - 1), th[2];
+    rt__sv v[4], o = x->o, d = x->d, pt[2], gn[2];
+    int k, nh = 0;
+    for (k = 0; k < 4; k++) {
+        int a = i + (k & 1), b = j + (k >> 1);
+        v[k] = rt__sv_mk(a * sx, rt__hf_y(hf, a, b), b * sz);
+    }
+    /* (0,0) (1,0) (0,1) below the diagonal, (1,0) (1,1) (0,1) above it */
+    for (k = 0; k < 2; k++) {
+        rt__sv A = v[k ? 1 : 0], B = v[k ? 3 : 1], C = v[2], e1 = rt__sv_sub(B, A), e2 = rt__sv_sub(C, A), pv, tv, qv, n;
+        double det, u, w, t, tol = 1e-12;
+        pv = rt__sv_mk(d.y * e2.z - d.z * e2.y, d.z * e2.x - d.x * e2.z, d.x * e2.y - d.y * e2.x);
+        det = rt__sv_dot(e1, pv);
+        if (det == 0) continue;
+        tv = rt__sv_sub(o, A);
+        u = rt__sv_dot(tv, pv) / det;
+        if (u < -tol || u > 1 + tol) continue;
+        qv = rt__sv_mk(tv.y * e1.z - tv.z * e1.y, tv.z * e1.x - tv.x * e1.z, tv.x * e1.y - tv.y * e1.x);
+        w = rt__sv_dot(d, qv) / det;
+        if (w < -tol || u + w > 1 + tol) continue;
+        t = rt__sv_dot(e2, qv) / det;
+        n = rt__sv_mk(e2.y * e1.z - e2.z * e1.y, e2.z * e1.x - e2.x * e1.z, e2.x * e1.y - e2.y * e1.x);
+        if (n.y < 0) n = rt__sv_mul(n, -1);
+        th[nh] = t; gn[nh] = n;
+        pt[nh] = rt__sv_add(o, rt__sv_mul(d, t));
+        nh++;
+    }
+    if (nh == 2 && th[1] < th[0]) {
+        double t = th[0]; rt__sv p = pt[0], n = gn[0];
+        th[0] = th[1]; pt[0] = pt[1]; gn[0] = gn[1]; th[1] = t; pt[1] = p; gn[1] = n;
+    }
+    for (k = 0; k < nh; k++) {
+        rt__sv p = pt[k], sn = gn[k];
+        double fx = p.x / sx - i, fz = p.z / sz - j;
+        if (fabs(th[k] - *last) <= 1e-12 * (fabs(th[k]) + 1)) continue;   /* an edge two triangles share */
+        fx = fmin(fmax(fx, 0), 1); fz = fmin(fmax(fz, 0), 1);
+        p.y = rt__hf_height(hf, i, j, fx, fz);       /* onto the triangle's plane */
+        if (p.y < hf->water) continue;
+        if (hf->nrm) {
+            const float *n00 = hf->nrm + 3 * ((size_t)j * hf->w + i), *n10 = n00 + 3, *n01 = n00 + 3 * hf->w, *n11 = n01 + 3;
+            double c00 = (1 - fx) * (1 - fz), c10 = fx * (1 - fz), c01 = (1 - fx) * fz, c11 = fx * fz;
+            sn = rt__sv_mk(c00 * n00[0] + c10 * n10[0] + c01 * n01[0] + c11 * n11[0],
+                           c00 * n00[1] + c10 * n10[1] + c01 * n01[1] + c11 * n11[1],
+                           c00 * n00[2] + c10 * n10[2] + c01 * n01[2] + c11 * n11[2]);
+        }
+        *last = th[k];
+        rt__pr_addh(x, th[k], p, sn, gn[k], 0);
+    }
+}
+
+/* The cells along the ray by a 2-D DDA over the grid, nearest first; a cell whose heights
+   the ray passes over or under is skipped. */
+static int rt__hf_intersect(const rt_hfield *hf, const rt_ray *ray, rt_user_hit *out, int max)
+{
+    rt__pr_ctx x;
+    rt__sv o = rt__sv_of(ray->org), d = rt__sv_of(ray->dir), lo, hi;
+    double t0 = (double)ray->tmin, t1 = (double)ray->tmax, last = -DBL_MAX, tnx, tnz, tdx, tdz, te;
+    int k, ci, cj, stx, stz, W = hf->w - 1, H = hf->h - 1;
+    x.pr = NULL; x.o = o; x.d = d; x.tmin = t0; x.tmax = t1;
+    x.scale = fmax(1, fmax(fabs(hf->ylo), fabs(hf->yhi)));
+    x.out = out; x.n = 0; x.max = max;
+    lo = rt__sv_mk(0, fmax(hf->ylo, hf->water), 0); hi = rt__sv_mk(1, hf->yhi, 1);
+    for (k = 0; k < 3; k++) {
+        double a = rt__sv_c(lo, k) - 1e-9 * x.scale, b = rt__sv_c(hi, k) + 1e-9 * x.scale, ok = rt__sv_c(o, k), dk = rt__sv_c(d, k);
+        if (dk == 0) { if (ok < a || ok > b) return 0; continue; }
+        {
+            double ta = (a - ok) / dk, tb = (b - ok) / dk;
+            if (ta > tb) { double t = ta; ta = tb; tb = t; }
+            if (ta > t0) t0 = ta;
+            if (tb < t1) t1 = tb;
+        }
+    }
+    if (!(t0 <= t1)) return 0;
+    {
+        double gx = (o.x + t0 * d.x) * W, gz = (o.z + t0 * d.z) * H;
+        ci = gx < 0 ? 0 : gx >= W ? W - 1 : (int)gx;
+        cj = gz < 0 ? 0 : gz >= H ? H - 1 : (int)gz;
+    }
+    stx = d.x > 0 ? 1 : d.x < 0 ? -1 : 0;
+    stz = d.z > 0 ? 1 : d.z < 0 ? -1 : 0;
+    tdx = stx ? 1.0 / (W * fabs(d.x)) : DBL_MAX;
+    tdz = stz ? 1.0 / (H * fabs(d.z)) : DBL_MAX;
+    tnx = stx ? ((double)(ci + (stx > 0)) / W - o.x) / d.x : DBL_MAX;
+    tnz = stz ? ((double)(cj + (stz > 0)) / H - o.z) / d.z : DBL_MAX;
+    te = t0;
+    for (;;) {
+        double tx = fmin(fmin(tnx, tnz), t1), ya = o.y + te * d.y, yb = o.y + tx * d.y;
+        double c0 = rt__hf_y(hf, ci, cj), c1 = rt__hf_y(hf, ci + 1, cj), c2 = rt__hf_y(hf, ci, cj + 1), c3 = rt__hf_y(hf, ci + 1, cj + 1);
+        double cmin = fmin(fmin(c0, c1), fmin(c2, c3)), cmax = fmax(fmax(c0, c1), fmax(c2, c3)), e = 1e-9 * x.scale;
+        if (x.n == max && te > (double)out[max - 1].t) break;
+        if (fmax(ya, yb) >= cmin - e && fmin(ya, yb) <= cmax + e && cmax >= hf->water) rt__hf_cell(&x, hf, ci, cj, &last);
+        if (tx >= t1) break;
+        if (tnx < tnz) {
+            ci += stx;
+            if (ci < 0 || ci >= W) break;
+            te = tnx; tnx += tdx;
+        } else {
+            cj += stz;
+            if (cj < 0 || cj >= H) break;
+            te = tnz; tnz += tdz;
+        }
+    }
+    return x.n;
+}
+
+static int rt__hf_inside(const rt_hfield *hf, rt__sv p)
+{
+    int W = hf->w - 1, H = hf->h - 1, i, j;
+    double gx = p.x * W, gz = p.z * H;
+    if (!(p.x >= 0 && p.x <= 1 && p.z >= 0 && p.z <= 1)) return 0;
+    i = gx >= W ? W - 1 : (int)gx; j = gz >= H ? H - 1 : (int)gz;
+    return p.y < fmax(rt__hf_height(hf, i, j, gx - i, gz - j), hf->water);
+}
+
+static int rt__sh_is_direct(const rt_shape *s)
+{
+    return s->type == RT_SHAPE_PRISM || s->type == RT_SHAPE_LATHE || s->type == RT_SHAPE_SOR || s->type == RT_SHAPE_HFIELD;
+}
+
+static int rt__sh_direct(const rt_shape *s, const rt_ray *ray, rt_user_hit *out, int max)
+{
+    switch (s->type) {
+    case RT_SHAPE_PRISM: return rt__pr_intersect(s->prism, ray, out, max);
+    case RT_SHAPE_LATHE: return rt__la_intersect(s->prism, ray, out, max);
+    case RT_SHAPE_SOR: return rt__so_intersect(s->sor, ray, out, max);
+    case RT_SHAPE_HFIELD: return rt__hf_intersect(s->hfield, ray, out, max);
+    default: return 0;
+    }
+}
+
 /* A transform of a prism: the object-space hits mapped back in place (t is the same in both
    spaces, the direction being mapped unnormalised). */
 static int rt__pr_transformed(const rt_shape *s, const rt_ray *ray, rt_user_hit *out, int max)
@@ -1350,7 +1840,7 @@ static int rt__pr_transformed(const rt_shape *s, const rt_ray *ray, rt_user_hit 
     ob.org = rt__sv_out(rt__sh_apply(iv, o, 1));
     ob.dir = rt__sv_out(rt__sh_apply(iv, d, 0));
     ob.tmin = ray->tmin; ob.tmax = ray->tmax;
-    n = rt__pr_intersect(s->child->prism, &ob, out, max);
+    n = rt__sh_direct(s->child, &ob, out, max);
     for (i = 0; i < n; i++) {
         rt__sv po = rt__sv_of(out[i].p), no = rt__sv_of(out[i].n), p, nn;
         double nl;
@@ -1414,8 +1904,8 @@ RTDEF int rt_shape_intersect(const rt_shape *s, const rt_ray *ray, rt_user_hit *
 {
     rt__shits l;
     if (!s || !ray || !hits || max < 1) return 0;
-    if (s->type == RT_SHAPE_PRISM) return rt__pr_intersect(s->prism, ray, hits, max);
-    if (s->type == RT_SHAPE_TRANSFORM && s->child->type == RT_SHAPE_PRISM) return rt__pr_transformed(s, ray, hits, max);
+    if (rt__sh_is_direct(s)) return rt__sh_direct(s, ray, hits, max);
+    if (s->type == RT_SHAPE_TRANSFORM && rt__sh_is_direct(s->child)) return rt__pr_transformed(s, ray, hits, max);
     if (!rt__sh_collect(s, ray, &l)) return 0;
     return rt__sh_emit(&l, ray, hits, max);
 }
@@ -1450,6 +1940,9 @@ RTDEF int rt_shape_inside(const rt_shape *s, rt_vec3 pr)
     case RT_SHAPE_BLOB: return rt__sh_blob_eval(s, p, NULL, NULL) > 0;
     case RT_SHAPE_TRANSFORM: return rt_shape_inside(s->child, rt__sv_out(rt__sh_apply(s->inv, p, 1)));
     case RT_SHAPE_PRISM: return rt__pr_inside(s->prism, p);
+    case RT_SHAPE_LATHE: return rt__la_inside(s->prism, p);
+    case RT_SHAPE_SOR: return rt__so_inside(s->sor, p);
+    case RT_SHAPE_HFIELD: return rt__hf_inside(s->hfield, p);
     default: return 0;
     }
 }
@@ -1512,6 +2005,23 @@ static int rt__sh_bounds(const rt_shape *s, rt__sv *lo, rt__sv *hi)
         }
         break;
     }
+    case RT_SHAPE_LATHE: {
+        double R = 0;
+        for (k = 0; k < s->prism->nsegs; k++)
+            R = fmax(R, fmax(fabs(s->prism->segs[k].lo[0]), fabs(s->prism->segs[k].hi[0])));
+        *lo = rt__sv_mk(-R, s->prism->pieces[0].lo[1], -R); *hi = rt__sv_mk(R, s->prism->pieces[0].hi[1], R);
+        break;
+    }
+    case RT_SHAPE_SOR: {
+        double R = 0;
+        for (k = 0; k < s->sor->n - 3; k++) R = fmax(R, s->sor->segs[k].r2max);
+        R = sqrt(R);
+        *lo = rt__sv_mk(-R, s->sor->segs[0].y1, -R); *hi = rt__sv_mk(R, s->sor->segs[s->sor->n - 4].y2, R);
+        break;
+    }
+    case RT_SHAPE_HFIELD:
+        *lo = rt__sv_mk(0, fmax(s->hfield->ylo, s->hfield->water), 0); *hi = rt__sv_mk(1, s->hfield->yhi, 1);
+        break;
     case RT_SHAPE_TRANSFORM: {
         rt__sv cl, ch;
         int i;

@@ -44,6 +44,7 @@ typedef struct pv_png {
     size_t len, at;
     char msg[200];
     int w, h, indexed, npal, channels;
+    int depth;                     /* 8 or 16 bits per value (1, 2, 4 widened to 8) */
     double gamma;                  /* the file's decoding gamma; 0: none; -1: sRGB */
     float pal[256][4];             /* rgba */
     unsigned char *idx;
@@ -125,6 +126,7 @@ static int pv_png_decode(pv_png *f)
     png_read_update_info(png, info);
     depth = png_get_bit_depth(png, info);
     f->channels = png_get_channels(png, info);
+    f->depth = depth;
     rowbytes = png_get_rowbytes(png, info);
     if ((depth != 8 && depth != 16) || rowbytes != (size_t)w * f->channels * (depth / 8))
         png_error(png, "an unexpected pixel layout");
@@ -367,6 +369,42 @@ static void pv_image_load(pv_parser *P, const pv_pos *pos, const char *name, pv_
         pv_fail(P, pos, "%s: %s", name, f->msg);
     }
     pv_free(P, buf);
+}
+
+/* height_field's heights from a PNG file, as POV-Ray 3.7 takes them from the pixels: a
+   16-bit value h (palette: the index times 256; grey: the grey level times 65535; colour
+   of 16 bits: its greyscale times 65535; colour of 8 bits: red the high byte, green the low
+   one), as h / 65536. The stored values are taken as they are unless gamma (the
+   height_field's own; -1: sRGB) decodes grey and 16-bit colour values first. Kept
+   (pv_keep); row 0 is the image's bottom row. */
+float *pv_image_heights(pv_parser *P, const pv_pos *pos, const char *name, double gamma, int *w, int *h)
+{
+    pv_png f;
+    float *out;
+    int x, y;
+    double dec;
+    pv_image_load(P, pos, name, &f);
+    dec = gamma;
+    *w = f.w; *h = f.h;
+    out = (float *)pv_keep(P, (size_t)f.w * f.h * sizeof *out + 1);
+    for (y = 0; y < f.h; y++)
+        for (x = 0; x < f.w; x++) {
+            size_t i = (size_t)y * f.w + x;
+            const float *v = f.v ? f.v + i * f.channels : NULL;
+            long hv;
+            if (f.indexed) hv = (long)f.idx[i] * 256;
+            else if (f.channels <= 2) hv = (long)(pv_gamma_value(v[0], dec, 0) * 65535.0f);
+            else if (f.depth == 16)
+                hv = (long)((0.297f * pv_gamma_value(v[0], dec, 0) + 0.589f * pv_gamma_value(v[1], dec, 0) +
+                             0.114f * pv_gamma_value(v[2], dec, 0)) * 65535.0f);
+            else hv = (long)((v[0] * 256.0f + v[1]) * 255.0f);
+            if (hv < 0) hv = 0;
+            if (hv > 65535) hv = 65535;
+            out[(size_t)(f.h - 1 - y) * f.w + x] = (float)(hv / 65536.0);
+        }
+    free(f.idx);
+    free(f.v);
+    return out;
 }
 
 static int pv_ends_with(const char *s, const char *end)

@@ -29,10 +29,10 @@ static const char *const pv_unsupported_words[] = {
     "datetime", "density", "density_file", "density_map", "deprecated", "df3", "difference",
     "dist_exp", "distance_maximum", "double_illuminate", "dtag", "eccentricity", "error_bound",
     "evaluate", "expand_thresholds", "exterior", "extinction", "falloff_angle", "flatness",
-    "flip", "function", "gather", "global", "global_lights", "gray_threshold", "height_field",
+    "flip", "function", "gather", "global", "global_lights", "gray_threshold",
     "hf_gray_16", "hypercomplex", "image_pattern", "importance", "inside", "inside_vector",
     "interior_texture", "intersection", "intervals", "irid", "irid_wavelength", "isosurface",
-    "julia", "julia_fractal", "lathe", "light_group", "load_file", "low_error_factor", "magnet",
+    "julia", "julia_fractal", "light_group", "load_file", "low_error_factor", "magnet",
     "major_radius", "mandel", "material_map", "max_extent", "max_gradient", "max_intersections",
     "max_iteration", "max_sample", "max_trace", "maximum_reuse", "merge", "mesh_camera",
     "method", "min_extent", "minimum_reuse", "mm_per_unit", "natural_spline", "nearest_count",
@@ -41,11 +41,11 @@ static const char *const pv_unsupported_words[] = {
     "precompute", "pretrace_end", "pretrace_start", "prod", "pwr", "quaternion", "rainbow",
     "ratio", "reciprocal", "recursion_limit", "repeat", "samples", "save_file", "sblue",
     "scattering", "sgreen", "sint16be", "sint16le", "sint32be", "sint32le", "sint8", "slice",
-    "slope", "smooth", "sor", "spacing", "sphere_sweep", "spiral1", "spiral2", "spline",
+    "slope", "spacing", "sphere_sweep", "spiral1", "spiral2", "spline",
     "square", "sred", "steps", "sum", "superellipsoid", "target", "texture_list", "thickness",
     "tile2", "tiles", "tiling", "tolerance", "toroidal", "translucency", "triangular", "type",
     "u_steps", "uint16be", "uint16le", "uint8", "use_alpha", "utf8", "uv_indices", "uv_mapping",
-    "uv_vectors", "v_steps", "vturbulence", "warp", "water_level", "width", "xyz",
+    "uv_vectors", "v_steps", "vturbulence", "warp", "width", "xyz",
 };
 /* directive names, reserved outside directives too */
 static const char *const pv_directive_words[] = {

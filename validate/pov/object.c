@@ -509,6 +509,8 @@ pv_node *pv_object(pv_parser *P)
         return pv_blob_parse(P);
     case K_prism: case K_polygon: case K_text:
         return pv_parse_outline(P);
+    case K_height_field: case K_lathe: case K_sor:
+        return pv_parse_revolved(P);
     case K_mesh:
         return pv_parse_mesh(P, &pos);
     case K_mesh2:

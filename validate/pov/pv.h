@@ -101,6 +101,9 @@ enum {
 #define PV_KEYWORDS_OUTLINE(X) X(bezier_spline) X(conic_sweep) X(cubic_spline) X(internal) \
     X(linear_spline) X(linear_sweep) X(polygon) X(prism) X(quadratic_spline) X(text) X(ttf)
 
+/* height_field, lathe, sor (heightfield.c) */
+#define PV_KEYWORDS_REVOLVED(X) X(height_field) X(lathe) X(smooth) X(sor) X(water_level)
+
 #define PV_KEYWORDS(X) \
     X(abs) X(acos) X(acosh) X(adc_bailout) X(albedo) X(ambient) X(ambient_light) X(angle) \
     X(asin) X(asinh) X(assumed_gamma) X(atan) X(atan2) X(atanh) X(background) X(blue) \
@@ -127,7 +130,7 @@ enum {
     PV_KEYWORDS_LIGHTS(X) PV_KEYWORDS_PATTERN(X) PV_KEYWORDS_LANG(X) PV_KEYWORDS_BEYOND(X) \
     PV_KEYWORDS_SHAPES(X) PV_KEYWORDS_CSG(X) PV_KEYWORDS_SKY(X) PV_KEYWORDS_IMAGE(X) \
     PV_KEYWORDS_NORMAL(X) PV_KEYWORDS_MAPS(X) PV_KEYWORDS_POLY(X) PV_KEYWORDS_BLOB(X) \
-    PV_KEYWORDS_OUTLINE(X) PV_KEYWORDS_LANG3(X)
+    PV_KEYWORDS_OUTLINE(X) PV_KEYWORDS_LANG3(X) PV_KEYWORDS_REVOLVED(X)
 
 enum {
     K_NONE = 0,
@@ -250,7 +253,10 @@ enum { N_SPHERE, N_PLANE, N_TRIANGLE, N_SMOOTH, N_MESH, N_UNION, N_LIGHT,
        N_CSG,                      /* csg.c: intersection, difference, merge (csg: its rt_csg_op) */
        N_POLY,                     /* poly.c: poly, cubic, quartic (g[0] the order, coef) */
        N_BLOB,                     /* blob.c: blob (g[0] the threshold, blob) */
-       N_PRISM };                  /* prism.c: prism, polygon, text (g[0]: 0, 1, 2; prism) */
+       N_PRISM,                    /* prism.c: prism, polygon, text (g[0]: 0, 1, 2; prism) */
+       N_LATHE,                    /* heightfield.c: lathe (its profile in prism) */
+       N_SOR,                      /* heightfield.c: sor (sor) */
+       N_HFIELD };                 /* heightfield.c: height_field (hfield) */
 typedef struct pv_node {
     int kind;
     pv_pos pos;
@@ -272,7 +278,9 @@ typedef struct pv_node {
     struct rt_blob_component *blob; /* blob.c: N_BLOB's components (pv_keep) */
     int nblob;
     struct pv_node *bound;         /* bound.c: bounded_by's objects (an N_CSG), or NULL */
-    struct rt_prism *prism;        /* prism.c: N_PRISM's outline (its object space) */
+    struct rt_prism *prism;        /* prism.c: N_PRISM's outline (its object space); N_LATHE's profile */
+    struct rt_sor *sor;            /* heightfield.c: N_SOR's points */
+    struct rt_hfield *hfield;      /* heightfield.c: N_HFIELD's heights */
 } pv_node;
 
 typedef struct pv_camera {
@@ -580,6 +588,11 @@ void pv_bound_wrap(pv_parser *P, const pv_node *n, pv_mat m, rt_user_desc *d);
 
 /* prism.c: prism, polygon and text, at the keyword; N_PRISM nodes (shapes.c builds them) */
 pv_node *pv_parse_outline(pv_parser *P);
+
+/* heightfield.c: height_field, lathe and sor, at the keyword (shapes.c builds them) */
+pv_node *pv_parse_revolved(pv_parser *P);
+/* image.c: height_field's heights from a PNG file (gamma: 0 the file's, -1 sRGB; pv_keep; row 0 the image's bottom) */
+float *pv_image_heights(pv_parser *P, const pv_pos *pos, const char *name, double gamma, int *w, int *h);
 
 /* build.c: the object tree to an rt_scene */
 typedef struct pv_emitter pv_emitter;

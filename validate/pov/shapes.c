@@ -55,6 +55,9 @@ static const char *pv_shape_name(int kind)
     case N_POLY: return "polynomial";
     case N_BLOB: return "blob";
     case N_PRISM: return "prism";
+    case N_LATHE: return "lathe";
+    case N_SOR: return "sor";
+    case N_HFIELD: return "height_field";
     default: return "object";
     }
 }
@@ -206,6 +209,9 @@ static int pv_shape_local(pv_parser *P, const pv_node *n, rt_shape *s)
     case N_POLY: r = rt_shape_poly(s, (int)g[0], n->coef); break;
     case N_BLOB: r = rt_shape_blob(s, n->blob, n->nblob, (rt_real)g[0]); break;
     case N_PRISM: r = rt_shape_prism(s, n->prism); break;
+    case N_LATHE: r = rt_shape_lathe(s, n->prism); break;
+    case N_SOR: r = rt_shape_sor(s, n->sor); break;
+    case N_HFIELD: r = rt_shape_hfield(s, n->hfield); break;
     default: return 0;
     }
     if (r == RT_OK) return 1;
@@ -220,6 +226,7 @@ int pv_is_shape(const pv_node *n)
     switch (n->kind) {
     case N_SPHERE: case N_PLANE: case N_BOX: case N_CYLINDER: case N_CONE: case N_DISC:
     case N_TORUS: case N_QUADRIC: case N_POLY: case N_BLOB: case N_PRISM:
+    case N_LATHE: case N_SOR: case N_HFIELD:
         return 1;
     default:
         return 0;
