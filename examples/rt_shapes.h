@@ -71,6 +71,16 @@ SHAPES (as POV-Ray's)
                                               through the ray (and the apex): a cubic in the
                                               curve parameter, solved as above. As POV-Ray, a
                                               conic prism's walls are not seen by a ray along y.
+   lathe    (rt_prism, one piece)            a curve of Bezier segments in the (radius, height)
+                                              plane revolved around y, no caps; inside even-odd
+                                              as the curve's crossings at the point's height.
+                                              Each segment's roots in its parameter (degree 2,
+                                              4 or 6) isolated as the torus's; a level ray: the
+                                              curve's points at its height, then the circle's.
+   sor      (rt_sor)                          r^2 a Hermite cubic in y between each two points
+                                              (POV-Ray's sor), caps unless open: a cubic in t.
+   height field (rt_hfield)                   a grid of heights as two triangles a cell, walked
+                                              by a 2-D DDA over the cells, nearest first.
    transform { shape, M }                     any invertible affine map p -> M p (3x4, row
                                               major, the 4th column the translation):
                                               non-uniform scale and shear included; the ray is
