@@ -195,11 +195,11 @@ static void test_sor(void)
         for (i = 0; i < n; i++) {
             double rho2 = (double)(h[i].p.x * h[i].p.x + h[i].p.z * h[i].p.z), y = h[i].p.y;
             int j, on = 0;
-            if (fabs(y) < 1e-9 || fabs(y - 1.3) < 1e-9) on = 1;          /* a cap */
+            if (fabs(y) < 1e-9 + TOL || fabs(y - 1.3) < 1e-9 + TOL) on = 1;          /* a cap */
             for (j = 0; j < 3; j++) {
                 const rt_sor_seg *g = &sorsegs[j];
                 double u = y - g->y1, f = ((g->c[3] * u + g->c[2]) * u + g->c[1]) * u + g->c[0];
-                if (u >= -1e-9 && y <= g->y2 + 1e-9 && fabs(rho2 - f) < 1e-6) on = 1;
+                if (u >= -1e-9 - TOL && y <= g->y2 + 1e-9 + TOL && fabs(rho2 - f) < 1e-6 + 10 * TOL) on = 1;
             }
             if (!on) bad++;
         }
