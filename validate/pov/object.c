@@ -515,6 +515,8 @@ pv_node *pv_object(pv_parser *P)
         return pv_sweep_parse(P);
     case K_bicubic_patch:
         return pv_bicubic_parse(P);
+    case K_height_field: case K_lathe: case K_sor:
+        return pv_parse_revolved(P);
     case K_mesh:
         return pv_parse_mesh(P, &pos);
     case K_mesh2:

@@ -104,6 +104,8 @@ enum {
 /* superellipsoid, sphere_sweep, bicubic_patch (curved.c) */
 #define PV_KEYWORDS_CURVED(X) X(b_spline) X(bicubic_patch) X(flatness) X(sphere_sweep) \
     X(superellipsoid) X(tolerance) X(type) X(u_steps) X(v_steps)
+/* height_field, lathe, sor (heightfield.c) */
+#define PV_KEYWORDS_REVOLVED(X) X(height_field) X(lathe) X(smooth) X(sor) X(water_level)
 
 #define PV_KEYWORDS(X) \
     X(abs) X(acos) X(acosh) X(adc_bailout) X(albedo) X(ambient) X(ambient_light) X(angle) \
@@ -131,7 +133,8 @@ enum {
     PV_KEYWORDS_LIGHTS(X) PV_KEYWORDS_PATTERN(X) PV_KEYWORDS_LANG(X) PV_KEYWORDS_BEYOND(X) \
     PV_KEYWORDS_SHAPES(X) PV_KEYWORDS_CSG(X) PV_KEYWORDS_SKY(X) PV_KEYWORDS_IMAGE(X) \
     PV_KEYWORDS_NORMAL(X) PV_KEYWORDS_MAPS(X) PV_KEYWORDS_POLY(X) PV_KEYWORDS_BLOB(X) \
-    PV_KEYWORDS_OUTLINE(X) PV_KEYWORDS_LANG3(X) PV_KEYWORDS_CURVED(X)
+    PV_KEYWORDS_OUTLINE(X) PV_KEYWORDS_LANG3(X) PV_KEYWORDS_CURVED(X) \
+    PV_KEYWORDS_REVOLVED(X)
 
 enum {
     K_NONE = 0,
@@ -258,7 +261,10 @@ enum { N_SPHERE, N_PLANE, N_TRIANGLE, N_SMOOTH, N_MESH, N_UNION, N_LIGHT,
        N_BLOB,                     /* blob.c: blob (g[0] the threshold, blob) */
        N_PRISM,                    /* prism.c: prism, polygon, text (g[0]: 0, 1, 2; prism) */
        N_SUPERELLIPSOID,           /* curved.c: superellipsoid (g[0], g[1]: e, n) */
-       N_SWEEP };                  /* curved.c: sphere_sweep (g[0] spline, g[1] count; sweep) */
+       N_SWEEP,                    /* curved.c: sphere_sweep (g[0] spline, g[1] count; sweep) */
+       N_LATHE,                    /* heightfield.c: lathe (its profile in prism) */
+       N_SOR,                      /* heightfield.c: sor (sor) */
+       N_HFIELD };                 /* heightfield.c: height_field (hfield) */
 typedef struct pv_node {
     int kind;
     pv_pos pos;
@@ -280,9 +286,11 @@ typedef struct pv_node {
     struct rt_blob_component *blob; /* blob.c: N_BLOB's components (pv_keep) */
     int nblob;
     struct pv_node *bound;         /* bound.c: bounded_by's objects (an N_CSG), or NULL */
-    struct rt_prism *prism;        /* prism.c: N_PRISM's outline (its object space) */
     struct rt_sweep *sweep;        /* curved.c: N_SWEEP's segments (filled when built) */
     double *sweep_pts;             /* curved.c: N_SWEEP's spheres, x y z r each (pv_keep) */
+    struct rt_prism *prism;        /* prism.c: N_PRISM's outline (its object space); N_LATHE's profile */
+    struct rt_sor *sor;            /* heightfield.c: N_SOR's points */
+    struct rt_hfield *hfield;      /* heightfield.c: N_HFIELD's heights */
 } pv_node;
 
 typedef struct pv_camera {
@@ -595,6 +603,10 @@ pv_node *pv_parse_outline(pv_parser *P);
 pv_node *pv_superellipsoid_parse(pv_parser *P);
 pv_node *pv_sweep_parse(pv_parser *P);
 pv_node *pv_bicubic_parse(pv_parser *P);
+/* heightfield.c: height_field, lathe and sor, at the keyword (shapes.c builds them) */
+pv_node *pv_parse_revolved(pv_parser *P);
+/* image.c: height_field's heights from a PNG file (gamma: 0 the file's, -1 sRGB; pv_keep; row 0 the image's bottom) */
+float *pv_image_heights(pv_parser *P, const pv_pos *pos, const char *name, double gamma, int *w, int *h);
 
 /* build.c: the object tree to an rt_scene */
 typedef struct pv_emitter pv_emitter;

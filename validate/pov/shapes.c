@@ -57,6 +57,9 @@ static const char *pv_shape_name(int kind)
     case N_PRISM: return "prism";
     case N_SUPERELLIPSOID: return "superellipsoid";
     case N_SWEEP: return "sphere_sweep";
+    case N_LATHE: return "lathe";
+    case N_SOR: return "sor";
+    case N_HFIELD: return "height_field";
     default: return "object";
     }
 }
@@ -210,6 +213,9 @@ static int pv_shape_local(pv_parser *P, const pv_node *n, rt_shape *s)
     case N_PRISM: r = rt_shape_prism(s, n->prism); break;
     case N_SUPERELLIPSOID: r = rt_shape_superellipsoid(s, g[0], g[1]); break;
     case N_SWEEP: r = rt_shape_sphere_sweep(s, n->sweep, (int)g[0], n->sweep_pts, (int)g[1]); break;
+    case N_LATHE: r = rt_shape_lathe(s, n->prism); break;
+    case N_SOR: r = rt_shape_sor(s, n->sor); break;
+    case N_HFIELD: r = rt_shape_hfield(s, n->hfield); break;
     default: return 0;
     }
     if (r == RT_OK) return 1;
@@ -225,6 +231,7 @@ int pv_is_shape(const pv_node *n)
     case N_SPHERE: case N_PLANE: case N_BOX: case N_CYLINDER: case N_CONE: case N_DISC:
     case N_TORUS: case N_QUADRIC: case N_POLY: case N_BLOB: case N_PRISM:
     case N_SUPERELLIPSOID: case N_SWEEP:
+    case N_LATHE: case N_SOR: case N_HFIELD:
         return 1;
     default:
         return 0;
