@@ -302,7 +302,7 @@ static void test_errors(void)
     CHECK_ERR("light_source { 0, 1 cylinder falloff 0 }", "t.pov:1:1: a cylinder light needs a falloff above 0 (have 0)");
     CHECK_ERR("fog { distance 1 turbulence 1 }", "t.pov:1:18: a fog's 'turbulence' (turbulence) is not supported by rt");
     CHECK_ERR("sky_sphere { }", "t.pov:1:1: a sky_sphere needs at least one pigment");
-    CHECK_ERR("lathe { }", "t.pov:1:1: 'lathe' is not supported by rt");
+    CHECK_ERR("parametric { }", "t.pov:1:1: 'parametric' is not supported by rt");
     CHECK_ERR("union { julia_fractal { } }", "t.pov:1:9: 'julia_fractal' is not supported by rt");
     CHECK_ERR("difference { }", "t.pov:1:1: a difference without objects");
     CHECK_ERR("merge { sphere { 0, 1 } triangle { 0, x, y } }", "t.pov:1:25: this object is not supported inside CSG by rt (shapes, planes and CSG are)");
@@ -547,7 +547,7 @@ static void test_deferred(void)
     /* what is not an unsupported feature stays an error where it is */
     CHECK_ERR("#declare T = texture { pigment { rgb 1 } finish { phong } }",
               "t.pov:1:57: expected a numeric expression, found '}'");
-    CHECK_ERR("#declare Q = lathe { 3, <1, 1> ", "t.pov:1:1: this declaration has no end");
+    CHECK_ERR("#declare Q = parametric { 3, <1, 1> ", "t.pov:1:1: this declaration has no end");
     CHECK_ERR("sphere { 0, 1 photons { target ", "t.pov:1:15: this block has no closing '}'");
 }
 
