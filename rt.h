@@ -304,7 +304,8 @@ FUNCTIONS (all RTDEF; the declarations below repeat each contract in a line)
        Adds one of POV-Ray's fogs (type 1: constant, 2: ground fog over up, fog_offset and
        fog_alt). Every ray segment outside any object with an interior gets
        C = sum (1 - att_i) rgb_i + prod T_i * C, att = max(exp(-w rho / distance), transmit),
-       T = att ((1 - filter) + filter rgb), w the segment's length (2e10 for a miss).
+       T = att ((1 - filter) + filter rgb), w the segment's length (2e10 for a miss);
+       fog.turbulence, if set, thins w as the rt_fog comment says.
        Shadow rays see no fog, except those of a point light with media_attenuation: from
        the last transparent occluder to the light they pass prod T_i.
 
@@ -570,13 +571,18 @@ typedef struct rt_light {
                                         media_attenuation on), past the last transparent occluder */
 } rt_light;
 
-/* POV-Ray's fog (type 1 constant, type 2 ground fog); no turbulence. */
+/* POV-Ray's fog (type 1 constant, type 2 ground fog). */
 typedef struct rt_fog {
     int type;                      /* 1 or 2 */
     float distance;                /* > 0 */
     rt_rgbft color;                /* filter and transmit: what the fog lets through */
     rt_vec3 up;                    /* type 2: the height axis (normalised by rt) */
     float offset, alt;             /* type 2: full density below offset, 1/(1+h^2) above, h = (y-offset)/alt */
+    /* POV-Ray's fog turbulence (NULL: none): its value at the middle of a segment of length
+       w (turbulence times turb_depth) thins the fog there, w -> w (1 - exp(-w/distance)
+       min(1, value)), so near segments vary and far ones keep their full depth. */
+    double (*turbulence)(rt_vec3 middle, void *user);
+    void *turbulence_user;
 } rt_fog;
 
 typedef struct rt_settings {
@@ -3624,6 +3630,10 @@ static rt_color rt__fog(const rt_scene *s, rt_vec3 org, rt_vec3 dir, double w, r
     for (i = 0; i < s->nfogs; i++) {
         const rt_fog *f = &s->fogs[i];
         double depth = w / f->distance, att;
+        if (f->turbulence) {
+            double v = f->turbulence(rt__add(org, rt__mul(dir, (rt_real)(0.5 * w))), f->turbulence_user);
+            depth *= 1 - exp(-depth) * (v < 1 ? v : 1);
+        }
         if (f->type == 2) {        /* the mean density along the segment */
             double y1 = rt__dot(org, f->up), y2 = y1 + w * rt__dot(dir, f->up), a = f->offset, rho;
             double st = (y1 - a) / f->alt, en = (y2 - a) / f->alt;

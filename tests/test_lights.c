@@ -183,6 +183,16 @@ static void test_fog(void)
     fog_case("fog_ground", "fog { fog_type 2 distance 3 rgb <.8,.8,.9> fog_offset 0.5 fog_alt 0.4 }");
     fog_case("fog_ground_tilt", "fog { fog_type 2 distance 2 rgbft <.8,.7,.9,.3,.1> fog_offset 1 fog_alt 0.7 "
                                 "up <.2,1,.1> rotate x*5 }");
+    /* turbulence thins the fog where the segment's middle is turbulent, and less so far away */
+    fog_case("fog_turb", "fog { distance 6 rgb <.7,.7,.8> turbulence <.8,.5,.3> }");
+    fog_case("fog_turb_depth", "fog { distance 4 rgb <.7,.7,.8> turbulence 1.5 turb_depth 0.9 "
+                               "octaves 3 omega 0.6 lambda 2.5 }");
+    fog_case("fog_turb_ground", "fog { fog_type 2 distance 3 rgb <.8,.8,.9> fog_offset 0.5 fog_alt 0.4 "
+                                "turbulence <1,2,1> turb_depth 0.7 }");
+    fog_case("fog_turb_gen1", "global_settings { noise_generator 1 } "
+                              "fog { distance 5 rgb <.7,.7,.8> turbulence 1.2 }");
+    fog_case("fog_turb_gen3", "global_settings { noise_generator 3 } "
+                              "fog { distance 5 rgb <.7,.7,.8> turbulence 1.2 }");
     fog_case("fog_mirror", "sphere { <-1.5,1,5>, 1 pigment { rgb 0 } finish { ambient 0 diffuse 0 reflection 1 } } "
                            "fog { distance 6 rgb <.6,.6,.7> }");
 }
@@ -199,7 +209,7 @@ static void test_errors(void)
     check_error("light_source { 0, 1 radius 5 }", "e.pov:1:21: 'radius' needs spotlight or cylinder before it");
     check_error("light_source { 0, 1 point_at y }", "e.pov:1:21: 'point_at' needs spotlight, cylinder or parallel");
     check_error("light_source { 0, 1 area_light x, z, 0, 3 }", "e.pov:1:21: area_light sizes must be 1 to 1024");
-    check_error("fog { distance 3 turbulence 0.3 }", "e.pov:1:18: a fog's 'turbulence' (turbulence) is not supported by rt");
+    check_error("fog { distance 3 turbulence 0.3 fog_alt }", "e.pov:1:41: expected a numeric expression, found '}'");
     check_error("fog { fog_type 2 distance 3 }", "e.pov:1:1: a ground fog (fog_type 2) needs a fog_alt other than 0");
     check_error("fog { fog_type 3 distance 3 }", "e.pov:1:7: fog_type must be 1 or 2");
     check_error("light_source { 0, 1 projected_through { sphere { 0, 1 } } }", "'projected_through' is not supported by rt");

@@ -222,6 +222,37 @@ void pv_light_world(pv_parser *P, pv_node *n, pv_mat m, rt_light *out)
         pv_fail(P, &n->pos, "light_source at a position that is not finite");
 }
 
+/* A fog's turbulence: the classic scalar turbulence at the segment's middle scaled
+   component-wise by the turbulence vector, times turb_depth. */
+typedef struct pv_fog_turb {
+    pov_vec3 scale;
+    pov_turbulence turb;
+    double depth;
+    int generator;                 /* 0 until built: the scene's */
+    const pov_pattern_tables *tables;
+} pv_fog_turb;
+
+static double pv_fog_turbulence(rt_vec3 m, void *user)
+{
+    const pv_fog_turb *T = (const pv_fog_turb *)user;
+    pov_vec3 p;
+    p.x = m.x * T->scale.x; p.y = m.y * T->scale.y; p.z = m.z * T->scale.z;
+    return pov_turbulence_value(&T->tables->noise, p, &T->turb, T->generator) * T->depth;
+}
+
+/* The fog's turbulence block, made at its first turbulence keyword. */
+static pv_fog_turb *pv_fog_turb_of(pv_parser *P, rt_fog *f)
+{
+    pv_fog_turb *T = (pv_fog_turb *)f->turbulence_user;
+    if (T) return T;
+    T = (pv_fog_turb *)pv_keep(P, sizeof *T);
+    T->turb = pov_turbulence_default();
+    T->depth = 0.5;
+    f->turbulence = pv_fog_turbulence;
+    f->turbulence_user = T;
+    return T;
+}
+
 /* fog { ... } at the top level; P->tok is 'fog'. */
 void pv_parse_fog(pv_parser *P)
 {
@@ -269,8 +300,18 @@ void pv_parse_fog(pv_parser *P)
             case K_fog_offset: f.offset = (float)pv_float(P); continue;
             case K_fog_alt: f.alt = (float)pv_float(P); continue;
             case K_up: pv_vector(P, up); continue;
-            case K_turbulence: case K_turb_depth: case K_octaves: case K_omega: case K_lambda:
-                pv_fail(P, &kp, "a fog's '%s' (turbulence) is not supported by rt", pv_kw_name(kw));
+            case K_turbulence: {
+                double v[3];
+                pv_fog_turb *T = pv_fog_turb_of(P, &f);
+                pv_vector(P, v);
+                T->scale.x = v[0]; T->scale.y = v[1]; T->scale.z = v[2];
+                continue;
+            }
+            /* without a turbulence vector these leave the fog as it is (a scale of 0) */
+            case K_turb_depth: pv_fog_turb_of(P, &f)->depth = pv_float(P); continue;
+            case K_octaves: pv_fog_turb_of(P, &f)->turb.octaves = (int)pv_float(P); continue;
+            case K_omega: pv_fog_turb_of(P, &f)->turb.omega = (float)pv_float(P); continue;
+            case K_lambda: pv_fog_turb_of(P, &f)->turb.lambda = (float)pv_float(P); continue;
             }
         }
         if (pv_starts_expr(P, &P->tok)) {
@@ -279,7 +320,8 @@ void pv_parse_fog(pv_parser *P)
             pv_warn(P, &pos, "a bare float in a fog is taken as its distance");
             continue;
         }
-        pv_expected(P, "fog_type, distance, a colour, fog_offset, fog_alt, up, a transform or '}' in the fog");
+        pv_expected(P, "fog_type, distance, a colour, fog_offset, fog_alt, up, turbulence, turb_depth, octaves, omega, "
+                       "lambda, a transform or '}' in the fog");
     }
     pv_leave(P);
     if (!(fabs(f.distance) > PV_EPS)) {  /* POV-Ray ignores it */
@@ -302,7 +344,13 @@ void pv_build_fogs(pv_parser *P, rt_scene *s)
 {
     size_t i;
     for (i = 0; i < P->nfogs; i++) {
-        rt_result r = rt_scene_add_fog(s, &P->fogs[i], NULL);
+        pv_fog_turb *T = (pv_fog_turb *)P->fogs[i].turbulence_user;
+        rt_result r;
+        if (T) {
+            T->tables = pv_pattern_tables(P);
+            T->generator = pv_scene_noise_generator(P);
+        }
+        r = rt_scene_add_fog(s, &P->fogs[i], NULL);
         if (r == RT_ERROR_OUT_OF_MEMORY) pv_fail(P, NULL, "out of memory");
         if (r != RT_OK) pv_fail(P, NULL, "rt.h refused a fog: %s", rt_result_string(r));
     }

@@ -489,6 +489,16 @@ static void pv_patterns_rehash(pv_parser *P, struct pv_patterns *S)
     pv_free(P, old);
 }
 
+const pov_pattern_tables *pv_pattern_tables(pv_parser *P)
+{
+    return pv_patterns_get(P)->tables;
+}
+
+int pv_scene_noise_generator(pv_parser *P)
+{
+    return P->noise_generator ? P->noise_generator : pv_effective_version(P) < 3.5 - 1e-9 ? 1 : 2;
+}
+
 /* Whether rt.h's own checker draws it: no turbulence, POV-Ray's default wave, frequency and
    phase, and a transform of scale and translate only. */
 static int pv_builtin_checker(const pv_pigment *pg, pv_mat w)
@@ -563,7 +573,7 @@ int pv_pigment_program(pv_parser *P, const pv_pigment *pg, pv_mat texw, rt_pigme
     }
     q->pat = pg->pat;
     if (!q->pat.noise_generator)
-        q->pat.noise_generator = P->noise_generator ? P->noise_generator : pv_effective_version(P) < 3.5 - 1e-9 ? 1 : 2;
+        q->pat.noise_generator = pv_scene_noise_generator(P);
     if (P->number_of_waves) q->pat.number_of_waves = P->number_of_waves;
     pov_pattern_normalize(&q->pat);
     if (pv_is_list_pattern(q->pat.kind)) pv_list_map(pg, &q->map);
@@ -653,7 +663,7 @@ void pv_texture_map_material(pv_parser *P, const pv_texture *T, pv_mat texw, con
     }
     q->pat = pg->pat;
     if (!q->pat.noise_generator)
-        q->pat.noise_generator = P->noise_generator ? P->noise_generator : pv_effective_version(P) < 3.5 - 1e-9 ? 1 : 2;
+        q->pat.noise_generator = pv_scene_noise_generator(P);
     if (P->number_of_waves) q->pat.number_of_waves = P->number_of_waves;
     pov_pattern_normalize(&q->pat);
     memcpy(q->inv, inv, sizeof inv);

@@ -501,6 +501,10 @@ void pv_rt_pigment(pv_parser *P, const pv_pigment *pg, pv_mat texw, rt_pigment *
 void pv_texture_map_material(pv_parser *P, const pv_texture *T, pv_mat texw, const int *ids, rt_material *m);
 void pv_pigment_body(pv_parser *P, pv_pigment *pg, int closer);
 void pv_patterns_keep(pv_parser *P, pov_scene *out);
+/* The noise tables the scene's patterns share (kept with the scene). */
+const pov_pattern_tables *pv_pattern_tables(pv_parser *P);
+/* global_settings noise_generator, or POV-Ray's default for the scene's version. */
+int pv_scene_noise_generator(pv_parser *P);
 void pv_patterns_release(void *kept);
 
 /* object.c: objects, meshes, lights */
