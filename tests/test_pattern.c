@@ -222,6 +222,46 @@ SETUP(cells, POV_PAT_CELLS, (void)0)
 SETUP(quilted, POV_PAT_QUILTED, (void)0)
 SETUP(quilted_c, POV_PAT_QUILTED, p->control0 = 0.2f; p->control1 = 0.9f)
 
+static void fractal(pov_pattern *p, int n, int ext, double ef, int in, double inf)
+{
+    p->iterations = n;
+    p->exterior_type = ext;
+    p->exterior_factor = ef;
+    p->interior_type = in;
+    p->interior_factor = inf;
+}
+
+static void julia_c(pov_pattern *p, double cr, double ci)
+{
+    p->julia[0] = cr;
+    p->julia[1] = ci;
+}
+
+SETUP(mandel, POV_PAT_MANDEL, fractal(p, 30, 1, 1, 0, 1))
+SETUP(mandel_e3, POV_PAT_MANDEL, fractal(p, 20, 1, 1, 1, 1); p->fractal_exponent = 3)
+SETUP(mandel_e4, POV_PAT_MANDEL, fractal(p, 20, 1, 1, 4, 1); p->fractal_exponent = 4)
+SETUP(mandel_e5, POV_PAT_MANDEL, fractal(p, 20, 1, 1, 2, 1); p->fractal_exponent = 5)
+SETUP(mandel_e8, POV_PAT_MANDEL, fractal(p, 15, 6, 0.3, 3, 1); p->fractal_exponent = 8)
+SETUP(mandel_in5_ex6, POV_PAT_MANDEL, fractal(p, 10, 6, 0.05, 5, 2))
+SETUP(mandel_in1_ex5, POV_PAT_MANDEL, fractal(p, 50, 5, 0.01, 1, 0.5))
+SETUP(mandel_ex0_in6, POV_PAT_MANDEL, fractal(p, 25, 0, 0.4, 6, 3))
+SETUP(mandel_ex2_in2, POV_PAT_MANDEL, fractal(p, 25, 2, 0.3, 2, 0.7))
+SETUP(mandel_ex3_in3, POV_PAT_MANDEL, fractal(p, 25, 3, 0.3, 3, 0.7))
+SETUP(mandel_ex4_in4, POV_PAT_MANDEL, fractal(p, 25, 4, 0.1, 4, 0.9))
+SETUP(mandel_ex7, POV_PAT_MANDEL, fractal(p, 40, 7, 4.5, 0, 1))
+SETUP(mandel_ex8, POV_PAT_MANDEL, fractal(p, 40, 8, 4.5, 0, 1))
+SETUP(julia, POV_PAT_JULIA, fractal(p, 30, 1, 1, 1, 1); julia_c(p, 0.3, 0.44))
+SETUP(julia_e3, POV_PAT_JULIA, fractal(p, 20, 1, 1, 0, 1); julia_c(p, -0.5, 0.5); p->fractal_exponent = 3)
+SETUP(magnet1m, POV_PAT_MAGNET, fractal(p, 50, 5, 1, 1, 200))
+SETUP(magnet2m, POV_PAT_MAGNET, fractal(p, 30, 1, 1, 1, 1); p->magnet_type = 2)
+SETUP(magnet1j, POV_PAT_MAGNET, fractal(p, 30, 1, 1, 1, 1); p->magnet_julia = 1; julia_c(p, 1.2, 0.4))
+SETUP(magnet2j, POV_PAT_MAGNET, fractal(p, 30, 2, 0.2, 0, 1); p->magnet_type = 2; p->magnet_julia = 1;
+      julia_c(p, 0.8, -0.6))
+SETUP(mandel_default, POV_PAT_MANDEL, fractal(p, 30, 1, 1, 0, 1); pov_color_map_default(POV_PAT_MANDEL, m))
+SETUP(magnet_default, POV_PAT_MAGNET, fractal(p, 30, 1, 1, 0, 1); pov_color_map_default(POV_PAT_MAGNET, m))
+SETUP(julia_default, POV_PAT_JULIA, fractal(p, 30, 1, 1, 0, 1); julia_c(p, 0.3, 0.44);
+      pov_color_map_default(POV_PAT_JULIA, m))
+
 static const float halves[3][6] = {{0, 0, 0, 0, 0, 0}, {1, 0.5f, 0.5f, 0.5f, 0, 0}, {2, 1, 1, 1, 0, 0}};
 SETUP(checker, POV_PAT_CHECKER, set_map(m, 2, halves + 1); m->pos[0] = 0; m->pos[1] = 1)
 SETUP(hexagon, POV_PAT_HEXAGON, set_map(m, 3, halves))
@@ -263,6 +303,9 @@ SETUP(brick_default, POV_PAT_BRICK, pov_color_map_default(POV_PAT_BRICK, m))
 #define BOX1E5 'z', 100000.3, -100000, -54321.9, 4, 4
 #define BOXFAR 'z', -100000.3, 100000.7, 77777.7, 4, 4
 #define BOXY 'y', 0, 0, 0.37, 4, 4
+#define BOXMANDEL 'z', -0.6, 0.1, 0, 3, 3
+#define BOXJULIA 'z', 0, 0, 0, 3, 3
+#define BOXMAGNET 'z', 1, 0.2, 0, 6, 6
 
 static const pcase cases[] = {
     {"bozo gen 1", "bozo noise_generator 1" MAP01, bozo1, BOX0, 0, NULL},
@@ -374,6 +417,29 @@ static const pcase cases[] = {
      "granite noise_generator 3 color_map { [0 rgb 0] [0.1 rgb x] [0.2 rgb y] [0.3 rgb z] [0.45 rgb <1,1,0>] "
      "[0.55 rgb <0,1,1>] [0.7 rgb <1,0,1>] [0.85 rgb 0.3] [1 rgb 1] }",
      granite_many, BOX0, 0, NULL},
+    {"mandel 30", "mandel 30" MAP01, mandel, BOXMANDEL, 0, NULL},
+    {"mandel exponent 3, interior 1", "mandel 20 exponent 3 interior 1, 1" MAP01, mandel_e3, BOXMANDEL, 0, NULL},
+    {"mandel exponent 4, interior 4", "mandel 20 exponent 4 interior 4, 1" MAP01, mandel_e4, BOXMANDEL, 0, NULL},
+    {"mandel exponent 5, interior 2", "mandel 20 exponent 5 interior 2, 1" MAP01, mandel_e5, BOXMANDEL, 0, NULL},
+    {"mandel exponent 8, exterior 6, interior 3", "mandel 15 exponent 8 exterior 6, 0.3 interior 3, 1" MAP01,
+     mandel_e8, BOXMANDEL, 0, NULL},
+    {"mandel interior 5, exterior 6", "mandel 10 interior 5, 2 exterior 6, .05" MAP01, mandel_in5_ex6, BOXMANDEL, 0, NULL},
+    {"mandel interior 1, exterior 5", "mandel 50 interior 1, .5 exterior 5, .01" MAP01, mandel_in1_ex5, BOXMANDEL, 0, NULL},
+    {"mandel exterior 0, interior 6", "mandel 25 exterior 0, .4 interior 6, 3" MAP01, mandel_ex0_in6, BOXMANDEL, 0, NULL},
+    {"mandel exterior 2, interior 2", "mandel 25 exterior 2, .3 interior 2, .7" MAP01, mandel_ex2_in2, BOXMANDEL, 0, NULL},
+    {"mandel exterior 3, interior 3", "mandel 25 exterior 3, .3 interior 3, .7" MAP01, mandel_ex3_in3, BOXMANDEL, 0, NULL},
+    {"mandel exterior 4, interior 4", "mandel 25 exterior 4, .1 interior 4, .9" MAP01, mandel_ex4_in4, BOXMANDEL, 0, NULL},
+    {"mandel exterior 7", "mandel 40 exterior 7, 4.5" MAP01, mandel_ex7, BOXMANDEL, 0, NULL},
+    {"mandel exterior 8", "mandel 40 exterior 8, 4.5" MAP01, mandel_ex8, BOXMANDEL, 0, NULL},
+    {"julia <.3,.44>, interior 1", "julia <.3,.44>, 30 interior 1, 1" MAP01, julia, BOXJULIA, 0, NULL},
+    {"julia exponent 3", "julia <-.5,.5> 20 exponent 3" MAP01, julia_e3, BOXJULIA, 0, NULL},
+    {"magnet 1 mandel", "magnet 1 mandel 50 interior 1, 200 exterior 5, 1" MAP01, magnet1m, BOXMAGNET, 0, NULL},
+    {"magnet 2 mandel", "magnet 2 mandel 30 interior 1, 1" MAP01, magnet2m, BOXMAGNET, 0, NULL},
+    {"magnet 1 julia", "magnet 1 julia <1.2,.4>, 30 interior 1, 1" MAP01, magnet1j, BOXMAGNET, 0, NULL},
+    {"magnet 2 julia, exterior 2", "magnet 2 julia <.8,-.6> 30 exterior 2, .2" MAP01, magnet2j, BOXMAGNET, 0, NULL},
+    {"default map: mandel", "mandel 30", mandel_default, BOXMANDEL, 0, NULL},
+    {"default map: magnet", "magnet 1 mandel 30", magnet_default, BOXMAGNET, 0, NULL},
+    {"default map: julia", "julia <.3,.44>, 30", julia_default, BOXJULIA, 0, NULL},
     {"default map: marble", "marble", marble_default, BOX0, 0, NULL},
     {"default map: bozo frequency 2", "bozo frequency 2", bozo_default, BOX0, 0, NULL},
     {"default map: spotted", "spotted", spotted_default, BOX0, 0, NULL},

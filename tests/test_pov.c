@@ -300,7 +300,16 @@ static void test_errors(void)
     CHECK_ERR("sphere { 0, 1 normal { bump_map { } } }", "t.pov:1:24: 'bump_map' is not supported by rt");
     CHECK_ERR("light_source { 0, 1 projected_through { sphere { 0, 1 } } }", "t.pov:1:21: 'projected_through' is not supported by rt");
     CHECK_ERR("light_source { 0, 1 cylinder falloff 0 }", "t.pov:1:1: a cylinder light needs a falloff above 0 (have 0)");
-    CHECK_ERR("fog { distance 1 turbulence 1 }", "t.pov:1:18: a fog's 'turbulence' (turbulence) is not supported by rt");
+    CHECK_ERR("fog { distance 1 turbulence 1 octaves }", "t.pov:1:39: expected a numeric expression, found '}'");
+    CHECK_ERR("plane { y, 0 normal { mandel 20 } }", "t.pov:1:23: 'mandel' as a normal is not supported by rt");
+    CHECK_ERR("plane { y, 0 normal { magnet 1 julia <0, 1> 20 } }", "t.pov:1:23: 'magnet' as a normal is not supported by rt");
+    CHECK_ERR("plane { y, 0 pigment { magnet 3 mandel 20 } }", "t.pov:1:31: magnet's type must be 1 or 2 (have 3)");
+    CHECK_ERR("plane { y, 0 pigment { magnet 1 bozo } }", "t.pov:1:33: expected mandel or julia after magnet's type, found 'bozo'");
+    CHECK_ERR("plane { y, 0 pigment { mandel 0 } }", "t.pov:1:31: a fractal needs 1 or more iterations (have 0)");
+    CHECK_ERR("plane { y, 0 pigment { mandel 9 exterior 9, 1 } }", "t.pov:1:33: a fractal's exterior type must be 0 to 8 (have 9)");
+    CHECK_ERR("plane { y, 0 pigment { mandel 9 interior 7, 1 } }", "t.pov:1:33: a fractal's interior type must be 0 to 6 (have 7)");
+    CHECK_ERR("plane { y, 0 pigment { bozo exterior 1, 1 } }", "t.pov:1:29: 'exterior' is only for mandel, julia and magnet patterns");
+    CHECK_ERR("plane { y, 0 pigment { magnet 1 mandel 9 exponent 3 } }", "t.pov:1:42: 'exponent' is only for mandel and julia patterns");
     CHECK_ERR("sky_sphere { }", "t.pov:1:1: a sky_sphere needs at least one pigment");
     CHECK_ERR("lathe { }", "t.pov:1:1: 'lathe' is not supported by rt");
     CHECK_ERR("union { julia_fractal { } }", "t.pov:1:9: 'julia_fractal' is not supported by rt");

@@ -24,6 +24,7 @@
 #include "pv.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 #define PV_SLOPE_MAX 256
@@ -157,12 +158,15 @@ static void pv_normal_pattern(pv_parser *P, pv_normal *N, int kind)
     N->pig.map = NULL;
     N->facets = 0;
     N->map = NULL;
-    if (kind == POV_PAT_GRADIENT) {
-        double v[3];
-        pv_vector(P, v);
-        N->pig.pat.gradient.x = v[0]; N->pig.pat.gradient.y = v[1]; N->pig.pat.gradient.z = v[2];
-        pv_comma(P);
+    if (kind == POV_PAT_MANDEL || kind == POV_PAT_JULIA || kind == POV_PAT_MAGNET) {
+        /* their pigments match POV-Ray's, but the four-sample slope of other patterns does
+           not give POV-Ray's normals for them */
+        char what[64];
+        snprintf(what, sizeof what, "'%s' as a normal", pv_kw_name(kw));
+        pv_unsupported(P, &N->pig.pos, what, "is not supported by rt");
     }
+    pv_pattern_args(P, &N->pig.pat);
+    if (kind == POV_PAT_GRADIENT) pv_comma(P);
     if (kind == POV_PAT_CHECKER || kind == POV_PAT_HEXAGON || kind == POV_PAT_BRICK) {
         /* checker normal { } normal { }: a normal_map at the values 0, 1 (and 2) */
         int k, n = kind == POV_PAT_HEXAGON ? 3 : 2;

@@ -59,6 +59,11 @@ pov_pattern pov_pattern_init(pov_pattern_kind kind)
     p.brick_size.z = 4.5;
     p.mortar = 0.5;
     p.number_of_waves = 10;
+    p.iterations = 1;
+    p.fractal_exponent = 2;
+    p.magnet_type = 1;
+    p.exterior_type = 1;
+    p.exterior_factor = p.interior_factor = 1;
     pov_pattern_normalize(&p);
     return p;
 }
@@ -291,6 +296,119 @@ static double pp_quilted(const pov_pattern *pat, pov_vec3 p)
     return (fabs(v.x) + fabs(v.y) + fabs(v.z)) * q / 3;
 }
 
+/* z^e for e >= 5, by the binomial expansion with pow, as POV-Ray sums it (increasing k) */
+static void pp_zpow(double a, double b, int e, double *re, double *im)
+{
+    double r = pow(a, e), i = 0, c = 1;
+    int k;
+    for (k = 1; k <= e; k++) {
+        double term;
+        c = c * (e - k + 1) / k;          /* C(e, k), exact in a double for e <= 33 */
+        term = c * pow(a, e - k) * pow(b, k);
+        if (k % 4 == 2 || k % 4 == 3) term = -term;
+        if (k & 1) i += term; else r += term;
+    }
+    *re = r;
+    *im = i;
+}
+
+static double pp_fractal_exterior(const pov_pattern *pat, int step, double a, double b)
+{
+    double f = pat->exterior_factor;
+    switch (pat->exterior_type) {
+    case 0: return f;
+    case 1: return (double)step / pat->iterations;
+    case 2: return a * f;
+    case 3: return b * f;
+    case 4: return a * a * f;
+    case 5: return b * b * f;
+    case 6: return sqrt(a * a + b * b) * f;
+    case 7: { int m = (int)floor(f); return m ? (double)(step % m) / f : 0; }
+    case 8: { int m = (int)floor(1 + f); return m ? (double)(step % m) / f : 0; }
+    }
+    return 0;
+}
+
+static double pp_fractal_interior(const pov_pattern *pat, double a, double b, double m2)
+{
+    double f = pat->interior_factor;
+    switch (pat->interior_type) {
+    case 0: return f;
+    case 1: return sqrt(m2) * f;
+    case 2: return a * f;
+    case 3: return b * f;
+    case 4: return a * a * f;
+    case 5: return b * b * f;
+    case 6: return a * a + b * b * f;
+    }
+    return 0;
+}
+
+/* (p / q)^2 for complex p, q: the division as p conj(q) / |q|^2 */
+static void pp_div_sq(double pr, double pi, double qr, double qi, double *a, double *b)
+{
+    double n = qr * qr + qi * qi, r = (pr * qr + pi * qi) / n, i = (pi * qr - pr * qi) / n;
+    *a = r * r - i * i;
+    *b = 2 * r * i;
+}
+
+static double pp_fractal(const pov_pattern *pat, pov_vec3 p)
+{
+    double a = p.x, b = p.y, cr = p.x, ci = p.y, m2, d2;
+    int step, n = pat->iterations, e = pat->fractal_exponent;
+    int magnet = pat->kind == POV_PAT_MAGNET;
+    if (pat->kind == POV_PAT_JULIA || (magnet && pat->magnet_julia)) {
+        cr = pat->julia[0];
+        ci = pat->julia[1];
+    }
+    if (magnet && !pat->magnet_julia) {
+        a = b = 0;
+        m2 = 10000;
+    } else {
+        m2 = a * a + b * b;
+    }
+    for (step = 0; step < n; step++) {
+        if (magnet && pat->magnet_type == 1) {
+            pp_div_sq(a * a - b * b + cr - 1, 2 * a * b + ci, 2 * a + cr - 2, 2 * b + ci, &a, &b);
+        } else if (magnet) {
+            double c1r = cr - 1, c2r = cr - 2, ppr, ppi, zr3, zi3, zr2, zi2;
+            ppr = c1r * c2r - ci * ci;                /* (c - 1)(c - 2) */
+            ppi = c1r * ci + ci * c2r;
+            zr2 = a * a - b * b;
+            zi2 = 2 * a * b;
+            zr3 = zr2 * a - zi2 * b;
+            zi3 = zr2 * b + zi2 * a;
+            pp_div_sq(zr3 + 3 * (c1r * a - ci * b) + ppr, zi3 + 3 * (c1r * b + ci * a) + ppi,
+                      3 * zr2 + 3 * (c2r * a - ci * b) + ppr + 1, 3 * zi2 + 3 * (c2r * b + ci * a) + ppi,
+                      &a, &b);
+        } else if (e == 2) {
+            double a2 = a * a, b2 = b * b;
+            b = 2 * a * b + ci;
+            a = a2 - b2 + cr;
+        } else if (e == 3) {
+            double a2 = a * a, b2 = b * b;
+            double nb = 3 * a2 * b - b2 * b + ci;
+            a = a2 * a - 3 * a * b2 + cr;
+            b = nb;
+        } else if (e == 4) {
+            double a2 = a * a, b2 = b * b;
+            double nb = 4 * (a2 * a * b - a * b2 * b) + ci;
+            a = a2 * a2 - 6 * a2 * b2 + b2 * b2 + cr;
+            b = nb;
+        } else {
+            double r, i;
+            pp_zpow(a, b, e, &r, &i);
+            a = r + cr;
+            b = i + ci;
+        }
+        d2 = a * a + b * b;
+        if (d2 < m2) m2 = d2;
+        if (magnet ? d2 > 10000 || (a - 1) * (a - 1) + b * b < 1e-4 : d2 > 4)
+            return pp_fractal_exterior(pat, step, a, b);
+    }
+    return pp_fractal_interior(pat, a, b, m2);
+}
+
 static double pp_raw(const pov_pattern_tables *t, const pov_pattern *pat, pov_vec3 p)
 {
     const pov_noise *n = &t->noise;
@@ -367,6 +485,8 @@ static double pp_raw(const pov_pattern_tables *t, const pov_pattern *pat, pov_ve
         return pp_hexagon(p);
     case POV_PAT_BRICK:
         return pp_brick(pat, p);
+    case POV_PAT_MANDEL: case POV_PAT_JULIA: case POV_PAT_MAGNET:
+        return pp_fractal(pat, p);
     }
     return 0;
 }
@@ -481,6 +601,13 @@ void pov_color_map_default(pov_pattern_kind kind, pov_color_map *map)
         pp_entry(map, 0.6f, 0.9f, 0.7f, 0.4f);
         pp_entry(map, 0.6f, 1.0f, 0.7f, 0.4f);
         pp_entry(map, 1.0f, 0.6f, 0.3f, 0.0f);
+        break;
+    case POV_PAT_MANDEL:
+        pp_entry(map, 0.001f, 0, 0, 0);
+        pp_entry(map, 0.001f, 0, 1, 1);
+        pp_entry(map, 0.012f, 1, 1, 0);
+        pp_entry(map, 0.015f, 1, 0, 1);
+        pp_entry(map, 0.1f, 0, 1, 1);
         break;
     case POV_PAT_RADIAL:   /* cyan, yellow, magenta, cyan */
         pp_entry(map, 0.0f, 0, 1, 1);

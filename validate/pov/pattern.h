@@ -16,8 +16,17 @@
 
    Patterns: gradient, bozo (= spotted), bumps, dents, granite, wrinkles, marble, wood,
    agate, leopard, onion, spherical, cylindrical, boxed, planar, radial, ripples, waves,
-   crackle (metric, offset, form, solid), cells, quilted and the integer
+   crackle (metric, offset, form, solid), cells, quilted, the fractals mandel, julia and
+   magnet (1 or 2, mandel or julia form) on x and y, and the integer
    patterns checker, hexagon, brick (value = index into their colour list: 0, 1 or 2).
+   The fractals iterate z -> z^e + c (magnet: POV-Ray's two rational maps, squared) until
+   |z|^2 > 4 (magnet: > 10000, or z within 0.01 of 1) and then give the exterior value of
+   the step it left at (0-based) and its z; points that never leave give the interior
+   value, of the last z and the least |z|^2 seen:
+     exterior type 0 f, 1 step/iterations, 2 re f, 3 im f, 4 re^2 f, 5 im^2 f, 6 |z| f,
+                   7 (step mod floor f)/f, 8 (step mod floor(1+f))/f;
+     interior type 0 f, 1 sqrt(least |z|^2) f, 2 re f, 3 im f, 4 re^2 f, 5 im^2 f,
+                   6 re^2 + im^2 f (as POV-Ray's source has it).
    The noise patterns use pattern->noise_generator (1, 2 or 3); POV-Ray's default when a
    scene sets none is 2 (1 before #version 3.5), which the caller resolves.
    Normals (`normal { bumps }` and the others) are not computed here.
@@ -37,7 +46,9 @@
    colour_map: black to white, except bozo (white, green, blue, red bands), marble (pink to
    red, then black), wood (two browns), agate (white to brown), radial (cyan, yellow,
    magenta), and the lists of checker (blue, green), hexagon (blue, green, red) and brick
-   (grey mortar, red brick). Spotted shares bozo's value but not its default map.
+   (grey mortar, red brick); mandel black below 0.001, then cyan, yellow (0.012),
+   magenta (0.015), cyan (0.1) (julia and magnet black to white). Spotted shares bozo's value but not its
+   default map.
 
    The point given is in the pattern's own space: the caller applies the inverse of the
    pattern's transform first (POV-Ray puts the transform before the turbulence, so
@@ -59,7 +70,8 @@ typedef enum pov_pattern_kind {
     POV_PAT_LEOPARD, POV_PAT_ONION, POV_PAT_SPHERICAL, POV_PAT_CYLINDRICAL, POV_PAT_BOXED,
     POV_PAT_PLANAR, POV_PAT_RADIAL, POV_PAT_RIPPLES, POV_PAT_WAVES, POV_PAT_CRACKLE,
     POV_PAT_CELLS, POV_PAT_QUILTED,
-    POV_PAT_CHECKER, POV_PAT_HEXAGON, POV_PAT_BRICK
+    POV_PAT_CHECKER, POV_PAT_HEXAGON, POV_PAT_BRICK,
+    POV_PAT_MANDEL, POV_PAT_JULIA, POV_PAT_MAGNET  /* the fractals (below) */
 } pov_pattern_kind;
 
 typedef enum pov_wave {
@@ -84,6 +96,13 @@ typedef struct pov_pattern {
     pov_vec3 brick_size;         /* default <8, 3, 4.5> */
     double mortar;               /* default 0.5 (used as float(mortar - 2e-10), as POV-Ray) */
     int number_of_waves;         /* ripples, waves: global_settings number_of_waves, default 10 */
+    int iterations;              /* the fractals: the iteration count (at least 1) */
+    int fractal_exponent;        /* mandel, julia: 2..33, default 2 */
+    double julia[2];             /* julia, magnet's julia form: the constant c */
+    int magnet_type;             /* magnet: 1 or 2 */
+    int magnet_julia;            /* magnet: its julia form (else its mandel form) */
+    int exterior_type, interior_type;        /* 0..8 (default 1), 0..6 (default 0) */
+    double exterior_factor, interior_factor; /* default 1, 1 */
 } pov_pattern;
 
 /* POV-Ray's defaults for `kind` (generator 2, frequency 1 or 0, its wave form, ...).

@@ -45,6 +45,7 @@ static const struct { int kw; pov_pattern_kind kind; } pv_pattern_kws[] = {
     {K_radial, POV_PAT_RADIAL}, {K_ripples, POV_PAT_RIPPLES},
     {K_spherical, POV_PAT_SPHERICAL}, {K_spotted, POV_PAT_SPOTTED},
     {K_waves, POV_PAT_WAVES}, {K_wood, POV_PAT_WOOD}, {K_wrinkles, POV_PAT_WRINKLES},
+    {K_mandel, POV_PAT_MANDEL}, {K_julia, POV_PAT_JULIA}, {K_magnet, POV_PAT_MAGNET},
 };
 
 int pv_pattern_kind_of(int kw)
@@ -233,6 +234,71 @@ static pov_wave pv_wave_of(int kw)
     }
 }
 
+static int pv_is_fractal(pov_pattern_kind k)
+{
+    return k == POV_PAT_MANDEL || k == POV_PAT_JULIA || k == POV_PAT_MAGNET;
+}
+
+static int pv_iterations(pv_parser *P)
+{
+    pv_pos pos;
+    double n;
+    pv_next(P);
+    pos = P->tok.pos;
+    pv_unget(P);
+    n = pv_float(P);
+    if (!(n >= 1 && n <= 2147483647.0)) pv_fail(P, &pos, "a fractal needs 1 or more iterations (have %g)", n);
+    return (int)n;
+}
+
+/* What follows a pattern keyword before its modifiers: gradient's direction, the
+   fractals' forms, constants and iteration counts; P->tok is the keyword. */
+void pv_pattern_args(pv_parser *P, pov_pattern *pat)
+{
+    double v[3];
+    if (pat->kind == POV_PAT_GRADIENT) {
+        pv_vector(P, v);
+        pat->gradient.x = v[0]; pat->gradient.y = v[1]; pat->gradient.z = v[2];
+        return;
+    }
+    if (pat->kind == POV_PAT_MAGNET) {
+        pv_pos pos;
+        double t;
+        pv_next(P);
+        pos = P->tok.pos;
+        pv_unget(P);
+        t = pv_float(P);
+        if (t != 1 && t != 2) pv_fail(P, &pos, "magnet's type must be 1 or 2 (have %g)", t);
+        pat->magnet_type = (int)t;
+        pv_next(P);
+        if (P->tok.type != TK_KW || (P->tok.kw != K_mandel && P->tok.kw != K_julia))
+            pv_expected(P, "mandel or julia after magnet's type");
+        pat->magnet_julia = P->tok.kw == K_julia;
+    }
+    if (pat->kind == POV_PAT_JULIA || (pat->kind == POV_PAT_MAGNET && pat->magnet_julia)) {
+        pv_vector(P, v);           /* <cr, ci> */
+        pat->julia[0] = v[0];
+        pat->julia[1] = v[1];
+        pv_comma(P);
+    }
+    if (pv_is_fractal(pat->kind)) pat->iterations = pv_iterations(P);
+}
+
+/* exterior/interior TYPE, FACTOR of a fractal */
+static void pv_fractal_value(pv_parser *P, pv_pigment *pg, int kw, const pv_pos *pos)
+{
+    int max = kw == K_exterior ? 8 : 6;
+    double t = pv_float(P), f;
+    if (!pv_is_fractal(pg->pat.kind) || !pg->pattern)
+        pv_fail(P, pos, "'%s' is only for mandel, julia and magnet patterns", pv_kw_name(kw));
+    if (!(t >= 0 && t <= max) || t != floor(t))
+        pv_fail(P, pos, "a fractal's %s type must be 0 to %d (have %g)", pv_kw_name(kw), max, t);
+    pv_comma(P);
+    f = pv_float(P);
+    if (kw == K_exterior) { pg->pat.exterior_type = (int)t; pg->pat.exterior_factor = f; }
+    else { pg->pat.interior_type = (int)t; pg->pat.interior_factor = f; }
+}
+
 /* One pattern item of a pigment at P->tok (a pattern, a pattern modifier or a colour map);
    0 if P->tok is none of them. */
 int pv_pigment_item(pv_parser *P, pv_pigment *pg)
@@ -252,10 +318,7 @@ int pv_pigment_item(pv_parser *P, pv_pigment *pg)
         pg->pmap = NULL;
         pg->average = 0;
         pg->checker = kind == POV_PAT_CHECKER;
-        if (kind == POV_PAT_GRADIENT) {
-            pv_vector(P, v);
-            pg->pat.gradient.x = v[0]; pg->pat.gradient.y = v[1]; pg->pat.gradient.z = v[2];
-        }
+        pv_pattern_args(P, &pg->pat);
         if (pv_is_list_pattern((pov_pattern_kind)kind)) pv_colour_list(P, pg);
         return 1;
     }
@@ -343,6 +406,25 @@ int pv_pigment_item(pv_parser *P, pv_pigment *pg)
         pv_need_kind(P, pg, &pos, kw, POV_PAT_CRACKLE);
         pg->pat.solid = 1;
         return 1;
+    case K_exterior:
+        pv_fractal_value(P, pg, kw, &pos);
+        return 1;
+    case K_interior:       /* (an object's interior block is not read here) */
+        if (!pg->pattern || !pv_is_fractal(pg->pat.kind)) return 0;
+        pv_fractal_value(P, pg, kw, &pos);
+        return 1;
+    case K_exponent: {
+        double e;
+        if (!pg->pattern || (pg->pat.kind != POV_PAT_MANDEL && pg->pat.kind != POV_PAT_JULIA))
+            pv_fail(P, &pos, "'exponent' is only for mandel and julia patterns");
+        e = pv_float(P);
+        if (!(e >= 2 && e <= 33)) {
+            pv_warn(P, &pos, "a fractal's exponent must be 2 to 33 (have %g): 2 is used", e);
+            e = 2;
+        }
+        pg->pat.fractal_exponent = (int)e;
+        return 1;
+    }
     case K_control0: case K_control1:
         pv_need_kind(P, pg, &pos, kw, POV_PAT_QUILTED);
         if (kw == K_control0) pg->pat.control0 = (float)pv_float(P);

@@ -55,7 +55,10 @@ enum {
     X(leopard) X(marble) X(metric) X(mortar) X(noise_generator) X(number_of_waves) \
     X(offset) X(onion) X(phase) X(planar) X(poly_wave) X(quilted) \
     X(radial) X(ramp_wave) X(ripples) X(scallop_wave) X(sine_wave) X(solid) X(spotted) \
-    X(triangle_wave) X(waves) X(wood) X(wrinkles)
+    X(triangle_wave) X(waves) X(wood) X(wrinkles) PV_KEYWORDS_FRACTAL(X)
+
+/* the fractal patterns (pattern.c) */
+#define PV_KEYWORDS_FRACTAL(X) X(exterior) X(julia) X(magnet) X(mandel)
 
 /* the directive language: arrays, strings, random numbers */
 #define PV_KEYWORDS_LANG(X) \
@@ -486,6 +489,7 @@ void pv_parse_material(pv_parser *P, pv_material *M);
 
 /* pigment.c: pattern pigments, colour maps */
 int pv_is_pattern_kw(int kw);
+void pv_pattern_args(pv_parser *P, pov_pattern *pat);  /* gradient's vector, the fractals' numbers */
 int pv_pattern_kind_of(int kw);    /* a pattern keyword's pov_pattern_kind; -1 if none */
 /* normal.c */
 void pv_normal_default(pv_normal *N);
