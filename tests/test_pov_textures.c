@@ -138,6 +138,21 @@ static const struct {
      "sphere { <1.6, 0, 0>, 0.7 pigment { brick pigment { bozo scale 0.1 } scale 0.1 } }\n"
      "box { <-2, -1, 1>, <2, 1, 1.5> pigment { checker pigment { Jade } pigment { radial frequency 10 rotate x * 90 } } }\n",
      0, 160, 120, 0},
+    /* a warp undoes the transforms given after it first, then its turbulence, then those before it */
+    {"warp { turbulence } after a rotate, before a scale; pattern turbulence too", NULL,
+     "sphere { <-1.1, 0, 0>, 0.9 pigment { gradient x rotate z * 90 warp { turbulence 0.4 * x octaves 2 } scale 0.5 } "
+     "finish { ambient 1 diffuse 0 } }\n"
+     "sphere { <1.1, 0, 0>, 0.9 pigment { bozo warp { turbulence <0.3, 0.6, 0.2> omega 0.6 lambda 2.5 } "
+     "rotate y * 30 warp { turbulence 0.5 } scale 0.4 turbulence 0.2 color_map { [0 rgb <1, 0.5, 0>] [1 rgb <0, 0.3, 1>] } } "
+     "finish { ambient 1 diffuse 0 } }\n"
+     "box { <-2, -1, 1>, <2, 1, 1.5> pigment { checker warp { turbulence 0.6 } scale 0.3 } finish { ambient 1 diffuse 0 } }\n",
+     0, 160, 120, 0},
+    {"warp { turbulence } in a pigment_map and a texture_map", NULL,
+     JADE
+     "sphere { <-1, 0, 0>, 0.9 pigment { gradient x scale 0.5 warp { turbulence 0.5 } pigment_map { [0.2 Jade] [0.6 bozo scale 0.2] } } }\n"
+     "sphere { <1, 0, 0>, 0.9 texture { crackle scale 0.3 warp { turbulence 0.6 } texture_map { [0.3 pigment { Jade scale 0.3 }]\n"
+     "  [0.7 pigment { gradient y scale 0.2 } finish { phong 1 }] } } }\n",
+     0, 160, 120, 0},
     {"texture_map: transparent and reflecting entries, transforms, shadows", NULL,
      JADE
      "sphere { 0, 1 texture { gradient x texture_map { [0.3 pigment { Jade } finish { phong 1 }]\n"

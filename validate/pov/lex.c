@@ -45,7 +45,7 @@ static const char *const pv_unsupported_words[] = {
     "square", "sred", "steps", "sum", "superellipsoid", "target", "texture_list", "thickness",
     "tile2", "tiles", "tiling", "tolerance", "toroidal", "translucency", "triangular", "type",
     "u_steps", "uint16be", "uint16le", "uint8", "use_alpha", "utf8", "uv_indices", "uv_mapping",
-    "uv_vectors", "v_steps", "vturbulence", "warp", "water_level", "width", "xyz",
+    "uv_vectors", "v_steps", "vturbulence", "water_level", "width", "xyz",
 };
 /* directive names, reserved outside directives too */
 static const char *const pv_directive_words[] = {

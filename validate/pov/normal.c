@@ -261,6 +261,8 @@ static int pv_normal_body(pv_parser *P, pv_normal *N, int end)
         }
         case K_color_map: case K_colour_map:
             pv_fail(P, &pos, "a color_map is not allowed in a normal");
+        case K_warp:
+            pv_unsupported(P, &pos, "a warp in a normal", "is not supported by rt");
         }
         if (pv_pigment_item(P, &N->pig)) continue;   /* pattern modifiers: pigment.c */
         pv_expected(P, "a pattern, a pattern modifier, bump_size, a transform or the end of the normal");

@@ -10,6 +10,7 @@
 #include "pv.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -25,7 +26,34 @@ typedef struct pv_patpig {
     const float *subpos;           /* their positions, or average's weights */
     double fwd[3][4];              /* a pigment_map: pattern space to world */
     const int *ids;                /* a texture_map's materials, after this block */
+    int nwarps;                    /* warp { turbulence }: with them, inv leads to the last */
+    pov_turbulence wturb[PV_WARPS_MAX];
+    double wstep[PV_WARPS_MAX][3][4];  /* after warp k: the transforms given before it, undone */
 } pv_patpig;
+
+static pov_vec3 pv_apply(const double m[3][4], pov_vec3 p)
+{
+    pov_vec3 r;
+    r.x = m[0][0] * p.x + m[0][1] * p.y + m[0][2] * p.z + m[0][3];
+    r.y = m[1][0] * p.x + m[1][1] * p.y + m[1][2] * p.z + m[1][3];
+    r.z = m[2][0] * p.x + m[2][1] * p.y + m[2][2] * p.z + m[2][3];
+    return r;
+}
+
+/* A world point in the pattern's space: its transforms and warps undone, the last given
+   first (the pattern's own turbulence comes after, in pov_pattern_value). */
+static pov_vec3 pv_to_pattern(const pv_patpig *q, rt_vec3 point)
+{
+    pov_vec3 u;
+    int k;
+    u.x = point.x; u.y = point.y; u.z = point.z;
+    u = pv_apply(q->inv, u);
+    for (k = q->nwarps - 1; k >= 0; k--) {
+        u = pov_turbulence_warp(&q->tables->noise, u, &q->wturb[k]);
+        u = pv_apply(q->wstep[k], u);
+    }
+    return u;
+}
 
 struct pv_patterns {
     pv_block kept;                 /* the blocks handed to the scene (this one last) */
@@ -299,6 +327,51 @@ static void pv_fractal_value(pv_parser *P, pv_pigment *pg, int kw, const pv_pos 
     else { pg->pat.interior_type = (int)t; pg->pat.interior_factor = f; }
 }
 
+/* warp { turbulence V [octaves N] [omega F] [lambda F] }, after the transforms given so
+   far; P->tok is 'warp' */
+static void pv_parse_warp(pv_parser *P, pv_pigment *pg, const pv_pos *pos)
+{
+    struct pv_warp *W;
+    int turb = 0;
+    double v[3];
+    if (pg->nwarps >= PV_WARPS_MAX) pv_fail(P, pos, "more than %d warps in one pattern", PV_WARPS_MAX);
+    W = &pg->warps[pg->nwarps];
+    memcpy(W->before, pg->m, sizeof W->before);
+    W->turb = pov_turbulence_default();
+    pv_expect(P, '{');
+    pv_enter(P);
+    for (;;) {
+        pv_pos kp;
+        pv_next(P);
+        kp = P->tok.pos;
+        if (P->tok.type == '}') break;
+        if (P->tok.type == TK_KW && P->tok.kw >= K_UNSUPPORTED) {
+            char what[80];
+            snprintf(what, sizeof what, "warp { %s }", pv_kw_name(P->tok.kw));
+            pv_unsupported(P, &kp, what, "is not supported by rt (only warp { turbulence })");
+        }
+        if (P->tok.type != TK_KW) pv_expected(P, "turbulence, octaves, omega, lambda or '}' in the warp");
+        switch (P->tok.kw) {
+        case K_turbulence:
+            pv_vector(P, v);
+            W->turb.amount.x = v[0]; W->turb.amount.y = v[1]; W->turb.amount.z = v[2];
+            turb = 1;
+            continue;
+        case K_octaves: W->turb.octaves = (int)pv_float(P); continue;
+        case K_omega: W->turb.omega = (float)pv_float(P); continue;
+        case K_lambda: W->turb.lambda = (float)pv_float(P); continue;
+        case K_cylindrical: case K_spherical: case K_planar:
+            pv_unsupported(P, &kp, "a mapping warp", "is not supported by rt (only warp { turbulence })");
+        }
+        pv_expected(P, "turbulence, octaves, omega, lambda or '}' in the warp");
+    }
+    pv_leave(P);
+    if (!turb) pv_fail(P, pos, "a warp needs a kind (rt reads warp { turbulence ... })");
+    if (W->turb.octaves < 1) W->turb.octaves = 1;
+    if (W->turb.octaves > 10) W->turb.octaves = 10;
+    pg->nwarps++;
+}
+
 /* One pattern item of a pigment at P->tok (a pattern, a pattern modifier or a colour map);
    0 if P->tok is none of them. */
 int pv_pigment_item(pv_parser *P, pv_pigment *pg)
@@ -406,6 +479,9 @@ int pv_pigment_item(pv_parser *P, pv_pigment *pg)
         pv_need_kind(P, pg, &pos, kw, POV_PAT_CRACKLE);
         pg->pat.solid = 1;
         return 1;
+    case K_warp:
+        pv_parse_warp(P, pg, &pos);
+        return 1;
     case K_exterior:
         pv_fractal_value(P, pg, kw, &pos);
         return 1;
@@ -481,13 +557,12 @@ static rt_rgbft pv_blend_program(const pv_patpig *q, rt_vec3 point, const struct
         r.f = (float)(sum[3] / total); r.t = (float)(sum[4] / total);
         return r;
     }
-    u.x = q->inv[0][0] * point.x + q->inv[0][1] * point.y + q->inv[0][2] * point.z + q->inv[0][3];
-    u.y = q->inv[1][0] * point.x + q->inv[1][1] * point.y + q->inv[1][2] * point.z + q->inv[1][3];
-    u.z = q->inv[2][0] * point.x + q->inv[2][1] * point.y + q->inv[2][2] * point.z + q->inv[2][3];
+    u = pv_to_pattern(q, point);
     v = pov_pattern_value(q->tables, &q->pat, u);
-    if (q->pat.turbulent && q->pat.kind != POV_PAT_MARBLE && q->pat.kind != POV_PAT_WOOD) {
-        /* the pigments are evaluated where the turbulence moved the point */
-        u = pov_turbulence_warp(&q->tables->noise, u, &q->pat.turb);
+    if (q->nwarps || (q->pat.turbulent && q->pat.kind != POV_PAT_MARBLE && q->pat.kind != POV_PAT_WOOD)) {
+        /* the pigments are evaluated where the warps and the turbulence moved the point */
+        if (q->pat.turbulent && q->pat.kind != POV_PAT_MARBLE && q->pat.kind != POV_PAT_WOOD)
+            u = pov_turbulence_warp(&q->tables->noise, u, &q->pat.turb);
         point.x = q->fwd[0][0] * u.x + q->fwd[0][1] * u.y + q->fwd[0][2] * u.z + q->fwd[0][3];
         point.y = q->fwd[1][0] * u.x + q->fwd[1][1] * u.y + q->fwd[1][2] * u.z + q->fwd[1][3];
         point.z = q->fwd[2][0] * u.x + q->fwd[2][1] * u.y + q->fwd[2][2] * u.z + q->fwd[2][3];
@@ -507,19 +582,11 @@ static rt_rgbft pv_blend_program(const pv_patpig *q, rt_vec3 point, const struct
 static rt_rgbft pv_pattern_program(rt_vec3 point, const struct rt_hit *hit, void *user)
 {
     const pv_patpig *q = (const pv_patpig *)user;
-    double p[3];
-    pov_vec3 v;
     float c[5];
     rt_rgbft r;
-    int i;
     if (q->blend) return pv_blend_program(q, point, hit);
     (void)hit;
-    p[0] = point.x; p[1] = point.y; p[2] = point.z;
-    for (i = 0; i < 3; i++) {
-        double s = q->inv[i][0] * p[0] + q->inv[i][1] * p[1] + q->inv[i][2] * p[2] + q->inv[i][3];
-        if (i == 0) v.x = s; else if (i == 1) v.y = s; else v.z = s;
-    }
-    pov_color_map_value(&q->map, pov_pattern_value(q->tables, &q->pat, v), c);
+    pov_color_map_value(&q->map, pov_pattern_value(q->tables, &q->pat, pv_to_pattern(q, point)), c);
     r.r = c[0]; r.g = c[1]; r.b = c[2]; r.f = c[3]; r.t = c[4];
     return r;
 }
@@ -581,13 +648,37 @@ int pv_scene_noise_generator(pv_parser *P)
     return P->noise_generator ? P->noise_generator : pv_effective_version(P) < 3.5 - 1e-9 ? 1 : 2;
 }
 
+/* The warp steps of *pg into q; inv is the inverse of its whole transform (texw * pg->m). */
+static void pv_warp_steps(pv_parser *P, const pv_pigment *pg, pv_mat inv, pv_patpig *q)
+{
+    int k, n = pg->nwarps;
+    pv_mat a, b, binv;
+    q->nwarps = n;
+    if (!n) return;
+    memcpy(b, pg->warps[n - 1].before, sizeof b);
+    pv_compose(a, b, inv);                 /* to the frame of the last warp */
+    memcpy(q->inv, a, sizeof a);
+    for (k = n - 1; k >= 0; k--) {
+        q->wturb[k] = pg->warps[k].turb;
+        memcpy(b, pg->warps[k].before, sizeof b);
+        if (!pv_invert(binv, b)) pv_fail(P, &pg->pos, "the pigment's transform is singular");
+        if (k > 0) {
+            memcpy(b, pg->warps[k - 1].before, sizeof b);
+            pv_compose(a, b, binv);
+        } else {
+            memcpy(a, binv, sizeof a);
+        }
+        memcpy(q->wstep[k], a, sizeof a);
+    }
+}
+
 /* Whether rt.h's own checker draws it: no turbulence, POV-Ray's default wave, frequency and
    phase, and a transform of scale and translate only. */
 static int pv_builtin_checker(const pv_pigment *pg, pv_mat w)
 {
     double big = 0;
     int i;
-    if (!pg->checker || pg->pat.turbulent || pg->pat.wave != POV_WAVE_RAMP || pg->pat.frequency != 0 ||
+    if (!pg->checker || pg->pat.turbulent || pg->nwarps || pg->pat.wave != POV_WAVE_RAMP || pg->pat.frequency != 0 ||
         pg->pat.phase != 0)
         return 0;
     for (i = 0; i < 3; i++) if (fabs(w[i][i]) > big) big = fabs(w[i][i]);
@@ -619,6 +710,7 @@ int pv_pigment_program(pv_parser *P, const pv_pigment *pg, pv_mat texw, rt_pigme
     unsigned h;
     size_t i;
     int k, opaque = 1;
+    if (pg->image && pg->nwarps) pv_unsupported(P, &pg->pos, "a warp on an image_map", "is not supported by rt");
     if (pg->image) return pv_image_program_of(P, pg, texw, out);
     if (!pg->pattern) return 0;
     memcpy(w, pg->m, sizeof w);
@@ -662,6 +754,7 @@ int pv_pigment_program(pv_parser *P, const pv_pigment *pg, pv_mat texw, rt_pigme
     else if (pg->map) q->map = *pg->map;
     else pov_color_map_default(q->pat.kind, &q->map);
     memcpy(q->inv, inv, sizeof inv);
+    pv_warp_steps(P, pg, inv, q);
     q->tables = S->tables;
     h = pv_hash((const char *)q, sizeof *q);
     for (i = h & (S->ntab - 1); S->tab[i]; i = (i + 1) & (S->ntab - 1))
@@ -699,12 +792,11 @@ static int pv_texmap_program(rt_vec3 *at, const struct rt_hit *hit, void *user, 
         }
         return q->nsub;
     }
-    u.x = q->inv[0][0] * point.x + q->inv[0][1] * point.y + q->inv[0][2] * point.z + q->inv[0][3];
-    u.y = q->inv[1][0] * point.x + q->inv[1][1] * point.y + q->inv[1][2] * point.z + q->inv[1][3];
-    u.z = q->inv[2][0] * point.x + q->inv[2][1] * point.y + q->inv[2][2] * point.z + q->inv[2][3];
+    u = pv_to_pattern(q, point);
     v = pov_pattern_value(q->tables, &q->pat, u);
-    if (q->pat.turbulent && q->pat.kind != POV_PAT_MARBLE && q->pat.kind != POV_PAT_WOOD) {
-        u = pov_turbulence_warp(&q->tables->noise, u, &q->pat.turb);
+    if (q->nwarps || (q->pat.turbulent && q->pat.kind != POV_PAT_MARBLE && q->pat.kind != POV_PAT_WOOD)) {
+        if (q->pat.turbulent && q->pat.kind != POV_PAT_MARBLE && q->pat.kind != POV_PAT_WOOD)
+            u = pov_turbulence_warp(&q->tables->noise, u, &q->pat.turb);
         at->x = q->fwd[0][0] * u.x + q->fwd[0][1] * u.y + q->fwd[0][2] * u.z + q->fwd[0][3];
         at->y = q->fwd[1][0] * u.x + q->fwd[1][1] * u.y + q->fwd[1][2] * u.z + q->fwd[1][3];
         at->z = q->fwd[2][0] * u.x + q->fwd[2][1] * u.y + q->fwd[2][2] * u.z + q->fwd[2][3];
@@ -749,6 +841,7 @@ void pv_texture_map_material(pv_parser *P, const pv_texture *T, pv_mat texw, con
     if (P->number_of_waves) q->pat.number_of_waves = P->number_of_waves;
     pov_pattern_normalize(&q->pat);
     memcpy(q->inv, inv, sizeof inv);
+    pv_warp_steps(P, pg, inv, q);
     memcpy(q->fwd, w, sizeof q->fwd);
     q->tables = S->tables;
     q->blend = pg->average ? 4 : 3;

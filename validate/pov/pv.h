@@ -57,8 +57,9 @@ enum {
     X(radial) X(ramp_wave) X(ripples) X(scallop_wave) X(sine_wave) X(solid) X(spotted) \
     X(triangle_wave) X(waves) X(wood) X(wrinkles) PV_KEYWORDS_FRACTAL(X)
 
-/* the fractal patterns (pattern.c) */
-#define PV_KEYWORDS_FRACTAL(X) X(exterior) X(julia) X(magnet) X(mandel)
+/* the fractal patterns (pattern.c); warp (pigment.c) */
+#define PV_KEYWORDS_FRACTAL(X) X(exterior) X(julia) X(magnet) X(mandel) X(warp)
+#define PV_WARPS_MAX 4
 
 /* the directive language: arrays, strings, random numbers */
 #define PV_KEYWORDS_LANG(X) \
@@ -190,6 +191,11 @@ typedef struct pv_pigment {
     void *image;                   /* image.c: an image_map, or NULL */
     const struct pv_pigmap *pmap;  /* pigment_map (pigment.c): the pigments blended by the pattern */
     int average;                   /* average: pmap's pigments, weighted, without a pattern */
+    int nwarps;                    /* warp { turbulence } blocks (pigment.c), in the order given */
+    struct pv_warp {
+        pv_mat before;             /* m when the warp was read: the transforms it follows */
+        pov_turbulence turb;
+    } warps[PV_WARPS_MAX];
 } pv_pigment;
 
 /* normal { ... } (normal.c): a pattern (in pig) perturbing the shading normal */
