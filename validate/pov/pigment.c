@@ -10,6 +10,7 @@
 #include "pv.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -25,7 +26,34 @@ typedef struct pv_patpig {
     const float *subpos;           /* their positions, or average's weights */
     double fwd[3][4];              /* a pigment_map: pattern space to world */
     const int *ids;                /* a texture_map's materials, after this block */
+    int nwarps;                    /* warp { turbulence }: with them, inv leads to the last */
+    pov_turbulence wturb[PV_WARPS_MAX];
+    double wstep[PV_WARPS_MAX][3][4];  /* after warp k: the transforms given before it, undone */
 } pv_patpig;
+
+static pov_vec3 pv_apply(const double m[3][4], pov_vec3 p)
+{
+    pov_vec3 r;
+    r.x = m[0][0] * p.x + m[0][1] * p.y + m[0][2] * p.z + m[0][3];
+    r.y = m[1][0] * p.x + m[1][1] * p.y + m[1][2] * p.z + m[1][3];
+    r.z = m[2][0] * p.x + m[2][1] * p.y + m[2][2] * p.z + m[2][3];
+    return r;
+}
+
+/* A world point in the pattern's space: its transforms and warps undone, the last given
+   first (the pattern's own turbulence comes after, in pov_pattern_value). */
+static pov_vec3 pv_to_pattern(const pv_patpig *q, rt_vec3 point)
+{
+    pov_vec3 u;
+    int k;
+    u.x = point.x; u.y = point.y; u.z = point.z;
+    u = pv_apply(q->inv, u);
+    for (k = q->nwarps - 1; k >= 0; k--) {
+        u = pov_turbulence_warp(&q->tables->noise, u, &q->wturb[k]);
+        u = pv_apply(q->wstep[k], u);
+    }
+    return u;
+}
 
 struct pv_patterns {
     pv_block kept;                 /* the blocks handed to the scene (this one last) */
@@ -45,6 +73,7 @@ static const struct { int kw; pov_pattern_kind kind; } pv_pattern_kws[] = {
     {K_radial, POV_PAT_RADIAL}, {K_ripples, POV_PAT_RIPPLES},
     {K_spherical, POV_PAT_SPHERICAL}, {K_spotted, POV_PAT_SPOTTED},
     {K_waves, POV_PAT_WAVES}, {K_wood, POV_PAT_WOOD}, {K_wrinkles, POV_PAT_WRINKLES},
+    {K_mandel, POV_PAT_MANDEL}, {K_julia, POV_PAT_JULIA}, {K_magnet, POV_PAT_MAGNET},
 };
 
 int pv_pattern_kind_of(int kw)
@@ -233,6 +262,116 @@ static pov_wave pv_wave_of(int kw)
     }
 }
 
+static int pv_is_fractal(pov_pattern_kind k)
+{
+    return k == POV_PAT_MANDEL || k == POV_PAT_JULIA || k == POV_PAT_MAGNET;
+}
+
+static int pv_iterations(pv_parser *P)
+{
+    pv_pos pos;
+    double n;
+    pv_next(P);
+    pos = P->tok.pos;
+    pv_unget(P);
+    n = pv_float(P);
+    if (!(n >= 1 && n <= 2147483647.0)) pv_fail(P, &pos, "a fractal needs 1 or more iterations (have %g)", n);
+    return (int)n;
+}
+
+/* What follows a pattern keyword before its modifiers: gradient's direction, the
+   fractals' forms, constants and iteration counts; P->tok is the keyword. */
+void pv_pattern_args(pv_parser *P, pov_pattern *pat)
+{
+    double v[3];
+    if (pat->kind == POV_PAT_GRADIENT) {
+        pv_vector(P, v);
+        pat->gradient.x = v[0]; pat->gradient.y = v[1]; pat->gradient.z = v[2];
+        return;
+    }
+    if (pat->kind == POV_PAT_MAGNET) {
+        pv_pos pos;
+        double t;
+        pv_next(P);
+        pos = P->tok.pos;
+        pv_unget(P);
+        t = pv_float(P);
+        if (t != 1 && t != 2) pv_fail(P, &pos, "magnet's type must be 1 or 2 (have %g)", t);
+        pat->magnet_type = (int)t;
+        pv_next(P);
+        if (P->tok.type != TK_KW || (P->tok.kw != K_mandel && P->tok.kw != K_julia))
+            pv_expected(P, "mandel or julia after magnet's type");
+        pat->magnet_julia = P->tok.kw == K_julia;
+    }
+    if (pat->kind == POV_PAT_JULIA || (pat->kind == POV_PAT_MAGNET && pat->magnet_julia)) {
+        pv_vector(P, v);           /* <cr, ci> */
+        pat->julia[0] = v[0];
+        pat->julia[1] = v[1];
+        pv_comma(P);
+    }
+    if (pv_is_fractal(pat->kind)) pat->iterations = pv_iterations(P);
+}
+
+/* exterior/interior TYPE, FACTOR of a fractal */
+static void pv_fractal_value(pv_parser *P, pv_pigment *pg, int kw, const pv_pos *pos)
+{
+    int max = kw == K_exterior ? 8 : 6;
+    double t = pv_float(P), f;
+    if (!pv_is_fractal(pg->pat.kind) || !pg->pattern)
+        pv_fail(P, pos, "'%s' is only for mandel, julia and magnet patterns", pv_kw_name(kw));
+    if (!(t >= 0 && t <= max) || t != floor(t))
+        pv_fail(P, pos, "a fractal's %s type must be 0 to %d (have %g)", pv_kw_name(kw), max, t);
+    pv_comma(P);
+    f = pv_float(P);
+    if (kw == K_exterior) { pg->pat.exterior_type = (int)t; pg->pat.exterior_factor = f; }
+    else { pg->pat.interior_type = (int)t; pg->pat.interior_factor = f; }
+}
+
+/* warp { turbulence V [octaves N] [omega F] [lambda F] }, after the transforms given so
+   far; P->tok is 'warp' */
+static void pv_parse_warp(pv_parser *P, pv_pigment *pg, const pv_pos *pos)
+{
+    struct pv_warp *W;
+    int turb = 0;
+    double v[3];
+    if (pg->nwarps >= PV_WARPS_MAX) pv_fail(P, pos, "more than %d warps in one pattern", PV_WARPS_MAX);
+    W = &pg->warps[pg->nwarps];
+    memcpy(W->before, pg->m, sizeof W->before);
+    W->turb = pov_turbulence_default();
+    pv_expect(P, '{');
+    pv_enter(P);
+    for (;;) {
+        pv_pos kp;
+        pv_next(P);
+        kp = P->tok.pos;
+        if (P->tok.type == '}') break;
+        if (P->tok.type == TK_KW && P->tok.kw >= K_UNSUPPORTED) {
+            char what[80];
+            snprintf(what, sizeof what, "warp { %s }", pv_kw_name(P->tok.kw));
+            pv_unsupported(P, &kp, what, "is not supported by rt (only warp { turbulence })");
+        }
+        if (P->tok.type != TK_KW) pv_expected(P, "turbulence, octaves, omega, lambda or '}' in the warp");
+        switch (P->tok.kw) {
+        case K_turbulence:
+            pv_vector(P, v);
+            W->turb.amount.x = v[0]; W->turb.amount.y = v[1]; W->turb.amount.z = v[2];
+            turb = 1;
+            continue;
+        case K_octaves: W->turb.octaves = (int)pv_float(P); continue;
+        case K_omega: W->turb.omega = (float)pv_float(P); continue;
+        case K_lambda: W->turb.lambda = (float)pv_float(P); continue;
+        case K_cylindrical: case K_spherical: case K_planar:
+            pv_unsupported(P, &kp, "a mapping warp", "is not supported by rt (only warp { turbulence })");
+        }
+        pv_expected(P, "turbulence, octaves, omega, lambda or '}' in the warp");
+    }
+    pv_leave(P);
+    if (!turb) pv_fail(P, pos, "a warp needs a kind (rt reads warp { turbulence ... })");
+    if (W->turb.octaves < 1) W->turb.octaves = 1;
+    if (W->turb.octaves > 10) W->turb.octaves = 10;
+    pg->nwarps++;
+}
+
 /* One pattern item of a pigment at P->tok (a pattern, a pattern modifier or a colour map);
    0 if P->tok is none of them. */
 int pv_pigment_item(pv_parser *P, pv_pigment *pg)
@@ -252,10 +391,7 @@ int pv_pigment_item(pv_parser *P, pv_pigment *pg)
         pg->pmap = NULL;
         pg->average = 0;
         pg->checker = kind == POV_PAT_CHECKER;
-        if (kind == POV_PAT_GRADIENT) {
-            pv_vector(P, v);
-            pg->pat.gradient.x = v[0]; pg->pat.gradient.y = v[1]; pg->pat.gradient.z = v[2];
-        }
+        pv_pattern_args(P, &pg->pat);
         if (pv_is_list_pattern((pov_pattern_kind)kind)) pv_colour_list(P, pg);
         return 1;
     }
@@ -343,6 +479,28 @@ int pv_pigment_item(pv_parser *P, pv_pigment *pg)
         pv_need_kind(P, pg, &pos, kw, POV_PAT_CRACKLE);
         pg->pat.solid = 1;
         return 1;
+    case K_warp:
+        pv_parse_warp(P, pg, &pos);
+        return 1;
+    case K_exterior:
+        pv_fractal_value(P, pg, kw, &pos);
+        return 1;
+    case K_interior:       /* (an object's interior block is not read here) */
+        if (!pg->pattern || !pv_is_fractal(pg->pat.kind)) return 0;
+        pv_fractal_value(P, pg, kw, &pos);
+        return 1;
+    case K_exponent: {
+        double e;
+        if (!pg->pattern || (pg->pat.kind != POV_PAT_MANDEL && pg->pat.kind != POV_PAT_JULIA))
+            pv_fail(P, &pos, "'exponent' is only for mandel and julia patterns");
+        e = pv_float(P);
+        if (!(e >= 2 && e <= 33)) {
+            pv_warn(P, &pos, "a fractal's exponent must be 2 to 33 (have %g): 2 is used", e);
+            e = 2;
+        }
+        pg->pat.fractal_exponent = (int)e;
+        return 1;
+    }
     case K_control0: case K_control1:
         pv_need_kind(P, pg, &pos, kw, POV_PAT_QUILTED);
         if (kw == K_control0) pg->pat.control0 = (float)pv_float(P);
@@ -399,13 +557,12 @@ static rt_rgbft pv_blend_program(const pv_patpig *q, rt_vec3 point, const struct
         r.f = (float)(sum[3] / total); r.t = (float)(sum[4] / total);
         return r;
     }
-    u.x = q->inv[0][0] * point.x + q->inv[0][1] * point.y + q->inv[0][2] * point.z + q->inv[0][3];
-    u.y = q->inv[1][0] * point.x + q->inv[1][1] * point.y + q->inv[1][2] * point.z + q->inv[1][3];
-    u.z = q->inv[2][0] * point.x + q->inv[2][1] * point.y + q->inv[2][2] * point.z + q->inv[2][3];
+    u = pv_to_pattern(q, point);
     v = pov_pattern_value(q->tables, &q->pat, u);
-    if (q->pat.turbulent && q->pat.kind != POV_PAT_MARBLE && q->pat.kind != POV_PAT_WOOD) {
-        /* the pigments are evaluated where the turbulence moved the point */
-        u = pov_turbulence_warp(&q->tables->noise, u, &q->pat.turb);
+    if (q->nwarps || (q->pat.turbulent && q->pat.kind != POV_PAT_MARBLE && q->pat.kind != POV_PAT_WOOD)) {
+        /* the pigments are evaluated where the warps and the turbulence moved the point */
+        if (q->pat.turbulent && q->pat.kind != POV_PAT_MARBLE && q->pat.kind != POV_PAT_WOOD)
+            u = pov_turbulence_warp(&q->tables->noise, u, &q->pat.turb);
         point.x = q->fwd[0][0] * u.x + q->fwd[0][1] * u.y + q->fwd[0][2] * u.z + q->fwd[0][3];
         point.y = q->fwd[1][0] * u.x + q->fwd[1][1] * u.y + q->fwd[1][2] * u.z + q->fwd[1][3];
         point.z = q->fwd[2][0] * u.x + q->fwd[2][1] * u.y + q->fwd[2][2] * u.z + q->fwd[2][3];
@@ -425,19 +582,11 @@ static rt_rgbft pv_blend_program(const pv_patpig *q, rt_vec3 point, const struct
 static rt_rgbft pv_pattern_program(rt_vec3 point, const struct rt_hit *hit, void *user)
 {
     const pv_patpig *q = (const pv_patpig *)user;
-    double p[3];
-    pov_vec3 v;
     float c[5];
     rt_rgbft r;
-    int i;
     if (q->blend) return pv_blend_program(q, point, hit);
     (void)hit;
-    p[0] = point.x; p[1] = point.y; p[2] = point.z;
-    for (i = 0; i < 3; i++) {
-        double s = q->inv[i][0] * p[0] + q->inv[i][1] * p[1] + q->inv[i][2] * p[2] + q->inv[i][3];
-        if (i == 0) v.x = s; else if (i == 1) v.y = s; else v.z = s;
-    }
-    pov_color_map_value(&q->map, pov_pattern_value(q->tables, &q->pat, v), c);
+    pov_color_map_value(&q->map, pov_pattern_value(q->tables, &q->pat, pv_to_pattern(q, point)), c);
     r.r = c[0]; r.g = c[1]; r.b = c[2]; r.f = c[3]; r.t = c[4];
     return r;
 }
@@ -489,13 +638,47 @@ static void pv_patterns_rehash(pv_parser *P, struct pv_patterns *S)
     pv_free(P, old);
 }
 
+const pov_pattern_tables *pv_pattern_tables(pv_parser *P)
+{
+    return pv_patterns_get(P)->tables;
+}
+
+int pv_scene_noise_generator(pv_parser *P)
+{
+    return P->noise_generator ? P->noise_generator : pv_effective_version(P) < 3.5 - 1e-9 ? 1 : 2;
+}
+
+/* The warp steps of *pg into q; inv is the inverse of its whole transform (texw * pg->m). */
+static void pv_warp_steps(pv_parser *P, const pv_pigment *pg, pv_mat inv, pv_patpig *q)
+{
+    int k, n = pg->nwarps;
+    pv_mat a, b, binv;
+    q->nwarps = n;
+    if (!n) return;
+    memcpy(b, pg->warps[n - 1].before, sizeof b);
+    pv_compose(a, b, inv);                 /* to the frame of the last warp */
+    memcpy(q->inv, a, sizeof a);
+    for (k = n - 1; k >= 0; k--) {
+        q->wturb[k] = pg->warps[k].turb;
+        memcpy(b, pg->warps[k].before, sizeof b);
+        if (!pv_invert(binv, b)) pv_fail(P, &pg->pos, "the pigment's transform is singular");
+        if (k > 0) {
+            memcpy(b, pg->warps[k - 1].before, sizeof b);
+            pv_compose(a, b, binv);
+        } else {
+            memcpy(a, binv, sizeof a);
+        }
+        memcpy(q->wstep[k], a, sizeof a);
+    }
+}
+
 /* Whether rt.h's own checker draws it: no turbulence, POV-Ray's default wave, frequency and
    phase, and a transform of scale and translate only. */
 static int pv_builtin_checker(const pv_pigment *pg, pv_mat w)
 {
     double big = 0;
     int i;
-    if (!pg->checker || pg->pat.turbulent || pg->pat.wave != POV_WAVE_RAMP || pg->pat.frequency != 0 ||
+    if (!pg->checker || pg->pat.turbulent || pg->nwarps || pg->pat.wave != POV_WAVE_RAMP || pg->pat.frequency != 0 ||
         pg->pat.phase != 0)
         return 0;
     for (i = 0; i < 3; i++) if (fabs(w[i][i]) > big) big = fabs(w[i][i]);
@@ -527,6 +710,7 @@ int pv_pigment_program(pv_parser *P, const pv_pigment *pg, pv_mat texw, rt_pigme
     unsigned h;
     size_t i;
     int k, opaque = 1;
+    if (pg->image && pg->nwarps) pv_unsupported(P, &pg->pos, "a warp on an image_map", "is not supported by rt");
     if (pg->image) return pv_image_program_of(P, pg, texw, out);
     if (!pg->pattern) return 0;
     memcpy(w, pg->m, sizeof w);
@@ -563,13 +747,14 @@ int pv_pigment_program(pv_parser *P, const pv_pigment *pg, pv_mat texw, rt_pigme
     }
     q->pat = pg->pat;
     if (!q->pat.noise_generator)
-        q->pat.noise_generator = P->noise_generator ? P->noise_generator : pv_effective_version(P) < 3.5 - 1e-9 ? 1 : 2;
+        q->pat.noise_generator = pv_scene_noise_generator(P);
     if (P->number_of_waves) q->pat.number_of_waves = P->number_of_waves;
     pov_pattern_normalize(&q->pat);
     if (pv_is_list_pattern(q->pat.kind)) pv_list_map(pg, &q->map);
     else if (pg->map) q->map = *pg->map;
     else pov_color_map_default(q->pat.kind, &q->map);
     memcpy(q->inv, inv, sizeof inv);
+    pv_warp_steps(P, pg, inv, q);
     q->tables = S->tables;
     h = pv_hash((const char *)q, sizeof *q);
     for (i = h & (S->ntab - 1); S->tab[i]; i = (i + 1) & (S->ntab - 1))
@@ -607,12 +792,11 @@ static int pv_texmap_program(rt_vec3 *at, const struct rt_hit *hit, void *user, 
         }
         return q->nsub;
     }
-    u.x = q->inv[0][0] * point.x + q->inv[0][1] * point.y + q->inv[0][2] * point.z + q->inv[0][3];
-    u.y = q->inv[1][0] * point.x + q->inv[1][1] * point.y + q->inv[1][2] * point.z + q->inv[1][3];
-    u.z = q->inv[2][0] * point.x + q->inv[2][1] * point.y + q->inv[2][2] * point.z + q->inv[2][3];
+    u = pv_to_pattern(q, point);
     v = pov_pattern_value(q->tables, &q->pat, u);
-    if (q->pat.turbulent && q->pat.kind != POV_PAT_MARBLE && q->pat.kind != POV_PAT_WOOD) {
-        u = pov_turbulence_warp(&q->tables->noise, u, &q->pat.turb);
+    if (q->nwarps || (q->pat.turbulent && q->pat.kind != POV_PAT_MARBLE && q->pat.kind != POV_PAT_WOOD)) {
+        if (q->pat.turbulent && q->pat.kind != POV_PAT_MARBLE && q->pat.kind != POV_PAT_WOOD)
+            u = pov_turbulence_warp(&q->tables->noise, u, &q->pat.turb);
         at->x = q->fwd[0][0] * u.x + q->fwd[0][1] * u.y + q->fwd[0][2] * u.z + q->fwd[0][3];
         at->y = q->fwd[1][0] * u.x + q->fwd[1][1] * u.y + q->fwd[1][2] * u.z + q->fwd[1][3];
         at->z = q->fwd[2][0] * u.x + q->fwd[2][1] * u.y + q->fwd[2][2] * u.z + q->fwd[2][3];
@@ -653,10 +837,11 @@ void pv_texture_map_material(pv_parser *P, const pv_texture *T, pv_mat texw, con
     }
     q->pat = pg->pat;
     if (!q->pat.noise_generator)
-        q->pat.noise_generator = P->noise_generator ? P->noise_generator : pv_effective_version(P) < 3.5 - 1e-9 ? 1 : 2;
+        q->pat.noise_generator = pv_scene_noise_generator(P);
     if (P->number_of_waves) q->pat.number_of_waves = P->number_of_waves;
     pov_pattern_normalize(&q->pat);
     memcpy(q->inv, inv, sizeof inv);
+    pv_warp_steps(P, pg, inv, q);
     memcpy(q->fwd, w, sizeof q->fwd);
     q->tables = S->tables;
     q->blend = pg->average ? 4 : 3;

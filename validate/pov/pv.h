@@ -55,7 +55,11 @@ enum {
     X(leopard) X(marble) X(metric) X(mortar) X(noise_generator) X(number_of_waves) \
     X(offset) X(onion) X(phase) X(planar) X(poly_wave) X(quilted) \
     X(radial) X(ramp_wave) X(ripples) X(scallop_wave) X(sine_wave) X(solid) X(spotted) \
-    X(triangle_wave) X(waves) X(wood) X(wrinkles)
+    X(triangle_wave) X(waves) X(wood) X(wrinkles) PV_KEYWORDS_FRACTAL(X)
+
+/* the fractal patterns (pattern.c); warp (pigment.c) */
+#define PV_KEYWORDS_FRACTAL(X) X(exterior) X(julia) X(magnet) X(mandel) X(warp)
+#define PV_WARPS_MAX 4
 
 /* the directive language: arrays, strings, random numbers */
 #define PV_KEYWORDS_LANG(X) \
@@ -194,6 +198,11 @@ typedef struct pv_pigment {
     void *image;                   /* image.c: an image_map, or NULL */
     const struct pv_pigmap *pmap;  /* pigment_map (pigment.c): the pigments blended by the pattern */
     int average;                   /* average: pmap's pigments, weighted, without a pattern */
+    int nwarps;                    /* warp { turbulence } blocks (pigment.c), in the order given */
+    struct pv_warp {
+        pv_mat before;             /* m when the warp was read: the transforms it follows */
+        pov_turbulence turb;
+    } warps[PV_WARPS_MAX];
 } pv_pigment;
 
 /* normal { ... } (normal.c): a pattern (in pig) perturbing the shading normal */
@@ -504,6 +513,7 @@ void pv_parse_material(pv_parser *P, pv_material *M);
 
 /* pigment.c: pattern pigments, colour maps */
 int pv_is_pattern_kw(int kw);
+void pv_pattern_args(pv_parser *P, pov_pattern *pat);  /* gradient's vector, the fractals' numbers */
 int pv_pattern_kind_of(int kw);    /* a pattern keyword's pov_pattern_kind; -1 if none */
 /* normal.c */
 void pv_normal_default(pv_normal *N);
@@ -519,6 +529,10 @@ void pv_rt_pigment(pv_parser *P, const pv_pigment *pg, pv_mat texw, rt_pigment *
 void pv_texture_map_material(pv_parser *P, const pv_texture *T, pv_mat texw, const int *ids, rt_material *m);
 void pv_pigment_body(pv_parser *P, pv_pigment *pg, int closer);
 void pv_patterns_keep(pv_parser *P, pov_scene *out);
+/* The noise tables the scene's patterns share (kept with the scene). */
+const pov_pattern_tables *pv_pattern_tables(pv_parser *P);
+/* global_settings noise_generator, or POV-Ray's default for the scene's version. */
+int pv_scene_noise_generator(pv_parser *P);
 void pv_patterns_release(void *kept);
 
 /* object.c: objects, meshes, lights */
