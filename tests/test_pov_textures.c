@@ -13,7 +13,8 @@
      move with every transform of their owner and are evaluated where the owner's
      turbulence moved the point;
    - texture_map and average textures: each texture shaded in full, blended; their pigments
-     where the owner's turbulence moved the point, their lighting at the hit;
+     where the owner's turbulence moved the point, their lighting at the hit; a texture
+     used again after a texture map (the map's blend is a material of its own);
    at least 99.9 % of the pixels within one half-float step.
 
    build/rt must exist (make builds it first); RT_BIN names another. */
@@ -162,6 +163,12 @@ static const struct {
      JADE
      "sphere { 0, 1 texture { average texture_map { [pigment { Jade } finish { ambient 0.2 }]\n"
      "  [3 pigment { radial frequency 10 } finish { phong 1 } rotate x * 90] } } }\n",
+     0, 160, 120, 0},
+    {"one texture on both parts of a difference, after a checker texture", NULL,
+     "box { <-2, -1, 0.5>, <2, 1, 1> texture { checker texture { pigment { rgb <1, 0, 0> } }\n"
+     "  texture { pigment { rgb <0, 0, 1> } } scale 0.5 } }\n"
+     "difference { cone { <0, -1, 0>, 1.2, <0, 0.4, 0>, 1.8 } cone { <0, -0.8, 0>, 1.1, <0, 0.5, 0>, 1.7 }\n"
+     "  pigment { rgb <0, 1, 0> } }\n",
      0, 160, 120, 0},
     {"average pigment_map", NULL,
      JADE

@@ -11,8 +11,10 @@ struct pv_emitter {
     pv_parser *P;
     rt_scene *s;
     rt_material *mats;
-    int *tab;                      /* open addressing: material index + 1 */
-    size_t nmats, cmats, ntab;
+    int *ids;                      /* mats[k]'s material in the scene: texture maps' blends are
+                                      added there but not here, so k and ids[k] part ways */
+    int *tab;                      /* open addressing: index into mats + 1 */
+    size_t nmats, cmats, cids, ntab;
 };
 
 rt_scene *pv_emitter_scene(pv_emitter *E) { return E->s; }
@@ -64,9 +66,11 @@ int pv_material_id(pv_emitter *E, const pv_texture *tex, pv_mat texw, const pv_i
     if (tex->fin.has_ior) m.interior.ior = (float)tex->fin.ior;   /* old syntax, moved as POV-Ray does */
     h = pv_hash((const char *)&m, sizeof m);
     for (i = h & (E->ntab - 1); E->tab[i]; i = (i + 1) & (E->ntab - 1))
-        if (memcmp(&E->mats[E->tab[i] - 1], &m, sizeof m) == 0) return E->tab[i] - 1;
+        if (memcmp(&E->mats[E->tab[i] - 1], &m, sizeof m) == 0) return E->ids[E->tab[i] - 1];
     pv_check(P, rt_scene_add_material(E->s, &m, &id), &tex->pos);
     pv_grow(P, (void **)&E->mats, &E->cmats, E->nmats, sizeof *E->mats);
+    pv_grow(P, (void **)&E->ids, &E->cids, E->nmats, sizeof *E->ids);
+    E->ids[E->nmats] = id;
     E->mats[E->nmats++] = m;
     E->tab[i] = (int)E->nmats;
     if (2 * E->nmats > E->ntab) {      /* rehash */
