@@ -1,6 +1,7 @@
 /* build.c - the object tree to an rt_scene: transforms composed down the tree, textures
    handed down to the objects without one, materials shared, and the camera and settings. */
 #include "pv.h"
+#include "function.h"
 
 #include <math.h>
 #include <string.h>
@@ -219,6 +220,9 @@ static void pv_emit(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, 
         return;
     case N_BOX: case N_CYLINDER: case N_CONE: case N_DISC: case N_TORUS: case N_QUADRIC: case N_POLY: case N_BLOB: case N_PRISM:
         pv_shape_emit(P, E->s, n, m, mat, flags);
+        return;
+    case N_ISOSURFACE:
+        pv_isosurface_emit(P, E->s, n, m, mat, flags);
         return;
     }
 }

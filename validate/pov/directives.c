@@ -1,6 +1,7 @@
 /* directives.c - #if and its kin, #declare and #local, #default, and the rest of the
    directives, run by the token stream (pv_next) wherever they appear. */
 #include "pv.h"
+#include "function.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -412,7 +413,7 @@ int pv_rvalue(pv_parser *P, pv_sym *out)
         pv_sym *e = pv_tok_sym(P, &P->tok);
         if (e && !e->type) pv_expected(P, "a value");
         if (e && e->type == S_DEFERRED) pv_unusable(P, &P->tok.pos, e);
-        if (e && e->type != S_NUM && e->type != S_STR) {
+        if (e && e->type != S_NUM && e->type != S_STR && !(e->type == S_FUNCTION && pv_fn_call_follows(P))) {
             pv_value_copy(P, out, e);
             return out->type;
         }
@@ -517,6 +518,9 @@ int pv_rvalue(pv_parser *P, pv_sym *out)
         }
         case K_camera:
             out->type = S_CAMERA; out->ptr = pv_parse_camera(P);
+            return out->type;
+        case K_function:
+            out->type = S_FUNCTION; out->ptr = pv_function_parse(P);
             return out->type;
         default: {
             pv_node *n = pv_object(P);

@@ -1,6 +1,7 @@
 /* expr.c - numeric expressions and the built-in functions, strings, transforms and colours:
    the values that every block of a scene is made of. */
 #include "pv.h"
+#include "function.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -38,7 +39,7 @@ int pv_starts_expr(pv_parser *P, const pv_tok *t)
         return 1;
     case TK_IDENT: {
         pv_sym *e = pv_tok_sym(P, t);
-        return e && e->type == S_NUM;
+        return e && (e->type == S_NUM || e->type == S_FUNCTION);
     }
 
     case TK_KW:
@@ -131,6 +132,7 @@ static void pv_factor(pv_parser *P, pv_val *r)
     case TK_IDENT: {
         pv_sym *e = pv_tok_sym(P, &P->tok);
         if (e && e->type == S_NUM) { *r = e->num; break; }
+        if (e && e->type == S_FUNCTION) { pv_fn_call_expr(P, (const pv_fn *)e->ptr, r); break; }
         if (e && e->type == S_DEFERRED) pv_unusable(P, &pos, e);
         pv_expected(P, "a numeric expression");
     }

@@ -22,22 +22,22 @@ static const char *const pv_keyword_names[] = {
 };
 
 static const char *const pv_unsupported_words[] = {
-    "aa_level", "aa_threshold", "absorption", "all_intersections", "alpha", "altitude",
+    "aa_level", "aa_threshold", "absorption", "alpha", "altitude",
     "always_sample", "anisotropy", "aoi", "arc_angle", "ascii", "autostop", "b_spline",
     "bicubic_patch", "black_hole", "bounded_by", "brightness", "bump_map", "charset",
-    "clipped_by", "collect", "composite", "contained_by", "count", "cube", "cutaway_textures",
+    "clipped_by", "collect", "composite", "count", "cube", "cutaway_textures",
     "datetime", "density", "density_file", "density_map", "deprecated", "df3", "difference",
     "dist_exp", "distance_maximum", "double_illuminate", "dtag", "eccentricity", "error_bound",
-    "evaluate", "expand_thresholds", "exterior", "extinction", "falloff_angle", "flatness",
-    "flip", "function", "gather", "global", "global_lights", "gray_threshold", "height_field",
+    "expand_thresholds", "exterior", "extinction", "falloff_angle", "flatness",
+    "flip", "gather", "global", "global_lights", "gray_threshold", "height_field",
     "hf_gray_16", "hypercomplex", "image_pattern", "importance", "inside", "inside_vector",
-    "interior_texture", "intersection", "intervals", "irid", "irid_wavelength", "isosurface",
+    "interior_texture", "intersection", "intervals", "irid", "irid_wavelength",
     "julia", "julia_fractal", "lathe", "light_group", "load_file", "low_error_factor", "magnet",
-    "major_radius", "mandel", "material_map", "max_extent", "max_gradient", "max_intersections",
-    "max_iteration", "max_sample", "max_trace", "maximum_reuse", "merge", "mesh_camera",
+    "major_radius", "mandel", "material_map", "max_extent", "max_intersections",
+    "max_iteration", "max_sample", "maximum_reuse", "merge", "mesh_camera",
     "method", "min_extent", "minimum_reuse", "mm_per_unit", "natural_spline", "nearest_count",
     "now", "number_of_sides", "number_of_tiles", "orientation", "ovus", "parametric",
-    "pass_through", "pattern", "pavement", "pigment_pattern", "polynomial", "precision",
+    "pass_through", "pavement", "pigment_pattern", "polynomial", "precision",
     "precompute", "pretrace_end", "pretrace_start", "prod", "pwr", "quaternion", "rainbow",
     "ratio", "reciprocal", "recursion_limit", "repeat", "samples", "save_file", "sblue",
     "scattering", "sgreen", "sint16be", "sint16le", "sint32be", "sint32le", "sint8", "slice",
@@ -364,7 +364,7 @@ static const char *pv_describe(pv_parser *P, const pv_tok *t, char *buf, size_t 
         "texture identifier", "interior identifier", "material identifier",
         "transform identifier", "object identifier", "macro", "color_map identifier",
         "array identifier", "sky_sphere identifier", "normal identifier", "camera identifier",
-        "file identifier", "identifier"
+        "file identifier", "function identifier", "identifier"
     };
     (void)sizeof(char[sizeof kinds / sizeof *kinds == S_DEFERRED + 1 ? 1 : -1]);   /* one name a kind */
     switch (t->type) {

@@ -1,6 +1,7 @@
 /* object.c - objects: their modifiers, the shapes, meshes, light sources, union and object {}.
    Each becomes a pv_node; build.c turns the tree into rt.h primitives. */
 #include "pv.h"
+#include "function.h"
 
 #include <math.h>
 #include <string.h>
@@ -509,6 +510,8 @@ pv_node *pv_object(pv_parser *P)
         return pv_blob_parse(P);
     case K_prism: case K_polygon: case K_text:
         return pv_parse_outline(P);
+    case K_isosurface:
+        return pv_isosurface_parse(P);
     case K_mesh:
         return pv_parse_mesh(P, &pos);
     case K_mesh2:

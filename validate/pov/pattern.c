@@ -367,6 +367,10 @@ static double pp_raw(const pov_pattern_tables *t, const pov_pattern *pat, pov_ve
         return pp_hexagon(p);
     case POV_PAT_BRICK:
         return pp_brick(pat, p);
+    case POV_PAT_FUNCTION:
+        /* as gradient: values above 1 wrap; frequency and phase then act as on any pattern */
+        v = pat->function(pat->fn, p.x, p.y, p.z);
+        return v > 1 ? fmod(v, 1.0) : v;
     }
     return 0;
 }

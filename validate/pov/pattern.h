@@ -59,7 +59,8 @@ typedef enum pov_pattern_kind {
     POV_PAT_LEOPARD, POV_PAT_ONION, POV_PAT_SPHERICAL, POV_PAT_CYLINDRICAL, POV_PAT_BOXED,
     POV_PAT_PLANAR, POV_PAT_RADIAL, POV_PAT_RIPPLES, POV_PAT_WAVES, POV_PAT_CRACKLE,
     POV_PAT_CELLS, POV_PAT_QUILTED,
-    POV_PAT_CHECKER, POV_PAT_HEXAGON, POV_PAT_BRICK
+    POV_PAT_CHECKER, POV_PAT_HEXAGON, POV_PAT_BRICK,
+    POV_PAT_FUNCTION               /* the value of a caller's function (pov_pattern.function) */
 } pov_pattern_kind;
 
 typedef enum pov_wave {
@@ -84,6 +85,8 @@ typedef struct pov_pattern {
     pov_vec3 brick_size;         /* default <8, 3, 4.5> */
     double mortar;               /* default 0.5 (used as float(mortar - 2e-10), as POV-Ray) */
     int number_of_waves;         /* ripples, waves: global_settings number_of_waves, default 10 */
+    double (*function)(const void *fn, double x, double y, double z);   /* the function pattern */
+    const void *fn;              /* passed to function */
 } pov_pattern;
 
 /* POV-Ray's defaults for `kind` (generator 2, frequency 1 or 0, its wave form, ...).

@@ -8,6 +8,7 @@
    pattern's value up in the map. The pv_patpig blocks and the noise tables outlive the
    parse: pv_patterns_keep() hands them to the pov_scene, pv_patterns_release() frees them. */
 #include "pv.h"
+#include "function.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -260,6 +261,23 @@ int pv_pigment_item(pv_parser *P, pv_pigment *pg)
         return 1;
     }
     switch (kw) {
+    case K_function: {                 /* the function pattern (function.c) */
+        pv_fn *f = pv_function_parse(P);
+        if (pv_fn_ncomps(f) != 1 || pv_fn_nparams(f) > PV_FN_MAX_PARAMS)
+            pv_fail(P, &pos, "the function pattern needs a float function");
+        pg->pattern = 1;
+        pg->image = NULL;
+        pg->pos = pos;
+        pg->pat = pov_pattern_init(POV_PAT_FUNCTION);
+        pg->pat.noise_generator = 0;
+        pg->pat.function = pv_fn_pattern;
+        pg->pat.fn = f;
+        pg->map = NULL;
+        pg->pmap = NULL;
+        pg->average = 0;
+        pg->checker = 0;
+        return 1;
+    }
     case K_image_map: pv_parse_image_map(P, pg); return 1;
     case K_color_map: case K_colour_map: {
         pov_color_map *map = (pov_color_map *)pv_alloc(P, sizeof *map);

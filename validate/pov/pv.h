@@ -101,6 +101,10 @@ enum {
 #define PV_KEYWORDS_OUTLINE(X) X(bezier_spline) X(conic_sweep) X(cubic_spline) X(internal) \
     X(linear_spline) X(linear_sweep) X(polygon) X(prism) X(quadratic_spline) X(text) X(ttf)
 
+/* user functions (function.c), isosurface (isosurface.c) */
+#define PV_KEYWORDS_FUNCTION(X) X(all_intersections) X(contained_by) X(evaluate) X(function) \
+    X(isosurface) X(max_gradient) X(max_trace) X(pattern)
+
 #define PV_KEYWORDS(X) \
     X(abs) X(acos) X(acosh) X(adc_bailout) X(albedo) X(ambient) X(ambient_light) X(angle) \
     X(asin) X(asinh) X(assumed_gamma) X(atan) X(atan2) X(atanh) X(background) X(blue) \
@@ -127,7 +131,7 @@ enum {
     PV_KEYWORDS_LIGHTS(X) PV_KEYWORDS_PATTERN(X) PV_KEYWORDS_LANG(X) PV_KEYWORDS_BEYOND(X) \
     PV_KEYWORDS_SHAPES(X) PV_KEYWORDS_CSG(X) PV_KEYWORDS_SKY(X) PV_KEYWORDS_IMAGE(X) \
     PV_KEYWORDS_NORMAL(X) PV_KEYWORDS_MAPS(X) PV_KEYWORDS_POLY(X) PV_KEYWORDS_BLOB(X) \
-    PV_KEYWORDS_OUTLINE(X) PV_KEYWORDS_LANG3(X)
+    PV_KEYWORDS_OUTLINE(X) PV_KEYWORDS_LANG3(X) PV_KEYWORDS_FUNCTION(X)
 
 enum {
     K_NONE = 0,
@@ -250,7 +254,8 @@ enum { N_SPHERE, N_PLANE, N_TRIANGLE, N_SMOOTH, N_MESH, N_UNION, N_LIGHT,
        N_CSG,                      /* csg.c: intersection, difference, merge (csg: its rt_csg_op) */
        N_POLY,                     /* poly.c: poly, cubic, quartic (g[0] the order, coef) */
        N_BLOB,                     /* blob.c: blob (g[0] the threshold, blob) */
-       N_PRISM };                  /* prism.c: prism, polygon, text (g[0]: 0, 1, 2; prism) */
+       N_PRISM,                    /* prism.c: prism, polygon, text (g[0]: 0, 1, 2; prism) */
+       N_ISOSURFACE };             /* isosurface.c: isosurface (iso) */
 typedef struct pv_node {
     int kind;
     pv_pos pos;
@@ -273,6 +278,7 @@ typedef struct pv_node {
     int nblob;
     struct pv_node *bound;         /* bound.c: bounded_by's objects (an N_CSG), or NULL */
     struct rt_prism *prism;        /* prism.c: N_PRISM's outline (its object space) */
+    struct pv_iso *iso;            /* isosurface.c: N_ISOSURFACE's function and container */
 } pv_node;
 
 typedef struct pv_camera {
@@ -287,6 +293,7 @@ enum { S_NUM = 1, S_STR, S_PIGMENT, S_FINISH, S_TEXTURE, S_INTERIOR, S_MATERIAL,
        S_NORMAL /* normal.c */,
        S_CAMERA /* scene.c */,
        S_FILE /* fileio.c: an open file */,
+       S_FUNCTION /* function.c: a pv_fn */,
        S_DEFERRED };               /* a declaration rt could not read: an error where used (pv_deferred) */
 
 /* Why a #declare or #local could not be read, kept until the identifier is used */
