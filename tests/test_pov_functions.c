@@ -126,7 +126,7 @@ static const char stage[] =
 
 static double worst_share = 1;
 
-static void compare(const char *label, const char *object, int assert_bar)
+static void compare(const char *label, const char *object)
 {
     char scene[8192], cmd[3000];
     float *a = NULL, *b = NULL;
@@ -145,10 +145,8 @@ static void compare(const char *label, const char *object, int assert_bar)
         povray_diff d = povray_compare(a, b, n);
         double share = (double)d.within1 / n;
         if (share < worst_share) worst_share = share;
-        printf("  %-44s max |rt - POV-Ray| %.3g, %7.3f %% within 1 half step\n", label, d.max_abs, 100 * share);
-        if (!assert_bar) {
-            if (d.within1 < 0.999 * n) printf("    (an isosurface: below the 99.9 %% bar, a known gap of the root search)\n");
-        } else if (!CHECK(d.within1 >= 0.999 * n))
+        printf("  %-46s max |rt - POV-Ray| %.3g, %7.3f %% within 1 half step\n", label, d.max_abs, 100 * share);
+        if (!CHECK(d.within1 >= 0.999 * n))
             check_note("%lu of %lu pixels within 1 step, %lu within 2", (unsigned long)d.within1, (unsigned long)n,
                        (unsigned long)d.within2);
     }
@@ -170,6 +168,15 @@ static const struct { const char *label, *object; } cases[] = {
     {"isosurface noise, accuracy",
      "isosurface { function { y + f_noise3d(x * 2, 0, z * 2) - 0.5 } accuracy 0.0005 max_gradient 3 "
      "contained_by { box { <-1.5, -1, -1.5>, <1.5, 1, 1.5> } } pigment { rgb 0.8 } }"},
+    {"isosurface open, box container reached",
+     "isosurface { function { sqrt(x*x + y*y + z*z) - 1.2 } contained_by { box { -1, 1 } } open rotate y * 30 "
+     "pigment { rgb <0.9, 0.5, 1> } }"},
+    {"isosurface shadowing itself, all_intersections",
+     "isosurface { function { f_torus(x, y, z, 0.8, 0.25) } all_intersections "
+     "contained_by { box { <-1.1, -0.3, -1.1>, <1.1, 0.3, 1.1> } } rotate x * -35 rotate y * 20 pigment { rgb <0.5, 1, 0.9> } }"},
+    {"isosurface refracting, max_trace 2",
+     "isosurface { function { y + sin(x * 3) * 0.3 + f_noise3d(x, y * 2, z) * 0.4 - 0.2 } max_trace 2 max_gradient 2.5 "
+     "contained_by { sphere { 0, 1.1 } } pigment { rgbf <1, 0.8, 0.7, 0.8> } interior { ior 1.3 } }"},
     {"function pattern",
      "box { <-1.5, -1, -0.2>, <1.5, 1.5, 0.2> pigment { function { abs(x) * 0.7 + y * 0.3 } "
      "color_map { [0 rgb <1, 0, 0>] [0.5 rgb <0, 1, 0>] [1 rgb <0, 0, 1>] } } finish { ambient 1 diffuse 0 } }"},
@@ -188,7 +195,7 @@ static void test_shapes_vs_povray(void)
     if (!povray_needed()) return;
     printf("isosurfaces and function patterns, %d x %d, no antialiasing:\n", W, H);
     for (i = 0; i < sizeof cases / sizeof *cases; i++)
-        compare(cases[i].label, cases[i].object, strncmp(cases[i].label, "isosurface", 10) != 0);
+        compare(cases[i].label, cases[i].object);
     printf("  the least share within 1 half step: %.3f %%\n", 100 * worst_share);
 }
 
@@ -204,6 +211,7 @@ static void test_errors(void)
         {"#declare G = function(a) { a }\n#declare q = G(1, 2);\n", "e.pov:2:14:", "takes 1 argument, not 2"},
         {"isosurface { contained_by { box { -1, 1 } } }\n", "e.pov:1:1:", "needs a function"},
         {"isosurface { function { x } max_gradient 0 }\n", "e.pov:1:29:", "max_gradient must be above 0"},
+        {"isosurface { function { x } max_trace 11 }\n", "e.pov:1:29:", "max_trace must be 1 to 10"},
     };
     size_t i;
     for (i = 0; i < sizeof bad / sizeof *bad; i++) {

@@ -2,14 +2,18 @@
    accuracy max_gradient evaluate open all_intersections max_trace } on rt.h's
    user-geometry seam.
 
-   The solid is where the function is below the threshold, cut by the container. A ray is
-   clipped to the container and its stretch searched by bisection with POV-Ray's bound:
-   a function whose gradient is at most max_gradient cannot reach zero from values f(a),
-   f(b) over a stretch shorter than (|f(a)| + |f(b)|) / max_gradient, so such a stretch is
-   dropped; the others are halved until they are shorter than accuracy, and a sign change
-   there is a surface. Where the solid reaches the container, the container's surface shows
-   unless the isosurface is open. Normals are the function's gradient by differences
-   accuracy apart. */
+   The solid is where the function is below the threshold, cut by the container. The
+   search follows POV-Ray's, so that its hits land where POV-Ray's do: distances are along
+   the world ray (unit direction), accuracy is a width in those units, and max_gradient
+   bounds the function per object-space unit. The ray is clipped to the container; a stretch
+   whose end values sum to no less than max_gradient times its length cannot dip below zero
+   and is dropped, the others are halved, nearer half first, down to a width under accuracy,
+   and the hit is the far end of the first such stretch that ends inside the solid (not an
+   interpolated root). A closed isosurface whose solid reaches the container shows the
+   container's face there. Rays that start on the surface (within 4 max_gradient accuracy
+   of zero) skip 5 accuracy ahead, and after a hit the next one is looked for 5 accuracy
+   on, with f's sign flipped, up to max_trace hits. Normals are forward differences of the
+   function, accuracy apart, in object space. */
 #include "function.h"
 
 #include <math.h>
@@ -20,11 +24,12 @@ typedef struct pv_iso {
     int sphere;                    /* container: a sphere (c, r), else the box lo..hi */
     double lo[3], hi[3], c[3], r;
     double threshold, accuracy, max_gradient;
-    int open, max_trace, all;
+    int open, max_trace;           /* max_trace: hits looked for along a ray, 1 to PV_ISO_MAXTRACE */
     int inverse;
     double inv[3][4], fwd[3][4];   /* world to object space and back (emitted instances) */
-    double perr;
 } pv_iso;
+
+#define PV_ISO_MAXTRACE 10         /* POV-Ray's limit, and what all_intersections asks for */
 
 /* ---- reading ---- */
 static void pv_iso_container(pv_parser *P, pv_iso *I)
@@ -94,8 +99,14 @@ pv_node *pv_isosurface_parse(pv_parser *P)
                 continue;
             }
             case K_open: I->open = 1; continue;
-            case K_all_intersections: I->all = 1; continue;
-            case K_max_trace: I->max_trace = (int)pv_float(P); continue;
+            case K_all_intersections: I->max_trace = PV_ISO_MAXTRACE; continue;
+            case K_max_trace: {
+                double v = pv_float(P);
+                if (!(v >= 1 && v <= PV_ISO_MAXTRACE))
+                    pv_fail(P, &at, "max_trace must be 1 to %d, not %g", PV_ISO_MAXTRACE, v);
+                I->max_trace = (int)v;
+                continue;
+            }
             }
         }
         if (!pv_object_mod(P, n)) pv_expected(P, "an isosurface item, an object modifier or '}' in the isosurface");
@@ -111,99 +122,6 @@ static double pv_iso_f(const pv_iso *I, const double p[3])
     return pv_fn_eval(I->fn, p) - I->threshold;
 }
 
-static void pv_iso_at(const double o[3], const double d[3], double t, double p[3])
-{
-    p[0] = o[0] + t * d[0]; p[1] = o[1] + t * d[1]; p[2] = o[2] + t * d[2];
-}
-
-/* the line's stretch in the container; 0 if it misses */
-static int pv_iso_clip(const pv_iso *I, const double o[3], const double d[3], double *t0, double *t1, int *f0, int *f1)
-{
-    int k;
-    if (I->sphere) {
-        double oc[3], a = 0, b = 0, c = -I->r * I->r, disc;
-        for (k = 0; k < 3; k++) {
-            oc[k] = o[k] - I->c[k];
-            a += d[k] * d[k]; b += oc[k] * d[k]; c += oc[k] * oc[k];
-        }
-        disc = b * b - a * c;
-        if (!(a > 0) || disc <= 0) return 0;
-        disc = sqrt(disc);
-        *t0 = (-b - disc) / a;
-        *t1 = (-b + disc) / a;
-        *f0 = *f1 = -1;
-        return 1;
-    }
-    *t0 = -HUGE_VAL; *t1 = HUGE_VAL;
-    *f0 = *f1 = 0;
-    for (k = 0; k < 3; k++) {
-        double a, b;
-        if (d[k] == 0) {
-            if (o[k] < I->lo[k] || o[k] > I->hi[k]) return 0;
-            continue;
-        }
-        a = (I->lo[k] - o[k]) / d[k];
-        b = (I->hi[k] - o[k]) / d[k];
-        if (a > b) { double s = a; a = b; b = s; }
-        if (a > *t0) { *t0 = a; *f0 = k; }
-        if (b < *t1) { *t1 = b; *f1 = k; }
-    }
-    return *t0 <= *t1;
-}
-
-typedef struct pv_iso_search {
-    const pv_iso *I;
-    const double *o, *d;
-    double dlen;
-    double t[64];
-    int entering[64];
-    int n, limit;
-} pv_iso_search;
-
-static void pv_iso_find(pv_iso_search *S, double a, double fa, double b, double fb)
-{
-    const pv_iso *I = S->I;
-    double len = (b - a) * S->dlen, m, fm, p[3];
-    int change = (fa < 0) != (fb < 0);
-    if (S->n >= S->limit) return;
-    if (!change && fabs(fa) + fabs(fb) > I->max_gradient * len) return;
-    if (len < I->accuracy) {
-        if (!change) return;
-        S->t[S->n] = a + (b - a) * fa / (fa - fb);
-        S->entering[S->n] = fa >= 0;
-        S->n++;
-        return;
-    }
-    m = 0.5 * (a + b);
-    pv_iso_at(S->o, S->d, m, p);
-    fm = pv_iso_f(I, p);
-    pv_iso_find(S, a, fa, m, fm);
-    pv_iso_find(S, m, fm, b, fb);
-}
-
-static void pv_iso_normal(const pv_iso *I, const double p[3], double n[3])
-{
-    double f = pv_iso_f(I, p), q[3];
-    int k;
-    for (k = 0; k < 3; k++) {
-        q[0] = p[0]; q[1] = p[1]; q[2] = p[2];
-        q[k] += I->accuracy;
-        n[k] = pv_iso_f(I, q) - f;
-    }
-    if (n[0] == 0 && n[1] == 0 && n[2] == 0) n[1] = 1;
-}
-
-static void pv_iso_box_normal(const pv_iso *I, const double p[3], int axis, double n[3])
-{
-    int k;
-    if (I->sphere) {
-        for (k = 0; k < 3; k++) n[k] = p[k] - I->c[k];
-        return;
-    }
-    n[0] = n[1] = n[2] = 0;
-    n[axis] = fabs(p[axis] - I->hi[axis]) < fabs(p[axis] - I->lo[axis]) ? 1 : -1;
-}
-
 static void pv_iso_hit(const pv_iso *I, const rt_ray *ray, double t, const double nobj[3], int entering, rt_user_hit *h)
 {
     double nw[3];
@@ -215,51 +133,185 @@ static void pv_iso_hit(const pv_iso *I, const rt_ray *ray, double t, const doubl
     h->t = (rt_real)t;
     h->p = rt_vec(ray->org.x + (rt_real)t * ray->dir.x, ray->org.y + (rt_real)t * ray->dir.y, ray->org.z + (rt_real)t * ray->dir.z);
     h->n = rt_vec((rt_real)nw[0], (rt_real)nw[1], (rt_real)nw[2]);
-    h->perr = (rt_real)I->perr;
     h->entering = entering;
 }
+
+/* the line's stretch in the container, in s (distance along the world ray, whose unit
+   direction is dl in object space); 0 if it misses. side: the box face (axis + 1, negated
+   for the low face), 0 where the stretch starts at s = 0 or for the sphere */
+static int pv_iso_clip(const pv_iso *I, const double o[3], const double dl[3], double *s0, double *s1, int *side0, int *side1)
+{
+    int k;
+    *side0 = *side1 = 0;
+    if (I->sphere) {
+        double oc[3], dd = 0, b = 0, c = 0, h;
+        for (k = 0; k < 3; k++) {
+            oc[k] = I->c[k] - o[k];
+            dd += dl[k] * dl[k]; b += oc[k] * dl[k]; c += oc[k] * oc[k];
+        }
+        /* on the container sphere's own unit line, then back to s */
+        dd = sqrt(dd);
+        b /= dd;
+        if (c >= I->r * I->r && b < 1e-10) return 0;
+        h = I->r * I->r - c + b * b;
+        if (!(h > 1e-10)) return 0;
+        h = sqrt(h);
+        *s0 = (b - h) / dd;
+        *s1 = (b + h) / dd;
+        return 1;
+    }
+    *s0 = 0; *s1 = HUGE_VAL;
+    for (k = 0; k < 3; k++) {
+        double a, b;
+        int sa = -(k + 1), sb = k + 1;
+        if (dl[k] > -1e-10 && dl[k] < 1e-10) {
+            if (o[k] < I->lo[k] || o[k] > I->hi[k]) return 0;
+            continue;
+        }
+        a = (I->lo[k] - o[k]) / dl[k];
+        b = (I->hi[k] - o[k]) / dl[k];
+        if (a > b) { double t = a; a = b; b = t; sa = k + 1; sb = -(k + 1); }
+        if (b < *s0 || a > *s1) return 0;
+        if (b <= *s1) { *s1 = b; *side1 = sb; }
+        if (a >= *s0) { *s0 = a; *side0 = sa; }
+    }
+    return *s1 >= 1e-6;
+}
+
+/* One ray's search: f along it, its sign flipped (sign = -1) while the search looks for
+   the solid's far side */
+typedef struct pv_iso_ray {
+    const pv_iso *I;
+    double o[3], dl[3];            /* object-space origin, direction per unit of s */
+    int sign;
+} pv_iso_ray;
+
+static double pv_iso_fs(const pv_iso_ray *R, double s)
+{
+    double p[3];
+    int k;
+    for (k = 0; k < 3; k++) p[k] = R->o[k] + s * R->dl[k];
+    return pv_iso_f(R->I, p);
+}
+
+/* POV-Ray's subdivision: a stretch of width w from (s1, f1) to s1 + w (f2) can hold
+   a point with f < 0 only if f1 + f2 < bound (max_gradient times its object-space length);
+   such stretches are halved, first half first, until narrower than accuracy, and the first
+   of those whose far end has f < 0 gives that end as the hit. */
+static int pv_iso_root(const pv_iso_ray *R, double s1, double f1, double f2, double w, double bound, double *hit)
+{
+    double m, fm;
+    if (w < R->I->accuracy) {
+        if (f2 < 0) { *hit = s1 + w; return 1; }
+        return 0;
+    }
+    if (!(f1 + f2 - bound < 0)) return 0;
+    w *= 0.5;
+    bound *= 0.5;
+    m = s1 + w;
+    fm = R->sign * pv_iso_fs(R, m);
+    return pv_iso_root(R, s1, f1, fm, w, bound, hit) || pv_iso_root(R, m, fm, f2, w, bound, hit);
+}
+
+/* the first hit in [*s1, s2]; *s1 becomes it. An open isosurface entered inside its solid
+   looks for where the solid ends. */
+static int pv_iso_find(pv_iso_ray *R, double *s1, double s2, double vlen)
+{
+    const pv_iso *I = R->I;
+    double f1 = R->sign * pv_iso_fs(R, *s1), f2, w = s2 - *s1;
+    if (I->open && f1 < 0) { R->sign = -R->sign; f1 = -f1; }
+    f2 = R->sign * pv_iso_fs(R, s2);
+    /* the recursion adds halves to s1, so the far end is s1 + w rather than s2 */
+    return pv_iso_root(R, *s1, f1, f2, w, I->max_gradient * vlen * w, s1);
+}
+
+static void pv_iso_normal(const pv_iso *I, const double p[3], double n[3])
+{
+    double f = pv_fn_eval(I->fn, p), q[3];
+    int k;
+    for (k = 0; k < 3; k++) {
+        q[0] = p[0]; q[1] = p[1]; q[2] = p[2];
+        q[k] += I->accuracy;
+        n[k] = pv_fn_eval(I->fn, q) - f;
+    }
+    if (n[0] == 0 && n[1] == 0 && n[2] == 0) n[0] = 1;
+}
+
+typedef struct pv_iso_cand {
+    double s;
+    int side;                      /* a container face (+-axis), 99 the container sphere, 0 the function */
+    int entering;
+} pv_iso_cand;
 
 static int pv_iso_intersect(const void *user, const rt_ray *ray, rt_user_hit *hits, int max)
 {
     const pv_iso *I = (const pv_iso *)user;
-    double o[3], d[3], w[3], t0, t1, a, b, p[3], fa, fb, nb[3];
-    pv_iso_search S;
-    int k, f0, f1, nh = 0, i;
+    double w[3], dw[3], L, s1, s2, vlen, tol, p[3], v;
+    pv_iso_ray R;
+    pv_iso_cand c[PV_ISO_MAXTRACE + 2];
+    int k, side1, side2, nc = 0, itrace = 0, i, nh = 0;
     w[0] = ray->org.x; w[1] = ray->org.y; w[2] = ray->org.z;
+    dw[0] = ray->dir.x; dw[1] = ray->dir.y; dw[2] = ray->dir.z;
+    L = sqrt(dw[0] * dw[0] + dw[1] * dw[1] + dw[2] * dw[2]);
+    if (!(L > 0)) return 0;
+    R.I = I;
+    R.sign = 1;
     for (k = 0; k < 3; k++) {
-        o[k] = I->inv[k][0] * w[0] + I->inv[k][1] * w[1] + I->inv[k][2] * w[2] + I->inv[k][3];
-        d[k] = I->inv[k][0] * ray->dir.x + I->inv[k][1] * ray->dir.y + I->inv[k][2] * ray->dir.z;
+        R.o[k] = I->inv[k][0] * w[0] + I->inv[k][1] * w[1] + I->inv[k][2] * w[2] + I->inv[k][3];
+        R.dl[k] = (I->inv[k][0] * dw[0] + I->inv[k][1] * dw[1] + I->inv[k][2] * dw[2]) / L;
     }
-    if (!pv_iso_clip(I, o, d, &t0, &t1, &f0, &f1)) return 0;
-    a = t0 > ray->tmin ? t0 : ray->tmin;
-    b = t1 < ray->tmax ? t1 : ray->tmax;
-    if (!(a < b)) return 0;
-    memset(&S, 0, sizeof S);
-    S.I = I;
-    S.o = o;
-    S.d = d;
-    S.dlen = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-    S.limit = I->all ? 62 : I->max_trace < 1 ? 1 : I->max_trace > 62 ? 62 : I->max_trace;
-    pv_iso_at(o, d, a, p);
-    fa = pv_iso_f(I, p);
-    if (!I->open && t0 > ray->tmin && fa < 0 && nh < max) {
-        pv_iso_box_normal(I, p, f0, nb);
-        pv_iso_hit(I, ray, t0, nb, 1, &hits[nh++]);
+    vlen = sqrt(R.dl[0] * R.dl[0] + R.dl[1] * R.dl[1] + R.dl[2] * R.dl[2]);
+    if (!pv_iso_clip(I, R.o, R.dl, &s1, &s2, &side1, &side2)) return 0;
+    if (s1 < 0) s1 = 0;
+    if (I->sphere) side1 = side2 = 99;
+    /* a ray that starts this near the surface (one spawned there) skips past it */
+    tol = 4 * I->max_gradient * I->accuracy;
+    if (!I->open) {
+        v = pv_iso_fs(&R, s1);
+        if (s1 > I->accuracy) {
+            if (v < 0) {           /* the solid reaches the container: its surface shows */
+                c[nc].s = s1; c[nc].side = side1; c[nc].entering = 1; nc++;
+                itrace++;
+                R.sign = -1;
+            }
+        } else {
+            if (v < tol) {
+                s1 = 5 * I->accuracy;
+                if (pv_iso_fs(&R, s1) < 0) R.sign = -1;
+            }
+            if (pv_iso_fs(&R, s2) < 0) { c[nc].s = s2; c[nc].side = side2; c[nc].entering = 0; nc++; }
+        }
     }
-    pv_iso_at(o, d, b, p);
-    fb = pv_iso_f(I, p);
-    pv_iso_find(&S, a, fa, b, fb);
-    for (i = 0; i < S.n && nh < max; i++) {
-        double n[3];
-        if (!(S.t[i] > ray->tmin && S.t[i] <= ray->tmax)) continue;
-        pv_iso_at(o, d, S.t[i], p);
-        pv_iso_normal(I, p, n);
-        pv_iso_hit(I, ray, S.t[i], n, S.entering[i], &hits[nh++]);
+    if (s1 > s2) s1 = s2;
+    if (s2 - s1 < I->accuracy) return 0;
+    if (s1 < I->accuracy && R.sign == 1 && fabs(pv_iso_fs(&R, s1)) < tol) {
+        s1 = 5 * I->accuracy;
+        if (pv_iso_fs(&R, s1) < 0) R.sign = -1;
     }
-    if (!I->open && t1 <= ray->tmax && fb < 0 && nh < max) {
-        pv_iso_at(o, d, t1, p);
-        pv_iso_box_normal(I, p, f1, nb);
-        pv_iso_hit(I, ray, t1, nb, 0, &hits[nh++]);
+    for (; itrace < I->max_trace; itrace++) {
+        if (!pv_iso_find(&R, &s1, s2, vlen)) break;
+        c[nc].s = s1; c[nc].side = 0; c[nc].entering = R.sign == 1; nc++;
+        s1 += 5 * I->accuracy;
+        if (s2 - s1 < I->accuracy) break;
+        R.sign = -R.sign;
+    }
+    /* nearest first */
+    for (i = 1; i < nc; i++) {
+        pv_iso_cand t = c[i];
+        for (k = i; k > 0 && c[k - 1].s > t.s; k--) c[k] = c[k - 1];
+        c[k] = t;
+    }
+    for (i = 0; i < nc && nh < max; i++) {
+        double t = c[i].s / L, n[3];
+        if (!(t > ray->tmin && t <= ray->tmax)) continue;
+        for (k = 0; k < 3; k++) p[k] = R.o[k] + c[i].s * R.dl[k];
+        if (c[i].side == 0) pv_iso_normal(I, p, n);
+        else if (c[i].side == 99) for (k = 0; k < 3; k++) n[k] = p[k] - I->c[k];
+        else {
+            n[0] = n[1] = n[2] = 0;
+            n[(c[i].side < 0 ? -c[i].side : c[i].side) - 1] = c[i].side < 0 ? -1 : 1;
+        }
+        pv_iso_hit(I, ray, t, n, c[i].entering, &hits[nh++]);
     }
     return nh;
 }
@@ -287,18 +339,12 @@ void pv_isosurface_emit(pv_parser *P, rt_scene *scene, const pv_node *n, pv_mat 
     pv_iso *I = (pv_iso *)pv_keep(P, sizeof *I);
     rt_user_desc d;
     rt_result r;
-    double lo[3], hi[3], scale = 0;
+    double lo[3], hi[3];
     int c, k;
     *I = *n->iso;
     I->inverse = n->inverse;
     memcpy(I->fwd, m, sizeof I->fwd);
     if (!pv_invert(I->inv, m)) pv_fail(P, &n->pos, "the isosurface's transform is singular");
-    for (k = 0; k < 3; k++) {
-        double s = sqrt(m[0][k] * m[0][k] + m[1][k] * m[1][k] + m[2][k] * m[2][k]);
-        if (s > scale) scale = s;
-    }
-    /* the surface is found only to within accuracy: spawned rays must start beyond that */
-    I->perr = 2 * I->accuracy * scale;
     for (k = 0; k < 3; k++) { lo[k] = HUGE_VAL; hi[k] = -HUGE_VAL; }
     for (c = 0; c < 8; c++) {
         double p[3], w[3];
