@@ -187,6 +187,13 @@ static const struct { const char *label, *object; } cases[] = {
      "#declare Pf = function { pigment { agate color_map { [0 rgb <1, 0, 0>] [1 rgb <0, 0.5, 1>] } } }\n"
      "box { <-1.5, -1, -0.2>, <1.5, 1.5, 0.2> pigment { function { pow(Pf(x, y, z).green, 1.7) } "
      "color_map { [0 rgb 0] [1 rgb <1, 1, 0>] } } finish { ambient 1 diffuse 0 } }"},
+    {"average pigment_map, entries without weights",
+     "#declare Pf = function { pigment { gradient x color_map { [0 rgb <0.2, 0.5, 0.9>] [1 rgb <1, 0.7, 0.1>] } } }\n"
+     "box { <-1.5, -1, -0.2>, <1.5, 1.5, 0.2> pigment { average pigment_map { "
+     "[function { pow(Pf(x, y, z).x, 2.2) } color_map { [0 rgb 0] [1 rgb <3, 0, 0>] }] "
+     "[function { pow(Pf(x, y, z).y, 2.2) } color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }] "
+     "[2 function { pow(Pf(x, y, z).z, 2.2) } color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }] } } "
+     "finish { ambient 1 diffuse 0 } }"},
 };
 
 static void test_shapes_vs_povray(void)

@@ -141,7 +141,8 @@ void pv_parse_color_map(pv_parser *P, pov_color_map *map)
 }
 
 /* pigment_map { [v pigment items] ... }: P->tok is pigment_map. With average the values
-   are weights. */
+   are weights, 1 where the entry does not start with a number (POV-Ray reads
+   [function { } color_map { }] so). */
 static void pv_parse_pigment_map(pv_parser *P, pv_pigment *pg)
 {
     pv_pos start = P->tok.pos;
@@ -157,8 +158,13 @@ static void pv_parse_pigment_map(pv_parser *P, pv_pigment *pg)
         if (P->tok.type == '}') break;
         if (P->tok.type != '[') pv_expected(P, "'[' (a pigment_map entry) or '}'");
         if (pm->count >= POV_COLOR_MAP_MAX) pv_fail(P, &pos, "a pigment_map has more than %d entries", POV_COLOR_MAP_MAX);
-        v = pv_float(P);
-        pv_comma(P);
+        pv_next(P);
+        pv_unget(P);
+        if (pg->average && !pv_starts_expr(P, &P->tok)) v = 1;
+        else {
+            v = pv_float(P);
+            pv_comma(P);
+        }
         pv_grow(P, (void **)&pm->pig, &cap, (size_t)pm->count, sizeof *pm->pig);
         pv_pigment_default(&pm->pig[pm->count]);
         pm->pig[pm->count].pos = pos;
