@@ -1,8 +1,10 @@
 /* The scene reader's user functions and isosurfaces through build/rt against POV-Ray:
    function values (#warning lines of both, the operators, built-ins, calls of other
    functions, pigment and pattern functions, functions.inc's internal functions) number by
-   number, and isosurfaces and the function pattern pixel by pixel (at least 99.9 % of the
-   pixels within one half-float step), and errors in functions at their file:line:column.
+   number, and isosurfaces (containers, open, threshold, transforms, shadows, refraction),
+   the function pattern and function pigments in an average pigment_map pixel by pixel (at
+   least 99.9 % of the pixels within one half-float step, the bar of the other shape tests),
+   and errors in functions and isosurfaces at their file:line:column.
 
    build/rt must exist (make builds it first); RT_BIN names another. */
 #define _POSIX_C_SOURCE 200809L
