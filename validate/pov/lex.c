@@ -22,28 +22,27 @@ static const char *const pv_keyword_names[] = {
 };
 
 static const char *const pv_unsupported_words[] = {
-    "aa_level", "aa_threshold", "absorption", "all_intersections", "alpha", "altitude",
-    "always_sample", "anisotropy", "aoi", "arc_angle", "ascii", "autostop", "black_hole",
-    "bounded_by", "brightness", "bump_map", "charset", "clipped_by", "collect", "composite",
-    "contained_by", "count", "cube", "cutaway_textures", "datetime", "density", "density_file",
-    "density_map", "deprecated", "df3", "difference", "dist_exp", "distance_maximum",
-    "double_illuminate", "dtag", "eccentricity", "error_bound", "evaluate", "expand_thresholds",
-    "extinction", "falloff_angle", "flip", "function", "gather", "global", "global_lights",
-    "gray_threshold", "hf_gray_16", "hypercomplex", "image_pattern", "importance", "inside",
-    "inside_vector", "interior_texture", "intersection", "intervals", "irid", "irid_wavelength",
-    "isosurface", "julia_fractal", "light_group", "load_file", "low_error_factor",
-    "major_radius", "material_map", "max_extent", "max_gradient", "max_intersections",
-    "max_iteration", "max_sample", "max_trace", "maximum_reuse", "merge", "mesh_camera",
+    "aa_level", "aa_threshold", "absorption", "alpha", "altitude", "always_sample",
+    "anisotropy", "aoi", "arc_angle", "ascii", "autostop", "black_hole", "bounded_by",
+    "brightness", "bump_map", "charset", "clipped_by", "collect", "composite", "count", "cube",
+    "cutaway_textures", "datetime", "density", "density_file", "density_map", "deprecated",
+    "df3", "difference", "dist_exp", "distance_maximum", "double_illuminate", "dtag",
+    "eccentricity", "error_bound", "expand_thresholds", "extinction", "falloff_angle", "flip",
+    "gather", "global", "global_lights", "gray_threshold", "hf_gray_16", "hypercomplex",
+    "image_pattern", "importance", "inside", "inside_vector", "interior_texture",
+    "intersection", "intervals", "irid", "irid_wavelength", "julia_fractal", "light_group",
+    "load_file", "low_error_factor", "major_radius", "material_map", "max_extent",
+    "max_intersections", "max_iteration", "max_sample", "maximum_reuse", "merge", "mesh_camera",
     "method", "min_extent", "minimum_reuse", "mm_per_unit", "natural_spline", "nearest_count",
     "now", "number_of_sides", "number_of_tiles", "orientation", "ovus", "parametric",
-    "pass_through", "pattern", "pavement", "pigment_pattern", "polynomial", "precision",
-    "precompute", "pretrace_end", "pretrace_start", "prod", "pwr", "quaternion", "rainbow",
-    "ratio", "reciprocal", "recursion_limit", "repeat", "samples", "save_file", "sblue",
-    "scattering", "sgreen", "sint16be", "sint16le", "sint32be", "sint32le", "sint8", "slice",
-    "slope", "spacing", "spiral1", "spiral2", "spline", "square", "sred", "steps", "sum",
-    "target", "texture_list", "thickness", "tile2", "tiles", "tiling", "toroidal",
-    "translucency", "triangular", "uint16be", "uint16le", "uint8", "use_alpha", "utf8",
-    "uv_indices", "uv_mapping", "uv_vectors", "vturbulence", "width", "xyz",
+    "pass_through", "pavement", "pigment_pattern", "polynomial", "precision", "precompute",
+    "pretrace_end", "pretrace_start", "prod", "pwr", "quaternion", "rainbow", "ratio",
+    "reciprocal", "recursion_limit", "repeat", "samples", "save_file", "sblue", "scattering",
+    "sgreen", "sint16be", "sint16le", "sint32be", "sint32le", "sint8", "slice", "slope",
+    "spacing", "spiral1", "spiral2", "spline", "square", "sred", "steps", "sum", "target",
+    "texture_list", "thickness", "tile2", "tiles", "tiling", "toroidal", "translucency",
+    "triangular", "uint16be", "uint16le", "uint8", "use_alpha", "utf8", "uv_indices",
+    "uv_mapping", "uv_vectors", "vturbulence", "width", "xyz",
 };
 /* directive names, reserved outside directives too */
 static const char *const pv_directive_words[] = {
@@ -362,7 +361,7 @@ static const char *pv_describe(pv_parser *P, const pv_tok *t, char *buf, size_t 
         "texture identifier", "interior identifier", "material identifier",
         "transform identifier", "object identifier", "macro", "color_map identifier",
         "array identifier", "sky_sphere identifier", "normal identifier", "camera identifier",
-        "file identifier", "identifier"
+        "file identifier", "function identifier", "identifier"
     };
     (void)sizeof(char[sizeof kinds / sizeof *kinds == S_DEFERRED + 1 ? 1 : -1]);   /* one name a kind */
     switch (t->type) {

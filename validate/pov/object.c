@@ -1,6 +1,7 @@
 /* object.c - objects: their modifiers, the shapes, meshes, light sources, union and object {}.
    Each becomes a pv_node; build.c turns the tree into rt.h primitives. */
 #include "pv.h"
+#include "function.h"
 
 #include <math.h>
 #include <string.h>
@@ -517,6 +518,8 @@ pv_node *pv_object(pv_parser *P)
         return pv_bicubic_parse(P);
     case K_height_field: case K_lathe: case K_sor:
         return pv_parse_revolved(P);
+    case K_isosurface:
+        return pv_isosurface_parse(P);
     case K_mesh:
         return pv_parse_mesh(P, &pos);
     case K_mesh2:

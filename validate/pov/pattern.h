@@ -71,7 +71,8 @@ typedef enum pov_pattern_kind {
     POV_PAT_PLANAR, POV_PAT_RADIAL, POV_PAT_RIPPLES, POV_PAT_WAVES, POV_PAT_CRACKLE,
     POV_PAT_CELLS, POV_PAT_QUILTED,
     POV_PAT_CHECKER, POV_PAT_HEXAGON, POV_PAT_BRICK,
-    POV_PAT_MANDEL, POV_PAT_JULIA, POV_PAT_MAGNET  /* the fractals (below) */
+    POV_PAT_MANDEL, POV_PAT_JULIA, POV_PAT_MAGNET, /* the fractals (below) */
+    POV_PAT_FUNCTION               /* the value of a caller's function (pov_pattern.function) */
 } pov_pattern_kind;
 
 typedef enum pov_wave {
@@ -103,6 +104,8 @@ typedef struct pov_pattern {
     int magnet_julia;            /* magnet: its julia form (else its mandel form) */
     int exterior_type, interior_type;        /* 0..8 (default 1), 0..6 (default 0) */
     double exterior_factor, interior_factor; /* default 1, 1 */
+    double (*function)(const void *fn, double x, double y, double z);   /* the function pattern */
+    const void *fn;              /* passed to function */
 } pov_pattern;
 
 /* POV-Ray's defaults for `kind` (generator 2, frequency 1 or 0, its wave form, ...).

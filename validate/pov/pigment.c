@@ -8,6 +8,7 @@
    pattern's value up in the map. The pv_patpig blocks and the noise tables outlive the
    parse: pv_patterns_keep() hands them to the pov_scene, pv_patterns_release() frees them. */
 #include "pv.h"
+#include "function.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -169,7 +170,8 @@ void pv_parse_color_map(pv_parser *P, pov_color_map *map)
 }
 
 /* pigment_map { [v pigment items] ... }: P->tok is pigment_map. With average the values
-   are weights. */
+   are weights, 1 where the entry does not start with a number (POV-Ray reads
+   [function { } color_map { }] so). */
 static void pv_parse_pigment_map(pv_parser *P, pv_pigment *pg)
 {
     pv_pos start = P->tok.pos;
@@ -185,8 +187,13 @@ static void pv_parse_pigment_map(pv_parser *P, pv_pigment *pg)
         if (P->tok.type == '}') break;
         if (P->tok.type != '[') pv_expected(P, "'[' (a pigment_map entry) or '}'");
         if (pm->count >= POV_COLOR_MAP_MAX) pv_fail(P, &pos, "a pigment_map has more than %d entries", POV_COLOR_MAP_MAX);
-        v = pv_float(P);
-        pv_comma(P);
+        pv_next(P);
+        pv_unget(P);
+        if (pg->average && !pv_starts_expr(P, &P->tok)) v = 1;
+        else {
+            v = pv_float(P);
+            pv_comma(P);
+        }
         pv_grow(P, (void **)&pm->pig, &cap, (size_t)pm->count, sizeof *pm->pig);
         pv_pigment_default(&pm->pig[pm->count]);
         pm->pig[pm->count].pos = pos;
@@ -396,6 +403,23 @@ int pv_pigment_item(pv_parser *P, pv_pigment *pg)
         return 1;
     }
     switch (kw) {
+    case K_function: {                 /* the function pattern (function.c) */
+        pv_fn *f = pv_function_parse(P);
+        if (pv_fn_ncomps(f) != 1 || pv_fn_nparams(f) > PV_FN_MAX_PARAMS)
+            pv_fail(P, &pos, "the function pattern needs a float function");
+        pg->pattern = 1;
+        pg->image = NULL;
+        pg->pos = pos;
+        pg->pat = pov_pattern_init(POV_PAT_FUNCTION);
+        pg->pat.noise_generator = 0;
+        pg->pat.function = pv_fn_pattern;
+        pg->pat.fn = f;
+        pg->map = NULL;
+        pg->pmap = NULL;
+        pg->average = 0;
+        pg->checker = 0;
+        return 1;
+    }
     case K_image_map: pv_parse_image_map(P, pg); return 1;
     case K_color_map: case K_colour_map: {
         pov_color_map *map = (pov_color_map *)pv_alloc(P, sizeof *map);

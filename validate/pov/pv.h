@@ -110,6 +110,9 @@ enum {
     X(superellipsoid) X(tolerance) X(type) X(u_steps) X(v_steps)
 /* height_field, lathe, sor (heightfield.c) */
 #define PV_KEYWORDS_REVOLVED(X) X(height_field) X(lathe) X(smooth) X(sor) X(water_level)
+/* user functions (function.c), isosurface (isosurface.c) */
+#define PV_KEYWORDS_FUNCTION(X) X(all_intersections) X(contained_by) X(evaluate) X(function) \
+    X(isosurface) X(max_gradient) X(max_trace) X(pattern)
 
 #define PV_KEYWORDS(X) \
     X(abs) X(acos) X(acosh) X(adc_bailout) X(albedo) X(ambient) X(ambient_light) X(angle) \
@@ -138,7 +141,7 @@ enum {
     PV_KEYWORDS_SHAPES(X) PV_KEYWORDS_CSG(X) PV_KEYWORDS_SKY(X) PV_KEYWORDS_IMAGE(X) \
     PV_KEYWORDS_NORMAL(X) PV_KEYWORDS_MAPS(X) PV_KEYWORDS_POLY(X) PV_KEYWORDS_BLOB(X) \
     PV_KEYWORDS_OUTLINE(X) PV_KEYWORDS_LANG3(X) PV_KEYWORDS_CURVED(X) \
-    PV_KEYWORDS_REVOLVED(X)
+    PV_KEYWORDS_REVOLVED(X) PV_KEYWORDS_FUNCTION(X)
 
 enum {
     K_NONE = 0,
@@ -273,7 +276,8 @@ enum { N_SPHERE, N_PLANE, N_TRIANGLE, N_SMOOTH, N_MESH, N_UNION, N_LIGHT,
        N_SWEEP,                    /* curved.c: sphere_sweep (g[0] spline, g[1] count; sweep) */
        N_LATHE,                    /* heightfield.c: lathe (its profile in prism) */
        N_SOR,                      /* heightfield.c: sor (sor) */
-       N_HFIELD };                 /* heightfield.c: height_field (hfield) */
+       N_HFIELD,                   /* heightfield.c: height_field (hfield) */
+       N_ISOSURFACE };             /* isosurface.c: isosurface (iso) */
 typedef struct pv_node {
     int kind;
     pv_pos pos;
@@ -300,6 +304,7 @@ typedef struct pv_node {
     struct rt_prism *prism;        /* prism.c: N_PRISM's outline (its object space); N_LATHE's profile */
     struct rt_sor *sor;            /* heightfield.c: N_SOR's points */
     struct rt_hfield *hfield;      /* heightfield.c: N_HFIELD's heights */
+    struct pv_iso *iso;            /* isosurface.c: N_ISOSURFACE's function and container */
 } pv_node;
 
 typedef struct pv_camera {
@@ -314,6 +319,7 @@ enum { S_NUM = 1, S_STR, S_PIGMENT, S_FINISH, S_TEXTURE, S_INTERIOR, S_MATERIAL,
        S_NORMAL /* normal.c */,
        S_CAMERA /* scene.c */,
        S_FILE /* fileio.c: an open file */,
+       S_FUNCTION /* function.c: a pv_fn */,
        S_DEFERRED };               /* a declaration rt could not read: an error where used (pv_deferred) */
 
 /* Why a #declare or #local could not be read, kept until the identifier is used */
