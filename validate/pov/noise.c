@@ -94,7 +94,7 @@ void pov_noise_init(pov_noise *t)
 }
 
 /* int conversion that stays defined beyond the int range (POV-Ray's own is undefined there) */
-static int pn_int(double c)
+static inline int pn_int(double c)
 {
     if (!(c > -2147483648.0)) return c != c ? 0 : -2147483647 - 1;
     if (c >= 2147483647.0) return 2147483647;
@@ -105,7 +105,7 @@ static int pn_int(double c)
    within 1e-10 below an integer it is that integer (POV-Ray subtracts 1 - 1e-10, not 1). */
 typedef struct pn_axis { int i; double f, g, s; } pn_axis;
 
-static pn_axis pn_axis_of(double c)
+static inline pn_axis pn_axis_of(double c)
 {
     pn_axis a;
     int t = c >= 0 ? pn_int(c) : pn_int(c - (1.0 - 1e-10));
@@ -117,22 +117,40 @@ static pn_axis pn_axis_of(double c)
 }
 
 /* The eight corners in POV-Ray's order (x fastest), each one's base index into rnd and
-   its weight; `comps` sums are formed from base + 4k. */
-static void pn_lattice(const pov_noise *t, pov_vec3 p, int comps, double out[3])
+   its weight; `comps` sums are formed from base + 4k. The hash lookups shared by corners
+   are made once; each corner's sum keeps POV-Ray's operations and their order. */
+static inline void pn_lattice(const pov_noise *t, pov_vec3 p, int comps, double out[3])
 {
     pn_axis ax = pn_axis_of(p.x), ay = pn_axis_of(p.y), az = pn_axis_of(p.z);
-    int c, k;
-    for (k = 0; k < comps; k++) out[k] = 0;
-    for (c = 0; c < 8; c++) {
-        int dx = c & 1, dy = (c >> 1) & 1, dz = (c >> 2) & 1;
-        int h2 = t->hash[t->hash[ax.i + dx] ^ (ay.i + dy)];
-        int m = t->hash[h2 ^ (az.i + dz)] & 0xFF;
-        double w = (dx ? ax.s : 1.0 - ax.s) * (dy ? ay.s : 1.0 - ay.s) * (dz ? az.s : 1.0 - az.s);
-        double X = dx ? ax.g : ax.f, Y = dy ? ay.g : ay.f, Z = dz ? az.g : az.f;
-        for (k = 0; k < comps; k++) {
-            const double *r = t->rnd + m + 4 * k;
-            out[k] += w * (0.5 * r[0] + r[1] * X + r[2] * Y + r[3] * Z);
+    const double wx[2] = {1.0 - ax.s, ax.s}, wy[2] = {1.0 - ay.s, ay.s}, wz[2] = {1.0 - az.s, az.s};
+    const double X[2] = {ax.f, ax.g}, Y[2] = {ay.f, ay.g}, Z[2] = {az.f, az.g};
+    int hx[2], m[8], c;
+    hx[0] = t->hash[ax.i];
+    hx[1] = t->hash[ax.i + 1];
+    for (c = 0; c < 4; c++) {
+        int h2 = t->hash[hx[c & 1] ^ (ay.i + (c >> 1))];
+        m[c] = t->hash[h2 ^ az.i] & 0xFF;
+        m[c + 4] = t->hash[h2 ^ (az.i + 1)] & 0xFF;
+    }
+    if (comps == 1) {
+        double s0 = 0;
+        for (c = 0; c < 8; c++) {
+            int dx = c & 1, dy = (c >> 1) & 1, dz = c >> 2;
+            const double *r = t->rnd + m[c];
+            s0 += wx[dx] * wy[dy] * wz[dz] * (0.5 * r[0] + r[1] * X[dx] + r[2] * Y[dy] + r[3] * Z[dz]);
         }
+        out[0] = s0;
+    } else {
+        double s0 = 0, s1 = 0, s2 = 0;
+        for (c = 0; c < 8; c++) {
+            int dx = c & 1, dy = (c >> 1) & 1, dz = c >> 2;
+            const double *r = t->rnd + m[c];
+            double w = wx[dx] * wy[dy] * wz[dz], x = X[dx], y = Y[dy], z = Z[dz];
+            s0 += w * (0.5 * r[0] + r[1] * x + r[2] * y + r[3] * z);
+            s1 += w * (0.5 * r[4] + r[5] * x + r[6] * y + r[7] * z);
+            s2 += w * (0.5 * r[8] + r[9] * x + r[10] * y + r[11] * z);
+        }
+        out[0] = s0; out[1] = s1; out[2] = s2;
     }
 }
 

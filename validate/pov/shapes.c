@@ -282,9 +282,31 @@ static int pv_inv_inside(const void *user, rt_vec3 p)
 
 void pv_shape_emit(pv_parser *P, rt_scene *scene, const pv_node *n, pv_mat m, int mat, unsigned flags)
 {
-    rt_shape *s = pv_shape_of(P, n, m);
+    rt_shape *s;
     rt_user_desc d;
     rt_result r;
+    /* A text's glyphs (a prism's pieces) are a union: each piece its own object, so the
+       scene's BVH picks out the glyph a ray meets instead of every ray testing all of them.
+       Inverted, the union's complement is not the pieces' union: one object then. */
+    if (n->kind == N_PRISM && n->prism->npieces > 1 && !n->inverse) {
+        int i;
+        for (i = 0; i < n->prism->npieces; i++) {
+            pv_node one = *n;
+            const rt_prism_piece *q = &n->prism->pieces[i];
+            rt_prism *pr = (rt_prism *)pv_keep(P, sizeof *pr);
+            *pr = *n->prism;
+            pr->pieces = (rt_prism_piece *)pv_keep(P, sizeof *pr->pieces);
+            *pr->pieces = *q;
+            pr->pieces->first = 0;
+            pr->segs = n->prism->segs + q->first;
+            pr->nsegs = q->count;
+            pr->npieces = 1;
+            one.prism = pr;
+            pv_shape_emit(P, scene, &one, m, mat, flags);
+        }
+        return;
+    }
+    s = pv_shape_of(P, n, m);
     if (s->type == RT_SHAPE_NONE) return;
     rt_shape_desc(s, mat, flags, &d);
     if (n->inverse) {
