@@ -316,16 +316,12 @@ static pov_vec3 pv_v3(double x, double y, double z)
 static void pv_ripples_normal(const pv_nprog *q, pov_vec3 Q, int waves, double n[3])
 {
     const pov_pattern *pat = &q->pat;
-    uint32_t s = 3734115329u;
     double F = pat->frequency, phi = pat->phase;
     int i;
     for (i = 0; i < pat->number_of_waves; i++) {
-        pov_vec3 d = pov_dnoise(&q->tables->noise, pv_v3(i, 0, 0));
-        double len = sqrt(d.x * d.x + d.y * d.y + d.z * d.z), L, f, k;
-        pov_vec3 r;
-        if (len > 0) d = pv_v3(d.x / len, d.y / len, d.z / len);
-        s = s * 1812433253u + 12345u;
-        f = (double)((s >> 16) & 0x7FFF) * 0.000030518509476 + 0.01;
+        pov_vec3 d, r;
+        double L, f, k;
+        pov_wave_source(q->tables, i, 1, &d, &f);
         r = pv_v3(Q.x - d.x, Q.y - d.y, Q.z - d.z);
         L = sqrt(r.x * r.x + r.y * r.y + r.z * r.z);
         if (L == 0) L = 1;

@@ -8,6 +8,27 @@
 #define PP_EPS 1e-10
 #define PP_TWO_PI 6.283185307179586476925286766559
 
+/* ripples and waves: source i sits at the unit DNoise direction at (i,0,0); its frequency
+   comes from POV-Ray's 32-bit generator started at a fixed state, stepped i + 1 times */
+static void pp_wave_make(const pov_noise *n, int i, int divided, pov_vec3 *dir, double *f)
+{
+    uint32_t s = 3734115329u;
+    pov_vec3 at, d;
+    double len;
+    int k;
+    at.x = i;
+    at.y = at.z = 0;
+    d = pov_dnoise(n, at);
+    len = sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+    if (len > 0) {
+        if (divided) { d.x = d.x / len; d.y = d.y / len; d.z = d.z / len; }
+        else { double r = 1.0 / len; d.x *= r; d.y *= r; d.z *= r; }
+    }
+    for (k = 0; k <= i; k++) s = s * 1812433253u + 12345u;
+    *dir = d;
+    *f = (double)((s >> 16) & 0x7FFF) * 0.000030518509476 + 0.01;
+}
+
 void pov_pattern_tables_init(pov_pattern_tables *t)
 {
     /* MT19937, seed 5489: the sequence POV-Ray's cell patterns draw their points from */
@@ -32,6 +53,24 @@ void pov_pattern_tables_init(pov_pattern_tables *t)
         y ^= y >> 18;
         t->rands[k] = y / 4294967296.0;
     }
+    for (k = 0; k < POV_WAVES_TABLED; k++) {
+        pov_vec3 m, d;
+        double f;
+        pp_wave_make(&t->noise, k, 0, &m, &f);
+        pp_wave_make(&t->noise, k, 1, &d, &f);
+        t->wave_mul[k][0] = m.x; t->wave_mul[k][1] = m.y; t->wave_mul[k][2] = m.z;
+        t->wave_div[k][0] = d.x; t->wave_div[k][1] = d.y; t->wave_div[k][2] = d.z;
+        t->wave_f[k] = f;
+    }
+}
+
+void pov_wave_source(const pov_pattern_tables *t, int i, int divided, pov_vec3 *dir, double *f)
+{
+    const double *d;
+    if (i < 0 || i >= POV_WAVES_TABLED) { pp_wave_make(&t->noise, i, divided, dir, f); return; }
+    d = divided ? t->wave_div[i] : t->wave_mul[i];
+    dir->x = d[0]; dir->y = d[1]; dir->z = d[2];
+    *f = t->wave_f[i];
 }
 
 pov_pattern pov_pattern_init(pov_pattern_kind kind)
@@ -152,21 +191,14 @@ static double pp_wrinkles(const pov_noise *n, pov_vec3 p, int gen)
 
 /* ripples and waves: source i sits at the unit DNoise direction at (i,0,0); its frequency
    comes from POV-Ray's 32-bit generator started at a fixed state */
-static double pp_ripples(const pov_noise *n, const pov_pattern *pat, pov_vec3 p, int waves)
+static double pp_ripples(const pov_pattern_tables *t, const pov_pattern *pat, pov_vec3 p, int waves)
 {
-    uint32_t s = 3734115329u;
     double sum = 0, F = pat->frequency, phi = pat->phase;
     int i;
     for (i = 0; i < pat->number_of_waves; i++) {
         pov_vec3 at, d;
-        double len, L, f;
-        at.x = i;
-        at.y = at.z = 0;
-        d = pov_dnoise(n, at);
-        len = pp_len(d);
-        if (len > 0) d = pp_scale(d, 1.0 / len);
-        s = s * 1812433253u + 12345u;
-        f = (double)((s >> 16) & 0x7FFF) * 0.000030518509476 + 0.01;
+        double L, f;
+        pov_wave_source(t, i, 0, &d, &f);
         at.x = p.x - d.x;
         at.y = p.y - d.y;
         at.z = p.z - d.z;
@@ -349,9 +381,9 @@ static double pp_raw(const pov_pattern_tables *t, const pov_pattern *pat, pov_ve
         if (fabs(p.x) < 0.001 && fabs(p.z) < 0.001) return 0.25;
         return 0.25 + (atan2(p.x, p.z) + PP_TWO_PI / 2) / PP_TWO_PI;
     case POV_PAT_RIPPLES:
-        return pp_ripples(n, pat, p, 0);
+        return pp_ripples(t, pat, p, 0);
     case POV_PAT_WAVES:
-        return pp_ripples(n, pat, p, 1);
+        return pp_ripples(t, pat, p, 1);
     case POV_PAT_CRACKLE:
         v = pp_crackle(t, pat, p);
         return v < 0 ? 0 : v > 1 ? 1 : v;

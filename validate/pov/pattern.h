@@ -94,10 +94,19 @@ pov_pattern pov_pattern_init(pov_pattern_kind kind);
    vector stays zero), octaves clamped to 1..10, number_of_waves at least 1. */
 void pov_pattern_normalize(pov_pattern *pattern);
 
+#define POV_WAVES_TABLED 1024
 typedef struct pov_pattern_tables {
     pov_noise noise;
     double rands[32768];  /* cell points: the first 32768 MT19937 (seed 5489) outputs / 2^32 */
+    /* ripples' and waves' sources i < POV_WAVES_TABLED, made once instead of per point: the
+       unit DNoise direction at (i,0,0), scaled by 1/len (the pattern's rounding) and divided
+       by len (the normal's), and the frequency factor */
+    double wave_mul[POV_WAVES_TABLED][3], wave_div[POV_WAVES_TABLED][3], wave_f[POV_WAVES_TABLED];
 } pov_pattern_tables;
+
+/* Source i of ripples and waves: its direction (divided: the normal's rounding, else the
+   pattern's) and frequency factor. */
+void pov_wave_source(const pov_pattern_tables *t, int i, int divided, pov_vec3 *dir, double *f);
 
 void pov_pattern_tables_init(pov_pattern_tables *t);
 
