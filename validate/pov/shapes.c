@@ -297,8 +297,10 @@ void pv_shape_emit(pv_parser *P, rt_scene *scene, const pv_node *n, pv_mat m, in
     rt_shape *s;
     rt_user_desc d;
     rt_result r;
+    /* A text's glyphs (a prism's pieces) are a union: each piece its own object, so the
+       scene's BVH picks out the glyph a ray meets instead of every ray testing all of them.
+       Inverted, the union's complement is not the pieces' union: one object then. */
     if (n->kind == N_PRISM && n->prism->npieces > 1 && !n->inverse) {
-        /* text: a glyph each, so that the BVH passes the rays by the glyphs they miss */
         const rt_prism *whole = n->prism;
         int i;
         for (i = 0; i < whole->npieces; i++) {
