@@ -88,9 +88,8 @@ T_OBJ_pov_sky    := $(T_POVRAY)
 T_OBJ_pov_image  := $(T_POVRAY)
 T_OBJ_pov_normals := $(T_POVRAY)
 T_OBJ_pov_textures := $(T_POVRAY)
-# test_poly and test_blob use rt.h's vector helpers: they include the implementations themselves
-T_OBJ_poly       :=
-T_OBJ_blob       :=
+T_OBJ_poly       := rt rt_shapes
+T_OBJ_blob       := rt rt_shapes
 T_OBJ_prism      := rt rt_shapes
 T_OBJ_pov_outline := $(T_POVRAY)
 t_obj = $(if $(filter undefined,$(origin T_OBJ_$(1))),rt,$(T_OBJ_$(1)))

@@ -16,11 +16,11 @@
       hit, and secondary rays from the hits (rt_offset_origin) do not find their surface
       again.
    4. Invalid input: orders outside 2..35, non-finite or all-zero non-constant terms. */
-#define RT_IMPLEMENTATION
 #include "rt.h"
-#define RT_SHAPES_IMPLEMENTATION
 #include "rt_shapes.h"
 #include "check.h"
+#define RNG_SEED 0x2545f4914f6cdd1dull
+#include "shapes_ref.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -34,14 +34,6 @@
 #define SURF_TOL 1e-9
 #define NORMAL_TOL 1e-6
 #endif
-
-static unsigned long long rng_state = 0x2545f4914f6cdd1dull;
-static double rnd(void)
-{
-    rng_state = rng_state * 6364136223846793005ull + 1442695040888963407ull;
-    return (double)(rng_state >> 11) / 9007199254740992.0;
-}
-static double rnd_in(double a, double b) { return a + (b - a) * rnd(); }
 
 /* ---- a dense polynomial in x, y, z of degree <= MAXD: c[i][j][k] of x^i y^j z^k ---- */
 #define MAXD 12
@@ -137,9 +129,6 @@ static double ref_f(const pcase *c, const double *pw)
     }
 }
 
-static double len3(const double *v) { return sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
-static double dot3(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-
 static double ref_scale(const pcase *c)
 {
     const double *m = c->m;
@@ -148,19 +137,8 @@ static double ref_scale(const pcase *c)
                 m[9] * m[9] + m[10] * m[10]);
 }
 
-static void ref_normal(const pcase *c, const double *p, double *n)
-{
-    double h = 1e-6 * (1 + len3(p)), l;
-    int k;
-    for (k = 0; k < 3; k++) {
-        double a[3], b[3];
-        memcpy(a, p, sizeof a); memcpy(b, p, sizeof b);
-        a[k] += h; b[k] -= h;
-        n[k] = (ref_f(c, a) - ref_f(c, b)) / (2 * h);
-    }
-    l = len3(n);
-    for (k = 0; k < 3; k++) n[k] /= l;
-}
+static double ref_f_of(const void *c, const double *p) { return ref_f((const pcase *)c, p); }
+static void ref_normal(const pcase *c, const double *p, double *n) { ref_gradient_dir(ref_f_of, c, p, n); }
 
 static void build(pcase *c)
 {
@@ -261,7 +239,7 @@ static void test_hits(const pcase *c)
         if (ray % 4 == 0) for (k = 0; k < 3; k++) o[k] = rnd_in(-0.8, 0.8);
         r.org = rt_vec((rt_real)o[0], (rt_real)o[1], (rt_real)o[2]);
         r.dir = rt_vec((rt_real)d[0], (rt_real)d[1], (rt_real)d[2]);
-        for (k = 0; k < 3; k++) { o[k] = rt__comp(r.org, k); d[k] = rt__comp(r.dir, k); }
+        for (k = 0; k < 3; k++) { o[k] = vcomp(r.org, k); d[k] = vcomp(r.dir, k); }
         r.tmin = 0; r.tmax = 3;
         n = rt_shape_intersect(&c->shape, &r, h, MAXH);
         rays_hit += n > 0;
@@ -379,10 +357,8 @@ static void test_scene(void)
 {
     rt_scene *sc;
     rt_material m = rt_material_default();
-    rt_context ctx;
-    rt_render_desc rd;
     static rt_shape shapes[8];
-    int i, n = 0, mat, ids[8], agree = 0, self = 0, rays = 0;
+    int i, n = 0, mat, ids[8];
     if (!ncases) ncases = make_cases();
     CHECK_INT(rt_scene_create(&sc, NULL), RT_OK);
     CHECK_INT(rt_scene_add_material(sc, &m, &mat), RT_OK);
@@ -395,46 +371,10 @@ static void test_scene(void)
         n++;
     }
     CHECK_INT(rt_scene_commit(sc), RT_OK);
-    memset(&rd, 0, sizeof rd);
-    rd.width = rd.height = 1;
-    rt_context_init(&ctx, sc, &rd);
-    for (i = 0; i < 4000; i++) {
-        rt_ray r;
-        rt_hit h;
-        rt_user_hit best, sh[8];
-        int which = -1, got, want = 0, j;
-        memset(&best, 0, sizeof best);
-        r.org = rt_vec((rt_real)rnd_in(-6, 6), (rt_real)rnd_in(-3, 3), -10);
-        r.dir = rt__norm(rt_vec((rt_real)rnd_in(-0.05, 0.05), (rt_real)rnd_in(-0.05, 0.05), 1));
-        r.tmin = 0; r.tmax = (rt_real)RT__HUGE;
-        got = rt_intersect(&ctx, &r, &h);
-        for (j = 0; j < n; j++) {
-            rt_user_hit uh;
-            if (rt_shape_intersect(&shapes[j], &r, &uh, 1) && (!want || uh.t < best.t)) { best = uh; which = j; want = 1; }
-        }
-        if (got == want && (!got || (h.t == best.t && h.object == ids[which]))) agree++;
-        if (got) {
-            rt_vec3 d = r.dir, nn = h.ng, refl;
-            rt_ray s2;
-            int k, ns;
-            refl = rt__sub(d, rt__mul(nn, 2 * rt__dot(d, nn)));
-            s2.org = rt_offset_origin(&h, refl); s2.dir = refl; s2.tmin = 0; s2.tmax = (rt_real)RT__HUGE;
-            rays++;
-            ns = rt_shape_intersect(&shapes[which], &s2, sh, 8);
-            for (k = 0; k < ns; k++)
-                if (sh[k].t < 1e-7 * (rt_real)(1 + rt__maxabs(h.p))) { self++; break; }
-            /* and through it, on the far side */
-            s2.org = rt_offset_origin(&h, d); s2.dir = d;
-            ns = rt_shape_intersect(&shapes[which], &s2, sh, 8);
-            for (k = 0; k < ns; k++)
-                if (sh[k].t < 1e-7 * (rt_real)(1 + rt__maxabs(h.p))) { self++; break; }
-        }
+    {
+        scene_rays sr = {"polynomial shapes", 4000, 6, 3, 0.05, 1, 8};
+        check_scene_rays(sc, shapes, ids, n, sr);
     }
-    printf("scene of %d polynomial shapes: rt_intersect agrees with brute force on %d of 4000 rays; "
-           "%d of %d secondary ray pairs found their own surface again\n", n, agree, self, rays);
-    CHECK_INT(agree, 4000);
-    CHECK(rays > 400);
-    CHECK_INT(self, 0);
     rt_scene_destroy(sc);
 }
 

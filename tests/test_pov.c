@@ -1352,6 +1352,28 @@ static void debug_collect(void *user, const char *text)
     snprintf(debug_text + n, sizeof debug_text - n, "%s", text);
 }
 
+/* POV-Ray's #debug output for tmpdir/file, which it writes to tmpdir/name.dbg, must be rt's
+   (debug_text). 0 where POV-Ray is missing or gave no output. */
+static int debug_same_as_povray(const char *file, const char *name)
+{
+    char args[300], path[1000], *ref;
+    size_t len;
+    FILE *f;
+    if (!povray_needed()) return 0;
+    snprintf(args, sizeof args, "+I%s +W4 +H4 -A -F +GD%s.dbg", file, name);
+    if (!CHECK(povray_run(tmpdir, args) == 0)) { check_note("povray failed, see %s/povray.log", tmpdir); return 0; }
+    snprintf(path, sizeof path, "%s/%s.dbg", tmpdir, name);
+    f = fopen(path, "rb");
+    if (!CHECK(f != NULL)) return 0;
+    ref = (char *)calloc(1, 65536);
+    len = fread(ref, 1, 65535, f);
+    fclose(f);
+    ref[len] = 0;
+    if (!CHECK(strcmp(debug_text, ref) == 0)) check_note("rt's #debug output:\n%s\nPOV-Ray's:\n%s", debug_text, ref);
+    free(ref);
+    return 1;
+}
+
 /* Macros (by reference and by value, #local, #declare into an enclosing macro, #undef,
    textual results, recursion, a macro from an include file), #for, #while, #switch with
    fall-through, #break, arrays (2-D, copies, objects, textures, strings), rand/seed
@@ -1415,9 +1437,7 @@ static const char lang_scene[] =
 
 static void test_language_vs_povray(void)
 {
-    char path[1000], err[1024], *ref;
-    size_t len;
-    FILE *f;
+    char path[1000], err[1024];
     pov_scene ps;
     pov_options o = pov_options_default();
     write_file(tmpdir, "lang.inc", lang_inc);
@@ -1431,21 +1451,7 @@ static void test_language_vs_povray(void)
        comparison below cannot run: seed(-7)'s first three and seed(3.7)'s */
     CHECK(strstr(debug_text, "0.046073\n0.322661\n0.331288\n") != NULL);
     CHECK(strstr(debug_text, "0.26597287698322275,0.52823622560320338,0.49954818899267078") != NULL);
-    if (!povray_needed()) return;
-    if (!CHECK(povray_run(tmpdir, "+Ilang.pov +W4 +H4 -A -F +GDlang.dbg") == 0)) {
-        check_note("povray failed, see %s/povray.log", tmpdir);
-        return;
-    }
-    snprintf(path, sizeof path, "%s/lang.dbg", tmpdir);
-    f = fopen(path, "rb");
-    if (!CHECK(f != NULL)) return;
-    ref = (char *)calloc(1, 65536);
-    len = fread(ref, 1, 65535, f);
-    fclose(f);
-    ref[len] = 0;
-    CHECK(strlen(debug_text) > 500);
-    if (!CHECK(strcmp(debug_text, ref) == 0)) check_note("rt's #debug output:\n%s\nPOV-Ray's:\n%s", debug_text, ref);
-    free(ref);
+    if (debug_same_as_povray("lang.pov", "lang")) CHECK(strlen(debug_text) > 500);
 }
 
 /* #fopen, #write, #read, #fclose against POV-Ray's #debug output: the file written (floats
@@ -1488,7 +1494,7 @@ static const char *const fileio_scene =
 
 static void test_fileio(void)
 {
-    char cwd[1000], path[1000], err[1024], *ref, text[4096];
+    char cwd[1000], path[1000], err[1024], text[4096];
     size_t len;
     FILE *f;
     pov_scene ps;
@@ -1513,20 +1519,7 @@ static void test_fileio(void)
         check_note("io.txt: %s", text);
     CHECK(strstr(debug_text, "items 10\n") != NULL);
     CHECK(strstr(debug_text, "V10 undefined\nH at its end\n") != NULL);
-    if (!povray_needed()) return;
-    if (!CHECK(povray_run(tmpdir, "+Iio.pov +W4 +H4 -A -F +GDio.dbg") == 0)) {
-        check_note("povray failed, see %s/povray.log", tmpdir);
-        return;
-    }
-    snprintf(path, sizeof path, "%s/io.dbg", tmpdir);
-    f = fopen(path, "rb");
-    if (!CHECK(f != NULL)) return;
-    ref = (char *)calloc(1, 65536);
-    len = fread(ref, 1, 65535, f);
-    fclose(f);
-    ref[len] = 0;
-    if (!CHECK(strcmp(debug_text, ref) == 0)) check_note("rt's #debug output:\n%s\nPOV-Ray's:\n%s", debug_text, ref);
-    free(ref);
+    debug_same_as_povray("io.pov", "io");
 }
 
 /* Bad #fopen, #read and #write: errors at file:line:column; writes only into the working
@@ -1571,9 +1564,7 @@ static void test_fileio_read_errors(void)
 /* The #debug output of a scene, rt's against POV-Ray's (name.pov in the scratch folder) */
 static void debug_vs_povray(const char *name, const char *scene, const char *must)
 {
-    char file[200], path[1000], args[300], err[1024], *ref;
-    size_t len;
-    FILE *f;
+    char file[200], path[1000], err[1024];
     pov_scene ps;
     pov_options o = pov_options_default();
     check_case("%s", name);
@@ -1585,18 +1576,7 @@ static void debug_vs_povray(const char *name, const char *scene, const char *mus
     if (!CHECK(pov_load(path, &o, &ps, err, sizeof err) == 0)) { check_note("%s", err); return; }
     pov_scene_free(&ps);
     if (!CHECK(strstr(debug_text, must) != NULL)) check_note("rt's #debug output:\n%s", debug_text);
-    if (!povray_needed()) return;
-    snprintf(args, sizeof args, "+I%s +W4 +H4 -A -F +GD%s.dbg", file, name);
-    if (!CHECK(povray_run(tmpdir, args) == 0)) { check_note("povray failed, see %s/povray.log", tmpdir); return; }
-    snprintf(path, sizeof path, "%s/%s.dbg", tmpdir, name);
-    f = fopen(path, "rb");
-    if (!CHECK(f != NULL)) return;
-    ref = (char *)calloc(1, 65536);
-    len = fread(ref, 1, 65535, f);
-    fclose(f);
-    ref[len] = 0;
-    if (!CHECK(strcmp(debug_text, ref) == 0)) check_note("rt's #debug output:\n%s\nPOV-Ray's:\n%s", debug_text, ref);
-    free(ref);
+    debug_same_as_povray(file, name);
 }
 
 /* trace(): points and normals on spheres, boxes, planes, cylinders and triangles under

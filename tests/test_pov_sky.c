@@ -12,13 +12,11 @@
 #include "check.h"
 #include "povray.h"
 #include "rt_run.h"
+#include "pov_compare.h"
 
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #define W 96
 #define H 72
@@ -58,32 +56,11 @@ static const struct { const char *label, *version, *scene; } cases[] = {
 
 static void compare(const char *label, const char *version, const char *body)
 {
-    char scene[8192], cmd[3000];
-    float *a = NULL, *b = NULL;
-    int aw, ah, bw, bh, rc;
-    size_t n = (size_t)W * H;
-    povray_diff d;
-    check_case("%s", label);
+    char scene[8192];
+    pov_compare_opts o = {W, H, "--half", 0};
     snprintf(scene, sizeof scene, "%s%s%s%s%s\n", version ? "#version " : "", version ? version : "",
              version ? ";\n" : "", stage, body);
-    if (!write_file("s.pov", scene)) return;
-    snprintf(cmd, sizeof cmd, "+Is.pov +Opov.exr +FE +W%d +H%d -A", W, H);
-    if (!CHECK(povray_run(tmpdir, cmd) == 0)) { check_note("povray failed, see %s/povray.log", tmpdir); return; }
-    snprintf(cmd, sizeof cmd, "cd '%s' && '%s' +Is.pov +Ort.exr +FE --half +W%d +H%d -A -D -V -GA > rt.out 2>&1", tmpdir, rt_bin, W, H);
-    rc = system(cmd);
-    if (!CHECK(WIFEXITED(rc) && WEXITSTATUS(rc) == 0)) { check_note("rt failed, see %s/rt.out", tmpdir); return; }
-    a = read_image("rt.exr", &aw, &ah);
-    b = read_image("pov.exr", &bw, &bh);
-    if (CHECK(a && b && aw == W && ah == H && bw == W && bh == H)) {
-        d = povray_compare(a, b, n);
-        printf("  %-60s max |rt - POV-Ray| %.3g, %7.3f %% within 1 half step\n", label, d.max_abs,
-               100.0 * d.within1 / n);
-        if (!CHECK(d.within1 >= 0.999 * n))
-            check_note("%lu of %lu pixels within 1 step, %lu within 2", (unsigned long)d.within1, (unsigned long)n,
-                       (unsigned long)d.within2);
-    }
-    rt_image_free(a);
-    rt_image_free(b);
+    pov_compare(label, scene, o);
 }
 
 /* What is not a sky_sphere is refused where it stands. */
@@ -113,14 +90,10 @@ static void test_sky_vs_povray(void)
 
 int main(int argc, char **argv)
 {
-    check_init(argc, argv);
-    if (!COMPARE_HERE) {
-        printf("the comparisons with POV-Ray run in the gcc configuration only\n");
-        return check_summary("pov_sky");
+    if (pov_compare_begin(argc, argv, "sky")) {
+        RUN(test_sky_errors);
+        RUN(test_sky_vs_povray);
+        rt_run_end();
     }
-    if (!rt_run_begin("sky")) return check_summary("pov_sky");
-    RUN(test_sky_errors);
-    RUN(test_sky_vs_povray);
-    rt_run_end();
     return check_summary("pov_sky");
 }

@@ -23,13 +23,11 @@
 #include "check.h"
 #include "povray.h"
 #include "rt_run.h"
+#include "pov_compare.h"
 
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 /* a strip across a plane with gradient x from 0 to 1.2, seen flat (ambient 1) */
 #define MAP_SCENE(map)                                                                         \
@@ -172,39 +170,12 @@ static const struct {
 
 static void compare(int i)
 {
-    char scene[8192], cmd[3000];
-    float *a = NULL, *b = NULL;
-    int aw, ah, bw, bh, rc, w = cases[i].w, h = cases[i].h;
-    size_t n, k, exact = 0;
-    povray_diff d;
-    check_case("%s", cases[i].label);
+    char scene[8192];
+    pov_compare_opts o;
+    o.w = cases[i].w; o.h = cases[i].h; o.rt_options = NULL; o.exact = cases[i].exact;
     if (cases[i].scene) snprintf(scene, sizeof scene, "%s", cases[i].scene);
     else snprintf(scene, sizeof scene, "%s%s", stage + (cases[i].old ? strlen("#version 3.7;\n") : 0), cases[i].object);
-    n = (size_t)w * h;
-    if (!write_file("s.pov", scene)) return;
-    snprintf(cmd, sizeof cmd, "+Is.pov +Opov.exr +FE +W%d +H%d -A", w, h);
-    if (!CHECK(povray_run(tmpdir, cmd) == 0)) { check_note("povray failed, see %s/povray.log", tmpdir); return; }
-    snprintf(cmd, sizeof cmd, "cd '%s' && '%s' +Is.pov +Ort.exr +FE +W%d +H%d -A -D -V -GA > rt.out 2>&1", tmpdir, rt_bin, w, h);
-    rc = system(cmd);
-    if (!CHECK(WIFEXITED(rc) && WEXITSTATUS(rc) == 0)) { check_note("rt failed, see %s/rt.out", tmpdir); return; }
-    a = read_image("rt.exr", &aw, &ah);
-    b = read_image("pov.exr", &bw, &bh);
-    if (CHECK(a && b && aw == w && ah == h && bw == w && bh == h)) {
-        d = povray_compare(a, b, n);
-        for (k = 0; k < n; k++)
-            exact += vm_half_steps(a[3 * k], b[3 * k]) == 0 && vm_half_steps(a[3 * k + 1], b[3 * k + 1]) == 0 &&
-                     vm_half_steps(a[3 * k + 2], b[3 * k + 2]) == 0;
-        printf("  %-56s max |rt - POV-Ray| %.3g, %7.3f %% within 1 half step, %7.3f %% equal\n", cases[i].label, d.max_abs,
-               100.0 * d.within1 / n, 100.0 * exact / n);
-        if (cases[i].exact) {
-            if (!CHECK(exact == n)) check_note("%lu of %lu pixels equal", (unsigned long)exact, (unsigned long)n);
-        } else if (!CHECK(d.within1 >= 0.999 * n)) {
-            check_note("%lu of %lu pixels within 1 step, %lu within 2", (unsigned long)d.within1, (unsigned long)n,
-                       (unsigned long)d.within2);
-        }
-    }
-    rt_image_free(a);
-    rt_image_free(b);
+    pov_compare(cases[i].label, scene, o);
 }
 
 static void test_textures_vs_povray(void)
@@ -217,14 +188,9 @@ static void test_textures_vs_povray(void)
 
 int main(int argc, char **argv)
 {
-    check_init(argc, argv);
-    if (!COMPARE_HERE) {
-        /* they test build/rt, which is the same program whatever this test was compiled with */
-        printf("the comparisons with POV-Ray run in the gcc configuration only\n");
-        return check_summary("pov_textures");
+    if (pov_compare_begin(argc, argv, "textures")) {
+        RUN(test_textures_vs_povray);
+        rt_run_end();
     }
-    if (!rt_run_begin("textures")) return check_summary("pov_textures");
-    RUN(test_textures_vs_povray);
-    rt_run_end();
     return check_summary("pov_textures");
 }

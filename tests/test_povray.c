@@ -480,12 +480,25 @@ static const char conserve_pov[] =
     "  interior { ior 1.5 } }\n"
     "plane { -z, -2 pigment { rgb <0.3,0.6,0.9> } finish { ambient 1 diffuse 0 } }\n";
 
-static float *conserve_rt(void)
+/* A 45-degree case: the plane nz * z = 0 of g before the plane nz * z = -2 of colour
+   <0.3, 0.6, 0.9> lit by its ambient alone, over the background <0.2, 0.4, 0.6> */
+static float *glass_plane_rt(rt_material g, rt_real nz)
 {
     rt_scene *s = NULL;
-    rt_material g = mat(1, 0.8f, 0.6f), b = mat(0.3f, 0.6f, 0.9f);
+    rt_material b = mat(0.3f, 0.6f, 0.9f);
     CHECK_INT(rt_scene_create(&s, NULL), RT_OK);
     background(s, 0.2f, 0.4f, 0.6f);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, nz), 0, add(s, &g), 0, NULL), RT_OK);
+    b.finish.ambient = rt_rgb(1, 1, 1);
+    b.finish.diffuse = 0;
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, nz), -2, add(s, &b), 0, NULL), RT_OK);
+    return rt_render_scene(s, cam45(), 1, 1);
+}
+
+/* rgbf <1, 0.8, 0.6, 1>, fresnel reflection, conserve_energy, ior 1.5 */
+static rt_material fresnel_glass(void)
+{
+    rt_material g = mat(1, 0.8f, 0.6f);
     g.pigment.color[0].f = 1;
     g.finish.ambient = rt_rgb(0, 0, 0);
     g.finish.diffuse = 0;
@@ -494,12 +507,10 @@ static float *conserve_rt(void)
     g.finish.reflection_fresnel = 1;
     g.finish.conserve_energy = 1;
     g.interior.ior = 1.5f;
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, -1), 0, add(s, &g), 0, NULL), RT_OK);
-    b.finish.ambient = rt_rgb(1, 1, 1);
-    b.finish.diffuse = 0;
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, -1), -2, add(s, &b), 0, NULL), RT_OK);
-    return rt_render_scene(s, cam45(), 1, 1);
+    return g;
 }
+
+static float *conserve_rt(void) { return glass_plane_rt(fresnel_glass(), -1); }
 
 /* the same from inside the glass half-space: total internal reflection at 45 degrees */
 static const char inside_pov[] =
@@ -510,26 +521,7 @@ static const char inside_pov[] =
     "  interior { ior 1.5 } }\n"
     "plane { z, -2 pigment { rgb <0.3,0.6,0.9> } finish { ambient 1 diffuse 0 } }\n";
 
-static float *inside_rt(void)
-{
-    rt_scene *s = NULL;
-    rt_material g = mat(1, 0.8f, 0.6f), b = mat(0.3f, 0.6f, 0.9f);
-    CHECK_INT(rt_scene_create(&s, NULL), RT_OK);
-    background(s, 0.2f, 0.4f, 0.6f);
-    g.pigment.color[0].f = 1;
-    g.finish.ambient = rt_rgb(0, 0, 0);
-    g.finish.diffuse = 0;
-    g.finish.reflection_min = rt_rgb(0, 0, 0);
-    g.finish.reflection_max = rt_rgb(1, 1, 1);
-    g.finish.reflection_fresnel = 1;
-    g.finish.conserve_energy = 1;
-    g.interior.ior = 1.5f;
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 0, add(s, &g), 0, NULL), RT_OK);
-    b.finish.ambient = rt_rgb(1, 1, 1);
-    b.finish.diffuse = 0;
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), -2, add(s, &b), 0, NULL), RT_OK);
-    return rt_render_scene(s, cam45(), 1, 1);
-}
+static float *inside_rt(void) { return glass_plane_rt(fresnel_glass(), 1); }
 
 /* total internal reflection through a filtering pigment, no finish reflection */
 static const char tir_filter_pov[] =
@@ -541,19 +533,12 @@ static const char tir_filter_pov[] =
 
 static float *tir_filter_rt(void)
 {
-    rt_scene *s = NULL;
-    rt_material g = mat(1, 0.8f, 0.6f), b = mat(0.3f, 0.6f, 0.9f);
-    CHECK_INT(rt_scene_create(&s, NULL), RT_OK);
-    background(s, 0.2f, 0.4f, 0.6f);
+    rt_material g = mat(1, 0.8f, 0.6f);
     g.pigment.color[0].f = 0.7f;
     g.finish.ambient = rt_rgb(0.2f, 0.2f, 0.2f);
     g.finish.diffuse = 0;
     g.interior.ior = 1.5f;
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), 0, add(s, &g), 0, NULL), RT_OK);
-    b.finish.ambient = rt_rgb(1, 1, 1);
-    b.finish.diffuse = 0;
-    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 0, 1), -2, add(s, &b), 0, NULL), RT_OK);
-    return rt_render_scene(s, cam45(), 1, 1);
+    return glass_plane_rt(g, 1);
 }
 
 /* reflection with exponent and metallic tint, and a metallic specular highlight */

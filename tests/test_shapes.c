@@ -16,6 +16,8 @@
 #include "rt_image.h"
 #include "check.h"
 #include "povray.h"
+#define RNG_SEED 0x9e3779b97f4a7c15ull
+#include "shapes_ref.h"
 
 #include <float.h>
 #include <math.h>
@@ -32,40 +34,6 @@
 #define NORMAL_TOL 1e-6
 #endif
 
-/* ---- a small deterministic generator ---- */
-static unsigned long long rng_state = 0x9e3779b97f4a7c15ull;
-static double rnd(void)
-{
-    rng_state = rng_state * 6364136223846793005ull + 1442695040888963407ull;
-    return (double)(rng_state >> 11) / 9007199254740992.0;
-}
-static double rnd_in(double a, double b) { return a + (b - a) * rnd(); }
-
-/* ---- rt_vec3 arithmetic in rt_real, rounded as rt.h's own (whose helpers are private) ---- */
-#ifdef RT_FLOAT
-#define R_HUGE FLT_MAX
-#define r_sqrt sqrtf
-#define r_fabs fabsf
-#else
-#define R_HUGE DBL_MAX
-#define r_sqrt sqrt
-#define r_fabs fabs
-#endif
-static rt_vec3 vsub(rt_vec3 a, rt_vec3 b) { return rt_vec(a.x - b.x, a.y - b.y, a.z - b.z); }
-static rt_vec3 vmul(rt_vec3 a, rt_real s) { return rt_vec(a.x * s, a.y * s, a.z * s); }
-static rt_real vdot(rt_vec3 a, rt_vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-static rt_vec3 vnorm(rt_vec3 a)
-{
-    rt_real l = r_sqrt(vdot(a, a));
-    return l > 0 ? vmul(a, 1 / l) : a;
-}
-static rt_real vcomp(rt_vec3 a, int i) { return i == 0 ? a.x : i == 1 ? a.y : a.z; }
-static rt_real vmaxabs(rt_vec3 a)
-{
-    rt_real x = r_fabs(a.x), y = r_fabs(a.y), z = r_fabs(a.z);
-    return x > y ? (x > z ? x : z) : (y > z ? y : z);
-}
-
 /* ---- the references: an implicit f (negative inside, |grad f| = 1 near the surface where
    that is easy) and the surface distance for each shape, in double ---- */
 typedef struct refshape {
@@ -75,9 +43,6 @@ typedef struct refshape {
     double m[12], inv[12];         /* for transformed references */
     int transformed;
 } refshape;
-
-static double len3(const double *v) { return sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
-static double dot3(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
 /* The signed distance (or a function with the surface as its zero set), inside < 0. */
 static double ref_f(const refshape *R, const double *pw)
@@ -159,19 +124,8 @@ static int ref_inside(const refshape *R, const double *p)
 }
 
 /* The gradient direction of f by central differences. */
-static void ref_normal(const refshape *R, const double *p, double *n)
-{
-    double h = 1e-6 * (1 + len3(p)), l;
-    int k;
-    for (k = 0; k < 3; k++) {
-        double a[3], b[3];
-        memcpy(a, p, sizeof a); memcpy(b, p, sizeof b);
-        a[k] += h; b[k] -= h;
-        n[k] = (ref_f(R, a) - ref_f(R, b)) / (2 * h);
-    }
-    l = len3(n);
-    for (k = 0; k < 3; k++) n[k] /= l;
-}
+static double ref_f_of(const void *R, const double *p) { return ref_f((const refshape *)R, p); }
+static void ref_normal(const refshape *R, const double *p, double *n) { ref_gradient_dir(ref_f_of, R, p, n); }
 
 /* Near an edge (box, cylinder, cone rims) the normal jumps: such hits are not judged by
    their normal. */
@@ -419,25 +373,13 @@ static void test_degenerate(void)
 }
 
 /* 3: in a scene, through the BVH; and the secondary rays from user hits */
-static int brute_closest(const rt_shape *shapes, int n, const rt_ray *r, rt_user_hit *best, int *which)
-{
-    int i, found = 0;
-    for (i = 0; i < n; i++) {
-        rt_user_hit h;
-        if (rt_shape_intersect(&shapes[i], r, &h, 1) && (!found || h.t < best->t)) { *best = h; *which = i; found = 1; }
-    }
-    return found;
-}
-
 static void test_scene(const shape_case *cases, int ncases)
 {
     static rt_shape shapes[64];
     rt_scene *sc;
     rt_material m = rt_material_default();
-    rt_context ctx;
-    rt_render_desc rd;
     rt_scene_info info;
-    int i, n = 0, mat, agree = 0, rays = 0, self = 0, ids[64];
+    int i, n = 0, mat, ids[64];
     CHECK_INT(rt_scene_create(&sc, NULL), RT_OK);
     CHECK_INT(rt_scene_add_material(sc, &m, &mat), RT_OK);
     /* shapes in a grid, as transforms of the cases (so > RT__BVH_MIN_PRIMS bounded ones) */
@@ -455,43 +397,10 @@ static void test_scene(const shape_case *cases, int ncases)
 #ifndef RT_NO_BVH
     CHECK(info.features & RT_FEATURE_BVH);
 #endif
-    memset(&rd, 0, sizeof rd);
-    rd.width = rd.height = 1;
-    rt_context_init(&ctx, sc, &rd);
-    for (i = 0; i < 20000; i++) {
-        rt_ray r;
-        rt_hit h;
-        rt_user_hit bh;
-        int which = -1, got, want;
-        memset(&bh, 0, sizeof bh);
-        r.org = rt_vec((rt_real)rnd_in(-12, 12), (rt_real)rnd_in(-8, 8), (rt_real)-10);
-        r.dir = rt_vec((rt_real)rnd_in(-0.5, 0.5), (rt_real)rnd_in(-0.5, 0.5), 1);
-        r.dir = vnorm(r.dir);
-        r.tmin = 0; r.tmax = (rt_real)R_HUGE;
-        got = rt_intersect(&ctx, &r, &h);
-        want = brute_closest(shapes, n, &r, &bh, &which);
-        if (got == want && (!got || (h.t == bh.t && h.object == ids[which]))) agree++;
-        if (got) {
-            /* the reflected ray and a ray back along the normal's side of the incoming one */
-            rt_vec3 d = r.dir, nn = h.ng, refl;
-            rt_real dn = vdot(d, nn);
-            rt_ray s2;
-            rt_user_hit sh[4];
-            int k, ns;
-            refl = vsub(d, vmul(nn, 2 * dn));
-            s2.org = rt_offset_origin(&h, refl); s2.dir = refl; s2.tmin = 0; s2.tmax = (rt_real)R_HUGE;
-            rays++;
-            ns = rt_shape_intersect(&shapes[which], &s2, sh, 4);
-            /* a hit right where the ray starts is the surface found again */
-            for (k = 0; k < ns; k++)
-                if (sh[k].t < 1e-7 * (rt_real)(1 + vmaxabs(h.p))) { self++; break; }
-        }
+    {
+        scene_rays sr = {"user shapes", 20000, 12, 8, 0.5, 0, 4};
+        check_scene_rays(sc, shapes, ids, n, sr);
     }
-    printf("scene of %d user shapes: rt_intersect agrees with the shapes' own closest hit on %d of 20000 rays; "
-           "%d of %d reflected rays found their own surface again\n", n, agree, self, rays);
-    CHECK_INT(agree, 20000);
-    CHECK(rays > 2000);
-    CHECK_INT(self, 0);
     rt_scene_destroy(sc);
 
     /* no user primitives: no feature bit */
