@@ -115,8 +115,8 @@ cflags_gcc-nosimd = -std=c99 $(WARN) -O2 -DRT_NO_SIMD
 T_BINS    := $(foreach c,$(CONFIGS),$(TESTS:%=$(BUILD)/tests/$(c)/%))
 T_RESULTS := $(T_BINS:=.rc)
 CO_RESULT := $(BUILD)/compile_out/rc
-# the validation run at small size and the metrics' reference test (see "validation" below)
-VAL_RESULTS := $(BUILD)/validate-small/rc $(BUILD)/metrics_ref/rc $(BUILD)/harness_test/rc
+# the metrics' reference test and the validation run at small size (see "validation" below)
+VAL_RESULTS := $(BUILD)/metrics_ref/rc $(BUILD)/validate-small/rc $(BUILD)/harness_test/rc
 # and the sample scenes that render today, with the sample runner's own test
 VAL_RESULTS += $(BUILD)/samples-small/rc $(BUILD)/samples_test/rc
 # and the numerical-stability suite at small size (see "numerical stability" below)
@@ -207,13 +207,20 @@ $(CO_RESULT): tests/compile_out.sh $(HEADERS) $(wildcard examples/*.c) | deps
 	@EX_CC='$(CC)' EX_CFLAGS='$(EX_CFLAGS)' EX_LIBS='$(IMG_LIBS)' OUT=$(@D) \
 	  sh tests/compile_out.sh > $(@D)/log 2>&1; echo $$? > $@; cat $(@D)/log
 
-test-results: $(T_RESULTS) $(CO_RESULT) $(VAL_RESULTS)
+# The long single jobs first (the venv's download, the validation runs, the compile-out
+# test), the many short test runs last: under make -j they fill the cores to the end
+# instead of one long job running alone after them.
+test-results: $(VAL_RESULTS) $(CO_RESULT) $(T_RESULTS)
 
 # Builds and runs everything even when something fails (make -k), then judges the results:
 # a test that did not build, exited nonzero or reported a failed check is a failure.
+# One job more than the cores: a job that waits (the venv's download, a test that sleeps
+# until it kills build/rt) leaves no core idle.
+TEST_JOBS = $(if $(filter -j% --jobserver%,$(MAKEFLAGS)),,-j$$(($(shell nproc 2>/dev/null || echo 2) + 1)))
+
 test: deps
 	@rm -f $(T_RESULTS) $(CO_RESULT) $(VAL_RESULTS)
-	@$(MAKE) -k $(CHECK_JOBS) test-results || true
+	@$(MAKE) -k $(TEST_JOBS) test-results || true
 	@sh tests/summary.sh --compile-out $(CO_RESULT) $(BUILD)/tests "$(CONFIGS)" "$(TESTS)" $(VAL_RESULTS)
 
 # ---- validation against POV-Ray: validate/harness/harness.py renders every scene (scenes/*.pov) in

@@ -23,7 +23,7 @@ static double pov_compare_worst = 1;
    the case in the failures and in the line printed for it. */
 RT_RUN_UNUSED static void pov_compare(const char *label, const char *scene, pov_compare_opts o)
 {
-    char cmd[3000];
+    char cmd[300];
     float *a = NULL, *b = NULL;
     int aw, ah, bw, bh;
     size_t n = (size_t)o.w * o.h, k, exact = 0;
