@@ -119,7 +119,8 @@ FUNCTIONS
        c[0..n) must outlive s; it is not copied.
    rt_result rt_shape_transform(rt_shape *s, const rt_shape *child, const rt_real m[12]);
    rt_result rt_shape_prism(rt_shape *s, rt_prism *prism);
-       fills prism's segments' power forms and bounds; prism must outlive s.
+       fills prism's segments' power forms and bounds and reorders its pieces into a tree
+       of their boxes (a ray looks at the pieces near it only); prism must outlive s.
        RT_ERROR_DEGENERATE for the cases above, non-finite values or a singular matrix.
        child must outlive s (unless child is itself a transform, whose child is taken).
    int rt_shape_intersect(const rt_shape *s, const rt_ray *ray, rt_user_hit *hits, int max);
@@ -172,6 +173,9 @@ typedef struct rt_prism_piece {
     int first, count;              /* its segments */
     double h1, h2;
     double lo[2], hi[2];           /* filled: its segments' bounds */
+    double box[2][3];              /* filled: its 3-D box, widened by more than the rounding */
+    double sub[2][3];              /* filled: the box of its subtree (see rt_shape_prism) */
+    int axis;                      /* filled: the axis its subtree is split along */
 } rt_prism_piece;
 typedef struct rt_prism {
     rt_prism_seg *segs;
@@ -179,6 +183,7 @@ typedef struct rt_prism {
     int nsegs, npieces;
     int conic;                     /* 1: conic_sweep, the outline scaled by y (apex at 0) */
     int open;                      /* 1: no caps */
+    double scale;                  /* filled: the largest coordinate of its boxes */
 } rt_prism;
 
 typedef struct rt_shape {
@@ -1080,6 +1085,8 @@ static double rt__pr_deriv(const rt_prism_seg *g, int k, double s)
     return (3 * g->c[k][3] * s + 2 * g->c[k][2]) * s + g->c[k][1];
 }
 
+static void rt__pr_build(rt_prism *pr);
+
 RTDEF rt_result rt_shape_prism(rt_shape *s, rt_prism *pr)
 {
     int i, j, k;
@@ -1116,6 +1123,7 @@ RTDEF rt_result rt_shape_prism(rt_shape *s, rt_prism *pr)
                 if (pr->segs[j].hi[k] > q->hi[k]) q->hi[k] = pr->segs[j].hi[k];
             }
     }
+    rt__pr_build(pr);
     s->type = RT_SHAPE_PRISM;
     s->prism = pr;
     return RT_OK;
@@ -1134,6 +1142,12 @@ static int rt__pr_in2(const rt_prism *pr, const rt_prism_piece *q, double pu, do
         double c[4], r[5], bp[6];
         int n = g->degree, nr, nb, was, now;
         if (g->hi[0] <= pu || pv < g->lo[1] || pv > g->hi[1]) continue;
+        if (g->lo[0] > pu + 1e-9 * (fabs(g->lo[0]) + fabs(g->hi[0]) + fabs(pu) + 1)) {
+            /* the whole curve right of the point (well past the rounding of its points):
+               every change counts, and their number's parity is the ends' */
+            odd ^= (g->p[0][1] >= pv) != (g->p[g->degree][1] >= pv);
+            continue;
+        }
         for (j = 0; j < 4; j++) c[j] = g->c[1][j];
         c[0] -= pv;
         while (n > 0 && c[n] == 0) n--;
@@ -1184,6 +1198,70 @@ static void rt__pr_box(const rt_prism *pr, const rt_prism_piece *q, rt__sv *lo, 
     }
 }
 
+/* The pieces' tree (a text has a piece a glyph, and a ray meets few of them): the pieces
+   of a range sorted by their boxes' centres along the range's widest axis, the middle one
+   the range's node, the halves either side its subtrees, each node holding the box of its
+   subtree. Ties go by the first segment, so that building it again (a second shape of the
+   same prism) leaves the order as it is. */
+static double rt__pr_centre(const rt_prism_piece *q, int k) { return q->box[0][k] + q->box[1][k]; }
+static int rt__pr_before(const rt_prism_piece *a, const rt_prism_piece *b, int k)
+{
+    double ca = rt__pr_centre(a, k), cb = rt__pr_centre(b, k);
+    return ca < cb || (ca == cb && a->first < b->first);
+}
+static void rt__pr_subtree(rt_prism *pr, int a, int b)
+{
+    rt_prism_piece *q;
+    double lo[3], hi[3];
+    int i, j, k, m, axis = 0;
+    if (b - a < 1) return;
+    for (k = 0; k < 3; k++) { lo[k] = DBL_MAX; hi[k] = -DBL_MAX; }
+    for (i = a; i < b; i++)
+        for (k = 0; k < 3; k++) {
+            double c = rt__pr_centre(&pr->pieces[i], k);
+            if (c < lo[k]) lo[k] = c;
+            if (c > hi[k]) hi[k] = c;
+        }
+    for (k = 1; k < 3; k++) if (hi[k] - lo[k] > hi[axis] - lo[axis]) axis = k;
+    for (i = a + 1; i < b; i++) {  /* insertion sort: the order is nearly sorted already */
+        rt_prism_piece t = pr->pieces[i];
+        for (j = i; j > a && rt__pr_before(&t, &pr->pieces[j - 1], axis); j--) pr->pieces[j] = pr->pieces[j - 1];
+        pr->pieces[j] = t;
+    }
+    m = a + (b - a) / 2;
+    rt__pr_subtree(pr, a, m);
+    rt__pr_subtree(pr, m + 1, b);
+    q = &pr->pieces[m];
+    q->axis = axis;
+    memcpy(q->sub, q->box, sizeof q->sub);
+    for (i = 0; i < 2; i++) {
+        const rt_prism_piece *c;
+        if (i == 0 ? m == a : m + 1 == b) continue;
+        c = &pr->pieces[i == 0 ? a + (m - a) / 2 : m + 1 + (b - m - 1) / 2];
+        for (k = 0; k < 3; k++) {
+            if (c->sub[0][k] < q->sub[0][k]) q->sub[0][k] = c->sub[0][k];
+            if (c->sub[1][k] > q->sub[1][k]) q->sub[1][k] = c->sub[1][k];
+        }
+    }
+}
+static void rt__pr_build(rt_prism *pr)
+{
+    int i, k;
+    pr->scale = 0;
+    for (i = 0; i < pr->npieces; i++) {
+        rt_prism_piece *q = &pr->pieces[i];
+        rt__sv lo, hi;
+        rt__pr_box(pr, q, &lo, &hi);
+        if (rt__sv_max(lo) > pr->scale) pr->scale = rt__sv_max(lo);
+        if (rt__sv_max(hi) > pr->scale) pr->scale = rt__sv_max(hi);
+        for (k = 0; k < 3; k++) {
+            double a = rt__sv_c(lo, k), b = rt__sv_c(hi, k), e = 1e-9 * (fabs(a) + fabs(b)) + 1e-12;
+            q->box[0][k] = a - e; q->box[1][k] = b + e;
+        }
+    }
+    rt__pr_subtree(pr, 0, pr->npieces);
+}
+
 /* Inserts a hit into out (sorted by t, n of at most max); returns the new count. */
 static int rt__pr_insert(rt_user_hit *out, int n, int max, const rt_user_hit *h)
 {
@@ -1200,6 +1278,7 @@ static int rt__pr_insert(rt_user_hit *out, int n, int max, const rt_user_hit *h)
 typedef struct rt__pr_ctx {
     const rt_prism *pr;
     rt__sv o, d;
+    double oc[3], dc[3], inv[3];   /* o and d by axis, and 1 / d */
     double tmin, tmax, scale;
     rt_user_hit *out;
     int n, max;
@@ -1238,28 +1317,31 @@ static rt__sv rt__pr_wall_normal(const rt__pr_ctx *x, const rt_prism_piece *q, c
     return n;
 }
 
+/* Whether the line's stretch in the box (widened) can hold a hit nearer than those kept. */
+static int rt__pr_meets(const rt__pr_ctx *x, const double (*box)[3])
+{
+    double t0 = -DBL_MAX, t1 = DBL_MAX, tmax = x->n == x->max ? (double)x->out[x->n - 1].t : x->tmax;
+    int k;
+    for (k = 0; k < 3; k++) {
+        double ok = x->oc[k], ta, tb;
+        if (x->dc[k] == 0) { if (ok < box[0][k] || ok > box[1][k]) return 0; continue; }
+        ta = (box[0][k] - ok) * x->inv[k]; tb = (box[1][k] - ok) * x->inv[k];
+        if (ta > tb) { double t = ta; ta = tb; tb = t; }
+        if (ta > t0) t0 = ta;
+        if (tb < t1) t1 = tb;
+    }
+    t0 -= 1e-9 * (fabs(t0) + 1); t1 += 1e-9 * (fabs(t1) + 1);
+    return !(t0 > t1 || t1 <= x->tmin || t0 > tmax);
+}
+
 static void rt__pr_piece(rt__pr_ctx *x, int qi)
 {
     const rt_prism *pr = x->pr;
     const rt_prism_piece *q = &pr->pieces[qi];
-    rt__sv o = x->o, d = x->d, lo, hi;
-    double t0 = -DBL_MAX, t1 = DBL_MAX, m[3] = {0, 0, 0};
+    rt__sv o = x->o, d = x->d;
+    double m[3] = {0, 0, 0};
     int k, i, j;
-    rt__pr_box(pr, q, &lo, &hi);
-    for (k = 0; k < 3; k++) {     /* the line's stretch in the piece's box, widened */
-        double a = rt__sv_c(lo, k), b = rt__sv_c(hi, k), e = 1e-9 * (fabs(a) + fabs(b)) + 1e-12;
-        double ok = rt__sv_c(o, k), dk = rt__sv_c(d, k);
-        a -= e; b += e;
-        if (dk == 0) { if (ok < a || ok > b) return; continue; }
-        {
-            double ta = (a - ok) / dk, tb = (b - ok) / dk;
-            if (ta > tb) { double t = ta; ta = tb; tb = t; }
-            if (ta > t0) t0 = ta;
-            if (tb < t1) t1 = tb;
-        }
-    }
-    t0 -= 1e-9 * (fabs(t0) + 1); t1 += 1e-9 * (fabs(t1) + 1);
-    if (t0 > t1 || t1 <= x->tmin || t0 > x->tmax) return;
+    if (!rt__pr_meets(x, q->box)) return;
     /* caps */
     if (!pr->open && d.y != 0) {
         int nc = q->h1 == q->h2 ? 1 : 2;
@@ -1319,22 +1401,32 @@ static void rt__pr_piece(rt__pr_ctx *x, int qi)
     }
 }
 
+/* The pieces of the range [a, b) of the tree, the subtree on the ray's side first. */
+static void rt__pr_walk(rt__pr_ctx *x, int a, int b)
+{
+    while (a < b) {
+        int m = a + (b - a) / 2;
+        const rt_prism_piece *q = &x->pr->pieces[m];
+        if (!rt__pr_meets(x, q->sub)) return;
+        rt__pr_piece(x, m);
+        if (x->dc[q->axis] < 0) { rt__pr_walk(x, m + 1, b); b = m; }
+        else { rt__pr_walk(x, a, m); a = m + 1; }
+    }
+}
+
 static int rt__pr_intersect(const rt_prism *pr, const rt_ray *ray, rt_user_hit *out, int max)
 {
     rt__pr_ctx x;
-    int i;
+    int k;
     x.pr = pr;
     x.o = rt__sv_of(ray->org); x.d = rt__sv_of(ray->dir);
+    x.oc[0] = x.o.x; x.oc[1] = x.o.y; x.oc[2] = x.o.z;
+    x.dc[0] = x.d.x; x.dc[1] = x.d.y; x.dc[2] = x.d.z;
+    for (k = 0; k < 3; k++) x.inv[k] = x.dc[k] != 0 ? 1 / x.dc[k] : 0;
     x.tmin = (double)ray->tmin; x.tmax = (double)ray->tmax;
-    x.scale = 0;
-    for (i = 0; i < pr->npieces; i++) {
-        rt__sv lo, hi;
-        rt__pr_box(pr, &pr->pieces[i], &lo, &hi);
-        if (rt__sv_max(lo) > x.scale) x.scale = rt__sv_max(lo);
-        if (rt__sv_max(hi) > x.scale) x.scale = rt__sv_max(hi);
-    }
+    x.scale = pr->scale;
     x.out = out; x.n = 0; x.max = max;
-    for (i = 0; i < pr->npieces; i++) rt__pr_piece(&x, i);
+    rt__pr_walk(&x, 0, pr->npieces);
     return x.n;
 }
 
@@ -1392,6 +1484,35 @@ static int rt__sh_collect(const rt_shape *s, const rt_ray *ray, rt__shits *l)
         ob.org = rt__sv_out(rt__sh_apply(iv, o, 1));
         ob.dir = rt__sv_out(rt__sh_apply(iv, d, 0));
         ob.tmin = ray->tmin; ob.tmax = ray->tmax;
+        if (s->child->type != RT_SHAPE_TRANSFORM && s->child->type != RT_SHAPE_PRISM) {
+            /* a plain shape's hits mapped where they are collected: what rt_shape_intersect
+               would hand back (each rounded to rt_real, its normal of unit length), without
+               a second buffer */
+            if (!rt__sh_collect(s->child, &ob, l)) return 0;
+            for (i = n = 0; i < l->n; i++) {
+                rt__shit *c = &l->h[i];
+                rt__sv no;
+                rt_real t = (rt_real)c->t, pe = (rt_real)c->perr;
+                double nl = rt__sv_len(c->n);
+                if (!(c->t > (double)ob.tmin) || !(c->t <= (double)ob.tmax) || !(nl > 0) || !rt__sh_finite(nl))
+                    continue;
+                no = rt__sv_of(rt__sv_out(rt__sv_mul(c->n, 1 / nl)));
+                if (!(pe > 0)) {
+                    rt_user_hit u;
+                    u.t = t; u.p = rt__sv_out(c->p); u.n = rt__sv_out(no); u.perr = pe;
+                    u.entering = c->entering; u.prim = c->prim;
+                    pe = rt_user_default_perr(&ob, &u);
+                }
+                c->p = rt__sh_apply(m, rt__sv_of(rt__sv_out(c->p)), 1);
+                c->n = rt__sv_mk(iv[0] * no.x + iv[4] * no.y + iv[8] * no.z, iv[1] * no.x + iv[5] * no.y + iv[9] * no.z,
+                                 iv[2] * no.x + iv[6] * no.y + iv[10] * no.z);
+                c->perr = s->mnorm * (double)pe + back * (rt__sv_max(c->p) + rt__sv_max(T) + rt__sv_max(o));
+                c->t = (double)t;
+                l->h[n++] = *c;
+            }
+            l->n = n;
+            break;
+        }
         n = rt_shape_intersect(s->child, &ob, h, RT__SH_MAXHITS);
         for (i = 0; i < n; i++) {
             rt__sv po = rt__sv_of(h[i].p), no = rt__sv_of(h[i].n), p, nn;
