@@ -820,6 +820,11 @@ struct rt_context {                /* one per thread; fields are read-only for p
     rt_stats stats;
     int fixed_origin;              /* every primary ray starts at the camera location */
     rt_path primary;               /* the primary path, with the objects around the camera */
+    /* private: POV-Ray's shadow cache, the bounded primitive (+1) that last stopped a
+       shadow ray of a light (slot: its index), tried first: the next point's ray to that
+       light most often meets it again */
+    uint32_t rt__occluder[8];
+    unsigned rt__light;
 };
 
 /* ========================================================================================
@@ -3263,6 +3268,13 @@ static int rt__find(rt_context *ctx, const rt_ray *ray, unsigned skip, int any, 
     found = rt__hit_planes(ctx, &rp, ray->tmin, c, any);
     if (found && any) return 1;
 #endif
+    if (any && ctx->rt__occluder[ctx->rt__light & 7]) {
+        uint32_t ref = ctx->rt__occluder[ctx->rt__light & 7] - 1;
+#ifndef RT_NO_TRIANGLES
+        if (ref < ctx->scene->ntris && !rp.sheared) rt__shear(&rp);
+#endif
+        if (rt__hit_ref(ctx->scene, &rp, ref, ray->tmin, c)) return 1;
+    }
 #ifndef RT_NO_USER_GEOMETRY
     if (ctx->scene->nuinf) {
         const rt_scene *s = ctx->scene;
@@ -3276,7 +3288,18 @@ static int rt__find(rt_context *ctx, const rt_ray *ray, unsigned skip, int any, 
         }
     }
 #endif
-    found |= rt__hit_bounded(ctx, &rp, ray->tmin, c, any);
+    if (rt__hit_bounded(ctx, &rp, ray->tmin, c, any)) {
+        found = 1;
+        if (any) {
+            const rt_scene *s = ctx->scene;
+            uint32_t ref = c->ref;
+#ifndef RT_NO_USER_GEOMETRY
+            if (ref & RT__UREF) ref = (uint32_t)(s->ntris + s->nspheres + (ref & ~RT__UREF) - s->nplanes);
+#endif
+            (void)s;
+            ctx->rt__occluder[ctx->rt__light & 7] = ref + 1;
+        }
+    }
     return found;
 }
 
@@ -4189,10 +4212,12 @@ static rt_color rt__direct(rt_context *ctx, const rt__surface *sf, rt_color col)
         if (!L->shadowless) {
             if (area) {
                 rt__area A;
+                ctx->rt__light = (unsigned)i;
                 rt__area_init(&A, ctx, sf, L, axis, l, cl);
                 cl = rt__area_sub(&A, 0, 0, A.n1 - 1, A.n2 - 1, 0);
             } else if (!(rt__light_beams(L) && dist <= 1e-3)) {  /* behind a parallel light: lit */
                 rt_real fogged;
+                ctx->rt__light = (unsigned)i;
                 cl = rt__shadow(ctx, sf->hit, sf->path, l, dist, cl, &fogged);
                 if (L->media_attenuation && s->nfogs && fogged > 0) {
                     rt_color through;   /* as one way from p (for a ground fog too) */
