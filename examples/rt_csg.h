@@ -468,8 +468,6 @@ static int rt__csg_hits(const rt_csg *n, const rt_ray *ray, rt_user_hit *out, in
 RTDEF int rt_csg_intersect(const rt_csg *root, const rt_ray *ray, rt_user_hit *hits, int max)
 {
     if (!root || !ray || !hits || max < 1) return 0;
-    /* the root's box as well: rt.h tests a scene of a few objects without its BVH's boxes */
-    if (root->bounded && rt__csg_ray_off_box(root, ray)) return 0;
     return rt__csg_hits(root, ray, hits, max, 0);
 }
 

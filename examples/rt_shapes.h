@@ -2398,6 +2398,19 @@ static int rt__sw_intersect(const rt_sweep *sw, const rt_ray *ray, rt_user_hit *
     return x.n;
 }
 
+/* Whether rt__sh_collect finds a shape's hits itself (the others write theirs to the
+   caller's array through rt_shape_intersect). */
+static int rt__sh_collects(const rt_shape *s)
+{
+    switch (s->type) {
+    case RT_SHAPE_SPHERE: case RT_SHAPE_BOX: case RT_SHAPE_CYLINDER: case RT_SHAPE_CONE: case RT_SHAPE_DISC:
+    case RT_SHAPE_TORUS: case RT_SHAPE_QUADRIC: case RT_SHAPE_POLY: case RT_SHAPE_BLOB: case RT_SHAPE_SUPERELLIPSOID:
+        return 1;
+    default:
+        return 0;
+    }
+}
+
 static int rt__sh_collect(const rt_shape *s, const rt_ray *ray, rt__shits *l)
 {
     rt__sv o = rt__sv_of(ray->org), d = rt__sv_of(ray->dir);
@@ -2423,7 +2436,7 @@ static int rt__sh_collect(const rt_shape *s, const rt_ray *ray, rt__shits *l)
         ob.org = rt__sv_out(rt__sh_apply(iv, o, 1));
         ob.dir = rt__sv_out(rt__sh_apply(iv, d, 0));
         ob.tmin = ray->tmin; ob.tmax = ray->tmax;
-        if (s->child->type != RT_SHAPE_TRANSFORM && s->child->type != RT_SHAPE_PRISM) {
+        if (rt__sh_collects(s->child)) {
             /* a plain shape's hits mapped where they are collected: what rt_shape_intersect
                would hand back (each rounded to rt_real, its normal of unit length), without
                a second buffer */

@@ -284,7 +284,7 @@ static void test_layered_textures(void)
 
 static void test_errors(void)
 {
-    CHECK_ERR("sphere { 0, 1 } lathe      { }", "t.pov:1:17: 'lathe' is not supported by rt");
+    CHECK_ERR("sphere { 0, 1 } parametric { }", "t.pov:1:17: 'parametric' is not supported by rt");
     CHECK_ERR("sphere { 0 1 pigment { bozo pigment_map { } } }", "t.pov:1:29: a pigment_map needs at least one entry");
     CHECK_ERR("sphere { 0 1 pigment { pigment_map { [0 rgb 1] } } }", "t.pov:1:24: a pigment_map needs a pattern before it");
     CHECK_ERR("sphere { 0 1 pigment { bozo pigment_map { [0 rgb 1 } } }",
@@ -462,8 +462,8 @@ static void test_errors(void)
         CHECK_ERR(big, "t.pov:1:19: number too long (681 characters)");
     }
     /* positions in files: lines, columns, and the file of an include */
-    CHECK_ERR("\n\n   \t  lathe     ", "t.pov:3:7: 'lathe' is not supported by rt");
-    CHECK_ERR("// a comment\n/* a /* nested */ comment */ lathe     ", "t.pov:2:30: 'lathe' is not supported by rt");
+    CHECK_ERR("\n\n   \t  parametric", "t.pov:3:7: 'parametric' is not supported by rt");
+    CHECK_ERR("// a comment\n/* a /* nested */ comment */ parametric", "t.pov:2:30: 'parametric' is not supported by rt");
     CHECK_ERR("#include \"colors.inc\"\nsphere { 0, 1 pigment { Nonexistent } }",
               "t.pov:2:25: expected a colour, a pattern, a pattern modifier, a transform or '}' in the pigment, found undeclared identifier 'Nonexistent'");
 }
@@ -1031,11 +1031,11 @@ static void test_includes(void)
         pov_scene_free(&ps);
     } else printf("  %s\n", err);
     /* errors inside an include name that file */
-    write_file(dir, "bad.inc", "#declare X = 1;\n  lathe      { }\n");
+    write_file(dir, "bad.inc", "#declare X = 1;\n  parametric { }\n");
     write_file(dir, "bad.pov", "#include \"bad.inc\"\n");
     snprintf(path, sizeof path, "%s/bad.pov", dir);
     CHECK(pov_load(path, &o, &ps, err, sizeof err) != 0);
-    snprintf(want, sizeof want, "%s/bad.inc:2:3: 'lathe' is not supported by rt", dir);
+    snprintf(want, sizeof want, "%s/bad.inc:2:3: 'parametric' is not supported by rt", dir);
     if (!CHECK(strcmp(err, want) == 0)) printf("  got %s\n  expected %s\n", err, want);
     /* a missing include */
     write_file(dir, "missing.pov", "\n  #include \"nowhere.inc\"\n");

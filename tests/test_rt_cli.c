@@ -279,7 +279,7 @@ static void test_options(void)
                "camera { location <0, 0, -3> look_at 0 right x * image_width / image_height }\n"
                "light_source { <5, 5, -5> rgb 1 }\nsphere { 0, 1 pigment { rgb <1, 0.5, 0.2> } }\n"
                "background { rgb <0.1, 0.2, 0.3> }\n");
-    write_file("bad.pov", "#version 3.7;\nsphere { 0, 1 }\n  isosurface { }\n");
+    write_file("bad.pov", "#version 3.7;\nsphere { 0, 1 }\n  parametric { }\n");
     /* usage and errors: exit 2, one line */
     CHECK_RUN("", 2, NULL);
     CHECK_RUN("--help", 0, "");
@@ -301,7 +301,7 @@ static void test_options(void)
     CHECK_RUN("--width", 2, "rt: --width needs a value\n");
     CHECK_RUN("+Inothere.pov", 1, "rt: nothere.pov: cannot open the scene file\n");
     /* a scene error: exit 1, the reader's message, and no output file */
-    CHECK_RUN("+Ibad.pov +Obad.png", 1, "rt: bad.pov:3:3: 'isosurface' is not supported by rt\n");
+    CHECK_RUN("+Ibad.pov +Obad.png", 1, "rt: bad.pov:3:3: 'parametric' is not supported by rt\n");
     CHECK(!exists("bad.png"));
     /* an existing output file survives a failed render untouched */
     write_file("keep.png", "not a png");
@@ -847,8 +847,8 @@ static void test_ray_tree(void)
     CHECK_RUN("+Imirror.pov +W32 +H24 --ray-tree 3,9999999", 2,
               "rt: --ray-tree 3,9999999: the pixel is outside the 32 x 24 image\n");
     CHECK_RUN("+Imirror.pov --ray-tree 1,1 --ray-tree-out=", 2, "rt: --ray-tree-out: no file name\n");
-    write_file("badtree.pov", "#version 3.7;\nsphere { 0, 1 }\n  isosurface { }\n");
-    CHECK_RUN("+Ibadtree.pov --ray-tree 1,1", 1, "rt: badtree.pov:3:3: 'isosurface' is not supported by rt\n");
+    write_file("badtree.pov", "#version 3.7;\nsphere { 0, 1 }\n  parametric { }\n");
+    CHECK_RUN("+Ibadtree.pov --ray-tree 1,1", 1, "rt: badtree.pov:3:3: 'parametric' is not supported by rt\n");
     CHECK_RUN("+Imirror.pov --ray-tree 1,1 --ray-tree-out no/such/folder/tt", 1,
               "rt: no/such/folder/tt.json: cannot write the file\n");
     CHECK(!exists("mirror.png"));
