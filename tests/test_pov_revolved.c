@@ -1,10 +1,9 @@
 /* The scene reader's height_field, lathe and sor (validate/pov/heightfield.c) through
    build/rt against fresh POV-Ray renders, pixel by pixel: height fields from 16-bit grey,
-   8-bit colour and palette PNG files written here (water_level, turned and scaled so that
+   8-bit grey (with and without alpha), 8-bit colour and palette PNG files written here (water_level, turned and scaled so that
    the relief shows); lathes of each spline (closed profiles, one open to the axis) and sors
    (closed, open, one of glass: the inside matters there), with a phong highlight and a
-   shadow on a floor. Not here, as they differ: 8-bit grey height fields (a few % of the
-   pixels, slightly), smooth normals, a height field in CSG and a glass lathe (< 1 %).
+   shadow on a floor. Not here, as they differ: smooth normals, a height field in CSG and a glass lathe (< 1 %).
 
    build/rt must exist (make builds it first); RT_BIN names another. The bar: at least
    99.9 % of the pixels within one half-float step of POV-Ray's (POV-Ray writes half floats;
@@ -108,6 +107,8 @@ static const struct { const char *label, *object; } cases[] = {
     {"height_field, 16-bit grey", "height_field { png \"g16.png\"" HF_AT " pigment { rgb <0.4, 1, 0.5> } finish { Hi } }"},
     {"height_field, water_level 0.45, hierarchy off",
      "height_field { \"g16.png\" water_level 0.45 hierarchy off" HF_AT " pigment { rgb <1, 0.6, 0.3> } finish { Hi } }"},
+    {"height_field, 8-bit grey", "height_field { png \"g8.png\"" HF_AT " pigment { rgb <0.9, 0.5, 0.7> } finish { Hi } }"},
+    {"height_field, 8-bit grey with alpha", "height_field { png \"ga8.png\"" HF_AT " pigment { rgb <0.6, 0.9, 0.9> } finish { Hi } }"},
     {"height_field, 8-bit colour", "height_field { png \"c8.png\"" HF_AT " pigment { rgb <0.5, 0.6, 1> } finish { Hi } }"},
     {"height_field, palette", "height_field { png \"p8.png\"" HF_AT " pigment { rgb <1, 1, 0.4> } finish { Hi } }"},
     {"lathe, linear_spline",
@@ -138,6 +139,7 @@ static void test_revolved_vs_povray(void)
     size_t i;
     if (!povray_needed()) return;
     if (!write_png("g16.png", 31, 25, PNG_FORMAT_LINEAR_Y) ||
+        !write_png("g8.png", 27, 23, PNG_FORMAT_GRAY) || !write_png("ga8.png", 23, 19, PNG_FORMAT_GA) ||
         !write_png("c8.png", 19, 21, PNG_FORMAT_RGB) || !write_png("p8.png", 21, 15, PNG_FORMAT_RGB_COLORMAP))
         return;
     printf("height fields, lathes, sors, %d x %d, no antialiasing:\n", W, H);

@@ -371,12 +371,25 @@ static void pv_image_load(pv_parser *P, const pv_pos *pos, const char *name, pv_
     pv_free(P, buf);
 }
 
+/* The greyscale 0.297 r + 0.589 g + 0.114 b of a grey level v in single precision, summed
+   in that order: it falls just below v for about a third of the 8-bit levels, and POV-Ray's
+   8-bit grey heights keep that. The products of two floats are exact in double, so the
+   result is the same whether or not a compiler fuses them into the additions. */
+static float pv_hf_grey(float v)
+{
+    float a = (float)((double)0.297f * v), b = (float)((double)0.589f * v), c = (float)((double)0.114f * v);
+    float ab = (float)((double)a + b);
+    return (float)((double)ab + c);
+}
+
 /* height_field's heights from a PNG file, as POV-Ray 3.7 takes them from the pixels: a
-   16-bit value h (palette: the index times 256; grey: the grey level times 65535; colour
+   16-bit value h (palette: the index times 256; 8-bit grey: the greyscale of the level cut
+   to 8 bits, times 257; grey with alpha and 16-bit grey: the grey level times 65535; colour
    of 16 bits: its greyscale times 65535; colour of 8 bits: red the high byte, green the low
-   one), as h / 65536. The stored values are taken as they are unless gamma (the
-   height_field's own; -1: sRGB) decodes grey and 16-bit colour values first. Kept
-   (pv_keep); row 0 is the image's bottom row. */
+   one), as h / 65536 (renders of every 8-bit level and of random colours read back
+   exactly so). The stored values are taken as they are unless gamma (the height_field's
+   own; -1: sRGB) decodes grey and 16-bit colour values first. Kept (pv_keep); row 0 is
+   the image's bottom row. */
 float *pv_image_heights(pv_parser *P, const pv_pos *pos, const char *name, double gamma, int *w, int *h)
 {
     pv_png f;
@@ -393,11 +406,12 @@ float *pv_image_heights(pv_parser *P, const pv_pos *pos, const char *name, doubl
             const float *v = f.v ? f.v + i * f.channels : NULL;
             long hv;
             if (f.indexed) hv = (long)f.idx[i] * 256;
+            else if (f.channels == 1 && f.depth == 8) hv = (long)(pv_hf_grey(pv_gamma_value(v[0], dec, 0)) * 255.0f) * 257;
             else if (f.channels <= 2) hv = (long)(pv_gamma_value(v[0], dec, 0) * 65535.0f);
             else if (f.depth == 16)
                 hv = (long)((0.297f * pv_gamma_value(v[0], dec, 0) + 0.589f * pv_gamma_value(v[1], dec, 0) +
                              0.114f * pv_gamma_value(v[2], dec, 0)) * 65535.0f);
-            else hv = (long)((v[0] * 256.0f + v[1]) * 255.0f);
+            else hv = lround(v[0] * 255.0) * 256 + lround(v[1] * 255.0);
             if (hv < 0) hv = 0;
             if (hv > 65535) hv = 65535;
             out[(size_t)(f.h - 1 - y) * f.w + x] = (float)(hv / 65536.0);
