@@ -245,12 +245,16 @@ typedef struct rt_sor {
    height of grid point (i, j) at x = i / (w - 1), z = j / (h - 1) being y[j w + i]. Each cell
    is two triangles split from (i + 1, j) to (i, j + 1); no walls or bottom. Hits below water
    are not seen; the inside is under the surface (its heights raised to water). nrm, where
-   not NULL, has room for 3 w h floats: the constructor fills it with vertex normals, which
-   are interpolated bilinearly across a cell (smooth). */
+   not NULL, has room for 3 w h floats: the constructor fills it with vertex normals made as
+   POV-Ray 3.7 makes them, which are interpolated bilinearly across a cell (smooth). POV-Ray
+   makes each vertex normal unit length in world space before it interpolates them: nm, where
+   not NULL, is the row-major 3 x 3 matrix that takes the field's normals there (the inverse
+   transpose of the field's transform), and each vertex normal n is kept as n / |nm n|. */
 typedef struct rt_hfield {
     int w, h;
     const float *y;
     float *nrm;
+    const double *nm;
     double water;
     double ylo, yhi;               /* filled: the heights' range */
 } rt_hfield;
@@ -1863,13 +1867,44 @@ RTDEF rt_result rt_shape_hfield(rt_shape *s, rt_hfield *hf)
     if (hf->nrm)
         for (j = 0; j < h; j++)
             for (i = 0; i < w; i++) {
-                /* the surface's slope by central differences (one-sided at the border) */
-                int i0 = i > 0 ? i - 1 : i, i1 = i < w - 1 ? i + 1 : i, j0 = j > 0 ? j - 1 : j, j1 = j < h - 1 ? j + 1 : j;
-                double gx = (hf->y[j * w + i1] - hf->y[j * w + i0]) * (w - 1) / (i1 - i0);
-                double gz = (hf->y[j1 * w + i] - hf->y[j0 * w + i]) * (h - 1) / (j1 - j0);
-                double l = sqrt(gx * gx + 1 + gz * gz);
+                /* POV-Ray's vertex normals: in the grid's own units (a step per grid point,
+                   heights times 65536), the sum of the unit normals of the four quadrants
+                   between the neighbours on +x, +z, -x, -z (those whose two neighbours
+                   exist), made unit length and cut toward zero to 1/32767 steps (stored as
+                   shorts); then in the unit square's units and unit length again. */
+                static const int nb[5][2] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}, {1, 0}};
+                double c = hf->y[j * w + i] * 65536.0, sx = 0, sy = 0, sz = 0, l;
                 float *n = hf->nrm + 3 * ((size_t)j * w + i);
-                n[0] = (float)(-gx / l); n[1] = (float)(1 / l); n[2] = (float)(-gz / l);
+                int k;
+                for (k = 0; k < 4; k++) {
+                    int ax = i + nb[k][0], az = j + nb[k][1], bx = i + nb[k + 1][0], bz = j + nb[k + 1][1];
+                    double ay, by, qx, qy, qz;
+                    if (ax < 0 || ax >= w || az < 0 || az >= h || bx < 0 || bx >= w || bz < 0 || bz >= h) continue;
+                    ay = hf->y[az * w + ax] * 65536.0 - c;
+                    by = hf->y[bz * w + bx] * 65536.0 - c;
+                    /* (b - v) x (a - v), turned up */
+                    qx = by * nb[k][1] - nb[k + 1][1] * ay;
+                    qy = nb[k + 1][1] * nb[k][0] - nb[k + 1][0] * nb[k][1];
+                    qz = nb[k + 1][0] * ay - by * nb[k][0];
+                    if (qy < 0) { qx = -qx; qy = -qy; qz = -qz; }
+                    l = sqrt(qx * qx + qy * qy + qz * qz);
+                    sx += qx / l; sy += qy / l; sz += qz / l;
+                }
+                l = sqrt(sx * sx + sy * sy + sz * sz);
+                sx = (double)(int)(sx / l * 32767) * (w - 1);
+                sy = (double)(int)(sy / l * 32767) * 65536.0;
+                sz = (double)(int)(sz / l * 32767) * (h - 1);
+                l = sqrt(sx * sx + sy * sy + sz * sz);
+                sx /= l; sy /= l; sz /= l;
+                if (hf->nm) {
+                    const double *m = hf->nm;
+                    double tx = m[0] * sx + m[1] * sy + m[2] * sz, ty = m[3] * sx + m[4] * sy + m[5] * sz,
+                           tz = m[6] * sx + m[7] * sy + m[8] * sz;
+                    l = sqrt(tx * tx + ty * ty + tz * tz);
+                    if (!(l > 0) || !rt__sh_finite(l)) return rt__sh_fail(s);
+                    sx /= l; sy /= l; sz /= l;
+                }
+                n[0] = (float)sx; n[1] = (float)sy; n[2] = (float)sz;
             }
     s->type = RT_SHAPE_HFIELD;
     s->hfield = hf;

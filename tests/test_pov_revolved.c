@@ -1,9 +1,10 @@
 /* The scene reader's height_field, lathe and sor (validate/pov/heightfield.c) through
    build/rt against fresh POV-Ray renders, pixel by pixel: height fields from 16-bit grey,
-   8-bit grey (with and without alpha), 8-bit colour and palette PNG files written here (water_level, turned and scaled so that
-   the relief shows); lathes of each spline (closed profiles, one open to the axis) and sors
-   (closed, open, one of glass: the inside matters there), with a phong highlight and a
-   shadow on a floor. Not here, as they differ: smooth normals, a height field in CSG and a glass lathe (< 1 %).
+   8-bit grey (with and without alpha), 8-bit colour and palette PNG files written here
+   (water_level, smooth, turned and scaled so that the relief shows); lathes of each spline
+   (closed profiles, one open to the axis) and sors (closed, open, one of glass: the inside
+   matters there), with a phong highlight and a shadow on a floor. Not here, as they differ:
+   a height field in CSG and a glass lathe (< 1 %).
 
    build/rt must exist (make builds it first); RT_BIN names another. The bar: at least
    99.9 % of the pixels within one half-float step of POV-Ray's (POV-Ray writes half floats;
@@ -109,6 +110,8 @@ static const struct { const char *label, *object; } cases[] = {
      "height_field { \"g16.png\" water_level 0.45 hierarchy off" HF_AT " pigment { rgb <1, 0.6, 0.3> } finish { Hi } }"},
     {"height_field, 8-bit grey", "height_field { png \"g8.png\"" HF_AT " pigment { rgb <0.9, 0.5, 0.7> } finish { Hi } }"},
     {"height_field, 8-bit grey with alpha", "height_field { png \"ga8.png\"" HF_AT " pigment { rgb <0.6, 0.9, 0.9> } finish { Hi } }"},
+    {"height_field, 16-bit grey, smooth", "height_field { png \"g16.png\" smooth" HF_AT " pigment { rgb <0.7, 0.8, 1> } finish { Hi } }"},
+    {"height_field, 8-bit grey, smooth", "height_field { png \"g8.png\" smooth" HF_AT " pigment { rgb 0.9 } finish { Hi } }"},
     {"height_field, 8-bit colour", "height_field { png \"c8.png\"" HF_AT " pigment { rgb <0.5, 0.6, 1> } finish { Hi } }"},
     {"height_field, palette", "height_field { png \"p8.png\"" HF_AT " pigment { rgb <1, 1, 0.4> } finish { Hi } }"},
     {"lathe, linear_spline",

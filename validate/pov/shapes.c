@@ -168,8 +168,9 @@ static int pv_mat_identity(pv_mat m)
 
 static rt_vec3 pv_sv(const double *v) { return rt_vec((rt_real)v[0], (rt_real)v[1], (rt_real)v[2]); }
 
-/* A shape in its own space; 0 where POV-Ray's shape is empty (it renders nothing). */
-static int pv_shape_local(pv_parser *P, const pv_node *n, rt_shape *s)
+/* A shape in its own space, m its transform to world space; 0 where POV-Ray's shape is
+   empty (it renders nothing). */
+static int pv_shape_local(pv_parser *P, const pv_node *n, pv_mat m, rt_shape *s)
 {
     const double *g = n->g;
     rt_result r;
@@ -215,7 +216,23 @@ static int pv_shape_local(pv_parser *P, const pv_node *n, rt_shape *s)
     case N_SWEEP: r = rt_shape_sphere_sweep(s, n->sweep, (int)g[0], n->sweep_pts, (int)g[1]); break;
     case N_LATHE: r = rt_shape_lathe(s, n->prism); break;
     case N_SOR: r = rt_shape_sor(s, n->sor); break;
-    case N_HFIELD: r = rt_shape_hfield(s, n->hfield); break;
+    case N_HFIELD:
+        if (n->hfield->nrm) {
+            /* smooth: the vertex normals depend on the transform (rt_hfield's nm), so each
+               use of the field has its own */
+            rt_hfield *hf = (rt_hfield *)pv_keep(P, sizeof *hf);
+            double *nm = (double *)pv_keep(P, 9 * sizeof *nm);
+            pv_mat inv;
+            int i, j;
+            *hf = *n->hfield;
+            hf->nrm = (float *)pv_keep(P, (size_t)hf->w * hf->h * 3 * sizeof *hf->nrm);
+            if (!pv_invert(inv, m)) pv_fail(P, &n->pos, "the height_field's transform is singular");
+            for (i = 0; i < 3; i++)
+                for (j = 0; j < 3; j++) nm[3 * i + j] = inv[j][i];
+            hf->nm = nm;
+            r = rt_shape_hfield(s, hf);
+        } else r = rt_shape_hfield(s, n->hfield);
+        break;
     default: return 0;
     }
     if (r == RT_OK) return 1;
@@ -244,7 +261,7 @@ rt_shape *pv_shape_of(pv_parser *P, const pv_node *n, pv_mat m)
     rt_real t[12];
     int i, j;
     if (!pv_is_shape(n)) pv_fail(P, &n->pos, "internal: not a shape");
-    if (!pv_shape_local(P, n, &pair[1])) {
+    if (!pv_shape_local(P, n, m, &pair[1])) {
         pair[0].type = RT_SHAPE_NONE;  /* empty: no hits, never inside */
         return &pair[0];
     }
