@@ -1148,40 +1148,63 @@ static void rt__sh_blob(const rt_shape *s, rt__sv o, rt__sv d, double tmin, doub
    never flat in h) and g is computed from the ratio min / max <= 1, which neither overflows
    nor underflows for exponents near 0 or large. Along a ray, the box's stretch is cut where
    the ray crosses the planes x = 0, y = 0, z = 0, x = +-y, x = +-z and y = +-z (as POV-Ray
-   does): inside one such wedge h is smooth. A piece whose ends differ in sign holds a root
-   (found by regula falsi with bisection, to full precision); one whose ends are both outside
-   holds two where h dips below 1 between them: its minimum is found where the slope along
-   the ray changes sign, and is tested. */
-static double rt__se_g(double a, double b, double p)
+   does): inside one such piece h is smooth, the signs of x, y, z are fixed and |x|, |y|, |z|
+   are linear in t. Two facts then settle every piece:
+   - h grows with each of |x|, |y|, |z|, so over a stretch of the ray it lies between h at the
+     least and h at the greatest magnitudes, which are those at the stretch's ends: a cheap,
+     rigorous bound. Where all three magnitudes move the same way h is monotone: one root at
+     most, where the ends differ in sign.
+   - g is convex for p >= 1 (a norm) and concave for p <= 1 (the reverse Minkowski inequality),
+     and nondecreasing, so h is convex along the ray when 2/e and 2/n are both >= 1 (at most
+     one dip below 1 between two outside ends) and concave when both are <= 1 (at most one
+     bump above 1 between two inside ends). The extremum is found where the slope changes
+     sign, and the bound on the shrinking bracket stops the search as soon as it cannot reach 1.
+   The mixed shapes (one exponent below 1, the other above: pinched in one direction and round
+   in the other) have neither shape along the ray, and a piece can hold several dips on a
+   needle-thin cusp: the piece is halved RT__SE_DEPTH times where the bound does not exclude
+   the level 1, and each leaf is then treated as above. */
+#define RT__SE_DEPTH 12
+
+/* g for magnitudes a, b >= 0, ip = 1 / p; p = 1 and p = 2 (e or n = 2 or 1) exactly */
+static double rt__se_g(double a, double b, double p, double ip)
 {
-    double m = a > b ? a : b, k = a > b ? b : a;
-    if (!(m > 0)) return 0;
-    return m * pow(1 + pow(k / m, p), 1 / p);
+    double m = a > b ? a : b, k = a > b ? b : a, r;
+    if (!(k > 0)) return m;
+    r = k / m;
+    if (p == 2) return m * sqrt(1 + r * r);
+    if (p == 1) return m + k;
+    return m * exp2(ip * log2(1 + exp2(p * log2(r))));
 }
 
-static double rt__se_h(const rt_shape *s, rt__sv p)
+static double rt__se_ha(const rt_shape *s, double ax, double ay, double az)
 {
-    return rt__se_g(rt__se_g(fabs(p.x), fabs(p.y), s->q[0]), fabs(p.z), s->q[1]);
+    return rt__se_g(rt__se_g(ax, ay, s->q[0], s->q[2]), az, s->q[1], s->q[3]);
 }
+
+static double rt__se_h(const rt_shape *s, rt__sv p) { return rt__se_ha(s, fabs(p.x), fabs(p.y), fabs(p.z)); }
 
 /* (ratio)^(ex) for 0 <= ratio <= 1, kept finite where ratio is 0 and ex < 0 (a cusp) */
 static double rt__se_pw(double ratio, double ex)
 {
-    if (ratio > 0) return pow(ratio, ex);
+    if (ratio > 0) return ex == 0 ? 1 : ex == 1 ? ratio : exp2(ex * log2(ratio));
     return ex > 0 ? 0 : ex == 0 ? 1 : 1e150;
 }
 
-/* grad h: dg/da = (a / g)^(p - 1) */
-static rt__sv rt__se_grad(const rt_shape *s, rt__sv p)
+/* h's gradient in the magnitudes (dg/da = (a / g)^(p - 1)), and h in *hp */
+static rt__sv rt__se_grada(const rt_shape *s, double ax, double ay, double az, double *hp)
 {
-    double ax = fabs(p.x), ay = fabs(p.y), az = fabs(p.z), pe = s->q[0], pn = s->q[1];
-    double r = rt__se_g(ax, ay, pe), h = rt__se_g(r, az, pn), dr, gx, gy, gz;
+    double pe = s->q[0], pn = s->q[1], r = rt__se_g(ax, ay, pe, s->q[2]), h = rt__se_g(r, az, pn, s->q[3]), dr;
+    *hp = h;
     if (!(h > 0)) return rt__sv_mk(0, 0, 0);
     dr = rt__se_pw(r / h, pn - 1);
-    gx = r > 0 ? dr * rt__se_pw(ax / r, pe - 1) : 0;
-    gy = r > 0 ? dr * rt__se_pw(ay / r, pe - 1) : 0;
-    gz = rt__se_pw(az / h, pn - 1);
-    return rt__sv_mk(p.x < 0 ? -gx : gx, p.y < 0 ? -gy : gy, p.z < 0 ? -gz : gz);
+    return rt__sv_mk(r > 0 ? dr * rt__se_pw(ax / r, pe - 1) : 0, r > 0 ? dr * rt__se_pw(ay / r, pe - 1) : 0,
+                     rt__se_pw(az / h, pn - 1));
+}
+
+static rt__sv rt__se_grad(const rt_shape *s, rt__sv p, double *hp)
+{
+    rt__sv g = rt__se_grada(s, fabs(p.x), fabs(p.y), fabs(p.z), hp);
+    return rt__sv_mk(p.x < 0 ? -g.x : g.x, p.y < 0 ? -g.y : g.y, p.z < 0 ? -g.z : g.z);
 }
 
 RTDEF rt_result rt_shape_superellipsoid(rt_shape *s, double e, double n)
@@ -1189,15 +1212,43 @@ RTDEF rt_result rt_shape_superellipsoid(rt_shape *s, double e, double n)
     if (!s) return RT_ERROR_INVALID_ARGUMENT;
     memset(s, 0, sizeof *s);
     if (!rt__sh_finite(e) || !rt__sh_finite(n) || !(e > 0) || !(n > 0)) return rt__sh_fail(s);
-    s->q[0] = 2 / e; s->q[1] = 2 / n;
-    if (!rt__sh_finite(s->q[0]) || !rt__sh_finite(s->q[1])) return rt__sh_fail(s);
+    s->q[0] = 2 / e; s->q[1] = 2 / n; s->q[2] = e / 2; s->q[3] = n / 2;
+    if (!rt__sh_finite(s->q[0]) || !rt__sh_finite(s->q[1]) || !(s->q[2] > 0) || !(s->q[3] > 0)) return rt__sh_fail(s);
     s->type = RT_SHAPE_SUPERELLIPSOID;
     return RT_OK;
 }
 
+typedef struct rt__se_ray {
+    const rt_shape *s;
+    rt__sv o, d;
+    rt__shits *l;
+    int kind;                      /* 1: h convex along rays, -1: concave, 0: neither */
+    rt__sv rate;                   /* the piece's d(|x|, |y|, |z|) / dt */
+} rt__se_ray;
+
+static rt__sv rt__se_at(const rt__se_ray *r, double t) { return rt__sv_add(r->o, rt__sv_mul(r->d, t)); }
+static double rt__se_f(const rt__se_ray *r, double t) { return rt__se_h(r->s, rt__se_at(r, t)) - 1; }
+
+/* the slope of h along the ray, from the piece's signs: at a piece's end on a plane x = 0 the
+   sign of x is rounding, and with an exponent below 1 the gradient there is huge */
+static double rt__se_slope(const rt__se_ray *r, double t, double *h)
+{
+    rt__sv p = rt__se_at(r, t);
+    return rt__sv_dot(rt__se_grada(r->s, fabs(p.x), fabs(p.y), fabs(p.z), h), r->rate);
+}
+
+/* the least and greatest h over [a, b] inside one piece */
+static void rt__se_bounds(const rt__se_ray *r, double a, double b, double *lo, double *hi)
+{
+    rt__sv pa = rt__se_at(r, a), pb = rt__se_at(r, b);
+    double xa = fabs(pa.x), xb = fabs(pb.x), ya = fabs(pa.y), yb = fabs(pb.y), za = fabs(pa.z), zb = fabs(pb.z);
+    *lo = rt__se_ha(r->s, xa < xb ? xa : xb, ya < yb ? ya : yb, za < zb ? za : zb);
+    *hi = rt__se_ha(r->s, xa > xb ? xa : xb, ya > yb ? ya : yb, za > zb ? za : zb);
+}
+
 /* The root of h(o + t d) - 1 in (a, b], fa and fb (the function at a and b) of opposite signs
    or fb = 0; *w the last bracket's width in t. */
-static double rt__se_root(const rt_shape *s, rt__sv o, rt__sv d, double a, double b, double fa, double fb, double *w)
+static double rt__se_root(const rt__se_ray *r, double a, double b, double fa, double fb, double *w)
 {
     int it, side = 0;
     if (fb == 0) { *w = 0; return b; }
@@ -1205,7 +1256,7 @@ static double rt__se_root(const rt_shape *s, rt__sv o, rt__sv d, double a, doubl
         double x = (it & 7) == 7 ? 0.5 * (a + b) : (a * fb - b * fa) / (fb - fa), fx;
         if (!(x > a && x < b)) x = 0.5 * (a + b);
         if (!(x > a && x < b)) break;
-        fx = rt__se_h(s, rt__sv_add(o, rt__sv_mul(d, x))) - 1;
+        fx = rt__se_f(r, x);
         if (fx == 0) { *w = 0; return x; }
         if ((fx < 0) == (fa < 0)) {
             a = x; fa = fx;
@@ -1221,14 +1272,61 @@ static double rt__se_root(const rt_shape *s, rt__sv o, rt__sv d, double a, doubl
     return 0.5 * (a + b);
 }
 
-static void rt__se_push(const rt_shape *s, rt__sv o, rt__sv d, double t, double w, rt__shits *l)
+static void rt__se_push(const rt__se_ray *r, double a, double b, double fa, double fb)
 {
-    rt__sv p = rt__sv_add(o, rt__sv_mul(d, t)), g = rt__se_grad(s, p);
-    double m = rt__sv_max(g);
+    double w, t = rt__se_root(r, a, b, fa, fb, &w), h, m;
+    rt__sv p = rt__se_at(r, t), g = rt__se_grad(r->s, p, &h), o = r->o, d = r->d;
+    m = rt__sv_max(g);
     if (!(m > 0) || !rt__sh_finite(m)) return;
     g = rt__sv_mul(g, 1 / m);
-    rt__sh_push(l, t, p, g, rt__sh_gamma(64) * (1 + rt__sv_max(o) + fabs(t) * rt__sv_max(d)) + w * rt__sv_max(d),
+    rt__sh_push(r->l, t, p, g, rt__sh_gamma(64) * (1 + rt__sv_max(o) + fabs(t) * rt__sv_max(d)) + w * rt__sv_max(d),
                 rt__sv_dot(g, d) < 0, 0);
+}
+
+/* A dip below 1 between two outside ends (sg = 1) or a bump above 1 between two inside ends
+   (sg = -1) of [a, b], where the slope of sg h goes from falling to rising once: its two roots. */
+static void rt__se_extremum(const rt__se_ray *r, double a, double b, double fa, double fb, int sg)
+{
+    double lo = a, hi = b, bl, bh, m, fm;
+    int it;
+    rt__se_bounds(r, a, b, &bl, &bh);
+    if (sg > 0 ? bl > 1 : bh < 1) return;
+    if (!(sg * rt__se_slope(r, a, &fm) < 0) || !(sg * rt__se_slope(r, b, &fm) > 0)) return;
+    for (it = 0; it < 60 && hi - lo > 1e-12 * (hi - a + fabs(a)); it++) {
+        double sl;
+        m = 0.5 * (lo + hi);
+        sl = rt__se_slope(r, m, &fm);
+        fm -= 1;
+        if (sg * fm < 0) {
+            rt__se_push(r, a, m, fa, fm);
+            rt__se_push(r, m, b, fm, fb);
+            return;
+        }
+        if (sg * sl < 0) lo = m; else hi = m;
+        rt__se_bounds(r, lo, hi, &bl, &bh);
+        if (sg > 0 ? bl > 1 : bh < 1) return;
+    }
+}
+
+static void rt__se_piece(const rt__se_ray *r, double a, double b, double fa, double fb, int depth)
+{
+    int change = fa != 0 && (fb == 0 || (fa < 0) != (fb < 0));
+    if (r->kind == 0 && depth > 0) {
+        double m = 0.5 * (a + b), lo, hi, fm;
+        if (!change) {
+            rt__se_bounds(r, a, b, &lo, &hi);
+            if (lo > 1 || hi < 1) return;
+        }
+        if (m > a && m < b) {
+            fm = rt__se_f(r, m);
+            rt__se_piece(r, a, m, fa, fm, depth - 1);
+            rt__se_piece(r, m, b, fm, fb, depth - 1);
+            return;
+        }
+    }
+    if (change) rt__se_push(r, a, b, fa, fb);
+    else if (fa > 0 && fb > 0 && r->kind >= 0) rt__se_extremum(r, a, b, fa, fb, 1);
+    else if (fa < 0 && fb < 0 && r->kind <= 0) rt__se_extremum(r, a, b, fa, fb, -1);
 }
 
 static void rt__sh_superellipsoid(const rt_shape *s, rt__sv o, rt__sv d, double tmin, double tmax, rt__shits *l)
@@ -1238,6 +1336,7 @@ static void rt__sh_superellipsoid(const rt_shape *s, rt__sv o, rt__sv d, double 
     const double W = 1 + 1e-7;         /* outside the box h > 1: its ends are outside */
     double t0 = tmin, t1 = tmax, cuts[11], fc[11];
     int k, nc = 0;
+    rt__se_ray r;
     for (k = 0; k < 3; k++) {
         double ok = rt__sv_c(o, k), dk = rt__sv_c(d, k), a, b;
         if (dk == 0) {
@@ -1250,6 +1349,8 @@ static void rt__sh_superellipsoid(const rt_shape *s, rt__sv o, rt__sv d, double 
         if (b < t1) t1 = b;
     }
     if (!(t0 < t1)) return;
+    r.s = s; r.o = o; r.d = d; r.l = l;
+    r.kind = s->q[0] >= 1 && s->q[1] >= 1 ? 1 : s->q[0] <= 1 && s->q[1] <= 1 ? -1 : 0;
     cuts[nc++] = t0;
     for (k = 0; k < 9; k++) {
         double lo = planes[k][0] * o.x + planes[k][1] * o.y + planes[k][2] * o.z;
@@ -1260,31 +1361,21 @@ static void rt__sh_superellipsoid(const rt_shape *s, rt__sv o, rt__sv d, double 
     }
     cuts[nc++] = t1;
     qsort(cuts, (size_t)nc, sizeof *cuts, rt__sh_dcmp);
-    for (k = 0; k < nc; k++) fc[k] = rt__se_h(s, rt__sv_add(o, rt__sv_mul(d, cuts[k]))) - 1;
+    for (k = 0; k < nc; k++) fc[k] = rt__se_f(&r, cuts[k]);
     for (k = 0; k + 1 < nc; k++) {
-        double a = cuts[k], b = cuts[k + 1], fa = fc[k], fb = fc[k + 1], w;
+        double a = cuts[k], b = cuts[k + 1], fa = fc[k], fb = fc[k + 1];
+        rt__sv pm;
+        int up, down;
         if (!(b > a)) continue;
-        if (fa != 0 && (fb == 0 || (fa < 0) != (fb < 0))) {
-            double t = rt__se_root(s, o, d, a, b, fa, fb, &w);
-            rt__se_push(s, o, d, t, w, l);
-        } else if (fa > 0 && fb > 0) {
-            /* a dip between two outside ends: the slope goes from falling to rising */
-            double lo = a, hi = b, m, fm, t;
-            int it;
-            if (!(rt__sv_dot(rt__se_grad(s, rt__sv_add(o, rt__sv_mul(d, a))), d) < 0)) continue;
-            if (!(rt__sv_dot(rt__se_grad(s, rt__sv_add(o, rt__sv_mul(d, b))), d) > 0)) continue;
-            for (it = 0; it < 60 && hi - lo > 1e-12 * (hi - a + fabs(a)); it++) {
-                m = 0.5 * (lo + hi);
-                if (rt__sv_dot(rt__se_grad(s, rt__sv_add(o, rt__sv_mul(d, m))), d) < 0) lo = m; else hi = m;
-            }
-            m = 0.5 * (lo + hi);
-            fm = rt__se_h(s, rt__sv_add(o, rt__sv_mul(d, m))) - 1;
-            if (!(fm < 0)) continue;
-            t = rt__se_root(s, o, d, a, m, fa, fm, &w);
-            rt__se_push(s, o, d, t, w, l);
-            t = rt__se_root(s, o, d, m, b, fm, fb, &w);
-            rt__se_push(s, o, d, t, w, l);
-        }
+        pm = rt__se_at(&r, 0.5 * (a + b));
+        /* which way |x|, |y|, |z| move: all one way, h is monotone on the piece */
+        up = pm.x * d.x >= 0 && pm.y * d.y >= 0 && pm.z * d.z >= 0;
+        down = pm.x * d.x <= 0 && pm.y * d.y <= 0 && pm.z * d.z <= 0;
+        r.rate = rt__sv_mk(pm.x < 0 ? -d.x : d.x, pm.y < 0 ? -d.y : d.y, pm.z < 0 ? -d.z : d.z);
+        if (up || down) {
+            if (fa != 0 && (fb == 0 || (fa < 0) != (fb < 0))) rt__se_push(&r, a, b, fa, fb);
+        } else
+            rt__se_piece(&r, a, b, fa, fb, RT__SE_DEPTH);
     }
 }
 

@@ -139,13 +139,50 @@ static rt_ray random_ray(double spread)
     return r;
 }
 
+/* a ray from the sphere of radius 6 to a point near one of the axes */
+static rt_ray axis_ray(void)
+{
+    rt_ray r = random_ray(0.01);
+    double tgt[3], l;
+    int k = (int)(rnd() * 3) % 3;
+    tgt[0] = rnd_in(-0.01, 0.01); tgt[1] = rnd_in(-0.01, 0.01); tgt[2] = rnd_in(-0.01, 0.01);
+    tgt[k] = rnd_in(-0.9, 0.9);
+    r.dir = rt_vec((rt_real)(tgt[0] - r.org.x), (rt_real)(tgt[1] - r.org.y), (rt_real)(tgt[2] - r.org.z));
+    l = sqrt((double)r.dir.x * r.dir.x + (double)r.dir.y * r.dir.y + (double)r.dir.z * r.dir.z) / 2;
+    r.dir = rt_vec((rt_real)(r.dir.x / l), (rt_real)(r.dir.y / l), (rt_real)(r.dir.z / l));
+    return r;
+}
+
+/* the surface within tol of p, witnessed by a sign change of the reference between p and a
+   point a step tol along an axis or on a plane x = 0, y = 0 or z = 0 nearer than tol: on a
+   cusp (such a plane, with 2/e or 2/n below 1) the reference's slope is unbounded and its
+   difference quotient says nothing about the distance */
+static int sign_change_near(double e, double n, const double p[3], double tol)
+{
+    double f = se_f(e, n, p), q[3];
+    int j, k;
+    if (f == 0) return 1;
+    for (j = 0; j < 3; j++)
+        for (k = -1; k <= 1; k++) {
+            memcpy(q, p, sizeof q);
+            if (k == 0) {
+                if (!(fabs(p[j]) < tol)) continue;
+                q[j] = 0;
+            } else
+                q[j] += k * tol;
+            if ((se_f(e, n, q) < 0) != (f < 0)) return 1;
+        }
+    return 0;
+}
+
 /* ---- 1, 2: superellipsoid ---- */
 static void test_superellipsoid_rays(void)
 {
-    /* convex and mildly pinched; the strongly pinched (e or n well above 2) have needle-thin
-       cusps where one piece can hold more than one dip, which the search does not split */
+    /* convex, mildly and strongly pinched (e or n well above 2: needle-thin cusps along the
+       axes and planes, where one piece of the ray can hold several dips); rays at those are
+       aimed near the axes (through the needles) one in two */
     static const double en[][2] = { { 1, 1 }, { 0.3, 0.6 }, { 0.1, 0.1 }, { 2, 0.5 }, { 0.5, 2 }, { 2.5, 2.5 },
-                                    { 0.02, 0.03 }, { 0.01, 1 }, { 2, 2 } };
+                                    { 0.02, 0.03 }, { 0.01, 1 }, { 2, 2 }, { 3, 0.4 }, { 5, 5 }, { 8, 0.2 } };
     size_t c;
     int rays = quick() ? 100 : 1000;
     for (c = 0; c < sizeof en / sizeof *en; c++) {
@@ -155,7 +192,7 @@ static void test_superellipsoid_rays(void)
         check_case("superellipsoid <%g, %g>", e, n);
         if (!CHECK(rt_shape_superellipsoid(&s, e, n) == RT_OK)) continue;
         for (i = 0; i < rays; i++) {
-            rt_ray r = random_ray(1.2);
+            rt_ray r = (e > 2.5 || n > 2.5) && (i & 1) ? axis_ray() : random_ray(1.2);
             rt_user_hit h[64];
             int k, nh = check_ray(&s, &r, h, &bad);
             hits += nh;
@@ -172,7 +209,7 @@ static void test_superellipsoid_rays(void)
                 }
                 gl = sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
                 if (!(gl > 0) || !isfinite(gl)) continue;
-                if (!(fabs(se_f(e, n, p)) / gl < SURF_TOL * 10)) off++;
+                if (!(fabs(se_f(e, n, p)) / gl < SURF_TOL * 10) && !sign_change_near(e, n, p, SURF_TOL * 10)) off++;
                 /* the normal, where the surface is smooth enough for a difference quotient */
                 if (fabs(p[0]) > 0.02 && fabs(p[1]) > 0.02 && fabs(p[2]) > 0.02 && gl < 1e3 && e >= 0.3 && n >= 0.3 && e <= 3 && n <= 3) {
                     dot = (g[0] * h[k].n.x + g[1] * h[k].n.y + g[2] * h[k].n.z) / gl;
