@@ -1308,14 +1308,30 @@ static void rt__se_extremum(const rt__se_ray *r, double a, double b, double fa, 
     }
 }
 
+/* the slope of the inner r = g(|x|, |y|, 2/e) along the ray */
+static double rt__se_rslope(const rt__se_ray *r, double t)
+{
+    rt__sv p = rt__se_at(r, t);
+    double ax = fabs(p.x), ay = fabs(p.y), pe = r->s->q[0], g = rt__se_g(ax, ay, pe, r->s->q[2]);
+    if (!(g > 0)) return 0;
+    return r->rate.x * rt__se_pw(ax / g, pe - 1) + r->rate.y * rt__se_pw(ay / g, pe - 1);
+}
+
 static void rt__se_piece(const rt__se_ray *r, double a, double b, double fa, double fb, int depth)
 {
     int change = fa != 0 && (fb == 0 || (fa < 0) != (fb < 0));
     if (r->kind == 0 && depth > 0) {
-        double m = 0.5 * (a + b), lo, hi, fm;
+        double m = 0.5 * (a + b), lo, hi, fm, sa, sb;
         if (!change) {
             rt__se_bounds(r, a, b, &lo, &hi);
             if (lo > 1 || hi < 1) return;
+        }
+        /* r is convex or concave along the ray, so its slope lies between those at the ends:
+           where both have the sign of |z|'s rate, h = g(r, |z|, 2/n) is monotone on [a, b] */
+        sa = rt__se_rslope(r, a); sb = rt__se_rslope(r, b);
+        if ((sa >= 0 && sb >= 0 && r->rate.z >= 0) || (sa <= 0 && sb <= 0 && r->rate.z <= 0)) {
+            if (change) rt__se_push(r, a, b, fa, fb);
+            return;
         }
         if (m > a && m < b) {
             fm = rt__se_f(r, m);
