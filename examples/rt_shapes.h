@@ -1317,26 +1317,27 @@ static double rt__se_rslope(const rt__se_ray *r, double t)
     return r->rate.x * rt__se_pw(ax / g, pe - 1) + r->rate.y * rt__se_pw(ay / g, pe - 1);
 }
 
-static void rt__se_piece(const rt__se_ray *r, double a, double b, double fa, double fb, int depth)
+/* [a, b] with h - 1 = fa, fb at its ends; sa, sb: r's slope there (mixed shapes only) */
+static void rt__se_piece(const rt__se_ray *r, double a, double b, double fa, double fb, double sa, double sb, int depth)
 {
     int change = fa != 0 && (fb == 0 || (fa < 0) != (fb < 0));
     if (r->kind == 0 && depth > 0) {
-        double m = 0.5 * (a + b), lo, hi, fm, sa, sb;
-        if (!change) {
-            rt__se_bounds(r, a, b, &lo, &hi);
-            if (lo > 1 || hi < 1) return;
-        }
+        double m = 0.5 * (a + b), lo, hi, fm, sm;
         /* r is convex or concave along the ray, so its slope lies between those at the ends:
            where both have the sign of |z|'s rate, h = g(r, |z|, 2/n) is monotone on [a, b] */
-        sa = rt__se_rslope(r, a); sb = rt__se_rslope(r, b);
         if ((sa >= 0 && sb >= 0 && r->rate.z >= 0) || (sa <= 0 && sb <= 0 && r->rate.z <= 0)) {
             if (change) rt__se_push(r, a, b, fa, fb);
             return;
         }
+        if (!change) {
+            rt__se_bounds(r, a, b, &lo, &hi);
+            if (lo > 1 || hi < 1) return;
+        }
         if (m > a && m < b) {
             fm = rt__se_f(r, m);
-            rt__se_piece(r, a, m, fa, fm, depth - 1);
-            rt__se_piece(r, m, b, fm, fb, depth - 1);
+            sm = rt__se_rslope(r, m);
+            rt__se_piece(r, a, m, fa, fm, sa, sm, depth - 1);
+            rt__se_piece(r, m, b, fm, fb, sm, sb, depth - 1);
             return;
         }
     }
@@ -1391,7 +1392,8 @@ static void rt__sh_superellipsoid(const rt_shape *s, rt__sv o, rt__sv d, double 
         if (up || down) {
             if (fa != 0 && (fb == 0 || (fa < 0) != (fb < 0))) rt__se_push(&r, a, b, fa, fb);
         } else
-            rt__se_piece(&r, a, b, fa, fb, RT__SE_DEPTH);
+            rt__se_piece(&r, a, b, fa, fb, r.kind == 0 ? rt__se_rslope(&r, a) : 0, r.kind == 0 ? rt__se_rslope(&r, b) : 0,
+                         RT__SE_DEPTH);
     }
 }
 
