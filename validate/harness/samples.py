@@ -87,10 +87,14 @@ TIMING_KEYS = ("wall_s", "trace_s", "trace_cpu_s", "parse_s", "ladder_times_s")
 LIBRARY = "/usr/share/povray-3.7/include"
 
 RT_ERROR = re.compile(r"^rt: (?P<loc>[^:\n]+:\d+:\d+): (?P<msg>.*)$", re.M)
-# "'X' is not supported by rt", or an identifier whose declaration was deferred: "'Y' cannot be
-# used: its declaration at F uses 'X', which is not supported by rt" (the last of a chain)
-RT_FEATURE = re.compile(r"^'(?P<f>[^']+)' is not supported by rt|(?P<d>#\w+) is not supported by rt$"
-                        r"|uses '(?P<u>[^']+)', which is not supported by rt$")
+# The unsupported construct: the first quoted name in what is not supported ("'X' is not
+# supported by rt", "'mandel' as a normal is not supported by rt"), of an identifier whose
+# declaration was deferred in what it uses ("'Y' cannot be used: its declaration at F uses
+# 'X', which is not supported by rt", the last of a chain), or a bare directive ("#macro").
+RT_FEATURE = [re.compile(r"uses (?P<w>.*?), which is not supported by rt"),
+              re.compile(r"(?P<d>#\w+) is not supported by rt$"),
+              re.compile(r"^(?P<w>.*?) is not supported by rt")]
+RT_QUOTED = re.compile(r"(?<![A-Za-z])'([^']+)'")     # not an apostrophe ("a fog's")
 # what --approximate left out: "rt: F:L:C: warning: approximation: 'media' (participating
 # media, beyond a Whitted tracer) left out"
 RT_APPROX = re.compile(r"^rt: (?:.*?: )?warning: approximation: (?P<what>.+?) \((?P<why>[^()]*), "
@@ -273,8 +277,13 @@ def rt_message(r):
     for m in RT_ERROR.finditer(r.get("stderr", "")):
         if m.group("msg").startswith("warning:"):
             continue
-        f = RT_FEATURE.search(m.group("msg"))
-        return m.group("loc"), m.group("msg"), (f.group("f") or f.group("d") or f.group("u")) if f else None
+        f = next((x for x in (rx.search(m.group("msg")) for rx in RT_FEATURE) if x), None)
+        if not f:
+            return m.group("loc"), m.group("msg"), None
+        if "d" in f.groupdict():
+            return m.group("loc"), m.group("msg"), f.group("d")
+        q = RT_QUOTED.search(f.group("w"))
+        return m.group("loc"), m.group("msg"), q.group(1) if q else None
     return None, None, None
 
 
