@@ -301,9 +301,10 @@ static void test_errors(void)
     CHECK_ERR("light_source { 0, 1 projected_through { sphere { 0, 1 } } }", "t.pov:1:21: 'projected_through' is not supported by rt");
     CHECK_ERR("light_source { 0, 1 cylinder falloff 0 }", "t.pov:1:1: a cylinder light needs a falloff above 0 (have 0)");
     CHECK_ERR("fog { distance 1 turbulence 1 octaves }", "t.pov:1:39: expected a numeric expression, found '}'");
-    CHECK_ERR("plane { y, 0 pigment { bozo warp { repeat x } } }", "t.pov:1:36: warp { repeat } is not supported by rt (only warp { turbulence })");
-    CHECK_ERR("plane { y, 0 pigment { bozo warp { } } }", "t.pov:1:29: a warp needs a kind (rt reads warp { turbulence ... })");
-    CHECK_ERR("plane { y, 0 normal { bumps warp { turbulence 1 } } }", "t.pov:1:29: a warp in a normal is not supported by rt");
+    CHECK_ERR("plane { y, 0 pigment { bozo warp { black_hole 0, 1 } } }", "t.pov:1:36: warp { black_hole } is not supported by rt (warp { turbulence } and warp { repeat } are)");
+    CHECK_ERR("plane { y, 0 pigment { bozo warp { } } }", "t.pov:1:29: a warp needs a kind (rt reads warp { turbulence ... } and warp { repeat ... })");
+    CHECK_ERR("plane { y, 0 pigment { bozo warp { repeat x + y } } }", "t.pov:1:36: a repeat warp's vector needs exactly one nonzero component (have <1, 1, 0>)");
+    CHECK_ERR("plane { y, 0 pigment { bozo warp { repeat x turbulence 1 } } }", "t.pov:1:45: expected offset, flip or '}' in the repeat warp, found 'turbulence'");
     CHECK_ERR("plane { y, 0 normal { mandel 20 } }", "t.pov:1:23: 'mandel' as a normal is not supported by rt");
     CHECK_ERR("plane { y, 0 normal { magnet 1 julia <0, 1> 20 } }", "t.pov:1:23: 'magnet' as a normal is not supported by rt");
     CHECK_ERR("plane { y, 0 pigment { magnet 3 mandel 20 } }", "t.pov:1:31: magnet's type must be 1 or 2 (have 3)");

@@ -120,6 +120,9 @@ static const struct { const char *label, *head, *scene; } cases[] = {
     {"gAMA chunk, cylindrical, once", "#version 3.7; global_settings { assumed_gamma 2.2 }",
      "sphere { <0.5, 0.5, 0>, 0.6 pigment { image_map { png \"gama.png\" map_type 2 once } translate -0.5 * y "
      "rotate x * 30 translate <0.5, 0.5, 0> } finish { F } }"},
+    {"warp { turbulence } after a rotate, warp { repeat }", "#version 3.7; global_settings { assumed_gamma 1 }",
+     "plane { z, 0 pigment { image_map { png \"rgb.png\" interpolate 2 } rotate z * 90 warp { turbulence 0.3 * x octaves 2 } "
+     "warp { repeat y * 0.5 flip y } scale 0.7 } finish { F } }"},
     {"sRGB chunk, torus", "#version 3.7; global_settings { assumed_gamma 1 }",
      "torus { 1, 0.45 pigment { image_map { png \"srgb.png\" map_type 5 interpolate 2 } } rotate x * -60 scale 0.35 "
      "translate <0.5, 0.5, 0> finish { F } }"},

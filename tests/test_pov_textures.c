@@ -14,6 +14,7 @@
      turbulence moved the point;
    - texture_map and average textures: each texture shaded in full, blended; their pigments
      where the owner's turbulence moved the point, their lighting at the hit;
+   - warps: turbulence and repeat (offset, flip) between transforms, in pigments and normals;
    at least 99.9 % of the pixels within one half-float step.
 
    build/rt must exist (make builds it first); RT_BIN names another. */
@@ -152,6 +153,16 @@ static const struct {
      "sphere { <-1, 0, 0>, 0.9 pigment { gradient x scale 0.5 warp { turbulence 0.5 } pigment_map { [0.2 Jade] [0.6 bozo scale 0.2] } } }\n"
      "sphere { <1, 0, 0>, 0.9 texture { crackle scale 0.3 warp { turbulence 0.6 } texture_map { [0.3 pigment { Jade scale 0.3 }]\n"
      "  [0.7 pigment { gradient y scale 0.2 } finish { phong 1 }] } } }\n",
+     0, 160, 120, 0},
+    /* repeat: the block's copy mirrored by flip, then moved by offset */
+    {"warp { repeat } with offset and flip, between transforms", NULL,
+     "plane { z, 1.5 pigment { gradient x color_map { [0 rgb <1, 0, 0>] [0.5 rgb <0, 1, 0>] [1 rgb <0, 0, 1>] } scale 1.3\n"
+     "  rotate z * 20 warp { repeat x * 0.7 offset <0.2, 0.3, 0> flip <1, 1, 0> } translate <0.1, -0.2, 0> } finish { ambient 1 diffuse 0 } }\n"
+     "sphere { <-1, 0, 0>, 0.8 pigment { bozo scale 0.2 warp { repeat y * 0.4 flip y } } finish { ambient 1 diffuse 0 } }\n",
+     0, 160, 120, 0},
+    {"warps in normals: turbulence (bumps), repeat (quilted)", NULL,
+     "sphere { <1, 0, 0>, 0.9 pigment { rgb 1 } normal { bumps 0.8 scale 0.2 warp { turbulence 0.5 } } }\n"
+     "sphere { <-1, 0, 0>, 0.9 pigment { rgb 1 } normal { quilted 0.6 scale 0.1 warp { repeat x * 0.3 offset y flip x } } }\n",
      0, 160, 120, 0},
     {"texture_map: transparent and reflecting entries, transforms, shadows", NULL,
      JADE

@@ -35,7 +35,9 @@ typedef struct pv_image {
     float *px;                     /* rgbft per pixel, row 0 at the top */
     int map_type, interpolate, once;
     float all_filter, all_transmit;    /* added to each pixel of a file that is not colour-mapped */
-    double inv[3][4];              /* world to the image's space */
+    double inv[3][4];              /* world to the image's space (to its last warp's frame) */
+    pv_warps warps;                /* warp { ... } */
+    const pov_noise *noise;
 } pv_image;
 
 /* What the PNG file holds, with its values normalised to 0..1 */
@@ -324,6 +326,12 @@ static rt_rgbft pv_image_program(rt_vec3 p, const struct rt_hit *hit, void *user
     double u, v, c[5];
     rt_rgbft out;
     (void)hit;
+    if (I->warps.n) {
+        pov_vec3 q;
+        q.x = x; q.y = y; q.z = z;
+        q = pv_warps_apply(&I->warps, I->noise, q);
+        x = q.x; y = q.y; z = q.z;
+    }
     if (!pv_map(I, x, y, z, &u, &v)) { out.r = out.g = out.b = 1; out.f = 0; out.t = 1; return out; }
     pv_colour_at(I, u, v, c);
     out.r = (float)c[0]; out.g = (float)c[1]; out.b = (float)c[2]; out.f = (float)c[3]; out.t = (float)c[4];
@@ -560,12 +568,13 @@ int pv_image_program_of(pv_parser *P, const pv_pigment *pg, pv_mat texw, rt_pigm
     pv_mat w, inv;
     int k, opaque = 1;
     size_t i, n = (size_t)((const pv_image *)pg->image)->w * ((const pv_image *)pg->image)->h;
-    if (pg->pat.turbulent) pv_fail(P, &pg->pos, "turbulence on an image_map is not supported by rt");
     memcpy(w, pg->m, sizeof w);
     if (texw) pv_compose(w, texw, w);
     if (!pv_invert(inv, w)) pv_fail(P, &pg->pos, "the pigment's transform is singular");
     *I = *(const pv_image *)pg->image;     /* the pixels are shared */
-    memcpy(I->inv, inv, sizeof inv);
+    if (pg->pat.turbulent) pv_fail(P, &pg->pos, "turbulence on an image_map is not supported by rt (warp { turbulence } is)");
+    pv_warps_build(P, pg, inv, I->inv, &I->warps);
+    I->noise = &pv_pattern_tables(P)->noise;
     if (I->indexed) {
         for (k = 0; k < I->npal; k++)
             if (I->pal[k][3] != 0 || I->pal[k][4] != 0) opaque = 0;

@@ -48,6 +48,8 @@ typedef struct pv_nprog {
     int facets;
     double inv[3][4];              /* world to pattern space */
     double fwd[3][3];              /* pattern to world, linear part */
+    double winv[3][4];             /* world to the frame of the last warp */
+    pv_warps warps;
     double amount, accuracy, fsize, fcoords, fmetric;
     struct pv_slope_map slope;     /* count 0: none */
     int nmap;
@@ -261,8 +263,6 @@ static int pv_normal_body(pv_parser *P, pv_normal *N, int end)
         }
         case K_color_map: case K_colour_map:
             pv_fail(P, &pos, "a color_map is not allowed in a normal");
-        case K_warp:
-            pv_unsupported(P, &pos, "a warp in a normal", "is not supported by rt");
         }
         if (pv_pigment_item(P, &N->pig)) continue;   /* pattern modifiers: pigment.c */
         pv_expected(P, "a pattern, a pattern modifier, bump_size, a transform or the end of the normal");
@@ -402,6 +402,10 @@ static void pv_perturb(const pv_nprog *q, const double pw[3], double n[3])
     P = pv_v3(q->inv[0][0] * pw[0] + q->inv[0][1] * pw[1] + q->inv[0][2] * pw[2] + q->inv[0][3],
               q->inv[1][0] * pw[0] + q->inv[1][1] * pw[1] + q->inv[1][2] * pw[2] + q->inv[1][3],
               q->inv[2][0] * pw[0] + q->inv[2][1] * pw[1] + q->inv[2][2] * pw[2] + q->inv[2][3]);
+    if (q->warps.n)
+        P = pv_warps_apply(&q->warps, no, pv_v3(q->winv[0][0] * pw[0] + q->winv[0][1] * pw[1] + q->winv[0][2] * pw[2] + q->winv[0][3],
+                                                q->winv[1][0] * pw[0] + q->winv[1][1] * pw[1] + q->winv[1][2] * pw[2] + q->winv[1][3],
+                                                q->winv[2][0] * pw[0] + q->winv[2][1] * pw[1] + q->winv[2][2] * pw[2] + q->winv[2][3]));
     if (q->nmap) { pv_perturb_map(q, P, pw, n); return; }
     for (i = 0; i < 3; i++) m[i] = q->fwd[0][i] * n[0] + q->fwd[1][i] * n[1] + q->fwd[2][i] * n[2];
     len = sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
@@ -565,6 +569,7 @@ static const pv_nprog *pv_nprog_build(pv_parser *P, const pv_normal *N, pv_mat w
     memcpy(q->inv, inv, sizeof inv);
     for (i = 0; i < 3; i++)
         for (j = 0; j < 3; j++) q->fwd[i][j] = w[i][j];
+    pv_warps_build(P, &N->pig, inv, q->winv, &q->warps);
     q->amount = N->amount;
     q->accuracy = N->accuracy;
     q->fsize = N->facets_size;

@@ -26,9 +26,7 @@ typedef struct pv_patpig {
     const float *subpos;           /* their positions, or average's weights */
     double fwd[3][4];              /* a pigment_map: pattern space to world */
     const int *ids;                /* a texture_map's materials, after this block */
-    int nwarps;                    /* warp { turbulence }: with them, inv leads to the last */
-    pov_turbulence wturb[PV_WARPS_MAX];
-    double wstep[PV_WARPS_MAX][3][4];  /* after warp k: the transforms given before it, undone */
+    pv_warps warps;                /* with them, inv leads to the frame of the last */
 } pv_patpig;
 
 static pov_vec3 pv_apply(const double m[3][4], pov_vec3 p)
@@ -45,14 +43,9 @@ static pov_vec3 pv_apply(const double m[3][4], pov_vec3 p)
 static pov_vec3 pv_to_pattern(const pv_patpig *q, rt_vec3 point)
 {
     pov_vec3 u;
-    int k;
     u.x = point.x; u.y = point.y; u.z = point.z;
     u = pv_apply(q->inv, u);
-    for (k = q->nwarps - 1; k >= 0; k--) {
-        u = pov_turbulence_warp(&q->tables->noise, u, &q->wturb[k]);
-        u = pv_apply(q->wstep[k], u);
-    }
-    return u;
+    return pv_warps_apply(&q->warps, &q->tables->noise, u);
 }
 
 struct pv_patterns {
@@ -327,51 +320,6 @@ static void pv_fractal_value(pv_parser *P, pv_pigment *pg, int kw, const pv_pos 
     else { pg->pat.interior_type = (int)t; pg->pat.interior_factor = f; }
 }
 
-/* warp { turbulence V [octaves N] [omega F] [lambda F] }, after the transforms given so
-   far; P->tok is 'warp' */
-static void pv_parse_warp(pv_parser *P, pv_pigment *pg, const pv_pos *pos)
-{
-    struct pv_warp *W;
-    int turb = 0;
-    double v[3];
-    if (pg->nwarps >= PV_WARPS_MAX) pv_fail(P, pos, "more than %d warps in one pattern", PV_WARPS_MAX);
-    W = &pg->warps[pg->nwarps];
-    memcpy(W->before, pg->m, sizeof W->before);
-    W->turb = pov_turbulence_default();
-    pv_expect(P, '{');
-    pv_enter(P);
-    for (;;) {
-        pv_pos kp;
-        pv_next(P);
-        kp = P->tok.pos;
-        if (P->tok.type == '}') break;
-        if (P->tok.type == TK_KW && P->tok.kw >= K_UNSUPPORTED) {
-            char what[80];
-            snprintf(what, sizeof what, "warp { %s }", pv_kw_name(P->tok.kw));
-            pv_unsupported(P, &kp, what, "is not supported by rt (only warp { turbulence })");
-        }
-        if (P->tok.type != TK_KW) pv_expected(P, "turbulence, octaves, omega, lambda or '}' in the warp");
-        switch (P->tok.kw) {
-        case K_turbulence:
-            pv_vector(P, v);
-            W->turb.amount.x = v[0]; W->turb.amount.y = v[1]; W->turb.amount.z = v[2];
-            turb = 1;
-            continue;
-        case K_octaves: W->turb.octaves = (int)pv_float(P); continue;
-        case K_omega: W->turb.omega = (float)pv_float(P); continue;
-        case K_lambda: W->turb.lambda = (float)pv_float(P); continue;
-        case K_cylindrical: case K_spherical: case K_planar:
-            pv_unsupported(P, &kp, "a mapping warp", "is not supported by rt (only warp { turbulence })");
-        }
-        pv_expected(P, "turbulence, octaves, omega, lambda or '}' in the warp");
-    }
-    pv_leave(P);
-    if (!turb) pv_fail(P, pos, "a warp needs a kind (rt reads warp { turbulence ... })");
-    if (W->turb.octaves < 1) W->turb.octaves = 1;
-    if (W->turb.octaves > 10) W->turb.octaves = 10;
-    pg->nwarps++;
-}
-
 /* One pattern item of a pigment at P->tok (a pattern, a pattern modifier or a colour map);
    0 if P->tok is none of them. */
 int pv_pigment_item(pv_parser *P, pv_pigment *pg)
@@ -559,7 +507,7 @@ static rt_rgbft pv_blend_program(const pv_patpig *q, rt_vec3 point, const struct
     }
     u = pv_to_pattern(q, point);
     v = pov_pattern_value(q->tables, &q->pat, u);
-    if (q->nwarps || (q->pat.turbulent && q->pat.kind != POV_PAT_MARBLE && q->pat.kind != POV_PAT_WOOD)) {
+    if (q->warps.n || (q->pat.turbulent && q->pat.kind != POV_PAT_MARBLE && q->pat.kind != POV_PAT_WOOD)) {
         /* the pigments are evaluated where the warps and the turbulence moved the point */
         if (q->pat.turbulent && q->pat.kind != POV_PAT_MARBLE && q->pat.kind != POV_PAT_WOOD)
             u = pov_turbulence_warp(&q->tables->noise, u, &q->pat.turb);
@@ -648,30 +596,6 @@ int pv_scene_noise_generator(pv_parser *P)
     return P->noise_generator ? P->noise_generator : pv_effective_version(P) < 3.5 - 1e-9 ? 1 : 2;
 }
 
-/* The warp steps of *pg into q; inv is the inverse of its whole transform (texw * pg->m). */
-static void pv_warp_steps(pv_parser *P, const pv_pigment *pg, pv_mat inv, pv_patpig *q)
-{
-    int k, n = pg->nwarps;
-    pv_mat a, b, binv;
-    q->nwarps = n;
-    if (!n) return;
-    memcpy(b, pg->warps[n - 1].before, sizeof b);
-    pv_compose(a, b, inv);                 /* to the frame of the last warp */
-    memcpy(q->inv, a, sizeof a);
-    for (k = n - 1; k >= 0; k--) {
-        q->wturb[k] = pg->warps[k].turb;
-        memcpy(b, pg->warps[k].before, sizeof b);
-        if (!pv_invert(binv, b)) pv_fail(P, &pg->pos, "the pigment's transform is singular");
-        if (k > 0) {
-            memcpy(b, pg->warps[k - 1].before, sizeof b);
-            pv_compose(a, b, binv);
-        } else {
-            memcpy(a, binv, sizeof a);
-        }
-        memcpy(q->wstep[k], a, sizeof a);
-    }
-}
-
 /* Whether rt.h's own checker draws it: no turbulence, POV-Ray's default wave, frequency and
    phase, and a transform of scale and translate only. */
 static int pv_builtin_checker(const pv_pigment *pg, pv_mat w)
@@ -710,7 +634,6 @@ int pv_pigment_program(pv_parser *P, const pv_pigment *pg, pv_mat texw, rt_pigme
     unsigned h;
     size_t i;
     int k, opaque = 1;
-    if (pg->image && pg->nwarps) pv_unsupported(P, &pg->pos, "a warp on an image_map", "is not supported by rt");
     if (pg->image) return pv_image_program_of(P, pg, texw, out);
     if (!pg->pattern) return 0;
     memcpy(w, pg->m, sizeof w);
@@ -753,8 +676,7 @@ int pv_pigment_program(pv_parser *P, const pv_pigment *pg, pv_mat texw, rt_pigme
     if (pv_is_list_pattern(q->pat.kind)) pv_list_map(pg, &q->map);
     else if (pg->map) q->map = *pg->map;
     else pov_color_map_default(q->pat.kind, &q->map);
-    memcpy(q->inv, inv, sizeof inv);
-    pv_warp_steps(P, pg, inv, q);
+    pv_warps_build(P, pg, inv, q->inv, &q->warps);
     q->tables = S->tables;
     h = pv_hash((const char *)q, sizeof *q);
     for (i = h & (S->ntab - 1); S->tab[i]; i = (i + 1) & (S->ntab - 1))
@@ -794,7 +716,7 @@ static int pv_texmap_program(rt_vec3 *at, const struct rt_hit *hit, void *user, 
     }
     u = pv_to_pattern(q, point);
     v = pov_pattern_value(q->tables, &q->pat, u);
-    if (q->nwarps || (q->pat.turbulent && q->pat.kind != POV_PAT_MARBLE && q->pat.kind != POV_PAT_WOOD)) {
+    if (q->warps.n || (q->pat.turbulent && q->pat.kind != POV_PAT_MARBLE && q->pat.kind != POV_PAT_WOOD)) {
         if (q->pat.turbulent && q->pat.kind != POV_PAT_MARBLE && q->pat.kind != POV_PAT_WOOD)
             u = pov_turbulence_warp(&q->tables->noise, u, &q->pat.turb);
         at->x = q->fwd[0][0] * u.x + q->fwd[0][1] * u.y + q->fwd[0][2] * u.z + q->fwd[0][3];
@@ -840,8 +762,7 @@ void pv_texture_map_material(pv_parser *P, const pv_texture *T, pv_mat texw, con
         q->pat.noise_generator = pv_scene_noise_generator(P);
     if (P->number_of_waves) q->pat.number_of_waves = P->number_of_waves;
     pov_pattern_normalize(&q->pat);
-    memcpy(q->inv, inv, sizeof inv);
-    pv_warp_steps(P, pg, inv, q);
+    pv_warps_build(P, pg, inv, q->inv, &q->warps);
     memcpy(q->fwd, w, sizeof q->fwd);
     q->tables = S->tables;
     q->blend = pg->average ? 4 : 3;

@@ -58,7 +58,9 @@ enum {
     X(triangle_wave) X(waves) X(wood) X(wrinkles) PV_KEYWORDS_FRACTAL(X)
 
 /* the fractal patterns (pattern.c); warp (pigment.c) */
-#define PV_KEYWORDS_FRACTAL(X) X(exterior) X(julia) X(magnet) X(mandel) X(warp)
+#define PV_KEYWORDS_FRACTAL(X) X(exterior) X(julia) X(magnet) X(mandel) X(warp) PV_KEYWORDS_WARP(X)
+/* the warps (warp.c) */
+#define PV_KEYWORDS_WARP(X) X(flip) X(repeat)
 #define PV_WARPS_MAX 4
 
 /* the directive language: arrays, strings, random numbers */
@@ -185,6 +187,17 @@ typedef struct pv_src {
 typedef struct pv_val { int n; double v[5]; } pv_val;
 typedef double pv_mat[3][4];       /* p' = m[.][0..2] . p + m[.][3] */
 
+/* warp { ... } (warp.c), zeroed before it is filled: compared as bytes */
+typedef enum { PV_WARP_TURBULENCE = 1, PV_WARP_REPEAT } pv_warp_kind;
+typedef struct pv_warp_def {
+    int kind;
+    pov_turbulence turb;           /* turbulence */
+    int axis;                      /* repeat: the axis of the one nonzero component, */
+    double width;                  /*   its value, the block's width */
+    double offset[3];              /* repeat: the translation per block */
+    int flip[3];                   /* repeat: mirrored in every other block along these axes */
+} pv_warp_def;
+
 typedef struct pv_pigment {
     int checker;
     double c[2][5];                /* rgbft; solid: c[0] */
@@ -198,12 +211,20 @@ typedef struct pv_pigment {
     void *image;                   /* image.c: an image_map, or NULL */
     const struct pv_pigmap *pmap;  /* pigment_map (pigment.c): the pigments blended by the pattern */
     int average;                   /* average: pmap's pigments, weighted, without a pattern */
-    int nwarps;                    /* warp { turbulence } blocks (pigment.c), in the order given */
+    int nwarps;                    /* warp { ... } blocks (warp.c), in the order given */
     struct pv_warp {
         pv_mat before;             /* m when the warp was read: the transforms it follows */
-        pov_turbulence turb;
+        pv_warp_def def;
     } warps[PV_WARPS_MAX];
 } pv_pigment;
+
+/* A pattern's warps at render time (warp.c): a point in the frame of the last warp goes
+   through warp k, then step[k] (the transforms given before warp k, undone), k = n-1 .. 0 */
+typedef struct pv_warps {
+    int n;
+    pv_warp_def def[PV_WARPS_MAX];
+    double step[PV_WARPS_MAX][3][4];
+} pv_warps;
 
 /* normal { ... } (normal.c): a pattern (in pig) perturbing the shading normal */
 struct pv_normal_map;
@@ -525,6 +546,12 @@ int pv_pigment_item(pv_parser *P, pv_pigment *pg);
 void pv_parse_color_map(pv_parser *P, pov_color_map *map);
 int pv_global_pattern_setting(pv_parser *P);
 int pv_pigment_program(pv_parser *P, const pv_pigment *pg, pv_mat texw, rt_pigment *out);
+/* warp.c: warp { ... } after the transforms given so far (P->tok is 'warp'); the warps of *pg
+   into *out, with first, the world to the last warp's frame (inv, world to pattern space, if
+   there are none); a point in that frame through them */
+void pv_parse_warp(pv_parser *P, pv_pigment *pg, const pv_pos *pos);
+void pv_warps_build(pv_parser *P, const pv_pigment *pg, pv_mat inv, double first[3][4], pv_warps *out);
+pov_vec3 pv_warps_apply(const pv_warps *w, const pov_noise *no, pov_vec3 u);
 void pv_rt_pigment(pv_parser *P, const pv_pigment *pg, pv_mat texw, rt_pigment *out);
 void pv_texture_map_material(pv_parser *P, const pv_texture *T, pv_mat texw, const int *ids, rt_material *m);
 void pv_pigment_body(pv_parser *P, pv_pigment *pg, int closer);
