@@ -121,6 +121,8 @@ cflags_gcc-nosimd = -std=c99 $(WARN) -O2 -DRT_NO_SIMD
 T_BINS    := $(foreach c,$(CONFIGS),$(TESTS:%=$(BUILD)/tests/$(c)/%))
 T_RESULTS := $(T_BINS:=.rc)
 CO_RESULT := $(BUILD)/compile_out/rc
+CO_CASES  := $(shell sh tests/compile_out.sh --list)
+CO_CASE_RESULTS := $(CO_CASES:%=$(BUILD)/compile_out/%.rc)
 # the metrics' reference test and the validation run at small size (see "validation" below)
 VAL_RESULTS := $(BUILD)/metrics_ref/rc $(BUILD)/validate-small/rc $(BUILD)/harness_test/rc
 # and the sample scenes that render today, with the sample runner's own test
@@ -208,10 +210,16 @@ check:
 	@RT_TEST_QUICK=1 $(MAKE) -k $(CHECK_JOBS) $(CHECK_RESULTS) || true
 	@sh tests/summary.sh --name "make check" $(BUILD)/check "$(CHECK_CONFIGS)" "$(CHECK_TESTS)"
 
-$(CO_RESULT): tests/compile_out.sh $(HEADERS) $(wildcard examples/*.c) | deps
+# The compile-out test's cases (tests/compile_out.sh --list) are separate jobs, each with its
+# log and exit status; the test's rc is 0 where all of them are, its log theirs in order.
+$(CO_CASES:%=$(BUILD)/compile_out/%.rc): $(BUILD)/compile_out/%.rc: tests/compile_out.sh $(HEADERS) $(wildcard examples/*.c) | deps
 	@mkdir -p $(@D)
 	@EX_CC='$(CC)' EX_CFLAGS='$(EX_CFLAGS)' EX_LIBS='$(IMG_LIBS)' OUT=$(@D) \
-	  sh tests/compile_out.sh > $(@D)/log 2>&1; echo $$? > $@; cat $(@D)/log
+	  sh tests/compile_out.sh --case '$*' > $(@D)/$*.log 2>&1; echo $$? > $@
+
+$(CO_RESULT): $(CO_CASE_RESULTS)
+	@cat $(CO_CASES:%=$(@D)/%.log) > $(@D)/log; cat $(@D)/log; \
+	for r in $^; do [ "$$(cat $$r)" = 0 ] || { echo 1 > $@; exit 0; }; done; echo 0 > $@
 
 # The long single jobs first (the venv's download, the validation runs, the compile-out
 # test), the many short test runs last: under make -j they fill the cores to the end
@@ -225,7 +233,7 @@ test-results: $(VAL_RESULTS) $(CO_RESULT) $(T_RESULTS)
 TEST_JOBS = $(if $(filter -j% --jobserver%,$(MAKEFLAGS)),,-j$$(($(shell nproc 2>/dev/null || echo 2) + 1)))
 
 test: deps
-	@rm -f $(T_RESULTS) $(CO_RESULT) $(VAL_RESULTS)
+	@rm -f $(T_RESULTS) $(CO_RESULT) $(CO_CASE_RESULTS) $(VAL_RESULTS)
 	@$(MAKE) -k $(TEST_JOBS) test-results || true
 	@sh tests/summary.sh --compile-out $(CO_RESULT) $(BUILD)/tests "$(CONFIGS)" "$(TESTS)" $(VAL_RESULTS)
 
@@ -343,17 +351,34 @@ clean:
 	$(Q)rm -rf $(BUILD)
 
 # ---- build/rt: POV-Ray's command line for rt (validate/cli), which reads scenes with
-# validate/pov. tests/test_rt_cli.c runs it, so the test runs wait for it.
-RT_CLI_SRC := validate/cli/main.c $(POV_SRC) validate/cli/raytree.c
+# validate/pov. It is linked from objects so that make -j compiles them in parallel. The
+# reader's are the gcc test configuration's where $(CC) is that configuration's compiler: the
+# flags are the same but for -Ivalidate, which only validate/cli needs, and -Itests (the
+# reader includes its own headers by relative paths).
+RT_CLI_SRC    := validate/cli/main.c $(POV_SRC) validate/cli/raytree.c
+RT_CLI_CFLAGS  = -std=c99 $(WARN) -O2 -pthread -I. -Iexamples -Ivalidate $(IMG_CFLAGS)
+cc_version     = $(shell $(1) -v 2>&1 | grep ' version ')
+RT_POV_DIR    := $(if $(filter $(call cc_version,$(GCC)),$(call cc_version,$(CC))),$(BUILD)/tests/gcc/impl,$(BUILD)/cli)
+RT_CLI_OBJ    := $(BUILD)/cli/validate/cli/main.o $(BUILD)/cli/validate/cli/raytree.o $(T_POV_OBJ:%=$(RT_POV_DIR)/%.o)
 
 all: $(BUILD)/rt
 
-$(BUILD)/rt: $(RT_CLI_SRC) $(wildcard validate/pov/*.h) validate/cli/raytree.h $(HEADERS) | deps
+$(filter $(BUILD)/cli/%,$(RT_CLI_OBJ)): $(BUILD)/cli/%.o: %.c $(BUILD)/cli/%.o.d | deps
 	@mkdir -p $(@D)
 	@echo "  CC      $@"
-	$(Q)$(CC) -std=c99 $(WARN) -O2 -pthread -I. -Iexamples -Ivalidate $(IMG_CFLAGS) $(RT_CLI_SRC) -o $@ $(IMG_LIBS)
+	$(Q)$(CC) $(RT_CLI_CFLAGS) -MMD -MP -MF $@.d -c $< -o $@
 
-$(T_RESULTS): | $(BUILD)/rt
+$(BUILD)/cli/%.d: ;
+-include $(wildcard $(BUILD)/cli/validate/*/*.d)
+
+$(BUILD)/rt: $(RT_CLI_OBJ)
+	@mkdir -p $(@D)
+	@echo "  LD      $@"
+	$(Q)$(CC) -pthread $^ -o $@ $(IMG_LIBS)
+
+# the test runs that run build/rt (through tests/rt_run.h or RT_BIN) wait for it
+RT_CLI_TESTS := $(patsubst tests/test_%.c,%,$(shell grep -l -E '"rt_run\.h"|RT_BIN' tests/test_*.c))
+$(foreach c,$(CONFIGS),$(RT_CLI_TESTS:%=$(BUILD)/tests/$(c)/%.rc)): | $(BUILD)/rt
 
 # ---- fuzzing the scene reader with clang's libFuzzer: make fuzz [FUZZ_SECONDS=1800]
 # New inputs go to build/fuzz/corpus; crashes to build/fuzz/work (crash-*).
