@@ -6,7 +6,12 @@
    build/rt must exist (make builds it first); RT_BIN names another. The comparisons print
    the largest |rt - POV-Ray| and the share of pixels within one half-float step (POV-Ray
    writes half floats, rt 32-bit floats, which are rounded to half here). The bar: every pixel
-   within 2 steps and at least 99 % within 1. */
+   within 2 steps and at least 99 % within 1.
+
+   Every part tests build/rt, one program whatever this test was compiled with; what the
+   configurations would change is only this test's own reading of rt's PNG and OpenEXR files
+   (rt_image.h), which test_image checks in each of them. So the test runs in the gcc
+   configuration only (tests/rt_run.h's COMPARE_HERE). */
 #define _POSIX_C_SOURCE 200809L
 #include "rt.h"
 #include "rt_image.h"
@@ -858,20 +863,19 @@ static void test_ray_tree(void)
 int main(int argc, char **argv)
 {
     check_init(argc, argv);
+    if (!COMPARE_HERE) {
+        printf("build/rt's tests run in the gcc configuration only\n");
+        return check_summary("rt_cli");
+    }
     if (!rt_run_begin("cli")) return check_summary("rt_cli");
     RUN(test_options);
     RUN(test_aa_values);
     RUN(test_killed);
     RUN(test_ray_tree);
-    if (!COMPARE_HERE) {
-        /* they test build/rt, which is the same program whatever this test was compiled with */
-        printf("the comparisons with POV-Ray run in the gcc configuration only\n");
-    } else {
-        RUN(test_cameras);
-        RUN(test_antialiasing);
-        RUN(test_patterns);
-        RUN(test_csg);
-    }
+    RUN(test_cameras);
+    RUN(test_antialiasing);
+    RUN(test_patterns);
+    RUN(test_csg);
     rt_run_end();
     return check_summary("rt_cli");
 }
