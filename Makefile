@@ -339,10 +339,12 @@ install:
 	  'Description: minimal C99 single-header Whitted ray tracer (rt.h), its image I/O (rt_image.h) and OBJ reader (rt_obj.h)' \
 	  'Version: $(VERSION)' 'Requires: libpng OpenEXR' 'Cflags: -I$${includedir}' 'Libs: -lm' > "$(DESTDIR)$(PCDIR)/rt.pc"
 
-# The installed files and rt.pc, used to build a program: see tests/install_test.sh.
+# The installed files and rt.pc, used to build a program: see tests/install_test.sh. Its make
+# is named through a variable, so that make -n test does not run it.
+INSTALL_MAKE := $(MAKE)
 $(BUILD)/install_test/rc: tests/install_test.sh Makefile rt.h examples/rt_image.h examples/rt_obj.h | deps
 	@mkdir -p $(@D)
-	@MAKE='$(MAKE)' CC='$(CC)' sh tests/install_test.sh $(CURDIR)/$(@D) > $(@D)/log 2>&1; echo $$? > $@; \
+	@MAKE='$(INSTALL_MAKE)' CC='$(CC)' sh tests/install_test.sh $(CURDIR)/$(@D) > $(@D)/log 2>&1; echo $$? > $@; \
 	if [ "$$(cat $@)" = 0 ]; then echo "  PASS    install_test  $$(tail -n 1 $(@D)/log)"; \
 	else echo "  FAIL    install_test, see $(@D)/log"; fi
 
@@ -357,8 +359,8 @@ clean:
 # reader includes its own headers by relative paths).
 RT_CLI_SRC    := validate/cli/main.c $(POV_SRC) validate/cli/raytree.c
 RT_CLI_CFLAGS  = -std=c99 $(WARN) -O2 -pthread -I. -Iexamples -Ivalidate $(IMG_CFLAGS)
-cc_version     = $(shell $(1) -v 2>&1 | grep ' version ')
-RT_POV_DIR    := $(if $(filter $(call cc_version,$(GCC)),$(call cc_version,$(CC))),$(BUILD)/tests/gcc/impl,$(BUILD)/cli)
+RT_SAME_CC    := $(shell [ "$$($(CC) -v 2>&1 | grep ' version ')" = "$$($(GCC) -v 2>&1 | grep ' version ')" ] && echo y)
+RT_POV_DIR    := $(if $(RT_SAME_CC),$(BUILD)/tests/gcc/impl,$(BUILD)/cli)
 RT_CLI_OBJ    := $(BUILD)/cli/validate/cli/main.o $(BUILD)/cli/validate/cli/raytree.o $(T_POV_OBJ:%=$(RT_POV_DIR)/%.o)
 
 all: $(BUILD)/rt
