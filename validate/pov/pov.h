@@ -4,7 +4,7 @@
    meaning. Everything outside it is an error naming the file, line and column, never
    silently ignored:
 
-       scene.pov:12:5: 'isosurface' is not supported by rt
+       scene.pov:12:5: 'julia_fractal' is not supported by rt
        scene.pov:3:18: expected ',' or '>', found 'sphere'
 
 USE
@@ -58,7 +58,10 @@ THE SUBSET
    div exp floor int ln log max min mod pow radians select sin sinh sqr sqrt tan tanh
    vaxis_rotate vcross vdot vlength vnormalize vrotate defined; trace(Object, Start, Dir [,
    Normal]) (the object as the scene would hold it, traced by rt.h); strings: literals, string
-   identifiers, concat. Division by zero is an error (POV-Ray warns and goes on).
+   identifiers, concat. User functions: function { expr } of x y z (u v), function(a, b, ...)
+   { expr }, function { pigment { } } and function { pattern { } }, called in expressions and
+   in other functions (functions.inc's f_r, f_sphere, f_torus, f_rounded_box, f_noise3d,
+   f_noise_generator; the others are errors where used). Division by zero is an error (POV-Ray warns and goes on).
    Colours: color/colour, rgb rgbf rgbt rgbft, srgb srgbf srgbt srgbft (after assumed_gamma),
    red green blue filter transmit, colour identifiers and colour arithmetic.
    Scene: camera (perspective orthographic fisheye ultra_wide_angle omnimax panoramic
@@ -72,6 +75,7 @@ THE SUBSET
    light, no shadow); media_interaction and media_attenuation read and ignored, as rt has
    no media; also inside unions, items given after a transform are not moved by it);
    fog (fog_type 1 or 2, distance, colour with filter and transmit, fog_offset, fog_alt,
+   turbulence with turb_depth, octaves, omega, lambda,
    up with rotate, scale, matrix and transform; translate ignored with a warning);
    global_settings (assumed_gamma, max_trace_level clamped to 1..256, adc_bailout,
    ambient_light); background (3.7: rgb * (1 - transmit); 3.6: filter and transmit dropped);
@@ -85,8 +89,12 @@ THE SUBSET
    (orders 2..35), cubic, quartic, blob (threshold; sphere, cylinder [strength] and the old
    component; negative strengths; a component's own textures and transforms are errors),
    prism (every spline and sweep, sub-curves, open, sturm), polygon (sub-polygons), text (ttf
-   fonts through FreeType, laid out as POV-Ray 3.7; not its internal fonts), as
-   examples/rt_shapes.h shapes on rt.h's user-geometry seam, under any transform (a sphere
+   fonts through FreeType, laid out as POV-Ray 3.7; not its internal fonts), superellipsoid,
+   sphere_sweep (linear_spline, cubic_spline, b_spline), lathe (every spline), sor,
+   height_field (PNG; smooth, water_level), isosurface (function, contained_by box or sphere,
+   threshold, accuracy, max_gradient, open, max_trace, all_intersections; evaluate read and
+   ignored; not inside CSG), bicubic_patch (tessellated to a mesh as POV-Ray does; u_steps,
+   v_steps; flatness by rt's own test), as examples/rt_shapes.h shapes on rt.h's user-geometry seam, under any transform (a sphere
    too where it needs it: under a non-uniform scale, a shear or inverse; otherwise it stays
    rt.h's own sphere). POV-Ray's degenerate cases: a cylinder or cone whose base is its cap is
    an error, as in POV-Ray; an empty shape (radius 0, a hole as large as its disc, a zero
@@ -122,9 +130,10 @@ THE SUBSET
    filter/transmit all F or N, F; POV-Ray 3.7's gamma handling of image files), or a
    pattern: agate, boxed, bozo, brick, bumps, cells, checker,
    crackle, cylindrical, dents, gradient V, granite, hexagon, leopard, marble, onion,
-   planar, quilted, radial, ripples, spherical, spotted, waves, wood, wrinkles, with their
+   planar, quilted, radial, ripples, spherical, spotted, waves, wood, wrinkles, function,
+   mandel, julia, magnet (exponent, exterior and interior types; not as normals), with their
    own modifiers (agate_turb; brick_size, mortar; metric, offset, form, solid; control0,
-   control1), turbulence, octaves, omega, lambda, frequency, phase, ramp_wave,
+   control1), warp { turbulence | repeat } between the transforms, turbulence, octaves, omega, lambda, frequency, phase, ramp_wave,
    triangle_wave, sine_wave, scallop_wave, cubic_wave, poly_wave [E], noise_generator; a
    color_map/colour_map ([v colour] entries, the old [v1, v2 colour colour], up to 256,
    or a color_map identifier; entries out of order are kept and searched as POV-Ray
