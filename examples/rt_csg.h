@@ -421,6 +421,59 @@ static int rt__csg_in(const rt_csg *n, rt_vec3 p, int depth)
     return in != n->inverse;
 }
 
+/* ---- intersections of half-spaces ----
+   A hit of an intersection's child survives where every other child holds it, which costs
+   each hit a test of every other child: quadratic in the children. Along a ray a half-space
+   (a leaf that is a plane: a linear quadric, not inverted, not clipped) holds one side of
+   the distance t where the ray crosses it, so the half-spaces a ray enters give the latest
+   entry E and those it leaves the earliest exit X; any point on the ray before E or after X
+   is outside the child that sets it. A half-space child whose crossing lies that far
+   outside (beyond a margin far above the rounding of the crossings, of the hit points and
+   of the inside tests) can have no surviving hit and is not asked for its hits at all, and
+   every other hit is tested first against the child most likely to drop it (E's before E,
+   X's after X). Which hits survive is still decided by the same inside tests, so the
+   result is the one of testing every child. */
+typedef struct rt__csg_hs { int kid; double t, s, q9, qn, sc; } rt__csg_hs;
+
+static double rt__csg_maxabs(rt_vec3 v)
+{
+    double a = fabs((double)v.x), b = fabs((double)v.y), c = fabs((double)v.z);
+    return a > b ? (a > c ? a : c) : (b > c ? b : c);
+}
+
+/* Whether kid is a half-space; if so its crossing of the ray: t, the slope s of its
+   function along the ray (< 0: the ray enters it), the scale of its terms. */
+static int rt__csg_halfspace(const rt_csg *kid, const rt_ray *ray, int k, rt__csg_hs *hs)
+{
+    const rt_shape *sh = kid->shape;
+    const double *q;
+    double v;
+    if (kid->op != RT_CSG_SHAPE || kid->inverse || kid->clip || sh->type != RT_SHAPE_QUADRIC || !sh->linear)
+        return 0;
+    q = sh->q;
+    hs->kid = k;
+    hs->s = q[6] * (double)ray->dir.x + q[7] * (double)ray->dir.y + q[8] * (double)ray->dir.z;
+    v = q[6] * (double)ray->org.x + q[7] * (double)ray->org.y + q[8] * (double)ray->org.z + q[9];
+    hs->q9 = fabs(q[9]);
+    hs->qn = fabs(q[6]) + fabs(q[7]) + fabs(q[8]);
+    /* the largest normal component: |q9| over it bounds the plane's distance from 0 */
+    hs->sc = fabs(q[6]) > fabs(q[7]) ? fabs(q[6]) : fabs(q[7]);
+    if (fabs(q[8]) > hs->sc) hs->sc = fabs(q[8]);
+    hs->t = hs->s != 0 ? -v / hs->s : (v < 0 ? -HUGE_VAL : HUGE_VAL);
+    return hs->s != 0 && hs->t - hs->t == 0;
+}
+
+/* Whether the ray's point at distance t (a hit of j, a half-space's when jh) lies outside
+   the half-space b by far more than any rounding: b's function there is (t - b.t) b.s. */
+static int rt__csg_hs_out(const rt__csg_hs *b, double t, const rt__csg_hs *jh, double om, double dm)
+{
+    const double eps = sizeof(rt_real) < sizeof(double) ? (double)FLT_EPSILON : DBL_EPSILON;
+    double at = fabs(t) > fabs(b->t) ? fabs(t) : fabs(b->t), m = om + at * dm, tol;
+    if (jh) m += jh->q9 / jh->sc;
+    tol = 4096 * eps * (b->qn * m + b->q9) + DBL_MIN;
+    return (b->s < 0 ? (b->t - t) * -b->s : (t - b->t) * b->s) > tol;
+}
+
 /* The hits of n in (tmin, tmax], nearest first, at most max: each source (the leaf's own
    surface, or each child) is asked for its hits a buffer at a time, and those that survive
    n (its op, then its clip) are merged in; once max are held, later ones are not asked. */
@@ -429,22 +482,50 @@ static int rt__csg_hits(const rt_csg *n, const rt_ray *ray, rt_user_hit *out, in
     rt_user_hit buf[RT__CSG_BUF];
     rt_ray r;
     int leaf = n->op == RT_CSG_SHAPE || n->op == RT_CSG_MESH;
-    int k = 0, c, i, m, ns = leaf ? 1 : n->nkids;
+    int k = 0, c, i, m, ns = leaf ? 1 : n->nkids, want = RT__CSG_BUF;
+    rt__csg_hs ent, ext, hs;       /* the half-spaces of the latest entry and earliest exit */
+    int nhs = 0;
+    double om = 0, dm = 0;
     if (depth > 1000) return 0;
+    /* a union's or a leaf's hits all survive (but for a clip): max of them are enough */
+    if ((leaf || n->op == RT_CSG_UNION) && !n->clip && max < want) want = max;
+    ent.kid = ext.kid = -1;
+    if (n->op == RT_CSG_INTERSECTION && ns > 2) {
+        om = rt__csg_maxabs(ray->org); dm = rt__csg_maxabs(ray->dir);
+        for (c = 0; c < ns; c++) {
+            if (!rt__csg_halfspace(n->kids[c], ray, c, &hs)) continue;
+            nhs++;
+            if (hs.s < 0 ? ent.kid < 0 || hs.t > ent.t : ext.kid < 0 || hs.t < ext.t) {
+                if (hs.s < 0) ent = hs;
+                else ext = hs;
+            }
+        }
+        if (nhs < 2) ent.kid = ext.kid = -1;
+    }
     for (c = 0; c < ns; c++) {
         r = *ray;
         if (k == max) r.tmax = out[k - 1].t;
         if (!leaf && n->kids[c]->bounded && rt__csg_ray_off_box(n->kids[c], &r)) continue;
+        if (nhs >= 2 && rt__csg_halfspace(n->kids[c], ray, c, &hs) &&
+            ((ent.kid >= 0 && ent.kid != c && rt__csg_hs_out(&ent, hs.t, &hs, om, dm)) ||
+             (ext.kid >= 0 && ext.kid != c && rt__csg_hs_out(&ext, hs.t, &hs, om, dm))))
+            continue;
         for (;;) {
-            if (n->op == RT_CSG_SHAPE) m = rt_shape_intersect(n->shape, &r, buf, RT__CSG_BUF);
-            else if (n->op == RT_CSG_MESH) m = rt__csg_mesh_hits(n->mesh, &r, buf, RT__CSG_BUF, 0);
-            else m = rt__csg_hits(n->kids[c], &r, buf, RT__CSG_BUF, depth + 1);
+            if (n->op == RT_CSG_SHAPE) m = rt_shape_intersect(n->shape, &r, buf, want);
+            else if (n->op == RT_CSG_MESH) m = rt__csg_mesh_hits(n->mesh, &r, buf, want, 0);
+            else m = rt__csg_hits(n->kids[c], &r, buf, want, depth + 1);
             for (i = 0; i < m; i++) {
                 rt_user_hit h = buf[i];
                 /* buf is nearest first: once max are held, no later hit would be taken in */
                 if (k == max && !(h.t < out[k - 1].t)) break;
                 if (leaf) h.prim = n->first_part;
-                else if (!rt__csg_keeps(n, c, h.p, depth + 1)) continue;
+                else {
+                    const rt__csg_hs *b = NULL;
+                    if (ent.kid >= 0 && ent.kid != c && (double)h.t < ent.t) b = &ent;
+                    else if (ext.kid >= 0 && ext.kid != c && (double)h.t > ext.t) b = &ext;
+                    if (b && !rt__csg_in(n->kids[b->kid], h.p, depth + 1)) continue;
+                    if (!rt__csg_keeps(n, c, h.p, depth + 1)) continue;
+                }
                 if (n->op == RT_CSG_DIFFERENCE && c > 0) {
                     h.n = rt_vec(-h.n.x, -h.n.y, -h.n.z);
                     h.entering = !h.entering;
@@ -456,7 +537,7 @@ static int rt__csg_hits(const rt_csg *n, const rt_ray *ray, rt_user_hit *out, in
                 }
                 k = rt__csg_insert(out, k, max, &h);
             }
-            if (m < RT__CSG_BUF || !(buf[m - 1].t > r.tmin)) break;
+            if (m < want || !(buf[m - 1].t > r.tmin)) break;
             r.tmin = buf[m - 1].t;           /* the buffer filled: ask again from there */
             if (k == max) r.tmax = out[k - 1].t;
             if (!(r.tmin < r.tmax)) break;
