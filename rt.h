@@ -3223,6 +3223,19 @@ static int rt__hit_bounded(rt_context *ctx, rt__rayprep *rp, rt_real tmin, rt__c
         if (s->ntris && !rp->sheared) rt__shear(rp);
 #endif
         for (i = 0; i < n; i++) {
+#if !defined(RT_NO_USER_GEOMETRY) && !defined(RT_NO_BVH)
+            /* a user primitive's own test may be costly (a poly, a CSG): its box first, as
+               the BVH's leaves have it, rounded outward to float as there */
+            if (i >= s->ntris + s->nspheres) {
+                const rt__user *u = &s->users[i - s->ntris - s->nspheres];
+                rt__fbox b;
+                rt_real tn;
+                b.lo[0] = rt__round_down(u->d.lo.x); b.hi[0] = rt__round_up(u->d.hi.x);
+                b.lo[1] = rt__round_down(u->d.lo.y); b.hi[1] = rt__round_up(u->d.hi.y);
+                b.lo[2] = rt__round_down(u->d.lo.z); b.hi[2] = rt__round_up(u->d.hi.z);
+                if (!rt__box_hit(rp, &b, tmin, c->t, &tn)) continue;
+            }
+#endif
             ctx->stats.prims_tested++;
             if (rt__hit_ref(s, rp, i, tmin, c)) {
                 found = 1;
