@@ -433,7 +433,9 @@ static int rt__csg_in(const rt_csg *n, rt_vec3 p, int depth)
    every other hit is tested first against the child most likely to drop it (E's before E,
    X's after X). Which hits survive is still decided by the same inside tests, so the
    result is the one of testing every child. */
-typedef struct rt__csg_hs { int kid; double t, s, q9, qn, sc; } rt__csg_hs;
+typedef struct rt__csg_hs { int kid; double t, s; const double *q; } rt__csg_hs;
+
+#define RT__CSG_HS_KEEP 16         /* the half-spaces whose crossings are kept between passes */
 
 static double rt__csg_maxabs(rt_vec3 v)
 {
@@ -441,8 +443,8 @@ static double rt__csg_maxabs(rt_vec3 v)
     return a > b ? (a > c ? a : c) : (b > c ? b : c);
 }
 
-/* Whether kid is a half-space; if so its crossing of the ray: t, the slope s of its
-   function along the ray (< 0: the ray enters it), the scale of its terms. */
+/* Whether kid is a half-space crossed by the ray; if so its crossing t and the slope s of
+   its function along the ray (< 0: the ray enters it). */
 static int rt__csg_halfspace(const rt_csg *kid, const rt_ray *ray, int k, rt__csg_hs *hs)
 {
     const rt_shape *sh = kid->shape;
@@ -450,28 +452,35 @@ static int rt__csg_halfspace(const rt_csg *kid, const rt_ray *ray, int k, rt__cs
     double v;
     if (kid->op != RT_CSG_SHAPE || kid->inverse || kid->clip || sh->type != RT_SHAPE_QUADRIC || !sh->linear)
         return 0;
-    q = sh->q;
+    q = hs->q = sh->q;
     hs->kid = k;
     hs->s = q[6] * (double)ray->dir.x + q[7] * (double)ray->dir.y + q[8] * (double)ray->dir.z;
+    if (hs->s == 0) return 0;
     v = q[6] * (double)ray->org.x + q[7] * (double)ray->org.y + q[8] * (double)ray->org.z + q[9];
-    hs->q9 = fabs(q[9]);
-    hs->qn = fabs(q[6]) + fabs(q[7]) + fabs(q[8]);
-    /* the largest normal component: |q9| over it bounds the plane's distance from 0 */
-    hs->sc = fabs(q[6]) > fabs(q[7]) ? fabs(q[6]) : fabs(q[7]);
-    if (fabs(q[8]) > hs->sc) hs->sc = fabs(q[8]);
-    hs->t = hs->s != 0 ? -v / hs->s : (v < 0 ? -HUGE_VAL : HUGE_VAL);
-    return hs->s != 0 && hs->t - hs->t == 0;
+    hs->t = -v / hs->s;
+    return hs->t - hs->t == 0;
 }
 
-/* Whether the ray's point at distance t (a hit of j, a half-space's when jh) lies outside
-   the half-space b by far more than any rounding: b's function there is (t - b.t) b.s. */
+/* Whether the ray's point at distance t (a hit of the half-space jh, or any hit when jh is
+   NULL) lies outside the half-space b by far more than any rounding: b's function there is
+   (t - b.t) b.s, its rounding of the order of eps times its terms' size at the point, which
+   is off the ray by at most the hit's own rounding (within |jh's q9| / its largest normal
+   component: the plane's distance from 0). */
 static int rt__csg_hs_out(const rt__csg_hs *b, double t, const rt__csg_hs *jh, double om, double dm)
 {
     const double eps = sizeof(rt_real) < sizeof(double) ? (double)FLT_EPSILON : DBL_EPSILON;
-    double at = fabs(t) > fabs(b->t) ? fabs(t) : fabs(b->t), m = om + at * dm, tol;
-    if (jh) m += jh->q9 / jh->sc;
-    tol = 4096 * eps * (b->qn * m + b->q9) + DBL_MIN;
-    return (b->s < 0 ? (b->t - t) * -b->s : (t - b->t) * b->s) > tol;
+    const double *q = b->q;
+    double f = b->s < 0 ? (b->t - t) * -b->s : (t - b->t) * b->s, at, m;
+    if (!(f > 0)) return 0;
+    at = fabs(t) > fabs(b->t) ? fabs(t) : fabs(b->t);
+    m = om + at * dm;
+    if (jh) {
+        const double *p = jh->q;
+        double sc = fabs(p[6]) > fabs(p[7]) ? fabs(p[6]) : fabs(p[7]);
+        if (fabs(p[8]) > sc) sc = fabs(p[8]);
+        m += fabs(p[9]) / sc;
+    }
+    return f > 4096 * eps * ((fabs(q[6]) + fabs(q[7]) + fabs(q[8])) * m + fabs(q[9])) + DBL_MIN;
 }
 
 /* The hits of n in (tmin, tmax], nearest first, at most max: each source (the leaf's own
@@ -484,16 +493,22 @@ static int rt__csg_hits(const rt_csg *n, const rt_ray *ray, rt_user_hit *out, in
     int leaf = n->op == RT_CSG_SHAPE || n->op == RT_CSG_MESH;
     int k = 0, c, i, m, ns = leaf ? 1 : n->nkids, want = RT__CSG_BUF;
     rt__csg_hs ent, ext, hs;       /* the half-spaces of the latest entry and earliest exit */
+    rt__csg_hs keep[RT__CSG_HS_KEEP];
+    unsigned char iskeep[RT__CSG_HS_KEEP];
     int nhs = 0;
     double om = 0, dm = 0;
     if (depth > 1000) return 0;
     /* a union's or a leaf's hits all survive (but for a clip): max of them are enough */
     if ((leaf || n->op == RT_CSG_UNION) && !n->clip && max < want) want = max;
-    ent.kid = ext.kid = -1;
+    ent.kid = ext.kid = hs.kid = -1;
+    hs.t = hs.s = 0;
+    hs.q = NULL;
     if (n->op == RT_CSG_INTERSECTION && ns > 2) {
         om = rt__csg_maxabs(ray->org); dm = rt__csg_maxabs(ray->dir);
         for (c = 0; c < ns; c++) {
-            if (!rt__csg_halfspace(n->kids[c], ray, c, &hs)) continue;
+            int is = rt__csg_halfspace(n->kids[c], ray, c, &hs);
+            if (c < RT__CSG_HS_KEEP) { iskeep[c] = (unsigned char)is; keep[c] = hs; }
+            if (!is) continue;
             nhs++;
             if (hs.s < 0 ? ent.kid < 0 || hs.t > ent.t : ext.kid < 0 || hs.t < ext.t) {
                 if (hs.s < 0) ent = hs;
@@ -506,7 +521,8 @@ static int rt__csg_hits(const rt_csg *n, const rt_ray *ray, rt_user_hit *out, in
         r = *ray;
         if (k == max) r.tmax = out[k - 1].t;
         if (!leaf && n->kids[c]->bounded && rt__csg_ray_off_box(n->kids[c], &r)) continue;
-        if (nhs >= 2 && rt__csg_halfspace(n->kids[c], ray, c, &hs) &&
+        if (nhs >= 2 &&
+            (c < RT__CSG_HS_KEEP ? (hs = keep[c], iskeep[c]) : rt__csg_halfspace(n->kids[c], ray, c, &hs)) &&
             ((ent.kid >= 0 && ent.kid != c && rt__csg_hs_out(&ent, hs.t, &hs, om, dm)) ||
              (ext.kid >= 0 && ext.kid != c && rt__csg_hs_out(&ext, hs.t, &hs, om, dm))))
             continue;
