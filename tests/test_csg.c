@@ -330,11 +330,89 @@ static void test_coincident(void)
     CHECK(rt_csg_inside(&d, rt_vec(0.5, 0, 0)) == 1);
 }
 
+/* 4 */
+static int same_hit(const rt_user_hit *a, const rt_user_hit *b)
+{
+    return a->t == b->t && a->p.x == b->p.x && a->p.y == b->p.y && a->p.z == b->p.z && a->n.x == b->n.x &&
+           a->n.y == b->n.y && a->n.z == b->n.z && a->entering == b->entering && a->prim == b->prim &&
+           a->perr == b->perr;
+}
+
+static void test_halfspaces(void)
+{
+    int tree, ray, i, bad = 0, hits = 0, total = 0;
+    for (tree = 0; tree < 300; tree++) {
+        rt_csg *fast, *slow;
+        const rt_csg **fk = &kidv[0], **sk = &kidv[32];
+        int np = 3 + tree % 18, extra = tree % 5 == 0;
+        nshapes = nnodes = nkidv = 0;
+        fast = new_node(); slow = new_node();
+        fast->op = slow->op = RT_CSG_INTERSECTION;
+        for (i = 0; i < np + extra; i++) {
+            rt_shape *sh = &shapes[nshapes++];
+            rt_csg *a = new_node(), *b = new_node();
+            if (i < np) {
+                rt_vec3 nr = rnd_vec(-1, 1);
+                double l = sqrt(vdot(nr, nr));
+                rt_real q[10] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
+                q[6] = (rt_real)(nr.x / l); q[7] = (rt_real)(nr.y / l); q[8] = (rt_real)(nr.z / l);
+                q[9] = (rt_real)-rnd_in(0.5, 1.5);
+                CHECK(rt_shape_quadric(sh, q) == RT_OK);
+            } else if (tree % 2) {
+                CHECK(rt_shape_sphere(sh, rnd_vec(-0.3, 0.3), (rt_real)rnd_in(0.8, 1.4)) == RT_OK);
+            } else {
+                CHECK(rt_shape_box(sh, rnd_vec(-1.2, -0.7), rnd_vec(0.7, 1.2)) == RT_OK);
+            }
+            a->op = b->op = RT_CSG_SHAPE;
+            a->shape = b->shape = sh;
+            sk[i] = b;
+            fk[i] = a;
+        }
+        /* the wrapped tree's children: the unions */
+        {
+            static const rt_csg *wk[32];
+            for (i = 0; i < np + extra; i++) {
+                rt_csg *w = new_node();
+                w->op = RT_CSG_UNION;
+                w->kids = &sk[i]; w->nkids = 1;
+                wk[i] = w;
+            }
+            slow->kids = wk;
+        }
+        fast->kids = fk;
+        fast->nkids = slow->nkids = np + extra;
+        CHECK(rt_csg_prepare(fast) == RT_OK);
+        CHECK(rt_csg_prepare(slow) == RT_OK);
+        for (ray = 0; ray < 300; ray++) {
+            rt_user_hit a[64], b[64];
+            rt_ray r;
+            int na, nb, max = ray % 2 ? 64 : 1;
+            r.org = ray % 3 ? rnd_vec(-4, 4) : rnd_vec(-0.2, 0.2);   /* some from inside */
+            r.dir = vsub(rnd_vec(-0.8, 0.8), r.org);
+            if (ray % 3 == 0) r.dir = rnd_vec(-1, 1);
+            r.tmin = ray % 7 == 0 ? (rt_real)0.3 : 0;
+            r.tmax = ray % 11 == 0 ? (rt_real)0.9 : 100;
+            na = rt_csg_intersect(fast, &r, a, max);
+            nb = rt_csg_intersect(slow, &r, b, max);
+            total++;
+            hits += na;
+            if (na != nb) { bad++; continue; }
+            for (i = 0; i < na; i++)
+                if (!same_hit(&a[i], &b[i])) { bad++; break; }
+        }
+    }
+    check_case("intersections of half-spaces");
+    CHECK(hits > total / 4);
+    CHECK(bad == 0);
+    if (bad) printf("  %d of %d rays differ\n", bad, total);
+}
+
 int main(int argc, char **argv)
 {
     check_init(argc, argv);
     RUN(test_random_trees);
     RUN(test_union_and_parts);
     RUN(test_coincident);
+    RUN(test_halfspaces);
     return check_summary("csg");
 }
