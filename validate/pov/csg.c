@@ -3,9 +3,9 @@
    user primitive each, over rt_shapes.h solids in world space. A union inside a CSG, or
    one that is inverted or clipped, is a CSG union (every child's surface shows); any other
    union stays a group of primitives. bounded_by is kept on shapes and CSG: bound.c tests the
-   ray against the bound first, as POV-Ray does, and on CSG the bound's box also narrows the
-   one rt computes (which cannot bound an intersection of planes, as POV-Ray cannot, whose
-   scenes give bounded_by for it). On other objects it is dropped: rt bounds every object
+   ray against the bound first, as POV-Ray does, and on a CSG that rt cannot bound itself
+   (an intersection of planes, which POV-Ray cannot bound either, so its scenes give
+   bounded_by for it) the bound's box is the CSG's box. On other objects it is dropped: rt bounds every object
    exactly itself, so a bound that holds its object changes nothing. */
 #include "pv.h"
 
@@ -178,19 +178,12 @@ void pv_emit_csg(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, pv_
         rt_vec3 lo, hi;
         pv_mat m;
         pv_compose(m, w, n->m);
-        if (pv_csg_bound_box(P, n->bound, m, &lo, &hi)) {
-            if (!root->bounded) { root->bounded = 1; root->lo = lo; root->hi = hi; }
-            else {
-                if (lo.x > root->lo.x) root->lo.x = lo.x;
-                if (lo.y > root->lo.y) root->lo.y = lo.y;
-                if (lo.z > root->lo.z) root->lo.z = lo.z;
-                if (hi.x < root->hi.x) root->hi.x = hi.x;
-                if (hi.y < root->hi.y) root->hi.y = hi.y;
-                if (hi.z < root->hi.z) root->hi.z = hi.z;
-            }
-            if (root->hi.x < root->lo.x) root->hi.x = root->lo.x;
-            if (root->hi.y < root->lo.y) root->hi.y = root->lo.y;
-            if (root->hi.z < root->lo.z) root->hi.z = root->lo.z;
+        /* only where rt cannot bound the CSG itself: POV-Ray shows the object's hits beyond the
+           bound on every ray that meets the bound, which rt's own box keeps */
+        if (!root->bounded && pv_csg_bound_box(P, n->bound, m, &lo, &hi)) {
+            root->bounded = 1;
+            root->lo = lo;
+            root->hi = hi;
         }
     }
     /* no flags of its own: each part has its own (no_shadow handed down) */
