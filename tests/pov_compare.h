@@ -16,6 +16,16 @@
    or NULL, and whether every pixel must be equal. */
 typedef struct pov_compare_opts { int w, h; const char *rt_options; int exact; } pov_compare_opts;
 
+/* The stage of the shape tests: a camera, a light, a checkered floor that takes the shadow
+   and Hi, a phong finish; the object under test follows it. */
+#define POV_COMPARE_STAGE                                                                          \
+    "#version 3.7;\n"                                                                              \
+    "global_settings { assumed_gamma 1.0 }\n"                                                      \
+    "camera { location <0.31, 2.13, -4.7> look_at <0.02, 0.21, 0.03> }\n"                          \
+    "light_source { <3.1, 6.3, -4.2> rgb 1 }\n"                                                    \
+    "plane { y, -1.01 pigment { checker rgb 0.9, rgb <0.2, 0.3, 0.6> scale 0.71 } }\n"             \
+    "#declare Hi = finish { phong 0.7 phong_size 25 };\n"
+
 /* The least share of pixels within one half step over the cases compared so far. */
 static double pov_compare_worst = 1;
 

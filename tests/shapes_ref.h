@@ -1,5 +1,5 @@
 /* shapes_ref.h - what the tests of examples/rt_shapes.h's shapes (tests/test_shapes.c,
-   test_poly.c, test_blob.c) share: a small deterministic generator, rt_vec3 arithmetic
+   test_poly.c, test_blob.c, test_curved.c, test_revolved.c, test_csg.c) share: a small deterministic generator, rt_vec3 arithmetic
    rounded as rt.h's own (whose helpers are private), the reference normal by central
    differences, and the check of a scene of user shapes through the BVH. Include it after
    check.h, rt.h and rt_shapes.h; define RNG_SEED first, the generator's start. */
@@ -36,23 +36,23 @@ static double rnd_in(double a, double b) { return a + (b - a) * rnd(); }
 #define r_sqrt sqrt
 #define r_fabs fabs
 #endif
-static rt_vec3 vsub(rt_vec3 a, rt_vec3 b) { return rt_vec(a.x - b.x, a.y - b.y, a.z - b.z); }
-static rt_vec3 vmul(rt_vec3 a, rt_real s) { return rt_vec(a.x * s, a.y * s, a.z * s); }
-static rt_real vdot(rt_vec3 a, rt_vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-static rt_vec3 vnorm(rt_vec3 a)
+SHAPES_REF_UNUSED static rt_vec3 vsub(rt_vec3 a, rt_vec3 b) { return rt_vec(a.x - b.x, a.y - b.y, a.z - b.z); }
+SHAPES_REF_UNUSED static rt_vec3 vmul(rt_vec3 a, rt_real s) { return rt_vec(a.x * s, a.y * s, a.z * s); }
+SHAPES_REF_UNUSED static rt_real vdot(rt_vec3 a, rt_vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+SHAPES_REF_UNUSED static rt_vec3 vnorm(rt_vec3 a)
 {
     rt_real l = r_sqrt(vdot(a, a));
     return l > 0 ? vmul(a, 1 / l) : a;
 }
-static rt_real vcomp(rt_vec3 a, int i) { return i == 0 ? a.x : i == 1 ? a.y : a.z; }
-static rt_real vmaxabs(rt_vec3 a)
+SHAPES_REF_UNUSED static rt_real vcomp(rt_vec3 a, int i) { return i == 0 ? a.x : i == 1 ? a.y : a.z; }
+SHAPES_REF_UNUSED static rt_real vmaxabs(rt_vec3 a)
 {
     rt_real x = r_fabs(a.x), y = r_fabs(a.y), z = r_fabs(a.z);
     return x > y ? (x > z ? x : z) : (y > z ? y : z);
 }
 
 /* ---- the references, in double ---- */
-static double len3(const double *v) { return sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
+SHAPES_REF_UNUSED static double len3(const double *v) { return sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
 SHAPES_REF_UNUSED static double dot3(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
 /* The direction of f's gradient at p by central differences; f(ref, p) is a reference's

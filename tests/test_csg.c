@@ -16,6 +16,8 @@
 #include "rt_shapes.h"
 #include "rt_csg.h"
 #include "check.h"
+#define RNG_SEED 0x2545f4914f6cdd1dull
+#include "shapes_ref.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -32,17 +34,9 @@
 #define SIDE_SLACK 0
 #endif
 
-static unsigned long long rng_state = 0x2545f4914f6cdd1dull;
-static double rnd(void)
-{
-    rng_state = rng_state * 6364136223846793005ull + 1442695040888963407ull;
-    return (double)(rng_state >> 11) / 9007199254740992.0;
-}
-static double rnd_in(double a, double b) { return a + (b - a) * rnd(); }
 static rt_vec3 vadd(rt_vec3 a, rt_vec3 b) { return rt_vec(a.x + b.x, a.y + b.y, a.z + b.z); }
-static rt_vec3 vsub(rt_vec3 a, rt_vec3 b) { return rt_vec(a.x - b.x, a.y - b.y, a.z - b.z); }
-static rt_vec3 vmul(rt_vec3 a, rt_real s) { return rt_vec(a.x * s, a.y * s, a.z * s); }
-static double vdot(rt_vec3 a, rt_vec3 b) { return (double)a.x * b.x + (double)a.y * b.y + (double)a.z * b.z; }
+/* in double whatever rt_real is, unlike shapes_ref.h's vdot */
+static double ddot(rt_vec3 a, rt_vec3 b) { return (double)a.x * b.x + (double)a.y * b.y + (double)a.z * b.z; }
 static rt_vec3 rnd_vec(double a, double b) { return rt_vec(rnd_in(a, b), rnd_in(a, b), rnd_in(a, b)); }
 
 /* ---- a pool of nodes for random trees ---- */
@@ -176,12 +170,12 @@ static void test_random_trees(void)
             n = rt_csg_intersect(root, &r, h, 64);
             hits += n;
             for (i = 0; i < n; i++) {
-                double t = h[i].t, dl = sqrt(vdot(r.dir, r.dir));
-                double dn = vdot(h[i].n, r.dir) / (dl * sqrt(vdot(h[i].n, h[i].n)));
+                double t = h[i].t, dl = sqrt(ddot(r.dir, r.dir));
+                double dn = ddot(h[i].n, r.dir) / (dl * sqrt(ddot(h[i].n, h[i].n)));
                 if (t < prev) bad_order++;
                 /* the solid is behind the normal: probe along the normal (not grazing) */
                 if (fabs(dn) > 0.05) {
-                    rt_vec3 nn = vmul(h[i].n, (rt_real)(STEP / sqrt(vdot(h[i].n, h[i].n))));
+                    rt_vec3 nn = vmul(h[i].n, (rt_real)(STEP / sqrt(ddot(h[i].n, h[i].n))));
                     int in_front = rt_csg_inside(root, vadd(h[i].p, nn));
                     int behind = rt_csg_inside(root, vsub(h[i].p, nn));
                     int near_next = (i + 1 < n && (h[i + 1].t - t) * dl < 10 * STEP) ||
@@ -197,7 +191,7 @@ static void test_random_trees(void)
             }
             /* between hits: inside as the last hit says */
             for (i = 0; i <= n; i++) {
-                double a = i == 0 ? 0 : h[i - 1].t, b = i == n ? 10 : h[i].t, dl = sqrt(vdot(r.dir, r.dir));
+                double a = i == 0 ? 0 : h[i - 1].t, b = i == n ? 10 : h[i].t, dl = sqrt(ddot(r.dir, r.dir));
                 int expect;
                 if ((b - a) * dl < 100 * STEP) continue;
                 expect = i > 0 ? h[i - 1].entering : !h[0].entering;
@@ -353,7 +347,7 @@ static void test_halfspaces(void)
             rt_csg *a = new_node(), *b = new_node();
             if (i < np) {
                 rt_vec3 nr = rnd_vec(-1, 1);
-                double l = sqrt(vdot(nr, nr));
+                double l = sqrt(ddot(nr, nr));
                 rt_real q[10] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
                 q[6] = (rt_real)(nr.x / l); q[7] = (rt_real)(nr.y / l); q[8] = (rt_real)(nr.z / l);
                 q[9] = (rt_real)-rnd_in(0.5, 1.5);

@@ -18,6 +18,8 @@
 #define RT_SHAPES_IMPLEMENTATION
 #include "rt_shapes.h"
 #include "check.h"
+#define RNG_SEED 0x2545f4914f6cdd1dull
+#include "shapes_ref.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -30,14 +32,6 @@
 #define SURF_TOL 1e-7
 #define NORMAL_TOL 1e-5
 #endif
-
-static unsigned long long rng_state = 0x2545f4914f6cdd1dull;
-static double rnd(void)
-{
-    rng_state = rng_state * 6364136223846793005ull + 1442695040888963407ull;
-    return (double)(rng_state >> 11) / 9007199254740992.0;
-}
-static double rnd_in(double a, double b) { return a + (b - a) * rnd(); }
 
 static int quick(void) { return getenv("RT_TEST_QUICK") != NULL; }
 

@@ -12,57 +12,24 @@
 #include "check.h"
 #include "povray.h"
 #include "rt_run.h"
+#include "pov_compare.h"
 
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-static double worst_share = 1;
 
 #define W 96
 #define H 72
 
-static const char stage[] =
-    "#version 3.7;\n"
-    "global_settings { assumed_gamma 1.0 }\n"
-    "camera { location <0.31, 2.13, -4.7> look_at <0.02, 0.21, 0.03> }\n"
-    "light_source { <3.1, 6.3, -4.2> rgb 1 }\n"
-    "plane { y, -1.01 pigment { checker rgb 0.9, rgb <0.2, 0.3, 0.6> scale 0.71 } }\n"
-    "#declare Hi = finish { phong 0.7 phong_size 25 };\n";
+static const char stage[] = POV_COMPARE_STAGE;
 
 /* One object in the stage, rendered by both. */
 static void compare(const char *label, const char *object)
 {
-    char scene[8192], cmd[3000];
-    float *a = NULL, *b = NULL;
-    int aw, ah, bw, bh, rc;
-    size_t n = (size_t)W * H;
-    povray_diff d;
-    check_case("%s", label);
+    char scene[8192];
+    pov_compare_opts o = {W, H, NULL, 0};
     snprintf(scene, sizeof scene, "%s%s\n", stage, object);
-    if (!write_file("s.pov", scene)) return;
-    snprintf(cmd, sizeof cmd, "+Is.pov +Opov.exr +FE +W%d +H%d -A", W, H);
-    if (!CHECK(povray_run(tmpdir, cmd) == 0)) { check_note("povray failed, see %s/povray.log", tmpdir); return; }
-    snprintf(cmd, sizeof cmd, "cd '%s' && '%s' +Is.pov +Ort.exr +FE +W%d +H%d -A -D -V -GA > rt.out 2>&1", tmpdir, rt_bin, W, H);
-    rc = system(cmd);
-    if (!CHECK(WIFEXITED(rc) && WEXITSTATUS(rc) == 0)) { check_note("rt failed, see %s/rt.out", tmpdir); return; }
-    a = read_image("rt.exr", &aw, &ah);
-    b = read_image("pov.exr", &bw, &bh);
-    if (CHECK(a && b && aw == W && ah == H && bw == W && bh == H)) {
-        double share;
-        d = povray_compare(a, b, n);
-        share = (double)d.within1 / n;
-        if (share < worst_share) worst_share = share;
-        printf("  %-40s max |rt - POV-Ray| %.3g, %7.3f %% within 1 half step\n", label, d.max_abs, 100 * share);
-        if (!CHECK(d.within1 >= 0.999 * n))
-            check_note("%lu of %lu pixels within 1 step, %lu within 2", (unsigned long)d.within1, (unsigned long)n,
-                       (unsigned long)d.within2);
-    }
-    rt_image_free(a);
-    rt_image_free(b);
+    pov_compare(label, scene, o);
 }
 
 static const struct { const char *label, *object; } cases[] = {
@@ -107,19 +74,14 @@ static void test_curved_vs_povray(void)
     if (!povray_needed()) return;
     printf("superellipsoid, sphere_sweep, bicubic_patch, %d x %d, no antialiasing:\n", W, H);
     for (i = 0; i < sizeof cases / sizeof *cases; i++) compare(cases[i].label, cases[i].object);
-    printf("  the least share within 1 half step: %.3f %%\n", 100 * worst_share);
+    printf("  the least share within 1 half step: %.3f %%\n", 100 * pov_compare_worst);
 }
 
 int main(int argc, char **argv)
 {
-    check_init(argc, argv);
-    if (!COMPARE_HERE) {
-        /* they test build/rt, which is the same program whatever this test was compiled with */
-        printf("the comparisons with POV-Ray run in the gcc configuration only\n");
-        return check_summary("pov_curved");
+    if (pov_compare_begin(argc, argv, "curved")) {
+        RUN(test_curved_vs_povray);
+        rt_run_end();
     }
-    if (!rt_run_begin("curved")) return check_summary("pov_curved");
-    RUN(test_curved_vs_povray);
-    rt_run_end();
     return check_summary("pov_curved");
 }

@@ -13,14 +13,12 @@
 #include "check.h"
 #include "povray.h"
 #include "rt_run.h"
+#include "pov_compare.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #define W 96
 #define H 72
@@ -126,34 +124,12 @@ static const char stage[] =
     "light_source { <3.1, 6.3, -4.2> rgb 1 }\n"
     "plane { y, -1.01 pigment { checker rgb 0.9, rgb <0.2, 0.3, 0.6> scale 0.71 } }\n";
 
-static double worst_share = 1;
-
 static void compare(const char *label, const char *object)
 {
-    char scene[8192], cmd[3000];
-    float *a = NULL, *b = NULL;
-    int aw, ah, bw, bh;
-    size_t n = (size_t)W * H;
-    check_case("%s", label);
+    char scene[8192];
+    pov_compare_opts o = {W, H, NULL, 0};
     snprintf(scene, sizeof scene, "%s%s\n", stage, object);
-    if (!write_file("s.pov", scene)) return;
-    snprintf(cmd, sizeof cmd, "+Is.pov +Opov.exr +FE +W%d +H%d -A", W, H);
-    if (!CHECK(povray_run(tmpdir, cmd) == 0)) { check_note("povray failed, see %s/povray.log", tmpdir); return; }
-    snprintf(cmd, sizeof cmd, "+Is.pov +Ort.exr +FE +W%d +H%d -A -D -V -GA", W, H);
-    if (!CHECK(rt(cmd) == 0)) { check_note("rt failed: %s", out_text); return; }
-    a = read_image("rt.exr", &aw, &ah);
-    b = read_image("pov.exr", &bw, &bh);
-    if (CHECK(a && b && aw == W && ah == H && bw == W && bh == H)) {
-        povray_diff d = povray_compare(a, b, n);
-        double share = (double)d.within1 / n;
-        if (share < worst_share) worst_share = share;
-        printf("  %-46s max |rt - POV-Ray| %.3g, %7.3f %% within 1 half step\n", label, d.max_abs, 100 * share);
-        if (!CHECK(d.within1 >= 0.999 * n))
-            check_note("%lu of %lu pixels within 1 step, %lu within 2", (unsigned long)d.within1, (unsigned long)n,
-                       (unsigned long)d.within2);
-    }
-    rt_image_free(a);
-    rt_image_free(b);
+    pov_compare(label, scene, o);
 }
 
 static const struct { const char *label, *object; } cases[] = {
@@ -205,7 +181,7 @@ static void test_shapes_vs_povray(void)
     printf("isosurfaces and function patterns, %d x %d, no antialiasing:\n", W, H);
     for (i = 0; i < sizeof cases / sizeof *cases; i++)
         compare(cases[i].label, cases[i].object);
-    printf("  the least share within 1 half step: %.3f %%\n", 100 * worst_share);
+    printf("  the least share within 1 half step: %.3f %%\n", 100 * pov_compare_worst);
 }
 
 /* Bad functions stop at their file:line:column */
@@ -235,15 +211,11 @@ static void test_errors(void)
 
 int main(int argc, char **argv)
 {
-    check_init(argc, argv);
-    if (!COMPARE_HERE) {
-        printf("the comparisons with POV-Ray run in the gcc configuration only\n");
-        return check_summary("pov_functions");
+    if (pov_compare_begin(argc, argv, "functions")) {
+        RUN(test_errors);
+        RUN(test_values_vs_povray);
+        RUN(test_shapes_vs_povray);
+        rt_run_end();
     }
-    if (!rt_run_begin("functions")) return check_summary("pov_functions");
-    RUN(test_errors);
-    RUN(test_values_vs_povray);
-    RUN(test_shapes_vs_povray);
-    rt_run_end();
     return check_summary("pov_functions");
 }

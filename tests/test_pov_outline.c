@@ -23,13 +23,7 @@
 #define W 96
 #define H 72
 
-static const char stage[] =
-    "#version 3.7;\n"
-    "global_settings { assumed_gamma 1.0 }\n"
-    "camera { location <0.31, 2.13, -4.7> look_at <0.02, 0.21, 0.03> }\n"
-    "light_source { <3.1, 6.3, -4.2> rgb 1 }\n"
-    "plane { y, -1.01 pigment { checker rgb 0.9, rgb <0.2, 0.3, 0.6> scale 0.71 } }\n"
-    "#declare Hi = finish { phong 0.7 phong_size 25 };\n";
+static const char stage[] = POV_COMPARE_STAGE;
 
 /* As prism3.inc's camera: up along the direction, which POV-Ray renders mirrored. */
 static const char stage_up_z[] =

@@ -6,6 +6,8 @@
 #include "rt.h"
 #include "rt_shapes.h"
 #include "check.h"
+#define RNG_SEED 0x9e3779b97f4a7c15ull
+#include "shapes_ref.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -16,14 +18,6 @@
 #else
 #define TOL 1e-7
 #endif
-
-static unsigned long long rng_state = 0x9e3779b97f4a7c15ull;
-static double rnd(void)
-{
-    rng_state = rng_state * 6364136223846793005ull + 1442695040888963407ull;
-    return (double)(rng_state >> 11) / 9007199254740992.0;
-}
-static double rnd_in(double a, double b) { return a + (b - a) * rnd(); }
 
 static rt_ray random_ray(double R)
 {
