@@ -91,7 +91,7 @@ RT_ERROR = re.compile(r"^rt: (?P<loc>[^:\n]+:\d+:\d+): (?P<msg>.*)$", re.M)
 # supported by rt", "'mandel' as a normal is not supported by rt"), of an identifier whose
 # declaration was deferred in what it uses ("'Y' cannot be used: its declaration at F uses
 # 'X', which is not supported by rt", the last of a chain), or a bare directive ("#macro").
-RT_FEATURE = [re.compile(r"uses (?P<w>.*?), which is not supported by rt"),
+RT_FEATURE = [re.compile(r".*uses (?P<w>.*?), which is not supported by rt"),   # the last "uses"
               re.compile(r"(?P<d>#\w+) is not supported by rt$"),
               re.compile(r"^(?P<w>.*?) is not supported by rt")]
 RT_QUOTED = re.compile(r"(?<![A-Za-z])'([^']+)'")     # not an apostrophe ("a fog's")
