@@ -200,6 +200,10 @@ typedef struct pv_warp_def {
     double offset[3];              /* repeat: the translation per block */
     int flip[3];                   /* repeat: mirrored in every other block along these axes */
 } pv_warp_def;
+typedef struct pv_warp {
+    pv_mat before;                 /* the pattern's m when the warp was read: the transforms it follows */
+    pv_warp_def def;
+} pv_warp;
 
 typedef struct pv_pigment {
     int checker;
@@ -215,10 +219,7 @@ typedef struct pv_pigment {
     const struct pv_pigmap *pmap;  /* pigment_map (pigment.c): the pigments blended by the pattern */
     int average;                   /* average: pmap's pigments, weighted, without a pattern */
     int nwarps;                    /* warp { ... } blocks (warp.c), in the order given */
-    struct pv_warp {
-        pv_mat before;             /* m when the warp was read: the transforms it follows */
-        pv_warp_def def;
-    } warps[PV_WARPS_MAX];
+    pv_warp warps[PV_WARPS_MAX];
 } pv_pigment;
 
 /* A pattern's warps at render time (warp.c): a point in the frame of the last warp goes
