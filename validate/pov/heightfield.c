@@ -25,61 +25,22 @@ static int pv_rv_opt_bool(pv_parser *P)
     return 1;
 }
 
-static int pv_rv_ends_with(const char *s, const char *end)
-{
-    size_t a = strlen(s), b = strlen(end), i;
-    if (a < b) return 0;
-    for (i = 0; i < b; i++)
-        if ((s[a - b + i] | 0x20) != end[i]) return 0;
-    return 1;
-}
-
 /* ---- height_field ---- */
 static pv_node *pv_parse_hfield(pv_parser *P, const pv_pos *pos)
 {
-    static const char *const formats[] = { "gif", "tga", "iff", "ppm", "pgm", "jpeg", "tiff", "bmp",
-                                           "exr", "hdr", "sys", "pot" };
     pv_node *n = pv_node_new(P, N_HFIELD, pos);
     rt_hfield *hf = (rt_hfield *)pv_keep(P, sizeof *hf);
     pv_pos fpos;
     char *name;
-    int typed, smooth = 0;
-    double gamma = 0;
-    size_t i;
+    int smooth = 0;
+    double gamma;
     pv_expect(P, '{');
     pv_enter(P);
     pv_next(P);
-    fpos = P->tok.pos;
     if (P->tok.type == TK_KW && strcmp(pv_kw_name(P->tok.kw), "function") == 0)
-        pv_fail(P, &fpos, "a function height_field is not supported by rt (only PNG image files)");
-    if (P->tok.type == TK_KW && P->tok.kw != K_png)
-        for (i = 0; i < sizeof formats / sizeof *formats; i++)
-            if (strcmp(pv_kw_name(P->tok.kw), formats[i]) == 0)
-                pv_fail(P, &fpos, "%s height_field files are not supported by rt (PNG only)", formats[i]);
-    typed = P->tok.type == TK_KW && P->tok.kw == K_png;
-    if (!typed) {
-        pv_unget(P);
-        if (!pv_starts_string(P, &P->tok)) pv_expected(P, "png and a file name, or a file name, in the height_field");
-    }
-    name = pv_string(P);
-    if (!typed && !pv_rv_ends_with(name, ".png"))
-        pv_fail(P, &fpos, "\"%s\": only PNG height_field files are supported by rt (write png \"file\")", name);
-    for (;;) {                         /* gamma and premultiplied come right after the name */
-        pv_next(P);
-        if (P->tok.type == TK_KW && P->tok.kw == K_gamma) {
-            pv_next(P);
-            if (P->tok.type == TK_KW && P->tok.kw == K_srgb) gamma = -1;
-            else {
-                pv_unget(P);
-                gamma = pv_float(P);
-                if (!(gamma > 0)) pv_fail(P, &P->tok.pos, "gamma value must be positive");
-            }
-            continue;
-        }
-        if (P->tok.type == TK_KW && P->tok.kw == K_premultiplied) { (void)pv_float(P); continue; }
-        pv_unget(P);
-        break;
-    }
+        pv_fail(P, &P->tok.pos, "a function height_field is not supported by rt (only PNG image files)");
+    pv_unget(P);
+    name = pv_image_file(P, "height_field", "height_field", &fpos, &gamma);
     hf->y = pv_image_heights(P, &fpos, name, gamma, &hf->w, &hf->h);
     if (hf->w < 2 || hf->h < 2)
         pv_fail(P, &fpos, "\"%s\" is %d x %d pixels: a height_field needs at least 2 x 2 (POV-Ray stops here too)", name, hf->w, hf->h);
@@ -95,7 +56,7 @@ static pv_node *pv_parse_hfield(pv_parser *P, const pv_pos *pos)
         }
         if (!pv_object_mod(P, n)) pv_expected(P, "an object modifier or '}' in the height_field");
     }
-    if (smooth) hf->nrm = (float *)pv_keep(P, (size_t)hf->w * hf->h * 3 * sizeof *hf->nrm);
+    n->g[0] = smooth;
     n->hfield = hf;
     pv_leave(P);
     return n;

@@ -438,46 +438,46 @@ static int pv_ends_with(const char *s, const char *end)
     return 1;
 }
 
-/* image_map { ... } in a pigment; P->tok is image_map */
-void pv_parse_image_map(pv_parser *P, pv_pigment *pg)
+/* The file of an image_map or a height_field, just after its '{': png "file" or "file.png",
+   then gamma (G or srgb: -1; 0 where none is given) and premultiplied; *fpos the file's place.
+   noun and block name the kind of file and the block in the errors. */
+char *pv_image_file(pv_parser *P, const char *noun, const char *block, pv_pos *fpos, double *gamma)
 {
     static const char *const formats[] = { "gif", "tga", "iff", "ppm", "pgm", "jpeg", "tiff", "bmp",
                                            "exr", "hdr", "sys", "pot" };
-    pv_pos pos = P->tok.pos, fpos;
-    pv_image *I = (pv_image *)pv_keep(P, sizeof *I);
-    pv_png f;
     char *name;
-    double dec, enc, gamma = 0;
-    int has_gamma = 0, typed, k;
-    size_t i, n;
-    pv_expect(P, '{');
-    pv_enter(P);
+    int typed;
+    size_t i;
+    *gamma = 0;
     pv_next(P);
-    fpos = P->tok.pos;
+    *fpos = P->tok.pos;
     if (P->tok.type == TK_KW && P->tok.kw != K_png) {
         for (i = 0; i < sizeof formats / sizeof *formats; i++)
             if (strcmp(pv_kw_name(P->tok.kw), formats[i]) == 0)
-                pv_fail(P, &fpos, "%s image files are not supported by rt (PNG only)", formats[i]);
+                pv_fail(P, fpos, "%s %s files are not supported by rt (PNG only)", formats[i], noun);
     }
     typed = P->tok.type == TK_KW && P->tok.kw == K_png;
     if (!typed) {
         pv_unget(P);
-        if (!pv_starts_string(P, &P->tok)) pv_expected(P, "png and a file name, or a file name, in the image_map");
+        if (!pv_starts_string(P, &P->tok)) {
+            char what[80];
+            snprintf(what, sizeof what, "png and a file name, or a file name, in the %s", block);
+            pv_expected(P, what);
+        }
     }
     name = pv_string(P);
     if (!typed && !pv_ends_with(name, ".png"))
-        pv_fail(P, &fpos, "\"%s\": only PNG image files are supported by rt (write png \"file\")", name);
+        pv_fail(P, fpos, "\"%s\": only PNG %s files are supported by rt (write png \"file\")", name, noun);
     for (;;) {                         /* gamma and premultiplied come right after the name */
         pv_next(P);
         if (P->tok.type == TK_KW && P->tok.kw == K_gamma) {
             pv_next(P);
-            if (P->tok.type == TK_KW && P->tok.kw == K_srgb) gamma = -1;
+            if (P->tok.type == TK_KW && P->tok.kw == K_srgb) *gamma = -1;
             else {
                 pv_unget(P);
-                gamma = pv_float(P);
-                if (!(gamma > 0)) pv_fail(P, &P->tok.pos, "gamma value must be positive");
+                *gamma = pv_float(P);
+                if (!(*gamma > 0)) pv_fail(P, &P->tok.pos, "gamma value must be positive");
             }
-            has_gamma = 1;
             continue;
         }
         if (P->tok.type == TK_KW && P->tok.kw == K_premultiplied) {
@@ -485,17 +485,32 @@ void pv_parse_image_map(pv_parser *P, pv_pigment *pg)
             continue;
         }
         pv_unget(P);
-        break;
+        return name;
     }
+}
+
+/* image_map { ... } in a pigment; P->tok is image_map */
+void pv_parse_image_map(pv_parser *P, pv_pigment *pg)
+{
+    pv_pos pos = P->tok.pos, fpos;
+    pv_image *I = (pv_image *)pv_keep(P, sizeof *I);
+    pv_png f;
+    char *name;
+    double dec, enc, gamma;
+    int k;
+    size_t i, n;
+    pv_expect(P, '{');
+    pv_enter(P);
+    name = pv_image_file(P, "image", "image_map", &fpos, &gamma);
     pv_image_load(P, &fpos, name, &f);
     I->w = f.w;
     I->h = f.h;
     I->indexed = f.indexed;
     /* the file's gamma, as POV-Ray 3.7 decides it */
     enc = P->has_gamma ? P->gamma : 1;
-    if (pv_effective_version(P) >= 3.7 - 1e-9) dec = has_gamma ? gamma : f.gamma ? f.gamma : -1;
-    else if (P->has_gamma) dec = has_gamma ? gamma : f.gamma ? f.gamma : P->gamma;
-    else { dec = has_gamma ? gamma : 0; enc = 0; }
+    if (pv_effective_version(P) >= 3.7 - 1e-9) dec = gamma ? gamma : f.gamma ? f.gamma : -1;
+    else if (P->has_gamma) dec = gamma ? gamma : f.gamma ? f.gamma : P->gamma;
+    else { dec = gamma; enc = 0; }
     if (I->indexed) {
         I->npal = f.npal;
         for (k = 0; k < f.npal; k++) {

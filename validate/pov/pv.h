@@ -298,7 +298,7 @@ enum { N_SPHERE, N_PLANE, N_TRIANGLE, N_SMOOTH, N_MESH, N_UNION, N_LIGHT,
        N_SWEEP,                    /* curved.c: sphere_sweep (g[0] spline, g[1] count; sweep) */
        N_LATHE,                    /* heightfield.c: lathe (its profile in prism) */
        N_SOR,                      /* heightfield.c: sor (sor) */
-       N_HFIELD,                   /* heightfield.c: height_field (hfield) */
+       N_HFIELD,                   /* heightfield.c: height_field (hfield; g[0] 1: smooth) */
        N_ISOSURFACE };             /* isosurface.c: isosurface (iso) */
 typedef struct pv_node {
     int kind;
@@ -586,6 +586,8 @@ void pv_sky_sphere(pv_parser *P);
 void pv_sky_build(pv_parser *P);
 /* image.c: image_map { } into pg (P->tok is image_map); the image pigment's rt.h program */
 void pv_parse_image_map(pv_parser *P, pv_pigment *pg);
+/* image.c: the file of an image_map or height_field (png "file" or "file.png", gamma, premultiplied) */
+char *pv_image_file(pv_parser *P, const char *noun, const char *block, pv_pos *fpos, double *gamma);
 int pv_image_program_of(pv_parser *P, const pv_pigment *pg, pv_mat texw, rt_pigment *out);
 void pv_build_fogs(pv_parser *P, rt_scene *s);
 int pv_object_mod(pv_parser *P, pv_node *n);

@@ -217,7 +217,7 @@ static int pv_shape_local(pv_parser *P, const pv_node *n, pv_mat m, rt_shape *s)
     case N_LATHE: r = rt_shape_lathe(s, n->prism); break;
     case N_SOR: r = rt_shape_sor(s, n->sor); break;
     case N_HFIELD:
-        if (n->hfield->nrm) {
+        if (g[0] != 0) {
             /* smooth: the vertex normals depend on the transform (rt_hfield's nm), so each
                use of the field has its own */
             rt_hfield *hf = (rt_hfield *)pv_keep(P, sizeof *hf);
