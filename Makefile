@@ -274,16 +274,23 @@ $(BUILD)/validate-small/rc: validate-deps $(VAL_TOOLS)
 
 # POV-Ray's sample scenes: validate/harness/samples.py gives each one outcome (matches, differs,
 # rejected, beyond Whitted, POV-Ray failed, rt failed; see its header). make test runs the ones
-# that render today at 80x60, each of which must match, and tests/samples_test.py.
+# that render today at 80x60, each of which must match (shapes, CSG, patterns, normals, text,
+# fog, sky, cameras, area lights, the language), and tests/samples_test.py.
 SAMPLES_ARGS  ?=
-SAMPLES_SMALL := interior/atten1
+comma         := ,
+SAMPLES_SMALL := interior/atten1 interior/fog_f interior/skysph1 incdemo/woods/teak incdemo/chars \
+                 textures/pigments/crack1 textures/patterns/granite textures/normals/slopemap camera/spherical \
+                 language/arrays/array1 language/macros/macro3 portfolio/allobjects objects/quartic/teardrop \
+                 objects/csg/cliptst2 objects/blob objects/isosurfaces objects/lathe1a \
+                 objects/prism3a objects/superel1 lights/arealit1
 
 validate-samples: validate-deps $(BUILD)/rt $(BUILD)/imgcmp
 	$(Q)$(PYTHON) validate/harness/samples.py $(SAMPLES_ARGS)
 
 $(BUILD)/samples-small/rc: validate-deps $(BUILD)/rt $(BUILD)/imgcmp
 	@mkdir -p $(@D)
-	@$(PYTHON) validate/harness/samples.py --only $(SAMPLES_SMALL) --size 80x60 --expect-match --out $(@D) \
+	@$(PYTHON) validate/harness/samples.py --only $(subst $(eval) ,$(comma),$(strip $(SAMPLES_SMALL))) --size 80x60 --speed-size off --no-ladder \
+	  --expect-match --out $(@D) \
 	  > $(@D)/log 2>&1; echo $$? > $@; \
 	if [ "$$(cat $@)" = 0 ]; then echo "  PASS    samples-small  $$(tail -n 1 $(@D)/log)"; \
 	else echo "  FAIL    samples-small, see $(@D)/log:"; grep '^FAIL' $(@D)/log | head -n 20 | sed 's/^/          /'; fi
