@@ -68,6 +68,7 @@ CONFIGURATION (define before including the implementation)
    RT_NO_USER_GEOMETRY
                      compile out user geometry; rt_scene_add_user() then fails with
                      RT_ERROR_UNSUPPORTED.
+   RT_NO_IRID        compile out the iridescence of finishes (rt_finish.irid is ignored).
    RT_NO_SIMD        no SIMD in the BVH (by default its box test uses AVX where the compiler
                      targets AVX, e.g. -mavx2, else SSE2 on x86-64, and its build SSE2); the
                      portable C computes the very same bits.
@@ -485,6 +486,10 @@ typedef struct rt_normal {
     void *user;                    /* passed to program */
 } rt_normal;
 
+/* The factor of the iridescent film's thickness at a point (world space), as POV-Ray's irid
+   turbulence varies it. */
+typedef double (*rt_irid_program)(rt_vec3 point, void *user);
+
 typedef struct rt_finish {
     rt_color ambient, emission;
     float diffuse, brilliance;
@@ -497,6 +502,13 @@ typedef struct rt_finish {
     float reflection_exponent;     /* 1 by default */
     float reflection_metallic;
     int conserve_energy;
+    /* POV-Ray's irid: thin-film interference tints each light's colour before the diffuse
+       term and highlights, by 1 + irid cos(2 pi t (|n.l| + |n.v|) / wavelength) per channel
+       (t: irid_thickness, times irid_film(point) where that is set); irid 0: none */
+    float irid, irid_thickness;
+    rt_color irid_wavelength;      /* rt_material_default(): 0.70, 0.52, 0.48 */
+    rt_irid_program irid_film;     /* NULL: the film is irid_thickness everywhere */
+    void *irid_user;               /* passed to irid_film */
 } rt_finish;
 
 typedef struct rt_interior {
@@ -1214,6 +1226,7 @@ RTDEF rt_material rt_material_default(void)
     m.finish.roughness = 0.05f;
     m.finish.reflection_falloff = 1;
     m.finish.reflection_exponent = 1;
+    m.finish.irid_wavelength = rt_rgb(0.70f, 0.52f, 0.48f);
     m.interior.ior = 1;
     return m;
 }
@@ -3993,6 +4006,21 @@ typedef struct rt__surface {
 
 static rt_vec3 rt__mirror(rt_vec3 d, rt_vec3 n) { return rt__sub(d, rt__mul(n, 2 * rt__dot(d, n))); }
 
+#ifndef RT_NO_IRID
+/* The light colour cl through POV-Ray's iridescent film: the phase of each channel's
+   wavelength over the film's path to the light and to the eye. */
+static rt_color rt__irid(const rt__surface *sf, rt_vec3 l, rt_color cl)
+{
+    const rt_finish *fin = sf->fin;
+    double t = fin->irid_thickness, k;
+    if (fin->irid_film) t *= fin->irid_film(sf->hit->p, fin->irid_user);
+    k = 2 * 3.14159265358979323846 * t * (fabs(rt__dot(sf->n, l)) + fabs(rt__dot(sf->n, sf->d)));
+    return rt_rgb(cl.r * (float)(1 + fin->irid * cos(k / fin->irid_wavelength.r)),
+                  cl.g * (float)(1 + fin->irid * cos(k / fin->irid_wavelength.g)),
+                  cl.b * (float)(1 + fin->irid * cos(k / fin->irid_wavelength.b)));
+}
+#endif
+
 /* One light's diffuse term and highlights for the unit direction l to it (nl = n.l) and the
    colour cl that reaches the point. */
 static rt_color rt__light_terms(const rt__surface *sf, const rt_light *L, rt_vec3 l, rt_real nl, rt_color cl,
@@ -4000,6 +4028,9 @@ static rt_color rt__light_terms(const rt__surface *sf, const rt_light *L, rt_vec
 {
     const rt_finish *fin = sf->fin;
     rt_vec3 d = sf->d, n = sf->n;
+#ifndef RT_NO_IRID
+    if (fin->irid != 0) cl = rt__irid(sf, l, cl);
+#endif
     if (fin->diffuse != 0) {
         float id = fin->diffuse * (float)(fin->brilliance == 1 ? nl : pow(nl, fin->brilliance)) * sf->a;
         col = rt__cadd(col, rt__cscale(rt__cmul(sf->c, cl), id));

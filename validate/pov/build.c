@@ -62,6 +62,7 @@ int pv_material_id(pv_emitter *E, const pv_texture *tex, pv_mat texw, const pv_i
     pv_rt_pigment(P, &tex->pig, texw, &m.pigment);
     pv_normal_program(P, &tex->nrm, texw, &m.normal);
     m.finish = tex->fin.f;
+    if (m.finish.irid != 0) pv_irid_build(P, &tex->fin, &m.finish);
     if (tex->fin.crand) pv_beyond(P, &tex->fin.crand_pos, PV_BEYOND_CRAND);
     if (tex->below) m.layer_below = 1 + pv_material_id(E, tex->below, texw, in);
     m.interior = in ? in->in : rt_material_default().interior;

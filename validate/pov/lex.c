@@ -30,7 +30,7 @@ static const char *const pv_unsupported_words[] = {
     "eccentricity", "error_bound", "expand_thresholds", "extinction", "falloff_angle", "gather",
     "global", "global_lights", "gray_threshold", "hf_gray_16", "hypercomplex", "image_pattern",
     "importance", "inside", "inside_vector", "interior_texture", "intersection", "intervals",
-    "irid", "irid_wavelength", "julia_fractal", "light_group", "load_file", "low_error_factor",
+    "julia_fractal", "light_group", "load_file", "low_error_factor",
     "major_radius", "material_map", "max_extent", "max_intersections", "max_iteration",
     "max_sample", "maximum_reuse", "merge", "mesh_camera", "method", "min_extent",
     "minimum_reuse", "mm_per_unit", "natural_spline", "nearest_count", "now", "number_of_sides",
@@ -40,7 +40,7 @@ static const char *const pv_unsupported_words[] = {
     "recursion_limit", "samples", "save_file", "sblue", "scattering", "sgreen", "sint16be",
     "sint16le", "sint32be", "sint32le", "sint8", "slice", "slope", "spacing", "spiral1",
     "spiral2", "spline", "square", "sred", "steps", "sum", "target", "texture_list",
-    "thickness", "tile2", "tiles", "tiling", "toroidal", "translucency", "triangular",
+    "tile2", "tiles", "tiling", "toroidal", "translucency", "triangular",
     "uint16be", "uint16le", "uint8", "use_alpha", "utf8", "uv_indices", "uv_mapping",
     "uv_vectors", "vturbulence", "width", "xyz",
 };

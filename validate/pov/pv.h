@@ -103,6 +103,9 @@ enum {
     X(map_type) X(once) X(pgm) X(png) X(pot) X(ppm) X(premultiplied) X(sys) X(tga) X(tiff) \
     X(use_color) X(use_colour) X(use_index)
 
+/* finish { irid { } } and global_settings { irid_wavelength } (irid.c) */
+#define PV_KEYWORDS_IRID(X) X(irid) X(irid_wavelength) X(thickness)
+
 /* prism, polygon, text (prism.c) */
 #define PV_KEYWORDS_OUTLINE(X) X(bezier_spline) X(conic_sweep) X(cubic_spline) X(internal) \
     X(linear_spline) X(linear_sweep) X(polygon) X(prism) X(quadratic_spline) X(text) X(ttf)
@@ -143,7 +146,7 @@ enum {
     PV_KEYWORDS_SHAPES(X) PV_KEYWORDS_CSG(X) PV_KEYWORDS_SKY(X) PV_KEYWORDS_IMAGE(X) \
     PV_KEYWORDS_NORMAL(X) PV_KEYWORDS_MAPS(X) PV_KEYWORDS_POLY(X) PV_KEYWORDS_BLOB(X) \
     PV_KEYWORDS_OUTLINE(X) PV_KEYWORDS_LANG3(X) PV_KEYWORDS_CURVED(X) \
-    PV_KEYWORDS_REVOLVED(X) PV_KEYWORDS_FUNCTION(X)
+    PV_KEYWORDS_REVOLVED(X) PV_KEYWORDS_FUNCTION(X) PV_KEYWORDS_IRID(X)
 
 enum {
     K_NONE = 0,
@@ -257,6 +260,7 @@ typedef struct pv_finish {
     double ior;
     int crand;                     /* crand above 0: left out, and said so where a material uses it */
     pv_pos crand_pos;
+    double irid_turb;              /* irid { turbulence }: f.irid_film is set when built */
 } pv_finish;
 
 /* below: the layer beneath (layered textures: the last texture given is the top), shared
@@ -444,6 +448,9 @@ typedef struct pv_parser {
     void *sky;                     /* sky.c: the scene's sky_sphere, or NULL */
     void *files;                   /* fileio.c: the files #fopen opened */
     struct pv_traced *traced;      /* build.c: the objects trace() built, each a scene */
+    double irid_wavelength[3];     /* irid.c: global_settings irid_wavelength; irid_wl_set 0: default */
+    int irid_wl_set;
+    struct pv_irid_film *irid_films; /* irid.c: the film programs built, one per turbulence */
 } pv_parser;
 
 /* ---- the functions the files share, by file ---- */
@@ -655,6 +662,11 @@ pv_node *pv_sweep_parse(pv_parser *P);
 pv_node *pv_bicubic_parse(pv_parser *P);
 /* heightfield.c: height_field, lathe and sor, at the keyword (shapes.c builds them) */
 pv_node *pv_parse_revolved(pv_parser *P);
+/* irid.c: irid { amount thickness turbulence } at P->tok 'irid'; global_settings
+   irid_wavelength at P->tok; the built finish's iridescence (wavelengths, film program) */
+void pv_parse_irid(pv_parser *P, pv_finish *F);
+void pv_parse_irid_wavelength(pv_parser *P);
+void pv_irid_build(pv_parser *P, const pv_finish *F, rt_finish *f);
 /* image.c: height_field's heights from a PNG file (gamma: 0 the file's, -1 sRGB; pv_keep; row 0 the image's bottom) */
 float *pv_image_heights(pv_parser *P, const pv_pos *pos, const char *name, double gamma, int *w, int *h);
 

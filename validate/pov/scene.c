@@ -141,6 +141,7 @@ static void pv_global_settings(pv_parser *P)
             pv_colour(P, c, 0);
             P->g.ambient_light = pv_rgb(c);
             break;
+        case K_irid_wavelength: pv_parse_irid_wavelength(P); break;
         case K_radiosity: pv_beyond(P, &kp, PV_BEYOND_RADIOSITY); pv_skip_block(P); break;
         case K_photons: pv_beyond(P, &kp, PV_BEYOND_PHOTONS); pv_skip_block(P); break;
         case K_subsurface: pv_beyond(P, &kp, PV_BEYOND_SUBSURFACE); pv_skip_block(P); break;

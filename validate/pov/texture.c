@@ -105,6 +105,7 @@ void pv_parse_finish(pv_parser *P, pv_finish *F)
             if (back != 0) pv_unsupported(P, &pos, "backside diffuse (a second diffuse value)", "is not supported by rt");
             break;
         case K_brilliance: f->brilliance = (float)pv_float(P); break;
+        case K_irid: pv_parse_irid(P, F); break;
         case K_crand: {                /* POV-Ray's random stream is per thread: no render repeats it */
             pv_pos cp = P->tok.pos;
             F->crand = pv_float(P) > 0;
