@@ -34,6 +34,7 @@ typedef struct pv_image {
     unsigned char *idx;
     float *px;                     /* rgbft per pixel, row 0 at the top */
     int map_type, interpolate, once;
+    int use_index;                 /* bump_map: heights by palette index (indexed then set) */
     float all_filter, all_transmit;    /* added to each pixel of a file that is not colour-mapped */
     double inv[3][4];              /* world to the image's space (to its last warp's frame) */
     pv_warps warps;                /* warp { ... } */
@@ -617,4 +618,131 @@ int pv_image_program_of(pv_parser *P, const pv_pigment *pg, pv_mat texw, rt_pigm
     out->user = I;
     out->opaque = opaque;
     return 1;
+}
+
+/* ---- bump_map ---- */
+
+/* A bump map's height at image coordinates (x, y): the palette index times the amount
+   (use_index), else the greyscale 0.297 r + 0.589 g + 0.114 b of the stored values (no
+   gamma: POV-Ray takes the file's values as heights), a grey file's cut to its levels as
+   POV-Ray stores grey images. */
+static double pv_bump_height(const pv_image *I, double x, double y)
+{
+    double c[5];
+    if (I->indexed) {                  /* use_index: the nearest pixel's index */
+        int ix, iy;
+        ix = I->once ? (x < 0 ? 0 : x >= I->w ? I->w - 1 : (int)x) : (int)pv_wrap(x, I->w);
+        iy = I->once ? (y < 0 ? 0 : y >= I->h ? I->h - 1 : (int)y) : (int)pv_wrap(y, I->h);
+        if (ix >= I->w) ix = I->w - 1;
+        if (iy >= I->h) iy = I->h - 1;
+        return I->idx[(size_t)iy * I->w + ix];
+    }
+    pv_colour_at(I, x, y, c);
+    return c[0];                       /* the grey height, stored in red (pv_parse_bump_map) */
+}
+
+/* n (unit, in the image's space) perturbed at the point q of that space. The heights h1 at
+   the point and h2, h3 one pixel on, one row down and one column right and left, span the
+   slopes (h2 - h3) / 2 across and (2 h1 - h2 - h3) / 2 up the image per pixel, times the
+   amount; they tilt n in the frame of n, x = n x y (x where n is +-y) and x x n. */
+void pv_bump_map_normal(const void *image, const double q[3], double amount, double n[3])
+{
+    const pv_image *I = (const pv_image *)image;
+    double u, v, h1, h2, h3, a, b, bx, by, bz, len, xp[3], zp[3];
+    int k;
+    if (!pv_map(I, q[0], q[1], q[2], &u, &v)) return;
+    h1 = amount * pv_bump_height(I, u, v);
+    h2 = amount * pv_bump_height(I, u + 1 >= I->w ? u + 1 - I->w : u + 1, v + 1 >= I->h ? v + 1 - I->h : v + 1);
+    h3 = amount * pv_bump_height(I, u - 1 < 0 ? u - 1 + I->w : u - 1, v + 1 >= I->h ? v + 1 - I->h : v + 1);
+    a = (h2 - h3) / 2;
+    b = (2 * h1 - h2 - h3) / 2;
+    len = sqrt(a * a + 1 + b * b);
+    bx = -a / len; by = 1 / len; bz = -b / len;
+    xp[0] = -n[2]; xp[1] = 0; xp[2] = n[0];   /* n x y */
+    len = sqrt(xp[0] * xp[0] + xp[2] * xp[2]);
+    if (len < 1e-10) { xp[0] = 1; xp[2] = 0; len = 1; }
+    xp[0] /= len; xp[2] /= len;
+    zp[0] = xp[1] * n[2] - xp[2] * n[1];
+    zp[1] = xp[2] * n[0] - xp[0] * n[2];
+    zp[2] = xp[0] * n[1] - xp[1] * n[0];
+    len = sqrt(zp[0] * zp[0] + zp[1] * zp[1] + zp[2] * zp[2]);
+    if (len > 0) for (k = 0; k < 3; k++) zp[k] /= len;
+    for (k = 0; k < 3; k++) n[k] = bx * xp[k] + by * n[k] + bz * zp[k];
+    len = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    if (len > 0) for (k = 0; k < 3; k++) n[k] /= len;
+}
+
+/* bump_map { png "file" map_type once interpolate use_index use_color bump_size }; P->tok
+   is bump_map. The image's values are kept as they are stored (heights, no gamma). */
+const void *pv_parse_bump_map(pv_parser *P, float *amount)
+{
+    pv_pos fpos;
+    pv_image *I = (pv_image *)pv_keep(P, sizeof *I);
+    pv_png f;
+    char *name;
+    double gamma;
+    size_t i, n;
+    int k;
+    pv_expect(P, '{');
+    pv_enter(P);
+    name = pv_image_file(P, "image", "bump_map", &fpos, &gamma);
+    pv_image_load(P, &fpos, name, &f);
+    I->w = f.w;
+    I->h = f.h;
+    I->indexed = f.indexed;
+    n = (size_t)f.w * f.h;
+    I->px = (float *)pv_keep(P, 5 * (n ? n : 1) * sizeof(float));
+    if (I->indexed) {
+        I->npal = f.npal;
+        I->idx = (unsigned char *)pv_keep(P, n ? n : 1);
+        memcpy(I->idx, f.idx, n);
+    }
+    for (i = 0; i < n; i++) {
+        float *d = I->px + 5 * i, g;
+        if (I->indexed) {
+            const float *c = f.pal[f.idx[i]];
+            g = 0.297f * c[0] + 0.589f * c[1] + 0.114f * c[2];
+        } else if (f.channels <= 2) {
+            double levels = f.depth == 16 ? 65535 : 255;
+            g = (float)(floor(pv_hf_grey(f.v[i * f.channels]) * levels) / levels);
+        } else {
+            const float *c = f.v + i * f.channels;
+            g = 0.297f * c[0] + 0.589f * c[1] + 0.114f * c[2];
+        }
+        for (k = 0; k < 3; k++) d[k] = g;
+    }
+    I->indexed = 0;                    /* heights by pixel; the index stays in idx */
+    free(f.idx);
+    free(f.v);
+    for (;;) {
+        pv_pos kp;
+        pv_next(P);
+        kp = P->tok.pos;
+        if (P->tok.type == '}') break;
+        if (P->tok.type == TK_KW) {
+            switch (P->tok.kw) {
+            case K_once: I->once = 1; continue;
+            case K_interpolate: {
+                double v = pv_float(P);
+                if (v != 2 && v != 3 && v != 4) pv_fail(P, &kp, "interpolate must be 2, 3 or 4 (have %g)", v);
+                I->interpolate = (int)v;
+                continue;
+            }
+            case K_map_type: {
+                double v = pv_float(P);
+                if (v != 0 && v != 1 && v != 2 && v != 5)
+                    pv_fail(P, &kp, "map_type %g is not supported by rt (0, 1, 2 and 5 are)", v);
+                I->map_type = (int)v;
+                continue;
+            }
+            case K_use_color: case K_use_colour: I->use_index = 0; continue;
+            case K_use_index: I->use_index = 1; continue;
+            case K_bump_size: *amount = (float)pv_float(P); continue;
+            }
+        }
+        pv_expected(P, "once, interpolate, map_type, use_color, use_index, bump_size or '}' in the bump_map");
+    }
+    pv_leave(P);
+    if (I->use_index && f.indexed) I->indexed = 1;
+    return I;
 }

@@ -24,7 +24,7 @@ static const char *const pv_keyword_names[] = {
 static const char *const pv_unsupported_words[] = {
     "aa_level", "aa_threshold", "absorption", "alpha", "altitude", "always_sample",
     "anisotropy", "aoi", "arc_angle", "ascii", "autostop", "black_hole", "bounded_by",
-    "brightness", "bump_map", "charset", "clipped_by", "collect", "composite", "count", "cube",
+    "brightness", "charset", "clipped_by", "collect", "composite", "count", "cube",
     "cutaway_textures", "datetime", "density", "density_file", "density_map", "deprecated",
     "df3", "difference", "dist_exp", "distance_maximum", "double_illuminate", "dtag",
     "eccentricity", "error_bound", "expand_thresholds", "extinction", "falloff_angle", "gather",

@@ -56,6 +56,7 @@ typedef struct pv_nprog {
     float mpos[PV_NMAP_MAX];
     const struct pv_nprog *sub[PV_NMAP_MAX];
     const pov_pattern_tables *tables;
+    const void *bump;              /* bump_map's image; NULL: none */
 } pv_nprog;
 
 struct pv_normals {
@@ -154,6 +155,7 @@ static void pv_normal_pattern(pv_parser *P, pv_normal *N, int kind)
 {
     int kw = P->tok.kw;
     N->pig.pattern = 1;
+    N->bump = NULL;
     N->pig.pos = P->tok.pos;
     N->pig.pat = pov_pattern_init((pov_pattern_kind)kind);
     N->pig.pat.noise_generator = 0;    /* the scene's, resolved when it is built */
@@ -229,6 +231,7 @@ static int pv_normal_body(pv_parser *P, pv_normal *N, int end)
         case K_facets:
             N->facets = 1;
             N->pig.pattern = 0;
+            N->bump = NULL;
             continue;
         case K_size: N->facets_size = pv_float(P); continue;
         case K_coords: N->facets_coords = pv_float(P); continue;
@@ -241,6 +244,11 @@ static int pv_normal_body(pv_parser *P, pv_normal *N, int end)
             }
             break;
         case K_bump_size: N->amount = (float)pv_float(P); continue;
+        case K_bump_map:
+            N->bump = pv_parse_bump_map(P, &N->amount);
+            N->pig.pattern = 0;
+            N->facets = 0;
+            continue;
         case K_accuracy: N->accuracy = (float)pv_float(P); continue;
         case K_no_bump_scale: {        /* only for bump_map images */
             pv_next(P);
@@ -408,9 +416,13 @@ static void pv_perturb(const pv_nprog *q, const double pw[3], double n[3])
     if (!(len > 0)) return;
     for (i = 0; i < 3; i++) m[i] /= len;
     Q = P;
-    if (!q->facets && pat->turbulent && pat->kind != POV_PAT_MARBLE && pat->kind != POV_PAT_WOOD)
+    if (!q->bump && !q->facets && pat->turbulent && pat->kind != POV_PAT_MARBLE && pat->kind != POV_PAT_WOOD)
         Q = pov_turbulence_warp(no, P, &pat->turb);
-    if (q->facets) {
+    if (q->bump) {
+        double qp[3];
+        qp[0] = P.x; qp[1] = P.y; qp[2] = P.z;
+        pv_bump_map_normal(q->bump, qp, A, m);
+    } else if (q->facets) {
         double s = q->fsize;
         pov_vec3 t = q->fcoords != 0 ? Q : pv_v3(m[0], m[1], m[2]), c;
         t = s < 1e-6 ? pv_v3(t.x * 1e6, t.y * 1e6, t.z * 1e6) : pv_v3(t.x / s, t.y / s, t.z / s);
@@ -562,6 +574,7 @@ static const pv_nprog *pv_nprog_build(pv_parser *P, const pv_normal *N, pv_mat w
     if (P->number_of_waves) q->pat.number_of_waves = P->number_of_waves;
     pov_pattern_normalize(&q->pat);
     q->facets = N->facets;
+    q->bump = N->bump;
     memcpy(q->inv, inv, sizeof inv);
     for (i = 0; i < 3; i++)
         for (j = 0; j < 3; j++) q->fwd[i][j] = w[i][j];
@@ -597,7 +610,7 @@ static const pv_nprog *pv_nprog_build(pv_parser *P, const pv_normal *N, pv_mat w
 int pv_normal_program(pv_parser *P, const pv_normal *N, pv_mat texw, rt_normal *out)
 {
     pv_mat w;
-    if (!N->on || (!N->pig.pattern && !N->facets)) return 0;
+    if (!N->on || (!N->pig.pattern && !N->facets && !N->bump)) return 0;
     if (N->amount == 0 && !N->facets && !N->map) return 0;
     memcpy(w, N->pig.m, sizeof w);
     if (texw) pv_compose(w, texw, w);

@@ -104,7 +104,7 @@ enum {
     X(use_color) X(use_colour) X(use_index)
 
 /* finish { irid { } } and global_settings { irid_wavelength } (irid.c) */
-#define PV_KEYWORDS_IRID(X) X(irid) X(irid_wavelength) X(thickness)
+#define PV_KEYWORDS_IRID(X) X(irid) X(irid_wavelength) X(thickness) X(bump_map)
 
 /* prism, polygon, text (prism.c) */
 #define PV_KEYWORDS_OUTLINE(X) X(bezier_spline) X(conic_sweep) X(cubic_spline) X(internal) \
@@ -244,6 +244,7 @@ typedef struct pv_normal {
     const struct pv_slope_map *slope;   /* NULL: none */
     const struct pv_normal_map *map;    /* normal_map; NULL: none */
     pv_mat map_m;                  /* pig.m when the normal_map was read */
+    const void *bump;              /* bump_map's image (image.c); NULL: none */
 } pv_normal;
 
 /* A pigment_map: pigments at positions (average: weights); every transform of their owner,
@@ -662,6 +663,10 @@ pv_node *pv_sweep_parse(pv_parser *P);
 pv_node *pv_bicubic_parse(pv_parser *P);
 /* heightfield.c: height_field, lathe and sor, at the keyword (shapes.c builds them) */
 pv_node *pv_parse_revolved(pv_parser *P);
+/* image.c: bump_map { } at P->tok 'bump_map' (the image, kept; bump_size sets *amount), and
+   the normal n (unit, image space) it perturbs at the point q of that space */
+const void *pv_parse_bump_map(pv_parser *P, float *amount);
+void pv_bump_map_normal(const void *image, const double q[3], double amount, double n[3]);
 /* irid.c: irid { amount thickness turbulence } at P->tok 'irid'; global_settings
    irid_wavelength at P->tok; the built finish's iridescence (wavelengths, film program) */
 void pv_parse_irid(pv_parser *P, pv_finish *F);
