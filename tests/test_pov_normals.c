@@ -1,7 +1,8 @@
 /* The scene reader's normals (normal { ... }) through build/rt against fresh POV-Ray
    renders, pixel by pixel: bumps, dents, wrinkles, ripples, waves, quilted, facets and
    patterns as normals (the four-sample slope), with bump sizes, scales, rotations,
-   turbulence, frequency and phase, accuracy, slope_map and normal_map, on a plane seen from
+   turbulence, frequency and phase, accuracy, slope_map and normal_map, bump_map (grey and
+   palette files, use_index, interpolation, planar and spherical maps), on a plane seen from
    both sides and on spheres with highlights, a reflection and a refraction.
 
    build/rt must exist (make builds it first); RT_BIN names another. The bar: at least
@@ -95,6 +96,21 @@ static const struct { const char *label, *stage, *object; } cases[] = {
     {"sphere moved, scaled and rotated with its normal", room,
      "sphere { 0, 0.7 texture { pigment { rgb 1 } normal { bumps 0.5 scale 0.124 } finish { phong 0.8 phong_size 200 } } "
      "scale <1.2, 1, 1> rotate <10, 20, 0> translate <-0.4, 0.1, 0> }"},
+    {"bump_map, 8-bit grey file (heights cut to its levels)", flat,
+     "plane { z, 0 pigment { rgb 1 } normal { bump_map { png \"Mount1.png\" bump_size 3 } scale 3 translate <-1.2, -1.4, 0> } "
+     "finish { F } }"},
+    {"bump_map, palette colours, interpolate 2", flat,
+     "plane { z, 0 pigment { rgb 1 } normal { bump_map { png \"plasma2.png\" bump_size 2 interpolate 2 } scale 3 "
+     "translate <-1.5, -1.2, 0> } finish { F } }"},
+    {"bump_map use_index (4-bit palette)", flat,
+     "plane { z, 0 pigment { rgb 1 } normal { bump_map { png \"test.png\" bump_size 0.05 use_index } scale 4 "
+     "translate <-2, -1.5, 0> } finish { F } }"},
+    {"sphere, bump_map map_type 1 once, highlights", room,
+     "sphere { 0, 0.9 pigment { rgb <1, 0.8, 0.5> } normal { bump_map { png \"bumpmap_.png\" map_type 1 once bump_size 4 } "
+     "rotate y * 30 } finish { Hi } }"},
+    {"sphere, planar bump_map once (its side), rotated", room,
+     "sphere { 0, 0.9 pigment { rgb 1 } normal { bump_map { png \"bumpmap_.png\" bump_size 6 interpolate 2 once } "
+     "scale 1.6 translate <-0.8, -0.8, 0> rotate <20, 40, 0> } finish { Hi } }"},
     {"object normal, #default normal", room,
      "#default { normal { granite 0.3 scale 0.5 } }\n"
      "sphere { <-0.6, 0, 0>, 0.6 pigment { rgb 1 } finish { Hi } }\n"

@@ -16,6 +16,7 @@
      where the owner's turbulence moved the point, their lighting at the hit; a texture
      used again after a texture map (the map's blend is a material of its own);
    - warps: turbulence and repeat (offset, flip) between transforms, in pigments and normals;
+   - finish irid: thickness, turbulence (at the world point), irid_wavelength, several lights;
    at least 99.9 % of the pixels within one half-float step.
 
    build/rt must exist (make builds it first); RT_BIN names another. */
@@ -198,6 +199,16 @@ static const struct {
      JADE
      "sphere { <0, 0, 0>, 0.9 pigment { average pigment_map { [1 Jade] [3 radial frequency 10 rotate x * 90]\n"
      "  [0.5 rgbf <1, 0.5, 0, 0.4>] } } finish { phong 0.5 } }\n",
+     0, 160, 120, 0},
+    {"irid: amount and thickness, diffuse and highlights", NULL,
+     "sphere { <-0.6, 0, 0>, 0.7 pigment { rgb 1 } finish { diffuse 0.6 specular 0.6 irid { 0.5 thickness 0.7 } } }\n"
+     "sphere { <0.8, 0.1, 0.4>, 0.7 pigment { rgb <1, 0.7, 0.4> } finish { phong 0.8 irid { 0.35 thickness 3 } } }\n",
+     0, 160, 120, 0},
+    {"irid turbulence (world space), irid_wavelength, two lights", NULL,
+     "global_settings { irid_wavelength rgb <0.4, 0.3, 0.6> }\n"
+     "light_source { <-5, 2, -3> rgb <0.5, 0.6, 0.4> }\n"
+     "sphere { 0, 0.7 texture { pigment { rgb 1 } finish { diffuse 0.7 brilliance 1.5 irid { 0.6 thickness 1.2 turbulence 0.8 } } "
+     "scale 3 } scale <1.4, 1, 1> translate <0.3, 0, 0.2> }\n",
      0, 160, 120, 0},
 };
 
