@@ -297,7 +297,7 @@ static void test_errors(void)
               "t.pov:1:64: expected pigment, normal, finish, a transform or ']' in the texture_map entry, found '}'");
     CHECK_ERR("sphere { 0 1 pigment { average color_map { [0 rgb 1] } } }",
               "t.pov:1:32: average takes a pigment_map, not a color_map");
-    CHECK_ERR("sphere { 0, 1 normal { bump_map { } } }", "t.pov:1:24: 'bump_map' is not supported by rt");
+    CHECK_ERR("sphere { 0, 1 normal { slope { y } } }", "t.pov:1:24: 'slope' is not supported by rt");
     CHECK_ERR("light_source { 0, 1 projected_through { sphere { 0, 1 } } }", "t.pov:1:21: 'projected_through' is not supported by rt");
     CHECK_ERR("light_source { 0, 1 cylinder falloff 0 }", "t.pov:1:1: a cylinder light needs a falloff above 0 (have 0)");
     CHECK_ERR("fog { distance 1 turbulence 1 octaves }", "t.pov:1:39: expected a numeric expression, found '}'");
@@ -319,7 +319,7 @@ static void test_errors(void)
     CHECK_ERR("union { julia_fractal { } }", "t.pov:1:9: 'julia_fractal' is not supported by rt");
     CHECK_ERR("difference { }", "t.pov:1:1: a difference without objects");
     CHECK_ERR("merge { sphere { 0, 1 } triangle { 0, x, y } }", "t.pov:1:25: this object is not supported inside CSG by rt (shapes, planes and CSG are)");
-    CHECK_ERR("sphere { 0, 1 finish { irid 0.1 } }", "t.pov:1:24: 'irid' is not supported by rt");
+    CHECK_ERR("sphere { 0, 1 finish { translucency 0.1 } }", "t.pov:1:24: 'translucency' is not supported by rt");
     CHECK_ERR("sphere { 0, 1 interior { caustics 1 } }", "t.pov:1:26: 'caustics' is not supported by rt");
     CHECK_ERR("sphere { 0, 1 finish { diffuse 0.5, 0.3 } }",
               "t.pov:1:24: backside diffuse (a second diffuse value) is not supported by rt");
@@ -539,7 +539,7 @@ static void test_deferred(void)
     /* the skipped value: nested braces, strings, comments, #if (run: a false branch may be
        unbalanced), #while to its #end, layered textures; then reading goes on */
     if (CHECK(evalv("#declare T = texture { pigment { rgb 1 } /* } */ // }\n"
-                    "  #if (0) } #else finish { irid { \"}\" /* { */ } } #end\n"
+                    "  #if (0) } #else finish { translucency { \"}\" /* { */ } } #end\n"
                     "  #while (0) } #end normal { bumps { } } }\n"
                     "  texture { pigment { rgbt 1 } }\n"
                     "#declare After = <3, 4, 5>;\n"
@@ -555,8 +555,8 @@ static void test_deferred(void)
     /* directives inside a declared block run, as in POV-Ray */
     if (CHECK(evalv("#declare M = mesh { #local A = 1; triangle { 0, x, y } #declare B = A + 1; }", "<B, 0, 0>", v)))
         CHECK_NEAR(v[0], 2, 0);
-    CHECK_ERR("#declare T = texture { pigment { rgb 1 } #if (1) finish { irid } #end }\nsphere { 0, 1 texture { T } }",
-              "t.pov:2:25: 'T' cannot be used: its declaration at t.pov:1:1 uses 'irid', which is not supported by rt");
+    CHECK_ERR("#declare T = texture { pigment { rgb 1 } #if (1) finish { translucency } #end }\nsphere { 0, 1 texture { T } }",
+              "t.pov:2:25: 'T' cannot be used: its declaration at t.pov:1:1 uses 'translucency', which is not supported by rt");
     /* what is not an unsupported feature stays an error where it is */
     CHECK_ERR("#declare T = texture { pigment { rgb 1 } finish { phong } }",
               "t.pov:1:57: expected a numeric expression, found '}'");
