@@ -199,6 +199,14 @@ static const struct {
      "sphere { <0, 0, 0>, 0.9 pigment { average pigment_map { [1 Jade] [3 radial frequency 10 rotate x * 90]\n"
      "  [0.5 rgbf <1, 0.5, 0, 0.4>] } } finish { phong 0.5 } }\n",
      0, 160, 120, 0},
+    /* average has no pattern of its own, but its warps still move the point its entries see */
+    {"average pigment_map and texture_map under warp { repeat }", NULL,
+     JADE
+     "plane { z, 1.5 pigment { average pigment_map { [1 gradient x scale 1.3 color_map { [0 rgb <1, 0, 0>] [1 rgb <0, 0, 1>] }]\n"
+     "  [1 Jade scale 0.5] } rotate z * 10 warp { repeat x * 0.6 offset <0, 0.2, 0> flip y } } finish { ambient 1 diffuse 0 } }\n"
+     "sphere { <0, 0, 0>, 0.9 texture { average texture_map { [pigment { gradient x color_map { [0 rgb <1, 1, 0>] [1 rgb <0, 1, 1>] } }]\n"
+     "  [pigment { Jade scale 0.3 } finish { phong 1 }] } warp { repeat x * 0.5 flip x } } }\n",
+     0, 160, 120, 0},
 };
 
 static void compare(int i)

@@ -509,8 +509,29 @@ static rt_rgbft pv_sub_pigment(const rt_pigment *s, rt_vec3 point, const struct 
     return s->program ? s->program(point, hit, s->user) : rt_pigment_eval(s, point);
 }
 
+/* Whether the pigments of a map are looked up where the warps and the pattern's turbulence
+   moved the point (marble's and wood's turbulence is part of their pattern, not a warp). */
+static int pv_moves_point(const pv_patpig *q)
+{
+    return q->warps.n || (q->pat.turbulent && q->pat.kind != POV_PAT_MARBLE && q->pat.kind != POV_PAT_WOOD);
+}
+
+/* The world point u (in the pattern's space, after its warps) is moved to by those warps and
+   that turbulence, for the pigments of a map. */
+static rt_vec3 pv_moved_point(const pv_patpig *q, pov_vec3 u)
+{
+    rt_vec3 point;
+    if (q->pat.turbulent && q->pat.kind != POV_PAT_MARBLE && q->pat.kind != POV_PAT_WOOD)
+        u = pov_turbulence_warp(&q->tables->noise, u, &q->pat.turb);
+    point.x = (rt_real)(q->fwd[0][0] * u.x + q->fwd[0][1] * u.y + q->fwd[0][2] * u.z + q->fwd[0][3]);
+    point.y = (rt_real)(q->fwd[1][0] * u.x + q->fwd[1][1] * u.y + q->fwd[1][2] * u.z + q->fwd[1][3]);
+    point.z = (rt_real)(q->fwd[2][0] * u.x + q->fwd[2][1] * u.y + q->fwd[2][2] * u.z + q->fwd[2][3]);
+    return point;
+}
+
 /* A pigment_map: the two pigments around the pattern's value, blended linearly (searched as
-   a colour map is); average: the pigments' weighted mean. */
+   a colour map is); average: the pigments' weighted mean. Both look their pigments up where
+   the warps moved the point. */
 static rt_rgbft pv_blend_program(const pv_patpig *q, rt_vec3 point, const struct rt_hit *hit)
 {
     rt_rgbft r, a, b;
@@ -519,6 +540,7 @@ static rt_rgbft pv_blend_program(const pv_patpig *q, rt_vec3 point, const struct
     int c, last = q->nsub - 1;
     if (q->blend == 2) {
         double sum[5] = {0, 0, 0, 0, 0}, total = 0;
+        if (pv_moves_point(q)) point = pv_moved_point(q, pv_to_pattern(q, point));
         for (c = 0; c <= last; c++) {
             double w = q->subpos[c];
             a = pv_sub_pigment(&q->sub[c], point, hit);
@@ -531,14 +553,7 @@ static rt_rgbft pv_blend_program(const pv_patpig *q, rt_vec3 point, const struct
     }
     u = pv_to_pattern(q, point);
     v = pov_pattern_value(q->tables, &q->pat, u);
-    if (q->warps.n || (q->pat.turbulent && q->pat.kind != POV_PAT_MARBLE && q->pat.kind != POV_PAT_WOOD)) {
-        /* the pigments are evaluated where the warps and the turbulence moved the point */
-        if (q->pat.turbulent && q->pat.kind != POV_PAT_MARBLE && q->pat.kind != POV_PAT_WOOD)
-            u = pov_turbulence_warp(&q->tables->noise, u, &q->pat.turb);
-        point.x = q->fwd[0][0] * u.x + q->fwd[0][1] * u.y + q->fwd[0][2] * u.z + q->fwd[0][3];
-        point.y = q->fwd[1][0] * u.x + q->fwd[1][1] * u.y + q->fwd[1][2] * u.z + q->fwd[1][3];
-        point.z = q->fwd[2][0] * u.x + q->fwd[2][1] * u.y + q->fwd[2][2] * u.z + q->fwd[2][3];
-    }
+    if (pv_moves_point(q)) point = pv_moved_point(q, u);
     if (v >= q->subpos[last]) return pv_sub_pigment(&q->sub[last], point, hit);
     for (c = 0; c < last && v > q->subpos[c]; c++) continue;
     if (c == 0 || v == q->subpos[c]) return pv_sub_pigment(&q->sub[c], point, hit);
@@ -731,6 +746,7 @@ static int pv_texmap_program(rt_vec3 *at, const struct rt_hit *hit, void *user, 
     int c, last = q->nsub - 1;
     (void)hit;
     if (q->blend == 4) {
+        if (pv_moves_point(q)) *at = pv_moved_point(q, pv_to_pattern(q, point));
         for (c = 0; c <= last; c++) total += q->subpos[c];
         for (c = 0; c <= last; c++) {
             ids[c] = q->ids[c];
@@ -740,13 +756,7 @@ static int pv_texmap_program(rt_vec3 *at, const struct rt_hit *hit, void *user, 
     }
     u = pv_to_pattern(q, point);
     v = pov_pattern_value(q->tables, &q->pat, u);
-    if (q->warps.n || (q->pat.turbulent && q->pat.kind != POV_PAT_MARBLE && q->pat.kind != POV_PAT_WOOD)) {
-        if (q->pat.turbulent && q->pat.kind != POV_PAT_MARBLE && q->pat.kind != POV_PAT_WOOD)
-            u = pov_turbulence_warp(&q->tables->noise, u, &q->pat.turb);
-        at->x = q->fwd[0][0] * u.x + q->fwd[0][1] * u.y + q->fwd[0][2] * u.z + q->fwd[0][3];
-        at->y = q->fwd[1][0] * u.x + q->fwd[1][1] * u.y + q->fwd[1][2] * u.z + q->fwd[1][3];
-        at->z = q->fwd[2][0] * u.x + q->fwd[2][1] * u.y + q->fwd[2][2] * u.z + q->fwd[2][3];
-    }
+    if (pv_moves_point(q)) *at = pv_moved_point(q, u);
     w[0] = 1;
     if (v >= q->subpos[last]) { ids[0] = q->ids[last]; return 1; }
     for (c = 0; c < last && v > q->subpos[c]; c++) continue;
