@@ -66,6 +66,12 @@ static const struct { const char *label, *object; } cases[] = {
                       "<1.5, -0.2, -0.2> <-1.5, 0.1, 0.4>, <-0.5, -0.8, 0.3>, <0.5, 1.4, 0.4>, <1.4, 0.5, 0.3> "
                       "<-1.5, -0.5, 1.2>, <-0.5, 0.2, 1.1>, <0.5, 0.1, 1.2>, <1.5, -0.6, 1.1> rotate <-30, 20, 0> "
                       "pigment { rgb <1, 0.8, 0.2> } finish { Hi } }"},
+    /* flatness: the control points' distance from the plane of the corners 00, 03 and 30,
+       measured after the transforms (POV-Ray moves the control points) */
+    {"bicubic flatness 0.3, scaled", "bicubic_patch { type 1 flatness 0.3 u_steps 6 v_steps 6 <0, 0, 2>, <1, 0, 0>, "
+                      "<2, 0, 0>, <3, 0, -2> <0, 1, 0>, <1, 1, 0>, <2, 1, 0>, <3, 1, 0> <0, 2, 0>, <1, 2, 0>, <2, 2, 0>, "
+                      "<3, 2, 0> <0, 3, 2>, <1, 3, 0>, <2, 3, 0>, <3, 3, -2> pigment { checker rgb <1, 0.2, 0.2>, rgb 1 "
+                      "scale 0.5 } finish { Hi } translate <-1.5, -1.5, 0> scale 0.4 rotate <30, -60, 0> scale 2 }"},
 };
 
 static void test_curved_vs_povray(void)

@@ -221,6 +221,15 @@ static void pv_emit(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, 
         return;
     }
     case N_MESH:
+        if (n->bez) {                  /* tessellated where POV-Ray does: in world space */
+            pv_node t = *n;
+            pv_mat id;
+            pv_identity(id);
+            t.mesh = pv_bicubic_mesh(P, n->bez, m, &n->pos);
+            pv_emit_mesh(E, &t, id, mat, flags);
+            pv_mesh_free(P, t.mesh);
+            return;
+        }
         pv_emit_mesh(E, n, m, mat, flags);
         return;
     case N_BOX: case N_CYLINDER: case N_CONE: case N_DISC: case N_TORUS: case N_QUADRIC: case N_POLY: case N_BLOB: case N_PRISM:

@@ -12,9 +12,12 @@
    bicubic_patch { type 0|1 [flatness f] [u_steps a] [v_steps b] 16 points object modifiers }
        POV-Ray tessellates the patch, and so does this: halved by de Casteljau in both
        directions while both step counts last, then in the one left, a subpatch flatter
-       than flatness (all its control points within f of the planes through its corners)
+       than flatness (all its control points within f of the plane through three of its
+       corners: 00, 03 and 30, or 33 for one that coincides with another)
        not split further; each leaf two triangles split along its corner 00 - 33 diagonal,
-       with the exact surface normal at each corner. The triangles are a mesh (N_MESH).
+       with the exact surface normal at each corner. The triangles are a mesh (N_MESH),
+       made when the scene is built from the control points in world space: POV-Ray moves
+       the control points with every transform and measures the flatness there.
        type (0: re-subdivided per ray, 1: stored) changes nothing in what is seen. */
 #include "pv.h"
 
@@ -154,29 +157,44 @@ static void pv_bez_tri(pv_parser *P, pv_bez *B, uint32_t a, uint32_t b, uint32_t
     B->nt++;
 }
 
-/* the largest distance of the subpatch's control points from the planes of its corner
-   triangles (00, 03, 33) and (00, 33, 30) */
+static double pv_dist3(const double *a, const double *b)
+{
+    double d[3];
+    d[0] = a[0] - b[0]; d[1] = a[1] - b[1]; d[2] = a[2] - b[2];
+    return pv_len3(d);
+}
+
+/* How far the subpatch's control points are from the plane of three of its corners, as
+   POV-Ray measures its flatness: corners 00, 03 and 30, or where two of those coincide, 33
+   in place of the second one; -1 where no three distinct corners make a plane (never flat). */
 static double pv_bez_bend(double q[4][4][3])
 {
-    const double *c[2][3] = { { q[0][0], q[0][3], q[3][3] }, { q[0][0], q[3][3], q[3][0] } };
-    double worst = 0;
-    int t, i, j, k;
-    for (t = 0; t < 2; t++) {
-        double e1[3], e2[3], nr[3], l;
-        for (k = 0; k < 3; k++) { e1[k] = c[t][1][k] - c[t][0][k]; e2[k] = c[t][2][k] - c[t][0][k]; }
-        nr[0] = e1[1] * e2[2] - e1[2] * e2[1];
-        nr[1] = e1[2] * e2[0] - e1[0] * e2[2];
-        nr[2] = e1[0] * e2[1] - e1[1] * e2[0];
-        l = pv_len3(nr);
-        if (!(l > 0)) return HUGE_VAL;
-        for (i = 0; i < 4; i++)
-            for (j = 0; j < 4; j++) {
-                double d = 0;
-                for (k = 0; k < 3; k++) d += (q[i][j][k] - c[t][0][k]) * nr[k];
-                d = fabs(d) / l;
-                if (d > worst) worst = d;
-            }
+    const double eps = 1e-10;
+    const double *c0 = q[0][0], *c1 = q[0][3], *c2 = q[3][0];
+    double e1[3], e2[3], nr[3], l, l1, l2, worst = 0;
+    int i, j, k;
+    if (pv_dist3(c0, c1) < eps) {
+        c1 = q[3][3];
+        if (pv_dist3(c0, c1) < eps || pv_dist3(c1, c2) < eps) return -1;
+    } else if (pv_dist3(c0, c2) < eps) {
+        c2 = q[3][3];
+        if (pv_dist3(c0, c2) < eps || pv_dist3(c1, c2) < eps) return -1;
+    } else if (pv_dist3(c1, c2) < eps) {
+        return -1;
     }
+    for (k = 0; k < 3; k++) { e1[k] = c0[k] - c1[k]; e2[k] = c2[k] - c1[k]; }
+    nr[0] = e1[1] * e2[2] - e1[2] * e2[1];
+    nr[1] = e1[2] * e2[0] - e1[0] * e2[2];
+    nr[2] = e1[0] * e2[1] - e1[1] * e2[0];
+    l = pv_len3(nr); l1 = pv_len3(e1); l2 = pv_len3(e2);
+    if (!(l * l > eps * l1 * l1 * l2 * l2)) return -1;
+    for (i = 0; i < 4; i++)
+        for (j = 0; j < 4; j++) {
+            double d = 0;
+            for (k = 0; k < 3; k++) d += (q[i][j][k] - c0[k]) * nr[k];
+            d = fabs(d) / l;
+            if (d > worst) worst = d;
+        }
     return worst;
 }
 
@@ -193,12 +211,18 @@ static void pv_half(const double *a, size_t s, double *lo, double *hi, size_t so
     }
 }
 
+static int pv_bez_flat(const pv_bez *B, double q[4][4][3])
+{
+    double d = pv_bez_bend(q);
+    return d >= 0 && d < B->flat;
+}
+
 static void pv_bez_split(pv_parser *P, pv_bez *B, double q[4][4][3], double u0, double u1, double v0, double v1,
                          int du, int dv, const pv_pos *pos)
 {
     double a[4][4][3], b[4][4][3];
     int i;
-    if ((du == 0 && dv == 0) || (B->flat > 0 && pv_bez_bend(q) < B->flat)) {
+    if ((du == 0 && dv == 0) || pv_bez_flat(B, q)) {
         uint32_t c00 = pv_bez_vertex(P, B, u0, v0), c03 = pv_bez_vertex(P, B, u0, v1);
         uint32_t c33 = pv_bez_vertex(P, B, u1, v1), c30 = pv_bez_vertex(P, B, u1, v0);
         pv_bez_tri(P, B, c00, c03, c33, pos);
@@ -233,14 +257,51 @@ static void pv_bez_split(pv_parser *P, pv_bez *B, double q[4][4][3], double u0, 
     }
 }
 
+/* The patch as read: what pv_bicubic_mesh tessellates */
+struct pv_bicubic {
+    double cp[4][4][3];
+    double flat;
+    int steps[2];
+};
+
+/* The patch's mesh, with the control points cp */
+static pv_mesh *pv_bez_mesh(pv_parser *P, const struct pv_bicubic *bz, double cp[4][4][3], const pv_pos *pos)
+{
+    pv_bez B;
+    pv_mesh *M;
+    memset(&B, 0, sizeof B);
+    memcpy(B.cp, cp, sizeof B.cp);
+    B.flat = bz->flat;
+    pv_bez_split(P, &B, B.cp, 0, 1, 0, 1, bz->steps[0], bz->steps[1], pos);
+    M = (pv_mesh *)pv_zalloc(P, sizeof *M);
+    M->pos = B.pos; M->nrm = B.nrm; M->idx = B.idx; M->nv = B.nv; M->nt = B.nt;
+    return M;
+}
+
+pv_mesh *pv_bicubic_mesh(pv_parser *P, const struct pv_bicubic *bz, pv_mat m, const pv_pos *pos)
+{
+    double cp[4][4][3];
+    int i, j;
+    for (i = 0; i < 4; i++)
+        for (j = 0; j < 4; j++) pv_xform_point(m, bz->cp[i][j], cp[i][j]);
+    return pv_bez_mesh(P, bz, cp, pos);
+}
+
+void pv_mesh_free(pv_parser *P, pv_mesh *M)
+{
+    pv_free(P, M->pos);
+    pv_free(P, M->nrm);
+    pv_free(P, M->idx);
+    pv_free(P, M);
+}
+
 pv_node *pv_bicubic_parse(pv_parser *P)
 {
     pv_pos pos = P->tok.pos;
     pv_node *n = pv_node_new(P, N_MESH, &pos);
-    pv_bez B;
+    struct pv_bicubic *bz = (struct pv_bicubic *)pv_zalloc(P, sizeof *bz);
     pv_mesh *M;
-    int type = -1, steps[2] = {0, 0}, i, j;
-    memset(&B, 0, sizeof B);
+    int type = -1, i, j;
     pv_expect(P, '{');
     pv_enter(P);
     for (;;) {
@@ -255,13 +316,13 @@ pv_node *pv_bicubic_parse(pv_parser *P)
             if (v != 0 && v != 1) pv_fail(P, &ip, "a bicubic_patch's type must be 0 or 1, found %g", v);
             type = (int)v;
         } else if (P->tok.kw == K_flatness) {
-            B.flat = pv_float(P);
+            bz->flat = pv_float(P);
         } else if (P->tok.kw == K_u_steps || P->tok.kw == K_v_steps) {
             int w = P->tok.kw == K_v_steps;
             v = pv_float(P);
             /* more would be over two million triangles per patch */
             if (!(v >= 0 && v <= 10)) pv_fail(P, &ip, "%s must be from 0 to 10, found %g", w ? "v_steps" : "u_steps", v);
-            steps[w] = (int)v;
+            bz->steps[w] = (int)v;
         } else {
             pv_unget(P);
             break;
@@ -271,13 +332,14 @@ pv_node *pv_bicubic_parse(pv_parser *P)
     for (i = 0; i < 4; i++)
         for (j = 0; j < 4; j++) {
             if (i || j) pv_comma(P);
-            pv_vector(P, B.cp[i][j]);
+            pv_vector(P, bz->cp[i][j]);
         }
-    pv_bez_split(P, &B, B.cp, 0, 1, 0, 1, steps[0], steps[1], &pos);
-    M = (pv_mesh *)pv_zalloc(P, sizeof *M);
-    M->pos = B.pos; M->nrm = B.nrm; M->idx = B.idx; M->nv = B.nv; M->nt = B.nt;
-    n->mesh = M;
-    n->prims = B.nt;
+    /* tessellated in its own space for the count of primitives only: the build tessellates
+       it in world space (pv_bicubic_mesh) */
+    M = pv_bez_mesh(P, bz, bz->cp, &pos);
+    n->prims = M->nt;
+    pv_mesh_free(P, M);
+    n->bez = bz;
     pv_object_mods(P, n, "an object modifier or '}' in the bicubic_patch");
     pv_leave(P);
     return n;

@@ -327,6 +327,7 @@ typedef struct pv_node {
     struct rt_sor *sor;            /* heightfield.c: N_SOR's points */
     struct rt_hfield *hfield;      /* heightfield.c: N_HFIELD's heights */
     struct pv_iso *iso;            /* isosurface.c: N_ISOSURFACE's function and container */
+    struct pv_bicubic *bez;        /* curved.c: a bicubic_patch's N_MESH: the patch, tessellated when built */
 } pv_node;
 
 typedef struct pv_camera {
@@ -653,6 +654,10 @@ pv_node *pv_parse_outline(pv_parser *P);
 pv_node *pv_superellipsoid_parse(pv_parser *P);
 pv_node *pv_sweep_parse(pv_parser *P);
 pv_node *pv_bicubic_parse(pv_parser *P);
+/* curved.c: the bicubic_patch's triangles with its control points in world space (m: its
+   object to world), as POV-Ray measures the flatness there; freed by pv_mesh_free */
+pv_mesh *pv_bicubic_mesh(pv_parser *P, const struct pv_bicubic *bez, pv_mat m, const pv_pos *pos);
+void pv_mesh_free(pv_parser *P, pv_mesh *M);
 /* heightfield.c: height_field, lathe and sor, at the keyword (shapes.c builds them) */
 pv_node *pv_parse_revolved(pv_parser *P);
 /* image.c: height_field's heights from a PNG file (gamma: 0 the file's, -1 sRGB; pv_keep; row 0 the image's bottom) */
