@@ -99,6 +99,10 @@ static const struct { const char *label, *stage, *object; } cases[] = {
      "#default { normal { granite 0.3 scale 0.5 } }\n"
      "sphere { <-0.6, 0, 0>, 0.6 pigment { rgb 1 } finish { Hi } }\n"
      "sphere { <0.7, 0, 0>, 0.6 pigment { rgb 1 } normal { crackle 0.8 scale 0.4 } finish { Hi } }"},
+    /* the texture moves with the object to the light's position and with the light's transforms */
+    {"looks_like: its bumps moved with it", room,
+     "light_source { <0.2, 0.3, 0.1>, rgb 0.5 translate <-0.3, 0, 0.2> looks_like { sphere { 0, 0.8 texture {\n"
+     "  pigment { rgb <1, 0.8, 0.5> } normal { bumps 0.8 scale 0.2 } finish { Hi ambient 0.3 } } } } rotate y * 20 }"},
 };
 
 static void test_normals_vs_povray(void)

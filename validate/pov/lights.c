@@ -25,8 +25,8 @@ static void pv_light_local(pv_parser *P, pv_node *n, double v[3], int point, con
 
 static rt_vec3 pv_v3(const double v[3]) { return rt_vec((rt_real)v[0], (rt_real)v[1], (rt_real)v[2]); }
 
-/* looks_like { OBJECT modifiers }: the object is moved to the light's position, then the
-   modifiers apply; it casts no shadow. */
+/* looks_like { OBJECT modifiers }: the object is moved to the light's position (with its
+   texture), then the modifiers apply; it casts no shadow. */
 static void pv_looks_like(pv_parser *P, pv_node *n, const pv_pos *pos)
 {
     pv_node *kid = NULL;
@@ -45,9 +45,11 @@ static void pv_looks_like(pv_parser *P, pv_node *n, const pv_pos *pos)
     pv_identity(t);
     t[0][3] = loc[0]; t[1][3] = loc[1]; t[2][3] = loc[2];
     pv_compose(kid->m, t, kid->m);
+    if (kid->tex) pv_texture_transform(P, kid->tex, t);   /* its texture moves with it */
     pv_object_mods(P, kid, "an object modifier or '}' in looks_like");
     if (!pv_invert(inv, n->m)) pv_fail(P, pos, "the light's transform is singular");
     pv_compose(kid->m, inv, kid->m);  /* the light's later transforms move it too */
+    if (kid->tex) pv_texture_transform(P, kid->tex, inv);
     kid->flags |= RT_OBJECT_NO_SHADOW;
     if (n->nkids) pv_warn(P, pos, "a second looks_like replaces the first");
     n->kids = (pv_node **)pv_alloc(P, sizeof *n->kids);
