@@ -210,6 +210,14 @@ static const struct {
      "sphere { 0, 0.7 texture { pigment { rgb 1 } finish { diffuse 0.7 brilliance 1.5 irid { 0.6 thickness 1.2 turbulence 0.8 } } "
      "scale 3 } scale <1.4, 1, 1> translate <0.3, 0, 0.2> }\n",
      0, 160, 120, 0},
+    /* average has no pattern of its own, but its warps still move the point its entries see */
+    {"average pigment_map and texture_map under warp { repeat }", NULL,
+     JADE
+     "plane { z, 1.5 pigment { average pigment_map { [1 gradient x scale 1.3 color_map { [0 rgb <1, 0, 0>] [1 rgb <0, 0, 1>] }]\n"
+     "  [1 Jade scale 0.5] } rotate z * 10 warp { repeat x * 0.6 offset <0, 0.2, 0> flip y } } finish { ambient 1 diffuse 0 } }\n"
+     "sphere { <0, 0, 0>, 0.9 texture { average texture_map { [pigment { gradient x color_map { [0 rgb <1, 1, 0>] [1 rgb <0, 1, 1>] } }]\n"
+     "  [pigment { Jade scale 0.3 } finish { phong 1 }] } warp { repeat x * 0.5 flip x } } }\n",
+     0, 160, 120, 0},
 };
 
 static void compare(int i)
