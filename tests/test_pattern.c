@@ -221,6 +221,19 @@ SETUP(crackle_k, POV_PAT_CRACKLE, p->metric = 3; p->frequency = 1000)
 SETUP(cells, POV_PAT_CELLS, (void)0)
 SETUP(quilted, POV_PAT_QUILTED, (void)0)
 SETUP(quilted_c, POV_PAT_QUILTED, p->control0 = 0.2f; p->control1 = 0.9f)
+SETUP(spiral1, POV_PAT_SPIRAL1, p->arms = 5)
+SETUP(spiral2, POV_PAT_SPIRAL2, p->arms = 3)
+SETUP(spiral1_t, POV_PAT_SPIRAL1, p->arms = 5; turb(p, 0.4, 0.4, 0.4); p->turb.octaves = 3)
+SETUP(spiral2_t, POV_PAT_SPIRAL2, p->arms = 2; turb(p, 0.3, 0.3, 0.3))
+SETUP(spiral1_k, POV_PAT_SPIRAL1, p->arms = -4; p->wave = POV_WAVE_RAMP; p->frequency = 1000)
+SETUP(tiling1, POV_PAT_TILING, p->tiling = 1)
+SETUP(tiling2, POV_PAT_TILING, p->tiling = 2)
+SETUP(tiling3, POV_PAT_TILING, p->tiling = 3)
+SETUP(tiling4, POV_PAT_TILING, p->tiling = 4)
+SETUP(tiling5, POV_PAT_TILING, p->tiling = 5)
+SETUP(tiling6, POV_PAT_TILING, p->tiling = 6)
+SETUP(tiling5_k, POV_PAT_TILING, p->tiling = 5; p->frequency = 1000)
+SETUP(tiling6_k, POV_PAT_TILING, p->tiling = 6; p->frequency = 1000)
 
 static void fractal(pov_pattern *p, int n, int ext, double ef, int in, double inf)
 {
@@ -397,6 +410,19 @@ static const pcase cases[] = {
     {"cells", "cells" MAP01, cells, BOXNEG, 0, NULL},
     {"quilted", "quilted" MAP01, quilted, BOX0, 0, NULL},
     {"quilted control0 0.2 control1 0.9", "quilted control0 0.2 control1 0.9" MAP01, quilted_c, BOX0, 0, NULL},
+    {"spiral1 5", "spiral1 5" MAP01, spiral1, BOX0, 0, NULL},
+    {"spiral2 3", "spiral2 3" MAP01, spiral2, BOXNEG, 0, NULL},
+    {"spiral1 5 turbulence 0.4 octaves 3", "spiral1 5 turbulence 0.4 octaves 3" MAP01, spiral1_t, BOX0, 0, NULL},
+    {"spiral2 2 turbulence 0.3", "spiral2 2 turbulence 0.3" MAP01, spiral2_t, BOX0, 0, NULL},
+    {"spiral1 -4 ramp_wave x1000", "spiral1 -4 ramp_wave frequency 1000" MAP01, spiral1_k, BOX0, 0, NULL},
+    {"tiling 1 (y plane)", "tiling 1" MAP01, tiling1, 'y', 0.3, -0.2, 0.37, 6, 6, 0, NULL},
+    {"tiling 2 (y plane)", "tiling 2" MAP01, tiling2, 'y', 0.3, -0.2, 0.37, 6, 6, 0, NULL},
+    {"tiling 3 (y plane)", "tiling 3" MAP01, tiling3, 'y', 0.3, -0.2, 0.37, 6, 6, 0, NULL},
+    {"tiling 4 (y plane)", "tiling 4" MAP01, tiling4, 'y', 0.3, -0.2, 0.37, 6, 6, 0, NULL},
+    {"tiling 5 (y plane)", "tiling 5" MAP01, tiling5, 'y', 0.3, -0.2, 0.37, 6, 6, 0, NULL},
+    {"tiling 6 (y plane)", "tiling 6" MAP01, tiling6, 'y', 0.3, -0.2, 0.37, 10, 10, 0, NULL},
+    {"tiling 5 x1000 (y plane, far box)", "tiling 5 frequency 1000" MAP01, tiling5_k, 'y', -1000.3, 777.7, 0.37, 6, 6, 0, NULL},
+    {"tiling 6 x1000 (y plane)", "tiling 6 frequency 1000" MAP01, tiling6_k, 'y', -3.1, 2.2, 0.37, 10, 10, 0, NULL},
     {"checker", "checker color rgb 0.5 color rgb 1", checker, BOX0, 0, NULL},
     {"hexagon (y plane)", "hexagon color rgb 0 color rgb 0.5 color rgb 1", hexagon, BOXY, 0, NULL},
     {"hexagon (y plane, z < 0)", "hexagon color rgb 0 color rgb 0.5 color rgb 1", hexagon, 'y', 1.3, -3.7, 0.37, 4,

@@ -37,7 +37,7 @@ typedef struct pv_image {
     float all_filter, all_transmit;    /* added to each pixel of a file that is not colour-mapped */
     double inv[3][4];              /* world to the image's space (to its last warp's frame) */
     pv_warps warps;                /* warp { ... } */
-    const pov_noise *noise;
+    const pov_pattern_tables *tables;   /* the warps' noise and cell points */
 } pv_image;
 
 /* What the PNG file holds, with its values normalised to 0..1 */
@@ -329,7 +329,7 @@ static rt_rgbft pv_image_program(rt_vec3 p, const struct rt_hit *hit, void *user
     if (I->warps.n) {
         pov_vec3 q;
         q.x = x; q.y = y; q.z = z;
-        q = pv_warps_apply(&I->warps, I->noise, q);
+        q = pv_warps_apply(&I->warps, I->tables, q);
         x = q.x; y = q.y; z = q.z;
     }
     if (!pv_map(I, x, y, z, &u, &v)) { out.r = out.g = out.b = 1; out.f = 0; out.t = 1; return out; }
@@ -603,7 +603,7 @@ int pv_image_program_of(pv_parser *P, const pv_pigment *pg, pv_mat texw, rt_pigm
     *I = *(const pv_image *)pg->image;     /* the pixels are shared */
     if (pg->pat.turbulent) pv_fail(P, &pg->pos, "turbulence on an image_map is not supported by rt (warp { turbulence } is)");
     pv_warps_build(P, pg, inv, I->inv, &I->warps);
-    I->noise = &pv_pattern_tables(P)->noise;
+    I->tables = pv_pattern_tables(P);
     if (I->indexed) {
         for (k = 0; k < I->npal; k++)
             if (I->pal[k][3] != 0 || I->pal[k][4] != 0) opaque = 0;

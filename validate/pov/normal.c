@@ -160,15 +160,7 @@ static void pv_normal_pattern(pv_parser *P, pv_normal *N, int kind)
     N->pig.map = NULL;
     N->facets = 0;
     N->map = NULL;
-    if (kind == POV_PAT_MANDEL || kind == POV_PAT_JULIA || kind == POV_PAT_MAGNET) {
-        /* their pigments match POV-Ray's, but the four-sample slope of other patterns does
-           not give POV-Ray's normals for them */
-        char what[64];
-        snprintf(what, sizeof what, "'%s' as a normal", pv_kw_name(kw));
-        pv_unsupported(P, &N->pig.pos, what, "is not supported by rt");
-    }
     pv_pattern_args(P, &N->pig.pat);
-    if (kind == POV_PAT_GRADIENT) pv_comma(P);
     if (kind == POV_PAT_CHECKER || kind == POV_PAT_HEXAGON || kind == POV_PAT_BRICK) {
         /* checker normal { } normal { }: a normal_map at the values 0, 1 (and 2) */
         int k, n = kind == POV_PAT_HEXAGON ? 3 : 2;
@@ -191,6 +183,7 @@ static void pv_normal_pattern(pv_parser *P, pv_normal *N, int kind)
             return;
         }
     }
+    pv_comma(P);                       /* POV-Ray allows one before the amount of any pattern */
     pv_next(P);
     pv_unget(P);
     if (pv_starts_expr(P, &P->tok)) N->amount = (float)pv_float(P);
@@ -399,7 +392,7 @@ static void pv_perturb(const pv_nprog *q, const double pw[3], double n[3])
               q->inv[1][0] * pw[0] + q->inv[1][1] * pw[1] + q->inv[1][2] * pw[2] + q->inv[1][3],
               q->inv[2][0] * pw[0] + q->inv[2][1] * pw[1] + q->inv[2][2] * pw[2] + q->inv[2][3]);
     if (q->warps.n)
-        P = pv_warps_apply(&q->warps, no, pv_v3(q->winv[0][0] * pw[0] + q->winv[0][1] * pw[1] + q->winv[0][2] * pw[2] + q->winv[0][3],
+        P = pv_warps_apply(&q->warps, q->tables, pv_v3(q->winv[0][0] * pw[0] + q->winv[0][1] * pw[1] + q->winv[0][2] * pw[2] + q->winv[0][3],
                                                 q->winv[1][0] * pw[0] + q->winv[1][1] * pw[1] + q->winv[1][2] * pw[2] + q->winv[1][3],
                                                 q->winv[2][0] * pw[0] + q->winv[2][1] * pw[1] + q->winv[2][2] * pw[2] + q->winv[2][3]));
     if (q->nmap) { pv_perturb_map(q, P, pw, n); return; }
@@ -544,6 +537,13 @@ static void pv_pattern_copy(pov_pattern *d, const pov_pattern *s)
     d->offset = s->offset; d->form = s->form; d->solid = s->solid;
     d->control0 = s->control0; d->control1 = s->control1; d->brick_size = s->brick_size;
     d->mortar = s->mortar; d->number_of_waves = s->number_of_waves;
+    d->iterations = s->iterations; d->fractal_exponent = s->fractal_exponent;
+    d->julia[0] = s->julia[0]; d->julia[1] = s->julia[1];
+    d->magnet_type = s->magnet_type; d->magnet_julia = s->magnet_julia;
+    d->exterior_type = s->exterior_type; d->interior_type = s->interior_type;
+    d->exterior_factor = s->exterior_factor; d->interior_factor = s->interior_factor;
+    d->arms = s->arms; d->tiling = s->tiling;
+    d->function = s->function; d->fn = s->fn;
 }
 
 static const pv_nprog *pv_nprog_build(pv_parser *P, const pv_normal *N, pv_mat w, int depth)
@@ -556,6 +556,7 @@ static const pv_nprog *pv_nprog_build(pv_parser *P, const pv_normal *N, pv_mat w
     if (depth > 16) pv_fail(P, &N->pig.pos, "normal_maps nested too deep");
     if (!pv_invert(inv, w)) pv_fail(P, &N->pig.pos, "the normal's transform is singular");
     q = (pv_nprog *)pv_zalloc(P, sizeof *q);   /* padding too: compared as bytes */
+    pv_pattern_resolve(P, &pat);
     pv_pattern_copy(&q->pat, &pat);
     if (!q->pat.noise_generator)
         q->pat.noise_generator = P->noise_generator ? P->noise_generator : pv_effective_version(P) < 3.5 - 1e-9 ? 1 : 2;

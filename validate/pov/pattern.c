@@ -79,7 +79,8 @@ pov_pattern pov_pattern_init(pov_pattern_kind kind)
     memset(&p, 0, sizeof p);
     p.kind = kind;
     p.noise_generator = 2;
-    p.wave = (kind == POV_PAT_MARBLE || kind == POV_PAT_WOOD) ? POV_WAVE_TRIANGLE : POV_WAVE_RAMP;
+    p.wave = (kind == POV_PAT_MARBLE || kind == POV_PAT_WOOD || kind == POV_PAT_SPIRAL1 || kind == POV_PAT_SPIRAL2)
+                 ? POV_WAVE_TRIANGLE : POV_WAVE_RAMP;
     p.frequency = (kind == POV_PAT_CHECKER || kind == POV_PAT_HEXAGON || kind == POV_PAT_BRICK ||
                    kind == POV_PAT_QUILTED) ? 0.0f : 1.0f;
     p.phase = 0.0f;
@@ -99,6 +100,7 @@ pov_pattern pov_pattern_init(pov_pattern_kind kind)
     p.mortar = 0.5;
     p.number_of_waves = 10;
     p.iterations = 1;
+    p.tiling = 1;
     p.fractal_exponent = 2;
     p.magnet_type = 1;
     p.exterior_type = 1;
@@ -441,6 +443,143 @@ static double pp_fractal(const pov_pattern *pat, pov_vec3 p)
     return pp_fractal_interior(pat, a, b, m2);
 }
 
+/* spiral1 and spiral2 around the z axis: the angle from the -y axis, 0 on the axis */
+static double pp_spiral(const pov_pattern_tables *t, const pov_pattern *pat, pov_vec3 p, int two)
+{
+    double r = sqrt(p.x * p.x + p.y * p.y), a = 0, u, tt = 0;
+    if (pat->turbulent) tt = pat->turb.amount.x * pov_turbulence_value(&t->noise, p, &pat->turb, pat->noise_generator);
+    if (r != 0) a = p.x < 0 ? 3.0 * (PP_TWO_PI / 4) - asin(p.y / r) : PP_TWO_PI / 4 + asin(p.y / r);
+    u = p.z + r + (double)pat->arms * a / PP_TWO_PI + tt;
+    return two ? pp_triangle(r) + pp_triangle(u) : u;
+}
+
+#define PP_S3 1.7320508075688772935274463415059
+#define PP_S3H 0.86602540378443864676372317075294
+
+static double pp_clamp01(double v) { return v < 0 ? 0 : v > 1 ? 1 : v; }
+
+/* The tilings fold the point into one tile; the value is 1 at its edges. */
+static double pp_tile_square(double x, double z)
+{
+    x = fabs(x);
+    z = fabs(z);
+    x = 2 * fabs(x - floor(x) - 0.5);
+    z = 2 * fabs(z - floor(z) - 0.5);
+    return x > z ? x : z;
+}
+
+static double pp_tile_hexagon(double x, double z)
+{
+    double a, b;
+    x += 0.5;
+    x -= 3.0 * floor(x / 3.0);
+    z -= PP_S3 * floor(z / PP_S3);
+    if (z > PP_S3H) z = PP_S3 - z;
+    if (x > 1.5) { x -= 1.5; z = PP_S3H - z; }
+    if (PP_S3 * x + z < PP_S3H) { x = 0.5 - x; z = PP_S3H - z; }
+    if (x > 1.0) x = 2.0 - x;
+    a = 1.0 - z / PP_S3H;
+    b = 1.0 - (PP_S3 * x + z - PP_S3H) / PP_S3;
+    return pp_clamp01(a > b ? a : b);
+}
+
+static double pp_tile_triangle(double x, double z)
+{
+    double a, b;
+    int up = 0;
+    x -= floor(x);
+    z -= PP_S3 * floor(z / PP_S3);
+    if (z > PP_S3H) { z = PP_S3 - z; up = 1; }
+    if (x > 0.5) x = 1.0 - x;
+    if (x == 0.0) { z = PP_S3H - z; x = 0.5; }
+    else if (z / x > PP_S3) { z = PP_S3H - z; x = 0.5 - x; up = !up; }
+    a = 1.0 - z * 2 * PP_S3;
+    b = 1.0 - (PP_S3 * x - z) * PP_S3;
+    return up / 2.0 + 0.5 * (a > b ? a : b);
+}
+
+/* the lozenge's last fold and distance, shared by rhombus */
+static double pp_lozenge_cell(double x, double z)
+{
+    double a, b;
+    if (2.0 * z > PP_S3H) { z = PP_S3H - z; x = 1.5 - x; }
+    if (x > 0.75) x -= 1.0;
+    if (x != 0.0 && z / x > PP_S3) { z = PP_S3H - z; x = 0.5 - x; }
+    a = 1.0 - z * 4.0 * PP_S3 / 3.0;
+    b = 1.0 - fabs(PP_S3 * x - z) * PP_S3 * 2.0 / 3.0;
+    return a > b ? a : b;
+}
+
+static double pp_tile_lozenge(double x, double z)
+{
+    x -= floor(x);
+    z -= PP_S3 * floor(z / PP_S3);
+    if (z > PP_S3H) { z -= PP_S3H; x += 0.5; }
+    return pp_lozenge_cell(x, z);
+}
+
+static double pp_tile_rhombus(double x, double z)
+{
+    int kind = 0;
+    double v;
+    x += 0.5;
+    x -= 3.0 * floor(x / 3.0);
+    z -= PP_S3 * floor(z / PP_S3);
+    if (z > PP_S3H) { z = PP_S3 - z; kind = 2 - kind; }
+    if (x > 1.5) { x -= 1.5; z = PP_S3H - z; kind = 2 - kind; }
+    if (x < 0.5) { x = 1.0 - x; kind = 2 - kind; }
+    x -= 0.5;
+    if (x == 0.0 || z / x > PP_S3) {
+        /* the upright rhombus turned onto the flat one beside it */
+        double nx = x / 2.0 + z * PP_S3H, nz = z / 2.0 - x * PP_S3H;
+        x = nx;
+        z = nz;
+        kind = 1;
+    }
+    v = pp_lozenge_cell(x, z) / 3.0 + kind / 3.0;
+    return pp_clamp01(v);
+}
+
+/* rectangles of 2 by 1 in a 4 by 4 block: per unit cell, the offset to its rectangle's
+   corner and whether it lies along x (0) or along z (1) */
+static double pp_tile_rectangle(double x, double z)
+{
+    static const signed char cell[16][3] = {
+        {0, 1, 1}, {2, 0, 0}, {2, 0, 0}, {3, 0, 1}, {0, 1, 1}, {1, 2, 1}, {3, 1, 0}, {3, 1, 0},
+        {0, 2, 0}, {1, 2, 1}, {2, 3, 1}, {4, 2, 0}, {1, 3, 0}, {1, 3, 0}, {2, 3, 1}, {3, 4, 1}};
+    static const signed char none[3] = {0, 0, 1};   /* x or z rounded up to 4 */
+    const signed char *c;
+    double v;
+    int k;
+    x -= 4.0 * floor(x / 4.0);
+    z -= 4.0 * floor(z / 4.0);
+    k = (int)x + (int)z * 4;
+    c = k >= 0 && k < 16 ? cell[k] : none;
+    x -= c[0];
+    z -= c[1];
+    if (c[2]) {
+        x = 2 * fabs(x - 0.5);
+        z = 2 * ((fabs(z) > 0.5 ? fabs(z) : 0.5) - 0.5);
+    } else {
+        x = 2 * ((fabs(x) > 0.5 ? fabs(x) : 0.5) - 0.5);
+        z = 2 * fabs(z - 0.5);
+    }
+    v = (x > z ? x : z) / 2.0 + c[2] / 2.0;
+    return fabs(v);
+}
+
+static double pp_tiling(const pov_pattern *pat, pov_vec3 p)
+{
+    switch (pat->tiling) {
+    case 2: return pp_tile_hexagon(p.x, p.z);
+    case 3: return pp_tile_triangle(p.x, p.z);
+    case 4: return pp_tile_lozenge(p.x, p.z);
+    case 5: return pp_tile_rhombus(p.x, p.z);
+    case 6: return pp_tile_rectangle(p.x, p.z);
+    }
+    return pp_tile_square(p.x, p.z);
+}
+
 static double pp_raw(const pov_pattern_tables *t, const pov_pattern *pat, pov_vec3 p)
 {
     const pov_noise *n = &t->noise;
@@ -523,6 +662,12 @@ static double pp_raw(const pov_pattern_tables *t, const pov_pattern *pat, pov_ve
         /* as gradient: values above 1 wrap; frequency and phase then act as on any pattern */
         v = pat->function(pat->fn, p.x, p.y, p.z);
         return v > 1 ? fmod(v, 1.0) : v;
+    case POV_PAT_PIGMENT:
+        return pat->function(pat->fn, p.x, p.y, p.z);
+    case POV_PAT_SPIRAL1: case POV_PAT_SPIRAL2:
+        return pp_spiral(t, pat, p, pat->kind == POV_PAT_SPIRAL2);
+    case POV_PAT_TILING:
+        return pp_tiling(pat, p);
     }
     return 0;
 }

@@ -29,6 +29,15 @@
                    6 re^2 + im^2 f (as POV-Ray's source has it).
    The noise patterns use pattern->noise_generator (1, 2 or 3); POV-Ray's default when a
    scene sets none is 2 (1 before #version 3.5), which the caller resolves.
+   spiral1 k and spiral2 k (triangle wave by default) wind around the z axis: with
+   r = |(x, y)| and the angle a from the -y axis (0 at r = 0), u = z + r + k a / 2 pi
+   (+ the x turbulence times Turbulence(p) when the pattern has a turbulence); spiral1 is
+   u, spiral2 T(r) + T(u), T the triangle wave. tiling 1..6 (square, hexagon, triangle,
+   lozenge, rhombus, rectangle) on the x-z plane: each folds the point into one tile of the
+   tiling and gives 1 at the edges falling to 0 at the centre, offset by the tile's kind
+   (triangle: 0 or 1/2; rhombus: 0, 1/3, 2/3; rectangle: 0 or 1/2); 7..27 are not here.
+   pigment_pattern: the function's value (the pigment's colour as grey, 0.297 r + 0.589 g
+   + 0.114 b, rounded to float), not wrapped.
    Normals (`normal { bumps }` and the others) are not computed here.
 
    pov_color_map_value(): a colour_map lookup with POV-Ray's rules: entry positions are
@@ -72,7 +81,9 @@ typedef enum pov_pattern_kind {
     POV_PAT_CELLS, POV_PAT_QUILTED,
     POV_PAT_CHECKER, POV_PAT_HEXAGON, POV_PAT_BRICK,
     POV_PAT_MANDEL, POV_PAT_JULIA, POV_PAT_MAGNET, /* the fractals (below) */
-    POV_PAT_FUNCTION               /* the value of a caller's function (pov_pattern.function) */
+    POV_PAT_FUNCTION,              /* the value of a caller's function (pov_pattern.function) */
+    POV_PAT_SPIRAL1, POV_PAT_SPIRAL2, POV_PAT_TILING,   /* (below) */
+    POV_PAT_PIGMENT                /* pigment_pattern: the caller's function is the pigment's grey */
 } pov_pattern_kind;
 
 typedef enum pov_wave {
@@ -104,7 +115,9 @@ typedef struct pov_pattern {
     int magnet_julia;            /* magnet: its julia form (else its mandel form) */
     int exterior_type, interior_type;        /* 0..8 (default 1), 0..6 (default 0) */
     double exterior_factor, interior_factor; /* default 1, 1 */
-    double (*function)(const void *fn, double x, double y, double z);   /* the function pattern */
+    int arms;                    /* spiral1, spiral2: the number of arms (a short in POV-Ray) */
+    int tiling;                  /* tiling: 1..6 */
+    double (*function)(const void *fn, double x, double y, double z);   /* function, pigment_pattern */
     const void *fn;              /* passed to function */
 } pov_pattern;
 

@@ -46,7 +46,7 @@ static pov_vec3 pv_to_pattern(const pv_patpig *q, rt_vec3 point)
     pov_vec3 u;
     u.x = point.x; u.y = point.y; u.z = point.z;
     u = pv_apply(q->inv, u);
-    return pv_warps_apply(&q->warps, &q->tables->noise, u);
+    return pv_warps_apply(&q->warps, q->tables, u);
 }
 
 struct pv_patterns {
@@ -68,6 +68,8 @@ static const struct { int kw; pov_pattern_kind kind; } pv_pattern_kws[] = {
     {K_spherical, POV_PAT_SPHERICAL}, {K_spotted, POV_PAT_SPOTTED},
     {K_waves, POV_PAT_WAVES}, {K_wood, POV_PAT_WOOD}, {K_wrinkles, POV_PAT_WRINKLES},
     {K_mandel, POV_PAT_MANDEL}, {K_julia, POV_PAT_JULIA}, {K_magnet, POV_PAT_MAGNET},
+    {K_spiral1, POV_PAT_SPIRAL1}, {K_spiral2, POV_PAT_SPIRAL2}, {K_tiling, POV_PAT_TILING},
+    {K_pigment_pattern, POV_PAT_PIGMENT},
 };
 
 int pv_pattern_kind_of(int kw)
@@ -310,6 +312,53 @@ void pv_pattern_args(pv_parser *P, pov_pattern *pat)
         pv_comma(P);
     }
     if (pv_is_fractal(pat->kind)) pat->iterations = pv_iterations(P);
+    if (pat->kind == POV_PAT_SPIRAL1 || pat->kind == POV_PAT_SPIRAL2) {
+        double a = pv_float(P);
+        pat->arms = (short)(a >= -32768 && a < 32768 ? (int)a : 0);
+    }
+    if (pat->kind == POV_PAT_TILING) {
+        pv_pos pos;
+        double t;
+        pv_next(P);
+        pos = P->tok.pos;
+        pv_unget(P);
+        t = pv_float(P);
+        pat->tiling = t >= 0 && t < 256 ? (int)t : 1;   /* POV-Ray keeps it in a byte */
+        if (pat->tiling >= 7 && pat->tiling <= 27) {
+            char what[32];
+            snprintf(what, sizeof what, "tiling %d", pat->tiling);
+            pv_unsupported(P, &pos, what, "is not supported by rt (tiling 1 to 6 are)");
+        }
+        if (pat->tiling < 1 || pat->tiling > 27) pat->tiling = 1;   /* POV-Ray's default: square */
+    }
+    if (pat->kind == POV_PAT_PIGMENT) {
+        /* pigment_pattern { pigment items }: the pigment, built with the pattern */
+        pv_pigment *inner = (pv_pigment *)pv_alloc(P, sizeof *inner);
+        pv_pigment_default(inner);
+        pv_parse_pigment(P, inner);
+        pat->function = NULL;
+        pat->fn = inner;
+    }
+}
+
+/* pigment_pattern's value: the colour's grey as POV-Ray computes it (in double from the
+   float channels, rounded to float) */
+static double pv_pigment_grey(const void *fn, double x, double y, double z)
+{
+    const rt_pigment *pg = (const rt_pigment *)fn;
+    rt_vec3 p = rt_vec((rt_real)x, (rt_real)y, (rt_real)z);
+    rt_rgbft c = pg->program ? pg->program(p, NULL, pg->user) : rt_pigment_eval(pg, p);
+    return (float)(0.297 * (double)(float)c.r + 0.589 * (double)(float)c.g + 0.114 * (double)(float)c.b);
+}
+
+void pv_pattern_resolve(pv_parser *P, pov_pattern *pat)
+{
+    rt_pigment *r;
+    if (pat->kind != POV_PAT_PIGMENT || pat->function) return;
+    r = (rt_pigment *)pv_keep(P, sizeof *r);
+    pv_rt_pigment(P, (const pv_pigment *)pat->fn, NULL, r);
+    pat->function = pv_pigment_grey;
+    pat->fn = r;
 }
 
 /* exterior/interior TYPE, FACTOR of a fractal */
@@ -693,6 +742,7 @@ int pv_pigment_program(pv_parser *P, const pv_pigment *pg, pv_mat texw, rt_pigme
         q = (pv_patpig *)pv_zalloc(P, sizeof *q);   /* padding too: compared as bytes */
     }
     q->pat = pg->pat;
+    pv_pattern_resolve(P, &q->pat);
     if (!q->pat.noise_generator)
         q->pat.noise_generator = pv_scene_noise_generator(P);
     if (P->number_of_waves) q->pat.number_of_waves = P->number_of_waves;
@@ -782,6 +832,7 @@ void pv_texture_map_material(pv_parser *P, const pv_texture *T, pv_mat texw, con
         qids[k] = ids[k];
     }
     q->pat = pg->pat;
+    pv_pattern_resolve(P, &q->pat);
     if (!q->pat.noise_generator)
         q->pat.noise_generator = pv_scene_noise_generator(P);
     if (P->number_of_waves) q->pat.number_of_waves = P->number_of_waves;

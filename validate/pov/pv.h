@@ -116,6 +116,8 @@ enum {
 #define PV_KEYWORDS_FUNCTION(X) X(all_intersections) X(contained_by) X(evaluate) X(function) \
     X(isosurface) X(max_gradient) X(max_trace) X(pattern)
 
+#define PV_KEYWORDS_PATWARP(X) X(black_hole) X(dist_exp) X(major_radius) X(orientation) \
+    X(pigment_pattern) X(spiral1) X(spiral2) X(tiling) X(toroidal)
 #define PV_KEYWORDS(X) \
     X(abs) X(acos) X(acosh) X(adc_bailout) X(albedo) X(ambient) X(ambient_light) X(angle) \
     X(asin) X(asinh) X(assumed_gamma) X(atan) X(atan2) X(atanh) X(background) X(blue) \
@@ -143,7 +145,7 @@ enum {
     PV_KEYWORDS_SHAPES(X) PV_KEYWORDS_CSG(X) PV_KEYWORDS_SKY(X) PV_KEYWORDS_IMAGE(X) \
     PV_KEYWORDS_NORMAL(X) PV_KEYWORDS_MAPS(X) PV_KEYWORDS_POLY(X) PV_KEYWORDS_BLOB(X) \
     PV_KEYWORDS_OUTLINE(X) PV_KEYWORDS_LANG3(X) PV_KEYWORDS_CURVED(X) \
-    PV_KEYWORDS_REVOLVED(X) PV_KEYWORDS_FUNCTION(X)
+    PV_KEYWORDS_REVOLVED(X) PV_KEYWORDS_FUNCTION(X) PV_KEYWORDS_PATWARP(X)
 
 enum {
     K_NONE = 0,
@@ -191,14 +193,22 @@ typedef struct pv_val { int n; double v[5]; } pv_val;
 typedef double pv_mat[3][4];       /* p' = m[.][0..2] . p + m[.][3] */
 
 /* warp { ... } (warp.c), zeroed before it is filled: compared as bytes */
-typedef enum { PV_WARP_TURBULENCE = 1, PV_WARP_REPEAT } pv_warp_kind;
+typedef enum {
+    PV_WARP_TURBULENCE = 1, PV_WARP_REPEAT,
+    PV_WARP_BLACK_HOLE, PV_WARP_CYLINDRICAL, PV_WARP_SPHERICAL, PV_WARP_TOROIDAL, PV_WARP_PLANAR  /* warp.c */
+} pv_warp_kind;
 typedef struct pv_warp_def {
     int kind;
     pov_turbulence turb;           /* turbulence */
     int axis;                      /* repeat: the axis of the one nonzero component, */
-    double width;                  /*   its value, the block's width */
+    double width;                  /*   its value, the block's width; planar: the offset */
     double offset[3];              /* repeat: the translation per block */
     int flip[3];                   /* repeat: mirrored in every other block along these axes */
+    double center[3], radius, strength, falloff;   /* black_hole (defaults -, 1, 1, 2) */
+    int inverse, bh_type, bh_repeat, bh_jitter;    /* black_hole: inverse, type, repeat, turbulence given */
+    double bh_period[3], bh_jitter_v[3];           /* black_hole: repeat <v>, turbulence <v> */
+    double orientation[3], dist_exp, major_radius; /* cylindrical, spherical, toroidal, planar:
+                                                      default <0,0,1>, 0, 1 */
 } pv_warp_def;
 typedef struct pv_warp {
     pv_mat before;                 /* the pattern's m when the warp was read: the transforms it follows */
@@ -558,8 +568,10 @@ int pv_pigment_program(pv_parser *P, const pv_pigment *pg, pv_mat texw, rt_pigme
    there are none); a point in that frame through them */
 void pv_parse_warp(pv_parser *P, pv_pigment *pg, const pv_pos *pos);
 void pv_warps_build(pv_parser *P, const pv_pigment *pg, pv_mat inv, double first[3][4], pv_warps *out);
-pov_vec3 pv_warps_apply(const pv_warps *w, const pov_noise *no, pov_vec3 u);
+pov_vec3 pv_warps_apply(const pv_warps *w, const pov_pattern_tables *t, pov_vec3 u);
 void pv_rt_pigment(pv_parser *P, const pv_pigment *pg, pv_mat texw, rt_pigment *out);
+/* pigment_pattern's pigment (pat->fn, as read) built as rt.h's, its value function set */
+void pv_pattern_resolve(pv_parser *P, pov_pattern *pat);
 void pv_texture_map_material(pv_parser *P, const pv_texture *T, pv_mat texw, const int *ids, rt_material *m);
 void pv_pigment_body(pv_parser *P, pv_pigment *pg, int closer);
 void pv_patterns_keep(pv_parser *P, pov_scene *out);
