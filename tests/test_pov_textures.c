@@ -16,6 +16,9 @@
      where the owner's turbulence moved the point, their lighting at the hit; a texture
      used again after a texture map (the map's blend is a material of its own);
    - warps: turbulence and repeat (offset, flip) between transforms, in pigments and normals;
+     black_hole (falloff, strength, inverse, repeat, turbulence), cylindrical, spherical,
+     toroidal (orientation, dist_exp, major_radius) and planar;
+   - pigment_pattern (with a color_map and a pigment_map), spiral1, spiral2;
    at least 99.9 % of the pixels within one half-float step.
 
    build/rt must exist (make builds it first); RT_BIN names another. */
@@ -162,6 +165,40 @@ static const struct {
     {"warps in normals: turbulence (bumps), repeat (quilted)", NULL,
      "sphere { <1, 0, 0>, 0.9 pigment { rgb 1 } normal { bumps 0.8 scale 0.2 warp { turbulence 0.5 } } }\n"
      "sphere { <-1, 0, 0>, 0.9 pigment { rgb 1 } normal { quilted 0.6 scale 0.1 warp { repeat x * 0.3 offset y flip x } } }\n",
+     0, 160, 120, 0},
+    /* black_hole: the point pulled towards (inverse: pushed from) the centre; repeated, with
+       the centres jittered by the cell points */
+    {"warp { black_hole } falloff, strength, inverse", NULL,
+     "plane { z, 1.5 pigment { checker rgb <1, 0, 0>, rgb <0, 0, 1> scale 0.25 warp { black_hole <0, 0, 0>, 1.2 falloff 3 strength 0.75 }\n"
+     "  warp { black_hole <0.8, 0.5, 0>, 0.6 falloff 2 strength 2 inverse } } finish { ambient 1 diffuse 0 } }\n",
+     0, 160, 120, 0},
+    {"warp { black_hole } repeat and turbulence", NULL,
+     "plane { z, 1.5 pigment { gradient x color_map { [0 rgb <1, 0, 0>] [0.5 rgb <0, 1, 0>] [1 rgb <0, 0, 1>] } scale 0.3\n"
+     "  warp { black_hole <0.2, 0.1, 0>, 0.3 strength 1.5 repeat <0.7, 0.6, 0> turbulence <0.1, 0.2, 0> } } finish { ambient 1 diffuse 0 } }\n",
+     0, 160, 120, 0},
+    /* the mapping warps, their orientation and dist_exp, between transforms */
+    {"warp { cylindrical } and warp { spherical }", NULL,
+     "sphere { <-1, 0, 0>, 0.9 pigment { checker rgb <1, 0, 0>, rgb 1 scale <0.125, 0.25, 1> warp { cylindrical orientation y } rotate x * 30 } }\n"
+     "sphere { <1, 0, 0>, 0.9 pigment { brick rgb 0.2, rgb <1, 0.6, 0> scale <0.02, 0.05, 1> warp { spherical orientation y dist_exp 1 } } }\n",
+     0, 160, 120, 0},
+    {"warp { toroidal } and warp { planar }", NULL,
+     "torus { 0.8, 0.3 rotate x * -60 pigment { checker rgb <0, 0.4, 1>, rgb 1 scale <0.05, 0.125, 1> warp { toroidal orientation y major_radius 0.8 } rotate x * -60 } }\n"
+     "plane { z, 1.5 pigment { spherical color_map { [0 rgb <1, 0, 0>] [1 rgb <1, 1, 0>] } scale 0.6 warp { planar z, 0.2 } } finish { ambient 1 diffuse 0 } }\n",
+     0, 160, 120, 0},
+    {"warp { cylindrical dist_exp } with a gradient, default orientation", NULL,
+     "plane { z, 1.5 pigment { gradient y color_map { [0 rgb <1, 0, 0>] [0.5 rgb <0, 1, 0>] [1 rgb <0, 0, 1>] } frequency 3\n"
+     "  warp { cylindrical dist_exp 0.5 } rotate x * 90 } finish { ambient 1 diffuse 0 } }\n",
+     0, 160, 120, 0},
+    /* pigment_pattern: the pigment's grey as the pattern's value */
+    {"pigment_pattern in a pigment, with a color_map and a pigment_map", NULL,
+     JADE
+     "sphere { <-1, 0, 0>, 0.9 pigment { pigment_pattern { Jade scale 0.4 } color_map { [0 rgb <1, 0.3, 0>] [0.3 rgb <0, 0, 1>] } } }\n"
+     "sphere { <1, 0, 0>, 0.9 pigment { pigment_pattern { checker rgb 1, rgb 0.3 scale 0.3 } pigment_map { [0.3 Jade] [0.7 bozo scale 0.2] }\n"
+     "  scale 1.2 } }\n",
+     0, 160, 120, 0},
+    {"spiral1 and spiral2 pigments (as interior_texture.pov)", NULL,
+     "sphere { <-1, 0, 0>, 0.9 pigment { spiral1 5 color_map { [0 rgb <1, 0.2, 0>] [1 rgb 1] } scale 0.5 rotate x * 60 } }\n"
+     "sphere { <1, 0, 0>, 0.9 pigment { spiral2 3 turbulence 0.3 color_map { [0 rgb <0, 0.2, 1>] [1 rgb 1] } scale 0.4 } }\n",
      0, 160, 120, 0},
     {"texture_map: transparent and reflecting entries, transforms, shadows", NULL,
      JADE

@@ -450,10 +450,11 @@ static void pv_perturb(const pv_nprog *q, const double pw[3], double n[3])
         break;
     }
     default: {
-        /* the samples are not warped again: only marble's and wood's own turbulence stays */
+        /* the samples are not warped again: only the patterns' own use of the turbulence
+           stays (marble, wood, the spirals) */
         pov_pattern s = *pat;
         double K = A * -5.0 * (0.02 / q->accuracy);
-        if (s.kind != POV_PAT_MARBLE && s.kind != POV_PAT_WOOD) s.turbulent = 0;
+        s.turb_warped = 1;
         for (i = 0; i < 4; i++) {
             const double *d = pv_pyramid[i];
             double v = pov_pattern_value(q->tables, &s, pv_v3(Q.x + q->accuracy * d[0], Q.y + q->accuracy * d[1],

@@ -676,7 +676,7 @@ double pov_pattern_value(const pov_pattern_tables *t, const pov_pattern *pat, po
 {
     pov_vec3 w = p;
     double v, freq = pat->frequency;
-    if (pat->turbulent && pat->kind != POV_PAT_MARBLE && pat->kind != POV_PAT_WOOD)
+    if (pat->turbulent && !pat->turb_warped && pat->kind != POV_PAT_MARBLE && pat->kind != POV_PAT_WOOD)
         w = pov_turbulence_warp(&t->noise, p, &pat->turb);
     v = pp_raw(t, pat, w);
     /* (ripples and waves have used frequency and phase once already: they act twice) */

@@ -98,6 +98,9 @@ typedef struct pov_pattern {
     float frequency, phase;      /* frequency 0: no fmod (the integer patterns' default) */
     float exponent;              /* poly_wave, default 1 */
     int turbulent;               /* the pattern has a `turbulence` (agate always has one) */
+    int turb_warped;             /* the point given has had the turbulence warp already (the
+                                    samples of a normal): only the patterns' own use of the
+                                    turbulence (marble, wood, agate, the spirals) is left */
     pov_turbulence turb;
     pov_vec3 gradient;           /* gradient: the direction, normalised by pov_pattern_init */
     float agate_turb;            /* default 1 */
