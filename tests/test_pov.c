@@ -301,12 +301,16 @@ static void test_errors(void)
     CHECK_ERR("light_source { 0, 1 projected_through { sphere { 0, 1 } } }", "t.pov:1:21: 'projected_through' is not supported by rt");
     CHECK_ERR("light_source { 0, 1 cylinder falloff 0 }", "t.pov:1:1: a cylinder light needs a falloff above 0 (have 0)");
     CHECK_ERR("fog { distance 1 turbulence 1 octaves }", "t.pov:1:39: expected a numeric expression, found '}'");
-    CHECK_ERR("plane { y, 0 pigment { bozo warp { black_hole 0, 1 } } }", "t.pov:1:36: warp { black_hole } is not supported by rt (warp { turbulence } and warp { repeat } are)");
-    CHECK_ERR("plane { y, 0 pigment { bozo warp { } } }", "t.pov:1:29: a warp needs a kind (rt reads warp { turbulence ... } and warp { repeat ... })");
+    CHECK_ERR("plane { y, 0 pigment { bozo warp { cubic } } }", "t.pov:1:36: warp { cubic } is not supported by rt (warp { turbulence }, repeat, black_hole, cylindrical, spherical, toroidal and planar are)");
+    CHECK_ERR("plane { y, 0 pigment { bozo warp { } } }", "t.pov:1:29: a warp needs a kind (turbulence, repeat, black_hole, cylindrical, spherical, toroidal or planar)");
+    CHECK_ERR("plane { y, 0 pigment { bozo warp { black_hole 0, 1 orientation y } } }", "t.pov:1:52: expected strength, falloff, inverse, type, repeat, turbulence or '}' in the black_hole warp, found 'orientation'");
+    CHECK_ERR("plane { y, 0 pigment { bozo warp { spherical orientation 0 } } }", "t.pov:1:46: a warp's orientation must not be the zero vector");
+    CHECK_ERR("plane { y, 0 pigment { bozo warp { cylindrical major_radius 2 } } }", "t.pov:1:48: expected orientation, dist_exp or '}' in the warp, found 'major_radius'");
     CHECK_ERR("plane { y, 0 pigment { bozo warp { repeat x + y } } }", "t.pov:1:36: a repeat warp's vector needs exactly one nonzero component (have <1, 1, 0>)");
     CHECK_ERR("plane { y, 0 pigment { bozo warp { repeat x turbulence 1 } } }", "t.pov:1:45: expected offset, flip or '}' in the repeat warp, found 'turbulence'");
-    CHECK_ERR("plane { y, 0 normal { mandel 20 } }", "t.pov:1:23: 'mandel' as a normal is not supported by rt");
-    CHECK_ERR("plane { y, 0 normal { magnet 1 julia <0, 1> 20 } }", "t.pov:1:23: 'magnet' as a normal is not supported by rt");
+    CHECK_ERR("plane { y, 0 pigment { tiling 12 } }", "t.pov:1:31: tiling 12 is not supported by rt (tiling 1 to 6 are)");
+    CHECK_ERR("plane { y, 0 normal { tiling 27 } }", "t.pov:1:30: tiling 27 is not supported by rt (tiling 1 to 6 are)");
+    CHECK_ERR("plane { y, 0 pigment { pigment_pattern { bozo warp { } } } }", "t.pov:1:47: a warp needs a kind (turbulence, repeat, black_hole, cylindrical, spherical, toroidal or planar)");
     CHECK_ERR("plane { y, 0 pigment { magnet 3 mandel 20 } }", "t.pov:1:31: magnet's type must be 1 or 2 (have 3)");
     CHECK_ERR("plane { y, 0 pigment { magnet 1 bozo } }", "t.pov:1:33: expected mandel or julia after magnet's type, found 'bozo'");
     CHECK_ERR("plane { y, 0 pigment { mandel 0 } }", "t.pov:1:31: a fractal needs 1 or more iterations (have 0)");
@@ -534,8 +538,8 @@ static void test_deferred(void)
     CHECK_ERR("#declare A = julia_fractal { <0.4, 0.4, 0.1, 0.1> }\n#declare B = object { A scale 2 }\nobject { B }",
               "t.pov:3:10: 'B' cannot be used: its declaration at t.pov:2:1 uses 'A', which cannot be used: "
               "its declaration at t.pov:1:1 uses 'julia_fractal', which is not supported by rt");
-    CHECK_ERR("#declare P = pigment { spiral1 color_map { [0 rgb 0] [1 rgb 1] } }\nsphere { 0, 1 pigment { P } }",
-              "t.pov:2:25: 'P' cannot be used: its declaration at t.pov:1:1 uses 'spiral1', which is not supported by rt");
+    CHECK_ERR("#declare P = pigment { tiling 9 color_map { [0 rgb 0] [1 rgb 1] } }\nsphere { 0, 1 pigment { P } }",
+              "t.pov:2:25: 'P' cannot be used: its declaration at t.pov:1:1 uses tiling 9, which is not supported by rt (tiling 1 to 6 are)");
     /* the skipped value: nested braces, strings, comments, #if (run: a false branch may be
        unbalanced), #while to its #end, layered textures; then reading goes on */
     if (CHECK(evalv("#declare T = texture { pigment { rgb 1 } /* } */ // }\n"

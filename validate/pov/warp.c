@@ -343,6 +343,8 @@ void pv_parse_warp(pv_parser *P, pv_pigment *pg, const pv_pos *pos)
             pv_warp_repeat(P, W, &kp);
             continue;
         }
+        if (!W->kind && P->tok.kw == K_cubic)
+            pv_unsupported(P, &kp, "warp { cubic }", "is not supported by rt (warp { turbulence }, repeat, black_hole, cylindrical, spherical, toroidal and planar are)");
         if (!W->kind && (P->tok.kw == K_black_hole || P->tok.kw == K_cylindrical || P->tok.kw == K_spherical ||
                           P->tok.kw == K_toroidal || P->tok.kw == K_planar)) {
             pv_warp_mapping(P, W);
