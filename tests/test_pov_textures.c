@@ -176,6 +176,13 @@ static const struct {
      "plane { z, 1.5 pigment { gradient x color_map { [0 rgb <1, 0, 0>] [0.5 rgb <0, 1, 0>] [1 rgb <0, 0, 1>] } scale 0.3\n"
      "  warp { black_hole <0.2, 0.1, 0>, 0.3 strength 1.5 repeat <0.7, 0.6, 0> turbulence <0.1, 0.2, 0> } } finish { ambient 1 diffuse 0 } }\n",
      0, 160, 120, 0},
+    {"warp { black_hole } on an average pigment_map and an average texture_map (as blkhole.pov)", NULL,
+     JADE
+     "sphere { <-1, 0, 0>, 0.9 pigment { average pigment_map { [1 Jade] [1 gradient x scale 0.3] }\n"
+     "  warp { black_hole <0.2, 0, 0>, 0.5 falloff 3 strength 0.75 inverse repeat <0.6, 0.5, 0> } } }\n"
+     "sphere { <1, 0, 0>, 0.9 texture { average texture_map { [1 pigment { Jade }] [2 pigment { gradient y scale 0.2 } finish { phong 1 }] }\n"
+     "  warp { black_hole <0.8, 0, -0.5>, 0.7 strength 1.5 } } }\n",
+     0, 160, 120, 0},
     /* the mapping warps, their orientation and dist_exp, between transforms */
     {"warp { cylindrical } and warp { spherical }", NULL,
      "sphere { <-1, 0, 0>, 0.9 pigment { checker rgb <1, 0, 0>, rgb 1 scale <0.125, 0.25, 1> warp { cylindrical orientation y } rotate x * 30 } }\n"

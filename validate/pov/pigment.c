@@ -568,6 +568,13 @@ static rt_rgbft pv_blend_program(const pv_patpig *q, rt_vec3 point, const struct
     int c, last = q->nsub - 1;
     if (q->blend == 2) {
         double sum[5] = {0, 0, 0, 0, 0}, total = 0;
+        if (q->warps.n) {
+            /* the pigments are evaluated where the warps moved the point */
+            u = pv_to_pattern(q, point);
+            point.x = q->fwd[0][0] * u.x + q->fwd[0][1] * u.y + q->fwd[0][2] * u.z + q->fwd[0][3];
+            point.y = q->fwd[1][0] * u.x + q->fwd[1][1] * u.y + q->fwd[1][2] * u.z + q->fwd[1][3];
+            point.z = q->fwd[2][0] * u.x + q->fwd[2][1] * u.y + q->fwd[2][2] * u.z + q->fwd[2][3];
+        }
         for (c = 0; c <= last; c++) {
             double w = q->subpos[c];
             a = pv_sub_pigment(&q->sub[c], point, hit);
@@ -781,6 +788,12 @@ static int pv_texmap_program(rt_vec3 *at, const struct rt_hit *hit, void *user, 
     int c, last = q->nsub - 1;
     (void)hit;
     if (q->blend == 4) {
+        if (q->warps.n) {
+            u = pv_to_pattern(q, point);
+            at->x = q->fwd[0][0] * u.x + q->fwd[0][1] * u.y + q->fwd[0][2] * u.z + q->fwd[0][3];
+            at->y = q->fwd[1][0] * u.x + q->fwd[1][1] * u.y + q->fwd[1][2] * u.z + q->fwd[1][3];
+            at->z = q->fwd[2][0] * u.x + q->fwd[2][1] * u.y + q->fwd[2][2] * u.z + q->fwd[2][3];
+        }
         for (c = 0; c <= last; c++) total += q->subpos[c];
         for (c = 0; c <= last; c++) {
             ids[c] = q->ids[c];
