@@ -503,6 +503,10 @@ typedef struct rt_interior {
     float ior;                     /* 1 by default: transparent surfaces do not bend rays */
     float fade_distance, fade_power;
     rt_color fade_color;
+    float caustics;                /* 0, or the exponent e of POV-Ray's fake caustics: a shadow
+                                      ray crossing the surface carries 1 + |n.l|^e times the
+                                      light (n: the perturbed normal; POV-Ray's caustics c
+                                      is e = 45 c) */
 } rt_interior;
 
 /* A material map (see MATERIAL MAPS): the ids of the materials the surface is made of at
@@ -3852,15 +3856,37 @@ static int rt__filter(const rt_scene *s, const rt_material *m, const rt_hit *hit
 }
 #endif
 
+#ifndef RT_NO_REFRACTION
+/* POV-Ray's fake caustics where a shadow ray of direction d crosses a surface of material m:
+   the light gains |n.d|^e, n the normal as shading perturbs it (faced to the ray first), so
+   that a glass ball gathers light under its middle without refracting the shadow ray. */
+static float rt__caustic(const rt_material *m, const rt_hit *hit, rt_vec3 d)
+{
+    rt_vec3 n = hit->n;
+    rt_real c;
+    if (rt__dot(n, d) > 0) n = rt__mul(n, -1);
+    if (m->normal.program) {
+        rt_vec3 q = m->normal.program(hit->p, hit, n, m->normal.user);
+        rt_real len = rt__len(q);
+        if (len > 0 && len < RT__HUGE) n = rt__mul(q, 1 / len);
+    }
+    c = fabs(rt__dot(n, d));
+    return (float)(1 + pow(c < 1 ? c : 1, m->interior.caustics));
+}
+#endif
+
 /* POV-Ray's shadow test for one occluder: an opaque surface blocks the light, a
-   transparent one multiplies it by its filter colour c*f + t (no refraction). */
+   transparent one multiplies it by its filter colour c*f + t (no refraction), and by its
+   fake caustics (rt_interior.caustics). */
 static int rt__any_hit_povray(rt_context *ctx, const rt_ray *ray, const rt_hit *hit, rt_color *att, void *user)
 {
 #ifndef RT_NO_REFRACTION
     rt_color F;
     (void)ray; (void)user;
-    if (!rt__filter(ctx->scene, &ctx->scene->materials[hit->material], hit, &F, 0)) return RT_STOP;
+    const rt_material *m = &ctx->scene->materials[hit->material];
+    if (!rt__filter(ctx->scene, m, hit, &F, 0)) return RT_STOP;
     *att = rt__cmul(*att, F);
+    if (m->interior.caustics != 0) *att = rt__cscale(*att, rt__caustic(m, hit, ray->dir));
     return rt__cdark(*att, (float)RT__POV_EPSILON) ? RT_STOP : RT_CONTINUE;
 #else
     (void)ctx; (void)ray; (void)hit; (void)att; (void)user;

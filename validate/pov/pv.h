@@ -255,6 +255,8 @@ typedef struct pv_finish {
     rt_finish f;
     int has_ior;                   /* old syntax: ior inside finish, moved to the interior */
     double ior;
+    int has_caustics;              /* old syntax too, like ior */
+    double caustics;
     int crand;                     /* crand above 0: left out, and said so where a material uses it */
     pv_pos crand_pos;
 } pv_finish;

@@ -198,9 +198,7 @@ void pv_parse_finish(pv_parser *P, pv_finish *F)
         }
         case K_conserve_energy: f->conserve_energy = 1; break;
         case K_ior: F->has_ior = 1; F->ior = pv_float(P); break;
-        case K_caustics:
-            if (pv_float(P) != 0) pv_unsupported(P, &pos, "'caustics'", "is not supported by rt");
-            break;
+        case K_caustics: F->has_caustics = 1; F->caustics = pv_float(P); break;
         case K_refraction:
             if (pv_float(P) != 1) pv_unsupported(P, &pos, "'refraction' other than 1", "is not supported by rt");
             break;
@@ -414,9 +412,7 @@ void pv_parse_interior(pv_parser *P, pv_interior *I)
         case K_fade_distance: I->in.fade_distance = (float)pv_float(P); break;
         case K_fade_power: I->in.fade_power = (float)pv_float(P); break;
         case K_fade_color: case K_fade_colour: pv_colour(P, c, 0); I->in.fade_color = pv_rgb(c); break;
-        case K_caustics:
-            if (pv_float(P) != 0) pv_unsupported(P, &pos, "'caustics'", "is not supported by rt");
-            break;
+        case K_caustics: I->in.caustics = (float)(45 * pv_float(P)); break;   /* POV-Ray's scale */
         case K_dispersion:
             if (pv_float(P) != 1) pv_unsupported(P, &pos, "'dispersion'", "is not supported by rt");
             break;
