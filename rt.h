@@ -99,7 +99,8 @@ OBJECT IDS
    The flags argument of an object takes RT_OBJECT_NO_SHADOW: the object casts no shadow
    (it is still seen, reflected and refracted); RT_OBJECT_NO_IMAGE: camera rays and the rays
    refracted from them do not see it; RT_OBJECT_NO_REFLECTION: reflected rays and the rays
-   that go on from them do not see it (rt_path.reflected); RT_OBJECT_HOLLOW (see fog).
+   that go on from them do not see it (rt_path.reflected); RT_OBJECT_HOLLOW (see fog);
+   RT_OBJECT_DOUBLE_ILLUMINATE: lights behind its surface light it as those in front.
 
 ERRORS
    Every call that can fail returns an rt_result; RT_OK is 0. rt_result_string() names it.
@@ -532,6 +533,9 @@ typedef struct rt_material {
 #define RT_OBJECT_NO_IMAGE 4u
 /* POV-Ray's no_reflection: not seen by reflected rays, nor by the rays that go on from them */
 #define RT_OBJECT_NO_REFLECTION 8u
+/* POV-Ray's double_illuminate: lit from both sides, a light behind the surface as one in
+   front (diffuse by |n.l|) */
+#define RT_OBJECT_DOUBLE_ILLUMINATE 16u
 /* Deprecated: the old name of RT_OBJECT_NO_SHADOW, kept so that existing code compiles. It
    is a run-time flag, not one of the compile-time RT_NO_* macros. */
 #define RT_NO_SHADOW RT_OBJECT_NO_SHADOW
@@ -4233,6 +4237,7 @@ static rt_color rt__direct(rt_context *ctx, const rt__surface *sf, rt_color col)
 {
     const rt_scene *s = ctx->scene;
     rt_vec3 n = sf->n, p = sf->hit->p;
+    int both = (s->objects[sf->hit->object].flags & RT_OBJECT_DOUBLE_ILLUMINATE) != 0;
     size_t i;
     for (i = 0; i < s->nlights; i++) {
         const rt_light *L = &s->lights[i];
@@ -4249,6 +4254,7 @@ static rt_color rt__direct(rt_context *ctx, const rt__surface *sf, rt_color col)
             l = rt__mul(lv, 1 / dist);
         }
         nl = rt__dot(n, l);
+        if (both) nl = fabs(nl);
         if (shaped && !illum) {
             double a = rt__light_atten(L, axis, p, l, dist);
             if (a != 1) cl = rt__cscale(cl, (float)a);
@@ -4286,6 +4292,7 @@ static rt_color rt__direct(rt_context *ctx, const rt__surface *sf, rt_color col)
                     rt_vec3 q = rt__add(L->position, rt__area_offset(&A, u, v)), ls;
                     rt_real ds = rt__light_ray(L, axis, q, p, &ls), ns = rt__dot(n, ls);
                     double a = rt__light_atten(L, axis, p, ls, ds);
+                    if (both) ns = fabs(ns);
                     if (!(ns >= RT__POV_EPSILON)) continue;
                     col = rt__light_terms(sf, L, ls, ns, rt__cscale(share, (float)a), col);
                 }

@@ -101,6 +101,9 @@ int pv_object_mod(pv_parser *P, pv_node *n)
     case K_no_reflection:              /* not seen in reflections */
         n->flags |= RT_OBJECT_NO_REFLECTION;
         return 1;
+    case K_double_illuminate:          /* lit from both sides */
+        n->flags |= RT_OBJECT_DOUBLE_ILLUMINATE;
+        return 1;
     case K_hollow:                     /* rays inside get the fog */
         if (pv_optional_bool(P)) n->flags |= RT_OBJECT_HOLLOW;
         else n->flags &= ~RT_OBJECT_HOLLOW;

@@ -116,6 +116,8 @@ enum {
 #define PV_KEYWORDS_FUNCTION(X) X(all_intersections) X(contained_by) X(evaluate) X(function) \
     X(isosurface) X(max_gradient) X(max_trace) X(pattern)
 
+#define PV_KEYWORDS_EXTENT(X) X(double_illuminate) X(max_extent) X(min_extent)
+
 #define PV_KEYWORDS(X) \
     X(abs) X(acos) X(acosh) X(adc_bailout) X(albedo) X(ambient) X(ambient_light) X(angle) \
     X(asin) X(asinh) X(assumed_gamma) X(atan) X(atan2) X(atanh) X(background) X(blue) \
@@ -143,7 +145,7 @@ enum {
     PV_KEYWORDS_SHAPES(X) PV_KEYWORDS_CSG(X) PV_KEYWORDS_SKY(X) PV_KEYWORDS_IMAGE(X) \
     PV_KEYWORDS_NORMAL(X) PV_KEYWORDS_MAPS(X) PV_KEYWORDS_POLY(X) PV_KEYWORDS_BLOB(X) \
     PV_KEYWORDS_OUTLINE(X) PV_KEYWORDS_LANG3(X) PV_KEYWORDS_CURVED(X) \
-    PV_KEYWORDS_REVOLVED(X) PV_KEYWORDS_FUNCTION(X)
+    PV_KEYWORDS_REVOLVED(X) PV_KEYWORDS_FUNCTION(X) PV_KEYWORDS_EXTENT(X)
 
 enum {
     K_NONE = 0,
@@ -674,6 +676,8 @@ pv_parser *pv_emitter_parser(pv_emitter *E);
 
 /* csg.c: intersection, difference, merge, clipped_by, bounded_by, box; CSG to rt_csg.h */
 pv_node *pv_parse_csg(pv_parser *P, const pv_pos *pos, int kw);
+/* extent.c: min_extent() and max_extent(), at the keyword */
+void pv_extent_call(pv_parser *P, pv_val *r);
 void pv_parse_clip(pv_parser *P, pv_node *n, int kw);
 void pv_emit_csg(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, pv_mat texw,
                  const pv_interior *in, unsigned flags);
