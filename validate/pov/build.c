@@ -66,7 +66,7 @@ int pv_material_id(pv_emitter *E, const pv_texture *tex, pv_mat texw, const pv_i
     if (tex->below) m.layer_below = 1 + pv_material_id(E, tex->below, texw, in);
     m.interior = in ? in->in : rt_material_default().interior;
     if (tex->fin.has_ior) m.interior.ior = (float)tex->fin.ior;   /* old syntax, moved as POV-Ray does */
-    if (tex->fin.has_caustics) m.interior.caustics = (float)(45 * tex->fin.caustics);
+    if (tex->fin.has_caustics) m.interior.caustics = (float)tex->fin.caustics;   /* unscaled there, as in POV-Ray */
     h = pv_hash((const char *)&m, sizeof m);
     for (i = h & (E->ntab - 1); E->tab[i]; i = (i + 1) & (E->ntab - 1))
         if (memcmp(&E->mats[E->tab[i] - 1], &m, sizeof m) == 0) return E->ids[E->tab[i] - 1];
