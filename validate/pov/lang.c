@@ -109,7 +109,11 @@ static void pv_macro_call(pv_parser *P, pv_sym *m)
         if (n) {
             pv_next(P);
             if (P->tok.type == ')') pv_unget(P);
-            else if (P->tok.type != ',') pv_expected(P, "',' or ')'");
+            else if (P->tok.type != ',') {
+                /* POV-Ray reads on without the comma after an object (incdemo/shapes.pov) */
+                if (args[n - 1].ref || args[n - 1].type != S_OBJECT) pv_expected(P, "',' or ')'");
+                pv_unget(P);
+            }
         }
         if (!pv_macro_arg(P, &args[n])) {
             pv_next(P);
