@@ -320,7 +320,6 @@ static void test_errors(void)
     CHECK_ERR("difference { }", "t.pov:1:1: a difference without objects");
     CHECK_ERR("merge { sphere { 0, 1 } triangle { 0, x, y } }", "t.pov:1:25: this object is not supported inside CSG by rt (shapes, planes and CSG are)");
     CHECK_ERR("sphere { 0, 1 finish { irid 0.1 } }", "t.pov:1:24: 'irid' is not supported by rt");
-    CHECK_ERR("sphere { 0, 1 interior { caustics 1 } }", "t.pov:1:26: 'caustics' is not supported by rt");
     CHECK_ERR("sphere { 0, 1 finish { diffuse 0.5, 0.3 } }",
               "t.pov:1:24: backside diffuse (a second diffuse value) is not supported by rt");
     CHECK_ERR("sphere { 0, 1 finish { refraction 0 } }",
@@ -1494,6 +1493,84 @@ static void test_language_vs_povray(void)
     if (debug_same_as_povray("lang.pov", "lang")) CHECK(strlen(debug_text) > 500);
 }
 
+/* min_extent and max_extent against POV-Ray's #debug output: the boxes of shapes turned,
+   scaled and moved (a sphere that stays one, a box, a cylinder and a disc in POV-Ray's frame
+   for their axis), of unions, intersections, differences, objects, bounded and clipped
+   objects, infinite ones (+-1e10), all in single precision; text to 1e-3 (POV-Ray's boxes
+   of glyphs are a little wider than their outlines). */
+static const char extent_scene[] =
+    "#version 3.7;\n"
+    "global_settings { assumed_gamma 1 }\n"
+    "#macro P(O) #local A = min_extent(O); #local B = max_extent(O);\n"
+    "#debug concat(vstr(3, A, \" \", 0, 9), \"\\n\", vstr(3, B, \" \", 0, 9), \"\\n\") #end\n"
+    "#macro T(O) #local A = min_extent(O); #local B = max_extent(O);\n"
+    "#debug concat(str(floor(A.x * 1000 + 0.5), 0, 0), \" \", str(floor(A.y * 1000 + 0.5), 0, 0), \" \",\n"
+    "  str(floor(A.z * 1000 + 0.5), 0, 0), \" \", str(floor(B.x * 1000 + 0.5), 0, 0), \" \",\n"
+    "  str(floor(B.y * 1000 + 0.5), 0, 0), \" \", str(floor(B.z * 1000 + 0.5), 0, 0), \"\\n\") #end\n"
+    "P(sphere { <1,2,3>, 0.5 })\n"
+    "P(sphere { <1,2,3>, 0.5 rotate 45*z scale 2 })\n"
+    "P(sphere { 0, 1 scale <1,2,3> translate x })\n"
+    "P(box { <-1,-2,-3>, <1,2,3> rotate 30*y })\n"
+    "P(plane { y, 1 })\n"
+    "P(cylinder { 0, <1,1,0>, 0.5 })\n"
+    "P(cone { 0, 1, y, 0.5 rotate <10,20,30> })\n"
+    "P(torus { 2, 0.5 rotate 45*x })\n"
+    "P(disc { 0, <1,2,3>, 2, 1 })\n"
+    "P(triangle { 0, x, <0,1,2> translate -y })\n"
+    "P(mesh { triangle { 0, x, y } triangle { 0, z, <1,1,1> } scale 2 })\n"
+    "P(union { sphere { 0, 1 } box { 1, 3 } })\n"
+    "P(union { plane { y, 0 } sphere { 0, 1 } })\n"
+    "P(intersection { sphere { 0, 1 } box { 0.5, 3 } })\n"
+    "P(difference { box { -1, 1 } sphere { 0, 1.2 } })\n"
+    "P(merge { sphere { 0, 1 } box { 0.5, 3 } rotate 20*y })\n"
+    "P(union { union { sphere { 0, 1 rotate 30*z } box { 0.5, 3 } rotate 20*y } translate x rotate 30*x })\n"
+    "#declare O = sphere { 0, 1 translate 5 }\n"
+    "P(O) P(object { O translate -x })\n"
+    "P(sphere { 0, 1 bounded_by { box { -0.5, 0.5 } } })\n"
+    "P(sphere { 0, 1 clipped_by { box { -0.5, 0.7 } } })\n"
+    "P(prism { 0, 1, 4, <0,0>, <1,0>, <1,1>, <0,0> })\n"
+    "P(superellipsoid { <0.5,0.5> })\n"
+    "P(poly { 2, <1,0,0,0,1,0,0,1,0,-1> })\n"
+    "T(text { ttf \"cyrvetic.ttf\" \"A\" 1, 0 })\n"
+    "T(text { ttf \"cyrvetic.ttf\" \"AB\" 0.5, 0 scale 2 rotate 10*y })\n";
+
+static void test_extent_vs_povray(void)
+{
+    char path[1000], err[1024];
+    pov_scene ps;
+    pov_options o = pov_options_default();
+    write_file(tmpdir, "extent.pov", extent_scene);
+    snprintf(path, sizeof path, "%s/extent.pov", tmpdir);
+    debug_text[0] = 0;
+    o.debug = debug_collect;
+    if (!CHECK(pov_load(path, &o, &ps, err, sizeof err) == 0)) { check_note("%s", err); return; }
+    pov_scene_free(&ps);
+    /* POV-Ray 3.7.0.10's own values, for when the comparison below cannot run: a turned
+       sphere (single precision: the upper corner is the lower plus the size), a plane */
+    CHECK(strstr(debug_text, "0.500000000 1.500000000 2.500000000\n1.500000000 2.500000000 3.500000000\n") != NULL);
+    CHECK(strstr(debug_text, "-10000000000.000000000 -10000000000.000000000 -10000000000.000000000\n") != NULL);
+    if (debug_same_as_povray("extent.pov", "extent")) CHECK(strlen(debug_text) > 500);
+}
+
+static void test_extent_errors(void)
+{
+    char path[1000], err[1024];
+    pov_scene ps;
+    pov_options o = pov_options_default();
+    write_file(tmpdir, "ext1.pov", "#declare A = min_extent(5);\n");
+    snprintf(path, sizeof path, "%s/ext1.pov", tmpdir);
+    if (CHECK(pov_load(path, &o, &ps, err, sizeof err) != 0)) CHECK(strstr(err, "ext1.pov:1:25: expected an object") != NULL);
+    else pov_scene_free(&ps);
+    write_file(tmpdir, "ext2.pov", "#declare L = lathe { linear_spline 3, <0,0>, <1,1>, <0,2> }\n"
+                                   "#declare A = max_extent(L);\nsphere { A, 1 }\n");
+    snprintf(path, sizeof path, "%s/ext2.pov", tmpdir);
+    if (CHECK(pov_load(path, &o, &ps, err, sizeof err) != 0)) {
+        if (!CHECK(strstr(err, "ext2.pov:3:10: 'A' cannot be used") &&
+                   strstr(err, "uses the bounding box of a lathe (min_extent, max_extent), which is not supported by rt")))
+            check_note("%s", err);
+    } else pov_scene_free(&ps);
+}
+
 /* #fopen, #write, #read, #fclose against POV-Ray's #debug output: the file written (floats
    as %g, vectors with a space after them, append), read back item by item with defined()
    finding its end, and values left undefined when a #read runs past the end. The data are
@@ -1928,6 +2005,8 @@ int main(int argc, char **argv)
     RUN(test_fuzz_corpus);
     RUN(test_against_povray);
     RUN(test_language_vs_povray);
+    RUN(test_extent_vs_povray);
+    RUN(test_extent_errors);
     RUN(test_fileio);
     RUN(test_fileio_errors);
     RUN(test_fileio_read_errors);

@@ -5,7 +5,7 @@
    axis in POV-Ray's frame for it, a glyph's control points) through the whole transform,
    corner by corner; a sphere moved, turned or scaled alike stays a sphere. A union or merge
    takes the box around its parts, an intersection the common part, a difference its first
-   part's; bounded_by replaces the box by the bound's, clipped_by cuts it. Infinite objects
+   part's, and its own transform moves that box as a box; bounded_by replaces the box by the bound's, clipped_by cuts it. Infinite objects
    (plane, poly, quadric) and unions with one give POV-Ray's huge box, +-1e10. The corners
    are stored as POV-Ray stores them, in single precision: the lower corner and the size. */
 #include "pv.h"
@@ -14,6 +14,7 @@
 #include "examples/rt_csg.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 #define PV_BOUND_HUGE 1e10         /* half of POV-Ray's BOUND_HUGE */
@@ -199,6 +200,7 @@ static void pv_box_of(pv_parser *P, const pv_node *n, pv_mat parent, pv_box *b)
         break;
     case N_TRIANGLE: case N_SMOOTH:
         for (k = 0; k < 3; k++) pv_box_point(b, m, g + 3 * k);
+        for (k = 0; k < 3; k++) { b->lo[k] -= 1e-10; b->hi[k] += 1e-10; }   /* POV-Ray's margin */
         break;
     case N_MESH:
         for (i = 0; n->mesh && i < n->mesh->nv; i++) {
@@ -230,40 +232,43 @@ static void pv_box_of(pv_parser *P, const pv_node *n, pv_mat parent, pv_box *b)
     case N_PLANE: case N_POLY: case N_QUADRIC: case N_LIGHT:
         pv_box_huge(b);
         break;
-    case N_UNION:
-        for (i = 0; i < n->nkids; i++) {
-            pv_box k2;
-            if (n->kids[i]->kind == N_LIGHT) continue;   /* a light in a union has no box */
-            pv_box_of(P, n->kids[i], m, &k2);
-            pv_box_join(b, &k2);
-        }
-        if (b->infinite) pv_box_huge(b);
-        break;
-    case N_CSG:
-        if (n->csg == RT_CSG_MERGE || n->csg == RT_CSG_UNION) {
+    case N_UNION: case N_CSG: {
+        /* POV-Ray transforms a CSG's box as a box: its parts' box in its own space, then the
+           corners through the transform */
+        pv_box in;
+        pv_mat id;
+        int op = n->kind == N_UNION ? RT_CSG_UNION : n->csg;
+        pv_identity(id);
+        pv_box_empty(&in);
+        if (op == RT_CSG_MERGE || op == RT_CSG_UNION) {
             for (i = 0; i < n->nkids; i++) {
                 pv_box k2;
-                if (n->kids[i]->kind == N_LIGHT) continue;
-                pv_box_of(P, n->kids[i], m, &k2);
-                pv_box_join(b, &k2);
+                if (n->kids[i]->kind == N_LIGHT) continue;   /* a light in a union has no box */
+                pv_box_of(P, n->kids[i], id, &k2);
+                pv_box_join(&in, &k2);
             }
-            if (b->infinite) pv_box_huge(b);
-        } else if (n->csg == RT_CSG_DIFFERENCE) {
-            if (n->nkids) pv_box_of(P, n->kids[0], m, b);
+        } else if (op == RT_CSG_DIFFERENCE) {
+            if (n->nkids) pv_box_of(P, n->kids[0], id, &in);
         } else {
             int finite = 0;
-            pv_box_huge(b);
+            pv_box_huge(&in);
             for (i = 0; i < n->nkids; i++) {
                 pv_box k2;
-                pv_box_of(P, n->kids[i], m, &k2);
+                pv_box_of(P, n->kids[i], id, &k2);
                 if (!k2.infinite) finite = 1;
-                pv_box_cut(b, &k2);
+                pv_box_cut(&in, &k2);
             }
-            b->infinite = !finite;
+            in.infinite = !finite;
         }
+        if (in.infinite) pv_box_huge(b);
+        else if (in.lo[0] <= in.hi[0]) pv_box_corners(b, m, in.lo, in.hi);
         break;
-    default:
-        pv_unsupported(P, &n->pos, "min_extent and max_extent", "of this shape are not supported by rt");
+    }
+    default: {
+        char what[96];
+        snprintf(what, sizeof what, "the bounding box of a %s (min_extent, max_extent)", pv_node_shape_name(n));
+        pv_unsupported(P, &n->pos, what, "is not supported by rt");
+    }
     }
     if (n->bound) pv_box_of(P, n->bound, m, b);
     if (n->clip) {

@@ -678,6 +678,7 @@ pv_parser *pv_emitter_parser(pv_emitter *E);
 pv_node *pv_parse_csg(pv_parser *P, const pv_pos *pos, int kw);
 /* extent.c: min_extent() and max_extent(), at the keyword */
 void pv_extent_call(pv_parser *P, pv_val *r);
+const char *pv_node_shape_name(const pv_node *n);   /* shapes.c: "box", "text", ... */
 void pv_parse_clip(pv_parser *P, pv_node *n, int kw);
 void pv_emit_csg(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, pv_mat texw,
                  const pv_interior *in, unsigned flags);

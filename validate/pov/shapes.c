@@ -64,7 +64,7 @@ static const char *pv_shape_name(int kind)
     }
 }
 
-static const char *pv_node_shape_name(const pv_node *n)
+const char *pv_node_shape_name(const pv_node *n)
 {
     static const char *const outlines[3] = {"prism", "polygon", "text"};
     if (n->kind == N_PRISM && n->g[0] >= 0 && n->g[0] <= 2) return outlines[(int)n->g[0]];
