@@ -1530,6 +1530,7 @@ static const char extent_scene[] =
     "P(sphere { 0, 1 clipped_by { box { -0.5, 0.7 } } })\n"
     "P(prism { 0, 1, 4, <0,0>, <1,0>, <1,1>, <0,0> })\n"
     "P(superellipsoid { <0.5,0.5> })\n"
+    "P(blob { threshold 0.6 sphere { <1,2,3>, 2, 5 } sphere { <-1,0,1>, 0.5, 2 } rotate 20*x })\n"
     "P(poly { 2, <1,0,0,0,1,0,0,1,0,-1> })\n"
     "T(text { ttf \"cyrvetic.ttf\" \"A\" 1, 0 })\n"
     "T(text { ttf \"cyrvetic.ttf\" \"AB\" 0.5, 0 scale 2 rotate 10*y })\n";

@@ -229,6 +229,25 @@ static void pv_box_of(pv_parser *P, const pv_node *n, pv_mat parent, pv_box *b)
     case N_PRISM:
         if (n->prism) pv_box_prism(b, m, n->prism);
         break;
+    case N_BLOB: {                     /* where the sphere components' fields reach, as one box */
+        pv_box in;
+        pv_mat id;
+        pv_identity(id);
+        pv_box_empty(&in);
+        for (k = 0; k < n->nblob; k++) {
+            const rt_blob_component *c = &n->blob[k];
+            double r = fabs((double)c->radius), p[3];
+            if (c->type != RT_BLOB_SPHERE)
+                pv_unsupported(P, &n->pos, "the bounding box of a blob with cylinder components (min_extent, max_extent)",
+                               "is not supported by rt");
+            p[0] = c->a.x - r; p[1] = c->a.y - r; p[2] = c->a.z - r;
+            pv_box_point(&in, id, p);
+            p[0] = c->a.x + r; p[1] = c->a.y + r; p[2] = c->a.z + r;
+            pv_box_point(&in, id, p);
+        }
+        if (in.lo[0] <= in.hi[0]) pv_box_corners(b, m, in.lo, in.hi);
+        break;
+    }
     case N_PLANE: case N_POLY: case N_QUADRIC: case N_LIGHT:
         pv_box_huge(b);
         break;
