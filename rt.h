@@ -100,7 +100,8 @@ OBJECT IDS
    The flags argument of an object takes RT_OBJECT_NO_SHADOW: the object casts no shadow
    (it is still seen, reflected and refracted); RT_OBJECT_NO_IMAGE: camera rays and the rays
    refracted from them do not see it; RT_OBJECT_NO_REFLECTION: reflected rays and the rays
-   that go on from them do not see it (rt_path.reflected); RT_OBJECT_HOLLOW (see fog).
+   that go on from them do not see it (rt_path.reflected); RT_OBJECT_HOLLOW (see fog);
+   RT_OBJECT_DOUBLE_ILLUMINATE: lights behind its surface light it as those in front.
 
 ERRORS
    Every call that can fail returns an rt_result; RT_OK is 0. rt_result_string() names it.
@@ -515,6 +516,10 @@ typedef struct rt_interior {
     float ior;                     /* 1 by default: transparent surfaces do not bend rays */
     float fade_distance, fade_power;
     rt_color fade_color;
+    float caustics;                /* 0, or the exponent e of POV-Ray's fake caustics: a shadow
+                                      ray crossing the surface carries 1 + |n.l|^e times the
+                                      light (n: the perturbed normal; POV-Ray's caustics c
+                                      is e = 45 c) */
 } rt_interior;
 
 /* A material map (see MATERIAL MAPS): the ids of the materials the surface is made of at
@@ -540,6 +545,9 @@ typedef struct rt_material {
 #define RT_OBJECT_NO_IMAGE 4u
 /* POV-Ray's no_reflection: not seen by reflected rays, nor by the rays that go on from them */
 #define RT_OBJECT_NO_REFLECTION 8u
+/* POV-Ray's double_illuminate: lit from both sides, a light behind the surface as one in
+   front (diffuse by |n.l|) */
+#define RT_OBJECT_DOUBLE_ILLUMINATE 16u
 /* Deprecated: the old name of RT_OBJECT_NO_SHADOW, kept so that existing code compiles. It
    is a run-time flag, not one of the compile-time RT_NO_* macros. */
 #define RT_NO_SHADOW RT_OBJECT_NO_SHADOW
@@ -3865,15 +3873,37 @@ static int rt__filter(const rt_scene *s, const rt_material *m, const rt_hit *hit
 }
 #endif
 
+#ifndef RT_NO_REFRACTION
+/* POV-Ray's fake caustics where a shadow ray of direction d crosses a surface of material m:
+   the light gains |n.d|^e, n the normal as shading perturbs it (faced to the ray first), so
+   that a glass ball gathers light under its middle without refracting the shadow ray. */
+static float rt__caustic(const rt_material *m, const rt_hit *hit, rt_vec3 d)
+{
+    rt_vec3 n = hit->n;
+    rt_real c;
+    if (rt__dot(n, d) > 0) n = rt__mul(n, -1);
+    if (m->normal.program) {
+        rt_vec3 q = m->normal.program(hit->p, hit, n, m->normal.user);
+        rt_real len = rt__len(q);
+        if (len > 0 && len < RT__HUGE) n = rt__mul(q, 1 / len);
+    }
+    c = fabs(rt__dot(n, d));
+    return (float)(1 + pow(c < 1 ? c : 1, m->interior.caustics));
+}
+#endif
+
 /* POV-Ray's shadow test for one occluder: an opaque surface blocks the light, a
-   transparent one multiplies it by its filter colour c*f + t (no refraction). */
+   transparent one multiplies it by its filter colour c*f + t (no refraction), and by its
+   fake caustics (rt_interior.caustics). */
 static int rt__any_hit_povray(rt_context *ctx, const rt_ray *ray, const rt_hit *hit, rt_color *att, void *user)
 {
 #ifndef RT_NO_REFRACTION
     rt_color F;
     (void)ray; (void)user;
-    if (!rt__filter(ctx->scene, &ctx->scene->materials[hit->material], hit, &F, 0)) return RT_STOP;
+    const rt_material *m = &ctx->scene->materials[hit->material];
+    if (!rt__filter(ctx->scene, m, hit, &F, 0)) return RT_STOP;
     *att = rt__cmul(*att, F);
+    if (m->interior.caustics != 0) *att = rt__cscale(*att, rt__caustic(m, hit, ray->dir));
     return rt__cdark(*att, (float)RT__POV_EPSILON) ? RT_STOP : RT_CONTINUE;
 #else
     (void)ctx; (void)ray; (void)hit; (void)att; (void)user;
@@ -4238,6 +4268,7 @@ static rt_color rt__direct(rt_context *ctx, const rt__surface *sf, rt_color col)
 {
     const rt_scene *s = ctx->scene;
     rt_vec3 n = sf->n, p = sf->hit->p;
+    int both = (s->objects[sf->hit->object].flags & RT_OBJECT_DOUBLE_ILLUMINATE) != 0;
     size_t i;
     for (i = 0; i < s->nlights; i++) {
         const rt_light *L = &s->lights[i];
@@ -4254,6 +4285,7 @@ static rt_color rt__direct(rt_context *ctx, const rt__surface *sf, rt_color col)
             l = rt__mul(lv, 1 / dist);
         }
         nl = rt__dot(n, l);
+        if (both) nl = fabs(nl);
         if (shaped && !illum) {
             double a = rt__light_atten(L, axis, p, l, dist);
             if (a != 1) cl = rt__cscale(cl, (float)a);
@@ -4291,6 +4323,7 @@ static rt_color rt__direct(rt_context *ctx, const rt__surface *sf, rt_color col)
                     rt_vec3 q = rt__add(L->position, rt__area_offset(&A, u, v)), ls;
                     rt_real ds = rt__light_ray(L, axis, q, p, &ls), ns = rt__dot(n, ls);
                     double a = rt__light_atten(L, axis, p, ls, ds);
+                    if (both) ns = fabs(ns);
                     if (!(ns >= RT__POV_EPSILON)) continue;
                     col = rt__light_terms(sf, L, ls, ns, rt__cscale(share, (float)a), col);
                 }

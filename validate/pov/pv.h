@@ -121,6 +121,8 @@ enum {
 
 #define PV_KEYWORDS_PATWARP(X) X(black_hole) X(dist_exp) X(major_radius) X(orientation) \
     X(pigment_pattern) X(spiral1) X(spiral2) X(tiling) X(toroidal)
+#define PV_KEYWORDS_EXTENT(X) X(double_illuminate) X(max_extent) X(min_extent)
+
 #define PV_KEYWORDS(X) \
     X(abs) X(acos) X(acosh) X(adc_bailout) X(albedo) X(ambient) X(ambient_light) X(angle) \
     X(asin) X(asinh) X(assumed_gamma) X(atan) X(atan2) X(atanh) X(background) X(blue) \
@@ -149,7 +151,7 @@ enum {
     PV_KEYWORDS_NORMAL(X) PV_KEYWORDS_MAPS(X) PV_KEYWORDS_POLY(X) PV_KEYWORDS_BLOB(X) \
     PV_KEYWORDS_OUTLINE(X) PV_KEYWORDS_LANG3(X) PV_KEYWORDS_CURVED(X) \
     PV_KEYWORDS_REVOLVED(X) PV_KEYWORDS_FUNCTION(X) PV_KEYWORDS_IRID(X) \
-    PV_KEYWORDS_PATWARP(X)
+    PV_KEYWORDS_PATWARP(X) PV_KEYWORDS_EXTENT(X)
 
 enum {
     K_NONE = 0,
@@ -270,6 +272,8 @@ typedef struct pv_finish {
     rt_finish f;
     int has_ior;                   /* old syntax: ior inside finish, moved to the interior */
     double ior;
+    int has_caustics;              /* old syntax too, like ior */
+    double caustics;
     int crand;                     /* crand above 0: left out, and said so where a material uses it */
     pv_pos crand_pos;
     double irid_turb;              /* irid { turbulence }: f.irid_film is set when built */
@@ -707,6 +711,9 @@ pv_parser *pv_emitter_parser(pv_emitter *E);
 
 /* csg.c: intersection, difference, merge, clipped_by, bounded_by, box; CSG to rt_csg.h */
 pv_node *pv_parse_csg(pv_parser *P, const pv_pos *pos, int kw);
+/* extent.c: min_extent() and max_extent(), at the keyword */
+void pv_extent_call(pv_parser *P, pv_val *r);
+const char *pv_node_shape_name(const pv_node *n);   /* shapes.c: "box", "text", ... */
 void pv_parse_clip(pv_parser *P, pv_node *n, int kw);
 void pv_emit_csg(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, pv_mat texw,
                  const pv_interior *in, unsigned flags);
