@@ -1110,7 +1110,9 @@ typedef struct rt__sphere { rt_vec3 c; rt_real r; int object; } rt__sphere;
 typedef struct rt__plane { rt_vec3 n; rt_real d; int object; } rt__plane;
 typedef struct rt__tri { rt_real v[3][3]; int object; uint32_t prim; } rt__tri;
 #ifndef RT_NO_USER_GEOMETRY
-typedef struct rt__user { rt_user_desc d; int object; } rt__user;
+typedef struct rt__fbox { float lo[3], hi[3]; } rt__fbox;
+/* fb: the bounds rounded outward to float once, for the box test of a scene without a BVH */
+typedef struct rt__user { rt_user_desc d; int object; rt__fbox fb; } rt__user;
 #define RT__NUSERS(s) ((s)->nusers)
 #else
 #define RT__NUSERS(s) ((size_t)0)
@@ -1126,8 +1128,6 @@ typedef struct rt__node {
 } rt__node;
 #define RT__LEAF_SPHERES 0x80000000u
 #define RT__LEAF_USERS 0x40000000u /* a sphere leaf that holds user primitives too */
-typedef struct rt__fbox { float lo[3], hi[3]; } rt__fbox;
-
 struct rt_scene {
     rt_allocator al;
     rt_settings settings;
@@ -1580,6 +1580,34 @@ RTDEF rt_result rt_scene_add_light(rt_scene *s, const rt_light *l, int *id)
     return RT_OK;
 }
 
+/* Float boxes must contain the exact ones, so every bound is rounded outward. The float
+   just above f, for any f below +inf (-0 becomes +0 first, so that the step from zero is the
+   smallest denormal); the one just below is the negated step up from -f. */
+static float rt__float_up(float f)
+{
+    uint32_t u;
+    f += 0.0f;
+    memcpy(&u, &f, sizeof u);
+    u += (u >> 31) ? (uint32_t)-1 : 1u;  /* the bit pattern of a negative float counts down */
+    memcpy(&f, &u, sizeof f);
+    return f;
+}
+static float rt__next_float(float f, int up) { return up ? rt__float_up(f) : -rt__float_up(-f); }
+static float rt__round_down(rt_real x)
+{
+    float f = (float)x;
+    if (x != x) return -FLT_MAX;
+    if ((rt_real)f > x) f = rt__next_float(f, 0);
+    return f;
+}
+static float rt__round_up(rt_real x)
+{
+    float f = (float)x;
+    if (x != x) return FLT_MAX;
+    if ((rt_real)f < x) f = rt__next_float(f, 1);
+    return f;
+}
+
 RTDEF rt_result rt_scene_add_user(rt_scene *s, const rt_user_desc *desc, int *object)
 {
 #ifdef RT_NO_USER_GEOMETRY
@@ -1608,6 +1636,9 @@ RTDEF rt_result rt_scene_add_user(rt_scene *s, const rt_user_desc *desc, int *ob
     u = desc->unbounded ? &s->uinf[s->nuinf++] : &s->users[s->nusers++];
     u->d = *desc;
     u->object = id;
+    u->fb.lo[0] = rt__round_down(desc->lo.x); u->fb.hi[0] = rt__round_up(desc->hi.x);
+    u->fb.lo[1] = rt__round_down(desc->lo.y); u->fb.hi[1] = rt__round_up(desc->hi.y);
+    u->fb.lo[2] = rt__round_down(desc->lo.z); u->fb.hi[2] = rt__round_up(desc->hi.z);
     if (object) *object = id;
     return RT_OK;
 #endif
@@ -1648,33 +1679,6 @@ static void rt__box_grow(rt__box *b, rt_vec3 p)
     if (p.z > b->hi.z) b->hi.z = p.z;
 }
 
-/* Float boxes must contain the exact ones, so every bound is rounded outward. The float
-   just above f, for any f below +inf (-0 becomes +0 first, so that the step from zero is the
-   smallest denormal); the one just below is the negated step up from -f. */
-static float rt__float_up(float f)
-{
-    uint32_t u;
-    f += 0.0f;
-    memcpy(&u, &f, sizeof u);
-    u += (u >> 31) ? (uint32_t)-1 : 1u;  /* the bit pattern of a negative float counts down */
-    memcpy(&f, &u, sizeof f);
-    return f;
-}
-static float rt__next_float(float f, int up) { return up ? rt__float_up(f) : -rt__float_up(-f); }
-static float rt__round_down(rt_real x)
-{
-    float f = (float)x;
-    if (x != x) return -FLT_MAX;
-    if ((rt_real)f > x) f = rt__next_float(f, 0);
-    return f;
-}
-static float rt__round_up(rt_real x)
-{
-    float f = (float)x;
-    if (x != x) return FLT_MAX;
-    if ((rt_real)f < x) f = rt__next_float(f, 1);
-    return f;
-}
 /* The floats just below and above a finite x (equal when x is a float): one conversion, at
    most one step. */
 static void rt__bracket(rt_real x, float *lo, float *hi)
@@ -3227,13 +3231,8 @@ static int rt__hit_bounded(rt_context *ctx, rt__rayprep *rp, rt_real tmin, rt__c
             /* a user primitive's own test may be costly (a poly, a CSG): its box first, as
                the BVH's leaves have it, rounded outward to float as there */
             if (i >= s->ntris + s->nspheres) {
-                const rt__user *u = &s->users[i - s->ntris - s->nspheres];
-                rt__fbox b;
                 rt_real tn;
-                b.lo[0] = rt__round_down(u->d.lo.x); b.hi[0] = rt__round_up(u->d.hi.x);
-                b.lo[1] = rt__round_down(u->d.lo.y); b.hi[1] = rt__round_up(u->d.hi.y);
-                b.lo[2] = rt__round_down(u->d.lo.z); b.hi[2] = rt__round_up(u->d.hi.z);
-                if (!rt__box_hit(rp, &b, tmin, c->t, &tn)) continue;
+                if (!rt__box_hit(rp, &s->users[i - s->ntris - s->nspheres].fb, tmin, c->t, &tn)) continue;
             }
 #endif
             ctx->stats.prims_tested++;

@@ -342,12 +342,28 @@ static int rt__csg_off_box(const rt_csg *n, rt_vec3 p)
     return p.x < n->lo.x || p.x > n->hi.x || p.y < n->lo.y || p.y > n->hi.y || p.z < n->lo.z || p.z > n->hi.z;
 }
 
-/* Whether the stretch (tmin, tmax] of the ray misses n's box, so that n has no hit there. */
-static int rt__csg_ray_off_box(const rt_csg *n, const rt_ray *r)
+/* The ray's reciprocal direction for the box tests of a node's children, computed once per
+   node and ray: 0 for an axis whose 1/d is not finite (d is 0 or tiny), which is tested by
+   division instead. */
+static void rt__csg_inv(const rt_ray *r, double inv[3])
+{
+    const double d[3] = {(double)r->dir.x, (double)r->dir.y, (double)r->dir.z};
+    int k;
+    for (k = 0; k < 3; k++) {
+        inv[k] = d[k] != 0 ? 1 / d[k] : 0;
+        if (!(inv[k] - inv[k] == 0)) inv[k] = 0;
+    }
+}
+
+/* Whether the stretch (tmin, tmax] of the ray misses n's box, so that n has no hit there.
+   The distances to the slabs are products with 1/d, each within a few ulps of the quotient;
+   every one is widened by far more than that, so a box the ray meets is never missed. */
+static int rt__csg_ray_off_box(const rt_csg *n, const rt_ray *r, const double inv[3])
 {
     double t0 = (double)r->tmin, t1 = (double)r->tmax;
     const rt_real o[3] = {r->org.x, r->org.y, r->org.z}, d[3] = {r->dir.x, r->dir.y, r->dir.z};
     const rt_real lo[3] = {n->lo.x, n->lo.y, n->lo.z}, hi[3] = {n->hi.x, n->hi.y, n->hi.z};
+    const double w = 16 * DBL_EPSILON;
     int k;
     for (k = 0; k < 3; k++) {
         double a, b;
@@ -355,9 +371,17 @@ static int rt__csg_ray_off_box(const rt_csg *n, const rt_ray *r)
             if (o[k] < lo[k] || o[k] > hi[k]) return 1;
             continue;
         }
-        a = ((double)lo[k] - o[k]) / d[k];
-        b = ((double)hi[k] - o[k]) / d[k];
-        if (a > b) { double t = a; a = b; b = t; }
+        if (inv[k] != 0) {
+            a = ((double)lo[k] - o[k]) * inv[k];
+            b = ((double)hi[k] - o[k]) * inv[k];
+            if (a > b) { double t = a; a = b; b = t; }
+            a -= fabs(a) * w;
+            b += fabs(b) * w;
+        } else {
+            a = ((double)lo[k] - o[k]) / d[k];
+            b = ((double)hi[k] - o[k]) / d[k];
+            if (a > b) { double t = a; a = b; b = t; }
+        }
         if (a > t0) t0 = a;
         if (b < t1) t1 = b;
         if (t0 > t1) return 1;
@@ -495,9 +519,11 @@ static int rt__csg_hits(const rt_csg *n, const rt_ray *ray, rt_user_hit *out, in
     rt__csg_hs ent, ext, hs;       /* the half-spaces of the latest entry and earliest exit */
     rt__csg_hs keep[RT__CSG_HS_KEEP];
     unsigned char iskeep[RT__CSG_HS_KEEP];
+    double inv[3];
     int nhs = 0;
     double om = 0, dm = 0;
     if (depth > 1000) return 0;
+    if (!leaf) rt__csg_inv(ray, inv);
     /* a union's or a leaf's hits all survive (but for a clip): max of them are enough */
     if ((leaf || n->op == RT_CSG_UNION) && !n->clip && max < want) want = max;
     ent.kid = ext.kid = hs.kid = -1;
@@ -520,7 +546,7 @@ static int rt__csg_hits(const rt_csg *n, const rt_ray *ray, rt_user_hit *out, in
     for (c = 0; c < ns; c++) {
         r = *ray;
         if (k == max) r.tmax = out[k - 1].t;
-        if (!leaf && n->kids[c]->bounded && rt__csg_ray_off_box(n->kids[c], &r)) continue;
+        if (!leaf && n->kids[c]->bounded && rt__csg_ray_off_box(n->kids[c], &r, inv)) continue;
         if (nhs >= 2 &&
             (c < RT__CSG_HS_KEEP ? (hs = keep[c], iskeep[c]) : rt__csg_halfspace(n->kids[c], ray, c, &hs)) &&
             ((ent.kid >= 0 && ent.kid != c && rt__csg_hs_out(&ent, hs.t, &hs, om, dm)) ||
