@@ -3528,9 +3528,13 @@ RTDEF int rt_camera_ray(const rt_camera *cam, double x, double y, int width, int
     double u = x / width - 0.5, v = 0.5 - y / height;  /* POV-Ray's screen coordinates */
     double xf = 2 * x / width - 1, yf = 1 - 2 * y / height; /* fisheye-type coordinates */
     double a = cam->angle * RT__PI / 180;
-    rt_vec3 o = cam->location, d, R, U, D;
-    rt_real lr = rt__len(cam->right), lu = rt__len(cam->up);
-    R = rt__norm(cam->right); U = rt__norm(cam->up); D = rt__norm(cam->direction);
+    rt_vec3 o = cam->location, d, R = o, U = o, D = o;
+    rt_real lr = 0, lu = 0;
+    /* the frame's lengths and unit vectors: for the cameras that are not a plane's */
+    if (cam->type != RT_CAMERA_PERSPECTIVE && cam->type != RT_CAMERA_ORTHOGRAPHIC) {
+        lr = rt__len(cam->right); lu = rt__len(cam->up);
+        R = rt__norm(cam->right); U = rt__norm(cam->up); D = rt__norm(cam->direction);
+    }
     switch (cam->type) {
     case RT_CAMERA_PERSPECTIVE:
         d = rt__add(cam->direction, rt__add(rt__mul(cam->right, (rt_real)u), rt__mul(cam->up, (rt_real)v)));
