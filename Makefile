@@ -113,13 +113,20 @@ cflags_clang  = -std=c99 $(WARN) -O2
 cc_g++        = $(GXX)
 cflags_g++    = -x c++ -Wall -Wextra -Werror -O2
 cc_asan       = $(GCC)
-cflags_asan   = -std=c99 $(WARN) -fsanitize=address,undefined -fno-sanitize-recover=all -g -O1
+# -g1 (line tables only): the sanitizers' reports keep their file:line, and rt.h compiles in
+# two thirds of -g's time; the code is the same
+cflags_asan   = -std=c99 $(WARN) -fsanitize=address,undefined -fno-sanitize-recover=all -g1 -O1
 cc_gcc-avx2      = $(GCC)
 cflags_gcc-avx2  = -std=c99 $(WARN) -O2 -mavx2 -mfma
 cc_gcc-nosimd    = $(GCC)
 cflags_gcc-nosimd = -std=c99 $(WARN) -O2 -DRT_NO_SIMD
 
-T_BINS    := $(foreach c,$(CONFIGS),$(TESTS:%=$(BUILD)/tests/$(c)/%))
+# The tests of build/rt (its command line and its images against POV-Ray's: those that use
+# tests/rt_run.h's COMPARE_HERE) test one program, the same whatever they were compiled with:
+# they are built and run in the gcc configuration only, the others in every configuration.
+CLI_TESTS := $(patsubst tests/test_%.c,%,$(shell grep -l -E 'COMPARE_HERE|pov_compare_begin' tests/test_*.c))
+tests_of   = $(if $(filter gcc,$(1)),$(TESTS),$(filter-out $(CLI_TESTS),$(TESTS)))
+T_BINS    := $(foreach c,$(CONFIGS),$(addprefix $(BUILD)/tests/$(c)/,$(call tests_of,$(c))))
 T_RESULTS := $(T_BINS:=.rc)
 CO_RESULT := $(BUILD)/compile_out/rc
 CO_CASES  := $(shell sh tests/compile_out.sh --list)
@@ -199,9 +206,6 @@ CHECK_CONFIGS := gcc asan
 CHECK_TESTS   := $(patsubst tests/test_%.c,%,$(shell grep -L -E '^\#include "(rt_image|povray)\.h"' tests/test_*.c))
 CHECK_RESULTS := $(foreach c,$(CHECK_CONFIGS),$(CHECK_TESTS:%=$(BUILD)/check/$(c)/%.rc))
 $(foreach c,$(CHECK_CONFIGS),$(eval $(call CONFIG_RULES,$(c),$(BUILD)/check,$(CHECK_TESTS),-I. -Iexamples -Itests,-lm,)))
-# -g1 (line tables only): the sanitizers' reports keep their file:line, and rt.h compiles in
-# two thirds of -g's time; the code is the same
-$(BUILD)/check/asan/%: cflags_asan := $(filter-out -g,$(cflags_asan)) -g1
 
 # in parallel on every core unless make was given -j
 CHECK_JOBS = $(if $(filter -j% --jobserver%,$(MAKEFLAGS)),,-j$(shell nproc 2>/dev/null || echo 2))
@@ -236,7 +240,8 @@ TEST_JOBS = $(if $(filter -j% --jobserver%,$(MAKEFLAGS)),,-j$$(($(shell nproc 2>
 test: deps
 	@rm -f $(T_RESULTS) $(CO_RESULT) $(CO_CASE_RESULTS) $(VAL_RESULTS)
 	@$(MAKE) -k $(TEST_JOBS) test-results || true
-	@sh tests/summary.sh --compile-out $(CO_RESULT) $(BUILD)/tests "$(CONFIGS)" "$(TESTS)" $(VAL_RESULTS)
+	@sh tests/summary.sh --compile-out $(CO_RESULT) --only-gcc "$(CLI_TESTS)" $(BUILD)/tests "$(CONFIGS)" "$(TESTS)" \
+	  $(VAL_RESULTS)
 
 # ---- validation against POV-Ray: validate/harness/harness.py renders every scene (scenes/*.pov) in
 # POV-Ray and in build/rt, compares them with build/imgcmp and applies the gates of
