@@ -92,6 +92,9 @@ SHAPES (as POV-Ray's)
                                               (POV-Ray's sor), caps unless open: a cubic in t.
    height field (rt_hfield)                   a grid of heights as two triangles a cell, walked
                                               by a 2-D DDA over the cells, nearest first.
+   julia fractal (rt_julia)                   POV-Ray's march through the bounding sphere in
+                                              steps of the set's distance bound (at least the
+                                              precision step), the boundary bisected; see there.
    transform { shape, M }                     any invertible affine map p -> M p (3x4, row
                                               major, the 4th column the translation):
                                               non-uniform scale and shear included; the ray is
@@ -150,6 +153,10 @@ FUNCTIONS
    rt_result rt_shape_sphere_sweep(rt_shape *s, rt_sweep *sw, int spline, const double *points,
                                    int npoints);
        points: x, y, z, radius each; sw->segs must hold rt_sweep_segments() and outlive s.
+   rt_result rt_shape_julia(rt_shape *s, rt_julia *j);
+       fills j's exit2 and r2; j must outlive s. RT_ERROR_DEGENERATE for iterations outside
+       1..RT_JULIA_MAX_ITERATIONS, a step not above 0, a slice not of unit length or with
+       slice[3] = 0, an unknown algebra or function (quaternions have sqr and cube only).
    int rt_shape_intersect(const rt_shape *s, const rt_ray *ray, rt_user_hit *hits, int max);
        rt_user_intersect_fn's contract: the hits in (ray->tmin, ray->tmax], nearest first.
    int rt_shape_inside(const rt_shape *s, rt_vec3 p);
@@ -174,7 +181,8 @@ typedef enum rt_shape_type {
     RT_SHAPE_SWEEP,                /* sphere_sweep (rt_sweep, the sphere sweep section) */
     RT_SHAPE_LATHE,                /* a 2-D curve revolved around y: lathe (an rt_prism's curves) */
     RT_SHAPE_SOR,                  /* a surface of revolution, r^2 a cubic in y: sor (rt_sor) */
-    RT_SHAPE_HFIELD                /* a grid of heights as triangles: height_field (rt_hfield) */
+    RT_SHAPE_HFIELD,               /* a grid of heights as triangles: height_field (rt_hfield) */
+    RT_SHAPE_JULIA                 /* a 3-D slice of a 4-D julia set: julia_fractal (rt_julia) */
 } rt_shape_type;
 
 /* A blob's component: a sphere (centre a) or a cylinder (axis from a to b) of the radius,
@@ -264,6 +272,22 @@ typedef struct rt_hfield {
     double ylo, yhi;               /* filled: the heights' range */
 } rt_hfield;
 
+/* A julia fractal (POV-Ray's julia_fractal): the points p of 3-D space whose 4-D point
+   (p, w), w on the slice (slice . (p, w) = slice_dist, slice of unit length and slice[3]
+   not 0), stays within the escape radius for `iterations` steps of z -> f(z) + c, in the
+   quaternion or the hypercomplex algebra. The constructor fills exit2 and r2. */
+enum { RT_JULIA_QUATERNION = 0, RT_JULIA_HYPERCOMPLEX = 1 };
+enum { RT_JULIA_SQR = 0, RT_JULIA_CUBE = 1, RT_JULIA_RECIPROCAL = 2 };
+#define RT_JULIA_MAX_ITERATIONS 512
+typedef struct rt_julia {
+    double c[4];                   /* the parameter c */
+    int algebra, func;             /* RT_JULIA_QUATERNION (sqr, cube) or _HYPERCOMPLEX (all) */
+    int iterations;                /* 1 to RT_JULIA_MAX_ITERATIONS */
+    double step;                   /* the least marching step (POV-Ray's 1 / precision) */
+    double slice[4], slice_dist;
+    double exit2, r2;              /* filled: the squared escape radius, the bounding sphere's r^2 */
+} rt_julia;
+
 typedef struct rt_shape {
     rt_shape_type type;            /* RT_SHAPE_NONE after a failed constructor */
     rt_vec3 a, b;                  /* sphere: centre; box: lo, hi; cylinder, cone: base, cap;
@@ -286,6 +310,7 @@ typedef struct rt_shape {
     rt_sor *sor;                   /* sor: the caller's */
     rt_hfield *hfield;             /* height field: the caller's */
     rt_sweep *sweep;               /* sphere sweep: the caller's (it must outlive the shape) */
+    rt_julia *julia;               /* julia fractal: the caller's */
 } rt_shape;
 
 RTDEF rt_result rt_shape_sphere(rt_shape *s, rt_vec3 centre, rt_real r);
@@ -308,6 +333,7 @@ RTDEF rt_result rt_shape_sphere_sweep(rt_shape *s, rt_sweep *sw, int spline, con
 RTDEF rt_result rt_shape_lathe(rt_shape *s, rt_prism *profile);
 RTDEF rt_result rt_shape_sor(rt_shape *s, rt_sor *sor);
 RTDEF rt_result rt_shape_hfield(rt_shape *s, rt_hfield *hf);
+RTDEF rt_result rt_shape_julia(rt_shape *s, rt_julia *j);
 RTDEF int rt_shape_intersect(const rt_shape *s, const rt_ray *ray, rt_user_hit *hits, int max);
 RTDEF int rt_shape_inside(const rt_shape *s, rt_vec3 p);
 RTDEF void rt_shape_desc(const rt_shape *s, int material, unsigned flags, rt_user_desc *d);
@@ -2239,9 +2265,308 @@ static int rt__hf_inside(const rt_hfield *hf, rt__sv p)
     return p.y < fmax(rt__hf_height(hf, i, j, gx - i, gz - j), hf->water);
 }
 
+/* ---- julia fractal ----
+   POV-Ray 3.7's: the ray (its direction made unit length in the fractal's space) is clipped
+   to the bounding sphere and marched from the sphere (or just past the origin), each step
+   the larger of `step` and a lower bound on the distance to the set, the set's boundary
+   bisected down to 1e-7 where a step crosses it. The hit is the inside end of that last
+   stretch, its normal the gradient of the last iterate (the chain rule along the orbit).
+   Outside points' distance bounds: for quaternions |z| log |z| / |z'| (halved or divided by
+   3 per step), for hypercomplex numbers a Newton step on |z|^2 along the ray, where it lies
+   within 1 to 30 steps. As in POV-Ray, outside CSG only the first crossing is a hit, and a
+   hit nearer than 1e-4 (a ray leaving the fractal's surface) is none: such rays see nothing
+   more of the fractal, so it casts no shadow on itself where lit and a refracted ray that
+   leaves it at once goes on as if still inside. The hypercomplex `cube` iterates z^2 as
+   POV-Ray 3.7 does. */
+#define RT__JU_TOL 1e-7
+#define RT__JU_MIN_DEPTH 1e-4
+
+typedef double rt__ju_stack[RT_JULIA_MAX_ITERATIONS + 1][4];
+
+RTDEF rt_result rt_shape_julia(rt_shape *s, rt_julia *j)
+{
+    double r, l;
+    int k;
+    if (!s || !j) return RT_ERROR_INVALID_ARGUMENT;
+    memset(s, 0, sizeof *s);
+    if (j->iterations < 1 || j->iterations > RT_JULIA_MAX_ITERATIONS || !(j->step > 0) || !rt__sh_finite(j->step) ||
+        j->func < RT_JULIA_SQR || j->func > RT_JULIA_RECIPROCAL || (j->algebra == RT_JULIA_QUATERNION && j->func == RT_JULIA_RECIPROCAL) ||
+        (j->algebra != RT_JULIA_QUATERNION && j->algebra != RT_JULIA_HYPERCOMPLEX) || !rt__sh_finite(j->slice_dist))
+        return rt__sh_fail(s);
+    for (k = 0, l = 0; k < 4; k++) {
+        if (!rt__sh_finite(j->c[k]) || !rt__sh_finite(j->slice[k])) return rt__sh_fail(s);
+        l += j->slice[k] * j->slice[k];
+    }
+    if (!(fabs(l - 1) < 1e-9) || j->slice[3] == 0) return rt__sh_fail(s);
+    if (j->algebra == RT_JULIA_QUATERNION) {
+        /* |c| + 1 (and a little, for c = 0) bounds the set, and 2 always */
+        r = 1 + sqrt(j->c[0] * j->c[0] + j->c[1] * j->c[1] + j->c[2] * j->c[2] + j->c[3] * j->c[3]) + RT__JU_TOL;
+        if (r > 2) r = 2;
+        j->exit2 = r * r + RT__JU_TOL;
+    } else {
+        r = 4;
+        j->exit2 = 16;
+    }
+    j->r2 = r * r;
+    s->type = RT_SHAPE_JULIA;
+    s->julia = j;
+    return RT_OK;
+}
+
+/* q <- a b for hypercomplex numbers */
+static void rt__ju_hmul(double q[4], const double a[4], const double b[4])
+{
+    double x = a[0] * b[0] - a[1] * b[1] - a[2] * b[2] + a[3] * b[3];
+    double y = a[1] * b[0] + a[0] * b[1] - a[3] * b[2] - a[2] * b[3];
+    double z = a[2] * b[0] - a[3] * b[1] + a[0] * b[2] - a[1] * b[3];
+    double w = a[3] * b[0] + a[2] * b[1] + a[1] * b[2] + a[0] * b[3];
+    q[0] = x; q[1] = y; q[2] = z; q[3] = w;
+}
+
+static void rt__ju_hsqr(double q[4], const double a[4])
+{
+    double x = a[0] * a[0] - a[1] * a[1] - a[2] * a[2] + a[3] * a[3];
+    double y = 2.0 * (a[0] * a[1] - a[2] * a[3]);
+    double z = 2.0 * (a[2] * a[0] - a[3] * a[1]);
+    double w = 2.0 * (a[3] * a[0] + a[2] * a[1]);
+    q[0] = x; q[1] = y; q[2] = z; q[3] = w;
+}
+
+/* 1 / a for hypercomplex numbers; 0 where a has none (then q is 0) */
+static int rt__ju_hrecip(double q[4], const double a[4])
+{
+    double x = a[0], y = a[1], z = a[2], w = a[3], det, mod, xw_yz;
+    det = ((x - w) * (x - w) + (y + z) * (y + z)) * ((x + w) * (x + w) + (y - z) * (y - z));
+    if (det == 0.0) { q[0] = q[1] = q[2] = q[3] = 0; return 0; }
+    mod = x * x + y * y + z * z + w * w;
+    xw_yz = x * w - y * z;
+    q[0] = (x * mod - 2 * w * xw_yz) / det;
+    q[1] = (-y * mod - 2 * z * xw_yz) / det;
+    q[2] = (-z * mod - 2 * y * xw_yz) / det;
+    q[3] = (w * mod - 2 * x * xw_yz) / det;
+    return 1;
+}
+
+/* The orbit of p into st[0..]: 0 if it stays within the escape radius for every iteration,
+   else the iteration i (1..) at whose start it is outside, *norm being |z|^2 there */
+static int rt__ju_orbit(const rt_julia *J, const double p[3], rt__ju_stack st, double *norm)
+{
+    double x = p[0], y = p[1], z = p[2], w, e = J->exit2;
+    const double *c = J->c;
+    int i;
+    w = (J->slice_dist - J->slice[0] * x - J->slice[1] * y - J->slice[2] * z) / J->slice[3];
+    st[0][0] = x; st[0][1] = y; st[0][2] = z; st[0][3] = w;
+    for (i = 1; i <= J->iterations; i++) {
+        if (J->algebra == RT_JULIA_QUATERNION) {
+            double d = y * y + z * z + w * w, x2 = x * x;
+            if (d + x2 > e) { *norm = d + x2; return i; }
+            if (J->func == RT_JULIA_SQR) {
+                x *= 2.0;
+                y = x * y + c[1]; z = x * z + c[2]; w = x * w + c[3];
+                x = x2 - d + c[0];
+            } else {
+                double t = 3.0 * x2 - d;
+                x = x * (x2 - 3.0 * d) + c[0];
+                y = y * t + c[1]; z = z * t + c[2]; w = w * t + c[3];
+            }
+        } else if (J->func == RT_JULIA_SQR) {
+            double yz = y * y + z * z, xw = x * x + w * w, nx, ny, nz, nw;
+            if (xw + yz > e) { *norm = xw + yz; return i; }
+            nx = xw - yz + c[0];
+            ny = 2.0 * (x * y - z * w) + c[1];
+            nz = 2.0 * (x * z - w * y) + c[2];
+            nw = 2.0 * (x * w + y * z) + c[3];
+            x = nx; y = ny; z = nz; w = nw;
+        } else {
+            double n2 = x * x + y * y + z * z + w * w, a[4], q[4];
+            if (n2 > e) { *norm = n2; return i; }
+            a[0] = x; a[1] = y; a[2] = z; a[3] = w;
+            if (J->func == RT_JULIA_CUBE) rt__ju_hsqr(q, a);
+            else rt__ju_hrecip(q, a);
+            x = q[0] + c[0]; y = q[1] + c[1]; z = q[2] + c[2]; w = q[3] + c[3];
+        }
+        st[i][0] = x; st[i][1] = y; st[i][2] = z; st[i][3] = w;
+    }
+    return 0;
+}
+
+/* The normal from the orbit st[0..nmax] */
+static void rt__ju_normal(const rt_julia *J, rt__ju_stack st, int nmax, double n[3])
+{
+    int i, k;
+    if (J->algebra == RT_JULIA_QUATERNION) {
+        /* the rows of the orbit's Jacobian, carried along it */
+        double m[3][4] = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}};
+        for (i = 1; i <= nmax; i++) {
+            double x = st[i - 1][0], y = st[i - 1][1], z = st[i - 1][2], w = st[i - 1][3];
+            for (k = 0; k < 3; k++) {
+                double *r = m[k];
+                if (J->func == RT_JULIA_SQR) {
+                    double t = r[0] * x - r[1] * y - r[2] * z - r[3] * w;
+                    r[1] = r[0] * y + x * r[1];
+                    r[2] = r[0] * z + x * r[2];
+                    r[3] = r[0] * w + x * r[3];
+                    r[0] = t;
+                } else {
+                    double d = y * y + z * z + w * w, x2 = x * x, x3 = x2 - d, x4 = 3.0 * x2 - d;
+                    double dt = 2.0 * (r[1] * y + r[2] * z + r[3] * w), dt2 = 6.0 * x * r[0] - dt;
+                    r[0] = (r[0] * x3 - x * dt) * 3.0;
+                    r[1] = r[1] * x4 + y * dt2;
+                    r[2] = r[2] * x4 + z * dt2;
+                    r[3] = r[3] * x4 + w * dt2;
+                }
+            }
+        }
+        for (k = 0; k < 3; k++)
+            n[k] = m[k][0] * st[nmax][0] + m[k][1] * st[nmax][1] + m[k][2] * st[nmax][2] + m[k][3] * st[nmax][3];
+    } else {
+        double q[4], pw = J->func == RT_JULIA_SQR ? 2.0 : 1.0, v[4];
+        for (k = 0; k < 4; k++) q[k] = st[0][k];
+        for (i = 1; i < nmax; i++) {
+            if (J->func == RT_JULIA_RECIPROCAL) {
+                double r[4], r2[4];
+                rt__ju_hrecip(r, st[i]);
+                rt__ju_hsqr(r2, r);
+                for (k = 0; k < 4; k++) r2[k] = -r2[k];
+                rt__ju_hmul(q, q, r2);
+            } else rt__ju_hmul(q, st[i], q);
+            if (J->func == RT_JULIA_SQR) pw *= 2.0;
+        }
+        for (k = 0; k < 4; k++) v[k] = st[nmax][k] * pw;
+        n[0] = q[0] * v[0] + q[1] * v[1] + q[2] * v[2] + q[3] * v[3];
+        n[1] = -q[1] * v[0] + q[0] * v[1] - q[3] * v[2] + q[2] * v[3];
+        n[2] = -q[2] * v[0] - q[3] * v[1] + q[0] * v[2] + q[1] * v[3];
+    }
+}
+
+/* Whether p is in the set; *dist the step to take from it along the unit direction d */
+static int rt__ju_probe(const rt_julia *J, const double p[3], const double d[3], rt__ju_stack st, double *dist)
+{
+    double norm;
+    int i = rt__ju_orbit(J, p, st, &norm), j;
+    *dist = J->step;
+    if (!i) return 1;
+    if (J->algebra == RT_JULIA_QUATERNION) {
+        /* |z_i| log |z_i| / |dz_i/dz_0|, dz/dz_0 the product of the orbit's points */
+        double q[4], pw = J->func == RT_JULIA_SQR ? 0.5 : 1.0 / 3.0, f = J->func == RT_JULIA_SQR ? 2.0 : 3.0;
+        int k;
+        for (k = 0; k < 4; k++) q[k] = st[0][k];
+        for (j = 1; j < i; j++) {
+            const double *s = st[j];
+            double x = q[0] * s[0] - q[1] * s[1] - q[2] * s[2] - q[3] * s[3];
+            double y = q[0] * s[1] + q[1] * s[0] + q[3] * s[2] - q[2] * s[3];
+            double z = q[0] * s[2] + q[2] * s[0] + q[1] * s[3] - q[3] * s[1];
+            double w = q[0] * s[3] + q[3] * s[0] + q[2] * s[1] - q[1] * s[2];
+            q[0] = x; q[1] = y; q[2] = z; q[3] = w;
+            pw /= f;
+        }
+        *dist = pw * sqrt(norm / (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3])) * log(norm);
+    } else {
+        double g[3], st1;
+        rt__ju_normal(J, st, i - 1, g);
+        st1 = g[0] * d[0] + g[1] * d[1] + g[2] * d[2];
+        if (st1 < -1e-8) {
+            st1 = -2.0 * st1;
+            if (norm > J->step * st1 && norm < 30 * J->step * st1) *dist = norm / st1;
+        }
+    }
+    return 0;
+}
+
+static int rt__ju_intersect(const rt_julia *J, const rt_ray *ray, rt_user_hit *out, int max)
+{
+    rt__ju_stack st;
+    double o[3], d[3], L, b, oc, h, depth, dmax, dist, dnext, ip[3], nx[3], mid[3];
+    int cur, next, k, n = 0;
+    o[0] = ray->org.x; o[1] = ray->org.y; o[2] = ray->org.z;
+    d[0] = ray->dir.x; d[1] = ray->dir.y; d[2] = ray->dir.z;
+    L = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    if (!(L > 0) || !rt__sh_finite(L)) return 0;
+    for (k = 0; k < 3; k++) d[k] /= L;
+    /* the bounding sphere, as POV-Ray clips to it */
+    oc = o[0] * o[0] + o[1] * o[1] + o[2] * o[2];
+    b = -(o[0] * d[0] + o[1] * d[1] + o[2] * d[2]);
+    if (oc >= J->r2 && b < 1e-10) return 0;
+    h = J->r2 - oc + b * b;
+    if (!(h > 1e-10)) return 0;
+    h = sqrt(h);
+    depth = b - h; dmax = b + h;
+    if (dmax < RT__JU_TOL) return 0;
+    if (depth < RT__JU_TOL) depth = RT__JU_TOL;
+    for (k = 0; k < 3; k++) nx[k] = o[k] + d[k] * depth;
+    cur = rt__ju_probe(J, nx, d, st, &dist);
+    if (cur) {                         /* starting inside: just past the origin */
+        for (k = 0; k < 3; k++) nx[k] += 2.0 * RT__JU_TOL * d[k];
+        depth += 2.0 * RT__JU_TOL;
+        if (depth > dmax) return 0;
+        cur = rt__ju_probe(J, nx, d, st, &dist);
+    }
+    while (depth < dmax) {
+        double nrm[3], t;
+        for (;;) {                     /* to the next crossing */
+            if (dist < J->step) dist = J->step;
+            depth += dist;
+            if (depth > dmax) return n;
+            for (k = 0; k < 3; k++) { ip[k] = nx[k]; nx[k] += dist * d[k]; }
+            next = rt__ju_probe(J, nx, d, st, &dnext);
+            if (next != cur) { depth -= dist; break; }
+            dist = dnext;
+        }
+        while (dist > RT__JU_TOL) {    /* bisected: ip keeps cur's side */
+            double nrm2;
+            dist *= 0.5;
+            for (k = 0; k < 3; k++) mid[k] = ip[k] + dist * d[k];
+            if (rt__ju_orbit(J, mid, st, &nrm2) == 0 ? cur : !cur) {
+                for (k = 0; k < 3; k++) ip[k] = mid[k];
+                depth += dist;
+                if (depth > dmax) return n;
+            }
+        }
+        if (!cur) {                    /* the hit is the inside end */
+            for (k = 0; k < 3; k++) ip[k] += dist * d[k];
+            depth += dist;
+        }
+        {
+            double nrm2;
+            (void)rt__ju_orbit(J, ip, st, &nrm2);
+        }
+        rt__ju_normal(J, st, J->iterations, nrm);
+        t = depth / L;
+        if (t >= RT__JU_MIN_DEPTH && t > (double)ray->tmin && t <= (double)ray->tmax && rt__sh_finite(t)) {
+            rt_user_hit *u = &out[n];
+            double s = nrm[0] * d[0] + nrm[1] * d[1] + nrm[2] * d[2];
+            /* outward: against the ray where it enters */
+            if ((!cur && s > 0) || (cur && s < 0)) for (k = 0; k < 3; k++) nrm[k] = -nrm[k];
+            if (!(nrm[0] != 0 || nrm[1] != 0 || nrm[2] != 0)) nrm[0] = 1;
+            u->t = (rt_real)t;
+            u->p = rt_vec((rt_real)ip[0], (rt_real)ip[1], (rt_real)ip[2]);
+            u->n = rt_vec((rt_real)nrm[0], (rt_real)nrm[1], (rt_real)nrm[2]);
+            /* the point is the iteration's own, the boundary within 1e-7 of it; secondary
+               rays leave from it as POV-Ray's do */
+            u->perr = (rt_real)(1e-12 * (1 + fabs(ip[0]) + fabs(ip[1]) + fabs(ip[2])));
+            u->entering = !cur;
+            u->prim = 0;
+            if (++n == max) return n;
+        } else if (max == 1) return 0;     /* outside CSG the search ends at the first crossing */
+        for (k = 0; k < 3; k++) ip[k] = nx[k];
+        dist = dnext;
+        cur = next;
+    }
+    return n;
+}
+
+static int rt__ju_inside(const rt_julia *J, rt__sv p)
+{
+    rt__ju_stack st;
+    double q[3], norm;
+    q[0] = p.x; q[1] = p.y; q[2] = p.z;
+    return rt__ju_orbit(J, q, st, &norm) == 0;
+}
+
 static int rt__sh_is_direct(const rt_shape *s)
 {
-    return s->type == RT_SHAPE_PRISM || s->type == RT_SHAPE_LATHE || s->type == RT_SHAPE_SOR || s->type == RT_SHAPE_HFIELD;
+    return s->type == RT_SHAPE_PRISM || s->type == RT_SHAPE_LATHE || s->type == RT_SHAPE_SOR || s->type == RT_SHAPE_HFIELD ||
+           s->type == RT_SHAPE_JULIA;
 }
 
 static int rt__sh_direct(const rt_shape *s, const rt_ray *ray, rt_user_hit *out, int max)
@@ -2251,6 +2576,7 @@ static int rt__sh_direct(const rt_shape *s, const rt_ray *ray, rt_user_hit *out,
     case RT_SHAPE_LATHE: return rt__la_intersect(s->prism, ray, out, max);
     case RT_SHAPE_SOR: return rt__so_intersect(s->sor, ray, out, max);
     case RT_SHAPE_HFIELD: return rt__hf_intersect(s->hfield, ray, out, max);
+    case RT_SHAPE_JULIA: return rt__ju_intersect(s->julia, ray, out, max);
     default: return 0;
     }
 }
@@ -2673,6 +2999,7 @@ RTDEF int rt_shape_inside(const rt_shape *s, rt_vec3 pr)
     case RT_SHAPE_LATHE: return rt__la_inside(s->prism, p);
     case RT_SHAPE_SOR: return rt__so_inside(s->sor, p);
     case RT_SHAPE_HFIELD: return rt__hf_inside(s->hfield, p);
+    case RT_SHAPE_JULIA: return rt__ju_inside(s->julia, p);
     default: return 0;
     }
 }
@@ -2763,6 +3090,11 @@ static int rt__sh_bounds(const rt_shape *s, rt__sv *lo, rt__sv *hi)
     case RT_SHAPE_HFIELD:
         *lo = rt__sv_mk(0, fmax(s->hfield->ylo, s->hfield->water), 0); *hi = rt__sv_mk(1, s->hfield->yhi, 1);
         break;
+    case RT_SHAPE_JULIA: {
+        double r = sqrt(s->julia->r2);
+        *lo = rt__sv_mk(-r, -r, -r); *hi = rt__sv_mk(r, r, r);
+        break;
+    }
     case RT_SHAPE_TRANSFORM: {
         rt__sv cl, ch;
         int i;

@@ -3,12 +3,13 @@
 
    height_field  a PNG file's pixels as heights (image.c's pv_image_heights) on the unit
                  square, the image's bottom row at z = 0; smooth, water_level, hierarchy.
-                 Other image formats and function height fields are refused where named.
+                 function W, H { } samples a float or pigment function into the 16-bit
+                 image POV-Ray makes of it. Other image formats are refused where named.
    lathe         2-D points (radius, height) joined by a linear, quadratic, cubic
                  (Catmull-Rom) or bezier spline, revolved around y: the curve as Bezier
                  segments of one rt_prism piece, filled even-odd.
    sor           points whose squared radius is a cubic in y between each two (rt_sor). */
-#include "pv.h"
+#include "function.h"
 
 #include "examples/rt_shapes.h"
 
@@ -26,6 +27,59 @@ static int pv_rv_opt_bool(pv_parser *P)
 }
 
 /* ---- height_field ---- */
+/* A 0..1 value as POV-Ray stores it in a 16-bit image channel (clipped, rounded in single
+   precision) and reads it back */
+static float pv_hf_channel(double v)
+{
+    float c = (float)v;
+    if (!(c > 0)) c = 0;               /* NaN too */
+    if (c > 1) c = 1;
+    return (float)(unsigned)floorf(c * 65535.0f + 0.5f) / 65535.0f;
+}
+
+/* function W, H { f }, just after 'function': POV-Ray fills a W x H 16-bit image with f at
+   (column / (W - 1), row / (H - 1), 0), grey for a float function, RGB for a pigment, whose
+   greyscale 0.297 r + 0.589 g + 0.114 b is then the height; the image's row 0 becomes the
+   far edge (z = 1) as with any image, so that the function's y runs against z. */
+static void pv_hf_function(pv_parser *P, rt_hfield *hf)
+{
+    pv_pos pos = P->tok.pos;
+    const pv_fn *fn;
+    double wv, hv;
+    float *out;
+    int w, h, i, j;
+    wv = pv_float(P);
+    pv_comma(P);
+    hv = pv_float(P);
+    if (!(wv + 0.5 >= 2 && hv + 0.5 >= 2 && wv < 65536 && hv < 65536))
+        pv_fail(P, &pos, "a function height_field needs 2 to 65535 samples each way, not %g x %g", wv, hv);
+    w = (int)(wv + 0.5);
+    h = (int)(hv + 0.5);
+    fn = pv_function_parse(P);
+    if (pv_fn_nparams(fn) != 3)
+        pv_fail(P, &pos, "a height_field needs a function of x, y, z (this one takes %d parameters)", pv_fn_nparams(fn));
+    out = (float *)pv_keep(P, (size_t)w * h * sizeof *out);
+    for (i = 0; i < h; i++)
+        for (j = 0; j < w; j++) {
+            double a[3], c[5];
+            unsigned y;
+            a[0] = (double)j / (w - 1);
+            a[1] = (double)i / (h - 1);
+            a[2] = 0;
+            /* the grey level times 65535 truncated: in single precision for a grey image,
+               in double for the greyscale of a colour */
+            if (pv_fn_ncomps(fn) == 1) y = (unsigned)(pv_hf_channel(pv_fn_eval(fn, a)) * 65535.0f);
+            else {
+                pv_fn_eval_all(fn, a, c);
+                y = (unsigned)((0.297 * pv_hf_channel(c[0]) + 0.589 * pv_hf_channel(c[1]) + 0.114 * pv_hf_channel(c[2])) * 65535.0);
+            }
+            out[(size_t)(h - 1 - i) * w + j] = (float)(y / 65536.0);
+        }
+    hf->y = out;
+    hf->w = w;
+    hf->h = h;
+}
+
 static pv_node *pv_parse_hfield(pv_parser *P, const pv_pos *pos)
 {
     pv_node *n = pv_node_new(P, N_HFIELD, pos);
@@ -37,13 +91,16 @@ static pv_node *pv_parse_hfield(pv_parser *P, const pv_pos *pos)
     pv_expect(P, '{');
     pv_enter(P);
     pv_next(P);
-    if (P->tok.type == TK_KW && strcmp(pv_kw_name(P->tok.kw), "function") == 0)
-        pv_fail(P, &P->tok.pos, "a function height_field is not supported by rt (only PNG image files)");
-    pv_unget(P);
-    name = pv_image_file(P, "height_field", "height_field", &fpos, &gamma);
-    hf->y = pv_image_heights(P, &fpos, name, gamma, &hf->w, &hf->h);
-    if (hf->w < 2 || hf->h < 2)
-        pv_fail(P, &fpos, "\"%s\" is %d x %d pixels: a height_field needs at least 2 x 2 (POV-Ray stops here too)", name, hf->w, hf->h);
+    if (P->tok.type == TK_KW && P->tok.kw == K_function) {
+        fpos = P->tok.pos;
+        pv_hf_function(P, hf);
+    } else {
+        pv_unget(P);
+        name = pv_image_file(P, "height_field", "height_field", &fpos, &gamma);
+        hf->y = pv_image_heights(P, &fpos, name, gamma, &hf->w, &hf->h);
+        if (hf->w < 2 || hf->h < 2)
+            pv_fail(P, &fpos, "\"%s\" is %d x %d pixels: a height_field needs at least 2 x 2 (POV-Ray stops here too)", name, hf->w, hf->h);
+    }
     for (;;) {
         pv_next(P);
         if (P->tok.type == '}') break;

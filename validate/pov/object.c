@@ -518,6 +518,8 @@ pv_node *pv_object(pv_parser *P)
         return pv_bicubic_parse(P);
     case K_height_field: case K_lathe: case K_sor:
         return pv_parse_revolved(P);
+    case K_julia_fractal:
+        return pv_julia_parse(P);
     case K_isosurface:
         return pv_isosurface_parse(P);
     case K_mesh:

@@ -116,6 +116,10 @@ enum {
 #define PV_KEYWORDS_FUNCTION(X) X(all_intersections) X(contained_by) X(evaluate) X(function) \
     X(isosurface) X(max_gradient) X(max_trace) X(pattern)
 
+/* julia_fractal (julia.c); hf_gray_16, read and ignored in global_settings as POV-Ray 3.7 does */
+#define PV_KEYWORDS_JULIA(X) X(cube) X(hf_gray_16) X(hypercomplex) X(julia_fractal) \
+    X(max_iteration) X(precision) X(quaternion) X(reciprocal) X(slice)
+
 #define PV_KEYWORDS(X) \
     X(abs) X(acos) X(acosh) X(adc_bailout) X(albedo) X(ambient) X(ambient_light) X(angle) \
     X(asin) X(asinh) X(assumed_gamma) X(atan) X(atan2) X(atanh) X(background) X(blue) \
@@ -143,7 +147,7 @@ enum {
     PV_KEYWORDS_SHAPES(X) PV_KEYWORDS_CSG(X) PV_KEYWORDS_SKY(X) PV_KEYWORDS_IMAGE(X) \
     PV_KEYWORDS_NORMAL(X) PV_KEYWORDS_MAPS(X) PV_KEYWORDS_POLY(X) PV_KEYWORDS_BLOB(X) \
     PV_KEYWORDS_OUTLINE(X) PV_KEYWORDS_LANG3(X) PV_KEYWORDS_CURVED(X) \
-    PV_KEYWORDS_REVOLVED(X) PV_KEYWORDS_FUNCTION(X)
+    PV_KEYWORDS_REVOLVED(X) PV_KEYWORDS_FUNCTION(X) PV_KEYWORDS_JULIA(X)
 
 enum {
     K_NONE = 0,
@@ -299,7 +303,8 @@ enum { N_SPHERE, N_PLANE, N_TRIANGLE, N_SMOOTH, N_MESH, N_UNION, N_LIGHT,
        N_LATHE,                    /* heightfield.c: lathe (its profile in prism) */
        N_SOR,                      /* heightfield.c: sor (sor) */
        N_HFIELD,                   /* heightfield.c: height_field (hfield; g[0] 1: smooth) */
-       N_ISOSURFACE };             /* isosurface.c: isosurface (iso) */
+       N_ISOSURFACE,               /* isosurface.c: isosurface (iso) */
+       N_JULIA };                  /* julia.c: julia_fractal (julia) */
 typedef struct pv_node {
     int kind;
     pv_pos pos;
@@ -327,6 +332,7 @@ typedef struct pv_node {
     struct rt_sor *sor;            /* heightfield.c: N_SOR's points */
     struct rt_hfield *hfield;      /* heightfield.c: N_HFIELD's heights */
     struct pv_iso *iso;            /* isosurface.c: N_ISOSURFACE's function and container */
+    struct rt_julia *julia;        /* julia.c: N_JULIA's parameters */
 } pv_node;
 
 typedef struct pv_camera {
@@ -655,6 +661,8 @@ pv_node *pv_sweep_parse(pv_parser *P);
 pv_node *pv_bicubic_parse(pv_parser *P);
 /* heightfield.c: height_field, lathe and sor, at the keyword (shapes.c builds them) */
 pv_node *pv_parse_revolved(pv_parser *P);
+/* julia.c: julia_fractal, at the keyword (shapes.c builds it) */
+pv_node *pv_julia_parse(pv_parser *P);
 /* image.c: height_field's heights from a PNG file (gamma: 0 the file's, -1 sRGB; pv_keep; row 0 the image's bottom) */
 float *pv_image_heights(pv_parser *P, const pv_pos *pos, const char *name, double gamma, int *w, int *h);
 

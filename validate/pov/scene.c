@@ -141,6 +141,14 @@ static void pv_global_settings(pv_parser *P)
             pv_colour(P, c, 0);
             P->g.ambient_light = pv_rgb(c);
             break;
+        case K_hf_gray_16:
+            /* POV-Ray 3.7 takes the 16-bit grey output from the command line (+FNg), and
+               ignores this setting with a warning */
+            pv_next(P);
+            pv_unget(P);
+            if (pv_starts_expr(P, &P->tok)) (void)pv_float(P);
+            pv_warn(P, &kp, "hf_gray_16 in global_settings is ignored, as in POV-Ray 3.7 (the grey output is a command-line option, +FNg)");
+            break;
         case K_radiosity: pv_beyond(P, &kp, PV_BEYOND_RADIOSITY); pv_skip_block(P); break;
         case K_photons: pv_beyond(P, &kp, PV_BEYOND_PHOTONS); pv_skip_block(P); break;
         case K_subsurface: pv_beyond(P, &kp, PV_BEYOND_SUBSURFACE); pv_skip_block(P); break;

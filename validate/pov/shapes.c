@@ -60,6 +60,7 @@ static const char *pv_shape_name(int kind)
     case N_LATHE: return "lathe";
     case N_SOR: return "sor";
     case N_HFIELD: return "height_field";
+    case N_JULIA: return "julia_fractal";
     default: return "object";
     }
 }
@@ -233,6 +234,7 @@ static int pv_shape_local(pv_parser *P, const pv_node *n, pv_mat m, rt_shape *s)
             r = rt_shape_hfield(s, hf);
         } else r = rt_shape_hfield(s, n->hfield);
         break;
+    case N_JULIA: r = rt_shape_julia(s, n->julia); break;
     default: return 0;
     }
     if (r == RT_OK) return 1;
@@ -248,7 +250,7 @@ int pv_is_shape(const pv_node *n)
     case N_SPHERE: case N_PLANE: case N_BOX: case N_CYLINDER: case N_CONE: case N_DISC:
     case N_TORUS: case N_QUADRIC: case N_POLY: case N_BLOB: case N_PRISM:
     case N_SUPERELLIPSOID: case N_SWEEP:
-    case N_LATHE: case N_SOR: case N_HFIELD:
+    case N_LATHE: case N_SOR: case N_HFIELD: case N_JULIA:
         return 1;
     default:
         return 0;
