@@ -316,7 +316,7 @@ static void test_errors(void)
     CHECK_ERR("plane { y, 0 pigment { magnet 1 mandel 9 exponent 3 } }", "t.pov:1:42: 'exponent' is only for mandel and julia patterns");
     CHECK_ERR("sky_sphere { }", "t.pov:1:1: a sky_sphere needs at least one pigment");
     CHECK_ERR("parametric { }", "t.pov:1:1: 'parametric' is not supported by rt");
-    CHECK_ERR("union { julia_fractal { } }", "t.pov:1:9: 'julia_fractal' is not supported by rt");
+    CHECK_ERR("union { ovus { 1, 0.5 } }", "t.pov:1:9: 'ovus' is not supported by rt");
     CHECK_ERR("difference { }", "t.pov:1:1: a difference without objects");
     CHECK_ERR("merge { sphere { 0, 1 } triangle { 0, x, y } }", "t.pov:1:25: this object is not supported inside CSG by rt (shapes, planes and CSG are)");
     CHECK_ERR("sphere { 0, 1 finish { irid 0.1 } }", "t.pov:1:24: 'irid' is not supported by rt");
@@ -526,14 +526,14 @@ static void test_deferred(void)
         CHECK_INT(ps.spheres, 1);
         pov_scene_free(&ps);
     } else printf("  %s\n", err);
-    CHECK_ERR("#declare J = julia_fractal { <0.4, 0.4, 0.1, 0.1> }\nsphere { 0, 1 }\n  object { J }",
-              "t.pov:3:12: 'J' cannot be used: its declaration at t.pov:1:1 uses 'julia_fractal', which is not supported by rt");
+    CHECK_ERR("#declare J = ovus { 1, 0.5 }\nsphere { 0, 1 }\n  object { J }",
+              "t.pov:3:12: 'J' cannot be used: its declaration at t.pov:1:1 uses 'ovus', which is not supported by rt");
     CHECK_ERR("#local D = datetime(0);\ncamera { location <D, 0, 0> }",
               "t.pov:2:20: 'D' cannot be used: its declaration at t.pov:1:1 uses 'datetime', which is not supported by rt");
     /* a declaration of a deferred identifier is deferred in turn, naming the chain */
-    CHECK_ERR("#declare A = julia_fractal { <0.4, 0.4, 0.1, 0.1> }\n#declare B = object { A scale 2 }\nobject { B }",
+    CHECK_ERR("#declare A = ovus { 1, 0.5 }\n#declare B = object { A scale 2 }\nobject { B }",
               "t.pov:3:10: 'B' cannot be used: its declaration at t.pov:2:1 uses 'A', which cannot be used: "
-              "its declaration at t.pov:1:1 uses 'julia_fractal', which is not supported by rt");
+              "its declaration at t.pov:1:1 uses 'ovus', which is not supported by rt");
     CHECK_ERR("#declare P = pigment { spiral1 color_map { [0 rgb 0] [1 rgb 1] } }\nsphere { 0, 1 pigment { P } }",
               "t.pov:2:25: 'P' cannot be used: its declaration at t.pov:1:1 uses 'spiral1', which is not supported by rt");
     /* the skipped value: nested braces, strings, comments, #if (run: a false branch may be

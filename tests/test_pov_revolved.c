@@ -1,7 +1,8 @@
 /* The scene reader's height_field, lathe and sor (validate/pov/heightfield.c) through
    build/rt against fresh POV-Ray renders, pixel by pixel: height fields from 16-bit grey,
    8-bit grey (with and without alpha), 8-bit colour and palette PNG files written here
-   (water_level, smooth, turned and scaled so that the relief shows); lathes of each spline
+   (water_level, smooth, turned and scaled so that the relief shows), and from functions
+   (a float function; pigments, smooth and with steps); lathes of each spline
    (closed profiles, one open to the axis) and sors (closed, open, one of glass: the inside
    matters there), with a phong highlight and a shadow on a floor. Not here, as they differ:
    a height field in CSG and a glass lathe (< 1 %).
@@ -81,6 +82,15 @@ static const struct { const char *label, *object; } cases[] = {
     {"height_field, 8-bit grey, smooth", "height_field { png \"g8.png\" smooth" HF_AT " pigment { rgb 0.9 } finish { Hi } }"},
     {"height_field, 8-bit colour", "height_field { png \"c8.png\"" HF_AT " pigment { rgb <0.5, 0.6, 1> } finish { Hi } }"},
     {"height_field, palette", "height_field { png \"p8.png\"" HF_AT " pigment { rgb <1, 1, 0.4> } finish { Hi } }"},
+    {"height_field, float function",
+     "height_field { function 33, 27 { 0.5 + 0.3 * sin(5.1 * x + 1.3) * cos(3.7 * y - 0.4) + 0.15 * (x > 0.6) * (y < 0.4) }"
+     HF_AT " pigment { rgb <0.5, 1, 0.7> } finish { Hi } }"},
+    {"height_field, pigment function, smooth",
+     "height_field { function 41, 29 { pigment { bozo color_map { [0 rgb 0.1] [1 rgb <1, 0.7, 0.2>] } scale 0.3 } } smooth"
+     HF_AT " pigment { rgb <1, 0.8, 0.6> } finish { Hi } }"},
+    {"height_field, pigment function with steps",
+     "height_field { function 64, 48 { pigment { checker rgb 1, rgb 0.3 scale 1 / 4 } }"
+     HF_AT " pigment { rgb <0.7, 0.7, 1> } finish { Hi } }"},
     {"lathe, linear_spline",
      "lathe { linear_spline 6, <0.2, -0.9>, <0.9, -0.6>, <0.5, 0.2>, <0.8, 0.9>, <0.3, 0.8>, <0.2, -0.9> "
      "rotate x * -20 pigment { rgb <1, 0.3, 0.2> } finish { Hi } }"},
@@ -121,7 +131,8 @@ static void test_revolved_vs_povray(void)
 static void test_refused(void)
 {
     static const struct { const char *scene, *words; } bad[] = {
-        {"height_field { function 8, 8 { x } }", "function height_field"},
+        {"height_field { function 1, 8 { x } }", "2 to 65535 samples"},
+        {"height_field { function 8, 8 { pigment { rgb 1 } } pigment { rgb 1 } junk }", "modifier"},
         {"height_field { pot \"a.pot\" }", "pot height_field"},
         {"height_field { \"a.jpg\" }", "only PNG"},
         {"height_field { png \"one.png\" }", "at least 2 x 2"},
