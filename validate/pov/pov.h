@@ -4,7 +4,7 @@
    meaning. Everything outside it is an error naming the file, line and column, never
    silently ignored:
 
-       scene.pov:12:5: 'julia_fractal' is not supported by rt
+       scene.pov:12:5: 'parametric' is not supported by rt
        scene.pov:3:18: expected ',' or '>', found 'sphere'
 
 USE
@@ -91,7 +91,8 @@ THE SUBSET
    prism (every spline and sweep, sub-curves, open, sturm), polygon (sub-polygons), text (ttf
    fonts through FreeType, laid out as POV-Ray 3.7; not its internal fonts), superellipsoid,
    sphere_sweep (linear_spline, cubic_spline, b_spline), lathe (every spline), sor,
-   height_field (PNG; smooth, water_level), isosurface (function, contained_by box or sphere,
+   height_field (PNG or function W, H { }; smooth, water_level), julia_fractal (quaternion sqr,
+   cube; hypercomplex sqr, cube, reciprocal; max_iteration, precision, slice), isosurface (function, contained_by box or sphere,
    threshold, accuracy, max_gradient, open, max_trace, all_intersections; evaluate read and
    ignored; not inside CSG), bicubic_patch (tessellated to a mesh as POV-Ray does; u_steps,
    v_steps; flatness by rt's own test), as examples/rt_shapes.h shapes on rt.h's user-geometry seam, under any transform (a sphere
