@@ -359,6 +359,13 @@ RTDEF rt_result rt_scene_add_shape(rt_scene *sc, const rt_shape *s, int material
 #else
 #define RT__SH_EPS DBL_EPSILON
 #endif
+/* how near (relative to the coordinates) a height field's ray origin is to a triangle's plane
+   when it lies on it: far above the rounding of an origin moved off a surface in world space */
+#ifdef RT_FLOAT
+#define RT__HF_ON_PLANE 1e-4
+#else
+#define RT__HF_ON_PLANE 1e-9
+#endif
 #define RT__SH_MAXHITS (RT_SHAPE_POLY_MAX_ORDER + 1)  /* a poly has at most its order */
 
 /* The shapes compute in double whatever rt_real is. */
@@ -2173,6 +2180,12 @@ static void rt__hf_cell(rt__pr_ctx *x, const rt_hfield *hf, int i, int j, double
         if (w < -tol || u + w > 1 + tol) continue;
         t = rt__sv_dot(e2, qv) / det;
         n = rt__sv_mk(e2.y * e1.z - e2.z * e1.y, e2.z * e1.x - e2.x * e1.z, e2.x * e1.y - e2.y * e1.x);
+        /* A ray that starts on this triangle's plane, within what its origin is known to,
+           meets the plane only where it starts: no hit. Such are the rays that leave the
+           field: their origins are moved off along the smooth normal, which on a steep
+           triangle barely leaves (or even crosses) the plane, and taking the start as a
+           hit made each continuation of a shadow or refracted ray find it again. */
+        if (fabs(rt__sv_dot(tv, n)) <= RT__HF_ON_PLANE * (rt__sv_max(o) + x->scale) * rt__sv_len(n)) continue;
         if (n.y < 0) n = rt__sv_mul(n, -1);
         th[nh] = t; gn[nh] = n;
         pt[nh] = rt__sv_add(o, rt__sv_mul(d, t));

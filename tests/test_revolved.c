@@ -115,6 +115,39 @@ static void test_hfield(void)
     CHECK(rt_shape_hfield(&s, &hf) == RT_ERROR_DEGENERATE);
 }
 
+/* Rays that go on from a hit on a smooth field with steep steps (the vertex normals there lie
+   far from the triangles'), as shadow and refracted rays do: the start itself is never found
+   again. */
+static float steps[12 * 10], steps_nrm[3 * 12 * 10];
+static void test_hfield_continue(void)
+{
+#ifdef RT_FLOAT
+    const double near = 1e-5;
+#else
+    const double near = 1e-10;
+#endif
+    rt_hfield hf;
+    rt_shape s;
+    rt_user_hit h[1], g[1];
+    int i, k, q, starts = 0, again = 0;
+    for (i = 0; i < 12 * 10; i++) steps[i] = (i % 12 / 3 + i / 12 / 3) % 2 ? 0.8f : 0.1f;
+    memset(&hf, 0, sizeof hf);
+    hf.w = 12; hf.h = 10; hf.y = steps; hf.nrm = steps_nrm;
+    CHECK(rt_shape_hfield(&s, &hf) == RT_OK);
+    for (k = 0; k < 3000; k++) {
+        rt_ray r = random_ray(3);
+        if (rt_shape_intersect(&s, &r, h, 1) != 1) continue;
+        starts++;
+        for (q = 0; q < 4; q++) {
+            rt_ray c = random_ray(3);
+            c.org = h[0].p;
+            if (rt_shape_intersect(&s, &c, g, 1) == 1 && (double)g[0].t < near) again++;
+        }
+    }
+    CHECK(starts > 1000);
+    CHECK(again == 0);
+}
+
 static rt_prism_seg segs[8];
 static rt_prism_piece piece;
 static rt_prism prof;
@@ -218,6 +251,7 @@ int main(int argc, char **argv)
 {
     check_init(argc, argv);
     RUN(test_hfield);
+    RUN(test_hfield_continue);
     RUN(test_lathe);
     RUN(test_sor);
     return check_summary("revolved");
