@@ -1093,7 +1093,9 @@ static float rt__cmax(rt_color a) { return a.r > a.g ? (a.r > a.b ? a.r : a.b) :
 static float rt__grey(rt_color a) { return 0.297f * a.r + 0.589f * a.g + 0.114f * a.b; }
 #endif
 static int rt__cnonzero(rt_color a) { return a.r != 0 || a.g != 0 || a.b != 0; }
-static int rt__cdark(rt_color a, float e) { return a.r <= e && a.g <= e && a.b <= e; }
+/* near black: by magnitude, as a light of negative colour (one that takes light away) is
+   no light only where it is near zero */
+static int rt__cdark(rt_color a, float e) { return fabsf(a.r) <= e && fabsf(a.g) <= e && fabsf(a.b) <= e; }
 
 /* ---- the scene ---- */
 enum { RT__OBJ_SPHERE, RT__OBJ_PLANE, RT__OBJ_MESH, RT__OBJ_USER, RT__OBJ_USER_UNBOUNDED };

@@ -107,6 +107,13 @@ static void test_light_types(void)
     light_case("media_attenuation_solid", "fog { color rgb <0.2,0.3,0.4> distance 30 }\n"
                "sphere { <0,2,0>, 1.3 pigment { rgbt <1,1,1,0.7> } finish { ambient 0 diffuse 0 } }\n"
                "light_source { <0,6,0>, rgb 3 media_attenuation on }", 0);
+    /* a light of negative colour takes light away, where it is not shadowed: an opaque
+       occluder keeps it off, a transparent one lets its filtered share through */
+    light_case("negative_spot", "light_source { <1,6,0>, rgb 1 }\n"
+                                "light_source { <0,6,0>, rgb <-0.6,-0.4,-0.7> spotlight point_at <0,0,0> radius 15 falloff 30 }", 1);
+    light_case("negative_through_filter", "light_source { <0,6,1>, rgb 1.2 }\n"
+               "sphere { <0.5,2.5,0>, 1 pigment { rgbf <1,0.6,0.3,0.7> } finish { ambient 0 diffuse 0 } }\n"
+               "light_source { <0,6,0>, rgb -0.5 }", 0);
     light_case("looks_like", "light_source { <2,3,0>, rgb 1 looks_like { sphere { 0, 0.5 pigment { rgb 1 } "
                              "finish { ambient 1 } } } }", 0);
 }
