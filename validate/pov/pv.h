@@ -122,6 +122,9 @@ enum {
 #define PV_KEYWORDS_PATWARP(X) X(black_hole) X(dist_exp) X(major_radius) X(orientation) \
     X(pigment_pattern) X(spiral1) X(spiral2) X(tiling) X(toroidal)
 #define PV_KEYWORDS_EXTENT(X) X(double_illuminate) X(max_extent) X(min_extent)
+/* julia_fractal (julia.c); hf_gray_16, read and ignored in global_settings as POV-Ray 3.7 does */
+#define PV_KEYWORDS_JULIA(X) X(cube) X(hf_gray_16) X(hypercomplex) X(julia_fractal) \
+    X(max_iteration) X(precision) X(quaternion) X(reciprocal) X(slice)
 
 #define PV_KEYWORDS(X) \
     X(abs) X(acos) X(acosh) X(adc_bailout) X(albedo) X(ambient) X(ambient_light) X(angle) \
@@ -151,7 +154,7 @@ enum {
     PV_KEYWORDS_NORMAL(X) PV_KEYWORDS_MAPS(X) PV_KEYWORDS_POLY(X) PV_KEYWORDS_BLOB(X) \
     PV_KEYWORDS_OUTLINE(X) PV_KEYWORDS_LANG3(X) PV_KEYWORDS_CURVED(X) \
     PV_KEYWORDS_REVOLVED(X) PV_KEYWORDS_FUNCTION(X) PV_KEYWORDS_IRID(X) \
-    PV_KEYWORDS_PATWARP(X) PV_KEYWORDS_EXTENT(X)
+    PV_KEYWORDS_PATWARP(X) PV_KEYWORDS_EXTENT(X) PV_KEYWORDS_JULIA(X)
 
 enum {
     K_NONE = 0,
@@ -319,7 +322,8 @@ enum { N_SPHERE, N_PLANE, N_TRIANGLE, N_SMOOTH, N_MESH, N_UNION, N_LIGHT,
        N_LATHE,                    /* heightfield.c: lathe (its profile in prism) */
        N_SOR,                      /* heightfield.c: sor (sor) */
        N_HFIELD,                   /* heightfield.c: height_field (hfield; g[0] 1: smooth) */
-       N_ISOSURFACE };             /* isosurface.c: isosurface (iso) */
+       N_ISOSURFACE,               /* isosurface.c: isosurface (iso) */
+       N_JULIA };                  /* julia.c: julia_fractal (julia) */
 typedef struct pv_node {
     int kind;
     pv_pos pos;
@@ -348,6 +352,7 @@ typedef struct pv_node {
     struct rt_hfield *hfield;      /* heightfield.c: N_HFIELD's heights */
     struct pv_iso *iso;            /* isosurface.c: N_ISOSURFACE's function and container */
     struct pv_bicubic *bez;        /* curved.c: a bicubic_patch's N_MESH: the patch, tessellated when built */
+    struct rt_julia *julia;        /* julia.c: N_JULIA's parameters */
 } pv_node;
 
 typedef struct pv_camera {
@@ -694,6 +699,8 @@ void pv_bump_map_normal(const void *image, const double q[3], double amount, dou
 void pv_parse_irid(pv_parser *P, pv_finish *F);
 void pv_parse_irid_wavelength(pv_parser *P);
 void pv_irid_build(pv_parser *P, const pv_finish *F, rt_finish *f);
+/* julia.c: julia_fractal, at the keyword (shapes.c builds it) */
+pv_node *pv_julia_parse(pv_parser *P);
 /* image.c: height_field's heights from a PNG file (gamma: 0 the file's, -1 sRGB; pv_keep; row 0 the image's bottom) */
 float *pv_image_heights(pv_parser *P, const pv_pos *pos, const char *name, double gamma, int *w, int *h);
 
