@@ -166,6 +166,21 @@ static void test_expressions(void)
     CHECK_V("", "vnormalize(<0, 3, 4>)", 0, 0.6, 0.8);
     CHECK_V("", "vrotate(x, <0, 0, 90>)", 6.123233995736766e-17, 1, 0);
     CHECK_V("", "vaxis_rotate(y, x, 90)", 0, 6.123233995736766e-17, 1);
+    /* vturbulence: POV-Ray 3.7's values (#debug, 10 digits); octaves outside 1..10 clamped */
+    {
+        static const struct { const char *e; double v[3]; } vt[] = {
+            { "vturbulence(2, 0.5, 6, <0.3, 0, -1.2>)", { -0.1204551098, 0.1298264009, 0.4092570700 } },
+            { "vturbulence(1.7, 0.6, 3, <2.5, 1.1, 0.7>)", { 0.2704401675, 0.0838756196, 0.3231937020 } },
+            { "vturbulence(2, 0.5, 0, <2.5, 1.1, 0.7>)", { -0.0976301999, 0.0164835298, 0.3043256663 } },
+            { "vturbulence(2, 0.5, 20, <2.5, 1.1, 0.7>)", { -0.0821223522, 0.0025707483, 0.0741467479 } },
+        };
+        double tol = sizeof(rt_real) == sizeof(float) ? 2e-7 : 1e-10, v[3];
+        size_t i;
+        for (i = 0; i < sizeof vt / sizeof vt[0]; i++)
+            if (!evalv("", vt[i].e, v) || !CHECK_NEAR(v[0], vt[i].v[0], tol) ||
+                !CHECK_NEAR(v[1], vt[i].v[1], tol) || !CHECK_NEAR(v[2], vt[i].v[2], tol))
+                check_note("%s", vt[i].e);
+    }
     CHECK_V("#declare A = 2; #declare B = <1, 2, 3>;", "A * B + <A, A, A>", 4, 6, 8);
     CHECK_V("#local L = 5;", "<L, defined(L), defined(Nope)>", 5, 1, 0);
     CHECK_V("#declare A = 1; #declare A = A + 1; #undef A #declare A = 7;", "<A, 0, 0>", 7, 0, 0);

@@ -341,6 +341,7 @@ struct pv_func {
 };
 
 static void pv_rotate_vec(double v[3], const double deg[3]);
+static int pv_int(double x);
 static void pv_axis_rotate(double v[3], const double axis[3], double deg);
 
 static double pv_fn_degrees(double x) { return x * (180 / PV_PI); }
@@ -425,6 +426,21 @@ static void pv_fn_vnormalize(const pv_args *A, pv_val *r)
     if (l == 0) pv_fail(A->P, &A->at, "vnormalize of a zero vector");
     r->n = 3;
     r->v[0] = a[0] / l; r->v[1] = a[1] / l; r->v[2] = a[2] / l;
+}
+
+/* vturbulence(Lambda, Omega, Octaves, P): the vector turbulence at P that the turbulence warp
+   adds, with lambda and omega in single precision as in every other turbulence */
+static void pv_fn_vturbulence(const pv_args *A, pv_val *r)
+{
+    pov_turbulence t = pov_turbulence_default();
+    pov_vec3 p, d;
+    t.lambda = (float)A->a[0].v[0];
+    t.omega = (float)A->a[1].v[0];
+    t.octaves = pv_int(A->a[2].v[0]);
+    p.x = A->a[3].v[0]; p.y = A->a[3].v[1]; p.z = A->a[3].v[2];
+    d = pov_dturbulence(&pv_pattern_tables(A->P)->noise, p, &t);
+    r->n = 3;
+    r->v[0] = d.x; r->v[1] = d.y; r->v[2] = d.z;
 }
 
 static void pv_fn_defined(const pv_args *A, pv_val *r) { r->v[0] = A->a[0].v[0]; }
@@ -556,6 +572,7 @@ static const pv_func pv_funcs[] = {
     { K_vlength, "v", NULL, pv_fn_vlength },
     { K_vnormalize, "v", NULL, pv_fn_vnormalize },
     { K_vrotate, "vv", NULL, pv_fn_vrotate },
+    { K_vturbulence, "fffv", NULL, pv_fn_vturbulence },
     { K_defined, "n", NULL, pv_fn_defined },
     { K_seed, "e", NULL, pv_fn_seed },
     { K_rand, "e", NULL, pv_fn_rand },

@@ -39,7 +39,7 @@ static const char *const pv_unsupported_words[] = {
     "scattering", "sgreen", "sint16be", "sint16le", "sint32be", "sint32le", "sint8", "slice",
     "slope", "spacing", "spline", "square", "sred", "steps", "sum", "target", "texture_list",
     "tile2", "tiles", "translucency", "triangular", "uint16be", "uint16le", "uint8",
-    "use_alpha", "utf8", "uv_indices", "uv_mapping", "uv_vectors", "vturbulence", "width",
+    "use_alpha", "utf8", "uv_indices", "uv_mapping", "uv_vectors", "width",
     "xyz",
 };
 /* directive names, reserved outside directives too */

@@ -122,6 +122,8 @@ enum {
 #define PV_KEYWORDS_PATWARP(X) X(black_hole) X(dist_exp) X(major_radius) X(orientation) \
     X(pigment_pattern) X(spiral1) X(spiral2) X(tiling) X(toroidal)
 #define PV_KEYWORDS_EXTENT(X) X(double_illuminate) X(max_extent) X(min_extent)
+/* vturbulence(), the slope pattern, rainbow */
+#define PV_KEYWORDS_SCENES6(X) X(vturbulence)
 
 #define PV_KEYWORDS(X) \
     X(abs) X(acos) X(acosh) X(adc_bailout) X(albedo) X(ambient) X(ambient_light) X(angle) \
@@ -151,7 +153,7 @@ enum {
     PV_KEYWORDS_NORMAL(X) PV_KEYWORDS_MAPS(X) PV_KEYWORDS_POLY(X) PV_KEYWORDS_BLOB(X) \
     PV_KEYWORDS_OUTLINE(X) PV_KEYWORDS_LANG3(X) PV_KEYWORDS_CURVED(X) \
     PV_KEYWORDS_REVOLVED(X) PV_KEYWORDS_FUNCTION(X) PV_KEYWORDS_IRID(X) \
-    PV_KEYWORDS_PATWARP(X) PV_KEYWORDS_EXTENT(X)
+    PV_KEYWORDS_PATWARP(X) PV_KEYWORDS_EXTENT(X) PV_KEYWORDS_SCENES6(X)
 
 enum {
     K_NONE = 0,
