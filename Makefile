@@ -83,6 +83,7 @@ T_OBJ_pov        := $(filter-out rt,$(T_POVRAY)) $(T_POV_OBJ)
 T_OBJ_pov_shapes := $(T_POVRAY)
 T_OBJ_pov_curved := $(T_POVRAY)
 T_OBJ_pov_functions := $(T_POVRAY)
+T_OBJ_pov_features := $(T_POVRAY)
 T_OBJ_povray     := $(T_POVRAY)
 T_OBJ_rt_cli     := $(T_POVRAY)
 T_OBJ_shapes     := $(T_POVRAY) rt_shapes

@@ -38,6 +38,8 @@ SEMANTICS (POV-Ray 3.7's)
    clip          (clipped_by) a solid whose inside keeps the node's surfaces; its own
                  surfaces never show; the node's inside is also confined to it (as POV-Ray's
                  inside test, which checks the clipping objects first).
+   A user leaf (RT_CSG_USER) is any rt_user_desc geometry that reports its hits as a shape
+   does; without an inside function it is never inside.
    A mesh leaf is solid if it has an inside vector (POV-Ray's inside_vector): a point is
    inside when the ray from it along that vector crosses the mesh an odd number of times;
    without one it is never inside (a mesh is only a surface).
@@ -79,7 +81,8 @@ extern "C" {
 
 typedef enum rt_csg_op {
     RT_CSG_SHAPE = 0, RT_CSG_MESH, RT_CSG_UNION, RT_CSG_MERGE, RT_CSG_INTERSECTION,
-    RT_CSG_DIFFERENCE
+    RT_CSG_DIFFERENCE,
+    RT_CSG_USER                    /* a leaf of any user geometry with an inside (user below) */
 } rt_csg_op;
 
 typedef struct rt_csg_mesh {
@@ -95,6 +98,9 @@ typedef struct rt_csg {
     rt_csg_op op;
     const rt_shape *shape;         /* RT_CSG_SHAPE */
     const rt_csg_mesh *mesh;       /* RT_CSG_MESH */
+    const rt_user_desc *user;      /* RT_CSG_USER: its bounds, intersect (all hits along a
+                                      ray, nearest first, with entering) and inside, in the
+                                      CSG's space; its material, flags and parts unused */
     const struct rt_csg *const *kids;
     int nkids;
     int inverse;
@@ -174,13 +180,16 @@ static rt_result rt__csg_number(rt_csg *n, uint32_t *next, int depth)
     rt_result r;
     if (depth > 1000) return RT_ERROR_INVALID_ARGUMENT;
     n->first_part = *next;
-    if (n->op == RT_CSG_SHAPE || n->op == RT_CSG_MESH) {
+    if (n->op == RT_CSG_SHAPE || n->op == RT_CSG_MESH || n->op == RT_CSG_USER) {
         rt_user_desc d;
         if (n->op == RT_CSG_SHAPE) {
             if (!n->shape) return RT_ERROR_INVALID_ARGUMENT;
             if (n->shape->type == RT_SHAPE_NONE) return RT_ERROR_DEGENERATE;
             rt_shape_desc(n->shape, 0, 0, &d);
             n->bounded = !d.unbounded; n->lo = d.lo; n->hi = d.hi;
+        } else if (n->op == RT_CSG_USER) {
+            if (!n->user || !n->user->intersect) return RT_ERROR_INVALID_ARGUMENT;
+            n->bounded = !n->user->unbounded; n->lo = n->user->lo; n->hi = n->user->hi;
         } else {
             if (!n->mesh) return RT_ERROR_INVALID_ARGUMENT;
             n->bounded = 1; n->lo = n->mesh->lo; n->hi = n->mesh->hi;
@@ -405,6 +414,7 @@ static int rt__csg_in(const rt_csg *n, rt_vec3 p, int depth)
     switch (n->op) {
     case RT_CSG_SHAPE: in = !(n->boxed && rt__csg_off_box(n, p)) && rt_shape_inside(n->shape, p); break;
     case RT_CSG_MESH: in = rt__csg_mesh_inside(n->mesh, p); break;
+    case RT_CSG_USER: in = n->user->inside && n->user->inside(n->user->user, p); break;
     case RT_CSG_UNION: case RT_CSG_MERGE:
         for (j = 0; j < n->nkids && !in; j++) in = rt__csg_in(n->kids[j], p, depth + 1);
         break;
@@ -490,7 +500,7 @@ static int rt__csg_hits(const rt_csg *n, const rt_ray *ray, rt_user_hit *out, in
 {
     rt_user_hit buf[RT__CSG_BUF];
     rt_ray r;
-    int leaf = n->op == RT_CSG_SHAPE || n->op == RT_CSG_MESH;
+    int leaf = n->op == RT_CSG_SHAPE || n->op == RT_CSG_MESH || n->op == RT_CSG_USER;
     int k = 0, c, i, m, ns = leaf ? 1 : n->nkids, want = RT__CSG_BUF;
     rt__csg_hs ent, ext, hs;       /* the half-spaces of the latest entry and earliest exit */
     rt__csg_hs keep[RT__CSG_HS_KEEP];
@@ -529,6 +539,7 @@ static int rt__csg_hits(const rt_csg *n, const rt_ray *ray, rt_user_hit *out, in
         for (;;) {
             if (n->op == RT_CSG_SHAPE) m = rt_shape_intersect(n->shape, &r, buf, want);
             else if (n->op == RT_CSG_MESH) m = rt__csg_mesh_hits(n->mesh, &r, buf, want, 0);
+            else if (n->op == RT_CSG_USER) m = n->user->intersect(n->user->user, &r, buf, want);
             else m = rt__csg_hits(n->kids[c], &r, buf, want, depth + 1);
             for (i = 0; i < m; i++) {
                 rt_user_hit h = buf[i];
@@ -575,7 +586,7 @@ RTDEF const rt_csg *rt_csg_part(const rt_csg *n, uint32_t part)
     while (n && part >= n->first_part && part < n->first_part + n->parts) {
         int i;
         const rt_csg *next = NULL;
-        if (n->op == RT_CSG_SHAPE || n->op == RT_CSG_MESH) return n;
+        if (n->op == RT_CSG_SHAPE || n->op == RT_CSG_MESH || n->op == RT_CSG_USER) return n;
         for (i = 0; i < n->nkids; i++)
             if (part >= n->kids[i]->first_part && part < n->kids[i]->first_part + n->kids[i]->parts) {
                 next = n->kids[i];

@@ -324,6 +324,46 @@ static void test_coincident(void)
     CHECK(rt_csg_inside(&d, rt_vec(0.5, 0, 0)) == 1);
 }
 
+static int same_hit(const rt_user_hit *a, const rt_user_hit *b);
+
+/* a user leaf (RT_CSG_USER): the second box through its rt_user_desc gives the same hits
+   and insides as the shape leaf, and one without an inside function is never inside */
+static void test_user_leaf(void)
+{
+    rt_shape a, b;
+    rt_user_desc ud;
+    rt_csg la, lb, lu, d, du;
+    const rt_csg *kids[2] = { &la, &lb }, *ukids[2] = { &la, &lu };
+    rt_ray r;
+    rt_user_hit h[8], hu[8];
+    int n, nu, i, k, bad = 0;
+    memset(&la, 0, sizeof la); memset(&lb, 0, sizeof lb); memset(&lu, 0, sizeof lu);
+    memset(&d, 0, sizeof d); memset(&du, 0, sizeof du);
+    rt_shape_box(&a, rt_vec(-1, -1, -1), rt_vec(1, 1, 1));
+    rt_shape_sphere(&b, rt_vec(0.3, 0.2, -0.4), 0.9);
+    rt_shape_desc(&b, 0, 0, &ud);
+    la.op = lb.op = RT_CSG_SHAPE; la.shape = &a; lb.shape = &b;
+    lu.op = RT_CSG_USER; lu.user = &ud;
+    d.op = du.op = RT_CSG_DIFFERENCE; d.kids = kids; du.kids = ukids; d.nkids = du.nkids = 2;
+    check_case("user leaf");
+    CHECK(rt_csg_prepare(&d) == RT_OK && rt_csg_prepare(&du) == RT_OK);
+    CHECK(du.bounded && lu.bounded && lu.lo.x == ud.lo.x && lu.hi.z == ud.hi.z);
+    for (k = 0; k < 2000; k++) {
+        rt_vec3 p = rnd_vec(-1.5, 1.5);
+        r.org = rnd_vec(-4, 4); r.dir = vsub(rnd_vec(-1, 1), r.org); r.tmin = 0; r.tmax = 100;
+        n = rt_csg_intersect(&d, &r, h, 8);
+        nu = rt_csg_intersect(&du, &r, hu, 8);
+        if (n != nu || rt_csg_inside(&d, p) != rt_csg_inside(&du, p)) { bad++; continue; }
+        for (i = 0; i < n; i++)
+            if (!same_hit(&h[i], &hu[i])) { bad++; break; }
+    }
+    CHECK(bad == 0);
+    ud.inside = NULL;             /* never inside: nothing is cut away */
+    CHECK(rt_csg_inside(&du, rt_vec(0.3, 0.2, -0.4)) == 1);
+    ud.intersect = NULL;
+    CHECK(rt_csg_prepare(&du) == RT_ERROR_INVALID_ARGUMENT);
+}
+
 /* 4 */
 static int same_hit(const rt_user_hit *a, const rt_user_hit *b)
 {
@@ -408,5 +448,6 @@ int main(int argc, char **argv)
     RUN(test_union_and_parts);
     RUN(test_coincident);
     RUN(test_halfspaces);
+    RUN(test_user_leaf);
     return check_summary("csg");
 }

@@ -8,6 +8,7 @@
    bounded_by for it) the bound's box is the CSG's box. On other objects it is dropped: rt bounds every object
    exactly itself, so a bound that holds its object changes nothing. */
 #include "pv.h"
+#include "function.h"
 
 #include "../../examples/rt_shapes.h"
 #define RT_CSG_IMPLEMENTATION
@@ -99,7 +100,7 @@ void pv_parse_clip(pv_parser *P, pv_node *n, int kw)
 static void pv_csg_shape(pv_parser *P, pv_node *n, pv_mat m, rt_shape *s)
 {
     if (!pv_is_shape(n))
-        pv_fail(P, &n->pos, "this object is not supported inside CSG by rt (shapes, planes and CSG are)");
+        pv_fail(P, &n->pos, "this object is not supported inside CSG by rt (shapes, planes, isosurfaces and CSG are)");
     *s = *pv_shape_of(P, n, m);
 }
 
@@ -124,6 +125,13 @@ static rt_csg *pv_csg_tree(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture
         c->kids = k;
         c->nkids = (int)n->nkids;
         if (!n->nkids) pv_fail(P, &n->pos, "an empty union inside CSG");
+    } else if (n->kind == N_ISOSURFACE) {
+        rt_user_desc *d = (rt_user_desc *)pv_keep(P, sizeof *d);
+        pv_isosurface_desc(P, n, m, 0, d);
+        c->op = RT_CSG_USER;
+        c->user = d;
+        c->material = pv_material_id(E, tex, texw, in);
+        c->flags = flags;
     } else {
         rt_shape *s = (rt_shape *)pv_keep(P, sizeof *s);
         pv_csg_shape(P, n, m, s);

@@ -30,6 +30,7 @@ double pv_fn_pattern(const void *fn, double x, double y, double z);
 
 /* isosurface.c: isosurface { } (N_ISOSURFACE), at the keyword */
 pv_node *pv_isosurface_parse(pv_parser *P);
+void pv_isosurface_desc(pv_parser *P, const pv_node *n, pv_mat m, int inverse, rt_user_desc *d);
 void pv_isosurface_emit(pv_parser *P, rt_scene *scene, const pv_node *n, pv_mat m, int mat, unsigned flags);
 
 #endif

@@ -334,15 +334,15 @@ static int pv_iso_inside(const void *user, rt_vec3 q)
     return I->inverse ? !in : (int)in;
 }
 
-void pv_isosurface_emit(pv_parser *P, rt_scene *scene, const pv_node *n, pv_mat m, int mat, unsigned flags)
+/* The isosurface with its transform m (object to world) as user geometry; inverse: its
+   inside and outside swapped (not for CSG, which inverts its leaves itself). */
+void pv_isosurface_desc(pv_parser *P, const pv_node *n, pv_mat m, int inverse, rt_user_desc *d)
 {
     pv_iso *I = (pv_iso *)pv_keep(P, sizeof *I);
-    rt_user_desc d;
-    rt_result r;
     double lo[3], hi[3];
     int c, k;
     *I = *n->iso;
-    I->inverse = n->inverse;
+    I->inverse = inverse;
     memcpy(I->fwd, m, sizeof I->fwd);
     if (!pv_invert(I->inv, m)) pv_fail(P, &n->pos, "the isosurface's transform is singular");
     for (k = 0; k < 3; k++) { lo[k] = HUGE_VAL; hi[k] = -HUGE_VAL; }
@@ -358,12 +358,19 @@ void pv_isosurface_emit(pv_parser *P, rt_scene *scene, const pv_node *n, pv_mat 
             if (w[k] > hi[k]) hi[k] = w[k];
         }
     }
-    memset(&d, 0, sizeof d);
-    d.lo = rt_vec((rt_real)lo[0], (rt_real)lo[1], (rt_real)lo[2]);
-    d.hi = rt_vec((rt_real)hi[0], (rt_real)hi[1], (rt_real)hi[2]);
-    d.intersect = pv_iso_intersect;
-    d.inside = pv_iso_inside;
-    d.user = I;
+    memset(d, 0, sizeof *d);
+    d->lo = rt_vec((rt_real)lo[0], (rt_real)lo[1], (rt_real)lo[2]);
+    d->hi = rt_vec((rt_real)hi[0], (rt_real)hi[1], (rt_real)hi[2]);
+    d->intersect = pv_iso_intersect;
+    d->inside = pv_iso_inside;
+    d->user = I;
+}
+
+void pv_isosurface_emit(pv_parser *P, rt_scene *scene, const pv_node *n, pv_mat m, int mat, unsigned flags)
+{
+    rt_user_desc d;
+    rt_result r;
+    pv_isosurface_desc(P, n, m, n->inverse, &d);
     d.material = mat;
     d.flags = flags;
     pv_bound_wrap(P, n, m, &d);

@@ -1,0 +1,63 @@
+/* Scene reader features that POV-Ray's sample scenes need, through build/rt against POV-Ray
+   pixel by pixel (at least 99.9 % of the pixels within one half-float step): isosurfaces
+   inside CSG.
+
+   build/rt must exist (make builds it first); RT_BIN names another. */
+#define _POSIX_C_SOURCE 200809L
+#include "rt.h"
+#include "rt_image.h"
+#include "check.h"
+#include "povray.h"
+#include "rt_run.h"
+#include "pov_compare.h"
+
+#include <stdio.h>
+#include <string.h>
+
+#define W 96
+#define H 72
+
+static void compare(const char *label, const char *object)
+{
+    char scene[8192];
+    pov_compare_opts o = {W, H, NULL, 0};
+    snprintf(scene, sizeof scene, POV_COMPARE_STAGE "#include \"functions.inc\"\n%s\n", object);
+    pov_compare(label, scene, o);
+}
+
+static const struct { const char *label, *object; } csg_cases[] = {
+    {"isosurface minus spheres (stackergold's cube)",
+     "difference { isosurface { function { f_rounded_box(x, y, z, 0.1, 0.8, 0.8, 0.8) } contained_by { box { -0.8, 0.8 } } }\n"
+     "  sphere { 0, 1 scale <0.7, 0.7, 0.1> translate -0.8 * z pigment { rgb <1, 0.3, 0.2> } }\n"
+     "  sphere { 0, 1 scale <0.7, 0.7, 0.1> translate 0.8 * y rotate x * 0 pigment { rgb <0.2, 1, 0.3> } }\n"
+     "  rotate y * 25 pigment { rgb <0.9, 0.8, 0.4> } finish { Hi } }"},
+    {"box minus an isosurface sphere, all_intersections",
+     "difference { box { <-1.2, -0.9, -0.6>, <1.2, 0.5, 0.6> }\n"
+     "  isosurface { function { sqrt(x*x + y*y + z*z) - 0.8 } all_intersections contained_by { box { -1, 1 } } translate <0.3, 0.4, -0.5> pigment { rgb <0.3, 0.5, 1> } }\n"
+     "  pigment { rgb <1, 0.7, 0.3> } finish { Hi } }"},
+    {"isosurface in intersections (inverse) and a merge",
+     "intersection { isosurface { function { f_torus(x, y, z, 0.8, 0.3) } max_trace 4 contained_by { box { <-1.2, -0.4, -1.2>, <1.2, 0.4, 1.2> } } rotate x * -30 }\n"
+     "  box { <-2, -2, -2>, <0.4, 2, 2> } pigment { rgb <0.6, 1, 0.6> } finish { Hi } }\n"
+     "intersection { box { -0.6, 0.6 } isosurface { function { sqrt(x*x + y*y + z*z) - 0.75 } all_intersections contained_by { sphere { 0, 0.8 } } inverse }\n"
+     "  rotate <20, 30, 0> translate <-1.2, 0, 0.3> pigment { rgb <1, 0.5, 0.9> } finish { Hi } }\n"
+     "merge { isosurface { function { sqrt(x*x + y*y + z*z) - 0.5 } contained_by { box { -0.6, 0.6 } } }\n"
+     "  sphere { 0.4 * x, 0.35 } translate <1.3, 0.2, -0.5> pigment { rgbf <0.5, 0.9, 1, 0.6> } }"},
+};
+
+static void test_csg_vs_povray(void)
+{
+    size_t i;
+    if (!povray_needed()) return;
+    printf("isosurfaces in CSG, %d x %d, no antialiasing:\n", W, H);
+    for (i = 0; i < sizeof csg_cases / sizeof *csg_cases; i++) compare(csg_cases[i].label, csg_cases[i].object);
+}
+
+int main(int argc, char **argv)
+{
+    if (pov_compare_begin(argc, argv, "features")) {
+        RUN(test_csg_vs_povray);
+        printf("  the least share within 1 half step: %.3f %%\n", 100 * pov_compare_worst);
+        rt_run_end();
+    }
+    return check_summary("pov_features");
+}
