@@ -337,7 +337,15 @@ static void test_errors(void)
     CHECK_ERR("parametric { }", "t.pov:1:1: 'parametric' is not supported by rt");
     CHECK_ERR("union { julia_fractal { } }", "t.pov:1:9: 'julia_fractal' is not supported by rt");
     CHECK_ERR("difference { }", "t.pov:1:1: a difference without objects");
-    CHECK_ERR("merge { sphere { 0, 1 } triangle { 0, x, y } }", "t.pov:1:25: this object is not supported inside CSG by rt (shapes, planes and CSG are)");
+    CHECK_ERR("merge { sphere { 0, 1 } triangle { 0, x, y } }", "t.pov:1:25: this object is not supported inside CSG by rt (shapes, planes, isosurfaces and CSG are)");
+    {   /* an isosurface is a CSG leaf */
+        pov_scene ps;
+        char err[512];
+        int r = load("difference { isosurface { function { x*x + y*y + z*z - 1 } } sphere { x, 0.5 } pigment { rgb 1 } }",
+                     &ps, err, sizeof err);
+        if (!CHECK(r == 0)) check_note("%s", err);
+        else pov_scene_free(&ps);
+    }
     CHECK_ERR("sphere { 0, 1 finish { translucency 0.1 } }", "t.pov:1:24: 'translucency' is not supported by rt");
     CHECK_ERR("sphere { 0, 1 finish { diffuse 0.5, 0.3 } }",
               "t.pov:1:24: backside diffuse (a second diffuse value) is not supported by rt");
