@@ -38,7 +38,7 @@ static const char *const pv_unsupported_words[] = {
     "sint16le", "sint32be", "sint32le", "sint8", "slope", "spacing", "spline", "square", "sred",
     "steps", "sum", "target", "texture_list", "tile2", "tiles", "translucency", "triangular",
     "uint16be", "uint16le", "uint8", "use_alpha", "utf8", "uv_indices", "uv_mapping",
-    "uv_vectors", "vturbulence", "width", "xyz",
+    "uv_vectors", "width", "xyz",
 };
 /* directive names, reserved outside directives too */
 static const char *const pv_directive_words[] = {

@@ -125,6 +125,8 @@ enum {
 /* julia_fractal (julia.c); hf_gray_16, read and ignored in global_settings as POV-Ray 3.7 does */
 #define PV_KEYWORDS_JULIA(X) X(cube) X(hf_gray_16) X(hypercomplex) X(julia_fractal) \
     X(max_iteration) X(precision) X(quaternion) X(reciprocal) X(slice)
+/* vturbulence() */
+#define PV_KEYWORDS_SCENES6(X) X(vturbulence)
 
 #define PV_KEYWORDS(X) \
     X(abs) X(acos) X(acosh) X(adc_bailout) X(albedo) X(ambient) X(ambient_light) X(angle) \
@@ -154,7 +156,8 @@ enum {
     PV_KEYWORDS_NORMAL(X) PV_KEYWORDS_MAPS(X) PV_KEYWORDS_POLY(X) PV_KEYWORDS_BLOB(X) \
     PV_KEYWORDS_OUTLINE(X) PV_KEYWORDS_LANG3(X) PV_KEYWORDS_CURVED(X) \
     PV_KEYWORDS_REVOLVED(X) PV_KEYWORDS_FUNCTION(X) PV_KEYWORDS_IRID(X) \
-    PV_KEYWORDS_PATWARP(X) PV_KEYWORDS_EXTENT(X) PV_KEYWORDS_JULIA(X)
+    PV_KEYWORDS_PATWARP(X) PV_KEYWORDS_EXTENT(X) PV_KEYWORDS_JULIA(X) \
+    PV_KEYWORDS_SCENES6(X)
 
 enum {
     K_NONE = 0,
