@@ -385,7 +385,7 @@ static void test_errors(void)
     CHECK_ERR("#foo", "t.pov:1:1: unknown directive '#foo'");
     CHECK_ERR("# ", "t.pov:1:1: expected a directive name after '#'");
     CHECK_ERR("#version 4.0;", "t.pov:1:1: #version 4: rt reads scenes for POV-Ray 1.0 to 3.7");
-    CHECK_ERR("#error \"stop here\"", "t.pov:1:1: #error: stop here");
+    CHECK_ERR("#error \"stop here\"", "t.pov:1:1: Parse halted by #error directive: stop here");
     CHECK_ERR("#declare A = 1 + #declare B = 2;", "t.pov:1:18: #declare is not allowed inside an expression");
     /* conditionals */
     CHECK_ERR("#if (1) sphere { 0, 1 }", "t.pov:1:1: this #if has no #end");

@@ -101,6 +101,67 @@ static const char world[] =
     "triangle { <-1.3, -1, 1.5>, <-0.4, 1.7, 1.9>, <0.6, -0.9, 1.4> pigment { rgb <0.9, 0.8, 0.3> } }\n"
     "sphere { 0, 20.3 pigment { checker rgb <0.5, 0.4, 0.3>, rgb <0.1, 0.2, 0.1> scale 3.07 } finish { ambient 0.6 diffuse 0.2 } }\n";
 
+/* The scene's console output: #debug text as it is, #warning and #error as POV-Ray prints
+   them, in the scene's order, against POV-Ray's console between its "[Parsing...]" line and
+   its "Fatal error" line. Every line is under 80 characters (POV-Ray wraps its console). */
+static void test_console(void)
+{
+    static const char scene[] =
+        "#version 3.7;\n"
+        "#include \"msg.inc\"\n"
+        "#macro Say(S) #debug concat(S, \"\\n\") #end\n"
+        "#debug \"no newline, \"\n"
+        "#debug concat(\"then \", str(1.5, 0, 2), \"\\n\")\n"
+        "#warning\n"
+        "  concat(\"over \",\n"
+        "         \"two lines\")\n"
+        "Say(\"from a macro\")\n"
+        "#for (I, 1, 3) #debug str(I, 0, 0) #end\n"
+        "#debug \"\\n\"\n"
+        "camera { location -5*z look_at 0 }\n"
+        "sphere { 0, 1 pigment { rgb 1 } }\n"
+        "#error \"stop here\"\n"
+        "#debug \"never\\n\"\n";
+    char cmd[2000], path[1200], *pov, *p, *e;
+    const char *rt_end;
+    FILE *f;
+    size_t n;
+    check_case("console");
+    if (!write_file("msg.pov", scene) ||
+        !write_file("msg.inc", "#debug \"in the include\\n\"\n#warning \"include warning\"\n")) return;
+    CHECK_INT(rt("+Imsg.pov +Omsg.png +W4 +H4 -D"), 1);
+    rt_end = strstr(out_text, "rt: ");
+    if (!CHECK(rt_end && strcmp(rt_end, "rt: msg.pov:14:1: Parse halted by #error directive: stop here\n") == 0))
+        check_note("rt's stderr: %s", out_text);
+    if (!povray_needed() || !rt_end) return;
+    snprintf(cmd, sizeof cmd, "cd '%s' && povray +Imsg.pov +Omsg.png +W4 +H4 -D > pov.out 2>&1", tmpdir);
+    CHECK(system(cmd) != 0);     /* the #error */
+    snprintf(path, sizeof path, "%s/pov.out", tmpdir);
+    if (!CHECK((f = fopen(path, "rb")) != NULL)) return;
+    pov = (char *)calloc(1, 65536);
+    n = fread(pov, 1, 65535, f);
+    fclose(f);
+    pov[n] = 0;
+    p = strstr(pov, "[Parsing...]");
+    p = p ? strchr(p, '\n') : NULL;
+    e = p ? strstr(p, "Fatal error in parser") : NULL;
+    if (CHECK(p && e)) {
+        /* POV-Ray's error line comes last; rt says its error its own way (file:line:column) */
+        *e = 0;
+        e = strstr(p + 1, "Parse Error: Parse halted by #error directive: stop here");
+        while (e && e > p + 1 && e[-1] != '\n') e--;
+        if (CHECK(e != NULL)) {
+            *e = 0;
+            if (!CHECK(strlen(p + 1) == (size_t)(rt_end - out_text) && strncmp(p + 1, out_text, strlen(p + 1)) == 0))
+                check_note("rt's console:\n%.*s\nPOV-Ray's:\n%s", (int)(rt_end - out_text), out_text, p + 1);
+        }
+    }
+    free(pov);
+    /* with the debug and warning streams off, only the error is left */
+    CHECK_RUN("+Imsg.pov +Omsg.png +W4 +H4 -D -GD -GW", 1,
+              "rt: msg.pov:14:1: Parse halted by #error directive: stop here\n");
+}
+
 /* CSG: intersection, difference and merge (transparent: no inner surfaces), each child
    with its own texture (the cut shows the cutter's), a no_shadow child, inverse, clipped_by,
    bounded_by, under transforms; and shared faces (on a box counts as inside: POV-Ray shows
@@ -876,6 +937,7 @@ int main(int argc, char **argv)
     RUN(test_antialiasing);
     RUN(test_patterns);
     RUN(test_csg);
+    RUN(test_console);
     rt_run_end();
     return check_summary("rt_cli");
 }

@@ -40,6 +40,7 @@ typedef struct options {
     int threads, block;
     double start_row, end_row;     /* +SR/+ER: a row number, or a fraction when in (0, 1] */
     int verbose, quiet;
+    int no_debug, no_warnings;        /* -GD, -GW: POV-Ray's debug and warning streams off */
     int approximate;               /* --approximate: leave out what is beyond Whitted */
     const char *libs[MAX_LIBS + 1];   /* and the standard includes' folder */
     int nlibs;
@@ -191,6 +192,8 @@ static void parse_switch(options *o, const char *arg)
     if (HAS("UA")) { if (on) die(2, "+UA: alpha output is not supported by rt"); return; }
     if (HAS("GA") || HAS("GS") || HAS("GR") || HAS("GW") || HAS("GD")) {
         if (HAS("GA") || HAS("GS")) o->quiet = !on;
+        if (HAS("GA") || HAS("GD")) o->no_debug = !on;
+        if (HAS("GA") || HAS("GW")) o->no_warnings = !on;
         return;
     }
     if (HAS("D")) { if (on) die(2, "+D: rt has no display; use -D"); return; }
@@ -270,9 +273,11 @@ static void parse_key(options *o, const char *key, const char *v)
     else if (ieq(key, "Output_to_File")) { if (!parse_bool(key, v)) die(2, "Output_to_File=off: rt always writes a file"); }
     else if (ieq(key, "Bits_Per_Color")) { if (parse_int(key, v, 1, 16) != 8) die(2, "Bits_Per_Color=%s: rt writes 8-bit PNG", v); }
     else if (ieq(key, "Quality")) { snprintf(buf, sizeof buf, "+Q%s", v); parse_switch(o, buf); }
-    else if (ieq(key, "All_Console") || ieq(key, "Statistic_Console")) o->quiet = !parse_bool(key, v);
-    else if (ieq(key, "Pause_When_Done") || ieq(key, "Debug_Console") || ieq(key, "Warning_Console") ||
-             ieq(key, "Render_Console")) parse_bool(key, v);
+    else if (ieq(key, "All_Console")) o->quiet = o->no_debug = o->no_warnings = !parse_bool(key, v);
+    else if (ieq(key, "Statistic_Console")) o->quiet = !parse_bool(key, v);
+    else if (ieq(key, "Debug_Console")) o->no_debug = !parse_bool(key, v);
+    else if (ieq(key, "Warning_Console")) o->no_warnings = !parse_bool(key, v);
+    else if (ieq(key, "Pause_When_Done") || ieq(key, "Render_Console")) parse_bool(key, v);
     else die(2, "%s: INI key not supported by rt", key);
 }
 
@@ -507,6 +512,20 @@ static void warning(void *user, const char *msg)
     const options *o = (const options *)user;
     /* what --approximate left out is said even with --quiet: the image is not the scene's */
     if (!o->quiet || strstr(msg, "warning: approximation: ")) fprintf(stderr, "rt: %s\n", msg);
+}
+
+/* The scene's own console output, as POV-Ray prints it: #debug text as it is (its newlines
+   are the scene's), each #warning a line. */
+static void debug_text(void *user, const char *text)
+{
+    const options *o = (const options *)user;
+    if (!o->no_debug) fputs(text, stderr);
+}
+
+static void scene_warning(void *user, const char *line)
+{
+    const options *o = (const options *)user;
+    if (!o->no_warnings) fprintf(stderr, "%s\n", line);
 }
 
 static const char *ext_of(char type) { return type == 'E' ? ".exr" : type == 'P' ? ".ppm" : ".png"; }
@@ -866,6 +885,8 @@ static void load(options *o, pov_scene *ps, run *R)
     po.library_paths = o->nlibs ? o->libs : NULL;
     po.library_path_count = o->nlibs;
     po.warning = warning;
+    po.debug = debug_text;
+    po.scene_warning = scene_warning;
     po.user = o;
     /* POV-Ray's animation: frames initial..final spread the clock over initial..final
        clock; rt renders one frame, the subset's first (+SF), and +K sets the clock alone */

@@ -663,8 +663,18 @@ void pv_directive(pv_parser *P)
         P->ok_decl = 0;
         msg = pv_string(P);
         P->ok_decl = 1;
-        if (d.kw == D_error) pv_fail(P, &d.pos, "#error: %s", msg);
-        if (d.kw == D_warning) pv_warn(P, &d.pos, "%s", msg);
+        if (d.kw == D_error) pv_fail(P, &d.pos, "Parse halted by #error directive: %s", msg);
+        if (d.kw == D_warning && P->opt.scene_warning) {
+            /* POV-Ray names the line of the message's last token */
+            const char *file = P->tok.pos.file ? P->tok.pos.file : d.pos.file ? d.pos.file : "";
+            size_t n;
+            if (strncmp(file, "./", 2) == 0) file += 2;   /* POV-Ray names a file of its working directory bare */
+            n = strlen(file) + strlen(msg) + 64;
+            char *line = (char *)pv_alloc(P, n);
+            snprintf(line, n, "File '%s' line %d: Parse Warning: %s", file, P->tok.pos.line, msg);
+            P->warnings++;
+            P->opt.scene_warning(P->opt.user, line);
+        } else if (d.kw == D_warning) pv_warn(P, &d.pos, "%s", msg);
         if (d.kw == D_debug && P->opt.debug) P->opt.debug(P->opt.user, msg);
         return;
     }

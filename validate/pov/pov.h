@@ -32,7 +32,7 @@ THE SUBSET
    #elseif, #else, #end, #ifdef, #ifndef (anywhere, also inside blocks); #include (the
    scene's folder, the including file's folder, then the library paths, default
    /usr/share/povray-3.7/include; ".inc" is tried when the name has no extension); #default
-   (texture, pigment, finish); #debug (dropped), #warning (to the warning callback),
+   (texture, pigment, finish); #debug (to the debug callback), #warning (to the scene_warning or warning callback),
    #error; #macro and its calls (POV-Ray's textual bodies; one identifier as argument is
    passed by reference), #while, #for, #switch/#case/#range/#break/#else, arrays (up to 5
    dimensions, initialisers); #fopen (read, write, append), #read (comma-separated floats,
@@ -213,6 +213,9 @@ typedef struct pov_options {
     void (*warning)(void *user, const char *message);
     /* The text of each #debug, as it is (POV-Ray's debug stream); NULL: dropped. */
     void (*debug)(void *user, const char *text);
+    /* Each #warning as POV-Ray prints it ("File 'a.pov' line 5: Parse Warning: text", one
+       line without its newline); NULL: to warning, as rt's own warnings. */
+    void (*scene_warning)(void *user, const char *line);
     /* Animation: the clock, clock_delta, clock_on, frame_number, initial_frame,
        final_frame, initial_clock and final_clock keywords (all 0 by default, as POV-Ray
        without animation options). */
