@@ -674,6 +674,14 @@ typedef struct rt_camera {
     rt_camera_type type;
     rt_vec3 location, direction, up, right;
     double angle, angle_v;         /* degrees */
+    /* POV-Ray's camera normal: perturbs each ray's unit direction (as n, with hit NULL) at
+       a point (p, q, 0) of the image, not of the scene, and the result is normalised. p, q:
+       the screen coordinates u, v from -0.5 to 0.5 (v up) for perspective and orthographic;
+       the angles phi, theta of fisheye and omnimax; u and v times the angle for
+       ultra_wide_angle (v also times |up|/|right|), spherical (its two angles), panoramic
+       (alpha, beta) and along the cylinders' curved axis, u |right| or v |up| along the
+       straight one. NULL program (rt_camera_init's): the directions as they are. */
+    rt_normal normal;
 } rt_camera;
 
 /* ---- rays, hits, programs ---- */
@@ -3550,6 +3558,9 @@ RTDEF int rt_camera_ray(const rt_camera *cam, double x, double y, int width, int
     double u = x / width - 0.5, v = 0.5 - y / height;  /* POV-Ray's screen coordinates */
     double xf = 2 * x / width - 1, yf = 1 - 2 * y / height; /* fisheye-type coordinates */
     double a = cam->angle * RT__PI / 180;
+    /* where a camera normal is evaluated: POV-Ray's two screen variables as each camera
+       type leaves them (angles for the angular types) */
+    double pu = u, pv = v;
     rt_vec3 o = cam->location, d, R, U, D;
     rt_real lr = rt__len(cam->right), lu = rt__len(cam->up);
     R = rt__norm(cam->right); U = rt__norm(cam->up); D = rt__norm(cam->direction);
@@ -3581,17 +3592,20 @@ RTDEF int rt_camera_ray(const rt_camera *cam, double x, double y, int width, int
         if (cam->type == RT_CAMERA_OMNIMAX && sin(phi) * sin(th) < -cos(th)) return 0;
         d = rt__add(rt__add(rt__mul(R, (rt_real)(cos(phi) * sin(th))), rt__mul(U, (rt_real)(sin(phi) * sin(th)))),
                     rt__mul(D, (rt_real)cos(th)));
+        pu = phi; pv = th;
         break;
     }
     case RT_CAMERA_ULTRA_WIDE_ANGLE: {
         double xa = u * a, ya = v * a * (lu / lr);
         d = rt__add(rt__add(rt__mul(R, (rt_real)sin(xa)), rt__mul(U, (rt_real)sin(ya))),
                     rt__mul(D, (rt_real)(cos(xa) * cos(ya))));
+        pu = xa; pv = ya;
         break;
     }
     case RT_CAMERA_PANORAMIC: {
         double al = (1 - x / width) * RT__PI, be = (RT__PI / 2) * (1 - 2 * y / height), tb;
         tb = fabs(RT__PI / 2 - fabs(be)) < 1e-10 ? (be < 0 ? -2e10 : 2e10) : tan(be);
+        pu = al; pv = be;
         d = rt__add(rt__add(rt__mul(cam->right, (rt_real)cos(al)), rt__mul(cam->up, (rt_real)tb)),
                     rt__mul(cam->direction, (rt_real)sin(al)));
         break;
@@ -3599,12 +3613,14 @@ RTDEF int rt_camera_ray(const rt_camera *cam, double x, double y, int width, int
     case RT_CAMERA_SPHERICAL: {
         double lam = u * cam->angle * RT__PI / 180, mu = v * cam->angle_v * RT__PI / 180;
         d = rt__rotate(rt__rotate(cam->direction, R, -mu), U, lam);
+        pu = lam; pv = mu;
         break;
     }
     case RT_CAMERA_CYLINDER_1:
     case RT_CAMERA_CYLINDER_3: {
         double xa = u * a;
         d = rt__add(rt__mul(R, (rt_real)sin(xa)), rt__mul(D, (rt_real)cos(xa)));
+        pu = xa; pv = v * lu;
         if (cam->type == RT_CAMERA_CYLINDER_1) d = rt__add(d, rt__mul(U, (rt_real)(v * lu)));
         else o = rt__add(o, rt__mul(U, (rt_real)(v * lu)));
         break;
@@ -3613,6 +3629,7 @@ RTDEF int rt_camera_ray(const rt_camera *cam, double x, double y, int width, int
     case RT_CAMERA_CYLINDER_4: {
         double ya = v * a;
         d = rt__add(rt__mul(U, (rt_real)sin(ya)), rt__mul(D, (rt_real)cos(ya)));
+        pv = ya; pu = u * lr;
         if (cam->type == RT_CAMERA_CYLINDER_2) d = rt__add(d, rt__mul(R, (rt_real)(u * lr)));
         else o = rt__add(o, rt__mul(R, (rt_real)(u * lr)));
         break;
@@ -3622,6 +3639,8 @@ RTDEF int rt_camera_ray(const rt_camera *cam, double x, double y, int width, int
     }
     ray->org = o;
     ray->dir = rt__norm(d);
+    if (cam->normal.program)
+        ray->dir = rt__norm(cam->normal.program(rt_vec((rt_real)pu, (rt_real)pv, 0), NULL, ray->dir, cam->normal.user));
     ray->tmin = 0;
     ray->tmax = RT__HUGE;
     return rt__finite3(ray->dir) && rt__dot(ray->dir, ray->dir) > 0;

@@ -1378,7 +1378,16 @@ static void test_normals(void)
               "t.pov:1:54: slope_map entries out of order (0.2 after 0.5)");
     CHECK_ERR("sphere { 0, 1 normal { bozo slope_map { [0.5 <0, 1, 2>] } } }",
               "t.pov:1:41: a slope_map entry needs a 2-vector <height, slope>");
-    CHECK_ERR("camera { normal { bumps } }", "t.pov:1:10: a camera's normal (perturbed camera rays) is not supported by rt");
+    /* a camera's normal: a program on the camera, none without it (test_pov_camera renders it) */
+    if (CHECK(load("camera { normal { bumps } }\n", &ps, err, sizeof err) == 0)) {
+        CHECK(ps.camera.normal.program != NULL);
+        pov_scene_free(&ps);
+    } else check_note("%s", err);
+    if (CHECK(load("camera { location -z }\n", &ps, err, sizeof err) == 0)) {
+        CHECK(ps.camera.normal.program == NULL);
+        pov_scene_free(&ps);
+    } else check_note("%s", err);
+    CHECK_ERR("camera { normal { bozo color_map { [0 rgb 1] } } }", "t.pov:1:24: a color_map is not allowed in a normal");
     CHECK_ERR("sphere { 0, 1 normal { checker normal { bumps } } }",
               "t.pov:1:24: checker as a normal needs 2 normals in its list (have 1)");
     CHECK_ERR("sphere { 0, 1 normal { bumps scale 1e-160 } scale 1e-160 }", "t.pov:1:24: the normal's transform is singular");

@@ -346,6 +346,7 @@ void pv_build(pv_parser *P, pov_scene *out)
         p[0] = c->right.x; p[1] = c->right.y; p[2] = c->right.z;
         pv_xform_dir(P->cam.m, p, p); c->right = pv_rv(p);
     }
+    pv_normal_program(P, &P->cam.normal, NULL, &out->camera.normal);
 
     if (P->has_gamma) {
         out->gamma_mode = P->gamma == 1 ? POV_GAMMA_LINEAR : POV_GAMMA_POWER;

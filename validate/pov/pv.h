@@ -354,6 +354,7 @@ typedef struct pv_camera {
     rt_camera_desc d;
     pv_mat m;
     pv_pos pos;
+    pv_normal normal;              /* normal { } perturbing the rays (rt_camera.normal); on 0: none */
 } pv_camera;
 
 enum { S_NUM = 1, S_STR, S_PIGMENT, S_FINISH, S_TEXTURE, S_INTERIOR, S_MATERIAL, S_TRANSFORM,

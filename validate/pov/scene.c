@@ -96,7 +96,8 @@ void *pv_parse_camera(pv_parser *P)
         case K_confidence: case K_variance: pv_float(P); break;
         case K_bokeh: pv_skip_block(P); break;
         case K_normal:
-            pv_unsupported(P, &P->tok.pos, "a camera's normal (perturbed camera rays)", "is not supported by rt");
+            pv_parse_normal(P, &C.normal);
+            break;
         default:
             pv_expected(P, "a camera item or '}'");
         }
