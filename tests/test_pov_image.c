@@ -121,6 +121,13 @@ static const struct { const char *label, *head, *scene; } cases[] = {
     {"warp { turbulence } after a rotate, warp { repeat }", "#version 3.7; global_settings { assumed_gamma 1 }",
      "plane { z, 0 pigment { image_map { png \"rgb.png\" interpolate 2 } rotate z * 90 warp { turbulence 0.3 * x octaves 2 } "
      "warp { repeat y * 0.5 flip y } scale 0.7 } finish { F } }"},
+    /* the pigment's own turbulence acts in the image's space, under every transform and warp */
+    {"turbulence, transforms before and after it", "#version 3.7; global_settings { assumed_gamma 1 }",
+     "#declare I = pigment { image_map { png \"rgb.png\" } translate -0.5 scale 0.8 }\n"
+     "plane { z, 0 pigment { I turbulence 0.3 * x octaves 2 rotate z * 90 translate 0.5 } finish { F } }"},
+    {"turbulence (POV-Ray's octaves, omega, lambda), a warp after it", "#version 3.7; global_settings { assumed_gamma 1 }",
+     "plane { z, 0 pigment { image_map { png \"rgba.png\" interpolate 2 } turbulence <0.2, 0.3, 0.1> "
+     "warp { repeat x * 0.5 } scale 0.9 } finish { F } }"},
     {"sRGB chunk, torus", "#version 3.7; global_settings { assumed_gamma 1 }",
      "torus { 1, 0.45 pigment { image_map { png \"srgb.png\" map_type 5 interpolate 2 } } rotate x * -60 scale 0.35 "
      "translate <0.5, 0.5, 0> finish { F } }"},

@@ -38,6 +38,8 @@ typedef struct pv_image {
     float all_filter, all_transmit;    /* added to each pixel of a file that is not colour-mapped */
     double inv[3][4];              /* world to the image's space (to its last warp's frame) */
     pv_warps warps;                /* warp { ... } */
+    int turbulent;                 /* the pigment's own turbulence, after the warps */
+    pov_turbulence turb;
     const pov_pattern_tables *tables;   /* the warps' noise and cell points */
 } pv_image;
 
@@ -327,10 +329,11 @@ static rt_rgbft pv_image_program(rt_vec3 p, const struct rt_hit *hit, void *user
     double u, v, c[5];
     rt_rgbft out;
     (void)hit;
-    if (I->warps.n) {
+    if (I->warps.n || I->turbulent) {
         pov_vec3 q;
         q.x = x; q.y = y; q.z = z;
-        q = pv_warps_apply(&I->warps, I->tables, q);
+        if (I->warps.n) q = pv_warps_apply(&I->warps, I->tables, q);
+        if (I->turbulent) q = pov_turbulence_warp(&I->tables->noise, q, &I->turb);
         x = q.x; y = q.y; z = q.z;
     }
     if (!pv_map(I, x, y, z, &u, &v)) { out.r = out.g = out.b = 1; out.f = 0; out.t = 1; return out; }
@@ -589,6 +592,8 @@ void pv_parse_image_map(pv_parser *P, pv_pigment *pg)
     pg->checker = 0;
     pg->pos = pos;
     pg->image = I;
+    /* a turbulence written after the image starts from POV-Ray's octaves, omega and lambda */
+    if (!pg->pat.turbulent) pg->pat.turb = pov_turbulence_default();
 }
 
 /* The image pigment as an rt.h pigment program; texw: the pigment's owner's space to world */
@@ -602,7 +607,8 @@ int pv_image_program_of(pv_parser *P, const pv_pigment *pg, pv_mat texw, rt_pigm
     if (texw) pv_compose(w, texw, w);
     if (!pv_invert(inv, w)) pv_fail(P, &pg->pos, "the pigment's transform is singular");
     *I = *(const pv_image *)pg->image;     /* the pixels are shared */
-    if (pg->pat.turbulent) pv_fail(P, &pg->pos, "turbulence on an image_map is not supported by rt (warp { turbulence } is)");
+    I->turbulent = pg->pat.turbulent;
+    I->turb = pg->pat.turb;
     pv_warps_build(P, pg, inv, I->inv, &I->warps);
     I->tables = pv_pattern_tables(P);
     if (I->indexed) {
