@@ -67,7 +67,8 @@ THE SUBSET
    Scene: camera (perspective orthographic fisheye ultra_wide_angle omnimax panoramic
    spherical cylinder 1-4; location look_at right up direction sky angle [H [, V] for
    spherical]; resolved in POV-Ray's fixed order by rt_camera_init, then translate, rotate,
-   scale, matrix and transform move the resolved vectors); light_source (colour,
+   scale, matrix and transform move the resolved vectors; normal { } perturbs the rays,
+   rt_camera.normal, the camera's transforms leaving its pattern where it is); light_source (colour,
    fade_distance, fade_power, transforms; spotlight with radius, falloff, tightness,
    point_at; cylinder likewise; parallel; shadowless, which as in POV-Ray ends a spotlight
    or cylinder given before it; area_light <a1>, <a2>, n1, n2 with adaptive, jitter (rt's
@@ -127,7 +128,8 @@ THE SUBSET
    POV-Ray 3.7 does; not in a layered texture.
    Pigments: a colour, an image_map (PNG only: png "file" or "file.png", gamma G | srgb,
    premultiplied, once, interpolate 2 | 3 | 4, map_type 0 | 1 | 2 | 5, use_color, use_index,
-   filter/transmit all F or N, F; POV-Ray 3.7's gamma handling of image files), or a
+   filter/transmit all F or N, F; POV-Ray 3.7's gamma handling of image files; its own
+   turbulence in the image's space, under its transforms and warps), or a
    pattern: agate, boxed, bozo, brick, bumps, cells, checker,
    crackle, cylindrical, dents, gradient V, granite, hexagon, leopard, marble, onion,
    planar, quilted, radial, ripples, spherical, spotted, waves, wood, wrinkles, function,
