@@ -32,7 +32,7 @@ THE SUBSET
    #elseif, #else, #end, #ifdef, #ifndef (anywhere, also inside blocks); #include (the
    scene's folder, the including file's folder, then the library paths, default
    /usr/share/povray-3.7/include; ".inc" is tried when the name has no extension); #default
-   (texture, pigment, finish); #debug (dropped), #warning (to the warning callback),
+   (texture, pigment, finish); #debug (to the debug callback), #warning (to the scene_warning or warning callback),
    #error; #macro and its calls (POV-Ray's textual bodies; one identifier as argument is
    passed by reference), #while, #for, #switch/#case/#range/#break/#else, arrays (up to 5
    dimensions, initialisers); #fopen (read, write, append), #read (comma-separated floats,
@@ -67,7 +67,8 @@ THE SUBSET
    Scene: camera (perspective orthographic fisheye ultra_wide_angle omnimax panoramic
    spherical cylinder 1-4; location look_at right up direction sky angle [H [, V] for
    spherical]; resolved in POV-Ray's fixed order by rt_camera_init, then translate, rotate,
-   scale, matrix and transform move the resolved vectors); light_source (colour,
+   scale, matrix and transform move the resolved vectors; normal { } perturbs the rays,
+   rt_camera.normal, the camera's transforms leaving its pattern where it is); light_source (colour,
    fade_distance, fade_power, transforms; spotlight with radius, falloff, tightness,
    point_at; cylinder likewise; parallel; shadowless, which as in POV-Ray ends a spotlight
    or cylinder given before it; area_light <a1>, <a2>, n1, n2 with adaptive, jitter (rt's
@@ -128,7 +129,8 @@ THE SUBSET
    POV-Ray 3.7 does; not in a layered texture.
    Pigments: a colour, an image_map (PNG only: png "file" or "file.png", gamma G | srgb,
    premultiplied, once, interpolate 2 | 3 | 4, map_type 0 | 1 | 2 | 5, use_color, use_index,
-   filter/transmit all F or N, F; POV-Ray 3.7's gamma handling of image files), or a
+   filter/transmit all F or N, F; POV-Ray 3.7's gamma handling of image files; its own
+   turbulence in the image's space, under its transforms and warps), or a
    pattern: agate, boxed, bozo, brick, bumps, cells, checker,
    crackle, cylindrical, dents, gradient V, granite, hexagon, leopard, marble, onion,
    planar, quilted, radial, ripples, spherical, spotted, waves, wood, wrinkles, function,
@@ -214,6 +216,9 @@ typedef struct pov_options {
     void (*warning)(void *user, const char *message);
     /* The text of each #debug, as it is (POV-Ray's debug stream); NULL: dropped. */
     void (*debug)(void *user, const char *text);
+    /* Each #warning as POV-Ray prints it ("File 'a.pov' line 5: Parse Warning: text", one
+       line without its newline); NULL: to warning, as rt's own warnings. */
+    void (*scene_warning)(void *user, const char *line);
     /* Animation: the clock, clock_delta, clock_on, frame_number, initial_frame,
        final_frame, initial_clock and final_clock keywords (all 0 by default, as POV-Ray
        without animation options). */
