@@ -754,6 +754,9 @@ typedef struct rt_path {
     int continued;                 /* a see-through ray (ior 1): does not count a level */
     int interior_count;            /* the objects (with their interiors) the ray is inside */
     int interiors[RT_MAX_INTERIORS];
+    int interior_materials[RT_MAX_INTERIORS]; /* the material whose interior each one is: the
+                                      object's, or a part's where a user primitive has parts
+                                      (a CSG's children keep their own interiors) */
     int reflected;                 /* a reflection lies on this path: rt_trace's rays skip
                                       objects flagged RT_OBJECT_NO_REFLECTION; 0: they skip
                                       RT_OBJECT_NO_IMAGE */
@@ -3815,51 +3818,81 @@ static rt_color rt__fade(const rt_interior *in, double dist)
     return rt_rgb(k[0], k[1], k[2]);
 }
 
-static int rt__in_path(const rt_path *p, int obj)
+/* The material whose interior a hit's surface bounds: the object's, but a part's where a
+   user primitive has parts, as POV-Ray keeps each CSG child's own interior. */
+static int rt__medium(const rt_scene *s, const rt_hit *hit)
+{
+#ifndef RT_NO_USER_GEOMETRY
+    const rt__object *o = &s->objects[hit->object];
+    if (o->kind == RT__OBJ_USER || o->kind == RT__OBJ_USER_UNBOUNDED) {
+        const rt__user *u = o->kind == RT__OBJ_USER ? &s->users[o->first] : &s->uinf[o->first];
+        if (u->d.part) return hit->material;
+    }
+#endif
+    return s->objects[hit->object].material;
+}
+
+static int rt__in_path(const rt_path *p, int obj, int mat)
 {
     int i;
-    for (i = 0; i < p->interior_count; i++) if (p->interiors[i] == obj) return i;
+    for (i = 0; i < p->interior_count; i++)
+        if (p->interiors[i] == obj && p->interior_materials[i] == mat) return i;
     return -1;
 }
 
-static double rt__ior(const rt_scene *s, int obj) { return s->materials[s->objects[obj].material].interior.ior; }
-
-/* The ior ratio n_to / n_from that POV-Ray's Fresnel term uses at a surface of obj. It is
-   not the refraction's: leaving the innermost of several interiors it is n_obj / n_obj. */
-static double rt__fresnel_eta(const rt_scene *s, const rt_path *in, int obj)
+static void rt__path_drop(rt_path *p, int at)
 {
-    int at = rt__in_path(in, obj);
-    if (in->interior_count == 0) return rt__ior(s, obj);
-    if (at < 0) return rt__ior(s, obj) / rt__ior(s, in->interiors[in->interior_count - 1]);
-    if (in->interior_count == 1) return 1 / rt__ior(s, obj);
-    return rt__ior(s, in->interiors[in->interior_count - 1]) / rt__ior(s, obj);
+    int i;
+    for (i = at; i + 1 < p->interior_count; i++) {
+        p->interiors[i] = p->interiors[i + 1];
+        p->interior_materials[i] = p->interior_materials[i + 1];
+    }
+    p->interior_count--;
 }
 
-/* POV-Ray's interior bookkeeping at a surface of object obj: the path beyond the surface
-   and eta = n_from / n_to. */
-static double rt__cross_interior(const rt_scene *s, const rt_path *in, int obj, rt_path *out)
+static void rt__path_push(rt_path *p, int obj, int mat)
 {
-    double n_obj = s->materials[s->objects[obj].material].interior.ior;
-    int at = rt__in_path(in, obj), i;
+    if (p->interior_count >= RT_MAX_INTERIORS) return;
+    p->interiors[p->interior_count] = obj;
+    p->interior_materials[p->interior_count++] = mat;
+}
+
+static double rt__ior(const rt_scene *s, int mat) { return s->materials[mat].interior.ior; }
+
+/* The ior ratio n_to / n_from that POV-Ray's Fresnel term uses at a surface of obj (its
+   interior: material mat's). It is not the refraction's: leaving the innermost of several
+   interiors it is n_obj / n_obj. */
+static double rt__fresnel_eta(const rt_scene *s, const rt_path *in, int obj, int mat)
+{
+    int at = rt__in_path(in, obj, mat);
+    if (in->interior_count == 0) return rt__ior(s, mat);
+    if (at < 0) return rt__ior(s, mat) / rt__ior(s, in->interior_materials[in->interior_count - 1]);
+    if (in->interior_count == 1) return 1 / rt__ior(s, mat);
+    return rt__ior(s, in->interior_materials[in->interior_count - 1]) / rt__ior(s, mat);
+}
+
+/* POV-Ray's interior bookkeeping at a surface of object obj (its interior: material mat's):
+   the path beyond the surface and eta = n_from / n_to. */
+static double rt__cross_interior(const rt_scene *s, const rt_path *in, int obj, int mat, rt_path *out)
+{
+    double n_obj = rt__ior(s, mat);
+    int at = rt__in_path(in, obj, mat);
     *out = *in;
     if (in->interior_count == 0) {                       /* from the atmosphere */
-        out->interiors[0] = obj; out->interior_count = 1;
+        rt__path_push(out, obj, mat);
         return 1 / n_obj;
     }
     if (at == in->interior_count - 1) {                  /* leaving the innermost */
         out->interior_count--;
-        return out->interior_count
-                   ? n_obj / s->materials[s->objects[out->interiors[out->interior_count - 1]].material].interior.ior
-                   : n_obj;
+        return out->interior_count ? n_obj / rt__ior(s, out->interior_materials[out->interior_count - 1]) : n_obj;
     }
     if (at >= 0) {                                       /* leaving an overlap */
-        for (i = at; i + 1 < in->interior_count; i++) out->interiors[i] = in->interiors[i + 1];
-        out->interior_count--;
+        rt__path_drop(out, at);
         return 1;
     }
     {                                                    /* entering a nested object */
-        double n_top = s->materials[s->objects[in->interiors[in->interior_count - 1]].material].interior.ior;
-        if (out->interior_count < RT_MAX_INTERIORS) out->interiors[out->interior_count++] = obj;
+        double n_top = rt__ior(s, in->interior_materials[in->interior_count - 1]);
+        rt__path_push(out, obj, mat);
         return n_top / n_obj;
     }
 }
@@ -3995,16 +4028,16 @@ static rt_color rt__shadow(rt_context *ctx, const rt_hit *hit, const rt_path *pa
 #ifndef RT_NO_REFRACTION
         if (ctx->scene->interiors) {
             const rt_interior *in = &ctx->scene->materials[h.material].interior;
-            int at = rt__in_path(&inside, h.object);
+            int at = rt__in_path(&inside, h.object, rt__medium(ctx->scene, &h));
             if (at >= 0) {       /* leaving: fade over the way inside, which began at ray.org */
                 /* POV-Ray fades shadow rays only with fade_power > 0, seen rays with any
                    fade_power: fade_power 0 keeps (1 + fade_color) / 2 of what is seen through
                    the interior and all of the light that shines through it */
                 if (in->fade_power > 0 && fabs(in->fade_distance) > RT__POV_EPSILON)
                     att = rt__cmul(att, rt__fade(in, h.t));
-                inside.interiors[at] = inside.interiors[--inside.interior_count];
-            } else if (inside.interior_count < RT_MAX_INTERIORS) {
-                inside.interiors[inside.interior_count++] = h.object;
+                rt__path_drop(&inside, at);
+            } else {
+                rt__path_push(&inside, h.object, rt__medium(ctx->scene, &h));
             }
         }
 #endif
@@ -4466,7 +4499,8 @@ static rt_color rt__transmit(rt_context *ctx, const rt__surface *sf, const rt_pa
         float fm = fabsf(F.r) > fabsf(F.g) ? fabsf(F.r) : fabsf(F.g);
         if (fabsf(F.b) > fm) fm = fabsf(F.b);
         /* leaving this object's interior: POV-Ray's fade over the distance inside */
-        if (in->fade_distance != 0 && rt__in_path(path, hit->object) >= 0) A = rt__fade(in, hit->t);
+        if (in->fade_distance != 0 && rt__in_path(path, hit->object, rt__medium(ctx->scene, hit)) >= 0)
+            A = rt__fade(in, hit->t);
         tp.type = RT_RAY_TRANSMITTED;
         tp.weight = path->weight * fm;
         tp.continued = 0;
@@ -4486,6 +4520,7 @@ static rt_color rt__transmit(rt_context *ctx, const rt__surface *sf, const rt_pa
                 *tir = 1;
                 tp.interior_count = path->interior_count;
                 memcpy(tp.interiors, path->interiors, sizeof tp.interiors);
+                memcpy(tp.interior_materials, path->interior_materials, sizeof tp.interior_materials);
                 tp.type = RT_RAY_REFLECTED;
                 tp.reflected = 1;
                 tr.dir = rt__mirror_dir(sf);
@@ -4594,8 +4629,9 @@ static rt_color rt__shade(rt_context *ctx, const rt_ray *ray, const rt_hit *hit,
     sf.rn = sf.n;
 #ifndef RT_NO_REFRACTION
     if (s->interiors) {
-        eta = rt__cross_interior(s, path, hit->object, &through);
-        eta_fresnel = rt__fresnel_eta(s, path, hit->object);
+        int med = rt__medium(s, hit);
+        eta = rt__cross_interior(s, path, hit->object, med, &through);
+        eta_fresnel = rt__fresnel_eta(s, path, hit->object, med);
     } else {
         through = *path;
     }
@@ -4688,7 +4724,7 @@ static void rt__containers(const rt_scene *s, rt_vec3 p, rt_path *path)
             inside = u->d.inside && u->d.inside(u->d.user, p);
         }
 #endif
-        if (inside) path->interiors[path->interior_count++] = (int)i;
+        if (inside) rt__path_push(path, (int)i, o->material);
     }
 }
 

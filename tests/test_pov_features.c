@@ -1,6 +1,6 @@
 /* Scene reader features that POV-Ray's sample scenes need, through build/rt against POV-Ray
    pixel by pixel (at least 99.9 % of the pixels within one half-float step): isosurfaces
-   inside CSG.
+   inside CSG; glass children of CSG, which refract by their own interiors.
 
    build/rt must exist (make builds it first); RT_BIN names another. */
 #define _POSIX_C_SOURCE 200809L
@@ -42,6 +42,12 @@ static const struct { const char *label, *object; } csg_cases[] = {
      "  rotate <20, 30, 0> translate <-1.2, 0, 0.3> pigment { rgb <1, 0.5, 0.9> } finish { Hi } }\n"
      "merge { isosurface { function { sqrt(x*x + y*y + z*z) - 0.5 } contained_by { box { -0.6, 0.6 } } }\n"
      "  sphere { 0.4 * x, 0.35 } translate <1.3, 0.2, -0.5> pigment { rgbf <0.5, 0.9, 1, 0.6> } }"},
+    /* the interior is the child's, not the CSG's: without that the ball does not refract */
+    {"glass children of a difference and an intersection, their own interiors",
+     "difference { sphere { 0, 0.9 texture { pigment { rgbf <1, 1, 1, 0.9> } finish { reflection 0.1 } } interior { ior 1.5 } }\n"
+     "  box { <0.3, -1, -1>, <1, 1, 0> } translate -0.9 * x }\n"
+     "intersection { sphere { 0, 0.8 pigment { rgbf <0.8, 1, 0.9, 0.8> } interior { ior 1.33 } }\n"
+     "  box { -0.6, 0.6 pigment { rgbf <1, 0.9, 0.8, 0.7> } interior { ior 1.7 } } rotate y * 30 translate <1.1, 0, 0.2> }"},
 };
 
 static void test_csg_vs_povray(void)
