@@ -98,6 +98,7 @@ T_OBJ_curved     :=
 T_OBJ_prism      := rt rt_shapes
 T_OBJ_pov_outline := $(T_POVRAY)
 T_OBJ_pov_revolved := $(T_POVRAY)
+T_OBJ_pov_differs := $(T_POVRAY)
 T_OBJ_revolved   := rt rt_shapes
 t_obj = $(if $(filter undefined,$(origin T_OBJ_$(1))),rt,$(T_OBJ_$(1)))
 # gcc-avx2 and gcc-nosimd test the BVH's two other code paths: the 8-wide AVX box test (where

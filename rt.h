@@ -3547,7 +3547,7 @@ static rt_vec3 rt__rotate(rt_vec3 p, rt_vec3 a, double th)
 
 RTDEF int rt_camera_ray(const rt_camera *cam, double x, double y, int width, int height, rt_ray *ray)
 {
-    double u = x / width - 0.5, v = 0.5 - y / height;  /* POV-Ray's screen coordinates */
+    double u = x / width - 0.5, v = (height - y) / height - 0.5;  /* POV-Ray's screen coordinates */
     double xf = 2 * x / width - 1, yf = 1 - 2 * y / height; /* fisheye-type coordinates */
     double a = cam->angle * RT__PI / 180;
     rt_vec3 o = cam->location, d, R, U, D;
@@ -3555,7 +3555,7 @@ RTDEF int rt_camera_ray(const rt_camera *cam, double x, double y, int width, int
     R = rt__norm(cam->right); U = rt__norm(cam->up); D = rt__norm(cam->direction);
     switch (cam->type) {
     case RT_CAMERA_PERSPECTIVE:
-        d = rt__add(cam->direction, rt__add(rt__mul(cam->right, (rt_real)u), rt__mul(cam->up, (rt_real)v)));
+        d = rt__add(rt__add(cam->direction, rt__mul(cam->right, (rt_real)u)), rt__mul(cam->up, (rt_real)v));
         break;
     case RT_CAMERA_ORTHOGRAPHIC:
         d = cam->direction;

@@ -379,7 +379,11 @@ static int rt__csg_keeps(const rt_csg *n, int k, rt_vec3 p, int depth)
 {
     int j;
     switch (n->op) {
-    case RT_CSG_UNION: return 1;
+    case RT_CSG_UNION:
+        /* POV-Ray inverts a union into the intersection of its inverted kids: then a kid's
+           surface inside another kid is gone, as in a merge */
+        if (!n->inverse) return 1;
+        /* fall through */
     case RT_CSG_MERGE:
         for (j = 0; j < n->nkids; j++)
             if (j != k && rt__csg_in(n->kids[j], p, depth)) return 0;
