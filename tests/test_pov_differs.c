@@ -1,0 +1,63 @@
+/* Sample scenes that rendered but differed from POV-Ray, each cut down to the part that
+   differed, through build/rt against fresh POV-Ray renders, pixel by pixel (each case fails
+   without its fix):
+   - an inverted union seen from inside one of its kids (qtvr/qtvrpanorama's hollow box):
+     POV-Ray inverts a union into the intersection of its inverted kids, so a kid's surface
+     inside another kid does not show;
+   - an orthographic view of a magnet pattern (textures/patterns/fractals1's floor): the
+     pattern's edge is chaotic, so a pixel's point must be POV-Ray's to the last bit, and the
+     rows above and below the middle are mirror images only as POV-Ray rounds them, and a
+     perspective ray's direction is summed in POV-Ray's order.
+
+   build/rt must exist (make builds it first); RT_BIN names another. */
+#define _POSIX_C_SOURCE 200809L
+#include "rt.h"
+#include "rt_image.h"
+#include "check.h"
+#include "povray.h"
+#include "rt_run.h"
+#include "pov_compare.h"
+
+#include <stdio.h>
+
+static const struct { const char *label, *scene; } cases[] = {
+    {"inverted union of cylinders in a box, seen from inside a cylinder",
+     "#version 3.7;\n"
+     "global_settings { assumed_gamma 1.0 }\n"
+     "camera { location 0 look_at <1, 0.2, 0.3> angle 120 }\n"
+     "sky_sphere { pigment { gradient x color_map { [0 rgb 0] [1 rgb 1] } } }\n"
+     "intersection { box { -1, 1 }\n"
+     "  union { cylinder { -z, z, 1 } cylinder { -z, z, 1 translate x + y } scale <0.4, 0.4, 1.1> inverse }\n"
+     "  pigment { rgb <1, 0, 0> } finish { ambient 1 diffuse 0 } }\n"},
+    {"magnet 1 mandel, orthographic",
+     "#version 3.7;\n"
+     "global_settings { assumed_gamma 1.0 }\n"
+     "camera { orthographic location <0, 0, -5> right 4 * x up 3 * y direction z look_at 0 }\n"
+     "plane { -z, 0 pigment { magnet 1 mandel 50 color_map { [0 rgb 0] [1 rgb 1] } interior 1, 200 exterior 5, 1 }\n"
+     "  finish { ambient 1 diffuse 0 } }\n"},
+    {"magnet 1 mandel, perspective, look_at",
+     "#version 3.7;\n"
+     "global_settings { assumed_gamma 1.0 }\n"
+     "camera { location <0.3, 0.2, -3> look_at <0.1, 0.1, 0> }\n"
+     "plane { -z, 0 pigment { magnet 1 mandel 50 color_map { [0 rgb 0] [1 rgb 1] } interior 1, 200 exterior 5, 1 }\n"
+     "  finish { ambient 1 diffuse 0 } }\n"},
+};
+
+static void test_differs_vs_povray(void)
+{
+    size_t i;
+    pov_compare_opts o = {160, 120, NULL, 0};
+    if (!povray_needed()) return;
+    printf("cut-down sample scenes, %d x %d, no antialiasing:\n", o.w, o.h);
+    for (i = 0; i < sizeof cases / sizeof *cases; i++) pov_compare(cases[i].label, cases[i].scene, o);
+    printf("  the least share within 1 half step: %.3f %%\n", 100 * pov_compare_worst);
+}
+
+int main(int argc, char **argv)
+{
+    if (pov_compare_begin(argc, argv, "differs")) {
+        RUN(test_differs_vs_povray);
+        rt_run_end();
+    }
+    return check_summary("pov_differs");
+}
