@@ -7,7 +7,9 @@
    - an orthographic view of a magnet pattern (textures/patterns/fractals1's floor): the
      pattern's edge is chaotic, so a pixel's point must be POV-Ray's to the last bit, and the
      rows above and below the middle are mirror images only as POV-Ray rounds them, and a
-     perspective ray's direction is summed in POV-Ray's order.
+     perspective ray's direction is summed in POV-Ray's order;
+   - a text's walls under a phong highlight (the text glyphs of templates/Basic_Scenes/Squared_*,
+     animations/ambient and incdemo/shapes): POV-Ray turns every text a little.
 
    build/rt must exist (make builds it first); RT_BIN names another. */
 #define _POSIX_C_SOURCE 200809L
@@ -41,6 +43,13 @@ static const struct { const char *label, *scene; } cases[] = {
      "camera { location <0.3, 0.2, -3> look_at <0.1, 0.1, 0> }\n"
      "plane { -z, 0 pigment { magnet 1 mandel 50 color_map { [0 rgb 0] [1 rgb 1] } interior 1, 200 exterior 5, 1 }\n"
      "  finish { ambient 1 diffuse 0 } }\n"},
+    {"text's walls under a highlight",
+     "#version 3.7;\n"
+     "global_settings { assumed_gamma 1.0 }\n"
+     "camera { location <1.2, 1.0, -2.2> look_at <0.3, 0.3, 0> angle 40 }\n"
+     "light_source { <1500, 2500, -2500> rgb 1 }\n"
+     "background { rgb <0.2, 0.3, 0.5> }\n"
+     "text { ttf \"cyrvetic.ttf\", \"y\", 0.15, 0 pigment { rgb <1, 0.45, 0> } finish { phong 1 } rotate <20, -45, 0> }\n"},
 };
 
 static void test_differs_vs_povray(void)

@@ -943,7 +943,7 @@ void pv_xform_normal(pv_mat inv, const double n[3], double o[3])
 
 /* rotate <a,b,c>: about x by a, then y by b, then z by c, in degrees; right-handed
    matrices (rotate z*90 takes +x to +y). */
-static void pv_rotation(pv_mat m, const double deg[3])
+void pv_rotation(pv_mat m, const double deg[3])
 {
     int axis;
     pv_identity(m);

@@ -488,6 +488,15 @@ static pv_node *pv_parse_text(pv_parser *P, const pv_pos *pos)
     /* object space (u, h, v) to the glyphs' (x = u, y = v, z = h) */
     for (k = 0; k < 3; k++) { n->m[k][0] = n->m[k][1] = n->m[k][2] = n->m[k][3] = 0; }
     n->m[0][0] = 1; n->m[1][2] = 1; n->m[2][1] = 1;
+    {
+        /* POV-Ray turns every text by rotate <0.001, 0.001, 0.001> before its modifiers
+           (seen in its normals and points: the front face's normal is off -z by 1.75e-5
+           in x and y); the highlights on the glyphs' walls show it */
+        static const double tilt[3] = {0.001, 0.001, 0.001};
+        pv_mat r;
+        pv_rotation(r, tilt);
+        pv_compose(n->m, r, n->m);
+    }
     pv_object_mods(P, n, "an object modifier or '}' in the text");
     pv_leave(P);
     pv_ol_keep(&o, n, 0, 0);

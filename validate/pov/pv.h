@@ -543,6 +543,7 @@ void pv_xform_normal(pv_mat inv, const double n[3], double o[3]);
 int pv_invert(pv_mat r, pv_mat m);
 int pv_is_transform_kw(int kw);
 void pv_transform_op(pv_parser *P, int kw, pv_mat m);
+void pv_rotation(pv_mat m, const double deg[3]);   /* rotate <deg>, as POV-Ray composes it */
 int pv_is_colour_kw(int kw);
 int pv_starts_colour(pv_parser *P, const pv_tok *t);
 void pv_colour(pv_parser *P, double c[5], int ft);
