@@ -3559,7 +3559,7 @@ static rt_vec3 rt__rotate(rt_vec3 p, rt_vec3 a, double th)
 
 RTDEF int rt_camera_ray(const rt_camera *cam, double x, double y, int width, int height, rt_ray *ray)
 {
-    double u = x / width - 0.5, v = 0.5 - y / height;  /* POV-Ray's screen coordinates */
+    double u = x / width - 0.5, v = (height - y) / height - 0.5;  /* POV-Ray's screen coordinates */
     double xf = 2 * x / width - 1, yf = 1 - 2 * y / height; /* fisheye-type coordinates */
     double a = cam->angle * RT__PI / 180;
     /* where a camera normal is evaluated: POV-Ray's two screen variables as each camera
@@ -3574,7 +3574,7 @@ RTDEF int rt_camera_ray(const rt_camera *cam, double x, double y, int width, int
     }
     switch (cam->type) {
     case RT_CAMERA_PERSPECTIVE:
-        d = rt__add(cam->direction, rt__add(rt__mul(cam->right, (rt_real)u), rt__mul(cam->up, (rt_real)v)));
+        d = rt__add(rt__add(cam->direction, rt__mul(cam->right, (rt_real)u)), rt__mul(cam->up, (rt_real)v));
         break;
     case RT_CAMERA_ORTHOGRAPHIC:
         d = cam->direction;
