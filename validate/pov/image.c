@@ -752,3 +752,132 @@ const void *pv_parse_bump_map(pv_parser *P, float *amount)
     if (I->use_index && f.indexed) I->indexed = 1;
     return I;
 }
+
+/* ---- material_map ---- */
+
+/* A material_map at render time: the image in its space, and the materials it picks */
+typedef struct pv_matmap {
+    pv_image img;                  /* idx: each pixel's texture number before the modulo */
+    int count;
+    const int *ids;                /* the textures' materials, after this block */
+} pv_matmap;
+
+/* The texture under the point: the pixel's number modulo the textures' count (POV-Ray reads
+   a colour-mapped file's palette index, another file's stored red value as 0..255); off a
+   `once` image, the first texture. The pixel under the point is taken, interpolate or not. */
+static int pv_matmap_program(rt_vec3 *at, const struct rt_hit *hit, void *user, int *ids, float *w)
+{
+    const pv_matmap *M = (const pv_matmap *)user;
+    const pv_image *I = &M->img;
+    const double (*m)[4] = I->inv;
+    rt_vec3 p = *at;
+    double x = m[0][0] * p.x + m[0][1] * p.y + m[0][2] * p.z + m[0][3];
+    double y = m[1][0] * p.x + m[1][1] * p.y + m[1][2] * p.z + m[1][3];
+    double z = m[2][0] * p.x + m[2][1] * p.y + m[2][2] * p.z + m[2][3];
+    double u, v;
+    int k = 0;
+    (void)hit;
+    if (I->warps.n || I->turbulent) {
+        pov_vec3 q;
+        q.x = x; q.y = y; q.z = z;
+        if (I->warps.n) q = pv_warps_apply(&I->warps, I->tables, q);
+        if (I->turbulent) q = pov_turbulence_warp(&I->tables->noise, q, &I->turb);
+        x = q.x; y = q.y; z = q.z;
+    }
+    if (pv_map(I, x, y, z, &u, &v)) {
+        int ix = (int)u, iy = (int)v;
+        if (ix >= I->w) ix = I->w - 1;
+        if (iy >= I->h) iy = I->h - 1;
+        k = I->idx[(size_t)iy * I->w + ix] % M->count;
+    }
+    ids[0] = M->ids[k];
+    w[0] = 1;
+    return 1;
+}
+
+void pv_parse_material_map(pv_parser *P, pv_texture *T)
+{
+    pv_pos pos = P->tok.pos, fpos;
+    pv_image *I = (pv_image *)pv_keep(P, sizeof *I);
+    pv_texmap *tm = (pv_texmap *)pv_zalloc(P, sizeof *tm);
+    pv_png f;
+    char *name;
+    double gamma;
+    size_t i, n, cap = 0;
+    pv_expect(P, '{');
+    pv_enter(P);
+    name = pv_image_file(P, "image", "material_map", &fpos, &gamma);
+    pv_image_load(P, &fpos, name, &f);
+    I->w = f.w;
+    I->h = f.h;
+    I->indexed = 1;
+    n = (size_t)f.w * f.h;
+    I->idx = (unsigned char *)pv_keep(P, n ? n : 1);
+    for (i = 0; i < n; i++)
+        I->idx[i] = f.indexed ? f.idx[i] : (unsigned char)lround(f.v[i * f.channels] * 255);
+    free(f.idx);
+    free(f.v);
+    for (;;) {
+        pv_pos kp;
+        pv_next(P);
+        kp = P->tok.pos;
+        if (P->tok.type == '}') break;
+        if (P->tok.type == TK_KW) {
+            switch (P->tok.kw) {
+            case K_once: I->once = 1; continue;
+            case K_interpolate: {
+                double v = pv_float(P);
+                if (v != 2 && v != 3 && v != 4) pv_fail(P, &kp, "interpolate must be 2, 3 or 4 (have %g)", v);
+                continue;              /* textures are not blended: the pixel under the point */
+            }
+            case K_map_type: {
+                double v = pv_float(P);
+                if (v != 0 && v != 1 && v != 2 && v != 5)
+                    pv_fail(P, &kp, "map_type %g is not supported by rt (0, 1, 2 and 5 are)", v);
+                I->map_type = (int)v;
+                continue;
+            }
+            case K_texture:
+                if (tm->count >= POV_COLOR_MAP_MAX)
+                    pv_fail(P, &kp, "a material_map has more than %d textures", POV_COLOR_MAP_MAX);
+                pv_grow(P, (void **)&tm->tex, &cap, (size_t)tm->count, sizeof *tm->tex);
+                tm->tex[tm->count] = *pv_texture_layer(P, NULL);
+                tm->pos[tm->count] = (float)tm->count;
+                tm->count++;
+                continue;
+            }
+        }
+        pv_expected(P, "once, interpolate, map_type, texture or '}' in the material_map");
+    }
+    if (tm->count == 0) pv_fail(P, &pos, "a material_map needs at least one texture");
+    pv_leave(P);
+    pv_pigment_default(&T->pat);
+    T->pat.pos = pos;
+    T->pat.image = I;
+    T->pat.pat.turb = pov_turbulence_default();
+    T->tmap = tm;
+}
+
+/* The material of a material_map texture T whose textures are the materials ids */
+void pv_material_map_material(pv_parser *P, const pv_texture *T, pv_mat texw, const int *ids, rt_material *m)
+{
+    const pv_pigment *pg = &T->pat;
+    pv_matmap *M = (pv_matmap *)pv_keep(P, sizeof *M + (size_t)T->tmap->count * sizeof(int));
+    int *mids = (int *)(void *)(M + 1), k;
+    pv_mat w, inv;
+    memcpy(w, pg->m, sizeof w);
+    if (texw) pv_compose(w, texw, w);
+    if (!pv_invert(inv, w)) pv_fail(P, &T->pos, "the texture's transform is singular");
+    M->img = *(const pv_image *)pg->image;     /* the pixels are shared */
+    M->img.turbulent = pg->pat.turbulent;
+    M->img.turb = pg->pat.turb;
+    pv_warps_build(P, pg, inv, M->img.inv, &M->img.warps);
+    M->img.tables = pv_pattern_tables(P);
+    M->count = T->tmap->count;
+    for (k = 0; k < M->count; k++) mids[k] = ids[k];
+    M->ids = mids;
+    m->pigment = rt_material_default().pigment;
+    m->finish = rt_material_default().finish;
+    m->map = pv_matmap_program;
+    m->map_user = M;
+}

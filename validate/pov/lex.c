@@ -29,7 +29,7 @@ static const char *const pv_unsupported_words[] = {
     "distance_maximum", "dtag", "eccentricity", "error_bound", "expand_thresholds",
     "extinction", "falloff_angle", "gather", "global", "global_lights", "gray_threshold",
     "image_pattern", "importance", "inside", "inside_vector", "interior_texture",
-    "intersection", "intervals", "light_group", "load_file", "low_error_factor", "material_map",
+    "intersection", "intervals", "light_group", "load_file", "low_error_factor",
     "max_intersections", "max_sample", "maximum_reuse", "merge", "mesh_camera", "method",
     "minimum_reuse", "mm_per_unit", "natural_spline", "nearest_count", "now", "number_of_sides",
     "number_of_tiles", "ovus", "parametric", "pass_through", "pavement", "polynomial",

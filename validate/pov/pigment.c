@@ -831,6 +831,7 @@ void pv_texture_map_material(pv_parser *P, const pv_texture *T, pv_mat texw, con
     float *pos;
     int *qids, k;
     size_t i;
+    if (pg->image) { pv_material_map_material(P, T, texw, ids, m); return; }
     memcpy(w, pg->m, sizeof w);
     if (texw) pv_compose(w, texw, w);
     if (!pv_invert(inv, w)) pv_fail(P, &T->pos, "the texture's transform is singular");

@@ -91,6 +91,8 @@ enum {
 #define PV_KEYWORDS_BLOB(X) X(blob) X(component) X(strength) X(threshold)
 
 /* CSG (csg.c) */
+/* material_map (image.c) */
+#define PV_KEYWORDS_MATMAP(X) X(material_map)
 #define PV_KEYWORDS_MAPS(X) X(average) X(pigment_map) X(texture_map)
 #define PV_KEYWORDS_CSG(X) X(bounded_by) X(clipped_by) X(difference) X(intersection) X(merge)
 
@@ -157,7 +159,7 @@ enum {
     PV_KEYWORDS_OUTLINE(X) PV_KEYWORDS_LANG3(X) PV_KEYWORDS_CURVED(X) \
     PV_KEYWORDS_REVOLVED(X) PV_KEYWORDS_FUNCTION(X) PV_KEYWORDS_IRID(X) \
     PV_KEYWORDS_PATWARP(X) PV_KEYWORDS_EXTENT(X) PV_KEYWORDS_JULIA(X) \
-    PV_KEYWORDS_SCENES6(X)
+    PV_KEYWORDS_SCENES6(X) PV_KEYWORDS_MATMAP(X)
 
 enum {
     K_NONE = 0,
@@ -624,6 +626,9 @@ void pv_parse_image_map(pv_parser *P, pv_pigment *pg);
 /* image.c: the file of an image_map or height_field (png "file" or "file.png", gamma, premultiplied) */
 char *pv_image_file(pv_parser *P, const char *noun, const char *block, pv_pos *fpos, double *gamma);
 int pv_image_program_of(pv_parser *P, const pv_pigment *pg, pv_mat texw, rt_pigment *out);
+/* material_map { ... } in a texture (T->pat.image and T->tmap); P->tok is material_map */
+void pv_parse_material_map(pv_parser *P, pv_texture *T);
+void pv_material_map_material(pv_parser *P, const pv_texture *T, pv_mat texw, const int *ids, rt_material *m);
 void pv_build_fogs(pv_parser *P, rt_scene *s);
 int pv_object_mod(pv_parser *P, pv_node *n);
 void pv_prims_add(pv_parser *P, const pv_pos *pos, size_t *acc, size_t n);
