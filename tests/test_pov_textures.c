@@ -20,6 +20,8 @@
      toroidal (orientation, dist_exp, major_radius) and planar;
    - pigment_pattern (with a color_map and a pigment_map), spiral1, spiral2;
    - finish irid: thickness, turbulence (at the world point), irid_wavelength, several lights;
+   - material_map: the texture a palette index picks (modulo the count), planar and cylindrical
+     mapping, once (the first texture off the image), the map's transforms moving its textures;
    at least 99.9 % of the pixels within one half-float step.
 
    build/rt must exist (make builds it first); RT_BIN names another. */
@@ -261,6 +263,23 @@ static const struct {
      "  [1 Jade scale 0.5] } rotate z * 10 warp { repeat x * 0.6 offset <0, 0.2, 0> flip y } } finish { ambient 1 diffuse 0 } }\n"
      "sphere { <0, 0, 0>, 0.9 texture { average texture_map { [pigment { gradient x color_map { [0 rgb <1, 1, 0>] [1 rgb <0, 1, 1>] } }]\n"
      "  [pigment { Jade scale 0.3 } finish { phong 1 }] } warp { repeat x * 0.5 flip x } } }\n",
+     0, 160, 120, 0},
+    /* povmap.png is colour-mapped (16 entries): its palette index modulo the textures' count */
+    {"material_map: palette index modulo 3 textures, planar, transformed with its textures", NULL,
+     "#declare Dots = texture { pigment { bozo color_map { [0 rgb <1, 1, 0>] [1 rgb <0.1, 0.6, 0.2>] } scale 0.05 } }\n"
+     "sphere { 0, 1 texture { material_map { png \"povmap.png\"\n"
+     "  texture { pigment { rgb <1, 0.3, 0.2> } finish { phong 0.6 } }\n"
+     "  texture { Dots }\n"
+     "  texture { pigment { rgb <0.2, 0.5, 1> } normal { bumps 0.6 scale 0.1 } } }\n"
+     "  scale <2, 1.6, 1> translate <-1, -0.8, 0> rotate z * 10 } }\n",
+     0, 160, 120, 0},
+    {"material_map: map_type 2 once (off the image: the first texture), 6 textures, one filtering", NULL,
+     "cylinder { <0, -1, 0>, <0, 1.2, 0>, 0.9 texture { material_map { png \"povmap.png\" map_type 2 once interpolate 2\n"
+     "  texture { pigment { rgb <1, 0.3, 0.2> } }\n"
+     "  texture { pigment { rgb <0.3, 1, 0.2> } } texture { pigment { rgbf <0.2, 0.3, 1, 0.6> } }\n"
+     "  texture { pigment { rgb <0.9, 0.9, 0.2> } finish { reflection 0.3 } }\n"
+     "  texture { pigment { rgb 0.2 } } texture { pigment { rgbt <1, 1, 1, 0.5> } } }\n"
+     "  scale <1, 1.5, 1> translate <0, -0.6, 0> rotate y * 30 } }\n",
      0, 160, 120, 0},
 };
 

@@ -35,6 +35,7 @@ typedef struct pv_image {
     float *px;                     /* rgbft per pixel, row 0 at the top */
     int map_type, interpolate, once;
     int use_index;                 /* bump_map: heights by palette index (indexed then set) */
+    int red_index;                 /* material_map: idx holds stored red values, not palette indices */
     float all_filter, all_transmit;    /* added to each pixel of a file that is not colour-mapped */
     double inv[3][4];              /* world to the image's space (to its last warp's frame) */
     pv_warps warps;                /* warp { ... } */
@@ -759,12 +760,14 @@ const void *pv_parse_bump_map(pv_parser *P, float *amount)
 typedef struct pv_matmap {
     pv_image img;                  /* idx: each pixel's texture number before the modulo */
     int count;
+    int by_red;                    /* idx holds stored red values, not palette indices */
     const int *ids;                /* the textures' materials, after this block */
 } pv_matmap;
 
-/* The texture under the point: the pixel's number modulo the textures' count (POV-Ray reads
-   a colour-mapped file's palette index, another file's stored red value as 0..255); off a
-   `once` image, the first texture. The pixel under the point is taken, interpolate or not. */
+/* The texture under the point, as POV-Ray 3.7 picks it (from its renders): a colour-mapped
+   file's palette index, the last texture for an index past them; another file's stored red
+   value as 0..255, modulo the textures' count; off a `once` image, the first texture. The
+   pixel under the point is taken, interpolate or not. */
 static int pv_matmap_program(rt_vec3 *at, const struct rt_hit *hit, void *user, int *ids, float *w)
 {
     const pv_matmap *M = (const pv_matmap *)user;
@@ -788,7 +791,8 @@ static int pv_matmap_program(rt_vec3 *at, const struct rt_hit *hit, void *user, 
         int ix = (int)u, iy = (int)v;
         if (ix >= I->w) ix = I->w - 1;
         if (iy >= I->h) iy = I->h - 1;
-        k = I->idx[(size_t)iy * I->w + ix] % M->count;
+        k = I->idx[(size_t)iy * I->w + ix];
+        k = M->by_red ? k % M->count : k < M->count ? k : M->count - 1;
     }
     ids[0] = M->ids[k];
     w[0] = 1;
@@ -811,6 +815,7 @@ void pv_parse_material_map(pv_parser *P, pv_texture *T)
     I->w = f.w;
     I->h = f.h;
     I->indexed = 1;
+    I->red_index = !f.indexed;
     n = (size_t)f.w * f.h;
     I->idx = (unsigned char *)pv_keep(P, n ? n : 1);
     for (i = 0; i < n; i++)
@@ -874,6 +879,7 @@ void pv_material_map_material(pv_parser *P, const pv_texture *T, pv_mat texw, co
     pv_warps_build(P, pg, inv, M->img.inv, &M->img.warps);
     M->img.tables = pv_pattern_tables(P);
     M->count = T->tmap->count;
+    M->by_red = M->img.red_index;
     for (k = 0; k < M->count; k++) mids[k] = ids[k];
     M->ids = mids;
     m->pigment = rt_material_default().pigment;
