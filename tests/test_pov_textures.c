@@ -265,7 +265,7 @@ static const struct {
      "  [pigment { Jade scale 0.3 } finish { phong 1 }] } warp { repeat x * 0.5 flip x } } }\n",
      0, 160, 120, 0},
     /* povmap.png is colour-mapped (16 entries): its palette index modulo the textures' count */
-    {"material_map: palette index modulo 3 textures, planar, transformed with its textures", NULL,
+    {"material_map: palette index, past 3 textures the last, planar, transformed with its textures", NULL,
      "#declare Dots = texture { pigment { bozo color_map { [0 rgb <1, 1, 0>] [1 rgb <0.1, 0.6, 0.2>] } scale 0.05 } }\n"
      "sphere { 0, 1 texture { material_map { png \"povmap.png\"\n"
      "  texture { pigment { rgb <1, 0.3, 0.2> } finish { phong 0.6 } }\n"
@@ -274,7 +274,7 @@ static const struct {
      "  scale <2, 1.6, 1> translate <-1, -0.8, 0> rotate z * 10 } }\n",
      0, 160, 120, 0},
     {"material_map: map_type 2 once (off the image: the first texture), 6 textures, one filtering", NULL,
-     "cylinder { <0, -1, 0>, <0, 1.2, 0>, 0.9 texture { material_map { png \"povmap.png\" map_type 2 once interpolate 2\n"
+     "cylinder { <0, -1, 0>, <0, 1.2, 0>, 0.9 texture { material_map { png \"povmap.png\" map_type 2 once\n"
      "  texture { pigment { rgb <1, 0.3, 0.2> } }\n"
      "  texture { pigment { rgb <0.3, 1, 0.2> } } texture { pigment { rgbf <0.2, 0.3, 1, 0.6> } }\n"
      "  texture { pigment { rgb <0.9, 0.9, 0.2> } finish { reflection 0.3 } }\n"

@@ -766,8 +766,9 @@ typedef struct pv_matmap {
 
 /* The texture under the point, as POV-Ray 3.7 picks it (from its renders): a colour-mapped
    file's palette index, the last texture for an index past them; another file's stored red
-   value as 0..255, modulo the textures' count; off a `once` image, the first texture. The
-   pixel under the point is taken, interpolate or not. */
+   value as 0..255, modulo the textures' count; off a `once` image, the first texture. With
+   interpolate the numbers around the point are blended and the blend cut to an integer
+   (so a texture between two numbers can show at their edges), not the textures. */
 static int pv_matmap_program(rt_vec3 *at, const struct rt_hit *hit, void *user, int *ids, float *w)
 {
     const pv_matmap *M = (const pv_matmap *)user;
@@ -788,10 +789,9 @@ static int pv_matmap_program(rt_vec3 *at, const struct rt_hit *hit, void *user, 
         x = q.x; y = q.y; z = q.z;
     }
     if (pv_map(I, x, y, z, &u, &v)) {
-        int ix = (int)u, iy = (int)v;
-        if (ix >= I->w) ix = I->w - 1;
-        if (iy >= I->h) iy = I->h - 1;
-        k = I->idx[(size_t)iy * I->w + ix];
+        double c[5];
+        pv_colour_at(I, u, v, c);      /* the numbers, interpolated as colours are (pal[k][0] = k) */
+        k = (int)c[0];
         k = M->by_red ? k % M->count : k < M->count ? k : M->count - 1;
     }
     ids[0] = M->ids[k];
@@ -816,6 +816,8 @@ void pv_parse_material_map(pv_parser *P, pv_texture *T)
     I->h = f.h;
     I->indexed = 1;
     I->red_index = !f.indexed;
+    I->npal = 256;
+    for (i = 0; i < 256; i++) I->pal[i][0] = (float)i;
     n = (size_t)f.w * f.h;
     I->idx = (unsigned char *)pv_keep(P, n ? n : 1);
     for (i = 0; i < n; i++)
@@ -833,7 +835,8 @@ void pv_parse_material_map(pv_parser *P, pv_texture *T)
             case K_interpolate: {
                 double v = pv_float(P);
                 if (v != 2 && v != 3 && v != 4) pv_fail(P, &kp, "interpolate must be 2, 3 or 4 (have %g)", v);
-                continue;              /* textures are not blended: the pixel under the point */
+                I->interpolate = (int)v;
+                continue;
             }
             case K_map_type: {
                 double v = pv_float(P);
