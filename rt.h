@@ -185,7 +185,8 @@ LAYERED MATERIALS (POV-Ray's layered textures)
 MATERIAL MAPS (POV-Ray's texture_map and average textures)
    rt_material.map, when set, makes the material a blend of others: called with the hit
    point (world space, which it may move: the point the materials' pigments are then
-   evaluated at, their lighting staying at the hit), the hit and map_user, it writes up to
+   evaluated at, their lighting staying at the hit), the hit (its n facing the ray, not
+   perturbed) and map_user, it writes up to
    RT_MATERIAL_MAP_MAX material ids and their weights and returns how many (at least 1). Each of those materials is
    shaded in full (layers, lights, reflection, transmission; its rays keep the weight of
    the ray that hit, as POV-Ray's do) and the colours are summed with the weights; shadow rays pass the weighted
@@ -464,8 +465,9 @@ typedef struct rt_scene_desc {
 typedef enum rt_pigment_type { RT_PIGMENT_SOLID = 0, RT_PIGMENT_CHECKER } rt_pigment_type;
 struct rt_hit;
 /* A pigment program (see PIGMENT PROGRAMS): the colour at `point`, the hit point in world
-   space. hit is the hit being shaded (its object, material, triangle and barycentrics), or
-   NULL when called through rt_pigment_eval(). Called concurrently from render threads: it
+   space. hit is the hit being shaded (its object, material, triangle and barycentrics; its
+   n the shading normal facing the ray, perturbed by the material's normal), or NULL when
+   called through rt_pigment_eval(). Called concurrently from render threads: it
    may read user, never change it. */
 typedef rt_rgbft (*rt_pigment_program)(rt_vec3 point, const struct rt_hit *hit, void *user);
 typedef struct rt_pigment {
@@ -3958,7 +3960,9 @@ static int rt__any_hit_povray(rt_context *ctx, const rt_ray *ray, const rt_hit *
     rt_color F;
     (void)ray; (void)user;
     const rt_material *m = &ctx->scene->materials[hit->material];
-    if (!rt__filter(ctx->scene, m, hit, &F, 0)) return RT_STOP;
+    rt_hit faced = *hit;           /* the pigments see the normal facing the shadow ray */
+    if (rt__dot(faced.n, ray->dir) > 0) faced.n = rt__mul(faced.n, -1);
+    if (!rt__filter(ctx->scene, m, &faced, &F, 0)) return RT_STOP;
     *att = rt__cmul(*att, F);
     if (m->interior.caustics != 0) *att = rt__cscale(*att, rt__caustic(m, hit, ray->dir));
     return rt__cdark(*att, (float)RT__POV_EPSILON) ? RT_STOP : RT_CONTINUE;
@@ -4551,21 +4555,19 @@ RTDEF rt_color rt_shade_povray(rt_context *ctx, const rt_ray *ray, const rt_hit 
 /* One layer's pigment, finish and opacity on sf. */
 static void rt__layer(const rt_settings *g, const rt_material *m, rt__surface *sf)
 {
+    rt_hit h = *sf->hit;
     sf->fin = &m->finish;
-    if (sf->pig_at) {
-        rt_hit h = *sf->hit;
-        h.p = *sf->pig_at;
-        sf->pig = rt__pigment_at(&m->pigment, &h);
-    } else {
-        sf->pig = rt__pigment_at(&m->pigment, sf->hit);
-    }
-    sf->c = rt_rgb(sf->pig.r, sf->pig.g, sf->pig.b);
     sf->n = sf->rn;                /* each layer has its own normal */
     if (m->normal.program) {
         rt_vec3 q = m->normal.program(sf->hit->p, sf->hit, sf->rn, m->normal.user);
         rt_real len = rt__len(q);
         if (len > 0 && len < RT__HUGE) sf->n = rt__mul(q, 1 / len);
     }
+    /* the pigment sees the layer's normal (POV-Ray's slope pattern does) */
+    h.n = sf->n;
+    if (sf->pig_at) h.p = *sf->pig_at;
+    sf->pig = rt__pigment_at(&m->pigment, &h);
+    sf->c = rt_rgb(sf->pig.r, sf->pig.g, sf->pig.b);
     sf->cosi = (float)-rt__dot(sf->d, sf->n);
 #ifdef RT_NO_REFRACTION
     (void)g;
@@ -4615,7 +4617,9 @@ static rt_color rt__shade(rt_context *ctx, const rt_ray *ray, const rt_hit *hit,
         float w[RT_MATERIAL_MAP_MAX];
         rt_color sum = rt__black;
         rt_vec3 at = pig_at ? *pig_at : hit->p;
-        n = m->map(&at, hit, m->map_user, ids, w);
+        rt_hit faced = *hit;       /* the map sees the normal facing the ray */
+        if (rt__dot(faced.n, ray->dir) > 0) faced.n = rt__mul(faced.n, -1);
+        n = m->map(&at, &faced, m->map_user, ids, w);
         for (k = 0; k < n && k < RT_MATERIAL_MAP_MAX; k++) {
             rt_hit h = *hit;
             h.material = ids[k];

@@ -22,7 +22,7 @@ static const char *const pv_keyword_names[] = {
 };
 
 static const char *const pv_unsupported_words[] = {
-    "aa_level", "aa_threshold", "absorption", "alpha", "altitude", "always_sample",
+    "aa_level", "aa_threshold", "absorption", "alpha", "always_sample",
     "anisotropy", "aoi", "arc_angle", "ascii", "autostop", "bounded_by", "brightness",
     "charset", "clipped_by", "collect", "composite", "count", "cutaway_textures", "datetime",
     "density", "density_file", "density_map", "deprecated", "df3", "difference",
@@ -35,7 +35,7 @@ static const char *const pv_unsupported_words[] = {
     "number_of_tiles", "ovus", "parametric", "pass_through", "pavement", "polynomial",
     "precompute", "pretrace_end", "pretrace_start", "prod", "pwr", "rainbow", "ratio",
     "recursion_limit", "samples", "save_file", "sblue", "scattering", "sgreen", "sint16be",
-    "sint16le", "sint32be", "sint32le", "sint8", "slope", "spacing", "spline", "square", "sred",
+    "sint16le", "sint32be", "sint32le", "sint8", "spacing", "spline", "square", "sred",
     "steps", "sum", "target", "texture_list", "tile2", "tiles", "translucency", "triangular",
     "uint16be", "uint16le", "uint8", "use_alpha", "utf8", "uv_indices", "uv_mapping",
     "uv_vectors", "width", "xyz",

@@ -213,6 +213,7 @@ static int pv_normal_body(pv_parser *P, pv_normal *N, int end)
         if (P->tok.type != TK_KW) pv_expected(P, "a pattern, a pattern modifier, bump_size, a transform or the end of the normal");
         kw = P->tok.kw;
         kind = pv_pattern_kind_of(kw);
+        if (kind == POV_PAT_SLOPE) pv_unsupported(P, &P->tok.pos, "slope in a normal", "is not supported by rt");
         if (kind >= 0) { pv_normal_pattern(P, N, kind); continue; }
         if (pv_is_transform_kw(kw)) {
             pv_mat t;

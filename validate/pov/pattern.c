@@ -99,6 +99,9 @@ pov_pattern pov_pattern_init(pov_pattern_kind kind)
     p.brick_size.z = 4.5;
     p.mortar = 0.5;
     p.number_of_waves = 10;
+    p.slope_dir.y = 1;
+    p.slope_hi = p.alt_hi = 1;
+    p.slope_weight = 1;
     p.iterations = 1;
     p.tiling = 1;
     p.fractal_exponent = 2;
@@ -668,17 +671,39 @@ static double pp_raw(const pov_pattern_tables *t, const pov_pattern *pat, pov_ve
         return pp_spiral(t, pat, p, pat->kind == POV_PAT_SPIRAL2);
     case POV_PAT_TILING:
         return pp_tiling(pat, p);
+    case POV_PAT_SLOPE:            /* needs the normal: pp_slope */
+        break;
     }
     return 0;
 }
 
+static double pp_slope(const pov_pattern *pat, pov_vec3 p, const pov_vec3 *n)
+{
+    const pov_vec3 d = pat->slope_dir, a = pat->alt_dir;
+    double c, s;
+    if (!n) return 0;
+    c = n->x * d.x + n->y * d.y + n->z * d.z;
+    s = 0.5 + asin(c < -1 ? -1 : c > 1 ? 1 : c) / 3.14159265358979323846;
+    s = (s - pat->slope_lo) / (pat->slope_hi - pat->slope_lo);
+    if (pat->slope_weight < 1) {
+        double h = ((p.x * a.x + p.y * a.y + p.z * a.z) - pat->alt_lo) / (pat->alt_hi - pat->alt_lo);
+        s = pat->slope_weight * s + (1 - pat->slope_weight) * h;
+    }
+    return s;
+}
+
 double pov_pattern_value(const pov_pattern_tables *t, const pov_pattern *pat, pov_vec3 p)
+{
+    return pov_pattern_value_at(t, pat, p, NULL);
+}
+
+double pov_pattern_value_at(const pov_pattern_tables *t, const pov_pattern *pat, pov_vec3 p, const pov_vec3 *normal)
 {
     pov_vec3 w = p;
     double v, freq = pat->frequency;
     if (pat->turbulent && !pat->turb_warped && pat->kind != POV_PAT_MARBLE && pat->kind != POV_PAT_WOOD)
         w = pov_turbulence_warp(&t->noise, p, &pat->turb);
-    v = pp_raw(t, pat, w);
+    v = pat->kind == POV_PAT_SLOPE ? pp_slope(pat, w, normal) : pp_raw(t, pat, w);
     /* (ripples and waves have used frequency and phase once already: they act twice) */
     if (freq != 0) v = fmod(v * freq + (double)pat->phase, 1.00001);
     if (v < 0) v -= floor(v);

@@ -36,6 +36,12 @@
    lozenge, rhombus, rectangle) on the x-z plane: each folds the point into one tile of the
    tiling and gives 1 at the edges falling to 0 at the centre, offset by the tile's kind
    (triangle: 0 or 1/2; rhombus: 0, 1/3, 2/3; rectangle: 0 or 1/2); 7..27 are not here.
+   slope { D [, lo, hi] [altitude A [, alo, ahi]] } (and the old `slope D`): with the
+   surface normal N (world space: the pattern's transform does not turn it, as POV-Ray's
+   renders show) s = (0.5 + asin(N.D/|D|) / pi - lo) / (hi - lo), and with an altitude
+   a = (p.A/|A| - alo) / (ahi - alo) at the pattern-space point p, the mean of s and a
+   weighted by |D| and |A|; then frequency and wave as any pattern (so values past 1 or
+   below 0 wrap).
    pigment_pattern: the function's value (the pigment's colour as grey, 0.297 r + 0.589 g
    + 0.114 b, rounded to float), not wrapped.
    Normals (`normal { bumps }` and the others) are not computed here.
@@ -83,7 +89,8 @@ typedef enum pov_pattern_kind {
     POV_PAT_MANDEL, POV_PAT_JULIA, POV_PAT_MAGNET, /* the fractals (below) */
     POV_PAT_FUNCTION,              /* the value of a caller's function (pov_pattern.function) */
     POV_PAT_SPIRAL1, POV_PAT_SPIRAL2, POV_PAT_TILING,   /* (below) */
-    POV_PAT_PIGMENT                /* pigment_pattern: the caller's function is the pigment's grey */
+    POV_PAT_PIGMENT,               /* pigment_pattern: the caller's function is the pigment's grey */
+    POV_PAT_SLOPE                  /* slope: from the surface normal (pov_pattern_value_at) */
 } pov_pattern_kind;
 
 typedef enum pov_wave {
@@ -122,6 +129,10 @@ typedef struct pov_pattern {
     int tiling;                  /* tiling: 1..6 */
     double (*function)(const void *fn, double x, double y, double z);   /* function, pigment_pattern */
     const void *fn;              /* passed to function */
+    pov_vec3 slope_dir, alt_dir; /* slope: unit directions (alt_dir zero: no altitude) */
+    double slope_lo, slope_hi;   /* default 0, 1 */
+    double alt_lo, alt_hi;       /* default 0, 1 */
+    double slope_weight;         /* |direction| / (|direction| + |altitude|); 1 without altitude */
 } pov_pattern;
 
 /* POV-Ray's defaults for `kind` (generator 2, frequency 1 or 0, its wave form, ...).
@@ -151,6 +162,12 @@ void pov_pattern_tables_init(pov_pattern_tables *t);
 /* The value at p (pattern space), in [0,1] for the continuous patterns; 0, 1 or 2 for
    checker, hexagon and brick. */
 double pov_pattern_value(const pov_pattern_tables *t, const pov_pattern *pattern, pov_vec3 p);
+
+/* The same with the surface normal at p (unit, world space, facing the ray and perturbed
+   by the texture's normal, as POV-Ray's slope sees it); NULL where there is no surface
+   (slope's raw value is then 0). Only slope uses it. */
+double pov_pattern_value_at(const pov_pattern_tables *t, const pov_pattern *pattern, pov_vec3 p,
+                            const pov_vec3 *normal);
 
 #define POV_COLOR_MAP_MAX 256
 

@@ -69,7 +69,7 @@ static const struct { int kw; pov_pattern_kind kind; } pv_pattern_kws[] = {
     {K_waves, POV_PAT_WAVES}, {K_wood, POV_PAT_WOOD}, {K_wrinkles, POV_PAT_WRINKLES},
     {K_mandel, POV_PAT_MANDEL}, {K_julia, POV_PAT_JULIA}, {K_magnet, POV_PAT_MAGNET},
     {K_spiral1, POV_PAT_SPIRAL1}, {K_spiral2, POV_PAT_SPIRAL2}, {K_tiling, POV_PAT_TILING},
-    {K_pigment_pattern, POV_PAT_PIGMENT},
+    {K_pigment_pattern, POV_PAT_PIGMENT}, {K_slope, POV_PAT_SLOPE},
 };
 
 int pv_pattern_kind_of(int kw)
@@ -281,6 +281,46 @@ static int pv_iterations(pv_parser *P)
     return (int)n;
 }
 
+/* A direction of slope (unit; its length, the weight, in *len), then with range an
+   optional ", lo, hi". */
+static pov_vec3 pv_slope_part(pv_parser *P, int range, double *len, double *lo, double *hi)
+{
+    double v[3];
+    pov_vec3 d;
+    pv_vector(P, v);
+    *len = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    d.x = d.y = d.z = 0;
+    if (*len > 0) { d.x = v[0] / *len; d.y = v[1] / *len; d.z = v[2] / *len; }
+    if (range && pv_is(P, ',')) {
+        pv_pos pos;
+        pv_next(P);
+        pos = P->tok.pos;
+        pv_unget(P);
+        *lo = pv_float(P);
+        pv_comma(P);
+        *hi = pv_float(P);
+        if (!(*hi != *lo)) pv_fail(P, &pos, "a slope range needs two different ends (have %g, %g)", *lo, *hi);
+    }
+    return d;
+}
+
+/* slope D, or slope { D [, lo, hi] [altitude A [, lo, hi]] } */
+static void pv_slope_args(pv_parser *P, pov_pattern *pat)
+{
+    double ls, la;
+    int block = pv_is(P, '{');
+    pat->slope_dir = pv_slope_part(P, block, &ls, &pat->slope_lo, &pat->slope_hi);
+    if (!block) return;
+    pv_next(P);
+    if (P->tok.type == TK_KW && P->tok.kw == K_altitude) {
+        pat->alt_dir = pv_slope_part(P, 1, &la, &pat->alt_lo, &pat->alt_hi);
+        if (la > 0) pat->slope_weight = ls / (ls + la);
+    } else {
+        pv_unget(P);
+    }
+    pv_expect(P, '}');
+}
+
 /* What follows a pattern keyword before its modifiers: gradient's direction, the
    fractals' forms, constants and iteration counts; P->tok is the keyword. */
 void pv_pattern_args(pv_parser *P, pov_pattern *pat)
@@ -331,6 +371,7 @@ void pv_pattern_args(pv_parser *P, pov_pattern *pat)
         }
         if (pat->tiling < 1 || pat->tiling > 27) pat->tiling = 1;   /* POV-Ray's default: square */
     }
+    if (pat->kind == POV_PAT_SLOPE) pv_slope_args(P, pat);
     if (pat->kind == POV_PAT_PIGMENT) {
         /* pigment_pattern { pigment items }: the pigment, built with the pattern */
         pv_pigment *inner = (pv_pigment *)pv_alloc(P, sizeof *inner);
@@ -553,6 +594,16 @@ int pv_global_pattern_setting(pv_parser *P)
 }
 
 /* ---- at render time ---- */
+/* The value of q's pattern at u (pattern space) for the hit (NULL: off a surface); its
+   normal is what slope sees. */
+static double pv_value_at(const pv_patpig *q, pov_vec3 u, const struct rt_hit *hit)
+{
+    pov_vec3 n;
+    if (!hit || q->pat.kind != POV_PAT_SLOPE) return pov_pattern_value(q->tables, &q->pat, u);
+    n.x = hit->n.x; n.y = hit->n.y; n.z = hit->n.z;
+    return pov_pattern_value_at(q->tables, &q->pat, u, &n);
+}
+
 static rt_rgbft pv_sub_pigment(const rt_pigment *s, rt_vec3 point, const struct rt_hit *hit)
 {
     return s->program ? s->program(point, hit, s->user) : rt_pigment_eval(s, point);
@@ -601,7 +652,7 @@ static rt_rgbft pv_blend_program(const pv_patpig *q, rt_vec3 point, const struct
         return r;
     }
     u = pv_to_pattern(q, point);
-    v = pov_pattern_value(q->tables, &q->pat, u);
+    v = pv_value_at(q, u, hit);
     if (pv_moves_point(q)) point = pv_moved_point(q, u);
     if (v >= q->subpos[last]) return pv_sub_pigment(&q->sub[last], point, hit);
     for (c = 0; c < last && v > q->subpos[c]; c++) continue;
@@ -621,8 +672,7 @@ static rt_rgbft pv_pattern_program(rt_vec3 point, const struct rt_hit *hit, void
     float c[5];
     rt_rgbft r;
     if (q->blend) return pv_blend_program(q, point, hit);
-    (void)hit;
-    pov_color_map_value(&q->map, pov_pattern_value(q->tables, &q->pat, pv_to_pattern(q, point)), c);
+    pov_color_map_value(&q->map, pv_value_at(q, pv_to_pattern(q, point), hit), c);
     r.r = c[0]; r.g = c[1]; r.b = c[2]; r.f = c[3]; r.t = c[4];
     return r;
 }
@@ -794,7 +844,6 @@ static int pv_texmap_program(rt_vec3 *at, const struct rt_hit *hit, void *user, 
     pov_vec3 u;
     double v, f, total = 0;
     int c, last = q->nsub - 1;
-    (void)hit;
     if (q->blend == 4) {
         if (pv_moves_point(q)) *at = pv_moved_point(q, pv_to_pattern(q, point));
         for (c = 0; c <= last; c++) total += q->subpos[c];
@@ -805,7 +854,7 @@ static int pv_texmap_program(rt_vec3 *at, const struct rt_hit *hit, void *user, 
         return q->nsub;
     }
     u = pv_to_pattern(q, point);
-    v = pov_pattern_value(q->tables, &q->pat, u);
+    v = pv_value_at(q, u, hit);
     if (pv_moves_point(q)) *at = pv_moved_point(q, u);
     w[0] = 1;
     if (v >= q->subpos[last]) { ids[0] = q->ids[last]; return 1; }

@@ -127,6 +127,8 @@ enum {
     X(max_iteration) X(precision) X(quaternion) X(reciprocal) X(slice)
 /* vturbulence() */
 #define PV_KEYWORDS_SCENES6(X) X(vturbulence)
+/* the slope pattern (pattern.c) */
+#define PV_KEYWORDS_SLOPE(X) X(altitude) X(slope)
 
 #define PV_KEYWORDS(X) \
     X(abs) X(acos) X(acosh) X(adc_bailout) X(albedo) X(ambient) X(ambient_light) X(angle) \
@@ -157,7 +159,7 @@ enum {
     PV_KEYWORDS_OUTLINE(X) PV_KEYWORDS_LANG3(X) PV_KEYWORDS_CURVED(X) \
     PV_KEYWORDS_REVOLVED(X) PV_KEYWORDS_FUNCTION(X) PV_KEYWORDS_IRID(X) \
     PV_KEYWORDS_PATWARP(X) PV_KEYWORDS_EXTENT(X) PV_KEYWORDS_JULIA(X) \
-    PV_KEYWORDS_SCENES6(X)
+    PV_KEYWORDS_SCENES6(X) PV_KEYWORDS_SLOPE(X)
 
 enum {
     K_NONE = 0,
