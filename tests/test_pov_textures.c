@@ -262,14 +262,14 @@ static const struct {
      "sphere { <0, 0, 0>, 0.9 texture { average texture_map { [pigment { gradient x color_map { [0 rgb <1, 1, 0>] [1 rgb <0, 1, 1>] } }]\n"
      "  [pigment { Jade scale 0.3 } finish { phong 1 }] } warp { repeat x * 0.5 flip x } } }\n",
      0, 160, 120, 0},
-    /* slope: 0.5 + asin(n.d) / pi of the normal facing the ray, mixed with the altitude */
+    /* slope: 0.5 + asin(n.d) / pi of the normal facing the ray (the plane's faces away), mixed with the altitude */
     {"slope: the old form; ranges, altitude, a pattern transform (the normal not turned)", NULL,
      "sphere { <-1, 0, 0>, 0.9 pigment { slope y color_map { [0 rgb <1, 0, 0>] [1 rgb <0, 1, 1>] } } finish { ambient 1 diffuse 0 } }\n"
      "sphere { <1, 0, 0>, 0.9 pigment { slope { y * 0.3, 0.2, 0.8 altitude <0.1, 0.7, 0>, -1, 1 } color_map {\n"
      "  [0 rgb <0, 0, 1>] [0.5 rgb 1] [1 rgb <1, 0.5, 0>] } rotate z * 30 translate y * 0.2 } finish { ambient 1 diffuse 0 } }\n",
      0, 160, 120, 0},
     {"slope: the normal facing the ray and perturbed; a slope texture_map", NULL,
-     "plane { <0, 1, -1>, 0 pigment { slope -z color_map { [0 rgb <1, 0, 0>] [1 rgb <0, 0, 1>] } } finish { ambient 1 diffuse 0 }\n"
+     "plane { <0, -1, 1>, 0 pigment { slope -z color_map { [0 rgb <1, 0, 0>] [1 rgb <0, 0, 1>] } } finish { ambient 1 diffuse 0 }\n"
      "  clipped_by { box { <-2, -1, -2>, <-0.2, 1, 2> } } }\n"
      "sphere { <1, 0.3, 0>, 0.8 pigment { slope { y altitude y } color_map { [0 rgb <1, 1, 0>] [1 rgb <0, 0.5, 1>] } }\n"
      "  normal { bumps 0.8 scale 0.15 } }\n"
