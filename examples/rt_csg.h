@@ -398,6 +398,40 @@ static int rt__csg_ray_off_box(const rt_csg *n, const rt_ray *r, const double in
     return 0;
 }
 
+/* The stretch of the ray inside n's box, widened past the rounding of the slab distances
+   (each a difference and a product, with an absolute error of the order of eps times the
+   coordinates' size over |d|): 0 if it misses. A bounded node's surviving hits all lie in
+   its box, so its children need no hits outside that stretch (a poly's root search then
+   covers the box, not the whole ray). */
+static int rt__csg_clip(const rt_csg *n, rt_ray *r, const double inv[3])
+{
+    double t0 = (double)r->tmin, t1 = (double)r->tmax;
+    const rt_real o[3] = {r->org.x, r->org.y, r->org.z}, d[3] = {r->dir.x, r->dir.y, r->dir.z};
+    const rt_real lo[3] = {n->lo.x, n->lo.y, n->lo.z}, hi[3] = {n->hi.x, n->hi.y, n->hi.z};
+    /* in float the bounds are stored as floats: the margin covers that rounding too */
+    const double w = 64 * (sizeof(rt_real) < sizeof(double) ? (double)FLT_EPSILON : DBL_EPSILON);
+    int k;
+    for (k = 0; k < 3; k++) {
+        double a, b, m;
+        if (d[k] == 0 || inv[k] == 0) {
+            if (d[k] == 0 && (o[k] < lo[k] || o[k] > hi[k])) return 0;
+            continue;              /* a tiny component: this axis does not narrow the stretch */
+        }
+        a = ((double)lo[k] - o[k]) * inv[k];
+        b = ((double)hi[k] - o[k]) * inv[k];
+        if (a > b) { double t = a; a = b; b = t; }
+        m = w * (fabs((double)lo[k]) + fabs((double)hi[k]) + fabs((double)o[k])) * fabs(inv[k]);
+        a -= fabs(a) * w + m;
+        b += fabs(b) * w + m;
+        if (a > t0) t0 = a;
+        if (b < t1) t1 = b;
+        if (t0 > t1) return 0;
+    }
+    r->tmin = (rt_real)t0;
+    r->tmax = (rt_real)t1;
+    return 1;
+}
+
 /* Whether a leaf's solid lies in its box (a disc's inside is the half-space behind it). */
 static int rt__csg_solid_boxed(const rt_csg *n)
 {
@@ -534,10 +568,19 @@ static int rt__csg_hits(const rt_csg *n, const rt_ray *ray, rt_user_hit *out, in
     rt__csg_hs keep[RT__CSG_HS_KEEP];
     unsigned char iskeep[RT__CSG_HS_KEEP];
     double inv[3];
+    rt_ray clipped;
     int nhs = 0;
     double om = 0, dm = 0;
     if (depth > 1000) return 0;
-    if (!leaf) rt__csg_inv(ray, inv);
+    /* a leaf's own box is its shape's, which the shape tests itself: only a clip's narrows it */
+    if (!leaf || n->clip) {
+        rt__csg_inv(ray, inv);
+        if (n->bounded) {
+            clipped = *ray;
+            if (!rt__csg_clip(n, &clipped, inv)) return 0;
+            ray = &clipped;
+        }
+    }
     /* a union's or a leaf's hits all survive (but for a clip): max of them are enough */
     if ((leaf || n->op == RT_CSG_UNION) && !n->clip && max < want) want = max;
     ent.kid = ext.kid = hs.kid = -1;
