@@ -395,9 +395,10 @@ $(BUILD)/rt: $(RT_CLI_OBJ)
 	@echo "  LD      $@"
 	$(Q)$(CC) -pthread $^ -o $@ $(IMG_LIBS)
 
-# the test runs that run build/rt (through tests/rt_run.h or RT_BIN) wait for it
+# the test runs that run build/rt (through tests/rt_run.h or RT_BIN) wait for it, and run again
+# when it changes
 RT_CLI_TESTS := $(patsubst tests/test_%.c,%,$(shell grep -l -E '"rt_run\.h"|RT_BIN' tests/test_*.c))
-$(foreach c,$(CONFIGS),$(RT_CLI_TESTS:%=$(BUILD)/tests/$(c)/%.rc)): | $(BUILD)/rt
+$(foreach c,$(CONFIGS),$(RT_CLI_TESTS:%=$(BUILD)/tests/$(c)/%.rc)): $(BUILD)/rt
 
 # ---- fuzzing the scene reader with clang's libFuzzer: make fuzz [FUZZ_SECONDS=1800]
 # New inputs go to build/fuzz/corpus; crashes to build/fuzz/work (crash-*).

@@ -494,6 +494,23 @@ char *pv_image_file(pv_parser *P, const char *noun, const char *block, pv_pos *f
     }
 }
 
+/* The mapping options that image_map, bump_map and material_map share, at the keyword
+   (once, interpolate or map_type), which kp locates. */
+static void pv_image_mapping(pv_parser *P, pv_image *I, const pv_pos *kp)
+{
+    int kw = P->tok.kw;
+    double v;
+    if (kw == K_once) { I->once = 1; return; }
+    v = pv_float(P);
+    if (kw == K_interpolate) {
+        if (v != 2 && v != 3 && v != 4) pv_fail(P, kp, "interpolate must be 2, 3 or 4 (have %g)", v);
+        I->interpolate = (int)v;
+    } else {
+        if (v != 0 && v != 1 && v != 2 && v != 5) pv_fail(P, kp, "map_type %g is not supported by rt (0, 1, 2 and 5 are)", v);
+        I->map_type = (int)v;
+    }
+}
+
 /* image_map { ... } in a pigment; P->tok is image_map */
 void pv_parse_image_map(pv_parser *P, pv_pigment *pg)
 {
@@ -547,20 +564,7 @@ void pv_parse_image_map(pv_parser *P, pv_pigment *pg)
         if (P->tok.type == '}') break;
         if (P->tok.type == TK_KW) {
             switch (P->tok.kw) {
-            case K_once: I->once = 1; continue;
-            case K_interpolate: {
-                double v = pv_float(P);
-                if (v != 2 && v != 3 && v != 4) pv_fail(P, &kp, "interpolate must be 2, 3 or 4 (have %g)", v);
-                I->interpolate = (int)v;
-                continue;
-            }
-            case K_map_type: {
-                double v = pv_float(P);
-                if (v != 0 && v != 1 && v != 2 && v != 5)
-                    pv_fail(P, &kp, "map_type %g is not supported by rt (0, 1, 2 and 5 are)", v);
-                I->map_type = (int)v;
-                continue;
-            }
+            case K_once: case K_interpolate: case K_map_type: pv_image_mapping(P, I, &kp); continue;
             case K_use_color: case K_use_colour: case K_use_index: continue;   /* pigments use colours */
             case K_filter: case K_transmit: {
                 int ft = P->tok.kw == K_filter ? 3 : 4;
@@ -728,20 +732,7 @@ const void *pv_parse_bump_map(pv_parser *P, float *amount)
         if (P->tok.type == '}') break;
         if (P->tok.type == TK_KW) {
             switch (P->tok.kw) {
-            case K_once: I->once = 1; continue;
-            case K_interpolate: {
-                double v = pv_float(P);
-                if (v != 2 && v != 3 && v != 4) pv_fail(P, &kp, "interpolate must be 2, 3 or 4 (have %g)", v);
-                I->interpolate = (int)v;
-                continue;
-            }
-            case K_map_type: {
-                double v = pv_float(P);
-                if (v != 0 && v != 1 && v != 2 && v != 5)
-                    pv_fail(P, &kp, "map_type %g is not supported by rt (0, 1, 2 and 5 are)", v);
-                I->map_type = (int)v;
-                continue;
-            }
+            case K_once: case K_interpolate: case K_map_type: pv_image_mapping(P, I, &kp); continue;
             case K_use_color: case K_use_colour: I->use_index = 0; continue;
             case K_use_index: I->use_index = 1; continue;
             case K_bump_size: *amount = (float)pv_float(P); continue;
@@ -831,20 +822,7 @@ void pv_parse_material_map(pv_parser *P, pv_texture *T)
         if (P->tok.type == '}') break;
         if (P->tok.type == TK_KW) {
             switch (P->tok.kw) {
-            case K_once: I->once = 1; continue;
-            case K_interpolate: {
-                double v = pv_float(P);
-                if (v != 2 && v != 3 && v != 4) pv_fail(P, &kp, "interpolate must be 2, 3 or 4 (have %g)", v);
-                I->interpolate = (int)v;
-                continue;
-            }
-            case K_map_type: {
-                double v = pv_float(P);
-                if (v != 0 && v != 1 && v != 2 && v != 5)
-                    pv_fail(P, &kp, "map_type %g is not supported by rt (0, 1, 2 and 5 are)", v);
-                I->map_type = (int)v;
-                continue;
-            }
+            case K_once: case K_interpolate: case K_map_type: pv_image_mapping(P, I, &kp); continue;
             case K_texture:
                 if (tm->count >= POV_COLOR_MAP_MAX)
                     pv_fail(P, &kp, "a material_map has more than %d textures", POV_COLOR_MAP_MAX);
