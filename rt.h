@@ -1144,8 +1144,8 @@ typedef struct rt__object {
 typedef struct rt__sphere { rt_vec3 c; rt_real r; int object; } rt__sphere;
 typedef struct rt__plane { rt_vec3 n; rt_real d; int object; } rt__plane;
 typedef struct rt__tri { rt_real v[3][3]; int object; uint32_t prim; } rt__tri;
-#ifndef RT_NO_USER_GEOMETRY
 typedef struct rt__fbox { float lo[3], hi[3]; } rt__fbox;
+#ifndef RT_NO_USER_GEOMETRY
 /* fb: the bounds rounded outward to float once, for the box test of a scene without a BVH */
 typedef struct rt__user { rt_user_desc d; int object; rt__fbox fb; } rt__user;
 #define RT__NUSERS(s) ((s)->nusers)
@@ -1616,6 +1616,7 @@ RTDEF rt_result rt_scene_add_light(rt_scene *s, const rt_light *l, int *id)
     return RT_OK;
 }
 
+#if !defined(RT_NO_BVH) || !defined(RT_NO_USER_GEOMETRY)
 /* Float boxes must contain the exact ones, so every bound is rounded outward. The float
    just above f, for any f below +inf (-0 becomes +0 first, so that the step from zero is the
    smallest denormal); the one just below is the negated step up from -f. */
@@ -1643,6 +1644,7 @@ static float rt__round_up(rt_real x)
     if ((rt_real)f < x) f = rt__next_float(f, 1);
     return f;
 }
+#endif
 
 RTDEF rt_result rt_scene_add_user(rt_scene *s, const rt_user_desc *desc, int *object)
 {
@@ -4728,7 +4730,10 @@ static void rt__containers(const rt_scene *s, rt_vec3 p, rt_path *path)
             inside = u->d.inside && u->d.inside(u->d.user, p);
         }
 #endif
-        if (inside) rt__path_push(path, (int)i, o->material);
+        if (inside) {
+            path->interiors[path->interior_count] = (int)i;
+            path->interior_materials[path->interior_count++] = o->material;
+        }
     }
 }
 

@@ -466,7 +466,6 @@ static pv_node *pv_parse_text(pv_parser *P, const pv_pos *pos)
     pv_outline o;
     char *font, *str;
     double thick, off[3];
-    int k;
     memset(&o, 0, sizeof o);
     o.P = P;
     n->g[0] = 2;
@@ -485,17 +484,15 @@ static pv_node *pv_parse_text(pv_parser *P, const pv_pos *pos)
     pv_vector(P, off);
     pv_text_glyphs(P, pos, &o, font, str, thick, off);
     pv_free(P, font); pv_free(P, str);
-    /* object space (u, h, v) to the glyphs' (x = u, y = v, z = h) */
-    for (k = 0; k < 3; k++) { n->m[k][0] = n->m[k][1] = n->m[k][2] = n->m[k][3] = 0; }
-    n->m[0][0] = 1; n->m[1][2] = 1; n->m[2][1] = 1;
     {
-        /* POV-Ray turns every text by rotate <0.001, 0.001, 0.001> before its modifiers
-           (seen in its normals and points: the front face's normal is off -z by 1.75e-5
-           in x and y); the highlights on the glyphs' walls show it */
+        /* object space (u, h, v) to the glyphs' (x = u, y = v, z = h); then POV-Ray turns
+           every text by rotate <0.001, 0.001, 0.001> before its modifiers (seen in its
+           normals and points: the front face's normal is off -z by 1.75e-5 in x and y);
+           the highlights on the glyphs' walls show it */
         static const double tilt[3] = {0.001, 0.001, 0.001};
-        pv_mat r;
+        pv_mat g = {{1, 0, 0, 0}, {0, 0, 1, 0}, {0, 1, 0, 0}}, r;
         pv_rotation(r, tilt);
-        pv_compose(n->m, r, n->m);
+        pv_compose(n->m, r, g);
     }
     pv_object_mods(P, n, "an object modifier or '}' in the text");
     pv_leave(P);
