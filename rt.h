@@ -4034,7 +4034,7 @@ static rt_color rt__shadow(rt_context *ctx, const rt_hit *hit, const rt_path *pa
 #ifndef RT_NO_REFRACTION
         if (ctx->scene->interiors) {
             const rt_interior *in = &ctx->scene->materials[h.material].interior;
-            int at = rt__in_path(&inside, h.object, rt__medium(ctx->scene, &h));
+            int med = rt__medium(ctx->scene, &h), at = rt__in_path(&inside, h.object, med);
             if (at >= 0) {       /* leaving: fade over the way inside, which began at ray.org */
                 /* POV-Ray fades shadow rays only with fade_power > 0, seen rays with any
                    fade_power: fade_power 0 keeps (1 + fade_color) / 2 of what is seen through
@@ -4043,7 +4043,7 @@ static rt_color rt__shadow(rt_context *ctx, const rt_hit *hit, const rt_path *pa
                     att = rt__cmul(att, rt__fade(in, h.t));
                 rt__path_drop(&inside, at);
             } else {
-                rt__path_push(&inside, h.object, rt__medium(ctx->scene, &h));
+                rt__path_push(&inside, h.object, med);
             }
         }
 #endif
