@@ -37,7 +37,17 @@ static void pv_check(pv_parser *P, rt_result r, const pv_pos *pos)
     else if (r != RT_OK) pv_fail(P, pos, "rt.h refused this object: %s", rt_result_string(r));
 }
 
-int pv_material_id(pv_emitter *E, const pv_texture *tex, pv_mat texw, const pv_interior *in)
+/* The space of a texture found on an object whose parent space is w: NULL for the world
+   (then the texture's own pair, composed step by step, is used unchanged), else w with its
+   inverse in *keep */
+const pv_xf *pv_texture_space(pv_parser *P, pv_mat w, pv_xf *keep, const pv_pos *pos)
+{
+    if (pv_is_identity(w)) return NULL;
+    if (!pv_xf_invert(keep, w)) pv_fail(P, pos, "the object's transform is singular");
+    return keep;
+}
+
+int pv_material_id(pv_emitter *E, const pv_texture *tex, const pv_xf *texw, const pv_interior *in)
 {
     pv_parser *P = E->P;
     rt_material m;
@@ -47,12 +57,11 @@ int pv_material_id(pv_emitter *E, const pv_texture *tex, pv_mat texw, const pv_i
     memset(&m, 0, sizeof m);           /* padding too: materials are compared as bytes */
     if (!tex) { tex = &P->deftex; texw = NULL; }
     if (tex->tmap) {                   /* a pattern texture: its textures, then their blend */
-        pv_mat tw;
+        pv_xf tw;
         int ids[POV_COLOR_MAP_MAX];
         if (tex->below) pv_fail(P, &tex->pos, "a layered texture with a texture_map is not supported by rt");
-        memcpy(tw, tex->pat.m, sizeof tw);
-        if (texw) pv_compose(tw, texw, tw);
-        for (k = 0; k < tex->tmap->count; k++) ids[k] = pv_material_id(E, &tex->tmap->tex[k], tw, in);
+        if (!pv_xf_of(texw, &tex->pat, &tw)) pv_fail(P, &tex->pos, "the texture's transform is singular");
+        for (k = 0; k < tex->tmap->count; k++) ids[k] = pv_material_id(E, &tex->tmap->tex[k], &tw, in);
         memset(&m, 0, sizeof m);
         pv_texture_map_material(P, tex, texw, ids, &m);
         m.interior = in ? in->in : rt_material_default().interior;
@@ -135,11 +144,12 @@ static void pv_emit_mesh(pv_emitter *E, pv_node *n, pv_mat m, int mat, unsigned 
 }
 
 /* w: this node's parent space to world; texw: the space of the texture handed down */
-static void pv_emit(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, pv_mat texw,
+static void pv_emit(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, const pv_xf *texw,
                     const pv_interior *in, unsigned flags)
 {
     pv_parser *P = E->P;
     pv_mat m;
+    pv_xf own;
     int mat, k;
     /* CSG, clipped objects and inverted unions through rt_csg.h; an inverted shape is a shape */
     if (n->kind == N_CSG || n->clip || (n->inverse && n->kind == N_UNION)) {
@@ -148,7 +158,7 @@ static void pv_emit(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, 
     }
     pv_compose(m, w, n->m);
     flags |= n->flags;
-    if (n->tex) { tex = n->tex; texw = w; }
+    if (n->tex) { tex = n->tex; texw = pv_texture_space(P, w, &own, &n->pos); }
     if (n->in) in = n->in;
     if (n->kind == N_UNION) {
         size_t i;

@@ -104,18 +104,19 @@ static void pv_csg_shape(pv_parser *P, pv_node *n, pv_mat m, rt_shape *s)
     *s = *pv_shape_of(P, n, m);
 }
 
-static rt_csg *pv_csg_tree(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, pv_mat texw,
+static rt_csg *pv_csg_tree(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, const pv_xf *texw,
                            const pv_interior *in, unsigned flags, int depth)
 {
     pv_parser *P = pv_emitter_parser(E);
     rt_csg *c;
     pv_mat m;
+    pv_xf own;
     size_t i;
     if (depth > 1000) pv_fail(P, &n->pos, "objects nested more than 1000 deep");
     c = (rt_csg *)pv_keep(P, sizeof *c);
     pv_compose(m, w, n->m);
     flags |= n->flags;
-    if (n->tex) { tex = n->tex; texw = w; }
+    if (n->tex) { tex = n->tex; texw = pv_texture_space(P, w, &own, &n->pos); }
     if (n->in) in = n->in;
     c->inverse = n->inverse;
     if (n->kind == N_CSG || n->kind == N_UNION) {
@@ -173,13 +174,14 @@ static int pv_csg_bound_box(pv_parser *P, const pv_node *b, pv_mat w, rt_vec3 *l
     return any;
 }
 
-void pv_emit_csg(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, pv_mat texw,
+void pv_emit_csg(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, const pv_xf *texw,
                  const pv_interior *in, unsigned flags)
 {
     pv_parser *P = pv_emitter_parser(E);
     rt_csg *root = pv_csg_tree(E, n, w, tex, texw, in, flags, 0);
     rt_result r;
-    if (n->tex) { tex = n->tex; texw = w; }
+    pv_xf own;
+    if (n->tex) { tex = n->tex; texw = pv_texture_space(P, w, &own, &n->pos); }
     if (n->in) in = n->in;
     if (rt_csg_prepare(root) != RT_OK) pv_fail(P, &n->pos, "rt could not build this CSG");
     if (n->bound && !n->inverse) {

@@ -498,9 +498,9 @@ int pv_rvalue(pv_parser *P, pv_sym *out)
             out->type = S_SKY; out->ptr = pv_parse_sky_sphere(P);
             return out->type;
         case K_transform: {
-            double (*m)[4] = (double (*)[4])pv_alloc(P, sizeof(pv_mat));
-            pv_transform_op(P, K_transform, m);
-            out->type = S_TRANSFORM; out->ptr = m;
+            pv_xf *x = (pv_xf *)pv_alloc(P, sizeof *x);
+            pv_transform_pair(P, K_transform, x->m, x->inv);
+            out->type = S_TRANSFORM; out->ptr = x;
             return out->type;
         }
         case K_media: case K_radiosity: case K_photons: case K_subsurface: {

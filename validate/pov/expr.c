@@ -994,23 +994,31 @@ static void pv_axis_rotate(double v[3], const double axis[3], double deg)
     for (i = 0; i < 3; i++) v[i] = v[i] * c + x[i] * s + a[i] * d * (1 - c);
 }
 
-static void pv_transform_block(pv_parser *P, pv_mat m);
+static void pv_transform_block(pv_parser *P, pv_mat m, pv_mat inv);
 
-/* After translate, rotate, scale, matrix or transform: the matrix of that operation. */
-void pv_transform_op(pv_parser *P, int kw, pv_mat m)
+/* After translate, rotate, scale, matrix or transform: the matrix of that operation and its
+   inverse, as POV-Ray forms it: translate by -v, scale by 1/s, rotate by the transpose, a
+   matrix inverted once, a transform block composed pair by pair. */
+void pv_transform_pair(pv_parser *P, int kw, pv_mat m, pv_mat inv)
 {
     double v[3];
-    int i;
+    int i, j;
     pv_pos pos = P->tok.pos;
     pv_identity(m);
+    pv_identity(inv);
     switch (kw) {
     case K_translate:
         pv_vector(P, v);
-        for (i = 0; i < 3; i++) m[i][3] = v[i];
+        for (i = 0; i < 3; i++) {
+            m[i][3] = v[i];
+            inv[i][3] = -v[i];
+        }
         break;
     case K_rotate:
         pv_vector(P, v);
         pv_rotation(m, v);
+        for (i = 0; i < 3; i++)
+            for (j = 0; j < 3; j++) inv[i][j] = m[j][i];
         break;
     case K_scale:
         pv_vector(P, v);
@@ -1020,6 +1028,7 @@ void pv_transform_op(pv_parser *P, int kw, pv_mat m)
                 v[i] = 1;
             }
             m[i][i] = v[i];
+            inv[i][i] = 1 / v[i];
         }
         break;
     case K_matrix: {
@@ -1034,22 +1043,63 @@ void pv_transform_op(pv_parser *P, int kw, pv_mat m)
         for (i = 0; i < 3; i++) {
             m[i][0] = a[i]; m[i][1] = a[3 + i]; m[i][2] = a[6 + i]; m[i][3] = a[9 + i];
         }
-        if (pv_det3(m) == 0) pv_fail(P, &pos, "singular matrix");
+        if (pv_det3(m) == 0 || !pv_invert(inv, m)) pv_fail(P, &pos, "singular matrix");
         break;
     }
     case K_transform:
         pv_next(P);
         if (P->tok.type == TK_IDENT) {
             pv_sym *e = pv_tok_sym(P, &P->tok);
-            if (e && e->type == S_TRANSFORM) { memcpy(m, e->ptr, sizeof(pv_mat)); break; }
+            if (e && e->type == S_TRANSFORM) {
+                const pv_xf *x = (const pv_xf *)e->ptr;
+                memcpy(m, x->m, sizeof(pv_mat));
+                memcpy(inv, x->inv, sizeof(pv_mat));
+                break;
+            }
             pv_expected(P, "'{' or a transform identifier");
         }
         pv_unget(P);
-        pv_transform_block(P, m);
+        pv_transform_block(P, m, inv);
         break;
     }
     for (i = 0; i < 12; i++)
-        if (!isfinite(m[i / 4][i % 4])) pv_fail(P, &pos, "transform with a value that is not finite");
+        if (!isfinite(m[i / 4][i % 4]) || !isfinite(inv[i / 4][i % 4]))
+            pv_fail(P, &pos, "transform with a value that is not finite");
+}
+
+void pv_transform_op(pv_parser *P, int kw, pv_mat m)
+{
+    pv_mat inv;
+    pv_transform_pair(P, kw, m, inv);
+}
+
+/* t after (m, inv): m = t m, inv = inv t^-1, the order POV-Ray composes a pair in */
+void pv_compose_pair(pv_mat m, pv_mat inv, pv_mat t, pv_mat tinv)
+{
+    pv_compose(m, t, m);
+    pv_compose(inv, inv, tinv);
+}
+
+/* pg's pattern space in texw's (NULL: the world); 0 if it is singular */
+int pv_xf_of(const pv_xf *texw, const pv_pigment *pg, pv_xf *out)
+{
+    double d;
+    int i;
+    memcpy(out->m, pg->m, sizeof(pv_mat));
+    memcpy(out->inv, pg->inv, sizeof(pv_mat));
+    if (texw) pv_compose_pair(out->m, out->inv, (double (*)[4])texw->m, (double (*)[4])texw->inv);
+    d = pv_det3(out->m);
+    if (!(fabs(d) > 0) || !isfinite(d)) return 0;
+    for (i = 0; i < 12; i++)
+        if (!isfinite(out->inv[i / 4][i % 4])) return 0;
+    return 1;
+}
+
+/* (m, m inverted once): for spaces whose steps are not kept */
+int pv_xf_invert(pv_xf *out, pv_mat m)
+{
+    memcpy(out->m, m, sizeof(pv_mat));
+    return pv_invert(out->inv, m);
 }
 
 int pv_is_transform_kw(int kw)
@@ -1058,31 +1108,39 @@ int pv_is_transform_kw(int kw)
 }
 
 /* transform { [ID] (translate|rotate|scale|matrix|transform|inverse)* } */
-static void pv_transform_block(pv_parser *P, pv_mat m)
+static void pv_transform_block(pv_parser *P, pv_mat m, pv_mat inv)
 {
     int inverse = 0;
-    pv_pos pos;
     pv_expect(P, '{');
-    pos = P->tok.pos;
     pv_enter(P);
     pv_identity(m);
+    pv_identity(inv);
     for (;;) {
         pv_next(P);
         if (P->tok.type == '}') break;
         if (P->tok.type == TK_IDENT) {
             pv_sym *e = pv_tok_sym(P, &P->tok);
-            if (e && e->type == S_TRANSFORM) { pv_compose(m, (double (*)[4])e->ptr, m); continue; }
+            if (e && e->type == S_TRANSFORM) {
+                pv_xf *x = (pv_xf *)e->ptr;
+                pv_compose_pair(m, inv, x->m, x->inv);
+                continue;
+            }
         }
         if (P->tok.type == TK_KW && pv_is_transform_kw(P->tok.kw)) {
-            pv_mat t;
-            pv_transform_op(P, P->tok.kw, t);
-            pv_compose(m, t, m);
+            pv_mat t, tinv;
+            pv_transform_pair(P, P->tok.kw, t, tinv);
+            pv_compose_pair(m, inv, t, tinv);
             continue;
         }
         if (P->tok.type == TK_KW && P->tok.kw == K_inverse) { inverse = !inverse; continue; }
         pv_expected(P, "translate, rotate, scale, matrix, transform, inverse or '}'");
     }
-    if (inverse && !pv_invert(m, m)) pv_fail(P, &pos, "inverse of a singular transform");
+    if (inverse) {                     /* the pair swapped, as POV-Ray inverts a transform */
+        pv_mat t;
+        memcpy(t, m, sizeof t);
+        memcpy(m, inv, sizeof t);
+        memcpy(inv, t, sizeof t);
+    }
     pv_leave(P);
 }
 

@@ -602,19 +602,17 @@ void pv_parse_image_map(pv_parser *P, pv_pigment *pg)
 }
 
 /* The image pigment as an rt.h pigment program; texw: the pigment's owner's space to world */
-int pv_image_program_of(pv_parser *P, const pv_pigment *pg, pv_mat texw, rt_pigment *out)
+int pv_image_program_of(pv_parser *P, const pv_pigment *pg, const pv_xf *texw, rt_pigment *out)
 {
     pv_image *I = (pv_image *)pv_keep(P, sizeof *I);
-    pv_mat w, inv;
+    pv_xf x;
     int k, opaque = 1;
     size_t i, n = (size_t)((const pv_image *)pg->image)->w * ((const pv_image *)pg->image)->h;
-    memcpy(w, pg->m, sizeof w);
-    if (texw) pv_compose(w, texw, w);
-    if (!pv_invert(inv, w)) pv_fail(P, &pg->pos, "the pigment's transform is singular");
+    if (!pv_xf_of(texw, pg, &x)) pv_fail(P, &pg->pos, "the pigment's transform is singular");
     *I = *(const pv_image *)pg->image;     /* the pixels are shared */
     I->turbulent = pg->pat.turbulent;
     I->turb = pg->pat.turb;
-    pv_warps_build(P, pg, inv, I->inv, &I->warps);
+    pv_warps_build(pg, x.inv, I->inv, &I->warps);
     I->tables = pv_pattern_tables(P);
     if (I->indexed) {
         for (k = 0; k < I->npal; k++)
@@ -845,19 +843,17 @@ void pv_parse_material_map(pv_parser *P, pv_texture *T)
 }
 
 /* The material of a material_map texture T whose textures are the materials ids */
-void pv_material_map_material(pv_parser *P, const pv_texture *T, pv_mat texw, const int *ids, rt_material *m)
+void pv_material_map_material(pv_parser *P, const pv_texture *T, const pv_xf *texw, const int *ids, rt_material *m)
 {
     const pv_pigment *pg = &T->pat;
     pv_matmap *M = (pv_matmap *)pv_keep(P, sizeof *M + (size_t)T->tmap->count * sizeof(int));
     int *mids = (int *)(void *)(M + 1), k;
-    pv_mat w, inv;
-    memcpy(w, pg->m, sizeof w);
-    if (texw) pv_compose(w, texw, w);
-    if (!pv_invert(inv, w)) pv_fail(P, &T->pos, "the texture's transform is singular");
+    pv_xf x;
+    if (!pv_xf_of(texw, pg, &x)) pv_fail(P, &T->pos, "the texture's transform is singular");
     M->img = *(const pv_image *)pg->image;     /* the pixels are shared */
     M->img.turbulent = pg->pat.turbulent;
     M->img.turb = pg->pat.turb;
-    pv_warps_build(P, pg, inv, M->img.inv, &M->img.warps);
+    pv_warps_build(pg, x.inv, M->img.inv, &M->img.warps);
     M->img.tables = pv_pattern_tables(P);
     M->count = T->tmap->count;
     M->by_red = M->img.red_index;

@@ -30,7 +30,7 @@ static rt_vec3 pv_v3(const double v[3]) { return rt_vec((rt_real)v[0], (rt_real)
 static void pv_looks_like(pv_parser *P, pv_node *n, const pv_pos *pos)
 {
     pv_node *kid = NULL;
-    pv_mat t, inv;
+    pv_mat t, tinv, inv;
     double loc[3];
     pv_expect(P, '{');
     pv_enter(P);
@@ -43,13 +43,15 @@ static void pv_looks_like(pv_parser *P, pv_node *n, const pv_pos *pos)
     if (kid->kind == N_LIGHT) pv_fail(P, pos, "a light_source inside looks_like");
     pv_xform_point(n->m, n->g, loc);
     pv_identity(t);
+    pv_identity(tinv);
     t[0][3] = loc[0]; t[1][3] = loc[1]; t[2][3] = loc[2];
+    tinv[0][3] = -loc[0]; tinv[1][3] = -loc[1]; tinv[2][3] = -loc[2];
     pv_compose(kid->m, t, kid->m);
-    if (kid->tex) pv_texture_transform(P, kid->tex, t);   /* its texture moves with it */
+    if (kid->tex) pv_texture_transform(P, kid->tex, t, tinv);   /* its texture moves with it */
     pv_object_mods(P, kid, "an object modifier or '}' in looks_like");
     if (!pv_invert(inv, n->m)) pv_fail(P, pos, "the light's transform is singular");
     pv_compose(kid->m, inv, kid->m);  /* the light's later transforms move it too */
-    if (kid->tex) pv_texture_transform(P, kid->tex, inv);
+    if (kid->tex) pv_texture_transform(P, kid->tex, inv, n->m);
     kid->flags |= RT_OBJECT_NO_SHADOW;
     if (n->nkids) pv_warn(P, pos, "a second looks_like replaces the first");
     n->kids = (pv_node **)pv_alloc(P, sizeof *n->kids);

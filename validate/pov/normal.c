@@ -70,15 +70,16 @@ void pv_normal_default(pv_normal *N)
     memset(N, 0, sizeof *N);
     pv_pigment_default(&N->pig);
     pv_identity(N->map_m);
+    pv_identity(N->map_inv);
     N->amount = 0.5f;
     N->accuracy = 0.02f;
     N->facets_size = 0.1;
     N->facets_metric = 2;
 }
 
-void pv_normal_transform(pv_normal *N, pv_mat t)
+void pv_normal_transform(pv_normal *N, pv_mat t, pv_mat tinv)
 {
-    if (N->on) pv_pigment_transform(&N->pig, t);
+    if (N->on) pv_pigment_transform(&N->pig, t, tinv);
 }
 
 /* ---- reading ---- */
@@ -182,6 +183,7 @@ static void pv_normal_pattern(pv_parser *P, pv_normal *N, int kind)
                 pv_fail(P, &N->pig.pos, "%s as a normal needs %d normals in its list (have %d)", pv_kw_name(kw), n, m->count);
             N->map = m;
             memcpy(N->map_m, N->pig.m, sizeof N->map_m);
+            memcpy(N->map_inv, N->pig.inv, sizeof N->map_inv);
             return;
         }
     }
@@ -216,9 +218,9 @@ static int pv_normal_body(pv_parser *P, pv_normal *N, int end)
         if (kind == POV_PAT_SLOPE) pv_unsupported(P, &P->tok.pos, "slope in a normal", "is not supported by rt");
         if (kind >= 0) { pv_normal_pattern(P, N, kind); continue; }
         if (pv_is_transform_kw(kw)) {
-            pv_mat t;
-            pv_transform_op(P, kw, t);
-            pv_pigment_transform(&N->pig, t);
+            pv_mat t, tinv;
+            pv_transform_pair(P, kw, t, tinv);
+            pv_pigment_transform(&N->pig, t, tinv);
             continue;
         }
         switch (kw) {
@@ -261,6 +263,7 @@ static int pv_normal_body(pv_parser *P, pv_normal *N, int end)
             pv_parse_normal_map(P, m);
             N->map = m;
             memcpy(N->map_m, N->pig.m, sizeof N->map_m);
+            memcpy(N->map_inv, N->pig.inv, sizeof N->map_inv);
             continue;
         }
         case K_color_map: case K_colour_map:
@@ -560,15 +563,14 @@ static void pv_pattern_copy(pov_pattern *d, const pov_pattern *s)
     d->function = s->function; d->fn = s->fn;
 }
 
-static const pv_nprog *pv_nprog_build(pv_parser *P, const pv_normal *N, pv_mat w, int depth)
+/* x: N's pattern space in the world's */
+static const pv_nprog *pv_nprog_build(pv_parser *P, const pv_normal *N, const pv_xf *x, int depth)
 {
     struct pv_normals *S = pv_normals_get(P);
     pv_nprog *q;
     pov_pattern pat = N->pig.pattern ? N->pig.pat : pov_pattern_init(POV_PAT_BUMPS);
-    pv_mat inv;
     int i, j;
     if (depth > 16) pv_fail(P, &N->pig.pos, "normal_maps nested too deep");
-    if (!pv_invert(inv, w)) pv_fail(P, &N->pig.pos, "the normal's transform is singular");
     q = (pv_nprog *)pv_zalloc(P, sizeof *q);   /* padding too: compared as bytes */
     pv_pattern_resolve(P, &pat);
     pv_pattern_copy(&q->pat, &pat);
@@ -578,10 +580,10 @@ static const pv_nprog *pv_nprog_build(pv_parser *P, const pv_normal *N, pv_mat w
     pov_pattern_normalize(&q->pat);
     q->facets = N->facets;
     q->bump = N->bump;
-    memcpy(q->inv, inv, sizeof inv);
+    memcpy(q->inv, x->inv, sizeof x->inv);
     for (i = 0; i < 3; i++)
-        for (j = 0; j < 3; j++) q->fwd[i][j] = w[i][j];
-    pv_warps_build(P, &N->pig, inv, q->winv, &q->warps);
+        for (j = 0; j < 3; j++) q->fwd[i][j] = x->m[i][j];
+    pv_warps_build(&N->pig, (double (*)[4])x->inv, q->winv, &q->warps);
     q->amount = N->amount;
     q->accuracy = N->accuracy;
     q->fsize = N->facets_size;
@@ -596,28 +598,28 @@ static const pv_nprog *pv_nprog_build(pv_parser *P, const pv_normal *N, pv_mat w
     q->tables = S->tables;
     if (N->map) {
         /* the transforms after the map apply to its entries too */
-        pv_mat after, back;
-        if (!pv_invert(back, (double (*)[4])N->map_m)) pv_fail(P, &N->pig.pos, "the normal's transform is singular");
-        pv_compose(after, w, back);
+        pv_xf after;
+        pv_compose(after.m, (double (*)[4])x->m, (double (*)[4])N->map_inv);
+        pv_compose(after.inv, (double (*)[4])N->map_m, (double (*)[4])x->inv);
         q->nmap = N->map->count;
         for (i = 0; i < q->nmap; i++) {
-            pv_mat sw;
+            pv_xf sw;
             q->mpos[i] = N->map->pos[i];
-            pv_compose(sw, after, (double (*)[4])N->map->n[i].pig.m);
-            q->sub[i] = pv_nprog_build(P, &N->map->n[i], sw, depth + 1);
+            if (!pv_xf_of(&after, &N->map->n[i].pig, &sw))
+                pv_fail(P, &N->map->n[i].pig.pos, "the normal's transform is singular");
+            q->sub[i] = pv_nprog_build(P, &N->map->n[i], &sw, depth + 1);
         }
     }
     return pv_nprog_share(P, S, q);
 }
 
-int pv_normal_program(pv_parser *P, const pv_normal *N, pv_mat texw, rt_normal *out)
+int pv_normal_program(pv_parser *P, const pv_normal *N, const pv_xf *texw, rt_normal *out)
 {
-    pv_mat w;
+    pv_xf x;
     if (!N->on || (!N->pig.pattern && !N->facets && !N->bump)) return 0;
     if (N->amount == 0 && !N->facets && !N->map) return 0;
-    memcpy(w, N->pig.m, sizeof w);
-    if (texw) pv_compose(w, texw, w);
+    if (!pv_xf_of(texw, &N->pig, &x)) pv_fail(P, &N->pig.pos, "the normal's transform is singular");
     out->program = pv_normal_prog;
-    out->user = (void *)pv_nprog_build(P, N, w, 0);
+    out->user = (void *)pv_nprog_build(P, N, &x, 0);
     return 1;
 }

@@ -28,10 +28,10 @@ pv_node *pv_node_copy(pv_parser *P, const pv_node *src)
     return n;
 }
 
-static void pv_node_transform(pv_parser *P, pv_node *n, pv_mat t)
+static void pv_node_transform(pv_parser *P, pv_node *n, pv_mat t, pv_mat tinv)
 {
     pv_compose(n->m, t, n->m);
-    if (n->tex) pv_texture_transform(P, n->tex, t);     /* textures move with the object */
+    if (n->tex) pv_texture_transform(P, n->tex, t, tinv);     /* textures move with the object */
 }
 
 static int pv_optional_bool(pv_parser *P)
@@ -58,9 +58,9 @@ int pv_object_mod(pv_parser *P, pv_node *n)
     }
     kw = P->tok.kw;
     if (pv_is_transform_kw(kw)) {
-        pv_mat t;
-        pv_transform_op(P, kw, t);
-        pv_node_transform(P, n, t);
+        pv_mat t, tinv;
+        pv_transform_pair(P, kw, t, tinv);
+        pv_node_transform(P, n, t, tinv);
         return 1;
     }
     switch (kw) {

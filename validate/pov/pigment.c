@@ -764,20 +764,18 @@ static void pv_list_map(const pv_pigment *pg, pov_color_map *map)
 /* rt.h's pigment for a pattern pigment whose pattern space is texw * pg->m (texw NULL: the
    world); 0 (nothing written) for the pigments rt.h draws itself: colours and plain
    checkers. */
-int pv_pigment_program(pv_parser *P, const pv_pigment *pg, pv_mat texw, rt_pigment *out)
+int pv_pigment_program(pv_parser *P, const pv_pigment *pg, const pv_xf *texw, rt_pigment *out)
 {
     struct pv_patterns *S;
     pv_patpig *q;
-    pv_mat w, inv;
+    pv_xf x;
     unsigned h;
     size_t i;
     int k, opaque = 1;
     if (pg->image) return pv_image_program_of(P, pg, texw, out);
     if (!pg->pattern) return 0;
-    memcpy(w, pg->m, sizeof w);
-    if (texw) pv_compose(w, texw, w);
-    if (!pg->pmap && pv_builtin_checker(pg, w)) return 0;
-    if (!pv_invert(inv, w)) pv_fail(P, &pg->pos, "the pigment's transform is singular");
+    if (!pv_xf_of(texw, pg, &x)) pv_fail(P, &pg->pos, "the pigment's transform is singular");
+    if (!pg->pmap && pv_builtin_checker(pg, x.m)) return 0;
     if (pg->average && !pg->pmap) pv_fail(P, &pg->pos, "average needs a pigment_map");
     S = pv_patterns_get(P);
     if (pg->pmap) {
@@ -790,7 +788,7 @@ int pv_pigment_program(pv_parser *P, const pv_pigment *pg, pv_mat texw, rt_pigme
         subpos = (float *)(void *)(sub + pm->count);
         for (k = 0; k < pm->count; k++) {
             pv_pigment e = pm->pig[k];
-            pv_compose(e.m, w, e.m);           /* its own transforms, then all of its owner's */
+            pv_compose_pair(e.m, e.inv, x.m, x.inv);   /* its own transforms, then all of its owner's */
             pv_rt_pigment(P, &e, NULL, &sub[k]);
             subpos[k] = pm->pos[k];
             if (sub[k].program ? !sub[k].opaque
@@ -799,7 +797,7 @@ int pv_pigment_program(pv_parser *P, const pv_pigment *pg, pv_mat texw, rt_pigme
                 opaque = 0;
         }
         q->blend = pg->average ? 2 : 1;
-        memcpy(q->fwd, w, sizeof q->fwd);
+        memcpy(q->fwd, x.m, sizeof q->fwd);
         q->nsub = pm->count;
         q->sub = sub;
         q->subpos = subpos;
@@ -815,7 +813,7 @@ int pv_pigment_program(pv_parser *P, const pv_pigment *pg, pv_mat texw, rt_pigme
     if (pv_is_list_pattern(q->pat.kind)) pv_list_map(pg, &q->map);
     else if (pg->map) q->map = *pg->map;
     else pov_color_map_default(q->pat.kind, &q->map);
-    pv_warps_build(P, pg, inv, q->inv, &q->warps);
+    pv_warps_build(pg, x.inv, q->inv, &q->warps);
     q->tables = S->tables;
     h = pv_hash((const char *)q, sizeof *q);
     for (i = h & (S->ntab - 1); S->tab[i]; i = (i + 1) & (S->ntab - 1))
@@ -870,20 +868,18 @@ static int pv_texmap_program(rt_vec3 *at, const struct rt_hit *hit, void *user, 
 
 /* The material of a pattern texture T (texture_map or average) whose textures are the
    materials ids: its map program and block. */
-void pv_texture_map_material(pv_parser *P, const pv_texture *T, pv_mat texw, const int *ids, rt_material *m)
+void pv_texture_map_material(pv_parser *P, const pv_texture *T, const pv_xf *texw, const int *ids, rt_material *m)
 {
     const pv_pigment *pg = &T->pat;
     const pv_texmap *tm = T->tmap;
     struct pv_patterns *S = pv_patterns_get(P);
     pv_patpig *q;
-    pv_mat w, inv;
+    pv_xf x;
     float *pos;
     int *qids, k;
     size_t i;
     if (pg->image) { pv_material_map_material(P, T, texw, ids, m); return; }
-    memcpy(w, pg->m, sizeof w);
-    if (texw) pv_compose(w, texw, w);
-    if (!pv_invert(inv, w)) pv_fail(P, &T->pos, "the texture's transform is singular");
+    if (!pv_xf_of(texw, pg, &x)) pv_fail(P, &T->pos, "the texture's transform is singular");
     q = (pv_patpig *)pv_zalloc(P, sizeof *q + (size_t)tm->count * (sizeof *pos + sizeof *qids));
     pos = (float *)(void *)(q + 1);
     qids = (int *)(void *)(pos + tm->count);
@@ -897,8 +893,8 @@ void pv_texture_map_material(pv_parser *P, const pv_texture *T, pv_mat texw, con
         q->pat.noise_generator = pv_scene_noise_generator(P);
     if (P->number_of_waves) q->pat.number_of_waves = P->number_of_waves;
     pov_pattern_normalize(&q->pat);
-    pv_warps_build(P, pg, inv, q->inv, &q->warps);
-    memcpy(q->fwd, w, sizeof q->fwd);
+    pv_warps_build(pg, x.inv, q->inv, &q->warps);
+    memcpy(q->fwd, x.m, sizeof q->fwd);
     q->tables = S->tables;
     q->blend = pg->average ? 4 : 3;
     q->nsub = tm->count;
@@ -917,7 +913,7 @@ void pv_texture_map_material(pv_parser *P, const pv_texture *T, pv_mat texw, con
 
 /* The rt.h pigment of *pg in pattern space texw * pg->m (texw NULL: the world): a solid
    colour, rt.h's checker, or a pigment program. */
-void pv_rt_pigment(pv_parser *P, const pv_pigment *pg, pv_mat texw, rt_pigment *out)
+void pv_rt_pigment(pv_parser *P, const pv_pigment *pg, const pv_xf *texw, rt_pigment *out)
 {
     int k;
     memset(out, 0, sizeof *out);
@@ -935,7 +931,7 @@ void pv_rt_pigment(pv_parser *P, const pv_pigment *pg, pv_mat texw, rt_pigment *
     } else if (pg->checker) {
         pv_mat w;
         memcpy(w, pg->m, sizeof w);
-        if (texw) pv_compose(w, texw, w);
+        if (texw) pv_compose(w, (double (*)[4])texw->m, w);
         out->scale = rt_vec(w[0][0], w[1][1], w[2][2]);
         out->translate = rt_vec(w[0][3], w[1][3], w[2][3]);
     } else {

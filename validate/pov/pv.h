@@ -207,6 +207,10 @@ typedef struct pv_src {
 
 typedef struct pv_val { int n; double v[5]; } pv_val;
 typedef double pv_mat[3][4];       /* p' = m[.][0..2] . p + m[.][3] */
+/* A transform and its inverse, each composed operation by operation as POV-Ray composes
+   them: patterns are evaluated at inv's image of a point, which differs in the last bits
+   from the image under m inverted once, and deep fractal zooms show those bits. */
+typedef struct pv_xf { pv_mat m, inv; } pv_xf;
 
 /* warp { ... } (warp.c), zeroed before it is filled: compared as bytes */
 typedef enum {
@@ -228,6 +232,7 @@ typedef struct pv_warp_def {
 } pv_warp_def;
 typedef struct pv_warp {
     pv_mat before;                 /* the pattern's m when the warp was read: the transforms it follows */
+    pv_mat before_inv;             /* the pattern's inv then */
     pv_warp_def def;
 } pv_warp;
 
@@ -235,6 +240,7 @@ typedef struct pv_pigment {
     int checker;
     double c[2][5];                /* rgbft; solid: c[0] */
     pv_mat m;                      /* pattern space to its owner's space */
+    pv_mat inv;                    /* m's inverse, composed with it (pv_xf) */
     pv_pos pos;
     int pattern;                   /* a pattern pigment (pigment.c): pat, map or c[] */
     pov_pattern pat;               /* pat.noise_generator 0: the scene's */
@@ -266,7 +272,7 @@ typedef struct pv_normal {
     double facets_size, facets_coords, facets_metric;
     const struct pv_slope_map *slope;   /* NULL: none */
     const struct pv_normal_map *map;    /* normal_map; NULL: none */
-    pv_mat map_m;                  /* pig.m when the normal_map was read */
+    pv_mat map_m, map_inv;         /* pig.m and pig.inv when the normal_map was read */
     const void *bump;              /* bump_map's image (image.c); NULL: none */
 } pv_normal;
 
@@ -556,6 +562,10 @@ void pv_xform_normal(pv_mat inv, const double n[3], double o[3]);
 int pv_invert(pv_mat r, pv_mat m);
 int pv_is_transform_kw(int kw);
 void pv_transform_op(pv_parser *P, int kw, pv_mat m);
+void pv_transform_pair(pv_parser *P, int kw, pv_mat m, pv_mat inv);   /* m and its inverse */
+void pv_compose_pair(pv_mat m, pv_mat inv, pv_mat t, pv_mat tinv);    /* t after (m, inv) */
+int pv_xf_of(const pv_xf *texw, const pv_pigment *pg, pv_xf *out);    /* texw after pg's (m, inv); 0: singular */
+int pv_xf_invert(pv_xf *out, pv_mat m);                               /* (m, m inverted once); 0: singular */
 void pv_rotation(pv_mat m, const double deg[3]);   /* rotate <deg>, as POV-Ray composes it */
 int pv_is_colour_kw(int kw);
 int pv_starts_colour(pv_parser *P, const pv_tok *t);
@@ -564,14 +574,14 @@ rt_color pv_rgb(const double c[5]);
 
 /* texture.c: pigments, finishes, textures, interiors, materials */
 void pv_pigment_default(pv_pigment *pg);
-void pv_pigment_transform(pv_pigment *pg, pv_mat t);
+void pv_pigment_transform(pv_pigment *pg, pv_mat t, pv_mat tinv);
 void pv_parse_pigment(pv_parser *P, pv_pigment *pg);
 void pv_finish_default(pv_finish *F);
 void pv_parse_finish(pv_parser *P, pv_finish *F);
 pv_texture *pv_texture_new(pv_parser *P);
 void pv_parse_texture(pv_parser *P, pv_texture *T);
 void pv_texture_own_layers(pv_parser *P, pv_texture *T);
-void pv_texture_transform(pv_parser *P, pv_texture *T, pv_mat t);
+void pv_texture_transform(pv_parser *P, pv_texture *T, pv_mat t, pv_mat tinv);
 pv_texture *pv_texture_layer(pv_parser *P, pv_texture *below);
 pv_interior *pv_interior_new(pv_parser *P);
 void pv_parse_interior(pv_parser *P, pv_interior *I);
@@ -583,24 +593,24 @@ void pv_pattern_args(pv_parser *P, pov_pattern *pat);  /* gradient's vector, the
 int pv_pattern_kind_of(int kw);    /* a pattern keyword's pov_pattern_kind; -1 if none */
 /* normal.c */
 void pv_normal_default(pv_normal *N);
-void pv_normal_transform(pv_normal *N, pv_mat t);
+void pv_normal_transform(pv_normal *N, pv_mat t, pv_mat tinv);
 void pv_parse_normal(pv_parser *P, pv_normal *N);     /* P->tok is 'normal' */
 /* rt.h's normal program for N in pattern space texw * N's transform; 0 if N is none */
-int pv_normal_program(pv_parser *P, const pv_normal *N, pv_mat texw, rt_normal *out);
+int pv_normal_program(pv_parser *P, const pv_normal *N, const pv_xf *texw, rt_normal *out);
 int pv_pigment_item(pv_parser *P, pv_pigment *pg);
 void pv_parse_color_map(pv_parser *P, pov_color_map *map);
 int pv_global_pattern_setting(pv_parser *P);
-int pv_pigment_program(pv_parser *P, const pv_pigment *pg, pv_mat texw, rt_pigment *out);
+int pv_pigment_program(pv_parser *P, const pv_pigment *pg, const pv_xf *texw, rt_pigment *out);
 /* warp.c: warp { ... } after the transforms given so far (P->tok is 'warp'); the warps of *pg
    into *out, with first, the world to the last warp's frame (inv, world to pattern space, if
    there are none); a point in that frame through them */
 void pv_parse_warp(pv_parser *P, pv_pigment *pg, const pv_pos *pos);
-void pv_warps_build(pv_parser *P, const pv_pigment *pg, pv_mat inv, double first[3][4], pv_warps *out);
+void pv_warps_build(const pv_pigment *pg, pv_mat inv, double first[3][4], pv_warps *out);
 pov_vec3 pv_warps_apply(const pv_warps *w, const pov_pattern_tables *t, pov_vec3 u);
-void pv_rt_pigment(pv_parser *P, const pv_pigment *pg, pv_mat texw, rt_pigment *out);
+void pv_rt_pigment(pv_parser *P, const pv_pigment *pg, const pv_xf *texw, rt_pigment *out);
 /* pigment_pattern's pigment (pat->fn, as read) built as rt.h's, its value function set */
 void pv_pattern_resolve(pv_parser *P, pov_pattern *pat);
-void pv_texture_map_material(pv_parser *P, const pv_texture *T, pv_mat texw, const int *ids, rt_material *m);
+void pv_texture_map_material(pv_parser *P, const pv_texture *T, const pv_xf *texw, const int *ids, rt_material *m);
 void pv_pigment_body(pv_parser *P, pv_pigment *pg, int closer);
 void pv_patterns_keep(pv_parser *P, pov_scene *out);
 /* The noise tables the scene's patterns share (kept with the scene). */
@@ -628,10 +638,10 @@ void pv_sky_build(pv_parser *P);
 void pv_parse_image_map(pv_parser *P, pv_pigment *pg);
 /* image.c: the file of an image_map or height_field (png "file" or "file.png", gamma, premultiplied) */
 char *pv_image_file(pv_parser *P, const char *noun, const char *block, pv_pos *fpos, double *gamma);
-int pv_image_program_of(pv_parser *P, const pv_pigment *pg, pv_mat texw, rt_pigment *out);
+int pv_image_program_of(pv_parser *P, const pv_pigment *pg, const pv_xf *texw, rt_pigment *out);
 /* material_map { ... } in a texture (T->pat.image and T->tmap); P->tok is material_map */
 void pv_parse_material_map(pv_parser *P, pv_texture *T);
-void pv_material_map_material(pv_parser *P, const pv_texture *T, pv_mat texw, const int *ids, rt_material *m);
+void pv_material_map_material(pv_parser *P, const pv_texture *T, const pv_xf *texw, const int *ids, rt_material *m);
 void pv_build_fogs(pv_parser *P, rt_scene *s);
 int pv_object_mod(pv_parser *P, pv_node *n);
 void pv_prims_add(pv_parser *P, const pv_pos *pos, size_t *acc, size_t n);
@@ -719,7 +729,8 @@ float *pv_image_heights(pv_parser *P, const pv_pos *pos, const char *name, doubl
 /* build.c: the object tree to an rt_scene */
 typedef struct pv_emitter pv_emitter;
 void pv_build(pv_parser *P, pov_scene *out);
-int pv_material_id(pv_emitter *E, const pv_texture *tex, pv_mat texw, const pv_interior *in);
+int pv_material_id(pv_emitter *E, const pv_texture *tex, const pv_xf *texw, const pv_interior *in);
+const pv_xf *pv_texture_space(pv_parser *P, pv_mat w, pv_xf *keep, const pv_pos *pos);
 rt_scene *pv_emitter_scene(pv_emitter *E);
 /* trace(): the first hit of the ray o + t d (1e-4 < t < 1e7 along the unit d) with the object, as the scene would
    hold it; 1 and the point and the unit normal, else 0. Each object is built once. */
@@ -734,7 +745,7 @@ pv_node *pv_parse_csg(pv_parser *P, const pv_pos *pos, int kw);
 void pv_extent_call(pv_parser *P, pv_val *r);
 const char *pv_node_shape_name(const pv_node *n);   /* shapes.c: "box", "text", ... */
 void pv_parse_clip(pv_parser *P, pv_node *n, int kw);
-void pv_emit_csg(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, pv_mat texw,
+void pv_emit_csg(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, const pv_xf *texw,
                  const pv_interior *in, unsigned flags);
 
 #endif

@@ -144,14 +144,16 @@ void pv_sky_build(pv_parser *P)
         rt_pigment *p = &R->layer[i];
         int k;
         pv_mat m;
+        pv_xf x;
         memcpy(m, S->m, sizeof m);
+        if (!pv_xf_invert(&x, m)) pv_fail(P, &S->pos, "the sky_sphere's transform is singular");
         p->scale = rt_vec(1, 1, 1);
         for (k = 0; k < 2; k++) {
             p->color[k].r = (float)pg->c[k][0]; p->color[k].g = (float)pg->c[k][1];
             p->color[k].b = (float)pg->c[k][2]; p->color[k].f = (float)pg->c[k][3];
             p->color[k].t = (float)pg->c[k][4];
         }
-        if (pv_pigment_program(P, pg, m, p)) continue;   /* a pattern: pigment.c */
+        if (pv_pigment_program(P, pg, &x, p)) continue;   /* a pattern: pigment.c */
         if (pg->checker) {
             pv_mat w;
             memcpy(w, pg->m, sizeof w);

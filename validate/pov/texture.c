@@ -9,9 +9,10 @@ void pv_pigment_default(pv_pigment *pg)
 {
     memset(pg, 0, sizeof *pg);
     pv_identity(pg->m);
+    pv_identity(pg->inv);
 }
 
-void pv_pigment_transform(pv_pigment *pg, pv_mat t) { pv_compose(pg->m, t, pg->m); }
+void pv_pigment_transform(pv_pigment *pg, pv_mat t, pv_mat tinv) { pv_compose_pair(pg->m, pg->inv, t, tinv); }
 
 /* pigment { ... }, modifying *pg; P->tok is 'pigment' */
 void pv_parse_pigment(pv_parser *P, pv_pigment *pg)
@@ -51,9 +52,9 @@ void pv_pigment_body(pv_parser *P, pv_pigment *pg, int closer)
             continue;
         }
         if (P->tok.type == TK_KW && pv_is_transform_kw(P->tok.kw)) {
-            pv_mat t;
-            pv_transform_op(P, P->tok.kw, t);
-            pv_pigment_transform(pg, t);
+            pv_mat t, tinv;
+            pv_transform_pair(P, P->tok.kw, t, tinv);
+            pv_pigment_transform(pg, t, tinv);
             continue;
         }
         if (P->tok.type == TK_KW && (P->tok.kw == K_quick_color || P->tok.kw == K_quick_colour)) {
@@ -254,13 +255,13 @@ pv_texture *pv_texture_layer(pv_parser *P, pv_texture *below)
 }
 
 /* A transform of a texture: all its layers */
-void pv_texture_transform(pv_parser *P, pv_texture *T, pv_mat t)
+void pv_texture_transform(pv_parser *P, pv_texture *T, pv_mat t, pv_mat tinv)
 {
     pv_texture_own_layers(P, T);
     for (; T; T = T->below) {
-        pv_pigment_transform(&T->pig, t);
-        pv_normal_transform(&T->nrm, t);
-        pv_pigment_transform(&T->pat, t);    /* a pattern texture's pattern and its textures */
+        pv_pigment_transform(&T->pig, t, tinv);
+        pv_normal_transform(&T->nrm, t, tinv);
+        pv_pigment_transform(&T->pat, t, tinv);    /* a pattern texture's pattern and its textures */
     }
 }
 
@@ -362,9 +363,9 @@ static void pv_texture_body(pv_parser *P, pv_texture *T, int closer)
             if (P->tok.kw == K_finish) { pv_parse_finish(P, &T->fin); continue; }
             if (P->tok.kw == K_normal) { pv_parse_normal(P, &T->nrm); continue; }
             if (pv_is_transform_kw(P->tok.kw)) {
-                pv_mat t;
-                pv_transform_op(P, P->tok.kw, t);
-                pv_texture_transform(P, T, t);
+                pv_mat t, tinv;
+                pv_transform_pair(P, P->tok.kw, t, tinv);
+                pv_texture_transform(P, T, t, tinv);
                 continue;
             }
             if (P->tok.kw == K_texture_map) { pv_parse_texture_map(P, T); continue; }
@@ -464,9 +465,9 @@ void pv_parse_material(pv_parser *P, pv_material *M)
                 continue;
             }
             if (pv_is_transform_kw(P->tok.kw)) {
-                pv_mat t;
-                pv_transform_op(P, P->tok.kw, t);
-                if (M->tex) pv_texture_transform(P, M->tex, t);
+                pv_mat t, tinv;
+                pv_transform_pair(P, P->tok.kw, t, tinv);
+                if (M->tex) pv_texture_transform(P, M->tex, t, tinv);
                 continue;
             }
         }

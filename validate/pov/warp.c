@@ -158,10 +158,10 @@ pov_vec3 pv_warps_apply(const pv_warps *w, const pov_pattern_tables *t, pov_vec3
     return u;
 }
 
-void pv_warps_build(pv_parser *P, const pv_pigment *pg, pv_mat inv, double first[3][4], pv_warps *out)
+void pv_warps_build(const pv_pigment *pg, pv_mat inv, double first[3][4], pv_warps *out)
 {
     int k, n = pg->nwarps;
-    pv_mat a, b, binv;
+    pv_mat a, b;
     memset(out, 0, sizeof *out);
     memcpy(first, inv, sizeof(pv_mat));
     out->n = n;
@@ -171,13 +171,11 @@ void pv_warps_build(pv_parser *P, const pv_pigment *pg, pv_mat inv, double first
     memcpy(first, a, sizeof a);
     for (k = n - 1; k >= 0; k--) {
         memcpy(&out->def[k], &pg->warps[k].def, sizeof out->def[k]);
-        memcpy(b, pg->warps[k].before, sizeof b);
-        if (!pv_invert(binv, b)) pv_fail(P, &pg->pos, "the pattern's transform is singular");
         if (k > 0) {
             memcpy(b, pg->warps[k - 1].before, sizeof b);
-            pv_compose(a, b, binv);
+            pv_compose(a, b, (double (*)[4])pg->warps[k].before_inv);
         } else {
-            memcpy(a, binv, sizeof a);
+            memcpy(a, pg->warps[k].before_inv, sizeof a);
         }
         memcpy(out->step[k], a, sizeof a);
     }
@@ -323,6 +321,7 @@ void pv_parse_warp(pv_parser *P, pv_pigment *pg, const pv_pos *pos)
     w = &pg->warps[pg->nwarps];
     memset(w, 0, sizeof *w);
     memcpy(w->before, pg->m, sizeof w->before);
+    memcpy(w->before_inv, pg->inv, sizeof w->before_inv);
     W = &w->def;
     W->turb = pov_turbulence_default();
     pv_expect(P, '{');
