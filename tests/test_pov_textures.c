@@ -26,6 +26,7 @@
      and the object's transforms: the pattern is evaluated at the point the inverse composed
      step by step takes it to, as POV-Ray does, not at the image under the composed matrix
      inverted once, whose last bits the fractal's iteration shows in about 0.6 % of the pixels;
+     with a warp between its transforms, those each side of it composed apart, from the identity;
    at least 99.9 % of the pixels within one half-float step.
 
    build/rt must exist (make builds it first); RT_BIN names another. */
@@ -309,6 +310,17 @@ static const struct {
      "    translate -<-0.7499736286, 0.0086354636> scale 3000000 rotate z * -45 translate <0.3, -0.2, 0> }\n"
      "  finish { ambient 1 diffuse 0 }\n"
      "  transform Tilt translate <0.05, 0.02, 0.5> }\n",
+     NULL, 0, 160, 120, 0},
+    {"mandel zoomed 3e6 times with a warp between its scales: the transforms each side of it kept apart",
+     "#version 3.7;\n"
+     "global_settings { assumed_gamma 1.0 }\n"
+     "camera { location <0.1, 0.05, -4> look_at <0.1, 0.05, 0> right x * 4 / 3 }\n"
+     "box { <-2, -1.5, 0>, <2, 1.5, 0.1>\n"
+     "  pigment { mandel 10000 color_map { [0 rgb 0] [0.3 rgb x] [0.6 rgb x + y] [1 rgb 1] } exterior 1, 0.02\n"
+     "    translate -<-0.7499736286, 0.0086354636> scale 3000 warp { repeat x * 1e9 } scale 1000 rotate z * -45\n"
+     "    translate <0.3, -0.2, 0> }\n"
+     "  finish { ambient 1 diffuse 0 }\n"
+     "  scale <1.1, 0.9, 1> rotate z * 7 translate <0.05, 0.02, 0.5> }\n",
      NULL, 0, 160, 120, 0},
 };
 

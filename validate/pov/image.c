@@ -612,7 +612,7 @@ int pv_image_program_of(pv_parser *P, const pv_pigment *pg, const pv_xf *texw, r
     *I = *(const pv_image *)pg->image;     /* the pixels are shared */
     I->turbulent = pg->pat.turbulent;
     I->turb = pg->pat.turb;
-    pv_warps_build(pg, x.inv, I->inv, &I->warps);
+    pv_warps_build(pg, texw, I->inv, &I->warps);
     I->tables = pv_pattern_tables(P);
     if (I->indexed) {
         for (k = 0; k < I->npal; k++)
@@ -853,7 +853,7 @@ void pv_material_map_material(pv_parser *P, const pv_texture *T, const pv_xf *te
     M->img = *(const pv_image *)pg->image;     /* the pixels are shared */
     M->img.turbulent = pg->pat.turbulent;
     M->img.turb = pg->pat.turb;
-    pv_warps_build(pg, x.inv, M->img.inv, &M->img.warps);
+    pv_warps_build(pg, texw, M->img.inv, &M->img.warps);
     M->img.tables = pv_pattern_tables(P);
     M->count = T->tmap->count;
     M->by_red = M->img.red_index;

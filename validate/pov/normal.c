@@ -563,8 +563,8 @@ static void pv_pattern_copy(pov_pattern *d, const pov_pattern *s)
     d->function = s->function; d->fn = s->fn;
 }
 
-/* x: N's pattern space in the world's */
-static const pv_nprog *pv_nprog_build(pv_parser *P, const pv_normal *N, const pv_xf *x, int depth)
+/* x: N's pattern space in the world's, texw N's owner's (NULL: the world) */
+static const pv_nprog *pv_nprog_build(pv_parser *P, const pv_normal *N, const pv_xf *x, const pv_xf *texw, int depth)
 {
     struct pv_normals *S = pv_normals_get(P);
     pv_nprog *q;
@@ -583,7 +583,7 @@ static const pv_nprog *pv_nprog_build(pv_parser *P, const pv_normal *N, const pv
     memcpy(q->inv, x->inv, sizeof x->inv);
     for (i = 0; i < 3; i++)
         for (j = 0; j < 3; j++) q->fwd[i][j] = x->m[i][j];
-    pv_warps_build(&N->pig, (double (*)[4])x->inv, q->winv, &q->warps);
+    pv_warps_build(&N->pig, texw, q->winv, &q->warps);
     q->amount = N->amount;
     q->accuracy = N->accuracy;
     q->fsize = N->facets_size;
@@ -607,7 +607,7 @@ static const pv_nprog *pv_nprog_build(pv_parser *P, const pv_normal *N, const pv
             q->mpos[i] = N->map->pos[i];
             if (!pv_xf_of(&after, &N->map->n[i].pig, &sw))
                 pv_fail(P, &N->map->n[i].pig.pos, "the normal's transform is singular");
-            q->sub[i] = pv_nprog_build(P, &N->map->n[i], &sw, depth + 1);
+            q->sub[i] = pv_nprog_build(P, &N->map->n[i], &sw, &after, depth + 1);
         }
     }
     return pv_nprog_share(P, S, q);
@@ -620,6 +620,6 @@ int pv_normal_program(pv_parser *P, const pv_normal *N, const pv_xf *texw, rt_no
     if (N->amount == 0 && !N->facets && !N->map) return 0;
     if (!pv_xf_of(texw, &N->pig, &x)) pv_fail(P, &N->pig.pos, "the normal's transform is singular");
     out->program = pv_normal_prog;
-    out->user = (void *)pv_nprog_build(P, N, &x, 0);
+    out->user = (void *)pv_nprog_build(P, N, &x, texw, 0);
     return 1;
 }

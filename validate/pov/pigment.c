@@ -789,6 +789,7 @@ int pv_pigment_program(pv_parser *P, const pv_pigment *pg, const pv_xf *texw, rt
         for (k = 0; k < pm->count; k++) {
             pv_pigment e = pm->pig[k];
             pv_compose_pair(e.m, e.inv, x.m, x.inv);   /* its own transforms, then all of its owner's */
+            pv_compose(e.tail_inv, e.tail_inv, x.inv);
             pv_rt_pigment(P, &e, NULL, &sub[k]);
             subpos[k] = pm->pos[k];
             if (sub[k].program ? !sub[k].opaque
@@ -813,7 +814,7 @@ int pv_pigment_program(pv_parser *P, const pv_pigment *pg, const pv_xf *texw, rt
     if (pv_is_list_pattern(q->pat.kind)) pv_list_map(pg, &q->map);
     else if (pg->map) q->map = *pg->map;
     else pov_color_map_default(q->pat.kind, &q->map);
-    pv_warps_build(pg, x.inv, q->inv, &q->warps);
+    pv_warps_build(pg, texw, q->inv, &q->warps);
     q->tables = S->tables;
     h = pv_hash((const char *)q, sizeof *q);
     for (i = h & (S->ntab - 1); S->tab[i]; i = (i + 1) & (S->ntab - 1))
@@ -893,7 +894,7 @@ void pv_texture_map_material(pv_parser *P, const pv_texture *T, const pv_xf *tex
         q->pat.noise_generator = pv_scene_noise_generator(P);
     if (P->number_of_waves) q->pat.number_of_waves = P->number_of_waves;
     pov_pattern_normalize(&q->pat);
-    pv_warps_build(pg, x.inv, q->inv, &q->warps);
+    pv_warps_build(pg, texw, q->inv, &q->warps);
     memcpy(q->fwd, x.m, sizeof q->fwd);
     q->tables = S->tables;
     q->blend = pg->average ? 4 : 3;

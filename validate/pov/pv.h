@@ -231,8 +231,8 @@ typedef struct pv_warp_def {
                                                       default <0,0,1>, 0, 1 */
 } pv_warp_def;
 typedef struct pv_warp {
-    pv_mat before;                 /* the pattern's m when the warp was read: the transforms it follows */
-    pv_mat before_inv;             /* the pattern's inv then */
+    pv_mat seg_inv;                /* the inverse of the transforms between the warp before it (or the
+                                      start) and it, composed from the identity, as POV-Ray keeps them */
     pv_warp_def def;
 } pv_warp;
 
@@ -241,6 +241,8 @@ typedef struct pv_pigment {
     double c[2][5];                /* rgbft; solid: c[0] */
     pv_mat m;                      /* pattern space to its owner's space */
     pv_mat inv;                    /* m's inverse, composed with it (pv_xf) */
+    pv_mat tail_inv;               /* the inverse of the transforms after the last warp (all of them
+                                      if there is none: inv), composed from the identity */
     pv_pos pos;
     int pattern;                   /* a pattern pigment (pigment.c): pat, map or c[] */
     pov_pattern pat;               /* pat.noise_generator 0: the scene's */
@@ -602,10 +604,10 @@ void pv_parse_color_map(pv_parser *P, pov_color_map *map);
 int pv_global_pattern_setting(pv_parser *P);
 int pv_pigment_program(pv_parser *P, const pv_pigment *pg, const pv_xf *texw, rt_pigment *out);
 /* warp.c: warp { ... } after the transforms given so far (P->tok is 'warp'); the warps of *pg
-   into *out, with first, the world to the last warp's frame (inv, world to pattern space, if
-   there are none); a point in that frame through them */
+   (in texw's space, NULL: the world) into *out, with first, the world to the last warp's frame
+   (to pattern space if there are none); a point in that frame through them */
 void pv_parse_warp(pv_parser *P, pv_pigment *pg, const pv_pos *pos);
-void pv_warps_build(const pv_pigment *pg, pv_mat inv, double first[3][4], pv_warps *out);
+void pv_warps_build(const pv_pigment *pg, const pv_xf *texw, double first[3][4], pv_warps *out);
 pov_vec3 pv_warps_apply(const pv_warps *w, const pov_pattern_tables *t, pov_vec3 u);
 void pv_rt_pigment(pv_parser *P, const pv_pigment *pg, const pv_xf *texw, rt_pigment *out);
 /* pigment_pattern's pigment (pat->fn, as read) built as rt.h's, its value function set */

@@ -10,9 +10,14 @@ void pv_pigment_default(pv_pigment *pg)
     memset(pg, 0, sizeof *pg);
     pv_identity(pg->m);
     pv_identity(pg->inv);
+    pv_identity(pg->tail_inv);
 }
 
-void pv_pigment_transform(pv_pigment *pg, pv_mat t, pv_mat tinv) { pv_compose_pair(pg->m, pg->inv, t, tinv); }
+void pv_pigment_transform(pv_pigment *pg, pv_mat t, pv_mat tinv)
+{
+    pv_compose_pair(pg->m, pg->inv, t, tinv);
+    pv_compose(pg->tail_inv, pg->tail_inv, tinv);
+}
 
 /* pigment { ... }, modifying *pg; P->tok is 'pigment' */
 void pv_parse_pigment(pv_parser *P, pv_pigment *pg)

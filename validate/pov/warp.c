@@ -158,26 +158,17 @@ pov_vec3 pv_warps_apply(const pv_warps *w, const pov_pattern_tables *t, pov_vec3
     return u;
 }
 
-void pv_warps_build(const pv_pigment *pg, pv_mat inv, double first[3][4], pv_warps *out)
+void pv_warps_build(const pv_pigment *pg, const pv_xf *texw, double first[3][4], pv_warps *out)
 {
-    int k, n = pg->nwarps;
-    pv_mat a, b;
+    int k;
     memset(out, 0, sizeof *out);
-    memcpy(first, inv, sizeof(pv_mat));
-    out->n = n;
-    if (!n) return;
-    memcpy(b, pg->warps[n - 1].before, sizeof b);
-    pv_compose(a, b, inv);                 /* to the frame of the last warp */
-    memcpy(first, a, sizeof a);
-    for (k = n - 1; k >= 0; k--) {
+    /* the transforms after the last warp and the owner's are one step, as in POV-Ray */
+    memcpy(first, pg->tail_inv, sizeof(pv_mat));
+    if (texw) pv_compose(first, first, (double (*)[4])texw->inv);
+    out->n = pg->nwarps;
+    for (k = 0; k < pg->nwarps; k++) {
         memcpy(&out->def[k], &pg->warps[k].def, sizeof out->def[k]);
-        if (k > 0) {
-            memcpy(b, pg->warps[k - 1].before, sizeof b);
-            pv_compose(a, b, (double (*)[4])pg->warps[k].before_inv);
-        } else {
-            memcpy(a, pg->warps[k].before_inv, sizeof a);
-        }
-        memcpy(out->step[k], a, sizeof a);
+        memcpy(out->step[k], pg->warps[k].seg_inv, sizeof out->step[k]);
     }
 }
 
@@ -320,8 +311,8 @@ void pv_parse_warp(pv_parser *P, pv_pigment *pg, const pv_pos *pos)
     if (pg->nwarps >= PV_WARPS_MAX) pv_fail(P, pos, "more than %d warps in one pattern", PV_WARPS_MAX);
     w = &pg->warps[pg->nwarps];
     memset(w, 0, sizeof *w);
-    memcpy(w->before, pg->m, sizeof w->before);
-    memcpy(w->before_inv, pg->inv, sizeof w->before_inv);
+    memcpy(w->seg_inv, pg->tail_inv, sizeof w->seg_inv);
+    pv_identity(pg->tail_inv);
     W = &w->def;
     W->turb = pov_turbulence_default();
     pv_expect(P, '{');
