@@ -16,7 +16,7 @@
 typedef struct pv_sky {
     pv_pigment *pig;               /* bottom layer first */
     size_t n, cap;
-    pv_mat m;                      /* sky space to world */
+    pv_xf x;                       /* sky space to world and back */
     double emission[3];
     pv_pos pos;
 } pv_sky;
@@ -41,7 +41,8 @@ void *pv_parse_sky_sphere(pv_parser *P)
     pv_sky *S = (pv_sky *)pv_zalloc(P, sizeof *S);
     int first = 1;
     S->pos = P->tok.pos;
-    pv_identity(S->m);
+    pv_identity(S->x.m);
+    pv_identity(S->x.inv);
     S->emission[0] = S->emission[1] = S->emission[2] = 1;
     pv_expect(P, '{');
     pv_enter(P);
@@ -54,7 +55,7 @@ void *pv_parse_sky_sphere(pv_parser *P)
                 const pv_sky *from = (const pv_sky *)e->ptr;
                 size_t i;
                 for (i = 0; i < from->n; i++) pv_sky_add(P, S, &from->pig[i]);
-                memcpy(S->m, from->m, sizeof S->m);
+                S->x = from->x;
                 memcpy(S->emission, from->emission, sizeof S->emission);
                 first = 0;
                 continue;
@@ -75,9 +76,9 @@ void *pv_parse_sky_sphere(pv_parser *P)
             continue;
         }
         if (P->tok.type == TK_KW && pv_is_transform_kw(P->tok.kw)) {
-            pv_mat t;
-            pv_transform_op(P, P->tok.kw, t);
-            pv_compose(S->m, t, S->m);
+            pv_mat t, tinv;
+            pv_transform_pair(P, P->tok.kw, t, tinv);
+            pv_compose_pair(S->x.m, S->x.inv, t, tinv);
             continue;
         }
         pv_expected(P, "a pigment, emission, a transform or '}' in the sky_sphere");
@@ -143,21 +144,17 @@ void pv_sky_build(pv_parser *P)
         const pv_pigment *pg = &S->pig[i];
         rt_pigment *p = &R->layer[i];
         int k;
-        pv_mat m;
-        pv_xf x;
-        memcpy(m, S->m, sizeof m);
-        if (!pv_xf_invert(&x, m)) pv_fail(P, &S->pos, "the sky_sphere's transform is singular");
         p->scale = rt_vec(1, 1, 1);
         for (k = 0; k < 2; k++) {
             p->color[k].r = (float)pg->c[k][0]; p->color[k].g = (float)pg->c[k][1];
             p->color[k].b = (float)pg->c[k][2]; p->color[k].f = (float)pg->c[k][3];
             p->color[k].t = (float)pg->c[k][4];
         }
-        if (pv_pigment_program(P, pg, &x, p)) continue;   /* a pattern: pigment.c */
+        if (pv_pigment_program(P, pg, &S->x, p)) continue;   /* a pattern: pigment.c */
         if (pg->checker) {
             pv_mat w;
             memcpy(w, pg->m, sizeof w);
-            pv_compose(w, m, w);
+            pv_compose(w, (double (*)[4])S->x.m, w);
             p->type = RT_PIGMENT_CHECKER;
             p->scale = rt_vec(w[0][0], w[1][1], w[2][2]);
             p->translate = rt_vec(w[0][3], w[1][3], w[2][3]);
