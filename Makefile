@@ -120,6 +120,9 @@ cc_asan       = $(GCC)
 # -g1 (line tables only): the sanitizers' reports keep their file:line, and rt.h compiles in
 # two thirds of -g's time; the code is the same
 cflags_asan   = -std=c99 $(WARN) -fsanitize=address,undefined -fno-sanitize-recover=all -g1 -O1
+# the sanitizers look at every code path the tests take, not at how many rays take it: the
+# sanitized runs take the quick sizes of make check (a tenth of the random rays and points)
+env_asan      = RT_TEST_QUICK=1
 cc_gcc-avx2      = $(GCC)
 cflags_gcc-avx2  = -std=c99 $(WARN) -O2 -mavx2 -mfma
 cc_gcc-nosimd    = $(GCC)
@@ -129,7 +132,13 @@ cflags_gcc-nosimd = -std=c99 $(WARN) -O2 -DRT_NO_SIMD
 # tests/rt_run.h's COMPARE_HERE) test one program, the same whatever they were compiled with:
 # they are built and run in the gcc configuration only, the others in every configuration.
 CLI_TESTS := $(patsubst tests/test_%.c,%,$(shell grep -l -E 'COMPARE_HERE|pov_compare_begin' tests/test_*.c))
-tests_of   = $(if $(filter gcc,$(1)),$(TESTS),$(filter-out $(CLI_TESTS),$(TESTS)))
+# The configurations that vary rt.h and its companion headers alone (C++, the SIMD paths) do
+# not run the tests that link the scene reader, a C99 program whose code has no SIMD paths:
+# the reader is compiled and tested in gcc, gcc-float, clang and asan.
+CORE_CONFIGS  := g++ gcc-avx2 gcc-nosimd
+READER_TESTS  := $(sort $(foreach t,$(TESTS),$(if $(filter validate/pov/%,$(call t_obj,$(t))),$(t))) \
+                   $(filter-out $(CLI_TESTS),$(patsubst tests/test_%.c,%,$(shell grep -l '^\#include "validate/pov/' tests/test_*.c))))
+tests_of   = $(if $(filter gcc,$(1)),$(TESTS),$(filter-out $(CLI_TESTS) $(if $(filter $(CORE_CONFIGS),$(1)),$(READER_TESTS)),$(TESTS)))
 T_BINS    := $(foreach c,$(CONFIGS),$(addprefix $(BUILD)/tests/$(c)/,$(call tests_of,$(c))))
 T_RESULTS := $(T_BINS:=.rc)
 CO_RESULT := $(BUILD)/compile_out/rc
@@ -196,7 +205,7 @@ $(2)/$(1)/%.d: ;
 # Each run has its own TMPDIR, so that runs in parallel share no scratch files.
 $(3:%=$(2)/$(1)/%.rc): %.rc: %
 	@rm -rf $$*.tmp && mkdir -p $$*.tmp; \
-	TMPDIR=$$(CURDIR)/$$*.tmp RT_POVRAY_CACHE=$$(CURDIR)/$(BUILD)/povray-cache ./$$* > $$*.log 2>&1; echo $$$$? > $$@; \
+	TMPDIR=$$(CURDIR)/$$*.tmp RT_POVRAY_CACHE=$$(CURDIR)/$(BUILD)/povray-cache $(env_$(1)) ./$$* > $$*.log 2>&1; echo $$$$? > $$@; \
 	rc=$$$$(cat $$@); line=$$$$(grep -E ': [0-9]+ checks, [0-9]+ failed' $$*.log | tail -n 1); \
 	if [ "$$$$rc" = 0 ]; then echo "  PASS    $(1)/$$(notdir $$*)  $$$${line#*: }"; \
 	else echo "  FAIL    $(1)/$$(notdir $$*)  $$$${line:+$$$${line#*: }, }exit status $$$$rc, see $$*.log"; fi
@@ -241,10 +250,18 @@ test-results: $(VAL_RESULTS) $(CO_RESULT) $(T_RESULTS)
 # until it kills build/rt) leaves no core idle.
 TEST_JOBS = $(if $(filter -j% --jobserver%,$(MAKEFLAGS)),,-j$$(($(shell nproc 2>/dev/null || echo 2) + 1)))
 
+# Two stages: first the tools that the long jobs need, so that those jobs start at once in
+# the second (make starts a target whose prerequisites are still being built only after it
+# has gone through all the others, which would leave validate-small for the end). The second
+# stage does not check the packages again (DEPS_CHECKED).
+TEST_TOOLS := validate-deps $(VAL_TOOLS) $(BUILD)/metrics_ref/python
+
 test: deps
 	@rm -f $(T_RESULTS) $(CO_RESULT) $(CO_CASE_RESULTS) $(VAL_RESULTS)
-	@$(MAKE) -k $(TEST_JOBS) test-results || true
-	@sh tests/summary.sh --compile-out $(CO_RESULT) --only-gcc "$(CLI_TESTS)" $(BUILD)/tests "$(CONFIGS)" "$(TESTS)" \
+	@$(MAKE) -k $(TEST_JOBS) $(TEST_TOOLS) || true
+	@$(MAKE) -k $(TEST_JOBS) DEPS_CHECKED=1 test-results || true
+	@sh tests/summary.sh --compile-out $(CO_RESULT) --only-gcc "$(CLI_TESTS)" --skip "$(CORE_CONFIGS)" "$(READER_TESTS)" \
+	  $(BUILD)/tests "$(CONFIGS)" "$(TESTS)" \
 	  $(VAL_RESULTS)
 
 # ---- validation against POV-Ray: validate/harness/harness.py renders every scene (scenes/*.pov) in
@@ -336,12 +353,20 @@ $(BUILD)/harness_test/rc: tests/harness_test.py validate/harness/harness.py vali
 
 # POV-Ray, Chromium (the report's screenshot test) and Python 3.11 (tomllib), with the
 # reference packages or the means to put them into a venv
+ifeq ($(DEPS_CHECKED),)
 validate-deps: deps
 	@PYTHON='$(PYTHON)' sh tests/deps.sh validate-deps $(BUILD)/validate-deps.log povray povray-examples chromium python3.11 python3-venv
+else
+validate-deps: ;
+endif
 
 # ---- dependencies
+ifeq ($(DEPS_CHECKED),)
 deps:
 	@CLANG='$(CLANG)' GXX='$(GXX)' sh tests/deps.sh deps $(BUILD)/deps.log povray libpng openexr freetype clang g++
+else
+deps: ;
+endif
 
 # ---- install: headers and a pkg-config file. rt.h needs only -lm; rt_image.h needs libpng
 # and OpenEXR, named by their pkg-config modules rather than by this machine's paths. They

@@ -1,25 +1,29 @@
 #!/bin/sh
 # tests/summary.sh - judges the results of the test runs and prints one table.
 #
-#   sh tests/summary.sh [--name NAME] [--compile-out RC] [--only-gcc "TESTS"] DIR "CONFIGS" "TESTS" [RC...]
+#   sh tests/summary.sh [--name NAME] [--compile-out RC] [--only-gcc "TESTS"] [--skip "CONFIGS" "TESTS"]
+#                       DIR "CONFIGS" "TESTS" [RC...]
 #
 # Each test run left DIR/<config>/<test>.rc (its exit status) and .log (its output, which
 # ends with "<prog>: N checks, M failed"). A run that did not build, exited nonzero or
 # reported a failed check is a failure. --compile-out names the compile-out test's rc file;
 # each further RC is another test's (its log beside it, named after its directory).
-# --only-gcc names the tests that run in the gcc configuration alone (those of build/rt).
+# --only-gcc names the tests that run in the gcc configuration alone (those of build/rt);
+# --skip, the configurations in which TESTS do not run (those of the scene reader, in the
+# configurations that vary rt.h alone).
 # NAME heads the last line (default "make test"). Exit status 1 if anything failed.
 set -u
-name="make test"; co=; only_gcc=
+name="make test"; co=; only_gcc=; skip=
 while [ $# -gt 0 ]; do
     case $1 in
     --name) name=$2; shift 2 ;;
     --compile-out) co=$2; shift 2 ;;
     --only-gcc) only_gcc=$2; shift 2 ;;
+    --skip) for c in $2; do for t in $3; do skip="$skip $c:$t"; done; done; shift 3 ;;
     *) break ;;
     esac
 done
-[ $# -ge 3 ] || { echo "usage: $0 [--name NAME] [--compile-out RC] [--only-gcc TESTS] DIR CONFIGS TESTS [RC...]" >&2; exit 2; }
+[ $# -ge 3 ] || { echo "usage: $0 [--name NAME] [--compile-out RC] [--only-gcc TESTS] [--skip CONFIGS TESTS] DIR CONFIGS TESTS [RC...]" >&2; exit 2; }
 dir=$1; configs=$2; tests=$3; shift 3
 others=$*    # the loop below reuses the positional parameters
 
@@ -31,6 +35,7 @@ for c in $configs; do
         if [ "$c" != gcc ]; then
             case " $only_gcc " in *" $t "*) continue ;; esac
         fi
+        case "$skip " in *" $c:$t "*) continue ;; esac
         n=$((n + 1)); r=$dir/$c/$t
         rc=$(cat "$r.rc" 2>/dev/null || echo none)
         # shellcheck disable=SC2046 # two numbers, or none

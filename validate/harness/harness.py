@@ -8,7 +8,9 @@ For each scene (scenes/*.pov, with its generated includes):
      +A0.0 +AM2 +R4 -J, is its converged reference. Every render is timed (wall clock of the
      whole process, the median of --repeats runs, both programs with the same +WT count).
   2. rt (build/rt, POV-Ray's command line) renders the same ladder the same way, and its own
-     converged image (+A0.0 +AM2 +R5 -J).
+     converged image (+A0.0 +AM2 +R5 -J; with --small, the quick run of make test, its +R4
+     rung: the converged gates then hold rt to POV-Ray's reference at the reference's own
+     settings, and rt's convergence past them is left to the full run).
   3. build/imgcmp compares each image with POV-Ray's reference, and each rt image with
      POV-Ray's image of the same settings (the ladder is deterministic: no jitter), which
      isolates the shading model from sampling.
@@ -52,6 +54,7 @@ LADDER = [
 POV_REF = "r4"
 DEFAULT_AA = "aa03"      # POV-Ray's default antialiasing (+A0.3 +AM1), without jitter
 RT_CONV = ("r5", ["+A0.0", "+AM2", "+R5", "-J"])
+RT_CONV_SMALL = POV_REF
 RUNG_LABEL = {"noaa": "-A", "aa03": "+A0.3 +AM1", "r2": "+AM2 +R2", "r3": "+AM2 +R3",
               "r4": "+AM2 +R4", "r5": "+AM2 +R5"}
 
@@ -210,7 +213,9 @@ def render_scene(args, scene, workroot, outdir):
         rec["generated"] = [args.gen, *gen_args(args), inc]
     w, h, n = args.width, args.height, args.threads
     jobs = [("pov", name, opts) for name, opts in LADDER]
-    jobs += [("rt", name, opts) for name, opts in LADDER] + [("rt", RT_CONV[0], RT_CONV[1])]
+    jobs += [("rt", name, opts) for name, opts in LADDER]
+    if args.conv == RT_CONV[0]:
+        jobs.append(("rt", RT_CONV[0], RT_CONV[1]))
     for who, name, opts in jobs:
         program = args.povray if who == "pov" else args.rt
         out = f"{who}_{name}.exr"
@@ -263,16 +268,16 @@ def render_scene(args, scene, workroot, outdir):
                     rec["compare"][f"pov_{name}~pov_ref"] = imgcmp(args, path(pov_ref), path(f"pov_{name}"))
             for name in [r[0] for r in LADDER] + [RT_CONV[0]]:
                 if have(f"rt_{name}"):
-                    maps = os.path.join(dest, "conv") if name == RT_CONV[0] else None
+                    maps = os.path.join(dest, "conv") if name == args.conv else None
                     rec["compare"][f"rt_{name}~pov_ref"] = imgcmp(args, path(pov_ref), path(f"rt_{name}"), maps)
         for name, _ in LADDER:
             if have(f"rt_{name}") and have(f"pov_{name}"):
                 maps = os.path.join(dest, "same_noaa") if name == "noaa" else None
                 rec["compare"][f"rt_{name}~pov_{name}"] = imgcmp(args, path(f"pov_{name}"), path(f"rt_{name}"), maps)
-        if have(f"rt_{RT_CONV[0]}"):
+        if have(f"rt_{args.conv}"):
             for name, _ in LADDER:
-                if have(f"rt_{name}"):
-                    rec["compare"][f"rt_{name}~rt_conv"] = imgcmp(args, path(f"rt_{RT_CONV[0]}"), path(f"rt_{name}"))
+                if have(f"rt_{name}") and name != args.conv:
+                    rec["compare"][f"rt_{name}~rt_conv"] = imgcmp(args, path(f"rt_{args.conv}"), path(f"rt_{name}"))
     except RuntimeError as e:
         rec["errors"].append(str(e))
     return rec
@@ -304,11 +309,11 @@ def time_to_reach(points, target):
     return None
 
 
-def derive(rec):
+def derive(rec, conv_rung):
     """Summary numbers: floor, mismatch, same-settings extremes, timing readings."""
     c, r = rec["compare"], rec["renders"]
     d = {}
-    conv = c.get(f"rt_{RT_CONV[0]}~pov_ref")
+    conv = c.get(f"rt_{conv_rung}~pov_ref")
     floor = c.get(f"pov_{DEFAULT_AA}~pov_ref")
     if conv:
         d["conv_flip_ldr_mean"] = conv["flip_ldr"]["mean"]
@@ -525,6 +530,7 @@ code{font-size:12px}
 
 
 def write_html(path, meta, results, outdir):
+    conv_rung = meta.get("rt_converged_rung", RT_CONV[0])
     results = sorted(results, key=lambda r: (r["status"] != "FAIL", r["scene"]))
     npass = sum(r["status"] == "PASS" for r in results)
     h = ["<!DOCTYPE html><html><head><meta charset='utf-8'><title>rt validation</title>",
@@ -542,6 +548,8 @@ def write_html(path, meta, results, outdir):
              "exposures from the reference; relMSE = mean((t − r)² / (r² + 0.01)) over pixels and channels; "
              "SSIM on 8-bit luma (Wang: 11×11 Gaussian σ 1.5); LDR metrics on the 8-bit sRGB image of each EXR</td></tr>")
     h.append(f"<tr><td>thresholds</td><td>{escape(meta['thresholds'])} (sha256 {meta['thresholds_sha256'][:16]}…)</td></tr>")
+    h.append(f"<tr><td>rt converged</td><td>{RUNG_LABEL[conv_rung]} -J"
+             f"{' (the quick run: the reference settings)' if conv_rung != RT_CONV[0] else ''}</td></tr>")
     h.append("</table>")
 
     h.append("<h2>Summary</h2><table class='sum'><tr><th>scene</th><th>status</th>"
@@ -585,7 +593,7 @@ def write_html(path, meta, results, outdir):
             h.append(f"<p class='meta'>Thresholds for this scene: {escape(r['gate_reason'])}</p>")
         imgs = {k: os.path.join(dest, f"conv-{k}.png") for k in ("ref", "test", "flip", "diff")}
         if all(os.path.exists(p) for p in imgs.values()):
-            conv = r["compare"][f"rt_{RT_CONV[0]}~pov_ref"]
+            conv = r["compare"][f"rt_{conv_rung}~pov_ref"]
             uri = {k: data_uri(p) for k, p in imgs.items()}
             sid = "i" + hashlib.md5(scene.encode()).hexdigest()[:8]
             w, hh = conv["width"], conv["height"]
@@ -632,7 +640,7 @@ def write_html(path, meta, results, outdir):
                  f"{fmt(ee, '.3f') + ' s' if ee is not None else 'none of its rungs'}.</p>")
         h.append("<table class='small'><tr><th>settings</th><th>POV-Ray s</th><th>rt s</th><th>POV vs ref</th>"
                  "<th>rt vs POV ref</th><th>rt vs rt conv</th><th>rt vs POV same</th><th>same: ½-step</th><th>same: max FLIP</th></tr>")
-        for n in [x[0] for x in LADDER] + [RT_CONV[0]]:
+        for n in [x[0] for x in LADDER] + ([RT_CONV[0]] if conv_rung == RT_CONV[0] else []):
             c = r["compare"]
             pv, rv = r["renders"].get(f"pov_{n}", {}), r["renders"].get(f"rt_{n}", {})
             sm = c.get(f"rt_{n}~pov_{n}")
@@ -644,7 +652,7 @@ def write_html(path, meta, results, outdir):
                      f"<td>{pct(sm['frac_within_step'], '.2f') if sm else '–'}</td>"
                      f"<td>{fmt(sm['flip_ldr']['max']) if sm else '–'}</td></tr>")
         h.append("</table></div></div>")
-        cmds = [r["renders"][k]["command"] for k in (f"pov_{POV_REF}", f"rt_{RT_CONV[0]}") if k in r["renders"]]
+        cmds = [r["renders"][k]["command"] for k in (f"pov_{POV_REF}", f"rt_{conv_rung}") if k in r["renders"]]
         h.append("<p class='meta'>" + "<br>".join(f"<code>{escape(c)}</code>" for c in cmds) + "</p></div>")
     h.append("<p class='meta'>All numbers are in results.json and results.csv beside this page.</p></body></html>")
     with open(path, "w") as f:
@@ -776,6 +784,7 @@ def main():
     args = ap.parse_args()
     if args.small:
         args.size, args.repeats, args.mesh_triangles = "160x120", 1, 50000
+    args.conv = RT_CONV_SMALL if args.small else RT_CONV[0]
     args.width, args.height = map(int, args.size.lower().split("x"))
     args.out = os.path.abspath(args.out)
     default, overrides, digest = load_thresholds(args.thresholds)
@@ -785,7 +794,7 @@ def main():
         meta, results = old["meta"], old["scenes"]
         meta["thresholds_sha256"] = digest
         for rec in results:
-            derive(rec)
+            derive(rec, meta.get("rt_converged_rung", RT_CONV[0]))
             g, reason = gates_for(rec["scene"], default, overrides, meta.get("small", False))
             apply_gates(rec, g, reason)
         return finish(args, meta, results)
@@ -809,7 +818,8 @@ def main():
         "rt": version_of([args.rt, "--version"]), "compiler": version_of([os.environ.get("CC", "cc"), "--version"]),
         "imgcmp": args.imgcmp, "machine": machine_info(args.threads), "width": args.width,
         "height": args.height, "repeats": args.repeats, "small": args.small, "ppd": 67.0206,
-        "ladder": {n: o for n, o in LADDER}, "pov_reference": POV_REF, "rt_converged": RT_CONV[1],
+        "ladder": {n: o for n, o in LADDER}, "pov_reference": POV_REF, "rt_converged_rung": args.conv,
+        "rt_converged": RT_CONV[1] if args.conv == RT_CONV[0] else dict(LADDER)[args.conv],
         "timing": "wall clock of each whole process (parse, build, render, write), median of the runs",
         "relmse_formula": "mean over pixels and channels of (t - r)^2 / (r^2 + 0.01); trimmed: "
                           "without the largest 0.1 % of those values",
@@ -824,7 +834,7 @@ def main():
     try:
         for scene in scenes:
             rec = render_scene(args, scene, workroot, args.out)
-            derive(rec)
+            derive(rec, args.conv)
             g, reason = gates_for(scene, default, overrides, args.small)
             apply_gates(rec, g, reason)
             results.append(rec)
