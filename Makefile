@@ -254,7 +254,7 @@ TEST_JOBS = $(if $(filter -j% --jobserver%,$(MAKEFLAGS)),,-j$$(($(shell nproc 2>
 # the second (make starts a target whose prerequisites are still being built only after it
 # has gone through all the others, which would leave validate-small for the end). The second
 # stage does not check the packages again (DEPS_CHECKED).
-TEST_TOOLS := validate-deps $(VAL_TOOLS) $(BUILD)/metrics_ref/python
+TEST_TOOLS  = validate-deps $(VAL_TOOLS) $(BUILD)/metrics_ref/python
 
 test: deps
 	@rm -f $(T_RESULTS) $(CO_RESULT) $(CO_CASE_RESULTS) $(VAL_RESULTS)
