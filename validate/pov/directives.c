@@ -413,7 +413,7 @@ int pv_rvalue(pv_parser *P, pv_sym *out)
         pv_sym *e = pv_tok_sym(P, &P->tok);
         if (e && !e->type) pv_expected(P, "a value");
         if (e && e->type == S_DEFERRED) pv_unusable(P, &P->tok.pos, e);
-        if (e && e->type != S_NUM && e->type != S_STR && !(e->type == S_FUNCTION && pv_fn_call_follows(P))) {
+        if (e && e->type != S_NUM && e->type != S_STR && !((e->type == S_FUNCTION || e->type == S_SPLINE) && pv_fn_call_follows(P))) {
             pv_value_copy(P, out, e);
             return out->type;
         }
@@ -521,6 +521,9 @@ int pv_rvalue(pv_parser *P, pv_sym *out)
             return out->type;
         case K_function:
             out->type = S_FUNCTION; out->ptr = pv_function_parse(P);
+            return out->type;
+        case K_spline:
+            out->type = S_SPLINE; out->ptr = (void *)pv_spline_parse(P);
             return out->type;
         default: {
             pv_node *n = pv_object(P);

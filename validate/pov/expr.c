@@ -39,7 +39,7 @@ int pv_starts_expr(pv_parser *P, const pv_tok *t)
         return 1;
     case TK_IDENT: {
         pv_sym *e = pv_tok_sym(P, t);
-        return e && (e->type == S_NUM || e->type == S_FUNCTION);
+        return e && (e->type == S_NUM || e->type == S_FUNCTION || e->type == S_SPLINE);
     }
 
     case TK_KW:
@@ -133,6 +133,7 @@ static void pv_factor(pv_parser *P, pv_val *r)
         pv_sym *e = pv_tok_sym(P, &P->tok);
         if (e && e->type == S_NUM) { *r = e->num; break; }
         if (e && e->type == S_FUNCTION) { pv_fn_call_expr(P, (const pv_fn *)e->ptr, r); break; }
+        if (e && e->type == S_SPLINE) { pv_spline_call(P, (const pv_spline *)e->ptr, r); break; }
         if (e && e->type == S_DEFERRED) pv_unusable(P, &pos, e);
         pv_expected(P, "a numeric expression");
     }

@@ -18,7 +18,8 @@
 #include <string.h>
 
 enum {
-    FN_CODE, FN_PIGMENT, FN_PATTERN, FN_INTERNAL
+    FN_CODE, FN_PIGMENT, FN_PATTERN, FN_INTERNAL,
+    FN_SPLINE                      /* function { spline { } }: a vector function of one float */
 };
 
 enum {
@@ -47,6 +48,7 @@ struct pv_fn {
     int internal;                  /* FN_INTERNAL: its number */
     pov_noise *noise;              /* the noise functions' tables */
     int generator;                 /* f_noise3d's generator */
+    const pv_spline *spline;       /* FN_SPLINE */
 };
 
 int pv_fn_nparams(const pv_fn *f) { return f->nparams; }
@@ -92,6 +94,7 @@ static void pv_fn_run(const pv_fn *f, const double *args, double out[5])
         return;
     }
     if (f->kind == FN_INTERNAL) { out[0] = pv_internal(f, args); return; }
+    if (f->kind == FN_SPLINE) { pv_spline_eval(f->spline, 0, args[0], out); return; }
     for (i = 0; i < f->ncode; i++) {
         const pv_ins *c = &f->code[i];
         double a, b;
@@ -296,6 +299,7 @@ static void pv_fc_call(pv_fc *C, const pv_fn *g, const pv_pos *pos)
         pv_fail(P, pos, "this function takes %d argument%s, not %d", g->nparams, g->nparams == 1 ? "" : "s", n);
     m = pv_fc_member(P);
     if (m >= 0 && g->ncomps == 1) pv_fail(P, &P->tok.pos, "'.%s' of a float function", pv_kw_name(P->tok.kw));
+    if (m >= g->ncomps && m != 5) pv_fail(P, &P->tok.pos, "'.%s' of a function with %d components", pv_kw_name(P->tok.kw), g->ncomps);
     memset(&in, 0, sizeof in);
     in.op = OP_CALL;
     in.n = n;
@@ -559,6 +563,12 @@ pv_fn *pv_function_parse(pv_parser *P)
     pv_next(P);
     if (P->tok.type == TK_KW && (P->tok.kw == K_pigment || P->tok.kw == K_pattern)) {
         pv_fn_pigment(P, f, P->tok.kw == K_pattern);
+    } else if (P->tok.type == TK_KW && P->tok.kw == K_spline) {
+        if (explicit_params) pv_fail(P, &P->tok.pos, "a spline function takes one parameter: give no parameter list");
+        f->kind = FN_SPLINE;
+        f->spline = pv_spline_parse(P);
+        f->nparams = 1;
+        f->ncomps = f->spline->terms;
     } else if (P->tok.type == TK_KW && P->tok.kw == K_internal) {
         pv_fn_internal(P, f, &P->tok.pos);
     } else {

@@ -207,7 +207,7 @@ static const char *pv_type_name(const pv_sym *v)
 {
     static const char *const names[] = { "", "float", "string", "pigment", "finish",
         "texture", "interior", "material", "transform", "object", "macro", "color_map", "array",
-        "sky_sphere", "normal", "camera", "file", "function", "deferred" };
+        "sky_sphere", "normal", "camera", "file", "function", "spline", "deferred" };
     (void)sizeof(char[sizeof names / sizeof *names == S_DEFERRED + 1 ? 1 : -1]);   /* one name a kind */
     if (v->type == S_NUM) return v->num.n == 1 ? "float" : v->num.n == 5 ? "colour" : "vector";
     return names[v->type];

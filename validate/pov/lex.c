@@ -31,11 +31,11 @@ static const char *const pv_unsupported_words[] = {
     "image_pattern", "importance", "inside", "inside_vector", "interior_texture",
     "intersection", "intervals", "light_group", "load_file", "low_error_factor",
     "max_intersections", "max_sample", "maximum_reuse", "merge", "mesh_camera", "method",
-    "minimum_reuse", "mm_per_unit", "natural_spline", "nearest_count", "now", "number_of_sides",
+    "minimum_reuse", "mm_per_unit", "nearest_count", "now", "number_of_sides",
     "number_of_tiles", "ovus", "parametric", "pass_through", "pavement", "polynomial",
     "precompute", "pretrace_end", "pretrace_start", "prod", "pwr", "rainbow", "ratio",
     "recursion_limit", "samples", "save_file", "sblue", "scattering", "sgreen", "sint16be",
-    "sint16le", "sint32be", "sint32le", "sint8", "spacing", "spline", "square", "sred",
+    "sint16le", "sint32be", "sint32le", "sint8", "spacing", "square", "sred",
     "steps", "sum", "target", "texture_list", "tile2", "tiles", "translucency", "triangular",
     "uint16be", "uint16le", "uint8", "use_alpha", "utf8", "uv_indices", "uv_mapping",
     "uv_vectors", "width", "xyz",
@@ -357,7 +357,7 @@ static const char *pv_describe(pv_parser *P, const pv_tok *t, char *buf, size_t 
         "texture identifier", "interior identifier", "material identifier",
         "transform identifier", "object identifier", "macro", "color_map identifier",
         "array identifier", "sky_sphere identifier", "normal identifier", "camera identifier",
-        "file identifier", "function identifier", "identifier"
+        "file identifier", "function identifier", "spline identifier", "identifier"
     };
     (void)sizeof(char[sizeof kinds / sizeof *kinds == S_DEFERRED + 1 ? 1 : -1]);   /* one name a kind */
     switch (t->type) {

@@ -131,6 +131,8 @@ enum {
 #define PV_KEYWORDS_SCENES6(X) X(vturbulence)
 /* the slope pattern (pattern.c) */
 #define PV_KEYWORDS_SLOPE(X) X(altitude) X(slope)
+/* spline { } (spline.c); linear_spline, quadratic_spline, cubic_spline are prism.c's */
+#define PV_KEYWORDS_SPLINE(X) X(natural_spline) X(spline)
 
 #define PV_KEYWORDS(X) \
     X(abs) X(acos) X(acosh) X(adc_bailout) X(albedo) X(ambient) X(ambient_light) X(angle) \
@@ -161,7 +163,8 @@ enum {
     PV_KEYWORDS_OUTLINE(X) PV_KEYWORDS_LANG3(X) PV_KEYWORDS_CURVED(X) \
     PV_KEYWORDS_REVOLVED(X) PV_KEYWORDS_FUNCTION(X) PV_KEYWORDS_IRID(X) \
     PV_KEYWORDS_PATWARP(X) PV_KEYWORDS_EXTENT(X) PV_KEYWORDS_JULIA(X) \
-    PV_KEYWORDS_SCENES6(X) PV_KEYWORDS_MATMAP(X) PV_KEYWORDS_SLOPE(X)
+    PV_KEYWORDS_SCENES6(X) PV_KEYWORDS_MATMAP(X) PV_KEYWORDS_SLOPE(X) \
+    PV_KEYWORDS_SPLINE(X)
 
 enum {
     K_NONE = 0,
@@ -376,6 +379,7 @@ enum { S_NUM = 1, S_STR, S_PIGMENT, S_FINISH, S_TEXTURE, S_INTERIOR, S_MATERIAL,
        S_CAMERA /* scene.c */,
        S_FILE /* fileio.c: an open file */,
        S_FUNCTION /* function.c: a pv_fn */,
+       S_SPLINE /* spline.c: a pv_spline */,
        S_DEFERRED };               /* a declaration rt could not read: an error where used (pv_deferred) */
 
 /* Why a #declare or #local could not be read, kept until the identifier is used */
@@ -715,6 +719,18 @@ void pv_irid_build(pv_parser *P, const pv_finish *F, rt_finish *f);
 pv_node *pv_julia_parse(pv_parser *P);
 /* image.c: height_field's heights from a PNG file (gamma: 0 the file's, -1 sRGB; pv_keep; row 0 the image's bottom) */
 float *pv_image_heights(pv_parser *P, const pv_pos *pos, const char *name, double gamma, int *w, int *h);
+
+/* spline.c: spline { } (P->tok is 'spline'; kept as long as the scene), a call S(t[, type])
+   (P->tok is S's identifier), and the value at t (type 0: the spline's own) */
+enum { PV_SPLINE_LINEAR = 1, PV_SPLINE_QUADRATIC, PV_SPLINE_CUBIC, PV_SPLINE_NATURAL };
+typedef struct pv_spline {
+    int type, terms, n;            /* terms: the components of its values (2 to 5) */
+    double *t, (*v)[5];            /* the entries, sorted by t */
+    double (*m)[5];                /* the natural spline's curvatures at the entries */
+} pv_spline;
+const pv_spline *pv_spline_parse(pv_parser *P);
+void pv_spline_call(pv_parser *P, const pv_spline *s, pv_val *r);
+void pv_spline_eval(const pv_spline *s, int type, double t, double out[5]);
 
 /* build.c: the object tree to an rt_scene */
 typedef struct pv_emitter pv_emitter;
