@@ -857,6 +857,8 @@ char *pv_string(pv_parser *P)
     pv_next(P);
     if (P->tok.type == TK_STR) {
         const char *s = P->tok.s + 1, *e = P->tok.s + P->tok.len - 1;
+        if (P->charset_sys)
+            pv_fail(P, &P->tok.pos, "a string under global_settings { charset sys }: POV-Ray 3.7 cannot convert the system's text format (use charset ascii or utf8)");
         char *d = (char *)pv_alloc(P, P->tok.len), *o = d;
         while (s < e) {
             if (*s == '\\' && s + 1 < e) {

@@ -23,8 +23,8 @@ static const char *const pv_keyword_names[] = {
 
 static const char *const pv_unsupported_words[] = {
     "aa_level", "aa_threshold", "absorption", "alpha", "always_sample",
-    "anisotropy", "aoi", "arc_angle", "ascii", "autostop", "bounded_by", "brightness",
-    "charset", "clipped_by", "collect", "composite", "count", "cutaway_textures", "datetime",
+    "anisotropy", "aoi", "arc_angle", "autostop", "bounded_by", "brightness",
+    "clipped_by", "collect", "composite", "count", "cutaway_textures", "datetime",
     "density", "density_file", "density_map", "deprecated", "df3", "difference",
     "distance_maximum", "dtag", "eccentricity", "error_bound", "expand_thresholds",
     "extinction", "falloff_angle", "gather", "global", "global_lights", "gray_threshold",
@@ -37,7 +37,7 @@ static const char *const pv_unsupported_words[] = {
     "recursion_limit", "samples", "save_file", "sblue", "scattering", "sgreen", "sint16be",
     "sint16le", "sint32be", "sint32le", "sint8", "spacing", "square", "sred",
     "steps", "sum", "target", "texture_list", "tile2", "tiles", "translucency", "triangular",
-    "uint16be", "uint16le", "uint8", "use_alpha", "utf8", "uv_indices", "uv_mapping",
+    "uint16be", "uint16le", "uint8", "use_alpha", "uv_indices", "uv_mapping",
     "uv_vectors", "width", "xyz",
 };
 /* directive names, reserved outside directives too */
@@ -223,6 +223,7 @@ static void pv_close_include(pv_parser *P);
 /* The next raw token (directives are not processed here). */
 void pv_lex(pv_parser *P, pv_tok *t)
 {
+    int hash = 0;                  /* a '#' without a name after it came before */
     for (;;) {
         pv_src *S = P->src[P->nsrc - 1];
         const char *p = S->p, *end = S->end;
@@ -275,6 +276,15 @@ void pv_lex(pv_parser *P, pv_tok *t)
             t->len = (size_t)(q - p);
             S->p = q;
             if (t->len > PV_MAX_NAME) pv_fail(P, &t->pos, "identifier longer than %d characters", PV_MAX_NAME);
+            if (hash) {
+                int i;
+                for (i = 0; i < D_COUNT; i++)
+                    if (t->len == strlen(pv_directive_names[i]) && memcmp(p, pv_directive_names[i], t->len) == 0) {
+                        t->type = TK_DIR;
+                        t->kw = i;
+                        return;
+                    }
+            }
             t->kw = pv_kw_find(P, p, t->len);
             t->type = t->kw ? TK_KW : TK_IDENT;
             return;
@@ -317,10 +327,14 @@ void pv_lex(pv_parser *P, pv_tok *t)
             for (i = 0; i < D_COUNT; i++)
                 if ((size_t)(q - n) == strlen(pv_directive_names[i]) &&
                     memcmp(n, pv_directive_names[i], (size_t)(q - n)) == 0) t->kw = i;
-            if (t->kw < 0 && !P->skipping) {
-                if (q == n) pv_fail(P, &t->pos, "expected a directive name after '#'");
-                pv_fail(P, &t->pos, "unknown directive '#%.*s'", (int)(q - n), n);
+            if (q == n) {
+                /* POV-Ray reads a directive's name as the next token, across lines and
+                   comments too; where that is no directive name the '#' stands for nothing */
+                S->p = p + 1;
+                hash = 1;
+                continue;
             }
+            if (t->kw < 0 && !P->skipping) pv_fail(P, &t->pos, "unknown directive '#%.*s'", (int)(q - n), n);
             return;
         }
         S->p = p + 1;

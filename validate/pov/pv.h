@@ -132,7 +132,9 @@ enum {
 /* the slope pattern (pattern.c) */
 #define PV_KEYWORDS_SLOPE(X) X(altitude) X(slope)
 /* spline { } (spline.c); linear_spline, quadratic_spline, cubic_spline are prism.c's */
-#define PV_KEYWORDS_SPLINE(X) X(natural_spline) X(spline)
+#define PV_KEYWORDS_SPLINE(X) X(natural_spline) X(spline) PV_KEYWORDS_CHARSET(X)
+/* global_settings { charset } (scene.c; sys is image.c's) */
+#define PV_KEYWORDS_CHARSET(X) X(ascii) X(charset) X(utf8)
 
 #define PV_KEYWORDS(X) \
     X(abs) X(acos) X(acosh) X(adc_bailout) X(albedo) X(ambient) X(ambient_light) X(angle) \
@@ -485,6 +487,7 @@ typedef struct pv_parser {
     double irid_wavelength[3];     /* irid.c: global_settings irid_wavelength; irid_wl_set 0: default */
     int irid_wl_set;
     struct pv_irid_film *irid_films; /* irid.c: the film programs built, one per turbulence */
+    int charset_sys;               /* scene.c: global_settings { charset sys }: string literals fail */
 } pv_parser;
 
 /* ---- the functions the files share, by file ---- */

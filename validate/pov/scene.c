@@ -143,6 +143,13 @@ static void pv_global_settings(pv_parser *P)
             P->g.ambient_light = pv_rgb(c);
             break;
         case K_irid_wavelength: pv_parse_irid_wavelength(P); break;
+        case K_charset:
+            /* strings are bytes: POV-Ray reads ASCII text the same under ascii and utf8 */
+            pv_next(P);
+            if (P->tok.type != TK_KW || (P->tok.kw != K_ascii && P->tok.kw != K_utf8 && P->tok.kw != K_sys))
+                pv_expected(P, "ascii, utf8 or sys after charset");
+            P->charset_sys = P->tok.kw == K_sys;
+            break;
         case K_hf_gray_16:
             /* POV-Ray 3.7 takes the 16-bit grey output from the command line (+FNg), and
                ignores this setting with a warning */
