@@ -52,7 +52,7 @@ typedef struct pv_nprog {
     pv_warps warps;
     double amount, accuracy, fsize, fcoords, fmetric;
     struct pv_slope_map slope;     /* count 0: none */
-    int nmap;
+    int nmap, average;             /* average: the map's normals, weighted by mpos */
     float mpos[PV_NMAP_MAX];
     const struct pv_nprog *sub[PV_NMAP_MAX];
     const pov_pattern_tables *tables;
@@ -118,7 +118,7 @@ static void pv_parse_slope_map(pv_parser *P, struct pv_slope_map *m)
 
 /* normal_map { [v NORMAL_ITEMS] ... }; P->tok is normal_map. Each entry starts from the
    #default normal, as in POV-Ray. */
-static void pv_parse_normal_map(pv_parser *P, struct pv_normal_map *m)
+static void pv_parse_normal_map(pv_parser *P, struct pv_normal_map *m, int average)
 {
     pv_pos start = P->tok.pos;
     m->count = 0;
@@ -133,10 +133,13 @@ static void pv_parse_normal_map(pv_parser *P, struct pv_normal_map *m)
         if (P->tok.type == '}') break;
         if (P->tok.type != '[') pv_expected(P, "'[' (a normal_map entry) or '}'");
         if (m->count >= PV_NMAP_MAX) pv_fail(P, &pos, "a normal_map has more than %d entries", PV_NMAP_MAX);
-        v = pv_float(P);
+        /* average: a weight, 1 where left out, in any order */
+        pv_next(P);
+        pv_unget(P);
+        v = average && !pv_starts_expr(P, &P->tok) ? 1 : pv_float(P);
         pv_comma(P);
         m->pos[m->count] = (float)v;
-        if (m->count > 0 && m->pos[m->count] < m->pos[m->count - 1])
+        if (!average && m->count > 0 && m->pos[m->count] < m->pos[m->count - 1])
             pv_fail(P, &pos, "normal_map entries out of order (%g after %g)", v, (double)m->pos[m->count - 1]);
         e = &m->n[m->count];
         *e = P->deftex.nrm;
@@ -258,7 +261,7 @@ static int pv_normal_body(pv_parser *P, pv_normal *N, int end)
         }
         case K_normal_map: {
             struct pv_normal_map *m = (struct pv_normal_map *)pv_zalloc(P, sizeof *m);
-            pv_parse_normal_map(P, m);
+            pv_parse_normal_map(P, m, N->pig.average);
             N->map = m;
             memcpy(N->map_m, N->pig.m, sizeof N->map_m);
             continue;
@@ -389,6 +392,23 @@ static void pv_perturb_map(const pv_nprog *q, pov_vec3 P, const double pw[3], do
     if (len > 0) for (k = 0; k < 3; k++) n[k] /= len;
 }
 
+/* average: the mean of the entries' perturbed normals, weighted, made unit */
+static void pv_perturb_average(const pv_nprog *q, const double pw[3], double n[3])
+{
+    double sum[3] = {0, 0, 0}, total = 0, len;
+    int c, k;
+    for (c = 0; c < q->nmap; c++) {
+        double a[3];
+        memcpy(a, n, sizeof a);
+        pv_perturb(q->sub[c], pw, a);
+        for (k = 0; k < 3; k++) sum[k] += q->mpos[c] * a[k];
+        total += q->mpos[c];
+    }
+    if (total == 0) return;
+    len = sqrt(sum[0] * sum[0] + sum[1] * sum[1] + sum[2] * sum[2]);
+    if (len > 0) for (k = 0; k < 3; k++) n[k] = sum[k] / len;
+}
+
 /* n (world space, unit, facing the ray) perturbed at the world point pw */
 static void pv_perturb(const pv_nprog *q, const double pw[3], double n[3])
 {
@@ -404,6 +424,7 @@ static void pv_perturb(const pv_nprog *q, const double pw[3], double n[3])
         P = pv_warps_apply(&q->warps, q->tables, pv_v3(q->winv[0][0] * pw[0] + q->winv[0][1] * pw[1] + q->winv[0][2] * pw[2] + q->winv[0][3],
                                                 q->winv[1][0] * pw[0] + q->winv[1][1] * pw[1] + q->winv[1][2] * pw[2] + q->winv[1][3],
                                                 q->winv[2][0] * pw[0] + q->winv[2][1] * pw[1] + q->winv[2][2] * pw[2] + q->winv[2][3]));
+    if (q->average) { pv_perturb_average(q, pw, n); return; }
     if (q->nmap) { pv_perturb_map(q, P, pw, n); return; }
     for (i = 0; i < 3; i++) m[i] = q->fwd[0][i] * n[0] + q->fwd[1][i] * n[1] + q->fwd[2][i] * n[2];
     len = sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
@@ -600,6 +621,7 @@ static const pv_nprog *pv_nprog_build(pv_parser *P, const pv_normal *N, pv_mat w
         if (!pv_invert(back, (double (*)[4])N->map_m)) pv_fail(P, &N->pig.pos, "the normal's transform is singular");
         pv_compose(after, w, back);
         q->nmap = N->map->count;
+        q->average = N->pig.average;
         for (i = 0; i < q->nmap; i++) {
             pv_mat sw;
             q->mpos[i] = N->map->pos[i];
