@@ -91,6 +91,7 @@ T_OBJ_pov_sky    := $(T_POVRAY)
 T_OBJ_pov_image  := $(T_POVRAY)
 T_OBJ_pov_camera := $(T_POVRAY)
 T_OBJ_pov_normals := $(T_POVRAY)
+T_OBJ_pov_spline := $(T_POVRAY)
 T_OBJ_pov_textures := $(T_POVRAY)
 T_OBJ_pov_caustics := $(T_POVRAY)
 T_OBJ_poly       := rt rt_shapes

@@ -407,7 +407,24 @@ static void test_errors(void)
     CHECK_ERR("\"unterminated", "t.pov:1:1: unterminated string");
     CHECK_ERR("sphere { 0, 1 }\n  /* unterminated /* */", "t.pov:2:3: unterminated comment");
     CHECK_ERR("#foo", "t.pov:1:1: unknown directive '#foo'");
-    CHECK_ERR("# ", "t.pov:1:1: expected a directive name after '#'");
+    /* a '#' without a name stands for nothing (or starts the directive named on a later line) */
+    CHECK_ERR("#\n5", "t.pov:2:1: expected an object, a light_source, camera, background, global_settings or a directive, found '5'");
+    CHECK_ERR("#\n  declare A = 1 +;", "t.pov:2:18: expected a numeric expression, found ';'");
+    /* spline { } and its calls */
+    CHECK_ERR("#declare S = spline { }", "t.pov:1:14: a spline must have at least one entry");
+    CHECK_ERR("#declare S = spline { cubic_spline }", "t.pov:1:14: a spline must have at least one entry");
+    CHECK_ERR("#declare S = spline { 0 }", "t.pov:1:25: a spline entry needs a value after its parameter");
+    CHECK_ERR("#declare S = spline { 0, <1,2>, <1,2>, 3 }", "t.pov:1:33: a spline entry's parameter must be a float, not a vector");
+    CHECK_ERR("#declare S = spline { 0, <1,2> }\n#declare V = S(<1,2,3>);", "t.pov:2:16: expected a float, found a vector");
+    CHECK_ERR("#declare S = spline { 0, <1,2> }\n#declare V = S(0.5, 3);", "t.pov:2:21: expected linear_spline, quadratic_spline, cubic_spline or natural_spline, found '3'");
+    CHECK_ERR("#declare S = spline { 0, <1,2> }\n#declare V = S();", "t.pov:2:16: expected a numeric expression, found ')'");
+    CHECK_ERR("#declare S = spline { 0, <1,2> }\n#declare F = function { S(x) }", "t.pov:2:25: expected a float, a parameter or a function in the function, found spline identifier 'S'");
+    CHECK_ERR("#declare F = function { spline { 0, <1,2> } }\n#declare G = function { F(x).z }", "t.pov:2:30: '.z' of a function with 2 components");
+    CHECK_ERR("#declare F = function(a) { spline { 0, <1,2> } }", "t.pov:1:28: a spline function takes one parameter: give no parameter list");
+    CHECK_ERR("global_settings { charset latin1 }", "t.pov:1:27: expected ascii, utf8 or sys after charset, found undeclared identifier 'latin1'");
+    CHECK_ERR("global_settings { charset sys }\n#debug \"x\"",
+              "t.pov:2:8: a string under global_settings { charset sys }: POV-Ray 3.7 cannot convert the system's text format (use charset ascii or utf8)");
+    CHECK_ERR("plane { z, 0 normal { average normal_map { [gradient x, 0.5] [<1, 2> bumps] } } }", "t.pov:1:63: expected a float, found a vector");
     CHECK_ERR("#version 4.0;", "t.pov:1:1: #version 4: rt reads scenes for POV-Ray 1.0 to 3.7");
     CHECK_ERR("#error \"stop here\"", "t.pov:1:1: Parse halted by #error directive: stop here");
     CHECK_ERR("#declare A = 1 + #declare B = 2;", "t.pov:1:18: #declare is not allowed inside an expression");
