@@ -309,7 +309,7 @@ def time_to_reach(points, target):
     return None
 
 
-def derive(rec, conv_rung):
+def derive(rec, conv_rung=RT_CONV[0]):
     """Summary numbers: floor, mismatch, same-settings extremes, timing readings."""
     c, r = rec["compare"], rec["renders"]
     d = {}
