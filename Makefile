@@ -81,6 +81,7 @@ T_OBJ_obj        := rt_obj
 T_OBJ_pattern    := $(T_POVRAY)
 T_OBJ_pov        := $(filter-out rt,$(T_POVRAY)) $(T_POV_OBJ)
 T_OBJ_pov_shapes := $(T_POVRAY)
+T_OBJ_pov_mapping := $(T_POVRAY)
 T_OBJ_pov_curved := $(T_POVRAY)
 T_OBJ_pov_functions := $(T_POVRAY)
 T_OBJ_pov_features := $(T_POVRAY)

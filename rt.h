@@ -194,6 +194,15 @@ MATERIAL MAPS (POV-Ray's texture_map and average textures)
    interior is the object's. As pigment programs, it is called from render threads at once.
    A scene with a map is treated as one that may reflect and transmit.
 
+INSIDE MATERIALS (POV-Ray's interior_texture)
+   rt_material.inside, when nonzero, is 1 + the id of a material added before: a hit whose
+   unperturbed normal (rt_hit.n before any normal program: the geometric normal, the
+   interpolated one of smooth triangles, the outward normal of user geometry, which CSG
+   turns for subtracted and inverted parts) points along the ray gets that material as
+   rt_hit.material, for shading and for shadow rays alike. The inside material's own inside
+   is not followed. The medium a surface bounds stays the one of the object or part.
+   Without any inside material it costs nothing; RT_NO_INSIDE_MATERIAL compiles it out.
+
 PROGRAMS (the OptiX-like seams)
    A render is driven by four programs, each replaceable through rt_programs in the render
    description (NULL means the default), all receiving rt_programs.user:
@@ -537,6 +546,8 @@ typedef struct rt_material {
     int layer_below;               /* 0, or 1 + the id of the layer beneath (LAYERED MATERIALS) */
     rt_material_map_program map;   /* non-NULL: a blend of materials (MATERIAL MAPS) */
     void *map_user;                /* passed to map */
+    int inside;                    /* 0, or 1 + the id of the material seen where a ray meets
+                                      the surface from behind its normal (INSIDE MATERIALS) */
 } rt_material;
 
 /* object flags (the flags argument of the rt_scene_add_* functions, rt_mesh_desc.flags) */
@@ -929,8 +940,8 @@ RTDEF rt_real rt_user_default_perr(const rt_ray *ray, const rt_user_hit *hit);
    ======================================================================================== */
 /* POV-Ray 3.7's default pigment, finish and interior. */
 RTDEF rt_material rt_material_default(void);
-/* Copies m; its material id (0, 1, ...) goes in *id (id may be NULL). A layer_below that
-   names no material added before is RT_ERROR_INVALID_ARGUMENT. */
+/* Copies m; its material id (0, 1, ...) goes in *id (id may be NULL). A layer_below or
+   inside that names no material added before is RT_ERROR_INVALID_ARGUMENT. */
 RTDEF rt_result rt_scene_add_material(rt_scene *s, const rt_material *m, int *id);
 /* The pigment's colour at a point. */
 RTDEF rt_rgbft rt_pigment_eval(const rt_pigment *p, rt_vec3 point);
@@ -1189,6 +1200,7 @@ struct rt_scene {
     unsigned view_flags;           /* RT_OBJECT_NO_IMAGE and _NO_REFLECTION where some object or
                                       part may have them: else rt_trace's rays test no flags */
     int interiors;                 /* some ior != 1 or an interior fade: rays track interiors */
+    int insides;                   /* some material has an inside material */
     int committed;
     double build_seconds;
 };
@@ -1346,6 +1358,7 @@ RTDEF rt_result rt_scene_add_material(rt_scene *s, const rt_material *m, int *id
     if (m->pigment.type != RT_PIGMENT_SOLID && m->pigment.type != RT_PIGMENT_CHECKER)
         return RT_ERROR_INVALID_ARGUMENT;
     if (m->layer_below < 0 || (size_t)m->layer_below > s->nmaterials) return RT_ERROR_INVALID_ARGUMENT;
+    if (m->inside < 0 || (size_t)m->inside > s->nmaterials) return RT_ERROR_INVALID_ARGUMENT;
     if (s->nmaterials >= 0x7fffffff || !RT__GROW(s, materials, nmaterials, cmaterials))
         return RT_ERROR_OUT_OF_MEMORY;
     s->materials[s->nmaterials] = *m;
@@ -2486,6 +2499,10 @@ RTDEF rt_result rt_scene_commit(rt_scene *s)
             return RT_ERROR_INVALID_ARGUMENT;
     rt__drop_bvh(s);
     s->interiors = 0;
+    s->insides = 0;
+#ifndef RT_NO_INSIDE_MATERIAL
+    for (i = 0; i < s->nmaterials; i++) s->insides |= s->materials[i].inside != 0;
+#endif
     s->view_flags = 0;
     for (i = 0; i < s->nobjects; i++) s->view_flags |= s->objects[i].flags;
 #ifndef RT_NO_USER_GEOMETRY
@@ -2507,6 +2524,7 @@ RTDEF rt_result rt_scene_commit(rt_scene *s)
     for (i = 0; i < s->nusers; i++) parts |= s->users[i].d.part != NULL;
     for (i = 0; i < s->nuinf; i++) parts |= s->uinf[i].d.part != NULL;
 #endif
+    parts |= s->insides;           /* an object may show its material's inside one: every one counts */
     for (i = 0; i < (parts ? s->nmaterials : s->nobjects); i++) {
         const rt_material *m = &s->materials[parts ? (int)i : s->objects[i].material], *l;
         if (m->map) f |= RT_FEATURE_REFLECTION | RT_FEATURE_TRANSMISSION;
@@ -3361,7 +3379,7 @@ static int rt__find(rt_context *ctx, const rt_ray *ray, unsigned skip, int any, 
 
 /* Turns the closest candidate into a hit: the point is recomputed from the primitive itself,
    never as o + t*d, and perr bounds its rounding error for rt_offset_origin(). */
-static void rt__finish_hit(const rt_scene *s, const rt_ray *ray, const rt__cand *c, rt_hit *h)
+static void rt__finish_geom(const rt_scene *s, const rt_ray *ray, const rt__cand *c, rt_hit *h)
 {
     rt_real g = rt__gamma(8);
     memset(h, 0, sizeof *h);
@@ -3449,6 +3467,17 @@ static void rt__finish_hit(const rt_scene *s, const rt_ray *ray, const rt__cand 
     }
 #endif
     (void)s; (void)ray; (void)g;
+}
+
+static void rt__finish_hit(const rt_scene *s, const rt_ray *ray, const rt__cand *c, rt_hit *h)
+{
+    rt__finish_geom(s, ray, c, h);
+#ifndef RT_NO_INSIDE_MATERIAL
+    if (s->insides) {
+        int in = s->materials[h->material].inside;
+        if (in && rt__dot(h->n, ray->dir) > 0) h->material = in - 1;
+    }
+#endif
 }
 
 static int rt__intersect(rt_context *ctx, const rt_ray *ray, unsigned skip, rt_hit *hit)
@@ -3830,7 +3859,18 @@ static int rt__medium(const rt_scene *s, const rt_hit *hit)
     const rt__object *o = &s->objects[hit->object];
     if (o->kind == RT__OBJ_USER || o->kind == RT__OBJ_USER_UNBOUNDED) {
         const rt__user *u = o->kind == RT__OBJ_USER ? &s->users[o->first] : &s->uinf[o->first];
-        if (u->d.part) return hit->material;
+        if (u->d.part) {
+#ifndef RT_NO_INSIDE_MATERIAL
+            /* hit->material may be the part's inside material: the part's own is asked again */
+            if (s->insides) {
+                int m = o->material;
+                unsigned f = o->flags;
+                u->d.part(u->d.user, hit->prim, &m, &f);
+                return m >= 0 && (size_t)m < s->nmaterials ? m : o->material;
+            }
+#endif
+            return hit->material;
+        }
     }
 #endif
     return s->objects[hit->object].material;
@@ -4033,8 +4073,8 @@ static rt_color rt__shadow(rt_context *ctx, const rt_hit *hit, const rt_path *pa
         if (stop) return rt__black;
 #ifndef RT_NO_REFRACTION
         if (ctx->scene->interiors) {
-            const rt_interior *in = &ctx->scene->materials[h.material].interior;
             int med = rt__medium(ctx->scene, &h), at = rt__in_path(&inside, h.object, med);
+            const rt_interior *in = &ctx->scene->materials[med].interior;
             if (at >= 0) {       /* leaving: fade over the way inside, which began at ray.org */
                 /* POV-Ray fades shadow rays only with fade_power > 0, seen rays with any
                    fade_power: fade_power 0 keeps (1 + fade_color) / 2 of what is seen through
@@ -4499,13 +4539,14 @@ static rt_color rt__transmit(rt_context *ctx, const rt__surface *sf, const rt_pa
     float T = fabsf(rt__grey(F));
     if (T > 1) T = 1;
     if (T > ctx->scene->settings.adc_bailout) {
-        const rt_interior *in = &ctx->scene->materials[hit->material].interior;
+        int med = rt__medium(ctx->scene, hit);
+        const rt_interior *in = &ctx->scene->materials[med].interior;
         rt_ray tr;
         rt_path tp = *through;
         float fm = fabsf(F.r) > fabsf(F.g) ? fabsf(F.r) : fabsf(F.g);
         if (fabsf(F.b) > fm) fm = fabsf(F.b);
         /* leaving this object's interior: POV-Ray's fade over the distance inside */
-        if (in->fade_distance != 0 && rt__in_path(path, hit->object, rt__medium(ctx->scene, hit)) >= 0)
+        if (in->fade_distance != 0 && rt__in_path(path, hit->object, med) >= 0)
             A = rt__fade(in, hit->t);
         tp.type = RT_RAY_TRANSMITTED;
         tp.weight = path->weight * fm;

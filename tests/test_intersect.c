@@ -598,6 +598,48 @@ static void test_sphere_tangent(void)
     rt_scene_destroy(s);
 }
 
+/* rt_material.inside: the material of a hit met from behind its normal (the interpolated one
+   of a smooth triangle); a material named before it is added is refused. */
+static void test_inside_material(void)
+{
+    rt_scene *s;
+    rt_material m = rt_material_default();
+    rt_hit h;
+    rt_vec3 p[3], n[3];
+    int inner, outer, plain;
+    CHECK_INT(rt_scene_create(&s, NULL), RT_OK);
+    CHECK_INT(rt_scene_add_material(s, &m, &plain), RT_OK);
+    CHECK_INT(rt_scene_add_material(s, &m, &inner), RT_OK);
+    m.inside = 3;
+    CHECK_INT(rt_scene_add_material(s, &m, &outer), RT_ERROR_INVALID_ARGUMENT);
+    m.inside = -1;
+    CHECK_INT(rt_scene_add_material(s, &m, &outer), RT_ERROR_INVALID_ARGUMENT);
+    m.inside = 1 + inner;
+    CHECK_INT(rt_scene_add_material(s, &m, &outer), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, outer, 0, NULL), RT_OK);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 1, 0), -5, outer, 0, NULL), RT_OK);
+    p[0] = rt_vec(5, -1, 0); p[1] = rt_vec(6, 1, 0); p[2] = rt_vec(7, -1, 0);
+    n[0] = n[1] = n[2] = rt_vec(0, 0, -1);   /* against the face normal (+z) */
+    CHECK_INT(rt_scene_add_smooth_triangle(s, p, n, outer, 0, NULL), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 3, 0), 1, plain, 0, NULL), RT_OK);
+    CHECK_INT(rt_scene_commit(s), RT_OK);
+    CHECK(intersect(s, rt_vec(0, 0, -5), rt_vec(0, 0, 1), 0, TEST_TMAX, &h));
+    CHECK_INT(h.material, outer);
+    CHECK(intersect(s, rt_vec(0, 0, 0), rt_vec(0, 0, 1), 0, TEST_TMAX, &h));   /* from inside */
+    CHECK_INT(h.material, inner);
+    CHECK(intersect(s, rt_vec(0, 0, -1.5), rt_vec(0, -1, 0), 0, TEST_TMAX, &h));
+    CHECK_INT(h.material, outer);
+    CHECK(intersect(s, rt_vec(0, -9, -1.5), rt_vec(0, 1, 0), 0, TEST_TMAX, &h));  /* the plane's back */
+    CHECK_INT(h.material, inner);
+    CHECK(intersect(s, rt_vec(6, 0, -5), rt_vec(0, 0, 1), 0, TEST_TMAX, &h));
+    CHECK_INT(h.material, outer);
+    CHECK(intersect(s, rt_vec(6, 0, 5), rt_vec(0, 0, -1), 0, TEST_TMAX, &h));
+    CHECK_INT(h.material, inner);
+    CHECK(intersect(s, rt_vec(0, 3, 0), rt_vec(0, 0, 1), 0, TEST_TMAX, &h));   /* no inside: its own */
+    CHECK_INT(h.material, plain);
+    rt_scene_destroy(s);
+}
+
 int main(int argc, char **argv)
 {
     check_init(argc, argv);
@@ -609,5 +651,6 @@ int main(int argc, char **argv)
     RUN(test_mesh);
     RUN(test_ids);
     RUN(test_sphere_tangent);
+    RUN(test_inside_material);
     return check_summary("intersect");
 }

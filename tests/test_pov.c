@@ -300,6 +300,10 @@ static void test_layered_textures(void)
 static void test_errors(void)
 {
     CHECK_ERR("sphere { 0, 1 } parametric { }", "t.pov:1:17: 'parametric' is not supported by rt");
+    CHECK_ERR("union { sphere { 0, 1 interior_texture { pigment { rgb 1 } } } pigment { rgb 1 } }",
+              "t.pov:1:62: this object has an interior_texture but no texture of its own");
+    CHECK_ERR("sphere { 0, 1 pigment { rgb 1 } interior_texture { rgb 1 } }",
+              "t.pov:1:52: expected pigment, normal, finish, a transform or '}' in the texture, found 'rgb'");
     CHECK_ERR("sphere { 0 1 pigment { bozo pigment_map { } } }", "t.pov:1:29: a pigment_map needs at least one entry");
     CHECK_ERR("sphere { 0 1 pigment { pigment_map { [0 rgb 1] } } }", "t.pov:1:24: a pigment_map needs a pattern before it");
     CHECK_ERR("sphere { 0 1 pigment { bozo pigment_map { [0 rgb 1 } } }",
@@ -761,7 +765,8 @@ static void test_shapes(void)
     CHECK_SHAPE_HIT("quadric { <1, 1, 1>, 0, 0, -4 }", -5, 5 - sqrt(4 - 0.0005), -sqrt(4 - 0.0005) / 2);
     CHECK_SHAPE_HIT("sphere { 0, 1 scale <1, 1, 2> }", -5, 5 - 2 * sqrt(1 - 0.0005), NAN);
     CHECK_SHAPE_HIT("sphere { 0, 1 scale <1, 1, 2> rotate y * 90 }", -5, 5 - sqrt(1 - 0.0001 / 4 - 0.0004), NAN);
-    CHECK_SHAPE_HIT("sphere { 0, 1 inverse }", -5, 5 - sqrt(1 - 0.0005), -sqrt(1 - 0.0005));
+    /* inverse turns the normal out of the inverted solid, as it does the plane's */
+    CHECK_SHAPE_HIT("sphere { 0, 1 inverse }", -5, 5 - sqrt(1 - 0.0005), sqrt(1 - 0.0005));
     CHECK_SHAPE_HIT("plane { z, 1 inverse }", -5, 6, -1);
     CHECK_SHAPE_HIT("object { cylinder { -y, y, 1 } rotate x * 90 scale <1, 1, 2> }", -5, 3, -1);
     /* planes in CSG are taken into world space: translated, rotated, scaled unevenly */

@@ -16,6 +16,8 @@ struct pv_emitter {
                                       added there but not here, so k and ids[k] part ways */
     int *tab;                      /* open addressing: index into mats + 1 */
     size_t nmats, cmats, cids, ntab;
+    const pv_texture *itex;        /* the interior_texture handed down (NULL: none) */
+    pv_mat itexw;                  /* its space */
 };
 
 rt_scene *pv_emitter_scene(pv_emitter *E) { return E->s; }
@@ -37,7 +39,8 @@ static void pv_check(pv_parser *P, rt_result r, const pv_pos *pos)
     else if (r != RT_OK) pv_fail(P, pos, "rt.h refused this object: %s", rt_result_string(r));
 }
 
-int pv_material_id(pv_emitter *E, const pv_texture *tex, pv_mat texw, const pv_interior *in)
+/* inside: rt_material.inside of the material (0: none) */
+static int pv_material_id_at(pv_emitter *E, const pv_texture *tex, pv_mat texw, const pv_interior *in, int inside)
 {
     pv_parser *P = E->P;
     rt_material m;
@@ -52,10 +55,11 @@ int pv_material_id(pv_emitter *E, const pv_texture *tex, pv_mat texw, const pv_i
         if (tex->below) pv_fail(P, &tex->pos, "a layered texture with a texture_map is not supported by rt");
         memcpy(tw, tex->pat.m, sizeof tw);
         if (texw) pv_compose(tw, texw, tw);
-        for (k = 0; k < tex->tmap->count; k++) ids[k] = pv_material_id(E, &tex->tmap->tex[k], tw, in);
+        for (k = 0; k < tex->tmap->count; k++) ids[k] = pv_material_id_at(E, &tex->tmap->tex[k], tw, in, 0);
         memset(&m, 0, sizeof m);
         pv_texture_map_material(P, tex, texw, ids, &m);
         m.interior = in ? in->in : rt_material_default().interior;
+        m.inside = inside;
         pv_check(P, rt_scene_add_material(E->s, &m, &id), &tex->pos);
         return id;
     }
@@ -64,7 +68,8 @@ int pv_material_id(pv_emitter *E, const pv_texture *tex, pv_mat texw, const pv_i
     m.finish = tex->fin.f;
     if (m.finish.irid != 0) pv_irid_build(P, &tex->fin, &m.finish);
     if (tex->fin.crand) pv_beyond(P, &tex->fin.crand_pos, PV_BEYOND_CRAND);
-    if (tex->below) m.layer_below = 1 + pv_material_id(E, tex->below, texw, in);
+    if (tex->below) m.layer_below = 1 + pv_material_id_at(E, tex->below, texw, in, 0);
+    m.inside = inside;
     m.interior = in ? in->in : rt_material_default().interior;
     if (tex->fin.has_ior) m.interior.ior = (float)tex->fin.ior;   /* old syntax, moved as POV-Ray does */
     if (tex->fin.has_caustics) m.interior.caustics = (float)tex->fin.caustics;   /* unscaled there, as in POV-Ray */
@@ -89,6 +94,30 @@ int pv_material_id(pv_emitter *E, const pv_texture *tex, pv_mat texw, const pv_i
         }
     }
     return id;
+}
+
+/* The material of a surface with the texture tex and the interior_texture handed down. The
+   inside material has the object's interior: it is the one medium on both sides. */
+int pv_material_id(pv_emitter *E, const pv_texture *tex, pv_mat texw, const pv_interior *in)
+{
+    int inside = E->itex ? 1 + pv_material_id_at(E, E->itex, E->itexw, in, 0) : 0;
+    return pv_material_id_at(E, tex, texw, in, inside);
+}
+
+void pv_emit_inside_push(pv_emitter *E, const pv_node *n, pv_mat w, pv_emit_saved *s)
+{
+    s->itex = E->itex;
+    memcpy(s->itexw, E->itexw, sizeof s->itexw);
+    if (n->itex) {
+        E->itex = n->itex;
+        memcpy(E->itexw, w, sizeof E->itexw);
+    }
+}
+
+void pv_emit_inside_pop(pv_emitter *E, const pv_emit_saved *s)
+{
+    E->itex = s->itex;
+    memcpy(E->itexw, s->itexw, sizeof E->itexw);
 }
 
 static rt_vec3 pv_rv(const double v[3]) { return rt_vec((rt_real)v[0], (rt_real)v[1], (rt_real)v[2]); }
@@ -134,9 +163,21 @@ static void pv_emit_mesh(pv_emitter *E, pv_node *n, pv_mat m, int mat, unsigned 
     pv_free(P, nrm);
 }
 
+static void pv_emit_node(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, pv_mat texw,
+                         const pv_interior *in, unsigned flags);
+
 /* w: this node's parent space to world; texw: the space of the texture handed down */
 static void pv_emit(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, pv_mat texw,
                     const pv_interior *in, unsigned flags)
+{
+    pv_emit_saved s;
+    pv_emit_inside_push(E, n, w, &s);
+    pv_emit_node(E, n, w, tex, texw, in, flags);
+    pv_emit_inside_pop(E, &s);
+}
+
+static void pv_emit_node(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, pv_mat texw,
+                         const pv_interior *in, unsigned flags)
 {
     pv_parser *P = E->P;
     pv_mat m;

@@ -104,7 +104,21 @@ static void pv_csg_shape(pv_parser *P, pv_node *n, pv_mat m, rt_shape *s)
     *s = *pv_shape_of(P, n, m);
 }
 
+static rt_csg *pv_csg_level(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, pv_mat texw,
+                           const pv_interior *in, unsigned flags, int depth);
+
 static rt_csg *pv_csg_tree(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, pv_mat texw,
+                           const pv_interior *in, unsigned flags, int depth)
+{
+    pv_emit_saved s;
+    rt_csg *c;
+    pv_emit_inside_push(E, n, w, &s);
+    c = pv_csg_level(E, n, w, tex, texw, in, flags, depth);
+    pv_emit_inside_pop(E, &s);
+    return c;
+}
+
+static rt_csg *pv_csg_level(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, pv_mat texw,
                            const pv_interior *in, unsigned flags, int depth)
 {
     pv_parser *P = pv_emitter_parser(E);

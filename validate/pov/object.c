@@ -25,6 +25,7 @@ pv_node *pv_node_copy(pv_parser *P, const pv_node *src)
     *n = *src;
     if (src->tex) { n->tex = pv_texture_new(P); *n->tex = *src->tex; }
     if (src->in) { n->in = pv_interior_new(P); *n->in = *src->in; }
+    if (src->itex) { n->itex = pv_texture_new(P); *n->itex = *src->itex; }
     return n;
 }
 
@@ -32,6 +33,7 @@ static void pv_node_transform(pv_parser *P, pv_node *n, pv_mat t)
 {
     pv_compose(n->m, t, n->m);
     if (n->tex) pv_texture_transform(P, n->tex, t);     /* textures move with the object */
+    if (n->itex) pv_texture_transform(P, n->itex, t);
 }
 
 static int pv_optional_bool(pv_parser *P)
@@ -78,6 +80,9 @@ int pv_object_mod(pv_parser *P, pv_node *n)
         return 1;
     case K_texture:
         n->tex = pv_texture_layer(P, n->tex);
+        return 1;
+    case K_interior_texture:           /* seen where a ray meets the surface from inside */
+        n->itex = pv_texture_layer(P, n->itex);
         return 1;
     case K_interior:
         if (!n->in) n->in = pv_interior_new(P);
@@ -149,7 +154,11 @@ void pv_object_mods(pv_parser *P, pv_node *n, const char *what)
 {
     for (;;) {
         pv_next(P);
-        if (P->tok.type == '}') return;
+        if (P->tok.type == '}') {
+            if (n->itex && !n->tex)    /* POV-Ray's parser stops here too */
+                pv_fail(P, &P->tok.pos, "this object has an interior_texture but no texture of its own");
+            return;
+        }
         if (!pv_object_mod(P, n)) pv_expected(P, what);
     }
 }

@@ -131,6 +131,8 @@ enum {
 #define PV_KEYWORDS_SCENES6(X) X(vturbulence)
 /* the slope pattern (pattern.c) */
 #define PV_KEYWORDS_SLOPE(X) X(altitude) X(slope)
+/* object.c, build.c: interior_texture */
+#define PV_KEYWORDS_INSIDE(X) X(interior_texture)
 
 #define PV_KEYWORDS(X) \
     X(abs) X(acos) X(acosh) X(adc_bailout) X(albedo) X(ambient) X(ambient_light) X(angle) \
@@ -161,7 +163,8 @@ enum {
     PV_KEYWORDS_OUTLINE(X) PV_KEYWORDS_LANG3(X) PV_KEYWORDS_CURVED(X) \
     PV_KEYWORDS_REVOLVED(X) PV_KEYWORDS_FUNCTION(X) PV_KEYWORDS_IRID(X) \
     PV_KEYWORDS_PATWARP(X) PV_KEYWORDS_EXTENT(X) PV_KEYWORDS_JULIA(X) \
-    PV_KEYWORDS_SCENES6(X) PV_KEYWORDS_MATMAP(X) PV_KEYWORDS_SLOPE(X)
+    PV_KEYWORDS_SCENES6(X) PV_KEYWORDS_MATMAP(X) PV_KEYWORDS_SLOPE(X) \
+    PV_KEYWORDS_INSIDE(X)
 
 enum {
     K_NONE = 0,
@@ -360,6 +363,7 @@ typedef struct pv_node {
     struct pv_iso *iso;            /* isosurface.c: N_ISOSURFACE's function and container */
     struct pv_bicubic *bez;        /* curved.c: a bicubic_patch's N_MESH: the patch, tessellated when built */
     struct rt_julia *julia;        /* julia.c: N_JULIA's parameters */
+    pv_texture *itex;              /* interior_texture: NULL, inherited like tex */
 } pv_node;
 
 typedef struct pv_camera {
@@ -720,6 +724,10 @@ float *pv_image_heights(pv_parser *P, const pv_pos *pos, const char *name, doubl
 typedef struct pv_emitter pv_emitter;
 void pv_build(pv_parser *P, pov_scene *out);
 int pv_material_id(pv_emitter *E, const pv_texture *tex, pv_mat texw, const pv_interior *in);
+/* the interior_texture handed down: n's from here on (w: n's parent space), until pop */
+typedef struct pv_emit_saved { const pv_texture *itex; pv_mat itexw; } pv_emit_saved;
+void pv_emit_inside_push(pv_emitter *E, const pv_node *n, pv_mat w, pv_emit_saved *s);
+void pv_emit_inside_pop(pv_emitter *E, const pv_emit_saved *s);
 rt_scene *pv_emitter_scene(pv_emitter *E);
 /* trace(): the first hit of the ray o + t d (1e-4 < t < 1e7 along the unit d) with the object, as the scene would
    hold it; 1 and the point and the unit normal, else 0. Each object is built once. */

@@ -302,7 +302,10 @@ typedef struct pv_inverted { const rt_shape *s; } pv_inverted;
 static int pv_inv_intersect(const void *user, const rt_ray *ray, rt_user_hit *hits, int max)
 {
     int i, k = rt_shape_intersect(((const pv_inverted *)user)->s, ray, hits, max);
-    for (i = 0; i < k; i++) hits[i].entering = !hits[i].entering;
+    for (i = 0; i < k; i++) {      /* the normal turned too: interior_texture's side */
+        hits[i].entering = !hits[i].entering;
+        hits[i].n = rt_vec(-hits[i].n.x, -hits[i].n.y, -hits[i].n.z);
+    }
     return k;
 }
 
