@@ -302,6 +302,18 @@ static void test_errors(void)
     CHECK_ERR("sphere { 0, 1 } parametric { }", "t.pov:1:17: 'parametric' is not supported by rt");
     CHECK_ERR("union { sphere { 0, 1 interior_texture { pigment { rgb 1 } } } pigment { rgb 1 } }",
               "t.pov:1:62: this object has an interior_texture but no texture of its own");
+    CHECK_ERR("sphere { 0, 1 texture { tiles { texture { } } } }",
+              "t.pov:1:45: expected texture or tile2 in tiles, found '}'");
+    CHECK_ERR("sphere { 0, 1 texture { tiles { tile2 texture { } } } }",
+              "t.pov:1:33: expected texture (the first tile's), found 'tile2'");
+    CHECK_ERR("sphere { 0, 1 texture { tiles { texture { } tile2 } } }",
+              "t.pov:1:51: expected texture (tile2's), found '}'");
+    CHECK_ERR("sphere { 0, 1 texture { scale 2 tiles { texture { } tile2 texture { } } } }",
+              "t.pov:1:33: tiles must come first in the texture");
+    CHECK_ERR("sphere { 0, 1 texture { tiles { texture { } tile2 texture { } } pigment { } } }",
+              "t.pov:1:65: expected a transform or '}' after tiles, found 'pigment'");
+    CHECK_ERR("sphere { 0, 1 texture { tiles { texture { } tile2 texture { } scale 2 } } }",
+              "t.pov:1:63: expected texture or '}' in tiles, found 'scale'");
     CHECK_ERR("sphere { 0, 1 pigment { rgb 1 } interior_texture { rgb 1 } }",
               "t.pov:1:52: expected pigment, normal, finish, a transform or '}' in the texture, found 'rgb'");
     CHECK_ERR("sphere { 0 1 pigment { bozo pigment_map { } } }", "t.pov:1:29: a pigment_map needs at least one entry");

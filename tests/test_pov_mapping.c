@@ -6,6 +6,7 @@
      planes, triangles, meshes, boxes and CSG; handed down like texture (a child's own
      texture keeps the interior texture handed down); layered and texture_map interior
      textures; shadow rays filtered by the side they cross; the interior's ior on both sides;
+   - tiles { texture tile2 texture }: a checker of two (layered) textures, with transforms;
    at least 99.9 % of the pixels within one half-float step.
 
    build/rt must exist (make builds it first); RT_BIN names another. */
@@ -72,13 +73,21 @@ static const struct {
      "  interior_texture { pigment { rgbf <0.2, 0.6, 1, 0.7> } } }\n"
      "sphere { <1.1, 0, 0>, 0.9 texture { pigment { rgbf <1, 1, 1, 0.9> } finish { phong 0.5 } }\n"
      "  interior_texture { pigment { rgbt <0.3, 1, 0.3, 0.6> } } interior { ior 1.4 } }\n"},
+    {"tiles: two textures in a checker, layered tiles, transforms, a declared texture",
+     "#declare Tiles = texture { tiles { texture { Out } tile2 texture { pigment { rgb <0.1, 0.2, 0.3> } finish { reflection 0.3 } }\n"
+     "  texture { pigment { gradient x color_map { [0.5 rgbt 1] [0.5 rgb <1, 1, 0>] } scale 0.2 } } } scale 0.6 rotate y * 30 }\n"
+     "box { <-2, -1, -1>, <-0.1, 0.4, 1> texture { Tiles } }\n"
+     "sphere { <1, 0, 0>, 0.9 texture { tiles { texture { In } tile2 texture { pigment { rgbf <1, 1, 1, 0.8> } } }\n"
+     "  scale 0.5 translate 0.1 } interior { ior 1.3 } }\n"
+     "plane { -z, -2 texture { tiles { texture { In } tile2 texture { pigment { rgb 1 } } } scale 0.3 }\n"
+     "  interior_texture { tiles { texture { pigment { rgb <1, 0, 0> } } tile2 texture { In } } } }\n"},
 };
 
 static void test_interior_texture(void)
 {
     int i;
     if (!povray_needed()) return;
-    printf("interior_texture, no antialiasing:\n");
+    printf("interior_texture and tiles, no antialiasing:\n");
     for (i = 0; i < (int)(sizeof cases / sizeof *cases); i++) {
         char scene[8192];
         pov_compare_opts o;

@@ -131,8 +131,8 @@ enum {
 #define PV_KEYWORDS_SCENES6(X) X(vturbulence)
 /* the slope pattern (pattern.c) */
 #define PV_KEYWORDS_SLOPE(X) X(altitude) X(slope)
-/* object.c, build.c: interior_texture */
-#define PV_KEYWORDS_INSIDE(X) X(interior_texture)
+/* object.c, build.c: interior_texture; texture.c: tiles */
+#define PV_KEYWORDS_INSIDE(X) X(interior_texture) X(tile2) X(tiles)
 
 #define PV_KEYWORDS(X) \
     X(abs) X(acos) X(acosh) X(adc_bailout) X(albedo) X(ambient) X(ambient_light) X(angle) \

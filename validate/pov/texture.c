@@ -332,6 +332,47 @@ static void pv_texture_list(pv_parser *P, pv_texture *T)
     T->tmap = tm;
 }
 
+/* tiles { texture { }... tile2 texture { }... }: POV-Ray's old checker of two textures, each
+   tile's textures layered (tile2 where checker texture { } texture { } has its first);
+   P->tok is tiles */
+static void pv_parse_tiles(pv_parser *P, pv_texture *T)
+{
+    pv_pos pos = P->tok.pos;
+    pv_texmap *tm = (pv_texmap *)pv_zalloc(P, sizeof *tm);
+    int k;
+    pv_expect(P, '{');
+    pv_enter(P);
+    tm->tex = (pv_texture *)pv_alloc(P, 2 * sizeof *tm->tex);
+    for (k = 0; k < 2; k++) {
+        pv_texture *t = NULL;
+        pv_pos at;
+        pv_next(P);
+        at = P->tok.pos;
+        while (P->tok.type == TK_KW && P->tok.kw == K_texture) {
+            t = pv_texture_layer(P, t);
+            pv_next(P);
+        }
+        if (!t) pv_expected(P, k == 0 ? "texture (the first tile's)" : "texture (tile2's)");
+        if (k == 0 && !(P->tok.type == TK_KW && P->tok.kw == K_tile2)) pv_expected(P, "texture or tile2 in tiles");
+        if (k == 1 && P->tok.type != '}') pv_expected(P, "texture or '}' in tiles");
+        tm->tex[1 - k] = *t;           /* the first tile where checker has its second */
+        tm->tex[1 - k].pos = at;
+        tm->pos[k] = (float)k;
+    }
+    tm->count = 2;
+    pv_leave(P);
+    T->pat.pattern = 1;
+    T->pat.image = NULL;
+    T->pat.pos = pos;
+    T->pat.pat = pov_pattern_init(POV_PAT_CHECKER);
+    T->pat.pat.noise_generator = 0;    /* the scene's, resolved when it is built */
+    T->pat.map = NULL;
+    T->pat.pmap = NULL;
+    T->pat.average = 0;
+    T->pat.checker = 1;
+    T->tmap = tm;
+}
+
 /* texture { ... }, modifying *T (its top layer, but for transforms); P->tok is 'texture' */
 void pv_parse_texture(pv_parser *P, pv_texture *T)
 {
@@ -355,6 +396,20 @@ static void pv_texture_body(pv_parser *P, pv_texture *T, int closer)
             /* texture { PIGMENT_ID } and texture { FINISH_ID } are allowed, for old scenes */
             if (e && e->type == S_PIGMENT) { T->pig = *(pv_pigment *)e->ptr; first = 0; continue; }
             if (e && e->type == S_FINISH) { T->fin = *(pv_finish *)e->ptr; first = 0; continue; }
+        }
+        if (P->tok.type == TK_KW && P->tok.kw == K_tiles) {
+            /* as POV-Ray reads it: first in the texture, and only transforms after it */
+            if (!first) pv_fail(P, &P->tok.pos, "tiles must come first in the texture");
+            pv_parse_tiles(P, T);
+            for (;;) {
+                pv_mat t;
+                pv_next(P);
+                if (P->tok.type == closer) return;
+                if (P->tok.type != TK_KW || !pv_is_transform_kw(P->tok.kw))
+                    pv_expected(P, closer == '}' ? "a transform or '}' after tiles" : "a transform or ']' after tiles");
+                pv_transform_op(P, P->tok.kw, t);
+                pv_texture_transform(P, T, t);
+            }
         }
         first = 0;
         if (P->tok.type == TK_KW) {
