@@ -397,8 +397,18 @@ static void test_errors(void)
     /* what rt.h cannot represent */
     CHECK_ERR("mesh { triangle { 0, x, y texture { pigment { rgb 1 } } } }",
               "t.pov:1:27: a texture per mesh triangle is not supported by rt");
-    CHECK_ERR("mesh2 { vertex_vectors { 3, 0, x, y } uv_vectors { 1, <0, 0> } }",
-              "t.pov:1:39: 'uv_vectors' is not supported by rt");
+    CHECK_ERR("mesh2 { vertex_vectors { 3, 0, x, y } uv_vectors { 1, <0, 0> } face_indices { 1, <0, 1, 2> } }",
+              "t.pov:1:39: mesh2 has no uv_indices and a face index (1) beyond its uv_vectors (1)");
+    CHECK_ERR("mesh2 { vertex_vectors { 3, 0, x, y } uv_vectors { 1, <0, 0> } face_indices { 1, <0, 1, 2> }\n"
+              "  uv_indices { 1, <0, 0, 1> } }", "t.pov:2:19: uv index 1 out of range (0 to 0)");
+    CHECK_ERR("mesh2 { vertex_vectors { 3, 0, x, y } face_indices { 1, <0, 1, 2> } uv_indices { 1, <0, 0, 0> } }",
+              "t.pov:1:69: uv_indices without uv_vectors");
+    CHECK_ERR("mesh2 { vertex_vectors { 3, 0, x, y } uv_vectors { 1, 0 } face_indices { 1, <0, 1, 2> }\n"
+              "  uv_indices { 2, <0, 0, 0>, <0, 0, 0> } }", "t.pov:2:3: uv_indices must have as many entries as face_indices (1)");
+    CHECK_ERR("sphere { 0, 1 pigment { uv_mapping rgb 1 } }",
+              "t.pov:1:25: uv_mapping on this object is not supported by rt (mesh2 with uv_vectors is)");
+    CHECK_ERR("mesh2 { vertex_vectors { 3, 0, x, y } face_indices { 1, <0, 1, 2> } pigment { uv_mapping rgb 1 } }",
+              "t.pov:1:79: uv_mapping on this object is not supported by rt (mesh2 with uv_vectors is)");
     /* syntax */
     CHECK_ERR("sphere { <1, 2, 3>, 1", "t.pov:1:22: expected an object modifier or '}' in the sphere, found end of file");
     CHECK_ERR("sphere { <1, 2, 3> }", "t.pov:1:20: expected a numeric expression, found '}'");

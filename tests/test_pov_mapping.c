@@ -7,6 +7,9 @@
      texture keeps the interior texture handed down); layered and texture_map interior
      textures; shadow rays filtered by the side they cross; the interior's ior on both sides;
    - tiles { texture tile2 texture }: a checker of two (layered) textures, with transforms;
+   - uv_mapping pigments on mesh2 with uv_vectors (with uv_indices and without): the
+     corners' uv interpolated with the hit's barycentrics, only the pigment's own transforms
+     applied (not the texture's, not the object's);
    at least 99.9 % of the pixels within one half-float step.
 
    build/rt must exist (make builds it first); RT_BIN names another. */
@@ -81,13 +84,26 @@ static const struct {
      "  scale 0.5 translate 0.1 } interior { ior 1.3 } }\n"
      "plane { -z, -2 texture { tiles { texture { In } tile2 texture { pigment { rgb 1 } } } scale 0.3 }\n"
      "  interior_texture { tiles { texture { pigment { rgb <1, 0, 0> } } tile2 texture { In } } } }\n"},
+    {"uv_mapping: mesh2 uv_vectors with uv_indices and without, the pigment's own transforms only",
+     "#declare M = mesh2 { vertex_vectors { 5, <-1, -1, 0>, <1, -1, 0>, <1, 1, 0>, <-1, 1, 0>, <0, 0, -0.6> }\n"
+     "  uv_vectors { 5, <0, 0>, <1, 0>, <1, 1>, <0, 1>, <0.5, 0.5> }\n"
+     "  face_indices { 4, <0, 1, 4>, <1, 2, 4>, <2, 3, 4>, <3, 0, 4> } }\n"
+     "#declare N = mesh2 { vertex_vectors { 4, <-1, -1, 0>, <1, -1, 0>, <1, 1, 0>, <-1, 1, 0> }\n"
+     "  normal_vectors { 4, <-0.3, -0.3, -1>, <0.3, -0.3, -1>, <0.3, 0.3, -1>, <-0.3, 0.3, -1> }\n"
+     "  uv_vectors { 3, <0, 0>, <2, 0.5>, <0.3, 1.7> }\n"
+     "  face_indices { 2, <0, 1, 2>, <0, 2, 3> } uv_indices { 2, <0, 1, 2>, <2, 1, 0> } }\n"
+     "#declare UV = texture { pigment { uv_mapping spiral2 8 color_map { [0.5 rgb <0.2, 0, 0>] [0.5 rgb 1] } scale 0.3\n"
+     "  translate <0.5, 0.5, 0> } finish { phong 0.5 } }\n"
+     "object { M texture { UV scale 3 } rotate x * 60 rotate y * 20 translate <-1.1, 0, 0> }\n"
+     "object { N texture { pigment { uv_mapping checker rgb <0, 0.4, 1>, rgb 1 scale 0.25 } } scale 0.8 rotate x * 50\n"
+     "  translate <1.1, 0, 0> }\n"},
 };
 
 static void test_interior_texture(void)
 {
     int i;
     if (!povray_needed()) return;
-    printf("interior_texture and tiles, no antialiasing:\n");
+    printf("interior_texture, tiles and uv_mapping, no antialiasing:\n");
     for (i = 0; i < (int)(sizeof cases / sizeof *cases); i++) {
         char scene[8192];
         pov_compare_opts o;

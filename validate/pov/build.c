@@ -136,7 +136,7 @@ static void pv_emit_mesh(pv_emitter *E, pv_node *n, pv_mat m, int mat, unsigned 
     rt_real *nrm = M->nrm ? (rt_real *)pv_alloc(P, 3 * M->nv * sizeof(rt_real)) : NULL;
     pv_mat inv;
     size_t i;
-    int ident = pv_is_identity(m);
+    int ident = pv_is_identity(m), id = -1;
     if (nrm && !ident) pv_inverse_for_normals(P, m, inv, &n->pos);
     for (i = 0; i < M->nv; i++) {
         double p[3];
@@ -158,7 +158,8 @@ static void pv_emit_mesh(pv_emitter *E, pv_node *n, pv_mat m, int mat, unsigned 
     d.triangle_count = M->nt;
     d.material = mat;
     d.flags = flags;
-    pv_check(P, rt_scene_add_mesh(E->s, &d, NULL), &n->pos);
+    pv_check(P, rt_scene_add_mesh(E->s, &d, &id), &n->pos);
+    pv_uv_mesh(P, id, M);
     pv_free(P, pos);
     pv_free(P, nrm);
 }
@@ -205,7 +206,9 @@ static void pv_emit_node(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *
             pv_emit(E, n->kids[i], m, tex, texw, in, flags | RT_OBJECT_NO_SHADOW);
         return;
     }
+    P->uv_here = n->kind == N_MESH && n->mesh->uv;
     mat = pv_material_id(E, tex, texw, in);
+    P->uv_here = 0;
     switch (n->kind) {
     case N_SPHERE: {
         double c[3], s2 = 0, err = 0;

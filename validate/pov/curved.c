@@ -292,6 +292,7 @@ void pv_mesh_free(pv_parser *P, pv_mesh *M)
     pv_free(P, M->pos);
     pv_free(P, M->nrm);
     pv_free(P, M->idx);
+    pv_free(P, M->uv);
     pv_free(P, M);
 }
 

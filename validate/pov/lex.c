@@ -37,8 +37,8 @@ static const char *const pv_unsupported_words[] = {
     "recursion_limit", "samples", "save_file", "sblue", "scattering", "sgreen", "sint16be",
     "sint16le", "sint32be", "sint32le", "sint8", "spacing", "spline", "square", "sred",
     "steps", "sum", "target", "texture_list", "translucency", "triangular",
-    "uint16be", "uint16le", "uint8", "use_alpha", "utf8", "uv_indices", "uv_mapping",
-    "uv_vectors", "width", "xyz",
+    "uint16be", "uint16le", "uint8", "use_alpha", "utf8",
+    "width", "xyz",
 };
 /* directive names, reserved outside directives too */
 static const char *const pv_directive_words[] = {

@@ -384,15 +384,17 @@ static float *pv_vectors(pv_parser *P, size_t n, int normalize)
     return a;
 }
 
-/* mesh2 { vertex_vectors{} [normal_vectors{}] face_indices{} [normal_indices{}] mods } */
+/* mesh2 { vertex_vectors{} [normal_vectors{}] [uv_vectors{}] face_indices{} [normal_indices{}]
+   [uv_indices{}] mods } */
 static pv_node *pv_parse_mesh2(pv_parser *P, const pv_pos *pos)
 {
     pv_node *n = pv_node_new(P, N_MESH, pos);
-    float *vp = NULL, *vn = NULL;
-    uint32_t *idx = NULL, *ni = NULL;
+    float *vp = NULL, *vn = NULL, *vuv = NULL;
+    uint32_t *idx = NULL, *ni = NULL, *ui = NULL;
     int32_t *nidx = NULL;
-    size_t nv = 0, nn = 0, nt = 0, t;
-    int have_v = 0, have_f = 0, have_ni = 0, smooth = 0;
+    size_t nv = 0, nn = 0, nuv = 0, nt = 0, t;
+    int have_v = 0, have_f = 0, have_ni = 0, have_uv = 0, have_ui = 0, smooth = 0;
+    pv_pos uvpos = *pos;
     const size_t limit = 0x7fffffff / 3;
     pv_expect(P, '{');
     pv_enter(P);
@@ -403,7 +405,9 @@ static pv_node *pv_parse_mesh2(pv_parser *P, const pv_pos *pos)
         bp = P->tok.pos;
         if (P->tok.type != TK_KW) break;
         kw = P->tok.kw;
-        if (kw != K_vertex_vectors && kw != K_normal_vectors && kw != K_face_indices && kw != K_normal_indices) break;
+        if (kw != K_vertex_vectors && kw != K_normal_vectors && kw != K_face_indices && kw != K_normal_indices &&
+            kw != K_uv_vectors && kw != K_uv_indices)
+            break;
         pv_expect(P, '{');
         switch (kw) {
         case K_vertex_vectors:
@@ -434,6 +438,26 @@ static pv_node *pv_parse_mesh2(pv_parser *P, const pv_pos *pos)
             pv_indices(P, nt, nn, &ni, "normal");
             have_ni = 1;
             break;
+        case K_uv_vectors: {
+            size_t i;
+            if (have_f) pv_fail(P, &bp, "uv_vectors after face_indices");
+            if (have_uv) pv_fail(P, &bp, "a second uv_vectors");
+            nuv = pv_count(P, "uv_vectors", limit);
+            vuv = pv_vectors(P, nuv, 0);   /* <u, v> promoted: the third component unused */
+            for (i = 0; i < nuv; i++) { vuv[2 * i] = vuv[3 * i]; vuv[2 * i + 1] = vuv[3 * i + 1]; }
+            have_uv = 1;
+            uvpos = bp;
+            break;
+        }
+        case K_uv_indices:
+            if (!have_f) pv_fail(P, &bp, "uv_indices before face_indices");
+            if (!have_uv) pv_fail(P, &bp, "uv_indices without uv_vectors");
+            if (have_ui) pv_fail(P, &bp, "a second uv_indices");
+            if (pv_count(P, "uv_indices", limit) != nt)
+                pv_fail(P, &bp, "uv_indices must have as many entries as face_indices (%lu)", (unsigned long)nt);
+            pv_indices(P, nt, nuv, &ui, "uv");
+            have_ui = 1;
+            break;
         }
         pv_expect(P, '}');
     }
@@ -458,6 +482,20 @@ static pv_node *pv_parse_mesh2(pv_parser *P, const pv_pos *pos)
         }
     }
     n->mesh = pv_mesh_build(P, vp, nv, idx, nt, vn, smooth ? nidx : NULL);
+    if (have_uv) {                     /* without uv_indices the face indices pick the uv */
+        const uint32_t *q = have_ui ? ui : idx;
+        float *uv = (float *)pv_alloc(P, 6 * nt * sizeof(float));
+        for (t = 0; t < 3 * nt; t++) {
+            if (q[t] >= nuv)
+                pv_fail(P, &uvpos, "mesh2 has no uv_indices and a face index (%lu) beyond its uv_vectors (%lu)",
+                        (unsigned long)q[t], (unsigned long)nuv);
+            uv[2 * t] = vuv[2 * q[t]];
+            uv[2 * t + 1] = vuv[2 * q[t] + 1];
+        }
+        n->mesh->uv = uv;
+    }
+    pv_free(P, vuv);
+    pv_free(P, ui);
     if (ni && ni != idx) pv_free(P, ni);
     pv_free(P, vp); pv_free(P, vn); pv_free(P, idx); pv_free(P, nidx);
     n->prims = nt;

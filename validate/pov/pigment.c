@@ -929,6 +929,7 @@ void pv_rt_pigment(pv_parser *P, const pv_pigment *pg, pv_mat texw, rt_pigment *
         out->color[k].t = (float)c[4];
     }
     out->scale = rt_vec(1, 1, 1);
+    if (pg->uv) texw = NULL;           /* in uv space */
     if (pv_pigment_program(P, pg, texw, out)) {
         out->type = RT_PIGMENT_SOLID;          /* pattern pigments */
         memset(out->color, 0, sizeof out->color);
@@ -941,6 +942,7 @@ void pv_rt_pigment(pv_parser *P, const pv_pigment *pg, pv_mat texw, rt_pigment *
     } else {
         out->color[1] = out->color[0];
     }
+    if (pg->uv) pv_uv_pigment(P, pg, out);
 }
 
 /* Moves the pattern pigments' blocks out of the parser's memory into the scene's; called

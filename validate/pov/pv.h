@@ -131,8 +131,8 @@ enum {
 #define PV_KEYWORDS_SCENES6(X) X(vturbulence)
 /* the slope pattern (pattern.c) */
 #define PV_KEYWORDS_SLOPE(X) X(altitude) X(slope)
-/* object.c, build.c: interior_texture; texture.c: tiles */
-#define PV_KEYWORDS_INSIDE(X) X(interior_texture) X(tile2) X(tiles)
+/* object.c, build.c: interior_texture; texture.c: tiles; uv.c: uv_mapping, mesh2's uv */
+#define PV_KEYWORDS_INSIDE(X) X(interior_texture) X(tile2) X(tiles) X(uv_indices) X(uv_mapping) X(uv_vectors)
 
 #define PV_KEYWORDS(X) \
     X(abs) X(acos) X(acosh) X(adc_bailout) X(albedo) X(ambient) X(ambient_light) X(angle) \
@@ -249,6 +249,8 @@ typedef struct pv_pigment {
     int average;                   /* average: pmap's pigments, weighted, without a pattern */
     int nwarps;                    /* warp { ... } blocks (warp.c), in the order given */
     pv_warp warps[PV_WARPS_MAX];
+    int uv;                        /* uv.c: uv_mapping (then the transforms of its owner not applied) */
+    pv_pos uv_pos;
 } pv_pigment;
 
 /* A pattern's warps at render time (warp.c): a point in the frame of the last warp goes
@@ -319,6 +321,7 @@ typedef struct pv_mesh {
     float *pos, *nrm;              /* 3 per vertex; nrm NULL: flat */
     uint32_t *idx;                 /* 3 per triangle */
     size_t nv, nt;
+    float *uv;                     /* uv.c: mesh2's uv_vectors, u v of each corner, 6 per triangle; NULL: none */
 } pv_mesh;
 
 enum { N_SPHERE, N_PLANE, N_TRIANGLE, N_SMOOTH, N_MESH, N_UNION, N_LIGHT,
@@ -485,6 +488,8 @@ typedef struct pv_parser {
     double irid_wavelength[3];     /* irid.c: global_settings irid_wavelength; irid_wl_set 0: default */
     int irid_wl_set;
     struct pv_irid_film *irid_films; /* irid.c: the film programs built, one per turbulence */
+    int uv_here;                   /* uv.c: the object whose materials are built has uv */
+    struct pv_uvtab *uvtab;        /* uv.c: the uv of the meshes emitted */
 } pv_parser;
 
 /* ---- the functions the files share, by file ---- */
@@ -724,6 +729,10 @@ float *pv_image_heights(pv_parser *P, const pv_pos *pos, const char *name, doubl
 typedef struct pv_emitter pv_emitter;
 void pv_build(pv_parser *P, pov_scene *out);
 int pv_material_id(pv_emitter *E, const pv_texture *tex, pv_mat texw, const pv_interior *in);
+/* uv.c: out (built from pg without its owner's transforms) made uv-mapped; an error where
+   the object has no uv (P->uv_here 0). The uv of mesh M, rt's object `object`. */
+void pv_uv_pigment(pv_parser *P, const pv_pigment *pg, rt_pigment *out);
+void pv_uv_mesh(pv_parser *P, int object, const pv_mesh *M);
 /* the interior_texture handed down: n's from here on (w: n's parent space), until pop */
 typedef struct pv_emit_saved { const pv_texture *itex; pv_mat itexw; } pv_emit_saved;
 void pv_emit_inside_push(pv_emitter *E, const pv_node *n, pv_mat w, pv_emit_saved *s);

@@ -11,7 +11,11 @@ void pv_pigment_default(pv_pigment *pg)
     pv_identity(pg->m);
 }
 
-void pv_pigment_transform(pv_pigment *pg, pv_mat t) { pv_compose(pg->m, t, pg->m); }
+/* A transform of the pigment's owner: a uv-mapped pigment stays where its uv puts it */
+void pv_pigment_transform(pv_pigment *pg, pv_mat t)
+{
+    if (!pg->uv) pv_compose(pg->m, t, pg->m);
+}
 
 /* pigment { ... }, modifying *pg; P->tok is 'pigment' */
 void pv_parse_pigment(pv_parser *P, pv_pigment *pg)
@@ -53,7 +57,12 @@ void pv_pigment_body(pv_parser *P, pv_pigment *pg, int closer)
         if (P->tok.type == TK_KW && pv_is_transform_kw(P->tok.kw)) {
             pv_mat t;
             pv_transform_op(P, P->tok.kw, t);
-            pv_pigment_transform(pg, t);
+            pv_compose(pg->m, t, pg->m);   /* its own: uv-mapped too */
+            continue;
+        }
+        if (P->tok.type == TK_KW && P->tok.kw == K_uv_mapping) {
+            pg->uv = 1;
+            pg->uv_pos = P->tok.pos;
             continue;
         }
         if (P->tok.type == TK_KW && (P->tok.kw == K_quick_color || P->tok.kw == K_quick_colour)) {
