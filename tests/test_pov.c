@@ -405,6 +405,8 @@ static void test_errors(void)
               "t.pov:1:69: uv_indices without uv_vectors");
     CHECK_ERR("mesh2 { vertex_vectors { 3, 0, x, y } uv_vectors { 1, 0 } face_indices { 1, <0, 1, 2> }\n"
               "  uv_indices { 2, <0, 0, 0>, <0, 0, 0> } }", "t.pov:2:3: uv_indices must have as many entries as face_indices (1)");
+    CHECK_ERR("sphere { 0, 1 texture { uv_mapping pigment { rgb 1 } } }",
+              "t.pov:1:25: uv_mapping in a texture (in a pigment it is supported) is not supported by rt");
     CHECK_ERR("sphere { 0, 1 pigment { uv_mapping rgb 1 } }",
               "t.pov:1:25: uv_mapping on this object is not supported by rt (mesh2 with uv_vectors is)");
     CHECK_ERR("mesh2 { vertex_vectors { 3, 0, x, y } face_indices { 1, <0, 1, 2> } pigment { uv_mapping rgb 1 } }",

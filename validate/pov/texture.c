@@ -433,6 +433,8 @@ static void pv_texture_body(pv_parser *P, pv_texture *T, int closer)
             }
             if (P->tok.kw == K_texture_map) { pv_parse_texture_map(P, T); continue; }
             if (P->tok.kw == K_material_map) { pv_parse_material_map(P, T); continue; }
+            if (P->tok.kw == K_uv_mapping)
+                pv_unsupported(P, &P->tok.pos, "uv_mapping in a texture (in a pigment it is supported)", "is not supported by rt");
             /* a pattern texture: the pattern and its modifiers */
             kw = P->tok.kw;
             if ((pv_is_pattern_kw(kw) || kw == K_average || T->pat.pattern) && kw != K_color_map &&
