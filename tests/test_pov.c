@@ -300,6 +300,22 @@ static void test_layered_textures(void)
 static void test_errors(void)
 {
     CHECK_ERR("sphere { 0, 1 } parametric { }", "t.pov:1:17: 'parametric' is not supported by rt");
+    CHECK_ERR("union { sphere { 0, 1 interior_texture { pigment { rgb 1 } } } pigment { rgb 1 } }",
+              "t.pov:1:62: this object has an interior_texture but no texture of its own");
+    CHECK_ERR("sphere { 0, 1 texture { tiles { texture { } } } }",
+              "t.pov:1:45: expected texture or tile2 in tiles, found '}'");
+    CHECK_ERR("sphere { 0, 1 texture { tiles { tile2 texture { } } } }",
+              "t.pov:1:33: expected texture (the first tile's), found 'tile2'");
+    CHECK_ERR("sphere { 0, 1 texture { tiles { texture { } tile2 } } }",
+              "t.pov:1:51: expected texture (tile2's), found '}'");
+    CHECK_ERR("sphere { 0, 1 texture { scale 2 tiles { texture { } tile2 texture { } } } }",
+              "t.pov:1:33: tiles must come first in the texture");
+    CHECK_ERR("sphere { 0, 1 texture { tiles { texture { } tile2 texture { } } pigment { } } }",
+              "t.pov:1:65: expected a transform or '}' after tiles, found 'pigment'");
+    CHECK_ERR("sphere { 0, 1 texture { tiles { texture { } tile2 texture { } scale 2 } } }",
+              "t.pov:1:63: expected texture or '}' in tiles, found 'scale'");
+    CHECK_ERR("sphere { 0, 1 pigment { rgb 1 } interior_texture { rgb 1 } }",
+              "t.pov:1:52: expected pigment, normal, finish, a transform or '}' in the texture, found 'rgb'");
     CHECK_ERR("sphere { 0 1 pigment { bozo pigment_map { } } }", "t.pov:1:29: a pigment_map needs at least one entry");
     CHECK_ERR("sphere { 0 1 pigment { pigment_map { [0 rgb 1] } } }", "t.pov:1:24: a pigment_map needs a pattern before it");
     CHECK_ERR("sphere { 0 1 pigment { bozo pigment_map { [0 rgb 1 } } }",
@@ -381,8 +397,20 @@ static void test_errors(void)
     /* what rt.h cannot represent */
     CHECK_ERR("mesh { triangle { 0, x, y texture { pigment { rgb 1 } } } }",
               "t.pov:1:27: a texture per mesh triangle is not supported by rt");
-    CHECK_ERR("mesh2 { vertex_vectors { 3, 0, x, y } uv_vectors { 1, <0, 0> } }",
-              "t.pov:1:39: 'uv_vectors' is not supported by rt");
+    CHECK_ERR("mesh2 { vertex_vectors { 3, 0, x, y } uv_vectors { 1, <0, 0> } face_indices { 1, <0, 1, 2> } }",
+              "t.pov:1:39: mesh2 has no uv_indices and a face index (1) beyond its uv_vectors (1)");
+    CHECK_ERR("mesh2 { vertex_vectors { 3, 0, x, y } uv_vectors { 1, <0, 0> } face_indices { 1, <0, 1, 2> }\n"
+              "  uv_indices { 1, <0, 0, 1> } }", "t.pov:2:19: uv index 1 out of range (0 to 0)");
+    CHECK_ERR("mesh2 { vertex_vectors { 3, 0, x, y } face_indices { 1, <0, 1, 2> } uv_indices { 1, <0, 0, 0> } }",
+              "t.pov:1:69: uv_indices without uv_vectors");
+    CHECK_ERR("mesh2 { vertex_vectors { 3, 0, x, y } uv_vectors { 1, 0 } face_indices { 1, <0, 1, 2> }\n"
+              "  uv_indices { 2, <0, 0, 0>, <0, 0, 0> } }", "t.pov:2:3: uv_indices must have as many entries as face_indices (1)");
+    CHECK_ERR("sphere { 0, 1 texture { uv_mapping pigment { rgb 1 } } }",
+              "t.pov:1:25: uv_mapping in a texture (in a pigment it is supported) is not supported by rt");
+    CHECK_ERR("sphere { 0, 1 pigment { uv_mapping rgb 1 } }",
+              "t.pov:1:25: uv_mapping on this object is not supported by rt (mesh2 with uv_vectors is)");
+    CHECK_ERR("mesh2 { vertex_vectors { 3, 0, x, y } face_indices { 1, <0, 1, 2> } pigment { uv_mapping rgb 1 } }",
+              "t.pov:1:79: uv_mapping on this object is not supported by rt (mesh2 with uv_vectors is)");
     /* syntax */
     CHECK_ERR("sphere { <1, 2, 3>, 1", "t.pov:1:22: expected an object modifier or '}' in the sphere, found end of file");
     CHECK_ERR("sphere { <1, 2, 3> }", "t.pov:1:20: expected a numeric expression, found '}'");
@@ -778,7 +806,8 @@ static void test_shapes(void)
     CHECK_SHAPE_HIT("quadric { <1, 1, 1>, 0, 0, -4 }", -5, 5 - sqrt(4 - 0.0005), -sqrt(4 - 0.0005) / 2);
     CHECK_SHAPE_HIT("sphere { 0, 1 scale <1, 1, 2> }", -5, 5 - 2 * sqrt(1 - 0.0005), NAN);
     CHECK_SHAPE_HIT("sphere { 0, 1 scale <1, 1, 2> rotate y * 90 }", -5, 5 - sqrt(1 - 0.0001 / 4 - 0.0004), NAN);
-    CHECK_SHAPE_HIT("sphere { 0, 1 inverse }", -5, 5 - sqrt(1 - 0.0005), -sqrt(1 - 0.0005));
+    /* inverse turns the normal out of the inverted solid, as it does the plane's */
+    CHECK_SHAPE_HIT("sphere { 0, 1 inverse }", -5, 5 - sqrt(1 - 0.0005), sqrt(1 - 0.0005));
     CHECK_SHAPE_HIT("plane { z, 1 inverse }", -5, 6, -1);
     CHECK_SHAPE_HIT("object { cylinder { -y, y, 1 } rotate x * 90 scale <1, 1, 2> }", -5, 3, -1);
     /* planes in CSG are taken into world space: translated, rotated, scaled unevenly */

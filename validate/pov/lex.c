@@ -28,7 +28,7 @@ static const char *const pv_unsupported_words[] = {
     "density", "density_file", "density_map", "deprecated", "df3", "difference",
     "distance_maximum", "dtag", "eccentricity", "error_bound", "expand_thresholds",
     "extinction", "falloff_angle", "gather", "global", "global_lights", "gray_threshold",
-    "image_pattern", "importance", "inside", "inside_vector", "interior_texture",
+    "image_pattern", "importance", "inside", "inside_vector",
     "intersection", "intervals", "light_group", "load_file", "low_error_factor",
     "max_intersections", "max_sample", "maximum_reuse", "merge", "mesh_camera", "method",
     "minimum_reuse", "mm_per_unit", "nearest_count", "now", "number_of_sides",
@@ -36,9 +36,9 @@ static const char *const pv_unsupported_words[] = {
     "precompute", "pretrace_end", "pretrace_start", "prod", "pwr", "rainbow", "ratio",
     "recursion_limit", "samples", "save_file", "sblue", "scattering", "sgreen", "sint16be",
     "sint16le", "sint32be", "sint32le", "sint8", "spacing", "square", "sred",
-    "steps", "sum", "target", "texture_list", "tile2", "tiles", "translucency", "triangular",
-    "uint16be", "uint16le", "uint8", "use_alpha", "uv_indices", "uv_mapping",
-    "uv_vectors", "width", "xyz",
+    "steps", "sum", "target", "texture_list", "translucency", "triangular",
+    "uint16be", "uint16le", "uint8", "use_alpha",
+    "width", "xyz",
 };
 /* directive names, reserved outside directives too */
 static const char *const pv_directive_words[] = {
