@@ -115,7 +115,7 @@ ROOTS AND ERROR BOUNDS
    from the ray's point nearest the object's origin (so the coefficients are of the shape's
    scale), with a bound on each coefficient's rounding: leading coefficients within it are 0
    (the degree drops, as where a quartic's x^4.. terms are all 0); the roots, all within
-   Cauchy's bound, are isolated as the torus's, for any degree up to 35. A blob's ray is cut
+   the smaller of Cauchy's and Fujiwara's bounds, are isolated as the torus's, for any degree up to 35. A blob's ray is cut
    where a component's stretch begins or ends (a sphere's one, a cylinder's three: its
    ends' half-spheres and its body); between two cuts the field is one quartic, solved as
    above (POV-Ray solves the same intervals by Sturm sequences or in closed form).
@@ -452,22 +452,36 @@ static double rt__sh_peval(const double *c, int n, double x)
     return v;
 }
 
-/* The one root of c (degree n, monotone on [a, b], c(a) and c(b) of opposite signs or
-   c(b) = 0) in (a, b]. */
-static double rt__sh_bracket(const double *c, const double *dc, int n, double a, double b)
+/* The one root of c (degree n, monotone on [a, b], fa = c(a) and fb = c(b) of opposite
+   signs or fb = 0) in (a, b]: Newton's steps from the middle, with the value and the
+   derivative in one Horner pass; a step that leaves the bracket bisects it instead. Newton
+   most often closes in from one side, so the bracket's other end stays where it was: the
+   search ends where a step no longer moves x, or where the steps shrink quadratically
+   (each below a quarter of the one before) and the next one would be below a quarter of
+   an ulp, not at a bracket narrowed to the ulp (which would take a bisection per bit from
+   that far end). */
+static double rt__sh_bracket(const double *c, int n, double a, double b, double fa, double fb)
 {
-    double fa = rt__sh_peval(c, n, a), fb = rt__sh_peval(c, n, b), x, fx;
+    double x = 0.5 * (a + b), fx, prev = -1;
     int it;
     if (fb == 0) return b;
-    x = 0.5 * (a + b);
     for (it = 0; it < 200; it++) {
-        double d, nx;
-        fx = rt__sh_peval(c, n, x);
+        double d = 0, nx, st;
+        int i;
+        fx = c[n];
+        for (i = n - 1; i >= 0; i--) { d = d * x + fx; fx = fx * x + c[i]; }
         if (fx == 0) return x;
         if ((fx < 0) == (fa < 0)) { a = x; fa = fx; } else b = x;
-        d = rt__sh_peval(dc, n - 1, x);
         nx = d != 0 ? x - fx / d : 0.5 * (a + b);
-        if (!(nx > a && nx < b)) nx = 0.5 * (a + b);   /* Newton left the bracket: bisect */
+        if (nx == x) return x;
+        if (nx > a && nx < b) {
+            st = fabs(nx - x);
+            if (prev > 0 && st < 0.25 * prev && st * st <= 0.25 * DBL_EPSILON * fabs(nx) * prev) return nx;
+            prev = st;
+        } else {
+            nx = 0.5 * (a + b);            /* Newton left the bracket: bisect */
+            prev = -1;
+        }
         if (nx == x || b - a <= 4 * DBL_EPSILON * (fabs(a) > fabs(b) ? fabs(a) : fabs(b))) return nx;
         x = nx;
     }
@@ -475,32 +489,54 @@ static double rt__sh_bracket(const double *c, const double *dc, int n, double a,
 }
 
 /* The real roots of c (degree n <= RT_SHAPE_POLY_MAX_ORDER, c[n] != 0) in (lo, hi],
-   ascending; returns their count. */
+   ascending; returns their count. c is monotone between its derivative's roots: each
+   stretch with a sign change holds one root. */
 static int rt__sh_roots(const double *c, int n, double lo, double hi, double *roots)
 {
-    double dc[RT_SHAPE_POLY_MAX_ORDER], crit[RT_SHAPE_POLY_MAX_ORDER], ends[RT_SHAPE_POLY_MAX_ORDER + 2];
-    int i, nc, ne, k = 0;
+    double dc[RT_SHAPE_POLY_MAX_ORDER], crit[RT_SHAPE_POLY_MAX_ORDER + 1];
+    double a = lo, fa;
+    int i, nc, k = 0;
+    if (n < 1) return 0;
     if (n == 1) {
         double x = -c[0] / c[1];
         if (x > lo && x <= hi) { roots[0] = x; return 1; }
         return 0;
     }
-    for (i = 1; i <= n; i++) dc[i - 1] = i * c[i];
+    for (i = 0; i < n; i++) dc[i] = (i + 1) * c[i + 1];
     nc = rt__sh_roots(dc, n - 1, lo, hi, crit);
-    ends[0] = lo;
-    for (i = 0; i < nc; i++) ends[i + 1] = crit[i];
-    ends[nc + 1] = hi;
-    ne = nc + 2;
-    for (i = 0; i + 1 < ne; i++) {
-        double a = ends[i], b = ends[i + 1], fa, fb;
+    crit[nc++] = hi;
+    fa = rt__sh_peval(c, n, a);
+    for (i = 0; i < nc; i++) {
+        double b = crit[i], fb;
         if (!(b > a)) continue;
-        fa = rt__sh_peval(c, n, a); fb = rt__sh_peval(c, n, b);
-        if (fb == 0 || (fa < 0) != (fb < 0)) {
-            if (fa == 0) continue;       /* the root at a belongs to the interval before */
-            roots[k++] = rt__sh_bracket(c, dc, n, a, b);
-        }
+        fb = rt__sh_peval(c, n, b);
+        /* a root at a belongs to the stretch before */
+        if ((fb == 0 || (fa < 0) != (fb < 0)) && fa != 0) roots[k++] = rt__sh_bracket(c, n, a, b, fa, fb);
+        a = b; fa = fb;
     }
     return k;
+}
+
+/* A bound on the magnitude of c's roots (degree n, c[n] != 0): Cauchy's, 1 + max |c_i / c_n|,
+   or Fujiwara's, 2 max |c_{n-k} / c_n|^(1/k) (with c_0 / 2 for k = n), whichever is smaller.
+   Fujiwara's is of the roots' own size where the leading coefficient is small (a ray almost
+   along the cone where the degree drops), where Cauchy's is of their size to the n-th
+   power; the smaller the root search's interval, the fewer its bisections. Widened past the
+   rounding of its quotients and roots. */
+static double rt__sh_root_bound(const double *c, int n)
+{
+    double cb = 0, fb = 0;
+    int k;
+    for (k = 1; k <= n; k++) {
+        double q = fabs(c[n - k] / c[n]), r;
+        if (q > cb) cb = q;
+        if (k == n) q *= 0.5;
+        r = k == 1 ? q : k == 2 ? sqrt(q) : k == 3 ? cbrt(q) : k == 4 ? sqrt(sqrt(q)) : pow(q, 1.0 / k);
+        if (r > fb) fb = r;
+    }
+    cb += 1;
+    fb *= 2 * (1 + 64 * DBL_EPSILON);
+    return fb < cb ? fb : cb;
 }
 
 /* ---- constructors ---- */
@@ -962,10 +998,7 @@ static void rt__sh_poly(const rt_shape *s, rt__sv o, rt__sv d, double tmin, doub
     g = rt__sh_gamma(8 * n + 8);
     while (n > 0 && !(fabs(c[n]) > g * e[n])) n--;
     if (n == 0) return;
-    /* every root lies within Cauchy's bound */
-    B = 0;
-    for (i = 0; i < n; i++) if (fabs(c[i] / c[n]) > B) B = fabs(c[i] / c[n]);
-    B = 1 + B;
+    B = rt__sh_root_bound(c, n);
     lo = tmin * dn - s0; hi = tmax * dn - s0;
     if (lo < -B) lo = -B;
     if (hi > B) hi = B;
