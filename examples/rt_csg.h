@@ -432,6 +432,80 @@ static int rt__csg_clip(const rt_csg *n, rt_ray *r, const double inv[3])
     return 1;
 }
 
+/* ---- a clip's stretch of the ray ----
+   A clipped node's hits survive only inside its clip, so its sources need no hits on the
+   ray where nothing can be inside the clip (a poly's root search then covers that stretch,
+   not the whole ray). A quadric leaf of the clip (inside where its f < 0; not inverted, not
+   clipped itself) is taken as the set where f < eta, eta a thousandth of the size of f's
+   terms at the ray's origin and at the point of the ray where f is least: a margin far
+   above the rounding of the hit points (in float too) and of the inside test, so that every
+   point the clip holds lies in that set's stretch. Along the ray f is a t^2 + 2 b t + c:
+   with a > 0 the stretch is between the roots of f = eta, or empty; linear, one side of
+   its root. An intersection's stretch is its leaves' common one; what survives is still
+   decided by the clip's own inside test. Returns 0 where the stretch is empty. */
+static double rt__csg_qabs(const double *q, const double p[3])
+{
+    return fabs(q[0]) * p[0] * p[0] + fabs(q[1]) * p[1] * p[1] + fabs(q[2]) * p[2] * p[2] + fabs(q[3] * p[0] * p[1]) +
+           fabs(q[4] * p[0] * p[2]) + fabs(q[5] * p[1] * p[2]) + fabs(q[6] * p[0]) + fabs(q[7] * p[1]) +
+           fabs(q[8] * p[2]) + fabs(q[9]);
+}
+
+static int rt__csg_quadric_span(const rt_shape *sh, const double o[3], const double d[3], double *t0, double *t1)
+{
+    const double *q = sh->q;
+    double a, b, c, tm, p[3], eta, disc, r0, r1, w;
+    int k;
+    a = q[0] * d[0] * d[0] + q[1] * d[1] * d[1] + q[2] * d[2] * d[2] + q[3] * d[0] * d[1] + q[4] * d[0] * d[2] +
+        q[5] * d[1] * d[2];
+    b = q[0] * o[0] * d[0] + q[1] * o[1] * d[1] + q[2] * o[2] * d[2] +
+        0.5 * (q[3] * (o[0] * d[1] + o[1] * d[0]) + q[4] * (o[0] * d[2] + o[2] * d[0]) + q[5] * (o[1] * d[2] + o[2] * d[1]) +
+               q[6] * d[0] + q[7] * d[1] + q[8] * d[2]);
+    c = q[0] * o[0] * o[0] + q[1] * o[1] * o[1] + q[2] * o[2] * o[2] + q[3] * o[0] * o[1] + q[4] * o[0] * o[2] +
+        q[5] * o[1] * o[2] + q[6] * o[0] + q[7] * o[1] + q[8] * o[2] + q[9];
+    if (a > 0) tm = -b / a;
+    else if (a == 0 && b != 0) tm = -c / (2 * b);
+    else return 1;                 /* inside on both sides of the ray, or everywhere: no narrowing */
+    if (!(tm - tm == 0)) return 1;
+    for (k = 0; k < 3; k++) p[k] = o[k] + tm * d[k];
+    eta = 1e-3 * (rt__csg_qabs(q, o) + rt__csg_qabs(q, p));
+    if (!(eta - eta == 0)) return 1;
+    c -= eta;
+    if (a == 0) {
+        r0 = -c / (2 * b);
+        w = 1e-9 * fabs(r0);
+        if (b > 0) { if (r0 + w < *t1) *t1 = r0 + w; }
+        else if (r0 - w > *t0) *t0 = r0 - w;
+    } else {
+        double h;
+        disc = b * b - a * c;
+        if (!(disc >= 0)) return 0;
+        h = -(b + (b < 0 ? -1 : 1) * sqrt(disc));
+        if (h == 0) return 1;
+        r0 = c / h; r1 = h / a;
+        if (r0 > r1) { double t = r0; r0 = r1; r1 = t; }
+        w = 1e-9 * (fabs(r0) + fabs(r1));
+        if (r0 - w > *t0) *t0 = r0 - w;
+        if (r1 + w < *t1) *t1 = r1 + w;
+    }
+    return *t0 <= *t1;
+}
+
+static int rt__csg_clip_span(const rt_csg *c, const rt_ray *ray, double *t0, double *t1)
+{
+    const double o[3] = {(double)ray->org.x, (double)ray->org.y, (double)ray->org.z};
+    const double d[3] = {(double)ray->dir.x, (double)ray->dir.y, (double)ray->dir.z};
+    int i, n = 1;
+    const rt_csg *const *kids = &c;
+    if (c->inverse) return 1;
+    if (c->op == RT_CSG_INTERSECTION) { kids = c->kids; n = c->nkids; }
+    for (i = 0; i < n; i++) {
+        const rt_csg *k = kids[i];
+        if (k->op != RT_CSG_SHAPE || k->inverse || k->clip || k->shape->type != RT_SHAPE_QUADRIC) continue;
+        if (!rt__csg_quadric_span(k->shape, o, d, t0, t1)) return 0;
+    }
+    return 1;
+}
+
 /* Whether a leaf's solid lies in its box (a disc's inside is the half-space behind it). */
 static int rt__csg_solid_boxed(const rt_csg *n)
 {
@@ -579,6 +653,18 @@ static int rt__csg_hits(const rt_csg *n, const rt_ray *ray, rt_user_hit *out, in
             clipped = *ray;
             if (!rt__csg_clip(n, &clipped, inv)) return 0;
             ray = &clipped;
+        }
+    }
+    if (n->clip) {
+        /* stored as rt_real, widened past its rounding */
+        const double w = 64 * (sizeof(rt_real) < sizeof(double) ? (double)FLT_EPSILON : DBL_EPSILON);
+        double t0 = (double)ray->tmin, t1 = (double)ray->tmax;
+        if (!rt__csg_clip_span(n->clip, ray, &t0, &t1)) return 0;
+        if (t0 > (double)ray->tmin || t1 < (double)ray->tmax) {
+            t0 -= fabs(t0) * w; t1 += fabs(t1) * w;
+            if (ray != &clipped) { clipped = *ray; ray = &clipped; }
+            if (t0 > (double)clipped.tmin) clipped.tmin = (rt_real)t0;
+            if (t1 < (double)clipped.tmax) clipped.tmax = (rt_real)t1;
         }
     }
     /* a union's or a leaf's hits all survive (but for a clip): max of them are enough */

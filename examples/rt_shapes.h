@@ -456,17 +456,16 @@ static double rt__sh_peval(const double *c, int n, double x)
    signs or fb = 0) in (a, b]: Newton's steps from the middle, with the value and the
    derivative in one Horner pass; a step that leaves the bracket bisects it instead. Newton
    most often closes in from one side, so the bracket's other end stays where it was: the
-   search ends where a step no longer moves x, or where the steps shrink quadratically
-   (each below a quarter of the one before) and the next one would be below a quarter of
-   an ulp, not at a bracket narrowed to the ulp (which would take a bisection per bit from
-   that far end). */
+   search ends where a step no longer moves x (x is then the root to its rounding), not
+   only at a bracket narrowed to a few ulps, which from that far end takes a bisection per
+   bit. */
 static double rt__sh_bracket(const double *c, int n, double a, double b, double fa, double fb)
 {
-    double x = 0.5 * (a + b), fx, prev = -1;
+    double x = 0.5 * (a + b), fx;
     int it;
     if (fb == 0) return b;
     for (it = 0; it < 200; it++) {
-        double d = 0, nx, st;
+        double d = 0, nx;
         int i;
         fx = c[n];
         for (i = n - 1; i >= 0; i--) { d = d * x + fx; fx = fx * x + c[i]; }
@@ -474,14 +473,7 @@ static double rt__sh_bracket(const double *c, int n, double a, double b, double 
         if ((fx < 0) == (fa < 0)) { a = x; fa = fx; } else b = x;
         nx = d != 0 ? x - fx / d : 0.5 * (a + b);
         if (nx == x) return x;
-        if (nx > a && nx < b) {
-            st = fabs(nx - x);
-            if (prev > 0 && st < 0.25 * prev && st * st <= 0.25 * DBL_EPSILON * fabs(nx) * prev) return nx;
-            prev = st;
-        } else {
-            nx = 0.5 * (a + b);            /* Newton left the bracket: bisect */
-            prev = -1;
-        }
+        if (!(nx > a && nx < b)) nx = 0.5 * (a + b);   /* Newton left the bracket: bisect */
         if (nx == x || b - a <= 4 * DBL_EPSILON * (fabs(a) > fabs(b) ? fabs(a) : fabs(b))) return nx;
         x = nx;
     }
