@@ -300,6 +300,22 @@ static void test_layered_textures(void)
 static void test_errors(void)
 {
     CHECK_ERR("sphere { 0, 1 } parametric { }", "t.pov:1:17: 'parametric' is not supported by rt");
+    CHECK_ERR("union { sphere { 0, 1 interior_texture { pigment { rgb 1 } } } pigment { rgb 1 } }",
+              "t.pov:1:62: this object has an interior_texture but no texture of its own");
+    CHECK_ERR("sphere { 0, 1 texture { tiles { texture { } } } }",
+              "t.pov:1:45: expected texture or tile2 in tiles, found '}'");
+    CHECK_ERR("sphere { 0, 1 texture { tiles { tile2 texture { } } } }",
+              "t.pov:1:33: expected texture (the first tile's), found 'tile2'");
+    CHECK_ERR("sphere { 0, 1 texture { tiles { texture { } tile2 } } }",
+              "t.pov:1:51: expected texture (tile2's), found '}'");
+    CHECK_ERR("sphere { 0, 1 texture { scale 2 tiles { texture { } tile2 texture { } } } }",
+              "t.pov:1:33: tiles must come first in the texture");
+    CHECK_ERR("sphere { 0, 1 texture { tiles { texture { } tile2 texture { } } pigment { } } }",
+              "t.pov:1:65: expected a transform or '}' after tiles, found 'pigment'");
+    CHECK_ERR("sphere { 0, 1 texture { tiles { texture { } tile2 texture { } scale 2 } } }",
+              "t.pov:1:63: expected texture or '}' in tiles, found 'scale'");
+    CHECK_ERR("sphere { 0, 1 pigment { rgb 1 } interior_texture { rgb 1 } }",
+              "t.pov:1:52: expected pigment, normal, finish, a transform or '}' in the texture, found 'rgb'");
     CHECK_ERR("sphere { 0 1 pigment { bozo pigment_map { } } }", "t.pov:1:29: a pigment_map needs at least one entry");
     CHECK_ERR("sphere { 0 1 pigment { pigment_map { [0 rgb 1] } } }", "t.pov:1:24: a pigment_map needs a pattern before it");
     CHECK_ERR("sphere { 0 1 pigment { bozo pigment_map { [0 rgb 1 } } }",
@@ -381,8 +397,20 @@ static void test_errors(void)
     /* what rt.h cannot represent */
     CHECK_ERR("mesh { triangle { 0, x, y texture { pigment { rgb 1 } } } }",
               "t.pov:1:27: a texture per mesh triangle is not supported by rt");
-    CHECK_ERR("mesh2 { vertex_vectors { 3, 0, x, y } uv_vectors { 1, <0, 0> } }",
-              "t.pov:1:39: 'uv_vectors' is not supported by rt");
+    CHECK_ERR("mesh2 { vertex_vectors { 3, 0, x, y } uv_vectors { 1, <0, 0> } face_indices { 1, <0, 1, 2> } }",
+              "t.pov:1:39: mesh2 has no uv_indices and a face index (1) beyond its uv_vectors (1)");
+    CHECK_ERR("mesh2 { vertex_vectors { 3, 0, x, y } uv_vectors { 1, <0, 0> } face_indices { 1, <0, 1, 2> }\n"
+              "  uv_indices { 1, <0, 0, 1> } }", "t.pov:2:19: uv index 1 out of range (0 to 0)");
+    CHECK_ERR("mesh2 { vertex_vectors { 3, 0, x, y } face_indices { 1, <0, 1, 2> } uv_indices { 1, <0, 0, 0> } }",
+              "t.pov:1:69: uv_indices without uv_vectors");
+    CHECK_ERR("mesh2 { vertex_vectors { 3, 0, x, y } uv_vectors { 1, 0 } face_indices { 1, <0, 1, 2> }\n"
+              "  uv_indices { 2, <0, 0, 0>, <0, 0, 0> } }", "t.pov:2:3: uv_indices must have as many entries as face_indices (1)");
+    CHECK_ERR("sphere { 0, 1 texture { uv_mapping pigment { rgb 1 } } }",
+              "t.pov:1:25: uv_mapping in a texture (in a pigment it is supported) is not supported by rt");
+    CHECK_ERR("sphere { 0, 1 pigment { uv_mapping rgb 1 } }",
+              "t.pov:1:25: uv_mapping on this object is not supported by rt (mesh2 with uv_vectors is)");
+    CHECK_ERR("mesh2 { vertex_vectors { 3, 0, x, y } face_indices { 1, <0, 1, 2> } pigment { uv_mapping rgb 1 } }",
+              "t.pov:1:79: uv_mapping on this object is not supported by rt (mesh2 with uv_vectors is)");
     /* syntax */
     CHECK_ERR("sphere { <1, 2, 3>, 1", "t.pov:1:22: expected an object modifier or '}' in the sphere, found end of file");
     CHECK_ERR("sphere { <1, 2, 3> }", "t.pov:1:20: expected a numeric expression, found '}'");
@@ -407,7 +435,24 @@ static void test_errors(void)
     CHECK_ERR("\"unterminated", "t.pov:1:1: unterminated string");
     CHECK_ERR("sphere { 0, 1 }\n  /* unterminated /* */", "t.pov:2:3: unterminated comment");
     CHECK_ERR("#foo", "t.pov:1:1: unknown directive '#foo'");
-    CHECK_ERR("# ", "t.pov:1:1: expected a directive name after '#'");
+    /* a '#' without a name stands for nothing (or starts the directive named on a later line) */
+    CHECK_ERR("#\n5", "t.pov:2:1: expected an object, a light_source, camera, background, global_settings or a directive, found '5'");
+    CHECK_ERR("#\n  declare A = 1 +;", "t.pov:2:18: expected a numeric expression, found ';'");
+    /* spline { } and its calls */
+    CHECK_ERR("#declare S = spline { }", "t.pov:1:14: a spline must have at least one entry");
+    CHECK_ERR("#declare S = spline { cubic_spline }", "t.pov:1:14: a spline must have at least one entry");
+    CHECK_ERR("#declare S = spline { 0 }", "t.pov:1:25: a spline entry needs a value after its parameter");
+    CHECK_ERR("#declare S = spline { 0, <1,2>, <1,2>, 3 }", "t.pov:1:33: a spline entry's parameter must be a float, not a vector");
+    CHECK_ERR("#declare S = spline { 0, <1,2> }\n#declare V = S(<1,2,3>);", "t.pov:2:16: expected a float, found a vector");
+    CHECK_ERR("#declare S = spline { 0, <1,2> }\n#declare V = S(0.5, 3);", "t.pov:2:21: expected linear_spline, quadratic_spline, cubic_spline or natural_spline, found '3'");
+    CHECK_ERR("#declare S = spline { 0, <1,2> }\n#declare V = S();", "t.pov:2:16: expected a numeric expression, found ')'");
+    CHECK_ERR("#declare S = spline { 0, <1,2> }\n#declare F = function { S(x) }", "t.pov:2:25: expected a float, a parameter or a function in the function, found spline identifier 'S'");
+    CHECK_ERR("#declare F = function { spline { 0, <1,2> } }\n#declare G = function { F(x).z }", "t.pov:2:30: '.z' of a function with 2 components");
+    CHECK_ERR("#declare F = function(a) { spline { 0, <1,2> } }", "t.pov:1:28: a spline function takes one parameter: give no parameter list");
+    CHECK_ERR("global_settings { charset latin1 }", "t.pov:1:27: expected ascii, utf8 or sys after charset, found undeclared identifier 'latin1'");
+    CHECK_ERR("global_settings { charset sys }\n#debug \"x\"",
+              "t.pov:2:8: a string under global_settings { charset sys }: POV-Ray 3.7 cannot convert the system's text format (use charset ascii or utf8)");
+    CHECK_ERR("plane { z, 0 normal { average normal_map { [gradient x, 0.5] [<1, 2> bumps] } } }", "t.pov:1:63: expected a float, found a vector");
     CHECK_ERR("#version 4.0;", "t.pov:1:1: #version 4: rt reads scenes for POV-Ray 1.0 to 3.7");
     CHECK_ERR("#error \"stop here\"", "t.pov:1:1: Parse halted by #error directive: stop here");
     CHECK_ERR("#declare A = 1 + #declare B = 2;", "t.pov:1:18: #declare is not allowed inside an expression");
@@ -761,7 +806,8 @@ static void test_shapes(void)
     CHECK_SHAPE_HIT("quadric { <1, 1, 1>, 0, 0, -4 }", -5, 5 - sqrt(4 - 0.0005), -sqrt(4 - 0.0005) / 2);
     CHECK_SHAPE_HIT("sphere { 0, 1 scale <1, 1, 2> }", -5, 5 - 2 * sqrt(1 - 0.0005), NAN);
     CHECK_SHAPE_HIT("sphere { 0, 1 scale <1, 1, 2> rotate y * 90 }", -5, 5 - sqrt(1 - 0.0001 / 4 - 0.0004), NAN);
-    CHECK_SHAPE_HIT("sphere { 0, 1 inverse }", -5, 5 - sqrt(1 - 0.0005), -sqrt(1 - 0.0005));
+    /* inverse turns the normal out of the inverted solid, as it does the plane's */
+    CHECK_SHAPE_HIT("sphere { 0, 1 inverse }", -5, 5 - sqrt(1 - 0.0005), sqrt(1 - 0.0005));
     CHECK_SHAPE_HIT("plane { z, 1 inverse }", -5, 6, -1);
     CHECK_SHAPE_HIT("object { cylinder { -y, y, 1 } rotate x * 90 scale <1, 1, 2> }", -5, 3, -1);
     /* planes in CSG are taken into world space: translated, rotated, scaled unevenly */

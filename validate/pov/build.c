@@ -16,6 +16,9 @@ struct pv_emitter {
                                       added there but not here, so k and ids[k] part ways */
     int *tab;                      /* open addressing: index into mats + 1 */
     size_t nmats, cmats, cids, ntab;
+    const pv_texture *itex;        /* the interior_texture handed down (NULL: none) */
+    const pv_xf *itexw;            /* its space, as texw (NULL: the world, else &itexkeep) */
+    pv_xf itexkeep;
 };
 
 rt_scene *pv_emitter_scene(pv_emitter *E) { return E->s; }
@@ -47,7 +50,8 @@ const pv_xf *pv_texture_space(pv_parser *P, pv_mat w, pv_xf *keep, const pv_pos 
     return keep;
 }
 
-int pv_material_id(pv_emitter *E, const pv_texture *tex, const pv_xf *texw, const pv_interior *in)
+/* inside: rt_material.inside of the material (0: none) */
+static int pv_material_id_at(pv_emitter *E, const pv_texture *tex, const pv_xf *texw, const pv_interior *in, int inside)
 {
     pv_parser *P = E->P;
     rt_material m;
@@ -61,10 +65,11 @@ int pv_material_id(pv_emitter *E, const pv_texture *tex, const pv_xf *texw, cons
         int ids[POV_COLOR_MAP_MAX];
         if (tex->below) pv_fail(P, &tex->pos, "a layered texture with a texture_map is not supported by rt");
         if (!pv_xf_of(texw, &tex->pat, &tw)) pv_fail(P, &tex->pos, "the texture's transform is singular");
-        for (k = 0; k < tex->tmap->count; k++) ids[k] = pv_material_id(E, &tex->tmap->tex[k], &tw, in);
+        for (k = 0; k < tex->tmap->count; k++) ids[k] = pv_material_id_at(E, &tex->tmap->tex[k], &tw, in, 0);
         memset(&m, 0, sizeof m);
         pv_texture_map_material(P, tex, texw, ids, &m);
         m.interior = in ? in->in : rt_material_default().interior;
+        m.inside = inside;
         pv_check(P, rt_scene_add_material(E->s, &m, &id), &tex->pos);
         return id;
     }
@@ -73,7 +78,8 @@ int pv_material_id(pv_emitter *E, const pv_texture *tex, const pv_xf *texw, cons
     m.finish = tex->fin.f;
     if (m.finish.irid != 0) pv_irid_build(P, &tex->fin, &m.finish);
     if (tex->fin.crand) pv_beyond(P, &tex->fin.crand_pos, PV_BEYOND_CRAND);
-    if (tex->below) m.layer_below = 1 + pv_material_id(E, tex->below, texw, in);
+    if (tex->below) m.layer_below = 1 + pv_material_id_at(E, tex->below, texw, in, 0);
+    m.inside = inside;
     m.interior = in ? in->in : rt_material_default().interior;
     if (tex->fin.has_ior) m.interior.ior = (float)tex->fin.ior;   /* old syntax, moved as POV-Ray does */
     if (tex->fin.has_caustics) m.interior.caustics = (float)tex->fin.caustics;   /* unscaled there, as in POV-Ray */
@@ -100,6 +106,32 @@ int pv_material_id(pv_emitter *E, const pv_texture *tex, const pv_xf *texw, cons
     return id;
 }
 
+/* The material of a surface with the texture tex and the interior_texture handed down. The
+   inside material has the object's interior: it is the one medium on both sides. */
+int pv_material_id(pv_emitter *E, const pv_texture *tex, const pv_xf *texw, const pv_interior *in)
+{
+    int inside = E->itex ? 1 + pv_material_id_at(E, E->itex, E->itexw, in, 0) : 0;
+    return pv_material_id_at(E, tex, texw, in, inside);
+}
+
+void pv_emit_inside_push(pv_emitter *E, const pv_node *n, pv_mat w, pv_emit_saved *s)
+{
+    s->itex = E->itex;
+    s->itexw = E->itexw;
+    s->itexkeep = E->itexkeep;
+    if (n->itex) {
+        E->itex = n->itex;
+        E->itexw = pv_texture_space(E->P, w, &E->itexkeep, &n->pos);
+    }
+}
+
+void pv_emit_inside_pop(pv_emitter *E, const pv_emit_saved *s)
+{
+    E->itex = s->itex;
+    E->itexw = s->itexw;               /* NULL or &E->itexkeep */
+    E->itexkeep = s->itexkeep;
+}
+
 static rt_vec3 pv_rv(const double v[3]) { return rt_vec((rt_real)v[0], (rt_real)v[1], (rt_real)v[2]); }
 
 static void pv_inverse_for_normals(pv_parser *P, pv_mat m, pv_mat inv, const pv_pos *pos)
@@ -116,7 +148,7 @@ static void pv_emit_mesh(pv_emitter *E, pv_node *n, pv_mat m, int mat, unsigned 
     rt_real *nrm = M->nrm ? (rt_real *)pv_alloc(P, 3 * M->nv * sizeof(rt_real)) : NULL;
     pv_mat inv;
     size_t i;
-    int ident = pv_is_identity(m);
+    int ident = pv_is_identity(m), id = -1;
     if (nrm && !ident) pv_inverse_for_normals(P, m, inv, &n->pos);
     for (i = 0; i < M->nv; i++) {
         double p[3];
@@ -138,14 +170,27 @@ static void pv_emit_mesh(pv_emitter *E, pv_node *n, pv_mat m, int mat, unsigned 
     d.triangle_count = M->nt;
     d.material = mat;
     d.flags = flags;
-    pv_check(P, rt_scene_add_mesh(E->s, &d, NULL), &n->pos);
+    pv_check(P, rt_scene_add_mesh(E->s, &d, &id), &n->pos);
+    pv_uv_mesh(P, id, M);
     pv_free(P, pos);
     pv_free(P, nrm);
 }
 
+static void pv_emit_node(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, const pv_xf *texw,
+                         const pv_interior *in, unsigned flags);
+
 /* w: this node's parent space to world; texw: the space of the texture handed down */
 static void pv_emit(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, const pv_xf *texw,
                     const pv_interior *in, unsigned flags)
+{
+    pv_emit_saved s;
+    pv_emit_inside_push(E, n, w, &s);
+    pv_emit_node(E, n, w, tex, texw, in, flags);
+    pv_emit_inside_pop(E, &s);
+}
+
+static void pv_emit_node(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, const pv_xf *texw,
+                         const pv_interior *in, unsigned flags)
 {
     pv_parser *P = E->P;
     pv_mat m;
@@ -174,7 +219,9 @@ static void pv_emit(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, 
             pv_emit(E, n->kids[i], m, tex, texw, in, flags | RT_OBJECT_NO_SHADOW);
         return;
     }
+    P->uv_here = n->kind == N_MESH && n->mesh->uv;
     mat = pv_material_id(E, tex, texw, in);
+    P->uv_here = 0;
     switch (n->kind) {
     case N_SPHERE: {
         double c[3], s2 = 0, err = 0;

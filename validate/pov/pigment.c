@@ -926,6 +926,7 @@ void pv_rt_pigment(pv_parser *P, const pv_pigment *pg, const pv_xf *texw, rt_pig
         out->color[k].t = (float)c[4];
     }
     out->scale = rt_vec(1, 1, 1);
+    if (pg->uv) texw = NULL;           /* in uv space */
     if (pv_pigment_program(P, pg, texw, out)) {
         out->type = RT_PIGMENT_SOLID;          /* pattern pigments */
         memset(out->color, 0, sizeof out->color);
@@ -938,6 +939,7 @@ void pv_rt_pigment(pv_parser *P, const pv_pigment *pg, const pv_xf *texw, rt_pig
     } else {
         out->color[1] = out->color[0];
     }
+    if (pg->uv) pv_uv_pigment(P, pg, out);
 }
 
 /* Moves the pattern pigments' blocks out of the parser's memory into the scene's; called

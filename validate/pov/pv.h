@@ -131,6 +131,12 @@ enum {
 #define PV_KEYWORDS_SCENES6(X) X(vturbulence)
 /* the slope pattern (pattern.c) */
 #define PV_KEYWORDS_SLOPE(X) X(altitude) X(slope)
+/* spline { } (spline.c); linear_spline, quadratic_spline, cubic_spline are prism.c's */
+#define PV_KEYWORDS_SPLINE(X) X(natural_spline) X(spline) PV_KEYWORDS_CHARSET(X)
+/* global_settings { charset } (scene.c; sys is image.c's) */
+#define PV_KEYWORDS_CHARSET(X) X(ascii) X(charset) X(utf8)
+/* object.c, build.c: interior_texture; texture.c: tiles; uv.c: uv_mapping, mesh2's uv */
+#define PV_KEYWORDS_INSIDE(X) X(interior_texture) X(tile2) X(tiles) X(uv_indices) X(uv_mapping) X(uv_vectors)
 
 #define PV_KEYWORDS(X) \
     X(abs) X(acos) X(acosh) X(adc_bailout) X(albedo) X(ambient) X(ambient_light) X(angle) \
@@ -161,7 +167,8 @@ enum {
     PV_KEYWORDS_OUTLINE(X) PV_KEYWORDS_LANG3(X) PV_KEYWORDS_CURVED(X) \
     PV_KEYWORDS_REVOLVED(X) PV_KEYWORDS_FUNCTION(X) PV_KEYWORDS_IRID(X) \
     PV_KEYWORDS_PATWARP(X) PV_KEYWORDS_EXTENT(X) PV_KEYWORDS_JULIA(X) \
-    PV_KEYWORDS_SCENES6(X) PV_KEYWORDS_MATMAP(X) PV_KEYWORDS_SLOPE(X)
+    PV_KEYWORDS_SCENES6(X) PV_KEYWORDS_MATMAP(X) PV_KEYWORDS_SLOPE(X) \
+    PV_KEYWORDS_SPLINE(X) PV_KEYWORDS_INSIDE(X)
 
 enum {
     K_NONE = 0,
@@ -254,6 +261,8 @@ typedef struct pv_pigment {
     int average;                   /* average: pmap's pigments, weighted, without a pattern */
     int nwarps;                    /* warp { ... } blocks (warp.c), in the order given */
     pv_warp warps[PV_WARPS_MAX];
+    int uv;                        /* uv.c: uv_mapping (then the transforms of its owner not applied) */
+    pv_pos uv_pos;
 } pv_pigment;
 
 /* A pattern's warps at render time (warp.c): a point in the frame of the last warp goes
@@ -324,6 +333,7 @@ typedef struct pv_mesh {
     float *pos, *nrm;              /* 3 per vertex; nrm NULL: flat */
     uint32_t *idx;                 /* 3 per triangle */
     size_t nv, nt;
+    float *uv;                     /* uv.c: mesh2's uv_vectors, u v of each corner, 6 per triangle; NULL: none */
 } pv_mesh;
 
 enum { N_SPHERE, N_PLANE, N_TRIANGLE, N_SMOOTH, N_MESH, N_UNION, N_LIGHT,
@@ -368,6 +378,7 @@ typedef struct pv_node {
     struct pv_iso *iso;            /* isosurface.c: N_ISOSURFACE's function and container */
     struct pv_bicubic *bez;        /* curved.c: a bicubic_patch's N_MESH: the patch, tessellated when built */
     struct rt_julia *julia;        /* julia.c: N_JULIA's parameters */
+    pv_texture *itex;              /* interior_texture: NULL, inherited like tex */
 } pv_node;
 
 typedef struct pv_camera {
@@ -384,6 +395,7 @@ enum { S_NUM = 1, S_STR, S_PIGMENT, S_FINISH, S_TEXTURE, S_INTERIOR, S_MATERIAL,
        S_CAMERA /* scene.c */,
        S_FILE /* fileio.c: an open file */,
        S_FUNCTION /* function.c: a pv_fn */,
+       S_SPLINE /* spline.c: a pv_spline */,
        S_DEFERRED };               /* a declaration rt could not read: an error where used (pv_deferred) */
 
 /* Why a #declare or #local could not be read, kept until the identifier is used */
@@ -489,6 +501,9 @@ typedef struct pv_parser {
     double irid_wavelength[3];     /* irid.c: global_settings irid_wavelength; irid_wl_set 0: default */
     int irid_wl_set;
     struct pv_irid_film *irid_films; /* irid.c: the film programs built, one per turbulence */
+    int charset_sys;               /* scene.c: global_settings { charset sys }: string literals fail */
+    int uv_here;                   /* uv.c: the object whose materials are built has uv */
+    struct pv_uvtab *uvtab;        /* uv.c: the uv of the meshes emitted */
 } pv_parser;
 
 /* ---- the functions the files share, by file ---- */
@@ -728,11 +743,31 @@ pv_node *pv_julia_parse(pv_parser *P);
 /* image.c: height_field's heights from a PNG file (gamma: 0 the file's, -1 sRGB; pv_keep; row 0 the image's bottom) */
 float *pv_image_heights(pv_parser *P, const pv_pos *pos, const char *name, double gamma, int *w, int *h);
 
+/* spline.c: spline { } (P->tok is 'spline'; kept as long as the scene), a call S(t[, type])
+   (P->tok is S's identifier), and the value at t (type 0: the spline's own) */
+enum { PV_SPLINE_LINEAR = 1, PV_SPLINE_QUADRATIC, PV_SPLINE_CUBIC, PV_SPLINE_NATURAL };
+typedef struct pv_spline {
+    int type, terms, n;            /* terms: the components of its values (2 to 5) */
+    double *t, (*v)[5];            /* the entries, sorted by t */
+    double (*m)[5];                /* the natural spline's curvatures at the entries */
+} pv_spline;
+const pv_spline *pv_spline_parse(pv_parser *P);
+void pv_spline_call(pv_parser *P, const pv_spline *s, pv_val *r);
+void pv_spline_eval(const pv_spline *s, int type, double t, double out[5]);
+
 /* build.c: the object tree to an rt_scene */
 typedef struct pv_emitter pv_emitter;
 void pv_build(pv_parser *P, pov_scene *out);
 int pv_material_id(pv_emitter *E, const pv_texture *tex, const pv_xf *texw, const pv_interior *in);
 const pv_xf *pv_texture_space(pv_parser *P, pv_mat w, pv_xf *keep, const pv_pos *pos);
+/* uv.c: out (built from pg without its owner's transforms) made uv-mapped; an error where
+   the object has no uv (P->uv_here 0). The uv of mesh M, rt's object `object`. */
+void pv_uv_pigment(pv_parser *P, const pv_pigment *pg, rt_pigment *out);
+void pv_uv_mesh(pv_parser *P, int object, const pv_mesh *M);
+/* the interior_texture handed down: n's from here on (w: n's parent space), until pop */
+typedef struct pv_emit_saved { const pv_texture *itex; const pv_xf *itexw; pv_xf itexkeep; } pv_emit_saved;
+void pv_emit_inside_push(pv_emitter *E, const pv_node *n, pv_mat w, pv_emit_saved *s);
+void pv_emit_inside_pop(pv_emitter *E, const pv_emit_saved *s);
 rt_scene *pv_emitter_scene(pv_emitter *E);
 /* trace(): the first hit of the ray o + t d (1e-4 < t < 1e7 along the unit d) with the object, as the scene would
    hold it; 1 and the point and the unit normal, else 0. Each object is built once. */
