@@ -90,6 +90,7 @@ T_OBJ_rt_cli     := $(T_POVRAY)
 T_OBJ_shapes     := $(T_POVRAY) rt_shapes
 T_OBJ_pov_sky    := $(T_POVRAY)
 T_OBJ_pov_image  := $(T_POVRAY)
+T_OBJ_pov_density := $(T_POVRAY)
 T_OBJ_pov_camera := $(T_POVRAY)
 T_OBJ_pov_normals := $(T_POVRAY)
 T_OBJ_pov_spline := $(T_POVRAY)

@@ -2062,6 +2062,56 @@ static void test_fuzz_corpus(void)
     CHECK(files > 0);
 }
 
+/* ---- density_file: a 2 x 2 x 2 file of 16-bit voxels, read through the reader ---- */
+static void test_density_file(void)
+{
+    static const unsigned short vox[8] = {0, 65535, 13107, 26214, 39321, 52428, 6553, 45874};
+    char path[1200], err[1024];
+    unsigned char b[6 + 16] = {0, 2, 0, 2, 0, 2};
+    pov_options o = pov_options_default();
+    pov_scene ps;
+    double tol = 1e-6, mean = 0;   /* the colours are floats */
+    FILE *f;
+    int i;
+    for (i = 0; i < 8; i++) { b[6 + 2 * i] = (unsigned char)(vox[i] >> 8); b[7 + 2 * i] = (unsigned char)vox[i]; mean += vox[i] / 65535.0 / 8; }
+    snprintf(path, sizeof path, "%s/d.df3", tmpdir);
+    if (!CHECK((f = fopen(path, "wb")) != NULL)) return;
+    CHECK(fwrite(b, 1, sizeof b, f) == sizeof b);
+    CHECK(fclose(f) == 0);
+    write_file(tmpdir, "d.pov",
+               "#declare P = pigment { density_file df3 \"d.df3\" }\n"
+               "plane { y, 0 pigment { P } }\n"
+               "plane { y, 1 pigment { P interpolate 1 } }\n"
+               "plane { y, 2 pigment { P interpolate 2 } }\n"
+               "plane { y, 3 pigment { P } }\n");
+    snprintf(path, sizeof path, "%s/d.pov", tmpdir);
+    if (!CHECK(pov_load(path, &o, &ps, err, sizeof err) == 0)) { check_note("%s", err); return; }
+    {
+        const rt_scene *s = ps.scene;
+        const rt_pigment *near = &s->materials[s->objects[0].material].pigment;
+        const rt_pigment *lin = &s->materials[s->objects[1].material].pigment;
+        const rt_pigment *cub = &s->materials[s->objects[2].material].pigment;
+        int x, y, z;
+        for (z = 0; z < 2; z++)
+            for (y = 0; y < 2; y++)
+                for (x = 0; x < 2; x++) {
+                    double v = vox[(z * 2 + y) * 2 + x] / 65535.0;
+                    rt_vec3 p = rt_vec(0.25 + 0.5 * x, 0.25 + 0.5 * y, 0.25 + 0.5 * z), c = rt_vec(0.5 * x, 0.5 * y, 0.5 * z);
+                    check_rgbft(rt_pigment_eval(near, p), v, v, v, 0, 0, tol, "nearest voxel");
+                    check_rgbft(rt_pigment_eval(lin, c), v, v, v, 0, 0, tol, "trilinear at a voxel's corner");
+                    check_rgbft(rt_pigment_eval(cub, c), v, v, v, 0, 0, 1e-6, "tricubic at a voxel's corner (its float steps)");
+                }
+        /* halfway between all eight: their mean */
+        check_rgbft(rt_pigment_eval(lin, rt_vec(0.25, 0.25, 0.25)), mean, mean, mean, 0, 0, tol, "trilinear mean");
+        check_rgbft(rt_pigment_eval(near, rt_vec(1, 0.5, 0.5)), 0, 0, 0, 0, 0, 0, "off the cube");
+        check_rgbft(rt_pigment_eval(near, rt_vec(0.5, -0.01, 0.5)), 0, 0, 0, 0, 0, 0, "off the cube");
+        /* the declared pigment keeps its own interpolation */
+        check_rgbft(rt_pigment_eval(&s->materials[s->objects[3].material].pigment, rt_vec(0.25, 0.25, 0.25)),
+                    0, 0, 0, 0, 0, tol, "declared pattern unchanged");
+    }
+    pov_scene_free(&ps);
+}
+
 int main(int argc, char **argv)
 {
     const char *t = getenv("TMPDIR");
@@ -2080,6 +2130,7 @@ int main(int argc, char **argv)
     RUN(test_shapes);
     RUN(test_scene_contents);
     RUN(test_patterns);
+    RUN(test_density_file);
     RUN(test_normals);
     RUN(test_camera);
     RUN(test_camera_identifiers);

@@ -345,15 +345,16 @@ static rt_rgbft pv_image_program(rt_vec3 p, const struct rt_hit *hit, void *user
 
 /* ---- parsing ---- */
 
-/* Reads and decodes the named PNG file, found as #include finds files. */
-static void pv_image_load(pv_parser *P, const pv_pos *pos, const char *name, pv_png *f)
+/* The named file's bytes (pv_alloc'd), found as #include finds files; noun names the kind
+   of file in the errors. */
+char *pv_find_file(pv_parser *P, const pv_pos *pos, const char *name, const char *noun, size_t *len)
 {
     static const char *const default_lib = "/usr/share/povray-3.7/include";
     const char *dirs[3 + 64];
     int nd = 0, i, missing = 1;
     char *buf = NULL;
-    size_t len = 0;
-    if (P->opt.no_includes) pv_fail(P, pos, "image files are disabled (as #include)");
+    *len = 0;
+    if (P->opt.no_includes) pv_fail(P, pos, "%s files are disabled (as #include)", noun);
     if (name[0] == '/') dirs[nd++] = NULL;
     else {
         dirs[nd++] = P->main_dir;
@@ -368,10 +369,18 @@ static void pv_image_load(pv_parser *P, const pv_pos *pos, const char *name, pv_
         char *path = (char *)pv_alloc(P, dl + nl + 2);
         if (dirs[i]) { memcpy(path, dirs[i], dl); path[dl] = '/'; memcpy(path + dl + 1, name, nl + 1); }
         else memcpy(path, name, nl + 1);
-        buf = pv_read_file(P, pos, path, &len, &missing);
+        buf = pv_read_file(P, pos, path, len, &missing);
         pv_free(P, path);
     }
-    if (!buf) pv_fail(P, pos, "cannot find the image file \"%s\"", name);
+    if (!buf) pv_fail(P, pos, "cannot find the %s file \"%s\"", noun, name);
+    return buf;
+}
+
+/* Reads and decodes the named image file. */
+static void pv_image_load(pv_parser *P, const pv_pos *pos, const char *name, pv_png *f)
+{
+    size_t len;
+    char *buf = pv_find_file(P, pos, name, "image", &len);
     memset(f, 0, sizeof *f);
     f->data = (const unsigned char *)buf;
     f->len = len;

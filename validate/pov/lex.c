@@ -25,7 +25,7 @@ static const char *const pv_unsupported_words[] = {
     "aa_level", "aa_threshold", "absorption", "alpha", "always_sample",
     "anisotropy", "aoi", "arc_angle", "autostop", "bounded_by", "brightness",
     "clipped_by", "collect", "composite", "count", "cutaway_textures", "datetime",
-    "density", "density_file", "density_map", "deprecated", "df3", "difference",
+    "density", "density_map", "deprecated", "difference",
     "distance_maximum", "dtag", "eccentricity", "error_bound", "expand_thresholds",
     "extinction", "falloff_angle", "gather", "global", "global_lights", "gray_threshold",
     "image_pattern", "importance", "inside", "inside_vector",

@@ -70,6 +70,7 @@ static const struct { int kw; pov_pattern_kind kind; } pv_pattern_kws[] = {
     {K_mandel, POV_PAT_MANDEL}, {K_julia, POV_PAT_JULIA}, {K_magnet, POV_PAT_MAGNET},
     {K_spiral1, POV_PAT_SPIRAL1}, {K_spiral2, POV_PAT_SPIRAL2}, {K_tiling, POV_PAT_TILING},
     {K_pigment_pattern, POV_PAT_PIGMENT}, {K_slope, POV_PAT_SLOPE},
+    {K_density_file, POV_PAT_DENSITY},
 };
 
 int pv_pattern_kind_of(int kw)
@@ -372,6 +373,7 @@ void pv_pattern_args(pv_parser *P, pov_pattern *pat)
         if (pat->tiling < 1 || pat->tiling > 27) pat->tiling = 1;   /* POV-Ray's default: square */
     }
     if (pat->kind == POV_PAT_SLOPE) pv_slope_args(P, pat);
+    if (pat->kind == POV_PAT_DENSITY) pv_density_args(P, pat);
     if (pat->kind == POV_PAT_PIGMENT) {
         /* pigment_pattern { pigment items }: the pigment, built with the pattern */
         pv_pigment *inner = (pv_pigment *)pv_alloc(P, sizeof *inner);
@@ -494,6 +496,7 @@ int pv_pigment_item(pv_parser *P, pv_pigment *pg)
     case K_octaves: pg->pat.turb.octaves = (int)pv_float(P); pg->pat.turbulent = 1; return 1;
     case K_omega: pg->pat.turb.omega = (float)pv_float(P); pg->pat.turbulent = 1; return 1;
     case K_lambda: pg->pat.turb.lambda = (float)pv_float(P); pg->pat.turbulent = 1; return 1;
+    case K_interpolate: pv_density_interpolate(P, &pg->pat, &pos); return 1;
     case K_frequency: pg->pat.frequency = (float)pv_float(P); return 1;
     case K_phase: pg->pat.phase = (float)pv_float(P); return 1;
     case K_ramp_wave: case K_triangle_wave: case K_sine_wave: case K_scallop_wave:

@@ -136,6 +136,8 @@ enum {
 /* global_settings { charset } (scene.c; sys is image.c's) */
 #define PV_KEYWORDS_CHARSET(X) X(ascii) X(charset) X(utf8)
 /* object.c, build.c: interior_texture; texture.c: tiles; uv.c: uv_mapping, mesh2's uv */
+/* the density_file pattern (density.c) */
+#define PV_KEYWORDS_DENSITY(X) X(density_file) X(df3)
 #define PV_KEYWORDS_INSIDE(X) X(interior_texture) X(tile2) X(tiles) X(uv_indices) X(uv_mapping) X(uv_vectors)
 
 #define PV_KEYWORDS(X) \
@@ -168,7 +170,7 @@ enum {
     PV_KEYWORDS_REVOLVED(X) PV_KEYWORDS_FUNCTION(X) PV_KEYWORDS_IRID(X) \
     PV_KEYWORDS_PATWARP(X) PV_KEYWORDS_EXTENT(X) PV_KEYWORDS_JULIA(X) \
     PV_KEYWORDS_SCENES6(X) PV_KEYWORDS_MATMAP(X) PV_KEYWORDS_SLOPE(X) \
-    PV_KEYWORDS_SPLINE(X) PV_KEYWORDS_INSIDE(X)
+    PV_KEYWORDS_SPLINE(X) PV_KEYWORDS_INSIDE(X) PV_KEYWORDS_DENSITY(X)
 
 enum {
     K_NONE = 0,
@@ -643,6 +645,12 @@ void pv_sky_build(pv_parser *P);
 void pv_parse_image_map(pv_parser *P, pv_pigment *pg);
 /* image.c: the file of an image_map or height_field (png "file" or "file.png", gamma, premultiplied) */
 char *pv_image_file(pv_parser *P, const char *noun, const char *block, pv_pos *fpos, double *gamma);
+/* image.c: a file's bytes (pv_alloc'd), found as #include finds files; noun names it in errors */
+char *pv_find_file(pv_parser *P, const pv_pos *pos, const char *name, const char *noun, size_t *len);
+/* density.c: density_file's df3 "file" [interpolate N] (P->tok is density_file), and a later
+   interpolate modifier (pos the keyword's place) */
+void pv_density_args(pv_parser *P, pov_pattern *pat);
+void pv_density_interpolate(pv_parser *P, pov_pattern *pat, const pv_pos *pos);
 int pv_image_program_of(pv_parser *P, const pv_pigment *pg, pv_mat texw, rt_pigment *out);
 /* material_map { ... } in a texture (T->pat.image and T->tmap); P->tok is material_map */
 void pv_parse_material_map(pv_parser *P, pv_texture *T);
