@@ -13,7 +13,7 @@
 #   make clean             remove build/
 #   make V=1 ...           show the commands
 #
-# Targets that need POV-Ray, libpng, OpenEXR, clang or pkg-config check for them first
+# Targets that need POV-Ray, libpng, OpenEXR, FreeType, libjpeg, clang or pkg-config check for them first
 # (the deps step, tests/deps.sh); as root the missing packages are installed with apt-get.
 
 PREFIX     ?= /usr/local
@@ -43,12 +43,17 @@ endif
 # anonymous unions, not C99).
 IMG_CFLAGS = $(strip $(patsubst -I%,-isystem %,$(shell pkg-config --cflags OpenEXR libpng 2>/dev/null)))
 EXR_LIBS   = $(or $(filter -L% -lOpenEXRCore%,$(shell pkg-config --libs OpenEXR 2>/dev/null)),-lOpenEXRCore-3_1)
-IMG_LIBS   = $(strip -lm $(shell pkg-config --libs libpng 2>/dev/null) $(EXR_LIBS) $(FT_LIBS))
+IMG_LIBS   = $(strip -lm $(shell pkg-config --libs libpng 2>/dev/null) $(EXR_LIBS) $(FT_LIBS) $(JPEG_LIBS))
 # FreeType reads the fonts of the scene reader's text (validate/pov/prism.c); it goes wherever
 # the image libraries go, as every program and test that links the reader links those too.
 FT_CFLAGS  = $(patsubst -I%,-isystem %,$(shell pkg-config --cflags freetype2 2>/dev/null))
 FT_LIBS    = $(or $(shell pkg-config --libs freetype2 2>/dev/null),-lfreetype)
 IMG_CFLAGS += $(FT_CFLAGS)
+# libjpeg reads the reader's JPEG image_map and height_field files (validate/pov/image.c); it
+# goes with FreeType, wherever the reader is linked.
+JPEG_CFLAGS = $(patsubst -I%,-isystem %,$(shell pkg-config --cflags libjpeg 2>/dev/null))
+JPEG_LIBS   = $(or $(shell pkg-config --libs libjpeg 2>/dev/null),-ljpeg)
+IMG_CFLAGS += $(JPEG_CFLAGS)
 WARN      := -Wall -Wextra -pedantic -Werror
 
 HEADERS := rt.h $(wildcard examples/*.h)
@@ -91,6 +96,7 @@ T_OBJ_shapes     := $(T_POVRAY) rt_shapes
 T_OBJ_pov_sky    := $(T_POVRAY)
 T_OBJ_pov_image  := $(T_POVRAY)
 T_OBJ_pov_density := $(T_POVRAY)
+T_OBJ_pov_jpeg := $(T_POVRAY)
 T_OBJ_pov_camera := $(T_POVRAY)
 T_OBJ_pov_normals := $(T_POVRAY)
 T_OBJ_pov_spline := $(T_POVRAY)
@@ -366,7 +372,7 @@ endif
 # ---- dependencies
 ifeq ($(DEPS_CHECKED),)
 deps:
-	@CLANG='$(CLANG)' GXX='$(GXX)' sh tests/deps.sh deps $(BUILD)/deps.log povray libpng openexr freetype clang g++
+	@CLANG='$(CLANG)' GXX='$(GXX)' sh tests/deps.sh deps $(BUILD)/deps.log povray libpng openexr freetype libjpeg clang g++
 else
 deps: ;
 endif
@@ -435,7 +441,7 @@ FUZZ_SECONDS ?= 600
 $(BUILD)/fuzz/fuzz_pov: tests/fuzz/fuzz_pov.c $(POV_SRC) $(wildcard validate/pov/*.h) $(HEADERS) | deps
 	@mkdir -p $(@D)
 	@echo "  CC      $@"
-	$(Q)$(CLANG) -std=c99 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -I. $(IMG_CFLAGS) $< $(POV_SRC) -o $@ -lm $(shell pkg-config --libs libpng 2>/dev/null) $(FT_LIBS)
+	$(Q)$(CLANG) -std=c99 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -I. $(IMG_CFLAGS) $< $(POV_SRC) -o $@ -lm $(shell pkg-config --libs libpng 2>/dev/null) $(FT_LIBS) $(JPEG_LIBS)
 
 fuzz: $(BUILD)/fuzz/fuzz_pov
 	@mkdir -p $(BUILD)/fuzz/corpus $(BUILD)/fuzz/work

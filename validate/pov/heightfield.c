@@ -1,7 +1,7 @@
 /* heightfield.c - height_field, lathe and sor, read as POV-Ray 3.7 reads them and built
    (shapes.c) as examples/rt_shapes.h shapes.
 
-   height_field  a PNG file's pixels as heights (image.c's pv_image_heights) on the unit
+   height_field  a PNG or JPEG file's pixels as heights (image.c's pv_image_heights) on the unit
                  square, the image's bottom row at z = 0; smooth, water_level, hierarchy.
                  function W, H { } samples a float or pigment function into the 16-bit
                  image POV-Ray makes of it. Other image formats are refused where named.
@@ -86,7 +86,7 @@ static pv_node *pv_parse_hfield(pv_parser *P, const pv_pos *pos)
     rt_hfield *hf = (rt_hfield *)pv_keep(P, sizeof *hf);
     pv_pos fpos;
     char *name;
-    int smooth = 0;
+    int smooth = 0, format;
     double gamma;
     pv_expect(P, '{');
     pv_enter(P);
@@ -96,8 +96,8 @@ static pv_node *pv_parse_hfield(pv_parser *P, const pv_pos *pos)
         pv_hf_function(P, hf);
     } else {
         pv_unget(P);
-        name = pv_image_file(P, "height_field", "height_field", &fpos, &gamma);
-        hf->y = pv_image_heights(P, &fpos, name, gamma, &hf->w, &hf->h);
+        name = pv_image_file(P, "height_field", "height_field", &fpos, &gamma, &format);
+        hf->y = pv_image_heights(P, &fpos, name, format, gamma, &hf->w, &hf->h);
         if (hf->w < 2 || hf->h < 2)
             pv_fail(P, &fpos, "\"%s\" is %d x %d pixels: a height_field needs at least 2 x 2 (POV-Ray stops here too)", name, hf->w, hf->h);
     }

@@ -1,4 +1,4 @@
-/* image.c - image_map pigments: PNG files (libpng) mapped onto objects as POV-Ray 3.7 does.
+/* image.c - image_map pigments: PNG (libpng) and JPEG (libjpeg) files mapped onto objects as POV-Ray 3.7 does.
 
    The pigment's point (in its own space) becomes image coordinates by the map type: planar
    (0: x and y, the image's unit square on z = 0, repeated), spherical (1: longitude from +x
@@ -15,14 +15,18 @@
    `filter all F` and `transmit all F` add to every pixel, `filter N, F` and `transmit N, F`
    set palette entry N's (colour-mapped files only).
 
-   Other file formats are refused where they are named: the project reads PNG only. */
+   JPEG files (libjpeg) are read as POV-Ray reads them: 8-bit RGB, grey files included.
+   Other file formats are refused where they are named: the project reads PNG and JPEG. */
 #include "pv.h"
 
 #include <math.h>
 #include <png.h>
 #include <setjmp.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+/* after stdio.h, which jpeglib.h needs */
+#include <jpeglib.h>
 
 #define PV_PI 3.14159265358979323846
 
@@ -161,6 +165,83 @@ done:
     png_destroy_read_struct(&png, &info, NULL);
     free(rows);
     free(pixels);
+    return ok;
+}
+
+/* ---- JPEG (libjpeg) ---- */
+
+/* libjpeg's error handler, which must not return: back to pv_jpeg_decode with the message */
+typedef struct pv_jpeg_err {
+    struct jpeg_error_mgr mgr;
+    jmp_buf jump;
+    pv_png *f;
+} pv_jpeg_err;
+
+static void pv_jpeg_error(j_common_ptr c)
+{
+    pv_jpeg_err *e = (pv_jpeg_err *)c->err;
+    char msg[JMSG_LENGTH_MAX];
+    c->err->format_message(c, msg);
+    snprintf(e->f->msg, sizeof e->f->msg, "%s", msg);
+    longjmp(e->jump, 1);
+}
+
+/* A corrupt stream is an error, not a warning to decode past (libjpeg's default goes on
+   with grey filled in). */
+static void pv_jpeg_warning(j_common_ptr c, int level)
+{
+    if (level < 0) pv_jpeg_error(c);
+}
+
+/* Decodes f->data as POV-Ray 3.7 reads JPEG files: always as 8-bit RGB, grey files too (so a
+   grey file's heights are its level times 257, as renders of grey JPEG height fields show,
+   not the greyscale rule of a grey PNG), with libjpeg's default decoding (its integer DCT,
+   smooth chroma upsampling) and no gamma of the file's own (f->gamma 0). 0 with f->msg on
+   failure; f->v is malloc'd. */
+static int pv_jpeg_decode(pv_png *f)
+{
+    struct jpeg_decompress_struct c;
+    pv_jpeg_err e;
+    unsigned char *volatile row = NULL;
+    volatile int ok = 0;
+    size_t i, n, x;
+    if (f->len < 3 || f->data[0] != 0xFF || f->data[1] != 0xD8) { snprintf(f->msg, sizeof f->msg, "not a JPEG file"); return 0; }
+    c.err = jpeg_std_error(&e.mgr);
+    e.mgr.error_exit = pv_jpeg_error;
+    e.mgr.emit_message = pv_jpeg_warning;
+    e.f = f;
+    if (setjmp(e.jump)) goto done;
+    jpeg_create_decompress(&c);
+    jpeg_mem_src(&c, (unsigned char *)f->data, (unsigned long)f->len);
+    jpeg_read_header(&c, TRUE);
+    if (c.image_width > 32768 || c.image_height > 32768) {
+        snprintf(f->msg, sizeof f->msg, "image larger than 32768 pixels a side");
+        goto done;
+    }
+    if (c.jpeg_color_space == JCS_CMYK || c.jpeg_color_space == JCS_YCCK) {
+        snprintf(f->msg, sizeof f->msg, "a CMYK JPEG file (rt reads grey and colour JPEG files only)");
+        goto done;
+    }
+    c.out_color_space = JCS_RGB;
+    jpeg_start_decompress(&c);
+    f->w = (int)c.output_width;
+    f->h = (int)c.output_height;
+    f->channels = c.output_components;
+    f->depth = 8;
+    n = (size_t)f->w * f->channels;
+    row = (unsigned char *)malloc(n ? n : 1);
+    f->v = (float *)malloc((n ? n * f->h : 1) * sizeof *f->v);
+    if (!row || !f->v) { snprintf(f->msg, sizeof f->msg, "out of memory"); goto done; }
+    for (i = 0; i < (size_t)f->h; i++) {
+        JSAMPROW r = row;
+        if (jpeg_read_scanlines(&c, &r, 1) != 1) { snprintf(f->msg, sizeof f->msg, "the file ends early"); goto done; }
+        for (x = 0; x < n; x++) f->v[i * n + x] = (float)(row[x] / 255.0);
+    }
+    jpeg_finish_decompress(&c);
+    ok = 1;
+done:
+    jpeg_destroy_decompress(&c);
+    free(row);
     return ok;
 }
 
@@ -376,15 +457,15 @@ char *pv_find_file(pv_parser *P, const pv_pos *pos, const char *name, const char
     return buf;
 }
 
-/* Reads and decodes the named image file. */
-static void pv_image_load(pv_parser *P, const pv_pos *pos, const char *name, pv_png *f)
+/* Reads and decodes the named image file of the PV_IMAGE_ format. */
+static void pv_image_load(pv_parser *P, const pv_pos *pos, const char *name, int format, pv_png *f)
 {
     size_t len;
     char *buf = pv_find_file(P, pos, name, "image", &len);
     memset(f, 0, sizeof *f);
     f->data = (const unsigned char *)buf;
     f->len = len;
-    if (!pv_png_decode(f)) {
+    if (!(format == PV_IMAGE_JPEG ? pv_jpeg_decode(f) : pv_png_decode(f))) {
         free(f->idx);
         free(f->v);
         pv_free(P, buf);
@@ -404,7 +485,7 @@ static float pv_hf_grey(float v)
     return (float)((double)ab + c);
 }
 
-/* height_field's heights from a PNG file, as POV-Ray 3.7 takes them from the pixels: a
+/* height_field's heights from a PNG or JPEG file, as POV-Ray 3.7 takes them from the pixels: a
    16-bit value h (palette: the index times 256; 8-bit grey: the greyscale of the level cut
    to 8 bits, times 257; grey with alpha and 16-bit grey: the grey level times 65535; colour
    of 16 bits: its greyscale times 65535; colour of 8 bits: red the high byte, green the low
@@ -412,13 +493,13 @@ static float pv_hf_grey(float v)
    exactly so). The stored values are taken as they are unless gamma (the height_field's
    own; -1: sRGB) decodes grey and 16-bit colour values first. Kept (pv_keep); row 0 is
    the image's bottom row. */
-float *pv_image_heights(pv_parser *P, const pv_pos *pos, const char *name, double gamma, int *w, int *h)
+float *pv_image_heights(pv_parser *P, const pv_pos *pos, const char *name, int format, double gamma, int *w, int *h)
 {
     pv_png f;
     float *out;
     int x, y;
     double dec;
-    pv_image_load(P, pos, name, &f);
+    pv_image_load(P, pos, name, format, &f);
     dec = gamma;
     *w = f.w; *h = f.h;
     out = (float *)pv_keep(P, (size_t)f.w * f.h * sizeof *out + 1);
@@ -452,12 +533,13 @@ static int pv_ends_with(const char *s, const char *end)
     return 1;
 }
 
-/* The file of an image_map or a height_field, just after its '{': png "file" or "file.png",
-   then gamma (G or srgb: -1; 0 where none is given) and premultiplied; *fpos the file's place.
-   noun and block name the kind of file and the block in the errors. */
-char *pv_image_file(pv_parser *P, const char *noun, const char *block, pv_pos *fpos, double *gamma)
+/* The file of an image_map or a height_field, just after its '{': png "file", jpeg "file" or
+   a name ending in .png, .jpg or .jpeg, then gamma (G or srgb: -1; 0 where none is given)
+   and premultiplied; *fpos the file's place, *format its PV_IMAGE_ kind. noun and block name
+   the kind of file and the block in the errors. */
+char *pv_image_file(pv_parser *P, const char *noun, const char *block, pv_pos *fpos, double *gamma, int *format)
 {
-    static const char *const formats[] = { "gif", "tga", "iff", "ppm", "pgm", "jpeg", "tiff", "bmp",
+    static const char *const formats[] = { "gif", "tga", "iff", "ppm", "pgm", "tiff", "bmp",
                                            "exr", "hdr", "sys", "pot" };
     char *name;
     int typed;
@@ -465,23 +547,27 @@ char *pv_image_file(pv_parser *P, const char *noun, const char *block, pv_pos *f
     *gamma = 0;
     pv_next(P);
     *fpos = P->tok.pos;
-    if (P->tok.type == TK_KW && P->tok.kw != K_png) {
+    if (P->tok.type == TK_KW && P->tok.kw != K_png && P->tok.kw != K_jpeg) {
         for (i = 0; i < sizeof formats / sizeof *formats; i++)
             if (strcmp(pv_kw_name(P->tok.kw), formats[i]) == 0)
-                pv_fail(P, fpos, "%s %s files are not supported by rt (PNG only)", formats[i], noun);
+                pv_fail(P, fpos, "%s %s files are not supported by rt (PNG and JPEG only)", formats[i], noun);
     }
-    typed = P->tok.type == TK_KW && P->tok.kw == K_png;
-    if (!typed) {
+    typed = P->tok.type == TK_KW && (P->tok.kw == K_png || P->tok.kw == K_jpeg);
+    if (typed) *format = P->tok.kw == K_jpeg ? PV_IMAGE_JPEG : PV_IMAGE_PNG;
+    else {
         pv_unget(P);
         if (!pv_starts_string(P, &P->tok)) {
             char what[80];
-            snprintf(what, sizeof what, "png and a file name, or a file name, in the %s", block);
+            snprintf(what, sizeof what, "png or jpeg and a file name, or a file name, in the %s", block);
             pv_expected(P, what);
         }
     }
     name = pv_string(P);
-    if (!typed && !pv_ends_with(name, ".png"))
-        pv_fail(P, fpos, "\"%s\": only PNG %s files are supported by rt (write png \"file\")", name, noun);
+    if (!typed) {
+        if (pv_ends_with(name, ".png")) *format = PV_IMAGE_PNG;
+        else if (pv_ends_with(name, ".jpg") || pv_ends_with(name, ".jpeg")) *format = PV_IMAGE_JPEG;
+        else pv_fail(P, fpos, "\"%s\": only PNG and JPEG %s files are supported by rt (write png \"file\" or jpeg \"file\")", name, noun);
+    }
     for (;;) {                         /* gamma and premultiplied come right after the name */
         pv_next(P);
         if (P->tok.type == TK_KW && P->tok.kw == K_gamma) {
@@ -528,12 +614,12 @@ void pv_parse_image_map(pv_parser *P, pv_pigment *pg)
     pv_png f;
     char *name;
     double dec, enc, gamma;
-    int k;
+    int k, format;
     size_t i, n;
     pv_expect(P, '{');
     pv_enter(P);
-    name = pv_image_file(P, "image", "image_map", &fpos, &gamma);
-    pv_image_load(P, &fpos, name, &f);
+    name = pv_image_file(P, "image", "image_map", &fpos, &gamma, &format);
+    pv_image_load(P, &fpos, name, format, &f);
     I->w = f.w;
     I->h = f.h;
     I->indexed = f.indexed;
@@ -702,11 +788,11 @@ const void *pv_parse_bump_map(pv_parser *P, float *amount)
     char *name;
     double gamma;
     size_t i, n;
-    int k;
+    int k, format;
     pv_expect(P, '{');
     pv_enter(P);
-    name = pv_image_file(P, "image", "bump_map", &fpos, &gamma);
-    pv_image_load(P, &fpos, name, &f);
+    name = pv_image_file(P, "image", "bump_map", &fpos, &gamma, &format);
+    pv_image_load(P, &fpos, name, format, &f);
     I->w = f.w;
     I->h = f.h;
     I->indexed = f.indexed;
@@ -808,10 +894,11 @@ void pv_parse_material_map(pv_parser *P, pv_texture *T)
     char *name;
     double gamma;
     size_t i, n, cap = 0;
+    int format;
     pv_expect(P, '{');
     pv_enter(P);
-    name = pv_image_file(P, "image", "material_map", &fpos, &gamma);
-    pv_image_load(P, &fpos, name, &f);
+    name = pv_image_file(P, "image", "material_map", &fpos, &gamma, &format);
+    pv_image_load(P, &fpos, name, format, &f);
     I->w = f.w;
     I->h = f.h;
     I->indexed = 1;

@@ -644,7 +644,8 @@ void pv_sky_build(pv_parser *P);
 /* image.c: image_map { } into pg (P->tok is image_map); the image pigment's rt.h program */
 void pv_parse_image_map(pv_parser *P, pv_pigment *pg);
 /* image.c: the file of an image_map or height_field (png "file" or "file.png", gamma, premultiplied) */
-char *pv_image_file(pv_parser *P, const char *noun, const char *block, pv_pos *fpos, double *gamma);
+enum { PV_IMAGE_PNG, PV_IMAGE_JPEG };      /* the image file formats read (image.c) */
+char *pv_image_file(pv_parser *P, const char *noun, const char *block, pv_pos *fpos, double *gamma, int *format);
 /* image.c: a file's bytes (pv_alloc'd), found as #include finds files; noun names it in errors */
 char *pv_find_file(pv_parser *P, const pv_pos *pos, const char *name, const char *noun, size_t *len);
 /* density.c: density_file's df3 "file" [interpolate N] (P->tok is density_file), and a later
@@ -736,8 +737,8 @@ void pv_parse_irid_wavelength(pv_parser *P);
 void pv_irid_build(pv_parser *P, const pv_finish *F, rt_finish *f);
 /* julia.c: julia_fractal, at the keyword (shapes.c builds it) */
 pv_node *pv_julia_parse(pv_parser *P);
-/* image.c: height_field's heights from a PNG file (gamma: 0 the file's, -1 sRGB; pv_keep; row 0 the image's bottom) */
-float *pv_image_heights(pv_parser *P, const pv_pos *pos, const char *name, double gamma, int *w, int *h);
+/* image.c: height_field's heights from a PNG or JPEG file (format PV_IMAGE_) (gamma: 0 the file's, -1 sRGB; pv_keep; row 0 the image's bottom) */
+float *pv_image_heights(pv_parser *P, const pv_pos *pos, const char *name, int format, double gamma, int *w, int *h);
 
 /* spline.c: spline { } (P->tok is 'spline'; kept as long as the scene), a call S(t[, type])
    (P->tok is S's identifier), and the value at t (type 0: the spline's own) */
