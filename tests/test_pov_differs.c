@@ -8,6 +8,8 @@
      pattern's edge is chaotic, so a pixel's point must be POV-Ray's to the last bit, and the
      rows above and below the middle are mirror images only as POV-Ray rounds them, and a
      perspective ray's direction is summed in POV-Ray's order;
+   - a deep zoom into a magnet 2 pattern (textures/patterns/fractals2's wall): each step's
+     terms must be rounded as POV-Ray groups them;
    - a text's walls under a phong highlight (the text glyphs of templates/Basic_Scenes/Squared_*,
      animations/ambient and incdemo/shapes): POV-Ray turns every text a little.
 
@@ -43,6 +45,12 @@ static const struct { const char *label, *scene; } cases[] = {
      "camera { location <0.3, 0.2, -3> look_at <0.1, 0.1, 0> }\n"
      "plane { -z, 0 pigment { magnet 1 mandel 50 color_map { [0 rgb 0] [1 rgb 1] } interior 1, 200 exterior 5, 1 }\n"
      "  finish { ambient 1 diffuse 0 } }\n"},
+    {"magnet 2 mandel, zoomed 10000 times",
+     "#version 3.7;\n"
+     "global_settings { assumed_gamma 1.0 }\n"
+     "camera { orthographic location <0, 0, -10> look_at 0 right 4 * x up 3 * y }\n"
+     "plane { -z, 0 pigment { magnet 2 mandel 300 color_map { [0 rgb 0] [1 rgb 1] } interior 1, 200000\n"
+     "  translate <-1.693285, -0.69524> scale 10000 } finish { ambient 1 diffuse 0 } }\n"},
     {"text's walls under a highlight",
      "#version 3.7;\n"
      "global_settings { assumed_gamma 1.0 }\n"

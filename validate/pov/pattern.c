@@ -391,13 +391,17 @@ static void pp_div_sq(double pr, double pi, double qr, double qi, double *a, dou
 
 static double pp_fractal(const pov_pattern *pat, pov_vec3 p)
 {
-    double a = p.x, b = p.y, cr = p.x, ci = p.y, m2, d2;
+    double a = p.x, b = p.y, cr = p.x, ci = p.y, m2, d2, c1r, c2r, c12r, c12i;
     int step, n = pat->iterations, e = pat->fractal_exponent;
     int magnet = pat->kind == POV_PAT_MAGNET;
     if (pat->kind == POV_PAT_JULIA || (magnet && pat->magnet_julia)) {
         cr = pat->julia[0];
         ci = pat->julia[1];
     }
+    c1r = cr - 1;                            /* magnet 2: c - 1, c - 2, (c - 1)(c - 2) */
+    c2r = cr - 2;
+    c12r = c1r * c2r - ci * ci;
+    c12i = (c1r + c2r) * ci;
     if (magnet && !pat->magnet_julia) {
         a = b = 0;
         m2 = 10000;
@@ -408,16 +412,14 @@ static double pp_fractal(const pov_pattern *pat, pov_vec3 p)
         if (magnet && pat->magnet_type == 1) {
             pp_div_sq(a * a - b * b + cr - 1, 2 * a * b + ci, 2 * a + cr - 2, 2 * b + ci, &a, &b);
         } else if (magnet) {
-            double c1r = cr - 1, c2r = cr - 2, ppr, ppi, zr3, zi3, zr2, zi2;
-            ppr = c1r * c2r - ci * ci;                /* (c - 1)(c - 2) */
-            ppi = c1r * ci + ci * c2r;
-            zr2 = a * a - b * b;
-            zi2 = 2 * a * b;
-            zr3 = zr2 * a - zi2 * b;
-            zi3 = zr2 * b + zi2 * a;
-            pp_div_sq(zr3 + 3 * (c1r * a - ci * b) + ppr, zi3 + 3 * (c1r * b + ci * a) + ppi,
-                      3 * zr2 + 3 * (c2r * a - ci * b) + ppr + 1, 3 * zi2 + 3 * (c2r * b + ci * a) + ppi,
-                      &a, &b);
+            /* Grouped term by term as POV-Ray groups them (z^2 and z^3 from the squares
+               a2, b2, the constants folded once): deep zooms are chaotic, so any other
+               rounding moves pixels. */
+            double a2 = a * a, b2 = b * b;
+            pp_div_sq(a2 * a - 3 * a * b2 + 3 * (a * c1r - b * ci) + c12r,
+                      3 * a2 * b - b2 * b + 3 * (a * ci + b * c1r) + c12i,
+                      3 * (a2 - b2) + 3 * (a * c2r - b * ci) + c12r + 1,
+                      6 * a * b + 3 * (a * ci + b * c2r) + c12i, &a, &b);
         } else if (e == 2) {
             double a2 = a * a, b2 = b * b;
             b = 2 * a * b + ci;
