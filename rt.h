@@ -244,9 +244,9 @@ FUNCTIONS (all RTDEF; the declarations below repeat each contract in a line)
        a black background.
    rt_result rt_scene_set_settings(rt_scene *s, const rt_settings *g);
        Global settings: background, ambient_light, max_trace_level, adc_bailout,
-       sphere_tangent_tolerance and the sky program.
-       Fails with RT_ERROR_INVALID_ARGUMENT for NaN values, a max_trace_level outside 1..256
-       or a sphere_tangent_tolerance outside [0, 1).
+       sphere_tangent_tolerance, min_depth and the sky program.
+       Fails with RT_ERROR_INVALID_ARGUMENT for NaN values, a max_trace_level outside 1..256,
+       a sphere_tangent_tolerance outside [0, 1) or a min_depth that is negative or infinite.
    rt_result rt_scene_commit(rt_scene *s);
        Validates material references, derives the features in use and builds the BVH. Must be
        called after the last add and before rendering; adding again needs another commit.
@@ -629,6 +629,12 @@ typedef struct rt_settings {
        uses 1e-10, so that a ray that just touches a sphere misses it (pixel centres tangent
        to spheres in symmetric scenes); its scene reader sets that. */
     double sphere_tangent_tolerance;
+    /* a hit nearer than this along a camera, reflected or transmitted ray (in units of its
+       direction's length; rt's directions are unit) is none. 0, the default: rt's offset
+       origins alone keep a ray off the surface it leaves. POV-Ray uses 1e-4 for every such
+       ray (MIN_ISECT_DEPTH), so that what lies within 1e-4 past a surface (a cone's tip
+       inside a glass torus scaled that small) is not seen; its scene reader sets that. */
+    double min_depth;
     /* The sky (POV-Ray's sky_sphere): non-NULL, what the default miss program returns, called
        with the ray's unit direction as the point, hit NULL and sky_user; its rgb is used,
        filter and transmit are not (it composes the background itself). NULL: background. */
@@ -1345,7 +1351,7 @@ RTDEF rt_result rt_scene_set_settings(rt_scene *s, const rt_settings *g)
     if (!rt__cfinite(g->background) || !rt__cfinite(g->ambient_light) ||
         !(g->adc_bailout >= 0 && g->adc_bailout <= 1) ||
         !(g->sphere_tangent_tolerance >= 0 && g->sphere_tangent_tolerance < 1) ||
-        g->max_trace_level < 1 || g->max_trace_level > 256)
+        !(g->min_depth >= 0 && g->min_depth <= DBL_MAX) || g->max_trace_level < 1 || g->max_trace_level > 256)
         return RT_ERROR_INVALID_ARGUMENT;
     s->settings = *g;
     return RT_OK;
@@ -3798,6 +3804,7 @@ RTDEF rt_color rt_trace(rt_context *ctx, const rt_ray *ray, const rt_path *path)
         if (!sub.continued) sub.level++;
         cont.pending = 0;
         skip = ctx->scene->view_flags & (sub.reflected ? RT_OBJECT_NO_REFLECTION : RT_OBJECT_NO_IMAGE);
+        if (r.tmin < g->min_depth) r.tmin = (rt_real)g->min_depth;
         if (!rt__intersect(ctx, &r, skip, &hit)) {
             hit.t = (rt_real)2e10;     /* POV-Ray's depth of a ray that hits nothing, for fog */
             c = ctx->programs.miss(ctx, &r, &sub, ctx->programs.user);

@@ -598,6 +598,54 @@ static void test_sphere_tangent(void)
     rt_scene_destroy(s);
 }
 
+/* rt_settings.min_depth: a traced ray sees nothing nearer than that (POV-Ray's 1e-4); 0 sees
+   a sphere 5e-5 to 9e-5 ahead of the ray, 1e-4 the one behind it. rt_intersect() keeps the
+   ray's own tmin. */
+static void test_min_depth(void)
+{
+    rt_scene *s;
+    rt_settings g = rt_settings_default();
+    rt_material m = rt_material_default();
+    rt_render_desc rd;
+    rt_context ctx;
+    rt_hit h;
+    int mat, near_id, far_id;
+    const double depth[] = {0, 1e-4};
+    const int *want[2];
+    int k;
+    CHECK_INT(rt_scene_create(&s, NULL), RT_OK);
+    CHECK_INT(rt_scene_add_material(s, &m, &mat), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, (rt_real)7e-5), (rt_real)2e-5, mat, 0, &near_id), RT_OK);
+    CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 10), 1, mat, 0, &far_id), RT_OK);
+    want[0] = &near_id; want[1] = &far_id;
+    for (k = 0; k < 2; k++) {
+        rt_ray ray = make_ray(rt_vec(0, 0, 0), rt_vec(0, 0, 1), 0, TEST_TMAX);
+        rt_path path;
+        check_case("min_depth %g", depth[k]);
+        g.min_depth = depth[k];
+        CHECK_INT(rt_scene_set_settings(s, &g), RT_OK);
+        CHECK_INT(rt_scene_commit(s), RT_OK);
+        memset(&rd, 0, sizeof rd);
+        rd.width = rd.height = 1;
+        rd.programs.record = record_object;
+        rt_context_init(&ctx, s, &rd);
+        memset(&path, 0, sizeof path);
+        path.weight = 1;
+        path.type = RT_RAY_PRIMARY;
+        last_hit_object = -2;
+        rt_trace(&ctx, &ray, &path);
+        CHECK_INT(last_hit_object, *want[k]);
+        CHECK(intersect(s, ray.org, ray.dir, 0, TEST_TMAX, &h));
+        CHECK_INT(h.object, near_id);
+    }
+    check_case(NULL);
+    g.min_depth = -1;
+    CHECK_INT(rt_scene_set_settings(s, &g), RT_ERROR_INVALID_ARGUMENT);
+    g.min_depth = (double)INFINITY;
+    CHECK_INT(rt_scene_set_settings(s, &g), RT_ERROR_INVALID_ARGUMENT);
+    rt_scene_destroy(s);
+}
+
 /* rt_material.inside: the material of a hit met from behind its normal (the interpolated one
    of a smooth triangle); a material named before it is added is refused. */
 static void test_inside_material(void)
@@ -651,6 +699,7 @@ int main(int argc, char **argv)
     RUN(test_mesh);
     RUN(test_ids);
     RUN(test_sphere_tangent);
+    RUN(test_min_depth);
     RUN(test_inside_material);
     return check_summary("intersect");
 }

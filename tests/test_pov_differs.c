@@ -10,6 +10,8 @@
      perspective ray's direction is summed in POV-Ray's order;
    - a deep zoom into a magnet 2 pattern (textures/patterns/fractals2's wall): each step's
      terms must be rounded as POV-Ray groups them;
+   - what lies within 1e-4 past a see-through surface (incdemo/screen's cones inside a glass
+     torus that screen.inc scales to 0.01): POV-Ray's rays see no hit nearer than 1e-4;
    - a text's walls under a phong highlight (the text glyphs of templates/Basic_Scenes/Squared_*,
      animations/ambient and incdemo/shapes): POV-Ray turns every text a little.
 
@@ -51,6 +53,14 @@ static const struct { const char *label, *scene; } cases[] = {
      "camera { orthographic location <0, 0, -10> look_at 0 right 4 * x up 3 * y }\n"
      "plane { -z, 0 pigment { magnet 2 mandel 300 color_map { [0 rgb 0] [1 rgb 1] } interior 1, 200000\n"
      "  translate <-1.693285, -0.69524> scale 10000 } finish { ambient 1 diffuse 0 } }\n"},
+    {"a sphere 5e-5 behind a see-through sheet",
+     "#version 3.7;\n"
+     "global_settings { assumed_gamma 1.0 }\n"
+     "camera { location <0, 0, -3> look_at 0 angle 40 }\n"
+     "background { rgb <0.2, 0.3, 0.5> }\n"
+     "box { <-2, -2, -0.01>, <2, 2, 0> pigment { rgbt <1, 0.8, 0.6, 0.9> } finish { ambient 0 diffuse 0 } }\n"
+     "sphere { <0, 0, 100 + 5e-5>, 100 pigment { checker rgb <1, 0.2, 0.1> rgb <0.1, 0.8, 0.2> scale 0.1 }\n"
+     "  finish { ambient 1 diffuse 0 } }\n"},
     {"text's walls under a highlight",
      "#version 3.7;\n"
      "global_settings { assumed_gamma 1.0 }\n"
