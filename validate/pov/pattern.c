@@ -220,21 +220,51 @@ static double pp_ripples(const pov_pattern_tables *t, const pov_pattern *pat, po
     return waves ? 0.2 * (2.5 + sum) : 0.5 * (1 + sum);
 }
 
+/* The cells within two of p's, less the edges and corners of that 5x5x5 block (as POV-Ray),
+   nearest first so that the third nearest distance soon bounds the rest: a cell is skipped
+   when the distance from p to the cell's box (its point lies in [c, c + 1)^3) already exceeds
+   it. Rounding is monotone, so that bound, computed in the same order as the distance, never
+   exceeds the distance: a skipped cell could not have changed the three nearest. The nearest
+   point q1 is the first in the block's x-y-z order among the nearest, as in a plain scan.
+   The slack keeps the skip safe where a compiler fuses the distance's multiply-adds. */
+#define PP_CRACKLE_SLACK (1 + 1e-9)
 static double pp_crackle(const pov_pattern_tables *t, const pov_pattern *pat, pov_vec3 p)
 {
+    static const int ord[5] = {0, -1, 1, -2, 2};
     int bx = pp_floor_int(p.x - PP_EPS), by = pp_floor_int(p.y - PP_EPS), bz = pp_floor_int(p.z - PP_EPS);
-    double m[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, M = pat->metric, r[3];
+    double m[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, M = pat->metric, r[3], lb[3][5];
+    const double *pc[3];
+    const unsigned short *hash = t->noise.hash;
+    int prune = M == 2 || M == 1, q1i = 125, i, j, k;
     pov_vec3 q1 = p;
-    int ox, oy, oz, k;
-    for (ox = -2; ox <= 2; ox++)
-        for (oy = -2; oy <= 2; oy++)
-            for (oz = -2; oz <= 2; oz++) {
-                int far = (ox == -2 || ox == 2) + (oy == -2 || oy == 2) + (oz == -2 || oz == 2);
-                int cx = bx + ox, cy = by + oy, cz = bz + oz, s;
+    pc[0] = &p.x; pc[1] = &p.y; pc[2] = &p.z;
+    for (i = 0; i < 3; i++) {
+        int b = i == 0 ? bx : i == 1 ? by : bz;
+        for (j = 0; j < 5; j++) {
+            double c = (double)b + (j - 2), v = *pc[i];
+            double g = j > 2 ? c - v : j < 2 ? v - (c + 1) : 0;
+            if (!(g > 0)) g = 0;
+            lb[i][j] = M == 2 ? g * g : g;
+        }
+    }
+    for (i = 0; i < 5; i++) {
+        int ox = ord[i], cx = bx + ox, hx;
+        double lx = lb[0][ox + 2];
+        if (prune && lx > m[2] * PP_CRACKLE_SLACK) continue;
+        hx = hash[(unsigned)cx & 4095u];
+        for (j = 0; j < 5; j++) {
+            int oy = ord[j], cy = by + oy, hy;
+            double lxy = lx + lb[1][oy + 2];
+            if ((ox == -2 || ox == 2) && (oy == -2 || oy == 2)) continue;
+            if (prune && lxy > m[2] * PP_CRACKLE_SLACK) continue;
+            hy = hash[hx ^ ((unsigned)cy & 4095u)];
+            for (k = 0; k < 5; k++) {
+                int oz = ord[k], cz = bz + oz, s, idx;
                 pov_vec3 q;
                 double dx, dy, dz, d;
-                if (far > 1) continue;
-                s = pp_hash3d(&t->noise, cx, cy, cz);
+                if ((oz == -2 || oz == 2) && (ox == -2 || ox == 2 || oy == -2 || oy == 2)) continue;
+                if (prune && lxy + lb[2][oz + 2] > m[2] * PP_CRACKLE_SLACK) continue;
+                s = hash[hy ^ ((unsigned)cz & 4095u)];
                 q.x = cx + t->rands[s];
                 q.y = cy + t->rands[s + 1];
                 q.z = cz + t->rands[s + 2];
@@ -247,18 +277,28 @@ static double pp_crackle(const pov_pattern_tables *t, const pov_pattern *pat, po
                     d = fabs(dx) + fabs(dy) + fabs(dz);
                 else
                     d = pow(fabs(dx), M) + pow(fabs(dy), M) + pow(fabs(dz), M);
+                idx = ((ox + 2) * 5 + oy + 2) * 5 + oz + 2;
                 if (d < m[0]) {
                     m[2] = m[1];
                     m[1] = m[0];
                     m[0] = d;
                     q1 = q;
-                } else if (d < m[1]) {
-                    m[2] = m[1];
-                    m[1] = d;
-                } else if (d < m[2]) {
-                    m[2] = d;
+                    q1i = idx;
+                } else {
+                    if (d == m[0] && idx < q1i) {
+                        q1 = q;
+                        q1i = idx;
+                    }
+                    if (d < m[1]) {
+                        m[2] = m[1];
+                        m[1] = d;
+                    } else if (d < m[2]) {
+                        m[2] = d;
+                    }
                 }
             }
+        }
+    }
     if (pat->offset != 0) {
         double o = M == 2 ? pat->offset * pat->offset : M == 1 ? pat->offset : pow(pat->offset, M);
         for (k = 0; k < 3; k++) m[k] += o;
