@@ -1304,13 +1304,21 @@ static double rt__se_slope(const rt__se_ray *r, double t, double *h)
     return rt__sv_dot(rt__se_grada(r->s, fabs(p.x), fabs(p.y), fabs(p.z), h), r->rate);
 }
 
-/* the least and greatest h over [a, b] inside one piece */
-static void rt__se_bounds(const rt__se_ray *r, double a, double b, double *lo, double *hi)
+/* the least (high = 0) or greatest (high = 1) h over [a, b] inside one piece */
+static double rt__se_bound(const rt__se_ray *r, double a, double b, int high)
 {
     rt__sv pa = rt__se_at(r, a), pb = rt__se_at(r, b);
     double xa = fabs(pa.x), xb = fabs(pb.x), ya = fabs(pa.y), yb = fabs(pb.y), za = fabs(pa.z), zb = fabs(pb.z);
-    *lo = rt__se_ha(r->s, xa < xb ? xa : xb, ya < yb ? ya : yb, za < zb ? za : zb);
-    *hi = rt__se_ha(r->s, xa > xb ? xa : xb, ya > yb ? ya : yb, za > zb ? za : zb);
+    if (high) return rt__se_ha(r->s, xa > xb ? xa : xb, ya > yb ? ya : yb, za > zb ? za : zb);
+    return rt__se_ha(r->s, xa < xb ? xa : xb, ya < yb ? ya : yb, za < zb ? za : zb);
+}
+
+/* Whether h over [a, b] (inside one piece) stays off the level 1: the bound on the ends' side
+   (outside: the least, inside: the greatest) first, as it is the one that usually settles it */
+static int rt__se_off(const rt__se_ray *r, double a, double b, double fa)
+{
+    if (fa > 0) return rt__se_bound(r, a, b, 0) > 1 || rt__se_bound(r, a, b, 1) < 1;
+    return rt__se_bound(r, a, b, 1) < 1 || rt__se_bound(r, a, b, 0) > 1;
 }
 
 /* The root of h(o + t d) - 1 in (a, b], fa and fb (the function at a and b) of opposite signs
@@ -1354,10 +1362,9 @@ static void rt__se_push(const rt__se_ray *r, double a, double b, double fa, doub
    (sg = -1) of [a, b], where the slope of sg h goes from falling to rising once: its two roots. */
 static void rt__se_extremum(const rt__se_ray *r, double a, double b, double fa, double fb, int sg)
 {
-    double lo = a, hi = b, bl, bh, m, fm;
+    double lo = a, hi = b, m, fm;
     int it;
-    rt__se_bounds(r, a, b, &bl, &bh);
-    if (sg > 0 ? bl > 1 : bh < 1) return;
+    if (sg > 0 ? rt__se_bound(r, a, b, 0) > 1 : rt__se_bound(r, a, b, 1) < 1) return;
     if (!(sg * rt__se_slope(r, a, &fm) < 0) || !(sg * rt__se_slope(r, b, &fm) > 0)) return;
     for (it = 0; it < 60 && hi - lo > 1e-12 * (hi - a + fabs(a)); it++) {
         double sl;
@@ -1370,39 +1377,38 @@ static void rt__se_extremum(const rt__se_ray *r, double a, double b, double fa, 
             return;
         }
         if (sg * sl < 0) lo = m; else hi = m;
-        rt__se_bounds(r, lo, hi, &bl, &bh);
-        if (sg > 0 ? bl > 1 : bh < 1) return;
+        if (sg > 0 ? rt__se_bound(r, lo, hi, 0) > 1 : rt__se_bound(r, lo, hi, 1) < 1) return;
     }
 }
 
-/* the slope of the inner r = g(|x|, |y|, 2/e) along the ray */
-static double rt__se_rslope(const rt__se_ray *r, double t)
+/* the slope of the inner r = g(|x|, |y|, 2/e) along the ray; with f, h - 1 there too (r is
+   h's inner g, made once for both) */
+static double rt__se_rslope_f(const rt__se_ray *r, double t, double *f)
 {
     rt__sv p = rt__se_at(r, t);
     double ax = fabs(p.x), ay = fabs(p.y), pe = r->s->q[0], g = rt__se_g(ax, ay, pe, r->s->q[2]);
+    if (f) *f = rt__se_g(g, fabs(p.z), r->s->q[1], r->s->q[3]) - 1;
     if (!(g > 0)) return 0;
     return r->rate.x * rt__se_pw(ax / g, pe - 1) + r->rate.y * rt__se_pw(ay / g, pe - 1);
 }
+
+static double rt__se_rslope(const rt__se_ray *r, double t) { return rt__se_rslope_f(r, t, NULL); }
 
 /* [a, b] with h - 1 = fa, fb at its ends; sa, sb: r's slope there (mixed shapes only) */
 static void rt__se_piece(const rt__se_ray *r, double a, double b, double fa, double fb, double sa, double sb, int depth)
 {
     int change = fa != 0 && (fb == 0 || (fa < 0) != (fb < 0));
     if (r->kind == 0 && depth > 0) {
-        double m = 0.5 * (a + b), lo, hi, fm, sm;
+        double m = 0.5 * (a + b), fm, sm;
         /* r is convex or concave along the ray, so its slope lies between those at the ends:
            where both have the sign of |z|'s rate, h = g(r, |z|, 2/n) is monotone on [a, b] */
         if ((sa >= 0 && sb >= 0 && r->rate.z >= 0) || (sa <= 0 && sb <= 0 && r->rate.z <= 0)) {
             if (change) rt__se_push(r, a, b, fa, fb);
             return;
         }
-        if (!change) {
-            rt__se_bounds(r, a, b, &lo, &hi);
-            if (lo > 1 || hi < 1) return;
-        }
+        if (!change && rt__se_off(r, a, b, fa)) return;
         if (m > a && m < b) {
-            fm = rt__se_f(r, m);
-            sm = rt__se_rslope(r, m);
+            sm = rt__se_rslope_f(r, m, &fm);
             rt__se_piece(r, a, m, fa, fm, sa, sm, depth - 1);
             rt__se_piece(r, m, b, fm, fb, sm, sb, depth - 1);
             return;
