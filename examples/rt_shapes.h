@@ -1383,16 +1383,27 @@ static void rt__se_extremum(const rt__se_ray *r, double a, double b, double fa, 
 
 /* the slope of the inner r = g(|x|, |y|, 2/e) along the ray; with f, h - 1 there too (r is
    h's inner g, made once for both) */
-static double rt__se_rslope_f(const rt__se_ray *r, double t, double *f)
+static double rt__se_rslope_g(const rt__se_ray *r, double t, double g)
 {
     rt__sv p = rt__se_at(r, t);
-    double ax = fabs(p.x), ay = fabs(p.y), pe = r->s->q[0], g = rt__se_g(ax, ay, pe, r->s->q[2]);
-    if (f) *f = rt__se_g(g, fabs(p.z), r->s->q[1], r->s->q[3]) - 1;
+    double pe = r->s->q[0];
     if (!(g > 0)) return 0;
-    return r->rate.x * rt__se_pw(ax / g, pe - 1) + r->rate.y * rt__se_pw(ay / g, pe - 1);
+    return r->rate.x * rt__se_pw(fabs(p.x) / g, pe - 1) + r->rate.y * rt__se_pw(fabs(p.y) / g, pe - 1);
 }
 
-static double rt__se_rslope(const rt__se_ray *r, double t) { return rt__se_rslope_f(r, t, NULL); }
+/* r = g(|x|, |y|, 2/e) at distance t; with f, h - 1 there (from that r) */
+static double rt__se_inner(const rt__se_ray *r, double t, double *f)
+{
+    rt__sv p = rt__se_at(r, t);
+    double g = rt__se_g(fabs(p.x), fabs(p.y), r->s->q[0], r->s->q[2]);
+    if (f) *f = rt__se_g(g, fabs(p.z), r->s->q[1], r->s->q[3]) - 1;
+    return g;
+}
+
+static double rt__se_rslope_f(const rt__se_ray *r, double t, double *f)
+{
+    return rt__se_rslope_g(r, t, rt__se_inner(r, t, f));
+}
 
 /* [a, b] with h - 1 = fa, fb at its ends; sa, sb: r's slope there (mixed shapes only) */
 static void rt__se_piece(const rt__se_ray *r, double a, double b, double fa, double fb, double sa, double sb, int depth)
@@ -1424,7 +1435,7 @@ static void rt__sh_superellipsoid(const rt_shape *s, rt__sv o, rt__sv d, double 
     static const double planes[9][3] = { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 }, { 1, -1, 0 }, { 1, 1, 0 },
                                          { 1, 0, -1 }, { 1, 0, 1 }, { 0, 1, -1 }, { 0, 1, 1 } };
     const double W = 1 + 1e-7;         /* outside the box h > 1: its ends are outside */
-    double t0 = tmin, t1 = tmax, cuts[11], fc[11];
+    double t0 = tmin, t1 = tmax, cuts[11], fc[11], gc[11];   /* gc: r = g(|x|, |y|, 2/e) at the cuts */
     int k, nc = 0;
     rt__se_ray r;
     for (k = 0; k < 3; k++) {
@@ -1451,7 +1462,7 @@ static void rt__sh_superellipsoid(const rt_shape *s, rt__sv o, rt__sv d, double 
     }
     cuts[nc++] = t1;
     qsort(cuts, (size_t)nc, sizeof *cuts, rt__sh_dcmp);
-    for (k = 0; k < nc; k++) fc[k] = rt__se_f(&r, cuts[k]);
+    for (k = 0; k < nc; k++) gc[k] = rt__se_inner(&r, cuts[k], &fc[k]);
     for (k = 0; k + 1 < nc; k++) {
         double a = cuts[k], b = cuts[k + 1], fa = fc[k], fb = fc[k + 1];
         rt__sv pm;
@@ -1465,8 +1476,8 @@ static void rt__sh_superellipsoid(const rt_shape *s, rt__sv o, rt__sv d, double 
         if (up || down) {
             if (fa != 0 && (fb == 0 || (fa < 0) != (fb < 0))) rt__se_push(&r, a, b, fa, fb);
         } else
-            rt__se_piece(&r, a, b, fa, fb, r.kind == 0 ? rt__se_rslope(&r, a) : 0, r.kind == 0 ? rt__se_rslope(&r, b) : 0,
-                         RT__SE_DEPTH);
+            rt__se_piece(&r, a, b, fa, fb, r.kind == 0 ? rt__se_rslope_g(&r, a, gc[k]) : 0,
+                         r.kind == 0 ? rt__se_rslope_g(&r, b, gc[k + 1]) : 0, RT__SE_DEPTH);
     }
 }
 
