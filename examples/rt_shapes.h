@@ -1304,13 +1304,21 @@ static double rt__se_slope(const rt__se_ray *r, double t, double *h)
     return rt__sv_dot(rt__se_grada(r->s, fabs(p.x), fabs(p.y), fabs(p.z), h), r->rate);
 }
 
-/* the least and greatest h over [a, b] inside one piece */
-static void rt__se_bounds(const rt__se_ray *r, double a, double b, double *lo, double *hi)
+/* the least (high = 0) or greatest (high = 1) h over [a, b] inside one piece */
+static double rt__se_bound(const rt__se_ray *r, double a, double b, int high)
 {
     rt__sv pa = rt__se_at(r, a), pb = rt__se_at(r, b);
     double xa = fabs(pa.x), xb = fabs(pb.x), ya = fabs(pa.y), yb = fabs(pb.y), za = fabs(pa.z), zb = fabs(pb.z);
-    *lo = rt__se_ha(r->s, xa < xb ? xa : xb, ya < yb ? ya : yb, za < zb ? za : zb);
-    *hi = rt__se_ha(r->s, xa > xb ? xa : xb, ya > yb ? ya : yb, za > zb ? za : zb);
+    if (high) return rt__se_ha(r->s, xa > xb ? xa : xb, ya > yb ? ya : yb, za > zb ? za : zb);
+    return rt__se_ha(r->s, xa < xb ? xa : xb, ya < yb ? ya : yb, za < zb ? za : zb);
+}
+
+/* Whether h over [a, b] (inside one piece) stays off the level 1: the bound on the ends' side
+   (outside: the least, inside: the greatest) first, as it is the one that usually settles it */
+static int rt__se_off(const rt__se_ray *r, double a, double b, double fa)
+{
+    if (fa > 0) return rt__se_bound(r, a, b, 0) > 1 || rt__se_bound(r, a, b, 1) < 1;
+    return rt__se_bound(r, a, b, 1) < 1 || rt__se_bound(r, a, b, 0) > 1;
 }
 
 /* The root of h(o + t d) - 1 in (a, b], fa and fb (the function at a and b) of opposite signs
@@ -1354,10 +1362,9 @@ static void rt__se_push(const rt__se_ray *r, double a, double b, double fa, doub
    (sg = -1) of [a, b], where the slope of sg h goes from falling to rising once: its two roots. */
 static void rt__se_extremum(const rt__se_ray *r, double a, double b, double fa, double fb, int sg)
 {
-    double lo = a, hi = b, bl, bh, m, fm;
+    double lo = a, hi = b, m, fm;
     int it;
-    rt__se_bounds(r, a, b, &bl, &bh);
-    if (sg > 0 ? bl > 1 : bh < 1) return;
+    if (sg > 0 ? rt__se_bound(r, a, b, 0) > 1 : rt__se_bound(r, a, b, 1) < 1) return;
     if (!(sg * rt__se_slope(r, a, &fm) < 0) || !(sg * rt__se_slope(r, b, &fm) > 0)) return;
     for (it = 0; it < 60 && hi - lo > 1e-12 * (hi - a + fabs(a)); it++) {
         double sl;
@@ -1370,18 +1377,32 @@ static void rt__se_extremum(const rt__se_ray *r, double a, double b, double fa, 
             return;
         }
         if (sg * sl < 0) lo = m; else hi = m;
-        rt__se_bounds(r, lo, hi, &bl, &bh);
-        if (sg > 0 ? bl > 1 : bh < 1) return;
+        if (sg > 0 ? rt__se_bound(r, lo, hi, 0) > 1 : rt__se_bound(r, lo, hi, 1) < 1) return;
     }
 }
 
-/* the slope of the inner r = g(|x|, |y|, 2/e) along the ray */
-static double rt__se_rslope(const rt__se_ray *r, double t)
+/* the slope of the inner r = g(|x|, |y|, 2/e) along the ray; with f, h - 1 there too (r is
+   h's inner g, made once for both) */
+static double rt__se_rslope_g(const rt__se_ray *r, double t, double g)
 {
     rt__sv p = rt__se_at(r, t);
-    double ax = fabs(p.x), ay = fabs(p.y), pe = r->s->q[0], g = rt__se_g(ax, ay, pe, r->s->q[2]);
+    double pe = r->s->q[0];
     if (!(g > 0)) return 0;
-    return r->rate.x * rt__se_pw(ax / g, pe - 1) + r->rate.y * rt__se_pw(ay / g, pe - 1);
+    return r->rate.x * rt__se_pw(fabs(p.x) / g, pe - 1) + r->rate.y * rt__se_pw(fabs(p.y) / g, pe - 1);
+}
+
+/* r = g(|x|, |y|, 2/e) at distance t; with f, h - 1 there (from that r) */
+static double rt__se_inner(const rt__se_ray *r, double t, double *f)
+{
+    rt__sv p = rt__se_at(r, t);
+    double g = rt__se_g(fabs(p.x), fabs(p.y), r->s->q[0], r->s->q[2]);
+    if (f) *f = rt__se_g(g, fabs(p.z), r->s->q[1], r->s->q[3]) - 1;
+    return g;
+}
+
+static double rt__se_rslope_f(const rt__se_ray *r, double t, double *f)
+{
+    return rt__se_rslope_g(r, t, rt__se_inner(r, t, f));
 }
 
 /* [a, b] with h - 1 = fa, fb at its ends; sa, sb: r's slope there (mixed shapes only) */
@@ -1389,20 +1410,16 @@ static void rt__se_piece(const rt__se_ray *r, double a, double b, double fa, dou
 {
     int change = fa != 0 && (fb == 0 || (fa < 0) != (fb < 0));
     if (r->kind == 0 && depth > 0) {
-        double m = 0.5 * (a + b), lo, hi, fm, sm;
+        double m = 0.5 * (a + b), fm, sm;
         /* r is convex or concave along the ray, so its slope lies between those at the ends:
            where both have the sign of |z|'s rate, h = g(r, |z|, 2/n) is monotone on [a, b] */
         if ((sa >= 0 && sb >= 0 && r->rate.z >= 0) || (sa <= 0 && sb <= 0 && r->rate.z <= 0)) {
             if (change) rt__se_push(r, a, b, fa, fb);
             return;
         }
-        if (!change) {
-            rt__se_bounds(r, a, b, &lo, &hi);
-            if (lo > 1 || hi < 1) return;
-        }
+        if (!change && rt__se_off(r, a, b, fa)) return;
         if (m > a && m < b) {
-            fm = rt__se_f(r, m);
-            sm = rt__se_rslope(r, m);
+            sm = rt__se_rslope_f(r, m, &fm);
             rt__se_piece(r, a, m, fa, fm, sa, sm, depth - 1);
             rt__se_piece(r, m, b, fm, fb, sm, sb, depth - 1);
             return;
@@ -1418,7 +1435,7 @@ static void rt__sh_superellipsoid(const rt_shape *s, rt__sv o, rt__sv d, double 
     static const double planes[9][3] = { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 }, { 1, -1, 0 }, { 1, 1, 0 },
                                          { 1, 0, -1 }, { 1, 0, 1 }, { 0, 1, -1 }, { 0, 1, 1 } };
     const double W = 1 + 1e-7;         /* outside the box h > 1: its ends are outside */
-    double t0 = tmin, t1 = tmax, cuts[11], fc[11];
+    double t0 = tmin, t1 = tmax, cuts[11], fc[11], gc[11];   /* gc: r = g(|x|, |y|, 2/e) at the cuts */
     int k, nc = 0;
     rt__se_ray r;
     for (k = 0; k < 3; k++) {
@@ -1445,7 +1462,7 @@ static void rt__sh_superellipsoid(const rt_shape *s, rt__sv o, rt__sv d, double 
     }
     cuts[nc++] = t1;
     qsort(cuts, (size_t)nc, sizeof *cuts, rt__sh_dcmp);
-    for (k = 0; k < nc; k++) fc[k] = rt__se_f(&r, cuts[k]);
+    for (k = 0; k < nc; k++) gc[k] = rt__se_inner(&r, cuts[k], &fc[k]);
     for (k = 0; k + 1 < nc; k++) {
         double a = cuts[k], b = cuts[k + 1], fa = fc[k], fb = fc[k + 1];
         rt__sv pm;
@@ -1459,8 +1476,8 @@ static void rt__sh_superellipsoid(const rt_shape *s, rt__sv o, rt__sv d, double 
         if (up || down) {
             if (fa != 0 && (fb == 0 || (fa < 0) != (fb < 0))) rt__se_push(&r, a, b, fa, fb);
         } else
-            rt__se_piece(&r, a, b, fa, fb, r.kind == 0 ? rt__se_rslope(&r, a) : 0, r.kind == 0 ? rt__se_rslope(&r, b) : 0,
-                         RT__SE_DEPTH);
+            rt__se_piece(&r, a, b, fa, fb, r.kind == 0 ? rt__se_rslope_g(&r, a, gc[k]) : 0,
+                         r.kind == 0 ? rt__se_rslope_g(&r, b, gc[k + 1]) : 0, RT__SE_DEPTH);
     }
 }
 
