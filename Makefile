@@ -111,6 +111,7 @@ T_OBJ_pov_outline := $(T_POVRAY)
 T_OBJ_pov_revolved := $(T_POVRAY)
 T_OBJ_pov_fractal := $(T_POVRAY)
 T_OBJ_pov_differs := $(T_POVRAY)
+T_OBJ_pov_components := $(T_POVRAY)
 T_OBJ_revolved   := rt rt_shapes
 t_obj = $(if $(filter undefined,$(origin T_OBJ_$(1))),rt,$(T_OBJ_$(1)))
 # gcc-avx2 and gcc-nosimd test the BVH's two other code paths: the 8-wide AVX box test (where

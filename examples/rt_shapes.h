@@ -656,20 +656,21 @@ RTDEF rt_result rt_shape_transform(rt_shape *s, const rt_shape *child, const rt_
         child = child->child;
     }
     memset(s, 0, sizeof *s);
-    /* the inverse by cofactors; singular (or nearly, for its own size) is degenerate */
+    /* the inverse by cofactors; only an exactly singular one is degenerate, as POV-Ray's (a
+       box scaled by 1e-14 in x is still seen face on); a nearly singular one's large condition
+       number widens its hits' error bounds */
     c[0] = m[5] * m[10] - m[6] * m[9]; c[1] = m[2] * m[9] - m[1] * m[10]; c[2] = m[1] * m[6] - m[2] * m[5];
     c[3] = m[6] * m[8] - m[4] * m[10]; c[4] = m[0] * m[10] - m[2] * m[8]; c[5] = m[2] * m[4] - m[0] * m[6];
     c[6] = m[4] * m[9] - m[5] * m[8]; c[7] = m[1] * m[8] - m[0] * m[9]; c[8] = m[0] * m[5] - m[1] * m[4];
     det = m[0] * c[0] + m[1] * c[3] + m[2] * c[6];
-    {
-        double f = rt__sh_fro(m);
-        if (!(fabs(det) > 1e-12 * f * f * f) || !rt__sh_finite(1 / det)) return rt__sh_fail(s);
-    }
+    if (!(det != 0)) return rt__sh_fail(s);
     iv = s->inv;
     for (i = 0; i < 3; i++) {
         iv[4 * i] = c[3 * i] / det; iv[4 * i + 1] = c[3 * i + 1] / det; iv[4 * i + 2] = c[3 * i + 2] / det;
         iv[4 * i + 3] = -(iv[4 * i] * m[3] + iv[4 * i + 1] * m[7] + iv[4 * i + 2] * m[11]);
     }
+    for (i = 0; i < 12; i++)
+        if (!rt__sh_finite(iv[i])) return rt__sh_fail(s);
     memcpy(s->m, m, sizeof m);
     s->mnorm = rt__sh_fro(s->m);
     s->invnorm = rt__sh_fro(s->inv);

@@ -828,7 +828,8 @@ static void test_shapes(void)
     CHECK_ERR("cylinder { 0, y, 1 open open }", "t.pov:1:25: expected an object modifier or '}' in the cylinder, found 'open'");
     CHECK_ERR("box { 0, 1 sturm }", "t.pov:1:12: 'sturm' is not allowed in this object");
     CHECK_ERR("quadric { <1, 1, 1>, 0, 0, -1 open }", "t.pov:1:31: expected an object modifier or '}' in the quadric, found 'open'");
-    CHECK_ERR("box { 0, 1 matrix <1, 0, 0, 0, 1e-13, 0, 0, 0, 1, 0, 0, 0> }", "t.pov:1:1: the box's transform is singular");
+    /* a transform whose determinant underflows to 0 (POV-Ray takes one of 1e-13) */
+    CHECK_ERR("box { 0, 1 scale <1e-200, 1, 1> scale <1e-200, 1, 1> }", "t.pov:1:1: the box's transform is singular");
     /* what rt does not have */
     CHECK_ERR("cone { 0, -1, y, 1 }", "t.pov:1:1: a cone with a negative radius is not supported by rt");
     CHECK_ERR("torus { -1, 0.5 }", "t.pov:1:1: a torus with a negative major radius is not supported by rt");

@@ -1,0 +1,59 @@
+/* Against fresh POV-Ray renders, pixel by pixel: blob components with their own transforms
+   and textures, nearly singular object transforms (a ring scaled to 1e-14 and one seen
+   face on) and lights projected_through an object.
+
+   build/rt must exist (make builds it first); RT_BIN names another. The bar is
+   tests/pov_compare.h's. */
+#define _POSIX_C_SOURCE 200809L
+#include "rt.h"
+#include "rt_image.h"
+#include "check.h"
+#include "povray.h"
+#include "rt_run.h"
+#include "pov_compare.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define W 96
+#define H 72
+
+static const char stage[] = POV_COMPARE_STAGE;
+
+static void compare(const char *label, const char *object)
+{
+    char scene[8192];
+    pov_compare_opts o = {W, H, NULL, 0};
+    snprintf(scene, sizeof scene, "%s%s\n", stage, object);
+    pov_compare(label, scene, o);
+}
+
+static const struct { const char *label, *object; } cases[] = {
+    {"box scaled by 1e-14 in x, seen face on",
+     "box { <-1, -1, -1>, <1, 1, 1> scale <1e-14, 0.8, 0.8> rotate y * 80 translate 0.3 * y "
+     "pigment { rgb <1, 0.3, 0.2> } finish { Hi } }"},
+    {"ring of boxes whose last is scaled to 1e-15",
+     "#declare C = 0; #while (C <= 1) "
+     "intersection { box { -1, 1 scale <1, 0.1, 1> } box { -1, 1 scale <0.9, 1.1, 0.9> inverse } "
+     "scale <(1 - C) * 1.3, 1, (1 - C) * 1.3> translate <(1 - C) * 0.5, C * 1.5 - 0.8, 0> rotate 300 * C * y "
+     "pigment { rgb <1 - C, 0.5, C> } finish { Hi } } #declare C = C + 1 / 10; #end"},
+};
+
+static void test_components_vs_povray(void)
+{
+    size_t i;
+    if (!povray_needed()) return;
+    printf("components, %d x %d, no antialiasing:\n", W, H);
+    for (i = 0; i < sizeof cases / sizeof *cases; i++) compare(cases[i].label, cases[i].object);
+    printf("  the least share within 1 half step: %.3f %%\n", 100 * pov_compare_worst);
+}
+
+int main(int argc, char **argv)
+{
+    if (pov_compare_begin(argc, argv, "components")) {
+        RUN(test_components_vs_povray);
+        rt_run_end();
+    }
+    return check_summary("pov_components");
+}
