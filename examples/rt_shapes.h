@@ -187,12 +187,15 @@ typedef enum rt_shape_type {
 
 /* A blob's component: a sphere (centre a) or a cylinder (axis from a to b) of the radius,
    whose field is strength (1 - d^2 / radius^2)^2 at distance d < radius from the centre
-   or from the axis segment. */
+   or from the axis segment, in the component's own space: the blob's, or where xf is set
+   (by rt_blob_component_transform), the space m takes into the blob's (inv back). */
 enum { RT_BLOB_SPHERE = 0, RT_BLOB_CYLINDER = 1 };
 typedef struct rt_blob_component {
     int type;
     rt_vec3 a, b;
     rt_real radius, strength;
+    int xf;
+    double m[12], inv[12];         /* 3x4, row major */
 } rt_blob_component;
 
 #define RT_SHAPE_POLY_MAX_ORDER 35 /* POV-Ray's */
@@ -326,6 +329,11 @@ RTDEF rt_result rt_shape_transform(rt_shape *s, const rt_shape *child, const rt_
 RTDEF rt_result rt_shape_poly(rt_shape *s, int order, const rt_real *coef);
 RTDEF int rt_shape_poly_coefs(int order);
 RTDEF rt_result rt_shape_blob(rt_shape *s, const rt_blob_component *c, int n, rt_real threshold);
+/* Gives c its own transform m (3x4, row major: component space to the blob's), after any it
+   has; RT_ERROR_DEGENERATE (c unchanged) where the result is singular or not finite. */
+RTDEF rt_result rt_blob_component_transform(rt_blob_component *c, const double m[12]);
+/* The field of c alone at p (in the blob's space): its share of the blob's field there */
+RTDEF double rt_blob_component_field(const rt_blob_component *c, rt_vec3 p);
 RTDEF rt_result rt_shape_prism(rt_shape *s, rt_prism *prism);
 RTDEF rt_result rt_shape_superellipsoid(rt_shape *s, double e, double n);
 RTDEF int rt_sweep_segments(int spline, int npoints);
@@ -1035,6 +1043,36 @@ RTDEF rt_result rt_shape_blob(rt_shape *s, const rt_blob_component *c, int n, rt
     return RT_OK;
 }
 
+static rt__sv rt__sh_apply(const double *m, rt__sv p, int point);
+
+RTDEF rt_result rt_blob_component_transform(rt_blob_component *c, const double mt[12])
+{
+    double m[12], iv[12], cf[9], det;
+    int i, row, col;
+    if (!c || !mt) return RT_ERROR_INVALID_ARGUMENT;
+    for (row = 0; row < 3; row++)      /* mt after c's own */
+        for (col = 0; col < 4; col++) {
+            if (!c->xf) { m[4 * row + col] = mt[4 * row + col]; continue; }
+            m[4 * row + col] = mt[4 * row] * c->m[col] + mt[4 * row + 1] * c->m[4 + col] + mt[4 * row + 2] * c->m[8 + col] +
+                               (col == 3 ? mt[4 * row + 3] : 0);
+        }
+    cf[0] = m[5] * m[10] - m[6] * m[9]; cf[1] = m[2] * m[9] - m[1] * m[10]; cf[2] = m[1] * m[6] - m[2] * m[5];
+    cf[3] = m[6] * m[8] - m[4] * m[10]; cf[4] = m[0] * m[10] - m[2] * m[8]; cf[5] = m[2] * m[4] - m[0] * m[6];
+    cf[6] = m[4] * m[9] - m[5] * m[8]; cf[7] = m[1] * m[8] - m[0] * m[9]; cf[8] = m[0] * m[5] - m[1] * m[4];
+    det = m[0] * cf[0] + m[1] * cf[3] + m[2] * cf[6];
+    if (!(det != 0)) return RT_ERROR_DEGENERATE;
+    for (i = 0; i < 3; i++) {
+        iv[4 * i] = cf[3 * i] / det; iv[4 * i + 1] = cf[3 * i + 1] / det; iv[4 * i + 2] = cf[3 * i + 2] / det;
+        iv[4 * i + 3] = -(iv[4 * i] * m[3] + iv[4 * i + 1] * m[7] + iv[4 * i + 2] * m[11]);
+    }
+    for (i = 0; i < 12; i++)
+        if (!rt__sh_finite(m[i]) || !rt__sh_finite(iv[i])) return RT_ERROR_DEGENERATE;
+    memcpy(c->m, m, sizeof m);
+    memcpy(c->inv, iv, sizeof iv);
+    c->xf = 1;
+    return RT_OK;
+}
+
 /* One component's nearest point to p (its centre, or on a cylinder's axis segment) */
 static rt__sv rt__sh_blob_near(const rt_blob_component *c, rt__sv p)
 {
@@ -1050,6 +1088,16 @@ static rt__sv rt__sh_blob_near(const rt_blob_component *c, rt__sv p)
     return rt__sv_add(A, rt__sv_mul(ax, h));
 }
 
+RTDEF double rt_blob_component_field(const rt_blob_component *c, rt_vec3 pw)
+{
+    rt__sv p = rt__sv_of(pw), w;
+    double q;
+    if (c->xf) p = rt__sh_apply(c->inv, p, 1);
+    w = rt__sv_sub(p, rt__sh_blob_near(c, p));
+    q = rt__sv_dot(w, w) / ((double)c->radius * c->radius);
+    return q < 1 ? c->strength * (1 - q) * (1 - q) : 0;
+}
+
 /* The field less the threshold at p, its gradient, and the sum of the terms' magnitudes */
 static double rt__sh_blob_eval(const rt_shape *s, rt__sv p, rt__sv *grad, double *abssum)
 {
@@ -1058,13 +1106,18 @@ static double rt__sh_blob_eval(const rt_shape *s, rt__sv p, rt__sv *grad, double
     int i;
     for (i = 0; i < s->ncomps; i++) {
         const rt_blob_component *c = &s->blob[i];
-        rt__sv w = rt__sv_sub(p, rt__sh_blob_near(c, p));
+        rt__sv pc = c->xf ? rt__sh_apply(c->inv, p, 1) : p, w = rt__sv_sub(pc, rt__sh_blob_near(c, pc)), gc;
         double R2 = (double)c->radius * c->radius, q = rt__sv_dot(w, w) / R2, k;
         if (!(q < 1)) continue;
         k = 1 - q;
         F += c->strength * k * k;
         sum += fabs((double)c->strength);
-        g = rt__sv_add(g, rt__sv_mul(w, -4 * c->strength * k / R2));
+        gc = rt__sv_mul(w, -4 * c->strength * k / R2);
+        if (c->xf)                     /* the gradient goes by the inverse's transpose */
+            gc = rt__sv_mk(c->inv[0] * gc.x + c->inv[4] * gc.y + c->inv[8] * gc.z,
+                           c->inv[1] * gc.x + c->inv[5] * gc.y + c->inv[9] * gc.z,
+                           c->inv[2] * gc.x + c->inv[6] * gc.y + c->inv[10] * gc.z);
+        g = rt__sv_add(g, gc);
     }
     if (grad) *grad = g;
     if (abssum) *abssum = sum;
@@ -1101,13 +1154,16 @@ static int rt__sh_dcmp(const void *a, const void *b)
 
 /* Each component's stretches along the unit D in (lo, hi]: a sphere's one, a cylinder's
    three (its base's half-sphere, its body, its cap's half-sphere: the field of the distance
-   to the axis segment). Returns how many, or -1 where more than cap. */
-static int rt__sh_blob_pieces(const rt_shape *s, rt__sv o, rt__sv D, double lo, double hi, rt__bpiece *pc, int cap)
+   to the axis segment). Returns how many, or -1 where more than cap. A transformed
+   component's are found in its own space, where the ray's direction is no longer of unit
+   length but its distances are the same. */
+static int rt__sh_blob_pieces(const rt_shape *s, rt__sv ow, rt__sv Dw, double lo, double hi, rt__bpiece *pc, int cap)
 {
     int i, np = 0;
     for (i = 0; i < s->ncomps; i++) {
         const rt_blob_component *c = &s->blob[i];
         double R2 = (double)c->radius * c->radius, str = c->strength;
+        rt__sv o = c->xf ? rt__sh_apply(c->inv, ow, 1) : ow, D = c->xf ? rt__sh_apply(c->inv, Dw, 0) : Dw;
         rt__sv A = rt__sv_of(c->a), f = rt__sv_sub(o, A);
         if (np + 3 > cap) return -1;
         if (c->type != RT_BLOB_CYLINDER) {
@@ -3080,13 +3136,23 @@ static int rt__sh_bounds(const rt_shape *s, rt__sv *lo, rt__sv *hi)
         for (i = 0; i < s->ncomps; i++) {
             const rt_blob_component *c = &s->blob[i];
             rt__sv a = rt__sv_of(c->a), b = c->type == RT_BLOB_CYLINDER ? rt__sv_of(c->b) : a;
+            rt__sv cl = rt__sv_mk(0, 0, 0), ch = cl;
             double r = c->radius;
+            int j;
             if (!(c->strength > 0)) continue;
             for (k = 0; k < 3; k++) {
-                double l0 = (rt__sv_c(a, k) < rt__sv_c(b, k) ? rt__sv_c(a, k) : rt__sv_c(b, k)) - r;
-                double h0 = (rt__sv_c(a, k) > rt__sv_c(b, k) ? rt__sv_c(a, k) : rt__sv_c(b, k)) + r;
-                if (l0 < rt__sv_c(*lo, k)) *lo = rt__sv_set(*lo, k, l0);
-                if (h0 > rt__sv_c(*hi, k)) *hi = rt__sv_set(*hi, k, h0);
+                cl = rt__sv_set(cl, k, (rt__sv_c(a, k) < rt__sv_c(b, k) ? rt__sv_c(a, k) : rt__sv_c(b, k)) - r);
+                ch = rt__sv_set(ch, k, (rt__sv_c(a, k) > rt__sv_c(b, k) ? rt__sv_c(a, k) : rt__sv_c(b, k)) + r);
+            }
+            for (j = 0; j < (c->xf ? 8 : 1); j++) {  /* a transformed one's: its box's corners' */
+                rt__sv ql = cl, qh = ch;
+                if (c->xf) {
+                    ql = qh = rt__sh_apply(c->m, rt__sv_mk(j & 1 ? ch.x : cl.x, j & 2 ? ch.y : cl.y, j & 4 ? ch.z : cl.z), 1);
+                }
+                for (k = 0; k < 3; k++) {
+                    if (rt__sv_c(ql, k) < rt__sv_c(*lo, k)) *lo = rt__sv_set(*lo, k, rt__sv_c(ql, k));
+                    if (rt__sv_c(qh, k) > rt__sv_c(*hi, k)) *hi = rt__sv_set(*hi, k, rt__sv_c(qh, k));
+                }
             }
         }
         break;

@@ -30,6 +30,15 @@ static void compare(const char *label, const char *object)
 }
 
 static const struct { const char *label, *object; } cases[] = {
+    {"blob, components rotated, scaled, translated",
+     "blob { threshold 0.6 sphere { 0, 0.8, 1 scale <1.6, 0.7, 1> rotate z * 30 translate <-0.3, 0.1, 0> } "
+     "sphere { <0.7, 0, 0>, 0.7, 1 rotate y * 50 } "
+     "cylinder { <-0.5, 0, 0>, <0.5, 0, 0>, 0.4, 1.3 scale <1, 1.5, 1> rotate <20, 70, 0> translate <0.2, 0.4, -0.2> } "
+     "sphere { <0, 0.3, 0>, 0.5, -0.8 scale 1.3 translate <0.1, 0, -0.5> } "
+     "rotate y * 15 pigment { rgb <1, 0.3, 0.2> } finish { Hi } }"},
+    {"blob, a ring of rotated components, as advanced/biscuit's",
+     "blob { threshold 0.7 #declare I = 0; #while (I < 359) sphere { <1, 0, 0>, 0.3, 1 rotate y * I } "
+     "#declare I = I + 360 / 14; #end pigment { rgb <1, 0.8, 0.5> } finish { Hi } }"},
     {"box scaled by 1e-14 in x, seen face on",
      "box { <-1, -1, -1>, <1, 1, 1> scale <1e-14, 0.8, 0.8> rotate y * 80 translate 0.3 * y "
      "pigment { rgb <1, 0.3, 0.2> } finish { Hi } }"},

@@ -29,20 +29,30 @@ static void pv_blob_add(pv_parser *P, pv_node *n, size_t *cap, const rt_blob_com
 
 static rt_vec3 pv_bv(const double *v) { return rt_vec((rt_real)v[0], (rt_real)v[1], (rt_real)v[2]); }
 
-/* [strength] s '}' of a sphere or cylinder component */
-static double pv_blob_strength(pv_parser *P)
+/* [strength] s, the component's own transforms, '}' of a sphere or cylinder component */
+static void pv_blob_strength(pv_parser *P, rt_blob_component *c)
 {
-    double s;
     pv_next(P);
     if (!(P->tok.type == TK_KW && P->tok.kw == K_strength)) pv_unget(P);
-    s = pv_float(P);
-    pv_next(P);
-    if (P->tok.type != '}') {
+    c->strength = (rt_real)pv_float(P);
+    for (;;) {
+        pv_next(P);
+        if (P->tok.type == '}') return;
+        if (P->tok.type == TK_KW && pv_is_transform_kw(P->tok.kw)) {
+            pv_mat m, inv;
+            double t[12];
+            pv_pos pos = P->tok.pos;
+            int i, j;
+            pv_transform_pair(P, P->tok.kw, m, inv);
+            for (i = 0; i < 3; i++)
+                for (j = 0; j < 4; j++) t[4 * i + j] = m[i][j];
+            if (rt_blob_component_transform(c, t) != RT_OK) pv_fail(P, &pos, "the blob component's transform is singular");
+            continue;
+        }
         if (P->tok.type == TK_KW || P->tok.type == TK_IDENT)
-            pv_fail(P, &P->tok.pos, "a blob component's own modifiers (textures, transforms) are not supported by rt");
-        pv_expected(P, "'}' after the blob component's strength");
+            pv_fail(P, &P->tok.pos, "a blob component's own textures are not supported by rt");
+        pv_expected(P, "a transform or '}' after the blob component's strength");
     }
-    return s;
 }
 
 pv_node *pv_blob_parse(pv_parser *P)
@@ -76,7 +86,7 @@ pv_node *pv_blob_parse(pv_parser *P)
             pv_vector(P, a); pv_comma(P);
             r = pv_float(P); pv_comma(P);
             c.a = pv_bv(a); c.radius = (rt_real)fabs(r);
-            c.strength = (rt_real)pv_blob_strength(P);
+            pv_blob_strength(P, &c);
             pv_blob_add(P, n, &cap, &c);
         } else if (P->tok.kw == K_cylinder) {
             double d[3];
@@ -89,7 +99,7 @@ pv_node *pv_blob_parse(pv_parser *P)
             for (k = 0; k < 3; k++) d[k] = b[k] - a[k];
             if (pv_len3(d) < PV_EPS) pv_fail(P, &cpos, "degenerate blob cylinder: its two end points are the same (POV-Ray stops here too)");
             c.a = pv_bv(a); c.b = pv_bv(b); c.radius = (rt_real)fabs(r);
-            c.strength = (rt_real)pv_blob_strength(P);
+            pv_blob_strength(P, &c);
             pv_blob_add(P, n, &cap, &c);
         } else {
             pv_unget(P);
