@@ -244,7 +244,7 @@ FUNCTIONS (all RTDEF; the declarations below repeat each contract in a line)
        a black background.
    rt_result rt_scene_set_settings(rt_scene *s, const rt_settings *g);
        Global settings: background, ambient_light, max_trace_level, adc_bailout,
-       sphere_tangent_tolerance, min_depth and the sky program.
+       sphere_tangent_tolerance, min_depth, plane_points_on_ray and the sky program.
        Fails with RT_ERROR_INVALID_ARGUMENT for NaN values, a max_trace_level outside 1..256,
        a sphere_tangent_tolerance outside [0, 1) or a min_depth that is negative or infinite.
    rt_result rt_scene_commit(rt_scene *s);
@@ -635,6 +635,11 @@ typedef struct rt_settings {
        ray (MIN_ISECT_DEPTH), so that what lies within 1e-4 past a surface (a cone's tip
        inside a glass torus scaled that small) is not seen; its scene reader sets that. */
     double min_depth;
+    /* nonzero: a plane's hit point is o + t d as the ray gives it, off the plane by its
+       rounding, instead of being put back onto it. 0, the default: on the plane. POV-Ray
+       keeps o + t d, and patterns that jump where the plane lies (quilted's cells on y = 0)
+       take the side that rounding gives; its scene reader sets this. */
+    int plane_points_on_ray;
     /* The sky (POV-Ray's sky_sphere): non-NULL, what the default miss program returns, called
        with the ray's unit direction as the point, hit NULL and sky_user; its rgb is used,
        filter and transmit are not (it composes the background itself). NULL: background. */
@@ -3412,10 +3417,16 @@ static void rt__finish_geom(const rt_scene *s, const rt_ray *ray, const rt__cand
 #ifndef RT_NO_PLANES
     if (c->ref & RT__PLANE) {
         const rt__plane *pl = &s->planes[c->ref & ~RT__PLANE];
-        rt_vec3 p = rt__add(ray->org, rt__mul(ray->dir, c->t));
-        p = rt__sub(p, rt__mul(pl->n, rt__dot(pl->n, p) - pl->d)); /* back onto the plane */
+        rt_vec3 td = rt__mul(ray->dir, c->t), p = rt__add(ray->org, td);
+        if (s->settings.plane_points_on_ray) {
+            /* off the plane by the rounding of t, of t d and of the sum */
+            h->perr = g * (rt__fabs(ray->org.x) + rt__fabs(ray->org.y) + rt__fabs(ray->org.z) +
+                           rt__fabs(td.x) + rt__fabs(td.y) + rt__fabs(td.z) + rt__fabs(pl->d));
+        } else {
+            p = rt__sub(p, rt__mul(pl->n, rt__dot(pl->n, p) - pl->d)); /* back onto the plane */
+            h->perr = g * (rt__fabs(p.x) + rt__fabs(p.y) + rt__fabs(p.z) + rt__fabs(pl->d));
+        }
         h->p = p;
-        h->perr = g * (rt__fabs(p.x) + rt__fabs(p.y) + rt__fabs(p.z) + rt__fabs(pl->d));
         h->ng = h->n = pl->n;
         h->object = pl->object;
         h->material = s->objects[pl->object].material;

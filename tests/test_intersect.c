@@ -646,6 +646,41 @@ static void test_min_depth(void)
     rt_scene_destroy(s);
 }
 
+/* rt_settings.plane_points_on_ray: a plane's hit point is o + t d, off the plane by its
+   rounding but within perr of it; 0 puts it onto the plane. */
+static void test_plane_points_on_ray(void)
+{
+    rt_scene *s;
+    rt_settings g = rt_settings_default();
+    int mat, k, i, off[2] = {0, 0};
+    CHECK_INT(rt_scene_create(&s, NULL), RT_OK);
+    mat = add_material(s, 1, 1, 1);
+    CHECK_INT(rt_scene_add_plane(s, rt_vec(0, 1, 0), 0, mat, 0, NULL), RT_OK);
+    for (k = 0; k < 2; k++) {
+        check_case("plane_points_on_ray %d", k);
+        g.plane_points_on_ray = k;
+        CHECK_INT(rt_scene_set_settings(s, &g), RT_OK);
+        CHECK_INT(rt_scene_commit(s), RT_OK);
+        for (i = 0; i < 200; i++) {
+            rt_vec3 o = rt_vec((rt_real)50, (rt_real)55, (rt_real)-75);
+            rt_vec3 d = rt_vec((rt_real)(-0.5 + 0.0037 * i), (rt_real)-0.6, (rt_real)(0.7 - 0.0021 * i));
+            rt_real l = (rt_real)vlen(d);
+            rt_hit h;
+            rt_vec3 q;
+            d = rt_vec(d.x / l, d.y / l, d.z / l);
+            CHECK(intersect(s, o, d, 0, TEST_TMAX, &h));
+            q = rt_vec(o.x + h.t * d.x, o.y + h.t * d.y, o.z + h.t * d.z);
+            CHECK(fabs((double)h.p.x - q.x) <= (double)h.perr && fabs((double)h.p.z - q.z) <= (double)h.perr);
+            CHECK(fabs((double)h.p.y) <= (double)h.perr);
+            if (h.p.y != 0) off[k]++;
+        }
+    }
+    check_case(NULL);
+    CHECK(off[1] > 0);
+    CHECK_INT(off[0], 0);
+    rt_scene_destroy(s);
+}
+
 /* rt_material.inside: the material of a hit met from behind its normal (the interpolated one
    of a smooth triangle); a material named before it is added is refused. */
 static void test_inside_material(void)
@@ -700,6 +735,7 @@ int main(int argc, char **argv)
     RUN(test_ids);
     RUN(test_sphere_tangent);
     RUN(test_min_depth);
+    RUN(test_plane_points_on_ray);
     RUN(test_inside_material);
     return check_summary("intersect");
 }

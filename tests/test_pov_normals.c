@@ -60,6 +60,9 @@ static const struct { const char *label, *stage, *object; } cases[] = {
     {"ripples frequency 2 phase 0.3", flat, PLANE("ripples 0.8 frequency 2 phase 0.3 scale 0.5")},
     {"waves 0.4", flat, PLANE("waves 0.4 translate <1, 2, 0>")},
     {"quilted 0.6 control0 0.2", flat, PLANE("quilted 0.6 control0 0.2 control1 0.9 scale 0.6")},
+    /* the plane lies on a cell face: each hit point takes the side its o + t d rounds to */
+    {"quilted on y = 0, perspective (the cell side rounding gives)", room,
+     "plane { y, 0 pigment { rgb <0.2, 0.3, 0.8> } normal { quilted 0.45 scale <0.45, 1, 0.45> } }"},
     {"facets coords 0.7 size 0.3", flat, PLANE("facets coords 0.7 size 0.3")},
     {"gradient x 1.5", flat, PLANE("gradient x 1.5 scale 0.5")},
     {"marble 0.7 accuracy 0.05", flat, PLANE("marble 0.7 accuracy 0.05 turbulence 0.6")},
