@@ -13,7 +13,10 @@
    - what lies within 1e-4 past a see-through surface (incdemo/screen's cones inside a glass
      torus that screen.inc scales to 0.01): POV-Ray's rays see no hit nearer than 1e-4;
    - a text's walls under a phong highlight (the text glyphs of templates/Basic_Scenes/Squared_*,
-     animations/ambient and incdemo/shapes): POV-Ray turns every text a little.
+     animations/ambient and incdemo/shapes): POV-Ray turns every text a little;
+   - finely sampled function height fields, grey and colour (advanced/wallstucco's walls):
+     POV-Ray truncates each sample to 16 bits, and one level more or less tilts a triangle
+     of a 400 x 400 field enough to show.
 
    build/rt must exist (make builds it first); RT_BIN names another. */
 #define _POSIX_C_SOURCE 200809L
@@ -68,6 +71,20 @@ static const struct { const char *label, *scene; } cases[] = {
      "light_source { <1500, 2500, -2500> rgb 1 }\n"
      "background { rgb <0.2, 0.3, 0.5> }\n"
      "text { ttf \"cyrvetic.ttf\", \"y\", 0.15, 0 pigment { rgb <1, 0.45, 0> } finish { phong 1 } rotate <20, -45, 0> }\n"},
+    {"height field of a fine float function",
+     "#version 3.7;\n"
+     "global_settings { assumed_gamma 1.0 }\n"
+     "camera { location <0.3, 3, -2.5> look_at <0.3, 0.9, 0.3> angle 12 }\n"
+     "light_source { <200, 1000, -300> rgb 1 }\n"
+     "#declare F = function { pattern { granite scale 0.05 } }\n"
+     "height_field { function 400, 400 { 0.96 + 0.04 * F(x, y, z) } pigment { rgb 0.8 } }\n"},
+    {"height field of a fine pigment function",
+     "#version 3.7;\n"
+     "global_settings { assumed_gamma 1.0 }\n"
+     "camera { location <0.3, 3, -2.5> look_at <0.3, 0.9, 0.3> angle 12 }\n"
+     "light_source { <200, 1000, -300> rgb 1 }\n"
+     "height_field { function 400, 400 { pigment { granite scale 0.05 colour_map { [0 rgb <0.9, 0.95, 0.96>] [1 rgb 1] } } }\n"
+     "  pigment { rgb 0.8 } }\n"},
 };
 
 static void test_differs_vs_povray(void)

@@ -27,14 +27,16 @@ static int pv_rv_opt_bool(pv_parser *P)
 }
 
 /* ---- height_field ---- */
-/* A 0..1 value as POV-Ray stores it in a 16-bit image channel (clipped, rounded in single
-   precision) and reads it back */
-static float pv_hf_channel(double v)
+/* A 0..1 value as POV-Ray stores it in a 16-bit image channel: clipped, times 65535 in single
+   precision and truncated (not rounded: rounding moved about half the samples of a finely
+   sampled function one level, which tilts the small triangles of a 500 x 500 field enough
+   to show in its shading) */
+static unsigned pv_hf_level(double v)
 {
     float c = (float)v;
     if (!(c > 0)) c = 0;               /* NaN too */
     if (c > 1) c = 1;
-    return (float)(unsigned)floorf(c * 65535.0f + 0.5f) / 65535.0f;
+    return (unsigned)(c * 65535.0f);
 }
 
 /* function W, H { f }, just after 'function': POV-Ray fills a W x H 16-bit image with f at
@@ -66,12 +68,16 @@ static void pv_hf_function(pv_parser *P, rt_hfield *hf)
             a[0] = (double)j / (w - 1);
             a[1] = (double)i / (h - 1);
             a[2] = 0;
-            /* the grey level times 65535 truncated: in single precision for a grey image,
-               in double for the greyscale of a colour */
-            if (pv_fn_ncomps(fn) == 1) y = (unsigned)(pv_hf_channel(pv_fn_eval(fn, a)) * 65535.0f);
+            /* a grey image's level is the height; a colour image's channels are read back as
+               floats, and their greyscale, in double, times 65535 truncated is */
+            if (pv_fn_ncomps(fn) == 1) y = pv_hf_level(pv_fn_eval(fn, a));
             else {
+                float r, g, b;
                 pv_fn_eval_all(fn, a, c);
-                y = (unsigned)((0.297 * pv_hf_channel(c[0]) + 0.589 * pv_hf_channel(c[1]) + 0.114 * pv_hf_channel(c[2])) * 65535.0);
+                r = (float)pv_hf_level(c[0]) / 65535.0f;
+                g = (float)pv_hf_level(c[1]) / 65535.0f;
+                b = (float)pv_hf_level(c[2]) / 65535.0f;
+                y = (unsigned)((0.297 * r + 0.589 * g + 0.114 * b) * 65535.0);
             }
             out[(size_t)(h - 1 - i) * w + j] = (float)(y / 65536.0);
         }
