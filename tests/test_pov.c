@@ -300,6 +300,15 @@ static void test_layered_textures(void)
 static void test_errors(void)
 {
     CHECK_ERR("sphere { 0, 1 } parametric { }", "t.pov:1:17: 'parametric' is not supported by rt");
+    /* inside(): an object identifier (POV-Ray takes no object literal), a solid (POV-Ray
+       refuses triangles, meshes, patches and light sources, in CSG too) */
+    CHECK_ERR("#if (inside(sphere { 0, 1 }, 0)) #end", "t.pov:1:13: expected an object identifier, found 'sphere'");
+    CHECK_ERR("#declare T = triangle { 0, x, y }\n#if (inside(T, 0)) #end",
+              "t.pov:2:13: inside() needs a solid object: this one holds a triangle (POV-Ray refuses it too)");
+    CHECK_ERR("#declare T = union { sphere { 0, 1 } mesh { triangle { 0, x, y } } }\n#if (inside(T, 0)) #end",
+              "t.pov:2:13: inside() needs a solid object: this one holds a mesh (POV-Ray refuses it too)");
+    CHECK_ERR("#declare T = union { sphere { 0, 1 } light_source { 0, 1 } }\n#if (inside(T, 0)) #end",
+              "t.pov:2:13: inside() needs a solid object: this one holds a light_source (POV-Ray refuses it too)");
     CHECK_ERR("union { sphere { 0, 1 interior_texture { pigment { rgb 1 } } } pigment { rgb 1 } }",
               "t.pov:1:62: this object has an interior_texture but no texture of its own");
     CHECK_ERR("sphere { 0, 1 texture { tiles { texture { } } } }",
@@ -1809,6 +1818,52 @@ static void test_macro_value_end(void)
         "6 7\n-1 0\n16\n");
 }
 
+/* inside(): at a grid of points in general position (each row of 13 points along z written
+   as the number its bits make, a line for each x: POV-Ray breaks longer lines) for a sphere, a turned box, CSG (difference, an inverted
+   intersection, a transformed merge, a clipped union with a plane), blobs (one turned and
+   moved), a quartic and a prism; then on surfaces where the rule is the shape's own: a
+   sphere's is outside, a box's inside, a disc is the half-space behind it, a polygon never
+   inside, boxes' shared faces in CSG. Against POV-Ray's #debug output. */
+static void test_inside(void)
+{
+    debug_vs_povray("inside",
+        "#version 3.7;\n"
+        "global_settings { assumed_gamma 1 }\n"
+        "#declare O1 = sphere { <0.2,0.1,0>, 1.3 }\n"
+        "#declare O2 = box { <-1,-0.5,-0.8>, <1.2,0.9,1> rotate <20,30,10> }\n"
+        "#declare O3 = difference { box { -1.2, 1.2 } sphere { 0, 1.4 } }\n"
+        "#declare O4 = intersection { sphere { 0, 1.5 } cylinder { -2*x, 2*x, 0.8 } inverse }\n"
+        "#declare O5 = merge { torus { 1, 0.4 } cone { -y, 1, y, 0.2 } scale <1,1.5,0.8> rotate 40*z translate <0.2,0,0.1> }\n"
+        "#declare O6 = blob { threshold 0.6 sphere { <-0.5,0,0>, 1, 1 } sphere { <0.6,0.2,0>, 0.9, 1.5 } cylinder { -y, y, 0.5, 2 } scale 1.2 }\n"
+        "#declare O7 = union { plane { y, 0.3 } sphere { <0,-1,0>, 1 } clipped_by { box { -1.5, 1.5 } } }\n"
+        "#declare O8 = object { O6 rotate <10,20,30> translate 0.1 }\n"
+        "#declare O9 = quartic { <1,0,0,0,0,0,0,0,0,-1.2, 0,0,0,0,0,0,0,0,0,0, 0,0,0,0,0,1,0,0,0,0, 0,0,0,0,0> }\n"
+        "#declare O10 = prism { linear_spline -1, 1, 5, <-1,-1>, <1,-1>, <0.5,1>, <-0.8,0.4>, <-1,-1> rotate 90*x }\n"
+        "#macro G(O)\n"
+        "  #for (X, -2, 2, 0.31) #for (Y, -2, 2, 0.29)\n"
+        "    #local B = 0; #local K = 1;\n"
+        "    #for (Z, -2, 2, 0.33) #local B = B + K * inside(O, <X, Y, Z>); #local K = K * 2; #end\n"
+        "    #debug concat(str(B, 0, 0), \" \")\n"
+        "  #end #debug \"\\n\" #end\n"
+        "#end\n"
+        "G(O1) G(O2) G(O3) G(O4) G(O5) G(O6) G(O7) G(O8) G(O9) G(O10)\n"
+        "#declare S = sphere { 0, 1 }\n"
+        "#declare Bx = box { -1, 1 }\n"
+        "#declare D = disc { 0, y, 1 }\n"
+        "#declare Pg = polygon { 4, <0,0>, <1,0>, <1,1>, <0,1> }\n"
+        "#declare U = union { box { -1, 0 } box { 0, 1 } }\n"
+        "#declare Df = difference { box { -1, 1 } box { 0, 2 } }\n"
+        "#declare In = intersection { box { -1, 1 } box { 0, 2 } }\n"
+        "#declare Sb = sphere { 0, 1 scale 2 translate x }\n"
+        "#macro W(O, P) #debug str(inside(O, P), 0, 0) #end\n"
+        "W(S, <1,0,0>) W(S, <0,0,-1>) W(S, <0.5,0.5,0.5>) W(Bx, <1,0,0>) W(Bx, <1,1,1>) W(Bx, <-1,0.5,0>)\n"
+        "W(D, <0,0,0>) W(D, <5,-1,0>) W(D, <0,1,0>) W(Pg, <0.5,0.5,0>) W(Pg, <0.5,0.5,0.1>)\n"
+        "W(U, <0,0,0>) W(U, <0.5,0.5,0.5>) W(Df, <0,0,0>) W(Df, <0.5,0.5,0.5>) W(Df, <-0.5,0,0>)\n"
+        "W(In, <0,0,0>) W(In, <1,1,1>) W(Sb, <3,0,0>) W(Sb, <-1,0,0>) W(Sb, <2.9,0,0>)\n"
+        "#debug \"\\n\"\n",
+        "\n001111010001100111001\n");
+}
+
 static void test_trace(void)
 {
     debug_vs_povray("trace",
@@ -2150,6 +2205,7 @@ int main(int argc, char **argv)
     RUN(test_fileio_errors);
     RUN(test_fileio_read_errors);
     RUN(test_trace);
+    RUN(test_inside);
     RUN(test_macro_value_end);
     RUN(test_clock);
     {

@@ -49,6 +49,7 @@ int pv_starts_expr(pv_parser *P, const pv_tok *t)
         case K_image_width: case K_image_height: case K_clock: case K_clock_on:
         case K_clock_delta: case K_frame_number: case K_initial_clock: case K_final_clock:
         case K_initial_frame: case K_final_frame: case K_trace: case K_min_extent: case K_max_extent:
+        case K_inside:
             return 1;
         }
         return pv_func_find(t->kw) != NULL;
@@ -143,6 +144,7 @@ static void pv_factor(pv_parser *P, pv_val *r)
         switch (P->tok.kw) {
         case K_trace: pv_trace_call(P, r); break;
         case K_min_extent: case K_max_extent: pv_extent_call(P, r); break;
+        case K_inside: pv_inside_call(P, r); break;
         case K_x: r->n = 3; r->v[0] = 1; r->v[1] = 0; r->v[2] = 0; break;
         case K_y: r->n = 3; r->v[0] = 0; r->v[1] = 1; r->v[2] = 0; break;
         case K_z: r->n = 3; r->v[0] = 0; r->v[1] = 0; r->v[2] = 1; break;

@@ -28,7 +28,7 @@ static const char *const pv_unsupported_words[] = {
     "density", "density_map", "deprecated", "difference",
     "distance_maximum", "dtag", "eccentricity", "error_bound", "expand_thresholds",
     "extinction", "falloff_angle", "gather", "global", "global_lights", "gray_threshold",
-    "image_pattern", "importance", "inside", "inside_vector",
+    "image_pattern", "importance", "inside_vector",
     "intersection", "intervals", "light_group", "load_file", "low_error_factor",
     "max_intersections", "max_sample", "maximum_reuse", "merge", "mesh_camera", "method",
     "minimum_reuse", "mm_per_unit", "nearest_count", "now", "number_of_sides",

@@ -138,6 +138,8 @@ enum {
 /* object.c, build.c: interior_texture; texture.c: tiles; uv.c: uv_mapping, mesh2's uv */
 /* the density_file pattern (density.c) */
 #define PV_KEYWORDS_DENSITY(X) X(density_file) X(df3)
+/* inside.c: the inside() float function */
+#define PV_KEYWORDS_INSIDEFN(X) X(inside)
 #define PV_KEYWORDS_INSIDE(X) X(interior_texture) X(tile2) X(tiles) X(uv_indices) X(uv_mapping) X(uv_vectors)
 
 #define PV_KEYWORDS(X) \
@@ -170,7 +172,8 @@ enum {
     PV_KEYWORDS_REVOLVED(X) PV_KEYWORDS_FUNCTION(X) PV_KEYWORDS_IRID(X) \
     PV_KEYWORDS_PATWARP(X) PV_KEYWORDS_EXTENT(X) PV_KEYWORDS_JULIA(X) \
     PV_KEYWORDS_SCENES6(X) PV_KEYWORDS_MATMAP(X) PV_KEYWORDS_SLOPE(X) \
-    PV_KEYWORDS_SPLINE(X) PV_KEYWORDS_INSIDE(X) PV_KEYWORDS_DENSITY(X)
+    PV_KEYWORDS_SPLINE(X) PV_KEYWORDS_INSIDE(X) PV_KEYWORDS_DENSITY(X) \
+    PV_KEYWORDS_INSIDEFN(X)
 
 enum {
     K_NONE = 0,
@@ -506,6 +509,7 @@ typedef struct pv_parser {
     int charset_sys;               /* scene.c: global_settings { charset sys }: string literals fail */
     int uv_here;                   /* uv.c: the object whose materials are built has uv */
     struct pv_uvtab *uvtab;        /* uv.c: the uv of the meshes emitted */
+    struct pv_insides *insides;    /* inside.c: the objects inside() built (pv_keep) */
 } pv_parser;
 
 /* ---- the functions the files share, by file ---- */
@@ -789,6 +793,8 @@ pv_parser *pv_emitter_parser(pv_emitter *E);
 pv_node *pv_parse_csg(pv_parser *P, const pv_pos *pos, int kw);
 /* extent.c: min_extent() and max_extent(), at the keyword */
 void pv_extent_call(pv_parser *P, pv_val *r);
+/* inside.c: inside(OBJECT, POINT); P->tok is the keyword */
+void pv_inside_call(pv_parser *P, pv_val *r);
 const char *pv_node_shape_name(const pv_node *n);   /* shapes.c: "box", "text", ... */
 void pv_parse_clip(pv_parser *P, pv_node *n, int kw);
 void pv_emit_csg(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, const pv_xf *texw,
