@@ -579,7 +579,7 @@ static int rt__csg_in(const rt_csg *n, rt_vec3 p, int depth)
    every other hit is tested first against the child most likely to drop it (E's before E,
    X's after X). Which hits survive is still decided by the same inside tests, so the
    result is the one of testing every child. */
-typedef struct rt__csg_hs { int kid; double t, s; const double *q; } rt__csg_hs;
+typedef struct rt__csg_hs { int kid; double t, s; const double *q; double tol; } rt__csg_hs;
 
 #define RT__CSG_HS_KEEP 16         /* the half-spaces whose crossings are kept between passes */
 
@@ -599,6 +599,7 @@ static int rt__csg_halfspace(const rt_csg *kid, const rt_ray *ray, int k, rt__cs
     if (kid->op != RT_CSG_SHAPE || kid->inverse || kid->clip || sh->type != RT_SHAPE_QUADRIC || !sh->linear)
         return 0;
     q = hs->q = sh->q;
+    hs->tol = sh->inside_tol > 0 ? sh->inside_tol : 0;
     hs->kid = k;
     hs->s = q[6] * (double)ray->dir.x + q[7] * (double)ray->dir.y + q[8] * (double)ray->dir.z;
     if (hs->s == 0) return 0;
@@ -626,7 +627,7 @@ static int rt__csg_hs_out(const rt__csg_hs *b, double t, const rt__csg_hs *jh, d
         if (fabs(p[8]) > sc) sc = fabs(p[8]);
         m += fabs(p[9]) / sc;
     }
-    return f > 4096 * eps * ((fabs(q[6]) + fabs(q[7]) + fabs(q[8])) * m + fabs(q[9])) + DBL_MIN;
+    return f > 4096 * eps * ((fabs(q[6]) + fabs(q[7]) + fabs(q[8])) * m + fabs(q[9])) + b->tol + DBL_MIN;
 }
 
 /* The hits of n in (tmin, tmax], nearest first, at most max: each source (the leaf's own

@@ -302,6 +302,9 @@ typedef struct rt_shape {
     rt_real len;                   /* its length */
     double q[10];                  /* quadric: A..J */
     int linear;                    /* quadric: A..F are 0 (a half-space) */
+    double inside_tol;             /* quadric: inside where f < inside_tol (0 after the
+                                      constructor; POV-Ray's plane holds a thin band past its
+                                      surface, on either side when inverted) */
     double m[12], inv[12];         /* transform: object -> world and back (3x4, row major) */
     double mnorm, invnorm;         /* their Frobenius norms (of the 3x3 parts) */
     const struct rt_shape *child;
@@ -3101,7 +3104,7 @@ RTDEF int rt_shape_inside(const rt_shape *s, rt_vec3 pr)
         double rho = sqrt(p.x * p.x + p.z * p.z) - s->r1;
         return rho * rho + p.y * p.y < (double)s->r2 * s->r2;
     }
-    case RT_SHAPE_QUADRIC: return rt__sh_qeval(s, p, NULL, NULL) < 0;
+    case RT_SHAPE_QUADRIC: return rt__sh_qeval(s, p, NULL, NULL) < s->inside_tol;
     case RT_SHAPE_POLY: return rt__sh_poly_eval(s, p, NULL, NULL) < 0;
     case RT_SHAPE_BLOB: return rt__sh_blob_eval(s, p, NULL, NULL) > 0;
     case RT_SHAPE_TRANSFORM: return rt_shape_inside(s->child, rt__sv_out(rt__sh_apply(s->inv, p, 1)));

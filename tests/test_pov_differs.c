@@ -16,7 +16,11 @@
      animations/ambient and incdemo/shapes): POV-Ray turns every text a little;
    - finely sampled function height fields, grey and colour (advanced/wallstucco's walls):
      POV-Ray truncates each sample to 16 bits, and one level more or less tilts a triangle
-     of a 400 x 400 field enough to show.
+     of a 400 x 400 field enough to show;
+   - a glass merge of a torus clipped by a plane sitting on a cone cut by a plane (the rim of
+     advanced/wineglass): POV-Ray's plane holds the points within 1e-10 past it (either side
+     when inverted), so the cone's top, which lies on the torus's clip plane, is inside the
+     clipped torus and the merge drops it.
 
    build/rt must exist (make builds it first); RT_BIN names another. */
 #define _POSIX_C_SOURCE 200809L
@@ -85,6 +89,24 @@ static const struct { const char *label, *scene; } cases[] = {
      "light_source { <200, 1000, -300> rgb 1 }\n"
      "height_field { function 400, 400 { pigment { granite scale 0.05 colour_map { [0 rgb <0.9, 0.95, 0.96>] [1 rgb 1] } } }\n"
      "  pigment { rgb 0.8 } }\n"},
+    {"glass merge of a clipped torus on a cone's top (wineglass's rim)",
+     "#version 3.7;\n"
+     "global_settings { assumed_gamma 1.0 max_trace_level 5 }\n"
+     "camera { location <50, 55, -75> angle 12 right x * 4 / 3 look_at <0, 36, -15> }\n"
+     "light_source { <10, 50, 35> rgb 1 }\n"
+     "light_source { <-35, 30, -150> rgb 1 }\n"
+     "background { rgb <0.2, 0.3, 0.5> }\n"
+     "plane { y, 0 pigment { checker rgb 0.9, rgb <0.2, 0.3, 0.6> scale 5 } }\n"
+     "#declare T = texture { pigment { rgbf <1, 1, 1, 0.95> }\n"
+     "  finish { ambient 0 diffuse 0 reflection 0.1 phong 0.3 phong_size 90 } }\n"
+     "merge {\n"
+     "  torus { 0.975, 0.025 clipped_by { plane { -y, 0 } } scale <15, 10, 15> translate 24 * y\n"
+     "    texture { T } interior { ior 1.51 fade_distance 0.025 fade_power 1 } }\n"
+     "  intersection { plane { y, 1 } quadric { <1, -1, 1>, 0, 0, 0 }\n"
+     "    quadric { <1, -1, 1>, 0, 0, 0 scale <0.97, 1, 0.97> inverse }\n"
+     "    clipped_by { plane { y, 0 inverse } } scale <15, 10, 15> translate 14 * y\n"
+     "    texture { T } interior { ior 1.51 fade_distance 1.5 fade_power 1 } }\n"
+     "  scale <1, 1.5, 1> }\n"},
 };
 
 static void test_differs_vs_povray(void)

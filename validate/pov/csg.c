@@ -150,6 +150,13 @@ static rt_csg *pv_csg_level(pv_emitter *E, pv_node *n, pv_mat w, const pv_textur
     } else {
         rt_shape *s = (rt_shape *)pv_keep(P, sizeof *s);
         pv_csg_shape(P, n, m, s);
+        if (n->kind == N_PLANE && n->inverse && s->type == RT_SHAPE_QUADRIC) {
+            /* POV-Ray inverts a plane by turning its function round: the band past the
+               surface that it holds stays inside, on the other side */
+            int k;
+            for (k = 6; k < 10; k++) s->q[k] = -s->q[k];
+            c->inverse = 0;
+        }
         c->op = RT_CSG_SHAPE;
         c->shape = s;
         c->material = pv_material_id(E, tex, texw, in);

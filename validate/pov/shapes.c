@@ -267,6 +267,9 @@ rt_shape *pv_shape_of(pv_parser *P, const pv_node *n, pv_mat m)
         pair[0].type = RT_SHAPE_NONE;  /* empty: no hits, never inside */
         return &pair[0];
     }
+    /* POV-Ray's plane holds the points within 1e-10 past it in its own space (its normal of
+       unit length there), which decides the surfaces of CSG that lie on a plane */
+    if (n->kind == N_PLANE) pair[1].inside_tol = PV_EPS;
     if (pv_mat_identity(m)) return &pair[1];
     if (n->kind == N_PLANE) {
         /* a half-space stays one under an affine map: n.x - d with x = inv X + u is
@@ -285,7 +288,10 @@ rt_shape *pv_shape_of(pv_parser *P, const pv_node *n, pv_mat m)
             if (l > 0) {
                 for (i = 0; i < 3; i++) w[6 + i] = (rt_real)(nw[i] / l);
                 w[9] = (rt_real)(c / l);
-                if (rt_shape_quadric(&pair[0], w) == RT_OK) return &pair[0];
+                if (rt_shape_quadric(&pair[0], w) == RT_OK) {
+                    pair[0].inside_tol = PV_EPS / l;   /* w is the plane's function over l */
+                    return &pair[0];
+                }
             }
         }
     }
