@@ -516,7 +516,8 @@ typedef struct rt_finish {
     int conserve_energy;
     /* POV-Ray's irid: thin-film interference tints each light's colour before the diffuse
        term and highlights, by 1 + irid cos(2 pi t (|n.l| + |n.v|) / wavelength) per channel
-       (t: irid_thickness, times irid_film(point) where that is set); irid 0: none */
+       (t: irid_thickness, times irid_film(point) where that is set), and so the colour seen by
+       a mirror ray (reflection, total internal reflection; l its direction); irid 0: none */
     float irid, irid_thickness;
     rt_color irid_wavelength;      /* rt_material_default(): 0.70, 0.52, 0.48 */
     rt_irid_program irid_film;     /* NULL: the film is irid_thickness everywhere */
@@ -4521,6 +4522,10 @@ static rt_color rt__reflect(rt_context *ctx, const rt__surface *sf, rt_color ref
             cr = rt_rgb((float)pow(cr.r > 0 ? cr.r : 0, e), (float)pow(cr.g > 0 ? cr.g : 0, e),
                         (float)pow(cr.b > 0 ? cr.b : 0, e));
         }
+#ifndef RT_NO_IRID
+        /* POV-Ray's film tints what the mirror sees too, the mirror ray taking the light's part */
+        if (fin->irid != 0) cr = rt__irid(sf, rr.dir, cr);
+#endif
         col = rt__cadd(col, rt__cmul(refl, cr));
     }
     return col;
@@ -4601,6 +4606,9 @@ static rt_color rt__transmit(rt_context *ctx, const rt__surface *sf, const rt_pa
             cont->filter = rt__cmul(A, F);
         } else {
             rt_color ct = rt_trace(ctx, &tr, &tp);
+#ifndef RT_NO_IRID
+            if (*tir && sf->fin->irid != 0) ct = rt__irid(sf, tr.dir, ct);   /* a mirror ray, as above */
+#endif
             col = rt__cadd(col, *tir ? rt__cmul(A, ct) : rt__cmul(rt__cmul(A, ct), F));
         }
     }

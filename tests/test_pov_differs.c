@@ -16,7 +16,9 @@
      animations/ambient and incdemo/shapes): POV-Ray turns every text a little;
    - finely sampled function height fields, grey and colour (advanced/wallstucco's walls):
      POV-Ray truncates each sample to 16 bits, and one level more or less tilts a triangle
-     of a 400 x 400 field enough to show.
+     of a 400 x 400 field enough to show;
+   - an iridescent finish's mirror rays, reflected and totally reflected inside a glass box
+     (advanced/diffract's box): POV-Ray's film tints what they see as it tints a light.
 
    build/rt must exist (make builds it first); RT_BIN names another. */
 #define _POSIX_C_SOURCE 200809L
@@ -85,6 +87,20 @@ static const struct { const char *label, *scene; } cases[] = {
      "light_source { <200, 1000, -300> rgb 1 }\n"
      "height_field { function 400, 400 { pigment { granite scale 0.05 colour_map { [0 rgb <0.9, 0.95, 0.96>] [1 rgb 1] } } }\n"
      "  pigment { rgb 0.8 } }\n"},
+    {"an iridescent mirror",
+     "#version 3.7;\n"
+     "global_settings { assumed_gamma 1.0 }\n"
+     "camera { location <0, 1, -4> look_at 0 angle 50 }\n"
+     "sky_sphere { pigment { gradient y color_map { [0 rgb <0.2, 0.3, 0.9>] [1 rgb <1, 0.9, 0.7>] } } }\n"
+     "plane { y, -1 pigment { rgb 1 } finish { ambient 0 diffuse 0 reflection 0.6 irid { 0.65 thickness 0.8 turbulence 0.3 } } }\n"},
+    {"an iridescent glass box, rays reflected inside it",
+     "#version 3.7;\n"
+     "global_settings { assumed_gamma 1.0 max_trace_level 5 }\n"
+     "camera { location <3.5, -15, 3> sky z up z right 4 / 3 * x angle 30 look_at <0, 0, -2.75> }\n"
+     "sky_sphere { pigment { gradient y color_map { [0 rgb 0.1] [1 rgb <0.3, 0.4, 0.2>] } } }\n"
+     "box { -1, 1 texture { pigment { rgbf 1 } finish { ambient 0 diffuse 0 irid { 0.65 thickness 0.8 turbulence 0.1 } } }\n"
+     "  interior { ior 1.45 fade_distance 2 fade_power 3 } translate <0, -1.5, -1.75> }\n"
+     "plane { z, -2 pigment { checker rgb 0.9 rgb 0.3 } finish { ambient 1 diffuse 0 } }\n"},
 };
 
 static void test_differs_vs_povray(void)
