@@ -591,6 +591,19 @@ static const pv_func pv_funcs[] = {
     { K_dimension_size, "af", NULL, pv_fn_dimension_size },
 };
 
+/* '(' and an object identifier, the first argument of trace() and inside(); *at its place */
+pv_node *pv_object_argument(pv_parser *P, pv_pos *at)
+{
+    pv_sym *e;
+    pv_expect(P, '(');
+    pv_next(P);
+    *at = P->tok.pos;
+    e = P->tok.type == TK_IDENT ? pv_tok_sym(P, &P->tok) : NULL;
+    if (e && e->type == S_DEFERRED) pv_unusable(P, at, e);
+    if (!e || e->type != S_OBJECT) pv_expected(P, "an object identifier");
+    return (pv_node *)e->ptr;
+}
+
 /* trace(Object, Start, Direction [, Normal]): the first hit of the ray with the object, and
    its normal into the identifier Normal; no hit: <0, 0, 0> and a normal of <0, 0, 0> */
 static void pv_trace_call(pv_parser *P, pv_val *r)
@@ -599,15 +612,7 @@ static void pv_trace_call(pv_parser *P, pv_val *r)
     pv_pos at;
     double o[3], d[3], p[3], n[3];
     int i;
-    pv_expect(P, '(');
-    pv_next(P);
-    at = P->tok.pos;
-    {
-        pv_sym *e = P->tok.type == TK_IDENT ? pv_tok_sym(P, &P->tok) : NULL;
-        if (e && e->type == S_DEFERRED) pv_unusable(P, &at, e);
-        if (!e || e->type != S_OBJECT) pv_expected(P, "an object identifier");
-        obj = (pv_node *)e->ptr;
-    }
+    obj = pv_object_argument(P, &at);
     pv_comma(P);
     pv_vector(P, o);
     pv_comma(P);

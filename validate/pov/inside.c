@@ -82,15 +82,7 @@ void pv_inside_call(pv_parser *P, pv_val *r)
     pv_pos at;
     double p[3];
     const char *why;
-    pv_expect(P, '(');
-    pv_next(P);
-    at = P->tok.pos;
-    {
-        pv_sym *e = P->tok.type == TK_IDENT ? pv_tok_sym(P, &P->tok) : NULL;
-        if (e && e->type == S_DEFERRED) pv_unusable(P, &at, e);
-        if (!e || e->type != S_OBJECT) pv_expected(P, "an object identifier");
-        obj = (pv_node *)e->ptr;
-    }
+    obj = pv_object_argument(P, &at);
     if ((why = pv_not_solid(obj, 0)) != NULL)
         pv_fail(P, &at, "inside() needs a solid object: this one holds %s (POV-Ray refuses it too)", why);
     pv_comma(P);

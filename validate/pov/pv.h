@@ -793,6 +793,8 @@ pv_parser *pv_emitter_parser(pv_emitter *E);
 pv_node *pv_parse_csg(pv_parser *P, const pv_pos *pos, int kw);
 /* extent.c: min_extent() and max_extent(), at the keyword */
 void pv_extent_call(pv_parser *P, pv_val *r);
+/* expr.c: '(' and an object identifier (trace's and inside's first argument), *at its place */
+pv_node *pv_object_argument(pv_parser *P, pv_pos *at);
 /* inside.c: inside(OBJECT, POINT); P->tok is the keyword */
 void pv_inside_call(pv_parser *P, pv_val *r);
 const char *pv_node_shape_name(const pv_node *n);   /* shapes.c: "box", "text", ... */
