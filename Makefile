@@ -262,13 +262,14 @@ TEST_JOBS = $(if $(filter -j% --jobserver%,$(MAKEFLAGS)),,-j$$(($(shell nproc 2>
 
 # Two stages: first the tools that the long jobs need, so that those jobs start at once in
 # the second (make starts a target whose prerequisites are still being built only after it
-# has gone through all the others, which would leave validate-small for the end). The second
-# stage does not check the packages again (DEPS_CHECKED).
-TEST_TOOLS  = validate-deps $(VAL_TOOLS) $(BUILD)/metrics_ref/python
+# has gone through all the others, which would leave validate-small for the end), with the
+# compile-out and stability runs beside the venv's download. Neither stage checks the
+# packages again (DEPS_CHECKED): test's prerequisites did.
+TEST_TOOLS  = $(BUILD)/metrics_ref/python $(VAL_TOOLS) $(CO_CASE_RESULTS) $(BUILD)/stability-quick/rc
 
-test: deps
+test: deps validate-deps
 	@rm -f $(T_RESULTS) $(CO_RESULT) $(CO_CASE_RESULTS) $(VAL_RESULTS)
-	@$(MAKE) -k $(TEST_JOBS) $(TEST_TOOLS) || true
+	@$(MAKE) -k $(TEST_JOBS) DEPS_CHECKED=1 $(TEST_TOOLS) || true
 	@$(MAKE) -k $(TEST_JOBS) DEPS_CHECKED=1 test-results || true
 	@sh tests/summary.sh --compile-out $(CO_RESULT) --only-gcc "$(CLI_TESTS)" --skip "$(CORE_CONFIGS)" "$(READER_TESTS)" \
 	  $(BUILD)/tests "$(CONFIGS)" "$(TESTS)" \
