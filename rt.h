@@ -69,6 +69,9 @@ CONFIGURATION (define before including the implementation)
                      compile out user geometry; rt_scene_add_user() then fails with
                      RT_ERROR_UNSUPPORTED.
    RT_NO_IRID        compile out the iridescence of finishes (rt_finish.irid is ignored).
+   RT_NO_INSIDE_MATERIAL
+                     compile out the material seen from behind a surface (rt_material.inside
+                     is ignored).
    RT_NO_SIMD        no SIMD in the BVH (by default its box test uses AVX where the compiler
                      targets AVX, e.g. -mavx2, else SSE2 on x86-64, and its build SSE2); the
                      portable C computes the very same bits.
