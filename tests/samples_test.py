@@ -119,6 +119,16 @@ def unit_checks():
         with open(os.path.join(tmp, "a.pov"), "w") as f:
             f.write('// area_light x, y, 3, 3 jitter\n#debug "jitter"\n')
         check("jitter in comments and strings only: no copy", samples.without_jitter(os.path.join(tmp, "a.pov"), tmp) is None)
+        check("no ini file: no animation options", samples.animation_options(os.path.join(tmp, "a.pov")) == [])
+        with open(os.path.join(tmp, "a.ini"), "w") as f:
+            f.write("; Initial_Frame=9\nAntialias=On\n initial_frame = 2 ; the first\nFinal_Frame=\nFinal_Clock=4\n")
+        anim = samples.animation_options(os.path.join(tmp, "a.pov"))
+        check(f"the ini file's frames and clock, its first frame alone: {anim}",
+              anim == ["+KFI2", "+KF4", "+SF2", "+EF2"])
+        for name in ("o.exr", "o7.exr", "o07.exr", "p7.exr", "o7.png", "o.exr7"):
+            open(os.path.join(tmp, name), "w").close()
+        found = sorted(samples.frame_files(tmp, "o.exr"))
+        check(f"an animation's frame files: {found}", found == ["o07.exr", "o7.exr"])
 
     names = [f"s{i:03d}" for i in range(23)]
     parts = [samples.shard_of(names, k, 4) for k in range(1, 5)]

@@ -144,6 +144,9 @@ static void test_expressions(void)
     CHECK_F("exp(0) + ln(1) + log(1000)", 4);
     CHECK_F("floor(-1.5) + ceil(1.2) + int(-2.7)", -2 + 2 - 2);
     CHECK_F("mod(7, 3) + div(7, 2)", 1 + 3);
+    /* a 32-bit int in POV-Ray: out of range, INT_MIN */
+    CHECK_F("int(2147483647.5) + int(-2147483648.5)", 2147483647.0 - 2147483648.0);
+    CHECK_F("int(1e10) + div(-3e9, 1) + div(1e10, 3)", -3 * 2147483648.0);
     CHECK_F("sqr(3) + sinh(0) + cosh(0) + tanh(0) + asinh(0) + atanh(0) + acosh(1)", 10);
     CHECK_F("select(-1, 10, 20) + select(0, 1, 2, 3) + select(1, 100, 200)", 10 + 2 + 200);
     CHECK_F("(1 < 2) + (2 <= 2) + (3 > 4) + (3 >= 3) + (1 = 1) + (1 != 1)", 4);

@@ -162,6 +162,65 @@ static void test_console(void)
               "rt: msg.pov:14:1: Parse halted by #error directive: stop here\n");
 }
 
+/* Animation options: which of them make an animation (POV-Ray 3.7: unless the first and last
+   frame are both unset or both 1), the frame's number and clock as the scene sees them, and
+   the frame's number in the output name, padded to the last frame's digits. Each against
+   POV-Ray's own run where POV-Ray is installed. */
+static void test_animation(void)
+{
+    static const struct { const char *opts, *file; } runs[] = {
+        {"", "fr.png"}, {"+KFI1 +KFF1", "fr.png"}, {"+KFI0", "fr.png"}, {"+KFF0", "fr.png"},
+        {"+KFI1", "fr1.png"}, {"+KFF1", "fr1.png"}, {"+KFI5 +KFF5", "fr5.png"},
+        {"+KFI3 +KFF2", "fr3.png"}, {"+KFI-2", "fr0.png"}, {"+KFI0 +KFF3", "fr0.png"},
+        {"+KFI1 +KFF51 +SF2 +EF2", "fr02.png"}, {"+KFI1 +KFF120 +SF3 +EF3", "fr003.png"},
+        {"+KFI2 +KFF4 +KI0.5 +KF1", "fr2.png"}, {"+KFI1 +KFF2 +K0.3", "fr1.png"},
+        {"+K0.3", "fr.png"}, {"+KFI1 +KFF3 +SF2 +EF2 +Oout +FE", "out2.exr"},
+    };
+    static const char scene[] =
+        "#version 3.7;\n"
+        "#debug concat(\"@frame \", str(frame_number, 0, 0), \" clock \", str(clock, 0, 4),\n"
+        "  \" on \", str(clock_on, 0, 0), \" delta \", str(clock_delta, 0, 3), \" frames \",\n"
+        "  str(initial_frame, 0, 0), \"..\", str(final_frame, 0, 0), \" clocks \",\n"
+        "  str(initial_clock, 0, 2), \"..\", str(final_clock, 0, 2), \"\\n\")\n"
+        "camera { location -z look_at 0 }\n";
+    char args[300], cmd[1600], rt_line[200], pov_line[200];
+    size_t i;
+    int pov = povray_needed();
+    check_case("animation");
+    if (!write_file("fr.pov", scene)) return;
+    for (i = 0; i < sizeof runs / sizeof runs[0]; i++) {
+        const char *l;
+        snprintf(args, sizeof args, "+Ifr.pov +W4 +H4 -D %s", runs[i].opts);
+        drop(runs[i].file);
+        CHECK_INT(rt(args), 0);
+        l = strstr(out_text, "@frame ");
+        snprintf(rt_line, sizeof rt_line, "%.*s", l ? (int)strcspn(l, "\n") : 0, l ? l : "");
+        if (!CHECK(exists(runs[i].file))) check_note("rt %s: no %s", args, runs[i].file);
+        drop(runs[i].file);
+        if (!pov) continue;
+        snprintf(cmd, sizeof cmd, "cd '%s' && povray %s > pov.out 2>&1", tmpdir, args);
+        if (!CHECK(system(cmd) == 0)) continue;
+        if (!CHECK(exists(runs[i].file))) check_note("povray %s: no %s", args, runs[i].file);
+        drop(runs[i].file);
+        {
+            char path[1200], *text = (char *)calloc(1, 65536);
+            FILE *f;
+            snprintf(path, sizeof path, "%s/pov.out", tmpdir);
+            pov_line[0] = 0;
+            if (text && (f = fopen(path, "rb")) != NULL) {
+                size_t n = fread(text, 1, 65535, f);
+                fclose(f);
+                text[n] = 0;
+                l = strstr(text, "@frame ");
+                if (l) snprintf(pov_line, sizeof pov_line, "%.*s", (int)strcspn(l, "\n"), l);
+            }
+            free(text);
+        }
+        if (!CHECK(pov_line[0] && strcmp(rt_line, pov_line) == 0))
+            check_note("%s\n    rt:      %s\n    POV-Ray: %s", args, rt_line, pov_line);
+    }
+}
+
 /* CSG: intersection, difference and merge (transparent: no inner surfaces), each child
    with its own texture (the cut shows the cutter's), a no_shadow child, inverse, clipped_by,
    bounded_by, under transforms; and shared faces (on a box counts as inside: POV-Ray shows
@@ -930,6 +989,7 @@ int main(int argc, char **argv)
     }
     if (!rt_run_begin("cli")) return check_summary("rt_cli");
     RUN(test_options);
+    RUN(test_animation);
     RUN(test_aa_values);
     RUN(test_killed);
     RUN(test_ray_tree);

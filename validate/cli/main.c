@@ -49,7 +49,8 @@ typedef struct options {
     const char *tree_arg;          /* X,Y as given */
     /* animation: +K, +KI, +KF, +KFI, +KFF, +SF, +EF (the has_ flags: given) */
     double clock, initial_clock, final_clock;
-    int has_clock, initial_frame, final_frame, start_frame, end_frame;
+    int has_clock, has_kfi, has_kff, initial_frame, final_frame, start_frame, end_frame;
+    int animated, frame;           /* from them: an animation's frame, the one rendered */
 } options;
 
 /* ---- errors and messages ---- */
@@ -139,8 +140,8 @@ static void parse_switch(options *o, const char *arg)
     up[i] = 0;
 #define HAS(name) (strncmp(up, name, strlen(name)) == 0)
 #define VAL(name) (s + strlen(name))
-    if (HAS("KFI")) { o->initial_frame = parse_int(arg, VAL("KFI"), -1000000000, 1000000000); return; }
-    if (HAS("KFF")) { o->final_frame = parse_int(arg, VAL("KFF"), -1000000000, 1000000000); return; }
+    if (HAS("KFI")) { o->initial_frame = parse_int(arg, VAL("KFI"), -1000000000, 1000000000); o->has_kfi = 1; return; }
+    if (HAS("KFF")) { o->final_frame = parse_int(arg, VAL("KFF"), -1000000000, 1000000000); o->has_kff = 1; return; }
     if (HAS("KI")) { o->initial_clock = parse_real(arg, VAL("KI"), -1e300, 1e300); return; }
     if (HAS("KF")) { o->final_clock = parse_real(arg, VAL("KF"), -1e300, 1e300); return; }
     if (HAS("KC")) die(2, "%s: cyclic animation is not supported by rt", arg);
@@ -336,10 +337,11 @@ static void usage(void)
          "  +WT<n>          threads for the BVH build and the render (default: all cores)\n"
          "  +SR<n> +ER<n>   render rows n..m only (from 1; fractions of the height below 1); the rest is black\n"
          "  +BS<n>          block size (default 32)\n"
-         "  +K<c>           the clock (default 0); Clock=<c>\n"
+         "  +K<c>           the clock (default 0) of a scene that is not an animation; Clock=<c>\n"
          "  +KFI<n> +KFF<n> +KI<c> +KF<c>   an animation's frames and clock; +SF<n> +EF<n>: the one\n"
          "                  frame rendered (Initial_Frame= Final_Frame= Initial_Clock= Final_Clock=\n"
-         "                  Subset_Start_Frame= Subset_End_Frame=)\n"
+         "                  Subset_Start_Frame= Subset_End_Frame=); its number goes into the output\n"
+         "                  name (+Oa.png, frame 7 of 1..20: a07.png), as in POV-Ray\n"
          "  +L<dir>         folder searched for #include, before /usr/share/povray-3.7/include\n"
          "  +V -V -GA -D -UA +Q9   accepted\n"
          "INI forms: Input_File_Name= Output_File_Name= Width= Height= Antialias= Antialias_Threshold=\n"
@@ -838,6 +840,27 @@ typedef struct run {
     rt_stats stats;
 } run;
 
+/* POV-Ray 3.7's frames: an animation unless Initial_Frame and Final_Frame are both unset
+   (0) or both 1; its frames run from max(initial, 0) to max(final, that), the unset ones 1.
+   rt renders one frame: the subset's first (+SF), else the animation's first. */
+static void animation(options *o)
+{
+    int i = o->has_kfi ? o->initial_frame : 0, f = o->has_kff ? o->final_frame : 0;
+    if ((i == 0 && f == 0) || (i == 1 && f == 1)) return;
+    o->animated = 1;
+    o->initial_frame = o->has_kfi && o->initial_frame > 0 ? o->initial_frame : o->has_kfi ? 0 : 1;
+    f = o->has_kff ? o->final_frame : 1;
+    o->final_frame = f > o->initial_frame ? f : o->initial_frame;
+    o->frame = o->start_frame >= -1000000000 ? o->start_frame : o->initial_frame;
+    if (o->end_frame >= -1000000000 && o->end_frame != o->frame)
+        die(2, "+SF%d +EF%d: rt renders one frame of an animation; give +SF and +EF the same frame", o->frame, o->end_frame);
+    if (o->frame < o->initial_frame || o->frame > o->final_frame)
+        die(2, "+SF%d: the frame is outside %d..%d", o->frame, o->initial_frame, o->final_frame);
+    if (o->final_frame == o->initial_frame)
+        fprintf(stderr, "rt: warning: frames %d..%d: the clock is NaN, as POV-Ray 3.7 makes it for one frame\n",
+                o->initial_frame, o->final_frame);
+}
+
 static void parse_options(options *o, int argc, char **argv, run *R)
 {
     memset(o, 0, sizeof *o);
@@ -848,18 +871,26 @@ static void parse_options(options *o, int argc, char **argv, run *R)
     if (argc < 2) { usage(); exit(2); }
     parse_args(o, argc - 1, argv + 1, 0);
     if (!o->input) die(2, "no scene file (+I<file>)");
+    animation(o);
     if (!o->type) {
         size_t n = o->output ? strlen(o->output) : 0;
         o->type = n > 4 && ieq(o->output + n - 4, ".exr") ? 'E' : n > 4 && ieq(o->output + n - 4, ".ppm") ? 'P' : 'N';
     }
-    {   /* POV-Ray's default output name: the scene's, with the type's extension */
+    {   /* POV-Ray's default output name: the scene's, with the type's extension; an
+           animation's frame number before the extension, as many digits as the last frame's */
         const char *base = o->output ? o->output : o->input, *slash = strrchr(base, '/');
         const char *dot = strrchr(slash ? slash : base, '.');
-        size_t n = strlen(base);
-        if (!o->output && dot) n = (size_t)(dot - base);
-        R->out = xmalloc(n + 5);
+        size_t n = dot ? (size_t)(dot - base) : strlen(base);
+        char num[16] = "";
+        if (o->animated) {
+            int digits = 1, f;
+            for (f = o->final_frame; f >= 10; f /= 10) digits++;
+            snprintf(num, sizeof num, "%0*d", digits, o->frame);
+        }
+        R->out = xmalloc(strlen(base) + strlen(num) + 5);
         memcpy(R->out, base, n);
-        strcpy(R->out + n, o->output && dot ? "" : ext_of(o->type));
+        strcpy(R->out + n, num);
+        strcat(R->out, o->output && dot ? dot : ext_of(o->type));
     }
     if (strlen(R->out) > 4000) die(2, "output file name too long");
     if (o->ray_tree && (o->tree_x >= o->width || o->tree_y >= o->height))
@@ -888,24 +919,21 @@ static void load(options *o, pov_scene *ps, run *R)
     po.debug = debug_text;
     po.scene_warning = scene_warning;
     po.user = o;
-    /* POV-Ray's animation: frames initial..final spread the clock over initial..final
-       clock; rt renders one frame, the subset's first (+SF), and +K sets the clock alone */
-    if (o->final_frame > o->initial_frame) {
-        int f = o->start_frame >= -1000000000 ? o->start_frame : o->initial_frame;
-        if (o->end_frame >= -1000000000 && o->end_frame != f)
-            die(2, "+SF%d +EF%d: rt renders one frame of an animation; give +SF and +EF the same frame", f, o->end_frame);
-        if (f < o->initial_frame || f > o->final_frame)
-            die(2, "+SF%d: the frame is outside %d..%d", f, o->initial_frame, o->final_frame);
-        po.clock_delta = (o->final_clock - o->initial_clock) / (o->final_frame - o->initial_frame);
-        po.clock = o->initial_clock + po.clock_delta * (f - o->initial_frame);
+    if (o->animated) {
+        int first = o->initial_frame, last = o->final_frame;
+        double span = o->final_clock - o->initial_clock;
+        /* one frame: POV-Ray 3.7.0 divides the clock's span by 0 frames (x86's 0/0 and
+           inf*0 are the NaN with the sign bit: str() writes -nan) */
+        po.clock_delta = last > first ? span / (last - first) : span != 0 ? copysign(HUGE_VAL, span) : -NAN;
+        po.clock = last > first ? o->initial_clock + po.clock_delta * (o->frame - first) : -NAN;
         po.clock_on = 1;
-        po.frame_number = f;
-        po.initial_frame = o->initial_frame;
-        po.final_frame = o->final_frame;
+        po.frame_number = o->frame;
+        po.initial_frame = first;
+        po.final_frame = last;
         po.initial_clock = o->initial_clock;
         po.final_clock = o->final_clock;
     }
-    if (o->has_clock) { po.clock = o->clock; po.clock_on = 1; }
+    else if (o->has_clock) { po.clock = o->clock; po.clock_on = 1; }   /* POV-Ray: frames set it */
     po.approximate = o->approximate;
     memset(&sd, 0, sizeof sd);
     if (pool_start(&bp, R->nthreads)) {

@@ -8,8 +8,11 @@
 
 For every .pov of the installed samples (sorted by path; --only picks some), both renderers
 get the same command line (OPTIONS below, the scene's folder as +L, run in a scratch folder
-because Debian's POV-Ray writes only there; no +K, so clock = 0 and frame 0 for the
-animations), each under --timeout. A scene whose area lights have `jitter` (random sample
+because Debian's POV-Ray writes only there), each under --timeout. An animation is rendered
+as POV-Ray renders it without an ini file (clock 0, frame 0), unless the scene has an ini
+file of its own name beside it that sets its frames or clock (Initial_Frame, Final_Frame,
+Initial_Clock, Final_Clock): then both renderers get those and render its first frame alone
+(+SF and +EF; as one frame is all that is compared), and its detail says so. A scene whose area lights have `jitter` (random sample
 positions: POV-Ray differs from itself) is rendered by both from a copy without it, and its
 detail says so. build/imgcmp compares rt's image with POV-Ray's. Each
 scene ends as exactly one of OUTCOMES:
@@ -230,11 +233,55 @@ def scan_beyond(scene_file, libs):
 # one render
 
 
+ANIMATION_KEYS = {"initial_frame": "+KFI", "final_frame": "+KFF", "initial_clock": "+KI", "final_clock": "+KF"}
+
+
+def animation_options(scene_file):
+    """The animation options of the ini file of the scene's name beside it (its Initial_Frame,
+    Final_Frame, Initial_Clock and Final_Clock; a key left without a value, as the portfolio's
+    templates leave Final_Frame for their users to fill in, is left out), with +SF and +EF at
+    the first frame; [] when there is none."""
+    ini = os.path.splitext(scene_file)[0] + ".ini"
+    found = {}
+    try:
+        with open(ini, encoding="latin-1") as f:
+            for line in f:
+                key, eq, value = line.split(";", 1)[0].partition("=")
+                key, value = key.strip().lower(), value.strip()
+                if eq and key in ANIMATION_KEYS and value:
+                    found[key] = value
+    except OSError:
+        return []
+    if not found:
+        return []
+    opts = [ANIMATION_KEYS[k] + v for k, v in found.items()]
+    try:
+        first = max(int(found.get("initial_frame", "1")), 0)   # POV-Ray's first frame
+    except ValueError:
+        return opts
+    return opts + [f"+SF{first}", f"+EF{first}"]
+
+
+def frame_files(cwd, out):
+    """The files an animation's frame writes for the output name `out`: out's stem, the
+    frame's number, out's extension."""
+    stem, ext = os.path.splitext(out)
+    pattern = re.compile(re.escape(stem) + r"\d+" + re.escape(ext))
+    try:
+        return [f for f in os.listdir(cwd) if pattern.fullmatch(f)]
+    except OSError:
+        return []
+
+
 def render(who, program, scene_file, libdir, out, w, h, opts, cwd, timeout, threads):
-    """Runs one renderer; returns its record: command, returncode, wall_s, trace_s, messages."""
+    """Runs one renderer; returns its record: command, returncode, wall_s, trace_s, messages.
+    An animation's frame (its number in the file name) is renamed to `out`."""
     cmd = [program, f"+I{scene_file}", f"+L{libdir}", f"+O{out}", "+FE", f"+W{w}", f"+H{h}",
            *OPTIONS, *opts, f"+WT{threads}"]
     r = {"command": shlex.join(cmd)}
+    for f in [out, *frame_files(cwd, out)]:
+        if os.path.exists(os.path.join(cwd, f)):
+            os.remove(os.path.join(cwd, f))
     t0 = time.perf_counter()
     try:
         p = subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
@@ -264,6 +311,9 @@ def render(who, program, scene_file, libdir, out, w, h, opts, cwd, timeout, thre
     m = (RT_TRACE_CPU if who == "rt" else POV_TRACE_CPU).search(text)
     if m:
         r["trace_cpu_s"] = float(m.group(1))
+    frames = frame_files(cwd, out)
+    if not os.path.exists(os.path.join(cwd, out)) and len(frames) == 1:
+        os.replace(os.path.join(cwd, frames[0]), os.path.join(cwd, out))
     r["image"] = os.path.exists(os.path.join(cwd, out)) and r["returncode"] == 0
     if who == "rt":
         r["approximations"] = [f"{m.group('what')} ({m.group('why')})" for m in RT_APPROX.finditer(text)]
@@ -360,10 +410,13 @@ def run_scene(args, scene, gates, workroot):
     rendered = without_jitter(scene_file, work)
     if rendered:
         rec["jitter_off"] = True
+    anim = animation_options(scene_file)
+    if anim:
+        rec["animation"] = anim
     w, h = args.width, args.height
-    rec["pov"] = render("pov", args.povray, rendered or scene_file, libdir, "pov.exr", w, h, ["-A"],
+    rec["pov"] = render("pov", args.povray, rendered or scene_file, libdir, "pov.exr", w, h, ["-A", *anim],
                         os.path.join(work, "pov"), args.timeout, args.threads)
-    rec["rt"] = render("rt", args.rt, rendered or scene_file, libdir, "rt.exr", w, h, ["-A", *RT_OPTIONS],
+    rec["rt"] = render("rt", args.rt, rendered or scene_file, libdir, "rt.exr", w, h, ["-A", *anim, *RT_OPTIONS],
                        os.path.join(work, "rt"), args.timeout, args.threads)
     if rendered:                       # the messages name the scene, not its copy (same lines)
         for who in ("pov", "rt"):
@@ -443,6 +496,8 @@ def classify(rec, gates):
             rec["outcome"], rec["detail"] = "differs", "; ".join(fails)
     if rec.get("jitter_off") and "compare" in rec:
         rec["detail"] += " (both rendered with the area lights' jitter off: POV-Ray's is random)"
+    if rec.get("animation"):
+        rec["detail"] += " (the first frame of its ini file's animation: " + " ".join(rec["animation"]) + ")"
     pt, rtt = pov.get("trace_s"), rt.get("trace_s")
     rec["speedup"] = pt / rtt if rec["outcome"] in ("matches", "differs") and pt and rtt else None
 
@@ -466,7 +521,8 @@ def speed_pass(args, rec, scene_file, libdir, work):
     """Both renderers again at the speed size, same options: rec['speed']."""
     w, h = speed_size(args, rec["pov"].get("trace_cpu_s") or rec["pov"].get("trace_s"))
     sp = {"width": w, "height": h}
-    for who, program, opts in (("pov", args.povray, ["-A"]), ("rt", args.rt, ["-A", *RT_OPTIONS])):
+    anim = rec.get("animation", [])
+    for who, program, opts in (("pov", args.povray, ["-A", *anim]), ("rt", args.rt, ["-A", *anim, *RT_OPTIONS])):
         r = render(who, program, scene_file, libdir, "speed.exr", w, h, opts, os.path.join(work, who),
                    args.timeout, args.threads)
         sp[who] = {k: r.get(k) for k in ("trace_s", "trace_cpu_s", "parse_s", "wall_s", "returncode", "timed_out")
@@ -482,7 +538,8 @@ def ladder(args, rec, scene_file, libdir, work):
     paths = {}
     for who, program in (("pov", args.povray), ("rt", args.rt)):
         for name, opts in harness.LADDER:
-            r = render(who, program, scene_file, libdir, f"{name}.exr", args.width, args.height, opts,
+            r = render(who, program, scene_file, libdir, f"{name}.exr", args.width, args.height,
+                       [*opts, *rec.get("animation", [])],
                        os.path.join(work, who), args.timeout, args.threads)
             if r["image"]:
                 pseudo["renders"][f"{who}_{name}"] = {"median_s": r["wall_s"]}

@@ -347,6 +347,13 @@ static void pv_rotate_vec(double v[3], const double deg[3]);
 static int pv_int(double x);
 static void pv_axis_rotate(double v[3], const double axis[3], double deg);
 
+/* POV-Ray's int() and div() convert to a 32-bit int: out of its range, and NaN, they give
+   x86's "integer indefinite", INT_MIN */
+static double pv_fn_int(double x)
+{
+    return x >= -2147483648.0 && x < 2147483648.0 ? trunc(x) : -2147483648.0;
+}
+
 static double pv_fn_degrees(double x) { return x * (180 / PV_PI); }
 static double pv_fn_radians(double x) { return x * (PV_PI / 180); }
 static double pv_fn_sqr(double x) { return x * x; }
@@ -363,7 +370,7 @@ static void pv_fn_mod(const pv_args *A, pv_val *r)
 static void pv_fn_div(const pv_args *A, pv_val *r)
 {
     if (A->a[1].v[0] == 0) pv_fail(A->P, &A->at, "div by zero");
-    r->v[0] = trunc(A->a[0].v[0] / A->a[1].v[0]);
+    r->v[0] = pv_fn_int(A->a[0].v[0] / A->a[1].v[0]);
 }
 
 static void pv_fn_min(const pv_args *A, pv_val *r)
@@ -552,7 +559,7 @@ static const pv_func pv_funcs[] = {
     { K_degrees, "e", pv_fn_degrees, NULL },
     { K_exp, "e", exp, NULL },
     { K_floor, "e", floor, NULL },
-    { K_int, "e", trunc, NULL },
+    { K_int, "e", pv_fn_int, NULL },
     { K_ln, "e", log, NULL },
     { K_log, "e", log10, NULL },
     { K_radians, "e", pv_fn_radians, NULL },
