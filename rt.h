@@ -323,6 +323,15 @@ FUNCTIONS (all RTDEF; the declarations below repeat each contract in a line)
        fog.turbulence, if set, thins w as the rt_fog comment says.
        Shadow rays see no fog, except those of a point light with media_attenuation: from
        the last transparent occluder to the light they pass prod T_i.
+   rt_result rt_scene_add_rainbow(rt_scene *s, const rt_rainbow *rainbow, int *id);
+       Adds one of POV-Ray's rainbows. It colours the rays that hit nothing on a path with no
+       reflection (camera rays and what they transmit), before the fogs: a ray at theta
+       degrees from direction (theta <= 90) takes the colour c at the point (i, 0, 0),
+       i = (theta - angle + width / 2) / width (+ jitter in [-jitter, jitter), a hash of the
+       ray), for 0 <= i < 1 - 1e-10, and within arc_angle / 2 of up around direction, its
+       transmit raised by a cubic step from falloff_angle / 2 to arc_angle / 2. With
+       k = max(exp(-2e10 / distance), c.t): C = (1 - k) rgb + k ((1 - (1 - k) f) + (1 - k) f rgb) C.
+       Where several rainbows cover a ray, C is the mean of what each makes of it.
 
    Camera
    rt_result rt_camera_init(rt_camera *cam, const rt_camera_desc *desc);
@@ -606,6 +615,10 @@ typedef struct rt_light {
     rt_area_light area;
     int media_attenuation;           /* point lights: the fogs dim the light on its way (POV-Ray's
                                         media_attenuation on), past the last transparent occluder */
+    /* POV-Ray's projected_through: non-NULL, the light reaches a point (each area sample on
+       its own, shadowless lights too) only along rays that meet an object of this committed
+       scene on their way to it; the caller keeps it alive as long as this one */
+    const struct rt_scene *projected_through;
 } rt_light;
 
 /* POV-Ray's fog (type 1 constant, type 2 ground fog). */
@@ -621,6 +634,18 @@ typedef struct rt_fog {
     double (*turbulence)(rt_vec3 middle, void *user);
     void *turbulence_user;
 } rt_fog;
+
+/* POV-Ray's rainbow (see rt_scene_add_rainbow); angles in degrees. */
+typedef struct rt_rainbow {
+    rt_vec3 direction;             /* towards the rainbow's centre (normalised by rt) */
+    rt_vec3 up;                    /* where the arc is centred (made perpendicular to direction) */
+    float angle, width;            /* the band: its middle's angle from direction, its width > 0 */
+    float distance;                /* > 0: the sky gets (1 - exp(-2e10 / distance)) of the colour */
+    float jitter;                  /* >= 0: noise on the colour map's index */
+    float arc_angle, falloff_angle;   /* 0 <= falloff_angle <= arc_angle (360: all round) */
+    rt_pigment_program color;      /* the colour map, at (index, 0, 0) */
+    void *color_user;
+} rt_rainbow;
 
 typedef struct rt_settings {
     rt_color background;
@@ -970,6 +995,8 @@ RTDEF rt_light rt_light_default(void);
 RTDEF rt_result rt_scene_add_light(rt_scene *s, const rt_light *light, int *id);
 /* Adds a fog; its id (0, 1, ...) goes in *id (id may be NULL). */
 RTDEF rt_result rt_scene_add_fog(rt_scene *s, const rt_fog *fog, int *id);
+/* Adds a rainbow; its id (0, 1, ...) goes in *id (id may be NULL). */
+RTDEF rt_result rt_scene_add_rainbow(rt_scene *s, const rt_rainbow *rainbow, int *id);
 
 /* ========================================================================================
    CAMERA
@@ -1189,6 +1216,9 @@ typedef struct rt__node {
 } rt__node;
 #define RT__LEAF_SPHERES 0x80000000u
 #define RT__LEAF_USERS 0x40000000u /* a sphere leaf that holds user primitives too */
+/* a rainbow with its frame: up made perpendicular to direction, right, and the sky's k */
+typedef struct rt__rainbow { rt_rainbow r; rt_vec3 right; double k; } rt__rainbow;
+
 struct rt_scene {
     rt_allocator al;
     rt_settings settings;
@@ -1203,6 +1233,7 @@ struct rt_scene {
 #endif
     rt_light *lights; size_t nlights, clights;
     rt_fog *fogs; size_t nfogs, cfogs;
+    rt__rainbow *rainbows; size_t nrainbows, crainbows;
     rt__node *nodes; size_t nnodes;
     void *nodes_raw;               /* the allocation that holds nodes (aligned within it) */
     uint32_t *srefs;               /* the spheres in BVH leaf order (triangles are moved) */
@@ -1349,6 +1380,7 @@ RTDEF void rt_scene_destroy(rt_scene *s)
 #endif
     rt__free(&s->al, s->lights);
     rt__free(&s->al, s->fogs);
+    rt__free(&s->al, s->rainbows);
     rt__free(&s->al, s);
 }
 
@@ -1619,6 +1651,36 @@ RTDEF rt_result rt_scene_add_fog(rt_scene *s, const rt_fog *f, int *id)
     s->fogs[s->nfogs] = c;
     if (id) *id = (int)s->nfogs;
     s->nfogs++;
+    s->committed = 0;
+    return RT_OK;
+}
+
+RTDEF rt_result rt_scene_add_rainbow(rt_scene *s, const rt_rainbow *r, int *id)
+{
+    rt__rainbow c;
+    rt_vec3 n, right;
+    rt_real len, rl;
+    if (id) *id = -1;
+    if (!s || !r || !r->color) return RT_ERROR_INVALID_ARGUMENT;
+    len = rt__len(r->direction);
+    if (!(len > 0) || !rt__finite(len) || !rt__finite3(r->up) || !(r->width > 0) || !rt__finite((rt_real)r->width) ||
+        !rt__finite((rt_real)r->angle) || !(r->distance > 0) || !rt__finite((rt_real)r->distance) ||
+        !(r->jitter >= 0) || !rt__finite((rt_real)r->jitter) || !(r->falloff_angle >= 0) ||
+        !(r->falloff_angle <= r->arc_angle) || !rt__finite((rt_real)r->arc_angle))
+        return RT_ERROR_INVALID_ARGUMENT;
+    n = rt__mul(r->direction, 1 / len);
+    right = rt__cross(r->up, n);
+    rl = rt__len(right);
+    if (!(rl > 0) || !rt__finite(rl)) return RT_ERROR_INVALID_ARGUMENT;   /* up along direction */
+    c.r = *r;
+    c.r.direction = n;
+    c.right = rt__mul(right, 1 / rl);
+    c.r.up = rt__cross(n, c.right);
+    c.k = exp(-2e10 / r->distance);
+    if (s->nrainbows >= 0x7fffffff || !RT__GROW(s, rainbows, nrainbows, crainbows)) return RT_ERROR_OUT_OF_MEMORY;
+    s->rainbows[s->nrainbows] = c;
+    if (id) *id = (int)s->nrainbows;
+    s->nrainbows++;
     s->committed = 0;
     return RT_OK;
 }
@@ -3759,6 +3821,56 @@ typedef struct rt__cont {
 static rt_color rt__shade(rt_context *ctx, const rt_ray *ray, const rt_hit *hit, const rt_path *path,
                           rt__cont *cont, const rt_vec3 *pig_at);
 
+/* POV-Ray's rainbows on the colour c of a ray along dir that hit nothing (see
+   rt_scene_add_rainbow) */
+static rt_color rt__rainbows(const rt_scene *s, rt_vec3 dir, rt_color c)
+{
+    const double deg = 180 / RT__PI;
+    const float in[3] = {c.r, c.g, c.b};
+    double sum[3] = {0, 0, 0}, l = rt__len(dir), d[3];
+    int n = 0, ch;
+    size_t i;
+    if (!(l > 0) || !rt__finite((rt_real)l)) return c;
+    d[0] = dir.x / l; d[1] = dir.y / l; d[2] = dir.z / l;
+    for (i = 0; i < s->nrainbows; i++) {
+        const rt__rainbow *R = &s->rainbows[i];
+        const rt_rainbow *r = &R->r;
+        double x = d[0] * R->right.x + d[1] * R->right.y + d[2] * R->right.z;
+        double y = d[0] * r->up.x + d[1] * r->up.y + d[2] * r->up.z;
+        double cd = d[0] * r->direction.x + d[1] * r->direction.y + d[2] * r->direction.z;
+        double h = sqrt(x * x + y * y), arc = 90, idx, t, k, ki;   /* along direction: 90 (measured) */
+        float rgb[3];
+        rt_rgbft m;
+        if (h > 0) arc = acos(y / h > 1 ? 1 : y / h < -1 ? -1 : y / h) * deg;
+        if (arc > r->arc_angle / 2 || cd < 0) continue;
+        idx = (acos(cd > 1 ? 1 : cd) * deg - r->angle + r->width / 2) / r->width;
+        if (r->jitter > 0) {       /* rt's own noise, a hash of the direction: POV-Ray's is random */
+            float f[3];
+            uint32_t b[3], hh;
+            f[0] = (float)d[0]; f[1] = (float)d[1]; f[2] = (float)d[2];
+            memcpy(b, f, sizeof b);
+            hh = b[0] * 0x9e3779b1u ^ (b[1] + 0x165667b1u) * 0xc2b2ae3du ^ (b[2] + 0x27d4eb2fu) * 0x85ebca77u;
+            hh ^= hh >> 15; hh *= 0x2c1b3c6du; hh ^= hh >> 12; hh *= 0x297a2d39u; hh ^= hh >> 15;
+            idx += r->jitter * (hh / 2147483648.0 - 1);
+        }
+        if (!(idx >= 0 && idx <= 1 - 1e-10)) continue;
+        m = r->color(rt_vec((rt_real)idx, 0, 0), NULL, r->color_user);
+        t = m.t;
+        if (arc > r->falloff_angle / 2 && r->arc_angle > r->falloff_angle) {
+            double f = (arc - r->falloff_angle / 2) / ((r->arc_angle - r->falloff_angle) / 2);
+            t += (1 - t) * f * f * (3 - 2 * f);
+        }
+        k = R->k > t ? R->k : t;
+        ki = 1 - k;
+        rgb[0] = m.r; rgb[1] = m.g; rgb[2] = m.b;
+        for (ch = 0; ch < 3; ch++)
+            sum[ch] += ki * rgb[ch] + k * ((1 - ki * m.f) + ki * m.f * rgb[ch]) * in[ch];
+        n++;
+    }
+    if (!n) return c;
+    return rt_rgb((float)(sum[0] / n), (float)(sum[1] / n), (float)(sum[2] / n));
+}
+
 /* POV-Ray's fogs over a segment of length w from org along the unit dir: what they add
    (the return value) and what they pass of the colour behind (*through). */
 static rt_color rt__fog(const rt_scene *s, rt_vec3 org, rt_vec3 dir, double w, rt_color *through)
@@ -3823,6 +3935,7 @@ RTDEF rt_color rt_trace(rt_context *ctx, const rt_ray *ray, const rt_path *path)
         if (!rt__intersect(ctx, &r, skip, &hit)) {
             hit.t = (rt_real)2e10;     /* POV-Ray's depth of a ray that hits nothing, for fog */
             c = ctx->programs.miss(ctx, &r, &sub, ctx->programs.user);
+            if (ctx->scene->nrainbows && !sub.reflected) c = rt__rainbows(ctx->scene, r.dir, c);
             if (ctx->programs.record) rt__record(ctx, sub.type, sub.level, &r, NULL, &sub, c);
         } else {
             c = ctx->programs.closest_hit == rt__closest_hit_povray
@@ -4043,6 +4156,24 @@ static rt_real rt__light_gap(rt_real dist)
 {
     rt_real rel = dist * (rt_real)1e-4;
     return rel < (rt_real)1e-3 ? rel : (rt_real)1e-3;
+}
+
+/* POV-Ray's projected_through: whether the way from the hit along l to the light at dist
+   meets an object of the light's projector scene (which is not otherwise seen) */
+static int rt__projects(rt_context *ctx, const rt_light *L, const rt_hit *hit, rt_vec3 l, rt_real dist)
+{
+    rt_context sub = *ctx;
+    rt_vec3 target = rt__add(hit->p, rt__mul(l, dist));
+    rt_ray ray;
+    rt__cand c;
+    sub.scene = L->projected_through;
+    memset(sub.rt__occluder, 0, sizeof sub.rt__occluder);
+    ray.org = rt_offset_origin(hit, l);
+    ray.dir = l;
+    ray.tmin = 0;
+    ray.tmax = rt__len(rt__sub(target, ray.org)) - rt__light_gap(dist);
+    ctx->stats.rays[RT_RAY_SHADOW]++;
+    return rt__find(&sub, &ray, 0, 1, &c);
 }
 
 /* rt_shadow, and in *fogged how much of the way to the light POV-Ray's fog would dim: what
@@ -4330,7 +4461,8 @@ static rt_color rt__area_sample(rt__area *A, int u, int v)
     if (cached && A->have[k]) return A->cache[k];
     q = rt__add(A->L->position, rt__area_offset(A, u, v));
     dist = rt__light_ray(A->L, A->axis, q, A->sf->hit->p, &l);
-    c = rt__light_beams(A->L) && dist <= 1e-3 ? A->c : rt_shadow(A->ctx, A->sf->hit, A->sf->path, l, dist, A->c);
+    if (A->L->projected_through && !rt__projects(A->ctx, A->L, A->sf->hit, l, dist)) c = rt__black;
+    else c = rt__light_beams(A->L) && dist <= 1e-3 ? A->c : rt_shadow(A->ctx, A->sf->hit, A->sf->path, l, dist, A->c);
     if (cached) { A->cache[k] = c; A->have[k] = 1; }
     return c;
 }
@@ -4420,6 +4552,7 @@ static rt_color rt__direct(rt_context *ctx, const rt__surface *sf, rt_color col)
         if (fabsf(cl.r) < RT__POV_EPSILON && fabsf(cl.g) < RT__POV_EPSILON && fabsf(cl.b) < RT__POV_EPSILON)
             continue;
         if (!illum && !(nl >= RT__POV_EPSILON)) continue;  /* back-facing light: nothing at all */
+        if (L->projected_through && (L->shadowless || !area) && !rt__projects(ctx, L, sf->hit, l, dist)) continue;
         if (!L->shadowless) {
             if (area) {
                 rt__area A;

@@ -214,6 +214,7 @@ static void pv_emit_node(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *
         rt_light l;
         size_t i;
         pv_light_world(P, n, m, &l);
+        if (n->through) l.projected_through = pv_projector(P, n->through, m);
         pv_check(P, rt_scene_add_light(E->s, &l, NULL), &n->pos);
         for (i = 0; i < n->nkids; i++)   /* looks_like */
             pv_emit(E, n->kids[i], m, tex, texw, in, flags | RT_OBJECT_NO_SHADOW);
@@ -302,6 +303,23 @@ static void pv_emit_node(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *
     }
 }
 
+const rt_scene *pv_projector(pv_parser *P, pv_node *n, pv_mat m)
+{
+    pv_emitter E;
+    rt_scene *s;
+    if (rt_scene_create(&s, P->opt.scene_desc) != RT_OK) pv_fail(P, &n->pos, "out of memory");
+    pv_keep_scene(P, s);               /* freed with the scene, on an error too */
+    memset(&E, 0, sizeof E);
+    E.P = P;
+    E.s = s;
+    E.ntab = PV_MTAB;
+    E.tab = (int *)pv_zalloc(P, E.ntab * sizeof(int));
+    pv_emit(&E, n, m, NULL, NULL, NULL, 0);
+    pv_free(P, E.tab);
+    if (rt_scene_commit(s) != RT_OK) pv_fail(P, &n->pos, "projected_through: this object could not be built");
+    return s;
+}
+
 /* ---- trace() ---- */
 typedef struct pv_traced {
     const pv_node *n;
@@ -382,6 +400,7 @@ void pv_build(pv_parser *P, pov_scene *out)
     pv_identity(id);
     for (i = 0; i < P->nobjs; i++) pv_emit(&E, P->objs[i], id, NULL, NULL, NULL, 0);
     pv_build_fogs(P, E.s);
+    pv_build_rainbows(P, E.s);
 
     P->g.legacy_opacity = v < 3.7 - 1e-9;
     if (rt_scene_set_settings(P->scene, &P->g) != RT_OK)

@@ -23,22 +23,22 @@ static const char *const pv_keyword_names[] = {
 
 static const char *const pv_unsupported_words[] = {
     "aa_level", "aa_threshold", "absorption", "alpha", "always_sample",
-    "anisotropy", "aoi", "arc_angle", "autostop", "bounded_by", "brightness",
+    "anisotropy", "aoi", "autostop", "bounded_by", "brightness",
     "clipped_by", "collect", "composite", "count", "cutaway_textures", "datetime",
     "density", "density_map", "deprecated", "difference",
     "distance_maximum", "dtag", "eccentricity", "error_bound", "expand_thresholds",
-    "extinction", "falloff_angle", "gather", "global", "global_lights", "gray_threshold",
+    "extinction", "gather", "global", "global_lights", "gray_threshold",
     "image_pattern", "importance", "inside_vector",
     "intersection", "intervals", "light_group", "load_file", "low_error_factor",
     "max_intersections", "max_sample", "maximum_reuse", "merge", "mesh_camera", "method",
     "minimum_reuse", "mm_per_unit", "nearest_count", "now", "number_of_sides",
     "number_of_tiles", "ovus", "parametric", "pass_through", "pavement", "polynomial",
-    "precompute", "pretrace_end", "pretrace_start", "prod", "pwr", "rainbow", "ratio",
+    "precompute", "pretrace_end", "pretrace_start", "prod", "pwr", "ratio",
     "recursion_limit", "samples", "save_file", "sblue", "scattering", "sgreen", "sint16be",
     "sint16le", "sint32be", "sint32le", "sint8", "spacing", "square", "sred",
     "steps", "sum", "target", "texture_list", "translucency", "triangular",
     "uint16be", "uint16le", "uint8", "use_alpha",
-    "width", "xyz",
+    "xyz",
 };
 /* directive names, reserved outside directives too */
 static const char *const pv_directive_words[] = {

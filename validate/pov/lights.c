@@ -25,6 +25,30 @@ static void pv_light_local(pv_parser *P, pv_node *n, double v[3], int point, con
 
 static rt_vec3 pv_v3(const double v[3]) { return rt_vec((rt_real)v[0], (rt_real)v[1], (rt_real)v[2]); }
 
+/* projected_through { OBJECT modifiers }: the light reaches only what it reaches through the
+   object, which is not otherwise in the scene (its texture and interior play no part). It
+   moves with the light's later transforms. */
+static void pv_projected_through(pv_parser *P, pv_node *n, const pv_pos *pos)
+{
+    pv_node *kid = NULL;
+    pv_mat inv;
+    pv_expect(P, '{');
+    pv_enter(P);
+    pv_next(P);
+    if (P->tok.type == TK_IDENT) {
+        pv_sym *e = pv_sym_find(P, P->tok.s, P->tok.len);
+        if (e && e->type == S_OBJECT) kid = pv_node_copy(P, (pv_node *)e->ptr);
+    } else kid = pv_object(P);
+    if (!kid) pv_expected(P, "an object or an object identifier in projected_through");
+    if (kid->kind == N_LIGHT) pv_fail(P, pos, "a light_source inside projected_through");
+    pv_object_mods(P, kid, "an object modifier or '}' in projected_through");
+    if (!pv_invert(inv, n->m)) pv_fail(P, pos, "the light's transform is singular");
+    pv_compose(kid->m, inv, kid->m);
+    if (n->through) pv_warn(P, pos, "a second projected_through replaces the first");
+    n->through = kid;
+    pv_leave(P);
+}
+
 /* looks_like { OBJECT modifiers }: the object is moved to the light's position (with its
    texture), then the modifiers apply; it casts no shadow. */
 static void pv_looks_like(pv_parser *P, pv_node *n, const pv_pos *pos)
@@ -167,8 +191,7 @@ pv_node *pv_parse_light(pv_parser *P, const pv_pos *pos)
                 continue;
             case K_media_attenuation: L->media_attenuation = pv_light_bool(P); continue;
             case K_looks_like: pv_looks_like(P, n, &kp); continue;
-            case K_projected_through:
-                pv_fail(P, &kp, "'projected_through' is not supported by rt");
+            case K_projected_through: pv_projected_through(P, n, &kp); continue;
             }
         }
         pv_expected(P, "a light_source item or '}'");

@@ -140,6 +140,8 @@ enum {
 #define PV_KEYWORDS_DENSITY(X) X(density_file) X(df3)
 /* inside.c: the inside() float function */
 #define PV_KEYWORDS_INSIDEFN(X) X(inside)
+/* rainbow.c: rainbow */
+#define PV_KEYWORDS_RAINBOW(X) X(arc_angle) X(falloff_angle) X(rainbow) X(width)
 #define PV_KEYWORDS_INSIDE(X) X(interior_texture) X(tile2) X(tiles) X(uv_indices) X(uv_mapping) X(uv_vectors)
 
 #define PV_KEYWORDS(X) \
@@ -173,7 +175,7 @@ enum {
     PV_KEYWORDS_PATWARP(X) PV_KEYWORDS_EXTENT(X) PV_KEYWORDS_JULIA(X) \
     PV_KEYWORDS_SCENES6(X) PV_KEYWORDS_MATMAP(X) PV_KEYWORDS_SLOPE(X) \
     PV_KEYWORDS_SPLINE(X) PV_KEYWORDS_INSIDE(X) PV_KEYWORDS_DENSITY(X) \
-    PV_KEYWORDS_INSIDEFN(X)
+    PV_KEYWORDS_INSIDEFN(X) PV_KEYWORDS_RAINBOW(X)
 
 enum {
     K_NONE = 0,
@@ -384,6 +386,7 @@ typedef struct pv_node {
     struct pv_bicubic *bez;        /* curved.c: a bicubic_patch's N_MESH: the patch, tessellated when built */
     struct rt_julia *julia;        /* julia.c: N_JULIA's parameters */
     pv_texture *itex;              /* interior_texture: NULL, inherited like tex */
+    struct pv_node *through;       /* lights.c: a light's projected_through object, or NULL */
 } pv_node;
 
 typedef struct pv_camera {
@@ -495,6 +498,8 @@ typedef struct pv_parser {
     size_t warnings, rejected;
     rt_fog *fogs;                  /* lights.c */
     size_t nfogs, cfogs;
+    struct pv_rainbow *rainbows;   /* rainbow.c */
+    size_t nrainbows, crainbows;
     int noise_generator;           /* global_settings noise_generator; 0: by version */
     int number_of_waves;           /* global_settings number_of_waves; 0: 10 */
     struct pv_patterns *patterns;  /* pigment.c: the pattern pigments built */
@@ -673,6 +678,8 @@ int pv_image_program_of(pv_parser *P, const pv_pigment *pg, const pv_xf *texw, r
 void pv_parse_material_map(pv_parser *P, pv_texture *T);
 void pv_material_map_material(pv_parser *P, const pv_texture *T, const pv_xf *texw, const int *ids, rt_material *m);
 void pv_build_fogs(pv_parser *P, rt_scene *s);
+void pv_parse_rainbow(pv_parser *P);            /* rainbow.c; P->tok is rainbow */
+void pv_build_rainbows(pv_parser *P, rt_scene *s);
 int pv_object_mod(pv_parser *P, pv_node *n);
 void pv_prims_add(pv_parser *P, const pv_pos *pos, size_t *acc, size_t n);
 int pv_starts_item(int kw);
@@ -710,6 +717,9 @@ void pv_skip_block(pv_parser *P);
    spheres and planes as shapes) */
 struct rt_shape;
 void *pv_keep(pv_parser *P, size_t n);            /* zeroed; lives as long as the scene */
+void pv_keep_scene(pv_parser *P, rt_scene *s);    /* s destroyed with the scene */
+/* build.c: a light's projected_through object under m, as a committed scene of its own */
+const rt_scene *pv_projector(pv_parser *P, pv_node *n, pv_mat m);
 void pv_keep_free(void *chain);
 pv_node *pv_shape_parse(pv_parser *P);             /* at the shape's keyword */
 int pv_is_shape(const pv_node *n);                 /* a kind pv_shape_of takes */

@@ -208,6 +208,7 @@ void pv_frame(pv_parser *P)
             case K_global_settings: pv_global_settings(P); continue;
             case K_background: pv_background(P); continue;
             case K_fog: pv_parse_fog(P); continue;
+            case K_rainbow: pv_parse_rainbow(P); continue;
             case K_sky_sphere: pv_sky_sphere(P); continue;
             case K_media:              /* atmospheric media */
                 pv_beyond(P, &P->tok.pos, PV_BEYOND_MEDIA);

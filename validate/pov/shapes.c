@@ -16,7 +16,7 @@
 #include <string.h>
 
 /* ---- memory that outlives the load: a chain of blocks that the pov_scene owns ---- */
-typedef struct pv_kept { struct pv_kept *next; } pv_kept;
+typedef struct pv_kept { struct pv_kept *next; rt_scene *scene; } pv_kept;
 #define PV_KEPT_HDR ((sizeof(pv_kept) + sizeof(pv_align) - 1) / sizeof(pv_align) * sizeof(pv_align))
 
 void *pv_keep(pv_parser *P, size_t n)
@@ -30,11 +30,18 @@ void *pv_keep(pv_parser *P, size_t n)
     return (char *)k + PV_KEPT_HDR;
 }
 
+void pv_keep_scene(pv_parser *P, rt_scene *s)
+{
+    pv_kept *k = (pv_kept *)((char *)pv_keep(P, 0) - PV_KEPT_HDR);
+    k->scene = s;
+}
+
 void pv_keep_free(void *chain)
 {
     pv_kept *k = (pv_kept *)chain;
     while (k) {
         pv_kept *next = k->next;
+        rt_scene_destroy(k->scene);
         free(k);
         k = next;
     }
