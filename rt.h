@@ -324,13 +324,14 @@ FUNCTIONS (all RTDEF; the declarations below repeat each contract in a line)
        Shadow rays see no fog, except those of a point light with media_attenuation: from
        the last transparent occluder to the light they pass prod T_i.
    rt_result rt_scene_add_rainbow(rt_scene *s, const rt_rainbow *rainbow, int *id);
-       Adds one of POV-Ray's rainbows. It colours the rays that hit nothing on a path with no
-       reflection (camera rays and what they transmit), before the fogs: a ray at theta
+       Adds one of POV-Ray's rainbows. Like a fog it covers every ray segment outside any
+       object with an interior (that is not hollow), under the fogs: a ray at theta
        degrees from direction (theta <= 90) takes the colour c at the point (i, 0, 0),
        i = (theta - angle + width / 2) / width (+ jitter in [-jitter, jitter), a hash of the
        ray), for 0 <= i < 1 - 1e-10, and within arc_angle / 2 of up around direction, its
        transmit raised by a cubic step from falloff_angle / 2 to arc_angle / 2. With
-       k = max(exp(-2e10 / distance), c.t): C = (1 - k) rgb + k ((1 - (1 - k) f) + (1 - k) f rgb) C.
+       k = max(exp(-w / distance), c.t), w the segment's length (2e10 for a miss):
+       C = (1 - k) rgb + k ((1 - (1 - k) f) + (1 - k) f rgb) C.
        Where several rainbows cover a ray, C is the mean of what each makes of it.
 
    Camera
@@ -640,7 +641,7 @@ typedef struct rt_rainbow {
     rt_vec3 direction;             /* towards the rainbow's centre (normalised by rt) */
     rt_vec3 up;                    /* where the arc is centred (made perpendicular to direction) */
     float angle, width;            /* the band: its middle's angle from direction, its width > 0 */
-    float distance;                /* > 0: the sky gets (1 - exp(-2e10 / distance)) of the colour */
+    float distance;                /* > 0: a segment of length w gets (1 - exp(-w / distance)) of it */
     float jitter;                  /* >= 0: noise on the colour map's index */
     float arc_angle, falloff_angle;   /* 0 <= falloff_angle <= arc_angle (360: all round) */
     rt_pigment_program color;      /* the colour map, at (index, 0, 0) */
@@ -1216,8 +1217,8 @@ typedef struct rt__node {
 } rt__node;
 #define RT__LEAF_SPHERES 0x80000000u
 #define RT__LEAF_USERS 0x40000000u /* a sphere leaf that holds user primitives too */
-/* a rainbow with its frame: up made perpendicular to direction, right, and the sky's k */
-typedef struct rt__rainbow { rt_rainbow r; rt_vec3 right; double k; } rt__rainbow;
+/* a rainbow with its frame: up made perpendicular to direction, and right */
+typedef struct rt__rainbow { rt_rainbow r; rt_vec3 right; } rt__rainbow;
 
 struct rt_scene {
     rt_allocator al;
@@ -1676,7 +1677,6 @@ RTDEF rt_result rt_scene_add_rainbow(rt_scene *s, const rt_rainbow *r, int *id)
     c.r.direction = n;
     c.right = rt__mul(right, 1 / rl);
     c.r.up = rt__cross(n, c.right);
-    c.k = exp(-2e10 / r->distance);
     if (s->nrainbows >= 0x7fffffff || !RT__GROW(s, rainbows, nrainbows, crainbows)) return RT_ERROR_OUT_OF_MEMORY;
     s->rainbows[s->nrainbows] = c;
     if (id) *id = (int)s->nrainbows;
@@ -2621,7 +2621,7 @@ RTDEF rt_result rt_scene_commit(rt_scene *s)
 #endif
     }
 #ifndef RT_NO_REFRACTION
-    if (s->nfogs) s->interiors = 1;  /* fog stops inside objects that are not hollow */
+    if (s->nfogs || s->nrainbows) s->interiors = 1;  /* fog and rainbows stop inside objects that are not hollow */
 #endif
 #ifdef RT_NO_REFRACTION
     (void)rt__material_transparent;
@@ -3821,16 +3821,17 @@ typedef struct rt__cont {
 static rt_color rt__shade(rt_context *ctx, const rt_ray *ray, const rt_hit *hit, const rt_path *path,
                           rt__cont *cont, const rt_vec3 *pig_at);
 
-/* POV-Ray's rainbows on the colour c of a ray along dir that hit nothing (see
+/* POV-Ray's rainbows over a segment of length w (2e10 for a miss) along dir: what they add
+   (C = add + *through C, the mean of what each rainbow over the ray makes of C; see
    rt_scene_add_rainbow) */
-static rt_color rt__rainbows(const rt_scene *s, rt_vec3 dir, rt_color c)
+static rt_color rt__rainbows(const rt_scene *s, rt_vec3 dir, double w, rt_color *through)
 {
     const double deg = 180 / RT__PI;
-    const float in[3] = {c.r, c.g, c.b};
-    double sum[3] = {0, 0, 0}, l = rt__len(dir), d[3];
+    double sum[3] = {0, 0, 0}, pass[3] = {0, 0, 0}, l = rt__len(dir), d[3];
     int n = 0, ch;
     size_t i;
-    if (!(l > 0) || !rt__finite((rt_real)l)) return c;
+    *through = rt_rgb(1, 1, 1);
+    if (!(l > 0) || !rt__finite((rt_real)l)) return rt__black;
     d[0] = dir.x / l; d[1] = dir.y / l; d[2] = dir.z / l;
     for (i = 0; i < s->nrainbows; i++) {
         const rt__rainbow *R = &s->rainbows[i];
@@ -3860,14 +3861,18 @@ static rt_color rt__rainbows(const rt_scene *s, rt_vec3 dir, rt_color c)
             double f = (arc - r->falloff_angle / 2) / ((r->arc_angle - r->falloff_angle) / 2);
             t += (1 - t) * f * f * (3 - 2 * f);
         }
-        k = R->k > t ? R->k : t;
+        k = exp(-w / r->distance);
+        if (k < t) k = t;
         ki = 1 - k;
         rgb[0] = m.r; rgb[1] = m.g; rgb[2] = m.b;
-        for (ch = 0; ch < 3; ch++)
-            sum[ch] += ki * rgb[ch] + k * ((1 - ki * m.f) + ki * m.f * rgb[ch]) * in[ch];
+        for (ch = 0; ch < 3; ch++) {
+            sum[ch] += ki * rgb[ch];
+            pass[ch] += k * ((1 - ki * m.f) + ki * m.f * rgb[ch]);
+        }
         n++;
     }
-    if (!n) return c;
+    if (!n) return rt__black;
+    *through = rt_rgb((float)(pass[0] / n), (float)(pass[1] / n), (float)(pass[2] / n));
     return rt_rgb((float)(sum[0] / n), (float)(sum[1] / n), (float)(sum[2] / n));
 }
 
@@ -3935,7 +3940,6 @@ RTDEF rt_color rt_trace(rt_context *ctx, const rt_ray *ray, const rt_path *path)
         if (!rt__intersect(ctx, &r, skip, &hit)) {
             hit.t = (rt_real)2e10;     /* POV-Ray's depth of a ray that hits nothing, for fog */
             c = ctx->programs.miss(ctx, &r, &sub, ctx->programs.user);
-            if (ctx->scene->nrainbows && !sub.reflected) c = rt__rainbows(ctx->scene, r.dir, c);
             if (ctx->programs.record) rt__record(ctx, sub.type, sub.level, &r, NULL, &sub, c);
         } else {
             c = ctx->programs.closest_hit == rt__closest_hit_povray
@@ -3943,12 +3947,18 @@ RTDEF rt_color rt_trace(rt_context *ctx, const rt_ray *ray, const rt_path *path)
                     : ctx->programs.closest_hit(ctx, &r, &hit, &sub, ctx->programs.user);
             if (ctx->programs.record) rt__record(ctx, sub.type, sub.level, &r, &hit, &sub, c);
         }
-        if (ctx->scene->nfogs && rt__fog_here(ctx->scene, &sub)) {
+        if ((ctx->scene->nfogs || ctx->scene->nrainbows) && rt__fog_here(ctx->scene, &sub)) {
             rt_color pass;
             rt_real dl = rt__len(r.dir);
-            sum = rt__cadd(sum, rt__cmul(through, rt__fog(ctx->scene, r.org, rt__mul(r.dir, 1 / dl),
-                                                          (double)hit.t * dl, &pass)));
-            through = rt__cmul(through, pass);
+            if (ctx->scene->nfogs) {   /* over the rainbows */
+                sum = rt__cadd(sum, rt__cmul(through, rt__fog(ctx->scene, r.org, rt__mul(r.dir, 1 / dl),
+                                                              (double)hit.t * dl, &pass)));
+                through = rt__cmul(through, pass);
+            }
+            if (ctx->scene->nrainbows) {
+                sum = rt__cadd(sum, rt__cmul(through, rt__rainbows(ctx->scene, r.dir, (double)hit.t * dl, &pass)));
+                through = rt__cmul(through, pass);
+            }
         }
         sum = rt__cadd(sum, rt__cmul(through, c));
         if (!cont.pending) return sum;

@@ -304,20 +304,40 @@ def pov_message(r):
 # differ from each other by about as much as either differs from an unjittered render, so no
 # renderer can match one. `jitter` takes no value there; photons' `jitter 0.4` is left alone.
 JITTER = re.compile(r"\bjitter\b(?!\s*[-+.0-9])")
+# A rainbow's `jitter 0.01` is POV-Ray's random noise on its colour index: taken out too.
+RAINBOW = re.compile(r"\brainbow\s*\{")
+RAINBOW_JITTER = re.compile(r"\bjitter\s+[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
+
+
+def rainbow_jitter_off(code):
+    """code with the jitter of its rainbow blocks taken out (newlines kept, so lines stay)."""
+    out, i = [], 0
+    for m in RAINBOW.finditer(code):
+        if m.start() < i:
+            continue
+        depth, j = 1, m.end()
+        while j < len(code) and depth:
+            depth += {"{": 1, "}": -1}.get(code[j], 0)
+            j += 1
+        block = RAINBOW_JITTER.sub(lambda k: "\n" * k.group(0).count("\n"), code[m.start():j])
+        out += [code[i:m.start()], block]
+        i = j
+    return "".join(out) + code[i:]
 
 
 def without_jitter(scene_file, work):
-    """The path of a copy of the scene in work with its area lights' jitter taken out, or
+    """The path of a copy of the scene in work with its area lights' and rainbows' jitter taken out, or
     None when its text (comments and strings aside) has none. The copy keeps the scene's
     name, and its folder stays the first library path, so its includes are found as before."""
     with open(scene_file, encoding="latin-1") as f:
         text = f.read()
-    if not JITTER.search(strip_source(text)[0]):
+    stripped = strip_source(text)[0]
+    if not JITTER.search(stripped) and rainbow_jitter_off(stripped) == stripped:
         return None
     out, code, i, n = [], 0, 0, len(text)      # text[code:i] is code, not yet written
     while i < n:
         if text.startswith("//", i) or text.startswith("/*", i) or text[i] == '"':
-            out.append(JITTER.sub("", text[code:i]))
+            out.append(rainbow_jitter_off(JITTER.sub("", text[code:i])))
             if text.startswith("//", i):
                 j = text.find("\n", i)
                 j = n if j < 0 else j
@@ -339,7 +359,7 @@ def without_jitter(scene_file, work):
             code = i = j
         else:
             i += 1
-    out.append(JITTER.sub("", text[code:]))
+    out.append(rainbow_jitter_off(JITTER.sub("", text[code:])))
     copy = os.path.join(work, "nojitter", os.path.basename(scene_file))
     os.makedirs(os.path.dirname(copy), exist_ok=True)
     with open(copy, "w", encoding="latin-1") as f:
@@ -442,7 +462,7 @@ def classify(rec, gates):
         else:
             rec["outcome"], rec["detail"] = "differs", "; ".join(fails)
     if rec.get("jitter_off") and "compare" in rec:
-        rec["detail"] += " (both rendered with the area lights' jitter off: POV-Ray's is random)"
+        rec["detail"] += " (both rendered with the area lights' and rainbows' jitter off: POV-Ray's is random)"
     pt, rtt = pov.get("trace_s"), rt.get("trace_s")
     rec["speedup"] = pt / rtt if rec["outcome"] in ("matches", "differs") and pt and rtt else None
 
