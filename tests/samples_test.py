@@ -21,8 +21,8 @@ ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
 sys.path.insert(0, os.path.join(ROOT, "validate", "harness"))
 import samples  # noqa: E402
 
-# one that renders and matches at 64x48, one rejected (rainbow), one POV-Ray cannot parse, one beyond Whitted (rendered as an approximation)
-SCENES = "interior/atten1,interior/rainbow1,portfolio/__empty,interior/media/media1"
+# one that renders and matches at 64x48, one rejected (mesh_camera), one POV-Ray cannot parse, one beyond Whitted (rendered as an approximation)
+SCENES = "interior/atten1,camera/mesh_camera/ess/ess-ortho-camera,portfolio/__empty,interior/media/media1"
 count = failed = 0
 
 
@@ -168,7 +168,7 @@ def end_to_end(rt, imgcmp):
             return
         outcomes = {r["scene"]: r["outcome"] for r in w["scenes"]}
         print("samples_test: outcomes " + ", ".join(f"{k} {v}" for k, v in sorted(outcomes.items())))
-        check(f"outcomes {outcomes}", outcomes == {"interior/atten1": "matches", "interior/rainbow1": "rejected",
+        check(f"outcomes {outcomes}", outcomes == {"interior/atten1": "matches", "camera/mesh_camera/ess/ess-ortho-camera": "rejected",
                                                    "portfolio/__empty": "povray-failed",
                                                    "interior/media/media1": "approximation"})
         check("atten1 has its error-against-time ladder",

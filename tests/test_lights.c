@@ -204,6 +204,55 @@ static void test_fog(void)
                            "fog { distance 6 rgb <.6,.6,.7> }");
 }
 
+/* The rainbow's band over the sky, the plane and the sphere (which are in range of its
+   distance), seen directly, through a transparent and a refracting sphere, and in a mirror. */
+static void rainbow_case(const char *label, const char *rainbow)
+{
+    char scene[4000];
+    snprintf(scene, sizeof scene, "%s%s\n", fogview, rainbow);
+    compare(label, scene);
+}
+
+#define RB_MAP "color_map { [0 rgbft <1,.2,.9,.6,.1>] [.3 rgbft <.2,.3,1,.8,0>] [.6 rgbft <.2,1,.3,.2,.3>] " \
+               "[1 rgbft <1,.3,.2,1,0>] }"
+
+static void test_rainbow(void)
+{
+    rainbow_case("rainbow_sky", "rainbow { angle 12 width 10 direction <.1,-.05,1> " RB_MAP " }");
+    rainbow_case("rainbow_near", "rainbow { angle 10 width 14 direction <.1,-.05,1> distance 12 " RB_MAP " }");
+    rainbow_case("rainbow_arc", "rainbow { angle 11 width 12 direction <-.1,.1,1> up <.3,1,.2> arc_angle 220 "
+                                "falloff_angle 60 distance 40 " RB_MAP " }");
+    rainbow_case("rainbow_two", "rainbow { angle 9 width 10 direction z distance 30 " RB_MAP " } "
+                                "rainbow { angle 13 width 8 direction <.05,-.05,1> arc_angle 180 " RB_MAP " }");
+    rainbow_case("rainbow_fog", "fog { distance 25 rgbft <.6,.6,.7,.3,.2> } "
+                                "rainbow { angle 12 width 10 direction <.1,-.05,1> distance 20 " RB_MAP " }");
+    rainbow_case("rainbow_glass", "sphere { <-1.2,1,4>, 1 pigment { rgbt <1,1,1,.9> } interior { ior 1.3 } } "
+                                  "sphere { <1.6,1.5,4>, .8 pigment { rgb 0 } finish { ambient 0 diffuse 0 reflection 1 } } "
+                                  "rainbow { angle 12 width 16 direction <-.1,-.1,1> distance 50 " RB_MAP " }");
+}
+
+/* The light reaches the floor only through the (unseen) object; other shadows stay. */
+static void projected_case(const char *label, const char *light, const char *more)
+{
+    char scene[4000];
+    snprintf(scene, sizeof scene,
+             "#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n"
+             "camera { location <0,6,-2> look_at 0 angle 80 }\n"
+             "plane { y, 0 pigment { rgb 1 } finish { ambient 0.1 diffuse 0.8 } }\n"
+             "#declare O = union { sphere { <0,2,0>, 0.5 } torus { .6, .1 translate <.8,2.2,.3> } "
+             "pigment { rgbt <1,0,0,0.8> } };\n%s\n"
+             "light_source { <0.3,4,-0.2> rgb 1 %s projected_through { O } }\n", more, light);
+    compare(label, scene);
+}
+
+static void test_projected_through(void)
+{
+    projected_case("projected", "", "");
+    projected_case("projected_shadowless", "shadowless", "");
+    projected_case("projected_area", "area_light x*1.5, z*1.5, 3, 3", "");
+    projected_case("projected_occluded", "", "box { <-2,3,-0.2>, <-0.1,3.1,0.2> pigment { rgb 1 } }");
+}
+
 static void check_error(const char *scene, const char *message)
 {
     write_file("e.pov", scene);
@@ -219,7 +268,15 @@ static void test_errors(void)
     check_error("fog { distance 3 turbulence 0.3 fog_alt }", "e.pov:1:41: expected a numeric expression, found '}'");
     check_error("fog { fog_type 2 distance 3 }", "e.pov:1:1: a ground fog (fog_type 2) needs a fog_alt other than 0");
     check_error("fog { fog_type 3 distance 3 }", "e.pov:1:7: fog_type must be 1 or 2");
-    check_error("light_source { 0, 1 projected_through { sphere { 0, 1 } } }", "'projected_through' is not supported by rt");
+    check_error("light_source { 0, 1 projected_through { 7 } }",
+                "e.pov:1:41: expected an object or an object identifier in projected_through");
+    check_error("rainbow { angle 40 width 5 arc_angle 90 falloff_angle 120 color_map { [0 rgb 1] } }",
+                "e.pov:1:1: the rainbow's arc_angle (90) is smaller than its falloff_angle (120)");
+    check_error("rainbow { angle 40 width 5 direction y color_map { [0 rgb 1] } }",
+                "e.pov:1:1: the rainbow's up and direction lie on one line");
+    check_error("rainbow { angle 40 width -5 }", "e.pov:1:26: a rainbow's width cannot be negative (have -5)");
+    check_error("rainbow { angle 40 width 5 pigment { rgb 1 } }",
+                "e.pov:1:28: expected direction, angle, width, distance, jitter, up, arc_angle, falloff_angle, color_map or '}'");
 }
 
 int main(int argc, char **argv)
@@ -234,6 +291,8 @@ int main(int argc, char **argv)
         RUN(test_light_types);
         RUN(test_area_lights);
         RUN(test_fog);
+        RUN(test_rainbow);
+        RUN(test_projected_through);
     }
     rt_run_end();
     return check_summary("lights");

@@ -27,8 +27,12 @@ static rt_rgbft pv_rainbow_color(rt_vec3 p, const struct rt_hit *hit, void *user
 
 static float pv_rainbow_float(pv_parser *P, const char *what, int positive)
 {
-    pv_pos pos = P->tok.pos;
-    double v = pv_float(P);
+    pv_pos pos;
+    double v;
+    pv_next(P);                    /* the value's place, for the message */
+    pos = P->tok.pos;
+    pv_unget(P);
+    v = pv_float(P);
     if (positive && v < 0) pv_fail(P, &pos, "a rainbow's %s cannot be negative (have %g)", what, v);
     return (float)v;
 }
