@@ -1,4 +1,4 @@
-/* image_map pigments through build/rt against fresh POV-Ray renders, pixel by pixel. The
+/* image_map pigments and image_pattern through build/rt against fresh POV-Ray renders, pixel by pixel. The
    PNG files are written by the test (libpng): a colour-mapped file with a tRNS chunk, 8-bit
    RGBA, 16-bit grey, and RGB files tagged with gAMA or sRGB chunks. The cases cover the map
    types (planar, spherical, cylindrical, torus), once, the interpolations, filter and
@@ -96,6 +96,8 @@ static const png_spec files[] = {
     {"gama.png", 8, 8, PNG_COLOR_TYPE_RGB, 8, 0, 0, 1},
     {"srgb.png", 8, 5, PNG_COLOR_TYPE_RGB, 8, 0, 0, 2},
     {"rgb.png", 12, 9, PNG_COLOR_TYPE_RGB, 8, 0, 0, 0},
+    {"grey8.png", 11, 7, PNG_COLOR_TYPE_GRAY, 8, 0, 0, 0},
+    {"greya.png", 9, 8, PNG_COLOR_TYPE_GRAY_ALPHA, 8, 0, 0, 0},
 };
 
 static const char stage[] =
@@ -141,6 +143,43 @@ static const struct { const char *label, *head, *scene; } cases[] = {
      "plane { z, 0 pigment { image_map { png \"rgb.png\" } } finish { F } }"},
     {"in a sky_sphere, spherical", "#version 3.7; global_settings { assumed_gamma 1 }",
      "sky_sphere { pigment { image_map { png \"rgba.png\" map_type 1 interpolate 2 } } }"},
+    /* image_pattern: the stored values' grey (no file gamma), 8-bit grey cut to its levels,
+       use_alpha's 1 - alpha */
+    {"image_pattern, RGB, colour_map, bilinear, rotated", "#version 3.7; global_settings { assumed_gamma 1 }",
+     "plane { z, 0 pigment { image_pattern { png \"rgb.png\" interpolate 2 } color_map { [0 rgb <0, 0, 0.2>] "
+     "[0.5 rgb <1, 0.3, 0>] [1 rgb <0.8, 1, 0.6>] } rotate z * 15 scale 0.8 } finish { F } }"},
+    {"image_pattern, gAMA chunk not applied", "#version 3.7; global_settings { assumed_gamma 1 }",
+     "plane { z, 0 pigment { image_pattern { png \"gama.png\" } } finish { F } }"},
+    {"image_pattern, sRGB chunk, gamma srgb, bicubic", "#version 3.7; global_settings { assumed_gamma 1 }",
+     "plane { z, 0 pigment { image_pattern { png \"srgb.png\" gamma srgb interpolate 3 } } finish { F } }"},
+    {"image_pattern, bicubic's overshoot held to 0..1", "#version 3.7; global_settings { assumed_gamma 1 }",
+     "plane { z, 0 pigment { image_pattern { png \"grey8.png\" interpolate 3 } color_map { [0 rgb <1, 0, 0>] "
+     "[1 rgb <0, 0, 1>] } } finish { F } }"},
+    {"image_pattern, 8-bit grey, gamma 2.2, pigment_map", "#version 3.7; global_settings { assumed_gamma 1 }",
+     "plane { z, 0 pigment { image_pattern { \"grey8.png\" gamma 2.2 } pigment_map { [0 checker rgb 1, rgb 0 scale 0.05] "
+     "[1 rgb <1, 0.5, 0>] } } finish { F } }"},
+    {"image_pattern, 16-bit grey, cylindrical, frequency", "#version 3.7; global_settings { assumed_gamma 1 }",
+     "sphere { <0.5, 0.5, 0>, 0.6 pigment { image_pattern { png \"grey16.png\" map_type 2 interpolate 4 } frequency 2 "
+     "translate -0.5 * y rotate x * 30 translate <0.5, 0.5, 0> } finish { F } }"},
+    {"image_pattern, grey and alpha, use_alpha, spherical", "#version 3.7; global_settings { assumed_gamma 1 }",
+     "sphere { <0.5, 0.5, 0>, 0.6 pigment { image_pattern { png \"greya.png\" use_alpha map_type 1 } "
+     "color_map { [0 rgb 1] [1 rgb <0.1, 0.4, 0.2>] } rotate y * 40 translate <0.5, 0.5, 0> } finish { F } }"},
+    {"image_pattern, palette, use_alpha, once", "#version 3.7; global_settings { assumed_gamma 1 }",
+     "plane { z, 0 pigment { image_pattern { png \"pal.png\" use_alpha once } scale 0.8 translate 0.1 } finish { F } }"},
+    {"image_pattern, palette grey, RGBA without use_alpha", "#version 3.7; global_settings { assumed_gamma 1 }",
+     "plane { z, 0 pigment { image_pattern { png \"pal.png\" } scale 0.5 } finish { F } }\n"
+     "sphere { <0.8, 0.5, -0.3>, 0.3 pigment { image_pattern { png \"rgba.png\" } scale 0.3 } finish { F } }"},
+    {"image_pattern, RGB without alpha, use_alpha", "#version 3.7; global_settings { assumed_gamma 1 }",
+     "plane { z, 0 pigment { image_pattern { png \"rgb.png\" use_alpha } color_map { [0 rgb <1, 0, 0>] [1 rgb 1] } } "
+     "finish { F } }"},
+    {"image_pattern, turbulence, warp, in a texture", "#version 3.7; global_settings { assumed_gamma 1 }",
+     "plane { z, 0 texture { image_pattern { png \"rgb.png\" } turbulence 0.2 warp { repeat x * 0.4 } "
+     "texture_map { [0 pigment { rgb <0, 0, 1> } finish { F }] [1 pigment { rgb <1, 1, 0> } finish { F }] } } }"},
+    {"image_pattern in normals, its own and pigment_pattern's", "#version 3.7; global_settings { assumed_gamma 1 }",
+     "plane { z, 0 pigment { rgb 0.8 } normal { image_pattern { png \"rgb.png\" interpolate 2 } 0.6 } "
+     "finish { F phong 0.5 } }\n"
+     "sphere { <0.5, 0.5, -0.2>, 0.35 pigment { rgb 0.8 } normal { pigment_pattern { image_pattern { png \"grey8.png\" } } 2 "
+     "scale 0.4 } finish { F phong 0.5 } }"},
 };
 
 static void compare(const char *label, const char *head, const char *body)
@@ -172,6 +211,9 @@ static void test_image_errors(void)
         {"plane { z, 0 pigment { image_map { png \"rgb.png\" filter 1, 0.5 } } }\n", "s.pov:1:50:", "colour-mapped"},
         {"plane { z, 0 pigment { image_map { png \"pal.png\" transmit 7, 0.5 } } }\n", "s.pov:1:50:", "out of range"},
         {"plane { z, 0 pigment { image_map { png \"pal.png\" interpolate 1 } } }\n", "s.pov:1:50:", "interpolate must be"},
+        {"plane { z, 0 pigment { image_pattern { png \"rgb.png\" use_index } } }\n", "s.pov:1:54:", "use_alpha or '}' in the image_pattern"},
+        {"plane { z, 0 pigment { image_pattern { gif \"a.gif\" } } }\n", "s.pov:1:40:", "gif image files are not supported"},
+        {"plane { z, 0 pigment { image_pattern { png \"none.png\" } } }\n", "s.pov:1:40:", "cannot find the image file"},
     };
     size_t i;
     if (!write_file("cut.png", "\x89PNG\r\n\x1a\n\x01\x02")) return;   /* a PNG that ends early */

@@ -960,3 +960,74 @@ void pv_material_map_material(pv_parser *P, const pv_texture *T, const pv_xf *te
     m->map = pv_matmap_program;
     m->map_user = M;
 }
+
+/* ---- image_pattern ---- */
+
+/* image_pattern's value at a point of pattern space: the value of the pixels under it
+   (interpolated as image_map's colours, then held to 0..1 as POV-Ray does: bicubic's
+   overshoot does not wrap), 0 off a `once` image. */
+static double pv_image_pattern_value(const void *fn, double x, double y, double z)
+{
+    const pv_image *I = (const pv_image *)fn;
+    double u, v, c[5];
+    if (!pv_map(I, x, y, z, &u, &v)) return 0;
+    pv_colour_at(I, u, v, c);
+    return c[0] < 0 ? 0 : c[0] > 1 ? 1 : c[0];
+}
+
+/* image_pattern { png "file" [gamma G] once interpolate map_type use_alpha }, as POV-Ray
+   3.7 takes the values (from its renders): the greyscale 0.297 r + 0.589 g + 0.114 b of the
+   stored values (the file's gAMA and sRGB chunks ignored, only `gamma` decodes them), an
+   8-bit grey file's cut to its 8-bit levels; with use_alpha, 1 - alpha (a grey file without
+   alpha: its grey, an RGB one: its red). Each pixel's value is kept in red. P->tok is image_pattern. */
+void pv_image_pattern_args(pv_parser *P, pov_pattern *pat)
+{
+    pv_pos fpos;
+    pv_image *I = (pv_image *)pv_keep(P, sizeof *I);
+    pv_png f;
+    char *name;
+    double gamma;
+    size_t i, n;
+    int format, use_alpha = 0;
+    pv_expect(P, '{');
+    pv_enter(P);
+    name = pv_image_file(P, "image", "image_pattern", &fpos, &gamma, &format);
+    pv_image_load(P, &fpos, name, format, &f);
+    for (;;) {
+        pv_pos kp;
+        pv_next(P);
+        kp = P->tok.pos;
+        if (P->tok.type == '}') break;
+        if (P->tok.type == TK_KW) {
+            switch (P->tok.kw) {
+            case K_once: case K_interpolate: case K_map_type: pv_image_mapping(P, I, &kp); continue;
+            case K_use_alpha: use_alpha = 1; continue;
+            }
+        }
+        pv_expected(P, "once, interpolate, map_type, use_alpha or '}' in the image_pattern");
+    }
+    pv_leave(P);
+    I->w = f.w;
+    I->h = f.h;
+    n = (size_t)f.w * f.h;
+    I->px = (float *)pv_keep(P, 5 * (n ? n : 1) * sizeof(float));
+    for (i = 0; i < n; i++) {
+        float g, c[4];
+        int k, ch = f.indexed ? 4 : f.channels;
+        const float *s = f.indexed ? f.pal[f.idx[i]] : f.v + i * ch;
+        for (k = 0; k < 4; k++) c[k] = k < ch ? s[k] : 1;
+        if (use_alpha && (ch == 2 || ch == 4)) g = 1 - s[ch - 1];
+        else if (use_alpha && ch == 3) g = pv_gamma_value(c[0], gamma, 0);
+        else if (ch <= 2) {
+            g = pv_gamma_value(c[0], gamma, 0);
+            if (ch == 1 && f.depth == 8) g = (float)(floor(pv_hf_grey(g) * 255.0f) / 255.0);
+        } else
+            g = 0.297f * pv_gamma_value(c[0], gamma, 0) + 0.589f * pv_gamma_value(c[1], gamma, 0) +
+                0.114f * pv_gamma_value(c[2], gamma, 0);
+        I->px[5 * i] = g;
+    }
+    free(f.idx);
+    free(f.v);
+    pat->function = pv_image_pattern_value;
+    pat->fn = I;
+}

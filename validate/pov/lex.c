@@ -27,9 +27,9 @@ static const char *const pv_unsupported_words[] = {
     "clipped_by", "collect", "composite", "count", "cutaway_textures", "datetime",
     "density", "density_map", "deprecated", "difference",
     "distance_maximum", "dtag", "eccentricity", "error_bound", "expand_thresholds",
-    "extinction", "falloff_angle", "gather", "global", "global_lights", "gray_threshold",
-    "image_pattern", "importance", "inside_vector",
-    "intersection", "intervals", "light_group", "load_file", "low_error_factor",
+    "extinction", "falloff_angle", "gather", "global", "gray_threshold",
+    "importance", "inside_vector",
+    "intersection", "intervals", "load_file", "low_error_factor",
     "max_intersections", "max_sample", "maximum_reuse", "merge", "mesh_camera", "method",
     "minimum_reuse", "mm_per_unit", "nearest_count", "now", "number_of_sides",
     "number_of_tiles", "ovus", "parametric", "pass_through", "pavement", "polynomial",
@@ -37,7 +37,7 @@ static const char *const pv_unsupported_words[] = {
     "recursion_limit", "samples", "save_file", "sblue", "scattering", "sgreen", "sint16be",
     "sint16le", "sint32be", "sint32le", "sint8", "spacing", "square", "sred",
     "steps", "sum", "target", "texture_list", "translucency", "triangular",
-    "uint16be", "uint16le", "uint8", "use_alpha",
+    "uint16be", "uint16le", "uint8",
     "width", "xyz",
 };
 /* directive names, reserved outside directives too */

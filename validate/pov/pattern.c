@@ -707,7 +707,7 @@ static double pp_raw(const pov_pattern_tables *t, const pov_pattern *pat, pov_ve
         /* as gradient: values above 1 wrap; frequency and phase then act as on any pattern */
         v = pat->function(pat->fn, p.x, p.y, p.z);
         return v > 1 ? fmod(v, 1.0) : v;
-    case POV_PAT_PIGMENT: case POV_PAT_DENSITY:
+    case POV_PAT_PIGMENT: case POV_PAT_DENSITY: case POV_PAT_IMAGE:
         return pat->function(pat->fn, p.x, p.y, p.z);
     case POV_PAT_SPIRAL1: case POV_PAT_SPIRAL2:
         return pp_spiral(t, pat, p, pat->kind == POV_PAT_SPIRAL2);

@@ -91,7 +91,8 @@ typedef enum pov_pattern_kind {
     POV_PAT_SPIRAL1, POV_PAT_SPIRAL2, POV_PAT_TILING,   /* (below) */
     POV_PAT_PIGMENT,               /* pigment_pattern: the caller's function is the pigment's grey */
     POV_PAT_SLOPE,                 /* slope: from the surface normal (pov_pattern_value_at) */
-    POV_PAT_DENSITY                /* density_file: the caller's function (as pigment_pattern) */
+    POV_PAT_DENSITY,               /* density_file: the caller's function (as pigment_pattern) */
+    POV_PAT_IMAGE                  /* image_pattern: the caller's function (as pigment_pattern) */
 } pov_pattern_kind;
 
 typedef enum pov_wave {

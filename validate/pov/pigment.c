@@ -71,6 +71,7 @@ static const struct { int kw; pov_pattern_kind kind; } pv_pattern_kws[] = {
     {K_spiral1, POV_PAT_SPIRAL1}, {K_spiral2, POV_PAT_SPIRAL2}, {K_tiling, POV_PAT_TILING},
     {K_pigment_pattern, POV_PAT_PIGMENT}, {K_slope, POV_PAT_SLOPE},
     {K_density_file, POV_PAT_DENSITY},
+    {K_image_pattern, POV_PAT_IMAGE},
 };
 
 int pv_pattern_kind_of(int kw)
@@ -374,6 +375,7 @@ void pv_pattern_args(pv_parser *P, pov_pattern *pat)
     }
     if (pat->kind == POV_PAT_SLOPE) pv_slope_args(P, pat);
     if (pat->kind == POV_PAT_DENSITY) pv_density_args(P, pat);
+    if (pat->kind == POV_PAT_IMAGE) pv_image_pattern_args(P, pat);
     if (pat->kind == POV_PAT_PIGMENT) {
         /* pigment_pattern { pigment items }: the pigment, built with the pattern */
         pv_pigment *inner = (pv_pigment *)pv_alloc(P, sizeof *inner);

@@ -138,6 +138,8 @@ enum {
 /* object.c, build.c: interior_texture; texture.c: tiles; uv.c: uv_mapping, mesh2's uv */
 /* the density_file pattern (density.c) */
 #define PV_KEYWORDS_DENSITY(X) X(density_file) X(df3)
+/* image_pattern (image.c), light_group (lights.c, build.c) */
+#define PV_KEYWORDS_IMGPAT(X) X(global_lights) X(image_pattern) X(light_group) X(use_alpha)
 /* inside.c: the inside() float function */
 #define PV_KEYWORDS_INSIDEFN(X) X(inside)
 #define PV_KEYWORDS_INSIDE(X) X(interior_texture) X(tile2) X(tiles) X(uv_indices) X(uv_mapping) X(uv_vectors)
@@ -172,7 +174,7 @@ enum {
     PV_KEYWORDS_REVOLVED(X) PV_KEYWORDS_FUNCTION(X) PV_KEYWORDS_IRID(X) \
     PV_KEYWORDS_PATWARP(X) PV_KEYWORDS_EXTENT(X) PV_KEYWORDS_JULIA(X) \
     PV_KEYWORDS_SCENES6(X) PV_KEYWORDS_MATMAP(X) PV_KEYWORDS_SLOPE(X) \
-    PV_KEYWORDS_SPLINE(X) PV_KEYWORDS_INSIDE(X) PV_KEYWORDS_DENSITY(X) \
+    PV_KEYWORDS_SPLINE(X) PV_KEYWORDS_INSIDE(X) PV_KEYWORDS_DENSITY(X) PV_KEYWORDS_IMGPAT(X) \
     PV_KEYWORDS_INSIDEFN(X)
 
 enum {
@@ -668,6 +670,8 @@ char *pv_find_file(pv_parser *P, const pv_pos *pos, const char *name, const char
    interpolate modifier (pos the keyword's place) */
 void pv_density_args(pv_parser *P, pov_pattern *pat);
 void pv_density_interpolate(pv_parser *P, pov_pattern *pat, const pv_pos *pos);
+/* image.c: image_pattern's { file ... } (P->tok is image_pattern): pat's value function */
+void pv_image_pattern_args(pv_parser *P, pov_pattern *pat);
 int pv_image_program_of(pv_parser *P, const pv_pigment *pg, const pv_xf *texw, rt_pigment *out);
 /* material_map { ... } in a texture (T->pat.image and T->tmap); P->tok is material_map */
 void pv_parse_material_map(pv_parser *P, pv_texture *T);
