@@ -417,9 +417,15 @@ static void test_errors(void)
     CHECK_ERR("sphere { 0, 1 texture { uv_mapping pigment { rgb 1 } } }",
               "t.pov:1:25: uv_mapping in a texture (in a pigment it is supported) is not supported by rt");
     CHECK_ERR("sphere { 0, 1 pigment { uv_mapping rgb 1 } }",
-              "t.pov:1:25: uv_mapping on this object is not supported by rt (mesh2 with uv_vectors is)");
+              "t.pov:1:25: uv_mapping on this object is not supported by rt (mesh2 with uv_vectors and bicubic_patch are)");
     CHECK_ERR("mesh2 { vertex_vectors { 3, 0, x, y } face_indices { 1, <0, 1, 2> } pigment { uv_mapping rgb 1 } }",
-              "t.pov:1:79: uv_mapping on this object is not supported by rt (mesh2 with uv_vectors is)");
+              "t.pov:1:79: uv_mapping on this object is not supported by rt (mesh2 with uv_vectors and bicubic_patch are)");
+    CHECK_ERR("sphere { 0, 1 uv_mapping texture { pigment { rgb 1 } } }",
+              "t.pov:1:15: uv_mapping on this object is not supported by rt (mesh2 with uv_vectors and bicubic_patch are)");
+    CHECK_ERR("bicubic_patch { type 1 0, x, 2 * x, 3 * x, y, x + y, 2 * x + y, 3 * x + y, 2 * y, x + 2 * y, 2 * x + 2 * y, 3 * x + 2 * y, 3 * y, x + 3 * y, 2 * x + 3 * y, 3 * x + 3 * y\n  pigment { rgb 1 } uv_mapping }", "t.pov:2:21: uv_mapping must come before the object's texture");
+    CHECK_ERR("bicubic_patch { type 1 0, x, 2 * x, 3 * x, y, x + y, 2 * x + y, 3 * x + y, 2 * y, x + 2 * y, 2 * x + 2 * y, 3 * x + 2 * y, 3 * y, x + 3 * y, 2 * x + 3 * y, 3 * x + 3 * y\n  uv_mapping normal { bumps 0.5 } }", "t.pov:2:3: uv_mapping of an object with a normal is not supported by rt");
+    CHECK_ERR("bicubic_patch { type 1 uv_vectors <0, 0>, <1, 0>, <1, 1> }",
+              "t.pov:1:58: expected a numeric expression, found '}'");
     /* syntax */
     CHECK_ERR("sphere { <1, 2, 3>, 1", "t.pov:1:22: expected an object modifier or '}' in the sphere, found end of file");
     CHECK_ERR("sphere { <1, 2, 3> }", "t.pov:1:20: expected a numeric expression, found '}'");

@@ -72,6 +72,27 @@ static const struct { const char *label, *object; } cases[] = {
                       "<2, 0, 0>, <3, 0, -2> <0, 1, 0>, <1, 1, 0>, <2, 1, 0>, <3, 1, 0> <0, 2, 0>, <1, 2, 0>, <2, 2, 0>, "
                       "<3, 2, 0> <0, 3, 2>, <1, 3, 0>, <2, 3, 0>, <3, 3, -2> pigment { checker rgb <1, 0.2, 0.2>, rgb 1 "
                       "scale 0.5 } finish { Hi } translate <-1.5, -1.5, 0> scale 0.4 rotate <30, -60, 0> scale 2 }"},
+    /* uv on a patch: its parameters (s along the rows of control points, t across them)
+       mapped bilinearly through uv_vectors, default <0,0> <1,0> <1,1> <0,1> */
+    {"bicubic uv_mapping, default uv", "bicubic_patch { type 1 flatness 0 u_steps 3 v_steps 2 <-1.5, -0.5, -1>, <-0.5, 0.5, -1.2>, <0.5, -0.3, -1>, "
+                      "<1.5, 0.2, -1.1> <-1.4, 0.3, -0.3>, <-0.5, 1.5, -0.4>, <0.5, 1.2, -0.3>, <1.5, -0.2, -0.2> "
+                      "<-1.5, 0.1, 0.4>, <-0.5, -0.8, 0.3>, <0.5, 1.4, 0.4>, <1.4, 0.5, 0.3> <-1.5, -0.5, 1.2>, "
+                      "<-0.5, 0.2, 1.1>, <0.5, 0.1, 1.2>, <1.5, -0.6, 1.1> "
+                      "pigment { uv_mapping checker rgb <1, 0.2, 0.2>, rgb 1 scale 0.25 } finish { Hi } }"},
+    {"bicubic uv_vectors, one quad", "bicubic_patch { type 1 uv_vectors <0.2, 0.1> <0.9, 0.1>, <0.8, 0.7> <0.1, 0.9> <-1.5, -0.5, -1>, <-0.5, 0.5, -1.2>, <0.5, -0.3, -1>, "
+                      "<1.5, 0.2, -1.1> <-1.4, 0.3, -0.3>, <-0.5, 1.5, -0.4>, <0.5, 1.2, -0.3>, <1.5, -0.2, -0.2> "
+                      "<-1.5, 0.1, 0.4>, <-0.5, -0.8, 0.3>, <0.5, 1.4, 0.4>, <1.4, 0.5, 0.3> <-1.5, -0.5, 1.2>, "
+                      "<-0.5, 0.2, 1.1>, <0.5, 0.1, 1.2>, <1.5, -0.6, 1.1> "
+                      "pigment { uv_mapping checker rgb <0.2, 0.2, 1>, rgb 1 scale 0.1 rotate z * 20 } finish { Hi } }"},
+    /* uv_mapping among the object's modifiers: the texture's own transforms in uv space, the
+       object's not */
+    {"bicubic uv_vectors, uv_mapping texture", "bicubic_patch { type 1 flatness 0 u_steps 4 v_steps 4 "
+                      "uv_vectors <0, 0> <2, 0.5> <2.5, 2> <0.5, 1.5> <-1.5, -0.5, -1>, <-0.5, 0.5, -1.2>, <0.5, -0.3, -1>, "
+                      "<1.5, 0.2, -1.1> <-1.4, 0.3, -0.3>, <-0.5, 1.5, -0.4>, <0.5, 1.2, -0.3>, <1.5, -0.2, -0.2> "
+                      "<-1.5, 0.1, 0.4>, <-0.5, -0.8, 0.3>, <0.5, 1.4, 0.4>, <1.4, 0.5, 0.3> <-1.5, -0.5, 1.2>, "
+                      "<-0.5, 0.2, 1.1>, <0.5, 0.1, 1.2>, <1.5, -0.6, 1.1> "
+                      "uv_mapping texture { pigment { checker rgbf <1, 1, 1, 0.5> rgbf <0, 0, 1, 0.7> scale 1/3 } scale 0.5 "
+                      "finish { Hi } } rotate <-20, 10, 0> scale 0.9 }"},
 };
 
 static void test_curved_vs_povray(void)

@@ -219,7 +219,7 @@ static void pv_emit_node(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *
             pv_emit(E, n->kids[i], m, tex, texw, in, flags | RT_OBJECT_NO_SHADOW);
         return;
     }
-    P->uv_here = n->kind == N_MESH && n->mesh && n->mesh->uv;   /* a bicubic_patch has no mesh yet */
+    P->uv_here = n->kind == N_MESH && ((n->mesh && n->mesh->uv) || n->bez);   /* a patch: its parameters */
     mat = pv_material_id(E, tex, texw, in);
     P->uv_here = 0;
     switch (n->kind) {

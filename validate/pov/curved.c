@@ -9,7 +9,7 @@
        linear_spline, 4 for the others (POV-Ray's limits). tolerance is POV-Ray's depth
        tolerance against self-hits; rt's hits carry error bounds instead, so it is read and
        has no effect.
-   bicubic_patch { type 0|1 [flatness f] [u_steps a] [v_steps b] 16 points object modifiers }
+   bicubic_patch { type 0|1 [flatness f] [u_steps a] [v_steps b] [uv_vectors 4 uv] 16 points object modifiers }
        POV-Ray tessellates the patch, and so does this: halved by de Casteljau in both
        directions while both step counts last, then in the one left, a subpatch flatter
        than flatness (all its control points within f of the plane through three of its
@@ -97,8 +97,9 @@ typedef struct pv_bez {
     double cp[4][4][3];                /* the patch's control points, P[i][j] */
     double flat;
     float *pos, *nrm;
+    float *par;                        /* each vertex's parameters: along the second index, the first */
     uint32_t *idx;
-    size_t nv, nt, capv, capn, capi;
+    size_t nv, nt, capv, capn, capi, capp;
 } pv_bez;
 
 static void pv_bern(double t, double b[4], double db[4])
@@ -142,6 +143,9 @@ static uint32_t pv_bez_vertex(pv_parser *P, pv_bez *B, double u, double v)
     }
     pv_grow(P, (void **)&B->pos, &B->capv, 3 * B->nv + 2, sizeof(float));
     pv_grow(P, (void **)&B->nrm, &B->capn, 3 * B->nv + 2, sizeof(float));
+    pv_grow(P, (void **)&B->par, &B->capp, 2 * B->nv + 1, sizeof(float));
+    B->par[2 * B->nv] = (float)v;
+    B->par[2 * B->nv + 1] = (float)u;
     for (k = 0; k < 3; k++) {
         B->pos[3 * B->nv + k] = (float)p[k];
         B->nrm[3 * B->nv + k] = l > 0 ? (float)(nr[k] / l) : (k == 0);
@@ -262,6 +266,7 @@ struct pv_bicubic {
     double cp[4][4][3];
     double flat;
     int steps[2];
+    float uvv[8];                      /* uv_vectors: the uv of P[0][0], P[0][3], P[3][3], P[3][0] */
 };
 
 /* The patch's mesh, with the control points cp */
@@ -275,6 +280,18 @@ static pv_mesh *pv_bez_mesh(pv_parser *P, const struct pv_bicubic *bz, double cp
     pv_bez_split(P, &B, B.cp, 0, 1, 0, 1, bz->steps[0], bz->steps[1], pos);
     M = (pv_mesh *)pv_zalloc(P, sizeof *M);
     M->pos = B.pos; M->nrm = B.nrm; M->idx = B.idx; M->nv = B.nv; M->nt = B.nt;
+    if (M->nt) {                       /* each corner's parameters, for uv_mapping (uv.c) */
+        size_t t;
+        int c;
+        M->uv = (float *)pv_alloc(P, 6 * M->nt * sizeof *M->uv);
+        for (t = 0; t < M->nt; t++)
+            for (c = 0; c < 3; c++) {
+                M->uv[6 * t + 2 * c] = B.par[2 * B.idx[3 * t + c]];
+                M->uv[6 * t + 2 * c + 1] = B.par[2 * B.idx[3 * t + c] + 1];
+            }
+        M->uv_quad = bz->uvv;
+    }
+    pv_free(P, B.par);
     return M;
 }
 
@@ -303,6 +320,8 @@ pv_node *pv_bicubic_parse(pv_parser *P)
     struct pv_bicubic *bz = (struct pv_bicubic *)pv_zalloc(P, sizeof *bz);
     pv_mesh *M;
     int type = -1, i, j;
+    static const float unit[8] = {0, 0, 1, 0, 1, 1, 0, 1};   /* POV-Ray's default uv_vectors */
+    memcpy(bz->uvv, unit, sizeof unit);
     pv_expect(P, '{');
     pv_enter(P);
     for (;;) {
@@ -316,6 +335,14 @@ pv_node *pv_bicubic_parse(pv_parser *P)
             v = pv_float(P);
             if (v != 0 && v != 1) pv_fail(P, &ip, "a bicubic_patch's type must be 0 or 1, found %g", v);
             type = (int)v;
+        } else if (P->tok.kw == K_uv_vectors) {
+            for (i = 0; i < 4; i++) {
+                double uv[3];
+                if (i) pv_comma(P);
+                pv_vector(P, uv);
+                bz->uvv[2 * i] = (float)uv[0];
+                bz->uvv[2 * i + 1] = (float)uv[1];
+            }
         } else if (P->tok.kw == K_flatness) {
             bz->flat = pv_float(P);
         } else if (P->tok.kw == K_u_steps || P->tok.kw == K_v_steps) {

@@ -69,6 +69,7 @@ int pv_object_mod(pv_parser *P, pv_node *n)
     case K_pigment:
         if (!n->tex) n->tex = pv_texture_new(P);
         pv_parse_pigment(P, &n->tex->pig);
+        pv_uv_object_mapping(P, n);
         return 1;
     case K_finish:
         if (!n->tex) n->tex = pv_texture_new(P);
@@ -77,9 +78,16 @@ int pv_object_mod(pv_parser *P, pv_node *n)
     case K_normal:
         if (!n->tex) n->tex = pv_texture_new(P);
         pv_parse_normal(P, &n->tex->nrm);
+        pv_uv_object_mapping(P, n);
         return 1;
     case K_texture:
         n->tex = pv_texture_layer(P, n->tex);
+        pv_uv_object_mapping(P, n);
+        return 1;
+    case K_uv_mapping:                 /* the textures given after it in uv space */
+        if (n->tex) pv_fail(P, &P->tok.pos, "uv_mapping must come before the object's texture");
+        n->uv_mapping = 1;
+        n->uv_pos = P->tok.pos;
         return 1;
     case K_interior_texture:           /* seen where a ray meets the surface from inside */
         n->itex = pv_texture_layer(P, n->itex);

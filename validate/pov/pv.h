@@ -341,6 +341,8 @@ typedef struct pv_mesh {
     uint32_t *idx;                 /* 3 per triangle */
     size_t nv, nt;
     float *uv;                     /* uv.c: mesh2's uv_vectors, u v of each corner, 6 per triangle; NULL: none */
+    const float *uv_quad;          /* uv.c: a bicubic_patch's uv_vectors (4 uv, 8 floats): uv then holds each corner's
+                                      patch parameters, mapped through them at the hit; NULL: uv is the uv */
 } pv_mesh;
 
 enum { N_SPHERE, N_PLANE, N_TRIANGLE, N_SMOOTH, N_MESH, N_UNION, N_LIGHT,
@@ -384,6 +386,8 @@ typedef struct pv_node {
     struct rt_hfield *hfield;      /* heightfield.c: N_HFIELD's heights */
     struct pv_iso *iso;            /* isosurface.c: N_ISOSURFACE's function and container */
     struct pv_bicubic *bez;        /* curved.c: a bicubic_patch's N_MESH: the patch, tessellated when built */
+    int uv_mapping;                /* uv.c: uv_mapping among the modifiers (before any texture) */
+    pv_pos uv_pos;
     struct rt_julia *julia;        /* julia.c: N_JULIA's parameters */
     pv_texture *itex;              /* interior_texture: NULL, inherited like tex */
 } pv_node;
@@ -649,6 +653,8 @@ pv_node *pv_object(pv_parser *P);
 pv_node *pv_node_new(pv_parser *P, int kind, const pv_pos *pos);
 pv_node *pv_node_copy(pv_parser *P, const pv_node *src);
 void pv_object_mods(pv_parser *P, pv_node *n, const char *what);
+/* uv.c: uv_mapping among an object's modifiers: the textures given after it uv-mapped */
+void pv_uv_object_mapping(pv_parser *P, pv_node *n);
 
 /* lights.c: light_source, fog */
 pv_node *pv_parse_light(pv_parser *P, const pv_pos *pos);
@@ -681,6 +687,8 @@ int pv_object_mod(pv_parser *P, pv_node *n);
 void pv_prims_add(pv_parser *P, const pv_pos *pos, size_t *acc, size_t n);
 int pv_starts_item(int kw);
 void pv_object_mods(pv_parser *P, pv_node *n, const char *what);
+/* uv.c: uv_mapping among an object's modifiers: the textures given after it uv-mapped */
+void pv_uv_object_mapping(pv_parser *P, pv_node *n);
 
 /* scene.c: camera, global settings, background, the top level */
 void *pv_parse_camera(pv_parser *P);   /* a pv_camera; P->tok is camera */
