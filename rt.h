@@ -105,6 +105,10 @@ OBJECT IDS
    refracted from them do not see it; RT_OBJECT_NO_REFLECTION: reflected rays and the rays
    that go on from them do not see it (rt_path.reflected); RT_OBJECT_HOLLOW (see fog);
    RT_OBJECT_DOUBLE_ILLUMINATE: lights behind its surface light it as those in front.
+   RT_OBJECT_LIGHT_GROUP(k) (POV-Ray's light_group, k 1..RT_OBJECT_LIGHT_GROUP_MAX): only
+   the lights of group k (rt_light.group) light it, and the lights of no group too with
+   RT_OBJECT_GLOBAL_LIGHTS; an object of no group is lit by the lights of no group only.
+   Shadows do not depend on groups: every object casts them from every light.
 
 ERRORS
    Every call that can fail returns an rt_result; RT_OK is 0. rt_result_string() names it.
@@ -565,6 +569,11 @@ typedef struct rt_material {
 /* POV-Ray's double_illuminate: lit from both sides, a light behind the surface as one in
    front (diffuse by |n.l|) */
 #define RT_OBJECT_DOUBLE_ILLUMINATE 16u
+/* POV-Ray's light_group: lit only by the lights of group k (rt_light.group), k from 1 to
+   RT_OBJECT_LIGHT_GROUP_MAX; with RT_OBJECT_GLOBAL_LIGHTS by the lights of no group too */
+#define RT_OBJECT_GLOBAL_LIGHTS 32u
+#define RT_OBJECT_LIGHT_GROUP(k) ((unsigned)(k) << 8)
+#define RT_OBJECT_LIGHT_GROUP_MAX 0xffffffu
 /* Deprecated: the old name of RT_OBJECT_NO_SHADOW, kept so that existing code compiles. It
    is a run-time flag, not one of the compile-time RT_NO_* macros. */
 #define RT_NO_SHADOW RT_OBJECT_NO_SHADOW
@@ -606,6 +615,8 @@ typedef struct rt_light {
     rt_area_light area;
     int media_attenuation;           /* point lights: the fogs dim the light on its way (POV-Ray's
                                         media_attenuation on), past the last transparent occluder */
+    unsigned group;                  /* 0: lights the objects of no light group (and those with
+                                        RT_OBJECT_GLOBAL_LIGHTS); k: only those of RT_OBJECT_LIGHT_GROUP(k) */
 } rt_light;
 
 /* POV-Ray's fog (type 1 constant, type 2 ground fog). */
@@ -1633,6 +1644,7 @@ RTDEF rt_result rt_scene_add_light(rt_scene *s, const rt_light *l, int *id)
     if ((unsigned)l->type > RT_LIGHT_CYLINDER || !rt__finite3(l->point_at) ||
         !rt__finite((rt_real)l->radius) || !rt__finite((rt_real)l->falloff) ||
         !rt__finite((rt_real)l->tightness) || !rt__finite3(l->area.axis1) || !rt__finite3(l->area.axis2) ||
+        l->group > RT_OBJECT_LIGHT_GROUP_MAX ||
         l->area.size1 < 0 || l->area.size1 > 1024 || l->area.size2 < 0 || l->area.size2 > 1024 ||
         (l->area.size1 == 0) != (l->area.size2 == 0) || l->area.adaptive < 0)
         return RT_ERROR_INVALID_ARGUMENT;
@@ -4393,10 +4405,13 @@ static rt_color rt__direct(rt_context *ctx, const rt__surface *sf, rt_color col)
 {
     const rt_scene *s = ctx->scene;
     rt_vec3 n = sf->n, p = sf->hit->p;
-    int both = (s->objects[sf->hit->object].flags & RT_OBJECT_DOUBLE_ILLUMINATE) != 0;
+    unsigned oflags = s->objects[sf->hit->object].flags, group = oflags >> 8;
+    int both = (oflags & RT_OBJECT_DOUBLE_ILLUMINATE) != 0;
+    int global = group == 0 || (oflags & RT_OBJECT_GLOBAL_LIGHTS) != 0;
     size_t i;
     for (i = 0; i < s->nlights; i++) {
         const rt_light *L = &s->lights[i];
+        if (L->group ? L->group != group : !global) continue;   /* light groups */
         int shaped = L->type != RT_LIGHT_POINT || L->parallel, area = L->area.size1 > 0;
         int illum = area && L->area.illumination;
         rt_vec3 axis = shaped || area ? rt__light_axis(L) : rt_vec(0, 0, 0), l;

@@ -204,6 +204,46 @@ static void test_fog(void)
                            "fog { distance 6 rgb <.6,.6,.7> }");
 }
 
+/* light_group: its lights light only its objects (the scene's lights too with global_lights
+   on), and every object casts shadows from every light: an outside sphere shades the group's
+   sphere from the group's light, the group's sphere shades the outside floor from the
+   scene's light. */
+static const char group_scene[] =
+    "#version 3.7;\n"
+    "global_settings { assumed_gamma 1 }\n"
+    "camera { location <0, 3, -6> look_at <0, 0.5, 0> angle 50 }\n"
+    "light_source { <-6, 8, -3> rgb <0.6, 0.6, 1> }\n"
+    "plane { y, 0 pigment { rgb 1 } }\n"
+    "sphere { <1.2, 2.3, 0>, 0.3 pigment { rgb <1, 1, 0> } }\n"
+    "#declare G = light_group {\n"
+    "  light_source { <4, 6, 0> rgb <1, 0.5, 0.3> }\n"
+    "  sphere { <0, 0.7, 0>, 0.7 pigment { rgb 1 } }\n"
+    "  box { <-2.5, 0, -1>, <-1.5, 0.02, 1> pigment { rgb 1 } }\n"
+    "  %s\n"
+    "}\n"
+    "%s\n";
+
+static void group_case(const char *label, const char *inside, const char *after)
+{
+    char scene[4000];
+    snprintf(scene, sizeof scene, group_scene, inside, after);
+    compare(label, scene);
+}
+
+static void test_light_groups(void)
+{
+    group_case("light_group", "", "object { G }");
+    group_case("light_group global_lights", "global_lights on", "object { G }");
+    group_case("light_group global_lights off", "global_lights off", "object { G }");
+    /* two groups from one declaration, moved: each lit by its own lights; an area light and
+       a spot light in groups */
+    group_case("light_group twice, moved", "global_lights", "object { G translate <-1, 0, 1.5> } object { G rotate y * 40 }");
+    group_case("light_group area, spot",
+               "light_source { <-3, 4, -2> rgb <0.3, 1, 0.3> spotlight point_at <-2, 0, 0> radius 20 falloff 30 }",
+               "light_group { light_source { <0, 5, -3> rgb 0.8 area_light x, z, 3, 3 } "
+               "torus { 0.8, 0.2 translate <2, 0.2, -1.5> pigment { rgb <1, 0.6, 1> } } } object { G }");
+}
+
 static void check_error(const char *scene, const char *message)
 {
     write_file("e.pov", scene);
@@ -220,6 +260,10 @@ static void test_errors(void)
     check_error("fog { fog_type 2 distance 3 }", "e.pov:1:1: a ground fog (fog_type 2) needs a fog_alt other than 0");
     check_error("fog { fog_type 3 distance 3 }", "e.pov:1:7: fog_type must be 1 or 2");
     check_error("light_source { 0, 1 projected_through { sphere { 0, 1 } } }", "'projected_through' is not supported by rt");
+    check_error("light_group { sphere { 0, 1 } global_lights on pigment { rgb 1 } Foo }",
+                "e.pov:1:66: expected an object, a light, global_lights, an object modifier or '}' in the light_group, found undeclared identifier 'Foo'");
+    check_error("light_group { sphere { 0, 1 }\n light_group { sphere { 0, 1 } } }",
+                "e.pov:2:2: a light_group inside a light_group is not supported by rt");
 }
 
 int main(int argc, char **argv)
@@ -234,6 +278,7 @@ int main(int argc, char **argv)
         RUN(test_light_types);
         RUN(test_area_lights);
         RUN(test_fog);
+        RUN(test_light_groups);
     }
     rt_run_end();
     return check_summary("lights");

@@ -202,6 +202,12 @@ static void pv_emit_node(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *
         return;
     }
     pv_compose(m, w, n->m);
+    if (n->light_group) {              /* a group of its own each time it is built */
+        /* POV-Ray lights a group inside a group otherwise than as a group of its own */
+        if (flags >> 8) pv_fail(P, &n->pos, "a light_group inside a light_group is not supported by rt");
+        if (P->light_groups >= RT_OBJECT_LIGHT_GROUP_MAX) pv_fail(P, &n->pos, "too many light groups");
+        flags |= RT_OBJECT_LIGHT_GROUP(++P->light_groups);
+    }
     flags |= n->flags;
     if (n->tex) { tex = n->tex; texw = pv_texture_space(P, w, &own, &n->pos); }
     if (n->in) in = n->in;
@@ -214,6 +220,7 @@ static void pv_emit_node(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *
         rt_light l;
         size_t i;
         pv_light_world(P, n, m, &l);
+        l.group = flags >> 8;          /* its light_group (RT_OBJECT_LIGHT_GROUP), 0: none */
         pv_check(P, rt_scene_add_light(E->s, &l, NULL), &n->pos);
         for (i = 0; i < n->nkids; i++)   /* looks_like */
             pv_emit(E, n->kids[i], m, tex, texw, in, flags | RT_OBJECT_NO_SHADOW);

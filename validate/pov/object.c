@@ -608,6 +608,34 @@ pv_node *pv_object(pv_parser *P)
         pv_object_mods(P, n, "an object, an object modifier or '}' in the union");
         break;
     }
+    case K_light_group: {
+        /* its lights light only its objects (and the scene's lights them too with
+           global_lights on); shadows are cast as without it (build.c, rt.h) */
+        size_t cap = 0;
+        int global = 0;
+        n = pv_node_new(P, N_UNION, &pos);
+        n->light_group = 1;            /* each copy built is a group of its own (build.c) */
+        pv_expect(P, '{');
+        pv_enter(P);
+        for (;;) {
+            pv_node *kid;
+            pv_next(P);
+            if (P->tok.type == '}') break;
+            if (P->tok.type == TK_KW && P->tok.kw == K_global_lights) { global = pv_optional_bool(P); continue; }
+            kid = pv_object(P);
+            if (!kid) {
+                if (!pv_object_mod(P, n)) pv_expected(P, "an object, a light, global_lights, an object modifier or '}' in the light_group");
+                continue;
+            }
+            pv_prims_add(P, &kid->pos, &n->prims, kid->prims);
+            if (kid->depth >= n->depth) n->depth = kid->depth + 1;
+            if (n->depth > 1000) pv_fail(P, &pos, "unions nested more than 1000 deep");
+            pv_grow(P, (void **)&n->kids, &cap, n->nkids, sizeof *n->kids);
+            n->kids[n->nkids++] = kid;
+        }
+        if (global) n->flags |= RT_OBJECT_GLOBAL_LIGHTS;
+        break;
+    }
     case K_object: {
         pv_node *src = NULL;
         pv_expect(P, '{');

@@ -387,6 +387,7 @@ typedef struct pv_node {
     struct pv_iso *iso;            /* isosurface.c: N_ISOSURFACE's function and container */
     struct pv_bicubic *bez;        /* curved.c: a bicubic_patch's N_MESH: the patch, tessellated when built */
     int uv_mapping;                /* uv.c: uv_mapping among the modifiers (before any texture) */
+    int light_group;               /* object.c: a light_group's N_UNION (flags: global_lights; its group given when built) */
     pv_pos uv_pos;
     struct rt_julia *julia;        /* julia.c: N_JULIA's parameters */
     pv_texture *itex;              /* interior_texture: NULL, inherited like tex */
@@ -514,6 +515,7 @@ typedef struct pv_parser {
     struct pv_irid_film *irid_films; /* irid.c: the film programs built, one per turbulence */
     int charset_sys;               /* scene.c: global_settings { charset sys }: string literals fail */
     int uv_here;                   /* uv.c: the object whose materials are built has uv */
+    unsigned light_groups;         /* build.c: the light groups built so far */
     struct pv_uvtab *uvtab;        /* uv.c: the uv of the meshes emitted */
     struct pv_insides *insides;    /* inside.c: the objects inside() built (pv_keep) */
 } pv_parser;
