@@ -218,7 +218,7 @@ static const char group_scene[] =
     "#declare G = light_group {\n"
     "  light_source { <4, 6, 0> rgb <1, 0.5, 0.3> }\n"
     "  sphere { <0, 0.7, 0>, 0.7 pigment { rgb 1 } }\n"
-    "  box { <-2.5, 0, -1>, <-1.5, 0.02, 1> pigment { rgb 1 } }\n"
+    "  difference { box { <-2.5, 0, -1>, <-1.5, 0.02, 1> } sphere { <-1.5, 0, 1>, 0.3 } pigment { rgb 1 } }\n"
     "  %s\n"
     "}\n"
     "%s\n";

@@ -217,12 +217,14 @@ void pv_emit_csg(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, con
             root->hi = hi;
         }
     }
-    /* no flags of its own: each part has its own (no_shadow handed down) */
+    /* of the flags only the light group's (the same for every part): each part has its own
+       (no_shadow handed down) */
     {
         rt_user_desc d;
         pv_mat m;
         pv_compose(m, w, n->m);
-        rt_csg_desc(root, pv_material_id(E, tex, texw, in), 0, &d);
+        rt_csg_desc(root, pv_material_id(E, tex, texw, in),
+                    flags & (RT_OBJECT_GLOBAL_LIGHTS | RT_OBJECT_LIGHT_GROUP(RT_OBJECT_LIGHT_GROUP_MAX)), &d);
         pv_bound_wrap(P, n, m, &d);
         r = rt_scene_add_user(pv_emitter_scene(E), &d, NULL);
     }
