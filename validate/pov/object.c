@@ -69,6 +69,7 @@ int pv_object_mod(pv_parser *P, pv_node *n)
     case K_pigment:
         if (!n->tex) n->tex = pv_texture_new(P);
         pv_parse_pigment(P, &n->tex->pig);
+        pv_uv_object_mapping(P, n);
         return 1;
     case K_finish:
         if (!n->tex) n->tex = pv_texture_new(P);
@@ -77,9 +78,16 @@ int pv_object_mod(pv_parser *P, pv_node *n)
     case K_normal:
         if (!n->tex) n->tex = pv_texture_new(P);
         pv_parse_normal(P, &n->tex->nrm);
+        pv_uv_object_mapping(P, n);
         return 1;
     case K_texture:
         n->tex = pv_texture_layer(P, n->tex);
+        pv_uv_object_mapping(P, n);
+        return 1;
+    case K_uv_mapping:                 /* the textures given after it in uv space */
+        if (n->tex) pv_fail(P, &P->tok.pos, "uv_mapping must come before the object's texture");
+        n->uv_mapping = 1;
+        n->uv_pos = P->tok.pos;
         return 1;
     case K_interior_texture:           /* seen where a ray meets the surface from inside */
         n->itex = pv_texture_layer(P, n->itex);
@@ -598,6 +606,34 @@ pv_node *pv_object(pv_parser *P)
         }
         pv_unget(P);
         pv_object_mods(P, n, "an object, an object modifier or '}' in the union");
+        break;
+    }
+    case K_light_group: {
+        /* its lights light only its objects (and the scene's lights them too with
+           global_lights on); shadows are cast as without it (build.c, rt.h) */
+        size_t cap = 0;
+        int global = 0;
+        n = pv_node_new(P, N_UNION, &pos);
+        n->light_group = 1;            /* each copy built is a group of its own (build.c) */
+        pv_expect(P, '{');
+        pv_enter(P);
+        for (;;) {
+            pv_node *kid;
+            pv_next(P);
+            if (P->tok.type == '}') break;
+            if (P->tok.type == TK_KW && P->tok.kw == K_global_lights) { global = pv_optional_bool(P); continue; }
+            kid = pv_object(P);
+            if (!kid) {
+                if (!pv_object_mod(P, n)) pv_expected(P, "an object, a light, global_lights, an object modifier or '}' in the light_group");
+                continue;
+            }
+            pv_prims_add(P, &kid->pos, &n->prims, kid->prims);
+            if (kid->depth >= n->depth) n->depth = kid->depth + 1;
+            if (n->depth > 1000) pv_fail(P, &pos, "unions nested more than 1000 deep");
+            pv_grow(P, (void **)&n->kids, &cap, n->nkids, sizeof *n->kids);
+            n->kids[n->nkids++] = kid;
+        }
+        if (global) n->flags |= RT_OBJECT_GLOBAL_LIGHTS;
         break;
     }
     case K_object: {

@@ -138,6 +138,8 @@ enum {
 /* object.c, build.c: interior_texture; texture.c: tiles; uv.c: uv_mapping, mesh2's uv */
 /* the density_file pattern (density.c) */
 #define PV_KEYWORDS_DENSITY(X) X(density_file) X(df3)
+/* image_pattern (image.c), light_group (lights.c, build.c) */
+#define PV_KEYWORDS_IMGPAT(X) X(global_lights) X(image_pattern) X(light_group) X(use_alpha)
 /* inside.c: the inside() float function */
 #define PV_KEYWORDS_INSIDEFN(X) X(inside)
 /* rainbow.c: rainbow */
@@ -174,7 +176,7 @@ enum {
     PV_KEYWORDS_REVOLVED(X) PV_KEYWORDS_FUNCTION(X) PV_KEYWORDS_IRID(X) \
     PV_KEYWORDS_PATWARP(X) PV_KEYWORDS_EXTENT(X) PV_KEYWORDS_JULIA(X) \
     PV_KEYWORDS_SCENES6(X) PV_KEYWORDS_MATMAP(X) PV_KEYWORDS_SLOPE(X) \
-    PV_KEYWORDS_SPLINE(X) PV_KEYWORDS_INSIDE(X) PV_KEYWORDS_DENSITY(X) \
+    PV_KEYWORDS_SPLINE(X) PV_KEYWORDS_INSIDE(X) PV_KEYWORDS_DENSITY(X) PV_KEYWORDS_IMGPAT(X) \
     PV_KEYWORDS_INSIDEFN(X) PV_KEYWORDS_RAINBOW(X)
 
 enum {
@@ -341,6 +343,8 @@ typedef struct pv_mesh {
     uint32_t *idx;                 /* 3 per triangle */
     size_t nv, nt;
     float *uv;                     /* uv.c: mesh2's uv_vectors, u v of each corner, 6 per triangle; NULL: none */
+    const float *uv_quad;          /* uv.c: a bicubic_patch's uv_vectors (4 uv, 8 floats): uv then holds each corner's
+                                      patch parameters, mapped through them at the hit; NULL: uv is the uv */
 } pv_mesh;
 
 enum { N_SPHERE, N_PLANE, N_TRIANGLE, N_SMOOTH, N_MESH, N_UNION, N_LIGHT,
@@ -384,6 +388,9 @@ typedef struct pv_node {
     struct rt_hfield *hfield;      /* heightfield.c: N_HFIELD's heights */
     struct pv_iso *iso;            /* isosurface.c: N_ISOSURFACE's function and container */
     struct pv_bicubic *bez;        /* curved.c: a bicubic_patch's N_MESH: the patch, tessellated when built */
+    int uv_mapping;                /* uv.c: uv_mapping among the modifiers (before any texture) */
+    int light_group;               /* object.c: a light_group's N_UNION (flags: global_lights; its group given when built) */
+    pv_pos uv_pos;
     struct rt_julia *julia;        /* julia.c: N_JULIA's parameters */
     pv_texture *itex;              /* interior_texture: NULL, inherited like tex */
     struct pv_node *through;       /* lights.c: a light's projected_through object, or NULL */
@@ -513,6 +520,7 @@ typedef struct pv_parser {
     struct pv_irid_film *irid_films; /* irid.c: the film programs built, one per turbulence */
     int charset_sys;               /* scene.c: global_settings { charset sys }: string literals fail */
     int uv_here;                   /* uv.c: the object whose materials are built has uv */
+    unsigned light_groups;         /* build.c: the light groups built so far */
     struct pv_uvtab *uvtab;        /* uv.c: the uv of the meshes emitted */
     struct pv_insides *insides;    /* inside.c: the objects inside() built (pv_keep) */
 } pv_parser;
@@ -652,6 +660,8 @@ pv_node *pv_object(pv_parser *P);
 pv_node *pv_node_new(pv_parser *P, int kind, const pv_pos *pos);
 pv_node *pv_node_copy(pv_parser *P, const pv_node *src);
 void pv_object_mods(pv_parser *P, pv_node *n, const char *what);
+/* uv.c: uv_mapping among an object's modifiers: the textures given after it uv-mapped */
+void pv_uv_object_mapping(pv_parser *P, pv_node *n);
 
 /* lights.c: light_source, fog */
 pv_node *pv_parse_light(pv_parser *P, const pv_pos *pos);
@@ -673,6 +683,8 @@ char *pv_find_file(pv_parser *P, const pv_pos *pos, const char *name, const char
    interpolate modifier (pos the keyword's place) */
 void pv_density_args(pv_parser *P, pov_pattern *pat);
 void pv_density_interpolate(pv_parser *P, pov_pattern *pat, const pv_pos *pos);
+/* image.c: image_pattern's { file ... } (P->tok is image_pattern): pat's value function */
+void pv_image_pattern_args(pv_parser *P, pov_pattern *pat);
 int pv_image_program_of(pv_parser *P, const pv_pigment *pg, const pv_xf *texw, rt_pigment *out);
 /* material_map { ... } in a texture (T->pat.image and T->tmap); P->tok is material_map */
 void pv_parse_material_map(pv_parser *P, pv_texture *T);
@@ -684,6 +696,8 @@ int pv_object_mod(pv_parser *P, pv_node *n);
 void pv_prims_add(pv_parser *P, const pv_pos *pos, size_t *acc, size_t n);
 int pv_starts_item(int kw);
 void pv_object_mods(pv_parser *P, pv_node *n, const char *what);
+/* uv.c: uv_mapping among an object's modifiers: the textures given after it uv-mapped */
+void pv_uv_object_mapping(pv_parser *P, pv_node *n);
 
 /* scene.c: camera, global settings, background, the top level */
 void *pv_parse_camera(pv_parser *P);   /* a pv_camera; P->tok is camera */
