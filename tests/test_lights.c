@@ -251,6 +251,8 @@ static void test_projected_through(void)
     projected_case("projected_shadowless", "shadowless", "");
     projected_case("projected_area", "area_light x*1.5, z*1.5, 3, 3", "");
     projected_case("projected_occluded", "", "box { <-2,3,-0.2>, <-0.1,3.1,0.2> pigment { rgb 1 } }");
+}
+
 /* light_group: its lights light only its objects (the scene's lights too with global_lights
    on), and every object casts shadows from every light: an outside sphere shades the group's
    sphere from the group's light, the group's sphere shades the outside floor from the
