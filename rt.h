@@ -357,9 +357,16 @@ FUNCTIONS (all RTDEF; the declarations below repeat each contract in a line)
        The same sample with what antialiasing compares: with the default raygen, a point
        where the camera has no ray (rt_camera_ray returns 0, e.g. outside a fisheye circle)
        is black with transmit 1 and has_ray 0, and the raygen program does not run; a custom
-       raygen's samples all have a ray (has_ray 1, transmit 0).
+       raygen's samples have a ray (has_ray 1, transmit 0) unless it calls rt_no_ray().
 
    Programs: what a program may call (see PROGRAMS)
+   rt_color rt_trace_camera(rt_context *ctx, const rt_ray *ray);
+       What a raygen program traces for a camera ray of its own: rt_trace() of the ray with
+       the primary path, which starts inside the objects whose inside holds ray->org, as
+       the default raygen's rays do.
+   void rt_no_ray(rt_context *ctx);
+       Called by a raygen program: the sample being taken has no ray (rt_sample_ex gives it
+       has_ray 0 and transmit 1, POV-Ray's transparent black); the raygen returns black.
    rt_color rt_trace(rt_context *ctx, const rt_ray *ray, const rt_path *path);
        Traces one ray as POV-Ray does: black when path->level >= max_trace_level or
        path->weight < adc_bailout, the miss program when nothing is hit, else the closest-hit
@@ -890,6 +897,7 @@ struct rt_context {                /* one per thread; fields are read-only for p
        light most often meets it again */
     uint32_t rt__occluder[8];
     unsigned rt__light;
+    int rt__no_ray;                /* rt_no_ray() was called for the sample being taken */
 };
 
 /* ========================================================================================
@@ -996,6 +1004,10 @@ RTDEF rt_sample_result rt_sample_ex(rt_context *ctx, double x, double y);
 /* ========================================================================================
    PROGRAMS: what raygen, closest_hit, any_hit and miss programs may call
    ======================================================================================== */
+/* A raygen's own camera ray, traced from inside the objects that hold its origin. */
+RTDEF rt_color rt_trace_camera(rt_context *ctx, const rt_ray *ray);
+/* The sample being taken has no ray (transparent black). */
+RTDEF void rt_no_ray(rt_context *ctx);
 /* The colour along one ray, as POV-Ray traces it (levels, bailout, miss, closest hit). */
 RTDEF rt_color rt_trace(rt_context *ctx, const rt_ray *ray, const rt_path *path);
 /* The closest hit in (tmin, tmax): 1 and *hit filled, else 0. */
@@ -4820,6 +4832,15 @@ static int rt__camera_sample(rt_context *ctx, double x, double y, rt_color *c)
     return 1;
 }
 
+RTDEF rt_color rt_trace_camera(rt_context *ctx, const rt_ray *ray)
+{
+    rt_path path = ctx->primary;
+    rt__containers(ctx->scene, ray->org, &path);
+    return rt_trace(ctx, ray, &path);
+}
+
+RTDEF void rt_no_ray(rt_context *ctx) { ctx->rt__no_ray = 1; }
+
 static rt_color rt__raygen_camera(rt_context *ctx, double x, double y, void *user)
 {
     rt_color c;
@@ -4862,8 +4883,9 @@ RTDEF rt_sample_result rt_sample_ex(rt_context *ctx, double x, double y)
     ctx->stats.samples++;
     if (ctx->programs.raygen == rt__raygen_camera) r.has_ray = rt__camera_sample(ctx, x, y, &r.color);
     else {
+        ctx->rt__no_ray = 0;
         r.color = ctx->programs.raygen(ctx, x, y, ctx->programs.user);
-        r.has_ray = 1;
+        r.has_ray = !ctx->rt__no_ray;
     }
     r.transmit = r.has_ray ? 0.0f : 1.0f;
     return r;

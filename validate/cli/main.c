@@ -673,6 +673,8 @@ static float *tree_render(const options *o, const pov_scene *ps, int *w, int *h)
     rd.width = o->width;
     rd.height = o->height;
     rd.camera = &ps->camera;
+    rd.programs.raygen = ps->raygen;
+    rd.programs.user = ps->raygen_user;
     rt_context_init(&ctx, ps->scene, &rd);
     for (j = 0; j < *h; j++)
         for (i = 0; i < *w; i++) {
@@ -730,9 +732,24 @@ static int write_tree_file(const char *path, char *tmp, const raytree *t, const 
     return bad ? -1 : 0;
 }
 
+/* --ray-tree's programs share rt_programs.user: the recorder's tree and the scene's raygen */
+typedef struct tree_user { raytree *t; const pov_scene *ps; } tree_user;
+
+static void tree_record(rt_context *ctx, const rt_ray_record *rec, void *user)
+{
+    raytree_record(ctx, rec, ((tree_user *)user)->t);
+}
+
+static rt_color tree_raygen(rt_context *ctx, double x, double y, void *user)
+{
+    const pov_scene *ps = ((tree_user *)user)->ps;
+    return ps->raygen(ctx, x, y, ps->raygen_user);
+}
+
 static void ray_tree(const options *o, const pov_scene *ps, const char *out, double t_parse, double t_build)
 {
     raytree t;
+    tree_user tu;
     raytree_info info;
     rt_render_desc rd;
     rt_context ctx;
@@ -761,8 +778,11 @@ static void ray_tree(const options *o, const pov_scene *ps, const char *out, dou
     rd.width = o->width;
     rd.height = o->height;
     rd.camera = &ps->camera;
-    rd.programs.record = raytree_record;
-    rd.programs.user = &t;
+    tu.t = &t;
+    tu.ps = ps;
+    rd.programs.record = tree_record;
+    if (ps->raygen) rd.programs.raygen = tree_raygen;
+    rd.programs.user = &tu;
     rt_context_init(&ctx, ps->scene, &rd);
     memset(&info, 0, sizeof info);
     info.scene = o->input;
@@ -970,6 +990,8 @@ static void render(const options *o, const pov_scene *ps, run *R)
     J.rd.width = o->width;
     J.rd.height = o->height;
     J.rd.camera = &ps->camera;
+    J.rd.programs.raygen = ps->raygen;
+    J.rd.programs.user = ps->raygen_user;
     J.rd.framebuffer = R->fb;
     J.rd.samples = o->samples;
     if (o->samples < 1 && o->antialias) {

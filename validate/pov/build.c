@@ -404,6 +404,7 @@ void pv_build(pv_parser *P, pov_scene *out)
         pv_xform_dir(P->cam.m, p, p); c->right = pv_rv(p);
     }
     pv_normal_program(P, &P->cam.normal, NULL, &out->camera.normal);
+    if (P->cam.mc) pv_meshcam_build(P, P->cam.mc, &out->camera, out);
 
     if (P->has_gamma) {
         out->gamma_mode = P->gamma == 1 ? POV_GAMMA_LINEAR : POV_GAMMA_POWER;

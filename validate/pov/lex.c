@@ -30,7 +30,7 @@ static const char *const pv_unsupported_words[] = {
     "extinction", "falloff_angle", "gather", "global", "global_lights", "gray_threshold",
     "image_pattern", "importance", "inside_vector",
     "intersection", "intervals", "light_group", "load_file", "low_error_factor",
-    "max_intersections", "max_sample", "maximum_reuse", "merge", "mesh_camera", "method",
+    "max_intersections", "max_sample", "maximum_reuse", "merge", "method",
     "minimum_reuse", "mm_per_unit", "nearest_count", "now", "number_of_sides",
     "number_of_tiles", "ovus", "parametric", "pass_through", "pavement", "polynomial",
     "precompute", "pretrace_end", "pretrace_start", "prod", "pwr", "rainbow", "ratio",

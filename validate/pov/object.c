@@ -268,6 +268,18 @@ static pv_node *pv_parse_mesh(pv_parser *P, const pv_pos *pos)
     int smooth = 0;
     pv_expect(P, '{');
     pv_enter(P);
+    pv_next(P);
+    if (P->tok.type == TK_IDENT) {     /* mesh { MESH_IDENTIFIER modifiers }: a copy */
+        pv_sym *e = pv_tok_sym(P, &P->tok);
+        const pv_node *src = e && e->type == S_OBJECT ? (const pv_node *)e->ptr : NULL;
+        if (!src || src->kind != N_MESH || !src->mesh) pv_expected(P, "a mesh identifier, a triangle or a smooth_triangle");
+        pv_free(P, n);
+        n = pv_node_copy(P, src);
+        pv_object_mods(P, n, "an object modifier or '}' in the mesh");
+        pv_leave(P);
+        return n;
+    }
+    pv_unget(P);
     for (;;) {
         int kw, k;
         double p[3][3], nn[3][3];

@@ -245,6 +245,10 @@ typedef struct pov_scene {
     size_t spheres, planes, triangles, lights, rejected, warnings;
     void *patterns;                  /* the pattern pigments' data, used by scene; internal */
     void *kept;                      /* what the scene's shapes are made of (pov_scene_free) */
+    /* mesh_camera: the raygen program (rt_programs.raygen, .user) that makes the camera's
+       rays; NULL: the camera's rays are rt_camera_ray's */
+    rt_color (*raygen)(rt_context *ctx, double x, double y, void *user);
+    void *raygen_user;
 } pov_scene;
 
 pov_options pov_options_default(void);

@@ -141,6 +141,8 @@ enum {
 /* inside.c: the inside() float function */
 #define PV_KEYWORDS_INSIDEFN(X) X(inside)
 #define PV_KEYWORDS_INSIDE(X) X(interior_texture) X(tile2) X(tiles) X(uv_indices) X(uv_mapping) X(uv_vectors)
+/* meshcam.c: the mesh camera */
+#define PV_KEYWORDS_MESHCAM(X) X(mesh_camera)
 
 #define PV_KEYWORDS(X) \
     X(abs) X(acos) X(acosh) X(adc_bailout) X(albedo) X(ambient) X(ambient_light) X(angle) \
@@ -173,7 +175,7 @@ enum {
     PV_KEYWORDS_PATWARP(X) PV_KEYWORDS_EXTENT(X) PV_KEYWORDS_JULIA(X) \
     PV_KEYWORDS_SCENES6(X) PV_KEYWORDS_MATMAP(X) PV_KEYWORDS_SLOPE(X) \
     PV_KEYWORDS_SPLINE(X) PV_KEYWORDS_INSIDE(X) PV_KEYWORDS_DENSITY(X) \
-    PV_KEYWORDS_INSIDEFN(X)
+    PV_KEYWORDS_INSIDEFN(X) PV_KEYWORDS_MESHCAM(X)
 
 enum {
     K_NONE = 0,
@@ -391,6 +393,7 @@ typedef struct pv_camera {
     pv_mat m;
     pv_pos pos;
     pv_normal normal;              /* normal { } perturbing the rays (rt_camera.normal); on 0: none */
+    struct pv_meshcam *mc;         /* meshcam.c: mesh_camera's rays and meshes; NULL: none */
 } pv_camera;
 
 enum { S_NUM = 1, S_STR, S_PIGMENT, S_FINISH, S_TEXTURE, S_INTERIOR, S_MATERIAL, S_TRANSFORM,
@@ -680,6 +683,10 @@ void pv_object_mods(pv_parser *P, pv_node *n, const char *what);
 
 /* scene.c: camera, global settings, background, the top level */
 void *pv_parse_camera(pv_parser *P);   /* a pv_camera; P->tok is camera */
+/* meshcam.c: mesh_camera { } into C->mc (P->tok is mesh_camera); its raygen program on out */
+typedef struct pv_meshcam pv_meshcam;
+void pv_meshcam_parse(pv_parser *P, pv_camera *C);
+void pv_meshcam_build(pv_parser *P, const pv_meshcam *mc, const rt_camera *cam, pov_scene *out);
 double pv_effective_version(const pv_parser *P);
 void pv_frame(pv_parser *P);
 

@@ -44,7 +44,11 @@ void *pv_parse_camera(pv_parser *P)
             pv_compose(C.m, t, C.m);
             continue;
         }
+        if (kw == K_perspective || kw == K_orthographic || kw == K_fisheye || kw == K_ultra_wide_angle ||
+            kw == K_omnimax || kw == K_panoramic || kw == K_spherical || kw == K_cylinder)
+            C.mc = NULL;               /* the last camera type given counts */
         switch (kw) {
+        case K_mesh_camera: C.d.type = RT_CAMERA_PERSPECTIVE; pv_meshcam_parse(P, &C); break;
         case K_perspective: C.d.type = RT_CAMERA_PERSPECTIVE; break;
         case K_orthographic: C.d.type = RT_CAMERA_ORTHOGRAPHIC; break;
         case K_fisheye: C.d.type = RT_CAMERA_FISHEYE; break;
