@@ -482,6 +482,23 @@ static void test_errors(void)
     CHECK_ERR("camera { location vnormalize(0) }", "t.pov:1:19: vnormalize of a zero vector");
     CHECK_ERR("camera { location <1, 2, 3>.t }", "t.pov:1:29: '.t' of a value with 3 components");
     CHECK_ERR("camera { cylinder 5 }", "t.pov:1:10: cylinder camera type 5 is not 1, 2, 3 or 4");
+    CHECK_ERR("camera { mesh_camera { 0 0 mesh { triangle { 0, x, y } } } }",
+              "t.pov:1:24: mesh_camera: the rays per pixel (0) must be a whole number from 1");
+    CHECK_ERR("camera { mesh_camera { 1 4 mesh { triangle { 0, x, y } } } }",
+              "t.pov:1:26: mesh_camera: distribution type 4 is not 0, 1, 2 or 3");
+    CHECK_ERR("camera { mesh_camera { 1 3 mesh { triangle { 0, x, y } } } }",
+              "t.pov:1:26: mesh_camera distribution 3 (faces found through their uv coordinates) is not supported by rt");
+    CHECK_ERR("camera { mesh_camera { 2 2 mesh { triangle { 0, x, y } } } }",
+              "t.pov:1:26: mesh_camera distribution 2 takes 1 ray per pixel, not 2");
+    CHECK_ERR("camera { mesh_camera { 2 0 mesh { triangle { 0, x, y } } } }",
+              "t.pov:1:10: mesh_camera distribution 0: 2 rays per pixel need as many meshes, not 1");
+    CHECK_ERR("camera { mesh_camera { 1 0 } }", "t.pov:1:10: mesh_camera without a mesh");
+    CHECK_ERR("camera { mesh_camera { 1 0 sphere { 0, 1 } } }",
+              "t.pov:1:28: expected a mesh or '}' in the mesh_camera, found 'sphere'");
+    CHECK_ERR("camera { mesh_camera { 1 0 mesh { triangle { 0, x, y } } smooth } }",
+              "t.pov:1:58: mesh_camera: smooth goes with distribution 3 only, which is not supported by rt");
+    CHECK_ERR("#declare S = sphere { 0, 1 }\ncamera { mesh_camera { 1 0 mesh { S } } }",
+              "t.pov:2:35: expected a mesh identifier, a triangle or a smooth_triangle, found object identifier 'S'");
     CHECK_ERR("camera { angle 180 }", "t.pov:1:10: camera angle must be less than 180 degrees");
     CHECK_ERR("camera { angle -1 }", "t.pov:1:10: camera angle must be greater than 0");
     CHECK_ERR("camera { up 0 }", "t.pov:1:10: camera up is a zero vector");

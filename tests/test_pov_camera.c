@@ -3,6 +3,7 @@
    own point of the image (tests/pov_compare.h's bar: 99.9 % of the pixels within one
    half-float step). The patterns are fine enough that a wrong point or a wrong scale of
    it moves most pixels; a camera transform after the normal does not move the pattern.
+   mesh_camera's rays (distributions 0, 1 and 2) against the same renders.
 
    build/rt must exist (make builds it first); RT_BIN names another. */
 #define _POSIX_C_SOURCE 200809L
@@ -59,10 +60,71 @@ static void test_camera_normal(void)
     printf("  the least share within 1 half step: %.3f %%\n", 100 * pov_compare_worst);
 }
 
+/* mesh_camera: faces made in the scene, one a pixel in rows from the top, each a small
+   triangle at c = <u, v, 0> facing d = <k u, k v, 1>: (P1 - P2) x (P3 - P2) points along d.
+   MC_GRID(name, columns, rows, k, first row) declares such a mesh. Every case's pixels each
+   see another part of the world, so a face for the wrong pixel, a wrong origin or a wrong
+   direction changes most pixels. */
+static const char meshcam_grid[] =
+    "#macro MC_GRID(Cols, Rows, K, Row0)\n"
+    "  mesh { #local J = Row0; #while (J < Rows)\n"
+    "    #local I = 0; #while (I < Cols)\n"
+    "      #local C = <(I + 0.5) / Cols * 4 - 2, 1.5 - (J + 0.5) / Rows * 3, 0>;\n"
+    "      #local D = vnormalize(<K * C.x, K * C.y, 1>);\n"
+    "      #local E1 = vnormalize(vcross(y, D)); #local E2 = vcross(D, E1);\n"
+    "      triangle { C - 0.01 * E1, C + 0.01 * E2, C + 0.01 * E1 }\n"
+    "    #local I = I + 1; #end\n"
+    "  #local J = J + 1; #end }\n"
+    "#end\n";
+
+static void compare_meshcam(const char *label, const char *decl, const char *camera)
+{
+    static char scene[8192];
+    pov_compare_opts o = {48, 36, NULL, 0};
+    snprintf(scene, sizeof scene, "#version 3.7;\nglobal_settings { assumed_gamma 1 }\n%s%s\ncamera { %s }\n%s",
+             meshcam_grid, decl, camera, world);
+    pov_compare(label, scene, o);
+}
+
+static void test_mesh_camera(void)
+{
+    static const struct { const char *label, *decl, *camera; } cases[] = {
+        {"distribution 0, one mesh (a pinhole's rays)", "#declare M = MC_GRID(48, 36, 0.3, 0)",
+         "mesh_camera { 1 0 mesh { M translate <0, 1, -6> } }"},
+        {"distribution 0, 4 rays from 4 meshes moved apart", "#declare M = MC_GRID(48, 36, 0.3, 0)",
+         "mesh_camera { 4 0 mesh { M translate <0, 1, -6> } mesh { M translate <0.04, 1, -6> }\n"
+         "  mesh { M translate <0, 1.04, -6> } mesh { M translate <0.04, 1.04, -6> } }"},
+        {"distribution 0: pixels past a mesh's faces (fewer rays, black)",
+         "#declare M = MC_GRID(48, 36, 0.3, 0) #declare N = MC_GRID(48, 20, 0.2, 0)",
+         "mesh_camera { 2 0 mesh { M translate <0, 1, -6> } mesh { N translate <0, 1, -6> } mesh { M } }"},
+        {"distribution 1: two meshes' faces as one list, 3 rays asked",
+         "#declare T = MC_GRID(48, 18, 0.3, 0) #declare B = MC_GRID(48, 36, 0.1, 18)",
+         "mesh_camera { 3 1 mesh { T translate <0, 1, -6> } mesh { B translate <0, 1, -6> } }"},
+        {"distribution 2: two side by side (stereo)",
+         "#declare L = MC_GRID(24, 36, 0.3, 0) #declare R = MC_GRID(36, 36, 0.2, 0)",
+         "mesh_camera { 1 2 mesh { L translate <-0.3, 1, -6> } mesh { R translate <0.3, 1, -6> } }"},
+        {"location.z along the normals, direction.z < 0 turns them back", "#declare M = MC_GRID(48, 36, -0.3, 0)",
+         "mesh_camera { 1 0 mesh { M scale <1, 1, -1> translate <0, 1, -6> } } location <5, 3, 0.7> direction <0.2, 0.3, -1>"},
+        {"the mesh's transforms (normals as normals), the camera's rotate", "#declare M = MC_GRID(48, 36, 0.3, 0)",
+         "mesh_camera { 1 0 mesh { M matrix <1, 0, 0, 0, 1, 0, 0.3, 0, 1, 0, 0, 0> scale <1.2, 0.8, 2> rotate 10*y translate <0, 1, -6> } }\n"
+         "  location <0, 0, 2> rotate 30*x"},
+        {"mesh { mesh2 identifier }",
+         "#declare M = mesh2 { vertex_vectors { 3, <-1, 0, 0>, <0, 1, 0>, <1, 0, 0> } face_indices { 1, <0, 1, 2> } }",
+         "mesh_camera { 1 0 mesh { M rotate 180*y scale 0.5 translate <0, 1, -6> } }"},
+    };
+    size_t i;
+    if (!povray_needed()) return;
+    pov_compare_worst = 1;
+    printf("mesh_camera, 48 x 36, no antialiasing:\n");
+    for (i = 0; i < sizeof cases / sizeof *cases; i++) compare_meshcam(cases[i].label, cases[i].decl, cases[i].camera);
+    printf("  the least share within 1 half step: %.3f %%\n", 100 * pov_compare_worst);
+}
+
 int main(int argc, char **argv)
 {
     if (pov_compare_begin(argc, argv, "camera")) {
         RUN(test_camera_normal);
+        RUN(test_mesh_camera);
         rt_run_end();
     }
     return check_summary("pov_camera");

@@ -46,7 +46,7 @@ struct pv_meshcam {
     size_t total;                  /* the faces of all meshes */
 };
 
-/* mesh_camera { ... }; P->tok is mesh_camera */
+/* mesh_camera { RAYS DISTRIBUTION mesh { } ... } (no commas, as POV-Ray); P->tok is mesh_camera */
 void pv_meshcam_parse(pv_parser *P, pv_camera *C)
 {
     pv_meshcam *mc = (pv_meshcam *)pv_zalloc(P, sizeof *mc);
@@ -63,7 +63,6 @@ void pv_meshcam_parse(pv_parser *P, pv_camera *C)
     if (!(v >= 1 && v <= 1e6) || v != floor(v))
         pv_fail(P, &kp, "mesh_camera: the rays per pixel (%g) must be a whole number from 1", v);
     mc->rays = (int)v;
-    pv_comma(P);
     pv_next(P);
     kp = P->tok.pos;
     pv_unget(P);
@@ -74,7 +73,6 @@ void pv_meshcam_parse(pv_parser *P, pv_camera *C)
     mc->dist = (int)v;
     if (mc->dist >= 2 && mc->rays != 1)
         pv_fail(P, &kp, "mesh_camera distribution %d takes 1 ray per pixel, not %d", mc->dist, mc->rays);
-    pv_comma(P);
     for (;;) {
         pv_node *n;
         pv_next(P);
