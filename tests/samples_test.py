@@ -13,6 +13,7 @@ refuse a missing shard and a scene in two parts. Prints "samples_test: N checks,
 """
 import json
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -21,8 +22,26 @@ ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
 sys.path.insert(0, os.path.join(ROOT, "validate", "harness"))
 import samples  # noqa: E402
 
-# one that renders and matches at 64x48, one rejected (mesh_camera), one POV-Ray cannot parse, one beyond Whitted (rendered as an approximation)
-SCENES = "interior/atten1,camera/mesh_camera/ess/ess-ortho-camera,portfolio/__empty,interior/media/media1"
+# one that renders and matches at 64x48, one rejected (an ovus: written here, as rt reads
+# nearly every sample scene), one POV-Ray cannot parse (an animation with an ini file of its
+# own), one beyond Whitted (rendered as an approximation): copied into a folder of their own
+SCENES = "interior/atten1,unsupported/ovus,portfolio/__empty,interior/media/media1"
+COPIED = ("interior/atten1.pov", "portfolio/__empty.pov", "portfolio/__empty.ini", "interior/media/media1.pov")
+OVUS = ("#version 3.7;\ncamera { location -4*z look_at 0 }\nlight_source { <5, 5, -5> rgb 1 }\n"
+        "ovus { 1, 0.5 pigment { rgb 1 } }\n")
+
+
+def examples_folder(tmp):
+    """The test's scenes in a folder laid out as the samples are."""
+    real = samples.find_examples()
+    ex = os.path.join(tmp, "examples")
+    for rel in COPIED:
+        os.makedirs(os.path.dirname(os.path.join(ex, rel)), exist_ok=True)
+        shutil.copyfile(os.path.join(real, rel), os.path.join(ex, rel))
+    os.makedirs(os.path.join(ex, "unsupported"), exist_ok=True)
+    with open(os.path.join(ex, "unsupported", "ovus.pov"), "w") as f:
+        f.write(OVUS)
+    return ex
 count = failed = 0
 
 
@@ -161,8 +180,9 @@ def run(args, what, should_fail=False):
 
 
 def end_to_end(rt, imgcmp):
-    common = ["--rt", rt, "--imgcmp", imgcmp, "--only", SCENES, "--size", "64x48", "--jobs", "2"]
     with tempfile.TemporaryDirectory() as tmp:
+        common = ["--rt", rt, "--imgcmp", imgcmp, "--examples", examples_folder(tmp), "--only", SCENES,
+                  "--size", "64x48", "--jobs", "2"]
         whole, a, b, merged = (os.path.join(tmp, n) for n in ("whole", "a", "b", "merged"))
         check("whole run", run(common + ["--out", whole, "--no-screenshot"], "whole").returncode == 0)
         check("shard 1/2", run(common + ["--out", a, "--shard", "1/2", "--no-screenshot"], "1/2").returncode == 0)
@@ -178,7 +198,7 @@ def end_to_end(rt, imgcmp):
             return
         outcomes = {r["scene"]: r["outcome"] for r in w["scenes"]}
         print("samples_test: outcomes " + ", ".join(f"{k} {v}" for k, v in sorted(outcomes.items())))
-        check(f"outcomes {outcomes}", outcomes == {"interior/atten1": "matches", "camera/mesh_camera/ess/ess-ortho-camera": "rejected",
+        check(f"outcomes {outcomes}", outcomes == {"interior/atten1": "matches", "unsupported/ovus": "rejected",
                                                    "portfolio/__empty": "povray-failed",
                                                    "interior/media/media1": "approximation"})
         check("atten1 has its error-against-time ladder",

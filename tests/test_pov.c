@@ -340,7 +340,7 @@ static void test_errors(void)
               "t.pov:1:64: expected pigment, normal, finish, a transform or ']' in the texture_map entry, found '}'");
     CHECK_ERR("sphere { 0 1 pigment { average color_map { [0 rgb 1] } } }",
               "t.pov:1:32: average takes a pigment_map, not a color_map");
-    CHECK_ERR("sphere { 0, 1 normal { mesh_camera { y } } }", "t.pov:1:24: 'mesh_camera' is not supported by rt");
+    CHECK_ERR("sphere { 0, 1 normal { texture_list { y } } }", "t.pov:1:24: 'texture_list' is not supported by rt");
     CHECK_ERR("sphere { 0, 1 normal { slope { y } } }", "t.pov:1:24: slope in a normal is not supported by rt");
     CHECK_ERR("light_source { 0, 1 projected_through { light_source { 0, 1 } } }", "t.pov:1:21: a light_source inside projected_through");
     CHECK_ERR("light_source { 0, 1 cylinder falloff 0 }", "t.pov:1:1: a cylinder light needs a falloff above 0 (have 0)");
