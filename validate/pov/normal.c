@@ -167,8 +167,9 @@ static void pv_normal_pattern(pv_parser *P, pv_normal *N, int kind)
     N->facets = 0;
     N->map = NULL;
     pv_pattern_args(P, &N->pig.pat);
-    if (kind == POV_PAT_CHECKER || kind == POV_PAT_HEXAGON || kind == POV_PAT_BRICK) {
-        /* checker normal { } normal { }: a normal_map at the values 0, 1 (and 2) */
+    if (kind == POV_PAT_CHECKER || kind == POV_PAT_HEXAGON || kind == POV_PAT_BRICK || kind == POV_PAT_OBJECT) {
+        /* checker normal { } normal { }: a normal_map at the values 0, 1 (and 2); object's
+           list is in its braces */
         int k, n = kind == POV_PAT_HEXAGON ? 3 : 2;
         struct pv_normal_map *m = NULL;
         for (k = 0; k < n; k++) {
@@ -187,8 +188,12 @@ static void pv_normal_pattern(pv_parser *P, pv_normal *N, int kind)
             N->map = m;
             memcpy(N->map_m, N->pig.m, sizeof N->map_m);
             memcpy(N->map_inv, N->pig.inv, sizeof N->map_inv);
-            return;
         }
+        if (kind == POV_PAT_OBJECT) {
+            pv_expect(P, '}');
+            pv_leave(P);
+        }
+        if (m) return;
     }
     pv_comma(P);                       /* POV-Ray allows one before the amount of any pattern */
     pv_next(P);

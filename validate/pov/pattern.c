@@ -82,7 +82,7 @@ pov_pattern pov_pattern_init(pov_pattern_kind kind)
     p.wave = (kind == POV_PAT_MARBLE || kind == POV_PAT_WOOD || kind == POV_PAT_SPIRAL1 || kind == POV_PAT_SPIRAL2)
                  ? POV_WAVE_TRIANGLE : POV_WAVE_RAMP;
     p.frequency = (kind == POV_PAT_CHECKER || kind == POV_PAT_HEXAGON || kind == POV_PAT_BRICK ||
-                   kind == POV_PAT_QUILTED) ? 0.0f : 1.0f;
+                   kind == POV_PAT_QUILTED || kind == POV_PAT_OBJECT) ? 0.0f : 1.0f;
     p.phase = 0.0f;
     p.exponent = 1.0f;
     p.turbulent = kind == POV_PAT_AGATE;
@@ -707,7 +707,7 @@ static double pp_raw(const pov_pattern_tables *t, const pov_pattern *pat, pov_ve
         /* as gradient: values above 1 wrap; frequency and phase then act as on any pattern */
         v = pat->function(pat->fn, p.x, p.y, p.z);
         return v > 1 ? fmod(v, 1.0) : v;
-    case POV_PAT_PIGMENT: case POV_PAT_DENSITY:
+    case POV_PAT_PIGMENT: case POV_PAT_DENSITY: case POV_PAT_OBJECT:
         return pat->function(pat->fn, p.x, p.y, p.z);
     case POV_PAT_SPIRAL1: case POV_PAT_SPIRAL2:
         return pp_spiral(t, pat, p, pat->kind == POV_PAT_SPIRAL2);
@@ -808,7 +808,7 @@ void pov_color_map_default(pov_pattern_kind kind, pov_color_map *map)
 {
     map->count = 0;
     switch (kind) {
-    case POV_PAT_CHECKER:
+    case POV_PAT_CHECKER: case POV_PAT_OBJECT:
         pp_entry(map, 0, 0, 0, 1);
         pp_entry(map, 1, 0, 1, 0);
         break;

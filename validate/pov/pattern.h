@@ -42,6 +42,8 @@
    a = (p.A/|A| - alo) / (ahi - alo) at the pattern-space point p, the mean of s and a
    weighted by |D| and |A|; then frequency and wave as any pattern (so values past 1 or
    below 0 wrap).
+   object { OBJECT A, B }: 1 inside the object, 0 outside (the caller's function: an inside
+   test), an index into its list of two as checker's; without colours checker's blue and green.
    pigment_pattern: the function's value (the pigment's colour as grey, 0.297 r + 0.589 g
    + 0.114 b, rounded to float), not wrapped.
    Normals (`normal { bumps }` and the others) are not computed here.
@@ -91,7 +93,8 @@ typedef enum pov_pattern_kind {
     POV_PAT_SPIRAL1, POV_PAT_SPIRAL2, POV_PAT_TILING,   /* (below) */
     POV_PAT_PIGMENT,               /* pigment_pattern: the caller's function is the pigment's grey */
     POV_PAT_SLOPE,                 /* slope: from the surface normal (pov_pattern_value_at) */
-    POV_PAT_DENSITY                /* density_file: the caller's function (as pigment_pattern) */
+    POV_PAT_DENSITY,               /* density_file: the caller's function (as pigment_pattern) */
+    POV_PAT_OBJECT                 /* object: the caller's function, 1 inside the object, 0 outside */
 } pov_pattern_kind;
 
 typedef enum pov_wave {

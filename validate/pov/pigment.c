@@ -70,7 +70,7 @@ static const struct { int kw; pov_pattern_kind kind; } pv_pattern_kws[] = {
     {K_mandel, POV_PAT_MANDEL}, {K_julia, POV_PAT_JULIA}, {K_magnet, POV_PAT_MAGNET},
     {K_spiral1, POV_PAT_SPIRAL1}, {K_spiral2, POV_PAT_SPIRAL2}, {K_tiling, POV_PAT_TILING},
     {K_pigment_pattern, POV_PAT_PIGMENT}, {K_slope, POV_PAT_SLOPE},
-    {K_density_file, POV_PAT_DENSITY},
+    {K_density_file, POV_PAT_DENSITY}, {K_object, POV_PAT_OBJECT},
 };
 
 int pv_pattern_kind_of(int kw)
@@ -93,7 +93,7 @@ int pv_is_pattern_kw(int kw) { return pv_pattern_kind_of(kw) >= 0; }
 
 static int pv_is_list_pattern(pov_pattern_kind k)
 {
-    return k == POV_PAT_CHECKER || k == POV_PAT_HEXAGON || k == POV_PAT_BRICK;
+    return k == POV_PAT_CHECKER || k == POV_PAT_HEXAGON || k == POV_PAT_BRICK || k == POV_PAT_OBJECT;
 }
 
 /* ---- colour maps ---- */
@@ -374,6 +374,7 @@ void pv_pattern_args(pv_parser *P, pov_pattern *pat)
     }
     if (pat->kind == POV_PAT_SLOPE) pv_slope_args(P, pat);
     if (pat->kind == POV_PAT_DENSITY) pv_density_args(P, pat);
+    if (pat->kind == POV_PAT_OBJECT) pv_object_pattern_args(P, pat);   /* its list and '}' follow */
     if (pat->kind == POV_PAT_PIGMENT) {
         /* pigment_pattern { pigment items }: the pigment, built with the pattern */
         pv_pigment *inner = (pv_pigment *)pv_alloc(P, sizeof *inner);
@@ -439,6 +440,16 @@ int pv_pigment_item(pv_parser *P, pv_pigment *pg)
         pg->average = 0;
         pg->checker = kind == POV_PAT_CHECKER;
         pv_pattern_args(P, &pg->pat);
+        if (kind == POV_PAT_OBJECT) {
+            /* a list of textures and the '}' are texture.c's */
+            pv_next(P);
+            pv_unget(P);
+            if (P->tok.type == TK_KW && P->tok.kw == K_texture) return 1;
+            pv_colour_list(P, pg);
+            pv_expect(P, '}');
+            pv_leave(P);
+            return 1;
+        }
         if (pv_is_list_pattern((pov_pattern_kind)kind)) pv_colour_list(P, pg);
         return 1;
     }

@@ -797,6 +797,7 @@ void pv_extent_call(pv_parser *P, pv_val *r);
 pv_node *pv_object_argument(pv_parser *P, pv_pos *at);
 /* inside.c: inside(OBJECT, POINT); P->tok is the keyword */
 void pv_inside_call(pv_parser *P, pv_val *r);
+void pv_object_pattern_args(pv_parser *P, pov_pattern *pat);   /* inside.c: object { OBJECT, up to its list */
 const char *pv_node_shape_name(const pv_node *n);   /* shapes.c: "box", "text", ... */
 void pv_parse_clip(pv_parser *P, pv_node *n, int kw);
 void pv_emit_csg(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, const pv_xf *texw,

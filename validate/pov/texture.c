@@ -321,17 +321,18 @@ static void pv_parse_texture_map(pv_parser *P, pv_texture *T)
     T->tmap = tm;
 }
 
-/* checker, hexagon or brick texture { } ...: a texture_map at the values 0, 1, 2 the
-   pattern takes (black where left out, as for pigments) */
+/* checker, hexagon or brick texture { } ..., object { OBJECT texture { } ... }: a texture_map
+   at the values 0, 1, 2 the pattern takes (black where left out, as for pigments) */
 static void pv_texture_list(pv_parser *P, pv_texture *T)
 {
-    int k, n = T->pat.pat.kind == POV_PAT_HEXAGON ? 3 : 2;
+    int k, n = T->pat.pat.kind == POV_PAT_HEXAGON ? 3 : 2, object = T->pat.pat.kind == POV_PAT_OBJECT;
     pv_texmap *tm;
-    if (T->pat.pat.kind != POV_PAT_CHECKER && T->pat.pat.kind != POV_PAT_HEXAGON && T->pat.pat.kind != POV_PAT_BRICK)
+    if (T->pat.pat.kind != POV_PAT_CHECKER && T->pat.pat.kind != POV_PAT_HEXAGON && T->pat.pat.kind != POV_PAT_BRICK &&
+        !object)
         return;
     pv_next(P);
     pv_unget(P);
-    if (P->tok.type != TK_KW || P->tok.kw != K_texture) return;
+    if (P->tok.type != TK_KW || P->tok.kw != K_texture) return;   /* an object pattern: closed already */
     tm = (pv_texmap *)pv_zalloc(P, sizeof *tm);
     tm->tex = (pv_texture *)pv_alloc(P, (size_t)n * sizeof *tm->tex);
     for (k = 0; k < n; k++) {
@@ -348,6 +349,10 @@ static void pv_texture_list(pv_parser *P, pv_texture *T)
         pv_comma(P);
     }
     T->tmap = tm;
+    if (object) {
+        pv_expect(P, '}');
+        pv_leave(P);
+    }
 }
 
 /* tiles { texture { }... tile2 texture { }... }: POV-Ray's old checker of two textures, each
