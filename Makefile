@@ -13,7 +13,7 @@
 #   make clean             remove build/
 #   make V=1 ...           show the commands
 #
-# Targets that need POV-Ray, libpng, OpenEXR, FreeType, libjpeg, clang or pkg-config check for them first
+# Targets that need POV-Ray, libpng, OpenEXR, FreeType, libjpeg, giflib, clang or pkg-config check for them first
 # (the deps step, tests/deps.sh); as root the missing packages are installed with apt-get.
 
 PREFIX     ?= /usr/local
@@ -43,7 +43,7 @@ endif
 # anonymous unions, not C99).
 IMG_CFLAGS = $(strip $(patsubst -I%,-isystem %,$(shell pkg-config --cflags OpenEXR libpng 2>/dev/null)))
 EXR_LIBS   = $(or $(filter -L% -lOpenEXRCore%,$(shell pkg-config --libs OpenEXR 2>/dev/null)),-lOpenEXRCore-3_1)
-IMG_LIBS   = $(strip -lm $(shell pkg-config --libs libpng 2>/dev/null) $(EXR_LIBS) $(FT_LIBS) $(JPEG_LIBS))
+IMG_LIBS   = $(strip -lm $(shell pkg-config --libs libpng 2>/dev/null) $(EXR_LIBS) $(FT_LIBS) $(JPEG_LIBS) $(GIF_LIBS))
 # FreeType reads the fonts of the scene reader's text (validate/pov/prism.c); it goes wherever
 # the image libraries go, as every program and test that links the reader links those too.
 FT_CFLAGS  = $(patsubst -I%,-isystem %,$(shell pkg-config --cflags freetype2 2>/dev/null))
@@ -54,6 +54,9 @@ IMG_CFLAGS += $(FT_CFLAGS)
 JPEG_CFLAGS = $(patsubst -I%,-isystem %,$(shell pkg-config --cflags libjpeg 2>/dev/null))
 JPEG_LIBS   = $(or $(shell pkg-config --libs libjpeg 2>/dev/null),-ljpeg)
 IMG_CFLAGS += $(JPEG_CFLAGS)
+# giflib reads GIF and POT files (validate/pov/image.c); it has no pkg-config file. It goes
+# with libjpeg.
+GIF_LIBS    = -lgif
 WARN      := -Wall -Wextra -pedantic -Werror
 
 HEADERS := rt.h $(wildcard examples/*.h)
@@ -98,6 +101,7 @@ T_OBJ_pov_image  := $(T_POVRAY)
 T_OBJ_pov_density := $(T_POVRAY)
 T_OBJ_pov_jpeg := $(T_POVRAY)
 T_OBJ_pov_object_pattern := $(T_POVRAY)
+T_OBJ_pov_gif := $(T_POVRAY)
 T_OBJ_pov_camera := $(T_POVRAY)
 T_OBJ_pov_normals := $(T_POVRAY)
 T_OBJ_pov_spline := $(T_POVRAY)
@@ -375,7 +379,7 @@ endif
 # ---- dependencies
 ifeq ($(DEPS_CHECKED),)
 deps:
-	@CLANG='$(CLANG)' GXX='$(GXX)' sh tests/deps.sh deps $(BUILD)/deps.log povray libpng openexr freetype libjpeg clang g++
+	@CLANG='$(CLANG)' GXX='$(GXX)' sh tests/deps.sh deps $(BUILD)/deps.log povray libpng openexr freetype libjpeg giflib clang g++
 else
 deps: ;
 endif
@@ -444,7 +448,7 @@ FUZZ_SECONDS ?= 600
 $(BUILD)/fuzz/fuzz_pov: tests/fuzz/fuzz_pov.c $(POV_SRC) $(wildcard validate/pov/*.h) $(HEADERS) | deps
 	@mkdir -p $(@D)
 	@echo "  CC      $@"
-	$(Q)$(CLANG) -std=c99 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -I. $(IMG_CFLAGS) $< $(POV_SRC) -o $@ -lm $(shell pkg-config --libs libpng 2>/dev/null) $(FT_LIBS) $(JPEG_LIBS)
+	$(Q)$(CLANG) -std=c99 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -I. $(IMG_CFLAGS) $< $(POV_SRC) -o $@ -lm $(shell pkg-config --libs libpng 2>/dev/null) $(FT_LIBS) $(JPEG_LIBS) $(GIF_LIBS)
 
 fuzz: $(BUILD)/fuzz/fuzz_pov
 	@mkdir -p $(BUILD)/fuzz/corpus $(BUILD)/fuzz/work

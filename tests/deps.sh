@@ -5,7 +5,7 @@
 #   sh tests/deps.sh NAME LOG NEED...
 #
 # NAME prefixes the messages (the make target), LOG receives apt-get's output. A NEED is one of
-#   povray  povray-examples  libpng  openexr  freetype  libjpeg  clang  g++  chromium  python3.11  python3-venv
+#   povray  povray-examples  libpng  openexr  freetype  libjpeg  giflib  clang  g++  chromium  python3.11  python3-venv
 # (clang, g++ and python3 are $CLANG, $GXX and $PYTHON where set). python3-venv is needed
 # only where $PYTHON lacks the metrics' reference packages (flip_evaluator, skimage, numpy),
 # which then go into a venv. Exit status 0 when everything is there (in the end).
@@ -28,6 +28,7 @@ check() {
         openexr) has_pc OpenEXR || { missing="$missing libopenexr-dev"; pkgs="$pkgs pkg-config libopenexr-dev"; } ;;
         freetype) has_pc freetype2 || { missing="$missing libfreetype-dev"; pkgs="$pkgs pkg-config libfreetype-dev"; } ;;
         libjpeg) has_pc libjpeg || { missing="$missing libjpeg-dev"; pkgs="$pkgs pkg-config libjpeg-dev"; } ;;
+        giflib) printf '#include <gif_lib.h>\n' | "${CC:-cc}" -E - >/dev/null 2>&1 || { missing="$missing libgif-dev"; pkgs="$pkgs libgif-dev"; } ;;
         clang) has "$CLANG" || { missing="$missing clang"; pkgs="$pkgs clang"; } ;;
         g++) has "$GXX" || { missing="$missing g++"; pkgs="$pkgs g++"; } ;;
         chromium) has chromium || { missing="$missing chromium"; pkgs="$pkgs chromium"; } ;;

@@ -1,4 +1,4 @@
-/* image.c - image_map pigments: PNG (libpng) and JPEG (libjpeg) files mapped onto objects as POV-Ray 3.7 does.
+/* image.c - image_map pigments: PNG (libpng), JPEG (libjpeg) and GIF (giflib) files mapped onto objects as POV-Ray 3.7 does.
 
    The pigment's point (in its own space) becomes image coordinates by the map type: planar
    (0: x and y, the image's unit square on z = 0, repeated), spherical (1: longitude from +x
@@ -16,7 +16,11 @@
    set palette entry N's (colour-mapped files only).
 
    JPEG files (libjpeg) are read as POV-Ray reads them: 8-bit RGB, grey files included.
-   Other file formats are refused where they are named: the project reads PNG and JPEG. */
+   GIF files (giflib) are colour-mapped pictures, mapped as colour-mapped PNG files are (their
+   first image; a transparent index is not read). A height_field also reads POT files (`pot "file"`):
+   Fractint's continuous potential, a GIF twice as wide as the field whose left half holds
+   the high bytes of 16-bit heights and right half the low bytes (as palette indices).
+   Other file formats are refused where they are named: the project reads PNG, JPEG, GIF. */
 #include "pv.h"
 
 #include <math.h>
@@ -27,6 +31,7 @@
 #include <string.h>
 /* after stdio.h, which jpeglib.h needs */
 #include <jpeglib.h>
+#include <gif_lib.h>
 
 #define PV_PI 3.14159265358979323846
 
@@ -243,6 +248,68 @@ done:
     jpeg_destroy_decompress(&c);
     free(row);
     return ok;
+}
+
+/* ---- GIF (giflib) ---- */
+
+static int pv_gif_read(GifFileType *g, GifByteType *out, int n)
+{
+    pv_png *f = (pv_png *)g->UserData;
+    size_t k = n < 0 ? 0 : (size_t)n;
+    if (k > f->len - f->at) k = f->len - f->at;
+    memcpy(out, f->data + f->at, k);
+    f->at += k;
+    return (int)k;
+}
+
+/* Decodes f->data's first image as a colour-mapped picture (its own colour map, else the
+   file's), as POV-Ray reads GIF files: palette indices, every entry opaque, no gamma of the
+   file's own. 0 with f->msg on failure; f->idx is malloc'd. */
+static int pv_gif_decode(pv_png *f)
+{
+    GifFileType *g;
+    const SavedImage *im;
+    const ColorMapObject *cm;
+    int err = 0, k;
+    size_t n;
+    if (f->len < 6 || (memcmp(f->data, "GIF87a", 6) != 0 && memcmp(f->data, "GIF89a", 6) != 0)) {
+        snprintf(f->msg, sizeof f->msg, "not a GIF file");
+        return 0;
+    }
+    g = DGifOpen(f, pv_gif_read, &err);
+    if (!g) { snprintf(f->msg, sizeof f->msg, "%s", GifErrorString(err)); return 0; }
+    if (DGifSlurp(g) != GIF_OK) {
+        const char *m = GifErrorString(g->Error);
+        snprintf(f->msg, sizeof f->msg, "%s", m ? m : "a broken GIF file");
+        DGifCloseFile(g, &err);
+        return 0;
+    }
+    im = g->ImageCount > 0 ? &g->SavedImages[0] : NULL;
+    cm = im && im->ImageDesc.ColorMap ? im->ImageDesc.ColorMap : g->SColorMap;
+    if (!im || !im->RasterBits || !cm || im->ImageDesc.Width < 1 || im->ImageDesc.Height < 1) {
+        snprintf(f->msg, sizeof f->msg, im && !cm ? "a GIF file without a colour map" : "a GIF file without an image");
+        DGifCloseFile(g, &err);
+        return 0;
+    }
+    f->w = im->ImageDesc.Width;
+    f->h = im->ImageDesc.Height;
+    f->indexed = 1;
+    f->depth = 8;
+    f->npal = cm->ColorCount > 256 ? 256 : cm->ColorCount;
+    for (k = 0; k < f->npal; k++) {
+        f->pal[k][0] = (float)(cm->Colors[k].Red / 255.0);
+        f->pal[k][1] = (float)(cm->Colors[k].Green / 255.0);
+        f->pal[k][2] = (float)(cm->Colors[k].Blue / 255.0);
+        f->pal[k][3] = 1;
+    }
+    n = (size_t)f->w * f->h;
+    f->idx = (unsigned char *)malloc(n);
+    if (!f->idx) { snprintf(f->msg, sizeof f->msg, "out of memory"); DGifCloseFile(g, &err); return 0; }
+    memcpy(f->idx, im->RasterBits, n);
+    DGifCloseFile(g, &err);
+    for (n = 0; n < (size_t)f->w * f->h; n++)
+        if (f->idx[n] >= f->npal) { snprintf(f->msg, sizeof f->msg, "a pixel's colour index is past the colour map"); return 0; }
+    return 1;
 }
 
 /* ---- gamma ---- */
@@ -465,7 +532,8 @@ static void pv_image_load(pv_parser *P, const pv_pos *pos, const char *name, int
     memset(f, 0, sizeof *f);
     f->data = (const unsigned char *)buf;
     f->len = len;
-    if (!(format == PV_IMAGE_JPEG ? pv_jpeg_decode(f) : pv_png_decode(f))) {
+    if (!(format == PV_IMAGE_JPEG ? pv_jpeg_decode(f) : format == PV_IMAGE_GIF || format == PV_IMAGE_POT ? pv_gif_decode(f)
+                                                                                        : pv_png_decode(f))) {
         free(f->idx);
         free(f->v);
         pv_free(P, buf);
@@ -485,11 +553,11 @@ static float pv_hf_grey(float v)
     return (float)((double)ab + c);
 }
 
-/* height_field's heights from a PNG or JPEG file, as POV-Ray 3.7 takes them from the pixels: a
+/* height_field's heights from a PNG, JPEG, GIF or POT file, as POV-Ray 3.7 takes them from the pixels: a
    16-bit value h (palette: the index times 256; 8-bit grey: the greyscale of the level cut
    to 8 bits, times 257; grey with alpha and 16-bit grey: the grey level times 65535; colour
    of 16 bits: its greyscale times 65535; colour of 8 bits: red the high byte, green the low
-   one), as h / 65536 (renders of every 8-bit level and of random colours read back
+   one; POT: the left half's index the high byte, the right half's the low one), as h / 65536 (renders of every 8-bit level and of random colours read back
    exactly so). The stored values are taken as they are unless gamma (the height_field's
    own; -1: sRGB) decodes grey and 16-bit colour values first. Kept (pv_keep); row 0 is
    the image's bottom row. */
@@ -501,6 +569,24 @@ float *pv_image_heights(pv_parser *P, const pv_pos *pos, const char *name, int f
     double dec;
     pv_image_load(P, pos, name, format, &f);
     dec = gamma;
+    if (format == PV_IMAGE_POT) {
+        /* Fractint's continuous potential: the left half's indices the high bytes of the
+           16-bit heights, the right half's the low bytes */
+        if (f.w % 2) {
+            free(f.idx);
+            pv_fail(P, pos, "%s: a POT file is twice as wide as its height field, so of even width (this one is %d pixels wide)",
+                    name, f.w);
+        }
+        *w = f.w / 2; *h = f.h;
+        out = (float *)pv_keep(P, (size_t)*w * f.h * sizeof *out + 1);
+        for (y = 0; y < f.h; y++)
+            for (x = 0; x < *w; x++) {
+                size_t i = (size_t)y * f.w + x;
+                out[(size_t)(f.h - 1 - y) * *w + x] = (float)((f.idx[i] * 256 + f.idx[i + *w]) / 65536.0);
+            }
+        free(f.idx);
+        return out;
+    }
     *w = f.w; *h = f.h;
     out = (float *)pv_keep(P, (size_t)f.w * f.h * sizeof *out + 1);
     for (y = 0; y < f.h; y++)
@@ -533,32 +619,37 @@ static int pv_ends_with(const char *s, const char *end)
     return 1;
 }
 
-/* The file of an image_map or a height_field, just after its '{': png "file", jpeg "file" or
-   a name ending in .png, .jpg or .jpeg, then gamma (G or srgb: -1; 0 where none is given)
+/* The file of an image_map or a height_field, just after its '{': png, jpeg or gif "file" (a
+   height_field's pot "file" too) or a name ending in .png, .jpg, .jpeg or .gif, then gamma (G or srgb: -1; 0 where none is given)
    and premultiplied; *fpos the file's place, *format its PV_IMAGE_ kind. noun and block name
    the kind of file and the block in the errors. */
 char *pv_image_file(pv_parser *P, const char *noun, const char *block, pv_pos *fpos, double *gamma, int *format)
 {
-    static const char *const formats[] = { "gif", "tga", "iff", "ppm", "pgm", "tiff", "bmp",
-                                           "exr", "hdr", "sys", "pot" };
+    static const char *const formats[] = { "tga", "iff", "ppm", "pgm", "tiff", "bmp", "exr", "hdr", "sys", "pot" };
+    /* POT files are heights: a height_field's only, named by the keyword (POV-Ray does not
+       tell them by extension) */
+    int pot = strcmp(noun, "height_field") == 0;
+    const char *read = pot ? "PNG, JPEG, GIF and pot" : "PNG, JPEG and GIF";
     char *name;
     int typed;
     size_t i;
     *gamma = 0;
     pv_next(P);
     *fpos = P->tok.pos;
-    if (P->tok.type == TK_KW && P->tok.kw != K_png && P->tok.kw != K_jpeg) {
+    typed = P->tok.type == TK_KW && (P->tok.kw == K_png || P->tok.kw == K_jpeg || P->tok.kw == K_gif ||
+                                     (pot && P->tok.kw == K_pot));
+    if (P->tok.type == TK_KW && !typed) {
         for (i = 0; i < sizeof formats / sizeof *formats; i++)
             if (strcmp(pv_kw_name(P->tok.kw), formats[i]) == 0)
-                pv_fail(P, fpos, "%s %s files are not supported by rt (PNG and JPEG only)", formats[i], noun);
+                pv_fail(P, fpos, "%s %s files are not supported by rt (%s only)", formats[i], noun, read);
     }
-    typed = P->tok.type == TK_KW && (P->tok.kw == K_png || P->tok.kw == K_jpeg);
-    if (typed) *format = P->tok.kw == K_jpeg ? PV_IMAGE_JPEG : PV_IMAGE_PNG;
+    if (typed) *format = P->tok.kw == K_jpeg ? PV_IMAGE_JPEG : P->tok.kw == K_gif ? PV_IMAGE_GIF
+                         : P->tok.kw == K_pot ? PV_IMAGE_POT : PV_IMAGE_PNG;
     else {
         pv_unget(P);
         if (!pv_starts_string(P, &P->tok)) {
-            char what[80];
-            snprintf(what, sizeof what, "png or jpeg and a file name, or a file name, in the %s", block);
+            char what[120];
+            snprintf(what, sizeof what, "png, jpeg, gif%s and a file name, or a file name, in the %s", pot ? ", pot" : "", block);
             pv_expected(P, what);
         }
     }
@@ -566,7 +657,8 @@ char *pv_image_file(pv_parser *P, const char *noun, const char *block, pv_pos *f
     if (!typed) {
         if (pv_ends_with(name, ".png")) *format = PV_IMAGE_PNG;
         else if (pv_ends_with(name, ".jpg") || pv_ends_with(name, ".jpeg")) *format = PV_IMAGE_JPEG;
-        else pv_fail(P, fpos, "\"%s\": only PNG and JPEG %s files are supported by rt (write png \"file\" or jpeg \"file\")", name, noun);
+        else if (pv_ends_with(name, ".gif")) *format = PV_IMAGE_GIF;
+        else pv_fail(P, fpos, "\"%s\": only %s %s files are supported by rt (write the format's keyword before the name)", name, read, noun);
     }
     for (;;) {                         /* gamma and premultiplied come right after the name */
         pv_next(P);
