@@ -3,8 +3,9 @@
    twice as wide as its height field: the left half's palette indices the high bytes of the
    16-bit heights, the right half's the low bytes) of a smooth relief with a step, named by
    the pot keyword (POV-Ray does not tell them by extension), smooth and not; a GIF height
-   field (the palette index times 256); image_map and bump_map from a GIF (palette colours, a 3.7 scene decodes them
-   as sRGB), interpolated and not. A missing file, a file that is not a GIF, a cut GIF and a
+   field (the palette index times 256); image_map, material_map and bump_map from a GIF (palette colours, a 3.7 scene decodes them
+   as sRGB), interpolated and not; material_map picks texture k for the index k below the
+   textures' count n, the last one at n, k modulo n past it (as for PNG files, by index or red). A missing file, a file that is not a GIF, a cut GIF and a
    POT file of odd width are refused at the file name.
 
    build/rt must exist (make builds it first); RT_BIN names another. The bar: at least
@@ -80,6 +81,13 @@ static int write_files(void)
         pal[3 * k + 1] = (unsigned char)(255 - k);
         pal[3 * k + 2] = (unsigned char)(k * k % 251);
     }
+    {
+        /* cells of the indices 0..11 and four past them: the material_map's rule at and past
+           the textures' count */
+        unsigned char cells[16 * 2];
+        for (x = 0; x < 16; x++) cells[x] = cells[16 + x] = (unsigned char)(x < 12 ? x : x * 10);
+        if (!write_gif("cells.gif", 16, 2, cells, pal, 0)) return 0;
+    }
     return write_gif("h.pot", 2 * PW, PH, pot, pal, 0) && write_gif("h2.gif", 2 * PW, PH, pot, pal, 0) &&
            write_gif("odd.pot", 2 * PW + 1, PH, odd, pal, 0) && write_gif("i.gif", PW, PH, img, pal, 0) &&
            write_gif("cut.gif", PW, PH, img, pal, 400);
@@ -96,6 +104,14 @@ static const struct { const char *label, *object; } cases[] = {
     {"image_map, GIF on a plane", "plane { z, 1 pigment { image_map { gif \"i.gif\" } translate <-0.5, -0.5, 0> scale 3 }" FLAT " }"},
     {"image_map, GIF by extension, interpolate 2, on a sphere",
      "sphere { 0, 1 pigment { image_map { \"i.gif\" map_type 1 interpolate 2 } rotate y * 30 } finish { Hi } }"},
+    {"material_map, GIF (the index picks the texture)",
+     "plane { z, 1 texture { material_map { gif \"i.gif\" texture { pigment { rgb <1, 0.2, 0.2> }" FLAT " }\n"
+     "  texture { pigment { rgb <0.2, 1, 0.3> }" FLAT " } texture { pigment { rgb <0.3, 0.3, 1> }" FLAT " } }\n"
+     "  translate <-0.5, -0.5, 0> scale 3 } }"},
+    {"material_map, GIF: texture k below the count, the last at it, k modulo it past it",
+     "plane { z, 1 texture { material_map { gif \"cells.gif\" texture { pigment { rgb <1, 0.2, 0.2> }" FLAT " }\n"
+     "  texture { pigment { rgb <0.2, 1, 0.3> }" FLAT " } texture { pigment { rgb <0.3, 0.3, 1> }" FLAT " }\n"
+     "  texture { pigment { rgb 1 }" FLAT " } } translate <-0.5, -0.5, 0> scale <4, 1, 1> } }"},
     {"bump_map, GIF", "sphere { 0, 1 pigment { rgb <1, 0.8, 0.6> } finish { Hi } normal { bump_map { gif \"i.gif\" bump_size 2 } scale 0.7 } }"},
 };
 

@@ -44,7 +44,6 @@ typedef struct pv_image {
     float *px;                     /* rgbft per pixel, row 0 at the top */
     int map_type, interpolate, once;
     int use_index;                 /* bump_map: heights by palette index (indexed then set) */
-    int red_index;                 /* material_map: idx holds stored red values, not palette indices */
     float all_filter, all_transmit;    /* added to each pixel of a file that is not colour-mapped */
     double inv[3][4];              /* world to the image's space (to its last warp's frame) */
     pv_warps warps;                /* warp { ... } */
@@ -936,13 +935,13 @@ const void *pv_parse_bump_map(pv_parser *P, float *amount)
 typedef struct pv_matmap {
     pv_image img;                  /* idx: each pixel's texture number before the modulo */
     int count;
-    int by_red;                    /* idx holds stored red values, not palette indices */
     const int *ids;                /* the textures' materials, after this block */
 } pv_matmap;
 
-/* The texture under the point, as POV-Ray 3.7 picks it (from its renders): a colour-mapped
-   file's palette index, the last texture for an index past them; another file's stored red
-   value as 0..255, modulo the textures' count; off a `once` image, the first texture. With
+/* The texture under the point, as POV-Ray 3.7 picks it (from its renders): the number k, a
+   colour-mapped file's palette index or another file's stored red value as 0..255, picks
+   texture k below the textures' count n, the last at k = n and k modulo n past it (for
+   both kinds of file alike); off a `once` image, the first texture. With
    interpolate the numbers around the point are blended and the blend cut to an integer
    (so a texture between two numbers can show at their edges), not the textures. */
 static int pv_matmap_program(rt_vec3 *at, const struct rt_hit *hit, void *user, int *ids, float *w)
@@ -968,7 +967,7 @@ static int pv_matmap_program(rt_vec3 *at, const struct rt_hit *hit, void *user, 
         double c[5];
         pv_colour_at(I, u, v, c);      /* the numbers, interpolated as colours are (pal[k][0] = k) */
         k = (int)c[0];
-        k = M->by_red ? k % M->count : k < M->count ? k : M->count - 1;
+        k = k < M->count ? k : k == M->count ? M->count - 1 : k % M->count;
     }
     ids[0] = M->ids[k];
     w[0] = 1;
@@ -992,7 +991,6 @@ void pv_parse_material_map(pv_parser *P, pv_texture *T)
     I->w = f.w;
     I->h = f.h;
     I->indexed = 1;
-    I->red_index = !f.indexed;
     I->npal = 256;
     for (i = 0; i < 256; i++) I->pal[i][0] = (float)i;
     n = (size_t)f.w * f.h;
@@ -1044,7 +1042,6 @@ void pv_material_map_material(pv_parser *P, const pv_texture *T, const pv_xf *te
     pv_warps_build(pg, texw, M->img.inv, &M->img.warps);
     M->img.tables = pv_pattern_tables(P);
     M->count = T->tmap->count;
-    M->by_red = M->img.red_index;
     for (k = 0; k < M->count; k++) mids[k] = ids[k];
     M->ids = mids;
     m->pigment = rt_material_default().pigment;
