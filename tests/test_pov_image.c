@@ -164,7 +164,7 @@ static void test_image_errors(void)
 {
     static const struct { const char *scene, *where, *what; } bad[] = {
         {"plane { z, 0 pigment { image_map { tiff \"a.tif\" } } }\n", "s.pov:1:36:", "tiff image files are not supported"},
-        {"plane { z, 0 pigment { image_map { \"a.tga\" } } }\n", "s.pov:1:36:", "only PNG, JPEG and GIF image files"},
+        {"plane { z, 0 pigment { image_map { \"a.bmp\" } } }\n", "s.pov:1:36:", "only PNG, JPEG, GIF and TGA image files"},
         {"plane { z, 0 pigment { image_map { png \"none.png\" } } }\n", "s.pov:1:36:", "cannot find the image file"},
         {"plane { z, 0 pigment { image_map { png \"s.pov\" } } }\n", "s.pov:1:36:", "not a PNG file"},
         {"plane { z, 0 pigment { image_map { png \"cut.png\" } } }\n", "s.pov:1:36:", "cut.png: "},

@@ -112,7 +112,7 @@ static void test_jpeg_errors(void)
         {"height_field { \"cut.jpg\" }\n", "s.pov:1:16:", "cut.jpg: "},
         {"plane { z, 0 pigment { image_map { jpeg \"cut.jpg\" } } }\n", "s.pov:1:36:", "cut.jpg: "},
         {"plane { z, 0 pigment { image_map { jpeg \"s.pov\" } } }\n", "s.pov:1:36:", "not a JPEG file"},
-        {"height_field { \"g.jpx\" }\n", "s.pov:1:16:", "only PNG, JPEG, GIF and pot height_field files"},
+        {"height_field { \"g.jpx\" }\n", "s.pov:1:16:", "only PNG, JPEG, GIF, TGA and pot height_field files"},
         {"height_field { jpeg \"none.jpg\" }\n", "s.pov:1:16:", "cannot find the image file"},
     };
     size_t i;

@@ -133,8 +133,8 @@ static void test_refused(void)
     static const struct { const char *scene, *words; } bad[] = {
         {"height_field { function 1, 8 { x } }", "2 to 65535 samples"},
         {"height_field { function 8, 8 { pigment { rgb 1 } } pigment { rgb 1 } junk }", "modifier"},
-        {"height_field { tga \"a.tga\" }", "tga height_field"},
-        {"height_field { \"a.tga\" }", "only PNG, JPEG, GIF and pot"},
+        {"height_field { tiff \"a.tif\" }", "tiff height_field"},
+        {"height_field { \"a.bmp\" }", "only PNG, JPEG, GIF, TGA and pot"},
         {"height_field { png \"one.png\" }", "at least 2 x 2"},
         {"lathe { 1, <1, 0> }", "at least 2 points"},
         {"lathe { 3, <1, 0>, <-1, 1>, <1, 2> }", "radius below 0"},

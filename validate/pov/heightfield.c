@@ -1,7 +1,7 @@
 /* heightfield.c - height_field, lathe and sor, read as POV-Ray 3.7 reads them and built
    (shapes.c) as examples/rt_shapes.h shapes.
 
-   height_field  a PNG, JPEG, GIF or POT file's pixels as heights (image.c's pv_image_heights) on the unit
+   height_field  a PNG, JPEG, GIF, TGA or POT file's pixels as heights (image.c's pv_image_heights) on the unit
                  square, the image's bottom row at z = 0; smooth, water_level, hierarchy.
                  function W, H { } samples a float or pigment function into the 16-bit
                  image POV-Ray makes of it. Other image formats are refused where named.

@@ -1,4 +1,4 @@
-/* image.c - image_map pigments: PNG (libpng), JPEG (libjpeg) and GIF (giflib) files mapped onto objects as POV-Ray 3.7 does.
+/* image.c - image_map pigments: PNG (libpng), JPEG (libjpeg), GIF (giflib) and TGA files mapped onto objects as POV-Ray 3.7 does.
 
    The pigment's point (in its own space) becomes image coordinates by the map type: planar
    (0: x and y, the image's unit square on z = 0, repeated), spherical (1: longitude from +x
@@ -20,7 +20,9 @@
    first image; a transparent index is not read). A height_field also reads POT files (`pot "file"`):
    Fractint's continuous potential, a GIF twice as wide as the field whose left half holds
    the high bytes of 16-bit heights and right half the low bytes (as palette indices).
-   Other file formats are refused where they are named: the project reads PNG, JPEG, GIF. */
+   TGA files (read here) are colour-mapped, true-colour (alpha in 32 bits) or grey, run-length
+   encoded or not; their pixels are taken as PNG's are.
+   Other file formats are refused where they are named: the project reads PNG, JPEG, GIF, TGA. */
 #include "pv.h"
 
 #include <math.h>
@@ -311,6 +313,108 @@ static int pv_gif_decode(pv_png *f)
     return 1;
 }
 
+/* ---- TGA ---- */
+
+/* Decodes f->data as a Targa file: colour-mapped (type 1), true-colour (2: 15/16, 24 or 32
+   bits, the last with alpha) or grey (3), run-length encoded or not (9, 10, 11), rows from
+   the bottom unless the descriptor says top; no gamma of the file's own. 0 with f->msg on
+   failure; f->idx or f->v is malloc'd. */
+static int pv_tga_decode(pv_png *f)
+{
+    const unsigned char *d = f->data;
+    size_t at, n, i, cmap_at, bpp_bytes;
+    int type, bpp, cmap_len, cmap_first, cmap_bits, top, rle, k;
+    if (f->len < 18) { snprintf(f->msg, sizeof f->msg, "not a TGA file (shorter than its header)"); return 0; }
+    type = d[2];
+    rle = type >= 9;
+    bpp = d[16];
+    cmap_first = d[3] | d[4] << 8;
+    cmap_len = d[5] | d[6] << 8;
+    cmap_bits = d[7];
+    f->w = d[12] | d[13] << 8;
+    f->h = d[14] | d[15] << 8;
+    top = (d[17] & 0x20) != 0;
+    if ((type != 1 && type != 2 && type != 3 && type != 9 && type != 10 && type != 11) || d[1] > 1 ||
+        (type % 8 == 1 && (d[1] != 1 || bpp != 8 || (cmap_bits != 24 && cmap_bits != 32))) ||
+        (type % 8 == 2 && bpp != 15 && bpp != 16 && bpp != 24 && bpp != 32) || (type % 8 == 3 && bpp != 8) ||
+        (d[17] & 0x10)) {
+        snprintf(f->msg, sizeof f->msg, "not a TGA file rt reads (colour-mapped 8-bit, true-colour 15 to 32-bit, grey 8-bit)");
+        return 0;
+    }
+    if (f->w < 1 || f->h < 1) { snprintf(f->msg, sizeof f->msg, "a TGA file without pixels"); return 0; }
+    cmap_at = 18 + d[0];
+    at = cmap_at + (d[1] ? (size_t)cmap_len * (cmap_bits / 8) : 0);
+    if (at > f->len) { snprintf(f->msg, sizeof f->msg, "the file ends early"); return 0; }
+    f->depth = 8;
+    bpp_bytes = (size_t)(bpp + 7) / 8;
+    n = (size_t)f->w * f->h;
+    if (type % 8 == 1) {
+        f->indexed = 1;
+        f->npal = cmap_first + cmap_len > 256 ? 256 : cmap_first + cmap_len;
+        for (k = 0; k < f->npal; k++) {
+            const unsigned char *e = d + cmap_at + (size_t)(k - cmap_first) * (cmap_bits / 8);
+            if (k < cmap_first) continue;
+            f->pal[k][0] = (float)(e[2] / 255.0);
+            f->pal[k][1] = (float)(e[1] / 255.0);
+            f->pal[k][2] = (float)(e[0] / 255.0);
+            f->pal[k][3] = cmap_bits == 32 ? (float)(e[3] / 255.0) : 1;
+        }
+        f->idx = (unsigned char *)malloc(n);
+        if (!f->idx) { snprintf(f->msg, sizeof f->msg, "out of memory"); return 0; }
+    } else {
+        f->channels = type % 8 == 3 ? 1 : bpp == 32 ? 4 : 3;
+        f->v = (float *)malloc(n * f->channels * sizeof *f->v);
+        if (!f->v) { snprintf(f->msg, sizeof f->msg, "out of memory"); return 0; }
+    }
+    for (i = 0; i < n;) {
+        size_t count = 1, j;
+        int run = 0;
+        if (rle) {
+            if (at >= f->len) break;
+            run = d[at] & 0x80;
+            count = (size_t)(d[at] & 0x7f) + 1;
+            at++;
+        }
+        for (j = 0; j < count && i < n; j++, i++) {
+            const unsigned char *p;
+            size_t row, o;
+            if (!run || j == 0) {
+                if (bpp_bytes > f->len - at) { i = n + 1; break; }
+                p = d + at;
+                at += bpp_bytes;
+            } else {
+                p = d + at - bpp_bytes;
+            }
+            row = i / f->w;
+            o = (top ? row : f->h - 1 - row) * f->w + i % f->w;
+            if (f->indexed) f->idx[o] = p[0];
+            else if (f->channels == 1) f->v[o] = (float)(p[0] / 255.0);
+            else {
+                float *v = f->v + o * f->channels;
+                if (bpp <= 16) {
+                    unsigned w = p[0] | p[1] << 8;
+                    v[0] = (float)(((w >> 10) & 31) / 31.0);
+                    v[1] = (float)(((w >> 5) & 31) / 31.0);
+                    v[2] = (float)((w & 31) / 31.0);
+                } else {
+                    v[0] = (float)(p[2] / 255.0);
+                    v[1] = (float)(p[1] / 255.0);
+                    v[2] = (float)(p[0] / 255.0);
+                    if (bpp == 32) v[3] = (float)(p[3] / 255.0);
+                }
+            }
+        }
+    }
+    if (i != n) { snprintf(f->msg, sizeof f->msg, "the file ends early"); return 0; }
+    if (f->indexed)
+        for (i = 0; i < n; i++)
+            if (f->idx[i] >= f->npal || f->idx[i] < cmap_first) {
+                snprintf(f->msg, sizeof f->msg, "a pixel's colour index is outside the colour map");
+                return 0;
+            }
+    return 1;
+}
+
 /* ---- gamma ---- */
 
 static double pv_srgb_to_linear(double v) { return v <= 0.04045 ? v / 12.92 : pow((v + 0.055) / 1.055, 2.4); }
@@ -532,7 +636,7 @@ static void pv_image_load(pv_parser *P, const pv_pos *pos, const char *name, int
     f->data = (const unsigned char *)buf;
     f->len = len;
     if (!(format == PV_IMAGE_JPEG ? pv_jpeg_decode(f) : format == PV_IMAGE_GIF || format == PV_IMAGE_POT ? pv_gif_decode(f)
-                                                                                        : pv_png_decode(f))) {
+                                                          : format == PV_IMAGE_TGA ? pv_tga_decode(f) : pv_png_decode(f))) {
         free(f->idx);
         free(f->v);
         pv_free(P, buf);
@@ -552,7 +656,7 @@ static float pv_hf_grey(float v)
     return (float)((double)ab + c);
 }
 
-/* height_field's heights from a PNG, JPEG, GIF or POT file, as POV-Ray 3.7 takes them from the pixels: a
+/* height_field's heights from a PNG, JPEG, GIF, TGA or POT file, as POV-Ray 3.7 takes them from the pixels: a
    16-bit value h (palette: the index times 256; 8-bit grey: the greyscale of the level cut
    to 8 bits, times 257; grey with alpha and 16-bit grey: the grey level times 65535; colour
    of 16 bits: its greyscale times 65535; colour of 8 bits: red the high byte, green the low
@@ -618,17 +722,17 @@ static int pv_ends_with(const char *s, const char *end)
     return 1;
 }
 
-/* The file of an image_map or a height_field, just after its '{': png, jpeg or gif "file" (a
-   height_field's pot "file" too) or a name ending in .png, .jpg, .jpeg or .gif, then gamma (G or srgb: -1; 0 where none is given)
+/* The file of an image_map or a height_field, just after its '{': png, jpeg, gif or tga "file"
+   (a height_field's pot "file" too) or a name ending in .png, .jpg, .jpeg, .gif or .tga, then gamma (G or srgb: -1; 0 where none is given)
    and premultiplied; *fpos the file's place, *format its PV_IMAGE_ kind. noun and block name
    the kind of file and the block in the errors. */
 char *pv_image_file(pv_parser *P, const char *noun, const char *block, pv_pos *fpos, double *gamma, int *format)
 {
-    static const char *const formats[] = { "tga", "iff", "ppm", "pgm", "tiff", "bmp", "exr", "hdr", "sys", "pot" };
+    static const char *const formats[] = { "iff", "ppm", "pgm", "tiff", "bmp", "exr", "hdr", "sys", "pot" };
     /* POT files are heights: a height_field's only, named by the keyword (POV-Ray does not
        tell them by extension) */
     int pot = strcmp(noun, "height_field") == 0;
-    const char *read = pot ? "PNG, JPEG, GIF and pot" : "PNG, JPEG and GIF";
+    const char *read = pot ? "PNG, JPEG, GIF, TGA and pot" : "PNG, JPEG, GIF and TGA";
     char *name;
     int typed;
     size_t i;
@@ -636,19 +740,19 @@ char *pv_image_file(pv_parser *P, const char *noun, const char *block, pv_pos *f
     pv_next(P);
     *fpos = P->tok.pos;
     typed = P->tok.type == TK_KW && (P->tok.kw == K_png || P->tok.kw == K_jpeg || P->tok.kw == K_gif ||
-                                     (pot && P->tok.kw == K_pot));
+                                     P->tok.kw == K_tga || (pot && P->tok.kw == K_pot));
     if (P->tok.type == TK_KW && !typed) {
         for (i = 0; i < sizeof formats / sizeof *formats; i++)
             if (strcmp(pv_kw_name(P->tok.kw), formats[i]) == 0)
                 pv_fail(P, fpos, "%s %s files are not supported by rt (%s only)", formats[i], noun, read);
     }
     if (typed) *format = P->tok.kw == K_jpeg ? PV_IMAGE_JPEG : P->tok.kw == K_gif ? PV_IMAGE_GIF
-                         : P->tok.kw == K_pot ? PV_IMAGE_POT : PV_IMAGE_PNG;
+                         : P->tok.kw == K_pot ? PV_IMAGE_POT : P->tok.kw == K_tga ? PV_IMAGE_TGA : PV_IMAGE_PNG;
     else {
         pv_unget(P);
         if (!pv_starts_string(P, &P->tok)) {
             char what[120];
-            snprintf(what, sizeof what, "png, jpeg, gif%s and a file name, or a file name, in the %s", pot ? ", pot" : "", block);
+            snprintf(what, sizeof what, "png, jpeg, gif, tga%s and a file name, or a file name, in the %s", pot ? ", pot" : "", block);
             pv_expected(P, what);
         }
     }
@@ -657,6 +761,7 @@ char *pv_image_file(pv_parser *P, const char *noun, const char *block, pv_pos *f
         if (pv_ends_with(name, ".png")) *format = PV_IMAGE_PNG;
         else if (pv_ends_with(name, ".jpg") || pv_ends_with(name, ".jpeg")) *format = PV_IMAGE_JPEG;
         else if (pv_ends_with(name, ".gif")) *format = PV_IMAGE_GIF;
+        else if (pv_ends_with(name, ".tga")) *format = PV_IMAGE_TGA;
         else pv_fail(P, fpos, "\"%s\": only %s %s files are supported by rt (write the format's keyword before the name)", name, read, noun);
     }
     for (;;) {                         /* gamma and premultiplied come right after the name */

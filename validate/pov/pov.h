@@ -92,7 +92,7 @@ THE SUBSET
    prism (every spline and sweep, sub-curves, open, sturm), polygon (sub-polygons), text (ttf
    fonts through FreeType, laid out as POV-Ray 3.7; not its internal fonts), superellipsoid,
    sphere_sweep (linear_spline, cubic_spline, b_spline), lathe (every spline), sor,
-   height_field (PNG, JPEG, GIF, pot or function W, H { }; smooth, water_level), julia_fractal (quaternion sqr,
+   height_field (PNG, JPEG, GIF, TGA, pot or function W, H { }; smooth, water_level), julia_fractal (quaternion sqr,
    cube; hypercomplex sqr, cube, reciprocal; max_iteration, precision, slice), isosurface (function, contained_by box or sphere,
    threshold, accuracy, max_gradient, open, max_trace, all_intersections; evaluate read and
    ignored; not inside CSG), bicubic_patch (tessellated to a mesh as POV-Ray does; u_steps,
@@ -127,7 +127,7 @@ THE SUBSET
    the colours blended (rt.h's MATERIAL MAPS); the textures move with every transform of
    their owner, and their pigments are evaluated where its turbulence moved the point, as
    POV-Ray 3.7 does; not in a layered texture.
-   Pigments: a colour, an image_map (PNG, JPEG, GIF: png/jpeg/gif "file" or by extension, gamma G | srgb,
+   Pigments: a colour, an image_map (PNG, JPEG, GIF, TGA: png/jpeg/gif/tga "file" or by extension, gamma G | srgb,
    premultiplied, once, interpolate 2 | 3 | 4, map_type 0 | 1 | 2 | 5, use_color, use_index,
    filter/transmit all F or N, F; POV-Ray 3.7's gamma handling of image files; its own
    turbulence in the image's space, under its transforms and warps), or a
@@ -168,7 +168,7 @@ THE SUBSET
 
    Not representable in rt.h, and therefore errors: a cone with a negative radius, a torus
    with a negative major radius, a texture_map in a layered texture, textures per mesh triangle, backside diffuse, caustics,
-   dispersion, refraction other than 1, +UA-style alpha output, image files other than PNG, JPEG, GIF, pot,
+   dispersion, refraction other than 1, +UA-style alpha output, image files other than PNG, JPEG, GIF, TGA, pot,
    bump_map, a color_map on checker, hexagon or brick, warp, every other object, pattern and light
    type, projected_through and fog turbulence.
    Beyond a Whitted tracer, and errors unless opt.approximate is set, which leaves them out

@@ -661,7 +661,8 @@ void pv_sky_build(pv_parser *P);
 void pv_parse_image_map(pv_parser *P, pv_pigment *pg);
 /* image.c: the file of an image_map or height_field (png "file" or "file.png", gamma, premultiplied) */
 enum { PV_IMAGE_PNG, PV_IMAGE_JPEG,       /* the image file formats read (image.c) */
-       PV_IMAGE_GIF, PV_IMAGE_POT };       /* GIF, and POT (GIF twice as wide: 16-bit heights) */
+       PV_IMAGE_GIF, PV_IMAGE_POT,         /* GIF, and POT (GIF twice as wide: 16-bit heights) */
+       PV_IMAGE_TGA };
 char *pv_image_file(pv_parser *P, const char *noun, const char *block, pv_pos *fpos, double *gamma, int *format);
 /* image.c: a file's bytes (pv_alloc'd), found as #include finds files; noun names it in errors */
 char *pv_find_file(pv_parser *P, const pv_pos *pos, const char *name, const char *noun, size_t *len);
