@@ -1,4 +1,4 @@
-/* image.c - image_map pigments: PNG (libpng) and JPEG (libjpeg) files mapped onto objects as POV-Ray 3.7 does.
+/* image.c - image_map pigments: PNG (libpng), JPEG (libjpeg), GIF (giflib) and TGA files mapped onto objects as POV-Ray 3.7 does.
 
    The pigment's point (in its own space) becomes image coordinates by the map type: planar
    (0: x and y, the image's unit square on z = 0, repeated), spherical (1: longitude from +x
@@ -16,7 +16,13 @@
    set palette entry N's (colour-mapped files only).
 
    JPEG files (libjpeg) are read as POV-Ray reads them: 8-bit RGB, grey files included.
-   Other file formats are refused where they are named: the project reads PNG and JPEG. */
+   GIF files (giflib) are colour-mapped pictures, mapped as colour-mapped PNG files are (their
+   first image; a transparent index is not read). A height_field also reads POT files (`pot "file"`):
+   Fractint's continuous potential, a GIF twice as wide as the field whose left half holds
+   the high bytes of 16-bit heights and right half the low bytes (as palette indices).
+   TGA files (read here) are colour-mapped, true-colour (alpha in 32 bits) or grey, run-length
+   encoded or not; their pixels are taken as PNG's are.
+   Other file formats are refused where they are named: the project reads PNG, JPEG, GIF, TGA. */
 #include "pv.h"
 
 #include <math.h>
@@ -27,6 +33,7 @@
 #include <string.h>
 /* after stdio.h, which jpeglib.h needs */
 #include <jpeglib.h>
+#include <gif_lib.h>
 
 #define PV_PI 3.14159265358979323846
 
@@ -39,7 +46,6 @@ typedef struct pv_image {
     float *px;                     /* rgbft per pixel, row 0 at the top */
     int map_type, interpolate, once;
     int use_index;                 /* bump_map: heights by palette index (indexed then set) */
-    int red_index;                 /* material_map: idx holds stored red values, not palette indices */
     float all_filter, all_transmit;    /* added to each pixel of a file that is not colour-mapped */
     double inv[3][4];              /* world to the image's space (to its last warp's frame) */
     pv_warps warps;                /* warp { ... } */
@@ -243,6 +249,170 @@ done:
     jpeg_destroy_decompress(&c);
     free(row);
     return ok;
+}
+
+/* ---- GIF (giflib) ---- */
+
+static int pv_gif_read(GifFileType *g, GifByteType *out, int n)
+{
+    pv_png *f = (pv_png *)g->UserData;
+    size_t k = n < 0 ? 0 : (size_t)n;
+    if (k > f->len - f->at) k = f->len - f->at;
+    memcpy(out, f->data + f->at, k);
+    f->at += k;
+    return (int)k;
+}
+
+/* Decodes f->data's first image as a colour-mapped picture (its own colour map, else the
+   file's), as POV-Ray reads GIF files: palette indices, every entry opaque, no gamma of the
+   file's own. 0 with f->msg on failure; f->idx is malloc'd. */
+static int pv_gif_decode(pv_png *f)
+{
+    GifFileType *g;
+    const SavedImage *im;
+    const ColorMapObject *cm;
+    int err = 0, k;
+    size_t n;
+    if (f->len < 6 || (memcmp(f->data, "GIF87a", 6) != 0 && memcmp(f->data, "GIF89a", 6) != 0)) {
+        snprintf(f->msg, sizeof f->msg, "not a GIF file");
+        return 0;
+    }
+    g = DGifOpen(f, pv_gif_read, &err);
+    if (!g) { snprintf(f->msg, sizeof f->msg, "%s", GifErrorString(err)); return 0; }
+    if (DGifSlurp(g) != GIF_OK) {
+        const char *m = GifErrorString(g->Error);
+        snprintf(f->msg, sizeof f->msg, "%s", m ? m : "a broken GIF file");
+        DGifCloseFile(g, &err);
+        return 0;
+    }
+    im = g->ImageCount > 0 ? &g->SavedImages[0] : NULL;
+    cm = im && im->ImageDesc.ColorMap ? im->ImageDesc.ColorMap : g->SColorMap;
+    if (!im || !im->RasterBits || !cm || im->ImageDesc.Width < 1 || im->ImageDesc.Height < 1) {
+        snprintf(f->msg, sizeof f->msg, im && !cm ? "a GIF file without a colour map" : "a GIF file without an image");
+        DGifCloseFile(g, &err);
+        return 0;
+    }
+    f->w = im->ImageDesc.Width;
+    f->h = im->ImageDesc.Height;
+    f->indexed = 1;
+    f->depth = 8;
+    f->npal = cm->ColorCount > 256 ? 256 : cm->ColorCount;
+    for (k = 0; k < f->npal; k++) {
+        f->pal[k][0] = (float)(cm->Colors[k].Red / 255.0);
+        f->pal[k][1] = (float)(cm->Colors[k].Green / 255.0);
+        f->pal[k][2] = (float)(cm->Colors[k].Blue / 255.0);
+        f->pal[k][3] = 1;
+    }
+    n = (size_t)f->w * f->h;
+    f->idx = (unsigned char *)malloc(n);
+    if (!f->idx) { snprintf(f->msg, sizeof f->msg, "out of memory"); DGifCloseFile(g, &err); return 0; }
+    memcpy(f->idx, im->RasterBits, n);
+    DGifCloseFile(g, &err);
+    for (n = 0; n < (size_t)f->w * f->h; n++)
+        if (f->idx[n] >= f->npal) { snprintf(f->msg, sizeof f->msg, "a pixel's colour index is past the colour map"); return 0; }
+    return 1;
+}
+
+/* ---- TGA ---- */
+
+/* Decodes f->data as a Targa file: colour-mapped (type 1), true-colour (2: 15/16, 24 or 32
+   bits, the last with alpha) or grey (3), run-length encoded or not (9, 10, 11), rows from
+   the bottom unless the descriptor says top; no gamma of the file's own. 0 with f->msg on
+   failure; f->idx or f->v is malloc'd. */
+static int pv_tga_decode(pv_png *f)
+{
+    const unsigned char *d = f->data;
+    size_t at, n, i, cmap_at, bpp_bytes;
+    int type, bpp, cmap_len, cmap_first, cmap_bits, top, rle, k;
+    if (f->len < 18) { snprintf(f->msg, sizeof f->msg, "not a TGA file (shorter than its header)"); return 0; }
+    type = d[2];
+    rle = type >= 9;
+    bpp = d[16];
+    cmap_first = d[3] | d[4] << 8;
+    cmap_len = d[5] | d[6] << 8;
+    cmap_bits = d[7];
+    f->w = d[12] | d[13] << 8;
+    f->h = d[14] | d[15] << 8;
+    top = (d[17] & 0x20) != 0;
+    if ((type != 1 && type != 2 && type != 3 && type != 9 && type != 10 && type != 11) || d[1] > 1 ||
+        (type % 8 == 1 && (d[1] != 1 || bpp != 8 || (cmap_bits != 24 && cmap_bits != 32))) ||
+        (type % 8 == 2 && bpp != 15 && bpp != 16 && bpp != 24 && bpp != 32) || (type % 8 == 3 && bpp != 8) ||
+        (d[17] & 0x10)) {
+        snprintf(f->msg, sizeof f->msg, "not a TGA file rt reads (colour-mapped 8-bit, true-colour 15 to 32-bit, grey 8-bit)");
+        return 0;
+    }
+    if (f->w < 1 || f->h < 1) { snprintf(f->msg, sizeof f->msg, "a TGA file without pixels"); return 0; }
+    cmap_at = 18 + d[0];
+    at = cmap_at + (d[1] ? (size_t)cmap_len * (cmap_bits / 8) : 0);
+    if (at > f->len) { snprintf(f->msg, sizeof f->msg, "the file ends early"); return 0; }
+    f->depth = 8;
+    bpp_bytes = (size_t)(bpp + 7) / 8;
+    n = (size_t)f->w * f->h;
+    if (type % 8 == 1) {
+        f->indexed = 1;
+        f->npal = cmap_first + cmap_len > 256 ? 256 : cmap_first + cmap_len;
+        for (k = 0; k < f->npal; k++) {
+            const unsigned char *e = d + cmap_at + (size_t)(k - cmap_first) * (cmap_bits / 8);
+            if (k < cmap_first) continue;
+            f->pal[k][0] = (float)(e[2] / 255.0);
+            f->pal[k][1] = (float)(e[1] / 255.0);
+            f->pal[k][2] = (float)(e[0] / 255.0);
+            f->pal[k][3] = cmap_bits == 32 ? (float)(e[3] / 255.0) : 1;
+        }
+        f->idx = (unsigned char *)malloc(n);
+        if (!f->idx) { snprintf(f->msg, sizeof f->msg, "out of memory"); return 0; }
+    } else {
+        f->channels = type % 8 == 3 ? 1 : bpp == 32 ? 4 : 3;
+        f->v = (float *)malloc(n * f->channels * sizeof *f->v);
+        if (!f->v) { snprintf(f->msg, sizeof f->msg, "out of memory"); return 0; }
+    }
+    for (i = 0; i < n;) {
+        size_t count = 1, j;
+        int run = 0;
+        if (rle) {
+            if (at >= f->len) break;
+            run = d[at] & 0x80;
+            count = (size_t)(d[at] & 0x7f) + 1;
+            at++;
+        }
+        for (j = 0; j < count && i < n; j++, i++) {
+            const unsigned char *p;
+            size_t row, o;
+            if (!run || j == 0) {
+                if (bpp_bytes > f->len - at) { i = n + 1; break; }
+                p = d + at;
+                at += bpp_bytes;
+            } else {
+                p = d + at - bpp_bytes;
+            }
+            row = i / f->w;
+            o = (top ? row : f->h - 1 - row) * f->w + i % f->w;
+            if (f->indexed) f->idx[o] = p[0];
+            else if (f->channels == 1) f->v[o] = (float)(p[0] / 255.0);
+            else {
+                float *v = f->v + o * f->channels;
+                if (bpp <= 16) {
+                    unsigned w = p[0] | p[1] << 8;
+                    v[0] = (float)(((w >> 10) & 31) / 31.0);
+                    v[1] = (float)(((w >> 5) & 31) / 31.0);
+                    v[2] = (float)((w & 31) / 31.0);
+                } else {
+                    v[0] = (float)(p[2] / 255.0);
+                    v[1] = (float)(p[1] / 255.0);
+                    v[2] = (float)(p[0] / 255.0);
+                    if (bpp == 32) v[3] = (float)(p[3] / 255.0);
+                }
+            }
+        }
+    }
+    if (i != n) { snprintf(f->msg, sizeof f->msg, "the file ends early"); return 0; }
+    if (f->indexed)
+        for (i = 0; i < n; i++)
+            if (f->idx[i] >= f->npal || f->idx[i] < cmap_first) {
+                snprintf(f->msg, sizeof f->msg, "a pixel's colour index is outside the colour map");
+                return 0;
+            }
+    return 1;
 }
 
 /* ---- gamma ---- */
@@ -465,7 +635,8 @@ static void pv_image_load(pv_parser *P, const pv_pos *pos, const char *name, int
     memset(f, 0, sizeof *f);
     f->data = (const unsigned char *)buf;
     f->len = len;
-    if (!(format == PV_IMAGE_JPEG ? pv_jpeg_decode(f) : pv_png_decode(f))) {
+    if (!(format == PV_IMAGE_JPEG ? pv_jpeg_decode(f) : format == PV_IMAGE_GIF || format == PV_IMAGE_POT ? pv_gif_decode(f)
+                                                          : format == PV_IMAGE_TGA ? pv_tga_decode(f) : pv_png_decode(f))) {
         free(f->idx);
         free(f->v);
         pv_free(P, buf);
@@ -485,11 +656,11 @@ static float pv_hf_grey(float v)
     return (float)((double)ab + c);
 }
 
-/* height_field's heights from a PNG or JPEG file, as POV-Ray 3.7 takes them from the pixels: a
+/* height_field's heights from a PNG, JPEG, GIF, TGA or POT file, as POV-Ray 3.7 takes them from the pixels: a
    16-bit value h (palette: the index times 256; 8-bit grey: the greyscale of the level cut
    to 8 bits, times 257; grey with alpha and 16-bit grey: the grey level times 65535; colour
    of 16 bits: its greyscale times 65535; colour of 8 bits: red the high byte, green the low
-   one), as h / 65536 (renders of every 8-bit level and of random colours read back
+   one; POT: the left half's index the high byte, the right half's the low one), as h / 65536 (renders of every 8-bit level and of random colours read back
    exactly so). The stored values are taken as they are unless gamma (the height_field's
    own; -1: sRGB) decodes grey and 16-bit colour values first. Kept (pv_keep); row 0 is
    the image's bottom row. */
@@ -501,6 +672,24 @@ float *pv_image_heights(pv_parser *P, const pv_pos *pos, const char *name, int f
     double dec;
     pv_image_load(P, pos, name, format, &f);
     dec = gamma;
+    if (format == PV_IMAGE_POT) {
+        /* Fractint's continuous potential: the left half's indices the high bytes of the
+           16-bit heights, the right half's the low bytes */
+        if (f.w % 2) {
+            free(f.idx);
+            pv_fail(P, pos, "%s: a POT file is twice as wide as its height field, so of even width (this one is %d pixels wide)",
+                    name, f.w);
+        }
+        *w = f.w / 2; *h = f.h;
+        out = (float *)pv_keep(P, (size_t)*w * f.h * sizeof *out + 1);
+        for (y = 0; y < f.h; y++)
+            for (x = 0; x < *w; x++) {
+                size_t i = (size_t)y * f.w + x;
+                out[(size_t)(f.h - 1 - y) * *w + x] = (float)((f.idx[i] * 256 + f.idx[i + *w]) / 65536.0);
+            }
+        free(f.idx);
+        return out;
+    }
     *w = f.w; *h = f.h;
     out = (float *)pv_keep(P, (size_t)f.w * f.h * sizeof *out + 1);
     for (y = 0; y < f.h; y++)
@@ -533,32 +722,37 @@ static int pv_ends_with(const char *s, const char *end)
     return 1;
 }
 
-/* The file of an image_map or a height_field, just after its '{': png "file", jpeg "file" or
-   a name ending in .png, .jpg or .jpeg, then gamma (G or srgb: -1; 0 where none is given)
+/* The file of an image_map or a height_field, just after its '{': png, jpeg, gif or tga "file"
+   (a height_field's pot "file" too) or a name ending in .png, .jpg, .jpeg, .gif or .tga, then gamma (G or srgb: -1; 0 where none is given)
    and premultiplied; *fpos the file's place, *format its PV_IMAGE_ kind. noun and block name
    the kind of file and the block in the errors. */
 char *pv_image_file(pv_parser *P, const char *noun, const char *block, pv_pos *fpos, double *gamma, int *format)
 {
-    static const char *const formats[] = { "gif", "tga", "iff", "ppm", "pgm", "tiff", "bmp",
-                                           "exr", "hdr", "sys", "pot" };
+    static const char *const formats[] = { "iff", "ppm", "pgm", "tiff", "bmp", "exr", "hdr", "sys", "pot" };
+    /* POT files are heights: a height_field's only, named by the keyword (POV-Ray does not
+       tell them by extension) */
+    int pot = strcmp(noun, "height_field") == 0;
+    const char *read = pot ? "PNG, JPEG, GIF, TGA and pot" : "PNG, JPEG, GIF and TGA";
     char *name;
     int typed;
     size_t i;
     *gamma = 0;
     pv_next(P);
     *fpos = P->tok.pos;
-    if (P->tok.type == TK_KW && P->tok.kw != K_png && P->tok.kw != K_jpeg) {
+    typed = P->tok.type == TK_KW && (P->tok.kw == K_png || P->tok.kw == K_jpeg || P->tok.kw == K_gif ||
+                                     P->tok.kw == K_tga || (pot && P->tok.kw == K_pot));
+    if (P->tok.type == TK_KW && !typed) {
         for (i = 0; i < sizeof formats / sizeof *formats; i++)
             if (strcmp(pv_kw_name(P->tok.kw), formats[i]) == 0)
-                pv_fail(P, fpos, "%s %s files are not supported by rt (PNG and JPEG only)", formats[i], noun);
+                pv_fail(P, fpos, "%s %s files are not supported by rt (%s only)", formats[i], noun, read);
     }
-    typed = P->tok.type == TK_KW && (P->tok.kw == K_png || P->tok.kw == K_jpeg);
-    if (typed) *format = P->tok.kw == K_jpeg ? PV_IMAGE_JPEG : PV_IMAGE_PNG;
+    if (typed) *format = P->tok.kw == K_jpeg ? PV_IMAGE_JPEG : P->tok.kw == K_gif ? PV_IMAGE_GIF
+                         : P->tok.kw == K_pot ? PV_IMAGE_POT : P->tok.kw == K_tga ? PV_IMAGE_TGA : PV_IMAGE_PNG;
     else {
         pv_unget(P);
         if (!pv_starts_string(P, &P->tok)) {
-            char what[80];
-            snprintf(what, sizeof what, "png or jpeg and a file name, or a file name, in the %s", block);
+            char what[120];
+            snprintf(what, sizeof what, "png, jpeg, gif, tga%s and a file name, or a file name, in the %s", pot ? ", pot" : "", block);
             pv_expected(P, what);
         }
     }
@@ -566,7 +760,9 @@ char *pv_image_file(pv_parser *P, const char *noun, const char *block, pv_pos *f
     if (!typed) {
         if (pv_ends_with(name, ".png")) *format = PV_IMAGE_PNG;
         else if (pv_ends_with(name, ".jpg") || pv_ends_with(name, ".jpeg")) *format = PV_IMAGE_JPEG;
-        else pv_fail(P, fpos, "\"%s\": only PNG and JPEG %s files are supported by rt (write png \"file\" or jpeg \"file\")", name, noun);
+        else if (pv_ends_with(name, ".gif")) *format = PV_IMAGE_GIF;
+        else if (pv_ends_with(name, ".tga")) *format = PV_IMAGE_TGA;
+        else pv_fail(P, fpos, "\"%s\": only %s %s files are supported by rt (write the format's keyword before the name)", name, read, noun);
     }
     for (;;) {                         /* gamma and premultiplied come right after the name */
         pv_next(P);
@@ -844,13 +1040,13 @@ const void *pv_parse_bump_map(pv_parser *P, float *amount)
 typedef struct pv_matmap {
     pv_image img;                  /* idx: each pixel's texture number before the modulo */
     int count;
-    int by_red;                    /* idx holds stored red values, not palette indices */
     const int *ids;                /* the textures' materials, after this block */
 } pv_matmap;
 
-/* The texture under the point, as POV-Ray 3.7 picks it (from its renders): a colour-mapped
-   file's palette index, the last texture for an index past them; another file's stored red
-   value as 0..255, modulo the textures' count; off a `once` image, the first texture. With
+/* The texture under the point, as POV-Ray 3.7 picks it (from its renders): the number k, a
+   colour-mapped file's palette index or another file's stored red value as 0..255, picks
+   texture k below the textures' count n, the last at k = n and k modulo n past it (for
+   both kinds of file alike); off a `once` image, the first texture. With
    interpolate the numbers around the point are blended and the blend cut to an integer
    (so a texture between two numbers can show at their edges), not the textures. */
 static int pv_matmap_program(rt_vec3 *at, const struct rt_hit *hit, void *user, int *ids, float *w)
@@ -876,7 +1072,7 @@ static int pv_matmap_program(rt_vec3 *at, const struct rt_hit *hit, void *user, 
         double c[5];
         pv_colour_at(I, u, v, c);      /* the numbers, interpolated as colours are (pal[k][0] = k) */
         k = (int)c[0];
-        k = M->by_red ? k % M->count : k < M->count ? k : M->count - 1;
+        k = k < M->count ? k : k == M->count ? M->count - 1 : k % M->count;
     }
     ids[0] = M->ids[k];
     w[0] = 1;
@@ -900,7 +1096,6 @@ void pv_parse_material_map(pv_parser *P, pv_texture *T)
     I->w = f.w;
     I->h = f.h;
     I->indexed = 1;
-    I->red_index = !f.indexed;
     I->npal = 256;
     for (i = 0; i < 256; i++) I->pal[i][0] = (float)i;
     n = (size_t)f.w * f.h;
@@ -952,7 +1147,6 @@ void pv_material_map_material(pv_parser *P, const pv_texture *T, const pv_xf *te
     pv_warps_build(pg, texw, M->img.inv, &M->img.warps);
     M->img.tables = pv_pattern_tables(P);
     M->count = T->tmap->count;
-    M->by_red = M->img.red_index;
     for (k = 0; k < M->count; k++) mids[k] = ids[k];
     M->ids = mids;
     m->pigment = rt_material_default().pigment;
