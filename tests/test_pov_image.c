@@ -212,7 +212,7 @@ static void test_image_errors(void)
         {"plane { z, 0 pigment { image_map { png \"pal.png\" transmit 7, 0.5 } } }\n", "s.pov:1:50:", "out of range"},
         {"plane { z, 0 pigment { image_map { png \"pal.png\" interpolate 1 } } }\n", "s.pov:1:50:", "interpolate must be"},
         {"plane { z, 0 pigment { image_pattern { png \"rgb.png\" use_index } } }\n", "s.pov:1:54:", "use_alpha or '}' in the image_pattern"},
-        {"plane { z, 0 pigment { image_pattern { gif \"a.gif\" } } }\n", "s.pov:1:40:", "gif image files are not supported"},
+        {"plane { z, 0 pigment { image_pattern { tiff \"a.tif\" } } }\n", "s.pov:1:40:", "tiff image files are not supported"},
         {"plane { z, 0 pigment { image_pattern { png \"none.png\" } } }\n", "s.pov:1:40:", "cannot find the image file"},
     };
     size_t i;
