@@ -3756,8 +3756,9 @@ typedef struct rt__cont {
     rt_color filter;               /* what the surface passes of the light behind it */
 } rt__cont;
 
+struct rt__lit;
 static rt_color rt__shade(rt_context *ctx, const rt_ray *ray, const rt_hit *hit, const rt_path *path,
-                          rt__cont *cont, const rt_vec3 *pig_at);
+                          rt__cont *cont, const rt_vec3 *pig_at, struct rt__lit *lit);
 
 /* POV-Ray's fogs over a segment of length w from org along the unit dir: what they add
    (the return value) and what they pass of the colour behind (*through). */
@@ -3826,7 +3827,7 @@ RTDEF rt_color rt_trace(rt_context *ctx, const rt_ray *ray, const rt_path *path)
             if (ctx->programs.record) rt__record(ctx, sub.type, sub.level, &r, NULL, &sub, c);
         } else {
             c = ctx->programs.closest_hit == rt__closest_hit_povray
-                    ? rt__shade(ctx, &r, &hit, &sub, &cont, NULL)
+                    ? rt__shade(ctx, &r, &hit, &sub, &cont, NULL, NULL)
                     : ctx->programs.closest_hit(ctx, &r, &hit, &sub, ctx->programs.user);
             if (ctx->programs.record) rt__record(ctx, sub.type, sub.level, &r, &hit, &sub, c);
         }
@@ -4145,11 +4146,18 @@ static rt_color rt__metal_tint(rt_color h, float m, float F, rt_color c)
     return rt_rgb(h.r * (1 + k * (c.r - 1)), h.g * (1 + k * (c.g - 1)), h.b * (1 + k * (c.b - 1)));
 }
 
+/* The light that reaches one shaded point past the shadow test, light by light (the first
+   RT__LIT_MAX lights): the layers of a layered material and the materials of a map shaded
+   there all see the same, so it is traced once per point, as POV-Ray does. */
+#define RT__LIT_MAX 32
+typedef struct rt__lit { uint32_t have; rt_color c[RT__LIT_MAX]; } rt__lit;
+
 /* What the parts of POV-Ray's shading share about one surface hit. */
 typedef struct rt__surface {
     const rt_hit *hit;
     const rt_path *path;           /* the path of the ray that hit */
     const rt_vec3 *pig_at;         /* NULL, or where a material map moved the pigments' point */
+    rt__lit *lit;                  /* NULL, or the light found at the point so far */
     const rt_finish *fin;
     rt_vec3 d, n;                  /* the ray's direction; the normal, turned to face the ray */
     rt_vec3 rn;                    /* n before the material's normal program */
@@ -4420,7 +4428,10 @@ static rt_color rt__direct(rt_context *ctx, const rt__surface *sf, rt_color col)
         if (fabsf(cl.r) < RT__POV_EPSILON && fabsf(cl.g) < RT__POV_EPSILON && fabsf(cl.b) < RT__POV_EPSILON)
             continue;
         if (!illum && !(nl >= RT__POV_EPSILON)) continue;  /* back-facing light: nothing at all */
-        if (!L->shadowless) {
+        if (!L->shadowless && sf->lit && i < RT__LIT_MAX && (sf->lit->have >> i & 1)) {
+            cl = sf->lit->c[i];
+            if (rt__cdark(cl, (float)RT__POV_EPSILON)) continue;
+        } else if (!L->shadowless) {
             if (area) {
                 rt__area A;
                 ctx->rt__light = (unsigned)i;
@@ -4436,6 +4447,7 @@ static rt_color rt__direct(rt_context *ctx, const rt__surface *sf, rt_color col)
                     cl = rt__cmul(cl, through);
                 }
             }
+            if (sf->lit && i < RT__LIT_MAX) { sf->lit->c[i] = cl; sf->lit->have |= 1u << i; }
             if (rt__cdark(cl, (float)RT__POV_EPSILON)) continue;
         }
         if (illum) {               /* the mean visibility, shared out over the samples */
@@ -4621,7 +4633,7 @@ static rt_color rt__transmit(rt_context *ctx, const rt__surface *sf, const rt_pa
 
 RTDEF rt_color rt_shade_povray(rt_context *ctx, const rt_ray *ray, const rt_hit *hit, const rt_path *path)
 {
-    return rt__shade(ctx, ray, hit, path, NULL, NULL);
+    return rt__shade(ctx, ray, hit, path, NULL, NULL, NULL);
 }
 
 /* One layer's pigment, finish and opacity on sf. */
@@ -4667,9 +4679,10 @@ static rt_color rt__layer_light(rt_context *ctx, const rt__surface *sf)
 /* POV-Ray's shading: ambient and emission, direct light, then transmission and
    reflection; layer by layer for a layered material (LAYERED MATERIALS). With cont, a
    straight see-through ray is handed back, not traced. pig_at (NULL: the hit point) is
-   where the pigments are evaluated (MATERIAL MAPS). */
+   where the pigments are evaluated (MATERIAL MAPS). lit (NULL: the shading's own) is the light
+   found at the point, shared with the map's materials. */
 static rt_color rt__shade(rt_context *ctx, const rt_ray *ray, const rt_hit *hit, const rt_path *path,
-                          rt__cont *cont, const rt_vec3 *pig_at)
+                          rt__cont *cont, const rt_vec3 *pig_at, rt__lit *lit)
 {
     const rt_scene *s = ctx->scene;
     const rt_material *m = &s->materials[hit->material];
@@ -4684,6 +4697,12 @@ static rt_color rt__shade(rt_context *ctx, const rt_ray *ray, const rt_hit *hit,
     double eta = 1;
     int layers = 1, see_through;
 #endif
+    rt__lit own;
+    if (!lit) {
+        /* a program that sees each shadow ray (a custom any-hit, a recorder) gets them all */
+        lit = ctx->programs.any_hit == rt__any_hit_povray && !ctx->programs.record ? &own : NULL;
+        own.have = 0;
+    }
     if (m->map) {                  /* a blend of materials, each shaded in full */
         int ids[RT_MATERIAL_MAP_MAX], n, k;
         float w[RT_MATERIAL_MAP_MAX];
@@ -4695,11 +4714,11 @@ static rt_color rt__shade(rt_context *ctx, const rt_ray *ray, const rt_hit *hit,
         for (k = 0; k < n && k < RT_MATERIAL_MAP_MAX; k++) {
             rt_hit h = *hit;
             h.material = ids[k];
-            sum = rt__cadd(sum, rt__cscale(rt__shade(ctx, ray, &h, path, NULL, &at), w[k]));
+            sum = rt__cadd(sum, rt__cscale(rt__shade(ctx, ray, &h, path, NULL, &at, lit), w[k]));
         }
         return sum;
     }
-    sf.hit = hit; sf.path = path; sf.pig_at = pig_at;
+    sf.hit = hit; sf.path = path; sf.pig_at = pig_at; sf.lit = lit;
     sf.d = ray->dir; sf.n = hit->n;
     if (rt__dot(sf.n, sf.d) > 0) sf.n = rt__mul(sf.n, -1);   /* POV-Ray always faces the normal to the ray */
     sf.rn = sf.n;
