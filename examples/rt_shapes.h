@@ -410,7 +410,22 @@ static void rt__sh_push(rt__shits *l, double t, rt__sv p, rt__sv n, double perr,
     h->t = t; h->p = p; h->n = n; h->perr = perr; h->entering = entering; h->prim = prim;
 }
 
-/* Sorted by t, those in (tmin, tmax] written out. */
+/* h written to *o if it lies in (tmin, tmax] and has a normal; 1 if it was. */
+static int rt__sh_emit_one(const rt__shit *h, const rt_ray *ray, rt_user_hit *o)
+{
+    double nl = rt__sv_len(h->n);
+    if (!(h->t > (double)ray->tmin) || !(h->t <= (double)ray->tmax) || !(nl > 0) || !rt__sh_finite(nl))
+        return 0;
+    o->t = (rt_real)h->t;
+    o->p = rt__sv_out(h->p);
+    o->n = rt__sv_out(rt__sv_mul(h->n, 1 / nl));
+    o->perr = (rt_real)h->perr;
+    o->entering = h->entering;
+    o->prim = h->prim;
+    return 1;
+}
+
+/* Sorted by t (stable), those in (tmin, tmax] written out. */
 static int rt__sh_emit(rt__shits *l, const rt_ray *ray, rt_user_hit *out, int max)
 {
     int i, j, k = 0;
@@ -419,20 +434,7 @@ static int rt__sh_emit(rt__shits *l, const rt_ray *ray, rt_user_hit *out, int ma
         for (j = i; j > 0 && l->h[j - 1].t > h.t; j--) l->h[j] = l->h[j - 1];
         l->h[j] = h;
     }
-    for (i = 0; i < l->n && k < max; i++) {
-        const rt__shit *h = &l->h[i];
-        rt_user_hit *o;
-        double nl = rt__sv_len(h->n);
-        if (!(h->t > (double)ray->tmin) || !(h->t <= (double)ray->tmax) || !(nl > 0) || !rt__sh_finite(nl))
-            continue;
-        o = &out[k++];
-        o->t = (rt_real)h->t;
-        o->p = rt__sv_out(h->p);
-        o->n = rt__sv_out(rt__sv_mul(h->n, 1 / nl));
-        o->perr = (rt_real)h->perr;
-        o->entering = h->entering;
-        o->prim = h->prim;
-    }
+    for (i = 0; i < l->n && k < max; i++) k += rt__sh_emit_one(&l->h[i], ray, &out[k]);
     return k;
 }
 
@@ -2996,6 +2998,34 @@ static int rt__sh_collects(const rt_shape *s)
     }
 }
 
+/* A plain shape's hit *c mapped out of the transform s where it is collected (ob: the ray in
+   object space, o: its origin in world space): what rt_shape_intersect would hand back of it
+   (rounded to rt_real, its normal of unit length), without a second buffer; 0 where it
+   would drop it. */
+static int rt__sh_xf_hit(const rt_shape *s, const rt_ray *ob, rt__sv o, rt__shit *c)
+{
+    const double *m = s->m, *iv = s->inv;
+    rt__sv T = rt__sv_mk(m[3], m[7], m[11]), no;
+    /* the rounding of the way into object space and back, as a distance in world space */
+    double back = rt__sh_gamma(8) * (1 + s->mnorm * s->invnorm);
+    rt_real t = (rt_real)c->t, pe = (rt_real)c->perr;
+    double nl = rt__sv_len(c->n);
+    if (!(c->t > (double)ob->tmin) || !(c->t <= (double)ob->tmax) || !(nl > 0) || !rt__sh_finite(nl)) return 0;
+    no = rt__sv_of(rt__sv_out(rt__sv_mul(c->n, 1 / nl)));
+    if (!(pe > 0)) {
+        rt_user_hit u;
+        u.t = t; u.p = rt__sv_out(c->p); u.n = rt__sv_out(no); u.perr = pe;
+        u.entering = c->entering; u.prim = c->prim;
+        pe = rt_user_default_perr(ob, &u);
+    }
+    c->p = rt__sh_apply(m, rt__sv_of(rt__sv_out(c->p)), 1);
+    c->n = rt__sv_mk(iv[0] * no.x + iv[4] * no.y + iv[8] * no.z, iv[1] * no.x + iv[5] * no.y + iv[9] * no.z,
+                     iv[2] * no.x + iv[6] * no.y + iv[10] * no.z);
+    c->perr = s->mnorm * (double)pe + back * (rt__sv_max(c->p) + rt__sv_max(T) + rt__sv_max(o));
+    c->t = (double)t;
+    return 1;
+}
+
 static int rt__sh_collect(const rt_shape *s, const rt_ray *ray, rt__shits *l)
 {
     rt__sv o = rt__sv_of(ray->org), d = rt__sv_of(ray->dir);
@@ -3022,31 +3052,9 @@ static int rt__sh_collect(const rt_shape *s, const rt_ray *ray, rt__shits *l)
         ob.dir = rt__sv_out(rt__sh_apply(iv, d, 0));
         ob.tmin = ray->tmin; ob.tmax = ray->tmax;
         if (rt__sh_collects(s->child)) {
-            /* a plain shape's hits mapped where they are collected: what rt_shape_intersect
-               would hand back (each rounded to rt_real, its normal of unit length), without
-               a second buffer */
             if (!rt__sh_collect(s->child, &ob, l)) return 0;
-            for (i = n = 0; i < l->n; i++) {
-                rt__shit *c = &l->h[i];
-                rt__sv no;
-                rt_real t = (rt_real)c->t, pe = (rt_real)c->perr;
-                double nl = rt__sv_len(c->n);
-                if (!(c->t > (double)ob.tmin) || !(c->t <= (double)ob.tmax) || !(nl > 0) || !rt__sh_finite(nl))
-                    continue;
-                no = rt__sv_of(rt__sv_out(rt__sv_mul(c->n, 1 / nl)));
-                if (!(pe > 0)) {
-                    rt_user_hit u;
-                    u.t = t; u.p = rt__sv_out(c->p); u.n = rt__sv_out(no); u.perr = pe;
-                    u.entering = c->entering; u.prim = c->prim;
-                    pe = rt_user_default_perr(&ob, &u);
-                }
-                c->p = rt__sh_apply(m, rt__sv_of(rt__sv_out(c->p)), 1);
-                c->n = rt__sv_mk(iv[0] * no.x + iv[4] * no.y + iv[8] * no.z, iv[1] * no.x + iv[5] * no.y + iv[9] * no.z,
-                                 iv[2] * no.x + iv[6] * no.y + iv[10] * no.z);
-                c->perr = s->mnorm * (double)pe + back * (rt__sv_max(c->p) + rt__sv_max(T) + rt__sv_max(o));
-                c->t = (double)t;
-                l->h[n++] = *c;
-            }
+            for (i = n = 0; i < l->n; i++)
+                if (rt__sh_xf_hit(s, &ob, o, &l->h[i])) l->h[n++] = l->h[i];
             l->n = n;
             break;
         }
@@ -3075,6 +3083,28 @@ RTDEF int rt_shape_intersect(const rt_shape *s, const rt_ray *ray, rt_user_hit *
     if (rt__sh_is_direct(s)) return rt__sh_direct(s, ray, hits, max);
     if (s->type == RT_SHAPE_SWEEP) return rt__sw_intersect(s->sweep, ray, hits, max);
     if (s->type == RT_SHAPE_TRANSFORM && rt__sh_is_direct(s->child)) return rt__pr_transformed(s, ray, hits, max);
+    if (s->type == RT_SHAPE_TRANSFORM && rt__sh_collects(s->child)) {
+        /* a plain shape's hits sorted in object space (t is the same in both spaces, and the
+           key is t as rt_real, as rt__sh_emit sorts them once mapped), so that only those
+           handed back are mapped: the same hits in the same order */
+        rt_ray ob;
+        rt__sv o = rt__sv_of(ray->org);
+        int i, j, k = 0;
+        ob.org = rt__sv_out(rt__sh_apply(s->inv, o, 1));
+        ob.dir = rt__sv_out(rt__sh_apply(s->inv, rt__sv_of(ray->dir), 0));
+        ob.tmin = ray->tmin; ob.tmax = ray->tmax;
+        l.n = 0;
+        if (!rt__sh_collect(s->child, &ob, &l)) return 0;
+        for (i = 1; i < l.n; i++) {
+            rt__shit h = l.h[i];
+            double key = (double)(rt_real)h.t;
+            for (j = i; j > 0 && (double)(rt_real)l.h[j - 1].t > key; j--) l.h[j] = l.h[j - 1];
+            l.h[j] = h;
+        }
+        for (i = 0; i < l.n && k < max; i++)
+            if (rt__sh_xf_hit(s, &ob, o, &l.h[i])) k += rt__sh_emit_one(&l.h[i], ray, &hits[k]);
+        return k;
+    }
     if (!rt__sh_collect(s, ray, &l)) return 0;
     return rt__sh_emit(&l, ray, hits, max);
 }
