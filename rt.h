@@ -4403,6 +4403,10 @@ static rt_color rt__direct(rt_context *ctx, const rt__surface *sf, rt_color col)
     rt_vec3 n = sf->n, p = sf->hit->p;
     int both = (s->objects[sf->hit->object].flags & RT_OBJECT_DOUBLE_ILLUMINATE) != 0;
     size_t i;
+    /* a finish without diffuse and highlights takes nothing from the lights (rt__light_terms):
+       their shadow rays are not traced, as POV-Ray does not (but for the programs that see
+       each shadow ray, sf->lit NULL) */
+    if (sf->lit && sf->fin->diffuse == 0 && !(sf->fin->phong > 0) && !(sf->fin->specular > 0)) return col;
     for (i = 0; i < s->nlights; i++) {
         const rt_light *L = &s->lights[i];
         int shaped = L->type != RT_LIGHT_POINT || L->parallel, area = L->area.size1 > 0;
