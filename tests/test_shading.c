@@ -938,6 +938,61 @@ static void ray_records(void)
     }
 }
 
+/* The light past the shadow test is found once per shaded point: a layered material's
+   layers share it, and a layer whose finish takes nothing from the lights traces no shadow
+   ray. The pixel is the one of tracing them all, as a record program (which sees every
+   shadow ray) has them traced. */
+static void shared_light(void)
+{
+    int pass;
+    rt_color px[2];
+    uint64_t shadow[2];
+    for (pass = 0; pass < 2; pass++) {
+        rt_scene *s = new_scene();
+        rt_material top = finish_material(1, 0.5f, 0.25f, 0.1f, 0.6f), mid = finish_material(0.2f, 0.9f, 0.4f, 0.2f, 0);
+        rt_material low = finish_material(0.3f, 0.3f, 0.9f, 0.1f, 0.8f), b = rt_material_default();
+        rt_programs prog;
+        rt_camera cam;
+        rt_render_desc rd;
+        rt_stats st;
+        recorder k;
+        float fb[3] = { -1, -1, -1 };
+        rt_camera_desc cd = cam_std();
+        check_case("pass %d", pass);
+        low.finish.phong = 0.5f;
+        mid.pigment.color[0].t = 0.5f;
+        top.pigment.color[0].f = 0.4f;
+        mid.layer_below = add_mat(s, &low) + 1;
+        top.layer_below = add_mat(s, &mid) + 1;
+        b.pigment.color[0] = rgbft(1, 1, 1, 0.5f, 0.3f);        /* a transparent blocker: its filter on the way */
+        CHECK_INT(rt_scene_add_sphere(s, rt_vec(0, 0, 0), 1, add_mat(s, &top), 0, NULL), RT_OK);
+        CHECK_INT(rt_scene_add_sphere(s, rt_vec(2, 2, -3), 1, add_mat(s, &b), 0, NULL), RT_OK);
+        add_std_light(s);
+        CHECK_INT(rt_scene_commit(s), RT_OK);
+        CHECK_INT(rt_camera_init(&cam, &cd), RT_OK);
+        memset(&rd, 0, sizeof rd);
+        memset(&st, 0, sizeof st);
+        memset(&prog, 0, sizeof prog);
+        memset(&k, 0, sizeof k);
+        prog.record = record_ray;
+        prog.user = &k;
+        rd.width = rd.height = 1;
+        rd.camera = &cam;
+        rd.framebuffer = fb;
+        rd.stats = &st;
+        if (pass == 1) rd.programs = prog;
+        CHECK_INT(rt_render(s, &rd), RT_OK);
+        rt_scene_destroy(s);
+        px[pass] = rt_rgb(fb[0], fb[1], fb[2]);
+        shadow[pass] = st.rays[RT_RAY_SHADOW];
+    }
+    check_case(NULL);
+    CHECK(same_color(px[0], px[1]));
+    CHECK(px[0].r > 0.01f && px[0].g > 0.01f && px[0].b > 0.01f);
+    CHECK_INT((int)shadow[0], 1);          /* the top layer's, shared with the lowest */
+    CHECK_INT((int)shadow[1], 3);          /* every layer's, as each is shaded */
+}
+
 int main(int argc, char **argv)
 {
     check_init(argc, argv);
@@ -967,5 +1022,6 @@ int main(int argc, char **argv)
     RUN(pigments);
     RUN(normal_programs);
     RUN(ray_records);
+    RUN(shared_light);
     return check_summary("shading");
 }
