@@ -515,7 +515,7 @@ bench-samples: $(BUILD)/rt $(BUILD)/imgcmp
 
 .PHONY: bench bench-profile bench-samples
 
-# ---- numerical stability: tests/stability, 29 stiff and extreme cases (A1-H1, see stab.c).
+# ---- numerical stability: tests/stability, 36 stiff and extreme cases (A1-J4, see stab.c).
 # make stability: every case at full size, in double and float, with POV-Ray, and again in
 # five more builds (-O0, -march=native, FMA contraction, clang, sanitizers) that must agree;
 # one table on stdout and in $(BUILD)/stability/table.txt (a few minutes to a quarter hour).

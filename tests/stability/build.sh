@@ -10,7 +10,7 @@ mkdir -p "$(dirname "$out")"
 extra=""
 if $cc --version 2>/dev/null | head -n 1 | grep -qi 'gcc\|g++\|free software'; then extra="-fno-tree-slp-vectorize"; fi
 set -e
-$cc -std=c99 -Wall -Wextra -pedantic -Werror "$@" -I. -c tests/stability/rt_impl.c -o "$out-rt.o"
+$cc -std=c99 -Wall -Wextra -pedantic -Werror "$@" -I. -Iexamples -c tests/stability/rt_impl.c -o "$out-rt.o"
 $cc -std=c99 -Wall -Wextra -pedantic -Werror "$@" -I. -c tests/stability/brute.c -o "$out-brute.o"
 $cc -std=c99 -Wall -Wextra -pedantic -Werror "$@" $extra -I. -Iexamples $img -c tests/stability/stab.c -o "$out-stab.o"
 $cc "$@" "$out-stab.o" "$out-rt.o" "$out-brute.o" -o "$out" $libs

@@ -1,7 +1,8 @@
-/* stab.c - rt's numerical-stability suite: 29 stiff and extreme cases, A1-H1 (A: triangles
+/* stab.c - rt's numerical-stability suite: 36 stiff and extreme cases, A1-J4 (A: triangles
    and the BVH, B: spheres, C: planes, D: secondary rays and self-intersection, E: extreme
    ranges and the camera, F: refraction and recursion, G: data hygiene, H: coincident
-   surfaces; each case_*.c says what it asks and why), measured through rt.h's public API.
+   surfaces, I: the torus of examples/rt_shapes.h, J: its CSG (rt_csg.h), blob, lathe and
+   quartic; each case_*.c says what it asks and why), measured through rt.h's public API.
 
    Usage: stab [--quick | --medium] [--pov] [--only=ID[,ID...]]
      --quick   smaller ray counts (what make test runs)
@@ -662,6 +663,7 @@ static int want(const char *id)
 #include "case_e.c"
 #include "case_f.c"
 #include "case_gh.c"
+#include "case_ij.c"
 
 typedef struct stab_case { const char *id; void (*fn)(void); } stab_case;
 
@@ -714,6 +716,8 @@ static const stab_case g_cases[] = {
     {"F1", case_f1}, {"F2", case_f2}, {"F3", case_f3},
     {"G1", case_g1}, {"G2", case_g2}, {"G3", case_g3},
     {"H1", case_h1},
+    {"I1", case_i1}, {"I2", case_i2}, {"I3", case_i3},
+    {"J1", case_j1}, {"J2", case_j2}, {"J3", case_j3}, {"J4", case_j4},
 };
 
 int main(int argc, char **argv)

@@ -37,7 +37,7 @@ END {
         while (j >= 1 && sortkey[idx[j]] > sortkey[x]) { idx[j + 1] = idx[j]; j-- }
         idx[j + 1] = x
     }
-    print "rt numerical-stability suite: the stiff and extreme cases A1-H1 of tests/stability"
+    print "rt numerical-stability suite: the stiff and extreme cases A1-J4 of tests/stability"
     print "builds: double and float (-DRT_FLOAT), gcc -O2 -ffp-contract=off; povray: POV-Ray 3.7 on the same scene"
     print "result: pass / fail against the bar; info: measured, not a test of rt (POV-Ray where it is known to be off,"
     print "        or a float figure where float precision is not held to a bar)"
