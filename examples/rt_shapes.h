@@ -1762,7 +1762,7 @@ typedef struct rt__pr_ctx {
 } rt__pr_ctx;
 
 /* A hit; entering as the geometric normal g says (nrm may be a shading normal). */
-static void rt__pr_addh(rt__pr_ctx *x, double t, rt__sv p, rt__sv nrm, rt__sv g, uint32_t prim)
+static void rt__pr_adde(rt__pr_ctx *x, double t, rt__sv p, rt__sv nrm, rt__sv g, uint32_t prim, double extra)
 {
     rt_user_hit h;
     double nl = rt__sv_len(nrm);
@@ -1772,11 +1772,12 @@ static void rt__pr_addh(rt__pr_ctx *x, double t, rt__sv p, rt__sv nrm, rt__sv g,
     if (!((double)h.t > x->tmin)) return;
     h.p = rt__sv_out(p);
     h.n = rt__sv_out(rt__sv_mul(nrm, 1 / nl));
-    h.perr = (rt_real)(64 * RT__SH_EPS * (rt__sv_max(p) + x->scale));
+    h.perr = (rt_real)(64 * RT__SH_EPS * (rt__sv_max(p) + x->scale) + extra);
     h.entering = rt__sv_dot(g, x->d) < 0;
     h.prim = prim;
     x->n = rt__pr_insert(x->out, x->n, x->max, &h);
 }
+static void rt__pr_addh(rt__pr_ctx *x, double t, rt__sv p, rt__sv nrm, rt__sv g, uint32_t prim) { rt__pr_adde(x, t, p, nrm, g, prim, 0); }
 static void rt__pr_add(rt__pr_ctx *x, double t, rt__sv p, rt__sv nrm, uint32_t prim) { rt__pr_addh(x, t, p, nrm, nrm, prim); }
 
 /* A wall's outward normal: the curve's normal turned toward the outside of its piece, which
@@ -1970,51 +1971,150 @@ static rt__sv rt__la_normal(const rt_prism *pr, const rt_prism_seg *g, double s,
     nr = dy / l; ny = -dr / l;
     if (r < 0) { nr = -nr; r = -r; }       /* a point left of the axis revolves as its mirror */
     eps = 1e-7 * (q->hi[0] - q->lo[0] + q->hi[1] - q->lo[1]);
-    if (rt__pr_in2(pr, q, r + eps * nr, y + eps * ny)) { nr = -nr; ny = -ny; }
+    /* a probe past the axis is the point across it (near an apex, where r < eps) */
+    if (rt__pr_in2(pr, q, fabs(r + eps * nr), y + eps * ny)) { nr = -nr; ny = -ny; }
     if (!(rho > 0)) return rt__sv_mk(0, ny >= 0 ? 1 : -1, 0);
     return rt__sv_mk(nr * p.x / rho, ny, nr * p.z / rho);
 }
 
 /* A hit at curve parameter s whose point on the line is o + t d: moved onto the surface
    (the profile's height, its radius about the axis). */
-static void rt__la_hit(rt__pr_ctx *x, const rt_prism_seg *g, double s, double t, double t0, rt__sv o)
+static void rt__la_hit(rt__pr_ctx *x, const rt_prism_seg *g, double s, double t, double t0, rt__sv o, double extra)
 {
     rt__sv p = rt__sv_add(o, rt__sv_mul(x->d, t));
     double rv = fabs(rt__pr_eval(g, 0, s)), rho = sqrt(p.x * p.x + p.z * p.z);
     if (rho > 0) { p.x *= rv / rho; p.z *= rv / rho; }
     p.y = rt__pr_eval(g, 1, s);
-    rt__pr_add(x, t0 + t, p, rt__la_normal(x->pr, g, s, p), 0);
+    {
+        rt__sv nrm = rt__la_normal(x->pr, g, s, p);
+        rt__pr_adde(x, t0 + t, p, nrm, nrm, 0, extra);
+    }
+}
+
+/* p (degree n, the power basis in s) in the power basis in u = s - sc; pa the same for the
+   coefficients' magnitudes at |sc| (their rounding's scale). The constant at the segment's
+   ends is its control point, exactly. */
+static void rt__la_shift(const rt_prism_seg *g, int k, double sc, double *q, double *qa)
+{
+    int i, j, n = g->degree;
+    for (i = 0; i <= n; i++) { q[i] = g->c[k][i]; qa[i] = fabs(g->c[k][i]); }
+    for (i = 0; i < n && sc != 0; i++)
+        for (j = n - 1; j >= i; j--) { q[j] += sc * q[j + 1]; qa[j] += fabs(sc) * qa[j + 1]; }
+    if (sc == 0 || sc == 1) { q[0] = g->p[sc == 0 ? 0 : n][k]; qa[0] = fabs(q[0]); }
+}
+
+/* The points of the segment (s in [0, 1]) where its radius vanishes or is smallest near
+   the axis, ascending: there the revolved equation rho^2 = r(s)^2 has (nearly) a double
+   root, whose pair of roots for a line passing by only comes out of rounding's noise if
+   the equation is expanded about that very point. */
+static int rt__la_centres(const rt_prism_seg *g, double *sc)
+{
+    double cand[8], d[3], tol = 1e-3 * fmax(fabs(g->lo[0]), fabs(g->hi[0]));
+    int n = g->degree, i, j, k = 0, m = 0;
+    while (n > 0 && g->c[0][n] == 0) n--;
+    cand[m++] = 0; cand[m++] = 1;
+    m += rt__sh_roots(g->c[0], n, 0, 1, cand + m);
+    for (i = 0; i < n; i++) d[i] = (i + 1) * g->c[0][i + 1];
+    if (n > 1) m += rt__sh_roots(d, n - 1, 0, 1, cand + m);
+    for (i = 0; i < m; i++) {
+        double s = cand[i];
+        if (!(s >= 0 && s <= 1) || !(fabs(rt__pr_eval(g, 0, s)) <= tol)) continue;
+        for (j = k; j > 0 && sc[j - 1] > s; j--) sc[j] = sc[j - 1];
+        sc[j] = s;
+        k++;
+    }
+    for (i = j = 0; i < k; i++)            /* the ends may also be roots found */
+        if (j == 0 || sc[i] - sc[j - 1] > 1e-9) sc[j++] = sc[i];
+    return j;
+}
+
+/* The segment's roots in s in (sa, sb], the equation expanded about the curve's point at
+   sc and the line's point at its height (the stretch's start t0 where sc is not a centre);
+   each hit's bound covers the root's error from the equation's rounding. */
+static void rt__la_solve(rt__pr_ctx *x, const rt_prism_seg *g, double t0, double t1, double sa, double sb, double sc,
+                         int centred)
+{
+    rt__sv o, d = x->d;
+    double Y[4], Ya[4], Rr[4], Ra[4], Y2[7], R2[7], Y2a[7], R2a[7], F[7] = {0, 0, 0, 0, 0, 0, 0}, Fa[7], roots[6];
+    double hs[6], ht[6], he[6];
+    double dxz = d.x * d.x + d.z * d.z, dy = d.y, b, c, ta = t0, gl = 2 * DBL_EPSILON, ec, dxy, dyy, eR;
+    int n = g->degree, m = 2 * n, i, nr, nh = 0;
+    rt__la_shift(g, 1, sc, Y, Ya);
+    rt__la_shift(g, 0, sc, Rr, Ra);
+    if (centred) ta = fmin(fmax((Y[0] - x->o.y) / dy, t0), t1);
+    o = rt__sv_add(x->o, rt__sv_mul(d, ta));
+    /* the rounding of the line's point o (a move of the line) and of the curve's point at sc
+       (none at the segment's ends, its control points) */
+    ec = sc == 0 || sc == 1 ? 0 : rt__sh_gamma(2 * n + 2);
+    dxy = gl * (fmax(fabs(x->o.x), fabs(x->o.z)) + fabs(ta) * sqrt(dxz));
+    dyy = gl * (fabs(x->o.y) + fabs(ta * dy)) + ec * Ya[0];
+    eR = ec * Ra[0];
+    Y[0] -= o.y;
+    Ya[0] = fabs(Y[0]);
+    b = o.x * d.x + o.z * d.z; c = o.x * o.x + o.z * o.z;
+    /* the line's height y(s) gives t; its squared radius there is the curve's: degree 2n in s */
+    rt__sh_pmul(Y, n, Y, n, Y2);
+    rt__sh_pmul(Rr, n, Rr, n, R2);
+    rt__sh_pmul(Ya, n, Ya, n, Y2a);
+    rt__sh_pmul(Ra, n, Ra, n, R2a);
+    for (i = 0; i <= m; i++) {
+        F[i] = dxz * Y2[i] - dy * dy * R2[i] + (i <= n ? 2 * b * dy * Y[i] : 0);
+        Fa[i] = dxz * Y2a[i] + dy * dy * R2a[i] + (i <= n ? 2 * fabs(b * dy) * Ya[i] : 0);
+    }
+    F[0] += c * dy * dy;
+    Fa[0] += c * dy * dy;
+    while (m > 0 && F[m] == 0) m--;
+    if (m == 0) return;
+    nr = rt__sh_roots(F, m, sa - sc, sb - sc, roots);
+    for (i = 0; i < nr; i++) {
+        double u = roots[i], s = sc + u, au = fabs(u), df = 0, d2 = 0, fa = 0, yu = 0, ru = 0, e, ds;
+        int k;
+        for (k = m; k >= 1; k--) df = df * u + k * F[k];
+        for (k = m; k >= 2; k--) d2 = d2 * u + k * (k - 1) * F[k];
+        for (k = m; k >= 0; k--) fa = fa * au + Fa[k];
+        for (k = n; k >= 0; k--) { yu = yu * u + Y[k]; ru = ru * u + Rr[k]; }
+        /* F's error at the root: its terms' rounding, and the moves of the line and the curve */
+        e = rt__sh_gamma(4 * m + 16) * fa + 2 * (2 * dy * dy * fabs(ru) * (1.5 * dxy + eR) + fabs(2 * dxz * yu + 2 * b * dy) * dyy);
+        ds = df != 0 ? fabs(e / df) : DBL_MAX;
+        if (d2 != 0) ds = fmin(ds, sqrt(fabs(2 * e / d2)));
+        if (!(ds < 1)) ds = 1;
+        {
+            double cr = rt__pr_deriv(g, 0, s), cy = rt__pr_deriv(g, 1, s);
+            double t = yu / dy, ext = 2 * ds * (sqrt(cr * cr + cy * cy) + sqrt(dxz) * fabs(cy / dy));
+            for (k = nh; k > 0 && ht[k - 1] > t; k--) { hs[k] = hs[k - 1]; ht[k] = ht[k - 1]; he[k] = he[k - 1]; }
+            hs[k] = s; ht[k] = t; he[k] = ext;
+            nh++;
+        }
+    }
+    /* nearest first: a pair by an apex may round to one t, where the nearer must win */
+    for (i = 0; i < nh; i++) rt__la_hit(x, g, hs[i], ht[i], ta, o, he[i]);
 }
 
 static void rt__la_seg(rt__pr_ctx *x, const rt_prism_seg *g, int first)
 {
     rt__sv o, d = x->d;
     double t0, t1, R = fmax(fabs(g->lo[0]), fabs(g->hi[0])), s0 = first ? -1e-12 : 0, roots[6];
-    double Y[4], Rr[4], dxz = d.x * d.x + d.z * d.z, dy = d.y, b, c;
+    double Y[4], dxz = d.x * d.x + d.z * d.z, dy = d.y, b, c, tc;
     int n = g->degree, i, j, nr;
     if (!rt__sh_cylclip(x->o, d, R, g->lo[1], g->hi[1], &t0, &t1)) return;
     if (t1 <= x->tmin || t0 > x->tmax) return;
     if (x->n == x->max && !(t0 < x->out[x->n - 1].t)) return;
-    o = rt__sv_add(x->o, rt__sv_mul(d, t0));   /* the origin moved to the stretch: coefficients of the shape's size */
-    for (i = 0; i < 4; i++) { Y[i] = g->c[1][i]; Rr[i] = g->c[0][i]; }
-    Y[0] -= o.y;
-    b = o.x * d.x + o.z * d.z; c = o.x * o.x + o.z * o.z;
     if (fabs(dy) > 1e-7 * sqrt(dxz + dy * dy)) {
-        /* the line's height y(s) gives t; its squared radius there is the curve's: degree 2n in s */
-        double Y2[7], R2[7], F[7] = {0, 0, 0, 0, 0, 0, 0};
-        int m = 2 * n;
-        rt__sh_pmul(Y, n, Y, n, Y2);
-        rt__sh_pmul(Rr, n, Rr, n, R2);
-        for (i = 0; i <= m; i++) F[i] = dxz * Y2[i] - dy * dy * R2[i] + (i <= n ? 2 * b * dy * Y[i] : 0);
-        F[0] += c * dy * dy;
-        while (m > 0 && F[m] == 0) m--;
-        if (m == 0) return;
-        nr = rt__sh_roots(F, m, s0, 1, roots);
-        for (i = 0; i < nr; i++) rt__la_hit(x, g, roots[i], (rt__pr_eval(g, 1, roots[i]) - o.y) / dy, t0, o);
+        double sc[8];
+        int k = rt__la_centres(g, sc);
+        if (k == 0) rt__la_solve(x, g, t0, t1, s0, 1, 0, 0);
+        for (i = 0; i < k; i++)
+            rt__la_solve(x, g, t0, t1, i == 0 ? s0 : 0.5 * (sc[i - 1] + sc[i]), i == k - 1 ? 1 : 0.5 * (sc[i] + sc[i + 1]), sc[i], 1);
         return;
     }
     /* (nearly) across the axis: the curve's points at the line's height, then the circle's
-       crossings; a line not quite level is followed by Newton steps on the height */
+       crossings, about the line's point nearest the axis (where a line by an apex has them
+       close together); a line not quite level is followed by Newton steps on the height */
+    tc = dxz > 0 ? fmin(fmax(-(x->o.x * d.x + x->o.z * d.z) / dxz, t0), t1) : t0;
+    o = rt__sv_add(x->o, rt__sv_mul(d, tc));
+    for (i = 0; i < 4; i++) Y[i] = g->c[1][i];
+    Y[0] -= o.y;
+    b = o.x * d.x + o.z * d.z; c = o.x * o.x + o.z * o.z;
     while (n > 0 && Y[n] == 0) n--;
     if (n == 0) return;            /* the curve runs level at the line's height: edge on */
     nr = rt__sh_roots(Y, n, s0, 1, roots);
@@ -2035,7 +2135,7 @@ static void rt__la_seg(rt__pr_ctx *x, const rt_prism_seg *g, int first)
                 t = best;
             }
             if (!(s >= s0 && s <= 1)) continue;
-            rt__la_hit(x, g, s, t, t0, o);
+            rt__la_hit(x, g, s, t, tc, o, 0);
         }
     }
 }
