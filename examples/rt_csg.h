@@ -515,20 +515,43 @@ static int rt__csg_solid_boxed(const rt_csg *n)
     return s->type != RT_SHAPE_DISC;
 }
 
-/* Whether a hit of kids[k] at p survives node n (not its clip, not its inverse). */
-static int rt__csg_keeps(const rt_csg *n, int k, rt_vec3 p, int depth)
+static double rt__csg_maxabs(rt_vec3 v)
 {
+    double a = fabs((double)v.x), b = fabs((double)v.y), c = fabs((double)v.z);
+    return a > b ? (a > c ? a : c) : (b > c ? b : c);
+}
+
+/* Whether a hit h of kids[k] survives node n (not its clip, not its inverse). */
+static int rt__csg_keeps(const rt_csg *n, int k, const rt_user_hit *h, int depth)
+{
+    rt_vec3 p = h->p;
     int j;
     switch (n->op) {
     case RT_CSG_UNION:
         /* POV-Ray inverts a union into the intersection of its inverted kids: then a kid's
-           surface inside another kid is gone, as in a merge */
+           surface inside another kid is gone, as in POV-Ray's merge */
         if (!n->inverse) return 1;
-        /* fall through */
-    case RT_CSG_MERGE:
         for (j = 0; j < n->nkids; j++)
             if (j != k && rt__csg_in(n->kids[j], p, depth)) return 0;
         return 1;
+    case RT_CSG_MERGE: {
+        /* A surface is gone where it is inside another kid, asked at the hit moved out along
+           its normal by its error bound (which covers the point and a shape's inside test
+           there) and the rounding of the moved point: a surface that another kid shares,
+           the same way out (a sphere merged with itself), is then outside both and stays,
+           where the tests at the point itself, each in by its rounding, would drop both. A
+           surface between two kids (their faces back to back) is still inside the other. */
+        const double eps = sizeof(rt_real) < sizeof(double) ? (double)FLT_EPSILON : DBL_EPSILON;
+        double nl = sqrt((double)h->n.x * h->n.x + (double)h->n.y * h->n.y + (double)h->n.z * h->n.z), w;
+        w = 2 * (double)h->perr + 8 * eps * rt__csg_maxabs(p);
+        if (nl > 0 && w - w == 0) {
+            w /= nl;
+            p = rt_vec((rt_real)(p.x + w * h->n.x), (rt_real)(p.y + w * h->n.y), (rt_real)(p.z + w * h->n.z));
+        }
+        for (j = 0; j < n->nkids; j++)
+            if (j != k && rt__csg_in(n->kids[j], p, depth)) return 0;
+        return 1;
+    }
     case RT_CSG_INTERSECTION:
         for (j = 0; j < n->nkids; j++)
             if (j != k && !rt__csg_in(n->kids[j], p, depth)) return 0;
@@ -582,12 +605,6 @@ static int rt__csg_in(const rt_csg *n, rt_vec3 p, int depth)
 typedef struct rt__csg_hs { int kid; double t, s; const double *q; double tol; } rt__csg_hs;
 
 #define RT__CSG_HS_KEEP 16         /* the half-spaces whose crossings are kept between passes */
-
-static double rt__csg_maxabs(rt_vec3 v)
-{
-    double a = fabs((double)v.x), b = fabs((double)v.y), c = fabs((double)v.z);
-    return a > b ? (a > c ? a : c) : (b > c ? b : c);
-}
 
 /* Whether kid is a half-space crossed by the ray; if so its crossing t and the slope s of
    its function along the ray (< 0: the ray enters it). */
@@ -711,7 +728,7 @@ static int rt__csg_hits(const rt_csg *n, const rt_ray *ray, rt_user_hit *out, in
                     if (ent.kid >= 0 && ent.kid != c && (double)h.t < ent.t) b = &ent;
                     else if (ext.kid >= 0 && ext.kid != c && (double)h.t > ext.t) b = &ext;
                     if (b && !rt__csg_in(n->kids[b->kid], h.p, depth + 1)) continue;
-                    if (!rt__csg_keeps(n, c, h.p, depth + 1)) continue;
+                    if (!rt__csg_keeps(n, c, &h, depth + 1)) continue;
                 }
                 if (n->op == RT_CSG_DIFFERENCE && c > 0) {
                     h.n = rt_vec(-h.n.x, -h.n.y, -h.n.z);

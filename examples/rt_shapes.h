@@ -694,13 +694,23 @@ RTDEF rt_result rt_shape_transform(rt_shape *s, const rt_shape *child, const rt_
 static void rt__sh_sphere(const rt_shape *s, rt__sv o, rt__sv d, rt__shits *l)
 {
     rt__sv c = rt__sv_of(s->a), f = rt__sv_sub(o, c);
-    double r = s->r1, a = rt__sv_dot(d, d), b = rt__sv_dot(f, d), cc = rt__sv_dot(f, f) - r * r, t[2];
+    double r = s->r1, a = rt__sv_dot(d, d), b = rt__sv_dot(f, d), ff = rt__sv_dot(f, f), cc = ff - r * r, t[2];
+    double disc = b * b - a * cc, ed, et, sn, lf = sqrt(ff), ld = sqrt(a);
     int k, n = rt__sh_quadratic(a, b, cc, t);
+    /* The roots' error: the discriminant's rounding, with that of f (a move of the line by
+       its rounding), over its square root (or its own square root, near a tangent); the
+       radial projection keeps the part of it across the ray's way in (sn the sine of the
+       angle of incidence), large where the ray grazes the sphere. */
+    ed = rt__sh_gamma(8) * (b * b + a * (ff + r * r)) +
+         2 * (fabs(b) * ld + a * lf) * RT__SH_EPS * (rt__sv_max(o) + rt__sv_max(c));
+    et = disc > 0 ? fmin(ed / (2 * sqrt(disc)), sqrt(ed)) : sqrt(ed);
+    sn = a > 0 && r > 0 ? sqrt(fmax(1 - fmax(disc, 0) / (a * r * r), 0)) : 1;
+    et = a > 0 ? ld * et / a * sn : 0;
     for (k = 0; k < n; k++) {
         rt__sv p = rt__sv_sub(rt__sv_add(o, rt__sv_mul(d, t[k])), c);
         double len = rt__sv_len(p);
         if (len > 0) p = rt__sv_mul(p, r / len);
-        rt__sh_push(l, t[k], rt__sv_add(c, p), p, rt__sh_gamma(16) * (r + rt__sv_max(c) + rt__sv_max(f)),
+        rt__sh_push(l, t[k], rt__sv_add(c, p), p, rt__sh_gamma(16) * (r + rt__sv_max(c) + rt__sv_max(f)) + 2 * et,
                     k == 0 && n == 2, 0);
     }
 }
