@@ -29,7 +29,8 @@ USAGE
 SEMANTICS (POV-Ray 3.7's)
    Every node is a solid with an inside, and shows the surfaces of its leaves that survive:
    union         all the children's surfaces (inner ones too); inside any child.
-   merge         a child's surface where it is inside no other child; inside any child.
+   merge         a child's surface where it is inside no other child (asked just outside
+                 the surface, past its hit's error bound: see below); inside any child.
    intersection  a child's surface where it is inside every other child; inside all.
    difference    kids[0] minus the others: kids[0]'s surface where inside none of the
                  others, another's (its normal turned) where inside kids[0] and none of the
@@ -48,7 +49,11 @@ SEMANTICS (POV-Ray 3.7's)
    rule on coincident surfaces is the shapes' boundary rule, as in POV-Ray: a box or a
    cylinder holds its boundary (a point on it is inside), a sphere, a torus, a quadric and
    a plane do not. difference { box { -1, 1 } box { <-1,-1,-1>, <0,1,1> } } therefore shows,
-   as POV-Ray does, the second box's faces where they lie on the first box's.
+   as POV-Ray does, the second box's faces where they lie on the first box's. A merge asks
+   the other children at the hit moved out along its normal by its error bound, so that a
+   surface two children share facing the same way (a sphere merged with a copy of itself)
+   stays, where POV-Ray, whose inside tests at the point itself each say "in" by rounding,
+   drops both and shows holes; faces back to back (boxes side by side) still go.
    A hit keeps its leaf's point and error bound, and reports prim = its leaf's part number
    (rt_csg_prepare), whose material and flags (RT_OBJECT_NO_SHADOW) rt.h uses; a leaf's
    material < 0 means the primitive's.

@@ -86,8 +86,12 @@ SHAPES (as POV-Ray's)
                                               plane revolved around y, no caps; inside even-odd
                                               as the curve's crossings at the point's height.
                                               Each segment's roots in its parameter (degree 2,
-                                              4 or 6) isolated as the torus's; a level ray: the
-                                              curve's points at its height, then the circle's.
+                                              4 or 6) isolated as the torus's, the equation
+                                              expanded about the profile's points on (or next
+                                              to) the axis, where a line by an apex has a close
+                                              pair of roots; a level ray: the curve's points at
+                                              its height, then the circle's about the line's
+                                              point nearest the axis.
    sor      (rt_sor)                          r^2 a Hermite cubic in y between each two points
                                               (POV-Ray's sor), caps unless open: a cubic in t.
    height field (rt_hfield)                   a grid of heights as two triangles a cell, walked
