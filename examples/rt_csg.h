@@ -29,8 +29,8 @@ USAGE
 SEMANTICS (POV-Ray 3.7's)
    Every node is a solid with an inside, and shows the surfaces of its leaves that survive:
    union         all the children's surfaces (inner ones too); inside any child.
-   merge         a child's surface where it is inside no other child (asked just outside
-                 the surface, past its hit's error bound: see below); inside any child.
+   merge         a child's surface where it is inside no other child, or shares it with
+                 that child (see below); inside any child.
    intersection  a child's surface where it is inside every other child; inside all.
    difference    kids[0] minus the others: kids[0]'s surface where inside none of the
                  others, another's (its normal turned) where inside kids[0] and none of the
@@ -49,11 +49,12 @@ SEMANTICS (POV-Ray 3.7's)
    rule on coincident surfaces is the shapes' boundary rule, as in POV-Ray: a box or a
    cylinder holds its boundary (a point on it is inside), a sphere, a torus, a quadric and
    a plane do not. difference { box { -1, 1 } box { <-1,-1,-1>, <0,1,1> } } therefore shows,
-   as POV-Ray does, the second box's faces where they lie on the first box's. A merge asks
-   the other children at the hit moved out along its normal by its error bound, so that a
-   surface two children share facing the same way (a sphere merged with a copy of itself)
-   stays, where POV-Ray, whose inside tests at the point itself each say "in" by rounding,
-   drops both and shows holes; faces back to back (boxes side by side) still go.
+   as POV-Ray does, the second box's faces where they lie on the first box's. A merge keeps
+   a surface two children share facing the same way (a sphere merged with a copy of
+   itself): a hit inside the other child, but not once moved out along its normal by its
+   error bound, where the other child has a hit within both bounds facing the same way.
+   POV-Ray, whose inside tests at the point each say "in" by rounding, drops both there
+   and shows holes; faces back to back (boxes side by side) still go.
    A hit keeps its leaf's point and error bound, and reports prim = its leaf's part number
    (rt_csg_prepare), whose material and flags (RT_OBJECT_NO_SHADOW) rt.h uses; a leaf's
    material < 0 means the primitive's.
@@ -526,8 +527,31 @@ static double rt__csg_maxabs(rt_vec3 v)
     return a > b ? (a > c ? a : c) : (b > c ? b : c);
 }
 
-/* Whether a hit h of kids[k] survives node n (not its clip, not its inverse). */
-static int rt__csg_keeps(const rt_csg *n, int k, const rt_user_hit *h, int depth)
+static int rt__csg_hits(const rt_csg *n, const rt_ray *ray, rt_user_hit *out, int max, int depth);
+
+/* Whether kid has a hit on the ray that is h's within both error bounds (w: h's, as a
+   distance), facing the same way: the two share that surface. */
+static int rt__csg_shares(const rt_csg *kid, const rt_ray *ray, const rt_user_hit *h, double w, int depth)
+{
+    rt_user_hit b[4];
+    rt_ray r = *ray;
+    double dl = sqrt((double)ray->dir.x * ray->dir.x + (double)ray->dir.y * ray->dir.y + (double)ray->dir.z * ray->dir.z);
+    double tw = 16 * w / dl;
+    int i, m;
+    if (!(dl > 0)) return 0;
+    r.tmin = (rt_real)((double)h->t - tw); r.tmax = (rt_real)((double)h->t + tw);
+    m = rt__csg_hits(kid, &r, b, 4, depth);
+    for (i = 0; i < m; i++) {
+        double e = w + 2 * (double)b[i].perr;
+        if ((b[i].entering != 0) == (h->entering != 0) && fabs((double)(b[i].p.x - h->p.x)) <= e &&
+            fabs((double)(b[i].p.y - h->p.y)) <= e && fabs((double)(b[i].p.z - h->p.z)) <= e)
+            return 1;
+    }
+    return 0;
+}
+
+/* Whether a hit h of kids[k] on ray survives node n (not its clip, not its inverse). */
+static int rt__csg_keeps(const rt_csg *n, int k, const rt_user_hit *h, const rt_ray *ray, int depth)
 {
     rt_vec3 p = h->p;
     int j;
@@ -540,21 +564,25 @@ static int rt__csg_keeps(const rt_csg *n, int k, const rt_user_hit *h, int depth
             if (j != k && rt__csg_in(n->kids[j], p, depth)) return 0;
         return 1;
     case RT_CSG_MERGE: {
-        /* A surface is gone where it is inside another kid, asked at the hit moved out along
-           its normal by its error bound (which covers the point and a shape's inside test
-           there) and the rounding of the moved point: a surface that another kid shares,
-           the same way out (a sphere merged with itself), is then outside both and stays,
-           where the tests at the point itself, each in by its rounding, would drop both. A
-           surface between two kids (their faces back to back) is still inside the other. */
+        /* A surface is gone where it is inside another kid, unless the two share it: a
+           point the test puts inside, but outside once moved out along the normal by the
+           hit's error bound (which covers the point and a shape's inside test there) and the
+           rounding of the moved point, where the other kid has a hit of its own within both
+           bounds facing the same way (a sphere merged with itself, where the tests at the
+           point, each in by its rounding, would drop both). Faces back to back (boxes side
+           by side) face opposite ways and still go. */
         const double eps = sizeof(rt_real) < sizeof(double) ? (double)FLT_EPSILON : DBL_EPSILON;
-        double nl = sqrt((double)h->n.x * h->n.x + (double)h->n.y * h->n.y + (double)h->n.z * h->n.z), w;
+        double nl = sqrt((double)h->n.x * h->n.x + (double)h->n.y * h->n.y + (double)h->n.z * h->n.z), w, wn;
+        rt_vec3 q = p;
         w = 2 * (double)h->perr + 8 * eps * rt__csg_maxabs(p);
         if (nl > 0 && w - w == 0) {
-            w /= nl;
-            p = rt_vec((rt_real)(p.x + w * h->n.x), (rt_real)(p.y + w * h->n.y), (rt_real)(p.z + w * h->n.z));
+            wn = w / nl;
+            q = rt_vec((rt_real)(p.x + wn * h->n.x), (rt_real)(p.y + wn * h->n.y), (rt_real)(p.z + wn * h->n.z));
         }
         for (j = 0; j < n->nkids; j++)
-            if (j != k && rt__csg_in(n->kids[j], p, depth)) return 0;
+            if (j != k && rt__csg_in(n->kids[j], p, depth) &&
+                (q.x == p.x && q.y == p.y && q.z == p.z ? 1 : rt__csg_in(n->kids[j], q, depth) || !rt__csg_shares(n->kids[j], ray, h, w, depth)))
+                return 0;
         return 1;
     }
     case RT_CSG_INTERSECTION:
@@ -733,7 +761,7 @@ static int rt__csg_hits(const rt_csg *n, const rt_ray *ray, rt_user_hit *out, in
                     if (ent.kid >= 0 && ent.kid != c && (double)h.t < ent.t) b = &ent;
                     else if (ext.kid >= 0 && ext.kid != c && (double)h.t > ext.t) b = &ext;
                     if (b && !rt__csg_in(n->kids[b->kid], h.p, depth + 1)) continue;
-                    if (!rt__csg_keeps(n, c, &h, depth + 1)) continue;
+                    if (!rt__csg_keeps(n, c, &h, ray, depth + 1)) continue;
                 }
                 if (n->op == RT_CSG_DIFFERENCE && c > 0) {
                     h.n = rt_vec(-h.n.x, -h.n.y, -h.n.z);
