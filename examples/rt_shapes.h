@@ -454,6 +454,43 @@ static int rt__sh_quadratic(double a, double b, double c, double r[2])
     return 2;
 }
 
+/* The rounding of n operations in double (where the shapes compute, whatever rt_real is). */
+static double rt__sh_dgamma(int n) { double u = DBL_EPSILON * 0.5; return n * u / (1 - n * u); }
+
+/* How far a root found at s may be from the true one, given the true function's value
+   there is at most res in magnitude, its slope fp and its second derivative fpp: the
+   nearest root of the quadratic model res + fp x + fpp x^2 / 2 over the signs. Of a
+   well separated root that is res / |fp| (to a factor 2); of two close roots (a ray near
+   tangency: fp small) it grows to sqrt(2 res / |fpp|), a double root's sqrt of the
+   rounding. */
+static double rt__sh_root_dist(double fp, double fpp, double res)
+{
+    double a = fabs(fp), A = 0.5 * fabs(fpp), disc = a * a - 4 * A * res;
+    if (!(res > 0)) return 0;
+    if (!(A > 0)) return a > 0 ? res / a : 0;
+    if (disc >= 0) return 2 * res / (a + sqrt(disc));
+    return sqrt(res / A);
+}
+
+/* The second derivative of c (degree n) at x */
+static double rt__sh_poly_d2(const double *c, int n, double x)
+{
+    double v = 0;
+    int i;
+    for (i = n; i >= 2; i--) v = v * x + (double)i * (i - 1) * c[i];
+    return v;
+}
+
+/* The error left in a hit point projected onto the surface (along its normal) from a point
+   dl from the true hit along the ray: the part across the normal, dl sin(angle), and the
+   surface's curving away over it. fp is the cosine of the ray's angle with the normal and
+   fpp the distance's second derivative along the ray, as above. */
+static double rt__sh_moved(double fp, double fpp, double dl)
+{
+    double c2 = 1 - fp * fp;
+    return dl * (sqrt(c2 > 0 ? c2 : 0) + 0.5 * fabs(fpp) * dl);
+}
+
 /* ---- polynomial roots: isolation by the derivative's roots, Newton inside a bracket ---- */
 static double rt__sh_peval(const double *c, int n, double x)
 {
@@ -796,6 +833,37 @@ static void rt__sh_disc(const rt_shape *s, rt__sv o, rt__sv d, rt__shits *l)
     rt__sh_push(l, t, p, N, rt__sh_gamma(16) * (rt__sv_max(C) + s->r1 + rt__sv_max(p)), nd < 0, 0);
 }
 
+/* A point P + s D of the torus's ray near its surface: the circle's point Q it is measured
+   from, X - Q (nn, its length len), the distance's slope fp and second derivative fpp along
+   the ray, the residual's bound res and the root's error bound dl. */
+typedef struct rt__sh_tpt { double s, len, fp, fpp, res, dl; rt__sv Q, nn; } rt__sh_tpt;
+static int rt__sh_torus_at(double R, double r, rt__sv P, rt__sv D, double s, rt__sh_tpt *o)
+{
+    rt__sv X = rt__sv_add(P, rt__sv_mul(D, s));
+    double rho = sqrt(X.x * X.x + X.z * X.z), w = rho - R, de;
+    /* the quartic is (|X - Q| - r) (|X + Q| - r) times positive factors, Q the circle's
+       point nearest X: its roots lie at r from the nearest point (the tube) or, where r > R,
+       from the farthest (a spindle's inner surface); the point is measured from the one
+       whose distance is nearer r */
+    o->Q = rho > 0 ? rt__sv_mk(X.x * R / rho, 0, X.z * R / rho) : rt__sv_mk(0, 0, 0);
+    if (r > R && fabs(sqrt((rho + R) * (rho + R) + X.y * X.y) - r) < fabs(sqrt(w * w + X.y * X.y) - r)) {
+        o->Q = rt__sv_mul(o->Q, -1);
+        w = rho + R;
+    }
+    o->nn = rt__sv_sub(X, o->Q);
+    o->len = rt__sv_len(o->nn);
+    if (!(o->len > 0)) return 0;
+    /* the circle's distance curves by 1 / len across the tube and by w / (len rho) around
+       the axis; the residual with the rounding of X and of the ray's point P */
+    de = rho > 0 ? (D.z * X.x - D.x * X.z) / rho : 0;
+    o->s = s;
+    o->fp = rt__sv_dot(o->nn, D) / o->len;
+    o->fpp = (1 - o->fp * o->fp - de * de) / o->len + (rho > 0 ? w * de * de / (o->len * rho) : 0);
+    o->res = fabs(o->len - r) + rt__sh_dgamma(16) * (rt__sv_max(P) + fabs(s) + R + r);
+    o->dl = rt__sh_root_dist(o->fp, o->fpp, o->res);
+    return 1;
+}
+
 static void rt__sh_torus(const rt_shape *s, rt__sv o, rt__sv d, double tmin, double tmax, rt__shits *l)
 {
     double R = s->r1, r = s->r2, dn = rt__sv_len(d), bs[2], lo, hi, c[5], roots[4], g, pp, c0, e;
@@ -826,14 +894,19 @@ static void rt__sh_torus(const rt_shape *s, rt__sv o, rt__sv d, double tmin, dou
     /* the error of the quartic next to the surface, as a distance: eps (R + r)^2 / r */
     e = 64 * RT__SH_EPS * ((R + r) * (R + r) / r + R + r);
     for (i = 0; i < n; i++) {
-        rt__sv X = rt__sv_add(P, rt__sv_mul(D, roots[i])), Q, nn;
-        double rho = sqrt(X.x * X.x + X.z * X.z), len;
-        Q = rho > 0 ? rt__sv_mk(X.x * R / rho, 0, X.z * R / rho) : rt__sv_mk(0, 0, 0);
-        nn = rt__sv_sub(X, Q);
-        len = rt__sv_len(nn);
-        if (!(len > 0)) continue;
-        X = rt__sv_add(Q, rt__sv_mul(nn, r / len));
-        rt__sh_push(l, (lo + roots[i]) / dn, X, nn, e, rt__sv_dot(nn, D) < 0, 0);
+        rt__sh_tpt a, b;
+        int it;
+        if (!rt__sh_torus_at(R, r, P, D, roots[i], &a)) continue;
+        /* Newton's steps on the distance, kept while they stay within the root's error
+           bound and lower the residual: the quartic's root carries the rounding of its
+           coefficients, of (R + r)^4 where the distance's is of R + r */
+        for (it = 0; it < 3 && a.fp != 0; it++) {
+            double st = (a.len - r) / a.fp;
+            if (!(fabs(st) <= a.dl) || !rt__sh_torus_at(R, r, P, D, a.s - st, &b) || !(b.res < a.res)) break;
+            a = b;
+        }
+        rt__sh_push(l, (lo + a.s) / dn, rt__sv_add(a.Q, rt__sv_mul(a.nn, r / a.len)), a.nn,
+                    e + rt__sh_moved(a.fp, a.fpp, a.dl), rt__sv_dot(a.nn, D) < 0, 0);
     }
 }
 
@@ -1009,16 +1082,35 @@ static void rt__sh_poly(const rt_shape *s, rt__sv o, rt__sv d, double tmin, doub
     if (!(hi > lo)) return;
     nr = rt__sh_roots(c, n, lo, hi, roots);
     for (i = 0; i < nr; i++) {
-        rt__sv X = rt__sv_add(P, rt__sv_mul(D, roots[i])), gr;
-        double sum, f = rt__sh_poly_eval(s, X, &gr, &sum), g2 = rt__sv_dot(gr, gr), err;
-        if (!(g2 > 0)) continue;               /* a singular point: no normal */
-        X = rt__sv_sub(X, rt__sv_mul(gr, f / g2));   /* one Newton step onto the surface */
+        rt__sv X, gr;
+        double sr = roots[i], sum, f, g2, gl, fp, fpp, res, dl, err;
+        int it;
+        for (it = 0;; it++) {
+            /* the root's error bound from the polynomial's residual at the point (with its
+               rounding and that of the line's point), slope and curvature along the ray */
+            rt__sv Y = rt__sv_add(P, rt__sv_mul(D, sr)), gy;
+            double sy, fy = rt__sh_poly_eval(s, Y, &gy, &sy), gly = rt__sv_len(gy), ry, dly, fpy = rt__sv_dot(gy, D);
+            ry = fabs(fy) + rt__sh_dgamma(2 * s->order + 4) * sy + gly * rt__sh_dgamma(16) * (rt__sv_max(P) + fabs(sr));
+            dly = rt__sh_root_dist(fpy, rt__sh_poly_d2(c, n, sr), ry);
+            if (it > 0 && !(ry < res && fabs(sr - roots[i]) <= dl)) { sr = roots[i]; break; }
+            X = Y; gr = gy; f = fy; sum = sy; gl = gly; fp = fpy; res = ry; dl = dly; roots[i] = sr;
+            /* Newton's steps along the ray while they stay within the bound and lower the
+               residual: the line's coefficients carry more rounding than the value at X */
+            if (it == 3 || fp == 0) break;
+            sr -= f / fp;
+        }
+        if (!(gl > 0)) continue;               /* a singular point: no normal */
+        fpp = rt__sh_poly_d2(c, n, sr) / gl;
+        fp /= gl;
+        X = rt__sv_sub(X, rt__sv_mul(gr, f / (gl * gl)));   /* one Newton step onto the surface */
         f = rt__sh_poly_eval(s, X, &gr, &sum);
         g2 = rt__sv_dot(gr, gr);
         if (!(g2 > 0)) continue;
-        /* the evaluation's rounding as a distance, at X and at a ray origin next to it */
-        err = rt__sh_gamma(16 * s->order + 16) * (sum + fabs(f)) / sqrt(g2) + rt__sh_gamma(16) * rt__sv_max(X);
-        rt__sh_push(l, (s0 + roots[i]) / dn, X, gr, err, rt__sv_dot(gr, D) < 0, 0);
+        /* the evaluation's rounding as a distance, at X and at a ray origin next to it, and
+           the root's error across the normal */
+        err = rt__sh_gamma(16 * s->order + 16) * (sum + fabs(f)) / sqrt(g2) + rt__sh_gamma(16) * rt__sv_max(X) +
+              rt__sh_moved(fp, fpp, dl);
+        rt__sh_push(l, (s0 + sr) / dn, X, gr, err, rt__sv_dot(gr, D) < 0, 0);
     }
 }
 
