@@ -14,7 +14,7 @@
       sees the ray cross the surface.
    3. In a scene (unbounded user primitives): rt_intersect finds the shapes' own closest
       hit, and secondary rays from the hits (rt_offset_origin) do not find their surface
-      again.
+      again; nor do those from the far, grazing hits of an open degree 5 surface.
    4. Invalid input: orders outside 2..35, non-finite or all-zero non-constant terms. */
 #include "rt.h"
 #include "rt_shapes.h"
@@ -378,6 +378,66 @@ static void test_scene(void)
     rt_scene_destroy(sc);
 }
 
+/* 3b: a degree 5 surface seen far away at a grazing angle (POV-Ray's shapesq.inc Glob_5,
+   y^2 + z^2 = x^4 (x + 1) / 2, turned as in portfolio/o_shapesq's first frame): rays from
+   (0, 2, -6) into the upper third of that scene's view meet the open surface 45 away; the
+   shadow rays from those hits towards a light above must not find the surface they leave.
+   Each such ray's polynomial is expanded about its point nearest the origin, far from its
+   start, where its terms are of 100^5 while the surface's own value is of 100^2: its roots
+   there are refined on the surface's own polynomial, and their error is in the hits' bound. */
+static void test_far_grazing(void)
+{
+    static rt_real coef[56];
+    rt_shape p, x;
+    rt_real m[12];
+    double c = cos(25 * 3.14159265358979323846 / 180), s = sin(25 * 3.14159265358979323846 / 180);
+    /* rotate -90 about z (x -> -y, y -> x), then 25 about y */
+    double M[9];
+    double dir[3] = {0, -2, 6}, rgt[3], up[3], f = 0.5 * (4.0 / 3) / tan(17.5 * 3.14159265358979323846 / 180), l;
+    int i, j, k, hits = 0, lit = 0, self = 0;
+    M[0] = 0; M[1] = c; M[2] = s; M[3] = -1; M[4] = 0; M[5] = 0; M[6] = 0; M[7] = -s; M[8] = c;
+    coef[0] = -0.5; coef[3] = -0.5; coef[44] = 1; coef[53] = 1;   /* x^5, x^4, y^2, z^2 */
+    for (k = 0; k < 3; k++) { m[4 * k] = (rt_real)M[3 * k]; m[4 * k + 1] = (rt_real)M[3 * k + 1]; m[4 * k + 2] = (rt_real)M[3 * k + 2]; m[4 * k + 3] = 0; }
+    CHECK_INT(rt_shape_poly(&p, 5, coef), RT_OK);
+    CHECK_INT(rt_shape_transform(&x, &p, m), RT_OK);
+    /* the camera looking at the origin, 35 degrees wide, 4:3 */
+    l = sqrt(40);
+    for (k = 0; k < 3; k++) dir[k] /= l;
+    rgt[0] = dir[2]; rgt[1] = 0; rgt[2] = -dir[0];
+    l = sqrt(rgt[0] * rgt[0] + rgt[2] * rgt[2]);
+    for (k = 0; k < 3; k++) rgt[k] *= (4.0 / 3) / l;
+    up[0] = dir[1] * rgt[2] - dir[2] * rgt[1]; up[1] = dir[2] * rgt[0] - dir[0] * rgt[2]; up[2] = dir[0] * rgt[1] - dir[1] * rgt[0];
+    l = sqrt(up[0] * up[0] + up[1] * up[1] + up[2] * up[2]);
+    for (k = 0; k < 3; k++) up[k] /= l;
+    for (j = 0; j < 40; j++)
+        for (i = 0; i < 160; i++) {
+            double u = (i + 0.5) / 160 - 0.5, v = 0.5 - (j + 0.5) / 120;
+            rt_ray r, sr;
+            rt_user_hit h[8], g[8];
+            rt_hit hh;
+            int n;
+            r.org = rt_vec(0, 2, -6);
+            r.dir = rt_vec((rt_real)(dir[0] * f + rgt[0] * u + up[0] * v), (rt_real)(dir[1] * f + rgt[1] * u + up[1] * v),
+                           (rt_real)(dir[2] * f + rgt[2] * u + up[2] * v));
+            r.tmin = (rt_real)1e-4; r.tmax = (rt_real)1e30;
+            n = rt_shape_intersect(&x, &r, h, 8);
+            if (n < 1) continue;
+            hits++;
+            memset(&hh, 0, sizeof hh);
+            hh.p = h[0].p; hh.ng = h[0].n; hh.n = h[0].n; hh.perr = h[0].perr; hh.t = h[0].t;
+            sr.dir = rt_vec(500 - h[0].p.x, 500 - h[0].p.y, -500 - h[0].p.z);
+            if (h[0].n.x * sr.dir.x + h[0].n.y * sr.dir.y + h[0].n.z * sr.dir.z <= 0) continue;
+            lit++;
+            sr.org = rt_offset_origin(&hh, sr.dir);
+            sr.tmin = 0; sr.tmax = 1;
+            if (rt_shape_intersect(&x, &sr, g, 8) > 0) self++;
+        }
+    printf("far grazing degree 5 surface: %d of %d camera rays hit, %d hits face the light, %d shadow rays find their own surface\n",
+           hits, 160 * 40, lit, self);
+    CHECK(lit > 1000);
+    CHECK_INT(self, 0);
+}
+
 /* 4: invalid input */
 static void test_invalid(void)
 {
@@ -431,6 +491,7 @@ int main(int argc, char **argv)
     RUN(test_random_rays);
     RUN(test_stiff);
     RUN(test_scene);
+    RUN(test_far_grazing);
     RUN(test_invalid);
     return check_summary("poly");
 }
