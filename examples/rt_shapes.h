@@ -836,7 +836,7 @@ static void rt__sh_disc(const rt_shape *s, rt__sv o, rt__sv d, rt__shits *l)
 /* A point P + s D of the torus's ray near its surface: the circle's point Q it is measured
    from, X - Q (nn, its length len), the distance's slope fp and second derivative fpp along
    the ray, the residual's bound res and the root's error bound dl. */
-typedef struct rt__sh_tpt { double s, len, fp, fpp, res, dl; rt__sv Q, nn; } rt__sh_tpt;
+typedef struct rt__sh_tpt { double s, len, fp, fpp, res, dl; rt__sv Q, nn; int inner; } rt__sh_tpt;
 static int rt__sh_torus_at(double R, double r, rt__sv P, rt__sv D, double s, rt__sh_tpt *o)
 {
     rt__sv X = rt__sv_add(P, rt__sv_mul(D, s));
@@ -846,8 +846,10 @@ static int rt__sh_torus_at(double R, double r, rt__sv P, rt__sv D, double s, rt_
        from the farthest (a spindle's inner surface); the point is measured from the one
        whose distance is nearer r */
     o->Q = rho > 0 ? rt__sv_mk(X.x * R / rho, 0, X.z * R / rho) : rt__sv_mk(0, 0, 0);
+    o->inner = 0;
     if (r > R && fabs(sqrt((rho + R) * (rho + R) + X.y * X.y) - r) < fabs(sqrt(w * w + X.y * X.y) - r)) {
         o->Q = rt__sv_mul(o->Q, -1);
+        o->inner = 1;
         w = rho + R;
     }
     o->nn = rt__sv_sub(X, o->Q);
@@ -895,6 +897,8 @@ static void rt__sh_torus(const rt_shape *s, rt__sv o, rt__sv d, double tmin, dou
     e = 64 * RT__SH_EPS * ((R + r) * (R + r) / r + R + r);
     for (i = 0; i < n; i++) {
         rt__sh_tpt a, b;
+        rt__sv X, nn;
+        double rho;
         int it;
         if (!rt__sh_torus_at(R, r, P, D, roots[i], &a)) continue;
         /* Newton's steps on the distance, kept while they stay within the root's error
@@ -905,8 +909,14 @@ static void rt__sh_torus(const rt_shape *s, rt__sv o, rt__sv d, double tmin, dou
             if (!(fabs(st) <= a.dl) || !rt__sh_torus_at(R, r, P, D, a.s - st, &b) || !(b.res < a.res)) break;
             a = b;
         }
-        rt__sh_push(l, (lo + a.s) / dn, rt__sv_add(a.Q, rt__sv_mul(a.nn, r / a.len)), a.nn,
-                    e + rt__sh_moved(a.fp, a.fpp, a.dl), rt__sv_dot(a.nn, D) < 0, 0);
+        X = rt__sv_add(a.Q, rt__sv_mul(a.nn, r / a.len));
+        /* POV-Ray's normal, from the circle's nearest point, also on a spindle's inner
+           surface; that surface is inside the solid on both sides: the ray is in after it */
+        rho = sqrt(X.x * X.x + X.z * X.z);
+        nn = rt__sv_sub(X, rho > 0 ? rt__sv_mk(X.x * R / rho, 0, X.z * R / rho) : rt__sv_mk(0, 0, 0));
+        if (!(rt__sv_len(nn) > 0)) nn = a.nn;
+        rt__sh_push(l, (lo + a.s) / dn, X, nn, e + rt__sh_moved(a.fp, a.fpp, a.dl),
+                    a.inner || rt__sv_dot(nn, D) < 0, 0);
     }
 }
 

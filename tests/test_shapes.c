@@ -105,6 +105,21 @@ static double ref_f(const refshape *R, const double *pw)
     return 1;
 }
 
+/* The distance of a hit from the surface (in the reference's units): |f|, or for a spindle
+   torus (r > R) also the distance from its inner surface, the points r from the circle's
+   farthest point, which lie inside the solid (f < 0 on both sides) */
+static double ref_surf(const refshape *R, const double *pw)
+{
+    double p[3], rho, g;
+    int k;
+    if (R->type != RT_SHAPE_TORUS || !(R->r2 > R->r1)) return fabs(ref_f(R, pw));
+    for (k = 0; k < 3; k++)
+        p[k] = R->transformed ? R->inv[4 * k] * pw[0] + R->inv[4 * k + 1] * pw[1] + R->inv[4 * k + 2] * pw[2] + R->inv[4 * k + 3] : pw[k];
+    rho = sqrt(p[0] * p[0] + p[2] * p[2]) + R->r1;
+    g = fabs(sqrt(rho * rho + p[1] * p[1]) - R->r2);
+    return g < fabs(ref_f(R, pw)) ? g : fabs(ref_f(R, pw));
+}
+
 /* In world units: a transformed reference's f is in object units, scaled by at most the
    inverse's norm; the tolerances below allow for it through this factor. */
 static double ref_scale(const refshape *R)
@@ -275,7 +290,7 @@ static void test_hits(const shape_case *c)
         hits += n;
         for (i = 0; i < n; i++) {
             double p[3] = { h[i].p.x, h[i].p.y, h[i].p.z }, rn[3], nn[3] = { h[i].n.x, h[i].n.y, h[i].n.z };
-            double f = fabs(ref_f(&c->ref, p)) / scale, after[3], eps = 1e-5 * len3(d);
+            double f = ref_surf(&c->ref, p) / scale, after[3], eps = 1e-5 * len3(d);
             if (f > worst) worst = f;
             if (!(f <= SURF_TOL * (1 + len3(p)))) bad_surf++;
             if (c->ref.type == RT_SHAPE_DISC && !disc_extent_ok(&c->ref, p)) bad_surf++;
