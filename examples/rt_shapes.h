@@ -119,12 +119,19 @@ ROOTS AND ERROR BOUNDS
    where a component's stretch begins or ends (a sphere's one, a cylinder's three: its
    ends' half-spheres and its body); between two cuts the field is one quartic, solved as
    above (POV-Ray solves the same intervals by Sturm sequences or in closed form).
+   The torus's and the poly's roots are refined by Newton's steps along the ray on the
+   surface's own function (the torus's distance from its circle, the poly's polynomial at the
+   point), whose rounding is of the point's size where the quartic along the ray carries that
+   of its expansion's terms; a step is kept while it lowers the residual and stays within the
+   root's error bound: from the residual, the slope f' and the curvature f'' along the ray,
+   the nearest root of the quadratic model (res / |f'| for a simple root, up to
+   sqrt(2 res / |f''|) for two close roots of a ray near tangency).
    Hit points are moved onto the surface (a face's coordinate set, radial projection on
-   cylinders, cones, spheres and the torus's tube, a Newton step on the quadric, the poly
-   and the blob) and each
-   hit reports an error bound (perr) covering that point and the error of the shape's test
-   at a ray origin next to it, so that rt's secondary rays (rt_offset_origin) never find the
-   surface they leave.
+   cylinders, cones, spheres and the torus's tube (from the circle's farthest point on a
+   spindle's inner surface), a Newton step on the quadric, the poly and the blob) and each
+   hit reports an error bound (perr) covering that point (with the torus's and poly's root
+   error across the normal) and the error of the shape's test at a ray origin next to it,
+   so that rt's secondary rays (rt_offset_origin) never find the surface they leave.
 
 FUNCTIONS
    rt_result rt_shape_sphere(rt_shape *s, rt_vec3 centre, rt_real r);
@@ -1097,7 +1104,8 @@ static void rt__sh_poly(const rt_shape *s, rt__sv o, rt__sv d, double tmin, doub
         int it;
         for (it = 0;; it++) {
             /* the root's error bound from the polynomial's residual at the point (with its
-               rounding and that of the line's point), slope and curvature along the ray */
+               rounding, at most 2n + 3 per term in the nested Horner rule, and that of the
+               line's point), slope and curvature along the ray */
             rt__sv Y = rt__sv_add(P, rt__sv_mul(D, sr)), gy;
             double sy, fy = rt__sh_poly_eval(s, Y, &gy, &sy), gly = rt__sv_len(gy), ry, dly, fpy = rt__sv_dot(gy, D);
             ry = fabs(fy) + rt__sh_dgamma(2 * s->order + 4) * sy + gly * rt__sh_dgamma(16) * (rt__sv_max(P) + fabs(sr));
