@@ -634,7 +634,9 @@ typedef struct rt_light {
                                         media_attenuation on), past the last transparent occluder */
     /* POV-Ray's projected_through: non-NULL, the light reaches a point (each area sample on
        its own, shadowless lights too) only along rays that meet an object of this committed
-       scene on their way to it; the caller keeps it alive as long as this one */
+       scene on their way to it, and only what lies before the first such meeting shades it
+       (a copy of the projector in the scene casts no shadow from this light); the caller
+       keeps the scene alive as long as this one */
     const struct rt_scene *projected_through;
     unsigned group;                  /* 0: lights the objects of no light group (and those with
                                         RT_OBJECT_GLOBAL_LIGHTS); k: only those of RT_OBJECT_LIGHT_GROUP(k) */
@@ -4193,9 +4195,11 @@ static rt_real rt__light_gap(rt_real dist)
     return rel < (rt_real)1e-3 ? rel : (rt_real)1e-3;
 }
 
-/* POV-Ray's projected_through: whether the way from the hit along l to the light at dist
-   meets an object of the light's projector scene (which is not otherwise seen) */
-static int rt__projects(rt_context *ctx, const rt_light *L, const rt_hit *hit, rt_vec3 l, rt_real dist)
+/* POV-Ray's projected_through: how far along l from the hit the way to the light at dist first
+   meets an object of the light's projector scene (which is not otherwise seen), or -1 where it
+   meets none. Only what lies before that point shades the hit from this light: whatever is
+   beyond it (a copy of the projector in the scene too) casts no shadow. */
+static rt_real rt__projects(rt_context *ctx, const rt_light *L, const rt_hit *hit, rt_vec3 l, rt_real dist)
 {
     rt_context sub = *ctx;
     rt_vec3 target = rt__add(hit->p, rt__mul(l, dist));
@@ -4208,7 +4212,8 @@ static int rt__projects(rt_context *ctx, const rt_light *L, const rt_hit *hit, r
     ray.tmin = 0;
     ray.tmax = rt__len(rt__sub(target, ray.org)) - rt__light_gap(dist);
     ctx->stats.rays[RT_RAY_SHADOW]++;
-    return rt__find(&sub, &ray, 0, 1, &c);
+    if (!rt__find(&sub, &ray, 0, 0, &c)) return -1;
+    return c.t + rt__dot(rt__sub(ray.org, hit->p), l);
 }
 
 /* rt_shadow, and in *fogged how much of the way to the light POV-Ray's fog would dim: what
@@ -4498,13 +4503,14 @@ static rt_color rt__area_sample(rt__area *A, int u, int v)
 {
     int k = v * A->n1 + u, cached = k < RT__AREA_CACHE;
     rt_vec3 q, l;
-    rt_real dist;
+    rt_real dist, shade;           /* shade: how far along l what lies there may shade the point */
     rt_color c;
     if (cached && A->have[k]) return A->cache[k];
     q = rt__add(A->L->position, rt__area_offset(A, u, v));
     dist = rt__light_ray(A->L, A->axis, q, A->sf->hit->p, &l);
-    if (A->L->projected_through && !rt__projects(A->ctx, A->L, A->sf->hit, l, dist)) c = rt__black;
-    else c = rt__light_beams(A->L) && dist <= 1e-3 ? A->c : rt_shadow(A->ctx, A->sf->hit, A->sf->path, l, dist, A->c);
+    shade = A->L->projected_through ? rt__projects(A->ctx, A->L, A->sf->hit, l, dist) : dist;
+    if (shade < 0) c = rt__black;
+    else c = rt__light_beams(A->L) && dist <= 1e-3 ? A->c : rt_shadow(A->ctx, A->sf->hit, A->sf->path, l, shade, A->c);
     if (cached) { A->cache[k] = c; A->have[k] = 1; }
     return c;
 }
@@ -4581,7 +4587,7 @@ static rt_color rt__direct(rt_context *ctx, const rt__surface *sf, rt_color col)
         int shaped = L->type != RT_LIGHT_POINT || L->parallel, area = L->area.size1 > 0;
         int illum = area && L->area.illumination;
         rt_vec3 axis = shaped || area ? rt__light_axis(L) : rt_vec(0, 0, 0), l;
-        rt_real dist, nl;
+        rt_real dist, nl, shade;   /* shade: how far along l what lies there may shade p */
         rt_color cl = L->color;
         if (shaped) {
             dist = rt__light_ray(L, axis, L->position, p, &l);
@@ -4601,7 +4607,9 @@ static rt_color rt__direct(rt_context *ctx, const rt__surface *sf, rt_color col)
         if (fabsf(cl.r) < RT__POV_EPSILON && fabsf(cl.g) < RT__POV_EPSILON && fabsf(cl.b) < RT__POV_EPSILON)
             continue;
         if (!illum && !(nl >= RT__POV_EPSILON)) continue;  /* back-facing light: nothing at all */
-        if (L->projected_through && (L->shadowless || !area) && !rt__projects(ctx, L, sf->hit, l, dist)) continue;
+        shade = dist;
+        if (L->projected_through && (L->shadowless || !area) && (shade = rt__projects(ctx, L, sf->hit, l, dist)) < 0)
+            continue;
         if (!L->shadowless && sf->lit && i < RT__LIT_MAX && (sf->lit->have >> i & 1)) {
             cl = sf->lit->c[i];
             if (rt__cdark(cl, (float)RT__POV_EPSILON)) continue;
@@ -4614,7 +4622,8 @@ static rt_color rt__direct(rt_context *ctx, const rt__surface *sf, rt_color col)
             } else if (!(rt__light_beams(L) && dist <= 1e-3)) {  /* behind a parallel light: lit */
                 rt_real fogged;
                 ctx->rt__light = (unsigned)i;
-                cl = rt__shadow(ctx, sf->hit, sf->path, l, dist, cl, &fogged);
+                cl = rt__shadow(ctx, sf->hit, sf->path, l, shade, cl, &fogged);
+                if (fogged > 0) fogged += dist - shade;   /* past a projector: open air */
                 if (L->media_attenuation && s->nfogs && fogged > 0) {
                     rt_color through;   /* as one way from p (for a ground fog too) */
                     rt__fog(s, p, l, fogged, &through);

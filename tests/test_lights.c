@@ -251,6 +251,14 @@ static void test_projected_through(void)
     projected_case("projected_shadowless", "shadowless", "");
     projected_case("projected_area", "area_light x*1.5, z*1.5, 3, 3", "");
     projected_case("projected_occluded", "", "box { <-2,3,-0.2>, <-0.1,3.1,0.2> pigment { rgb 1 } }");
+    /* only what lies between the point and the projector's first hit shades it: a copy of the
+       projector in the scene (clear or opaque, lit where that light meets another part of the
+       projector on its way) and a slab above the projector cast no shadow, a box below does */
+    projected_case("projected_copy", "", "object { O }");
+    projected_case("projected_copy_opaque", "", "object { O pigment { rgb <1,.6,.2> } }");
+    projected_case("projected_area_copy", "area_light x*1.5, z*1.5, 3, 3", "object { O pigment { rgb <1,.6,.2> } }");
+    projected_case("projected_beyond", "", "box { <-.6,2.65,-.5>, <1.6,2.75,1.1> pigment { rgb 1 } }");
+    projected_case("projected_before", "", "box { <-.4,1,-.3>, <1.2,1.1,.1> pigment { rgb 1 } }");
 }
 
 /* light_group: its lights light only its objects (the scene's lights too with global_lights
