@@ -61,7 +61,8 @@ static void test_camera_normal(void)
 }
 
 /* mesh_camera: faces made in the scene, one a pixel in rows from the top, each a small
-   triangle at c = <u, v, 0> facing d = <k u, k v, 1>: (P1 - P2) x (P3 - P2) points along d.
+   triangle at c = <u, v, 0> facing d = <k u, k v, 1>: POV-Ray's face normal
+   (P3 - P1) x (P2 - P1) points along d.
    MC_GRID(name, columns, rows, k, first row) declares such a mesh. Every case's pixels each
    see another part of the world, so a face for the wrong pixel, a wrong origin or a wrong
    direction changes most pixels. */
@@ -83,6 +84,42 @@ static void compare_meshcam(const char *label, const char *decl, const char *cam
     pov_compare_opts o = {48, 36, NULL, 0};
     snprintf(scene, sizeof scene, "#version 3.7;\nglobal_settings { assumed_gamma 1 }\n%s%s\ncamera { %s }\n%s",
              meshcam_grid, decl, camera, world);
+    pov_compare(label, scene, o);
+}
+
+/* Rays that leave tiny faces, seen on a fine pattern: MC_TINY(columns, rows, k, size, drop) is
+   MC_GRID's mesh with faces `size` across, moved 1.5 along z (corners whose floats are 1e-7
+   apart), and, where drop is 1, two degenerate triangles (a corner twice) before the face of
+   pixel (5, 3), which POV-Ray's parser drops. A face normal taken from the corners' floats
+   instead of the parsed corners is off by ~1e-4, which moves the hit on the plane by a good
+   part of the pattern's period; a dropped face still counted shifts every later pixel's face. */
+static const char meshcam_tiny[] =
+    "#macro MC_TINY(Cols, Rows, K, S, Drop)\n"
+    "  mesh { #local J = 0; #while (J < Rows)\n"
+    "    #local I = 0; #while (I < Cols)\n"
+    "      #local C = <(I + 0.5) / Cols * 4 - 2, 1.5 - (J + 0.5) / Rows * 3, 1.5>;\n"
+    "      #local D = vnormalize(<K * C.x, K * C.y, 1>);\n"
+    "      #local E1 = vnormalize(vcross(y, D)); #local E2 = vcross(D, E1);\n"
+    "      #if (Drop & I = 5 & J = 3)\n"
+    "        triangle { C, C, C + S * E1 }\n"
+    "        smooth_triangle { C + S * E1, D, C + S * E2, D, C + S * E1, D }\n"
+    "      #end\n"
+    "      triangle { C - S * E1, C + S * E2, C + S * E1 }\n"
+    "    #local I = I + 1; #end\n"
+    "  #local J = J + 1; #end }\n"
+    "#end\n";
+
+static const char meshcam_tiny_world[] =
+    "plane { -z, -8 pigment { gradient x triangle_wave color_map { [0 rgb 0.2] [1 rgb 0.8] } scale 0.02 }\n"
+    "  finish { ambient 1 diffuse 0 } }\n"
+    "background { rgb <0.2, 0.4, 0.6> }\n";
+
+static void compare_meshcam_tiny(const char *label, const char *decl, const char *camera)
+{
+    static char scene[8192];
+    pov_compare_opts o = {48, 36, NULL, 0};
+    snprintf(scene, sizeof scene, "#version 3.7;\nglobal_settings { assumed_gamma 1 }\n%s%s\ncamera { %s }\n%s",
+             meshcam_tiny, decl, camera, meshcam_tiny_world);
     pov_compare(label, scene, o);
 }
 
@@ -117,6 +154,13 @@ static void test_mesh_camera(void)
     pov_compare_worst = 1;
     printf("mesh_camera, 48 x 36, no antialiasing:\n");
     for (i = 0; i < sizeof cases / sizeof *cases; i++) compare_meshcam(cases[i].label, cases[i].decl, cases[i].camera);
+    compare_meshcam_tiny("distribution 0, faces 0.002 across: their normals from the parsed corners",
+                         "#declare M = MC_TINY(48, 36, 0.3, 0.001, 0)",
+                         "mesh_camera { 1 0 mesh { M translate <0, 0, -7.5> } }");
+    compare_meshcam_tiny("distribution 0, 4 meshes: degenerate triangles are not faces",
+                         "#declare M = MC_TINY(48, 36, 0.3, 0.001, 1)",
+                         "mesh_camera { 4 0 mesh { M translate <0, 0, -7.5> } mesh { M translate <0.003, 0, -7.5> }\n"
+                         "  mesh { M translate <0, 0.003, -7.5> } mesh { M translate <0.003, 0.003, -7.5> } }");
     printf("  the least share within 1 half step: %.3f %%\n", 100 * pov_compare_worst);
 }
 

@@ -310,6 +310,7 @@ void pv_mesh_free(pv_parser *P, pv_mesh *M)
     pv_free(P, M->nrm);
     pv_free(P, M->idx);
     pv_free(P, M->uv);
+    pv_free(P, M->fnrm);
     pv_free(P, M);
 }
 

@@ -6,8 +6,11 @@
    - the face of pixel (i, j) is number i + w * max(j - 1, 0) (w the image's width): the top
      two rows share the mesh's first row of faces, and the faces of the last row are never
      used;
-   - its ray starts at the face's centroid, moved location.z along the face's unit normal
-     (P1 - P2) x (P3 - P2), and goes along that normal, turned back where direction.z < 0;
+   - its ray starts at the face's centroid (summed and divided in float, from the corners kept as
+     floats), moved location.z along the face's normal (P3 - P1) x (P2 - P1) (normalised from
+     the parsed corners in double for mesh {}, from the float corners for mesh2, and kept as
+     float), and goes along that normal, turned back where direction.z < 0; mesh {}'s degenerate
+     faces are not counted, as POV-Ray's parser drops them;
      location and direction are the camera's resolved vectors (look_at and the camera's
      transforms count; their x and y do not); the point and the normal are then moved by
      the mesh's own transform (the normal as a normal);
@@ -26,7 +29,7 @@
 #include <math.h>
 #include <string.h>
 
-/* A mesh's faces in object space: centroid and unit normal, 6 a face */
+/* A mesh's faces in object space: centroid and normal, 6 a face (the faces POV-Ray keeps) */
 typedef struct pv_mc_faces { double *f; size_t nt; const pv_mesh *src; } pv_mc_faces;
 
 typedef struct pv_mc_mesh {
@@ -43,7 +46,6 @@ struct pv_meshcam {
     pv_mc_mesh *mesh;
     double loc_z;
     int reverse;
-    size_t total;                  /* the faces of all meshes */
 };
 
 /* mesh_camera { RAYS DISTRIBUTION mesh { } ... } (no commas, as POV-Ray); P->tok is mesh_camera */
@@ -92,6 +94,48 @@ void pv_meshcam_parse(pv_parser *P, pv_camera *C)
     C->mc = mc;
 }
 
+/* POV-Ray's flat normal of a mesh face: (p3 - p1) x (p2 - p1) from the corners it computes it from
+   (mesh {}: the parsed ones, in double; mesh2: the stored floats), scaled by 1 / length, kept as
+   float (zero for a degenerate face). A ray that starts on a face leaves along it, so this
+   rounding moves the hit point: the corners' floats give a small face's edges only a few float
+   steps long and a normal off by 1e-5. */
+static void pv_mc_normal(double p[3][3], float n[3])
+{
+    double u[3], v[3], w[3], l;
+    int i;
+    for (i = 0; i < 3; i++) { u[i] = p[1][i] - p[0][i]; v[i] = p[2][i] - p[0][i]; }
+    w[0] = v[1] * u[2] - v[2] * u[1];
+    w[1] = v[2] * u[0] - v[0] * u[2];
+    w[2] = v[0] * u[1] - v[1] * u[0];
+    l = sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+    if (l == 0) { n[0] = n[1] = n[2] = 0; return; }
+    l = 1 / l;
+    for (i = 0; i < 3; i++) n[i] = (float)(w[i] * l);
+}
+
+/* A mesh {} face's normal for pv_mesh.fnrm, from its parsed corners; NaN where POV-Ray's parser
+   drops the face as degenerate: (p1 - p2) x (p3 - p2) exactly zero */
+void pv_meshcam_face_normal(double p[3][3], float n[3])
+{
+    double d[3], e[3], w[3];
+    int i;
+    for (i = 0; i < 3; i++) { d[i] = p[0][i] - p[1][i]; e[i] = p[2][i] - p[1][i]; }
+    w[0] = d[1] * e[2] - d[2] * e[1];
+    w[1] = d[2] * e[0] - d[0] * e[2];
+    w[2] = d[0] * e[1] - d[1] * e[0];
+    if (sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]) == 0) n[0] = n[1] = n[2] = (float)NAN;
+    else pv_mc_normal(p, n);
+}
+
+/* The centroid as POV-Ray computes it: in float, from the stored float corners */
+static double pv_mc_centroid(float a, float b, float c)
+{
+    volatile float s = a + b;      /* volatile: no wider evaluation or contraction */
+    s = s + c;
+    s = s / 3;
+    return s;
+}
+
 static void pv_mc_ray(const pv_mc_mesh *m, const pv_meshcam *mc, size_t face, rt_ray *ray)
 {
     const double *f = m->faces->f + 6 * face;
@@ -104,7 +148,7 @@ static void pv_mc_ray(const pv_mc_mesh *m, const pv_meshcam *mc, size_t face, rt
     pv_xform_point((double (*)[4])m->m, o, o);
     pv_xform_normal((double (*)[4])m->inv, n, n);
     l = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    if (l > 0) for (i = 0; i < 3; i++) n[i] /= l;
+    if (l > 0) { l = 1 / l; for (i = 0; i < 3; i++) n[i] *= l; }
     ray->org = rt_vec(o[0], o[1], o[2]);
     ray->dir = rt_vec(n[0], n[1], n[2]);
     ray->tmin = 0;
@@ -176,29 +220,29 @@ void pv_meshcam_build(pv_parser *P, const pv_meshcam *src, const rt_camera *cam,
         if (f == nf) {                 /* the first mesh with this data: its faces */
             pv_mc_faces *F = &faces[nf++];
             F->src = me;
-            F->nt = me->nt;
             F->f = (double *)pv_keep(P, 6 * me->nt * sizeof *F->f);
-            for (t = 0; t < me->nt; t++) {
+            for (t = 0, F->nt = 0; t < me->nt; t++) {
                 const float *a = me->pos + 3 * me->idx[3 * t], *b = me->pos + 3 * me->idx[3 * t + 1],
                             *c = me->pos + 3 * me->idx[3 * t + 2];
-                double u[3], v[3], *o = F->f + 6 * t, l;
+                double *o = F->f + 6 * F->nt;
                 int i;
-                for (i = 0; i < 3; i++) {
-                    o[i] = ((double)a[i] + b[i] + c[i]) / 3;
-                    u[i] = (double)a[i] - b[i];
-                    v[i] = (double)c[i] - b[i];
+                if (me->fnrm) {
+                    if (isnan(me->fnrm[3 * t])) continue;
+                    for (i = 0; i < 3; i++) o[3 + i] = me->fnrm[3 * t + i];
+                } else {               /* mesh2: POV-Ray takes its normals from the stored corners */
+                    double p[3][3];
+                    float fn[3];
+                    for (i = 0; i < 3; i++) { p[0][i] = a[i]; p[1][i] = b[i]; p[2][i] = c[i]; }
+                    pv_mc_normal(p, fn);
+                    for (i = 0; i < 3; i++) o[3 + i] = fn[i];
                 }
-                o[3] = u[1] * v[2] - u[2] * v[1];
-                o[4] = u[2] * v[0] - u[0] * v[2];
-                o[5] = u[0] * v[1] - u[1] * v[0];
-                l = sqrt(o[3] * o[3] + o[4] * o[4] + o[5] * o[5]);
-                if (l > 0) for (i = 3; i < 6; i++) o[i] /= l;
+                for (i = 0; i < 3; i++) o[i] = pv_mc_centroid(a[i], b[i], c[i]);
+                F->nt++;
             }
         }
         m->faces = &faces[f];
         memcpy(m->m, n->m, sizeof m->m);
         if (!pv_invert(m->inv, m->m)) pv_fail(P, &n->pos, "mesh_camera: the mesh's transform is singular");
-        mc->total += me->nt;
     }
     out->raygen = pv_mc_raygen;
     out->raygen_user = mc;

@@ -272,7 +272,8 @@ static pv_node *pv_parse_mesh(pv_parser *P, const pv_pos *pos)
     float *vp = NULL, *vn = NULL;
     uint32_t *idx = NULL;
     int32_t *nidx = NULL;
-    size_t nt = 0, cap_p = 0, cap_n = 0, cap_i = 0, cap_ni = 0;
+    float *fn = NULL;
+    size_t nt = 0, cap_p = 0, cap_n = 0, cap_i = 0, cap_ni = 0, cap_f = 0;
     int smooth = 0;
     pv_expect(P, '{');
     pv_enter(P);
@@ -308,6 +309,8 @@ static pv_node *pv_parse_mesh(pv_parser *P, const pv_pos *pos)
         pv_grow(P, (void **)&vn, &cap_n, 9 * nt + 8, sizeof(float));
         pv_grow(P, (void **)&idx, &cap_i, 3 * nt + 2, sizeof(uint32_t));
         pv_grow(P, (void **)&nidx, &cap_ni, 3 * nt + 2, sizeof(int32_t));
+        pv_grow(P, (void **)&fn, &cap_f, 3 * nt + 2, sizeof(float));
+        pv_meshcam_face_normal(p, fn + 3 * nt);
         for (k = 0; k < 3; k++) {
             int i;
             for (i = 0; i < 3; i++) vp[9 * nt + 3 * k + i] = (float)p[k][i];
@@ -324,6 +327,7 @@ static pv_node *pv_parse_mesh(pv_parser *P, const pv_pos *pos)
     if (nt == 0) pv_fail(P, pos, "mesh without triangles");
     pv_unget(P);
     n->mesh = pv_mesh_build(P, vp, 3 * nt, idx, nt, vn, smooth ? nidx : NULL);
+    n->mesh->fnrm = fn;
     pv_free(P, vp); pv_free(P, vn); pv_free(P, idx); pv_free(P, nidx);
     n->prims = nt;
     pv_object_mods(P, n, "an object modifier or '}' in the mesh");

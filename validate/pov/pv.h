@@ -347,6 +347,8 @@ typedef struct pv_mesh {
     float *uv;                     /* uv.c: mesh2's uv_vectors, u v of each corner, 6 per triangle; NULL: none */
     const float *uv_quad;          /* uv.c: a bicubic_patch's uv_vectors (4 uv, 8 floats): uv then holds each corner's
                                       patch parameters, mapped through them at the hit; NULL: uv is the uv */
+    float *fnrm;                   /* meshcam.c: mesh {}'s face normals as POV-Ray keeps them (from the parsed
+                                      corners, 3 per triangle; NaN: a degenerate face, which POV-Ray's parser drops); NULL: from pos */
 } pv_mesh;
 
 enum { N_SPHERE, N_PLANE, N_TRIANGLE, N_SMOOTH, N_MESH, N_UNION, N_LIGHT,
@@ -710,6 +712,7 @@ void *pv_parse_camera(pv_parser *P);   /* a pv_camera; P->tok is camera */
 typedef struct pv_meshcam pv_meshcam;
 void pv_meshcam_parse(pv_parser *P, pv_camera *C);
 void pv_meshcam_build(pv_parser *P, const pv_meshcam *mc, const rt_camera *cam, pov_scene *out);
+void pv_meshcam_face_normal(double p[3][3], float n[3]);
 double pv_effective_version(const pv_parser *P);
 void pv_frame(pv_parser *P);
 
