@@ -251,9 +251,10 @@ FUNCTIONS (all RTDEF; the declarations below repeat each contract in a line)
        a black background.
    rt_result rt_scene_set_settings(rt_scene *s, const rt_settings *g);
        Global settings: background, ambient_light, max_trace_level, adc_bailout,
-       sphere_tangent_tolerance, min_depth, plane_points_on_ray and the sky program.
-       Fails with RT_ERROR_INVALID_ARGUMENT for NaN values, a max_trace_level outside 1..256,
-       a sphere_tangent_tolerance outside [0, 1) or a min_depth that is negative or infinite.
+       sphere_tangent_tolerance, min_depth, shadow_tolerance, plane_points_on_ray and the sky
+       program. Fails with RT_ERROR_INVALID_ARGUMENT for NaN values, a max_trace_level outside
+       1..256, a sphere_tangent_tolerance outside [0, 1) or a min_depth or shadow_tolerance
+       that is negative or infinite.
    rt_result rt_scene_commit(rt_scene *s);
        Validates material references, derives the features in use and builds the BVH. Must be
        called after the last add and before rendering; adding again needs another commit.
@@ -683,6 +684,16 @@ typedef struct rt_settings {
        ray (MIN_ISECT_DEPTH), so that what lies within 1e-4 past a surface (a cone's tip
        inside a glass torus scaled that small) is not seen; its scene reader sets that. */
     double min_depth;
+    /* a shadow ray's occluder counts only farther than this from where the ray (or its part
+       past a transparent occluder) starts and nearer than this to the light; but the bounded
+       primitive that last stopped a shadow ray to that light (the context's shadow cache,
+       tried first in a scene without transmission) counts from min_depth on up to the light
+       itself. 0, the default: rt's offset origins and a gap before the light of 1e-4 of its
+       distance (at most 1e-3). POV-Ray 3.7 uses 1e-3 and keeps such a cache, so that a leaf
+       3.5e-5 thick casts no shadow on itself, a sphere touching the floor filters none of the
+       light the floor gets within 1e-3 of it, and an opaque occluder 5e-4 above a surface
+       shadows it where that occluder shadowed the point before; its scene reader sets this. */
+    double shadow_tolerance;
     /* nonzero: a plane's hit point is o + t d as the ray gives it, off the plane by its
        rounding, instead of being put back onto it. 0, the default: on the plane. POV-Ray
        keeps o + t d, and patterns that jump where the plane lies (quilted's cells on y = 0)
@@ -910,6 +921,10 @@ typedef struct rt_render_desc {
     rt_stats *stats;               /* optional, added to */
     int col_begin, col_end;        /* 0, 0: every column */
     rt_antialias antialias;        /* zero: off; replaces samples when on */
+    /* optional: the shadow cache (rt_settings.shadow_tolerance) kept from one call to the
+       next, 8 entries, zero at first: a thread that renders block after block keeps it, as
+       POV-Ray's render threads do. NULL: each call starts with an empty one. */
+    uint32_t *shadow_cache;
 } rt_render_desc;
 
 /* One image sample, as antialiasing compares it. */
@@ -1416,7 +1431,8 @@ RTDEF rt_result rt_scene_set_settings(rt_scene *s, const rt_settings *g)
     if (!rt__cfinite(g->background) || !rt__cfinite(g->ambient_light) ||
         !(g->adc_bailout >= 0 && g->adc_bailout <= 1) ||
         !(g->sphere_tangent_tolerance >= 0 && g->sphere_tangent_tolerance < 1) ||
-        !(g->min_depth >= 0 && g->min_depth <= DBL_MAX) || g->max_trace_level < 1 || g->max_trace_level > 256)
+        !(g->min_depth >= 0 && g->min_depth <= DBL_MAX) ||
+        !(g->shadow_tolerance >= 0 && g->shadow_tolerance <= DBL_MAX) || g->max_trace_level < 1 || g->max_trace_level > 256)
         return RT_ERROR_INVALID_ARGUMENT;
     s->settings = *g;
     return RT_OK;
@@ -4211,6 +4227,26 @@ static int rt__projects(rt_context *ctx, const rt_light *L, const rt_hit *hit, r
     return rt__find(&sub, &ray, 0, 1, &c);
 }
 
+/* Whether the primitive in the context's shadow cache for the light now shaded meets the
+   shadow ray within its range (POV-Ray tries its cached occluder with none of the shadow
+   tolerances: from min_depth on, up to the light). */
+static int rt__cache_stops(rt_context *ctx, const rt_ray *ray)
+{
+    uint32_t slot = ctx->rt__occluder[ctx->rt__light & 7];
+    rt__rayprep rp;
+    rt__cand c;
+    if (!slot || !rt__prepare(&rp, ray, RT_OBJECT_NO_SHADOW)) return 0;
+    rp.tangent = (rt_real)ctx->scene->settings.sphere_tangent_tolerance;
+    c.t = ray->tmax;
+    c.b1 = c.b2 = 0;
+    c.ref = 0;
+    c.key = 0;
+#ifndef RT_NO_TRIANGLES
+    if (slot - 1 < ctx->scene->ntris && !rp.sheared) rt__shear(&rp);
+#endif
+    return rt__hit_ref(ctx->scene, &rp, slot - 1, ray->tmin, &c);
+}
+
 /* rt_shadow, and in *fogged how much of the way to the light POV-Ray's fog would dim: what
    lies outside the objects that are not hollow */
 static rt_color rt__shadow(rt_context *ctx, const rt_hit *hit, const rt_path *path, rt_vec3 l,
@@ -4221,6 +4257,7 @@ static rt_color rt__shadow(rt_context *ctx, const rt_hit *hit, const rt_path *pa
     rt_color att = light;
     int step, depth = (path ? path->level : 0) + 1;
     rt_real from = 0;              /* where the part of the way now looked at begins */
+    rt_real tol = (rt_real)ctx->scene->settings.shadow_tolerance, full;
 #ifndef RT_NO_REFRACTION
     rt_path inside;                /* the interiors the shadow ray is in */
     inside.interior_count = 0;
@@ -4233,13 +4270,23 @@ static rt_color rt__shadow(rt_context *ctx, const rt_hit *hit, const rt_path *pa
     *fogged = 0;
     ray.org = rt_offset_origin(hit, l);
     ray.dir = l;
-    ray.tmin = 0;
-    ray.tmax = rt__len(rt__sub(target, ray.org)) - rt__light_gap(dist);
+    full = rt__len(rt__sub(target, ray.org));
+    ray.tmin = tol;
+    ray.tmax = full - (tol > 0 ? tol : rt__light_gap(dist));
     /* without transparency or a custom any-hit, any occluder is the answer */
     if (!(ctx->scene->features & RT_FEATURE_TRANSMISSION) && ctx->programs.any_hit == rt__any_hit_povray &&
         !ctx->programs.record)
     {
-        if (rt_occluded(ctx, &ray)) return rt__black;
+        if (tol > 0) {
+            rt_ray cached = ray;
+            cached.tmin = (rt_real)ctx->scene->settings.min_depth;
+            cached.tmax = full;
+            if (rt__cache_stops(ctx, &cached)) {
+                ctx->stats.rays[RT_RAY_SHADOW]++;
+                return rt__black;
+            }
+        }
+        if (ray.tmax > ray.tmin && rt_occluded(ctx, &ray)) return rt__black;
         if (RT__FOG_ON_WAY()) *fogged = dist;
         return light;
     }
@@ -4277,8 +4324,8 @@ static rt_color rt__shadow(rt_context *ctx, const rt_hit *hit, const rt_path *pa
 #endif
         /* go on from just beyond the occluder */
         ray.org = rt_offset_origin(&h, l);
-        ray.tmax = rt__len(rt__sub(target, ray.org)) - rt__light_gap(dist);
-        if (rt__dot(rt__sub(target, ray.org), l) <= 0 || ray.tmax <= 0) {
+        ray.tmax = rt__len(rt__sub(target, ray.org)) - (tol > 0 ? tol : rt__light_gap(dist));
+        if (rt__dot(rt__sub(target, ray.org), l) <= 0 || ray.tmax <= ray.tmin) {
             if (RT__FOG_ON_WAY() && from < dist) *fogged += dist - from;
             return att;
         }
@@ -5344,6 +5391,7 @@ RTDEF rt_result rt_render(const rt_scene *s, const rt_render_desc *desc)
     if (x0 == 0 && x1 == 0) x1 = desc->width;
     if (x0 < 0 || x1 > desc->width || x0 > x1) return RT_ERROR_INVALID_ARGUMENT;
     rt_context_init(&ctx, s, desc);
+    if (desc->shadow_cache) memcpy(ctx.rt__occluder, desc->shadow_cache, sizeof ctx.rt__occluder);
     n = desc->samples > 1 ? desc->samples : 1;
     if (desc->antialias.method) res = rt__aa_render(s, &ctx, desc, x0, x1, y0, y1);
     else
@@ -5360,6 +5408,7 @@ RTDEF rt_result rt_render(const rt_scene *s, const rt_render_desc *desc)
                 row[3 * x + 2] = (float)(b / (n * n));
             }
         }
+    if (desc->shadow_cache) memcpy(desc->shadow_cache, ctx.rt__occluder, sizeof ctx.rt__occluder);
     if (desc->stats) {
         rt_stats *st = desc->stats;
         for (i = 0; i < RT_RAY_TYPES; i++) st->rays[i] += ctx.stats.rays[i];

@@ -24,6 +24,13 @@
    - an iridescent finish's mirror rays, reflected and totally reflected inside a glass box
      (advanced/diffract's box): POV-Ray's film tints what they see as it tints a light.
 
+   - shadow rays' tolerances (advanced/landscape's leaves, textures/pigments/filtfun's sphere on
+     the floor): POV-Ray's shadow ray ignores an occluder within 1e-3 of where it (or its part
+     past a transparent occluder) starts, but tries the object that last stopped a shadow ray
+     to that light first, from 1e-4 on: a triangle rising from the floor shadows it from 1e-4
+     above it once it has shadowed anything; a filter triangle filters only from 1e-3 up; a
+     filter wedge thinner than 1e-3 filters once.
+
    build/rt must exist (make builds it first); RT_BIN names another. */
 #define _POSIX_C_SOURCE 200809L
 #include "rt.h"
@@ -123,6 +130,28 @@ static const struct { const char *label, *scene; } cases[] = {
      "box { -1, 1 texture { pigment { rgbf 1 } finish { ambient 0 diffuse 0 irid { 0.65 thickness 0.8 turbulence 0.1 } } }\n"
      "  interior { ior 1.45 fade_distance 2 fade_power 3 } translate <0, -1.5, -1.75> }\n"
      "plane { z, -2 pigment { checker rgb 0.9 rgb 0.3 } finish { ambient 1 diffuse 0 } }\n"},
+    {"an opaque triangle rising from the floor, in the shadow cache",
+     "#version 3.7;\n"
+     "global_settings { assumed_gamma 1.0 }\n"
+     "camera { orthographic location <0, 0.0075, -1> right 0.02*x up 0.015*y direction z }\n"
+     "light_source { <0.3, 0.2, -100> rgb 1 }\n"
+     "plane { z, 0 pigment { rgb 1 } finish { ambient 0 diffuse 1 } }\n"
+     "triangle { <-1, 0, 0>, <1, 0, 0>, <0, 1, -0.1> pigment { rgb <1, 0, 0> } no_image }\n"},
+    {"a filter triangle rising from the floor",
+     "#version 3.7;\n"
+     "global_settings { assumed_gamma 1.0 }\n"
+     "camera { orthographic location <0, 0.0075, -1> right 0.02*x up 0.015*y direction z }\n"
+     "light_source { <0.3, 0.2, -100> rgb 1 }\n"
+     "plane { z, 0 pigment { rgb 1 } finish { ambient 0 diffuse 1 } }\n"
+     "triangle { <-1, 0, 0>, <1, 0, 0>, <0, 1, -0.1> pigment { rgbf <1, 0.5, 0.2, 0.8> } no_image }\n"},
+    {"a filter wedge, chords from 0 to 2e-3",
+     "#version 3.7;\n"
+     "global_settings { assumed_gamma 1.0 }\n"
+     "camera { orthographic location <0.008, 0, -1> right 0.02*x up 0.015*y direction z }\n"
+     "light_source { <0, 0.1, -100> rgb 1 }\n"
+     "plane { z, 0 pigment { rgb 1 } finish { ambient 0 diffuse 1 } }\n"
+     "intersection { plane { z, -0.5 } plane { <-0.1, 0, -1>, 0.5 / sqrt(1.01) }\n"
+     "  pigment { rgbf <1, 0.5, 0.2, 0.8> } no_image }\n"},
 };
 
 static void test_differs_vs_povray(void)

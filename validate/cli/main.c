@@ -453,9 +453,11 @@ static void *work(void *arg)
     job *J = (job *)arg;
     rt_stats st;
     rt_render_desc rd = J->rd;
+    uint32_t shadow_cache[8] = {0};
     int k, i;
     memset(&st, 0, sizeof st);
     rd.stats = &st;
+    rd.shadow_cache = shadow_cache;
     for (;;) {
         rt_result r;
         pthread_mutex_lock(&J->lock);

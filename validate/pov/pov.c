@@ -247,6 +247,7 @@ static int pv_load(const char *name, const char *text, size_t len, int from_file
     P->g = rt_settings_default();
     P->g.sphere_tangent_tolerance = 1e-10;   /* POV-Ray's: a ray that touches a sphere misses it */
     P->g.min_depth = 1e-4;                   /* POV-Ray's MIN_ISECT_DEPTH */
+    P->g.shadow_tolerance = 1e-3;            /* POV-Ray's SHADOW_TOLERANCE and SMALL_TOLERANCE */
     P->g.plane_points_on_ray = 1;
     pv_pigment_default(&P->deftex.pig);
     pv_pigment_default(&P->deftex.pat);
