@@ -121,7 +121,10 @@ THREADS
    No global or static mutable state. A committed scene is read-only: any number of threads
    may call rt_render() on disjoint rectangles (row and column ranges) of one framebuffer at
    once, each with its own rt_render_desc (and its own rt_stats). The result does not depend
-   on the split, antialiased or not.
+   on the split, antialiased or not; the one exception is POV-Ray's shadow cache, on only with
+   rt_settings.shadow_tolerance: there a point within that tolerance of an opaque occluder is
+   shadowed or not by what the same call (or rt_render_desc.shadow_cache) shaded before it,
+   as in POV-Ray, whose images also depend on its threads' blocks there.
    rt_scene_commit() builds the BVH on the calling thread, or on the caller's threads through
    rt_scene_desc.parallel_for; the BVH is the same either way.
 
@@ -355,7 +358,9 @@ FUNCTIONS (all RTDEF; the declarations below repeat each contract in a line)
        image into desc->framebuffer (width*height*3 floats, RGB, row 0 at the top; only that
        rectangle is written): one sample at each pixel centre, samples x samples stratified
        samples when samples > 1, or POV-Ray's antialiasing when antialias.method is 1 or 2
-       (rt_antialias). The pixels do not depend on how an image is split into calls; with
+       (rt_antialias). The pixels do not depend on how an image is split into calls (but see
+       THREADS for rt_settings.shadow_tolerance); desc->shadow_cache keeps that cache across
+       calls; with
        method 1 a call computes the whole of each block it touches (antialias.block_size),
        so calls on whole blocks waste nothing. RT_ERROR_INVALID_ARGUMENT for a rectangle
        outside the image (with antialiasing: outside antialias.rect_begin..rect_end) or an
