@@ -152,6 +152,11 @@ FUNCTIONS
    int rt_shape_poly_coefs(int order);   (n+1)(n+2)(n+3)/6, 0 outside 1..35
    rt_result rt_shape_blob(rt_shape *s, const rt_blob_component *c, int n, rt_real threshold);
        c[0..n) must outlive s; it is not copied.
+   rt_result rt_blob_tree(rt_blob_node *t, const rt_blob_component *c, int n);
+   rt_result rt_shape_blob_tree(rt_shape *s, const rt_blob_node *t);
+       a tree of the components' boxes (t, n nodes, the caller's, outliving s): without it
+       each ray and each field evaluation visits every component, which for a blob of
+       thousands of components is most of a render. The images are the same either way.
    rt_result rt_shape_transform(rt_shape *s, const rt_shape *child, const rt_real m[12]);
    rt_result rt_shape_prism(rt_shape *s, rt_prism *prism);
        fills prism's segments' power forms and bounds and reorders its pieces into a tree
@@ -208,6 +213,18 @@ typedef struct rt_blob_component {
     int xf;
     double m[12], inv[12];         /* 3x4, row major */
 } rt_blob_component;
+
+/* A node of a blob's tree of its components' boxes (rt_blob_tree): the nodes of a range
+   sorted by their boxes' centres along the range's widest axis, the middle one the range's
+   node, the halves either side its subtrees. The components keep their order (the field is
+   summed in it); the tree only says which of them a ray or a point may meet. */
+typedef struct rt_blob_node {
+    int comp;                      /* its component */
+    int axis;                      /* the axis its subtree is split along */
+    double box[2][3];              /* its component's box in the blob's space, widened by more
+                                      than the rounding */
+    double sub[2][3];              /* the box of its subtree */
+} rt_blob_node;
 
 #define RT_SHAPE_POLY_MAX_ORDER 35 /* POV-Ray's */
 
@@ -323,6 +340,7 @@ typedef struct rt_shape {
     int order;                     /* poly: its degree */
     const rt_blob_component *blob; /* blob: the caller's components; r1 the threshold */
     int ncomps;
+    const rt_blob_node *btree;     /* blob: the caller's tree of them (rt_shape_blob_tree), or NULL */
     rt_prism *prism;               /* prism, lathe: the caller's (it must outlive the shape) */
     rt_sor *sor;                   /* sor: the caller's */
     rt_hfield *hfield;             /* height field: the caller's */
@@ -343,6 +361,11 @@ RTDEF rt_result rt_shape_transform(rt_shape *s, const rt_shape *child, const rt_
 RTDEF rt_result rt_shape_poly(rt_shape *s, int order, const rt_real *coef);
 RTDEF int rt_shape_poly_coefs(int order);
 RTDEF rt_result rt_shape_blob(rt_shape *s, const rt_blob_component *c, int n, rt_real threshold);
+/* Fills t[0..n) with the tree of c[0..n)'s boxes */
+RTDEF rt_result rt_blob_tree(rt_blob_node *t, const rt_blob_component *c, int n);
+/* Gives the blob s the tree t (rt_blob_tree of s's components, outliving s): a ray or a point
+   then looks at the components near it only, with the same results as without it */
+RTDEF rt_result rt_shape_blob_tree(rt_shape *s, const rt_blob_node *t);
 /* Gives c its own transform m (3x4, row major: component space to the blob's), after any it
    has; RT_ERROR_DEGENERATE (c unchanged) where the result is singular or not finite. */
 RTDEF rt_result rt_blob_component_transform(rt_blob_component *c, const double m[12]);
@@ -1202,6 +1225,184 @@ RTDEF rt_result rt_blob_component_transform(rt_blob_component *c, const double m
     return RT_OK;
 }
 
+/* The box of the component's support (where its field is not 0), in the blob's space */
+static void rt__sh_blob_cbox(const rt_blob_component *c, rt__sv *lo, rt__sv *hi)
+{
+    rt__sv a = rt__sv_of(c->a), b = c->type == RT_BLOB_CYLINDER ? rt__sv_of(c->b) : a;
+    rt__sv cl = rt__sv_mk(0, 0, 0), ch = cl;
+    double r = c->radius;
+    int j, k;
+    for (k = 0; k < 3; k++) {
+        cl = rt__sv_set(cl, k, (rt__sv_c(a, k) < rt__sv_c(b, k) ? rt__sv_c(a, k) : rt__sv_c(b, k)) - r);
+        ch = rt__sv_set(ch, k, (rt__sv_c(a, k) > rt__sv_c(b, k) ? rt__sv_c(a, k) : rt__sv_c(b, k)) + r);
+    }
+    if (!c->xf) { *lo = cl; *hi = ch; return; }
+    *lo = rt__sv_mk(DBL_MAX, DBL_MAX, DBL_MAX); *hi = rt__sv_mk(-DBL_MAX, -DBL_MAX, -DBL_MAX);
+    for (j = 0; j < 8; j++) {          /* a transformed one's: its box's corners' */
+        rt__sv q = rt__sh_apply(c->m, rt__sv_mk(j & 1 ? ch.x : cl.x, j & 2 ? ch.y : cl.y, j & 4 ? ch.z : cl.z), 1);
+        for (k = 0; k < 3; k++) {
+            if (rt__sv_c(q, k) < rt__sv_c(*lo, k)) *lo = rt__sv_set(*lo, k, rt__sv_c(q, k));
+            if (rt__sv_c(q, k) > rt__sv_c(*hi, k)) *hi = rt__sv_set(*hi, k, rt__sv_c(q, k));
+        }
+    }
+}
+
+/* The tree's order along one axis: by the boxes' centres, ties by the component (so that the
+   tree does not depend on the sort) */
+static int rt__sh_bcmp(const rt_blob_node *a, const rt_blob_node *b, int k)
+{
+    double ca = a->box[0][k] + a->box[1][k], cb = b->box[0][k] + b->box[1][k];
+    if (ca != cb) return ca < cb ? -1 : 1;
+    return (a->comp > b->comp) - (a->comp < b->comp);
+}
+static int rt__sh_bcmp0(const void *a, const void *b) { return rt__sh_bcmp((const rt_blob_node *)a, (const rt_blob_node *)b, 0); }
+static int rt__sh_bcmp1(const void *a, const void *b) { return rt__sh_bcmp((const rt_blob_node *)a, (const rt_blob_node *)b, 1); }
+static int rt__sh_bcmp2(const void *a, const void *b) { return rt__sh_bcmp((const rt_blob_node *)a, (const rt_blob_node *)b, 2); }
+
+static void rt__sh_bsubtree(rt_blob_node *t, int a, int b)
+{
+    static int (*const cmp[3])(const void *, const void *) = { rt__sh_bcmp0, rt__sh_bcmp1, rt__sh_bcmp2 };
+    double lo[3], hi[3];
+    int i, k, m, axis = 0;
+    rt_blob_node *q;
+    if (b - a < 1) return;
+    for (k = 0; k < 3; k++) { lo[k] = DBL_MAX; hi[k] = -DBL_MAX; }
+    for (i = a; i < b; i++)
+        for (k = 0; k < 3; k++) {
+            double c = t[i].box[0][k] + t[i].box[1][k];
+            if (c < lo[k]) lo[k] = c;
+            if (c > hi[k]) hi[k] = c;
+        }
+    for (k = 1; k < 3; k++) if (hi[k] - lo[k] > hi[axis] - lo[axis]) axis = k;
+    qsort(t + a, (size_t)(b - a), sizeof *t, cmp[axis]);
+    m = a + (b - a) / 2;
+    rt__sh_bsubtree(t, a, m);
+    rt__sh_bsubtree(t, m + 1, b);
+    q = &t[m];
+    q->axis = axis;
+    memcpy(q->sub, q->box, sizeof q->sub);
+    for (i = 0; i < 2; i++) {
+        const rt_blob_node *c;
+        if (i == 0 ? m == a : m + 1 == b) continue;
+        c = &t[i == 0 ? a + (m - a) / 2 : m + 1 + (b - m - 1) / 2];
+        for (k = 0; k < 3; k++) {
+            if (c->sub[0][k] < q->sub[0][k]) q->sub[0][k] = c->sub[0][k];
+            if (c->sub[1][k] > q->sub[1][k]) q->sub[1][k] = c->sub[1][k];
+        }
+    }
+}
+
+RTDEF rt_result rt_blob_tree(rt_blob_node *t, const rt_blob_component *c, int n)
+{
+    int i, k;
+    if (!t || !c || n < 1) return RT_ERROR_INVALID_ARGUMENT;
+    for (i = 0; i < n; i++) {
+        rt__sv lo, hi;
+        rt__sh_blob_cbox(&c[i], &lo, &hi);
+        t[i].comp = i;
+        for (k = 0; k < 3; k++) {
+            double a = rt__sv_c(lo, k), b = rt__sv_c(hi, k), e = 1e-9 * (fabs(a) + fabs(b)) + 1e-12;
+            t[i].box[0][k] = a - e; t[i].box[1][k] = b + e;
+        }
+    }
+    rt__sh_bsubtree(t, 0, n);
+    return RT_OK;
+}
+
+RTDEF rt_result rt_shape_blob_tree(rt_shape *s, const rt_blob_node *t)
+{
+    if (!s || !t || s->type != RT_SHAPE_BLOB) return RT_ERROR_INVALID_ARGUMENT;
+    s->btree = t;
+    return RT_OK;
+}
+
+/* The components whose boxes the ray o + s d meets for s in [lo, hi] (d = 0: those whose
+   boxes hold the point o), each box widened by pad, which is more than the rounding of
+   the components' own tests (theirs in their space, these in the blob's) */
+typedef struct rt__bwalk {
+    const rt_blob_node *t;
+    double o[3], d[3], inv[3], lo, hi, pad;
+    int *ix, n, cap;
+} rt__bwalk;
+
+static int rt__sh_bmeets(const rt__bwalk *w, const double b[2][3])
+{
+    double lo = w->lo, hi = w->hi;
+    int k;
+    for (k = 0; k < 3; k++) {
+        double l = b[0][k] - w->pad, h = b[1][k] + w->pad, t0, t1;
+        if (w->d[k] == 0) {
+            if (w->o[k] < l || w->o[k] > h) return 0;
+            continue;
+        }
+        t0 = (l - w->o[k]) * w->inv[k]; t1 = (h - w->o[k]) * w->inv[k];
+        if (t0 > t1) { double u = t0; t0 = t1; t1 = u; }
+        if (t0 > lo) lo = t0;
+        if (t1 < hi) hi = t1;
+        if (lo > hi) return 0;
+    }
+    return 1;
+}
+
+static void rt__sh_bwalk(rt__bwalk *w, int a, int b)
+{
+    while (a < b) {
+        int m = a + (b - a) / 2;
+        const rt_blob_node *q = &w->t[m];
+        if (!rt__sh_bmeets(w, q->sub)) return;
+        if (rt__sh_bmeets(w, q->box)) {
+            if (w->n < w->cap) w->ix[w->n] = q->comp;
+            w->n++;
+        }
+        rt__sh_bwalk(w, a, m);
+        a = m + 1;
+    }
+}
+
+static int rt__sh_icmp(const void *a, const void *b)
+{
+    int x = *(const int *)a, y = *(const int *)b;
+    return (x > y) - (x < y);
+}
+
+#define RT__SH_BLOB_NEAR 64        /* components near a ray or point, on the stack; more take the heap */
+
+/* The components near the ray (or point, d = 0), in their order, in buf or (more than
+   RT__SH_BLOB_NEAR) in *heap, which the caller frees; all of them (*ix NULL) without a tree
+   or without memory. Returns how many. */
+static int rt__sh_blob_gather(const rt_shape *s, rt__sv o, rt__sv d, double lo, double hi, int *buf, int **heap, const int **ix)
+{
+    rt__bwalk w;
+    int i, j;
+    *heap = NULL; *ix = NULL;
+    if (!s->btree) return s->ncomps;
+    w.t = s->btree;
+    w.o[0] = o.x; w.o[1] = o.y; w.o[2] = o.z;
+    w.d[0] = d.x; w.d[1] = d.y; w.d[2] = d.z;
+    for (i = 0; i < 3; i++) w.inv[i] = w.d[i] != 0 ? 1 / w.d[i] : 0;
+    w.lo = lo; w.hi = hi;
+    w.pad = 1e-8 * (1 + rt__sv_max(o));
+    w.ix = buf; w.n = 0; w.cap = RT__SH_BLOB_NEAR;
+    rt__sh_bwalk(&w, 0, s->ncomps);
+    if (w.n > w.cap) {
+        *heap = (int *)malloc((size_t)w.n * sizeof **heap);
+        if (!*heap) return s->ncomps;
+        w.ix = *heap; w.cap = w.n; w.n = 0;
+        rt__sh_bwalk(&w, 0, s->ncomps);
+    }
+    if (w.n > 16) {
+        qsort(w.ix, (size_t)w.n, sizeof *w.ix, rt__sh_icmp);
+    } else {
+        for (i = 1; i < w.n; i++) {
+            int v = w.ix[i];
+            for (j = i; j > 0 && w.ix[j - 1] > v; j--) w.ix[j] = w.ix[j - 1];
+            w.ix[j] = v;
+        }
+    }
+    *ix = w.ix;
+    return w.n;
+}
+
 /* One component's nearest point to p (its centre, or on a cylinder's axis segment) */
 static rt__sv rt__sh_blob_near(const rt_blob_component *c, rt__sv p)
 {
@@ -1232,9 +1433,11 @@ static double rt__sh_blob_eval(const rt_shape *s, rt__sv p, rt__sv *grad, double
 {
     double F = -(double)s->r1, sum = s->r1;
     rt__sv g = rt__sv_mk(0, 0, 0);
-    int i;
-    for (i = 0; i < s->ncomps; i++) {
-        const rt_blob_component *c = &s->blob[i];
+    int buf[RT__SH_BLOB_NEAR], *heap, i, n;
+    const int *ix;
+    n = rt__sh_blob_gather(s, p, rt__sv_mk(0, 0, 0), -DBL_MAX, DBL_MAX, buf, &heap, &ix);
+    for (i = 0; i < n; i++) {
+        const rt_blob_component *c = &s->blob[ix ? ix[i] : i];
         rt__sv pc = c->xf ? rt__sh_apply(c->inv, p, 1) : p, w = rt__sv_sub(pc, rt__sh_blob_near(c, pc)), gc;
         double R2 = (double)c->radius * c->radius, q = rt__sv_dot(w, w) / R2, k;
         if (!(q < 1)) continue;
@@ -1248,6 +1451,7 @@ static double rt__sh_blob_eval(const rt_shape *s, rt__sv p, rt__sv *grad, double
                            c->inv[2] * gc.x + c->inv[6] * gc.y + c->inv[10] * gc.z);
         g = rt__sv_add(g, gc);
     }
+    free(heap);
     if (grad) *grad = g;
     if (abssum) *abssum = sum;
     return F;
@@ -1285,12 +1489,14 @@ static int rt__sh_dcmp(const void *a, const void *b)
    three (its base's half-sphere, its body, its cap's half-sphere: the field of the distance
    to the axis segment). Returns how many, or -1 where more than cap. A transformed
    component's are found in its own space, where the ray's direction is no longer of unit
-   length but its distances are the same. */
-static int rt__sh_blob_pieces(const rt_shape *s, rt__sv ow, rt__sv Dw, double lo, double hi, rt__bpiece *pc, int cap)
+   length but its distances are the same. The components looked at are ix[0..n) (all of
+   them where ix is NULL). */
+static int rt__sh_blob_pieces(const rt_shape *s, const int *ix, int n, rt__sv ow, rt__sv Dw, double lo, double hi,
+                              rt__bpiece *pc, int cap)
 {
     int i, np = 0;
-    for (i = 0; i < s->ncomps; i++) {
-        const rt_blob_component *c = &s->blob[i];
+    for (i = 0; i < n; i++) {
+        const rt_blob_component *c = &s->blob[ix ? ix[i] : i];
         double R2 = (double)c->radius * c->radius, str = c->strength;
         rt__sv o = c->xf ? rt__sh_apply(c->inv, ow, 1) : ow, D = c->xf ? rt__sh_apply(c->inv, Dw, 0) : Dw;
         rt__sv A = rt__sv_of(c->a), f = rt__sv_sub(o, A);
@@ -1378,21 +1584,25 @@ static void rt__sh_blob(const rt_shape *s, rt__sv o, rt__sv d, double tmin, doub
     rt__bpiece buf[RT__SH_BLOB_PIECES];
     double ends[2 * RT__SH_BLOB_PIECES], dn = rt__sv_len(d), lo, hi;
     rt__sv D;
-    int np;
+    int np, n, ibuf[RT__SH_BLOB_NEAR], *iheap;
+    const int *ix;
     if (!(dn > 0)) return;
     D = rt__sv_mul(d, 1 / dn);
     lo = tmin * dn; hi = tmax * dn;
-    np = rt__sh_blob_pieces(s, o, D, lo, hi, buf, RT__SH_BLOB_PIECES);
+    n = rt__sh_blob_gather(s, o, D, lo, hi, ibuf, &iheap, &ix);
+    np = rt__sh_blob_pieces(s, ix, n, o, D, lo, hi, buf, RT__SH_BLOB_PIECES);
     if (np >= 0) {
         rt__sh_blob_solve(s, o, D, dn, lo, hi, buf, np, ends, l);
     } else {
-        size_t cap = 3 * (size_t)s->ncomps;
+        size_t cap = 3 * (size_t)n;
         rt__bpiece *pc = (rt__bpiece *)malloc(cap * (sizeof *pc + 2 * sizeof(double)));
-        if (!pc) return;                   /* out of memory: no hits rather than wrong ones */
-        np = rt__sh_blob_pieces(s, o, D, lo, hi, pc, (int)cap);
-        rt__sh_blob_solve(s, o, D, dn, lo, hi, pc, np, (double *)(void *)(pc + cap), l);
-        free(pc);
+        if (pc) {                          /* out of memory: no hits rather than wrong ones */
+            np = rt__sh_blob_pieces(s, ix, n, o, D, lo, hi, pc, (int)cap);
+            rt__sh_blob_solve(s, o, D, dn, lo, hi, pc, np, (double *)(void *)(pc + cap), l);
+            free(pc);
+        }
     }
+    free(iheap);
 }
 
 /* ---- superellipsoid: ( |x|^(2/e) + |y|^(2/e) )^(e/n) + |z|^(2/n) = 1 in the box [-1, 1]^3 ----
@@ -3408,25 +3618,12 @@ static int rt__sh_bounds(const rt_shape *s, rt__sv *lo, rt__sv *hi)
         int i;
         *lo = rt__sv_mk(DBL_MAX, DBL_MAX, DBL_MAX); *hi = rt__sv_mk(-DBL_MAX, -DBL_MAX, -DBL_MAX);
         for (i = 0; i < s->ncomps; i++) {
-            const rt_blob_component *c = &s->blob[i];
-            rt__sv a = rt__sv_of(c->a), b = c->type == RT_BLOB_CYLINDER ? rt__sv_of(c->b) : a;
-            rt__sv cl = rt__sv_mk(0, 0, 0), ch = cl;
-            double r = c->radius;
-            int j;
-            if (!(c->strength > 0)) continue;
+            rt__sv cl, ch;
+            if (!(s->blob[i].strength > 0)) continue;
+            rt__sh_blob_cbox(&s->blob[i], &cl, &ch);
             for (k = 0; k < 3; k++) {
-                cl = rt__sv_set(cl, k, (rt__sv_c(a, k) < rt__sv_c(b, k) ? rt__sv_c(a, k) : rt__sv_c(b, k)) - r);
-                ch = rt__sv_set(ch, k, (rt__sv_c(a, k) > rt__sv_c(b, k) ? rt__sv_c(a, k) : rt__sv_c(b, k)) + r);
-            }
-            for (j = 0; j < (c->xf ? 8 : 1); j++) {  /* a transformed one's: its box's corners' */
-                rt__sv ql = cl, qh = ch;
-                if (c->xf) {
-                    ql = qh = rt__sh_apply(c->m, rt__sv_mk(j & 1 ? ch.x : cl.x, j & 2 ? ch.y : cl.y, j & 4 ? ch.z : cl.z), 1);
-                }
-                for (k = 0; k < 3; k++) {
-                    if (rt__sv_c(ql, k) < rt__sv_c(*lo, k)) *lo = rt__sv_set(*lo, k, rt__sv_c(ql, k));
-                    if (rt__sv_c(qh, k) > rt__sv_c(*hi, k)) *hi = rt__sv_set(*hi, k, rt__sv_c(qh, k));
-                }
+                if (rt__sv_c(cl, k) < rt__sv_c(*lo, k)) *lo = rt__sv_set(*lo, k, rt__sv_c(cl, k));
+                if (rt__sv_c(ch, k) > rt__sv_c(*hi, k)) *hi = rt__sv_set(*hi, k, rt__sv_c(ch, k));
             }
         }
         break;

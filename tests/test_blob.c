@@ -12,7 +12,11 @@
       pinches to a neck), and rays grazing a sphere component's surface.
    3. In a scene: rt_intersect through the BVH against brute force, and secondary rays from
       hits (rt_offset_origin) that must not find their surface again.
-   4. Invalid input. */
+   4. The tree of the components' boxes (rt_blob_tree): with it, rays and points give the
+      same hits and insides, bit for bit, as without it, for a blob of hundreds of components
+      (transformed ones, cylinders, negative ones, a cluster of more than fit on the stack),
+      from near and far, over short and long stretches.
+   5. Invalid input. */
 #include "rt.h"
 #include "rt_shapes.h"
 #include "check.h"
@@ -265,7 +269,76 @@ static void test_scene(void)
     rt_scene_destroy(sc);
 }
 
-/* 4: invalid input */
+/* 4: the tree gives the same results as every component */
+static void test_tree(void)
+{
+    enum { N = 600 };
+    static rt_blob_component c[N];
+    static rt_blob_node t[N];
+    rt_shape plain, tree;
+    int i, ray, diff = 0, hits = 0, in_diff = 0, ins = 0;
+    check_case("a layer of %d components with a tree", N);
+    for (i = 0; i < N; i++) {
+        double x = rnd_in(-3, 3), z = rnd_in(-3, 3), y = rnd_in(-0.05, 0.05);
+        if (i < 90) {                  /* a cluster: more near one point than the stack holds */
+            c[i] = sph(1 + rnd_in(-0.02, 0.02), rnd_in(-0.02, 0.02), 1 + rnd_in(-0.02, 0.02), 0.3, 0.05);
+        } else if (i % 7 == 0) {
+            c[i] = cyl(x, y, z, x + rnd_in(-0.4, 0.4), y + rnd_in(-0.1, 0.1), z + rnd_in(-0.4, 0.4), 0.1, 1);
+        } else {
+            c[i] = sph(x, y, z, rnd_in(0.05, 0.15), i % 11 == 0 ? -0.5 : 1);
+        }
+        if (i % 5 == 0) {
+            double a = rnd_in(0, 6.283), m[12];
+            m[0] = cos(a); m[1] = 0; m[2] = sin(a); m[3] = rnd_in(-0.1, 0.1);
+            m[4] = 0; m[5] = rnd_in(0.5, 2); m[6] = 0; m[7] = 0;
+            m[8] = -sin(a); m[9] = 0; m[10] = cos(a); m[11] = rnd_in(-0.1, 0.1);
+            CHECK_INT(rt_blob_component_transform(&c[i], m), RT_OK);
+        }
+    }
+    CHECK_INT(rt_shape_blob(&plain, c, N, 0.6), RT_OK);
+    CHECK_INT(rt_shape_blob(&tree, c, N, 0.6), RT_OK);
+    CHECK_INT(rt_blob_tree(t, c, N), RT_OK);
+    CHECK_INT(rt_shape_blob_tree(&tree, t), RT_OK);
+    for (ray = 0; ray < 4000; ray++) {
+        double far = ray % 3 == 0 ? 1000 : ray % 3 == 1 ? 8 : 0;
+        rt_ray r;
+        rt_user_hit ha[64], hb[64];
+        int na, nb;
+        r.org = rt_vec((rt_real)rnd_in(-3 - far, 3 + far), (rt_real)rnd_in(0.1, 2 + far), (rt_real)rnd_in(-3 - far, 3 + far));
+        r.dir = rt_vec((rt_real)(rnd_in(-3, 3) - r.org.x), (rt_real)(rnd_in(-0.2, 0.2) - r.org.y), (rt_real)(rnd_in(-3, 3) - r.org.z));
+        r.tmin = ray % 4 == 0 ? (rt_real)rnd_in(0, 0.9) : 0;
+        r.tmax = ray % 4 == 1 ? (rt_real)rnd_in(0.9, 1.1) : (rt_real)1e30;
+        na = rt_shape_intersect(&plain, &r, ha, 64);
+        nb = rt_shape_intersect(&tree, &r, hb, 64);
+        hits += na;
+        if (na != nb) { diff++; continue; }
+        for (i = 0; i < na; i++)
+            if (memcmp(&ha[i].t, &hb[i].t, sizeof ha[i].t) || memcmp(&ha[i].p, &hb[i].p, sizeof ha[i].p) ||
+                memcmp(&ha[i].n, &hb[i].n, sizeof ha[i].n) || ha[i].entering != hb[i].entering)
+                diff++;
+    }
+    for (i = 0; i < 20000; i++) {
+        rt_vec3 p;
+        int a;
+        if (i % 2) p = rt_vec((rt_real)rnd_in(0.7, 1.3), (rt_real)rnd_in(-0.3, 0.3), (rt_real)rnd_in(0.7, 1.3));
+        else p = rt_vec((rt_real)rnd_in(-3.3, 3.3), (rt_real)rnd_in(-0.3, 0.3), (rt_real)rnd_in(-3.3, 3.3));
+        a = rt_shape_inside(&plain, p);
+        ins += a;
+        in_diff += a != rt_shape_inside(&tree, p);
+    }
+    printf("blob tree: %d hits, %d differ; %d of 20000 points inside, %d differ\n", hits, diff, ins, in_diff);
+    CHECK(hits > 2000);
+    CHECK(ins > 1000);
+    CHECK_INT(diff, 0);
+    CHECK_INT(in_diff, 0);
+    CHECK_INT(rt_blob_tree(NULL, c, N), RT_ERROR_INVALID_ARGUMENT);
+    CHECK_INT(rt_blob_tree(t, c, 0), RT_ERROR_INVALID_ARGUMENT);
+    CHECK_INT(rt_shape_blob_tree(&tree, NULL), RT_ERROR_INVALID_ARGUMENT);
+    CHECK_INT(rt_shape_sphere(&plain, rt_vec(0, 0, 0), 1), RT_OK);
+    CHECK_INT(rt_shape_blob_tree(&plain, t), RT_ERROR_INVALID_ARGUMENT);
+}
+
+/* 5: invalid input */
 static void test_invalid(void)
 {
     rt_blob_component c[2];
@@ -299,6 +372,7 @@ int main(int argc, char **argv)
     RUN(test_random_rays);
     RUN(test_stiff);
     RUN(test_scene);
+    RUN(test_tree);
     RUN(test_invalid);
     return check_summary("blob");
 }

@@ -110,5 +110,7 @@ pv_node *pv_blob_parse(pv_parser *P)
     pv_object_mods(P, n, "a blob component, threshold, an object modifier or '}' in the blob");
     pv_leave(P);
     if (!n->nblob) pv_fail(P, &pos, "a blob without components");
+    n->blobtree = (rt_blob_node *)pv_keep(P, (size_t)n->nblob * sizeof *n->blobtree);
+    if (rt_blob_tree(n->blobtree, n->blob, n->nblob) != RT_OK) pv_fail(P, &pos, "the blob's components could not be sorted into a tree");
     return n;
 }

@@ -381,6 +381,7 @@ typedef struct pv_node {
     struct pv_node *clip;          /* csg.c: clipped_by (an N_CSG intersection), or NULL */
     rt_real *coef;                 /* poly.c: N_POLY's coefficients (pv_keep), POV-Ray's order */
     struct rt_blob_component *blob; /* blob.c: N_BLOB's components (pv_keep) */
+    struct rt_blob_node *blobtree; /* blob.c: the tree of their boxes (pv_keep) */
     int nblob;
     struct pv_node *bound;         /* bound.c: bounded_by's objects (an N_CSG), or NULL */
     struct rt_sweep *sweep;        /* curved.c: N_SWEEP's segments (filled when built) */

@@ -218,7 +218,10 @@ static int pv_shape_local(pv_parser *P, const pv_node *n, pv_mat m, rt_shape *s)
         break;
     }
     case N_POLY: r = rt_shape_poly(s, (int)g[0], n->coef); break;
-    case N_BLOB: r = rt_shape_blob(s, n->blob, n->nblob, (rt_real)g[0]); break;
+    case N_BLOB:
+        r = rt_shape_blob(s, n->blob, n->nblob, (rt_real)g[0]);
+        if (r == RT_OK) r = rt_shape_blob_tree(s, n->blobtree);
+        break;
     case N_PRISM: r = rt_shape_prism(s, n->prism); break;
     case N_SUPERELLIPSOID: r = rt_shape_superellipsoid(s, g[0], g[1]); break;
     case N_SWEEP: r = rt_shape_sphere_sweep(s, n->sweep, (int)g[0], n->sweep_pts, (int)g[1]); break;
