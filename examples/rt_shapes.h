@@ -2752,6 +2752,9 @@ static void rt__hf_cell(rt__pr_ctx *x, const rt_hfield *hf, int i, int j, double
     }
 }
 
+#define RT__HF_MIN(a, b) ((a) < (b) ? (a) : (b))
+#define RT__HF_MAX(a, b) ((a) > (b) ? (a) : (b))
+
 /* The cells along the ray by a 2-D DDA over the grid, nearest first; a cell whose heights
    the ray passes over or under is skipped. */
 static int rt__hf_intersect(const rt_hfield *hf, const rt_ray *ray, rt_user_hit *out, int max)
@@ -2788,11 +2791,13 @@ static int rt__hf_intersect(const rt_hfield *hf, const rt_ray *ray, rt_user_hit 
     tnz = stz ? ((double)(cj + (stz > 0)) / H - o.z) / d.z : DBL_MAX;
     te = t0;
     for (;;) {
-        double tx = fmin(fmin(tnx, tnz), t1), ya = o.y + te * d.y, yb = o.y + tx * d.y;
+        /* the cell test is most of a height field's time: no libm calls (nothing here is NaN) */
+        double tx = RT__HF_MIN(RT__HF_MIN(tnx, tnz), t1), ya = o.y + te * d.y, yb = o.y + tx * d.y;
         double c0 = rt__hf_y(hf, ci, cj), c1 = rt__hf_y(hf, ci + 1, cj), c2 = rt__hf_y(hf, ci, cj + 1), c3 = rt__hf_y(hf, ci + 1, cj + 1);
-        double cmin = fmin(fmin(c0, c1), fmin(c2, c3)), cmax = fmax(fmax(c0, c1), fmax(c2, c3)), e = 1e-9 * x.scale;
+        double cmin = RT__HF_MIN(RT__HF_MIN(c0, c1), RT__HF_MIN(c2, c3)), cmax = RT__HF_MAX(RT__HF_MAX(c0, c1), RT__HF_MAX(c2, c3));
+        double e = 1e-9 * x.scale;
         if (x.n == max && te > (double)out[max - 1].t) break;
-        if (fmax(ya, yb) >= cmin - e && fmin(ya, yb) <= cmax + e && cmax >= hf->water) rt__hf_cell(&x, hf, ci, cj, &last);
+        if (RT__HF_MAX(ya, yb) >= cmin - e && RT__HF_MIN(ya, yb) <= cmax + e && cmax >= hf->water) rt__hf_cell(&x, hf, ci, cj, &last);
         if (tx >= t1) break;
         if (tnx < tnz) {
             ci += stx;
