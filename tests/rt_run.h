@@ -59,6 +59,22 @@ RT_RUN_UNUSED static int rt(const char *args)
 }
 
 /* tmpdir/name as linear RGB floats, or NULL with the reader's message printed */
+/* Scenes build/rt must refuse: each written as tmpdir/s.pov and rendered, rt must fail with a
+   message that holds `where` (file:line:column) and `what`. */
+typedef struct rt_refused { const char *scene, *where, *what; } rt_refused;
+
+RT_RUN_UNUSED static void check_refused(const rt_refused *bad, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; i++) {
+        check_case("refused: %s", bad[i].scene);
+        if (!write_file("s.pov", bad[i].scene)) return;
+        CHECK(rt("+Is.pov +Ort.exr +FE +W8 +H6 -A -D -V -GA") != 0);
+        if (!CHECK(strstr(out_text, bad[i].where) != NULL && strstr(out_text, bad[i].what) != NULL))
+            check_note("rt said: %s", out_text);
+    }
+}
+
 RT_RUN_UNUSED static float *read_image(const char *name, int *w, int *h)
 {
     char path[1200];

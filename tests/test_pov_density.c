@@ -90,7 +90,7 @@ static void test_density_vs_povray(void)
 /* Bad files and values are refused at the file name or the value. */
 static void test_density_errors(void)
 {
-    static const struct { const char *scene, *where, *what; } bad[] = {
+    static const rt_refused bad[] = {
         {"plane { z, 0 pigment { density_file df3 \"cut.df3\" } }\n", "s.pov:1:41:", "ends early"},
         {"plane { z, 0 pigment { density_file df3 \"odd.df3\" } }\n", "s.pov:1:41:", "not 1, 2 or 4 per voxel"},
         {"plane { z, 0 pigment { density_file df3 \"head.df3\" } }\n", "s.pov:1:41:", "6-byte header"},
@@ -99,17 +99,10 @@ static void test_density_errors(void)
         {"plane { z, 0 pigment { density_file df3 \"a.df3\" interpolate 3 } }\n", "s.pov:1:61:", "must be 0, 1 or 2"},
         {"plane { z, 0 pigment { bozo interpolate 1 } }\n", "s.pov:1:29:", "only for a density_file"},
     };
-    size_t i;
     if (!write_df3("cut.df3", 4, 4, 4, 1, 7, 6 + 63)) return;      /* a voxel short */
     if (!write_df3("odd.df3", 4, 4, 4, 1, 7, 6 + 64 * 3)) return;  /* 3 bytes a voxel */
     if (!write_df3("head.df3", 4, 4, 4, 1, 7, 4)) return;
-    for (i = 0; i < sizeof bad / sizeof *bad; i++) {
-        check_case("refused: %s", bad[i].scene);
-        if (!write_file("s.pov", bad[i].scene)) return;
-        CHECK(rt("+Is.pov +Ort.exr +FE +W8 +H6 -A -D -V -GA") != 0);
-        if (!CHECK(strstr(out_text, bad[i].where) != NULL && strstr(out_text, bad[i].what) != NULL))
-            check_note("rt said: %s", out_text);
-    }
+    check_refused(bad, sizeof bad / sizeof *bad);
 }
 
 int main(int argc, char **argv)

@@ -211,7 +211,7 @@ static void test_gif_vs_povray(void)
 /* A bad file is refused at its name. */
 static void test_gif_errors(void)
 {
-    static const struct { const char *scene, *where, *what; } bad[] = {
+    static const rt_refused bad[] = {
         {"height_field { pot \"none.pot\" }\n", "s.pov:1:16:", "cannot find the image file"},
         {"height_field { pot \"s.pov\" }\n", "s.pov:1:16:", "not a GIF file"},
         {"plane { z, 0 pigment { image_map { gif \"s.pov\" } } }\n", "s.pov:1:36:", "not a GIF file"},
@@ -222,14 +222,7 @@ static void test_gif_errors(void)
         {"height_field { pot \"odd.pot\" }\n", "s.pov:1:16:", "of even width (this one is 81 pixels wide)"},
         {"plane { z, 0 pigment { image_map { pot \"h.pot\" } } }\n", "s.pov:1:36:", "pot image files are not supported"},
     };
-    size_t i;
-    for (i = 0; i < sizeof bad / sizeof *bad; i++) {
-        check_case("refused: %s", bad[i].scene);
-        if (!write_file("s.pov", bad[i].scene)) return;
-        CHECK(rt("+Is.pov +Ort.exr +FE +W8 +H6 -A -D -V -GA") != 0);
-        if (!CHECK(strstr(out_text, bad[i].where) != NULL && strstr(out_text, bad[i].what) != NULL))
-            check_note("rt said: %s", out_text);
-    }
+    check_refused(bad, sizeof bad / sizeof *bad);
 }
 
 int main(int argc, char **argv)

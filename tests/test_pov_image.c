@@ -201,7 +201,7 @@ static void test_image_vs_povray(void)
 /* What rt cannot read is refused where it is named. */
 static void test_image_errors(void)
 {
-    static const struct { const char *scene, *where, *what; } bad[] = {
+    static const rt_refused bad[] = {
         {"plane { z, 0 pigment { image_map { tiff \"a.tif\" } } }\n", "s.pov:1:36:", "tiff image files are not supported"},
         {"plane { z, 0 pigment { image_map { \"a.bmp\" } } }\n", "s.pov:1:36:", "only PNG, JPEG, GIF and TGA image files"},
         {"plane { z, 0 pigment { image_map { png \"none.png\" } } }\n", "s.pov:1:36:", "cannot find the image file"},
@@ -215,15 +215,8 @@ static void test_image_errors(void)
         {"plane { z, 0 pigment { image_pattern { tiff \"a.tif\" } } }\n", "s.pov:1:40:", "tiff image files are not supported"},
         {"plane { z, 0 pigment { image_pattern { png \"none.png\" } } }\n", "s.pov:1:40:", "cannot find the image file"},
     };
-    size_t i;
     if (!write_file("cut.png", "\x89PNG\r\n\x1a\n\x01\x02")) return;   /* a PNG that ends early */
-    for (i = 0; i < sizeof bad / sizeof *bad; i++) {
-        check_case("refused: %s", bad[i].scene);
-        if (!write_file("s.pov", bad[i].scene)) return;
-        CHECK(rt("+Is.pov +Ort.exr +FE +W8 +H6 -A -D -V -GA") != 0);
-        if (!CHECK(strstr(out_text, bad[i].where) != NULL && strstr(out_text, bad[i].what) != NULL))
-            check_note("rt said: %s", out_text);
-    }
+    check_refused(bad, sizeof bad / sizeof *bad);
 }
 
 int main(int argc, char **argv)

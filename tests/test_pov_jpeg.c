@@ -108,22 +108,15 @@ static void test_jpeg_vs_povray(void)
 /* A bad file is refused at its name. */
 static void test_jpeg_errors(void)
 {
-    static const struct { const char *scene, *where, *what; } bad[] = {
+    static const rt_refused bad[] = {
         {"height_field { \"cut.jpg\" }\n", "s.pov:1:16:", "cut.jpg: "},
         {"plane { z, 0 pigment { image_map { jpeg \"cut.jpg\" } } }\n", "s.pov:1:36:", "cut.jpg: "},
         {"plane { z, 0 pigment { image_map { jpeg \"s.pov\" } } }\n", "s.pov:1:36:", "not a JPEG file"},
         {"height_field { \"g.jpx\" }\n", "s.pov:1:16:", "only PNG, JPEG, GIF, TGA and pot height_field files"},
         {"height_field { jpeg \"none.jpg\" }\n", "s.pov:1:16:", "cannot find the image file"},
     };
-    size_t i;
     if (!write_jpeg("cut.jpg", 40, 30, 3, 400)) return;
-    for (i = 0; i < sizeof bad / sizeof *bad; i++) {
-        check_case("refused: %s", bad[i].scene);
-        if (!write_file("s.pov", bad[i].scene)) return;
-        CHECK(rt("+Is.pov +Ort.exr +FE +W8 +H6 -A -D -V -GA") != 0);
-        if (!CHECK(strstr(out_text, bad[i].where) != NULL && strstr(out_text, bad[i].what) != NULL))
-            check_note("rt said: %s", out_text);
-    }
+    check_refused(bad, sizeof bad / sizeof *bad);
 }
 
 int main(int argc, char **argv)

@@ -87,7 +87,7 @@ static void test_object_pattern_vs_povray(void)
 /* A missing object, a wrong identifier and an unclosed list are refused where they are. */
 static void test_object_pattern_errors(void)
 {
-    static const struct { const char *scene, *where, *what; } bad[] = {
+    static const rt_refused bad[] = {
         {"plane { z, 0 pigment { object { rgb 1, rgb 0 } } }\n", "s.pov:1:33:", "an object identifier or an object"},
         {"#declare C = 3;\nplane { z, 0 pigment { object { C rgb 1 } } }\n", "s.pov:2:33:", "an object identifier or an object"},
         {"plane { z, 0 pigment { object sphere { 0, 1 } } }\n", "s.pov:1:31:", "'{'"},
@@ -95,14 +95,7 @@ static void test_object_pattern_errors(void)
         {"plane { z, 0 normal { object { sphere { 0, 1 } normal { bumps } } } }\n", "s.pov:1:23:",
          "needs 2 normals"},
     };
-    size_t i;
-    for (i = 0; i < sizeof bad / sizeof *bad; i++) {
-        check_case("refused: %s", bad[i].scene);
-        if (!write_file("s.pov", bad[i].scene)) return;
-        CHECK(rt("+Is.pov +Ort.exr +FE +W8 +H6 -A -D -V -GA") != 0);
-        if (!CHECK(strstr(out_text, bad[i].where) != NULL && strstr(out_text, bad[i].what) != NULL))
-            check_note("rt said: %s", out_text);
-    }
+    check_refused(bad, sizeof bad / sizeof *bad);
 }
 
 int main(int argc, char **argv)
