@@ -122,19 +122,8 @@ static double pv_object_pattern_value(const void *fn, double x, double y, double
    sources are never inside. */
 void pv_object_pattern_args(pv_parser *P, pov_pattern *pat)
 {
-    pv_node *obj = NULL;
     pv_pos at;
-    pv_expect(P, '{');
-    pv_enter(P);
-    pv_next(P);
-    at = P->tok.pos;
-    if (P->tok.type == TK_IDENT) {
-        pv_sym *e = pv_tok_sym(P, &P->tok);
-        if (e && e->type == S_DEFERRED) pv_unusable(P, &at, e);
-        if (e && e->type == S_OBJECT) obj = (pv_node *)e->ptr;
-    } else {
-        obj = pv_object(P);
-    }
+    pv_node *obj = pv_braced_object(P, &at, 0);
     if (!obj) pv_expected(P, "an object identifier or an object in the object pattern");
     pat->function = pv_object_pattern_value;
     pat->fn = pv_inside_root(P, obj, &at);

@@ -30,15 +30,10 @@ static rt_vec3 pv_v3(const double v[3]) { return rt_vec((rt_real)v[0], (rt_real)
    moves with the light's later transforms. */
 static void pv_projected_through(pv_parser *P, pv_node *n, const pv_pos *pos)
 {
-    pv_node *kid = NULL;
+    pv_node *kid;
+    pv_pos at;
     pv_mat inv;
-    pv_expect(P, '{');
-    pv_enter(P);
-    pv_next(P);
-    if (P->tok.type == TK_IDENT) {
-        pv_sym *e = pv_sym_find(P, P->tok.s, P->tok.len);
-        if (e && e->type == S_OBJECT) kid = pv_node_copy(P, (pv_node *)e->ptr);
-    } else kid = pv_object(P);
+    kid = pv_braced_object(P, &at, 1);
     if (!kid) pv_expected(P, "an object or an object identifier in projected_through");
     if (kid->kind == N_LIGHT) pv_fail(P, pos, "a light_source inside projected_through");
     pv_object_mods(P, kid, "an object modifier or '}' in projected_through");
@@ -53,16 +48,11 @@ static void pv_projected_through(pv_parser *P, pv_node *n, const pv_pos *pos)
    texture), then the modifiers apply; it casts no shadow. */
 static void pv_looks_like(pv_parser *P, pv_node *n, const pv_pos *pos)
 {
-    pv_node *kid = NULL;
+    pv_node *kid;
+    pv_pos at;
     pv_mat t, tinv, inv;
     double loc[3];
-    pv_expect(P, '{');
-    pv_enter(P);
-    pv_next(P);
-    if (P->tok.type == TK_IDENT) {
-        pv_sym *e = pv_sym_find(P, P->tok.s, P->tok.len);
-        if (e && e->type == S_OBJECT) kid = pv_node_copy(P, (pv_node *)e->ptr);
-    } else kid = pv_object(P);
+    kid = pv_braced_object(P, &at, 1);
     if (!kid) pv_expected(P, "an object or an object identifier in looks_like");
     if (kid->kind == N_LIGHT) pv_fail(P, pos, "a light_source inside looks_like");
     pv_xform_point(n->m, n->g, loc);

@@ -686,6 +686,23 @@ pv_node *pv_object(pv_parser *P)
     return n;
 }
 
+/* '{' then an object identifier or an object (looks_like, projected_through, the object
+   pattern): the object, a copy of a declared one where `copy` is set; NULL where neither
+   follows. The brace is entered; *at is where the object begins. */
+pv_node *pv_braced_object(pv_parser *P, pv_pos *at, int copy)
+{
+    pv_sym *e;
+    pv_expect(P, '{');
+    pv_enter(P);
+    pv_next(P);
+    *at = P->tok.pos;
+    if (P->tok.type != TK_IDENT) return pv_object(P);
+    e = pv_tok_sym(P, &P->tok);
+    if (e && e->type == S_DEFERRED) pv_unusable(P, at, e);
+    if (!e || e->type != S_OBJECT) return NULL;
+    return copy ? pv_node_copy(P, (pv_node *)e->ptr) : (pv_node *)e->ptr;
+}
+
 /* Object keywords of POV-Ray that rt does not have (for a clearer message). */
 static int pv_is_pov_object(int kw)
 {

@@ -663,6 +663,7 @@ void pv_patterns_release(void *kept);
 
 /* object.c: objects, meshes, lights */
 pv_node *pv_object(pv_parser *P);
+pv_node *pv_braced_object(pv_parser *P, pv_pos *at, int copy);
 pv_node *pv_node_new(pv_parser *P, int kind, const pv_pos *pos);
 pv_node *pv_node_copy(pv_parser *P, const pv_node *src);
 void pv_object_mods(pv_parser *P, pv_node *n, const char *what);
