@@ -78,12 +78,15 @@ static const char meshcam_grid[] =
     "  #local J = J + 1; #end }\n"
     "#end\n";
 
-static void compare_meshcam(const char *label, const char *decl, const char *camera)
+/* A mesh_camera case at 48 x 36: the macros, the meshes declared with them, the camera and
+   the world it looks at. */
+static void compare_meshcam(const char *label, const char *macros, const char *decl, const char *camera,
+                            const char *seen)
 {
     static char scene[8192];
     pov_compare_opts o = {48, 36, NULL, 0};
     snprintf(scene, sizeof scene, "#version 3.7;\nglobal_settings { assumed_gamma 1 }\n%s%s\ncamera { %s }\n%s",
-             meshcam_grid, decl, camera, world);
+             macros, decl, camera, seen);
     pov_compare(label, scene, o);
 }
 
@@ -113,15 +116,6 @@ static const char meshcam_tiny_world[] =
     "plane { -z, -8 pigment { gradient x triangle_wave color_map { [0 rgb 0.2] [1 rgb 0.8] } scale 0.02 }\n"
     "  finish { ambient 1 diffuse 0 } }\n"
     "background { rgb <0.2, 0.4, 0.6> }\n";
-
-static void compare_meshcam_tiny(const char *label, const char *decl, const char *camera)
-{
-    static char scene[8192];
-    pov_compare_opts o = {48, 36, NULL, 0};
-    snprintf(scene, sizeof scene, "#version 3.7;\nglobal_settings { assumed_gamma 1 }\n%s%s\ncamera { %s }\n%s",
-             meshcam_tiny, decl, camera, meshcam_tiny_world);
-    pov_compare(label, scene, o);
-}
 
 static void test_mesh_camera(void)
 {
@@ -153,14 +147,16 @@ static void test_mesh_camera(void)
     if (!povray_needed()) return;
     pov_compare_worst = 1;
     printf("mesh_camera, 48 x 36, no antialiasing:\n");
-    for (i = 0; i < sizeof cases / sizeof *cases; i++) compare_meshcam(cases[i].label, cases[i].decl, cases[i].camera);
-    compare_meshcam_tiny("distribution 0, faces 0.002 across: their normals from the parsed corners",
-                         "#declare M = MC_TINY(48, 36, 0.3, 0.001, 0)",
-                         "mesh_camera { 1 0 mesh { M translate <0, 0, -7.5> } }");
-    compare_meshcam_tiny("distribution 0, 4 meshes: degenerate triangles are not faces",
-                         "#declare M = MC_TINY(48, 36, 0.3, 0.001, 1)",
-                         "mesh_camera { 4 0 mesh { M translate <0, 0, -7.5> } mesh { M translate <0.003, 0, -7.5> }\n"
-                         "  mesh { M translate <0, 0.003, -7.5> } mesh { M translate <0.003, 0.003, -7.5> } }");
+    for (i = 0; i < sizeof cases / sizeof *cases; i++)
+        compare_meshcam(cases[i].label, meshcam_grid, cases[i].decl, cases[i].camera, world);
+    compare_meshcam("distribution 0, faces 0.002 across: their normals from the parsed corners", meshcam_tiny,
+                    "#declare M = MC_TINY(48, 36, 0.3, 0.001, 0)",
+                    "mesh_camera { 1 0 mesh { M translate <0, 0, -7.5> } }", meshcam_tiny_world);
+    compare_meshcam("distribution 0, 4 meshes: degenerate triangles are not faces", meshcam_tiny,
+                    "#declare M = MC_TINY(48, 36, 0.3, 0.001, 1)",
+                    "mesh_camera { 4 0 mesh { M translate <0, 0, -7.5> } mesh { M translate <0.003, 0, -7.5> }\n"
+                    "  mesh { M translate <0, 0.003, -7.5> } mesh { M translate <0.003, 0.003, -7.5> } }",
+                    meshcam_tiny_world);
     printf("  the least share within 1 half step: %.3f %%\n", 100 * pov_compare_worst);
 }
 
