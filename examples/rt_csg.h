@@ -28,7 +28,11 @@ USAGE
 
 SEMANTICS (POV-Ray 3.7's)
    Every node is a solid with an inside, and shows the surfaces of its leaves that survive:
-   union         all the children's surfaces (inner ones too); inside any child.
+   union         all the children's surfaces (inner ones too); inside any child. Under an
+                 inversion (its own inverse, an ancestor's, or a subtracted child of a
+                 difference on the way up) POV-Ray turns a union into the intersection of
+                 its inverted children, so there a child's surface inside another child is
+                 gone, as in a merge (and stays gone under a second inversion).
    merge         a child's surface where it is inside no other child, or shares it with
                  that child (see below); inside any child.
    intersection  a child's surface where it is inside every other child; inside all.
@@ -118,6 +122,8 @@ typedef struct rt_csg {
     int bounded;
     rt_vec3 lo, hi;
     int boxed;                     /* a shape leaf whose inside is within lo, hi */
+    int inverted;                  /* under an inversion: its own inverse, an ancestor's, or a
+                                      difference's subtracted child on the way to the root */
 } rt_csg;
 
 RTDEF rt_result rt_csg_mesh_init(rt_csg_mesh *m);
@@ -180,12 +186,13 @@ RTDEF rt_result rt_csg_mesh_init(rt_csg_mesh *m)
 
 static int rt__csg_solid_boxed(const rt_csg *n);
 
-static rt_result rt__csg_number(rt_csg *n, uint32_t *next, int depth)
+static rt_result rt__csg_number(rt_csg *n, uint32_t *next, int inverted, int depth)
 {
     int i;
     rt_result r;
     if (depth > 1000) return RT_ERROR_INVALID_ARGUMENT;
     n->first_part = *next;
+    n->inverted = inverted || n->inverse;
     if (n->op == RT_CSG_SHAPE || n->op == RT_CSG_MESH || n->op == RT_CSG_USER) {
         rt_user_desc d;
         if (n->op == RT_CSG_SHAPE) {
@@ -210,7 +217,8 @@ static rt_result rt__csg_number(rt_csg *n, uint32_t *next, int depth)
         for (i = 0; i < n->nkids; i++) {
             rt_csg *k = (rt_csg *)n->kids[i];
             if (!k) return RT_ERROR_INVALID_ARGUMENT;
-            if ((r = rt__csg_number(k, next, depth + 1)) != RT_OK) return r;
+            if ((r = rt__csg_number(k, next, n->inverted || (n->op == RT_CSG_DIFFERENCE && i > 0), depth + 1)) != RT_OK)
+                return r;
             if (k->inverse) k->bounded = 0;
         }
         /* the bounds: where every surviving surface lies */
@@ -242,7 +250,7 @@ static rt_result rt__csg_number(rt_csg *n, uint32_t *next, int depth)
     if (n->clip) {
         uint32_t none = 0;     /* the clip's parts never show: numbered on their own */
         rt_csg *c = (rt_csg *)n->clip;
-        if ((r = rt__csg_number(c, &none, depth + 1)) != RT_OK) return r;
+        if ((r = rt__csg_number(c, &none, 0, depth + 1)) != RT_OK) return r;
         if (c->inverse) c->bounded = 0;
         if (c->bounded) {
             if (!n->bounded) { n->bounded = 1; n->lo = c->lo; n->hi = c->hi; }
@@ -269,7 +277,7 @@ RTDEF rt_result rt_csg_prepare(rt_csg *root)
 {
     uint32_t next = 0;
     if (!root) return RT_ERROR_INVALID_ARGUMENT;
-    return rt__csg_number(root, &next, 0);
+    return rt__csg_number(root, &next, 0, 0);
 }
 
 /* ---- meshes: every triangle tested (Moller-Trumbore in double) ---- */
@@ -559,7 +567,7 @@ static int rt__csg_keeps(const rt_csg *n, int k, const rt_user_hit *h, const rt_
     case RT_CSG_UNION:
         /* POV-Ray inverts a union into the intersection of its inverted kids: then a kid's
            surface inside another kid is gone, as in POV-Ray's merge */
-        if (!n->inverse) return 1;
+        if (!n->inverted) return 1;
         for (j = 0; j < n->nkids; j++)
             if (j != k && rt__csg_in(n->kids[j], p, depth)) return 0;
         return 1;
@@ -719,7 +727,7 @@ static int rt__csg_hits(const rt_csg *n, const rt_ray *ray, rt_user_hit *out, in
         }
     }
     /* a union's or a leaf's hits all survive (but for a clip): max of them are enough */
-    if ((leaf || n->op == RT_CSG_UNION) && !n->clip && max < want) want = max;
+    if ((leaf || (n->op == RT_CSG_UNION && !n->inverted)) && !n->clip && max < want) want = max;
     ent.kid = ext.kid = hs.kid = -1;
     hs.t = hs.s = 0;
     hs.q = NULL;

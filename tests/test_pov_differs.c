@@ -3,7 +3,8 @@
    without its fix):
    - an inverted union seen from inside one of its kids (qtvr/qtvrpanorama's hollow box):
      POV-Ray inverts a union into the intersection of its inverted kids, so a kid's surface
-     inside another kid does not show;
+     inside another kid does not show; the same for a union subtracted in a difference
+     (advanced/glasschess's knight, cut out of a glass block), which POV-Ray inverts;
    - an orthographic view of a magnet pattern (textures/patterns/fractals1's floor): the
      pattern's edge is chaotic, so a pixel's point must be POV-Ray's to the last bit, and the
      rows above and below the middle are mirror images only as POV-Ray rounds them, and a
@@ -51,6 +52,16 @@ static const struct { const char *label, *scene; } cases[] = {
      "intersection { box { -1, 1 }\n"
      "  union { cylinder { -z, z, 1 } cylinder { -z, z, 1 translate x + y } scale <0.4, 0.4, 1.1> inverse }\n"
      "  pigment { rgb <1, 0, 0> } finish { ambient 1 diffuse 0 } }\n"},
+    {"a union cut out of a glass box, seen through (advanced/glasschess's knight)",
+     "#version 3.7;\n"
+     "global_settings { assumed_gamma 1.0 max_trace_level 10 }\n"
+     "camera { location <0.6, 0.4, -3> look_at 0 angle 40 }\n"
+     "light_source { <50, 30, -20> rgb 1 }\n"
+     "background { rgb <0.2, 0.3, 0.5> }\n"
+     "plane { y, -1 pigment { checker rgb 1 rgb <0, 0, 1> scale 0.5 } }\n"
+     "difference {\n"
+     "  box { -0.8, 0.8 pigment { rgbf 1 } finish { ambient 0 diffuse 0 } interior { ior 1.5 } }\n"
+     "  union { sphere { -0.2 * y, 0.4 } sphere { 0.25 * y, 0.4 } pigment { rgbt <0.9, 0.9, 0.6, 0.6> } } }\n"},
     {"magnet 1 mandel, orthographic",
      "#version 3.7;\n"
      "global_settings { assumed_gamma 1.0 }\n"

@@ -1,8 +1,8 @@
 /* csg.c - intersection, difference, merge, inverse, clipped_by and bounded_by: the object tree's
    CSG nodes become one rt_csg.h
    user primitive each, over rt_shapes.h solids in world space. A union inside a CSG, or
-   one that is inverted or clipped, is a CSG union (every child's surface shows); any other
-   union stays a group of primitives. bounded_by is kept on shapes and CSG: bound.c tests the
+   one that is inverted or clipped, is a CSG union (every child's surface shows, but under an
+   inversion: see rt_csg.h); any other union stays a group of primitives. bounded_by is kept on shapes and CSG: bound.c tests the
    ray against the bound first, as POV-Ray does, and on a CSG that rt cannot bound itself
    (an intersection of planes, which POV-Ray cannot bound either, so its scenes give
    bounded_by for it) the bound's box is the CSG's box. On other objects it is dropped: rt bounds every object
