@@ -196,10 +196,13 @@ MATERIAL MAPS (POV-Ray's texture_map and average textures)
    rt_material.map, when set, makes the material a blend of others: called with the hit
    point (world space, which it may move: the point the materials' pigments are then
    evaluated at, their lighting staying at the hit), the hit (its n facing the ray, not
-   perturbed) and map_user, it writes up to
-   RT_MATERIAL_MAP_MAX material ids and their weights and returns how many (at least 1). Each of those materials is
-   shaded in full (layers, lights, reflection, transmission; its rays keep the weight of
-   the ray that hit, as POV-Ray's do) and the colours are summed with the weights; shadow rays pass the weighted
+   perturbed: but once a material with a normal program has been shaded at the point, that
+   perturbed normal, not made unit, as POV-Ray's slope pattern sees it) and map_user, it
+   writes up to RT_MATERIAL_MAP_MAX material ids and their weights and returns how many (at
+   least 1). Each of those materials is shaded in full, in that order (layers, lights,
+   reflection, transmission; its rays keep the weight of the ray that hit, as POV-Ray's do;
+   a later one's maps and pigments without a normal of their own see the last perturbed
+   normal too) and the colours are summed with the weights; shadow rays pass the weighted
    sum of their filter colours. The map material's own pigment and finish are not used, its
    interior is the object's. As pigment programs, it is called from render threads at once.
    A scene with a map is treated as one that may reflect and transmit.
@@ -3867,7 +3870,7 @@ typedef struct rt__cont {
 
 struct rt__lit;
 static rt_color rt__shade(rt_context *ctx, const rt_ray *ray, const rt_hit *hit, const rt_path *path,
-                          rt__cont *cont, const rt_vec3 *pig_at, struct rt__lit *lit);
+                          rt__cont *cont, const rt_vec3 *pig_at, struct rt__lit *lit, rt_vec3 *pn);
 
 /* POV-Ray's rainbows over a segment of length w (2e10 for a miss) along dir: what they add
    (C = add + *through C, the mean of what each rainbow over the ray makes of C; see
@@ -3991,7 +3994,7 @@ RTDEF rt_color rt_trace(rt_context *ctx, const rt_ray *ray, const rt_path *path)
             if (ctx->programs.record) rt__record(ctx, sub.type, sub.level, &r, NULL, &sub, c);
         } else {
             c = ctx->programs.closest_hit == rt__closest_hit_povray
-                    ? rt__shade(ctx, &r, &hit, &sub, &cont, NULL, NULL)
+                    ? rt__shade(ctx, &r, &hit, &sub, &cont, NULL, NULL, NULL)
                     : ctx->programs.closest_hit(ctx, &r, &hit, &sub, ctx->programs.user);
             if (ctx->programs.record) rt__record(ctx, sub.type, sub.level, &r, &hit, &sub, c);
         }
@@ -4868,22 +4871,28 @@ static rt_color rt__transmit(rt_context *ctx, const rt__surface *sf, const rt_pa
 
 RTDEF rt_color rt_shade_povray(rt_context *ctx, const rt_ray *ray, const rt_hit *hit, const rt_path *path)
 {
-    return rt__shade(ctx, ray, hit, path, NULL, NULL, NULL);
+    return rt__shade(ctx, ray, hit, path, NULL, NULL, NULL, NULL);
 }
 
-/* One layer's pigment, finish and opacity on sf. */
-static void rt__layer(const rt_settings *g, const rt_material *m, rt__surface *sf)
+/* One layer's pigment, finish and opacity on sf. pn: the point's last perturbed normal (see
+   rt__shade), which a layer without a normal of its own hands its pigment, and a layer with
+   one sets. */
+static void rt__layer(const rt_settings *g, const rt_material *m, rt__surface *sf, rt_vec3 *pn)
 {
     rt_hit h = *sf->hit;
     sf->fin = &m->finish;
     sf->n = sf->rn;                /* each layer has its own normal */
+    h.n = *pn;
     if (m->normal.program) {
         rt_vec3 q = m->normal.program(sf->hit->p, sf->hit, sf->rn, m->normal.user);
         rt_real len = rt__len(q);
-        if (len > 0 && len < RT__HUGE) sf->n = rt__mul(q, 1 / len);
+        if (len > 0 && len < RT__HUGE) {
+            sf->n = rt__mul(q, 1 / len);
+            *pn = q;
+        }
+        h.n = sf->n;
     }
     /* the pigment sees the layer's normal (POV-Ray's slope pattern does) */
-    h.n = sf->n;
     if (sf->pig_at) h.p = *sf->pig_at;
     sf->pig = rt__pigment_at(&m->pigment, &h);
     sf->c = rt_rgb(sf->pig.r, sf->pig.g, sf->pig.b);
@@ -4915,9 +4924,13 @@ static rt_color rt__layer_light(rt_context *ctx, const rt__surface *sf)
    reflection; layer by layer for a layered material (LAYERED MATERIALS). With cont, a
    straight see-through ray is handed back, not traced. pig_at (NULL: the hit point) is
    where the pigments are evaluated (MATERIAL MAPS). lit (NULL: the shading's own) is the light
-   found at the point, shared with the map's materials. */
+   found at the point, shared with the map's materials. pn (NULL: the shading's own) is the
+   normal a map's pattern and a pigment without a normal of its own see at the point: POV-Ray
+   keeps one per hit, the normal facing the ray until a layer with a normal is shaded, then
+   that layer's perturbed normal (not made unit), so a slope pattern evaluated after such a
+   layer (a map's second material, in the order the map gives them) sees it. */
 static rt_color rt__shade(rt_context *ctx, const rt_ray *ray, const rt_hit *hit, const rt_path *path,
-                          rt__cont *cont, const rt_vec3 *pig_at, rt__lit *lit)
+                          rt__cont *cont, const rt_vec3 *pig_at, rt__lit *lit, rt_vec3 *pn)
 {
     const rt_scene *s = ctx->scene;
     const rt_material *m = &s->materials[hit->material];
@@ -4933,6 +4946,12 @@ static rt_color rt__shade(rt_context *ctx, const rt_ray *ray, const rt_hit *hit,
     int layers = 1, see_through;
 #endif
     rt__lit own;
+    rt_vec3 own_pn, pn_top;
+    if (!pn) {
+        own_pn = hit->n;
+        if (rt__dot(own_pn, ray->dir) > 0) own_pn = rt__mul(own_pn, -1);
+        pn = &own_pn;
+    }
     if (!lit) {
         /* a program that sees each shadow ray (a custom any-hit, a recorder) gets them all */
         lit = ctx->programs.any_hit == rt__any_hit_povray && !ctx->programs.record ? &own : NULL;
@@ -4943,13 +4962,13 @@ static rt_color rt__shade(rt_context *ctx, const rt_ray *ray, const rt_hit *hit,
         float w[RT_MATERIAL_MAP_MAX];
         rt_color sum = rt__black;
         rt_vec3 at = pig_at ? *pig_at : hit->p;
-        rt_hit faced = *hit;       /* the map sees the normal facing the ray */
-        if (rt__dot(faced.n, ray->dir) > 0) faced.n = rt__mul(faced.n, -1);
+        rt_hit faced = *hit;       /* the map sees the normal facing the ray, or the last perturbed one */
+        faced.n = *pn;
         n = m->map(&at, &faced, m->map_user, ids, w);
         for (k = 0; k < n && k < RT_MATERIAL_MAP_MAX; k++) {
             rt_hit h = *hit;
             h.material = ids[k];
-            sum = rt__cadd(sum, rt__cscale(rt__shade(ctx, ray, &h, path, NULL, &at, lit), w[k]));
+            sum = rt__cadd(sum, rt__cscale(rt__shade(ctx, ray, &h, path, NULL, &at, lit, pn), w[k]));
         }
         return sum;
     }
@@ -4966,7 +4985,8 @@ static rt_color rt__shade(rt_context *ctx, const rt_ray *ray, const rt_hit *hit,
         through = *path;
     }
 #endif
-    rt__layer(&s->settings, m, &sf);
+    pn_top = *pn;
+    rt__layer(&s->settings, m, &sf, pn);
     col = rt__layer_light(ctx, &sf);
     have_refl = rt__has_reflection(s, sf.fin);
     if (have_refl) refl = rt__reflectivity(&sf, eta_fresnel);
@@ -4978,7 +4998,7 @@ static rt_color rt__shade(rt_context *ctx, const rt_ray *ray, const rt_hit *hit,
             if (!m->layer_below || !(fabsf(rt__grey(F)) > s->settings.adc_bailout)) break;
             m = &s->materials[m->layer_below - 1];
             layers++;
-            rt__layer(&s->settings, m, &sf);
+            rt__layer(&s->settings, m, &sf, pn);
             col = rt__cadd(col, rt__cmul(F, rt__layer_light(ctx, &sf)));
             if (rt__has_reflection(s, sf.fin)) refl = rt__reflectivity(&sf, eta_fresnel);
         }
@@ -5002,10 +5022,11 @@ static rt_color rt__shade(rt_context *ctx, const rt_ray *ray, const rt_hit *hit,
         int k;
         F = rt__layer_filter(&sf, have_refl ? &refl : NULL, rt_rgb(1, 1, 1));
         m = top;
+        rt__layer(&s->settings, m, &sf, &pn_top);    /* the layers' normals as in the first pass */
         for (k = 1; k < layers; k++) {
             int r;
             m = &s->materials[m->layer_below - 1];
-            rt__layer(&s->settings, m, &sf);
+            rt__layer(&s->settings, m, &sf, &pn_top);
             r = rt__has_reflection(s, sf.fin);
             if (r) {
                 refl = rt__reflectivity(&sf, eta_fresnel);

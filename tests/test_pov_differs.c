@@ -5,6 +5,10 @@
      POV-Ray inverts a union into the intersection of its inverted kids, so a kid's surface
      inside another kid does not show; the same for a union subtracted in a difference
      (advanced/glasschess's knight, cut out of a glass block), which POV-Ray inverts;
+   - a slope texture_map inside a gradient texture_map whose two ends are that same texture
+     (textures/patterns/slopemt_37's mountain): POV-Ray shades a map's upper texture first, and
+     a hit keeps the last perturbed normal (not made unit) for the slope patterns evaluated
+     after it, so where the first pass picked the bumpy texture the second sees its normal;
    - an orthographic view of a magnet pattern (textures/patterns/fractals1's floor): the
      pattern's edge is chaotic, so a pixel's point must be POV-Ray's to the last bit, and the
      rows above and below the middle are mirror images only as POV-Ray rounds them, and a
@@ -62,6 +66,15 @@ static const struct { const char *label, *scene; } cases[] = {
      "difference {\n"
      "  box { -0.8, 0.8 pigment { rgbf 1 } finish { ambient 0 diffuse 0 } interior { ior 1.5 } }\n"
      "  union { sphere { -0.2 * y, 0.4 } sphere { 0.25 * y, 0.4 } pigment { rgbt <0.9, 0.9, 0.6, 0.6> } } }\n"},
+    {"a slope texture_map with a bumpy texture, twice in a gradient texture_map (textures/patterns/slopemt_37)",
+     "#version 3.7;\n"
+     "global_settings { assumed_gamma 1.0 }\n"
+     "camera { location <0, 1.5, -4> look_at 0 angle 40 }\n"
+     "light_source { <20, 30, -20> rgb 1 }\n"
+     "background { rgb <0.2, 0.3, 0.5> }\n"
+     "#declare T = texture { slope { -y, 0, 0.5 } texture_map {\n"
+     "  [0.5 pigment { rgb <0.2, 0.5, 0.1> } normal { bumps 0.5 scale 0.02 }] [0.5 pigment { rgb <0.8, 0.6, 0.3> }] } }\n"
+     "sphere { 0, 1 texture { gradient y translate -0.5 * y scale 2 texture_map { [0 T] [1 T] } } }\n"},
     {"magnet 1 mandel, orthographic",
      "#version 3.7;\n"
      "global_settings { assumed_gamma 1.0 }\n"

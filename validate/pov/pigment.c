@@ -876,10 +876,12 @@ static int pv_texmap_program(rt_vec3 *at, const struct rt_hit *hit, void *user, 
     for (c = 0; c < last && v > q->subpos[c]; c++) continue;
     if (c == 0 || v == q->subpos[c]) { ids[0] = q->ids[c]; return 1; }
     f = (v - q->subpos[c - 1]) / ((double)q->subpos[c] - q->subpos[c - 1]);
-    ids[0] = q->ids[c - 1];
-    w[0] = (float)(1 - f);
-    ids[1] = q->ids[c];
-    w[1] = (float)f;
+    /* the upper one first, as POV-Ray shades them: a slope pattern in the second sees the
+       normal the first perturbed (rt_material.map) */
+    ids[0] = q->ids[c];
+    w[0] = (float)f;
+    ids[1] = q->ids[c - 1];
+    w[1] = (float)(1 - f);
     return 2;
 }
 
