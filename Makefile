@@ -107,6 +107,7 @@ T_OBJ_pov_normals := $(T_POVRAY)
 T_OBJ_pov_spline := $(T_POVRAY)
 T_OBJ_pov_textures := $(T_POVRAY)
 T_OBJ_pov_caustics := $(T_POVRAY)
+T_OBJ_pov_meshtex := $(T_POVRAY)
 T_OBJ_poly       := rt rt_shapes
 T_OBJ_blob       := rt rt_shapes
 # test_curved uses rt.h's vector helpers: it includes the implementations itself

@@ -340,7 +340,7 @@ static void test_errors(void)
               "t.pov:1:64: expected pigment, normal, finish, a transform or ']' in the texture_map entry, found '}'");
     CHECK_ERR("sphere { 0 1 pigment { average color_map { [0 rgb 1] } } }",
               "t.pov:1:32: average takes a pigment_map, not a color_map");
-    CHECK_ERR("sphere { 0, 1 normal { texture_list { y } } }", "t.pov:1:24: 'texture_list' is not supported by rt");
+    CHECK_ERR("sphere { 0, 1 normal { cutaway_textures { y } } }", "t.pov:1:24: 'cutaway_textures' is not supported by rt");
     CHECK_ERR("sphere { 0, 1 normal { slope { y } } }", "t.pov:1:24: slope in a normal is not supported by rt");
     CHECK_ERR("light_source { 0, 1 projected_through { light_source { 0, 1 } } }", "t.pov:1:21: a light_source inside projected_through");
     CHECK_ERR("light_source { 0, 1 cylinder falloff 0 }", "t.pov:1:1: a cylinder light needs a falloff above 0 (have 0)");
@@ -408,7 +408,7 @@ static void test_errors(void)
     CHECK_ERR("#fopen F \"x\" read", "t.pov:1:1: #fopen: cannot open \"x\" to read");
     /* what rt.h cannot represent */
     CHECK_ERR("mesh { triangle { 0, x, y texture { pigment { rgb 1 } } } }",
-              "t.pov:1:27: a texture per mesh triangle is not supported by rt");
+              "t.pov:1:37: expected a texture identifier, found 'pigment'");
     CHECK_ERR("mesh2 { vertex_vectors { 3, 0, x, y } uv_vectors { 1, <0, 0> } face_indices { 1, <0, 1, 2> } }",
               "t.pov:1:39: mesh2 has no uv_indices and a face index (1) beyond its uv_vectors (1)");
     CHECK_ERR("mesh2 { vertex_vectors { 3, 0, x, y } uv_vectors { 1, <0, 0> } face_indices { 1, <0, 1, 2> }\n"
@@ -418,7 +418,7 @@ static void test_errors(void)
     CHECK_ERR("mesh2 { vertex_vectors { 3, 0, x, y } uv_vectors { 1, 0 } face_indices { 1, <0, 1, 2> }\n"
               "  uv_indices { 2, <0, 0, 0>, <0, 0, 0> } }", "t.pov:2:3: uv_indices must have as many entries as face_indices (1)");
     CHECK_ERR("sphere { 0, 1 texture { uv_mapping pigment { rgb 1 } } }",
-              "t.pov:1:25: uv_mapping in a texture (in a pigment it is supported) is not supported by rt");
+              "t.pov:1:25: uv_mapping on this object is not supported by rt (mesh2 with uv_vectors and bicubic_patch are)");
     CHECK_ERR("sphere { 0, 1 pigment { uv_mapping rgb 1 } }",
               "t.pov:1:25: uv_mapping on this object is not supported by rt (mesh2 with uv_vectors and bicubic_patch are)");
     CHECK_ERR("mesh2 { vertex_vectors { 3, 0, x, y } face_indices { 1, <0, 1, 2> } pigment { uv_mapping rgb 1 } }",
@@ -527,7 +527,7 @@ static void test_errors(void)
     CHECK_ERR("mesh2 { vertex_vectors { 3, 0, x, y } face_indices { 1, <0, 1, -1> } }",
               "t.pov:1:57: face index -1 out of range (0 to 2)");
     CHECK_ERR("mesh2 { vertex_vectors { 3, 0, x, y } face_indices { 1, <0, 1, 2>, 5 } }",
-              "t.pov:1:68: a texture index in face needs texture_list, which is not supported by rt");
+              "t.pov:1:68: a texture index in face_indices needs a texture_list before it");
     CHECK_ERR("mesh2 { vertex_vectors { 1.5, 0 } }",
               "t.pov:1:26: vertex_vectors count 1.5 is not a whole number from 0 to 715827882");
     CHECK_ERR("mesh2 { vertex_vectors { 1000000000000, 0 } }",

@@ -114,6 +114,15 @@ int pv_material_id(pv_emitter *E, const pv_texture *tex, const pv_xf *texw, cons
     return pv_material_id_at(E, tex, texw, in, inside);
 }
 
+int pv_map_material_id(pv_emitter *E, rt_material *m, const pv_interior *in, const pv_pos *pos)
+{
+    int id;
+    m->interior = in ? in->in : rt_material_default().interior;
+    m->inside = E->itex ? 1 + pv_material_id_at(E, E->itex, E->itexw, in, 0) : 0;
+    pv_check(E->P, rt_scene_add_material(E->s, m, &id), pos);
+    return id;
+}
+
 void pv_emit_inside_push(pv_emitter *E, const pv_node *n, pv_mat w, pv_emit_saved *s)
 {
     s->itex = E->itex;
@@ -296,6 +305,11 @@ static void pv_emit_node(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *
             pv_emit_mesh(E, &t, id, mat, flags);
             pv_mesh_free(P, t.mesh);
             return;
+        }
+        if (n->tlist) {
+            P->uv_here = n->mesh->uv != NULL;
+            mat = pv_meshtex_material(E, n, w, m, mat, in);
+            P->uv_here = 0;
         }
         pv_emit_mesh(E, n, m, mat, flags);
         return;

@@ -36,7 +36,7 @@ static const char *const pv_unsupported_words[] = {
     "precompute", "pretrace_end", "pretrace_start", "prod", "pwr", "ratio",
     "recursion_limit", "samples", "save_file", "sblue", "scattering", "sgreen", "sint16be",
     "sint16le", "sint32be", "sint32le", "sint8", "spacing", "square", "sred",
-    "steps", "sum", "target", "texture_list", "translucency", "triangular",
+    "steps", "sum", "target", "translucency", "triangular",
     "uint16be", "uint16le", "uint8",
     "xyz",
 };

@@ -26,6 +26,10 @@ pv_node *pv_node_copy(pv_parser *P, const pv_node *src)
     if (src->tex) { n->tex = pv_texture_new(P); *n->tex = *src->tex; }
     if (src->in) { n->in = pv_interior_new(P); *n->in = *src->in; }
     if (src->itex) { n->itex = pv_texture_new(P); *n->itex = *src->itex; }
+    if (src->tlist) {
+        n->tlist = (pv_texture *)pv_alloc(P, (src->ntlist ? src->ntlist : 1) * sizeof *n->tlist);
+        memcpy(n->tlist, src->tlist, src->ntlist * sizeof *n->tlist);
+    }
     return n;
 }
 
@@ -34,6 +38,10 @@ static void pv_node_transform(pv_parser *P, pv_node *n, pv_mat t, pv_mat tinv)
     pv_compose(n->m, t, n->m);
     if (n->tex) pv_texture_transform(P, n->tex, t, tinv);     /* textures move with the object */
     if (n->itex) pv_texture_transform(P, n->itex, t, tinv);
+    {
+        size_t k;
+        for (k = 0; k < n->ntlist; k++) pv_texture_transform(P, &n->tlist[k], t, tinv);
+    }
 }
 
 static int pv_optional_bool(pv_parser *P)
@@ -271,9 +279,10 @@ static pv_node *pv_parse_mesh(pv_parser *P, const pv_pos *pos)
     pv_node *n = pv_node_new(P, N_MESH, pos);
     float *vp = NULL, *vn = NULL;
     uint32_t *idx = NULL;
-    int32_t *nidx = NULL;
+    int32_t *nidx = NULL, *tix = NULL;
     float *fn = NULL;
-    size_t nt = 0, cap_p = 0, cap_n = 0, cap_i = 0, cap_ni = 0, cap_f = 0;
+    double *corners = NULL;
+    size_t nt = 0, cap_p = 0, cap_n = 0, cap_i = 0, cap_ni = 0, cap_f = 0, cap_t = 0, cap_c = 0, cap_tl = 0;
     int smooth = 0;
     pv_expect(P, '{');
     pv_enter(P);
@@ -301,10 +310,16 @@ static pv_node *pv_parse_mesh(pv_parser *P, const pv_pos *pos)
             pv_vector(P, p[k]);
             if (kw == K_smooth_triangle) { pv_comma(P); pv_vector(P, nn[k]); }
         }
+        pv_grow(P, (void **)&tix, &cap_t, 3 * nt + 2, sizeof(int32_t));
+        pv_grow(P, (void **)&corners, &cap_c, 9 * nt + 8, sizeof(double));
+        memcpy(corners + 9 * nt, p, sizeof p);
+        tix[3 * nt] = tix[3 * nt + 1] = tix[3 * nt + 2] = -1;
         pv_next(P);
-        if (P->tok.type == TK_KW && P->tok.kw == K_texture)
-            pv_unsupported(P, &P->tok.pos, "a texture per mesh triangle", "is not supported by rt");
-        if (P->tok.type != '}') pv_expected(P, "'}' after the triangle's corners");
+        if (P->tok.type == TK_KW && (P->tok.kw == K_texture || P->tok.kw == K_texture_list)) {
+            pv_meshtex_triangle(P, n, &cap_tl, tix + 3 * nt);
+            pv_next(P);
+        }
+        if (P->tok.type != '}') pv_expected(P, "'}' after the triangle's corners and texture");
         pv_grow(P, (void **)&vp, &cap_p, 9 * nt + 8, sizeof(float));
         pv_grow(P, (void **)&vn, &cap_n, 9 * nt + 8, sizeof(float));
         pv_grow(P, (void **)&idx, &cap_i, 3 * nt + 2, sizeof(uint32_t));
@@ -328,7 +343,8 @@ static pv_node *pv_parse_mesh(pv_parser *P, const pv_pos *pos)
     pv_unget(P);
     n->mesh = pv_mesh_build(P, vp, 3 * nt, idx, nt, vn, smooth ? nidx : NULL);
     n->mesh->fnrm = fn;
-    pv_free(P, vp); pv_free(P, vn); pv_free(P, idx); pv_free(P, nidx);
+    pv_meshtex_faces(P, n, tix, corners);
+    pv_free(P, vp); pv_free(P, vn); pv_free(P, idx); pv_free(P, nidx); pv_free(P, tix); pv_free(P, corners);
     n->prims = nt;
     pv_object_mods(P, n, "an object modifier or '}' in the mesh");
     pv_leave(P);
@@ -357,10 +373,14 @@ static size_t pv_reserve(pv_parser *P, size_t n, size_t min_bytes)
     return n < left ? n : left;
 }
 
-static void pv_indices(pv_parser *P, size_t n, size_t limit, uint32_t **out, const char *what)
+/* tex: the faces' texture indices (face_indices only, else NULL), 3 each, -1 where none;
+   mesh the mesh2 */
+static void pv_indices(pv_parser *P, size_t n, size_t limit, uint32_t **out, const char *what, int32_t **tex,
+                       const pv_node *mesh)
 {
-    size_t i, cap = pv_reserve(P, n, 6) * 3;
+    size_t i, cap = pv_reserve(P, n, 6) * 3, tcap = 0;
     uint32_t *a = (uint32_t *)pv_alloc(P, (cap ? cap : 1) * sizeof(uint32_t));
+    if (tex) *tex = NULL;
     for (i = 0; i < n; i++) {
         double v[3];
         int k;
@@ -370,10 +390,10 @@ static void pv_indices(pv_parser *P, size_t n, size_t limit, uint32_t **out, con
         pv_unget(P);
         pv_vector(P, v);
         pv_comma(P);
-        pv_next(P);
-        pv_unget(P);
-        if (P->tok.type == TK_NUM)
-            pv_fail(P, &P->tok.pos, "a texture index in %s needs texture_list, which is not supported by rt", what);
+        if (tex) {
+            pv_grow(P, (void **)tex, &tcap, 3 * i + 2, sizeof(int32_t));
+            pv_meshtex_indices(P, mesh, *tex + 3 * i);
+        }
         if (3 * i + 3 > cap) pv_grow(P, (void **)&a, &cap, 3 * i + 2, sizeof(uint32_t));
         for (k = 0; k < 3; k++) {
             double t = trunc(v[k]);
@@ -415,7 +435,7 @@ static pv_node *pv_parse_mesh2(pv_parser *P, const pv_pos *pos)
     pv_node *n = pv_node_new(P, N_MESH, pos);
     float *vp = NULL, *vn = NULL, *vuv = NULL;
     uint32_t *idx = NULL, *ni = NULL, *ui = NULL;
-    int32_t *nidx = NULL;
+    int32_t *nidx = NULL, *tix = NULL;
     size_t nv = 0, nn = 0, nuv = 0, nt = 0, t;
     int have_v = 0, have_f = 0, have_ni = 0, have_uv = 0, have_ui = 0, smooth = 0;
     pv_pos uvpos = *pos;
@@ -429,9 +449,16 @@ static pv_node *pv_parse_mesh2(pv_parser *P, const pv_pos *pos)
         bp = P->tok.pos;
         if (P->tok.type != TK_KW) break;
         kw = P->tok.kw;
+        if (kw == K_texture_list) {
+            if (have_f) pv_fail(P, &bp, "texture_list after face_indices");
+            pv_meshtex_list(P, n);
+            continue;
+        }
         if (kw != K_vertex_vectors && kw != K_normal_vectors && kw != K_face_indices && kw != K_normal_indices &&
             kw != K_uv_vectors && kw != K_uv_indices)
             break;
+        if (n->tlist && !have_f && kw != K_face_indices)   /* POV-Ray reads face_indices next */
+            pv_fail(P, &bp, "%s after texture_list (face_indices comes next)", pv_kw_name(kw));
         pv_expect(P, '{');
         switch (kw) {
         case K_vertex_vectors:
@@ -451,7 +478,7 @@ static pv_node *pv_parse_mesh2(pv_parser *P, const pv_pos *pos)
             if (have_f) pv_fail(P, &bp, "a second face_indices");
             nt = pv_count(P, "face_indices", limit);
             if (nt == 0) pv_fail(P, &bp, "mesh2 without triangles");
-            pv_indices(P, nt, nv, &idx, "face");
+            pv_indices(P, nt, nv, &idx, "face", &tix, n);
             have_f = 1;
             break;
         case K_normal_indices:
@@ -459,7 +486,7 @@ static pv_node *pv_parse_mesh2(pv_parser *P, const pv_pos *pos)
             if (have_ni) pv_fail(P, &bp, "a second normal_indices");
             if (pv_count(P, "normal_indices", limit) != nt)
                 pv_fail(P, &bp, "normal_indices must have as many entries as face_indices (%lu)", (unsigned long)nt);
-            pv_indices(P, nt, nn, &ni, "normal");
+            pv_indices(P, nt, nn, &ni, "normal", NULL, NULL);
             have_ni = 1;
             break;
         case K_uv_vectors: {
@@ -479,7 +506,7 @@ static pv_node *pv_parse_mesh2(pv_parser *P, const pv_pos *pos)
             if (have_ui) pv_fail(P, &bp, "a second uv_indices");
             if (pv_count(P, "uv_indices", limit) != nt)
                 pv_fail(P, &bp, "uv_indices must have as many entries as face_indices (%lu)", (unsigned long)nt);
-            pv_indices(P, nt, nuv, &ui, "uv");
+            pv_indices(P, nt, nuv, &ui, "uv", NULL, NULL);
             have_ui = 1;
             break;
         }
@@ -517,6 +544,13 @@ static pv_node *pv_parse_mesh2(pv_parser *P, const pv_pos *pos)
             uv[2 * t + 1] = vuv[2 * q[t] + 1];
         }
         n->mesh->uv = uv;
+    }
+    if (tix) {                         /* the corners as POV-Ray keeps them: single precision */
+        double *c = (double *)pv_alloc(P, 9 * nt * sizeof *c);
+        for (t = 0; t < 9 * nt; t++) c[t] = vp[3 * idx[t / 3] + t % 3];
+        pv_meshtex_faces(P, n, tix, c);
+        pv_free(P, c);
+        pv_free(P, tix);
     }
     pv_free(P, vuv);
     pv_free(P, ui);

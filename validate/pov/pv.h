@@ -147,6 +147,8 @@ enum {
 #define PV_KEYWORDS_INSIDE(X) X(interior_texture) X(tile2) X(tiles) X(uv_indices) X(uv_mapping) X(uv_vectors)
 /* meshcam.c: the mesh camera */
 #define PV_KEYWORDS_MESHCAM(X) X(mesh_camera)
+/* meshtex.c: textures per mesh triangle */
+#define PV_KEYWORDS_MESHTEX(X) X(texture_list)
 
 #define PV_KEYWORDS(X) \
     X(abs) X(acos) X(acosh) X(adc_bailout) X(albedo) X(ambient) X(ambient_light) X(angle) \
@@ -179,7 +181,7 @@ enum {
     PV_KEYWORDS_PATWARP(X) PV_KEYWORDS_EXTENT(X) PV_KEYWORDS_JULIA(X) \
     PV_KEYWORDS_SCENES6(X) PV_KEYWORDS_MATMAP(X) PV_KEYWORDS_SLOPE(X) \
     PV_KEYWORDS_SPLINE(X) PV_KEYWORDS_INSIDE(X) PV_KEYWORDS_DENSITY(X) PV_KEYWORDS_IMGPAT(X) \
-    PV_KEYWORDS_INSIDEFN(X) PV_KEYWORDS_RAINBOW(X) PV_KEYWORDS_MESHCAM(X)
+    PV_KEYWORDS_INSIDEFN(X) PV_KEYWORDS_RAINBOW(X) PV_KEYWORDS_MESHCAM(X) PV_KEYWORDS_MESHTEX(X)
 
 enum {
     K_NONE = 0,
@@ -349,6 +351,10 @@ typedef struct pv_mesh {
                                       patch parameters, mapped through them at the hit; NULL: uv is the uv */
     float *fnrm;                   /* meshcam.c: mesh {}'s face normals as POV-Ray keeps them (from the parsed
                                       corners, 3 per triangle; NaN: a degenerate face, which POV-Ray's parser drops); NULL: from pos */
+    int32_t *ftex;                 /* meshtex.c: each triangle's textures, 3 (indices into its node's tlist) in
+                                      POV-Ray's corner order; the 2nd -1: one texture, the 1st -1 too: the mesh's
+                                      own; NULL: none */
+    float *fcorner;                /* meshtex.c: the corners in that order, 9 per triangle; NULL: no triangle has 3 */
 } pv_mesh;
 
 enum { N_SPHERE, N_PLANE, N_TRIANGLE, N_SMOOTH, N_MESH, N_UNION, N_LIGHT,
@@ -399,6 +405,9 @@ typedef struct pv_node {
     struct rt_julia *julia;        /* julia.c: N_JULIA's parameters */
     pv_texture *itex;              /* interior_texture: NULL, inherited like tex */
     struct pv_node *through;       /* lights.c: a light's projected_through object, or NULL */
+    pv_texture *tlist;             /* meshtex.c: a mesh's triangle textures (mesh2's texture_list), moved
+                                      with the object as its texture is */
+    size_t ntlist;
 } pv_node;
 
 typedef struct pv_camera {
@@ -815,6 +824,8 @@ const pv_xf *pv_texture_space(pv_parser *P, pv_mat w, pv_xf *keep, const pv_pos 
    the object has no uv (P->uv_here 0). The uv of mesh M, rt's object `object`. */
 void pv_uv_pigment(pv_parser *P, const pv_pigment *pg, rt_pigment *out);
 void pv_uv_mesh(pv_parser *P, int object, const pv_mesh *M);
+/* uv.c: every pigment of T (its layers) uv-mapped, at the uv_mapping at (an object's, or a texture's) */
+void pv_uv_texture(pv_parser *P, pv_texture *T, const pv_pos *at);
 /* the interior_texture handed down: n's from here on (w: n's parent space), until pop */
 typedef struct pv_emit_saved { const pv_texture *itex; const pv_xf *itexw; pv_xf itexkeep; } pv_emit_saved;
 void pv_emit_inside_push(pv_emitter *E, const pv_node *n, pv_mat w, pv_emit_saved *s);
@@ -840,5 +851,17 @@ const char *pv_node_shape_name(const pv_node *n);   /* shapes.c: "box", "text", 
 void pv_parse_clip(pv_parser *P, pv_node *n, int kw);
 void pv_emit_csg(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, const pv_xf *texw,
                  const pv_interior *in, unsigned flags);
+/* build.c: a blend material (m's map set) added with the interior and the interior_texture handed down */
+int pv_map_material_id(pv_emitter *E, rt_material *m, const pv_interior *in, const pv_pos *pos);
+
+/* meshtex.c: mesh2's texture_list (P->tok is the keyword); a face's texture indices after its
+   vertex indices (none: -1s); mesh {}'s triangle texture, after its corners; the faces' textures
+   put in n->mesh (tix: 3 per triangle as read, corners: 9 per triangle, as read); the material of
+   a mesh with them (w its parent space, m its own to world, mat its own texture's material) */
+void pv_meshtex_list(pv_parser *P, pv_node *n);
+void pv_meshtex_indices(pv_parser *P, const pv_node *n, int32_t t[3]);
+void pv_meshtex_triangle(pv_parser *P, pv_node *n, size_t *cap, int32_t t[3]);
+void pv_meshtex_faces(pv_parser *P, pv_node *n, const int32_t *tix, const double *corners);
+int pv_meshtex_material(pv_emitter *E, const pv_node *n, pv_mat w, pv_mat m, int mat, const pv_interior *in);
 
 #endif

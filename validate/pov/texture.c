@@ -434,6 +434,15 @@ static void pv_texture_body(pv_parser *P, pv_texture *T, int closer)
                 pv_texture_transform(P, T, t, tinv);
             }
         }
+        if (P->tok.type == TK_KW && P->tok.kw == K_uv_mapping) {
+            /* POV-Ray: first in the texture, the rest of the body a texture of its own, seen
+               at the uv */
+            pv_pos at = P->tok.pos;
+            if (!first) pv_fail(P, &at, "uv_mapping must come first in the texture");
+            pv_texture_body(P, T, closer);
+            pv_uv_texture(P, T, &at);
+            return;
+        }
         first = 0;
         if (P->tok.type == TK_KW) {
             if (P->tok.kw == K_pigment) { pv_parse_pigment(P, &T->pig); continue; }
@@ -447,8 +456,6 @@ static void pv_texture_body(pv_parser *P, pv_texture *T, int closer)
             }
             if (P->tok.kw == K_texture_map) { pv_parse_texture_map(P, T); continue; }
             if (P->tok.kw == K_material_map) { pv_parse_material_map(P, T); continue; }
-            if (P->tok.kw == K_uv_mapping)
-                pv_unsupported(P, &P->tok.pos, "uv_mapping in a texture (in a pigment it is supported)", "is not supported by rt");
             /* a pattern texture: the pattern and its modifiers */
             kw = P->tok.kw;
             if ((pv_is_pattern_kw(kw) || kw == K_average || T->pat.pattern) && kw != K_color_map &&

@@ -90,7 +90,7 @@ void pv_uv_mesh(pv_parser *P, int object, const pv_mesh *M)
 }
 
 /* Every pigment of the texture T (its layers) uv-mapped from here on; at is the uv_mapping */
-static void pv_uv_texture(pv_parser *P, pv_texture *T, const pv_pos *at)
+void pv_uv_texture(pv_parser *P, pv_texture *T, const pv_pos *at)
 {
     for (; T; T = T->below) {
         if (T->tmap) pv_fail(P, at, "uv_mapping of an object with a texture_map is not supported by rt");
