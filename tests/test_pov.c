@@ -706,6 +706,9 @@ static void test_beyond_whitted(void)
         { "sphere { 0, 1 finish { phong 1 subsurface { translucency <1, 0.5, 0.5> } } }",
           "t.pov:1:32: 'subsurface' is subsurface scattering, beyond a Whitted tracer; --approximate renders without it",
           "t.pov:1:32: warning: approximation: 'subsurface' (subsurface scattering, beyond a Whitted tracer) left out\n" },
+        { "global_settings { mm_per_unit 40 subsurface { samples 400, 40 } }\nsphere { 0, 1 }",
+          "t.pov:1:34: 'subsurface' is subsurface scattering, beyond a Whitted tracer; --approximate renders without it",
+          "t.pov:1:34: warning: approximation: 'subsurface' (subsurface scattering, beyond a Whitted tracer) left out\n" },
         { "camera { location -5 * z aperture 0.4 blur_samples 4, 20 focal_point 0 confidence 0.9 variance 1/128 }\nsphere { 0, 1 }",
           "t.pov:1:26: 'aperture' above 0 is focal blur, beyond a Whitted tracer; --approximate renders without it",
           "t.pov:1:26: warning: approximation: 'aperture' above 0 (focal blur, beyond a Whitted tracer) left out\n" },
@@ -737,6 +740,9 @@ static void test_beyond_whitted(void)
         pov_scene ps;
         char err[512];
         if (CHECK(load("camera { aperture 0 blur_samples 10 focal_point 0 }", &ps, err, sizeof err) == 0)) pov_scene_free(&ps);
+        else printf("  %s\n", err);
+        /* nor mm_per_unit without subsurface, its only user */
+        if (CHECK(load("global_settings { mm_per_unit 40 }\nsphere { 0, 1 }", &ps, err, sizeof err) == 0)) pov_scene_free(&ps);
         else printf("  %s\n", err);
         /* nor crand 0 */
         if (CHECK(load("sphere { 0, 1 finish { crand 0 } }", &ps, err, sizeof err) == 0)) pov_scene_free(&ps);

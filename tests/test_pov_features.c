@@ -1,6 +1,8 @@
 /* Scene reader features that POV-Ray's sample scenes need, through build/rt against POV-Ray
    pixel by pixel (at least 99.9 % of the pixels within one half-float step): isosurfaces
-   inside CSG; glass children of CSG, which refract by their own interiors.
+   inside CSG; glass children of CSG, which refract by their own interiors; light_source { ID
+   modifiers }, a copy of a declared light (or, as POV-Ray takes it, of any object) moved by
+   its transforms (radiosity/cornell.pov's grid of area lights).
 
    build/rt must exist (make builds it first); RT_BIN names another. */
 #define _POSIX_C_SOURCE 200809L
@@ -58,10 +60,46 @@ static void test_csg_vs_povray(void)
     for (i = 0; i < sizeof csg_cases / sizeof *csg_cases; i++) compare(csg_cases[i].label, csg_cases[i].object);
 }
 
+static const struct { const char *label, *object; } light_cases[] = {
+    {"a declared area light with fading, copied into a grid by light_source { L translate }",
+     "#declare L = light_source { <0, 2.5, 0>, rgb <1, 0.8, 0.6>\n"
+     "  area_light x * 0.4, z * 0.4, 3, 3 adaptive 1 fade_power 2 fade_distance 1.5 };\n"
+     "#declare i = 0; #while (i < 2) #declare j = 0; #while (j < 2)\n"
+     "  light_source { L translate <i * 1.6 - 0.8, 0, j * 1.6 - 0.8> }\n"
+     "#declare j = j + 1; #end #declare i = i + 1; #end\n"
+     "sphere { <0, 0, 0>, 0.8 pigment { rgb 0.9 } finish { Hi } }"},
+    {"a spot light copied and turned; an object copied by light_source { S }",
+     "#declare L = light_source { <2, 3, -2>, rgb 0.8 spotlight point_at 0 radius 10 falloff 20 };\n"
+     "light_source { L rotate y * 70 }\n"
+     "#declare S = sphere { 0, 0.6 pigment { rgb <0.3, 0.6, 1> } finish { Hi } };\n"
+     "light_source { S translate <0.7, 0, 0> }\n"
+     "object { S translate <-0.9, 0.1, 0> }"},
+};
+
+static void test_light_copy_vs_povray(void)
+{
+    size_t i;
+    if (!povray_needed()) return;
+    printf("light_source { ID ... }, %d x %d, no antialiasing:\n", W, H);
+    for (i = 0; i < sizeof light_cases / sizeof *light_cases; i++) compare(light_cases[i].label, light_cases[i].object);
+}
+
+/* a copied light takes only transforms, as an object { } of a light does */
+static void test_light_copy_errors(void)
+{
+    static const rt_refused bad[] = {
+        {"#declare L = light_source { 0, 1 };\nlight_source { L shadowless }\n", "s.pov:2:18:", "expected a transform or '}'"},
+        {"#declare L = light_source { 0, 1 };\nlight_source { L, 1 }\n", "s.pov:2:17:", "expected a transform or '}'"},
+    };
+    check_refused(bad, sizeof bad / sizeof *bad);
+}
+
 int main(int argc, char **argv)
 {
     if (pov_compare_begin(argc, argv, "features")) {
         RUN(test_csg_vs_povray);
+        RUN(test_light_copy_errors);
+        RUN(test_light_copy_vs_povray);
         printf("  the least share within 1 half step: %.3f %%\n", 100 * pov_compare_worst);
         rt_run_end();
     }

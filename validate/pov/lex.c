@@ -31,7 +31,7 @@ static const char *const pv_unsupported_words[] = {
     "importance", "inside_vector",
     "intersection", "intervals", "load_file", "low_error_factor",
     "max_intersections", "max_sample", "maximum_reuse", "merge", "method",
-    "minimum_reuse", "mm_per_unit", "nearest_count", "now", "number_of_sides",
+    "minimum_reuse", "nearest_count", "now", "number_of_sides",
     "number_of_tiles", "ovus", "parametric", "pass_through", "pavement", "polynomial",
     "precompute", "pretrace_end", "pretrace_start", "prod", "pwr", "ratio",
     "recursion_limit", "samples", "save_file", "sblue", "scattering", "sgreen", "sint16be",

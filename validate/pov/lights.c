@@ -84,6 +84,17 @@ pv_node *pv_parse_light(pv_parser *P, const pv_pos *pos)
     *L = rt_light_default();
     pv_expect(P, '{');
     pv_enter(P);
+    pv_next(P);
+    if (P->tok.type == TK_IDENT) {     /* light_source { OBJECT_ID mods }: as object { } (POV-Ray) */
+        pv_sym *e = pv_tok_sym(P, &P->tok);
+        if (e && e->type == S_OBJECT) {
+            pv_free(P, n);
+            n = pv_object_copy_mods(P, (const pv_node *)e->ptr);
+            pv_leave(P);
+            return n;
+        }
+    }
+    pv_unget(P);
     pv_vector(P, n->g);
     pv_comma(P);
     pv_colour(P, c, 0);                /* as POV-Ray: no colour at all is black */

@@ -562,6 +562,25 @@ static pv_node *pv_parse_mesh2(pv_parser *P, const pv_pos *pos)
     return n;
 }
 
+pv_node *pv_object_copy_mods(pv_parser *P, const pv_node *src)
+{
+    pv_node *n = pv_node_copy(P, src);
+    if (n->kind == N_LIGHT) {
+        for (;;) {                     /* a light keeps to the modifiers a light has */
+            pv_next(P);
+            if (P->tok.type == '}') break;
+            if (P->tok.type == TK_KW && pv_is_transform_kw(P->tok.kw)) {
+                pv_mat t;
+                pv_transform_op(P, P->tok.kw, t);
+                pv_compose(n->m, t, n->m);
+                continue;
+            }
+            pv_expected(P, "a transform or '}'");
+        }
+    } else pv_object_mods(P, n, "an object modifier or '}' in the object");
+    return n;
+}
+
 /* The body of an object keyword at P->tok; NULL if P->tok does not start an object. */
 pv_node *pv_object(pv_parser *P)
 {
@@ -696,20 +715,7 @@ pv_node *pv_object(pv_parser *P)
             if (e && e->type == S_OBJECT) src = (pv_node *)e->ptr;
         } else src = pv_object(P);
         if (!src) pv_expected(P, "an object identifier or an object");
-        n = pv_node_copy(P, src);
-        if (n->kind == N_LIGHT) {
-            for (;;) {                 /* a light keeps to the modifiers a light has */
-                pv_next(P);
-                if (P->tok.type == '}') break;
-                if (P->tok.type == TK_KW && pv_is_transform_kw(P->tok.kw)) {
-                    pv_mat t;
-                    pv_transform_op(P, P->tok.kw, t);
-                    pv_compose(n->m, t, n->m);
-                    continue;
-                }
-                pv_expected(P, "a transform or '}'");
-            }
-        } else pv_object_mods(P, n, "an object modifier or '}' in the object");
+        n = pv_object_copy_mods(P, src);
         break;
     }
     default:

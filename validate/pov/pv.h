@@ -148,7 +148,8 @@ enum {
 /* meshcam.c: the mesh camera */
 #define PV_KEYWORDS_MESHCAM(X) X(mesh_camera)
 /* meshtex.c: textures per mesh triangle */
-#define PV_KEYWORDS_MESHTEX(X) X(texture_list)
+#define PV_KEYWORDS_MESHTEX(X) X(texture_list) \
+    X(mm_per_unit) /* global_settings (scene.c) */
 
 #define PV_KEYWORDS(X) \
     X(abs) X(acos) X(acosh) X(adc_bailout) X(albedo) X(ambient) X(ambient_light) X(angle) \
@@ -859,6 +860,9 @@ int pv_map_material_id(pv_emitter *E, rt_material *m, const pv_interior *in, con
    put in n->mesh (tix: 3 per triangle as read, corners: 9 per triangle, as read); the material of
    a mesh with them (w its parent space, m its own to world, mat its own texture's material) */
 void pv_meshtex_list(pv_parser *P, pv_node *n);
+/* object.c: a copy of src with the modifiers that follow, up to and including the '}'
+   (object { ID ... }, light_source { ID ... }) */
+pv_node *pv_object_copy_mods(pv_parser *P, const pv_node *src);
 void pv_meshtex_indices(pv_parser *P, const pv_node *n, int32_t t[3]);
 void pv_meshtex_triangle(pv_parser *P, pv_node *n, size_t *cap, int32_t t[3]);
 void pv_meshtex_faces(pv_parser *P, pv_node *n, const int32_t *tix, const double *corners);

@@ -165,6 +165,11 @@ static void pv_global_settings(pv_parser *P)
         case K_radiosity: pv_beyond(P, &kp, PV_BEYOND_RADIOSITY); pv_skip_block(P); break;
         case K_photons: pv_beyond(P, &kp, PV_BEYOND_PHOTONS); pv_skip_block(P); break;
         case K_subsurface: pv_beyond(P, &kp, PV_BEYOND_SUBSURFACE); pv_skip_block(P); break;
+        case K_mm_per_unit:
+            /* the scale of subsurface scattering, its only user (the subsurface of a finish or
+               of global_settings is left out or refused there): read, no effect here */
+            (void)pv_float(P);
+            break;
         default:
             if (pv_global_pattern_setting(P)) break;   /* noise_generator, number_of_waves */
             pv_expected(P, "assumed_gamma, max_trace_level, adc_bailout, ambient_light or '}'");
