@@ -1,6 +1,7 @@
 /* The scene reader's user functions and isosurfaces through build/rt against POV-Ray:
    function values (#warning lines of both, the operators, built-ins, calls of other
-   functions, pigment and pattern functions, functions.inc's internal functions) number by
+   functions, pigment and pattern functions, functions.inc's internal functions, the noise
+   fractals f_ridged_mf, f_ridge and f_hetero_mf among them) number by
    number, and isosurfaces (containers, open, threshold, transforms, shadows, refraction),
    the function pattern and function pigments in an average pigment_map pixel by pixel (at
    least 99.9 % of the pixels within one half-float step, the bar of the other shape tests),
@@ -46,6 +47,11 @@ static const char values_scene[] =
     "  #write(Out, \"VAL \", str(Pt(X,Y,Z),0,6), \" \", str(f_granite(X,Y,Z),0,6), \" \", str(U(X,Y,Z),0,6), \"\\n\")\n"
     "  #write(Out, \"VAL \", str(Wf(X,Y,Z),0,6), \" \", str(f_rounded_box(X,Y,Z,0.1,0.5,0.6,0.7),0,9), \"\\n\")\n"
     "  #write(Out, \"VAL \", str(f_snoise3d(X,Y,Z),0,9), \" \", str(f_noise_generator(X,Y,Z,1),0,9), \" \", str(f_noise_generator(X,Y,Z,3),0,9), \"\\n\")\n"
+    /* the noise-based fractals; f_ridged_mf with one set of parameters only: POV-Ray keeps
+       the exponents of its first call for every later one */
+    "  #write(Out, \"VAL \", str(f_ridged_mf(X*3,Y*3,Z*3, 0.07, 2.2, 6.5, 0.6, 0.9, 2),0,9), \" \", str(f_ridge(X*2,Y,Z, 2.1, 5, 0.6, 0.2, 0.4, 0),0,9), \" \",\n"
+    "    str(f_ridge(X,Y*2,Z, 1.9, 3.6, 0.5, 0.7, 0.3, 3),0,9), \" \", str(f_hetero_mf(X*2,Y*2,Z, 0.5, 2, 4.4, 0.3, 1, 1),0,9), \" \",\n"
+    "    str(f_hetero_mf(X,Y,Z*2, 0.8, 2.3, 3, 0.1, 0, 2),0,9), \" \", str(f_noise_generator(X,Y,Z,0),0,9), \"\\n\")\n"
     "  #local i = i + 1;\n"
     "#end\n"
     "#fclose Out\n"
@@ -105,7 +111,7 @@ static void test_values_vs_povray(void)
     if (!CHECK(log != NULL)) return;
     na = values_of(log, a, 128);
     free(log);
-    CHECK(nb == 6 * 14);
+    CHECK(nb == 6 * 20);
     if (!CHECK(na == nb)) { check_note("rt gave %d values, POV-Ray %d", na, nb); return; }
     for (i = 0; i < na; i++)
         if (!(fabs(a[i] - b[i]) <= 2e-6 * (1 + fabs(b[i])))) {

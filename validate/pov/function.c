@@ -37,8 +37,8 @@ typedef struct pv_ins {
 } pv_ins;
 
 /* functions.inc's internal functions that rt has */
-enum { IN_R = 57, IN_ROUNDED_BOX = 60, IN_SPHERE = 61, IN_TORUS = 70, IN_NOISE3D = 76,
-       IN_NOISE_GENERATOR = 78 };
+enum { IN_HETERO_MF = 29, IN_R = 57, IN_RIDGE = 58, IN_RIDGED_MF = 59, IN_ROUNDED_BOX = 60, IN_SPHERE = 61,
+       IN_TORUS = 70, IN_NOISE3D = 76, IN_NOISE_GENERATOR = 78 };
 
 struct pv_fn {
     int kind, nparams, ncomps;
@@ -55,6 +55,98 @@ int pv_fn_nparams(const pv_fn *f) { return f->nparams; }
 int pv_fn_ncomps(const pv_fn *f) { return f->ncomps; }
 
 /* ---- evaluation ---- */
+/* POV-Ray's noise with a generator parameter: its two low bits, 0 the original noise as 1 */
+static double pv_fn_noise(const pov_noise *t, double x, double y, double z, double gen)
+{
+    pov_vec3 p;
+    int g = (int)gen & 3;
+    p.x = x; p.y = y; p.z = z;
+    return pov_noise_value(t, p, g == 0 ? 1 : g);
+}
+
+/* f_ridged_mf (x, y, z, H, lacunarity, octaves, offset, gain, generator): Musgrave's ridged
+   multifractal as POV-Ray 3.7 has it. Each octave's signal is (offset - |2 noise - 1|)^2,
+   from the second on weighted by the last signal times gain (clamped to 0..1) and by
+   lacunarity^(-i H) (the power of the running product of lacunarities), the point scaled by
+   lacunarity each octave; octaves counts on while i < octaves. */
+static double pv_ridged_mf(const pov_noise *t, const double *a)
+{
+    double x = a[0], y = a[1], z = a[2], signal, weight, result, freq = 1;
+    int i;
+    signal = pv_fn_noise(t, x, y, z, a[8]) * 2.0 - 1.0;
+    signal = a[6] - fabs(signal);
+    signal *= signal;
+    result = signal;
+    for (i = 1; i < a[5]; i++) {
+        freq *= a[4];
+        x *= a[4]; y *= a[4]; z *= a[4];
+        weight = signal * a[7];
+        if (weight > 1.0) weight = 1.0;
+        if (weight < 0.0) weight = 0.0;
+        signal = pv_fn_noise(t, x, y, z, a[8]) * 2.0 - 1.0;
+        signal = a[6] - fabs(signal);
+        signal *= signal;
+        signal *= weight;
+        result += signal * pow(freq, -a[3]);
+    }
+    return result;
+}
+
+/* f_ridge (x, y, z, lambda, octaves, omega, offset, ridge, generator): a sum over octaves of
+   |noise - ridge| / max(ridge, 1 - ridge) - offset, the k-th at the point scaled by
+   lambda^(k-1) and weighted by omega^(k-1), a fraction of an octave weighted by it; divided by
+   the sum of the weights, times 1 / max(offset, 1 - offset) */
+static double pv_ridge(const pov_noise *t, const double *a)
+{
+    double lambda = a[3], omega = a[5], l = lambda, o = omega, off = a[6], ridge = a[7];
+    double rscale = 1.0 / (ridge > 1.0 - ridge ? ridge : 1.0 - ridge);
+    double scale = 1.0 / (off > 1.0 - off ? off : 1.0 - off);
+    int octaves = (int)a[4], i;
+    double resid = a[4] - (double)octaves, v, value, tot = 1.0;
+    v = fabs(pv_fn_noise(t, a[0], a[1], a[2], a[8]) - ridge) * rscale;
+    value = v - off;
+    for (i = 2; i <= octaves; i++) {
+        v = fabs(pv_fn_noise(t, a[0] * l, a[1] * l, a[2] * l, a[8]) - ridge) * rscale;
+        value += o * (v - off);
+        tot += o;
+        l *= lambda;
+        o *= omega;
+    }
+    if (resid != 0.0) {
+        v = fabs(pv_fn_noise(t, a[0] * l, a[1] * l, a[2] * l, a[8]) - ridge) * rscale;
+        value += o * (v - off) * resid;
+        tot += o * resid;
+    }
+    return value * scale / tot;
+}
+
+/* f_hetero_mf (x, y, z, H, lacunarity, octaves, offset, T, generator): a heterogeneous
+   multifractal: the signal starts at 2 noise - 1 + offset; each further octave (while
+   i < octaves, the point scaled by lacunarity) adds (2 noise - 1 + offset) lacunarity^(-i H)
+   times the signal so far to the power int(T); a fraction of an octave adds that fraction
+   of its increment times the signal */
+static double pv_hetero_mf(const pov_noise *t, const double *a)
+{
+    double x = a[0], y = a[1], z = a[2], signal, rem, ea, step = pow(a[4], -a[3]);
+    int i, p;
+    signal = (pv_fn_noise(t, x, y, z, a[8]) * 2.0 - 1.0) + a[6];
+    x *= a[4]; y *= a[4]; z *= a[4];
+    ea = step;
+    for (i = 1; i < a[5]; i++) {
+        double inc = ((pv_fn_noise(t, x, y, z, a[8]) * 2.0 - 1.0) + a[6]) * ea;
+        for (p = (int)a[7]; p > 0; --p) inc *= signal;
+        signal += inc;
+        x *= a[4]; y *= a[4]; z *= a[4];
+        ea *= step;
+    }
+    rem = a[5] - (int)a[5];
+    if (rem != 0.0) {
+        double inc = ((pv_fn_noise(t, x, y, z, a[8]) * 2.0 - 1.0) + a[6]) * ea;
+        signal += rem * inc * signal;
+    }
+    return signal;
+}
+
 static double pv_internal(const pv_fn *f, const double *a)
 {
     double x = a[0], y = a[1], z = a[2], d[3];
@@ -77,9 +169,10 @@ static double pv_internal(const pv_fn *f, const double *a)
     case IN_NOISE3D:
         p.x = x; p.y = y; p.z = z;
         return pov_noise_value(f->noise, p, f->generator);
-    case IN_NOISE_GENERATOR:
-        p.x = x; p.y = y; p.z = z;
-        return pov_noise_value(f->noise, p, (int)a[3]);
+    case IN_NOISE_GENERATOR: return pv_fn_noise(f->noise, x, y, z, a[3]);
+    case IN_RIDGED_MF: return pv_ridged_mf(f->noise, a);
+    case IN_RIDGE: return pv_ridge(f->noise, a);
+    case IN_HETERO_MF: return pv_hetero_mf(f->noise, a);
     }
     return 0;
 }
@@ -519,8 +612,8 @@ static void pv_fn_internal(pv_parser *P, pv_fn *f, const pv_pos *pos)
     case IN_SPHERE: f->nparams = 4; break;
     case IN_TORUS: f->nparams = 5; break;
     case IN_ROUNDED_BOX: f->nparams = 7; break;
-    case IN_NOISE3D: case IN_NOISE_GENERATOR:
-        f->nparams = k == IN_NOISE3D ? 3 : 4;
+    case IN_NOISE3D: case IN_NOISE_GENERATOR: case IN_RIDGED_MF: case IN_RIDGE: case IN_HETERO_MF:
+        f->nparams = k == IN_NOISE3D ? 3 : k == IN_NOISE_GENERATOR ? 4 : 9;
         f->noise = (pov_noise *)pv_keep(P, sizeof *f->noise);
         pov_noise_init(f->noise);
         f->generator = P->noise_generator ? P->noise_generator : 2;
