@@ -139,6 +139,9 @@ static void compare(const char *label, const char *object)
 }
 
 static const struct { const char *label, *object; } cases[] = {
+    {"function normal with its amount: f_ridged_mf (balcony's and benchmark's water)",
+     "#declare RMF = function { f_ridged_mf(x, y, z, 0.07, 2.2, 7, 0.6, 0.9, 1) }\n"
+     "sphere { 0, 1 pigment { rgb <0.8, 0.7, 0.5> } finish { phong 0.7 } normal { function { RMF(x, y, z) } 0.8 scale 0.3 } }"},
     {"isosurface sphere, box container",
      "isosurface { function { sqrt(x*x + y*y + z*z) - 0.9 } contained_by { box { -1, 1 } } pigment { rgb <1, 0.4, 0.2> } }"},
     {"isosurface cut by its box (container shows)",

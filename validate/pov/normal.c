@@ -277,7 +277,15 @@ static int pv_normal_body(pv_parser *P, pv_normal *N, int end)
         case K_color_map: case K_colour_map:
             pv_fail(P, &pos, "a color_map is not allowed in a normal");
         }
-        if (pv_pigment_item(P, &N->pig)) continue;   /* pattern modifiers: pigment.c */
+        if (pv_pigment_item(P, &N->pig)) {   /* pattern modifiers: pigment.c */
+            if (kw == K_function) {    /* the function pattern: its amount may follow, as any pattern's */
+                pv_comma(P);
+                pv_next(P);
+                pv_unget(P);
+                if (pv_starts_expr(P, &P->tok)) N->amount = (float)pv_float(P);
+            }
+            continue;
+        }
         pv_expected(P, "a pattern, a pattern modifier, bump_size, a transform or the end of the normal");
     }
     return 0;
