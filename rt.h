@@ -4518,8 +4518,14 @@ typedef struct rt__area {
     rt_color c;                    /* the light's colour past the centre ray's attenuation */
     int n1, n2, circular;
     uint32_t seed;
-    rt_color cache[RT__AREA_CACHE];
-    unsigned char have[RT__AREA_CACHE];
+    /* the samples seen: a grid larger than the stack's cache gets one on the heap, since a
+       sample shared by neighbouring squares of the subdivision is otherwise traced again */
+    rt_color *cache;
+    unsigned char *have;
+    int ncache;
+    void *heap;
+    rt_color cache0[RT__AREA_CACHE];
+    unsigned char have0[RT__AREA_CACHE];
 } rt__area;
 
 /* rt's own jitter: a hash of the shaded point and the sample, in [-0.5, 0.5). */
@@ -4553,7 +4559,7 @@ static rt_vec3 rt__area_offset(const rt__area *A, int u, int v)
 /* What reaches the point of sample (u, v): the centre-attenuated colour past the shadow. */
 static rt_color rt__area_sample(rt__area *A, int u, int v)
 {
-    int k = v * A->n1 + u, cached = k < RT__AREA_CACHE;
+    int k = v * A->n1 + u, cached = k < A->ncache;
     rt_vec3 q, l;
     rt_real dist, shade;           /* shade: how far along l what lies there may shade the point */
     rt_color c;
@@ -4614,7 +4620,20 @@ static void rt__area_init(rt__area *A, rt_context *ctx, const rt__surface *sf, c
         memcpy(b, f, sizeof b);
         A->seed = b[0] * 0x9e3779b1u ^ (b[1] + 0x165667b1u) * 0xc2b2ae3du ^ (b[2] + 0x27d4eb2fu) * 0x85ebca77u;
     }
-    memset(A->have, 0, sizeof A->have);
+    A->cache = A->cache0; A->have = A->have0; A->heap = NULL;
+    A->ncache = A->n1 * A->n2 < RT__AREA_CACHE ? A->n1 * A->n2 : RT__AREA_CACHE;
+    memset(A->have, 0, (size_t)A->ncache);
+}
+
+/* A cache for every sample of the grid (where the stack's is too small and memory allows). */
+static void rt__area_cache_all(rt__area *A)
+{
+    size_t n = (size_t)A->n1 * (size_t)A->n2;
+    if (n <= RT__AREA_CACHE || !(A->heap = malloc(n * (sizeof(rt_color) + 1)))) return;
+    A->cache = (rt_color *)A->heap;
+    A->have = (unsigned char *)(A->cache + n);
+    A->ncache = (int)n;
+    memset(A->have, 0, n);
 }
 
 /* Direct light: each light's diffuse term and highlights, added to col light by light, past
@@ -4670,7 +4689,9 @@ static rt_color rt__direct(rt_context *ctx, const rt__surface *sf, rt_color col)
                 rt__area A;
                 ctx->rt__light = (unsigned)i;
                 rt__area_init(&A, ctx, sf, L, axis, l, cl);
+                rt__area_cache_all(&A);
                 cl = rt__area_sub(&A, 0, 0, A.n1 - 1, A.n2 - 1, 0);
+                free(A.heap);
             } else if (!(rt__light_beams(L) && dist <= 1e-3)) {  /* behind a parallel light: lit */
                 rt_real fogged;
                 ctx->rt__light = (unsigned)i;

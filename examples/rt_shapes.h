@@ -239,6 +239,8 @@ typedef struct rt_prism_seg {
     double p[4][2];                /* Bezier control points (u, v) */
     double c[2][4];                /* filled: u(s), v(s) in the power basis, s in [0, 1] */
     double lo[2], hi[2];           /* filled: the control points' bounds */
+    double centres[8];             /* filled by rt_shape_lathe: where the revolved equation is */
+    int ncentres;                  /* expanded (see rt__la_centres), the same for every ray */
 } rt_prism_seg;
 typedef struct rt_prism_piece {
     int first, count;              /* its segments */
@@ -2279,6 +2281,8 @@ static int rt__sh_cylclip(rt__sv o, rt__sv d, double R, double ylo, double yhi, 
     return 1;
 }
 
+static int rt__la_centres(const rt_prism_seg *g, double *sc);
+
 RTDEF rt_result rt_shape_lathe(rt_shape *s, rt_prism *pr)
 {
     rt_result r;
@@ -2292,6 +2296,7 @@ RTDEF rt_result rt_shape_lathe(rt_shape *s, rt_prism *pr)
     if (r != RT_OK) return r;
     for (i = 0; i < pr->nsegs; i++) R = fmax(R, fmax(fabs(pr->segs[i].lo[0]), fabs(pr->segs[i].hi[0])));
     if (!(R > 0)) return rt__sh_fail(s);       /* all on the axis: nothing to see */
+    for (i = 0; i < pr->nsegs; i++) pr->segs[i].ncentres = rt__la_centres(&pr->segs[i], pr->segs[i].centres);
     s->type = RT_SHAPE_LATHE;
     return RT_OK;
 }
@@ -2436,8 +2441,8 @@ static void rt__la_seg(rt__pr_ctx *x, const rt_prism_seg *g, int first)
     if (t1 <= x->tmin || t0 > x->tmax) return;
     if (x->n == x->max && !(t0 < x->out[x->n - 1].t)) return;
     if (fabs(dy) > 1e-7 * sqrt(dxz + dy * dy)) {
-        double sc[8];
-        int k = rt__la_centres(g, sc);
+        const double *sc = g->centres;
+        int k = g->ncentres;
         if (k == 0) rt__la_solve(x, g, t0, t1, s0, 1, 0, 0);
         for (i = 0; i < k; i++)
             rt__la_solve(x, g, t0, t1, i == 0 ? s0 : 0.5 * (sc[i - 1] + sc[i]), i == k - 1 ? 1 : 0.5 * (sc[i] + sc[i + 1]), sc[i], 1);
