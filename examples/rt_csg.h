@@ -118,6 +118,7 @@ typedef struct rt_csg {
     int bounded;
     rt_vec3 lo, hi;
     int boxed;                     /* a shape leaf whose inside is within lo, hi */
+    int polytope;                  /* an intersection bounded only by its half-spaces' corners */
 } rt_csg;
 
 RTDEF rt_result rt_csg_mesh_init(rt_csg_mesh *m);
@@ -180,6 +181,88 @@ RTDEF rt_result rt_csg_mesh_init(rt_csg_mesh *m)
 
 static int rt__csg_solid_boxed(const rt_csg *n);
 
+#define RT__CSG_POLY_MAX 64        /* the half-spaces whose corners bound an intersection */
+
+/* The box of an intersection's half-space children (planes: linear quadrics, a x + b y + c z
+   + d <= tol inside), where they close a solid (a polytope): an intersection of planes is
+   otherwise unbounded, and every ray of the scene would be tested against it. The solid is
+   bounded unless some direction u has every normal's dot with u <= 0 (the recession cone),
+   whose extreme rays lie along the cross products of two normals; its box is then that of its
+   corners, the points where three planes meet that lie in all the others. The tests lean
+   toward a larger box, which only costs time. 0 where the children do not close a solid. */
+static int rt__csg_polytope(const rt_csg *n, rt_vec3 *blo, rt_vec3 *bhi)
+{
+    double q[RT__CSG_POLY_MAX][5], lo[3] = {DBL_MAX, DBL_MAX, DBL_MAX}, hi[3] = {-DBL_MAX, -DBL_MAX, -DBL_MAX}, big = 0;
+    int m = 0, i, j, k, l, found = 0;
+    for (i = 0; i < n->nkids && m < RT__CSG_POLY_MAX; i++) {
+        const rt_csg *c = n->kids[i];
+        const rt_shape *sh = c->shape;
+        if (c->op != RT_CSG_SHAPE || c->inverse || c->clip || sh->type != RT_SHAPE_QUADRIC || !sh->linear) continue;
+        q[m][0] = sh->q[6]; q[m][1] = sh->q[7]; q[m][2] = sh->q[8]; q[m][3] = sh->q[9];
+        q[m][4] = sh->inside_tol > 0 ? sh->inside_tol : 0;
+        if (!(fabs(q[m][0]) + fabs(q[m][1]) + fabs(q[m][2]) > 0)) continue;
+        for (k = 0; k < 5; k++) if (!(q[m][k] - q[m][k] == 0)) break;
+        if (k == 5) m++;
+    }
+    if (m < 4) return 0;
+    for (i = 0; i < m; i++)
+        for (j = i + 1; j < m; j++) {
+            double u[3], ul;
+            int sg;
+            u[0] = q[i][1] * q[j][2] - q[i][2] * q[j][1];
+            u[1] = q[i][2] * q[j][0] - q[i][0] * q[j][2];
+            u[2] = q[i][0] * q[j][1] - q[i][1] * q[j][0];
+            ul = fabs(u[0]) + fabs(u[1]) + fabs(u[2]);
+            if (!(ul > 0)) continue;
+            for (sg = -1; sg <= 1; sg += 2) {
+                for (k = 0; k < m; k++) {
+                    double dt = sg * (q[k][0] * u[0] + q[k][1] * u[1] + q[k][2] * u[2]);
+                    if (dt > 1e-9 * ul * (fabs(q[k][0]) + fabs(q[k][1]) + fabs(q[k][2]))) break;
+                }
+                if (k == m) return 0;      /* the solid runs off along sg u */
+            }
+        }
+    for (i = 0; i < m; i++)
+        for (j = i + 1; j < m; j++)
+            for (k = j + 1; k < m; k++) {
+                const double *a = q[i], *b = q[j], *c = q[k];
+                double bc[3], ca[3], ab[3], det, p[3], sz;
+                bc[0] = b[1] * c[2] - b[2] * c[1]; bc[1] = b[2] * c[0] - b[0] * c[2]; bc[2] = b[0] * c[1] - b[1] * c[0];
+                ca[0] = c[1] * a[2] - c[2] * a[1]; ca[1] = c[2] * a[0] - c[0] * a[2]; ca[2] = c[0] * a[1] - c[1] * a[0];
+                ab[0] = a[1] * b[2] - a[2] * b[1]; ab[1] = a[2] * b[0] - a[0] * b[2]; ab[2] = a[0] * b[1] - a[1] * b[0];
+                det = a[0] * bc[0] + a[1] * bc[1] + a[2] * bc[2];
+                sz = (fabs(a[0]) + fabs(a[1]) + fabs(a[2])) * (fabs(b[0]) + fabs(b[1]) + fabs(b[2])) *
+                     (fabs(c[0]) + fabs(c[1]) + fabs(c[2]));
+                if (!(fabs(det) > 1e-12 * sz)) continue;
+                /* the corner, on the planes moved out by their tolerances */
+                for (l = 0; l < 3; l++)
+                    p[l] = ((a[4] - a[3]) * bc[l] + (b[4] - b[3]) * ca[l] + (c[4] - c[3]) * ab[l]) / det;
+                for (l = 0; l < m; l++) {
+                    double f = q[l][0] * p[0] + q[l][1] * p[1] + q[l][2] * p[2] + q[l][3];
+                    double e = fabs(q[l][0] * p[0]) + fabs(q[l][1] * p[1]) + fabs(q[l][2] * p[2]) + fabs(q[l][3]);
+                    if (!(f <= q[l][4] + 1e-9 * e)) break;
+                }
+                if (l < m) continue;
+                for (l = 0; l < 3; l++) {
+                    if (!(p[l] - p[l] == 0)) break;
+                    if (p[l] < lo[l]) lo[l] = p[l];
+                    if (p[l] > hi[l]) hi[l] = p[l];
+                }
+                found |= l == 3;
+            }
+    if (!found) return 0;
+    for (l = 0; l < 3; l++) {
+        if (fabs(lo[l]) > big) big = fabs(lo[l]);
+        if (fabs(hi[l]) > big) big = fabs(hi[l]);
+        if (hi[l] - lo[l] > big) big = hi[l] - lo[l];
+    }
+    /* far wider than the rounding of the corners, of the hits on the planes and of rt_real */
+    big = 1e-5 * big + 1e-9;
+    *blo = rt_vec((rt_real)(lo[0] - big), (rt_real)(lo[1] - big), (rt_real)(lo[2] - big));
+    *bhi = rt_vec((rt_real)(hi[0] + big), (rt_real)(hi[1] + big), (rt_real)(hi[2] + big));
+    return 1;
+}
+
 static rt_result rt__csg_number(rt_csg *n, uint32_t *next, int depth)
 {
     int i;
@@ -206,7 +289,7 @@ static rt_result rt__csg_number(rt_csg *n, uint32_t *next, int depth)
     } else {
         if (n->op < RT_CSG_UNION || n->op > RT_CSG_DIFFERENCE || !n->kids || n->nkids < 1)
             return RT_ERROR_INVALID_ARGUMENT;
-        n->bounded = 0;
+        n->bounded = n->polytope = 0;
         for (i = 0; i < n->nkids; i++) {
             rt_csg *k = (rt_csg *)n->kids[i];
             if (!k) return RT_ERROR_INVALID_ARGUMENT;
@@ -235,6 +318,20 @@ static rt_result rt__csg_number(rt_csg *n, uint32_t *next, int depth)
                 if (k->hi.x < n->hi.x) n->hi.x = k->hi.x;
                 if (k->hi.y < n->hi.y) n->hi.y = k->hi.y;
                 if (k->hi.z < n->hi.z) n->hi.z = k->hi.z;
+            }
+            if (n->op == RT_CSG_INTERSECTION) {
+                rt_vec3 plo, phi;
+                if (rt__csg_polytope(n, &plo, &phi)) {
+                    if (!n->bounded) { n->bounded = n->polytope = 1; n->lo = plo; n->hi = phi; }
+                    else {
+                        if (plo.x > n->lo.x) n->lo.x = plo.x;
+                        if (plo.y > n->lo.y) n->lo.y = plo.y;
+                        if (plo.z > n->lo.z) n->lo.z = plo.z;
+                        if (phi.x < n->hi.x) n->hi.x = phi.x;
+                        if (phi.y < n->hi.y) n->hi.y = phi.y;
+                        if (phi.z < n->hi.z) n->hi.z = phi.z;
+                    }
+                }
             }
         }
         n->parts = *next - n->first_part;

@@ -210,11 +210,23 @@ void pv_emit_csg(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *tex, con
         pv_mat m;
         pv_compose(m, w, n->m);
         /* only where rt cannot bound the CSG itself: POV-Ray shows the object's hits beyond the
-           bound on every ray that meets the bound, which rt's own box keeps */
-        if (!root->bounded && pv_csg_bound_box(P, n->bound, m, &lo, &hi)) {
+           bound on every ray that meets the bound, which rt's own box keeps. A polytope's box
+           holds all its hits: the bound's cuts them as before. */
+        if ((!root->bounded || root->polytope) && pv_csg_bound_box(P, n->bound, m, &lo, &hi)) {
+            if (!root->bounded) { root->lo = lo; root->hi = hi; }
+            else {
+                if (lo.x > root->lo.x) root->lo.x = lo.x;
+                if (lo.y > root->lo.y) root->lo.y = lo.y;
+                if (lo.z > root->lo.z) root->lo.z = lo.z;
+                if (hi.x < root->hi.x) root->hi.x = hi.x;
+                if (hi.y < root->hi.y) root->hi.y = hi.y;
+                if (hi.z < root->hi.z) root->hi.z = hi.z;
+                /* disjoint: nothing shows, as rt_csg_prepare keeps it (a point) */
+                if (root->hi.x < root->lo.x) root->hi.x = root->lo.x;
+                if (root->hi.y < root->lo.y) root->hi.y = root->lo.y;
+                if (root->hi.z < root->lo.z) root->hi.z = root->lo.z;
+            }
             root->bounded = 1;
-            root->lo = lo;
-            root->hi = hi;
         }
     }
     /* of the flags only the light group's (the same for every part): each part has its own
