@@ -374,7 +374,7 @@ static int same_hit(const rt_user_hit *a, const rt_user_hit *b)
 
 static void test_halfspaces(void)
 {
-    int tree, ray, i, bad = 0, hits = 0, total = 0;
+    int tree, ray, i, bad = 0, hits = 0, total = 0, closed = 0, n3 = 0, open3 = 0, outside = 0;
     for (tree = 0; tree < 300; tree++) {
         rt_csg *fast, *slow;
         const rt_csg **fk = &kidv[0], **sk = &kidv[32];
@@ -417,6 +417,8 @@ static void test_halfspaces(void)
         fast->nkids = slow->nkids = np + extra;
         CHECK(rt_csg_prepare(fast) == RT_OK);
         CHECK(rt_csg_prepare(slow) == RT_OK);
+        closed += fast->polytope;
+        if (np == 3 && !extra) { n3++; open3 += !fast->bounded; }   /* three planes never close a solid */
         for (ray = 0; ray < 300; ray++) {
             rt_user_hit a[64], b[64];
             rt_ray r;
@@ -430,11 +432,19 @@ static void test_halfspaces(void)
             nb = rt_csg_intersect(slow, &r, b, max);
             total++;
             hits += na;
+            /* the slow tree's hits (its unions unbounded) within the fast one's corners' box */
+            for (i = 0; fast->polytope && i < nb; i++)
+                outside += b[i].p.x < fast->lo.x || b[i].p.x > fast->hi.x || b[i].p.y < fast->lo.y ||
+                           b[i].p.y > fast->hi.y || b[i].p.z < fast->lo.z || b[i].p.z > fast->hi.z;
             if (na != nb) { bad++; continue; }
             for (i = 0; i < na; i++)
                 if (!same_hit(&a[i], &b[i])) { bad++; break; }
         }
     }
+    check_case("intersections of half-spaces: the box of a closed one holds its hits");
+    CHECK(closed > 50);
+    CHECK(n3 > 0 && open3 == n3);
+    CHECK(outside == 0);
     check_case("intersections of half-spaces");
     CHECK(hits > total / 4);
     CHECK(bad == 0);
