@@ -794,6 +794,18 @@ static int rt__csg_hits(const rt_csg *n, const rt_ray *ray, rt_user_hit *out, in
     int nhs = 0;
     double om = 0, dm = 0;
     if (depth > 1000) return 0;
+    if (n->op == RT_CSG_SHAPE && !n->clip && !n->inverse && max <= RT__CSG_BUF) {
+        /* a plain leaf: its shape's hits straight into out, put in order as the merge below
+           would (a stable insertion by t), without the copy through buf */
+        m = rt_shape_intersect(n->shape, ray, out, max);
+        for (i = 0; i < m; i++) {
+            rt_user_hit h = out[i];
+            h.prim = n->first_part;
+            for (c = i; c > 0 && out[c - 1].t > h.t; c--) out[c] = out[c - 1];
+            out[c] = h;
+        }
+        return m;
+    }
     /* a leaf's own box is its shape's, which the shape tests itself: only a clip's narrows it */
     if (!leaf || n->clip) {
         rt__csg_inv(ray, inv);

@@ -2323,7 +2323,9 @@ static rt__sv rt__la_normal(const rt_prism *pr, const rt_prism_seg *g, double s,
 static void rt__la_hit(rt__pr_ctx *x, const rt_prism_seg *g, double s, double t, double t0, rt__sv o, double extra)
 {
     rt__sv p = rt__sv_add(o, rt__sv_mul(x->d, t));
-    double rv = fabs(rt__pr_eval(g, 0, s)), rho = sqrt(p.x * p.x + p.z * p.z);
+    double rv = fabs(rt__pr_eval(g, 0, s)), rho = sqrt(p.x * p.x + p.z * p.z), tt = t0 + t;
+    /* rt__pr_adde's tests of t first: the normal costs an inside test of the profile */
+    if (!(tt > x->tmin) || !(tt <= x->tmax) || (x->n == x->max && !(tt < x->out[x->n - 1].t))) return;
     if (rho > 0) { p.x *= rv / rho; p.z *= rv / rho; }
     p.y = rt__pr_eval(g, 1, s);
     {
