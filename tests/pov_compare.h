@@ -13,8 +13,10 @@
 #include <string.h>
 
 /* How a case is rendered and judged: the size, more of build/rt's options (such as --half)
-   or NULL, and whether every pixel must be equal. */
-typedef struct pov_compare_opts { int w, h; const char *rt_options; int exact; } pov_compare_opts;
+   or NULL, whether every pixel must be equal, and the render threads of both programs (0:
+   each its default). One thread for a case whose pixels depend on the order of the blocks
+   (POV-Ray's shadow cache): with more, that order is the scheduler's, in both programs. */
+typedef struct pov_compare_opts { int w, h; const char *rt_options; int exact, threads; } pov_compare_opts;
 
 /* The stage of the shape tests: a camera, a light, a checkered floor that takes the shadow
    and Hi, a phong finish; the object under test follows it. */
@@ -33,16 +35,17 @@ static double pov_compare_worst = 1;
    the case in the failures and in the line printed for it. */
 RT_RUN_UNUSED static void pov_compare(const char *label, const char *scene, pov_compare_opts o)
 {
-    char cmd[300];
+    char cmd[300], wt[16] = "";
     float *a = NULL, *b = NULL;
     int aw, ah, bw, bh;
     size_t n = (size_t)o.w * o.h, k, exact = 0;
     povray_diff d;
     check_case("%s", label);
     if (!write_file("s.pov", scene)) return;
-    snprintf(cmd, sizeof cmd, "+Is.pov +Opov.exr +FE +W%d +H%d -A", o.w, o.h);
+    if (o.threads > 0) snprintf(wt, sizeof wt, " +WT%d", o.threads);
+    snprintf(cmd, sizeof cmd, "+Is.pov +Opov.exr +FE +W%d +H%d -A%s", o.w, o.h, wt);
     if (!CHECK(povray_run(tmpdir, cmd) == 0)) { check_note("povray failed, see %s/povray.log", tmpdir); return; }
-    snprintf(cmd, sizeof cmd, "+Is.pov +Ort.exr +FE %s +W%d +H%d -A -D -V -GA", o.rt_options ? o.rt_options : "", o.w, o.h);
+    snprintf(cmd, sizeof cmd, "+Is.pov +Ort.exr +FE %s +W%d +H%d -A -D -V -GA%s", o.rt_options ? o.rt_options : "", o.w, o.h, wt);
     if (!CHECK(rt(cmd) == 0)) { check_note("rt failed: %s", out_text); return; }
     a = read_image("rt.exr", &aw, &ah);
     b = read_image("pov.exr", &bw, &bh);

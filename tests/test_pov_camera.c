@@ -27,7 +27,7 @@ static const char world[] =
 static void compare(const char *label, const char *camera)
 {
     char scene[4096];
-    pov_compare_opts o = {96, 72, NULL, 0};
+    pov_compare_opts o = {96, 72, NULL, 0, 0};
     snprintf(scene, sizeof scene, "#version 3.7;\nglobal_settings { assumed_gamma 1 }\ncamera { %s }\n%s", camera, world);
     pov_compare(label, scene, o);
 }
@@ -84,7 +84,7 @@ static void compare_meshcam(const char *label, const char *macros, const char *d
                             const char *seen)
 {
     static char scene[8192];
-    pov_compare_opts o = {48, 36, NULL, 0};
+    pov_compare_opts o = {48, 36, NULL, 0, 0};
     snprintf(scene, sizeof scene, "#version 3.7;\nglobal_settings { assumed_gamma 1 }\n%s%s\ncamera { %s }\n%s",
              macros, decl, camera, seen);
     pov_compare(label, scene, o);

@@ -31,7 +31,7 @@ static const char floor_stage[] =
 static void floor_case(const char *label, const char *object)
 {
     char scene[2048];
-    pov_compare_opts o = {W, H, NULL, 0};
+    pov_compare_opts o = {W, H, NULL, 0, 0};
     snprintf(scene, sizeof scene, "%s%s", floor_stage, object);
     pov_compare(label, scene, o);
 }
@@ -72,7 +72,7 @@ static void test_double_illuminate_vs_povray(void)
         "light_source { <5, 5, -5> rgb 0.3 }\n"
         "plane { y, -0.01 pigment { checker rgb 0.8, rgb <0.2, 0.3, 0.5> } }\n";
     char scene[2048];
-    pov_compare_opts o = {W, H, NULL, 0};
+    pov_compare_opts o = {W, H, NULL, 0, 0};
     if (!povray_needed()) return;
     snprintf(scene, sizeof scene, "%s%s", stage,
              "box { <-0.05, 0, -1>, <0.05, 2, 1> pigment { rgbf <1, 0.9, 0.6, 0.7> }\n"

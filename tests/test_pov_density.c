@@ -77,7 +77,7 @@ static void test_density_vs_povray(void)
     size_t i;
     if (!povray_needed()) return;
     printf("density_file, no antialiasing:\n");
-    o.w = 140; o.h = 105; o.rt_options = NULL; o.exact = 0;
+    o.w = 140; o.h = 105; o.rt_options = NULL; o.exact = 0; o.threads = 0;
     for (i = 0; i < sizeof cases / sizeof *cases; i++) pov_compare(cases[i].label, cases[i].scene, o);
     o.w = 160; o.h = 120;
     pov_compare("density_file in a normal, its amount, interpolate after it",

@@ -154,6 +154,10 @@ static const struct { const char *label, *scene; } cases[] = {
      "box { -1, 1 texture { pigment { rgbf 1 } finish { ambient 0 diffuse 0 irid { 0.65 thickness 0.8 turbulence 0.1 } } }\n"
      "  interior { ior 1.45 fade_distance 2 fade_power 3 } translate <0, -1.5, -1.75> }\n"
      "plane { z, -2 pigment { checker rgb 0.9 rgb 0.3 } finish { ambient 1 diffuse 0 } }\n"},
+};
+
+/* POV-Ray's shadow cache makes these depend on the order of the blocks: one thread each */
+static const struct { const char *label, *scene; } cases_in_order[] = {
     {"an opaque triangle rising from the floor, in the shadow cache",
      "#version 3.7;\n"
      "global_settings { assumed_gamma 1.0 }\n"
@@ -181,10 +185,13 @@ static const struct { const char *label, *scene; } cases[] = {
 static void test_differs_vs_povray(void)
 {
     size_t i;
-    pov_compare_opts o = {160, 120, NULL, 0};
+    pov_compare_opts o = {160, 120, NULL, 0, 0};
     if (!povray_needed()) return;
     printf("cut-down sample scenes, %d x %d, no antialiasing:\n", o.w, o.h);
     for (i = 0; i < sizeof cases / sizeof *cases; i++) pov_compare(cases[i].label, cases[i].scene, o);
+    o.threads = 1;
+    for (i = 0; i < sizeof cases_in_order / sizeof *cases_in_order; i++)
+        pov_compare(cases_in_order[i].label, cases_in_order[i].scene, o);
     printf("  the least share within 1 half step: %.3f %%\n", 100 * pov_compare_worst);
 }
 

@@ -22,7 +22,7 @@
 static void compare(const char *label, const char *object)
 {
     char scene[8192];
-    pov_compare_opts o = {W, H, NULL, 0};
+    pov_compare_opts o = {W, H, NULL, 0, 0};
     snprintf(scene, sizeof scene, POV_COMPARE_STAGE "#include \"functions.inc\"\n%s\n", object);
     pov_compare(label, scene, o);
 }

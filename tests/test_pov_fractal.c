@@ -56,7 +56,7 @@ static void test_julia_vs_povray(void)
     printf("julia fractals, %d x %d, no antialiasing:\n", W, H);
     for (i = 0; i < sizeof cases / sizeof *cases; i++) {
         char scene[8192];
-        pov_compare_opts o = {W, H, NULL, 0};
+        pov_compare_opts o = {W, H, NULL, 0, 0};
         snprintf(scene, sizeof scene, "%s%s\n", stage, cases[i].object);
         pov_compare(cases[i].label, scene, o);
     }

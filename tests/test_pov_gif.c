@@ -198,7 +198,7 @@ static const struct { const char *label, *object; } cases[] = {
 static void test_gif_vs_povray(void)
 {
     char scene[8192];
-    pov_compare_opts o = {W, H, NULL, 0};
+    pov_compare_opts o = {W, H, NULL, 0, 0};
     size_t i;
     if (!povray_needed()) return;
     printf("POT and GIF height fields and image maps, %d x %d, no antialiasing:\n", W, H);

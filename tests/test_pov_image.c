@@ -185,7 +185,7 @@ static const struct { const char *label, *head, *scene; } cases[] = {
 static void compare(const char *label, const char *head, const char *body)
 {
     char scene[8192];
-    pov_compare_opts o = {W, H, "--half", 0};
+    pov_compare_opts o = {W, H, "--half", 0, 0};
     snprintf(scene, sizeof scene, "%s\n%s%s\n", head, stage, body);
     pov_compare(label, scene, o);
 }

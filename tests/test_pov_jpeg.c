@@ -95,7 +95,7 @@ static const struct { const char *label, *object; } cases[] = {
 static void test_jpeg_vs_povray(void)
 {
     char scene[8192];
-    pov_compare_opts o = {W, H, NULL, 0};
+    pov_compare_opts o = {W, H, NULL, 0, 0};
     size_t i;
     if (!povray_needed()) return;
     printf("JPEG height fields and image maps, %d x %d, no antialiasing:\n", W, H);

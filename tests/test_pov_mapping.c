@@ -107,7 +107,7 @@ static void test_interior_texture(void)
     for (i = 0; i < (int)(sizeof cases / sizeof *cases); i++) {
         char scene[8192];
         pov_compare_opts o;
-        o.w = 160; o.h = 120; o.rt_options = NULL; o.exact = 0;
+        o.w = 160; o.h = 120; o.rt_options = NULL; o.exact = 0; o.threads = 0;
         snprintf(scene, sizeof scene, "%s%s", stage, cases[i].object);
         pov_compare(cases[i].label, scene, o);
     }

@@ -77,7 +77,7 @@ static const struct { const char *label, *object; } cases[] = {
 static void test_meshtex_vs_povray(void)
 {
     char scene[8192];
-    pov_compare_opts o = {W, H, NULL, 0};
+    pov_compare_opts o = {W, H, NULL, 0, 0};
     size_t i;
     if (!povray_needed()) return;
     printf("textures per mesh triangle, %d x %d, no antialiasing:\n", W, H);

@@ -74,7 +74,7 @@ static const struct { const char *label, *object; } cases[] = {
 static void test_object_pattern_vs_povray(void)
 {
     char scene[8192];
-    pov_compare_opts o = {W, H, NULL, 0};
+    pov_compare_opts o = {W, H, NULL, 0, 0};
     size_t i;
     if (!povray_needed()) return;
     printf("the object pattern, %d x %d, no antialiasing:\n", W, H);

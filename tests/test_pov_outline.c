@@ -38,7 +38,7 @@ static const char stage_up_z[] =
 static void compare(const char *label, const char *stage_text, const char *object)
 {
     char scene[8192];
-    pov_compare_opts o = {W, H, NULL, 0};
+    pov_compare_opts o = {W, H, NULL, 0, 0};
     snprintf(scene, sizeof scene, "%s%s\n", stage_text, object);
     pov_compare(label, scene, o);
 }

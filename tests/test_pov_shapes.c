@@ -28,7 +28,7 @@ static const char stage[] = POV_COMPARE_STAGE;
 static void compare(const char *label, const char *object)
 {
     char scene[8192];
-    pov_compare_opts o = {W, H, NULL, 0};
+    pov_compare_opts o = {W, H, NULL, 0, 0};
     snprintf(scene, sizeof scene, "%s%s\n", stage, object);
     pov_compare(label, scene, o);
 }

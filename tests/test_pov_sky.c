@@ -57,7 +57,7 @@ static const struct { const char *label, *version, *scene; } cases[] = {
 static void compare(const char *label, const char *version, const char *body)
 {
     char scene[8192];
-    pov_compare_opts o = {W, H, "--half", 0};
+    pov_compare_opts o = {W, H, "--half", 0, 0};
     snprintf(scene, sizeof scene, "%s%s%s%s%s\n", version ? "#version " : "", version ? version : "",
              version ? ";\n" : "", stage, body);
     pov_compare(label, scene, o);

@@ -124,7 +124,7 @@ static void test_renders(void)
     size_t i;
     for (i = 0; i < sizeof renders / sizeof *renders; i++) {
         char scene[8192];
-        pov_compare_opts o = {W, H, NULL, 0};
+        pov_compare_opts o = {W, H, NULL, 0, 0};
         snprintf(scene, sizeof scene, "%s%s", stage, renders[i].scene);
         pov_compare(renders[i].label, scene, o);
     }

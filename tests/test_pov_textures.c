@@ -328,7 +328,7 @@ static void compare(int i)
 {
     char scene[8192];
     pov_compare_opts o;
-    o.w = cases[i].w; o.h = cases[i].h; o.rt_options = NULL; o.exact = cases[i].exact;
+    o.w = cases[i].w; o.h = cases[i].h; o.rt_options = NULL; o.exact = cases[i].exact; o.threads = 0;
     if (cases[i].scene) snprintf(scene, sizeof scene, "%s", cases[i].scene);
     else snprintf(scene, sizeof scene, "%s%s", stage + (cases[i].old ? strlen("#version 3.7;\n") : 0), cases[i].object);
     pov_compare(cases[i].label, scene, o);
