@@ -5,12 +5,14 @@
 
 For each scene (scenes/*.pov, with its generated includes):
   1. POV-Ray renders the antialiasing ladder (LADDER below) to half-float EXR; the top rung,
-     +A0.0 +AM2 +R4 -J, is its converged reference. Every render is timed (wall clock of the
-     whole process, the median of --repeats runs, both programs with the same +WT count).
+     +A0.0 +AM2 +R4 -J, is its converged reference (with --small, the quick run of make test,
+     the ladder stops at +R3, with a third of +R4's samples, and that is the reference).
+     Every render is timed (wall clock of the whole process, the median of --repeats runs,
+     both programs with the same +WT count).
   2. rt (build/rt, POV-Ray's command line) renders the same ladder the same way, and its own
-     converged image (+A0.0 +AM2 +R5 -J; with --small, the quick run of make test, its +R4
-     rung: the converged gates then hold rt to POV-Ray's reference at the reference's own
-     settings, and rt's convergence past them is left to the full run).
+     converged image (+A0.0 +AM2 +R5 -J; with --small, its top rung: the converged gates then
+     hold rt to POV-Ray's reference at the reference's own settings, and rt's convergence past
+     them is left to the full run).
   3. build/imgcmp compares each image with POV-Ray's reference, and each rt image with
      POV-Ray's image of the same settings (the ladder is deterministic: no jitter), which
      isolates the shading model from sampling.
@@ -54,7 +56,6 @@ LADDER = [
 POV_REF = "r4"
 DEFAULT_AA = "aa03"      # POV-Ray's default antialiasing (+A0.3 +AM1), without jitter
 RT_CONV = ("r5", ["+A0.0", "+AM2", "+R5", "-J"])
-RT_CONV_SMALL = POV_REF
 RUNG_LABEL = {"noaa": "-A", "aa03": "+A0.3 +AM1", "r2": "+AM2 +R2", "r3": "+AM2 +R3",
               "r4": "+AM2 +R4", "r5": "+AM2 +R5"}
 
@@ -782,9 +783,11 @@ def main():
     ap.add_argument("--from-results", action="store_true",
                     help="render nothing: re-derive, re-gate and rewrite the outputs from --out's results.json")
     args = ap.parse_args()
+    global LADDER, POV_REF
     if args.small:
         args.size, args.repeats, args.mesh_triangles = "160x120", 1, 50000
-    args.conv = RT_CONV_SMALL if args.small else RT_CONV[0]
+        LADDER, POV_REF = LADDER[:-1], LADDER[-2][0]
+    args.conv = POV_REF if args.small else RT_CONV[0]
     args.width, args.height = map(int, args.size.lower().split("x"))
     args.out = os.path.abspath(args.out)
     default, overrides, digest = load_thresholds(args.thresholds)
@@ -792,6 +795,8 @@ def main():
         with open(os.path.join(args.out, "results.json")) as f:
             old = json.load(f)
         meta, results = old["meta"], old["scenes"]
+        LADDER = [r for r in LADDER if r[0] in meta.get("ladder", dict(LADDER))]
+        POV_REF = meta.get("pov_reference", POV_REF)
         meta["thresholds_sha256"] = digest
         for rec in results:
             derive(rec, meta.get("rt_converged_rung", RT_CONV[0]))
