@@ -110,8 +110,7 @@ T_OBJ_pov_caustics := $(T_POVRAY)
 T_OBJ_pov_meshtex := $(T_POVRAY)
 T_OBJ_poly       := rt rt_shapes
 T_OBJ_blob       := rt rt_shapes
-# test_curved uses rt.h's vector helpers: it includes the implementations itself
-T_OBJ_curved     :=
+T_OBJ_curved     := rt rt_shapes
 T_OBJ_prism      := rt rt_shapes
 T_OBJ_pov_outline := $(T_POVRAY)
 T_OBJ_pov_revolved := $(T_POVRAY)
@@ -139,6 +138,11 @@ cflags_asan   = -std=c99 $(WARN) -fsanitize=address,undefined -fno-sanitize-reco
 # the sanitizers look at every code path the tests take, not at how many rays take it: the
 # sanitized runs take the quick sizes of make check (a tenth of the random rays and points)
 env_asan      = RT_TEST_QUICK=1
+# the builds that vary only how rt.h is compiled (as C++, its SIMD paths) take them too: the
+# full sizes run in gcc, gcc-float and clang
+env_g++       = RT_TEST_QUICK=1
+env_gcc-avx2  = RT_TEST_QUICK=1
+env_gcc-nosimd = RT_TEST_QUICK=1
 cc_gcc-avx2      = $(GCC)
 cflags_gcc-avx2  = -std=c99 $(WARN) -O2 -mavx2 -mfma
 cc_gcc-nosimd    = $(GCC)

@@ -13,9 +13,7 @@
       and sweeps with coincident points and with every point the same (one sphere).
    3. Secondary rays from hits (rt_offset_origin) do not find their surface again.
    4. Invalid input. */
-#define RT_IMPLEMENTATION
 #include "rt.h"
-#define RT_SHAPES_IMPLEMENTATION
 #include "rt_shapes.h"
 #include "check.h"
 #define RNG_SEED 0x2545f4914f6cdd1dull
