@@ -397,6 +397,15 @@ FUNCTIONS (all RTDEF; the declarations below repeat each contract in a line)
        the BVH. A ray with a NaN or infinite component, or a zero direction, hits nothing.
    int rt_occluded(rt_context *ctx, const rt_ray *ray);
        1 if any object that casts shadows lies in (tmin, tmax).
+   uint64_t rt_intersect_packet(rt_context *ctx, const rt_ray *rays, int n, rt_hit *hits);
+   uint64_t rt_occluded_packet(rt_context *ctx, const rt_ray *rays, int n);
+       rt_intersect() and rt_occluded() of rays[0 .. n), n <= RT_PACKET_MAX (64), traced
+       together: bit i of the result is ray i's return value (hits[i] filled where it is 1).
+       The answers are the very ones of the single-ray calls, bit for bit, in every case;
+       only the speed differs. Coherent rays (a tile's camera rays, shadow rays from a tile
+       to one light) share the BVH's nodes and are culled as a bundle where none of them
+       can meet a box; scattered rays gain nothing. A scene with user geometry takes them
+       one by one.
    rt_color rt_shadow(rt_context *ctx, const rt_hit *hit, const rt_path *path, rt_vec3 l,
                       rt_real dist, rt_color light);
        The part of `light` that reaches hit->p from a point light at distance dist in unit
@@ -1075,6 +1084,10 @@ RTDEF rt_color rt_trace(rt_context *ctx, const rt_ray *ray, const rt_path *path)
 RTDEF int rt_intersect(rt_context *ctx, const rt_ray *ray, rt_hit *hit);
 /* 1 if an object that casts shadows lies in (tmin, tmax). */
 RTDEF int rt_occluded(rt_context *ctx, const rt_ray *ray);
+/* rt_intersect() / rt_occluded() of n <= RT_PACKET_MAX rays at once: bit i is ray i's answer. */
+#define RT_PACKET_MAX 64
+RTDEF uint64_t rt_intersect_packet(rt_context *ctx, const rt_ray *rays, int n, rt_hit *hits);
+RTDEF uint64_t rt_occluded_packet(rt_context *ctx, const rt_ray *rays, int n);
 /* What reaches hit->p of a point light's colour at distance dist in unit direction l. */
 RTDEF rt_color rt_shadow(rt_context *ctx, const rt_hit *hit, const rt_path *path, rt_vec3 l,
                          rt_real dist, rt_color light);
@@ -1248,8 +1261,10 @@ typedef struct rt__fbox { float lo[3], hi[3]; } rt__fbox;
 /* fb: the bounds rounded outward to float once, for the box test of a scene without a BVH */
 typedef struct rt__user { rt_user_desc d; int object; rt__fbox fb; } rt__user;
 #define RT__NUSERS(s) ((s)->nusers)
+#define RT__NUINF(s) ((s)->nuinf)
 #else
 #define RT__NUSERS(s) ((size_t)0)
+#define RT__NUINF(s) ((size_t)0)
 #endif
 
 /* A BVH node: the boxes of its children (rounded outward from the exact bounds) in SoA
@@ -3631,6 +3646,229 @@ RTDEF int rt_occluded(rt_context *ctx, const rt_ray *ray)
     rt__cand c;
     ctx->stats.rays[RT_RAY_SHADOW]++;
     return rt__find(ctx, ray, RT_OBJECT_NO_SHADOW, 1, &c);
+}
+
+/* ---- packets ----
+   A packet walks the BVH as one: each node's boxes are tested for every ray still in the
+   entry's mask, with the single-ray box test, and a child is pushed with the rays that met
+   it. So every ray tests every primitive the single-ray walk would test and maybe a few
+   more; as the closest hit is the least (t, key) of the primitives tested, whatever their
+   order, the answers are the same. Before the rays' own tests, the bundle's: interval bounds
+   of the rays' origins and inverse directions give, through the same rounded operations
+   (monotone in each operand, so the bounds hold after rounding too), a near distance no ray
+   goes below and a far one no ray goes above; a box missed so is missed by every ray. */
+#if defined(__GNUC__) || defined(__clang__)
+#define rt__ctz64(x) __builtin_ctzll(x)
+#else
+static int rt__ctz64(uint64_t x) { int n = 0; while (!(x & 1)) { x >>= 1; n++; } return n; }
+#endif
+
+#if !defined(RT_NO_BVH) && !defined(RT_NO_TRIANGLES)
+typedef struct rt__pentry { uint32_t child, count; float t; uint64_t mask; } rt__pentry;
+typedef struct rt__bundle { float olo[3], ohi[3], ilo[3], ihi[3], tmin; int on; } rt__bundle;
+
+/* the children of node n that some ray of the bundle may meet before tmax */
+static unsigned rt__bundle_box8(const rt__node *n, const rt__bundle *b, float tmax)
+{
+    float t0[RT__WIDTH], t1[RT__WIDTH];
+    unsigned m = 0;
+    int i, k;
+    for (i = 0; i < RT__WIDTH; i++) { t0[i] = b->tmin; t1[i] = HUGE_VALF; }
+    for (k = 0; k < 3; k++) {
+        const float *lo = n->box[2 * k], *hi = n->box[2 * k + 1];
+        float olo = b->olo[k], ohi = b->ohi[k], ilo = b->ilo[k], ihi = b->ihi[k];
+        for (i = 0; i < RT__WIDTH; i++) {
+            /* a ray's (lo - ohi) inv and (hi - olo) inv lie between these corners */
+            float a1 = lo[i] - ohi, a2 = lo[i] - olo, b1 = hi[i] - ohi, b2 = hi[i] - olo;
+            float p0 = a1 * ilo, p1 = a1 * ihi, p2 = a2 * ilo, p3 = a2 * ihi;
+            float q0 = b1 * ilo, q1 = b1 * ihi, q2 = b2 * ilo, q3 = b2 * ihi;
+            float lmin = p0 < p1 ? p0 : p1, lmax = p0 > p1 ? p0 : p1;
+            float hmin = q0 < q1 ? q0 : q1, hmax = q0 > q1 ? q0 : q1;
+            lmin = p2 < lmin ? p2 : lmin; lmin = p3 < lmin ? p3 : lmin;
+            lmax = p2 > lmax ? p2 : lmax; lmax = p3 > lmax ? p3 : lmax;
+            hmin = q2 < hmin ? q2 : hmin; hmin = q3 < hmin ? q3 : hmin;
+            hmax = q2 > hmax ? q2 : hmax; hmax = q3 > hmax ? q3 : hmax;
+            lmin = lmin < hmin ? lmin : hmin;        /* below every ray's near distance */
+            lmax = lmax > hmax ? lmax : hmax;        /* above every ray's far distance */
+            t0[i] = lmin > t0[i] ? lmin : t0[i];
+            t1[i] = lmax < t1[i] ? lmax : t1[i];
+        }
+    }
+    for (i = 0; i < RT__WIDTH; i++) {
+        float f = t1[i] * RT__WIDEN;  /* as the single-ray test: two roundings */
+        f += FLT_MIN;
+        if (n->box[0][i] <= n->box[1][i] && t0[i] <= tmax && t0[i] <= f) m |= 1u << i;
+    }
+    return m;
+}
+
+/* The bounded primitives for the rays of `live` (prepared, with boxray br; no user geometry
+   in the scene). Returns the rays that found a hit (any: that were occluded). */
+static uint64_t rt__hit_bounded_packet(rt_context *ctx, rt__rayprep *rp, const rt__boxray *br,
+                                       const rt_ray *rays, rt__cand *c, uint64_t live, int any)
+{
+    const rt_scene *s = ctx->scene;
+    rt__pentry stack[RT__STACK], cur;
+    float ftmin[RT_PACKET_MAX], ftmax[RT_PACKET_MAX];
+    rt__bundle b;
+    uint64_t found = 0, m;
+    int sp = 0, i, k;
+    b.on = 1;
+    b.tmin = HUGE_VALF;
+    for (k = 0; k < 3; k++) { b.olo[k] = b.ilo[k] = HUGE_VALF; b.ohi[k] = b.ihi[k] = -HUGE_VALF; }
+    for (m = live; m; m &= m - 1) {
+        i = rt__ctz64(m);
+        ftmin[i] = rt__round_down(rays[i].tmin);
+        ftmax[i] = rt__round_up(c[i].t) * RT__WIDEN + FLT_MIN;
+        if (br[i].any_zero) b.on = 0;      /* an infinite 1/d has no useful interval */
+        b.tmin = ftmin[i] < b.tmin ? ftmin[i] : b.tmin;
+        for (k = 0; k < 3; k++) {
+            b.olo[k] = br[i].olo[k] < b.olo[k] ? br[i].olo[k] : b.olo[k];
+            b.ohi[k] = br[i].ohi[k] > b.ohi[k] ? br[i].ohi[k] : b.ohi[k];
+            b.ilo[k] = br[i].inv[k] < b.ilo[k] ? br[i].inv[k] : b.ilo[k];
+            b.ihi[k] = br[i].inv[k] > b.ihi[k] ? br[i].inv[k] : b.ihi[k];
+        }
+    }
+    cur.child = 0; cur.count = 0; cur.t = b.tmin; cur.mask = live;
+    for (;;) {
+        if (cur.count == 0) {
+            const rt__node *n = &s->nodes[cur.child];
+            uint64_t cm[RT__WIDTH] = {0};
+            float ct[RT__WIDTH], tn[RT__WIDTH], tmax = -HUGE_VALF;
+            unsigned bm = (1u << RT__WIDTH) - 1, hit = 0;
+            int k0 = sp;
+            ctx->stats.nodes_visited++;
+            for (m = cur.mask; m; m &= m - 1) {
+                i = rt__ctz64(m);
+                tmax = ftmax[i] > tmax ? ftmax[i] : tmax;
+            }
+            if (b.on) bm = rt__bundle_box8(n, &b, tmax);
+            if (bm) {
+                for (k = 0; k < RT__WIDTH; k++) ct[k] = HUGE_VALF;
+                for (m = cur.mask; m; m &= m - 1) {
+                    unsigned h;
+                    i = rt__ctz64(m);
+                    h = (br[i].any_zero ? rt__box8_zero(n, &br[i], ftmin[i], ftmax[i], tn)
+                                        : rt__box8(n, &br[i], ftmin[i], ftmax[i], tn)) & bm;
+                    hit |= h;
+                    for (; h; h &= h - 1) {
+                        k = rt__ctz(h);
+                        cm[k] |= (uint64_t)1 << i;
+                        ct[k] = tn[k] < ct[k] ? tn[k] : ct[k];
+                    }
+                }
+            }
+            /* the children met, nearest (by the nearest ray) on top */
+            for (; hit; hit &= hit - 1) {
+                k = rt__ctz(hit);
+                stack[sp].child = n->child[k];
+                stack[sp].count = n->count[k];
+                stack[sp].t = ct[k];
+                stack[sp].mask = cm[k];
+                if (!any) {
+                    rt__pentry e = stack[sp];
+                    int j = sp;
+                    while (j > k0 && stack[j - 1].t < e.t) { stack[j] = stack[j - 1]; j--; }
+                    stack[j] = e;
+                }
+                sp++;
+            }
+        } else {
+            rt__entry e;
+            e.child = cur.child; e.count = cur.count; e.t = cur.t;
+            for (m = cur.mask; m; m &= m - 1) {
+                i = rt__ctz64(m);
+                if (rt__hit_leaf(ctx, &rp[i], &e, rays[i].tmin, &c[i], any)) {
+                    found |= (uint64_t)1 << i;
+                    if (any) live &= ~((uint64_t)1 << i);
+                    else ftmax[i] = rt__round_up(c[i].t) * RT__WIDEN + FLT_MIN;
+                }
+            }
+            if (!live) return found;
+        }
+        /* next entry, with the rays that are still looking and may reach its box */
+        for (;;) {
+            if (sp == 0) return found;
+            cur = stack[--sp];
+            cur.mask &= live;
+            for (m = cur.mask; m; m &= m - 1) {
+                i = rt__ctz64(m);
+                if (cur.t > ftmax[i]) cur.mask &= ~((uint64_t)1 << i);
+            }
+            if (cur.mask) break;
+        }
+    }
+}
+#endif
+
+/* rt__find() for a packet: the planes and the shadow cache ray by ray as there, then the BVH
+   for the packet; rays it cannot take (user geometry in the scene, a direction tested in
+   rt_real) go through rt__find() itself. */
+static uint64_t rt__find_packet(rt_context *ctx, const rt_ray *rays, int n, unsigned skip, int any, rt__cand *c)
+{
+    uint64_t found = 0;
+    int i;
+#if !defined(RT_NO_BVH) && !defined(RT_NO_TRIANGLES)
+    const rt_scene *s = ctx->scene;
+    rt__rayprep rp[RT_PACKET_MAX];
+    rt__boxray br[RT_PACKET_MAX];
+    uint64_t live = 0, got;
+    if (s->nnodes && !RT__NUSERS(s) && !RT__NUINF(s)) {
+        for (i = 0; i < n; i++) {
+            uint64_t bit = (uint64_t)1 << i;
+            if (!rt__prepare(&rp[i], &rays[i], skip)) continue;
+            rt__boxray_init(&br[i], &rp[i]);
+            if (br[i].exact) {
+                if (rt__find(ctx, &rays[i], skip, any, &c[i])) found |= bit;
+                continue;
+            }
+            rp[i].tangent = (rt_real)s->settings.sphere_tangent_tolerance;
+            c[i].t = rays[i].tmax;
+            c[i].b1 = c[i].b2 = 0;
+            c[i].ref = 0;
+            c[i].key = 0;
+#ifndef RT_NO_PLANES
+            if (rt__hit_planes(ctx, &rp[i], rays[i].tmin, &c[i], any)) {
+                found |= bit;
+                if (any) continue;
+            }
+#endif
+            if (any && ctx->rt__occluder[ctx->rt__light & 7]) {
+                uint32_t ref = ctx->rt__occluder[ctx->rt__light & 7] - 1;
+                if (ref < s->ntris && !rp[i].sheared) rt__shear(&rp[i]);
+                if (rt__hit_ref(s, &rp[i], ref, rays[i].tmin, &c[i])) { found |= bit; continue; }
+            }
+            live |= bit;
+        }
+        got = live ? rt__hit_bounded_packet(ctx, rp, br, rays, c, live, any) : 0;
+        if (any && got) ctx->rt__occluder[ctx->rt__light & 7] = c[rt__ctz64(got)].ref + 1;
+        return found | got;
+    }
+#endif
+    for (i = 0; i < n; i++)
+        if (rt__find(ctx, &rays[i], skip, any, &c[i])) found |= (uint64_t)1 << i;
+    return found;
+}
+
+RTDEF uint64_t rt_intersect_packet(rt_context *ctx, const rt_ray *rays, int n, rt_hit *hits)
+{
+    rt__cand c[RT_PACKET_MAX];
+    uint64_t found, m;
+    RT_ASSERT(n >= 0 && n <= RT_PACKET_MAX);
+    found = rt__find_packet(ctx, rays, n, 0, 0, c);
+    for (m = found; m; m &= m - 1) {
+        int i = rt__ctz64(m);
+        rt__finish_hit(ctx->scene, &rays[i], &c[i], &hits[i]);
+    }
+    return found;
+}
+
+RTDEF uint64_t rt_occluded_packet(rt_context *ctx, const rt_ray *rays, int n)
+{
+    rt__cand c[RT_PACKET_MAX];
+    RT_ASSERT(n >= 0 && n <= RT_PACKET_MAX);
+    ctx->stats.rays[RT_RAY_SHADOW] += (uint64_t)n;
+    return rt__find_packet(ctx, rays, n, RT_OBJECT_NO_SHADOW, 1, c);
 }
 
 RTDEF rt_vec3 rt_offset_origin(const rt_hit *hit, rt_vec3 dir)

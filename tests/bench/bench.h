@@ -53,6 +53,9 @@ typedef struct bench_rt_api {
     /* traces rays [0, n) with `threads` threads: closest hit (any == 0) or any hit */
     void (*trace)(void *scene, const bench_ray *rays, size_t n, bench_hit *hits, int any,
                   int threads, bench_counts *counts);
+    /* traces rays [0, n) on one thread in packets of `size` (<= 64) consecutive rays */
+    void (*trace_packets)(void *scene, const bench_ray *rays, size_t n, bench_hit *hits, int any, int size,
+                          bench_counts *counts);
     void (*destroy)(void *scene);
 } bench_rt_api;
 

@@ -148,6 +148,44 @@ static void br_trace_range(const rt_scene *s, const bench_ray *rays, size_t lo, 
     counts->prims += ctx.stats.prims_tested;
 }
 
+/* packets of `size` consecutive rays through rt_intersect_packet() / rt_occluded_packet() */
+static void br_trace_packets(void *p, const bench_ray *rays, size_t n, bench_hit *hits, int any, int size,
+                             bench_counts *counts)
+{
+    const rt_scene *s = ((br_scene *)p)->s;
+    rt_context ctx;
+    rt_render_desc rd;
+    rt_ray ray[RT_PACKET_MAX];
+    rt_hit h[RT_PACKET_MAX];
+    size_t lo;
+    memset(&rd, 0, sizeof rd);
+    rd.width = rd.height = 1;
+    rt_context_init(&ctx, s, &rd);
+    if (size > RT_PACKET_MAX) size = RT_PACKET_MAX;
+    for (lo = 0; lo < n; lo += (size_t)size) {
+        int k, m = n - lo < (size_t)size ? (int)(n - lo) : size;
+        uint64_t got;
+        for (k = 0; k < m; k++) {
+            const bench_ray *r = &rays[lo + k];
+            ray[k].org = rt_vec(r->org[0], r->org[1], r->org[2]);
+            ray[k].dir = rt_vec(r->dir[0], r->dir[1], r->dir[2]);
+            ray[k].tmin = r->tmin;
+            ray[k].tmax = r->tmax == INFINITY ? (rt_real)INFINITY : (rt_real)r->tmax;
+        }
+        got = any ? rt_occluded_packet(&ctx, ray, m) : rt_intersect_packet(&ctx, ray, m, h);
+        for (k = 0; k < m; k++) {
+            bench_hit *o = &hits[lo + k];
+            if (!(got >> k & 1)) { o->t = INFINITY; continue; }
+            if (any) { o->t = 0.0f; continue; }
+            o->t = (float)h[k].t;
+            o->prim = h[k].prim;
+            o->ng[0] = (float)h[k].ng.x; o->ng[1] = (float)h[k].ng.y; o->ng[2] = (float)h[k].ng.z;
+        }
+    }
+    counts->nodes = ctx.stats.nodes_visited;
+    counts->prims = ctx.stats.prims_tested;
+}
+
 static void br_trace(void *p, const bench_ray *rays, size_t n, bench_hit *hits, int any,
                      int threads, bench_counts *counts)
 {
@@ -175,4 +213,4 @@ static void br_trace(void *p, const bench_ray *rays, size_t n, bench_hit *hits, 
     br_trace_range(s, rays, 0, n, hits, any, counts);
 }
 
-const bench_rt_api BENCH_RT_SYM = {BENCH_RT_NAME, br_create, br_trace, br_destroy};
+const bench_rt_api BENCH_RT_SYM = {BENCH_RT_NAME, br_create, br_trace, br_trace_packets, br_destroy};
