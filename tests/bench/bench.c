@@ -211,6 +211,43 @@ static void emb_trace(emb_scene *e, const bench_ray *rays, size_t n, bench_hit *
     emb_trace_range(e->scene, rays, 0, n, hits, any, coherent);
 }
 
+/* Packets of 8 or 16 consecutive rays through rtcIntersect8/16 and rtcOccluded8/16, the same
+   packets rt's trace_packets() takes. */
+#define EMB_PACKET(N)                                                                                  \
+    static void emb_trace##N(RTCScene sc, const bench_ray *rays, size_t n, bench_hit *hits, int any,  \
+                             int coherent)                                                             \
+    {                                                                                                  \
+        struct RTCIntersectContext ctx;                                                                \
+        size_t lo;                                                                                     \
+        rtcInitIntersectContext(&ctx);                                                                 \
+        if (coherent) ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;                                 \
+        for (lo = 0; lo < n; lo += N) {                                                                \
+            struct RTCRayHit##N rh;                                                                    \
+            RTC_ALIGN(64) int valid[N]; /* aligned, as Embree requires */                                \
+            int k;                                                                                     \
+            for (k = 0; k < N; k++) {                                                                  \
+                const bench_ray *r = &rays[lo + k < n ? lo + k : n - 1];                               \
+                valid[k] = lo + k < n ? -1 : 0;                                                        \
+                rh.ray.org_x[k] = r->org[0]; rh.ray.org_y[k] = r->org[1]; rh.ray.org_z[k] = r->org[2]; \
+                rh.ray.dir_x[k] = r->dir[0]; rh.ray.dir_y[k] = r->dir[1]; rh.ray.dir_z[k] = r->dir[2]; \
+                rh.ray.tnear[k] = r->tmin; rh.ray.tfar[k] = r->tmax;                                   \
+                rh.ray.time[k] = 0; rh.ray.mask[k] = 0xffffffffu; rh.ray.id[k] = 0; rh.ray.flags[k] = 0; \
+                rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID; rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID; \
+            }                                                                                          \
+            if (any) rtcOccluded##N(valid, sc, &ctx, &rh.ray);                                         \
+            else rtcIntersect##N(valid, sc, &ctx, &rh);                                                \
+            for (k = 0; k < N && lo + k < n; k++) {                                                    \
+                bench_hit *h = &hits[lo + k];                                                          \
+                if (any) { h->t = rh.ray.tfar[k] < 0 ? 0.0f : INFINITY; continue; }                    \
+                if (rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) { h->t = INFINITY; continue; }        \
+                h->t = rh.ray.tfar[k]; h->prim = rh.hit.primID[k];                                     \
+                h->ng[0] = rh.hit.Ng_x[k]; h->ng[1] = rh.hit.Ng_y[k]; h->ng[2] = rh.hit.Ng_z[k];       \
+            }                                                                                          \
+        }                                                                                              \
+    }
+EMB_PACKET(8)
+EMB_PACKET(16)
+
 /* ---- a system under test: an rt configuration or an Embree build quality ---- */
 typedef struct sys {
     const char *name;
@@ -488,10 +525,110 @@ static const figure *fig_of(const char *mesh, const char *sysname)
     return NULL;
 }
 
+/* ---- packets: the rays of 8 x 8 pixel tiles, each in 4 x 4 tiles row by row, so that 8
+   consecutive rays are 4 x 2 pixels, 16 are 4 x 4 and 64 are 8 x 8; the secondary rays of
+   the tiles' hits in the same order (a shadow packet goes from a tile's hits to the light). */
+static void make_tiled(const rayset *rs, rayset *t, emb_scene *ref)
+{
+    size_t n = 0;
+    int tx, ty, sx, sy, x, y, k;
+    memset(t, 0, sizeof *t);
+    t->centre = rs->centre;
+    t->radius = rs->radius;
+    t->n[RAY_PRIMARY] = rs->n[RAY_PRIMARY];
+    t->r[RAY_PRIMARY] = (bench_ray *)malloc(rs->n[RAY_PRIMARY] * sizeof(bench_ray));
+    t->ref[RAY_PRIMARY] = (bench_hit *)malloc(rs->n[RAY_PRIMARY] * sizeof(bench_hit));
+    for (ty = 0; ty < BENCH_H; ty += 8)
+        for (tx = 0; tx < BENCH_W; tx += 8)
+            for (sy = ty; sy < ty + 8; sy += 4)
+                for (sx = tx; sx < tx + 8; sx += 4)
+                    for (y = sy; y < sy + 4; y++)
+                        for (x = sx; x < sx + 4; x++, n++) {
+                            t->r[RAY_PRIMARY][n] = rs->r[RAY_PRIMARY][(size_t)y * BENCH_W + x];
+                            t->ref[RAY_PRIMARY][n] = rs->ref[RAY_PRIMARY][(size_t)y * BENCH_W + x];
+                        }
+    make_secondary(t);
+    for (k = RAY_DIFFUSE; k < RAY_KINDS; k++) {
+        t->ref[k] = (bench_hit *)malloc((t->n[k] ? t->n[k] : 1) * sizeof(bench_hit));
+        emb_trace_range(ref->scene, t->r[k], 0, t->n[k], t->ref[k], k == RAY_SHADOW, 0);
+    }
+}
+
+/* rt's packets of 16 and 64 against Embree's rtcIntersect8/16 (rtcOccluded8/16), one thread,
+   processor time; least of the repetitions (the machine may be shared). Every answer is
+   checked against Embree medium's single rays as compare() does. */
+static void bench_packets(const char *label, const bench_mesh *m, sys *systems, int nsys, int reps,
+                          const rayset *t, bench_hit *hits)
+{
+    static const int rt_sizes[2] = {16, 64}, emb_sizes[2] = {8, 16};
+    double best[MAX_SYS][2][RAY_KINDS];
+    long bad[MAX_SYS][2][RAY_KINDS];
+    int i, j, k, r;
+    double b;
+    size_t by;
+    printf("packets (tiles of the same rays; 1 thread, least of %d, Mrays/s; diffuse rays are not coherent):\n", reps);
+    for (i = 0; i < nsys; i++) sys_create(&systems[i], m, 1, &b, &by);
+    for (i = 0; i < nsys; i++)
+        for (j = 0; j < 2; j++)
+            for (k = 0; k < RAY_KINDS; k++) { best[i][j][k] = INFINITY; bad[i][j][k] = 0; }
+    for (r = 0; r < reps; r++)
+        for (i = 0; i < nsys; i++) {
+            sys *s = &systems[(i + r) % nsys];
+            int si = (i + r) % nsys;
+            for (j = 0; j < 2; j++)
+                for (k = 0; k < RAY_KINDS; k++) {
+                    double c0 = bench_clock(1, 1), c;
+                    bench_counts cn;
+                    size_t q;
+                    if (s->rt) s->rt->trace_packets(s->rs, t->r[k], t->n[k], hits, k == RAY_SHADOW, rt_sizes[j], &cn);
+                    else if (j == 0) emb_trace8(s->es->scene, t->r[k], t->n[k], hits, k == RAY_SHADOW, k != RAY_DIFFUSE);
+                    else emb_trace16(s->es->scene, t->r[k], t->n[k], hits, k == RAY_SHADOW, k != RAY_DIFFUSE);
+                    c = bench_clock(1, 1) - c0;
+                    if (c < best[si][j][k]) best[si][j][k] = c;
+                    if (r == 0)
+                        for (q = 0; q < t->n[k]; q++) bad[si][j][k] += !same_t(hits[q].t, t->ref[k][q].t, k == RAY_SHADOW);
+                }
+        }
+    for (i = 0; i < nsys; i++) sys_destroy(&systems[i]);
+    printf("%-20s %-26s | %-26s | %s\n", "system", "packets p d s", "packets p d s", "disagree");
+    for (i = 0; i < nsys; i++) {
+        printf("%-20s", systems[i].name);
+        for (j = 0; j < 2; j++) {
+            printf(" %2d:", systems[i].rt ? rt_sizes[j] : emb_sizes[j]);
+            for (k = 0; k < RAY_KINDS; k++) printf(" %7.2f", 1e-6 * (double)t->n[k] / best[i][j][k]);
+            printf(j ? " |" : " | ");
+        }
+        for (j = 0; j < 2; j++) printf(" %ld %ld %ld%s", bad[i][j][0], bad[i][j][1], bad[i][j][2], j ? "" : ";");
+        printf("\n");
+        for (j = 0; j < 2; j++)
+            for (k = 0; k < RAY_KINDS; k++)
+                json_rec("\"kind\": \"packets\", \"mesh\": \"%s\", \"system\": \"%s\", \"size\": %d, \"rays\": \"%s\", "
+                         "\"mrays_1_thread\": %.4f, \"disagreements\": %ld", label, systems[i].name,
+                         systems[i].rt ? rt_sizes[j] : emb_sizes[j], ray_name[k],
+                         1e-6 * (double)t->n[k] / best[i][j][k], bad[i][j][k]);
+    }
+    for (i = 0; i < nsys; i++) {
+        int e;
+        if (!systems[i].rt) continue;
+        for (e = 0; e < nsys; e++) {
+            if (systems[e].rt || systems[e].quality != RTC_BUILD_QUALITY_MEDIUM) continue;
+            for (j = 0; j < 2; j++)
+                for (k = 0; k < RAY_KINDS; k++) {
+                    char what[96], other[64];
+                    if (k == RAY_DIFFUSE) continue;
+                    snprintf(what, sizeof what, "%s Mrays/s 1 thread, packets of %d", ray_name[k], rt_sizes[j]);
+                    snprintf(other, sizeof other, "embree-medium rtc%s16", k == RAY_SHADOW ? "Occluded" : "Intersect");
+                    ratio(label, what, systems[i].name, other, best[e][1][k] / best[i][j][k]);
+                }
+        }
+    }
+    fflush(stdout);
+}
+
 /* ---- one mesh through every system ---- */
 static void bench_mesh_run(const char *label, const bench_mesh *m, sys *systems, int nsys, int reps)
 {
-    rayset rs;
+    rayset rs, tiled;
     bench_hit *hits;
     emb_scene *ref;
     double tb, mt = 1e-6 * (double)m->triangle_count;
@@ -514,6 +651,7 @@ static void bench_mesh_run(const char *label, const bench_mesh *m, sys *systems,
         rs.ref[k] = (bench_hit *)malloc((rs.n[k] ? rs.n[k] : 1) * sizeof(bench_hit));
         emb_trace(ref, rs.r[k], rs.n[k], rs.ref[k], k == RAY_SHADOW, 0, nthreads);
     }
+    make_tiled(&rs, &tiled, ref);
     emb_destroy(ref);
     for (k = 0; k < RAY_KINDS; k++) if (rs.n[k] > maxn) maxn = rs.n[k];
     hits = (bench_hit *)malloc(maxn * sizeof(bench_hit));
@@ -689,8 +827,10 @@ static void bench_mesh_run(const char *label, const bench_mesh *m, sys *systems,
         }
     }
     fflush(stdout);
+    bench_packets(label, m, systems, nsys, reps, &tiled, hits);
     free(hits);
     rayset_free(&rs);
+    rayset_free(&tiled);
 }
 
 /* ---- whole renders against POV-Ray ---- */
