@@ -405,7 +405,8 @@ FUNCTIONS (all RTDEF; the declarations below repeat each contract in a line)
        only the speed differs. Coherent rays (a tile's camera rays, shadow rays from a tile
        to one light) share the BVH's nodes and are culled as a bundle where none of them
        can meet a box; scattered rays gain nothing. A scene with user geometry takes them
-       one by one.
+       one by one. The shadow cache (rt_render_desc.shadow_cache) is left holding the
+       occluder of the last ray the BVH found occluded, as rt_occluded() leaves its own.
    rt_color rt_shadow(rt_context *ctx, const rt_hit *hit, const rt_path *path, rt_vec3 l,
                       rt_real dist, rt_color light);
        The part of `light` that reaches hit->p from a point light at distance dist in unit
@@ -3841,7 +3842,11 @@ static uint64_t rt__find_packet(rt_context *ctx, const rt_ray *rays, int n, unsi
             live |= bit;
         }
         got = live ? rt__hit_bounded_packet(ctx, rp, br, rays, c, live, any) : 0;
-        if (any && got) ctx->rt__occluder[ctx->rt__light & 7] = c[rt__ctz64(got)].ref + 1;
+        /* the shadow cache as the single calls leave it: the last occluder the BVH found */
+        if (any && got) {
+            for (i = n - 1; !(got >> i & 1); i--) {}
+            ctx->rt__occluder[ctx->rt__light & 7] = c[i].ref + 1;
+        }
         return found | got;
     }
 #endif

@@ -21,6 +21,12 @@
    medians over the repetitions. Every rt hit is checked against Embree medium's on the same
    ray: hit or miss, and the closest-hit distance within 1e-5 relative.
 
+   Packets: the same camera's rays in 8 x 8 pixel tiles (4 x 4 tiles inside them), with the
+   diffuse and shadow rays of their hits in that order, through rt_intersect_packet() /
+   rt_occluded_packet() in packets of 16 and 64 consecutive rays and through Embree's
+   rtcIntersect8/16 and rtcOccluded8/16 in packets of 8 and 16; one thread, the least
+   processor time of the repetitions, each answer checked as above.
+
    Output: a report on stdout (with `ratio <what> rt/embree = <x>` lines) and
    build/bench/results.json. Benchmarks only: nothing here is a test and nothing fails on a
    slow figure. */

@@ -3,8 +3,8 @@
    printed name (-DRT_FLOAT for the float build; SIMD flags or none for the portable path).
    rt.h is included with RT_STATIC, so the configurations live side by side in one program.
 
-   Rays go through the public API, rt_intersect() and rt_occluded(), exactly as a program
-   calls them; threads each have their own rt_context, as rt.h requires. */
+   Rays go through the public API, rt_intersect() and rt_occluded() (and their packet
+   forms for the packet rows), exactly as a program calls them; threads each have their own rt_context, as rt.h requires. */
 #if !defined(_POSIX_C_SOURCE)
 #define _POSIX_C_SOURCE 200809L
 #endif
