@@ -432,6 +432,11 @@ static void test_errors(void)
     /* syntax */
     CHECK_ERR("sphere { <1, 2, 3>, 1", "t.pov:1:22: expected an object modifier or '}' in the sphere, found end of file");
     CHECK_ERR("sphere { <1, 2, 3> }", "t.pov:1:20: expected a numeric expression, found '}'");
+    /* among object modifiers POV-Ray takes a colour identifier (and ignores it), never a
+       number or a vector */
+    CHECK_ERR("sphere { 0, 1 3 }", "t.pov:1:15: expected an object modifier or '}' in the sphere, found '3'");
+    CHECK_ERR("#declare V = <1, 0, 0>;\nsphere { 0, 1 V }",
+              "t.pov:2:15: expected an object modifier or '}' in the sphere, found vector identifier 'V'");
     CHECK_ERR("sphere { <1, 2, 3, sphere }", "t.pov:1:20: expected ',' or '>', found 'sphere'");
     CHECK_ERR("sphere { 0, Foo }", "t.pov:1:13: expected a numeric expression, found undeclared identifier 'Foo'");
     CHECK_ERR("sphere { 0, 1 pigment { Foo } }",
@@ -598,7 +603,9 @@ static void test_warnings(void)
         "#warning concat(\"look \", \"here\")\n"
         "triangle { 0, x, 2 * x }\n"
         "mesh2 { vertex_vectors { 3, 0, x, y } normal_vectors { 3, 0, y, z } face_indices { 1, <0, 1, 2> } }\n"
-        "sphere { 0, 1 rgb 1 }\n";
+        "sphere { 0, 1 rgb 1 }\n"
+        "#declare C = rgb <1, 0, 0>;\n"
+        "sphere { 0, 1 C }\n";
     o.warning = collect;
     warnings[0] = 0;
     if (CHECK(pov_load_memory("w.pov", src, strlen(src), &o, &ps, err, sizeof err) == 0)) {
@@ -610,10 +617,11 @@ static void test_warnings(void)
             "w.pov:4:1: warning: look here\n"
             "w.pov:6:59: warning: zero normal in mesh2 changed to <1,0,0>\n"
             "w.pov:7:15: warning: a colour outside a texture is ignored (as POV-Ray does)\n"
+            "w.pov:9:15: warning: a colour outside a texture is ignored (as POV-Ray does)\n"
             "warning: w.pov: no assumed_gamma: 1.0 is used, as POV-Ray 3.7 does\n"
             "warning: w.pov: 1 degenerate primitives were dropped\n";
         if (!CHECK(strcmp(warnings, want) == 0)) printf("  got:\n%s  expected:\n%s", warnings, want);
-        CHECK_INT(ps.warnings, 9);
+        CHECK_INT(ps.warnings, 10);
         pov_scene_free(&ps);
     } else printf("  %s\n", err);
 }

@@ -57,7 +57,10 @@ int pv_object_mod(pv_parser *P, pv_node *n)
     int kw;
     pv_pos pos = P->tok.pos;
     if (P->tok.type != TK_KW) {
-        if (pv_starts_expr(P, &P->tok)) {
+        /* POV-Ray takes a colour identifier here (a five-component value), never another
+           expression: a stray number or vector is an error */
+        pv_sym *e = P->tok.type == TK_IDENT ? pv_tok_sym(P, &P->tok) : NULL;
+        if (e && e->type == S_NUM && e->num.n == 5) {
             double c[5];
             pv_unget(P);
             pv_colour(P, c, 1);
