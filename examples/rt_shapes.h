@@ -328,6 +328,11 @@ typedef struct rt_shape {
     rt_real r1, r2;                /* sphere, cylinder: r1; cone: r1, r2; disc: r, hole;
                                       torus: R, r */
     int open;
+    int points_on_ray;             /* sphere: nonzero, its roots and hit points are POV-Ray's (the
+                                      closest approach along a unit ray less or plus the half
+                                      chord, the point o + t d off the surface by its rounding):
+                                      patterns that jump where the surface lies (onion at its
+                                      radius) take the side that rounding gives there */
     rt_vec3 axis;                  /* cylinder, cone: unit axis from base to cap */
     rt_real len;                   /* its length */
     double q[10];                  /* quadric: A..J */
@@ -772,6 +777,14 @@ static void rt__sh_sphere(const rt_shape *s, rt__sv o, rt__sv d, rt__shits *l)
     double r = s->r1, a = rt__sv_dot(d, d), b = rt__sv_dot(f, d), ff = rt__sv_dot(f, f), cc = ff - r * r, t[2];
     double disc = b * b - a * cc, ed, et, sn, lf = sqrt(ff), ld = sqrt(a);
     int k, n = rt__sh_quadratic(a, b, cc, t);
+    if (s->points_on_ray && n == 2 && fabs(a - 1) < 1e-12) {
+        rt__sv oc = rt__sv_sub(c, o);
+        double ocs = rt__sv_dot(oc, oc), tca = rt__sv_dot(oc, d), hc2 = r * r - ocs + tca * tca;
+        if (hc2 > 0) {
+            double hc = sqrt(hc2);
+            t[0] = tca - hc; t[1] = tca + hc;
+        }
+    }
     /* The roots' error: the discriminant's rounding, with that of f (a move of the line by
        its rounding), over its square root (or its own square root, near a tangent); the
        radial projection keeps the part of it across the ray's way in (sn the sine of the
@@ -782,11 +795,11 @@ static void rt__sh_sphere(const rt_shape *s, rt__sv o, rt__sv d, rt__shits *l)
     sn = a > 0 && r > 0 ? sqrt(fmax(1 - fmax(disc, 0) / (a * r * r), 0)) : 1;
     et = a > 0 ? ld * et / a * sn : 0;
     for (k = 0; k < n; k++) {
-        rt__sv p = rt__sv_sub(rt__sv_add(o, rt__sv_mul(d, t[k])), c);
+        rt__sv q = rt__sv_add(o, rt__sv_mul(d, t[k])), p = rt__sv_sub(q, c);
         double len = rt__sv_len(p);
         if (len > 0) p = rt__sv_mul(p, r / len);
-        rt__sh_push(l, t[k], rt__sv_add(c, p), p, rt__sh_gamma(16) * (r + rt__sv_max(c) + rt__sv_max(f)) + 2 * et,
-                    k == 0 && n == 2, 0);
+        rt__sh_push(l, t[k], s->points_on_ray ? q : rt__sv_add(c, p), p,
+                    rt__sh_gamma(16) * (r + rt__sv_max(c) + rt__sv_max(f)) + 2 * et, k == 0 && n == 2, 0);
     }
 }
 

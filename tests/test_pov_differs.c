@@ -35,6 +35,10 @@
      to that light first, from 1e-4 on: a triangle rising from the floor shadows it from 1e-4
      above it once it has shadowed anything; a filter triangle filters only from 1e-3 up; a
      filter wedge thinner than 1e-3 filters once.
+   - an onion pigment whose colour jumps at the radius of the sphere it lies on, in a CSG
+     intersection (textures/pigments/cantelop's rind): POV-Ray's hit point is o + t d with its
+     own sphere roots, off the surface by their rounding, and the onion's wrap takes the side
+     that rounding gives.
 
    build/rt must exist (make builds it first); RT_BIN names another. */
 #define _POSIX_C_SOURCE 200809L
@@ -154,6 +158,14 @@ static const struct { const char *label, *scene; } cases[] = {
      "box { -1, 1 texture { pigment { rgbf 1 } finish { ambient 0 diffuse 0 irid { 0.65 thickness 0.8 turbulence 0.1 } } }\n"
      "  interior { ior 1.45 fade_distance 2 fade_power 3 } translate <0, -1.5, -1.75> }\n"
      "plane { z, -2 pigment { checker rgb 0.9 rgb 0.3 } finish { ambient 1 diffuse 0 } }\n"},
+    {"an onion pigment wrapping on its sphere's surface (textures/pigments/cantelop's rind)",
+     "#version 3.7;\n"
+     "global_settings { assumed_gamma 1.0 }\n"
+     "camera { location <-2, 3, -3> look_at 0 angle 40 }\n"
+     "light_source { <-20, 30, -100> rgb 1 }\n"
+     "background { rgb <0.2, 0.3, 0.5> }\n"
+     "intersection { sphere { 0, 1 } plane { y, 0 }\n"
+     "  pigment { onion color_map { [0 rgb <1, 0.5, 0>] [0.95 rgb <1, 0.5, 0>] [0.95 rgb <0.2, 0.1, 0>] [1 rgb <0.2, 0.1, 0>] } } }\n"},
 };
 
 /* POV-Ray's shadow cache makes these depend on the order of the blocks: one thread each */

@@ -185,6 +185,7 @@ static int pv_shape_local(pv_parser *P, const pv_node *n, pv_mat m, rt_shape *s)
     switch (n->kind) {
     case N_SPHERE:
         r = rt_shape_sphere(s, pv_sv(g), (rt_real)fabs(g[3]));   /* POV-Ray squares the radius */
+        s->points_on_ray = 1;
         break;
     case N_PLANE: {
         /* a half-space: the quadric n.p - d, n of unit length as POV-Ray's plane */
