@@ -2760,10 +2760,12 @@ static int rt__closer(rt_real t, uint64_t key, const rt__cand *c)
    every box of the BVH count as hit. */
 static int rt__prepare(rt__rayprep *rp, const rt_ray *ray, unsigned skip)
 {
-    rt_vec3 d = ray->dir;
-    rt_real ax = rt__fabs(d.x), ay = rt__fabs(d.y), az = rt__fabs(d.z);
-    if (!rt__finite3(ray->org) || !rt__finite3(d) || (ax == 0 && ay == 0 && az == 0) ||
-        ray->tmin != ray->tmin || ray->tmax != ray->tmax)
+    rt_vec3 o = ray->org, d = ray->dir;
+    /* one branch for the lot, as | and & of the tests: 0 * x is 0 for every finite x and a
+       NaN for the others */
+    rt_real zero = ((o.x * 0 + o.y * 0) + (o.z * 0 + d.x * 0)) + (d.y * 0 + d.z * 0);
+    if (!((zero == 0) & ((d.x != 0) | (d.y != 0) | (d.z != 0)) & (ray->tmin == ray->tmin) &
+          (ray->tmax == ray->tmax)))
         return 0;
     rp->o = ray->org; rp->d = d; rp->skip = skip;
     rp->org[0] = ray->org.x; rp->org[1] = ray->org.y; rp->org[2] = ray->org.z;
@@ -2812,7 +2814,7 @@ static rt_real rt__pick(int s, rt_real x, rt_real y)
    three values only, not on their order. Only the largest needs finding, as the last term:
    the sum of the other two is the same in either order. Without branches, for the outcome
    of each comparison is a coin toss to the branch predictor (5% slower bunny traces). */
-static rt_real rt__sum3(rt_real a, rt_real b, rt_real c)
+static inline rt_real rt__sum3(rt_real a, rt_real b, rt_real c)
 {
     int s;
     rt_real lo, hi;
@@ -3101,8 +3103,9 @@ typedef struct rt__boxray {
 
 /* One axis of the ray for the box tests; returns 1 if the axis needs the rt_real test: a
    direction component of magnitude below 2^-40 or above 2^40, i.e. 1/d outside float
-   exponents 87 .. 167 (double only). */
-static int rt__boxray_axis(rt__boxray *br, const rt__rayprep *rp, int k)
+   exponents 87 .. 167 (double only). Inline: three calls a ray were a tenth of a primary
+   ray's time, which is mostly set-up for the many that miss after a node or two. */
+static inline int rt__boxray_axis(rt__boxray *br, const rt__rayprep *rp, int k)
 {
     rt_real inv = rp->inv[k];
     int zero = !(rt__fabs(inv) <= RT__HUGE);       /* as rt__box_hit(): inv infinite */
