@@ -3291,6 +3291,12 @@ static unsigned rt__box8_exact(const rt__node *n, const rt__rayprep *rp, rt_real
 typedef struct rt__entry { uint32_t child, count; float t; } rt__entry;
 
 #if defined(__GNUC__) || defined(__clang__)
+#define RT__PREFETCH(p) __builtin_prefetch(p)
+#else
+#define RT__PREFETCH(p) ((void)(p))
+#endif
+
+#if defined(__GNUC__) || defined(__clang__)
 #define rt__ctz(x) __builtin_ctz(x)
 #else
 static int rt__ctz(unsigned x) { int n = 0; while (!(x & 1)) { x >>= 1; n++; } return n; }
@@ -3381,6 +3387,9 @@ static int rt__hit_bounded(rt_context *ctx, rt__rayprep *rp, rt_real tmin, rt__c
                 unsigned m;
                 int i, k0 = sp;
                 ctx->stats.nodes_visited++;
+                /* the children's indices lie in the node's last cache line, whose load would
+                   otherwise wait for the box test's outcome */
+                RT__PREFETCH(n->child);
                 if (br.exact) m = rt__box8_exact(n, rp, tmin, c->t, tn);
                 else if (br.any_zero) m = rt__box8_zero(n, &br, ftmin, ftmax, tn);
                 else m = rt__box8(n, &br, ftmin, ftmax, tn);
