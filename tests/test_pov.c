@@ -492,8 +492,16 @@ static void test_errors(void)
               "t.pov:1:24: mesh_camera: the rays per pixel (0) must be a whole number from 1");
     CHECK_ERR("camera { mesh_camera { 1 4 mesh { triangle { 0, x, y } } } }",
               "t.pov:1:26: mesh_camera: distribution type 4 is not 0, 1, 2 or 3");
-    CHECK_ERR("camera { mesh_camera { 1 3 mesh { triangle { 0, x, y } } } }",
-              "t.pov:1:26: mesh_camera distribution 3 (faces found through their uv coordinates) is not supported by rt");
+    CHECK_ERR("camera { mesh_camera { 2 3 mesh { triangle { 0, x, y } } } }",
+              "t.pov:1:26: mesh_camera distribution 3 takes 1 ray per pixel, not 2");
+    CHECK_ERR("camera { mesh_camera { 1 3 smooth mesh { triangle { 0, x, y } } } }",
+              "t.pov:1:28: expected a mesh or '}' in the mesh_camera, found 'smooth'");
+    CHECK_ERR("camera { mesh_camera { 1 3 mesh { triangle { 0, x, y } } smooth mesh { triangle { 0, x, y } } } }",
+              "t.pov:1:65: expected '}', found 'mesh'");
+    CHECK_ERR("mesh { triangle { 0, x, y uv_vectors <0, 0>, <1, 0> } }",
+              "t.pov:1:53: expected a numeric expression, found '}'");
+    CHECK_ERR("#declare T = texture { pigment { rgb 1 } }\nmesh { triangle { 0, x, y texture { T } uv_vectors <0, 0>, <1, 0>, <0, 1> } }",
+              "t.pov:2:41: expected '}' after the triangle's corners, uv_vectors and texture, found 'uv_vectors'");
     CHECK_ERR("camera { mesh_camera { 2 2 mesh { triangle { 0, x, y } } } }",
               "t.pov:1:26: mesh_camera distribution 2 takes 1 ray per pixel, not 2");
     CHECK_ERR("camera { mesh_camera { 2 0 mesh { triangle { 0, x, y } } } }",
@@ -502,7 +510,7 @@ static void test_errors(void)
     CHECK_ERR("camera { mesh_camera { 1 0 sphere { 0, 1 } } }",
               "t.pov:1:28: expected a mesh or '}' in the mesh_camera, found 'sphere'");
     CHECK_ERR("camera { mesh_camera { 1 0 mesh { triangle { 0, x, y } } smooth } }",
-              "t.pov:1:58: mesh_camera: smooth goes with distribution 3 only, which is not supported by rt");
+              "t.pov:1:58: mesh_camera: smooth goes with distribution 3 only");
     CHECK_ERR("#declare S = sphere { 0, 1 }\ncamera { mesh_camera { 1 0 mesh { S } } }",
               "t.pov:2:35: expected a mesh identifier, a triangle or a smooth_triangle, found object identifier 'S'");
     CHECK_ERR("camera { angle 180 }", "t.pov:1:10: camera angle must be less than 180 degrees");

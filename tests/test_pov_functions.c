@@ -1,8 +1,8 @@
 /* The scene reader's user functions and isosurfaces through build/rt against POV-Ray:
    function values (#warning lines of both, the operators, built-ins, calls of other
    functions, pigment and pattern functions, functions.inc's internal functions, the noise
-   fractals f_ridged_mf, f_ridge and f_hetero_mf among them) number by
-   number, and isosurfaces (containers, open, threshold, transforms, shadows, refraction),
+   fractals f_ridged_mf, f_ridge and f_hetero_mf among them, transform functions and
+   transforms.inc's vtransform and vinv_transform) number by number, and isosurfaces (containers, open, threshold, transforms, shadows, refraction),
    the function pattern and function pigments in an average pigment_map pixel by pixel (at
    least 99.9 % of the pixels within one half-float step, the bar of the other shape tests),
    and errors in functions and isosurfaces at their file:line:column.
@@ -38,6 +38,12 @@ static const char values_scene[] =
     "#declare Pt = function { pattern { agate } }\n"
     "#declare U = function { u*2 + v + tan(x) + acos(x/3) + asin(y/3) + cosh(z) + radians(x) }\n"
     "#declare Wf = function { select(x, 1, 2, 3) + Pg(x,y,z).gray + Pg(x,y,z).blue }\n"
+    /* transform functions: vectors of x, y, z, their components in other functions */
+    "#include \"transforms.inc\"\n"
+    "#declare Tr = transform { rotate <20, 35, -10> scale <1.5, 0.7, 2> translate <0.3, -1, 2> }\n"
+    "#declare Tf = function { transform { Tr } }\n"
+    "#declare Ti = function { transform { Tr inverse scale 1.5 } }\n"
+    "#declare Tg = function { Tf(x, y*2, z).x + Ti(z, y, x).y * Tf(x, y, z).z }\n"
     "#fopen Out \"vals.txt\" write\n"
     "#local i = 0;\n"
     "#while (i < 6)\n"
@@ -52,6 +58,8 @@ static const char values_scene[] =
     "  #write(Out, \"VAL \", str(f_ridged_mf(X*3,Y*3,Z*3, 0.07, 2.2, 6.5, 0.6, 0.9, 2),0,9), \" \", str(f_ridge(X*2,Y,Z, 2.1, 5, 0.6, 0.2, 0.4, 0),0,9), \" \",\n"
     "    str(f_ridge(X,Y*2,Z, 1.9, 3.6, 0.5, 0.7, 0.3, 3),0,9), \" \", str(f_hetero_mf(X*2,Y*2,Z, 0.5, 2, 4.4, 0.3, 1, 1),0,9), \" \",\n"
     "    str(f_hetero_mf(X,Y,Z*2, 0.8, 2.3, 3, 0.1, 0, 2),0,9), \" \", str(f_noise_generator(X,Y,Z,0),0,9), \"\\n\")\n"
+    "  #write(Out, \"VAL \", vstr(3, vtransform(<X,Y,Z>, Tr), \" \", 0, 9), \" \", vstr(3, vinv_transform(<X,Y,Z>, Reorient_Trans(z, <X,1,Y>)), \" \", 0, 9), \" \",\n"
+    "    str(Tg(X,Y,Z),0,9), \" \", str(Tf(X,Y,Z).z,0,9), \" \", vstr(3, Ti(X,Y,Z), \" \", 0, 9), \"\\n\")\n"
     "  #local i = i + 1;\n"
     "#end\n"
     "#fclose Out\n"
@@ -93,7 +101,7 @@ static char *slurp(const char *path)
 
 static void test_values_vs_povray(void)
 {
-    double a[128], b[128];
+    double a[256], b[256];
     char path[1200], *log;
     int na, nb, i, bad = 0;
     if (!povray_needed()) return;
@@ -103,15 +111,15 @@ static void test_values_vs_povray(void)
     snprintf(path, sizeof path, "%s/vals.txt", tmpdir);
     log = slurp(path);
     if (!CHECK(log != NULL)) return;
-    nb = values_of(log, b, 128);
+    nb = values_of(log, b, 256);
     free(log);
     remove(path);
     if (!CHECK(rt("+Iv.pov +Ov.png +W8 +H8 -A -D") == 0)) { check_note("%s", out_text); return; }
     log = slurp(path);
     if (!CHECK(log != NULL)) return;
-    na = values_of(log, a, 128);
+    na = values_of(log, a, 256);
     free(log);
-    CHECK(nb == 6 * 20);
+    CHECK(nb == 6 * 31);
     if (!CHECK(na == nb)) { check_note("rt gave %d values, POV-Ray %d", na, nb); return; }
     for (i = 0; i < na; i++)
         if (!(fabs(a[i] - b[i]) <= 2e-6 * (1 + fabs(b[i])))) {
@@ -203,6 +211,9 @@ static void test_errors(void)
         {"#declare G = function(a, b) { a * b }\n#declare F = function { G(x) }\n", "e.pov:2:25:", "takes 2 arguments, not 1"},
         {"#declare V = <1, 2, 3>;\n#declare F = function { V * x }\n", "e.pov:2:25:", "a vector in a function"},
         {"#declare G = function(a) { a }\n#declare q = G(1, 2);\n", "e.pov:2:14:", "takes 1 argument, not 2"},
+        {"#declare F = function(a) { transform { scale 2 } }\n", "e.pov:1:28:", "a transform function takes x, y, z"},
+        {"#declare F = function { transform { scale 2 } }\n#declare G = function { F(x, y, z) }\n", "e.pov:2:36:", "expected '.' and a component after the call of a vector function, found '}'"},
+        {"#declare F = function { transform { scale 2 }\n", "e.pov:2:", "expected '}'"},
         {"isosurface { contained_by { box { -1, 1 } } }\n", "e.pov:1:1:", "needs a function"},
         {"isosurface { function { x } max_gradient 0 }\n", "e.pov:1:29:", "max_gradient must be above 0"},
         {"isosurface { function { x } max_trace 11 }\n", "e.pov:1:29:", "max_trace must be 1 to 10"},

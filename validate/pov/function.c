@@ -6,7 +6,8 @@
    < <= = != >= >, & |, the built-in functions below and calls of other
    functions, with .x .y .z .red .green .blue .filter .transmit .gray on a colour function.
    `function { pigment { ... } }` is a colour function of x, y, z; `function { pattern
-   { ... } }` a pattern's value; `internal(N)` one of functions.inc's functions (those that
+   { ... } }` a pattern's value; `function { transform { ... } }` a vector function of x, y, z:
+   the point transformed (.x .y .z pick its components); `internal(N)` one of functions.inc's functions (those that
    sample scenes use; the others fail when they are called).
 
    The program lives as long as the scene (pv_keep): isosurfaces and function patterns
@@ -19,7 +20,8 @@
 
 enum {
     FN_CODE, FN_PIGMENT, FN_PATTERN, FN_INTERNAL,
-    FN_SPLINE                      /* function { spline { } }: a vector function of one float */
+    FN_SPLINE,                     /* function { spline { } }: a vector function of one float */
+    FN_TRANSFORM                   /* function { transform { } }: the point <x, y, z> transformed */
 };
 
 enum {
@@ -49,6 +51,7 @@ struct pv_fn {
     pov_noise *noise;              /* the noise functions' tables */
     int generator;                 /* f_noise3d's generator */
     const pv_spline *spline;       /* FN_SPLINE */
+    pv_mat m;                      /* FN_TRANSFORM */
 };
 
 int pv_fn_nparams(const pv_fn *f) { return f->nparams; }
@@ -188,6 +191,7 @@ static void pv_fn_run(const pv_fn *f, const double *args, double out[5])
     }
     if (f->kind == FN_INTERNAL) { out[0] = pv_internal(f, args); return; }
     if (f->kind == FN_SPLINE) { pv_spline_eval(f->spline, 0, args[0], out); return; }
+    if (f->kind == FN_TRANSFORM) { pv_xform_point((double (*)[4])f->m, args, out); return; }
     for (i = 0; i < f->ncode; i++) {
         const pv_ins *c = &f->code[i];
         double a, b;
@@ -391,6 +395,10 @@ static void pv_fc_call(pv_fc *C, const pv_fn *g, const pv_pos *pos)
     if (n != g->nparams)
         pv_fail(P, pos, "this function takes %d argument%s, not %d", g->nparams, g->nparams == 1 ? "" : "s", n);
     m = pv_fc_member(P);
+    if (m < 0 && g->ncomps > 1) {      /* as POV-Ray: a vector's component, never the vector */
+        pv_next(P);
+        pv_expected(P, "'.' and a component after the call of a vector function");
+    }
     if (m >= 0 && g->ncomps == 1) pv_fail(P, &P->tok.pos, "'.%s' of a float function", pv_kw_name(P->tok.kw));
     if (m >= g->ncomps && m != 5) pv_fail(P, &P->tok.pos, "'.%s' of a function with %d components", pv_kw_name(P->tok.kw), g->ncomps);
     memset(&in, 0, sizeof in);
@@ -662,6 +670,12 @@ pv_fn *pv_function_parse(pv_parser *P)
         f->spline = pv_spline_parse(P);
         f->nparams = 1;
         f->ncomps = f->spline->terms;
+    } else if (P->tok.type == TK_KW && P->tok.kw == K_transform) {
+        pv_mat inv;
+        if (explicit_params) pv_fail(P, &P->tok.pos, "a transform function takes x, y, z: give no parameter list");
+        f->kind = FN_TRANSFORM;
+        pv_transform_pair(P, K_transform, f->m, inv);
+        f->ncomps = 3;
     } else if (P->tok.type == TK_KW && P->tok.kw == K_internal) {
         pv_fn_internal(P, f, &P->tok.pos);
     } else {

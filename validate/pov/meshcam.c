@@ -21,8 +21,15 @@
      column k using mesh k, with face number i + (w / meshes) * max(j - 1, 0) (i counted
      from the image's left edge, not the column's), one ray a pixel;
    - a pixel without a face is transparent black, as where another camera has no ray.
-   Distribution 3 (faces found through their uv coordinates) and `smooth` (which POV-Ray
-   takes only with distribution 3) are not supported. */
+   - distribution 3 (one ray a pixel, the first mesh only): POV-Ray's image point (x, y)
+     (rt's less 0.5, clipped to the image) is the uv point u = (x - 0.5) / w,
+     v = 1 - (y + 0.5) / h; the first of the faces POV-Ray keeps whose uv triangle holds it
+     (all three barycentrics >= 0) gives the ray: its start the corners weighted by those
+     barycentrics, its direction the face's normal, or with `smooth` the corners' normals so
+     weighted (the first corner's alone where the second and third weigh under 1e-6), not
+     normalised before the start is moved location.z along it; then as above. A pixel whose
+     uv no face holds has no ray. A face of zero uv area holds no point here (POV-Ray's
+     barycentrics are then NaN and it takes the face, with a start that is NaN). */
 #include "pv.h"
 
 #include <float.h>
@@ -37,8 +44,18 @@ typedef struct pv_mc_mesh {
     pv_mat m, inv;                 /* object to world, and its inverse (for the normal) */
 } pv_mc_mesh;
 
+/* distribution 3: the first mesh's faces, found by uv through a grid of G x G cells over
+   [0, 1)^2, each cell listing in order the faces whose uv bounds meet it */
+typedef struct pv_mc_uv {
+    size_t nt;
+    double *f;                     /* a face: corners 9, uv 6, flat normal 3, corner normals 9 */
+    size_t G, *start, *list;       /* cell c's faces: list[start[c] .. start[c + 1]) */
+} pv_mc_uv;
+#define PV_MC_UVF 27
+
 struct pv_meshcam {
-    int rays, dist;
+    int rays, dist, smooth;
+    const pv_mc_uv *uv;            /* built: distribution 3 */
     pv_node **meshes;
     size_t nmeshes;
     pv_pos pos;
@@ -71,7 +88,6 @@ void pv_meshcam_parse(pv_parser *P, pv_camera *C)
     v = pv_float(P);
     if (v != 0 && v != 1 && v != 2 && v != 3)
         pv_fail(P, &kp, "mesh_camera: distribution type %g is not 0, 1, 2 or 3", v);
-    if (v == 3) pv_fail(P, &kp, "mesh_camera distribution 3 (faces found through their uv coordinates) is not supported by rt");
     mc->dist = (int)v;
     if (mc->dist >= 2 && mc->rays != 1)
         pv_fail(P, &kp, "mesh_camera distribution %d takes 1 ray per pixel, not %d", mc->dist, mc->rays);
@@ -79,8 +95,12 @@ void pv_meshcam_parse(pv_parser *P, pv_camera *C)
         pv_node *n;
         pv_next(P);
         if (P->tok.type == '}') break;
-        if (P->tok.type == TK_KW && P->tok.kw == K_smooth)
-            pv_fail(P, &P->tok.pos, "mesh_camera: smooth goes with distribution 3 only, which is not supported by rt");
+        if (P->tok.type == TK_KW && P->tok.kw == K_smooth && mc->nmeshes > 0) {
+            if (mc->dist != 3) pv_fail(P, &P->tok.pos, "mesh_camera: smooth goes with distribution 3 only");
+            mc->smooth = 1;
+            pv_expect(P, '}');
+            break;
+        }
         if (P->tok.type != TK_KW || P->tok.kw != K_mesh) pv_expected(P, "a mesh or '}' in the mesh_camera");
         n = pv_object(P);
         pv_grow(P, (void **)&mc->meshes, &cap, mc->nmeshes, sizeof *mc->meshes);
@@ -88,6 +108,8 @@ void pv_meshcam_parse(pv_parser *P, pv_camera *C)
     }
     pv_leave(P);
     if (mc->nmeshes == 0) pv_fail(P, &mc->pos, "mesh_camera without a mesh");
+    if (mc->dist == 3 && mc->nmeshes > 1)
+        pv_warn(P, &mc->pos, "mesh_camera distribution 3 uses the first mesh only");
     if (mc->dist == 0 && (size_t)mc->rays > mc->nmeshes)
         pv_fail(P, &mc->pos, "mesh_camera distribution 0: %d rays per pixel need as many meshes, not %lu",
                 mc->rays, (unsigned long)mc->nmeshes);
@@ -155,6 +177,126 @@ static void pv_mc_ray(const pv_mc_mesh *m, const pv_meshcam *mc, size_t face, rt
     ray->tmax = FLT_MAX;
 }
 
+/* distribution 3's ray for rt's image point (x, y); 0 where no face holds its uv */
+static int pv_mc_uv_ray(const pv_meshcam *mc, rt_context *ctx, double x, double y, rt_ray *ray)
+{
+    const pv_mc_uv *U = mc->uv;
+    const pv_mc_mesh *m = &mc->mesh[0];
+    double w = ctx->width, h = ctx->height, u, v, o[3], n[3], l;
+    size_t cu, cv, c, k;
+    int i;
+    x -= 0.5;
+    y -= 0.5;
+    x = x < 0 ? 0 : x > w - 1 ? w - 1 : x;
+    y = y < 0 ? 0 : y > h - 1 ? h - 1 : y;
+    u = (x - 0.5) / w;
+    v = 1.0 - (y + 0.5) / h;
+    cu = u > 0 ? (size_t)(u * (double)U->G) : 0;
+    cv = v > 0 ? (size_t)(v * (double)U->G) : 0;
+    if (cu >= U->G) cu = U->G - 1;
+    if (cv >= U->G) cv = U->G - 1;
+    c = cv * U->G + cu;
+    for (k = U->start[c]; k < U->start[c + 1]; k++) {
+        const double *f = U->f + PV_MC_UVF * U->list[k];
+        const double *t = f + 9;
+        double sc = (t[2] - t[0]) * (t[5] - t[1]) - (t[4] - t[0]) * (t[3] - t[1]);
+        double b1 = ((t[2] - u) * (t[5] - v) - (t[4] - u) * (t[3] - v)) / sc;
+        double b2 = ((t[4] - u) * (t[1] - v) - (t[0] - u) * (t[5] - v)) / sc;
+        double b3 = ((t[0] - u) * (t[3] - v) - (t[2] - u) * (t[1] - v)) / sc;
+        if (!(b1 >= 0 && b2 >= 0 && b3 >= 0)) continue;
+        for (i = 0; i < 3; i++) {
+            o[i] = f[i] * b1 + f[3 + i] * b2 + f[6 + i] * b3;
+            n[i] = f[15 + i];
+        }
+        if (mc->smooth && b2 + b3 >= 1e-6)
+            for (i = 0; i < 3; i++) n[i] = f[18 + i] * b1 + f[21 + i] * b2 + f[24 + i] * b3;
+        else if (mc->smooth)
+            for (i = 0; i < 3; i++) n[i] = f[18 + i];
+        for (i = 0; i < 3; i++) {
+            o[i] += mc->loc_z * n[i];
+            if (mc->reverse) n[i] = -n[i];
+        }
+        pv_xform_point((double (*)[4])m->m, o, o);
+        pv_xform_normal((double (*)[4])m->inv, n, n);
+        l = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+        if (l > 0) { l = 1 / l; for (i = 0; i < 3; i++) n[i] *= l; }
+        ray->org = rt_vec(o[0], o[1], o[2]);
+        ray->dir = rt_vec(n[0], n[1], n[2]);
+        ray->tmin = 0;
+        ray->tmax = FLT_MAX;
+        return 1;
+    }
+    return 0;
+}
+
+/* distribution 3's faces of the mesh n (those POV-Ray keeps, in order) and their grid */
+static const pv_mc_uv *pv_mc_uv_build(pv_parser *P, const pv_node *n)
+{
+    const pv_mesh *me = n->mesh;
+    pv_mc_uv *U = (pv_mc_uv *)pv_keep(P, sizeof *U);
+    size_t t, c, total = 0, *fill;
+    int pass;
+    U->f = (double *)pv_keep(P, (me->nt ? me->nt : 1) * PV_MC_UVF * sizeof *U->f);
+    for (t = 0; t < me->nt; t++) {
+        double *f = U->f + PV_MC_UVF * U->nt;
+        int k, i;
+        for (k = 0; k < 3; k++) {
+            uint32_t vi = me->idx[3 * t + k];
+            for (i = 0; i < 3; i++) f[3 * k + i] = me->pos[3 * vi + i];
+            f[9 + 2 * k] = me->uv ? me->uv[6 * t + 2 * k] : 0;
+            f[10 + 2 * k] = me->uv ? me->uv[6 * t + 2 * k + 1] : 0;
+        }
+        if (me->fnrm) {
+            if (isnan(me->fnrm[3 * t])) continue;
+            for (i = 0; i < 3; i++) f[15 + i] = me->fnrm[3 * t + i];
+        } else {
+            double p[3][3];
+            float fn[3];
+            for (k = 0; k < 9; k++) p[k / 3][k % 3] = f[k];
+            pv_mc_normal(p, fn);
+            for (i = 0; i < 3; i++) f[15 + i] = fn[i];
+        }
+        for (k = 0; k < 3; k++)
+            for (i = 0; i < 3; i++)
+                f[18 + 3 * k + i] = me->nrm ? me->nrm[3 * me->idx[3 * t + k] + i] : f[15 + i];
+        U->nt++;
+    }
+    for (U->G = 1; U->G < 1024 && U->G * U->G < U->nt; U->G *= 2) {}
+    U->start = (size_t *)pv_keep(P, (U->G * U->G + 1) * sizeof *U->start);
+    fill = (size_t *)pv_zalloc(P, (U->G * U->G + 1) * sizeof *fill);
+    for (pass = 0; pass < 2; pass++) {
+        if (pass) {
+            for (c = 0; c < U->G * U->G; c++) { U->start[c + 1] += U->start[c]; }
+            total = U->start[U->G * U->G];
+            U->list = (size_t *)pv_keep(P, (total ? total : 1) * sizeof *U->list);
+        }
+        for (t = 0; t < U->nt; t++) {
+            const double *q = U->f + PV_MC_UVF * t + 9;
+            double lo[2], hi[2];
+            size_t a[2], b[2], i, j;
+            int d;
+            for (d = 0; d < 2; d++) {
+                lo[d] = fmin(q[d], fmin(q[2 + d], q[4 + d]));
+                hi[d] = fmax(q[d], fmax(q[2 + d], q[4 + d]));
+                if (!(hi[d] >= -1) || !(lo[d] < 1)) break;   /* holds no image point */
+                a[d] = lo[d] > 0 ? (size_t)(lo[d] * (double)U->G) : 0;
+                b[d] = hi[d] > 0 ? (size_t)(hi[d] * (double)U->G) : 0;
+                if (b[d] >= U->G) b[d] = U->G - 1;
+                if (a[d] > b[d]) a[d] = b[d];
+            }
+            if (d < 2) continue;
+            for (j = a[1]; j <= b[1]; j++)
+                for (i = a[0]; i <= b[0]; i++) {
+                    c = j * U->G + i;
+                    if (pass) U->list[U->start[c] + fill[c]++] = t;
+                    else U->start[c + 1]++;
+                }
+        }
+    }
+    pv_free(P, fill);
+    return U;
+}
+
 static rt_color pv_mc_raygen(rt_context *ctx, double x, double y, void *user)
 {
     const pv_meshcam *mc = (const pv_meshcam *)user;
@@ -167,7 +309,12 @@ static rt_color pv_mc_raygen(rt_context *ctx, double x, double y, void *user)
     if (i > w - 1) i = w - 1;
     if (j > h - 1) j = h - 1;
     j = j > 0 ? j - 1 : 0;
-    if (mc->dist == 0) {
+    if (mc->dist == 3) {
+        if (pv_mc_uv_ray(mc, ctx, x, y, &ray)) {
+            c = rt_trace_camera(ctx, &ray);
+            traced = 1;
+        }
+    } else if (mc->dist == 0) {
         int r;
         p = (size_t)j * (size_t)w + (size_t)i;
         for (r = 0; r < mc->rays; r++) {
@@ -244,6 +391,7 @@ void pv_meshcam_build(pv_parser *P, const pv_meshcam *src, const rt_camera *cam,
         memcpy(m->m, n->m, sizeof m->m);
         if (!pv_invert(m->inv, m->m)) pv_fail(P, &n->pos, "mesh_camera: the mesh's transform is singular");
     }
+    if (mc->dist == 3) mc->uv = pv_mc_uv_build(P, src->meshes[0]);
     out->raygen = pv_mc_raygen;
     out->raygen_user = mc;
 }

@@ -282,7 +282,9 @@ static pv_node *pv_parse_mesh(pv_parser *P, const pv_pos *pos)
     int32_t *nidx = NULL, *tix = NULL;
     float *fn = NULL;
     double *corners = NULL;
+    float *uv = NULL;              /* each corner's uv, 6 a triangle */
     size_t nt = 0, cap_p = 0, cap_n = 0, cap_i = 0, cap_ni = 0, cap_f = 0, cap_t = 0, cap_c = 0, cap_tl = 0;
+    size_t cap_uv = 0;
     int smooth = 0;
     pv_expect(P, '{');
     pv_enter(P);
@@ -314,12 +316,24 @@ static pv_node *pv_parse_mesh(pv_parser *P, const pv_pos *pos)
         pv_grow(P, (void **)&corners, &cap_c, 9 * nt + 8, sizeof(double));
         memcpy(corners + 9 * nt, p, sizeof p);
         tix[3 * nt] = tix[3 * nt + 1] = tix[3 * nt + 2] = -1;
+        pv_grow(P, (void **)&uv, &cap_uv, 6 * nt + 5, sizeof(float));
+        for (k = 0; k < 6; k++) uv[6 * nt + k] = 0;   /* POV-Ray's uv without uv_vectors */
         pv_next(P);
+        if (P->tok.type == TK_KW && P->tok.kw == K_uv_vectors) {
+            for (k = 0; k < 3; k++) {
+                double w[3];
+                if (k) pv_comma(P);
+                pv_vector(P, w);
+                uv[6 * nt + 2 * k] = (float)w[0];
+                uv[6 * nt + 2 * k + 1] = (float)w[1];
+            }
+            pv_next(P);
+        }
         if (P->tok.type == TK_KW && (P->tok.kw == K_texture || P->tok.kw == K_texture_list)) {
             pv_meshtex_triangle(P, n, &cap_tl, tix + 3 * nt);
             pv_next(P);
         }
-        if (P->tok.type != '}') pv_expected(P, "'}' after the triangle's corners and texture");
+        if (P->tok.type != '}') pv_expected(P, "'}' after the triangle's corners, uv_vectors and texture");
         pv_grow(P, (void **)&vp, &cap_p, 9 * nt + 8, sizeof(float));
         pv_grow(P, (void **)&vn, &cap_n, 9 * nt + 8, sizeof(float));
         pv_grow(P, (void **)&idx, &cap_i, 3 * nt + 2, sizeof(uint32_t));
@@ -343,6 +357,7 @@ static pv_node *pv_parse_mesh(pv_parser *P, const pv_pos *pos)
     pv_unget(P);
     n->mesh = pv_mesh_build(P, vp, 3 * nt, idx, nt, vn, smooth ? nidx : NULL);
     n->mesh->fnrm = fn;
+    n->mesh->uv = uv;
     pv_meshtex_faces(P, n, tix, corners);
     pv_free(P, vp); pv_free(P, vn); pv_free(P, idx); pv_free(P, nidx); pv_free(P, tix); pv_free(P, corners);
     n->prims = nt;
