@@ -3,7 +3,7 @@
    own point of the image (tests/pov_compare.h's bar: 99.9 % of the pixels within one
    half-float step). The patterns are fine enough that a wrong point or a wrong scale of
    it moves most pixels; a camera transform after the normal does not move the pattern.
-   mesh_camera's rays (distributions 0, 1 and 2) against the same renders.
+   mesh_camera's rays (distributions 0, 1, 2 and 3, smooth) against the same renders.
 
    build/rt must exist (make builds it first); RT_BIN names another. */
 #define _POSIX_C_SOURCE 200809L
@@ -117,6 +117,73 @@ static const char meshcam_tiny_world[] =
     "  finish { ambient 1 diffuse 0 } }\n"
     "background { rgb <0.2, 0.4, 0.6> }\n";
 
+/* distribution 3: a bowl of Cols x Rows quads, two faces each, whose uv are the bowl's
+   parameters <s, t> squashed into [U0, U1] x [V0, V1]; S 1: smooth_triangles with the bowl's
+   normals at the corners. Its faces are large (a pixel's start inside a face is the
+   barycentric mix of the corners) and curved enough that flat and interpolated normals
+   aim rays at different squares of the world. */
+static const char meshcam_bowl[] =
+    "#macro MC_P(S, T) <4 * S - 2, 3 * T - 1.5, -0.15 * ((4 * S - 2) * (4 * S - 2) + (3 * T - 1.5) * (3 * T - 1.5))> #end\n"
+    "#macro MC_N(S, T) vnormalize(<0.3 * (4 * S - 2), 0.3 * (3 * T - 1.5), 1>) #end\n"
+    "#macro MC_UV(S, T) <U0 + (U1 - U0) * S, V0 + (V1 - V0) * T> #end\n"
+    "#macro MC_FACES(Cols, Rows, U0, U1, V0, V1, Sm)\n"
+    "  #local J = 0; #while (J < Rows)\n"
+    "    #local I = 0; #while (I < Cols)\n"
+    "      #local S0 = I / Cols; #local S1 = (I + 1) / Cols; #local T0 = J / Rows; #local T1 = (J + 1) / Rows;\n"
+    "      #if (Sm)\n"
+    "        smooth_triangle { MC_P(S0, T0), MC_N(S0, T0), MC_P(S1, T1), MC_N(S1, T1), MC_P(S1, T0), MC_N(S1, T0)\n"
+    "          uv_vectors MC_UV(S0, T0), MC_UV(S1, T1), MC_UV(S1, T0) }\n"
+    "        smooth_triangle { MC_P(S0, T0), MC_N(S0, T0), MC_P(S0, T1), MC_N(S0, T1), MC_P(S1, T1), MC_N(S1, T1)\n"
+    "          uv_vectors MC_UV(S0, T0), MC_UV(S0, T1), MC_UV(S1, T1) }\n"
+    "      #else\n"
+    "        triangle { MC_P(S0, T0), MC_P(S1, T1), MC_P(S1, T0) uv_vectors MC_UV(S0, T0), MC_UV(S1, T1), MC_UV(S1, T0) }\n"
+    "        triangle { MC_P(S0, T0), MC_P(S0, T1), MC_P(S1, T1) uv_vectors MC_UV(S0, T0), MC_UV(S0, T1), MC_UV(S1, T1) }\n"
+    "      #end\n"
+    "    #local I = I + 1; #end\n"
+    "  #local J = J + 1; #end\n"
+    "#end\n"
+    "#macro MC_BOWL(Cols, Rows, U0, U1, V0, V1, Sm) mesh { MC_FACES(Cols, Rows, U0, U1, V0, V1, Sm) } #end\n"
+    /* the same faces as a mesh2, its uv through uv_indices */
+    "#macro MC_BOWL2(Cols, Rows, U0, U1, V0, V1)\n"
+    "  mesh2 { vertex_vectors { (Cols + 1) * (Rows + 1)\n"
+    "      #local J = 0; #while (J <= Rows) #local I = 0; #while (I <= Cols) , MC_P(I / Cols, J / Rows) #local I = I + 1; #end #local J = J + 1; #end }\n"
+    "    uv_vectors { (Cols + 1) * (Rows + 1)\n"
+    "      #local J = 0; #while (J <= Rows) #local I = 0; #while (I <= Cols) , MC_UV(I / Cols, J / Rows) #local I = I + 1; #end #local J = J + 1; #end }\n"
+    "    face_indices { 2 * Cols * Rows\n"
+    "      #local J = 0; #while (J < Rows) #local I = 0; #while (I < Cols) #local A = J * (Cols + 1) + I;\n"
+    "        , <A, A + Cols + 2, A + 1>, <A, A + Cols + 1, A + Cols + 2> #local I = I + 1; #end #local J = J + 1; #end }\n"
+    "    uv_indices { 2 * Cols * Rows\n"
+    "      #local J = 0; #while (J < Rows) #local I = 0; #while (I < Cols) #local A = J * (Cols + 1) + I;\n"
+    "        , <A, A + Cols + 2, A + 1>, <A, A + Cols + 1, A + Cols + 2> #local I = I + 1; #end #local J = J + 1; #end } }\n"
+    "#end\n";
+
+static void test_mesh_camera_uv(void)
+{
+    static const struct { const char *label, *decl, *camera; } cases[] = {
+        {"distribution 3: the uv map covers the image", "#declare M = MC_BOWL(6, 4, 0, 1, 0, 1, 0)",
+         "mesh_camera { 1 3 mesh { M translate <0, 1, -6> } }"},
+        {"distribution 3 smooth: the corners' normals interpolated", "#declare M = MC_BOWL(6, 4, 0, 1, 0, 1, 1)",
+         "mesh_camera { 1 3 mesh { M translate <0, 1, -6> } smooth }"},
+        {"distribution 3: part of the image (no ray elsewhere), a second mesh ignored",
+         "#declare M = MC_BOWL(5, 3, 0.1, 0.8, 0.25, 0.9, 1) #declare N = MC_BOWL(2, 2, 0, 1, 0, 1, 0)",
+         "mesh_camera { 1 3 mesh { M rotate 20*y translate <0, 1, -6> } mesh { N } }"},
+        {"distribution 3: faces overlapping in uv (the first one wins), location.z, direction.z < 0",
+         "#declare M = mesh { MC_FACES(4, 4, 0, 1, 0, 1, 1) MC_FACES(3, 2, 0.2, 0.9, 0.1, 0.7, 1) scale <1, 1, -1> }",
+         "mesh_camera { 1 3 mesh { M translate <0, 1, -6> } smooth } location <0, 0, 0.8> direction <0, 0, -1>"},
+        {"distribution 3: a mesh2 with uv_indices", "#declare M = MC_BOWL2(6, 4, 0.05, 0.95, 0, 1)",
+         "mesh_camera { 1 3 mesh { M scale 1.2 translate <0, 1, -6> } }"},
+    };
+    size_t i;
+    if (!povray_needed()) return;
+    pov_compare_worst = 1;
+    /* uv below 0 are left out: POV-Ray 3.7.0 writes outside its uv index then (it crashed);
+       so is smooth over flat faces: POV-Ray reads their corner normals at index -1 */
+    printf("mesh_camera distribution 3, 48 x 36, no antialiasing:\n");
+    for (i = 0; i < sizeof cases / sizeof *cases; i++)
+        compare_meshcam(cases[i].label, meshcam_bowl, cases[i].decl, cases[i].camera, world);
+    printf("  the least share within 1 half step: %.3f %%\n", 100 * pov_compare_worst);
+}
+
 static void test_mesh_camera(void)
 {
     static const struct { const char *label, *decl, *camera; } cases[] = {
@@ -165,6 +232,7 @@ int main(int argc, char **argv)
     if (pov_compare_begin(argc, argv, "camera")) {
         RUN(test_camera_normal);
         RUN(test_mesh_camera);
+        RUN(test_mesh_camera_uv);
         rt_run_end();
     }
     return check_summary("pov_camera");

@@ -22,13 +22,16 @@
      from the image's left edge, not the column's), one ray a pixel;
    - a pixel without a face is transparent black, as where another camera has no ray.
    - distribution 3 (one ray a pixel, the first mesh only): POV-Ray's image point (x, y)
-     (rt's less 0.5, clipped to the image) is the uv point u = (x - 0.5) / w,
+     (rt's x, and its y less 1: POV-Ray moves the pixel's corner by +0.5 in x and -0.5 in
+     y; clipped to the image) is the uv point u = (x - 0.5) / w,
      v = 1 - (y + 0.5) / h; the first of the faces POV-Ray keeps whose uv triangle holds it
      (all three barycentrics >= 0) gives the ray: its start the corners weighted by those
      barycentrics, its direction the face's normal, or with `smooth` the corners' normals so
      weighted (the first corner's alone where the second and third weigh under 1e-6), not
      normalised before the start is moved location.z along it; then as above. A pixel whose
-     uv no face holds has no ray. A face of zero uv area holds no point here (POV-Ray's
+     uv no face holds has no ray. With smooth, a flat face (a triangle, or corners whose
+     normals are equal) takes its face normal at each corner: POV-Ray reads a triangle's
+     corner normals at index -1 then, and a flat smooth_triangle's given normals. A face of zero uv area holds no point here (POV-Ray's
      barycentrics are then NaN and it takes the face, with a start that is NaN). */
 #include "pv.h"
 
@@ -185,8 +188,7 @@ static int pv_mc_uv_ray(const pv_meshcam *mc, rt_context *ctx, double x, double 
     double w = ctx->width, h = ctx->height, u, v, o[3], n[3], l;
     size_t cu, cv, c, k;
     int i;
-    x -= 0.5;
-    y -= 0.5;
+    y -= 1;                        /* POV-Ray's point: x + 0.5, y - 0.5 from the pixel's corner */
     x = x < 0 ? 0 : x > w - 1 ? w - 1 : x;
     y = y < 0 ? 0 : y > h - 1 ? h - 1 : y;
     u = (x - 0.5) / w;
@@ -229,6 +231,23 @@ static int pv_mc_uv_ray(const pv_meshcam *mc, rt_context *ctx, double x, double 
     return 0;
 }
 
+/* Whether POV-Ray's mesh exchanges a face's first two corners (p: 9, n: its normal): it
+   orders them by the sign of the face's 2D cross product across the normal's dominant axis */
+static int pv_mc_swapped(const double *p, const double *n)
+{
+    double ax = fabs(n[0]), ay = fabs(n[1]), az = fabs(n[2]);
+    int a, b;                      /* the two axes other than the dominant one */
+    if (ax > ay) { if (ax > az) { a = 1; b = 2; } else { a = 0; b = 1; } }
+    else if (ay > az) { a = 0; b = 2; } else { a = 0; b = 1; }
+    return (p[3 + a] - p[6 + a]) * (p[3 + b] - p[b]) < (p[3 + b] - p[6 + b]) * (p[3 + a] - p[a]);
+}
+
+static void pv_mc_swap(double *a, double *b, int n)
+{
+    int i;
+    for (i = 0; i < n; i++) { double t = a[i]; a[i] = b[i]; b[i] = t; }
+}
+
 /* distribution 3's faces of the mesh n (those POV-Ray keeps, in order) and their grid */
 static const pv_mc_uv *pv_mc_uv_build(pv_parser *P, const pv_node *n)
 {
@@ -243,8 +262,8 @@ static const pv_mc_uv *pv_mc_uv_build(pv_parser *P, const pv_node *n)
         for (k = 0; k < 3; k++) {
             uint32_t vi = me->idx[3 * t + k];
             for (i = 0; i < 3; i++) f[3 * k + i] = me->pos[3 * vi + i];
-            f[9 + 2 * k] = me->uv ? me->uv[6 * t + 2 * k] : 0;
-            f[10 + 2 * k] = me->uv ? me->uv[6 * t + 2 * k + 1] : 0;
+            f[9 + 2 * k] = me->uvd ? me->uvd[6 * t + 2 * k] : 0;
+            f[10 + 2 * k] = me->uvd ? me->uvd[6 * t + 2 * k + 1] : 0;
         }
         if (me->fnrm) {
             if (isnan(me->fnrm[3 * t])) continue;
@@ -259,6 +278,11 @@ static const pv_mc_uv *pv_mc_uv_build(pv_parser *P, const pv_node *n)
         for (k = 0; k < 3; k++)
             for (i = 0; i < 3; i++)
                 f[18 + 3 * k + i] = me->nrm ? me->nrm[3 * me->idx[3 * t + k] + i] : f[15 + i];
+        if (pv_mc_swapped(f, f + 15)) { /* as POV-Ray stores the face: corners 1 and 2 exchanged */
+            pv_mc_swap(f, f + 3, 3);
+            pv_mc_swap(f + 9, f + 11, 2);
+            pv_mc_swap(f + 18, f + 21, 3);
+        }
         U->nt++;
     }
     for (U->G = 1; U->G < 1024 && U->G * U->G < U->nt; U->G *= 2) {}

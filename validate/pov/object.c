@@ -282,7 +282,8 @@ static pv_node *pv_parse_mesh(pv_parser *P, const pv_pos *pos)
     int32_t *nidx = NULL, *tix = NULL;
     float *fn = NULL;
     double *corners = NULL;
-    float *uv = NULL;              /* each corner's uv, 6 a triangle */
+    double *uv = NULL;             /* each corner's uv, 6 a triangle */
+    size_t k0;
     size_t nt = 0, cap_p = 0, cap_n = 0, cap_i = 0, cap_ni = 0, cap_f = 0, cap_t = 0, cap_c = 0, cap_tl = 0;
     size_t cap_uv = 0;
     int smooth = 0;
@@ -316,7 +317,7 @@ static pv_node *pv_parse_mesh(pv_parser *P, const pv_pos *pos)
         pv_grow(P, (void **)&corners, &cap_c, 9 * nt + 8, sizeof(double));
         memcpy(corners + 9 * nt, p, sizeof p);
         tix[3 * nt] = tix[3 * nt + 1] = tix[3 * nt + 2] = -1;
-        pv_grow(P, (void **)&uv, &cap_uv, 6 * nt + 5, sizeof(float));
+        pv_grow(P, (void **)&uv, &cap_uv, 6 * nt + 5, sizeof(double));
         for (k = 0; k < 6; k++) uv[6 * nt + k] = 0;   /* POV-Ray's uv without uv_vectors */
         pv_next(P);
         if (P->tok.type == TK_KW && P->tok.kw == K_uv_vectors) {
@@ -324,8 +325,8 @@ static pv_node *pv_parse_mesh(pv_parser *P, const pv_pos *pos)
                 double w[3];
                 if (k) pv_comma(P);
                 pv_vector(P, w);
-                uv[6 * nt + 2 * k] = (float)w[0];
-                uv[6 * nt + 2 * k + 1] = (float)w[1];
+                uv[6 * nt + 2 * k] = w[0];
+                uv[6 * nt + 2 * k + 1] = w[1];
             }
             pv_next(P);
         }
@@ -357,7 +358,9 @@ static pv_node *pv_parse_mesh(pv_parser *P, const pv_pos *pos)
     pv_unget(P);
     n->mesh = pv_mesh_build(P, vp, 3 * nt, idx, nt, vn, smooth ? nidx : NULL);
     n->mesh->fnrm = fn;
-    n->mesh->uv = uv;
+    n->mesh->uvd = uv;
+    n->mesh->uv = (float *)pv_alloc(P, 6 * nt * sizeof(float));
+    for (k0 = 0; k0 < 6 * nt; k0++) n->mesh->uv[k0] = (float)uv[k0];
     pv_meshtex_faces(P, n, tix, corners);
     pv_free(P, vp); pv_free(P, vn); pv_free(P, idx); pv_free(P, nidx); pv_free(P, tix); pv_free(P, corners);
     n->prims = nt;
@@ -448,7 +451,8 @@ static float *pv_vectors(pv_parser *P, size_t n, int normalize)
 static pv_node *pv_parse_mesh2(pv_parser *P, const pv_pos *pos)
 {
     pv_node *n = pv_node_new(P, N_MESH, pos);
-    float *vp = NULL, *vn = NULL, *vuv = NULL;
+    float *vp = NULL, *vn = NULL;
+    double *vuv = NULL;
     uint32_t *idx = NULL, *ni = NULL, *ui = NULL;
     int32_t *nidx = NULL, *tix = NULL;
     size_t nv = 0, nn = 0, nuv = 0, nt = 0, t;
@@ -505,12 +509,18 @@ static pv_node *pv_parse_mesh2(pv_parser *P, const pv_pos *pos)
             have_ni = 1;
             break;
         case K_uv_vectors: {
-            size_t i;
+            size_t i, cap = 0;
             if (have_f) pv_fail(P, &bp, "uv_vectors after face_indices");
             if (have_uv) pv_fail(P, &bp, "a second uv_vectors");
             nuv = pv_count(P, "uv_vectors", limit);
-            vuv = pv_vectors(P, nuv, 0);   /* <u, v> promoted: the third component unused */
-            for (i = 0; i < nuv; i++) { vuv[2 * i] = vuv[3 * i]; vuv[2 * i + 1] = vuv[3 * i + 1]; }
+            for (i = 0; i < nuv; i++) {    /* <u, v>, or promoted: the third component unused */
+                double w[3];
+                pv_vector(P, w);
+                pv_comma(P);
+                pv_grow(P, (void **)&vuv, &cap, 2 * i + 1, sizeof(double));
+                vuv[2 * i] = w[0];
+                vuv[2 * i + 1] = w[1];
+            }
             have_uv = 1;
             uvpos = bp;
             break;
@@ -551,14 +561,18 @@ static pv_node *pv_parse_mesh2(pv_parser *P, const pv_pos *pos)
     if (have_uv) {                     /* without uv_indices the face indices pick the uv */
         const uint32_t *q = have_ui ? ui : idx;
         float *uv = (float *)pv_alloc(P, 6 * nt * sizeof(float));
+        double *uvd = (double *)pv_alloc(P, 6 * nt * sizeof(double));
         for (t = 0; t < 3 * nt; t++) {
             if (q[t] >= nuv)
                 pv_fail(P, &uvpos, "mesh2 has no uv_indices and a face index (%lu) beyond its uv_vectors (%lu)",
                         (unsigned long)q[t], (unsigned long)nuv);
-            uv[2 * t] = vuv[2 * q[t]];
-            uv[2 * t + 1] = vuv[2 * q[t] + 1];
+            uvd[2 * t] = vuv[2 * q[t]];
+            uvd[2 * t + 1] = vuv[2 * q[t] + 1];
+            uv[2 * t] = (float)uvd[2 * t];
+            uv[2 * t + 1] = (float)uvd[2 * t + 1];
         }
         n->mesh->uv = uv;
+        n->mesh->uvd = uvd;
     }
     if (tix) {                         /* the corners as POV-Ray keeps them: single precision */
         double *c = (double *)pv_alloc(P, 9 * nt * sizeof *c);

@@ -350,6 +350,8 @@ typedef struct pv_mesh {
     float *uv;                     /* uv.c: mesh2's uv_vectors, u v of each corner, 6 per triangle; NULL: none */
     const float *uv_quad;          /* uv.c: a bicubic_patch's uv_vectors (4 uv, 8 floats): uv then holds each corner's
                                       patch parameters, mapped through them at the hit; NULL: uv is the uv */
+    double *uvd;                   /* meshcam.c: mesh {}'s and mesh2's uv as POV-Ray keeps them (double), 6 per
+                                      triangle as uv; NULL: none */
     float *fnrm;                   /* meshcam.c: mesh {}'s face normals as POV-Ray keeps them (from the parsed
                                       corners, 3 per triangle; NaN: a degenerate face, which POV-Ray's parser drops); NULL: from pos */
     int32_t *ftex;                 /* meshtex.c: each triangle's textures, 3 (indices into its node's tlist) in
