@@ -426,7 +426,10 @@ static void test_errors(void)
     CHECK_ERR("sphere { 0, 1 uv_mapping texture { pigment { rgb 1 } } }",
               "t.pov:1:15: uv_mapping on this object is not supported by rt (mesh2 with uv_vectors and bicubic_patch are)");
     CHECK_ERR("bicubic_patch { type 1 0, x, 2 * x, 3 * x, y, x + y, 2 * x + y, 3 * x + y, 2 * y, x + 2 * y, 2 * x + 2 * y, 3 * x + 2 * y, 3 * y, x + 3 * y, 2 * x + 3 * y, 3 * x + 3 * y\n  pigment { rgb 1 } uv_mapping }", "t.pov:2:21: uv_mapping must come before the object's texture");
-    CHECK_ERR("bicubic_patch { type 1 0, x, 2 * x, 3 * x, y, x + y, 2 * x + y, 3 * x + y, 2 * y, x + 2 * y, 2 * x + 2 * y, 3 * x + 2 * y, 3 * y, x + 3 * y, 2 * x + 3 * y, 3 * x + 3 * y\n  uv_mapping normal { bumps 0.5 } }", "t.pov:2:3: uv_mapping of an object with a normal is not supported by rt");
+    CHECK_ERR("sphere { 0, 1 texture { uv_mapping pigment { rgb 1 } normal { bumps 0.5 } } }",
+              "t.pov:1:25: uv_mapping on this object is not supported by rt (mesh2 with uv_vectors and bicubic_patch are)");
+    CHECK_ERR("sphere { 0, 1 normal { uv_mapping bumps 0.5 } }",
+              "t.pov:1:24: uv_mapping on this object is not supported by rt (mesh2 with uv_vectors and bicubic_patch are)");
     CHECK_ERR("bicubic_patch { type 1 uv_vectors <0, 0>, <1, 0>, <1, 1> }",
               "t.pov:1:58: expected a numeric expression, found '}'");
     /* syntax */

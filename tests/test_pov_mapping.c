@@ -9,7 +9,8 @@
    - tiles { texture tile2 texture }: a checker of two (layered) textures, with transforms;
    - uv_mapping pigments on mesh2 with uv_vectors (with uv_indices and without): the
      corners' uv interpolated with the hit's barycentrics, only the pigment's own transforms
-     applied (not the texture's, not the object's);
+     applied (not the texture's, not the object's); uv_mapping normals (a texture's, a normal's
+     own, a normal_map's), their patterns at the uv; mesh {}'s triangles with uv_vectors;
    at least 99.9 % of the pixels within one half-float step.
 
    build/rt must exist (make builds it first); RT_BIN names another. */
@@ -97,6 +98,21 @@ static const struct {
      "object { M texture { UV scale 3 } rotate x * 60 rotate y * 20 translate <-1.1, 0, 0> }\n"
      "object { N texture { pigment { uv_mapping checker rgb <0, 0.4, 1>, rgb 1 scale 0.25 } } scale 0.8 rotate x * 50\n"
      "  translate <1.1, 0, 0> }\n"},
+    /* the perturbation is the pattern's in uv space, added to the world normal (a normal's
+       own uv_mapping) or to the normal in the frame of the transforms given to a uv-mapped
+       texture after it (here a union's scale and rotations, not its children's own) */
+    {"uv_mapping normals: a texture's (quilted, balcony's table cloth), a normal's own, a normal_map's",
+     "#declare M = mesh2 { vertex_vectors { 5, <-1, -1, 0>, <1, -1, 0>, <1, 1, 0>, <-1, 1, 0>, <0, 0, -0.6> }\n"
+     "  uv_vectors { 5, <0, 0>, <1, 0>, <1, 1>, <0, 1>, <0.5, 0.5> }\n"
+     "  face_indices { 4, <0, 1, 4>, <1, 2, 4>, <2, 3, 4>, <3, 0, 4> } }\n"
+     "union { object { M scale <1.1, 0.7, 1> rotate 10*z } object { M scale 0.3 translate <0.8, 0.8, -0.5> }\n"
+     "  texture { uv_mapping pigment { rgb <1, 0.8, 0.6> } finish { phong 0.6 } normal { quilted 0.9 scale 0.12 } rotate 20*z }\n"
+     "  scale <0.9, 1.3, 0.8> rotate x * 60 rotate y * 20 translate <-1.3, 0.1, 0> }\n"
+     "object { M texture { pigment { rgb <0.6, 0.9, 1> } finish { phong 0.6 } normal { uv_mapping bumps 0.8 scale 0.07 } }\n"
+     "  scale 0.8 rotate x * 50 translate <0.4, 0.2, 0> }\n"
+     "mesh { triangle { <-1, -1, 0>, <1, -1, 0>, <0, 1.2, 0> uv_vectors <0, 0>, <1, 0.2>, <0.3, 1> }\n"
+     "  uv_mapping texture { pigment { rgb 1 } normal { gradient x normal_map { [0.5 ripples 1 scale 0.05] [0.5 dents 2 scale 0.1] } scale 0.5 } }\n"
+     "  scale 0.7 rotate x * 40 translate <1.7, 0, 0> }\n"},
 };
 
 static void test_interior_texture(void)

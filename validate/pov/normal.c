@@ -79,6 +79,7 @@ void pv_normal_default(pv_normal *N)
 
 void pv_normal_transform(pv_normal *N, pv_mat t, pv_mat tinv)
 {
+    if (N->on && N->uv_tex) pv_compose(N->uv_m, t, N->uv_m);
     if (N->on) pv_pigment_transform(&N->pig, t, tinv);
 }
 
@@ -232,6 +233,12 @@ static int pv_normal_body(pv_parser *P, pv_normal *N, int end)
             continue;
         }
         switch (kw) {
+        case K_uv_mapping: {           /* as POV-Ray: the rest of the body a normal of its own, seen at the uv */
+            int r = pv_normal_body(P, N, end);
+            N->pig.uv = 1;
+            N->pig.uv_pos = pos;
+            return r;
+        }
         case K_facets:
             N->facets = 1;
             N->pig.pattern = 0;
@@ -651,10 +658,17 @@ static const pv_nprog *pv_nprog_build(pv_parser *P, const pv_normal *N, const pv
 int pv_normal_program(pv_parser *P, const pv_normal *N, const pv_xf *texw, rt_normal *out)
 {
     pv_xf x;
+    pv_mat frame;
     if (!N->on || (!N->pig.pattern && !N->facets && !N->bump)) return 0;
     if (N->amount == 0 && !N->facets && !N->map) return 0;
+    if (N->uv_tex) {                   /* the frame of the texture's transforms (uv.c) */
+        if (texw) pv_compose(frame, (double (*)[4])texw->m, (double (*)[4])N->uv_m);
+        else memcpy(frame, N->uv_m, sizeof frame);
+    }
+    if (N->pig.uv) texw = NULL;        /* in uv space (uv.c) */
     if (!pv_xf_of(texw, &N->pig, &x)) pv_fail(P, &N->pig.pos, "the normal's transform is singular");
     out->program = pv_normal_prog;
     out->user = (void *)pv_nprog_build(P, N, &x, texw, 0);
+    if (N->pig.uv) pv_uv_normal(P, N, N->uv_tex ? frame : NULL, out);
     return 1;
 }

@@ -299,6 +299,8 @@ typedef struct pv_normal {
     const struct pv_normal_map *map;    /* normal_map; NULL: none */
     pv_mat map_m, map_inv;         /* pig.m and pig.inv when the normal_map was read */
     const void *bump;              /* bump_map's image (image.c); NULL: none */
+    int uv_tex;                    /* uv.c: uv-mapped with its texture: perturbed in the frame of */
+    pv_mat uv_m;                   /* the transforms given to the texture since (to world: with texw) */
 } pv_normal;
 
 /* A pigment_map: pigments at positions (average: weights); every transform of their owner,
@@ -825,6 +827,8 @@ int pv_material_id(pv_emitter *E, const pv_texture *tex, const pv_xf *texw, cons
 const pv_xf *pv_texture_space(pv_parser *P, pv_mat w, pv_xf *keep, const pv_pos *pos);
 /* uv.c: out (built from pg without its owner's transforms) made uv-mapped; an error where
    the object has no uv (P->uv_here 0). The uv of mesh M, rt's object `object`. */
+/* uv.c: N evaluated at the hit's uv; frame: the uv-mapped texture's transforms to world, NULL: none */
+void pv_uv_normal(pv_parser *P, const pv_normal *N, pv_mat frame, rt_normal *out);
 void pv_uv_pigment(pv_parser *P, const pv_pigment *pg, rt_pigment *out);
 void pv_uv_mesh(pv_parser *P, int object, const pv_mesh *M);
 /* uv.c: every pigment of T (its layers) uv-mapped, at the uv_mapping at (an object's, or a texture's) */
