@@ -881,8 +881,8 @@ static void test_shapes(void)
     CHECK_ERR("box { 0, 1 sturm }", "t.pov:1:12: 'sturm' is not allowed in this object");
     CHECK_ERR("quadric { <1, 1, 1>, 0, 0, -1 open }", "t.pov:1:31: expected an object modifier or '}' in the quadric, found 'open'");
     CHECK_ERR("blob { sphere { 0, 1, 1 scale <1e-200, 1, 1> scale <1, 1e-200, 1> } }", "t.pov:1:46: the blob component's transform is singular");
-    CHECK_ERR("blob { sphere { 0, 1, 1 translate x foo } }", "t.pov:1:37: a blob component's own textures are not supported by rt");
-    CHECK_ERR("blob { sphere { 0, 1, 1 translate x 2 } }", "t.pov:1:37: expected a transform or '}' after the blob component's strength, found '2'");
+    CHECK_ERR("blob { sphere { 0, 1, 1 translate x foo } }", "t.pov:1:37: expected a transform, a texture, pigment, normal, finish or '}' after the blob component's strength, found undeclared identifier 'foo'");
+    CHECK_ERR("blob { sphere { 0, 1, 1 translate x 2 } }", "t.pov:1:37: expected a transform, a texture, pigment, normal, finish or '}' after the blob component's strength, found '2'");
     /* a transform whose determinant underflows to 0 (POV-Ray takes one of 1e-13) */
     CHECK_ERR("box { 0, 1 scale <1e-200, 1, 1> scale <1e-200, 1, 1> }", "t.pov:1:1: the box's transform is singular");
     /* what rt does not have */

@@ -1,5 +1,5 @@
 /* Against fresh POV-Ray renders, pixel by pixel: blob components with their own transforms
-   and textures, nearly singular object transforms (a ring scaled to 1e-14 and one seen
+   and textures (blended by the components' fields), nearly singular object transforms (a ring scaled to 1e-14 and one seen
    face on) and lights projected_through an object.
 
    build/rt must exist (make builds it first); RT_BIN names another. The bar is
@@ -39,6 +39,22 @@ static const struct { const char *label, *object; } cases[] = {
     {"blob, a ring of rotated components, as advanced/biscuit's",
      "blob { threshold 0.7 #declare I = 0; #while (I < 359) sphere { <1, 0, 0>, 0.3, 1 rotate y * I } "
      "#declare I = I + 360 / 14; #end pigment { rgb <1, 0.8, 0.5> } finish { Hi } }"},
+    /* the blend: each component's |field| its texture's weight, the blob's texture for those
+       without; a texture wrongly weighted, or a negative component left out, moves the colours */
+    {"blob components' own textures, blended by their fields (a negative one too, as abyss's)",
+     "blob { threshold 0.5 sphere { <-0.5, 0, 0>, 1, 1 pigment { rgb <1, 0.1, 0.1> } } "
+     "sphere { <0.5, 0.1, 0>, 0.9, 1 texture { pigment { gradient y color_map { [0 rgb <0, 0, 1>] [1 rgb <0, 1, 0>] } } finish { phong 0.8 } } translate 0.1 * y } "
+     "cylinder { <-0.2, -0.5, 0>, <0.2, 0.8, 0>, 0.5, 0.8 finish { ambient 0.4 } } "
+     "cylinder { -z * 2, z, 0.25, -1 translate <0.1, 0.2, -0.2> pigment { rgb 0 } } "
+     "sphere { <0, 0.6, 0>, 0.6, 0.7 } "
+     "pigment { rgb <1, 1, 0.4> } finish { Hi } rotate y * 20 translate <0, 0.1, 0> }"},
+    {"blob component textures: a union's texture handed down, component and blob transforms",
+     "union { blob { threshold 0.6 sphere { 0, 1, 1 texture { pigment { checker rgb 1 rgb <0.8, 0, 0.5> scale 0.2 } } scale <1.3, 0.8, 1> } "
+     "sphere { <0.8, 0.3, 0>, 0.8, 1 } component 1, 0.7, <-0.6, 0.4, -0.2> scale 1.1 rotate z * 20 } "
+     "pigment { bozo color_map { [0 rgb <0.2, 0.9, 0.2>] [1 rgb <0.9, 0.9, 0.2>] } scale 0.3 } translate -0.2 * x }"},
+    {"blob component textures inside CSG",
+     "difference { blob { threshold 0.6 sphere { 0, 1, 1 pigment { rgb <0.2, 0.4, 1> } } sphere { <0.9, 0.2, 0>, 0.9, 1 } "
+     "pigment { rgb <1, 0.5, 0.1> } scale 1.2 } box { <-2, 0.3, -2>, <0, 2, 0> } finish { Hi } rotate y * 30 }"},
     {"box scaled by 1e-14 in x, seen face on",
      "box { <-1, -1, -1>, <1, 1, 1> scale <1e-14, 0.8, 0.8> rotate y * 80 translate 0.3 * y "
      "pigment { rgb <1, 0.3, 0.2> } finish { Hi } }"},

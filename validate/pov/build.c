@@ -316,6 +316,7 @@ static void pv_emit_node(pv_emitter *E, pv_node *n, pv_mat w, const pv_texture *
     case N_BOX: case N_CYLINDER: case N_CONE: case N_DISC: case N_TORUS: case N_QUADRIC: case N_POLY: case N_BLOB: case N_PRISM:
     case N_SUPERELLIPSOID: case N_SWEEP:
     case N_LATHE: case N_SOR: case N_HFIELD: case N_JULIA:
+        if (n->btex) mat = pv_blobtex_material(E, n, w, m, mat, in);
         pv_shape_emit(P, E->s, n, m, mat, flags);
         return;
     case N_ISOSURFACE:

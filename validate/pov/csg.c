@@ -160,6 +160,7 @@ static rt_csg *pv_csg_level(pv_emitter *E, pv_node *n, pv_mat w, const pv_textur
         c->op = RT_CSG_SHAPE;
         c->shape = s;
         c->material = pv_material_id(E, tex, texw, in);
+        if (n->btex) c->material = pv_blobtex_material(E, n, w, m, c->material, in);
         c->flags = flags;
     }
     if (n->clip) c->clip = pv_csg_tree(E, n->clip, m, tex, texw, in, flags, depth + 1);

@@ -411,8 +411,9 @@ typedef struct pv_node {
     pv_texture *itex;              /* interior_texture: NULL, inherited like tex */
     struct pv_node *through;       /* lights.c: a light's projected_through object, or NULL */
     pv_texture *tlist;             /* meshtex.c: a mesh's triangle textures (mesh2's texture_list), moved
-                                      with the object as its texture is */
+                                      with the object as its texture is; blob.c: its components' own */
     size_t ntlist;
+    int32_t *btex;                 /* blob.c: each component's texture in tlist, -1: the blob's; NULL: none has one */
 } pv_node;
 
 typedef struct pv_camera {
@@ -873,5 +874,7 @@ void pv_meshtex_indices(pv_parser *P, const pv_node *n, int32_t t[3]);
 void pv_meshtex_triangle(pv_parser *P, pv_node *n, size_t *cap, int32_t t[3]);
 void pv_meshtex_faces(pv_parser *P, pv_node *n, const int32_t *tix, const double *corners);
 int pv_meshtex_material(pv_emitter *E, const pv_node *n, pv_mat w, pv_mat m, int mat, const pv_interior *in);
+/* blob.c: the material of a blob whose components have textures of their own (mat: the blob's) */
+int pv_blobtex_material(pv_emitter *E, const pv_node *n, pv_mat w, pv_mat m, int mat, const pv_interior *in);
 
 #endif
