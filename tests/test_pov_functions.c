@@ -1,7 +1,7 @@
 /* The scene reader's user functions and isosurfaces through build/rt against POV-Ray:
    function values (#warning lines of both, the operators, built-ins, calls of other
    functions, pigment and pattern functions, functions.inc's internal functions, the noise
-   fractals f_ridged_mf, f_ridge and f_hetero_mf among them, transform functions and
+   fractals f_ridged_mf, f_ridge and f_hetero_mf among them, f_helix1 and f_superellipsoid, transform functions and
    transforms.inc's vtransform and vinv_transform) number by number, and isosurfaces (containers, open, threshold, transforms, shadows, refraction),
    the function pattern and function pigments in an average pigment_map pixel by pixel (at
    least 99.9 % of the pixels within one half-float step, the bar of the other shape tests),
@@ -60,6 +60,9 @@ static const char values_scene[] =
     "    str(f_hetero_mf(X,Y,Z*2, 0.8, 2.3, 3, 0.1, 0, 2),0,9), \" \", str(f_noise_generator(X,Y,Z,0),0,9), \"\\n\")\n"
     "  #write(Out, \"VAL \", vstr(3, vtransform(<X,Y,Z>, Tr), \" \", 0, 9), \" \", vstr(3, vinv_transform(<X,Y,Z>, Reorient_Trans(z, <X,1,Y>)), \" \", 0, 9), \" \",\n"
     "    str(Tg(X,Y,Z),0,9), \" \", str(Tf(X,Y,Z).z,0,9), \" \", vstr(3, Ti(X,Y,Z), \" \", 0, 9), \"\\n\")\n"
+    "  #write(Out, \"VAL \", str(f_helix1(X,Y,Z, 2, 3, 0.2, 1, 1.5, 1, 0),0,9), \" \", str(f_helix1(Z,X,Y, 3, 1.7, 0.3, 0.8, 0.7, 2, 30),0,9), \" \",\n"
+    "    str(f_helix1(X,Z,Y, 1, 2.5, 0.1, 1.2, 1, 0.5, 0),0,9), \" \", str(f_helix1(Y,X,Z, 2, 1, 0.2, 0.5, 2, 0, 45),0,9), \" \",\n"
+    "    str(f_helix1(0,Y,0, 2, 1, 0.2, 0.5, 2, 1, 0),0,9), \" \", str(f_superellipsoid(X,Y,Z, 0.5, 0.8),0,9), \" \", str(f_superellipsoid(Z,X,Y, 2.5, 1.3),0,9), \"\\n\")\n"
     "  #local i = i + 1;\n"
     "#end\n"
     "#fclose Out\n"
@@ -119,7 +122,7 @@ static void test_values_vs_povray(void)
     if (!CHECK(log != NULL)) return;
     na = values_of(log, a, 256);
     free(log);
-    CHECK(nb == 6 * 31);
+    CHECK(nb == 6 * 38);
     if (!CHECK(na == nb)) { check_note("rt gave %d values, POV-Ray %d", na, nb); return; }
     for (i = 0; i < na; i++)
         if (!(fabs(a[i] - b[i]) <= 2e-6 * (1 + fabs(b[i])))) {

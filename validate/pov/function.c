@@ -39,8 +39,8 @@ typedef struct pv_ins {
 } pv_ins;
 
 /* functions.inc's internal functions that rt has */
-enum { IN_HETERO_MF = 29, IN_R = 57, IN_RIDGE = 58, IN_RIDGED_MF = 59, IN_ROUNDED_BOX = 60, IN_SPHERE = 61,
-       IN_TORUS = 70, IN_NOISE3D = 76, IN_NOISE_GENERATOR = 78 };
+enum { IN_HELIX1 = 25, IN_HETERO_MF = 29, IN_R = 57, IN_RIDGE = 58, IN_RIDGED_MF = 59, IN_ROUNDED_BOX = 60, IN_SPHERE = 61,
+       IN_SUPERELLIPSOID = 68, IN_TORUS = 70, IN_NOISE3D = 76, IN_NOISE_GENERATOR = 78 };
 
 struct pv_fn {
     int kind, nparams, ncomps;
@@ -150,6 +150,39 @@ static double pv_hetero_mf(const pov_noise *t, const double *a)
     return signal;
 }
 
+/* f_helix1 (x, y, z, helices, frequency, minor radius, major radius, shape, cross section,
+   rotation): the angle round y, wound by y, as a coordinate along the helix; the cross
+   section's distance a circle (1), a superellipse of exponent 2 / section (a diamond at 2),
+   or a square (0), turned by the rotation in degrees where it is not a circle; the helix the
+   points within the minor radius of it (or of the axis band inside the major radius) */
+static double pv_helix1(const double *a)
+{
+    double x = a[0], y = a[1], z = a[2], r = sqrt(x * x + z * z), th, d, u, w, r2;
+    const double two_pi = 6.283185307179586476925286766559;
+    const double pi = 3.1415926535897932384626433832795;
+    if (x == 0 && z == 0) x = 0.000001;   /* the angle of a point on the axis */
+    th = fmod(atan2(z, x) * a[3] + y * a[4] * a[3], two_pi);
+    if (th < 0) th += two_pi;
+    w = (th - pi) / a[7] / (a[4] * a[3]);
+    u = r - a[6];
+    if (a[8] == 1) {
+        r2 = sqrt(u * u + w * w);
+    } else {
+        if (a[9] != 0) {
+            double c = cos(a[9] * (pi / 180)), s = sin(a[9] * (pi / 180)), u2 = u * c - w * s;
+            w = u * s + w * c;
+            u = u2;
+        }
+        if (a[8] != 0) {
+            d = 2. / a[8];
+            r2 = pow(pow(fabs(u), d) + pow(fabs(w), d), a[8] * .5);
+        } else {
+            r2 = fabs(u) > fabs(w) ? fabs(u) : fabs(w);
+        }
+    }
+    return -a[5] + (a[6] + r < r2 ? a[6] + r : r2);
+}
+
 static double pv_internal(const pv_fn *f, const double *a)
 {
     double x = a[0], y = a[1], z = a[2], d[3];
@@ -176,6 +209,11 @@ static double pv_internal(const pv_fn *f, const double *a)
     case IN_RIDGED_MF: return pv_ridged_mf(f->noise, a);
     case IN_RIDGE: return pv_ridge(f->noise, a);
     case IN_HETERO_MF: return pv_hetero_mf(f->noise, a);
+    case IN_HELIX1: return pv_helix1(a);
+    case IN_SUPERELLIPSOID: {          /* 1 - ((|x|^(2/e) + |y|^(2/e))^(e/n) + |z|^(2/n))^(n/2), e n = a[3] a[4] */
+        double e = a[3], n = a[4];
+        return 1 - pow(pow(pow(fabs(x), 2 / e) + pow(fabs(y), 2 / e), e / n) + pow(fabs(z), 2 / n), n * 0.5);
+    }
     }
     return 0;
 }
@@ -620,6 +658,8 @@ static void pv_fn_internal(pv_parser *P, pv_fn *f, const pv_pos *pos)
     case IN_SPHERE: f->nparams = 4; break;
     case IN_TORUS: f->nparams = 5; break;
     case IN_ROUNDED_BOX: f->nparams = 7; break;
+    case IN_HELIX1: f->nparams = 10; break;
+    case IN_SUPERELLIPSOID: f->nparams = 5; break;
     case IN_NOISE3D: case IN_NOISE_GENERATOR: case IN_RIDGED_MF: case IN_RIDGE: case IN_HETERO_MF:
         f->nparams = k == IN_NOISE3D ? 3 : k == IN_NOISE_GENERATOR ? 4 : 9;
         f->noise = (pov_noise *)pv_keep(P, sizeof *f->noise);
