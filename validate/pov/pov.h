@@ -59,9 +59,10 @@ THE SUBSET
    vaxis_rotate vcross vdot vlength vnormalize vrotate defined; trace(Object, Start, Dir [,
    Normal]) (the object as the scene would hold it, traced by rt.h); strings: literals, string
    identifiers, concat. User functions: function { expr } of x y z (u v), function(a, b, ...)
-   { expr }, function { pigment { } } and function { pattern { } }, called in expressions and
+   { expr }, function { pigment { } }, function { pattern { } } and function { transform { } }
+   (a vector of x y z), called in expressions and
    in other functions (functions.inc's f_r, f_sphere, f_torus, f_rounded_box, f_noise3d,
-   f_noise_generator; the others are errors where used). Division by zero is an error (POV-Ray warns and goes on).
+   f_noise_generator, f_ridged_mf, f_ridge, f_hetero_mf, f_helix1, f_superellipsoid; the others are errors where used). Division by zero is an error (POV-Ray warns and goes on).
    Colours: color/colour, rgb rgbf rgbt rgbft, srgb srgbf srgbt srgbft (after assumed_gamma),
    red green blue filter transmit, colour identifiers and colour arithmetic.
    Scene: camera (perspective orthographic fisheye ultra_wide_angle omnimax panoramic
@@ -88,7 +89,8 @@ THE SUBSET
    as in POV-Ray), union, object { IDENTIFIER or object, modifiers }; box, cylinder [open],
    cone [open], disc (with a hole radius), torus, quadric, poly { order, <coefficients> }
    (orders 2..35), cubic, quartic, blob (threshold; sphere, cylinder [strength] and the old
-   component; negative strengths; a component's own textures and transforms are errors),
+   component; negative strengths; a component's own transforms and textures, blended by the
+   components' fields as POV-Ray does),
    prism (every spline and sweep, sub-curves, open, sturm), polygon (sub-polygons), text (ttf
    fonts through FreeType, laid out as POV-Ray 3.7; not its internal fonts), superellipsoid,
    sphere_sweep (linear_spline, cubic_spline, b_spline), lathe (every spline), sor,
