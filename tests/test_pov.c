@@ -185,6 +185,8 @@ static void test_expressions(void)
                 check_note("%s", vt[i].e);
     }
     CHECK_V("#declare A = 2; #declare B = <1, 2, 3>;", "A * B + <A, A, A>", 4, 6, 8);
+    CHECK_V("#declare F = function { transform { scale <1, 2, 3> translate x } }", "F(1, 2, 3)", 2, 4, 9);
+    CHECK_V("#declare F = function { transform { scale <1, 2, 3> translate x inverse } }", "<F(1, 2, 3).x, F(1, 2, 3).y, F(2, 4, 9).z>", 0, 1, 3);
     CHECK_V("#local L = 5;", "<L, defined(L), defined(Nope)>", 5, 1, 0);
     CHECK_V("#declare A = 1; #declare A = A + 1; #undef A #declare A = 7;", "<A, 0, 0>", 7, 0, 0);
     CHECK_V("#declare R = 1.5; #declare V = <R, -R, R * 2>;", "V", 1.5, -1.5, 3);
@@ -883,6 +885,12 @@ static void test_shapes(void)
     CHECK_ERR("blob { sphere { 0, 1, 1 scale <1e-200, 1, 1> scale <1, 1e-200, 1> } }", "t.pov:1:46: the blob component's transform is singular");
     CHECK_ERR("blob { sphere { 0, 1, 1 translate x foo } }", "t.pov:1:37: expected a transform, a texture, pigment, normal, finish or '}' after the blob component's strength, found undeclared identifier 'foo'");
     CHECK_ERR("blob { sphere { 0, 1, 1 translate x 2 } }", "t.pov:1:37: expected a transform, a texture, pigment, normal, finish or '}' after the blob component's strength, found '2'");
+    /* blob components' own textures (a material map), mesh {} triangles' uv_vectors */
+    CHECK_SHAPE_HIT("blob { threshold 0.5 sphere { 0, 1, 1 pigment { rgb 1 } scale 2 } cylinder { <5, 5, 5>, <6, 5, 5>, 0.5, -1 texture { pigment { rgb 0 } } } "
+                    "component 1, 1, <-5, 5, 5> pigment { rgb x } }", -5, 5 - sqrt(4 * (1 - sqrt(0.5)) - 0.0005), NAN);
+    CHECK_SHAPE_HIT("union { blob { sphere { 0, 1, 2 pigment { rgb 1 } } } pigment { rgb y } }", -5, 5 - sqrt(1 - sqrt(0.5) - 0.0005), NAN);
+    CHECK_SHAPE_HIT("mesh { triangle { <-1, -1, 0>, <1, -1, 0>, <0, 1, 0> uv_vectors <0, 0>, <1, 0>, <0, 1> }\n"
+                    "  triangle { <-1, -1, 1>, <1, -1, 1>, <0, 1, 1> } uv_mapping pigment { checker scale 0.1 } normal { uv_mapping bumps } }", -5, 5, -1);
     /* a transform whose determinant underflows to 0 (POV-Ray takes one of 1e-13) */
     CHECK_ERR("box { 0, 1 scale <1e-200, 1, 1> scale <1e-200, 1, 1> }", "t.pov:1:1: the box's transform is singular");
     /* what rt does not have */
@@ -897,6 +905,13 @@ static void test_shapes(void)
             "s.pov:2:22: warning: this disc is empty (a zero or non-finite size, or a hole as large as the disc) and is dropped, as POV-Ray shows nothing of it\n"
             "s.pov:3:2: warning: this torus is empty (a zero or non-finite size, or a hole as large as the disc) and is dropped, as POV-Ray shows nothing of it\n"
             "s.pov:3:17: warning: this quadric is empty (a zero or non-finite size, or a hole as large as the disc) and is dropped, as POV-Ray shows nothing of it\n";
+        if (!CHECK(strcmp(w, want) == 0)) check_note("got:\n%s  expected:\n%s", w, want);
+    }
+    /* mesh_camera distribution 3 reads the first mesh only */
+    check_case("mesh_camera distribution 3, two meshes");
+    if (collect_one("#version 3.7; global_settings { assumed_gamma 1 }\ncamera { mesh_camera { 1 3 mesh { triangle { 0, x, y uv_vectors <0, 0>, <1, 0>, <0, 1> } }\n"
+                    "  mesh { smooth_triangle { 0, z, x, z, y, z } } smooth } }\nsphere { 0, 1 }", w, sizeof w)) {
+        const char *want = "s.pov:2:10: warning: mesh_camera distribution 3 uses the first mesh only\n";
         if (!CHECK(strcmp(w, want) == 0)) check_note("got:\n%s  expected:\n%s", w, want);
     }
     /* a plain sphere under translate and uniform scale stays rt.h's own sphere */
