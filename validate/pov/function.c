@@ -6,7 +6,8 @@
    < <= = != >= >, & |, the built-in functions below and calls of other
    functions, with .x .y .z .red .green .blue .filter .transmit .gray on a colour function.
    `function { pigment { ... } }` is a colour function of x, y, z; `function { pattern
-   { ... } }` a pattern's value; `internal(N)` one of functions.inc's functions (those that
+   { ... } }` a pattern's value; `function { transform { ... } }` a vector function of x, y, z:
+   the point transformed (.x .y .z pick its components); `internal(N)` one of functions.inc's functions (those that
    sample scenes use; the others fail when they are called).
 
    The program lives as long as the scene (pv_keep): isosurfaces and function patterns
@@ -19,7 +20,8 @@
 
 enum {
     FN_CODE, FN_PIGMENT, FN_PATTERN, FN_INTERNAL,
-    FN_SPLINE                      /* function { spline { } }: a vector function of one float */
+    FN_SPLINE,                     /* function { spline { } }: a vector function of one float */
+    FN_TRANSFORM                   /* function { transform { } }: the point <x, y, z> transformed */
 };
 
 enum {
@@ -37,8 +39,8 @@ typedef struct pv_ins {
 } pv_ins;
 
 /* functions.inc's internal functions that rt has */
-enum { IN_HETERO_MF = 29, IN_R = 57, IN_RIDGE = 58, IN_RIDGED_MF = 59, IN_ROUNDED_BOX = 60, IN_SPHERE = 61,
-       IN_TORUS = 70, IN_NOISE3D = 76, IN_NOISE_GENERATOR = 78 };
+enum { IN_HELIX1 = 25, IN_HETERO_MF = 29, IN_R = 57, IN_RIDGE = 58, IN_RIDGED_MF = 59, IN_ROUNDED_BOX = 60, IN_SPHERE = 61,
+       IN_SUPERELLIPSOID = 68, IN_TORUS = 70, IN_NOISE3D = 76, IN_NOISE_GENERATOR = 78 };
 
 struct pv_fn {
     int kind, nparams, ncomps;
@@ -49,6 +51,7 @@ struct pv_fn {
     pov_noise *noise;              /* the noise functions' tables */
     int generator;                 /* f_noise3d's generator */
     const pv_spline *spline;       /* FN_SPLINE */
+    pv_mat m;                      /* FN_TRANSFORM */
 };
 
 int pv_fn_nparams(const pv_fn *f) { return f->nparams; }
@@ -147,6 +150,39 @@ static double pv_hetero_mf(const pov_noise *t, const double *a)
     return signal;
 }
 
+/* f_helix1 (x, y, z, helices, frequency, minor radius, major radius, shape, cross section,
+   rotation): the angle round y, wound by y, as a coordinate along the helix; the cross
+   section's distance a circle (1), a superellipse of exponent 2 / section (a diamond at 2),
+   or a square (0), turned by the rotation in degrees where it is not a circle; the helix the
+   points within the minor radius of it (or of the axis band inside the major radius) */
+static double pv_helix1(const double *a)
+{
+    double x = a[0], y = a[1], z = a[2], r = sqrt(x * x + z * z), th, d, u, w, r2;
+    const double two_pi = 6.283185307179586476925286766559;
+    const double pi = 3.1415926535897932384626433832795;
+    if (x == 0 && z == 0) x = 0.000001;   /* the angle of a point on the axis */
+    th = fmod(atan2(z, x) * a[3] + y * a[4] * a[3], two_pi);
+    if (th < 0) th += two_pi;
+    w = (th - pi) / a[7] / (a[4] * a[3]);
+    u = r - a[6];
+    if (a[8] == 1) {
+        r2 = sqrt(u * u + w * w);
+    } else {
+        if (a[9] != 0) {
+            double c = cos(a[9] * (pi / 180)), s = sin(a[9] * (pi / 180)), u2 = u * c - w * s;
+            w = u * s + w * c;
+            u = u2;
+        }
+        if (a[8] != 0) {
+            d = 2. / a[8];
+            r2 = pow(pow(fabs(u), d) + pow(fabs(w), d), a[8] * .5);
+        } else {
+            r2 = fabs(u) > fabs(w) ? fabs(u) : fabs(w);
+        }
+    }
+    return -a[5] + (a[6] + r < r2 ? a[6] + r : r2);
+}
+
 static double pv_internal(const pv_fn *f, const double *a)
 {
     double x = a[0], y = a[1], z = a[2], d[3];
@@ -173,6 +209,11 @@ static double pv_internal(const pv_fn *f, const double *a)
     case IN_RIDGED_MF: return pv_ridged_mf(f->noise, a);
     case IN_RIDGE: return pv_ridge(f->noise, a);
     case IN_HETERO_MF: return pv_hetero_mf(f->noise, a);
+    case IN_HELIX1: return pv_helix1(a);
+    case IN_SUPERELLIPSOID: {          /* 1 - ((|x|^(2/e) + |y|^(2/e))^(e/n) + |z|^(2/n))^(n/2), e n = a[3] a[4] */
+        double e = a[3], n = a[4];
+        return 1 - pow(pow(pow(fabs(x), 2 / e) + pow(fabs(y), 2 / e), e / n) + pow(fabs(z), 2 / n), n * 0.5);
+    }
     }
     return 0;
 }
@@ -188,6 +229,7 @@ static void pv_fn_run(const pv_fn *f, const double *args, double out[5])
     }
     if (f->kind == FN_INTERNAL) { out[0] = pv_internal(f, args); return; }
     if (f->kind == FN_SPLINE) { pv_spline_eval(f->spline, 0, args[0], out); return; }
+    if (f->kind == FN_TRANSFORM) { pv_xform_point((double (*)[4])f->m, args, out); return; }
     for (i = 0; i < f->ncode; i++) {
         const pv_ins *c = &f->code[i];
         double a, b;
@@ -391,6 +433,10 @@ static void pv_fc_call(pv_fc *C, const pv_fn *g, const pv_pos *pos)
     if (n != g->nparams)
         pv_fail(P, pos, "this function takes %d argument%s, not %d", g->nparams, g->nparams == 1 ? "" : "s", n);
     m = pv_fc_member(P);
+    if (m < 0 && g->ncomps > 1) {      /* as POV-Ray: a vector's component, never the vector */
+        pv_next(P);
+        pv_expected(P, "'.' and a component after the call of a vector function");
+    }
     if (m >= 0 && g->ncomps == 1) pv_fail(P, &P->tok.pos, "'.%s' of a float function", pv_kw_name(P->tok.kw));
     if (m >= g->ncomps && m != 5) pv_fail(P, &P->tok.pos, "'.%s' of a function with %d components", pv_kw_name(P->tok.kw), g->ncomps);
     memset(&in, 0, sizeof in);
@@ -612,6 +658,8 @@ static void pv_fn_internal(pv_parser *P, pv_fn *f, const pv_pos *pos)
     case IN_SPHERE: f->nparams = 4; break;
     case IN_TORUS: f->nparams = 5; break;
     case IN_ROUNDED_BOX: f->nparams = 7; break;
+    case IN_HELIX1: f->nparams = 10; break;
+    case IN_SUPERELLIPSOID: f->nparams = 5; break;
     case IN_NOISE3D: case IN_NOISE_GENERATOR: case IN_RIDGED_MF: case IN_RIDGE: case IN_HETERO_MF:
         f->nparams = k == IN_NOISE3D ? 3 : k == IN_NOISE_GENERATOR ? 4 : 9;
         f->noise = (pov_noise *)pv_keep(P, sizeof *f->noise);
@@ -662,6 +710,12 @@ pv_fn *pv_function_parse(pv_parser *P)
         f->spline = pv_spline_parse(P);
         f->nparams = 1;
         f->ncomps = f->spline->terms;
+    } else if (P->tok.type == TK_KW && P->tok.kw == K_transform) {
+        pv_mat inv;
+        if (explicit_params) pv_fail(P, &P->tok.pos, "a transform function takes x, y, z: give no parameter list");
+        f->kind = FN_TRANSFORM;
+        pv_transform_pair(P, K_transform, f->m, inv);
+        f->ncomps = 3;
     } else if (P->tok.type == TK_KW && P->tok.kw == K_internal) {
         pv_fn_internal(P, f, &P->tok.pos);
     } else {

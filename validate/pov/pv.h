@@ -299,6 +299,8 @@ typedef struct pv_normal {
     const struct pv_normal_map *map;    /* normal_map; NULL: none */
     pv_mat map_m, map_inv;         /* pig.m and pig.inv when the normal_map was read */
     const void *bump;              /* bump_map's image (image.c); NULL: none */
+    int uv_tex;                    /* uv.c: uv-mapped with its texture: perturbed in the frame of */
+    pv_mat uv_m;                   /* the transforms given to the texture since (to world: with texw) */
 } pv_normal;
 
 /* A pigment_map: pigments at positions (average: weights); every transform of their owner,
@@ -350,6 +352,8 @@ typedef struct pv_mesh {
     float *uv;                     /* uv.c: mesh2's uv_vectors, u v of each corner, 6 per triangle; NULL: none */
     const float *uv_quad;          /* uv.c: a bicubic_patch's uv_vectors (4 uv, 8 floats): uv then holds each corner's
                                       patch parameters, mapped through them at the hit; NULL: uv is the uv */
+    double *uvd;                   /* meshcam.c: mesh {}'s and mesh2's uv as POV-Ray keeps them (double), 6 per
+                                      triangle as uv; NULL: none */
     float *fnrm;                   /* meshcam.c: mesh {}'s face normals as POV-Ray keeps them (from the parsed
                                       corners, 3 per triangle; NaN: a degenerate face, which POV-Ray's parser drops); NULL: from pos */
     int32_t *ftex;                 /* meshtex.c: each triangle's textures, 3 (indices into its node's tlist) in
@@ -407,8 +411,9 @@ typedef struct pv_node {
     pv_texture *itex;              /* interior_texture: NULL, inherited like tex */
     struct pv_node *through;       /* lights.c: a light's projected_through object, or NULL */
     pv_texture *tlist;             /* meshtex.c: a mesh's triangle textures (mesh2's texture_list), moved
-                                      with the object as its texture is */
+                                      with the object as its texture is; blob.c: its components' own */
     size_t ntlist;
+    int32_t *btex;                 /* blob.c: each component's texture in tlist, -1: the blob's; NULL: none has one */
 } pv_node;
 
 typedef struct pv_camera {
@@ -823,6 +828,8 @@ int pv_material_id(pv_emitter *E, const pv_texture *tex, const pv_xf *texw, cons
 const pv_xf *pv_texture_space(pv_parser *P, pv_mat w, pv_xf *keep, const pv_pos *pos);
 /* uv.c: out (built from pg without its owner's transforms) made uv-mapped; an error where
    the object has no uv (P->uv_here 0). The uv of mesh M, rt's object `object`. */
+/* uv.c: N evaluated at the hit's uv; frame: the uv-mapped texture's transforms to world, NULL: none */
+void pv_uv_normal(pv_parser *P, const pv_normal *N, pv_mat frame, rt_normal *out);
 void pv_uv_pigment(pv_parser *P, const pv_pigment *pg, rt_pigment *out);
 void pv_uv_mesh(pv_parser *P, int object, const pv_mesh *M);
 /* uv.c: every pigment of T (its layers) uv-mapped, at the uv_mapping at (an object's, or a texture's) */
@@ -867,5 +874,7 @@ void pv_meshtex_indices(pv_parser *P, const pv_node *n, int32_t t[3]);
 void pv_meshtex_triangle(pv_parser *P, pv_node *n, size_t *cap, int32_t t[3]);
 void pv_meshtex_faces(pv_parser *P, pv_node *n, const int32_t *tix, const double *corners);
 int pv_meshtex_material(pv_emitter *E, const pv_node *n, pv_mat w, pv_mat m, int mat, const pv_interior *in);
+/* blob.c: the material of a blob whose components have textures of their own (mat: the blob's) */
+int pv_blobtex_material(pv_emitter *E, const pv_node *n, pv_mat w, pv_mat m, int mat, const pv_interior *in);
 
 #endif
