@@ -5220,9 +5220,10 @@ static rt_color rt__shade(rt_context *ctx, const rt_ray *ray, const rt_hit *hit,
     rt_path through;
     double eta = 1;
     int layers = 1, see_through;
+    rt_vec3 pn_top;                /* the normal before the first layer: the second pass's */
 #endif
     rt__lit own;
-    rt_vec3 own_pn, pn_top;
+    rt_vec3 own_pn;
     if (!pn) {
         own_pn = hit->n;
         if (rt__dot(own_pn, ray->dir) > 0) own_pn = rt__mul(own_pn, -1);
@@ -5260,8 +5261,8 @@ static rt_color rt__shade(rt_context *ctx, const rt_ray *ray, const rt_hit *hit,
     } else {
         through = *path;
     }
-#endif
     pn_top = *pn;
+#endif
     rt__layer(&s->settings, m, &sf, pn);
     col = rt__layer_light(ctx, &sf);
     have_refl = rt__has_reflection(s, sf.fin);
