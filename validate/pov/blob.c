@@ -202,10 +202,6 @@ int pv_blobtex_material(pv_emitter *E, const pv_node *n, pv_mat w, pv_mat m, int
     pv_parser *P = pv_emitter_parser(E);
     pv_blobtex_map *q;
     pv_mat inv;
-    pv_xf keep;
-    const pv_xf *lw;
-    rt_material mm;
-    size_t k;
     int i, j;
     if (!pv_invert(inv, m)) pv_fail(P, &n->pos, "the object's transform is singular");
     q = (pv_blobtex_map *)pv_keep(P, sizeof *q + n->ntlist * sizeof q->ids[0]);
@@ -216,12 +212,5 @@ int pv_blobtex_material(pv_emitter *E, const pv_node *n, pv_mat w, pv_mat m, int
         for (j = 0; j < 4; j++) q->inv[i][j] = inv[i][j];
     q->def = mat;
     q->bailout = P->g.adc_bailout;
-    lw = pv_texture_space(P, w, &keep, &n->pos);
-    for (k = 0; k < n->ntlist; k++) q->ids[k] = pv_material_id(E, &n->tlist[k], lw, in);
-    memset(&mm, 0, sizeof mm);
-    mm.pigment = rt_material_default().pigment;
-    mm.finish = rt_material_default().finish;
-    mm.map = pv_blobtex_program;
-    mm.map_user = q;
-    return pv_map_material_id(E, &mm, in, &n->pos);
+    return pv_blend_material(E, n, w, in, q->ids, pv_blobtex_program, q);
 }

@@ -161,15 +161,11 @@ static double pv_mc_centroid(float a, float b, float c)
     return s;
 }
 
-static void pv_mc_ray(const pv_mc_mesh *m, const pv_meshcam *mc, size_t face, rt_ray *ray)
+/* The ray from o along n, both in the mesh's space, into the world */
+static void pv_mc_world_ray(const pv_mc_mesh *m, double o[3], double n[3], rt_ray *ray)
 {
-    const double *f = m->faces->f + 6 * face;
-    double o[3], n[3], l;
+    double l;
     int i;
-    for (i = 0; i < 3; i++) {
-        o[i] = f[i] + mc->loc_z * f[3 + i];
-        n[i] = mc->reverse ? -f[3 + i] : f[3 + i];
-    }
     pv_xform_point((double (*)[4])m->m, o, o);
     pv_xform_normal((double (*)[4])m->inv, n, n);
     l = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
@@ -180,12 +176,24 @@ static void pv_mc_ray(const pv_mc_mesh *m, const pv_meshcam *mc, size_t face, rt
     ray->tmax = FLT_MAX;
 }
 
+static void pv_mc_ray(const pv_mc_mesh *m, const pv_meshcam *mc, size_t face, rt_ray *ray)
+{
+    const double *f = m->faces->f + 6 * face;
+    double o[3], n[3];
+    int i;
+    for (i = 0; i < 3; i++) {
+        o[i] = f[i] + mc->loc_z * f[3 + i];
+        n[i] = mc->reverse ? -f[3 + i] : f[3 + i];
+    }
+    pv_mc_world_ray(m, o, n, ray);
+}
+
 /* distribution 3's ray for rt's image point (x, y); 0 where no face holds its uv */
 static int pv_mc_uv_ray(const pv_meshcam *mc, rt_context *ctx, double x, double y, rt_ray *ray)
 {
     const pv_mc_uv *U = mc->uv;
     const pv_mc_mesh *m = &mc->mesh[0];
-    double w = ctx->width, h = ctx->height, u, v, o[3], n[3], l;
+    double w = ctx->width, h = ctx->height, u, v, o[3], n[3];
     size_t cu, cv, c, k;
     int i;
     y -= 1;                        /* POV-Ray's point: x + 0.5, y - 0.5 from the pixel's corner */
@@ -218,14 +226,7 @@ static int pv_mc_uv_ray(const pv_meshcam *mc, rt_context *ctx, double x, double 
             o[i] += mc->loc_z * n[i];
             if (mc->reverse) n[i] = -n[i];
         }
-        pv_xform_point((double (*)[4])m->m, o, o);
-        pv_xform_normal((double (*)[4])m->inv, n, n);
-        l = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-        if (l > 0) { l = 1 / l; for (i = 0; i < 3; i++) n[i] *= l; }
-        ray->org = rt_vec(o[0], o[1], o[2]);
-        ray->dir = rt_vec(n[0], n[1], n[2]);
-        ray->tmin = 0;
-        ray->tmax = FLT_MAX;
+        pv_mc_world_ray(m, o, n, ray);
         return 1;
     }
     return 0;

@@ -227,16 +227,32 @@ static int pv_meshtex_program(rt_vec3 *point, const struct rt_hit *hit, void *us
     return 1;
 }
 
+/* The material of a blend of n->tlist's textures: their materials (in the object's texture
+   space) into ids, and a map material of program with user, which holds ids. What per-face
+   textures and a blob's component textures share. */
+int pv_blend_material(pv_emitter *E, const pv_node *n, pv_mat w, const pv_interior *in, int *ids,
+                      rt_material_map_program program, void *user)
+{
+    pv_parser *P = pv_emitter_parser(E);
+    pv_xf keep;
+    const pv_xf *lw = pv_texture_space(P, w, &keep, &n->pos);
+    rt_material mm;
+    size_t k;
+    for (k = 0; k < n->ntlist; k++) ids[k] = pv_material_id(E, &n->tlist[k], lw, in);
+    memset(&mm, 0, sizeof mm);
+    mm.pigment = rt_material_default().pigment;
+    mm.finish = rt_material_default().finish;
+    mm.map = program;
+    mm.map_user = user;
+    return pv_map_material_id(E, &mm, in, &n->pos);
+}
+
 int pv_meshtex_material(pv_emitter *E, const pv_node *n, pv_mat w, pv_mat m, int mat, const pv_interior *in)
 {
     pv_parser *P = pv_emitter_parser(E);
     const pv_mesh *M = n->mesh;
     pv_meshtex_map *q;
     pv_mat inv;
-    pv_xf keep;
-    const pv_xf *lw;
-    rt_material mm;
-    size_t k;
     int i, j;
     if (!M || !M->ftex) return mat;
     if (!pv_invert(inv, m)) pv_fail(P, &n->pos, "the object's transform is singular");
@@ -249,12 +265,5 @@ int pv_meshtex_material(pv_emitter *E, const pv_node *n, pv_mat w, pv_mat m, int
         for (j = 0; j < 4; j++) q->inv[i][j] = inv[i][j];
     q->def = mat;
     q->bailout = P->g.adc_bailout;
-    lw = pv_texture_space(P, w, &keep, &n->pos);
-    for (k = 0; k < n->ntlist; k++) q->ids[k] = pv_material_id(E, &n->tlist[k], lw, in);
-    memset(&mm, 0, sizeof mm);
-    mm.pigment = rt_material_default().pigment;
-    mm.finish = rt_material_default().finish;
-    mm.map = pv_meshtex_program;
-    mm.map_user = q;
-    return pv_map_material_id(E, &mm, in, &n->pos);
+    return pv_blend_material(E, n, w, in, q->ids, pv_meshtex_program, q);
 }

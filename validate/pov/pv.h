@@ -874,6 +874,8 @@ void pv_meshtex_indices(pv_parser *P, const pv_node *n, int32_t t[3]);
 void pv_meshtex_triangle(pv_parser *P, pv_node *n, size_t *cap, int32_t t[3]);
 void pv_meshtex_faces(pv_parser *P, pv_node *n, const int32_t *tix, const double *corners);
 int pv_meshtex_material(pv_emitter *E, const pv_node *n, pv_mat w, pv_mat m, int mat, const pv_interior *in);
+int pv_blend_material(pv_emitter *E, const pv_node *n, pv_mat w, const pv_interior *in, int *ids,
+                      rt_material_map_program program, void *user);
 /* blob.c: the material of a blob whose components have textures of their own (mat: the blob's) */
 int pv_blobtex_material(pv_emitter *E, const pv_node *n, pv_mat w, pv_mat m, int mat, const pv_interior *in);
 
