@@ -4884,10 +4884,10 @@ static void rt__area_init(rt__area *A, rt_context *ctx, const rt__surface *sf, c
 }
 
 /* A cache for every sample of the grid (where the stack's is too small and memory allows). */
-static void rt__area_cache_all(rt__area *A)
+static void rt__area_cache_all(rt__area *A, const rt_allocator *al)
 {
     size_t n = (size_t)A->n1 * (size_t)A->n2;
-    if (n <= RT__AREA_CACHE || !(A->heap = malloc(n * (sizeof(rt_color) + 1)))) return;
+    if (n <= RT__AREA_CACHE || !(A->heap = rt__alloc(al, n * (sizeof(rt_color) + 1)))) return;
     A->cache = (rt_color *)A->heap;
     A->have = (unsigned char *)(A->cache + n);
     A->ncache = (int)n;
@@ -4947,9 +4947,9 @@ static rt_color rt__direct(rt_context *ctx, const rt__surface *sf, rt_color col)
                 rt__area A;
                 ctx->rt__light = (unsigned)i;
                 rt__area_init(&A, ctx, sf, L, axis, l, cl);
-                rt__area_cache_all(&A);
+                rt__area_cache_all(&A, &ctx->scene->al);
                 cl = rt__area_sub(&A, 0, 0, A.n1 - 1, A.n2 - 1, 0);
-                free(A.heap);
+                rt__free(&ctx->scene->al, A.heap);
             } else if (!(rt__light_beams(L) && dist <= 1e-3)) {  /* behind a parallel light: lit */
                 rt_real fogged;
                 ctx->rt__light = (unsigned)i;
